@@ -1,0 +1,25 @@
+"""``mgdb``: author, review and maintain a Model Graph Database."""
+
+from __future__ import annotations
+
+from volcap._clitools import dispatch
+
+COMMANDS = {
+    "generate": "generate labelled entries from synthetic poses",
+    "queue": "turn captured frames into a queue of graphs awaiting labels",
+    "review": "label queued graphs in a terminal UI",
+    "validate": "check a database; print file: key: problem lines",
+    "stats": "topologies, label counts and attribute ranges",
+    "show": "print one model graph (and optionally a PNG)",
+    "label": "set node labels of one model graph",
+    "merge": "merge two databases into a new one",
+    "remove": "remove one model graph",
+}
+
+
+def main(argv=None) -> int:
+    return dispatch("mgdb", __doc__, "mgdb_tools", COMMANDS, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

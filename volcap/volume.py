@@ -1,0 +1,149 @@
+"""The occupancy-grid record shared by every stage (paper section 2.1).
+
+A :class:`Volume` is a boolean array indexed ``[i, j, k]`` along world x, y, z,
+with ``origin`` the world position (metres) of the *centre* of voxel ``[0, 0, 0]``
+and ``pitch`` the voxel edge length (metres). World frame: metres, +Z up.
+"""
+
+from __future__ import annotations
+
+import io
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .atomic import atomic_write_bytes
+
+__all__ = ["Volume", "load_volume", "save_volume"]
+
+
+@dataclass(frozen=True, eq=False)
+class Volume:
+    """Boolean occupancy grid.
+
+    Parameters
+    ----------
+    occupancy : (nx, ny, nz) bool ndarray
+        ``True`` where the voxel is inside the object.
+    origin : (3,) float ndarray
+        World coordinates (metres) of the centre of voxel ``[0, 0, 0]``.
+    pitch : float
+        Voxel edge length in metres.
+    """
+
+    occupancy: np.ndarray
+    origin: np.ndarray
+    pitch: float
+
+    def __post_init__(self):
+        occ = np.asarray(self.occupancy)
+        if occ.ndim != 3:
+            raise ValueError(f"occupancy must be a 3-D array, got shape {occ.shape}")
+        origin = np.asarray(self.origin, dtype=np.float64).reshape(-1)
+        if origin.shape != (3,) or not np.all(np.isfinite(origin)):
+            raise ValueError(f"origin must be 3 finite numbers, got {self.origin!r}")
+        pitch = float(self.pitch)
+        if not np.isfinite(pitch) or pitch <= 0:
+            raise ValueError(f"pitch must be a positive number of metres, got {self.pitch!r}")
+        object.__setattr__(self, "occupancy", occ.astype(bool, copy=False))
+        object.__setattr__(self, "origin", origin)
+        object.__setattr__(self, "pitch", pitch)
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        return tuple(self.occupancy.shape)
+
+    @property
+    def n_voxels(self) -> int:
+        """Number of occupied voxels."""
+        return int(np.count_nonzero(self.occupancy))
+
+    @property
+    def voxel_volume_m3(self) -> float:
+        return self.pitch ** 3
+
+    def index_to_world(self, ijk) -> np.ndarray:
+        """Voxel indices ``(..., 3)`` to world coordinates of their centres (metres)."""
+        return self.origin + np.asarray(ijk, dtype=np.float64) * self.pitch
+
+    def world_to_index(self, xyz) -> np.ndarray:
+        """World coordinates ``(..., 3)`` to the nearest voxel indices (may be out of range)."""
+        return np.rint((np.asarray(xyz, dtype=np.float64) - self.origin) / self.pitch).astype(np.int64)
+
+    def occupied_centers(self) -> np.ndarray:
+        """World coordinates ``(n, 3)`` of the centres of occupied voxels."""
+        return self.index_to_world(np.argwhere(self.occupancy))
+
+    def with_occupancy(self, occupancy: np.ndarray, offset=(0, 0, 0)) -> "Volume":
+        """A volume on the same lattice; ``offset`` is the index of the new ``[0,0,0]``."""
+        return Volume(occupancy, self.origin + np.asarray(offset) * self.pitch, self.pitch)
+
+    def crop(self, margin: int = 1) -> tuple["Volume", np.ndarray]:
+        """Crop to the occupied bounding box plus ``margin`` empty voxels.
+
+        Returns the cropped volume and the index offset of its ``[0, 0, 0]`` in ``self``
+        (the margin may extend past the original array; it is padded with ``False``).
+        """
+        idx = np.argwhere(self.occupancy)
+        if len(idx) == 0:
+            return self.with_occupancy(np.zeros((1, 1, 1), bool)), np.zeros(3, np.int64)
+        lo = idx.min(0) - margin
+        hi = idx.max(0) + margin + 1
+        out = np.zeros(tuple(hi - lo), bool)
+        src_lo = np.maximum(lo, 0)
+        src_hi = np.minimum(hi, self.shape)
+        out[tuple(slice(a - l, b - l) for a, b, l in zip(src_lo, src_hi, lo))] = \
+            self.occupancy[tuple(slice(a, b) for a, b in zip(src_lo, src_hi))]
+        return self.with_occupancy(out, lo), lo
+
+    def equals(self, other: "Volume") -> bool:
+        return (self.shape == other.shape and self.pitch == other.pitch
+                and np.allclose(self.origin, other.origin)
+                and np.array_equal(self.occupancy, other.occupancy))
+
+
+def save_volume(volume: Volume, path: str | Path, **extra: np.ndarray) -> None:
+    """Write ``volume`` to an NPZ file atomically.
+
+    Keys: ``occupancy`` (bool), ``origin`` (3 floats, metres, centre of voxel
+    [0,0,0]), ``pitch`` (metres), plus any ``extra`` arrays (e.g. ``parts``).
+    """
+    buf = io.BytesIO()
+    np.savez_compressed(buf, occupancy=volume.occupancy, origin=volume.origin,
+                        pitch=np.float64(volume.pitch), **extra)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def load_volume(path: str | Path) -> Volume:
+    """Read a volume NPZ written by :func:`save_volume` (extra keys are ignored).
+
+    Raises
+    ------
+    ValueError
+        Naming the file and the missing or malformed key.
+    """
+    path = Path(path)
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            missing = [k for k in ("occupancy", "origin", "pitch") if k not in data.files]
+            if missing:
+                raise ValueError(f"{path}: missing key(s) {', '.join(missing)} "
+                                 f"(has {', '.join(data.files) or 'none'})")
+            occ, origin, pitch = data["occupancy"], data["origin"], data["pitch"]
+    except FileNotFoundError:
+        raise
+    except ValueError as exc:
+        if str(exc).startswith(str(path)):
+            raise
+        raise ValueError(f"{path}: not a readable NPZ volume ({exc})") from None
+    except (OSError, EOFError) as exc:
+        raise ValueError(f"{path}: not a readable NPZ volume ({exc})") from None
+    if occ.ndim != 3:
+        raise ValueError(f"{path}: occupancy: expected a 3-D array, got shape {occ.shape}")
+    if occ.dtype != bool and not np.isin(occ, (0, 1)).all():
+        raise ValueError(f"{path}: occupancy: expected booleans, got dtype {occ.dtype}")
+    try:
+        return Volume(occ, origin, float(np.asarray(pitch).reshape(-1)[0]))
+    except (ValueError, IndexError, TypeError) as exc:
+        raise ValueError(f"{path}: {exc}") from None
