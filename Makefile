@@ -1,0 +1,24 @@
+# The two commands of the README. Each one does all set-up itself (idempotent):
+# system packages (OSMesa, libusb), a local virtual environment in .venv, the project.
+PY := .venv/bin/python
+OUT ?= out/demo
+
+.PHONY: demo test setup bench docs-figures mgdb
+
+demo: setup
+	$(PY) -m volcap.demo --out $(OUT)
+
+test: setup
+	$(PY) -m pytest -q -p no:cacheprovider
+
+setup:
+	@bash scripts/setup.sh
+
+bench: setup
+	$(PY) -m benchmarks.run --write docs/performance.md
+
+mgdb: setup
+	$(PY) -m mgdb_tools.cli generate mgdb --poses all --random 40 --seed 1 --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.3
+
+docs-figures: setup
+	$(PY) -m docs.make_figures

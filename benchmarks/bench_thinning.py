@@ -1,0 +1,138 @@
+"""Benchmark of distance transform + thinning and of the skeleton graph (issue 2).
+
+Side by side, in one process, on the same input (default: the 2 cm capsule
+person of :func:`volcap.figures.stick_figure`):
+
+* ours (:func:`volcap.distance.squared_edt` + :func:`volcap.thinning.thin`)
+  vs scikit-image ``skeletonize`` (Lee 1994) on the full array and on the same
+  occupied box + 1 (floors: ours <= 5 ms and >= 2x faster than scikit-image on
+  the cropped box);
+* skeleton graph (:meth:`volcap.skeleton.Skeleton.from_thinned` with per-branch
+  tables + :func:`volcap.graph.skeleton_graph`, which also assigns every voxel
+  its branch) vs skan ``Skeleton`` + ``summarize`` on the same skeleton
+  (floor: ours <= 5 ms).
+
+Compiled kernels are warmed up first, so numba compile/cache-load time is not
+counted. Medians over ``repeats`` runs. Run as a script:
+``python benchmarks/bench_thinning.py [--repeats N] [--json]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+import warnings
+
+import numpy as np
+
+from volcap.distance import squared_edt
+from volcap.figures import stick_figure, to_volume
+from volcap.graph import skeleton_graph
+from volcap.skeleton import Skeleton
+from volcap.thinning import thin
+from volcap.volume import Volume
+
+FLOORS = {"ours_ms_max": 5.0, "speedup_cropped_min": 2.0, "graph_ms_max": 5.0}
+
+
+def _median_ms(fn, repeats: int) -> float:
+    fn()  # warm-up: JIT compile / cache load, first-touch allocations
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append((time.perf_counter() - t0) * 1e3)
+    return statistics.median(times)
+
+
+def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
+    """Time distance+thinning and the skeleton graph against peers.
+
+    Parameters
+    ----------
+    volume : Volume, optional
+        Input; default the 2 cm stick figure.
+    repeats : int
+        Timed runs per measurement (the median is reported).
+
+    Returns
+    -------
+    dict
+        Medians in ms (``ours_ms``, ``skimage_full_ms``, ``skimage_cropped_ms``,
+        ``graph_ms``, ``skan_ms``), ratios, input sizes and ``floors_met``.
+    """
+    from skimage.morphology import skeletonize
+
+    if volume is None:
+        volume = to_volume(stick_figure(), pitch=0.02)
+    occ = volume.occupancy
+    cropped, _ = volume.crop(1)
+    box = cropped.occupancy
+
+    def ours():
+        return thin(occ, sqdist=squared_edt(occ))
+
+    ours_ms = _median_ms(ours, repeats)
+    ours_cropped_ms = _median_ms(lambda: thin(box, sqdist=squared_edt(box)), repeats)
+    sk_full_ms = _median_ms(lambda: skeletonize(occ), repeats)
+    sk_crop_ms = _median_ms(lambda: skeletonize(box), repeats)
+
+    skel_mask = ours()
+    sq = squared_edt(occ)
+
+    def graph():
+        s = Skeleton.from_thinned(volume, skel_mask, sq)
+        return skeleton_graph(s)
+
+    graph_ms = _median_ms(graph, repeats)
+    try:
+        from skan import Skeleton as SkanSkeleton, summarize
+
+        def skan_run():
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                return summarize(SkanSkeleton(skel_mask, spacing=volume.pitch), separator="_")
+
+        skan_ms = _median_ms(skan_run, repeats)
+    except ImportError:  # skan is a test extra
+        skan_ms = float("nan")
+    g = graph()
+    res = {
+        "input_shape": list(occ.shape), "cropped_shape": list(box.shape),
+        "n_voxels": int(occ.sum()), "n_skeleton_voxels": int(skel_mask.sum()),
+        "n_branches": g.number_of_nodes(),
+        "ours_ms": ours_ms, "ours_cropped_ms": ours_cropped_ms,
+        "skimage_full_ms": sk_full_ms, "skimage_cropped_ms": sk_crop_ms,
+        "speedup_full": sk_full_ms / ours_ms, "speedup_cropped": sk_crop_ms / ours_ms,
+        "graph_ms": graph_ms, "skan_ms": skan_ms, "graph_vs_skan": skan_ms / graph_ms,
+        "repeats": repeats,
+    }
+    res["floors_met"] = bool(ours_ms <= FLOORS["ours_ms_max"]
+                             and res["speedup_cropped"] >= FLOORS["speedup_cropped_min"]
+                             and graph_ms <= FLOORS["graph_ms_max"])
+    return res
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--repeats", type=int, default=30)
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    args = p.parse_args(argv)
+    r = bench_thinning(repeats=args.repeats)
+    if args.json:
+        print(json.dumps(r, indent=1))
+        return 0
+    print(f"input {r['input_shape']} ({r['n_voxels']} voxels), cropped box {r['cropped_shape']}")
+    print(f"distance + thinning, ours          {r['ours_ms']:8.2f} ms")
+    print(f"skimage skeletonize, full array    {r['skimage_full_ms']:8.2f} ms  ({r['speedup_full']:.1f}x)")
+    print(f"skimage skeletonize, cropped box   {r['skimage_cropped_ms']:8.2f} ms  ({r['speedup_cropped']:.1f}x)")
+    print(f"skeleton graph, ours               {r['graph_ms']:8.2f} ms  ({r['n_branches']} branches)")
+    print(f"skan Skeleton + summarize          {r['skan_ms']:8.2f} ms  ({r['graph_vs_skan']:.1f}x)")
+    print(f"floors met: {r['floors_met']}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

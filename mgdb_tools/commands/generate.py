@@ -1,0 +1,74 @@
+"""``mgdb generate``: labelled MGDB entries from synthetic poses (section 2.3.2b)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def _floats(text: str) -> list[float]:
+    try:
+        vals = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got {text!r}") from None
+    if not vals or any(v <= 0 for v in vals):
+        raise argparse.ArgumentTypeError(f"expected positive numbers, got {text!r}")
+    return vals
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("db", metavar="DB_DIR", help="database directory (created if missing)")
+    p.add_argument("--poses", metavar="all|NAMES", default=None,
+                   help="library poses: 'all' or comma-separated names (see `synth poses`)")
+    p.add_argument("--random", metavar="N", type=int, default=0, help="N random poses within joint limits")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random poses (deterministic)")
+    p.add_argument("--bvh", metavar="FILE", default=None, help="BVH motion to sample frames from")
+    p.add_argument("--frames", default="0:-1:60", help="BVH frames START:STOP:STEP or a list (default every 60th)")
+    p.add_argument("--height-scales", type=_floats, default=[1.0], metavar="X,Y", help="body height scales")
+    p.add_argument("--thickness-scales", type=_floats, default=[1.0], metavar="X,Y", help="limb thickness scales")
+    p.add_argument("--pitch", type=float, default=0.02, help="voxel size in metres")
+    p.add_argument("--jobs", type=int, default=1, help="worker processes (spawned)")
+    p.add_argument("--executor", default=None, metavar="dask://HOST:PORT",
+                   help="run the work units on a Dask distributed cluster")
+    p.add_argument("--dedupe-cost", type=float, default=0.05,
+                   help="skip a result an entry of the same topology matches below this cost")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def run(args) -> int:
+    from volcap._clitools import CLIError
+    from ..generate import generate, plan_units
+
+    poses: list[str] = []
+    if args.poses:
+        from synth.poses import load_library
+        lib = load_library()
+        if args.poses == "all":
+            poses = list(lib)
+        else:
+            poses = [p.strip() for p in args.poses.split(",") if p.strip()]
+            unknown = [p for p in poses if p not in lib]
+            if unknown:
+                raise CLIError(f"unknown pose(s) {', '.join(unknown)}; see `synth poses`")
+    frames: list[int] = []
+    if args.bvh:
+        from synth.bvh import read_bvh
+        from volcap.capture import parse_frames
+        motion = read_bvh(args.bvh)
+        frames = parse_frames(args.frames, list(range(len(motion.frames))))
+    if not poses and not args.random and not frames:
+        raise CLIError("nothing to generate: give --poses, --random N or --bvh FILE")
+    units = plan_units(poses=poses, random_n=args.random, seed=args.seed, bvh=args.bvh,
+                       frames=frames, height_scales=args.height_scales,
+                       thickness_scales=args.thickness_scales, pitch=args.pitch)
+    writer = generate(args.db, units, jobs=args.jobs, executor=args.executor,
+                      dedupe_cost=args.dedupe_cost, progress=not args.quiet)
+    s = writer.summary
+    print(f"{args.db}: {s['stored']} new, {s['duplicate']} duplicates, {s['failed']} failed, "
+          f"{s['skipped (done earlier)']} skipped (done earlier); "
+          f"{len(writer.db.graphs)} graphs, {len({m.topology for m in writer.db.graphs.values()})} topologies")
+    for topo, n in sorted(writer.new_by_topology.items()):
+        print(f"  new {n:3d}  {topo}")
+    for key, reason in writer.failures:
+        print(f"  failed {key}: {reason}", file=sys.stderr)
+    return 1 if s["failed"] and not s["stored"] and not s["duplicate"] else 0

@@ -1,0 +1,311 @@
+"""Generate labelled MGDB entries from synthetic poses (paper section 2.3.2b, CAD data).
+
+Each *work unit* is one posed body: render 8 OSMesa views with :mod:`synth`, carve,
+clean and thin them with the very same :mod:`volcap` code a capture goes through,
+build the skeleton graph and label every branch from the ground-truth parts of
+the voxels it owns (:mod:`volcap.autolabel`). Units are pure functions of their
+description, so they run serially, in spawned worker processes (``--jobs``) or on
+a Dask cluster (``--executor dask://HOST:PORT``); results are merged into the
+database by the single writer (:class:`Writer`), never by the workers.
+
+A unit whose graph an existing entry of the same topology already matches within
+``dedupe_cost`` is counted, not stored, so the database keeps attribute diversity
+without bloat. Re-running resumes: the outcome of every unit is journalled in
+``DB/.generate/journal.jsonl`` and finished units are skipped.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from collections import Counter
+from collections.abc import Iterable, Iterator
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+__all__ = ["WorkUnit", "plan_units", "run_unit", "Writer", "generate"]
+
+
+@dataclass(frozen=True)
+class WorkUnit:
+    """One synthetic body pose to turn into a candidate MGDB entry."""
+
+    kind: str                     # "pose" | "random" | "bvh"
+    name: str                     # library pose, "random-<seed>-<i>", or "<clip>:<frame>"
+    height_scale: float = 1.0
+    thickness_scale: float = 1.0
+    pitch: float = 0.02
+    seed: int | None = None
+    index: int | None = None
+    bvh: str | None = None
+    frame: int | None = None
+
+    @property
+    def key(self) -> str:
+        return f"{self.kind}:{self.name}:h{self.height_scale:g}:t{self.thickness_scale:g}:p{self.pitch:g}"
+
+
+def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
+               bvh: str | None = None, frames: Iterable[int] = (),
+               height_scales=(1.0,), thickness_scales=(1.0,), pitch: float = 0.02) -> list[WorkUnit]:
+    """All work units, in a deterministic order, for every body shape requested."""
+    base: list[dict] = [dict(kind="pose", name=p) for p in poses]
+    base += [dict(kind="random", name=f"random-{seed}-{i}", seed=seed, index=i) for i in range(random_n)]
+    if bvh:
+        stem = Path(bvh).stem
+        base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(bvh), frame=int(f)) for f in frames]
+    return [WorkUnit(height_scale=float(h), thickness_scale=float(t), pitch=pitch, **b)
+            for h in height_scales for t in thickness_scales for b in base]
+
+
+# Per-process cache of the expensive, reusable objects (renderer, body, carver):
+# workers are long-lived and render many units.
+_CACHE: dict = {}
+
+
+def _worker_state(unit: WorkUnit):
+    from synth.body import load_body
+    from synth.render import Renderer
+    from volcap.cameras import studio8
+    from volcap.carving import Carver
+
+    if "rig" not in _CACHE:
+        _CACHE["rig"] = studio8()
+        _CACHE["renderer"] = Renderer(_CACHE["rig"])
+    ck = ("carver", unit.pitch)
+    if ck not in _CACHE:
+        _CACHE[ck] = Carver(_CACHE["rig"], pitch=unit.pitch)
+    bk = ("body", unit.height_scale, unit.thickness_scale)
+    if bk not in _CACHE:
+        _CACHE[bk] = load_body(height_scale=unit.height_scale, thickness_scale=unit.thickness_scale)
+    return _CACHE["renderer"], _CACHE[ck], _CACHE[bk]
+
+
+def _unit_pose(unit: WorkUnit, body):
+    """Rotations, root translation and declared topology of a unit."""
+    if unit.kind == "pose":
+        from synth.poses import load_library
+        pose = load_library()[unit.name]
+        return pose.rotations, None, pose.topology
+    if unit.kind == "random":
+        import numpy as np
+        from synth.poses import random_pose
+        rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0)])
+        return random_pose(rng).rotations, None, None
+    if unit.kind == "bvh":
+        from synth.bvh import read_bvh
+        from synth.retarget import retarget
+        key = ("bvh", unit.bvh)
+        if key not in _CACHE:
+            _CACHE[key] = read_bvh(unit.bvh)
+        rot, root = retarget(_CACHE[key], body, unit.frame)
+        # the database is translation invariant: pose the body at the studio centre
+        return rot, None, None
+    raise ValueError(f"unknown work unit kind {unit.kind!r}")
+
+
+def run_unit(unit: WorkUnit) -> dict:
+    """Render, carve, thin, graph and auto-label one unit. Never raises.
+
+    Returns a JSON-able dict: ``key``, ``status`` ("ok" | "failed"), and for "ok"
+    ``topology``, ``nodes`` [{id, label, length, volume}], ``edges``,
+    ``cycle_rank``, ``provenance``; for "failed" a ``reason``.
+    """
+    t0 = time.perf_counter()
+    try:
+        from synth.skinning import pose_body
+        from volcap.autolabel import ground_truth_labels, ground_truth_topology
+        from volcap.pipeline import skeleton_stages
+        from synth.groundtruth import voxelize
+
+        renderer, carver, body = _worker_state(unit)
+        rotations, root, declared = _unit_pose(unit, body)
+        posed = pose_body(body, rotations) if root is None else \
+            pose_body(body, rotations, root_translation=root)
+        masks = renderer.masks(posed.vertices, posed.faces)
+        hull = carver.carve(masks)
+        if hull.n_voxels == 0:
+            raise RuntimeError("empty visual hull")
+        res = skeleton_stages(hull)
+        gt, gt_parts = voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=unit.pitch)
+        from synth.body import PART_NAMES
+        labels = ground_truth_labels(res.skeleton, res.graph, gt, gt_parts, PART_NAMES)
+        g = res.graph
+        prov = {"kind": "synthetic", "unit": unit.kind, "name": unit.name,
+                "body": {"height_scale": unit.height_scale, "thickness_scale": unit.thickness_scale},
+                "pitch": unit.pitch}
+        if declared:
+            prov["declared_topology"] = declared
+        if unit.kind == "random":
+            prov.update(seed=unit.seed, index=unit.index)
+        if unit.kind == "bvh":
+            prov.update(bvh=Path(unit.bvh).name, frame=unit.frame)
+        return {
+            "key": unit.key, "status": "ok",
+            "topology": ground_truth_topology(g, labels),
+            "cycle_rank": int(g.graph.get("cycle_rank", 0)),
+            "nodes": [{"id": int(n), "label": labels[n], "length": float(d["length"]),
+                       "volume": float(d["volume"])} for n, d in sorted(g.nodes(data=True))],
+            "edges": sorted(sorted([int(a), int(b)]) for a, b in g.edges()),
+            "provenance": prov,
+            "seconds": round(time.perf_counter() - t0, 3),
+        }
+    except Exception as exc:  # reported in the summary, never fatal for the batch
+        return {"key": unit.key, "status": "failed", "reason": f"{type(exc).__name__}: {exc}",
+                "seconds": round(time.perf_counter() - t0, 3)}
+
+
+def _model_from_result(res: dict, model_id: str):
+    import networkx as nx
+    from volcap.mgdb import ModelGraph
+
+    g = nx.Graph()
+    for n in res["nodes"]:
+        g.add_node(n["id"], label=n["label"], length=n["length"], volume=n["volume"])
+    g.add_edges_from(tuple(e) for e in res["edges"])
+    return ModelGraph(id=model_id, topology=res["topology"], provenance=res["provenance"], graph=g)
+
+
+class Writer:
+    """The single writer: dedupes results against the database and stores new entries.
+
+    Parameters
+    ----------
+    db_path : Path
+        Database directory (created if missing).
+    dedupe_cost : float
+        A result whose graph an existing entry of the same topology matches with an
+        edit cost below this is counted as a duplicate, not stored.
+    """
+
+    def __init__(self, db_path: Path, *, dedupe_cost: float = 0.05, name: str | None = None):
+        from volcap.mgdb import create_database, load_database
+
+        self.db_path = Path(db_path)
+        if not (self.db_path / "mgdb.yaml").exists():
+            create_database(self.db_path, name or self.db_path.name,
+                            description="generated by `mgdb generate` from synthetic poses")
+        self.db = load_database(self.db_path)
+        self.dedupe_cost = dedupe_cost
+        self.journal = self.db_path / ".generate" / "journal.jsonl"
+        self.journal.parent.mkdir(parents=True, exist_ok=True)
+        self.done: dict[str, dict] = {}
+        if self.journal.exists():
+            for line in self.journal.read_text().splitlines():
+                try:
+                    rec = json.loads(line)
+                except json.JSONDecodeError:
+                    continue  # a line torn by a crash: that unit is simply redone
+                self.done[rec["key"]] = rec
+        self.summary = Counter()
+        self.new_by_topology: Counter = Counter()
+        self.failures: list[tuple[str, str]] = []
+
+    def pending(self, units: Iterable[WorkUnit]) -> list[WorkUnit]:
+        return [u for u in units if self.done.get(u.key, {}).get("outcome") not in ("stored", "duplicate")]
+
+    def _log(self, rec: dict) -> None:
+        with open(self.journal, "a", encoding="utf-8") as fh:
+            fh.write(json.dumps(rec) + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+        self.done[rec["key"]] = rec
+
+    def add(self, res: dict) -> str:
+        """Merge one unit result; returns the outcome ("stored", "duplicate", "failed")."""
+        from volcap.matching import graph_edit_distance
+        from volcap.mgdb import next_id, write_graph
+
+        if res["status"] != "ok":
+            self.summary["failed"] += 1
+            self.failures.append((res["key"], res.get("reason", "")))
+            self._log({"key": res["key"], "outcome": "failed", "reason": res.get("reason")})
+            return "failed"
+        cand = _model_from_result(res, "_candidate")
+        k1, k2 = self.db.k1, self.db.k2
+        for mid, m in sorted(self.db.graphs.items()):
+            if m.topology != cand.topology:
+                continue
+            cost, _ = graph_edit_distance(cand.graph, m.graph, k1=k1, k2=k2,
+                                          upper_bound=self.dedupe_cost)
+            if cost < self.dedupe_cost:
+                self.summary["duplicate"] += 1
+                self._log({"key": res["key"], "outcome": "duplicate", "of": mid, "cost": cost})
+                return "duplicate"
+        model = _model_from_result(res, next_id(self.db, "syn"))
+        write_graph(self.db_path, model)
+        self.db.graphs[model.id] = model
+        self.summary["stored"] += 1
+        self.new_by_topology[model.topology] += 1
+        self._log({"key": res["key"], "outcome": "stored", "id": model.id})
+        return "stored"
+
+
+def _execute(units: list[WorkUnit], jobs: int, executor: str | None) -> Iterator[dict]:
+    if executor:
+        if not executor.startswith("dask://"):
+            raise ValueError(f"--executor: expected dask://HOST:PORT, got {executor!r}")
+        from distributed import Client, as_completed
+        address = executor[len("dask://"):]
+        if "://" not in address:
+            address = "tcp://" + address
+        with Client(address) as client:
+            futures = client.map(run_unit, units, pure=False)
+            for fut in as_completed(futures):
+                yield fut.result()
+        return
+    if jobs <= 1:
+        for u in units:
+            yield run_unit(u)
+        return
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed as cf_completed
+    # spawn: forking a process that holds a GL context hangs (OSMesa).
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as pool:
+        futures = [pool.submit(run_unit, u) for u in units]
+        for fut in cf_completed(futures):
+            yield fut.result()
+
+
+def generate(db_path, units: list[WorkUnit], *, jobs: int = 1, executor: str | None = None,
+             dedupe_cost: float = 0.05, progress: bool = True) -> Writer:
+    """Run ``units`` and merge their results into the database at ``db_path``.
+
+    Results arrive in completion order; the writer sorts nothing, but unit results
+    are deterministic and the journal order is the order of merging. For a fully
+    deterministic database use ``jobs=1`` or re-run (already stored units are skipped).
+    """
+    from tqdm import tqdm
+
+    writer = Writer(Path(db_path), dedupe_cost=dedupe_cost)
+    todo = writer.pending(units)
+    writer.summary["skipped (done earlier)"] = len(units) - len(todo)
+    if not todo:
+        return writer
+    results = _execute(todo, jobs, executor)
+    if jobs > 1 or executor:
+        # merge in plan order so the database does not depend on worker timing
+        order = {u.key: i for i, u in enumerate(todo)}
+        buffered: dict[int, dict] = {}
+        nxt = 0
+        with tqdm(total=len(todo), desc="generate", unit="pose", disable=not progress,
+                  file=sys.stderr) as bar:
+            for res in results:
+                buffered[order[res["key"]]] = res
+                bar.update(1)
+                while nxt in buffered:
+                    writer.add(buffered.pop(nxt))
+                    nxt += 1
+                bar.set_postfix(stored=writer.summary["stored"], dup=writer.summary["duplicate"],
+                                failed=writer.summary["failed"])
+    else:
+        with tqdm(total=len(todo), desc="generate", unit="pose", disable=not progress,
+                  file=sys.stderr) as bar:
+            for res in results:
+                writer.add(res)
+                bar.update(1)
+                bar.set_postfix(stored=writer.summary["stored"], dup=writer.summary["duplicate"],
+                                failed=writer.summary["failed"])
+    return writer

@@ -1,0 +1,1 @@
+"""``mgdb review``: label queued graphs in a terminal (Textual app + persistent state)."""

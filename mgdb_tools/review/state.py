@@ -1,0 +1,293 @@
+"""The review session's persistent state: an append-only decision journal.
+
+Nothing a reviewer decides is lost. Every decision is appended to
+``QUEUE/decisions.jsonl`` (one JSON object per line, flushed and fsynced) *before*
+the database is touched, and the journal line carries the complete DB entry, so
+the database can always be rebuilt from it. On start the journal is replayed and
+the database reconciled with it, item by item:
+
+* a journalled accept whose DB write was lost (killed in between) is re-written;
+* an undone or superseded accept whose entry is still in the DB is removed;
+* an entry in the DB that names this queue but that no journal line mentions
+  (the journal line was lost) is adopted: a ``recovered`` accept is journalled.
+
+Only entries whose provenance names this queue (``queue``, ``queue_item``) are
+ever removed. A torn last line (power loss mid-write) is dropped. The DB lock
+is held for the whole session, so a second reviewer is refused with a message.
+"""
+
+from __future__ import annotations
+
+import getpass
+import json
+import os
+import re
+from datetime import datetime, timezone
+from pathlib import Path
+
+import yaml
+
+from mgdb_tools.lock import DatabaseLock
+from mgdb_tools.queue import load_queue
+from volcap.labels import LABELS, topology_signature
+from volcap.mgdb import (ModelGraph, graph_from_skeleton_graph, graph_path, load_database,
+                         remove_graph, write_graph)
+
+__all__ = ["ReviewSession", "JOURNAL_NAME", "DECISIONS"]
+
+JOURNAL_NAME = "decisions.jsonl"
+#: Journal actions that decide an item (and can be undone).
+DECISIONS = ("accept", "reject")
+
+
+def _now() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="seconds")
+
+
+def _reviewer_default() -> str:
+    try:
+        return getpass.getuser()
+    except Exception:
+        return "reviewer"
+
+
+def read_journal(path: Path) -> list[dict]:
+    """Parse the journal; drop (and truncate) a torn final line, reject a bad middle line."""
+    if not path.is_file():
+        return []
+    raw = path.read_bytes()
+    lines = raw.split(b"\n")
+    good_end = 0
+    out = []
+    for i, line in enumerate(lines):
+        last = i == len(lines) - 1
+        if not line.strip():
+            if not last:
+                good_end += len(line) + 1
+            continue
+        try:
+            rec = json.loads(line)
+            if not isinstance(rec, dict) or "action" not in rec:
+                raise ValueError("not a decision record")
+        except ValueError:
+            tail_only = all(not x.strip() for x in lines[i + 1:])
+            if tail_only:
+                break  # torn write at the end: forget it
+            raise ValueError(f"{path}: line {i + 1}: malformed journal line") from None
+        if last:  # complete JSON but no newline: keep it, finish the line below
+            out.append(rec)
+            good_end = len(raw)
+            break
+        out.append(rec)
+        good_end += len(line) + 1
+    if good_end < len(raw) or (raw and not raw.endswith(b"\n")):
+        with open(path, "r+b") as fh:
+            fh.truncate(good_end)
+            if good_end and not raw[:good_end].endswith(b"\n"):
+                fh.seek(good_end)
+                fh.write(b"\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+    return out
+
+
+class ReviewSession:
+    """Decisions on one queue, persisted in its journal and mirrored in the DB.
+
+    Parameters
+    ----------
+    queue_dir : path
+        A queue written by :mod:`mgdb_tools.queue`.
+    db_path : path
+        The MGDB accepted graphs are written to.
+    reviewer : str, optional
+        Recorded in every journal line and DB entry (default: the login name).
+    """
+
+    def __init__(self, queue_dir, db_path, reviewer: str | None = None):
+        self.queue = load_queue(queue_dir)
+        self.db_path = Path(db_path)
+        self.reviewer = reviewer or _reviewer_default()
+        self.journal_path = Path(queue_dir) / JOURNAL_NAME
+        self._lock = DatabaseLock(self.db_path, role="reviewer", reviewer=self.reviewer)
+        self._lock.acquire()
+        try:
+            load_database(self.db_path)  # refuse to write into a broken DB
+            self.records = read_journal(self.journal_path)
+            self._seq = max((r.get("seq", 0) for r in self.records), default=0)
+            self.reconcile()
+        except BaseException:
+            self._lock.release()
+            raise
+
+    # ------------------------------------------------------------ lifecycle
+    def close(self) -> None:
+        self._lock.release()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # -------------------------------------------------------------- queries
+    @property
+    def items(self):
+        return self.queue.items
+
+    def _undone(self) -> set:
+        return {r["undoes"] for r in self.records if r["action"] == "undo"}
+
+    def decision(self, item_id: str) -> dict | None:
+        """The effective (latest, not undone) accept/reject record of an item."""
+        undone = self._undone()
+        eff = None
+        for r in self.records:
+            if r["action"] in DECISIONS and r.get("item") == item_id and r["seq"] not in undone:
+                eff = r
+        return eff
+
+    def status(self, item_id: str) -> str | None:
+        d = self.decision(item_id)
+        return {"accept": "accepted", "reject": "rejected"}[d["action"]] if d else None
+
+    @property
+    def n_decided(self) -> int:
+        return sum(self.status(it.id) is not None for it in self.items)
+
+    def next_undecided(self, start: int = 0) -> int | None:
+        """Index of the first undecided item at or after ``start`` (wrapping)."""
+        n = len(self.items)
+        for k in range(n):
+            i = (start + k) % n
+            if self.status(self.items[i].id) is None:
+                return i
+        return None
+
+    def last_decision(self) -> dict | None:
+        undone = self._undone()
+        for r in reversed(self.records):
+            if r["action"] in DECISIONS and r["seq"] not in undone:
+                return r
+        return None
+
+    # -------------------------------------------------------------- actions
+    def _append(self, rec: dict) -> dict:
+        self._seq += 1
+        rec = {"seq": self._seq, "time": _now(), "reviewer": self.reviewer, **rec}
+        line = (json.dumps(rec, sort_keys=True) + "\n").encode()
+        fd = os.open(self.journal_path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        try:
+            os.write(fd, line)
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        self.records.append(rec)
+        return rec
+
+    def _model_id(self, item_id: str) -> str:
+        # Deterministic per item so that re-applying a decision is idempotent.
+        base = "cap-" + re.sub(r"[^A-Za-z0-9_.+-]", "_", item_id)
+        mine = {r.get("model_id") for r in self.records if r.get("item") == item_id}
+        cand, k = base, 2
+        while True:
+            p = graph_path(self.db_path, cand)
+            if cand in mine or not p.exists() or self._is_ours(p, item_id):
+                return cand
+            cand, k = f"{base}-{k}", k + 1
+
+    def _is_ours(self, path: Path, item_id: str | None = None) -> bool:
+        try:
+            prov = (yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("provenance") or {}
+        except (OSError, yaml.YAMLError, AttributeError):
+            return False
+        return prov.get("queue") == self.queue.uid and (item_id is None or prov.get("queue_item") == item_id)
+
+    def accept(self, item_id: str, labels: dict, *, topology: str | None = None,
+               suggestion: int | None = None) -> str:
+        """Accept ``labels`` for an item; returns the DB entry id written.
+
+        The topology is ``topology`` if given (a reviewer's new class name), else
+        the accepted suggestion's if its labels were kept unchanged, else
+        :func:`volcap.labels.topology_signature` of the labels.
+        """
+        item = self.items[self.queue.index(item_id)]
+        labels = {n: labels.get(n, "UNLABELED") for n in item.graph.nodes}
+        bad = [lab for lab in labels.values() if lab not in LABELS]
+        if bad:
+            raise ValueError(f"unknown label {bad[0]!r}")
+        if not topology:
+            topology = topology_signature(labels.values(), item.cycle_rank)
+            for s in item.suggestions:
+                if s.labels == labels:
+                    topology = s.topology
+                    break
+        model_id = self._model_id(item_id)
+        prov = {"kind": "captured", "capture": item.source.get("capture"),
+                "frame": item.source.get("frame"), "reviewer": self.reviewer,
+                "labelled_at": _now(), "queue": self.queue.uid, "queue_item": item_id}
+        model = graph_from_skeleton_graph(item.graph, labels, id=model_id, topology=topology,
+                                          provenance=prov)
+        entry = model.to_dict()
+        self._append({"action": "accept", "item": item_id, "model_id": model_id,
+                      "suggestion": suggestion, "topology": topology, "entry": entry})
+        self._reconcile_item(item_id)
+        return model_id
+
+    def reject(self, item_id: str, reason: str = "") -> None:
+        self.items[self.queue.index(item_id)]
+        self._append({"action": "reject", "item": item_id, "reason": reason})
+        self._reconcile_item(item_id)
+
+    def skip(self, item_id: str) -> None:
+        """Journal a skip (audit only: the item stays undecided)."""
+        self._append({"action": "skip", "item": item_id})
+
+    def undo(self) -> dict | None:
+        """Undo the last accept/reject (also one made before a restart); returns it."""
+        last = self.last_decision()
+        if last is None:
+            return None
+        self._append({"action": "undo", "undoes": last["seq"], "item": last["item"]})
+        self._reconcile_item(last["item"])
+        return last
+
+    # ------------------------------------------------------------ reconcile
+    def _reconcile_item(self, item_id: str) -> None:
+        eff = self.decision(item_id)
+        want = eff if eff and eff["action"] == "accept" else None
+        ids = {r["model_id"] for r in self.records
+               if r["action"] == "accept" and r.get("item") == item_id}
+        for mid in sorted(ids):
+            p = graph_path(self.db_path, mid)
+            if want is not None and mid == want["model_id"]:
+                continue
+            if p.exists() and self._is_ours(p, item_id):
+                remove_graph(self.db_path, mid)
+        if want is not None:
+            p = graph_path(self.db_path, want["model_id"])
+            current = None
+            if p.exists():
+                try:
+                    current = yaml.safe_load(p.read_text(encoding="utf-8"))
+                except yaml.YAMLError:
+                    current = None
+            if current != want["entry"]:
+                write_graph(self.db_path, ModelGraph.from_dict(want["entry"], str(p)))
+
+    def reconcile(self) -> None:
+        """Make the DB agree with the journal (see the module docstring)."""
+        known = {r.get("model_id") for r in self.records if r["action"] == "accept"}
+        item_ids = {it.id for it in self.items}
+        gdir = self.db_path / "graphs"
+        for p in sorted(gdir.glob("*.yaml")) if gdir.is_dir() else []:
+            if p.stem in known or not self._is_ours(p):
+                continue
+            entry = yaml.safe_load(p.read_text(encoding="utf-8"))
+            item_id = entry["provenance"].get("queue_item")
+            if item_id in item_ids:
+                self._append({"action": "accept", "item": item_id, "model_id": p.stem,
+                              "suggestion": None, "topology": entry.get("topology"),
+                              "entry": entry, "recovered": True})
+        for item_id in sorted(item_ids):
+            self._reconcile_item(item_id)

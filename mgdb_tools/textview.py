@@ -1,0 +1,194 @@
+"""Skeleton graphs as text: a branch table, a coloured 2-D projection, a PNG drawing.
+
+Used by ``mgdb show`` and the review app, so that graphs can be judged over SSH
+without a display. Colours are those of section 3.2 (:mod:`volcap.labels`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import networkx as nx
+import numpy as np
+
+from volcap.labels import label_color
+
+__all__ = ["graph_text", "projection_text", "render_graph_png", "label_style"]
+
+
+def label_style(label: str) -> str:
+    """Rich style string drawing text in the label's display colour."""
+    r, g, b = label_color(label)
+    return f"rgb({r},{g},{b})"
+
+
+def graph_text(graph: nx.Graph, labels: Mapping | None = None) -> str:
+    """Table of branches: id, label, length, volume, degree and adjacency.
+
+    Parameters
+    ----------
+    graph : networkx.Graph
+        Nodes carry ``length`` and ``volume`` (normalised) and optionally ``label``.
+    labels : mapping node -> str, optional
+        Overrides the nodes' ``label`` attributes.
+    """
+    rows = ["node  label              length  volume  deg  adjacent"]
+    for n, d in graph.nodes(data=True):
+        lab = (labels or {}).get(n, d.get("label", "UNLABELED"))
+        adj = ",".join(str(m) for m in sorted(graph.neighbors(n), key=str))
+        rows.append(f"{str(n):<5} {lab:<18} {d['length']:6.3f}  {d['volume']:6.3f}"
+                    f"  {graph.degree(n):>3}  {adj}")
+    return "\n".join(rows)
+
+
+def _rasterise(points: np.ndarray, lo, scale, width, height):
+    """Cells (col, row) covered by the polyline through ``points`` (u, v)."""
+    if len(points) == 0:
+        return []
+    dense = [points[:1]]
+    for a, b in zip(points[:-1], points[1:]):
+        steps = max(2, int(np.ceil(np.abs((b - a) * scale).max() * 2)) + 1)
+        dense.append(np.linspace(a, b, steps))
+    pts = np.concatenate(dense)
+    col = np.clip(np.round((pts[:, 0] - lo[0]) * scale[0]).astype(int), 0, width - 1)
+    row = np.clip(height - 1 - np.round((pts[:, 1] - lo[1]) * scale[1]).astype(int), 0, height - 1)
+    return list(dict.fromkeys(zip(col.tolist(), row.tolist())))
+
+
+def projection_text(branches: Sequence[tuple], labels: Mapping, width: int = 36,
+                    height: int = 12, selected=None):
+    """A coloured character-cell drawing of a skeleton projected to 2-D.
+
+    Parameters
+    ----------
+    branches : sequence of (node id, (n, 2) array-like of metres)
+        Ordered points of each branch in the projection plane (e.g. x-z front view).
+    labels : mapping node -> str
+        Current label of each branch; it picks the colour (section 3.2).
+    width, height : int
+        Size in character cells. Cells are about twice as tall as wide, so the
+        horizontal scale is doubled to keep the aspect ratio.
+    selected : node id, optional
+        Drawn highlighted (reverse video) so the reviewer sees which branch a
+        relabel will change.
+
+    Returns
+    -------
+    rich.text.Text
+    """
+    from rich.text import Text
+
+    arrays = [(n, np.asarray(p, dtype=float).reshape(-1, 2)) for n, p in branches]
+    allp = [p for _, p in arrays if len(p)]
+    grid: list[list[tuple[str, str]]] = [[(" ", "")] * width for _ in range(height)]
+    if allp:
+        stack = np.concatenate(allp)
+        lo, hi = stack.min(0), stack.max(0)
+        span = np.maximum(hi - lo, 1e-6)
+        s = min((width - 1) / (2 * span[0]), (height - 1) / span[1])
+        scale = np.array([2 * s, s])
+        # centre the drawing in the box
+        used = span * scale
+        lo = lo - np.array([(width - 1 - used[0]) / scale[0] / 2, (height - 1 - used[1]) / scale[1] / 2])
+        order = sorted(arrays, key=lambda np_: np_[0] == selected)  # selected drawn last (on top)
+        for n, p in order:
+            style = label_style(labels.get(n, "UNLABELED"))
+            ch = "█" if n == selected else "•"
+            if n == selected:
+                style += " bold"
+            for c, r in _rasterise(p, lo, scale, width, height):
+                grid[r][c] = (ch, style)
+    text = Text()
+    for r, row in enumerate(grid):
+        for ch, style in row:
+            text.append(ch, style or None)
+        if r < height - 1:
+            text.append("\n")
+    return text
+
+
+def render_graph_png(graph: nx.Graph, out_path, labels: Mapping | None = None,
+                     size: tuple[int, int] = (640, 480), title: str = "") -> None:
+    """Node-link drawing of a model graph coloured by label, written with Pillow.
+
+    Node discs scale with ``volume``; the layout is Kamada-Kawai (deterministic).
+    Written atomically; no display is needed.
+    """
+    import io
+
+    from PIL import Image, ImageDraw
+
+    from volcap.atomic import atomic_write_bytes
+
+    w, h = size
+    img = Image.new("RGB", size, (24, 24, 32))
+    draw = ImageDraw.Draw(img)
+    if graph.number_of_nodes() == 1:
+        pos = {next(iter(graph.nodes)): np.zeros(2)}
+    elif graph.number_of_nodes():
+        pos = {n: np.asarray(p) for n, p in nx.kamada_kawai_layout(graph).items()}
+    else:
+        pos = {}
+    if pos:
+        pts = np.array(list(pos.values()))
+        lo, hi = pts.min(0), pts.max(0)
+        span = np.maximum(hi - lo, 1e-9)
+        margin = 70
+        px = {n: (margin + (p[0] - lo[0]) / span[0] * (w - 2 * margin) if span[0] > 1e-6 else w / 2,
+                  margin + 20 + (p[1] - lo[1]) / span[1] * (h - 2 * margin - 20) if span[1] > 1e-6 else h / 2)
+              for n, p in pos.items()}
+        for u, v in graph.edges:
+            draw.line([px[u], px[v]], fill=(200, 200, 200), width=3)
+        for n, d in graph.nodes(data=True):
+            lab = (labels or {}).get(n, d.get("label", "UNLABELED"))
+            r = 10 + 30 * float(np.sqrt(max(d.get("volume", 0.0), 0.0)))
+            x, y = px[n]
+            draw.ellipse([x - r, y - r, x + r, y + r], fill=tuple(label_color(lab)), outline=(0, 0, 0))
+            draw.text((x - r, y + r + 2), f"{n} {lab}", fill=(240, 240, 240))
+    if title:
+        draw.text((8, 8), title, fill=(240, 240, 240))
+    buf = io.BytesIO()
+    img.save(buf, format="PNG")
+    atomic_write_bytes(out_path, buf.getvalue())
+
+
+def render_skeleton_png(graph: nx.Graph, labels: Mapping, out_path,
+                        size: tuple[int, int] = (360, 200)) -> bool:
+    """Small preview of a skeleton: front (x-z) and top (x-y) views side by side.
+
+    Branch polylines come from the nodes' ``points_m`` ((n, 3) metres) and are
+    coloured by ``labels`` (section 3.2). Returns False (and writes nothing) if no
+    node has points. Written atomically with Pillow.
+    """
+    import io
+
+    from PIL import Image, ImageDraw
+
+    from volcap.atomic import atomic_write_bytes
+
+    polys = [(n, np.asarray(d["points_m"], float).reshape(-1, 3))
+             for n, d in graph.nodes(data=True) if d.get("points_m") is not None and len(d["points_m"])]
+    if not polys:
+        return False
+    w, h = size
+    img = Image.new("RGB", size, (24, 24, 32))
+    draw = ImageDraw.Draw(img)
+    allp = np.concatenate([p for _, p in polys])
+    for panel, (a, b) in enumerate(((0, 2), (0, 1))):
+        lo, hi = allp[:, [a, b]].min(0), allp[:, [a, b]].max(0)
+        s = min((w / 2 - 20) / max(hi[0] - lo[0], 1e-6), (h - 20) / max(hi[1] - lo[1], 1e-6))
+        ox = panel * w / 2 + (w / 2 - (hi[0] - lo[0]) * s) / 2
+        oy = h - (h - (hi[1] - lo[1]) * s) / 2
+        for n, p in polys:
+            xy = [(ox + (q[a] - lo[0]) * s, oy - (q[b] - lo[1]) * s) for q in p]
+            colour = tuple(label_color(labels.get(n, "UNLABELED")))
+            if len(xy) == 1:
+                x, y = xy[0]
+                draw.ellipse([x - 2, y - 2, x + 2, y + 2], fill=colour)
+            else:
+                draw.line(xy, fill=colour, width=3)
+    draw.line([(w / 2, 0), (w / 2, h)], fill=(80, 80, 90))
+    buf = io.BytesIO()
+    img.save(buf, format="PNG")
+    atomic_write_bytes(out_path, buf.getvalue())
+    return True

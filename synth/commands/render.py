@@ -1,0 +1,81 @@
+"""``synth render``: render poses, random poses or BVH frames into a capture directory."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from volcap._clitools import CLIError
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("out_dir", metavar="OUT_DIR", help="capture directory to write")
+    src = parser.add_mutually_exclusive_group(required=True)
+    src.add_argument("--pose", metavar="NAME[,NAME...]",
+                     help="library pose names, comma-separated, or 'all' (see `synth poses`)")
+    src.add_argument("--bvh", metavar="FILE", help="BVH motion retargeted onto the body")
+    src.add_argument("--random", metavar="N", type=int, help="N random poses within joint limits")
+    parser.add_argument("--frames", metavar="START:STOP:STEP",
+                        help="BVH frames to render (Python slice semantics; default all)")
+    parser.add_argument("--seed", type=int, default=0, help="random seed for --random (default 0)")
+    parser.add_argument("--rig", default="studio8", metavar="studio8|RIG.yaml",
+                        help="camera rig: the studio8 preset or a rig YAML file (default studio8)")
+    parser.add_argument("--images", action="store_true",
+                        help="also write colour images and per-camera background plates")
+    parser.add_argument("--height-scale", type=float, default=1.0, metavar="X",
+                        help="global body height scale (default 1.0)")
+    parser.add_argument("--thickness-scale", type=float, default=1.0, metavar="X",
+                        help="limb thickness scale (default 1.0)")
+    parser.add_argument("--pitch", type=float, default=0.02, metavar="M",
+                        help="ground-truth voxel edge in metres (default 0.02)")
+    parser.add_argument("--platform", choices=("osmesa", "egl"), default=None,
+                        help="PyOpenGL platform (default: $PYOPENGL_PLATFORM or osmesa)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def load_rig_arg(spec: str):
+    """``studio8`` (1024x768) or a rig YAML path."""
+    from volcap.cameras import load_rig, studio8
+
+    if spec == "studio8":
+        return studio8()
+    path = Path(spec)
+    if not path.exists():
+        raise CLIError(f"--rig: {spec}: no such preset or file (presets: studio8)")
+    return load_rig(path)
+
+
+def run(args) -> int:
+    from synth import frames as fr
+
+    if args.frames is not None and args.bvh is None:
+        raise CLIError("--frames only applies to --bvh")
+    for name in ("height_scale", "thickness_scale", "pitch"):
+        value = getattr(args, name)
+        if not value > 0:
+            raise CLIError(f"--{name.replace('_', '-')}: expected a positive number, got {value}")
+    if args.random is not None and args.random < 1:
+        raise CLIError(f"--random: expected a positive number of frames, got {args.random}")
+    rig = load_rig_arg(args.rig)
+    if args.pose is not None:
+        from synth.poses import load_library
+
+        library = load_library()
+        names = fr.resolve_pose_names(args.pose, library)
+        items, total = list(fr.iter_library_frames(names, library=library)), len(names)
+    elif args.bvh is not None:
+        from synth.body import load_body
+
+        if not Path(args.bvh).is_file():
+            raise CLIError(f"--bvh: {args.bvh}: no such file")
+        body = load_body(args.height_scale, args.thickness_scale)
+        items = list(fr.iter_bvh_frames(args.bvh, args.frames, body=body))
+        total = len(items)
+    else:
+        items, total = fr.iter_random_frames(args.random, args.seed), args.random
+    summary = fr.write_capture(args.out_dir, items, rig=rig, images=args.images,
+                               height_scale=args.height_scale, thickness_scale=args.thickness_scale,
+                               pitch=args.pitch, progress=not args.no_progress,
+                               platform=args.platform, total=total)
+    print(f"wrote {len(summary['frames'])} frame(s) x {len(rig)} camera(s) to {args.out_dir}")
+    return 0

@@ -1,0 +1,289 @@
+"""Synthetic frames: pose the body, render every camera, voxelise the ground truth.
+
+One synthetic frame is what a real capture session would give for one instant
+(silhouettes, optionally colour images; paper section 2.1) plus what only the
+CAD side knows (section 2.3.2b): the exact volume with body parts and the named
+joints. :func:`write_capture` turns a stream of work items (library poses, BVH
+frames or random poses) into a capture directory in the format real captures use
+(``docs/formats.md``), readable with ``volcap.capture.open_capture``.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from volcap.volume import Volume
+
+from .body import PART_NAMES
+from .groundtruth import voxelize
+
+__all__ = ["SynthFrame", "FrameItem", "render_frame", "iter_library_frames", "iter_bvh_frames",
+           "iter_random_frames", "write_capture", "resolve_pose_names"]
+
+
+@dataclass(frozen=True, eq=False)
+class SynthFrame:
+    """One rendered synthetic frame with its ground truth.
+
+    Attributes
+    ----------
+    pose_name : str
+    topology : str or None
+        Declared topology class of the pose (library poses), else ``None``.
+    posed : synth.skinning.Posed
+    masks : list of (H, W) bool ndarray
+        One silhouette per camera, rig order.
+    images : list of (H, W, 3) uint8 ndarray or None
+    volume : Volume
+        Ground-truth solid voxels (centres on multiples of the pitch).
+    parts : (nx, ny, nz) int8 ndarray
+        Part index per voxel into ``part_names``, -1 outside.
+    part_names : tuple of str
+    joints : dict str -> (3,) ndarray
+        Named ground-truth joints, world metres (person's own left/right).
+    """
+
+    pose_name: str
+    topology: str | None
+    posed: object
+    masks: list
+    images: list | None
+    volume: Volume
+    parts: np.ndarray
+    part_names: tuple
+    joints: dict
+
+
+class FrameItem(NamedTuple):
+    """A unit of work for :func:`write_capture`: which pose goes into which frame."""
+
+    frame_index: int
+    name: str
+    rotations: Mapping
+    root_translation: np.ndarray | None
+    topology: str | None
+    source: dict | None = None
+    root_rotation: np.ndarray | None = None
+
+
+def render_frame(renderer, body, pose_or_rotations, *, root_translation=None, root_rotation=None,
+                 pitch: float = 0.02,
+                 images: bool = False, name: str | None = None,
+                 topology: str | None = None) -> SynthFrame:
+    """Pose ``body``, render its silhouettes (and colour images) and its ground truth.
+
+    Parameters
+    ----------
+    renderer : synth.render.Renderer
+        Reused across frames; built with ``images=True`` when ``images`` is set.
+    body : synth.body.Body
+    pose_or_rotations : synth.poses.Pose or mapping bone -> (3,) Euler XYZ radians
+    root_translation : (3,) array_like, optional
+        Root (``Hips``) displacement in metres; without it the body stands on the floor.
+    root_rotation : (3, 3) array_like, optional
+        World rotation of the whole body about its rest ``Hips`` head (BVH frames).
+    pitch : float
+        Ground-truth voxel edge, metres (paper: 0.02).
+    images : bool
+        Also render colour views.
+    name, topology : str, optional
+        Override the pose's name and declared topology class.
+
+    Returns
+    -------
+    SynthFrame
+    """
+    from .skinning import pose_body
+
+    rotations = getattr(pose_or_rotations, "rotations", pose_or_rotations)
+    if not isinstance(rotations, Mapping):
+        raise ValueError(f"pose: expected a Pose or a mapping bone -> rotation, "
+                         f"got {type(pose_or_rotations).__name__}")
+    name = name if name is not None else getattr(pose_or_rotations, "name", "custom")
+    if topology is None:
+        topology = getattr(pose_or_rotations, "topology", None)
+    posed = pose_body(body, rotations, root_translation=root_translation, root_rotation=root_rotation)
+    masks = renderer.masks(posed.vertices, posed.faces)
+    colour = renderer.images(posed.vertices, posed.faces) if images else None
+    volume, parts = voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=pitch,
+                             part_names=PART_NAMES)
+    return SynthFrame(pose_name=name, topology=topology, posed=posed, masks=masks, images=colour,
+                      volume=volume, parts=parts, part_names=tuple(PART_NAMES),
+                      joints=posed.joints())
+
+
+# ------------------------------------------------------------------------ work items
+def resolve_pose_names(names, library: Mapping) -> list[str]:
+    """Validate pose names against a library; ``"all"`` (or ``None``) means every pose.
+
+    Raises
+    ------
+    ValueError
+        ``unknown pose 'tpose' (close: t_pose, a_pose)``, one line.
+    """
+    if names is None or names == "all" or (not isinstance(names, str) and list(names) == ["all"]):
+        return list(library)
+    if isinstance(names, str):
+        names = [n.strip() for n in names.split(",") if n.strip()]
+    out = []
+    for n in names:
+        if n not in library:
+            close = difflib.get_close_matches(n, list(library), n=5, cutoff=0.4)
+            hint = f"close: {', '.join(close)}" if close else f"known: {', '.join(sorted(library))}"
+            raise ValueError(f"unknown pose {n!r} ({hint})")
+        out.append(n)
+    if not out:
+        raise ValueError("pose: no pose names given")
+    return out
+
+
+def iter_library_frames(names=None, *, library: Mapping | None = None) -> Iterator[FrameItem]:
+    """Work items for named library poses, frames numbered 0, 1, ...
+
+    Parameters
+    ----------
+    names : str, sequence of str or None
+        Comma-separated names, a list, or ``"all"``/``None`` for the whole library.
+    library : mapping name -> Pose, optional
+        Default :func:`synth.poses.load_library`.
+    """
+    if library is None:
+        from .poses import load_library
+        library = load_library()
+    for i, n in enumerate(resolve_pose_names(names, library)):
+        pose = library[n]
+        yield FrameItem(i, n, pose.rotations, None, getattr(pose, "topology", None) or None,
+                        {"kind": "library", "pose": n})
+
+
+def iter_bvh_frames(path, frames=None, *, body=None) -> Iterator[FrameItem]:
+    """Work items for frames of a BVH clip retargeted onto ``body``.
+
+    Parameters
+    ----------
+    path : str or Path
+        BVH file (any channel order; CMU 3dsMax- or MotionBuilder-friendly names).
+    frames : str, range or sequence of int, optional
+        ``"START:STOP:STEP"`` or explicit frame numbers; default every frame.
+    body : synth.body.Body, optional
+        Retargeting target (default: the default body).
+
+    Yields
+    ------
+    FrameItem
+        ``frame_index`` is the BVH frame number; the root translation is kept.
+    """
+    from .body import load_body
+    from .bvh import read_bvh
+    from .retarget import retarget
+
+    motion = read_bvh(path)
+    n = motion.n_frames
+    sel = motion.frame_indices(frames) if frames is None or isinstance(frames, str) else list(frames)
+    if len(sel) == 0:
+        raise ValueError(f"{path}: frames {frames!r} select no frame (motion has {n} frames)")
+    body = body if body is not None else load_body()
+    stem = Path(path).stem
+    for k in sel:
+        if not 0 <= int(k) < n:
+            raise ValueError(f"{path}: frame {k} out of range (motion has {n} frames)")
+        result = retarget(motion, body, int(k))
+        # (rotations, root_translation[, root_rotation]): the root orientation may be
+        # returned separately or folded into the Hips rotation
+        rotations, root = result[0], result[1]
+        root_rot = result[2] if len(result) > 2 else None
+        yield FrameItem(int(k), f"{stem}:{int(k)}", rotations, root, None,
+                        {"kind": "bvh", "file": Path(path).name, "frame": int(k)}, root_rot)
+
+
+def iter_random_frames(n: int, seed: int, *, rng=None) -> Iterator[FrameItem]:
+    """``n`` random poses within joint limits, reproducible from ``seed``."""
+    from .poses import random_pose
+
+    if n < 1:
+        raise ValueError(f"--random: expected a positive number of frames, got {n}")
+    rng = rng if rng is not None else np.random.default_rng(seed)
+    for i in range(int(n)):
+        pose = random_pose(rng, name=f"random-{int(seed)}-{i}")
+        # random poses have no declared class ("" = whatever the ground truth shows)
+        yield FrameItem(i, pose.name, pose.rotations, None, pose.topology or None,
+                        {"kind": "random", "seed": int(seed), "index": i})
+
+
+# ------------------------------------------------------------------------ capture directory
+def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = False,
+                  height_scale: float = 1.0, thickness_scale: float = 1.0, pitch: float = 0.02,
+                  progress: bool = True, platform: str | None = None, total: int | None = None) -> dict:
+    """Render work items into a capture directory through ``volcap.capture.CaptureWriter``.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+    items : iterable of FrameItem
+    rig : volcap.cameras.Rig
+    images : bool
+        Also write colour images and one background plate per camera.
+    height_scale, thickness_scale : float
+        Body shape (``synth.body.load_body``).
+    pitch : float
+        Ground-truth voxel edge, metres.
+    progress : bool
+        Show a tqdm bar over frames (count and rate) on stderr.
+    platform : {None, "osmesa", "egl"}
+    total : int, optional
+        Number of items, for the progress bar when ``items`` has no ``len``.
+
+    Returns
+    -------
+    dict
+        ``{"frames": [indices], "out_dir": str}``.
+
+    Notes
+    -----
+    gt JSON per frame: ``{"joints": {name: [x, y, z]}, "pose": name, "topology": class
+    or null, "body": {"height_scale", "thickness_scale"}, "source": {...}}`` plus the
+    ground-truth voxel NPZ (``occupancy``, ``origin``, ``pitch``, ``parts``, part names).
+    """
+    from tqdm import tqdm
+
+    from volcap.capture import CaptureWriter
+
+    from .body import load_body
+    from .render import Renderer
+
+    body = load_body(float(height_scale), float(thickness_scale))
+    if total is None and hasattr(items, "__len__"):
+        total = len(items)
+    written = []
+    with Renderer(rig, images=images, platform=platform) as renderer, \
+            CaptureWriter(out_dir, rig, source="synth") as writer:
+        if images:
+            for cam, plate in zip(rig, renderer.backgrounds()):
+                writer.write_background(cam.name, plate)
+        bar = tqdm(items, total=total, unit="frame", disable=not progress, desc="synth render",
+                   dynamic_ncols=True)
+        for item in bar:
+            frame = render_frame(renderer, body, item.rotations, root_translation=item.root_translation,
+                                 root_rotation=item.root_rotation, pitch=pitch, images=images,
+                                 name=item.name, topology=item.topology)
+            extra = {"body": {"height_scale": float(height_scale),
+                              "thickness_scale": float(thickness_scale)},
+                     "source": dict(item.source or {})}
+            # ground truth first: the writer lists a frame once its views are written,
+            # so an interrupted run never lists a frame without its ground truth
+            writer.write_gt(item.frame_index, joints={k: [float(x) for x in v]
+                                                      for k, v in frame.joints.items()},
+                            pose=item.name, topology=item.topology, volume=frame.volume,
+                            parts=frame.parts, part_names=list(frame.part_names), extra=extra)
+            if images:
+                writer.write_images(item.frame_index, frame.images)
+            writer.write_masks(item.frame_index, frame.masks)
+            written.append(item.frame_index)
+            bar.set_postfix_str(item.name, refresh=False)
+    return {"frames": written, "out_dir": str(out_dir)}

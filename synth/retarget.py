@@ -1,0 +1,270 @@
+"""Retargeting BVH motion onto the synthetic body's rig.
+
+Each rig bone is matched to a BVH segment (start joint -> end joint). For every
+frame, the body's root orientation is taken from the motion's pelvis frame (up =
+pelvis -> chest, lateral = right hip -> left hip), then bones, parents first, get the
+smallest rotation (in their own rest frame, the pose rotations of
+:func:`synth.skinning.pose_body`) that points them along their segment's world
+direction. Twist about a bone's own axis is not transferred (it does not change bone
+directions, joints or the skeleton topology).
+
+Axes: BVH +Y up, the performer facing +Z, is mapped to world +Z up facing -Y by
+``(x, y, z) -> (x, -z, y)``, the same as the MakeHuman OBJ, so a performer's left
+(+X in CMU files) is the person's left in the world. CMU units times
+``0.0254 / 0.45`` are metres.
+
+Root translation: x, y follow the motion's hips (metres, relative to the body's rest
+hips); z follows the motion's hip height scaled by the ratio of the rig's to the
+motion's rest hip height. Pass the result to ``pose_body(..., root_translation=t,
+floor=True)`` to put the lowest vertex of every frame on the floor (per-frame floor),
+or ``floor=False`` to keep the motion's vertical movement (the clip is then floored
+only as well as the leg lengths agree).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from .body import Body
+from .bvh import Motion
+
+__all__ = ["CMU_UNITS_TO_M", "BVH_TO_WORLD", "TABLES", "TABLE_CMU_3DSMAX", "TABLE_CMU_MB",
+           "detect_table", "retarget", "bvh_directions", "rotations_from_directions"]
+
+CMU_UNITS_TO_M = 0.0254 / 0.45
+#: Rotation taking BVH axes (+Y up, facing +Z) to world axes (+Z up, facing -Y).
+BVH_TO_WORLD = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+
+
+def _sides(table_lr: dict) -> dict:
+    out = {}
+    for rig, (a, b) in table_lr.items():
+        for s, S, x in (("L", "Left", "l"), ("R", "Right", "r")):
+            def sub(t):
+                return t.replace("{S}", S).replace("{s}", s).replace("{x}", x)
+            out[sub(rig)] = (sub(a), sub(b))
+    return out
+
+
+_MAX_SIDE = {
+    "{s}HipJoint": ("Hips", "{S}Hip"),
+    "{S}UpLeg": ("{S}Hip", "{S}Knee"),
+    "{S}Leg": ("{S}Knee", "{S}Ankle"),
+    "{S}Foot": ("{S}Ankle", "{S}Toe"),
+    "{S}ToeBase": ("{S}Toe", "{S}Toe_End"),
+    "{S}Shoulder": ("{S}Collar", "{S}Shoulder"),
+    "{S}Arm": ("{S}Shoulder", "{S}Elbow"),
+    "{S}ForeArm": ("{S}Elbow", "{S}Wrist"),
+    "{S}Hand": ("{S}Wrist", "{s}Fingers"),
+    "{S}FingerBase": ("{s}Fingers", "{s}Fingers_End"),
+    "{S}HandFinger1": ("{s}Fingers", "{s}Fingers_End"),
+    "{s}Thumb": ("{s}Thumb", "{s}Thumb_End"),
+}
+#: Rig bone -> (start, end) joints of the CMU 3dsMax-friendly BVH release.
+TABLE_CMU_3DSMAX: dict[str, tuple[str, str]] = {
+    "LowerBack": ("lowerback", "Chest"), "Spine": ("Chest", "Chest2"), "Spine1": ("Chest", "Chest2"),
+    "Neck": ("lowerneck", "Neck"), "Neck1": ("Neck", "Head"), "Head": ("Head", "Head_End"),
+    **_sides(_MAX_SIDE),
+}
+_MB_SIDE = {
+    "{s}HipJoint": ("{s}HipJoint", "{S}UpLeg"),
+    "{S}UpLeg": ("{S}UpLeg", "{S}Leg"),
+    "{S}Leg": ("{S}Leg", "{S}Foot"),
+    "{S}Foot": ("{S}Foot", "{S}ToeBase"),
+    "{S}ToeBase": ("{S}ToeBase", "{S}ToeBase_End"),
+    "{S}Shoulder": ("{S}Shoulder", "{S}Arm"),
+    "{S}Arm": ("{S}Arm", "{S}ForeArm"),
+    "{S}ForeArm": ("{S}ForeArm", "{S}Hand"),
+    "{S}Hand": ("{S}Hand", "{S}FingerBase"),
+    "{S}FingerBase": ("{S}FingerBase", "{S}HandIndex1"),
+    "{S}HandFinger1": ("{S}HandIndex1", "{S}HandIndex1_End"),
+    "{s}Thumb": ("{s}Thumb", "{s}Thumb_End"),
+}
+#: Rig bone -> (start, end) joints of the CMU MotionBuilder-friendly BVH release.
+TABLE_CMU_MB: dict[str, tuple[str, str]] = {
+    "LowerBack": ("LowerBack", "Spine"), "Spine": ("Spine", "Spine1"), "Spine1": ("Spine1", "Neck"),
+    "Neck": ("Neck", "Neck1"), "Neck1": ("Neck1", "Head"), "Head": ("Head", "Head_End"),
+    **_sides(_MB_SIDE),
+}
+# The MotionBuilder release names the middle finger LeftHandIndex1 in some files and
+# the rig calls it LeftHandFinger1; accept either.
+TABLES = {"cmu_3dsmax": TABLE_CMU_3DSMAX, "cmu_mb": TABLE_CMU_MB}
+# pelvis frame: (root, up-end, left hip, right hip) per table
+_PELVIS = {"cmu_3dsmax": ("Hips", "Chest2", "LeftHip", "RightHip"),
+           "cmu_mb": ("Hips", "Spine1", "LeftUpLeg", "RightUpLeg")}
+_RIG_PELVIS = ("Hips", "Spine1", "LeftUpLeg", "RightUpLeg")  # Spine1 *head*
+
+
+def detect_table(motion: Motion) -> str:
+    """Name of the naming table that matches most of ``motion``'s joints."""
+    names = set(motion.joints)
+    score = {k: sum(a in names and b in names for a, b in t.values()) for k, t in TABLES.items()}
+    best = max(score, key=score.get)
+    if score[best] < 10 or not set(_PELVIS[best]) <= names:
+        raise ValueError(f"{motion.source}: joint names match no retargeting table "
+                         f"(known: {', '.join(TABLES)}; joints: {', '.join(motion.joints[:8])}, ...)")
+    return best
+
+
+def _resolve(motion: Motion, table) -> tuple[str, dict]:
+    if isinstance(table, dict):
+        return "custom", table
+    name = detect_table(motion) if table == "auto" else table
+    if name not in TABLES:
+        raise ValueError(f"retarget: unknown table {table!r} (known: auto, {', '.join(TABLES)})")
+    tab = dict(TABLES[name])
+    if name == "cmu_mb":
+        for s in ("Left", "Right"):
+            if f"{s}HandIndex1" not in motion.joints and f"{s}HandFinger1" in motion.joints:
+                tab[f"{s}FingerBase"] = (f"{s}FingerBase", f"{s}HandFinger1")
+                tab[f"{s}HandFinger1"] = (f"{s}HandFinger1", f"{s}HandFinger1_End")
+    return name, tab
+
+
+def bvh_directions(motion: Motion, frame: int, table="auto") -> dict[str, np.ndarray]:
+    """World unit direction of each rig bone's BVH segment at ``frame``.
+
+    Segments of zero length or with a missing joint are left out.
+    """
+    _, tab = _resolve(motion, table)
+    pos, _ = motion.fk(frame)
+    out = {}
+    for bone, (a, b) in tab.items():
+        if a not in motion.joints or b not in motion.joints:
+            continue
+        d = BVH_TO_WORLD @ (pos[motion.joints.index(b)] - pos[motion.joints.index(a)])
+        n = np.linalg.norm(d)
+        if n > 1e-9:
+            out[bone] = d / n
+    return out
+
+
+def _frame_from(up, left):
+    z = up / np.linalg.norm(up)
+    x = left - z * (left @ z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+def _swing(a, b):
+    """Smallest rotation matrix taking unit vector a onto unit vector b."""
+    axis = np.cross(a, b)
+    s = np.linalg.norm(axis)
+    c = float(np.clip(a @ b, -1.0, 1.0))
+    if s < 1e-12:
+        if c > 0:
+            return np.eye(3)
+        perp = np.cross(a, [1.0, 0, 0])
+        if np.linalg.norm(perp) < 1e-6:
+            perp = np.cross(a, [0, 1.0, 0])
+        return Rotation.from_rotvec(np.pi * perp / np.linalg.norm(perp)).as_matrix()
+    return Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
+
+
+def rotations_from_directions(body: Body, directions, *, root_rotation=None) -> dict[str, np.ndarray]:
+    """Pose rotations that point bones along given world directions.
+
+    Parameters
+    ----------
+    body : Body
+    directions : mapping bone -> (3,) float
+        Wanted world direction (head -> tail) of some bones; any length > 0. Bones
+        not listed keep their rest orientation relative to their parent. The root
+        bone is oriented by ``root_rotation`` only.
+    root_rotation : (3, 3) float, optional
+        World rotation of the whole body (as in :func:`synth.skinning.pose_body`).
+
+    Returns
+    -------
+    dict bone -> (3,) float
+        Euler XYZ radians in each bone's rest frame: the smallest rotation (no
+        twist about the bone) from the parent-posed rest direction to the wanted one.
+    """
+    unknown = set(directions) - set(body.bones)
+    if unknown:
+        raise ValueError(f"rotations_from_directions: unknown bones {sorted(unknown)}")
+    r0 = np.eye(3) if root_rotation is None else np.asarray(root_rotation, float)
+    nb = len(body.bones)
+    rest_rot = body.rest_frames
+    world = np.empty((nb, 3, 3))   # posed world rotation of each bone's frame
+    rotations = {}
+    for i, p in enumerate(body.parents):
+        # frame of bone i with a zero local rotation, given its posed parent
+        base = (r0 if p < 0 else world[p] @ rest_rot[p].T) @ rest_rot[i]
+        name_i = body.bones[i]
+        local = np.eye(3)
+        if name_i in directions and p >= 0:
+            d = np.asarray(directions[name_i], float)
+            target = base.T @ (d / np.linalg.norm(d))   # in the bone's unposed local frame
+            local = _swing(np.array([0.0, 1.0, 0.0]), target)
+            rotations[name_i] = Rotation.from_matrix(local).as_euler("xyz")
+        world[i] = base @ local
+    return rotations
+
+
+def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m=None):
+    """Rig pose that reproduces one BVH frame's bone directions.
+
+    Parameters
+    ----------
+    motion : Motion
+        From :func:`synth.bvh.read_bvh`.
+    body : Body
+        The target body.
+    frame : int
+        Frame index.
+    table : {"auto", "cmu_3dsmax", "cmu_mb"} or dict
+        Naming table (rig bone -> (start joint, end joint)); "auto" picks the one
+        matching the motion's joint names.
+    units_to_m : float, optional
+        Metres per BVH unit. Default: the CMU factor 0.0254 / 0.45 for the CMU tables,
+        1.0 for a custom table.
+
+    Returns
+    -------
+    rotations : dict bone -> (3,) float
+        Euler XYZ radians in each bone's rest frame (for :func:`synth.skinning.pose_body`);
+        the body's world orientation is the ``Hips`` rotation (about the hips).
+    root_translation : (3,) float
+        World displacement of the rig's ``Hips`` head, metres (see the module notes).
+
+    References
+    ----------
+    Issue 3, "Poses" (retargeting: bone world directions follow the motion's).
+    """
+    name, tab = _resolve(motion, table)
+    if units_to_m is None:
+        units_to_m = CMU_UNITS_TO_M if name in TABLES else 1.0
+    pos, _ = motion.fk(frame)
+    J = motion.joints.index
+
+    # root orientation from the pelvis frames of the motion and of the rig
+    root_j, up_j, lh_j, rh_j = _PELVIS.get(name, _PELVIS["cmu_mb"]) if name != "custom" else _PELVIS["cmu_mb"]
+    m_up = BVH_TO_WORLD @ (pos[J(up_j)] - pos[J(root_j)])
+    m_left = BVH_TO_WORLD @ (pos[J(lh_j)] - pos[J(rh_j)])
+    bi = body.bone_index
+    r_up = body.heads[bi(_RIG_PELVIS[1])] - body.heads[bi(_RIG_PELVIS[0])]
+    r_left = body.heads[bi(_RIG_PELVIS[2])] - body.heads[bi(_RIG_PELVIS[3])]
+    root_rot = _frame_from(m_up, m_left) @ _frame_from(r_up, r_left).T
+
+    rotations = rotations_from_directions(body, bvh_directions(motion, frame, tab), root_rotation=root_rot)
+
+    # root translation
+    rest_pos, _ = _rest_fk(motion)
+    motion_hip_h = float(rest_pos[J(root_j)][1] - rest_pos[:, 1].min())
+    rig_hip = body.heads[bi("Hips")]
+    hips = BVH_TO_WORLD @ pos[J(root_j)] * units_to_m
+    ratio = rig_hip[2] / (motion_hip_h * units_to_m) if motion_hip_h > 0 else 1.0
+    t = np.array([hips[0] - rig_hip[0], hips[1] - rig_hip[1], hips[2] * ratio - rig_hip[2]])
+    # a world rotation R about the hips is the Hips pose rotation F^T R F (F: rest frame)
+    f = body.rest_frames[bi("Hips")]
+    rotations["Hips"] = Rotation.from_matrix(f.T @ root_rot @ f).as_euler("xyz")
+    return rotations, t
+
+
+def _rest_fk(motion: Motion):
+    """Joint positions with all channels zero (the BVH rest pose)."""
+    zero = Motion(motion.joints, motion.parents, motion.offsets, motion.channels, motion.end_site,
+                  np.zeros((1, motion.frames.shape[1])), motion.frame_time, motion.source)
+    return zero.fk(0)

@@ -1,0 +1,238 @@
+"""Tests of volcap.joints: polyline splitting, named joints, extension, angles."""
+
+from __future__ import annotations
+
+import networkx as nx
+import numpy as np
+import pytest
+
+from volcap.joints import (LABEL_POINTS, extend_end, fit_joints, interior_angles,
+                           join_branches, split_polyline)
+from volcap.labels import LABEL_NAMES, LABELS
+
+VOXEL = 0.02
+
+
+def sample(corners, step=0.01):
+    """Points along the polyline through ``corners``, every corner included."""
+    corners = np.asarray(corners, float)
+    out = [corners[:1]]
+    for a, b in zip(corners[:-1], corners[1:]):
+        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
+        out.append(a + (b - a) * np.linspace(0, 1, n + 1)[1:, None])
+    return np.concatenate(out)
+
+
+def test_split_l_shape_and_right_angle():
+    pts = sample([(0, 0, 0), (0.3, 0, 0), (0.3, 0.2, 0)])
+    idx = split_polyline(pts, 2)
+    assert np.allclose(pts[idx], [(0, 0, 0), (0.3, 0, 0), (0.3, 0.2, 0)])
+    assert interior_angles(pts[idx]) == pytest.approx([90.0])
+    assert interior_angles([(0, 0, 0), (1, 0, 0), (2, 0, 0)]) == pytest.approx([180.0])
+    assert interior_angles([(0, 0, 0), (1, 0, 0), (0, 0.0001, 0)])[0] < 1.0
+
+
+def test_split_zigzag_with_noise_recovers_corners_within_a_voxel():
+    corners = np.array([(0, 0, 0), (0.2, 0.15, 0), (0.4, -0.05, 0.05), (0.6, 0.12, 0.0),
+                        (0.85, 0.0, 0.02)])
+    rng = np.random.default_rng(0)
+    for trial in range(5):
+        pts = sample(corners) + rng.normal(0, 0.003, (len(sample(corners)), 3))
+        idx = split_polyline(pts, 4)
+        assert len(idx) == 5
+        err = np.linalg.norm(pts[idx] - corners, axis=1)
+        assert err.max() < VOXEL
+    # asking for fewer segments splits the most deviating corner first
+    idx = split_polyline(sample(corners), 1)
+    assert list(idx) == [0, len(sample(corners)) - 1]
+
+
+def test_split_closed_curve_and_degenerate_inputs():
+    loop = sample([(0, 0, 0), (0.2, 0.1, 0), (0.4, 0, 0), (0.2, -0.1, 0), (0, 0, 0)])
+    idx = split_polyline(loop, 2)
+    assert np.allclose(loop[idx[1]], (0.4, 0, 0))
+    assert list(split_polyline(np.zeros((2, 3)), 3)) == [0, 1]  # too few points
+    with pytest.raises(ValueError, match="n_segments"):
+        split_polyline(loop, 0)
+
+
+def test_extend_end_moves_by_the_radius_along_the_branch():
+    pts = sample([(0, 0, 1.0), (0, 0, 1.3)])
+    out = extend_end(pts, 0.07)
+    assert out == pytest.approx([0, 0, 1.37])
+    bent = np.array([(0, 0, 0), (0.1, 0, 0), (0.2, 0, 0), (0.3, 0, 0)])
+    assert np.linalg.norm(extend_end(bent, 0.05) - bent[-1]) == pytest.approx(0.05)
+
+
+# --- a stick figure ----------------------------------------------------------------
+
+C, P = np.array([0, 0, 1.40]), np.array([0, 0, 0.95])
+N, H = np.array([0, 0, 1.52]), np.array([0, 0.06, 1.68])
+S_A, E_A, W_A = np.array([0.18, 0, 1.42]), np.array([0.30, 0, 1.18]), np.array([0.50, 0, 1.10])
+HIP_A, K_A, F_A = np.array([0.09, 0, 0.90]), np.array([0.10, 0.05, 0.50]), np.array([0.10, -0.02, 0.08])
+MIRROR = np.array([-1, 1, 1])
+END_RADIUS = {"HEAD": 0.09, "ARM_A": 0.03, "ARM_B": 0.03, "LEG_A": 0.04, "LEG_B": 0.04}
+
+
+def add_branch(g, n, label, corners, junctions, end_radius=0.03, reverse=False):
+    pts = sample(corners)
+    rad = np.full(len(pts), 0.05)
+    if junctions[1] < 0:
+        rad[-1] = end_radius
+    ej = list(junctions)
+    if reverse:
+        pts, rad, ej = pts[::-1].copy(), rad[::-1].copy(), ej[::-1]
+    g.add_node(n, points_m=pts, radius_m=rad, end_junctions=ej,
+               end_types=["junction" if j >= 0 else "end" for j in ej],
+               length=1.0, volume=1.0, label=label)
+
+
+def connect(g):
+    for a in g:
+        for b in g:
+            if a < b:
+                shared = set(g.nodes[a]["end_junctions"]) & set(g.nodes[b]["end_junctions"]) - {-1}
+                if shared:
+                    g.add_edge(a, b, junctions=sorted(shared))
+
+
+def stick_figure(reverse=(), flip=False):
+    g = nx.Graph()
+    t = (lambda p: np.asarray(p) * np.array([1, 1, -1])) if flip else (lambda p: np.asarray(p))
+    parts = [
+        ("HEAD", [C, N, H], (0, -1)),
+        ("ARM_A", [C, S_A, E_A, W_A], (0, -1)),
+        ("ARM_B", [C, S_A * MIRROR, E_A * MIRROR, W_A * MIRROR], (0, -1)),
+        ("BODY", [C, P], (0, 1)),
+        ("LEG_A", [P, HIP_A, K_A, F_A], (1, -1)),
+        ("LEG_B", [P, HIP_A * MIRROR, K_A * MIRROR, F_A * MIRROR], (1, -1)),
+    ]
+    for n, (lab, corners, junc) in enumerate(parts):
+        add_branch(g, n, lab, [t(c) for c in corners], junc, END_RADIUS.get(lab, 0.03),
+                   reverse=n in reverse)
+    connect(g)
+    return g
+
+
+def labels_of(g):
+    return {n: d["label"] for n, d in g.nodes(data=True)}
+
+
+EXPECTED = {"chest": C, "neck": N, "pelvis": P, "shoulder_a": S_A, "elbow_a": E_A,
+            "shoulder_b": S_A * MIRROR, "elbow_b": E_A * MIRROR, "hip_a": HIP_A,
+            "knee_a": K_A, "hip_b": HIP_A * MIRROR, "knee_b": K_A * MIRROR}
+FREE_ENDS = {"head_top": (N, H, 0.09), "hand_a": (E_A, W_A, 0.03),
+             "hand_b": (E_A * MIRROR, W_A * MIRROR, 0.03), "foot_a": (K_A, F_A, 0.04),
+             "foot_b": (K_A * MIRROR, F_A * MIRROR, 0.04)}
+
+
+@pytest.mark.parametrize("reverse", [(), (0, 2, 3, 4), tuple(range(6))])
+def test_stick_figure_named_joints(reverse):
+    g = stick_figure(reverse)
+    j = fit_joints(g, labels_of(g))
+    assert set(j.positions) == set(EXPECTED) | set(FREE_ENDS)
+    for name, want in EXPECTED.items():
+        assert np.linalg.norm(j.positions[name] - want) < VOXEL, name
+    for name, (prev, end, r) in FREE_ENDS.items():
+        d = (end - prev) / np.linalg.norm(end - prev)
+        assert np.linalg.norm(j.positions[name] - (end + r * d)) < 1e-9, name
+    assert j.point_names["ARM_A"] == ("chest", "shoulder_a", "elbow_a", "hand_a")
+    assert j.point_names["LEG_B"] == ("pelvis", "hip_b", "knee_b", "foot_b")
+    assert j.point_names["HEAD"] == ("chest", "neck", "head_top")
+    assert j.point_names["BODY"] == ("chest", "pelvis")
+    assert len(j.polylines["ARM_A"]) == LABELS["ARM_A"].n_joints + 1
+    # elbow angle: interior angle between upper arm and forearm
+    u, v = S_A - E_A, W_A - E_A
+    want = np.degrees(np.arccos(u @ v / np.linalg.norm(u) / np.linalg.norm(v)))
+    assert j.angles["elbow_a"] == pytest.approx(want, abs=3.0)
+    assert set(j.angles) == {"neck", "shoulder_a", "elbow_a", "shoulder_b", "elbow_b",
+                             "hip_a", "knee_a", "hip_b", "knee_b"}
+
+
+def test_without_extension_the_ends_are_the_skeleton_ends():
+    g = stick_figure()
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    for name, (_, end, _) in FREE_ENDS.items():
+        assert np.allclose(j.positions[name], end), name
+
+
+def test_upside_down_body_is_oriented_by_the_graph_not_by_up():
+    g = stick_figure(reverse=(3,), flip=True)
+    j = fit_joints(g, labels_of(g))
+    assert np.linalg.norm(j.positions["chest"] - C * [1, 1, -1]) < 1e-9
+    assert np.linalg.norm(j.positions["pelvis"] - P * [1, 1, -1]) < 1e-9
+    assert j.positions["head_top"][2] < -1.68  # extended away from the neck
+
+
+def test_branches_of_one_label_are_joined_through_their_junction():
+    g = stick_figure()
+    g.remove_node(1)
+    # ARM_A in two pieces meeting at junction 5 (the elbow), plus a whisker there
+    add_branch(g, 10, "ARM_A", [E_A, W_A], (5, -1), 0.03)
+    add_branch(g, 11, "ARM_A", [E_A, S_A, C], (5, 0), reverse=False)
+    add_branch(g, 12, "UNLABELED", [E_A, E_A + (0, 0.03, 0)], (5, -1))
+    connect(g)
+    j = fit_joints(g, labels_of(g))
+    assert j.point_names["ARM_A"] == ("chest", "shoulder_a", "elbow_a", "hand_a")
+    assert np.linalg.norm(j.positions["elbow_a"] - E_A) < VOXEL
+    assert np.linalg.norm(j.positions["shoulder_a"] - S_A) < VOXEL
+    assert "ARM_A#2" not in j.polylines
+    curves = join_branches(g, [10, 11])
+    assert len(curves) == 1 and len(curves[0][0]) == len(sample([C, S_A, E_A, W_A]))
+
+
+def test_composite_head_body_arms():
+    g = nx.Graph()
+    add_branch(g, 0, "HEAD_BODY_ARMS", [P, N, H], (1, -1), 0.09, reverse=True)
+    add_branch(g, 1, "LEG_A", [P, HIP_A, K_A, F_A], (1, -1), 0.04)
+    add_branch(g, 2, "LEG_B", [P, HIP_A * MIRROR, K_A * MIRROR, F_A * MIRROR], (1, -1), 0.04)
+    connect(g)
+    j = fit_joints(g, labels_of(g))
+    assert j.point_names["HEAD_BODY_ARMS"] == ("pelvis", "neck", "head_top")
+    assert np.linalg.norm(j.positions["neck"] - N) < VOXEL
+    # pelvis is defined by the legs (rank 0 ... all rank 1 here: averaged, same point)
+    assert np.linalg.norm(j.positions["pelvis"] - P) < 1e-9
+    assert j.positions["head_top"][2] > H[2]
+
+
+def test_arm_c_loop_and_merged_limb_points():
+    hands = np.array([0.0, 0.35, 1.20])
+    corners = [C, S_A, E_A, hands, E_A * MIRROR, S_A * MIRROR, C]
+    g = nx.Graph()
+    add_branch(g, 0, "ARM_C", corners, (0, 0))
+    add_branch(g, 1, "BODY", [C, P], (0, 1))
+    connect(g)
+    j = fit_joints(g, labels_of(g))
+    assert np.allclose(j.positions["hand_a"], j.positions["hand_b"])
+    assert np.linalg.norm(j.positions["hand_a"] - hands) < VOXEL
+    got = {j.positions["elbow_a"].round(3).tobytes(), j.positions["elbow_b"].round(3).tobytes()}
+    assert got == {E_A.round(3).tobytes(), (E_A * MIRROR).round(3).tobytes()}
+    assert np.linalg.norm(j.positions["chest"] - C) < 1e-9
+
+
+def test_every_label_has_a_point_table_matching_table_1():
+    for name in LABEL_NAMES:
+        if name == "UNLABELED":
+            continue
+        base = name[:-2] if name.endswith(("_A", "_B")) else name
+        assert len(LABEL_POINTS[base].points) == LABELS[name].n_joints + 1, name
+
+
+@pytest.mark.parametrize("label", [n for n in LABEL_NAMES if n != "UNLABELED"])
+def test_every_label_fits_a_single_branch(label):
+    g = nx.Graph()
+    add_branch(g, 0, label, [C, N, H, H + (0.1, 0, -0.2), H + (0.3, 0, -0.2), P, F_A, W_A],
+               (0, -1))
+    j = fit_joints(g, {0: label})
+    assert len(j.polylines[label]) == LABELS[label].n_joints + 1
+    assert all(np.isfinite(p).all() for p in j.positions.values())
+    assert all("{x}" not in n for n in j.positions)
+
+
+def test_bad_inputs_name_the_problem():
+    g = stick_figure()
+    with pytest.raises(ValueError, match="unknown label 'ARMS'"):
+        fit_joints(g, {0: "ARMS"})
+    del g.nodes[0]["end_junctions"]
+    with pytest.raises(ValueError, match="node 0: missing attribute 'end_junctions'"):
+        fit_joints(g, labels_of(g))

@@ -1,0 +1,256 @@
+"""Tests of volcap.matching: exact GED against brute force and networkx, DB search."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+from types import SimpleNamespace
+
+import networkx as nx
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from volcap.matching import (EDGE_DEL_COST, Match, build_index, confidence,
+                             edit_path_cost, ged_lower_bound, graph_edit_distance,
+                             label_branches, match, node_del_cost, node_sub_cost)
+
+NX_COSTS = dict(
+    node_subst_cost=lambda a, b: node_sub_cost(a, b),
+    node_del_cost=node_del_cost, node_ins_cost=node_del_cost,
+    edge_subst_cost=lambda a, b: 0.0,
+    edge_del_cost=lambda e: EDGE_DEL_COST, edge_ins_cost=lambda e: EDGE_DEL_COST)
+
+
+def make_graph(vols, lens, edges) -> nx.Graph:
+    g = nx.Graph()
+    for i, (v, l) in enumerate(zip(vols, lens)):
+        g.add_node(i, volume=float(v), length=float(l))
+    g.add_edges_from(edges)
+    return g
+
+
+def random_graph(rng: random.Random, n: int, p: float, loops: bool = False) -> nx.Graph:
+    vols = np.array([rng.random() + 1e-3 for _ in range(n)])
+    lens = np.array([rng.random() + 1e-3 for _ in range(n)])
+    edges = [(i, j) for i in range(n) for j in range(i + (0 if loops else 1), n)
+             if rng.random() < (p / 3 if i == j else p)]
+    return make_graph(vols / vols.sum(), lens / lens.sum(), edges)
+
+
+def brute_force(g1, g2, k1=1.0, k2=1.0):
+    """Minimum of edit_path_cost over every injective partial node mapping."""
+    n1, n2 = list(g1), list(g2)
+    best = math.inf
+    for k in range(min(len(n1), len(n2)) + 1):
+        for sub in itertools.combinations(n1, k):
+            for img in itertools.permutations(n2, k):
+                m = dict.fromkeys(n1)
+                m.update(zip(sub, img))
+                best = min(best, edit_path_cost(g1, g2, m, k1, k2))
+    return best
+
+
+@st.composite
+def graph_pairs(draw):
+    seed = draw(st.integers(0, 2**32 - 1))
+    rng = random.Random(seed)
+    n1 = draw(st.integers(1, 9))
+    # keep brute force and networkx tractable: the larger g1, the smaller g2
+    n2 = draw(st.integers(1, {True: 4, False: 6}[n1 > 6]))
+    p = draw(st.sampled_from([0.2, 0.4, 0.7]))
+    swap = draw(st.booleans())
+    g1, g2 = random_graph(rng, n1, p), random_graph(rng, n2, p)
+    return (g2, g1) if swap else (g1, g2)
+
+
+@settings(max_examples=220, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(graph_pairs())
+def test_exact_against_brute_force_and_networkx(pair):
+    g1, g2 = pair
+    cost, mapping = graph_edit_distance(g1, g2)
+    # the returned mapping is a valid edit path of exactly that cost
+    assert set(mapping) == set(g1)
+    assert abs(edit_path_cost(g1, g2, mapping) - cost) < 1e-9
+    # optimal: equal to exhaustive enumeration
+    assert abs(cost - brute_force(g1, g2)) < 1e-9
+    assert ged_lower_bound(g1, g2) <= cost + 1e-12
+    if g1.number_of_nodes() + g2.number_of_nodes() <= 10:
+        ref = nx.graph_edit_distance(g1, g2, **NX_COSTS)
+        # networkx's optimize_edit_paths is not always optimal (networkx issue
+        # #8099); it always returns a valid path, so it is an upper bound, and
+        # wherever it finds the optimum it must equal ours.
+        assert cost <= ref + 1e-9
+
+
+def test_networkx_agrees_on_most_pairs_and_is_never_better():
+    rng = random.Random(7)
+    equal = 0
+    for _ in range(60):
+        g1 = random_graph(rng, rng.randint(1, 6), 0.4)
+        g2 = random_graph(rng, rng.randint(1, 5), 0.4)
+        cost, _ = graph_edit_distance(g1, g2)
+        ref = nx.graph_edit_distance(g1, g2, **NX_COSTS)
+        assert cost <= ref + 1e-9
+        equal += abs(cost - ref) < 1e-9
+    assert equal >= 45
+
+
+def test_networkx_suboptimal_case_is_ours_optimal():
+    # A pair where networkx 3.6 returns 1.5835 but a cheaper path exists.
+    rng = random.Random(1)
+    while True:
+        g1 = random_graph(rng, rng.randint(1, 6), 0.5)
+        g2 = random_graph(rng, rng.randint(1, 5), 0.5)
+        ref = nx.graph_edit_distance(g1, g2, **NX_COSTS)
+        cost, mapping = graph_edit_distance(g1, g2)
+        if cost < ref - 1e-6:
+            break
+    assert abs(brute_force(g1, g2) - cost) < 1e-12
+    assert abs(edit_path_cost(g1, g2, mapping) - cost) < 1e-12
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 6), st.integers(1, 5),
+       st.floats(0.0, 3.0), st.floats(0.0, 3.0))
+def test_self_loops_and_weights_against_brute_force(seed, n1, n2, k1, k2):
+    rng = random.Random(seed)
+    g1, g2 = random_graph(rng, n1, 0.5, loops=True), random_graph(rng, n2, 0.5, loops=True)
+    cost, mapping = graph_edit_distance(g1, g2, k1, k2)
+    assert abs(cost - brute_force(g1, g2, k1, k2)) < 1e-9
+    assert abs(edit_path_cost(g1, g2, mapping, k1, k2) - cost) < 1e-9
+
+
+def test_known_small_cases():
+    a = make_graph([1.0], [1.0], [])
+    b = make_graph([0.5, 0.5], [0.5, 0.5], [(0, 1)])
+    # substitute (|1-.5| + |1-.5|), insert 0.5, insert the edge 0.1
+    cost, mapping = graph_edit_distance(a, b)
+    assert cost == pytest.approx(1.6)
+    assert mapping[0] in (0, 1)
+    assert graph_edit_distance(b, b) == (0.0, {0: 0, 1: 1})
+    empty = nx.Graph()
+    assert graph_edit_distance(empty, b) == (pytest.approx(1.1), {})
+    cost, mapping = graph_edit_distance(b, empty)
+    assert cost == pytest.approx(1.1) and mapping == {0: None, 1: None}
+
+
+def test_upper_bound_prunes_only_when_exceeded():
+    rng = random.Random(3)
+    g1, g2 = random_graph(rng, 6, 0.4), random_graph(rng, 5, 0.4)
+    exact, mapping = graph_edit_distance(g1, g2)
+    assert graph_edit_distance(g1, g2, upper_bound=exact * 0.99) == (math.inf, None)
+    assert graph_edit_distance(g1, g2, upper_bound=exact) == (exact, mapping)
+    assert graph_edit_distance(g1, g2, upper_bound=exact + 1)[0] == exact
+
+
+def line_graph_of_tree(tree: nx.Graph, rng: random.Random) -> nx.Graph:
+    """Skeleton graph of a skeleton tree: branches adjacent iff they share a vertex."""
+    lg = nx.convert_node_labels_to_integers(nx.line_graph(tree))
+    vols = np.array([rng.random() for _ in lg])
+    lens = np.array([rng.random() for _ in lg])
+    for i in lg:
+        lg.nodes[i].update(volume=vols[i] / vols.sum(), length=lens[i] / lens.sum())
+    return lg
+
+
+def test_whiskered_twenty_branch_input_is_exact_on_itself_and_consistent():
+    rng = random.Random(11)
+    tree = nx.random_labeled_tree(21, seed=5)
+    g = line_graph_of_tree(tree, rng)
+    assert g.number_of_nodes() == 20
+    cost, mapping = graph_edit_distance(g, g)
+    assert cost == 0.0 and all(mapping[n] is not None for n in g)
+    model = line_graph_of_tree(nx.random_labeled_tree(7, seed=2), rng)
+    cost, mapping = graph_edit_distance(g, model)
+    assert abs(edit_path_cost(g, model, mapping) - cost) < 1e-9
+    assert ged_lower_bound(g, model) <= cost + 1e-12
+
+
+def random_db(rng: random.Random, size: int) -> dict:
+    db = {}
+    for i in range(size):
+        n = rng.randint(3, 8)
+        db[f"g{i:03d}"] = line_graph_of_tree(
+            nx.random_labeled_tree(n + 1, seed=rng.randint(0, 10**6)), rng)
+    return db
+
+
+def test_match_equals_brute_force_ranking_with_ties_by_id():
+    rng = random.Random(5)
+    for trial in range(4):
+        db = random_db(rng, 25)
+        db["zz_dup"] = db["g003"].copy()  # an exact tie: id order decides
+        db["aa_dup"] = db["g003"].copy()
+        query = db["g003"].copy() if trial == 0 else random_db(rng, 1)["g000"]
+        full = sorted(((graph_edit_distance(query, g)[0], mid) for mid, g in db.items()),
+                      key=lambda t: (round(t[0], 9), t[1]))
+        for k in (1, 3, 5):
+            got = match(query, db, k=k)
+            assert [m.model_id for m in got] == [mid for _, mid in full[:k]]
+            for m, (c, _) in zip(got, full):
+                assert abs(m.cost - c) < 1e-9
+                assert abs(edit_path_cost(query, db[m.model_id], m.mapping) - m.cost) < 1e-9
+    assert [m.model_id for m in match(db["g003"], db, k=3)][:3] == ["aa_dup", "g003", "zz_dup"]
+
+
+def test_match_prunes_most_models():
+    rng = random.Random(9)
+    db = random_db(rng, 300)
+    stats = {}
+    query = random_db(rng, 1)["g000"]
+    result = match(query, db, k=3, stats=stats)
+    assert len(result) == 3 and stats["models"] == 300
+    never = stats["cheap_pruned"] + stats["bound_pruned"]
+    assert never + stats["searched"] == 300
+    assert never >= 150
+
+
+def test_match_database_object_weights_and_unpacking():
+    rng = random.Random(2)
+    graphs = random_db(rng, 8)
+    db = SimpleNamespace(graphs={k: SimpleNamespace(graph=g) for k, g in graphs.items()},
+                         k1=1.0, k2=0.0)
+    query = random_db(rng, 1)["g000"]
+    got = match(query, db, k=8)
+    want = sorted((graph_edit_distance(query, g, 1.0, 0.0)[0], mid)
+                  for mid, g in graphs.items())
+    assert [(m.model_id, pytest.approx(m.cost)) for m in got] == [(i, c) for c, i in want]
+    model_id, cost, mapping = got[0]
+    assert isinstance(got[0], Match) and model_id == got[0].model_id
+    # overriding the weights, and a prepared index, give the plain-mapping answer
+    assert [m.model_id for m in match(query, build_index(db), k=3, k2=1.0)] == \
+        [m.model_id for m in match(query, graphs, k=3)]
+    assert confidence(got) == pytest.approx(got[1].cost - got[0].cost)
+
+
+def test_label_branches_and_confidence():
+    model = make_graph([0.5, 0.3, 0.2], [0.4, 0.3, 0.3], [(0, 1), (0, 2)])
+    for n, lab in zip(model, ["BODY", "HEAD", "ARM_A"]):
+        model.nodes[n]["label"] = lab
+    query = make_graph([0.49, 0.31, 0.19, 0.01], [0.4, 0.3, 0.28, 0.02],
+                       [(0, 1), (0, 2), (2, 3)])
+    [(mid, cost, mapping)] = match(query, {"m": model}, k=3)
+    labels = label_branches(query, model, mapping)
+    assert labels == {0: "BODY", 1: "HEAD", 2: "ARM_A", 3: "UNLABELED"}
+    assert confidence([Match("m", cost, mapping)]) == math.inf
+    assert math.isnan(confidence([]))
+
+
+def test_bad_input_names_node_and_key():
+    g = make_graph([1.0], [1.0], [])
+    bad = nx.Graph()
+    bad.add_node("branch7", volume=0.5)
+    with pytest.raises(ValueError, match="branch7.*length"):
+        graph_edit_distance(bad, g)
+    bad.nodes["branch7"]["length"] = "long"
+    with pytest.raises(ValueError, match="branch7.*length.*not a number"):
+        match(bad, {"m": g})
+    with pytest.raises(ValueError, match="model 'm'"):
+        match(g, {"m": bad})
+    with pytest.raises(ValueError, match="directed"):
+        graph_edit_distance(nx.DiGraph(g), g)
+    with pytest.raises(ValueError, match="k: expected"):
+        match(g, {"m": g}, k=0)

@@ -1,0 +1,135 @@
+"""The pose library: topology coverage, contacts at 2 cm on the skinned mesh, YAML errors,
+random poses."""
+
+import numpy as np
+import pytest
+import yaml
+
+from synth.body import load_body
+from synth.poses import (JOINT_LIMITS, LIBRARY_PATH, TOPOLOGIES, Pose, load_library, part_distance,
+                         random_pose)
+from synth.skinning import pose_body
+
+LIBRARY = load_library()
+TOUCH_M, APART_M = 0.01, 0.04
+
+
+@pytest.fixture(scope="module")
+def body():
+    return load_body()
+
+
+def test_library_size_and_topologies():
+    assert len(LIBRARY) >= 24
+    assert all(isinstance(p, Pose) for p in LIBRARY.values())
+    assert {p.topology for p in LIBRARY.values()} == set(TOPOLOGIES)
+    for name in ("t_pose", "a_pose", "walk_l", "arms_raised", "arms_forward", "knee_raised_l", "squat"):
+        assert LIBRARY[name].topology == "free"
+    for p in LIBRARY.values():
+        assert p.description
+        # every pose except the reference ones states what it checks
+        assert p.touch or p.apart
+        if p.topology != "free":
+            assert p.touch, p.name
+
+
+@pytest.mark.parametrize("name", list(LIBRARY))
+def test_pose_contacts_at_2cm(body, name):
+    """Parts that should merge at 2 cm touch (< 1 cm); parts that should stay separate
+    branches are > 4 cm apart."""
+    pose = LIBRARY[name]
+    posed = pose_body(body, pose.rotations)
+    for a, b in pose.touch:
+        d = part_distance(posed, a, b)
+        assert d < TOUCH_M, f"{name}: {a} and {b} are {d * 100:.1f} cm apart, should touch"
+    for a, b in pose.apart:
+        d = part_distance(posed, a, b)
+        assert d > APART_M, f"{name}: {a} and {b} are only {d * 100:.1f} cm apart"
+
+
+def test_part_distance_ground_truth(body):
+    """Rest pose: distance between the feet is at most the brute-force vertex distance
+    (and within a triangle size of it); adjacent parts meet only along their border."""
+    rest = pose_body(body, {})
+    feet = body.vertices[body.part_mask("foot_l")], body.vertices[body.part_mask("foot_r")]
+    brute = np.min(np.linalg.norm(feet[0][:, None] - feet[1][None], axis=2))
+    d = part_distance(rest, "foot_l", "foot_r")
+    assert d <= brute + 1e-12 and d > brute - 0.01
+    assert part_distance(rest, "upper_arm_l", "torso") > 0.02
+    # without the exclusion the shared border (one triangle row apart) reads as contact
+    assert part_distance(rest, "upper_arm_l", "torso", exclude_boundary_m=0) < 0.015
+    with pytest.raises(ValueError, match="share"):
+        part_distance(rest, "arm_l", "hand_l")
+
+
+def _write(tmp_path, data):
+    path = tmp_path / "lib.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def _good():
+    return {"p1": {"topology": "free", "description": "x", "bones": {"LeftArm": [0, 0, 30]}}}
+
+
+def test_yaml_roundtrip(tmp_path):
+    lib = load_library(_write(tmp_path, _good()))
+    np.testing.assert_allclose(lib["p1"].rotations["LeftArm"], [0, 0, np.radians(30)])
+    assert lib["p1"].topology == "free"
+
+
+@pytest.mark.parametrize("mutate,match", [
+    (lambda d: d["p1"]["bones"].update({"LeftArmm": [0, 0, 0]}), r"p1.*bones.*LeftArmm"),
+    (lambda d: d["p1"]["bones"].update({"LeftArm": [0, "a", 0]}), r"p1.*bones.*LeftArm"),
+    (lambda d: d["p1"]["bones"].update({"LeftArm": [0, 0]}), r"p1.*bones.*LeftArm"),
+    (lambda d: d["p1"]["bones"].update({"LeftArm": [0, 0, float("nan")]}), r"p1.*LeftArm"),
+    (lambda d: d["p1"].update({"topology": "nope"}), r"p1.*topology.*nope"),
+    (lambda d: d["p1"].update({"bonez": {}}), r"p1.*unknown key.*bonez"),
+    (lambda d: d["p1"].update({"touch": [["hand_l", "knee"]]}), r"p1.*touch.*knee"),
+    (lambda d: d.update({"p2": [1, 2]}), r"p2"),
+])
+def test_yaml_errors_name_file_pose_and_key(tmp_path, mutate, match):
+    data = _good()
+    mutate(data)
+    path = _write(tmp_path, data)
+    with pytest.raises(ValueError, match=match) as exc:
+        load_library(path)
+    assert str(path) in str(exc.value)
+
+
+def test_yaml_syntax_error(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("p1: {topology: free, bones: [")
+    with pytest.raises(ValueError, match="bad.yaml.*YAML"):
+        load_library(path)
+
+
+def test_library_file_is_the_default():
+    assert load_library(LIBRARY_PATH).keys() == LIBRARY.keys()
+
+
+def test_random_pose_deterministic_and_within_limits(body):
+    a = random_pose(np.random.default_rng(5), name="random-5-0")
+    b = random_pose(np.random.default_rng(5), name="random-5-0")
+    c = random_pose(np.random.default_rng(6))
+    assert a.name == "random-5-0"
+    assert a.rotations.keys() == b.rotations.keys() == set(JOINT_LIMITS)
+    for k in a.rotations:
+        np.testing.assert_array_equal(a.rotations[k], b.rotations[k])
+    assert any(not np.allclose(a.rotations[k], c.rotations[k]) for k in a.rotations)
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        p = random_pose(rng)
+        for bone, ang in p.rotations.items():
+            lo, hi = np.radians(np.asarray(JOINT_LIMITS[bone], float).T)
+            assert np.all(ang >= lo - 1e-12) and np.all(ang <= hi + 1e-12)
+    posed = pose_body(body, a.rotations)
+    assert posed.vertices[:, 2].min() == pytest.approx(0.0)
+    assert set(JOINT_LIMITS) <= set(body.bones)
+
+
+def test_random_pose_custom_limits():
+    p = random_pose(np.random.default_rng(1), limits={"LeftArm": ((10, 10), (0, 0), (-5, -5))})
+    np.testing.assert_allclose(np.degrees(p.rotations["LeftArm"]), [10, 0, -5])
+    with pytest.raises(ValueError, match="LeftArm"):
+        random_pose(np.random.default_rng(1), limits={"LeftArm": ((10, 0), (0, 0), (0, 0))})

@@ -1,0 +1,337 @@
+"""Numba kernel of the exact error-correcting graph edit distance (private).
+
+The search is a depth-first branch and bound over the nodes of ``g1`` (already
+sorted by the caller, largest volume first). Every search node is bounded by
+``g + LSAP`` where ``g`` is the exact cost of the partial edit path and the
+linear sum assignment (Riesen & Bunke's bipartite bound) covers the remaining
+nodes. The per-pair entries of that assignment hold the *exact* cost of the
+edges between a remaining node and the already assigned ones (those edges have
+exactly one end still open, so their cost is additive over the remaining pairs)
+plus half the degree difference of the edges among the remaining nodes, which
+keeps the bound admissible while staying tight.
+
+Arrays (``n1``, ``n2`` nodes): ``vol*``, ``len*`` float64; ``a*`` uint8 symmetric
+adjacency with a zero diagonal; ``sl*`` uint8 self-loop flags. Deleted nodes are
+``-1`` in the returned assignment.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+EDGE_COST = 0.1
+_BIG = 1e18
+
+
+@njit(cache=True)
+def _lsap_min(c, nr, nc, assign_row):
+    """Min-cost assignment of the rows of ``c[:nr, :nc]`` (``nr <= nc``).
+
+    Shortest augmenting path Hungarian method with potentials, O(nr^2 nc).
+    Writes the column of each row into ``assign_row`` and returns the cost.
+    """
+    u = np.zeros(nr + 1)
+    v = np.zeros(nc + 1)
+    p = np.zeros(nc + 1, np.int64)
+    way = np.zeros(nc + 1, np.int64)
+    minv = np.empty(nc + 1)
+    used = np.empty(nc + 1, np.bool_)
+    for i in range(1, nr + 1):
+        p[0] = i
+        j0 = 0
+        minv[:] = _BIG
+        used[:] = False
+        while True:
+            used[j0] = True
+            i0 = p[j0]
+            delta = _BIG
+            j1 = 0
+            for j in range(1, nc + 1):
+                if not used[j]:
+                    cur = c[i0 - 1, j - 1] - u[i0] - v[j]
+                    if cur < minv[j]:
+                        minv[j] = cur
+                        way[j] = j0
+                    if minv[j] < delta:
+                        delta = minv[j]
+                        j1 = j
+            for j in range(nc + 1):
+                if used[j]:
+                    u[p[j]] += delta
+                    v[j] -= delta
+                else:
+                    minv[j] -= delta
+            j0 = j1
+            if p[j0] == 0:
+                break
+        while True:
+            j1 = way[j0]
+            p[j0] = p[j1]
+            j0 = j1
+            if j0 == 0:
+                break
+    total = 0.0
+    for j in range(1, nc + 1):
+        if p[j] != 0:
+            assign_row[p[j] - 1] = j - 1
+            total += c[p[j] - 1, j - 1]
+    return total
+
+
+@njit(cache=True)
+def _bound(d, f, used2, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2,
+           rows, cols, sub, tmp, arow, acol, first_cost):
+    """Admissible lower bound on the cost still to come after assigning ``f[:d]``.
+
+    Also fills ``first_cost[j]`` (j < n2: substitution of node ``d`` by ``j``;
+    index n2: its deletion) with the per-pair costs used to order the children,
+    and returns the column the assignment gives node ``d`` (-1 = deletion).
+    """
+    n1 = vol1.shape[0]
+    n2 = vol2.shape[0]
+    r1 = n1 - d
+    r2 = 0
+    for j in range(n2):
+        if not used2[j]:
+            cols[r2] = j
+            r2 += 1
+    for i in range(r1):
+        rows[i] = d + i
+    dele = np.empty(r1)
+    ins = np.empty(r2)
+    deg1 = np.empty(r1)
+    deg2 = np.empty(r2)
+    cross1 = np.empty(r1)
+    cross2 = np.empty(r2)
+    for ii in range(r1):
+        i = rows[ii]
+        s = 0.0
+        for jj in range(r1):
+            if jj != ii:
+                s += a1[i, rows[jj]]
+        deg1[ii] = s
+        c = 0.0
+        for a in range(d):
+            c += a1[i, a]
+        cross1[ii] = c
+        dele[ii] = vol1[i] + EDGE_COST * (c + sl1[i]) + 0.5 * EDGE_COST * s
+    for jj in range(r2):
+        j = cols[jj]
+        s = 0.0
+        for kk in range(r2):
+            if kk != jj:
+                s += a2[j, cols[kk]]
+        deg2[jj] = s
+        c = 0.0
+        for a in range(d):
+            if f[a] >= 0:
+                c += a2[j, f[a]]
+        cross2[jj] = c
+        ins[jj] = vol2[j] + EDGE_COST * (c + sl2[j]) + 0.5 * EDGE_COST * s
+    base = 0.0
+    for ii in range(r1):
+        base += dele[ii]
+    for jj in range(r2):
+        base += ins[jj]
+    for ii in range(r1):
+        i = rows[ii]
+        for jj in range(r2):
+            j = cols[jj]
+            common = 0.0
+            for a in range(d):
+                if f[a] >= 0:
+                    common += a1[i, a] * a2[j, f[a]]
+            cross = cross1[ii] + cross2[jj] - 2.0 * common
+            cs = (k1 * abs(vol1[i] - vol2[j]) + k2 * abs(len1[i] - len2[j])
+                  + EDGE_COST * (cross + (sl1[i] != sl2[j]))
+                  + 0.5 * EDGE_COST * abs(deg1[ii] - deg2[jj]))
+            if ii == 0:
+                first_cost[j] = cs
+            # Reduced cost: a pair is only worth matching when it beats
+            # deleting one node and inserting the other.
+            r = cs - dele[ii] - ins[jj]
+            sub[ii, jj] = r if r < 0.0 else 0.0
+    if r1 > 0:
+        first_cost[n2] = dele[0]
+    if r1 == 0 or r2 == 0:
+        return base, -1
+    first = -1
+    if r1 <= r2:
+        red = _lsap_min(sub, r1, r2, arow)
+        if sub[0, arow[0]] < 0.0:
+            first = cols[arow[0]]
+    else:
+        for ii in range(r1):
+            for jj in range(r2):
+                tmp[jj, ii] = sub[ii, jj]
+        red = _lsap_min(tmp, r2, r1, acol)
+        for jj in range(r2):
+            if acol[jj] == 0 and tmp[jj, 0] < 0.0:
+                first = cols[jj]
+    return base + red, first
+
+
+@njit(cache=True)
+def _step_cost(d, c, f, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2):
+    """Exact cost added by assigning node ``d`` to ``c`` (-1 = delete)."""
+    if c < 0:
+        cost = vol1[d] + EDGE_COST * sl1[d]
+        for a in range(d):
+            cost += EDGE_COST * a1[d, a]
+        return cost
+    cost = k1 * abs(vol1[d] - vol2[c]) + k2 * abs(len1[d] - len2[c])
+    if sl1[d] != sl2[c]:
+        cost += EDGE_COST
+    for a in range(d):
+        e2 = 0
+        if f[a] >= 0:
+            e2 = a2[c, f[a]]
+        if a1[d, a] != e2:
+            cost += EDGE_COST
+    return cost
+
+
+@njit(cache=True)
+def _insert_cost(used2, vol2, a2, sl2):
+    """Cost of inserting every unused node of g2 and its edges."""
+    n2 = vol2.shape[0]
+    cost = 0.0
+    for j in range(n2):
+        if not used2[j]:
+            cost += vol2[j] + EDGE_COST * sl2[j]
+            for k in range(n2):
+                if a2[j, k] and (used2[k] or k > j):
+                    cost += EDGE_COST
+    return cost
+
+
+@njit(cache=True)
+def ged_search(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2, best_init):
+    """Exact GED by depth-first branch and bound.
+
+    Returns ``(cost, assignment, found, expanded, root_bound)``; ``found`` is False
+    when no edit path cheaper than ``best_init`` exists.
+    """
+    n1 = vol1.shape[0]
+    n2 = vol2.shape[0]
+    m = max(n1, n2) + 1
+    f = np.full(n1, -2, np.int64)
+    best_f = np.full(n1, -2, np.int64)
+    used2 = np.zeros(n2, np.bool_)
+    g = np.zeros(n1 + 1)
+    cand = np.empty((n1 + 1, n2 + 1), np.int64)
+    keys = np.empty(n2 + 1)
+    ncand = np.zeros(n1 + 1, np.int64)
+    pos = np.zeros(n1 + 1, np.int64)
+    rows = np.empty(m, np.int64)
+    cols = np.empty(m, np.int64)
+    sub = np.empty((m, m))
+    tmp = np.empty((m, m))
+    arow = np.empty(m, np.int64)
+    acol = np.empty(m, np.int64)
+    first_cost = np.empty(n2 + 1)
+    best = best_init
+    found = False
+    expanded = 0
+    root_bound = 0.0
+    d = 0
+    expand = True
+    while True:
+        if expand:
+            expand = False
+            if d == n1:
+                total = g[d] + _insert_cost(used2, vol2, a2, sl2)
+                if total < best:
+                    best = total
+                    best_f[:] = f
+                    found = True
+                d -= 1
+                if d < 0:
+                    break
+                if f[d] >= 0:
+                    used2[f[d]] = False
+                f[d] = -2
+                continue
+            expanded += 1
+            lb, first = _bound(d, f, used2, vol1, len1, a1, sl1, vol2, len2, a2,
+                               sl2, k1, k2, rows, cols, sub, tmp, arow, acol,
+                               first_cost)
+            if d == 0:
+                root_bound = lb
+            if g[d] + lb >= best:
+                d -= 1
+                if d < 0:
+                    break
+                if f[d] >= 0:
+                    used2[f[d]] = False
+                f[d] = -2
+                continue
+            # children: the assignment's choice first, then by per-pair cost
+            nc = 0
+            for j in range(n2):
+                if not used2[j]:
+                    cand[d, nc] = j
+                    keys[nc] = first_cost[j]
+                    nc += 1
+            cand[d, nc] = -1
+            keys[nc] = first_cost[n2]
+            nc += 1
+            for x in range(nc):
+                if cand[d, x] == first:
+                    keys[x] = -1.0
+            for x in range(1, nc):
+                kx = keys[x]
+                cx = cand[d, x]
+                y = x - 1
+                while y >= 0 and keys[y] > kx:
+                    keys[y + 1] = keys[y]
+                    cand[d, y + 1] = cand[d, y]
+                    y -= 1
+                keys[y + 1] = kx
+                cand[d, y + 1] = cx
+            ncand[d] = nc
+            pos[d] = 0
+        if pos[d] < ncand[d]:
+            c = cand[d, pos[d]]
+            pos[d] += 1
+            delta = _step_cost(d, c, f, vol1, len1, a1, sl1, vol2, len2, a2, sl2,
+                               k1, k2)
+            if g[d] + delta >= best:
+                continue
+            f[d] = c
+            if c >= 0:
+                used2[c] = True
+            g[d + 1] = g[d] + delta
+            d += 1
+            expand = True
+        else:
+            d -= 1
+            if d < 0:
+                break
+            if f[d] >= 0:
+                used2[f[d]] = False
+            f[d] = -2
+    return best, best_f, found, expanded, root_bound
+
+
+@njit(cache=True)
+def root_bound(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2):
+    """The bipartite lower bound of the whole edit distance (no search)."""
+    n1 = vol1.shape[0]
+    n2 = vol2.shape[0]
+    m = max(n1, n2) + 1
+    f = np.full(n1, -2, np.int64)
+    used2 = np.zeros(n2, np.bool_)
+    if n1 == 0:
+        return _insert_cost(used2, vol2, a2, sl2)
+    rows = np.empty(m, np.int64)
+    cols = np.empty(m, np.int64)
+    sub = np.empty((m, m))
+    tmp = np.empty((m, m))
+    arow = np.empty(m, np.int64)
+    acol = np.empty(m, np.int64)
+    first_cost = np.empty(n2 + 1)
+    lb, first = _bound(0, f, used2, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2,
+                       rows, cols, sub, tmp, arow, acol, first_cost)
+    return lb

@@ -1,0 +1,208 @@
+"""Visual hull by silhouette carving on a voxel grid (paper section 2.1).
+
+The paper restores the person's volume by volume intersection (視体積交差法):
+a voxel belongs to the hull iff it lies inside the back-projected silhouette
+cone of every camera. We test the voxel *centre*: a voxel is kept iff its
+centre projects into a foreground pixel of every mask (pixel centres at
+integer coordinates, so the pixel is ``floor(u + 0.5), floor(v + 0.5)``). A
+camera that does not see the centre (behind it or outside its image) either
+removes the voxel (``unseen="carve"``) or does not constrain it
+(``unseen="keep"``).
+
+Voxel centres lie on integer multiples of the pitch, so grids of different
+bounds (and trimesh's ``voxelized(pitch)``) share one lattice.
+
+Speed: :class:`Carver` precomputes, per camera and per block of ``block**3``
+voxels, the 8x8-pixel tile rectangle that the block's voxel centres project
+into. Per frame each mask is reduced to summed-area tables of "tile has any
+foreground" / "tile is all foreground" (one pass over 64-bit words); a block
+dies when a camera's footprint holds no foreground, and needs no per-voxel test
+against a camera whose footprint is entirely foreground. Only blocks near the
+silhouette surfaces cost per-voxel projections, so the cost follows the
+occupied region rather than the grid.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from .cameras import Rig, common_bounds
+from .volume import Volume
+
+__all__ = ["Carver", "carve", "brute_force_carve", "grid_for_bounds", "UNSEEN_POLICIES"]
+
+UNSEEN_POLICIES = ("carve", "keep")
+_TILE = 8  # pixels; one uint64 word of a bool mask row
+
+
+def grid_for_bounds(bounds, pitch: float) -> tuple[np.ndarray, tuple[int, int, int]]:
+    """Integer lattice index of the first voxel and the grid shape for a box.
+
+    The grid holds every voxel centre ``k * pitch`` inside ``[lo, hi]`` (metres).
+
+    Returns
+    -------
+    ilo : (3,) int64
+        Lattice index of voxel ``[0, 0, 0]`` (its centre is ``ilo * pitch``).
+    shape : tuple of 3 ints
+    """
+    pitch = float(pitch)
+    if not np.isfinite(pitch) or pitch <= 0:
+        raise ValueError(f"pitch: expected a positive number of metres, got {pitch!r}")
+    try:
+        lo, hi = (np.asarray(b, dtype=np.float64).reshape(3) for b in bounds)
+    except (TypeError, ValueError):
+        raise ValueError(f"bounds: expected (lo(3), hi(3)) in metres, got {bounds!r}") from None
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        raise ValueError("bounds: contains NaN or infinity")
+    # A tiny tolerance keeps a bound given as an exact multiple of the pitch inside.
+    ilo = np.ceil(lo / pitch - 1e-9).astype(np.int64)
+    ihi = np.floor(hi / pitch + 1e-9).astype(np.int64)
+    shape = ihi - ilo + 1
+    if np.any(shape <= 0):
+        raise ValueError(f"bounds: empty box lo={lo.tolist()} hi={hi.tolist()} at pitch {pitch}")
+    return ilo, tuple(int(s) for s in shape)
+
+
+def _check_masks(rig: Rig, masks) -> list[np.ndarray]:
+    masks = list(masks)
+    if len(masks) != len(rig):
+        raise ValueError(f"masks: expected {len(rig)} masks (one per camera), got {len(masks)}")
+    out = []
+    for cam, m in zip(rig, masks):
+        m = np.asarray(m)
+        if m.shape != (cam.height, cam.width):
+            raise ValueError(f"masks[{cam.name}]: expected shape ({cam.height}, {cam.width}), "
+                             f"got {m.shape}")
+        if m.dtype != bool:
+            m = m != 0
+        out.append(np.ascontiguousarray(m))
+    return out
+
+
+def _check_policy(unseen: str) -> bool:
+    if unseen not in UNSEEN_POLICIES:
+        raise ValueError(f"unseen: expected one of {UNSEEN_POLICIES}, got {unseen!r}")
+    return unseen == "carve"
+
+
+class Carver:
+    """Reusable silhouette carver for one rig, pitch and box.
+
+    Parameters
+    ----------
+    rig : Rig
+    pitch : float
+        Voxel edge in metres (paper: 0.02).
+    bounds : (lo(3), hi(3)) or None
+        Box in metres; default :func:`volcap.cameras.common_bounds` of the rig.
+    block : int
+        Edge of the coarse blocks in voxels.
+
+    Attributes
+    ----------
+    ilo : (3,) int64
+        Lattice index of voxel ``[0, 0, 0]``; ``origin = ilo * pitch``.
+    shape : tuple of 3 ints
+    """
+
+    def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8):
+        from . import _carving_kernel as kern
+
+        self.rig = rig
+        self.pitch = float(pitch)
+        if bounds is None:
+            bounds = common_bounds(rig)
+        self.bounds = tuple(np.asarray(b, dtype=np.float64).reshape(3) for b in bounds)
+        self.ilo, self.shape = grid_for_bounds(bounds, self.pitch)
+        self.origin = self.ilo * self.pitch
+        self.block = int(block)
+        if self.block < 1:
+            raise ValueError(f"block: expected a positive number of voxels, got {block!r}")
+        self._params = [kern.pack_camera(c) for c in rig]
+        shape = np.array(self.shape, np.int64)
+        self._rects, self._unseen = [], []
+        for P in self._params:
+            rect, nu = kern.block_footprints(P, self.ilo, shape, self.pitch, self.block, _TILE)
+            self._rects.append(rect)
+            self._unseen.append(nu)
+        self.n_blocks = len(self._unseen[0])
+
+    def carve(self, masks: Sequence[np.ndarray], unseen: str = "carve") -> Volume:
+        """Carve the hull of ``masks`` (one bool ``(H, W)`` per camera, rig order)."""
+        from . import _carving_kernel as kern
+
+        carve_unseen = _check_policy(unseen)
+        masks = _check_masks(self.rig, masks)
+        state = np.ones(self.n_blocks, np.uint8)
+        needs = []
+        for cam, m, rect, nu in zip(self.rig, masks, self._rects, self._unseen):
+            if cam.width % _TILE == 0:
+                words = m.view(np.uint8).view(np.uint64)
+                sat_any, sat_all = kern.tile_tables_words(words, cam.height, _TILE)
+            else:
+                sat_any, sat_all = kern.tile_tables_bytes(m.view(np.uint8), _TILE)
+            needs.append(kern.classify_blocks(state, rect, nu, sat_any, sat_all, carve_unseen))
+        occ = np.zeros(self.shape, bool)
+        alive = np.flatnonzero(state)
+        if len(alive):
+            kern.fill_blocks(occ, alive, self.block)
+            for P, m, need in zip(self._params, masks, needs):
+                todo = alive[need[alive] != 0]
+                if len(todo):
+                    kern.carve_blocks(occ, todo, P, m.view(np.uint8), self.ilo, self.pitch,
+                                      self.block, carve_unseen)
+        return Volume(occ, self.origin.copy(), self.pitch)
+
+
+def carve(rig: Rig, masks: Sequence[np.ndarray], *, pitch: float = 0.02, bounds=None,
+          unseen: str = "carve") -> Volume:
+    """Visual hull of silhouettes on a voxel grid (paper section 2.1).
+
+    Parameters
+    ----------
+    rig : Rig
+        Calibrated cameras.
+    masks : sequence of (H, W) bool arrays
+        Silhouettes in rig camera order (``True`` = person).
+    pitch : float
+        Voxel edge in metres (paper: 2 cm).
+    bounds : (lo(3), hi(3)) or None
+        Box in metres; default the rig's common volume (:func:`common_bounds`).
+    unseen : {"carve", "keep"}
+        What a camera that does not see a voxel centre does to it.
+
+    Returns
+    -------
+    Volume
+        ``origin`` is a multiple of ``pitch``; voxel ``[i, j, k]`` is kept iff its
+        centre projects into a foreground pixel of every camera that sees it
+        (and, with ``"carve"``, every camera sees it).
+
+    References
+    ----------
+    Paper section 2.1 (volume intersection from 8 calibrated ceiling cameras).
+    """
+    _check_policy(unseen)
+    return Carver(rig, pitch, bounds).carve(masks, unseen)
+
+
+def brute_force_carve(rig: Rig, masks: Sequence[np.ndarray], pitch: float = 0.02, bounds=None,
+                      unseen: str = "carve") -> Volume:
+    """Per-voxel numpy reference of :func:`carve` (slow; for tests)."""
+    carve_unseen = _check_policy(unseen)
+    masks = _check_masks(rig, masks)
+    if bounds is None:
+        bounds = common_bounds(rig)
+    ilo, shape = grid_for_bounds(bounds, pitch)
+    idx = np.indices(shape).reshape(3, -1).T
+    centers = (ilo + idx) * float(pitch)
+    keep = np.ones(len(centers), bool)
+    for cam, m in zip(rig, masks):
+        rows, cols, seen = cam.pixel_index(centers)
+        hit = np.zeros(len(centers), bool)
+        hit[seen] = m[rows[seen], cols[seen]]
+        keep &= hit | (~seen & (not carve_unseen))
+    return Volume(keep.reshape(shape), ilo * float(pitch), float(pitch))

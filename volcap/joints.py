@@ -1,0 +1,435 @@
+"""Joint positions and angles from a labelled skeleton graph (paper section 2.4, Fig. 8).
+
+The branches that carry the same part label are joined into one curve; each
+curve is approximated by a polyline by splitting it recursively at the point
+farthest from the chord between its ends until it has as many segments as the
+label's joint count (Table 1). The polyline's vertices (split points and ends)
+become named joints; the angles between consecutive segments are the joint
+angles. Which name each vertex of each label gets is the table
+:data:`LABEL_POINTS` (documented in docs/joints.md).
+
+Conventions
+-----------
+* Positions are world coordinates in metres; ``up`` (default +z) is only used
+  to orient a curve when the graph gives no cue.
+* An angle is the interior angle at the joint between the two segments that
+  meet there, in degrees: 180 = straight, 90 = a right-angle corner.
+* ``_a``/``_b`` are the two instances of a limb (the ``_A``/``_B`` labels);
+  left/right is not decided (the paper does not, and nothing in a visual hull
+  tells a body's front from its back reliably).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import networkx as nx
+import numpy as np
+
+from .labels import LABELS
+
+__all__ = ["Joints", "LABEL_POINTS", "split_polyline", "interior_angles",
+           "extend_end", "join_branches", "fit_joints"]
+
+
+@dataclass(frozen=True)
+class _Spec:
+    # (names, rank) from the proximal to the distal end; "{x}" = the limb's a/b.
+    points: tuple
+    distal_free: bool = True  # a free skeleton end is the distal end
+    proximal_near: frozenset = frozenset()  # neighbour labels marking the proximal end
+    distal_near: frozenset = frozenset()
+    distal_up: bool | None = None  # fallback: distal end higher (True) / lower (False)
+    limb: bool = False  # last fallback: distal end farther from the body's centroid
+
+
+_UPPER = frozenset({"HEAD", "ARM", "LOWARM", "HEAD_UPARM", "ARM_C", "HEAD_BODY_ARMS",
+                    "HEAD_UPARMS_BODY", "HEAD_BODY_UPARMS"})
+_LOWER = frozenset({"LEG", "BODY_LEGS", "LOWBODY"})
+_TRUNK = frozenset({"BODY", "LOWBODY", "BODY_ARM", "BODY_UPARM"})
+
+
+def _P(*items):
+    return tuple((tuple(n.split("+")), r) for n, r in items)
+
+
+#: Point names of every Table 1 label, proximal end first, with the rank used
+#: when several labels define the same joint (lowest rank wins, equal ranks are
+#: averaged). See docs/joints.md.
+LABEL_POINTS: dict[str, _Spec] = {
+    "FULL": _Spec(_P(("foot_a+foot_b", 1), ("pelvis", 1), ("chest", 1), ("neck", 1),
+                     ("head_top", 1)), distal_free=False, distal_up=True),
+    "HEAD": _Spec(_P(("chest", 1), ("neck", 0), ("head_top", 0)),
+                  proximal_near=_TRUNK | {"ARM"}, distal_up=True),
+    "BODY": _Spec(_P(("chest", 0), ("pelvis", 0)), distal_free=False,
+                  proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
+    "LOWBODY": _Spec(_P(("chest", 2), ("pelvis", 0)), distal_free=False,
+                     proximal_near=_UPPER | {"BODY", "BODY_ARM", "BODY_UPARM"},
+                     distal_near=frozenset({"LEG", "BODY_LEGS"}), distal_up=False),
+    "ARM": _Spec(_P(("chest", 1), ("shoulder_{x}", 0), ("elbow_{x}", 0), ("hand_{x}", 0)),
+                 limb=True),
+    "LOWARM": _Spec(_P(("elbow_{x}", 1), ("hand_{x}", 0)), limb=True),
+    "LEG": _Spec(_P(("pelvis", 1), ("hip_{x}", 0), ("knee_{x}", 0), ("foot_{x}", 0)),
+                 distal_up=False, limb=True),
+    "HEAD_BODY_ARMS": _Spec(_P(("pelvis", 1), ("neck", 1), ("head_top", 0)),
+                            proximal_near=_LOWER, distal_up=True),
+    "HEAD_UPARM": _Spec(_P(("chest", 1), ("neck", 1), ("shoulder_{x}", 1), ("elbow_{x}", 1)),
+                        distal_free=False, proximal_near=_TRUNK | {"ARM", "HEAD"},
+                        distal_near=frozenset({"LOWARM"}), distal_up=True),
+    "HEAD_UPARMS_BODY": _Spec(_P(("pelvis", 1), ("chest", 1), ("head_top", 1)),
+                              proximal_near=_LOWER, distal_near=frozenset({"LOWARM"}),
+                              distal_up=True),
+    "HEAD_BODY_UPARMS": _Spec(_P(("pelvis", 1), ("chest", 1), ("head_top", 1)),
+                              proximal_near=_LOWER, distal_near=frozenset({"LOWARM"}),
+                              distal_up=True),
+    "BODY_ARM": _Spec(_P(("chest", 1), ("pelvis", 1)), distal_free=False,
+                      proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
+    "BODY_UPARM": _Spec(_P(("chest", 1), ("pelvis", 1)), distal_free=False,
+                        proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
+    "BODY_LEGS": _Spec(_P(("chest", 1), ("pelvis", 1), ("knee_a+knee_b", 1),
+                          ("foot_a+foot_b", 1)),
+                       proximal_near=_UPPER, distal_up=False),
+    "ARM_C": _Spec(_P(("chest", 1), ("shoulder_a", 0), ("elbow_a", 0), ("hand_a+hand_b", 0),
+                      ("elbow_b", 0), ("shoulder_b", 0), ("chest", 1)), distal_free=False),
+}
+
+
+def _base(label: str) -> str:
+    return label[:-2] if label.endswith(("_A", "_B")) else label
+
+
+def _spec(label: str) -> _Spec | None:
+    if label == "UNLABELED":
+        return None
+    return LABEL_POINTS[_base(label)]
+
+
+@dataclass(frozen=True)
+class Joints:
+    """Fitted joints of one frame (paper section 2.4).
+
+    Attributes
+    ----------
+    positions : dict str -> ndarray (3,)
+        Joint name -> world position, metres.
+    angles : dict str -> float
+        Joint name -> interior angle at the joint, degrees (180 = straight).
+    polylines : dict str -> ndarray (p, 3)
+        Label instance (``"ARM_A"``, a second instance ``"ARM_A#2"``) -> the
+        fitted polyline, ``n_joints + 1`` vertices, proximal end first, free
+        ends extended to the surface when requested.
+    point_names : dict str -> tuple of str
+        Label instance -> the name(s) of each polyline vertex, ``+``-joined.
+    curves : dict str -> ndarray (n, 3)
+        Label instance -> the joined skeleton curve the polyline was fitted to.
+    """
+
+    positions: dict
+    angles: dict
+    polylines: dict
+    point_names: dict
+    curves: dict
+
+
+def _seg_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance of each point to the segment ``a``-``b`` (the chord)."""
+    ab = b - a
+    den = float(ab @ ab)
+    if den <= 0.0:
+        return np.linalg.norm(points - a, axis=1)
+    t = np.clip((points - a) @ ab / den, 0.0, 1.0)
+    return np.linalg.norm(points - (a + t[:, None] * ab), axis=1)
+
+
+def split_polyline(points, n_segments: int) -> np.ndarray:
+    """Recursive chord splitting of a curve into ``n_segments`` pieces (paper 2.4).
+
+    Parameters
+    ----------
+    points : array_like (n, 3)
+        Ordered curve points (metres or voxels).
+    n_segments : int
+        Wanted number of segments (Table 1 joint count).
+
+    Returns
+    -------
+    ndarray of int
+        Sorted indices of the polyline vertices into ``points``: ``0``, the
+        split points, ``n - 1``. At each step the segment whose farthest
+        interior point deviates most from its chord is split at that point
+        (distance to the chord *segment*, so closed curves split too). Fewer
+        than ``n_segments + 1`` indices are returned only when the curve has
+        too few points.
+    """
+    pts = np.asarray(points, float)
+    if pts.ndim != 2 or pts.shape[0] < 1:
+        raise ValueError(f"points: expected an (n, 3) array, got shape {pts.shape}")
+    if n_segments < 1:
+        raise ValueError(f"n_segments: expected >= 1, got {n_segments}")
+    cuts = [0, len(pts) - 1] if len(pts) > 1 else [0]
+    while len(cuts) - 1 < n_segments:
+        best = (-1.0, None)
+        for s, e in zip(cuts[:-1], cuts[1:]):
+            if e - s < 2:
+                continue
+            d = _seg_distance(pts[s + 1:e], pts[s], pts[e])
+            i = int(np.argmax(d))
+            if d[i] > best[0]:
+                best = (float(d[i]), s + 1 + i)
+        if best[1] is None:
+            break
+        cuts = sorted(cuts + [best[1]])
+    return np.array(cuts, int)
+
+
+def interior_angles(polyline) -> np.ndarray:
+    """Interior angle (degrees) at every inner vertex of a polyline; 180 = straight."""
+    p = np.asarray(polyline, float)
+    if len(p) < 3:
+        return np.zeros(0)
+    u = p[:-2] - p[1:-1]
+    v = p[2:] - p[1:-1]
+    nu = np.linalg.norm(u, axis=1)
+    nv = np.linalg.norm(v, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        c = np.einsum("ij,ij->i", u, v) / (nu * nv)
+    c = np.where((nu > 0) & (nv > 0), c, -1.0)  # a zero-length segment counts as straight
+    return np.degrees(np.arccos(np.clip(c, -1.0, 1.0)))
+
+
+def extend_end(points, radius_m: float, n_back: int = 3) -> np.ndarray:
+    """The curve's last point moved outward by ``radius_m`` along the curve's direction.
+
+    Thinning stops about one local radius (the distance transform at the end
+    point) short of the surface; this puts the end joint on the surface.
+
+    Parameters
+    ----------
+    points : array_like (n, 3)
+        Curve, the end to extend last.
+    radius_m : float
+        Local radius at the end (metres).
+    n_back : int
+        The direction is taken from the point ``n_back`` steps before the end.
+    """
+    p = np.asarray(points, float)
+    if len(p) < 2:
+        return p[-1].copy()
+    d = p[-1] - p[max(0, len(p) - 1 - n_back)]
+    n = float(np.linalg.norm(d))
+    if n == 0.0:
+        return p[-1].copy()
+    return p[-1] + float(radius_m) * d / n
+
+
+def _attr(graph, n, key):
+    try:
+        return graph.nodes[n][key]
+    except KeyError:
+        raise ValueError(f"graph: node {n!r}: missing attribute {key!r}") from None
+
+
+def _end_keys(graph, n):
+    ej = list(_attr(graph, n, "end_junctions"))
+    if len(ej) != 2:
+        raise ValueError(f"graph: node {n!r}: end_junctions: expected 2 ids, got {ej!r}")
+    return [("j", int(j)) if int(j) >= 0 else ("free", n, s) for s, j in enumerate(ej)]
+
+
+def _longest_path(m: nx.MultiGraph, weight) -> list:
+    """Edge sequence of the heaviest trail through a small multigraph (DFS)."""
+    best = (-1.0, [], None)
+    starts = sorted(m.nodes, key=lambda v: (m.degree(v) != 1, str(v)))
+    for s in starts:
+        stack = [(s, [], 0.0)]
+        while stack:
+            v, path, w = stack.pop()
+            if w > best[0]:
+                best = (w, path, s)
+            used = {k for _, _, k in path}
+            for _, u, k in m.edges(v, keys=True):
+                if k not in used:
+                    stack.append((u, path + [(v, u, k)], w + weight[k]))
+    return best[1]
+
+
+def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, list]]:
+    """Join branches into curves through their shared junctions.
+
+    Parameters
+    ----------
+    graph : networkx.Graph
+        Skeleton graph; nodes carry ``points_m`` (n, 3), ``radius_m`` (n,) and
+        ``end_junctions`` (junction id or -1 for ``points_m[0]`` and ``[-1]``).
+    nodes : iterable
+        The branches to join (e.g. all those with one label).
+
+    Returns
+    -------
+    list of (points (n, 3), radius (n,), ends)
+        One entry per curve, longest first; ``ends`` holds the two end keys
+        ``("j", junction id)`` or ``("free", node, side)``. Branches that do not
+        fit on the longest trail of their group start further curves.
+    """
+    left = sorted(nodes, key=str)
+    out = []
+    while left:
+        m = nx.MultiGraph()
+        weight = {}
+        for n in left:
+            a, b = _end_keys(graph, n)
+            m.add_edge(a, b, key=n)
+            weight[n] = float(np.linalg.norm(np.diff(np.asarray(
+                _attr(graph, n, "points_m"), float), axis=0), axis=1).sum())
+        comp = max(nx.connected_components(m), key=lambda c: (
+            sum(weight[k] for _, _, k in m.subgraph(c).edges(keys=True)), -len(c)))
+        trail = _longest_path(m.subgraph(comp).copy(), weight)
+        pts, rad = [], []
+        for v, u, n in trail:
+            p = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
+            r = np.asarray(_attr(graph, n, "radius_m"), float).reshape(-1)
+            if len(r) != len(p):
+                raise ValueError(f"graph: node {n!r}: radius_m has {len(r)} values for "
+                                 f"{len(p)} points")
+            if _end_keys(graph, n)[0] != v:
+                p, r = p[::-1], r[::-1]
+            if pts and np.allclose(pts[-1][-1], p[0]):
+                p, r = p[1:], r[1:]
+            pts.append(p)
+            rad.append(r)
+        out.append((np.concatenate(pts), np.concatenate(rad), [trail[0][0], trail[-1][1]]))
+        used = {n for _, _, n in trail}
+        left = [n for n in left if n not in used]
+    return out
+
+
+def _densify(points: np.ndarray, radius: np.ndarray, n_min: int):
+    """Insert midpoints into the longest steps until the curve has ``n_min`` points."""
+    p, r = points, radius
+    while 1 < len(p) < n_min:
+        i = int(np.argmax(np.linalg.norm(np.diff(p, axis=0), axis=1)))
+        p = np.insert(p, i + 1, (p[i] + p[i + 1]) / 2, axis=0)
+        r = np.insert(r, i + 1, (r[i] + r[i + 1]) / 2)
+    return p, r
+
+
+def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = True,
+               up=(0.0, 0.0, 1.0)) -> Joints:
+    """Named joints, angles and fitted polylines of a labelled skeleton (paper 2.4).
+
+    Parameters
+    ----------
+    graph : networkx.Graph
+        Skeleton graph (``volcap.graph.skeleton_graph``): nodes carry
+        ``points_m``, ``radius_m``, ``end_junctions``; ``volume`` is used to
+        find the body's centroid for orienting limbs without other cues.
+    labels : mapping node -> str
+        Table 1 label of every branch (``label_branches``); UNLABELED and
+        missing branches are ignored.
+    extend_to_surface : bool
+        Move every free end joint outward along its branch by the local radius
+        at the end (the distance transform), onto the surface.
+    up : array_like (3,)
+        World up direction, only used when the graph cannot orient a curve.
+
+    Returns
+    -------
+    Joints
+    """
+    up = np.asarray(up, float)
+    by_label: dict[str, list] = {}
+    for n in graph.nodes:
+        lab = labels.get(n, "UNLABELED")
+        if lab not in LABELS:
+            raise ValueError(f"labels: node {n!r}: unknown label {lab!r}")
+        if lab != "UNLABELED":
+            by_label.setdefault(lab, []).append(n)
+    # junction id -> labels of the branches ending there
+    at_junction: dict[int, list] = {}
+    for n in graph.nodes:
+        for key in _end_keys(graph, n):
+            if key[0] == "j":
+                at_junction.setdefault(key[1], []).append((n, labels.get(n, "UNLABELED")))
+    all_pts = [np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3) for n in graph]
+    centroid = (np.concatenate(all_pts).mean(axis=0) if all_pts else np.zeros(3))
+    arm_letters = {lab[-1].lower() for lab in labels.values()
+                   if _base(lab) in ("ARM", "LOWARM") and lab.endswith(("_A", "_B"))}
+
+    cand_pos: dict[str, list] = {}
+    cand_ang: dict[str, list] = {}
+    polylines, point_names, curves = {}, {}, {}
+    for lab in sorted(by_label):
+        spec = _spec(lab)
+        for inst, (pts, rad, ends) in enumerate(join_branches(graph, by_label[lab])):
+            name = lab if inst == 0 else f"{lab}#{inst + 1}"
+            members = set(by_label[lab])
+            nbrs = [[] if e[0] == "free" else
+                    [l for m, l in at_junction.get(e[1], []) if m not in members]
+                    for e in ends]
+            if _distal_first(spec, ends, nbrs, pts, up, centroid):
+                pts, rad, ends, nbrs = pts[::-1], rad[::-1], ends[::-1], nbrs[::-1]
+            letter = _letter(lab, nbrs, arm_letters)
+            names = [tuple(s.format(x=letter) for s in ns) for ns, _ in spec.points]
+            ranks = [r for _, r in spec.points]
+            n_seg = len(spec.points) - 1
+            dpts, drad = _densify(pts, rad, n_seg + 1)
+            idx = split_polyline(dpts, n_seg)
+            poly = dpts[idx]
+            if len(poly) < n_seg + 1:  # a one-point curve: every joint sits there
+                poly = np.repeat(poly[:1], n_seg + 1, axis=0)
+            if extend_to_surface:
+                if ends[-1][0] == "free" and len(dpts) > 1:
+                    poly[-1] = extend_end(dpts, drad[-1])
+                if ends[0][0] == "free" and len(dpts) > 1:
+                    poly[0] = extend_end(dpts[::-1], drad[0])
+            angles = interior_angles(poly)
+            for i, (ns, r) in enumerate(zip(names, ranks)):
+                for jn in ns:
+                    cand_pos.setdefault(jn, []).append((r, poly[i]))
+                    if 0 < i < len(poly) - 1:
+                        cand_ang.setdefault(jn, []).append((r, angles[i - 1]))
+            polylines[name] = poly
+            point_names[name] = tuple("+".join(ns) for ns in names)
+            curves[name] = pts
+    positions = {k: _best(v) for k, v in sorted(cand_pos.items())}
+    angles = {k: float(_best(v)) for k, v in sorted(cand_ang.items())}
+    return Joints(positions, angles, polylines, point_names, curves)
+
+
+def _best(cands):
+    """Mean of the lowest-rank candidates (deterministic duplicate resolution)."""
+    r0 = min(r for r, _ in cands)
+    return np.mean([np.asarray(v, float) for r, v in cands if r == r0], axis=0)
+
+
+def _letter(label, nbrs, arm_letters) -> str:
+    """a/b instance of a limb label; for HEAD_UPARM the adjacent forearm's."""
+    if label.endswith(("_A", "_B")):
+        return label[-1].lower()
+    for side in nbrs[::-1]:  # the distal end's forearm first
+        for lab in side:
+            if _base(lab) == "LOWARM" and lab.endswith(("_A", "_B")):
+                return lab[-1].lower()
+    free = sorted({"a", "b"} - arm_letters)
+    return free[0] if free else "a"
+
+
+def _distal_first(spec: _Spec, ends, nbrs, pts, up, centroid) -> bool:
+    """True when the curve runs distal -> proximal and must be reversed."""
+    free = [e[0] == "free" for e in ends]
+    if spec.distal_free and free[0] != free[1]:
+        return free[0]
+    score = [sum(_base(b) in spec.proximal_near for b in nb)
+             - sum(_base(b) in spec.distal_near for b in nb) for nb in nbrs]
+    if score[0] != score[1]:
+        return score[1] > score[0]
+    if len(pts) > 1:
+        h0, h1 = float(pts[0] @ up), float(pts[-1] @ up)
+        if spec.distal_up is not None and abs(h1 - h0) > 1e-9:
+            return (h0 > h1) if spec.distal_up else (h0 < h1)
+        if spec.limb:
+            d0 = float(np.linalg.norm(pts[0] - centroid))
+            d1 = float(np.linalg.norm(pts[-1] - centroid))
+            return d0 > d1
+    return False

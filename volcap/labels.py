@@ -1,0 +1,198 @@
+"""Body-part labels of the MGDB (paper Table 1) and the ground-truth body parts.
+
+Table 1 gives, for every label a model-graph node can carry, the number of
+joints (polyline segments) that part is split into in section 2.4. Section 3.2
+gives the display colours. ``PARTS`` are the fine ground-truth parts of the
+synthetic body; every label *covers* a set of parts (composite labels such as
+``BODY_ARM`` cover several), which is what automatic labelling and evaluation use.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+__all__ = ["PARTS", "Label", "LABELS", "LABEL_NAMES", "label", "label_color",
+           "covered_parts", "label_for_parts", "label_side",
+           "topology_signature"]
+
+#: Fine ground-truth parts (person's own left/right), as written by ``synth``.
+PARTS: tuple[str, ...] = (
+    "head", "torso",
+    "upper_arm_l", "upper_arm_r", "lower_arm_l", "lower_arm_r", "hand_l", "hand_r",
+    "upper_leg_l", "upper_leg_r", "lower_leg_l", "lower_leg_r", "foot_l", "foot_r",
+)
+
+_ARM_L = frozenset({"upper_arm_l", "lower_arm_l", "hand_l"})
+_ARM_R = frozenset({"upper_arm_r", "lower_arm_r", "hand_r"})
+_LEG_L = frozenset({"upper_leg_l", "lower_leg_l", "foot_l"})
+_LEG_R = frozenset({"upper_leg_r", "lower_leg_r", "foot_r"})
+_UPARMS = frozenset({"upper_arm_l", "upper_arm_r"})
+_ALL = frozenset(PARTS)
+
+# Display colours of section 3.2 (RGB 0-255): head blue, body red, arms cyan, legs
+# green, body with upper arm or arm purple, head+body+arms grey, whole body grey,
+# junctions and unlabelled white.
+_BLUE, _RED, _CYAN, _GREEN = (40, 80, 255), (230, 40, 40), (0, 220, 230), (40, 200, 60)
+_PURPLE, _GREY, _WHITE = (170, 60, 210), (150, 150, 150), (255, 255, 255)
+
+
+@dataclass(frozen=True)
+class Label:
+    """One row of Table 1.
+
+    Attributes
+    ----------
+    name : str
+        Label as written in MGDB files (Table 1, with ``_`` for spaces).
+    n_joints : int
+        Number of polyline segments the part is split into (section 2.4).
+    covers : frozenset of str
+        Ground-truth parts the label stands for. A/B limb instances cover either
+        side; ``covers`` lists both and ``limbs`` says how many instances.
+    color : tuple of int
+        Display colour (section 3.2), RGB 0-255.
+    """
+
+    name: str
+    n_joints: int
+    covers: frozenset
+    color: tuple
+    limbs: int = 0
+
+
+def _L(name, n, covers, color, limbs=0):
+    return Label(name, n, frozenset(covers), color, limbs)
+
+
+LABELS: dict[str, Label] = {lab.name: lab for lab in (
+    _L("FULL", 4, _ALL, _GREY),
+    _L("HEAD", 2, {"head"}, _BLUE),
+    _L("BODY", 1, {"torso"}, _RED),
+    _L("LOWBODY", 1, {"torso"}, _RED),
+    _L("ARM_A", 3, _ARM_L | _ARM_R, _CYAN, 1),
+    _L("ARM_B", 3, _ARM_L | _ARM_R, _CYAN, 1),
+    _L("LOWARM_A", 1, {"lower_arm_l", "hand_l", "lower_arm_r", "hand_r"}, _CYAN, 1),
+    _L("LOWARM_B", 1, {"lower_arm_l", "hand_l", "lower_arm_r", "hand_r"}, _CYAN, 1),
+    _L("LEG_A", 3, _LEG_L | _LEG_R, _GREEN, 1),
+    _L("LEG_B", 3, _LEG_L | _LEG_R, _GREEN, 1),
+    _L("HEAD_BODY_ARMS", 2, {"head", "torso"} | _ARM_L | _ARM_R, _GREY),
+    _L("HEAD_UPARM", 3, {"head"} | _UPARMS, _PURPLE, 1),
+    _L("HEAD_UPARMS_BODY", 2, {"head", "torso"} | _UPARMS, _PURPLE),
+    _L("HEAD_BODY_UPARMS", 2, {"head", "torso"} | _UPARMS, _PURPLE),
+    _L("BODY_ARM", 1, {"torso"} | _ARM_L | _ARM_R, _PURPLE, 1),
+    _L("BODY_UPARM", 1, {"torso"} | _UPARMS, _PURPLE, 1),
+    _L("BODY_LEGS", 3, {"torso"} | _LEG_L | _LEG_R, _RED),
+    _L("ARM_C", 6, _ARM_L | _ARM_R, _CYAN),
+    _L("UNLABELED", 1, frozenset(), _WHITE),
+)}
+
+LABEL_NAMES: tuple[str, ...] = tuple(LABELS)
+JUNCTION_COLOR = _WHITE
+
+
+def label(name: str) -> Label:
+    """Look up a Table 1 label; raises ``KeyError`` naming the valid labels."""
+    try:
+        return LABELS[name]
+    except KeyError:
+        raise KeyError(f"unknown label {name!r} (valid: {', '.join(LABEL_NAMES)})") from None
+
+
+def label_color(name: str) -> tuple:
+    return LABELS[name].color if name in LABELS else _WHITE
+
+
+def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
+                  min_coverage: float = 0.2, min_share: float = 0.5,
+                  min_branch_share: float = 0.01, branch_share: float = 1.0) -> set[str]:
+    """Ground-truth parts a branch stands for (section 2.3.2b, automatic labelling).
+
+    A part is covered when the branch owns at least ``min_coverage`` of that part's
+    voxels, or when the branch is not a whisker (``branch_share`` of the whole
+    volume >= ``min_branch_share``) and the part is at least ``min_share`` of the
+    branch. Judging by the part's coverage rather than the branch's composition
+    keeps the shoulder voxels an arm branch always owns from making it BODY_ARM.
+
+    Parameters
+    ----------
+    counts : mapping part -> voxels (or m^3) of that part owned by the branch
+    totals : mapping part -> voxels (or m^3) of that part in the whole volume
+    branch_share : float
+        The branch's share of the whole volume.
+    """
+    own = sum(max(v, 0.0) for v in counts.values())
+    if own <= 0:
+        return set()
+    present = {p for p, v in counts.items()
+               if v > 0 and totals.get(p, 0) > 0 and v / totals[p] >= min_coverage}
+    if branch_share >= min_branch_share:
+        present |= {p for p, v in counts.items() if v / own >= min_share}
+    return present
+
+
+def label_for_parts(present: Iterable[str], *, head_share: float = 0.0,
+                    torso_share: float = 0.0) -> str:
+    """Table 1 label of a branch covering the ground-truth parts ``present``.
+
+    Composite labels follow section 3.2's reading of Table 1: a branch that
+    carries the trunk and one arm is BODY_ARM, the trunk and both legs BODY_LEGS,
+    both arms joined through the hands ARM_C, everything FULL. Limb labels are
+    returned as the ``_A`` instance; the caller assigns A/B.
+    """
+    p = set(present)
+    if not p:
+        return "UNLABELED"
+    head, torso = "head" in p, "torso" in p
+    n_arms = int(bool(p & _ARM_L)) + int(bool(p & _ARM_R))
+    n_legs = int(bool(p & _LEG_L)) + int(bool(p & _LEG_R))
+    lower_arm = any(q.startswith(("lower_arm", "hand")) for q in p)
+    if head and torso and n_legs:
+        return "FULL"
+    if n_legs == 2 or (torso and n_legs):
+        return "BODY_LEGS"
+    if n_legs == 1:
+        return "LEG_A"
+    if torso and n_arms == 2:
+        return "HEAD_BODY_ARMS" if lower_arm else "HEAD_BODY_UPARMS"
+    if head and torso and n_arms == 1:
+        return "HEAD_BODY_ARMS" if lower_arm else "HEAD_UPARMS_BODY"
+    if head and n_arms:
+        return "HEAD_UPARM"
+    if torso and n_arms == 1:
+        return "BODY_ARM" if lower_arm else "BODY_UPARM"
+    if head and torso:
+        return "HEAD" if head_share >= torso_share else "BODY"
+    if head:
+        return "HEAD"
+    if torso:
+        return "BODY"
+    if n_arms == 2:
+        return "ARM_C"
+    if any(q.startswith("upper_arm") for q in p):
+        return "ARM_A"
+    return "LOWARM_A"
+
+
+def label_side(parts: Iterable[str]) -> str | None:
+    """``"l"``/``"r"`` when the limb parts in ``parts`` are all on one side, else None."""
+    sides = {q[-1] for q in parts if q.endswith(("_l", "_r"))}
+    return sides.pop() if len(sides) == 1 else None
+
+
+def topology_signature(labels: Iterable[str], cycle_rank: int) -> str:
+    """Canonical topology class name of a labelled graph.
+
+    The class is the multiset of labels with A/B instances identified, plus the
+    number of independent loops, e.g. ``"ARM*2+BODY+HEAD+LEG*2/c0"``. Two graphs
+    have the same topology class iff they have the same signature; section 3.1's
+    "13 topologies" are 13 distinct signatures.
+    """
+    counts: dict[str, int] = {}
+    for name in labels:
+        if name == "UNLABELED":
+            continue
+        base = name[:-2] if name.endswith(("_A", "_B")) else name
+        counts[base] = counts.get(base, 0) + 1
+    body = "+".join(f"{k}*{v}" if v > 1 else k for k, v in sorted(counts.items()))
+    return f"{body or 'EMPTY'}/c{int(cycle_rank)}"

@@ -1,0 +1,201 @@
+"""Volume cleanup by closing, opening and component selection (paper section 2.2).
+
+Before thinning the paper applies dilation and erosion to the whole volume "to
+remove fine protrusions and holes" (膨張・収縮処理を行い，微細な突起や穴を取り除く).
+Measured on 2 cm hulls of a body (``shared/notes/hull-topology-at-2cm.md``):
+
+* a 26-connected 3x3x3 closing removes every spurious tunnel (hands, crotch,
+  arms near the body), after which T and A poses thin to exactly five ends;
+* a 3x3x3 opening at 2 cm deletes the hands and cuts forearms and ankles (a
+  limb must be 3 voxels = 6 cm thick to survive); at 1 cm it is harmless.
+
+So :func:`cleanup` always closes, but opens only resolution-aware (``"auto"``):
+it takes a 6-connected opening, keeps only the removed pieces that are small
+(fine protrusions, at most ``max_protrusion_m3``) and restores every larger
+removed piece (thin limbs), and it drops the opening altogether if the number
+of connected components changed. Every operation runs on the occupied box
+padded by the structuring radius, so nothing is clipped at the array border.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage as ndi
+
+from .volume import Volume
+
+__all__ = ["closing", "opening", "keep_largest_component", "count_components", "cleanup",
+           "structure"]
+
+#: Removed pieces at most this large (m^3) count as protrusions in ``opening="auto"``
+#: (20 cm^3: 2 voxels at 2 cm, 20 voxels at 1 cm; a 2 cm hand is ~300 cm^3).
+MAX_PROTRUSION_M3 = 2.0e-5
+
+
+def structure(connectivity: int = 26) -> np.ndarray:
+    """The 3x3x3 structuring element of a connectivity (6: cross, 18, 26: cube)."""
+    rank = {6: 1, 18: 2, 26: 3}.get(connectivity)
+    if rank is None:
+        raise ValueError(f"connectivity: expected 6, 18 or 26, got {connectivity!r}")
+    return ndi.generate_binary_structure(3, rank)
+
+
+def _padded(volume: Volume, pad: int) -> tuple[np.ndarray, np.ndarray]:
+    cropped, offset = volume.crop(margin=pad)
+    return cropped.occupancy, offset
+
+
+def _paste(volume: Volume, occ: np.ndarray, offset: np.ndarray) -> Volume:
+    """Write a cropped result back onto the input's grid (growing it if needed)."""
+    lo = np.minimum(offset, 0)
+    hi = np.maximum(offset + occ.shape, volume.shape)
+    if np.any(lo < 0) or np.any(hi > volume.shape):
+        # The result reaches past the input array: enlarge the grid instead of clipping.
+        out = np.zeros(tuple(hi - lo), bool)
+        sl = tuple(slice(o - l, o - l + s) for o, l, s in zip(offset, lo, occ.shape))
+        out[sl] = occ
+        return volume.with_occupancy(out, lo)
+    out = np.zeros(volume.shape, bool)
+    out[tuple(slice(o, o + s) for o, s in zip(offset, occ.shape))] = occ
+    return volume.with_occupancy(out)
+
+
+def _check_radius(radius_vox: int) -> int:
+    if isinstance(radius_vox, bool) or int(radius_vox) != radius_vox or radius_vox < 0:
+        raise ValueError(f"radius_vox: expected a non-negative integer, got {radius_vox!r}")
+    return int(radius_vox)
+
+
+def closing(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volume:
+    """Morphological closing (dilate then erode) with the ``connectivity`` element
+    iterated ``radius_vox`` times. Fills holes and tunnels narrower than about
+    ``2 * radius_vox`` voxels. The result may grow past the input array; it is
+    then returned on a larger grid rather than clipped.
+    """
+    r = _check_radius(radius_vox)
+    if r == 0 or volume.n_voxels == 0:
+        return volume
+    occ, off = _padded(volume, r + 1)
+    # Erosion treats outside-the-array as background (border_value=0); the pad of
+    # r + 1 empty voxels keeps the dilated set away from the border.
+    out = ndi.binary_closing(occ, structure(connectivity), iterations=r)
+    return _paste(volume, out, off)
+
+
+def opening(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volume:
+    """Morphological opening (erode then dilate): removes parts thinner than about
+    ``2 * radius_vox + 1`` voxels, which at 2 cm includes hands and forearms."""
+    r = _check_radius(radius_vox)
+    if r == 0 or volume.n_voxels == 0:
+        return volume
+    occ, off = _padded(volume, r + 1)
+    out = ndi.binary_opening(occ, structure(connectivity), iterations=r)
+    return _paste(volume, out, off)
+
+
+def count_components(volume: Volume | np.ndarray, connectivity: int = 26) -> int:
+    """Number of ``connectivity``-connected object components."""
+    occ = volume.occupancy if isinstance(volume, Volume) else np.asarray(volume, bool)
+    return int(ndi.label(occ, structure(connectivity))[1])
+
+
+def keep_largest_component(volume: Volume, connectivity: int = 26) -> Volume:
+    """Keep only the largest ``connectivity``-connected component (ties: lowest label)."""
+    if volume.n_voxels == 0:
+        return volume
+    occ, off = _padded(volume, 0)
+    lab, n = ndi.label(occ, structure(connectivity))
+    if n <= 1:
+        return volume
+    sizes = np.bincount(lab.ravel())
+    sizes[0] = 0
+    return _paste(volume, lab == int(np.argmax(sizes)), off)
+
+
+def _auto_opening(occ: np.ndarray, pitch: float, max_protrusion_m3: float, n_before: int):
+    """6-connected opening that removes only small protrusions; ``None`` if unsafe."""
+    cross = structure(6)
+    opened = ndi.binary_opening(occ, cross, iterations=1)
+    removed = occ & ~opened
+    if not removed.any():
+        return occ
+    lab, n = ndi.label(removed, structure(26))
+    sizes = np.bincount(lab.ravel()) * pitch ** 3
+    restore = sizes > max_protrusion_m3
+    restore[0] = False
+    out = opened | restore[lab]
+    if count_components(out) != n_before:
+        return None
+    return out
+
+
+def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str = "auto",
+            keep_largest: bool = True, max_protrusion_m3: float = MAX_PROTRUSION_M3) -> Volume:
+    """Section 2.2 cleanup: remove fine holes and protrusions without breaking limbs.
+
+    Parameters
+    ----------
+    volume : Volume
+        A raw visual hull.
+    closing : bool or int
+        26-connected closing radius in voxels (``True`` = 1, ``False`` = 0).
+    opening : {"auto", True, False}
+        ``"auto"``: 6-connected opening whose large removed pieces (thin limbs,
+        > ``max_protrusion_m3``) are put back, skipped if it changes the number
+        of components. ``True``: plain 26-connected 3x3x3 opening (destroys 2 cm
+        hands). ``False``: none.
+    keep_largest : bool
+        Keep only the largest 26-connected component (first).
+    max_protrusion_m3 : float
+        Largest piece the ``"auto"`` opening may delete.
+
+    Returns
+    -------
+    Volume
+        On the input's grid (grown if the closing reaches past it). Without
+        ``keep_largest`` the number of 26-connected components equals the
+        input's: a closing that would merge components is applied to each
+        component separately, and dropped if that still merges them.
+    """
+    if opening not in ("auto", True, False):
+        raise ValueError(f"opening: expected 'auto', True or False, got {opening!r}")
+    r_close = 1 if closing is True else 0 if closing is False else _check_radius(closing)
+    if volume.n_voxels == 0:
+        return volume
+    if keep_largest:
+        volume = keep_largest_component(volume)
+    occ, off = _padded(volume, r_close + 2)
+    cube = structure(26)
+    lab, n0 = ndi.label(occ, cube)
+    if r_close:
+        closed = ndi.binary_closing(occ, cube, iterations=r_close)
+        if count_components(closed) != n0:
+            closed = _closing_per_component(lab, n0, r_close)
+            if count_components(closed) != n0:
+                closed = occ
+        occ = closed
+    if opening == "auto":
+        opened = _auto_opening(occ, volume.pitch, max_protrusion_m3, n0)
+        if opened is not None:
+            occ = opened
+    elif opening:
+        opened = ndi.binary_opening(occ, cube, iterations=1)
+        if count_components(opened) == n0:
+            occ = opened
+    return _paste(volume, occ, off)
+
+
+def _closing_per_component(lab: np.ndarray, n: int, r: int) -> np.ndarray:
+    """Close each component inside its own Voronoi cell so closings cannot touch."""
+    cube = structure(26)
+    # Nearest-component map; cells are separated by a 1-voxel gap where two meet.
+    _, idx = ndi.distance_transform_edt(lab == 0, return_indices=True)
+    owner = lab[tuple(idx)]
+    grown = ndi.grey_dilation(owner, footprint=cube)
+    shrunk = -ndi.grey_dilation(-owner, footprint=cube)
+    interior = grown == shrunk  # voxels whose whole neighbourhood has one owner
+    out = np.zeros(lab.shape, bool)
+    for c in range(1, n + 1):
+        comp = ndi.binary_closing(lab == c, cube, iterations=r)
+        out |= comp & (((owner == c) & interior) | (lab == c))
+    return out

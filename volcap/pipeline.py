@@ -1,0 +1,201 @@
+"""The per-frame capture pipeline of the paper (Fig. 1), as one reusable object.
+
+silhouettes -> carve (2.1) -> cleanup, squared EDT, thinning (2.2) -> skeleton,
+graph (2.3.1, 2.3.2a) -> MGDB match, labels (2.3.2c) -> joints (2.4).
+
+Frames are independent (no tracking), as in the paper. :class:`Pipeline` keeps the
+per-rig carving tables so a sequence pays for them once.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .volume import Volume
+
+__all__ = ["PipelineConfig", "SkeletonResult", "Pipeline", "skeleton_stages", "estimate_graph"]
+
+
+@dataclass(frozen=True)
+class PipelineConfig:
+    """Parameters of every stage.
+
+    Attributes
+    ----------
+    pitch : float
+        Voxel edge, metres (paper section 3.1: 0.02).
+    bounds : tuple or None
+        ``(lo, hi)`` world box to carve (metres); ``None`` = the rig's common volume.
+    cleanup : bool
+        Opening/closing of section 2.2 (see :func:`volcap.morphology.cleanup`).
+    method : str
+        ``"saito"`` (the paper's thinning) or ``"lee"`` (scikit-image, for comparison).
+    prune : bool
+        Spur pruning (off by default, as in the paper).
+    k : int
+        Number of ranked model matches kept (the runner-up gives the margin).
+    """
+
+    pitch: float = 0.02
+    bounds: tuple | None = None
+    cleanup: bool = True
+    method: str = "saito"
+    prune: bool = False
+    k: int = 3
+    extend_to_surface: bool = True
+
+
+class _Timer:
+    def __init__(self):
+        self.ms: dict[str, float] = {}
+
+    @contextmanager
+    def __call__(self, stage: str):
+        t0 = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.ms[stage] = self.ms.get(stage, 0.0) + (time.perf_counter() - t0) * 1e3
+
+
+@dataclass(frozen=True)
+class SkeletonResult:
+    """Output of the volume half of the pipeline (sections 2.2-2.3.2a)."""
+
+    volume: Volume          # after cleanup
+    skeleton: object        # volcap.skeleton.Skeleton
+    graph: object           # networkx.Graph of branches
+    timings_ms: dict = field(default_factory=dict)
+
+
+def skeleton_stages(volume: Volume, *, cleanup: bool = True, method: str = "saito",
+                    prune: bool = False, timer: _Timer | None = None) -> SkeletonResult:
+    """Cleanup, squared EDT, thinning, skeleton and graph of one volume (2.2-2.3.2a)."""
+    from .graph import skeleton_graph
+    from .skeleton import skeletonize_volume
+
+    timer = timer or _Timer()
+    if cleanup:
+        from .morphology import cleanup as _cleanup
+        with timer("cleanup"):
+            volume = _cleanup(volume)
+    skel = skeletonize_volume(volume, method=method, prune=prune, timings=timer.ms)
+    with timer("graph"):
+        graph = skeleton_graph(skel)
+    return SkeletonResult(volume, skel, graph, dict(timer.ms))
+
+
+def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
+                   timer: _Timer | None = None) -> dict:
+    """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
+
+    Returns the part of a RESULT.json frame record that depends on the database:
+    ``model``, ``topology``, ``cost``, ``margin``, ``labels`` (node -> label),
+    ``joints``, ``angles``.
+    """
+    from .joints import fit_joints
+    from .matching import confidence, label_branches, match
+
+    timer = timer or _Timer()
+    with timer("match"):
+        matches = match(graph, db, k=max(2, k))
+    if not matches:
+        raise RuntimeError("no model in the database matched")
+    best = matches[0]
+    model = db.graphs[best.model_id]
+    with timer("labels"):
+        labels = label_branches(graph, model.graph, best.mapping)
+    with timer("joints"):
+        joints = fit_joints(graph, labels, extend_to_surface=extend_to_surface)
+    return {
+        "model": best.model_id,
+        "topology": model.topology,
+        "cost": float(best.cost),
+        "margin": float(confidence(matches)),
+        "labels": labels,
+        "suggestions": [(m.model_id, float(m.cost)) for m in matches[:k]],
+        "joints": {n: [float(v) for v in p] for n, p in joints.positions.items()},
+        "angles": {n: float(a) for n, a in joints.angles.items()},
+    }
+
+
+def branch_records(graph, labels: dict | None = None) -> list[dict]:
+    """RESULT.json ``branches``: id, label, normalised attributes and skeleton points (metres)."""
+    out = []
+    for n, d in sorted(graph.nodes(data=True)):
+        out.append({
+            "id": int(n),
+            "label": (labels or {}).get(n, "UNLABELED"),
+            "length": float(d["length"]),
+            "volume": float(d["volume"]),
+            "length_m": float(d["length_m"]),
+            "n_voxels": int(d["n_voxels"]),
+            "end_types": list(d["end_types"]),
+            "points_m": np.round(np.asarray(d["points_m"], float), 4).tolist(),
+        })
+    return out
+
+
+class Pipeline:
+    """Masks in, one RESULT.json frame record out.
+
+    Parameters
+    ----------
+    rig : volcap.cameras.Rig
+    db : volcap.mgdb.Database or None
+        Without a database only the skeleton graph is produced.
+    config : PipelineConfig
+    """
+
+    def __init__(self, rig, db=None, config: PipelineConfig | None = None):
+        from .carving import Carver
+
+        self.rig = rig
+        self.db = db
+        self.config = config or PipelineConfig()
+        self.carver = Carver(rig, pitch=self.config.pitch, bounds=self.config.bounds)
+
+    def carve(self, masks: Sequence[np.ndarray], timer: _Timer | None = None) -> Volume:
+        timer = timer or _Timer()
+        with timer("carve"):
+            return self.carver.carve(masks)
+
+    def skeleton(self, masks: Sequence[np.ndarray], timer: _Timer | None = None) -> SkeletonResult:
+        """Carve and run the volume half of the pipeline."""
+        timer = timer or _Timer()
+        volume = self.carve(masks, timer)
+        if volume.n_voxels == 0:
+            raise RuntimeError("empty visual hull (no voxel inside every silhouette)")
+        c = self.config
+        return skeleton_stages(volume, cleanup=c.cleanup, method=c.method, prune=c.prune,
+                               timer=timer)
+
+    def run(self, masks: Sequence[np.ndarray], frame: int | None = None) -> dict:
+        """Full estimate of one frame; never raises for a bad frame (``error`` field instead)."""
+        timer = _Timer()
+        record: dict = {"frame": frame}
+        t0 = time.perf_counter()
+        try:
+            res = self.skeleton(masks, timer)
+            record.update(n_voxels=res.volume.n_voxels,
+                          n_components=int(res.graph.graph.get("n_components", 1)),
+                          cycle_rank=int(res.graph.graph.get("cycle_rank", 0)))
+            labels = None
+            if self.db is not None:
+                est = estimate_graph(res.graph, self.db, k=self.config.k,
+                                     extend_to_surface=self.config.extend_to_surface, timer=timer)
+                labels = est.pop("labels")
+                record.update(est)
+            record["branches"] = branch_records(res.graph, labels)
+            record["edges"] = sorted([sorted([int(a), int(b)]) for a, b in res.graph.edges()])
+            record["_result"] = res
+        except Exception as exc:  # a failed frame must not stop the sequence
+            record["error"] = f"{type(exc).__name__}: {exc}"
+        timer.ms["total"] = (time.perf_counter() - t0) * 1e3
+        record["timings_ms"] = {k: round(v, 3) for k, v in timer.ms.items()}
+        return record

@@ -1,0 +1,517 @@
+"""Skeleton analysis: voxel classes, junction clusters, branches, owned volume.
+
+Paper section 2.3.1 (Fig. 4): a skeleton voxel is an *end point* (one
+26-neighbour), a *connection point* (two) or a *crossing* (three or more).
+Touching crossing voxels form one junction cluster; a *branch* is a maximal run
+of connection points between ends and/or junction clusters (closed loops with no
+junction included). Every voxel of the volume is then given to its nearest
+branch, measured through the object, which gives each branch the volume the
+graph of section 2.3.2a needs.
+
+The layout follows skan's ``Skeleton``: one frozen record holding the voxel
+data, with the per-branch tables derived on demand.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from numba import njit
+
+from .distance import squared_edt
+from .volume import Volume
+
+__all__ = ["Skeleton", "Trace", "skeletonize_volume", "trace_branches", "voxel_degrees"]
+
+# The 26 neighbour offsets, ordered lexicographically (used for deterministic walks).
+_OFFSETS = np.array([(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)
+                     if (a, b, c) != (0, 0, 0)], np.int64)
+
+
+def _neighbour_pairs(coords: np.ndarray, shape) -> tuple[np.ndarray, np.ndarray]:
+    """All ordered pairs (u, v) of 26-adjacent voxels among ``coords``."""
+    n = len(coords)
+    # Index map over the coordinates' own box (+1 rim), not the whole volume.
+    lo = coords.min(0) - 1
+    c1 = coords - lo
+    index = np.full(tuple(c1.max(0) + 2), -1, np.int64)
+    index[tuple(c1.T)] = np.arange(n)
+    us, vs = [], []
+    for off in _OFFSETS:
+        nb = index[tuple((c1 + off).T)]
+        hit = nb >= 0
+        us.append(np.nonzero(hit)[0])
+        vs.append(nb[hit])
+    return np.concatenate(us), np.concatenate(vs)
+
+
+def voxel_degrees(skel_mask) -> np.ndarray:
+    """Number of skeleton 26-neighbours of every skeleton voxel (0 elsewhere)."""
+    skel = np.asarray(skel_mask, bool)
+    coords = np.argwhere(skel)
+    out = np.zeros(skel.shape, np.int64)
+    if len(coords):
+        u, _ = _neighbour_pairs(coords, skel.shape)
+        out[tuple(coords.T)] = np.bincount(u, minlength=len(coords))
+    return out
+
+
+def _count_components(nbrs, member) -> int:
+    seen = ~member.copy()
+    count = 0
+    for k in range(len(nbrs)):
+        if seen[k]:
+            continue
+        count += 1
+        seen[k] = True
+        stack = [k]
+        while stack:
+            x = stack.pop()
+            for w in nbrs[x]:
+                if not seen[w]:
+                    seen[w] = True
+                    stack.append(w)
+    return count
+
+
+@dataclass(frozen=True, eq=False)
+class Trace:
+    """Branches of a skeleton mask (voxel indices only, no volume).
+
+    Attributes
+    ----------
+    paths : tuple of (n, 3) int64 arrays
+        Ordered non-junction voxels of each branch, from one end to the other.
+    end_types : tuple of (str, str)
+        ``'end'`` (free end), ``'junction'`` (touches a junction cluster) or
+        ``'loop'`` (both items, a closed loop with no junction).
+    end_junctions : tuple of (int, int)
+        Junction cluster at each end, or -1.
+    junction_voxels : tuple of (m, 3) int64 arrays
+        Voxels of each junction cluster.
+    n_components : int
+        26-connected components of the skeleton.
+    """
+
+    paths: tuple
+    end_types: tuple
+    end_junctions: tuple
+    junction_voxels: tuple
+    n_components: int
+
+    @property
+    def n_junctions(self) -> int:
+        return len(self.junction_voxels)
+
+
+def trace_branches(skel_mask) -> Trace:
+    """Classify skeleton voxels and trace branches (paper section 2.3.1, Fig. 4).
+
+    Parameters
+    ----------
+    skel_mask : (nx, ny, nz) bool array
+        A thin skeleton (e.g. from :func:`volcap.thinning.thin`).
+
+    Returns
+    -------
+    Trace
+        Branches ordered deterministically (by their first voxel, lexicographic).
+        A lone voxel is a branch of one voxel with end types ``('end', 'end')``.
+    """
+    skel = np.asarray(skel_mask, bool)
+    if skel.ndim != 3:
+        raise ValueError(f"skeleton mask must be a 3-D array, got shape {skel.shape}")
+    coords = np.argwhere(skel)
+    n = len(coords)
+    if n == 0:
+        return Trace((), (), (), (), 0)
+    u, v = _neighbour_pairs(coords, skel.shape)
+    deg = np.bincount(u, minlength=n)
+    order = np.argsort(u, kind="stable")
+    u, v = u[order], v[order]
+    start = np.concatenate([[0], np.cumsum(deg)])
+    nbrs = [v[start[i]:start[i + 1]].tolist() for i in range(n)]
+    n_comp = _count_components(nbrs, np.ones(n, bool))
+
+    is_j = deg >= 3
+    jcl = np.full(n, -1, np.int64)
+    jidx = np.nonzero(is_j)[0]
+    junction_voxels = []
+    if len(jidx):
+        # Junction clusters: flood fill over junction-junction adjacency, in
+        # voxel order so cluster ids are deterministic.
+        for k in jidx:
+            if jcl[k] >= 0:
+                continue
+            cid = len(junction_voxels)
+            jcl[k] = cid
+            stack, members = [k], []
+            while stack:
+                x = stack.pop()
+                members.append(x)
+                for w in nbrs[x]:
+                    if is_j[w] and jcl[w] < 0:
+                        jcl[w] = cid
+                        stack.append(w)
+            junction_voxels.append(coords[np.sort(members)])
+
+    visited = is_j.copy()
+    paths, ends, ejs = [], [], []
+
+    def walk(first_voxel, prev):
+        # Follow connection points from ``first_voxel`` (entered from ``prev``,
+        # -1 at a free end or on a loop) until an end point, a junction voxel
+        # or the start again. Non-junction voxels have at most 2 neighbours.
+        path = [first_voxel]
+        visited[first_voxel] = True
+        cur = first_voxel
+        while True:
+            cand = [w for w in nbrs[cur] if w != prev]
+            if not cand:
+                return path, ("end", -1)
+            w = cand[0]  # on a loop start: the lower-numbered way round
+            if is_j[w]:
+                return path, ("junction", int(jcl[w]))
+            if visited[w]:
+                return path, ("loop" if w == path[0] else "end", -1)
+            path.append(w)
+            visited[w] = True
+            prev, cur = cur, w
+
+    # 1) branches leaving junction clusters
+    for j, jv in enumerate(junction_voxels):
+        for k in np.nonzero(jcl == j)[0]:
+            for w in nbrs[k]:
+                if is_j[w] or visited[w]:
+                    continue
+                path, (etype, ej) = walk(w, int(k))
+                paths.append(path)
+                ends.append(("junction", etype))
+                ejs.append((j, ej))
+    # 2) open chains between two free ends (components without junctions)
+    for k in range(n):
+        if not visited[k] and deg[k] <= 1:
+            if deg[k] == 0:
+                visited[k] = True
+                paths.append([k])
+                ends.append(("end", "end"))
+                ejs.append((-1, -1))
+                continue
+            path, (etype, ej) = walk(k, -1)
+            paths.append(path)
+            ends.append(("end", etype))
+            ejs.append((-1, ej))
+    # 3) closed loops with no junction
+    for k in range(n):
+        if not visited[k]:
+            path, _ = walk(k, -1)
+            paths.append(path)
+            ends.append(("loop", "loop"))
+            ejs.append((-1, -1))
+
+    # Deterministic branch order: by the first voxel of the (oriented) path.
+    out_paths = [coords[p] for p in paths]
+    key = sorted(range(len(out_paths)), key=lambda b: (tuple(out_paths[b][0]), len(out_paths[b])))
+    return Trace(tuple(out_paths[b] for b in key), tuple(ends[b] for b in key),
+                 tuple(ejs[b] for b in key), tuple(junction_voxels), n_comp)
+
+
+@njit(cache=True)
+def _geodesic_owner(obj, seeds_flat, seed_label, shape):
+    # Multi-source shortest paths through the object with 3-4-5 chamfer step
+    # costs (face, edge, corner: ~1, sqrt 2, sqrt 3 times 3) by Dial's bucket
+    # queue. Every object voxel gets the label of its nearest seed; ties go to
+    # the voxel reached first (seeds in the given order, FIFO buckets).
+    ny, nz = shape[1], shape[2]
+    n = obj.shape[0]
+    owner = np.full(n, -1, np.int32)
+    dist = np.full(n, np.iinfo(np.int32).max, np.int32)
+    off = np.empty(26, np.int64)
+    wgt = np.empty(26, np.int32)
+    m = 0
+    for a in range(-1, 2):
+        for b in range(-1, 2):
+            for c in range(-1, 2):
+                nzc = (a != 0) + (b != 0) + (c != 0)
+                if nzc:
+                    off[m] = a * ny * nz + b * nz + c
+                    wgt[m] = 2 + nzc
+                    m += 1
+    n_obj = 0
+    for v in range(n):
+        n_obj += obj[v]
+    cap = 27 * n_obj + seeds_flat.shape[0] + 1
+    ent_v = np.empty(cap, np.int64)
+    ent_next = np.empty(cap, np.int64)
+    bhead = np.full(6, -1, np.int64)
+    btail = np.full(6, -1, np.int64)
+    n_ent = 0
+    pending = 0
+    for i in range(seeds_flat.shape[0]):
+        s = seeds_flat[i]
+        if owner[s] < 0:
+            owner[s] = seed_label[i]
+            dist[s] = 0
+            ent_v[n_ent] = s
+            ent_next[n_ent] = -1
+            if btail[0] < 0:
+                bhead[0] = n_ent
+            else:
+                ent_next[btail[0]] = n_ent
+            btail[0] = n_ent
+            n_ent += 1
+            pending += 1
+    d = 0
+    while pending > 0:
+        q = d % 6
+        e = bhead[q]
+        while e >= 0:
+            v = ent_v[e]
+            pending -= 1
+            if dist[v] == d:  # stale entries carry a larger old distance
+                lab = owner[v]
+                for t in range(26):
+                    w = v + off[t]
+                    if obj[w]:
+                        nd = d + wgt[t]
+                        if nd < dist[w]:
+                            dist[w] = nd
+                            owner[w] = lab
+                            qq = nd % 6
+                            ent_v[n_ent] = w
+                            ent_next[n_ent] = -1
+                            if btail[qq] < 0:
+                                bhead[qq] = n_ent
+                            else:
+                                ent_next[btail[qq]] = n_ent
+                            btail[qq] = n_ent
+                            n_ent += 1
+                            pending += 1
+            e = ent_next[e]
+            bhead[q] = e
+        btail[q] = -1
+        d += 1
+    return owner
+
+
+def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
+    """Branch id of the nearest branch voxel through the object, or -1."""
+    owner = np.full(occ.shape, -1, np.int32)
+    if not paths or not occ.any():
+        return owner
+    from .thinning import _box
+    src, pad = _box(occ, 1)
+    # Work on the occupied box + 1 empty rim (no bounds checks in the kernel).
+    sub = np.pad(occ[src], pad).astype(np.uint8)
+    lo = np.array([sl.start - p[0] for sl, p in zip(src, pad)])
+    seeds = np.concatenate(paths) - lo
+    labels = np.concatenate([np.full(len(p), b, np.int32) for b, p in enumerate(paths)])
+    sub[tuple(seeds.T)] = 1  # skeleton voxels lie in the object; be safe
+    flat = np.ravel_multi_index(tuple(seeds.T), sub.shape).astype(np.int64)
+    out = _geodesic_owner(sub.ravel(), flat, labels, np.array(sub.shape, np.int64))
+    core = tuple(slice(b, n - a) for (b, a), n in zip(pad, sub.shape))
+    owner[src] = np.where(occ[src], out.reshape(sub.shape)[core], -1)
+    return owner
+
+
+@dataclass(frozen=True, eq=False)
+class Branch:
+    """One branch's derived record (see :attr:`Skeleton.branches`)."""
+
+    id: int
+    path_ijk: np.ndarray
+    points_m: np.ndarray
+    radius_m: np.ndarray
+    length_m: float
+    n_voxels: int
+    volume_m3: float
+    end_types: tuple
+    end_junctions: tuple
+
+
+@dataclass(frozen=True, eq=False)
+class Skeleton:
+    """A thinned volume analysed into branches and junction clusters.
+
+    Build with :func:`skeletonize_volume` or :meth:`Skeleton.from_thinned`.
+
+    Attributes
+    ----------
+    volume : Volume
+        The (cleaned) object that was thinned.
+    mask : (nx, ny, nz) bool ndarray
+        Skeleton voxels.
+    sqdist : (nx, ny, nz) int32 ndarray
+        Squared distance transform of ``volume`` (voxels^2).
+    trace : Trace
+        Branch paths, end types and junction clusters (voxel indices).
+    owner : (nx, ny, nz) int32 ndarray
+        Branch id owning each object voxel (nearest branch voxel through the
+        object, breadth-first over 26-neighbours; junction voxels and their
+        basins go to the nearest branch voxel; 3-4-5 chamfer geodesic distance,
+        ties to the lower branch id), -1 outside the object or in components
+        without a branch.
+
+    References
+    ----------
+    Paper section 2.3.1 (Fig. 4: end points, connection points, crossings,
+    branches) and 2.3.2a (branch length and volume).
+    """
+
+    volume: Volume
+    mask: np.ndarray
+    sqdist: np.ndarray
+    trace: Trace
+    owner: np.ndarray
+
+    @classmethod
+    def from_thinned(cls, volume: Volume, skel_mask, sqdist=None) -> "Skeleton":
+        """Analyse a skeleton mask of ``volume`` (same shape)."""
+        skel = np.asarray(skel_mask, bool)
+        if skel.shape != volume.shape:
+            raise ValueError(f"skeleton mask shape {skel.shape} differs from volume shape {volume.shape}")
+        if sqdist is None:
+            sqdist = squared_edt(volume.occupancy)
+        sqdist = np.asarray(sqdist)
+        if sqdist.shape != volume.shape:
+            raise ValueError(f"sqdist shape {sqdist.shape} differs from volume shape {volume.shape}")
+        tr = trace_branches(skel)
+        owner = _assign_owner(volume.occupancy, list(tr.paths))
+        return cls(volume, skel, sqdist, tr, owner)
+
+    # --- counts -----------------------------------------------------------------
+    @property
+    def n_branches(self) -> int:
+        return len(self.trace.paths)
+
+    @property
+    def n_junctions(self) -> int:
+        return self.trace.n_junctions
+
+    @property
+    def n_components(self) -> int:
+        """26-connected components of the skeleton."""
+        return self.trace.n_components
+
+    @cached_property
+    def n_skeleton_voxels(self) -> int:
+        return int(np.count_nonzero(self.mask))
+
+    @property
+    def cycle_rank(self) -> int:
+        """Independent loops: E - V + C of the branch multigraph.
+
+        Vertices are junction clusters, free ends, and one vertex per closed
+        loop without a junction; edges are branches.
+        """
+        n_free = sum(e.count("end") for e in self.trace.end_types)
+        n_loops = sum(1 for e in self.trace.end_types if e[0] == "loop")
+        v = self.n_junctions + n_free + n_loops
+        return self.n_branches - v + self.n_components
+
+    # --- per-branch tables --------------------------------------------------------
+    @cached_property
+    def junction_points_m(self) -> np.ndarray:
+        """(n_junctions, 3) centre of each junction cluster, metres."""
+        if not self.trace.junction_voxels:
+            return np.zeros((0, 3))
+        return np.array([self.volume.index_to_world(jv.mean(0)) for jv in self.trace.junction_voxels])
+
+    @cached_property
+    def junction_radius_m(self) -> np.ndarray:
+        """(n_junctions,) largest local radius within each cluster, metres."""
+        return np.array([np.sqrt(self.sqdist[tuple(jv.T)].max()) * self.volume.pitch
+                         for jv in self.trace.junction_voxels])
+
+    @cached_property
+    def n_voxels(self) -> np.ndarray:
+        """(n_branches,) object voxels owned by each branch."""
+        own = self.owner[self.owner >= 0]
+        return np.bincount(own, minlength=self.n_branches)[:self.n_branches]
+
+    @cached_property
+    def branches(self) -> tuple:
+        """Per-branch :class:`Branch` records, by branch id."""
+        vol, sq = self.volume, self.sqdist
+        out = []
+        for b, (path, ends, ej) in enumerate(zip(self.trace.paths, self.trace.end_types,
+                                                 self.trace.end_junctions)):
+            pts = vol.index_to_world(path)
+            rad = np.sqrt(sq[tuple(path.T)].astype(np.float64)) * vol.pitch
+            # Junction ends reach the cluster centre so consecutive branches meet.
+            if ends[0] == "junction":
+                pts = np.vstack([self.junction_points_m[ej[0]], pts])
+                rad = np.concatenate([[self.junction_radius_m[ej[0]]], rad])
+            if ends[1] == "junction":
+                pts = np.vstack([pts, self.junction_points_m[ej[1]]])
+                rad = np.concatenate([rad, [self.junction_radius_m[ej[1]]]])
+            if ends[0] == "loop" and len(pts) > 2:
+                pts = np.vstack([pts, pts[:1]])
+                rad = np.concatenate([rad, rad[:1]])
+            length = float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
+            nv = int(self.n_voxels[b])
+            out.append(Branch(b, path, pts, rad, length, nv, nv * vol.voxel_volume_m3,
+                              tuple(ends), tuple(int(j) for j in ej)))
+        return tuple(out)
+
+    @property
+    def total_length_m(self) -> float:
+        return float(sum(br.length_m for br in self.branches))
+
+    def classes(self) -> np.ndarray:
+        """Voxel classes over the volume: 0 none, 1 end, 2 connection, 3 junction."""
+        deg = voxel_degrees(self.mask)
+        out = np.zeros(self.mask.shape, np.int8)
+        out[self.mask & (deg <= 1)] = 1
+        out[self.mask & (deg == 2)] = 2
+        out[self.mask & (deg >= 3)] = 3
+        return out
+
+
+def skeletonize_volume(volume: Volume, method: str = "saito", prune: bool = False, *,
+                       timings: dict | None = None) -> Skeleton:
+    """Distance transform, thinning and skeleton analysis of a volume.
+
+    Parameters
+    ----------
+    volume : Volume
+        Occupancy grid (cleaned beforehand if needed, see ``volcap.morphology``).
+    method : {"saito", "lee"}
+        Thinning method (:func:`volcap.thinning.thin`).
+    prune : bool
+        Remove short spurs (:func:`volcap.thinning.prune_spurs`); off by default
+        as in the paper.
+    timings : dict, optional
+        If given, wall time in ms is added under ``"distance"``, ``"thinning"``
+        (including pruning) and ``"skeleton"``.
+
+    Returns
+    -------
+    Skeleton
+
+    References
+    ----------
+    Paper sections 2.2 and 2.3.1.
+    """
+    import time
+
+    from .thinning import prune_spurs, thin
+
+    def lap(stage, t0):
+        if timings is not None:
+            timings[stage] = timings.get(stage, 0.0) + (time.perf_counter() - t0) * 1e3
+        return time.perf_counter()
+
+    t = time.perf_counter()
+    sq = squared_edt(volume.occupancy)
+    t = lap("distance", t)
+    skel = thin(volume.occupancy, method, sqdist=sq)
+    if prune:
+        skel = prune_spurs(skel, sq)
+    t = lap("thinning", t)
+    out = Skeleton.from_thinned(volume, skel, sq)
+    _ = out.branches  # derive the tables inside the timed stage
+    lap("skeleton", t)
+    return out
