@@ -25,7 +25,6 @@ import statistics
 import time
 import warnings
 
-import numpy as np
 
 from volcap.distance import squared_edt
 from volcap.figures import stick_figure, to_volume
@@ -105,7 +104,7 @@ def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
         "n_branches": g.number_of_nodes(),
         "ours_ms": ours_ms, "ours_cropped_ms": ours_cropped_ms,
         "skimage_full_ms": sk_full_ms, "skimage_cropped_ms": sk_crop_ms,
-        "speedup_full": sk_full_ms / ours_ms, "speedup_cropped": sk_crop_ms / ours_ms,
+        "speedup_full": sk_full_ms / ours_ms, "speedup_cropped": sk_crop_ms / ours_cropped_ms,
         "graph_ms": graph_ms, "skan_ms": skan_ms, "graph_vs_skan": skan_ms / graph_ms,
         "repeats": repeats,
     }
@@ -125,7 +124,7 @@ def main(argv=None) -> int:
         print(json.dumps(r, indent=1))
         return 0
     print(f"input {r['input_shape']} ({r['n_voxels']} voxels), cropped box {r['cropped_shape']}")
-    print(f"distance + thinning, ours          {r['ours_ms']:8.2f} ms")
+    print(f"distance + thinning, ours          {r['ours_ms']:8.2f} ms  (cropped box {r['ours_cropped_ms']:.2f} ms)")
     print(f"skimage skeletonize, full array    {r['skimage_full_ms']:8.2f} ms  ({r['speedup_full']:.1f}x)")
     print(f"skimage skeletonize, cropped box   {r['skimage_cropped_ms']:8.2f} ms  ({r['speedup_cropped']:.1f}x)")
     print(f"skeleton graph, ours               {r['graph_ms']:8.2f} ms  ({r['n_branches']} branches)")

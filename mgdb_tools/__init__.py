@@ -3,6 +3,6 @@
 The command line is ``mgdb`` (:mod:`mgdb_tools.cli`); the on-disk format is
 :mod:`volcap.mgdb`. Modules: :mod:`~mgdb_tools.queue` (graphs awaiting labels),
 :mod:`~mgdb_tools.review` (the Textual review app and its decision journal),
-:mod:`~mgdb_tools.lock` (the database lock), :mod:`~mgdb_tools.textview`
+:mod:`~volcap.lock` (the database lock), :mod:`~mgdb_tools.textview`
 (graphs as text and PNG).
 """

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -84,30 +85,44 @@ class Motion:
         if not -self.n_frames <= frame < self.n_frames:
             raise IndexError(f"{self.source}: frame {frame} out of range (0..{self.n_frames - 1})")
         values = self.frames[frame]
+        plan = self._plan
         nj = len(self.joints)
+        local = np.broadcast_to(np.eye(3), (nj, 3, 3)).copy()
+        for order, joints, cols in plan["rotations"]:   # one scipy call per channel order
+            local[joints] = Rotation.from_euler(order, values[cols], degrees=True).as_matrix()
+        trans = self.offsets.copy()
+        for j, axis, c in plan["positions"]:
+            trans[j, axis] += values[c]
         pos = np.zeros((nj, 3))
         rot = np.zeros((nj, 3, 3))
-        for j, (cols, chans) in enumerate(zip(self.channel_columns(), self.channels)):
-            local = np.eye(3)
-            trans = np.zeros(3)
-            order, angles = "", []
-            for c, name in zip(cols, chans):
-                axis, kind = name[0].lower(), name[1:].lower()
-                if kind == "position":
-                    trans[_AXES[axis]] += values[c]
-                else:
-                    order += axis.upper()
-                    angles.append(values[c])
-            if order:
-                local = Rotation.from_euler(order, angles, degrees=True).as_matrix()
-            p = self.parents[j]
+        for j, p in enumerate(self.parents):
             if p < 0:
-                pos[j] = self.offsets[j] + trans
-                rot[j] = local
+                pos[j] = trans[j]
+                rot[j] = local[j]
             else:
-                pos[j] = pos[p] + rot[p] @ (self.offsets[j] + trans)
-                rot[j] = rot[p] @ local
+                pos[j] = pos[p] + rot[p] @ trans[j]
+                rot[j] = rot[p] @ local[j]
         return pos, rot
+
+    @cached_property
+    def _plan(self):
+        """Channel bookkeeping for :meth:`fk`, grouped by rotation order."""
+        groups: dict[str, tuple[list, list]] = {}
+        positions = []
+        for j, (cols, chans) in enumerate(zip(self.channel_columns(), self.channels)):
+            order, rcols = "", []
+            for c, name in zip(cols, chans):
+                if name[1:].lower() == "position":
+                    positions.append((j, _AXES[name[0].lower()], c))
+                else:
+                    order += name[0].upper()
+                    rcols.append(c)
+            if order:
+                g = groups.setdefault(order, ([], []))
+                g[0].append(j)
+                g[1].append(rcols)
+        rotations = [(o, np.array(js), np.array(cs)) for o, (js, cs) in groups.items()]
+        return {"rotations": rotations, "positions": positions}
 
     def frame_indices(self, spec: str | None) -> range:
         """Frames selected by ``START:STOP:STEP`` (see :func:`parse_frame_range`)."""

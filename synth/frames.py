@@ -162,7 +162,23 @@ def iter_library_frames(names=None, *, library: Mapping | None = None) -> Iterat
                         {"kind": "library", "pose": n})
 
 
-def iter_bvh_frames(path, frames=None, *, body=None) -> Iterator[FrameItem]:
+def clip_center_offset(motion, body, *, step: int = 10) -> np.ndarray:
+    """World (x, y) shift that puts the centre of a clip's root trajectory at the origin.
+
+    The studio's common field of view is about 3 m across (section 3.1); CMU trials
+    are not recorded about our studio centre (131_01 walks along y near 1.9 m), so
+    clips are centred as a whole: the motion inside the clip is kept.
+    """
+    from .retarget import retarget
+
+    xy = np.array([retarget(motion, body, k, floor="none")[1][:2]
+                   for k in range(0, motion.n_frames, max(1, step))])
+    offset = np.zeros(3)
+    offset[:2] = -(xy.min(0) + xy.max(0)) / 2
+    return offset
+
+
+def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True) -> Iterator[FrameItem]:
     """Work items for frames of a BVH clip retargeted onto ``body``.
 
     Parameters
@@ -177,7 +193,8 @@ def iter_bvh_frames(path, frames=None, *, body=None) -> Iterator[FrameItem]:
     Yields
     ------
     FrameItem
-        ``frame_index`` is the BVH frame number; the root translation is kept.
+        ``frame_index`` is the BVH frame number; the root translation is kept,
+        shifted once for the whole clip when ``center`` (:func:`clip_center_offset`).
     """
     from .body import load_body
     from .bvh import read_bvh
@@ -190,13 +207,14 @@ def iter_bvh_frames(path, frames=None, *, body=None) -> Iterator[FrameItem]:
         raise ValueError(f"{path}: frames {frames!r} select no frame (motion has {n} frames)")
     body = body if body is not None else load_body()
     stem = Path(path).stem
+    offset = clip_center_offset(motion, body) if center else np.zeros(3)
     for k in sel:
         if not 0 <= int(k) < n:
             raise ValueError(f"{path}: frame {k} out of range (motion has {n} frames)")
         result = retarget(motion, body, int(k))
         # (rotations, root_translation[, root_rotation]): the root orientation may be
         # returned separately or folded into the Hips rotation
-        rotations, root = result[0], result[1]
+        rotations, root = result[0], np.asarray(result[1], float) + offset
         root_rot = result[2] if len(result) > 2 else None
         yield FrameItem(int(k), f"{stem}:{int(k)}", rotations, root, None,
                         {"kind": "bvh", "file": Path(path).name, "frame": int(k)}, root_rot)
@@ -217,6 +235,27 @@ def iter_random_frames(n: int, seed: int, *, rng=None) -> Iterator[FrameItem]:
 
 
 # ------------------------------------------------------------------------ capture directory
+def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, list[str]]:
+    """Ground-truth topology class of a rendered frame, and its branch labels.
+
+    The class is what the capture pipeline *should* find: the frame's own masks are
+    carved, cleaned and thinned exactly as ``volcap estimate`` does, and every branch
+    is labelled from the ground-truth parts it owns (:mod:`volcap.autolabel`); the
+    class is the signature of that labelled graph. A pose's declared class (the
+    contact it was designed for) is kept beside it as ``declared_topology``.
+    """
+    from volcap.autolabel import ground_truth_labels, ground_truth_topology
+    from volcap.pipeline import skeleton_stages
+
+    hull = carver.carve(frame.masks)
+    if hull.n_voxels == 0:
+        return None, []
+    res = skeleton_stages(hull)
+    labels = ground_truth_labels(res.skeleton, res.graph, frame.volume, frame.parts,
+                                 frame.part_names)
+    return ground_truth_topology(res.graph, labels), sorted(labels.values())
+
+
 def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = False,
                   height_scale: float = 1.0, thickness_scale: float = 1.0, pitch: float = 0.02,
                   progress: bool = True, platform: str | None = None, total: int | None = None) -> dict:
@@ -247,7 +286,9 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
     Notes
     -----
     gt JSON per frame: ``{"joints": {name: [x, y, z]}, "pose": name, "topology": class
-    or null, "body": {"height_scale", "thickness_scale"}, "source": {...}}`` plus the
+    (:func:`ground_truth_topology_of`), "declared_topology": the pose's class or null,
+    "gt_branch_labels": [...], "body": {"height_scale", "thickness_scale"},
+    "source": {...}}`` plus the
     ground-truth voxel NPZ (``occupancy``, ``origin``, ``pitch``, ``parts``, part names).
     """
     from tqdm import tqdm
@@ -255,6 +296,8 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
     from volcap.capture import CaptureWriter
 
     from .body import load_body
+    from volcap.carving import Carver
+
     from .render import Renderer
 
     body = load_body(float(height_scale), float(thickness_scale))
@@ -268,18 +311,22 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
                 writer.write_background(cam.name, plate)
         bar = tqdm(items, total=total, unit="frame", disable=not progress, desc="synth render",
                    dynamic_ncols=True)
+        carver = Carver(rig, pitch=pitch)
         for item in bar:
             frame = render_frame(renderer, body, item.rotations, root_translation=item.root_translation,
                                  root_rotation=item.root_rotation, pitch=pitch, images=images,
                                  name=item.name, topology=item.topology)
             extra = {"body": {"height_scale": float(height_scale),
                               "thickness_scale": float(thickness_scale)},
-                     "source": dict(item.source or {})}
+                     "source": dict(item.source or {}),
+                     "declared_topology": item.topology}
+            topology, gt_labels = ground_truth_topology_of(carver, frame)
+            extra["gt_branch_labels"] = gt_labels
             # ground truth first: the writer lists a frame once its views are written,
             # so an interrupted run never lists a frame without its ground truth
             writer.write_gt(item.frame_index, joints={k: [float(x) for x in v]
                                                       for k, v in frame.joints.items()},
-                            pose=item.name, topology=item.topology, volume=frame.volume,
+                            pose=item.name, topology=topology, volume=frame.volume,
                             parts=frame.parts, part_names=list(frame.part_names), extra=extra)
             if images:
                 writer.write_images(item.frame_index, frame.images)

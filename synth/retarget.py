@@ -14,11 +14,11 @@ Axes: BVH +Y up, the performer facing +Z, is mapped to world +Z up facing -Y by
 ``0.0254 / 0.45`` are metres.
 
 Root translation: x, y follow the motion's hips (metres, relative to the body's rest
-hips); z follows the motion's hip height scaled by the ratio of the rig's to the
-motion's rest hip height. Pass the result to ``pose_body(..., root_translation=t,
-floor=True)`` to put the lowest vertex of every frame on the floor (per-frame floor),
-or ``floor=False`` to keep the motion's vertical movement (the clip is then floored
-only as well as the leg lengths agree).
+hips). Vertically, ``retarget(..., floor="frame")`` (default) puts each frame's lowest
+skin vertex on z = 0; ``floor="clip"`` uses one offset for the whole clip (its lowest
+vertex over all frames on z = 0, so jumps are kept); ``floor="none"`` keeps the
+motion's hip height scaled by the ratio of the rig's to the motion's rest hip height.
+Pass the result to ``pose_body(..., root_translation=t)``, which keeps it as given.
 """
 
 from __future__ import annotations
@@ -128,7 +128,10 @@ def bvh_directions(motion: Motion, frame: int, table="auto") -> dict[str, np.nda
     Segments of zero length or with a missing joint are left out.
     """
     _, tab = _resolve(motion, table)
-    pos, _ = motion.fk(frame)
+    return _directions(motion, motion.fk(frame)[0], tab)
+
+
+def _directions(motion, pos, tab):
     out = {}
     for bone, (a, b) in tab.items():
         if a not in motion.joints or b not in motion.joints:
@@ -148,7 +151,7 @@ def _frame_from(up, left):
 
 
 def _swing(a, b):
-    """Smallest rotation matrix taking unit vector a onto unit vector b."""
+    """Smallest rotation matrix taking unit vector a onto unit vector b (Rodrigues)."""
     axis = np.cross(a, b)
     s = np.linalg.norm(axis)
     c = float(np.clip(a @ b, -1.0, 1.0))
@@ -158,8 +161,11 @@ def _swing(a, b):
         perp = np.cross(a, [1.0, 0, 0])
         if np.linalg.norm(perp) < 1e-6:
             perp = np.cross(a, [0, 1.0, 0])
-        return Rotation.from_rotvec(np.pi * perp / np.linalg.norm(perp)).as_matrix()
-    return Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
+        k = perp / np.linalg.norm(perp)
+        return 2.0 * np.outer(k, k) - np.eye(3)   # half turn about k
+    k = axis / s
+    kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + s * kx + (1 - c) * (kx @ kx)
 
 
 def rotations_from_directions(body: Body, directions, *, root_rotation=None) -> dict[str, np.ndarray]:
@@ -198,12 +204,19 @@ def rotations_from_directions(body: Body, directions, *, root_rotation=None) -> 
             d = np.asarray(directions[name_i], float)
             target = base.T @ (d / np.linalg.norm(d))   # in the bone's unposed local frame
             local = _swing(np.array([0.0, 1.0, 0.0]), target)
-            rotations[name_i] = Rotation.from_matrix(local).as_euler("xyz")
+            rotations[name_i] = local
         world[i] = base @ local
+    if rotations:   # one batched conversion
+        eul = Rotation.from_matrix(np.stack(list(rotations.values()))).as_euler("xyz")
+        rotations = dict(zip(rotations, eul))
     return rotations
 
 
-def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m=None):
+_CLIP_FLOOR: dict = {}
+
+
+def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m=None,
+             floor: str = "frame"):
     """Rig pose that reproduces one BVH frame's bone directions.
 
     Parameters
@@ -220,6 +233,11 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
     units_to_m : float, optional
         Metres per BVH unit. Default: the CMU factor 0.0254 / 0.45 for the CMU tables,
         1.0 for a custom table.
+    floor : {"frame", "clip", "none"}
+        Vertical root translation: "frame" puts this frame's lowest skin vertex on z = 0;
+        "clip" shifts the whole clip by one offset so that its lowest vertex over all
+        frames is on z = 0 (keeps jumps; computed once per motion and body); "none"
+        keeps the motion's hip height scaled to the rig's leg length.
 
     Returns
     -------
@@ -233,11 +251,13 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
     ----------
     Issue 3, "Poses" (retargeting: bone world directions follow the motion's).
     """
+    if floor not in ("frame", "clip", "none"):
+        raise ValueError(f"retarget: floor must be 'frame', 'clip' or 'none', got {floor!r}")
     name, tab = _resolve(motion, table)
     if units_to_m is None:
         units_to_m = CMU_UNITS_TO_M if name in TABLES else 1.0
     pos, _ = motion.fk(frame)
-    J = motion.joints.index
+    J = motion.joint_index   # KeyError naming the file for a missing pelvis joint
 
     # root orientation from the pelvis frames of the motion and of the rig
     root_j, up_j, lh_j, rh_j = _PELVIS.get(name, _PELVIS["cmu_mb"]) if name != "custom" else _PELVIS["cmu_mb"]
@@ -248,10 +268,10 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
     r_left = body.heads[bi(_RIG_PELVIS[2])] - body.heads[bi(_RIG_PELVIS[3])]
     root_rot = _frame_from(m_up, m_left) @ _frame_from(r_up, r_left).T
 
-    rotations = rotations_from_directions(body, bvh_directions(motion, frame, tab), root_rotation=root_rot)
+    rotations = rotations_from_directions(body, _directions(motion, pos, tab), root_rotation=root_rot)
 
     # root translation
-    rest_pos, _ = _rest_fk(motion)
+    rest_pos = _rest_positions(motion)
     motion_hip_h = float(rest_pos[J(root_j)][1] - rest_pos[:, 1].min())
     rig_hip = body.heads[bi("Hips")]
     hips = BVH_TO_WORLD @ pos[J(root_j)] * units_to_m
@@ -260,11 +280,35 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
     # a world rotation R about the hips is the Hips pose rotation F^T R F (F: rest frame)
     f = body.rest_frames[bi("Hips")]
     rotations["Hips"] = Rotation.from_matrix(f.T @ root_rot @ f).as_euler("xyz")
+    if floor == "frame":
+        t[2] += _lowest(body, rotations, t)
+    elif floor == "clip":
+        key = (id(motion), id(body), str(table), units_to_m)
+        hit = _CLIP_FLOOR.get(key)
+        if hit is None or hit[0] is not motion or hit[1] is not body:
+            lifts = [_lowest(body, *retarget(motion, body, k, table=table, units_to_m=units_to_m, floor="none"))
+                     for k in range(motion.n_frames)]
+            _CLIP_FLOOR.clear()  # keep one clip; the references guard against reused ids
+            hit = _CLIP_FLOOR[key] = (motion, body, max(lifts))
+        t[2] += hit[2]
     return rotations, t
 
 
-def _rest_fk(motion: Motion):
-    """Joint positions with all channels zero (the BVH rest pose)."""
-    zero = Motion(motion.joints, motion.parents, motion.offsets, motion.channels, motion.end_site,
-                  np.zeros((1, motion.frames.shape[1])), motion.frame_time, motion.source)
-    return zero.fk(0)
+def _lowest(body, rotations, t) -> float:
+    """Height to add so the posed skin's lowest vertex is on z = 0."""
+    from .skinning import pose_body
+    return -float(pose_body(body, rotations, root_translation=t, floor=False).vertices[:, 2].min())
+
+
+_REST: dict = {}
+
+
+def _rest_positions(motion: Motion):
+    """Joint positions with all channels zero (the BVH rest pose), cached per motion."""
+    key = id(motion)
+    if key not in _REST or _REST[key][0] is not motion:
+        zero = Motion(motion.joints, motion.parents, motion.offsets, motion.channels, motion.end_site,
+                      np.zeros((1, motion.frames.shape[1])), motion.frame_time, motion.source)
+        _REST.clear()
+        _REST[key] = (motion, zero.fk(0)[0])
+    return _REST[key][1]

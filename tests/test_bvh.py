@@ -150,8 +150,8 @@ def test_retarget_cmu_directions_within_3_degrees(cmu, body):
     assert detect_table(cmu) == "cmu_3dsmax"
     n_bones = 0
     for f in range(0, cmu.n_frames, 20):
-        rot, t = retarget(cmu, body, f)
-        posed = pose_body(body, rot, root_translation=t, floor=True)
+        rot, t = retarget(cmu, body, f)                 # floor="frame"
+        posed = pose_body(body, rot, root_translation=t)
         dirs = bvh_directions(cmu, f)
         ang = _angles(body, posed, dirs)
         assert max(ang.values()) < 3.0, (f, max(ang, key=ang.get))
@@ -224,8 +224,8 @@ def test_retarget_synthetic_motionbuilder_bvh(tmp_path, body, pose_name):
     for i, name in enumerate(body.bones):
         j = m.joint_index(name.replace("HandFinger1", "HandIndex1"))
         np.testing.assert_allclose(BVH_TO_WORLD @ p[j] * CMU_UNITS_TO_M, posed.bone_heads[i], atol=1e-4)
-    rot, t = retarget(m, body, 0)
-    again = pose_body(body, rot, root_translation=t, floor=False)
+    rot, t = retarget(m, body, 0, floor="none")   # same skeleton: the motion's height is exact
+    again = pose_body(body, rot, root_translation=t)
     dirs = bvh_directions(m, 0)
     assert len(dirs) >= 28
     ang = _angles(body, again, dirs)
@@ -234,6 +234,23 @@ def test_retarget_synthetic_motionbuilder_bvh(tmp_path, body, pose_name):
     ja, jb = again.joints(), posed.joints()
     for k in ("elbow_l", "wrist_r", "knee_l", "ankle_r", "head_top", "shoulder_l"):
         assert np.linalg.norm(ja[k] - jb[k]) < 0.03, k
+
+
+def test_retarget_floor_modes(cmu, body):
+    frames = range(0, cmu.n_frames, 3)
+    lows = {}
+    for mode in ("frame", "clip", "none"):
+        lows[mode] = []
+        for f in frames:
+            rot, t = retarget(cmu, body, f, floor=mode)
+            lows[mode].append(pose_body(body, rot, root_translation=t).vertices[:, 2].min())
+    np.testing.assert_allclose(lows["frame"], 0.0, atol=1e-9)
+    # one offset for the clip: never below the floor, touching it somewhere
+    assert min(lows["clip"]) > -1e-9 and min(lows["clip"]) < 0.01
+    shift = np.array(lows["clip"]) - np.array(lows["none"])
+    np.testing.assert_allclose(shift, shift[0], atol=1e-9)
+    with pytest.raises(ValueError, match="floor"):
+        retarget(cmu, body, 0, floor="ground")
 
 
 def test_rotations_from_directions(body):

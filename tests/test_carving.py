@@ -50,6 +50,9 @@ def test_equals_brute_force_on_analytic_shapes(rig, name):
     ref = brute_force_carve(rig, masks, PITCH, bounds)
     assert fast.n_voxels > 100
     assert fast.equals(ref)
+    cropped = carve(rig, masks, pitch=PITCH, bounds=bounds, crop=True)
+    assert_same_voxels(cropped, fast)
+    assert np.prod(cropped.shape) <= np.prod(fast.shape)
 
 
 def test_figure_full_common_volume_equals_brute_force(rig, figure_case):
@@ -57,8 +60,12 @@ def test_figure_full_common_volume_equals_brute_force(rig, figure_case):
     fast = carve(rig, masks, pitch=0.03)  # default bounds: the rig's common volume
     ref = brute_force_carve(rig, masks, 0.03)
     assert fast.equals(ref)
+    cropped = carve(rig, masks, pitch=0.03, crop=True)
+    assert_same_voxels(cropped, fast)
+    assert np.prod(cropped.shape) < 0.1 * np.prod(fast.shape)  # a box around the person
     lo, hi = common_bounds(rig)
-    assert np.all(fast.origin >= lo - 1e-9) and np.all(fast.index_to_world(np.array(fast.shape) - 1) <= hi + 1e-9)
+    last = fast.index_to_world(np.array(fast.shape) - 1)
+    assert np.all(fast.origin >= lo - 1e-9) and np.all(last <= hi + 1e-9)
 
 
 def test_hull_contains_the_shape(rig, figure_case):
@@ -78,6 +85,20 @@ def test_hull_contains_the_shape(rig, figure_case):
     assert len(idx) == gt.n_voxels
     # The hull is bigger than the shape, but not absurdly (phantom volume).
     assert gt.n_voxels < hull.n_voxels < 1.6 * gt.n_voxels
+
+
+def test_work_follows_the_occupied_region(rig, figure_case):
+    # Deterministic stand-in for "only the occupied region costs time": the
+    # number of per-voxel projections is a small multiple of the hull, and a
+    # tiny fraction of grid x cameras.
+    _, masks = figure_case
+    carver = Carver(rig, PITCH)
+    hull = carver.carve(masks)
+    st_ = carver.last_stats
+    assert st_["voxels"] == np.prod(carver.shape) > 3_000_000
+    assert st_["voxels_projected"] < 40 * hull.n_voxels
+    assert st_["voxels_projected"] < 0.02 * st_["voxels"] * len(rig)
+    assert st_["blocks_alive"] < 0.05 * st_["blocks"]
 
 
 def test_hull_tightens_as_cameras_are_added(rig, figure_case):
@@ -103,6 +124,8 @@ def test_origin_on_pitch_multiples():
         grid_for_bounds(((0, 0, 0), (1, 1, 1)), -1)
     with pytest.raises(ValueError, match="NaN"):
         grid_for_bounds(((0, 0, np.nan), (1, 1, 1)), 0.02)
+    with pytest.raises(ValueError, match="too large|exceeds"):
+        grid_for_bounds(((0, 0, 0), (10, 10, 10)), 0.001)
 
 
 def test_unseen_policy(rig):
@@ -129,6 +152,7 @@ def test_unseen_policy(rig):
 def test_empty_masks_give_empty_volume(rig):
     empty = [np.zeros((c.height, c.width), bool) for c in rig]
     assert carve(rig, empty, pitch=0.05).n_voxels == 0
+    assert carve(rig, empty, pitch=0.05, crop=True).n_voxels == 0
 
 
 def test_input_errors(rig):
@@ -206,8 +230,20 @@ def test_random_masks_equal_brute_force(seed, pitch, unseen, block):
         masks.append(m)
     lo = rng.uniform(-1, 0, 3) + (0, 0, 1)
     bounds = (lo, lo + rng.uniform(0.2, 1.2, 3))
-    got = Carver(rig, pitch, bounds, block=block).carve(masks, unseen)
+    carver = Carver(rig, pitch, bounds, block=block)
+    got = carver.carve(masks, unseen)
     assert got.equals(brute_force_carve(rig, masks, pitch, bounds, unseen))
+    assert_same_voxels(carver.carve(masks, unseen, crop=True), got)
+
+
+def assert_same_voxels(cropped, full):
+    """``cropped`` lies on ``full``'s lattice, inside its grid, with the same voxels."""
+    off = np.rint((cropped.origin - full.origin) / full.pitch).astype(int)
+    np.testing.assert_allclose(cropped.origin, full.origin + off * full.pitch, atol=1e-12)
+    assert np.all(off >= 0) and np.all(off + cropped.shape <= full.shape)
+    assert cropped.n_voxels == full.n_voxels
+    box = full.occupancy[tuple(slice(o, o + n) for o, n in zip(off, cropped.shape))]
+    assert np.array_equal(box, cropped.occupancy)
 
 
 # ------------------------------------------------------------------ open3d
@@ -241,7 +277,9 @@ def test_consistent_with_open3d(rig, figure_case):
     ours = carve(rig, masks, pitch=PITCH, bounds=bounds)
     theirs, vg = open3d_carve(rig, masks, bounds, PITCH)
     # Same lattice: open3d's voxel (0,0,0) centre is our origin.
-    np.testing.assert_allclose(vg.get_voxel_center_coordinate([0, 0, 0]), ours.origin, atol=1e-6)
+    v = vg.get_voxels()[0]
+    np.testing.assert_allclose(vg.get_voxel_center_coordinate(v.grid_index),
+                               ours.index_to_world(v.grid_index), atol=1e-6)
     both = np.count_nonzero(ours.occupancy & theirs)
     assert both >= 0.995 * ours.n_voxels
     # open3d is the looser hull (it keeps a voxel when any part of it projects inside).

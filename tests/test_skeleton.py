@@ -18,6 +18,13 @@ def _vol(mask, pitch=1.0):
     return Volume(mask, (0, 0, 0), pitch)
 
 
+def _mask_of(voxels):
+    voxels = voxels - voxels.min(0)
+    m = np.zeros(tuple(voxels.max(0) + 1), bool)
+    m[tuple(voxels.T)] = True
+    return m
+
+
 def _line(shape, pts):
     m = np.zeros(shape, bool)
     for p in pts:
@@ -80,10 +87,13 @@ def test_owner_is_the_nearest_branch_through_the_object():
     occ[3:6, 2:12, 3:6] = True      # bar A along y
     occ[3:6, 18:28, 3:6] = True     # bar B along y
     occ[4, 11:16, 4] = True         # spur off A that almost reaches B
-    sk = skeletonize_volume(_vol(occ))
+    vol = _vol(occ)
+    sk = skeletonize_volume(vol)
     assert sk.n_components == 2
-    tip = sk.owner[4, 15, 4]
-    assert tip == sk.owner[4, 6, 4] != sk.owner[4, 22, 4]
+    owner = sk.owner_on(vol)        # back on the uncropped grid
+    assert owner.shape == occ.shape and ((owner >= 0) == occ).all()
+    tip = owner[4, 15, 4]
+    assert tip == owner[4, 6, 4] != owner[4, 22, 4]
 
 
 def test_branch_points_meet_at_junction_centres_and_radius_is_local_depth(figure):
@@ -149,12 +159,18 @@ def test_cycle_rank_and_components_match_betti_numbers_of_the_skeleton(occ):
     sk = skeletonize_volume(_vol(occ))
     b0, b1, _ = betti_numbers(sk.mask)
     assert sk.n_components == b0
-    assert sk.cycle_rank == b1
+    assert sk.cycle_rank == b1 == betti_numbers(occ)[1]
+    # the branch graph sees every loop except rings hidden inside a junction
+    # cluster; with none of those the two counts agree
+    hidden = sum(betti_numbers(np.pad(_mask_of(jv), 1))[1] for jv in sk.trace.junction_voxels)
+    assert sk.graph_cycle_rank == b1 - hidden
     assert sum(len(p) for p in sk.trace.paths) + sum(len(j) for j in sk.trace.junction_voxels) \
         == sk.n_skeleton_voxels
-    assert (sk.owner[occ] >= 0).all()
+    assert (sk.owner_on(_vol(occ))[occ] >= 0).all()
+    assert sk.volume.n_voxels == occ.sum()
 
 
+@pytest.mark.filterwarnings("ignore:The inplace keyword")
 def test_classes_and_comparison_with_skan(figure):
     cls = figure.classes()
     assert (cls[figure.mask] > 0).all() and (cls[~figure.mask] == 0).all()
@@ -174,3 +190,32 @@ def test_deterministic_and_validated():
     timings = {}
     skeletonize_volume(vol, timings=timings)
     assert set(timings) == {"distance", "thinning", "skeleton"}
+
+
+def test_owner_matches_brute_force_geodesic_distances(figure):
+    """Each voxel's owner is a branch at minimal 3-4-5 chamfer distance through
+    the object (scipy Dijkstra from each branch's voxels as the reference)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+    sk = figure
+    occ = sk.volume.occupancy
+    idx = np.argwhere(occ)
+    index = np.full(occ.shape, -1, np.int64)
+    index[tuple(idx.T)] = np.arange(len(idx))
+    rows, cols, w = [], [], []
+    for off in np.array(np.meshgrid(*[[-1, 0, 1]] * 3, indexing="ij")).reshape(3, -1).T:
+        n_nz = int(np.count_nonzero(off))
+        if n_nz == 0:
+            continue
+        q = idx + off
+        ok = np.all((q >= 0) & (q < occ.shape), axis=1)
+        nb = np.full(len(idx), -1)
+        nb[ok] = index[tuple(q[ok].T)]
+        hit = nb >= 0
+        rows.append(np.nonzero(hit)[0]); cols.append(nb[hit]); w.append(np.full(hit.sum(), 2.0 + n_nz))
+    g = coo_matrix((np.concatenate(w), (np.concatenate(rows), np.concatenate(cols))),
+                   shape=(len(idx), len(idx))).tocsr()
+    dist = np.stack([dijkstra(g, indices=index[tuple(b.path_ijk.T)], min_only=True)
+                     for b in sk.branches])
+    own = sk.owner[tuple(idx.T)]
+    np.testing.assert_array_equal(dist[own, np.arange(len(idx))], dist.min(axis=0))

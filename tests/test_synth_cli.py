@@ -91,12 +91,19 @@ def test_bvh_frames_keep_frame_numbers_and_root_motion(tmp_path):
     assert main(["render", str(out), "--bvh", BVH, "--frames", "0:40:20", "--no-progress"]) == 0
     cap = open_capture(out)
     assert cap.frames == [0, 20]
+    from synth.frames import clip_center_offset
+
     body, motion = load_body(), read_bvh(BVH)
+    offset = clip_center_offset(motion, body)
+    # the clip is shifted as a whole so its root path is centred in the studio
+    xy = np.array([retarget(motion, body, k, floor="none")[1][:2] for k in range(0, motion.n_frames, 10)])
+    np.testing.assert_allclose((xy.min(0) + xy.max(0)) / 2 + offset[:2], 0, atol=1e-9)
+    assert np.abs(offset[:2]).max() > 0.1  # 131_01 is not recorded about our studio centre
     for f in cap.frames:
         gt = cap.gt(f)
         assert gt["topology"] is None and gt["source"]["kind"] == "bvh" and gt["source"]["frame"] == f
         result = retarget(motion, body, f)
-        posed = pose_body(body, result[0], root_translation=result[1],
+        posed = pose_body(body, result[0], root_translation=np.asarray(result[1]) + offset,
                           root_rotation=result[2] if len(result) > 2 else None)
         np.testing.assert_allclose(gt["joints"]["pelvis"], posed.joints()["pelvis"], atol=1e-9)
         assert all(m.any() for m in cap.masks(f))

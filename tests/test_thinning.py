@@ -188,6 +188,8 @@ def test_given_sqdist_equals_computed_and_validated():
         thin(occ, sqdist=np.zeros((2, 2, 2), np.int32))
     with pytest.raises(ValueError, match="method"):
         thin(occ, method="zhang")
+    with pytest.raises(ValueError, match="squared distances"):
+        thin(occ, sqdist=-np.ones(occ.shape, np.int32))
     assert not thin(np.zeros((3, 3, 3), bool)).any()
 
 
@@ -209,3 +211,42 @@ def test_prune_removes_a_spur_without_changing_topology():
     # the limbs are untouched: pruning the clean figure changes nothing
     clean = thin(vol.occupancy)
     assert np.array_equal(prune_spurs(clean, squared_edt(vol.occupancy)), clean)
+
+
+@pytest.mark.parametrize("make,expected", [
+    (lambda: to_volume(ball()).occupancy, (1, 0, 0)),
+    (lambda: to_volume(torus()).occupancy, (1, 1, 0)),
+    (lambda: to_volume(Union((Torus((0, 0, 0), 0.3, 0.07),
+                              Torus((0.3, 0, 0), 0.3, 0.07, axis=(0, 1, 0))))).occupancy, (2, 2, 0)),
+    (lambda: to_volume(stick_figure(joined_hands=True)).occupancy, (1, 1, 0)),
+])
+def test_betti_numbers_of_known_shapes(make, expected):
+    assert betti_numbers(make()) == expected
+
+
+def test_betti_numbers_of_hand_made_voxel_sets():
+    hollow = np.zeros((7, 7, 7), bool)
+    hollow[1:6, 1:6, 1:6] = True
+    hollow[3, 3, 3] = False
+    assert betti_numbers(hollow) == (1, 0, 1)
+    two_cavities = np.pad(np.ones((5, 9, 5), bool), 1)
+    two_cavities[3, 3, 3] = two_cavities[3, 7, 3] = False
+    assert betti_numbers(two_cavities) == (1, 0, 2)
+    # two voxels touching at a corner: one 26-component; a diagonal ring of
+    # four voxels around a hole is one tunnel
+    diag = np.zeros((2, 2, 2), bool)
+    diag[0, 0, 0] = diag[1, 1, 1] = True
+    assert betti_numbers(diag) == (1, 0, 0)
+    ring = np.zeros((3, 3, 1), bool)
+    ring[0, 1, 0] = ring[1, 0, 0] = ring[2, 1, 0] = ring[1, 2, 0] = True
+    assert betti_numbers(ring) == (1, 1, 0)
+    assert betti_numbers(np.zeros((2, 2, 2), bool)) == (0, 0, 0)
+
+
+def test_euler_characteristic_matches_scikit_image():
+    from skimage.measure import euler_number
+    from volcap.topology import euler_characteristic
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        occ = rng.random(tuple(rng.integers(1, 9, 3))) < rng.uniform(0.2, 0.8)
+        assert euler_characteristic(occ) == euler_number(occ, connectivity=3)

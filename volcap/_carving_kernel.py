@@ -169,13 +169,14 @@ def tile_tables_bytes(mask, tile):
 
 @njit(cache=True)
 def classify_blocks(state, rect, n_unseen, sat_any, sat_all, carve_unseen):
-    """Update per-block state for one camera.
+    """Kill blocks that one camera rejects; flag those that need per-voxel tests.
 
-    ``state[b]``: 0 = dead; otherwise a bit mask is not needed: we return a
-    per-block flag ``need`` (1 = voxels must be tested against this camera).
-    Blocks whose footprint holds no foreground (and whose unseen voxels are
-    carved, or which have none) die; blocks whose footprint is all foreground
-    and fully seen need no per-voxel test.
+    ``state[b]`` (uint8, updated in place) is 0 for a dead block. A block dies
+    when no voxel centre of it is seen and unseen voxels are carved, or when its
+    footprint holds no foreground and its unseen voxels (if any) are carved.
+    Returns ``need`` (uint8 per block): 1 when the block's voxels must be tested
+    against this camera; 0 for dead blocks and for blocks fully seen whose
+    footprint is entirely foreground.
     """
     nb = state.shape[0]
     need = np.zeros(nb, np.uint8)
@@ -206,39 +207,57 @@ def classify_blocks(state, rect, n_unseen, sat_any, sat_all, carve_unseen):
     return need
 
 
-@njit(parallel=True, cache=True)
-def fill_blocks(occ, blocks, block):
-    nby = (occ.shape[1] + block - 1) // block
-    nbz = (occ.shape[2] + block - 1) // block
-    for n in prange(blocks.shape[0]):
+# In the two kernels below ``shape`` is the full grid's shape (it defines the block
+# numbering) and ``occ`` holds the sub-box starting at voxel ``voff`` of the grid.
+# They are serial on purpose: a frame is ~3 ms of work, and on a loaded 2-core
+# machine OpenMP's barriers made the parallel version 10-20x slower (measured:
+# 45 ms parallel vs 3.3 ms serial with another process busy).
+
+@njit(cache=True)
+def fill_blocks(occ, voff, shape, blocks, block):
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    for n in range(blocks.shape[0]):
         b = blocks[n]
         bi = b // (nby * nbz)
         bj = (b // nbz) % nby
         bk = b % nbz
-        occ[bi * block:(bi + 1) * block, bj * block:(bj + 1) * block, bk * block:(bk + 1) * block] = True
+        for i in range(bi * block, min((bi + 1) * block, shape[0])):
+            for j in range(bj * block, min((bj + 1) * block, shape[1])):
+                for k in range(bk * block, min((bk + 1) * block, shape[2])):
+                    occ[i - voff[0], j - voff[1], k - voff[2]] = True
 
 
-@njit(parallel=True, cache=True)
-def carve_blocks(occ, blocks, P, mask, ilo, pitch, block, carve_unseen):
-    """Per-voxel test of the listed blocks against one camera's mask (uint8)."""
-    nby = (occ.shape[1] + block - 1) // block
-    nbz = (occ.shape[2] + block - 1) // block
-    for n in prange(blocks.shape[0]):
+@njit(cache=True)
+def carve_blocks(occ, voff, shape, blocks, P, mask, ilo, pitch, block, carve_unseen):
+    """Per-voxel test of the listed blocks against one camera's mask (uint8).
+
+    Returns the number of voxel centres projected.
+    """
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    n_projected = 0
+    for n in range(blocks.shape[0]):
         b = blocks[n]
         bi = b // (nby * nbz)
         bj = (b // nbz) % nby
         bk = b % nbz
-        for i in range(bi * block, min((bi + 1) * block, occ.shape[0])):
+        for i in range(bi * block, min((bi + 1) * block, shape[0])):
             X = (ilo[0] + i) * pitch
-            for j in range(bj * block, min((bj + 1) * block, occ.shape[1])):
+            oi = i - voff[0]
+            for j in range(bj * block, min((bj + 1) * block, shape[1])):
                 Y = (ilo[1] + j) * pitch
-                for k in range(bk * block, min((bk + 1) * block, occ.shape[2])):
-                    if not occ[i, j, k]:
+                oj = j - voff[1]
+                for k in range(bk * block, min((bk + 1) * block, shape[2])):
+                    ok = k - voff[2]
+                    if not occ[oi, oj, ok]:
                         continue
                     Z = (ilo[2] + k) * pitch
+                    n_projected += 1
                     r, c, seen = _pixel(P, X, Y, Z)
                     if seen:
                         if mask[r, c] == 0:
-                            occ[i, j, k] = False
+                            occ[oi, oj, ok] = False
                     elif carve_unseen:
-                        occ[i, j, k] = False
+                        occ[oi, oj, ok] = False
+    return n_projected

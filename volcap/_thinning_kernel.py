@@ -1,4 +1,5 @@
-"""Numba kernels of the distance-ordered thinning (private; see :mod:`volcap.thinning`).
+"""Numba kernels of the distance-ordered thinning (private; see :mod:`volcap.thinning`)
+and of the skeleton's voxel-to-branch assignment (:mod:`volcap.skeleton`).
 
 The 3x3x3 neighbourhood of a voxel is packed into a 27-bit integer, bit
 ``9*(dx+1) + 3*(dy+1) + (dz+1)``, centre = bit 13. Connected components inside
@@ -125,18 +126,16 @@ def _neigh_offsets(ny, nz):
 def _pack(img, v, off):
     nb = 0
     for bit in range(27):
-        if img[v + off[bit]]:
-            nb |= 1 << bit
+        nb |= np.int64(img[v + off[bit]]) << bit   # branch-free: img is 0/1
     return nb
 
 
 @njit(cache=True, inline="always")
-def _popcount(x):
+def _count26(img, v, off):
     n = 0
-    while x:
-        x &= x - 1
-        n += 1
-    return n
+    for bit in range(27):
+        n += img[v + off[bit]]
+    return n - 1  # the voxel itself is object
 
 
 @njit(cache=True)
@@ -223,7 +222,7 @@ def thin_kernel(img, key, shape):
             for g in range(28):
                 hist[g] = 0
             for i in range(nb_):
-                c = _popcount(_pack(img, batch[i], off) & N26)
+                c = _count26(img, batch[i], off)
                 bcount[i] = c
                 hist[c + 1] += 1
             for g in range(1, 28):
@@ -274,3 +273,81 @@ def thin_kernel(img, key, shape):
         if deleted_this_pass == 0:
             break
     return total_deleted, passes
+
+
+@njit(cache=True)
+def geodesic_owner(obj, seeds_flat, seed_label, shape):
+    # Multi-source shortest paths through the object with 3-4-5 chamfer step
+    # costs (face, edge, corner: ~1, sqrt 2, sqrt 3 times 3) by Dial's bucket
+    # queue. Every object voxel gets the label of its nearest seed; ties go to
+    # the voxel reached first (seeds in the given order, FIFO buckets).
+    ny, nz = shape[1], shape[2]
+    n = obj.shape[0]
+    owner = np.full(n, -1, np.int32)
+    dist = np.full(n, np.iinfo(np.int32).max, np.int32)
+    off = np.empty(26, np.int64)
+    wgt = np.empty(26, np.int32)
+    m = 0
+    for a in range(-1, 2):
+        for b in range(-1, 2):
+            for c in range(-1, 2):
+                nzc = (a != 0) + (b != 0) + (c != 0)
+                if nzc:
+                    off[m] = a * ny * nz + b * nz + c
+                    wgt[m] = 2 + nzc
+                    m += 1
+    n_obj = 0
+    for v in range(n):
+        n_obj += obj[v]
+    cap = 27 * n_obj + seeds_flat.shape[0] + 1
+    ent_v = np.empty(cap, np.int64)
+    ent_next = np.empty(cap, np.int64)
+    bhead = np.full(6, -1, np.int64)
+    btail = np.full(6, -1, np.int64)
+    n_ent = 0
+    pending = 0
+    for i in range(seeds_flat.shape[0]):
+        s = seeds_flat[i]
+        if owner[s] < 0:
+            owner[s] = seed_label[i]
+            dist[s] = 0
+            ent_v[n_ent] = s
+            ent_next[n_ent] = -1
+            if btail[0] < 0:
+                bhead[0] = n_ent
+            else:
+                ent_next[btail[0]] = n_ent
+            btail[0] = n_ent
+            n_ent += 1
+            pending += 1
+    d = 0
+    while pending > 0:
+        q = d % 6
+        e = bhead[q]
+        while e >= 0:
+            v = ent_v[e]
+            pending -= 1
+            if dist[v] == d:  # stale entries carry a larger old distance
+                lab = owner[v]
+                for t in range(26):
+                    w = v + off[t]
+                    if obj[w]:
+                        nd = d + wgt[t]
+                        if nd < dist[w]:
+                            dist[w] = nd
+                            owner[w] = lab
+                            qq = nd % 6
+                            ent_v[n_ent] = w
+                            ent_next[n_ent] = -1
+                            if btail[qq] < 0:
+                                bhead[qq] = n_ent
+                            else:
+                                ent_next[btail[qq]] = n_ent
+                            btail[qq] = n_ent
+                            n_ent += 1
+                            pending += 1
+            e = ent_next[e]
+            bhead[q] = e
+        btail[q] = -1
+        d += 1
+    return owner

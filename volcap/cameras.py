@@ -361,8 +361,9 @@ def studio8(width: int = 1024, height: int = 768, *, radius_m: float = 2.45, hei
     floor centre; the common field of view is about 3 m in diameter and 2 m
     high, as in the paper (measured: 93 % of a 3 m x 2 m cylinder on the floor
     centre and all of a 1.9 m person at the centre are seen by all 8 cameras;
-    :func:`common_bounds` is about 3.6 m x 3.6 m x 2.3 m). World: metres, +Z up, floor z = 0, room centre at
-    the origin. Names ``"cam0"`` ... ``"cam7"``, ``cam0`` on +X, counter-clockwise.
+    :func:`common_bounds` is about 3.6 m x 3.6 m x 2.3 m). World: metres, +Z
+    up, floor z = 0, room centre at the origin. Names ``"cam0"`` ... ``"cam7"``,
+    ``cam0`` on +X, counter-clockwise.
     """
     fx = (width / 2.0) / math.tan(math.radians(hfov_deg) / 2.0)
     cams = []

@@ -19,11 +19,13 @@ foreground" / "tile is all foreground" (one pass over 64-bit words); a block
 dies when a camera's footprint holds no foreground, and needs no per-voxel test
 against a camera whose footprint is entirely foreground. Only blocks near the
 silhouette surfaces cost per-voxel projections, so the cost follows the
-occupied region rather than the grid.
+occupied region rather than the grid. :func:`carve` keeps its last few
+carvers, so calling it frame after frame pays the set-up once.
 """
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Sequence
 
 import numpy as np
@@ -34,6 +36,8 @@ from .volume import Volume
 __all__ = ["Carver", "carve", "brute_force_carve", "grid_for_bounds", "UNSEEN_POLICIES"]
 
 UNSEEN_POLICIES = ("carve", "keep")
+#: Largest grid a carver accepts (1 GB of occupancy; the 2 cm studio is 3.8 M).
+MAX_GRID_VOXELS = 1e9
 _TILE = 8  # pixels; one uint64 word of a bool mask row
 
 
@@ -63,6 +67,9 @@ def grid_for_bounds(bounds, pitch: float) -> tuple[np.ndarray, tuple[int, int, i
     shape = ihi - ilo + 1
     if np.any(shape <= 0):
         raise ValueError(f"bounds: empty box lo={lo.tolist()} hi={hi.tolist()} at pitch {pitch}")
+    if np.prod(shape, dtype=np.float64) > MAX_GRID_VOXELS:
+        raise ValueError(f"bounds: grid of {' x '.join(map(str, shape))} voxels at pitch {pitch} m "
+                         f"exceeds {MAX_GRID_VOXELS:.0e} voxels; use a smaller box or a coarser pitch")
     return ilo, tuple(int(s) for s in shape)
 
 
@@ -106,6 +113,10 @@ class Carver:
     ilo : (3,) int64
         Lattice index of voxel ``[0, 0, 0]``; ``origin = ilo * pitch``.
     shape : tuple of 3 ints
+    last_stats : dict
+        Work of the last :meth:`carve`: ``blocks``, ``blocks_alive`` (after the
+        coarse tests), ``voxels`` (grid size), ``voxels_projected`` (per-voxel
+        projections over all cameras).
     """
 
     def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8):
@@ -129,9 +140,16 @@ class Carver:
             self._rects.append(rect)
             self._unseen.append(nu)
         self.n_blocks = len(self._unseen[0])
+        self.last_stats: dict = {}
 
-    def carve(self, masks: Sequence[np.ndarray], unseen: str = "carve") -> Volume:
-        """Carve the hull of ``masks`` (one bool ``(H, W)`` per camera, rig order)."""
+    def carve(self, masks: Sequence[np.ndarray], unseen: str = "carve", *,
+              crop: bool = False) -> Volume:
+        """Carve the hull of ``masks`` (one bool ``(H, W)`` per camera, rig order).
+
+        With ``crop=True`` the volume covers only the blocks that survived the
+        coarse test (a box around the hull, on the same lattice), which saves
+        allocating and scanning the whole grid downstream.
+        """
         from . import _carving_kernel as kern
 
         carve_unseen = _check_policy(unseen)
@@ -145,20 +163,34 @@ class Carver:
             else:
                 sat_any, sat_all = kern.tile_tables_bytes(m.view(np.uint8), _TILE)
             needs.append(kern.classify_blocks(state, rect, nu, sat_any, sat_all, carve_unseen))
-        occ = np.zeros(self.shape, bool)
         alive = np.flatnonzero(state)
+        shape = np.array(self.shape, np.int64)
+        voff = np.zeros(3, np.int64)
+        if crop:
+            if len(alive) == 0:
+                return Volume(np.zeros((1, 1, 1), bool), self.origin.copy(), self.pitch)
+            nb = -(-shape // self.block)
+            bidx = np.stack(np.unravel_index(alive, tuple(nb)), axis=1)
+            voff = bidx.min(axis=0) * self.block
+            vhi = np.minimum((bidx.max(axis=0) + 1) * self.block, shape)
+            occ = np.zeros(tuple(vhi - voff), bool)
+        else:
+            occ = np.zeros(self.shape, bool)
+        projected = 0
         if len(alive):
-            kern.fill_blocks(occ, alive, self.block)
+            kern.fill_blocks(occ, voff, shape, alive, self.block)
             for P, m, need in zip(self._params, masks, needs):
                 todo = alive[need[alive] != 0]
                 if len(todo):
-                    kern.carve_blocks(occ, todo, P, m.view(np.uint8), self.ilo, self.pitch,
-                                      self.block, carve_unseen)
-        return Volume(occ, self.origin.copy(), self.pitch)
+                    projected += kern.carve_blocks(occ, voff, shape, todo, P, m.view(np.uint8),
+                                                   self.ilo, self.pitch, self.block, carve_unseen)
+        self.last_stats = {"blocks": self.n_blocks, "blocks_alive": int(len(alive)),
+                           "voxels": int(np.prod(shape)), "voxels_projected": int(projected)}
+        return Volume(occ, (self.ilo + voff) * self.pitch, self.pitch)
 
 
 def carve(rig: Rig, masks: Sequence[np.ndarray], *, pitch: float = 0.02, bounds=None,
-          unseen: str = "carve") -> Volume:
+          unseen: str = "carve", crop: bool = False) -> Volume:
     """Visual hull of silhouettes on a voxel grid (paper section 2.1).
 
     Parameters
@@ -173,6 +205,9 @@ def carve(rig: Rig, masks: Sequence[np.ndarray], *, pitch: float = 0.02, bounds=
         Box in metres; default the rig's common volume (:func:`common_bounds`).
     unseen : {"carve", "keep"}
         What a camera that does not see a voxel centre does to it.
+    crop : bool
+        Return only a box around the hull (see :meth:`Carver.carve`) instead of
+        the whole ``bounds`` grid.
 
     Returns
     -------
@@ -186,7 +221,28 @@ def carve(rig: Rig, masks: Sequence[np.ndarray], *, pitch: float = 0.02, bounds=
     Paper section 2.1 (volume intersection from 8 calibrated ceiling cameras).
     """
     _check_policy(unseen)
-    return Carver(rig, pitch, bounds).carve(masks, unseen)
+    return _cached_carver(rig, pitch, bounds).carve(masks, unseen, crop=crop)
+
+
+_CARVERS: "OrderedDict[tuple, Carver]" = OrderedDict()
+_CARVER_CACHE_SIZE = 4
+
+
+def _cached_carver(rig: Rig, pitch: float, bounds) -> Carver:
+    """Reuse the set-up of recent (rig, pitch, bounds): repeated ``carve`` calls on a
+    sequence cost the per-frame time only. Rigs are immutable and compared by identity."""
+    key_bounds = None if bounds is None else tuple(
+        tuple(float(x) for x in np.asarray(b, dtype=np.float64).reshape(-1)) for b in bounds)
+    key = (id(rig), float(pitch), key_bounds)
+    hit = _CARVERS.get(key)
+    if hit is not None and hit.rig is rig:
+        _CARVERS.move_to_end(key)
+        return hit
+    carver = Carver(rig, pitch, bounds)
+    _CARVERS[key] = carver
+    while len(_CARVERS) > _CARVER_CACHE_SIZE:
+        _CARVERS.popitem(last=False)
+    return carver
 
 
 def brute_force_carve(rig: Rig, masks: Sequence[np.ndarray], pitch: float = 0.02, bounds=None,

@@ -13,7 +13,23 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["squared_edt"]
+__all__ = ["squared_edt", "occupied_box"]
+
+
+def occupied_box(occ: np.ndarray):
+    """Index bounds ``(lo, hi)`` (hi exclusive) of the ``True`` voxels, or None.
+
+    Reduces over the leading axis first: numpy ORs whole planes there, which is
+    ~20x faster than reducing over the contiguous axis of a large grid.
+    """
+    plane = occ.any(axis=0)
+    ii = np.flatnonzero(occ.any(axis=(1, 2)))
+    if len(ii) == 0:
+        return None
+    jj = np.flatnonzero(plane.any(axis=1))
+    kk = np.flatnonzero(plane.any(axis=0))
+    return (np.array([ii[0], jj[0], kk[0]], np.int64),
+            np.array([ii[-1], jj[-1], kk[-1]], np.int64) + 1)
 
 
 @njit(cache=True)
@@ -191,14 +207,12 @@ def squared_edt(occupancy, *, method: str = "auto") -> np.ndarray:
         raise ValueError(f"squared_edt: occupancy must be a 3-D array, got shape {occ.shape}")
     occ = occ.astype(bool, copy=False)
     out = np.zeros(occ.shape, np.int32)
-    idx = np.nonzero(occ.any(axis=(1, 2)))[0]
-    if len(idx) == 0:
+    bounds = occupied_box(occ)
+    if bounds is None:
         return out
     # Everything outside the occupied box is background, so the box alone gives
     # the same distances (outside the box = background in both cases).
-    jdx = np.nonzero(occ.any(axis=(0, 2)))[0]
-    kdx = np.nonzero(occ.any(axis=(0, 1)))[0]
-    box = (slice(idx[0], idx[-1] + 1), slice(jdx[0], jdx[-1] + 1), slice(kdx[0], kdx[-1] + 1))
+    box = tuple(slice(a, b) for a, b in zip(*bounds))
     sub = np.ascontiguousarray(occ[box]).view(np.uint8)
     if method == "auto":
         # The windowed scan costs O(N * radius); Meijster's is O(N) but strided.

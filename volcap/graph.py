@@ -39,7 +39,9 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
         ``end_junctions``, ``points_m``, ``radius_m``, ``path_ijk``. Edge
         ``(a, b)`` has ``junctions`` (sorted list of shared cluster ids). Graph
         attributes: ``junctions`` ({cluster id: [x, y, z] metres}), ``pitch``,
-        ``n_components``, ``cycle_rank``, ``n_skeleton_voxels``.
+        ``n_components``, ``cycle_rank`` (tunnels of the skeleton),
+        ``graph_cycle_rank`` (loops visible in the branch multigraph; smaller
+        only when a junction cluster encloses a tunnel), ``n_skeleton_voxels``.
 
         When every branch has zero length (one voxel per component) the length
         shares are split equally; with no owned volume, likewise for volume.
@@ -55,6 +57,7 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
     g.graph["pitch"] = float(skel.volume.pitch)
     g.graph["n_components"] = int(skel.n_components)
     g.graph["cycle_rank"] = int(skel.cycle_rank)
+    g.graph["graph_cycle_rank"] = int(skel.graph_cycle_rank)
     g.graph["n_skeleton_voxels"] = int(skel.n_skeleton_voxels)
     if not branches:
         return g

@@ -104,15 +104,17 @@ def label_color(name: str) -> tuple:
 
 
 def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
-                  min_coverage: float = 0.2, min_share: float = 0.5,
-                  min_branch_share: float = 0.01, branch_share: float = 1.0) -> set[str]:
+                  min_coverage: float = 0.2, min_branch_share: float = 0.01,
+                  branch_share: float = 1.0) -> set[str]:
     """Ground-truth parts a branch stands for (section 2.3.2b, automatic labelling).
 
     A part is covered when the branch owns at least ``min_coverage`` of that part's
-    voxels, or when the branch is not a whisker (``branch_share`` of the whole
-    volume >= ``min_branch_share``) and the part is at least ``min_share`` of the
-    branch. Judging by the part's coverage rather than the branch's composition
-    keeps the shoulder voxels an arm branch always owns from making it BODY_ARM.
+    voxels. Judging by the part's coverage rather than by the branch's composition
+    matters: an arm branch starts at a junction inside the chest and owns the
+    shoulder girdle, often half of its own voxels, yet only ~12 % of the torso.
+    A branch covering no part that way (a short trunk segment between two
+    junctions) stands for its dominant part. Whiskers, branches with less than
+    ``min_branch_share`` of the whole volume, cover nothing (UNLABELED).
 
     Parameters
     ----------
@@ -122,12 +124,12 @@ def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
         The branch's share of the whole volume.
     """
     own = sum(max(v, 0.0) for v in counts.values())
-    if own <= 0:
+    if own <= 0 or branch_share < min_branch_share:
         return set()
     present = {p for p, v in counts.items()
                if v > 0 and totals.get(p, 0) > 0 and v / totals[p] >= min_coverage}
-    if branch_share >= min_branch_share:
-        present |= {p for p, v in counts.items() if v / own >= min_share}
+    if not present:
+        present = {max(counts, key=counts.get)}
     return present
 
 

@@ -434,7 +434,7 @@ def load_database(path) -> Database:
 
 def _lock(db_path):
     # Imported lazily: the lock lives with the authoring tools.
-    from mgdb_tools.lock import database_lock
+    from .lock import database_lock
     return database_lock(db_path, role="writer")
 
 

@@ -41,8 +41,74 @@ def structure(connectivity: int = 26) -> np.ndarray:
 
 
 def _padded(volume: Volume, pad: int) -> tuple[np.ndarray, np.ndarray]:
-    cropped, offset = volume.crop(margin=pad)
-    return cropped.occupancy, offset
+    """Occupied box of ``volume`` plus ``pad`` empty voxels, and its index offset."""
+    occ = volume.occupancy
+    nx, ny, nz = occ.shape
+    # Byte-wise max over contiguous rows (SIMD) finds the box far faster than argwhere.
+    a = occ.view(np.uint8)
+    xs = np.flatnonzero(a.reshape(nx, -1).max(axis=1))
+    if len(xs) == 0:
+        return np.zeros((1, 1, 1), bool), np.zeros(3, np.int64)
+    x0, x1 = int(xs[0]), int(xs[-1]) + 1
+    yz = a[x0:x1].max(axis=0)
+    ys = np.flatnonzero(yz.max(axis=1))
+    zs = np.flatnonzero(yz.max(axis=0))
+    spans = [(x0, x1), (int(ys[0]), int(ys[-1]) + 1), (int(zs[0]), int(zs[-1]) + 1)]
+    lo = np.array([a for a, _ in spans]) - pad
+    out = np.zeros(tuple(b - a + 2 * pad for a, b in spans), bool)
+    out[tuple(slice(pad, pad + b - a) for a, b in spans)] = occ[tuple(slice(a, b) for a, b in spans)]
+    return out, lo
+
+
+def _shift_op(occ: np.ndarray, axis: int, op) -> np.ndarray:
+    """``op`` of ``occ`` with its two neighbours along ``axis`` (outside = background)."""
+    out = occ.copy()
+    lo = [slice(None)] * 3
+    hi = [slice(None)] * 3
+    lo[axis], hi[axis] = slice(None, -1), slice(1, None)
+    lo, hi = tuple(lo), tuple(hi)
+    op(out[hi], occ[lo], out=out[hi])
+    op(out[lo], occ[hi], out=out[lo])
+    if op is np.logical_and:
+        edge = [slice(None)] * 3
+        for idx in (0, -1):
+            edge[axis] = idx
+            out[tuple(edge)] = False
+    return out
+
+
+def _step(occ: np.ndarray, connectivity: int, op) -> np.ndarray:
+    if connectivity == 26:
+        # The 3x3x3 cube is separable: three 1-D passes.
+        for axis in range(3):
+            occ = _shift_op(occ, axis, op)
+        return occ
+    if connectivity == 6:
+        # The cross is the union (dilation) / intersection (erosion) of the 1-D passes.
+        parts = [_shift_op(occ, axis, op) for axis in range(3)]
+        return op(op(parts[0], parts[1]), parts[2])
+    return (ndi.binary_dilation if op is np.logical_or else ndi.binary_erosion)(
+        occ, structure(connectivity))
+
+
+def _dilate(occ: np.ndarray, r: int, connectivity: int) -> np.ndarray:
+    for _ in range(r):
+        occ = _step(occ, connectivity, np.logical_or)
+    return occ
+
+
+def _erode(occ: np.ndarray, r: int, connectivity: int) -> np.ndarray:
+    for _ in range(r):
+        occ = _step(occ, connectivity, np.logical_and)
+    return occ
+
+
+def _close(occ, r, connectivity=26):
+    return _erode(_dilate(occ, r, connectivity), r, connectivity)
+
+
+def _open(occ, r, connectivity=26):
+    return _dilate(_erode(occ, r, connectivity), r, connectivity)
 
 
 def _paste(volume: Volume, occ: np.ndarray, offset: np.ndarray) -> Volume:
@@ -75,10 +141,10 @@ def closing(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volu
     r = _check_radius(radius_vox)
     if r == 0 or volume.n_voxels == 0:
         return volume
+    # The erosion treats outside the array as background: a pad of r + 1 empty
+    # voxels keeps the dilated set inside, so nothing is clipped.
     occ, off = _padded(volume, r + 1)
-    # Erosion treats outside-the-array as background (border_value=0); the pad of
-    # r + 1 empty voxels keeps the dilated set away from the border.
-    out = ndi.binary_closing(occ, structure(connectivity), iterations=r)
+    out = _close(occ, r, connectivity)
     return _paste(volume, out, off)
 
 
@@ -89,7 +155,7 @@ def opening(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volu
     if r == 0 or volume.n_voxels == 0:
         return volume
     occ, off = _padded(volume, r + 1)
-    out = ndi.binary_opening(occ, structure(connectivity), iterations=r)
+    out = _open(occ, r, connectivity)
     return _paste(volume, out, off)
 
 
@@ -114,8 +180,7 @@ def keep_largest_component(volume: Volume, connectivity: int = 26) -> Volume:
 
 def _auto_opening(occ: np.ndarray, pitch: float, max_protrusion_m3: float, n_before: int):
     """6-connected opening that removes only small protrusions; ``None`` if unsafe."""
-    cross = structure(6)
-    opened = ndi.binary_opening(occ, cross, iterations=1)
+    opened = _open(occ, 1, 6)
     removed = occ & ~opened
     if not removed.any():
         return occ
@@ -130,7 +195,8 @@ def _auto_opening(occ: np.ndarray, pitch: float, max_protrusion_m3: float, n_bef
 
 
 def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str = "auto",
-            keep_largest: bool = True, max_protrusion_m3: float = MAX_PROTRUSION_M3) -> Volume:
+            keep_largest: bool = True, max_protrusion_m3: float = MAX_PROTRUSION_M3,
+            crop: bool = False) -> Volume:
     """Section 2.2 cleanup: remove fine holes and protrusions without breaking limbs.
 
     Parameters
@@ -148,11 +214,14 @@ def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str =
         Keep only the largest 26-connected component (first).
     max_protrusion_m3 : float
         Largest piece the ``"auto"`` opening may delete.
+    crop : bool
+        Return the occupied box padded by ``closing + 2`` empty voxels (same
+        lattice) instead of the input's grid.
 
     Returns
     -------
     Volume
-        On the input's grid (grown if the closing reaches past it). Without
+        On the input's grid (grown if the closing reaches past it), or cropped. Without
         ``keep_largest`` the number of 26-connected components equals the
         input's: a closing that would merge components is applied to each
         component separately, and dropped if that still merges them.
@@ -162,14 +231,19 @@ def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str =
     r_close = 1 if closing is True else 0 if closing is False else _check_radius(closing)
     if volume.n_voxels == 0:
         return volume
-    if keep_largest:
-        volume = keep_largest_component(volume)
     occ, off = _padded(volume, r_close + 2)
     cube = structure(26)
     lab, n0 = ndi.label(occ, cube)
+    if keep_largest and n0 > 1:
+        sizes = np.bincount(lab.ravel())
+        sizes[0] = 0
+        occ = lab == int(np.argmax(sizes))
+        lab, n0 = occ.view(np.uint8), 1
     if r_close:
-        closed = ndi.binary_closing(occ, cube, iterations=r_close)
-        if count_components(closed) != n0:
+        closed = _close(occ, r_close)
+        # A closing by the cube keeps a 26-connected set connected; it can only
+        # merge components, so the count needs checking when there are several.
+        if n0 > 1 and count_components(closed) != n0:
             closed = _closing_per_component(lab, n0, r_close)
             if count_components(closed) != n0:
                 closed = occ
@@ -179,9 +253,11 @@ def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str =
         if opened is not None:
             occ = opened
     elif opening:
-        opened = ndi.binary_opening(occ, cube, iterations=1)
+        opened = _open(occ, 1)
         if count_components(opened) == n0:
             occ = opened
+    if crop:
+        return volume.with_occupancy(occ, off)
     return _paste(volume, occ, off)
 
 
@@ -196,6 +272,6 @@ def _closing_per_component(lab: np.ndarray, n: int, r: int) -> np.ndarray:
     interior = grown == shrunk  # voxels whose whole neighbourhood has one owner
     out = np.zeros(lab.shape, bool)
     for c in range(1, n + 1):
-        comp = ndi.binary_closing(lab == c, cube, iterations=r)
+        comp = _close(lab == c, r)
         out |= comp & (((owner == c) & interior) | (lab == c))
     return out

@@ -14,11 +14,10 @@ data, with the per-branch tables derived on demand.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-from numba import njit
 
 from .distance import squared_edt
 from .volume import Volume
@@ -218,84 +217,6 @@ def trace_branches(skel_mask) -> Trace:
                  tuple(ejs[b] for b in key), tuple(junction_voxels), n_comp)
 
 
-@njit(cache=True)
-def _geodesic_owner(obj, seeds_flat, seed_label, shape):
-    # Multi-source shortest paths through the object with 3-4-5 chamfer step
-    # costs (face, edge, corner: ~1, sqrt 2, sqrt 3 times 3) by Dial's bucket
-    # queue. Every object voxel gets the label of its nearest seed; ties go to
-    # the voxel reached first (seeds in the given order, FIFO buckets).
-    ny, nz = shape[1], shape[2]
-    n = obj.shape[0]
-    owner = np.full(n, -1, np.int32)
-    dist = np.full(n, np.iinfo(np.int32).max, np.int32)
-    off = np.empty(26, np.int64)
-    wgt = np.empty(26, np.int32)
-    m = 0
-    for a in range(-1, 2):
-        for b in range(-1, 2):
-            for c in range(-1, 2):
-                nzc = (a != 0) + (b != 0) + (c != 0)
-                if nzc:
-                    off[m] = a * ny * nz + b * nz + c
-                    wgt[m] = 2 + nzc
-                    m += 1
-    n_obj = 0
-    for v in range(n):
-        n_obj += obj[v]
-    cap = 27 * n_obj + seeds_flat.shape[0] + 1
-    ent_v = np.empty(cap, np.int64)
-    ent_next = np.empty(cap, np.int64)
-    bhead = np.full(6, -1, np.int64)
-    btail = np.full(6, -1, np.int64)
-    n_ent = 0
-    pending = 0
-    for i in range(seeds_flat.shape[0]):
-        s = seeds_flat[i]
-        if owner[s] < 0:
-            owner[s] = seed_label[i]
-            dist[s] = 0
-            ent_v[n_ent] = s
-            ent_next[n_ent] = -1
-            if btail[0] < 0:
-                bhead[0] = n_ent
-            else:
-                ent_next[btail[0]] = n_ent
-            btail[0] = n_ent
-            n_ent += 1
-            pending += 1
-    d = 0
-    while pending > 0:
-        q = d % 6
-        e = bhead[q]
-        while e >= 0:
-            v = ent_v[e]
-            pending -= 1
-            if dist[v] == d:  # stale entries carry a larger old distance
-                lab = owner[v]
-                for t in range(26):
-                    w = v + off[t]
-                    if obj[w]:
-                        nd = d + wgt[t]
-                        if nd < dist[w]:
-                            dist[w] = nd
-                            owner[w] = lab
-                            qq = nd % 6
-                            ent_v[n_ent] = w
-                            ent_next[n_ent] = -1
-                            if btail[qq] < 0:
-                                bhead[qq] = n_ent
-                            else:
-                                ent_next[btail[qq]] = n_ent
-                            btail[qq] = n_ent
-                            n_ent += 1
-                            pending += 1
-            e = ent_next[e]
-            bhead[q] = e
-        btail[q] = -1
-        d += 1
-    return owner
-
-
 def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
     """Branch id of the nearest branch voxel through the object, or -1."""
     owner = np.full(occ.shape, -1, np.int32)
@@ -310,7 +231,8 @@ def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
     labels = np.concatenate([np.full(len(p), b, np.int32) for b, p in enumerate(paths)])
     sub[tuple(seeds.T)] = 1  # skeleton voxels lie in the object; be safe
     flat = np.ravel_multi_index(tuple(seeds.T), sub.shape).astype(np.int64)
-    out = _geodesic_owner(sub.ravel(), flat, labels, np.array(sub.shape, np.int64))
+    from ._thinning_kernel import geodesic_owner
+    out = geodesic_owner(sub.ravel(), flat, labels, np.array(sub.shape, np.int64))
     core = tuple(slice(b, n - a) for (b, a), n in zip(pad, sub.shape))
     owner[src] = np.where(occ[src], out.reshape(sub.shape)[core], -1)
     return owner
@@ -347,6 +269,8 @@ class Skeleton:
         Squared distance transform of ``volume`` (voxels^2).
     trace : Trace
         Branch paths, end types and junction clusters (voxel indices).
+    offset : (3,) int64 ndarray
+        Index of ``volume``'s voxel [0, 0, 0] in the grid it was cropped from.
     owner : (nx, ny, nz) int32 ndarray
         Branch id owning each object voxel (nearest branch voxel through the
         object, breadth-first over 26-neighbours; junction voxels and their
@@ -365,10 +289,15 @@ class Skeleton:
     sqdist: np.ndarray
     trace: Trace
     owner: np.ndarray
+    offset: np.ndarray = field(default_factory=lambda: np.zeros(3, np.int64))
 
     @classmethod
-    def from_thinned(cls, volume: Volume, skel_mask, sqdist=None) -> "Skeleton":
-        """Analyse a skeleton mask of ``volume`` (same shape)."""
+    def from_thinned(cls, volume: Volume, skel_mask, sqdist=None, *, offset=(0, 0, 0)) -> "Skeleton":
+        """Analyse a skeleton mask of ``volume`` (same shape).
+
+        ``offset`` only records where ``volume`` sits in a larger grid it was
+        cropped from (see :func:`skeletonize_volume`).
+        """
         skel = np.asarray(skel_mask, bool)
         if skel.shape != volume.shape:
             raise ValueError(f"skeleton mask shape {skel.shape} differs from volume shape {volume.shape}")
@@ -379,7 +308,19 @@ class Skeleton:
             raise ValueError(f"sqdist shape {sqdist.shape} differs from volume shape {volume.shape}")
         tr = trace_branches(skel)
         owner = _assign_owner(volume.occupancy, list(tr.paths))
-        return cls(volume, skel, sqdist, tr, owner)
+        return cls(volume, skel, sqdist, tr, owner, np.asarray(offset, np.int64).reshape(3))
+
+    def owner_on(self, volume: Volume) -> np.ndarray:
+        """``owner`` on the grid of ``volume`` (same pitch, lattice-aligned), -1 elsewhere."""
+        if not np.isclose(volume.pitch, self.volume.pitch):
+            raise ValueError(f"owner_on: pitch {volume.pitch} differs from {self.volume.pitch}")
+        off = np.rint((self.volume.origin - volume.origin) / volume.pitch).astype(np.int64)
+        out = np.full(volume.shape, -1, np.int32)
+        dst = tuple(slice(max(o, 0), min(o + n, m)) for o, n, m in zip(off, self.owner.shape, volume.shape))
+        if all(d.start < d.stop for d in dst):
+            src = tuple(slice(d.start - o, d.stop - o) for d, o in zip(dst, off))
+            out[dst] = self.owner[src]
+        return out
 
     # --- counts -----------------------------------------------------------------
     @property
@@ -400,8 +341,8 @@ class Skeleton:
         return int(np.count_nonzero(self.mask))
 
     @property
-    def cycle_rank(self) -> int:
-        """Independent loops: E - V + C of the branch multigraph.
+    def graph_cycle_rank(self) -> int:
+        """Independent loops of the branch multigraph: E - V + C.
 
         Vertices are junction clusters, free ends, and one vertex per closed
         loop without a junction; edges are branches.
@@ -410,6 +351,22 @@ class Skeleton:
         n_loops = sum(1 for e in self.trace.end_types if e[0] == "loop")
         v = self.n_junctions + n_free + n_loops
         return self.n_branches - v + self.n_components
+
+    @cached_property
+    def cycle_rank(self) -> int:
+        """Independent loops (tunnels) of the skeleton: its first Betti number.
+
+        Equal to :attr:`graph_cycle_rank` unless a junction cluster itself
+        encloses a tunnel (a tiny ring of crossing voxels around a one-voxel
+        hole), which contracting the cluster would hide; the thinning keeps
+        the input's tunnels, so this always equals the input's b1.
+        """
+        from .distance import occupied_box
+        from .topology import betti_numbers
+        box = occupied_box(self.mask)
+        if box is None:
+            return 0
+        return betti_numbers(self.mask[tuple(slice(a, b) for a, b in zip(*box))])[1]
 
     # --- per-branch tables --------------------------------------------------------
     @cached_property
@@ -470,6 +427,16 @@ class Skeleton:
         return out
 
 
+def _crop(volume: Volume) -> tuple[Volume, np.ndarray]:
+    occ = volume.occupancy
+    if not occ.any():
+        return volume, np.zeros(3, np.int64)
+    from .thinning import _box
+    src, pad = _box(occ, 1)
+    lo = np.array([sl.start - p[0] for sl, p in zip(src, pad)], np.int64)
+    return Volume(np.pad(occ[src], pad), volume.origin + lo * volume.pitch, volume.pitch), lo
+
+
 def skeletonize_volume(volume: Volume, method: str = "saito", prune: bool = False, *,
                        timings: dict | None = None) -> Skeleton:
     """Distance transform, thinning and skeleton analysis of a volume.
@@ -490,6 +457,10 @@ def skeletonize_volume(volume: Volume, method: str = "saito", prune: bool = Fals
     Returns
     -------
     Skeleton
+        On ``volume`` cropped to its occupied box + 1 empty voxel (same lattice;
+        ``Skeleton.offset`` is the index of the crop's voxel [0, 0, 0] in
+        ``volume``, :meth:`Skeleton.owner_on` maps ``owner`` back). Cropping
+        first keeps every stage proportional to the body, not the capture box.
 
     References
     ----------
@@ -505,13 +476,14 @@ def skeletonize_volume(volume: Volume, method: str = "saito", prune: bool = Fals
         return time.perf_counter()
 
     t = time.perf_counter()
+    volume, offset = _crop(volume)
     sq = squared_edt(volume.occupancy)
     t = lap("distance", t)
     skel = thin(volume.occupancy, method, sqdist=sq)
     if prune:
         skel = prune_spurs(skel, sq)
     t = lap("thinning", t)
-    out = Skeleton.from_thinned(volume, skel, sq)
+    out = Skeleton.from_thinned(volume, skel, sq, offset=offset)
     _ = out.branches  # derive the tables inside the timed stage
     lap("skeleton", t)
     return out

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .distance import squared_edt
+from .distance import occupied_box, squared_edt
 
 __all__ = ["thin", "prune_spurs", "is_simple_point", "METHODS"]
 
@@ -32,9 +32,9 @@ METHODS = ("saito", "lee")
 
 def _box(occ: np.ndarray, margin: int = 1):
     """Occupied bounding box grown by ``margin`` (clipped), as slices + padding."""
-    nz = [np.nonzero(occ.any(axis=tuple(a for a in range(3) if a != d)))[0] for d in range(3)]
-    lo = np.array([ix[0] for ix in nz]) - margin
-    hi = np.array([ix[-1] for ix in nz]) + margin + 1
+    lo, hi = occupied_box(occ)
+    lo = lo - margin
+    hi = hi + margin
     src = tuple(slice(max(l, 0), min(h, s)) for l, h, s in zip(lo, hi, occ.shape))
     pad = tuple((max(0, -l), max(0, h - s)) for l, h, s in zip(lo, hi, occ.shape))
     return src, pad
@@ -93,10 +93,13 @@ def thin(occupancy, method: str = "saito", *, sqdist=None) -> np.ndarray:
             if sqdist.shape != occ.shape:
                 raise ValueError(f"thin: sqdist shape {sqdist.shape} differs from "
                                  f"occupancy shape {occ.shape}")
-            key = np.pad(sqdist[src], pad).astype(np.int32)
+            key = np.pad(sqdist[src], pad).astype(np.int64)
             key[~sub] = 0
-            if (key[sub] < 0).any():
-                raise ValueError("thin: sqdist must be non-negative")
+            # The kernel's bucket queue has one bucket per distance value.
+            if key.min() < 0 or key.max() > 3 * max(sub.shape) ** 2:
+                raise ValueError("thin: sqdist must be squared distances in voxels^2 "
+                                 f"(0 .. {3 * max(sub.shape) ** 2}), got {key.min()} .. {key.max()}")
+            key = key.astype(np.int32)
         img = sub.astype(np.uint8).ravel()
         thin_kernel(img, np.ascontiguousarray(key, dtype=np.int32).ravel(),
                     np.array(sub.shape, np.int64))

@@ -44,8 +44,7 @@ def euler_characteristic(occupancy) -> int:
     p = np.pad(occ, 1)
     # A lattice element is in the complex iff some incident voxel is occupied.
     # Vertices at voxel corners: OR over the 2x2x2 voxels around each corner.
-    ax = [p[1:] | p[:-1]]
-    v = ax[0]
+    v = p[1:] | p[:-1]
     v = v[:, 1:] | v[:, :-1]
     v = v[:, :, 1:] | v[:, :, :-1]
     n_v = int(v.sum())
@@ -54,7 +53,6 @@ def euler_characteristic(occupancy) -> int:
     for axis in range(3):
         # Edges parallel to ``axis``: OR over the 2x2 voxels around it in the other axes.
         e = p
-        f_count = 0
         for other in range(3):
             if other != axis:
                 sl_a = [slice(None)] * 3

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import yaml
 
-from mgdb_tools.lock import DatabaseLock
+from volcap.lock import DatabaseLock
 from mgdb_tools.queue import load_queue
 from volcap.labels import LABELS, topology_signature
 from volcap.mgdb import (ModelGraph, graph_from_skeleton_graph, graph_path, load_database,

@@ -25,7 +25,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="silhouettes from mask files, background subtraction of images, "
                              "or masks when present (default)")
     parser.add_argument("--bounds", type=_bounds, default=None, metavar="x0,y0,z0,x1,y1,z1",
-                        help="carving box in metres (default: the rig's common field of view)")
+                        help="carving box in metres, e.g. --bounds=-1.5,-1.5,0,1.5,1.5,2.1 "
+                             "(write '=' when it starts with a minus; default: the rig's "
+                             "common field of view)")
     parser.add_argument("--unseen", choices=("carve", "keep"), default="carve",
                         help="voxels a camera does not see: removed (default) or unconstrained")
     parser.add_argument("--crop", action="store_true",
@@ -47,7 +49,8 @@ def run(args) -> int:
                        else f"{cap.path}: the capture has no frames")
     masks = cap.masks(args.frame, source=args.source)
     t0 = time.perf_counter()
-    vol = carve(cap.rig, masks, pitch=args.pitch, bounds=args.bounds, unseen=args.unseen)
+    vol = carve(cap.rig, masks, pitch=args.pitch, bounds=args.bounds, unseen=args.unseen,
+                crop=args.crop)
     ms = (time.perf_counter() - t0) * 1e3
     if args.crop:
         vol, _ = vol.crop(1)

@@ -25,7 +25,7 @@ import time
 from datetime import datetime, timezone
 from pathlib import Path
 
-from volcap._clitools import CLIError
+from ._clitools import CLIError
 
 __all__ = ["LOCK_NAME", "DatabaseLocked", "DatabaseLock", "database_lock", "lock_holder"]
 
