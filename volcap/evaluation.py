@@ -198,15 +198,32 @@ def assign_sides(estimate: Mapping[str, Sequence[float]],
 
 # --- labels ---------------------------------------------------------------------------
 
+def junction_zone_mask(points: np.ndarray, junctions: Sequence[Mapping] | None) -> np.ndarray:
+    """True for points inside a junction's maximal inscribed ball.
+
+    Where branches meet, the skeleton runs through the junction's maximal ball (a
+    limb branch starts at a junction inside the trunk): those voxels belong to the
+    junction, not to any one branch, and the paper draws them white (section 3.2).
+    ``junctions``: RESULT.json records with ``position`` (metres) and ``radius_m``.
+    """
+    inside = np.zeros(len(points), bool)
+    for j in junctions or ():
+        c = np.asarray(j["position"], float)
+        inside |= np.linalg.norm(points - c, axis=1) <= float(j["radius_m"])
+    return inside
+
+
 def label_counts(branches: Sequence[Mapping], gt_volume, gt_parts: np.ndarray,
-                 part_names: Sequence[str], *, _branch_out: list | None = None
-                 ) -> tuple[int, int, int]:
+                 part_names: Sequence[str], *, junctions: Sequence[Mapping] | None = None,
+                 _branch_out: list | None = None) -> tuple[int, int, int]:
     """Count skeleton voxels whose predicted label covers the ground-truth part there.
 
     Every point of every branch (``points_m``) is looked up in the GT part array. A
     point outside the GT body (hull excess, at most a few voxels deep) takes the part
     of the nearest GT voxel within :data:`NEAREST_PART_VOXELS` voxels; beyond that it is
     *unknown* and left out of the total. ``UNLABELED`` and unknown labels cover nothing.
+    With ``junctions``, points inside a junction's maximal ball are not scored
+    (:func:`junction_zone_mask`).
 
     Parameters
     ----------
@@ -234,6 +251,8 @@ def label_counts(branches: Sequence[Mapping], gt_volume, gt_parts: np.ndarray,
     names = list(part_names)
     for b in branches:
         pts = np.asarray(b.get("points_m") or [], dtype=np.float64).reshape(-1, 3)
+        if junctions:
+            pts = pts[~junction_zone_mask(pts, junctions)]
         if len(pts) == 0:
             continue
         covers = LABELS[b.get("label")].covers if b.get("label") in LABELS else frozenset()
@@ -330,7 +349,8 @@ def evaluate_frame(result_frame: Mapping, gt: Mapping, gt_volume=None, gt_parts=
     per_branch: list[bool] = []
     if gt_volume is not None and gt_parts is not None:
         c, t, u = label_counts(result_frame.get("branches") or [], gt_volume, gt_parts,
-                               part_names, _branch_out=per_branch)
+                               part_names, junctions=result_frame.get("junctions"),
+                               _branch_out=per_branch)
     return FrameMetrics(**common, label_correct=c, label_total=t, label_unknown=u,
                         branch_correct=sum(per_branch), branch_total=len(per_branch),
                         joint_errors_mm=errors, joints_missing=missing,

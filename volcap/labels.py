@@ -185,16 +185,22 @@ def label_side(parts: Iterable[str]) -> str | None:
 def topology_signature(labels: Iterable[str], cycle_rank: int) -> str:
     """Canonical topology class name of a labelled graph.
 
-    The class is the multiset of labels with A/B instances identified, plus the
-    number of independent loops, e.g. ``"ARM*2+BODY+HEAD+LEG*2/c0"``. Two graphs
-    have the same topology class iff they have the same signature; section 3.1's
-    "13 topologies" are 13 distinct signatures.
+    A topology class (section 3.1: "13 topologies") says which body parts are
+    merged into which branches and how many loops the skeleton has, not into how
+    many pieces spurious junctions happen to cut a part. So the signature lists
+    each label present once, limb labels with the number of distinct instances
+    (A, B), and the number of independent loops, e.g. ``"ARM*2+BODY+HEAD+LEG*2/c0"``.
+    UNLABELED branches (whiskers) do not count.
     """
-    counts: dict[str, int] = {}
+    trunk: set[str] = set()
+    limbs: dict[str, set[str]] = {}
     for name in labels:
         if name == "UNLABELED":
             continue
-        base = name[:-2] if name.endswith(("_A", "_B")) else name
-        counts[base] = counts.get(base, 0) + 1
-    body = "+".join(f"{k}*{v}" if v > 1 else k for k, v in sorted(counts.items()))
+        if name.endswith(("_A", "_B")):
+            limbs.setdefault(name[:-2], set()).add(name[-1])
+        else:
+            trunk.add(name)
+    items = [(k, 1) for k in trunk] + [(k, len(v)) for k, v in limbs.items()]
+    body = "+".join(f"{k}*{v}" if v > 1 else k for k, v in sorted(items))
     return f"{body or 'EMPTY'}/c{int(cycle_rank)}"

@@ -141,6 +141,13 @@ def branch_records(graph, labels: dict | None = None) -> list[dict]:
     return out
 
 
+def junction_records(skeleton) -> list[dict]:
+    """RESULT.json ``junctions``: centre (metres) and maximal-ball radius of each cluster."""
+    pts, rad = skeleton.junction_points_m, skeleton.junction_radius_m
+    return [{"id": i, "position": np.round(p, 4).tolist(), "radius_m": round(float(r), 4)}
+            for i, (p, r) in enumerate(zip(pts, rad))]
+
+
 class Pipeline:
     """Masks in, one RESULT.json frame record out.
 
@@ -193,6 +200,7 @@ class Pipeline:
                 record.update(est)
             record["branches"] = branch_records(res.graph, labels)
             record["edges"] = sorted([sorted([int(a), int(b)]) for a, b in res.graph.edges()])
+            record["junctions"] = junction_records(res.skeleton)
             record["_result"] = res
         except Exception as exc:  # a failed frame must not stop the sequence
             record["error"] = f"{type(exc).__name__}: {exc}"
