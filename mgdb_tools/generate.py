@@ -37,6 +37,7 @@ class WorkUnit:
     height_scale: float = 1.0
     thickness_scale: float = 1.0
     pitch: float = 0.02
+    prune: bool = True
     seed: int | None = None
     index: int | None = None
     bvh: str | None = None
@@ -44,19 +45,21 @@ class WorkUnit:
 
     @property
     def key(self) -> str:
-        return f"{self.kind}:{self.name}:h{self.height_scale:g}:t{self.thickness_scale:g}:p{self.pitch:g}"
+        return (f"{self.kind}:{self.name}:h{self.height_scale:g}:t{self.thickness_scale:g}"
+                f":p{self.pitch:g}{'' if self.prune else ':noprune'}")
 
 
 def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
                bvh: str | None = None, frames: Iterable[int] = (),
-               height_scales=(1.0,), thickness_scales=(1.0,), pitch: float = 0.02) -> list[WorkUnit]:
+               height_scales=(1.0,), thickness_scales=(1.0,), pitch: float = 0.02,
+               prune: bool = True) -> list[WorkUnit]:
     """All work units, in a deterministic order, for every body shape requested."""
     base: list[dict] = [dict(kind="pose", name=p) for p in poses]
     base += [dict(kind="random", name=f"random-{seed}-{i}", seed=seed, index=i) for i in range(random_n)]
     if bvh:
         stem = Path(bvh).stem
         base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(bvh), frame=int(f)) for f in frames]
-    return [WorkUnit(height_scale=float(h), thickness_scale=float(t), pitch=pitch, **b)
+    return [WorkUnit(height_scale=float(h), thickness_scale=float(t), pitch=pitch, prune=prune, **b)
             for h in height_scales for t in thickness_scales for b in base]
 
 
@@ -117,7 +120,7 @@ def run_unit(unit: WorkUnit) -> dict:
     try:
         from synth.skinning import pose_body
         from volcap.autolabel import ground_truth_labels, ground_truth_topology
-        from volcap.pipeline import skeleton_stages
+        from volcap.pipeline import PipelineConfig, skeleton_stages
         from synth.groundtruth import voxelize
 
         renderer, carver, body = _worker_state(unit)
@@ -128,14 +131,16 @@ def run_unit(unit: WorkUnit) -> dict:
         hull = carver.carve(masks)
         if hull.n_voxels == 0:
             raise RuntimeError("empty visual hull")
-        res = skeleton_stages(hull)
+        config = PipelineConfig(pitch=unit.pitch, prune=unit.prune)
+        res = skeleton_stages(hull, config)
         gt, gt_parts = voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=unit.pitch)
         from synth.body import PART_NAMES
         labels = ground_truth_labels(res.skeleton, res.graph, gt, gt_parts, PART_NAMES)
         g = res.graph
         prov = {"kind": "synthetic", "unit": unit.kind, "name": unit.name,
                 "body": {"height_scale": unit.height_scale, "thickness_scale": unit.thickness_scale},
-                "pitch": unit.pitch}
+                "pitch": unit.pitch,
+                "pipeline": {"cleanup": config.cleanup, "method": config.method, "prune": config.prune}}
         if declared:
             prov["declared_topology"] = declared
         if unit.kind == "random":

@@ -245,12 +245,12 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
     contact it was designed for) is kept beside it as ``declared_topology``.
     """
     from volcap.autolabel import ground_truth_labels, ground_truth_topology
-    from volcap.pipeline import skeleton_stages
+    from volcap.pipeline import PipelineConfig, skeleton_stages
 
     hull = carver.carve(frame.masks)
     if hull.n_voxels == 0:
         return None, []
-    res = skeleton_stages(hull)
+    res = skeleton_stages(hull, PipelineConfig(pitch=frame.volume.pitch))
     labels = ground_truth_labels(res.skeleton, res.graph, frame.volume, frame.parts,
                                  frame.part_names)
     return ground_truth_topology(res.graph, labels), sorted(labels.values())

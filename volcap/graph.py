@@ -36,7 +36,11 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
         Node ``b`` (int branch id) has ``length`` (``length_m`` / total, sums
         to 1), ``volume`` (``volume_m3`` / total owned volume, sums to 1),
         ``length_m``, ``volume_m3``, ``n_voxels``, ``end_types``,
-        ``end_junctions``, ``points_m``, ``radius_m``, ``path_ijk``. Edge
+        ``end_junctions``, ``points_m``, ``radius_m``, ``path_ijk``, ``tips_m``
+        (per end of ``points_m``: the extremity of a free end, a (3,) world
+        point in metres found in the branch's owned volume, see
+        :func:`volcap.skeleton.free_end_tip`; None at junction and loop
+        ends). Edge
         ``(a, b)`` has ``junctions`` (sorted list of shared cluster ids). Graph
         attributes: ``junctions`` ({cluster id: [x, y, z] metres}), ``pitch``,
         ``n_components``, ``cycle_rank`` (tunnels of the skeleton),
@@ -73,7 +77,8 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
                    length_m=float(b.length_m), volume_m3=float(b.volume_m3),
                    n_voxels=int(b.n_voxels), end_types=list(b.end_types),
                    end_junctions=list(b.end_junctions), points_m=b.points_m,
-                   radius_m=b.radius_m, path_ijk=b.path_ijk)
+                   radius_m=b.radius_m, path_ijk=b.path_ijk,
+                   tips_m=[None if t is None else np.asarray(t, float) for t in b.tips_m])
         for j in set(b.end_junctions):
             if j >= 0:
                 at_junction.setdefault(j, []).append(b.id)

@@ -29,8 +29,8 @@ import numpy as np
 
 from .labels import LABELS
 
-__all__ = ["Joints", "LABEL_POINTS", "split_polyline", "interior_angles",
-           "extend_end", "join_branches", "fit_joints"]
+__all__ = ["Joints", "LABEL_POINTS", "PRIOR_SD", "split_polyline", "fit_polyline",
+           "interior_angles", "extend_end", "join_branches", "fit_joints"]
 
 
 @dataclass(frozen=True)
@@ -42,6 +42,14 @@ class _Spec:
     distal_near: frozenset = frozenset()
     distal_up: bool | None = None  # fallback: distal end higher (True) / lower (False)
     limb: bool = False  # last fallback: distal end farther from the body's centroid
+    # Prior arc-length fraction (0 = proximal end, 1 = distal end/tip) of every
+    # polyline vertex, None = no prior; see PRIOR_SOURCE.
+    prior: tuple = ()
+    # Indices (into the fitted chain, whose vertices are ``prior``) of unnamed
+    # vertices: corners the Table 1 polyline has no joint for but the curve
+    # has (the wrist, the ankle where the foot turns forward), or the HEAD's
+    # start at the arm junction, which lies below the base of the neck.
+    hidden: tuple = ()
 
 
 _UPPER = frozenset({"HEAD", "ARM", "LOWARM", "HEAD_UPARM", "ARM_C", "HEAD_BODY_ARMS",
@@ -54,44 +62,77 @@ def _P(*items):
     return tuple((tuple(n.split("+")), r) for n, r in items)
 
 
+#: Where the prior fractions come from: arc-length fractions of the rest
+#: joints of the MakeHuman rig (``synth.body.load_body()``: bone heads/tails and
+#: the fingertip/toe-tip landmarks, default body), measured once and hard-coded
+#: here so ``volcap`` does not depend on ``synth``. The arm junction of a
+#: thinned trunk sits near the top of the ``Spine`` bone (``Spine1`` head), so
+#: that point starts the ARM and HEAD chains. Chains (proximal -> distal):
+#: ARM Spine1 -> LeftArm -> ForeArm -> Hand -> fingertip (0.82 m):
+#: shoulder 0.23, elbow 0.51; LEG Hips -> UpLeg -> Leg -> Foot -> toe tip
+#: (1.12 m): hip 0.10, knee 0.48; HEAD Spine1 -> Neck -> Head -> Head tail
+#: (0.41 m): chest 0.38, neck 0.65; BODY_LEGS Neck -> Hips -> knees -> toes:
+#: pelvis 0.34, knees 0.62; FULL toes -> Hips -> Neck -> Head -> top: pelvis
+#: 0.57, chest 0.86, neck 0.92; Hips -> Neck -> Head -> top: chest/neck 0.67
+#: / 0.81; ARM_C (both arms, hands clasped): 0.12, 0.25, 0.5, 0.75, 0.88.
+PRIOR_SOURCE = "MakeHuman rig rest joints (synth.body.load_body), see comment above"
+
+#: Standard deviation of the prior fractions (fraction of the curve length):
+#: body proportions vary by a few percent, and skeleton ends by about a voxel.
+PRIOR_SD = 0.06
+
+#: Deviation scale of the polyline fit, voxels: a digital skeleton wiggles by
+#: about a voxel, systematically over many points, so the fit treats
+#: deviations of up to a few voxels as noise (tuned on synthetic captures:
+#: 1 voxel let the wiggles beat the prior on straight legs).
+DEVIATION_SCALE_VOXELS = 2.0
+
 #: Point names of every Table 1 label, proximal end first, with the rank used
 #: when several labels define the same joint (lowest rank wins, equal ranks are
 #: averaged). See docs/joints.md.
 LABEL_POINTS: dict[str, _Spec] = {
     "FULL": _Spec(_P(("foot_a+foot_b", 1), ("pelvis", 1), ("chest", 1), ("neck", 1),
-                     ("head_top", 1)), distal_free=False, distal_up=True),
-    "HEAD": _Spec(_P(("chest", 1), ("neck", 0), ("head_top", 0)),
-                  proximal_near=_TRUNK | {"ARM"}, distal_up=True),
-    "BODY": _Spec(_P(("chest", 0), ("pelvis", 0)), distal_free=False,
+                     ("head_top", 1)), distal_free=False, distal_up=True,
+                  prior=(0.0, 0.11, 0.32, 0.57, 0.86, 0.92, 1.0), hidden=(1, 2)),
+    "HEAD": _Spec(_P(("chest", 0), ("neck", 0), ("head_top", 0)),
+                  proximal_near=_TRUNK | {"ARM"}, distal_up=True,
+                  prior=(0.0, 0.38, 0.65, 1.0), hidden=(0,)),
+    "BODY": _Spec(_P(("chest", 1), ("pelvis", 0)), distal_free=False,
                   proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
     "LOWBODY": _Spec(_P(("chest", 2), ("pelvis", 0)), distal_free=False,
                      proximal_near=_UPPER | {"BODY", "BODY_ARM", "BODY_UPARM"},
                      distal_near=frozenset({"LEG", "BODY_LEGS"}), distal_up=False),
     "ARM": _Spec(_P(("chest", 1), ("shoulder_{x}", 0), ("elbow_{x}", 0), ("hand_{x}", 0)),
-                 limb=True),
-    "LOWARM": _Spec(_P(("elbow_{x}", 1), ("hand_{x}", 0)), limb=True),
+                 limb=True, prior=(0.0, 0.23, 0.51, 0.785, 1.0), hidden=(3,)),
+    "LOWARM": _Spec(_P(("elbow_{x}", 1), ("hand_{x}", 0)), limb=True,
+                    prior=(0.0, 0.56, 1.0), hidden=(1,)),
     "LEG": _Spec(_P(("pelvis", 1), ("hip_{x}", 0), ("knee_{x}", 0), ("foot_{x}", 0)),
-                 distal_up=False, limb=True),
+                 distal_up=False, limb=True, prior=(0.0, 0.10, 0.48, 0.82, 1.0),
+                 hidden=(3,)),
     "HEAD_BODY_ARMS": _Spec(_P(("pelvis", 1), ("neck", 1), ("head_top", 0)),
-                            proximal_near=_LOWER, distal_up=True),
+                            proximal_near=_LOWER, distal_up=True, prior=(0.0, 0.81, 1.0)),
     "HEAD_UPARM": _Spec(_P(("chest", 1), ("neck", 1), ("shoulder_{x}", 1), ("elbow_{x}", 1)),
                         distal_free=False, proximal_near=_TRUNK | {"ARM", "HEAD"},
-                        distal_near=frozenset({"LOWARM"}), distal_up=True),
+                        distal_near=frozenset({"LOWARM"}), distal_up=True,
+                        prior=(0.0, 0.36, 0.69, 1.0)),
     "HEAD_UPARMS_BODY": _Spec(_P(("pelvis", 1), ("chest", 1), ("head_top", 1)),
                               proximal_near=_LOWER, distal_near=frozenset({"LOWARM"}),
-                              distal_up=True),
+                              distal_up=True, prior=(0.0, 0.67, 1.0)),
     "HEAD_BODY_UPARMS": _Spec(_P(("pelvis", 1), ("chest", 1), ("head_top", 1)),
                               proximal_near=_LOWER, distal_near=frozenset({"LOWARM"}),
-                              distal_up=True),
+                              distal_up=True, prior=(0.0, 0.67, 1.0)),
     "BODY_ARM": _Spec(_P(("chest", 1), ("pelvis", 1)), distal_free=False,
                       proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
     "BODY_UPARM": _Spec(_P(("chest", 1), ("pelvis", 1)), distal_free=False,
                         proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
     "BODY_LEGS": _Spec(_P(("chest", 1), ("pelvis", 1), ("knee_a+knee_b", 1),
                           ("foot_a+foot_b", 1)),
-                       proximal_near=_UPPER, distal_up=False),
+                       proximal_near=_UPPER, distal_up=False, prior=(0.0, 0.34, 0.62, 0.87, 1.0),
+                       hidden=(3,)),
     "ARM_C": _Spec(_P(("chest", 1), ("shoulder_a", 0), ("elbow_a", 0), ("hand_a+hand_b", 0),
-                      ("elbow_b", 0), ("shoulder_b", 0), ("chest", 1)), distal_free=False),
+                      ("elbow_b", 0), ("shoulder_b", 0), ("chest", 1)), distal_free=False,
+                   prior=(0.0, 0.12, 0.25, 0.39, 0.5, 0.61, 0.75, 0.88, 1.0),
+                   hidden=(3, 5)),
 }
 
 
@@ -181,6 +222,109 @@ def split_polyline(points, n_segments: int) -> np.ndarray:
             break
         cuts = sorted(cuts + [best[1]])
     return np.array(cuts, int)
+
+
+def _line_costs(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """C[a, b]: weighted squared distance of points a+1..b-1 to the line a-b."""
+    n = len(pts)
+    c1 = np.concatenate([[0.0], np.cumsum(w)])
+    s1 = np.concatenate([np.zeros((1, 3)), np.cumsum(w[:, None] * pts, axis=0)])
+    s2 = np.concatenate([np.zeros((1, 3, 3)),
+                         np.cumsum(w[:, None, None] * pts[:, :, None] * pts[:, None, :], axis=0)])
+    a = np.arange(n)[:, None]
+    b = np.arange(n)[None, :]
+    lo, hi = np.minimum(a + 1, n), np.maximum(b, a + 1)  # interior = [a+1, b)
+    m = c1[hi] - c1[lo]
+    m1 = s1[hi] - s1[lo]
+    m2 = s2[hi] - s2[lo]
+    pa = np.broadcast_to(pts[:, None, :], (n, n, 3))
+    # second moment of q = p - p_a from prefix sums
+    qq = (m2 - pa[..., :, None] * m1[..., None, :] - m1[..., :, None] * pa[..., None, :]
+          + m[..., None, None] * pa[..., :, None] * pa[..., None, :])
+    u = pts[None, :, :] - pts[:, None, :]
+    nu = np.linalg.norm(u, axis=-1)
+    u = np.where(nu[..., None] > 0, u / np.where(nu > 0, nu, 1.0)[..., None], 0.0)
+    cost = np.trace(qq, axis1=-2, axis2=-1) - np.einsum("abi,abij,abj->ab", u, qq, u)
+    cost = np.maximum(cost, 0.0)
+    cost[b <= a] = np.inf
+    return cost
+
+
+def fit_polyline(points, n_segments: int, prior=None, *, scale_m: float = 0.02,
+                 prior_sd: float = PRIOR_SD) -> np.ndarray:
+    r"""Least-deviation polyline through a curve, with a weak prior on its vertices.
+
+    The robust form of the paper's polyline fit (section 2.4, Fig. 8): the
+    vertices are chosen among the curve points, first and last fixed, by
+    dynamic programming over all split indices, minimising
+
+    .. math:: E = \sum_j w_j\, d_j^2 / h^2 + \sum_k (t_k - \mu_k)^2 / s^2
+
+    where :math:`d_j` is the distance of curve point *j* to the line of the
+    polyline segment it falls in, :math:`w_j` its share of the curve's arc
+    length in units of ``scale_m`` (:math:`h`, the voxel pitch), :math:`t_k`
+    the arc-length fraction of inner vertex *k* and :math:`\mu_k` its prior
+    fraction (``prior[k]``; None = no prior). A clear corner (a bent elbow or
+    knee) costs many :math:`h^2` of deviation when missed and wins over the
+    prior; on a straight limb the deviation is flat and the prior places the
+    joint where the body's proportions put it, instead of where voxel noise
+    makes the largest chord deviation (the greedy split's failure).
+
+    Parameters
+    ----------
+    points : array_like (n, 3)
+        Ordered curve points (metres).
+    n_segments : int
+        Number of segments (Table 1 joint count).
+    prior : sequence of float or None, optional
+        ``n_segments + 1`` fractions (the first and last are ignored), or None.
+    scale_m : float
+        Deviation scale, metres (the voxel pitch).
+    prior_sd : float or sequence of float
+        Standard deviation of the prior fractions (one for all, or per vertex).
+
+    Returns
+    -------
+    ndarray of int
+        Sorted vertex indices into ``points`` (``0`` ... ``n - 1``); fewer than
+        ``n_segments + 1`` only when the curve has too few points.
+
+    References
+    ----------
+    Paper section 2.4 (polyline approximation, joint count of Table 1).
+    """
+    pts = np.asarray(points, float)
+    if pts.ndim != 2 or pts.shape[0] < 1:
+        raise ValueError(f"points: expected an (n, 3) array, got shape {pts.shape}")
+    if n_segments < 1:
+        raise ValueError(f"n_segments: expected >= 1, got {n_segments}")
+    n = len(pts)
+    if prior is not None and len(prior) != n_segments + 1:
+        raise ValueError(f"prior: expected {n_segments + 1} fractions, got {len(prior)}")
+    if n <= n_segments + 1:
+        return np.arange(n)
+    step = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(step)])
+    total = arc[-1]
+    frac = arc / total if total > 0 else np.linspace(0.0, 1.0, n)
+    w = (np.concatenate([step, [0.0]]) + np.concatenate([[0.0], step])) / 2 / float(scale_m)
+    cost = _line_costs(pts, w) / float(scale_m) ** 2
+    best = np.full(n, np.inf)
+    best[0] = 0.0
+    back = []
+    for k in range(1, n_segments + 1):
+        tot = best[:, None] + cost
+        arg = np.argmin(tot, axis=0)
+        new = tot[arg, np.arange(n)]
+        if k < n_segments and prior is not None and prior[k] is not None:
+            sd = prior_sd[k] if np.ndim(prior_sd) else prior_sd
+            new = new + (frac - float(prior[k])) ** 2 / float(sd) ** 2
+        back.append(arg)
+        best = new
+    idx = [n - 1]
+    for k in range(n_segments - 1, -1, -1):
+        idx.append(int(back[k][idx[-1]]))
+    return np.array(idx[::-1], int)
 
 
 def interior_angles(polyline) -> np.ndarray:
@@ -356,6 +500,7 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     arm_letters = {lab[-1].lower() for lab in labels.values()
                    if _base(lab) in ("ARM", "LOWARM") and lab.endswith(("_A", "_B"))}
 
+    pitch = float(graph.graph.get("pitch", 0.02))
     cand_pos: dict[str, list] = {}
     cand_ang: dict[str, list] = {}
     polylines, point_names, curves = {}, {}, {}
@@ -373,16 +518,28 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
             names = [tuple(s.format(x=letter) for s in ns) for ns, _ in spec.points]
             ranks = [r for _, r in spec.points]
             n_seg = len(spec.points) - 1
-            dpts, drad = _densify(pts, rad, n_seg + 1)
-            idx = split_polyline(dpts, n_seg)
-            poly = dpts[idx]
-            if len(poly) < n_seg + 1:  # a one-point curve: every joint sits there
-                poly = np.repeat(poly[:1], n_seg + 1, axis=0)
             if extend_to_surface:
-                if ends[-1][0] == "free" and len(dpts) > 1:
+                pts, rad, tip_used = _with_tips(graph, by_label[lab], pts, rad, ends)
+            else:
+                tip_used = (False, False)
+            prior = spec.prior or None
+            n_fit = n_seg + len(spec.hidden)
+            dpts, drad = _densify(pts, rad, n_fit + 1)
+            # hidden vertices are held tighter so they cannot steal a named corner
+            sds = [PRIOR_SD / 2 if i in spec.hidden else PRIOR_SD for i in range(n_fit + 1)]
+            idx = fit_polyline(dpts, n_fit, prior, scale_m=DEVIATION_SCALE_VOXELS * pitch,
+                               prior_sd=sds)
+            poly = dpts[idx]
+            if len(poly) < n_fit + 1:  # a one-point curve: every joint sits there
+                poly = np.repeat(poly[:1], n_fit + 1, axis=0)
+            if extend_to_surface:
+                # graphs without tips: move free ends out by the local radius
+                if ends[-1][0] == "free" and not tip_used[1] and len(dpts) > 1:
                     poly[-1] = extend_end(dpts, drad[-1])
-                if ends[0][0] == "free" and len(dpts) > 1:
+                if ends[0][0] == "free" and not tip_used[0] and len(dpts) > 1:
                     poly[0] = extend_end(dpts[::-1], drad[0])
+            if spec.hidden:
+                poly = poly[[i for i in range(n_fit + 1) if i not in spec.hidden]]
             angles = interior_angles(poly)
             for i, (ns, r) in enumerate(zip(names, ranks)):
                 for jn in ns:
@@ -395,6 +552,37 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     positions = {k: _best(v) for k, v in sorted(cand_pos.items())}
     angles = {k: float(_best(v)) for k, v in sorted(cand_ang.items())}
     return Joints(positions, angles, polylines, point_names, curves)
+
+
+def _free_tip(graph, n, side):
+    tips = graph.nodes[n].get("tips_m")
+    if tips is None or len(tips) != 2 or tips[side] is None:
+        return None
+    t = np.asarray(tips[side], float).reshape(-1)
+    if t.shape != (3,) or not np.isfinite(t).all():
+        raise ValueError(f"graph: node {n!r}: tips_m[{side}]: expected 3 finite numbers")
+    return t
+
+
+def _with_tips(graph, members, pts, rad, ends):
+    """The curve with the branch tips of its free ends added (``tips_m``)."""
+    used = [False, False]
+    for pos, end in ((0, ends[0]), (1, ends[-1])):
+        if end[0] != "free":
+            continue
+        _, n, side = end
+        tip = _free_tip(graph, n, side)
+        if tip is None:
+            continue
+        near = pts[0] if pos == 0 else pts[-1]
+        used[pos] = True
+        if np.allclose(tip, near):
+            continue
+        if pos == 0:
+            pts, rad = np.vstack([tip, pts]), np.concatenate([[0.0], rad])
+        else:
+            pts, rad = np.vstack([pts, tip]), np.concatenate([rad, [0.0]])
+    return pts, rad, tuple(used)
 
 
 def _best(cands):

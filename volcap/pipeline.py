@@ -36,7 +36,12 @@ class PipelineConfig:
     method : str
         ``"saito"`` (the paper's thinning) or ``"lee"`` (scikit-image, for comparison).
     prune : bool
-        Spur pruning (off by default, as in the paper).
+        Spur pruning of the skeleton (:func:`volcap.thinning.prune_spurs`). The paper
+        does not prune and the skeleton module's default is off, as the paper's; the
+        *pipeline* prunes by default because it measured better on held-out bodies
+        (docs/accuracy.md: topology 72 % -> 93 %, part labels 89 % -> 92 %), and
+        MGDB entries are generated with the same setting, so inputs and models
+        agree. ``--no-prune`` gives the paper's behaviour.
     k : int
         Number of ranked model matches kept (the runner-up gives the margin).
     """
@@ -45,7 +50,7 @@ class PipelineConfig:
     bounds: tuple | None = None
     cleanup: bool = True
     method: str = "saito"
-    prune: bool = False
+    prune: bool = True
     k: int = 3
     extend_to_surface: bool = True
 
@@ -73,9 +78,15 @@ class SkeletonResult:
     timings_ms: dict = field(default_factory=dict)
 
 
-def skeleton_stages(volume: Volume, *, cleanup: bool = True, method: str = "saito",
-                    prune: bool = False, timer: _Timer | None = None) -> SkeletonResult:
-    """Cleanup, squared EDT, thinning, skeleton and graph of one volume (2.2-2.3.2a)."""
+def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
+                    timer: _Timer | None = None) -> SkeletonResult:
+    """Cleanup, squared EDT, thinning, skeleton and graph of one volume (2.2-2.3.2a).
+
+    Used identically by ``volcap estimate``, ``mgdb generate`` and the ground truth of
+    ``synth``, so that model graphs and input graphs come from the same code.
+    """
+    c = config or PipelineConfig()
+    cleanup, method, prune = c.cleanup, c.method, c.prune
     from .graph import skeleton_graph
     from .skeleton import skeletonize_volume
 
@@ -178,9 +189,7 @@ class Pipeline:
         volume = self.carve(masks, timer)
         if volume.n_voxels == 0:
             raise RuntimeError("empty visual hull (no voxel inside every silhouette)")
-        c = self.config
-        return skeleton_stages(volume, cleanup=c.cleanup, method=c.method, prune=c.prune,
-                               timer=timer)
+        return skeleton_stages(volume, self.config, timer=timer)
 
     def run(self, masks: Sequence[np.ndarray], frame: int | None = None) -> dict:
         """Full estimate of one frame; never raises for a bad frame (``error`` field instead)."""

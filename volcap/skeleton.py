@@ -22,7 +22,8 @@ import numpy as np
 from .distance import squared_edt
 from .volume import Volume
 
-__all__ = ["Skeleton", "Trace", "skeletonize_volume", "trace_branches", "voxel_degrees"]
+__all__ = ["Skeleton", "Trace", "free_end_tip", "skeletonize_volume", "trace_branches",
+           "voxel_degrees"]
 
 # The 26 neighbour offsets, ordered lexicographically (used for deterministic walks).
 _OFFSETS = np.array([(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)
@@ -238,6 +239,91 @@ def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
     return owner
 
 
+def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.0,
+                 cap_vox: float = 0.5) -> np.ndarray:
+    """The extremity of a branch's free end: its farthest owned voxels (issue 4).
+
+    Thinning stops a branch about one local radius short of the surface (the
+    end of a head's skeleton lies near the head's centre, a hand's in the
+    palm, a foot's at the ankle while the foot points forward). The extremity
+    is found in the branch's own volume instead: from a *root* on the path
+    ``back`` end radii before the free end, the owned voxels that lie beyond
+    the root (in the half-space along the end's direction, and nearer to the
+    path beyond the root than to the path before it) are candidates, and the
+    tip is the mean of those within ``cap_vox`` of the largest distance from
+    the root. Measuring from a root behind the end, not from the end itself,
+    makes the top of a round head win over its sides, and the toe of a foot
+    plate win over the heel.
+
+    Parameters
+    ----------
+    path_ijk : (n, 3) int array
+        Branch voxels ordered towards the free end (the free end last).
+    owned_ijk : (m, 3) int array
+        Voxels owned by the branch (:attr:`Skeleton.owner`).
+    end_radius_vox : float
+        Local radius at the free end, voxels (square root of the squared EDT).
+    back : float
+        Root distance behind the end, in end radii (at least one voxel).
+    cap_vox : float
+        Voxels within this distance of the farthest are averaged (voxels).
+
+    Returns
+    -------
+    ndarray (3,)
+        Tip position in (fractional) voxel indices; the end voxel itself when
+        no owned voxel lies beyond the root.
+
+    References
+    ----------
+    Paper section 2.4 (joint points at the skeleton's ends); issue 4 asks for
+    ``head_top``, ``hand_*``, ``foot_*`` as extremities.
+    """
+    path = np.asarray(path_ijk, np.float64).reshape(-1, 3)
+    vox = np.asarray(owned_ijk, np.float64).reshape(-1, 3)
+    end = path[-1]
+    if len(vox) == 0:
+        return end.copy()
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+    r = int(np.searchsorted(arc, arc[-1] - max(1.0, back * float(end_radius_vox))))
+    r = min(max(r - 1, 0), len(path) - 1)
+    root = path[r]
+    t = end - root
+    nt = float(np.linalg.norm(t))
+    if nt > 0:
+        vox = vox[(vox - root) @ (t / nt) >= 0.0]
+    if len(vox) == 0:
+        return end.copy()
+    dist = np.linalg.norm(vox - root, axis=1)
+    order = np.argsort(-dist, kind="stable")
+    # Only voxels whose nearest path voxel lies beyond the root count: a bent
+    # limb's own volume may fold back past the root's plane. Checked farthest
+    # first, in chunks, so a few dozen voxels are tested, not the whole limb.
+    keep: list = []
+    best = None
+    for c in range(0, len(order), 64):
+        idx = order[c:c + 64]
+        if best is not None and dist[idx[0]] < best - cap_vox:
+            break
+        ok = np.ones(len(idx), bool)
+        if r > 0:
+            v = vox[idx]
+            d_end = ((v[:, None, :] - path[None, r:, :]) ** 2).sum(2).min(1)
+            d_rest = ((v[:, None, :] - path[None, :r, :]) ** 2).sum(2).min(1)
+            ok = d_end <= d_rest
+        if ok.any():
+            keep.extend(idx[ok].tolist())
+            if best is None:
+                best = float(dist[idx[ok][0]])
+    if best is None:
+        return end.copy()
+    keep = np.array(keep)
+    keep = keep[dist[keep] >= best - cap_vox]
+    tip = vox[keep].mean(axis=0)
+    # never shorter than the skeleton's own end
+    return tip if np.linalg.norm(tip - root) >= nt else end.copy()
+
+
 @dataclass(frozen=True, eq=False)
 class Branch:
     """One branch's derived record (see :attr:`Skeleton.branches`)."""
@@ -251,6 +337,8 @@ class Branch:
     volume_m3: float
     end_types: tuple
     end_junctions: tuple
+    #: per end: extremity (world metres, (3,)) of a free end, None otherwise
+    tips_m: tuple = (None, None)
 
 
 @dataclass(frozen=True, eq=False)
@@ -410,7 +498,31 @@ class Skeleton:
             length = float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
             nv = int(self.n_voxels[b])
             out.append(Branch(b, path, pts, rad, length, nv, nv * vol.voxel_volume_m3,
-                              tuple(ends), tuple(int(j) for j in ej)))
+                              tuple(ends), tuple(int(j) for j in ej), self._tips(b)))
+        return tuple(out)
+
+    @cached_property
+    def _owned_by_branch(self) -> list:
+        own = self.owner
+        coords = np.argwhere(own >= 0)
+        ids = own[tuple(coords.T)]
+        order = np.argsort(ids, kind="stable")
+        bounds = np.searchsorted(ids[order], np.arange(self.n_branches + 1))
+        return [coords[order[bounds[b]:bounds[b + 1]]] for b in range(self.n_branches)]
+
+    def _tips(self, b: int) -> tuple:
+        path, ends = self.trace.paths[b], self.trace.end_types[b]
+        if "end" not in ends:
+            return (None, None)
+        owned = self._owned_by_branch[b]
+        out = []
+        for side in (0, 1):
+            if ends[side] != "end":
+                out.append(None)
+                continue
+            p = path if side == 1 else path[::-1]
+            rad = float(np.sqrt(self.sqdist[tuple(p[-1])]))
+            out.append(self.volume.index_to_world(free_end_tip(p, owned, rad)))
         return tuple(out)
 
     @property

@@ -27,6 +27,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--height-scales", type=_floats, default=[1.0], metavar="X,Y", help="body height scales")
     p.add_argument("--thickness-scales", type=_floats, default=[1.0], metavar="X,Y", help="limb thickness scales")
     p.add_argument("--pitch", type=float, default=0.02, help="voxel size in metres")
+    p.add_argument("--no-prune", action="store_true",
+                   help="do not prune skeleton spurs (the paper's setting; use the same for estimate)")
     p.add_argument("--jobs", type=int, default=1, help="worker processes (spawned)")
     p.add_argument("--executor", default=None, metavar="dask://HOST:PORT",
                    help="run the work units on a Dask distributed cluster")
@@ -60,7 +62,8 @@ def run(args) -> int:
         raise CLIError("nothing to generate: give --poses, --random N or --bvh FILE")
     units = plan_units(poses=poses, random_n=args.random, seed=args.seed, bvh=args.bvh,
                        frames=frames, height_scales=args.height_scales,
-                       thickness_scales=args.thickness_scales, pitch=args.pitch)
+                       thickness_scales=args.thickness_scales, pitch=args.pitch,
+                       prune=not args.no_prune)
     writer = generate(args.db, units, jobs=args.jobs, executor=args.executor,
                       dedupe_cost=args.dedupe_cost, progress=not args.quiet)
     s = writer.summary

@@ -26,7 +26,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--pitch", type=float, default=0.02, help="voxel size in metres (default 0.02)")
     p.add_argument("--method", choices=("saito", "lee"), default="saito", help="thinning method")
     p.add_argument("--no-cleanup", action="store_true", help="skip opening/closing")
-    p.add_argument("--prune", action="store_true", help="prune spurs (off in the paper)")
+    p.add_argument("--no-prune", action="store_true",
+                   help="keep skeleton spurs (the paper's setting; the shipped MGDB is pruned)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -49,7 +50,7 @@ def run(args) -> int:
         raise CLIError(f"{db_path}: not an MGDB (no mgdb.yaml); pass --mgdb DIR")
     db = load_database(db_path)
     config = PipelineConfig(pitch=args.pitch, cleanup=not args.no_cleanup,
-                            method=args.method, prune=args.prune)
+                            method=args.method, prune=not args.no_prune)
     pipe = Pipeline(capture.rig, db, config)
     fig_dir = Path(args.figures) if args.figures else None
     if fig_dir:
@@ -77,7 +78,7 @@ def run(args) -> int:
         bar.set_postfix(ok=ok, failed=len(records) - ok)
     out = {"capture": str(Path(args.capture).resolve()), "mgdb": str(db_path.resolve()),
            "config": {"pitch": args.pitch, "method": args.method, "cleanup": not args.no_cleanup,
-                      "prune": args.prune, "source": args.source},
+                      "prune": not args.no_prune, "source": args.source},
            "frames": records}
     atomic_write_text(args.out, json.dumps(out, indent=1))
     if args.export_graphs:
