@@ -21,4 +21,4 @@ mgdb: setup
 	$(PY) -m mgdb_tools.cli generate mgdb --poses all --random 40 --seed 1 --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.3
 
 docs-figures: setup
-	$(PY) -m docs.make_figures
+	$(PY) docs/make_figures.py

@@ -7,7 +7,9 @@ Measures, on realistic skeleton graphs (line graphs of random body-like trees,
   networkx's exact ``graph_edit_distance`` with the same costs (floor: 100x);
 * the time of one whole-database query (:func:`volcap.matching.match`, k=3) on
   a 23-graph database (the paper's size; target <= 2 ms) and on a 1,000-graph
-  database (target <= 50 ms), after the index is built.
+  database (target <= 50 ms), after the index is built;
+* the same with the branch-height term (``k3 = 1``, our extension; graphs carry
+  a ``height`` per node), against networkx with the same costs.
 
 Run as a script: ``python benchmarks/bench_matching.py``.
 """
@@ -44,6 +46,17 @@ _BODIES = [
 ]
 
 
+# Normalised height of each skeleton vertex of _BODIES (head top 1, feet 0,
+# hands hanging at the hips): branch heights are the mean of their ends.
+_VERTEX_Z = {0: 1.0, 1: 0.82, 2: 0.5, 3: 0.5, 4: 0.5, 5: 0.0, 6: 0.0, 7: 0.7, 8: 0.6}
+
+
+def _nx_costs(k3: float) -> dict:
+    def sub(a, b):
+        return _NX_COSTS["node_subst_cost"](a, b) + k3 * abs(a["height"] - b["height"])
+    return dict(_NX_COSTS, node_subst_cost=sub) if k3 else _NX_COSTS
+
+
 def body_graph(rng: np.random.Generator, whiskers: int | None = None) -> nx.Graph:
     """A realistic skeleton graph: a body tree, noisy shares, optional whiskers."""
     edges = list(_BODIES[rng.integers(len(_BODIES))])
@@ -62,8 +75,12 @@ def body_graph(rng: np.random.Generator, whiskers: int | None = None) -> nx.Grap
     vol = vol * rng.uniform(0.75, 1.25, vol.size)
     ln = ln * rng.uniform(0.75, 1.25, ln.size)
     vol, ln = vol / vol.sum(), ln / ln.sum()
+    z = {x: _VERTEX_Z.get(x, float(rng.uniform())) for x in tree.nodes}
     for (a, b, d), v, l in zip(tree.edges(data=True), vol, ln):
-        g.add_node(d["branch"], volume=float(v), length=float(l))
+        # a noisy stand-in for volcap.attributes.branch_heights
+        h = 0.5 * (z[a] + z[b]) + rng.normal(0.0, 0.05)
+        g.add_node(d["branch"], volume=float(v), length=float(l),
+                   height=float(np.clip(h, 0.0, 1.0)))
     for x in tree.nodes:
         inc = [d["branch"] for _, _, d in tree.edges(x, data=True)]
         for i in range(len(inc)):
@@ -89,28 +106,31 @@ def _time(fn, repeat: int) -> float:
     return statistics.median(best)
 
 
-def bench_matching(n_pairs: int = 12, seed: int = 0) -> dict:
-    """Run the benchmark; returns the measured numbers (seconds, ratios)."""
+def bench_matching(n_pairs: int = 12, seed: int = 0, k3: float = 0.0) -> dict:
+    """Run the benchmark; returns the measured numbers (seconds, ratios).
+
+    ``k3``: weight of the branch-height term (0 = the paper's cost).
+    """
     rng = np.random.default_rng(seed)
-    graph_edit_distance(body_graph(rng), body_graph(rng))  # compile / load the kernel
+    graph_edit_distance(body_graph(rng), body_graph(rng), k3=k3)  # compile / load the kernel
     speedups, ours_s, nx_s = [], [], []
     for _ in range(n_pairs):
         g1, g2 = _sized(rng), _sized(rng)
-        t_ours = _time(lambda: graph_edit_distance(g1, g2), 5)
+        t_ours = _time(lambda: graph_edit_distance(g1, g2, k3=k3), 5)
         t = time.perf_counter()
-        ref = nx.graph_edit_distance(g1, g2, **_NX_COSTS)
+        ref = nx.graph_edit_distance(g1, g2, **_nx_costs(k3))
         t_nx = time.perf_counter() - t
-        ours = graph_edit_distance(g1, g2)[0]
+        ours = graph_edit_distance(g1, g2, k3=k3)[0]
         assert ours <= ref + 1e-9, (ours, ref)
         speedups.append(t_nx / t_ours)
         ours_s.append(t_ours)
         nx_s.append(t_nx)
-    out = {"pairs": n_pairs, "median_speedup_vs_networkx": statistics.median(speedups),
+    out = {"k3": k3, "pairs": n_pairs, "median_speedup_vs_networkx": statistics.median(speedups),
            "median_ours_s": statistics.median(ours_s),
            "median_networkx_s": statistics.median(nx_s)}
     for size in (23, 1000):
         db = {f"m{i:04d}": _sized(rng) for i in range(size)}
-        index = build_index(db)
+        index = build_index(db, k3=k3)
         queries = [_sized(rng) for _ in range(20)]
         times, pruned = [], []
         for q in queries:
@@ -124,9 +144,9 @@ def bench_matching(n_pairs: int = 12, seed: int = 0) -> dict:
     big = body_graph(rng, whiskers=12)
     out["whiskers_nodes"] = big.number_of_nodes()
     model = _sized(rng)
-    out["whiskers_ged_s"] = _time(lambda: graph_edit_distance(big, model), 3)
+    out["whiskers_ged_s"] = _time(lambda: graph_edit_distance(big, model, k3=k3), 3)
     return out
 
 
 if __name__ == "__main__":
-    print(json.dumps(bench_matching(), indent=2))
+    print(json.dumps([bench_matching(), bench_matching(k3=1.0)], indent=2))

@@ -78,11 +78,12 @@ def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
     sk_full_ms = _median_ms(lambda: skeletonize(occ), repeats)
     sk_crop_ms = _median_ms(lambda: skeletonize(box), repeats)
 
-    skel_mask = ours()
-    sq = squared_edt(occ)
+    # the skeleton stage works on the cropped box, as skeletonize_volume does
+    skel_mask = thin(box, sqdist=squared_edt(box))
+    sq = squared_edt(box)
 
     def graph():
-        s = Skeleton.from_thinned(volume, skel_mask, sq)
+        s = Skeleton.from_thinned(cropped, skel_mask, sq)
         return skeleton_graph(s)
 
     graph_ms = _median_ms(graph, repeats)

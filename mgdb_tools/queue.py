@@ -111,6 +111,8 @@ def _branch_record(g: nx.Graph, n) -> dict:
            "degree": int(g.degree(n))}
     if "end_types" in d:
         rec["end_types"] = [str(e) for e in d["end_types"]]
+    if "height" in d:  # our extension (volcap.attributes): kept for the accepted entry
+        rec["height"] = float(d["height"])
     for k in ("length_m", "n_voxels"):
         if k in d:
             rec[k] = _py(d[k])
@@ -214,7 +216,8 @@ def _item_from_dict(data, file: str) -> QueueItem:
     try:
         g = nx.Graph()
         for b in data["branches"]:
-            g.add_node(b["id"], length=float(b["length"]), volume=float(b["volume"]))
+            extra = {"height": float(b["height"])} if "height" in b else {}
+            g.add_node(b["id"], length=float(b["length"]), volume=float(b["volume"]), **extra)
         for u, v in data["edges"]:
             if u not in g or v not in g:
                 raise ValueError(f"edge [{u}, {v}] names a missing branch")

@@ -332,3 +332,8 @@ def write_bvh(motion: Motion, path) -> None:
     out += ["MOTION", f"Frames: {motion.n_frames}", f"Frame Time: {motion.frame_time:.7f}"]
     out += [" ".join(f"{v:.6f}" for v in row) for row in motion.frames[:, perm]]
     atomic_write_text(path, "\n".join(out) + "\n")
+
+
+def default_bvh() -> Path:
+    """The CMU trial shipped with the toolkit (131_01, "Start Walk Stop"; synth/motion/README.md)."""
+    return Path(__file__).resolve().parent / "motion" / "131_01.bvh"

@@ -254,3 +254,135 @@ def test_bad_input_names_node_and_key():
         graph_edit_distance(nx.DiGraph(g), g)
     with pytest.raises(ValueError, match="k: expected"):
         match(g, {"m": g}, k=0)
+
+
+# ------------------------------------------------ the height term (our extension)
+
+def with_heights(g: nx.Graph, rng: random.Random, p_missing: float = 0.0) -> nx.Graph:
+    g = g.copy()
+    for n in g:
+        if rng.random() >= p_missing:
+            g.nodes[n]["height"] = rng.random()
+    return g
+
+
+def nx_costs(k3):
+    return dict(NX_COSTS, node_subst_cost=lambda a, b: node_sub_cost(a, b, 1.0, 1.0, k3))
+
+
+def brute_force_k3(g1, g2, k1=1.0, k2=1.0, k3=0.0):
+    n1, n2 = list(g1), list(g2)
+    best = math.inf
+    for k in range(min(len(n1), len(n2)) + 1):
+        for sub in itertools.combinations(n1, k):
+            for img in itertools.permutations(n2, k):
+                m = dict.fromkeys(n1)
+                m.update(zip(sub, img))
+                best = min(best, edit_path_cost(g1, g2, m, k1, k2, k3=k3))
+    return best
+
+
+def test_node_sub_cost_height_term():
+    a = {"volume": 0.5, "length": 0.2, "height": 0.9}
+    b = {"volume": 0.4, "length": 0.3, "height": 0.1}
+    assert node_sub_cost(a, b) == pytest.approx(0.2)            # paper: k3 = 0
+    assert node_sub_cost(a, b, k3=2.0) == pytest.approx(0.2 + 1.6)
+    # a node without height: no height term for that pair
+    assert node_sub_cost(a, {"volume": 0.4, "length": 0.3}, k3=2.0) == pytest.approx(0.2)
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(graph_pairs(), st.integers(0, 2**32 - 1), st.sampled_from([0.5, 1.0, 2.0, 5.0]),
+       st.sampled_from([0.0, 0.0, 0.3]))
+def test_height_term_against_brute_force_and_networkx(pair, seed, k3, p_missing):
+    rng = random.Random(seed)
+    g1, g2 = (with_heights(g, rng, p_missing) for g in pair)
+    cost, mapping = graph_edit_distance(g1, g2, k3=k3)
+    assert abs(edit_path_cost(g1, g2, mapping, k3=k3) - cost) < 1e-9
+    assert abs(cost - brute_force_k3(g1, g2, k3=k3)) < 1e-9
+    assert ged_lower_bound(g1, g2, k3=k3) <= cost + 1e-12
+    # the height term only adds cost
+    assert cost >= graph_edit_distance(g1, g2)[0] - 1e-12
+    if g1.number_of_nodes() + g2.number_of_nodes() <= 10:
+        assert cost <= nx.graph_edit_distance(g1, g2, **nx_costs(k3)) + 1e-9
+
+
+def test_height_term_agrees_with_networkx_on_most_pairs():
+    rng = random.Random(17)
+    equal = 0
+    for _ in range(40):
+        g1 = with_heights(random_graph(rng, rng.randint(1, 6), 0.4), rng)
+        g2 = with_heights(random_graph(rng, rng.randint(1, 5), 0.4), rng)
+        cost, _ = graph_edit_distance(g1, g2, k3=1.0)
+        ref = nx.graph_edit_distance(g1, g2, **nx_costs(1.0))
+        assert cost <= ref + 1e-9
+        equal += abs(cost - ref) < 1e-9
+    assert equal >= 30
+
+
+def test_height_changes_the_mapping():
+    # two limbs alike in volume and length: only the height tells them apart
+    model = make_graph([0.6, 0.2, 0.2], [0.4, 0.3, 0.3], [(0, 1), (0, 2)])
+    for n, (lab, h) in enumerate([("BODY", 0.6), ("HEAD", 0.95), ("LEG_A", 0.2)]):
+        model.nodes[n].update(label=lab, height=h)
+    query = make_graph([0.6, 0.2, 0.2], [0.4, 0.3, 0.3], [(0, 1), (0, 2)])
+    query.nodes[1]["height"], query.nodes[2]["height"] = 0.25, 0.9
+    query.nodes[0]["height"] = 0.6
+    _, paper = graph_edit_distance(query, model)
+    assert paper == {0: 0, 1: 1, 2: 2}  # first optimum by node order: head <-> leg
+    cost, ours = graph_edit_distance(query, model, k3=1.0)
+    assert ours == {0: 0, 1: 2, 2: 1} and cost == pytest.approx(0.1)
+    assert label_branches(query, model, ours) == {0: "BODY", 1: "LEG_A", 2: "HEAD"}
+
+
+def test_k3_zero_ignores_heights():
+    rng = random.Random(4)
+    for _ in range(20):
+        g1, g2 = random_graph(rng, rng.randint(1, 7), 0.4), random_graph(rng, rng.randint(1, 6), 0.4)
+        h1, h2 = with_heights(g1, rng), with_heights(g2, rng)
+        assert graph_edit_distance(h1, h2) == graph_edit_distance(g1, g2)
+
+
+def test_match_with_k3_equals_brute_force_ranking():
+    rng = random.Random(21)
+    db = {mid: with_heights(g, rng) for mid, g in random_db(rng, 40).items()}
+    query = with_heights(random_db(rng, 1)["g000"], rng)
+    for k3 in (0.5, 2.0):
+        full = sorted(((graph_edit_distance(query, g, k3=k3)[0], mid) for mid, g in db.items()),
+                      key=lambda t: (round(t[0], 9), t[1]))
+        got = match(query, db, k=5, k3=k3)
+        assert [m.model_id for m in got] == [mid for _, mid in full[:5]]
+        for m, (c, _) in zip(got, full):
+            assert abs(m.cost - c) < 1e-9
+            assert abs(edit_path_cost(query, db[m.model_id], m.mapping, k3=k3) - m.cost) < 1e-9
+
+
+def test_match_reads_k3_from_database_and_overrides():
+    rng = random.Random(8)
+    graphs = {mid: with_heights(g, rng) for mid, g in random_db(rng, 10).items()}
+    query = with_heights(random_db(rng, 1)["g000"], rng)
+    want = lambda k3: [(mid, pytest.approx(c)) for c, mid in sorted(  # noqa: E731
+        (graph_edit_distance(query, g, k3=k3)[0], mid) for mid, g in graphs.items())]
+    db = SimpleNamespace(graphs={k: SimpleNamespace(graph=g) for k, g in graphs.items()},
+                         k1=1.0, k2=1.0, k3=2.0)
+    assert [(m.model_id, m.cost) for m in match(query, db, k=10)] == want(2.0)
+    assert [(m.model_id, m.cost) for m in match(query, db, k=10, k3=0.0)] == want(0.0)
+    # a plain mapping and a database without k3 default to the paper (k3 = 0)
+    assert [(m.model_id, m.cost) for m in match(query, graphs, k=10)] == want(0.0)
+    index = build_index(db)
+    assert index.k3 == 2.0 and build_index(index, k3=0.5).k3 == 0.5
+
+
+def test_bad_k3_and_height_are_reported():
+    g = make_graph([1.0], [1.0], [])
+    with pytest.raises(ValueError, match="k3"):
+        graph_edit_distance(g, g, k3=-1.0)
+    with pytest.raises(ValueError, match="k3"):
+        match(g, {"m": g}, k3=float("nan"))
+    bad = g.copy()
+    bad.nodes[0]["height"] = "high"
+    with pytest.raises(ValueError, match="node 0.*height.*not a number"):
+        graph_edit_distance(bad, g, k3=1.0)
+    bad.nodes[0]["height"] = float("inf")
+    with pytest.raises(ValueError, match="model 'm'.*height"):
+        match(g, {"m": bad})

@@ -114,6 +114,56 @@ def test_graph_from_skeleton_graph_keeps_only_attributes():
     assert m.graph.edges[0, 1] == {}
 
 
+def star_with_heights(gid="syn-0002"):
+    m = star_model(gid)
+    for n, h in zip(m.graph, [0.6, 0.95, 0.8, 0.78, 0.25, 0.27]):
+        m.graph.nodes[n]["height"] = h
+    return m
+
+
+def test_height_and_k3_round_trip(tmp_path):
+    path = tmp_path / "h"
+    made = create_database(path, "h", k1=1.0, k2=0.5, k3=1.5)
+    assert made.k3 == 1.5
+    write_graph(path, star_with_heights())
+    write_graph(path, chain_model())  # entries without heights may coexist
+    loaded = load_database(path)
+    assert (loaded.k1, loaded.k2, loaded.k3) == (1.0, 0.5, 1.5)
+    star = loaded.graphs["syn-0002"]
+    assert star.graph.nodes[1] == {"label": "HEAD", "length": 0.12, "volume": 0.15,
+                                   "height": 0.95}
+    assert star.to_dict() == star_with_heights().to_dict()
+    assert star.to_dict()["nodes"][4]["height"] == 0.25
+    assert "height" not in loaded.graphs["cap-0001"].to_dict()["nodes"][0]
+    assert yaml.safe_load((path / "mgdb.yaml").read_text())["matching"]["k3"] == 1.5
+    assert validate_database(path) == []
+
+
+def test_k3_defaults_to_paper(tmp_path, db):
+    assert load_database(db).k3 == 0.0 and create_database(tmp_path / "z", "z").k3 == 0.0
+    # a header written before k3 existed loads with k3 = 0
+    _edit(db / "mgdb.yaml", lambda d: d["matching"].pop("k3"))
+    assert load_database(db).k3 == 0.0
+
+
+def test_graph_from_skeleton_graph_keeps_height():
+    g = nx.Graph()
+    g.add_node(0, length=2.0, volume=30.0, height=0.8, points_m=[[0, 0, 1]])
+    g.add_node(1, length=2.0, volume=10.0, height=0.1, points_m=[[0, 0, 0]])
+    g.add_edge(0, 1)
+    m = graph_from_skeleton_graph(g, {0: "BODY", 1: "LOWBODY"}, id="x", topology="t",
+                                  provenance={"kind": "captured", "capture": "c", "frame": 1})
+    assert m.graph.nodes[0] == {"label": "BODY", "length": 0.5, "volume": 0.75, "height": 0.8}
+    assert m.to_dict()["nodes"][1]["height"] == 0.1
+
+
+def test_write_refuses_bad_height(db):
+    m = star_with_heights()
+    m.graph.nodes[0]["height"] = -0.1
+    with pytest.raises(MGDBError, match=r"nodes\[0\]\.height: -0.1 not normalised"):
+        write_graph(db, m)
+
+
 # ---------------------------------------------------------- corrupted copies
 
 def _edit(path, fn):
@@ -151,7 +201,27 @@ CORRUPTIONS = {
                    "graphs/cap-0001.yaml: provenance.frame: missing key"),
     "label table": ("mgdb.yaml", lambda d: d["labels"].append({"name": "WING"}),
                     "mgdb.yaml: labels[19].name: unknown label 'WING'"),
+    # the optional height (our extension) and its weight k3
+    "height range": ("graphs/syn-0001.yaml", lambda d: _heights(d, {2: 1.2}),
+                     "graphs/syn-0001.yaml: nodes[2].height: 1.2 not normalised"),
+    "height type": ("graphs/syn-0001.yaml", lambda d: _heights(d, {3: "up"}),
+                    "graphs/syn-0001.yaml: nodes[3].height: expected a number"),
+    "height partial": ("graphs/syn-0001.yaml", lambda d: _heights(d, {4: None}),
+                       "graphs/syn-0001.yaml: nodes[4].height: missing key"),
+    "k3": ("mgdb.yaml", lambda d: d["matching"].update(k3=-0.5),
+           "mgdb.yaml: matching.k3: expected a number >= 0"),
 }
+
+
+def _heights(d, changes):
+    """Give every node a valid height, then apply ``changes`` (None = remove)."""
+    for i, nd in enumerate(d["nodes"]):
+        nd["height"] = 0.1 * i
+    for i, h in changes.items():
+        if h is None:
+            d["nodes"][i].pop("height")
+        else:
+            d["nodes"][i]["height"] = h
 
 
 @pytest.mark.parametrize("name", sorted(CORRUPTIONS))

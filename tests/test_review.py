@@ -459,3 +459,23 @@ def test_accepted_entry_is_found_by_the_matcher(qdb):
     (best, cost, mapping), = [tuple(m)[:3] for m in match(query, loaded, k=1)]
     assert best == "cap-cap-00000" and cost == pytest.approx(0.0, abs=1e-9)
     assert loaded.graphs[best].graph.nodes[1]["label"] == "UNLABELED"
+
+
+def test_accepted_entry_keeps_branch_heights(tmp_path):
+    # graphs queued by `volcap estimate` carry the optional height (volcap.attributes)
+    from volcap.attributes import add_height, branch_heights
+
+    db = tmp_path / "db"
+    create_database(db, "heights")
+    g = add_height(star_graph())
+    write_queue_item(tmp_path / "q", "cap-00000", g, {"capture": "capA", "frame": 0})
+    item = load_queue(tmp_path / "q").items[0]
+    assert nx.get_node_attributes(item.graph, "height") == pytest.approx(branch_heights(g))
+    s = ReviewSession(tmp_path / "q", db, "ann")
+    try:
+        gid = s.accept("cap-00000", LABELS)
+    finally:
+        s.close()
+    (e,) = entries(db).values()
+    assert {n["id"]: n["height"] for n in e["nodes"]} == pytest.approx(branch_heights(g))
+    assert load_database(db).graphs[gid].graph.nodes[1]["height"] == pytest.approx(1.55 / 1.7)  # head: mean z 1.55 of 0..1.7

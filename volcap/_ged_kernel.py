@@ -10,9 +10,14 @@ exactly one end still open, so their cost is additive over the remaining pairs)
 plus half the degree difference of the edges among the remaining nodes, which
 keeps the bound admissible while staying tight.
 
-Arrays (``n1``, ``n2`` nodes): ``vol*``, ``len*`` float64; ``a*`` uint8 symmetric
+Arrays (``n1``, ``n2`` nodes): ``vol*``, ``len*``, ``hgt*`` float64 (``hgt``:
+normalised branch height, NaN where a node has none); ``a*`` uint8 symmetric
 adjacency with a zero diagonal; ``sl*`` uint8 self-loop flags. Deleted nodes are
 ``-1`` in the returned assignment.
+
+Node substitution costs ``k1 |dvol| + k2 |dlen| + k3 |dheight|``; the height
+term is dropped for a pair where either node lacks a height. Every bound below
+uses that exact pair cost, so they stay admissible with ``k3 > 0``.
 """
 
 from __future__ import annotations
@@ -22,6 +27,17 @@ from numba import njit
 
 EDGE_COST = 0.1
 _BIG = 1e18
+
+
+@njit(cache=True, inline="always")
+def _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
+    """Node substitution cost of ``i`` (g1) by ``j`` (g2)."""
+    c = k1 * abs(vol1[i] - vol2[j]) + k2 * abs(len1[i] - len2[j])
+    if k3 != 0.0:
+        dh = abs(hgt1[i] - hgt2[j])
+        if dh == dh:  # NaN (a node without height): no height term for this pair
+            c += k3 * dh
+    return c
 
 
 @njit(cache=True)
@@ -80,7 +96,7 @@ def _lsap_min(c, nr, nc, assign_row):
 
 
 @njit(cache=True)
-def _bound(d, f, used2, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2,
+def _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
            rows, cols, sub, tmp, arow, acol, first_cost):
     """Admissible lower bound on the cost still to come after assigning ``f[:d]``.
 
@@ -143,7 +159,7 @@ def _bound(d, f, used2, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2,
                 if f[a] >= 0:
                     common += a1[i, a] * a2[j, f[a]]
             cross = cross1[ii] + cross2[jj] - 2.0 * common
-            cs = (k1 * abs(vol1[i] - vol2[j]) + k2 * abs(len1[i] - len2[j])
+            cs = (_sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
                   + EDGE_COST * (cross + (sl1[i] != sl2[j]))
                   + 0.5 * EDGE_COST * abs(deg1[ii] - deg2[jj]))
             if ii == 0:
@@ -173,14 +189,14 @@ def _bound(d, f, used2, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2,
 
 
 @njit(cache=True)
-def _step_cost(d, c, f, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2):
+def _step_cost(d, c, f, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
     """Exact cost added by assigning node ``d`` to ``c`` (-1 = delete)."""
     if c < 0:
         cost = vol1[d] + EDGE_COST * sl1[d]
         for a in range(d):
             cost += EDGE_COST * a1[d, a]
         return cost
-    cost = k1 * abs(vol1[d] - vol2[c]) + k2 * abs(len1[d] - len2[c])
+    cost = _sub_cost(d, c, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
     if sl1[d] != sl2[c]:
         cost += EDGE_COST
     for a in range(d):
@@ -207,7 +223,7 @@ def _insert_cost(used2, vol2, a2, sl2):
 
 
 @njit(cache=True)
-def ged_search(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2, best_init):
+def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init):
     """Exact GED by depth-first branch and bound.
 
     Returns ``(cost, assignment, found, expanded, root_bound)``; ``found`` is False
@@ -254,9 +270,9 @@ def ged_search(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2, best_init):
                 f[d] = -2
                 continue
             expanded += 1
-            lb, first = _bound(d, f, used2, vol1, len1, a1, sl1, vol2, len2, a2,
-                               sl2, k1, k2, rows, cols, sub, tmp, arow, acol,
-                               first_cost)
+            lb, first = _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2,
+                               hgt2, a2, sl2, k1, k2, k3, rows, cols, sub, tmp, arow,
+                               acol, first_cost)
             if d == 0:
                 root_bound = lb
             if g[d] + lb >= best:
@@ -295,8 +311,8 @@ def ged_search(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2, best_init):
         if pos[d] < ncand[d]:
             c = cand[d, pos[d]]
             pos[d] += 1
-            delta = _step_cost(d, c, f, vol1, len1, a1, sl1, vol2, len2, a2, sl2,
-                               k1, k2)
+            delta = _step_cost(d, c, f, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2,
+                               a2, sl2, k1, k2, k3)
             if g[d] + delta >= best:
                 continue
             f[d] = c
@@ -316,7 +332,7 @@ def ged_search(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2, best_init):
 
 
 @njit(cache=True)
-def root_bound(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2):
+def root_bound(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
     """The bipartite lower bound of the whole edit distance (no search)."""
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
@@ -332,6 +348,6 @@ def root_bound(vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2):
     arow = np.empty(m, np.int64)
     acol = np.empty(m, np.int64)
     first_cost = np.empty(n2 + 1)
-    lb, first = _bound(0, f, used2, vol1, len1, a1, sl1, vol2, len2, a2, sl2, k1, k2,
-                       rows, cols, sub, tmp, arow, acol, first_cost)
+    lb, first = _bound(0, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2,
+                       k1, k2, k3, rows, cols, sub, tmp, arow, acol, first_cost)
     return lb

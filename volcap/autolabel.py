@@ -100,13 +100,28 @@ def ground_truth_labels(skeleton, graph, gt: Volume, gt_parts: np.ndarray, part_
     for node in graph.nodes:
         c = counts.get(node, Counter())
         own = sum(c.values())
-        present = covered_parts(c, totals, branch_share=own / n_total)
+        present = covered_parts(c, totals, branch_share=own / n_total,
+                                path_share=_path_share(graph.nodes[node], skeleton.volume, parts,
+                                                       part_names))
         labels[node] = label_for_parts(present, head_share=c.get("head", 0),
                                        torso_share=c.get("torso", 0))
         sides[node] = label_side(q for q in present if c[q] >= 0.2 * own) or label_side(present)
     _assign_instances(graph, labels, sides)
     _order_trunk(graph, labels, counts)
     return labels
+
+
+def _path_share(node: dict, hull: Volume, parts: np.ndarray, part_names) -> dict[str, float]:
+    """Share of a branch's skeleton voxels (path) in each ground-truth part."""
+    ijk = np.asarray(node.get("path_ijk", ()), dtype=np.int64).reshape(-1, 3)
+    if len(ijk) == 0:
+        return {}
+    p = parts[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+    p = p[p >= 0]
+    if len(p) == 0:
+        return {}
+    n = np.bincount(p, minlength=len(part_names))
+    return {part_names[i]: float(v) / len(p) for i, v in enumerate(n) if v}
 
 
 def _assign_instances(graph, labels, sides) -> None:

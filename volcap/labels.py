@@ -103,9 +103,17 @@ def label_color(name: str) -> tuple:
     return LABELS[name].color if name in LABELS else _WHITE
 
 
+#: Parts that a branch carries only if its skeleton path runs through them: the
+#: trunk and the head are where limbs start, so every limb branch owns some of their
+#: volume near its junction, and a loop of clasped arms in front of the belly owns a
+#: lot of it without the body being part of that branch.
+AXIAL_PARTS = frozenset({"torso", "head"})
+
+
 def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
                   min_coverage: float = 0.2, min_branch_share: float = 0.01,
-                  branch_share: float = 1.0) -> set[str]:
+                  branch_share: float = 1.0, path_share: Mapping[str, float] | None = None,
+                  min_path_share: float = 0.25) -> set[str]:
     """Ground-truth parts a branch stands for (section 2.3.2b, automatic labelling).
 
     A part is covered when the branch owns at least ``min_coverage`` of that part's
@@ -122,12 +130,19 @@ def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
     totals : mapping part -> voxels (or m^3) of that part in the whole volume
     branch_share : float
         The branch's share of the whole volume.
+    path_share : mapping part -> float, optional
+        Share of the branch's skeleton points lying in each part. When given, the
+        axial parts (:data:`AXIAL_PARTS`) count only if at least ``min_path_share``
+        of the path runs through them.
     """
     own = sum(max(v, 0.0) for v in counts.values())
     if own <= 0 or branch_share < min_branch_share:
         return set()
     present = {p for p, v in counts.items()
                if v > 0 and totals.get(p, 0) > 0 and v / totals[p] >= min_coverage}
+    if path_share is not None:
+        present = {p for p in present
+                   if p not in AXIAL_PARTS or path_share.get(p, 0.0) >= min_path_share}
     if not present:
         present = {max(counts, key=counts.get)}
     return present

@@ -8,6 +8,12 @@ model graphs of the MGDB by the graph edit distance with the paper's costs:
 * node substitution: ``k1 |volume1 - volume2| + k2 |length1 - length2|``;
 * edge deletion / insertion: ``EDGE_DEL_COST`` = 0.1; edge substitution: 0.
 
+Our extension (not in the paper, see :mod:`volcap.attributes`): node
+substitution may add ``k3 |height1 - height2|`` for nodes carrying the
+normalised branch ``height``. ``k3`` defaults to 0 everywhere (the paper's
+cost); for a pair where either node has no ``height`` the term is dropped, so
+graphs without heights are matched exactly as the paper does.
+
 :func:`graph_edit_distance` is exact (depth-first branch and bound with the
 bipartite lower bound of Riesen & Bunke, see ``volcap._ged_kernel``).
 :func:`match` ranks a whole database, pruning with lower bounds so that most
@@ -34,7 +40,7 @@ from typing import NamedTuple
 import networkx as nx
 import numpy as np
 
-__all__ = ["EDGE_DEL_COST", "EDGE_SUB_COST", "node_sub_cost", "node_del_cost",
+__all__ = ["EDGE_DEL_COST", "EDGE_SUB_COST", "RECOMMENDED_K3", "node_sub_cost", "node_del_cost",
            "node_ins_cost", "edit_path_cost", "graph_edit_distance",
            "ged_lower_bound", "Match", "MatchIndex", "build_index", "match",
            "label_branches", "confidence"]
@@ -43,26 +49,38 @@ __all__ = ["EDGE_DEL_COST", "EDGE_SUB_COST", "node_sub_cost", "node_del_cost",
 EDGE_DEL_COST = 0.1
 #: Cost of substituting an edge: edges carry no attributes.
 EDGE_SUB_COST = 0.0
+#: Weight of the branch-height term that ``mgdb generate`` writes into new
+#: databases (measured on held-out captures, docs/matching.md). The API default
+#: stays 0, the paper's cost.
+RECOMMENDED_K3 = 1.0
 #: Slack on user upper bounds so that a model costing exactly the bound is found.
 _UB_SLACK = 1e-9
 
 
-def node_sub_cost(a: Mapping, b: Mapping, k1: float = 1.0, k2: float = 1.0) -> float:
+def node_sub_cost(a: Mapping, b: Mapping, k1: float = 1.0, k2: float = 1.0,
+                  k3: float = 0.0) -> float:
     """Cost of substituting node attributes ``a`` by ``b`` (paper 2.3.2c).
 
     Parameters
     ----------
     a, b : mapping
-        Node attribute dicts with ``volume`` and ``length`` (normalised, unitless).
+        Node attribute dicts with ``volume`` and ``length`` (normalised, unitless)
+        and optionally ``height`` (in [0, 1], :mod:`volcap.attributes`).
     k1, k2 : float
         Weights of the volume and length differences.
+    k3 : float
+        Weight of the height difference (our extension; 0 = the paper).
 
     Returns
     -------
     float
-        ``k1 |a.volume - b.volume| + k2 |a.length - b.length|``.
+        ``k1 |a.volume - b.volume| + k2 |a.length - b.length|``, plus
+        ``k3 |a.height - b.height|`` when both nodes carry a height.
     """
-    return k1 * abs(a["volume"] - b["volume"]) + k2 * abs(a["length"] - b["length"])
+    c = k1 * abs(a["volume"] - b["volume"]) + k2 * abs(a["length"] - b["length"])
+    if k3 and "height" in a and "height" in b:
+        c += k3 * abs(a["height"] - b["height"])
+    return c
 
 
 def node_del_cost(a: Mapping) -> float:
@@ -78,6 +96,7 @@ class _Arrays(NamedTuple):
     nodes: list
     vol: np.ndarray
     length: np.ndarray
+    hgt: np.ndarray  # NaN where a node has no height
     adj: np.ndarray
     loops: np.ndarray
     n_edges: int
@@ -97,6 +116,15 @@ def _check_attrs(g: nx.Graph, where: str) -> None:
             if not math.isfinite(v) or v < 0:
                 raise ValueError(f"{where}: node {n!r}: {key}: expected a finite "
                                  f"value >= 0, got {v!r}")
+        if "height" in attrs:
+            try:
+                h = float(attrs["height"])
+            except (TypeError, ValueError):
+                raise ValueError(f"{where}: node {n!r}: height: not a number: "
+                                 f"{attrs['height']!r}") from None
+            if not math.isfinite(h):
+                raise ValueError(f"{where}: node {n!r}: height: expected a finite "
+                                 f"value, got {h!r}")
 
 
 def _arrays(g: nx.Graph, where: str = "graph", *, sort: bool = False) -> _Arrays:
@@ -112,8 +140,11 @@ def _arrays(g: nx.Graph, where: str = "graph", *, sort: bool = False) -> _Arrays
     try:
         vol = np.array([d["volume"] for d in g._node.values()], float)
         length = np.array([d["length"] for d in g._node.values()], float)
+        hgt = np.array([d.get("height", math.nan) for d in g._node.values()], float)
+        has_h = np.array(["height" in d for d in g._node.values()], bool)
         ok = bool(np.isfinite(vol).all() and np.isfinite(length).all()
-                  and (vol >= 0).all() and (length >= 0).all())
+                  and (vol >= 0).all() and (length >= 0).all()
+                  and np.isfinite(hgt[has_h]).all())
     except (KeyError, TypeError, ValueError):
         ok = False
     if not ok:
@@ -123,6 +154,7 @@ def _arrays(g: nx.Graph, where: str = "graph", *, sort: bool = False) -> _Arrays
         nodes = [nodes[i] for i in order]
         vol = vol[order]
         length = length[order]
+        hgt = hgt[order]
     index = {n: i for i, n in enumerate(nodes)}
     adj = np.zeros((len(nodes), len(nodes)), np.uint8)
     loops = np.zeros(len(nodes), np.uint8)
@@ -137,11 +169,11 @@ def _arrays(g: nx.Graph, where: str = "graph", *, sort: bool = False) -> _Arrays
             else:
                 adj[i, j] = 1
                 n_edges += 1
-    return _Arrays(nodes, vol, length, adj, loops, n_edges // 2)
+    return _Arrays(nodes, vol, length, hgt, adj, loops, n_edges // 2)
 
 
 def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0,
-                   k2: float = 1.0) -> float:
+                   k2: float = 1.0, *, k3: float = 0.0) -> float:
     """Cost of the edit path induced by a node mapping, computed from scratch.
 
     Parameters
@@ -153,6 +185,8 @@ def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0
         that are nobody's image are inserted. Must be injective.
     k1, k2 : float
         Substitution weights.
+    k3 : float
+        Weight of the height term (see :func:`node_sub_cost`).
 
     Returns
     -------
@@ -168,7 +202,7 @@ def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0
     cost = 0.0
     for u, v in mapping.items():
         cost += (node_del_cost(g1.nodes[u]) if v is None
-                 else node_sub_cost(g1.nodes[u], g2.nodes[v], k1, k2))
+                 else node_sub_cost(g1.nodes[u], g2.nodes[v], k1, k2, k3))
     for v in set(g2.nodes) - set(images):
         cost += node_ins_cost(g2.nodes[v])
     kept = 0
@@ -181,13 +215,19 @@ def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0
     return cost
 
 
-def _search(a1: _Arrays, a2: _Arrays, k1, k2, upper_bound):
+def _check_weights(k1, k2, k3) -> None:
+    for name, w in (("k1", k1), ("k2", k2), ("k3", k3)):
+        if not (isinstance(w, (int, float, np.floating)) and math.isfinite(w) and w >= 0):
+            raise ValueError(f"{name}: expected a finite number >= 0, got {w!r}")
+
+
+def _search(a1: _Arrays, a2: _Arrays, k1, k2, k3, upper_bound):
     from ._ged_kernel import ged_search
 
     best_init = math.inf if upper_bound is None else float(upper_bound) + _UB_SLACK
     cost, assign, found, expanded, _ = ged_search(
-        a1.vol, a1.length, a1.adj, a1.loops, a2.vol, a2.length, a2.adj, a2.loops,
-        float(k1), float(k2), best_init)
+        a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol, a2.length, a2.hgt, a2.adj,
+        a2.loops, float(k1), float(k2), float(k3), best_init)
     if not found:
         return math.inf, None, expanded
     mapping = {n: (a2.nodes[j] if j >= 0 else None) for n, j in zip(a1.nodes, assign)}
@@ -195,7 +235,7 @@ def _search(a1: _Arrays, a2: _Arrays, k1, k2, upper_bound):
 
 
 def graph_edit_distance(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0,
-                        *, upper_bound: float | None = None):
+                        *, k3: float = 0.0, upper_bound: float | None = None):
     """Exact error-correcting graph edit distance with the paper's costs.
 
     Parameters
@@ -205,6 +245,9 @@ def graph_edit_distance(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float =
         (normalised, unitless). Self-loops count as edges.
     k1, k2 : float
         Weights of the volume and length terms of node substitution.
+    k3 : float
+        Weight of the height term (our extension, :mod:`volcap.attributes`;
+        0 = the paper). Pairs where a node lacks ``height`` get no height term.
     upper_bound : float, optional
         Only edit paths costing at most this are of interest: when the search
         proves the distance exceeds it, ``(inf, None)`` is returned early.
@@ -222,13 +265,15 @@ def graph_edit_distance(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float =
     ----------
     Paper section 2.3.2c; Riesen & Bunke (2009) for the lower bound.
     """
+    _check_weights(k1, k2, k3)
     a1 = _arrays(g1, "g1", sort=True)
     a2 = _arrays(g2, "g2")
-    cost, mapping, _ = _search(a1, a2, k1, k2, upper_bound)
+    cost, mapping, _ = _search(a1, a2, k1, k2, k3, upper_bound)
     return cost, mapping
 
 
-def ged_lower_bound(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0) -> float:
+def ged_lower_bound(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0,
+                    *, k3: float = 0.0) -> float:
     """Riesen & Bunke's bipartite lower bound of :func:`graph_edit_distance`.
 
     Node costs plus half the degree difference times ``EDGE_DEL_COST`` per
@@ -237,10 +282,12 @@ def ged_lower_bound(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0
     """
     from ._ged_kernel import root_bound
 
+    _check_weights(k1, k2, k3)
     a1 = _arrays(g1, "g1", sort=True)
     a2 = _arrays(g2, "g2")
-    return float(root_bound(a1.vol, a1.length, a1.adj, a1.loops, a2.vol, a2.length,
-                            a2.adj, a2.loops, float(k1), float(k2)))
+    return float(root_bound(a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol,
+                            a2.length, a2.hgt, a2.adj, a2.loops, float(k1), float(k2),
+                            float(k3)))
 
 
 class Match(NamedTuple):
@@ -268,6 +315,7 @@ class MatchIndex:
     k2: float
     sorted_vol: np.ndarray  # (n_models, max_nodes): volumes ascending, zero-padded left
     n_edges: np.ndarray
+    k3: float = 0.0
 
 
 def _model_graph(m):
@@ -275,30 +323,37 @@ def _model_graph(m):
     return m if isinstance(m, nx.Graph) else getattr(m, "graph", m)
 
 
-def build_index(db, *, k1: float | None = None, k2: float | None = None) -> MatchIndex:
+def build_index(db, *, k1: float | None = None, k2: float | None = None,
+                k3: float | None = None) -> MatchIndex:
     """Prepare ``db`` for :func:`match`.
 
     Parameters
     ----------
     db : Database, mapping or MatchIndex
         An object with ``.graphs`` (id -> object with ``.graph``) and ``.k1``,
-        ``.k2`` (:class:`volcap.mgdb.Database`), or a plain mapping id ->
-        networkx.Graph (then ``k1 = k2 = 1`` unless given).
-    k1, k2 : float, optional
+        ``.k2`` and optionally ``.k3`` (:class:`volcap.mgdb.Database`), or a
+        plain mapping id -> networkx.Graph (then ``k1 = k2 = 1``, ``k3 = 0``
+        unless given).
+    k1, k2, k3 : float, optional
         Override the database's weights.
     """
     if isinstance(db, MatchIndex):
-        if (k1 is None or k1 == db.k1) and (k2 is None or k2 == db.k2):
+        if ((k1 is None or k1 == db.k1) and (k2 is None or k2 == db.k2)
+                and (k3 is None or k3 == db.k3)):
             return db
-        return MatchIndex(db.ids, db.graphs, db.arrays,
-                          db.k1 if k1 is None else float(k1),
-                          db.k2 if k2 is None else float(k2), db.sorted_vol, db.n_edges)
+        out = MatchIndex(db.ids, db.graphs, db.arrays,
+                         db.k1 if k1 is None else float(k1),
+                         db.k2 if k2 is None else float(k2), db.sorted_vol, db.n_edges,
+                         db.k3 if k3 is None else float(k3))
+        _check_weights(out.k1, out.k2, out.k3)
+        return out
     if hasattr(db, "graphs") and not isinstance(db, Mapping):
         items = [(mid, _model_graph(m)) for mid, m in db.graphs.items()]
         dk1, dk2 = float(getattr(db, "k1", 1.0)), float(getattr(db, "k2", 1.0))
+        dk3 = float(getattr(db, "k3", 0.0))
     elif isinstance(db, Mapping):
         items = [(mid, _model_graph(m)) for mid, m in db.items()]
-        dk1 = dk2 = 1.0
+        dk1, dk2, dk3 = 1.0, 1.0, 0.0
     else:
         raise ValueError(f"db: expected a Database, a mapping id -> graph or a "
                          f"MatchIndex, got {type(db).__name__}")
@@ -309,18 +364,21 @@ def build_index(db, *, k1: float | None = None, k2: float | None = None) -> Matc
     for r, a in enumerate(arrays):
         if len(a.nodes):
             sorted_vol[r, width - len(a.nodes):] = np.sort(a.vol)
-    return MatchIndex(tuple(mid for mid, _ in items), tuple(g for _, g in items), arrays,
-                      dk1 if k1 is None else float(k1), dk2 if k2 is None else float(k2),
-                      sorted_vol, np.array([a.n_edges for a in arrays], float))
+    out = MatchIndex(tuple(mid for mid, _ in items), tuple(g for _, g in items), arrays,
+                     dk1 if k1 is None else float(k1), dk2 if k2 is None else float(k2),
+                     sorted_vol, np.array([a.n_edges for a in arrays], float),
+                     dk3 if k3 is None else float(k3))
+    _check_weights(out.k1, out.k2, out.k3)
+    return out
 
 
 # Indexes of Database objects, so that repeated queries do not rebuild them.
 _INDEX_CACHE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
-def _index_for(db, k1, k2) -> MatchIndex:
+def _index_for(db, k1, k2, k3) -> MatchIndex:
     if isinstance(db, MatchIndex) or isinstance(db, Mapping):
-        return build_index(db, k1=k1, k2=k2)
+        return build_index(db, k1=k1, k2=k2, k3=k3)
     # The key detects graphs added, removed or replaced since the index was built.
     key = tuple(map(id, getattr(db, "graphs", {}).values()))
     try:
@@ -335,7 +393,7 @@ def _index_for(db, k1, k2) -> MatchIndex:
             _INDEX_CACHE[db] = (key, index)
         except TypeError:
             pass
-    return build_index(index, k1=k1, k2=k2)
+    return build_index(index, k1=k1, k2=k2, k3=k3)
 
 
 def _cheap_bounds(query: _Arrays, index: MatchIndex) -> np.ndarray:
@@ -344,6 +402,7 @@ def _cheap_bounds(query: _Arrays, index: MatchIndex) -> np.ndarray:
     Node costs are at least ``min(k1, 1)`` times the 1-D earth mover's distance
     between the two volume multisets padded with zeros (a deletion costs
     ``|volume - 0|``); edge costs are at least 0.1 per edge-count difference.
+    The height term only adds to substitutions, so the bound holds for any ``k3``.
     """
     n_models, width = index.sorted_vol.shape
     q = np.sort(np.concatenate([query.vol, np.zeros(width)]))
@@ -356,7 +415,8 @@ def _cheap_bounds(query: _Arrays, index: MatchIndex) -> np.ndarray:
 
 
 def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
-          k2: float | None = None, stats: dict | None = None) -> list[Match]:
+          k2: float | None = None, k3: float | None = None,
+          stats: dict | None = None) -> list[Match]:
     """Rank the models of ``db`` by their edit distance to ``graph``.
 
     Parameters
@@ -369,6 +429,9 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
         Number of matches to return (fewer if the database is smaller).
     k1, k2 : float, optional
         Substitution weights; default: the database's (1, 1 for a mapping).
+    k3 : float, optional
+        Weight of the branch-height term (our extension); default: the
+        database's ``k3`` (0 for a mapping or a database without one).
     stats : dict, optional
         Filled with ``models``, ``cheap_pruned`` (never searched: their cheap
         bound exceeded the k-th best cost), ``bound_pruned`` (stopped at the
@@ -388,7 +451,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     """
     if k < 1:
         raise ValueError(f"k: expected >= 1, got {k}")
-    index = _index_for(db, k1, k2)
+    index = _index_for(db, k1, k2, k3)
     query = _arrays(graph, "graph", sort=True)
     info = {"models": len(index.ids), "cheap_pruned": 0, "bound_pruned": 0,
             "searched": 0, "expanded": 0}
@@ -402,7 +465,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
                 info["cheap_pruned"] = len(order) - pos
                 break
             cost, mapping, expanded = _search(query, index.arrays[r], index.k1,
-                                              index.k2, kth)
+                                              index.k2, index.k3, kth)
             info["expanded"] += expanded
             if mapping is None:
                 info["bound_pruned" if expanded <= 1 else "searched"] += 1

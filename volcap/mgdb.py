@@ -3,12 +3,13 @@
 A database is a directory::
 
     DB/mgdb.yaml          name, description, schema_version: 1,
-                          matching: {k1, k2}, labels: [{name, joints, colour}]
+                          matching: {k1, k2[, k3]}, labels: [{name, joints, colour}]
     DB/graphs/<id>.yaml   one labelled model graph each
 
 A model graph has one node per skeleton branch carrying its Table 1 ``label`` and
-its normalised ``length`` and ``volume`` (each sums to 1 over the graph); an edge
-joins two branches that share a junction. Everything is validated on load and
+its normalised ``length`` and ``volume`` (each sums to 1 over the graph) and,
+optionally (our extension, :mod:`volcap.attributes`), its normalised ``height``
+in [0, 1]; an edge joins two branches that share a junction. Everything is validated on load and
 every problem is reported as ``file: key: problem``. See docs/mgdb-format.md.
 """
 
@@ -73,7 +74,7 @@ class ModelGraph:
         Where the entry came from (``kind: synthetic`` or ``kind: captured``).
     graph : networkx.Graph
         Nodes carry ``label`` (Table 1), ``length`` and ``volume`` (normalised,
-        dimensionless). ``graph.graph["cycle_rank"]`` is set when stored explicitly.
+        dimensionless) and optionally ``height`` (in [0, 1], our extension). ``graph.graph["cycle_rank"]`` is set when stored explicitly.
     """
 
     id: str
@@ -96,7 +97,9 @@ class ModelGraph:
     def to_dict(self) -> dict:
         """Plain-data form, exactly as written to ``graphs/<id>.yaml``."""
         nodes = [{"id": n, "label": str(d["label"]), "length": float(d["length"]),
-                  "volume": float(d["volume"])} for n, d in self.graph.nodes(data=True)]
+                  "volume": float(d["volume"]),
+                  **({"height": float(d["height"])} if "height" in d else {})}
+                 for n, d in self.graph.nodes(data=True)]
         order = {n: i for i, n in enumerate(self.graph.nodes)}
         edges = sorted(([u, v] if order[u] <= order[v] else [v, u]
                         for u, v in self.graph.edges), key=lambda e: (order[e[0]], order[e[1]]))
@@ -114,8 +117,9 @@ class ModelGraph:
             raise MGDBError(problems)
         g = nx.Graph()
         for nd in data["nodes"]:
+            extra = {"height": float(nd["height"])} if "height" in nd else {}
             g.add_node(nd["id"], label=nd["label"], length=float(nd["length"]),
-                       volume=float(nd["volume"]))
+                       volume=float(nd["volume"]), **extra)
         g.add_edges_from(tuple(e) for e in data["edges"])
         if "cycle_rank" in data:
             g.graph["cycle_rank"] = int(data["cycle_rank"])
@@ -133,7 +137,8 @@ class Database:
     """A loaded MGDB: header fields and the model graphs by id.
 
     ``k1`` and ``k2`` weight the volume and length terms of the node
-    substitution cost (section 3.1, both 1 by default).
+    substitution cost (section 3.1, both 1 by default); ``k3`` weights the
+    branch-height term (our extension, ``matching.k3``; 0 = the paper).
     """
 
     path: Path
@@ -143,6 +148,7 @@ class Database:
     k2: float
     graphs: dict = field(default_factory=dict)
     labels: tuple = ()
+    k3: float = 0.0
 
     def __len__(self) -> int:
         return len(self.graphs)
@@ -195,9 +201,9 @@ def check_header_dict(data, file: str = "mgdb.yaml") -> list[Problem]:
         out.append(P("description", "expected a string"))
     m = data.get("matching", {})
     if not isinstance(m, Mapping):
-        out.append(P("matching", "expected a mapping {k1, k2}"))
+        out.append(P("matching", "expected a mapping {k1, k2, k3}"))
     else:
-        for k in ("k1", "k2"):
+        for k in ("k1", "k2", "k3"):
             if k in m and not (_is_num(m[k]) and m[k] >= 0):
                 out.append(P(f"matching.{k}", f"expected a number >= 0, got {m[k]!r}"))
     labels = data.get("labels")
@@ -278,6 +284,7 @@ def check_graph_dict(data, file: str, labels: set | None = None) -> list[Problem
             nodes = []
         sums = {"length": 0.0, "volume": 0.0}
         attrs_ok = True
+        with_height = [isinstance(nd, Mapping) and "height" in nd for nd in nodes]
         for i, nd in enumerate(nodes):
             key = f"nodes[{i}]"
             if not isinstance(nd, Mapping):
@@ -310,6 +317,16 @@ def check_graph_dict(data, file: str, labels: set | None = None) -> list[Problem
                     attrs_ok = False
                 else:
                     sums[k] += v
+            # optional (our extension): a per-node position, not a share, so no sum
+            if "height" in nd:
+                h = nd["height"]
+                if not _is_num(h):
+                    out.append(P(f"{key}.height", f"expected a number, got {h!r}"))
+                elif not 0.0 <= h <= 1.0:
+                    out.append(P(f"{key}.height", f"{h!r} not normalised (outside [0, 1])"))
+            elif any(with_height):
+                out.append(P(f"{key}.height", "missing key (other nodes of this graph have "
+                                              "a height: give it to all nodes or none)"))
         if attrs_ok and nodes:
             for k, s in sums.items():
                 if abs(s - 1.0) > NORM_TOL:
@@ -427,7 +444,8 @@ def load_database(path) -> Database:
     m = header.get("matching") or {}
     return Database(Path(path), header["name"], header.get("description") or "",
                     float(m.get("k1", 1.0)), float(m.get("k2", 1.0)), graphs,
-                    tuple(lab["name"] for lab in header["labels"]))
+                    tuple(lab["name"] for lab in header["labels"]),
+                    float(m.get("k3", 0.0)))
 
 
 # ------------------------------------------------------------------- writing
@@ -443,21 +461,26 @@ def _dump(data) -> str:
 
 
 def create_database(path, name: str, description: str = "", k1: float = 1.0,
-                    k2: float = 1.0) -> Database:
-    """Create an empty database directory (refuses to overwrite an existing one)."""
+                    k2: float = 1.0, *, k3: float = 0.0) -> Database:
+    """Create an empty database directory (refuses to overwrite an existing one).
+
+    ``k1``, ``k2``, ``k3`` are written as ``matching:``; ``k3 = 0`` (the
+    default) is the paper's cost, without the branch-height term.
+    """
     root = Path(path)
     if (root / "mgdb.yaml").exists():
         raise ValueError(f"{root / 'mgdb.yaml'}: already exists")
     (root / "graphs").mkdir(parents=True, exist_ok=True)
     header = {"name": name, "description": description, "schema_version": SCHEMA_VERSION,
-              "matching": {"k1": float(k1), "k2": float(k2)}, "labels": label_table()}
+              "matching": {"k1": float(k1), "k2": float(k2), "k3": float(k3)},
+              "labels": label_table()}
     problems = check_header_dict(header)
     if problems:
         raise MGDBError(problems)
     with _lock(root):
         atomic_write_text(root / "mgdb.yaml", _dump(header))
     return Database(root, name, description, float(k1), float(k2), {},
-                    tuple(LABELS))
+                    tuple(LABELS), float(k3))
 
 
 def write_graph(db_path, model: ModelGraph) -> Path:
@@ -509,9 +532,9 @@ def graph_from_skeleton_graph(g: nx.Graph, labels: Mapping, *, id: str, topology
                               provenance: Mapping) -> ModelGraph:
     """Model graph from a skeleton graph (section 2.3.1) and per-branch labels.
 
-    Keeps only ``label``, ``length`` and ``volume`` of each node; ``length`` and
-    ``volume`` are renormalised to sum to 1 (a no-op for graphs the pipeline
-    already normalised). Nodes missing from ``labels`` become ``UNLABELED``.
+    Keeps only ``label``, ``length``, ``volume`` and, when present, ``height``
+    of each node; ``length`` and ``volume`` are renormalised to sum to 1 (a
+    no-op for graphs the pipeline already normalised). Nodes missing from ``labels`` become ``UNLABELED``.
     A stored ``cycle_rank`` in ``g.graph`` is kept.
     """
     out = nx.Graph()
@@ -523,6 +546,8 @@ def graph_from_skeleton_graph(g: nx.Graph, labels: Mapping, *, id: str, topology
             if k not in d:
                 raise ValueError(f"skeleton graph: node {n!r}: missing attribute {k!r}")
             attrs[k] = float(d[k]) / tot[k] if tot[k] > 0 else 0.0
+        if "height" in d:
+            attrs["height"] = float(d["height"])
         out.add_node(node_id, label=str(labels.get(n, "UNLABELED")), **attrs)
     for u, v in g.edges:
         if u != v:

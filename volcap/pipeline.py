@@ -53,6 +53,9 @@ class PipelineConfig:
     prune: bool = True
     k: int = 3
     extend_to_surface: bool = True
+    #: Weight of the branch-height term of node substitution (our extension,
+    #: :mod:`volcap.attributes`); ``None`` = the database's ``k3``.
+    k3: float | None = None
 
 
 class _Timer:
@@ -98,11 +101,13 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
     skel = skeletonize_volume(volume, method=method, prune=prune, timings=timer.ms)
     with timer("graph"):
         graph = skeleton_graph(skel)
+        from .attributes import add_height
+        add_height(graph)  # our extension (docs/matching.md); unused while k3 = 0
     return SkeletonResult(volume, skel, graph, dict(timer.ms))
 
 
 def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
-                   timer: _Timer | None = None) -> dict:
+                   timer: _Timer | None = None, k3: float | None = None) -> dict:
     """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
 
     Returns the part of a RESULT.json frame record that depends on the database:
@@ -114,7 +119,7 @@ def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
 
     timer = timer or _Timer()
     with timer("match"):
-        matches = match(graph, db, k=max(2, k))
+        matches = match(graph, db, k=max(2, k), k3=k3)
     if not matches:
         raise RuntimeError("no model in the database matched")
     best = matches[0]
@@ -204,7 +209,8 @@ class Pipeline:
             labels = None
             if self.db is not None:
                 est = estimate_graph(res.graph, self.db, k=self.config.k,
-                                     extend_to_surface=self.config.extend_to_surface, timer=timer)
+                                     extend_to_surface=self.config.extend_to_surface, timer=timer,
+                                     k3=self.config.k3)
                 labels = est.pop("labels")
                 record.update(est)
             record["branches"] = branch_records(res.graph, labels)

@@ -34,6 +34,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="run the work units on a Dask distributed cluster")
     p.add_argument("--dedupe-cost", type=float, default=0.05,
                    help="skip a result an entry of the same topology matches below this cost")
+    p.add_argument("--k3", type=float, default=None, metavar="X",
+                   help="branch-height matching weight written into a NEW database's mgdb.yaml "
+                        "(our extension; default 1.0, measured in docs/matching.md; 0 = the paper)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -64,8 +67,19 @@ def run(args) -> int:
                        frames=frames, height_scales=args.height_scales,
                        thickness_scales=args.thickness_scales, pitch=args.pitch,
                        prune=not args.no_prune)
+    from pathlib import Path
+    from volcap.matching import RECOMMENDED_K3
+    if args.k3 is not None and not (0 <= args.k3 < float("inf")):
+        raise CLIError(f"--k3: expected a finite number >= 0, got {args.k3!r}")
+    if args.k3 is not None and (Path(args.db) / "mgdb.yaml").exists():
+        from volcap.mgdb import load_database
+        have = load_database(args.db).k3
+        if have != args.k3:
+            raise CLIError(f"{args.db}: existing database has matching.k3 = {have:g}; "
+                           f"--k3 only applies to new databases (edit mgdb.yaml to change it)")
     writer = generate(args.db, units, jobs=args.jobs, executor=args.executor,
-                      dedupe_cost=args.dedupe_cost, progress=not args.quiet)
+                      dedupe_cost=args.dedupe_cost, progress=not args.quiet,
+                      k3=RECOMMENDED_K3 if args.k3 is None else args.k3)
     s = writer.summary
     print(f"{args.db}: {s['stored']} new, {s['duplicate']} duplicates, {s['failed']} failed, "
           f"{s['skipped (done earlier)']} skipped (done earlier); "

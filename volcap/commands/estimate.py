@@ -28,6 +28,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-cleanup", action="store_true", help="skip opening/closing")
     p.add_argument("--no-prune", action="store_true",
                    help="keep skeleton spurs (the paper's setting; the shipped MGDB is pruned)")
+    p.add_argument("--k3", type=float, default=None, metavar="X",
+                   help="weight of the branch-height matching term (our extension; "
+                        "default: the database's matching.k3, 0 = the paper)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -49,8 +52,10 @@ def run(args) -> int:
     if not (db_path / "mgdb.yaml").exists():
         raise CLIError(f"{db_path}: not an MGDB (no mgdb.yaml); pass --mgdb DIR")
     db = load_database(db_path)
+    if args.k3 is not None and not (args.k3 >= 0 and args.k3 != float("inf")):
+        raise CLIError(f"--k3: expected a finite number >= 0, got {args.k3!r}")
     config = PipelineConfig(pitch=args.pitch, cleanup=not args.no_cleanup,
-                            method=args.method, prune=not args.no_prune)
+                            method=args.method, prune=not args.no_prune, k3=args.k3)
     pipe = Pipeline(capture.rig, db, config)
     fig_dir = Path(args.figures) if args.figures else None
     if fig_dir:
@@ -78,7 +83,8 @@ def run(args) -> int:
         bar.set_postfix(ok=ok, failed=len(records) - ok)
     out = {"capture": str(Path(args.capture).resolve()), "mgdb": str(db_path.resolve()),
            "config": {"pitch": args.pitch, "method": args.method, "cleanup": not args.no_cleanup,
-                      "prune": not args.no_prune, "source": args.source},
+                      "prune": not args.no_prune, "source": args.source,
+                      "k3": float(db.k3 if args.k3 is None else args.k3)},
            "frames": records}
     atomic_write_text(args.out, json.dumps(out, indent=1))
     if args.export_graphs:

@@ -1,0 +1,106 @@
+"""`mgdb generate`: synthetic entries labelled from ground truth, dedupe, resume, Dask."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from mgdb_tools.cli import main
+from mgdb_tools.generate import Writer, generate, plan_units, run_unit
+from volcap.labels import LABELS
+from volcap.mgdb import load_database, validate_database
+
+FREE_LABELS = {"HEAD", "BODY", "ARM_A", "ARM_B", "LEG_A", "LEG_B"}
+
+
+@pytest.fixture(scope="module")
+def results():
+    units = plan_units(poses=["t_pose", "a_pose", "legs_together", "arms_on_body", "hands_clasped"])
+    return {u.name: run_unit(u) for u in units}
+
+
+def _labels(res):
+    return {n["label"] for n in res["nodes"]} - {"UNLABELED"}
+
+
+def test_free_pose_gets_the_six_free_labels(results):
+    for name in ("t_pose", "a_pose"):
+        res = results[name]
+        assert res["status"] == "ok", res
+        assert _labels(res) == FREE_LABELS, (name, res["topology"])
+        assert res["cycle_rank"] == 0
+        assert res["topology"] == "ARM*2+BODY+HEAD+LEG*2/c0"
+        # every limb branch is a limb, and the two instances are the two sides
+        vols = {n["label"]: n["volume"] for n in res["nodes"]}
+        assert vols["LEG_A"] > vols["ARM_A"] and vols["LEG_B"] > vols["ARM_B"]
+
+
+def test_contact_poses_get_merged_labels(results):
+    # legs pressed together merge into the trunk branch (BODY_LEGS), arms against the
+    # sides into it (HEAD_BODY_ARMS), clasped hands close a loop
+    assert "BODY_LEGS" in _labels(results["legs_together"])
+    assert "HEAD_BODY_ARMS" in _labels(results["arms_on_body"])
+    assert results["hands_clasped"]["cycle_rank"] >= 1
+
+
+def test_attributes_are_normalised_and_labels_valid(results):
+    for res in results.values():
+        assert all(n["label"] in LABELS for n in res["nodes"])
+        assert sum(n["volume"] for n in res["nodes"]) == pytest.approx(1, abs=1e-6)
+        assert sum(n["length"] for n in res["nodes"]) == pytest.approx(1, abs=1e-6)
+        ids = {n["id"] for n in res["nodes"]}
+        assert all(a in ids and b in ids for a, b in res["edges"])
+
+
+def test_writer_dedupes_and_resumes(tmp_path, results):
+    db = tmp_path / "db"
+    w = Writer(db, dedupe_cost=0.05)
+    assert w.add(results["t_pose"]) == "stored"
+    # the same graph again is a duplicate of the stored one, not a new entry
+    assert w.add(dict(results["t_pose"], key="pose:t_pose-again")) == "duplicate"
+    assert w.add({"key": "bad", "status": "failed", "reason": "boom"}) == "failed"
+    assert validate_database(db) == []
+    assert len(load_database(db).graphs) == 1
+    # a new writer resumes from the journal: done units are not pending, failed ones are
+    w2 = Writer(db)
+    units = plan_units(poses=["t_pose"])
+    assert units[0].key == results["t_pose"]["key"]
+    assert w2.pending(units) == []
+    assert w2.pending(plan_units(poses=["a_pose"])) == plan_units(poses=["a_pose"])
+    journal = (db / ".generate" / "journal.jsonl").read_text().splitlines()
+    assert [json.loads(line)["outcome"] for line in journal] == ["stored", "duplicate", "failed"]
+
+
+def test_cli_generate_is_deterministic_and_resumes(tmp_path, capsys):
+    db = tmp_path / "db"
+    args = ["generate", str(db), "--poses", "t_pose,legs_together", "--quiet"]
+    assert main(args) == 0
+    first = sorted(p.read_text() for p in (db / "graphs").glob("*.yaml"))
+    out = capsys.readouterr().out
+    assert "2 new" in out
+    assert main(args) == 0
+    assert "2 skipped (done earlier)" in capsys.readouterr().out
+    assert sorted(p.read_text() for p in (db / "graphs").glob("*.yaml")) == first
+    assert main(["validate", str(db)]) == 0
+
+
+def test_cli_generate_unknown_pose_is_a_one_line_error(tmp_path, capsys):
+    assert main(["generate", str(tmp_path / "db"), "--poses", "no_such_pose"]) == 2
+    assert "unknown pose" in capsys.readouterr().err
+
+
+def test_dask_executor_matches_serial(tmp_path, results):
+    import distributed
+
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        units = plan_units(poses=["t_pose"])
+        w = generate(tmp_path / "db", units, executor=f"dask://{cluster.scheduler_address}",
+                     progress=False)
+    assert w.summary["stored"] == 1
+    (model,) = load_database(tmp_path / "db").graphs.values()
+    ref = results["t_pose"]
+    assert model.topology == ref["topology"]
+    assert sorted(d["label"] for _, d in model.graph.nodes(data=True)) == \
+        sorted(n["label"] for n in ref["nodes"])
