@@ -120,7 +120,7 @@ def run_unit(unit: WorkUnit) -> dict:
     try:
         from synth.skinning import pose_body
         from volcap.autolabel import ground_truth_labels, ground_truth_topology
-        from volcap.pipeline import PipelineConfig, skeleton_stages
+        from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
         from synth.groundtruth import voxelize
 
         renderer, carver, body = _worker_state(unit)
@@ -128,10 +128,10 @@ def run_unit(unit: WorkUnit) -> dict:
         posed = pose_body(body, rotations) if root is None else \
             pose_body(body, rotations, root_translation=root)
         masks = renderer.masks(posed.vertices, posed.faces)
-        hull = carver.carve(masks)
+        config = PipelineConfig(pitch=unit.pitch, prune=unit.prune)
+        hull = carve_hull(carver, masks, config)
         if hull.n_voxels == 0:
             raise RuntimeError("empty visual hull")
-        config = PipelineConfig(pitch=unit.pitch, prune=unit.prune)
         res = skeleton_stages(hull, config)
         gt, gt_parts = voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=unit.pitch)
         from synth.body import PART_NAMES
@@ -143,7 +143,8 @@ def run_unit(unit: WorkUnit) -> dict:
         prov = {"kind": "synthetic", "unit": unit.kind, "name": unit.name,
                 "body": {"height_scale": unit.height_scale, "thickness_scale": unit.thickness_scale},
                 "pitch": unit.pitch,
-                "pipeline": {"cleanup": config.cleanup, "method": config.method, "prune": config.prune}}
+                "pipeline": {"cleanup": config.cleanup, "method": config.method, "prune": config.prune,
+                             "min_views": config.min_views}}
         if declared:
             prov["declared_topology"] = declared
         if unit.kind == "random":

@@ -245,12 +245,13 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
     contact it was designed for) is kept beside it as ``declared_topology``.
     """
     from volcap.autolabel import ground_truth_labels, ground_truth_topology
-    from volcap.pipeline import PipelineConfig, skeleton_stages
+    from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
 
-    hull = carver.carve(frame.masks)
+    config = PipelineConfig(pitch=frame.volume.pitch)
+    hull = carve_hull(carver, frame.masks, config)
     if hull.n_voxels == 0:
         return None, []
-    res = skeleton_stages(hull, PipelineConfig(pitch=frame.volume.pitch))
+    res = skeleton_stages(hull, config)
     labels = ground_truth_labels(res.skeleton, res.graph, frame.volume, frame.parts,
                                  frame.part_names)
     return ground_truth_topology(res.graph, labels), sorted(labels.values())

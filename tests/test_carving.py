@@ -284,3 +284,38 @@ def test_consistent_with_open3d(rig, figure_case):
     assert both >= 0.995 * ours.n_voxels
     # open3d is the looser hull (it keeps a voxel when any part of it projects inside).
     assert theirs.sum() > ours.n_voxels
+
+
+def test_min_views_keeps_limbs_outside_some_views_and_equals_brute_force():
+    """min_views=m: kept iff >= m cameras see the centre and all of those see it inside."""
+    from volcap.cameras import studio8
+    from volcap.carving import Carver
+    from volcap.figures import Ball, Union
+    from volcap.silhouettes import render_shape_mask
+
+    rig = studio8(width=256, height=192)
+    # a ball near the edge of the common field of view: some cameras do not see all of it
+    shape = Union((Ball((1.55, 0.0, 0.9), 0.12), Ball((0.0, 0.0, 1.0), 0.15)))
+    masks = [render_shape_mask(cam, shape) for cam in rig]
+    bounds = (np.array([-0.3, -0.3, 0.7]), np.array([1.9, 0.3, 1.2]))
+    carver = Carver(rig, pitch=0.04, bounds=bounds)
+    strict = carver.carve(masks)
+    loose = carver.carve(masks, min_views=6)
+    # brute force on the same lattice
+    idx = np.argwhere(np.ones(loose.shape, bool))
+    pts = loose.index_to_world(idx)
+    seen = np.zeros(len(pts), int)
+    inside_all = np.ones(len(pts), bool)
+    for cam, m in zip(rig, masks):
+        r, c, s = cam.pixel_index(pts)
+        seen += s
+        inside_all &= ~s | m[np.clip(r, 0, m.shape[0] - 1), np.clip(c, 0, m.shape[1] - 1)]
+    expect = ((seen >= 6) & inside_all).reshape(loose.shape)
+    assert np.array_equal(loose.occupancy, expect)
+    # the strict hull is a subset, and the edge ball survives only in the loose one
+    assert np.all(loose.occupancy[strict.occupancy])
+    edge = loose.world_to_index(np.array([[1.55, 0.0, 0.9]]))[0]
+    assert loose.occupancy[tuple(edge)]
+    assert strict.n_voxels < loose.n_voxels  # the edge ball is cut where some views miss it
+    with pytest.raises(ValueError, match="min_views"):
+        carver.carve(masks, min_views=9)

@@ -141,20 +141,57 @@ class Carver:
             self._unseen.append(nu)
         self.n_blocks = len(self._unseen[0])
         self.last_stats: dict = {}
+        self._views: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def seen_by(self, min_views: int) -> tuple[np.ndarray, np.ndarray]:
+        """Voxels whose centre at least ``min_views`` cameras see, and the blocks holding any.
+
+        Computed once per ``min_views`` (a projection of every grid centre into every
+        camera) and cached.
+        """
+        if min_views not in self._views:
+            nx, ny, nz = self.shape
+            count = np.zeros(self.shape, np.uint8)
+            ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+            for k in range(nz):  # one z-slice at a time keeps memory small
+                ijk = np.stack([ii.ravel(), jj.ravel(), np.full(ii.size, k)], axis=1)
+                pts = (self.ilo + ijk) * self.pitch
+                for cam in self.rig:
+                    count[:, :, k] += cam.pixel_index(pts)[2].reshape(nx, ny).astype(np.uint8)
+            ok = count >= min_views
+            b = self.block
+            nb = -(-np.array(self.shape) // b)
+            pad = np.zeros(tuple(nb * b), bool)
+            pad[:nx, :ny, :nz] = ok
+            blocks = pad.reshape(nb[0], b, nb[1], b, nb[2], b).any(axis=(1, 3, 5)).ravel()
+            self._views[min_views] = (ok, blocks.astype(np.uint8))
+        return self._views[min_views]
 
     def carve(self, masks: Sequence[np.ndarray], unseen: str = "carve", *,
-              crop: bool = False) -> Volume:
+              crop: bool = False, min_views: int | None = None) -> Volume:
         """Carve the hull of ``masks`` (one bool ``(H, W)`` per camera, rig order).
 
         With ``crop=True`` the volume covers only the blocks that survived the
         coarse test (a box around the hull, on the same lattice), which saves
         allocating and scanning the whole grid downstream.
+
+        With ``min_views=m`` a voxel is kept iff at least ``m`` cameras see it and
+        it projects inside the silhouette of every camera that sees it (``unseen``
+        is then ignored). Near the edge of the common field of view this keeps the
+        limbs that a camera or two cannot see, where ``unseen="carve"`` cuts them
+        off, without the phantom cones ``unseen="keep"`` leaves where only one or
+        two cameras look.
         """
         from . import _carving_kernel as kern
 
+        if min_views is not None:
+            if not 1 <= int(min_views) <= len(self.rig):
+                raise ValueError(f"min_views: expected 1..{len(self.rig)}, got {min_views!r}")
+            seen_ok, block_ok = self.seen_by(int(min_views))
+            unseen = "keep"
         carve_unseen = _check_policy(unseen)
         masks = _check_masks(self.rig, masks)
-        state = np.ones(self.n_blocks, np.uint8)
+        state = np.ones(self.n_blocks, np.uint8) if min_views is None else block_ok.copy()
         needs = []
         for cam, m, rect, nu in zip(self.rig, masks, self._rects, self._unseen):
             if cam.width % _TILE == 0:
@@ -184,6 +221,9 @@ class Carver:
                 if len(todo):
                     projected += kern.carve_blocks(occ, voff, shape, todo, P, m.view(np.uint8),
                                                    self.ilo, self.pitch, self.block, carve_unseen)
+        if min_views is not None and len(alive):
+            sl = tuple(slice(o, o + n) for o, n in zip(voff, occ.shape))
+            occ &= seen_ok[sl]
         self.last_stats = {"blocks": self.n_blocks, "blocks_alive": int(len(alive)),
                            "voxels": int(np.prod(shape)), "voxels_projected": int(projected)}
         return Volume(occ, (self.ilo + voff) * self.pitch, self.pitch)

@@ -44,6 +44,13 @@ class PipelineConfig:
         agree. ``--no-prune`` gives the paper's behaviour.
     k : int
         Number of ranked model matches kept (the runner-up gives the margin).
+    min_views : int or None
+        Carving policy (:meth:`volcap.carving.Carver.carve`): keep a voxel seen by at
+        least this many cameras and inside every silhouette that sees it. ``None``
+        requires all cameras to see it (section 2.1's strict intersection), which cuts
+        off limbs near the edge of the common field of view: on every 20th frame of
+        the CMU walk, 6 of 8 views kept 99.5 % of the body inside the hull where the
+        strict rule kept 85-99 %. Capped at the number of cameras.
     """
 
     pitch: float = 0.02
@@ -52,6 +59,7 @@ class PipelineConfig:
     method: str = "saito"
     prune: bool = True
     k: int = 3
+    min_views: int | None = 6
     extend_to_surface: bool = True
     #: Weight of the branch-height term of node substitution (our extension,
     #: :mod:`volcap.attributes`); ``None`` = the database's ``k3``.
@@ -157,6 +165,14 @@ def branch_records(graph, labels: dict | None = None) -> list[dict]:
     return out
 
 
+def carve_hull(carver, masks, config: PipelineConfig | None = None) -> Volume:
+    """Carve with the pipeline's view policy (``config.min_views``), as every tool does."""
+    mv = (config or PipelineConfig()).min_views
+    if mv is not None:
+        mv = min(int(mv), len(carver.rig))
+    return carver.carve(masks, min_views=mv)
+
+
 def junction_records(skeleton) -> list[dict]:
     """RESULT.json ``junctions``: centre (metres) and maximal-ball radius of each cluster."""
     pts, rad = skeleton.junction_points_m, skeleton.junction_radius_m
@@ -186,7 +202,7 @@ class Pipeline:
     def carve(self, masks: Sequence[np.ndarray], timer: _Timer | None = None) -> Volume:
         timer = timer or _Timer()
         with timer("carve"):
-            return self.carver.carve(masks)
+            return carve_hull(self.carver, masks, self.config)
 
     def skeleton(self, masks: Sequence[np.ndarray], timer: _Timer | None = None) -> SkeletonResult:
         """Carve and run the volume half of the pipeline."""

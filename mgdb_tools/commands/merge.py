@@ -2,7 +2,7 @@
 
 Entries identical apart from their id are stored once; an id used by both
 inputs for different entries keeps A's entry and renames B's deterministically
-to ``<id>-b``, ``<id>-b2``, ... Both inputs must use the same ``k1`` and ``k2``
+to ``<id>-b``, ``<id>-b2``, ... Both inputs must use the same ``k1``, ``k2`` and ``k3``
 (costs are not comparable otherwise).
 """
 
@@ -40,9 +40,9 @@ def merge_databases(a, b, out, name: str | None = None) -> MergeReport:
     from volcap.mgdb import ModelGraph, create_database, load_database, write_graph
 
     da, db_ = load_database(a), load_database(b)
-    if (da.k1, da.k2) != (db_.k1, db_.k2):
-        raise CLIError(f"matching parameters differ: {a} has k1={da.k1:g}, k2={da.k2:g}; "
-                       f"{b} has k1={db_.k1:g}, k2={db_.k2:g}")
+    if (da.k1, da.k2, da.k3) != (db_.k1, db_.k2, db_.k3):
+        raise CLIError(f"matching parameters differ: {a} has k1={da.k1:g}, k2={da.k2:g}, "
+                       f"k3={da.k3:g}; {b} has k1={db_.k1:g}, k2={db_.k2:g}, k3={db_.k3:g}")
     out = Path(out)
     if out.exists():
         raise CLIError(f"{out}: already exists")
@@ -50,7 +50,7 @@ def merge_databases(a, b, out, name: str | None = None) -> MergeReport:
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     try:
         desc = f"merge of {da.name} and {db_.name}"
-        create_database(tmp, name or da.name, desc, da.k1, da.k2)
+        create_database(tmp, name or da.name, desc, da.k1, da.k2, k3=da.k3)
         merged = dict(da.graphs)
         dedup, renamed = [], []
         for gid in sorted(db_.graphs):

@@ -31,6 +31,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--k3", type=float, default=None, metavar="X",
                    help="weight of the branch-height matching term (our extension; "
                         "default: the database's matching.k3, 0 = the paper)")
+    p.add_argument("--min-views", type=int, default=6, metavar="M",
+                   help="keep voxels seen by >= M cameras and inside every silhouette that sees "
+                        "them (default 6; 0 = all cameras must see a voxel, the paper's rule)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -55,7 +58,8 @@ def run(args) -> int:
     if args.k3 is not None and not (args.k3 >= 0 and args.k3 != float("inf")):
         raise CLIError(f"--k3: expected a finite number >= 0, got {args.k3!r}")
     config = PipelineConfig(pitch=args.pitch, cleanup=not args.no_cleanup,
-                            method=args.method, prune=not args.no_prune, k3=args.k3)
+                            method=args.method, prune=not args.no_prune,
+                            min_views=args.min_views or None, k3=args.k3)
     pipe = Pipeline(capture.rig, db, config)
     fig_dir = Path(args.figures) if args.figures else None
     if fig_dir:
