@@ -18,7 +18,7 @@ bench: setup
 	$(PY) -m benchmarks.run --write docs/performance.md
 
 mgdb: setup
-	$(PY) -m mgdb_tools.cli generate mgdb --poses all --random 40 --seed 1 --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.3
+	rm -rf mgdb && $(PY) -m mgdb_tools.cli generate mgdb --poses all --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.2,1.35 --jobs 2 --quiet
 
 docs-figures: setup
 	$(PY) docs/make_figures.py

@@ -113,7 +113,7 @@ AXIAL_PARTS = frozenset({"torso", "head"})
 def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
                   min_coverage: float = 0.2, min_branch_share: float = 0.01,
                   branch_share: float = 1.0, path_share: Mapping[str, float] | None = None,
-                  min_path_share: float = 0.25) -> set[str]:
+                  min_path_share: float = 0.25, axial_coverage: float = 0.5) -> set[str]:
     """Ground-truth parts a branch stands for (section 2.3.2b, automatic labelling).
 
     A part is covered when the branch owns at least ``min_coverage`` of that part's
@@ -131,9 +131,10 @@ def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
     branch_share : float
         The branch's share of the whole volume.
     path_share : mapping part -> float, optional
-        Share of the branch's skeleton points lying in each part. When given, the
-        axial parts (:data:`AXIAL_PARTS`) count only if at least ``min_path_share``
-        of the path runs through them.
+        Share of the branch's skeleton points lying in each part. When given, an
+        axial part (:data:`AXIAL_PARTS`) covered less than ``axial_coverage`` counts
+        only if at least ``min_path_share`` of the path runs through it (a branch
+        owning most of the trunk, as in the FULL pose, carries it whatever its path).
     """
     own = sum(max(v, 0.0) for v in counts.values())
     if own <= 0 or branch_share < min_branch_share:
@@ -142,7 +143,8 @@ def covered_parts(counts: Mapping[str, float], totals: Mapping[str, float], *,
                if v > 0 and totals.get(p, 0) > 0 and v / totals[p] >= min_coverage}
     if path_share is not None:
         present = {p for p in present
-                   if p not in AXIAL_PARTS or path_share.get(p, 0.0) >= min_path_share}
+                   if p not in AXIAL_PARTS or counts[p] / totals[p] >= axial_coverage
+                   or path_share.get(p, 0.0) >= min_path_share}
     if not present:
         present = {max(counts, key=counts.get)}
     return present
