@@ -37,7 +37,10 @@ def test_render_two_poses_is_a_readable_capture(two_poses):
     body = load_body()
     for frame, name in enumerate(["t_pose", "hands_clasped"]):
         gt = cap.gt(frame)
-        assert gt["pose"] == name and gt["topology"] == lib[name].topology
+        assert gt["pose"] == name and gt["declared_topology"] == lib[name].topology
+        # the ground-truth class comes from the carved hull labelled by the true parts
+        assert gt["topology"] == {"t_pose": "ARM*2+BODY+HEAD+LEG*2/c0",
+                                  "hands_clasped": "ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1"}[name]
         assert gt["body"] == {"height_scale": 1.0, "thickness_scale": 1.0}
         assert gt["source"] == {"kind": "library", "pose": name}
         posed = pose_body(body, lib[name].rotations)
@@ -78,7 +81,7 @@ def test_random_frames_are_reproducible(tmp_path):
     assert ca.frames == [0, 1]
     for f in (0, 1):
         assert ca.gt(f) == cb.gt(f)
-        assert ca.gt(f)["topology"] is None
+        assert ca.gt(f)["declared_topology"] is None and "/c" in ca.gt(f)["topology"]
         assert ca.gt(f)["source"] == {"kind": "random", "seed": 7, "index": f}
     assert ca.gt(0)["joints"] != cc.gt(0)["joints"]
 
@@ -101,7 +104,7 @@ def test_bvh_frames_keep_frame_numbers_and_root_motion(tmp_path):
     assert np.abs(offset[:2]).max() > 0.1  # 131_01 is not recorded about our studio centre
     for f in cap.frames:
         gt = cap.gt(f)
-        assert gt["topology"] is None and gt["source"]["kind"] == "bvh" and gt["source"]["frame"] == f
+        assert gt["declared_topology"] is None and "/c" in gt["topology"] and gt["source"]["kind"] == "bvh" and gt["source"]["frame"] == f
         result = retarget(motion, body, f)
         posed = pose_body(body, result[0], root_translation=np.asarray(result[1]) + offset,
                           root_rotation=result[2] if len(result) > 2 else None)
