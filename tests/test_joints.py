@@ -314,3 +314,16 @@ def test_hand_tip_reaches_the_far_end_of_a_capsule_arm():
     assert np.linalg.norm(j.positions["hand_a"] - far) <= VOXEL + 1e-9
     j0 = fit_joints(g, labels, extend_to_surface=False)
     assert np.linalg.norm(j0.positions["hand_a"] - far) > VOXEL
+
+
+def test_line_cost_kernel_equals_numpy_reference():
+    from volcap.joints import _line_costs, _line_costs_numpy
+
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 3, 7, 40):
+        pts = np.cumsum(rng.normal(size=(n, 3)) * 0.02, axis=0)
+        w = rng.uniform(0.5, 1.5, n)
+        a, b = _line_costs(pts, w), _line_costs_numpy(pts, w)
+        fin = np.isfinite(b)
+        assert np.array_equal(fin, np.isfinite(a))
+        np.testing.assert_allclose(a[fin], b[fin], rtol=1e-9, atol=1e-12)

@@ -226,6 +226,13 @@ def split_polyline(points, n_segments: int) -> np.ndarray:
 
 def _line_costs(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
     """C[a, b]: weighted squared distance of points a+1..b-1 to the line a-b."""
+    from ._joints_kernel import line_costs
+
+    return line_costs(np.ascontiguousarray(pts, np.float64), np.ascontiguousarray(w, np.float64))
+
+
+def _line_costs_numpy(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Prefix-sum NumPy form of :func:`_line_costs` (the reference its kernel is tested on)."""
     n = len(pts)
     c1 = np.concatenate([[0.0], np.cumsum(w)])
     s1 = np.concatenate([np.zeros((1, 3)), np.cumsum(w[:, None] * pts, axis=0)])

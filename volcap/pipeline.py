@@ -198,6 +198,9 @@ class Pipeline:
         self.db = db
         self.config = config or PipelineConfig()
         self.carver = Carver(rig, pitch=self.config.pitch, bounds=self.config.bounds)
+        if self.config.min_views is not None:
+            # the per-rig view-count table is built once here, not inside frame 1's timing
+            self.carver.seen_by(min(int(self.config.min_views), len(rig)))
 
     def carve(self, masks: Sequence[np.ndarray], timer: _Timer | None = None) -> Volume:
         timer = timer or _Timer()

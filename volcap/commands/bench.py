@@ -14,8 +14,32 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--write", metavar="MD", default=None, help="also write the Markdown report here")
 
 
+def _benchmarks():
+    """The repository's ``benchmarks/`` package.
+
+    Not installed as a top-level package on purpose: ``dash`` (pulled in by open3d)
+    installs an unrelated top-level ``benchmarks`` into site-packages, so ours is
+    loaded from the checkout, first on the path.
+    """
+    import importlib
+    import sys
+
+    from ..defaults import REPO_ROOT
+
+    if not (REPO_ROOT / "benchmarks" / "run.py").exists():
+        from .._clitools import CLIError
+        raise CLIError(f"{REPO_ROOT}/benchmarks not found: run `volcap bench` from a checkout")
+    mod = sys.modules.get("benchmarks")
+    if mod is not None and not str(getattr(mod, "__file__", "")).startswith(str(REPO_ROOT)):
+        for name in [n for n in sys.modules if n == "benchmarks" or n.startswith("benchmarks.")]:
+            del sys.modules[name]
+    sys.path.insert(0, str(REPO_ROOT))
+    return importlib.import_module("benchmarks.run")
+
+
 def run(args) -> int:
-    from benchmarks.run import collect, markdown_report, text_table
+    bench = _benchmarks()
+    collect, markdown_report, text_table = bench.collect, bench.markdown_report, bench.text_table
 
     only = set(args.only.split(",")) if args.only else None
     report = collect(repeats=args.repeats, only=only)
