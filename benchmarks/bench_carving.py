@@ -16,16 +16,8 @@ import json
 import time
 
 import numpy as np
+from benchmarks._timing import median_ms
 
-
-def _median_ms(fn, repeats: int) -> float:
-    fn()  # warm-up (JIT compilation, caches)
-    ts = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return float(np.median(ts) * 1e3)
 
 
 def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.02) -> dict:
@@ -64,11 +56,11 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
     t0 = time.perf_counter()
     carver_common = Carver(rig, pitch)
     setup_ms = (time.perf_counter() - t0) * 1e3
-    ours_box = _median_ms(lambda: carver_box.carve(masks), repeats)
-    ours_common = _median_ms(lambda: carver_common.carve(masks), repeats)
-    ours_common_crop = _median_ms(lambda: carver_common.carve(masks, crop=True), repeats)
+    ours_box = median_ms(lambda: carver_box.carve(masks), repeats)
+    ours_common = median_ms(lambda: carver_common.carve(masks), repeats)
+    ours_common_crop = median_ms(lambda: carver_common.carve(masks, crop=True), repeats)
     carve(rig, masks, pitch=pitch)  # fills carve()'s set-up cache
-    call_ms = _median_ms(lambda: carve(rig, masks, pitch=pitch), repeats)
+    call_ms = median_ms(lambda: carve(rig, masks, pitch=pitch), repeats)
     hull = carver_box.carve(masks)
 
     ilo, shape = grid_for_bounds(box, pitch)
@@ -91,14 +83,14 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
             vg.carve_silhouette(img, p, keep_voxels_outside_image=False)
         return vg
 
-    o3d_ms = _median_ms(o3d_carve, open3d_repeats)
+    o3d_ms = median_ms(o3d_carve, open3d_repeats)
     vg = o3d_carve()
     idx = np.array([v.grid_index for v in vg.get_voxels()], dtype=np.int64).reshape(-1, 3)
     theirs = np.zeros(shape, bool)
     theirs[tuple(idx.T)] = True
-    cleanup_ms = _median_ms(lambda: cleanup(hull), repeats)
+    cleanup_ms = median_ms(lambda: cleanup(hull), repeats)
     small = carver_common.carve(masks, crop=True)
-    cleanup_crop_ms = _median_ms(lambda: cleanup(small, crop=True), repeats)
+    cleanup_crop_ms = median_ms(lambda: cleanup(small, crop=True), repeats)
     return {
         "pitch_m": pitch,
         "image_size": [rig[0].width, rig[0].height],

@@ -14,20 +14,11 @@ from __future__ import annotations
 
 import json
 import os
-import statistics
 import sys
-import time
+from benchmarks._timing import median_ms
+
 
 FLOOR_FULL_FRAME_MS = 500.0
-
-
-def _median_ms(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append((time.perf_counter() - t0) * 1e3)
-    return statistics.median(times)
 
 
 def bench_synth(repeats: int = 5, *, pose: str = "t_pose", images: bool = True) -> dict:
@@ -54,22 +45,24 @@ def bench_synth(repeats: int = 5, *, pose: str = "t_pose", images: bool = True) 
     out = {"platform": os.environ.get("PYOPENGL_PLATFORM"), "repeats": repeats,
            "image_size": [rig[0].width, rig[0].height], "pose": pose}
     posed = pose_body(body, rotations)
-    out["skinning_ms"] = _median_ms(lambda: pose_body(body, rotations), repeats)
+    out["skinning_ms"] = median_ms(lambda: pose_body(body, rotations), repeats, warmup=False)
     with Renderer(rig, images=images) as renderer:
         renderer.masks(posed.vertices, posed.faces)  # warm-up: context, shaders
         # a fresh copy each time so the mesh upload is counted, as in a real frame
-        out["masks_8_views_ms"] = _median_ms(
-            lambda: renderer.masks(posed.vertices.copy(), posed.faces), repeats)
+        out["masks_8_views_ms"] = median_ms(
+            lambda: renderer.masks(posed.vertices.copy(), posed.faces), repeats, warmup=False)
         if images:
             renderer.images(posed.vertices, posed.faces)
-            out["colour_8_views_ms"] = _median_ms(
-                lambda: renderer.images(posed.vertices.copy(), posed.faces), repeats)
+            out["colour_8_views_ms"] = median_ms(
+                lambda: renderer.images(posed.vertices.copy(), posed.faces), repeats,
+                warmup=False)
         voxelize(posed.vertices, posed.faces, posed.vertex_part)
-        out["voxelize_ms"] = _median_ms(
-            lambda: voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=0.02), repeats)
+        out["voxelize_ms"] = median_ms(
+            lambda: voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=0.02), repeats,
+            warmup=False)
         vol, _ = voxelize(posed.vertices, posed.faces, posed.vertex_part)
         out["gt_voxels"] = vol.n_voxels
-        out["full_frame_ms"] = _median_ms(lambda: render_frame(renderer, body, rotations), repeats)
+        out["full_frame_ms"] = median_ms(lambda: render_frame(renderer, body, rotations), repeats, warmup=False)
     out["floor_full_frame_ms"] = FLOOR_FULL_FRAME_MS
     out["meets_floor"] = out["full_frame_ms"] <= FLOOR_FULL_FRAME_MS
     return out

@@ -21,8 +21,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
-import time
 import warnings
 
 
@@ -32,18 +30,10 @@ from volcap.graph import skeleton_graph
 from volcap.skeleton import Skeleton
 from volcap.thinning import thin
 from volcap.volume import Volume
+from benchmarks._timing import median_ms
+
 
 FLOORS = {"ours_ms_max": 5.0, "speedup_cropped_min": 2.0, "graph_ms_max": 5.0}
-
-
-def _median_ms(fn, repeats: int) -> float:
-    fn()  # warm-up: JIT compile / cache load, first-touch allocations
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append((time.perf_counter() - t0) * 1e3)
-    return statistics.median(times)
 
 
 def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
@@ -73,10 +63,10 @@ def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
     def ours():
         return thin(occ, sqdist=squared_edt(occ))
 
-    ours_ms = _median_ms(ours, repeats)
-    ours_cropped_ms = _median_ms(lambda: thin(box, sqdist=squared_edt(box)), repeats)
-    sk_full_ms = _median_ms(lambda: skeletonize(occ), repeats)
-    sk_crop_ms = _median_ms(lambda: skeletonize(box), repeats)
+    ours_ms = median_ms(ours, repeats)
+    ours_cropped_ms = median_ms(lambda: thin(box, sqdist=squared_edt(box)), repeats)
+    sk_full_ms = median_ms(lambda: skeletonize(occ), repeats)
+    sk_crop_ms = median_ms(lambda: skeletonize(box), repeats)
 
     # the skeleton stage works on the cropped box, as skeletonize_volume does
     skel_mask = thin(box, sqdist=squared_edt(box))
@@ -86,7 +76,7 @@ def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
         s = Skeleton.from_thinned(cropped, skel_mask, sq)
         return skeleton_graph(s)
 
-    graph_ms = _median_ms(graph, repeats)
+    graph_ms = median_ms(graph, repeats)
     try:
         from skan import Skeleton as SkanSkeleton, summarize
 
@@ -95,7 +85,7 @@ def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
                 warnings.simplefilter("ignore")
                 return summarize(SkanSkeleton(skel_mask, spacing=volume.pitch), separator="_")
 
-        skan_ms = _median_ms(skan_run, repeats)
+        skan_ms = median_ms(skan_run, repeats)
     except ImportError:  # skan is a test extra
         skan_ms = float("nan")
     g = graph()

@@ -22,6 +22,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+from benchmarks._timing import median_ms
+
 
 SECTIONS = ("carving", "thinning", "matching", "synth", "end_to_end")
 
@@ -34,16 +36,6 @@ PAPER_S = {"carve": 5.75, "thinning": 0.62, "graph": 0.097, "match": 0.059, "joi
 FLOORS = {"carve_ms": 10.0, "carve_vs_open3d": 10.0, "thin_ms": 5.0, "thin_vs_skimage": 2.0,
           "graph_ms": 5.0, "ged_vs_networkx": 100.0, "db23_ms": 2.0, "db1000_ms": 50.0,
           "synth_frame_ms": 500.0, "fps": 30.0}
-
-
-def _median_ms(fn, repeats: int) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append((time.perf_counter() - t0) * 1e3)
-    return float(statistics.median(times))
 
 
 def _person_frames(poses=("t_pose", "walk_l", "hands_clasped", "arms_on_body", "legs_together",
@@ -105,7 +97,7 @@ def bench_end_to_end(repeats: int = 3, mgdb=None) -> dict:
             for i, (_, masks) in enumerate(frames):
                 w.write_masks(i, masks)
         cap = open_capture(tmp)
-        decode = [_median_ms(lambda i=i: cap.masks(i), 1) for i in range(len(frames))]
+        decode = [median_ms(lambda i=i: cap.masks(i), 1) for i in range(len(frames))]
     med = float(statistics.median(totals))
     return {"frames": len(frames) * repeats, "mgdb": str(db_path), "mgdb_graphs": len(db.graphs),
             "total_median_ms": med, "total_p95_ms": float(np.percentile(totals, 95)),

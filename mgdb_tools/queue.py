@@ -25,6 +25,7 @@ import yaml
 
 from volcap.atomic import atomic_write_text
 from volcap.labels import LABELS, topology_signature
+from volcap.yamlio import read_yaml_mapping
 
 __all__ = ["Suggestion", "QueueItem", "Queue", "suggest", "write_queue_item", "load_queue",
            "build_queue", "queue_results", "item_id_for", "MAX_POINTS"]
@@ -135,13 +136,7 @@ def _relative(path, qdir: Path) -> str | None:
 
 
 def _read_queue_yaml(path: Path) -> dict:
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        raise ValueError(f"{path}: malformed YAML: {str(exc).splitlines()[0]}") from None
-    if not isinstance(data, dict):
-        raise ValueError(f"{path}: expected a mapping")
-    return data
+    return read_yaml_mapping(path)
 
 
 def _ensure_queue(queue_dir: Path, source: str | None) -> dict:

@@ -16,7 +16,6 @@ import yaml
 OUT = Path(__file__).resolve().parent.parent / "synth" / "poses" / "library.yaml"
 from synth.body import load_body
 from synth.skinning import pose_body
-from synth.retarget import rotations_from_directions
 from synth.poses import part_distance, parse_library
 b = load_body()
 n = lambda *v: np.array(v, float) / np.linalg.norm(v)
@@ -99,7 +98,6 @@ def build():
     for name, (topo, desc, d, euler, touch, apart) in specs.items():
         # spine/head eulers first, then directions computed on top of them
         rot = {}
-        from synth.skinning import local_rotation_matrices
         # directions: compute with euler bones fixed -> do two passes: rotations_from_directions ignores eulers,
         # so apply eulers only to bones not given directions and recompute directions relative to posed parents
         rot = rotations_from_directions_with(b, d, euler)

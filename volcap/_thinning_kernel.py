@@ -163,7 +163,7 @@ def thin_kernel(img, key, shape):
     n_deleted : int
     n_passes : int
     """
-    nx, ny, nz = shape[0], shape[1], shape[2]
+    ny, nz = shape[1], shape[2]
     off = _neigh_offsets(ny, nz)
     n = img.shape[0]
     kmax = 0

@@ -27,6 +27,7 @@ from .atomic import atomic_write_text
 from .cameras import Rig, load_rig, save_rig
 from .silhouettes import read_image, read_mask, subtract_background, write_image, write_mask
 from .volume import Volume, load_volume, save_volume
+from .yamlio import read_yaml_mapping
 
 __all__ = ["Capture", "CaptureWriter", "open_capture", "parse_frames", "FORMAT", "VERSION"]
 
@@ -86,14 +87,7 @@ def parse_frames(spec: str, available: list[int]) -> list[int]:
 
 
 def _read_capture_yaml(path: Path) -> dict:
-    import yaml
-
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        raise ValueError(f"{path}: malformed YAML: {getattr(exc, 'problem', exc)}") from None
-    if not isinstance(data, dict):
-        raise ValueError(f"{path}: expected a mapping")
+    data = read_yaml_mapping(path)
     if data.get("format") != FORMAT:
         raise ValueError(f"{path}: format: expected {FORMAT!r}, got {data.get('format')!r}")
     if data.get("version") != VERSION:
