@@ -102,8 +102,12 @@ LABEL_POINTS: dict[str, _Spec] = {
     "LOWBODY": _Spec(_P(("chest", 2), ("pelvis", 0)), distal_free=False,
                      proximal_near=_UPPER | {"BODY", "BODY_ARM", "BODY_UPARM"},
                      distal_near=frozenset({"LEG", "BODY_LEGS"}), distal_up=False),
+    # An arm whose hand touches the body has two junction ends: the shoulder's is
+    # where the head and the other arm start, the hand's meets the legs or lower trunk.
     "ARM": _Spec(_P(("chest", 1), ("shoulder_{x}", 0), ("elbow_{x}", 0), ("hand_{x}", 0)),
-                 limb=True, prior=(0.0, 0.23, 0.51, 0.785, 1.0), hidden=(3,)),
+                 limb=True, prior=(0.0, 0.23, 0.51, 0.785, 1.0), hidden=(3,),
+                 proximal_near=frozenset({"HEAD", "ARM", "HEAD_UPARM", "BODY_ARM", "BODY_UPARM"}),
+                 distal_near=frozenset({"LEG", "LOWBODY", "BODY_LEGS"})),
     "LOWARM": _Spec(_P(("elbow_{x}", 1), ("hand_{x}", 0)), limb=True,
                     prior=(0.0, 0.56, 1.0), hidden=(1,)),
     "LEG": _Spec(_P(("pelvis", 1), ("hip_{x}", 0), ("knee_{x}", 0), ("foot_{x}", 0)),
@@ -611,8 +615,12 @@ def _letter(label, nbrs, arm_letters) -> str:
 
 
 def _distal_first(spec: _Spec, ends, nbrs, pts, up, centroid) -> bool:
-    """True when the curve runs distal -> proximal and must be reversed."""
-    free = [e[0] == "free" for e in ends]
+    """True when the curve runs distal -> proximal and must be reversed.
+
+    An end that meets only UNLABELED branches (whiskers: finger and thumb spurs at a
+    hand) counts as free.
+    """
+    free = [e[0] == "free" or all(b == "UNLABELED" for b in nb) for e, nb in zip(ends, nbrs)]
     if spec.distal_free and free[0] != free[1]:
         return free[0]
     score = [sum(_base(b) in spec.proximal_near for b in nb)

@@ -163,9 +163,11 @@ def label_for_parts(present: Iterable[str], *, head_share: float = 0.0,
     if not p:
         return "UNLABELED"
     head, torso = "head" in p, "torso" in p
-    n_arms = int(bool(p & _ARM_L)) + int(bool(p & _ARM_R))
-    n_legs = int(bool(p & _LEG_L)) + int(bool(p & _LEG_R))
-    lower_arm = any(q.startswith(("lower_arm", "hand")) for q in p)
+    # A hand or a foot alone does not make a limb of a branch: ownership leaks a
+    # touching hand's few voxels into whatever branch passes by.
+    n_arms = sum(bool(p & {f"upper_arm_{s}", f"lower_arm_{s}"}) for s in "lr")
+    n_legs = sum(bool(p & {f"upper_leg_{s}", f"lower_leg_{s}"}) for s in "lr")
+    lower_arm = any(q.startswith("lower_arm") for q in p)
     if head and torso and n_legs:
         return "FULL"
     if n_legs == 2 or (torso and n_legs):
@@ -190,7 +192,11 @@ def label_for_parts(present: Iterable[str], *, head_share: float = 0.0,
         return "ARM_C"
     if any(q.startswith("upper_arm") for q in p):
         return "ARM_A"
-    return "LOWARM_A"
+    if any(q.startswith(("lower_arm", "hand")) for q in p):
+        return "LOWARM_A"
+    if any(q.startswith("foot") for q in p):
+        return "LEG_A"  # a foot cut off at the ankle by a junction
+    return "UNLABELED"
 
 
 def label_side(parts: Iterable[str]) -> str | None:

@@ -3,27 +3,37 @@ topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_on_head
+  name: hands_on_hips
   body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: ARM_B, length: 0.17933264779796598, volume: 0.13440919641870236,
-  height: 0.9019524617996605}
-- {id: 1, label: LEG_B, length: 0.245411527347014, volume: 0.24284293135846136, height: 0.26511758118700995}
-- {id: 2, label: BODY, length: 0.0721173056601791, volume: 0.1844810434398143, height: 0.6521381578947368}
-- {id: 3, label: HEAD, length: 0.07489327754806666, volume: 0.0793633248590693, height: 0.867543859649123}
-- {id: 4, label: LEG_A, length: 0.24891259384880818, volume: 0.23234221288825024,
-  height: 0.2648376259798431}
-- {id: 5, label: ARM_A, length: 0.179332647797966, volume: 0.12656129103570243, height: 0.9019524617996605}
+- {id: 0, label: LEG_B, length: 0.2279443439858629, volume: 0.2030495831505046, height: 0.2594594594594594}
+- {id: 1, label: ARM_B, length: 0.1847236996792905, volume: 0.16169372531812196, height: 0.7263513513513513}
+- {id: 2, label: UNLABELED, length: 0.012959971123130704, volume: 0.00877577885037297,
+  height: 0.5675675675675675}
+- {id: 3, label: BODY, length: 0.0620530885372651, volume: 0.14118034225537515, height: 0.6698841698841701}
+- {id: 4, label: HEAD, length: 0.08327845675212539, volume: 0.12340939008336987, height: 0.8910969793322733}
+- {id: 5, label: UNLABELED, length: 0.012959971123130713, volume: 0.006252742430890741,
+  height: 0.5675675675675675}
+- {id: 6, label: ARM_A, length: 0.18472369967929053, volume: 0.16344888108819655,
+  height: 0.7263513513513513}
+- {id: 7, label: LEG_A, length: 0.23135676911990427, volume: 0.19218955682316805,
+  height: 0.2591591591591591}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
+- [1, 6]
 - [2, 3]
-- [2, 4]
 - [2, 5]
+- [3, 4]
 - [3, 5]
+- [3, 6]
+- [4, 6]
+- [5, 6]
+- [5, 7]
+- [6, 7]

@@ -1,24 +1,26 @@
 id: syn-0052
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: legs_together_a
+  name: head_on_shoulder_l
   body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: head_on_shoulder
 nodes:
-- {id: 0, label: ARM_B, length: 0.22775586511245946, volume: 0.10184777826660801,
-  height: 0.7503805175038052}
-- {id: 1, label: BODY_LEGS, length: 0.40363881096288046, volume: 0.6779586449626045,
-  height: 0.37079173438588336}
-- {id: 2, label: HEAD, length: 0.11540219110705224, volume: 0.11812582490101187, height: 0.896404109589041}
-- {id: 3, label: ARM_A, length: 0.2532031328176078, volume: 0.10206775186977562, height: 0.732876712328767}
+- {id: 0, label: ARM_A, length: 0.16984611714568507, volume: 0.11509927994763257,
+  height: 0.822081916788085}
+- {id: 1, label: LEG_B, length: 0.2656349597528415, volume: 0.24012655465852065, height: 0.2837878333832783}
+- {id: 2, label: BODY, length: 0.07685238208913929, volume: 0.1951778311149902, height: 0.6977699530516431}
+- {id: 3, label: HEAD_UPARM, length: 0.2182420051570584, volume: 0.22027056513200963,
+  height: 0.957264957264957}
+- {id: 4, label: LEG_A, length: 0.26942453585527576, volume: 0.22932576914684705,
+  height: 0.28348816302067714}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
+- [2, 4]

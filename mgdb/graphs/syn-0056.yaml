@@ -3,20 +3,19 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: rest
+  name: arms_raised
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17724672664685806, volume: 0.10488789622884633,
-  height: 0.7358121330724071}
-- {id: 1, label: LEG_B, length: 0.24604043840371434, volume: 0.2516106863671506, height: 0.26348003497522576}
-- {id: 2, label: BODY, length: 0.07528443517470562, volume: 0.1810840993041835, height: 0.6789383561643836}
-- {id: 3, label: HEAD, length: 0.08133565069965491, volume: 0.11914783953268619, height: 0.9092465753424657}
-- {id: 4, label: LEG_A, length: 0.24284602242820905, volume: 0.24035735761532515,
-  height: 0.26348003497522576}
-- {id: 5, label: ARM_A, length: 0.1772467266468581, volume: 0.10291212095180827, height: 0.7358121330724071}
+- {id: 0, label: ARM_B, length: 0.1700463200531279, volume: 0.10729166666666666, height: 0.8356997971602435}
+- {id: 1, label: LEG_B, length: 0.2502341791326241, volume: 0.23993055555555554, height: 0.22046035805626593}
+- {id: 2, label: BODY, length: 0.0804808047612253, volume: 0.2026909722222222, height: 0.5771626297577855}
+- {id: 3, label: HEAD, length: 0.08218601027923297, volume: 0.1171875, height: 0.7808823529411765}
+- {id: 4, label: LEG_A, length: 0.24700636572066187, volume: 0.22899305555555555,
+  height: 0.22046035805626593}
+- {id: 5, label: ARM_A, length: 0.1700463200531279, volume: 0.10390624999999999, height: 0.8356997971602435}
 edges:
 - [0, 2]
 - [0, 3]

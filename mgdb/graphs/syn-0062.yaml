@@ -1,29 +1,36 @@
 id: syn-0062
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: knee_raised_l
+  name: knee_raised_r
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17617031787016071, volume: 0.11141887062187278,
-  height: 0.7627627627627628}
-- {id: 1, label: BODY, length: 0.08043258011921658, volume: 0.15761258041458187, height: 0.6765765765765764}
-- {id: 2, label: LEG_B, length: 0.26483057162644513, volume: 0.2781451036454611, height: 0.29054054054054046}
-- {id: 3, label: HEAD, length: 0.08826848524503401, volume: 0.12088992137240888, height: 0.897804054054054}
-- {id: 4, label: LEG_A, length: 0.21713802711915664, volume: 0.22114010007147963,
-  height: 0.4512802275960172}
-- {id: 5, label: ARM_A, length: 0.1731600180199871, volume: 0.11079342387419587, height: 0.7632632632632632}
+- {id: 0, label: ARM_B, length: 0.1616834576598863, volume: 0.1005422704240377, height: 0.8363715277777778}
+- {id: 1, label: LEG_B, length: 0.18807508851452048, volume: 0.22339763534536403,
+  height: 0.46381578947368435}
+- {id: 2, label: BODY, length: 0.06644132088730627, volume: 0.04160369810649835, height: 0.7462962962962963}
+- {id: 3, label: LOWBODY, length: 0.05882534610360402, volume: 0.11556582807360653,
+  height: 0.6816239316239318}
+- {id: 4, label: HEAD, length: 0.13514679359395002, volume: 0.14685749844430615, height: 0.9267241379310346}
+- {id: 5, label: LEG_A, length: 0.22814453558084685, volume: 0.27451329007022846,
+  height: 0.29255319148936165}
+- {id: 6, label: ARM_A, length: 0.16168345765988626, volume: 0.09751977953595874,
+  height: 0.8368055555555557}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 2]
+- [0, 4]
+- [0, 6]
 - [1, 3]
-- [1, 4]
 - [1, 5]
+- [2, 3]
 - [2, 4]
+- [2, 6]
+- [3, 4]
 - [3, 5]
+- [3, 6]
+- [4, 6]

@@ -1,27 +1,35 @@
 id: syn-0069
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: arm_on_body_r
+  name: upper_arm_on_body_l
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: BODY_ARM, length: 0.10270762267135448, volume: 0.24991175432403812,
-  height: 0.678082191780822}
-- {id: 1, label: LEG_B, length: 0.29914064567067167, volume: 0.23614542887398518,
+- {id: 0, label: ARM_B, length: 0.18324079046827516, volume: 0.09880630826871131,
+  height: 0.7397260273972603}
+- {id: 1, label: LEG_B, length: 0.26435904824749484, volume: 0.24893264790450462,
   height: 0.2567004169148302}
-- {id: 2, label: HEAD_UPARM, length: 0.10129525278955775, volume: 0.17057889163430992,
+- {id: 2, label: LOWBODY, length: 0.07414401682129888, volume: 0.1443757079376143,
+  height: 0.644538110291535}
+- {id: 3, label: BODY, length: 0.028097495989266752, volume: 0.03886032935436089,
+  height: 0.7662100456621004}
+- {id: 4, label: HEAD_UPARM, length: 0.0895174795100146, volume: 0.15596410211727801,
   height: 0.903303787268332}
-- {id: 3, label: LEG_A, length: 0.2952819793945229, volume: 0.24046946699611718, height: 0.2567004169148302}
-- {id: 4, label: ARM_A, length: 0.20157449947389305, volume: 0.10289445817154959,
-  height: 0.8484848484848484}
+- {id: 5, label: LEG_A, length: 0.26139797240042517, volume: 0.22349045917922797,
+  height: 0.2567004169148302}
+- {id: 6, label: ARM_A, length: 0.09924319656322464, volume: 0.08957044523830268,
+  height: 0.7193123824872414}
 edges:
-- [0, 1]
-- [0, 2]
 - [0, 3]
 - [0, 4]
-- [1, 3]
-- [2, 4]
+- [1, 2]
+- [1, 5]
+- [2, 3]
+- [2, 5]
+- [2, 6]
+- [3, 4]
+- [3, 6]

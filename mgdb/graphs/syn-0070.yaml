@@ -1,35 +1,30 @@
 id: syn-0070
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arm_on_body_l
+  name: upper_arms_on_body
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.18324079046827516, volume: 0.09880630826871131,
-  height: 0.7397260273972603}
-- {id: 1, label: LEG_B, length: 0.26435904824749484, volume: 0.24893264790450462,
-  height: 0.2567004169148302}
-- {id: 2, label: LOWBODY, length: 0.07414401682129888, volume: 0.1443757079376143,
-  height: 0.644538110291535}
-- {id: 3, label: BODY, length: 0.028097495989266752, volume: 0.03886032935436089,
-  height: 0.7662100456621004}
-- {id: 4, label: HEAD_UPARM, length: 0.0895174795100146, volume: 0.15596410211727801,
-  height: 0.903303787268332}
-- {id: 5, label: LEG_A, length: 0.26139797240042517, volume: 0.22349045917922797,
-  height: 0.2567004169148302}
-- {id: 6, label: ARM_A, length: 0.09924319656322464, volume: 0.08957044523830268,
-  height: 0.7193123824872414}
+- {id: 0, label: ARM_B, length: 0.11247624446111398, volume: 0.10479896238651101,
+  height: 0.7219983883964544}
+- {id: 1, label: LEG_B, length: 0.29443424686639325, volume: 0.2393428447903156, height: 0.2567004169148302}
+- {id: 2, label: BODY, length: 0.08465063344203065, volume: 0.13238218763510592, height: 0.6584474885844751}
+- {id: 3, label: HEAD_UPARM, length: 0.10534122026676077, volume: 0.19221789883268484,
+  height: 0.895738203957382}
+- {id: 4, label: LEG_A, length: 0.2906214105025874, volume: 0.2294855166450497, height: 0.2567004169148302}
+- {id: 5, label: ARM_A, length: 0.11247624446111396, volume: 0.10177258971033289,
+  height: 0.7219983883964544}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [3, 4]
-- [3, 6]
+- [3, 5]

@@ -1,39 +1,33 @@
 id: syn-0073
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_clasped
+  name: hands_on_hips
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: ARM_C, length: 0.25738823142730516, volume: 0.2024447421299397, height: 0.8032945736434108}
-- {id: 1, label: LEG_B, length: 0.2504093845889211, volume: 0.23191560616208973, height: 0.2602657004830917}
-- {id: 2, label: LOWBODY, length: 0.0470219023938183, volume: 0.05115539182853315,
-  height: 0.7055555555555555}
-- {id: 3, label: BODY, length: 0.046596655161071046, volume: 0.029135967849966506,
-  height: 0.8708333333333332}
-- {id: 4, label: LOWBODY, length: 0.04960660441271162, volume: 0.11319490957803079,
-  height: 0.638888888888889}
-- {id: 5, label: LOWBODY, length: 0.038954219400206845, volume: 0.03826188881446751,
-  height: 0.7586805555555555}
-- {id: 6, label: UNLABELED, length: 0.015064747356304099, volume: 0.0056932350971198925,
-  height: 0.8425925925925924}
-- {id: 7, label: HEAD, length: 0.04777894408780557, volume: 0.10691560616208974, height: 0.9305555555555555}
-- {id: 8, label: LEG_A, length: 0.24717931117185624, volume: 0.22128265237776287,
-  height: 0.2602657004830917}
+- {id: 0, label: ARM_B, length: 0.19076256784915807, volume: 0.17484319958759345,
+  height: 0.7278262072782622}
+- {id: 1, label: LEG_B, length: 0.23558898355644692, volume: 0.20886674112896297,
+  height: 0.2567996823506054}
+- {id: 2, label: BODY, length: 0.06593971324520745, volume: 0.13059541197697397, height: 0.6715372907153729}
+- {id: 3, label: HEAD, length: 0.08156351083631673, volume: 0.12097259214709168, height: 0.9024979854955679}
+- {id: 4, label: LEG_A, length: 0.2325613695270542, volume: 0.19932983933327605, height: 0.2567996823506054}
+- {id: 5, label: ARM_A, length: 0.19358385498581648, volume: 0.1653922158261019, height: 0.7237442922374431}
 edges:
+- [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 4]
 - [0, 5]
-- [0, 6]
+- [1, 2]
 - [1, 4]
-- [1, 8]
+- [1, 5]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 6]
-- [3, 7]
+- [3, 5]
 - [4, 5]
-- [4, 8]
-- [5, 6]
-- [6, 7]

@@ -1,33 +1,23 @@
 id: syn-0075
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_on_hips
+  name: legs_together
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: legs_together
 nodes:
-- {id: 0, label: ARM_B, length: 0.19076256784915807, volume: 0.17484319958759345,
-  height: 0.7278262072782622}
-- {id: 1, label: LEG_B, length: 0.23558898355644692, volume: 0.20886674112896297,
-  height: 0.2567996823506054}
-- {id: 2, label: BODY, length: 0.06593971324520745, volume: 0.13059541197697397, height: 0.6715372907153729}
-- {id: 3, label: HEAD, length: 0.08156351083631673, volume: 0.12097259214709168, height: 0.9024979854955679}
-- {id: 4, label: LEG_A, length: 0.2325613695270542, volume: 0.19932983933327605, height: 0.2567996823506054}
-- {id: 5, label: ARM_A, length: 0.19358385498581648, volume: 0.1653922158261019, height: 0.7237442922374431}
+- {id: 0, label: ARM_B, length: 0.2398193076534163, volume: 0.11039590865003085, height: 0.8381849315068493}
+- {id: 1, label: BODY_LEGS, length: 0.4015276403290996, volume: 0.6641389648179172,
+  height: 0.3771846953235711}
+- {id: 2, label: HEAD, length: 0.11883374436406785, volume: 0.11815536548805218, height: 0.896404109589041}
+- {id: 3, label: ARM_A, length: 0.2398193076534163, volume: 0.10730976104399963, height: 0.8381849315068493}
 edges:
 - [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 5]
 - [1, 2]
-- [1, 4]
-- [1, 5]
+- [1, 3]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 5]
-- [4, 5]

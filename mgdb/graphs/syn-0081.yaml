@@ -3,19 +3,18 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: a_pose
+  name: arms_raised
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1863246046157203, volume: 0.10065674842514408, height: 0.7357954545454546}
-- {id: 1, label: LEG_B, length: 0.23882463644787486, volume: 0.24031631148639593,
-  height: 0.2631857937980387}
-- {id: 2, label: BODY, length: 0.08314320903102253, volume: 0.21954161640530762, height: 0.6825396825396826}
-- {id: 3, label: HEAD, length: 0.0696179424451618, volume: 0.11218335343787696, height: 0.908225108225108}
-- {id: 4, label: LEG_A, length: 0.2353621944389134, volume: 0.2298619488004289, height: 0.2631857937980387}
-- {id: 5, label: ARM_A, length: 0.186727413021307, volume: 0.09744002144484654, height: 0.7357954545454546}
+- {id: 0, label: ARM_B, length: 0.1889369971183429, volume: 0.09768637532133675, height: 0.8249701314217445}
+- {id: 1, label: LEG_B, length: 0.23698779058383176, volume: 0.2425923420376133, height: 0.21790651744568793}
+- {id: 2, label: BODY, length: 0.08250373874058943, volume: 0.21864429711811662, height: 0.5651135005973715}
+- {id: 3, label: HEAD, length: 0.0690824975616458, volume: 0.11446353673386551, height: 0.7519713261648744}
+- {id: 4, label: LEG_A, length: 0.23355197887724718, volume: 0.2320389663103775, height: 0.21790651744568793}
+- {id: 5, label: ARM_A, length: 0.1889369971183429, volume: 0.09457448247869028, height: 0.8249701314217445}
 edges:
 - [0, 2]
 - [0, 3]

@@ -3,20 +3,20 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: arms_forward
+  name: wave_r
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1831744447314033, volume: 0.0922403175037635, height: 0.8487394957983192}
-- {id: 1, label: LEG_B, length: 0.24137807340645334, volume: 0.24565485151224853,
-  height: 0.2631857937980387}
-- {id: 2, label: BODY, length: 0.08403214974481261, volume: 0.228411112631723, height: 0.6825396825396826}
-- {id: 3, label: HEAD, length: 0.07036227531577191, volume: 0.10934720131380866, height: 0.908225108225108}
-- {id: 4, label: LEG_A, length: 0.23787861207015562, volume: 0.2349801560147803, height: 0.2631857937980387}
-- {id: 5, label: ARM_A, length: 0.18317444473140324, volume: 0.08936636102367593,
-  height: 0.8487394957983192}
+- {id: 0, label: ARM_B, length: 0.17834484749577556, volume: 0.10289389067524114,
+  height: 0.8518518518518519}
+- {id: 1, label: LEG_B, length: 0.24215190873676348, volume: 0.24021972132904607,
+  height: 0.25018896447467875}
+- {id: 2, label: BODY, length: 0.08463675364745837, volume: 0.2207931404072883, height: 0.6488340192043895}
+- {id: 3, label: HEAD, length: 0.07173867200630353, volume: 0.11294212218649516, height: 0.8633744855967077}
+- {id: 4, label: LEG_A, length: 0.23864122845758148, volume: 0.2297695605573419, height: 0.25018896447467875}
+- {id: 5, label: ARM_A, length: 0.1844865896561176, volume: 0.09338156484458734, height: 0.697331740342493}
 edges:
 - [0, 2]
 - [0, 3]

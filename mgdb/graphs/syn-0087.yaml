@@ -3,20 +3,21 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: walk_l
+  name: knee_raised_r
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17175785420446446, volume: 0.10597327744301809,
-  height: 0.7062062062062062}
-- {id: 1, label: LEG_B, length: 0.2380160293579818, volume: 0.2192821587634268, height: 0.27634611355541583}
-- {id: 2, label: BODY, length: 0.09555126784209855, volume: 0.2238669111867959, height: 0.6759406465288819}
-- {id: 3, label: HEAD, length: 0.07666409072090201, volume: 0.11396384595231858, height: 0.9045045045045045}
-- {id: 4, label: LEG_A, length: 0.25810982913734104, volume: 0.24443280062876604,
-  height: 0.2608778991757714}
-- {id: 5, label: ARM_A, length: 0.1599009287372121, volume: 0.09248100602567462, height: 0.7244208494208495}
+- {id: 0, label: ARM_B, length: 0.18670706514587476, volume: 0.09795081967213114,
+  height: 0.8084693084693084}
+- {id: 1, label: LEG_B, length: 0.20791319707026298, volume: 0.24931693989071035,
+  height: 0.4687304565353346}
+- {id: 2, label: BODY, length: 0.07116279173193826, volume: 0.18060109289617485, height: 0.6675213675213676}
+- {id: 3, label: HEAD, length: 0.09176195242551356, volume: 0.1174863387978142, height: 0.8903133903133903}
+- {id: 4, label: LEG_A, length: 0.2557479284805356, volume: 0.26147540983606554, height: 0.26018099547511314}
+- {id: 5, label: ARM_A, length: 0.18670706514587476, volume: 0.09316939890710381,
+  height: 0.8084693084693084}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,29 +1,30 @@
 id: syn-0088
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: knee_raised_l
+  name: squat
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17129372920846214, volume: 0.09966284558327713,
-  height: 0.7554945054945055}
-- {id: 1, label: LEG_B, length: 0.2619747892639666, volume: 0.26163182737693863, height: 0.26018099547511314}
-- {id: 2, label: BODY, length: 0.07916418044525612, volume: 0.19244774106540796, height: 0.6802413273001509}
-- {id: 3, label: LEG_A, length: 0.24163059943280749, volume: 0.2418071476736345, height: 0.4509971509971511}
-- {id: 4, label: HEAD, length: 0.08306749990875875, volume: 0.10694538098449088, height: 0.9030448717948717}
-- {id: 5, label: ARM_A, length: 0.16286920174074887, volume: 0.09750505731625084,
-  height: 0.7550366300366302}
+- {id: 0, label: ARM_B, length: 0.19684423101082416, volume: 0.1006362810024672, height: 0.8042474607571559}
+- {id: 1, label: LEG_B, length: 0.21486683385232297, volume: 0.2668484612388002, height: 0.25459991442019686}
+- {id: 2, label: LOWBODY, length: 0.053404546991502266, volume: 0.15686274509803924,
+  height: 0.6052631578947368}
+- {id: 3, label: BODY, length: 0.011934313717929213, volume: 0.013374886378392417,
+  height: 0.7192982456140351}
+- {id: 4, label: HEAD, length: 0.11761281830198442, volume: 0.11660823269705232, height: 0.9064327485380118}
+- {id: 5, label: LEG_A, length: 0.22042733883254212, volume: 0.2652902220490846, height: 0.25856307435254805}
+- {id: 6, label: ARM_A, length: 0.1849099172928949, volume: 0.08037917153616413, height: 0.8099415204678362}
 edges:
 - [0, 2]
-- [0, 4]
-- [0, 5]
+- [0, 3]
 - [1, 2]
-- [1, 3]
+- [1, 5]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [4, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

@@ -1,32 +1,26 @@
 id: syn-0093
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: reach_side_l
+  name: arm_on_body_r
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.15631393620292158, volume: 0.09658469945355191,
-  height: 0.6276083467094703}
-- {id: 1, label: BODY, length: 0.0995960371977216, volume: 0.2310109289617486, height: 0.5894714939658761}
-- {id: 2, label: UNLABELED, length: 0.012168234676326523, volume: 0.006830601092896175,
-  height: 0.6966292134831461}
-- {id: 3, label: HEAD, length: 0.07900240751761252, volume: 0.10368852459016392, height: 0.7865168539325841}
-- {id: 4, label: ARM_A, length: 0.16765292579501506, volume: 0.08907103825136611,
-  height: 0.8588014981273406}
-- {id: 5, label: LEG_B, length: 0.24705730596443531, volume: 0.24316939890710382,
-  height: 0.22754719865474277}
-- {id: 6, label: LEG_A, length: 0.2382091526459673, volume: 0.22964480874316937, height: 0.22222222222222218}
+- {id: 0, label: LEG_B, length: 0.3044421454153137, volume: 0.23791919725376284, height: 0.2631857937980387}
+- {id: 1, label: BODY_ARM, length: 0.10914297310665252, volume: 0.28320570372326376,
+  height: 0.6883116883116883}
+- {id: 2, label: HEAD_UPARM, length: 0.0909524775888771, volume: 0.153683654607869,
+  height: 0.9025974025974025}
+- {id: 3, label: LEG_A, length: 0.3000283910838405, volume: 0.22643253234750463, height: 0.2631857937980387}
+- {id: 4, label: ARM_A, length: 0.19543401280531622, volume: 0.09875891206759967,
+  height: 0.8480913026367572}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 5]
-- [1, 6]
-- [2, 3]
+- [1, 3]
+- [1, 4]
 - [2, 4]
-- [3, 4]
-- [5, 6]

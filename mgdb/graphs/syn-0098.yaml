@@ -1,23 +1,23 @@
 id: syn-0098
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arms_on_body
+  name: hands_on_head
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.1232433473870144, volume: 0.10089251067132324, height: 0.7224880382775121}
-- {id: 1, label: LEG_B, length: 0.28255003957748964, volume: 0.22959513646358817,
-  height: 0.2631857937980387}
-- {id: 2, label: BODY, length: 0.08557948058318983, volume: 0.1587116802483508, height: 0.6632034632034631}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.10198536030581207, volume: 0.19583495020049152,
-  height: 0.8888888888888887}
-- {id: 4, label: LEG_A, length: 0.2784536735525366, volume: 0.22105807786832235, height: 0.2631857937980387}
-- {id: 5, label: ARM_A, length: 0.12818809859395738, volume: 0.09390764454792394,
-  height: 0.7220779220779221}
+- {id: 0, label: ARM_B, length: 0.18537912061971035, volume: 0.12538267003859976,
+  height: 0.9087073264288454}
+- {id: 1, label: LEG_B, length: 0.24063813388872984, volume: 0.23865300146412885,
+  height: 0.25652286230948074}
+- {id: 2, label: BODY, length: 0.08377455091871401, volume: 0.21536004259283908, height: 0.6652601969057665}
+- {id: 3, label: HEAD, length: 0.06767967387397758, volume: 0.07626780247570876, height: 0.8788426763110307}
+- {id: 4, label: LEG_A, length: 0.23714940007915786, volume: 0.2282709969386397, height: 0.25652286230948074}
+- {id: 5, label: ARM_A, length: 0.18537912061971037, volume: 0.11606548649008386,
+  height: 0.9087073264288454}
 edges:
 - [0, 2]
 - [0, 3]

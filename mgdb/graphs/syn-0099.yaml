@@ -1,26 +1,39 @@
 id: syn-0099
-topology: ARM_C+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: hand_on_belly_l
+  name: hands_on_hips
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: ARM_C, length: 0.22217632331423776, volume: 0.09931736046044708,
-  height: 0.7357954545454546}
-- {id: 1, label: LEG_B, length: 0.2913127454066107, volume: 0.2399946459643957, height: 0.2631857937980387}
-- {id: 2, label: BODY_ARM, length: 0.10865946954966721, volume: 0.26783563110694686,
-  height: 0.6883116883116883}
-- {id: 3, label: HEAD_UPARM, length: 0.09076212267844824, volume: 0.16343193682237991,
-  height: 0.9025974025974025}
-- {id: 4, label: LEG_A, length: 0.2870893390510361, volume: 0.22942042564583057, height: 0.2631857937980387}
+- {id: 0, label: LEG_B, length: 0.2226392265370715, volume: 0.1950993377483444, height: 0.2503453992815694}
+- {id: 1, label: ARM_B, length: 0.19425015287784636, volume: 0.15271523178807947,
+  height: 0.7298701298701298}
+- {id: 2, label: UNLABELED, length: 0.011594260390246908, volume: 0.009271523178807946,
+  height: 0.5584415584415584}
+- {id: 3, label: BODY, length: 0.07814898905831334, volume: 0.1866225165562914, height: 0.6825396825396826}
+- {id: 4, label: HEAD, length: 0.06827961157681778, volume: 0.11271523178807948, height: 0.908225108225108}
+- {id: 5, label: UNLABELED, length: 0.011594260390246908, volume: 0.009271523178807946,
+  height: 0.5584415584415584}
+- {id: 6, label: ARM_A, length: 0.1942501528778464, volume: 0.15165562913907285, height: 0.7298701298701299}
+- {id: 7, label: LEG_A, length: 0.21924334629161077, volume: 0.18264900662251657,
+  height: 0.2503453992815694}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
+- [1, 6]
 - [2, 3]
-- [2, 4]
+- [2, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]
+- [5, 6]
+- [5, 7]
+- [6, 7]

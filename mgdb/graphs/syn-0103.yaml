@@ -1,24 +1,31 @@
 id: syn-0103
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: legs_together
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  name: t_pose
+  body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.2337451543809911, volume: 0.0969773299748111, height: 0.8494582043343653}
-- {id: 1, label: BODY_LEGS, length: 0.43920702314557436, volume: 0.7083123425692696,
-  height: 0.3771929824561402}
-- {id: 2, label: HEAD, length: 0.09330266809244345, volume: 0.09924433249370278, height: 0.9135338345864662}
-- {id: 3, label: ARM_A, length: 0.23374515438099105, volume: 0.09546599496221662,
-  height: 0.8494582043343653}
+- {id: 0, label: ARM_B, length: 0.17792182822758845, volume: 0.11018395600227575,
+  height: 0.8414820473644005}
+- {id: 1, label: LEG_B, length: 0.24583255400013754, volume: 0.24938365256969466,
+  height: 0.26785714285714285}
+- {id: 2, label: BODY, length: 0.06616342135509821, volume: 0.170586004172198, height: 0.6632034632034631}
+- {id: 3, label: HEAD, length: 0.086730417102409, volume: 0.12184714583728427, height: 0.8888888888888888}
+- {id: 4, label: LEG_A, length: 0.24542995108717827, volume: 0.23990138441115116,
+  height: 0.26785714285714285}
+- {id: 5, label: ARM_A, length: 0.17792182822758845, volume: 0.10809785700739617,
+  height: 0.8414820473644005}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 5]

@@ -1,31 +1,30 @@
 id: syn-0104
-topology: ARM*2+BODY_LEGS+HEAD/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: legs_together_a
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  name: a_pose
+  body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: free
 nodes:
-- {id: 0, label: UNLABELED, length: 0.034773295134702877, volume: 0.0015280784413599896,
-  height: 0.5815789473684209}
-- {id: 1, label: ARM_B, length: 0.21939754391366267, volume: 0.09041130778046605,
-  height: 0.7504537205081669}
-- {id: 2, label: BODY_LEGS, length: 0.40212007764631214, volume: 0.720488985101235,
-  height: 0.3771929824561402}
-- {id: 3, label: HEAD, length: 0.08900565676157352, volume: 0.09996179803896599, height: 0.9135338345864662}
-- {id: 4, label: ARM_A, length: 0.21993013140904608, volume: 0.08646377180695275,
-  height: 0.7504537205081669}
-- {id: 5, label: UNLABELED, length: 0.034773295134702877, volume: 0.0011460588310199923,
-  height: 0.5815789473684209}
+- {id: 0, label: ARM_B, length: 0.17461391074011112, volume: 0.10395426393520724,
+  height: 0.7359307359307359}
+- {id: 1, label: LEG_B, length: 0.24951925832354324, volume: 0.2514530728918532, height: 0.26785714285714285}
+- {id: 2, label: BODY, length: 0.07593383552017759, volume: 0.18856598380181036, height: 0.6760886172650878}
+- {id: 3, label: HEAD, length: 0.07620279429666331, volume: 0.11110052405907574, height: 0.9017857142857142}
+- {id: 4, label: LEG_A, length: 0.24911629037939356, volume: 0.24192472606002857,
+  height: 0.26785714285714285}
+- {id: 5, label: ARM_A, length: 0.17461391074011123, volume: 0.10300142925202477,
+  height: 0.7359307359307359}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [4, 5]
+- [2, 5]
+- [3, 5]

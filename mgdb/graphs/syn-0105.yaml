@@ -1,25 +1,29 @@
 id: syn-0105
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: head_on_shoulder_l
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  name: rest
+  body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_A, length: 0.17757684326210546, volume: 0.1047818134308858, height: 0.8222128378378378}
-- {id: 1, label: LEG_B, length: 0.25278114192018836, volume: 0.2342565978573295, height: 0.2738554881412024}
-- {id: 2, label: BODY, length: 0.09062242462135885, volume: 0.234779200418082, height: 0.7162162162162162}
-- {id: 3, label: HEAD_UPARM, length: 0.2299032295059161, volume: 0.2021165403710478,
-  height: 0.9663733500942803}
-- {id: 4, label: LEG_A, length: 0.24911636069043136, volume: 0.22406584792265483,
-  height: 0.2738554881412024}
+- {id: 0, label: ARM_B, length: 0.17700714617351798, volume: 0.10367292984609573,
+  height: 0.7398119122257054}
+- {id: 1, label: LEG_B, length: 0.24708340465300102, volume: 0.2535171371919554, height: 0.26785714285714285}
+- {id: 2, label: BODY, length: 0.07159653558361208, volume: 0.18685676517798128, height: 0.6696428571428571}
+- {id: 3, label: HEAD, length: 0.08332955941726088, volume: 0.11339816825606647, height: 0.8953399541634834}
+- {id: 4, label: LEG_A, length: 0.24397620799909012, volume: 0.2407704654895666, height: 0.26785714285714285}
+- {id: 5, label: ARM_A, length: 0.17700714617351798, volume: 0.10178453403833441,
+  height: 0.7398119122257054}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

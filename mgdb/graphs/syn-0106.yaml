@@ -3,22 +3,18 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: t_pose
+  name: arms_raised
   body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17792182822758845, volume: 0.11018395600227575,
-  height: 0.8414820473644005}
-- {id: 1, label: LEG_B, length: 0.24583255400013754, volume: 0.24938365256969466,
-  height: 0.26785714285714285}
-- {id: 2, label: BODY, length: 0.06616342135509821, volume: 0.170586004172198, height: 0.6632034632034631}
-- {id: 3, label: HEAD, length: 0.086730417102409, volume: 0.12184714583728427, height: 0.8888888888888888}
-- {id: 4, label: LEG_A, length: 0.24542995108717827, volume: 0.23990138441115116,
-  height: 0.26785714285714285}
-- {id: 5, label: ARM_A, length: 0.17792182822758845, volume: 0.10809785700739617,
-  height: 0.8414820473644005}
+- {id: 0, label: ARM_B, length: 0.1814530613599665, volume: 0.10355057900277538, height: 0.8251748251748251}
+- {id: 1, label: LEG_B, length: 0.24428557497771314, volume: 0.2516987271509235, height: 0.22664835164835162}
+- {id: 2, label: BODY, length: 0.07538764554997307, volume: 0.18614221456598715, height: 0.5720749838396898}
+- {id: 3, label: HEAD, length: 0.0739352205885036, volume: 0.11369509043927647, height: 0.7630494505494505}
+- {id: 4, label: LEG_A, length: 0.24388550557079525, volume: 0.2421284333429036, height: 0.22664835164835162}
+- {id: 5, label: ARM_A, length: 0.1810529919530486, volume: 0.10278495549813377, height: 0.8251748251748251}
 edges:
 - [0, 2]
 - [0, 3]

@@ -3,21 +3,22 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: a_pose
+  name: arms_forward
   body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17461391074011112, volume: 0.10395426393520724,
-  height: 0.7359307359307359}
-- {id: 1, label: LEG_B, length: 0.24951925832354324, volume: 0.2514530728918532, height: 0.26785714285714285}
-- {id: 2, label: BODY, length: 0.07593383552017759, volume: 0.18856598380181036, height: 0.6760886172650878}
-- {id: 3, label: HEAD, length: 0.07620279429666331, volume: 0.11110052405907574, height: 0.9017857142857142}
-- {id: 4, label: LEG_A, length: 0.24911629037939356, volume: 0.24192472606002857,
-  height: 0.26785714285714285}
-- {id: 5, label: ARM_A, length: 0.17461391074011123, volume: 0.10300142925202477,
-  height: 0.7359307359307359}
+- {id: 0, label: ARM_B, length: 0.16965136271615755, volume: 0.09938603223330776,
+  height: 0.8628571428571427}
+- {id: 1, label: LEG_B, length: 0.22644688770017457, volume: 0.25230237912509595,
+  height: 0.27499999999999997}
+- {id: 2, label: BODY, length: 0.06566394820967521, volume: 0.1908096699923254, height: 0.6875}
+- {id: 3, label: HEAD, length: 0.14213955095766043, volume: 0.11981964696853416, height: 0.9372043010752682}
+- {id: 4, label: LEG_A, length: 0.22607603292469772, volume: 0.24270913277052958,
+  height: 0.27499999999999997}
+- {id: 5, label: ARM_A, length: 0.17002221749163446, volume: 0.09497313891020723,
+  height: 0.8628571428571427}
 edges:
 - [0, 2]
 - [0, 3]

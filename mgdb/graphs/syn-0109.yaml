@@ -1,27 +1,32 @@
 id: syn-0109
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: pose
-  name: arms_raised
+  name: wave_r
   body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1814530613599665, volume: 0.10355057900277538, height: 0.8251748251748251}
-- {id: 1, label: LEG_B, length: 0.24428557497771314, volume: 0.2516987271509235, height: 0.22664835164835162}
-- {id: 2, label: BODY, length: 0.07538764554997307, volume: 0.18614221456598715, height: 0.5720749838396898}
-- {id: 3, label: HEAD, length: 0.0739352205885036, volume: 0.11369509043927647, height: 0.7630494505494505}
-- {id: 4, label: LEG_A, length: 0.24388550557079525, volume: 0.2421284333429036, height: 0.22664835164835162}
-- {id: 5, label: ARM_A, length: 0.1810529919530486, volume: 0.10278495549813377, height: 0.8251748251748251}
+- {id: 0, label: UNLABELED, length: 0.02535090582713392, volume: 0.0006677477821234378,
+  height: 0.9928571428571428}
+- {id: 1, label: ARM_B, length: 0.17931532131284336, volume: 0.10445483163216636,
+  height: 0.8287815126050421}
+- {id: 2, label: HEAD, length: 0.08031183108786379, volume: 0.11714203949251167, height: 0.8207282913165266}
+- {id: 3, label: LEG_B, length: 0.2370833641388662, volume: 0.2509777735381093, height: 0.24553571428571427}
+- {id: 4, label: BODY, length: 0.0687482610262348, volume: 0.18038729371363157, height: 0.6138392857142857}
+- {id: 5, label: LEG_A, length: 0.2400325999469967, volume: 0.2421062672898979, height: 0.24553571428571427}
+- {id: 6, label: ARM_A, length: 0.16915771666006124, volume: 0.10426404655155966,
+  height: 0.6742063492063493}
 edges:
-- [0, 2]
-- [0, 3]
-- [0, 5]
+- [0, 1]
 - [1, 2]
 - [1, 4]
-- [2, 3]
+- [1, 6]
 - [2, 4]
-- [2, 5]
+- [2, 6]
+- [3, 4]
 - [3, 5]
+- [4, 5]
+- [4, 6]

@@ -3,35 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: squat
+  name: reach_side_l
   body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.18424632136382102, volume: 0.09860319794155485,
-  height: 0.8162768031189082}
-- {id: 1, label: LEG_B, length: 0.21336820705834478, volume: 0.2688843962506892, height: 0.266374269005848}
-- {id: 2, label: BODY, length: 0.05351614525298624, volume: 0.06285609263003124, height: 0.6403508771929826}
-- {id: 3, label: UNLABELED, length: 0.012842289243089266, volume: 0.007627274398088585,
-  height: 0.6900584795321638}
-- {id: 4, label: LOWBODY, length: 0.042509064408968865, volume: 0.09014886969307111,
-  height: 0.5951916829109812}
-- {id: 5, label: HEAD, length: 0.10606937442763494, volume: 0.1184524903510384, height: 0.9038901601830664}
-- {id: 6, label: ARM_A, length: 0.18260252079677744, volume: 0.09713287998529682,
-  height: 0.8157894736842104}
-- {id: 7, label: LEG_A, length: 0.20484607744837752, volume: 0.25629479875022976,
-  height: 0.26105862947968217}
+- {id: 0, label: ARM_B, length: 0.1593990402844317, volume: 0.11141928079571536, height: 0.6206131224857817}
+- {id: 1, label: LOWBODY, length: 0.08161219283326293, volume: 0.18850420811017596,
+  height: 0.5788857677902621}
+- {id: 2, label: BODY, length: 0.02138747380350253, volume: 0.017119357306809486,
+  height: 0.6891385767790261}
+- {id: 3, label: HEAD, length: 0.06831942393669324, volume: 0.10941086457536342, height: 0.7752808988764045}
+- {id: 4, label: ARM_A, length: 0.15932357816007733, volume: 0.08282325937260901,
+  height: 0.8487158908507222}
+- {id: 5, label: LEG_B, length: 0.2567642221363015, volume: 0.24875669472073447, height: 0.23174157303370785}
+- {id: 6, label: LEG_A, length: 0.2531940688457308, volume: 0.24196633511859217, height: 0.23174157303370785}
 edges:
-- [0, 3]
-- [0, 5]
-- [0, 6]
-- [1, 4]
-- [1, 7]
+- [0, 1]
+- [0, 2]
+- [1, 2]
+- [1, 5]
+- [1, 6]
 - [2, 3]
 - [2, 4]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 7]
 - [5, 6]

@@ -1,31 +1,32 @@
 id: syn-0119
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: reach_side_l
+  name: upper_arm_on_body_l
   body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.1593990402844317, volume: 0.11141928079571536, height: 0.6206131224857817}
-- {id: 1, label: LOWBODY, length: 0.08161219283326293, volume: 0.18850420811017596,
-  height: 0.5788857677902621}
-- {id: 2, label: BODY, length: 0.02138747380350253, volume: 0.017119357306809486,
-  height: 0.6891385767790261}
-- {id: 3, label: HEAD, length: 0.06831942393669324, volume: 0.10941086457536342, height: 0.7752808988764045}
-- {id: 4, label: ARM_A, length: 0.15932357816007733, volume: 0.08282325937260901,
-  height: 0.8487158908507222}
-- {id: 5, label: LEG_B, length: 0.2567642221363015, volume: 0.24875669472073447, height: 0.23174157303370785}
-- {id: 6, label: LEG_A, length: 0.2531940688457308, volume: 0.24196633511859217, height: 0.23174157303370785}
+- {id: 0, label: ARM_B, length: 0.18515172734682264, volume: 0.10424162090513162,
+  height: 0.7359307359307359}
+- {id: 1, label: LEG_B, length: 0.27113473665008564, volume: 0.26065139178185953,
+  height: 0.26785714285714285}
+- {id: 2, label: BODY, length: 0.03024477176849307, volume: 0.04563529634538913, height: 0.7597402597402597}
+- {id: 3, label: HEAD_UPARM, length: 0.08875614796938218, volume: 0.16067032758947172,
+  height: 0.8961038961038961}
+- {id: 4, label: LOWBODY, length: 0.0691384731458116, volume: 0.12980496118159443,
+  height: 0.6493506493506493}
+- {id: 5, label: LEG_A, length: 0.267370858341245, volume: 0.23054345767847004, height: 0.26785714285714285}
+- {id: 6, label: ARM_A, length: 0.08820328477816003, volume: 0.0684529445180837, height: 0.70995670995671}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 4]
 - [1, 5]
-- [1, 6]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [5, 6]
+- [2, 6]
+- [4, 5]
+- [4, 6]

@@ -1,39 +1,25 @@
 id: syn-0127
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_on_hips
+  name: head_on_shoulder_l
   body: {height_scale: 1.0, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: head_on_shoulder
 nodes:
-- {id: 0, label: LEG_B, length: 0.2250260186530398, volume: 0.20597692453187064, height: 0.2549407114624505}
-- {id: 1, label: ARM_B, length: 0.19044972628160325, volume: 0.16200113485908835,
-  height: 0.7253628724216961}
-- {id: 2, label: UNLABELED, length: 0.01271036608375367, volume: 0.008700586343862305,
-  height: 0.5584415584415584}
-- {id: 3, label: BODY, length: 0.06635089308758461, volume: 0.14705882352941177, height: 0.6696428571428571}
-- {id: 4, label: HEAD, length: 0.07766622859537742, volume: 0.11102704747493854, height: 0.8953399541634834}
-- {id: 5, label: UNLABELED, length: 0.01271036608375367, volume: 0.007849442027614905,
-  height: 0.5584415584415584}
-- {id: 6, label: ARM_A, length: 0.19044972628160328, volume: 0.1597314166824286, height: 0.7253628724216961}
-- {id: 7, label: LEG_A, length: 0.22463667493328424, volume: 0.19765462455078497,
-  height: 0.2549407114624505}
+- {id: 0, label: ARM_A, length: 0.16879553330707361, volume: 0.11319528275605906,
+  height: 0.8205705705705706}
+- {id: 1, label: LEG_B, length: 0.2613157456908857, volume: 0.2442195189896926, height: 0.27871621621621623}
+- {id: 2, label: BODY, length: 0.07904307813938594, volume: 0.1920326864147089, height: 0.703232644409115}
+- {id: 3, label: HEAD_UPARM, length: 0.2299578570928833, volume: 0.21552604698672115,
+  height: 0.9570999570999571}
+- {id: 4, label: LEG_A, length: 0.2608877857697713, volume: 0.23502646485281825, height: 0.27871621621621623}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]
+- [2, 4]

@@ -1,24 +1,30 @@
 id: syn-0130
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: legs_together_a
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arms_raised
+  body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.22982828003081737, volume: 0.10445526020217147,
-  height: 0.7537277537277538}
-- {id: 1, label: BODY_LEGS, length: 0.42964916462712754, volume: 0.6779296143766379,
-  height: 0.3776540919398062}
-- {id: 2, label: HEAD, length: 0.1106942753112376, volume: 0.1146574316735305, height: 0.9017857142857142}
-- {id: 3, label: ARM_A, length: 0.2298282800308174, volume: 0.10295769374766005, height: 0.7537277537277538}
+- {id: 0, label: ARM_B, length: 0.18905785414393333, volume: 0.11039107829101047,
+  height: 0.8477124183006536}
+- {id: 1, label: LEG_B, length: 0.2326471548261591, volume: 0.244367417677643, height: 0.22962962962962966}
+- {id: 2, label: BODY, length: 0.06826647048689143, volume: 0.17956446386858566, height: 0.5729166666666666}
+- {id: 3, label: HEAD, length: 0.08832351157292367, volume: 0.12380378268404793, height: 0.7709876543209875}
+- {id: 4, label: LEG_A, length: 0.23264715482615916, volume: 0.23313992916886445,
+  height: 0.22962962962962966}
+- {id: 5, label: ARM_A, length: 0.18905785414393333, volume: 0.10873332830984855,
+  height: 0.8477124183006536}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 5]

@@ -1,30 +1,31 @@
 id: syn-0132
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: t_pose
+  name: arm_raised_l
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.18109737887448538, volume: 0.11414634146341464,
-  height: 0.844857844857845}
-- {id: 1, label: LEG_B, length: 0.23849120246612948, volume: 0.24412757973733584,
-  height: 0.2683982683982684}
-- {id: 2, label: BODY, length: 0.06578379867329878, volume: 0.16652908067542216, height: 0.6632034632034631}
-- {id: 3, label: HEAD, length: 0.09503903864547161, volume: 0.12915572232645403, height: 0.894736842105263}
-- {id: 4, label: LEG_A, length: 0.23849120246612945, volume: 0.2327954971857411, height: 0.2683982683982684}
-- {id: 5, label: ARM_A, length: 0.18109737887448535, volume: 0.11324577861163228,
-  height: 0.844857844857845}
+- {id: 0, label: ARM_B, length: 0.1759546683366655, volume: 0.10304396843291995, height: 0.6230651069360745}
+- {id: 1, label: LOWBODY, length: 0.07092908149568851, volume: 0.19368658399098082,
+  height: 0.5663919413919414}
+- {id: 2, label: LEG_B, length: 0.2402386005412553, volume: 0.2434423149192033, height: 0.22710622710622713}
+- {id: 3, label: BODY, length: 0.019228996634906063, volume: 0.023449830890642613,
+  height: 0.6715506715506715}
+- {id: 4, label: HEAD, length: 0.08183110095129205, volume: 0.11935362645621946, height: 0.7738095238095237}
+- {id: 5, label: LEG_A, length: 0.24023860054125531, volume: 0.23276963547538518,
+  height: 0.22710622710622713}
+- {id: 6, label: ARM_A, length: 0.1715789514989373, volume: 0.08425403983464863, height: 0.859775641025641}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 3]
+- [1, 5]
 - [2, 5]
-- [3, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

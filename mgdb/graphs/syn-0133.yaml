@@ -3,27 +3,35 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: a_pose
+  name: wave_r
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1776349176094013, volume: 0.10481628972875498, height: 0.7364893171344782}
-- {id: 1, label: LEG_B, length: 0.24115282085525944, volume: 0.24464647982568188,
-  height: 0.2683982683982684}
-- {id: 2, label: BODY, length: 0.07076231789745104, volume: 0.18761740175820876, height: 0.6696428571428571}
-- {id: 3, label: HEAD, length: 0.09206722053591129, volume: 0.12525358779773088, height: 0.901154401154401}
-- {id: 4, label: LEG_A, length: 0.2411528208552595, volume: 0.2334510481628973, height: 0.2683982683982684}
-- {id: 5, label: ARM_A, length: 0.17722990224671736, volume: 0.10421519272672627,
-  height: 0.7364893171344782}
+- {id: 0, label: UNLABELED, length: 0.02553897648659391, volume: 0.0014310461700685398,
+  height: 0.9759689922480621}
+- {id: 1, label: UNLABELED, length: 0.021165898151828344, volume: 0.0009791368532047905,
+  height: 0.9699612403100775}
+- {id: 2, label: ARM_B, length: 0.17047008575103817, volume: 0.11214882880168714,
+  height: 0.8025678294573644}
+- {id: 3, label: LEG_B, length: 0.22888576696603558, volume: 0.24448294042328844,
+  height: 0.24031007751937988}
+- {id: 4, label: BODY, length: 0.06313430037494007, volume: 0.17428635987045268, height: 0.593798449612403}
+- {id: 5, label: HEAD, length: 0.09121126073894838, volume: 0.12826692776982754, height: 0.8011015911872704}
+- {id: 6, label: LEG_A, length: 0.22888576696603552, volume: 0.23378775325751303,
+  height: 0.24031007751937988}
+- {id: 7, label: ARM_A, length: 0.1707079445645801, volume: 0.10461700685395799, height: 0.6590397599399849}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
-- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 5]
+- [2, 7]
+- [3, 4]
+- [3, 6]
+- [4, 5]
+- [4, 6]
+- [4, 7]
+- [5, 7]

@@ -1,35 +1,30 @@
 id: syn-0135
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: arms_forward
+  name: walk_r
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.15573912648307653, volume: 0.09537092882991557,
-  height: 0.8662626262626264}
-- {id: 1, label: LEG_B, length: 0.2118077420238271, volume: 0.24479794933655008, height: 0.2755555555555556}
-- {id: 2, label: BODY, length: 0.08963833764895025, volume: 0.03822376357056695, height: 0.7757575757575755}
-- {id: 3, label: LOWBODY, length: 0.05846043233903488, volume: 0.15191495778045838,
-  height: 0.6808888888888888}
-- {id: 4, label: HEAD, length: 0.11680749299820745, volume: 0.1427171290711701, height: 0.9333333333333332}
-- {id: 5, label: LEG_A, length: 0.2118077420238271, volume: 0.23356453558504223, height: 0.2755555555555556}
-- {id: 6, label: ARM_A, length: 0.15573912648307658, volume: 0.09341073582629676,
-  height: 0.8662626262626264}
+- {id: 0, label: ARM_B, length: 0.1661885269609146, volume: 0.09742945782242578, height: 0.6719298245614034}
+- {id: 1, label: BODY, length: 0.08110117065340461, volume: 0.19315999409070767, height: 0.6639254385964913}
+- {id: 2, label: UNLABELED, length: 0.012252789401820535, volume: 0.008051410843551486,
+  height: 0.7763157894736842}
+- {id: 3, label: HEAD, length: 0.08462665161982301, volume: 0.12956123504210373, height: 0.894736842105263}
+- {id: 4, label: LEG_B, length: 0.2497640554269627, volume: 0.2469345545870882, height: 0.26717058603956695}
+- {id: 5, label: ARM_A, length: 0.1638670069920796, volume: 0.11552666568178462, height: 0.6809210526315789}
+- {id: 6, label: LEG_A, length: 0.24219979894499502, volume: 0.20933668193233862,
+  height: 0.2764177886576906}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 6]
-- [1, 3]
+- [1, 2]
+- [1, 4]
 - [1, 5]
+- [1, 6]
 - [2, 3]
-- [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
-- [3, 6]
+- [2, 5]
 - [4, 6]

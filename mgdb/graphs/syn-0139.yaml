@@ -3,28 +3,26 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: walk_r
+  name: kick_r
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1661885269609146, volume: 0.09742945782242578, height: 0.6719298245614034}
-- {id: 1, label: BODY, length: 0.08110117065340461, volume: 0.19315999409070767, height: 0.6639254385964913}
-- {id: 2, label: UNLABELED, length: 0.012252789401820535, volume: 0.008051410843551486,
-  height: 0.7763157894736842}
-- {id: 3, label: HEAD, length: 0.08462665161982301, volume: 0.12956123504210373, height: 0.894736842105263}
-- {id: 4, label: LEG_B, length: 0.2497640554269627, volume: 0.2469345545870882, height: 0.26717058603956695}
-- {id: 5, label: ARM_A, length: 0.1638670069920796, volume: 0.11552666568178462, height: 0.6809210526315789}
-- {id: 6, label: LEG_A, length: 0.24219979894499502, volume: 0.20933668193233862,
-  height: 0.2764177886576906}
+- {id: 0, label: ARM_B, length: 0.17588747588302964, volume: 0.11169811320754719,
+  height: 0.8045843045843046}
+- {id: 1, label: LEG_B, length: 0.2467543602821887, volume: 0.24279245283018874, height: 0.40364265364265367}
+- {id: 2, label: BODY, length: 0.07530024013870021, volume: 0.17207547169811324, height: 0.666951566951567}
+- {id: 3, label: HEAD, length: 0.09062922582737706, volume: 0.12603773584905661, height: 0.8903133903133903}
+- {id: 4, label: ARM_A, length: 0.17588747588302964, volume: 0.1107169811320755, height: 0.8041958041958043}
+- {id: 5, label: LEG_A, length: 0.23554122198567493, volume: 0.2366792452830189, height: 0.2701400254591743}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 4]
 - [1, 5]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [4, 6]
+- [3, 4]

@@ -1,46 +1,28 @@
 id: syn-0141
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: knee_raised_r
+  name: reach_side_l
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.15591518496786588, volume: 0.0999768928598937, height: 0.8382675438596491}
-- {id: 1, label: LEG_B, length: 0.18475482924482917, volume: 0.2383116382962335, height: 0.4802631578947367}
-- {id: 2, label: UNLABELED, length: 0.027191638109052643, volume: 0.00439035662019564,
-  height: 0.725563909774436}
-- {id: 3, label: UNLABELED, length: 0.011971580914737875, volume: 0.0006932142031887853,
-  height: 0.7192982456140349}
-- {id: 4, label: BODY, length: 0.04495596772805115, volume: 0.037972733574674566,
-  height: 0.7582846003898636}
-- {id: 5, label: LOWBODY, length: 0.06211123048913357, volume: 0.12054224755449433,
-  height: 0.6791979949874687}
-- {id: 6, label: HEAD, length: 0.13353674935016113, volume: 0.1479627204806285, height: 0.9261695906432743}
-- {id: 7, label: LEG_A, length: 0.21167605331356493, volume: 0.2545636601709928, height: 0.2837171052631579}
-- {id: 8, label: UNLABELED, length: 0.011971580914737875, volume: 0.0014634522067318802,
-  height: 0.7149122807017544}
-- {id: 9, label: ARM_A, length: 0.15591518496786586, volume: 0.09412308403296618,
-  height: 0.8378563596491228}
+- {id: 0, label: ARM_B, length: 0.17028257314656442, volume: 0.1012706383626265, height: 0.5948028673835126}
+- {id: 1, label: HEAD, length: 0.08998472334264636, volume: 0.12478125237769154, height: 0.7545751633986928}
+- {id: 2, label: BODY, length: 0.07425900151484104, volume: 0.17362854751578785, height: 0.5623015873015873}
+- {id: 3, label: ARM_A, length: 0.20368139982806127, volume: 0.12257475462223237,
+  height: 0.8319047619047619}
+- {id: 4, label: LEG_B, length: 0.2308961510839435, volume: 0.2437038727839915, height: 0.22962962962962966}
+- {id: 5, label: LEG_A, length: 0.2308961510839435, volume: 0.23404093433767026, height: 0.22962962962962966}
 edges:
-- [0, 4]
-- [0, 5]
-- [0, 6]
-- [0, 9]
-- [1, 5]
-- [1, 7]
+- [0, 1]
+- [0, 2]
+- [0, 3]
+- [1, 2]
+- [1, 3]
 - [2, 3]
-- [2, 8]
-- [3, 4]
-- [3, 8]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]
-- [4, 8]
-- [4, 9]
-- [5, 6]
-- [5, 7]
-- [5, 9]
-- [6, 9]

@@ -1,36 +1,25 @@
 id: syn-0142
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: squat
+  name: arm_on_body_l
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.18984977863338398, volume: 0.10198135198135198,
-  height: 0.8203842940685044}
-- {id: 1, label: LEG_B, length: 0.20345192528965464, volume: 0.2805215617715618, height: 0.29350403034613565}
-- {id: 2, label: BODY, length: 0.06328728712311812, volume: 0.060387529137529136,
-  height: 0.658869395711501}
-- {id: 3, label: LOWBODY, length: 0.04814122889264867, volume: 0.057109557109557105,
-  height: 0.599740090968161}
-- {id: 4, label: HEAD, length: 0.0926355621808171, volume: 0.1346153846153846, height: 0.8582731338149294}
-- {id: 5, label: LEG_A, length: 0.21008315085163154, volume: 0.2668997668997669, height: 0.29350403034613565}
-- {id: 6, label: ARM_A, length: 0.19255106702874603, volume: 0.09848484848484848,
-  height: 0.817878028404344}
+- {id: 0, label: ARM_A, length: 0.21229800997153714, volume: 0.10766409413922214,
+  height: 0.7363496718335427}
+- {id: 1, label: LEG_B, length: 0.28833231887920496, volume: 0.250706808283029, height: 0.2683982683982684}
+- {id: 2, label: BODY_ARM, length: 0.0908880071442, volume: 0.20822189959501797, height: 0.6693722943722943}
+- {id: 3, label: HEAD_UPARM, length: 0.12014934512585297, volume: 0.20356078551234053,
+  height: 0.8951925267714741}
+- {id: 4, label: LEG_A, length: 0.288332318879205, volume: 0.2298464124703905, height: 0.2683982683982684}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 6]
-- [1, 3]
-- [1, 5]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]

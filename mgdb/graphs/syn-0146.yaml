@@ -1,25 +1,27 @@
 id: syn-0146
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: arm_on_body_l
+  name: hand_on_belly_l
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: forearm_on_body
 nodes:
-- {id: 0, label: ARM_A, length: 0.21229800997153714, volume: 0.10766409413922214,
-  height: 0.7363496718335427}
-- {id: 1, label: LEG_B, length: 0.28833231887920496, volume: 0.250706808283029, height: 0.2683982683982684}
-- {id: 2, label: BODY_ARM, length: 0.0908880071442, volume: 0.20822189959501797, height: 0.6693722943722943}
-- {id: 3, label: HEAD_UPARM, length: 0.12014934512585297, volume: 0.20356078551234053,
-  height: 0.8951925267714741}
-- {id: 4, label: LEG_A, length: 0.288332318879205, volume: 0.2298464124703905, height: 0.2683982683982684}
+- {id: 0, label: ARM_A, length: 0.21225050975181894, volume: 0.11247991430101767,
+  height: 0.734394637620444}
+- {id: 1, label: BODY_ARM, length: 0.08988201627730576, volume: 0.2013926084627745,
+  height: 0.6688311688311689}
+- {id: 2, label: LEG_B, length: 0.28971294234982276, volume: 0.25043997245389854,
+  height: 0.2683982683982684}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.1184415892712296, volume: 0.20560104063049967,
+  height: 0.888961038961039}
+- {id: 4, label: LEG_A, length: 0.2897129423498228, volume: 0.2300864641518096, height: 0.2683982683982684}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
 - [2, 4]

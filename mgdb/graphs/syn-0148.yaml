@@ -1,32 +1,29 @@
 id: syn-0148
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arm_on_body_l
+  name: hands_on_head
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.1891908307065919, volume: 0.1043609022556391, height: 0.7364893171344782}
-- {id: 1, label: LEG_B, length: 0.2608070951394863, volume: 0.2492481203007519, height: 0.2683982683982684}
-- {id: 2, label: BODY, length: 0.01285503369396496, volume: 0.01330827067669173, height: 0.7662337662337662}
-- {id: 3, label: HEAD_UPARM, length: 0.10164122125535581, volume: 0.15984962406015038,
-  height: 0.8954203691045793}
-- {id: 4, label: LOWBODY, length: 0.0796963060640067, volume: 0.15751879699248122,
-  height: 0.6623376623376622}
-- {id: 5, label: LEG_A, length: 0.26036907048833824, volume: 0.22639097744360906,
-  height: 0.2683982683982684}
-- {id: 6, label: ARM_A, length: 0.09544044265225628, volume: 0.08932330827067671,
-  height: 0.7219251336898395}
+- {id: 0, label: ARM_B, length: 0.1864009174707184, volume: 0.14331495006707407, height: 0.9048714998082086}
+- {id: 1, label: LEG_B, length: 0.23827333857083344, volume: 0.24169026680578326,
+  height: 0.2616033755274262}
+- {id: 2, label: BODY, length: 0.06572370457138588, volume: 0.16537486957817857, height: 0.6464135021097045}
+- {id: 3, label: HEAD, length: 0.0849277833455105, volume: 0.08227753763601132, height: 0.8600148920327624}
+- {id: 4, label: LEG_A, length: 0.23827333857083344, volume: 0.23058578029512594,
+  height: 0.2616033755274262}
+- {id: 5, label: ARM_A, length: 0.18640091747071838, volume: 0.1367565956178268, height: 0.9056386651323362}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [4, 5]
-- [4, 6]
+- [2, 5]
+- [3, 5]

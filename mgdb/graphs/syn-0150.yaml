@@ -1,27 +1,23 @@
 id: syn-0150
-topology: ARM_C+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hand_on_belly_l
+  name: legs_together
   body: {height_scale: 1.0, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: legs_together
 nodes:
-- {id: 0, label: ARM_C, length: 0.21225050975181894, volume: 0.11247991430101767,
-  height: 0.734394637620444}
-- {id: 1, label: BODY_ARM, length: 0.08988201627730576, volume: 0.2013926084627745,
-  height: 0.6688311688311689}
-- {id: 2, label: LEG_B, length: 0.28971294234982276, volume: 0.25043997245389854,
-  height: 0.2683982683982684}
-- {id: 3, label: HEAD_UPARMS_BODY, length: 0.1184415892712296, volume: 0.20560104063049967,
-  height: 0.888961038961039}
-- {id: 4, label: LEG_A, length: 0.2897129423498228, volume: 0.2300864641518096, height: 0.2683982683982684}
+- {id: 0, label: ARM_B, length: 0.2523239973545328, volume: 0.11131249056033832, height: 0.8385899814471244}
+- {id: 1, label: BODY_LEGS, length: 0.37711784415141897, volume: 0.6520918290288477,
+  height: 0.3529169243454958}
+- {id: 2, label: HEAD, length: 0.11823416113951545, volume: 0.1261893973719982, height: 0.8888888888888888}
+- {id: 3, label: ARM_A, length: 0.2523239973545328, volume: 0.11040628303881589, height: 0.8385899814471244}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
 - [1, 3]
-- [1, 4]
-- [2, 4]
+- [2, 3]

@@ -1,23 +1,31 @@
 id: syn-0154
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: legs_together
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  name: a_pose
+  body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.2523239973545328, volume: 0.11131249056033832, height: 0.8385899814471244}
-- {id: 1, label: BODY_LEGS, length: 0.37711784415141897, volume: 0.6520918290288477,
-  height: 0.3529169243454958}
-- {id: 2, label: HEAD, length: 0.11823416113951545, volume: 0.1261893973719982, height: 0.8888888888888888}
-- {id: 3, label: ARM_A, length: 0.2523239973545328, volume: 0.11040628303881589, height: 0.8385899814471244}
+- {id: 0, label: ARM_B, length: 0.17610034887342854, volume: 0.09790135293490997,
+  height: 0.7394393241167436}
+- {id: 1, label: LEG_B, length: 0.24678119243466265, volume: 0.25982742090124633,
+  height: 0.27050264550264547}
+- {id: 2, label: BODY, length: 0.07493806605296942, volume: 0.18312559923298175, height: 0.6796218487394958}
+- {id: 3, label: HEAD, length: 0.07823309601010088, volume: 0.11143070203472888, height: 0.9037114845938377}
+- {id: 4, label: LEG_A, length: 0.24678119243466265, volume: 0.24896132949824223,
+  height: 0.27050264550264547}
+- {id: 5, label: ARM_A, length: 0.17716610419417606, volume: 0.09875359539789069,
+  height: 0.7412574404761904}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 5]

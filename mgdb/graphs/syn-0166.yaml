@@ -3,27 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: knee_raised_r
+  name: reach_side_l
   body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1728709640648505, volume: 0.09231929333189702, height: 0.8437296946068876}
-- {id: 1, label: LEG_B, length: 0.21291713522694766, volume: 0.2477647312291285, height: 0.4644952280886085}
-- {id: 2, label: BODY, length: 0.07545721277719793, volume: 0.19939674674135516, height: 0.7039457758412009}
-- {id: 3, label: HEAD, length: 0.12175076195582889, volume: 0.11030916729505548, height: 0.9307760141093477}
-- {id: 4, label: ARM_A, length: 0.17323127153888476, volume: 0.09102660777765809,
-  height: 0.8437296946068876}
-- {id: 5, label: LEG_A, length: 0.24377265443629018, volume: 0.25918345362490575,
-  height: 0.2740119574501126}
+- {id: 0, label: ARM_B, length: 0.15797511593388452, volume: 0.10154144658833673,
+  height: 0.6346982758620692}
+- {id: 1, label: BODY, length: 0.08019845835043002, volume: 0.18163199310121805, height: 0.59375}
+- {id: 2, label: UNLABELED, length: 0.015716984409011817, volume: 0.008946857820416081,
+  height: 0.6927083333333334}
+- {id: 3, label: HEAD, length: 0.07088776209413544, volume: 0.104344076748949, height: 0.7760416666666669}
+- {id: 4, label: ARM_A, length: 0.1657901331116069, volume: 0.09173224102619382, height: 0.8447580645161291}
+- {id: 5, label: LEG_B, length: 0.25471577305046567, volume: 0.256009485825159, height: 0.2366898148148148}
+- {id: 6, label: LEG_A, length: 0.25471577305046567, volume: 0.25579389888972726,
+  height: 0.2366898148148148}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
 - [1, 5]
+- [1, 6]
 - [2, 3]
 - [2, 4]
-- [2, 5]
 - [3, 4]
+- [5, 6]

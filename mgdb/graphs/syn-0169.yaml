@@ -1,22 +1,24 @@
 id: syn-0169
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: lunge_l
+  name: upper_arm_on_body_l
   body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.18254831654998263, volume: 0.09781307801109781,
-  height: 0.8602316602316601}
-- {id: 1, label: LEG_B, length: 0.2500317687912074, volume: 0.24654553367424653, height: 0.2652761457109283}
-- {id: 2, label: BODY, length: 0.07411245206653767, volume: 0.1865955826351866, height: 0.6427364864864864}
-- {id: 3, label: HEAD, length: 0.08491560166777021, volume: 0.11826787074311826, height: 0.8843843843843843}
-- {id: 4, label: LEG_A, length: 0.22986122099297118, volume: 0.2567729300402568, height: 0.28349626221966656}
-- {id: 5, label: ARM_A, length: 0.17853063993153093, volume: 0.09400500489609401,
-  height: 0.8585055643879171}
+- {id: 0, label: ARM_B, length: 0.19480231595435224, volume: 0.09991559400717452,
+  height: 0.7406994047619047}
+- {id: 1, label: LEG_B, length: 0.2646108057838664, volume: 0.25691074066258707, height: 0.27050264550264547}
+- {id: 2, label: BODY, length: 0.07978086442011906, volume: 0.15161426461278754, height: 0.6733630952380953}
+- {id: 3, label: HEAD_UPARM, length: 0.09440416269061805, volume: 0.15520151930787088,
+  height: 0.8922305764411027}
+- {id: 4, label: LEG_A, length: 0.26148874180909065, volume: 0.24583245410424145,
+  height: 0.27050264550264547}
+- {id: 5, label: ARM_A, length: 0.10491310934195366, volume: 0.09052542730533869,
+  height: 0.7166666666666666}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,31 +1,46 @@
 id: syn-0170
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: reach_side_l
+  name: upper_arms_on_body
   body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.15797511593388452, volume: 0.10154144658833673,
-  height: 0.6346982758620692}
-- {id: 1, label: BODY, length: 0.08019845835043002, volume: 0.18163199310121805, height: 0.59375}
-- {id: 2, label: UNLABELED, length: 0.015716984409011817, volume: 0.008946857820416081,
-  height: 0.6927083333333334}
-- {id: 3, label: HEAD, length: 0.07088776209413544, volume: 0.104344076748949, height: 0.7760416666666669}
-- {id: 4, label: ARM_A, length: 0.1657901331116069, volume: 0.09173224102619382, height: 0.8447580645161291}
-- {id: 5, label: LEG_B, length: 0.25471577305046567, volume: 0.256009485825159, height: 0.2366898148148148}
-- {id: 6, label: LEG_A, length: 0.25471577305046567, volume: 0.25579389888972726,
-  height: 0.2366898148148148}
+- {id: 0, label: ARM_B, length: 0.10437102742732356, volume: 0.08839091192032368,
+  height: 0.7158730158730159}
+- {id: 1, label: LEG_B, length: 0.26592668996151664, volume: 0.24961095549330845,
+  height: 0.27050264550264547}
+- {id: 2, label: LOWBODY, length: 0.04801744165073765, volume: 0.04056437389770723,
+  height: 0.6202380952380953}
+- {id: 3, label: BODY, length: 0.036280669259671154, volume: 0.021579001971158834,
+  height: 0.771825396825397}
+- {id: 4, label: LOWBODY, length: 0.05040811419022064, volume: 0.052391326901130825,
+  height: 0.6984126984126983}
+- {id: 5, label: LOWBODY, length: 0.025279057461659555, volume: 0.03018985371926548,
+  height: 0.6130952380952381}
+- {id: 6, label: HEAD_UPARM, length: 0.09762275536020874, volume: 0.18539267558875402,
+  height: 0.8920217209690894}
+- {id: 7, label: LEG_A, length: 0.26592668996151664, volume: 0.23892519970951343,
+  height: 0.27050264550264547}
+- {id: 8, label: ARM_A, length: 0.10616755472714533, volume: 0.09295570079883805,
+  height: 0.7164682539682539}
 edges:
-- [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 4]
+- [0, 6]
+- [0, 8]
 - [1, 5]
-- [1, 6]
-- [2, 3]
+- [1, 7]
 - [2, 4]
+- [2, 5]
 - [3, 4]
-- [5, 6]
+- [3, 6]
+- [3, 8]
+- [4, 5]
+- [4, 6]
+- [4, 8]
+- [5, 7]
+- [6, 8]

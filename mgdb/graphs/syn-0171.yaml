@@ -1,27 +1,27 @@
 id: syn-0171
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: arm_on_body_l
+  name: hand_on_belly_l
   body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: forearm_on_body
 nodes:
-- {id: 0, label: ARM_A, length: 0.21195499007760363, volume: 0.09409652550427712,
-  height: 0.7410714285714287}
-- {id: 1, label: BODY_ARM, length: 0.09254001904174906, volume: 0.2286408279649382,
-  height: 0.6845238095238095}
-- {id: 2, label: LEG_B, length: 0.29613061041954203, volume: 0.25704931882986587,
+- {id: 0, label: ARM_A, length: 0.21463135270122902, volume: 0.10216652506372131,
+  height: 0.7409474206349206}
+- {id: 1, label: LEG_B, length: 0.29717755465774437, volume: 0.25860237892948174,
   height: 0.27050264550264547}
-- {id: 3, label: HEAD_UPARM, length: 0.10324377004156308, volume: 0.17161263068961877,
-  height: 0.8928571428571429}
-- {id: 4, label: LEG_A, length: 0.29613061041954203, volume: 0.2486006970113, height: 0.27050264550264547}
+- {id: 2, label: BODY_ARM, length: 0.08639528817582943, volume: 0.2060322854715378,
+  height: 0.6790382819794585}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.1046182498074529, volume: 0.1860662701784197,
+  height: 0.8926482873851296}
+- {id: 4, label: LEG_A, length: 0.29717755465774437, volume: 0.2471325403568394, height: 0.27050264550264547}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
+- [2, 3]
 - [2, 4]

@@ -1,24 +1,24 @@
 id: syn-0173
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arm_on_body_l
+  name: hands_on_head
   body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.19480231595435224, volume: 0.09991559400717452,
-  height: 0.7406994047619047}
-- {id: 1, label: LEG_B, length: 0.2646108057838664, volume: 0.25691074066258707, height: 0.27050264550264547}
-- {id: 2, label: BODY, length: 0.07978086442011906, volume: 0.15161426461278754, height: 0.6733630952380953}
-- {id: 3, label: HEAD_UPARM, length: 0.09440416269061805, volume: 0.15520151930787088,
-  height: 0.8922305764411027}
-- {id: 4, label: LEG_A, length: 0.26148874180909065, volume: 0.24583245410424145,
-  height: 0.27050264550264547}
-- {id: 5, label: ARM_A, length: 0.10491310934195366, volume: 0.09052542730533869,
-  height: 0.7166666666666666}
+- {id: 0, label: ARM_B, length: 0.18942839373859433, volume: 0.12118974791688639,
+  height: 0.9014857881136952}
+- {id: 1, label: LEG_B, length: 0.23853049325724462, volume: 0.25682944837042504,
+  height: 0.26421188630490955}
+- {id: 2, label: BODY, length: 0.07017170316858973, volume: 0.1821537812467039, height: 0.6634746922024625}
+- {id: 3, label: HEAD, length: 0.07391052283973235, volume: 0.07826178673135745, height: 0.8714090287277702}
+- {id: 4, label: LEG_A, length: 0.23853049325724457, volume: 0.24607108954751605,
+  height: 0.26421188630490955}
+- {id: 5, label: ARM_A, length: 0.18942839373859435, volume: 0.11549414618711105,
+  height: 0.9014857881136952}
 edges:
 - [0, 2]
 - [0, 3]

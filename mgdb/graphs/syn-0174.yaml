@@ -1,46 +1,38 @@
 id: syn-0174
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arms_on_body
+  name: hands_on_hips
   body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: ARM_B, length: 0.10437102742732356, volume: 0.08839091192032368,
-  height: 0.7158730158730159}
-- {id: 1, label: LEG_B, length: 0.26592668996151664, volume: 0.24961095549330845,
-  height: 0.27050264550264547}
-- {id: 2, label: LOWBODY, length: 0.04801744165073765, volume: 0.04056437389770723,
-  height: 0.6202380952380953}
-- {id: 3, label: BODY, length: 0.036280669259671154, volume: 0.021579001971158834,
-  height: 0.771825396825397}
-- {id: 4, label: LOWBODY, length: 0.05040811419022064, volume: 0.052391326901130825,
-  height: 0.6984126984126983}
-- {id: 5, label: LOWBODY, length: 0.025279057461659555, volume: 0.03018985371926548,
-  height: 0.6130952380952381}
-- {id: 6, label: HEAD_UPARM, length: 0.09762275536020874, volume: 0.18539267558875402,
-  height: 0.8920217209690894}
-- {id: 7, label: LEG_A, length: 0.26592668996151664, volume: 0.23892519970951343,
-  height: 0.27050264550264547}
-- {id: 8, label: ARM_A, length: 0.10616755472714533, volume: 0.09295570079883805,
-  height: 0.7164682539682539}
+- {id: 0, label: LEG_B, length: 0.2178571612061928, volume: 0.2008394543546695, height: 0.25280112044817926}
+- {id: 1, label: ARM_B, length: 0.1915611740440292, volume: 0.1411332633788038, height: 0.7243716931216931}
+- {id: 2, label: LOWBODY, length: 0.01728347415634662, volume: 0.021720881427072406,
+  height: 0.5654761904761905}
+- {id: 3, label: BODY, length: 0.06826366653259781, volume: 0.17313746065057714, height: 0.6796218487394958}
+- {id: 4, label: HEAD, length: 0.07454287630555194, volume: 0.10954879328436519, height: 0.9037114845938377}
+- {id: 5, label: LOWBODY, length: 0.01728347415634662, volume: 0.018677859391395595,
+  height: 0.5654761904761905}
+- {id: 6, label: ARM_A, length: 0.19535101239274213, volume: 0.14281217208814273,
+  height: 0.7263513513513513}
+- {id: 7, label: LEG_A, length: 0.2178571612061928, volume: 0.1921301154249738, height: 0.25280112044817926}
 edges:
-- [0, 3]
-- [0, 4]
-- [0, 6]
-- [0, 8]
-- [1, 5]
-- [1, 7]
-- [2, 4]
+- [0, 1]
+- [0, 2]
+- [1, 2]
+- [1, 3]
+- [1, 4]
+- [1, 6]
+- [2, 3]
 - [2, 5]
 - [3, 4]
+- [3, 5]
 - [3, 6]
-- [3, 8]
-- [4, 5]
 - [4, 6]
-- [4, 8]
+- [5, 6]
 - [5, 7]
-- [6, 8]
+- [6, 7]

@@ -1,31 +1,24 @@
 id: syn-0177
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_on_head
+  name: head_on_shoulder_l
   body: {height_scale: 1.08, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  declared_topology: head_on_shoulder
 nodes:
-- {id: 0, label: ARM_B, length: 0.18942839373859433, volume: 0.12118974791688639,
-  height: 0.9014857881136952}
-- {id: 1, label: LEG_B, length: 0.23853049325724462, volume: 0.25682944837042504,
-  height: 0.26421188630490955}
-- {id: 2, label: BODY, length: 0.07017170316858973, volume: 0.1821537812467039, height: 0.6634746922024625}
-- {id: 3, label: HEAD, length: 0.07391052283973235, volume: 0.07826178673135745, height: 0.8714090287277702}
-- {id: 4, label: LEG_A, length: 0.23853049325724457, volume: 0.24607108954751605,
-  height: 0.26421188630490955}
-- {id: 5, label: ARM_A, length: 0.18942839373859435, volume: 0.11549414618711105,
-  height: 0.9014857881136952}
+- {id: 0, label: ARM_A, length: 0.1816219504400767, volume: 0.1035091362126246, height: 0.8230392156862745}
+- {id: 1, label: LEG_B, length: 0.2518656670009769, volume: 0.25321843853820597, height: 0.2840277777777777}
+- {id: 2, label: BODY, length: 0.07283504935155428, volume: 0.1816860465116279, height: 0.7129901960784314}
+- {id: 3, label: LEG_A, length: 0.2518656670009769, volume: 0.24221345514950166, height: 0.2840277777777777}
+- {id: 4, label: HEAD_UPARM, length: 0.24181166620641525, volume: 0.21937292358803986,
+  height: 0.9624131944444444}
 edges:
 - [0, 2]
-- [0, 3]
-- [0, 5]
+- [0, 4]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]

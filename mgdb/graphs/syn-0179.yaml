@@ -1,24 +1,29 @@
 id: syn-0179
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: legs_together
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  name: a_pose
+  body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.24204430847838626, volume: 0.09517561566410981,
-  height: 0.8418288538770465}
-- {id: 1, label: BODY_LEGS, length: 0.4136631420824076, volume: 0.7071053693984658,
-  height: 0.36953528399311525}
-- {id: 2, label: HEAD, length: 0.10224824096081973, volume: 0.10415825595478401, height: 0.9029057406094968}
-- {id: 3, label: ARM_A, length: 0.2420443084783863, volume: 0.0935607589826403, height: 0.8418288538770465}
+- {id: 0, label: ARM_B, length: 0.17273025834725614, volume: 0.10527889935696128,
+  height: 0.7446560435289545}
+- {id: 1, label: LEG_B, length: 0.24568257199991103, volume: 0.246747420367878, height: 0.2673334848829279}
+- {id: 2, label: BODY, length: 0.07591774462053583, volume: 0.1894721100643039, height: 0.6693440428380188}
+- {id: 3, label: HEAD, length: 0.08725659468512967, volume: 0.11769104232092122, height: 0.9023462270133165}
+- {id: 4, label: LEG_A, length: 0.2456825719999111, volume: 0.23710183938986096, height: 0.26710616049102065}
+- {id: 5, label: ARM_A, length: 0.17273025834725614, volume: 0.10370868850007478,
+  height: 0.7446560435289545}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 5]

@@ -3,22 +3,19 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: wave_r
+  name: squat
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.19403994004387287, volume: 0.10209129750393524,
-  height: 0.8285326086956522}
-- {id: 1, label: LEG_B, length: 0.23935402262342265, volume: 0.24720785548309723,
-  height: 0.2411812961443806}
-- {id: 2, label: BODY, length: 0.07396217572742411, volume: 0.18979087024960647, height: 0.6038647342995169}
-- {id: 3, label: HEAD, length: 0.08500894779917438, volume: 0.11813207405741699, height: 0.8140732265446223}
-- {id: 4, label: LEG_A, length: 0.23935402262342256, volume: 0.23768832921070385,
-  height: 0.2409762100082034}
-- {id: 5, label: ARM_A, length: 0.16828089118268327, volume: 0.10508957349524024,
-  height: 0.6718092566619915}
+- {id: 0, label: ARM_B, length: 0.2029035055243826, volume: 0.09919413919413918, height: 0.8100042034468264}
+- {id: 1, label: LEG_B, length: 0.22201107045073598, volume: 0.2756776556776556, height: 0.26502732240437155}
+- {id: 2, label: BODY, length: 0.055275974875025606, volume: 0.14366300366300366,
+  height: 0.5997267759562841}
+- {id: 3, label: HEAD, length: 0.08626701244375455, volume: 0.1246153846153846, height: 0.859744990892532}
+- {id: 4, label: LEG_A, length: 0.2273450029306497, volume: 0.26212454212454206, height: 0.2588638963019443}
+- {id: 5, label: ARM_A, length: 0.2061974337754515, volume: 0.09472527472527471, height: 0.8121059268600255}
 edges:
 - [0, 2]
 - [0, 3]

@@ -3,26 +3,25 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: knee_raised_r
+  name: reach_side_l
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.174464773238836, volume: 0.1035813522692189, height: 0.8460219478737996}
-- {id: 1, label: LEG_B, length: 0.20873918040430672, volume: 0.2426674899660389, height: 0.4799606369654679}
-- {id: 2, label: BODY, length: 0.07344935517452421, volume: 0.157919110836678, height: 0.6977880658436214}
-- {id: 3, label: HEAD, length: 0.12950897337084596, volume: 0.1381599259030565, height: 0.9320987654320987}
-- {id: 4, label: ARM_A, length: 0.17482870852414573, volume: 0.09825563445507873,
-  height: 0.8467078189300412}
-- {id: 5, label: LEG_A, length: 0.23900900928734123, volume: 0.259416486569929, height: 0.27447783212982374}
+- {id: 0, label: ARM_B, length: 0.1857478168005839, volume: 0.11106088004822182, height: 0.6110119047619047}
+- {id: 1, label: BODY, length: 0.08731906603379931, volume: 0.19929174201326103, height: 0.5838815789473685}
+- {id: 2, label: HEAD, length: 0.07987264176030794, volume: 0.11241711874623267, height: 0.775390625}
+- {id: 3, label: ARM_A, length: 0.17792040146902466, volume: 0.0935051235684147, height: 0.8575367647058824}
+- {id: 4, label: LEG_B, length: 0.2345700369681421, volume: 0.24465039180229053, height: 0.2311320754716981}
+- {id: 5, label: LEG_A, length: 0.2345700369681421, volume: 0.23907474382157926, height: 0.23093553459119495}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
+- [1, 3]
+- [1, 4]
 - [1, 5]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 4]
+- [4, 5]

@@ -1,27 +1,25 @@
 id: syn-0200
-topology: ARM_C+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hand_on_belly_l
+  name: legs_together_a
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: legs_together
 nodes:
-- {id: 0, label: ARM_C, length: 0.20665760299485966, volume: 0.10460187708144111,
-  height: 0.7437491903096256}
-- {id: 1, label: LEG_B, length: 0.29451697800335175, volume: 0.24977293369663942,
-  height: 0.2673334848829279}
-- {id: 2, label: BODY_ARM, length: 0.0934055884695257, volume: 0.2079170451105056,
-  height: 0.6691209281570728}
-- {id: 3, label: HEAD_UPARMS_BODY, length: 0.11090285252891108, volume: 0.1974719951559189,
-  height: 0.8967871485943775}
-- {id: 4, label: LEG_A, length: 0.2945169780033518, volume: 0.24023614895549503, height: 0.26710616049102065}
+- {id: 0, label: ARM_B, length: 0.24536690755742194, volume: 0.10583968618162977,
+  height: 0.7416851441241685}
+- {id: 1, label: BODY_LEGS, length: 0.4005993843156121, volume: 0.6800384871586115,
+  height: 0.37877684746996726}
+- {id: 2, label: HEAD, length: 0.10866680056954402, volume: 0.11124269114055213, height: 0.9017216642754663}
+- {id: 3, label: ARM_A, length: 0.24536690755742196, volume: 0.10287913551920655,
+  height: 0.7416851441241685}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]

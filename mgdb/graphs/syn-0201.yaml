@@ -1,36 +1,25 @@
 id: syn-0201
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_clasped
+  name: head_on_shoulder_l
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: head_on_shoulder
 nodes:
-- {id: 0, label: ARM_C, length: 0.2858504837096364, volume: 0.19409892970783918, height: 0.7959839357429719}
-- {id: 1, label: LEG_B, length: 0.23244454125335165, volume: 0.2382846398611513, height: 0.2673334848829279}
-- {id: 2, label: LOWBODY, length: 0.04945908953396365, volume: 0.04194388197859416,
-  height: 0.6997991967871487}
-- {id: 3, label: LOWBODY, length: 0.047891763439228206, volume: 0.1090540931443448,
-  height: 0.6325301204819276}
-- {id: 4, label: BODY, length: 0.04408308374723394, volume: 0.026612669945039052,
-  height: 0.8497991967871484}
-- {id: 5, label: LOWBODY, length: 0.04382435838856202, volume: 0.05749204512583165,
-  height: 0.7546184738955825}
-- {id: 6, label: HEAD, length: 0.06400213867467254, volume: 0.10312409603702632, height: 0.9255689424364123}
-- {id: 7, label: LEG_A, length: 0.2324445412533516, volume: 0.22938964420017355, height: 0.26710616049102065}
+- {id: 0, label: ARM_A, length: 0.18007530376412934, volume: 0.11323388933793814,
+  height: 0.8176470588235294}
+- {id: 1, label: LEG_B, length: 0.25498133615084356, volume: 0.2425600705415534, height: 0.2773584905660377}
+- {id: 2, label: BODY, length: 0.08462876323398527, volume: 0.1986920420310089, height: 0.6999999999999998}
+- {id: 3, label: HEAD_UPARM, length: 0.22533326070019832, volume: 0.21265339113821735,
+  height: 0.9552777777777777}
+- {id: 4, label: LEG_A, length: 0.2549813361508436, volume: 0.23286060695128225, height: 0.27712264150943394}
 edges:
-- [0, 4]
-- [0, 5]
-- [0, 6]
-- [1, 3]
-- [1, 7]
+- [0, 2]
+- [0, 3]
+- [1, 2]
+- [1, 4]
 - [2, 3]
-- [2, 5]
-- [3, 5]
-- [3, 7]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 4]

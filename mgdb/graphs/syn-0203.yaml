@@ -1,40 +1,29 @@
 id: syn-0203
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_on_hips
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  name: a_pose
+  body: {height_scale: 1.08, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: free
 nodes:
-- {id: 0, label: LEG_B, length: 0.22220157132289173, volume: 0.20116183808743576,
-  height: 0.2500401606425703}
-- {id: 1, label: ARM_B, length: 0.18501310464196266, volume: 0.15416697698666865,
-  height: 0.7327596098680436}
-- {id: 2, label: LOWBODY, length: 0.01314614122527203, volume: 0.013033440083414017,
-  height: 0.5568942436412315}
-- {id: 3, label: BODY, length: 0.07271754254000137, volume: 0.15878453861622105, height: 0.6693440428380188}
-- {id: 4, label: HEAD, length: 0.0835784198757035, volume: 0.11618380874357638, height: 0.9023462270133165}
-- {id: 5, label: UNLABELED, length: 0.013146141225272025, volume: 0.0076711104490951075,
-  height: 0.5568942436412315}
-- {id: 6, label: ARM_A, length: 0.18799550784600477, volume: 0.15156028896998586,
-  height: 0.7298081213743864}
-- {id: 7, label: LEG_A, length: 0.22220157132289178, volume: 0.1974379980636032, height: 0.24979919678714863}
+- {id: 0, label: ARM_B, length: 0.18375726687863686, volume: 0.11068588171978712,
+  height: 0.7248995983935742}
+- {id: 1, label: LEG_B, length: 0.23661027365512566, volume: 0.24654667224780244,
+  height: 0.26756080927483517}
+- {id: 2, label: BODY, length: 0.06786057761476921, volume: 0.1682712431979908, height: 0.6633593196314671}
+- {id: 3, label: HEAD, length: 0.08861792666107952, volume: 0.12689110805477485, height: 0.8909321496512366}
+- {id: 4, label: LEG_A, length: 0.23624343520626676, volume: 0.2374573940082521, height: 0.26756080927483517}
+- {id: 5, label: ARM_A, length: 0.18691051998412186, volume: 0.1101477007713927, height: 0.7248995983935742}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]

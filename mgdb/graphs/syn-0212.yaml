@@ -1,37 +1,35 @@
 id: syn-0212
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: wave_r
+  name: squat
   body: {height_scale: 1.08, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: UNLABELED, length: 0.023122477972167873, volume: 0.001317838744459087,
-  height: 0.9784946236559141}
-- {id: 1, label: UNLABELED, length: 0.016757897324193687, volume: 0.0010183299389002036,
-  height: 0.9731182795698926}
-- {id: 2, label: ARM_B, length: 0.17481368609717554, volume: 0.10878159817898646,
-  height: 0.8079450418160097}
-- {id: 3, label: LEG_B, length: 0.22842216455747574, volume: 0.24643584521384926,
-  height: 0.2387908297829174}
-- {id: 4, label: BODY, length: 0.06551220193202448, volume: 0.16838385048520427, height: 0.5920303605313094}
-- {id: 5, label: HEAD, length: 0.08286123614342687, volume: 0.12525458248472504, height: 0.7951329937747595}
-- {id: 6, label: LEG_A, length: 0.22806802087961747, volume: 0.2378698933748652, height: 0.2387908297829174}
-- {id: 7, label: ARM_A, length: 0.18044231509391837, volume: 0.11093806157901041,
-  height: 0.6469534050179211}
+- {id: 0, label: ARM_B, length: 0.19953867707008677, volume: 0.10178728391444476,
+  height: 0.8113960113960116}
+- {id: 1, label: LEG_B, length: 0.2050813366424664, volume: 0.2815704658658072, height: 0.2747967479674796}
+- {id: 2, label: BODY, length: 0.06443794460500368, volume: 0.0636976267213595, height: 0.632905982905983}
+- {id: 3, label: LOWBODY, length: 0.03847714331619379, volume: 0.047231174919425724,
+  height: 0.5951388888888889}
+- {id: 4, label: HEAD, length: 0.08784488465369616, volume: 0.1365367711690595, height: 0.8488304093567253}
+- {id: 5, label: LEG_A, length: 0.21359102057716678, volume: 0.2682683855845297, height: 0.2747967479674796}
+- {id: 6, label: ARM_A, length: 0.19102899313538638, volume: 0.10090829182537356,
+  height: 0.8113960113960117}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 4]
+- [0, 6]
+- [1, 3]
+- [1, 5]
+- [2, 3]
 - [2, 4]
-- [2, 5]
-- [2, 7]
+- [2, 6]
 - [3, 4]
+- [3, 5]
 - [3, 6]
-- [4, 5]
 - [4, 6]
-- [4, 7]
-- [5, 7]

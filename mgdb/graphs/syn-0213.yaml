@@ -1,32 +1,33 @@
 id: syn-0213
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: walk_l
+  name: kick_r
   body: {height_scale: 1.08, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.16508603719762402, volume: 0.11155566015533065,
-  height: 0.6709237973605789}
-- {id: 1, label: LEG_B, length: 0.23120389998472604, volume: 0.22016945163567897,
-  height: 0.2725194330132602}
-- {id: 2, label: BODY, length: 0.07876726315239352, volume: 0.17821840433043068, height: 0.6538368433793269}
-- {id: 3, label: UNLABELED, length: 0.013034590821903048, volume: 0.003353730289479877,
-  height: 0.7654320987654322}
-- {id: 4, label: HEAD, length: 0.09476497377790888, volume: 0.1332666509767004, height: 0.888888888888889}
-- {id: 5, label: LEG_A, length: 0.2547784651756657, volume: 0.2451753353730289, height: 0.2503832808843701}
-- {id: 6, label: ARM_A, length: 0.16236476988977877, volume: 0.10826076723935042,
-  height: 0.6946502057613168}
+- {id: 0, label: ARM_B, length: 0.19032268088373688, volume: 0.11476798354407405,
+  height: 0.8041897319005753}
+- {id: 1, label: LEG_B, length: 0.2248903891921924, volume: 0.24260390828241274, height: 0.3978705519753432}
+- {id: 2, label: LOWBODY, length: 0.07221960200000764, volume: 0.17230322463548914,
+  height: 0.6631230805575242}
+- {id: 3, label: BODY, length: 0.015815751830285534, volume: 0.015003932482303832,
+  height: 0.783132530120482}
+- {id: 4, label: LEG_A, length: 0.23756736593149846, volume: 0.24357190392643235,
+  height: 0.2664776754075124}
+- {id: 5, label: HEAD, length: 0.07969468304974878, volume: 0.11730897210962551, height: 0.9031419796834397}
+- {id: 6, label: ARM_A, length: 0.17948952711253027, volume: 0.09444007501966242,
+  height: 0.8059667240390129}
 edges:
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 5]
-- [3, 4]
+- [2, 4]
+- [3, 5]
 - [3, 6]
-- [4, 6]
+- [5, 6]

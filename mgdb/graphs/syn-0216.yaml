@@ -1,35 +1,25 @@
 id: syn-0216
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: squat
+  name: arm_on_body_l
   body: {height_scale: 1.08, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.19953867707008677, volume: 0.10178728391444476,
-  height: 0.8113960113960116}
-- {id: 1, label: LEG_B, length: 0.2050813366424664, volume: 0.2815704658658072, height: 0.2747967479674796}
-- {id: 2, label: BODY, length: 0.06443794460500368, volume: 0.0636976267213595, height: 0.632905982905983}
-- {id: 3, label: LOWBODY, length: 0.03847714331619379, volume: 0.047231174919425724,
-  height: 0.5951388888888889}
-- {id: 4, label: HEAD, length: 0.08784488465369616, volume: 0.1365367711690595, height: 0.8488304093567253}
-- {id: 5, label: LEG_A, length: 0.21359102057716678, volume: 0.2682683855845297, height: 0.2747967479674796}
-- {id: 6, label: ARM_A, length: 0.19102899313538638, volume: 0.10090829182537356,
-  height: 0.8113960113960117}
+- {id: 0, label: ARM_A, length: 0.22138599038834117, volume: 0.1119212541013489, height: 0.7248995983935742}
+- {id: 1, label: LEG_B, length: 0.2923501092123674, volume: 0.252582330781383, height: 0.2676365840721376}
+- {id: 2, label: BODY_ARM, length: 0.08533768336074864, volume: 0.201543322396403,
+  height: 0.6742263170328372}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.11479218166330799, volume: 0.19729007169765467,
+  height: 0.8855421686746988}
+- {id: 4, label: LEG_A, length: 0.2861340353752348, volume: 0.23666302102321063, height: 0.2621254247760272}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 6]
-- [1, 3]
-- [1, 5]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]

@@ -1,27 +1,29 @@
 id: syn-0221
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
 provenance:
   kind: synthetic
   unit: pose
-  name: arm_on_body_r
+  name: hands_clasped
   body: {height_scale: 1.08, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: hands_clasped
 nodes:
-- {id: 0, label: LEG_B, length: 0.28348038022839755, volume: 0.23895789154801575,
-  height: 0.2621254247760272}
-- {id: 1, label: BODY_ARM, length: 0.0916146640029855, volume: 0.20545289306270825,
-  height: 0.6742263170328372}
-- {id: 2, label: HEAD_UPARM, length: 0.11354915626827876, volume: 0.19382005452893064,
-  height: 0.8855421686746988}
-- {id: 3, label: LEG_A, length: 0.28873965758882186, volume: 0.2466525295365041, height: 0.2676365840721376}
-- {id: 4, label: ARM_A, length: 0.22261614191151652, volume: 0.11511663132384126,
-  height: 0.8481293595434368}
+- {id: 0, label: ARM_C, length: 0.2916629235992392, volume: 0.20035912882298426, height: 0.7939207811638711}
+- {id: 1, label: LEG_B, length: 0.24872323329176402, volume: 0.23835727525486564,
+  height: 0.26756080927483517}
+- {id: 2, label: BODY, length: 0.0539306922008128, volume: 0.029830861909175162, height: 0.8437385907265424}
+- {id: 3, label: LOWBODY, length: 0.08400914819004922, volume: 0.18466172381835036,
+  height: 0.675544282392729}
+- {id: 4, label: HEAD, length: 0.07333638769934944, volume: 0.11723818350324375, height: 0.9083835341365462}
+- {id: 5, label: LEG_A, length: 0.24833761501878526, volume: 0.2295528266913809, height: 0.26756080927483517}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 2]
+- [0, 4]
 - [1, 3]
-- [1, 4]
+- [1, 5]
+- [2, 3]
 - [2, 4]
+- [3, 4]
+- [3, 5]

@@ -1,30 +1,41 @@
 id: syn-0222
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arm_on_body_l
+  name: hands_on_hips
   body: {height_scale: 1.08, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: ARM_B, length: 0.19892041684613493, volume: 0.112920608310382, height: 0.7252342704149933}
-- {id: 1, label: LEG_B, length: 0.25939624647323156, volume: 0.24895222129086342,
-  height: 0.2676365840721376}
-- {id: 2, label: BODY, length: 0.08729809555082828, volume: 0.15273619925757395, height: 0.6749350342546658}
-- {id: 3, label: HEAD_UPARM, length: 0.0940536904163267, volume: 0.16411208238534308,
-  height: 0.8969210174029452}
-- {id: 4, label: ARM_A, length: 0.10645069886587843, volume: 0.08968985750209556,
-  height: 0.7242302543507362}
-- {id: 5, label: LEG_A, length: 0.2538808518476002, volume: 0.23158903125374208, height: 0.2621254247760272}
+- {id: 0, label: ARM_B, length: 0.19267918777993803, volume: 0.16982589577515003,
+  height: 0.7354975457385097}
+- {id: 1, label: LEG_B, length: 0.21816071181690833, volume: 0.19175233228355815,
+  height: 0.250281124497992}
+- {id: 2, label: LOWBODY, length: 0.012781534799524458, volume: 0.01729158001069582,
+  height: 0.5568942436412315}
+- {id: 3, label: BODY, length: 0.06640238641734768, volume: 0.1262701289440846, height: 0.6633593196314671}
+- {id: 4, label: HEAD, length: 0.086713700597392, volume: 0.12537881038683224, height: 0.8909321496512366}
+- {id: 5, label: LOWBODY, length: 0.012781534799524466, volume: 0.01241903856438291,
+  height: 0.5568942436412315}
+- {id: 6, label: ARM_A, length: 0.19267918777993812, volume: 0.16940994711509894,
+  height: 0.7354975457385096}
+- {id: 7, label: LEG_A, length: 0.21780175600942678, volume: 0.18765226692019726,
+  height: 0.250281124497992}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [0, 4]
+- [0, 6]
 - [1, 2]
-- [1, 5]
 - [2, 3]
-- [2, 4]
 - [2, 5]
 - [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]
+- [5, 6]
+- [5, 7]
+- [6, 7]

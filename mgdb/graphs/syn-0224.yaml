@@ -1,26 +1,23 @@
 id: syn-0224
-topology: ARM_C+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hand_on_belly_l
+  name: legs_together_a
   body: {height_scale: 1.08, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: legs_together
 nodes:
-- {id: 0, label: ARM_C, length: 0.22138599038834117, volume: 0.11507332805939269,
-  height: 0.7242302543507361}
-- {id: 1, label: LEG_B, length: 0.2923501092123674, volume: 0.25290573845311265, height: 0.2676365840721376}
-- {id: 2, label: BODY_ARM, length: 0.08533768336074864, volume: 0.19643400474654657,
-  height: 0.6742263170328372}
-- {id: 3, label: HEAD_UPARM, length: 0.11479218166330799, volume: 0.199050690683381,
-  height: 0.8855421686746988}
-- {id: 4, label: LEG_A, length: 0.2861340353752348, volume: 0.2365362380575671, height: 0.2621254247760272}
+- {id: 0, label: ARM_B, length: 0.22301371880868087, volume: 0.1121816101643885, height: 0.757314974182444}
+- {id: 1, label: BODY_LEGS, length: 0.42238607046835813, volume: 0.6555669296079967,
+  height: 0.3573706591070163}
+- {id: 2, label: HEAD, length: 0.127638370211968, volume: 0.12169567050039139, height: 0.8909321496512366}
+- {id: 3, label: ARM_A, length: 0.226961840510993, volume: 0.11055578972722346, height: 0.7523888658080596}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]
