@@ -129,7 +129,7 @@ def collect(repeats: int = 15, only=None) -> dict:
     if "synth" in only:
         report["synth"] = bench_synth(repeats=max(3, repeats // 3))
     if "end_to_end" in only:
-        report["end_to_end"] = bench_end_to_end()
+        report["end_to_end"] = bench_end_to_end(repeats=max(3, repeats // 3))
     return report
 
 
