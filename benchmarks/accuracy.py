@@ -64,7 +64,29 @@ def markdown(results: dict, sets=SETS) -> str:
         out.append(f"* `{k}`: {t}")
     out += ["", summary_markdown(results),
             "Issue 6 floors: topology >= 90 %, part labels >= 90 %, extremity error <= 50 mm mean, "
-            ">= 30 frames per second. `n/a`: not measured.", ""]
+            ">= 30 frames per second. `n/a`: not measured.", "",
+            "## Where it fails, and why", "",
+            "* **The walk's topologies are not in a library database.** CMU 131_01 is a stylised "
+            "walk with the arms held close to the body; its ground-truth classes are mostly merged "
+            "ones (`BODY_ARM`, `HEAD_BODY_ARMS`, `LOWARM`, loops) in combinations the 29 library poses "
+            "never produce, so the best match is the nearest *other* class and the topology rate is "
+            "low even where most voxels are labelled right. Adding random poses (`--random`) did not "
+            "help (measured: walk topology 14 % with 30 random poses on 9 shapes against 20 % "
+            "without). We did not put walk frames into the database: the walk is the held-out motion.",
+            "* **Head and a hanging arm swap** in some walk frames (head_top and one hand both "
+            "~0.6-0.9 m off): their branches have similar length and volume, and the database offers "
+            "no model of that topology. The height attribute (k3 = 1, docs/matching.md) halved these "
+            "cases but does not remove them.",
+            "* **Phantom volume of the visual hull.** With both arms forward (arms_forward, squat, "
+            "knee_raised_r) the ceiling cameras cannot carve the space in front of the face above the "
+            "arms; the head branch runs into it and head_top lands 0.2-0.45 m forward. This is the "
+            "hull, not the matcher (section 3.3 of the paper names the same effect).",
+            "* **The edge of the field of view.** The walk reaches 1.5 m from the centre, where not "
+            "every camera sees the feet: the strict intersection cut limbs off (85-99 % of the body "
+            "kept); carving with `min_views=6` keeps 99.5 % (docs/carving.md).",
+            "* **Joints inside limbs.** Hips and knees (median 80-90 mm) are placed by the polyline "
+            "fit with an anthropometric prior (docs/joints.md); a straight leg has no corner to find.",
+            ""]
     for k, m in results.items():
         out += [f"## {titles[k]}", ""]
         pj = m.get("per_joint", {})
