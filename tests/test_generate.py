@@ -104,3 +104,36 @@ def test_dask_executor_matches_serial(tmp_path, results):
     assert model.topology == ref["topology"]
     assert sorted(d["label"] for _, d in model.graph.nodes(data=True)) == \
         sorted(n["label"] for n in ref["nodes"])
+
+
+def test_round_trip_generate_review_accept_match(tmp_path):
+    """generate -> queue a capture -> review-accept -> the matcher finds the new entry."""
+    from mgdb_tools.queue import build_queue
+    from mgdb_tools.review.state import ReviewSession
+    from synth.frames import iter_library_frames, write_capture
+    from volcap.cameras import studio8
+    from volcap.matching import match
+    from volcap.pipeline import Pipeline
+
+    db = tmp_path / "db"
+    assert main(["generate", str(db), "--poses", "a_pose,legs_together", "--quiet"]) == 0
+    cap = tmp_path / "cap"
+    # a pose the database does not hold, on another body: what a reviewer would label
+    write_capture(cap, list(iter_library_frames(["hands_on_hips"])), rig=studio8(),
+                  height_scale=1.05, thickness_scale=1.15, progress=False)
+    q = tmp_path / "queue"
+    build_queue(cap, q, [0], load_database(db))
+    with ReviewSession(q, db, reviewer="tester") as session:
+        (item,) = session.items
+        assert len(item.suggestions) >= 1
+        labels = dict(item.suggestions[0].labels)
+        new_id = session.accept(item.id, labels, topology="hands_on_hips_reviewed")
+    assert validate_database(db) == []
+    entry = load_database(db).graphs[new_id]
+    assert entry.provenance["kind"] == "captured" and entry.provenance["reviewer"] == "tester"
+    # the same frame estimated again now matches its reviewed entry exactly
+    from volcap.capture import open_capture
+    c = open_capture(cap)
+    graph = Pipeline(c.rig).skeleton(c.masks(0)).graph
+    best = match(graph, load_database(db), k=1)[0]
+    assert best.model_id == new_id and best.cost == pytest.approx(0.0, abs=1e-9)
