@@ -70,19 +70,8 @@ def _line_edt(f, out, buf_s, buf_t):
 def _sqedt3(occ):
     nx, ny, nz = occ.shape
     d = np.empty((nx, ny, nz), np.int64)
-    # Phase 1 along z: 1-D distance to background, outside the box = background.
-    for i in range(nx):
-        for j in range(ny):
-            g = 0
-            for k in range(nz):
-                g = g + 1 if occ[i, j, k] else 0
-                d[i, j, k] = g
-            g = 0
-            for k in range(nz - 1, -1, -1):
-                g = g + 1 if occ[i, j, k] else 0
-                if g < d[i, j, k]:
-                    d[i, j, k] = g
-                d[i, j, k] = d[i, j, k] * d[i, j, k]
+    # Phase 1 along z: squared 1-D distance to background, outside the box = background.
+    _pass_z(occ, d)
     # Phases along y then x; each line padded with one background site per end.
     n = max(nx, ny) + 2
     f = np.zeros(n, np.int64)
