@@ -39,7 +39,8 @@ class PipelineConfig:
         Spur pruning of the skeleton (:func:`volcap.thinning.prune_spurs`). The paper
         does not prune and the skeleton module's default is off, as the paper's; the
         *pipeline* prunes by default because it measured better on held-out bodies
-        (docs/accuracy.md: topology 72 % -> 93 %, part labels 89 % -> 92 %), and
+        (the library on an unseen body shape, against a database built both ways during
+        development: topology 72 % -> 93 %, part labels 89 % -> 92 %), and
         MGDB entries are generated with the same setting, so inputs and models
         agree. ``--no-prune`` gives the paper's behaviour.
     k : int
