@@ -32,8 +32,8 @@ __all__ = ["WorkUnit", "plan_units", "run_unit", "Writer", "generate"]
 class WorkUnit:
     """One synthetic body pose to turn into a candidate MGDB entry."""
 
-    kind: str                     # "pose" | "random" | "bvh"
-    name: str                     # library pose, "random-<seed>-<i>", or "<clip>:<frame>"
+    kind: str                     # "pose" | "variant" | "random" | "bvh"
+    name: str                     # library pose, "<pose>~<seed>-<i>", "random-<seed>-<i>", "<clip>:<frame>"
     height_scale: float = 1.0
     thickness_scale: float = 1.0
     pitch: float = 0.02
@@ -42,6 +42,7 @@ class WorkUnit:
     index: int | None = None
     bvh: str | None = None
     frame: int | None = None
+    jitter_deg: float = 0.0
 
     @property
     def key(self) -> str:
@@ -52,9 +53,16 @@ class WorkUnit:
 def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
                bvh: str | None = None, frames: Iterable[int] = (),
                height_scales=(1.0,), thickness_scales=(1.0,), pitch: float = 0.02,
-               prune: bool = True) -> list[WorkUnit]:
-    """All work units, in a deterministic order, for every body shape requested."""
+               prune: bool = True, variants: int = 0, jitter_deg: float = 8.0) -> list[WorkUnit]:
+    """All work units, in a deterministic order, for every body shape requested.
+
+    ``variants`` jittered copies of every library pose (:func:`synth.poses.jitter_pose`,
+    ``jitter_deg`` per angle, seeded by ``seed``) are added after the poses themselves.
+    """
+    poses = list(poses)
     base: list[dict] = [dict(kind="pose", name=p) for p in poses]
+    base += [dict(kind="variant", name=f"{p}~{seed}-{i}", seed=seed, index=i, jitter_deg=jitter_deg)
+             for p in poses for i in range(variants)]
     base += [dict(kind="random", name=f"random-{seed}-{i}", seed=seed, index=i) for i in range(random_n)]
     if bvh:
         stem = Path(bvh).stem
@@ -91,6 +99,14 @@ def _unit_pose(unit: WorkUnit, body):
     if unit.kind == "pose":
         from synth.poses import load_library
         pose = load_library()[unit.name]
+        return pose.rotations, None, pose.topology
+    if unit.kind == "variant":
+        import numpy as np
+        from synth.poses import jitter_pose, load_library
+        base = unit.name.split("~", 1)[0]
+        rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0),
+                                     sum(map(ord, base))])
+        pose = jitter_pose(load_library()[base], rng, sd_deg=unit.jitter_deg)
         return pose.rotations, None, pose.topology
     if unit.kind == "random":
         import numpy as np
@@ -147,8 +163,10 @@ def run_unit(unit: WorkUnit) -> dict:
                              "min_views": config.min_views}}
         if declared:
             prov["declared_topology"] = declared
-        if unit.kind == "random":
+        if unit.kind in ("random", "variant"):
             prov.update(seed=unit.seed, index=unit.index)
+        if unit.kind == "variant":
+            prov.update(pose=unit.name.split("~", 1)[0], jitter_deg=unit.jitter_deg)
         if unit.kind == "bvh":
             prov.update(bvh=Path(unit.bvh).name, frame=unit.frame)
         return {

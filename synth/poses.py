@@ -31,7 +31,7 @@ import numpy as np
 
 from .body import PART_NAMES
 
-__all__ = ["Pose", "TOPOLOGIES", "PART_GROUPS", "JOINT_LIMITS", "LIBRARY_PATH", "load_library",
+__all__ = ["Pose", "TOPOLOGIES", "PART_GROUPS", "JOINT_LIMITS", "LIBRARY_PATH", "load_library", "jitter_pose",
            "parse_library", "random_pose", "part_distance", "expand_parts"]
 
 LIBRARY_PATH = Path(__file__).resolve().parent / "poses" / "library.yaml"
@@ -230,6 +230,29 @@ def random_pose(rng: np.random.Generator, *, limits=None, name: str = "random") 
             raise ValueError(f"random_pose: limits of {bone}: max < min")
         rotations[bone] = np.radians(rng.uniform(lo, hi))
     return Pose(name=name, rotations=rotations, topology="", description="random pose within joint limits")
+
+
+def jitter_pose(pose: Pose, rng: np.random.Generator, *, sd_deg: float = 8.0,
+                limits=None, name: str | None = None) -> Pose:
+    """A variant of ``pose``: every limb and spine bone turned by Gaussian noise.
+
+    The same posture held by another person, or a moment later: MGDB entries of one
+    topology with other attribute values (section 3.1 keeps several graphs per
+    topology). The noise (``sd_deg`` per Euler angle) is added to the pose's own
+    rotation of each bone of ``limits`` (default :data:`JOINT_LIMITS`) and clipped to
+    those limits. The declared topology is kept as the pose's intent; a variant may
+    lose or gain a contact, which the ground truth of the carved hull then shows.
+    """
+    limits = JOINT_LIMITS if limits is None else limits
+    rotations = {b: np.asarray(r, float).copy() for b, r in pose.rotations.items()}
+    for bone in sorted(limits):
+        lo, hi = np.radians(np.asarray(limits[bone], dtype=np.float64).T)
+        base = rotations.get(bone, np.zeros(3))
+        noisy = base + np.radians(rng.normal(0.0, sd_deg, 3))
+        # keep the pose's own angle where it is already outside the sampling limits
+        rotations[bone] = np.where((base >= lo) & (base <= hi), np.clip(noisy, lo, hi), noisy)
+    return Pose(name=name or f"{pose.name}~", rotations=rotations, topology=pose.topology,
+                description=f"{pose.description} (jittered {sd_deg:g} deg)")
 
 
 def _mesh_distance_from(posed, sources, limit):

@@ -137,3 +137,15 @@ def test_round_trip_generate_review_accept_match(tmp_path):
     graph = Pipeline(c.rig).skeleton(c.masks(0)).graph
     best = match(graph, load_database(db), k=1)[0]
     assert best.model_id == new_id and best.cost == pytest.approx(0.0, abs=1e-9)
+
+
+def test_pose_variants_are_planned_seeded_and_labelled():
+    units = plan_units(poses=["t_pose"], variants=2, seed=3, jitter_deg=6.0)
+    assert [u.kind for u in units] == ["pose", "variant", "variant"]
+    assert len({u.key for u in units}) == 3
+    a, b = run_unit(units[1]), run_unit(units[1])
+    assert a["status"] == "ok" and a["nodes"] == b["nodes"]
+    assert a["provenance"]["pose"] == "t_pose" and a["provenance"]["jitter_deg"] == 6.0
+    # a small jitter of the T pose keeps its free-limb labels
+    assert _labels(a) == FREE_LABELS
+    assert run_unit(units[2])["nodes"] != a["nodes"]

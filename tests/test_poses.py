@@ -133,3 +133,26 @@ def test_random_pose_custom_limits():
     np.testing.assert_allclose(np.degrees(p.rotations["LeftArm"]), [10, 0, -5])
     with pytest.raises(ValueError, match="LeftArm"):
         random_pose(np.random.default_rng(1), limits={"LeftArm": ((10, 0), (0, 0), (0, 0))})
+
+
+def test_jitter_pose_is_seeded_bounded_and_keeps_the_intent():
+    from synth.poses import JOINT_LIMITS, jitter_pose, load_library
+
+    pose = load_library()["t_pose"]
+    a = jitter_pose(pose, np.random.default_rng(5), sd_deg=8.0)
+    b = jitter_pose(pose, np.random.default_rng(5), sd_deg=8.0)
+    c = jitter_pose(pose, np.random.default_rng(6), sd_deg=8.0)
+    assert a.topology == pose.topology
+    assert all(np.array_equal(a.rotations[k], b.rotations[k]) for k in a.rotations)
+    assert any(not np.allclose(a.rotations[k], c.rotations[k]) for k in a.rotations)
+    for bone, lim in JOINT_LIMITS.items():
+        lo, hi = np.radians(np.asarray(lim, float).T)
+        base = np.asarray(pose.rotations.get(bone, np.zeros(3)), float)
+        inside = (base >= lo) & (base <= hi)
+        r = a.rotations[bone]
+        assert np.all((r[inside] >= lo[inside] - 1e-12) & (r[inside] <= hi[inside] + 1e-12))
+        # the noise is of the requested size: a few sd at most
+        assert np.all(np.abs(np.degrees(r - base)) <= 8.0 * 6)
+    zero = jitter_pose(pose, np.random.default_rng(1), sd_deg=0.0)
+    for bone in JOINT_LIMITS:
+        np.testing.assert_allclose(zero.rotations[bone], pose.rotations.get(bone, np.zeros(3)))

@@ -20,6 +20,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("db", metavar="DB_DIR", help="database directory (created if missing)")
     p.add_argument("--poses", metavar="all|NAMES", default=None,
                    help="library poses: 'all' or comma-separated names (see `synth poses`)")
+    p.add_argument("--variants", metavar="N", type=int, default=0,
+                   help="also N jittered variants of every library pose (see --jitter)")
+    p.add_argument("--jitter", metavar="DEG", type=float, default=8.0,
+                   help="standard deviation of the variants' joint-angle noise, degrees")
     p.add_argument("--random", metavar="N", type=int, default=0, help="N random poses within joint limits")
     p.add_argument("--seed", type=int, default=0, help="seed of the random poses (deterministic)")
     p.add_argument("--bvh", metavar="FILE", default=None, help="BVH motion to sample frames from")
@@ -61,12 +65,15 @@ def run(args) -> int:
         from volcap.capture import parse_frames
         motion = read_bvh(args.bvh)
         frames = parse_frames(args.frames, list(range(len(motion.frames))))
+    if args.variants and not poses:
+        raise CLIError("--variants needs --poses")
     if not poses and not args.random and not frames:
         raise CLIError("nothing to generate: give --poses, --random N or --bvh FILE")
     units = plan_units(poses=poses, random_n=args.random, seed=args.seed, bvh=args.bvh,
                        frames=frames, height_scales=args.height_scales,
                        thickness_scales=args.thickness_scales, pitch=args.pitch,
-                       prune=not args.no_prune)
+                       prune=not args.no_prune, variants=args.variants,
+                       jitter_deg=args.jitter)
     from pathlib import Path
     from volcap.matching import RECOMMENDED_K3
     if args.k3 is not None and not (0 <= args.k3 < float("inf")):
