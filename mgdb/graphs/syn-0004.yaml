@@ -3,19 +3,18 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: arms_raised
+  name: arms_forward
   body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17262319087602965, volume: 0.09993724505804831,
-  height: 0.832549019607843}
-- {id: 1, label: LEG_B, length: 0.2511125474319746, volume: 0.250392218387198, height: 0.22603254067584475}
-- {id: 2, label: BODY, length: 0.07986549781791537, volume: 0.20724819579541887, height: 0.5889273356401384}
-- {id: 3, label: HEAD, length: 0.0754734257094468, volume: 0.10762472544712895, height: 0.787450980392157}
-- {id: 4, label: LEG_A, length: 0.2515386397476279, volume: 0.23831189206149983, height: 0.22603254067584475}
-- {id: 5, label: ARM_A, length: 0.16938669841700563, volume: 0.096485723250706, height: 0.832549019607843}
+- {id: 0, label: ARM_B, length: 0.17187766640819568, volume: 0.0903041825095057, height: 0.8386824324324325}
+- {id: 1, label: LEG_B, length: 0.2517625258426651, volume: 0.2528517110266159, height: 0.2596319723979298}
+- {id: 2, label: BODY, length: 0.07949097950366618, volume: 0.21609632446134344, height: 0.6697635135135135}
+- {id: 3, label: HEAD, length: 0.07647350577387078, volume: 0.11089987325728769, height: 0.897804054054054}
+- {id: 4, label: LEG_A, length: 0.2521897210534503, volume: 0.24065272496831427, height: 0.2596319723979298}
+- {id: 5, label: ARM_A, length: 0.168205601418152, volume: 0.08919518377693282, height: 0.8386824324324325}
 edges:
 - [0, 2]
 - [0, 3]

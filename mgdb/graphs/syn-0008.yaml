@@ -3,19 +3,21 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: walk_l
+  name: knee_raised_l
   body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1485727054853474, volume: 0.10848549946294306, height: 0.7165404040404042}
-- {id: 1, label: LEG_B, length: 0.25351109762168694, volume: 0.23047414454503604,
-  height: 0.2643405600722674}
-- {id: 2, label: BODY, length: 0.08651829881765359, volume: 0.21021942611631114, height: 0.660011574074074}
-- {id: 3, label: HEAD, length: 0.08712665797123964, volume: 0.11293539972379928, height: 0.8949652777777777}
-- {id: 4, label: LEG_A, length: 0.2654816879285792, volume: 0.24597207303974217, height: 0.2534979423868312}
-- {id: 5, label: ARM_A, length: 0.1587895521754934, volume: 0.09191345711216817, height: 0.7040598290598289}
+- {id: 0, label: ARM_B, length: 0.16861118012062953, volume: 0.10215394361735824,
+  height: 0.7635717909690514}
+- {id: 1, label: LEG_B, length: 0.26819219457544624, volume: 0.2644916059550206, height: 0.26900933095096274}
+- {id: 2, label: BODY, length: 0.07723227000378738, volume: 0.1857776369971492, height: 0.6852359208523591}
+- {id: 3, label: HEAD, length: 0.08109242434175536, volume: 0.10912258473234084, height: 0.9031963470319636}
+- {id: 4, label: LEG_A, length: 0.24343229159069057, volume: 0.23820082356667724,
+  height: 0.44661883018047405}
+- {id: 5, label: ARM_A, length: 0.16143963936769087, volume: 0.10025340513145391,
+  height: 0.7687038988408853}
 edges:
 - [0, 2]
 - [0, 3]

@@ -3,22 +3,19 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: kick_r
+  name: lunge_l
   body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.18062486555589846, volume: 0.10226914591868892,
-  height: 0.804242156429518}
-- {id: 1, label: LEG_B, length: 0.22275949119092894, volume: 0.24535140245824139,
-  height: 0.407626804887079}
-- {id: 2, label: BODY, length: 0.0827975933956697, volume: 0.1998109045067759, height: 0.6789383561643836}
-- {id: 3, label: HEAD, length: 0.07761583659788594, volume: 0.10983296564765205, height: 0.9031963470319636}
-- {id: 4, label: LEG_A, length: 0.25513916020611266, volume: 0.24283012921525368,
-  height: 0.26891006551518754}
-- {id: 5, label: ARM_A, length: 0.18106305305350426, volume: 0.09990545225338796,
-  height: 0.804242156429518}
+- {id: 0, label: ARM_B, length: 0.17469063702735488, volume: 0.0943700596870463, height: 0.8371352785145886}
+- {id: 1, label: LEG_B, length: 0.2434295562396957, volume: 0.24100661396999515, height: 0.24858299595141695}
+- {id: 2, label: BODY, length: 0.07552723225448148, volume: 0.2050330698499758, height: 0.6164102564102563}
+- {id: 3, label: HEAD, length: 0.08549099720176909, volume: 0.11921277625423454, height: 0.8760180995475112}
+- {id: 4, label: LEG_A, length: 0.2398150091525607, volume: 0.24826584933053716, height: 0.2575091575091575}
+- {id: 5, label: ARM_A, length: 0.18104656812413802, volume: 0.09211163090821099,
+  height: 0.8376657824933684}
 edges:
 - [0, 2]
 - [0, 3]

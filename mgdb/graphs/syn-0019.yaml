@@ -1,37 +1,32 @@
 id: syn-0019
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2+LOWBODY/c0
+topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arms_on_body
+  name: hands_clasped
   body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: hands_clasped
 nodes:
-- {id: 0, label: ARM_B, length: 0.11859680046950012, volume: 0.10013552175877127,
-  height: 0.7133712660028448}
-- {id: 1, label: LEG_B, length: 0.2789918339316121, volume: 0.24122873061285952, height: 0.2596319723979298}
-- {id: 2, label: LOWBODY, length: 0.033920720673117195, volume: 0.041108266827285043,
-  height: 0.6196911196911197}
-- {id: 3, label: LOWBODY, length: 0.03101078288483317, volume: 0.04969131154946544,
-  height: 0.6013513513513513}
-- {id: 4, label: BODY, length: 0.04676580752382254, volume: 0.05315464538473122, height: 0.690690690690691}
-- {id: 5, label: HEAD_BODY_UPARMS, length: 0.10087721054908737, volume: 0.18807408522812827,
-  height: 0.8843843843843843}
-- {id: 6, label: LEG_A, length: 0.27947059047023404, volume: 0.2296340912513176, height: 0.2596319723979298}
-- {id: 7, label: ARM_A, length: 0.11036625349779361, volume: 0.09697334738744166,
-  height: 0.7140825035561875}
+- {id: 0, label: ARM_C, length: 0.3144707778873275, volume: 0.1941848390446521, height: 0.7924324324324324}
+- {id: 1, label: LEG_B, length: 0.2510904171278262, volume: 0.23690847055333034, height: 0.2596319723979298}
+- {id: 2, label: BODY, length: 0.02393483743844087, volume: 0.020620086040646784,
+  height: 0.855855855855856}
+- {id: 3, label: LOWBODY, length: 0.07805638460087055, volume: 0.21361815754339117,
+  height: 0.6697635135135135}
+- {id: 4, label: HEAD, length: 0.04970080587420646, volume: 0.09063937101320277, height: 0.9324324324324326}
+- {id: 5, label: LOWBODY, length: 0.03123030517894954, volume: 0.018543242842308263,
+  height: 0.8288288288288288}
+- {id: 6, label: LEG_A, length: 0.25151647189237886, volume: 0.22548583296246844,
+  height: 0.2596319723979298}
 edges:
-- [0, 4]
+- [0, 3]
 - [0, 5]
-- [0, 7]
 - [1, 3]
 - [1, 6]
-- [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
+- [3, 5]
 - [3, 6]
 - [4, 5]
-- [4, 7]
-- [5, 7]

@@ -1,30 +1,37 @@
 id: syn-0032
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arms_forward
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: rest~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: rest
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.15056931071485274, volume: 0.09698883500620278,
-  height: 0.8742827334376628}
-- {id: 1, label: LEG_B, length: 0.24855550469316484, volume: 0.24788541784143453,
-  height: 0.2837878333832783}
-- {id: 2, label: BODY, length: 0.06779315500081157, volume: 0.1840532310815383, height: 0.691079812206573}
-- {id: 3, label: HEAD, length: 0.13395721418315323, volume: 0.13803992331115372, height: 0.9483568075117371}
-- {id: 4, label: LEG_A, length: 0.2521014235044165, volume: 0.23717153490470283, height: 0.28348816302067714}
-- {id: 5, label: ARM_A, length: 0.14702339190360103, volume: 0.09586105785496786,
-  height: 0.8742827334376628}
+- {id: 0, label: LEG_B, length: 0.23839590664893875, volume: 0.23332800255877179,
+  height: 0.3014238494787694}
+- {id: 1, label: LOWBODY, length: 0.09421589630886683, volume: 0.21189828882136574,
+  height: 0.6878019323671498}
+- {id: 2, label: ARM_B, length: 0.1671135285593726, volume: 0.09355509355509356, height: 0.7948717948717949}
+- {id: 3, label: LEG_A, length: 0.23898302951229988, volume: 0.24484247561170638,
+  height: 0.276435856146001}
+- {id: 4, label: BODY, length: 0.010969072093200104, volume: 0.01983048136894291,
+  height: 0.8019323671497584}
+- {id: 5, label: HEAD, length: 0.08487981234005218, volume: 0.1125859587398049, height: 0.9082125603864734}
+- {id: 6, label: ARM_A, length: 0.16544275453726962, volume: 0.08395969934431473,
+  height: 0.7611379495437466}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [4, 5]
+- [4, 6]
+- [5, 6]

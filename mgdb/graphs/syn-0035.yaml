@@ -2,21 +2,25 @@ id: syn-0035
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: walk_l
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: arms_raised~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: arms_raised
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16101050848940665, volume: 0.10925196850393698,
-  height: 0.6970486111111113}
-- {id: 1, label: LEG_B, length: 0.2488706423926794, volume: 0.21303587051618544, height: 0.2777777777777778}
-- {id: 2, label: BODY, length: 0.09091402160337717, volume: 0.21872265966754154, height: 0.6610243055555555}
-- {id: 3, label: HEAD, length: 0.08272593602078157, volume: 0.12565616797900261, height: 0.9013888888888889}
-- {id: 4, label: LEG_A, length: 0.2593400175597932, volume: 0.24103237095363075, height: 0.26697530864197516}
-- {id: 5, label: ARM_A, length: 0.15713887393396214, volume: 0.09230096237970252,
-  height: 0.7130555555555556}
+- {id: 0, label: ARM_B, length: 0.16199207155219378, volume: 0.09118300031715827,
+  height: 0.8273809523809522}
+- {id: 1, label: LEG_B, length: 0.24456076135957183, volume: 0.25784966698382494,
+  height: 0.24999999999999997}
+- {id: 2, label: BODY, length: 0.07678258689684321, volume: 0.1917221693625119, height: 0.5841269841269842}
+- {id: 3, label: HEAD, length: 0.07865622264785027, volume: 0.12274024738344434, height: 0.7730158730158732}
+- {id: 4, label: LEG_A, length: 0.251619359889983, volume: 0.2404059625753251, height: 0.23994708994708985}
+- {id: 5, label: ARM_A, length: 0.1863889976535578, volume: 0.0960989533777355, height: 0.8444700460829493}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,29 +1,36 @@
 id: syn-0036
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_l
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: arms_raised~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: arms_raised
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16951113995817874, volume: 0.10377039954980304,
-  height: 0.7718651211801897}
-- {id: 1, label: LEG_B, length: 0.2704027505399166, volume: 0.26482836240855373, height: 0.27572136403380937}
-- {id: 2, label: BODY, length: 0.07331370163384271, volume: 0.1594822734946539, height: 0.6790606653620351}
-- {id: 3, label: HEAD, length: 0.08726757331135562, volume: 0.1225661226786719, height: 0.896404109589041}
-- {id: 4, label: LEG_A, length: 0.22999369459852756, volume: 0.24220596510973547,
-  height: 0.45606414968259273}
-- {id: 5, label: ARM_A, length: 0.1695111399581788, volume: 0.10714687675858187, height: 0.7718651211801897}
+- {id: 0, label: LEG_B, length: 0.24265664317712068, volume: 0.23337037625019844,
+  height: 0.2085895036977635}
+- {id: 1, label: ARM_B, length: 0.17246252684005633, volume: 0.08112398793459279,
+  height: 0.8389483419209935}
+- {id: 2, label: LOWBODY, length: 0.09407870108123259, volume: 0.2463883156056517,
+  height: 0.5512733829163848}
+- {id: 3, label: LEG_A, length: 0.21987793736073147, volume: 0.2330528655342118, height: 0.20384883315917796}
+- {id: 4, label: BODY, length: 0.017096622140397588, volume: 0.016193046515319894,
+  height: 0.6577266922094509}
+- {id: 5, label: HEAD, length: 0.0718321541625839, volume: 0.1062073344975393, height: 0.7468317123489537}
+- {id: 6, label: ARM_A, length: 0.1819954152378774, volume: 0.08366407366248611, height: 0.7849462365591396}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 2]
 - [1, 4]
+- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [2, 6]
+- [4, 5]
+- [4, 6]

@@ -2,35 +2,35 @@ id: syn-0037
 topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: arms_raised~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 2
+  pose: arms_raised
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.15817823817803278, volume: 0.09638690678446031,
-  height: 0.8512323943661972}
-- {id: 1, label: LEG_B, length: 0.20677704693633842, volume: 0.2474798957979386, height: 0.4665492957746479}
-- {id: 2, label: HEAD, length: 0.1255484806559972, volume: 0.1290066825235021, height: 0.9398699891657637}
-- {id: 3, label: BODY, length: 0.04017585692268705, volume: 0.0345452486125269, height: 0.7605633802816902}
-- {id: 4, label: LOWBODY, length: 0.05813955471667142, volume: 0.1292332087439121,
-  height: 0.6901408450704225}
-- {id: 5, label: UNLABELED, length: 0.015186434949162445, volume: 0.00419073507758523,
-  height: 0.7934272300469484}
-- {id: 6, label: LEG_A, length: 0.2391384624397244, volume: 0.26277041567561443, height: 0.27758215962441324}
-- {id: 7, label: ARM_A, length: 0.15685592520138636, volume: 0.09638690678446031,
-  height: 0.8490316901408451}
+- {id: 0, label: LEG_B, length: 0.2304058598933818, volume: 0.2168879283729546, height: 0.20384883315917796}
+- {id: 1, label: LOWBODY, length: 0.09085475169608859, volume: 0.22275393640012348,
+  height: 0.5512733829163848}
+- {id: 2, label: ARM_B, length: 0.15311295647056622, volume: 0.07919110836677987,
+  height: 0.8390804597701149}
+- {id: 3, label: LEG_A, length: 0.24513208396650762, volume: 0.25656066687249146,
+  height: 0.23681809888706445}
+- {id: 4, label: BODY, length: 0.018796527119664144, volume: 0.023155294844087678,
+  height: 0.660919540229885}
+- {id: 5, label: HEAD, length: 0.07229105433523571, volume: 0.10435319543068847, height: 0.7413793103448276}
+- {id: 6, label: ARM_A, length: 0.189406766518556, volume: 0.09709786971287433, height: 0.759698275862069}
 edges:
-- [0, 2]
-- [0, 5]
-- [0, 7]
+- [0, 1]
+- [0, 3]
+- [1, 3]
 - [1, 4]
 - [1, 6]
+- [2, 4]
 - [2, 5]
-- [2, 7]
-- [3, 4]
-- [3, 5]
 - [4, 5]
 - [4, 6]
-- [5, 7]

@@ -1,28 +1,38 @@
 id: syn-0038
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: squat
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: arms_forward~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: arms_forward
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1851867734312165, volume: 0.09867152346260981, height: 0.8129629629629631}
-- {id: 1, label: LEG_B, length: 0.2308976733637381, volume: 0.26794514677523035, height: 0.2727727727727728}
-- {id: 2, label: BODY, length: 0.06561249573104808, volume: 0.15202485536747376, height: 0.5942760942760942}
-- {id: 3, label: HEAD, length: 0.09486929826205384, volume: 0.12845511034926077, height: 0.8599537037037036}
-- {id: 4, label: LEG_A, length: 0.2308976733637381, volume: 0.254446110992072, height: 0.2727727727727728}
-- {id: 5, label: ARM_A, length: 0.19253608584820536, volume: 0.09845725305335332,
-  height: 0.8123456790123458}
+- {id: 0, label: ARM_B, length: 0.15715213020845736, volume: 0.08124999999999999,
+  height: 0.8082264957264957}
+- {id: 1, label: BODY, length: 0.013093106648074662, volume: 0.017788461538461538,
+  height: 0.7916666666666666}
+- {id: 2, label: HEAD, length: 0.08647845401507342, volume: 0.11987179487179485, height: 0.9027777777777778}
+- {id: 3, label: LEG_B, length: 0.24169740514641594, volume: 0.21185897435897436,
+  height: 0.2847222222222222}
+- {id: 4, label: LOWBODY, length: 0.09449631162397978, volume: 0.22596153846153844,
+  height: 0.6736111111111112}
+- {id: 5, label: ARM_A, length: 0.16877393257166298, volume: 0.09054487179487178,
+  height: 0.7812500000000002}
+- {id: 6, label: LEG_A, length: 0.23830865978633575, volume: 0.25272435897435896,
+  height: 0.2880291005291006}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
 - [1, 2]
 - [1, 4]
-- [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 5]
+- [1, 5]
+- [3, 4]
+- [3, 6]
+- [4, 5]
+- [4, 6]

@@ -1,25 +1,33 @@
 id: syn-0043
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_r
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: arm_raised_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: arm_raised_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.3012816983864467, volume: 0.23561090541905083, height: 0.2662553858206031}
-- {id: 1, label: BODY_ARM, length: 0.09314933009975385, volume: 0.2245035341635813,
-  height: 0.6818693693693695}
-- {id: 2, label: HEAD_UPARM, length: 0.10273150651025695, volume: 0.18209357118815214,
-  height: 0.891891891891892}
-- {id: 3, label: LEG_A, length: 0.30961448360029076, volume: 0.250532929428924, height: 0.2720912401763464}
-- {id: 4, label: ARM_A, length: 0.1932229814032518, volume: 0.10725905980029171, height: 0.8441722972972974}
+- {id: 0, label: ARM_B, length: 0.1535737486601708, volume: 0.09822689471206654, height: 0.6819620253164556}
+- {id: 1, label: BODY, length: 0.08501689892158155, volume: 0.20100423662325437, height: 0.6020569620253163}
+- {id: 2, label: HEAD, length: 0.07888280694323777, volume: 0.11689941942570217, height: 0.8028933092224233}
+- {id: 3, label: LEG_B, length: 0.2533761754762117, volume: 0.24541032480778283, height: 0.230661040787623}
+- {id: 4, label: ARM_A, length: 0.17457520456231776, volume: 0.09854071865683352,
+  height: 0.8363471971066907}
+- {id: 5, label: LEG_A, length: 0.25457516543648046, volume: 0.23991840577436058,
+  height: 0.24256697085663814}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 3]
 - [1, 4]
+- [1, 5]
 - [2, 4]
+- [3, 5]

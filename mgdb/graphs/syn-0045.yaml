@@ -1,30 +1,34 @@
 id: syn-0045
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arm_on_body_l
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: wave_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 1
+  pose: wave_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.161562194867337, volume: 0.10532727876841289, height: 0.7562162162162162}
-- {id: 1, label: LEG_B, length: 0.27903962589159215, volume: 0.2540702181858456, height: 0.2723787617404637}
-- {id: 2, label: UNLABELED, length: 0.015049180090164871, volume: 0.009746372798759551,
-  height: 0.7702702702702702}
-- {id: 3, label: HEAD_UPARM, length: 0.09436239838662595, volume: 0.16757115959685456,
-  height: 0.891891891891892}
-- {id: 4, label: BODY, length: 0.07405619798393206, volume: 0.15416989699856018, height: 0.6682754182754183}
-- {id: 5, label: ARM_A, length: 0.0965822845643642, volume: 0.08217964337135895, height: 0.7162162162162162}
-- {id: 6, label: LEG_A, length: 0.2793481182159836, volume: 0.2269354302802082, height: 0.26596161378770067}
+- {id: 0, label: LEG_B, length: 0.23456857786436716, volume: 0.26082817705854355,
+  height: 0.2820972886762361}
+- {id: 1, label: ARM_B, length: 0.18589498936491092, volume: 0.10804378867206091,
+  height: 0.859366157328806}
+- {id: 2, label: BODY, length: 0.08371198378125497, volume: 0.2094240837696335, height: 0.6456140350877193}
+- {id: 3, label: HEAD, length: 0.0865221651953102, volume: 0.12200539425670316, height: 0.867251461988304}
+- {id: 4, label: LEG_A, length: 0.2294222231237881, volume: 0.22417896239885768, height: 0.2767436884895164}
+- {id: 5, label: ARM_A, length: 0.17988006067036866, volume: 0.07551959384420118,
+  height: 0.6722625529340592}
 edges:
 - [0, 2]
-- [0, 3]
-- [1, 4]
-- [1, 6]
+- [0, 4]
+- [1, 2]
+- [1, 3]
+- [1, 5]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [4, 5]
-- [4, 6]
+- [3, 5]

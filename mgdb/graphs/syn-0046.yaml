@@ -1,25 +1,27 @@
 id: syn-0046
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: wave_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: wave_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.10499690132059322, volume: 0.08907415533128565,
-  height: 0.7162162162162165}
-- {id: 1, label: LEG_B, length: 0.30046556733016244, volume: 0.24868363317244407,
-  height: 0.2728579643473259}
-- {id: 2, label: BODY, length: 0.07109595674142093, volume: 0.11222027204914438, height: 0.6632016632016633}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.11071346470422082, volume: 0.2208205353225099,
-  height: 0.8843843843843843}
-- {id: 4, label: LEG_A, length: 0.30472168143674266, volume: 0.23530057042562527,
-  height: 0.27257044278320863}
-- {id: 5, label: ARM_A, length: 0.10800642846685987, volume: 0.09390083369899078,
-  height: 0.7162162162162162}
+- {id: 0, label: ARM_B, length: 0.17028763894930862, volume: 0.11805014795203238,
+  height: 0.8393608074011775}
+- {id: 1, label: LEG_B, length: 0.24749524496558348, volume: 0.23454290608939415,
+  height: 0.25010162601626024}
+- {id: 2, label: BODY, length: 0.09221844115485013, volume: 0.2043295436847843, height: 0.5856368563685639}
+- {id: 3, label: HEAD, length: 0.07847675415686296, volume: 0.11166484971188287, height: 0.7796747967479676}
+- {id: 4, label: LEG_A, length: 0.2521170791256792, volume: 0.23781342470020247, height: 0.2439969748534695}
+- {id: 5, label: ARM_A, length: 0.15940484164771554, volume: 0.09359912786170378,
+  height: 0.651219512195122}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,40 +1,34 @@
 id: syn-0047
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_clasped
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: walk_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: free
+  seed: 1
+  index: 0
+  pose: walk_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_C, length: 0.270373271117742, volume: 0.19858989424206816, height: 0.7915468660149511}
-- {id: 1, label: LEG_B, length: 0.2457271875224098, volume: 0.234697147740626, height: 0.2722829212190913}
-- {id: 2, label: LOWBODY, length: 0.04932710957089535, volume: 0.04422604422604423,
-  height: 0.6928746928746929}
-- {id: 3, label: BODY, length: 0.027142366922540757, volume: 0.02296763166328384,
-  height: 0.861003861003861}
-- {id: 4, label: LOWBODY, length: 0.04334272769095019, volume: 0.10511697468219207,
-  height: 0.6283783783783784}
-- {id: 5, label: HEAD, length: 0.052832679313747376, volume: 0.09924153402414272,
-  height: 0.9324324324324326}
-- {id: 6, label: LOWBODY, length: 0.03735834581100501, volume: 0.05501548979809849,
-  height: 0.7381756756756755}
-- {id: 7, label: LOWBODY, length: 0.024663554785447683, volume: 0.015596624292276467,
-  height: 0.8351351351351352}
-- {id: 8, label: LEG_A, length: 0.24923275726526187, volume: 0.22454865933126802,
-  height: 0.271995399654974}
+- {id: 0, label: ARM_B, length: 0.16258030198043977, volume: 0.09422958870472682,
+  height: 0.7285798122065729}
+- {id: 1, label: LEG_B, length: 0.2190406060031216, volume: 0.2351135666052793, height: 0.31602951039570754}
+- {id: 2, label: BODY, length: 0.09178743847026465, volume: 0.21992019643953345, height: 0.6697476525821596}
+- {id: 3, label: HEAD, length: 0.08669029520614711, volume: 0.10942295887047268, height: 0.9069416498993964}
+- {id: 4, label: LEG_A, length: 0.26766350923109355, volume: 0.24248004910988336,
+  height: 0.25239844866299244}
+- {id: 5, label: ARM_A, length: 0.17223784910893314, volume: 0.09883364027010437,
+  height: 0.7509128847157016}
 edges:
-- [0, 6]
-- [0, 7]
+- [0, 2]
+- [0, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
-- [1, 8]
+- [2, 3]
 - [2, 4]
-- [2, 6]
+- [2, 5]
 - [3, 5]
-- [3, 7]
-- [4, 6]
-- [4, 8]
-- [5, 7]
-- [6, 7]

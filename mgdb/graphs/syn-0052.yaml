@@ -1,26 +1,35 @@
 id: syn-0052
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: head_on_shoulder_l
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: variant
+  name: walk_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: walk_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.16984611714568507, volume: 0.11509927994763257,
-  height: 0.822081916788085}
-- {id: 1, label: LEG_B, length: 0.2656349597528415, volume: 0.24012655465852065, height: 0.2837878333832783}
-- {id: 2, label: BODY, length: 0.07685238208913929, volume: 0.1951778311149902, height: 0.6977699530516431}
-- {id: 3, label: HEAD_UPARM, length: 0.2182420051570584, volume: 0.22027056513200963,
-  height: 0.957264957264957}
-- {id: 4, label: LEG_A, length: 0.26942453585527576, volume: 0.22932576914684705,
-  height: 0.28348816302067714}
+- {id: 0, label: LEG_B, length: 0.2579263996417252, volume: 0.23360531882744034, height: 0.29948684354187144}
+- {id: 1, label: LOWBODY, length: 0.08516072309880478, volume: 0.2044424297370807,
+  height: 0.6968477531857814}
+- {id: 2, label: LEG_A, length: 0.263578140513998, volume: 0.22741009368389242, height: 0.29588383011245756}
+- {id: 3, label: ARM_B, length: 0.14321971420659318, volume: 0.08371109096403749,
+  height: 0.7828638497652582}
+- {id: 4, label: BODY, length: 0.021664122932049137, volume: 0.02357207615593835,
+  height: 0.8215962441314555}
+- {id: 5, label: HEAD, length: 0.07968833158974215, volume: 0.12284678150498642, height: 0.9225352112676055}
+- {id: 6, label: ARM_A, length: 0.1487625680170875, volume: 0.10441220912662437, height: 0.666462543376199}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 6]
+- [3, 4]
+- [3, 5]
+- [4, 5]
+- [4, 6]

@@ -1,31 +1,36 @@
 id: syn-0057
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arms_forward
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: knee_raised_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: knee_raised_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16695791552672629, volume: 0.10583398932913496,
-  height: 0.8526936026936026}
-- {id: 1, label: LEG_B, length: 0.23263597062611474, volume: 0.24175631942622233,
-  height: 0.2602657004830917}
-- {id: 2, label: BODY, length: 0.06492452849037608, volume: 0.17983031575264585, height: 0.6675925925925928}
-- {id: 3, label: HEAD, length: 0.13888851031893287, volume: 0.1393335082655471, height: 0.9296296296296297}
-- {id: 4, label: LEG_A, length: 0.22963515951112373, volume: 0.23073558995889093,
-  height: 0.2602657004830917}
-- {id: 5, label: ARM_A, length: 0.16695791552672629, volume: 0.10251027726755883,
-  height: 0.8526936026936026}
+- {id: 0, label: ARM_B, length: 0.15900190813121437, volume: 0.07560405300077941,
+  height: 0.7999999999999999}
+- {id: 1, label: LEG_B, length: 0.2348605822428293, volume: 0.2438035853468433, height: 0.44494773519163766}
+- {id: 2, label: BODY, length: 0.03189108457972678, volume: 0.06095089633671082, height: 0.8142857142857143}
+- {id: 3, label: HEAD, length: 0.0670828968564176, volume: 0.10709275136399063, height: 0.9285714285714287}
+- {id: 4, label: LOWBODY, length: 0.07960951209407148, volume: 0.1738113795791114,
+  height: 0.6785714285714286}
+- {id: 5, label: LEG_A, length: 0.26047871787694793, volume: 0.24130943102104438,
+  height: 0.2798701298701298}
+- {id: 6, label: ARM_A, length: 0.16707529821879252, volume: 0.09742790335151987,
+  height: 0.791625615763547}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 2]
 - [1, 4]
+- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [2, 6]
+- [4, 5]
+- [4, 6]

@@ -1,31 +1,36 @@
 id: syn-0059
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: wave_r
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: squat~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: squat
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18711235296834763, volume: 0.10492374727668845,
-  height: 0.8289241622574955}
-- {id: 1, label: LEG_B, length: 0.24279024331331547, volume: 0.24087145969498908,
-  height: 0.23134728931830376}
-- {id: 2, label: BODY, length: 0.07808667160401439, volume: 0.20392156862745098, height: 0.6056644880174292}
-- {id: 3, label: HEAD, length: 0.07974115087639576, volume: 0.11799564270152504, height: 0.8194444444444444}
-- {id: 4, label: LEG_A, length: 0.23965845050077195, volume: 0.23006535947712417,
-  height: 0.23134728931830376}
-- {id: 5, label: ARM_A, length: 0.17261113073715476, volume: 0.10222222222222221,
-  height: 0.6666666666666667}
+- {id: 0, label: ARM_B, length: 0.19499675935693309, volume: 0.10390589654652391,
+  height: 0.776470588235294}
+- {id: 1, label: LOWBODY, length: 0.06488759539354297, volume: 0.15397375961393456,
+  height: 0.6399999999999999}
+- {id: 2, label: HEAD, length: 0.07759612935028808, volume: 0.1140099532498869, height: 0.9246153846153845}
+- {id: 3, label: BODY, length: 0.02393860147644643, volume: 0.034685567787664, height: 0.7799999999999999}
+- {id: 4, label: LEG_B, length: 0.23074727771691303, volume: 0.26647564469914037,
+  height: 0.3225}
+- {id: 5, label: ARM_A, length: 0.17152228102990913, volume: 0.08128487407630824,
+  height: 0.8942857142857144}
+- {id: 6, label: LEG_A, length: 0.2363113556759672, volume: 0.245664304026542, height: 0.26153846153846144}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
-- [1, 2]
+- [1, 3]
 - [1, 4]
+- [1, 6]
 - [2, 3]
-- [2, 4]
 - [2, 5]
 - [3, 5]
+- [4, 6]

@@ -1,30 +1,37 @@
 id: syn-0060
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: walk_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: squat~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: squat
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.15745133888427038, volume: 0.10940053324159284,
-  height: 0.6904342723004694}
-- {id: 1, label: LEG_B, length: 0.24057676109311227, volume: 0.21682291218715058,
-  height: 0.2746478873239437}
-- {id: 2, label: HEAD, length: 0.08730944915677355, volume: 0.1434591898168057, height: 0.8939260563380281}
-- {id: 3, label: BODY, length: 0.08856223711859354, volume: 0.1938591210114389, height: 0.6623860811930407}
-- {id: 4, label: LEG_A, length: 0.24127991934392692, volume: 0.23600240818783863,
-  height: 0.26190476190476186}
-- {id: 5, label: ARM_A, length: 0.1848202944033233, volume: 0.1004558355551733, height: 0.6653793730122671}
+- {id: 0, label: ARM_B, length: 0.18572954889315615, volume: 0.10037232392181197,
+  height: 0.7572156196943971}
+- {id: 1, label: LEG_B, length: 0.22681034488528554, volume: 0.22944461681663048,
+  height: 0.26379010589536905}
+- {id: 2, label: LOWBODY, length: 0.06501679467145112, volume: 0.1591684765746199,
+  height: 0.5954279638490164}
+- {id: 3, label: BODY, length: 0.0227990532325277, volume: 0.03304374806081291, height: 0.7192982456140351}
+- {id: 4, label: HEAD, length: 0.08520916158036144, volume: 0.11030096183679802, height: 0.8771929824561404}
+- {id: 5, label: LEG_A, length: 0.24054409461643403, volume: 0.30251318647223086,
+  height: 0.2668337510442774}
+- {id: 6, label: ARM_A, length: 0.17389100212078398, volume: 0.06515668631709587,
+  height: 0.8622482131254062}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 3]
-- [1, 4]
+- [1, 2]
+- [1, 5]
 - [2, 3]
 - [2, 5]
 - [3, 4]
-- [3, 5]
+- [3, 6]
+- [4, 6]

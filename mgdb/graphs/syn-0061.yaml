@@ -1,29 +1,35 @@
 id: syn-0061
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: squat~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 2
+  pose: squat
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17617031787016071, volume: 0.11141887062187278,
-  height: 0.7627627627627628}
-- {id: 1, label: BODY, length: 0.08043258011921658, volume: 0.15761258041458187, height: 0.6765765765765764}
-- {id: 2, label: LEG_B, length: 0.26483057162644513, volume: 0.2781451036454611, height: 0.29054054054054046}
-- {id: 3, label: HEAD, length: 0.08826848524503401, volume: 0.12088992137240888, height: 0.897804054054054}
-- {id: 4, label: LEG_A, length: 0.21713802711915664, volume: 0.22114010007147963,
-  height: 0.4512802275960172}
-- {id: 5, label: ARM_A, length: 0.1731600180199871, volume: 0.11079342387419587, height: 0.7632632632632632}
+- {id: 0, label: ARM_B, length: 0.17432641531377185, volume: 0.08520037866834965,
+  height: 0.8989071038251365}
+- {id: 1, label: HEAD, length: 0.08328617154314334, volume: 0.11123382770590091, height: 0.8845173041894354}
+- {id: 2, label: LEG_B, length: 0.25036623198970004, volume: 0.2783212369832755, height: 0.29853321829163076}
+- {id: 3, label: BODY, length: 0.015545785235429765, volume: 0.018775639002840013,
+  height: 0.7395264116575592}
+- {id: 4, label: LOWBODY, length: 0.06433859237676683, volume: 0.1702429788576838,
+  height: 0.6229508196721312}
+- {id: 5, label: LEG_A, length: 0.24599338827441225, volume: 0.2557589144840644, height: 0.24672131147540988}
+- {id: 6, label: ARM_A, length: 0.1661434152667759, volume: 0.08046702429788577, height: 0.8536733454766242}
 edges:
 - [0, 1]
 - [0, 3]
-- [0, 5]
-- [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 5]
 - [2, 4]
-- [3, 5]
+- [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 5]
+- [4, 6]

@@ -2,35 +2,34 @@ id: syn-0062
 topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: kick_r~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: kick_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1616834576598863, volume: 0.1005422704240377, height: 0.8363715277777778}
-- {id: 1, label: LEG_B, length: 0.18807508851452048, volume: 0.22339763534536403,
-  height: 0.46381578947368435}
-- {id: 2, label: BODY, length: 0.06644132088730627, volume: 0.04160369810649835, height: 0.7462962962962963}
-- {id: 3, label: LOWBODY, length: 0.05882534610360402, volume: 0.11556582807360653,
-  height: 0.6816239316239318}
-- {id: 4, label: HEAD, length: 0.13514679359395002, volume: 0.14685749844430615, height: 0.9267241379310346}
-- {id: 5, label: LEG_A, length: 0.22814453558084685, volume: 0.27451329007022846,
-  height: 0.29255319148936165}
-- {id: 6, label: ARM_A, length: 0.16168345765988626, volume: 0.09751977953595874,
-  height: 0.8368055555555557}
+- {id: 0, label: LEG_B, length: 0.2295346997557774, volume: 0.24806201550387597, height: 0.38096978557504885}
+- {id: 1, label: LOWBODY, length: 0.08313002124271758, volume: 0.2040816326530612,
+  height: 0.6382716049382717}
+- {id: 2, label: ARM_B, length: 0.1863863747760715, volume: 0.09650371776617624, height: 0.9162457912457912}
+- {id: 3, label: LEG_A, length: 0.21433466243841018, volume: 0.2243315931023572, height: 0.26400759734093066}
+- {id: 4, label: BODY, length: 0.017119831721431753, volume: 0.012972630912830248,
+  height: 0.7569444444444444}
+- {id: 5, label: HEAD, length: 0.08430624148095144, volume: 0.11532985287138112, height: 0.8819444444444445}
+- {id: 6, label: ARM_A, length: 0.18518816858464018, volume: 0.09871855719031798,
+  height: 0.6354166666666665}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 4]
-- [0, 6]
 - [1, 3]
-- [1, 5]
-- [2, 3]
+- [1, 4]
+- [1, 6]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
-- [3, 6]
+- [2, 5]
+- [4, 5]
 - [4, 6]

@@ -2,31 +2,30 @@ id: syn-0066
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: reach_side_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: lunge_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: lunge_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17843241457437387, volume: 0.10445926966292135,
-  height: 0.6058823529411763}
-- {id: 1, label: BODY, length: 0.07310571024806926, volume: 0.18232092696629212, height: 0.5647058823529412}
-- {id: 2, label: UNLABELED, length: 0.012009652346602269, volume: 0.006759129213483146,
-  height: 0.6588235294117647}
-- {id: 3, label: HEAD, length: 0.09268156998544064, volume: 0.12420997191011235, height: 0.7640138408304499}
-- {id: 4, label: ARM_A, length: 0.16493687571389978, volume: 0.11130617977528089,
-  height: 0.8298039215686274}
-- {id: 5, label: LEG_B, length: 0.24097105194198742, volume: 0.23516502808988762,
-  height: 0.22046035805626593}
-- {id: 6, label: LEG_A, length: 0.2378627251896266, volume: 0.23577949438202245, height: 0.22046035805626593}
+- {id: 0, label: ARM_B, length: 0.1949127310131561, volume: 0.09730250481695567, height: 0.8723076923076923}
+- {id: 1, label: BODY, length: 0.08451732786836456, volume: 0.212106615285806, height: 0.639423076923077}
+- {id: 2, label: HEAD, length: 0.08417458000248937, volume: 0.11673089274245342, height: 0.8912820512820513}
+- {id: 3, label: LEG_B, length: 0.22457012126170234, volume: 0.2360308285163776, height: 0.2868778280542987}
+- {id: 4, label: ARM_A, length: 0.1713657929065655, volume: 0.08542068079640333, height: 0.893846153846154}
+- {id: 5, label: LEG_A, length: 0.24045944694772212, volume: 0.2524084778420038, height: 0.25269230769230766}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
+- [1, 4]
 - [1, 5]
-- [1, 6]
-- [2, 3]
 - [2, 4]
-- [3, 4]
-- [5, 6]
+- [3, 5]

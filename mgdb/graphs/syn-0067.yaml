@@ -1,26 +1,36 @@
 id: syn-0067
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: lunge_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: lunge_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.20615908701185917, volume: 0.10422734092313123,
-  height: 0.7397260273972603}
-- {id: 1, label: LEG_B, length: 0.29742296947503766, volume: 0.2521401465007502, height: 0.2567004169148302}
-- {id: 2, label: BODY_ARM, length: 0.10211787185973466, volume: 0.24808048715912098,
-  height: 0.678082191780822}
-- {id: 3, label: HEAD_UPARM, length: 0.10071361185588504, volume: 0.1699761715647339,
-  height: 0.903303787268332}
-- {id: 4, label: LEG_A, length: 0.29358645979748343, volume: 0.2255758538522637, height: 0.2567004169148302}
+- {id: 0, label: ARM_B, length: 0.1674042595196355, volume: 0.09155498143064751, height: 0.7658730158730161}
+- {id: 1, label: LOWBODY, length: 0.0807764374553413, volume: 0.2060390763765542,
+  height: 0.6659611992945327}
+- {id: 2, label: BODY, length: 0.02432906638415835, volume: 0.03536250605522364, height: 0.8095238095238095}
+- {id: 3, label: LEG_B, length: 0.24835490106198016, volume: 0.23720329404165996,
+  height: 0.27165135059871903}
+- {id: 4, label: HEAD, length: 0.06768360694904217, volume: 0.10382690134022285, height: 0.9206349206349206}
+- {id: 5, label: ARM_A, length: 0.16490158542083236, volume: 0.07298562893589537,
+  height: 0.951814058956916}
+- {id: 6, label: LEG_A, length: 0.24655014320901014, volume: 0.25302761181979655,
+  height: 0.30925925925925923}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 4]
-- [2, 3]
+- [1, 3]
+- [1, 6]
 - [2, 4]
+- [2, 5]
+- [3, 6]
+- [4, 5]

@@ -1,27 +1,41 @@
 id: syn-0068
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_r
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: reach_side_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 0
+  pose: reach_side_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: BODY_ARM, length: 0.10270762267135448, volume: 0.24991175432403812,
-  height: 0.678082191780822}
-- {id: 1, label: LEG_B, length: 0.29914064567067167, volume: 0.23614542887398518,
-  height: 0.2567004169148302}
-- {id: 2, label: HEAD_UPARM, length: 0.10129525278955775, volume: 0.17057889163430992,
-  height: 0.903303787268332}
-- {id: 3, label: LEG_A, length: 0.2952819793945229, volume: 0.24046946699611718, height: 0.2567004169148302}
-- {id: 4, label: ARM_A, length: 0.20157449947389305, volume: 0.10289445817154959,
-  height: 0.8484848484848484}
+- {id: 0, label: ARM_B, length: 0.16773670580268193, volume: 0.09669330825889359,
+  height: 0.6203252032520323}
+- {id: 1, label: LOWBODY, length: 0.09653916590976373, volume: 0.23711017081962074,
+  height: 0.6214729794356768}
+- {id: 2, label: LEG_B, length: 0.23009219098915903, volume: 0.22457295094812724,
+  height: 0.2590281716770657}
+- {id: 3, label: BODY, length: 0.014877186271511382, volume: 0.011753643629525152,
+  height: 0.7330623306233062}
+- {id: 4, label: HEAD, length: 0.06704157718772892, volume: 0.11048425011753643, height: 0.8224932249322493}
+- {id: 5, label: LEG_A, length: 0.24212405595101308, volume: 0.24102805202946248,
+  height: 0.26201034737620105}
+- {id: 6, label: ARM_A, length: 0.15528376033102145, volume: 0.07726061745807866,
+  height: 0.8557794273594911}
+- {id: 7, label: UNLABELED, length: 0.026305357557120608, volume: 0.0010970067387556807,
+  height: 0.9918699186991871}
 edges:
 - [0, 1]
-- [0, 2]
 - [0, 3]
-- [0, 4]
+- [1, 2]
 - [1, 3]
-- [2, 4]
+- [1, 5]
+- [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]
+- [6, 7]

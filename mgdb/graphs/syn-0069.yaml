@@ -1,35 +1,35 @@
 id: syn-0069
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arm_on_body_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: reach_side_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 1
+  pose: reach_side_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18324079046827516, volume: 0.09880630826871131,
-  height: 0.7397260273972603}
-- {id: 1, label: LEG_B, length: 0.26435904824749484, volume: 0.24893264790450462,
-  height: 0.2567004169148302}
-- {id: 2, label: LOWBODY, length: 0.07414401682129888, volume: 0.1443757079376143,
-  height: 0.644538110291535}
-- {id: 3, label: BODY, length: 0.028097495989266752, volume: 0.03886032935436089,
-  height: 0.7662100456621004}
-- {id: 4, label: HEAD_UPARM, length: 0.0895174795100146, volume: 0.15596410211727801,
-  height: 0.903303787268332}
-- {id: 5, label: LEG_A, length: 0.26139797240042517, volume: 0.22349045917922797,
-  height: 0.2567004169148302}
-- {id: 6, label: ARM_A, length: 0.09924319656322464, volume: 0.08957044523830268,
-  height: 0.7193123824872414}
+- {id: 0, label: ARM_B, length: 0.17440883918308975, volume: 0.08892014377246445,
+  height: 0.5756696428571431}
+- {id: 1, label: HEAD, length: 0.08054513607249765, volume: 0.10986091576808876, height: 0.7799107142857143}
+- {id: 2, label: BODY, length: 0.09336672213399876, volume: 0.2161275199249883, height: 0.569921875}
+- {id: 3, label: ARM_A, length: 0.18471849706755145, volume: 0.10501640881387717,
+  height: 0.845905172413793}
+- {id: 4, label: LEG_B, length: 0.22604186935704937, volume: 0.24456946397874668,
+  height: 0.2375}
+- {id: 5, label: LEG_A, length: 0.24091893618581303, volume: 0.23550554774183466,
+  height: 0.23244047619047625}
 edges:
+- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
+- [1, 3]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [3, 4]
-- [3, 6]
+- [4, 5]

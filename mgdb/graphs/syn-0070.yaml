@@ -1,27 +1,30 @@
 id: syn-0070
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: reach_side_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: reach_side_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.11247624446111398, volume: 0.10479896238651101,
-  height: 0.7219983883964544}
-- {id: 1, label: LEG_B, length: 0.29443424686639325, volume: 0.2393428447903156, height: 0.2567004169148302}
-- {id: 2, label: BODY, length: 0.08465063344203065, volume: 0.13238218763510592, height: 0.6584474885844751}
-- {id: 3, label: HEAD_UPARM, length: 0.10534122026676077, volume: 0.19221789883268484,
-  height: 0.895738203957382}
-- {id: 4, label: LEG_A, length: 0.2906214105025874, volume: 0.2294855166450497, height: 0.2567004169148302}
-- {id: 5, label: ARM_A, length: 0.11247624446111396, volume: 0.10177258971033289,
-  height: 0.7219983883964544}
+- {id: 0, label: ARM_B, length: 0.16073017734178285, volume: 0.09102128972539342,
+  height: 0.7032911392405062}
+- {id: 1, label: HEAD, length: 0.07694099611389009, volume: 0.10506016661524223, height: 0.8344693281402141}
+- {id: 2, label: BODY, length: 0.09132511403920042, volume: 0.22755322431348352, height: 0.6331595929511045}
+- {id: 3, label: LEG_B, length: 0.24399045632505761, volume: 0.24375192841715523,
+  height: 0.25958956655159177}
+- {id: 4, label: ARM_A, length: 0.1789841482433929, volume: 0.10305461277383525, height: 0.8884200656352552}
+- {id: 5, label: LEG_A, length: 0.24802910793667612, volume: 0.2295587781548905, height: 0.24285044538209083}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
+- [0, 4]
 - [1, 2]
 - [1, 4]
 - [2, 3]

@@ -1,39 +1,34 @@
 id: syn-0071
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_clasped
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: arm_on_body_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: arm_on_body
+  seed: 1
+  index: 0
+  pose: arm_on_body_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_C, length: 0.25738823142730516, volume: 0.2024447421299397, height: 0.8032945736434108}
-- {id: 1, label: LEG_B, length: 0.2504093845889211, volume: 0.23191560616208973, height: 0.2602657004830917}
-- {id: 2, label: LOWBODY, length: 0.0470219023938183, volume: 0.05115539182853315,
-  height: 0.7055555555555555}
-- {id: 3, label: BODY, length: 0.046596655161071046, volume: 0.029135967849966506,
-  height: 0.8708333333333332}
-- {id: 4, label: LOWBODY, length: 0.04960660441271162, volume: 0.11319490957803079,
-  height: 0.638888888888889}
-- {id: 5, label: LOWBODY, length: 0.038954219400206845, volume: 0.03826188881446751,
-  height: 0.7586805555555555}
-- {id: 6, label: UNLABELED, length: 0.015064747356304099, volume: 0.0056932350971198925,
-  height: 0.8425925925925924}
-- {id: 7, label: HEAD, length: 0.04777894408780557, volume: 0.10691560616208974, height: 0.9305555555555555}
-- {id: 8, label: LEG_A, length: 0.24717931117185624, volume: 0.22128265237776287,
-  height: 0.2602657004830917}
+- {id: 0, label: ARM_B, length: 0.1666321390238911, volume: 0.08789712556732224, height: 0.6797839506172839}
+- {id: 1, label: BODY, length: 0.018039683992967372, volume: 0.02465960665658094,
+  height: 0.7993827160493828}
+- {id: 2, label: HEAD, length: 0.08434884715542654, volume: 0.12057488653555219, height: 0.9090608465608467}
+- {id: 3, label: LOWBODY, length: 0.09366668615013152, volume: 0.20393343419062027,
+  height: 0.6877893518518517}
+- {id: 4, label: ARM_A, length: 0.1397044945976013, volume: 0.09485627836611195, height: 0.8078703703703706}
+- {id: 5, label: LEG_B, length: 0.2533421284817495, volume: 0.24039334341906204, height: 0.28592995169082114}
+- {id: 6, label: LEG_A, length: 0.2442660205982326, volume: 0.22768532526475038, height: 0.27932098765432095}
 edges:
-- [0, 5]
-- [0, 6]
+- [0, 1]
+- [0, 2]
+- [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 8]
-- [2, 4]
-- [2, 5]
+- [3, 4]
+- [3, 5]
 - [3, 6]
-- [3, 7]
-- [4, 5]
-- [4, 8]
 - [5, 6]
-- [6, 7]

@@ -1,30 +1,36 @@
 id: syn-0072
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_head
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: arm_on_body_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  declared_topology: arm_on_body
+  seed: 1
+  index: 1
+  pose: arm_on_body_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18080605862737711, volume: 0.13236176596656665,
-  height: 0.9079166666666666}
-- {id: 1, label: LEG_B, length: 0.24370241731822503, volume: 0.23694813544792112,
-  height: 0.24985507246376804}
-- {id: 2, label: BODY, length: 0.07838004678662078, volume: 0.20017145306472353, height: 0.6541176470588236}
-- {id: 3, label: HEAD, length: 0.07574656042299018, volume: 0.08126875267895414, height: 0.8791111111111113}
-- {id: 4, label: LEG_A, length: 0.2405588582174098, volume: 0.22614659237033863, height: 0.24985507246376804}
-- {id: 5, label: ARM_A, length: 0.18080605862737711, volume: 0.12310330047149592,
-  height: 0.9079166666666666}
+- {id: 0, label: ARM_B, length: 0.1803010589885429, volume: 0.10358688930117503, height: 0.6810035842293906}
+- {id: 1, label: LEG_B, length: 0.24823424060152846, volume: 0.23577612863327152,
+  height: 0.27234299516908206}
+- {id: 2, label: LOWBODY, length: 0.07659139368596703, volume: 0.20346320346320346,
+  height: 0.6666666666666666}
+- {id: 3, label: BODY, length: 0.020120715471151896, volume: 0.015615337043908474,
+  height: 0.7858796296296297}
+- {id: 4, label: HEAD, length: 0.07725809087439837, volume: 0.11286332714904143, height: 0.9090608465608466}
+- {id: 5, label: LEG_A, length: 0.22821006597521648, volume: 0.23979591836734696,
+  height: 0.3048780487804878}
+- {id: 6, label: ARM_A, length: 0.16928443440319488, volume: 0.0888991960420532, height: 0.6754469987228608}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [3, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

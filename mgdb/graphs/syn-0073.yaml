@@ -1,33 +1,36 @@
 id: syn-0073
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_hips
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: arm_on_body_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: arm_on_body
+  seed: 1
+  index: 2
+  pose: arm_on_body_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.19076256784915807, volume: 0.17484319958759345,
-  height: 0.7278262072782622}
-- {id: 1, label: LEG_B, length: 0.23558898355644692, volume: 0.20886674112896297,
-  height: 0.2567996823506054}
-- {id: 2, label: BODY, length: 0.06593971324520745, volume: 0.13059541197697397, height: 0.6715372907153729}
-- {id: 3, label: HEAD, length: 0.08156351083631673, volume: 0.12097259214709168, height: 0.9024979854955679}
-- {id: 4, label: LEG_A, length: 0.2325613695270542, volume: 0.19932983933327605, height: 0.2567996823506054}
-- {id: 5, label: ARM_A, length: 0.19358385498581648, volume: 0.1653922158261019, height: 0.7237442922374431}
+- {id: 0, label: ARM_B, length: 0.18012747478694463, volume: 0.10625388923459864,
+  height: 0.7395629484670582}
+- {id: 1, label: LEG_B, length: 0.24570177703763232, volume: 0.21313005600497822,
+  height: 0.2627092846270927}
+- {id: 2, label: LOWBODY, length: 0.10194071175618444, volume: 0.2369321717485999,
+  height: 0.678589548452562}
+- {id: 3, label: HEAD, length: 0.07134080351895214, volume: 0.10547604231487244, height: 0.9178082191780821}
+- {id: 4, label: LEG_A, length: 0.2461536015641316, volume: 0.24642190416925952, height: 0.28706240487062407}
+- {id: 5, label: BODY, length: 0.013528147394183756, volume: 0.024579962663347853,
+  height: 0.8203957382039574}
+- {id: 6, label: ARM_A, length: 0.14120748394197102, volume: 0.0672059738643435, height: 0.7593805836807622}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [0, 5]
 - [1, 2]
 - [1, 4]
-- [1, 5]
-- [2, 3]
 - [2, 4]
 - [2, 5]
 - [3, 5]
-- [4, 5]
+- [3, 6]
+- [5, 6]

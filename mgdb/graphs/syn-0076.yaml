@@ -1,24 +1,29 @@
 id: syn-0076
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: legs_together_a
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: variant
+  name: arm_on_body_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: arm_on_body
+  seed: 1
+  index: 2
+  pose: arm_on_body_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.2528817539828979, volume: 0.10886990222848583, height: 0.7214611872146119}
-- {id: 1, label: BODY_LEGS, length: 0.3813688299104712, volume: 0.6656390381396986,
-  height: 0.3771846953235711}
-- {id: 2, label: HEAD, length: 0.11286766212373302, volume: 0.11970404298423322, height: 0.896404109589041}
-- {id: 3, label: ARM_A, length: 0.25288175398289786, volume: 0.10578701664758212,
-  height: 0.7214611872146119}
+- {id: 0, label: LEG_B, length: 0.287497223487246, volume: 0.22459143968871595, height: 0.281474233529028}
+- {id: 1, label: HEAD_UPARM, length: 0.09028965220225094, volume: 0.15657587548638133,
+  height: 0.904109589041096}
+- {id: 2, label: BODY_ARM, length: 0.13046089740763037, volume: 0.29105058365758757,
+  height: 0.6849315068493149}
+- {id: 3, label: LEG_A, length: 0.2786795930248619, volume: 0.2438910505836576, height: 0.2742770167427701}
+- {id: 4, label: ARM_A, length: 0.2130726338780107, volume: 0.08389105058365759, height: 0.8298048982980489}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
+- [2, 4]

@@ -1,30 +1,31 @@
 id: syn-0078
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: t_pose
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: arms_on_body~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arms_on_body
+  seed: 1
+  index: 1
+  pose: arms_on_body
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1672002943401633, volume: 0.10281370849446592, height: 0.8480913026367572}
-- {id: 1, label: LEG_B, length: 0.25354820798563393, volume: 0.23909854647286305,
-  height: 0.2631857937980387}
-- {id: 2, label: BODY, length: 0.08826899925205903, volume: 0.21602880384051207, height: 0.6825396825396826}
-- {id: 3, label: HEAD, length: 0.07390989812925074, volume: 0.11268169089211895, height: 0.908225108225108}
-- {id: 4, label: LEG_A, length: 0.24987230595272966, volume: 0.22869715962128284,
-  height: 0.2631857937980387}
-- {id: 5, label: ARM_A, length: 0.16720029434016329, volume: 0.10068009067875716,
-  height: 0.8480913026367572}
+- {id: 0, label: ARM_A, length: 0.13766486583834056, volume: 0.08240839288429375,
+  height: 0.6283783783783784}
+- {id: 1, label: LOWARM_A, length: 0.050695175393917075, volume: 0.0938117682834119,
+  height: 0.6351351351351352}
+- {id: 2, label: HEAD_BODY_ARMS, length: 0.17560382205693445, volume: 0.3486391972023719,
+  height: 0.8445945945945946}
+- {id: 3, label: LEG_B, length: 0.31521959952398143, volume: 0.23597384825908468,
+  height: 0.28438438438438424}
+- {id: 4, label: LEG_A, length: 0.3208165371868265, volume: 0.23916679337083774, height: 0.29207616707616696}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 5]
+- [3, 4]

@@ -1,29 +1,48 @@
 id: syn-0084
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: BODY+HEAD_BODY_ARMS+LEG*2+LOWARM*2+LOWBODY/c2
 provenance:
   kind: synthetic
-  unit: pose
-  name: wave_r
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: upper_arms_on_body~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: upper_arm_on_body
+  seed: 1
+  index: 1
+  pose: upper_arms_on_body
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17834484749577556, volume: 0.10289389067524114,
-  height: 0.8518518518518519}
-- {id: 1, label: LEG_B, length: 0.24215190873676348, volume: 0.24021972132904607,
-  height: 0.25018896447467875}
-- {id: 2, label: BODY, length: 0.08463675364745837, volume: 0.2207931404072883, height: 0.6488340192043895}
-- {id: 3, label: HEAD, length: 0.07173867200630353, volume: 0.11294212218649516, height: 0.8633744855967077}
-- {id: 4, label: LEG_A, length: 0.23864122845758148, volume: 0.2297695605573419, height: 0.25018896447467875}
-- {id: 5, label: ARM_A, length: 0.1844865896561176, volume: 0.09338156484458734, height: 0.697331740342493}
+- {id: 0, label: UNLABELED, length: 0.024546444169201667, volume: 0.003698772007693446,
+  height: 0.7187500000000001}
+- {id: 1, label: LOWARM_B, length: 0.045152677565826145, volume: 0.057256990679094545,
+  height: 0.6984126984126984}
+- {id: 2, label: UNLABELED, length: 0.039251510964990015, volume: 0.005326231691078562,
+  height: 0.7037037037037036}
+- {id: 3, label: LOWARM_A, length: 0.11435135982768262, volume: 0.04793608521970706,
+  height: 0.7529761904761907}
+- {id: 4, label: LEG_B, length: 0.27618841844109865, volume: 0.22814025743453173,
+  height: 0.2853535353535353}
+- {id: 5, label: LOWBODY, length: 0.04384668153472006, volume: 0.09128569314987425,
+  height: 0.6319444444444444}
+- {id: 6, label: BODY, length: 0.02231696948829778, volume: 0.018050007397544015,
+  height: 0.701388888888889}
+- {id: 7, label: HEAD_BODY_ARMS, length: 0.14176393935888176, volume: 0.3271193963604083,
+  height: 0.8611111111111109}
+- {id: 8, label: LEG_A, length: 0.29258199864930134, volume: 0.22118656606006806,
+  height: 0.29231266149870794}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
+- [1, 5]
+- [1, 6]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 5]
+- [3, 6]
+- [3, 7]
+- [4, 5]
+- [4, 8]
+- [5, 6]
+- [5, 8]
+- [6, 7]

@@ -1,29 +1,30 @@
 id: syn-0086
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_l
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: hand_on_belly_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: forearm_on_body
+  seed: 1
+  index: 0
+  pose: hand_on_belly_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17129372920846214, volume: 0.09966284558327713,
-  height: 0.7554945054945055}
-- {id: 1, label: LEG_B, length: 0.2619747892639666, volume: 0.26163182737693863, height: 0.26018099547511314}
-- {id: 2, label: BODY, length: 0.07916418044525612, volume: 0.19244774106540796, height: 0.6802413273001509}
-- {id: 3, label: LEG_A, length: 0.24163059943280749, volume: 0.2418071476736345, height: 0.4509971509971511}
-- {id: 4, label: HEAD, length: 0.08306749990875875, volume: 0.10694538098449088, height: 0.9030448717948717}
-- {id: 5, label: ARM_A, length: 0.16286920174074887, volume: 0.09750505731625084,
-  height: 0.7550366300366302}
+- {id: 0, label: ARM_A, length: 0.20819387515846308, volume: 0.10427679000480536,
+  height: 0.7460826210826209}
+- {id: 1, label: BODY_ARM, length: 0.09609987206728351, volume: 0.21576165305141756,
+  height: 0.701388888888889}
+- {id: 2, label: HEAD_UPARMS_BODY, length: 0.10684785995045583, volume: 0.19718084254364884,
+  height: 0.9024691358024692}
+- {id: 3, label: LEG_B, length: 0.2841899069495312, volume: 0.24010892199263173, height: 0.31261022927689586}
+- {id: 4, label: LEG_A, length: 0.3046684858742663, volume: 0.24267179240749637, height: 0.30534979423868314}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
 - [1, 2]
 - [1, 3]
-- [2, 3]
-- [2, 4]
-- [2, 5]
-- [4, 5]
+- [1, 4]
+- [3, 4]

@@ -1,30 +1,31 @@
 id: syn-0088
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: squat
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: hand_on_belly_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: forearm_on_body
+  seed: 1
+  index: 2
+  pose: hand_on_belly_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.19684423101082416, volume: 0.1006362810024672, height: 0.8042474607571559}
-- {id: 1, label: LEG_B, length: 0.21486683385232297, volume: 0.2668484612388002, height: 0.25459991442019686}
-- {id: 2, label: LOWBODY, length: 0.053404546991502266, volume: 0.15686274509803924,
-  height: 0.6052631578947368}
-- {id: 3, label: BODY, length: 0.011934313717929213, volume: 0.013374886378392417,
-  height: 0.7192982456140351}
-- {id: 4, label: HEAD, length: 0.11761281830198442, volume: 0.11660823269705232, height: 0.9064327485380118}
-- {id: 5, label: LEG_A, length: 0.22042733883254212, volume: 0.2652902220490846, height: 0.25856307435254805}
-- {id: 6, label: ARM_A, length: 0.1849099172928949, volume: 0.08037917153616413, height: 0.8099415204678362}
+- {id: 0, label: LEG_B, length: 0.2966641812379539, volume: 0.24563610630602295, height: 0.26836861768368614}
+- {id: 1, label: ARM_A, length: 0.20702066749589587, volume: 0.08397546784085548,
+  height: 0.6977463543968182}
+- {id: 2, label: BODY_ARM, length: 0.10753883449517035, volume: 0.29186979084761755,
+  height: 0.678082191780822}
+- {id: 3, label: LEG_A, length: 0.27799085972142346, volume: 0.22016040257902186,
+  height: 0.2876712328767123}
+- {id: 4, label: HEAD_UPARM, length: 0.11078545704955639, volume: 0.15835823242648214,
+  height: 0.8972602739726028}
 edges:
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [2, 4]

@@ -1,29 +1,42 @@
 id: syn-0090
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: lunge_l
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: hands_clasped~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: hands_clasped
+  seed: 1
+  index: 1
+  pose: hands_clasped
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1730298773351761, volume: 0.09195088676671215, height: 0.8409813721035891}
-- {id: 1, label: LEG_B, length: 0.24455985849117592, volume: 0.23465211459754437,
-  height: 0.24759669125866307}
-- {id: 2, label: BODY, length: 0.08054332738409808, volume: 0.2173260572987722, height: 0.6270539906103286}
-- {id: 3, label: HEAD, length: 0.08971370986420835, volume: 0.11828103683492498, height: 0.8794992175273866}
-- {id: 4, label: LEG_A, length: 0.239535918222158, volume: 0.24965893587994545, height: 0.2856380708493385}
-- {id: 5, label: ARM_A, length: 0.17261730870318356, volume: 0.08813096862210096,
-  height: 0.8409813721035893}
+- {id: 0, label: LEG_B, length: 0.22451893452474475, volume: 0.22914417887432537,
+  height: 0.2782021151586368}
+- {id: 1, label: LOWBODY, length: 0.047988360710416386, volume: 0.11873554356206631,
+  height: 0.641891891891892}
+- {id: 2, label: ARM_B, length: 0.13862531811817178, volume: 0.09113338473400154,
+  height: 0.7948284823284824}
+- {id: 3, label: LEG_A, length: 0.24127797299073606, volume: 0.2515034695451041, height: 0.3249835201054713}
+- {id: 4, label: LOWBODY, length: 0.05322435918684122, volume: 0.03346183500385505,
+  height: 0.6743243243243243}
+- {id: 5, label: BODY, length: 0.034039310442295065, volume: 0.06538164996144949,
+  height: 0.7456563706563707}
+- {id: 6, label: HEAD, length: 0.0891645410601521, volume: 0.11287586738627602, height: 0.9047297297297299}
+- {id: 7, label: ARM_A, length: 0.17116120296664267, volume: 0.09776407093292212,
+  height: 0.7460585585585585}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
-- [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 5]
 - [2, 5]
-- [3, 5]
+- [2, 6]
+- [2, 7]
+- [4, 5]
+- [5, 6]
+- [5, 7]
+- [6, 7]

@@ -1,26 +1,38 @@
 id: syn-0092
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_l
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: hands_on_head~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: hands_on_head
+  seed: 1
+  index: 0
+  pose: hands_on_head
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.2231186440134112, volume: 0.09680836975235067, height: 0.7357954545454546}
-- {id: 1, label: LEG_B, length: 0.29254829573814367, volume: 0.23745199311349488,
-  height: 0.2631857937980387}
-- {id: 2, label: BODY_ARM, length: 0.10487900987094789, volume: 0.2778439941729572,
-  height: 0.6883116883116883}
-- {id: 3, label: HEAD_UPARM, length: 0.09114707380926633, volume: 0.15997881075354256,
-  height: 0.9025974025974025}
-- {id: 4, label: LEG_A, length: 0.28830697656823084, volume: 0.2279168322076546, height: 0.2631857937980387}
+- {id: 0, label: ARM_B, length: 0.1658050518485346, volume: 0.10963146484979869, height: 0.8806306306306304}
+- {id: 1, label: BODY, length: 0.01668476939297956, volume: 0.014710436667698978,
+  height: 0.7702702702702702}
+- {id: 2, label: HEAD, length: 0.07248237888525555, volume: 0.06952616909259833, height: 0.8716216216216216}
+- {id: 3, label: LEG_B, length: 0.23930974696942311, volume: 0.2482192629296996, height: 0.26556101556101547}
+- {id: 4, label: ARM_A, length: 0.18781310238086044, volume: 0.12434190151749767,
+  height: 0.9062003179650238}
+- {id: 5, label: LOWBODY, length: 0.07892159999387477, volume: 0.21508206875193558,
+  height: 0.6551238738738738}
+- {id: 6, label: LEG_A, length: 0.23898335052907205, volume: 0.21848869619077113,
+  height: 0.252047502047502}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
 - [1, 4]
-- [2, 3]
+- [1, 5]
 - [2, 4]
+- [3, 5]
+- [3, 6]
+- [4, 5]
+- [5, 6]

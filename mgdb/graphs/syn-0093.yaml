@@ -1,26 +1,28 @@
 id: syn-0093
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_r
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: hands_on_head~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: hands_on_head
+  seed: 1
+  index: 1
+  pose: hands_on_head
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.3044421454153137, volume: 0.23791919725376284, height: 0.2631857937980387}
-- {id: 1, label: BODY_ARM, length: 0.10914297310665252, volume: 0.28320570372326376,
-  height: 0.6883116883116883}
-- {id: 2, label: HEAD_UPARM, length: 0.0909524775888771, volume: 0.153683654607869,
-  height: 0.9025974025974025}
-- {id: 3, label: LEG_A, length: 0.3000283910838405, volume: 0.22643253234750463, height: 0.2631857937980387}
-- {id: 4, label: ARM_A, length: 0.19543401280531622, volume: 0.09875891206759967,
-  height: 0.8480913026367572}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.2565630006995554, volume: 0.22043504901960784,
+  height: 0.9008838383838385}
+- {id: 1, label: LEG_B, length: 0.248278222263588, volume: 0.241421568627451, height: 0.27365136876006435}
+- {id: 2, label: BODY, length: 0.0944409330523026, volume: 0.22503063725490197, height: 0.6947167755991286}
+- {id: 3, label: ARM_A, length: 0.1461812019648077, volume: 0.09160539215686275, height: 0.9094202898550725}
+- {id: 4, label: LEG_A, length: 0.25453664201974635, volume: 0.2215073529411765, height: 0.27283249158249157}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
+- [2, 3]
 - [2, 4]

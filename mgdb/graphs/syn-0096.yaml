@@ -1,30 +1,41 @@
 id: syn-0096
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: hands_on_hips~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: hands_on_hips
+  seed: 1
+  index: 1
+  pose: hands_on_hips
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1232433473870144, volume: 0.10089251067132324, height: 0.7224880382775121}
-- {id: 1, label: LEG_B, length: 0.28255003957748964, volume: 0.22959513646358817,
-  height: 0.2631857937980387}
-- {id: 2, label: BODY, length: 0.08557948058318983, volume: 0.1587116802483508, height: 0.6632034632034631}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.10198536030581207, volume: 0.19583495020049152,
-  height: 0.8888888888888887}
-- {id: 4, label: LEG_A, length: 0.2784536735525366, volume: 0.22105807786832235, height: 0.2631857937980387}
-- {id: 5, label: ARM_A, length: 0.12818809859395738, volume: 0.09390764454792394,
-  height: 0.7220779220779221}
+- {id: 0, label: ARM_B, length: 0.1803830696147785, volume: 0.16781249999999998, height: 0.7696953781512605}
+- {id: 1, label: LEG_B, length: 0.23383191220051083, volume: 0.210625, height: 0.2965686274509803}
+- {id: 2, label: HEAD, length: 0.0672395818989956, volume: 0.10953125, height: 0.9496434937611411}
+- {id: 3, label: BODY, length: 0.019008436922292163, volume: 0.022187500000000002,
+  height: 0.8468137254901961}
+- {id: 4, label: LOWBODY, length: 0.0741282697242174, volume: 0.15890625, height: 0.7274159663865547}
+- {id: 5, label: LOWBODY, length: 0.016627401433653047, volume: 0.014687500000000001,
+  height: 0.6184640522875818}
+- {id: 6, label: ARM_A, length: 0.16840113651754532, volume: 0.12453125000000001,
+  height: 0.7930283224400874}
+- {id: 7, label: LEG_A, length: 0.240380191688007, volume: 0.19171875, height: 0.2953716370269038}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
+- [0, 4]
 - [0, 5]
-- [1, 2]
 - [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 5]
+- [2, 6]
+- [3, 4]
+- [3, 6]
+- [4, 5]
+- [5, 6]
+- [5, 7]
+- [6, 7]

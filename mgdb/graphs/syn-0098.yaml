@@ -1,30 +1,31 @@
 id: syn-0098
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM+HEAD_BODY_ARMS+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_head
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: arms_crossed~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  declared_topology: arms_crossed
+  seed: 1
+  index: 0
+  pose: arms_crossed
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18537912061971035, volume: 0.12538267003859976,
-  height: 0.9087073264288454}
-- {id: 1, label: LEG_B, length: 0.24063813388872984, volume: 0.23865300146412885,
-  height: 0.25652286230948074}
-- {id: 2, label: BODY, length: 0.08377455091871401, volume: 0.21536004259283908, height: 0.6652601969057665}
-- {id: 3, label: HEAD, length: 0.06767967387397758, volume: 0.07626780247570876, height: 0.8788426763110307}
-- {id: 4, label: LEG_A, length: 0.23714940007915786, volume: 0.2282709969386397, height: 0.25652286230948074}
-- {id: 5, label: ARM_A, length: 0.18537912061971037, volume: 0.11606548649008386,
-  height: 0.9087073264288454}
+- {id: 0, label: LEG_B, length: 0.32334132149275574, volume: 0.21087513179695735,
+  height: 0.2743973664649038}
+- {id: 1, label: HEAD_BODY_ARMS, length: 0.13056459497868028, volume: 0.23512577195360745,
+  height: 0.6843943056674725}
+- {id: 2, label: HEAD_UPARM, length: 0.13289249941561881, volume: 0.21283325802078623,
+  height: 0.8972602739726028}
+- {id: 3, label: LEG_A, length: 0.3318191155297674, volume: 0.23437264648290404, height: 0.30466178188382714}
+- {id: 4, label: ARM_A, length: 0.08138246858317792, volume: 0.10679319174574484,
+  height: 0.8054794520547943}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]

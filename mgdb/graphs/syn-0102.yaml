@@ -1,25 +1,37 @@
 id: syn-0102
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: head_on_shoulder_l
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: variant
+  name: legs_together~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
+  declared_topology: legs_together
+  seed: 1
+  index: 1
+  pose: legs_together
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.17757684326210546, volume: 0.1047818134308858, height: 0.8222128378378378}
-- {id: 1, label: LEG_B, length: 0.25278114192018836, volume: 0.2342565978573295, height: 0.2738554881412024}
-- {id: 2, label: BODY, length: 0.09062242462135885, volume: 0.234779200418082, height: 0.7162162162162162}
-- {id: 3, label: HEAD_UPARM, length: 0.2299032295059161, volume: 0.2021165403710478,
-  height: 0.9663733500942803}
-- {id: 4, label: LEG_A, length: 0.24911636069043136, volume: 0.22406584792265483,
-  height: 0.2738554881412024}
+- {id: 0, label: ARM_B, length: 0.18912857185725285, volume: 0.09208327001975383,
+  height: 0.8390083632019116}
+- {id: 1, label: LEG_B, length: 0.16795460747765714, volume: 0.07886339462087827,
+  height: 0.16025641025641027}
+- {id: 2, label: BODY_LEGS, length: 0.194987919412325, volume: 0.5456617535328977,
+  height: 0.5558361391694725}
+- {id: 3, label: BODY, length: 0.016797076484707886, volume: 0.01701869016866737,
+  height: 0.8040123456790124}
+- {id: 4, label: HEAD, length: 0.08465927233037297, volume: 0.1057590031910044, height: 0.9097222222222221}
+- {id: 5, label: LEG_A, length: 0.1621197975958711, volume: 0.07795167907612824, height: 0.16346153846153844}
+- {id: 6, label: ARM_A, length: 0.18435275484181302, volume: 0.08266220939067011,
+  height: 0.9195402298850573}
 edges:
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
+- [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

@@ -1,29 +1,34 @@
 id: syn-0105
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: rest
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: variant
+  name: legs_together_a~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: legs_together
+  seed: 1
+  index: 1
+  pose: legs_together_a
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17700714617351798, volume: 0.10367292984609573,
-  height: 0.7398119122257054}
-- {id: 1, label: LEG_B, length: 0.24708340465300102, volume: 0.2535171371919554, height: 0.26785714285714285}
-- {id: 2, label: BODY, length: 0.07159653558361208, volume: 0.18685676517798128, height: 0.6696428571428571}
-- {id: 3, label: HEAD, length: 0.08332955941726088, volume: 0.11339816825606647, height: 0.8953399541634834}
-- {id: 4, label: LEG_A, length: 0.24397620799909012, volume: 0.2407704654895666, height: 0.26785714285714285}
-- {id: 5, label: ARM_A, length: 0.17700714617351798, volume: 0.10178453403833441,
-  height: 0.7398119122257054}
+- {id: 0, label: ARM_B, length: 0.20299320940979934, volume: 0.1156196943972835, height: 0.7473875511131306}
+- {id: 1, label: BODY_LEGS, length: 0.16832475977109781, volume: 0.47164685908319176,
+  height: 0.6109762020398252}
+- {id: 2, label: HEAD, length: 0.08158144077571818, volume: 0.11748726655348046, height: 0.9144095341278441}
+- {id: 3, label: LEG_A, length: 0.19091633870430516, volume: 0.11154499151103564,
+  height: 0.20554577464788737}
+- {id: 4, label: LEG_B, length: 0.16771800883629548, volume: 0.09796264855687606,
+  height: 0.2563380281690142}
+- {id: 5, label: ARM_A, length: 0.1884662425027839, volume: 0.08573853989813242, height: 0.7775619232637201}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 5]
 - [2, 5]
-- [3, 5]
+- [3, 4]

@@ -1,29 +1,29 @@
 id: syn-0108
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_raised_l
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: variant
+  name: head_on_shoulder_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: head_on_shoulder
+  seed: 1
+  index: 1
+  pose: head_on_shoulder_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17912407712838874, volume: 0.10746325634663105,
-  height: 0.6242467210209145}
-- {id: 1, label: LEG_B, length: 0.24994569095608035, volume: 0.25176560412292426,
-  height: 0.22664835164835162}
-- {id: 2, label: BODY, length: 0.07702423216500706, volume: 0.1876312273334606, height: 0.5720749838396898}
-- {id: 3, label: HEAD, length: 0.07718924548552186, volume: 0.11328497804924603, height: 0.7630494505494505}
-- {id: 4, label: LEG_A, length: 0.2460723012540574, volume: 0.2415537316281733, height: 0.22664835164835162}
-- {id: 5, label: ARM_A, length: 0.17064445301094452, volume: 0.0983012025195648, height: 0.8300137362637362}
+- {id: 0, label: BODY, length: 0.08177842615907922, volume: 0.20506523407521102, height: 0.7388059701492536}
+- {id: 1, label: ARM_A, length: 0.17915498355496756, volume: 0.1094397544128933, height: 0.821961620469083}
+- {id: 2, label: LEG_B, length: 0.26820208508037147, volume: 0.24297774366845737,
+  height: 0.28898062877103825}
+- {id: 3, label: HEAD_UPARM, length: 0.21790286838397194, volume: 0.20813507290867228,
+  height: 0.945415778251599}
+- {id: 4, label: LEG_A, length: 0.2529616368216098, volume: 0.23438219493476592, height: 0.3066485753052916}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 2]
-- [1, 4]
-- [2, 3]
+- [0, 4]
+- [1, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]

@@ -1,32 +1,36 @@
 id: syn-0109
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: wave_r
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: variant
+  name: head_on_shoulder_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: head_on_shoulder
+  seed: 1
+  index: 2
+  pose: head_on_shoulder_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02535090582713392, volume: 0.0006677477821234378,
-  height: 0.9928571428571428}
-- {id: 1, label: ARM_B, length: 0.17931532131284336, volume: 0.10445483163216636,
-  height: 0.8287815126050421}
-- {id: 2, label: HEAD, length: 0.08031183108786379, volume: 0.11714203949251167, height: 0.8207282913165266}
-- {id: 3, label: LEG_B, length: 0.2370833641388662, volume: 0.2509777735381093, height: 0.24553571428571427}
-- {id: 4, label: BODY, length: 0.0687482610262348, volume: 0.18038729371363157, height: 0.6138392857142857}
-- {id: 5, label: LEG_A, length: 0.2400325999469967, volume: 0.2421062672898979, height: 0.24553571428571427}
-- {id: 6, label: ARM_A, length: 0.16915771666006124, volume: 0.10426404655155966,
-  height: 0.6742063492063493}
+- {id: 0, label: LEG_B, length: 0.2532381923778529, volume: 0.2284889024019459, height: 0.29308005427408407}
+- {id: 1, label: LOWBODY, length: 0.0971249327870738, volume: 0.22164791730009123,
+  height: 0.7313432835820894}
+- {id: 2, label: LEG_A, length: 0.2642572958877542, volume: 0.23578595317725756, height: 0.2995024875621889}
+- {id: 3, label: ARM_B, length: 0.17390993823440876, volume: 0.11006384919428398,
+  height: 0.8794489092996557}
+- {id: 4, label: BODY, length: 0.03524165808399363, volume: 0.054879902705989664,
+  height: 0.8880597014925372}
+- {id: 5, label: HEAD, length: 0.025823293395349403, volume: 0.08543630282760718,
+  height: 0.9626865671641791}
+- {id: 6, label: ARM_A, length: 0.1504046892335672, volume: 0.06369717239282457, height: 0.894278606965174}
 edges:
 - [0, 1]
+- [0, 2]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 6]
-- [2, 4]
-- [2, 6]
 - [3, 4]
-- [3, 5]
 - [4, 5]
 - [4, 6]
+- [5, 6]

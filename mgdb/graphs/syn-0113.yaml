@@ -1,37 +1,28 @@
 id: syn-0113
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: squat
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.18424632136382102, volume: 0.09860319794155485,
-  height: 0.8162768031189082}
-- {id: 1, label: LEG_B, length: 0.21336820705834478, volume: 0.2688843962506892, height: 0.266374269005848}
-- {id: 2, label: BODY, length: 0.05351614525298624, volume: 0.06285609263003124, height: 0.6403508771929826}
-- {id: 3, label: UNLABELED, length: 0.012842289243089266, volume: 0.007627274398088585,
-  height: 0.6900584795321638}
-- {id: 4, label: LOWBODY, length: 0.042509064408968865, volume: 0.09014886969307111,
-  height: 0.5951916829109812}
-- {id: 5, label: HEAD, length: 0.10606937442763494, volume: 0.1184524903510384, height: 0.9038901601830664}
-- {id: 6, label: ARM_A, length: 0.18260252079677744, volume: 0.09713287998529682,
-  height: 0.8157894736842104}
-- {id: 7, label: LEG_A, length: 0.20484607744837752, volume: 0.25629479875022976,
-  height: 0.26105862947968217}
+- {id: 0, label: ARM_B, length: 0.16619703819686257, volume: 0.10971542907959095,
+  height: 0.8441722972972974}
+- {id: 1, label: LEG_B, length: 0.2544820751800343, volume: 0.24421965317919075, height: 0.2722829212190913}
+- {id: 2, label: BODY, length: 0.0747828017664571, volume: 0.1857492218763895, height: 0.6697635135135135}
+- {id: 3, label: HEAD, length: 0.08022850359443237, volume: 0.11905291240551356, height: 0.897804054054054}
+- {id: 4, label: LEG_A, length: 0.25811254306535114, volume: 0.2336594041796354, height: 0.271995399654974}
+- {id: 5, label: ARM_A, length: 0.1661970381968626, volume: 0.10760337927967986, height: 0.8441722972972974}
 edges:
+- [0, 2]
 - [0, 3]
 - [0, 5]
-- [0, 6]
+- [1, 2]
 - [1, 4]
-- [1, 7]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [4, 7]
-- [5, 6]

@@ -3,20 +3,20 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: kick_r
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: a_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.18779569497216006, volume: 0.10714285714285714,
-  height: 0.8051948051948051}
-- {id: 1, label: LEG_B, length: 0.23208252993371947, volume: 0.2356760886172651, height: 0.4005359719645433}
-- {id: 2, label: BODY, length: 0.08068739003390463, volume: 0.18783422459893048, height: 0.6820887445887445}
-- {id: 3, label: HEAD, length: 0.07399823375510114, volume: 0.11688311688311688, height: 0.9017857142857142}
-- {id: 4, label: LEG_A, length: 0.24827835952531238, volume: 0.24694423223834988,
-  height: 0.25748917748917755}
-- {id: 5, label: ARM_A, length: 0.1771577917798024, volume: 0.1055194805194805, height: 0.8090145148968679}
+- {id: 0, label: ARM_B, length: 0.15672874843560597, volume: 0.10734149054505007,
+  height: 0.7562162162162162}
+- {id: 1, label: LEG_B, length: 0.2617004354181663, volume: 0.2451612903225807, height: 0.2722829212190913}
+- {id: 2, label: BODY, length: 0.07690400893747379, volume: 0.1869855394883204, height: 0.6697635135135135}
+- {id: 3, label: HEAD, length: 0.08250417758797857, volume: 0.12002224694104562, height: 0.897804054054054}
+- {id: 4, label: LEG_A, length: 0.26543388118516953, volume: 0.2345939933259177, height: 0.271995399654974}
+- {id: 5, label: ARM_A, length: 0.15672874843560594, volume: 0.10589543937708568,
+  height: 0.7562162162162162}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,31 +1,30 @@
 id: syn-0116
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: reach_side_l
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1593990402844317, volume: 0.11141928079571536, height: 0.6206131224857817}
-- {id: 1, label: LOWBODY, length: 0.08161219283326293, volume: 0.18850420811017596,
-  height: 0.5788857677902621}
-- {id: 2, label: BODY, length: 0.02138747380350253, volume: 0.017119357306809486,
-  height: 0.6891385767790261}
-- {id: 3, label: HEAD, length: 0.06831942393669324, volume: 0.10941086457536342, height: 0.7752808988764045}
-- {id: 4, label: ARM_A, length: 0.15932357816007733, volume: 0.08282325937260901,
-  height: 0.8487158908507222}
-- {id: 5, label: LEG_B, length: 0.2567642221363015, volume: 0.24875669472073447, height: 0.23174157303370785}
-- {id: 6, label: LEG_A, length: 0.2531940688457308, volume: 0.24196633511859217, height: 0.23174157303370785}
+- {id: 0, label: ARM_B, length: 0.15056931071485274, volume: 0.09698883500620278,
+  height: 0.8742827334376628}
+- {id: 1, label: LEG_B, length: 0.24855550469316484, volume: 0.24788541784143453,
+  height: 0.2837878333832783}
+- {id: 2, label: BODY, length: 0.06779315500081157, volume: 0.1840532310815383, height: 0.691079812206573}
+- {id: 3, label: HEAD, length: 0.13395721418315323, volume: 0.13803992331115372, height: 0.9483568075117371}
+- {id: 4, label: LEG_A, length: 0.2521014235044165, volume: 0.23717153490470283, height: 0.28348816302067714}
+- {id: 5, label: ARM_A, length: 0.14702339190360103, volume: 0.09586105785496786,
+  height: 0.8742827334376628}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 5]
-- [1, 6]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [5, 6]
+- [2, 5]
+- [3, 5]

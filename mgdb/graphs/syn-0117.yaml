@@ -1,26 +1,29 @@
 id: syn-0117
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: arm_on_body_l
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arm_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_A, length: 0.21201431197006948, volume: 0.10841408423678403,
-  height: 0.737327188940092}
-- {id: 1, label: LEG_B, length: 0.3000591082359699, volume: 0.2618248105152068, height: 0.26785714285714285}
-- {id: 2, label: BODY_ARM, length: 0.09086292893314092, volume: 0.21078384342319867,
-  height: 0.6753246753246753}
-- {id: 3, label: HEAD_UPARM, length: 0.10165453621103088, volume: 0.18286481819054015,
-  height: 0.8896103896103894}
-- {id: 4, label: LEG_A, length: 0.2954091146497887, volume: 0.23611244363427036, height: 0.26785714285714285}
+- {id: 0, label: ARM_B, length: 0.15229450562884092, volume: 0.10740122426266001,
+  height: 0.6359090909090909}
+- {id: 1, label: LEG_B, length: 0.25429628471280247, volume: 0.24529771841958822,
+  height: 0.22896518375241767}
+- {id: 2, label: BODY, length: 0.07472820486932291, volume: 0.18642181413466893, height: 0.5632102272727273}
+- {id: 3, label: HEAD, length: 0.0801699309379591, volume: 0.12120200333889818, height: 0.7549715909090908}
+- {id: 4, label: LEG_A, length: 0.2579241020918933, volume: 0.23394546466332777, height: 0.22872340425531906}
+- {id: 5, label: ARM_A, length: 0.1805869717591813, volume: 0.105731775180857, height: 0.82421875}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

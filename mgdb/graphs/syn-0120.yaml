@@ -1,36 +1,29 @@
 id: syn-0120
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.1094840249720318, volume: 0.09153018249883015, height: 0.7133307868601987}
-- {id: 1, label: LEG_B, length: 0.2820495619599918, volume: 0.24698175011698645, height: 0.26785714285714285}
-- {id: 2, label: LOWBODY, length: 0.04909130312119374, volume: 0.039962564342536276,
-  height: 0.622077922077922}
-- {id: 3, label: BODY, length: 0.03362445397306622, volume: 0.02049602246139448, height: 0.6897031539888682}
-- {id: 4, label: HEAD_BODY_UPARMS, length: 0.11196885568695895, volume: 0.2351895180159102,
-  height: 0.875811688311688}
-- {id: 5, label: LOWBODY, length: 0.03272753541412915, volume: 0.047356106691623774,
-  height: 0.6103896103896103}
-- {id: 6, label: LEG_A, length: 0.2820495619599918, volume: 0.2365933551708002, height: 0.26785714285714285}
-- {id: 7, label: ARM_A, length: 0.09900470291263644, volume: 0.08189050070191858,
-  height: 0.7106060606060608}
+- {id: 0, label: ARM_B, length: 0.16951113995817874, volume: 0.10377039954980304,
+  height: 0.7718651211801897}
+- {id: 1, label: LEG_B, length: 0.2704027505399166, volume: 0.26482836240855373, height: 0.27572136403380937}
+- {id: 2, label: BODY, length: 0.07331370163384271, volume: 0.1594822734946539, height: 0.6790606653620351}
+- {id: 3, label: HEAD, length: 0.08726757331135562, volume: 0.1225661226786719, height: 0.896404109589041}
+- {id: 4, label: LEG_A, length: 0.22999369459852756, volume: 0.24220596510973547,
+  height: 0.45606414968259273}
+- {id: 5, label: ARM_A, length: 0.1695111399581788, volume: 0.10714687675858187, height: 0.7718651211801897}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 7]
-- [1, 5]
-- [1, 6]
+- [0, 5]
+- [1, 2]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
-- [3, 7]
-- [4, 7]
-- [5, 6]

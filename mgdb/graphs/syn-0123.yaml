@@ -1,39 +1,28 @@
 id: syn-0123
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_on_hips
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: free
 nodes:
-- {id: 0, label: LEG_B, length: 0.2250260186530398, volume: 0.20597692453187064, height: 0.2549407114624505}
-- {id: 1, label: ARM_B, length: 0.19044972628160325, volume: 0.16200113485908835,
-  height: 0.7253628724216961}
-- {id: 2, label: UNLABELED, length: 0.01271036608375367, volume: 0.008700586343862305,
-  height: 0.5584415584415584}
-- {id: 3, label: BODY, length: 0.06635089308758461, volume: 0.14705882352941177, height: 0.6696428571428571}
-- {id: 4, label: HEAD, length: 0.07766622859537742, volume: 0.11102704747493854, height: 0.8953399541634834}
-- {id: 5, label: UNLABELED, length: 0.01271036608375367, volume: 0.007849442027614905,
-  height: 0.5584415584415584}
-- {id: 6, label: ARM_A, length: 0.19044972628160328, volume: 0.1597314166824286, height: 0.7253628724216961}
-- {id: 7, label: LEG_A, length: 0.22463667493328424, volume: 0.19765462455078497,
-  height: 0.2549407114624505}
+- {id: 0, label: ARM_B, length: 0.17450817279021422, volume: 0.10411758106137103,
+  height: 0.8104286345558992}
+- {id: 1, label: LEG_B, length: 0.23089150364318958, volume: 0.2361718837652867, height: 0.40367765025299274}
+- {id: 2, label: BODY, length: 0.07255534720368957, volume: 0.17491304835633345, height: 0.6784083496412262}
+- {id: 3, label: HEAD, length: 0.0873281200333743, volume: 0.12105912711769326, height: 0.896404109589041}
+- {id: 4, label: LEG_A, length: 0.2606562881502967, volume: 0.2590598002917088, height: 0.263285728164772}
+- {id: 5, label: ARM_A, length: 0.1740605681792357, volume: 0.10467855940760687, height: 0.8108705258506406}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]

@@ -1,22 +1,25 @@
 id: syn-0129
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: a_pose
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  name: upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.1776349176094013, volume: 0.10481628972875498, height: 0.7364893171344782}
-- {id: 1, label: LEG_B, length: 0.24115282085525944, volume: 0.24464647982568188,
-  height: 0.2683982683982684}
-- {id: 2, label: BODY, length: 0.07076231789745104, volume: 0.18761740175820876, height: 0.6696428571428571}
-- {id: 3, label: HEAD, length: 0.09206722053591129, volume: 0.12525358779773088, height: 0.901154401154401}
-- {id: 4, label: LEG_A, length: 0.2411528208552595, volume: 0.2334510481628973, height: 0.2683982683982684}
-- {id: 5, label: ARM_A, length: 0.17722990224671736, volume: 0.10421519272672627,
-  height: 0.7364893171344782}
+- {id: 0, label: ARM_B, length: 0.10499690132059322, volume: 0.08907415533128565,
+  height: 0.7162162162162165}
+- {id: 1, label: LEG_B, length: 0.30046556733016244, volume: 0.24868363317244407,
+  height: 0.2728579643473259}
+- {id: 2, label: BODY, length: 0.07109595674142093, volume: 0.11222027204914438, height: 0.6632016632016633}
+- {id: 3, label: HEAD_BODY_UPARMS, length: 0.11071346470422082, volume: 0.2208205353225099,
+  height: 0.8843843843843843}
+- {id: 4, label: LEG_A, length: 0.30472168143674266, volume: 0.23530057042562527,
+  height: 0.27257044278320863}
+- {id: 5, label: ARM_A, length: 0.10800642846685987, volume: 0.09390083369899078,
+  height: 0.7162162162162162}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,35 +1,29 @@
 id: syn-0131
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: arms_forward
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  name: hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.15573912648307653, volume: 0.09537092882991557,
-  height: 0.8662626262626264}
-- {id: 1, label: LEG_B, length: 0.2118077420238271, volume: 0.24479794933655008, height: 0.2755555555555556}
-- {id: 2, label: BODY, length: 0.08963833764895025, volume: 0.03822376357056695, height: 0.7757575757575755}
-- {id: 3, label: LOWBODY, length: 0.05846043233903488, volume: 0.15191495778045838,
-  height: 0.6808888888888888}
-- {id: 4, label: HEAD, length: 0.11680749299820745, volume: 0.1427171290711701, height: 0.9333333333333332}
-- {id: 5, label: LEG_A, length: 0.2118077420238271, volume: 0.23356453558504223, height: 0.2755555555555556}
-- {id: 6, label: ARM_A, length: 0.15573912648307658, volume: 0.09341073582629676,
-  height: 0.8662626262626264}
+- {id: 0, label: ARM_B, length: 0.17933264779796598, volume: 0.13440919641870236,
+  height: 0.9019524617996605}
+- {id: 1, label: LEG_B, length: 0.245411527347014, volume: 0.24284293135846136, height: 0.26511758118700995}
+- {id: 2, label: BODY, length: 0.0721173056601791, volume: 0.1844810434398143, height: 0.6521381578947368}
+- {id: 3, label: HEAD, length: 0.07489327754806666, volume: 0.0793633248590693, height: 0.867543859649123}
+- {id: 4, label: LEG_A, length: 0.24891259384880818, volume: 0.23234221288825024,
+  height: 0.2648376259798431}
+- {id: 5, label: ARM_A, length: 0.179332647797966, volume: 0.12656129103570243, height: 0.9019524617996605}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 6]
-- [1, 3]
-- [1, 5]
+- [0, 5]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [4, 6]

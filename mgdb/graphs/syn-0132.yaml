@@ -1,31 +1,39 @@
 id: syn-0132
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: pose
-  name: arm_raised_l
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  name: hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: ARM_B, length: 0.1759546683366655, volume: 0.10304396843291995, height: 0.6230651069360745}
-- {id: 1, label: LOWBODY, length: 0.07092908149568851, volume: 0.19368658399098082,
-  height: 0.5663919413919414}
-- {id: 2, label: LEG_B, length: 0.2402386005412553, volume: 0.2434423149192033, height: 0.22710622710622713}
-- {id: 3, label: BODY, length: 0.019228996634906063, volume: 0.023449830890642613,
-  height: 0.6715506715506715}
-- {id: 4, label: HEAD, length: 0.08183110095129205, volume: 0.11935362645621946, height: 0.7738095238095237}
-- {id: 5, label: LEG_A, length: 0.24023860054125531, volume: 0.23276963547538518,
-  height: 0.22710622710622713}
-- {id: 6, label: ARM_A, length: 0.1715789514989373, volume: 0.08425403983464863, height: 0.859775641025641}
+- {id: 0, label: LEG_B, length: 0.2279443439858629, volume: 0.2030495831505046, height: 0.2594594594594594}
+- {id: 1, label: ARM_B, length: 0.1847236996792905, volume: 0.16169372531812196, height: 0.7263513513513513}
+- {id: 2, label: UNLABELED, length: 0.012959971123130704, volume: 0.00877577885037297,
+  height: 0.5675675675675675}
+- {id: 3, label: BODY, length: 0.0620530885372651, volume: 0.14118034225537515, height: 0.6698841698841701}
+- {id: 4, label: HEAD, length: 0.08327845675212539, volume: 0.12340939008336987, height: 0.8910969793322733}
+- {id: 5, label: UNLABELED, length: 0.012959971123130713, volume: 0.006252742430890741,
+  height: 0.5675675675675675}
+- {id: 6, label: ARM_A, length: 0.18472369967929053, volume: 0.16344888108819655,
+  height: 0.7263513513513513}
+- {id: 7, label: LEG_A, length: 0.23135676911990427, volume: 0.19218955682316805,
+  height: 0.2591591591591591}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
 - [1, 3]
-- [1, 5]
+- [1, 4]
+- [1, 6]
+- [2, 3]
 - [2, 5]
 - [3, 4]
+- [3, 5]
 - [3, 6]
 - [4, 6]
+- [5, 6]
+- [5, 7]
+- [6, 7]

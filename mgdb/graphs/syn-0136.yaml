@@ -2,34 +2,31 @@ id: syn-0136
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_l
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: variant
+  name: t_pose~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: t_pose
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.019080450510648356, volume: 0.001539171925504079,
-  height: 0.6217948717948718}
-- {id: 1, label: UNLABELED, length: 0.030510998141855154, volume: 0.0023087578882561182,
-  height: 0.6089743589743588}
-- {id: 2, label: ARM_B, length: 0.1586962643366397, volume: 0.10627982145605665, height: 0.7637362637362638}
-- {id: 3, label: LEG_B, length: 0.23887776262421942, volume: 0.2551177466523011, height: 0.2764423076923077}
-- {id: 4, label: BODY, length: 0.06973186094843904, volume: 0.15622595043866402, height: 0.6675213675213676}
-- {id: 5, label: HEAD, length: 0.08808537877257758, volume: 0.1307526550715715, height: 0.8903133903133903}
-- {id: 6, label: LEG_A, length: 0.2062132482475506, volume: 0.2361859319686009, height: 0.4682692307692307}
-- {id: 7, label: ARM_A, length: 0.18880403641807036, volume: 0.11158996459904572,
-  height: 0.7393162393162391}
+- {id: 0, label: ARM_B, length: 0.159023008951248, volume: 0.10441226002020883, height: 0.8706896551724138}
+- {id: 1, label: LEG_B, length: 0.2194427342839018, volume: 0.2390254855731447, height: 0.30147058823529416}
+- {id: 2, label: LEG_A, length: 0.24629579246474867, volume: 0.24374087796115412,
+  height: 0.28137254901960773}
+- {id: 3, label: BODY, length: 0.09617952266885008, volume: 0.198832379027731, height: 0.6994485294117647}
+- {id: 4, label: ARM_A, length: 0.2054766623102894, volume: 0.10037049511620073, height: 0.8933823529411766}
+- {id: 5, label: HEAD, length: 0.07358227932096194, volume: 0.11361850230156056, height: 0.9230769230769232}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [2, 4]
-- [2, 5]
-- [2, 7]
+- [1, 3]
+- [2, 3]
 - [3, 4]
-- [3, 6]
+- [3, 5]
 - [4, 5]
-- [4, 6]
-- [4, 7]
-- [5, 7]

@@ -1,28 +1,35 @@
 id: syn-0139
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: kick_r
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: variant
+  name: a_pose~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: a_pose
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17588747588302964, volume: 0.11169811320754719,
-  height: 0.8045843045843046}
-- {id: 1, label: LEG_B, length: 0.2467543602821887, volume: 0.24279245283018874, height: 0.40364265364265367}
-- {id: 2, label: BODY, length: 0.07530024013870021, volume: 0.17207547169811324, height: 0.666951566951567}
-- {id: 3, label: HEAD, length: 0.09062922582737706, volume: 0.12603773584905661, height: 0.8903133903133903}
-- {id: 4, label: ARM_A, length: 0.17588747588302964, volume: 0.1107169811320755, height: 0.8041958041958043}
-- {id: 5, label: LEG_A, length: 0.23554122198567493, volume: 0.2366792452830189, height: 0.2701400254591743}
+- {id: 0, label: LEG_B, length: 0.22578978197877791, volume: 0.21888790820829654,
+  height: 0.2876712328767123}
+- {id: 1, label: ARM_B, length: 0.1648087224270429, volume: 0.1056928508384819, height: 0.6969389480805005}
+- {id: 2, label: LOWBODY, length: 0.0814291568569367, volume: 0.21469549867608118,
+  height: 0.651255707762557}
+- {id: 3, label: LEG_A, length: 0.2491129807505563, volume: 0.23532656663724622, height: 0.2552926525529265}
+- {id: 4, label: BODY, length: 0.015235238662940074, volume: 0.0116946160635481, height: 0.7792998477929983}
+- {id: 5, label: HEAD, length: 0.08817504425564944, volume: 0.11926301853486318, height: 0.8972602739726028}
+- {id: 6, label: ARM_A, length: 0.17544907506809665, volume: 0.09443954104148278,
+  height: 0.8224070450097849}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 4]
+- [4, 5]
+- [4, 6]
+- [5, 6]

@@ -1,27 +1,38 @@
 id: syn-0143
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_r
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: variant
+  name: rest~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: rest
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: BODY_ARM, length: 0.08923165031190933, volume: 0.19831996945399002,
-  height: 0.6688311688311689}
-- {id: 1, label: LEG_B, length: 0.28761664494525785, volume: 0.23993890798014508,
-  height: 0.2683982683982684}
-- {id: 2, label: HEAD_UPARM, length: 0.12125371083479727, volume: 0.20778923253150053,
-  height: 0.888961038961039}
-- {id: 3, label: LEG_A, length: 0.28761664494525785, volume: 0.239327987781596, height: 0.2683982683982684}
-- {id: 4, label: ARM_A, length: 0.21428134896277773, volume: 0.11462390225276821,
-  height: 0.844857844857845}
+- {id: 0, label: UNLABELED, length: 0.043575316720102446, volume: 0.002037752037752038,
+  height: 0.5496031746031746}
+- {id: 1, label: ARM_B, length: 0.1524832400737066, volume: 0.08247533247533248, height: 0.7088675213675212}
+- {id: 2, label: HEAD, length: 0.0742802429708251, volume: 0.11261261261261261, height: 0.9097222222222223}
+- {id: 3, label: UNLABELED, length: 0.012632394924863377, volume: 0.00546975546975547,
+  height: 0.8055555555555556}
+- {id: 4, label: BODY, length: 0.08866801570914437, volume: 0.2217932217932218, height: 0.6800108932461875}
+- {id: 5, label: ARM_A, length: 0.14988216964546686, volume: 0.10413985413985415,
+  height: 0.7904589371980676}
+- {id: 6, label: LEG_B, length: 0.22427870181276374, volume: 0.23316173316173316,
+  height: 0.2712742504409171}
+- {id: 7, label: LEG_A, length: 0.2541999181431276, volume: 0.23830973830973834, height: 0.27358906525573196}
 edges:
 - [0, 1]
-- [0, 2]
-- [0, 3]
-- [0, 4]
+- [1, 2]
 - [1, 3]
-- [2, 4]
+- [2, 3]
+- [3, 4]
+- [3, 5]
+- [4, 5]
+- [4, 6]
+- [4, 7]
+- [6, 7]

@@ -1,27 +1,37 @@
 id: syn-0146
-topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: hand_on_belly_l
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: variant
+  name: arms_raised~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: arms_raised
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.21225050975181894, volume: 0.11247991430101767,
-  height: 0.734394637620444}
-- {id: 1, label: BODY_ARM, length: 0.08988201627730576, volume: 0.2013926084627745,
-  height: 0.6688311688311689}
-- {id: 2, label: LEG_B, length: 0.28971294234982276, volume: 0.25043997245389854,
-  height: 0.2683982683982684}
-- {id: 3, label: HEAD_UPARMS_BODY, length: 0.1184415892712296, volume: 0.20560104063049967,
-  height: 0.888961038961039}
-- {id: 4, label: LEG_A, length: 0.2897129423498228, volume: 0.2300864641518096, height: 0.2683982683982684}
+- {id: 0, label: BODY, length: 0.08705779093017924, volume: 0.20696721311475408, height: 0.5461229946524064}
+- {id: 1, label: LEG_B, length: 0.2173070590115538, volume: 0.21990940465918896, height: 0.21177685950413222}
+- {id: 2, label: ARM_B, length: 0.17394466668002795, volume: 0.10461604831751509,
+  height: 0.8335561497326202}
+- {id: 3, label: LEG_A, length: 0.22657942815141321, volume: 0.24169542709232095,
+  height: 0.2494456762749446}
+- {id: 4, label: HEAD, length: 0.11396372391186536, volume: 0.1255392579810181, height: 0.7460227272727272}
+- {id: 5, label: ARM_A, length: 0.08064485277414682, volume: 0.0806729939603106, height: 0.6850649350649349}
+- {id: 6, label: LOWARM_A, length: 0.10050247854081368, volume: 0.020599654874892147,
+  height: 0.82260101010101}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 2]
+- [0, 4]
+- [0, 5]
 - [1, 3]
-- [1, 4]
 - [2, 4]
+- [2, 5]
+- [4, 5]
+- [4, 6]
+- [5, 6]

@@ -1,33 +1,35 @@
 id: syn-0147
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c2
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_clasped
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: variant
+  name: arms_forward~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: free
+  seed: 1
+  index: 0
+  pose: arms_forward
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.13817610822307336, volume: 0.0982704971416166, height: 0.7873141351402222}
-- {id: 1, label: LEG_B, length: 0.2425307297390655, volume: 0.23474925826760254, height: 0.2683982683982684}
-- {id: 2, label: LOWARM_A, length: 0.09341457351880846, volume: 0.03719516607569289,
-  height: 0.8371813371813374}
-- {id: 3, label: BODY, length: 0.08108631819661191, volume: 0.18025906360807584, height: 0.6827801827801829}
-- {id: 4, label: HEAD, length: 0.06408543236030195, volume: 0.13047253781026122, height: 0.9140383426097711}
-- {id: 5, label: LEG_A, length: 0.2425307297390655, volume: 0.22396700195383168, height: 0.2683982683982684}
-- {id: 6, label: ARM_A, length: 0.13817610822307336, volume: 0.09508647514291917,
-  height: 0.7873141351402222}
+- {id: 0, label: ARM_B, length: 0.17782407935672306, volume: 0.08267449740230405,
+  height: 0.7804621848739495}
+- {id: 1, label: BODY, length: 0.021805177686761313, volume: 0.026767562683532867,
+  height: 0.7867647058823529}
+- {id: 2, label: HEAD, length: 0.08104069644663446, volume: 0.1289812514117913, height: 0.9044117647058825}
+- {id: 3, label: LOWBODY, length: 0.09396979929573557, volume: 0.210752202394398,
+  height: 0.6611111111111112}
+- {id: 4, label: LEG_B, length: 0.221351829299442, volume: 0.21685114072735487, height: 0.2721878224974201}
+- {id: 5, label: ARM_A, length: 0.15053822647899548, volume: 0.10379489496272871,
+  height: 0.7741176470588236}
+- {id: 6, label: LEG_A, length: 0.2534701914357082, volume: 0.23017845041789023, height: 0.2544237207077954}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
-- [0, 6]
+- [1, 2]
 - [1, 3]
 - [1, 5]
-- [2, 3]
-- [2, 4]
-- [2, 6]
 - [3, 4]
 - [3, 5]
 - [3, 6]

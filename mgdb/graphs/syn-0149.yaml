@@ -1,55 +1,35 @@
 id: syn-0149
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_hips
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: variant
+  name: arms_forward~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: arms_forward
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: LOWBODY, length: 0.043655899652346716, volume: 0.0348750743604997,
-  height: 0.7532467532467533}
-- {id: 1, label: ARM_B, length: 0.16004529075813803, volume: 0.13741820345032718,
-  height: 0.7235023041474654}
-- {id: 2, label: BODY, length: 0.01809084129291611, volume: 0.011600237953599046,
-  height: 0.7792207792207791}
-- {id: 3, label: LEG_B, length: 0.19575122437693468, volume: 0.1945270672218917, height: 0.25550536420101627}
-- {id: 4, label: UNLABELED, length: 0.011375491339383495, volume: 0.007882212968471147,
-  height: 0.5584415584415584}
-- {id: 5, label: LOWBODY, length: 0.05737175033535534, volume: 0.10983045806067816,
-  height: 0.6632034632034631}
-- {id: 6, label: HEAD, length: 0.082143984992053, volume: 0.1299077929803688, height: 0.894736842105263}
-- {id: 7, label: UNLABELED, length: 0.011375491339383495, volume: 0.006989886972040452,
-  height: 0.5584415584415584}
-- {id: 8, label: LOWBODY, length: 0.01809084129291611, volume: 0.010930993456276026,
-  height: 0.7792207792207791}
-- {id: 9, label: LEG_A, length: 0.19575122437693468, volume: 0.19445270672218917,
-  height: 0.25550536420101627}
-- {id: 10, label: ARM_A, length: 0.16269206059129165, volume: 0.12931290898274836,
-  height: 0.7235023041474654}
-- {id: 11, label: LOWBODY, length: 0.04365589965234671, volume: 0.03227245687091017,
-  height: 0.7532467532467533}
+- {id: 0, label: ARM_B, length: 0.17564811123219484, volume: 0.10460953233385548,
+  height: 0.7862745098039214}
+- {id: 1, label: LEG_B, length: 0.2519338807402896, volume: 0.2388677556500336, height: 0.27493606138107407}
+- {id: 2, label: BODY, length: 0.08635210618055969, volume: 0.20575072723204302, height: 0.698529411764706}
+- {id: 3, label: UNLABELED, length: 0.01901472836453638, volume: 0.008614902662788098,
+  height: 0.8308823529411765}
+- {id: 4, label: HEAD, length: 0.07028127668709874, volume: 0.11993734616245248, height: 0.9276960784313727}
+- {id: 5, label: LEG_A, length: 0.24975567260796988, volume: 0.23372119042291342,
+  height: 0.2941176470588235}
+- {id: 6, label: ARM_A, length: 0.147014224187351, volume: 0.08849854553591409, height: 0.8585972850678733}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 4]
+- [1, 5]
+- [2, 3]
 - [2, 5]
-- [2, 6]
-- [2, 8]
 - [3, 4]
-- [4, 5]
-- [4, 7]
-- [5, 6]
-- [5, 7]
-- [5, 8]
-- [6, 8]
-- [7, 9]
-- [7, 10]
-- [8, 10]
-- [8, 11]
-- [9, 10]
-- [10, 11]
+- [3, 6]
+- [4, 6]

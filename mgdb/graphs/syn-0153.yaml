@@ -1,28 +1,34 @@
 id: syn-0153
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: t_pose
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: wave_r~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: wave_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1884142580598492, volume: 0.10103048974822054, height: 0.8394383394383396}
-- {id: 1, label: LEG_B, length: 0.23783732813951544, volume: 0.2586847976203124, height: 0.27050264550264547}
-- {id: 2, label: BODY, length: 0.06996778552173501, volume: 0.18145118453203019, height: 0.6792717086834735}
-- {id: 3, label: HEAD, length: 0.07752904207953563, volume: 0.11165409539997874, height: 0.8981481481481483}
-- {id: 4, label: LEG_A, length: 0.2378373281395155, volume: 0.24784871985551898, height: 0.27050264550264547}
-- {id: 5, label: ARM_A, length: 0.18841425805984924, volume: 0.09933071284393924,
-  height: 0.8394383394383396}
+- {id: 0, label: UNLABELED, length: 0.05010734822103422, volume: 0.004112109079103993,
+  height: 0.9827882960413081}
+- {id: 1, label: ARM_A, length: 0.17712055983174824, volume: 0.09836597770804027,
+  height: 0.8466172381835033}
+- {id: 2, label: BODY_ARM, length: 0.11609936628503005, volume: 0.27702629585542693,
+  height: 0.6204819277108433}
+- {id: 3, label: HEAD_UPARM, length: 0.08792848208546009, volume: 0.1544205172600368,
+  height: 0.8072289156626506}
+- {id: 4, label: LEG_B, length: 0.28568324581181304, volume: 0.23200952277892006,
+  height: 0.2538152610441766}
+- {id: 5, label: LEG_A, length: 0.2830609977649144, volume: 0.23406557731847205, height: 0.2540829986613118}
 edges:
-- [0, 2]
-- [0, 3]
-- [0, 5]
+- [0, 1]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 5]
+- [4, 5]

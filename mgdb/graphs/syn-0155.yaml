@@ -1,35 +1,32 @@
 id: syn-0155
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: rest
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: wave_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 2
+  pose: wave_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.024402605990650233, volume: 0.0026452227277536772,
-  height: 0.65}
-- {id: 1, label: ARM_B, length: 0.16272991661088135, volume: 0.09364088456248017,
-  height: 0.7582101806239738}
-- {id: 2, label: LEG_B, length: 0.24061239795069328, volume: 0.26177124113850386,
-  height: 0.27050264550264547}
-- {id: 3, label: BODY, length: 0.07074548108062946, volume: 0.18241455930589356, height: 0.6792717086834735}
-- {id: 4, label: HEAD, length: 0.07944250565192798, volume: 0.11501428420272987, height: 0.8981481481481483}
-- {id: 5, label: LEG_A, length: 0.24061239795069328, volume: 0.2509787324092689, height: 0.27050264550264547}
-- {id: 6, label: ARM_A, length: 0.1570520887738741, volume: 0.09088985292561634, height: 0.7586206896551723}
-- {id: 7, label: UNLABELED, length: 0.02440260599065025, volume: 0.0026452227277536772,
-  height: 0.65}
+- {id: 0, label: BODY, length: 0.09081723216523929, volume: 0.19748083242059147, height: 0.557070707070707}
+- {id: 1, label: ARM_B, length: 0.2032329113013305, volume: 0.10788608981380067, height: 0.8149350649350648}
+- {id: 2, label: LEG_B, length: 0.2361793692353806, volume: 0.244249726177437, height: 0.24441287878787876}
+- {id: 3, label: HEAD, length: 0.07292463083571571, volume: 0.1117196056955093, height: 0.7321428571428572}
+- {id: 4, label: LEG_A, length: 0.24257863837378935, volume: 0.2393209200438116, height: 0.22788935870331212}
+- {id: 5, label: ARM_A, length: 0.15426721808854452, volume: 0.09934282584884994,
+  height: 0.6095454545454545}
 edges:
 - [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 3]
-- [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 5]
-- [3, 4]
+- [1, 5]
+- [2, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
-- [6, 7]

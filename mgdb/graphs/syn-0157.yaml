@@ -1,29 +1,41 @@
 id: syn-0157
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: arms_forward
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: walk_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: walk_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17494575216430108, volume: 0.09626591841139649,
-  height: 0.8605378361475923}
-- {id: 1, label: LEG_B, length: 0.22977313899214274, volume: 0.262788689833801, height: 0.27710027100271}
-- {id: 2, label: BODY, length: 0.0628917531916622, volume: 0.17569609324411828, height: 0.6897865853658538}
-- {id: 3, label: HEAD, length: 0.14401774808461032, volume: 0.11936110511547593, height: 0.930416068866571}
-- {id: 4, label: LEG_A, length: 0.22977313899214274, volume: 0.25178070364774446,
-  height: 0.27710027100271}
-- {id: 5, label: ARM_A, length: 0.158598468575141, volume: 0.09410748974746384, height: 0.8602787456445992}
+- {id: 0, label: UNLABELED, length: 0.028817403167688854, volume: 0.001072041166380789,
+  height: 0.5742857142857144}
+- {id: 1, label: ARM_B, length: 0.1202750320476021, volume: 0.08447684391080616, height: 0.6892857142857144}
+- {id: 2, label: LEG_B, length: 0.25392716749148053, volume: 0.24003001715265865,
+  height: 0.2654761904761905}
+- {id: 3, label: HEAD_UPARM, length: 0.08990505914247293, volume: 0.15909090909090906,
+  height: 0.8857142857142858}
+- {id: 4, label: LOWBODY, length: 0.07047536843618755, volume: 0.172598627787307,
+  height: 0.6493197278911564}
+- {id: 5, label: BODY, length: 0.014408701583844398, volume: 0.01147084048027444,
+  height: 0.7571428571428572}
+- {id: 6, label: ARM_A, length: 0.17077900903073948, volume: 0.10698970840480274,
+  height: 0.6961538461538462}
+- {id: 7, label: LEG_A, length: 0.25141225909998416, volume: 0.22427101200686106,
+  height: 0.25215419501133784}
 edges:
-- [0, 2]
-- [0, 3]
-- [0, 5]
-- [1, 2]
+- [0, 1]
 - [1, 4]
-- [2, 3]
+- [1, 5]
 - [2, 4]
-- [2, 5]
+- [2, 7]
 - [3, 5]
+- [3, 6]
+- [4, 5]
+- [4, 7]
+- [5, 6]

@@ -1,32 +1,36 @@
 id: syn-0160
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: walk_l
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: walk_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: walk_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16265259027141651, volume: 0.10487009571894394,
-  height: 0.7213991769547324}
-- {id: 1, label: LEG_B, length: 0.2468380758330118, volume: 0.2464499842221521, height: 0.29629629629629634}
-- {id: 2, label: BODY, length: 0.07922757688693974, volume: 0.19438308614704955, height: 0.6975308641975309}
-- {id: 3, label: UNLABELED, length: 0.01258745690850872, volume: 0.00694225307668034,
-  height: 0.8148148148148149}
-- {id: 4, label: HEAD, length: 0.06429652749088886, volume: 0.10434416745555908, height: 0.9135802469135804}
-- {id: 5, label: LEG_A, length: 0.25759889222388804, volume: 0.25728410644788047,
-  height: 0.28697880270207304}
-- {id: 6, label: ARM_A, length: 0.17679888038534614, volume: 0.08572630693173451,
-  height: 0.7061728395061728}
+- {id: 0, label: LEG_B, length: 0.23951939055553345, volume: 0.2290142997489357, height: 0.2339265672599006}
+- {id: 1, label: ARM_B, length: 0.18246413525121094, volume: 0.09605938216351925,
+  height: 0.7261375661375661}
+- {id: 2, label: LOWBODY, length: 0.0681054825898436, volume: 0.13437397664010478,
+  height: 0.5784832451499118}
+- {id: 3, label: BODY, length: 0.03940839664689685, volume: 0.06091038096277698, height: 0.7157974300831443}
+- {id: 4, label: LEG_A, length: 0.25749003179788194, volume: 0.24069424735290904,
+  height: 0.25411125411125407}
+- {id: 5, label: HEAD_UPARM, length: 0.08698165182576655, volume: 0.14474402357821195,
+  height: 0.8885361552028217}
+- {id: 6, label: ARM_A, length: 0.1260309113328666, volume: 0.09420368955354218, height: 0.6257309941520468}
 edges:
 - [0, 2]
-- [0, 3]
-- [1, 2]
+- [0, 4]
+- [1, 3]
 - [1, 5]
 - [2, 3]
-- [2, 5]
-- [3, 4]
+- [2, 4]
+- [2, 6]
+- [3, 5]
 - [3, 6]
-- [4, 6]

@@ -1,29 +1,36 @@
 id: syn-0161
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_l
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: walk_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 2
+  pose: walk_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16488590501336908, volume: 0.09867784585617542,
-  height: 0.7842724978973927}
-- {id: 1, label: LEG_B, length: 0.27416704888168575, volume: 0.2580887885628292, height: 0.2706703482129161}
-- {id: 2, label: BODY, length: 0.08486547185450842, volume: 0.19262603461249056, height: 0.6953610712577715}
-- {id: 3, label: HEAD, length: 0.0791030874956181, volume: 0.10878211329678597, height: 0.9077743902439025}
-- {id: 4, label: LEG_A, length: 0.23517062301798755, volume: 0.24497473933139843,
-  height: 0.4590901228161216}
-- {id: 5, label: ARM_A, length: 0.1618078637368311, volume: 0.09685047834032032, height: 0.7838519764507991}
+- {id: 0, label: LEG_B, length: 0.2602866347607431, volume: 0.24156761965949242, height: 0.2952380952380953}
+- {id: 1, label: BODY, length: 0.051209511905366094, volume: 0.11264589356462149,
+  height: 0.65}
+- {id: 2, label: LEG_A, length: 0.2456199460619242, volume: 0.21362030195952456, height: 0.29285714285714276}
+- {id: 3, label: ARM_B, length: 0.17679693069678828, volume: 0.09744083949030945,
+  height: 0.7387755102040816}
+- {id: 4, label: BODY_UPARM, length: 0.0523861169070904, volume: 0.10675661205696542,
+  height: 0.7714285714285714}
+- {id: 5, label: HEAD_UPARM, length: 0.08644947012567125, volume: 0.15162222936074524,
+  height: 0.9142857142857144}
+- {id: 6, label: ARM_A, length: 0.1272513895424167, volume: 0.07634650390834136, height: 0.6387755102040815}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
 - [1, 2]
 - [1, 4]
-- [2, 3]
-- [2, 4]
-- [2, 5]
+- [1, 6]
+- [3, 4]
 - [3, 5]
+- [4, 5]
+- [4, 6]

@@ -1,29 +1,30 @@
 id: syn-0162
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: knee_raised_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: knee_raised_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1728709640648505, volume: 0.09231929333189702, height: 0.8437296946068876}
-- {id: 1, label: LEG_B, length: 0.21291713522694766, volume: 0.2477647312291285, height: 0.4644952280886085}
-- {id: 2, label: BODY, length: 0.07545721277719793, volume: 0.19939674674135516, height: 0.7039457758412009}
-- {id: 3, label: HEAD, length: 0.12175076195582889, volume: 0.11030916729505548, height: 0.9307760141093477}
-- {id: 4, label: ARM_A, length: 0.17323127153888476, volume: 0.09102660777765809,
-  height: 0.8437296946068876}
-- {id: 5, label: LEG_A, length: 0.24377265443629018, volume: 0.25918345362490575,
-  height: 0.2740119574501126}
+- {id: 0, label: HEAD_UPARM, length: 0.0913260412457485, volume: 0.14923631735256684,
+  height: 0.9100650593187907}
+- {id: 1, label: BODY_UPARM, length: 0.10617831852600348, volume: 0.24745439117522278,
+  height: 0.6940298507462687}
+- {id: 2, label: LEG_B, length: 0.3107235363281944, volume: 0.2804412388629614, height: 0.25731806085849807}
+- {id: 3, label: ARM_A, length: 0.19592437989834233, volume: 0.08018667798048368,
+  height: 0.8407960199004975}
+- {id: 4, label: LEG_A, length: 0.2958477240017113, volume: 0.24268137462876543, height: 0.4582217119530554}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
-- [2, 3]
+- [1, 3]
+- [1, 4]
 - [2, 4]
-- [2, 5]
-- [3, 4]

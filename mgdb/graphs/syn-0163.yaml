@@ -1,38 +1,35 @@
 id: syn-0163
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: squat
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: knee_raised_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: knee_raised_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16918351656233865, volume: 0.08317678981423503,
-  height: 0.8068760611205433}
-- {id: 1, label: BODY, length: 0.01039898944406291, volume: 0.01147985806720935, height: 0.7258064516129031}
-- {id: 2, label: HEAD, length: 0.09915991643129865, volume: 0.11114589855979962, height: 0.8969144460028049}
-- {id: 3, label: LEG_B, length: 0.2167278220560102, volume: 0.27875182634105616, height: 0.2545582047685833}
-- {id: 4, label: LOWBODY, length: 0.04805706147030995, volume: 0.0509288248799833,
-  height: 0.6209677419354839}
-- {id: 5, label: LOWBODY, length: 0.03182777281820215, volume: 0.07534961385931956,
-  height: 0.5725806451612903}
-- {id: 6, label: LOWBODY, length: 0.019905886628799916, volume: 0.03402212481736589,
-  height: 0.6693548387096774}
-- {id: 7, label: ARM_A, length: 0.17958250600640158, volume: 0.09256940096013358,
-  height: 0.8024193548387096}
-- {id: 8, label: LEG_A, length: 0.225156528582576, volume: 0.2625756627008975, height: 0.2545582047685834}
+- {id: 0, label: ARM_B, length: 0.16433947832624224, volume: 0.10509481379940597,
+  height: 0.740427927927928}
+- {id: 1, label: LEG_B, length: 0.26797427533332274, volume: 0.28478409869773813,
+  height: 0.29729729729729726}
+- {id: 2, label: BODY, length: 0.08046696186291093, volume: 0.17637651359378567, height: 0.69009009009009}
+- {id: 3, label: HEAD, length: 0.08707902352639595, volume: 0.12028786840301574, height: 0.9045045045045047}
+- {id: 4, label: LEG_A, length: 0.22283068132161257, volume: 0.21270276445053687,
+  height: 0.4758179231863442}
+- {id: 5, label: ARM_A, length: 0.17730957962951563, volume: 0.10075394105551747,
+  height: 0.7407407407407406}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 6]
-- [1, 7]
+- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 8]
-- [4, 5]
-- [4, 6]
-- [5, 6]
-- [5, 8]
-- [6, 7]

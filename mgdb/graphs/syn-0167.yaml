@@ -1,27 +1,37 @@
 id: syn-0167
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_l
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: knee_raised_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: knee_raised_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.21195499007760363, volume: 0.09409652550427712,
-  height: 0.7410714285714287}
-- {id: 1, label: BODY_ARM, length: 0.09254001904174906, volume: 0.2286408279649382,
-  height: 0.6845238095238095}
-- {id: 2, label: LEG_B, length: 0.29613061041954203, volume: 0.25704931882986587,
-  height: 0.27050264550264547}
-- {id: 3, label: HEAD_UPARM, length: 0.10324377004156308, volume: 0.17161263068961877,
-  height: 0.8928571428571429}
-- {id: 4, label: LEG_A, length: 0.29613061041954203, volume: 0.2486006970113, height: 0.27050264550264547}
+- {id: 0, label: ARM_B, length: 0.13144656007958436, volume: 0.09467063886130421,
+  height: 0.8741660915573961}
+- {id: 1, label: LEG_B, length: 0.24781127730670172, volume: 0.24307624406929274,
+  height: 0.4186795491143317}
+- {id: 2, label: LOWBODY, length: 0.06867996018557732, volume: 0.16330133509875316,
+  height: 0.7101449275362319}
+- {id: 3, label: BODY, length: 0.017875704102643872, volume: 0.014454374931038287,
+  height: 0.8244766505636072}
+- {id: 4, label: HEAD, length: 0.1279938073089382, volume: 0.15226746110559417, height: 0.9395085066162571}
+- {id: 5, label: LEG_A, length: 0.24438590818161726, volume: 0.24340726028908752,
+  height: 0.3044601730142679}
+- {id: 6, label: ARM_A, length: 0.1618067828349372, volume: 0.08882268564492994, height: 0.8790604697651173}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 4]
+- [1, 5]
+- [2, 3]
+- [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

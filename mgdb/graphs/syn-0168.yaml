@@ -1,26 +1,36 @@
 id: syn-0168
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_r
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: squat~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 0
+  pose: squat
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.2904462779875249, volume: 0.2555614127569847, height: 0.27050264550264547}
-- {id: 1, label: BODY_ARM, length: 0.09076368044995928, volume: 0.2231945176594623,
-  height: 0.6845238095238095}
-- {id: 2, label: HEAD_UPARM, length: 0.10126196914087428, volume: 0.17975751186083289,
-  height: 0.8928571428571429}
-- {id: 3, label: LEG_A, length: 0.290446277987525, volume: 0.24944649446494466, height: 0.27050264550264547}
-- {id: 4, label: ARM_A, length: 0.22708179443411644, volume: 0.09204006325777543,
-  height: 0.8394383394383396}
+- {id: 0, label: ARM_B, length: 0.19053779964909584, volume: 0.09863042785858372,
+  height: 0.7695551338815096}
+- {id: 1, label: LEG_B, length: 0.22776480467386956, volume: 0.2483278479668755, height: 0.3219814241486068}
+- {id: 2, label: LOWBODY, length: 0.06583896040554736, volume: 0.1493789149591252,
+  height: 0.6286393345216874}
+- {id: 3, label: BODY, length: 0.02034176450179469, volume: 0.02250769720777153, height: 0.772875816993464}
+- {id: 4, label: HEAD, length: 0.0813325092156855, volume: 0.12113812506635524, height: 0.909502262443439}
+- {id: 5, label: LEG_A, length: 0.24943983976119655, volume: 0.26520862087270414,
+  height: 0.29460784313725497}
+- {id: 6, label: ARM_A, length: 0.16474432179281034, volume: 0.09480836606858478,
+  height: 0.8830791575889615}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 4]
+- [1, 5]
+- [2, 3]
+- [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

@@ -1,31 +1,40 @@
 id: syn-0169
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arm_on_body_l
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: squat~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 1
+  pose: squat
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.19480231595435224, volume: 0.09991559400717452,
-  height: 0.7406994047619047}
-- {id: 1, label: LEG_B, length: 0.2646108057838664, volume: 0.25691074066258707, height: 0.27050264550264547}
-- {id: 2, label: BODY, length: 0.07978086442011906, volume: 0.15161426461278754, height: 0.6733630952380953}
-- {id: 3, label: HEAD_UPARM, length: 0.09440416269061805, volume: 0.15520151930787088,
-  height: 0.8922305764411027}
-- {id: 4, label: LEG_A, length: 0.26148874180909065, volume: 0.24583245410424145,
-  height: 0.27050264550264547}
-- {id: 5, label: ARM_A, length: 0.10491310934195366, volume: 0.09052542730533869,
-  height: 0.7166666666666666}
+- {id: 0, label: ARM_B, length: 0.19255378335749784, volume: 0.10861381753764392,
+  height: 0.7736344537815125}
+- {id: 1, label: LEG_B, length: 0.19413385098099045, volume: 0.1928697962798937, height: 0.26811974789915977}
+- {id: 2, label: LEG_A, length: 0.06777997642088629, volume: 0.07606288751107174,
+  height: 0.37568681318681324}
+- {id: 3, label: HEAD, length: 0.08122992813236618, volume: 0.12223206377325066, height: 0.8750000000000001}
+- {id: 4, label: LOWBODY, length: 0.06016052935846801, volume: 0.14227192205491584,
+  height: 0.588474025974026}
+- {id: 5, label: BODY, length: 0.023165037160211264, volume: 0.0174933569530558, height: 0.7142857142857144}
+- {id: 6, label: LEG_A, length: 0.2114775077238015, volume: 0.2630646589902569, height: 0.2780987394957983}
+- {id: 7, label: ARM_A, length: 0.16949938686577842, volume: 0.07739149689991141,
+  height: 0.8789682539682538}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 4]
 - [0, 5]
 - [1, 2]
 - [1, 4]
-- [2, 3]
+- [1, 6]
 - [2, 4]
-- [2, 5]
+- [2, 6]
 - [3, 5]
+- [3, 7]
+- [4, 5]
+- [4, 6]
+- [5, 7]

@@ -1,45 +1,36 @@
 id: syn-0172
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_clasped
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: kick_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: free
+  seed: 1
+  index: 1
+  pose: kick_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.017612886956566664, volume: 0.0009205277692543724,
-  height: 0.6910714285714284}
-- {id: 1, label: ARM_C, length: 0.30183901320589407, volume: 0.20057277283420272,
-  height: 0.7959482038429407}
-- {id: 2, label: LEG_B, length: 0.2345446065195994, volume: 0.249053902014933, height: 0.27050264550264547}
-- {id: 3, label: UNLABELED, length: 0.01726915610021363, volume: 0.0016364938120077732,
-  height: 0.705952380952381}
-- {id: 4, label: LOWBODY, length: 0.03084974675601086, volume: 0.03416180832566226,
-  height: 0.6891156462585034}
-- {id: 5, label: LOWBODY, length: 0.04249978961058092, volume: 0.09747366267771299,
-  height: 0.6428571428571428}
-- {id: 6, label: HEAD, length: 0.06985380502476578, volume: 0.126112304387849, height: 0.90406162464986}
-- {id: 7, label: BODY, length: 0.033373502350202644, volume: 0.050731308172240974,
-  height: 0.7455357142857143}
-- {id: 8, label: LEG_A, length: 0.23454460651959932, volume: 0.23862125396338343,
-  height: 0.27050264550264547}
-- {id: 9, label: UNLABELED, length: 0.017612886956566664, volume: 0.0007159660427534007,
-  height: 0.6910714285714284}
+- {id: 0, label: UNLABELED, length: 0.02816759872569391, volume: 0.0014422010206345686,
+  height: 0.7408450704225353}
+- {id: 1, label: ARM_B, length: 0.1809464997291211, volume: 0.11404481917017974, height: 0.8003018108651911}
+- {id: 2, label: LEG_B, length: 0.21626283235533203, volume: 0.25038828489017084,
+  height: 0.39149713093375066}
+- {id: 3, label: BODY, length: 0.08925600378952328, volume: 0.20102063456844907, height: 0.6696009389671361}
+- {id: 4, label: HEAD, length: 0.08217257365957598, volume: 0.12025737741291324, height: 0.9004694835680753}
+- {id: 5, label: LEG_A, length: 0.2443083840682016, volume: 0.21588639893499, height: 0.25668741128944206}
+- {id: 6, label: ARM_A, length: 0.15888610767255196, volume: 0.09696028400266252,
+  height: 0.7556879739978332}
 edges:
-- [0, 3]
-- [0, 4]
-- [0, 9]
+- [0, 1]
+- [1, 3]
+- [1, 4]
 - [1, 6]
-- [1, 7]
+- [2, 3]
 - [2, 5]
-- [2, 8]
 - [3, 4]
-- [3, 9]
-- [4, 5]
-- [4, 7]
-- [4, 9]
-- [5, 7]
-- [5, 8]
-- [6, 7]
+- [3, 5]
+- [3, 6]
+- [4, 6]

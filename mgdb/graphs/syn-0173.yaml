@@ -1,31 +1,43 @@
 id: syn-0173
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_head
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: kick_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: kick_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18942839373859433, volume: 0.12118974791688639,
-  height: 0.9014857881136952}
-- {id: 1, label: LEG_B, length: 0.23853049325724462, volume: 0.25682944837042504,
-  height: 0.26421188630490955}
-- {id: 2, label: BODY, length: 0.07017170316858973, volume: 0.1821537812467039, height: 0.6634746922024625}
-- {id: 3, label: HEAD, length: 0.07391052283973235, volume: 0.07826178673135745, height: 0.8714090287277702}
-- {id: 4, label: LEG_A, length: 0.23853049325724457, volume: 0.24607108954751605,
-  height: 0.26421188630490955}
-- {id: 5, label: ARM_A, length: 0.18942839373859435, volume: 0.11549414618711105,
-  height: 0.9014857881136952}
+- {id: 0, label: ARM_B, length: 0.17187874667637917, volume: 0.08644400785854617,
+  height: 0.6407027363184079}
+- {id: 1, label: LOWBODY, length: 0.06477130809042561, volume: 0.02848722986247544,
+  height: 0.7566711895070105}
+- {id: 2, label: HEAD, length: 0.06354610385702407, volume: 0.10576293385723641, height: 0.9025704809286899}
+- {id: 3, label: LEG_B, length: 0.21111192312340948, volume: 0.22636978825583934,
+  height: 0.3778251599147123}
+- {id: 4, label: LOWBODY, length: 0.06567903806821838, volume: 0.15902641344684565,
+  height: 0.6724071947952546}
+- {id: 5, label: BODY, length: 0.014961797655003953, volume: 0.015717092337917484,
+  height: 0.792703150912106}
+- {id: 6, label: ARM_A, length: 0.16405900117704894, volume: 0.10139707487448155,
+  height: 0.9485903814262026}
+- {id: 7, label: LEG_A, length: 0.24399208135249026, volume: 0.27679545950665796,
+  height: 0.26834577114427866}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 1]
+- [0, 4]
 - [0, 5]
-- [1, 2]
 - [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 5]
 - [2, 5]
-- [3, 5]
+- [2, 6]
+- [3, 4]
+- [3, 7]
+- [4, 5]
+- [4, 7]
+- [5, 6]

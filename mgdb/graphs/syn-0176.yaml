@@ -1,25 +1,36 @@
 id: syn-0176
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: legs_together_a
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: lunge_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: free
+  seed: 1
+  index: 2
+  pose: lunge_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.24005633870347542, volume: 0.09303030303030302,
-  height: 0.7413403614457832}
-- {id: 1, label: BODY_LEGS, length: 0.41279086416379335, volume: 0.7139393939393939,
-  height: 0.36953528399311525}
-- {id: 2, label: HEAD, length: 0.10709645842925584, volume: 0.10343434343434342, height: 0.9029057406094968}
-- {id: 3, label: ARM_A, length: 0.24005633870347548, volume: 0.08959595959595959,
-  height: 0.7413403614457832}
+- {id: 0, label: ARM_B, length: 0.18588402212630306, volume: 0.09433962264150943,
+  height: 0.7712158808933005}
+- {id: 1, label: LOWBODY, length: 0.06965834226750371, volume: 0.17185724028188223,
+  height: 0.6615384615384615}
+- {id: 2, label: HEAD, length: 0.06976769824041919, volume: 0.11298022277790405, height: 0.9153846153846154}
+- {id: 3, label: BODY, length: 0.02332484249706395, volume: 0.04410093203000682, height: 0.8}
+- {id: 4, label: ARM_A, length: 0.16070119122002652, volume: 0.08388270061377585,
+  height: 0.9527851458885941}
+- {id: 5, label: LEG_B, length: 0.2547606566835654, volume: 0.2451693566719709, height: 0.2806754221388367}
+- {id: 6, label: LEG_A, length: 0.23590324696511825, volume: 0.24766992498295065,
+  height: 0.325703564727955}
 edges:
 - [0, 1]
-- [0, 2]
 - [0, 3]
-- [1, 2]
 - [1, 3]
+- [1, 5]
+- [1, 6]
 - [2, 3]
+- [2, 4]
+- [3, 4]
+- [5, 6]

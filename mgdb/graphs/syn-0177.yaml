@@ -1,24 +1,35 @@
 id: syn-0177
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: head_on_shoulder_l
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: variant
+  name: reach_side_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
+  declared_topology: free
+  seed: 1
+  index: 0
+  pose: reach_side_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.1816219504400767, volume: 0.1035091362126246, height: 0.8230392156862745}
-- {id: 1, label: LEG_B, length: 0.2518656670009769, volume: 0.25321843853820597, height: 0.2840277777777777}
-- {id: 2, label: BODY, length: 0.07283504935155428, volume: 0.1816860465116279, height: 0.7129901960784314}
-- {id: 3, label: LEG_A, length: 0.2518656670009769, volume: 0.24221345514950166, height: 0.2840277777777777}
-- {id: 4, label: HEAD_UPARM, length: 0.24181166620641525, volume: 0.21937292358803986,
-  height: 0.9624131944444444}
+- {id: 0, label: ARM_B, length: 0.16729945539604926, volume: 0.11223147742218324,
+  height: 0.656280428432327}
+- {id: 1, label: LOWBODY, length: 0.10605108797179685, volume: 0.26808417360806663,
+  height: 0.6261134552273793}
+- {id: 2, label: BODY, length: 0.02110857822376998, volume: 0.02137220517316966, height: 0.7531645569620252}
+- {id: 3, label: LEG_B, length: 0.2424249320518929, volume: 0.19618588338448048, height: 0.2557373675002573}
+- {id: 4, label: HEAD, length: 0.075294277464127, volume: 0.1183691363437089, height: 0.8481012658227847}
+- {id: 5, label: ARM_A, length: 0.14789292646010843, volume: 0.0781455501972819, height: 0.8820483314154199}
+- {id: 6, label: LEG_A, length: 0.23992874243225565, volume: 0.20561157387110915,
+  height: 0.25326746938355454}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
 - [1, 3]
-- [2, 3]
+- [1, 6]
 - [2, 4]
+- [2, 5]
+- [3, 6]
+- [4, 5]

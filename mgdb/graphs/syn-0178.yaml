@@ -1,28 +1,37 @@
 id: syn-0178
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: t_pose
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: variant
+  name: reach_side_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: reach_side_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.19060353951688933, volume: 0.10534967124925286,
-  height: 0.8436536845054637}
-- {id: 1, label: LEG_B, length: 0.2322650355492227, volume: 0.24708607292289303, height: 0.2673334848829279}
-- {id: 2, label: BODY, length: 0.07177162592189056, volume: 0.1893305439330544, height: 0.6693440428380188}
-- {id: 3, label: HEAD, length: 0.0824912239458853, volume: 0.11737895995218174, height: 0.9023462270133165}
-- {id: 4, label: LEG_A, length: 0.2322650355492227, volume: 0.2371488344291692, height: 0.26710616049102065}
-- {id: 5, label: ARM_A, length: 0.19060353951688935, volume: 0.1037059175134489, height: 0.8436536845054637}
+- {id: 0, label: ARM_B, length: 0.1837640619296487, volume: 0.10672241170645835, height: 0.5745428973277076}
+- {id: 1, label: HEAD, length: 0.07788013392182608, volume: 0.11970513807899659, height: 0.7603375527426159}
+- {id: 2, label: LOWBODY, length: 0.07035622451842478, volume: 0.16624491143140058,
+  height: 0.557611165206102}
+- {id: 3, label: BODY, length: 0.022348439857290996, volume: 0.03388711629442183,
+  height: 0.6635021097046413}
+- {id: 4, label: ARM_A, length: 0.17601178935069214, volume: 0.08185719000990208,
+  height: 0.8462259728082512}
+- {id: 5, label: LEG_B, length: 0.21780867304121854, volume: 0.24777203212674664,
+  height: 0.24683544303797464}
+- {id: 6, label: LEG_A, length: 0.25183067738089865, volume: 0.24381120035207396,
+  height: 0.2236286919831224}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 2]
+- [1, 3]
 - [1, 4]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [3, 5]
+- [2, 6]
+- [3, 4]
+- [5, 6]

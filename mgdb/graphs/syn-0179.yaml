@@ -1,29 +1,39 @@
 id: syn-0179
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: a_pose
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: variant
+  name: reach_side_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 2
+  pose: reach_side_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17273025834725614, volume: 0.10527889935696128,
-  height: 0.7446560435289545}
-- {id: 1, label: LEG_B, length: 0.24568257199991103, volume: 0.246747420367878, height: 0.2673334848829279}
-- {id: 2, label: BODY, length: 0.07591774462053583, volume: 0.1894721100643039, height: 0.6693440428380188}
-- {id: 3, label: HEAD, length: 0.08725659468512967, volume: 0.11769104232092122, height: 0.9023462270133165}
-- {id: 4, label: LEG_A, length: 0.2456825719999111, volume: 0.23710183938986096, height: 0.26710616049102065}
-- {id: 5, label: ARM_A, length: 0.17273025834725614, volume: 0.10370868850007478,
-  height: 0.7446560435289545}
+- {id: 0, label: UNLABELED, length: 0.025363170668158123, volume: 0.0008665511265164645,
+  height: 0.5583333333333332}
+- {id: 1, label: ARM_B, length: 0.14913772550018276, volume: 0.07928942807625651,
+  height: 0.6829710144927533}
+- {id: 2, label: BODY, length: 0.017321391450702623, volume: 0.01613951473136915,
+  height: 0.7374999999999999}
+- {id: 3, label: HEAD, length: 0.07141577099783437, volume: 0.10842720970537263, height: 0.8368589743589742}
+- {id: 4, label: LOWBODY, length: 0.08075905303566604, volume: 0.22162045060658583,
+  height: 0.6187499999999999}
+- {id: 5, label: LEG_B, length: 0.23910936766925067, volume: 0.22963604852686312,
+  height: 0.2506782945736433}
+- {id: 6, label: ARM_A, length: 0.1837772457290366, volume: 0.11297660311958406, height: 0.8828869047619045}
+- {id: 7, label: LEG_A, length: 0.2331162749491688, volume: 0.23104419410745236, height: 0.23541666666666655}
 edges:
-- [0, 2]
-- [0, 3]
-- [0, 5]
+- [0, 1]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [2, 6]
+- [4, 5]
+- [4, 6]
+- [4, 7]
+- [5, 7]

@@ -1,35 +1,34 @@
 id: syn-0180
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: rest
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: variant
+  name: arm_on_body_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
+  seed: 1
+  index: 0
+  pose: arm_on_body_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.024035293776549435, volume: 0.0017045875639220337,
-  height: 0.6457831325301205}
-- {id: 1, label: ARM_B, length: 0.16600555835735967, volume: 0.10123767879641296,
-  height: 0.7550200803212852}
-- {id: 2, label: LEG_B, length: 0.2320378735730454, volume: 0.2502779218854221, height: 0.2618164967562558}
-- {id: 3, label: BODY, length: 0.07250658930145588, volume: 0.19247016971763137, height: 0.6693440428380188}
-- {id: 4, label: HEAD, length: 0.08333595928463504, volume: 0.11279922922997111, height: 0.9023462270133165}
-- {id: 5, label: LEG_A, length: 0.2320378735730454, volume: 0.2401245090046691, height: 0.26158480074142726}
-- {id: 6, label: ARM_A, length: 0.16600555835735967, volume: 0.09975542874082859,
-  height: 0.7550200803212851}
-- {id: 7, label: UNLABELED, length: 0.02403529377654945, volume: 0.001630475061142815,
-  height: 0.6457831325301205}
+- {id: 0, label: ARM_B, length: 0.18551732300541732, volume: 0.10092819801557666,
+  height: 0.6734006734006736}
+- {id: 1, label: UNLABELED, length: 0.013119648996778801, volume: 0.004907713645577723,
+  height: 0.8101851851851851}
+- {id: 2, label: HEAD, length: 0.07817261054568028, volume: 0.12439987197268751, height: 0.9097222222222223}
+- {id: 3, label: BODY, length: 0.1032312706103237, volume: 0.2700309399338526, height: 0.6800682261208577}
+- {id: 4, label: ARM_A, length: 0.1333841447128003, volume: 0.09826096233863224, height: 0.8082010582010584}
+- {id: 5, label: LEG_B, length: 0.2593663616263042, volume: 0.2082577616558199, height: 0.24726430976430971}
+- {id: 6, label: LEG_A, length: 0.2272086405026954, volume: 0.19321455243785343, height: 0.25837742504409167}
 edges:
 - [0, 1]
+- [0, 2]
+- [1, 2]
 - [1, 3]
 - [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 5]
 - [3, 4]
 - [3, 5]
 - [3, 6]
-- [4, 6]
-- [6, 7]
+- [5, 6]

@@ -1,31 +1,29 @@
 id: syn-0184
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: wave_r
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: variant
+  name: arm_on_body_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
+  seed: 1
+  index: 1
+  pose: arm_on_body_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.19403994004387287, volume: 0.10209129750393524,
-  height: 0.8285326086956522}
-- {id: 1, label: LEG_B, length: 0.23935402262342265, volume: 0.24720785548309723,
-  height: 0.2411812961443806}
-- {id: 2, label: BODY, length: 0.07396217572742411, volume: 0.18979087024960647, height: 0.6038647342995169}
-- {id: 3, label: HEAD, length: 0.08500894779917438, volume: 0.11813207405741699, height: 0.8140732265446223}
-- {id: 4, label: LEG_A, length: 0.23935402262342256, volume: 0.23768832921070385,
-  height: 0.2409762100082034}
-- {id: 5, label: ARM_A, length: 0.16828089118268327, volume: 0.10508957349524024,
-  height: 0.6718092566619915}
+- {id: 0, label: LEG_B, length: 0.2651291319505149, volume: 0.2175002724201809, height: 0.2576995600251414}
+- {id: 1, label: BODY_ARM, length: 0.09467624141740291, volume: 0.1945080091533181,
+  height: 0.6351351351351351}
+- {id: 2, label: HEAD_UPARM, length: 0.13798899687212088, volume: 0.22294867603792093,
+  height: 0.8648648648648649}
+- {id: 3, label: LEG_A, length: 0.2990101206647085, volume: 0.2550942573825869, height: 0.25991949396204705}
+- {id: 4, label: ARM_A, length: 0.2031955090952527, volume: 0.10994878500599324, height: 0.7781919850885369}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]

@@ -1,28 +1,30 @@
 id: syn-0185
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: walk_l
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: variant
+  name: arm_on_body_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
+  seed: 1
+  index: 2
+  pose: arm_on_body_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16119504554605044, volume: 0.10458240946045826,
-  height: 0.6897119341563784}
-- {id: 1, label: LEG_B, length: 0.23617462884983073, volume: 0.216629711751663, height: 0.2718676122931442}
-- {id: 2, label: LEG_A, length: 0.25337031342404537, volume: 0.2502586844050259, height: 0.27281529895908985}
-- {id: 3, label: BODY, length: 0.08765387919979739, volume: 0.21101256467110127, height: 0.6673164392462639}
-- {id: 4, label: HEAD, length: 0.08050409660362287, volume: 0.1206208425720621, height: 0.9005083514887436}
-- {id: 5, label: ARM_A, length: 0.1811020363766531, volume: 0.0968957871396896, height: 0.6742112482853224}
+- {id: 0, label: LEG_B, length: 0.28445738352630745, volume: 0.22631042680855878,
+  height: 0.28300032754667537}
+- {id: 1, label: BODY_ARM, length: 0.10924938518364836, volume: 0.2731801200045284,
+  height: 0.7042253521126759}
+- {id: 2, label: HEAD_UPARM, length: 0.07991514231162973, volume: 0.15928902977470846,
+  height: 0.915492957746479}
+- {id: 3, label: LEG_A, length: 0.30289355134272916, volume: 0.2468017661043813, height: 0.27587262706674825}
+- {id: 4, label: ARM_A, length: 0.2234845376356853, volume: 0.09441865730782292, height: 0.8562551781275891}
 edges:
+- [0, 1]
 - [0, 3]
-- [0, 4]
-- [0, 5]
 - [1, 2]
 - [1, 3]
-- [2, 3]
-- [3, 4]
-- [3, 5]
-- [4, 5]
+- [1, 4]
+- [2, 4]

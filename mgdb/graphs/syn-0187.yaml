@@ -1,28 +1,30 @@
 id: syn-0187
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: variant
+  name: arms_on_body~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arms_on_body
+  seed: 1
+  index: 1
+  pose: arms_on_body
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.174464773238836, volume: 0.1035813522692189, height: 0.8460219478737996}
-- {id: 1, label: LEG_B, length: 0.20873918040430672, volume: 0.2426674899660389, height: 0.4799606369654679}
-- {id: 2, label: BODY, length: 0.07344935517452421, volume: 0.157919110836678, height: 0.6977880658436214}
-- {id: 3, label: HEAD, length: 0.12950897337084596, volume: 0.1381599259030565, height: 0.9320987654320987}
-- {id: 4, label: ARM_A, length: 0.17482870852414573, volume: 0.09825563445507873,
-  height: 0.8467078189300412}
-- {id: 5, label: LEG_A, length: 0.23900900928734123, volume: 0.259416486569929, height: 0.27447783212982374}
+- {id: 0, label: ARM_A, length: 0.16433608246070502, volume: 0.10758530754183873,
+  height: 0.5789141414141413}
+- {id: 1, label: LEG_B, length: 0.3167815422920604, volume: 0.21951749619647903, height: 0.2850378787878787}
+- {id: 2, label: LOWARM_A, length: 0.013534700507236841, volume: 0.011953923060204303,
+  height: 0.5972222222222222}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.20660332194589312, volume: 0.42501630080417296,
+  height: 0.8055555555555556}
+- {id: 4, label: LEG_A, length: 0.29874435279410455, volume: 0.2359269723973049, height: 0.2866161616161615}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 4]

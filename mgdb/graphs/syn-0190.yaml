@@ -1,48 +1,36 @@
 id: syn-0190
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_ARM+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: lunge_l
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: variant
+  name: upper_arm_on_body_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: upper_arm_on_body
+  seed: 1
+  index: 1
+  pose: upper_arm_on_body_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.01667370030018034, volume: 0.0006903958269407795,
-  height: 0.8961148648648648}
-- {id: 1, label: UNLABELED, length: 0.014677371319431814, volume: 0.0004602638846271863,
-  height: 0.90625}
-- {id: 2, label: ARM_B, length: 0.16380847020827574, volume: 0.09320343663700523,
-  height: 0.8633292383292384}
-- {id: 3, label: UNLABELED, length: 0.018005762443840917, volume: 0.0004602638846271863,
-  height: 0.9163851351351351}
-- {id: 4, label: BODY, length: 0.06845159742293759, volume: 0.18341515802393374, height: 0.6421734234234233}
-- {id: 5, label: LEG_B, length: 0.23405613013391377, volume: 0.2565204050322185, height: 0.25955955955955956}
-- {id: 6, label: HEAD, length: 0.07695329888810033, volume: 0.12672598956735195, height: 0.8843843843843843}
-- {id: 7, label: ARM_A, length: 0.17073954470940428, volume: 0.09941699907947224,
-  height: 0.866023166023166}
-- {id: 8, label: LEG_A, length: 0.21051366819770628, volume: 0.2384166922368825, height: 0.2703681942812379}
-- {id: 9, label: UNLABELED, length: 0.012479361495515333, volume: 0.0004602638846271863,
-  height: 0.9189189189189189}
-- {id: 10, label: UNLABELED, length: 0.013641094880693523, volume: 0.00023013194231359316,
-  height: 0.9087837837837837}
+- {id: 0, label: LEG_B, length: 0.2668529979163671, volume: 0.2580931263858093, height: 0.2727272727272727}
+- {id: 1, label: BODY_ARM, length: 0.07606035114242667, volume: 0.15798226164079823,
+  height: 0.6597222222222222}
+- {id: 2, label: LEG_A, length: 0.2926939091689062, volume: 0.2467849223946785, height: 0.26604938271604933}
+- {id: 3, label: ARM_B, length: 0.16392797231558384, volume: 0.09456762749445675,
+  height: 0.6995884773662551}
+- {id: 4, label: BODY, length: 0.025911985946842533, volume: 0.018292682926829267,
+  height: 0.7777777777777777}
+- {id: 5, label: HEAD, length: 0.08823928352280412, volume: 0.13891352549889135, height: 0.9027777777777778}
+- {id: 6, label: ARM_A, length: 0.08631349998706961, volume: 0.08536585365853659,
+  height: 0.7245370370370371}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 3]
-- [2, 3]
-- [2, 4]
-- [2, 6]
-- [2, 7]
+- [1, 4]
+- [1, 6]
+- [3, 4]
+- [3, 5]
 - [4, 5]
 - [4, 6]
-- [4, 7]
-- [4, 8]
-- [5, 8]
-- [6, 7]
-- [7, 9]
-- [7, 10]
-- [9, 10]

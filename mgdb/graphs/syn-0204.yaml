@@ -1,28 +1,52 @@
 id: syn-0204
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD+LEG*2+LOWARM+LOWBODY/c3
 provenance:
   kind: synthetic
-  unit: pose
-  name: rest
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: variant
+  name: hands_on_hips~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: hands_on_hips
+  seed: 1
+  index: 0
+  pose: hands_on_hips
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1619755332390923, volume: 0.11020600909037247, height: 0.7639446675591254}
-- {id: 1, label: LEG_B, length: 0.25551385385114933, volume: 0.25275957735670856,
-  height: 0.2680154580586497}
-- {id: 2, label: BODY, length: 0.07370001440109109, volume: 0.16232807980638683, height: 0.6754075124025515}
-- {id: 3, label: HEAD, length: 0.09171939371439339, volume: 0.12313322708222653, height: 0.8969210174029452}
-- {id: 4, label: LEG_A, length: 0.2551156715551815, volume: 0.24337406292426655, height: 0.2680154580586497}
-- {id: 5, label: ARM_A, length: 0.1619755332390923, volume: 0.10819904374003894, height: 0.7639446675591254}
+- {id: 0, label: BODY_ARM, length: 0.17596823338196788, volume: 0.16012508087125296,
+  height: 0.7448574100046752}
+- {id: 1, label: LEG_B, length: 0.20528396698239848, volume: 0.18718999353029978,
+  height: 0.31928243195475436}
+- {id: 2, label: HEAD, length: 0.08302690091418438, volume: 0.12303213284451153, height: 0.9140786749482401}
+- {id: 3, label: LOWBODY, length: 0.06998831395773007, volume: 0.12691395298684494,
+  height: 0.717693236714976}
+- {id: 4, label: LEG_A, length: 0.212010112350514, volume: 0.21943066637912445, height: 0.30539452495974234}
+- {id: 5, label: LOWBODY, length: 0.026493326932773373, volume: 0.023290920854000433,
+  height: 0.8289855072463768}
+- {id: 6, label: LOWARM_A, length: 0.12237259335096105, volume: 0.0914384300194091,
+  height: 0.7482981993851558}
+- {id: 7, label: ARM_A, length: 0.047098456242815126, volume: 0.044640931636834164,
+  height: 0.8879227053140097}
+- {id: 8, label: BODY, length: 0.057758095886655696, volume: 0.023937890877722665,
+  height: 0.8371980676328504}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 4]
 - [0, 5]
-- [1, 2]
+- [0, 6]
+- [1, 3]
 - [1, 4]
+- [1, 6]
 - [2, 3]
-- [2, 4]
 - [2, 5]
+- [3, 4]
 - [3, 5]
+- [3, 6]
+- [4, 6]
+- [5, 7]
+- [5, 8]
+- [6, 7]
+- [6, 8]
+- [7, 8]

@@ -1,31 +1,30 @@
 id: syn-0207
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_raised_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: variant
+  name: arms_crossed~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arms_crossed
+  seed: 1
+  index: 1
+  pose: arms_crossed
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1885046634620523, volume: 0.11501997495677063, height: 0.6138510959939532}
-- {id: 1, label: LEG_B, length: 0.24323550007793687, volume: 0.2457814083835192, height: 0.22660762418174815}
-- {id: 2, label: LOWBODY, length: 0.06858556707652293, volume: 0.17083060044123785,
-  height: 0.561624649859944}
-- {id: 3, label: BODY, length: 0.019689213644478665, volume: 0.028918967264921592,
-  height: 0.6675170068027211}
-- {id: 4, label: LEG_A, length: 0.24285838993737693, volume: 0.23624113052292647,
-  height: 0.22660762418174815}
-- {id: 5, label: HEAD, length: 0.08005766842344826, volume: 0.1216981694591855, height: 0.7653061224489796}
-- {id: 6, label: ARM_A, length: 0.15706899737818414, volume: 0.0815097489714388, height: 0.8418367346938775}
+- {id: 0, label: BODY_ARM, length: 0.1174981222229213, volume: 0.2381163434903047,
+  height: 0.6646689497716894}
+- {id: 1, label: ARM_A, length: 0.07565181440007053, volume: 0.07889196675900276,
+  height: 0.778285134449518}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.1309957189446722, volume: 0.21828254847645429,
+  height: 0.8959918822932521}
+- {id: 3, label: LEG_B, length: 0.34730758125289196, volume: 0.2385595567867036, height: 0.2680572851805728}
+- {id: 4, label: LEG_A, length: 0.32854676317944403, volume: 0.2261495844875346, height: 0.2680572851805728}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 4]
-- [2, 3]
-- [2, 4]
-- [3, 5]
-- [3, 6]
-- [5, 6]
+- [3, 4]

@@ -1,32 +1,38 @@
 id: syn-0210
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: variant
+  name: legs_together~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: legs_together
+  seed: 1
+  index: 1
+  pose: legs_together
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17250503531624198, volume: 0.11162762248455563,
-  height: 0.7653279785809906}
-- {id: 1, label: LEG_B, length: 0.2679323619958086, volume: 0.2727995596060921, height: 0.2725517454433117}
-- {id: 2, label: LOWBODY, length: 0.07396904557051823, volume: 0.15389320447733806,
-  height: 0.6746987951807228}
-- {id: 3, label: BODY, length: 0.01711490647988201, volume: 0.01547495259648908, height: 0.783132530120482}
-- {id: 4, label: HEAD, length: 0.08624105018696816, volume: 0.12214814361734665, height: 0.9031419796834397}
-- {id: 5, label: LEG_A, length: 0.22186590464253492, volume: 0.22839317389442781,
-  height: 0.4576400841461082}
-- {id: 6, label: ARM_A, length: 0.16037169580804625, volume: 0.09566334332375069,
-  height: 0.7647733792312105}
+- {id: 0, label: ARM_B, length: 0.21921874230147237, volume: 0.10159539109239972,
+  height: 0.8409207818930041}
+- {id: 1, label: LEG_B, length: 0.14321033943934885, volume: 0.07278971859073786,
+  height: 0.14641203703703703}
+- {id: 2, label: BODY_LEGS, length: 0.20554381214715395, volume: 0.5258143142034123,
+  height: 0.5349945533769064}
+- {id: 3, label: BODY, length: 0.025583509551355885, volume: 0.03201861289607799,
+  height: 0.7974537037037036}
+- {id: 4, label: LEG_A, length: 0.14722388264765507, volume: 0.07511633060048747,
+  height: 0.14988425925925924}
+- {id: 5, label: HEAD, length: 0.0812847187426645, volume: 0.11145579437181474, height: 0.9027777777777777}
+- {id: 6, label: ARM_A, length: 0.17793499517034947, volume: 0.08120983824506979,
+  height: 0.9262452107279693}
 edges:
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 5]
-- [3, 4]
+- [2, 4]
+- [3, 5]
 - [3, 6]
-- [4, 6]
+- [5, 6]

@@ -2,50 +2,35 @@ id: syn-0214
 topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: lunge_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: variant
+  name: legs_together_a~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: legs_together
+  seed: 1
+  index: 2
+  pose: legs_together_a
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.01854200388927732, volume: 0.001214624073849144,
-  height: 0.888}
-- {id: 1, label: UNLABELED, length: 0.017463447915821367, volume: 0.0009109680553868578,
-  height: 0.9039999999999999}
-- {id: 2, label: ARM_B, length: 0.1542198616652298, volume: 0.0929187416494595, height: 0.8547338935574231}
-- {id: 3, label: LEG_B, length: 0.21027332735040785, volume: 0.24881574152799713,
-  height: 0.2565925925925926}
-- {id: 4, label: BODY, length: 0.060093222926393026, volume: 0.03388801166039111,
-  height: 0.739642857142857}
-- {id: 5, label: LOWBODY, length: 0.06835054014166954, volume: 0.1592979472853152,
-  height: 0.6213095238095238}
-- {id: 6, label: HEAD, length: 0.08263868659457395, volume: 0.12401311793999759, height: 0.8789974937343357}
-- {id: 7, label: LEG_A, length: 0.20175630950384765, volume: 0.24122434106643995,
-  height: 0.2763888888888889}
-- {id: 8, label: ARM_A, length: 0.15512912641140922, volume: 0.09625895785254464,
-  height: 0.8562176870748299}
-- {id: 9, label: UNLABELED, length: 0.011585868201455372, volume: 0.0005465808332321148,
-  height: 0.9066666666666666}
-- {id: 10, label: UNLABELED, length: 0.019947605399914633, volume: 0.0009109680553868578,
-  height: 0.8879999999999999}
+- {id: 0, label: ARM_B, length: 0.18334215117465072, volume: 0.09412790064277154,
+  height: 0.7896396396396397}
+- {id: 1, label: LOWBODY, length: 0.08603814398972034, volume: 0.25634600719032574,
+  height: 0.6554054054054054}
+- {id: 2, label: LEG_B, length: 0.2229364415438766, volume: 0.21353088571739842, height: 0.2937411095305832}
+- {id: 3, label: BODY, length: 0.014266305566368471, volume: 0.012201764898137051,
+  height: 0.7837837837837838}
+- {id: 4, label: HEAD, length: 0.08967977555137505, volume: 0.11744198714456913, height: 0.8986486486486487}
+- {id: 5, label: ARM_A, length: 0.16641967710710376, volume: 0.09750517485564877,
+  height: 0.7612612612612613}
+- {id: 6, label: LEG_A, length: 0.2373175050669051, volume: 0.20884627955114937, height: 0.2644787644787644}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
-- [2, 4]
-- [2, 5]
+- [1, 3]
+- [1, 5]
+- [1, 6]
 - [2, 6]
-- [2, 8]
+- [3, 4]
 - [3, 5]
-- [3, 7]
-- [4, 5]
-- [4, 6]
-- [4, 8]
-- [5, 6]
-- [5, 7]
-- [5, 8]
-- [6, 8]
-- [8, 9]
-- [8, 10]
-- [9, 10]

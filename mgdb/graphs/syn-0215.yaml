@@ -1,33 +1,37 @@
 id: syn-0215
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: reach_side_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: variant
+  name: head_on_shoulder_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: head_on_shoulder
+  seed: 1
+  index: 0
+  pose: head_on_shoulder_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18385505265890076, volume: 0.11497712496990128,
-  height: 0.5834015834015835}
-- {id: 1, label: BODY, length: 0.07695793909554605, volume: 0.17397062364555746, height: 0.5555555555555555}
-- {id: 2, label: UNLABELED, length: 0.013204695843512195, volume: 0.0069227064772453654,
-  height: 0.6487093153759821}
-- {id: 3, label: HEAD, length: 0.08117907499244591, volume: 0.12244160847580063, height: 0.7472766884531591}
-- {id: 4, label: LEG_B, length: 0.23131396919014807, volume: 0.24385986034192153,
-  height: 0.2243186582809224}
-- {id: 5, label: ARM_A, length: 0.17980988282090363, volume: 0.09932578858656393,
-  height: 0.8377104377104377}
-- {id: 6, label: LEG_A, length: 0.23367938539854327, volume: 0.23850228750300986,
-  height: 0.2243186582809224}
+- {id: 0, label: LEG_B, length: 0.23291015654730088, volume: 0.23797495000526264,
+  height: 0.2743973664649038}
+- {id: 1, label: ARM_B, length: 0.17377854946548862, volume: 0.11356699294811072,
+  height: 0.7071327350023618}
+- {id: 2, label: LOWBODY, length: 0.07476977860172213, volume: 0.1950321018840122,
+  height: 0.6706240487062405}
+- {id: 3, label: LEG_A, length: 0.2507360513817799, volume: 0.2254499526365646, height: 0.26372399797057317}
+- {id: 4, label: BODY, length: 0.03650209080362466, volume: 0.05294179560046312, height: 0.8028919330289194}
+- {id: 5, label: HEAD, length: 0.057802909312490686, volume: 0.10788338069676875,
+  height: 0.9105022831050227}
+- {id: 6, label: ARM_A, length: 0.17350046388759297, volume: 0.06715082622881803,
+  height: 0.9628614916286149}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
-- [3, 5]
+- [2, 4]
+- [4, 5]
 - [4, 6]
+- [5, 6]

@@ -1,25 +1,29 @@
 id: syn-0216
-topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: variant
+  name: head_on_shoulder_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: head_on_shoulder
+  seed: 1
+  index: 2
+  pose: head_on_shoulder_l
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.22138599038834117, volume: 0.1119212541013489, height: 0.7248995983935742}
-- {id: 1, label: LEG_B, length: 0.2923501092123674, volume: 0.252582330781383, height: 0.2676365840721376}
-- {id: 2, label: BODY_ARM, length: 0.08533768336074864, volume: 0.201543322396403,
-  height: 0.6742263170328372}
-- {id: 3, label: HEAD_UPARMS_BODY, length: 0.11479218166330799, volume: 0.19729007169765467,
-  height: 0.8855421686746988}
-- {id: 4, label: LEG_A, length: 0.2861340353752348, volume: 0.23666302102321063, height: 0.2621254247760272}
+- {id: 0, label: LEG_B, length: 0.2448161066359284, volume: 0.23067737733391228, height: 0.2906525573192239}
+- {id: 1, label: BODY, length: 0.08421667271046401, volume: 0.2159140251845419, height: 0.7546296296296297}
+- {id: 2, label: LEG_A, length: 0.25357155423625566, volume: 0.23143725575336516,
+  height: 0.3029982363315696}
+- {id: 3, label: ARM_A, length: 0.2020494826210181, volume: 0.12407729049066435, height: 0.9146384479717814}
+- {id: 4, label: HEAD_UPARM, length: 0.2153461837963339, volume: 0.1978940512375163,
+  height: 0.9419545596016183}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 4]
+- [3, 4]

@@ -1,30 +1,23 @@
 id: syn-0218
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: FULL+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arm_on_body_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: variant
+  name: full~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: full
+  seed: 1
+  index: 1
+  pose: full
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.19892041684613493, volume: 0.112920608310382, height: 0.7252342704149933}
-- {id: 1, label: LEG_B, length: 0.25939624647323156, volume: 0.24895222129086342,
-  height: 0.2676365840721376}
-- {id: 2, label: BODY, length: 0.08729809555082828, volume: 0.15273619925757395, height: 0.6749350342546658}
-- {id: 3, label: HEAD_UPARM, length: 0.0940536904163267, volume: 0.16411208238534308,
-  height: 0.8969210174029452}
-- {id: 4, label: ARM_A, length: 0.10645069886587843, volume: 0.08968985750209556,
-  height: 0.7242302543507362}
-- {id: 5, label: LEG_A, length: 0.2538808518476002, volume: 0.23158903125374208, height: 0.2621254247760272}
+- {id: 0, label: LEG_A, length: 0.28715826363033425, volume: 0.09795870483341156,
+  height: 0.14565826330532214}
+- {id: 1, label: FULL, length: 0.45572386849657415, volume: 0.8137024870952605, height: 0.679454390451833}
+- {id: 2, label: LEG_B, length: 0.2571178678730916, volume: 0.08833880807132802, height: 0.1773231031543052}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
-- [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 4]
