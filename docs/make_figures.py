@@ -57,7 +57,7 @@ def pipeline_figure(out: Path) -> Path:
         for name in POSES:
             posed = pose_body(body, lib[name].rotations)
             masks = r.masks(posed.vertices, posed.faces)
-            rec = pipe.run(masks)
+            rec = pipe.run(masks, frame=POSES.index(name))
             res = rec.pop("_result")
             mask = Image.fromarray((masks[0] * 255).astype(np.uint8)).convert("RGB")
             mask.thumbnail((PANEL, PANEL))
