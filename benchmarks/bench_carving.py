@@ -39,7 +39,7 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
     """
     import open3d as o3d
 
-    from volcap.cameras import studio8
+    from volcap.cameras import open3d_camera, studio8
     from volcap.carving import Carver, carve, grid_for_bounds
     from volcap.figures import stick_figure
     from volcap.morphology import cleanup
@@ -64,16 +64,7 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
     hull = carver_box.carve(masks)
 
     ilo, shape = grid_for_bounds(box, pitch)
-    params = []
-    for cam in rig:
-        p = o3d.camera.PinholeCameraParameters()
-        K = cam.K
-        p.intrinsic = o3d.camera.PinholeCameraIntrinsic(cam.width, cam.height, K[0, 0], K[1, 1],
-                                                        K[0, 2], K[1, 2])
-        E = np.eye(4)
-        E[:3, :3], E[:3, 3] = cam.R, cam.t
-        p.extrinsic = E
-        params.append(p)
+    params = [open3d_camera(cam) for cam in rig]
     images = [o3d.geometry.Image(m.astype(np.float32)) for m in masks]  # float32 or it carves all
 
     def o3d_carve():

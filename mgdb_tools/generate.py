@@ -95,11 +95,15 @@ def _worker_state(unit: WorkUnit):
 
 
 def _unit_pose(unit: WorkUnit, body):
-    """Rotations, root translation and declared topology of a unit."""
+    """Rotations and declared topology of a unit.
+
+    The database is translation invariant, so every unit is posed at the studio
+    centre (a BVH frame's root translation is dropped).
+    """
     if unit.kind == "pose":
         from synth.poses import load_library
         pose = load_library()[unit.name]
-        return pose.rotations, None, pose.topology
+        return pose.rotations, pose.topology
     if unit.kind == "variant":
         import numpy as np
         from synth.poses import jitter_pose, load_library
@@ -107,21 +111,19 @@ def _unit_pose(unit: WorkUnit, body):
         rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0),
                                      sum(map(ord, base))])
         pose = jitter_pose(load_library()[base], rng, sd_deg=unit.jitter_deg)
-        return pose.rotations, None, pose.topology
+        return pose.rotations, pose.topology
     if unit.kind == "random":
         import numpy as np
         from synth.poses import random_pose
         rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0)])
-        return random_pose(rng).rotations, None, None
+        return random_pose(rng).rotations, None
     if unit.kind == "bvh":
         from synth.bvh import read_bvh
         from synth.retarget import retarget
         key = ("bvh", unit.bvh)
         if key not in _CACHE:
             _CACHE[key] = read_bvh(unit.bvh)
-        rot, root = retarget(_CACHE[key], body, unit.frame)
-        # the database is translation invariant: pose the body at the studio centre
-        return rot, None, None
+        return retarget(_CACHE[key], body, unit.frame)[0], None
     raise ValueError(f"unknown work unit kind {unit.kind!r}")
 
 
@@ -140,9 +142,8 @@ def run_unit(unit: WorkUnit) -> dict:
         from synth.groundtruth import voxelize
 
         renderer, carver, body = _worker_state(unit)
-        rotations, root, declared = _unit_pose(unit, body)
-        posed = pose_body(body, rotations) if root is None else \
-            pose_body(body, rotations, root_translation=root)
+        rotations, declared = _unit_pose(unit, body)
+        posed = pose_body(body, rotations)
         masks = renderer.masks(posed.vertices, posed.faces)
         config = PipelineConfig(pitch=unit.pitch, prune=unit.prune)
         hull = carve_hull(carver, masks, config)

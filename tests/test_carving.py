@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from volcap.cameras import Camera, Rig, common_bounds, studio8
+from volcap.cameras import Camera, Rig, common_bounds, open3d_camera, studio8
 from volcap.carving import Carver, brute_force_carve, carve, grid_for_bounds
 from volcap.figures import Ball, Box, Capsule, Union, stick_figure, to_volume
 from volcap.silhouettes import render_shape_mask
@@ -255,13 +255,7 @@ def open3d_carve(rig, masks, bounds, pitch):
     vg = o3d.geometry.VoxelGrid.create_dense(ilo * pitch - pitch / 2, np.array([1.0, 0.0, 0.0]), pitch,
                                              shape[0] * pitch, shape[1] * pitch, shape[2] * pitch)
     for cam, m in zip(rig, masks):
-        p = o3d.camera.PinholeCameraParameters()
-        K = cam.K
-        p.intrinsic = o3d.camera.PinholeCameraIntrinsic(cam.width, cam.height, K[0, 0], K[1, 1],
-                                                        K[0, 2], K[1, 2])
-        E = np.eye(4)
-        E[:3, :3], E[:3, 3] = cam.R, cam.t
-        p.extrinsic = E
+        p = open3d_camera(cam)
         # open3d silently removes every voxel for uint8/uint16 images: it needs float32.
         vg.carve_silhouette(o3d.geometry.Image(m.astype(np.float32)), p,
                             keep_voxels_outside_image=False)

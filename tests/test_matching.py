@@ -40,7 +40,7 @@ def random_graph(rng: random.Random, n: int, p: float, loops: bool = False) -> n
     return make_graph(vols / vols.sum(), lens / lens.sum(), edges)
 
 
-def brute_force(g1, g2, k1=1.0, k2=1.0):
+def brute_force(g1, g2, k1=1.0, k2=1.0, k3=0.0):
     """Minimum of edit_path_cost over every injective partial node mapping."""
     n1, n2 = list(g1), list(g2)
     best = math.inf
@@ -49,7 +49,7 @@ def brute_force(g1, g2, k1=1.0, k2=1.0):
             for img in itertools.permutations(n2, k):
                 m = dict.fromkeys(n1)
                 m.update(zip(sub, img))
-                best = min(best, edit_path_cost(g1, g2, m, k1, k2))
+                best = min(best, edit_path_cost(g1, g2, m, k1, k2, k3=k3))
     return best
 
 
@@ -270,17 +270,6 @@ def nx_costs(k3):
     return dict(NX_COSTS, node_subst_cost=lambda a, b: node_sub_cost(a, b, 1.0, 1.0, k3))
 
 
-def brute_force_k3(g1, g2, k1=1.0, k2=1.0, k3=0.0):
-    n1, n2 = list(g1), list(g2)
-    best = math.inf
-    for k in range(min(len(n1), len(n2)) + 1):
-        for sub in itertools.combinations(n1, k):
-            for img in itertools.permutations(n2, k):
-                m = dict.fromkeys(n1)
-                m.update(zip(sub, img))
-                best = min(best, edit_path_cost(g1, g2, m, k1, k2, k3=k3))
-    return best
-
 
 def test_node_sub_cost_height_term():
     a = {"volume": 0.5, "length": 0.2, "height": 0.9}
@@ -299,7 +288,7 @@ def test_height_term_against_brute_force_and_networkx(pair, seed, k3, p_missing)
     g1, g2 = (with_heights(g, rng, p_missing) for g in pair)
     cost, mapping = graph_edit_distance(g1, g2, k3=k3)
     assert abs(edit_path_cost(g1, g2, mapping, k3=k3) - cost) < 1e-9
-    assert abs(cost - brute_force_k3(g1, g2, k3=k3)) < 1e-9
+    assert abs(cost - brute_force(g1, g2, k3=k3)) < 1e-9
     assert ged_lower_bound(g1, g2, k3=k3) <= cost + 1e-12
     # the height term only adds cost
     assert cost >= graph_edit_distance(g1, g2)[0] - 1e-12

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["Camera", "Rig", "load_rig", "save_rig", "rig_from_dict", "rig_to_dict",
-           "studio8", "common_bounds", "ORTHONORMAL_TOL"]
+           "studio8", "common_bounds", "open3d_camera", "ORTHONORMAL_TOL"]
 
 #: Largest allowed ``max |R^T R - I|`` and ``|det R - 1|`` for a rotation matrix.
 ORTHONORMAL_TOL = 1e-6
@@ -407,3 +407,21 @@ def common_bounds(rig: Rig, *, floor_z: float | None = 0.0, step_m: float = 0.05
     if floor_z is not None:
         lo[2] = max(lo[2], floor_z)
     return lo, hi
+
+
+def open3d_camera(camera: Camera):
+    """The same camera as ``open3d.camera.PinholeCameraParameters`` (for the peer oracle).
+
+    open3d's pinhole model has no lens distortion; K, R and t carry over as they are
+    (both use the OpenCV convention x_cam = R X + t, +Z forward, +Y down).
+    """
+    import open3d as o3d
+
+    p = o3d.camera.PinholeCameraParameters()
+    K = camera.K
+    p.intrinsic = o3d.camera.PinholeCameraIntrinsic(camera.width, camera.height, K[0, 0], K[1, 1],
+                                                    K[0, 2], K[1, 2])
+    E = np.eye(4)
+    E[:3, :3], E[:3, 3] = camera.R, camera.t
+    p.extrinsic = E
+    return p

@@ -168,10 +168,12 @@ def branch_records(graph, labels: dict | None = None) -> list[dict]:
 
 def carve_hull(carver, masks, config: PipelineConfig | None = None) -> Volume:
     """Carve with the pipeline's view policy (``config.min_views``), as every tool does."""
-    mv = (config or PipelineConfig()).min_views
-    if mv is not None:
-        mv = min(int(mv), len(carver.rig))
-    return carver.carve(masks, min_views=mv)
+    return carver.carve(masks, min_views=_min_views(config or PipelineConfig(), carver.rig))
+
+
+def _min_views(config: PipelineConfig, rig) -> int | None:
+    """``config.min_views`` capped at the number of cameras (None = all must see)."""
+    return None if config.min_views is None else min(int(config.min_views), len(rig))
 
 
 def junction_records(skeleton) -> list[dict]:
@@ -199,9 +201,10 @@ class Pipeline:
         self.db = db
         self.config = config or PipelineConfig()
         self.carver = Carver(rig, pitch=self.config.pitch, bounds=self.config.bounds)
-        if self.config.min_views is not None:
+        mv = _min_views(self.config, rig)
+        if mv is not None:
             # the per-rig view-count table is built once here, not inside frame 1's timing
-            self.carver.seen_by(min(int(self.config.min_views), len(rig)))
+            self.carver.seen_by(mv)
 
     def carve(self, masks: Sequence[np.ndarray], timer: _Timer | None = None) -> Volume:
         timer = timer or _Timer()
