@@ -32,8 +32,9 @@ __all__ = ["WorkUnit", "plan_units", "run_unit", "Writer", "generate"]
 class WorkUnit:
     """One synthetic body pose to turn into a candidate MGDB entry."""
 
-    kind: str                     # "pose" | "variant" | "random" | "bvh"
-    name: str                     # library pose, "<pose>~<seed>-<i>", "random-<seed>-<i>", "<clip>:<frame>"
+    kind: str                     # "pose" | "variant" | "mix" | "random" | "bvh"
+    name: str                     # library pose, "<pose>~<seed>-<i>", "<upper>+<legs>[+<l>+<r>]",
+                                  # "random-<seed>-<i>", "<clip>:<frame>"
     height_scale: float = 1.0
     thickness_scale: float = 1.0
     pitch: float = 0.02
@@ -53,16 +54,26 @@ class WorkUnit:
 def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
                bvh: str | None = None, frames: Iterable[int] = (),
                height_scales=(1.0,), thickness_scales=(1.0,), pitch: float = 0.02,
-               prune: bool = True, variants: int = 0, jitter_deg: float = 8.0) -> list[WorkUnit]:
+               prune: bool = True, variants: int = 0, jitter_deg: float = 8.0,
+               mix: bool = False) -> list[WorkUnit]:
     """All work units, in a deterministic order, for every body shape requested.
 
     ``variants`` jittered copies of every library pose (:func:`synth.poses.jitter_pose`,
-    ``jitter_deg`` per angle, seeded by ``seed``) are added after the poses themselves.
+    ``jitter_deg`` per angle, seeded by ``seed``) are added after the poses themselves;
+    with ``mix``, every pose's upper body on each other leg posture among ``poses``
+    (:func:`synth.poses.mix_pairs`) and every pair of one pose's left and another's
+    right arm (:func:`synth.poses.arm_mix_triples`).
     """
     poses = list(poses)
     base: list[dict] = [dict(kind="pose", name=p) for p in poses]
     base += [dict(kind="variant", name=f"{p}~{seed}-{i}", seed=seed, index=i, jitter_deg=jitter_deg)
              for p in poses for i in range(variants)]
+    if mix and poses:
+        from synth.poses import arm_mix_triples, load_library, mix_pairs
+        lib = load_library()
+        base += [dict(kind="mix", name=f"{u}+{lo}") for u, lo in mix_pairs(lib, poses)]
+        base += [dict(kind="mix", name=f"{a}+{lo}+{a}+{b}")
+                 for a, b, lo in arm_mix_triples(lib, poses)]
     base += [dict(kind="random", name=f"random-{seed}-{i}", seed=seed, index=i) for i in range(random_n)]
     if bvh:
         stem = Path(bvh).stem
@@ -112,6 +123,14 @@ def _unit_pose(unit: WorkUnit, body):
                                      sum(map(ord, base))])
         pose = jitter_pose(load_library()[base], rng, sd_deg=unit.jitter_deg)
         return pose.rotations, pose.topology
+    if unit.kind == "mix":
+        from synth.poses import load_library, mix_poses
+        lib = load_library()
+        names = unit.name.split("+")  # upper+legs[+left arm+right arm]
+        if len(names) not in (2, 4) or any(n not in lib for n in names):
+            raise ValueError(f"mix unit {unit.name!r}: expected upper+legs[+left+right] pose names")
+        arms = dict(zip(("left_arm", "right_arm"), (lib[n] for n in names[2:])))
+        return mix_poses(lib[names[0]], lib[names[1]], **arms).rotations, None
     if unit.kind == "random":
         import numpy as np
         from synth.poses import random_pose
@@ -168,6 +187,9 @@ def run_unit(unit: WorkUnit) -> dict:
             prov.update(seed=unit.seed, index=unit.index)
         if unit.kind == "variant":
             prov.update(pose=unit.name.split("~", 1)[0], jitter_deg=unit.jitter_deg)
+        if unit.kind == "mix":
+            prov.update(dict(zip(("upper_pose", "leg_pose", "left_arm_pose", "right_arm_pose"),
+                                 unit.name.split("+"))))
         if unit.kind == "bvh":
             prov.update(bvh=Path(unit.bvh).name, frame=unit.frame)
         return {

@@ -31,8 +31,10 @@ import numpy as np
 
 from .body import PART_NAMES
 
-__all__ = ["Pose", "TOPOLOGIES", "PART_GROUPS", "JOINT_LIMITS", "LIBRARY_PATH", "load_library", "jitter_pose",
-           "parse_library", "random_pose", "part_distance", "expand_parts"]
+__all__ = ["Pose", "TOPOLOGIES", "PART_GROUPS", "JOINT_LIMITS", "LIBRARY_PATH", "LEG_BONES",
+           "ARM_BONES", "TWO_HANDED", "load_library", "jitter_pose", "mix_poses", "mix_pairs",
+           "arm_mix_triples", "parse_library", "random_pose",
+           "part_distance", "expand_parts"]
 
 LIBRARY_PATH = Path(__file__).resolve().parent / "poses" / "library.yaml"
 
@@ -253,6 +255,111 @@ def jitter_pose(pose: Pose, rng: np.random.Generator, *, sd_deg: float = 8.0,
         rotations[bone] = np.where((base >= lo) & (base <= hi), np.clip(noisy, lo, hi), noisy)
     return Pose(name=name or f"{pose.name}~", rotations=rotations, topology=pose.topology,
                 description=f"{pose.description} (jittered {sd_deg:g} deg)")
+
+
+#: Bones of the legs: what :func:`mix_poses` takes from the lower-body pose.
+LEG_BONES: frozenset = frozenset(f"{side}{b}" for side in ("Left", "Right")
+                                 for b in ("UpLeg", "Leg", "Foot"))
+
+
+def _legs(pose: Pose) -> tuple:
+    """The pose's leg rotations, rounded, as a hashable key (absent bone = rest)."""
+    return _bones_key(pose, LEG_BONES)
+
+
+def _arm_bones(side: str) -> frozenset:
+    return frozenset(f"{side}{b}" for b in ("Shoulder", "Arm", "ForeArm", "Hand"))
+
+
+#: Bones of each arm: what :func:`mix_poses` takes from the ``left_arm`` /
+#: ``right_arm`` poses (the person's own left and right).
+ARM_BONES: dict = {"l": _arm_bones("Left"), "r": _arm_bones("Right")}
+
+
+def mix_poses(upper: Pose, lower: Pose | None = None, *, left_arm: Pose | None = None,
+              right_arm: Pose | None = None, name: str | None = None) -> Pose:
+    """The trunk and head of ``upper`` with the legs of ``lower`` and each arm of another pose.
+
+    The library poses vary one thing at a time (an arm on the body, legs together),
+    while a person combines them: walking with the arms at the sides merges the arms
+    with the trunk *and* swings the legs; one hand goes to the head while the other
+    hangs. Section 3.1 asks the database to hold every topology that occurs;
+    crossing the library's leg and per-arm postures produces those combinations from
+    poses whose parts are each plausible. The declared topology is left empty: it
+    is whatever the carved hull's ground truth shows (contacts may appear or vanish).
+    Omitted parts come from ``upper``.
+    """
+    groups = [(lower, LEG_BONES), (left_arm, ARM_BONES["l"]), (right_arm, ARM_BONES["r"])]
+    taken = frozenset().union(*(bones for src, bones in groups if src is not None))
+    rotations = {b: np.asarray(r, float).copy() for b, r in upper.rotations.items()
+                 if b not in taken}
+    for src, bones in groups:
+        if src is not None:
+            rotations.update({b: np.asarray(r, float).copy() for b, r in src.rotations.items()
+                              if b in bones})
+    parts = [f"legs of {lower.name}"] if lower is not None else []
+    parts += [f"{side} arm of {src.name}" for side, src in (("left", left_arm), ("right", right_arm))
+              if src is not None]
+    return Pose(name=name or "+".join([upper.name] + [p.name for p in (lower, left_arm, right_arm)
+                                                       if p is not None]),
+                rotations=rotations, topology="",
+                description=f"{upper.name} with {', '.join(parts) or 'nothing mixed'}")
+
+
+def _bones_key(pose: Pose, bones) -> tuple:
+    return tuple((b, tuple(np.round(np.degrees(np.asarray(pose.rotations[b], float)), 3)))
+                 for b in sorted(bones) if b in pose.rotations
+                 and np.any(np.asarray(pose.rotations[b], float) != 0))
+
+
+#: Poses whose arms hold each other or the legs: their arms are not mixed singly.
+TWO_HANDED = ("hands_clasped", "arms_crossed", "full")
+
+
+def arm_mix_triples(library: dict, names=None, *,
+                    exclude=TWO_HANDED) -> list[tuple[str, str, str]]:
+    """(left-arm pose, right-arm pose, leg pose) names for :func:`mix_poses`.
+
+    Every distinct left-arm posture of the poses ``names`` (default all, minus
+    ``exclude``) is paired with every distinct right-arm posture of another pose;
+    the legs cycle through the distinct leg postures so that each pair gets one
+    (a full product would be tens of thousands of renders). The trunk and head
+    are the left-arm pose's.
+    """
+    names = [n for n in (library if names is None else names) if n not in exclude]
+    firsts = {}
+    for side in "lr":
+        seen: dict = {}
+        for n in names:
+            seen.setdefault(_bones_key(library[n], ARM_BONES[side]), n)
+        firsts[side] = list(seen.values())
+    leg_first: dict = {}
+    for n in names:
+        leg_first.setdefault(_legs(library[n]), n)
+    legs = list(leg_first.values())
+    out = []
+    for a in firsts["l"]:
+        for b in firsts["r"]:
+            if _bones_key(library[a], ARM_BONES["r"]) == _bones_key(library[b], ARM_BONES["r"]):
+                continue  # the left-arm pose itself
+            out.append((a, b, legs[len(out) % len(legs)]))
+    return out
+
+
+def mix_pairs(library: dict, names=None, *, exclude=("full",)) -> list[tuple[str, str]]:
+    """(upper, lower) pose-name pairs for :func:`mix_poses`, in library order.
+
+    Every pose of ``names`` (default all; minus ``exclude``, whose arms hold the
+    legs) is combined with one representative of every *other* distinct leg
+    posture among those poses; pairs that would reproduce a library pose's legs
+    are skipped.
+    """
+    names = [n for n in (library if names is None else names) if n not in exclude]
+    legs: dict = {}
+    for n in names:
+        legs.setdefault(_legs(library[n]), n)
+    return [(u, lo) for u in names for key, lo in legs.items()
+            if key != _legs(library[u])]
 
 
 def _mesh_distance_from(posed, sources, limit):

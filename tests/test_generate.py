@@ -7,7 +7,7 @@ import json
 import pytest
 
 from mgdb_tools.cli import main
-from mgdb_tools.generate import Writer, generate, plan_units, run_unit
+from mgdb_tools.generate import WorkUnit, Writer, generate, plan_units, run_unit
 from volcap.labels import LABELS
 from volcap.mgdb import load_database, validate_database
 
@@ -149,3 +149,18 @@ def test_pose_variants_are_planned_seeded_and_labelled():
     # a small jitter of the T pose keeps its free-limb labels
     assert _labels(a) == FREE_LABELS
     assert run_unit(units[2])["nodes"] != a["nodes"]
+
+
+def test_mixed_poses_are_planned_and_rendered_with_their_provenance():
+    units = plan_units(poses=["t_pose", "walk_l", "hands_on_head"], mix=True)
+    mixes = [u for u in units if u.kind == "mix"]
+    names = {u.name for u in mixes}
+    assert "t_pose+walk_l" in names and "walk_l+t_pose" in names
+    assert any(n.count("+") == 3 for n in names)
+    assert plan_units(poses=["t_pose"], mix=False) == plan_units(poses=["t_pose"])
+    res = run_unit(next(u for u in mixes if u.name == "t_pose+walk_l"))
+    assert res["status"] == "ok"
+    assert res["provenance"]["upper_pose"] == "t_pose" and res["provenance"]["leg_pose"] == "walk_l"
+    assert "declared_topology" not in res["provenance"]
+    bad = run_unit(WorkUnit(kind="mix", name="t_pose+nonexistent"))
+    assert bad["status"] == "failed" and "nonexistent" in bad["reason"]

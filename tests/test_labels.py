@@ -87,7 +87,19 @@ def test_topology_signature():
     assert topology_signature(free, 0) == "ARM*2+BODY+HEAD+LEG*2/c0"
     # pieces of one part and whiskers do not change the class; instances and loops do
     assert topology_signature(free + ["ARM_A", "BODY"], 0) == "ARM*2+BODY+HEAD+LEG*2/c0"
+    assert topology_signature(free + ["LOWBODY"], 0) == "ARM*2+BODY+HEAD+LEG*2/c0"
+    assert topology_signature(["LOWBODY", "HEAD"], 0) == "BODY+HEAD/c0"
     assert topology_signature(["HEAD", "BODY", "ARM_A", "LEG_A", "LEG_B"], 0) == \
         "ARM+BODY+HEAD+LEG*2/c0"
     assert topology_signature(free, 1).endswith("/c1")
     assert topology_signature(["UNLABELED"], 0) == "EMPTY/c0"
+
+
+def test_canonical_topology_rewrites_old_names_and_keeps_others():
+    from volcap.labels import canonical_topology
+    assert canonical_topology("ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0") == "ARM*2+BODY+HEAD+LEG*2/c0"
+    assert canonical_topology("ARM_C+BODY+HEAD+LEG*2/c1") == "ARM_C+BODY+HEAD+LEG*2/c1"
+    assert canonical_topology("ARM+BODY_ARM+HEAD_UPARM+LEG*2/c2") == "ARM+BODY_ARM+HEAD_UPARM+LEG*2/c2"
+    assert canonical_topology("EMPTY/c0") == "EMPTY/c0"
+    for other in (None, "", "free", "x/cy"):
+        assert canonical_topology(other) == other

@@ -156,3 +156,38 @@ def test_jitter_pose_is_seeded_bounded_and_keeps_the_intent():
     zero = jitter_pose(pose, np.random.default_rng(1), sd_deg=0.0)
     for bone in JOINT_LIMITS:
         np.testing.assert_allclose(zero.rotations[bone], pose.rotations.get(bone, np.zeros(3)))
+
+
+def test_mix_poses_takes_each_bone_group_from_its_pose():
+    from synth.poses import ARM_BONES, LEG_BONES, load_library, mix_poses
+
+    lib = load_library()
+    upper, legs, left, right = lib["head_on_shoulder_l"], lib["walk_l"], lib["hands_on_head"], lib["t_pose"]
+    m = mix_poses(upper, legs, left_arm=left, right_arm=right)
+    assert m.topology == "" and m.name == "head_on_shoulder_l+walk_l+hands_on_head+t_pose"
+    for bone in set(m.rotations) | set(upper.rotations) | set(legs.rotations):
+        src = (legs if bone in LEG_BONES else left if bone in ARM_BONES["l"]
+               else right if bone in ARM_BONES["r"] else upper)
+        np.testing.assert_array_equal(m.rotations.get(bone, np.zeros(3)),
+                                      src.rotations.get(bone, np.zeros(3)))
+    # the head tilt is the upper pose's; nothing of the other poses' trunk leaks in
+    assert "Neck" in m.rotations and not (LEG_BONES & set(upper.rotations) - set(legs.rotations))
+
+
+def test_mix_pairs_and_arm_triples_cover_new_combinations_only():
+    from synth.poses import (ARM_BONES, TWO_HANDED, _bones_key, _legs, arm_mix_triples,
+                             load_library, mix_pairs)
+
+    lib = load_library()
+    pairs = mix_pairs(lib)
+    assert pairs and all(_legs(lib[u]) != _legs(lib[lo]) for u, lo in pairs)
+    assert len(set(pairs)) == len(pairs) and not any(u == "full" for u, _ in pairs)
+    # every distinct leg posture appears, on the walk's upper body among others
+    assert {_legs(lib[lo]) for _, lo in pairs} >= {_legs(lib[n]) for n in ("walk_l", "squat")}
+    triples = arm_mix_triples(lib)
+    assert len(set(triples)) == len(triples)
+    assert not any(set(t) & set(TWO_HANDED) for t in triples)
+    # one hand on the head while the other hangs: not in the library, made by mixing
+    assert any(a == "hands_on_head" and b == "rest" for a, b, _ in triples)
+    for a, b, _ in triples:
+        assert _bones_key(lib[a], ARM_BONES["r"]) != _bones_key(lib[b], ARM_BONES["r"])

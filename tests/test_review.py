@@ -171,6 +171,29 @@ def test_undo_removes_entry_and_returns_to_item(qdb):
     assert [r["action"] for r in journal(q)] == ["accept", "accept", "undo"]
 
 
+def test_label_edits_survive_a_restart_before_accepting(qdb):
+    q, db = qdb
+    # edit branch 2, then quit without accepting (as if killed)
+    keys = ["down", "down", "l", "home"] + ["down"] * 6 + ["enter"]
+    run_app(q, db, keys)
+    assert entries(db) == {}
+    assert journal(q)[-1]["action"] == "draft"
+    seen = {}
+    run_app(q, db, [], check=lambda a: seen.update(labels=dict(a.labels_of(a.item)),
+                                                   status=a.session.status("cap-00000")))
+    assert seen == {"labels": {**LABELS, 2: "LOWARM_A"}, "status": None}
+    # accepting the resumed draft writes the edited labels; the draft is then spent
+    run_app(q, db, ["a"])
+    assert node_labels(entries(db)["cap-cap-00000"]) == {**LABELS, 2: "LOWARM_A"}
+    s = ReviewSession(q, db, "ann")
+    try:
+        assert s.draft("cap-00000") is None
+        with pytest.raises(ValueError, match="unknown label"):
+            s.save_draft("cap-00000", {0: "WING"})
+    finally:
+        s.close()
+
+
 def test_resume_in_new_app_keeps_decisions_and_undo_crosses_restart(qdb):
     q, db = qdb
     run_app(q, db, ["1", "x"])

@@ -40,7 +40,7 @@ def test_render_two_poses_is_a_readable_capture(two_poses):
         assert gt["pose"] == name and gt["declared_topology"] == lib[name].topology
         # the ground-truth class comes from the carved hull labelled by the true parts
         assert gt["topology"] == {"t_pose": "ARM*2+BODY+HEAD+LEG*2/c0",
-                                  "hands_clasped": "ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1"}[name]
+                                  "hands_clasped": "ARM_C+BODY+HEAD+LEG*2/c1"}[name]
         assert gt["body"] == {"height_scale": 1.0, "thickness_scale": 1.0}
         assert gt["source"] == {"kind": "library", "pose": name}
         posed = pose_body(body, lib[name].rotations)

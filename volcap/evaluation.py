@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .labels import LABELS
+from .labels import LABELS, canonical_topology
 
 __all__ = ["FrameMetrics", "Report", "ESTIMATE_JOINTS", "EXTREMITIES", "LIMB_KINDS",
            "assign_sides", "label_counts", "branch_label_counts", "timing_stats", "evaluate_frame",
@@ -324,9 +324,9 @@ def evaluate_frame(result_frame: Mapping, gt: Mapping, gt_volume=None, gt_parts=
     frame = int(result_frame.get("frame", -1))
     where = f"frame {frame}"
     gt_joints = {k: _vec(v, f"{where}: gt joints: {k}") for k, v in (gt.get("joints") or {}).items()}
-    topo_gt = gt.get("topology")
+    topo_gt = canonical_topology(gt.get("topology"))
     error = result_frame.get("error")
-    pred = result_frame.get("topology")
+    pred = canonical_topology(result_frame.get("topology"))
     topo_ok = None if topo_gt is None else (error is None and pred == topo_gt)
     common = dict(frame=frame, pose=gt.get("pose"), topology_pred=pred, topology_gt=topo_gt,
                   topology_correct=topo_ok, timings_ms=dict(result_frame.get("timings_ms") or {}))

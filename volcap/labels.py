@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 __all__ = ["PARTS", "Label", "LABELS", "LABEL_NAMES", "label", "label_color",
            "covered_parts", "label_for_parts", "label_side",
-           "topology_signature"]
+           "topology_signature", "canonical_topology"]
 
 #: Fine ground-truth parts (person's own left/right), as written by ``synth``.
 PARTS: tuple[str, ...] = (
@@ -213,13 +213,18 @@ def topology_signature(labels: Iterable[str], cycle_rank: int) -> str:
     many pieces spurious junctions happen to cut a part. So the signature lists
     each label present once, limb labels with the number of distinct instances
     (A, B), and the number of independent loops, e.g. ``"ARM*2+BODY+HEAD+LEG*2/c0"``.
-    UNLABELED branches (whiskers) do not count.
+    UNLABELED branches (whiskers) do not count, and LOWBODY counts as BODY: it is
+    the trunk below a second junction on it (two arms leaving the chest at different
+    heights), the trunk cut into two pieces, not another merge of parts. A loop
+    closed on the trunk still shows in the loop count.
     """
     trunk: set[str] = set()
     limbs: dict[str, set[str]] = {}
     for name in labels:
         if name == "UNLABELED":
             continue
+        if name == "LOWBODY":
+            name = "BODY"
         if name.endswith(("_A", "_B")):
             limbs.setdefault(name[:-2], set()).add(name[-1])
         else:
@@ -227,3 +232,29 @@ def topology_signature(labels: Iterable[str], cycle_rank: int) -> str:
     items = [(k, 1) for k in trunk] + [(k, len(v)) for k, v in limbs.items()]
     body = "+".join(f"{k}*{v}" if v > 1 else k for k, v in sorted(items))
     return f"{body or 'EMPTY'}/c{int(cycle_rank)}"
+
+
+def canonical_topology(name: str | None) -> str | None:
+    """A topology class name rewritten by :func:`topology_signature`'s current rules.
+
+    Class names stored in older databases or captures (``"BODY+LOWBODY/c0"``)
+    compare equal to today's (``"BODY/c0"``). Names that are not signatures (a
+    pose's declared topology such as ``"free"``) are returned unchanged.
+    """
+    if not name or "/c" not in name:
+        return name
+    body, _, cyc = name.rpartition("/c")
+    if not cyc.isdigit():
+        return name
+    labels: list[str] = []
+    for item in body.split("+"):
+        base, _, n = item.partition("*")
+        if not n:
+            labels.append(base)
+        elif n.isdigit():
+            labels += [f"{base}_{chr(ord('A') + i)}" for i in range(int(n))]
+        else:
+            return name
+    if labels == ["EMPTY"]:
+        labels = []
+    return topology_signature(labels, int(cyc))

@@ -65,6 +65,9 @@ class PipelineConfig:
     #: Weight of the branch-height term of node substitution (our extension,
     #: :mod:`volcap.attributes`); ``None`` = the database's ``k3``.
     k3: float | None = None
+    #: Relabel deleted branches that continue a limb (our extension,
+    #: :mod:`volcap.completion`); False = the paper's UNLABELED.
+    complete_limbs: bool = True
 
 
 class _Timer:
@@ -116,8 +119,12 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
 
 
 def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
-                   timer: _Timer | None = None, k3: float | None = None) -> dict:
+                   timer: _Timer | None = None, k3: float | None = None,
+                   complete: bool = True) -> dict:
     """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
+
+    With ``complete`` (our extension), deleted branches that continue a limb take
+    its label (:func:`volcap.completion.complete_limbs`).
 
     Returns the part of a RESULT.json frame record that depends on the database:
     ``model``, ``topology``, ``cost``, ``margin``, ``labels`` (node -> label),
@@ -135,6 +142,9 @@ def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
     model = db.graphs[best.model_id]
     with timer("labels"):
         labels = label_branches(graph, model.graph, best.mapping)
+        if complete:
+            from .completion import complete_limbs
+            labels = complete_limbs(graph, labels)
     with timer("joints"):
         joints = fit_joints(graph, labels, extend_to_surface=extend_to_surface)
     return {
@@ -233,7 +243,7 @@ class Pipeline:
             if self.db is not None:
                 est = estimate_graph(res.graph, self.db, k=self.config.k,
                                      extend_to_surface=self.config.extend_to_surface, timer=timer,
-                                     k3=self.config.k3)
+                                     k3=self.config.k3, complete=self.config.complete_limbs)
                 labels = est.pop("labels")
                 record.update(est)
             record["branches"] = branch_records(res.graph, labels)

@@ -24,6 +24,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="also N jittered variants of every library pose (see --jitter)")
     p.add_argument("--jitter", metavar="DEG", type=float, default=8.0,
                    help="standard deviation of the variants' joint-angle noise, degrees")
+    p.add_argument("--mix", action="store_true",
+                   help="also mixed poses: every pose's upper body on each other leg posture of "
+                        "--poses, and one pose's left arm with another's right arm")
     p.add_argument("--random", metavar="N", type=int, default=0, help="N random poses within joint limits")
     p.add_argument("--seed", type=int, default=0, help="seed of the random poses (deterministic)")
     p.add_argument("--bvh", metavar="FILE", default=None, help="BVH motion to sample frames from")
@@ -65,15 +68,15 @@ def run(args) -> int:
         from volcap.capture import parse_frames
         motion = read_bvh(args.bvh)
         frames = parse_frames(args.frames, list(range(len(motion.frames))))
-    if args.variants and not poses:
-        raise CLIError("--variants needs --poses")
+    if (args.variants or args.mix) and not poses:
+        raise CLIError(f"{'--variants' if args.variants else '--mix'} needs --poses")
     if not poses and not args.random and not frames:
         raise CLIError("nothing to generate: give --poses, --random N or --bvh FILE")
     units = plan_units(poses=poses, random_n=args.random, seed=args.seed, bvh=args.bvh,
                        frames=frames, height_scales=args.height_scales,
                        thickness_scales=args.thickness_scales, pitch=args.pitch,
                        prune=not args.no_prune, variants=args.variants,
-                       jitter_deg=args.jitter)
+                       jitter_deg=args.jitter, mix=args.mix)
     from pathlib import Path
     from volcap.matching import RECOMMENDED_K3
     if args.k3 is not None and not (0 <= args.k3 < float("inf")):

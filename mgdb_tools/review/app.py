@@ -1,8 +1,8 @@
 """The ``mgdb review`` Textual app: one queued graph at a time, keyboard first.
 
 All persistence goes through :class:`mgdb_tools.review.state.ReviewSession`; the
-app only holds drafts (labels being edited, a typed topology name) for the
-graph on screen.
+app holds the labels being edited (and a typed topology name) for the graph on
+screen and journals every edit as a draft, so a killed session resumes with them.
 """
 
 from __future__ import annotations
@@ -104,7 +104,12 @@ class ReviewApp(App):
     def labels_of(self, item) -> dict:
         if item.id not in self.drafts:
             d = self.session.decision(item.id)
-            if d and d["action"] == "accept":
+            saved = self.session.draft(item.id)
+            if saved is not None:
+                labels = saved["labels"]
+                if saved["topology"]:
+                    self.topologies.setdefault(item.id, saved["topology"])
+            elif d and d["action"] == "accept":
                 labels = {n["id"]: n["label"] for n in d["entry"]["nodes"]}
             elif item.suggestions:
                 labels = dict(item.suggestions[0].labels)
@@ -281,6 +286,7 @@ class ReviewApp(App):
         def done(choice):
             if choice in LABELS:
                 self.labels_of(item)[node] = choice
+                self.session.save_draft(item.id, self.labels_of(item), self.topologies.get(item.id))
                 self.refresh_item()
 
         self.push_screen(LabelPicker(node, self.labels_of(item).get(node, "UNLABELED")), done)
@@ -295,6 +301,7 @@ class ReviewApp(App):
                 self.topologies[item.id] = name
             else:
                 self.topologies.pop(item.id, None)
+            self.session.save_draft(item.id, self.labels_of(item), self.topologies.get(item.id))
             self.refresh_item()
 
         self.push_screen(TopologyInput(self.topologies.get(item.id, "")), done)

@@ -11,6 +11,10 @@ the database reconciled with it, item by item:
 * an entry in the DB that names this queue but that no journal line mentions
   (the journal line was lost) is adopted: a ``recovered`` accept is journalled.
 
+Label edits not yet accepted are journalled too (``draft`` lines with the
+item's whole label map and any typed topology name), so a killed session resumes
+with the labels as they were on screen; a decision on the item supersedes them.
+
 Only entries whose provenance names this queue (``queue``, ``queue_item``) are
 ever removed. A torn last line (power loss mid-write) is dropped. The DB lock
 is held for the whole session, so a second reviewer is refused with a message.
@@ -164,6 +168,23 @@ class ReviewSession:
                 return i
         return None
 
+    def draft(self, item_id: str) -> dict | None:
+        """The item's journalled edits made after its last decision or undo, if any.
+
+        Returns ``{"labels": {node: label}, "topology": str | None}`` or None.
+        """
+        out = None
+        for r in self.records:
+            if r.get("item") != item_id:
+                continue
+            if r["action"] == "draft":
+                out = {"labels": {int(k) if str(k).lstrip("-").isdigit() else k: v
+                                  for k, v in r["labels"].items()},
+                       "topology": r.get("topology")}
+            elif r["action"] in DECISIONS + ("undo",):
+                out = None
+        return out
+
     def last_decision(self) -> dict | None:
         undone = self._undone()
         for r in reversed(self.records):
@@ -238,6 +259,15 @@ class ReviewSession:
         self.items[self.queue.index(item_id)]
         self._append({"action": "reject", "item": item_id, "reason": reason})
         self._reconcile_item(item_id)
+
+    def save_draft(self, item_id: str, labels: dict, topology: str | None = None) -> None:
+        """Journal the labels being edited (not a decision: the item stays undecided)."""
+        self.items[self.queue.index(item_id)]
+        bad = [lab for lab in labels.values() if lab not in LABELS]
+        if bad:
+            raise ValueError(f"unknown label {bad[0]!r}")
+        self._append({"action": "draft", "item": item_id, "topology": topology or None,
+                      "labels": {str(n): lab for n, lab in labels.items()}})
 
     def skip(self, item_id: str) -> None:
         """Journal a skip (audit only: the item stays undecided)."""
