@@ -351,3 +351,55 @@ def root_bound(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     lb, first = _bound(0, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2,
                        k1, k2, k3, rows, cols, sub, tmp, arow, acol, first_cost)
     return lb
+
+
+@njit(cache=True)
+def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
+                k, k1, k2, k3, slack):
+    """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
+
+    Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape
+    (models, w, w)). Each is searched exactly with the current k-th best cost as
+    upper bound; the scan stops at the first lower bound above it. Ties are kept
+    in row order (the caller's rows are sorted by model id).
+
+    Returns ``(costs (k,), rows (k,), assign (k, n1), n_found, stats)`` with
+    ``stats`` = [cheap_pruned, bound_pruned, searched, expanded].
+    """
+    n1 = vol1.shape[0]
+    costs = np.full(k, np.inf)
+    rows = np.full(k, -1, np.int64)
+    assign = np.full((k, n1), -2, np.int64)
+    n_found = 0
+    stats = np.zeros(4, np.int64)
+    for pos in range(order.shape[0]):
+        r = order[pos]
+        have_kth = n_found >= k
+        kth = costs[k - 1]
+        if have_kth and lbs[r] > kth + slack:
+            stats[0] = order.shape[0] - pos
+            break
+        n2 = sizes[r]
+        best_init = kth + slack if have_kth else np.inf
+        cost, f, found, expanded, _ = ged_search(
+            vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
+            a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, best_init)
+        stats[3] += expanded
+        if not found:
+            stats[1 if expanded <= 1 else 2] += 1
+            continue
+        stats[2] += 1
+        # insert (cost, r) keeping (cost, row) order; drop what falls off the end
+        i = min(n_found, k)
+        while i > 0 and (costs[i - 1] > cost or (costs[i - 1] == cost and rows[i - 1] > r)):
+            if i < k:
+                costs[i] = costs[i - 1]
+                rows[i] = rows[i - 1]
+                assign[i] = assign[i - 1]
+            i -= 1
+        if i < k:
+            costs[i] = cost
+            rows[i] = r
+            assign[i] = f
+        n_found = min(n_found + 1, k)
+    return costs, rows, assign, n_found, stats

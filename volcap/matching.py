@@ -316,6 +316,22 @@ class MatchIndex:
     sorted_vol: np.ndarray  # (n_models, max_nodes): volumes ascending, zero-padded left
     n_edges: np.ndarray
     k3: float = 0.0
+    #: The models' arrays stacked and zero-padded for the compiled scan:
+    #: (sizes, vol, length, hgt, adj, loops), see :func:`_pack`.
+    packed: tuple = ()
+
+
+def _pack(arrays) -> tuple:
+    n = len(arrays)
+    w = max((len(a.nodes) for a in arrays), default=0)
+    sizes = np.array([len(a.nodes) for a in arrays], np.int64)
+    vol, length, hgt = np.zeros((n, w)), np.zeros((n, w)), np.full((n, w), math.nan)
+    adj, loops = np.zeros((n, w, w), np.uint8), np.zeros((n, w), np.uint8)
+    for r, a in enumerate(arrays):
+        m = len(a.nodes)
+        vol[r, :m], length[r, :m], hgt[r, :m] = a.vol, a.length, a.hgt
+        adj[r, :m, :m], loops[r, :m] = a.adj, a.loops
+    return sizes, vol, length, hgt, adj, loops
 
 
 def _model_graph(m):
@@ -344,7 +360,7 @@ def build_index(db, *, k1: float | None = None, k2: float | None = None,
         out = MatchIndex(db.ids, db.graphs, db.arrays,
                          db.k1 if k1 is None else float(k1),
                          db.k2 if k2 is None else float(k2), db.sorted_vol, db.n_edges,
-                         db.k3 if k3 is None else float(k3))
+                         db.k3 if k3 is None else float(k3), db.packed)
         _check_weights(out.k1, out.k2, out.k3)
         return out
     if hasattr(db, "graphs") and not isinstance(db, Mapping):
@@ -367,7 +383,7 @@ def build_index(db, *, k1: float | None = None, k2: float | None = None,
     out = MatchIndex(tuple(mid for mid, _ in items), tuple(g for _, g in items), arrays,
                      dk1 if k1 is None else float(k1), dk2 if k2 is None else float(k2),
                      sorted_vol, np.array([a.n_edges for a in arrays], float),
-                     dk3 if k3 is None else float(k3))
+                     dk3 if k3 is None else float(k3), _pack(arrays))
     _check_weights(out.k1, out.k2, out.k3)
     return out
 
@@ -455,28 +471,25 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     query = _arrays(graph, "graph", sort=True)
     info = {"models": len(index.ids), "cheap_pruned": 0, "bound_pruned": 0,
             "searched": 0, "expanded": 0}
-    found: list[tuple[float, str, dict]] = []
+    found = []
     if index.ids:
+        from ._ged_kernel import scan_models
+
         lbs = _cheap_bounds(query, index)
         order = np.lexsort((np.arange(len(lbs)), lbs))
-        for pos, r in enumerate(order):
-            kth = found[k - 1][0] if len(found) >= k else None
-            if kth is not None and lbs[r] > kth + _UB_SLACK:
-                info["cheap_pruned"] = len(order) - pos
-                break
-            cost, mapping, expanded = _search(query, index.arrays[r], index.k1,
-                                              index.k2, index.k3, kth)
-            info["expanded"] += expanded
-            if mapping is None:
-                info["bound_pruned" if expanded <= 1 else "searched"] += 1
-                continue
-            info["searched"] += 1
-            found.append((cost, str(index.ids[r]), r, mapping))
-            found.sort(key=lambda t: (t[0], t[1]))
-            del found[k:]
+        costs, rows, assign, n_found, st = scan_models(
+            query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
+            order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK)
+        info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
+                    expanded=int(st[3]))
+        for i in range(int(n_found)):
+            r = int(rows[i])
+            mapping = {n: (index.arrays[r].nodes[j] if j >= 0 else None)
+                       for n, j in zip(query.nodes, assign[i])}
+            found.append((float(costs[i]), r, mapping))
     if stats is not None:
         stats.update(info)
-    return [Match(index.ids[r], cost, mapping) for cost, _, r, mapping in found]
+    return [Match(index.ids[r], cost, mapping) for cost, r, mapping in found]
 
 
 def label_branches(graph: nx.Graph, model_graph: nx.Graph, mapping: Mapping) -> dict:
