@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .labels import LABELS, canonical_topology
+from .labels import canonical_topology
 
 __all__ = ["FrameMetrics", "Report", "ESTIMATE_JOINTS", "EXTREMITIES", "LIMB_KINDS",
            "assign_sides", "label_counts", "branch_label_counts", "timing_stats", "evaluate_frame",
@@ -53,9 +53,7 @@ LIMB_KINDS: dict[str, tuple[str, ...]] = {
 }
 #: An extremity further than this from the truth fails the frame (metres).
 EXTREMITY_TOLERANCE_M = 0.10
-#: Skeleton voxels outside the GT volume take the part of the nearest GT voxel
-#: within this many voxels (hull excess is at most 2-4 voxels deep at 2 cm).
-NEAREST_PART_VOXELS = 3.0
+from .label_accuracy import NEAREST_PART_VOXELS  # noqa: E402  (re-exported)
 #: Stages outside the compute path (image decoding is reported separately, issue 6).
 IO_STAGES = ("decode",)
 #: Issue 6 floors: (metric key in the summary, comparison, value).
@@ -196,106 +194,8 @@ def assign_sides(estimate: Mapping[str, Sequence[float]],
     return out
 
 
-# --- labels ---------------------------------------------------------------------------
-
-def junction_zone_mask(points: np.ndarray, junctions: Sequence[Mapping] | None) -> np.ndarray:
-    """True for points inside a junction's maximal inscribed ball.
-
-    Where branches meet, the skeleton runs through the junction's maximal ball (a
-    limb branch starts at a junction inside the trunk): those voxels belong to the
-    junction, not to any one branch, and the paper draws them white (section 3.2).
-    ``junctions``: RESULT.json records with ``position`` (metres) and ``radius_m``.
-    """
-    inside = np.zeros(len(points), bool)
-    for j in junctions or ():
-        c = np.asarray(j["position"], float)
-        inside |= np.linalg.norm(points - c, axis=1) <= float(j["radius_m"])
-    return inside
-
-
-def label_counts(branches: Sequence[Mapping], gt_volume, gt_parts: np.ndarray,
-                 part_names: Sequence[str], *, junctions: Sequence[Mapping] | None = None,
-                 _branch_out: list | None = None) -> tuple[int, int, int]:
-    """Count skeleton voxels whose predicted label covers the ground-truth part there.
-
-    Every point of every branch (``points_m``) is looked up in the GT part array. A
-    point outside the GT body (hull excess, at most a few voxels deep) takes the part
-    of the nearest GT voxel within :data:`NEAREST_PART_VOXELS` voxels; beyond that it is
-    *unknown* and left out of the total. ``UNLABELED`` and unknown labels cover nothing.
-    With ``junctions``, points inside a junction's maximal ball are not scored
-    (:func:`junction_zone_mask`).
-
-    Parameters
-    ----------
-    branches : sequence of mapping
-        RESULT.json branches: ``label`` and ``points_m`` ((n, 3) metres).
-    gt_volume : volcap.volume.Volume
-        Ground-truth lattice (origin, pitch); occupancy marks the body.
-    gt_parts : int ndarray, same shape as ``gt_volume.occupancy``
-        Index into ``part_names`` per voxel, ``-1`` outside the body.
-    part_names : sequence of str
-
-    Returns
-    -------
-    (correct, total, unknown) : int
-    """
-    parts = np.asarray(gt_parts)
-    if parts.shape != gt_volume.shape:
-        raise ValueError(f"gt parts: shape {parts.shape} differs from the GT volume's "
-                         f"{gt_volume.shape}")
-    inside = gt_volume.occupancy & (parts >= 0)
-    inside_idx = np.argwhere(inside)
-    tree = None
-    branch_out = _branch_out
-    correct = total = unknown = 0
-    names = list(part_names)
-    for b in branches:
-        pts = np.asarray(b.get("points_m") or [], dtype=np.float64).reshape(-1, 3)
-        if junctions:
-            pts = pts[~junction_zone_mask(pts, junctions)]
-        if len(pts) == 0:
-            continue
-        covers = LABELS[b.get("label")].covers if b.get("label") in LABELS else frozenset()
-        ijk = gt_volume.world_to_index(pts)
-        in_grid = np.all((ijk >= 0) & (ijk < np.array(gt_volume.shape)), axis=1)
-        part = np.full(len(pts), -1, dtype=np.int64)
-        g = ijk[in_grid]
-        hit = inside[g[:, 0], g[:, 1], g[:, 2]]
-        part[np.flatnonzero(in_grid)[hit]] = parts[g[hit, 0], g[hit, 1], g[hit, 2]]
-        miss = np.flatnonzero(part < 0)
-        if len(miss) and len(inside_idx):
-            if tree is None:
-                from scipy.spatial import cKDTree
-                tree = cKDTree(inside_idx)
-            d, j = tree.query(ijk[miss], distance_upper_bound=NEAREST_PART_VOXELS + 1e-9)
-            ok = np.isfinite(d)
-            near = inside_idx[j[ok]]
-            part[miss[ok]] = parts[near[:, 0], near[:, 1], near[:, 2]]
-        known = part >= 0
-        unknown += int(np.count_nonzero(~known))
-        total += int(np.count_nonzero(known))
-        kp = part[known]
-        if len(kp) and kp.max() >= len(names):
-            raise ValueError(f"gt parts: part index {kp.max()} but only {len(names)} part names")
-        covered = np.array([n in covers for n in names] or [False])
-        correct += int(np.count_nonzero(covered[kp]))
-        if branch_out is not None and len(kp):
-            branch_out.append(bool(covered[np.bincount(kp).argmax()]))
-    return correct, total, unknown
-
-
-def branch_label_counts(branches: Sequence[Mapping], gt_volume, gt_parts: np.ndarray,
-                        part_names: Sequence[str]) -> tuple[int, int]:
-    """Branches whose label covers the majority GT part of their voxels: ``(correct, total)``.
-
-    A coarser companion of :func:`label_counts`: a limb branch starts at a junction
-    inside the trunk, so even a correctly labelled arm has its first few voxels in the
-    torso; per branch, the majority part decides. Branches with no known voxel are not
-    counted. Parameters as :func:`label_counts`.
-    """
-    out: list[bool] = []
-    label_counts(branches, gt_volume, gt_parts, part_names, _branch_out=out)
-    return sum(out), len(out)
+# Part-label scoring lives in its own module (re-exported here, where it always was).
+from .label_accuracy import branch_label_counts, junction_zone_mask, label_counts  # noqa: E402
 
 
 # --- one frame ------------------------------------------------------------------------
@@ -610,72 +510,5 @@ def evaluate(capture_dir: str | Path, result_json_path: str | Path, *, capture=N
                               skipped={"no_gt": no_gt, "not_estimated": not_est})
 
 
-# --- table ----------------------------------------------------------------------------
-
-def _f(x, fmt="{:.1f}", none="-"):
-    return none if x is None else fmt.format(x)
-
-
-def _pct(x):
-    return _f(None if x is None else 100 * x, "{:.1f}%")
-
-
-def format_report(report: Report) -> str:
-    """Plain-text tables: summary with the issue 6 floors, per pose, per joint, timings."""
-    s = report.summary
-    lines = [f"volcap eval: {report.result} against {report.capture}",
-             f"frames {s['n_frames']} evaluated, {s['n_failed']} failed"
-             + "".join(f", {len(v)} {k.replace('_', ' ')}" for k, v in report.skipped.items() if v),
-             "", f"{'metric':<28}{'value':>12}  floor"]
-    rows = [("topology correct", _pct(s["topology_rate"]), "topology_rate"),
-            ("part-label accuracy", _pct(s["label_accuracy"]), "label_accuracy"),
-            ("branch-label accuracy", _pct(s["branch_label_accuracy"]), None),
-            ("MPJPE (mm)", _f(s["mpjpe_mm"]), None),
-            ("extremity error mean (mm)", _f(s["extremity_mean_mm"]), "extremity_mean_mm"),
-            ("extremity error median (mm)", _f(s["extremity_median_mm"]), None),
-            ("all extremities < 10 cm", _pct(s["extremities_within_10cm"]), None),
-            ("fps (1000 / median total)", _f(s["fps_median"]), "fps_median"),
-            ("fps (frames / summed total)", _f(s["fps_mean"]), None)]
-    for name, val, key in rows:
-        fl = report.floors.get(key) if key else None
-        note = ""
-        if fl:
-            note = f"{fl['floor']}  " + {True: "met", False: "NOT MET", None: "n/a"}[fl["met"]]
-        lines.append(f"{name:<28}{val:>12}  {note}")
-    if s["topology_no_gt"]:
-        lines.append(f"({s['topology_no_gt']} frames without a GT topology class excluded)")
-    if s["unmatched_joints"]:
-        lines.append(f"({s['unmatched_joints']} estimated joints have no GT counterpart; "
-                     "see frames[].unmatched_joints)")
-    if s["label_unknown_voxels"]:
-        lines.append(f"({s['label_unknown_voxels']} skeleton voxels farther than "
-                     f"{NEAREST_PART_VOXELS:g} voxels from the GT body: unknown part)")
-    lines += ["", f"{'pose':<22}{'n':>4}{'topo':>8}{'labels':>8}{'MPJPE':>8}{'extr':>8}"
-                  f"{'ok10':>7}  topology failures (predicted != truth)"]
-    for pose, g in report.per_pose.items():
-        fails = "; ".join(f"{x['frame']}: {x['predicted']} != {x['truth']}"
-                          + (f" ({x['error']})" if 'error' in x else "")
-                          for x in g["topology_failures"][:3])
-        more = len(g["topology_failures"]) - 3
-        fails += f"; +{more} more" if more > 0 else ""
-        lines.append(f"{pose[:21]:<22}{g['n_frames']:>4}{_pct(g['topology_rate']):>8}"
-                     f"{_pct(g['label_accuracy']):>8}{_f(g['mpjpe_mm']):>8}"
-                     f"{_f(g['extremity_mean_mm']):>8}{_pct(g['extremities_within_10cm']):>7}  {fails}")
-    lines += ["", f"{'joint':<14}{'mean mm':>9}{'median':>9}{'max':>9}{'n':>5}{'missing':>9}"]
-    for n, j in report.per_joint.items():
-        lines.append(f"{n:<14}{_f(j['mean_mm']):>9}{_f(j['median_mm']):>9}{_f(j['max_mm']):>9}"
-                     f"{j['n']:>5}{j['missing']:>9}")
-    t = report.timings
-    lines += ["", f"{'stage':<18}{'median ms':>11}{'p95 ms':>9}{'n':>5}"]
-    for k, st in t["stages"].items():
-        lines.append(f"{k:<18}{st['median_ms']:>11.2f}{st['p95_ms']:>9.2f}{st['n']:>5}")
-    if t["total"]:
-        lines.append(f"{'total (compute)':<18}{t['total']['median_ms']:>11.2f}"
-                     f"{t['total']['p95_ms']:>9.2f}{t['total']['n']:>5}")
-        lines.append(f"fps with decoding (median): {_f(t['fps_with_io_median'])}")
-    if report.errors:
-        lines += ["", f"failed frames ({len(report.errors)}):"]
-        lines += [f"  frame {e['frame']}: {e['error']}" for e in report.errors[:20]]
-        if len(report.errors) > 20:
-            lines.append(f"  ... {len(report.errors) - 20} more in the JSON")
-    return "\n".join(lines)
+# The plain-text table lives in its own module; re-exported here, where it always was.
+from .report import format_report  # noqa: E402
