@@ -18,7 +18,7 @@ bench: setup
 	$(PY) -m benchmarks.run --write docs/performance.md
 
 mgdb: setup
-	rm -rf mgdb && $(PY) -m mgdb_tools.cli generate mgdb --poses all --variants 3 --jitter 10 --seed 1 --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.2,1.35 --dedupe-cost 0.1 --jobs 2 --quiet
+	rm -rf mgdb && $(PY) -m mgdb_tools.cli generate mgdb --poses all --variants 3 --jitter 10 --mix --seed 1 --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.2,1.35 --dedupe-cost 0.1 --jobs 2 --quiet
 
 docs-figures: setup
 	$(PY) docs/make_figures.py

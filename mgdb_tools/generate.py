@@ -82,6 +82,10 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
             for h in height_scales for t in thickness_scales for b in base]
 
 
+#: Units a worker process renders before it is replaced (see ``_execute``); runs
+#: of more units than this use worker processes even with ``jobs=1``.
+UNITS_PER_WORKER = 250
+
 # Per-process cache of the expensive, reusable objects (renderer, body, carver):
 # workers are long-lived and render many units.
 _CACHE: dict = {}
@@ -313,14 +317,17 @@ def _execute(units: list[WorkUnit], jobs: int, executor: str | None) -> Iterator
             for fut in as_completed(futures):
                 yield fut.result()
         return
-    if jobs <= 1:
+    if jobs <= 1 and len(units) <= UNITS_PER_WORKER:
         for u in units:
             yield run_unit(u)
         return
     import multiprocessing as mp
     from concurrent.futures import ProcessPoolExecutor, as_completed as cf_completed
-    # spawn: forking a process that holds a GL context hangs (OSMesa).
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as pool:
+    # spawn: forking a process that holds a GL context hangs (OSMesa). Workers are
+    # replaced after UNITS_PER_WORKER units: the OSMesa renderer does not give back
+    # ~3 MB per 8-view render, and a 6,000-unit run got a worker OOM-killed at 12 GB.
+    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=mp.get_context("spawn"),
+                             max_tasks_per_child=UNITS_PER_WORKER) as pool:
         futures = [pool.submit(run_unit, u) for u in units]
         for fut in cf_completed(futures):
             yield fut.result()

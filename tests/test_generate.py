@@ -164,3 +164,19 @@ def test_mixed_poses_are_planned_and_rendered_with_their_provenance():
     assert "declared_topology" not in res["provenance"]
     bad = run_unit(WorkUnit(kind="mix", name="t_pose+nonexistent"))
     assert bad["status"] == "failed" and "nonexistent" in bad["reason"]
+
+
+def test_long_runs_use_recycled_worker_processes(tmp_path, results, monkeypatch):
+    # A run longer than UNITS_PER_WORKER goes to worker processes, each replaced after
+    # that many units (the OSMesa renderer leaks); the entries are the serial ones.
+    import mgdb_tools.generate as gen
+
+    monkeypatch.setattr(gen, "UNITS_PER_WORKER", 1)
+    monkeypatch.setattr(gen, "_CACHE", {})
+    units = plan_units(poses=["t_pose", "hands_clasped"])
+    w = generate(tmp_path / "db", units, jobs=1, progress=False)
+    assert gen._CACHE == {}  # nothing was rendered in this process
+    assert w.summary["stored"] == 2
+    got = {m.provenance["name"]: m.topology for m in load_database(tmp_path / "db").graphs.values()}
+    assert got == {"t_pose": results["t_pose"]["topology"],
+                   "hands_clasped": results["hands_clasped"]["topology"]}
