@@ -322,15 +322,13 @@ def _execute(units: list[WorkUnit], jobs: int, executor: str | None) -> Iterator
             yield run_unit(u)
         return
     import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor, as_completed as cf_completed
     # spawn: forking a process that holds a GL context hangs (OSMesa). Workers are
     # replaced after UNITS_PER_WORKER units: the OSMesa renderer does not give back
     # ~3 MB per 8-view render, and a 6,000-unit run got a worker OOM-killed at 12 GB.
-    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=mp.get_context("spawn"),
-                             max_tasks_per_child=UNITS_PER_WORKER) as pool:
-        futures = [pool.submit(run_unit, u) for u in units]
-        for fut in cf_completed(futures):
-            yield fut.result()
+    # multiprocessing.Pool, not ProcessPoolExecutor(max_tasks_per_child=...), which
+    # deadlocks on Python 3.11 once a worker retires (CPython gh-115634).
+    with mp.get_context("spawn").Pool(max(1, jobs), maxtasksperchild=UNITS_PER_WORKER) as pool:
+        yield from pool.imap_unordered(run_unit, units, chunksize=1)
 
 
 def generate(db_path, units: list[WorkUnit], *, jobs: int = 1, executor: str | None = None,

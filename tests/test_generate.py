@@ -171,12 +171,13 @@ def test_long_runs_use_recycled_worker_processes(tmp_path, results, monkeypatch)
     # that many units (the OSMesa renderer leaks); the entries are the serial ones.
     import mgdb_tools.generate as gen
 
-    monkeypatch.setattr(gen, "UNITS_PER_WORKER", 1)
+    # 2 units per worker, 3 units, 1 worker: the pattern that deadlocks
+    # ProcessPoolExecutor(max_tasks_per_child=2) on Python 3.11 (CPython gh-115634)
+    monkeypatch.setattr(gen, "UNITS_PER_WORKER", 2)
     monkeypatch.setattr(gen, "_CACHE", {})
-    units = plan_units(poses=["t_pose", "hands_clasped"])
-    w = generate(tmp_path / "db", units, jobs=1, progress=False)
+    names = ["t_pose", "hands_clasped", "arms_on_body"]
+    w = generate(tmp_path / "db", plan_units(poses=names), jobs=1, progress=False)
     assert gen._CACHE == {}  # nothing was rendered in this process
-    assert w.summary["stored"] == 2
+    assert w.summary["stored"] == 3
     got = {m.provenance["name"]: m.topology for m in load_database(tmp_path / "db").graphs.values()}
-    assert got == {"t_pose": results["t_pose"]["topology"],
-                   "hands_clasped": results["hands_clasped"]["topology"]}
+    assert got == {n: results[n]["topology"] for n in names}
