@@ -213,3 +213,18 @@ def test_carved_figure_cleans_to_its_true_topology(joined_hands, size):
     assert betti(out.crop(1)[0].occupancy) == expected
     if joined_hands and size == (640, 480):
         assert betti(hull.crop(1)[0].occupancy) != expected  # the test is not vacuous
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_compiled_26_labelling_equals_scipy(seed):
+    from scipy import ndimage as ndi
+
+    from volcap._label_kernel import label26
+
+    rng = np.random.default_rng(seed)
+    occ = rng.random((13, 11, 17)) < (0.15 + 0.05 * seed)
+    ref, n_ref = ndi.label(occ, np.ones((3, 3, 3), bool))
+    lab, n = label26(occ)
+    assert n == n_ref and np.array_equal(lab, ref)
+    empty, n0 = label26(np.zeros((0, 4, 4), bool))
+    assert n0 == 0 and empty.shape == (0, 4, 4)

@@ -354,14 +354,46 @@ def root_bound(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
 
 
 @njit(cache=True)
+def pair_bound(vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
+    """Node-cost lower bound without an assignment: max of the row and column bounds.
+
+    Every g1 node is deleted (its volume) or substituted (at least its cheapest
+    pair cost), so the sum of those minima bounds the node part of any edit path;
+    likewise for the g2 nodes (inserted or substituted). O(n1 n2), no allocation.
+    """
+    n1 = vol1.shape[0]
+    n2 = vol2.shape[0]
+    row = 0.0
+    for i in range(n1):
+        m = vol1[i]
+        for j in range(n2):
+            c = _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+            if c < m:
+                m = c
+        row += m
+    col = 0.0
+    for j in range(n2):
+        m = vol2[j]
+        for i in range(n1):
+            c = _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+            if c < m:
+                m = c
+        col += m
+    return max(row, col)
+
+
+@njit(cache=True)
 def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
-                k, k1, k2, k3, slack):
+                k, k1, k2, k3, slack, n_edges1, n_edges2):
     """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
 
     Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape
     (models, w, w)). Each is searched exactly with the current k-th best cost as
     upper bound; the scan stops at the first lower bound above it. Ties are kept
     in row order (the caller's rows are sorted by model id).
+
+    Before a search, :func:`pair_bound` plus the edge-count bound must not exceed
+    the k-th best cost (a model it rejects counts as bound-pruned).
 
     Returns ``(costs (k,), rows (k,), assign (k, n1), n_found, stats)`` with
     ``stats`` = [cheap_pruned, bound_pruned, searched, expanded].
@@ -380,6 +412,12 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
             stats[0] = order.shape[0] - pos
             break
         n2 = sizes[r]
+        if have_kth:
+            lb = pair_bound(vol1, len1, hgt1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
+                            k1, k2, k3) + EDGE_COST * abs(n_edges1 - n_edges2[r])
+            if lb * (1.0 - 1e-12) - 1e-12 > kth + slack:
+                stats[1] += 1
+                continue
         best_init = kth + slack if have_kth else np.inf
         cost, f, found, expanded, _ = ged_search(
             vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],

@@ -520,9 +520,17 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
         for inst, (pts, rad, ends) in enumerate(join_branches(graph, by_label[lab])):
             name = lab if inst == 0 else f"{lab}#{inst + 1}"
             members = set(by_label[lab])
-            nbrs = [[] if e[0] == "free" else
-                    [l for m, l in at_junction.get(e[1], []) if m not in members]
-                    for e in ends]
+
+            def neighbours(ends):
+                return [[] if e[0] == "free" else
+                        [l for m, l in at_junction.get(e[1], []) if m not in members]
+                        for e in ends]
+
+            nbrs = neighbours(ends)
+            if (spec.distal_free and spec.distal_up is not None
+                    and not any(_counts_as_free(e, nb) for e, nb in zip(ends, nbrs))):
+                pts, rad, ends = _open_loop(spec, pts, rad, ends, up)
+                nbrs = neighbours(ends)
             if _distal_first(spec, ends, nbrs, pts, up, centroid):
                 pts, rad, ends, nbrs = pts[::-1], rad[::-1], ends[::-1], nbrs[::-1]
             letter = _letter(lab, nbrs, arm_letters)
@@ -565,7 +573,37 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     return Joints(positions, angles, polylines, point_names, curves)
 
 
+def _counts_as_free(end, nbrs) -> bool:
+    # An end that meets only UNLABELED branches (finger and thumb spurs) is free.
+    return end[0] == "free" or all(b == "UNLABELED" for b in nbrs)
+
+
+def _open_loop(spec: _Spec, pts, rad, ends, up):
+    """The end-to-apex part of a curve whose label's free end was swallowed by a contact.
+
+    A hand resting on the head closes the head and that arm into one branch that
+    leaves the shoulder junction and comes back to it (or to the other shoulder's):
+    HEAD_BODY_ARMS, HEAD. Its polyline must still end at the head's top, not at a
+    junction. The curve is cut at its apex (highest point when the label's distal
+    end is up, lowest when down) and the shorter part is kept: the direct path (the
+    neck), not the detour through the touching limb. Returns the curve unchanged
+    when the apex is one of its ends.
+    """
+    if len(pts) < 3:
+        return pts, rad, ends
+    h = pts @ up
+    apex = int(np.argmax(h) if spec.distal_up else np.argmin(h))
+    if apex in (0, len(pts) - 1):
+        return pts, rad, ends
+    step = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    if step[:apex].sum() <= step[apex:].sum():
+        return pts[:apex + 1], rad[:apex + 1], [ends[0], ("free", None, None)]
+    return pts[apex:][::-1], rad[apex:][::-1], [ends[1], ("free", None, None)]
+
+
 def _free_tip(graph, n, side):
+    if n is None:  # the apex of an opened loop has no branch tip
+        return None
     tips = graph.nodes[n].get("tips_m")
     if tips is None or len(tips) != 2 or tips[side] is None:
         return None
@@ -620,7 +658,7 @@ def _distal_first(spec: _Spec, ends, nbrs, pts, up, centroid) -> bool:
     An end that meets only UNLABELED branches (whiskers: finger and thumb spurs at a
     hand) counts as free.
     """
-    free = [e[0] == "free" or all(b == "UNLABELED" for b in nb) for e, nb in zip(ends, nbrs)]
+    free = [_counts_as_free(e, nb) for e, nb in zip(ends, nbrs)]
     if spec.distal_free and free[0] != free[1]:
         return free[0]
     score = [sum(_base(b) in spec.proximal_near for b in nb)

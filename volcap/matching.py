@@ -479,7 +479,8 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
         order = np.lexsort((np.arange(len(lbs)), lbs))
         costs, rows, assign, n_found, st = scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
-            order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK)
+            order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
+            float(query.n_edges), index.n_edges)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]))
         for i in range(int(n_found)):

@@ -159,10 +159,20 @@ def opening(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volu
     return _paste(volume, out, off)
 
 
+def _label(occ: np.ndarray, connectivity: int = 26) -> tuple[np.ndarray, int]:
+    """``scipy.ndimage.label`` with the same numbering; 26-connected runs compiled."""
+    if connectivity == 26:
+        from ._label_kernel import label26
+        lab, n = label26(np.ascontiguousarray(occ, dtype=bool))
+        return lab, int(n)
+    lab, n = ndi.label(occ, structure(connectivity))
+    return lab, int(n)
+
+
 def count_components(volume: Volume | np.ndarray, connectivity: int = 26) -> int:
     """Number of ``connectivity``-connected object components."""
     occ = volume.occupancy if isinstance(volume, Volume) else np.asarray(volume, bool)
-    return int(ndi.label(occ, structure(connectivity))[1])
+    return _label(occ, connectivity)[1]
 
 
 def keep_largest_component(volume: Volume, connectivity: int = 26) -> Volume:
@@ -170,7 +180,7 @@ def keep_largest_component(volume: Volume, connectivity: int = 26) -> Volume:
     if volume.n_voxels == 0:
         return volume
     occ, off = _padded(volume, 0)
-    lab, n = ndi.label(occ, structure(connectivity))
+    lab, n = _label(occ, connectivity)
     if n <= 1:
         return volume
     sizes = np.bincount(lab.ravel())
@@ -184,7 +194,7 @@ def _auto_opening(occ: np.ndarray, pitch: float, max_protrusion_m3: float, n_bef
     removed = occ & ~opened
     if not removed.any():
         return occ
-    lab, n = ndi.label(removed, structure(26))
+    lab, n = _label(removed, 26)
     sizes = np.bincount(lab.ravel()) * pitch ** 3
     restore = sizes > max_protrusion_m3
     restore[0] = False
@@ -233,7 +243,7 @@ def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str =
         return volume
     occ, off = _padded(volume, r_close + 2)
     cube = structure(26)
-    lab, n0 = ndi.label(occ, cube)
+    lab, n0 = _label(occ, 26)
     if keep_largest and n0 > 1:
         sizes = np.bincount(lab.ravel())
         sizes[0] = 0
