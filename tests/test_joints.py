@@ -212,6 +212,24 @@ def test_composite_head_body_arms():
     assert j.positions["head_top"][2] > H[2]
 
 
+@pytest.mark.parametrize("same_junction", [True, False])
+def test_hand_on_head_loop_puts_head_top_at_the_head_not_at_a_junction(same_junction):
+    # HEAD_BODY_ARMS whose free end the hand swallowed: pelvis -> neck -> head top,
+    # then down the arm (head top -> hand on the head -> elbow -> shoulder) back to
+    # the shoulder junction (or to a second junction beside it).
+    elbow, shoulder = np.array([0.25, 0.0, 1.55]), np.array([0.18, 0.0, 1.42])
+    g = nx.Graph()
+    back = 1 if same_junction else 2
+    add_branch(g, 0, "HEAD_BODY_ARMS", [P, C, N, H, elbow, shoulder], (1, back))
+    add_branch(g, 1, "LEG_A", [P, HIP_A, K_A, F_A], (1, -1), 0.04)
+    add_branch(g, 2, "LEG_B", [P, HIP_A * MIRROR, K_A * MIRROR, F_A * MIRROR], (1, -1), 0.04)
+    add_branch(g, 3, "ARM_A", [shoulder, shoulder + [0.2, 0.0, -0.3]], (back, -1))
+    connect(g)
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert np.linalg.norm(j.positions["head_top"] - H) < VOXEL
+    assert P[2] < j.positions["neck"][2] < H[2]
+
+
 def test_arm_c_loop_and_merged_limb_points():
     hands = np.array([0.0, 0.35, 1.20])
     corners = [C, S_A, E_A, hands, E_A * MIRROR, S_A * MIRROR, C]

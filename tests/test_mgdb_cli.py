@@ -281,3 +281,20 @@ def test_queue_results_for_estimate_export(db, tmp_path):
                       matcher=fake_match, labeller=fake_labels)
     assert [(it.id, it.cycle_rank) for it in q.items] == [("take1-00000", 0), ("take1-00001", 1)]
     assert q.items[0].suggestions[0].model == "syn-0001"
+
+
+def test_output_into_a_closed_pipe_is_quiet(db, monkeypatch, capsys):
+    # `mgdb stats DB | head -1`: the reader has left; exit 141, no traceback.
+    import os
+    import sys
+
+    r, w = os.pipe()
+    os.close(r)
+    out = open(w, "w", buffering=1)
+    try:
+        with capsys.disabled():
+            monkeypatch.setattr(sys, "stdout", out)
+            assert main(["stats", str(db)]) == 141
+    finally:
+        monkeypatch.undo()
+        out.close()

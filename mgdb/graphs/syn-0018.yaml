@@ -1,5 +1,5 @@
 id: syn-0018
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose

@@ -1,5 +1,5 @@
 id: syn-0019
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: pose

@@ -1,5 +1,5 @@
 id: syn-0041
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: variant

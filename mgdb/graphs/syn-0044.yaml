@@ -1,5 +1,5 @@
 id: syn-0044
-topology: ARM+BODY+BODY_ARM+HEAD+LEG*2+LOWBODY/c1
+topology: ARM+BODY+BODY_ARM+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: variant

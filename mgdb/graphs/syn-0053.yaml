@@ -1,5 +1,5 @@
 id: syn-0053
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c2
 provenance:
   kind: synthetic
   unit: variant

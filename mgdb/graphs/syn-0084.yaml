@@ -1,5 +1,5 @@
 id: syn-0084
-topology: BODY+HEAD_BODY_ARMS+LEG*2+LOWARM*2+LOWBODY/c2
+topology: BODY+HEAD_BODY_ARMS+LEG*2+LOWARM*2/c2
 provenance:
   kind: synthetic
   unit: variant

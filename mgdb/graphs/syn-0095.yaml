@@ -1,5 +1,5 @@
 id: syn-0095
-topology: ARM+BODY+BODY_ARM+HEAD+LEG*2+LOWBODY/c2
+topology: ARM+BODY+BODY_ARM+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: variant

@@ -2,21 +2,22 @@ id: syn-0118
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: wave_r
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: a_pose+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: a_pose
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.19085971809083122, volume: 0.10625487791281078,
-  height: 0.8344226579520696}
-- {id: 1, label: LEG_B, length: 0.25134754244281476, volume: 0.24495484446426574,
-  height: 0.24875229839768834}
-- {id: 2, label: BODY, length: 0.07386167936460569, volume: 0.191214182183075, height: 0.6118827160493826}
-- {id: 3, label: HEAD, length: 0.07924030483506207, volume: 0.12041476195785482, height: 0.820216049382716}
-- {id: 4, label: LEG_A, length: 0.2549332927564523, volume: 0.2351432712676998, height: 0.24848962437614908}
-- {id: 5, label: ARM_A, length: 0.149757462510234, volume: 0.10201806221429366, height: 0.6913580246913579}
+- {id: 0, label: ARM_B, length: 0.19436363620082278, volume: 0.0979281562080787, height: 0.6491228070175438}
+- {id: 1, label: LEG_B, length: 0.2414064145049959, volume: 0.258607840214637, height: 0.2442289935364727}
+- {id: 2, label: BODY, length: 0.07611835335510762, volume: 0.19868832911015052, height: 0.5976608187134502}
+- {id: 3, label: HEAD, length: 0.0808877940814279, volume: 0.10642420629005812, height: 0.8760233918128657}
+- {id: 4, label: LEG_A, length: 0.23401240617178662, volume: 0.24400059621404083,
+  height: 0.2442289935364727}
+- {id: 5, label: ARM_A, length: 0.17321139568585914, volume: 0.09435087196303472,
+  height: 0.6725146198830411}
 edges:
 - [0, 2]
 - [0, 3]

@@ -2,21 +2,22 @@ id: syn-0120
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_l
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: a_pose+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: a_pose
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.16951113995817874, volume: 0.10377039954980304,
-  height: 0.7718651211801897}
-- {id: 1, label: LEG_B, length: 0.2704027505399166, volume: 0.26482836240855373, height: 0.27572136403380937}
-- {id: 2, label: BODY, length: 0.07331370163384271, volume: 0.1594822734946539, height: 0.6790606653620351}
-- {id: 3, label: HEAD, length: 0.08726757331135562, volume: 0.1225661226786719, height: 0.896404109589041}
-- {id: 4, label: LEG_A, length: 0.22999369459852756, volume: 0.24220596510973547,
-  height: 0.45606414968259273}
-- {id: 5, label: ARM_A, length: 0.1695111399581788, volume: 0.10714687675858187, height: 0.7718651211801897}
+- {id: 0, label: ARM_B, length: 0.17447670011412802, volume: 0.09988883595362873,
+  height: 0.7002849002849003}
+- {id: 1, label: LEG_B, length: 0.244957745195452, volume: 0.23789105923455614, height: 0.24858299595141695}
+- {id: 2, label: BODY, length: 0.08135143315780899, volume: 0.21057646498332538, height: 0.6240384615384615}
+- {id: 3, label: HEAD, length: 0.08410088398428126, volume: 0.11275210417659204, height: 0.8836538461538461}
+- {id: 4, label: LEG_A, length: 0.24086982668146253, volume: 0.24217881530887728,
+  height: 0.2575091575091575}
+- {id: 5, label: ARM_A, length: 0.1742434108668672, volume: 0.09671272034302049, height: 0.7016483516483518}
 edges:
 - [0, 2]
 - [0, 3]

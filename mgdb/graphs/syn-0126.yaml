@@ -1,26 +1,31 @@
 id: syn-0126
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_l
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arms_raised+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  upper_pose: arms_raised
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_A, length: 0.17962228297525248, volume: 0.10603680430879713,
-  height: 0.7562162162162162}
-- {id: 1, label: LEG_B, length: 0.310231825485934, volume: 0.25740574506283664, height: 0.2723787617404637}
-- {id: 2, label: BODY_ARM, length: 0.0946604729410947, volume: 0.22744614003590663,
-  height: 0.6818693693693695}
-- {id: 3, label: HEAD_UPARM, length: 0.1049106162437555, volume: 0.1789721723518851,
-  height: 0.891891891891892}
-- {id: 4, label: LEG_A, length: 0.31057480235396334, volume: 0.2301391382405745, height: 0.26596161378770067}
+- {id: 0, label: ARM_B, length: 0.19260671262814363, volume: 0.09811203961621788,
+  height: 0.8152573529411766}
+- {id: 1, label: LEG_B, length: 0.23613923483188762, volume: 0.2661714639430517, height: 0.20472136222910212}
+- {id: 2, label: BODY, length: 0.0706178598804924, volume: 0.1801299907149489, height: 0.5009803921568627}
+- {id: 3, label: HEAD, length: 0.07912292571344406, volume: 0.10909935004642525, height: 0.7343137254901962}
+- {id: 4, label: LEG_A, length: 0.22890655431788876, volume: 0.25147013308573196,
+  height: 0.20472136222910212}
+- {id: 5, label: ARM_A, length: 0.19260671262814366, volume: 0.09501702259362425,
+  height: 0.8152573529411766}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

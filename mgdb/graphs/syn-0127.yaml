@@ -1,25 +1,28 @@
 id: syn-0127
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_r
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arms_raised+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  upper_pose: arms_raised
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.3012816983864467, volume: 0.23561090541905083, height: 0.2662553858206031}
-- {id: 1, label: BODY_ARM, length: 0.09314933009975385, volume: 0.2245035341635813,
-  height: 0.6818693693693695}
-- {id: 2, label: HEAD_UPARM, length: 0.10273150651025695, volume: 0.18209357118815214,
-  height: 0.891891891891892}
-- {id: 3, label: LEG_A, length: 0.30961448360029076, volume: 0.250532929428924, height: 0.2720912401763464}
-- {id: 4, label: ARM_A, length: 0.1932229814032518, volume: 0.10725905980029171, height: 0.8441722972972974}
+- {id: 0, label: ARM_B, length: 0.1834213668233046, volume: 0.09949060808659663, height: 0.8504464285714286}
+- {id: 1, label: LEG_B, length: 0.2320278205878341, volume: 0.2472142629735753, height: 0.35012210012210027}
+- {id: 2, label: BODY, length: 0.08018481036509979, volume: 0.19977714103788602, height: 0.5900297619047619}
+- {id: 3, label: HEAD, length: 0.07555069314034558, volume: 0.11270296084049665, height: 0.784920634920635}
+- {id: 4, label: LEG_A, length: 0.24820557668667484, volume: 0.2446673034065584, height: 0.23369565217391297}
+- {id: 5, label: ARM_A, length: 0.1806097323967411, volume: 0.09614772365488698, height: 0.8504464285714286}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
+- [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

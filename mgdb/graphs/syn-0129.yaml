@@ -1,32 +1,24 @@
 id: syn-0129
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arms_raised+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  upper_pose: arms_raised
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_B, length: 0.10499690132059322, volume: 0.08907415533128565,
-  height: 0.7162162162162165}
-- {id: 1, label: LEG_B, length: 0.30046556733016244, volume: 0.24868363317244407,
-  height: 0.2728579643473259}
-- {id: 2, label: BODY, length: 0.07109595674142093, volume: 0.11222027204914438, height: 0.6632016632016633}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.11071346470422082, volume: 0.2208205353225099,
-  height: 0.8843843843843843}
-- {id: 4, label: LEG_A, length: 0.30472168143674266, volume: 0.23530057042562527,
-  height: 0.27257044278320863}
-- {id: 5, label: ARM_A, length: 0.10800642846685987, volume: 0.09390083369899078,
-  height: 0.7162162162162162}
+- {id: 0, label: ARM_B, length: 0.2504416872126, volume: 0.09449056603773585, height: 0.8459595959595959}
+- {id: 1, label: BODY_LEGS, length: 0.40260228729030856, volume: 0.7092830188679246,
+  height: 0.31758832565284173}
+- {id: 2, label: HEAD, length: 0.09994386970225291, volume: 0.10520754716981132, height: 0.784920634920635}
+- {id: 3, label: ARM_A, length: 0.2470121557948385, volume: 0.0910188679245283, height: 0.8411458333333334}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 5]

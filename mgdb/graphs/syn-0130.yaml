@@ -1,40 +1,36 @@
 id: syn-0130
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_clasped
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arms_forward+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  upper_pose: arms_forward
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_C, length: 0.270373271117742, volume: 0.19858989424206816, height: 0.7915468660149511}
-- {id: 1, label: LEG_B, length: 0.2457271875224098, volume: 0.234697147740626, height: 0.2722829212190913}
-- {id: 2, label: LOWBODY, length: 0.04932710957089535, volume: 0.04422604422604423,
-  height: 0.6928746928746929}
-- {id: 3, label: BODY, length: 0.027142366922540757, volume: 0.02296763166328384,
-  height: 0.861003861003861}
-- {id: 4, label: LOWBODY, length: 0.04334272769095019, volume: 0.10511697468219207,
-  height: 0.6283783783783784}
-- {id: 5, label: HEAD, length: 0.052832679313747376, volume: 0.09924153402414272,
-  height: 0.9324324324324326}
-- {id: 6, label: LOWBODY, length: 0.03735834581100501, volume: 0.05501548979809849,
-  height: 0.7381756756756755}
-- {id: 7, label: LOWBODY, length: 0.024663554785447683, volume: 0.015596624292276467,
-  height: 0.8351351351351352}
-- {id: 8, label: LEG_A, length: 0.24923275726526187, volume: 0.22454865933126802,
-  height: 0.271995399654974}
+- {id: 0, label: ARM_B, length: 0.16617520025597596, volume: 0.09225547670472076,
+  height: 0.799094510469723}
+- {id: 1, label: LEG_B, length: 0.23317339927730502, volume: 0.2628818265967294, height: 0.24538319482917814}
+- {id: 2, label: LOWBODY, length: 0.06418188393899121, volume: 0.051064486269669855,
+  height: 0.527046783625731}
+- {id: 3, label: BODY, length: 0.06700748578813791, volume: 0.1511879049676026, height: 0.6058897243107769}
+- {id: 4, label: HEAD, length: 0.07639444199873907, volume: 0.10413452638074668, height: 0.8760233918128657}
+- {id: 5, label: LEG_A, length: 0.22611648873875564, volume: 0.24946004319654425,
+  height: 0.24538319482917814}
+- {id: 6, label: ARM_A, length: 0.16695110000209512, volume: 0.08901573588398642,
+  height: 0.7987938596491229}
 edges:
+- [0, 3]
+- [0, 4]
 - [0, 6]
-- [0, 7]
-- [1, 4]
-- [1, 8]
-- [2, 4]
-- [2, 6]
+- [1, 2]
+- [1, 3]
+- [1, 5]
+- [2, 3]
+- [2, 5]
+- [3, 4]
 - [3, 5]
-- [3, 7]
+- [3, 6]
 - [4, 6]
-- [4, 8]
-- [5, 7]
-- [6, 7]

@@ -1,22 +1,23 @@
 id: syn-0131
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_head
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arms_forward+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  upper_pose: arms_forward
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.17933264779796598, volume: 0.13440919641870236,
-  height: 0.9019524617996605}
-- {id: 1, label: LEG_B, length: 0.245411527347014, volume: 0.24284293135846136, height: 0.26511758118700995}
-- {id: 2, label: BODY, length: 0.0721173056601791, volume: 0.1844810434398143, height: 0.6521381578947368}
-- {id: 3, label: HEAD, length: 0.07489327754806666, volume: 0.0793633248590693, height: 0.867543859649123}
-- {id: 4, label: LEG_A, length: 0.24891259384880818, volume: 0.23234221288825024,
-  height: 0.2648376259798431}
-- {id: 5, label: ARM_A, length: 0.179332647797966, volume: 0.12656129103570243, height: 0.9019524617996605}
+- {id: 0, label: ARM_B, length: 0.1822111059963913, volume: 0.09205891770733267, height: 0.8124999999999999}
+- {id: 1, label: LEG_B, length: 0.24159161746693308, volume: 0.23919308357348698,
+  height: 0.24858299595141695}
+- {id: 2, label: BODY, length: 0.0802335288650145, volume: 0.21837976304835088, height: 0.6240384615384615}
+- {id: 3, label: HEAD, length: 0.07956898278107898, volume: 0.1131924431636247, height: 0.8836538461538461}
+- {id: 4, label: LEG_A, length: 0.23800436088773821, volume: 0.24671789945565156,
+  height: 0.2575091575091575}
+- {id: 5, label: ARM_A, length: 0.1783904040028439, volume: 0.09045789305155297, height: 0.8124999999999999}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,39 +1,31 @@
 id: syn-0132
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_hips
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arm_raised_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  upper_pose: arm_raised_l
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.2279443439858629, volume: 0.2030495831505046, height: 0.2594594594594594}
-- {id: 1, label: ARM_B, length: 0.1847236996792905, volume: 0.16169372531812196, height: 0.7263513513513513}
-- {id: 2, label: UNLABELED, length: 0.012959971123130704, volume: 0.00877577885037297,
-  height: 0.5675675675675675}
-- {id: 3, label: BODY, length: 0.0620530885372651, volume: 0.14118034225537515, height: 0.6698841698841701}
-- {id: 4, label: HEAD, length: 0.08327845675212539, volume: 0.12340939008336987, height: 0.8910969793322733}
-- {id: 5, label: UNLABELED, length: 0.012959971123130713, volume: 0.006252742430890741,
-  height: 0.5675675675675675}
-- {id: 6, label: ARM_A, length: 0.18472369967929053, volume: 0.16344888108819655,
-  height: 0.7263513513513513}
-- {id: 7, label: LEG_A, length: 0.23135676911990427, volume: 0.19218955682316805,
-  height: 0.2591591591591591}
+- {id: 0, label: ARM_B, length: 0.1611904434994788, volume: 0.0942268365581249, height: 0.636904761904762}
+- {id: 1, label: LEG_B, length: 0.24162267444719862, volume: 0.21912851974201664,
+  height: 0.22648083623693377}
+- {id: 2, label: BODY, length: 0.09986269036214772, volume: 0.23391536888469402, height: 0.566137566137566}
+- {id: 3, label: LEG_A, length: 0.25315746058757654, volume: 0.24933144565046403,
+  height: 0.22256728778467896}
+- {id: 4, label: HEAD, length: 0.07368638127514138, volume: 0.1053956268680195, height: 0.7730158730158732}
+- {id: 5, label: ARM_A, length: 0.17048034982845703, volume: 0.09800220229668082,
+  height: 0.8285714285714284}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]
+- [4, 5]

@@ -2,31 +2,30 @@ id: syn-0136
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: t_pose~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arm_raised_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: t_pose
-  jitter_deg: 10.0
+  upper_pose: arm_raised_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.159023008951248, volume: 0.10441226002020883, height: 0.8706896551724138}
-- {id: 1, label: LEG_B, length: 0.2194427342839018, volume: 0.2390254855731447, height: 0.30147058823529416}
-- {id: 2, label: LEG_A, length: 0.24629579246474867, volume: 0.24374087796115412,
-  height: 0.28137254901960773}
-- {id: 3, label: BODY, length: 0.09617952266885008, volume: 0.198832379027731, height: 0.6994485294117647}
-- {id: 4, label: ARM_A, length: 0.2054766623102894, volume: 0.10037049511620073, height: 0.8933823529411766}
-- {id: 5, label: HEAD, length: 0.07358227932096194, volume: 0.11361850230156056, height: 0.9230769230769232}
+- {id: 0, label: ARM_B, length: 0.17327119597493226, volume: 0.09448067440750756,
+  height: 0.5911495911495912}
+- {id: 1, label: BODY, length: 0.0836510768480143, volume: 0.21043422936217593, height: 0.5267857142857143}
+- {id: 2, label: LEG_B, length: 0.2432326380744684, volume: 0.23826944488627325, height: 0.20984278879015716}
+- {id: 3, label: HEAD, length: 0.0801354112224032, volume: 0.11197709559408303, height: 0.7459415584415584}
+- {id: 4, label: LEG_A, length: 0.23917350859645273, volume: 0.24192778749801178,
+  height: 0.21737786023500305}
+- {id: 5, label: ARM_A, length: 0.18053616928372895, volume: 0.10291076825194846,
+  height: 0.8125541125541125}
 edges:
+- [0, 1]
 - [0, 3]
-- [0, 4]
 - [0, 5]
 - [1, 2]
 - [1, 3]
-- [2, 3]
-- [3, 4]
+- [1, 4]
+- [1, 5]
+- [2, 4]
 - [3, 5]
-- [4, 5]

@@ -1,35 +1,32 @@
 id: syn-0138
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: t_pose~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: wave_r+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: t_pose
-  jitter_deg: 10.0
+  upper_pose: wave_r
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1707706954052399, volume: 0.08697562047001978, height: 0.9264840182648405}
-- {id: 1, label: LEG_B, length: 0.24049782245946513, volume: 0.23720623764550847,
-  height: 0.26836861768368603}
-- {id: 2, label: LOWBODY, length: 0.0786570221139804, volume: 0.2218317592795959,
-  height: 0.6643835616438356}
-- {id: 3, label: BODY, length: 0.01874466431876292, volume: 0.01658247309466286, height: 0.7876712328767123}
-- {id: 4, label: HEAD, length: 0.08436762056862558, volume: 0.12200746760377773, height: 0.9041095890410958}
-- {id: 5, label: LEG_A, length: 0.22561867409799102, volume: 0.2150230617175489, height: 0.28114807566862354}
-- {id: 6, label: ARM_A, length: 0.18134350103593513, volume: 0.10037338018888645,
-  height: 0.7882938978829388}
+- {id: 0, label: ARM_B, length: 0.16797740892952323, volume: 0.10390220968500234,
+  height: 0.8540540540540541}
+- {id: 1, label: LEG_B, length: 0.24323767376182756, volume: 0.21752076477041213,
+  height: 0.2570863546473302}
+- {id: 2, label: BODY, length: 0.09140385230675534, volume: 0.2222222222222222, height: 0.6359300476947536}
+- {id: 3, label: HEAD, length: 0.08318225255351118, volume: 0.11173797210468578, height: 0.870777027027027}
+- {id: 4, label: LEG_A, length: 0.25484955809571624, volume: 0.24917724494593324,
+  height: 0.2526439482961221}
+- {id: 5, label: ARM_A, length: 0.15934925435266664, volume: 0.09543958627174423,
+  height: 0.728108108108108}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [3, 4]
-- [3, 6]
+- [3, 5]

@@ -1,35 +1,30 @@
 id: syn-0139
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: wave_r+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: wave_r
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.22578978197877791, volume: 0.21888790820829654,
-  height: 0.2876712328767123}
-- {id: 1, label: ARM_B, length: 0.1648087224270429, volume: 0.1056928508384819, height: 0.6969389480805005}
-- {id: 2, label: LOWBODY, length: 0.0814291568569367, volume: 0.21469549867608118,
-  height: 0.651255707762557}
-- {id: 3, label: LEG_A, length: 0.2491129807505563, volume: 0.23532656663724622, height: 0.2552926525529265}
-- {id: 4, label: BODY, length: 0.015235238662940074, volume: 0.0116946160635481, height: 0.7792998477929983}
-- {id: 5, label: HEAD, length: 0.08817504425564944, volume: 0.11926301853486318, height: 0.8972602739726028}
-- {id: 6, label: ARM_A, length: 0.17544907506809665, volume: 0.09443954104148278,
-  height: 0.8224070450097849}
+- {id: 0, label: LEG_B, length: 0.26057566576664826, volume: 0.26269315673289184,
+  height: 0.2485782425243073}
+- {id: 1, label: ARM_B, length: 0.1953590653092325, volume: 0.10517187007253231, height: 0.8339538346984361}
+- {id: 2, label: BODY, length: 0.0757820208099155, volume: 0.18763796909492275, height: 0.6331926863572431}
+- {id: 3, label: HEAD, length: 0.07999606219519415, volume: 0.10942920214443393, height: 0.8345991561181435}
+- {id: 4, label: LEG_A, length: 0.23651893206944388, volume: 0.2377798801639861, height: 0.41269841269841273}
+- {id: 5, label: ARM_A, length: 0.15176825384956572, volume: 0.09728792179123305,
+  height: 0.6972573839662446}
 edges:
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 4]
+- [1, 3]
+- [1, 5]
 - [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 5]
+- [3, 5]

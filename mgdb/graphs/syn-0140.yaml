@@ -1,36 +1,33 @@
 id: syn-0140
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: wave_r+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: wave_r
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.16274953370667913, volume: 0.08550991654925762,
-  height: 0.6614779030237967}
-- {id: 1, label: HEAD, length: 0.07806938606025908, volume: 0.11336295654058742, height: 0.9051069703243618}
-- {id: 2, label: LEG_B, length: 0.24437533340578088, volume: 0.24428308225858894,
-  height: 0.257188865884518}
-- {id: 3, label: BODY, length: 0.014548523656045339, volume: 0.013547198439362742,
-  height: 0.784219001610306}
-- {id: 4, label: LOWBODY, length: 0.07342040426215796, volume: 0.18868537986344427,
-  height: 0.6660225442834138}
-- {id: 5, label: ARM_A, length: 0.1858638175859053, volume: 0.10664354611466348, height: 0.7540760869565217}
-- {id: 6, label: LEG_A, length: 0.24097300132317237, volume: 0.2479679202340956, height: 0.2747872095698182}
+- {id: 0, label: LEG_B, length: 0.24388839433056694, volume: 0.2598068799034399, height: 0.22096908939014195}
+- {id: 1, label: ARM_B, length: 0.19578293620865944, volume: 0.10259505129752565,
+  height: 0.7917833800186741}
+- {id: 2, label: LOWBODY, length: 0.06900103186111226, volume: 0.18980084490042246,
+  height: 0.5396825396825397}
+- {id: 3, label: LEG_A, length: 0.23641836573273148, volume: 0.2510561255280628, height: 0.22096908939014195}
+- {id: 4, label: BODY, length: 0.01579633793579885, volume: 0.013427881713940855,
+  height: 0.6684303350970017}
+- {id: 5, label: HEAD, length: 0.0786414871192354, volume: 0.1044055522027761, height: 0.8008314436885865}
+- {id: 6, label: ARM_A, length: 0.16047144681189573, volume: 0.07890766445383224,
+  height: 0.6040211640211639}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 3]
+- [1, 2]
+- [1, 4]
+- [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
 - [4, 5]
 - [4, 6]
+- [5, 6]

@@ -1,36 +1,29 @@
 id: syn-0142
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: wave_r+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: rest
-  jitter_deg: 10.0
+  upper_pose: wave_r
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.039587367975804914, volume: 0.002425311432036159,
-  height: 0.6188271604938271}
-- {id: 1, label: ARM_B, length: 0.15388031610172054, volume: 0.09139014441627162,
-  height: 0.7706481481481481}
-- {id: 2, label: LEG_B, length: 0.24317699660114248, volume: 0.25024804321464, height: 0.266358024691358}
-- {id: 3, label: BODY, length: 0.07380762278092427, volume: 0.18862308455517582, height: 0.674045138888889}
-- {id: 4, label: LEG_A, length: 0.24565420542145552, volume: 0.23823172748318813,
-  height: 0.2727272727272727}
-- {id: 5, label: HEAD, length: 0.08985838344458795, volume: 0.12457281446367544, height: 0.8953993055555556}
-- {id: 6, label: ARM_A, length: 0.1540351076743642, volume: 0.10450887443501267, height: 0.7138310185185185}
+- {id: 0, label: ARM_B, length: 0.17114559309306906, volume: 0.10470289164283444,
+  height: 0.8388059701492537}
+- {id: 1, label: LEG_B, length: 0.2459565931379937, volume: 0.23721004130918333, height: 0.2411626080125687}
+- {id: 2, label: BODY, length: 0.08159833355396535, volume: 0.20527486495074673, height: 0.6054104477611941}
+- {id: 3, label: HEAD, length: 0.08447006020657419, volume: 0.11280584683825866, height: 0.8572761194029851}
+- {id: 4, label: LEG_A, length: 0.24185200558994813, volume: 0.242294248490626, height: 0.24982231698649607}
+- {id: 5, label: ARM_A, length: 0.17497741441844963, volume: 0.0977121067683508, height: 0.6807036247334757}
 edges:
-- [0, 1]
-- [1, 3]
-- [1, 5]
-- [1, 6]
+- [0, 2]
+- [0, 3]
+- [0, 5]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [5, 6]

@@ -2,32 +2,29 @@ id: syn-0144
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: walk_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1530357613509301, volume: 0.08543949899351377, height: 0.7953030303030303}
-- {id: 1, label: LEG_B, length: 0.22998437893055695, volume: 0.2382017445761575, height: 0.2278012684989429}
-- {id: 2, label: BODY, length: 0.09329659001509039, volume: 0.222545291881011, height: 0.5572638146167558}
-- {id: 3, label: LEG_A, length: 0.2562268945270409, volume: 0.2358532766718855, height: 0.2334486166007905}
-- {id: 4, label: UNLABELED, length: 0.013563804831154155, volume: 0.00883471259226124,
-  height: 0.6616161616161615}
-- {id: 5, label: HEAD, length: 0.06586549600445926, volume: 0.11585774994408413, height: 0.7386363636363636}
-- {id: 6, label: ARM_A, length: 0.1880270743407682, volume: 0.09326772534108702, height: 0.8245738636363636}
+- {id: 0, label: ARM_B, length: 0.15272773098180145, volume: 0.09734100450940755,
+  height: 0.7020547945205481}
+- {id: 1, label: LEG_B, length: 0.2589483600250563, volume: 0.25174933913854763, height: 0.26891006551518754}
+- {id: 2, label: BODY, length: 0.08129619199985724, volume: 0.19359353133260765, height: 0.6789383561643836}
+- {id: 3, label: HEAD, length: 0.07990516210389123, volume: 0.11320167936557299, height: 0.9031963470319636}
+- {id: 4, label: LEG_A, length: 0.2379039838083678, volume: 0.2441299953350956, height: 0.44950621216948083}
+- {id: 5, label: ARM_A, length: 0.18921857108102613, volume: 0.09998445031876846,
+  height: 0.684931506849315}
 edges:
 - [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 5]
+- [3, 5]

@@ -1,37 +1,36 @@
 id: syn-0146
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: walk_l+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: squat
 nodes:
-- {id: 0, label: BODY, length: 0.08705779093017924, volume: 0.20696721311475408, height: 0.5461229946524064}
-- {id: 1, label: LEG_B, length: 0.2173070590115538, volume: 0.21990940465918896, height: 0.21177685950413222}
-- {id: 2, label: ARM_B, length: 0.17394466668002795, volume: 0.10461604831751509,
-  height: 0.8335561497326202}
-- {id: 3, label: LEG_A, length: 0.22657942815141321, volume: 0.24169542709232095,
-  height: 0.2494456762749446}
-- {id: 4, label: HEAD, length: 0.11396372391186536, volume: 0.1255392579810181, height: 0.7460227272727272}
-- {id: 5, label: ARM_A, length: 0.08064485277414682, volume: 0.0806729939603106, height: 0.6850649350649349}
-- {id: 6, label: LOWARM_A, length: 0.10050247854081368, volume: 0.020599654874892147,
-  height: 0.82260101010101}
+- {id: 0, label: ARM_B, length: 0.19482695875497363, volume: 0.1039421231359811, height: 0.5844054580896686}
+- {id: 1, label: LEG_B, length: 0.13513998481309877, volume: 0.06895024361435109,
+  height: 0.14518179506737858}
+- {id: 2, label: LEG_A, length: 0.09523678983619763, volume: 0.17983168463014912,
+  height: 0.39571150097465885}
+- {id: 3, label: BODY, length: 0.07997659550098273, volume: 0.20094492839214528, height: 0.5976608187134502}
+- {id: 4, label: HEAD, length: 0.08209770987960191, volume: 0.1091097002805256, height: 0.8760233918128657}
+- {id: 5, label: LEG_A, length: 0.22432462803942474, volume: 0.24258083567104682,
+  height: 0.2442289935364727}
+- {id: 6, label: ARM_A, length: 0.18839733317572072, volume: 0.09464048427580096,
+  height: 0.5964912280701755}
 edges:
 - [0, 1]
 - [0, 2]
 - [0, 3]
 - [0, 4]
-- [0, 5]
-- [1, 3]
-- [2, 4]
+- [0, 6]
+- [1, 2]
+- [2, 3]
 - [2, 5]
-- [4, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 6]
-- [5, 6]

@@ -1,36 +1,31 @@
 id: syn-0147
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: walk_l+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.17782407935672306, volume: 0.08267449740230405,
-  height: 0.7804621848739495}
-- {id: 1, label: BODY, length: 0.021805177686761313, volume: 0.026767562683532867,
-  height: 0.7867647058823529}
-- {id: 2, label: HEAD, length: 0.08104069644663446, volume: 0.1289812514117913, height: 0.9044117647058825}
-- {id: 3, label: LOWBODY, length: 0.09396979929573557, volume: 0.210752202394398,
-  height: 0.6611111111111112}
-- {id: 4, label: LEG_B, length: 0.221351829299442, volume: 0.21685114072735487, height: 0.2721878224974201}
-- {id: 5, label: ARM_A, length: 0.15053822647899548, volume: 0.10379489496272871,
-  height: 0.7741176470588236}
-- {id: 6, label: LEG_A, length: 0.2534701914357082, volume: 0.23017845041789023, height: 0.2544237207077954}
+- {id: 0, label: ARM_B, length: 0.14259899959227346, volume: 0.09508497932935232,
+  height: 0.7123287671232877}
+- {id: 1, label: LEG_B, length: 0.23722827659690326, volume: 0.23365487674169344,
+  height: 0.39664321856102686}
+- {id: 2, label: BODY, length: 0.07937852327065696, volume: 0.19124177001990506, height: 0.6852359208523591}
+- {id: 3, label: HEAD, length: 0.08131846382110483, volume: 0.11146838156484459, height: 0.9031963470319636}
+- {id: 4, label: LEG_A, length: 0.2669104115060581, volume: 0.27009646302250806, height: 0.26900933095096274}
+- {id: 5, label: ARM_A, length: 0.19256532521300343, volume: 0.09845352932169653,
+  height: 0.684931506849315}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [3, 4]
+- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [4, 6]

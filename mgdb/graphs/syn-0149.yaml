@@ -1,35 +1,26 @@
 id: syn-0149
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: walk_l+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_B, length: 0.17564811123219484, volume: 0.10460953233385548,
-  height: 0.7862745098039214}
-- {id: 1, label: LEG_B, length: 0.2519338807402896, volume: 0.2388677556500336, height: 0.27493606138107407}
-- {id: 2, label: BODY, length: 0.08635210618055969, volume: 0.20575072723204302, height: 0.698529411764706}
-- {id: 3, label: UNLABELED, length: 0.01901472836453638, volume: 0.008614902662788098,
-  height: 0.8308823529411765}
-- {id: 4, label: HEAD, length: 0.07028127668709874, volume: 0.11993734616245248, height: 0.9276960784313727}
-- {id: 5, label: LEG_A, length: 0.24975567260796988, volume: 0.23372119042291342,
-  height: 0.2941176470588235}
-- {id: 6, label: ARM_A, length: 0.147014224187351, volume: 0.08849854553591409, height: 0.8585972850678733}
+- {id: 0, label: ARM_B, length: 0.21740411774066873, volume: 0.08849816849816851,
+  height: 0.6859852476290832}
+- {id: 1, label: HEAD, length: 0.10619473593038739, volume: 0.10608058608058608, height: 0.9031963470319636}
+- {id: 2, label: BODY_LEGS, length: 0.4263260848278215, volume: 0.7101831501831501,
+  height: 0.36544410075121514}
+- {id: 3, label: ARM_A, length: 0.25007506150112246, volume: 0.09523809523809523,
+  height: 0.6802226027397259}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 3]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]

@@ -1,36 +1,29 @@
 id: syn-0151
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: knee_raised_r+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.18633708262839221, volume: 0.1128747795414462, height: 0.7046173308032889}
-- {id: 1, label: LEG_B, length: 0.26795624036868937, volume: 0.2571649029982363, height: 0.28313725490196084}
-- {id: 2, label: BODY, length: 0.0851072969880094, volume: 0.18540564373897708, height: 0.5946778711484595}
-- {id: 3, label: LEG_A, length: 0.24941150756648287, volume: 0.21197089947089945,
-  height: 0.2588235294117647}
-- {id: 4, label: HEAD_UPARM, length: 0.1605714054028446, volume: 0.2294973544973545,
-  height: 0.8174836601307189}
-- {id: 5, label: UNLABELED, length: 0.021976341369990347, volume: 0.0015432098765432098,
-  height: 0.9764705882352941}
-- {id: 6, label: UNLABELED, length: 0.02864012567559119, volume: 0.0015432098765432098,
-  height: 0.9576470588235294}
+- {id: 0, label: ARM_B, length: 0.17418616656884287, volume: 0.0919047619047619, height: 0.8118686868686869}
+- {id: 1, label: LEG_B, length: 0.23675822742299754, volume: 0.2204761904761905, height: 0.26422764227642276}
+- {id: 2, label: BODY, length: 0.0929890864496013, volume: 0.23380952380952383, height: 0.6535947712418301}
+- {id: 3, label: HEAD, length: 0.07754298097700658, volume: 0.11095238095238096, height: 0.8949652777777777}
+- {id: 4, label: LEG_A, length: 0.24806079050631463, volume: 0.2525396825396825, height: 0.25966183574879215}
+- {id: 5, label: ARM_A, length: 0.17046274807523717, volume: 0.09031746031746031,
+  height: 0.8118686868686869}
 edges:
 - [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 5]
+- [3, 5]

@@ -1,36 +1,37 @@
 id: syn-0152
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: knee_raised_r+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.14919956823161096, volume: 0.09331694233348234,
-  height: 0.6395238095238096}
-- {id: 1, label: LOWBODY, length: 0.08108634427564466, volume: 0.20082700044702725,
-  height: 0.5708994708994709}
-- {id: 2, label: BODY, length: 0.01691086542900994, volume: 0.010281627179257935,
-  height: 0.6726190476190476}
-- {id: 3, label: HEAD, length: 0.06862169529068361, volume: 0.11421546714349576, height: 0.761904761904762}
-- {id: 4, label: LEG_B, length: 0.23640926636432258, volume: 0.23725972284309343,
-  height: 0.22766703580657066}
-- {id: 5, label: ARM_A, length: 0.1934799763954777, volume: 0.10259275815824766, height: 0.8188244047619048}
-- {id: 6, label: LEG_A, length: 0.2542922840132504, volume: 0.2415064818953956, height: 0.22438672438672438}
+- {id: 0, label: ARM_B, length: 0.17319112854431643, volume: 0.09285714285714285,
+  height: 0.7724780701754386}
+- {id: 1, label: LEG_B, length: 0.22799772630414966, volume: 0.26063829787234044,
+  height: 0.2444598337950138}
+- {id: 2, label: LOWBODY, length: 0.06717915552584384, volume: 0.0694528875379939,
+  height: 0.5593792172739541}
+- {id: 3, label: BODY, length: 0.06552014274528802, volume: 0.1317629179331307, height: 0.6058897243107769}
+- {id: 4, label: HEAD, length: 0.07548648097935902, volume: 0.1088145896656535, height: 0.8760233918128657}
+- {id: 5, label: LEG_A, length: 0.22109745567933636, volume: 0.24680851063829784,
+  height: 0.2444598337950138}
+- {id: 6, label: ARM_A, length: 0.16952791022170668, volume: 0.08966565349544073,
+  height: 0.7724780701754386}
 edges:
-- [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 6]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [1, 5]
-- [1, 6]
 - [2, 3]
 - [2, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 6]

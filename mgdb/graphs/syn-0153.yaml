@@ -1,34 +1,31 @@
 id: syn-0153
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: wave_r~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: knee_raised_r+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: wave_r
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.05010734822103422, volume: 0.004112109079103993,
-  height: 0.9827882960413081}
-- {id: 1, label: ARM_A, length: 0.17712055983174824, volume: 0.09836597770804027,
-  height: 0.8466172381835033}
-- {id: 2, label: BODY_ARM, length: 0.11609936628503005, volume: 0.27702629585542693,
-  height: 0.6204819277108433}
-- {id: 3, label: HEAD_UPARM, length: 0.08792848208546009, volume: 0.1544205172600368,
-  height: 0.8072289156626506}
-- {id: 4, label: LEG_B, length: 0.28568324581181304, volume: 0.23200952277892006,
-  height: 0.2538152610441766}
-- {id: 5, label: LEG_A, length: 0.2830609977649144, volume: 0.23406557731847205, height: 0.2540829986613118}
+- {id: 0, label: ARM_B, length: 0.16468965450735665, volume: 0.09272055278804438,
+  height: 0.7893899204244031}
+- {id: 1, label: LEG_B, length: 0.2535649463209833, volume: 0.24007713321549096, height: 0.24858299595141695}
+- {id: 2, label: BODY, length: 0.08420991859365742, volume: 0.21790133376185122, height: 0.6240384615384615}
+- {id: 3, label: HEAD, length: 0.08351243747296418, volume: 0.11361079865016875, height: 0.8836538461538461}
+- {id: 4, label: LEG_A, length: 0.24933338859768198, volume: 0.24441587658685524,
+  height: 0.2575091575091575}
+- {id: 5, label: ARM_A, length: 0.16468965450735662, volume: 0.09127430499758961,
+  height: 0.7893899204244031}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [4, 5]
+- [3, 5]

@@ -1,37 +1,30 @@
 id: syn-0158
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: squat+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: walk_l
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.2669841997818457, volume: 0.21674188695465288, height: 0.2851592851592851}
-- {id: 1, label: ARM_B, length: 0.1412646473132457, volume: 0.11583924349881797, height: 0.6601731601731602}
-- {id: 2, label: LOWBODY, length: 0.08501451314373225, volume: 0.17075005372877713,
-  height: 0.6439393939393938}
-- {id: 3, label: LEG_A, length: 0.25899593152763645, volume: 0.22888459058671826,
-  height: 0.24611973392461198}
-- {id: 4, label: BODY, length: 0.03122272858188524, volume: 0.034064044702342575,
-  height: 0.7737373737373737}
-- {id: 5, label: HEAD_UPARM, length: 0.07397602833400421, volume: 0.1395873629916183,
-  height: 0.9083139083139082}
-- {id: 6, label: ARM_A, length: 0.14254195131765052, volume: 0.09413281753707285,
-  height: 0.6574074074074073}
+- {id: 0, label: ARM_B, length: 0.19724454890452664, volume: 0.09909473003556418,
+  height: 0.8244239631336405}
+- {id: 1, label: BODY, length: 0.07841254832055235, volume: 0.19851277077271257, height: 0.6382488479262675}
+- {id: 2, label: HEAD, length: 0.07679745467137368, volume: 0.11121888134497251, height: 0.886021505376344}
+- {id: 3, label: LEG_B, length: 0.23404264599579905, volume: 0.2581635952150016, height: 0.2671629445822993}
+- {id: 4, label: ARM_A, length: 0.1944525902384499, volume: 0.09473003556417718, height: 0.8239631336405528}
+- {id: 5, label: LEG_A, length: 0.21905021186929832, volume: 0.23827998706757192,
+  height: 0.2639653815892997}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
+- [1, 5]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [3, 5]

@@ -1,30 +1,37 @@
 id: syn-0162
-topology: ARM+BODY_UPARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_l~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: kick_r+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: knee_raised_l
-  jitter_deg: 10.0
+  upper_pose: kick_r
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.0913260412457485, volume: 0.14923631735256684,
-  height: 0.9100650593187907}
-- {id: 1, label: BODY_UPARM, length: 0.10617831852600348, volume: 0.24745439117522278,
-  height: 0.6940298507462687}
-- {id: 2, label: LEG_B, length: 0.3107235363281944, volume: 0.2804412388629614, height: 0.25731806085849807}
-- {id: 3, label: ARM_A, length: 0.19592437989834233, volume: 0.08018667798048368,
-  height: 0.8407960199004975}
-- {id: 4, label: LEG_A, length: 0.2958477240017113, volume: 0.24268137462876543, height: 0.4582217119530554}
+- {id: 0, label: UNLABELED, length: 0.03948918302576426, volume: 0.004916732751784299,
+  height: 0.6923076923076922}
+- {id: 1, label: ARM_B, length: 0.16633651290647425, volume: 0.10087232355273593,
+  height: 0.7717948717948716}
+- {id: 2, label: LEG_B, length: 0.22679360346692584, volume: 0.23727200634417128,
+  height: 0.24858299595141695}
+- {id: 3, label: BODY, length: 0.0753190500603971, volume: 0.1992069785884219, height: 0.6240384615384615}
+- {id: 4, label: HEAD, length: 0.07469520887490484, volume: 0.11467089611419509, height: 0.8836538461538461}
+- {id: 5, label: LEG_A, length: 0.2230088128707882, volume: 0.24123711340206186, height: 0.2575091575091575}
+- {id: 6, label: ARM_A, length: 0.16887267558424393, volume: 0.09817605075337034,
+  height: 0.7714529914529913}
+- {id: 7, label: UNLABELED, length: 0.025484953210501617, volume: 0.003647898493259318,
+  height: 0.6871794871794872}
 edges:
 - [0, 1]
-- [0, 3]
-- [1, 2]
 - [1, 3]
 - [1, 4]
-- [2, 4]
+- [1, 6]
+- [2, 3]
+- [2, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]
+- [6, 7]

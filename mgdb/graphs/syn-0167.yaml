@@ -1,37 +1,25 @@
 id: syn-0167
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_r~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: lunge_l+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: knee_raised_r
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_B, length: 0.13144656007958436, volume: 0.09467063886130421,
-  height: 0.8741660915573961}
-- {id: 1, label: LEG_B, length: 0.24781127730670172, volume: 0.24307624406929274,
-  height: 0.4186795491143317}
-- {id: 2, label: LOWBODY, length: 0.06867996018557732, volume: 0.16330133509875316,
-  height: 0.7101449275362319}
-- {id: 3, label: BODY, length: 0.017875704102643872, volume: 0.014454374931038287,
-  height: 0.8244766505636072}
-- {id: 4, label: HEAD, length: 0.1279938073089382, volume: 0.15226746110559417, height: 0.9395085066162571}
-- {id: 5, label: LEG_A, length: 0.24438590818161726, volume: 0.24340726028908752,
-  height: 0.3044601730142679}
-- {id: 6, label: ARM_A, length: 0.1618067828349372, volume: 0.08882268564492994, height: 0.8790604697651173}
+- {id: 0, label: ARM_B, length: 0.24960831874854453, volume: 0.08777524677296886,
+  height: 0.866749688667497}
+- {id: 1, label: BODY_LEGS, length: 0.42147152653071485, volume: 0.7234624145785876,
+  height: 0.36544410075121514}
+- {id: 2, label: HEAD, length: 0.09836565647876692, volume: 0.10372057706909643, height: 0.9031963470319636}
+- {id: 3, label: ARM_A, length: 0.23055449824197363, volume: 0.085041761579347, height: 0.8647812638091033}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 3]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]

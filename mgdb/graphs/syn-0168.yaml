@@ -1,36 +1,31 @@
 id: syn-0168
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.19053779964909584, volume: 0.09863042785858372,
-  height: 0.7695551338815096}
-- {id: 1, label: LEG_B, length: 0.22776480467386956, volume: 0.2483278479668755, height: 0.3219814241486068}
-- {id: 2, label: LOWBODY, length: 0.06583896040554736, volume: 0.1493789149591252,
-  height: 0.6286393345216874}
-- {id: 3, label: BODY, length: 0.02034176450179469, volume: 0.02250769720777153, height: 0.772875816993464}
-- {id: 4, label: HEAD, length: 0.0813325092156855, volume: 0.12113812506635524, height: 0.909502262443439}
-- {id: 5, label: LEG_A, length: 0.24943983976119655, volume: 0.26520862087270414,
-  height: 0.29460784313725497}
-- {id: 6, label: ARM_A, length: 0.16474432179281034, volume: 0.09480836606858478,
-  height: 0.8830791575889615}
+- {id: 0, label: ARM_B, length: 0.18061524130435766, volume: 0.10611084793936522,
+  height: 0.6030573908537376}
+- {id: 1, label: HEAD, length: 0.0803866382156347, volume: 0.10911100584241276, height: 0.7647733792312106}
+- {id: 2, label: BODY, length: 0.10533266001904654, volume: 0.22959103110690035, height: 0.572735385988398}
+- {id: 3, label: LEG_B, length: 0.23326891314175346, volume: 0.21790620558976787,
+  height: 0.22920952101087275}
+- {id: 4, label: ARM_A, length: 0.1559916469095185, volume: 0.08605716090320543, height: 0.843224750855273}
+- {id: 5, label: LEG_A, length: 0.24440490040968904, volume: 0.25122374861834834,
+  height: 0.2252488213724462}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [3, 5]

@@ -1,40 +1,30 @@
 id: syn-0169
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.19255378335749784, volume: 0.10861381753764392,
-  height: 0.7736344537815125}
-- {id: 1, label: LEG_B, length: 0.19413385098099045, volume: 0.1928697962798937, height: 0.26811974789915977}
-- {id: 2, label: LEG_A, length: 0.06777997642088629, volume: 0.07606288751107174,
-  height: 0.37568681318681324}
-- {id: 3, label: HEAD, length: 0.08122992813236618, volume: 0.12223206377325066, height: 0.8750000000000001}
-- {id: 4, label: LOWBODY, length: 0.06016052935846801, volume: 0.14227192205491584,
-  height: 0.588474025974026}
-- {id: 5, label: BODY, length: 0.023165037160211264, volume: 0.0174933569530558, height: 0.7142857142857144}
-- {id: 6, label: LEG_A, length: 0.2114775077238015, volume: 0.2630646589902569, height: 0.2780987394957983}
-- {id: 7, label: ARM_A, length: 0.16949938686577842, volume: 0.07739149689991141,
-  height: 0.8789682539682538}
+- {id: 0, label: ARM_B, length: 0.1812226651139966, volume: 0.10640677424508709, height: 0.617816091954023}
+- {id: 1, label: HEAD, length: 0.07633709764437611, volume: 0.1054481546572935, height: 0.7789115646258504}
+- {id: 2, label: BODY, length: 0.08576821105462014, volume: 0.1891675986579326, height: 0.5955026455026454}
+- {id: 3, label: LEG_B, length: 0.25801701999731247, volume: 0.26569739575011986,
+  height: 0.23378191856452712}
+- {id: 4, label: ARM_A, length: 0.16485737082883853, volume: 0.09266656015337914,
+  height: 0.8452380952380952}
+- {id: 5, label: LEG_A, length: 0.23379763536085627, volume: 0.2406135165361879, height: 0.3881330309901739}
 edges:
+- [0, 1]
+- [0, 2]
 - [0, 4]
-- [0, 5]
 - [1, 2]
 - [1, 4]
-- [1, 6]
+- [2, 3]
 - [2, 4]
-- [2, 6]
+- [2, 5]
 - [3, 5]
-- [3, 7]
-- [4, 5]
-- [4, 6]
-- [5, 7]

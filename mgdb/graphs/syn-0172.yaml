@@ -1,36 +1,30 @@
 id: syn-0172
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: kick_r~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: kick_r
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02816759872569391, volume: 0.0014422010206345686,
-  height: 0.7408450704225353}
-- {id: 1, label: ARM_B, length: 0.1809464997291211, volume: 0.11404481917017974, height: 0.8003018108651911}
-- {id: 2, label: LEG_B, length: 0.21626283235533203, volume: 0.25038828489017084,
-  height: 0.39149713093375066}
-- {id: 3, label: BODY, length: 0.08925600378952328, volume: 0.20102063456844907, height: 0.6696009389671361}
-- {id: 4, label: HEAD, length: 0.08217257365957598, volume: 0.12025737741291324, height: 0.9004694835680753}
-- {id: 5, label: LEG_A, length: 0.2443083840682016, volume: 0.21588639893499, height: 0.25668741128944206}
-- {id: 6, label: ARM_A, length: 0.15888610767255196, volume: 0.09696028400266252,
-  height: 0.7556879739978332}
+- {id: 0, label: ARM_B, length: 0.18327177533418842, volume: 0.10865738518162907,
+  height: 0.572}
+- {id: 1, label: HEAD, length: 0.07527843605831619, volume: 0.10657705232837254, height: 0.7589743589743589}
+- {id: 2, label: BODY, length: 0.0961228650342165, volume: 0.21443430948951833, height: 0.5474509803921568}
+- {id: 3, label: ARM_A, length: 0.17564432450683742, volume: 0.08529364698351735,
+  height: 0.8505747126436779}
+- {id: 4, label: LEG_B, length: 0.2365978530383341, volume: 0.23651784285485675, height: 0.215438596491228}
+- {id: 5, label: LEG_A, length: 0.2330847460281072, volume: 0.24851976316210594, height: 0.22317460317460314}
 edges:
 - [0, 1]
+- [0, 2]
+- [0, 3]
+- [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
+- [4, 5]

@@ -1,43 +1,32 @@
 id: syn-0173
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: kick_r~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: kick_r
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_B, length: 0.17187874667637917, volume: 0.08644400785854617,
-  height: 0.6407027363184079}
-- {id: 1, label: LOWBODY, length: 0.06477130809042561, volume: 0.02848722986247544,
-  height: 0.7566711895070105}
-- {id: 2, label: HEAD, length: 0.06354610385702407, volume: 0.10576293385723641, height: 0.9025704809286899}
-- {id: 3, label: LEG_B, length: 0.21111192312340948, volume: 0.22636978825583934,
-  height: 0.3778251599147123}
-- {id: 4, label: LOWBODY, length: 0.06567903806821838, volume: 0.15902641344684565,
-  height: 0.6724071947952546}
-- {id: 5, label: BODY, length: 0.014961797655003953, volume: 0.015717092337917484,
-  height: 0.792703150912106}
-- {id: 6, label: ARM_A, length: 0.16405900117704894, volume: 0.10139707487448155,
-  height: 0.9485903814262026}
-- {id: 7, label: LEG_A, length: 0.24399208135249026, volume: 0.27679545950665796,
-  height: 0.26834577114427866}
+- {id: 0, label: UNLABELED, length: 0.024677818943399942, volume: 0.00375037503750375,
+  height: 0.4702380952380953}
+- {id: 1, label: ARM_B, length: 0.21859177546713301, volume: 0.10096009600960094,
+  height: 0.6230867346938775}
+- {id: 2, label: UNLABELED, length: 0.022268497002190597, volume: 0.00075007500750075,
+  height: 0.47916666666666663}
+- {id: 3, label: HEAD, length: 0.09658911554543947, volume: 0.1032103210321032, height: 0.7674319727891157}
+- {id: 4, label: BODY_LEGS, length: 0.428795110777734, volume: 0.7098709870987098,
+  height: 0.31749231950844853}
+- {id: 5, label: ARM_A, length: 0.2090776822641028, volume: 0.08145814581458145, height: 0.8450176366843035}
 edges:
 - [0, 1]
-- [0, 4]
-- [0, 5]
+- [0, 2]
+- [1, 2]
+- [1, 3]
 - [1, 4]
 - [1, 5]
-- [2, 5]
-- [2, 6]
 - [3, 4]
-- [3, 7]
+- [3, 5]
 - [4, 5]
-- [4, 7]
-- [5, 6]

@@ -1,35 +1,29 @@
 id: syn-0174
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.2561820657098703, volume: 0.2549385425812116, height: 0.23662280701754385}
-- {id: 1, label: LOWBODY, length: 0.0754870289661578, volume: 0.17460491659350308,
-  height: 0.5651147098515519}
-- {id: 2, label: ARM_B, length: 0.1532986531556582, volume: 0.09613696224758561, height: 0.8405870445344129}
-- {id: 3, label: LEG_A, length: 0.22652379846356008, volume: 0.236062335381914, height: 0.2480881691408007}
-- {id: 4, label: BODY, length: 0.018342860640258418, volume: 0.020193151887620723,
-  height: 0.6644736842105263}
-- {id: 5, label: HEAD, length: 0.07898078467252519, volume: 0.11589113257243196, height: 0.7763157894736842}
-- {id: 6, label: ARM_A, length: 0.19118480839197002, volume: 0.10217295873573312,
-  height: 0.7733446519524618}
+- {id: 0, label: ARM_A, length: 0.19081901249866332, volume: 0.09725223834516826,
+  height: 0.7428774928774929}
+- {id: 1, label: LEG_B, length: 0.28850116812850707, volume: 0.21503550478542757,
+  height: 0.26422764227642276}
+- {id: 2, label: BODY_ARM, length: 0.12232862965829978, volume: 0.27493053411546775,
+  height: 0.6602366255144032}
+- {id: 3, label: LEG_A, length: 0.30227387916742393, volume: 0.24652670577338687,
+  height: 0.25966183574879215}
+- {id: 4, label: HEAD_UPARM, length: 0.09607731054710583, volume: 0.16625501698054956,
+  height: 0.8955439814814815}
 edges:
-- [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
+- [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 6]
+- [2, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]
-- [4, 6]

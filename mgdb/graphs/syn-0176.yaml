@@ -1,36 +1,27 @@
 id: syn-0176
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_l+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.18588402212630306, volume: 0.09433962264150943,
-  height: 0.7712158808933005}
-- {id: 1, label: LOWBODY, length: 0.06965834226750371, volume: 0.17185724028188223,
-  height: 0.6615384615384615}
-- {id: 2, label: HEAD, length: 0.06976769824041919, volume: 0.11298022277790405, height: 0.9153846153846154}
-- {id: 3, label: BODY, length: 0.02332484249706395, volume: 0.04410093203000682, height: 0.8}
-- {id: 4, label: ARM_A, length: 0.16070119122002652, volume: 0.08388270061377585,
-  height: 0.9527851458885941}
-- {id: 5, label: LEG_B, length: 0.2547606566835654, volume: 0.2451693566719709, height: 0.2806754221388367}
-- {id: 6, label: LEG_A, length: 0.23590324696511825, volume: 0.24766992498295065,
-  height: 0.325703564727955}
+- {id: 0, label: ARM_A, length: 0.2242087880906592, volume: 0.09474616292798112, height: 0.6491228070175438}
+- {id: 1, label: LEG_B, length: 0.2854335815027013, volume: 0.25693624557260925, height: 0.2442289935364727}
+- {id: 2, label: BODY_ARM, length: 0.107243000000346, volume: 0.24439197166469895,
+  height: 0.6052631578947368}
+- {id: 3, label: HEAD_UPARM, length: 0.102601772297973, volume: 0.15422077922077923,
+  height: 0.868421052631579}
+- {id: 4, label: LEG_A, length: 0.28051285810832055, volume: 0.24970484061393156,
+  height: 0.24966261808367068}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 3]
-- [1, 5]
-- [1, 6]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [5, 6]

@@ -1,45 +1,26 @@
 id: syn-0181
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_r+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 1
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_r
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.03140789466663888, volume: 0.002437215216700223,
-  height: 0.5273972602739726}
-- {id: 1, label: ARM_B, length: 0.15255444139993135, volume: 0.10395252728621383,
-  height: 0.7170706006322445}
-- {id: 2, label: UNLABELED, length: 0.018932751877517428, volume: 0.000529829394934831,
-  height: 0.541095890410959}
-- {id: 3, label: LEG_B, length: 0.24410662471628544, volume: 0.25633146126947126,
-  height: 0.2885844748858447}
-- {id: 4, label: BODY, length: 0.04743801749601888, volume: 0.0915545194447388, height: 0.7123287671232875}
-- {id: 5, label: HEAD_UPARM, length: 0.09464823520881777, volume: 0.16774398643636748,
-  height: 0.8835616438356165}
-- {id: 6, label: LOWBODY, length: 0.03373935996604877, volume: 0.04535339620642153,
-  height: 0.6232876712328766}
-- {id: 7, label: LEG_A, length: 0.26502747792770537, volume: 0.22274027763060295,
-  height: 0.2760128242494899}
-- {id: 8, label: ARM_A, length: 0.11214519674103601, volume: 0.10935678711454912,
-  height: 0.6467195385724585}
+- {id: 0, label: LEG_B, length: 0.3135778399304939, volume: 0.2596273291925466, height: 0.26900933095096274}
+- {id: 1, label: BODY_ARM, length: 0.10712333259947004, volume: 0.24099378881987576,
+  height: 0.6912100456621005}
+- {id: 2, label: HEAD_UPARM, length: 0.1009507648187851, volume: 0.1638198757763975,
+  height: 0.8972602739726028}
+- {id: 3, label: LEG_A, length: 0.2841431060558649, volume: 0.2340062111801242, height: 0.44661883018047405}
+- {id: 4, label: ARM_A, length: 0.19420495659538609, volume: 0.1015527950310559, height: 0.8390410958904111}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 5]
-- [3, 6]
-- [3, 7]
-- [4, 5]
-- [4, 6]
-- [4, 8]
-- [6, 7]
-- [6, 8]
+- [2, 4]

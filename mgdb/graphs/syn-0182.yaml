@@ -1,37 +1,27 @@
 id: syn-0182
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_r+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 2
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_r
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.17639066930558114, volume: 0.12115574039619129,
-  height: 0.7230651340996169}
-- {id: 1, label: LEG_B, length: 0.24061655514350755, volume: 0.23081974389843488,
-  height: 0.28148148148148144}
-- {id: 2, label: LOWBODY, length: 0.07660749798490137, volume: 0.17872386997920542,
-  height: 0.6606349206349207}
-- {id: 3, label: HEAD, length: 0.07907415703768211, volume: 0.11820072233774762, height: 0.8999999999999999}
-- {id: 4, label: LEG_A, length: 0.23998167997943934, volume: 0.2404509138666958, height: 0.2869565217391304}
-- {id: 5, label: BODY, length: 0.021123208084465342, volume: 0.03327131443581044,
-  height: 0.7788888888888889}
-- {id: 6, label: ARM_A, length: 0.16620623246442298, volume: 0.07737769508591441,
-  height: 0.7338271604938272}
+- {id: 0, label: LEG_B, length: 0.2888282589466661, volume: 0.25927574948055804, height: 0.24008218745060847}
+- {id: 1, label: HEAD_UPARM, length: 0.10616590302532236, volume: 0.16488572276639954,
+  height: 0.8680555555555556}
+- {id: 2, label: BODY_ARM, length: 0.10673313737588927, volume: 0.2252894033837934,
+  height: 0.5964912280701755}
+- {id: 3, label: LEG_A, length: 0.2869165385954586, volume: 0.25066785396260016, height: 0.2439212065250846}
+- {id: 4, label: ARM_A, length: 0.21135616205666372, volume: 0.09988127040664886,
+  height: 0.7953216374269007}
 edges:
 - [0, 2]
-- [0, 5]
+- [0, 3]
 - [1, 2]
 - [1, 4]
+- [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
-- [3, 6]
-- [5, 6]

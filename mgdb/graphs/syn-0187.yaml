@@ -1,30 +1,21 @@
 id: syn-0187
-topology: ARM+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
+topology: HEAD_BODY_ARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: arms_on_body+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 1
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: arms_on_body
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_A, length: 0.16433608246070502, volume: 0.10758530754183873,
-  height: 0.5789141414141413}
-- {id: 1, label: LEG_B, length: 0.3167815422920604, volume: 0.21951749619647903, height: 0.2850378787878787}
-- {id: 2, label: LOWARM_A, length: 0.013534700507236841, volume: 0.011953923060204303,
-  height: 0.5972222222222222}
-- {id: 3, label: HEAD_BODY_ARMS, length: 0.20660332194589312, volume: 0.42501630080417296,
-  height: 0.8055555555555556}
-- {id: 4, label: LEG_A, length: 0.29874435279410455, volume: 0.2359269723973049, height: 0.2866161616161615}
+- {id: 0, label: LEG_B, length: 0.37694620629013736, volume: 0.25931336742147554,
+  height: 0.24607571560480143}
+- {id: 1, label: HEAD_BODY_ARMS, length: 0.25260593987688823, volume: 0.4879474068663258,
+  height: 0.736842105263158}
+- {id: 2, label: LEG_A, length: 0.37044785383297435, volume: 0.2527392257121987, height: 0.24966261808367068}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 4]
-- [2, 3]
-- [2, 4]

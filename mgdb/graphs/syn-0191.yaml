@@ -1,36 +1,33 @@
 id: syn-0191
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arm_on_body_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 2
-  pose: upper_arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: knee_raised_r
 nodes:
-- {id: 0, label: ARM_A, length: 0.19916367633875773, volume: 0.10690644307149162,
-  height: 0.6596097965960979}
-- {id: 1, label: BODY, length: 0.06401212989364599, volume: 0.1416593115622242, height: 0.6575342465753424}
-- {id: 2, label: UNLABELED, length: 0.02107275671793725, volume: 0.009929390997352164,
-  height: 0.7602739726027397}
-- {id: 3, label: LEG_B, length: 0.2809089504068442, volume: 0.23543689320388353, height: 0.2757990867579908}
-- {id: 4, label: HEAD_UPARM, length: 0.09958183816937889, volume: 0.17861871138570168,
-  height: 0.8904109589041096}
-- {id: 5, label: LOWARM_A, length: 0.07206879356673869, volume: 0.06685789938217124,
-  height: 0.7203196347031963}
-- {id: 6, label: LEG_A, length: 0.26319185490669716, volume: 0.2605913503971757, height: 0.30296272698311566}
+- {id: 0, label: LEG_B, length: 0.2571932344089621, volume: 0.2357408555486671, height: 0.44661883018047405}
+- {id: 1, label: ARM_B, length: 0.17819428761126557, volume: 0.0996590204587725, height: 0.7442922374429224}
+- {id: 2, label: BODY, length: 0.020836333326869752, volume: 0.021233725976441416,
+  height: 0.773972602739726}
+- {id: 3, label: LOWBODY, length: 0.0721462415475519, volume: 0.14662120272783635,
+  height: 0.67053038285915}
+- {id: 4, label: HEAD_UPARM, length: 0.09203236954746181, volume: 0.15034097954122755,
+  height: 0.8972602739726028}
+- {id: 5, label: LEG_A, length: 0.2848550144644585, volume: 0.2554246745195289, height: 0.26900933095096274}
+- {id: 6, label: ARM_A, length: 0.09474251909343043, volume: 0.09097954122752636,
+  height: 0.7174657534246576}
 edges:
-- [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [1, 6]
+- [1, 4]
+- [2, 3]
 - [2, 4]
-- [2, 5]
+- [2, 6]
+- [3, 5]
 - [3, 6]

@@ -1,35 +1,33 @@
 id: syn-0193
-topology: ARM_C+BODY+HEAD_UPARM+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 1
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: ARM_C, length: 0.17785071541568662, volume: 0.13501070663811562,
-  height: 0.7293595679012347}
-- {id: 1, label: BODY, length: 0.03209922183260685, volume: 0.035331905781584586,
-  height: 0.7064814814814816}
-- {id: 2, label: LEG_B, length: 0.2964441243336109, volume: 0.22612419700214131, height: 0.27962962962962956}
-- {id: 3, label: LOWBODY, length: 0.0400212246748201, volume: 0.07259100642398288,
-  height: 0.6256613756613758}
-- {id: 4, label: HEAD_UPARM, length: 0.14009824792178305, volume: 0.3035331905781585,
-  height: 0.8680555555555556}
-- {id: 5, label: LEG_A, length: 0.31348646582149264, volume: 0.22740899357601715,
-  height: 0.27962962962962956}
+- {id: 0, label: ARM_B, length: 0.17723694622108668, volume: 0.09891304347826087,
+  height: 0.7442922374429224}
+- {id: 1, label: LEG_B, length: 0.2614941585582021, volume: 0.24301242236024842, height: 0.40288022479803315}
+- {id: 2, label: BODY, length: 0.02066821589488234, volume: 0.02158385093167702, height: 0.773972602739726}
+- {id: 3, label: HEAD_UPARM, length: 0.09128980868584982, volume: 0.1546583850931677,
+  height: 0.8972602739726028}
+- {id: 4, label: LEG_A, length: 0.2802068210878938, volume: 0.24316770186335404, height: 0.26891006551518754}
+- {id: 5, label: LOWBODY, length: 0.07671030685137901, volume: 0.15077639751552796,
+  height: 0.6643835616438356}
+- {id: 6, label: ARM_A, length: 0.09239374270070633, volume: 0.08788819875776398,
+  height: 0.714041095890411}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [1, 3]
 - [1, 4]
+- [1, 5]
 - [2, 3]
 - [2, 5]
-- [3, 5]
+- [2, 6]
+- [4, 5]
+- [5, 6]

@@ -1,36 +1,33 @@
 id: syn-0194
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 2
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.10016428930512003, volume: 0.06579242322349249,
-  height: 0.8054794520547945}
-- {id: 1, label: ARM_A, length: 0.04817396733443508, volume: 0.06893073301950235,
-  height: 0.732876712328767}
-- {id: 2, label: HEAD_UPARM, length: 0.11446552712622711, volume: 0.22125084061869538,
-  height: 0.8904109589041096}
-- {id: 3, label: BODY, length: 0.05187540005107809, volume: 0.08697601434655906, height: 0.6301369863013698}
-- {id: 4, label: LEG_B, length: 0.2970660844049683, volume: 0.2334678323245909, height: 0.2692078618225134}
-- {id: 5, label: LOWARM_A, length: 0.08601882342649732, volume: 0.06500784577449002,
-  height: 0.7165437302423603}
-- {id: 6, label: LEG_A, length: 0.302235908351674, volume: 0.25857431069266984, height: 0.31573671901102573}
+- {id: 0, label: ARM_B, length: 0.17991937405542402, volume: 0.0887952559300874, height: 0.698422090729783}
+- {id: 1, label: LEG_B, length: 0.26588315424808634, volume: 0.2375156054931336, height: 0.24858299595141695}
+- {id: 2, label: LOWBODY, length: 0.07439411550474886, volume: 0.16354556803995007,
+  height: 0.6076923076923078}
+- {id: 3, label: HEAD_UPARM, length: 0.08253200439386825, volume: 0.13545568039950065,
+  height: 0.8916239316239315}
+- {id: 4, label: BODY, length: 0.029002904167608767, volume: 0.03464419475655431,
+  height: 0.7394871794871795}
+- {id: 5, label: LEG_A, length: 0.2614460270695135, volume: 0.24079275905118605, height: 0.2575091575091575}
+- {id: 6, label: ARM_A, length: 0.10682242056075028, volume: 0.09925093632958802,
+  height: 0.6700854700854701}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 3]
 - [1, 5]
+- [2, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
-- [3, 6]
 - [4, 6]

@@ -1,37 +1,31 @@
 id: syn-0196
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hand_on_belly_l~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arms_on_body+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
-  seed: 1
-  index: 1
-  pose: hand_on_belly_l
-  jitter_deg: 10.0
+  upper_pose: upper_arms_on_body
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.026420071933391298, volume: 0.001975633849193283,
-  height: 0.5555555555555556}
-- {id: 1, label: ARM_A, length: 0.18350740854845485, volume: 0.10690374272856987,
-  height: 0.7419410150891632}
-- {id: 2, label: UNLABELED, length: 0.019159732906638943, volume: 0.000439029744265174,
-  height: 0.5625000000000001}
-- {id: 3, label: BODY_ARM, length: 0.10022929637666976, volume: 0.250576226539348,
-  height: 0.6947167755991285}
-- {id: 4, label: HEAD_UPARM, length: 0.09071252359335161, volume: 0.1516847766436176,
-  height: 0.9090608465608467}
-- {id: 5, label: LEG_B, length: 0.30851365063016883, volume: 0.2430029634507738, height: 0.28592995169082114}
-- {id: 6, label: LEG_A, length: 0.2714573160113249, volume: 0.24541762704423228, height: 0.334084084084084}
+- {id: 0, label: ARM_B, length: 0.12507075905517012, volume: 0.09989421187849479,
+  height: 0.7046783625730991}
+- {id: 1, label: LEG_B, length: 0.274746816255747, volume: 0.22427081759105336, height: 0.2643405600722674}
+- {id: 2, label: BODY, length: 0.08584321619339128, volume: 0.1565664198277165, height: 0.6461640211640213}
+- {id: 3, label: HEAD_BODY_UPARMS, length: 0.10587900180564994, volume: 0.19253438113948917,
+  height: 0.8811728395061728}
+- {id: 4, label: LEG_A, length: 0.2877293655462966, volume: 0.23454737796584554, height: 0.2534979423868312}
+- {id: 5, label: ARM_A, length: 0.12073084114374512, volume: 0.09218679159740063,
+  height: 0.7046783625730991}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [3, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [5, 6]

@@ -1,31 +1,23 @@
 id: syn-0201
-topology: ARM+BODY+HEAD+HEAD_UPARM+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY_LEGS+HEAD_BODY_UPARMS/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arms_on_body+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 0
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: upper_arms_on_body
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_A, length: 0.15979897688945363, volume: 0.09898882384246939,
-  height: 0.8735802469135803}
-- {id: 1, label: HEAD, length: 0.054068668181969155, volume: 0.05513571048430016,
-  height: 0.8466666666666667}
-- {id: 2, label: BODY, length: 0.014739504283678507, volume: 0.01234699308142629,
-  height: 0.7614814814814815}
-- {id: 3, label: HEAD_UPARM, length: 0.22497494133950866, volume: 0.1764768493879723,
-  height: 0.89953216374269}
-- {id: 4, label: LOWBODY, length: 0.07841867150153382, volume: 0.21788185204896218,
-  height: 0.6461111111111112}
-- {id: 5, label: LEG_B, length: 0.23858183532986807, volume: 0.22437466737626396,
-  height: 0.2623280423280423}
-- {id: 6, label: LEG_A, length: 0.22941740247398823, volume: 0.2147951037786056, height: 0.2604232804232804}
+- {id: 0, label: ARM_B, length: 0.17188899221530485, volume: 0.09805054151624548,
+  height: 0.7123287671232875}
+- {id: 1, label: BODY_LEGS, length: 0.5058585859744146, volume: 0.6235379061371841,
+  height: 0.3450197353146041}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.15675836807837729, volume: 0.18555956678700358,
+  height: 0.882800608828006}
+- {id: 3, label: ARM_A, length: 0.16549405373190318, volume: 0.09285198555956678,
+  height: 0.7123287671232875}
 edges:
 - [0, 1]
 - [0, 2]
@@ -33,8 +25,3 @@ edges:
 - [1, 2]
 - [1, 3]
 - [2, 3]
-- [2, 4]
-- [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,28 +1,32 @@
 id: syn-0202
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c1
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: hands_clasped+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 1
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.28294133451287873, volume: 0.24009525871400736,
-  height: 0.8902475845410628}
-- {id: 1, label: BODY, length: 0.0900400209296279, volume: 0.20610521757956268, height: 0.6746961805555557}
-- {id: 2, label: LEG_B, length: 0.2372993959775406, volume: 0.23717254817059968, height: 0.27901234567901223}
-- {id: 3, label: ARM_A, length: 0.1403208592223363, volume: 0.10283611171249188, height: 0.9054608585858587}
-- {id: 4, label: LEG_A, length: 0.2493983893576164, volume: 0.21379086382333837, height: 0.27209595959595956}
+- {id: 0, label: LOWBODY, length: 0.05795416233414529, volume: 0.13703981968444778,
+  height: 0.611111111111111}
+- {id: 1, label: ARM_C, length: 0.3209361634448584, volume: 0.1902329075882795, height: 0.7834967320261438}
+- {id: 2, label: LEG_B, length: 0.22554773758523672, volume: 0.20856498873027796,
+  height: 0.26422764227642276}
+- {id: 3, label: LOWBODY, length: 0.05012530116065377, volume: 0.02734785875281743,
+  height: 0.6708333333333335}
+- {id: 4, label: BODY, length: 0.04385638940930935, volume: 0.07693463561232156, height: 0.7376543209876542}
+- {id: 5, label: HEAD, length: 0.06526512117535742, volume: 0.12141247182569496, height: 0.9087301587301587}
+- {id: 6, label: LEG_A, length: 0.236315124890439, volume: 0.2384673178061608, height: 0.25966183574879215}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 2]
-- [1, 3]
+- [0, 4]
+- [0, 6]
 - [1, 4]
-- [2, 4]
+- [1, 5]
+- [2, 6]
+- [3, 4]
+- [4, 5]

@@ -1,39 +1,42 @@
 id: syn-0203
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: hands_clasped+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 2
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.22818659203785913, volume: 0.22875236084879463,
-  height: 0.2643467643467642}
-- {id: 1, label: LOWBODY, length: 0.09074117590466432, volume: 0.2231974225086102,
-  height: 0.6282051282051282}
-- {id: 2, label: LEG_A, length: 0.2405251238664172, volume: 0.23330741028774582, height: 0.2628205128205127}
-- {id: 3, label: ARM_B, length: 0.16014315489645006, volume: 0.07232529718920121,
-  height: 0.9210193099081988}
-- {id: 4, label: BODY, length: 0.020442999257151193, volume: 0.03632929674480614,
-  height: 0.7521367521367521}
-- {id: 5, label: HEAD, length: 0.07260197076853672, volume: 0.11432063104099546, height: 0.8586456278763971}
-- {id: 6, label: ARM_A, length: 0.16081341612882172, volume: 0.0907676924786135, height: 0.7808105872622001}
-- {id: 7, label: UNLABELED, length: 0.0265455671400997, volume: 0.0009998889012331966,
-  height: 0.9205128205128205}
+- {id: 0, label: ARM_C, length: 0.29828206503422133, volume: 0.18590413618037926,
+  height: 0.7964383561643836}
+- {id: 1, label: LEG_B, length: 0.23566919771972358, volume: 0.24324324324324323,
+  height: 0.26900933095096274}
+- {id: 2, label: LOWBODY, length: 0.07159938564232597, volume: 0.04808123040167239,
+  height: 0.6775553213909377}
+- {id: 3, label: BODY, length: 0.03135217624090999, volume: 0.019411676870240403,
+  height: 0.857795172863666}
+- {id: 4, label: LOWBODY, length: 0.04029069407950238, volume: 0.0886964312378677,
+  height: 0.6358447488584474}
+- {id: 5, label: HEAD, length: 0.04557130472267345, volume: 0.08630730177691502, height: 0.9374429223744292}
+- {id: 6, label: LOWBODY, length: 0.036809172846312875, volume: 0.07869195162012842,
+  height: 0.7345890410958903}
+- {id: 7, label: LOWBODY, length: 0.026878458847579445, volume: 0.020456921009407197,
+  height: 0.8337899543378996}
+- {id: 8, label: LEG_A, length: 0.21354754486675107, volume: 0.22920710766014632,
+  height: 0.44661883018047405}
 edges:
-- [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 6]
+- [0, 7]
 - [1, 4]
-- [1, 6]
-- [3, 4]
+- [1, 8]
+- [2, 4]
+- [2, 6]
 - [3, 5]
-- [4, 5]
+- [3, 7]
 - [4, 6]
+- [4, 8]
+- [5, 7]
 - [6, 7]

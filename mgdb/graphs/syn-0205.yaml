@@ -1,39 +1,42 @@
 id: syn-0205
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_hips~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: hands_clasped+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
-  seed: 1
-  index: 1
-  pose: hands_on_hips
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.18814816454007613, volume: 0.19202266782911945,
-  height: 0.7652807391613362}
-- {id: 1, label: BODY, length: 0.08006523868723893, volume: 0.14058413251961638, height: 0.7321086873325681}
-- {id: 2, label: HEAD, length: 0.0687312292742929, volume: 0.11323016564952049, height: 0.9330619629127093}
-- {id: 3, label: LEG_B, length: 0.23439056747163414, volume: 0.1949651264167393, height: 0.2710864283234987}
-- {id: 4, label: UNLABELED, length: 0.015398537882152058, volume: 0.007519616390584132,
-  height: 0.6019900497512438}
-- {id: 5, label: LEG_A, length: 0.22580498228260082, volume: 0.18897122929380994,
-  height: 0.28394612304331995}
-- {id: 6, label: ARM_A, length: 0.18746127986200503, volume: 0.16270706190061027,
-  height: 0.7828713574982232}
+- {id: 0, label: ARM_C, length: 0.30095757027438697, volume: 0.18670268647756263,
+  height: 0.7964383561643836}
+- {id: 1, label: LEG_B, length: 0.22043290201723126, volume: 0.23577967882335282,
+  height: 0.40288022479803315}
+- {id: 2, label: LOWBODY, length: 0.05553978972451542, volume: 0.03767071889539246,
+  height: 0.684931506849315}
+- {id: 3, label: BODY, length: 0.03163339633979027, volume: 0.019510730901996093,
+  height: 0.857795172863666}
+- {id: 4, label: LOWBODY, length: 0.045395162067443186, volume: 0.10625844214317873,
+  height: 0.6301369863013699}
+- {id: 5, label: HEAD, length: 0.045980066357647065, volume: 0.08674771124118263,
+  height: 0.9374429223744292}
+- {id: 6, label: LOWBODY, length: 0.03713934065182666, volume: 0.07579168542698483,
+  height: 0.7345890410958903}
+- {id: 7, label: LOWBODY, length: 0.027119550974543313, volume: 0.020561308719795883,
+  height: 0.8337899543378996}
+- {id: 8, label: LEG_A, length: 0.2358022215926159, volume: 0.23097703737055375, height: 0.26891006551518754}
 edges:
-- [0, 1]
-- [0, 2]
-- [0, 4]
 - [0, 6]
-- [1, 2]
+- [0, 7]
 - [1, 4]
-- [1, 6]
+- [1, 8]
+- [2, 4]
 - [2, 6]
-- [3, 4]
 - [3, 5]
-- [4, 5]
+- [3, 7]
 - [4, 6]
+- [4, 8]
+- [5, 7]
+- [6, 7]

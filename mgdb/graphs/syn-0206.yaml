@@ -1,44 +1,25 @@
 id: syn-0206
-topology: ARM+BODY+BODY_ARM+HEAD+LEG*2+LOWARM+LOWBODY/c2
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_hips~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: hands_clasped+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
-  seed: 1
-  index: 2
-  pose: hands_on_hips
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.21700942249792887, volume: 0.20110011001100112,
-  height: 0.2554677659452651}
-- {id: 1, label: BODY_ARM, length: 0.17554584933256528, volume: 0.17315731573157317,
-  height: 0.7181533646322378}
-- {id: 2, label: LOWARM_A, length: 0.016979877415527606, volume: 0.013641364136413644,
-  height: 0.5535993740219092}
-- {id: 3, label: LOWBODY, length: 0.06431397545117447, volume: 0.11397139713971399,
-  height: 0.6540492957746479}
-- {id: 4, label: LEG_A, length: 0.22808644930401625, volume: 0.21375137513751377,
-  height: 0.2636653252850435}
-- {id: 5, label: BODY, length: 0.024998846233234, volume: 0.03311331133113311, height: 0.7605633802816902}
-- {id: 6, label: HEAD, length: 0.08448591788802985, volume: 0.11738173817381739, height: 0.8943661971830986}
-- {id: 7, label: ARM_A, length: 0.18857966187752367, volume: 0.1338833883388339, height: 0.7064001657000829}
+- {id: 0, label: ARM_C, length: 0.3481880184118993, volume: 0.1976796745517553, height: 0.7589743589743588}
+- {id: 1, label: LEG_B, length: 0.24615407133813091, volume: 0.22510170257646528,
+  height: 0.24858299595141695}
+- {id: 2, label: BODY, length: 0.09072602168082643, volume: 0.22133494048515895, height: 0.6316742081447962}
+- {id: 3, label: HEAD, length: 0.07243281909391522, volume: 0.12400180804580382, height: 0.8912820512820512}
+- {id: 4, label: LEG_A, length: 0.24249906947522823, volume: 0.2318818743408166, height: 0.2575091575091575}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 7]
-- [3, 4]
-- [3, 5]
-- [3, 7]
-- [4, 7]
-- [5, 6]
-- [5, 7]
-- [6, 7]

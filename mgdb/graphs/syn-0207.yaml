@@ -1,30 +1,34 @@
 id: syn-0207
-topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM_C+BODY+BODY_LEGS+HEAD/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_crossed~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: hands_clasped+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_crossed
-  seed: 1
-  index: 1
-  pose: arms_crossed
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: BODY_ARM, length: 0.1174981222229213, volume: 0.2381163434903047,
-  height: 0.6646689497716894}
-- {id: 1, label: ARM_A, length: 0.07565181440007053, volume: 0.07889196675900276,
-  height: 0.778285134449518}
-- {id: 2, label: HEAD_BODY_UPARMS, length: 0.1309957189446722, volume: 0.21828254847645429,
-  height: 0.8959918822932521}
-- {id: 3, label: LEG_B, length: 0.34730758125289196, volume: 0.2385595567867036, height: 0.2680572851805728}
-- {id: 4, label: LEG_A, length: 0.32854676317944403, volume: 0.2261495844875346, height: 0.2680572851805728}
+- {id: 0, label: ARM_C, length: 0.394452899838534, volume: 0.18138733304610083, height: 0.7961643835616438}
+- {id: 1, label: LOWBODY, length: 0.06704372649336421, volume: 0.03188280913399397,
+  height: 0.6861768368617684}
+- {id: 2, label: BODY, length: 0.03113953777608671, volume: 0.020537124802527645,
+  height: 0.8538812785388129}
+- {id: 3, label: BODY_LEGS, length: 0.3529054485271654, volume: 0.5988797931925894,
+  height: 0.31755915317559147}
+- {id: 4, label: LOWBODY, length: 0.05128267014022607, volume: 0.06965388481976159,
+  height: 0.7345890410958903}
+- {id: 5, label: HEAD, length: 0.06942605196395951, volume: 0.08602613815883958, height: 0.9315068493150686}
+- {id: 6, label: LOWBODY, length: 0.033749665260664044, volume: 0.011632916846186989,
+  height: 0.8328767123287671}
 edges:
-- [0, 1]
-- [0, 2]
-- [0, 3]
 - [0, 4]
-- [1, 2]
+- [0, 6]
+- [1, 3]
+- [1, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
+- [4, 6]
+- [5, 6]

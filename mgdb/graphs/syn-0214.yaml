@@ -1,36 +1,39 @@
 id: syn-0214
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 2
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.18334215117465072, volume: 0.09412790064277154,
-  height: 0.7896396396396397}
-- {id: 1, label: LOWBODY, length: 0.08603814398972034, volume: 0.25634600719032574,
-  height: 0.6554054054054054}
-- {id: 2, label: LEG_B, length: 0.2229364415438766, volume: 0.21353088571739842, height: 0.2937411095305832}
-- {id: 3, label: BODY, length: 0.014266305566368471, volume: 0.012201764898137051,
-  height: 0.7837837837837838}
-- {id: 4, label: HEAD, length: 0.08967977555137505, volume: 0.11744198714456913, height: 0.8986486486486487}
-- {id: 5, label: ARM_A, length: 0.16641967710710376, volume: 0.09750517485564877,
-  height: 0.7612612612612613}
-- {id: 6, label: LEG_A, length: 0.2373175050669051, volume: 0.20884627955114937, height: 0.2644787644787644}
+- {id: 0, label: LEG_B, length: 0.21744336385351948, volume: 0.1880104792726152, height: 0.2572916666666667}
+- {id: 1, label: ARM_B, length: 0.18532561795568422, volume: 0.1396208969024503, height: 0.7170138888888887}
+- {id: 2, label: LOWBODY, length: 0.01032396908670619, volume: 0.01124980736631222,
+  height: 0.5324074074074074}
+- {id: 3, label: BODY, length: 0.09032013523020259, volume: 0.20110957004160887, height: 0.6604938271604938}
+- {id: 4, label: LOWBODY, length: 0.014600297099940457, volume: 0.021420866081060256,
+  height: 0.5381944444444444}
+- {id: 5, label: HEAD, length: 0.0713810249579522, volume: 0.10309754969949145, height: 0.901851851851852}
+- {id: 6, label: ARM_A, length: 0.18918980922396078, volume: 0.14254892895669596,
+  height: 0.7129629629629629}
+- {id: 7, label: LEG_A, length: 0.2214157825920341, volume: 0.19294190167976577, height: 0.2399870801033591}
 edges:
-- [0, 3]
-- [0, 4]
+- [0, 1]
+- [0, 2]
 - [1, 2]
 - [1, 3]
 - [1, 5]
 - [1, 6]
-- [2, 6]
+- [2, 3]
+- [2, 4]
 - [3, 4]
 - [3, 5]
+- [3, 6]
+- [4, 6]
+- [4, 7]
+- [5, 6]
+- [6, 7]

@@ -1,28 +1,28 @@
 id: syn-0224
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_raised_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: head_on_shoulder_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: head_on_shoulder_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.17745787130683555, volume: 0.1046119235095613, height: 0.6352941176470589}
-- {id: 1, label: LEG_B, length: 0.249572967037484, volume: 0.2393354676819244, height: 0.22046035805626593}
-- {id: 2, label: BODY, length: 0.08029272413480568, volume: 0.20558968590464655, height: 0.5771626297577855}
-- {id: 3, label: HEAD, length: 0.08188940114477868, volume: 0.11629315566323441, height: 0.7808823529411765}
-- {id: 4, label: LEG_A, length: 0.24635368271325972, volume: 0.22825992904733064,
-  height: 0.22046035805626593}
-- {id: 5, label: ARM_A, length: 0.1644333536628363, volume: 0.10590983819330277, height: 0.8411764705882354}
+- {id: 0, label: ARM_A, length: 0.17659741284843944, volume: 0.10673638880344509,
+  height: 0.8008290936498966}
+- {id: 1, label: LEG_B, length: 0.25792277763482807, volume: 0.22992925253768073,
+  height: 0.2648835202761}
+- {id: 2, label: BODY, length: 0.09376358647171994, volume: 0.21793294370962782, height: 0.6727740276438444}
+- {id: 3, label: HEAD_UPARM, length: 0.21809772775500988, volume: 0.2114733928022147,
+  height: 0.9565877352762596}
+- {id: 4, label: LEG_A, length: 0.25361849529000274, volume: 0.23392802214703168,
+  height: 0.2743950039032006}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]

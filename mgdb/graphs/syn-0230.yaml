@@ -1,33 +1,38 @@
 id: syn-0230
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: lunge_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: t_pose+squat+t_pose+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: t_pose
+  leg_pose: squat
+  left_arm_pose: t_pose
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.15430721680158593, volume: 0.0950738480587247, height: 0.862670773118534}
-- {id: 1, label: BODY, length: 0.06584041259453866, volume: 0.04041744052356947, height: 0.7458117575388364}
-- {id: 2, label: LOWBODY, length: 0.06445844424827911, volume: 0.14884584770496154,
-  height: 0.6435952107593897}
-- {id: 3, label: LEG_B, length: 0.24946971198756387, volume: 0.2631997877421067, height: 0.27398720682302774}
-- {id: 4, label: HEAD, length: 0.07793301941440539, volume: 0.12655876890421863, height: 0.8867270788912579}
-- {id: 5, label: ARM_A, length: 0.15783520149191851, volume: 0.0963120191032104, height: 0.862670773118534}
-- {id: 6, label: LEG_A, length: 0.2301559934617085, volume: 0.22959228796320863, height: 0.2828540225700764}
+- {id: 0, label: ARM_B, length: 0.20008485373786694, volume: 0.10178306092124814,
+  height: 0.5844054580896686}
+- {id: 1, label: LEG_B, length: 0.13885688316007708, volume: 0.06939078751857355,
+  height: 0.14518179506737858}
+- {id: 2, label: LEG_A, length: 0.09785618828591074, volume: 0.1824665676077266, height: 0.39571150097465885}
+- {id: 3, label: HEAD, length: 0.0812278045989478, volume: 0.10980683506686478, height: 0.8760233918128657}
+- {id: 4, label: BODY, length: 0.07554543221434548, volume: 0.19301634472511145, height: 0.5976608187134502}
+- {id: 5, label: LEG_A, length: 0.23049446622831762, volume: 0.24160475482912333,
+  height: 0.2442289935364727}
+- {id: 6, label: ARM_A, length: 0.17593437177453422, volume: 0.10193164933135215,
+  height: 0.7937267410951622}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
 - [0, 4]
-- [0, 5]
+- [0, 6]
 - [1, 2]
-- [1, 4]
-- [1, 5]
-- [2, 3]
 - [2, 4]
 - [2, 5]
-- [2, 6]
+- [3, 4]
 - [3, 6]
 - [4, 5]
+- [4, 6]

@@ -1,26 +1,32 @@
 id: syn-0232
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_on_body_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: t_pose+lunge_l+t_pose+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  upper_pose: t_pose
+  leg_pose: lunge_l
+  left_arm_pose: t_pose
+  right_arm_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.20615908701185917, volume: 0.10422734092313123,
-  height: 0.7397260273972603}
-- {id: 1, label: LEG_B, length: 0.29742296947503766, volume: 0.2521401465007502, height: 0.2567004169148302}
-- {id: 2, label: BODY_ARM, length: 0.10211787185973466, volume: 0.24808048715912098,
-  height: 0.678082191780822}
-- {id: 3, label: HEAD_UPARM, length: 0.10071361185588504, volume: 0.1699761715647339,
-  height: 0.903303787268332}
-- {id: 4, label: LEG_A, length: 0.29358645979748343, volume: 0.2255758538522637, height: 0.2567004169148302}
+- {id: 0, label: ARM_B, length: 0.18809663582371067, volume: 0.09922578606414915,
+  height: 0.7056410256410258}
+- {id: 1, label: LEG_B, length: 0.24063191619872235, volume: 0.23668826038868698,
+  height: 0.24858299595141695}
+- {id: 2, label: BODY, length: 0.07991480828930862, volume: 0.20334966029388526, height: 0.6240384615384615}
+- {id: 3, label: HEAD, length: 0.07925290205573804, volume: 0.11344604202875651, height: 0.8836538461538461}
+- {id: 4, label: LEG_A, length: 0.2366161882432718, volume: 0.2403223258018644, height: 0.2575091575091575}
+- {id: 5, label: ARM_A, length: 0.17548754938924854, volume: 0.1069679254226576, height: 0.8097902097902095}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

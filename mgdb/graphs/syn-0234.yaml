@@ -1,23 +1,25 @@
 id: syn-0234
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: t_pose+knee_raised_l+t_pose+reach_side_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  upper_pose: t_pose
+  leg_pose: knee_raised_l
+  left_arm_pose: t_pose
+  right_arm_pose: reach_side_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.11247624446111398, volume: 0.10479896238651101,
-  height: 0.7219983883964544}
-- {id: 1, label: LEG_B, length: 0.29443424686639325, volume: 0.2393428447903156, height: 0.2567004169148302}
-- {id: 2, label: BODY, length: 0.08465063344203065, volume: 0.13238218763510592, height: 0.6584474885844751}
-- {id: 3, label: HEAD_UPARM, length: 0.10534122026676077, volume: 0.19221789883268484,
-  height: 0.895738203957382}
-- {id: 4, label: LEG_A, length: 0.2906214105025874, volume: 0.2294855166450497, height: 0.2567004169148302}
-- {id: 5, label: ARM_A, length: 0.11247624446111396, volume: 0.10177258971033289,
-  height: 0.7219983883964544}
+- {id: 0, label: ARM_B, length: 0.1895846374108036, volume: 0.10226914591868894, height: 0.771404109589041}
+- {id: 1, label: LEG_B, length: 0.2587008250311344, volume: 0.26284273558146865, height: 0.26900933095096274}
+- {id: 2, label: BODY, length: 0.0743721241328327, volume: 0.1846832650488497, height: 0.6852359208523591}
+- {id: 3, label: HEAD, length: 0.07808932521446824, volume: 0.1090450677592184, height: 0.9031963470319636}
+- {id: 4, label: LEG_A, length: 0.23441725339984087, volume: 0.23731484399621808,
+  height: 0.44661883018047405}
+- {id: 5, label: ARM_A, length: 0.16483583481092018, volume: 0.10384494169555625,
+  height: 0.8390410958904111}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,39 +1,35 @@
 id: syn-0235
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_clasped
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: t_pose+squat+t_pose+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  upper_pose: t_pose
+  leg_pose: squat
+  left_arm_pose: t_pose
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_C, length: 0.25738823142730516, volume: 0.2024447421299397, height: 0.8032945736434108}
-- {id: 1, label: LEG_B, length: 0.2504093845889211, volume: 0.23191560616208973, height: 0.2602657004830917}
-- {id: 2, label: LOWBODY, length: 0.0470219023938183, volume: 0.05115539182853315,
-  height: 0.7055555555555555}
-- {id: 3, label: BODY, length: 0.046596655161071046, volume: 0.029135967849966506,
-  height: 0.8708333333333332}
-- {id: 4, label: LOWBODY, length: 0.04960660441271162, volume: 0.11319490957803079,
-  height: 0.638888888888889}
-- {id: 5, label: LOWBODY, length: 0.038954219400206845, volume: 0.03826188881446751,
-  height: 0.7586805555555555}
-- {id: 6, label: UNLABELED, length: 0.015064747356304099, volume: 0.0056932350971198925,
-  height: 0.8425925925925924}
-- {id: 7, label: HEAD, length: 0.04777894408780557, volume: 0.10691560616208974, height: 0.9305555555555555}
-- {id: 8, label: LEG_A, length: 0.24717931117185624, volume: 0.22128265237776287,
-  height: 0.2602657004830917}
+- {id: 0, label: ARM_B, length: 0.10618299648893963, volume: 0.0890251021599533, height: 0.6346749226006192}
+- {id: 1, label: LEG_B, length: 0.2704745250533881, volume: 0.2621132516053707, height: 0.24921277552856494}
+- {id: 2, label: LOWBODY, length: 0.0735697887004147, volume: 0.14842381786339753,
+  height: 0.587719298245614}
+- {id: 3, label: BODY, length: 0.01625190229657416, volume: 0.012259194395796846,
+  height: 0.7192982456140351}
+- {id: 4, label: HEAD_UPARM, length: 0.09410089805276944, volume: 0.14871570344424984,
+  height: 0.868421052631579}
+- {id: 5, label: LEG_A, length: 0.25510887555616735, volume: 0.24387040280210157,
+  height: 0.2442289935364727}
+- {id: 6, label: ARM_A, length: 0.1843110138517466, volume: 0.09559252772913017, height: 0.7955043859649122}
 edges:
-- [0, 5]
-- [0, 6]
-- [1, 4]
-- [1, 8]
-- [2, 4]
+- [0, 2]
+- [0, 3]
+- [1, 2]
+- [1, 5]
+- [2, 3]
 - [2, 5]
+- [3, 4]
 - [3, 6]
-- [3, 7]
-- [4, 5]
-- [4, 8]
-- [5, 6]
-- [6, 7]
+- [4, 6]

@@ -1,25 +1,37 @@
 id: syn-0239
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: head_on_shoulder_l
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: a_pose+squat+a_pose+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
+  upper_pose: a_pose
+  leg_pose: squat
+  left_arm_pose: a_pose
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.18609389389832748, volume: 0.1187854808188543, height: 0.8085387323943661}
-- {id: 1, label: LEG_B, length: 0.25639296920351246, volume: 0.23817306038190267,
-  height: 0.2639314145744029}
-- {id: 2, label: BODY, length: 0.07789874458847712, volume: 0.20196112162394633, height: 0.6901408450704225}
-- {id: 3, label: HEAD_UPARM, length: 0.22652867980306365, volume: 0.2141751247204542,
-  height: 0.9480214621059692}
-- {id: 4, label: LEG_A, length: 0.2530857125066193, volume: 0.22690521245484263, height: 0.2639314145744029}
+- {id: 0, label: ARM_B, length: 0.20027848714646326, volume: 0.10118168389955685,
+  height: 0.5844054580896686}
+- {id: 1, label: LEG_B, length: 0.13892138893058864, volume: 0.06898079763663219,
+  height: 0.14518179506737858}
+- {id: 2, label: LEG_A, length: 0.09790164724106695, volume: 0.1813884785819793, height: 0.39571150097465885}
+- {id: 3, label: HEAD, length: 0.08137780297223508, volume: 0.10945347119645493, height: 0.8760233918128657}
+- {id: 4, label: BODY, length: 0.07537821862834387, volume: 0.1952732644017725, height: 0.5976608187134502}
+- {id: 5, label: LEG_A, length: 0.23060154210964479, volume: 0.24564254062038401,
+  height: 0.2442289935364727}
+- {id: 6, label: ARM_A, length: 0.1755409129716572, volume: 0.09807976366322008, height: 0.674812030075188}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 6]
 - [1, 2]
-- [1, 4]
-- [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 5]
+- [4, 6]

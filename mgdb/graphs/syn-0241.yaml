@@ -1,34 +1,32 @@
 id: syn-0241
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: t_pose~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: a_pose+t_pose+a_pose+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: t_pose
-  jitter_deg: 10.0
+  upper_pose: a_pose
+  leg_pose: t_pose
+  left_arm_pose: a_pose
+  right_arm_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.17478641087768654, volume: 0.0930836767604372, height: 0.8082539682539683}
-- {id: 1, label: HEAD, length: 0.07509583884371715, volume: 0.1256047303350654, height: 0.9064625850340138}
-- {id: 2, label: BODY, length: 0.01811564317016657, volume: 0.02848951800752553, height: 0.7904761904761906}
-- {id: 3, label: LOWBODY, length: 0.07822674969555074, volume: 0.183390073463537,
-  height: 0.6857142857142857}
-- {id: 4, label: ARM_A, length: 0.19128541340771224, volume: 0.09487547034581617,
-  height: 0.8034632034632033}
-- {id: 5, label: LEG_B, length: 0.23873247226100386, volume: 0.2365167532700233, height: 0.2860465116279069}
-- {id: 6, label: LEG_A, length: 0.2237574717441629, volume: 0.23803977781759542, height: 0.29285714285714276}
+- {id: 0, label: ARM_B, length: 0.16597028864423288, volume: 0.09581027667984189,
+  height: 0.8827220077220079}
+- {id: 1, label: LEG_B, length: 0.2556023586253575, volume: 0.25233201581027664, height: 0.2596319723979298}
+- {id: 2, label: HEAD, length: 0.08841551874245253, volume: 0.1117786561264822, height: 0.897804054054054}
+- {id: 3, label: BODY, length: 0.07920826792840673, volume: 0.21185770750988142, height: 0.6697635135135135}
+- {id: 4, label: LEG_A, length: 0.25603606933391004, volume: 0.2401581027667984, height: 0.2596319723979298}
+- {id: 5, label: ARM_A, length: 0.15476749672564036, volume: 0.08806324110671936,
+  height: 0.7545945945945947}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 5]
+- [1, 3]
+- [1, 4]
 - [2, 3]
-- [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [5, 6]

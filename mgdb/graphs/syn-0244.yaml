@@ -1,35 +1,36 @@
 id: syn-0244
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: a_pose+squat+a_pose+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: a_pose
+  leg_pose: squat
+  left_arm_pose: a_pose
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.19924612717631393, volume: 0.10388506333418346,
-  height: 0.7933118452860595}
-- {id: 1, label: LEG_B, length: 0.21367135250606553, volume: 0.23480404658675508,
-  height: 0.2876712328767123}
-- {id: 2, label: HEAD, length: 0.08701268821060257, volume: 0.11808212190767661, height: 0.8896051571313456}
-- {id: 3, label: BODY, length: 0.08340010979019503, volume: 0.22528266598656804, height: 0.6515410958904109}
-- {id: 4, label: LEG_A, length: 0.24020751104272772, volume: 0.21202074300773613,
-  height: 0.26777560339204176}
-- {id: 5, label: ARM_A, length: 0.17646221127409528, volume: 0.10592535917708067,
-  height: 0.6859462201927955}
+- {id: 0, label: ARM_B, length: 0.10619914480603426, volume: 0.09526575660760964,
+  height: 0.6346749226006192}
+- {id: 1, label: LEG_B, length: 0.2705156588369599, volume: 0.25646238745280275, height: 0.24921277552856494}
+- {id: 2, label: LOWBODY, length: 0.07786083503659368, volume: 0.1597444089456869,
+  height: 0.587719298245614}
+- {id: 3, label: BODY, length: 0.016254373886945065, volume: 0.013215219285506825,
+  height: 0.7192982456140351}
+- {id: 4, label: HEAD_UPARM, length: 0.09033325479274705, volume: 0.14086552425210572,
+  height: 0.868421052631579}
+- {id: 5, label: LEG_A, length: 0.2551476725307523, volume: 0.24368283473714783, height: 0.2442289935364727}
+- {id: 6, label: ARM_A, length: 0.18368906010996783, volume: 0.09076386871914029,
+  height: 0.6725146198830411}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 3]
-- [1, 4]
+- [1, 2]
+- [1, 5]
 - [2, 3]
 - [2, 5]
 - [3, 4]
-- [3, 5]
+- [3, 6]
+- [4, 6]

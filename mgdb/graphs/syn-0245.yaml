@@ -1,37 +1,27 @@
 id: syn-0245
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: a_pose+kick_r+a_pose+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: a_pose
+  leg_pose: kick_r
+  left_arm_pose: a_pose
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: UNLABELED, length: 0.023781494449812885, volume: 0.000684814244136278,
-  height: 0.47946859903381644}
-- {id: 1, label: ARM_B, length: 0.17032765076186604, volume: 0.10700222564629344,
-  height: 0.6729641131815045}
-- {id: 2, label: HEAD, length: 0.08608906859528938, volume: 0.12942989214175654, height: 0.8908514492753624}
-- {id: 3, label: LEG_B, length: 0.24459601169690967, volume: 0.24721794213319634,
-  height: 0.2698412698412698}
-- {id: 4, label: BODY, length: 0.07089787691663757, volume: 0.1672658791302859, height: 0.6671497584541063}
-- {id: 5, label: LEG_A, length: 0.222559586976785, volume: 0.24653312788906007, height: 0.2954292084726867}
-- {id: 6, label: ARM_A, length: 0.18174831060269955, volume: 0.10186611881527136,
-  height: 0.749033816425121}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.26546119846654265, volume: 0.2196078431372549,
+  height: 0.9015015015015015}
+- {id: 1, label: LEG_B, length: 0.2406455445708603, volume: 0.2436078431372549, height: 0.3974358974358976}
+- {id: 2, label: BODY, length: 0.08316294704546459, volume: 0.19607843137254902, height: 0.6697635135135135}
+- {id: 3, label: LEG_A, length: 0.2574241572237615, volume: 0.24109803921568626, height: 0.2652761457109282}
+- {id: 4, label: ARM_A, length: 0.1533061526933709, volume: 0.0996078431372549, height: 0.745945945945946}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 4]
-- [1, 6]
+- [1, 3]
+- [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
-- [4, 5]
-- [4, 6]

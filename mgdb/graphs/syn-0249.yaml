@@ -1,57 +1,33 @@
 id: syn-0249
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: rest+knee_raised_l+rest+reach_side_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: rest
+  leg_pose: knee_raised_l
+  left_arm_pose: rest
+  right_arm_pose: reach_side_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.01889908519126817, volume: 0.0009704455227172476,
-  height: 0.9534883720930234}
-- {id: 1, label: UNLABELED, length: 0.028543896046082085, volume: 0.0028231142479047205,
-  height: 0.9767441860465115}
-- {id: 2, label: ARM_A, length: 0.14863212343390314, volume: 0.11124834583149538,
-  height: 0.8023255813953489}
-- {id: 3, label: LEG_B, length: 0.19869039218763576, volume: 0.2320247022496692, height: 0.22739018087855298}
-- {id: 4, label: HEAD, length: 0.06419795366037132, volume: 0.06493162770180858, height: 0.8107235142118864}
-- {id: 5, label: LOWBODY, length: 0.0712944722762763, volume: 0.2119100132333481,
-  height: 0.563468992248062}
-- {id: 6, label: BODY, length: 0.06271531332281935, volume: 0.038464931627701815,
-  height: 0.7387596899224806}
-- {id: 7, label: HEAD, length: 0.05843791540316372, volume: 0.04490516100573446, height: 0.7386950904392764}
-- {id: 8, label: LEG_A, length: 0.19821949090565236, volume: 0.22382002646669613,
-  height: 0.2276670358065707}
-- {id: 9, label: UNLABELED, length: 0.014852903887860673, volume: 0.005293339214821351,
-  height: 0.6653746770025839}
-- {id: 10, label: ARM_A, length: 0.04311860297781414, volume: 0.03581826202029114,
-  height: 0.7262596899224806}
-- {id: 11, label: ARM_B, length: 0.09239785070715306, volume: 0.027790030877812094,
-  height: 0.8720930232558138}
+- {id: 0, label: LEG_B, length: 0.2603146571820266, volume: 0.26236999684840845, height: 0.26900933095096274}
+- {id: 1, label: ARM_B, length: 0.19640759798390844, volume: 0.10683895367160416,
+  height: 0.7725197177251971}
+- {id: 2, label: BODY, length: 0.08171898661555999, volume: 0.1947683580208005, height: 0.692066210045662}
+- {id: 3, label: HEAD, length: 0.074092639118827, volume: 0.10384494169555625, height: 0.9099804305283757}
+- {id: 4, label: LEG_A, length: 0.23274150425804035, volume: 0.24093917428301292,
+  height: 0.44381334224301155}
+- {id: 5, label: ARM_A, length: 0.15472461484163746, volume: 0.09123857548061771,
+  height: 0.756998213222156}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
+- [1, 5]
+- [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 9]
 - [3, 5]
-- [3, 8]
-- [4, 6]
-- [4, 7]
-- [4, 10]
-- [4, 11]
-- [5, 8]
-- [5, 9]
-- [6, 7]
-- [6, 9]
-- [6, 10]
-- [7, 9]
-- [7, 10]
-- [9, 10]
-- [10, 11]

@@ -1,28 +1,31 @@
 id: syn-0251
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_raised+walk_r+arms_raised+rest
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: walk_r
+  left_arm_pose: arms_raised
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: LEG_B, length: 0.25414560336866876, volume: 0.2127461753021723, height: 0.21283950617283945}
-- {id: 1, label: BODY, length: 0.09384993267848774, volume: 0.20615332600794523, height: 0.5393518518518517}
-- {id: 2, label: ARM_A, length: 0.2072546726931185, volume: 0.11926295325838898, height: 0.8165577342047929}
-- {id: 3, label: LEG_A, length: 0.2507300299934231, volume: 0.2411461414926887, height: 0.25498575498575493}
-- {id: 4, label: HEAD_UPARM, length: 0.1940197612663019, volume: 0.22069140393880485,
-  height: 0.7446913580246916}
+- {id: 0, label: ARM_B, length: 0.18032171503438266, volume: 0.0955205244264086, height: 0.6346815834767643}
+- {id: 1, label: BODY, length: 0.09112893465688661, volume: 0.22241298579678473, height: 0.578549492085991}
+- {id: 2, label: LEG_B, length: 0.2471666653700959, volume: 0.25159981270485404, height: 0.2199018295403837}
+- {id: 3, label: HEAD, length: 0.07229362390865078, volume: 0.10457312314655844, height: 0.7823293172690765}
+- {id: 4, label: ARM_A, length: 0.17571089048019584, volume: 0.10129545809271107,
+  height: 0.8285140562248995}
+- {id: 5, label: LEG_A, length: 0.2333781705497883, volume: 0.22459809583268295, height: 0.23504016064257033}
 edges:
 - [0, 1]
 - [0, 3]
+- [0, 4]
 - [1, 2]
 - [1, 3]
 - [1, 4]
-- [2, 4]
+- [1, 5]
+- [2, 5]
+- [3, 4]

@@ -1,48 +1,31 @@
 id: syn-0252
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c3
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_raised+knee_raised_l+arms_raised+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: knee_raised_l
+  left_arm_pose: arms_raised
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: UNLABELED, length: 0.022948351099318077, volume: 0.000810226863521786,
-  height: 0.7071078431372548}
-- {id: 1, label: UNLABELED, length: 0.015589069965215826, volume: 0.0027007562117392866,
-  height: 0.7361111111111112}
-- {id: 2, label: ARM_B, length: 0.1160174174832831, volume: 0.07778177889809146, height: 0.8427502579979361}
-- {id: 3, label: UNLABELED, length: 0.036226241756151634, volume: 0.0013503781058696433,
-  height: 0.7529411764705883}
-- {id: 4, label: UNLABELED, length: 0.032316542984750556, volume: 0.0017104789341015484,
-  height: 0.732843137254902}
-- {id: 5, label: BODY, length: 0.02110010160095681, volume: 0.022326251350378107,
-  height: 0.8174019607843137}
-- {id: 6, label: HEAD, length: 0.11121653233391239, volume: 0.15133237306445801, height: 0.9352425180598557}
-- {id: 7, label: LEG_B, length: 0.21106531901951234, volume: 0.21272956427799783,
-  height: 0.2942372070779532}
-- {id: 8, label: ARM_A, length: 0.1561627775567991, volume: 0.09848757652142598, height: 0.8093681917211331}
-- {id: 9, label: LOWBODY, length: 0.07727156434994874, volume: 0.1998559596687072,
-  height: 0.6978291316526611}
-- {id: 10, label: LEG_A, length: 0.20008608185015134, volume: 0.230914656103709, height: 0.3163054695562436}
+- {id: 0, label: ARM_B, length: 0.1665573307221369, volume: 0.09892919929678759, height: 0.7323348694316437}
+- {id: 1, label: LEG_B, length: 0.2580411673857649, volume: 0.26578232379734695, height: 0.23378191856452712}
+- {id: 2, label: BODY, length: 0.07410010665854044, volume: 0.18571200255713602, height: 0.5955026455026454}
+- {id: 3, label: HEAD, length: 0.08125387336970821, volume: 0.11379255234137764, height: 0.784920634920635}
+- {id: 4, label: LEG_A, length: 0.23381951609694246, volume: 0.24148953172446858,
+  height: 0.3881330309901739}
+- {id: 5, label: ARM_A, length: 0.1862280057669071, volume: 0.09429439028288317, height: 0.8504464285714286}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [4, 8]
-- [5, 6]
-- [5, 8]
-- [5, 9]
-- [7, 9]
-- [7, 10]
-- [8, 9]
-- [9, 10]
+- [3, 5]

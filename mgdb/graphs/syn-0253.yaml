@@ -1,45 +1,38 @@
 id: syn-0253
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_raised+squat+arms_raised+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: squat
+  left_arm_pose: arms_raised
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.16936215903203772, volume: 0.08445098208877737,
-  height: 0.9286726499763818}
-- {id: 1, label: BODY, length: 0.027223124065995027, volume: 0.04127368694297828,
-  height: 0.7945205479452054}
-- {id: 2, label: LEG_B, length: 0.23747762711799422, volume: 0.22687548671800642,
-  height: 0.29486301369863016}
-- {id: 3, label: HEAD, length: 0.07345363052727157, volume: 0.13281993596954228, height: 0.9109589041095889}
-- {id: 4, label: LOWBODY, length: 0.08489289895319706, volume: 0.19451414727005278,
-  height: 0.6643835616438356}
-- {id: 5, label: LEG_A, length: 0.23357549102490427, volume: 0.23535519598511728,
-  height: 0.2621004566210045}
-- {id: 6, label: ARM_A, length: 0.12378260170055608, volume: 0.08116293155663235,
-  height: 0.787345075016308}
-- {id: 7, label: UNLABELED, length: 0.018892066553343658, volume: 0.000865276455827637,
-  height: 0.773972602739726}
-- {id: 8, label: UNLABELED, length: 0.03134040102470049, volume: 0.002682357013065675,
-  height: 0.7442922374429224}
+- {id: 0, label: ARM_B, length: 0.1922926420353365, volume: 0.09900542495479205, height: 0.48520960108181216}
+- {id: 1, label: LEG_B, length: 0.13580588748226902, volume: 0.07037371910789632,
+  height: 0.12169650468883206}
+- {id: 2, label: LEG_A, length: 0.09570606939578051, volume: 0.18505123568414705,
+  height: 0.33169934640522875}
+- {id: 3, label: HEAD, length: 0.077025521737611, volume: 0.107293550331525, height: 0.7410714285714287}
+- {id: 4, label: BODY, length: 0.0769608253231247, volume: 0.19183242917420132, height: 0.501470588235294}
+- {id: 5, label: LEG_A, length: 0.22542998829811256, volume: 0.24502712477396021,
+  height: 0.20472136222910212}
+- {id: 6, label: ARM_A, length: 0.19677906572776568, volume: 0.10141651597347799,
+  height: 0.8094919786096257}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 3]
-- [1, 4]
-- [1, 6]
+- [0, 4]
+- [0, 6]
+- [1, 2]
 - [2, 4]
 - [2, 5]
+- [3, 4]
+- [3, 6]
 - [4, 5]
 - [4, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

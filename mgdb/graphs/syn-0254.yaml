@@ -2,34 +2,32 @@ id: syn-0254
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_raised+kick_r+arms_raised+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: kick_r
+  left_arm_pose: arms_raised
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.24243883724346818, volume: 0.2314847314847315, height: 0.2811217510259918}
-- {id: 1, label: ARM_A, length: 0.18233196117530537, volume: 0.11205686205686205,
-  height: 0.7960784313725491}
-- {id: 2, label: BODY, length: 0.08656167985304354, volume: 0.18655668655668656, height: 0.6911764705882353}
-- {id: 3, label: LEG_A, length: 0.24222703426154926, volume: 0.2413127413127413, height: 0.3011204481792717}
-- {id: 4, label: ARM_A, length: 0.028441799866817916, volume: 0.04212004212004212,
-  height: 0.8308823529411765}
-- {id: 5, label: HEAD, length: 0.06044615437811227, volume: 0.11802386802386804, height: 0.9338235294117648}
-- {id: 6, label: ARM_B, length: 0.15755253322170337, volume: 0.06844506844506844,
-  height: 0.8518907563025211}
+- {id: 0, label: ARM_B, length: 0.17730948945797628, volume: 0.09692671394799053,
+  height: 0.5922619047619048}
+- {id: 1, label: LEG_B, length: 0.23306654750338018, volume: 0.24680851063829787,
+  height: 0.3504273504273505}
+- {id: 2, label: HEAD, length: 0.07834518526912175, volume: 0.11205673758865248, height: 0.784920634920635}
+- {id: 3, label: BODY, length: 0.08054377646034294, volume: 0.20504334121355397, height: 0.5900297619047619}
+- {id: 4, label: LEG_A, length: 0.24931672711872185, volume: 0.24255319148936166,
+  height: 0.23369565217391297}
+- {id: 5, label: ARM_A, length: 0.181418274190457, volume: 0.09661150512214342, height: 0.8504464285714286}
 edges:
 - [0, 2]
 - [0, 3]
-- [1, 2]
+- [0, 5]
+- [1, 3]
 - [1, 4]
 - [2, 3]
-- [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 5]
+- [3, 4]
+- [3, 5]

@@ -1,39 +1,27 @@
 id: syn-0255
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_raised+legs_together+arms_raised+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: legs_together
+  left_arm_pose: arms_raised
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.1779009935211896, volume: 0.10801364023870416, height: 0.5395833333333333}
-- {id: 1, label: HEAD, length: 0.10768227275047865, volume: 0.12710997442455244, height: 0.7504873294346976}
-- {id: 2, label: BODY, length: 0.08571366253805039, volume: 0.20971867007672632, height: 0.5444444444444444}
-- {id: 3, label: UNLABELED, length: 0.012094071587734928, volume: 0.00392156862745098,
-  height: 0.6444444444444444}
-- {id: 4, label: LEG_B, length: 0.21720828465678868, volume: 0.23827791986359761,
-  height: 0.23468834688346885}
-- {id: 5, label: LOWARM_A, length: 0.10195972776089983, volume: 0.018840579710144925,
-  height: 0.9236625514403292}
-- {id: 6, label: ARM_A, length: 0.08794265746161692, volume: 0.08192668371696504,
-  height: 0.7391203703703703}
-- {id: 7, label: LEG_A, length: 0.209498329723241, volume: 0.21219096334185847, height: 0.22777777777777775}
+- {id: 0, label: ARM_B, length: 0.2297658537329811, volume: 0.09350453172205438, height: 0.7139249639249639}
+- {id: 1, label: BODY_LEGS, length: 0.4137076779030456, volume: 0.7114803625377644,
+  height: 0.31758832565284173}
+- {id: 2, label: HEAD, length: 0.10270072366814123, volume: 0.10392749244712991, height: 0.784920634920635}
+- {id: 3, label: ARM_A, length: 0.25382574469583213, volume: 0.09108761329305137,
+  height: 0.8411458333333334}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [1, 2]
 - [1, 3]
-- [1, 5]
-- [1, 6]
 - [2, 3]
-- [2, 4]
-- [2, 7]
-- [3, 6]
-- [4, 7]
-- [5, 6]

@@ -1,43 +1,36 @@
 id: syn-0259
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: wave_r~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_raised+squat+arms_raised+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: wave_r
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: squat
+  left_arm_pose: arms_raised
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: LEG_B, length: 0.2371725875859423, volume: 0.24469690245850714, height: 0.28356216628527836}
-- {id: 1, label: LOWBODY, length: 0.0714699774035347, volume: 0.17493565279133758,
-  height: 0.6770050125313283}
-- {id: 2, label: ARM_B, length: 0.18627198980073376, volume: 0.11458240880447325,
-  height: 0.8762335526315789}
-- {id: 3, label: LEG_A, length: 0.22886219703671387, volume: 0.23937161622437209,
-  height: 0.30994152046783624}
-- {id: 4, label: BODY, length: 0.013546669445410926, volume: 0.01020679861542558,
-  height: 0.7763157894736842}
-- {id: 5, label: HEAD, length: 0.08515605316887728, volume: 0.12984822934232718, height: 0.888157894736842}
-- {id: 6, label: ARM_A, length: 0.1319648687140076, volume: 0.08200940800568031, height: 0.7330282227307398}
-- {id: 7, label: UNLABELED, length: 0.01851351034880913, volume: 0.0013313215585337712,
-  height: 0.5734649122807017}
-- {id: 8, label: UNLABELED, length: 0.027042146495970424, volume: 0.003017662199343215,
-  height: 0.5666666666666667}
+- {id: 0, label: ARM_B, length: 0.10357523976235568, volume: 0.09011670852415425,
+  height: 0.5320069204152249}
+- {id: 1, label: LEG_B, length: 0.2638319195007086, volume: 0.26517949475550306, height: 0.2088989441930618}
+- {id: 2, label: LOWBODY, length: 0.07176298235946865, volume: 0.1438912690205348,
+  height: 0.4926470588235294}
+- {id: 3, label: BODY, length: 0.01585277052467986, volume: 0.012409513960703207,
+  height: 0.6029411764705882}
+- {id: 4, label: HEAD_UPARM, length: 0.09178986655065638, volume: 0.15098241985522237,
+  height: 0.7279411764705883}
+- {id: 5, label: LEG_A, length: 0.24884363622180594, volume: 0.24686068843256023,
+  height: 0.20472136222910212}
+- {id: 6, label: ARM_A, length: 0.2043435850803249, volume: 0.09055990545132223, height: 0.8152573529411766}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 4]
-- [4, 5]
+- [1, 5]
+- [2, 3]
+- [2, 5]
+- [3, 4]
+- [3, 6]
 - [4, 6]
-- [5, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

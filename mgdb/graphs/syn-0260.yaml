@@ -1,27 +1,25 @@
 id: syn-0260
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: wave_r~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_raised+kick_r+arms_raised+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: wave_r
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: kick_r
+  left_arm_pose: arms_raised
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.2005919890148287, volume: 0.12714298146375425, height: 0.8179434564523484}
-- {id: 1, label: LEG_B, length: 0.2292600698067628, volume: 0.22452354016186576, height: 0.25}
-- {id: 2, label: LOWBODY, length: 0.09354322278406214, volume: 0.2081629101035593,
-  height: 0.5528100775193798}
-- {id: 3, label: LEG_A, length: 0.24743572464804817, volume: 0.2354016186580802, height: 0.23255813953488366}
-- {id: 4, label: BODY, length: 0.01951436704704917, volume: 0.018188147245670524,
-  height: 0.6627906976744186}
-- {id: 5, label: HEAD, length: 0.0709662312721842, volume: 0.10999912975372028, height: 0.7552176505664878}
-- {id: 6, label: ARM_A, length: 0.138688395427065, volume: 0.07658167261334957, height: 0.6249119097956308}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.2567294228042768, volume: 0.22204724409448817,
+  height: 0.7941798941798942}
+- {id: 1, label: LEG_B, length: 0.2327300265160385, volume: 0.24456692913385827, height: 0.35012210012210027}
+- {id: 2, label: BODY, length: 0.08042748061493307, volume: 0.19622047244094487, height: 0.5900297619047619}
+- {id: 3, label: LEG_A, length: 0.24895674276202412, volume: 0.24204724409448816,
+  height: 0.23369565217391297}
+- {id: 4, label: ARM_A, length: 0.18115632730272738, volume: 0.09511811023622048,
+  height: 0.8504464285714286}
 edges:
 - [0, 2]
 - [0, 4]
@@ -29,6 +27,3 @@ edges:
 - [1, 3]
 - [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,37 +1,31 @@
 id: syn-0262
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_l~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arms_forward+walk_l+arms_forward+a_pose
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: walk_l
-  jitter_deg: 10.0
+  upper_pose: arms_forward
+  leg_pose: walk_l
+  left_arm_pose: arms_forward
+  right_arm_pose: a_pose
 nodes:
-- {id: 0, label: ARM_B, length: 0.14759374731675812, volume: 0.10658996700786737,
-  height: 0.6720238095238095}
-- {id: 1, label: LEG_B, length: 0.276944797559601, volume: 0.2431266390322308, height: 0.26678004535147387}
-- {id: 2, label: LOWBODY, length: 0.07085385724378845, volume: 0.1490567633871923,
-  height: 0.6636054421768708}
-- {id: 3, label: BODY, length: 0.023791647919312885, volume: 0.02377125454699264,
-  height: 0.7785714285714285}
-- {id: 4, label: HEAD_UPARM, length: 0.07992904203856786, volume: 0.15540140428051774,
-  height: 0.9}
-- {id: 5, label: LEG_A, length: 0.2548266788371554, volume: 0.23153709500042297, height: 0.27224157955865275}
-- {id: 6, label: ARM_A, length: 0.14606022908481633, volume: 0.09051687674477625,
-  height: 0.7155844155844155}
+- {id: 0, label: ARM_B, length: 0.1630754449278701, volume: 0.09359137055837563, height: 0.7425213675213675}
+- {id: 1, label: LEG_B, length: 0.2427215217728556, volume: 0.2209708121827411, height: 0.26422764227642276}
+- {id: 2, label: BODY, length: 0.09436459079771906, volume: 0.23144035532994922, height: 0.6535947712418301}
+- {id: 3, label: HEAD, length: 0.07952183155235527, volume: 0.10993020304568528, height: 0.8949652777777777}
+- {id: 4, label: LEG_A, length: 0.2543087656096454, volume: 0.25142766497461927, height: 0.25966183574879215}
+- {id: 5, label: ARM_A, length: 0.16600784533955457, volume: 0.09263959390862944,
+  height: 0.8319892473118278}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [3, 5]

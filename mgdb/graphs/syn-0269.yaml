@@ -1,33 +1,30 @@
 id: syn-0269
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: arm_raised_l+walk_l+arm_raised_l+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: knee_raised_l
-  jitter_deg: 10.0
+  upper_pose: arm_raised_l
+  leg_pose: walk_l
+  left_arm_pose: arm_raised_l
+  right_arm_pose: kick_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.19906353908170282, volume: 0.09477585598305682,
-  height: 0.671830985915493}
-- {id: 1, label: BODY, length: 0.07019023765077483, volume: 0.15416519590540065, height: 0.6842723004694837}
-- {id: 2, label: HEAD, length: 0.08771038513358774, volume: 0.12627956230144724, height: 0.8934859154929576}
-- {id: 3, label: ARM_A, length: 0.1735993118617685, volume: 0.11057183198023297, height: 0.8544600938967135}
-- {id: 4, label: BODY_LEGS, length: 0.25962656835007664, volume: 0.3058595128838687,
-  height: 0.28995713410900176}
-- {id: 5, label: LEG_A, length: 0.2098099579220893, volume: 0.20834804094599363, height: 0.4483568075117371}
+- {id: 0, label: ARM_B, length: 0.1843953105877053, volume: 0.0998430141287284, height: 0.6770833333333334}
+- {id: 1, label: LEG_B, length: 0.2347433948699112, volume: 0.21789638932496072, height: 0.22648083623693377}
+- {id: 2, label: BODY, length: 0.09126287705173661, volume: 0.22244897959183674, height: 0.5602240896358543}
+- {id: 3, label: HEAD, length: 0.07690799138257841, volume: 0.11114599686028256, height: 0.7671130952380951}
+- {id: 4, label: LEG_A, length: 0.24594977218481187, volume: 0.2488226059654631, height: 0.22256728778467896}
+- {id: 5, label: ARM_A, length: 0.16674065392325663, volume: 0.0998430141287284, height: 0.8281746031746032}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 5]
 - [2, 3]
-- [4, 5]
+- [2, 4]
+- [2, 5]
+- [3, 5]

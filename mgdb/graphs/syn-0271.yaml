@@ -1,46 +1,32 @@
 id: syn-0271
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_r~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+walk_r+walk_l+rest
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: knee_raised_r
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: walk_r
+  left_arm_pose: walk_l
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: LEG_B, length: 0.21236421538832875, volume: 0.25273092720440443,
-  height: 0.4671474358974359}
-- {id: 1, label: LOWBODY, length: 0.09129581680407764, volume: 0.03915057240234204,
-  height: 0.7838541666666665}
-- {id: 2, label: ARM_B, length: 0.15494868714555177, volume: 0.10757668443589967,
-  height: 0.8541666666666666}
-- {id: 3, label: LOWBODY, length: 0.07705434291682656, volume: 0.13973608319496636,
-  height: 0.7265624999999999}
-- {id: 4, label: LEG_A, length: 0.21415451055227894, volume: 0.23883596958839468,
-  height: 0.31249999999999994}
-- {id: 5, label: BODY, length: 0.011906069508287043, volume: 0.012147164205190946,
-  height: 0.8437499999999999}
-- {id: 6, label: UNLABELED, length: 0.013711180691148878, volume: 0.009700253430044568,
-  height: 0.8749999999999999}
-- {id: 7, label: HEAD_UPARM, length: 0.0871553012422518, volume: 0.13790090011360656,
-  height: 0.9511718749999998}
-- {id: 8, label: ARM_A, length: 0.13740987575124872, volume: 0.06222144542515074,
-  height: 0.8449519230769231}
+- {id: 0, label: ARM_B, length: 0.1847285917565206, volume: 0.1013639181649101, height: 0.7316468253968255}
+- {id: 1, label: BODY, length: 0.09655037472115313, volume: 0.23512089274643522, height: 0.6604938271604938}
+- {id: 2, label: LEG_B, length: 0.25444246093279493, volume: 0.2532548047117173, height: 0.25966183574879215}
+- {id: 3, label: HEAD, length: 0.07695392482542027, volume: 0.10399876007439554, height: 0.901851851851852}
+- {id: 4, label: ARM_A, length: 0.15055100493823204, volume: 0.09252944823310601,
+  height: 0.7045940170940171}
+- {id: 5, label: LEG_A, length: 0.23677364282587895, volume: 0.21373217606943584,
+  height: 0.27083333333333337}
 edges:
+- [0, 1]
 - [0, 3]
 - [0, 4]
+- [1, 2]
 - [1, 3]
+- [1, 4]
 - [1, 5]
 - [2, 5]
-- [2, 6]
 - [3, 4]
-- [3, 5]
-- [5, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

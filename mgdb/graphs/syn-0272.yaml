@@ -1,43 +1,33 @@
 id: syn-0272
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_r~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+knee_raised_l+walk_l+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: knee_raised_r
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: knee_raised_l
+  left_arm_pose: walk_l
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: LEG_B, length: 0.22036799666638454, volume: 0.22357794943820225,
-  height: 0.42916666666666664}
-- {id: 1, label: ARM_B, length: 0.11444730173468476, volume: 0.0938377808988764, height: 0.8852707749766575}
-- {id: 2, label: BODY, length: 0.0710781929595933, volume: 0.14299508426966293, height: 0.727766106442577}
-- {id: 3, label: HEAD, length: 0.12157792786654861, volume: 0.17055828651685395, height: 0.9451593137254902}
-- {id: 4, label: LEG_A, length: 0.23238950208432455, volume: 0.2708040730337079, height: 0.3089375284997719}
-- {id: 5, label: ARM_A, length: 0.16883150601095717, volume: 0.09392556179775281,
-  height: 0.8807444852941176}
-- {id: 6, label: UNLABELED, length: 0.020944827257959455, volume: 0.0026334269662921348,
-  height: 0.9289215686274511}
-- {id: 7, label: UNLABELED, length: 0.026507595007151795, volume: 0.000351123595505618,
-  height: 0.9352941176470589}
-- {id: 8, label: UNLABELED, length: 0.023855150412395856, volume: 0.0013167134831460674,
-  height: 0.9473039215686275}
+- {id: 0, label: ARM_B, length: 0.18576114042398403, volume: 0.09906630796012027,
+  height: 0.8504464285714286}
+- {id: 1, label: LEG_B, length: 0.25348340953532617, volume: 0.26380756448805187,
+  height: 0.23378191856452712}
+- {id: 2, label: BODY, length: 0.07287220517099674, volume: 0.19085298306694096, height: 0.5955026455026454}
+- {id: 3, label: HEAD, length: 0.07899095655585278, volume: 0.11235955056179775, height: 0.784920634920635}
+- {id: 4, label: LEG_A, length: 0.22968958308713167, volume: 0.23832884950150338,
+  height: 0.3881330309901739}
+- {id: 5, label: ARM_A, length: 0.17920270522670856, volume: 0.0955847444215857, height: 0.5922619047619048}
 edges:
 - [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [1, 6]
-- [1, 8]
+- [1, 4]
 - [2, 3]
 - [2, 4]
 - [2, 5]
 - [3, 5]
-- [6, 7]
-- [6, 8]

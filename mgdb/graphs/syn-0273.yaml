@@ -1,43 +1,32 @@
 id: syn-0273
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+knee_raised_r+walk_l+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: knee_raised_r
+  left_arm_pose: walk_l
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: ARM_B, length: 0.16379447098275957, volume: 0.08461859107961651,
-  height: 0.7657967032967034}
-- {id: 1, label: HEAD, length: 0.050483920791332716, volume: 0.10621092121717382,
-  height: 0.9134615384615384}
-- {id: 2, label: BODY, length: 0.022245051805451495, volume: 0.01200500208420175,
-  height: 0.798076923076923}
-- {id: 3, label: LOWBODY, length: 0.08329827935943045, volume: 0.058024176740308464,
-  height: 0.682051282051282}
-- {id: 4, label: UNLABELED, length: 0.01556876806976164, volume: 0.009003751563151313,
-  height: 0.7403846153846153}
-- {id: 5, label: LOWBODY, length: 0.04737326777524116, volume: 0.08620258441017091,
-  height: 0.6346153846153845}
-- {id: 6, label: LEG_B, length: 0.2147521965049668, volume: 0.2711963318049187, height: 0.3152834008097165}
-- {id: 7, label: ARM_A, length: 0.18517607634910926, volume: 0.1172988745310546, height: 0.8647214854111406}
-- {id: 8, label: LEG_A, length: 0.2173079683619469, volume: 0.2554397665694039, height: 0.2915800415800416}
+- {id: 0, label: LEG_B, length: 0.23520770711840733, volume: 0.240889730241363, height: 0.44694498804087845}
+- {id: 1, label: ARM_B, length: 0.16723186118642513, volume: 0.09875374664773624,
+  height: 0.8426866990720284}
+- {id: 2, label: BODY, length: 0.07440020020069486, volume: 0.1938791607509071, height: 0.6852359208523591}
+- {id: 3, label: HEAD, length: 0.08120108345752758, volume: 0.11074301940369144, height: 0.9031963470319636}
+- {id: 4, label: LEG_A, length: 0.2587699068817082, volume: 0.2626597255087553, height: 0.26900933095096274}
+- {id: 5, label: ARM_A, length: 0.18318924115523677, volume: 0.09307461744754694,
+  height: 0.6815068493150684}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
+- [1, 5]
+- [2, 3]
 - [2, 4]
-- [2, 7]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [4, 5]
-- [4, 7]
-- [5, 6]
-- [5, 8]
-- [6, 8]

@@ -1,38 +1,40 @@
 id: syn-0274
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+squat+walk_l+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: squat
+  left_arm_pose: walk_l
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.19265858458104346, volume: 0.10053607522629407,
-  height: 0.765455304928989}
-- {id: 1, label: LEG_A, length: 0.20270053437150565, volume: 0.20432375428420776,
-  height: 0.28125}
-- {id: 2, label: LOWBODY, length: 0.06427981219514171, volume: 0.11890324281571317,
-  height: 0.5888888888888889}
-- {id: 3, label: BODY_LEGS, length: 0.24974758581504541, volume: 0.3440548378592144,
-  height: 0.290448343079922}
-- {id: 4, label: BODY, length: 0.02320831673918808, volume: 0.022058177344230604,
-  height: 0.7090643274853801}
-- {id: 5, label: HEAD, length: 0.09668566434960665, volume: 0.12479128218648389, height: 0.868421052631579}
-- {id: 6, label: ARM_A, length: 0.17071950194846897, volume: 0.08533263028385624,
-  height: 0.8645614035087721}
+- {id: 0, label: LEG_B, length: 0.22911282689798404, volume: 0.2571125907990315, height: 0.2207602339181286}
+- {id: 1, label: ARM_B, length: 0.18232070952261556, volume: 0.10290556900726393,
+  height: 0.7917833800186741}
+- {id: 2, label: LOWBODY, length: 0.07088412030710917, volume: 0.150272397094431,
+  height: 0.539153439153439}
+- {id: 3, label: LOWBODY, length: 0.043419170053545404, volume: 0.052209443099273604,
+  height: 0.4593253968253968}
+- {id: 4, label: LEG_A, length: 0.21983329201973992, volume: 0.24137409200968524,
+  height: 0.2207602339181286}
+- {id: 5, label: BODY, length: 0.01471016624883202, volume: 0.01725181598062954, height: 0.6684303350970017}
+- {id: 6, label: HEAD, length: 0.07323402134602608, volume: 0.10472154963680387, height: 0.8008314436885865}
+- {id: 7, label: ARM_A, length: 0.16648569360414778, volume: 0.07415254237288135,
+  height: 0.5271604938271606}
 edges:
 - [0, 2]
+- [0, 3]
 - [0, 4]
 - [1, 2]
-- [1, 3]
+- [1, 5]
 - [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
+- [2, 5]
+- [3, 4]
 - [5, 6]
+- [5, 7]
+- [6, 7]

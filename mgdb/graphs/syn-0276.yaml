@@ -1,36 +1,27 @@
 id: syn-0276
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: kick_r~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+legs_together+walk_l+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: kick_r
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: legs_together
+  left_arm_pose: walk_l
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.2113542483518487, volume: 0.23927465723131355, height: 0.4034749034749035}
-- {id: 1, label: BODY, length: 0.0688626104615535, volume: 0.16019460415745246, height: 0.6486486486486487}
-- {id: 2, label: ARM_B, length: 0.18043835390749424, volume: 0.10685537372843874,
-  height: 0.9001743679163032}
-- {id: 3, label: LEG_A, length: 0.25217756614715126, volume: 0.24281291463954002,
-  height: 0.2837837837837837}
-- {id: 4, label: UNLABELED, length: 0.012363280782403325, volume: 0.00734188412206988,
-  height: 0.7432432432432432}
-- {id: 5, label: HEAD, length: 0.09215087113730841, volume: 0.13418841220698804, height: 0.8648648648648649}
-- {id: 6, label: ARM_A, length: 0.18265306921224078, volume: 0.10933215391419725,
-  height: 0.6503378378378378}
+- {id: 0, label: ARM_B, length: 0.23636610475586053, volume: 0.09703504043126686,
+  height: 0.8207091055600321}
+- {id: 1, label: BODY_LEGS, length: 0.42101605951671556, volume: 0.7165318957771789,
+  height: 0.36544410075121514}
+- {id: 2, label: HEAD, length: 0.10879387867482292, volume: 0.10152740341419587, height: 0.9031963470319636}
+- {id: 3, label: ARM_A, length: 0.2338239570526011, volume: 0.0849056603773585, height: 0.6726027397260274}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
+- [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 6]
-- [2, 4]
-- [2, 5]
-- [4, 5]
-- [4, 6]
+- [2, 3]

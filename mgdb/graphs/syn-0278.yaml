@@ -1,44 +1,31 @@
 id: syn-0278
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: kick_r~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+knee_raised_r+walk_l+arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: kick_r
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: knee_raised_r
+  left_arm_pose: walk_l
+  right_arm_pose: arm_on_body_r
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.08565161523116772, volume: 0.02077431539187913,
-  height: 0.5899076048329781}
-- {id: 1, label: UNLABELED, length: 0.037431344298645294, volume: 0.0051506567087303634,
-  height: 0.6824212271973467}
-- {id: 2, label: ARM_B, length: 0.08020828943197406, volume: 0.08163790883337625,
-  height: 0.7674129353233832}
-- {id: 3, label: HEAD, length: 0.06253058368366514, volume: 0.10739119237702807, height: 0.9104477611940299}
-- {id: 4, label: LEG_B, length: 0.21070704773790452, volume: 0.2074856210833548, height: 0.38760741745816385}
-- {id: 5, label: LOWBODY, length: 0.09232056411691898, volume: 0.18902910121040434,
-  height: 0.6742951907131013}
-- {id: 6, label: BODY, length: 0.020531707561958015, volume: 0.018370675594471628,
-  height: 0.8121890547263682}
-- {id: 7, label: ARM_A, length: 0.15718884523411936, volume: 0.09408532921280797,
-  height: 0.957435046987286}
-- {id: 8, label: LEG_A, length: 0.25343000270364685, volume: 0.27607519958794746,
-  height: 0.29104477611940305}
+- {id: 0, label: LEG_B, length: 0.27910568291741783, volume: 0.23953736113224774,
+  height: 0.44748858447488593}
+- {id: 1, label: BODY_ARM, length: 0.09540028262618037, volume: 0.2422766702176229,
+  height: 0.6917808219178082}
+- {id: 2, label: LEG_A, length: 0.31562700353645107, volume: 0.27225688631867295,
+  height: 0.27572136403380937}
+- {id: 3, label: HEAD_UPARM, length: 0.09592902942576408, volume: 0.15340130878100747,
+  height: 0.8972602739726028}
+- {id: 4, label: ARM_A, length: 0.21393800149418657, volume: 0.09252777355044894,
+  height: 0.6815068493150684}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [2, 5]
-- [2, 6]
-- [3, 6]
-- [3, 7]
-- [4, 5]
-- [4, 8]
-- [5, 6]
-- [5, 8]
-- [6, 7]
+- [1, 3]
+- [1, 4]
+- [3, 4]

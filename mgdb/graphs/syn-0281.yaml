@@ -1,55 +1,32 @@
 id: syn-0281
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+walk_l+walk_r+a_pose
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: walk_l
+  left_arm_pose: walk_r
+  right_arm_pose: a_pose
 nodes:
-- {id: 0, label: UNLABELED, length: 0.025006517507160014, volume: 0.002680725583057815,
-  height: 0.6825396825396824}
-- {id: 1, label: ARM_A, length: 0.13796317312388995, volume: 0.09230631757662408,
-  height: 0.7606349206349206}
-- {id: 2, label: UNLABELED, length: 0.015450819054905085, volume: 0.0008042176749173445,
-  height: 0.6984126984126984}
-- {id: 3, label: HEAD, length: 0.0973182185823748, volume: 0.11893485836833172, height: 0.9084967320261437}
-- {id: 4, label: BODY, length: 0.07199244005477275, volume: 0.17469395049593425, height: 0.6518518518518518}
-- {id: 5, label: UNLABELED, length: 0.030300625578934842, volume: 0.004378518452327764,
-  height: 0.9468253968253969}
-- {id: 6, label: UNLABELED, length: 0.030699693557175015, volume: 0.005808238763291932,
-  height: 0.9636243386243386}
-- {id: 7, label: ARM_A, length: 0.06284559336259612, volume: 0.07640067911714772,
-  height: 0.8496031746031745}
-- {id: 8, label: LEG_B, length: 0.2190919904597118, volume: 0.24778840139397734, height: 0.2734126984126984}
-- {id: 9, label: LEG_A, length: 0.20610743681382646, volume: 0.24662675364131895,
-  height: 0.29563492063492064}
-- {id: 10, label: ARM_B, length: 0.10322349190465321, volume: 0.029577338933071226,
-  height: 0.9692460317460317}
+- {id: 0, label: ARM_B, length: 0.17009058836287222, volume: 0.09927097874980612,
+  height: 0.7427884615384616}
+- {id: 1, label: LEG_B, length: 0.2589403823581854, volume: 0.25003877772607414, height: 0.27116402116402116}
+- {id: 2, label: BODY, length: 0.0888497939953131, volume: 0.2081588335659997, height: 0.6610243055555555}
+- {id: 3, label: LEG_A, length: 0.2613900203173534, volume: 0.23545835272219637, height: 0.2537037037037036}
+- {id: 4, label: HEAD, length: 0.08186111393715832, volume: 0.10919807662478671, height: 0.9013888888888889}
+- {id: 5, label: ARM_A, length: 0.13886810102911745, volume: 0.09787498061113696,
+  height: 0.7139550264550265}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 7]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [3, 7]
-- [4, 7]
-- [4, 8]
-- [4, 9]
-- [5, 6]
-- [5, 7]
-- [5, 10]
-- [6, 7]
-- [6, 10]
-- [7, 10]
-- [8, 9]
+- [2, 3]
+- [2, 4]
+- [2, 5]
+- [4, 5]

@@ -1,35 +1,33 @@
 id: syn-0282
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: reach_side_l~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+walk_r+walk_r+rest
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: reach_side_l
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: walk_r
+  left_arm_pose: walk_r
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: ARM_B, length: 0.19196075522642045, volume: 0.1205059343324959, height: 0.6103565365025466}
-- {id: 1, label: BODY_LEGS, length: 0.11914727624334087, volume: 0.29455081001472755,
-  height: 0.5982456140350878}
-- {id: 2, label: UNLABELED, length: 0.014873826487193579, volume: 0.007710300615091398,
-  height: 0.739766081871345}
-- {id: 3, label: HEAD, length: 0.06566221670789886, volume: 0.1171272632764446, height: 0.8351608187134503}
-- {id: 4, label: LEG_B, length: 0.21764183207300197, volume: 0.186606601403448, height: 0.21266306792622583}
-- {id: 5, label: ARM_A, length: 0.1807708158456267, volume: 0.08793208004851427, height: 0.8880012531328316}
-- {id: 6, label: LEG_A, length: 0.20994327741651744, volume: 0.18556701030927836,
-  height: 0.23038499025341125}
+- {id: 0, label: ARM_B, length: 0.19013318909397178, volume: 0.09748573191423723,
+  height: 0.730654761904762}
+- {id: 1, label: BODY, length: 0.08961401590565024, volume: 0.2164121548665741, height: 0.6467013888888888}
+- {id: 2, label: HEAD, length: 0.08893687991195055, volume: 0.11676692889094555, height: 0.8880718954248364}
+- {id: 3, label: LEG_B, length: 0.2555100207091089, volume: 0.25235230603115844, height: 0.25966183574879215}
+- {id: 4, label: ARM_A, length: 0.14142787923204536, volume: 0.10427271325003856,
+  height: 0.715909090909091}
+- {id: 5, label: LEG_A, length: 0.23437801514727327, volume: 0.21271016504704612,
+  height: 0.27083333333333337}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 5]
+- [1, 5]
+- [2, 4]
 - [3, 5]
-- [4, 6]

@@ -1,37 +1,32 @@
 id: syn-0285
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+kick_r+walk_r+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 0
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: kick_r
+  left_arm_pose: walk_r
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1804872186761082, volume: 0.10092592592592593, height: 0.6835387323943661}
-- {id: 1, label: HEAD_UPARM, length: 0.08382570011930783, volume: 0.1457912457912458,
-  height: 0.9084507042253522}
-- {id: 2, label: BODY_LEGS, length: 0.11582461500337779, volume: 0.2792929292929293,
-  height: 0.6614776377563627}
-- {id: 3, label: UNLABELED, length: 0.016422918328236273, volume: 0.005892255892255892,
-  height: 0.8028169014084506}
-- {id: 4, label: ARM_A, length: 0.13458516791986405, volume: 0.09318181818181819,
-  height: 0.79449423815621}
-- {id: 5, label: LEG_B, length: 0.2292322060283002, volume: 0.19545454545454546, height: 0.24800469483568077}
-- {id: 6, label: LEG_A, length: 0.23962217392480575, volume: 0.17946127946127946,
-  height: 0.2361949474625531}
+- {id: 0, label: LEG_B, length: 0.23224971501765787, volume: 0.23603053435114504,
+  height: 0.40169602087410305}
+- {id: 1, label: ARM_B, length: 0.15563226192455876, volume: 0.1016793893129771, height: 0.7153067301965456}
+- {id: 2, label: BODY, length: 0.07376408051743073, volume: 0.18198473282442748, height: 0.6784083496412262}
+- {id: 3, label: HEAD, length: 0.09246046414001195, volume: 0.12244274809160305, height: 0.896404109589041}
+- {id: 4, label: LEG_A, length: 0.2800364952432614, volume: 0.2603053435114504, height: 0.26900933095096274}
+- {id: 5, label: ARM_A, length: 0.16585698315707934, volume: 0.09755725190839695,
+  height: 0.7052054794520548}
 edges:
-- [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
+- [1, 2]
 - [1, 3]
+- [1, 5]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [2, 6]
-- [3, 4]
-- [5, 6]
+- [3, 5]

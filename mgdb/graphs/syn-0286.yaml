@@ -1,46 +1,32 @@
 id: syn-0286
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+lunge_l+walk_r+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 1
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: lunge_l
+  left_arm_pose: walk_r
+  right_arm_pose: knee_raised_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.03438634015698954, volume: 0.002431458036388027,
-  height: 0.5211267605633803}
-- {id: 1, label: ARM_B, length: 0.15773374701403386, volume: 0.10874486459294039,
-  height: 0.718851570964247}
-- {id: 2, label: UNLABELED, length: 0.018857915899236417, volume: 0.0007545904250859395,
-  height: 0.5422535211267606}
-- {id: 3, label: LEG_B, length: 0.24358007403416607, volume: 0.23040160979290686,
-  height: 0.26979655712050066}
-- {id: 4, label: BODY, length: 0.05468983393181879, volume: 0.10488806908694558, height: 0.6971830985915494}
-- {id: 5, label: LOWBODY, length: 0.023844421953488276, volume: 0.030518990525698,
-  height: 0.6056338028169014}
-- {id: 6, label: HEAD_UPARM, length: 0.09760360832171923, volume: 0.20533243900394063,
-  height: 0.8802816901408451}
-- {id: 7, label: LEG_A, length: 0.2372597820686898, volume: 0.22268801878091724, height: 0.2957746478873239}
-- {id: 8, label: ARM_A, length: 0.10715374735587158, volume: 0.0937368994717867, height: 0.6028721347694007}
-- {id: 9, label: UNLABELED, length: 0.024890529263986542, volume: 0.0005030602833906263,
-  height: 0.5082159624413145}
+- {id: 0, label: LEG_B, length: 0.24988487517155414, volume: 0.25422403003754696,
+  height: 0.2487179487179487}
+- {id: 1, label: ARM_B, length: 0.1984720611935741, volume: 0.1023153942428035, height: 0.707196029776675}
+- {id: 2, label: BODY, length: 0.08648869295297201, volume: 0.19978097622027532, height: 0.631111111111111}
+- {id: 3, label: HEAD, length: 0.08595278509104179, volume: 0.11623904881101378, height: 0.8836538461538461}
+- {id: 4, label: LEG_A, length: 0.2336938652346776, volume: 0.23013141426783482, height: 0.24666666666666665}
+- {id: 5, label: ARM_A, length: 0.14550772035618037, volume: 0.09730913642052566,
+  height: 0.6755244755244755}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 4]
-- [1, 6]
+- [1, 3]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 7]
-- [4, 5]
-- [4, 6]
-- [4, 8]
-- [5, 7]
-- [5, 8]
-- [8, 9]

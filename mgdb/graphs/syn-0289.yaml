@@ -1,30 +1,33 @@
 id: syn-0289
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_r~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+knee_raised_l+walk_r+reach_side_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 1
-  pose: arm_on_body_r
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: knee_raised_l
+  left_arm_pose: walk_r
+  right_arm_pose: reach_side_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.2749302718433723, volume: 0.20015963107484924, height: 0.24027436527436524}
-- {id: 1, label: BODY_ARM, length: 0.12522826999570488, volume: 0.28166016317843207,
-  height: 0.6486486486486487}
-- {id: 2, label: HEAD_UPARM, length: 0.12365934372572059, volume: 0.1855267825470025,
-  height: 0.8848848848848848}
-- {id: 3, label: LEG_A, length: 0.27254525396614143, volume: 0.2348350478893225, height: 0.25300300300300294}
-- {id: 4, label: ARM_A, length: 0.20363686046906088, volume: 0.09781837531039377,
-  height: 0.7831402831402832}
+- {id: 0, label: ARM_B, length: 0.19657116475582995, volume: 0.10510744316412333,
+  height: 0.772104607721046}
+- {id: 1, label: BODY, length: 0.07691507388687738, volume: 0.17595764559327312, height: 0.6858447488584474}
+- {id: 2, label: LEG_B, length: 0.2677534054060272, volume: 0.2900965431329804, height: 0.27572136403380937}
+- {id: 3, label: HEAD, length: 0.08353670457725702, volume: 0.11491747119277484, height: 0.9031963470319636}
+- {id: 4, label: LEG_A, length: 0.22497332405400433, volume: 0.21940205543444413,
+  height: 0.4401123990165088}
+- {id: 5, label: ARM_A, length: 0.15025032732000412, volume: 0.09451884148240425,
+  height: 0.7020547945205481}
 edges:
 - [0, 1]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 3]
 - [1, 4]
+- [1, 5]
 - [2, 4]
+- [3, 5]

@@ -1,30 +1,38 @@
 id: syn-0293
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+lunge_l+walk_r+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 2
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: lunge_l
+  left_arm_pose: walk_r
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: LEG_B, length: 0.3081093670357096, volume: 0.24234401200247113, height: 0.2781546811397557}
-- {id: 1, label: ARM_A, length: 0.17504096261739271, volume: 0.10749271908922425,
-  height: 0.7879649372186687}
-- {id: 2, label: BODY_ARM, length: 0.10338122051803449, volume: 0.22742917659518136,
-  height: 0.702155887230514}
-- {id: 3, label: LEG_A, length: 0.3085033321279341, volume: 0.21869208366428386, height: 0.29424307036247344}
-- {id: 4, label: HEAD_UPARM, length: 0.10496511770092908, volume: 0.20404200864883948,
-  height: 0.9100650593187907}
+- {id: 0, label: ARM_B, length: 0.20357064985718362, volume: 0.15083798882681565,
+  height: 0.6855769230769231}
+- {id: 1, label: LEG_B, length: 0.2285040993435078, volume: 0.19490999379267535, height: 0.23461538461538461}
+- {id: 2, label: LOWBODY, length: 0.022680298459003195, volume: 0.02777777777777778,
+  height: 0.49743589743589745}
+- {id: 3, label: BODY, length: 0.08259654897187899, volume: 0.1845127250155183, height: 0.631111111111111}
+- {id: 4, label: HEAD, length: 0.08548972404396532, volume: 0.11530105524518933, height: 0.8836538461538461}
+- {id: 5, label: LEG_A, length: 0.23243486558950854, volume: 0.23215394165114833,
+  height: 0.24666666666666665}
+- {id: 6, label: ARM_A, length: 0.14472381373495255, volume: 0.09450651769087523,
+  height: 0.6755244755244755}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 6]
 - [1, 2]
-- [1, 4]
 - [2, 3]
-- [2, 4]
+- [2, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]

@@ -1,36 +1,31 @@
 id: syn-0296
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arm_on_body_l~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: knee_raised_l+kick_r+knee_raised_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 2
-  pose: upper_arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: knee_raised_l
+  leg_pose: kick_r
+  left_arm_pose: knee_raised_l
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.17974065250667545, volume: 0.12157140329145284,
-  height: 0.6899669622674317}
-- {id: 1, label: BODY, length: 0.06295765159190897, volume: 0.1242258007432313, height: 0.6549295774647887}
-- {id: 2, label: UNLABELED, length: 0.017497587014208657, volume: 0.0057511944788533,
-  height: 0.7496087636932708}
-- {id: 3, label: LEG_B, length: 0.2738336211860966, volume: 0.22995929923907277, height: 0.27592829705505756}
-- {id: 4, label: HEAD_UPARM, length: 0.10699316359894545, volume: 0.18120686604140862,
-  height: 0.8870477768572218}
-- {id: 5, label: LOWARM_A, length: 0.07293205191074888, volume: 0.066625376039639,
-  height: 0.7288732394366199}
-- {id: 6, label: LEG_A, length: 0.286045272191416, volume: 0.27066006016634225, height: 0.29193341869398215}
+- {id: 0, label: ARM_B, length: 0.1478338230750832, volume: 0.09636871508379889, height: 0.7123287671232877}
+- {id: 1, label: LEG_B, length: 0.23061928519792133, volume: 0.23820608317815023,
+  height: 0.40169602087410305}
+- {id: 2, label: BODY, length: 0.08477349408666864, volume: 0.1893234016139044, height: 0.6852359208523591}
+- {id: 3, label: HEAD, length: 0.08430367273010056, volume: 0.11235257603972688, height: 0.9031963470319636}
+- {id: 4, label: LEG_A, length: 0.2767087193059259, volume: 0.26210428305400374, height: 0.26900933095096274}
+- {id: 5, label: ARM_A, length: 0.17576100560430033, volume: 0.1016449410304159, height: 0.7646771037181997}
 edges:
 - [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [1, 6]
+- [1, 4]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 6]
+- [3, 5]

@@ -1,44 +1,32 @@
 id: syn-0297
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: knee_raised_l+lunge_l+knee_raised_l+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 0
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: knee_raised_l
+  leg_pose: lunge_l
+  left_arm_pose: knee_raised_l
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.11881128513141315, volume: 0.09986045700331414,
-  height: 0.6944444444444446}
-- {id: 1, label: LEG_B, length: 0.24292379624786095, volume: 0.23155416012558866,
-  height: 0.2715277777777778}
-- {id: 2, label: LOWBODY, length: 0.054856636296758916, volume: 0.051630908773765916,
-  height: 0.6194444444444445}
-- {id: 3, label: BODY, length: 0.03928594199697231, volume: 0.039595325309611025,
-  height: 0.7103174603174603}
-- {id: 4, label: HEAD_UPARM, length: 0.10355200635056831, volume: 0.16945752660038374,
-  height: 0.8880718954248364}
-- {id: 5, label: LEG_A, length: 0.25656729282850976, volume: 0.19431362288505144,
-  height: 0.24135802469135795}
-- {id: 6, label: LOWBODY, length: 0.07025145872463716, volume: 0.11285539856968428,
-  height: 0.5997474747474747}
-- {id: 7, label: ARM_A, length: 0.11375158242327943, volume: 0.10073260073260074,
-  height: 0.7391975308641976}
+- {id: 0, label: ARM_B, length: 0.161513363888045, volume: 0.09822131276562253, height: 0.6721893491124258}
+- {id: 1, label: LEG_B, length: 0.24334231324279665, volume: 0.23028490476940028,
+  height: 0.24171864171864169}
+- {id: 2, label: BODY, length: 0.08471818991372147, volume: 0.2169053990240831, height: 0.6233974358974358}
+- {id: 3, label: HEAD, length: 0.08555751932758193, volume: 0.11191563041082953, height: 0.8836538461538461}
+- {id: 4, label: LEG_A, length: 0.24504171508568542, volume: 0.24649771761372577,
+  height: 0.2572649572649572}
+- {id: 5, label: ARM_A, length: 0.1798268985421697, volume: 0.09617503541633872, height: 0.7175824175824176}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 7]
-- [1, 5]
-- [1, 6]
+- [0, 5]
+- [1, 2]
+- [1, 4]
 - [2, 3]
-- [2, 6]
-- [3, 4]
-- [3, 6]
-- [3, 7]
-- [4, 7]
-- [5, 6]
+- [2, 4]
+- [2, 5]
+- [3, 5]

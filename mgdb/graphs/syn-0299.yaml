@@ -1,37 +1,37 @@
 id: syn-0299
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWARM+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: knee_raised_r+squat+knee_raised_r+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 2
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: squat
+  left_arm_pose: knee_raised_r
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: ARM_A, length: 0.09983603033014202, volume: 0.07061543934542867,
-  height: 0.8160469667318984}
-- {id: 1, label: LOWBODY, length: 0.06898523854936668, volume: 0.11970828886517255,
-  height: 0.6369863013698631}
-- {id: 2, label: BODY, length: 0.030832261488345808, volume: 0.0228566346495909, height: 0.7397260273972603}
-- {id: 3, label: HEAD_UPARM, length: 0.11922361902026786, volume: 0.2332799715403771,
-  height: 0.8835616438356165}
-- {id: 4, label: LEG_B, length: 0.2864504818565648, volume: 0.22500889363215942, height: 0.2686799501867994}
-- {id: 5, label: LOWARM_A, length: 0.09358840201410464, volume: 0.07666310921380293,
-  height: 0.7142857142857143}
-- {id: 6, label: LEG_A, length: 0.30108396674120813, volume: 0.25186766275346856,
-  height: 0.3202054794520548}
+- {id: 0, label: ARM_B, length: 0.17855960993329334, volume: 0.10001522301720202,
+  height: 0.796055796055796}
+- {id: 1, label: LEG_B, length: 0.22741332597772598, volume: 0.2601613639823413, height: 0.2211779448621553}
+- {id: 2, label: LOWBODY, length: 0.06098952130618567, volume: 0.06271883087227889,
+  height: 0.48268398268398266}
+- {id: 3, label: HEAD, length: 0.07529299517210992, volume: 0.10808342213426701, height: 0.7925925925925927}
+- {id: 4, label: BODY, length: 0.06812042674415363, volume: 0.1382249961942457, height: 0.5481859410430838}
+- {id: 5, label: LEG_A, length: 0.22053074202229714, volume: 0.24585172781245243,
+  height: 0.2211779448621553}
+- {id: 6, label: ARM_A, length: 0.1690933788442344, volume: 0.08494443598721267, height: 0.69890873015873}
 edges:
-- [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 6]
 - [1, 2]
 - [1, 4]
 - [1, 5]
-- [1, 6]
-- [2, 3]
+- [2, 4]
 - [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 5]
 - [4, 6]

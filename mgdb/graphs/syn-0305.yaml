@@ -1,54 +1,36 @@
 id: syn-0305
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_clasped~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: squat+walk_r+squat+rest
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
-  seed: 1
-  index: 2
-  pose: hands_clasped
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: walk_r
+  left_arm_pose: squat
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: ARM_B, length: 0.11012434527207751, volume: 0.0935898512979921, height: 0.8364222401289283}
-- {id: 1, label: HEAD_UPARM, length: 0.06258009212282355, volume: 0.12038981769301857,
-  height: 0.9246575342465753}
-- {id: 2, label: LOWBODY, length: 0.0258271770382906, volume: 0.021171133327732506,
-  height: 0.821917808219178}
-- {id: 3, label: LOWBODY, length: 0.07737257192813372, volume: 0.15953961186255566,
-  height: 0.6637312459230267}
-- {id: 4, label: LEG_B, length: 0.24647711914760487, volume: 0.2296899941191296, height: 0.2627028077334109}
-- {id: 5, label: LOWBODY, length: 0.020381494315754697, volume: 0.014618163488196253,
-  height: 0.773972602739726}
-- {id: 6, label: BODY, length: 0.07973152522811668, volume: 0.031672687557758546,
-  height: 0.9029680365296806}
-- {id: 7, label: ARM_A, length: 0.11207676234698707, volume: 0.09804251029152315,
-  height: 0.8485940879596249}
-- {id: 8, label: LEG_A, length: 0.22712816690120813, volume: 0.22095270099974795,
-  height: 0.3533969835339698}
-- {id: 9, label: UNLABELED, length: 0.023234892426666834, volume: 0.009493405023943543,
-  height: 0.9006849315068495}
-- {id: 10, label: UNLABELED, length: 0.015065853272336168, volume: 0.0008401243384020835,
-  height: 0.904109589041096}
+- {id: 0, label: ARM_B, length: 0.16397206538406053, volume: 0.08833413346135381,
+  height: 0.7313266443701226}
+- {id: 1, label: HEAD, length: 0.08135560482209288, volume: 0.1099375900144023, height: 0.8985507246376814}
+- {id: 2, label: BODY, length: 0.014438592400220884, volume: 0.01584253480556889,
+  height: 0.7826086956521738}
+- {id: 3, label: LEG_B, length: 0.25204995704922384, volume: 0.25444071051368217,
+  height: 0.26473429951690813}
+- {id: 4, label: LOWBODY, length: 0.07252244616766355, volume: 0.18771003360537686,
+  height: 0.6739130434782609}
+- {id: 5, label: ARM_A, length: 0.1720212003846334, volume: 0.09809569531124981, height: 0.8419822346891069}
+- {id: 6, label: LEG_A, length: 0.24364013379210492, volume: 0.24563930228836614,
+  height: 0.2898550724637681}
 edges:
-- [0, 3]
-- [0, 5]
-- [0, 6]
-- [0, 10]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 6]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [2, 7]
 - [3, 4]
-- [3, 5]
-- [3, 8]
-- [4, 8]
-- [5, 7]
-- [6, 10]
-- [7, 9]
-- [7, 10]
-- [9, 10]
+- [3, 6]
+- [4, 5]
+- [4, 6]

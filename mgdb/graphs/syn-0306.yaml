@@ -1,47 +1,33 @@
 id: syn-0306
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: squat+knee_raised_l+squat+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 0
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: knee_raised_l
+  left_arm_pose: squat
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: ARM_B, length: 0.14563970219815076, volume: 0.09730363423212193,
-  height: 0.8780246913580245}
-- {id: 1, label: HEAD, length: 0.04418282998623184, volume: 0.051247697203148555,
-  height: 0.9366666666666666}
-- {id: 2, label: LOWBODY, length: 0.026061973598077576, volume: 0.03131803717970189,
-  height: 0.7857777777777778}
-- {id: 3, label: BODY, length: 0.030247000814357362, volume: 0.027968514486685647,
-  height: 0.8533333333333334}
-- {id: 4, label: BODY_LEGS, length: 0.09774237378741518, volume: 0.278764026126277,
-  height: 0.6271345029239765}
-- {id: 5, label: LEG_B, length: 0.21626236569121085, volume: 0.19611455367610117,
-  height: 0.23841269841269838}
-- {id: 6, label: HEAD, length: 0.0410843801911445, volume: 0.014151733377993636, height: 0.94}
-- {id: 7, label: ARM_A, length: 0.17901063959294125, volume: 0.13054764696030816,
-  height: 0.9040277777777778}
-- {id: 8, label: LEG_A, length: 0.21976873414047068, volume: 0.17258415675766203,
-  height: 0.23619047619047615}
+- {id: 0, label: ARM_B, length: 0.19049225956855084, volume: 0.10794723294723295,
+  height: 0.8176470588235295}
+- {id: 1, label: HEAD, length: 0.0791154216892039, volume: 0.12017374517374518, height: 0.7524183006535949}
+- {id: 2, label: BODY, length: 0.0652711337496058, volume: 0.16891891891891891, height: 0.5647058823529412}
+- {id: 3, label: UNLABELED, length: 0.014956855318080399, volume: 0.005791505791505792,
+  height: 0.6483660130718955}
+- {id: 4, label: LEG_B, length: 0.25598513436941234, volume: 0.2997104247104247, height: 0.24117647058823533}
+- {id: 5, label: ARM_A, length: 0.1782616637329807, volume: 0.08783783783783783, height: 0.7033523086654018}
+- {id: 6, label: LEG_A, length: 0.21591753157216623, volume: 0.2096203346203346, height: 0.37970588235294117}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 3]
-- [1, 6]
-- [1, 7]
+- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 7]
-- [4, 5]
-- [4, 7]
-- [4, 8]
-- [5, 8]
-- [6, 7]
+- [2, 6]
+- [3, 5]
+- [4, 6]

@@ -1,34 +1,31 @@
 id: syn-0307
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: squat+knee_raised_r+squat+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 1
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: knee_raised_r
+  left_arm_pose: squat
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.2607815527626162, volume: 0.23945705992829092,
-  height: 0.9010942760942762}
-- {id: 1, label: LOWBODY, length: 0.08312672164953552, volume: 0.19566330886119168,
-  height: 0.6736111111111112}
-- {id: 2, label: BODY, length: 0.024658169887990595, volume: 0.033122759091685154,
-  height: 0.8009259259259259}
-- {id: 3, label: LEG_B, length: 0.2407924394778513, volume: 0.23416424790848556, height: 0.27901234567901223}
-- {id: 4, label: ARM_A, length: 0.13527160886497291, volume: 0.08135564282055659,
-  height: 0.9202441077441079}
-- {id: 5, label: LEG_A, length: 0.2553695073570334, volume: 0.21623698138978997, height: 0.27241161616161613}
+- {id: 0, label: LEG_B, length: 0.21951455363971126, volume: 0.221018593371059, height: 0.454225352112676}
+- {id: 1, label: ARM_B, length: 0.1673067741947822, volume: 0.0994341147938561, height: 0.7911607576493443}
+- {id: 2, label: BODY, length: 0.07014646442048493, volume: 0.1670169765561843, height: 0.677139761646804}
+- {id: 3, label: LEG_A, length: 0.2646987078780363, volume: 0.29814066289409863, height: 0.28873239436619724}
+- {id: 4, label: HEAD, length: 0.08373610403862863, volume: 0.11754244139046079, height: 0.8934859154929576}
+- {id: 5, label: ARM_A, length: 0.19459739582835658, volume: 0.09684721099434115,
+  height: 0.8397887323943661}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
+- [0, 3]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [1, 5]
+- [2, 3]
 - [2, 4]
-- [3, 5]
+- [2, 5]
+- [4, 5]

@@ -1,36 +1,37 @@
 id: syn-0316
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: squat+squat+squat+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 0
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: squat
+  left_arm_pose: squat
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.20699010690605546, volume: 0.13138038171327118,
-  height: 0.8340664711632452}
-- {id: 1, label: HEAD, length: 0.08658894163623686, volume: 0.1270306258322237, height: 0.9147727272727272}
-- {id: 2, label: BODY_LEGS, length: 0.21060173109590322, volume: 0.49471815357301374,
-  height: 0.538547237076649}
-- {id: 3, label: ARM_A, length: 0.20076417530317764, volume: 0.09738126941855303,
-  height: 0.6776094276094277}
-- {id: 4, label: LEG_B, length: 0.14590497084714987, volume: 0.07376830892143808,
-  height: 0.13429752066115702}
-- {id: 5, label: LEG_A, length: 0.14915007421147697, volume: 0.07572126054150022,
-  height: 0.13223140495867763}
+- {id: 0, label: LEG_B, length: 0.24503786372772593, volume: 0.20329350043719033,
+  height: 0.24232804232804228}
+- {id: 1, label: LOWARM_A, length: 0.08485466804586968, volume: 0.07126202273389683,
+  height: 0.5138888888888887}
+- {id: 2, label: HEAD_UPARM, length: 0.1045423699737677, volume: 0.18726318857475954,
+  height: 0.8514887436456063}
+- {id: 3, label: UNLABELED, length: 0.01801453955280775, volume: 0.008452346254736228,
+  height: 0.4999999999999999}
+- {id: 4, label: LEG_A, length: 0.27674115205352867, volume: 0.3044301952783445, height: 0.2750677506775068}
+- {id: 5, label: BODY_ARM, length: 0.06451769811787895, volume: 0.11949868842902943,
+  height: 0.6030864197530864}
+- {id: 6, label: ARM_A, length: 0.20629170852842124, volume: 0.10580005829204313,
+  height: 0.8056551174830747}
 edges:
-- [0, 1]
-- [0, 2]
 - [0, 3]
-- [1, 2]
+- [0, 4]
 - [1, 3]
-- [2, 3]
-- [2, 4]
+- [1, 5]
 - [2, 5]
-- [4, 5]
+- [2, 6]
+- [3, 4]
+- [3, 5]
+- [5, 6]

@@ -1,40 +1,33 @@
 id: syn-0317
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: squat+kick_r+squat+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: kick_r
+  left_arm_pose: squat
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02990581246635908, volume: 0.0015273004963726612,
-  height: 0.5802816901408451}
-- {id: 1, label: ARM_B, length: 0.16092872740434638, volume: 0.08667430316914852,
-  height: 0.7337636932707355}
-- {id: 2, label: HEAD, length: 0.08517312137919754, volume: 0.13678885070637647, height: 0.9077800134138162}
-- {id: 3, label: BODY, length: 0.02391447686866335, volume: 0.01947308132875143, height: 0.7828638497652582}
-- {id: 4, label: BODY_LEGS, length: 0.1633126389325266, volume: 0.4100801832760595,
-  height: 0.5845070422535211}
-- {id: 5, label: ARM_A, length: 0.18787138493777608, volume: 0.13554791905307367,
-  height: 0.7746478873239434}
-- {id: 6, label: LEG_A, length: 0.18904417900843803, volume: 0.11349751813669338,
-  height: 0.1976374375283962}
-- {id: 7, label: LEG_B, length: 0.15984965900269282, volume: 0.09641084383352425,
-  height: 0.24882629107981222}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.2646167461242889, volume: 0.2410020612018392,
+  height: 0.8931069958847736}
+- {id: 1, label: LEG_B, length: 0.23076280616315428, volume: 0.2517837323608688, height: 0.4081196581196582}
+- {id: 2, label: LOWBODY, length: 0.07098629745181965, volume: 0.17742191216109082,
+  height: 0.6534900284900285}
+- {id: 3, label: BODY, length: 0.015516081763965985, volume: 0.017440938639606784,
+  height: 0.7623456790123457}
+- {id: 4, label: LEG_A, length: 0.24099326585665806, volume: 0.2308546059933407, height: 0.2657407407407407}
+- {id: 5, label: ARM_A, length: 0.17712480264011302, volume: 0.08149674964325353,
+  height: 0.8301971326164875}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
-- [3, 4]
+- [2, 4]
 - [3, 5]
-- [4, 5]
-- [4, 6]
-- [4, 7]
-- [6, 7]

@@ -1,34 +1,36 @@
 id: syn-0318
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: squat+lunge_l+squat+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 2
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: lunge_l
+  left_arm_pose: squat
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: ARM_B, length: 0.2004927205220342, volume: 0.10398836015063333, height: 0.7903645833333334}
-- {id: 1, label: BODY, length: 0.0910709696060023, volume: 0.2726805888394385, height: 0.6535087719298246}
-- {id: 2, label: LEG_B, length: 0.22028992980242162, volume: 0.20035946593632314,
-  height: 0.2731481481481481}
-- {id: 3, label: HEAD, length: 0.07879826682832308, volume: 0.1200787401574803, height: 0.901851851851852}
-- {id: 4, label: ARM_A, length: 0.19011093490184072, volume: 0.09731256419034576,
-  height: 0.7450716845878137}
-- {id: 5, label: LEG_A, length: 0.21923717833937814, volume: 0.20558028072577883,
-  height: 0.2572916666666667}
+- {id: 0, label: ARM_B, length: 0.1769242428731448, volume: 0.13223270440251575, height: 0.6953725038402458}
+- {id: 1, label: BODY, length: 0.01771047568507924, volume: 0.026729559748427677,
+  height: 0.7598566308243726}
+- {id: 2, label: HEAD, length: 0.07534873759666019, volume: 0.1117924528301887, height: 0.8947772657450076}
+- {id: 3, label: LEG_B, length: 0.23050149084321908, volume: 0.219811320754717, height: 0.26082342954159593}
+- {id: 4, label: LOWBODY, length: 0.06678936119132976, volume: 0.15471698113207547,
+  height: 0.6373207885304658}
+- {id: 5, label: LEG_A, length: 0.23143390362453672, volume: 0.2509433962264151, height: 0.2762565641410351}
+- {id: 6, label: ARM_A, length: 0.20129178818603014, volume: 0.1037735849056604, height: 0.8215352449223416}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
 - [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 5]
-- [2, 5]
+- [1, 6]
 - [3, 4]
+- [3, 5]
+- [4, 5]
+- [4, 6]

@@ -1,37 +1,31 @@
 id: syn-0319
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: kick_r+squat+kick_r+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 0
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: kick_r
+  leg_pose: squat
+  left_arm_pose: kick_r
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.1523926584545091, volume: 0.11059332612132813, height: 0.7160888888888888}
-- {id: 1, label: LEG_B, length: 0.2480088966228174, volume: 0.20321211616876095, height: 0.24385185185185176}
-- {id: 2, label: LEG_A, length: 0.23221210491259522, volume: 0.19938420570857954,
-  height: 0.26317460317460306}
-- {id: 3, label: LOWBODY, length: 0.09450335650041679, volume: 0.268453024881418,
-  height: 0.6471604938271605}
-- {id: 4, label: BODY, length: 0.03737725933919324, volume: 0.050761421319796954,
-  height: 0.8074074074074074}
-- {id: 5, label: HEAD, length: 0.047570090034061256, volume: 0.10193891986352667,
-  height: 0.9061728395061729}
-- {id: 6, label: ARM_A, length: 0.18793563413640696, volume: 0.06565698593658983,
-  height: 0.9551254480286738}
+- {id: 0, label: ARM_B, length: 0.19049153467361088, volume: 0.0972243288336114, height: 0.7955747955747954}
+- {id: 1, label: LEG_B, length: 0.23801222422189222, volume: 0.26118610647656604,
+  height: 0.22096908939014195}
+- {id: 2, label: BODY, length: 0.06569102581020808, volume: 0.18443804034582134, height: 0.5328798185941043}
+- {id: 3, label: HEAD, length: 0.08812964218487622, volume: 0.11254360685575611, height: 0.7847222222222222}
+- {id: 4, label: LEG_A, length: 0.231172415114809, volume: 0.2476869406946762, height: 0.22096908939014195}
+- {id: 5, label: ARM_A, length: 0.1865031579946036, volume: 0.09692097679356895, height: 0.6769073220686123}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
-- [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 4]
+- [2, 5]
+- [3, 5]

@@ -1,29 +1,35 @@
 id: syn-0320
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-1
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: kick_r+lunge_l+kick_r+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 1
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: kick_r
+  leg_pose: lunge_l
+  left_arm_pose: kick_r
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: ARM_A, length: 0.16647490250335803, volume: 0.12083514571552849,
-  height: 0.8375430539609643}
-- {id: 1, label: LEG_B, length: 0.2567024380433839, volume: 0.23531970421922574, height: 0.29443690637720477}
-- {id: 2, label: BODY, length: 0.0994772978140871, volume: 0.22105263157894736, height: 0.7388059701492536}
-- {id: 3, label: HEAD_UPARM, length: 0.22754724424890313, volume: 0.20608960417572858,
-  height: 0.9449893390191898}
-- {id: 4, label: LEG_A, length: 0.2497981173902679, volume: 0.21670291431056984, height: 0.3059701492537313}
+- {id: 0, label: ARM_B, length: 0.1567709797352141, volume: 0.09804847340258106, height: 0.6721893491124258}
+- {id: 1, label: LEG_B, length: 0.23619725290688676, volume: 0.23024866225999374,
+  height: 0.24171864171864169}
+- {id: 2, label: BODY, length: 0.08223067933483315, volume: 0.21104815864022664, height: 0.6233974358974358}
+- {id: 3, label: HEAD, length: 0.07966507214005841, volume: 0.11299968523764559, height: 0.8836538461538461}
+- {id: 4, label: LEG_A, length: 0.2378467566102346, volume: 0.2461441611583255, height: 0.2572649572649572}
+- {id: 5, label: ARM_A, length: 0.18010865871510168, volume: 0.09789109222536986,
+  height: 0.7714529914529913}
+- {id: 6, label: UNLABELED, length: 0.027180600557671394, volume: 0.003619767075857728,
+  height: 0.6871794871794872}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]
+- [5, 6]

@@ -1,37 +1,41 @@
 id: syn-0322
-topology: ARM+BODY+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: full~1-0
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: kick_r+lunge_l+kick_r+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
-  seed: 1
-  index: 0
-  pose: full
-  jitter_deg: 10.0
+  upper_pose: kick_r
+  leg_pose: lunge_l
+  left_arm_pose: kick_r
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: ARM_A, length: 0.19414081074830292, volume: 0.1053072859897711, height: 0.7565453384418903}
-- {id: 1, label: LEG_B, length: 0.17195786530636012, volume: 0.08711327240714346,
-  height: 0.1385327635327635}
-- {id: 2, label: BODY, length: 0.08647967397635085, volume: 0.1474805064140186, height: 0.7015817901234569}
-- {id: 3, label: HEAD_UPARM, length: 0.10302640324325678, volume: 0.1798440513121489,
-  height: 0.8955439814814815}
-- {id: 4, label: BODY_LEGS, length: 0.13946833394869326, volume: 0.29529638635029765,
-  height: 0.46517255892255893}
-- {id: 5, label: LEG_A, length: 0.16157214678866724, volume: 0.07914815125345855,
-  height: 0.14185185185185184}
-- {id: 6, label: LOWARM_A, length: 0.14335476598836874, volume: 0.10581034627316174,
-  height: 0.5979532163742689}
+- {id: 0, label: ARM_B, length: 0.1873465088882928, volume: 0.14400504175200882, height: 0.6833746898263029}
+- {id: 1, label: LEG_B, length: 0.21641665958686485, volume: 0.19820387584685678,
+  height: 0.23461538461538461}
+- {id: 2, label: UNLABELED, length: 0.015729802293888952, volume: 0.009768394517094691,
+  height: 0.49401709401709404}
+- {id: 3, label: BODY, length: 0.07394692020212489, volume: 0.18638726957617774, height: 0.631111111111111}
+- {id: 4, label: HEAD, length: 0.07647554807611123, volume: 0.11296675594769182, height: 0.8836538461538461}
+- {id: 5, label: LEG_A, length: 0.23109447298410027, volume: 0.24657318418150306,
+  height: 0.2576312576312575}
+- {id: 6, label: ARM_A, length: 0.17289770809815994, volume: 0.09847171892232551,
+  height: 0.7709401709401706}
+- {id: 7, label: UNLABELED, length: 0.02609237987045713, volume: 0.0036237592563415784,
+  height: 0.6871794871794872}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [1, 4]
-- [1, 5]
+- [0, 4]
+- [0, 6]
+- [1, 2]
 - [2, 3]
-- [2, 4]
-- [2, 6]
-- [4, 5]
+- [2, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 6]
+- [6, 7]

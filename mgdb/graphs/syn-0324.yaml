@@ -1,42 +1,35 @@
 id: syn-0324
-topology: ARM+BODY+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: full~1-2
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  unit: mix
+  name: lunge_l+lunge_l+lunge_l+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
-  seed: 1
-  index: 2
-  pose: full
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: lunge_l
+  left_arm_pose: lunge_l
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.06049072812657811, volume: 0.012550465157100229,
-  height: 0.5920709441836203}
-- {id: 1, label: ARM_A, length: 0.12490369771968418, volume: 0.11137440758293839,
-  height: 0.7442879499217527}
-- {id: 2, label: BODY, length: 0.09398563225171465, volume: 0.07740916271721959, height: 0.6021126760563381}
-- {id: 3, label: LEG_B, length: 0.20380746317941628, volume: 0.10356327891872917,
-  height: 0.1647887323943662}
-- {id: 4, label: LEG_A, length: 0.1938729889579901, volume: 0.09662980516061086, height: 0.17957746478873232}
-- {id: 5, label: BODY_LEGS, length: 0.09866625583747397, volume: 0.18465859224153064,
-  height: 0.46541471048513294}
-- {id: 6, label: HEAD_UPARM, length: 0.12315315901064554, volume: 0.1720203615938213,
-  height: 0.8930620761606677}
-- {id: 7, label: BODY_ARM, length: 0.10112007491649712, volume: 0.24179392662804985,
-  height: 0.6690140845070423}
+- {id: 0, label: ARM_B, length: 0.14393914626983254, volume: 0.07436305732484076,
+  height: 0.6647435897435896}
+- {id: 1, label: BODY, length: 0.023582007985481653, volume: 0.02914012738853503,
+  height: 0.7602564102564102}
+- {id: 2, label: LEG_B, length: 0.2430612263127604, volume: 0.23312101910828023, height: 0.24171864171864169}
+- {id: 3, label: HEAD, length: 0.07787602648854709, volume: 0.10684713375796177, height: 0.892307692307692}
+- {id: 4, label: LOWBODY, length: 0.08174325117068261, volume: 0.2092356687898089,
+  height: 0.6153846153846154}
+- {id: 5, label: LEG_A, length: 0.24475866516104888, volume: 0.24904458598726112,
+  height: 0.2572649572649572}
+- {id: 6, label: ARM_A, length: 0.18503967661164697, volume: 0.0982484076433121, height: 0.8374889478337751}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 3]
+- [1, 4]
 - [1, 6]
-- [1, 7]
+- [2, 4]
 - [2, 5]
-- [2, 7]
-- [3, 4]
-- [3, 5]
 - [4, 5]
-- [5, 7]
-- [6, 7]
+- [4, 6]

@@ -2,23 +2,28 @@ id: syn-0326
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arms_raised
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: reach_side_l+knee_raised_l+reach_side_l+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: reach_side_l
+  leg_pose: knee_raised_l
+  left_arm_pose: reach_side_l
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: ARM_B, length: 0.1889369971183429, volume: 0.09768637532133675, height: 0.8249701314217445}
-- {id: 1, label: LEG_B, length: 0.23698779058383176, volume: 0.2425923420376133, height: 0.21790651744568793}
-- {id: 2, label: BODY, length: 0.08250373874058943, volume: 0.21864429711811662, height: 0.5651135005973715}
-- {id: 3, label: HEAD, length: 0.0690824975616458, volume: 0.11446353673386551, height: 0.7519713261648744}
-- {id: 4, label: LEG_A, length: 0.23355197887724718, volume: 0.2320389663103775, height: 0.21790651744568793}
-- {id: 5, label: ARM_A, length: 0.1889369971183429, volume: 0.09457448247869028, height: 0.8249701314217445}
+- {id: 0, label: ARM_B, length: 0.17033778362760602, volume: 0.10329389190917812,
+  height: 0.7785926870748299}
+- {id: 1, label: HEAD, length: 0.07708457583002612, volume: 0.1085705148704829, height: 0.779124149659864}
+- {id: 2, label: BODY, length: 0.08912267392132522, volume: 0.1950751519027822, height: 0.5957010582010582}
+- {id: 3, label: LEG_B, length: 0.26215809432852394, volume: 0.2655900223856732, height: 0.23378191856452712}
+- {id: 4, label: ARM_A, length: 0.16374687444603706, volume: 0.08666453469779341,
+  height: 0.8508470695970696}
+- {id: 5, label: LEG_A, length: 0.2375499978464817, volume: 0.2408058842340902, height: 0.3881330309901739}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
+- [0, 4]
 - [1, 2]
 - [1, 4]
 - [2, 3]

@@ -1,30 +1,27 @@
 id: syn-0331
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: reach_side_l+legs_together+reach_side_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: reach_side_l
+  leg_pose: legs_together
+  left_arm_pose: reach_side_l
+  right_arm_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.18670706514587476, volume: 0.09795081967213114,
-  height: 0.8084693084693084}
-- {id: 1, label: LEG_B, length: 0.20791319707026298, volume: 0.24931693989071035,
-  height: 0.4687304565353346}
-- {id: 2, label: BODY, length: 0.07116279173193826, volume: 0.18060109289617485, height: 0.6675213675213676}
-- {id: 3, label: HEAD, length: 0.09176195242551356, volume: 0.1174863387978142, height: 0.8903133903133903}
-- {id: 4, label: LEG_A, length: 0.2557479284805356, volume: 0.26147540983606554, height: 0.26018099547511314}
-- {id: 5, label: ARM_A, length: 0.18670706514587476, volume: 0.09316939890710381,
-  height: 0.8084693084693084}
+- {id: 0, label: ARM_B, length: 0.2512420047661509, volume: 0.10245223409056715, height: 0.5950520833333333}
+- {id: 1, label: HEAD, length: 0.09911949580795243, volume: 0.1038062283737024, height: 0.7674319727891157}
+- {id: 2, label: BODY_LEGS, length: 0.4350835329197184, volume: 0.7120505491199037,
+  height: 0.31749231950844853}
+- {id: 3, label: ARM_A, length: 0.21455496650617828, volume: 0.08169098841582668,
+  height: 0.8450176366843035}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 5]

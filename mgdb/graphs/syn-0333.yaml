@@ -1,28 +1,30 @@
 id: syn-0333
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: kick_r
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: reach_side_l+knee_raised_r+reach_side_l+arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: reach_side_l
+  leg_pose: knee_raised_r
+  left_arm_pose: reach_side_l
+  right_arm_pose: arm_on_body_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.2310826868212641, volume: 0.2369300708650889, height: 0.3943376068376068}
-- {id: 1, label: ARM_B, length: 0.17639966360112858, volume: 0.10094932477603957,
-  height: 0.7925407925407925}
-- {id: 2, label: BODY, length: 0.0805872679489359, volume: 0.20189864955207915, height: 0.6797385620915033}
-- {id: 3, label: LEG_A, length: 0.25419421569166906, volume: 0.2560502741008156, height: 0.25393162393162394}
-- {id: 4, label: HEAD, length: 0.0813365023358737, volume: 0.10750100280786201, height: 0.9030448717948717}
-- {id: 5, label: ARM_A, length: 0.1763996636011286, volume: 0.09667067789811472, height: 0.7925407925407925}
+- {id: 0, label: BODY_ARM, length: 0.12669441245599453, volume: 0.27025326411829476,
+  height: 0.6066760037348273}
+- {id: 1, label: HEAD, length: 0.08835177195606797, volume: 0.1217555450684285, height: 0.7797619047619048}
+- {id: 2, label: LEG_B, length: 0.27867365548779394, volume: 0.24319647632531066,
+  height: 0.38869992441421014}
+- {id: 3, label: ARM_A, length: 0.19428407198681574, volume: 0.09690105395626868,
+  height: 0.8456790123456791}
+- {id: 4, label: LEG_A, length: 0.31199608811332785, volume: 0.26789366053169733,
+  height: 0.23378191856452712}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [1, 2]
-- [1, 4]
-- [1, 5]
-- [2, 3]
+- [0, 4]
+- [1, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]

@@ -1,32 +1,34 @@
 id: syn-0334
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: reach_side_l
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: reach_side_l+squat+reach_side_l+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: reach_side_l
+  leg_pose: squat
+  left_arm_pose: reach_side_l
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.15631393620292158, volume: 0.09658469945355191,
-  height: 0.6276083467094703}
-- {id: 1, label: BODY, length: 0.0995960371977216, volume: 0.2310109289617486, height: 0.5894714939658761}
-- {id: 2, label: UNLABELED, length: 0.012168234676326523, volume: 0.006830601092896175,
-  height: 0.6966292134831461}
-- {id: 3, label: HEAD, length: 0.07900240751761252, volume: 0.10368852459016392, height: 0.7865168539325841}
-- {id: 4, label: ARM_A, length: 0.16765292579501506, volume: 0.08907103825136611,
-  height: 0.8588014981273406}
-- {id: 5, label: LEG_B, length: 0.24705730596443531, volume: 0.24316939890710382,
-  height: 0.22754719865474277}
-- {id: 6, label: LEG_A, length: 0.2382091526459673, volume: 0.22964480874316937, height: 0.22222222222222218}
+- {id: 0, label: ARM_B, length: 0.0935215822586601, volume: 0.07164971251658558, height: 0.49369747899159666}
+- {id: 1, label: LOWBODY, length: 0.07197819844984805, volume: 0.1301783871443314,
+  height: 0.47058823529411764}
+- {id: 2, label: BODY, length: 0.029841250628434197, volume: 0.04231166150670794,
+  height: 0.5754901960784314}
+- {id: 3, label: HEAD_UPARM, length: 0.10094228046235099, volume: 0.1514079315936901,
+  height: 0.7202614379084967}
+- {id: 4, label: LEG_B, length: 0.25952212022859195, volume: 0.2500368568480023, height: 0.201510333863275}
+- {id: 5, label: ARM_A, length: 0.1823887553033536, volume: 0.08978328173374611, height: 0.8086419753086419}
+- {id: 6, label: LEG_A, length: 0.2618058126687611, volume: 0.26463216865693645, height: 0.2100301659125188}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [1, 6]
 - [2, 3]
-- [2, 4]
-- [3, 4]
-- [5, 6]
+- [2, 5]
+- [3, 5]
+- [4, 6]

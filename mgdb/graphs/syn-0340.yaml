@@ -1,39 +1,30 @@
 id: syn-0340
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_hips
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: arm_on_body_l+kick_r+arm_on_body_l+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  upper_pose: arm_on_body_l
+  leg_pose: kick_r
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.2226392265370715, volume: 0.1950993377483444, height: 0.2503453992815694}
-- {id: 1, label: ARM_B, length: 0.19425015287784636, volume: 0.15271523178807947,
-  height: 0.7298701298701298}
-- {id: 2, label: UNLABELED, length: 0.011594260390246908, volume: 0.009271523178807946,
-  height: 0.5584415584415584}
-- {id: 3, label: BODY, length: 0.07814898905831334, volume: 0.1866225165562914, height: 0.6825396825396826}
-- {id: 4, label: HEAD, length: 0.06827961157681778, volume: 0.11271523178807948, height: 0.908225108225108}
-- {id: 5, label: UNLABELED, length: 0.011594260390246908, volume: 0.009271523178807946,
-  height: 0.5584415584415584}
-- {id: 6, label: ARM_A, length: 0.1942501528778464, volume: 0.15165562913907285, height: 0.7298701298701299}
-- {id: 7, label: LEG_A, length: 0.21924334629161077, volume: 0.18264900662251657,
-  height: 0.2503453992815694}
+- {id: 0, label: ARM_A, length: 0.20989797234590962, volume: 0.09452201933404941,
+  height: 0.6815068493150684}
+- {id: 1, label: LEG_B, length: 0.28306645837995215, volume: 0.25118919748350466,
+  height: 0.4032314717246225}
+- {id: 2, label: BODY_ARM, length: 0.1059319374802337, volume: 0.2646923431026546,
+  height: 0.684931506849315}
+- {id: 3, label: HEAD_UPARM, length: 0.09830083269484441, volume: 0.15682062298603652,
+  height: 0.8972602739726028}
+- {id: 4, label: LEG_A, length: 0.3028027990990601, volume: 0.2327758170937548, height: 0.26891006551518754}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]
+- [2, 4]

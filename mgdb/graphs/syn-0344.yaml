@@ -1,36 +1,27 @@
 id: syn-0344
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: BODY_ARM+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: t_pose~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: arm_on_body_l+kick_r+arm_on_body_l+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: t_pose
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: kick_r
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: LEG_B, length: 0.2414917995481929, volume: 0.2547385401263611, height: 0.2805735930735931}
-- {id: 1, label: ARM_B, length: 0.16658805730015688, volume: 0.09880360263476273,
-  height: 0.9072150072150073}
-- {id: 2, label: LOWBODY, length: 0.08118680662937776, volume: 0.19962360532329615,
-  height: 0.6823593073593073}
-- {id: 3, label: LEG_A, length: 0.2369085338645248, volume: 0.23699421965317918, height: 0.29220779220779214}
-- {id: 4, label: BODY, length: 0.014553848540152587, volume: 0.013711520365640543,
-  height: 0.8037518037518038}
-- {id: 5, label: HEAD, length: 0.07515840517932265, volume: 0.11036429627638124, height: 0.9090909090909091}
-- {id: 6, label: ARM_A, length: 0.18411254893827242, volume: 0.08576421562037909,
-  height: 0.7918258212375858}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.31197965167418457, volume: 0.2722213634255681,
+  height: 0.8992361927144537}
+- {id: 1, label: LEG_B, length: 0.28173122313493026, volume: 0.24130468387695164,
+  height: 0.3974358974358976}
+- {id: 2, label: BODY_ARM, length: 0.10491465840630083, volume: 0.24625135260473024,
+  height: 0.6756756756756757}
+- {id: 3, label: LEG_A, length: 0.30137446678458424, volume: 0.24022260009275004,
+  height: 0.2652761457109282}
 edges:
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,40 +1,35 @@
 id: syn-0345
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: arm_on_body_l+lunge_l+arm_on_body_l+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: lunge_l
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: LEG_B, length: 0.20918943283394217, volume: 0.2161796536796537, height: 0.28571428571428575}
-- {id: 1, label: LOWBODY, length: 0.09196032133969968, volume: 0.23403679653679654,
-  height: 0.6563251563251563}
-- {id: 2, label: ARM_B, length: 0.18138910487866206, volume: 0.09185606060606061,
-  height: 0.6898477866219804}
-- {id: 3, label: LEG_A, length: 0.23522019148292972, volume: 0.24567099567099568,
-  height: 0.2621256294725683}
-- {id: 4, label: BODY, length: 0.019041820558602107, volume: 0.02840909090909091,
-  height: 0.791125541125541}
-- {id: 5, label: HEAD, length: 0.07892461258721058, volume: 0.11160714285714285, height: 0.9025974025974025}
-- {id: 6, label: ARM_A, length: 0.16136429608439742, volume: 0.07129329004329005,
-  height: 0.8215007215007212}
-- {id: 7, label: UNLABELED, length: 0.02291022023455613, volume: 0.000946969696969697,
-  height: 0.7997835497835499}
+- {id: 0, label: ARM_A, length: 0.22744571959951632, volume: 0.14429012345679013,
+  height: 0.6835401157981805}
+- {id: 1, label: LEG_B, length: 0.26556511686341594, volume: 0.19413580246913578,
+  height: 0.23461538461538461}
+- {id: 2, label: UNLABELED, length: 0.01930205739423853, volume: 0.009567901234567902,
+  height: 0.49401709401709404}
+- {id: 3, label: BODY_ARM, length: 0.10733788866794848, volume: 0.24907407407407406,
+  height: 0.6381410256410256}
+- {id: 4, label: HEAD_UPARM, length: 0.09677293992920832, volume: 0.1560185185185185,
+  height: 0.8839743589743589}
+- {id: 5, label: LEG_A, length: 0.2835762775456725, volume: 0.24691358024691357, height: 0.2576312576312575}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
-- [6, 7]
+- [2, 3]
+- [2, 5]
+- [3, 4]
+- [3, 5]

@@ -1,37 +1,36 @@
 id: syn-0346
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+t_pose+upper_arm_on_body_l+t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: t_pose
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: t_pose
 nodes:
-- {id: 0, label: ARM_B, length: 0.1603583080548244, volume: 0.07428115015974442, height: 0.7993297025555092}
-- {id: 1, label: BODY, length: 0.015659825902616015, volume: 0.020766773162939296,
-  height: 0.7907647907647908}
-- {id: 2, label: HEAD, length: 0.07991672415575875, volume: 0.1080937167199148, height: 0.9025974025974025}
-- {id: 3, label: LOWBODY, length: 0.07889859468402888, volume: 0.21472310969116082,
-  height: 0.6628469569646038}
-- {id: 4, label: LEG_B, length: 0.24928083843007917, volume: 0.24494142705005323,
-  height: 0.26195081514230445}
-- {id: 5, label: ARM_A, length: 0.17039650938616177, volume: 0.10223642172523961,
-  height: 0.6926406926406926}
-- {id: 6, label: LEG_A, length: 0.24548919938653102, volume: 0.23495740149094782,
-  height: 0.2670807453416149}
+- {id: 0, label: ARM_B, length: 0.19064559522502203, volume: 0.09792785878741367,
+  height: 0.8346581875993642}
+- {id: 1, label: LEG_B, length: 0.26538490391784725, volume: 0.2451266308518803, height: 0.2596319723979298}
+- {id: 2, label: LOWBODY, length: 0.07383868887588509, volume: 0.170376055257099,
+  height: 0.6554054054054054}
+- {id: 3, label: BODY, length: 0.024495779846149944, volume: 0.027168073676132002,
+  height: 0.7702702702702702}
+- {id: 4, label: HEAD_UPARM, length: 0.08169844714776443, volume: 0.13737528779739064,
+  height: 0.8986486486486487}
+- {id: 5, label: LEG_A, length: 0.26286508039552486, volume: 0.22870299309286263,
+  height: 0.2596319723979298}
+- {id: 6, label: ARM_A, length: 0.1010715045918065, volume: 0.0933231005372218, height: 0.7133712660028448}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 3]
 - [1, 5]
+- [2, 3]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
 - [3, 6]
-- [4, 6]

@@ -1,39 +1,35 @@
 id: syn-0350
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+kick_r+upper_arm_on_body_l+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: rest
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: kick_r
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.16405126415481705, volume: 0.08853486550013058,
-  height: 0.6912280701754385}
-- {id: 1, label: UNLABELED, length: 0.026128068200877447, volume: 0.0007834943849569077,
-  height: 0.5394736842105263}
-- {id: 2, label: HEAD, length: 0.08040223449622497, volume: 0.10812222512405328, height: 0.9013157894736841}
-- {id: 3, label: UNLABELED, length: 0.010024385937144066, volume: 0.006529119874640899,
-  height: 0.793859649122807}
-- {id: 4, label: LEG_B, length: 0.2388794664992282, volume: 0.24693131365891877, height: 0.26483762597984317}
-- {id: 5, label: BODY, length: 0.08222723411640541, volume: 0.21062940715591538, height: 0.6776315789473685}
-- {id: 6, label: ARM_A, length: 0.15008178860711824, volume: 0.09375816139984329,
-  height: 0.7828947368421052}
-- {id: 7, label: LEG_A, length: 0.24820555798818453, volume: 0.24471141290154086,
-  height: 0.272883295194508}
+- {id: 0, label: ARM_B, length: 0.1915012629839359, volume: 0.09481299061105125, height: 0.6815068493150684}
+- {id: 1, label: LEG_B, length: 0.2582568267921, volume: 0.24734492842850547, height: 0.4032314717246225}
+- {id: 2, label: BODY, length: 0.020412340688208207, volume: 0.022164075727258738,
+  height: 0.773972602739726}
+- {id: 3, label: HEAD_UPARM, length: 0.08968516181000703, volume: 0.15130060027705095,
+  height: 0.8972602739726028}
+- {id: 4, label: LEG_A, length: 0.2767378241206655, volume: 0.24211174388179157, height: 0.26891006551518754}
+- {id: 5, label: LOWBODY, length: 0.0721566874816131, volume: 0.15314760658765586,
+  height: 0.6643835616438356}
+- {id: 6, label: ARM_A, length: 0.09124989612347013, volume: 0.08911805448668617,
+  height: 0.714041095890411}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
+- [1, 4]
+- [1, 5]
 - [2, 3]
-- [3, 5]
-- [3, 6]
+- [2, 5]
+- [2, 6]
 - [4, 5]
-- [4, 7]
 - [5, 6]
-- [5, 7]

@@ -1,32 +1,29 @@
 id: syn-0351
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+legs_together+upper_arm_on_body_l+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: legs_together
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.2476311010317083, volume: 0.24755965292841647, height: 0.2411873840445269}
-- {id: 1, label: ARM_B, length: 0.16211883429813145, volume: 0.0938177874186551, height: 0.8413299663299662}
-- {id: 2, label: BODY, length: 0.0877252381870694, volume: 0.20227765726681127, height: 0.6029411764705883}
-- {id: 3, label: LEG_A, length: 0.25208647332618417, volume: 0.23793383947939262,
-  height: 0.2663352272727273}
-- {id: 4, label: HEAD, length: 0.08264426841354976, volume: 0.12161062906724511, height: 0.8004261363636364}
-- {id: 5, label: ARM_A, length: 0.16779408474335683, volume: 0.0968004338394794, height: 0.842476489028213}
+- {id: 0, label: ARM_B, length: 0.2563025264222359, volume: 0.09375463581071056, height: 0.8213643282136432}
+- {id: 1, label: BODY_LEGS, length: 0.45472142295816714, volume: 0.6595460614152202,
+  height: 0.3449423419239996}
+- {id: 2, label: BODY, length: 0.026093423075366818, volume: 0.018839934727785192,
+  height: 0.7686453576864536}
+- {id: 3, label: HEAD_UPARM, length: 0.12921391287148448, volume: 0.15160955347871233,
+  height: 0.8969748858447488}
+- {id: 4, label: ARM_A, length: 0.1336687146727456, volume: 0.07624981456757157, height: 0.7096427612140745}
 edges:
 - [0, 2]
 - [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]

@@ -1,36 +1,36 @@
 id: syn-0352
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+t_pose+upper_arm_on_body_l+squat
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: t_pose
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: squat
 nodes:
-- {id: 0, label: LEG_B, length: 0.23133303371244515, volume: 0.2272665672855401, height: 0.21892109500805143}
-- {id: 1, label: LOWBODY, length: 0.08260053822699924, volume: 0.21859330532592497,
-  height: 0.5611111111111111}
-- {id: 2, label: BODY, length: 0.018871165311429388, volume: 0.02656186475132132,
-  height: 0.6712962962962963}
-- {id: 3, label: ARM_B, length: 0.16544094881781007, volume: 0.08171839002574877,
-  height: 0.8444444444444443}
-- {id: 4, label: LEG_A, length: 0.23458840749233828, volume: 0.2390567827618919, height: 0.2104938271604938}
-- {id: 5, label: HEAD, length: 0.07335666310465891, volume: 0.1070605773139992, height: 0.7611111111111112}
-- {id: 6, label: ARM_A, length: 0.19380924333431898, volume: 0.09974251253557394,
-  height: 0.8096949891067539}
+- {id: 0, label: ARM_B, length: 0.17369007020375446, volume: 0.09121778052168544,
+  height: 0.8827220077220079}
+- {id: 1, label: LEG_B, length: 0.27369359466215737, volume: 0.2464886556567372, height: 0.2596319723979298}
+- {id: 2, label: BODY, length: 0.023351103427605293, volume: 0.03951227041210064,
+  height: 0.7612612612612611}
+- {id: 3, label: LOWBODY, length: 0.06961135576321213, volume: 0.15403611668467357,
+  height: 0.6489951489951491}
+- {id: 4, label: HEAD_UPARM, length: 0.09705884324955413, volume: 0.1611359777743479,
+  height: 0.891891891891892}
+- {id: 5, label: LEG_A, length: 0.27109488031346135, volume: 0.2299737613829295, height: 0.2596319723979298}
+- {id: 6, label: ARM_A, length: 0.09150015238025516, volume: 0.07763543756752586,
+  height: 0.7030030030030032}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 4]
-- [1, 2]
-- [1, 4]
-- [1, 6]
+- [1, 3]
+- [1, 5]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [2, 6]
 - [3, 5]
+- [3, 6]

@@ -1,41 +1,36 @@
 id: syn-0353
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+walk_l+upper_arm_on_body_l+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: walk_l
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: kick_r
 nodes:
-- {id: 0, label: UNLABELED, length: 0.014950613216004766, volume: 0.0009301089556205155,
-  height: 0.9505208333333334}
-- {id: 1, label: ARM_B, length: 0.14659310961641345, volume: 0.08410842412968376,
-  height: 0.7966145833333335}
-- {id: 2, label: UNLABELED, length: 0.02500804816760043, volume: 0.0026574541589157587,
-  height: 0.9739583333333334}
-- {id: 3, label: BODY, length: 0.08856906705426211, volume: 0.21419080520861017, height: 0.537181712962963}
-- {id: 4, label: LEG_B, length: 0.23115402306754776, volume: 0.24076534679776773,
-  height: 0.2057291666666667}
-- {id: 5, label: LEG_A, length: 0.2456142460995329, volume: 0.2523252723890513, height: 0.22585227272727282}
-- {id: 6, label: HEAD, length: 0.07457605292127313, volume: 0.10709540260430508, height: 0.7129836309523809}
-- {id: 7, label: ARM_A, length: 0.17353483985736556, volume: 0.09792718575604571,
-  height: 0.720407196969697}
+- {id: 0, label: LOWBODY, length: 0.08499756399341048, volume: 0.18536811236301895,
+  height: 0.6388888888888888}
+- {id: 1, label: ARM_B, length: 0.19113444864928253, volume: 0.10001543448062972,
+  height: 0.7899305555555556}
+- {id: 2, label: LEG_B, length: 0.2494448221455821, volume: 0.2146936255594999, height: 0.26422764227642276}
+- {id: 3, label: BODY, length: 0.01963423318374384, volume: 0.014817101404537734,
+  height: 0.7569444444444444}
+- {id: 4, label: HEAD_UPARM, length: 0.08707887815873178, volume: 0.1532643926531872,
+  height: 0.888888888888889}
+- {id: 5, label: LEG_A, length: 0.2613530285415951, volume: 0.2437104491433863, height: 0.25966183574879215}
+- {id: 6, label: ARM_A, length: 0.10635702532765415, volume: 0.08813088439574007,
+  height: 0.7039473684210527}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 5]
+- [0, 6]
 - [1, 3]
-- [1, 6]
-- [1, 7]
+- [1, 4]
+- [2, 5]
 - [3, 4]
-- [3, 5]
 - [3, 6]
-- [3, 7]
-- [4, 5]
-- [6, 7]

@@ -1,32 +1,28 @@
 id: syn-0355
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+knee_raised_r+upper_arm_on_body_l+arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: knee_raised_r
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: arm_on_body_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.188835426346832, volume: 0.08244170096021948, height: 0.9078525641025641}
-- {id: 1, label: BODY, length: 0.08737707029338887, volume: 0.22194787379972566, height: 0.6737891737891738}
-- {id: 2, label: LEG_B, length: 0.2358833804230365, volume: 0.24773662551440329, height: 0.3073941562313655}
-- {id: 3, label: HEAD, length: 0.08053839582803721, volume: 0.11851851851851852, height: 0.9030448717948717}
-- {id: 4, label: LEG_A, length: 0.24457908084910238, volume: 0.2353909465020576, height: 0.26043237807943687}
-- {id: 5, label: ARM_A, length: 0.16278664625960299, volume: 0.09396433470507544,
-  height: 0.7845326716294458}
+- {id: 0, label: LEG_B, length: 0.312776786171283, volume: 0.2452543659832954, height: 0.44694498804087845}
+- {id: 1, label: HEAD_BODY_UPARMS, length: 0.13278758555286954, volume: 0.23264996203492788,
+  height: 0.8767123287671234}
+- {id: 2, label: BODY_ARM, length: 0.09280102557089757, volume: 0.17934700075930146,
+  height: 0.67053038285915}
+- {id: 3, label: LEG_A, length: 0.3464167171959755, volume: 0.25208807896735, height: 0.26900933095096274}
+- {id: 4, label: ARM_A, length: 0.11521788550897434, volume: 0.0906605922551253, height: 0.7174657534246576}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 5]
+- [2, 3]
 - [2, 4]
-- [3, 5]

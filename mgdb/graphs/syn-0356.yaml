@@ -1,33 +1,33 @@
 id: syn-0356
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+kick_r+upper_arm_on_body_l+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: kick_r
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.16658437961044958, volume: 0.08774834437086092,
-  height: 0.7981898238747553}
-- {id: 1, label: LEG_B, length: 0.24403869680044196, volume: 0.2330298013245033, height: 0.26900933095096274}
-- {id: 2, label: HEAD, length: 0.07836551288867351, volume: 0.11837748344370862, height: 0.909491193737769}
-- {id: 3, label: BODY, length: 0.08623551223147086, volume: 0.2134381898454746, height: 0.6856925418569254}
-- {id: 4, label: LEG_A, length: 0.24977051668304479, volume: 0.2544150110375276, height: 0.2758185174390362}
-- {id: 5, label: ARM_A, length: 0.17500538178591918, volume: 0.09299116997792495,
-  height: 0.8295973432959736}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.28419522341884873, volume: 0.2637430512662137,
+  height: 0.8992361927144537}
+- {id: 1, label: LEG_B, length: 0.2566406734324921, volume: 0.24135268684373068, height: 0.3974358974358976}
+- {id: 2, label: BODY, length: 0.022590834964791532, volume: 0.024243360098826435,
+  height: 0.7623873873873874}
+- {id: 3, label: LEG_A, length: 0.27500601795802243, volume: 0.24135268684373068,
+  height: 0.2652761457109282}
+- {id: 4, label: LOWBODY, length: 0.07391747437678171, volume: 0.14746757257566398,
+  height: 0.6493416493416494}
+- {id: 5, label: ARM_A, length: 0.08764977584906332, volume: 0.08184064237183447,
+  height: 0.7015015015015018}
 edges:
 - [0, 2]
-- [0, 3]
-- [0, 5]
 - [1, 3]
 - [1, 4]
-- [2, 3]
+- [2, 4]
 - [2, 5]
 - [3, 4]
-- [3, 5]
+- [4, 5]

@@ -1,36 +1,41 @@
 id: syn-0357
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: upper_arm_on_body_l+lunge_l+upper_arm_on_body_l+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: lunge_l
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: ARM_B, length: 0.1813553944024041, volume: 0.10822625513313024, height: 0.5464661654135339}
-- {id: 1, label: HEAD, length: 0.07301038402609643, volume: 0.1122002914293284, height: 0.731578947368421}
-- {id: 2, label: BODY, length: 0.018934384807325434, volume: 0.02450655715988873,
-  height: 0.6473684210526316}
-- {id: 3, label: LOWBODY, length: 0.08342289283096103, volume: 0.20943171280964368,
-  height: 0.5469556243550052}
-- {id: 4, label: LEG_B, length: 0.24916003854404759, volume: 0.24996688303086503,
-  height: 0.22493467711832785}
-- {id: 5, label: ARM_A, length: 0.17121276830861917, volume: 0.07245992846734668,
-  height: 0.831578947368421}
-- {id: 6, label: LEG_A, length: 0.2229041370805463, volume: 0.22320837196979737, height: 0.21678108314263916}
+- {id: 0, label: ARM_B, length: 0.200477497563418, volume: 0.13469261662032747, height: 0.6811965811965812}
+- {id: 1, label: LEG_B, length: 0.24227090170546212, volume: 0.1946246524559778, height: 0.23461538461538461}
+- {id: 2, label: LOWBODY, length: 0.017608965006039767, volume: 0.010812480691998765,
+  height: 0.49401709401709404}
+- {id: 3, label: HEAD_UPARM, length: 0.08068685542200782, volume: 0.13685511275872722,
+  height: 0.8916239316239315}
+- {id: 4, label: LOWBODY, length: 0.07868221963645938, volume: 0.16357738646895276,
+  height: 0.6227106227106227}
+- {id: 5, label: BODY, length: 0.020452816530090567, volume: 0.025486561631139947,
+  height: 0.752136752136752}
+- {id: 6, label: LEG_A, length: 0.25870220183550335, volume: 0.23880135928328702,
+  height: 0.2576312576312575}
+- {id: 7, label: ARM_A, length: 0.10111854230101898, volume: 0.09514983008958913,
+  height: 0.6681749622926092}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 5]
-- [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 6]
+- [2, 4]
+- [2, 6]
+- [3, 5]
+- [4, 5]
 - [4, 6]
+- [4, 7]
+- [5, 7]

@@ -1,36 +1,29 @@
 id: syn-0359
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hand_on_belly_l+squat+hand_on_belly_l+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: hand_on_belly_l
+  leg_pose: squat
+  left_arm_pose: hand_on_belly_l
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.16560424166150858, volume: 0.08361566607941456,
-  height: 0.6500000000000002}
-- {id: 1, label: BODY, length: 0.01390935382175469, volume: 0.016668925328635315,
-  height: 0.712962962962963}
-- {id: 2, label: HEAD, length: 0.07391373320953028, volume: 0.1119392871662827, height: 0.8095238095238095}
-- {id: 3, label: LOWBODY, length: 0.08107814583994569, volume: 0.19745222929936304,
-  height: 0.6016865079365079}
-- {id: 4, label: LEG_B, length: 0.2544223903066975, volume: 0.2551836292180512, height: 0.2298347910592809}
-- {id: 5, label: ARM_A, length: 0.1692952570943761, volume: 0.09811627591814609, height: 0.8335978835978836}
-- {id: 6, label: LEG_A, length: 0.24177687806618717, volume: 0.23702398699010707,
-  height: 0.24560041407867492}
+- {id: 0, label: ARM_A, length: 0.12151360437957011, volume: 0.10407896646828277,
+  height: 0.6409356725146199}
+- {id: 1, label: LEG_B, length: 0.33489243795586815, volume: 0.257802293511395, height: 0.24921277552856494}
+- {id: 2, label: BODY_ARM, length: 0.0910916319861057, volume: 0.18594861373203658,
+  height: 0.587719298245614}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.1366351168819103, volume: 0.2106256350704021,
+  height: 0.8508771929824562}
+- {id: 4, label: LEG_A, length: 0.31586720879654573, volume: 0.2415444912178836, height: 0.2442289935364727}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
+- [1, 4]
+- [2, 3]
+- [2, 4]

@@ -1,43 +1,26 @@
 id: syn-0360
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c0
+topology: BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: wave_r~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hand_on_belly_l+kick_r+hand_on_belly_l+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: wave_r
-  jitter_deg: 10.0
+  upper_pose: hand_on_belly_l
+  leg_pose: kick_r
+  left_arm_pose: hand_on_belly_l
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.18924466735626488, volume: 0.11178286596346798,
-  height: 0.8446294094332145}
-- {id: 1, label: HEAD, length: 0.08186775389743937, volume: 0.1254180602006689, height: 0.7988505747126436}
-- {id: 2, label: BODY, length: 0.028285890413014124, volume: 0.02276820169796758,
-  height: 0.6942528735632184}
-- {id: 3, label: LOWBODY, length: 0.06257461326319473, volume: 0.11191149987136609,
-  height: 0.5632183908045976}
-- {id: 4, label: LEG_B, length: 0.276862973881024, volume: 0.2410599434010805, height: 0.2526389866291344}
-- {id: 5, label: LOWBODY, length: 0.034524907094115875, volume: 0.04888088500128634,
-  height: 0.6494252873563218}
-- {id: 6, label: LEG_A, length: 0.24453525595357228, volume: 0.22613841008489838,
-  height: 0.26436781609195403}
-- {id: 7, label: LOWARM_A, length: 0.04827148821315358, volume: 0.05634165165937741,
-  height: 0.6117496807151979}
-- {id: 8, label: ARM_A, length: 0.03383244992822119, volume: 0.0556984821198868, height: 0.6863711001642037}
+- {id: 0, label: HEAD_UPARM, length: 0.31197965167418457, volume: 0.27843564973511997,
+  height: 0.8992361927144537}
+- {id: 1, label: LEG_B, length: 0.28173122313493026, volume: 0.24322218759738237,
+  height: 0.3974358974358976}
+- {id: 2, label: BODY_ARM, length: 0.10491465840630085, volume: 0.23870364599563726,
+  height: 0.6756756756756757}
+- {id: 3, label: LEG_A, length: 0.30137446678458424, volume: 0.2396385166718604, height: 0.2652761457109282}
 edges:
-- [0, 1]
 - [0, 2]
 - [1, 2]
-- [2, 5]
-- [2, 8]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [3, 7]
-- [4, 6]
-- [5, 7]
-- [5, 8]
+- [1, 3]
+- [2, 3]

@@ -1,33 +1,34 @@
 id: syn-0361
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: wave_r~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hand_on_belly_l+lunge_l+hand_on_belly_l+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: wave_r
-  jitter_deg: 10.0
+  upper_pose: hand_on_belly_l
+  leg_pose: lunge_l
+  left_arm_pose: hand_on_belly_l
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: LEG_B, length: 0.24726211158853437, volume: 0.2623469528133168, height: 0.2997685185185185}
-- {id: 1, label: BODY, length: 0.08723125373289344, volume: 0.21460998761865455, height: 0.6799270990447461}
-- {id: 2, label: ARM_B, length: 0.1734918734658122, volume: 0.10620442977025725, height: 0.8787393162393161}
-- {id: 3, label: HEAD, length: 0.08149415556050582, volume: 0.11349566652909616, height: 0.9032451923076923}
-- {id: 4, label: LEG_A, length: 0.23690477365717377, volume: 0.22052551932865594,
-  height: 0.2903069153069153}
-- {id: 5, label: ARM_A, length: 0.17361583199508043, volume: 0.08281744394001926,
-  height: 0.7096595932802829}
+- {id: 0, label: ARM_A, length: 0.22765680536003202, volume: 0.14634910686305233,
+  height: 0.6833746898263029}
+- {id: 1, label: LEG_B, length: 0.2682547959666755, volume: 0.19711689125665935, height: 0.23461538461538461}
+- {id: 2, label: BODY, length: 0.019497551219016362, volume: 0.01096834848010028,
+  height: 0.49401709401709404}
+- {id: 3, label: BODY_ARM, length: 0.09710549916440568, volume: 0.23252898777812597,
+  height: 0.6378205128205128}
+- {id: 4, label: HEAD_UPARM, length: 0.10103697219110756, volume: 0.17173299905985584,
+  height: 0.8769230769230768}
+- {id: 5, label: LEG_A, length: 0.286448376098763, volume: 0.2413036665622062, height: 0.2576312576312575}
 edges:
 - [0, 1]
+- [0, 2]
+- [0, 3]
 - [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 5]
+- [3, 4]
 - [3, 5]

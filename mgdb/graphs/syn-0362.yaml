@@ -1,36 +1,28 @@
 id: syn-0362
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: wave_r~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_head+t_pose+hands_on_head+t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: wave_r
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: t_pose
+  left_arm_pose: hands_on_head
+  right_arm_pose: t_pose
 nodes:
-- {id: 0, label: ARM_B, length: 0.16299886968889798, volume: 0.10037523452157597,
-  height: 0.8474038842647642}
-- {id: 1, label: LEG_B, length: 0.2553586051337619, volume: 0.2425623157330474, height: 0.2479101358411704}
-- {id: 2, label: BODY, length: 0.015222054623629846, volume: 0.021709997319753416,
-  height: 0.6883780332056194}
-- {id: 3, label: HEAD, length: 0.07385561473564449, volume: 0.10586974001608147, height: 0.7816091954022988}
-- {id: 4, label: LOWBODY, length: 0.08565015597494265, volume: 0.19726614848566068,
-  height: 0.5809386973180076}
-- {id: 5, label: LEG_A, length: 0.24740993193402452, volume: 0.24055213079603324,
-  height: 0.25737131434282856}
-- {id: 6, label: ARM_A, length: 0.1595047679090988, volume: 0.09166443312784776, height: 0.6483937518420277}
+- {id: 0, label: ARM_A, length: 0.17590381014054493, volume: 0.0986024844720497, height: 0.8227450980392156}
+- {id: 1, label: LEG_B, length: 0.24827425127282926, volume: 0.24782608695652172,
+  height: 0.25617021276595736}
+- {id: 2, label: BODY, length: 0.08258397430956249, volume: 0.2093167701863354, height: 0.6674509803921569}
+- {id: 3, label: HEAD_UPARM, length: 0.2445424367608772, volume: 0.20838509316770187,
+  height: 0.8964341085271319}
+- {id: 4, label: LEG_A, length: 0.2486955275161861, volume: 0.23586956521739127, height: 0.25617021276595736}
 edges:
 - [0, 2]
 - [0, 3]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [4, 5]
-- [4, 6]

@@ -1,33 +1,29 @@
 id: syn-0363
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_head+walk_l+hands_on_head+a_pose
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: walk_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: walk_l
+  left_arm_pose: hands_on_head
+  right_arm_pose: a_pose
 nodes:
-- {id: 0, label: ARM_B, length: 0.1541639358581575, volume: 0.0971016428476025, height: 0.7349380630630631}
-- {id: 1, label: LEG_B, length: 0.23332431994620859, volume: 0.2309336182716709, height: 0.28224566029444076}
-- {id: 2, label: BODY, length: 0.09644610945517802, volume: 0.227861626819821, height: 0.662625861155273}
-- {id: 3, label: HEAD, length: 0.08569556484974972, volume: 0.10992386803793242, height: 0.8980152027027027}
-- {id: 4, label: ARM_A, length: 0.17255141638922947, volume: 0.09790303192199813,
-  height: 0.7491554054054055}
-- {id: 5, label: LEG_A, length: 0.25781865350147665, volume: 0.23627621210097502,
-  height: 0.24765190722637526}
+- {id: 0, label: ARM_A, length: 0.16058058704719166, volume: 0.09194505151420543,
+  height: 0.7323498419388831}
+- {id: 1, label: LEG_B, length: 0.23900817485129353, volume: 0.2174523883858882, height: 0.2606080855329101}
+- {id: 2, label: BODY, length: 0.09292092622202024, volume: 0.22338432719325632, height: 0.6446414182111201}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.2570721640651123, volume: 0.21979394317827036,
+  height: 0.8900996264009963}
+- {id: 4, label: LEG_A, length: 0.25041814781438226, volume: 0.24742428972837965,
+  height: 0.25610482430017856}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 4]

@@ -1,36 +1,29 @@
 id: syn-0364
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_head+walk_r+hands_on_head+rest
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: walk_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: walk_r
+  left_arm_pose: hands_on_head
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: ARM_B, length: 0.13640183738531164, volume: 0.09629532317393588,
-  height: 0.7135740971357409}
-- {id: 1, label: HEAD, length: 0.08060609830236723, volume: 0.1246715712033631, height: 0.9038051750380517}
-- {id: 2, label: LEG_B, length: 0.2628777329983461, volume: 0.24421965317919073, height: 0.2509386098427193}
-- {id: 3, label: LOWBODY, length: 0.08368810323026857, volume: 0.20336311087756173,
-  height: 0.6638127853881279}
-- {id: 4, label: BODY, length: 0.01748571860839232, volume: 0.014976353126642142,
-  height: 0.7838660578386606}
-- {id: 5, label: ARM_A, length: 0.1550555246150911, volume: 0.08788754598003151, height: 0.7132800608828006}
-- {id: 6, label: LEG_A, length: 0.26388498486022294, volume: 0.22858644245927479,
-  height: 0.24429223744292225}
+- {id: 0, label: ARM_A, length: 0.17969429273097817, volume: 0.09557796741660202,
+  height: 0.7216242661448141}
+- {id: 1, label: LEG_B, length: 0.24630665869546028, volume: 0.2504266873545384, height: 0.250025367833587}
+- {id: 2, label: BODY, length: 0.09171231659228002, volume: 0.21923972071373157, height: 0.6578028471662638}
+- {id: 3, label: HEAD_UPARM, length: 0.24972059158162116, volume: 0.21148176881303338,
+  height: 0.892959541255177}
+- {id: 4, label: LEG_A, length: 0.23256614039966048, volume: 0.22327385570209463,
+  height: 0.26723744292237445}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
-- [2, 6]
-- [3, 4]
-- [3, 6]
-- [4, 5]
+- [2, 4]

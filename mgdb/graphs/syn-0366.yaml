@@ -1,35 +1,30 @@
 id: syn-0366
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_r~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_head+knee_raised_r+hands_on_head+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: walk_r
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: knee_raised_r
+  left_arm_pose: hands_on_head
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: ARM_B, length: 0.15662947481739753, volume: 0.08792079207920792,
-  height: 0.7109053497942386}
-- {id: 1, label: UNLABELED, length: 0.012711222455512532, volume: 0.009768976897689768,
-  height: 0.7916666666666666}
-- {id: 2, label: HEAD, length: 0.08438927752448395, volume: 0.10943894389438942, height: 0.9027777777777777}
-- {id: 3, label: LEG_B, length: 0.2541307541602399, volume: 0.24924092409240922, height: 0.25831228956228963}
-- {id: 4, label: BODY, length: 0.08635246395745276, volume: 0.21267326732673264, height: 0.6661220043572986}
-- {id: 5, label: ARM_A, length: 0.17601569405532497, volume: 0.09993399339933992,
-  height: 0.7023809523809523}
-- {id: 6, label: LEG_A, length: 0.2297711130295884, volume: 0.231023102310231, height: 0.2765046296296296}
+- {id: 0, label: LEG_B, length: 0.23498997630667473, volume: 0.23996852871754523,
+  height: 0.4409051909051909}
+- {id: 1, label: ARM_A, length: 0.16707705533703457, volume: 0.09661683713611328,
+  height: 0.8312990409764605}
+- {id: 2, label: BODY, length: 0.07433132823990232, volume: 0.1848937844217152, height: 0.6759759759759758}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.2647552824350906, volume: 0.21746656176239182,
+  height: 0.9015015015015017}
+- {id: 4, label: LEG_A, length: 0.25884635768129777, volume: 0.26105428796223445,
+  height: 0.26537406972189564}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 4]
-- [1, 5]
-- [3, 4]
-- [3, 6]
-- [4, 5]
-- [4, 6]
+- [1, 3]
+- [2, 3]
+- [2, 4]

@@ -1,35 +1,29 @@
 id: syn-0368
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_r~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_head+lunge_l+hands_on_head+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: walk_r
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: lunge_l
+  left_arm_pose: hands_on_head
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.27568070454611304, volume: 0.2434098360655738, height: 0.29462174940898345}
-- {id: 1, label: LOWBODY, length: 0.09071406740331116, volume: 0.21429508196721314,
-  height: 0.7083333333333334}
-- {id: 2, label: LEG_A, length: 0.24247469615259146, volume: 0.23226229508196722,
-  height: 0.2986111111111111}
-- {id: 3, label: ARM_B, length: 0.16202343027081426, volume: 0.0840655737704918, height: 0.7803497942386831}
-- {id: 4, label: BODY, length: 0.017493178840725338, volume: 0.019672131147540985,
-  height: 0.8402777777777778}
-- {id: 5, label: HEAD, length: 0.06809558969614053, volume: 0.10452459016393444, height: 0.9305555555555557}
-- {id: 6, label: ARM_A, length: 0.1435183330903042, volume: 0.1017704918032787, height: 0.6967592592592592}
+- {id: 0, label: ARM_A, length: 0.16234960890352287, volume: 0.09567804572502349,
+  height: 0.6614219114219113}
+- {id: 1, label: LEG_B, length: 0.23979115094650005, volume: 0.22909489508299405,
+  height: 0.23805623805623805}
+- {id: 2, label: BODY, length: 0.08118553199556888, volume: 0.20591919824616348, height: 0.6063973063973065}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.27520795521043184, volume: 0.22439711869715,
+  height: 0.8764822134387353}
+- {id: 4, label: LEG_A, length: 0.2414657529439764, volume: 0.24491074224866896, height: 0.2533670033670033}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 6]
-- [3, 4]
-- [3, 5]
-- [4, 5]
-- [4, 6]
+- [2, 3]
+- [2, 4]

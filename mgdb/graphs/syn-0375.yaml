@@ -1,40 +1,38 @@
 id: syn-0375
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_hips+t_pose+hands_on_hips+t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: t_pose
+  left_arm_pose: hands_on_hips
+  right_arm_pose: t_pose
 nodes:
-- {id: 0, label: ARM_B, length: 0.1725664145494097, volume: 0.09036536211155896, height: 0.7725843339050886}
-- {id: 1, label: LOWBODY, length: 0.07671997667267902, volume: 0.051748797295540244,
-  height: 0.6854136429608126}
-- {id: 2, label: LOWBODY, length: 0.0540692435692245, volume: 0.10934858926017423,
-  height: 0.6344339622641509}
-- {id: 3, label: LEG_B, length: 0.2210059481536181, volume: 0.2665453127031595, height: 0.3170731707317073}
-- {id: 4, label: BODY, length: 0.02646700387794915, volume: 0.03835652060850345, height: 0.7896226415094338}
-- {id: 5, label: HEAD, length: 0.06703870516029282, volume: 0.10843843453387075, height: 0.9303338171262697}
-- {id: 6, label: LEG_A, length: 0.22848153241553268, volume: 0.25783383175139774,
-  height: 0.2729267222465993}
-- {id: 7, label: ARM_A, length: 0.15365117560129404, volume: 0.07736315173579508,
-  height: 0.8915094339622641}
+- {id: 0, label: ARM_B, length: 0.17540933582811022, volume: 0.10322380657160571,
+  height: 0.8342607313195548}
+- {id: 1, label: LEG_B, length: 0.24258249387158076, volume: 0.24752014879107254,
+  height: 0.2596319723979298}
+- {id: 2, label: BODY, length: 0.07715254308514204, volume: 0.19559826410415376, height: 0.6764705882352942}
+- {id: 3, label: HEAD, length: 0.0729096654741587, volume: 0.10430874147551146, height: 0.9045045045045047}
+- {id: 4, label: LOWBODY, length: 0.012080068906992782, volume: 0.010539367637941723,
+  height: 0.5540540540540541}
+- {id: 5, label: ARM_A, length: 0.18895184950305072, volume: 0.14832610043397396,
+  height: 0.7219492219492218}
+- {id: 6, label: LEG_A, length: 0.2309140433309648, volume: 0.19048357098574087, height: 0.2462462462462462}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 6]
+- [2, 5]
+- [3, 5]
 - [4, 5]
-- [4, 7]
-- [5, 7]
+- [4, 6]
+- [5, 6]

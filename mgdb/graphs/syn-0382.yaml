@@ -1,37 +1,38 @@
 id: syn-0382
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_hips+lunge_l+hands_on_hips+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: lunge_l
+  left_arm_pose: hands_on_hips
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.17996072273830102, volume: 0.09798190675017397,
-  height: 0.7585532746823069}
-- {id: 1, label: LOWBODY, length: 0.07497259303788302, volume: 0.17661795407098121,
-  height: 0.6515151515151517}
-- {id: 2, label: BODY, length: 0.030202120304075913, volume: 0.04370215727209464,
-  height: 0.7954545454545456}
-- {id: 3, label: HEAD, length: 0.07107440336424456, volume: 0.10452331245650662, height: 0.9166666666666667}
-- {id: 4, label: LEG_B, length: 0.23728671781503868, volume: 0.25177453027139873,
-  height: 0.2715909090909091}
-- {id: 5, label: ARM_A, length: 0.16032232973725807, volume: 0.07042449547668754,
-  height: 0.9434343434343437}
-- {id: 6, label: LEG_A, length: 0.2461811130031988, volume: 0.25497564370215725, height: 0.3023415977961433}
+- {id: 0, label: ARM_B, length: 0.15998701557261297, volume: 0.10245197563642042,
+  height: 0.6724852071005915}
+- {id: 1, label: LEG_B, length: 0.23886195700872154, volume: 0.22911135405278774,
+  height: 0.24171864171864169}
+- {id: 2, label: BODY, length: 0.08562480179967971, volume: 0.2144307355926909, height: 0.6238782051282051}
+- {id: 3, label: LOWARM_A, length: 0.020845831265178735, volume: 0.027018585038263314,
+  height: 0.4897435897435898}
+- {id: 4, label: HEAD, length: 0.0796009086162504, volume: 0.10604404185538029, height: 0.8907692307692306}
+- {id: 5, label: ARM_A, length: 0.1953952471018197, volume: 0.13571763235983134, height: 0.6807692307692308}
+- {id: 6, label: LEG_A, length: 0.21968423863573688, volume: 0.18522567546462596,
+  height: 0.23905325443786976}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 4]
-- [1, 6]
+- [1, 3]
 - [2, 3]
+- [2, 4]
 - [2, 5]
 - [3, 5]
-- [4, 6]
+- [3, 6]
+- [4, 5]
+- [5, 6]

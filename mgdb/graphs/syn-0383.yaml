@@ -1,33 +1,30 @@
 id: syn-0383
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+BODY_LEGS+HEAD+LEG/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: reach_side_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_hips+legs_together+hands_on_hips+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: reach_side_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: legs_together
+  left_arm_pose: hands_on_hips
+  right_arm_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1617369471402622, volume: 0.09838688174910012, height: 0.6555733761026465}
-- {id: 1, label: HEAD, length: 0.07159504456676843, volume: 0.11865084655379284, height: 0.8421926910299004}
-- {id: 2, label: BODY, length: 0.0970205707826208, volume: 0.2495667244367418, height: 0.6401468788249695}
-- {id: 3, label: LEG_B, length: 0.24587111187384747, volume: 0.21263831489134782,
-  height: 0.2770475227502528}
-- {id: 4, label: ARM_A, length: 0.17697563474638311, volume: 0.0926543127582989, height: 0.88532477947073}
-- {id: 5, label: LEG_A, length: 0.24680069089011808, volume: 0.22810291961071857,
-  height: 0.2727713178294574}
+- {id: 0, label: ARM_A, length: 0.2199620747495325, volume: 0.0963227631383058, height: 0.7583170254403132}
+- {id: 1, label: BODY, length: 0.12096690203365008, volume: 0.23864820604436507, height: 0.6582552271088681}
+- {id: 2, label: HEAD, length: 0.10083810563580474, volume: 0.10123567068631831, height: 0.9031963470319636}
+- {id: 3, label: BODY_LEGS, length: 0.29445530142134757, volume: 0.39749888343010276,
+  height: 0.2428393524283935}
+- {id: 4, label: LEG_A, length: 0.26377761615966516, volume: 0.16629447670090816,
+  height: 0.717310087173101}
 edges:
 - [0, 1]
 - [0, 2]
 - [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [3, 4]

@@ -1,37 +1,34 @@
 id: syn-0387
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_hips+squat+hands_on_hips+arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 2
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: squat
+  left_arm_pose: hands_on_hips
+  right_arm_pose: arm_on_body_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.16681598081802368, volume: 0.08238293304709512,
-  height: 0.7241379310344827}
-- {id: 1, label: BODY, length: 0.015378868363832633, volume: 0.015430028176573192,
-  height: 0.8087201125175809}
-- {id: 2, label: HEAD, length: 0.07007965069566899, volume: 0.1039849724942976, height: 0.9113924050632911}
-- {id: 3, label: LEG_B, length: 0.2320259104749153, volume: 0.22125318663625385, height: 0.2745253164556962}
-- {id: 4, label: LOWBODY, length: 0.09907021455702558, volume: 0.23306051254528376,
-  height: 0.6776840131270511}
-- {id: 5, label: ARM_A, length: 0.17620896487746365, volume: 0.09781296122366832,
-  height: 0.7409827140329385}
-- {id: 6, label: LEG_A, length: 0.24042041021307015, volume: 0.24607540587682813,
-  height: 0.29614978902953587}
+- {id: 0, label: LEG_B, length: 0.2827236520517796, volume: 0.25999121651295565, height: 0.24607571560480143}
+- {id: 1, label: HEAD_UPARM, length: 0.09879426309747648, volume: 0.15356463182550142,
+  height: 0.868421052631579}
+- {id: 2, label: BODY_ARM, length: 0.1039262445501589, volume: 0.22866344605475042,
+  height: 0.6052631578947368}
+- {id: 3, label: UNLABELED, length: 0.017459461827039092, volume: 0.0076123554384423964,
+  height: 0.45614035087719296}
+- {id: 4, label: ARM_A, length: 0.2404916973324922, volume: 0.14243888156931636, height: 0.6549707602339182}
+- {id: 5, label: LEG_A, length: 0.25660468114105384, volume: 0.20772946859903385,
+  height: 0.23196881091617924}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 6]
+- [3, 5]
 - [4, 5]
-- [4, 6]

@@ -1,30 +1,40 @@
 id: syn-0389
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2+LOWARM/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_r~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: hands_on_hips+lunge_l+hands_on_hips+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 1
-  pose: arm_on_body_r
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: lunge_l
+  left_arm_pose: hands_on_hips
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: LEG_B, length: 0.2909448385456904, volume: 0.22524594352881053, height: 0.2720211988304093}
-- {id: 1, label: BODY_ARM, length: 0.0966258669172268, volume: 0.2381499936118564,
-  height: 0.690515350877193}
-- {id: 2, label: LEG_A, length: 0.28924778114992705, volume: 0.2611473105915421, height: 0.3016050765210899}
-- {id: 3, label: HEAD_UPARM, length: 0.0964217230034885, volume: 0.17324645458029897,
-  height: 0.9007675438596491}
-- {id: 4, label: ARM_A, length: 0.22675979038366723, volume: 0.10221029768749203,
-  height: 0.7903766769865841}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.25324304426581057, volume: 0.21769772905246668,
+  height: 0.882346189164371}
+- {id: 1, label: LEG_B, length: 0.23724122059019453, volume: 0.23445575567736882,
+  height: 0.24481658692185004}
+- {id: 2, label: LOWBODY, length: 0.07543799351416723, volume: 0.19765074393108847,
+  height: 0.6136363636363638}
+- {id: 3, label: BODY, length: 0.01638422707119729, volume: 0.010336726703210649,
+  height: 0.7441077441077442}
+- {id: 4, label: LOWARM_A, length: 0.020217675177148682, volume: 0.020673453406421297,
+  height: 0.4848484848484848}
+- {id: 5, label: ARM_A, length: 0.18441143711436198, volume: 0.13343774471417383,
+  height: 0.6708754208754211}
+- {id: 6, label: LEG_A, length: 0.21306440226711965, volume: 0.18574784651527015,
+  height: 0.2354312354312354}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [3, 4]
+- [2, 3]
+- [2, 4]
+- [3, 5]
+- [4, 5]
+- [4, 6]
+- [5, 6]

@@ -1,29 +1,28 @@
 id: syn-0390
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_r~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: head_on_shoulder_l+knee_raised_l+head_on_shoulder_l+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 2
-  pose: arm_on_body_r
-  jitter_deg: 10.0
+  upper_pose: head_on_shoulder_l
+  leg_pose: knee_raised_l
+  left_arm_pose: head_on_shoulder_l
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: BODY_ARM, length: 0.11190295511880438, volume: 0.27265361242403785,
-  height: 0.6797121007647323}
-- {id: 1, label: HEAD_UPARM, length: 0.10216395999071527, volume: 0.1573261309925726,
-  height: 0.9033119658119658}
-- {id: 2, label: LEG_B, length: 0.2910043453943406, volume: 0.21498987170830522, height: 0.2893356643356644}
-- {id: 3, label: LEG_A, length: 0.293102343910386, volume: 0.2567184334908845, height: 0.282312925170068}
-- {id: 4, label: ARM_A, length: 0.2018263955857538, volume: 0.09831195138419987, height: 0.8322649572649572}
+- {id: 0, label: ARM_A, length: 0.19350304334317223, volume: 0.10304054054054056,
+  height: 0.8504464285714286}
+- {id: 1, label: LEG_B, length: 0.27063911545405833, volume: 0.2553746928746929, height: 0.23378191856452712}
+- {id: 2, label: BODY, length: 0.08056848984485827, volume: 0.19272113022113024, height: 0.6006944444444445}
+- {id: 3, label: HEAD_UPARM, length: 0.21005442371642558, volume: 0.21790540540540546,
+  height: 0.7972883597883597}
+- {id: 4, label: LEG_A, length: 0.24523492764148552, volume: 0.230958230958231, height: 0.3881330309901739}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
+- [1, 2]
 - [1, 4]
 - [2, 3]
+- [2, 4]

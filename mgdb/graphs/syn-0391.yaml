@@ -1,52 +1,28 @@
 id: syn-0391
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c2
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: head_on_shoulder_l+knee_raised_r+head_on_shoulder_l+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 0
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: head_on_shoulder_l
+  leg_pose: knee_raised_r
+  left_arm_pose: head_on_shoulder_l
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: LEG_B, length: 0.24624286103188356, volume: 0.20704627217466814,
-  height: 0.2808441558441559}
-- {id: 1, label: ARM_B, length: 0.19718905390469088, volume: 0.12430219575735017,
-  height: 0.690672963400236}
-- {id: 2, label: LOWBODY, length: 0.0627141336646998, volume: 0.11561840962659718,
-  height: 0.7012987012987013}
-- {id: 3, label: BODY, length: 0.011982769396262074, volume: 0.011164867882396724,
-  height: 0.7922077922077921}
-- {id: 4, label: HEAD_UPARM, length: 0.08244312370847817, volume: 0.15730058305421163,
-  height: 0.9025974025974025}
-- {id: 5, label: LOWBODY, length: 0.016844311309627425, volume: 0.011412976057561095,
-  height: 0.606060606060606}
-- {id: 6, label: LOWBODY, length: 0.0917081270986793, volume: 0.05483190671132613,
-  height: 0.6834415584415585}
-- {id: 7, label: LEG_A, length: 0.25285390186347834, volume: 0.2291278997642972, height: 0.2811147186147186}
-- {id: 8, label: ARM_A, length: 0.038021718022200446, volume: 0.08919488897159161,
-  height: 0.6688311688311689}
+- {id: 0, label: LEG_B, length: 0.24989403087652318, volume: 0.23368066196751455,
+  height: 0.4660997732426304}
+- {id: 1, label: ARM_A, length: 0.17636268282092343, volume: 0.1028194912657064, height: 0.880030721966206}
+- {id: 2, label: BODY, length: 0.07753651424441062, volume: 0.19353355807539074, height: 0.7142857142857143}
+- {id: 3, label: LEG_A, length: 0.2752634844912254, volume: 0.2542139135764634, height: 0.28053830227743254}
+- {id: 4, label: HEAD_UPARM, length: 0.22094328756691733, volume: 0.2157523751149249,
+  height: 0.957400257400257}
 edges:
-- [0, 1]
-- [0, 5]
-- [0, 6]
-- [0, 7]
-- [1, 3]
+- [0, 2]
+- [0, 3]
+- [1, 2]
 - [1, 4]
-- [1, 5]
-- [1, 6]
-- [1, 7]
 - [2, 3]
-- [2, 5]
-- [2, 6]
-- [2, 8]
-- [3, 4]
-- [3, 6]
-- [5, 6]
-- [5, 7]
-- [5, 8]
-- [6, 7]
+- [2, 4]

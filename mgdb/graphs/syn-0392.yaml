@@ -1,38 +1,29 @@
 id: syn-0392
-topology: ARM+BODY+HEAD_UPARMS_BODY+LEG*2+LOWARM*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: head_on_shoulder_l+squat+head_on_shoulder_l+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 1
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: head_on_shoulder_l
+  leg_pose: squat
+  left_arm_pose: head_on_shoulder_l
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: LOWARM_B, length: 0.11262338364802468, volume: 0.042947202521670606,
-  height: 0.6298701298701298}
-- {id: 1, label: ARM_A, length: 0.035910517563701734, volume: 0.045442605726293675,
-  height: 0.7380952380952379}
-- {id: 2, label: BODY, length: 0.035910517563701706, volume: 0.02928815340162858,
-  height: 0.7294372294372294}
-- {id: 3, label: LEG_B, length: 0.299571280180305, volume: 0.2315471499868663, height: 0.2866353504651376}
-- {id: 4, label: LOWARM_A, length: 0.06738901909965957, volume: 0.13199369582348308,
-  height: 0.6615505706414797}
-- {id: 5, label: HEAD_UPARMS_BODY, length: 0.14879075928156202, volume: 0.27685841870239036,
-  height: 0.8636363636363635}
-- {id: 6, label: LEG_A, length: 0.29980452266304547, volume: 0.24192277383766747,
-  height: 0.2941919191919192}
+- {id: 0, label: ARM_A, length: 0.20202043938177816, volume: 0.10545129579982127,
+  height: 0.7954144620811286}
+- {id: 1, label: LEG_B, length: 0.2561333970848568, volume: 0.2561811140899613, height: 0.22096908939014195}
+- {id: 2, label: BODY, length: 0.07526971956788586, volume: 0.18319928507596067, height: 0.5403880070546736}
+- {id: 3, label: LEG_A, length: 0.24828831775528726, volume: 0.24232946082812032,
+  height: 0.22096908939014195}
+- {id: 4, label: HEAD_UPARM, length: 0.218288126210192, volume: 0.2128388442061364,
+  height: 0.8066515495086923}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
+- [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 5]
-- [4, 6]

@@ -1,36 +1,28 @@
 id: syn-0397
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: mix
+  name: head_on_shoulder_l+kick_r+head_on_shoulder_l+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 0
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: head_on_shoulder_l
+  leg_pose: kick_r
+  left_arm_pose: head_on_shoulder_l
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.12519139635151993, volume: 0.0945823047940756, height: 0.6920077972709552}
-- {id: 1, label: BODY, length: 0.08320620201592593, volume: 0.16084188644926592, height: 0.6587719298245613}
-- {id: 2, label: UNLABELED, length: 0.027013548690905234, volume: 0.000909445238404573,
-  height: 0.6063596491228069}
-- {id: 3, label: HEAD, length: 0.10141182188381821, volume: 0.1520072755619072, height: 0.8874269005847951}
-- {id: 4, label: LEG_B, length: 0.2800118630690137, volume: 0.2525659347797843, height: 0.2713815789473684}
-- {id: 5, label: ARM_A, length: 0.14286226562661788, volume: 0.12277510718461737,
-  height: 0.7202517162471397}
-- {id: 6, label: LEG_A, length: 0.24030290236219912, volume: 0.21631804599194487,
-  height: 0.28289473684210525}
+- {id: 0, label: ARM_A, length: 0.09768297269540628, volume: 0.08512224209898628,
+  height: 0.7406349206349208}
+- {id: 1, label: LEG_B, length: 0.2733772922023661, volume: 0.23151460942158614, height: 0.4201465201465203}
+- {id: 2, label: BODY, length: 0.08737231598954537, volume: 0.15593321407274896, height: 0.6864468864468867}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.2491293472804991, volume: 0.29695885509838993,
+  height: 0.9445665445665443}
+- {id: 4, label: LEG_A, length: 0.2924380718321832, volume: 0.23047107930828858, height: 0.2804347826086956}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 3]
+- [1, 2]
 - [1, 4]
-- [1, 5]
-- [1, 6]
-- [3, 5]
-- [4, 6]
+- [2, 3]
+- [2, 4]

@@ -1,30 +1,31 @@
 id: syn-0402
-topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hand_on_belly_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
-  seed: 1
-  index: 2
-  pose: hand_on_belly_l
-  jitter_deg: 10.0
+  declared_topology: free
 nodes:
-- {id: 0, label: LEG_B, length: 0.3052066605211822, volume: 0.25578611332801277, height: 0.2683982683982684}
-- {id: 1, label: BODY_ARM, length: 0.09490251034080394, volume: 0.22705506783719073,
-  height: 0.6693722943722943}
-- {id: 2, label: ARM_A, length: 0.21609165093971403, volume: 0.09324288374567705,
-  height: 0.6976256067165159}
-- {id: 3, label: LEG_A, length: 0.26697586907644, volume: 0.2283852088321362, height: 0.3051948051948052}
-- {id: 4, label: HEAD_UPARMS_BODY, length: 0.11682330912185981, volume: 0.19553072625698323,
-  height: 0.8893698893698895}
+- {id: 0, label: ARM_B, length: 0.18034001441682287, volume: 0.10718281494741555,
+  height: 0.8372093023255813}
+- {id: 1, label: LEG_B, length: 0.24606474213378415, volume: 0.24580443052136947,
+  height: 0.23428995546759018}
+- {id: 2, label: BODY, length: 0.07230926115203601, volume: 0.1867308122622511, height: 0.5763081395348837}
+- {id: 3, label: HEAD, length: 0.07757483915036939, volume: 0.11971358245692551, height: 0.7725290697674418}
+- {id: 4, label: LEG_A, length: 0.24957512746600644, volume: 0.23517565450883868,
+  height: 0.23404255319148926}
+- {id: 5, label: ARM_A, length: 0.17413601568098108, volume: 0.10539270530319984,
+  height: 0.8372093023255813}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
+- [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

@@ -1,36 +1,29 @@
 id: syn-0404
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_clasped~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: arm_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
-  seed: 1
-  index: 1
-  pose: hands_clasped
-  jitter_deg: 10.0
+  declared_topology: free
 nodes:
-- {id: 0, label: LEG_B, length: 0.24732993385922777, volume: 0.22564652284604048,
-  height: 0.2803030303030303}
-- {id: 1, label: LOWBODY, length: 0.08720953870744301, volume: 0.22162669167894947,
-  height: 0.68882098293863}
-- {id: 2, label: ARM_B, length: 0.14542479513874318, volume: 0.08696234758140156,
-  height: 0.8013296227581941}
-- {id: 3, label: LEG_A, length: 0.2583773145027896, volume: 0.24936352673187723, height: 0.3426097711811998}
-- {id: 4, label: BODY, length: 0.014222544074259448, volume: 0.011791504756800212,
-  height: 0.8167388167388167}
-- {id: 5, label: HEAD, length: 0.06811273277520895, volume: 0.10786546965027469, height: 0.9155844155844155}
-- {id: 6, label: ARM_A, length: 0.17932314094232812, volume: 0.0967439367546563, height: 0.7548701298701299}
+- {id: 0, label: ARM_B, length: 0.15229450562884092, volume: 0.10740122426266001,
+  height: 0.6359090909090909}
+- {id: 1, label: LEG_B, length: 0.25429628471280247, volume: 0.24529771841958822,
+  height: 0.22896518375241767}
+- {id: 2, label: BODY, length: 0.07472820486932291, volume: 0.18642181413466893, height: 0.5632102272727273}
+- {id: 3, label: HEAD, length: 0.0801699309379591, volume: 0.12120200333889818, height: 0.7549715909090908}
+- {id: 4, label: LEG_A, length: 0.2579241020918933, volume: 0.23394546466332777, height: 0.22872340425531906}
+- {id: 5, label: ARM_A, length: 0.1805869717591813, volume: 0.105731775180857, height: 0.82421875}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
+- [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 5]
+- [3, 5]

@@ -1,44 +1,29 @@
 id: syn-0406
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c3
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 0
-  pose: hands_on_head
-  jitter_deg: 10.0
+  declared_topology: free
 nodes:
-- {id: 0, label: UNLABELED, length: 0.025357768455952296, volume: 0.002374356944994064,
-  height: 0.9128205128205128}
-- {id: 1, label: ARM_B, length: 0.1349367737717174, volume: 0.08574066745811898, height: 0.8646723646723646}
-- {id: 2, label: LOWARM_A, length: 0.03744723336148085, volume: 0.03060282284659016,
-  height: 0.9487179487179487}
-- {id: 3, label: UNLABELED, length: 0.011398056820821383, volume: 0.00896979290331091,
-  height: 0.7692307692307692}
-- {id: 4, label: HEAD, length: 0.06368374931585219, volume: 0.06780108165149717, height: 0.8653846153846154}
-- {id: 5, label: BODY, length: 0.07212095080966693, volume: 0.19496108692784592, height: 0.6597222222222223}
-- {id: 6, label: LEG_B, length: 0.23598240579759816, volume: 0.24930747922437677,
-  height: 0.2666488603988604}
-- {id: 7, label: ARM_A, length: 0.19027155164124573, volume: 0.1239941960163567, height: 0.8989010989010989}
-- {id: 8, label: LEG_A, length: 0.2288015100256649, volume: 0.23624851602690938, height: 0.2581378432442262}
+- {id: 0, label: ARM_B, length: 0.16101050848940665, volume: 0.10925196850393698,
+  height: 0.6970486111111113}
+- {id: 1, label: LEG_B, length: 0.2488706423926794, volume: 0.21303587051618544, height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.09091402160337717, volume: 0.21872265966754154, height: 0.6610243055555555}
+- {id: 3, label: HEAD, length: 0.08272593602078157, volume: 0.12565616797900261, height: 0.9013888888888889}
+- {id: 4, label: LEG_A, length: 0.2593400175597932, volume: 0.24103237095363075, height: 0.26697530864197516}
+- {id: 5, label: ARM_A, length: 0.15713887393396214, volume: 0.09230096237970252,
+  height: 0.7130555555555556}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
+- [2, 3]
 - [2, 4]
-- [2, 7]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [3, 7]
-- [4, 7]
-- [5, 6]
-- [5, 7]
-- [5, 8]
-- [6, 8]

@@ -1,46 +1,28 @@
 id: syn-0409
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_hips~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
-  seed: 1
-  index: 0
-  pose: hands_on_hips
-  jitter_deg: 10.0
+  declared_topology: free
 nodes:
-- {id: 0, label: LEG_B, length: 0.22555325733456133, volume: 0.19159424049811905,
-  height: 0.30042270531400966}
-- {id: 1, label: ARM_B, length: 0.17519532315810699, volume: 0.13879880658970034,
-  height: 0.7569444444444445}
-- {id: 2, label: UNLABELED, length: 0.012667863276081376, volume: 0.009339732779867686,
-  height: 0.625}
-- {id: 3, label: HEAD, length: 0.06460534181368899, volume: 0.10870411207679334, height: 0.9391025641025642}
-- {id: 4, label: BODY, length: 0.07393769341098683, volume: 0.1809573226099364, height: 0.7361111111111112}
-- {id: 5, label: UNLABELED, length: 0.012667863276081381, volume: 0.009210014269036192,
-  height: 0.8472222222222222}
-- {id: 6, label: LOWBODY, length: 0.012667863276081381, volume: 0.010507199377351147,
-  height: 0.625}
-- {id: 7, label: ARM_A, length: 0.200214595765691, volume: 0.16539110131015694, height: 0.8021771771771772}
-- {id: 8, label: LEG_A, length: 0.22249019868872077, volume: 0.18549747048903878,
-  height: 0.29921497584541057}
+- {id: 0, label: ARM_B, length: 0.1851867734312165, volume: 0.09867152346260981, height: 0.8129629629629631}
+- {id: 1, label: LEG_B, length: 0.2308976733637381, volume: 0.26794514677523035, height: 0.2727727727727728}
+- {id: 2, label: BODY, length: 0.06561249573104808, volume: 0.15202485536747376, height: 0.5942760942760942}
+- {id: 3, label: HEAD, length: 0.09486929826205384, volume: 0.12845511034926077, height: 0.8599537037037036}
+- {id: 4, label: LEG_A, length: 0.2308976733637381, volume: 0.254446110992072, height: 0.2727727727727728}
+- {id: 5, label: ARM_A, length: 0.19253608584820536, volume: 0.09845725305335332,
+  height: 0.8123456790123458}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
-- [1, 5]
+- [2, 3]
 - [2, 4]
-- [2, 6]
+- [2, 5]
 - [3, 5]
-- [3, 7]
-- [4, 5]
-- [4, 6]
-- [5, 7]
-- [6, 7]
-- [6, 8]
-- [7, 8]

@@ -1,48 +1,28 @@
 id: syn-0410
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_hips~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
-  seed: 1
-  index: 1
-  pose: hands_on_hips
-  jitter_deg: 10.0
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.17350742367072783, volume: 0.14727442356390777,
-  height: 0.7649344341913551}
-- {id: 1, label: LEG_B, length: 0.22945073141764366, volume: 0.20658403305344528,
-  height: 0.28408750374587943}
-- {id: 2, label: UNLABELED, length: 0.012019315903968543, volume: 0.007197121151539385,
-  height: 0.6197183098591549}
-- {id: 3, label: LOWBODY, length: 0.07648736034380199, volume: 0.16153538584566174,
-  height: 0.7253521126760564}
-- {id: 4, label: HEAD, length: 0.07305698696933906, volume: 0.11555377848860457, height: 0.9371614301191767}
-- {id: 5, label: BODY, length: 0.018028973855952826, volume: 0.02065840330534453,
-  height: 0.8380281690140845}
-- {id: 6, label: LOWBODY, length: 0.01626878579442828, volume: 0.016926562708250034,
-  height: 0.6197183098591549}
-- {id: 7, label: ARM_A, length: 0.17877354055706568, volume: 0.12741570038651207,
-  height: 0.7841890049977281}
-- {id: 8, label: LEG_A, length: 0.22240688148707208, volume: 0.19685459149673465,
-  height: 0.31690140845070425}
+- {id: 0, label: ARM_B, length: 0.17450817279021422, volume: 0.10411758106137103,
+  height: 0.8104286345558992}
+- {id: 1, label: LEG_B, length: 0.23089150364318958, volume: 0.2361718837652867, height: 0.40367765025299274}
+- {id: 2, label: BODY, length: 0.07255534720368957, volume: 0.17491304835633345, height: 0.6784083496412262}
+- {id: 3, label: HEAD, length: 0.0873281200333743, volume: 0.12105912711769326, height: 0.896404109589041}
+- {id: 4, label: LEG_A, length: 0.2606562881502967, volume: 0.2590598002917088, height: 0.263285728164772}
+- {id: 5, label: ARM_A, length: 0.1740605681792357, volume: 0.10467855940760687, height: 0.8108705258506406}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
 - [0, 5]
 - [1, 2]
+- [1, 4]
 - [2, 3]
-- [2, 6]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [4, 5]
-- [4, 7]
-- [5, 7]
-- [6, 7]
-- [6, 8]
-- [7, 8]

@@ -1,36 +1,25 @@
 id: syn-0414
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together
-  jitter_deg: 10.0
+  declared_topology: arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.17632406431389655, volume: 0.09523185747969609,
-  height: 0.8400974025974027}
-- {id: 1, label: BODY_LEGS, length: 0.18087638690105703, volume: 0.49882106366256224,
-  height: 0.5844155844155844}
-- {id: 2, label: BODY, length: 0.02008247822787173, volume: 0.013361278490961487,
-  height: 0.7997835497835498}
-- {id: 3, label: LEG_B, length: 0.16778434672702858, volume: 0.1091171076761855, height: 0.1948051948051948}
-- {id: 4, label: HEAD, length: 0.07946145224744507, volume: 0.10099554624050301, height: 0.9149659863945575}
-- {id: 5, label: LEG_A, length: 0.1844136537443738, volume: 0.09143306261461882, height: 0.1889020070838253}
-- {id: 6, label: ARM_A, length: 0.19105761783832717, volume: 0.09104008383547288,
-  height: 0.9218073593073592}
+- {id: 0, label: LEG_B, length: 0.3012816983864467, volume: 0.23561090541905083, height: 0.2662553858206031}
+- {id: 1, label: BODY_ARM, length: 0.09314933009975385, volume: 0.2245035341635813,
+  height: 0.6818693693693695}
+- {id: 2, label: HEAD_UPARM, length: 0.10273150651025695, volume: 0.18209357118815214,
+  height: 0.891891891891892}
+- {id: 3, label: LEG_A, length: 0.30961448360029076, volume: 0.250532929428924, height: 0.2720912401763464}
+- {id: 4, label: ARM_A, length: 0.1932229814032518, volume: 0.10725905980029171, height: 0.8441722972972974}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 4]
-- [2, 6]
-- [3, 5]
-- [4, 6]

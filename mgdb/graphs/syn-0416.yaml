@@ -1,34 +1,32 @@
 id: syn-0416
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 0
-  pose: legs_together_a
-  jitter_deg: 10.0
+  declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.19229851455184213, volume: 0.10623098293425055,
-  height: 0.8303571428571428}
-- {id: 1, label: BODY_LEGS, length: 0.15421607329803239, volume: 0.4458261674824712,
-  height: 0.6076530612244898}
-- {id: 2, label: HEAD, length: 0.07593070076573116, volume: 0.11588834501918242, height: 0.9131868131868133}
-- {id: 3, label: ARM_A, length: 0.20226505574992798, volume: 0.09247254927900515,
-  height: 0.6973214285714286}
-- {id: 4, label: LEG_B, length: 0.18376744546880908, volume: 0.1259425849980156, height: 0.1926406926406926}
-- {id: 5, label: LEG_A, length: 0.1915222101656573, volume: 0.113639370287075, height: 0.18487394957983197}
+- {id: 0, label: ARM_B, length: 0.10499690132059322, volume: 0.08907415533128565,
+  height: 0.7162162162162165}
+- {id: 1, label: LEG_B, length: 0.30046556733016244, volume: 0.24868363317244407,
+  height: 0.2728579643473259}
+- {id: 2, label: BODY, length: 0.07109595674142093, volume: 0.11222027204914438, height: 0.6632016632016633}
+- {id: 3, label: HEAD_BODY_UPARMS, length: 0.11071346470422082, volume: 0.2208205353225099,
+  height: 0.8843843843843843}
+- {id: 4, label: LEG_A, length: 0.30472168143674266, volume: 0.23530057042562527,
+  height: 0.27257044278320863}
+- {id: 5, label: ARM_A, length: 0.10800642846685987, volume: 0.09390083369899078,
+  height: 0.7162162162162162}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 5]
 - [2, 3]
-- [4, 5]
+- [2, 4]
+- [2, 5]
+- [3, 5]

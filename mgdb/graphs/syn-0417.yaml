@@ -1,37 +1,40 @@
 id: syn-0417
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: hands_clasped
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together_a
-  jitter_deg: 10.0
+  declared_topology: hands_clasped
 nodes:
-- {id: 0, label: ARM_B, length: 0.19286724856897874, volume: 0.09494219653179192,
-  height: 0.7354074074074074}
-- {id: 1, label: BODY, length: 0.016154653641577834, volume: 0.017196531791907516,
-  height: 0.7896296296296295}
-- {id: 2, label: BODY_LEGS, length: 0.15910883514043572, volume: 0.45173410404624276,
-  height: 0.5933333333333333}
-- {id: 3, label: HEAD, length: 0.09183018839601004, volume: 0.12572254335260116, height: 0.9063703703703703}
-- {id: 4, label: ARM_A, length: 0.18977437672642786, volume: 0.11054913294797689,
-  height: 0.7893333333333331}
-- {id: 5, label: LEG_A, length: 0.18239302186181952, volume: 0.10765895953757226,
-  height: 0.2008080808080808}
-- {id: 6, label: LEG_B, length: 0.1678716756647503, volume: 0.09219653179190752, height: 0.2497435897435898}
+- {id: 0, label: ARM_C, length: 0.270373271117742, volume: 0.19858989424206816, height: 0.7915468660149511}
+- {id: 1, label: LEG_B, length: 0.2457271875224098, volume: 0.234697147740626, height: 0.2722829212190913}
+- {id: 2, label: LOWBODY, length: 0.04932710957089535, volume: 0.04422604422604423,
+  height: 0.6928746928746929}
+- {id: 3, label: BODY, length: 0.027142366922540757, volume: 0.02296763166328384,
+  height: 0.861003861003861}
+- {id: 4, label: LOWBODY, length: 0.04334272769095019, volume: 0.10511697468219207,
+  height: 0.6283783783783784}
+- {id: 5, label: HEAD, length: 0.052832679313747376, volume: 0.09924153402414272,
+  height: 0.9324324324324326}
+- {id: 6, label: LOWBODY, length: 0.03735834581100501, volume: 0.05501548979809849,
+  height: 0.7381756756756755}
+- {id: 7, label: LOWBODY, length: 0.024663554785447683, volume: 0.015596624292276467,
+  height: 0.8351351351351352}
+- {id: 8, label: LEG_A, length: 0.24923275726526187, volume: 0.22454865933126802,
+  height: 0.271995399654974}
 edges:
-- [0, 1]
-- [0, 3]
-- [1, 2]
-- [1, 3]
+- [0, 6]
+- [0, 7]
 - [1, 4]
+- [1, 8]
 - [2, 4]
-- [2, 5]
 - [2, 6]
-- [5, 6]
+- [3, 5]
+- [3, 7]
+- [4, 6]
+- [4, 8]
+- [5, 7]
+- [6, 7]

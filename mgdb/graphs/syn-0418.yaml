@@ -1,26 +1,22 @@
 id: syn-0418
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 2
-  pose: legs_together_a
-  jitter_deg: 10.0
+  declared_topology: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.1974276002783778, volume: 0.113808197373657, height: 0.7983193277310924}
-- {id: 1, label: LEG_B, length: 0.21946074994522255, volume: 0.24724764557633638,
-  height: 0.3141045001510118}
-- {id: 2, label: BODY, length: 0.0678937871012935, volume: 0.19379228014325509, height: 0.6761904761904762}
-- {id: 3, label: HEAD, length: 0.09146416993478591, volume: 0.11593049476057833, height: 0.8953399541634834}
-- {id: 4, label: LEG_A, length: 0.23488217807065215, volume: 0.2399522483087943, height: 0.2922077922077922}
-- {id: 5, label: ARM_A, length: 0.18887151466966812, volume: 0.08926913383737897,
-  height: 0.744724025974026}
+- {id: 0, label: ARM_B, length: 0.17933264779796598, volume: 0.13440919641870236,
+  height: 0.9019524617996605}
+- {id: 1, label: LEG_B, length: 0.245411527347014, volume: 0.24284293135846136, height: 0.26511758118700995}
+- {id: 2, label: BODY, length: 0.0721173056601791, volume: 0.1844810434398143, height: 0.6521381578947368}
+- {id: 3, label: HEAD, length: 0.07489327754806666, volume: 0.0793633248590693, height: 0.867543859649123}
+- {id: 4, label: LEG_A, length: 0.24891259384880818, volume: 0.23234221288825024,
+  height: 0.2648376259798431}
+- {id: 5, label: ARM_A, length: 0.179332647797966, volume: 0.12656129103570243, height: 0.9019524617996605}
 edges:
 - [0, 2]
 - [0, 3]

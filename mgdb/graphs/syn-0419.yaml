@@ -1,38 +1,39 @@
 id: syn-0419
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 0
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: LEG_B, length: 0.2362174634408711, volume: 0.2364908643255151, height: 0.2704128023276959}
-- {id: 1, label: ARM_B, length: 0.1622481270000327, volume: 0.10599974083192952, height: 0.7202380952380952}
-- {id: 2, label: LOWBODY, length: 0.076302858907166, volume: 0.20344693533756641,
-  height: 0.673344017094017}
-- {id: 3, label: LEG_A, length: 0.23507288067082818, volume: 0.2337695995853311, height: 0.2843244226222949}
-- {id: 4, label: HEAD_UPARM, length: 0.11406426688419648, volume: 0.124659841907477,
-  height: 0.8925518925518926}
-- {id: 5, label: BODY, length: 0.049810574758384726, volume: 0.06336659323571336,
-  height: 0.8333333333333334}
-- {id: 6, label: ARM_A, length: 0.12628382833852086, volume: 0.03226642477646754,
-  height: 0.9700854700854701}
+- {id: 0, label: LEG_B, length: 0.2279443439858629, volume: 0.2030495831505046, height: 0.2594594594594594}
+- {id: 1, label: ARM_B, length: 0.1847236996792905, volume: 0.16169372531812196, height: 0.7263513513513513}
+- {id: 2, label: UNLABELED, length: 0.012959971123130704, volume: 0.00877577885037297,
+  height: 0.5675675675675675}
+- {id: 3, label: BODY, length: 0.0620530885372651, volume: 0.14118034225537515, height: 0.6698841698841701}
+- {id: 4, label: HEAD, length: 0.08327845675212539, volume: 0.12340939008336987, height: 0.8910969793322733}
+- {id: 5, label: UNLABELED, length: 0.012959971123130713, volume: 0.006252742430890741,
+  height: 0.5675675675675675}
+- {id: 6, label: ARM_A, length: 0.18472369967929053, volume: 0.16344888108819655,
+  height: 0.7263513513513513}
+- {id: 7, label: LEG_A, length: 0.23135676911990427, volume: 0.19218955682316805,
+  height: 0.2591591591591591}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 5]
+- [1, 6]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [4, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 6]
 - [5, 6]
+- [5, 7]
+- [6, 7]

@@ -1,28 +1,24 @@
 id: syn-0420
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  unit: pose
+  name: legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 1
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  declared_topology: legs_together
 nodes:
-- {id: 0, label: ARM_A, length: 0.2053040068666546, volume: 0.11018628616726121, height: 0.8070715962441315}
-- {id: 1, label: LEG_B, length: 0.24685459476785074, volume: 0.2508917954815696, height: 0.3054577464788733}
-- {id: 2, label: BODY, length: 0.08004323799505551, volume: 0.1804729818998547, height: 0.73302034428795}
-- {id: 3, label: HEAD_UPARM, length: 0.2072598260297953, volume: 0.21125644074514469,
-  height: 0.9459423205902079}
-- {id: 4, label: LEG_A, length: 0.2605383343406439, volume: 0.24719249570616994, height: 0.31072147168726644}
+- {id: 0, label: ARM_B, length: 0.2584889138765274, volume: 0.10409781890284205, height: 0.8456889605157133}
+- {id: 1, label: BODY_LEGS, length: 0.38157429082956357, volume: 0.6717338620841595,
+  height: 0.37079173438588336}
+- {id: 2, label: HEAD, length: 0.10909384339629506, volume: 0.12007050011015644, height: 0.896404109589041}
+- {id: 3, label: ARM_A, length: 0.25084295189761396, volume: 0.10409781890284205,
+  height: 0.8455790784557907}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]

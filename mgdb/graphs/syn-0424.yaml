@@ -1,32 +1,40 @@
 id: syn-0424
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: variant
-  name: full~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  name: t_pose~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
+  declared_topology: free
   seed: 1
-  index: 2
-  pose: full
+  index: 1
+  pose: t_pose
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.22282416949652448, volume: 0.08686168847831666,
-  height: 0.7010510510510509}
-- {id: 1, label: LEG_B, length: 0.23546363347153557, volume: 0.11098280728765718,
-  height: 0.1857445680975093}
-- {id: 2, label: LEG_A, length: 0.23514179112061395, volume: 0.10046189376443419,
-  height: 0.18932167461579227}
-- {id: 3, label: BODY_LEGS, length: 0.2134399860200224, volume: 0.5748011290736464,
-  height: 0.6147147147147147}
-- {id: 4, label: HEAD_UPARM, length: 0.09313041989130362, volume: 0.1268924813959456,
-  height: 0.9115186615186613}
+- {id: 0, label: ARM_B, length: 0.17749172217827275, volume: 0.09983117613956108,
+  height: 0.8100863243980009}
+- {id: 1, label: HEAD, length: 0.06569338935353262, volume: 0.11817670230725943, height: 0.915492957746479}
+- {id: 2, label: BODY, length: 0.020491959432359503, volume: 0.022172200337647725,
+  height: 0.8122065727699531}
+- {id: 3, label: LOWBODY, length: 0.08236420588148573, volume: 0.19538548114800228,
+  height: 0.6907668231611895}
+- {id: 4, label: LEG_B, length: 0.23729748830771882, volume: 0.24063027574563872,
+  height: 0.27801592161665634}
+- {id: 5, label: ARM_A, length: 0.16287399788463056, volume: 0.0842993809791784, height: 0.8115805946791862}
+- {id: 6, label: LEG_A, length: 0.22717809423781732, volume: 0.23837929093978621,
+  height: 0.29610219456272513}
+- {id: 7, label: UNLABELED, length: 0.02660914272418274, volume: 0.0011254924029262805,
+  height: 0.7690140845070422}
 edges:
-- [0, 3]
-- [0, 4]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [2, 3]
+- [2, 5]
 - [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]
+- [5, 7]

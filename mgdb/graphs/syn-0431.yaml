@@ -2,28 +2,32 @@ id: syn-0431
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: walk_l
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: variant
+  name: arms_raised~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 0
+  pose: arms_raised
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: BODY, length: 0.09309805568451676, volume: 0.2080736675658078, height: 0.6669281045751635}
-- {id: 1, label: LEG_B, length: 0.21970605181911365, volume: 0.21830527392800672,
-  height: 0.2934472934472933}
-- {id: 2, label: ARM_B, length: 0.16299873865894596, volume: 0.1085480420426007, height: 0.6909523809523809}
-- {id: 3, label: HEAD, length: 0.07919264624550339, volume: 0.12305832015626453, height: 0.8991666666666666}
-- {id: 4, label: LEG_A, length: 0.2697390583321442, volume: 0.24732583015533438, height: 0.25711583924349873}
-- {id: 5, label: ARM_A, length: 0.17526544925977589, volume: 0.09468886615198586,
-  height: 0.6726881720430106}
+- {id: 0, label: ARM_B, length: 0.1530357613509301, volume: 0.08543949899351377, height: 0.7953030303030303}
+- {id: 1, label: LEG_B, length: 0.22998437893055695, volume: 0.2382017445761575, height: 0.2278012684989429}
+- {id: 2, label: BODY, length: 0.09329659001509039, volume: 0.222545291881011, height: 0.5572638146167558}
+- {id: 3, label: LEG_A, length: 0.2562268945270409, volume: 0.2358532766718855, height: 0.2334486166007905}
+- {id: 4, label: UNLABELED, length: 0.013563804831154155, volume: 0.00883471259226124,
+  height: 0.6616161616161615}
+- {id: 5, label: HEAD, length: 0.06586549600445926, volume: 0.11585774994408413, height: 0.7386363636363636}
+- {id: 6, label: ARM_A, length: 0.1880270743407682, volume: 0.09326772534108702, height: 0.8245738636363636}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 3]
 - [0, 4]
-- [0, 5]
-- [1, 4]
+- [1, 2]
+- [1, 3]
 - [2, 3]
-- [2, 5]
-- [3, 5]
+- [2, 4]
+- [4, 5]
+- [4, 6]
+- [5, 6]

@@ -1,36 +1,45 @@
 id: syn-0432
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c3
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: variant
+  name: arms_raised~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 1
+  pose: arms_raised
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.13384694156581498, volume: 0.10057275992622076,
-  height: 0.8391812865497076}
-- {id: 1, label: LEG_B, length: 0.2166315045472602, volume: 0.23890884380157268, height: 0.4596291866028708}
-- {id: 2, label: BODY, length: 0.04669135910589387, volume: 0.03766624599553441, height: 0.7513157894736842}
-- {id: 3, label: LOWBODY, length: 0.0642447548658306, volume: 0.139792253179303, height: 0.6776315789473683}
-- {id: 4, label: UNLABELED, length: 0.014839567326413844, volume: 0.0033977283758858364,
-  height: 0.7807017543859648}
-- {id: 5, label: HEAD, length: 0.1390609447855323, volume: 0.12823997670129114, height: 0.9283121597096184}
-- {id: 6, label: LEG_A, length: 0.24806477545440428, volume: 0.25550917386661487,
-  height: 0.26728586171310625}
-- {id: 7, label: ARM_A, length: 0.13662015234884994, volume: 0.09591301815357733,
-  height: 0.8374060150375938}
+- {id: 0, label: UNLABELED, length: 0.021021769899846814, volume: 0.0007656967840735069,
+  height: 0.9662921348314608}
+- {id: 1, label: UNLABELED, length: 0.029105089240920375, volume: 0.0008750820389411508,
+  height: 0.9842696629213484}
+- {id: 2, label: ARM_B, length: 0.16608855871432227, volume: 0.09888427040035004,
+  height: 0.803370786516854}
+- {id: 3, label: LEG_B, length: 0.21150100490714635, volume: 0.22139575585211113,
+  height: 0.2145283511889208}
+- {id: 4, label: BODY, length: 0.08111624725856612, volume: 0.21089477138481733, height: 0.5396563119629874}
+- {id: 5, label: LEG_A, length: 0.2368506166033994, volume: 0.24217895427696348, height: 0.21006350757205658}
+- {id: 6, label: HEAD, length: 0.09822500571370484, volume: 0.12502734631371692, height: 0.7264931992903606}
+- {id: 7, label: ARM_A, length: 0.07395334265664624, volume: 0.07842922774010064,
+  height: 0.6761637239165329}
+- {id: 8, label: LOWARM_A, length: 0.08213836500544769, volume: 0.02154889520892584,
+  height: 0.8202247191011237}
 edges:
-- [0, 4]
-- [0, 5]
-- [0, 7]
-- [1, 3]
-- [1, 6]
-- [2, 3]
+- [0, 1]
+- [0, 2]
+- [1, 2]
 - [2, 4]
+- [2, 6]
+- [2, 7]
 - [3, 4]
-- [3, 6]
+- [3, 5]
 - [4, 5]
+- [4, 6]
 - [4, 7]
-- [5, 7]
+- [6, 7]
+- [6, 8]
+- [7, 8]

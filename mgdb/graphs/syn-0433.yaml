@@ -1,37 +1,37 @@
 id: syn-0433
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: squat
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: variant
+  name: arms_raised~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
+  seed: 1
+  index: 2
+  pose: arms_raised
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18424632136382102, volume: 0.09860319794155485,
-  height: 0.8162768031189082}
-- {id: 1, label: LEG_B, length: 0.21336820705834478, volume: 0.2688843962506892, height: 0.266374269005848}
-- {id: 2, label: BODY, length: 0.05351614525298624, volume: 0.06285609263003124, height: 0.6403508771929826}
-- {id: 3, label: UNLABELED, length: 0.012842289243089266, volume: 0.007627274398088585,
-  height: 0.6900584795321638}
-- {id: 4, label: LOWBODY, length: 0.042509064408968865, volume: 0.09014886969307111,
-  height: 0.5951916829109812}
-- {id: 5, label: HEAD, length: 0.10606937442763494, volume: 0.1184524903510384, height: 0.9038901601830664}
-- {id: 6, label: ARM_A, length: 0.18260252079677744, volume: 0.09713287998529682,
-  height: 0.8157894736842104}
-- {id: 7, label: LEG_A, length: 0.20484607744837752, volume: 0.25629479875022976,
-  height: 0.26105862947968217}
+- {id: 0, label: BODY, length: 0.08705779093017924, volume: 0.20696721311475408, height: 0.5461229946524064}
+- {id: 1, label: LEG_B, length: 0.2173070590115538, volume: 0.21990940465918896, height: 0.21177685950413222}
+- {id: 2, label: ARM_B, length: 0.17394466668002795, volume: 0.10461604831751509,
+  height: 0.8335561497326202}
+- {id: 3, label: LEG_A, length: 0.22657942815141321, volume: 0.24169542709232095,
+  height: 0.2494456762749446}
+- {id: 4, label: HEAD, length: 0.11396372391186536, volume: 0.1255392579810181, height: 0.7460227272727272}
+- {id: 5, label: ARM_A, length: 0.08064485277414682, volume: 0.0806729939603106, height: 0.6850649350649349}
+- {id: 6, label: LOWARM_A, length: 0.10050247854081368, volume: 0.020599654874892147,
+  height: 0.82260101010101}
 edges:
+- [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 4]
 - [0, 5]
-- [0, 6]
-- [1, 4]
-- [1, 7]
-- [2, 3]
+- [1, 3]
 - [2, 4]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 7]
+- [2, 5]
+- [4, 5]
+- [4, 6]
 - [5, 6]

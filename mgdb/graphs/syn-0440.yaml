@@ -1,36 +1,34 @@
 id: syn-0440
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: variant
+  name: wave_r~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
+  seed: 1
+  index: 0
+  pose: wave_r
+  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1094840249720318, volume: 0.09153018249883015, height: 0.7133307868601987}
-- {id: 1, label: LEG_B, length: 0.2820495619599918, volume: 0.24698175011698645, height: 0.26785714285714285}
-- {id: 2, label: LOWBODY, length: 0.04909130312119374, volume: 0.039962564342536276,
-  height: 0.622077922077922}
-- {id: 3, label: BODY, length: 0.03362445397306622, volume: 0.02049602246139448, height: 0.6897031539888682}
-- {id: 4, label: HEAD_BODY_UPARMS, length: 0.11196885568695895, volume: 0.2351895180159102,
-  height: 0.875811688311688}
-- {id: 5, label: LOWBODY, length: 0.03272753541412915, volume: 0.047356106691623774,
-  height: 0.6103896103896103}
-- {id: 6, label: LEG_A, length: 0.2820495619599918, volume: 0.2365933551708002, height: 0.26785714285714285}
-- {id: 7, label: ARM_A, length: 0.09900470291263644, volume: 0.08189050070191858,
-  height: 0.7106060606060608}
+- {id: 0, label: UNLABELED, length: 0.05010734822103422, volume: 0.004112109079103993,
+  height: 0.9827882960413081}
+- {id: 1, label: ARM_A, length: 0.17712055983174824, volume: 0.09836597770804027,
+  height: 0.8466172381835033}
+- {id: 2, label: BODY_ARM, length: 0.11609936628503005, volume: 0.27702629585542693,
+  height: 0.6204819277108433}
+- {id: 3, label: HEAD_UPARM, length: 0.08792848208546009, volume: 0.1544205172600368,
+  height: 0.8072289156626506}
+- {id: 4, label: LEG_B, length: 0.28568324581181304, volume: 0.23200952277892006,
+  height: 0.2538152610441766}
+- {id: 5, label: LEG_A, length: 0.2830609977649144, volume: 0.23406557731847205, height: 0.2540829986613118}
 edges:
-- [0, 3]
-- [0, 4]
-- [0, 7]
-- [1, 5]
-- [1, 6]
+- [0, 1]
+- [1, 2]
+- [1, 3]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 5]
-- [3, 7]
-- [4, 7]
-- [5, 6]
+- [4, 5]

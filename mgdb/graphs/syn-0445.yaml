@@ -1,39 +1,37 @@
 id: syn-0445
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: t_pose~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: walk_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 2
-  pose: t_pose
+  pose: walk_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.15362656441006725, volume: 0.09280411193603655,
-  height: 0.9175824175824175}
-- {id: 1, label: LEG_B, length: 0.23618982230061514, volume: 0.24624024367028363,
-  height: 0.2837788688852519}
-- {id: 2, label: BODY, length: 0.07982544111521374, volume: 0.2037883114410813, height: 0.6789844142785321}
-- {id: 3, label: UNLABELED, length: 0.01733209688107434, volume: 0.009232819341328765,
-  height: 0.8012820512820512}
-- {id: 4, label: HEAD, length: 0.07970196501854601, volume: 0.12088330477822198, height: 0.9102564102564101}
-- {id: 5, label: LEG_A, length: 0.22020098270150693, volume: 0.2253950123738816, height: 0.2821462488129154}
-- {id: 6, label: ARM_A, length: 0.17326520063151646, volume: 0.09975252236817056,
-  height: 0.7975912975912977}
-- {id: 7, label: UNLABELED, length: 0.03985792694146015, volume: 0.0019036740909956218,
-  height: 0.7252747252747251}
+- {id: 0, label: LEG_B, length: 0.2669841997818457, volume: 0.21674188695465288, height: 0.2851592851592851}
+- {id: 1, label: ARM_B, length: 0.1412646473132457, volume: 0.11583924349881797, height: 0.6601731601731602}
+- {id: 2, label: LOWBODY, length: 0.08501451314373225, volume: 0.17075005372877713,
+  height: 0.6439393939393938}
+- {id: 3, label: LEG_A, length: 0.25899593152763645, volume: 0.22888459058671826,
+  height: 0.24611973392461198}
+- {id: 4, label: BODY, length: 0.03122272858188524, volume: 0.034064044702342575,
+  height: 0.7737373737373737}
+- {id: 5, label: HEAD_UPARM, length: 0.07397602833400421, volume: 0.1395873629916183,
+  height: 0.9083139083139082}
+- {id: 6, label: ARM_A, length: 0.14254195131765052, volume: 0.09413281753707285,
+  height: 0.6574074074074073}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 5]
-- [2, 6]
-- [3, 4]
-- [3, 6]
-- [6, 7]
+- [2, 4]
+- [4, 5]
+- [4, 6]
+- [5, 6]

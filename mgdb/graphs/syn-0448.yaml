@@ -1,37 +1,36 @@
 id: syn-0448
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: rest~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: walk_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 0
-  pose: rest
+  index: 2
+  pose: walk_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.15514060045976336, volume: 0.09870028339685331,
-  height: 0.8101851851851851}
-- {id: 1, label: LOWBODY, length: 0.07743390328883562, volume: 0.18420795465650347,
-  height: 0.6881613756613757}
-- {id: 2, label: LEG_B, length: 0.23692359056860826, volume: 0.23512166520082087,
-  height: 0.32249322493224936}
-- {id: 3, label: BODY, length: 0.01390116737543722, volume: 0.012801719925730478,
-  height: 0.8040123456790124}
-- {id: 4, label: HEAD, length: 0.07776614087086342, volume: 0.11883123228769667, height: 0.915740740740741}
-- {id: 5, label: LEG_A, length: 0.2529336985046098, volume: 0.24450307827616533, height: 0.2808956916099773}
-- {id: 6, label: ARM_A, length: 0.18590089893188236, volume: 0.10583406625622983,
-  height: 0.7619474313022702}
+- {id: 0, label: LEG_B, length: 0.2602866347607431, volume: 0.24156761965949242, height: 0.2952380952380953}
+- {id: 1, label: BODY, length: 0.051209511905366094, volume: 0.11264589356462149,
+  height: 0.65}
+- {id: 2, label: LEG_A, length: 0.2456199460619242, volume: 0.21362030195952456, height: 0.29285714285714276}
+- {id: 3, label: ARM_B, length: 0.17679693069678828, volume: 0.09744083949030945,
+  height: 0.7387755102040816}
+- {id: 4, label: BODY_UPARM, length: 0.0523861169070904, volume: 0.10675661205696542,
+  height: 0.7714285714285714}
+- {id: 5, label: HEAD_UPARM, length: 0.08644947012567125, volume: 0.15162222936074524,
+  height: 0.9142857142857144}
+- {id: 6, label: ARM_A, length: 0.1272513895424167, volume: 0.07634650390834136, height: 0.6387755102040815}
 edges:
-- [0, 3]
-- [0, 4]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [1, 4]
 - [1, 6]
-- [2, 5]
 - [3, 4]
-- [3, 6]
+- [3, 5]
+- [4, 5]
+- [4, 6]

@@ -1,37 +1,30 @@
 id: syn-0449
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: rest~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: knee_raised_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 1
-  pose: rest
+  index: 0
+  pose: knee_raised_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.024109541173658613, volume: 0.0013106159895150719,
-  height: 0.6195175438596491}
-- {id: 1, label: ARM_B, length: 0.15290171786444084, volume: 0.09436435124508519,
-  height: 0.7668940870695257}
-- {id: 2, label: LEG_B, length: 0.2469885305211044, volume: 0.24237034263246585, height: 0.25995979532163743}
-- {id: 3, label: LOWBODY, length: 0.07422052160425446, volume: 0.18704362478936526,
-  height: 0.6770833333333334}
-- {id: 4, label: LEG_A, length: 0.252440855404219, volume: 0.24985957685826624, height: 0.27752892870474055}
-- {id: 5, label: BODY, length: 0.01938171925472897, volume: 0.02967609061973413, height: 0.7789473684210526}
-- {id: 6, label: HEAD, length: 0.08340601727083831, volume: 0.12104474817449916, height: 0.894736842105263}
-- {id: 7, label: ARM_A, length: 0.1465510969067555, volume: 0.07433064969106909, height: 0.6942105263157894}
+- {id: 0, label: HEAD_UPARM, length: 0.0913260412457485, volume: 0.14923631735256684,
+  height: 0.9100650593187907}
+- {id: 1, label: BODY_UPARM, length: 0.10617831852600348, volume: 0.24745439117522278,
+  height: 0.6940298507462687}
+- {id: 2, label: LEG_B, length: 0.3107235363281944, volume: 0.2804412388629614, height: 0.25731806085849807}
+- {id: 3, label: ARM_A, length: 0.19592437989834233, volume: 0.08018667798048368,
+  height: 0.8407960199004975}
+- {id: 4, label: LEG_A, length: 0.2958477240017113, volume: 0.24268137462876543, height: 0.4582217119530554}
 edges:
 - [0, 1]
+- [0, 3]
+- [1, 2]
 - [1, 3]
-- [1, 5]
-- [2, 3]
+- [1, 4]
 - [2, 4]
-- [3, 4]
-- [3, 5]
-- [5, 6]
-- [5, 7]
-- [6, 7]

@@ -3,31 +3,33 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: rest~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: knee_raised_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 2
-  pose: rest
+  index: 1
+  pose: knee_raised_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17651244508214411, volume: 0.09384218289085548,
-  height: 0.7094594594594597}
-- {id: 1, label: HEAD, length: 0.0785113970716536, volume: 0.11108038348082597, height: 0.9111969111969112}
-- {id: 2, label: LEG_B, length: 0.24258941269196238, volume: 0.2336836283185841, height: 0.2596319723979298}
-- {id: 3, label: BODY, length: 0.10477077021315767, volume: 0.20722713864306788, height: 0.6877667140825036}
-- {id: 4, label: ARM_A, length: 0.1463499938677083, volume: 0.09835914454277288, height: 0.8023648648648649}
-- {id: 5, label: LEG_A, length: 0.25126598107337383, volume: 0.25580752212389385,
-  height: 0.27937720329024684}
+- {id: 0, label: ARM_B, length: 0.16433947832624224, volume: 0.10509481379940597,
+  height: 0.740427927927928}
+- {id: 1, label: LEG_B, length: 0.26797427533332274, volume: 0.28478409869773813,
+  height: 0.29729729729729726}
+- {id: 2, label: BODY, length: 0.08046696186291093, volume: 0.17637651359378567, height: 0.69009009009009}
+- {id: 3, label: HEAD, length: 0.08707902352639595, volume: 0.12028786840301574, height: 0.9045045045045047}
+- {id: 4, label: LEG_A, length: 0.22283068132161257, volume: 0.21270276445053687,
+  height: 0.4758179231863442}
+- {id: 5, label: ARM_A, length: 0.17730957962951563, volume: 0.10075394105551747,
+  height: 0.7407407407407406}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [1, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]

@@ -3,32 +3,32 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_raised~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: knee_raised_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 0
-  pose: arms_raised
+  index: 2
+  pose: knee_raised_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.23869600187483853, volume: 0.23834644158833687,
-  height: 0.23770818391903728}
-- {id: 1, label: ARM_B, length: 0.17405136468190247, volume: 0.09783234222136966,
-  height: 0.8366773675762439}
-- {id: 2, label: BODY, length: 0.07820662452286554, volume: 0.19537694225973531, height: 0.5845193508114856}
-- {id: 3, label: HEAD, length: 0.08811760712911867, volume: 0.12977172453481683, height: 0.774619960343688}
-- {id: 4, label: LEG_A, length: 0.24472437305225328, volume: 0.23834644158833687,
-  height: 0.2487050761016813}
-- {id: 5, label: ARM_A, length: 0.17620402873902144, volume: 0.1003261078074046, height: 0.8370786516853932}
+- {id: 0, label: ARM_B, length: 0.19906159221217432, volume: 0.10972900932918703,
+  height: 0.6694542253521126}
+- {id: 1, label: BODY, length: 0.07242961513813195, volume: 0.16614837849844513, height: 0.6841046277665995}
+- {id: 2, label: HEAD, length: 0.08334353493815243, volume: 0.11406041759218125, height: 0.9004694835680753}
+- {id: 3, label: LEG_B, length: 0.2588333898443913, volume: 0.28254109284762324, height: 0.2764849969381506}
+- {id: 4, label: ARM_A, length: 0.18304971363856648, volume: 0.09118169702354509,
+  height: 0.8502347417840375}
+- {id: 5, label: LEG_A, length: 0.20328215422858373, volume: 0.23633940470901824,
+  height: 0.4507042253521127}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 4]
 - [1, 2]
 - [1, 3]
+- [1, 4]
 - [1, 5]
-- [2, 3]
 - [2, 4]
-- [2, 5]
 - [3, 5]

@@ -1,42 +1,36 @@
 id: syn-0452
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c1
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_raised~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: knee_raised_r~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 1
-  pose: arms_raised
+  index: 0
+  pose: knee_raised_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.23455067995465884, volume: 0.21929163526752074,
-  height: 0.21587377480277303}
-- {id: 1, label: LOWBODY, length: 0.08903610721393765, volume: 0.21778447626224567,
-  height: 0.5674157303370785}
-- {id: 2, label: ARM_B, length: 0.17386172360603824, volume: 0.08882818387339865,
-  height: 0.8651685393258426}
-- {id: 3, label: LEG_A, length: 0.22683726611438107, volume: 0.25103617181612664,
-  height: 0.22639254123834565}
-- {id: 4, label: BODY, length: 0.015721665418071913, volume: 0.01836850037678975,
-  height: 0.6797752808988764}
-- {id: 5, label: HEAD, length: 0.10145672438280934, volume: 0.11558025621703091, height: 0.7765293383270911}
-- {id: 6, label: ARM_A, length: 0.0797226379413699, volume: 0.06791635267520724, height: 0.7161048689138577}
-- {id: 7, label: LOWARM_A, length: 0.07881319536873303, volume: 0.021194423511680487,
-  height: 0.8651685393258426}
+- {id: 0, label: LEG_A, length: 0.2042150708883149, volume: 0.19858235823582363, height: 0.4775086505190312}
+- {id: 1, label: BODY_LEGS, length: 0.25558471160049256, volume: 0.2965796579657966,
+  height: 0.3145053475935829}
+- {id: 2, label: LOWBODY, length: 0.07318450282397863, volume: 0.15594059405940597,
+  height: 0.6919306184012067}
+- {id: 3, label: BODY, length: 0.0202715563464383, volume: 0.027452745274527457, height: 0.8149509803921569}
+- {id: 4, label: ARM_B, length: 0.18983637362557054, volume: 0.10351035103510353,
+  height: 0.917279411764706}
+- {id: 5, label: HEAD, length: 0.07393011983100556, volume: 0.11352385238523854, height: 0.9191176470588236}
+- {id: 6, label: ARM_A, length: 0.18297766488419945, volume: 0.10441044104410442,
+  height: 0.8096141682479443}
 edges:
 - [0, 1]
-- [0, 3]
-- [1, 3]
-- [1, 4]
-- [1, 6]
-- [2, 4]
-- [2, 5]
+- [0, 2]
+- [1, 2]
+- [2, 3]
+- [2, 6]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 5]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]

@@ -1,37 +1,36 @@
 id: syn-0453
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_raised~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: knee_raised_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 2
-  pose: arms_raised
+  index: 1
+  pose: knee_raised_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.2337085990090325, volume: 0.2276257396449704, height: 0.20403780068728525}
-- {id: 1, label: LOWBODY, length: 0.08815065188145425, volume: 0.23086168639053256,
-  height: 0.5360824742268041}
-- {id: 2, label: ARM_B, length: 0.17929783258597062, volume: 0.09319526627218937,
-  height: 0.8144329896907215}
-- {id: 3, label: LEG_A, length: 0.24588202244928603, volume: 0.24380547337278108,
-  height: 0.2328959700093721}
-- {id: 4, label: BODY, length: 0.030947565122623946, volume: 0.04715236686390532,
-  height: 0.6483390607101948}
-- {id: 5, label: HEAD, length: 0.056898206871086585, volume: 0.0893121301775148, height: 0.7261168384879725}
-- {id: 6, label: ARM_A, length: 0.16511512208054596, volume: 0.06804733727810651,
-  height: 0.7578465063001144}
+- {id: 0, label: LEG_B, length: 0.2513580253652789, volume: 0.228775398132894, height: 0.44630506006552606}
+- {id: 1, label: ARM_B, length: 0.13182108736693743, volume: 0.09269632070291048,
+  height: 0.838805970149254}
+- {id: 2, label: BODY, length: 0.018897145746951487, volume: 0.021965952773201538,
+  height: 0.8283582089552238}
+- {id: 3, label: LOWBODY, length: 0.08209343777066318, volume: 0.16397583745194946,
+  height: 0.7089552238805971}
+- {id: 4, label: LEG_A, length: 0.2632746020861838, volume: 0.2641405820977485, height: 0.31273863241929883}
+- {id: 5, label: HEAD, length: 0.06476513911171063, volume: 0.12652388797364086, height: 0.9253731343283583}
+- {id: 6, label: ARM_A, length: 0.18779056255227464, volume: 0.10192202086765513,
+  height: 0.8203980099502488}
 edges:
-- [0, 1]
 - [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [1, 5]
+- [2, 3]
+- [2, 5]
+- [2, 6]
+- [3, 4]
+- [3, 6]

@@ -1,38 +1,37 @@
 id: syn-0454
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_forward~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: knee_raised_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 0
-  pose: arms_forward
+  index: 2
+  pose: knee_raised_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02708937807586843, volume: 0.0007751186900494138,
-  height: 0.6648648648648648}
-- {id: 1, label: ARM_B, length: 0.17617527466536845, volume: 0.10183121790524173,
-  height: 0.7912395153774465}
-- {id: 2, label: HEAD, length: 0.09114062386850287, volume: 0.14310628815037302, height: 0.8910969793322733}
-- {id: 3, label: LEG_B, length: 0.23003344730289613, volume: 0.20879759713206084,
-  height: 0.2837837837837838}
-- {id: 4, label: BODY, length: 0.0830973754445166, volume: 0.1928107741497917, height: 0.663063063063063}
-- {id: 5, label: ARM_A, length: 0.15140757881197892, volume: 0.09776184478248232,
-  height: 0.777027027027027}
-- {id: 6, label: LEG_A, length: 0.24105632183086856, volume: 0.25491715919000096,
-  height: 0.29299754299754305}
+- {id: 0, label: ARM_B, length: 0.13144656007958436, volume: 0.09467063886130421,
+  height: 0.8741660915573961}
+- {id: 1, label: LEG_B, length: 0.24781127730670172, volume: 0.24307624406929274,
+  height: 0.4186795491143317}
+- {id: 2, label: LOWBODY, length: 0.06867996018557732, volume: 0.16330133509875316,
+  height: 0.7101449275362319}
+- {id: 3, label: BODY, length: 0.017875704102643872, volume: 0.014454374931038287,
+  height: 0.8244766505636072}
+- {id: 4, label: HEAD, length: 0.1279938073089382, volume: 0.15226746110559417, height: 0.9395085066162571}
+- {id: 5, label: LEG_A, length: 0.24438590818161726, volume: 0.24340726028908752,
+  height: 0.3044601730142679}
+- {id: 6, label: ARM_A, length: 0.1618067828349372, volume: 0.08882268564492994, height: 0.8790604697651173}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 4]
 - [1, 5]
-- [2, 4]
+- [2, 3]
 - [2, 5]
 - [3, 4]
 - [3, 6]
-- [4, 5]
 - [4, 6]

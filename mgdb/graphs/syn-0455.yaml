@@ -1,41 +1,36 @@
 id: syn-0455
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_forward~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: squat~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 1
-  pose: arms_forward
+  index: 0
+  pose: squat
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.11266066912929643, volume: 0.022531983960282602,
-  height: 0.98}
-- {id: 1, label: ARM_B, length: 0.06350494685745704, volume: 0.060912736299408056,
-  height: 0.8901010101010102}
-- {id: 2, label: HEAD, length: 0.11098797034962046, volume: 0.13290051556234483, height: 0.9335449735449736}
-- {id: 3, label: BODY, length: 0.016262597121899564, volume: 0.01766278403666221,
-  height: 0.8133333333333334}
-- {id: 4, label: LEG_B, length: 0.23295038582884536, volume: 0.24231430208134425,
-  height: 0.3136363636363636}
-- {id: 5, label: LOWBODY, length: 0.0731760659158036, volume: 0.19219018522054612,
-  height: 0.6872222222222222}
-- {id: 6, label: LEG_A, length: 0.23865773332846305, volume: 0.234103494367004, height: 0.28113475177304964}
-- {id: 7, label: ARM_A, length: 0.15179963146861442, volume: 0.09738399847240785,
-  height: 0.8145185185185188}
+- {id: 0, label: ARM_B, length: 0.19053779964909584, volume: 0.09863042785858372,
+  height: 0.7695551338815096}
+- {id: 1, label: LEG_B, length: 0.22776480467386956, volume: 0.2483278479668755, height: 0.3219814241486068}
+- {id: 2, label: LOWBODY, length: 0.06583896040554736, volume: 0.1493789149591252,
+  height: 0.6286393345216874}
+- {id: 3, label: BODY, length: 0.02034176450179469, volume: 0.02250769720777153, height: 0.772875816993464}
+- {id: 4, label: HEAD, length: 0.0813325092156855, volume: 0.12113812506635524, height: 0.909502262443439}
+- {id: 5, label: LEG_A, length: 0.24943983976119655, volume: 0.26520862087270414,
+  height: 0.29460784313725497}
+- {id: 6, label: ARM_A, length: 0.16474432179281034, volume: 0.09480836606858478,
+  height: 0.8830791575889615}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
+- [1, 5]
 - [2, 3]
-- [3, 5]
-- [3, 7]
-- [4, 5]
+- [2, 5]
+- [3, 4]
+- [3, 6]
 - [4, 6]
-- [5, 6]
-- [5, 7]

@@ -3,33 +3,38 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_forward~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: squat~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 2
-  pose: arms_forward
+  index: 1
+  pose: squat
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.182885283988162, volume: 0.105664695784856, height: 0.7957351290684627}
-- {id: 1, label: LEG_B, length: 0.2509521614246118, volume: 0.2408926187297349, height: 0.2737268518518519}
-- {id: 2, label: BODY, length: 0.08328358140932728, volume: 0.19397291626931143, height: 0.6950617283950618}
-- {id: 3, label: ARM_A, length: 0.03961517283997111, volume: 0.05655159259965668,
-  height: 0.8465608465608465}
-- {id: 4, label: LEG_A, length: 0.2434457816497041, volume: 0.24842647339309556, height: 0.29259259259259257}
-- {id: 5, label: HEAD, length: 0.048447968145653456, volume: 0.09851230211710851,
-  height: 0.9444444444444445}
-- {id: 6, label: ARM_B, length: 0.15137005054257024, volume: 0.05597940110623688,
-  height: 0.8492063492063493}
+- {id: 0, label: ARM_B, length: 0.19255378335749784, volume: 0.10861381753764392,
+  height: 0.7736344537815125}
+- {id: 1, label: LEG_B, length: 0.19413385098099045, volume: 0.1928697962798937, height: 0.26811974789915977}
+- {id: 2, label: LEG_A, length: 0.06777997642088629, volume: 0.07606288751107174,
+  height: 0.37568681318681324}
+- {id: 3, label: HEAD, length: 0.08122992813236618, volume: 0.12223206377325066, height: 0.8750000000000001}
+- {id: 4, label: LOWBODY, length: 0.06016052935846801, volume: 0.14227192205491584,
+  height: 0.588474025974026}
+- {id: 5, label: BODY, length: 0.023165037160211264, volume: 0.0174933569530558, height: 0.7142857142857144}
+- {id: 6, label: LEG_A, length: 0.2114775077238015, volume: 0.2630646589902569, height: 0.2780987394957983}
+- {id: 7, label: ARM_A, length: 0.16949938686577842, volume: 0.07739149689991141,
+  height: 0.8789682539682538}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 4]
-- [2, 3]
+- [1, 6]
 - [2, 4]
+- [2, 6]
 - [3, 5]
-- [3, 6]
-- [5, 6]
+- [3, 7]
+- [4, 5]
+- [4, 6]
+- [5, 7]

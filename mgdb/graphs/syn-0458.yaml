@@ -1,30 +1,34 @@
 id: syn-0458
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arm_raised_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: kick_r~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 1
-  pose: arm_raised_l
+  index: 0
+  pose: kick_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.27157552996834183, volume: 0.24315879178108135,
-  height: 0.2932194616977226}
-- {id: 1, label: ARM_A, length: 0.18984752728079995, volume: 0.12044313985418048,
-  height: 0.7543650793650793}
-- {id: 2, label: BODY, length: 0.09480419537995709, volume: 0.18918663005397215, height: 0.636904761904762}
-- {id: 3, label: LEG_A, length: 0.2750682914617042, volume: 0.22469463119022823, height: 0.279265873015873}
-- {id: 4, label: HEAD_UPARM, length: 0.168704455909197, volume: 0.22251680712053787,
-  height: 0.8630952380952381}
+- {id: 0, label: LEG_B, length: 0.21764893340276809, volume: 0.2331274564851207, height: 0.361861861861862}
+- {id: 1, label: LOWBODY, length: 0.06655268241529641, volume: 0.173385738349242,
+  height: 0.625}
+- {id: 2, label: LEG_A, length: 0.2223312460194459, volume: 0.24581695676586188, height: 0.27083333333333326}
+- {id: 3, label: BODY, length: 0.0206849869586922, volume: 0.02638966872543515, height: 0.736111111111111}
+- {id: 4, label: ARM_B, length: 0.1911046098070189, volume: 0.0883773161145424, height: 0.9040404040404041}
+- {id: 5, label: ARM_A, length: 0.19558776664930794, volume: 0.11914654688377316,
+  height: 0.6190476190476192}
+- {id: 6, label: HEAD, length: 0.0860897747474706, volume: 0.11375631667602472, height: 0.8680555555555556}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 3]
+- [1, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]

@@ -1,34 +1,35 @@
 id: syn-0459
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: variant
-  name: arm_raised_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: kick_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 2
-  pose: arm_raised_l
+  index: 1
+  pose: kick_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1653518076030257, volume: 0.09059534081104399, height: 0.6411764705882353}
-- {id: 1, label: BODY, length: 0.01403613578102834, volume: 0.013709136228549515,
-  height: 0.7045751633986929}
-- {id: 2, label: HEAD, length: 0.07852118336181713, volume: 0.11513757070271306, height: 0.7999999999999999}
-- {id: 3, label: LOWBODY, length: 0.07633800720181862, volume: 0.1939411369954942,
-  height: 0.5946078431372549}
-- {id: 4, label: LEG_B, length: 0.2445127018427327, volume: 0.2463809797718339, height: 0.24219948849104855}
-- {id: 5, label: ARM_A, length: 0.16926993576165997, volume: 0.09931933659284824,
-  height: 0.8332026143790849}
-- {id: 6, label: LEG_A, length: 0.25197022844791755, volume: 0.240916498897517, height: 0.24424552429667523}
+- {id: 0, label: UNLABELED, length: 0.02816759872569391, volume: 0.0014422010206345686,
+  height: 0.7408450704225353}
+- {id: 1, label: ARM_B, length: 0.1809464997291211, volume: 0.11404481917017974, height: 0.8003018108651911}
+- {id: 2, label: LEG_B, length: 0.21626283235533203, volume: 0.25038828489017084,
+  height: 0.39149713093375066}
+- {id: 3, label: BODY, length: 0.08925600378952328, volume: 0.20102063456844907, height: 0.6696009389671361}
+- {id: 4, label: HEAD, length: 0.08217257365957598, volume: 0.12025737741291324, height: 0.9004694835680753}
+- {id: 5, label: LEG_A, length: 0.2443083840682016, volume: 0.21588639893499, height: 0.25668741128944206}
+- {id: 6, label: ARM_A, length: 0.15888610767255196, volume: 0.09696028400266252,
+  height: 0.7556879739978332}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
 - [1, 3]
-- [1, 5]
+- [1, 4]
+- [1, 6]
+- [2, 3]
+- [2, 5]
 - [3, 4]
 - [3, 5]
 - [3, 6]

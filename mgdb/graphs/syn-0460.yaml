@@ -1,31 +1,43 @@
 id: syn-0460
-topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: wave_r~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: kick_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 0
-  pose: wave_r
+  index: 2
+  pose: kick_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.20115368804033318, volume: 0.11425381466319313,
-  height: 0.848421926910299}
-- {id: 1, label: BODY_ARM, length: 0.09138621078214847, volume: 0.20971343505768514,
-  height: 0.6099806201550388}
-- {id: 2, label: LEG_B, length: 0.2973641174309379, volume: 0.24264979531075548, height: 0.26170865633074936}
-- {id: 3, label: HEAD_UPARMS_BODY, length: 0.11237157058614039, volume: 0.20487532564197988,
-  height: 0.8023255813953489}
-- {id: 4, label: LEG_A, length: 0.29772441316043996, volume: 0.22850762932638627,
-  height: 0.2452581230413986}
+- {id: 0, label: ARM_B, length: 0.17187874667637917, volume: 0.08644400785854617,
+  height: 0.6407027363184079}
+- {id: 1, label: LOWBODY, length: 0.06477130809042561, volume: 0.02848722986247544,
+  height: 0.7566711895070105}
+- {id: 2, label: HEAD, length: 0.06354610385702407, volume: 0.10576293385723641, height: 0.9025704809286899}
+- {id: 3, label: LEG_B, length: 0.21111192312340948, volume: 0.22636978825583934,
+  height: 0.3778251599147123}
+- {id: 4, label: LOWBODY, length: 0.06567903806821838, volume: 0.15902641344684565,
+  height: 0.6724071947952546}
+- {id: 5, label: BODY, length: 0.014961797655003953, volume: 0.015717092337917484,
+  height: 0.792703150912106}
+- {id: 6, label: ARM_A, length: 0.16405900117704894, volume: 0.10139707487448155,
+  height: 0.9485903814262026}
+- {id: 7, label: LEG_A, length: 0.24399208135249026, volume: 0.27679545950665796,
+  height: 0.26834577114427866}
 edges:
 - [0, 1]
-- [0, 3]
-- [1, 2]
-- [1, 3]
+- [0, 4]
+- [0, 5]
 - [1, 4]
-- [2, 4]
+- [1, 5]
+- [2, 5]
+- [2, 6]
+- [3, 4]
+- [3, 7]
+- [4, 5]
+- [4, 7]
+- [5, 6]

@@ -1,43 +1,35 @@
 id: syn-0464
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: walk_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: reach_side_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 2
-  pose: walk_l
+  index: 0
+  pose: reach_side_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.13289886042721966, volume: 0.12300304737279527,
-  height: 0.6757246376811595}
-- {id: 1, label: UNLABELED, length: 0.042858415801834575, volume: 0.0020315818635146367,
-  height: 0.5112433862433863}
-- {id: 2, label: LEG_B, length: 0.23439444645392526, volume: 0.23076923076923075,
-  height: 0.2894083107497742}
-- {id: 3, label: LOWBODY, length: 0.0736956424727953, volume: 0.16843660541139532,
-  height: 0.6458333333333333}
-- {id: 4, label: LOWBODY, length: 0.017194458475751885, volume: 0.015052174716040263,
-  height: 0.5277777777777777}
-- {id: 5, label: LEG_A, length: 0.2265989337076564, volume: 0.1676055037399575, height: 0.2328703703703704}
-- {id: 6, label: BODY, length: 0.02274529412302228, volume: 0.037122541324222, height: 0.7708333333333333}
-- {id: 7, label: HEAD, length: 0.07373801451139056, volume: 0.13768584356819652, height: 0.9021604938271607}
-- {id: 8, label: ARM_A, length: 0.17587593402640414, volume: 0.1182934712346477, height: 0.6123737373737375}
+- {id: 0, label: ARM_B, length: 0.16729945539604926, volume: 0.11223147742218324,
+  height: 0.656280428432327}
+- {id: 1, label: LOWBODY, length: 0.10605108797179685, volume: 0.26808417360806663,
+  height: 0.6261134552273793}
+- {id: 2, label: BODY, length: 0.02110857822376998, volume: 0.02137220517316966, height: 0.7531645569620252}
+- {id: 3, label: LEG_B, length: 0.2424249320518929, volume: 0.19618588338448048, height: 0.2557373675002573}
+- {id: 4, label: HEAD, length: 0.075294277464127, volume: 0.1183691363437089, height: 0.8481012658227847}
+- {id: 5, label: ARM_A, length: 0.14789292646010843, volume: 0.0781455501972819, height: 0.8820483314154199}
+- {id: 6, label: LEG_A, length: 0.23992874243225565, volume: 0.20561157387110915,
+  height: 0.25326746938355454}
 edges:
 - [0, 1]
-- [0, 3]
-- [0, 6]
-- [2, 3]
+- [0, 2]
+- [1, 2]
+- [1, 3]
+- [1, 6]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [3, 6]
 - [4, 5]
-- [4, 8]
-- [5, 8]
-- [6, 7]
-- [6, 8]
-- [7, 8]

@@ -1,42 +1,37 @@
 id: syn-0465
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: walk_r~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: reach_side_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
-  index: 0
-  pose: walk_r
+  index: 1
+  pose: reach_side_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.020240172785178923, volume: 0.0011285620238878963,
-  height: 0.5472972972972973}
-- {id: 1, label: UNLABELED, length: 0.027219480921518407, volume: 0.0022571240477757925,
-  height: 0.5337837837837838}
-- {id: 2, label: ARM_B, length: 0.14475880772733274, volume: 0.08652308849807205,
-  height: 0.7190990990990991}
-- {id: 3, label: BODY, length: 0.01369103066066219, volume: 0.01100347973290699, height: 0.7717717717717717}
-- {id: 4, label: HEAD, length: 0.08940718346424849, volume: 0.12893821122919216, height: 0.8980855855855856}
-- {id: 5, label: LOWBODY, length: 0.08237030014031399, volume: 0.19119721621367447,
-  height: 0.6486486486486487}
-- {id: 6, label: LEG_B, length: 0.23862000252539273, volume: 0.2560895325872285, height: 0.2784958871915394}
-- {id: 7, label: ARM_A, length: 0.15319528691022133, volume: 0.10918837581115397,
-  height: 0.689189189189189}
-- {id: 8, label: LEG_A, length: 0.2304977348651311, volume: 0.2136744098561084, height: 0.26930501930501927}
+- {id: 0, label: ARM_B, length: 0.1837640619296487, volume: 0.10672241170645835, height: 0.5745428973277076}
+- {id: 1, label: HEAD, length: 0.07788013392182608, volume: 0.11970513807899659, height: 0.7603375527426159}
+- {id: 2, label: LOWBODY, length: 0.07035622451842478, volume: 0.16624491143140058,
+  height: 0.557611165206102}
+- {id: 3, label: BODY, length: 0.022348439857290996, volume: 0.03388711629442183,
+  height: 0.6635021097046413}
+- {id: 4, label: ARM_A, length: 0.17601178935069214, volume: 0.08185719000990208,
+  height: 0.8462259728082512}
+- {id: 5, label: LEG_B, length: 0.21780867304121854, volume: 0.24777203212674664,
+  height: 0.24683544303797464}
+- {id: 6, label: LEG_A, length: 0.25183067738089865, volume: 0.24381120035207396,
+  height: 0.2236286919831224}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 3]
+- [1, 4]
 - [2, 3]
-- [2, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
-- [3, 7]
 - [5, 6]
-- [5, 7]
-- [5, 8]
-- [6, 8]

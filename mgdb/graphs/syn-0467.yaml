@@ -1,35 +1,34 @@
 id: syn-0467
-topology: ARM+BODY_UPARM+HEAD+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: walk_r~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arm_on_body_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
   seed: 1
-  index: 2
-  pose: walk_r
+  index: 0
+  pose: arm_on_body_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.27282988412372855, volume: 0.25368218827188727,
-  height: 0.3062573443008226}
-- {id: 1, label: BODY_UPARM, length: 0.0940868985266377, volume: 0.21278931479279115,
-  height: 0.715818759936407}
-- {id: 2, label: LEG_A, length: 0.2598680778555294, volume: 0.21169151953160736, height: 0.29744744744744744}
-- {id: 3, label: ARM_A, length: 0.17589572882420176, volume: 0.10557131095050774,
-  height: 0.7787787787787787}
-- {id: 4, label: LOWARM_A, length: 0.10959606793401586, volume: 0.08151129814289636,
-  height: 0.6283783783783784}
-- {id: 5, label: HEAD, length: 0.08772334273588672, volume: 0.13475436831031015, height: 0.9121621621621621}
+- {id: 0, label: ARM_B, length: 0.18551732300541732, volume: 0.10092819801557666,
+  height: 0.6734006734006736}
+- {id: 1, label: UNLABELED, length: 0.013119648996778801, volume: 0.004907713645577723,
+  height: 0.8101851851851851}
+- {id: 2, label: HEAD, length: 0.07817261054568028, volume: 0.12439987197268751, height: 0.9097222222222223}
+- {id: 3, label: BODY, length: 0.1032312706103237, volume: 0.2700309399338526, height: 0.6800682261208577}
+- {id: 4, label: ARM_A, length: 0.1333841447128003, volume: 0.09826096233863224, height: 0.8082010582010584}
+- {id: 5, label: LEG_B, length: 0.2593663616263042, volume: 0.2082577616558199, height: 0.24726430976430971}
+- {id: 6, label: LEG_A, length: 0.2272086405026954, volume: 0.19321455243785343, height: 0.25837742504409167}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
 - [1, 3]
 - [1, 4]
-- [1, 5]
-- [2, 4]
+- [3, 4]
 - [3, 5]
+- [3, 6]
+- [5, 6]

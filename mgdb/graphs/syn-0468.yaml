@@ -1,31 +1,45 @@
 id: syn-0468
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: knee_raised_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arm_on_body_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
   seed: 1
-  index: 0
-  pose: knee_raised_l
+  index: 1
+  pose: arm_on_body_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.08811224352473467, volume: 0.14255784295864457,
-  height: 0.9139194139194139}
-- {id: 1, label: BODY_ARM, length: 0.11015218110443557, volume: 0.2595190380761523,
-  height: 0.7005602240896357}
-- {id: 2, label: LEG_B, length: 0.31344413715743386, volume: 0.27035889961741666,
-  height: 0.26801242236024847}
-- {id: 3, label: ARM_A, length: 0.21585595401285274, volume: 0.08544361450173073,
-  height: 0.8445468509984639}
-- {id: 4, label: LEG_A, length: 0.2724354842005432, volume: 0.24212060484605577, height: 0.46968641114982573}
+- {id: 0, label: UNLABELED, length: 0.03140789466663888, volume: 0.002437215216700223,
+  height: 0.5273972602739726}
+- {id: 1, label: ARM_B, length: 0.15255444139993135, volume: 0.10395252728621383,
+  height: 0.7170706006322445}
+- {id: 2, label: UNLABELED, length: 0.018932751877517428, volume: 0.000529829394934831,
+  height: 0.541095890410959}
+- {id: 3, label: LEG_B, length: 0.24410662471628544, volume: 0.25633146126947126,
+  height: 0.2885844748858447}
+- {id: 4, label: BODY, length: 0.04743801749601888, volume: 0.0915545194447388, height: 0.7123287671232875}
+- {id: 5, label: HEAD_UPARM, length: 0.09464823520881777, volume: 0.16774398643636748,
+  height: 0.8835616438356165}
+- {id: 6, label: LOWBODY, length: 0.03373935996604877, volume: 0.04535339620642153,
+  height: 0.6232876712328766}
+- {id: 7, label: LEG_A, length: 0.26502747792770537, volume: 0.22274027763060295,
+  height: 0.2760128242494899}
+- {id: 8, label: ARM_A, length: 0.11214519674103601, volume: 0.10935678711454912,
+  height: 0.6467195385724585}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [2, 4]
+- [1, 5]
+- [3, 6]
+- [3, 7]
+- [4, 5]
+- [4, 6]
+- [4, 8]
+- [6, 7]
+- [6, 8]

@@ -1,42 +1,37 @@
 id: syn-0469
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: knee_raised_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arm_on_body_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
   seed: 1
-  index: 1
-  pose: knee_raised_l
+  index: 2
+  pose: arm_on_body_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.17959504706580945, volume: 0.10417892878163626,
-  height: 0.7090909090909093}
-- {id: 1, label: LEG_B, length: 0.24075280178080546, volume: 0.26142829115165783,
-  height: 0.2922077922077922}
-- {id: 2, label: BODY, length: 0.07546303596078931, volume: 0.17284677261134002, height: 0.6761904761904762}
-- {id: 3, label: HEAD, length: 0.08546361579631118, volume: 0.12468118501079066, height: 0.8953399541634834}
-- {id: 4, label: LEG_A, length: 0.20638794821132445, volume: 0.22787914459485972,
-  height: 0.47155225726654293}
-- {id: 5, label: ARM_A, length: 0.15960298969026376, volume: 0.10633706101628408,
-  height: 0.7524350649350648}
-- {id: 6, label: UNLABELED, length: 0.032634359369070054, volume: 0.0009809691975671965,
-  height: 0.5909090909090908}
-- {id: 7, label: UNLABELED, length: 0.02010020212562635, volume: 0.0016676476358642338,
-  height: 0.5892857142857143}
+- {id: 0, label: ARM_B, length: 0.17639066930558114, volume: 0.12115574039619129,
+  height: 0.7230651340996169}
+- {id: 1, label: LEG_B, length: 0.24061655514350755, volume: 0.23081974389843488,
+  height: 0.28148148148148144}
+- {id: 2, label: LOWBODY, length: 0.07660749798490137, volume: 0.17872386997920542,
+  height: 0.6606349206349207}
+- {id: 3, label: HEAD, length: 0.07907415703768211, volume: 0.11820072233774762, height: 0.8999999999999999}
+- {id: 4, label: LEG_A, length: 0.23998167997943934, volume: 0.2404509138666958, height: 0.2869565217391304}
+- {id: 5, label: BODY, length: 0.021123208084465342, volume: 0.03327131443581044,
+  height: 0.7788888888888889}
+- {id: 6, label: ARM_A, length: 0.16620623246442298, volume: 0.07737769508591441,
+  height: 0.7338271604938272}
 edges:
 - [0, 2]
-- [0, 3]
 - [0, 5]
 - [1, 2]
 - [1, 4]
-- [2, 3]
 - [2, 4]
 - [2, 5]
 - [3, 5]
+- [3, 6]
 - [5, 6]
-- [5, 7]
-- [6, 7]

@@ -1,35 +1,30 @@
 id: syn-0472
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: knee_raised_r~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arm_on_body_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arm_on_body
   seed: 1
-  index: 1
-  pose: knee_raised_r
+  index: 2
+  pose: arm_on_body_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.2410606716761993, volume: 0.25271098538425274, height: 0.4551366843033509}
-- {id: 1, label: ARM_B, length: 0.1539400835498133, volume: 0.11513437057991514, height: 0.8155555555555555}
-- {id: 2, label: BODY, length: 0.10009885184072452, volume: 0.1820839226779821, height: 0.7146990740740742}
-- {id: 3, label: UNLABELED, length: 0.017886873038396468, volume: 0.0068835454974068835,
-  height: 0.8333333333333334}
-- {id: 4, label: LEG_A, length: 0.27507273406541183, volume: 0.24016973125884014,
-  height: 0.28572866344605463}
-- {id: 5, label: HEAD, length: 0.06597480806120457, volume: 0.11824611032531825, height: 0.923611111111111}
-- {id: 6, label: ARM_A, length: 0.14596597776825007, volume: 0.08477133427628478,
-  height: 0.8076923076923077}
+- {id: 0, label: LEG_B, length: 0.28445738352630745, volume: 0.22631042680855878,
+  height: 0.28300032754667537}
+- {id: 1, label: BODY_ARM, length: 0.10924938518364836, volume: 0.2731801200045284,
+  height: 0.7042253521126759}
+- {id: 2, label: HEAD_UPARM, length: 0.07991514231162973, volume: 0.15928902977470846,
+  height: 0.915492957746479}
+- {id: 3, label: LEG_A, length: 0.30289355134272916, volume: 0.2468017661043813, height: 0.27587262706674825}
+- {id: 4, label: ARM_A, length: 0.2234845376356853, volume: 0.09441865730782292, height: 0.8562551781275891}
 edges:
-- [0, 2]
-- [0, 4]
+- [0, 1]
+- [0, 3]
 - [1, 2]
 - [1, 3]
-- [2, 3]
+- [1, 4]
 - [2, 4]
-- [3, 5]
-- [3, 6]
-- [5, 6]

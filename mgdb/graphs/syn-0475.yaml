@@ -1,37 +1,30 @@
 id: syn-0475
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: squat~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: arms_on_body~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: arms_on_body
   seed: 1
-  index: 1
-  pose: squat
+  index: 2
+  pose: arms_on_body
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.21522044602759183, volume: 0.09651525167626783,
-  height: 0.7666028097062579}
-- {id: 1, label: LEG_B, length: 0.2142514490321392, volume: 0.2263669846066673, height: 0.2720306513409962}
-- {id: 2, label: LOWBODY, length: 0.06537217210796008, volume: 0.13221267352913402,
-  height: 0.5872518286311391}
-- {id: 3, label: HEAD, length: 0.08800709921626225, volume: 0.12173009727075268, height: 0.8703304597701151}
-- {id: 4, label: BODY, length: 0.01701836573221606, volume: 0.016526584191141752,
-  height: 0.7088122605363983}
-- {id: 5, label: LEG_A, length: 0.23332127472766498, volume: 0.31986023231655497,
-  height: 0.28078817733990147}
-- {id: 6, label: ARM_A, length: 0.16680919315616555, volume: 0.08678817640948154,
-  height: 0.871131741821397}
+- {id: 0, label: LEG_B, length: 0.3097416508014796, volume: 0.2502459822892752, height: 0.27826775214834903}
+- {id: 1, label: BODY_ARM, length: 0.11671437813854309, volume: 0.26904996173608836,
+  height: 0.7307579748317239}
+- {id: 2, label: ARM_A, length: 0.17067702071134783, volume: 0.0945665245435662, height: 0.7937584803256447}
+- {id: 3, label: LEG_A, length: 0.31149225622569926, volume: 0.22936481906636058,
+  height: 0.2875159088279534}
+- {id: 4, label: HEAD_UPARM, length: 0.09137469412293014, volume: 0.15677271236470974,
+  height: 0.9253731343283583}
 edges:
-- [0, 2]
-- [0, 4]
+- [0, 1]
+- [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 3]
+- [1, 4]
 - [2, 4]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]

@@ -1,37 +1,33 @@
 id: syn-0482
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: variant
-  name: lunge_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: hand_on_belly_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: forearm_on_body
   seed: 1
-  index: 2
-  pose: lunge_l
+  index: 0
+  pose: hand_on_belly_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.18633547907088682, volume: 0.09568021892103207,
-  height: 0.7458553791887128}
-- {id: 1, label: HEAD, length: 0.07718037573580312, volume: 0.11444487881157155, height: 0.904761904761905}
-- {id: 2, label: LOWBODY, length: 0.07792049493740813, volume: 0.1828577013291634,
-  height: 0.6194003527336861}
-- {id: 3, label: BODY, length: 0.025325899217412243, volume: 0.04075449569976544,
-  height: 0.7767195767195769}
-- {id: 4, label: ARM_A, length: 0.17468596083311702, volume: 0.08405003909304144,
-  height: 0.9407407407407409}
-- {id: 5, label: LEG_B, length: 0.22684035684485937, volume: 0.23846755277560594,
-  height: 0.2529672529672529}
-- {id: 6, label: LEG_A, length: 0.23171143336051328, volume: 0.2437451133698202, height: 0.26375661375661374}
+- {id: 0, label: UNLABELED, length: 0.032038020579126594, volume: 0.0014776085473971357,
+  height: 0.6011904761904762}
+- {id: 1, label: ARM_A, length: 0.20881859976354072, volume: 0.1267333484882928, height: 0.7564373897707231}
+- {id: 2, label: BODY_ARM, length: 0.08601267017011922, volume: 0.17992725619458966,
+  height: 0.6785714285714286}
+- {id: 3, label: HEAD_UPARM, length: 0.11827849069747119, volume: 0.21027506251420777,
+  height: 0.8857142857142858}
+- {id: 4, label: LEG_B, length: 0.259786428381435, volume: 0.24437372130029553, height: 0.3214285714285714}
+- {id: 5, label: LEG_A, length: 0.29506579040830727, volume: 0.23721300295521708,
+  height: 0.3055194805194805}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 1]
+- [1, 2]
 - [1, 3]
-- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [3, 4]
-- [5, 6]
+- [4, 5]

@@ -1,36 +1,40 @@
 id: syn-0485
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c2
 provenance:
   kind: synthetic
   unit: variant
-  name: reach_side_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: hands_clasped~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  declared_topology: hands_clasped
   seed: 1
-  index: 2
-  pose: reach_side_l
+  index: 0
+  pose: hands_clasped
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1660367728787352, volume: 0.10185617013338308, height: 0.6929941990182954}
-- {id: 1, label: HEAD, length: 0.07725710612071522, volume: 0.1165936013431583, height: 0.8313253012048194}
-- {id: 2, label: LOWBODY, length: 0.07315650175229109, volume: 0.19009420762988527,
-  height: 0.608433734939759}
-- {id: 3, label: LEG_B, length: 0.23884831039330875, volume: 0.23785094674004292,
-  height: 0.25354752342704145}
-- {id: 4, label: BODY, length: 0.02339337136318407, volume: 0.03348568230575506, height: 0.7228915662650602}
-- {id: 5, label: ARM_A, length: 0.18142144853444744, volume: 0.08609271523178808,
-  height: 0.8977980889073537}
-- {id: 6, label: LEG_A, length: 0.23988648895731832, volume: 0.23402667661598733,
-  height: 0.24250192258395278}
+- {id: 0, label: ARM_B, length: 0.1411267220341949, volume: 0.09204218600191755, height: 0.8211879975505209}
+- {id: 1, label: HEAD_UPARM, length: 0.08975025070257081, volume: 0.1681048258229466,
+  height: 0.8934859154929576}
+- {id: 2, label: BODY, length: 0.08049031512191883, volume: 0.18365825077234474, height: 0.6629107981220659}
+- {id: 3, label: LEG_B, length: 0.25007388848853906, volume: 0.2317034196228827, height: 0.2640845070422535}
+- {id: 4, label: ARM_A, length: 0.1366771475040657, volume: 0.10237562586555876, height: 0.8438456827924067}
+- {id: 5, label: LEG_A, length: 0.23446286616848958, volume: 0.21689570682859274,
+  height: 0.262483994878361}
+- {id: 6, label: UNLABELED, length: 0.027787298073335645, volume: 0.000426121231490359,
+  height: 0.9211267605633804}
+- {id: 7, label: UNLABELED, length: 0.03963151190688558, volume: 0.004793863854266539,
+  height: 0.8996478873239437}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 4]
+- [0, 7]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 6]
-- [4, 5]
+- [2, 5]
+- [3, 5]
+- [4, 7]
+- [6, 7]

@@ -1,41 +1,48 @@
 id: syn-0486
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: variant
-  name: arm_on_body_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: hands_clasped~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: hands_clasped
   seed: 1
-  index: 0
-  pose: arm_on_body_l
+  index: 1
+  pose: hands_clasped
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.01912607822112029, volume: 0.0011886257657492915,
-  height: 0.5133333333333333}
-- {id: 1, label: UNLABELED, length: 0.03763874183482618, volume: 0.0034744445460363903,
-  height: 0.48666666666666664}
-- {id: 2, label: ARM_B, length: 0.1713992620544798, volume: 0.11173082198043338, height: 0.7186458333333333}
-- {id: 3, label: HEAD_UPARM, length: 0.08304068425557055, volume: 0.14144646612416567,
-  height: 0.9055555555555556}
-- {id: 4, label: BODY, length: 0.09165212473079677, volume: 0.23955380817408795, height: 0.6736419753086418}
-- {id: 5, label: ARM_A, length: 0.12457825108868803, volume: 0.08740971015817865,
-  height: 0.8112698412698411}
-- {id: 6, label: LEG_B, length: 0.2413442499087183, volume: 0.21843284264423515, height: 0.2625120772946859}
-- {id: 7, label: LEG_A, length: 0.23122060790580015, volume: 0.19676328060711346,
-  height: 0.25619753086419744}
+- {id: 0, label: LOWBODY, length: 0.051504163098068115, volume: 0.12048849634718131,
+  height: 0.6570268899036021}
+- {id: 1, label: LEG_B, length: 0.22792124201488775, volume: 0.2292007414676698, height: 0.2883815322171485}
+- {id: 2, label: ARM_B, length: 0.1358672084259308, volume: 0.095409442808854, height: 0.7980330172110993}
+- {id: 3, label: LOWBODY, length: 0.08759578952345526, volume: 0.037618580307491,
+  height: 0.6780821917808217}
+- {id: 4, label: LEG_A, length: 0.22889555921551352, volume: 0.25100861410969355,
+  height: 0.329586699449713}
+- {id: 5, label: BODY, length: 0.017947638782983152, volume: 0.027041762076109477,
+  height: 0.7442922374429224}
+- {id: 6, label: UNLABELED, length: 0.01452013087950606, volume: 0.007305637335077963,
+  height: 0.7838660578386606}
+- {id: 7, label: HEAD, length: 0.07576862091051975, volume: 0.12932068476720096, height: 0.9038051750380518}
+- {id: 8, label: ARM_A, length: 0.12469049599746218, volume: 0.09366481299749209,
+  height: 0.7700290577002906}
+- {id: 9, label: UNLABELED, length: 0.0352891511516734, volume: 0.008941227783229746,
+  height: 0.6979778212654925}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
-- [2, 3]
-- [2, 4]
-- [2, 5]
-- [3, 4]
+- [0, 3]
+- [0, 4]
+- [0, 5]
+- [1, 4]
+- [2, 6]
+- [2, 7]
 - [3, 5]
-- [4, 5]
-- [4, 6]
-- [4, 7]
+- [3, 8]
+- [3, 9]
+- [5, 6]
+- [5, 8]
 - [6, 7]
+- [6, 8]
+- [8, 9]

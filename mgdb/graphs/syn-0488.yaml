@@ -1,36 +1,40 @@
 id: syn-0488
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD+HEAD_UPARM+LEG*2/c2
 provenance:
   kind: synthetic
   unit: variant
-  name: arm_on_body_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: hands_on_head~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: hands_on_head
   seed: 1
-  index: 2
-  pose: arm_on_body_l
+  index: 0
+  pose: hands_on_head
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.15812363501237658, volume: 0.10964581763376034,
-  height: 0.7313140446051837}
-- {id: 1, label: LOWBODY, length: 0.08136869318953553, volume: 0.1941409193669932,
-  height: 0.665084388185654}
-- {id: 2, label: LEG_B, length: 0.24657494819111447, volume: 0.220422004521477, height: 0.2798276326420684}
-- {id: 3, label: HEAD, length: 0.09094466813322706, volume: 0.11963074604370762, height: 0.8987341772151898}
-- {id: 4, label: BODY, length: 0.013193165839637467, volume: 0.01931047475508666,
-  height: 0.7834036568213782}
-- {id: 5, label: LEG_A, length: 0.2432836222018961, volume: 0.2481160512434062, height: 0.29667721518987344}
-- {id: 6, label: ARM_A, length: 0.16651126743221287, volume: 0.08873398643556894,
-  height: 0.7324312527280662}
+- {id: 0, label: ARM_A, length: 0.15979897688945363, volume: 0.09898882384246939,
+  height: 0.8735802469135803}
+- {id: 1, label: HEAD, length: 0.054068668181969155, volume: 0.05513571048430016,
+  height: 0.8466666666666667}
+- {id: 2, label: BODY, length: 0.014739504283678507, volume: 0.01234699308142629,
+  height: 0.7614814814814815}
+- {id: 3, label: HEAD_UPARM, length: 0.22497494133950866, volume: 0.1764768493879723,
+  height: 0.89953216374269}
+- {id: 4, label: LOWBODY, length: 0.07841867150153382, volume: 0.21788185204896218,
+  height: 0.6461111111111112}
+- {id: 5, label: LEG_B, length: 0.23858183532986807, volume: 0.22437466737626396,
+  height: 0.2623280423280423}
+- {id: 6, label: LEG_A, length: 0.22941740247398823, volume: 0.2147951037786056, height: 0.2604232804232804}
 edges:
 - [0, 1]
-- [0, 4]
+- [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 4]
-- [1, 5]
-- [2, 5]
+- [1, 3]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 6]
+- [4, 5]
 - [4, 6]
+- [5, 6]

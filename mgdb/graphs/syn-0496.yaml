@@ -1,38 +1,36 @@
 id: syn-0496
-topology: ARM*2+BODY+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: upper_arm_on_body_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: legs_together~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: legs_together
   seed: 1
-  index: 1
-  pose: upper_arm_on_body_l
+  index: 0
+  pose: legs_together
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.27444926607429954, volume: 0.25114068441064635,
-  height: 0.2745550745550744}
-- {id: 1, label: BODY_ARM, length: 0.074882959508767, volume: 0.15893536121673005,
-  height: 0.655225726654298}
-- {id: 2, label: ARM_B, length: 0.1570198443594248, volume: 0.0903041825095057, height: 0.7286580086580087}
-- {id: 3, label: BODY, length: 0.022057492963708302, volume: 0.025665399239543727,
-  height: 0.7619047619047619}
-- {id: 4, label: LEG_A, length: 0.27565089484254407, volume: 0.23935361216730036,
-  height: 0.27340067340067326}
-- {id: 5, label: HEAD_UPARM, length: 0.09826433420369066, volume: 0.14534220532319392,
-  height: 0.8958492487904253}
-- {id: 6, label: ARM_A, length: 0.09767520804756571, volume: 0.08925855513307986,
-  height: 0.7291280148423006}
+- {id: 0, label: BODY_LEGS, length: 0.2035948777651502, volume: 0.5195205102826349,
+  height: 0.5001268391679351}
+- {id: 1, label: ARM_B, length: 0.22638926655583977, volume: 0.12273177169251072,
+  height: 0.831453129196884}
+- {id: 2, label: BODY, length: 0.02207545254900253, volume: 0.029803145276586382,
+  height: 0.7728310502283104}
+- {id: 3, label: HEAD, length: 0.09350870582729999, volume: 0.12361156933905201, height: 0.8972602739726028}
+- {id: 4, label: LEG_B, length: 0.13998828537647415, volume: 0.0673045199604091, height: 0.12666269604923563}
+- {id: 5, label: LEG_A, length: 0.1295591123257538, volume: 0.059606290553172764,
+  height: 0.11826484018264842}
+- {id: 6, label: ARM_A, length: 0.18488429960047958, volume: 0.077422192895634, height: 0.7789324515824279}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 4]
-- [1, 3]
-- [1, 4]
-- [1, 6]
+- [0, 5]
+- [1, 2]
 - [2, 3]
-- [2, 5]
-- [3, 5]
+- [2, 6]
 - [3, 6]
+- [4, 5]

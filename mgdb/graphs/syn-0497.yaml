@@ -1,35 +1,38 @@
 id: syn-0497
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: upper_arm_on_body_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: legs_together~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: legs_together
   seed: 1
-  index: 2
-  pose: upper_arm_on_body_l
+  index: 1
+  pose: legs_together
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.2093974482881773, volume: 0.11573151049083834, height: 0.6556390977443609}
-- {id: 1, label: BODY_ARM, length: 0.07438055681191007, volume: 0.15503655178961362,
-  height: 0.6522556390977443}
-- {id: 2, label: HEAD_UPARM, length: 0.10367215788689413, volume: 0.1854172600398747,
-  height: 0.8808864265927977}
-- {id: 3, label: LEG_B, length: 0.25653928335747456, volume: 0.23241241811449734,
-  height: 0.2705949656750572}
-- {id: 4, label: LOWARM_A, length: 0.10268912310050055, volume: 0.05696382796923954,
-  height: 0.7151702786377708}
-- {id: 5, label: LEG_A, length: 0.25332143055504336, volume: 0.2544384315959366, height: 0.29665071770334933}
+- {id: 0, label: ARM_B, length: 0.21921874230147237, volume: 0.10159539109239972,
+  height: 0.8409207818930041}
+- {id: 1, label: LEG_B, length: 0.14321033943934885, volume: 0.07278971859073786,
+  height: 0.14641203703703703}
+- {id: 2, label: BODY_LEGS, length: 0.20554381214715395, volume: 0.5258143142034123,
+  height: 0.5349945533769064}
+- {id: 3, label: BODY, length: 0.025583509551355885, volume: 0.03201861289607799,
+  height: 0.7974537037037036}
+- {id: 4, label: LEG_A, length: 0.14722388264765507, volume: 0.07511633060048747,
+  height: 0.14988425925925924}
+- {id: 5, label: HEAD, length: 0.0812847187426645, volume: 0.11145579437181474, height: 0.9027777777777777}
+- {id: 6, label: ARM_A, length: 0.17793499517034947, volume: 0.08120983824506979,
+  height: 0.9262452107279693}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 5]
+- [2, 3]
 - [2, 4]
 - [3, 5]
+- [3, 6]
+- [5, 6]

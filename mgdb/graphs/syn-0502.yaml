@@ -1,38 +1,37 @@
 id: syn-0502
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: hand_on_belly_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: head_on_shoulder_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: head_on_shoulder
   seed: 1
-  index: 1
-  pose: hand_on_belly_l
+  index: 0
+  pose: head_on_shoulder_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02636254332640577, volume: 0.002637528259231349,
-  height: 0.554954954954955}
-- {id: 1, label: ARM_A, length: 0.19125018436762461, volume: 0.10079125847776942,
-  height: 0.7517696267696268}
-- {id: 2, label: UNLABELED, length: 0.02103316814381957, volume: 0.0005651846269781463,
-  height: 0.5619369369369369}
-- {id: 3, label: HEAD_UPARM, length: 0.08958850805364525, volume: 0.16098342125094198,
-  height: 0.9048048048048049}
-- {id: 4, label: LEG_B, length: 0.28185658961653653, volume: 0.24067445365486062,
-  height: 0.2780062671367019}
-- {id: 5, label: BODY_ARM, length: 0.09861771901170037, volume: 0.2502825923134891,
-  height: 0.6956644144144144}
-- {id: 6, label: LEG_A, length: 0.2912912874802677, volume: 0.2440655614167295, height: 0.31992706992706993}
+- {id: 0, label: LEG_B, length: 0.23291015654730088, volume: 0.23797495000526264,
+  height: 0.2743973664649038}
+- {id: 1, label: ARM_B, length: 0.17377854946548862, volume: 0.11356699294811072,
+  height: 0.7071327350023618}
+- {id: 2, label: LOWBODY, length: 0.07476977860172213, volume: 0.1950321018840122,
+  height: 0.6706240487062405}
+- {id: 3, label: LEG_A, length: 0.2507360513817799, volume: 0.2254499526365646, height: 0.26372399797057317}
+- {id: 4, label: BODY, length: 0.03650209080362466, volume: 0.05294179560046312, height: 0.8028919330289194}
+- {id: 5, label: HEAD, length: 0.057802909312490686, volume: 0.10788338069676875,
+  height: 0.9105022831050227}
+- {id: 6, label: ARM_A, length: 0.17350046388759297, volume: 0.06715082622881803,
+  height: 0.9628614916286149}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [3, 5]
+- [1, 4]
+- [2, 3]
+- [2, 4]
 - [4, 5]
 - [4, 6]
 - [5, 6]

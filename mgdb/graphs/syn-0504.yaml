@@ -1,41 +1,38 @@
 id: syn-0504
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY_LEGS+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: hands_clasped~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: full~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: full
   seed: 1
   index: 0
-  pose: hands_clasped
+  pose: full
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.14446377230953575, volume: 0.094604514589833, height: 0.8236842105263159}
-- {id: 1, label: BODY, length: 0.07645070507557852, volume: 0.1835199119104423, height: 0.6644736842105263}
-- {id: 2, label: UNLABELED, length: 0.013584324283387487, volume: 0.007157276564507249,
-  height: 0.7763157894736842}
-- {id: 3, label: LEG_B, length: 0.2395425107042725, volume: 0.2365571664525601, height: 0.28403890160183054}
-- {id: 4, label: HEAD_UPARM, length: 0.09012647517598578, volume: 0.16076344283354746,
-  height: 0.894736842105263}
-- {id: 5, label: LEG_A, length: 0.24808627330340882, volume: 0.21848045512938152,
-  height: 0.25483351235230933}
-- {id: 6, label: ARM_A, length: 0.13678474452811706, volume: 0.09478803450174343,
-  height: 0.8466819221967963}
-- {id: 7, label: UNLABELED, length: 0.05096119461971407, volume: 0.004129198017984952,
-  height: 0.9039473684210525}
+- {id: 0, label: ARM_B, length: 0.16341953224657177, volume: 0.08113148896487411,
+  height: 0.7677133655394522}
+- {id: 1, label: HEAD_UPARM, length: 0.08575625861393729, volume: 0.13273235934100094,
+  height: 0.915954415954416}
+- {id: 2, label: BODY_UPARM, length: 0.0790536776646977, volume: 0.1580147135011916,
+  height: 0.7426697530864198}
+- {id: 3, label: LEG_B, length: 0.23514953877546185, volume: 0.16008703761268261,
+  height: 0.20007507507507516}
+- {id: 4, label: LEG_A, length: 0.23326968714770752, volume: 0.13397575380789556,
+  height: 0.19298245614035084}
+- {id: 5, label: BODY_LEGS, length: 0.10366564088630137, volume: 0.2447414775670915,
+  height: 0.548900462962963}
+- {id: 6, label: ARM_A, length: 0.09968566466532254, volume: 0.0893171692052637, height: 0.6271604938271605}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 6]
-- [0, 7]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [2, 4]
+- [2, 5]
 - [2, 6]
+- [3, 4]
 - [3, 5]
-- [4, 6]
-- [6, 7]
+- [4, 5]
+- [5, 6]

@@ -1,38 +1,23 @@
 id: syn-0505
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: FULL+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: hands_clasped~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  name: full~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: full
   seed: 1
   index: 1
-  pose: hands_clasped
+  pose: full
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.26144374535728676, volume: 0.21696086672270476,
-  height: 0.27165570175438597}
-- {id: 1, label: LOWBODY, length: 0.08469722237099217, volume: 0.18819463902120107,
-  height: 0.6710526315789472}
-- {id: 2, label: LEG_A, length: 0.24945005179762356, volume: 0.25469319137013163,
-  height: 0.34082156611039793}
-- {id: 3, label: ARM_B, length: 0.14365517448280513, volume: 0.10815354441019892,
-  height: 0.7945344129554656}
-- {id: 4, label: BODY, length: 0.014636140341820864, volume: 0.010086859064163631,
-  height: 0.7777777777777778}
-- {id: 5, label: HEAD, length: 0.08715182301479482, volume: 0.1306621836181937, height: 0.9007675438596491}
-- {id: 6, label: ARM_A, length: 0.15896584263467656, volume: 0.09124871579340618,
-  height: 0.7472384665367122}
+- {id: 0, label: LEG_A, length: 0.28715826363033425, volume: 0.09795870483341156,
+  height: 0.14565826330532214}
+- {id: 1, label: FULL, length: 0.45572386849657415, volume: 0.8137024870952605, height: 0.679454390451833}
+- {id: 2, label: LEG_B, length: 0.2571178678730916, volume: 0.08833880807132802, height: 0.1773231031543052}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,31 +1,27 @@
 id: syn-0507
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: mix
+  name: t_pose+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 0
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: t_pose
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.17137340891675765, volume: 0.11863623764205856,
-  height: 0.8755274261603376}
-- {id: 1, label: HEAD, length: 0.07680288306129122, volume: 0.07622655455973389, height: 0.8600562587904359}
-- {id: 2, label: BODY, length: 0.07610884534095508, volume: 0.19929779173981335, height: 0.6404272151898733}
-- {id: 3, label: LEG_B, length: 0.24242555900001164, volume: 0.22840247620807536,
-  height: 0.25747374091031505}
-- {id: 4, label: ARM_A, length: 0.19710557164927614, volume: 0.15023560935045735,
-  height: 0.9031344183242915}
-- {id: 5, label: LEG_A, length: 0.2361837320317083, volume: 0.22720133049986138, height: 0.25026371308016876}
+- {id: 0, label: ARM_B, length: 0.17830350848460977, volume: 0.10796401199600135,
+  height: 0.8468013468013468}
+- {id: 1, label: LEG_B, length: 0.2362638177970975, volume: 0.2208152837942908, height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.08055896224225921, volume: 0.20670887481950462, height: 0.6605902777777778}
+- {id: 3, label: HEAD, length: 0.08317938223351547, volume: 0.1208486060202155, height: 0.8949652777777777}
+- {id: 4, label: LEG_A, length: 0.24339082075790833, volume: 0.2358102854604021, height: 0.26697530864197516}
+- {id: 5, label: ARM_A, length: 0.17830350848460977, volume: 0.10785293790958571,
+  height: 0.8468013468013468}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]

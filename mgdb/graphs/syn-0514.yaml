@@ -1,36 +1,29 @@
 id: syn-0514
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: mix
+  name: a_pose+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 0
-  pose: legs_together
-  jitter_deg: 10.0
+  upper_pose: a_pose
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.20259917384953202, volume: 0.5167482122694768,
-  height: 0.5130515130515131}
-- {id: 1, label: ARM_B, length: 0.1891908651195683, volume: 0.11733157696650356, height: 0.8319088319088317}
-- {id: 2, label: BODY, length: 0.027328731133512207, volume: 0.03076778321415129,
-  height: 0.7811965811965811}
-- {id: 3, label: LEG_B, length: 0.12552556953941651, volume: 0.07150922092585622,
-  height: 0.1538461538461538}
-- {id: 4, label: LEG_A, length: 0.14596987131857395, volume: 0.07075649228453142,
-  height: 0.126232741617357}
-- {id: 5, label: HEAD, length: 0.09712734546651298, volume: 0.11629657508468194, height: 0.9087481146304675}
-- {id: 6, label: ARM_A, length: 0.2122584435728841, volume: 0.07659013925479863, height: 0.7605580693815988}
+- {id: 0, label: ARM_B, length: 0.1649333184185968, volume: 0.10474065811489124, height: 0.7616438356164383}
+- {id: 1, label: LEG_B, length: 0.2385163492857676, volume: 0.23580591187953148, height: 0.40293718375910165}
+- {id: 2, label: BODY, length: 0.07495137873470128, volume: 0.17479085331846067, height: 0.6784083496412262}
+- {id: 3, label: HEAD, length: 0.0902120002325349, volume: 0.12124930284439485, height: 0.896404109589041}
+- {id: 4, label: LEG_A, length: 0.26599124882781383, volume: 0.2584495259341885, height: 0.26900933095096274}
+- {id: 5, label: ARM_A, length: 0.16539570450058558, volume: 0.10496374790853316,
+  height: 0.7616438356164383}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
+- [0, 5]
 - [1, 2]
+- [1, 4]
+- [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [3, 4]
-- [5, 6]
+- [3, 5]

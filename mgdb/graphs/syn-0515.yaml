@@ -1,37 +1,31 @@
 id: syn-0515
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: mix
+  name: a_pose+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together
-  jitter_deg: 10.0
+  upper_pose: a_pose
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.20958407033762522, volume: 0.11161731207289295,
-  height: 0.83029689608637}
-- {id: 1, label: LEG_B, length: 0.14572202385415928, volume: 0.07545558086560365,
-  height: 0.1547958214624881}
-- {id: 2, label: BODY_LEGS, length: 0.1887001698836437, volume: 0.5139521640091117,
-  height: 0.5384615384615383}
-- {id: 3, label: BODY, length: 0.028996428695686388, volume: 0.03369400151860289,
-  height: 0.7837606837606836}
-- {id: 4, label: LEG_A, length: 0.154728457990961, volume: 0.07270311313591496, height: 0.15705128205128205}
-- {id: 5, label: HEAD, length: 0.07332400797968561, volume: 0.11294608959757026, height: 0.9035409035409033}
-- {id: 6, label: ARM_A, length: 0.19894484125823894, volume: 0.07963173880030373,
-  height: 0.9286073403720463}
+- {id: 0, label: ARM_B, length: 0.19055317110860115, volume: 0.10539874551971325,
+  height: 0.689516129032258}
+- {id: 1, label: BODY, length: 0.07960576616779434, volume: 0.1916442652329749, height: 0.6260416666666666}
+- {id: 2, label: HEAD, length: 0.08888594449459478, volume: 0.12231182795698924, height: 0.8818359374999999}
+- {id: 3, label: LEG_B, length: 0.2261058124732269, volume: 0.24619175627240142, height: 0.2574013157894736}
+- {id: 4, label: ARM_A, length: 0.19012786864121412, volume: 0.10293458781362007,
+  height: 0.6915322580645161}
+- {id: 5, label: LEG_A, length: 0.22472143711456874, volume: 0.23151881720430106,
+  height: 0.2572408536585365}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
+- [1, 5]
 - [2, 4]
 - [3, 5]
-- [3, 6]
-- [5, 6]

@@ -1,30 +1,29 @@
 id: syn-0521
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: mix
+  name: arms_raised+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 2
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: squat
 nodes:
-- {id: 0, label: LEG_B, length: 0.25609169396743736, volume: 0.23552338530066816,
-  height: 0.31096563011456624}
-- {id: 1, label: BODY, length: 0.0671325581433483, volume: 0.16768745360059392, height: 0.7692307692307692}
-- {id: 2, label: LEG_A, length: 0.2544064662563003, volume: 0.24109131403118042, height: 0.3170568561872909}
-- {id: 3, label: ARM_A, length: 0.20382688868635165, volume: 0.14096139569413513,
-  height: 0.9324009324009322}
-- {id: 4, label: HEAD_UPARM, length: 0.21854239294656225, volume: 0.21473645137342245,
-  height: 0.9546777546777548}
+- {id: 0, label: ARM_B, length: 0.18952375692798898, volume: 0.10231805929919137,
+  height: 0.7971014492753623}
+- {id: 1, label: LEG_B, length: 0.22931556621114088, volume: 0.258544474393531, height: 0.20866881374127755}
+- {id: 2, label: BODY, length: 0.07006064699721384, volume: 0.1602156334231806, height: 0.49312523225566696}
+- {id: 3, label: HEAD, length: 0.0920400903052674, volume: 0.11752021563342319, height: 0.7164855072463768}
+- {id: 4, label: LEG_A, length: 0.2295361826303998, volume: 0.2627493261455525, height: 0.21321321321321327}
+- {id: 5, label: ARM_A, length: 0.189523756927989, volume: 0.09865229110512129, height: 0.7971014492753623}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [3, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 5]

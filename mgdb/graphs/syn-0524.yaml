@@ -1,29 +1,24 @@
 id: syn-0524
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: full~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.2}
+  unit: mix
+  name: arms_raised+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
-  seed: 1
-  index: 2
-  pose: full
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: LEG_A, length: 0.218168764640922, volume: 0.09714604443618109, height: 0.1743243243243242}
-- {id: 1, label: ARM_A, length: 0.24685316980590355, volume: 0.1107186018406619, height: 0.6728603603603602}
-- {id: 2, label: BODY_LEGS, length: 0.21003801563317764, volume: 0.553685971925258,
-  height: 0.5744650900900901}
-- {id: 3, label: LEG_B, length: 0.2168069969361428, volume: 0.09770382076787208, height: 0.16521360069747165}
-- {id: 4, label: HEAD_UPARM, length: 0.10813305298385402, volume: 0.14074556103002697,
-  height: 0.8980855855855856}
+- {id: 0, label: ARM_B, length: 0.2470396732438444, volume: 0.10396641255109934, height: 0.8301960784313726}
+- {id: 1, label: BODY_LEGS, length: 0.3968709720667875, volume: 0.6728538283062646,
+  height: 0.31844466600199395}
+- {id: 2, label: HEAD, length: 0.10904968144552372, volume: 0.11976577173792952, height: 0.7698529411764705}
+- {id: 3, label: ARM_A, length: 0.2470396732438444, volume: 0.10341398740470668, height: 0.8301960784313726}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]

@@ -1,34 +1,33 @@
 id: syn-0526
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arms_forward
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arms_forward+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: arms_forward
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.15573912648307653, volume: 0.09537092882991557,
-  height: 0.8662626262626264}
-- {id: 1, label: LEG_B, length: 0.2118077420238271, volume: 0.24479794933655008, height: 0.2755555555555556}
-- {id: 2, label: BODY, length: 0.08963833764895025, volume: 0.03822376357056695, height: 0.7757575757575755}
-- {id: 3, label: LOWBODY, length: 0.05846043233903488, volume: 0.15191495778045838,
-  height: 0.6808888888888888}
-- {id: 4, label: HEAD, length: 0.11680749299820745, volume: 0.1427171290711701, height: 0.9333333333333332}
-- {id: 5, label: LEG_A, length: 0.2118077420238271, volume: 0.23356453558504223, height: 0.2755555555555556}
-- {id: 6, label: ARM_A, length: 0.15573912648307658, volume: 0.09341073582629676,
-  height: 0.8662626262626264}
+- {id: 0, label: LEG_B, length: 0.21435351185351906, volume: 0.2531914893617022, height: 0.2525990903183886}
+- {id: 1, label: ARM_B, length: 0.16954696394227137, volume: 0.0920212765957447, height: 0.8070175438596492}
+- {id: 2, label: LOWBODY, length: 0.08911156169376519, volume: 0.06872340425531917,
+  height: 0.5990497076023392}
+- {id: 3, label: BODY, length: 0.06285808343862752, volume: 0.12840425531914898, height: 0.6218323586744641}
+- {id: 4, label: HEAD, length: 0.07997401224965645, volume: 0.11031914893617024, height: 0.8760233918128657}
+- {id: 5, label: LEG_A, length: 0.2141739698159597, volume: 0.2595744680851065, height: 0.2581002054686266}
+- {id: 6, label: ARM_A, length: 0.16998189700620078, volume: 0.08776595744680854,
+  height: 0.8070175438596492}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 6]
+- [0, 5]
 - [1, 3]
-- [1, 5]
+- [1, 4]
+- [1, 6]
 - [2, 3]
-- [2, 4]
-- [2, 6]
+- [2, 5]
 - [3, 4]
 - [3, 5]
 - [3, 6]

@@ -2,29 +2,30 @@ id: syn-0530
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: walk_r
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_raised_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: arm_raised_l
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1661885269609146, volume: 0.09742945782242578, height: 0.6719298245614034}
-- {id: 1, label: BODY, length: 0.08110117065340461, volume: 0.19315999409070767, height: 0.6639254385964913}
-- {id: 2, label: UNLABELED, length: 0.012252789401820535, volume: 0.008051410843551486,
-  height: 0.7763157894736842}
-- {id: 3, label: HEAD, length: 0.08462665161982301, volume: 0.12956123504210373, height: 0.894736842105263}
-- {id: 4, label: LEG_B, length: 0.2497640554269627, volume: 0.2469345545870882, height: 0.26717058603956695}
-- {id: 5, label: ARM_A, length: 0.1638670069920796, volume: 0.11552666568178462, height: 0.6809210526315789}
-- {id: 6, label: LEG_A, length: 0.24219979894499502, volume: 0.20933668193233862,
-  height: 0.2764177886576906}
+- {id: 0, label: ARM_B, length: 0.1871943235705763, volume: 0.1040942232192933, height: 0.6121442125237191}
+- {id: 1, label: LEG_B, length: 0.23606329255677347, volume: 0.22310712282669654,
+  height: 0.23529411764705885}
+- {id: 2, label: BODY, length: 0.08049058907613288, volume: 0.2087492989343802, height: 0.5595588235294118}
+- {id: 3, label: HEAD, length: 0.0831087850266816, volume: 0.12181716208637126, height: 0.7580882352941176}
+- {id: 4, label: LEG_A, length: 0.24318424658468027, volume: 0.23791362871564775,
+  height: 0.2261437908496731}
+- {id: 5, label: ARM_A, length: 0.16995876318515543, volume: 0.10431856421761075,
+  height: 0.8294117647058823}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
-- [1, 5]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [4, 6]
+- [3, 5]

@@ -1,46 +1,30 @@
 id: syn-0532
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_raised_l+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: arm_raised_l
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.15591518496786588, volume: 0.0999768928598937, height: 0.8382675438596491}
-- {id: 1, label: LEG_B, length: 0.18475482924482917, volume: 0.2383116382962335, height: 0.4802631578947367}
-- {id: 2, label: UNLABELED, length: 0.027191638109052643, volume: 0.00439035662019564,
-  height: 0.725563909774436}
-- {id: 3, label: UNLABELED, length: 0.011971580914737875, volume: 0.0006932142031887853,
-  height: 0.7192982456140349}
-- {id: 4, label: BODY, length: 0.04495596772805115, volume: 0.037972733574674566,
-  height: 0.7582846003898636}
-- {id: 5, label: LOWBODY, length: 0.06211123048913357, volume: 0.12054224755449433,
-  height: 0.6791979949874687}
-- {id: 6, label: HEAD, length: 0.13353674935016113, volume: 0.1479627204806285, height: 0.9261695906432743}
-- {id: 7, label: LEG_A, length: 0.21167605331356493, volume: 0.2545636601709928, height: 0.2837171052631579}
-- {id: 8, label: UNLABELED, length: 0.011971580914737875, volume: 0.0014634522067318802,
-  height: 0.7149122807017544}
-- {id: 9, label: ARM_A, length: 0.15591518496786586, volume: 0.09412308403296618,
-  height: 0.8378563596491228}
+- {id: 0, label: ARM_B, length: 0.20371843136532886, volume: 0.10223304053338977,
+  height: 0.5395044413277232}
+- {id: 1, label: LEG_B, length: 0.22251155226423053, volume: 0.26256746745687376,
+  height: 0.20933977455716593}
+- {id: 2, label: BODY, length: 0.07284654270403014, volume: 0.16647264260768332, height: 0.4865424430641822}
+- {id: 3, label: HEAD, length: 0.09032312007117695, volume: 0.11323949624298867, height: 0.7164855072463768}
+- {id: 4, label: LEG_A, length: 0.22811064990353788, volume: 0.2575933961265742, height: 0.21739130434782614}
+- {id: 5, label: ARM_A, length: 0.18248970369169565, volume: 0.0978939570324902, height: 0.7971014492753623}
 edges:
-- [0, 4]
+- [0, 2]
+- [0, 3]
 - [0, 5]
-- [0, 6]
-- [0, 9]
-- [1, 5]
-- [1, 7]
+- [1, 2]
+- [1, 4]
 - [2, 3]
-- [2, 8]
-- [3, 4]
-- [3, 8]
-- [4, 5]
-- [4, 6]
-- [4, 8]
-- [4, 9]
-- [5, 6]
-- [5, 7]
-- [5, 9]
-- [6, 9]
+- [2, 4]
+- [2, 5]
+- [3, 5]

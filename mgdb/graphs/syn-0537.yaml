@@ -1,32 +1,28 @@
 id: syn-0537
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arm_on_body_l
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: wave_r+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  upper_pose: wave_r
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1891908307065919, volume: 0.1043609022556391, height: 0.7364893171344782}
-- {id: 1, label: LEG_B, length: 0.2608070951394863, volume: 0.2492481203007519, height: 0.2683982683982684}
-- {id: 2, label: BODY, length: 0.01285503369396496, volume: 0.01330827067669173, height: 0.7662337662337662}
-- {id: 3, label: HEAD_UPARM, length: 0.10164122125535581, volume: 0.15984962406015038,
-  height: 0.8954203691045793}
-- {id: 4, label: LOWBODY, length: 0.0796963060640067, volume: 0.15751879699248122,
-  height: 0.6623376623376622}
-- {id: 5, label: LEG_A, length: 0.26036907048833824, volume: 0.22639097744360906,
-  height: 0.2683982683982684}
-- {id: 6, label: ARM_A, length: 0.09544044265225628, volume: 0.08932330827067671,
-  height: 0.7219251336898395}
+- {id: 0, label: ARM_B, length: 0.19345221118911, volume: 0.103238181202753, height: 0.8338235294117646}
+- {id: 1, label: LEG_B, length: 0.26749797738207687, volume: 0.2651472413404039, height: 0.251595744680851}
+- {id: 2, label: BODY, length: 0.0725261368913146, volume: 0.15863703035089696, height: 0.619642857142857}
+- {id: 3, label: HEAD, length: 0.08633011056736176, volume: 0.12275753130994019, height: 0.8179687499999999}
+- {id: 4, label: LEG_A, length: 0.22483351039650928, volume: 0.2421302042197901, height: 0.41406249999999994}
+- {id: 5, label: ARM_A, length: 0.1553600535736275, volume: 0.10808981157621572, height: 0.6949999999999998}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [4, 5]
-- [4, 6]
+- [2, 5]
+- [3, 5]

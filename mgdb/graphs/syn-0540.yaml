@@ -1,29 +1,30 @@
 id: syn-0540
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_head
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: wave_r+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  upper_pose: wave_r
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1864009174707184, volume: 0.14331495006707407, height: 0.9048714998082086}
-- {id: 1, label: LEG_B, length: 0.23827333857083344, volume: 0.24169026680578326,
-  height: 0.2616033755274262}
-- {id: 2, label: BODY, length: 0.06572370457138588, volume: 0.16537486957817857, height: 0.6464135021097045}
-- {id: 3, label: HEAD, length: 0.0849277833455105, volume: 0.08227753763601132, height: 0.8600148920327624}
-- {id: 4, label: LEG_A, length: 0.23827333857083344, volume: 0.23058578029512594,
-  height: 0.2616033755274262}
-- {id: 5, label: ARM_A, length: 0.18640091747071838, volume: 0.1367565956178268, height: 0.9056386651323362}
+- {id: 0, label: ARM_B, length: 0.18645275404173065, volume: 0.10348693799753335,
+  height: 0.812758906379453}
+- {id: 1, label: BODY, length: 0.08000902532029824, volume: 0.1902679672609037, height: 0.564319248826291}
+- {id: 2, label: HEAD, length: 0.0893362142724253, volume: 0.12467765444556564, height: 0.7948943661971831}
+- {id: 3, label: LEG_B, length: 0.2272511973203744, volume: 0.24587958291288262, height: 0.2320237212750185}
+- {id: 4, label: ARM_A, length: 0.19109099991758452, volume: 0.10393541876892029,
+  height: 0.6233530213539301}
+- {id: 5, label: LEG_A, length: 0.22585980912758694, volume: 0.2317524386141944, height: 0.23187907935417376}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
+- [1, 5]
 - [2, 4]
-- [2, 5]
 - [3, 5]

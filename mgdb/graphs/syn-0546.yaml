@@ -1,43 +1,30 @@
 id: syn-0546
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: t_pose~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: t_pose
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.15162518545318854, volume: 0.09698745398542559,
-  height: 0.9192612942612942}
-- {id: 1, label: LEG_B, length: 0.22761325532000426, volume: 0.23514386597550896,
-  height: 0.27731326644370113}
-- {id: 2, label: LOWBODY, length: 0.07013413574706172, volume: 0.19968447148974533,
-  height: 0.6602564102564102}
-- {id: 3, label: BODY, length: 0.018263047603625397, volume: 0.0215611148674029, height: 0.7777777777777778}
-- {id: 4, label: LEG_A, length: 0.22307548617555648, volume: 0.2188415596123507, height: 0.282051282051282}
-- {id: 5, label: HEAD, length: 0.0806144905040913, volume: 0.12358199984974831, height: 0.9035790598290598}
-- {id: 6, label: ARM_A, length: 0.16612585609385058, volume: 0.10134475246037111,
-  height: 0.7966200466200466}
-- {id: 7, label: UNLABELED, length: 0.03738360579800577, volume: 0.0011268875366238448,
-  height: 0.7200854700854699}
-- {id: 8, label: UNLABELED, length: 0.025164937304615973, volume: 0.0017278942228232286,
-  height: 0.732051282051282}
+- {id: 0, label: LEG_B, length: 0.23891730916912413, volume: 0.21588197005858104,
+  height: 0.3996702181633689}
+- {id: 1, label: ARM_B, length: 0.14918064758202815, volume: 0.10870036884356692,
+  height: 0.7194894146948942}
+- {id: 2, label: BODY, length: 0.0859909119506913, volume: 0.1945107398568019, height: 0.6788975864318331}
+- {id: 3, label: LEG_A, length: 0.27702145974296527, volume: 0.2653504013885875, height: 0.263285728164772}
+- {id: 4, label: HEAD, length: 0.08724251738715776, volume: 0.12139292688218702, height: 0.9027397260273973}
+- {id: 5, label: ARM_A, length: 0.1616471541680334, volume: 0.09416359297027554, height: 0.7164383561643834}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
 - [1, 4]
+- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 5]
-- [3, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]
+- [2, 5]
+- [4, 5]

@@ -1,33 +1,28 @@
 id: syn-0548
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: walk_l+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_B, length: 0.1724874461536725, volume: 0.10216469211642533, height: 0.803896103896104}
-- {id: 1, label: LEG_B, length: 0.23837220229411984, volume: 0.2375310808834284, height: 0.26099086099086083}
-- {id: 2, label: HEAD, length: 0.08719457355550267, volume: 0.11971624981717127, height: 0.8953399541634834}
-- {id: 3, label: BODY, length: 0.08533526650946885, volume: 0.22012578616352202, height: 0.6625923096511332}
-- {id: 4, label: ARM_A, length: 0.17467993933107828, volume: 0.10421237384817902,
-  height: 0.6865800865800866}
-- {id: 5, label: LEG_A, length: 0.24193057215615782, volume: 0.21624981717127395,
-  height: 0.2564464520986258}
+- {id: 0, label: ARM_B, length: 0.22991365116207013, volume: 0.11084753073107614,
+  height: 0.6874682902080163}
+- {id: 1, label: BODY_LEGS, length: 0.4197250570246705, volume: 0.6730644813456977,
+  height: 0.37055955421407005}
+- {id: 2, label: UNLABELED, length: 0.017416618096364942, volume: 0.00916540866939832,
+  height: 0.7808219178082191}
+- {id: 3, label: HEAD, length: 0.10962634151190877, volume: 0.12055208108690965, height: 0.8972602739726028}
+- {id: 4, label: ARM_A, length: 0.22331833220498568, volume: 0.08637049816691827,
+  height: 0.6971624266144814}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
-- [1, 3]
-- [1, 5]
+- [1, 2]
 - [2, 3]
 - [2, 4]
 - [3, 4]
-- [3, 5]

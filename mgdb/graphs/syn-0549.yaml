@@ -1,37 +1,35 @@
 id: syn-0549
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.14548032087626542, volume: 0.08480539470790882,
-  height: 0.6878954888752807}
-- {id: 1, label: BODY, length: 0.020436772289835224, volume: 0.019277285054606758,
-  height: 0.7863849765258215}
-- {id: 2, label: HEAD, length: 0.07008916720472955, volume: 0.11932859341786997, height: 0.9077800134138162}
-- {id: 3, label: LEG_B, length: 0.2549220258744735, volume: 0.23968335410100416, height: 0.2555955890381045}
-- {id: 4, label: LOWBODY, length: 0.07812821669996374, volume: 0.18023895037748294,
-  height: 0.6684272300469484}
-- {id: 5, label: ARM_A, length: 0.19680052470518136, volume: 0.11654328226929561,
-  height: 0.7574823943661971}
-- {id: 6, label: LEG_A, length: 0.23414297234955117, volume: 0.24012314007183172,
-  height: 0.2754694835680751}
+- {id: 0, label: ARM_B, length: 0.1652025550246164, volume: 0.09586079077429983, height: 0.6375438596491227}
+- {id: 1, label: LEG_A, length: 0.23972895683657738, volume: 0.25844316309719934,
+  height: 0.2585743638375218}
+- {id: 2, label: BODY, length: 0.08291622713914905, volume: 0.16402388797364084, height: 0.5976158344579396}
+- {id: 3, label: HEAD, length: 0.09036850358351023, volume: 0.11954283360790774, height: 0.8754385964912281}
+- {id: 4, label: ARM_A, length: 0.19662020270485228, volume: 0.11841021416803954,
+  height: 0.587069525666017}
+- {id: 5, label: LEG_A, length: 0.0869918013682479, volume: 0.16577429983525535, height: 0.41475483580746747}
+- {id: 6, label: LEG_B, length: 0.13817175334304677, volume: 0.07794481054365733,
+  height: 0.17032163742690062}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 4]
 - [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
-- [3, 6]
 - [4, 5]
 - [4, 6]
+- [5, 6]

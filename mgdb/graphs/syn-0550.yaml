@@ -1,35 +1,30 @@
 id: syn-0550
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: walk_r+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: rest
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.1442646454514115, volume: 0.08721514098107379, height: 0.7990599294947122}
-- {id: 1, label: LEG_B, length: 0.23812916935686707, volume: 0.24024719969100042,
-  height: 0.3265188265188264}
-- {id: 2, label: BODY, length: 0.026539597778435488, volume: 0.03514870606411742,
-  height: 0.7828828828828828}
-- {id: 3, label: HEAD, length: 0.0891082285043739, volume: 0.12112784859018928, height: 0.9054054054054054}
-- {id: 4, label: LOWBODY, length: 0.07105445930750443, volume: 0.15372730784086525,
-  height: 0.668918918918919}
-- {id: 5, label: LEG_A, length: 0.24088156624415263, volume: 0.2450366937041329, height: 0.27859381120250676}
-- {id: 6, label: ARM_A, length: 0.19002233335725494, volume: 0.1174971031286211, height: 0.7635861668119731}
+- {id: 0, label: ARM_B, length: 0.15809729590150037, volume: 0.09297002724795642,
+  height: 0.7114726027397261}
+- {id: 1, label: LEG_B, length: 0.2449255406468076, volume: 0.24479564032697548, height: 0.4072338380197068}
+- {id: 2, label: HEAD, length: 0.08631698334633361, volume: 0.12403269754768392, height: 0.9027397260273973}
+- {id: 3, label: BODY, length: 0.08873121667702488, volume: 0.20185286103542235, height: 0.6722983257229832}
+- {id: 4, label: ARM_A, length: 0.14759802741350833, volume: 0.10724795640326976,
+  height: 0.7207347447073474}
+- {id: 5, label: LEG_A, length: 0.274330936014825, volume: 0.2291008174386921, height: 0.25660115147905493}
 edges:
 - [0, 2]
 - [0, 3]
-- [1, 4]
+- [0, 4]
+- [1, 3]
 - [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [4, 5]
-- [4, 6]
+- [3, 4]
+- [3, 5]

@@ -1,39 +1,35 @@
 id: syn-0552
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: knee_raised_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: rest
-  jitter_deg: 10.0
+  upper_pose: knee_raised_l
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.031557900498052086, volume: 0.0019123271550456017,
-  height: 0.5511111111111111}
-- {id: 1, label: ARM_B, length: 0.14021227082148982, volume: 0.07355104442483083,
-  height: 0.6851851851851852}
-- {id: 2, label: HEAD, length: 0.06978871404364007, volume: 0.1145189761694616, height: 0.9126984126984126}
-- {id: 3, label: BODY, length: 0.019422992841776728, volume: 0.018020005884083555,
-  height: 0.7944444444444444}
-- {id: 4, label: LOWBODY, length: 0.07120483779509555, volume: 0.18623124448367168,
-  height: 0.6733333333333333}
-- {id: 5, label: ARM_A, length: 0.17637721626905542, volume: 0.127831715210356, height: 0.7715555555555556}
-- {id: 6, label: LEG_B, length: 0.23877951662990943, volume: 0.24367461017946454,
-  height: 0.2744927536231883}
-- {id: 7, label: LEG_A, length: 0.2526565511009808, volume: 0.2342600764930862, height: 0.2714893617021278}
+- {id: 0, label: ARM_B, length: 0.15902911643199977, volume: 0.08838355550576901,
+  height: 0.766559829059829}
+- {id: 1, label: BODY, length: 0.013053167031219138, volume: 0.014562563011089952,
+  height: 0.7916666666666666}
+- {id: 2, label: HEAD, length: 0.07754624896144251, volume: 0.11313991262462195, height: 0.9027777777777778}
+- {id: 3, label: LEG_B, length: 0.24648035713563562, volume: 0.22280721406967627,
+  height: 0.2777777777777778}
+- {id: 4, label: LOWBODY, length: 0.08486463983143652, volume: 0.22067883947574776,
+  height: 0.6666666666666666}
+- {id: 5, label: ARM_A, length: 0.16511092406670985, volume: 0.10216198050856952,
+  height: 0.7700617283950617}
+- {id: 6, label: LEG_A, length: 0.25391554654155646, volume: 0.23826593480452563,
+  height: 0.26697530864197516}
 edges:
 - [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [2, 3]
+- [1, 4]
+- [1, 5]
 - [3, 4]
-- [3, 5]
+- [3, 6]
 - [4, 5]
 - [4, 6]
-- [4, 7]
-- [6, 7]

@@ -1,42 +1,24 @@
 id: syn-0553
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: knee_raised_l+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: knee_raised_l
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_A, length: 0.16143024405277775, volume: 0.09528524640109681,
-  height: 0.8350919913419911}
-- {id: 1, label: LEG_B, length: 0.22970978530016586, volume: 0.23596618173509026,
-  height: 0.23394268774703553}
-- {id: 2, label: LOWBODY, length: 0.08184868516006348, volume: 0.21204966105567827,
-  height: 0.5799910873440284}
-- {id: 3, label: LEG_A, length: 0.23703300651228829, volume: 0.22819712087744687,
-  height: 0.23493083003952564}
-- {id: 4, label: BODY, length: 0.013561294184082138, volume: 0.014319445502323103,
-  height: 0.6919191919191919}
-- {id: 5, label: HEAD, length: 0.1267445192872854, volume: 0.12095361413664407, height: 0.806159420289855}
-- {id: 6, label: ARM_A, length: 0.060926331708043485, volume: 0.0687028715058268,
-  height: 0.7517217630853994}
-- {id: 7, label: ARM_B, length: 0.08874613379529366, volume: 0.024525858785893827,
-  height: 0.9088680926916223}
+- {id: 0, label: ARM_B, length: 0.22085078451622525, volume: 0.0943956043956044, height: 0.7701369863013697}
+- {id: 1, label: BODY_LEGS, length: 0.4441563460114934, volume: 0.7000000000000001,
+  height: 0.37773972602739725}
+- {id: 2, label: HEAD, length: 0.10717731605216631, volume: 0.10901098901098903, height: 0.909491193737769}
+- {id: 3, label: ARM_A, length: 0.22781555342011514, volume: 0.0965934065934066, height: 0.7716016859852476}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 4]
+- [0, 3]
 - [1, 2]
 - [1, 3]
 - [2, 3]
-- [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]

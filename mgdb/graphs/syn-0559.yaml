@@ -1,40 +1,31 @@
 id: syn-0559
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: squat+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.18357233424209377, volume: 0.10183614777671263,
-  height: 0.5075030012004802}
-- {id: 1, label: BODY, length: 0.0814840845729092, volume: 0.20920286114593317, height: 0.5200080032012806}
-- {id: 2, label: UNLABELED, length: 0.011415508416895105, volume: 0.006267974338175651,
-  height: 0.6122448979591837}
-- {id: 3, label: HEAD, length: 0.10226512040319104, volume: 0.12506452326524592, height: 0.7117346938775508}
-- {id: 4, label: LEG_B, length: 0.22466700335284004, volume: 0.2302190103974633, height: 0.21158008658008662}
-- {id: 5, label: ARM_A, length: 0.07982307758619675, volume: 0.08369589263328663,
-  height: 0.6989795918367346}
-- {id: 6, label: LOWARM_A, length: 0.10807501952917196, volume: 0.022785930241132655,
-  height: 0.8877551020408163}
-- {id: 7, label: LEG_A, length: 0.20869785189670212, volume: 0.22092766020204996,
-  height: 0.21436481569371935}
+- {id: 0, label: ARM_B, length: 0.16563585939395903, volume: 0.10854661791590493,
+  height: 0.8545727136431784}
+- {id: 1, label: LEG_B, length: 0.24508338562778018, volume: 0.21332266910420478,
+  height: 0.28272946859903386}
+- {id: 2, label: HEAD, length: 0.08436830033516572, volume: 0.13402650822669104, height: 0.8903985507246378}
+- {id: 3, label: BODY, length: 0.08092242085249736, volume: 0.18395795246800734, height: 0.667038275733928}
+- {id: 4, label: LEG_A, length: 0.25835417439663877, volume: 0.25331352833638027,
+  height: 0.27836822329575944}
+- {id: 5, label: ARM_A, length: 0.16563585939395906, volume: 0.1068327239488117, height: 0.8545727136431784}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 5]
+- [1, 3]
 - [1, 4]
-- [1, 7]
 - [2, 3]
 - [2, 5]
+- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 7]
-- [5, 6]

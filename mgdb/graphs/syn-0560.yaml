@@ -1,36 +1,32 @@
 id: syn-0560
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: squat+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.2616064178614851, volume: 0.2412595333383674, height: 0.28013833992094866}
-- {id: 1, label: ARM_A, length: 0.1826892865987954, volume: 0.12399003246998412, height: 0.717375366568915}
-- {id: 2, label: BODY, length: 0.08113277852396598, volume: 0.1712602884542777, height: 0.6022727272727273}
-- {id: 3, label: LEG_A, length: 0.25526675117601977, volume: 0.23469002491882499,
-  height: 0.2665719696969697}
-- {id: 4, label: HEAD_UPARM, length: 0.16971789849489763, volume: 0.22562863399531824,
-  height: 0.8267396184062851}
-- {id: 5, label: UNLABELED, length: 0.02869462836198213, volume: 0.0024918825039643576,
-  height: 0.9825757575757577}
-- {id: 6, label: UNLABELED, length: 0.02089223898285404, volume: 0.0006796043192630068,
-  height: 0.9611742424242424}
+- {id: 0, label: ARM_B, length: 0.17991138370321205, volume: 0.09967992684042067,
+  height: 0.8571428571428572}
+- {id: 1, label: BODY, length: 0.06579396975739041, volume: 0.13831732967535434, height: 0.7012987012987014}
+- {id: 2, label: HEAD, length: 0.07727280545169449, volume: 0.1287151348879744, height: 0.8990476190476191}
+- {id: 3, label: BODY_LEGS, length: 0.29133754678311247, volume: 0.32224508459076356,
+  height: 0.30056022408963584}
+- {id: 4, label: ARM_A, length: 0.18366128902529885, volume: 0.10048010973936898,
+  height: 0.8571428571428572}
+- {id: 5, label: LEG_A, length: 0.20202300527929165, volume: 0.21056241426611796,
+  height: 0.4664092664092665}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
+- [1, 5]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [3, 5]

@@ -1,43 +1,30 @@
 id: syn-0561
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: squat+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: knee_raised_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.1325433765283307, volume: 0.08038022813688213, height: 0.6245370370370371}
-- {id: 1, label: UNLABELED, length: 0.029374031446963756, volume: 0.0024334600760456274,
-  height: 0.47777777777777775}
-- {id: 2, label: UNLABELED, length: 0.018105089965142766, volume: 0.0008365019011406844,
-  height: 0.49444444444444435}
-- {id: 3, label: LOWBODY, length: 0.07220423996890155, volume: 0.18714828897338404,
-  height: 0.5499999999999999}
-- {id: 4, label: BODY, length: 0.015526980229007125, volume: 0.012395437262357416,
-  height: 0.6499999999999999}
-- {id: 5, label: HEAD, length: 0.07834453907202221, volume: 0.12250950570342205, height: 0.7444444444444444}
-- {id: 6, label: ARM_A, length: 0.2030509424996115, volume: 0.11749049429657794, height: 0.8080246913580247}
-- {id: 7, label: LEG_B, length: 0.22918450480337896, volume: 0.24045627376425854,
-  height: 0.2134751773049645}
-- {id: 8, label: LEG_A, length: 0.22166629548664155, volume: 0.23634980988593157,
-  height: 0.2285353535353535}
+- {id: 0, label: LEG_B, length: 0.20666278964086063, volume: 0.21515948325140047,
+  height: 0.46602316602316624}
+- {id: 1, label: ARM_B, length: 0.18107330904892874, volume: 0.100948896764605, height: 0.8571428571428572}
+- {id: 2, label: BODY, length: 0.07266171995879145, volume: 0.14233451469075112, height: 0.6940476190476191}
+- {id: 3, label: LEG_A, length: 0.2769828909090911, volume: 0.3137075568766434, height: 0.3002801120448179}
+- {id: 4, label: HEAD, length: 0.07777185798156146, volume: 0.1287298502343661, height: 0.8990476190476191}
+- {id: 5, label: ARM_A, length: 0.18484743246076663, volume: 0.09911969818223391,
+  height: 0.8571428571428572}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
+- [0, 3]
 - [1, 2]
-- [3, 4]
-- [3, 6]
-- [3, 7]
-- [3, 8]
+- [1, 4]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]
-- [7, 8]

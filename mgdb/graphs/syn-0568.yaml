@@ -1,36 +1,32 @@
 id: syn-0568
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_r~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: lunge_l+t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: walk_r
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: t_pose
 nodes:
-- {id: 0, label: ARM_B, length: 0.17767828212048156, volume: 0.09656508456895908,
-  height: 0.7090671885192432}
-- {id: 1, label: BODY, length: 0.01719987112305523, volume: 0.015498099992548989,
-  height: 0.7808219178082191}
-- {id: 2, label: HEAD, length: 0.08809762835130644, volume: 0.14238879368154383, height: 0.9035007610350076}
-- {id: 3, label: LOWBODY, length: 0.07589966743008637, volume: 0.17085165039862898,
-  height: 0.658143074581431}
-- {id: 4, label: LEG_B, length: 0.25828103933254026, volume: 0.25378138737798966,
-  height: 0.2712924359737941}
-- {id: 5, label: ARM_A, length: 0.1281199937083914, volume: 0.10036509947097831, height: 0.7225483800826268}
-- {id: 6, label: LEG_A, length: 0.2547235179341387, volume: 0.22054988450935098, height: 0.27926525529265256}
+- {id: 0, label: ARM_B, length: 0.17916166274000184, volume: 0.10164119977362762,
+  height: 0.8740063593004771}
+- {id: 1, label: LEG_B, length: 0.24459820674505664, volume: 0.24878324844368988,
+  height: 0.2722829212190913}
+- {id: 2, label: BODY, length: 0.07187830103360285, volume: 0.19196378041878892, height: 0.6697635135135135}
+- {id: 3, label: HEAD, length: 0.07711249641120925, volume: 0.11907187323146577, height: 0.897804054054054}
+- {id: 4, label: LEG_A, length: 0.24808767033012752, volume: 0.23803056027164687,
+  height: 0.271995399654974}
+- {id: 5, label: ARM_A, length: 0.17916166274000184, volume: 0.10050933786078099,
+  height: 0.8740063593004771}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [3, 4]
+- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [4, 6]

@@ -1,37 +1,32 @@
 id: syn-0570
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWARM+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_r~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: lunge_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: walk_r
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.2715337177472985, volume: 0.24465819810558778, height: 0.2836239103362391}
-- {id: 1, label: LEG_A, length: 0.26402205866770495, volume: 0.20757764887289815,
-  height: 0.28113325031133246}
-- {id: 2, label: LOWBODY, length: 0.01588437095329924, volume: 0.012335707467508627,
-  height: 0.5905631659056316}
-- {id: 3, label: BODY, length: 0.06871127318595635, volume: 0.1359130626330861, height: 0.6986301369863014}
-- {id: 4, label: ARM_A, length: 0.16218257689105492, volume: 0.11058080622659519,
-  height: 0.7737823439878235}
-- {id: 5, label: LOWARM_A, length: 0.10380564359042625, volume: 0.07959468389749613,
-  height: 0.6167237442922374}
-- {id: 6, label: HEAD_UPARM, length: 0.11386035896425972, volume: 0.20933989279682796,
-  height: 0.8970065956367324}
+- {id: 0, label: ARM_B, length: 0.17471570306676276, volume: 0.10031883397859259,
+  height: 0.8708414872798436}
+- {id: 1, label: LEG_B, length: 0.27396650963804875, volume: 0.26622637212480077,
+  height: 0.26997716894977175}
+- {id: 2, label: BODY, length: 0.07173358021148407, volume: 0.1663630152584833, height: 0.6790606653620351}
+- {id: 3, label: HEAD, length: 0.08350078113302924, volume: 0.12035982691869736, height: 0.896404109589041}
+- {id: 4, label: LEG_A, length: 0.22517706371711954, volume: 0.24664085629697113,
+  height: 0.4537671232876712}
+- {id: 5, label: ARM_A, length: 0.17090636223355574, volume: 0.10009109542245503,
+  height: 0.8703522504892368}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]

@@ -1,36 +1,30 @@
 id: syn-0573
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: lunge_l+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: knee_raised_l
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: ARM_B, length: 0.19047606277678372, volume: 0.10187708144111414,
-  height: 0.6735641891891891}
-- {id: 1, label: HEAD, length: 0.07723302936375524, volume: 0.1222373599757796, height: 0.9054054054054054}
-- {id: 2, label: UNLABELED, length: 0.016936448036356563, volume: 0.009915228580078716,
-  height: 0.7957957957957958}
-- {id: 3, label: BODY, length: 0.05969979998811495, volume: 0.13495307296397216, height: 0.6966966966966966}
-- {id: 4, label: ARM_A, length: 0.17620506154419488, volume: 0.10990009082652134,
-  height: 0.8643018018018019}
-- {id: 5, label: BODY_LEGS, length: 0.2695267017996316, volume: 0.3093399939448986,
-  height: 0.2874933757286698}
-- {id: 6, label: LEG_A, length: 0.20992289649116294, volume: 0.2117771722676355, height: 0.4487908961593173}
+- {id: 0, label: ARM_B, length: 0.24287486441779008, volume: 0.09576961714477061,
+  height: 0.8773273693038859}
+- {id: 1, label: BODY, length: 0.08084831075554243, volume: 0.03516017412657663, height: 0.7637685211070732}
+- {id: 2, label: BODY_LEGS, length: 0.3436782872435425, volume: 0.6603415559772297,
+  height: 0.3640933936163034}
+- {id: 3, label: HEAD, length: 0.09795700679623692, volume: 0.11385199240986715, height: 0.8960371819960861}
+- {id: 4, label: ARM_A, length: 0.2346415307868882, volume: 0.09487666034155598, height: 0.8765445904389154}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
+- [1, 4]
 - [2, 3]
 - [2, 4]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [5, 6]

@@ -1,42 +1,34 @@
 id: syn-0575
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_r~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: reach_side_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: knee_raised_r
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.21504893834418787, volume: 0.23084979054458407,
-  height: 0.4510395707578806}
-- {id: 1, label: LOWBODY, length: 0.07304520510763915, volume: 0.1399611011370437,
-  height: 0.6979376257545272}
-- {id: 2, label: LEG_A, length: 0.2442980017540433, volume: 0.2711699581089168, height: 0.27395747031206863}
-- {id: 3, label: LOWBODY, length: 0.10524204956472412, volume: 0.03381208856971873,
-  height: 0.7416163648558014}
-- {id: 4, label: ARM_B, length: 0.15006157640982803, volume: 0.11033812088569718,
-  height: 0.8062122736418512}
-- {id: 5, label: BODY, length: 0.018701701875349374, volume: 0.021693596648713346,
-  height: 0.8251173708920188}
-- {id: 6, label: HEAD, length: 0.05218557309927763, volume: 0.12492519449431477, height: 0.9225352112676055}
-- {id: 7, label: ARM_A, length: 0.14141695384495065, volume: 0.06725014961101136,
-  height: 0.8008048289738429}
+- {id: 0, label: ARM_B, length: 0.16039266635622906, volume: 0.10124858115777524,
+  height: 0.6212669683257918}
+- {id: 1, label: LOWBODY, length: 0.07725083014121921, volume: 0.16640181611804766,
+  height: 0.5823529411764706}
+- {id: 2, label: BODY, length: 0.026176365921264575, volume: 0.030760499432463107,
+  height: 0.6768627450980391}
+- {id: 3, label: HEAD, length: 0.07986906984873235, volume: 0.11418842224744608, height: 0.7761689291101056}
+- {id: 4, label: LEG_B, length: 0.27155088155935897, volume: 0.26106696935300794,
+  height: 0.23186274509803928}
+- {id: 5, label: ARM_A, length: 0.16267445478957296, volume: 0.0811577752553916, height: 0.8527903469079938}
+- {id: 6, label: LEG_A, length: 0.22208573138362298, volume: 0.24517593643586832,
+  height: 0.39167862266857967}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 5]
-- [3, 4]
+- [1, 6]
+- [2, 3]
+- [2, 5]
 - [3, 5]
-- [4, 5]
-- [5, 6]
-- [5, 7]
-- [6, 7]
+- [4, 6]

@@ -1,36 +1,33 @@
 id: syn-0578
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: reach_side_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.21144293576587495, volume: 0.11440422322775266,
-  height: 0.7605042016806723}
-- {id: 1, label: LEG_A, length: 0.21204075561784516, volume: 0.202790346907994, height: 0.24684873949579836}
-- {id: 2, label: BODY_LEGS, length: 0.23325518497088757, volume: 0.34977375565610863,
-  height: 0.2811224489795918}
-- {id: 3, label: BODY, length: 0.05921058823687406, volume: 0.10852187028657617, height: 0.5892857142857143}
-- {id: 4, label: UNLABELED, length: 0.013517968946408098, volume: 0.005731523378582203,
-  height: 0.6964285714285715}
-- {id: 5, label: HEAD, length: 0.09930388145399946, volume: 0.1235294117647059, height: 0.8571428571428573}
-- {id: 6, label: ARM_A, length: 0.17122868500811073, volume: 0.09524886877828055,
-  height: 0.8729395604395606}
+- {id: 0, label: ARM_B, length: 0.1640647668682496, volume: 0.10135287485907551, height: 0.5769230769230769}
+- {id: 1, label: LOWBODY, length: 0.08566454596033046, volume: 0.1993235625704622,
+  height: 0.5260233918128654}
+- {id: 2, label: BODY, length: 0.026849189485767772, volume: 0.031341600901916566,
+  height: 0.6412280701754385}
+- {id: 3, label: HEAD, length: 0.07998558101217214, volume: 0.11149943630214203, height: 0.7496626180836707}
+- {id: 4, label: LEG_B, length: 0.23583780599345344, volume: 0.23821871476888384,
+  height: 0.21111901375059267}
+- {id: 5, label: ARM_A, length: 0.16433459570449982, volume: 0.08139797068771137,
+  height: 0.8353576248313089}
+- {id: 6, label: LEG_A, length: 0.2432635149755266, volume: 0.2368658399098083, height: 0.21651690201112536}
 edges:
-- [0, 3]
-- [0, 4]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
+- [1, 4]
+- [1, 6]
 - [2, 3]
-- [3, 4]
-- [4, 5]
+- [2, 5]
+- [3, 5]
 - [4, 6]
-- [5, 6]

@@ -1,40 +1,28 @@
 id: syn-0580
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: kick_r~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_on_body_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: kick_r
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.01989561402636105, volume: 0.0016032982134677048,
-  height: 0.9753086419753086}
-- {id: 1, label: UNLABELED, length: 0.018394404723236772, volume: 0.000992517941670484,
-  height: 0.9907407407407407}
-- {id: 2, label: ARM_B, length: 0.18025282168558937, volume: 0.11009314399144907,
-  height: 0.8825289936401047}
-- {id: 3, label: LEG_B, length: 0.22401410249796233, volume: 0.2504199114368606, height: 0.39126305792972466}
-- {id: 4, label: BODY, length: 0.07993337674032595, volume: 0.16788822721026112, height: 0.6427983539094649}
-- {id: 5, label: LEG_A, length: 0.2360688072587277, volume: 0.23744083066116964, height: 0.2777777777777777}
-- {id: 6, label: HEAD, length: 0.08257180063700092, volume: 0.12788211940754313, height: 0.8511256354393608}
-- {id: 7, label: ARM_A, length: 0.15886907243079604, volume: 0.10367995113757826,
-  height: 0.6445295870583226}
+- {id: 0, label: ARM_A, length: 0.22399383323594066, volume: 0.11081111486106425,
+  height: 0.7243923611111112}
+- {id: 1, label: LEG_B, length: 0.2839232302113094, volume: 0.23917201034987062, height: 0.27789069557362245}
+- {id: 2, label: BODY_ARM, length: 0.09974806663825346, volume: 0.24265946675666558,
+  height: 0.6730324074074074}
+- {id: 3, label: HEAD_UPARM, length: 0.10390078758629569, volume: 0.17437282033974574,
+  height: 0.888888888888889}
+- {id: 4, label: LEG_A, length: 0.28843408232820084, volume: 0.23298458769265384,
+  height: 0.260837542087542}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
+- [1, 4]
+- [2, 3]
 - [2, 4]
-- [2, 6]
-- [2, 7]
-- [3, 4]
-- [3, 5]
-- [4, 5]
-- [4, 6]
-- [4, 7]
-- [6, 7]

@@ -1,48 +1,27 @@
 id: syn-0581
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: kick_r~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_on_body_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: kick_r
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.026777556720616387, volume: 0.0021079575397124142,
-  height: 0.7414414414414414}
-- {id: 1, label: UNLABELED, length: 0.02468278671843627, volume: 0.0018068207483249265,
-  height: 0.7414414414414414}
-- {id: 2, label: ARM_B, length: 0.15279024814041256, volume: 0.10088082511480839,
-  height: 0.8064731398064731}
-- {id: 3, label: BODY, length: 0.07575654865954852, volume: 0.17240081306933674, height: 0.6495495495495496}
-- {id: 4, label: HEAD, length: 0.08489468423889741, volume: 0.12994052548370097, height: 0.8843843843843843}
-- {id: 5, label: LEG_B, length: 0.20850912936657648, volume: 0.2406082963186027, height: 0.38760711931443637}
-- {id: 6, label: ARM_A, length: 0.15332855675489673, volume: 0.11864789580667018,
-  height: 0.7553088803088802}
-- {id: 7, label: LEG_A, length: 0.22500478455775494, volume: 0.22969208763080626,
-  height: 0.2538190364277319}
-- {id: 8, label: UNLABELED, length: 0.018661906544434947, volume: 0.001204547165549951,
-  height: 0.6243243243243243}
-- {id: 9, label: UNLABELED, length: 0.029593798298425737, volume: 0.00271023112248739,
-  height: 0.5945945945945946}
+- {id: 0, label: ARM_A, length: 0.18496446393073082, volume: 0.10623582766439908,
+  height: 0.7616438356164383}
+- {id: 1, label: BODY_ARM, length: 0.09386873412772907, volume: 0.1973922902494331,
+  height: 0.684931506849315}
+- {id: 2, label: HEAD_UPARM, length: 0.10851627057578646, volume: 0.18174603174603174,
+  height: 0.8904109589041096}
+- {id: 3, label: LEG_B, length: 0.3403767510905734, volume: 0.28356009070294785, height: 0.2762091137824993}
+- {id: 4, label: LEG_A, length: 0.2722737802751803, volume: 0.2310657596371882, height: 0.45308219178082193}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [2, 3]
-- [2, 4]
-- [2, 6]
+- [1, 3]
+- [1, 4]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [3, 7]
-- [4, 6]
-- [5, 7]
-- [6, 8]
-- [6, 9]
-- [8, 9]

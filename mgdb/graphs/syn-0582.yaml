@@ -1,48 +1,27 @@
 id: syn-0582
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: kick_r~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_on_body_l+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: kick_r
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: knee_raised_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.14976762067925387, volume: 0.08360655737704917,
-  height: 0.6256528417818741}
-- {id: 1, label: LOWBODY, length: 0.09966165563935356, volume: 0.08315946348733234,
-  height: 0.7025132275132278}
-- {id: 2, label: BODY, length: 0.01141438338977871, volume: 0.011475409836065573,
-  height: 0.7888888888888889}
-- {id: 3, label: LEG_B, length: 0.19204723206657212, volume: 0.21087928464977643,
-  height: 0.3753061224489797}
-- {id: 4, label: LOWBODY, length: 0.07005034967329461, volume: 0.14992548435171385,
-  height: 0.6852380952380952}
-- {id: 5, label: LOWBODY, length: 0.01456637832722708, volume: 0.011773472429210133,
-  height: 0.8071428571428572}
-- {id: 6, label: HEAD, length: 0.06588803773132537, volume: 0.10760059612518628, height: 0.9142857142857144}
-- {id: 7, label: ARM_A, length: 0.16406082705455324, volume: 0.09180327868852459,
-  height: 0.9552995391705068}
-- {id: 8, label: LEG_A, length: 0.23254351543864132, volume: 0.24977645305514154,
-  height: 0.26370262390670557}
+- {id: 0, label: ARM_A, length: 0.18890421643402575, volume: 0.10911758068156173,
+  height: 0.7616438356164383}
+- {id: 1, label: LEG_B, length: 0.2860046032172932, volume: 0.25321597833446174, height: 0.45353881278538805}
+- {id: 2, label: BODY_ARM, length: 0.09540304902812155, volume: 0.20661250282103363,
+  height: 0.6843226788432267}
+- {id: 3, label: HEAD_UPARM, length: 0.11050416107387033, volume: 0.179304897314376,
+  height: 0.8904109589041096}
+- {id: 4, label: LEG_A, length: 0.31918397024668926, volume: 0.2517490408485669, height: 0.26900933095096274}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 8]
+- [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 4]
-- [3, 8]
-- [4, 5]
-- [4, 8]
-- [5, 6]
-- [5, 7]
-- [6, 7]

@@ -1,34 +1,27 @@
 id: syn-0583
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_on_body_l+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: squat
 nodes:
-- {id: 0, label: LEG_B, length: 0.25339996464204523, volume: 0.2599436034431582, height: 0.2301282051282051}
-- {id: 1, label: LOWBODY, length: 0.07269884738128593, volume: 0.1603591570198872,
-  height: 0.5454822954822953}
-- {id: 2, label: LEG_A, length: 0.2279818887521956, volume: 0.22499257940041556, height: 0.2521367521367522}
-- {id: 3, label: ARM_B, length: 0.1530125557231745, volume: 0.08674680914217868, height: 0.8505982905982905}
-- {id: 4, label: BODY, length: 0.03299530735401294, volume: 0.04111012169783319, height: 0.6675213675213675}
-- {id: 5, label: HEAD, length: 0.08061304597109788, volume: 0.1219946571682992, height: 0.7881562881562881}
-- {id: 6, label: ARM_A, length: 0.17929839017618787, volume: 0.10485307212822796,
-  height: 0.7668729737695253}
+- {id: 0, label: ARM_A, length: 0.24072046065863292, volume: 0.10083944320476039,
+  height: 0.6536502546689305}
+- {id: 1, label: LEG_B, length: 0.27194942522230864, volume: 0.2636276697481671, height: 0.2534113060428851}
+- {id: 2, label: BODY_ARM, length: 0.10156791817841908, volume: 0.2102858357241526,
+  height: 0.6052631578947368}
+- {id: 3, label: HEAD_UPARM, length: 0.10696965911680341, volume: 0.16236319200935076,
+  height: 0.868421052631579}
+- {id: 4, label: LEG_A, length: 0.27879253682383603, volume: 0.2628838593135693, height: 0.26315789473684215}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 6]
-- [3, 4]
-- [3, 5]
-- [4, 5]
-- [4, 6]
+- [2, 3]
+- [2, 4]

@@ -1,41 +1,27 @@
 id: syn-0584
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_on_body_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.16661177150281917, volume: 0.08101535187718498,
-  height: 0.8829493087557604}
-- {id: 1, label: HEAD, length: 0.07194730773205213, volume: 0.1206110351117191, height: 0.8928571428571429}
-- {id: 2, label: BODY, length: 0.05867831463684841, volume: 0.03868369053047575, height: 0.7455357142857143}
-- {id: 3, label: UNLABELED, length: 0.021057822802279084, volume: 0.009651922784617724,
-  height: 0.7616071428571428}
-- {id: 4, label: LOWBODY, length: 0.058153682648664905, volume: 0.13672290621675026,
-  height: 0.6299450549450549}
-- {id: 5, label: LEG_B, length: 0.22627823516889212, volume: 0.23962608299133606,
-  height: 0.2728222996515679}
-- {id: 6, label: ARM_A, length: 0.18544033278703562, volume: 0.12220702234382125,
-  height: 0.8916023166023167}
-- {id: 7, label: LEG_A, length: 0.2118325327214086, volume: 0.25148198814409484, height: 0.2609756097560975}
+- {id: 0, label: ARM_A, length: 0.23301784276136264, volume: 0.10936971473672341,
+  height: 0.69140625}
+- {id: 1, label: LEG_B, length: 0.2753573585324939, volume: 0.2560604352238133, height: 0.2574013157894736}
+- {id: 2, label: BODY_ARM, length: 0.1013195277601233, volume: 0.23102942834592402,
+  height: 0.6328125}
+- {id: 3, label: HEAD_UPARM, length: 0.1126996638511193, volume: 0.17408952531288757,
+  height: 0.8749999999999999}
+- {id: 4, label: LEG_A, length: 0.2776056070949009, volume: 0.2294508963806517, height: 0.2572408536585365}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 3]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 6]
-- [4, 5]
-- [4, 6]
-- [4, 7]
-- [5, 7]

@@ -1,39 +1,27 @@
 id: syn-0586
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: reach_side_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arm_on_body_r+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: reach_side_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_r
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.18629155726125865, volume: 0.1187187336668409, height: 0.5869324473975637}
-- {id: 1, label: BODY_LEGS, length: 0.10092167417573557, volume: 0.2809676696781901,
-  height: 0.5872093023255816}
-- {id: 2, label: HEAD, length: 0.07343051523790496, volume: 0.11954005823937877, height: 0.8081395348837209}
-- {id: 3, label: LEG_B, length: 0.21150257896140834, volume: 0.18509669230194878,
-  height: 0.2349215352618642}
-- {id: 4, label: BODY, length: 0.013364659643836338, volume: 0.016202493840065706,
-  height: 0.7196382428940568}
-- {id: 5, label: ARM_A, length: 0.15611263860008404, volume: 0.08422310162024937,
-  height: 0.8493023255813953}
-- {id: 6, label: LEG_A, length: 0.2164875885984692, volume: 0.19293660867617413, height: 0.23265267536396284}
-- {id: 7, label: UNLABELED, length: 0.04188878752130295, volume: 0.0023146419771522438,
-  height: 0.9900332225913621}
+- {id: 0, label: LEG_B, length: 0.32097887686045135, volume: 0.2516114440800633, height: 0.263285728164772}
+- {id: 1, label: BODY_ARM, length: 0.09138250410447296, volume: 0.20671717742847448,
+  height: 0.6843226788432267}
+- {id: 2, label: HEAD_UPARM, length: 0.10531903146954193, volume: 0.1851181725658713,
+  height: 0.8904109589041096}
+- {id: 3, label: LEG_A, length: 0.2699396433646659, volume: 0.2488974329978514, height: 0.45353881278538805}
+- {id: 4, label: ARM_A, length: 0.21237994420086784, volume: 0.10765577292773945,
+  height: 0.8480697384806974}
 edges:
 - [0, 1]
-- [0, 4]
+- [0, 3]
+- [1, 2]
 - [1, 3]
 - [1, 4]
-- [1, 6]
 - [2, 4]
-- [2, 5]
-- [3, 6]
-- [4, 5]
-- [5, 7]

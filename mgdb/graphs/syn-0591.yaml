@@ -1,37 +1,33 @@
 id: syn-0591
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: upper_arm_on_body_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 2
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.18721793658809083, volume: 0.11565281899109792,
-  height: 0.6969696969696969}
-- {id: 1, label: LOWBODY, length: 0.08667777975353345, volume: 0.2107566765578635,
-  height: 0.6558441558441558}
-- {id: 2, label: LEG_B, length: 0.23364863342380376, volume: 0.2057121661721068, height: 0.26692247146792597}
-- {id: 3, label: BODY, length: 0.027487378465174486, volume: 0.034198813056379826,
-  height: 0.7913419913419912}
-- {id: 4, label: HEAD, length: 0.0805092444590969, volume: 0.11735905044510386, height: 0.9090909090909091}
-- {id: 5, label: LEG_A, length: 0.23153142405949803, volume: 0.24584569732937686,
-  height: 0.27932385075242216}
-- {id: 6, label: ARM_A, length: 0.15292760325080257, volume: 0.07047477744807121,
-  height: 0.7319480519480519}
+- {id: 0, label: ARM_B, length: 0.1685927445487922, volume: 0.1006814684546054, height: 0.7627397260273973}
+- {id: 1, label: LOWBODY, length: 0.062128460265718444, volume: 0.11431083754671355,
+  height: 0.6712328767123288}
+- {id: 2, label: BODY, length: 0.03089104780617926, volume: 0.03154539459221807, height: 0.7799086757990866}
+- {id: 3, label: LEG_B, length: 0.31393721539609676, volume: 0.2811606946581666, height: 0.2763023017426149}
+- {id: 4, label: HEAD_UPARM, length: 0.0881750325305497, volume: 0.14783468894262475,
+  height: 0.904109589041096}
+- {id: 5, label: ARM_A, length: 0.09638598825624249, volume: 0.09661464058034733,
+  height: 0.7223173515981736}
+- {id: 6, label: LEG_A, length: 0.23988951119642116, volume: 0.22785227522532422,
+  height: 0.45427935838894756}
 edges:
-- [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 3]
 - [1, 5]
+- [1, 6]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 6]
-- [4, 6]

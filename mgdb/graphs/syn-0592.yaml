@@ -1,31 +1,33 @@
 id: syn-0592
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_r~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: upper_arm_on_body_l+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 0
-  pose: arm_on_body_r
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: knee_raised_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.25415243555272016, volume: 0.2004554187717925, height: 0.26923076923076916}
-- {id: 1, label: LEG_A, length: 0.29514971142031987, volume: 0.20287483099694015,
-  height: 0.25145687645687637}
-- {id: 2, label: BODY_ARM, length: 0.1171088112379849, volume: 0.3089020138048815,
-  height: 0.6474358974358972}
-- {id: 3, label: HEAD_UPARM, length: 0.12661315119721467, volume: 0.2014516473350886,
-  height: 0.8846153846153847}
-- {id: 4, label: ARM_A, length: 0.20697589059176041, volume: 0.08631608909129722,
-  height: 0.7907361455748552}
+- {id: 0, label: ARM_B, length: 0.169953504329757, volume: 0.10475125768585801, height: 0.7627397260273973}
+- {id: 1, label: LEG_B, length: 0.2603282329163393, volume: 0.2475125768585802, height: 0.4558414077291458}
+- {id: 2, label: BODY, length: 0.035902644127515246, volume: 0.04427054220234768,
+  height: 0.773972602739726}
+- {id: 3, label: HEAD_UPARM, length: 0.08862725335155286, volume: 0.1514812744550028,
+  height: 0.904109589041096}
+- {id: 4, label: LOWBODY, length: 0.06825742565231255, volume: 0.12029066517607602,
+  height: 0.6636225266362251}
+- {id: 5, label: ARM_A, length: 0.08976723680355957, volume: 0.0830631637786473, height: 0.7251141552511415}
+- {id: 6, label: LEG_A, length: 0.28716370281896353, volume: 0.24863051984348797,
+  height: 0.26900933095096274}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 4]
+- [1, 6]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
+- [4, 5]
+- [4, 6]

@@ -1,31 +1,35 @@
 id: syn-0595
-topology: ARM+BODY_ARM+HEAD_BODY_ARMS+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: upper_arm_on_body_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 0
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.05891597691060313, volume: 0.08103182391700547,
-  height: 0.7138157894736842}
-- {id: 1, label: BODY_ARM, length: 0.08640812684889734, volume: 0.1426468526566662,
-  height: 0.6439393939393938}
-- {id: 2, label: LEG_B, length: 0.3427515675182443, volume: 0.21295387634936214, height: 0.27097635392829894}
-- {id: 3, label: HEAD_BODY_ARMS, length: 0.17222107388175606, volume: 0.32644048787326513,
-  height: 0.8552631578947368}
-- {id: 4, label: LEG_A, length: 0.33970325484049907, volume: 0.23692695920370113,
-  height: 0.27126239511823025}
+- {id: 0, label: ARM_B, length: 0.20828688525109543, volume: 0.10514665190924183,
+  height: 0.689516129032258}
+- {id: 1, label: LOWBODY, length: 0.07519660087844628, volume: 0.16015495296070834,
+  height: 0.6171875}
+- {id: 2, label: BODY, length: 0.015470847896304056, volume: 0.010071942446043166,
+  height: 0.7343749999999999}
+- {id: 3, label: HEAD_UPARM, length: 0.10107992023804245, volume: 0.16170448256779194,
+  height: 0.8749999999999999}
+- {id: 4, label: LEG_B, length: 0.25194344030697313, volume: 0.2484781405644715, height: 0.2574013157894736}
+- {id: 5, label: ARM_A, length: 0.09402178743774538, volume: 0.09363586054233537,
+  height: 0.6801470588235294}
+- {id: 6, label: LEG_A, length: 0.25400051799139317, volume: 0.22080796900940786,
+  height: 0.2572408536585365}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [2, 4]
+- [1, 5]
+- [1, 6]
+- [2, 3]
+- [2, 5]
+- [4, 6]

@@ -1,35 +1,31 @@
 id: syn-0600
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arm_on_body_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: upper_arms_on_body+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 2
-  pose: upper_arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: upper_arms_on_body
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.20798280242569914, volume: 0.1213089802130898, height: 0.6618725868725869}
-- {id: 1, label: BODY_ARM, length: 0.0846845526397285, volume: 0.1545662100456621,
-  height: 0.6632882882882885}
-- {id: 2, label: LEG_B, length: 0.26707137558408867, volume: 0.22207001522070013,
-  height: 0.26556991774383065}
-- {id: 3, label: LOWARM_A, length: 0.083481246213538, volume: 0.054642313546423134,
-  height: 0.7331081081081081}
-- {id: 4, label: HEAD_UPARM, length: 0.0995139905964069, volume: 0.18554033485540336,
-  height: 0.891295707472178}
-- {id: 5, label: LEG_A, length: 0.2572660325405388, volume: 0.26187214611872145, height: 0.29939939939939947}
+- {id: 0, label: ARM_B, length: 0.10412678103156857, volume: 0.07993867717915022,
+  height: 0.6772460937499999}
+- {id: 1, label: HEAD_BODY_UPARMS, length: 0.12857268562485516, volume: 0.22875602277704768,
+  height: 0.8589638157894736}
+- {id: 2, label: LEG_B, length: 0.2832063090041825, volume: 0.2532851511169513, height: 0.2575383771929824}
+- {id: 3, label: BODY, length: 0.08137381291454264, volume: 0.10687691633815154, height: 0.616970486111111}
+- {id: 4, label: ARM_A, length: 0.11408626085350518, volume: 0.10348226018396844,
+  height: 0.681857638888889}
+- {id: 5, label: LEG_A, length: 0.2886341505713459, volume: 0.2276609724047306, height: 0.25736788617886175}
 edges:
 - [0, 1]
 - [0, 3]
 - [0, 4]
-- [1, 2]
 - [1, 3]
 - [1, 4]
-- [1, 5]
+- [2, 3]
 - [2, 5]
 - [3, 4]
+- [3, 5]

@@ -1,38 +1,26 @@
 id: syn-0602
-topology: BODY+HEAD_UPARM+LEG*2+LOWARM*2/c0
+topology: ARM*2+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hand_on_belly_l+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 1
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: hand_on_belly_l
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: LOWARM_B, length: 0.03200042685838166, volume: 0.040234577982332424,
-  height: 0.7131578947368421}
-- {id: 1, label: LEG_B, length: 0.31631469248509814, volume: 0.2300497364709376, height: 0.25995979532163743}
-- {id: 2, label: LOWARM_A, length: 0.03252508115056933, volume: 0.017073713903941804,
-  height: 0.726315789473684}
-- {id: 3, label: BODY, length: 0.060976483847728566, volume: 0.10504045727859848,
-  height: 0.6372807017543859}
-- {id: 4, label: HEAD_UPARM, length: 0.16490278150480162, volume: 0.33642639744636627,
-  height: 0.8486842105263157}
-- {id: 5, label: LOWARM_A, length: 0.0704939716056836, volume: 0.033553559498181285,
-  height: 0.7381578947368421}
-- {id: 6, label: LEG_A, length: 0.32278656254773713, volume: 0.23762155741964225,
-  height: 0.27126239511823025}
+- {id: 0, label: ARM_B, length: 0.18486435963725256, volume: 0.1083457015641055, height: 0.7610958904109589}
+- {id: 1, label: ARM_A, length: 0.09435913984264878, volume: 0.2018495262016212, height: 0.684931506849315}
+- {id: 2, label: HEAD_UPARM, length: 0.10845754067510156, volume: 0.1785591962552803,
+  height: 0.8904109589041096}
+- {id: 3, label: LEG_B, length: 0.34019253638543356, volume: 0.2837081858659664, height: 0.2762091137824993}
+- {id: 4, label: LEG_A, length: 0.27212642345956345, volume: 0.22753739011302662,
+  height: 0.45308219178082193}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
-- [0, 5]
+- [1, 2]
 - [1, 3]
-- [1, 6]
-- [2, 5]
+- [1, 4]
 - [3, 4]
-- [3, 6]

@@ -1,59 +1,32 @@
 id: syn-0606
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c4
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_clasped~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_clasped+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
-  seed: 1
-  index: 0
-  pose: hands_clasped
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.07733965149805634, volume: 0.1630592678675189,
-  height: 0.907456140350877}
-- {id: 1, label: ARM_B, length: 0.12358578108352765, volume: 0.08280069726902964,
-  height: 0.8118022328548642}
-- {id: 2, label: LOWBODY, length: 0.03044084634879071, volume: 0.024767576990122022,
-  height: 0.7708333333333333}
-- {id: 3, label: LOWBODY, length: 0.0768327471084992, volume: 0.19683323649041257,
-  height: 0.638157894736842}
-- {id: 4, label: LEG_B, length: 0.23377412796096692, volume: 0.21506391632771643,
-  height: 0.2600114416475973}
-- {id: 5, label: BODY, length: 0.046006320118470716, volume: 0.025203370133643228,
-  height: 0.8552631578947367}
-- {id: 6, label: ARM_A, length: 0.10993248453647016, volume: 0.09253341080766996,
-  height: 0.8369883040935671}
-- {id: 7, label: LEG_A, length: 0.21747868065838047, volume: 0.19530796048808832,
-  height: 0.2462814645308923}
-- {id: 8, label: UNLABELED, length: 0.013114552452308274, volume: 0.0003631609529343405,
-  height: 0.8991228070175438}
-- {id: 9, label: UNLABELED, length: 0.02714382370954647, volume: 0.0005810575246949448,
-  height: 0.9111842105263156}
-- {id: 10, label: UNLABELED, length: 0.044350984524982914, volume: 0.003486345148169669,
-  height: 0.8944235588972431}
+- {id: 0, label: ARM_C, length: 0.2989017057028171, volume: 0.19925650557620816, height: 0.7910756501182035}
+- {id: 1, label: LEG_B, length: 0.24425360727323023, volume: 0.21115241635687731,
+  height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.04226935721016345, volume: 0.03218268720127456, height: 0.8626543209876543}
+- {id: 3, label: LOWBODY, length: 0.08867125549011287, volume: 0.21614445034519383,
+  height: 0.667483660130719}
+- {id: 4, label: LOWBODY, length: 0.02476081618092078, volume: 0.0177376526818906,
+  height: 0.8305555555555556}
+- {id: 5, label: HEAD, length: 0.04952163236184151, volume: 0.09814126394052045, height: 0.9305555555555555}
+- {id: 6, label: LEG_A, length: 0.251621625780914, volume: 0.22538502389803503, height: 0.26697530864197516}
 edges:
-- [0, 2]
-- [0, 5]
-- [0, 6]
-- [1, 2]
+- [0, 3]
+- [0, 4]
 - [1, 3]
 - [1, 6]
-- [1, 10]
-- [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
 - [3, 4]
-- [3, 7]
-- [4, 7]
-- [5, 6]
-- [5, 8]
-- [5, 9]
-- [5, 10]
-- [6, 10]
-- [8, 9]
-- [8, 10]
-- [9, 10]
+- [3, 6]
+- [4, 5]

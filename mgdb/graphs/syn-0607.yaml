@@ -1,50 +1,39 @@
 id: syn-0607
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_clasped~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_clasped+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
-  seed: 1
-  index: 1
-  pose: hands_clasped
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: knee_raised_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.23016189603120615, volume: 0.21217873831775702,
-  height: 0.27069031273836763}
-- {id: 1, label: LOWBODY, length: 0.06410561273966466, volume: 0.13244742990654207,
-  height: 0.6439393939393939}
-- {id: 2, label: ARM_B, length: 0.11868514876073262, volume: 0.10725759345794393,
-  height: 0.7888755980861242}
-- {id: 3, label: LOWBODY, length: 0.018189518281909085, volume: 0.017158294392523366,
-  height: 0.7368421052631579}
-- {id: 4, label: LEG_A, length: 0.22770398547828066, volume: 0.23992406542056077,
-  height: 0.3224780701754386}
-- {id: 5, label: LOWBODY, length: 0.0862101450871214, volume: 0.04315128504672897,
-  height: 0.672423245614035}
-- {id: 6, label: BODY, length: 0.01942502560862353, volume: 0.011682242990654207,
-  height: 0.7839912280701754}
-- {id: 7, label: UNLABELED, length: 0.04517641358297617, volume: 0.009856892523364486,
-  height: 0.7066885964912281}
-- {id: 8, label: HEAD, length: 0.07324551117916502, volume: 0.13770443925233644, height: 0.9073099415204677}
-- {id: 9, label: ARM_A, length: 0.11709674325032064, volume: 0.08863901869158879,
-  height: 0.750657894736842}
+- {id: 0, label: ARM_C, length: 0.2681160413443991, volume: 0.20512547851977883, height: 0.7954337899543381}
+- {id: 1, label: LEG_B, length: 0.2576921111355277, volume: 0.2475542322415993, height: 0.26997716894977175}
+- {id: 2, label: LOWBODY, length: 0.07372512543010229, volume: 0.05827307528711187,
+  height: 0.6898238747553818}
+- {id: 3, label: BODY, length: 0.038184095258941356, volume: 0.027116120799659717,
+  height: 0.8569254185692542}
+- {id: 4, label: LOWBODY, length: 0.035650492747453806, volume: 0.06348362398979158,
+  height: 0.636986301369863}
+- {id: 5, label: LOWBODY, length: 0.03741359244041603, volume: 0.05338153977031051,
+  height: 0.7345890410958903}
+- {id: 6, label: LOWBODY, length: 0.019092047629470688, volume: 0.010421097405359422,
+  height: 0.8253424657534247}
+- {id: 7, label: HEAD, length: 0.0583255954103327, volume: 0.10325393449595918, height: 0.9246575342465753}
+- {id: 8, label: LEG_A, length: 0.2118008986033562, volume: 0.23139089749042963, height: 0.4537671232876712}
 edges:
-- [0, 1]
-- [0, 4]
-- [1, 3]
+- [0, 5]
+- [0, 6]
 - [1, 4]
-- [1, 5]
-- [2, 3]
-- [2, 6]
-- [3, 5]
+- [1, 8]
+- [2, 4]
+- [2, 5]
 - [3, 6]
-- [5, 7]
-- [5, 9]
-- [6, 8]
-- [6, 9]
-- [7, 9]
-- [8, 9]
+- [3, 7]
+- [4, 5]
+- [4, 8]
+- [5, 6]
+- [6, 7]

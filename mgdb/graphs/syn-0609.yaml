@@ -1,51 +1,40 @@
 id: syn-0609
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2+LOWARM/c3
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_clasped+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 0
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.08854511221828043, volume: 0.08437067773167357,
-  height: 0.8343388637506283}
-- {id: 1, label: UNLABELED, length: 0.04407969292853777, volume: 0.009390696658659095,
-  height: 0.9316239316239314}
-- {id: 2, label: UNLABELED, length: 0.03907572525195528, volume: 0.005678095654072942,
-  height: 0.9145299145299145}
-- {id: 3, label: LOWARM_A, length: 0.03400297441859699, volume: 0.025041857756424257,
-  height: 0.9468864468864469}
-- {id: 4, label: HEAD, length: 0.06192141341291098, volume: 0.0625318482929315, height: 0.8717948717948718}
-- {id: 5, label: UNLABELED, length: 0.013705782883796478, volume: 0.0070612215185266065,
-  height: 0.7706552706552707}
-- {id: 6, label: ARM_A, length: 0.19473574011846453, volume: 0.14864963237970444,
-  height: 0.9072039072039073}
-- {id: 7, label: LEG_B, length: 0.21748880428254994, volume: 0.205503385018563, height: 0.24567680381633866}
-- {id: 8, label: BODY_LEGS, length: 0.09277736592441123, volume: 0.2766979689888622,
-  height: 0.6346153846153846}
-- {id: 9, label: LEG_A, length: 0.21366738856049647, volume: 0.17507461600058236,
-  height: 0.2336182336182335}
+- {id: 0, label: ARM_C, length: 0.2725854169075958, volume: 0.20309003729355357, height: 0.795738203957382}
+- {id: 1, label: LEG_B, length: 0.21860632051540357, volume: 0.22418753329781568,
+  height: 0.40367765025299274}
+- {id: 2, label: LOWBODY, length: 0.06391445440472272, volume: 0.048161960575386256,
+  height: 0.6929223744292238}
+- {id: 3, label: BODY, length: 0.038820607201297964, volume: 0.02717101758124667,
+  height: 0.8569254185692542}
+- {id: 4, label: LOWBODY, length: 0.03803726044232348, volume: 0.05625998934469899,
+  height: 0.7345890410958903}
+- {id: 5, label: LOWBODY, length: 0.019410303600648993, volume: 0.010442194992008524,
+  height: 0.8253424657534247}
+- {id: 6, label: HEAD, length: 0.05929785723222419, volume: 0.10346297282898242, height: 0.9246575342465753}
+- {id: 7, label: LOWBODY, length: 0.042540387467633355, volume: 0.08438998401704849,
+  height: 0.6358447488584474}
+- {id: 8, label: LEG_A, length: 0.24678739222815, volume: 0.24283431006925946, height: 0.263285728164772}
 edges:
-- [0, 1]
-- [0, 2]
 - [0, 4]
 - [0, 5]
-- [1, 2]
-- [1, 3]
-- [2, 3]
-- [3, 4]
+- [1, 7]
+- [1, 8]
+- [2, 4]
+- [2, 7]
+- [3, 5]
 - [3, 6]
 - [4, 5]
-- [4, 6]
+- [4, 7]
 - [5, 6]
-- [5, 8]
-- [6, 8]
 - [7, 8]
-- [7, 9]
-- [8, 9]

@@ -1,34 +1,34 @@
 id: syn-0610
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWBODY/c1
+topology: ARM_C+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_clasped+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 1
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.26908311877392593, volume: 0.2369212708195759,
-  height: 0.8968384502923977}
-- {id: 1, label: LOWBODY, length: 0.07434165223926308, volume: 0.18379925159586175,
-  height: 0.6776315789473685}
-- {id: 2, label: BODY, length: 0.01522862093833339, volume: 0.012987012987012986,
-  height: 0.7923976608187134}
-- {id: 3, label: LEG_B, length: 0.23862332322284385, volume: 0.23728813559322032,
-  height: 0.27827547592385216}
-- {id: 4, label: ARM_A, length: 0.1385575246755426, volume: 0.10389610389610389, height: 0.9131944444444444}
-- {id: 5, label: LEG_A, length: 0.2641657601500912, volume: 0.2251082251082251, height: 0.278555431131019}
+- {id: 0, label: ARM_C, length: 0.28116912635364594, volume: 0.20268982314942285,
+  height: 0.7619912790697675}
+- {id: 1, label: LOWBODY, length: 0.05933680595179875, volume: 0.04712485438949486,
+  height: 0.6448863636363636}
+- {id: 2, label: LOWBODY, length: 0.049373692505996866, volume: 0.09986233188605316,
+  height: 0.578125}
+- {id: 3, label: BODY, length: 0.04195745786246721, volume: 0.04903102827491263, height: 0.697265625}
+- {id: 4, label: HEAD, length: 0.07916237517953423, volume: 0.1511172296939532, height: 0.8895833333333334}
+- {id: 5, label: LEG_B, length: 0.24350617668157729, volume: 0.23001164884041087,
+  height: 0.2574013157894736}
+- {id: 6, label: LEG_A, length: 0.24549436546497957, volume: 0.22016308376575242,
+  height: 0.2572408536585365}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
 - [0, 4]
 - [1, 2]
 - [1, 3]
-- [1, 5]
-- [2, 4]
-- [3, 5]
+- [2, 3]
+- [2, 5]
+- [2, 6]
+- [3, 4]
+- [5, 6]

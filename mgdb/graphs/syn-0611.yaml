@@ -1,31 +1,34 @@
 id: syn-0611
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM_C+BODY+BODY_LEGS+HEAD/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_clasped+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 2
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: hands_clasped
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: LEG_B, length: 0.2337440957534885, volume: 0.22331691297208534, height: 0.25964207101157993}
-- {id: 1, label: BODY, length: 0.1044488401640225, volume: 0.23287057769816388, height: 0.6418670132120424}
-- {id: 2, label: LEG_A, length: 0.23920926787529576, volume: 0.2335423197492163, height: 0.2593549621973394}
-- {id: 3, label: ARM_B, length: 0.1734142521318136, volume: 0.10419465591879384, height: 0.9093986459577855}
-- {id: 4, label: HEAD, length: 0.0692395800744467, volume: 0.1167338408717719, height: 0.8452380952380952}
-- {id: 5, label: ARM_A, length: 0.179943964000933, volume: 0.08934169278996863, height: 0.7955908289241622}
+- {id: 0, label: ARM_C, length: 0.3684545298126916, volume: 0.19495194846340688, height: 0.7939117199391172}
+- {id: 1, label: LOWBODY, length: 0.05878632216630653, volume: 0.04372161791107826,
+  height: 0.6864535768645359}
+- {id: 2, label: BODY, length: 0.05626478758638904, volume: 0.027246805364874855,
+  height: 0.8538812785388128}
+- {id: 3, label: BODY_LEGS, length: 0.3588305898161103, volume: 0.5663744851621079,
+  height: 0.32954251744636853}
+- {id: 4, label: LOWBODY, length: 0.053743253006471495, volume: 0.05206463195691202,
+  height: 0.7345890410958903}
+- {id: 5, label: UNLABELED, length: 0.0207841035224062, volume: 0.006230858591192312,
+  height: 0.817351598173516}
+- {id: 6, label: HEAD, length: 0.08313641408962477, volume: 0.10940965255042771, height: 0.9178082191780823}
 edges:
-- [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 4]
+- [0, 5]
 - [1, 3]
 - [1, 4]
-- [1, 5]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
 - [4, 5]
+- [5, 6]

@@ -1,40 +1,30 @@
 id: syn-0612
-topology: ARM+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_hips~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_on_head+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
-  seed: 1
-  index: 0
-  pose: hands_on_hips
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.18985415590748475, volume: 0.1677916360968452, height: 0.7485233984552477}
-- {id: 1, label: LEG_A, length: 0.22341953531391634, volume: 0.18650036683785767,
-  height: 0.3100229282672781}
-- {id: 2, label: HEAD, length: 0.07842902708198049, volume: 0.12670579603815113, height: 0.9235412474849096}
-- {id: 3, label: BODY, length: 0.05747900793184767, volume: 0.08151137197358768, height: 0.7610850286906624}
-- {id: 4, label: LOWBODY, length: 0.030365909555543972, volume: 0.05157740278796772,
-  height: 0.6545383411580595}
-- {id: 5, label: ARM_A, length: 0.19437664175775765, volume: 0.1785766691122524, height: 0.8178142931664059}
-- {id: 6, label: LEG_A, length: 0.22607572245146904, volume: 0.20733675715333824,
-  height: 0.2901102265768524}
+- {id: 0, label: ARM_B, length: 0.1887469120481497, volume: 0.13510213143872113, height: 0.9045608108108109}
+- {id: 1, label: LEG_B, length: 0.23134896227260113, volume: 0.22069271758436942,
+  height: 0.2702702702702703}
+- {id: 2, label: BODY, length: 0.07888314211746933, volume: 0.20326376554174067, height: 0.6427364864864864}
+- {id: 3, label: HEAD, length: 0.0739463650792237, volume: 0.07770870337477796, height: 0.8639639639639641}
+- {id: 4, label: LEG_A, length: 0.23832770643440648, volume: 0.23545737122557725,
+  height: 0.2597597597597596}
+- {id: 5, label: ARM_A, length: 0.1887469120481497, volume: 0.12777531083481347, height: 0.9045608108108109}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [0, 5]
-- [0, 6]
+- [1, 2]
 - [1, 4]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
-- [4, 5]
-- [4, 6]

@@ -1,37 +1,24 @@
 id: syn-0616
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_on_head+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 0
-  pose: legs_together
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.2042657269731704, volume: 0.4978498679743493,
-  height: 0.5194805194805194}
-- {id: 1, label: ARM_B, length: 0.1914486748856578, volume: 0.12825348924933988, height: 0.8398268398268397}
-- {id: 2, label: HEAD, length: 0.10005906842350715, volume: 0.13029045643153528, height: 0.9016354016354016}
-- {id: 3, label: BODY, length: 0.015498098783039859, volume: 0.01991701244813278,
-  height: 0.7691197691197691}
-- {id: 4, label: LEG_B, length: 0.13048355119635827, volume: 0.07250094304036213,
-  height: 0.14015151515151514}
-- {id: 5, label: LEG_A, length: 0.14700742608111145, volume: 0.07159562429271973,
-  height: 0.13350649350649352}
-- {id: 6, label: ARM_A, length: 0.21123745365715524, volume: 0.07959260656356093,
-  height: 0.7694495980210267}
+- {id: 0, label: ARM_B, length: 0.2509706547320329, volume: 0.12957684718263537, height: 0.9032258064516133}
+- {id: 1, label: BODY_LEGS, length: 0.3915048371902436, volume: 0.6682745012058758,
+  height: 0.36090395480225984}
+- {id: 2, label: HEAD, length: 0.10655385334569058, volume: 0.07980705985529489, height: 0.8657777777777779}
+- {id: 3, label: ARM_A, length: 0.2509706547320329, volume: 0.12234159175619382, height: 0.9032258064516133}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 5]
+- [1, 2]
 - [1, 3]
 - [2, 3]
-- [2, 6]
-- [3, 6]
-- [4, 5]

@@ -1,43 +1,37 @@
 id: syn-0617
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-1
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_on_hips+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1879890771533407, volume: 0.12335777574091047, height: 0.8361244019138756}
-- {id: 1, label: LEG_B, length: 0.14014523508227303, volume: 0.07516040329972501,
-  height: 0.1514985380116959}
-- {id: 2, label: BODY_LEGS, length: 0.18950486624612348, volume: 0.48838985640085547,
-  height: 0.5326367389060888}
-- {id: 3, label: BODY, length: 0.038421765232148075, volume: 0.03376107546593339,
-  height: 0.7894736842105263}
-- {id: 4, label: HEAD, length: 0.07450499351000277, volume: 0.11365719523373051, height: 0.9078947368421052}
-- {id: 5, label: LEG_A, length: 0.13798616978066253, volume: 0.07806293919951114,
-  height: 0.15423976608187134}
-- {id: 6, label: ARM_A, length: 0.1730216438818808, volume: 0.08279865566758325, height: 0.9233212341197822}
-- {id: 7, label: UNLABELED, length: 0.02044589407826258, volume: 0.0008402077604644057,
-  height: 0.9703947368421053}
-- {id: 8, label: UNLABELED, length: 0.037980355035306154, volume: 0.003971891231286282,
-  height: 0.9943609022556392}
+- {id: 0, label: ARM_B, length: 0.19409080776330023, volume: 0.1584507042253521, height: 0.7282706093189963}
+- {id: 1, label: LEG_B, length: 0.22442353719621927, volume: 0.19498239436619716,
+  height: 0.2711805555555556}
+- {id: 2, label: BODY, length: 0.07746041616572157, volume: 0.17737676056338028, height: 0.674045138888889}
+- {id: 3, label: HEAD, length: 0.06912377553317563, volume: 0.10981514084507042, height: 0.908234126984127}
+- {id: 4, label: LOWBODY, length: 0.014065534090056299, volume: 0.016065140845070422,
+  height: 0.5462962962962963}
+- {id: 5, label: ARM_A, length: 0.1976422002137105, volume: 0.1563600352112676, height: 0.7298177083333333}
+- {id: 6, label: LEG_A, length: 0.22319372903781654, volume: 0.18694982394366194,
+  height: 0.253875968992248}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
+- [3, 5]
+- [4, 5]
 - [4, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]
+- [5, 6]

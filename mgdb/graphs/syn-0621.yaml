@@ -1,35 +1,34 @@
 id: syn-0621
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_on_hips+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 2
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.16976427260961757, volume: 0.11217218834937193,
-  height: 0.7937950937950938}
-- {id: 1, label: LOWBODY, length: 0.09856838123119159, volume: 0.278116506280761,
-  height: 0.6432900432900432}
-- {id: 2, label: LEG_B, length: 0.2269818596157676, volume: 0.1981929038419158, height: 0.26924295216978145}
-- {id: 3, label: BODY, length: 0.01741614743305863, volume: 0.017336369646661277,
-  height: 0.7922077922077921}
-- {id: 4, label: LEG_A, length: 0.2281343364661811, volume: 0.2042165577021964, height: 0.2535559678416821}
-- {id: 5, label: HEAD, length: 0.0856672099096489, volume: 0.1137148314111511, height: 0.9085137085137083}
-- {id: 6, label: ARM_A, length: 0.1734677927345346, volume: 0.0762506427679424, height: 0.7413419913419913}
+- {id: 0, label: ARM_B, length: 0.21141367400581682, volume: 0.1714002642007926, height: 0.6855468749999999}
+- {id: 1, label: LEG_B, length: 0.21830004332546002, volume: 0.21081021576398062,
+  height: 0.25073902027027023}
+- {id: 2, label: BODY, length: 0.0704083127537541, volume: 0.1503742844561867, height: 0.6325334821428571}
+- {id: 3, label: HEAD, length: 0.08625576709474747, volume: 0.1207617789520035, height: 0.8818359374999999}
+- {id: 4, label: ARM_A, length: 0.1966560279297723, volume: 0.15808014090708938, height: 0.6976318359374999}
+- {id: 5, label: LEG_A, length: 0.21696617489044942, volume: 0.18857331571994715,
+  height: 0.24469150641025636}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
+- [1, 5]
+- [2, 3]
 - [2, 4]
-- [3, 5]
-- [3, 6]
-- [5, 6]
+- [2, 5]
+- [3, 4]
+- [4, 5]

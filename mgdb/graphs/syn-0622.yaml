@@ -1,35 +1,34 @@
 id: syn-0622
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+BODY_LEGS+HEAD+LEG/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-0
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: hands_on_hips+legs_together
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 0
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: legs_together
 nodes:
-- {id: 0, label: LEG_B, length: 0.24207334911612224, volume: 0.22000859968467823,
-  height: 0.2606861126398824}
-- {id: 1, label: ARM_B, length: 0.1740085850536299, volume: 0.11566575892217285, height: 0.7054852320675107}
-- {id: 2, label: LOWBODY, length: 0.08109839232936535, volume: 0.21929195929482587,
-  height: 0.6577314470091834}
-- {id: 3, label: LEG_A, length: 0.250737247802133, volume: 0.21391715637093306, height: 0.2634379013025131}
-- {id: 4, label: BODY, length: 0.04832245474010196, volume: 0.07273899957001577, height: 0.8048523206751055}
-- {id: 5, label: HEAD, length: 0.05376613468026854, volume: 0.09954135015049448, height: 0.9172995780590717}
-- {id: 6, label: ARM_A, length: 0.14999383627837903, volume: 0.058836176006879744,
-  height: 0.9543678699796843}
+- {id: 0, label: ARM_A, length: 0.2493230335731439, volume: 0.16532345894140713, height: 0.7217465753424658}
+- {id: 1, label: BODY, length: 0.017989382719307796, volume: 0.01546504029623176,
+  height: 0.7945205479452054}
+- {id: 2, label: HEAD, length: 0.09425782483819808, volume: 0.10705728599433675, height: 0.904109589041096}
+- {id: 3, label: LOWBODY, length: 0.10091894144615786, volume: 0.15541276410368113,
+  height: 0.6704270749395649}
+- {id: 4, label: BODY_LEGS, length: 0.27038068822092787, volume: 0.3682204312785886,
+  height: 0.2547292889758643}
+- {id: 5, label: LEG_A, length: 0.26713012920226453, volume: 0.18852101938575475,
+  height: 0.724818694601128}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 3]
+- [1, 5]
+- [3, 4]
+- [3, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

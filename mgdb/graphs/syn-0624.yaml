@@ -1,38 +1,20 @@
 id: syn-0624
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: HEAD_BODY_ARMS+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-2
-  body: {height_scale: 1.0, thickness_scale: 1.35}
+  unit: mix
+  name: arms_crossed+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 2
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: arms_crossed
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: LOWBODY, length: 0.08922623910713692, volume: 0.21193232413178986,
-  height: 0.7291316526610645}
-- {id: 1, label: LEG_B, length: 0.2331702665215875, volume: 0.2402790145443752, height: 0.2881458966565349}
-- {id: 2, label: LEG_A, length: 0.2516358642153403, volume: 0.23367468091421786, height: 0.2818452380952381}
-- {id: 3, label: ARM_B, length: 0.17757630787360842, volume: 0.11375779162956368,
-  height: 0.8611367127496157}
-- {id: 4, label: BODY, length: 0.0258166247252227, volume: 0.02827248441674087, height: 0.8676190476190476}
-- {id: 5, label: HEAD, length: 0.04395410558598667, volume: 0.09965865241911546, height: 0.942857142857143}
-- {id: 6, label: ARM_A, length: 0.15353278962498473, volume: 0.07153457999406351,
-  height: 0.8881773399014778}
-- {id: 7, label: UNLABELED, length: 0.025087802346132823, volume: 0.0008904719501335708,
-  height: 0.8228571428571428}
+- {id: 0, label: LEG_B, length: 0.3590140343340733, volume: 0.25701844849318206, height: 0.2574013157894736}
+- {id: 1, label: HEAD_BODY_ARMS, length: 0.2790406394612556, volume: 0.5089950727626904,
+  height: 0.7578124999999998}
+- {id: 2, label: LEG_A, length: 0.361945326204671, volume: 0.23398647874412742, height: 0.2572408536585365}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
-- [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
-- [6, 7]

@@ -1,28 +1,26 @@
 id: syn-0627
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: t_pose
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: head_on_shoulder_l+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: head_on_shoulder_l
+  leg_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.1884142580598492, volume: 0.10103048974822054, height: 0.8394383394383396}
-- {id: 1, label: LEG_B, length: 0.23783732813951544, volume: 0.2586847976203124, height: 0.27050264550264547}
-- {id: 2, label: BODY, length: 0.06996778552173501, volume: 0.18145118453203019, height: 0.6792717086834735}
-- {id: 3, label: HEAD, length: 0.07752904207953563, volume: 0.11165409539997874, height: 0.8981481481481483}
-- {id: 4, label: LEG_A, length: 0.2378373281395155, volume: 0.24784871985551898, height: 0.27050264550264547}
-- {id: 5, label: ARM_A, length: 0.18841425805984924, volume: 0.09933071284393924,
-  height: 0.8394383394383396}
+- {id: 0, label: ARM_A, length: 0.18874990598953267, volume: 0.11449590715987981,
+  height: 0.7640692640692641}
+- {id: 1, label: LEG_B, length: 0.24435172849030432, volume: 0.2586260491140815, height: 0.26279461279461286}
+- {id: 2, label: BODY, length: 0.07294671639246482, volume: 0.1599834214071081, height: 0.6181818181818182}
+- {id: 3, label: HEAD_UPARM, length: 0.2498644226405594, volume: 0.21386384830587507,
+  height: 0.9336441336441336}
+- {id: 4, label: LEG_A, length: 0.24408722648713874, volume: 0.2530307740130557, height: 0.26748566748566754}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]

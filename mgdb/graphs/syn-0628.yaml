@@ -1,35 +1,28 @@
 id: syn-0628
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: rest
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: head_on_shoulder_l+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: head_on_shoulder_l
+  leg_pose: kick_r
 nodes:
-- {id: 0, label: UNLABELED, length: 0.024402605990650233, volume: 0.0026452227277536772,
-  height: 0.65}
-- {id: 1, label: ARM_B, length: 0.16272991661088135, volume: 0.09364088456248017,
-  height: 0.7582101806239738}
-- {id: 2, label: LEG_B, length: 0.24061239795069328, volume: 0.26177124113850386,
-  height: 0.27050264550264547}
-- {id: 3, label: BODY, length: 0.07074548108062946, volume: 0.18241455930589356, height: 0.6792717086834735}
-- {id: 4, label: HEAD, length: 0.07944250565192798, volume: 0.11501428420272987, height: 0.8981481481481483}
-- {id: 5, label: LEG_A, length: 0.24061239795069328, volume: 0.2509787324092689, height: 0.27050264550264547}
-- {id: 6, label: ARM_A, length: 0.1570520887738741, volume: 0.09088985292561634, height: 0.7586206896551723}
-- {id: 7, label: UNLABELED, length: 0.02440260599065025, volume: 0.0026452227277536772,
-  height: 0.65}
+- {id: 0, label: ARM_A, length: 0.19179081618130345, volume: 0.11405049396267837,
+  height: 0.8072088444646374}
+- {id: 1, label: LEG_B, length: 0.24307410251546555, volume: 0.23106476399560924,
+  height: 0.41504885166857}
+- {id: 2, label: BODY, length: 0.07509260498856517, volume: 0.1735455543358946, height: 0.6971830985915494}
+- {id: 3, label: HEAD_UPARM, length: 0.2189684628166452, volume: 0.2274423710208562,
+  height: 0.9450577337901283}
+- {id: 4, label: LEG_A, length: 0.27107401349802046, volume: 0.25389681668496156,
+  height: 0.2765870585833842}
 edges:
-- [0, 1]
-- [1, 3]
+- [0, 2]
+- [0, 3]
+- [1, 2]
 - [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
-- [6, 7]
+- [2, 4]

@@ -1,31 +1,28 @@
 id: syn-0629
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: wave_r
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: head_on_shoulder_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: head_on_shoulder_l
+  leg_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.19047535327387125, volume: 0.09783881613967847,
-  height: 0.8315681902638422}
-- {id: 1, label: LEG_B, length: 0.24257134050516133, volume: 0.2592356009794528, height: 0.24698067632850237}
-- {id: 2, label: LOWBODY, length: 0.07014729624461907, volume: 0.18130522729692322,
-  height: 0.6199914748508099}
-- {id: 3, label: LEG_A, length: 0.24257134050516138, volume: 0.2488022995847972, height: 0.24698067632850237}
-- {id: 4, label: BODY, length: 0.015116182942869438, volume: 0.01075268817204301,
-  height: 0.7270531400966183}
-- {id: 5, label: HEAD, length: 0.07513210972862526, volume: 0.10582348557436387, height: 0.8260869565217391}
-- {id: 6, label: ARM_A, length: 0.16398637679969236, volume: 0.0962418822527414, height: 0.676367461430575}
+- {id: 0, label: ARM_A, length: 0.20950240858471525, volume: 0.11747882521174788,
+  height: 0.7664452877925364}
+- {id: 1, label: BODY, length: 0.08264811696536607, volume: 0.1896381036189638, height: 0.6458781362007168}
+- {id: 2, label: LEG_B, length: 0.23823411753322055, volume: 0.24155758442415576,
+  height: 0.265704584040747}
+- {id: 3, label: HEAD_UPARM, length: 0.2294360961154174, volume: 0.2257177428225718,
+  height: 0.9418010752688174}
+- {id: 4, label: LEG_A, length: 0.24017926080128082, volume: 0.22560774392256075,
+  height: 0.2655389457120377}
 edges:
-- [0, 2]
-- [0, 4]
+- [0, 1]
+- [0, 3]
 - [1, 2]
 - [1, 3]
-- [2, 3]
+- [1, 4]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]

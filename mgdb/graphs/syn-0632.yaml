@@ -2,28 +2,31 @@ id: syn-0632
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: t_pose+walk_l+t_pose+rest
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: t_pose
+  leg_pose: walk_l
+  left_arm_pose: t_pose
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: ARM_B, length: 0.1728709640648505, volume: 0.09231929333189702, height: 0.8437296946068876}
-- {id: 1, label: LEG_B, length: 0.21291713522694766, volume: 0.2477647312291285, height: 0.4644952280886085}
-- {id: 2, label: BODY, length: 0.07545721277719793, volume: 0.19939674674135516, height: 0.7039457758412009}
-- {id: 3, label: HEAD, length: 0.12175076195582889, volume: 0.11030916729505548, height: 0.9307760141093477}
-- {id: 4, label: ARM_A, length: 0.17323127153888476, volume: 0.09102660777765809,
-  height: 0.8437296946068876}
-- {id: 5, label: LEG_A, length: 0.24377265443629018, volume: 0.25918345362490575,
-  height: 0.2740119574501126}
+- {id: 0, label: ARM_B, length: 0.15581516218471933, volume: 0.1034021193530396, height: 0.7644927536231884}
+- {id: 1, label: LEG_B, length: 0.24272993102456994, volume: 0.22197434467373117,
+  height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.08276371528571283, volume: 0.2078081427774679, height: 0.6605902777777778}
+- {id: 3, label: HEAD, length: 0.08545585143107587, volume: 0.12158393753485777, height: 0.8949652777777777}
+- {id: 4, label: LEG_A, length: 0.2500519871617275, volume: 0.2369213608477412, height: 0.26697530864197516}
+- {id: 5, label: ARM_A, length: 0.18318335291219462, volume: 0.10831009481316228,
+  height: 0.8468013468013468}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 4]
+- [3, 5]

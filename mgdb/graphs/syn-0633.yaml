@@ -1,38 +1,34 @@
 id: syn-0633
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: squat
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: t_pose+walk_r+t_pose+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: t_pose
+  leg_pose: walk_r
+  left_arm_pose: t_pose
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: ARM_B, length: 0.16918351656233865, volume: 0.08317678981423503,
-  height: 0.8068760611205433}
-- {id: 1, label: BODY, length: 0.01039898944406291, volume: 0.01147985806720935, height: 0.7258064516129031}
-- {id: 2, label: HEAD, length: 0.09915991643129865, volume: 0.11114589855979962, height: 0.8969144460028049}
-- {id: 3, label: LEG_B, length: 0.2167278220560102, volume: 0.27875182634105616, height: 0.2545582047685833}
-- {id: 4, label: LOWBODY, length: 0.04805706147030995, volume: 0.0509288248799833,
-  height: 0.6209677419354839}
-- {id: 5, label: LOWBODY, length: 0.03182777281820215, volume: 0.07534961385931956,
-  height: 0.5725806451612903}
-- {id: 6, label: LOWBODY, length: 0.019905886628799916, volume: 0.03402212481736589,
-  height: 0.6693548387096774}
-- {id: 7, label: ARM_A, length: 0.17958250600640158, volume: 0.09256940096013358,
-  height: 0.8024193548387096}
-- {id: 8, label: LEG_A, length: 0.225156528582576, volume: 0.2625756627008975, height: 0.2545582047685834}
+- {id: 0, label: ARM_B, length: 0.17568811828920128, volume: 0.10465636892769198,
+  height: 0.8333333333333333}
+- {id: 1, label: LEG_B, length: 0.24601692453312118, volume: 0.24233266174166107,
+  height: 0.22857142857142848}
+- {id: 2, label: BODY, length: 0.080498124780064, volume: 0.20718603089321694, height: 0.566220238095238}
+- {id: 3, label: HEAD, length: 0.08311656585180942, volume: 0.1207745690620103, height: 0.7671130952380951}
+- {id: 4, label: LEG_A, length: 0.23651141139652504, volume: 0.21770763375867475,
+  height: 0.2380952380952381}
+- {id: 5, label: ARM_A, length: 0.17816885514927905, volume: 0.10734273561674502,
+  height: 0.7258297258297258}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 6]
-- [1, 7]
+- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 8]
-- [4, 5]
-- [4, 6]
-- [5, 6]
-- [5, 8]
-- [6, 7]

@@ -2,21 +2,25 @@ id: syn-0634
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: lunge_l
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: t_pose+knee_raised_r+t_pose+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: t_pose
+  leg_pose: knee_raised_r
+  left_arm_pose: t_pose
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.18254831654998263, volume: 0.09781307801109781,
-  height: 0.8602316602316601}
-- {id: 1, label: LEG_B, length: 0.2500317687912074, volume: 0.24654553367424653, height: 0.2652761457109283}
-- {id: 2, label: BODY, length: 0.07411245206653767, volume: 0.1865955826351866, height: 0.6427364864864864}
-- {id: 3, label: HEAD, length: 0.08491560166777021, volume: 0.11826787074311826, height: 0.8843843843843843}
-- {id: 4, label: LEG_A, length: 0.22986122099297118, volume: 0.2567729300402568, height: 0.28349626221966656}
-- {id: 5, label: ARM_A, length: 0.17853063993153093, volume: 0.09400500489609401,
-  height: 0.8585055643879171}
+- {id: 0, label: ARM_B, length: 0.18853020151917538, volume: 0.10479954827780916,
+  height: 0.8338235294117646}
+- {id: 1, label: LEG_B, length: 0.22238859013679635, volume: 0.24664031620553362,
+  height: 0.41406249999999994}
+- {id: 2, label: BODY, length: 0.07068085249312754, volume: 0.1555053642010164, height: 0.619642857142857}
+- {id: 3, label: HEAD, length: 0.08413361130582733, volume: 0.12343308865047999, height: 0.8179687499999999}
+- {id: 4, label: LEG_A, length: 0.25719327312873796, volume: 0.261321287408244, height: 0.24635416666666674}
+- {id: 5, label: ARM_A, length: 0.17707347141633548, volume: 0.10830039525691701,
+  height: 0.7738636363636364}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,31 +1,37 @@
 id: syn-0635
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: reach_side_l
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: t_pose+squat+t_pose+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: t_pose
+  leg_pose: squat
+  left_arm_pose: t_pose
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.15797511593388452, volume: 0.10154144658833673,
-  height: 0.6346982758620692}
-- {id: 1, label: BODY, length: 0.08019845835043002, volume: 0.18163199310121805, height: 0.59375}
-- {id: 2, label: UNLABELED, length: 0.015716984409011817, volume: 0.008946857820416081,
-  height: 0.6927083333333334}
-- {id: 3, label: HEAD, length: 0.07088776209413544, volume: 0.104344076748949, height: 0.7760416666666669}
-- {id: 4, label: ARM_A, length: 0.1657901331116069, volume: 0.09173224102619382, height: 0.8447580645161291}
-- {id: 5, label: LEG_B, length: 0.25471577305046567, volume: 0.256009485825159, height: 0.2366898148148148}
-- {id: 6, label: LEG_A, length: 0.25471577305046567, volume: 0.25579389888972726,
-  height: 0.2366898148148148}
+- {id: 0, label: ARM_B, length: 0.1904045568978284, volume: 0.12126808248691903, height: 0.5867446393762182}
+- {id: 1, label: LEG_B, length: 0.1384469302059685, volume: 0.07869087924489586, height: 0.17032163742690062}
+- {id: 2, label: LEG_A, length: 0.08362571405440979, volume: 0.16856468657022675,
+  height: 0.41430499325236164}
+- {id: 3, label: BODY, length: 0.07355187778243637, volume: 0.15748435416025444, height: 0.5889724310776943}
+- {id: 4, label: HEAD, length: 0.0917779663536113, volume: 0.12249923053247153, height: 0.8673245614035089}
+- {id: 5, label: LEG_A, length: 0.23178485791068285, volume: 0.25279573202010874,
+  height: 0.26315789473684215}
+- {id: 6, label: ARM_A, length: 0.19040809679506274, volume: 0.09869703498512362,
+  height: 0.8064692982456141}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
+- [0, 6]
 - [1, 2]
-- [1, 5]
-- [1, 6]
 - [2, 3]
-- [2, 4]
+- [2, 5]
 - [3, 4]
-- [5, 6]
+- [3, 5]
+- [3, 6]
+- [4, 6]

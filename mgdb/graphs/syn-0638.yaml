@@ -1,46 +1,32 @@
 id: syn-0638
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: t_pose+squat+t_pose+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  upper_pose: t_pose
+  leg_pose: squat
+  left_arm_pose: t_pose
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.10437102742732356, volume: 0.08839091192032368,
-  height: 0.7158730158730159}
-- {id: 1, label: LEG_B, length: 0.26592668996151664, volume: 0.24961095549330845,
-  height: 0.27050264550264547}
-- {id: 2, label: LOWBODY, length: 0.04801744165073765, volume: 0.04056437389770723,
-  height: 0.6202380952380953}
-- {id: 3, label: BODY, length: 0.036280669259671154, volume: 0.021579001971158834,
-  height: 0.771825396825397}
-- {id: 4, label: LOWBODY, length: 0.05040811419022064, volume: 0.052391326901130825,
-  height: 0.6984126984126983}
-- {id: 5, label: LOWBODY, length: 0.025279057461659555, volume: 0.03018985371926548,
-  height: 0.6130952380952381}
-- {id: 6, label: HEAD_UPARM, length: 0.09762275536020874, volume: 0.18539267558875402,
-  height: 0.8920217209690894}
-- {id: 7, label: LEG_A, length: 0.26592668996151664, volume: 0.23892519970951343,
-  height: 0.27050264550264547}
-- {id: 8, label: ARM_A, length: 0.10616755472714533, volume: 0.09295570079883805,
-  height: 0.7164682539682539}
+- {id: 0, label: LEG_B, length: 0.23183881398503642, volume: 0.2331852464097531, height: 0.2476190476190477}
+- {id: 1, label: ARM_B, length: 0.10417936626391228, volume: 0.08709577435685506,
+  height: 0.643640350877193}
+- {id: 2, label: BODY, length: 0.08611209252340904, volume: 0.13265833247236286, height: 0.5802968960863697}
+- {id: 3, label: HEAD_UPARM, length: 0.10703777586586907, volume: 0.15786754830044428,
+  height: 0.8586171310629516}
+- {id: 4, label: LEG_A, length: 0.2567731185090861, volume: 0.28226056410786243, height: 0.26810616284300504}
+- {id: 5, label: ARM_A, length: 0.2140588328526872, volume: 0.1069325343527224, height: 0.8032961190855927}
 edges:
-- [0, 3]
+- [0, 2]
 - [0, 4]
-- [0, 6]
-- [0, 8]
+- [1, 2]
+- [1, 3]
 - [1, 5]
-- [1, 7]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
-- [3, 8]
-- [4, 5]
-- [4, 6]
-- [4, 8]
-- [5, 7]
-- [6, 8]
+- [3, 5]

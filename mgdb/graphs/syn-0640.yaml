@@ -1,45 +1,34 @@
 id: syn-0640
-topology: ARM_C+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_clasped
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: t_pose+lunge_l+t_pose+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  upper_pose: t_pose
+  leg_pose: lunge_l
+  left_arm_pose: t_pose
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: UNLABELED, length: 0.017612886956566664, volume: 0.0009205277692543724,
-  height: 0.6910714285714284}
-- {id: 1, label: ARM_C, length: 0.30183901320589407, volume: 0.20057277283420272,
-  height: 0.7959482038429407}
-- {id: 2, label: LEG_B, length: 0.2345446065195994, volume: 0.249053902014933, height: 0.27050264550264547}
-- {id: 3, label: UNLABELED, length: 0.01726915610021363, volume: 0.0016364938120077732,
-  height: 0.705952380952381}
-- {id: 4, label: LOWBODY, length: 0.03084974675601086, volume: 0.03416180832566226,
-  height: 0.6891156462585034}
-- {id: 5, label: LOWBODY, length: 0.04249978961058092, volume: 0.09747366267771299,
-  height: 0.6428571428571428}
-- {id: 6, label: HEAD, length: 0.06985380502476578, volume: 0.126112304387849, height: 0.90406162464986}
-- {id: 7, label: BODY, length: 0.033373502350202644, volume: 0.050731308172240974,
-  height: 0.7455357142857143}
-- {id: 8, label: LEG_A, length: 0.23454460651959932, volume: 0.23862125396338343,
-  height: 0.27050264550264547}
-- {id: 9, label: UNLABELED, length: 0.017612886956566664, volume: 0.0007159660427534007,
-  height: 0.6910714285714284}
+- {id: 0, label: ARM_B, length: 0.21490615863396953, volume: 0.17116917626217892,
+  height: 0.6856617647058821}
+- {id: 1, label: LEG_B, length: 0.22461565889328083, volume: 0.20980956598759964,
+  height: 0.25084459459459457}
+- {id: 2, label: BODY, length: 0.07139527511831303, volume: 0.15899025686448184, height: 0.6328124999999999}
+- {id: 3, label: HEAD, length: 0.08951749215732221, volume: 0.12189991142604074, height: 0.8818359374999999}
+- {id: 4, label: ARM_A, length: 0.16634129387713148, volume: 0.1054030115146147, height: 0.8286132812499999}
+- {id: 5, label: LEG_A, length: 0.233224121319983, volume: 0.2327280779450841, height: 0.2572408536585365}
 edges:
+- [0, 1]
+- [0, 2]
 - [0, 3]
 - [0, 4]
-- [0, 9]
-- [1, 6]
-- [1, 7]
+- [0, 5]
+- [1, 2]
+- [1, 5]
+- [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 8]
 - [3, 4]
-- [3, 9]
-- [4, 5]
-- [4, 7]
-- [4, 9]
-- [5, 7]
-- [5, 8]
-- [6, 7]

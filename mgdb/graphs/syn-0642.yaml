@@ -1,38 +1,32 @@
 id: syn-0642
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_hips
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: a_pose+walk_l+a_pose+rest
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  upper_pose: a_pose
+  leg_pose: walk_l
+  left_arm_pose: a_pose
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: LEG_B, length: 0.2178571612061928, volume: 0.2008394543546695, height: 0.25280112044817926}
-- {id: 1, label: ARM_B, length: 0.1915611740440292, volume: 0.1411332633788038, height: 0.7243716931216931}
-- {id: 2, label: LOWBODY, length: 0.01728347415634662, volume: 0.021720881427072406,
-  height: 0.5654761904761905}
-- {id: 3, label: BODY, length: 0.06826366653259781, volume: 0.17313746065057714, height: 0.6796218487394958}
-- {id: 4, label: HEAD, length: 0.07454287630555194, volume: 0.10954879328436519, height: 0.9037114845938377}
-- {id: 5, label: LOWBODY, length: 0.01728347415634662, volume: 0.018677859391395595,
-  height: 0.5654761904761905}
-- {id: 6, label: ARM_A, length: 0.19535101239274213, volume: 0.14281217208814273,
-  height: 0.7263513513513513}
-- {id: 7, label: LEG_A, length: 0.2178571612061928, volume: 0.1921301154249738, height: 0.25280112044817926}
+- {id: 0, label: ARM_B, length: 0.1543798149683323, volume: 0.10376091336467427, height: 0.7644927536231884}
+- {id: 1, label: LEG_B, length: 0.24049393726154386, volume: 0.22274457130064917,
+  height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.08200130765677896, volume: 0.20875307812849786, height: 0.6605902777777778}
+- {id: 3, label: HEAD, length: 0.08466864422507774, volume: 0.12245354824266844, height: 0.8949652777777777}
+- {id: 4, label: LEG_A, length: 0.24774854365409799, volume: 0.23819117976270426,
+  height: 0.26697530864197516}
+- {id: 5, label: ARM_A, length: 0.19070775223416905, volume: 0.1040967092008059, height: 0.7226702508960573}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]

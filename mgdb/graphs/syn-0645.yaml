@@ -1,27 +1,24 @@
 id: syn-0645
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: t_pose~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: a_pose+legs_together+a_pose+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: t_pose
-  jitter_deg: 10.0
+  upper_pose: a_pose
+  leg_pose: legs_together
+  left_arm_pose: a_pose
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.1813298024311708, volume: 0.10818171914151871, height: 0.8130511463844798}
-- {id: 1, label: HEAD, length: 0.07458404084174397, volume: 0.11471837890837784, height: 0.9127572016460906}
-- {id: 2, label: BODY, length: 0.08674271809476142, volume: 0.20045756618368019, height: 0.6982167352537724}
-- {id: 3, label: ARM_A, length: 0.18862190199154544, volume: 0.08530340995751173,
-  height: 0.8089668615984406}
-- {id: 4, label: LEG_B, length: 0.23432043981945364, volume: 0.25253295565965794,
-  height: 0.308157831033648}
-- {id: 5, label: LEG_A, length: 0.23440109682132487, volume: 0.23880597014925378,
-  height: 0.2903703703703704}
+- {id: 0, label: ARM_B, length: 0.23680036275852112, volume: 0.10237963475373547,
+  height: 0.8244863013698629}
+- {id: 1, label: BODY_LEGS, length: 0.3991902192865726, volume: 0.6743774211400111,
+  height: 0.37079173438588336}
+- {id: 2, label: HEAD, length: 0.11396331438822334, volume: 0.12230215827338128, height: 0.896404109589041}
+- {id: 3, label: ARM_A, length: 0.25004610356668294, volume: 0.10094078583287217,
+  height: 0.732876712328767}
 edges:
 - [0, 1]
 - [0, 2]
@@ -29,6 +26,3 @@ edges:
 - [1, 2]
 - [1, 3]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [4, 5]

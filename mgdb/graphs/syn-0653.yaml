@@ -2,41 +2,33 @@ id: syn-0653
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: rest+t_pose+rest+t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: rest
+  leg_pose: t_pose
+  left_arm_pose: rest
+  right_arm_pose: t_pose
 nodes:
-- {id: 0, label: UNLABELED, length: 0.014349011151966073, volume: 0.0007484229658932962,
-  height: 0.9591836734693877}
-- {id: 1, label: UNLABELED, length: 0.022393247172628635, volume: 0.0020314337645675187,
-  height: 0.9795918367346939}
-- {id: 2, label: ARM_B, length: 0.15151971858909652, volume: 0.08136426814925693,
-  height: 0.8213070942662779}
-- {id: 3, label: LEG_B, length: 0.23887724079366304, volume: 0.25082861114081045,
-  height: 0.2408424908424908}
-- {id: 4, label: BODY, length: 0.08120776233840071, volume: 0.21062760611568482, height: 0.5867346938775511}
-- {id: 5, label: UNLABELED, length: 0.012367826143370335, volume: 0.009622580990056667,
-  height: 0.6927437641723355}
-- {id: 6, label: HEAD, length: 0.06882707783780194, volume: 0.11771624077835988, height: 0.7755102040816326}
-- {id: 7, label: LEG_A, length: 0.2303872424831604, volume: 0.2323318721265904, height: 0.24149659863945575}
-- {id: 8, label: ARM_A, length: 0.1800708734899123, volume: 0.09472896396878007, height: 0.836734693877551}
+- {id: 0, label: ARM_B, length: 0.16932405283098284, volume: 0.11358106613581066,
+  height: 0.841932841932842}
+- {id: 1, label: LEG_B, length: 0.2582458768558364, volume: 0.24308781243087813, height: 0.2723787617404637}
+- {id: 2, label: BODY, length: 0.07364363792639046, volume: 0.18491484184914841, height: 0.675075075075075}
+- {id: 3, label: UNLABELED, length: 0.012491969994043872, volume: 0.005529750055297501,
+  height: 0.7837837837837838}
+- {id: 4, label: HEAD, length: 0.08045827484669218, volume: 0.11844724618447246, height: 0.8986486486486487}
+- {id: 5, label: LEG_A, length: 0.2649377730099377, volume: 0.24231364742313646, height: 0.26596161378770067}
+- {id: 6, label: ARM_A, length: 0.14089841453611648, volume: 0.09212563592125636,
+  height: 0.7585193889541716}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [2, 4]
+- [1, 5]
+- [2, 3]
 - [2, 5]
 - [3, 4]
-- [3, 7]
-- [4, 5]
-- [4, 7]
-- [5, 6]
-- [5, 8]
-- [6, 8]
+- [3, 6]
+- [4, 6]

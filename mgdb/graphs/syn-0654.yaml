@@ -1,37 +1,32 @@
 id: syn-0654
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: rest+walk_r+rest+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arms_raised
-  jitter_deg: 10.0
+  upper_pose: rest
+  leg_pose: walk_r
+  left_arm_pose: rest
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: LEG_B, length: 0.24789277082174474, volume: 0.24228028503562946,
-  height: 0.23100490196078427}
-- {id: 1, label: LOWBODY, length: 0.084557883565671, volume: 0.20805441589289572,
-  height: 0.5781250000000001}
-- {id: 2, label: ARM_B, length: 0.14859705094582823, volume: 0.08065212697041677,
-  height: 0.858912037037037}
-- {id: 3, label: LEG_A, length: 0.23454192887776912, volume: 0.23979702008205572,
-  height: 0.22736378205128202}
-- {id: 4, label: BODY, length: 0.01781104995784084, volume: 0.02191751241632477, height: 0.6840277777777779}
-- {id: 5, label: HEAD, length: 0.07313068645814622, volume: 0.10893975383286547, height: 0.7810185185185187}
-- {id: 6, label: ARM_A, length: 0.19346862937299997, volume: 0.09835888576981214,
-  height: 0.8170045045045046}
+- {id: 0, label: ARM_B, length: 0.181620731796098, volume: 0.10509160391143081, height: 0.8333333333333333}
+- {id: 1, label: LEG_B, length: 0.25432439201369295, volume: 0.24345284927503652,
+  height: 0.22857142857142848}
+- {id: 2, label: BODY, length: 0.08321637497820172, volume: 0.20827245138810832, height: 0.566220238095238}
+- {id: 3, label: HEAD, length: 0.08592323522718301, volume: 0.1215016297628414, height: 0.7671130952380951}
+- {id: 4, label: LEG_A, length: 0.24449789794695032, volume: 0.21895020793525904,
+  height: 0.2380952380952381}
+- {id: 5, label: ARM_A, length: 0.15041736803787406, volume: 0.1027312577273238, height: 0.6573498964803312}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
-- [1, 6]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [4, 5]
-- [4, 6]
+- [3, 5]

@@ -2,31 +2,32 @@ id: syn-0658
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: rest+walk_r+rest+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: rest
+  leg_pose: walk_r
+  left_arm_pose: rest
+  right_arm_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1510325104394769, volume: 0.07823721436343851, height: 0.8142857142857144}
-- {id: 1, label: LEG_B, length: 0.24853209429985532, volume: 0.23634385201305766,
-  height: 0.28103896103896103}
-- {id: 2, label: HEAD, length: 0.07510895917444492, volume: 0.11697497279651796, height: 0.9239332096474951}
-- {id: 3, label: BODY, length: 0.09591252705179516, volume: 0.22132752992383023, height: 0.7085137085137085}
-- {id: 4, label: LEG_A, length: 0.24689594290744438, volume: 0.2514689880304679, height: 0.3044155844155844}
-- {id: 5, label: ARM_A, length: 0.18251796612698343, volume: 0.0956474428726877, height: 0.8593073593073594}
+- {id: 0, label: ARM_B, length: 0.20088109732798468, volume: 0.10306375309754448,
+  height: 0.8750000000000003}
+- {id: 1, label: LEG_B, length: 0.24968391862649564, volume: 0.24419914395134035,
+  height: 0.26666666666666655}
+- {id: 2, label: BODY, length: 0.09042585864574125, volume: 0.21885559810768188, height: 0.667483660130719}
+- {id: 3, label: HEAD, length: 0.07764410585047271, volume: 0.11635503491777426, height: 0.901851851851852}
+- {id: 4, label: LEG_A, length: 0.24003672149562744, volume: 0.21941878801531875,
+  height: 0.2777777777777778}
+- {id: 5, label: ARM_A, length: 0.1413282980536781, volume: 0.09810768191034015, height: 0.7664141414141412}
 edges:
 - [0, 2]
 - [0, 3]
 - [0, 5]
-- [1, 3]
+- [1, 2]
 - [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]

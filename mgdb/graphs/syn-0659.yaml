@@ -1,36 +1,33 @@
 id: syn-0659
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: rest+squat+rest+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: rest
+  leg_pose: squat
+  left_arm_pose: rest
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.16862084016089948, volume: 0.08223201174743025,
-  height: 0.5217760180995475}
-- {id: 1, label: HEAD, length: 0.0697003627902233, volume: 0.10530732116635201, height: 0.7163461538461539}
-- {id: 2, label: BODY, length: 0.014951320393492725, volume: 0.012166981329976925,
-  height: 0.6335470085470086}
-- {id: 3, label: LOWBODY, length: 0.08598128969377923, volume: 0.22005454164044475,
-  height: 0.5291835357624831}
-- {id: 4, label: ARM_A, length: 0.19845075925310465, volume: 0.1090832808894483, height: 0.8124198717948719}
-- {id: 5, label: LEG_B, length: 0.24218816487424147, volume: 0.24743024963289284,
-  height: 0.21826923076923077}
-- {id: 6, label: LEG_A, length: 0.2201072628342592, volume: 0.22372561359345502, height: 0.22095761381475668}
+- {id: 0, label: LEG_B, length: 0.23655375109237173, volume: 0.2322201607915894, height: 0.2476190476190477}
+- {id: 1, label: ARM_B, length: 0.10629807603201909, volume: 0.08688930117501546,
+  height: 0.643640350877193}
+- {id: 2, label: BODY, length: 0.0878633657181344, volume: 0.13224077509791798, height: 0.5802968960863697}
+- {id: 3, label: HEAD_UPARM, length: 0.10921461749407546, volume: 0.15697794269222842,
+  height: 0.8586171310629516}
+- {id: 4, label: LEG_A, length: 0.26251330552594687, volume: 0.2899402185116471, height: 0.2690058479532164}
+- {id: 5, label: ARM_A, length: 0.19755688413745248, volume: 0.10173160173160176,
+  height: 0.699055330634278}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
+- [1, 5]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [5, 6]

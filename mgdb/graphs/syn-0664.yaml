@@ -1,41 +1,31 @@
 id: syn-0664
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: wave_r~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: arms_raised+kick_r+arms_raised+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: wave_r
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: kick_r
+  left_arm_pose: arms_raised
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.17186971973098858, volume: 0.10480442176870748,
-  height: 0.8310185185185185}
-- {id: 1, label: LEG_B, length: 0.23333841718686774, volume: 0.23958333333333334,
-  height: 0.245}
-- {id: 2, label: BODY, length: 0.014049355286450956, volume: 0.01594387755102041,
-  height: 0.6522222222222223}
-- {id: 3, label: HEAD, length: 0.06926901130479331, volume: 0.10469812925170069, height: 0.7397777777777779}
-- {id: 4, label: LOWBODY, length: 0.07980227400492952, volume: 0.19313350340136054,
-  height: 0.56}
-- {id: 5, label: LEG_A, length: 0.24392586791547127, volume: 0.24309098639455784,
-  height: 0.23576923076923076}
-- {id: 6, label: ARM_A, length: 0.15915309341506317, volume: 0.09725765306122448,
-  height: 0.6164516129032258}
-- {id: 7, label: UNLABELED, length: 0.028592261155435575, volume: 0.001488095238095238,
-  height: 0.49}
+- {id: 0, label: ARM_B, length: 0.1532793362144487, volume: 0.09449429489309849, height: 0.6110294117647059}
+- {id: 1, label: LEG_B, length: 0.23434717166187835, volume: 0.23529411764705888,
+  height: 0.34636989931107576}
+- {id: 2, label: HEAD, length: 0.08368650352883156, volume: 0.11797939514788969, height: 0.7752941176470589}
+- {id: 3, label: BODY, length: 0.07631730724441207, volume: 0.18965326243491748, height: 0.5830532212885154}
+- {id: 4, label: LEG_A, length: 0.26455743472614934, volume: 0.2560097485321813, height: 0.226115978306216}
+- {id: 5, label: ARM_A, length: 0.18781224662428, volume: 0.10656918134485434, height: 0.835496957403651}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
+- [1, 3]
 - [1, 4]
-- [1, 5]
 - [2, 3]
-- [2, 4]
-- [2, 6]
-- [4, 5]
-- [4, 6]
-- [6, 7]
+- [2, 5]
+- [3, 4]
+- [3, 5]

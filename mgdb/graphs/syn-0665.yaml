@@ -1,35 +1,32 @@
 id: syn-0665
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: arms_raised+lunge_l+arms_raised+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: walk_l
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: lunge_l
+  left_arm_pose: arms_raised
+  right_arm_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.16432749734590835, volume: 0.08815719596388741,
-  height: 0.729957805907173}
-- {id: 1, label: BODY, length: 0.012619404062414137, volume: 0.021773765268189058,
-  height: 0.7876230661040788}
-- {id: 2, label: LEG_B, length: 0.2451286502687404, volume: 0.24248539564524693, height: 0.2949917446340121}
-- {id: 3, label: HEAD, length: 0.0774656744744134, volume: 0.1082315454062666, height: 0.9047995780590719}
-- {id: 4, label: LOWBODY, length: 0.0737563649760005, volume: 0.182793414763675, height: 0.670886075949367}
-- {id: 5, label: ARM_A, length: 0.17039907372730603, volume: 0.10355815188528944,
-  height: 0.7631686402613312}
-- {id: 6, label: LEG_A, length: 0.2563033351452172, volume: 0.2530005310674456, height: 0.2622784810126582}
+- {id: 0, label: ARM_B, length: 0.1738957831024374, volume: 0.10365029292474087, height: 0.6213450292397661}
+- {id: 1, label: BODY, length: 0.08289661240259383, volume: 0.19197836863452003, height: 0.5271929824561403}
+- {id: 2, label: HEAD, length: 0.09211754258551128, volume: 0.12156376746282108, height: 0.7425986842105262}
+- {id: 3, label: LEG_B, length: 0.23545286730937295, volume: 0.24740874267688148,
+  height: 0.21675900277008306}
+- {id: 4, label: ARM_A, length: 0.17826189248357927, volume: 0.10432627309598919,
+  height: 0.8157894736842105}
+- {id: 5, label: LEG_A, length: 0.23737530211650543, volume: 0.2310725552050473, height: 0.21662387676508338}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
+- [1, 2]
 - [1, 3]
 - [1, 4]
 - [1, 5]
 - [2, 4]
-- [2, 6]
-- [4, 5]
-- [4, 6]
+- [3, 5]

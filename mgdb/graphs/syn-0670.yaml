@@ -1,50 +1,34 @@
 id: syn-0670
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c2
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_r~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: arms_raised+squat+arms_raised+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: walk_r
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: squat
+  left_arm_pose: arms_raised
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: UNLABELED, length: 0.03586761914300229, volume: 0.0016535758577924764,
-  height: 0.5987654320987654}
-- {id: 1, label: ARM_B, length: 0.14364225648649034, volume: 0.08908639933856967,
-  height: 0.7823045267489712}
-- {id: 2, label: LOWBODY, length: 0.07687306587727591, volume: 0.17631252583712279,
-  height: 0.7096193415637859}
-- {id: 3, label: LEG_B, length: 0.24038110542910776, volume: 0.253513848697809, height: 0.3225207778584685}
-- {id: 4, label: LEG_A, length: 0.22974537313646445, volume: 0.21775527077304674,
-  height: 0.3025514403292181}
-- {id: 5, label: LOWBODY, length: 0.051195195920550995, volume: 0.04402645721372468,
-  height: 0.6576131687242798}
-- {id: 6, label: BODY, length: 0.01891272120495059, volume: 0.022323274080198432,
-  height: 0.8312757201646092}
-- {id: 7, label: HEAD, length: 0.06705000844156728, volume: 0.10448532451426211, height: 0.925925925925926}
-- {id: 8, label: ARM_A, length: 0.05688221773961218, volume: 0.07523770152955768,
-  height: 0.761690983913206}
-- {id: 9, label: LOWARM_A, length: 0.07945043662097818, volume: 0.015605622157916497,
-  height: 0.618312757201646}
+- {id: 0, label: LEG_B, length: 0.23231577559631852, volume: 0.23593978674472088,
+  height: 0.20455486542443072}
+- {id: 1, label: ARM_B, length: 0.10439369430304205, volume: 0.08802007108509305,
+  height: 0.5317028985507246}
+- {id: 2, label: BODY, length: 0.08628925078994283, volume: 0.1310892745139034, height: 0.47937569676700104}
+- {id: 3, label: HEAD_UPARM, length: 0.10674910994341548, volume: 0.15816433200919924,
+  height: 0.7092924126172209}
+- {id: 4, label: LEG_A, length: 0.257301377424118, volume: 0.2825632448254234, height: 0.2214790040876998}
+- {id: 5, label: ARM_A, length: 0.21295079194316305, volume: 0.10422329082166006,
+  height: 0.7898550724637681}
 edges:
-- [0, 1]
-- [1, 6]
-- [1, 7]
+- [0, 2]
+- [0, 4]
+- [1, 2]
+- [1, 3]
+- [1, 5]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [2, 6]
-- [2, 8]
-- [3, 4]
 - [3, 5]
-- [4, 5]
-- [5, 8]
-- [5, 9]
-- [6, 7]
-- [6, 8]
-- [8, 9]

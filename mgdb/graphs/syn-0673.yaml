@@ -1,35 +1,29 @@
 id: syn-0673
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: arms_raised+legs_together+arms_raised+head_on_shoulder_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: knee_raised_l
-  jitter_deg: 10.0
+  upper_pose: arms_raised
+  leg_pose: legs_together
+  left_arm_pose: arms_raised
+  right_arm_pose: head_on_shoulder_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.17048085143451452, volume: 0.10774883821463309,
-  height: 0.719758064516129}
-- {id: 1, label: BODY, length: 0.08866916810619223, volume: 0.19788176807521884, height: 0.6995098039215686}
-- {id: 2, label: UNLABELED, length: 0.011782826116658322, volume: 0.007132821787528368,
-  height: 0.8125}
-- {id: 3, label: HEAD, length: 0.07702122262905742, volume: 0.11055873770668972, height: 0.9125000000000001}
-- {id: 4, label: LEG_B, length: 0.26044287661968235, volume: 0.24759537447314384,
-  height: 0.2721955128205128}
-- {id: 5, label: ARM_A, length: 0.1744388830089141, volume: 0.082675888900897, height: 0.8712121212121211}
-- {id: 6, label: LEG_A, length: 0.217164172084981, volume: 0.24640657084188908, height: 0.47481060606060593}
+- {id: 0, label: ARM_B, length: 0.21745477256450657, volume: 0.09142100033123551,
+  height: 0.6812324929971989}
+- {id: 1, label: BODY_LEGS, length: 0.41096449321683404, volume: 0.6902947996025174,
+  height: 0.3241176470588235}
+- {id: 2, label: UNLABELED, length: 0.02141154072662198, volume: 0.008722535055757978,
+  height: 0.6836601307189542}
+- {id: 3, label: HEAD, length: 0.09919370866557484, volume: 0.10886607044275147, height: 0.7817927170868347}
+- {id: 4, label: ARM_A, length: 0.2509754848264626, volume: 0.10069559456773768, height: 0.8301960784313726}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
-- [3, 5]
-- [4, 6]
+- [2, 4]

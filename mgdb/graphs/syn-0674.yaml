@@ -1,36 +1,33 @@
 id: syn-0674
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_r~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: arms_forward+knee_raised_r+arms_forward+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: knee_raised_r
-  jitter_deg: 10.0
+  upper_pose: arms_forward
+  leg_pose: knee_raised_r
+  left_arm_pose: arms_forward
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: BODY, length: 0.09173408470691838, volume: 0.20842886778032535, height: 0.7054655870445344}
-- {id: 1, label: LEG_B, length: 0.22195161935891777, volume: 0.23998253084397858,
-  height: 0.4712931995540692}
-- {id: 2, label: LEG_A, length: 0.24378103376217242, volume: 0.2611638825199257, height: 0.28309785452642594}
-- {id: 3, label: ARM_B, length: 0.16652916284496913, volume: 0.0984823670706409, height: 0.91006216006216}
-- {id: 4, label: HEAD, length: 0.07142345302867026, volume: 0.10426902500272954, height: 0.9162087912087911}
-- {id: 5, label: ARM_A, length: 0.18155960666442025, volume: 0.08679986898132984,
-  height: 0.8025525525525525}
-- {id: 6, label: UNLABELED, length: 0.02302103963393186, volume: 0.0008734578010699857,
-  height: 0.8119658119658119}
+- {id: 0, label: ARM_B, length: 0.18314976650230375, volume: 0.0990673339399454, height: 0.8374999999999999}
+- {id: 1, label: BODY, length: 0.01628930379457894, volume: 0.01137397634212921, height: 0.711111111111111}
+- {id: 2, label: HEAD, length: 0.08216515568164155, volume: 0.12613739763421292, height: 0.81875}
+- {id: 3, label: LEG_B, length: 0.22814962657566829, volume: 0.24897634212920838,
+  height: 0.41406249999999994}
+- {id: 4, label: LOWBODY, length: 0.06545925120307601, volume: 0.14331210191082805,
+  height: 0.6131410256410256}
+- {id: 5, label: LEG_A, length: 0.2638559342725312, volume: 0.2631938125568699, height: 0.24635416666666674}
+- {id: 6, label: ARM_A, length: 0.16093096197020018, volume: 0.1079390354868062, height: 0.7701149425287357}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
-- [0, 5]
 - [1, 2]
+- [1, 4]
+- [1, 6]
 - [3, 4]
 - [3, 5]
 - [4, 5]
-- [5, 6]
+- [4, 6]

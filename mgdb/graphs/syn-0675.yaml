@@ -1,35 +1,31 @@
 id: syn-0675
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY_LEGS+HEAD/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_r~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: arms_forward+legs_together+arms_forward+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: knee_raised_r
-  jitter_deg: 10.0
+  upper_pose: arms_forward
+  leg_pose: legs_together
+  left_arm_pose: arms_forward
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.2296826209380333, volume: 0.24435970765808704, height: 0.46096096096096095}
-- {id: 1, label: ARM_B, length: 0.15622664848323234, volume: 0.07425060904565194,
-  height: 0.8494874184529358}
-- {id: 2, label: BODY, length: 0.02553621009190241, volume: 0.04798220527486494, height: 0.8513513513513513}
-- {id: 3, label: LOWBODY, length: 0.069088186673453, volume: 0.1540091092045334, height: 0.7223294723294723}
-- {id: 4, label: HEAD, length: 0.08311766091548554, volume: 0.12011439466158244, height: 0.9495495495495497}
-- {id: 5, label: LEG_A, length: 0.26206374603259386, volume: 0.25431628005507884,
-  height: 0.28161494828161493}
-- {id: 6, label: ARM_A, length: 0.17428492686529942, volume: 0.10496769410020122,
-  height: 0.8474903474903475}
+- {id: 0, label: ARM_B, length: 0.23021705490494626, volume: 0.10215651400622497,
+  height: 0.8244863013698629}
+- {id: 1, label: BODY_LEGS, length: 0.3867806971948356, volume: 0.6724099599822143,
+  height: 0.37079173438588336}
+- {id: 2, label: HEAD, length: 0.11141022454906173, volume: 0.12572254335260116, height: 0.896404109589041}
+- {id: 3, label: ARM_A, length: 0.21412519984187772, volume: 0.09793241440640284,
+  height: 0.8447488584474886}
+- {id: 4, label: UNLABELED, length: 0.05746682350927876, volume: 0.0017785682525566916,
+  height: 0.8297455968688845}
 edges:
+- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]
-- [2, 6]
-- [3, 5]
-- [3, 6]
+- [3, 4]

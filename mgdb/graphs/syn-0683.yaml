@@ -1,36 +1,30 @@
 id: syn-0683
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: arm_raised_l+legs_together+arm_raised_l+head_on_shoulder_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: arm_raised_l
+  leg_pose: legs_together
+  left_arm_pose: arm_raised_l
+  right_arm_pose: head_on_shoulder_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.2351965857511698, volume: 0.2745518943866051, height: 0.2547751983543932}
-- {id: 1, label: LOWBODY, length: 0.06892172753170095, volume: 0.16239132768058387,
-  height: 0.5662650602409639}
-- {id: 2, label: LEG_A, length: 0.2473918104161291, volume: 0.23580551679725228, height: 0.24497991967871488}
-- {id: 3, label: ARM_B, length: 0.14898725416021735, volume: 0.07234088225823762,
-  height: 0.853413654618474}
-- {id: 4, label: BODY, length: 0.028061204663267055, volume: 0.04067832993452827,
-  height: 0.6763052208835341}
-- {id: 5, label: ARM_A, length: 0.19924328741700756, volume: 0.10378877321026081,
-  height: 0.7767913760304376}
-- {id: 6, label: HEAD, length: 0.07219813006050822, volume: 0.11044327573253192, height: 0.794912985274431}
+- {id: 0, label: ARM_B, length: 0.21398474674351803, volume: 0.09144119271120929,
+  height: 0.658008658008658}
+- {id: 1, label: BODY_LEGS, length: 0.4044065437813998, volume: 0.693097736057427,
+  height: 0.3130681818181818}
+- {id: 2, label: UNLABELED, length: 0.021069866923318876, volume: 0.008503589177250139,
+  height: 0.6603535353535352}
+- {id: 3, label: HEAD, length: 0.097610829033687, volume: 0.10789618995030371, height: 0.7551406926406926}
+- {id: 4, label: ARM_A, length: 0.26292801351807626, volume: 0.09906129210381005,
+  height: 0.8285123966942148}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 5]
-- [3, 4]
-- [3, 6]
-- [4, 5]
-- [4, 6]
+- [2, 3]
+- [2, 4]

@@ -2,39 +2,31 @@ id: syn-0690
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_l+walk_l+walk_l+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 1
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: walk_l
+  left_arm_pose: walk_l
+  right_arm_pose: kick_r
 nodes:
-- {id: 0, label: UNLABELED, length: 0.019996672601552797, volume: 0.002636296530633766,
-  height: 0.5301204819277109}
-- {id: 1, label: ARM_B, length: 0.15436666614122857, volume: 0.10545186122535063,
-  height: 0.7166731441896619}
-- {id: 2, label: UNLABELED, length: 0.016111005025213662, volume: 0.0005272593061267532,
-  height: 0.536144578313253}
-- {id: 3, label: LEG_B, length: 0.2432641936277498, volume: 0.2420120215121797, height: 0.2734785295026259}
-- {id: 4, label: BODY, length: 0.0827175041743949, volume: 0.1868606980913213, height: 0.6809738955823293}
-- {id: 5, label: HEAD, length: 0.08566249213325192, volume: 0.11230623220499841, height: 0.896921017402945}
-- {id: 6, label: LEG_A, length: 0.22418480271217986, volume: 0.2593061267531372, height: 0.2955153949129853}
-- {id: 7, label: ARM_A, length: 0.17369666358442842, volume: 0.09089950437625224,
-  height: 0.6798101496896679}
+- {id: 0, label: ARM_B, length: 0.17648866291551782, volume: 0.10764119601328904,
+  height: 0.8094618055555555}
+- {id: 1, label: LEG_B, length: 0.2457645461786462, volume: 0.22081949058693248, height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.09037016805901166, volume: 0.22857142857142856, height: 0.667483660130719}
+- {id: 3, label: HEAD, length: 0.07917985702661301, volume: 0.11550387596899224, height: 0.901851851851852}
+- {id: 4, label: LEG_A, length: 0.25610325552572905, volume: 0.2361018826135105, height: 0.26697530864197516}
+- {id: 5, label: ARM_A, length: 0.15209351029448218, volume: 0.09136212624584718,
+  height: 0.7133333333333333}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
-- [1, 5]
-- [1, 7]
-- [3, 4]
-- [3, 6]
-- [4, 5]
-- [4, 6]
-- [4, 7]
-- [5, 7]
+- [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 5]

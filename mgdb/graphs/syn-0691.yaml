@@ -1,42 +1,32 @@
 id: syn-0691
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_l+walk_r+walk_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 2
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: walk_r
+  left_arm_pose: walk_l
+  right_arm_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1826325869460093, volume: 0.11056979453505615, height: 0.7218954248366013}
-- {id: 1, label: HEAD, length: 0.08536533109124936, volume: 0.11522982418979032, height: 0.8999999999999999}
-- {id: 2, label: LEG_B, length: 0.2266823402402422, volume: 0.22632916754924806, height: 0.27850678733031675}
-- {id: 3, label: LOWBODY, length: 0.0696607076277357, volume: 0.1840711713619996,
-  height: 0.6705882352941176}
-- {id: 4, label: BODY, length: 0.01425640757230397, volume: 0.026053802160559202,
-  height: 0.7823529411764707}
-- {id: 5, label: ARM_A, length: 0.14921237138099527, volume: 0.08705782673162467,
-  height: 0.7683569979716025}
-- {id: 6, label: LEG_A, length: 0.2391289284917218, volume: 0.24888794746875664, height: 0.2988687782805429}
-- {id: 7, label: UNLABELED, length: 0.013897518657032195, volume: 0.0005295488244016099,
-  height: 0.6058823529411765}
-- {id: 8, label: UNLABELED, length: 0.019163807992710093, volume: 0.0012709171785638637,
-  height: 0.6}
+- {id: 0, label: ARM_B, length: 0.199528984811717, volume: 0.10596914822266935, height: 0.8746031746031749}
+- {id: 1, label: LEG_B, length: 0.2478316871363733, volume: 0.2423429465682987, height: 0.26666666666666655}
+- {id: 2, label: BODY, length: 0.08121562124214346, volume: 0.21886876816454284, height: 0.6605902777777778}
+- {id: 3, label: HEAD, length: 0.0821250877142502, volume: 0.12050078247261346, height: 0.8949652777777777}
+- {id: 4, label: LEG_A, length: 0.23868521649327984, volume: 0.21965124077800133,
+  height: 0.2777777777777778}
+- {id: 5, label: ARM_A, length: 0.15061340260223618, volume: 0.09266711379387436,
+  height: 0.7127777777777778}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
+- [0, 5]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
-- [2, 6]
-- [3, 4]
-- [3, 6]
-- [4, 5]
-- [5, 7]
-- [5, 8]
-- [7, 8]
+- [2, 4]
+- [2, 5]
+- [3, 5]

@@ -1,34 +1,32 @@
 id: syn-0692
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_r~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_l+knee_raised_l+walk_l+reach_side_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 0
-  pose: arm_on_body_r
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: knee_raised_l
+  left_arm_pose: walk_l
+  right_arm_pose: reach_side_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.13208207091562493, volume: 0.078979717271051, height: 0.6803940568475452}
-- {id: 1, label: BODY, length: 0.030122016967430228, volume: 0.03237041589838148,
-  height: 0.7906976744186046}
-- {id: 2, label: HEAD, length: 0.08080156839127216, volume: 0.11954517516902276, height: 0.9123062015503877}
-- {id: 3, label: LEG_B, length: 0.2554638234379957, volume: 0.25568531038721576, height: 0.2744484197972569}
-- {id: 4, label: LOWBODY, length: 0.07950753658090355, volume: 0.18233968449088303,
-  height: 0.6686046511627907}
-- {id: 5, label: LEG_A, length: 0.25162413288925106, volume: 0.235300143413235, height: 0.27014772561064787}
-- {id: 6, label: ARM_A, length: 0.1703988508175226, volume: 0.09577955337021102, height: 0.7881136950904394}
+- {id: 0, label: ARM_B, length: 0.1806366563780488, volume: 0.10784204049669983, height: 0.7905054322153992}
+- {id: 1, label: LEG_B, length: 0.28184238587140614, volume: 0.2626692023716299, height: 0.26997716894977175}
+- {id: 2, label: BODY, length: 0.07394763682567261, volume: 0.17160756236715513, height: 0.679549902152642}
+- {id: 3, label: LEG_A, length: 0.23442140662581054, volume: 0.24141402841481147,
+  height: 0.45606414968259273}
+- {id: 4, label: HEAD, length: 0.08398153052231735, volume: 0.11914084349479806, height: 0.9027397260273973}
+- {id: 5, label: ARM_A, length: 0.14517038377674457, volume: 0.09732632285490546,
+  height: 0.7066706372840977}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 4]
-- [1, 6]
-- [3, 4]
-- [3, 5]
+- [1, 3]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]

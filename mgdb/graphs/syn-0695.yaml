@@ -1,50 +1,36 @@
 id: syn-0695
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c3
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_l+lunge_l+walk_l+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 0
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: walk_l
+  leg_pose: lunge_l
+  left_arm_pose: walk_l
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: LEG_B, length: 0.21236983450128796, volume: 0.1877962085308057, height: 0.26328150307742143}
-- {id: 1, label: ARM_B, length: 0.16943194474381895, volume: 0.12144549763033176,
-  height: 0.678921568627451}
-- {id: 2, label: LOWBODY, length: 0.017298500832896416, volume: 0.021623222748815167,
-  height: 0.568121693121693}
-- {id: 3, label: BODY, length: 0.016449188549920554, volume: 0.01046603475513428,
-  height: 0.8088624338624338}
-- {id: 4, label: HEAD, length: 0.07001198311199444, volume: 0.11838467614533965, height: 0.9161375661375661}
-- {id: 5, label: LOWBODY, length: 0.07784798313987121, volume: 0.1337875197472354,
-  height: 0.6897759103641458}
-- {id: 6, label: LOWBODY, length: 0.09745404119874343, volume: 0.06101895734597156,
-  height: 0.6951058201058201}
-- {id: 7, label: LEG_A, length: 0.21884392530419042, volume: 0.20704976303317535,
-  height: 0.2863475177304964}
-- {id: 8, label: ARM_A, length: 0.1202925986172767, volume: 0.13842812006319116, height: 0.6956521739130437}
+- {id: 0, label: ARM_B, length: 0.21687298795860266, volume: 0.17549084491506725,
+  height: 0.685049019607843}
+- {id: 1, label: LEG_B, length: 0.2301575246546413, volume: 0.20858151334656957, height: 0.25084459459459457}
+- {id: 2, label: LOWBODY, length: 0.07247713259200574, volume: 0.16390911096404145,
+  height: 0.6324404761904762}
+- {id: 3, label: BODY, length: 0.016504371031822375, volume: 0.01014780498566071,
+  height: 0.7638888888888887}
+- {id: 4, label: HEAD, length: 0.08087755186036263, volume: 0.11692036179130817, height: 0.8906249999999999}
+- {id: 5, label: LEG_A, length: 0.23947298178050588, volume: 0.2320758879329362, height: 0.2572408536585365}
+- {id: 6, label: ARM_A, length: 0.14363745012205925, volume: 0.0928744760644165, height: 0.6781249999999999}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 4]
+- [1, 5]
+- [2, 3]
 - [2, 5]
-- [2, 6]
-- [2, 7]
-- [2, 8]
 - [3, 4]
-- [3, 5]
 - [3, 6]
-- [3, 8]
-- [5, 6]
-- [5, 7]
-- [5, 8]
-- [6, 7]
-- [6, 8]
-- [7, 8]
+- [4, 6]

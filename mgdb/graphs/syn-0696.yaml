@@ -1,39 +1,31 @@
 id: syn-0696
-topology: ARM+BODY+HEAD_UPARMS_BODY+LEG*2+LOWARM*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_r+t_pose+walk_r+t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 1
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: t_pose
+  left_arm_pose: walk_r
+  right_arm_pose: t_pose
 nodes:
-- {id: 0, label: LOWARM_B, length: 0.09588313557464564, volume: 0.01568421052631579,
-  height: 0.5670731707317074}
-- {id: 1, label: ARM_A, length: 0.10284916189235419, volume: 0.10926315789473684,
-  height: 0.7567750677506776}
-- {id: 2, label: BODY, length: 0.05664978232050627, volume: 0.05936842105263158, height: 0.6329268292682927}
-- {id: 3, label: LEG_B, length: 0.2688469694214266, volume: 0.2248421052631579, height: 0.28707317073170735}
-- {id: 4, label: LOWARM_A, length: 0.07471674293053356, volume: 0.15094736842105264,
-  height: 0.6768292682926829}
-- {id: 5, label: LEG_A, length: 0.2803599595616687, volume: 0.23094736842105262, height: 0.28311812529890007}
-- {id: 6, label: HEAD_UPARMS_BODY, length: 0.12069424829886498, volume: 0.20894736842105263,
-  height: 0.8841463414634146}
+- {id: 0, label: ARM_B, length: 0.1731309917128145, volume: 0.1051298987230295, height: 0.8441722972972974}
+- {id: 1, label: BODY, length: 0.08186356157756108, volume: 0.18538088947600176, height: 0.675975975975976}
+- {id: 2, label: LEG_B, length: 0.266322635331668, volume: 0.24977983267283133, height: 0.2723787617404637}
+- {id: 3, label: HEAD, length: 0.08357573962591468, volume: 0.12604579480405106, height: 0.897804054054054}
+- {id: 4, label: ARM_A, length: 0.13605387468818403, volume: 0.10744165565830031,
+  height: 0.711916461916462}
+- {id: 5, label: LEG_A, length: 0.2590531970638578, volume: 0.226221928665786, height: 0.26596161378770067}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 4]
+- [1, 5]
 - [2, 5]
 - [3, 4]
-- [3, 5]
-- [4, 5]
-- [4, 6]

@@ -1,36 +1,31 @@
 id: syn-0697
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_r+walk_l+walk_r+a_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 2
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: walk_l
+  left_arm_pose: walk_r
+  right_arm_pose: a_pose
 nodes:
-- {id: 0, label: LEG_B, length: 0.2695012119735178, volume: 0.23232427949409082, height: 0.29006410256410253}
-- {id: 1, label: LOWARM_A, length: 0.07758767267510405, volume: 0.05152394775036284,
-  height: 0.6052350427350426}
-- {id: 2, label: ARM_A, length: 0.15709678436435123, volume: 0.07795977607298363,
-  height: 0.7916666666666667}
-- {id: 3, label: BODY_ARM, length: 0.11741171999413814, volume: 0.2651876425461331,
-  height: 0.7304639804639803}
-- {id: 4, label: LEG_A, length: 0.28833015259849587, volume: 0.21573709309558367,
-  height: 0.2924358974358975}
-- {id: 5, label: HEAD_UPARM, length: 0.09007245839439283, volume: 0.15726726104084596,
-  height: 0.9250493096646943}
+- {id: 0, label: ARM_B, length: 0.19155814887548483, volume: 0.10535635236830457,
+  height: 0.7226702508960573}
+- {id: 1, label: LEG_B, length: 0.24583064827994058, volume: 0.2450199203187251, height: 0.27789069557362245}
+- {id: 2, label: BODY, length: 0.07726162920603959, volume: 0.19477644975652947, height: 0.6669753086419755}
+- {id: 3, label: HEAD, length: 0.08548210386541456, volume: 0.12948207171314743, height: 0.8949652777777777}
+- {id: 4, label: ARM_A, length: 0.154842576635429, volume: 0.10137228862328465, height: 0.6967592592592593}
+- {id: 5, label: LEG_A, length: 0.2450248931376914, volume: 0.22399291722000886, height: 0.260837542087542}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [0, 4]
-- [1, 3]
-- [1, 4]
+- [1, 2]
+- [1, 5]
 - [2, 3]
+- [2, 4]
 - [2, 5]
 - [3, 4]
-- [3, 5]

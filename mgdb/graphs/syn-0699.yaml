@@ -1,35 +1,37 @@
 id: syn-0699
-topology: ARM*2+BODY+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arm_on_body_l~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_r+knee_raised_l+walk_r+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 1
-  pose: upper_arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: knee_raised_l
+  left_arm_pose: walk_r
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: LEG_B, length: 0.27687102463497826, volume: 0.2562706799018038, height: 0.281483325037332}
-- {id: 1, label: BODY_ARM, length: 0.07934532101153934, volume: 0.17771373679154656,
-  height: 0.6648882113821138}
-- {id: 2, label: ARM_B, length: 0.1610139033515593, volume: 0.08730921122851958, height: 0.7391114982578398}
-- {id: 3, label: LEG_A, length: 0.272396700298192, volume: 0.2371651190094994, height: 0.2809855649576904}
-- {id: 4, label: BODY, length: 0.0254148312366487, volume: 0.029672323620450417, height: 0.7910569105691058}
-- {id: 5, label: HEAD_UPARM, length: 0.0830271896018658, volume: 0.13512648094780658,
-  height: 0.9085365853658537}
-- {id: 6, label: ARM_A, length: 0.10193102986521643, volume: 0.07674244850037357,
-  height: 0.7304369918699188}
+- {id: 0, label: ARM_B, length: 0.17879701717862384, volume: 0.10584834334000444,
+  height: 0.8352941176470589}
+- {id: 1, label: BODY, length: 0.07333403954648575, volume: 0.150655992884145, height: 0.5831932773109243}
+- {id: 2, label: HEAD, length: 0.08549730883787045, volume: 0.12797420502557258, height: 0.7698529411764705}
+- {id: 3, label: LEG_A, length: 0.28001359853175317, volume: 0.29197242606181895,
+  height: 0.2423529411764706}
+- {id: 4, label: ARM_A, length: 0.1721230107360604, volume: 0.1178563486768957, height: 0.5962236746550472}
+- {id: 5, label: LEG_A, length: 0.07292778706217984, volume: 0.1257505003335557, height: 0.4817496229260934}
+- {id: 6, label: LEG_B, length: 0.13730723810702647, volume: 0.07994218367800755,
+  height: 0.33427450980392154}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
+- [1, 2]
 - [1, 3]
 - [1, 4]
-- [1, 6]
+- [1, 5]
 - [2, 4]
-- [2, 5]
+- [3, 5]
 - [4, 5]
 - [4, 6]
+- [5, 6]

@@ -1,37 +1,34 @@
 id: syn-0701
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_r+squat+walk_r+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 0
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: squat
+  left_arm_pose: walk_r
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.11572693667732828, volume: 0.08211264699814319,
-  height: 0.7061931938279432}
-- {id: 1, label: BODY, length: 0.08831186708855826, volume: 0.16855787084794718, height: 0.657128514056225}
-- {id: 2, label: UNLABELED, length: 0.014470375752866941, volume: 0.0070146482360222825,
-  height: 0.7697456492637217}
-- {id: 3, label: HEAD_UPARM, length: 0.10357126042646381, volume: 0.15659170621002683,
-  height: 0.891566265060241}
-- {id: 4, label: LEG_B, length: 0.27285362422604964, volume: 0.24871054260367237,
-  height: 0.28868414835813844}
-- {id: 5, label: ARM_A, length: 0.1454364597249088, volume: 0.12151846502991542, height: 0.7310843373493976}
-- {id: 6, label: LEG_A, length: 0.25962947610382436, volume: 0.21549412007427274,
-  height: 0.272289156626506}
+- {id: 0, label: ARM_B, length: 0.1985428437309083, volume: 0.0980392156862745, height: 0.7922794117647057}
+- {id: 1, label: LEG_A, length: 0.22760228985643188, volume: 0.2525283797729618, height: 0.230152027027027}
+- {id: 2, label: BODY, length: 0.074618692356968, volume: 0.15810113519091845, height: 0.5245535714285714}
+- {id: 3, label: HEAD, length: 0.09063060945244912, volume: 0.12456140350877191, height: 0.7724609375}
+- {id: 4, label: LEG_A, length: 0.08737567054907415, volume: 0.1724458204334365, height: 0.3716517857142858}
+- {id: 5, label: ARM_A, length: 0.1880242254190535, volume: 0.11620227038183695, height: 0.5225694444444445}
+- {id: 6, label: LEG_B, length: 0.1332056686351151, volume: 0.07812177502579978, height: 0.15169270833333337}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
-- [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
 - [3, 5]
+- [4, 5]
 - [4, 6]
+- [5, 6]

@@ -1,41 +1,30 @@
 id: syn-0702
-topology: ARM_C+BODY+HEAD_BODY_UPARMS+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arms_on_body~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_r+kick_r+walk_r+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 1
-  pose: upper_arms_on_body
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: kick_r
+  left_arm_pose: walk_r
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_C, length: 0.1771476632623188, volume: 0.08741681790683607, height: 0.7378749649565461}
-- {id: 1, label: LOWBODY, length: 0.027527914075132127, volume: 0.015930631175640253,
-  height: 0.6971544715447154}
-- {id: 2, label: LOWBODY, length: 0.02327254878802231, volume: 0.02520669489816496,
-  height: 0.6951219512195121}
-- {id: 3, label: LEG_B, length: 0.28634175088276836, volume: 0.23028836458963506,
-  height: 0.2720509280564503}
-- {id: 4, label: LOWBODY, length: 0.04452967609695025, volume: 0.08923169993950394,
-  height: 0.6454381210478771}
-- {id: 5, label: BODY, length: 0.01857030587013656, volume: 0.01724137931034483, height: 0.7154471544715447}
-- {id: 6, label: HEAD_BODY_UPARMS, length: 0.12654028947127655, volume: 0.3077233313167978,
-  height: 0.8717664449371768}
-- {id: 7, label: LEG_A, length: 0.2960698515533951, volume: 0.22696108086307729, height: 0.282241351825283}
+- {id: 0, label: LEG_B, length: 0.24185439677307732, volume: 0.2309446254071661, height: 0.3996702181633689}
+- {id: 1, label: ARM_B, length: 0.1487912790306775, volume: 0.10825190010857763, height: 0.7191780821917809}
+- {id: 2, label: BODY, length: 0.08128136339686101, volume: 0.17209554831704665, height: 0.6784083496412262}
+- {id: 3, label: HEAD, length: 0.09363757681453648, volume: 0.13311617806731812, height: 0.896404109589041}
+- {id: 4, label: LEG_A, length: 0.28564410495417025, volume: 0.2553745928338762, height: 0.263285728164772}
+- {id: 5, label: ARM_A, length: 0.1487912790306775, volume: 0.10021715526601518, height: 0.7204234122042342}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 5]
-- [0, 6]
+- [0, 4]
 - [1, 2]
+- [1, 3]
+- [1, 5]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 7]
-- [4, 5]
-- [4, 7]
-- [5, 6]
+- [3, 5]

@@ -1,33 +1,28 @@
 id: syn-0704
-topology: ARM+BODY_ARM+HEAD_BODY_ARMS+LEG*2/c1
+topology: ARM*2+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: hand_on_belly_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_r+legs_together+walk_r+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
-  seed: 1
-  index: 0
-  pose: hand_on_belly_l
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: legs_together
+  left_arm_pose: walk_r
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02603010566608203, volume: 0.0011986487959028006,
-  height: 0.6010416666666666}
-- {id: 1, label: ARM_A, length: 0.20934759565404568, volume: 0.13228723983872726,
-  height: 0.7584635416666666}
-- {id: 2, label: BODY_ARM, length: 0.07944018709533943, volume: 0.16704805491990848,
-  height: 0.6806547619047622}
-- {id: 3, label: HEAD_BODY_ARMS, length: 0.12239802070478753, volume: 0.21695543205840687,
-  height: 0.8812500000000002}
-- {id: 4, label: LEG_B, length: 0.2804579622420835, volume: 0.24049253568704368, height: 0.30634057971014494}
-- {id: 5, label: LEG_A, length: 0.2823261286376618, volume: 0.2420180887000109, height: 0.2998299319727891}
+- {id: 0, label: ARM_B, length: 0.24220569657325633, volume: 0.10161308021507737,
+  height: 0.8244863013698629}
+- {id: 1, label: BODY_LEGS, length: 0.41737864290629256, volume: 0.6655327554043674,
+  height: 0.37079173438588336}
+- {id: 2, label: HEAD, length: 0.11656470295759028, volume: 0.12904641720618895, height: 0.896404109589041}
+- {id: 3, label: ARM_A, length: 0.22385095756286083, volume: 0.10380774717436629,
+  height: 0.684404636459431}
 edges:
 - [0, 1]
+- [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 3]
 - [2, 3]
-- [2, 4]
-- [2, 5]
-- [4, 5]

@@ -1,32 +1,28 @@
 id: syn-0710
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: walk_r+kick_r+walk_r+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 0
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: walk_r
+  leg_pose: kick_r
+  left_arm_pose: walk_r
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.17383993296994393, volume: 0.1153927364864865, height: 0.8822393822393821}
-- {id: 1, label: BODY, length: 0.06640980826984144, volume: 0.1636402027027027, height: 0.666931216931217}
-- {id: 2, label: LEG_B, length: 0.2425726611366123, volume: 0.25390625, height: 0.2759881730469966}
-- {id: 3, label: HEAD, length: 0.08115731693611988, volume: 0.07369087837837839, height: 0.8683473389355743}
-- {id: 4, label: ARM_A, length: 0.19719933186310357, volume: 0.13661317567567569,
-  height: 0.9114774114774116}
-- {id: 5, label: LEG_A, length: 0.2388209488243789, volume: 0.2567567567567568, height: 0.264450434261755}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.2840194697487163, volume: 0.23983695053431747,
+  height: 0.8913043478260869}
+- {id: 1, label: LEG_B, length: 0.2309852876197779, volume: 0.2381844221659138, height: 0.39684210526315794}
+- {id: 2, label: BODY, length: 0.0818765678745295, volume: 0.1812272777349344, height: 0.6542222222222223}
+- {id: 3, label: LEG_A, length: 0.2643343323846131, volume: 0.23917593918695598, height: 0.25617021276595736}
+- {id: 4, label: ARM_A, length: 0.13878434237236326, volume: 0.10157541037787814,
+  height: 0.7012121212121213}
 edges:
-- [0, 1]
-- [0, 3]
+- [0, 2]
 - [0, 4]
 - [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 5]
-- [2, 5]
-- [3, 4]
+- [2, 3]
+- [2, 4]

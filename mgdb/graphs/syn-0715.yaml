@@ -1,31 +1,35 @@
 id: syn-0715
-topology: ARM_C+BODY_ARM+HEAD_BODY_ARMS+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_crossed~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: knee_raised_l+walk_r+knee_raised_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_crossed
-  seed: 1
-  index: 1
-  pose: arms_crossed
-  jitter_deg: 10.0
+  upper_pose: knee_raised_l
+  leg_pose: walk_r
+  left_arm_pose: knee_raised_l
+  right_arm_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_C, length: 0.06763587015927053, volume: 0.07530026109660573,
-  height: 0.7666666666666667}
-- {id: 1, label: BODY_ARM, length: 0.09445433028012035, volume: 0.16804177545691903,
-  height: 0.6666666666666667}
-- {id: 2, label: HEAD_BODY_ARMS, length: 0.1472062799184376, volume: 0.27592689295039163,
-  height: 0.875}
-- {id: 3, label: LEG_B, length: 0.34522944314079707, volume: 0.24375979112271542,
-  height: 0.2868814192343604}
-- {id: 4, label: LEG_A, length: 0.3454740765013745, volume: 0.23697127937336812, height: 0.28113553113553114}
+- {id: 0, label: ARM_B, length: 0.19635963168757126, volume: 0.1025727826675694, height: 0.8746031746031749}
+- {id: 1, label: LEG_B, length: 0.24729922929632833, volume: 0.2445271947641616, height: 0.26666666666666655}
+- {id: 2, label: LOWBODY, length: 0.08496206945278012, volume: 0.2184608440532611,
+  height: 0.6666666666666666}
+- {id: 3, label: BODY, length: 0.012567835181259734, volume: 0.013540961408259986,
+  height: 0.7916666666666666}
+- {id: 4, label: HEAD, length: 0.07466298972053508, volume: 0.11611374407582938, height: 0.9027777777777778}
+- {id: 5, label: LEG_A, length: 0.23774417093110653, volume: 0.21958925750394942,
+  height: 0.2777777777777778}
+- {id: 6, label: ARM_A, length: 0.14640407373041892, volume: 0.08519521552696908,
+  height: 0.7688888888888891}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 4]
+- [1, 5]
+- [2, 3]
+- [2, 5]
 - [3, 4]
+- [3, 6]
+- [4, 6]

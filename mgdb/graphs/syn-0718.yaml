@@ -1,38 +1,33 @@
 id: syn-0718
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: knee_raised_r+knee_raised_r+knee_raised_r+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: knee_raised_r
+  left_arm_pose: knee_raised_r
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: ARM_B, length: 0.19516235897489287, volume: 0.09130525005187799,
-  height: 0.8379411764705883}
-- {id: 1, label: BODY_LEGS, length: 0.17666465111203966, volume: 0.5109981323926126,
-  height: 0.5762464985994399}
-- {id: 2, label: LEG_B, length: 0.17087536136735834, volume: 0.08850383897074082,
-  height: 0.1780154486036839}
-- {id: 3, label: BODY, length: 0.018900083444661313, volume: 0.018053538078439513,
-  height: 0.7941176470588236}
-- {id: 4, label: HEAD, length: 0.07690346346388376, volume: 0.10562357335546796, height: 0.8941176470588236}
-- {id: 5, label: LEG_A, length: 0.16156714560530855, volume: 0.09213529777962233,
-  height: 0.1883578431372549}
-- {id: 6, label: ARM_A, length: 0.19992693603185552, volume: 0.09338036937123886,
-  height: 0.9244582043343655}
+- {id: 0, label: ARM_B, length: 0.17547197920061014, volume: 0.10502958579881658,
+  height: 0.8446061643835617}
+- {id: 1, label: LEG_B, length: 0.2299670639057741, volume: 0.24908966772872101, height: 0.4537671232876712}
+- {id: 2, label: BODY, length: 0.07870390338311554, volume: 0.16431497496586256, height: 0.6858447488584474}
+- {id: 3, label: LEG_A, length: 0.26595780764359184, volume: 0.26376877560309514,
+  height: 0.26997716894977175}
+- {id: 4, label: HEAD, length: 0.0800788789856885, volume: 0.1258534365043241, height: 0.9031963470319636}
+- {id: 5, label: ARM_A, length: 0.16982036688121982, volume: 0.09194355939918071,
+  height: 0.8267786124613347}
 edges:
-- [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 3]
-- [1, 5]
+- [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [4, 5]

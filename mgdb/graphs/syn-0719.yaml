@@ -1,34 +1,37 @@
 id: syn-0719
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: knee_raised_r+squat+knee_raised_r+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 2
-  pose: legs_together
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: squat
+  left_arm_pose: knee_raised_r
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: LEG_A, length: 0.1651485118726047, volume: 0.085768540985336, height: 0.1558689024390244}
-- {id: 1, label: BODY_LEGS, length: 0.2021471652860779, volume: 0.5324401308154868,
-  height: 0.5673940949935815}
-- {id: 2, label: LEG_B, length: 0.162757865112248, volume: 0.0780673066779196, height: 0.1666666666666666}
-- {id: 3, label: ARM_B, length: 0.19993323323654583, volume: 0.09621268066251713,
-  height: 0.837178642056691}
-- {id: 4, label: HEAD, length: 0.08263974617201948, volume: 0.10423040405106022, height: 0.9077743902439025}
-- {id: 5, label: ARM_A, length: 0.18737347832050402, volume: 0.10328093680768013,
-  height: 0.8477351916376308}
+- {id: 0, label: ARM_B, length: 0.18548423976781145, volume: 0.09979870749020021,
+  height: 0.7922794117647057}
+- {id: 1, label: LEG_B, length: 0.21564015502870928, volume: 0.25140375039728785,
+  height: 0.2254050925925926}
+- {id: 2, label: LOWBODY, length: 0.05886337416517282, volume: 0.06547303739802944,
+  height: 0.47864583333333316}
+- {id: 3, label: BODY, length: 0.05871837351619108, volume: 0.10922767242292615, height: 0.5459280303030303}
+- {id: 4, label: HEAD, length: 0.08751745110686593, volume: 0.12448352579722427, height: 0.7724609375}
+- {id: 5, label: LEG_A, length: 0.21546192062797584, volume: 0.2562771480029664, height: 0.23029279279279283}
+- {id: 6, label: ARM_A, length: 0.1783144857872734, volume: 0.0933361584913656, height: 0.6923828124999999}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
+- [0, 6]
 - [1, 2]
 - [1, 3]
-- [1, 4]
 - [1, 5]
+- [2, 3]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [4, 5]
+- [3, 6]
+- [4, 6]

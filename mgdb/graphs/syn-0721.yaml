@@ -1,38 +1,31 @@
 id: syn-0721
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: knee_raised_r+lunge_l+knee_raised_r+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: lunge_l
+  left_arm_pose: knee_raised_r
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.16131334773683334, volume: 0.09528711965225349,
-  height: 0.7498140710992117}
-- {id: 1, label: BODY_LEGS, length: 0.16389982268571118, volume: 0.46682681308625024,
-  height: 0.5903614457831325}
-- {id: 2, label: UNLABELED, length: 0.015436693089189454, volume: 0.009036833676504232,
-  height: 0.784471218206158}
-- {id: 3, label: HEAD, length: 0.08631072635598222, volume: 0.11930908258979638, height: 0.9031419796834397}
-- {id: 4, label: ARM_A, length: 0.20996060825472207, volume: 0.10798444291924045,
-  height: 0.7604130808950086}
-- {id: 5, label: LEG_A, length: 0.21283594648945467, volume: 0.10809883321894304,
-  height: 0.1940735916639531}
-- {id: 6, label: LEG_B, length: 0.15024285538810697, volume: 0.09345687485701212,
-  height: 0.26506024096385544}
+- {id: 0, label: ARM_B, length: 0.16049520371667902, volume: 0.0984738776874234, height: 0.6771874999999999}
+- {id: 1, label: HEAD, length: 0.08930995632475844, volume: 0.12220118079536592, height: 0.8890624999999999}
+- {id: 2, label: BODY, length: 0.08403898475827104, volume: 0.1992870669488693, height: 0.6265624999999998}
+- {id: 3, label: LEG_B, length: 0.2408922920786445, volume: 0.25476216998997436, height: 0.2574013157894736}
+- {id: 4, label: ARM_A, length: 0.18285753987486736, volume: 0.10070179347220674,
+  height: 0.8010253906249999}
+- {id: 5, label: LEG_A, length: 0.2424060232467796, volume: 0.22457391110616018, height: 0.2564786585365853}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
 - [1, 4]
-- [1, 5]
-- [1, 6]
 - [2, 3]
 - [2, 4]
-- [5, 6]
+- [2, 5]
+- [3, 5]

@@ -1,42 +1,29 @@
 id: syn-0722
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: knee_raised_r+knee_raised_r+knee_raised_r+arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 2
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: knee_raised_r
+  left_arm_pose: knee_raised_r
+  right_arm_pose: arm_on_body_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.1686169965287152, volume: 0.10391120507399577, height: 0.8060477202929364}
-- {id: 1, label: LEG_B, length: 0.24216473404328734, volume: 0.25317124735729385,
-  height: 0.3123326639892905}
-- {id: 2, label: LOWBODY, length: 0.06773341264299573, volume: 0.1940803382663848,
-  height: 0.6927710843373494}
-- {id: 3, label: HEAD, length: 0.07316466253282017, volume: 0.106553911205074, height: 0.9156626506024096}
-- {id: 4, label: BODY, length: 0.02057514569130183, volume: 0.02029598308668076, height: 0.8122489959839356}
-- {id: 5, label: LEG_A, length: 0.24111818987395706, volume: 0.24429175475687107,
-  height: 0.2952610441767068}
-- {id: 6, label: ARM_A, length: 0.1463293250656403, volume: 0.0748414376321353, height: 0.7785625259659328}
-- {id: 7, label: UNLABELED, length: 0.016155240230622425, volume: 0.0008456659619450318,
-  height: 0.6204819277108434}
-- {id: 8, label: UNLABELED, length: 0.02414229339065993, volume: 0.0020084566596194507,
-  height: 0.6144578313253013}
+- {id: 0, label: LEG_B, length: 0.2692213713027299, volume: 0.2372146118721461, height: 0.4506498068141905}
+- {id: 1, label: BODY_ARM, length: 0.10266457253397089, volume: 0.20342465753424657,
+  height: 0.6917808219178082}
+- {id: 2, label: HEAD_UPARM, length: 0.10090410171432675, volume: 0.18401826484018263,
+  height: 0.8972602739726028}
+- {id: 3, label: LEG_A, length: 0.32391760546610093, volume: 0.28219178082191776,
+  height: 0.2762091137824993}
+- {id: 4, label: ARM_A, length: 0.2032923489828715, volume: 0.09315068493150684, height: 0.8257705479452054}
 edges:
-- [0, 2]
-- [0, 4]
+- [0, 1]
+- [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 3]
+- [1, 4]
 - [2, 4]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

@@ -1,38 +1,36 @@
 id: syn-0723
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: knee_raised_r+squat+knee_raised_r+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 0
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: knee_raised_r
+  leg_pose: squat
+  left_arm_pose: knee_raised_r
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: LEG_B, length: 0.23556154215131495, volume: 0.23996707141387116,
-  height: 0.2668845315904139}
-- {id: 1, label: ARM_B, length: 0.15571484189559578, volume: 0.1018728133360774, height: 0.7223799864773498}
-- {id: 2, label: LOWBODY, length: 0.06936578078443378, volume: 0.19890924058448242,
-  height: 0.659284890426759}
-- {id: 3, label: LEG_A, length: 0.2459788816142966, volume: 0.2321465322082733, height: 0.27413984461709207}
-- {id: 4, label: BODY, length: 0.021726755085174795, volume: 0.0359127392467586, height: 0.7833333333333334}
-- {id: 5, label: HEAD, length: 0.08564052727936518, volume: 0.11247170199629554, height: 0.8990196078431373}
-- {id: 6, label: ARM_A, length: 0.16533047241354776, volume: 0.07789668656102079,
-  height: 0.940484429065744}
-- {id: 7, label: UNLABELED, length: 0.020681198776271077, volume: 0.0008232146532208274,
-  height: 0.9931372549019609}
+- {id: 0, label: LEG_B, length: 0.20952545803108152, volume: 0.2191127694859038, height: 0.2476190476190477}
+- {id: 1, label: ARM_B, length: 0.19316888769256363, volume: 0.15339966832504145,
+  height: 0.5911306042884992}
+- {id: 2, label: UNLABELED, length: 0.01689873244462839, volume: 0.009535655058043118,
+  height: 0.49317738791423005}
+- {id: 3, label: BODY, length: 0.06402803170933778, volume: 0.08675373134328358, height: 0.6067251461988304}
+- {id: 4, label: LEG_A, length: 0.2320599572647826, volume: 0.27788142620232176, height: 0.26810616284300504}
+- {id: 5, label: HEAD_UPARM, length: 0.09215915192980023, volume: 0.1607587064676617,
+  height: 0.8667763157894739}
+- {id: 6, label: ARM_A, length: 0.19215978092780575, volume: 0.0925580431177446, height: 0.7771381578947367}
 edges:
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 4]
+- [1, 3]
+- [1, 5]
+- [1, 6]
 - [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
+- [3, 5]
+- [3, 6]
 - [5, 6]
-- [6, 7]

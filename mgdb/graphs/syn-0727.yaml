@@ -1,32 +1,34 @@
 id: syn-0727
-topology: BODY_LEGS+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: full~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: squat+knee_raised_l+squat+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
-  seed: 1
-  index: 1
-  pose: full
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: knee_raised_l
+  left_arm_pose: squat
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.1056104215813248, volume: 0.09511343804537521,
-  height: 0.5936883629191323}
-- {id: 1, label: BODY_LEGS, length: 0.15258098048403956, volume: 0.2895942408376963,
-  height: 0.47435897435897434}
-- {id: 2, label: HEAD_BODY_ARMS, length: 0.24530347309048905, volume: 0.42386561954624774,
-  height: 0.7948717948717948}
-- {id: 3, label: LEG_A, length: 0.26454015726482055, volume: 0.10242146596858638,
-  height: 0.15562678062678062}
-- {id: 4, label: LEG_B, length: 0.23196496757932594, volume: 0.08900523560209422,
-  height: 0.1923076923076923}
+- {id: 0, label: ARM_B, length: 0.1619371495039014, volume: 0.09177142857142857, height: 0.8419150858175247}
+- {id: 1, label: HEAD, length: 0.07340421468731292, volume: 0.12422857142857142, height: 0.774390243902439}
+- {id: 2, label: BODY, length: 0.020642008036065182, volume: 0.02034285714285714,
+  height: 0.6768292682926829}
+- {id: 3, label: LOWBODY, length: 0.06313883764780917, volume: 0.12811428571428574,
+  height: 0.597560975609756}
+- {id: 4, label: BODY_LEGS, length: 0.29132117349570735, volume: 0.3224, height: 0.2565758010521282}
+- {id: 5, label: ARM_A, length: 0.18445730429656942, volume: 0.10297142857142857,
+  height: 0.7296167247386759}
+- {id: 6, label: LEG_A, length: 0.20509931233263465, volume: 0.2101714285714286, height: 0.4005134788189988}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
+- [2, 3]
+- [2, 5]
 - [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]

@@ -1,38 +1,35 @@
 id: syn-0728
-topology: ARM+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: full~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.0}
+  unit: mix
+  name: squat+knee_raised_r+squat+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
-  seed: 1
-  index: 2
-  pose: full
-  jitter_deg: 10.0
+  upper_pose: squat
+  leg_pose: knee_raised_r
+  left_arm_pose: squat
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.08212742112125722, volume: 0.19334677419354837,
-  height: 0.4814814814814815}
-- {id: 1, label: LEG_B, length: 0.21758961077063232, volume: 0.10252016129032257,
-  height: 0.1715399610136453}
-- {id: 2, label: LEG_A, length: 0.219871053082957, volume: 0.12056451612903225, height: 0.17951284617951285}
-- {id: 3, label: ARM_A, length: 0.20308737677060731, volume: 0.10514112903225806,
-  height: 0.6836117162914549}
-- {id: 4, label: BODY_ARM, length: 0.09806767520777603, volume: 0.22933467741935484,
-  height: 0.6671508109416607}
-- {id: 5, label: LOWARM_A, length: 0.05419490351845179, volume: 0.08810483870967742,
-  height: 0.5528120713305898}
-- {id: 6, label: HEAD_UPARM, length: 0.12506195952831833, volume: 0.16098790322580644,
-  height: 0.8886722980290233}
+- {id: 0, label: ARM_B, length: 0.15240924037747622, volume: 0.09202103337905806,
+  height: 0.8097142857142858}
+- {id: 1, label: LEG_B, length: 0.21125307536959922, volume: 0.22096479195244625,
+  height: 0.46563706563706575}
+- {id: 2, label: BODY, length: 0.013171872949273147, volume: 0.011545496113397346,
+  height: 0.7857142857142857}
+- {id: 3, label: HEAD, length: 0.07870027771421159, volume: 0.12265660722450844, height: 0.9000000000000002}
+- {id: 4, label: LOWBODY, length: 0.06961868371410157, volume: 0.13557384545038864,
+  height: 0.6928571428571428}
+- {id: 5, label: LEG_A, length: 0.28313508992592556, volume: 0.3136716963877457, height: 0.3002801120448179}
+- {id: 6, label: ARM_A, length: 0.1917117599494127, volume: 0.1035665294924554, height: 0.8546938775510203}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
-- [1, 2]
-- [3, 4]
-- [3, 6]
+- [0, 3]
+- [1, 4]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 6]
 - [4, 5]
 - [4, 6]

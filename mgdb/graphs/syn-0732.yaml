@@ -1,28 +1,30 @@
 id: syn-0732
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: knee_raised_r
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: squat+legs_together+squat+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: squat
+  leg_pose: legs_together
+  left_arm_pose: squat
+  right_arm_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.174464773238836, volume: 0.1035813522692189, height: 0.8460219478737996}
-- {id: 1, label: LEG_B, length: 0.20873918040430672, volume: 0.2426674899660389, height: 0.4799606369654679}
-- {id: 2, label: BODY, length: 0.07344935517452421, volume: 0.157919110836678, height: 0.6977880658436214}
-- {id: 3, label: HEAD, length: 0.12950897337084596, volume: 0.1381599259030565, height: 0.9320987654320987}
-- {id: 4, label: ARM_A, length: 0.17482870852414573, volume: 0.09825563445507873,
-  height: 0.8467078189300412}
-- {id: 5, label: LEG_A, length: 0.23900900928734123, volume: 0.259416486569929, height: 0.27447783212982374}
+- {id: 0, label: ARM_B, length: 0.22587912336588373, volume: 0.08513256516388859,
+  height: 0.7586206896551724}
+- {id: 1, label: BODY, length: 0.029515004348975343, volume: 0.028079203490323303,
+  height: 0.7916666666666666}
+- {id: 2, label: HEAD, length: 0.10427750404020023, volume: 0.11914084349479809, height: 0.9071428571428573}
+- {id: 3, label: BODY_LEGS, length: 0.38818590543242654, volume: 0.6634970354625798,
+  height: 0.36522108843537415}
+- {id: 4, label: ARM_A, length: 0.25214246281251407, volume: 0.10415035238841035,
+  height: 0.8553221288515406}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 5]
-- [2, 3]
-- [2, 4]
-- [2, 5]
+- [1, 3]
+- [1, 4]
 - [3, 4]

@@ -2,47 +2,34 @@ id: syn-0734
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: lunge_l
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: squat+walk_l+squat+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: squat
+  leg_pose: walk_l
+  left_arm_pose: squat
+  right_arm_pose: kick_r
 nodes:
-- {id: 0, label: UNLABELED, length: 0.01667370030018034, volume: 0.0006903958269407795,
-  height: 0.8961148648648648}
-- {id: 1, label: UNLABELED, length: 0.014677371319431814, volume: 0.0004602638846271863,
-  height: 0.90625}
-- {id: 2, label: ARM_B, length: 0.16380847020827574, volume: 0.09320343663700523,
-  height: 0.8633292383292384}
-- {id: 3, label: UNLABELED, length: 0.018005762443840917, volume: 0.0004602638846271863,
-  height: 0.9163851351351351}
-- {id: 4, label: BODY, length: 0.06845159742293759, volume: 0.18341515802393374, height: 0.6421734234234233}
-- {id: 5, label: LEG_B, length: 0.23405613013391377, volume: 0.2565204050322185, height: 0.25955955955955956}
-- {id: 6, label: HEAD, length: 0.07695329888810033, volume: 0.12672598956735195, height: 0.8843843843843843}
-- {id: 7, label: ARM_A, length: 0.17073954470940428, volume: 0.09941699907947224,
-  height: 0.866023166023166}
-- {id: 8, label: LEG_A, length: 0.21051366819770628, volume: 0.2384166922368825, height: 0.2703681942812379}
-- {id: 9, label: UNLABELED, length: 0.012479361495515333, volume: 0.0004602638846271863,
-  height: 0.9189189189189189}
-- {id: 10, label: UNLABELED, length: 0.013641094880693523, volume: 0.00023013194231359316,
-  height: 0.9087837837837837}
+- {id: 0, label: ARM_B, length: 0.17977566263045075, volume: 0.08899988647973664,
+  height: 0.8137900746596399}
+- {id: 1, label: BODY, length: 0.022672631097598865, volume: 0.029288227948688843,
+  height: 0.7886473429951691}
+- {id: 2, label: HEAD, length: 0.07493833664732769, volume: 0.11930979679872857, height: 0.9057971014492756}
+- {id: 3, label: LOWBODY, length: 0.07734341752227063, volume: 0.18798955613577026,
+  height: 0.6666666666666666}
+- {id: 4, label: LEG_B, length: 0.23653195492604556, volume: 0.2122828924963106, height: 0.28272946859903386}
+- {id: 5, label: LEG_A, length: 0.2493397003506009, volume: 0.2537177886252696, height: 0.27836822329575944}
+- {id: 6, label: ARM_A, length: 0.15939829682570567, volume: 0.10841185151549552,
+  height: 0.8544061302681992}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 3]
-- [2, 3]
-- [2, 4]
-- [2, 6]
-- [2, 7]
+- [1, 6]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 5]
-- [4, 6]
-- [4, 7]
-- [4, 8]
-- [5, 8]
-- [6, 7]
-- [7, 9]
-- [7, 10]
-- [9, 10]

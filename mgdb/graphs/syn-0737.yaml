@@ -1,30 +1,35 @@
 id: syn-0737
-topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: upper_arms_on_body
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: squat+squat+squat+upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  upper_pose: squat
+  leg_pose: squat
+  left_arm_pose: squat
+  right_arm_pose: upper_arms_on_body
 nodes:
-- {id: 0, label: ARM_B, length: 0.12387774099126615, volume: 0.08967651610050845,
-  height: 0.7168674698795181}
-- {id: 1, label: LEG_B, length: 0.27816821717111506, volume: 0.24360769287451184,
-  height: 0.2673334848829279}
-- {id: 2, label: BODY, length: 0.07397744306876261, volume: 0.11016137351705844, height: 0.6514056224899598}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.11526645219902228, volume: 0.23292314494141922,
-  height: 0.884446878422782}
-- {id: 4, label: LEG_A, length: 0.27816821717111506, volume: 0.2345442487657505, height: 0.26710616049102065}
-- {id: 5, label: ARM_A, length: 0.1305419293987188, volume: 0.0890870238007516, height: 0.7152245345016428}
+- {id: 0, label: LEG_B, length: 0.2476540441620856, volume: 0.22858033025236263, height: 0.264161220043573}
+- {id: 1, label: LOWARM_A, length: 0.0731593331868435, volume: 0.08297850244054418,
+  height: 0.5537037037037037}
+- {id: 2, label: BODY, length: 0.029108250930135686, volume: 0.040814207082770795,
+  height: 0.6506172839506172}
+- {id: 3, label: HEAD_UPARM, length: 0.11914143138400246, volume: 0.19264721154844738,
+  height: 0.8514887436456063}
+- {id: 4, label: LOWBODY, length: 0.031650248700814614, volume: 0.03852944230968948,
+  height: 0.574074074074074}
+- {id: 5, label: LEG_A, length: 0.281541441858511, volume: 0.3169591857929172, height: 0.2858499525166191}
+- {id: 6, label: ARM_A, length: 0.2177452497776071, volume: 0.09949112057326825, height: 0.8121399176954733}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 4]
 - [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [2, 6]
+- [3, 6]
+- [4, 5]

@@ -1,40 +1,38 @@
 id: syn-0739
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: hands_on_hips
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: squat+lunge_l+squat+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  upper_pose: squat
+  leg_pose: lunge_l
+  left_arm_pose: squat
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: LEG_B, length: 0.22220157132289173, volume: 0.20116183808743576,
-  height: 0.2500401606425703}
-- {id: 1, label: ARM_B, length: 0.18501310464196266, volume: 0.15416697698666865,
-  height: 0.7327596098680436}
-- {id: 2, label: LOWBODY, length: 0.01314614122527203, volume: 0.013033440083414017,
-  height: 0.5568942436412315}
-- {id: 3, label: BODY, length: 0.07271754254000137, volume: 0.15878453861622105, height: 0.6693440428380188}
-- {id: 4, label: HEAD, length: 0.0835784198757035, volume: 0.11618380874357638, height: 0.9023462270133165}
-- {id: 5, label: UNLABELED, length: 0.013146141225272025, volume: 0.0076711104490951075,
-  height: 0.5568942436412315}
-- {id: 6, label: ARM_A, length: 0.18799550784600477, volume: 0.15156028896998586,
-  height: 0.7298081213743864}
-- {id: 7, label: LEG_A, length: 0.22220157132289178, volume: 0.1974379980636032, height: 0.24979919678714863}
+- {id: 0, label: ARM_B, length: 0.17957382733519983, volume: 0.15177492032091439,
+  height: 0.7087236533957845}
+- {id: 1, label: HEAD, length: 0.08003223132819182, volume: 0.12363996043521266, height: 0.8934426229508196}
+- {id: 2, label: BODY, length: 0.025641019175336278, volume: 0.03483899329596659,
+  height: 0.7459016393442622}
+- {id: 3, label: LOWBODY, length: 0.05535206723605787, volume: 0.11286954610396747,
+  height: 0.6366120218579234}
+- {id: 4, label: LEG_B, length: 0.2252832120236847, volume: 0.2138696560061545, height: 0.2634027470093044}
+- {id: 5, label: ARM_A, length: 0.19956501692964634, volume: 0.12320035168699858,
+  height: 0.8267611874169251}
+- {id: 6, label: LEG_A, length: 0.2345526259718831, volume: 0.2398065721507858, height: 0.26969212315073965}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
+- [0, 6]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 6]
 - [2, 3]
 - [2, 5]
 - [3, 4]
 - [3, 5]
 - [3, 6]
 - [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]

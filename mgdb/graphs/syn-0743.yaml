@@ -2,34 +2,35 @@ id: syn-0743
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: kick_r+walk_l+kick_r+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: kick_r
+  leg_pose: walk_l
+  left_arm_pose: kick_r
+  right_arm_pose: squat
 nodes:
-- {id: 0, label: LEG_B, length: 0.21758007540735708, volume: 0.20003001200480194,
-  height: 0.2738095238095238}
-- {id: 1, label: BODY, length: 0.09741010325422925, volume: 0.2505252100840336, height: 0.661607142857143}
-- {id: 2, label: ARM_B, length: 0.18404092218530774, volume: 0.10489195678271308,
-  height: 0.6879251700680272}
-- {id: 3, label: LEG_A, length: 0.23209237157261883, volume: 0.22704081632653061,
-  height: 0.2645772594752187}
-- {id: 4, label: HEAD, length: 0.08778149515454521, volume: 0.11532112845138055, height: 0.9090608465608466}
-- {id: 5, label: ARM_A, length: 0.18109503242594194, volume: 0.10219087635054022,
-  height: 0.8267006802721089}
+- {id: 0, label: ARM_B, length: 0.16597822600778656, volume: 0.10183620592542526,
+  height: 0.8852880658436214}
+- {id: 1, label: LEG_B, length: 0.24559327293254274, volume: 0.22394953249971836,
+  height: 0.2777777777777778}
+- {id: 2, label: LOWBODY, length: 0.08455921151142556, volume: 0.2188802523375014,
+  height: 0.6666666666666666}
+- {id: 3, label: BODY, length: 0.013006188609050779, volume: 0.012278923059592205,
+  height: 0.7916666666666666}
+- {id: 4, label: HEAD, length: 0.07726715957167445, volume: 0.11546693702827532, height: 0.9027777777777778}
+- {id: 5, label: LEG_A, length: 0.25300170304962755, volume: 0.2398332770079982, height: 0.26697530864197516}
+- {id: 6, label: ARM_A, length: 0.16059423831789232, volume: 0.08775487214148925,
+  height: 0.810648148148148}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 4]
 - [1, 5]
-- [2, 4]
+- [2, 3]
 - [2, 5]
-- [4, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

@@ -1,37 +1,32 @@
 id: syn-0745
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: lunge_l+squat+lunge_l+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: a_pose
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: squat
+  left_arm_pose: lunge_l
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.2400967940998903, volume: 0.2421903711870636, height: 0.24640843789779945}
-- {id: 1, label: ARM_B, length: 0.19514964303370216, volume: 0.11201764057331864,
-  height: 0.6625086625086626}
-- {id: 2, label: LOWBODY, length: 0.07741200928043554, volume: 0.17412715913267182,
-  height: 0.6469017094017094}
-- {id: 3, label: HEAD, length: 0.0820087783455595, volume: 0.11708930540242558, height: 0.8971845148315737}
-- {id: 4, label: BODY, length: 0.019463492405268314, volume: 0.024549797868430725,
-  height: 0.7649572649572649}
-- {id: 5, label: LEG_A, length: 0.23133102707837758, volume: 0.24167585446527015,
-  height: 0.2744539411206078}
-- {id: 6, label: ARM_A, length: 0.15453825575676675, volume: 0.08834987137081955,
-  height: 0.7686202686202683}
+- {id: 0, label: ARM_B, length: 0.19433322831711808, volume: 0.10143520017265567,
+  height: 0.7922794117647057}
+- {id: 1, label: LEG_B, length: 0.22101626115794323, volume: 0.2608179561886263, height: 0.22497106481481483}
+- {id: 2, label: BODY, length: 0.06752503770011578, volume: 0.167691809647135, height: 0.5316506410256409}
+- {id: 3, label: HEAD, length: 0.08825664522653166, volume: 0.11880867594690839, height: 0.7724609375}
+- {id: 4, label: LEG_A, length: 0.22122889310849186, volume: 0.2629761519369807, height: 0.22987049549549554}
+- {id: 5, label: ARM_A, length: 0.20763993448979953, volume: 0.08827020610769397,
+  height: 0.7536764705882352}
 edges:
 - [0, 2]
+- [0, 3]
 - [0, 5]
 - [1, 2]
 - [1, 4]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [3, 5]

@@ -1,40 +1,34 @@
 id: syn-0746
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: lunge_l+kick_r+lunge_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: rest
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: kick_r
+  left_arm_pose: lunge_l
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.1471812487819292, volume: 0.077035667514059, height: 0.7987185497734018}
-- {id: 1, label: BODY, length: 0.02542103124438371, volume: 0.03998151143979662, height: 0.7925457102672293}
-- {id: 2, label: LEG_B, length: 0.23859126250840065, volume: 0.2517525614359448, height: 0.3260869565217391}
-- {id: 3, label: LOWBODY, length: 0.0666417643209248, volume: 0.14536630459902933,
-  height: 0.6772151898734178}
-- {id: 4, label: HEAD, length: 0.07605339359269285, volume: 0.11609275094368693, height: 0.921237693389592}
-- {id: 5, label: LEG_A, length: 0.23512593795491277, volume: 0.2511362760958324, height: 0.2858227848101266}
-- {id: 6, label: ARM_A, length: 0.1725108632042897, volume: 0.1155535012710885, height: 0.7757120253164557}
-- {id: 7, label: UNLABELED, length: 0.017503188043464346, volume: 0.001001463677682767,
-  height: 0.6234177215189872}
-- {id: 8, label: UNLABELED, length: 0.020971310349001824, volume: 0.0020799630228795934,
-  height: 0.6075949367088607}
+- {id: 0, label: LEG_B, length: 0.23404135722964087, volume: 0.22397161547843444,
+  height: 0.3996702181633689}
+- {id: 1, label: ARM_B, length: 0.14346462811656177, volume: 0.10699634105776694,
+  height: 0.7198007471980075}
+- {id: 2, label: HEAD, length: 0.08434156799222324, volume: 0.12063421665373102, height: 0.9031963470319636}
+- {id: 3, label: BODY, length: 0.08938276362239955, volume: 0.18361237387737, height: 0.6852359208523591}
+- {id: 4, label: LEG_A, length: 0.27136785796497087, volume: 0.26654839782681006,
+  height: 0.263285728164772}
+- {id: 5, label: ARM_A, length: 0.17740182507420377, volume: 0.09823705510588758,
+  height: 0.8708414872798436}
 edges:
-- [0, 1]
+- [0, 3]
 - [0, 4]
+- [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 6]
+- [1, 5]
 - [2, 3]
 - [2, 5]
+- [3, 4]
 - [3, 5]
-- [3, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

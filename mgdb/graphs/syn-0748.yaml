@@ -1,38 +1,30 @@
 id: syn-0748
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: lunge_l+knee_raised_l+lunge_l+reach_side_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: rest
-  jitter_deg: 10.0
+  upper_pose: lunge_l
+  leg_pose: knee_raised_l
+  left_arm_pose: lunge_l
+  right_arm_pose: reach_side_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.18633420173050505, volume: 0.09725467289719628,
-  height: 0.6944045911047346}
-- {id: 1, label: HEAD, length: 0.09053138723081501, volume: 0.12229848130841123, height: 0.9021999043519848}
-- {id: 2, label: LOWBODY, length: 0.07421982460333384, volume: 0.1810747663551402,
-  height: 0.6707317073170731}
-- {id: 3, label: BODY, length: 0.013928374654732947, volume: 0.01080607476635514,
-  height: 0.7831978319783198}
-- {id: 4, label: LEG_B, length: 0.22845291589526107, volume: 0.22948306074766356,
-  height: 0.2751219512195122}
-- {id: 5, label: ARM_A, length: 0.14381394596165217, volume: 0.10426401869158879,
-  height: 0.7950542005420054}
-- {id: 6, label: LEG_A, length: 0.26271934992369994, volume: 0.25481892523364486,
-  height: 0.27853658536585374}
+- {id: 0, label: ARM_B, length: 0.16988071839091726, volume: 0.1051792828685259, height: 0.791213982050071}
+- {id: 1, label: LEG_B, length: 0.27430530185205054, volume: 0.2661354581673307, height: 0.26997716894977175}
+- {id: 2, label: HEAD, length: 0.08066407710509947, volume: 0.11519635742743312, height: 0.9031963470319636}
+- {id: 3, label: BODY, length: 0.07733075104160508, volume: 0.16767216846898123, height: 0.6858447488584474}
+- {id: 4, label: LEG_A, length: 0.2281524636766815, volume: 0.2446215139442231, height: 0.45606414968259273}
+- {id: 5, label: ARM_A, length: 0.1696666879336462, volume: 0.10119521912350597, height: 0.8708414872798436}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 4]
-- [2, 6]
+- [2, 5]
+- [3, 4]
 - [3, 5]
-- [4, 6]

@@ -1,44 +1,41 @@
 id: syn-0752
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+walk_l+reach_side_l+a_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: walk_l
+  left_arm_pose: reach_side_l
+  right_arm_pose: a_pose
 nodes:
-- {id: 0, label: ARM_B, length: 0.16141862761825784, volume: 0.08427052842397165,
-  height: 0.8112467306015692}
-- {id: 1, label: BODY, length: 0.019307038071469277, volume: 0.029579417655214914,
-  height: 0.8164414414414416}
-- {id: 2, label: HEAD, length: 0.10704593001100296, volume: 0.12186103836080728, height: 0.9272844272844274}
-- {id: 3, label: UNLABELED, length: 0.018526391900360234, volume: 0.0013865352025881992,
-  height: 0.7567567567567567}
-- {id: 4, label: UNLABELED, length: 0.01749828655257061, volume: 0.0016946541364966877,
-  height: 0.7432432432432432}
-- {id: 5, label: LEG_B, length: 0.2074619243400675, volume: 0.20898166692343245, height: 0.2837837837837837}
-- {id: 6, label: ARM_A, length: 0.16100777172787809, volume: 0.10468340779540902,
-  height: 0.808485905260099}
-- {id: 7, label: LOWBODY, length: 0.08399334176823801, volume: 0.21075335079340626,
-  height: 0.676205617382088}
-- {id: 8, label: LEG_A, length: 0.22374068801015537, volume: 0.23678940070867355,
-  height: 0.26615746180963573}
+- {id: 0, label: UNLABELED, length: 0.016177097165264918, volume: 0.0007822103028271314,
+  height: 0.4315476190476191}
+- {id: 1, label: UNLABELED, length: 0.025264134059071096, volume: 0.002681863895407308,
+  height: 0.4107142857142857}
+- {id: 2, label: ARM_B, length: 0.16153682826858423, volume: 0.11174432897530451,
+  height: 0.5911330049261084}
+- {id: 3, label: HEAD, length: 0.07278637810192527, volume: 0.11375572689685999, height: 0.7735042735042735}
+- {id: 4, label: LOWBODY, length: 0.08785110597625352, volume: 0.21566655492233766,
+  height: 0.5714285714285714}
+- {id: 5, label: BODY, length: 0.014430310756592468, volume: 0.01095094423957984,
+  height: 0.6812169312169312}
+- {id: 6, label: LEG_B, length: 0.23150717698687676, volume: 0.2214772600290535, height: 0.2380952380952381}
+- {id: 7, label: ARM_A, length: 0.15195627491964891, volume: 0.0794502179014415, height: 0.8510378510378512}
+- {id: 8, label: LEG_A, length: 0.2384906937657828, volume: 0.2434908928371885, height: 0.22910052910052905}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 6]
-- [1, 7]
-- [3, 4]
-- [3, 6]
+- [2, 4]
+- [2, 5]
+- [3, 5]
+- [3, 7]
+- [4, 5]
 - [4, 6]
+- [4, 8]
 - [5, 7]
-- [5, 8]
-- [6, 7]
-- [7, 8]
+- [6, 8]

@@ -2,34 +2,34 @@ id: syn-0754
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+knee_raised_l+reach_side_l+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: arms_forward
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: knee_raised_l
+  left_arm_pose: reach_side_l
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: LEG_B, length: 0.25149990010656137, volume: 0.23305760036427106,
-  height: 0.2774358974358974}
-- {id: 1, label: ARM_A, length: 0.19493497088933837, volume: 0.11482127950216285,
-  height: 0.7938034188034186}
-- {id: 2, label: BODY, length: 0.08040238404600293, volume: 0.17940350610912953, height: 0.6858974358974359}
-- {id: 3, label: LEG_A, length: 0.2518955530513962, volume: 0.2482355619640282, height: 0.301025641025641}
-- {id: 4, label: ARM_A, length: 0.0454499685246519, volume: 0.07118463990286104, height: 0.8397435897435898}
-- {id: 5, label: HEAD, length: 0.046563935383618506, volume: 0.09638005615845792,
-  height: 0.9487179487179487}
-- {id: 6, label: ARM_B, length: 0.1292532879984307, volume: 0.05691735599908932, height: 0.8605128205128204}
+- {id: 0, label: ARM_B, length: 0.16733169929340286, volume: 0.09806378132118451,
+  height: 0.7816993464052285}
+- {id: 1, label: LOWBODY, length: 0.0766123816269029, volume: 0.16674259681093395,
+  height: 0.5823529411764706}
+- {id: 2, label: BODY, length: 0.02596002828577147, volume: 0.030865603644646925,
+  height: 0.6768627450980391}
+- {id: 3, label: HEAD, length: 0.07920898258634912, volume: 0.11571753986332574, height: 0.7761689291101056}
+- {id: 4, label: LEG_B, length: 0.2693066175614715, volume: 0.26150341685649203, height: 0.23186274509803928}
+- {id: 5, label: ARM_A, length: 0.1613300127455489, volume: 0.08143507972665148, height: 0.8527903469079938}
+- {id: 6, label: LEG_A, length: 0.22025027790055327, volume: 0.24567198177676539,
+  height: 0.39167862266857967}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 4]
+- [1, 6]
 - [2, 3]
-- [2, 4]
-- [4, 5]
+- [2, 5]
+- [3, 5]
 - [4, 6]
-- [5, 6]

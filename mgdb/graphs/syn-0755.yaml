@@ -1,46 +1,35 @@
 id: syn-0755
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_raised_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+knee_raised_r+reach_side_l+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: arm_raised_l
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: knee_raised_r
+  left_arm_pose: reach_side_l
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: UNLABELED, length: 0.017123368193455012, volume: 0.0011016451233842538,
-  height: 0.40572390572390565}
-- {id: 1, label: UNLABELED, length: 0.02210687361376336, volume: 0.001836075205640423,
-  height: 0.38518518518518513}
-- {id: 2, label: ARM_B, length: 0.15680265431464546, volume: 0.103334312573443, height: 0.5607112794612795}
-- {id: 3, label: HEAD, length: 0.10243483719681865, volume: 0.12029964747356052, height: 0.7612794612794613}
-- {id: 4, label: LOWARM_A, length: 0.07309876711904169, volume: 0.016084018801410103,
-  height: 0.9238215488215488}
-- {id: 5, label: BODY, length: 0.07761040030775908, volume: 0.20299647473560514, height: 0.5508791619902731}
-- {id: 6, label: UNLABELED, length: 0.012478573474523951, volume: 0.008225616921269094,
-  height: 0.6554433221099887}
-- {id: 7, label: LEG_B, length: 0.23978472076476243, volume: 0.24463866039952994,
-  height: 0.2160823925529808}
-- {id: 8, label: ARM_A, length: 0.08450161356093308, volume: 0.07351645123384254,
-  height: 0.7527123082678638}
-- {id: 9, label: LEG_A, length: 0.21405819145429733, volume: 0.2279670975323149, height: 0.2323232323232323}
+- {id: 0, label: ARM_B, length: 0.19242859575266652, volume: 0.1003475725978249, height: 0.690311418685121}
+- {id: 1, label: LOWBODY, length: 0.07225248696361013, volume: 0.17804686624060997,
+  height: 0.5823529411764706}
+- {id: 2, label: BODY, length: 0.021132567882295998, volume: 0.024217961654894052,
+  height: 0.6784313725490196}
+- {id: 3, label: HEAD, length: 0.0780733388400268, volume: 0.11525955824644021, height: 0.7761689291101056}
+- {id: 4, label: LEG_B, length: 0.21655034342657795, volume: 0.22513734723623727,
+  height: 0.38702865761689303}
+- {id: 5, label: LEG_A, length: 0.26054569281100637, volume: 0.277497477295661, height: 0.23721488595438175}
+- {id: 6, label: ARM_A, length: 0.15901697432381626, volume: 0.07949321672833279,
+  height: 0.8527903469079938}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [2, 5]
+- [1, 4]
+- [1, 5]
+- [2, 3]
 - [2, 6]
-- [3, 4]
 - [3, 6]
-- [3, 8]
-- [4, 8]
-- [5, 6]
-- [5, 7]
-- [5, 9]
-- [6, 8]
-- [7, 9]
+- [4, 5]

@@ -1,35 +1,42 @@
 id: syn-0764
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_r~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: reach_side_l+kick_r+reach_side_l+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: walk_r
-  jitter_deg: 10.0
+  upper_pose: reach_side_l
+  leg_pose: kick_r
+  left_arm_pose: reach_side_l
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.17866304914796433, volume: 0.09480190646410486,
-  height: 0.6907828282828283}
-- {id: 1, label: UNLABELED, length: 0.01396326836127501, volume: 0.00945784927018171,
-  height: 0.777777777777778}
-- {id: 2, label: HEAD, length: 0.08334128110011428, volume: 0.12101578790586834, height: 0.8997549019607844}
-- {id: 3, label: BODY, length: 0.07398801114982184, volume: 0.18379505510872804, height: 0.6625000000000001}
-- {id: 4, label: LEG_B, length: 0.2443331701446476, volume: 0.25729818290140005, height: 0.28203125}
-- {id: 5, label: ARM_A, length: 0.1704284988005367, volume: 0.11371760500446829, height: 0.6879032258064517}
-- {id: 6, label: LEG_A, length: 0.23528272129564012, volume: 0.21991361334524873,
-  height: 0.28058510638297873}
+- {id: 0, label: HEAD, length: 0.03133827924477913, volume: 0.02031978680879414, height: 0.7882352941176471}
+- {id: 1, label: HEAD, length: 0.057837857855063964, volume: 0.05118809682433934,
+  height: 0.7584313725490196}
+- {id: 2, label: HEAD_UPARM, length: 0.19286687114101378, volume: 0.1506773262269598,
+  height: 0.7647058823529411}
+- {id: 3, label: LOWBODY, length: 0.07660197946162167, volume: 0.18099045081057077,
+  height: 0.5817927170868347}
+- {id: 4, label: BODY, length: 0.025011220420295906, volume: 0.029980013324450373,
+  height: 0.6768627450980391}
+- {id: 5, label: LEG_B, length: 0.21541700648821804, volume: 0.23051299133910727,
+  height: 0.34668786433492316}
+- {id: 6, label: ARM_A, length: 0.15543359447723187, volume: 0.07939151676660006,
+  height: 0.8527903469079938}
+- {id: 7, label: LEG_A, length: 0.24549319091177574, volume: 0.25693981789917836,
+  height: 0.226115978306216}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [1, 4]
+- [1, 6]
+- [2, 3]
+- [2, 4]
 - [3, 4]
 - [3, 5]
-- [3, 6]
+- [3, 7]
 - [4, 6]
+- [5, 7]

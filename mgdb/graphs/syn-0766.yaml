@@ -1,36 +1,29 @@
 id: syn-0766
-topology: ARM*2+BODY+BODY_UPARM+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: walk_r~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_l+walk_l+arm_on_body_l+rest
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: walk_r
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: walk_l
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: LEG_B, length: 0.26405792620568447, volume: 0.25586820236186036,
-  height: 0.3127572016460906}
-- {id: 1, label: BODY, length: 0.033436514490251104, volume: 0.06998104679982506,
-  height: 0.6604938271604938}
-- {id: 2, label: LEG_A, length: 0.2681624473667734, volume: 0.22627205131943434, height: 0.30270655270655267}
-- {id: 3, label: BODY_UPARM, length: 0.06467342271964181, volume: 0.1461583321183846,
-  height: 0.7777777777777777}
-- {id: 4, label: ARM_B, length: 0.1629572254683669, volume: 0.09651552704475873, height: 0.7798353909465021}
-- {id: 5, label: ARM_A, length: 0.13073834790738798, volume: 0.08419594693103952,
-  height: 0.6373456790123457}
-- {id: 6, label: HEAD, length: 0.07597411584189427, volume: 0.12100889342469749, height: 0.9312169312169312}
+- {id: 0, label: ARM_A, length: 0.18955826011533675, volume: 0.1106737149926892, height: 0.7650462962962963}
+- {id: 1, label: LEG_B, length: 0.2965224331214484, volume: 0.23923068271285566, height: 0.27789069557362245}
+- {id: 2, label: BODY_ARM, length: 0.1041744255893478, volume: 0.24294230120346413,
+  height: 0.6730324074074074}
+- {id: 3, label: HEAD_UPARM, length: 0.10851142513204612, volume: 0.17410864919581598,
+  height: 0.888888888888889}
+- {id: 4, label: LEG_A, length: 0.30123345604182084, volume: 0.23304465189517487,
+  height: 0.260837542087542}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
+- [1, 4]
+- [2, 3]
+- [2, 4]

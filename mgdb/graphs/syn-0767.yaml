@@ -1,30 +1,30 @@
 id: syn-0767
-topology: ARM+BODY_UPARM+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_l+walk_r+arm_on_body_l+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: knee_raised_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: walk_r
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.0833012313533528, volume: 0.13436299035602928,
-  height: 0.9155844155844155}
-- {id: 1, label: BODY_UPARM, length: 0.10867462322905493, volume: 0.2634326734827061,
-  height: 0.7142857142857142}
-- {id: 2, label: ARM_A, length: 0.1909161988987024, volume: 0.07816692045536944, height: 0.8528138528138527}
-- {id: 3, label: LEG_B, length: 0.31534824979036313, volume: 0.2823580596040896, height: 0.2815584415584415}
-- {id: 4, label: LEG_A, length: 0.30175969672852676, volume: 0.24167935610180552,
-  height: 0.47430830039525684}
+- {id: 0, label: ARM_A, length: 0.21265246134285082, volume: 0.11039620724686758,
+  height: 0.8277777777777778}
+- {id: 1, label: LEG_B, length: 0.29644953000295005, volume: 0.2520600519245964, height: 0.22857142857142848}
+- {id: 2, label: BODY_ARM, length: 0.10133478578650619, volume: 0.24619031493396543,
+  height: 0.5714285714285714}
+- {id: 3, label: HEAD_UPARM, length: 0.10456780280912362, volume: 0.17338300033863865,
+  height: 0.761904761904762}
+- {id: 4, label: LEG_A, length: 0.28499542005856926, volume: 0.21797042555593182,
+  height: 0.2380952380952381}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [3, 4]
+- [2, 3]
+- [2, 4]

@@ -1,34 +1,40 @@
 id: syn-0769
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: knee_raised_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_l+squat+arm_on_body_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: knee_raised_l
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: squat
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.18820406532378417, volume: 0.10558722919042189,
-  height: 0.6755357142857142}
-- {id: 1, label: HEAD, length: 0.08815864776687629, volume: 0.12276700874192321, height: 0.8996323529411764}
-- {id: 2, label: BODY, length: 0.08071461649949019, volume: 0.1703534777651083, height: 0.6936197916666668}
-- {id: 3, label: ARM_A, length: 0.19218276098400597, volume: 0.09752945648042569,
-  height: 0.8620065789473684}
-- {id: 4, label: LEG_B, length: 0.24559806045340243, volume: 0.27305207145572025,
-  height: 0.27704248366013073}
-- {id: 5, label: LEG_A, length: 0.2051418489724409, volume: 0.23071075636640057, height: 0.4586382113821137}
+- {id: 0, label: ARM_A, length: 0.22006962769608543, volume: 0.12887081639036596,
+  height: 0.5865280485163525}
+- {id: 1, label: LEG_B, length: 0.16043309083486174, volume: 0.0799708059639245, height: 0.17032163742690062}
+- {id: 2, label: LEG_A, length: 0.1007446772015563, volume: 0.16432071733917214, height: 0.41729323308270677}
+- {id: 3, label: BODY, length: 0.05613042417192158, volume: 0.061933062245855486,
+  height: 0.5224171539961014}
+- {id: 4, label: LOWBODY, length: 0.021543647594287032, volume: 0.013971431550411844,
+  height: 0.5}
+- {id: 5, label: BODY_ARM, length: 0.06677574941244455, volume: 0.12417891773537691,
+  height: 0.6150983519404574}
+- {id: 6, label: HEAD_UPARM, length: 0.11312501505242538, volume: 0.18319257637368366,
+  height: 0.8593051255589955}
+- {id: 7, label: LEG_A, length: 0.261177768036418, volume: 0.24356167240120946, height: 0.2579421526789948}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 5]
+- [0, 6]
 - [1, 2]
-- [1, 3]
-- [2, 3]
 - [2, 4]
-- [2, 5]
+- [2, 7]
+- [3, 4]
+- [3, 5]
 - [4, 5]
+- [4, 7]
+- [5, 6]

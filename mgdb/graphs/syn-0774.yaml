@@ -1,37 +1,26 @@
 id: syn-0774
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: BODY_ARM+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_l+kick_r+arm_on_body_l+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: kick_r
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: ARM_B, length: 0.23274660260437813, volume: 0.11214184184933045,
-  height: 0.7537080405932867}
-- {id: 1, label: LEG_B, length: 0.200554732746602, volume: 0.21246352958779083, height: 0.24417601380500428}
-- {id: 2, label: LEG_A, length: 0.21284084958381794, volume: 0.32714894890401736,
-  height: 0.2862206468763846}
-- {id: 3, label: LOWBODY, length: 0.05770686924500072, volume: 0.12336350714446025,
-  height: 0.5737704918032788}
-- {id: 4, label: BODY, length: 0.02560322699138253, volume: 0.024014363731577767,
-  height: 0.6967213114754097}
-- {id: 5, label: HEAD, length: 0.08960269500030192, volume: 0.12014662975985636, height: 0.8688524590163933}
-- {id: 6, label: ARM_A, length: 0.18094502382851674, volume: 0.08072117902296701,
-  height: 0.8746694870438921}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.3316959103203495, volume: 0.29237668161434976,
+  height: 0.8887943262411349}
+- {id: 1, label: LEG_B, length: 0.2715600062560143, volume: 0.2456278026905829, height: 0.39684210526315794}
+- {id: 2, label: BODY_ARM, length: 0.09445317688096304, volume: 0.21872197309417038,
+  height: 0.66}
+- {id: 3, label: LEG_A, length: 0.30229090654267315, volume: 0.24327354260089684,
+  height: 0.25617021276595736}
 edges:
-- [0, 3]
-- [0, 4]
+- [0, 2]
 - [1, 2]
 - [1, 3]
 - [2, 3]
-- [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,42 +1,30 @@
 id: syn-0775
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: squat~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: arm_on_body_l+lunge_l+arm_on_body_l+hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: squat
-  jitter_deg: 10.0
+  upper_pose: arm_on_body_l
+  leg_pose: lunge_l
+  left_arm_pose: arm_on_body_l
+  right_arm_pose: hands_on_hips
 nodes:
-- {id: 0, label: ARM_B, length: 0.17595571513375266, volume: 0.08823970037453184,
-  height: 0.9154589371980673}
-- {id: 1, label: HEAD, length: 0.06968623383900432, volume: 0.10823970037453186, height: 0.8762077294685989}
-- {id: 2, label: LOWBODY, length: 0.06126708557752525, volume: 0.15310861423220976,
-  height: 0.6304347826086957}
-- {id: 3, label: LEG_B, length: 0.22012269086269742, volume: 0.27932584269662925,
-  height: 0.30538302277432716}
-- {id: 4, label: UNLABELED, length: 0.013326724582845461, volume: 0.005093632958801499,
-  height: 0.7407407407407407}
-- {id: 5, label: BODY, length: 0.07717308181385218, volume: 0.028314606741573038,
-  height: 0.7584541062801933}
-- {id: 6, label: LEG_A, length: 0.2063772928942942, volume: 0.260749063670412, height: 0.2585638998682477}
-- {id: 7, label: ARM_A, length: 0.17609117529602852, volume: 0.07692883895131086,
-  height: 0.8747987117552335}
+- {id: 0, label: ARM_A, length: 0.2559741565411206, volume: 0.1802383869889718, height: 0.6825086805555556}
+- {id: 1, label: LEG_B, length: 0.2628596409973843, volume: 0.20998106271582934, height: 0.2506334459459459}
+- {id: 2, label: BODY_ARM, length: 0.10178813158946849, volume: 0.209089896401916,
+  height: 0.63232421875}
+- {id: 3, label: HEAD_UPARM, length: 0.10929326007154065, volume: 0.17255207753146928,
+  height: 0.8749999999999999}
+- {id: 4, label: LEG_A, length: 0.27008481080048585, volume: 0.2281385763618135, height: 0.2570503048780487}
 edges:
 - [0, 1]
+- [0, 2]
+- [0, 3]
 - [0, 4]
+- [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [2, 6]
-- [2, 7]
-- [3, 6]
-- [4, 5]
-- [4, 7]
-- [5, 7]

@@ -1,32 +1,35 @@
 id: syn-0779
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+walk_r+upper_arm_on_body_l+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: walk_r
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: BODY, length: 0.08208699574909399, volume: 0.19203007518796994, height: 0.5655709342560553}
-- {id: 1, label: LEG_B, length: 0.2512529571822504, volume: 0.25330827067669176, height: 0.2379679144385027}
-- {id: 2, label: LEG_A, length: 0.2361704870113492, volume: 0.23932330827067672, height: 0.24078431372549022}
-- {id: 3, label: ARM_B, length: 0.16441398095770063, volume: 0.09729323308270678,
-  height: 0.8398580121703855}
-- {id: 4, label: HEAD, length: 0.08401230358757296, volume: 0.1180451127819549, height: 0.7700367647058823}
-- {id: 5, label: ARM_A, length: 0.18206327551203286, volume: 0.1, height: 0.7647950089126561}
+- {id: 0, label: ARM_B, length: 0.1859415128889404, volume: 0.10491620111731842, height: 0.8337438423645319}
+- {id: 1, label: LEG_B, length: 0.26873232573652917, volume: 0.2443575418994413, height: 0.22857142857142848}
+- {id: 2, label: BODY, length: 0.02002025572813752, volume: 0.013296089385474857,
+  height: 0.6607142857142857}
+- {id: 3, label: HEAD_UPARM, length: 0.08796246848324321, volume: 0.15743016759776535,
+  height: 0.7678571428571429}
+- {id: 4, label: LOWBODY, length: 0.0866686746302733, volume: 0.17050279329608936,
+  height: 0.5595238095238095}
+- {id: 5, label: LEG_A, length: 0.25834914312677865, volume: 0.2177653631284916, height: 0.2380952380952381}
+- {id: 6, label: ARM_A, length: 0.09232561940609782, volume: 0.09173184357541897,
+  height: 0.6155462184873949}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 5]
-- [1, 2]
-- [3, 4]
-- [3, 5]
+- [1, 4]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 6]
 - [4, 5]
+- [4, 6]

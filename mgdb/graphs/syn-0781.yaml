@@ -1,38 +1,36 @@
 id: syn-0781
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: lunge_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+knee_raised_r+upper_arm_on_body_l+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: lunge_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: knee_raised_r
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.16384176134428066, volume: 0.09949136868064119,
-  height: 0.7591549295774649}
-- {id: 1, label: LOWBODY, length: 0.07973876221846275, volume: 0.17555487053020963,
-  height: 0.6338028169014085}
-- {id: 2, label: BODY, length: 0.024648355211016895, volume: 0.03213625154130703,
-  height: 0.7765258215962441}
-- {id: 3, label: HEAD, length: 0.06910386980178666, volume: 0.11428791615289766, height: 0.9010473094980137}
-- {id: 4, label: LEG_B, length: 0.23703663149023846, volume: 0.24244759556103576,
-  height: 0.26358148893360167}
-- {id: 5, label: ARM_A, length: 0.18361592890224288, volume: 0.08639025893958077,
-  height: 0.9405320813771518}
-- {id: 6, label: LEG_A, length: 0.24201469103197165, volume: 0.24969173859432803,
-  height: 0.27893447642376}
+- {id: 0, label: ARM_B, length: 0.20609623789600534, volume: 0.10683327704604302,
+  height: 0.8337009803921567}
+- {id: 1, label: LEG_B, length: 0.2492712163179941, volume: 0.24743892828999214, height: 0.41595528455284553}
+- {id: 2, label: BODY, length: 0.016408728580195275, volume: 0.02183946864797929,
+  height: 0.6902777777777778}
+- {id: 3, label: LOWBODY, length: 0.0630254638493436, volume: 0.11516379601485988,
+  height: 0.6055555555555554}
+- {id: 4, label: HEAD_UPARM, length: 0.1009146101884453, volume: 0.16976246763480807,
+  height: 0.8122549019607842}
+- {id: 5, label: ARM_A, length: 0.08595452000290615, volume: 0.08161657097827313,
+  height: 0.6616666666666666}
+- {id: 6, label: LEG_A, length: 0.27832922316511016, volume: 0.2573454913880446, height: 0.24024822695035447}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
-- [1, 4]
+- [0, 4]
+- [1, 3]
 - [1, 6]
 - [2, 3]
+- [2, 4]
 - [2, 5]
 - [3, 5]
-- [4, 6]
+- [3, 6]

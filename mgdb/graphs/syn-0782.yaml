@@ -1,44 +1,41 @@
 id: syn-0782
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: reach_side_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+squat+upper_arm_on_body_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 0
-  pose: reach_side_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: squat
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: UNLABELED, length: 0.0165142990759072, volume: 0.0012708380055318832,
-  height: 0.4725274725274725}
-- {id: 1, label: UNLABELED, length: 0.0310411486839331, volume: 0.0032144726022277047,
-  height: 0.4505494505494506}
-- {id: 2, label: ARM_B, length: 0.14610121885555166, volume: 0.09172460192868356,
-  height: 0.6377289377289377}
-- {id: 3, label: BODY, length: 0.013483868731896153, volume: 0.012035583464154894,
-  height: 0.7362637362637362}
-- {id: 4, label: HEAD, length: 0.06540542712743803, volume: 0.11871122075203708, height: 0.8241758241758241}
-- {id: 5, label: LOWBODY, length: 0.10516550735955431, volume: 0.2851909994767138,
-  height: 0.6095571095571095}
-- {id: 6, label: ARM_A, length: 0.18169982786879513, volume: 0.09942438513867086,
-  height: 0.8734598734598735}
-- {id: 7, label: LEG_B, length: 0.22001625869198718, volume: 0.1912984974209464, height: 0.2399267399267399}
-- {id: 8, label: LEG_A, length: 0.22057244360493725, volume: 0.19712940121103387,
-  height: 0.24183964183964185}
+- {id: 0, label: ARM_B, length: 0.20395664008932846, volume: 0.11597418313836225,
+  height: 0.5818713450292398}
+- {id: 1, label: LEG_B, length: 0.15434899891223106, volume: 0.077349737797499, height: 0.17032163742690062}
+- {id: 2, label: LEG_A, length: 0.10405875869065526, volume: 0.18576038725292457,
+  height: 0.4198830409356725}
+- {id: 3, label: HEAD_UPARM, length: 0.09174751778263704, volume: 0.14481645824929407,
+  height: 0.8764132553606239}
+- {id: 4, label: LOWBODY, length: 0.07720276339509222, volume: 0.12303348124243647,
+  height: 0.5798470535312641}
+- {id: 5, label: BODY, length: 0.020417024430010203, volume: 0.019766034691407825,
+  height: 0.7192982456140351}
+- {id: 6, label: LEG_A, length: 0.243616759208195, volume: 0.24112545381202097, height: 0.2534113060428851}
+- {id: 7, label: ARM_A, length: 0.10465153749185079, volume: 0.09217426381605485,
+  height: 0.6443713450292399}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 6]
 - [3, 5]
-- [3, 6]
-- [5, 6]
+- [4, 5]
+- [4, 6]
+- [4, 7]
 - [5, 7]
-- [5, 8]
-- [7, 8]

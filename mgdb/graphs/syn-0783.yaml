@@ -1,33 +1,36 @@
 id: syn-0783
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: reach_side_l~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+kick_r+upper_arm_on_body_l+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: reach_side_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: kick_r
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.15510420347644183, volume: 0.10046483730694258,
-  height: 0.6121942573555476}
-- {id: 1, label: HEAD, length: 0.0873579988420034, volume: 0.11815864447443397, height: 0.7905623787976729}
-- {id: 2, label: BODY, length: 0.09324769752371918, volume: 0.1982306192832509, height: 0.5936220642102994}
-- {id: 3, label: ARM_A, length: 0.1849320322970031, volume: 0.0956665167191483, height: 0.8564964447317389}
-- {id: 4, label: LEG_B, length: 0.24398517465451303, volume: 0.2561103613735193, height: 0.24733237776716036}
-- {id: 5, label: LEG_A, length: 0.23537289320631935, volume: 0.23136902084270508,
-  height: 0.23977411477411478}
+- {id: 0, label: ARM_B, length: 0.164903262828563, volume: 0.0927246790299572, height: 0.7119482496194824}
+- {id: 1, label: LEG_B, length: 0.2633865949010127, volume: 0.24448589926478653, height: 0.4072338380197068}
+- {id: 2, label: HEAD_UPARM, length: 0.0891096755331594, volume: 0.14726215296828704,
+  height: 0.9035007610350076}
+- {id: 3, label: BODY, length: 0.019717876527019926, volume: 0.022495336332711505,
+  height: 0.7808219178082191}
+- {id: 4, label: LOWBODY, length: 0.08452513958112787, volume: 0.16756282234170963,
+  height: 0.66470971950424}
+- {id: 5, label: LEG_A, length: 0.28684945120430355, volume: 0.22835509711401292,
+  height: 0.25660115147905493}
+- {id: 6, label: ARM_A, length: 0.09150799942481351, volume: 0.09711401294853504,
+  height: 0.7211567732115678}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [1, 2]
-- [1, 3]
+- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
-- [2, 5]
+- [3, 4]
+- [3, 6]
 - [4, 5]
+- [4, 6]

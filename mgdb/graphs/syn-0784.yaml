@@ -1,32 +1,31 @@
 id: syn-0784
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: reach_side_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+legs_together+upper_arm_on_body_l+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 2
-  pose: reach_side_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: legs_together
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.1755092959482435, volume: 0.09308510638297873, height: 0.684581043956044}
-- {id: 1, label: HEAD, length: 0.08263722053077731, volume: 0.11421394799054374, height: 0.8286401098901099}
-- {id: 2, label: LEG_B, length: 0.2363656181333913, volume: 0.2273936170212766, height: 0.24801587301587302}
-- {id: 3, label: BODY, length: 0.09220827648741177, volume: 0.23197399527186763, height: 0.6158665895508}
-- {id: 4, label: ARM_A, length: 0.18712567141261452, volume: 0.11162825059101655,
-  height: 0.883756868131868}
-- {id: 5, label: LEG_A, length: 0.2261539174875615, volume: 0.22170508274231682, height: 0.24340285564775363}
+- {id: 0, label: ARM_B, length: 0.26126130822547894, volume: 0.09576812871941813,
+  height: 0.8244863013698629}
+- {id: 1, label: BODY_LEGS, length: 0.46024822257770637, volume: 0.6361031518624642,
+  height: 0.36372224846480866}
+- {id: 2, label: BODY, length: 0.021591537403081097, volume: 0.010910293145250168,
+  height: 0.7671232876712328}
+- {id: 3, label: HEAD_UPARM, length: 0.13254215489073018, volume: 0.16971567114833594,
+  height: 0.8904109589041096}
+- {id: 4, label: ARM_A, length: 0.12435677690300359, volume: 0.08750275512453164,
+  height: 0.7183219178082192}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [1, 3]
+- [1, 2]
 - [1, 4]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 5]
+- [2, 4]

@@ -1,43 +1,36 @@
 id: syn-0787
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arm_on_body_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+walk_r+upper_arm_on_body_l+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
-  seed: 1
-  index: 2
-  pose: arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: walk_r
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: lunge_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.17277261655086062, volume: 0.11387209909708232,
-  height: 0.7024221453287197}
-- {id: 1, label: LEG_B, length: 0.23808900012517614, volume: 0.21692411014103424,
-  height: 0.26696832579185514}
-- {id: 2, label: BODY, length: 0.018771903192923614, volume: 0.02537124095216775,
-  height: 0.7725490196078431}
-- {id: 3, label: LOWBODY, length: 0.08063241361638963, volume: 0.18521005895082457,
-  height: 0.6588235294117647}
-- {id: 4, label: HEAD, length: 0.08849389487755667, volume: 0.11872248339676143, height: 0.8997821350762528}
-- {id: 5, label: LEG_A, length: 0.22370362339297703, volume: 0.25080217894187, height: 0.2936562860438294}
-- {id: 6, label: ARM_A, length: 0.13362009298537295, volume: 0.0850682784866801, height: 0.7527843137254902}
-- {id: 7, label: UNLABELED, length: 0.020668080094873642, volume: 0.001343183344526528,
-  height: 0.6}
-- {id: 8, label: UNLABELED, length: 0.023248375163869663, volume: 0.002686366689053056,
-  height: 0.5941176470588235}
+- {id: 0, label: ARM_B, length: 0.20607516782598065, volume: 0.10105192479856757,
+  height: 0.8777233115468411}
+- {id: 1, label: LEG_B, length: 0.2638006290331512, volume: 0.24686660698299012, height: 0.26666666666666655}
+- {id: 2, label: BODY, length: 0.016050416352226007, volume: 0.018240823634735896,
+  height: 0.7669753086419754}
+- {id: 3, label: HEAD_UPARM, length: 0.08707609957000105, volume: 0.17088182632050133,
+  height: 0.8955439814814815}
+- {id: 4, label: LOWBODY, length: 0.08553497001261683, volume: 0.16506266786034016,
+  height: 0.6527777777777778}
+- {id: 5, label: LEG_A, length: 0.2536079955406561, volume: 0.2186660698299015, height: 0.2777777777777778}
+- {id: 6, label: ARM_A, length: 0.08785472166536797, volume: 0.07923008057296328,
+  height: 0.7118055555555555}
 edges:
 - [0, 2]
 - [0, 3]
-- [1, 3]
+- [1, 4]
 - [1, 5]
 - [2, 3]
 - [2, 4]
 - [2, 6]
-- [3, 5]
+- [4, 5]
 - [4, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

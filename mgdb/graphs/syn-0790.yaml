@@ -1,36 +1,29 @@
 id: syn-0790
-topology: ARM+BODY_ARM+BODY_UPARM+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_on_body~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: upper_arm_on_body_l+legs_together+upper_arm_on_body_l+head_on_shoulder_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
-  seed: 1
-  index: 0
-  pose: arms_on_body
-  jitter_deg: 10.0
+  upper_pose: upper_arm_on_body_l
+  leg_pose: legs_together
+  left_arm_pose: upper_arm_on_body_l
+  right_arm_pose: head_on_shoulder_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.21553195812514184, volume: 0.1932179930795848, height: 0.6775067750677506}
-- {id: 1, label: LEG_B, length: 0.28388518885516895, volume: 0.17598615916955018,
-  height: 0.2748983739837399}
-- {id: 2, label: BODY_UPARM, length: 0.051924820023601354, volume: 0.11391003460207613,
-  height: 0.7713245257452574}
-- {id: 3, label: HEAD_UPARM, length: 0.10261728337706238, volume: 0.1564705882352941,
-  height: 0.9134385461501674}
-- {id: 4, label: BODY_ARM, length: 0.059207483357394966, volume: 0.12844290657439444,
-  height: 0.6211246612466125}
-- {id: 5, label: LEG_A, length: 0.2868332662616307, volume: 0.23197231833910031, height: 0.2812344449975112}
+- {id: 0, label: ARM_B, length: 0.2486073786302693, volume: 0.09039052215884161, height: 0.7932159165035877}
+- {id: 1, label: BODY_LEGS, length: 0.4677647506786138, volume: 0.6431548924967091,
+  height: 0.36372224846480866}
+- {id: 2, label: BODY, length: 0.04038295570361067, volume: 0.041026766125493636,
+  height: 0.7817351598173516}
+- {id: 3, label: HEAD_UPARM, length: 0.11365574091829099, volume: 0.1396445809565599,
+  height: 0.9103065883887802}
+- {id: 4, label: ARM_A, length: 0.1295891740692152, volume: 0.0857832382623958, height: 0.7183219178082192}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 5]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [4, 5]

@@ -1,42 +1,29 @@
 id: syn-0791
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+HEAD_UPARMS_BODY+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: upper_arm_on_body_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hand_on_belly_l+knee_raised_l+hand_on_belly_l+arms_forward
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
-  seed: 1
-  index: 0
-  pose: upper_arm_on_body_l
-  jitter_deg: 10.0
+  upper_pose: hand_on_belly_l
+  leg_pose: knee_raised_l
+  left_arm_pose: hand_on_belly_l
+  right_arm_pose: arms_forward
 nodes:
-- {id: 0, label: LEG_B, length: 0.2298009413932927, volume: 0.20648860502249963, height: 0.26283914728682173}
-- {id: 1, label: ARM_B, length: 0.20221587115588838, volume: 0.10378864857018436,
-  height: 0.7206159648020113}
-- {id: 2, label: BODY, length: 0.10456409998777973, volume: 0.2743504137030048, height: 0.6569767441860465}
-- {id: 3, label: LEG_A, length: 0.2221818172256346, volume: 0.1962548991145304, height: 0.2621124031007752}
-- {id: 4, label: UNLABELED, length: 0.013849282260017406, volume: 0.006024096385542169,
-  height: 0.7919896640826873}
-- {id: 5, label: HEAD, length: 0.09182614212222594, volume: 0.12701408041805778, height: 0.9163606691146472}
-- {id: 6, label: ARM_A, length: 0.09898396114626651, volume: 0.08455508782116418,
-  height: 0.7674418604651162}
-- {id: 7, label: UNLABELED, length: 0.017480485855187234, volume: 0.0007983742197706489,
-  height: 0.7751937984496124}
-- {id: 8, label: UNLABELED, length: 0.019097398853707467, volume: 0.0007257947452460445,
-  height: 0.749031007751938}
+- {id: 0, label: ARM_A, length: 0.20253796786437964, volume: 0.10589858571921353,
+  height: 0.8422448077772869}
+- {id: 1, label: LOWARM_A, length: 0.09055445711653207, volume: 0.17937219730941703,
+  height: 0.684931506849315}
+- {id: 2, label: LEG_B, length: 0.33472688282709817, volume: 0.2838909968954812, height: 0.2762091137824993}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.10442634805698234, volume: 0.19949407841784522,
+  height: 0.8904109589041096}
+- {id: 4, label: LEG_A, length: 0.26775434413500787, volume: 0.231344141658043, height: 0.45308219178082193}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

@@ -1,41 +1,35 @@
 id: syn-0803
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_head+t_pose+hands_on_head+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 1
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: t_pose
+  left_arm_pose: hands_on_head
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: BODY, length: 0.04345047838875696, volume: 0.016439366015481016,
-  height: 0.88256549232159}
-- {id: 1, label: HEAD_UPARM, length: 0.22907243825959264, volume: 0.18908956874308883,
-  height: 0.8985399037663846}
-- {id: 2, label: LOWBODY, length: 0.02311591295603966, volume: 0.015333579063767047,
-  height: 0.8211382113821137}
-- {id: 3, label: LOWBODY, length: 0.08331299434041074, volume: 0.20486546258754149,
-  height: 0.6775067750677507}
-- {id: 4, label: ARM_A, length: 0.14533496446408586, volume: 0.11197935864356799,
-  height: 0.9051490514905148}
-- {id: 5, label: LEG_B, length: 0.23679025054302597, volume: 0.24179874677478805,
-  height: 0.28117809479981587}
-- {id: 6, label: LEG_A, length: 0.23892296104808813, volume: 0.22049391817176558,
-  height: 0.2699665231946437}
+- {id: 0, label: ARM_B, length: 0.1588259616754641, volume: 0.10137016820764173, height: 0.8010366826156301}
+- {id: 1, label: LEG_B, length: 0.24148921026017064, volume: 0.24473654895844932,
+  height: 0.26511758118700995}
+- {id: 2, label: BODY, length: 0.07096468278501947, volume: 0.18558538487245183, height: 0.6521381578947368}
+- {id: 3, label: HEAD, length: 0.06913687927115099, volume: 0.07162749248078422, height: 0.8615288220551378}
+- {id: 4, label: LEG_A, length: 0.2449343205764074, volume: 0.23426534476996766, height: 0.2648376259798431}
+- {id: 5, label: HEAD, length: 0.03706820385836647, volume: 0.01927147153837585, height: 0.9317042606516289}
+- {id: 6, label: ARM_A, length: 0.17758074157342088, volume: 0.14314358917232925,
+  height: 0.9018109790605549}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 6]
 - [1, 2]
-- [1, 3]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 6]
 - [3, 5]
 - [3, 6]
 - [5, 6]

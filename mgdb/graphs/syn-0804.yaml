@@ -1,44 +1,34 @@
 id: syn-0804
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_head~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_head+walk_r+hands_on_head+kick_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
-  seed: 1
-  index: 2
-  pose: hands_on_head
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: walk_r
+  left_arm_pose: hands_on_head
+  right_arm_pose: kick_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.22812177683232396, volume: 0.22521299856744326,
-  height: 0.25920373146759956}
-- {id: 1, label: LOWBODY, length: 0.08135069068632075, volume: 0.21322476061222953,
-  height: 0.6206896551724138}
-- {id: 2, label: LEG_A, length: 0.23761874231077248, volume: 0.24632436100429767,
-  height: 0.25344419988587263}
-- {id: 3, label: ARM_B, length: 0.16888702089672228, volume: 0.09688607404056397,
-  height: 0.9059561128526648}
-- {id: 4, label: BODY, length: 0.013311171816565366, volume: 0.01130965844831486,
-  height: 0.7343550446998723}
-- {id: 5, label: HEAD, length: 0.07483248028339112, volume: 0.12025936816708135, height: 0.8390804597701149}
-- {id: 6, label: ARM_A, length: 0.1508396460915297, volume: 0.08391766568649628, height: 0.7679597701149427}
-- {id: 7, label: UNLABELED, length: 0.023940878763334453, volume: 0.0016587499057528462,
-  height: 0.8904214559386973}
-- {id: 8, label: UNLABELED, length: 0.021097592319039925, volume: 0.0012063635678202518,
-  height: 0.9118773946360154}
+- {id: 0, label: ARM_A, length: 0.15549033699895962, volume: 0.08987511150758251,
+  height: 0.7887387387387386}
+- {id: 1, label: BODY, length: 0.014691640141774768, volume: 0.017283675289919715,
+  height: 0.7687687687687688}
+- {id: 2, label: HEAD_BODY_ARMS, length: 0.26390671815459477, volume: 0.22658340767172166,
+  height: 0.8929929929929931}
+- {id: 3, label: LEG_B, length: 0.24779114291770032, volume: 0.24230597680642282,
+  height: 0.25945945945945936}
+- {id: 4, label: LOWBODY, length: 0.0799030836154509, volume: 0.20706958073148973,
+  height: 0.642454954954955}
+- {id: 5, label: LEG_A, length: 0.23821707817151955, volume: 0.2168822479928635, height: 0.2702702702702703}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
 - [1, 4]
-- [1, 6]
+- [2, 4]
 - [3, 4]
 - [3, 5]
 - [4, 5]
-- [4, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

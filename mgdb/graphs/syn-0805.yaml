@@ -1,42 +1,29 @@
 id: syn-0805
-topology: ARM+BODY+BODY_ARM+HEAD+LEG*2+LOWBODY/c2
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_hips~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_head+knee_raised_l+hands_on_head+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
-  seed: 1
-  index: 0
-  pose: hands_on_hips
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: knee_raised_l
+  left_arm_pose: hands_on_head
+  right_arm_pose: lunge_l
 nodes:
-- {id: 0, label: BODY_ARM, length: 0.18311900444684587, volume: 0.15966754155730534,
-  height: 0.7400075414781297}
-- {id: 1, label: LEG_B, length: 0.2315006882476317, volume: 0.19116360454943132, height: 0.29072649572649567}
-- {id: 2, label: LOWBODY, length: 0.0737017095743127, volume: 0.13728492271799358,
-  height: 0.7110805860805859}
-- {id: 3, label: BODY, length: 0.014162834051417977, volume: 0.015383493729950423,
-  height: 0.8205128205128204}
-- {id: 4, label: HEAD, length: 0.08033451948575035, volume: 0.11811023622047244, height: 0.9273504273504273}
-- {id: 5, label: LEG_A, length: 0.22038781181187736, volume: 0.20610965296004666,
-  height: 0.28970085470085466}
-- {id: 6, label: ARM_A, length: 0.1967934323821641, volume: 0.17228054826480024, height: 0.7888551506972559}
+- {id: 0, label: ARM_A, length: 0.16905864931957365, volume: 0.10102952822717502,
+  height: 0.8480952380952381}
+- {id: 1, label: LEG_B, length: 0.26731315518868937, volume: 0.2648489648150243, height: 0.26277777777777783}
+- {id: 2, label: BODY, length: 0.07535956073204846, volume: 0.1620092770675416, height: 0.6675555555555555}
+- {id: 3, label: LEG_A, length: 0.21970857481037212, volume: 0.24505034506165857,
+  height: 0.44166666666666665}
+- {id: 4, label: HEAD_BODY_ARMS, length: 0.26856005994931653, volume: 0.22706188482860054,
+  height: 0.8942222222222224}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 5]
-- [0, 6]
+- [0, 4]
 - [1, 2]
-- [1, 5]
-- [1, 6]
+- [1, 3]
 - [2, 3]
-- [2, 5]
-- [2, 6]
-- [3, 4]
-- [3, 6]
-- [4, 6]
-- [5, 6]
+- [2, 4]

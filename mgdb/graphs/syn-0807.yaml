@@ -1,38 +1,25 @@
 id: syn-0807
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c2
+topology: BODY_ARM+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: hands_on_hips~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_head+squat+hands_on_head+arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
-  seed: 1
-  index: 2
-  pose: hands_on_hips
-  jitter_deg: 10.0
+  upper_pose: hands_on_head
+  leg_pose: squat
+  left_arm_pose: hands_on_head
+  right_arm_pose: arm_on_body_r
 nodes:
-- {id: 0, label: LEG_B, length: 0.22263221843152098, volume: 0.202212522576761, height: 0.2499120956399438}
-- {id: 1, label: ARM_B, length: 0.1638266512049741, volume: 0.17000301023479833, height: 0.7287051687763714}
-- {id: 2, label: LOWARM_A, length: 0.015846374398487042, volume: 0.016255267910897053,
-  height: 0.5534458509142054}
-- {id: 3, label: BODY, length: 0.08151276302975101, volume: 0.1446417820590006, height: 0.6645569620253166}
-- {id: 4, label: HEAD, length: 0.08690711951660723, volume: 0.11950632149307647, height: 0.8976172747580046}
-- {id: 5, label: LEG_A, length: 0.22876629565757098, volume: 0.2046207104154124, height: 0.25000000000000006}
-- {id: 6, label: ARM_A, length: 0.20050857776108863, volume: 0.1427603853100542, height: 0.7148567621585611}
+- {id: 0, label: LEG_B, length: 0.2695111515529938, volume: 0.2578953002890483, height: 0.243879472693032}
+- {id: 1, label: BODY_ARM, length: 0.0946079922468471, volume: 0.18081575848410233,
+  height: 0.5686037126715092}
+- {id: 2, label: HEAD_BODY_ARMS, length: 0.35901484018500673, volume: 0.3000749384434214,
+  height: 0.8578973225251783}
+- {id: 3, label: LEG_A, length: 0.2768660160151524, volume: 0.2612140027834279, height: 0.25423728813559326}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 5]
-- [2, 6]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]

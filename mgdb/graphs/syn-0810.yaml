@@ -1,34 +1,37 @@
 id: syn-0810
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+walk_l+hands_on_hips+a_pose
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 0
-  pose: legs_together
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: walk_l
+  left_arm_pose: hands_on_hips
+  right_arm_pose: a_pose
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.22341787715611505, volume: 0.5269771991872977,
-  height: 0.5108401084010841}
-- {id: 1, label: ARM_B, length: 0.1957020859514434, volume: 0.11618631951237864, height: 0.8404706790123457}
-- {id: 2, label: LEG_B, length: 0.1403728443890363, volume: 0.07208969824667018, height: 0.1254320987654321}
-- {id: 3, label: HEAD, length: 0.10509654623440294, volume: 0.1240875912408759, height: 0.8996101364522419}
-- {id: 4, label: LEG_A, length: 0.12208954347829908, volume: 0.06719843479569568,
-  height: 0.13580246913580243}
-- {id: 5, label: ARM_A, length: 0.21332110279070335, volume: 0.09346075701708179,
-  height: 0.7672672672672673}
+- {id: 0, label: ARM_B, length: 0.1814885530227803, volume: 0.10396094530123154, height: 0.7226702508960573}
+- {id: 1, label: LEG_B, length: 0.22886797297445519, volume: 0.2206812382114723, height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.07525059568229019, volume: 0.19749251081770774, height: 0.6605902777777778}
+- {id: 3, label: HEAD, length: 0.08057559038261662, volume: 0.12193498280261843, height: 0.8949652777777777}
+- {id: 4, label: LOWBODY, length: 0.01034544785017071, volume: 0.012426495062687228,
+  height: 0.5462962962962963}
+- {id: 5, label: ARM_A, length: 0.19804541094529118, volume: 0.15544213913236438,
+  height: 0.7296006944444445}
+- {id: 6, label: LEG_A, length: 0.22542642914239583, volume: 0.18806168867191833,
+  height: 0.253875968992248}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [0, 5]
-- [1, 3]
-- [1, 5]
+- [1, 2]
+- [1, 4]
+- [2, 3]
 - [2, 4]
+- [2, 5]
 - [3, 5]
+- [4, 5]
+- [4, 6]
+- [5, 6]

@@ -1,42 +1,37 @@
 id: syn-0814
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+squat+hands_on_hips+wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 1
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: squat
+  left_arm_pose: hands_on_hips
+  right_arm_pose: wave_r
 nodes:
-- {id: 0, label: UNLABELED, length: 0.034139835193858395, volume: 0.0032711808963035655,
-  height: 0.5787037037037037}
-- {id: 1, label: UNLABELED, length: 0.018335697773060215, volume: 0.0010631337912986587,
-  height: 0.6091269841269842}
-- {id: 2, label: ARM_B, length: 0.16503768368650176, volume: 0.10950278050376185,
-  height: 0.750462962962963}
-- {id: 3, label: HEAD, length: 0.09716971077197939, volume: 0.1310925744193654, height: 0.8925438596491226}
-- {id: 4, label: BODY_LEGS, length: 0.15424626376187822, volume: 0.43588485443245006,
-  height: 0.5954301075268819}
-- {id: 5, label: ARM_A, length: 0.19414664988758687, volume: 0.10950278050376185,
-  height: 0.7658163265306124}
-- {id: 6, label: LEG_A, length: 0.18993624409417914, volume: 0.1113837095191364, height: 0.20334620334620332}
-- {id: 7, label: LEG_B, length: 0.14698791483095608, volume: 0.09829898593392214,
-  height: 0.26877289377289376}
+- {id: 0, label: ARM_B, length: 0.19629022488276768, volume: 0.09950769875353514,
+  height: 0.7922794117647057}
+- {id: 1, label: LEG_B, length: 0.215957883313258, volume: 0.25034042107468313, height: 0.22482638888888887}
+- {id: 2, label: BODY, length: 0.0708476349342114, volume: 0.16539226982298105, height: 0.5245535714285714}
+- {id: 3, label: HEAD, length: 0.08784465534515562, volume: 0.11689535979888971, height: 0.7724609375}
+- {id: 4, label: LOWARM_A, length: 0.030493033004142103, volume: 0.04116476380014664,
+  height: 0.40364583333333326}
+- {id: 5, label: ARM_A, length: 0.2035896621030677, volume: 0.13658740965748403, height: 0.5942540322580645}
+- {id: 6, label: LEG_A, length: 0.19497690641739754, volume: 0.19011207709228028,
+  height: 0.21415441176470587}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
 - [4, 5]
 - [4, 6]
-- [4, 7]
-- [6, 7]
+- [5, 6]

@@ -1,36 +1,34 @@
 id: syn-0815
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: legs_together_a~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+kick_r+hands_on_hips+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
-  seed: 1
-  index: 2
-  pose: legs_together_a
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: kick_r
+  left_arm_pose: hands_on_hips
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.15495121697672806, volume: 0.09318467104777375,
-  height: 0.8027393753200205}
-- {id: 1, label: LOWBODY, length: 0.08659805291584635, volume: 0.24832016539909915,
-  height: 0.6726190476190476}
-- {id: 2, label: LEG_B, length: 0.2369240711482737, volume: 0.22424868935981687, height: 0.29710144927536225}
-- {id: 3, label: BODY, length: 0.01932856418104216, volume: 0.011297349184080336,
-  height: 0.8045634920634921}
-- {id: 4, label: HEAD, length: 0.07579724217579908, volume: 0.1013807871224987, height: 0.916137566137566}
-- {id: 5, label: ARM_A, length: 0.17958929365457216, volume: 0.09480912648600752,
-  height: 0.7550505050505051}
-- {id: 6, label: LEG_A, length: 0.2468115589477384, volume: 0.2267592114007236, height: 0.2742954324586978}
+- {id: 0, label: LEG_B, length: 0.22621084449989387, volume: 0.2312227074235808, height: 0.39954337899543385}
+- {id: 1, label: ARM_B, length: 0.13943139256851067, volume: 0.10458515283842795,
+  height: 0.7191780821917809}
+- {id: 2, label: BODY, length: 0.07705853390833978, volume: 0.15589519650655023, height: 0.678082191780822}
+- {id: 3, label: HEAD, length: 0.08727961486039026, volume: 0.12510917030567684, height: 0.896404109589041}
+- {id: 4, label: ARM_A, length: 0.21202347890506845, volume: 0.1700873362445415, height: 0.7252215954875103}
+- {id: 5, label: LEG_A, length: 0.25799613525779697, volume: 0.21310043668122272,
+  height: 0.2567004169148302}
 edges:
-- [0, 3]
+- [0, 2]
 - [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 3]
-- [1, 5]
-- [1, 6]
-- [2, 6]
+- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
-- [3, 5]
+- [4, 5]

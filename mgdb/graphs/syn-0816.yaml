@@ -1,43 +1,34 @@
 id: syn-0816
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+lunge_l+hands_on_hips+walk_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 0
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: lunge_l
+  left_arm_pose: hands_on_hips
+  right_arm_pose: walk_r
 nodes:
-- {id: 0, label: UNLABELED, length: 0.026589567113168247, volume: 0.002391131077458155,
-  height: 0.5297619047619048}
-- {id: 1, label: ARM_B, length: 0.1638495108917134, volume: 0.1126729947105282, height: 0.7133896569380442}
-- {id: 2, label: UNLABELED, length: 0.01580677436664739, volume: 0.0007245851749873197,
-  height: 0.5684523809523809}
-- {id: 3, label: LEG_B, length: 0.22983426239343005, volume: 0.23947540033330916,
-  height: 0.26353874883286643}
-- {id: 4, label: LOWBODY, length: 0.0732518626956154, volume: 0.19505832910658644,
-  height: 0.6552287581699346}
-- {id: 5, label: LEG_A, length: 0.2420996751416035, volume: 0.22447648721107163, height: 0.26563958916900093}
-- {id: 6, label: BODY, length: 0.047095722427245225, volume: 0.0666618360988334, height: 0.8090828924162258}
-- {id: 7, label: HEAD, length: 0.057645513222203695, volume: 0.10216650967321207,
-  height: 0.9065934065934066}
-- {id: 8, label: ARM_A, length: 0.14382711174837298, volume: 0.05637272661401347,
-  height: 0.9492063492063494}
+- {id: 0, label: ARM_B, length: 0.155935080897168, volume: 0.09692358584187893, height: 0.6771874999999999}
+- {id: 1, label: HEAD, length: 0.08677240778489674, volume: 0.11765354504355499, height: 0.8890624999999999}
+- {id: 2, label: BODY, length: 0.08456761217795065, volume: 0.18215900319770648, height: 0.6260416666666666}
+- {id: 3, label: LEG_B, length: 0.23811319732349084, volume: 0.25063402800749807,
+  height: 0.2571957236842105}
+- {id: 4, label: ARM_A, length: 0.2069610534395546, volume: 0.16440621898776053, height: 0.6977539062499999}
+- {id: 5, label: LEG_A, length: 0.22765064837693916, volume: 0.18822361892160105,
+  height: 0.24459134615384612}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 4]
-- [1, 6]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
 - [4, 5]
-- [4, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

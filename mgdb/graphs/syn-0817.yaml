@@ -1,29 +1,32 @@
 id: syn-0817
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+BODY_LEGS+HEAD+LEG/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+legs_together+hands_on_hips+knee_raised_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 1
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: legs_together
+  left_arm_pose: hands_on_hips
+  right_arm_pose: knee_raised_l
 nodes:
-- {id: 0, label: ARM_A, length: 0.19734167808471026, volume: 0.12412769116555308,
-  height: 0.8071428571428572}
-- {id: 1, label: LEG_B, length: 0.2396095200155251, volume: 0.2329621380846325, height: 0.2858771929824561}
-- {id: 2, label: BODY, length: 0.09322631213037022, volume: 0.19443207126948772, height: 0.729775828460039}
-- {id: 3, label: HEAD_UPARM, length: 0.221619984815765, volume: 0.2054194506310319,
-  height: 0.9411184210526317}
-- {id: 4, label: LEG_A, length: 0.24820250495362942, volume: 0.2430586488492947, height: 0.3090350877192982}
+- {id: 0, label: ARM_A, length: 0.1967218208827317, volume: 0.0889423076923077, height: 0.7704109589041096}
+- {id: 1, label: BODY, length: 0.019344775844681247, volume: 0.015515734265734266,
+  height: 0.7945205479452054}
+- {id: 2, label: HEAD, length: 0.10135959201897128, volume: 0.10795454545454544, height: 0.904109589041096}
+- {id: 3, label: LOWBODY, length: 0.11216469864351962, volume: 0.22508741258741255,
+  height: 0.6643835616438356}
+- {id: 4, label: BODY_LEGS, length: 0.2882054788778028, volume: 0.38035402097902093,
+  height: 0.2612296909843899}
+- {id: 5, label: LEG_A, length: 0.28220363373229335, volume: 0.182145979020979, height: 0.7248186946011282}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 3]
+- [1, 5]
+- [3, 4]
+- [3, 5]
+- [4, 5]

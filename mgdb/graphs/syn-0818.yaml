@@ -1,31 +1,38 @@
 id: syn-0818
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: head_on_shoulder_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+t_pose+hands_on_hips+knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: head_on_shoulder
-  seed: 1
-  index: 2
-  pose: head_on_shoulder_l
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: t_pose
+  left_arm_pose: hands_on_hips
+  right_arm_pose: knee_raised_r
 nodes:
-- {id: 0, label: BODY, length: 0.08400962635474775, volume: 0.18413660555884095, height: 0.7752002209334439}
-- {id: 1, label: LEG_B, length: 0.2439107480773339, volume: 0.24246008279124778, height: 0.30633802816901406}
-- {id: 2, label: LEG_A, length: 0.2453390865891984, volume: 0.2446037847427558, height: 0.31830985915492954}
-- {id: 3, label: ARM_A, length: 0.1978611625050875, volume: 0.12352158486102897, height: 0.9277279840660122}
-- {id: 4, label: HEAD_UPARM, length: 0.20392673378074436, volume: 0.2049083382613838,
-  height: 0.9564776043649285}
-- {id: 5, label: UNLABELED, length: 0.024952642692888195, volume: 0.00036960378474275584,
-  height: 0.8816901408450705}
+- {id: 0, label: ARM_B, length: 0.15854459244497174, volume: 0.10162330442517233,
+  height: 0.8222768222768223}
+- {id: 1, label: LEG_B, length: 0.24658086169398816, volume: 0.24716477651767846,
+  height: 0.2722829212190913}
+- {id: 2, label: BODY, length: 0.07085867179347911, volume: 0.16911274182788524, height: 0.6747747747747748}
+- {id: 3, label: UNLABELED, length: 0.011924400277135464, volume: 0.0036691127418278847,
+  height: 0.7837837837837838}
+- {id: 4, label: HEAD, length: 0.07854896005330343, volume: 0.11952412719590838, height: 0.8986486486486487}
+- {id: 5, label: LEG_A, length: 0.24390818695759248, volume: 0.19979986657771845,
+  height: 0.2594594594594594}
+- {id: 6, label: ARM_A, length: 0.18963432677952963, volume: 0.1591060707138092, height: 0.7276182432432431}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
+- [1, 5]
+- [1, 6]
+- [2, 3]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [4, 5]
+- [3, 6]
+- [4, 6]
+- [5, 6]

@@ -1,37 +1,37 @@
 id: syn-0819
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: full~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+walk_l+hands_on_hips+squat
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
-  seed: 1
-  index: 0
-  pose: full
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: walk_l
+  left_arm_pose: hands_on_hips
+  right_arm_pose: squat
 nodes:
-- {id: 0, label: ARM_B, length: 0.19884791276885874, volume: 0.09416303493605772,
-  height: 0.7537570830253758}
-- {id: 1, label: LEG_B, length: 0.18956704302516933, volume: 0.13767235836250624,
-  height: 0.19808833223467373}
-- {id: 2, label: BODY, length: 0.07191771401945787, volume: 0.11981138815460456, height: 0.7137533875338754}
-- {id: 3, label: HEAD_UPARM, length: 0.10398591586882353, volume: 0.17353718653997285,
-  height: 0.896115627822945}
-- {id: 4, label: LEG_A, length: 0.19668185185338224, volume: 0.12309780667285847,
-  height: 0.19191270860077023}
-- {id: 5, label: BODY_LEGS, length: 0.10719677204828913, volume: 0.2667000071443881,
-  height: 0.5248181429182713}
-- {id: 6, label: ARM_A, length: 0.1318027904160191, volume: 0.08501821818961207, height: 0.6069282431954756}
+- {id: 0, label: ARM_B, length: 0.1558492010704544, volume: 0.09805013927576603, height: 0.888888888888889}
+- {id: 1, label: LEG_B, length: 0.2371765546649077, volume: 0.22150417827298052, height: 0.2777777777777778}
+- {id: 2, label: BODY, length: 0.08350072169850034, volume: 0.2102506963788301, height: 0.6666666666666666}
+- {id: 3, label: UNLABELED, length: 0.015161809179691165, volume: 0.006908077994428971,
+  height: 0.79320987654321}
+- {id: 4, label: HEAD, length: 0.070240441910067, volume: 0.1098607242339833, height: 0.9090608465608466}
+- {id: 5, label: LOWBODY, length: 0.010721018086016049, volume: 0.012479108635097495,
+  height: 0.5462962962962963}
+- {id: 6, label: LEG_A, length: 0.23361007265255898, volume: 0.1925348189415042, height: 0.253875968992248}
+- {id: 7, label: ARM_A, length: 0.19374018073780433, volume: 0.1484122562674095, height: 0.7281959378733572}
 edges:
 - [0, 2]
 - [0, 3]
-- [1, 4]
+- [1, 2]
 - [1, 5]
 - [2, 3]
 - [2, 5]
-- [2, 6]
-- [4, 5]
+- [3, 4]
+- [3, 7]
+- [4, 7]
 - [5, 6]
+- [5, 7]
+- [6, 7]

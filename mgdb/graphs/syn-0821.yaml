@@ -1,30 +1,38 @@
 id: syn-0821
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
-  unit: variant
-  name: full~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.2}
+  unit: mix
+  name: hands_on_hips+knee_raised_l+hands_on_hips+lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: full
-  seed: 1
-  index: 2
-  pose: full
-  jitter_deg: 10.0
+  upper_pose: hands_on_hips
+  leg_pose: knee_raised_l
+  left_arm_pose: hands_on_hips
+  right_arm_pose: lunge_l
 nodes:
-- {id: 0, label: LEG_B, length: 0.24096245362142948, volume: 0.12373941847626058,
-  height: 0.18866729977841093}
-- {id: 1, label: ARM_A, length: 0.2345387587599377, volume: 0.11196172248803828, height: 0.6530635573845451}
-- {id: 2, label: LEG_A, length: 0.22438775397958358, volume: 0.1139492086860508, height: 0.19119119119119113}
-- {id: 3, label: BODY_LEGS, length: 0.18293503857737517, volume: 0.5051159366948841,
-  height: 0.5927253418292845}
-- {id: 4, label: HEAD_UPARM, length: 0.11717599506167417, volume: 0.14523371365476628,
-  height: 0.8946044810242342}
+- {id: 0, label: ARM_B, length: 0.16916951364376848, volume: 0.09885547576301616,
+  height: 0.8708414872798436}
+- {id: 1, label: LEG_B, length: 0.26582308224407836, volume: 0.259762118491921, height: 0.26997716894977175}
+- {id: 2, label: BODY, length: 0.06721176725834407, volume: 0.15608168761220825, height: 0.6790606653620351}
+- {id: 3, label: HEAD, length: 0.08389201389112856, volume: 0.11961400359066426, height: 0.896404109589041}
+- {id: 4, label: LOWARM_A, length: 0.02384742987699274, volume: 0.033886894075403955,
+  height: 0.5764840182648402}
+- {id: 5, label: ARM_A, length: 0.18816086828273415, volume: 0.15170556552962297,
+  height: 0.7411989983797319}
+- {id: 6, label: LEG_A, length: 0.20189532480295375, volume: 0.18009425493716338,
+  height: 0.44366284092311503}
 edges:
 - [0, 2]
 - [0, 3]
-- [1, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
 - [2, 3]
-- [3, 4]
+- [2, 4]
+- [2, 5]
+- [3, 5]
+- [4, 5]
+- [4, 6]
+- [5, 6]

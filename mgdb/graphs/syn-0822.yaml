@@ -1,29 +1,35 @@
 id: syn-0822
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
-  unit: pose
-  name: a_pose
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: mix
+  name: hands_on_hips+squat+hands_on_hips+arm_on_body_r
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: hands_on_hips
+  leg_pose: squat
+  left_arm_pose: hands_on_hips
+  right_arm_pose: arm_on_body_r
 nodes:
-- {id: 0, label: ARM_B, length: 0.18375726687863686, volume: 0.11068588171978712,
-  height: 0.7248995983935742}
-- {id: 1, label: LEG_B, length: 0.23661027365512566, volume: 0.24654667224780244,
-  height: 0.26756080927483517}
-- {id: 2, label: BODY, length: 0.06786057761476921, volume: 0.1682712431979908, height: 0.6633593196314671}
-- {id: 3, label: HEAD, length: 0.08861792666107952, volume: 0.12689110805477485, height: 0.8909321496512366}
-- {id: 4, label: LEG_A, length: 0.23624343520626676, volume: 0.2374573940082521, height: 0.26756080927483517}
-- {id: 5, label: ARM_A, length: 0.18691051998412186, volume: 0.1101477007713927, height: 0.7248995983935742}
+- {id: 0, label: LEG_B, length: 0.2724479717095461, volume: 0.2626348065130049, height: 0.2579421526789948}
+- {id: 1, label: BODY_ARM, length: 0.10639671375367488, volume: 0.22277437090293933,
+  height: 0.6052631578947368}
+- {id: 2, label: HEAD_UPARM, length: 0.10512547018296992, volume: 0.1521463311482343,
+  height: 0.868421052631579}
+- {id: 3, label: LOWARM_A, length: 0.03191859568525156, volume: 0.03383379149925989,
+  height: 0.4526315789473684}
+- {id: 4, label: ARM_A, length: 0.24331501786415977, volume: 0.13681539437513218,
+  height: 0.6677985285795133}
+- {id: 5, label: LEG_A, length: 0.24079623080439772, volume: 0.19179530556142949,
+  height: 0.24045407636738908}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
 - [2, 4]
-- [2, 5]
+- [3, 4]
 - [3, 5]
+- [4, 5]

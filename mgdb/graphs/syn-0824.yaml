@@ -1,34 +1,30 @@
 id: syn-0824
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: pose
-  name: arms_raised
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: mix
+  name: hands_on_hips+lunge_l+hands_on_hips+hands_on_head
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: hands_on_hips
+  leg_pose: lunge_l
+  left_arm_pose: hands_on_hips
+  right_arm_pose: hands_on_head
 nodes:
-- {id: 0, label: UNLABELED, length: 0.028090278793536705, volume: 0.001136771568744765,
-  height: 0.9900990099009903}
-- {id: 1, label: ARM_B, length: 0.1712983564235957, volume: 0.10924973076462846, height: 0.8118811881188119}
-- {id: 2, label: LEG_B, length: 0.22657619973791174, volume: 0.2460811295919588, height: 0.2198767046515972}
-- {id: 3, label: BODY, length: 0.06866402825528359, volume: 0.17966973794423835, height: 0.5500550055005501}
-- {id: 4, label: HEAD, length: 0.07975758354516531, volume: 0.11792509273662799, height: 0.7370737073707371}
-- {id: 5, label: LEG_A, length: 0.22622491802737468, volume: 0.23698695704200073,
-  height: 0.2198767046515972}
-- {id: 6, label: ARM_A, length: 0.1712983564235957, volume: 0.10787363886562164, height: 0.8118811881188118}
-- {id: 7, label: UNLABELED, length: 0.02809027879353669, volume: 0.001076941486179251,
-  height: 0.9900990099009903}
+- {id: 0, label: HEAD_BODY_ARMS, length: 0.2694759919356834, volume: 0.23657104884261826,
+  height: 0.8768115942028986}
+- {id: 1, label: BODY, length: 0.07954542068705024, volume: 0.174216413777827, height: 0.6065656565656566}
+- {id: 2, label: LEG_B, length: 0.2309566609884026, volume: 0.24587440469597963, height: 0.2494019138755981}
+- {id: 3, label: ARM_A, length: 0.1992735785122762, volume: 0.1554989478347547, height: 0.6763731060606062}
+- {id: 4, label: LEG_A, length: 0.22074834787658756, volume: 0.18783918484882048,
+  height: 0.23717948717948717}
 edges:
 - [0, 1]
+- [0, 3]
+- [1, 2]
 - [1, 3]
 - [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
-- [6, 7]

@@ -1,24 +1,24 @@
 id: syn-0826
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: arm_raised_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: mix
+  name: head_on_shoulder_l+walk_r+head_on_shoulder_l+rest
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: head_on_shoulder_l
+  leg_pose: walk_r
+  left_arm_pose: head_on_shoulder_l
+  right_arm_pose: rest
 nodes:
-- {id: 0, label: ARM_B, length: 0.1885046634620523, volume: 0.11501997495677063, height: 0.6138510959939532}
-- {id: 1, label: LEG_B, length: 0.24323550007793687, volume: 0.2457814083835192, height: 0.22660762418174815}
-- {id: 2, label: LOWBODY, length: 0.06858556707652293, volume: 0.17083060044123785,
-  height: 0.561624649859944}
-- {id: 3, label: BODY, length: 0.019689213644478665, volume: 0.028918967264921592,
-  height: 0.6675170068027211}
-- {id: 4, label: LEG_A, length: 0.24285838993737693, volume: 0.23624113052292647,
-  height: 0.22660762418174815}
-- {id: 5, label: HEAD, length: 0.08005766842344826, volume: 0.1216981694591855, height: 0.7653061224489796}
-- {id: 6, label: ARM_A, length: 0.15706899737818414, volume: 0.0815097489714388, height: 0.8418367346938775}
+- {id: 0, label: ARM_A, length: 0.15797990444028356, volume: 0.1111232636990047, height: 0.7875776397515527}
+- {id: 1, label: LEG_B, length: 0.26242462448184095, volume: 0.22968391118888767,
+  height: 0.2679653679653679}
+- {id: 2, label: BODY, length: 0.09098293479450693, volume: 0.22049655474133217, height: 0.6994397759103642}
+- {id: 3, label: HEAD_UPARM, length: 0.23015616840054168, volume: 0.2126216777862846,
+  height: 0.9527472527472527}
+- {id: 4, label: LEG_A, length: 0.2584563678828269, volume: 0.22607459258449086, height: 0.2858304297328688}
 edges:
 - [0, 2]
 - [0, 3]
@@ -26,6 +26,3 @@ edges:
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 5]
-- [3, 6]
-- [5, 6]

@@ -1,32 +1,29 @@
 id: syn-0827
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: walk_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: mix
+  name: head_on_shoulder_l+knee_raised_l+head_on_shoulder_l+arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: head_on_shoulder_l
+  leg_pose: knee_raised_l
+  left_arm_pose: head_on_shoulder_l
+  right_arm_pose: arms_raised
 nodes:
-- {id: 0, label: ARM_B, length: 0.16508603719762402, volume: 0.11155566015533065,
-  height: 0.6709237973605789}
-- {id: 1, label: LEG_B, length: 0.23120389998472604, volume: 0.22016945163567897,
-  height: 0.2725194330132602}
-- {id: 2, label: BODY, length: 0.07876726315239352, volume: 0.17821840433043068, height: 0.6538368433793269}
-- {id: 3, label: UNLABELED, length: 0.013034590821903048, volume: 0.003353730289479877,
-  height: 0.7654320987654322}
-- {id: 4, label: HEAD, length: 0.09476497377790888, volume: 0.1332666509767004, height: 0.888888888888889}
-- {id: 5, label: LEG_A, length: 0.2547784651756657, volume: 0.2451753353730289, height: 0.2503832808843701}
-- {id: 6, label: ARM_A, length: 0.16236476988977877, volume: 0.10826076723935042,
-  height: 0.6946502057613168}
+- {id: 0, label: ARM_A, length: 0.17879800073646976, volume: 0.11116031886625331,
+  height: 0.8356997971602435}
+- {id: 1, label: LEG_B, length: 0.28853836024065616, volume: 0.25918954827280777,
+  height: 0.23186274509803928}
+- {id: 2, label: BODY, length: 0.08421197260891762, volume: 0.17736935341009744, height: 0.5941176470588235}
+- {id: 3, label: HEAD_UPARM, length: 0.21129778649417516, volume: 0.21479185119574845,
+  height: 0.7928104575163397}
+- {id: 4, label: LEG_A, length: 0.23715387991978132, volume: 0.237488928255093, height: 0.3897058823529412}
 edges:
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [2, 4]

@@ -1,35 +1,27 @@
 id: syn-0830
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: pose
-  name: squat
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: mix
+  name: head_on_shoulder_l+kick_r+head_on_shoulder_l+walk_l
+  body: {height_scale: 0.95, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
+  upper_pose: head_on_shoulder_l
+  leg_pose: kick_r
+  left_arm_pose: head_on_shoulder_l
+  right_arm_pose: walk_l
 nodes:
-- {id: 0, label: ARM_B, length: 0.19953867707008677, volume: 0.10178728391444476,
-  height: 0.8113960113960116}
-- {id: 1, label: LEG_B, length: 0.2050813366424664, volume: 0.2815704658658072, height: 0.2747967479674796}
-- {id: 2, label: BODY, length: 0.06443794460500368, volume: 0.0636976267213595, height: 0.632905982905983}
-- {id: 3, label: LOWBODY, length: 0.03847714331619379, volume: 0.047231174919425724,
-  height: 0.5951388888888889}
-- {id: 4, label: HEAD, length: 0.08784488465369616, volume: 0.1365367711690595, height: 0.8488304093567253}
-- {id: 5, label: LEG_A, length: 0.21359102057716678, volume: 0.2682683855845297, height: 0.2747967479674796}
-- {id: 6, label: ARM_A, length: 0.19102899313538638, volume: 0.10090829182537356,
-  height: 0.8113960113960117}
+- {id: 0, label: LEG_B, length: 0.2483250700959846, volume: 0.22511336644353275, height: 0.4109285341679708}
+- {id: 1, label: ARM_A, length: 0.147112721075816, volume: 0.11347441157417404, height: 0.7400768245838668}
+- {id: 2, label: BODY, length: 0.09378133718995321, volume: 0.1875404880155474, height: 0.710680751173709}
+- {id: 3, label: HEAD_UPARM, length: 0.22285123754016606, volume: 0.2169077952925934,
+  height: 0.9491392801251954}
+- {id: 4, label: LEG_A, length: 0.2879296340980802, volume: 0.25696393867415246, height: 0.2707022275496952}
 edges:
 - [0, 2]
-- [0, 3]
 - [0, 4]
-- [0, 6]
+- [1, 2]
 - [1, 3]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]

@@ -1,26 +1,29 @@
 id: syn-0836
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hand_on_belly_l
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: t_pose
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_A, length: 0.22138599038834117, volume: 0.11507332805939269,
-  height: 0.7242302543507361}
-- {id: 1, label: LEG_B, length: 0.2923501092123674, volume: 0.25290573845311265, height: 0.2676365840721376}
-- {id: 2, label: BODY_ARM, length: 0.08533768336074864, volume: 0.19643400474654657,
-  height: 0.6742263170328372}
-- {id: 3, label: HEAD_UPARM, length: 0.11479218166330799, volume: 0.199050690683381,
-  height: 0.8855421686746988}
-- {id: 4, label: LEG_A, length: 0.2861340353752348, volume: 0.2365362380575671, height: 0.2621254247760272}
+- {id: 0, label: ARM_B, length: 0.17203121862928533, volume: 0.10608302149508311,
+  height: 0.8484848484848484}
+- {id: 1, label: LEG_B, length: 0.24872884824513028, volume: 0.24071012096423292,
+  height: 0.2567004169148302}
+- {id: 2, label: BODY, length: 0.0799966573051209, volume: 0.203376555565225, height: 0.6720386784850927}
+- {id: 3, label: HEAD, length: 0.08169160483780986, volume: 0.11748324775911584, height: 0.9092465753424657}
+- {id: 4, label: LEG_A, length: 0.2455204523533683, volume: 0.22974501784004875, height: 0.2567004169148302}
+- {id: 5, label: ARM_A, length: 0.1720312186292853, volume: 0.10260203637629449, height: 0.8484848484848484}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

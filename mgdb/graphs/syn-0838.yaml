@@ -1,41 +1,28 @@
 id: syn-0838
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: pose
-  name: hands_on_hips
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arms_raised
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: free
 nodes:
-- {id: 0, label: ARM_B, length: 0.19267918777993803, volume: 0.16982589577515003,
-  height: 0.7354975457385097}
-- {id: 1, label: LEG_B, length: 0.21816071181690833, volume: 0.19175233228355815,
-  height: 0.250281124497992}
-- {id: 2, label: LOWBODY, length: 0.012781534799524458, volume: 0.01729158001069582,
-  height: 0.5568942436412315}
-- {id: 3, label: BODY, length: 0.06640238641734768, volume: 0.1262701289440846, height: 0.6633593196314671}
-- {id: 4, label: HEAD, length: 0.086713700597392, volume: 0.12537881038683224, height: 0.8909321496512366}
-- {id: 5, label: LOWBODY, length: 0.012781534799524466, volume: 0.01241903856438291,
-  height: 0.5568942436412315}
-- {id: 6, label: ARM_A, length: 0.19267918777993812, volume: 0.16940994711509894,
-  height: 0.7354975457385096}
-- {id: 7, label: LEG_A, length: 0.21780175600942678, volume: 0.18765226692019726,
-  height: 0.250281124497992}
+- {id: 0, label: ARM_B, length: 0.1700463200531279, volume: 0.10729166666666666, height: 0.8356997971602435}
+- {id: 1, label: LEG_B, length: 0.2502341791326241, volume: 0.23993055555555554, height: 0.22046035805626593}
+- {id: 2, label: BODY, length: 0.0804808047612253, volume: 0.2026909722222222, height: 0.5771626297577855}
+- {id: 3, label: HEAD, length: 0.08218601027923297, volume: 0.1171875, height: 0.7808823529411765}
+- {id: 4, label: LEG_A, length: 0.24700636572066187, volume: 0.22899305555555555,
+  height: 0.22046035805626593}
+- {id: 5, label: ARM_A, length: 0.1700463200531279, volume: 0.10390624999999999, height: 0.8356997971602435}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 6]
+- [0, 5]
 - [1, 2]
+- [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [6, 7]

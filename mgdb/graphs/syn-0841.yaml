@@ -1,37 +1,31 @@
 id: syn-0841
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: t_pose~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: pose
+  name: wave_r
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
-  seed: 1
-  index: 1
-  pose: t_pose
-  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02235052421999683, volume: 0.0006692218774715581,
-  height: 0.7208333333333334}
-- {id: 1, label: ARM_B, length: 0.1865249784868447, volume: 0.12380604733223827, height: 0.815297619047619}
-- {id: 2, label: HEAD, length: 0.08062731143273431, volume: 0.12703048001460124, height: 0.8996323529411764}
-- {id: 3, label: BODY, length: 0.08508656384820298, volume: 0.17156415404270856, height: 0.6878676470588238}
-- {id: 4, label: ARM_A, length: 0.15360648086281195, volume: 0.09241345744357243,
-  height: 0.8155241935483871}
-- {id: 5, label: LEG_B, length: 0.23382059500491542, volume: 0.24122406765224802,
-  height: 0.29399999999999993}
-- {id: 6, label: LEG_A, length: 0.23798354614449377, volume: 0.24329257163716012,
-  height: 0.28774509803921566}
+- {id: 0, label: ARM_B, length: 0.18711235296834763, volume: 0.10492374727668845,
+  height: 0.8289241622574955}
+- {id: 1, label: LEG_B, length: 0.24279024331331547, volume: 0.24087145969498908,
+  height: 0.23134728931830376}
+- {id: 2, label: BODY, length: 0.07808667160401439, volume: 0.20392156862745098, height: 0.6056644880174292}
+- {id: 3, label: HEAD, length: 0.07974115087639576, volume: 0.11799564270152504, height: 0.8194444444444444}
+- {id: 4, label: LEG_A, length: 0.23965845050077195, volume: 0.23006535947712417,
+  height: 0.23134728931830376}
+- {id: 5, label: ARM_A, length: 0.17261113073715476, volume: 0.10222222222222221,
+  height: 0.6666666666666667}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [5, 6]

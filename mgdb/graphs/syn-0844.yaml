@@ -2,32 +2,34 @@ id: syn-0844
 topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: a_pose~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: pose
+  name: knee_raised_r
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
-  seed: 1
-  index: 1
-  pose: a_pose
-  jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.15901801853277625, volume: 0.11147369034438553,
-  height: 0.8051600340756966}
-- {id: 1, label: LEG_B, length: 0.2522279509754783, volume: 0.23652467804906477, height: 0.2610441767068273}
-- {id: 2, label: HEAD, length: 0.09166088980871423, volume: 0.12254530621758639, height: 0.9025575988163179}
-- {id: 3, label: BODY, length: 0.07105541252439443, volume: 0.17522288910902628, height: 0.662178124261753}
-- {id: 4, label: UNLABELED, length: 0.014460104628557555, volume: 0.008449391061126974,
-  height: 0.7724230254350736}
-- {id: 5, label: LEG_A, length: 0.24573799180984426, volume: 0.242701474273061, height: 0.26750137806126467}
-- {id: 6, label: ARM_A, length: 0.1658396317202349, volume: 0.10308257094574909, height: 0.6832491255343954}
+- {id: 0, label: ARM_B, length: 0.1616834576598863, volume: 0.1005422704240377, height: 0.8363715277777778}
+- {id: 1, label: LEG_B, length: 0.18807508851452048, volume: 0.22339763534536403,
+  height: 0.46381578947368435}
+- {id: 2, label: BODY, length: 0.06644132088730627, volume: 0.04160369810649835, height: 0.7462962962962963}
+- {id: 3, label: LOWBODY, length: 0.05882534610360402, volume: 0.11556582807360653,
+  height: 0.6816239316239318}
+- {id: 4, label: HEAD, length: 0.13514679359395002, volume: 0.14685749844430615, height: 0.9267241379310346}
+- {id: 5, label: LEG_A, length: 0.22814453558084685, volume: 0.27451329007022846,
+  height: 0.29255319148936165}
+- {id: 6, label: ARM_A, length: 0.16168345765988626, volume: 0.09751977953595874,
+  height: 0.8368055555555557}
 edges:
 - [0, 2]
+- [0, 3]
 - [0, 4]
+- [0, 6]
 - [1, 3]
 - [1, 5]
+- [2, 3]
 - [2, 4]
+- [2, 6]
 - [3, 4]
 - [3, 5]
 - [3, 6]

@@ -1,37 +1,33 @@
 id: syn-0846
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: pose
+  name: lunge_l
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
-  seed: 1
-  index: 0
-  pose: rest
-  jitter_deg: 10.0
 nodes:
-- {id: 0, label: LOWBODY, length: 0.07143075578681515, volume: 0.14858577200930573,
-  height: 0.6688311688311689}
-- {id: 1, label: LEG_B, length: 0.250253307482632, volume: 0.23643932900697928, height: 0.3033189033189033}
-- {id: 2, label: ARM_B, length: 0.17198958245074392, volume: 0.11632178278437613,
-  height: 0.8000000000000002}
-- {id: 3, label: LEG_A, length: 0.23766493350479595, volume: 0.24801028529447774,
-  height: 0.2743175192154783}
-- {id: 4, label: BODY, length: 0.016842185359794874, volume: 0.026876454022284803,
-  height: 0.7727272727272727}
-- {id: 5, label: HEAD, length: 0.09202950599644613, volume: 0.12874984694502264, height: 0.8961038961038961}
-- {id: 6, label: ARM_A, length: 0.15978972941877206, volume: 0.09501652993755355,
-  height: 0.7729511867442901}
+- {id: 0, label: ARM_B, length: 0.15430721680158593, volume: 0.0950738480587247, height: 0.862670773118534}
+- {id: 1, label: BODY, length: 0.06584041259453866, volume: 0.04041744052356947, height: 0.7458117575388364}
+- {id: 2, label: LOWBODY, length: 0.06445844424827911, volume: 0.14884584770496154,
+  height: 0.6435952107593897}
+- {id: 3, label: LEG_B, length: 0.24946971198756387, volume: 0.2631997877421067, height: 0.27398720682302774}
+- {id: 4, label: HEAD, length: 0.07793301941440539, volume: 0.12655876890421863, height: 0.8867270788912579}
+- {id: 5, label: ARM_A, length: 0.15783520149191851, volume: 0.0963120191032104, height: 0.862670773118534}
+- {id: 6, label: LEG_A, length: 0.2301559934617085, volume: 0.22959228796320863, height: 0.2828540225700764}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [0, 4]
-- [1, 3]
+- [0, 5]
+- [1, 2]
+- [1, 4]
+- [1, 5]
+- [2, 3]
 - [2, 4]
+- [2, 5]
+- [2, 6]
+- [3, 6]
 - [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,45 +1,32 @@
 id: syn-0847
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: rest~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: pose
+  name: reach_side_l
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
-  seed: 1
-  index: 1
-  pose: rest
-  jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.029828838978136533, volume: 0.002311796087729698,
-  height: 0.6050135501355013}
-- {id: 1, label: UNLABELED, length: 0.028290073730009222, volume: 0.0018968583283935985,
-  height: 0.6151761517615177}
-- {id: 2, label: ARM_B, length: 0.13083662006809926, volume: 0.08209839952578543,
-  height: 0.7665040650406503}
-- {id: 3, label: LEG_B, length: 0.24062555464424218, volume: 0.22833432128037942,
-  height: 0.2501150483202944}
-- {id: 4, label: LOWBODY, length: 0.06799678049497493, volume: 0.18790752815649084,
-  height: 0.6529471544715447}
-- {id: 5, label: BODY, length: 0.014227014225125692, volume: 0.02110254890337878,
-  height: 0.7696476964769648}
-- {id: 6, label: LEG_A, length: 0.24508178066715725, volume: 0.23580320094842921,
-  height: 0.26390243902439026}
-- {id: 7, label: HEAD, length: 0.08835474506820104, volume: 0.12934202726733848, height: 0.8919554985023536}
-- {id: 8, label: ARM_A, length: 0.15475859212405388, volume: 0.11120331950207471,
-  height: 0.7000280347631063}
+- {id: 0, label: ARM_B, length: 0.17843241457437387, volume: 0.10445926966292135,
+  height: 0.6058823529411763}
+- {id: 1, label: BODY, length: 0.07310571024806926, volume: 0.18232092696629212, height: 0.5647058823529412}
+- {id: 2, label: UNLABELED, length: 0.012009652346602269, volume: 0.006759129213483146,
+  height: 0.6588235294117647}
+- {id: 3, label: HEAD, length: 0.09268156998544064, volume: 0.12420997191011235, height: 0.7640138408304499}
+- {id: 4, label: ARM_A, length: 0.16493687571389978, volume: 0.11130617977528089,
+  height: 0.8298039215686274}
+- {id: 5, label: LEG_B, length: 0.24097105194198742, volume: 0.23516502808988762,
+  height: 0.22046035805626593}
+- {id: 6, label: LEG_A, length: 0.2378627251896266, volume: 0.23577949438202245, height: 0.22046035805626593}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [2, 5]
-- [2, 7]
+- [1, 5]
+- [1, 6]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 6]
-- [4, 5]
-- [4, 6]
-- [4, 8]
-- [5, 7]
-- [5, 8]
+- [5, 6]

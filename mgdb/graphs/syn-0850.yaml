@@ -1,37 +1,30 @@
 id: syn-0850
-topology: ARM+BODY+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_raised~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: pose
+  name: upper_arms_on_body
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arms_raised
-  jitter_deg: 10.0
+  declared_topology: upper_arm_on_body
 nodes:
-- {id: 0, label: UNLABELED, length: 0.052723011183037745, volume: 0.0018960715767020204,
-  height: 0.9798313164649798}
-- {id: 1, label: UNLABELED, length: 0.032886651476667056, volume: 0.0021923327605617112,
-  height: 0.951045104510451}
-- {id: 2, label: ARM_A, length: 0.17317650163731313, volume: 0.10262487408899686,
-  height: 0.7875412541254125}
-- {id: 3, label: LEG_B, length: 0.23384598694855932, volume: 0.215500385139539, height: 0.20024247322691455}
-- {id: 4, label: BODY, length: 0.09280964376019536, volume: 0.24530426023582388, height: 0.5346534653465347}
-- {id: 5, label: LEG_A, length: 0.22310105078679207, volume: 0.21958878947680274,
-  height: 0.20024247322691455}
-- {id: 6, label: HEAD_UPARM, length: 0.19145715420743528, volume: 0.21289328672157373,
-  height: 0.7872625100347871}
+- {id: 0, label: ARM_B, length: 0.11247624446111398, volume: 0.10479896238651101,
+  height: 0.7219983883964544}
+- {id: 1, label: LEG_B, length: 0.29443424686639325, volume: 0.2393428447903156, height: 0.2567004169148302}
+- {id: 2, label: BODY, length: 0.08465063344203065, volume: 0.13238218763510592, height: 0.6584474885844751}
+- {id: 3, label: HEAD_UPARM, length: 0.10534122026676077, volume: 0.19221789883268484,
+  height: 0.895738203957382}
+- {id: 4, label: LEG_A, length: 0.2906214105025874, volume: 0.2294855166450497, height: 0.2567004169148302}
+- {id: 5, label: ARM_A, length: 0.11247624446111396, volume: 0.10177258971033289,
+  height: 0.7219983883964544}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
+- [1, 4]
+- [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
+- [2, 5]
 - [3, 5]
-- [4, 5]
-- [4, 6]

@@ -1,47 +1,33 @@
 id: syn-0853
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM+LOWBODY/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
-  unit: variant
-  name: arms_forward~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  unit: pose
+  name: hands_on_hips
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: free
-  seed: 1
-  index: 1
-  pose: arms_forward
-  jitter_deg: 10.0
+  declared_topology: hands_on_hips
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.11207396233750955, volume: 0.022481365712911757,
-  height: 0.9768518518518517}
-- {id: 1, label: ARM_B, length: 0.05914658491380568, volume: 0.05842750661216639,
-  height: 0.8862701084923308}
-- {id: 2, label: HEAD, length: 0.12273732310583269, volume: 0.14450589083914403, height: 0.9276669832225389}
-- {id: 3, label: BODY, length: 0.01828265156939232, volume: 0.02662899735513345, height: 0.7983539094650207}
-- {id: 4, label: LEG_B, length: 0.22228915826297901, volume: 0.233770137052176, height: 0.30864197530864207}
-- {id: 5, label: LOWBODY, length: 0.06926347143275291, volume: 0.18333734070690072,
-  height: 0.6790123456790125}
-- {id: 6, label: LEG_A, length: 0.23184592258132897, volume: 0.23419091127674924,
-  height: 0.2680436847103514}
-- {id: 7, label: ARM_A, length: 0.11172075933848791, volume: 0.09172878095696081,
-  height: 0.8127572016460906}
-- {id: 8, label: UNLABELED, length: 0.021896239822800104, volume: 0.0013224332772301035,
-  height: 0.7999999999999999}
-- {id: 9, label: UNLABELED, length: 0.03074392663511091, volume: 0.0036066362106275548,
-  height: 0.7619047619047619}
+- {id: 0, label: ARM_B, length: 0.19076256784915807, volume: 0.17484319958759345,
+  height: 0.7278262072782622}
+- {id: 1, label: LEG_B, length: 0.23558898355644692, volume: 0.20886674112896297,
+  height: 0.2567996823506054}
+- {id: 2, label: BODY, length: 0.06593971324520745, volume: 0.13059541197697397, height: 0.6715372907153729}
+- {id: 3, label: HEAD, length: 0.08156351083631673, volume: 0.12097259214709168, height: 0.9024979854955679}
+- {id: 4, label: LEG_A, length: 0.2325613695270542, volume: 0.19932983933327605, height: 0.2567996823506054}
+- {id: 5, label: ARM_A, length: 0.19358385498581648, volume: 0.1653922158261019, height: 0.7237442922374431}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
+- [1, 5]
 - [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 7]
 - [4, 5]
-- [4, 6]
-- [5, 6]
-- [5, 7]
-- [7, 8]
-- [7, 9]
-- [8, 9]

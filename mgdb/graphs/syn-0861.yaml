@@ -1,34 +1,35 @@
 id: syn-0861
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: walk_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: rest~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 0
-  pose: walk_l
+  pose: rest
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16199492114173356, volume: 0.117999525391552, height: 0.7325320512820513}
-- {id: 1, label: LEG_B, length: 0.2479284981154757, volume: 0.21440436639772192, height: 0.2794444444444445}
-- {id: 2, label: LOWBODY, length: 0.08539111317635274, volume: 0.2033697199810157,
-  height: 0.644212962962963}
-- {id: 3, label: BODY, length: 0.02944709193063113, volume: 0.04431656383483627, height: 0.7883333333333333}
-- {id: 4, label: LEG_A, length: 0.24967307395967683, volume: 0.2332700522069293, height: 0.23825000000000007}
-- {id: 5, label: HEAD, length: 0.07959469584626538, volume: 0.11337209302325583, height: 0.9122222222222223}
-- {id: 6, label: ARM_A, length: 0.14597060582986449, volume: 0.07326767916468914,
-  height: 0.7533333333333333}
+- {id: 0, label: ARM_B, length: 0.1496245667575258, volume: 0.09793351302785265, height: 0.8195976638546397}
+- {id: 1, label: LEG_B, length: 0.23451054430747276, volume: 0.2366576819407008, height: 0.33595909342177993}
+- {id: 2, label: BODY, length: 0.08021428053981092, volume: 0.18077268643306377, height: 0.693319118692253}
+- {id: 3, label: UNLABELED, length: 0.013317843167038811, volume: 0.009793351302785264,
+  height: 0.8059701492537313}
+- {id: 4, label: HEAD, length: 0.08175768562984853, volume: 0.12300089847259657, height: 0.9168443496801706}
+- {id: 5, label: LEG_A, length: 0.23925941685961966, volume: 0.24034141958670258,
+  height: 0.2712021288904315}
+- {id: 6, label: ARM_A, length: 0.20131566273868354, volume: 0.11150044923629827,
+  height: 0.7746268656716419}
 edges:
-- [0, 2]
 - [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
-- [3, 5]
+- [2, 5]
+- [2, 6]
+- [3, 4]
 - [3, 6]
-- [5, 6]

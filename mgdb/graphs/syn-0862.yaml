@@ -1,36 +1,34 @@
 id: syn-0862
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: walk_l~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: rest~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 1
-  pose: walk_l
+  pose: rest
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.11358046860779134, volume: 0.09680227496953166,
-  height: 0.6913502109704639}
-- {id: 1, label: LEG_B, length: 0.26542070755444097, volume: 0.24386280540885613,
-  height: 0.2738029719317557}
-- {id: 2, label: BODY, length: 0.02600440171314884, volume: 0.03725842957460391, height: 0.7784810126582279}
-- {id: 3, label: HEAD_UPARM, length: 0.07768239328226552, volume: 0.1501363821020254,
-  height: 0.9047995780590719}
-- {id: 4, label: LOWBODY, length: 0.07415281343105395, volume: 0.15582380593117057,
-  height: 0.6521624472573839}
-- {id: 5, label: LEG_A, length: 0.276001503432793, volume: 0.2240148569438802, height: 0.24294060370009743}
-- {id: 6, label: ARM_A, length: 0.16715771197850635, volume: 0.0921014450699321, height: 0.6932333177058916}
+- {id: 0, label: BODY, length: 0.06734112239580095, volume: 0.16526416240131864, height: 0.6643835616438356}
+- {id: 1, label: LEG_B, length: 0.2573709740469163, volume: 0.25132298082762206, height: 0.28144458281444573}
+- {id: 2, label: ARM_B, length: 0.16397504091033246, volume: 0.1062722304155461, height: 0.7665964172813489}
+- {id: 3, label: LEG_A, length: 0.25910962875582727, volume: 0.24047887568317863,
+  height: 0.28830837846447904}
+- {id: 4, label: UNLABELED, length: 0.016378738745228143, volume: 0.009542812527110263,
+  height: 0.7671232876712328}
+- {id: 5, label: HEAD, length: 0.08544244119296025, volume: 0.12544460831092216, height: 0.8904109589041096}
+- {id: 6, label: ARM_A, length: 0.1503820539529346, volume: 0.10167432983430208, height: 0.706372840976772}
 edges:
+- [0, 1]
 - [0, 2]
+- [0, 3]
 - [0, 4]
-- [1, 4]
-- [1, 5]
-- [2, 3]
+- [1, 3]
 - [2, 4]
-- [2, 6]
-- [3, 6]
 - [4, 5]
+- [4, 6]
+- [5, 6]

@@ -1,49 +1,38 @@
 id: syn-0863
-topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWARM*2+LOWBODY/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: variant
-  name: walk_l~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: rest~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 2
-  pose: walk_l
+  pose: rest
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LOWARM_B, length: 0.07997364919849347, volume: 0.09162135297900954,
-  height: 0.6227994227994227}
-- {id: 1, label: LEG_B, length: 0.24089633896634027, volume: 0.22159854996199502,
-  height: 0.2910271546635183}
-- {id: 2, label: BODY, length: 0.04339145593326343, volume: 0.06659650353739112, height: 0.7032227032227032}
-- {id: 3, label: LOWBODY, length: 0.042533786326423684, volume: 0.04736011226100685,
-  height: 0.6044372294372294}
-- {id: 4, label: LEG_A, length: 0.2281017920661719, volume: 0.1797930187686371, height: 0.250621718706825}
-- {id: 5, label: HEAD_UPARM, length: 0.09207613125905836, volume: 0.19645676197158396,
-  height: 0.8766233766233766}
-- {id: 6, label: ARM_A, length: 0.0912317210285929, volume: 0.09910542010173655, height: 0.7388167388167387}
-- {id: 7, label: LOWBODY, length: 0.06598405361450337, volume: 0.05086826872478513,
-  height: 0.6115702479338844}
-- {id: 8, label: LOWARM_A, length: 0.1158110716071526, volume: 0.04660001169385489,
-  height: 0.5484061393152301}
+- {id: 0, label: UNLABELED, length: 0.0279213064453622, volume: 0.0012891027844620143,
+  height: 0.5444444444444445}
+- {id: 1, label: ARM_B, length: 0.13190596383649694, volume: 0.0718459951873496, height: 0.6843434343434343}
+- {id: 2, label: BODY, length: 0.029537897266022895, volume: 0.02982124441388793,
+  height: 0.7916666666666666}
+- {id: 3, label: HEAD, length: 0.08105559388892292, volume: 0.12444138879339979, height: 0.915740740740741}
+- {id: 4, label: LOWBODY, length: 0.07498670191305057, volume: 0.1867480233757305,
+  height: 0.6666666666666666}
+- {id: 5, label: ARM_A, length: 0.18202843368279312, volume: 0.11833963561361292,
+  height: 0.7691570881226053}
+- {id: 6, label: LEG_B, length: 0.2368765256468397, volume: 0.22232726022688207, height: 0.271780303030303}
+- {id: 7, label: LEG_A, length: 0.2356875773205116, volume: 0.24518734960467514, height: 0.28133074935400526}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 1]
+- [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 7]
-- [1, 8]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
-- [3, 4]
-- [3, 7]
-- [3, 8]
+- [4, 5]
+- [4, 6]
 - [4, 7]
-- [4, 8]
-- [5, 6]
 - [6, 7]
-- [6, 8]
-- [7, 8]

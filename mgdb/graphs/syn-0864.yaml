@@ -1,42 +1,57 @@
 id: syn-0864
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: variant
-  name: walk_r~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arms_raised~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 0
-  pose: walk_r
+  pose: arms_raised
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1691543797566833, volume: 0.09564236523391118, height: 0.7155183857692817}
-- {id: 1, label: BODY, length: 0.012545028170519288, volume: 0.012229874139159344,
-  height: 0.7805212620027437}
-- {id: 2, label: LOWBODY, length: 0.07417205493084945, volume: 0.19009736404654473,
-  height: 0.6604938271604941}
-- {id: 3, label: HEAD, length: 0.08279312824740914, volume: 0.12639515554500116, height: 0.9009924957637377}
-- {id: 4, label: LEG_B, length: 0.2353838076905666, volume: 0.25249346948468293, height: 0.2914094650205762}
-- {id: 5, label: ARM_A, length: 0.14768387189443397, volume: 0.10496319164094038,
-  height: 0.7137631458619113}
-- {id: 6, label: LEG_A, length: 0.24460981508211407, volume: 0.216753740204227, height: 0.2767489711934157}
-- {id: 7, label: UNLABELED, length: 0.017450169891172332, volume: 0.0007124198527665637,
-  height: 0.5493827160493827}
-- {id: 8, label: UNLABELED, length: 0.016207744336251936, volume: 0.0007124198527665637,
-  height: 0.5493827160493827}
+- {id: 0, label: UNLABELED, length: 0.01889908519126817, volume: 0.0009704455227172476,
+  height: 0.9534883720930234}
+- {id: 1, label: UNLABELED, length: 0.028543896046082085, volume: 0.0028231142479047205,
+  height: 0.9767441860465115}
+- {id: 2, label: ARM_A, length: 0.14863212343390314, volume: 0.11124834583149538,
+  height: 0.8023255813953489}
+- {id: 3, label: LEG_B, length: 0.19869039218763576, volume: 0.2320247022496692, height: 0.22739018087855298}
+- {id: 4, label: HEAD, length: 0.06419795366037132, volume: 0.06493162770180858, height: 0.8107235142118864}
+- {id: 5, label: LOWBODY, length: 0.0712944722762763, volume: 0.2119100132333481,
+  height: 0.563468992248062}
+- {id: 6, label: BODY, length: 0.06271531332281935, volume: 0.038464931627701815,
+  height: 0.7387596899224806}
+- {id: 7, label: HEAD, length: 0.05843791540316372, volume: 0.04490516100573446, height: 0.7386950904392764}
+- {id: 8, label: LEG_A, length: 0.19821949090565236, volume: 0.22382002646669613,
+  height: 0.2276670358065707}
+- {id: 9, label: UNLABELED, length: 0.014852903887860673, volume: 0.005293339214821351,
+  height: 0.6653746770025839}
+- {id: 10, label: ARM_A, length: 0.04311860297781414, volume: 0.03581826202029114,
+  height: 0.7262596899224806}
+- {id: 11, label: ARM_B, length: 0.09239785070715306, volume: 0.027790030877812094,
+  height: 0.8720930232558138}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [2, 4]
 - [2, 5]
-- [2, 6]
+- [2, 9]
+- [3, 5]
+- [3, 8]
 - [4, 6]
-- [5, 7]
+- [4, 7]
+- [4, 10]
+- [4, 11]
 - [5, 8]
-- [7, 8]
+- [5, 9]
+- [6, 7]
+- [6, 9]
+- [6, 10]
+- [7, 9]
+- [7, 10]
+- [9, 10]
+- [10, 11]

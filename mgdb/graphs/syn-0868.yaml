@@ -1,58 +1,45 @@
 id: syn-0868
-topology: ARM*2+BODY+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: knee_raised_l~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arms_forward~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 1
-  pose: knee_raised_l
+  pose: arms_forward
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02241777962929045, volume: 0.0005581395348837209,
-  height: 0.5609756097560975}
-- {id: 1, label: UNLABELED, length: 0.022662980303346503, volume: 0.0009302325581395348,
-  height: 0.5573170731707316}
-- {id: 2, label: UNLABELED, length: 0.01369233909357656, volume: 0.0013643410852713176,
-  height: 0.5833333333333333}
-- {id: 3, label: ARM_B, length: 0.14817655419174128, volume: 0.10958139534883721,
-  height: 0.7319175777964676}
-- {id: 4, label: UNLABELED, length: 0.017334314032080092, volume: 0.0007441860465116279,
-  height: 0.5792682926829268}
-- {id: 5, label: HEAD, length: 0.08403166187588819, volume: 0.13184496124031006, height: 0.88992297817715}
-- {id: 6, label: LEG_B, length: 0.24091978475855755, volume: 0.2826666666666666, height: 0.2922046867527499}
-- {id: 7, label: BODY, length: 0.06974104857852247, volume: 0.15826356589147286, height: 0.6772103658536587}
-- {id: 8, label: LEG_A, length: 0.18908203128683462, volume: 0.20775193798449612,
-  height: 0.4727736812251844}
-- {id: 9, label: ARM_A, length: 0.13458722239402818, volume: 0.10282170542635657,
-  height: 0.7574796747967479}
-- {id: 10, label: UNLABELED, length: 0.022359496109616572, volume: 0.0006821705426356588,
-  height: 0.5853658536585366}
-- {id: 11, label: UNLABELED, length: 0.018832105495031563, volume: 0.0015503875968992248,
-  height: 0.5983739837398375}
-- {id: 12, label: UNLABELED, length: 0.01616268225148616, volume: 0.00124031007751938,
-  height: 0.6046747967479675}
+- {id: 0, label: ARM_B, length: 0.16936215903203772, volume: 0.08445098208877737,
+  height: 0.9286726499763818}
+- {id: 1, label: BODY, length: 0.027223124065995027, volume: 0.04127368694297828,
+  height: 0.7945205479452054}
+- {id: 2, label: LEG_B, length: 0.23747762711799422, volume: 0.22687548671800642,
+  height: 0.29486301369863016}
+- {id: 3, label: HEAD, length: 0.07345363052727157, volume: 0.13281993596954228, height: 0.9109589041095889}
+- {id: 4, label: LOWBODY, length: 0.08489289895319706, volume: 0.19451414727005278,
+  height: 0.6643835616438356}
+- {id: 5, label: LEG_A, length: 0.23357549102490427, volume: 0.23535519598511728,
+  height: 0.2621004566210045}
+- {id: 6, label: ARM_A, length: 0.12378260170055608, volume: 0.08116293155663235,
+  height: 0.787345075016308}
+- {id: 7, label: UNLABELED, length: 0.018892066553343658, volume: 0.000865276455827637,
+  height: 0.773972602739726}
+- {id: 8, label: UNLABELED, length: 0.03134040102470049, volume: 0.002682357013065675,
+  height: 0.7442922374429224}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
-- [2, 3]
+- [0, 3]
+- [1, 3]
+- [1, 4]
+- [1, 6]
 - [2, 4]
-- [3, 4]
-- [3, 5]
-- [3, 7]
-- [3, 9]
-- [5, 7]
-- [5, 9]
+- [2, 5]
+- [4, 5]
+- [4, 6]
 - [6, 7]
 - [6, 8]
 - [7, 8]
-- [7, 9]
-- [9, 11]
-- [9, 12]
-- [10, 12]
-- [11, 12]

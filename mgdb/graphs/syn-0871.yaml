@@ -1,62 +1,37 @@
 id: syn-0871
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: knee_raised_r~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arm_raised_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 1
-  pose: knee_raised_r
+  pose: arm_raised_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.014949862425251367, volume: 0.00059580552907531,
-  height: 0.7467105263157895}
-- {id: 1, label: UNLABELED, length: 0.014949862425251379, volume: 0.002144899904671116,
-  height: 0.7664473684210525}
-- {id: 2, label: ARM_B, length: 0.09870854340200025, volume: 0.07429694947569115,
-  height: 0.8333333333333331}
-- {id: 3, label: UNLABELED, length: 0.014949862425251367, volume: 0.00017874165872259297,
-  height: 0.7598684210526314}
-- {id: 4, label: UNLABELED, length: 0.01855548452055945, volume: 0.0008341277407054338,
-  height: 0.7736842105263158}
-- {id: 5, label: LEG_B, length: 0.19082158398691, volume: 0.22402287893231654, height: 0.4577723378212974}
-- {id: 6, label: LOWBODY, length: 0.015108350963015311, volume: 0.024487607244995237,
-  height: 0.8403508771929824}
-- {id: 7, label: LOWBODY, length: 0.07586017665345214, volume: 0.13852478551000955,
-  height: 0.7052631578947369}
-- {id: 8, label: LEG_A, length: 0.23135829765799673, volume: 0.27287893231649196,
-  height: 0.29121151936444883}
-- {id: 9, label: BODY, length: 0.06152548777498113, volume: 0.02329599618684462, height: 0.8890977443609024}
-- {id: 10, label: LOWBODY, length: 0.05776860659171137, volume: 0.030386081982840804,
-  height: 0.7824561403508772}
-- {id: 11, label: HEAD_UPARM, length: 0.057971936231892104, volume: 0.12905147759771213,
-  height: 0.9196356275303641}
-- {id: 12, label: ARM_A, length: 0.1474719449417274, volume: 0.07930171591992374,
-  height: 0.8101018675721561}
+- {id: 0, label: UNLABELED, length: 0.03139425641293004, volume: 0.002738032149796856,
+  height: 0.6998191681735985}
+- {id: 1, label: UNLABELED, length: 0.020294710612983977, volume: 0.001236530648295354,
+  height: 0.670886075949367}
+- {id: 2, label: ARM_A, length: 0.17451029947561802, volume: 0.1086380498145204, height: 0.7492465340566606}
+- {id: 3, label: LEG_B, length: 0.27034548072550435, volume: 0.25075075075075076,
+  height: 0.28279019660651766}
+- {id: 4, label: HEAD_UPARM, length: 0.16533524228154586, volume: 0.20040628864158275,
+  height: 0.8928270042194092}
+- {id: 5, label: BODY, length: 0.09570239513364304, volume: 0.21683448154036392, height: 0.6395042194092826}
+- {id: 6, label: LEG_A, length: 0.24241761535777487, volume: 0.21939586645468998,
+  height: 0.2661040787623066}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
 - [2, 4]
-- [2, 6]
-- [2, 9]
-- [5, 7]
-- [5, 8]
-- [6, 7]
-- [6, 9]
-- [6, 10]
-- [6, 11]
-- [6, 12]
-- [7, 8]
-- [7, 10]
-- [7, 11]
-- [7, 12]
-- [10, 11]
-- [10, 12]
-- [11, 12]
+- [2, 5]
+- [3, 5]
+- [3, 6]
+- [4, 5]
+- [5, 6]

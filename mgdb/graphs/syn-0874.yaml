@@ -1,37 +1,43 @@
 id: syn-0874
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: squat~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: wave_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 1
-  pose: squat
+  pose: wave_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.20282068817363427, volume: 0.09277425529369542,
-  height: 0.7450388265746332}
-- {id: 1, label: LEG_B, length: 0.21416572641791445, volume: 0.20851776528292856,
-  height: 0.22749496692551047}
-- {id: 2, label: BODY, length: 0.012050360485675883, volume: 0.01022849623160665,
-  height: 0.6721311475409836}
-- {id: 3, label: HEAD, length: 0.09912873090246803, volume: 0.12692905849982053, height: 0.8442622950819673}
-- {id: 4, label: ARM_A, length: 0.1862039956338058, volume: 0.10850580212944132, height: 0.837090163934426}
-- {id: 5, label: LOWBODY, length: 0.06781299296869218, volume: 0.1342265821270487,
-  height: 0.5646630236794171}
-- {id: 6, label: LEG_A, length: 0.21781750541780942, volume: 0.31881804043545875,
-  height: 0.2525165372447512}
+- {id: 0, label: LEG_B, length: 0.2371725875859423, volume: 0.24469690245850714, height: 0.28356216628527836}
+- {id: 1, label: LOWBODY, length: 0.0714699774035347, volume: 0.17493565279133758,
+  height: 0.6770050125313283}
+- {id: 2, label: ARM_B, length: 0.18627198980073376, volume: 0.11458240880447325,
+  height: 0.8762335526315789}
+- {id: 3, label: LEG_A, length: 0.22886219703671387, volume: 0.23937161622437209,
+  height: 0.30994152046783624}
+- {id: 4, label: BODY, length: 0.013546669445410926, volume: 0.01020679861542558,
+  height: 0.7763157894736842}
+- {id: 5, label: HEAD, length: 0.08515605316887728, volume: 0.12984822934232718, height: 0.888157894736842}
+- {id: 6, label: ARM_A, length: 0.1319648687140076, volume: 0.08200940800568031, height: 0.7330282227307398}
+- {id: 7, label: UNLABELED, length: 0.01851351034880913, volume: 0.0013313215585337712,
+  height: 0.5734649122807017}
+- {id: 8, label: UNLABELED, length: 0.027042146495970424, volume: 0.003017662199343215,
+  height: 0.5666666666666667}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [1, 5]
-- [1, 6]
-- [2, 3]
+- [1, 2]
+- [1, 3]
+- [1, 4]
 - [2, 4]
-- [2, 5]
 - [4, 5]
+- [4, 6]
 - [5, 6]
+- [6, 7]
+- [6, 8]
+- [7, 8]

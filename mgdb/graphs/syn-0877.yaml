@@ -1,34 +1,37 @@
 id: syn-0877
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: kick_r~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: walk_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   declared_topology: free
   seed: 1
   index: 1
-  pose: kick_r
+  pose: walk_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1920741530758242, volume: 0.1164514586322334, height: 0.7996323529411765}
-- {id: 1, label: LEG_B, length: 0.22682105697849464, volume: 0.24611429937828797,
-  height: 0.38977272727272727}
-- {id: 2, label: BODY, length: 0.0706725716983496, volume: 0.1550095648015304, height: 0.6633333333333333}
-- {id: 3, label: HEAD, length: 0.08502527710845038, volume: 0.12948350071736014, height: 0.886842105263158}
-- {id: 4, label: LEG_A, length: 0.24859389880043586, volume: 0.23780487804878053,
-  height: 0.27099999999999996}
-- {id: 5, label: ARM_A, length: 0.17681304233844525, volume: 0.11513629842180777,
-  height: 0.7404411764705883}
+- {id: 0, label: ARM_B, length: 0.14759374731675812, volume: 0.10658996700786737,
+  height: 0.6720238095238095}
+- {id: 1, label: LEG_B, length: 0.276944797559601, volume: 0.2431266390322308, height: 0.26678004535147387}
+- {id: 2, label: LOWBODY, length: 0.07085385724378845, volume: 0.1490567633871923,
+  height: 0.6636054421768708}
+- {id: 3, label: BODY, length: 0.023791647919312885, volume: 0.02377125454699264,
+  height: 0.7785714285714285}
+- {id: 4, label: HEAD_UPARM, length: 0.07992904203856786, volume: 0.15540140428051774,
+  height: 0.9}
+- {id: 5, label: LEG_A, length: 0.2548266788371554, volume: 0.23153709500042297, height: 0.27224157955865275}
+- {id: 6, label: ARM_A, length: 0.14606022908481633, volume: 0.09051687674477625,
+  height: 0.7155844155844155}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [3, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

@@ -1,30 +1,38 @@
 id: syn-0889
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arm_on_body_r~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: squat~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arm_on_body
+  declared_topology: free
   seed: 1
   index: 1
-  pose: arm_on_body_r
+  pose: squat
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.2810589648668379, volume: 0.21208272859216257, height: 0.24839743589743588}
-- {id: 1, label: BODY_ARM, length: 0.1140901252659004, volume: 0.23089017900338657,
-  height: 0.6607142857142858}
-- {id: 2, label: HEAD_UPARM, length: 0.10926559990515444, volume: 0.185292694726657,
-  height: 0.8869047619047618}
-- {id: 3, label: LEG_A, length: 0.273231635910449, volume: 0.2525399129172714, height: 0.26517273576097106}
-- {id: 4, label: ARM_A, length: 0.22235367405165812, volume: 0.11919448476052251,
-  height: 0.7792792792792793}
+- {id: 0, label: ARM_B, length: 0.19265858458104346, volume: 0.10053607522629407,
+  height: 0.765455304928989}
+- {id: 1, label: LEG_A, length: 0.20270053437150565, volume: 0.20432375428420776,
+  height: 0.28125}
+- {id: 2, label: LOWBODY, length: 0.06427981219514171, volume: 0.11890324281571317,
+  height: 0.5888888888888889}
+- {id: 3, label: BODY_LEGS, length: 0.24974758581504541, volume: 0.3440548378592144,
+  height: 0.290448343079922}
+- {id: 4, label: BODY, length: 0.02320831673918808, volume: 0.022058177344230604,
+  height: 0.7090643274853801}
+- {id: 5, label: HEAD, length: 0.09668566434960665, volume: 0.12479128218648389, height: 0.868421052631579}
+- {id: 6, label: ARM_A, length: 0.17071950194846897, volume: 0.08533263028385624,
+  height: 0.8645614035087721}
 edges:
-- [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 3]
-- [1, 4]
+- [2, 3]
 - [2, 4]
+- [4, 5]
+- [4, 6]
+- [5, 6]

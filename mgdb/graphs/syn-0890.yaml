@@ -1,35 +1,38 @@
 id: syn-0890
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_on_body~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: squat~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
+  declared_topology: free
   seed: 1
-  index: 0
-  pose: arms_on_body
+  index: 2
+  pose: squat
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_A, length: 0.17199394460009443, volume: 0.17677527151211359,
-  height: 0.6965290806754222}
-- {id: 1, label: BODY_ARM, length: 0.09621325440215873, volume: 0.2145920356446672,
-  height: 0.6890243902439024}
-- {id: 2, label: HEAD_UPARM, length: 0.11273896148421196, volume: 0.18835978835978834,
-  height: 0.8963414634146342}
-- {id: 3, label: LEG_B, length: 0.2898292397317135, volume: 0.17900306321358952, height: 0.27464430894308944}
-- {id: 4, label: UNLABELED, length: 0.015690650941774662, volume: 0.005235310498468392,
-  height: 0.573170731707317}
-- {id: 5, label: LEG_A, length: 0.3135339488400467, volume: 0.23603453077137282, height: 0.28168340506934486}
+- {id: 0, label: ARM_B, length: 0.1930966906928533, volume: 0.09027538726333907, height: 0.905493951612903}
+- {id: 1, label: LEG_B, length: 0.20185957749221128, volume: 0.2677280550774527, height: 0.30694037145650044}
+- {id: 2, label: BODY, length: 0.04195162061597237, volume: 0.03158347676419966, height: 0.802995391705069}
+- {id: 3, label: LOWBODY, length: 0.06946649991633237, volume: 0.1542168674698795,
+  height: 0.6147642679900744}
+- {id: 4, label: LEG_A, length: 0.21931116077816712, volume: 0.2674698795180723, height: 0.2606112054329372}
+- {id: 5, label: LOWBODY, length: 0.06678600330267498, volume: 0.043373493975903614,
+  height: 0.741263440860215}
+- {id: 6, label: HEAD, length: 0.04502013979952341, volume: 0.0819277108433735, height: 0.9112903225806451}
+- {id: 7, label: ARM_A, length: 0.16250830740226524, volume: 0.0634251290877797, height: 0.8793103448275862}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [1, 2]
+- [0, 5]
+- [1, 3]
 - [1, 4]
-- [1, 5]
+- [2, 3]
+- [2, 5]
+- [2, 6]
+- [2, 7]
 - [3, 4]
-- [4, 5]
+- [3, 5]
+- [6, 7]

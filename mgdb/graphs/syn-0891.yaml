@@ -1,38 +1,36 @@
 id: syn-0891
-topology: ARM+HEAD_BODY_ARMS+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_on_body~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: kick_r~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
+  declared_topology: free
   seed: 1
-  index: 1
-  pose: arms_on_body
+  index: 0
+  pose: kick_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.03870163631162927, volume: 0.0030382461575122126,
-  height: 0.4875}
-- {id: 1, label: ARM_A, length: 0.12276874881681592, volume: 0.09638984868342666,
-  height: 0.606712962962963}
-- {id: 2, label: UNLABELED, length: 0.02887678532772716, volume: 0.0011318956273084714,
-  height: 0.5}
-- {id: 3, label: LEG_B, length: 0.2744741968159743, volume: 0.20844751578696533, height: 0.28750000000000003}
-- {id: 4, label: HEAD_BODY_ARMS, length: 0.19822117280380175, volume: 0.4406648397474086,
-  height: 0.8061197916666667}
-- {id: 5, label: UNLABELED, length: 0.01899352745115403, volume: 0.006553079947575361,
-  height: 0.5902777777777778}
-- {id: 6, label: LEG_A, length: 0.31796393247289756, volume: 0.24377457404980343,
-  height: 0.27211538461538454}
+- {id: 0, label: LEG_B, length: 0.2113542483518487, volume: 0.23927465723131355, height: 0.4034749034749035}
+- {id: 1, label: BODY, length: 0.0688626104615535, volume: 0.16019460415745246, height: 0.6486486486486487}
+- {id: 2, label: ARM_B, length: 0.18043835390749424, volume: 0.10685537372843874,
+  height: 0.9001743679163032}
+- {id: 3, label: LEG_A, length: 0.25217756614715126, volume: 0.24281291463954002,
+  height: 0.2837837837837837}
+- {id: 4, label: UNLABELED, length: 0.012363280782403325, volume: 0.00734188412206988,
+  height: 0.7432432432432432}
+- {id: 5, label: HEAD, length: 0.09215087113730841, volume: 0.13418841220698804, height: 0.8648648648648649}
+- {id: 6, label: ARM_A, length: 0.18265306921224078, volume: 0.10933215391419725,
+  height: 0.6503378378378378}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 3]
 - [1, 4]
-- [1, 5]
-- [3, 5]
-- [3, 6]
+- [1, 6]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [5, 6]
+- [4, 6]

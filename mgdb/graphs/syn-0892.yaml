@@ -1,44 +1,33 @@
 id: syn-0892
-topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: arms_on_body~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: kick_r~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: arms_on_body
+  declared_topology: free
   seed: 1
-  index: 2
-  pose: arms_on_body
+  index: 1
+  pose: kick_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.030226325342945223, volume: 0.0024614276280242537,
-  height: 0.7657894736842105}
-- {id: 1, label: UNLABELED, length: 0.0712636817591098, volume: 0.008284805187008464,
-  height: 0.7214912280701754}
-- {id: 2, label: UNLABELED, length: 0.026878975751850574, volume: 0.0024013928078285406,
-  height: 0.8026315789473683}
-- {id: 3, label: UNLABELED, length: 0.015839828335754837, volume: 0.0028816713693942484,
-  height: 0.8026315789473684}
-- {id: 4, label: ARM_A, length: 0.08209025858411616, volume: 0.08969202137239599,
-  height: 0.8451417004048583}
-- {id: 5, label: LEG_B, length: 0.28933259665131006, volume: 0.2550879510115867, height: 0.26397011046133845}
-- {id: 6, label: BODY_ARM, length: 0.09481778945895704, volume: 0.18868943987512754,
-  height: 0.7165570175438596}
-- {id: 7, label: LEG_A, length: 0.28761985007993546, volume: 0.2275319685417542, height: 0.2943967060508414}
-- {id: 8, label: HEAD_UPARMS_BODY, length: 0.10193069403602077, volume: 0.22296932220687996,
-  height: 0.9029605263157895}
+- {id: 0, label: ARM_B, length: 0.18797032191620935, volume: 0.10516605166051661,
+  height: 0.7961904761904761}
+- {id: 1, label: BODY, length: 0.07540323553246625, volume: 0.17272887014584432, height: 0.6653061224489798}
+- {id: 2, label: HEAD, length: 0.08961131260173041, volume: 0.13038130381303814, height: 0.8919642857142857}
+- {id: 3, label: LEG_B, length: 0.208680627513738, volume: 0.2518889474609032, height: 0.39189189189189194}
+- {id: 4, label: ARM_A, length: 0.1941052706768478, volume: 0.1156211562115621, height: 0.7255411255411257}
+- {id: 5, label: LEG_A, length: 0.24422923175900815, volume: 0.22421367070813567,
+  height: 0.26063492063492055}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 4]
+- [1, 2]
 - [1, 3]
-- [2, 3]
+- [1, 4]
+- [1, 5]
 - [2, 4]
-- [3, 4]
-- [4, 6]
-- [4, 8]
-- [5, 6]
-- [5, 7]
-- [6, 7]
-- [6, 8]
+- [3, 5]

@@ -1,50 +1,44 @@
 id: syn-0893
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: upper_arm_on_body_l~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: kick_r~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
   seed: 1
-  index: 0
-  pose: upper_arm_on_body_l
+  index: 2
+  pose: kick_r
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.015694648801339483, volume: 0.0002904275092936803,
-  height: 0.5523255813953488}
-- {id: 1, label: ARM_B, length: 0.190466474471814, volume: 0.10362453531598513, height: 0.7343199436222693}
-- {id: 2, label: UNLABELED, length: 0.015299553791932798, volume: 0.00023234200743494425,
-  height: 0.5523255813953488}
-- {id: 3, label: LEG_B, length: 0.21106108136322455, volume: 0.17774163568773235,
-  height: 0.2462532299741603}
-- {id: 4, label: LEG_A, length: 0.21406212590584256, volume: 0.17309479553903345,
-  height: 0.24470284237726095}
-- {id: 5, label: BODY_LEGS, length: 0.12127754621158778, volume: 0.3098861524163569,
-  height: 0.64}
-- {id: 6, label: HEAD_UPARM, length: 0.09391977077721239, volume: 0.14323884758364314,
-  height: 0.9057527539779683}
-- {id: 7, label: ARM_A, length: 0.10761969109318084, volume: 0.09038104089219332,
-  height: 0.7686046511627906}
-- {id: 8, label: UNLABELED, length: 0.015299553791932773, volume: 0.0005808550185873606,
-  height: 0.7761627906976745}
-- {id: 9, label: UNLABELED, length: 0.015299553791932803, volume: 0.000929368029739777,
-  height: 0.7587209302325583}
+- {id: 0, label: LOWARM_A, length: 0.08565161523116772, volume: 0.02077431539187913,
+  height: 0.5899076048329781}
+- {id: 1, label: UNLABELED, length: 0.037431344298645294, volume: 0.0051506567087303634,
+  height: 0.6824212271973467}
+- {id: 2, label: ARM_B, length: 0.08020828943197406, volume: 0.08163790883337625,
+  height: 0.7674129353233832}
+- {id: 3, label: HEAD, length: 0.06253058368366514, volume: 0.10739119237702807, height: 0.9104477611940299}
+- {id: 4, label: LEG_B, length: 0.21070704773790452, volume: 0.2074856210833548, height: 0.38760741745816385}
+- {id: 5, label: LOWBODY, length: 0.09232056411691898, volume: 0.18902910121040434,
+  height: 0.6742951907131013}
+- {id: 6, label: BODY, length: 0.020531707561958015, volume: 0.018370675594471628,
+  height: 0.8121890547263682}
+- {id: 7, label: ARM_A, length: 0.15718884523411936, volume: 0.09408532921280797,
+  height: 0.957435046987286}
+- {id: 8, label: LEG_A, length: 0.25343000270364685, volume: 0.27607519958794746,
+  height: 0.29104477611940305}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 5]
-- [1, 6]
-- [1, 7]
-- [3, 4]
-- [3, 5]
+- [2, 5]
+- [2, 6]
+- [3, 6]
+- [3, 7]
 - [4, 5]
+- [4, 8]
 - [5, 6]
-- [5, 7]
+- [5, 8]
 - [6, 7]
-- [7, 8]
-- [7, 9]
-- [8, 9]

@@ -1,37 +1,36 @@
 id: syn-0898
-topology: ARM*2+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: upper_arms_on_body~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: reach_side_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: upper_arm_on_body
+  declared_topology: free
   seed: 1
-  index: 2
-  pose: upper_arms_on_body
+  index: 1
+  pose: reach_side_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.10352931327444531, volume: 0.07668861253352842,
-  height: 0.8079268292682927}
-- {id: 1, label: HEAD_UPARM, length: 0.09187041434960985, volume: 0.18556449646427703,
-  height: 0.9024390243902439}
-- {id: 2, label: LEG_B, length: 0.2927697134670468, volume: 0.2303706413069983, height: 0.2699665231946437}
-- {id: 3, label: BODY_ARM, length: 0.07578691349472592, volume: 0.11990977810290174,
-  height: 0.6469668542839274}
-- {id: 4, label: ARM_A, length: 0.040517188796299994, volume: 0.06394781760546209,
-  height: 0.7677119628339141}
-- {id: 5, label: LEG_A, length: 0.3130486046531259, volume: 0.2606071689831749, height: 0.3066202090592335}
-- {id: 6, label: LOWARM_A, length: 0.08247785196474627, volume: 0.06291148500365765,
-  height: 0.7235772357723578}
+- {id: 0, label: ARM_B, length: 0.17843492158261967, volume: 0.09146394628999913,
+  height: 0.5912280701754387}
+- {id: 1, label: BODY, length: 0.010704953930725123, volume: 0.013950649577120933,
+  height: 0.68859649122807}
+- {id: 2, label: HEAD, length: 0.08684283002926739, volume: 0.12546865463423137, height: 0.7960526315789473}
+- {id: 3, label: LOWBODY, length: 0.07959002508350592, volume: 0.18205597698142817,
+  height: 0.5921052631578947}
+- {id: 4, label: ARM_A, length: 0.17086375991636985, volume: 0.10384514778969395,
+  height: 0.8481781376518217}
+- {id: 5, label: LEG_B, length: 0.23661503880467535, volume: 0.2465777312756125, height: 0.24375000000000002}
+- {id: 6, label: LEG_A, length: 0.23694847065283656, volume: 0.2366378934519138, height: 0.23876765083440307}
 edges:
 - [0, 1]
-- [0, 4]
+- [0, 2]
+- [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 5]
 - [3, 4]
 - [3, 5]
 - [3, 6]
-- [4, 6]
+- [5, 6]

@@ -1,38 +1,37 @@
 id: syn-0900
-topology: ARM+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: hand_on_belly_l~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arm_on_body_l~1-0
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: forearm_on_body
+  declared_topology: arm_on_body
   seed: 1
-  index: 1
-  pose: hand_on_belly_l
+  index: 0
+  pose: arm_on_body_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02607284788300756, volume: 0.0016194817658349329,
-  height: 0.5777777777777778}
-- {id: 1, label: UNLABELED, length: 0.03700219492202844, volume: 0.0025191938579654507,
-  height: 0.5617283950617284}
-- {id: 2, label: ARM_A, length: 0.18513427537474278, volume: 0.10892514395393474,
-  height: 0.74419222089473}
-- {id: 3, label: LOWARM_A, length: 0.08433249886375524, volume: 0.17490403071017274,
-  height: 0.6733539094650206}
-- {id: 4, label: LEG_B, length: 0.28491887343143946, volume: 0.24826055662188098,
-  height: 0.2732994432340837}
-- {id: 5, label: HEAD_UPARM, length: 0.10961415232333496, volume: 0.21359165067178504,
-  height: 0.8886722980290233}
-- {id: 6, label: LEG_A, length: 0.27292515720169164, volume: 0.2501799424184261, height: 0.3176206509539843}
+- {id: 0, label: ARM_B, length: 0.1804872186761082, volume: 0.10092592592592593, height: 0.6835387323943661}
+- {id: 1, label: HEAD_UPARM, length: 0.08382570011930783, volume: 0.1457912457912458,
+  height: 0.9084507042253522}
+- {id: 2, label: BODY_LEGS, length: 0.11582461500337779, volume: 0.2792929292929293,
+  height: 0.6614776377563627}
+- {id: 3, label: UNLABELED, length: 0.016422918328236273, volume: 0.005892255892255892,
+  height: 0.8028169014084506}
+- {id: 4, label: ARM_A, length: 0.13458516791986405, volume: 0.09318181818181819,
+  height: 0.79449423815621}
+- {id: 5, label: LEG_B, length: 0.2292322060283002, volume: 0.19545454545454546, height: 0.24800469483568077}
+- {id: 6, label: LEG_A, length: 0.23962217392480575, volume: 0.17946127946127946,
+  height: 0.2361949474625531}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 3]
 - [2, 3]
+- [2, 4]
 - [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
+- [5, 6]

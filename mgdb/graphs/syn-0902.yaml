@@ -1,54 +1,41 @@
 id: syn-0902
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2+LOWBODY/c3
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: hands_clasped~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arm_on_body_l~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_clasped
+  declared_topology: arm_on_body
   seed: 1
-  index: 0
-  pose: hands_clasped
+  index: 2
+  pose: arm_on_body_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.1469868576514778, volume: 0.08608504228942186, height: 0.8307738632941887}
-- {id: 1, label: LOWBODY, length: 0.02044913844564769, volume: 0.013961302282470165,
-  height: 0.785569105691057}
-- {id: 2, label: HEAD_UPARM, length: 0.07853132765220251, volume: 0.16446529950179584,
-  height: 0.908028455284553}
-- {id: 3, label: LOWBODY, length: 0.0744376833438518, volume: 0.1685783802572124,
-  height: 0.6587757054041129}
-- {id: 4, label: BODY, length: 0.039052422964392534, volume: 0.02183987950411308,
-  height: 0.8530778164924506}
-- {id: 5, label: LEG_B, length: 0.2376345335833333, volume: 0.2346193952033368, height: 0.2763414634146342}
-- {id: 6, label: ARM_A, length: 0.1076864794102479, volume: 0.0881126173096976, height: 0.8372135994087214}
-- {id: 7, label: LEG_A, length: 0.2283482939728348, volume: 0.2178774186073456, height: 0.2589670014347202}
-- {id: 8, label: UNLABELED, length: 0.0180610839386842, volume: 0.0008689607229753214,
-  height: 0.9004065040650406}
-- {id: 9, label: UNLABELED, length: 0.03023692414941642, volume: 0.0022013671648708146,
-  height: 0.9051490514905148}
-- {id: 10, label: UNLABELED, length: 0.01857525488791101, volume: 0.0013903371567605145,
-  height: 0.8932926829268293}
+- {id: 0, label: ARM_B, length: 0.18463166046402932, volume: 0.11915626345243222,
+  height: 0.7021021021021021}
+- {id: 1, label: HEAD, length: 0.0915693968213566, volume: 0.12965992251399053, height: 0.8908320084790671}
+- {id: 2, label: LEG_B, length: 0.22388672187379133, volume: 0.21498062849763241,
+  height: 0.27131782945736416}
+- {id: 3, label: BODY, length: 0.0827739104091653, volume: 0.20275505811450711, height: 0.6563706563706565}
+- {id: 4, label: ARM_A, length: 0.148178846532576, volume: 0.09608265174343524, height: 0.7500979240109673}
+- {id: 5, label: LEG_A, length: 0.22764699797858565, volume: 0.23452432199741716,
+  height: 0.277134277134277}
+- {id: 6, label: UNLABELED, length: 0.019846378849435967, volume: 0.0010331467929401638,
+  height: 0.6013513513513513}
+- {id: 7, label: UNLABELED, length: 0.021466087071059785, volume: 0.0018080068876452865,
+  height: 0.5945945945945946}
 edges:
 - [0, 1]
 - [0, 3]
-- [0, 6]
-- [0, 10]
-- [1, 2]
+- [0, 4]
 - [1, 3]
 - [1, 4]
-- [1, 6]
-- [2, 4]
-- [2, 6]
+- [2, 3]
+- [2, 5]
+- [3, 4]
 - [3, 5]
-- [3, 7]
 - [4, 6]
-- [4, 8]
-- [4, 9]
-- [5, 7]
-- [6, 10]
-- [8, 9]
-- [8, 10]
-- [9, 10]
+- [4, 7]
+- [6, 7]

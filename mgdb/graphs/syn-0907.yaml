@@ -1,43 +1,31 @@
 id: syn-0907
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c0
+topology: HEAD_BODY_ARMS+LEG*2+LOWARM*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: hands_on_head~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arms_on_body~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_head
+  declared_topology: arms_on_body
   seed: 1
-  index: 2
-  pose: hands_on_head
+  index: 1
+  pose: arms_on_body
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.2235558443473558, volume: 0.23276426149544946, height: 0.27281144781144784}
-- {id: 1, label: LOWBODY, length: 0.08424213820538272, volume: 0.20427101302718462,
-  height: 0.6302609427609428}
-- {id: 2, label: LEG_A, length: 0.24336253383202372, volume: 0.24150853607756834,
-  height: 0.25143939393939396}
-- {id: 3, label: BODY, length: 0.016996638967386596, volume: 0.019867943608351677,
-  height: 0.7443181818181819}
-- {id: 4, label: ARM_B, length: 0.14033949646459973, volume: 0.08785913984890847,
-  height: 0.9015151515151515}
-- {id: 5, label: ARM_A, length: 0.1765186835461425, volume: 0.09529474748676464, height: 0.7835081585081586}
-- {id: 6, label: HEAD, length: 0.0696246293376155, volume: 0.11468681220629351, height: 0.840909090909091}
-- {id: 7, label: UNLABELED, length: 0.018181200100486777, volume: 0.00089227291654274,
-  height: 0.9801136363636365}
-- {id: 8, label: UNLABELED, length: 0.02717883519900673, volume: 0.002855273332936768,
-  height: 0.962121212121212}
+- {id: 0, label: LOWARM_B, length: 0.115746493315273, volume: 0.09542517897677667,
+  height: 0.5956181533646323}
+- {id: 1, label: LEG_B, length: 0.32111013716692083, volume: 0.20569233455561375,
+  height: 0.2680636665521585}
+- {id: 2, label: HEAD_BODY_ARMS, length: 0.22416617778235667, volume: 0.4349572201850882,
+  height: 0.8095238095238094}
+- {id: 3, label: LOWARM_A, length: 0.031194685500304978, volume: 0.02619172341540073,
+  height: 0.5833333333333333}
+- {id: 4, label: LEG_A, length: 0.3077825062351446, volume: 0.23773354286712067, height: 0.2884976525821597}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
 - [1, 3]
-- [1, 5]
+- [1, 4]
+- [2, 3]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
-- [4, 7]
-- [4, 8]
-- [7, 8]

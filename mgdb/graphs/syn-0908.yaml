@@ -1,43 +1,30 @@
 id: syn-0908
-topology: ARM*2+BODY+HEAD+LEG*2+LOWBODY/c2
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: hands_on_hips~1-0
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: arms_on_body~1-2
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: arms_on_body
   seed: 1
-  index: 0
-  pose: hands_on_hips
+  index: 2
+  pose: arms_on_body
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: ARM_B, length: 0.16935059038096395, volume: 0.16587513031391174,
-  height: 0.7544273907910273}
-- {id: 1, label: LEG_B, length: 0.2269184613018592, volume: 0.1919958299548245, height: 0.2938311688311689}
-- {id: 2, label: UNLABELED, length: 0.010737671558346975, volume: 0.005270473763465771,
-  height: 0.6103896103896104}
-- {id: 3, label: LOWBODY, length: 0.017313125644233367, volume: 0.019402293524846518,
-  height: 0.6428571428571428}
-- {id: 4, label: HEAD, length: 0.0782282865230992, volume: 0.12434843044132979, height: 0.9172077922077921}
-- {id: 5, label: UNLABELED, length: 0.009165175965704013, volume: 0.006255067763234101,
-  height: 0.8225108225108226}
-- {id: 6, label: LEG_A, length: 0.2299830469165296, volume: 0.2035792887756284, height: 0.28677445003975616}
-- {id: 7, label: ARM_A, length: 0.1965477398096149, volume: 0.1827290628981814, height: 0.8064935064935065}
-- {id: 8, label: BODY, length: 0.06175590189964871, volume: 0.10054442256457778, height: 0.7402597402597403}
+- {id: 0, label: LEG_B, length: 0.3081093670357096, volume: 0.24234401200247113, height: 0.2781546811397557}
+- {id: 1, label: ARM_A, length: 0.17504096261739271, volume: 0.10749271908922425,
+  height: 0.7879649372186687}
+- {id: 2, label: BODY_ARM, length: 0.10338122051803449, volume: 0.22742917659518136,
+  height: 0.702155887230514}
+- {id: 3, label: LEG_A, length: 0.3085033321279341, volume: 0.21869208366428386, height: 0.29424307036247344}
+- {id: 4, label: HEAD_UPARM, length: 0.10496511770092908, volume: 0.20404200864883948,
+  height: 0.9100650593187907}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [0, 5]
 - [1, 2]
-- [1, 6]
+- [1, 4]
 - [2, 3]
-- [2, 6]
-- [3, 7]
-- [3, 8]
-- [4, 5]
-- [5, 7]
-- [5, 8]
-- [7, 8]
+- [2, 4]

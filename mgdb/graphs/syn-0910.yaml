@@ -1,43 +1,46 @@
 id: syn-0910
-topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c2
+topology: ARM*2+BODY+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: variant
-  name: hands_on_hips~1-2
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: upper_arm_on_body_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: hands_on_hips
+  declared_topology: upper_arm_on_body
   seed: 1
-  index: 2
-  pose: hands_on_hips
+  index: 1
+  pose: upper_arm_on_body_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: LEG_B, length: 0.22782861750092143, volume: 0.20672990871666366,
-  height: 0.25357142857142867}
-- {id: 1, label: ARM_B, length: 0.1641563654261759, volume: 0.1774357138595549, height: 0.7115885416666669}
-- {id: 2, label: UNLABELED, length: 0.01482009595033103, volume: 0.00662251655629139,
-  height: 0.5625}
-- {id: 3, label: LOWARM_A, length: 0.059200510715349874, volume: 0.09325219258994091,
-  height: 0.6621794871794872}
-- {id: 4, label: LEG_A, length: 0.22877693275562785, volume: 0.2223017719706461, height: 0.2660714285714286}
-- {id: 5, label: BODY, length: 0.014144310769694026, volume: 0.01199212457490603,
-  height: 0.7625000000000001}
-- {id: 6, label: HEAD, length: 0.08655203084573476, volume: 0.12541017839031082, height: 0.893287037037037}
-- {id: 7, label: ARM_A, length: 0.20452113603616515, volume: 0.156255593341686, height: 0.7158119658119659}
+- {id: 0, label: LOWARM_A, length: 0.06056553971181305, volume: 0.014260869565217393,
+  height: 0.638888888888889}
+- {id: 1, label: ARM_B, length: 0.08013691782325015, volume: 0.088, height: 0.773148148148148}
+- {id: 2, label: BODY, length: 0.07215427094593584, volume: 0.06730434782608696, height: 0.6376262626262627}
+- {id: 3, label: LEG_B, length: 0.23317741915569584, volume: 0.21956521739130436,
+  height: 0.2711805555555556}
+- {id: 4, label: BODY_ARM, length: 0.08049641562063327, volume: 0.12634782608695652,
+  height: 0.6587301587301587}
+- {id: 5, label: LEG_A, length: 0.2522556688369683, volume: 0.23356521739130437, height: 0.2591540404040404}
+- {id: 6, label: UNLABELED, length: 0.017226921096627615, volume: 0.0076521739130434785,
+  height: 0.7654320987654322}
+- {id: 7, label: HEAD_UPARM, length: 0.10108924553099477, volume: 0.15895652173913044,
+  height: 0.8952546296296297}
+- {id: 8, label: ARM_A, length: 0.10289760127808134, volume: 0.08434782608695653,
+  height: 0.7387152777777778}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [1, 6]
+- [1, 7]
 - [2, 3]
 - [2, 4]
-- [2, 7]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 7]
-- [4, 7]
-- [5, 6]
-- [5, 7]
+- [4, 5]
+- [4, 6]
+- [4, 8]
 - [6, 7]
+- [6, 8]

@@ -1,34 +1,32 @@
 id: syn-0916
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: variant
-  name: legs_together_a~1-1
-  body: {height_scale: 1.08, thickness_scale: 1.35}
+  name: hand_on_belly_l~1-1
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  declared_topology: legs_together
+  declared_topology: forearm_on_body
   seed: 1
   index: 1
-  pose: legs_together_a
+  pose: hand_on_belly_l
   jitter_deg: 10.0
 nodes:
-- {id: 0, label: UNLABELED, length: 0.021515945555311337, volume: 0.0012997140629061607,
-  height: 0.605}
-- {id: 1, label: UNLABELED, length: 0.038737073696052324, volume: 0.003379256563556018,
-  height: 0.575}
-- {id: 2, label: ARM_B, length: 0.15584322386457133, volume: 0.09182479854432025,
-  height: 0.749074074074074}
-- {id: 3, label: BODY, length: 0.024520302759891806, volume: 0.020405510787626722,
-  height: 0.8}
-- {id: 4, label: HEAD, length: 0.07797354534283907, volume: 0.1308162204315051, height: 0.9125000000000001}
-- {id: 5, label: BODY_LEGS, length: 0.15838331237816114, volume: 0.4239017416168443,
-  height: 0.5873655913978496}
-- {id: 6, label: ARM_A, length: 0.19336579851676744, volume: 0.11931375097478555,
-  height: 0.7604729729729728}
-- {id: 7, label: LEG_A, length: 0.1579416908249595, volume: 0.10807122433064725, height: 0.19401041666666666}
-- {id: 8, label: LEG_B, length: 0.17171910706144605, volume: 0.10098778268780868,
-  height: 0.23477011494252872}
+- {id: 0, label: UNLABELED, length: 0.04441043141257211, volume: 0.0031345232912494557,
+  height: 0.562709590878605}
+- {id: 1, label: UNLABELED, length: 0.02799968572265205, volume: 0.0012189812799303437,
+  height: 0.5652582159624412}
+- {id: 2, label: ARM_A, length: 0.17241586869093936, volume: 0.09412276882890727,
+  height: 0.7496713615023475}
+- {id: 3, label: BODY_ARM, length: 0.10070073638371223, volume: 0.25380931649978233,
+  height: 0.6901408450704225}
+- {id: 4, label: HEAD_UPARM, length: 0.10408671708215565, volume: 0.15829342620809753,
+  height: 0.9075704225352113}
+- {id: 5, label: LEG_B, length: 0.28437201201524054, volume: 0.24640835872877667,
+  height: 0.2756081946222791}
+- {id: 6, label: LEG_A, length: 0.26601454869272806, volume: 0.24301262516325642,
+  height: 0.3372668443090978}
 edges:
 - [0, 1]
 - [0, 2]
@@ -39,6 +37,3 @@ edges:
 - [3, 5]
 - [3, 6]
 - [5, 6]
-- [5, 7]
-- [5, 8]
-- [7, 8]
