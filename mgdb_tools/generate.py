@@ -323,8 +323,9 @@ def _execute(units: list[WorkUnit], jobs: int, executor: str | None) -> Iterator
         return
     import multiprocessing as mp
     # spawn: forking a process that holds a GL context hangs (OSMesa). Workers are
-    # replaced after UNITS_PER_WORKER units: the OSMesa renderer does not give back
-    # ~3 MB per 8-view render, and a 6,000-unit run got a worker OOM-killed at 12 GB.
+    # replaced after UNITS_PER_WORKER units: a 6,000-unit run got a worker OOM-killed
+    # at 12 GB (OSMesa kept ~3 MB per render, now renewed by synth.render; trimesh's
+    # voxelisation fragments the heap), and a new process starts clean.
     # multiprocessing.Pool, not ProcessPoolExecutor(max_tasks_per_child=...), which
     # deadlocks on Python 3.11 once a worker retires (CPython gh-115634).
     with mp.get_context("spawn").Pool(max(1, jobs), maxtasksperchild=UNITS_PER_WORKER) as pool:

@@ -20,6 +20,9 @@ module (all measured on Mesa's software rasterisers):
 * A process that forks after it has used a GL context hangs in the child: worker
   pools must use the ``spawn`` start method (or fork before any rendering).
 * OSMesa returns RGB without alpha; background colours must be floats.
+* The OSMesa context keeps ~3 MB per 8-view render that deleting it gives back
+  (a 6,000-pose ``mgdb generate`` run got a worker OOM-killed at 12 GB), so the
+  renderer replaces its context every :data:`RENEW_AFTER_RENDERS` renders.
 """
 
 from __future__ import annotations
@@ -37,7 +40,7 @@ import numpy as np
 if not hasattr(np, "infty"):
     np.infty = np.inf
 
-__all__ = ["Renderer", "opencv_to_opengl_pose", "intrinsics_for", "SKIN_RGB",
+__all__ = ["Renderer", "RENEW_AFTER_RENDERS", "opencv_to_opengl_pose", "intrinsics_for", "SKIN_RGB",
            "FLOOR_RGB", "CURTAIN_RGB", "ZNEAR_M", "ZFAR_M"]
 
 # Colours are linear RGB; pyrender's shader converts to sRGB (gamma ~2.2), which
@@ -51,6 +54,8 @@ CURTAIN_RGB = (0.04, 0.08, 0.40)
 #: Clipping planes of every view (metres); the studio is a few metres across.
 ZNEAR_M = 0.05
 ZFAR_M = 50.0
+#: Renders (one camera view each) after which the OpenGL context is replaced.
+RENEW_AFTER_RENDERS = 400
 
 # OpenCV camera axes (x right, y down, z forward) to OpenGL's (x right, y up, z back).
 _CV_TO_GL = np.diag([1.0, -1.0, -1.0])
@@ -193,6 +198,7 @@ class Renderer:
         self.with_images = bool(images)
         w, h = int(self.cameras[0].width), int(self.cameras[0].height)
         self._renderer = pyrender.OffscreenRenderer(w, h)
+        self._n_renders = 0
         self._scene = pyrender.Scene(bg_color=(0.0, 0.0, 0.0), ambient_light=(0.35, 0.35, 0.35))
         self._cam_node = self._scene.add(self._pr_cameras[0], pose=self._poses[0])
         self._body_node = None
@@ -224,6 +230,19 @@ class Renderer:
 
     def __len__(self) -> int:
         return len(self.cameras)
+
+    def _render(self, **kwargs):
+        if self._renderer is None:
+            raise RuntimeError("renderer is closed")
+        if self._n_renders >= RENEW_AFTER_RENDERS:
+            # a fresh context gives back what OSMesa kept (module notes); the scene's
+            # meshes are uploaded again on the next render
+            w, h = self._renderer.viewport_width, self._renderer.viewport_height
+            self._renderer.delete()
+            self._renderer = self._pr.OffscreenRenderer(w, h)
+            self._n_renders = 0
+        self._n_renders += 1
+        return self._renderer.render(self._scene, **kwargs)
 
     # -- scene updates ------------------------------------------------------------------
     def _set_body(self, vertices, faces, vertex_colors=None, *, shaded: bool) -> None:
@@ -290,7 +309,7 @@ class Renderer:
         out = []
         for i in range(len(self.cameras)):
             self._view(i)
-            out.append(np.array(self._renderer.render(self._scene, flags=flags), copy=True))
+            out.append(np.array(self._render(flags=flags), copy=True))
         return out
 
     def masks(self, vertices, faces) -> list[np.ndarray]:
@@ -346,7 +365,7 @@ class Renderer:
         out = []
         for i in range(len(self.cameras)):
             self._view(i)
-            color, _ = self._renderer.render(self._scene)
+            color, _ = self._render()
             out.append(np.array(color[..., :3], dtype=np.uint8, copy=True))
         return out
 

@@ -165,6 +165,25 @@ def test_renderer_is_reused_across_bodies(renderer, posed, posed_masks):
     assert not np.array_equal(first[0], moved[0])
 
 
+def test_renewed_context_renders_the_same_pixels(rig, posed, posed_masks, monkeypatch):
+    # The context is replaced every RENEW_AFTER_RENDERS views (OSMesa keeps memory);
+    # masks and colour images across a renewal equal those of an unrenewed renderer.
+    import synth.render as render_mod
+
+    with Renderer(rig, images=True) as plain:
+        ref_images = plain.images(posed.vertices, posed.faces)
+    monkeypatch.setattr(render_mod, "RENEW_AFTER_RENDERS", 3)
+    with Renderer(rig, images=True) as r:
+        for _ in range(2):
+            masks = r.masks(posed.vertices, posed.faces)
+            assert all(np.array_equal(a, b) for a, b in zip(masks, posed_masks))
+            images = r.images(posed.vertices, posed.faces)
+            assert all(np.array_equal(a, b) for a, b in zip(images, ref_images))
+        first = r._renderer
+        r.masks(posed.vertices, posed.faces)
+        assert r._renderer is not first  # it was renewed
+
+
 def test_colour_images_and_background_plates(renderer, posed, posed_masks):
     images = renderer.images(posed.vertices, posed.faces)
     plates = renderer.backgrounds()
