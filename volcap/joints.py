@@ -6,7 +6,7 @@ farthest from the chord between its ends until it has as many segments as the
 label's joint count (Table 1). The polyline's vertices (split points and ends)
 become named joints; the angles between consecutive segments are the joint
 angles. Which name each vertex of each label gets is the table
-:data:`LABEL_POINTS` (documented in docs/joints.md).
+:data:`LABEL_POINTS` (:mod:`volcap.joint_table`, documented in docs/joints.md).
 
 Conventions
 -----------
@@ -27,127 +27,13 @@ from dataclasses import dataclass
 import networkx as nx
 import numpy as np
 
+# The per-label point table lives in joint_table; re-exported here, where it always was.
+from .joint_table import (DEVIATION_SCALE_VOXELS, LABEL_POINTS, PRIOR_SD,  # noqa: F401
+                          PRIOR_SOURCE, _base, _spec, _Spec)
 from .labels import LABELS
 
 __all__ = ["Joints", "LABEL_POINTS", "PRIOR_SD", "split_polyline", "fit_polyline",
            "interior_angles", "extend_end", "join_branches", "fit_joints"]
-
-
-@dataclass(frozen=True)
-class _Spec:
-    # (names, rank) from the proximal to the distal end; "{x}" = the limb's a/b.
-    points: tuple
-    distal_free: bool = True  # a free skeleton end is the distal end
-    proximal_near: frozenset = frozenset()  # neighbour labels marking the proximal end
-    distal_near: frozenset = frozenset()
-    distal_up: bool | None = None  # fallback: distal end higher (True) / lower (False)
-    limb: bool = False  # last fallback: distal end farther from the body's centroid
-    # Prior arc-length fraction (0 = proximal end, 1 = distal end/tip) of every
-    # polyline vertex, None = no prior; see PRIOR_SOURCE.
-    prior: tuple = ()
-    # Indices (into the fitted chain, whose vertices are ``prior``) of unnamed
-    # vertices: corners the Table 1 polyline has no joint for but the curve
-    # has (the wrist, the ankle where the foot turns forward), or the HEAD's
-    # start at the arm junction, which lies below the base of the neck.
-    hidden: tuple = ()
-
-
-_UPPER = frozenset({"HEAD", "ARM", "LOWARM", "HEAD_UPARM", "ARM_C", "HEAD_BODY_ARMS",
-                    "HEAD_UPARMS_BODY", "HEAD_BODY_UPARMS"})
-_LOWER = frozenset({"LEG", "BODY_LEGS", "LOWBODY"})
-_TRUNK = frozenset({"BODY", "LOWBODY", "BODY_ARM", "BODY_UPARM"})
-
-
-def _P(*items):
-    return tuple((tuple(n.split("+")), r) for n, r in items)
-
-
-#: Where the prior fractions come from: arc-length fractions of the rest
-#: joints of the MakeHuman rig (``synth.body.load_body()``: bone heads/tails and
-#: the fingertip/toe-tip landmarks, default body), measured once and hard-coded
-#: here so ``volcap`` does not depend on ``synth``. The arm junction of a
-#: thinned trunk sits near the top of the ``Spine`` bone (``Spine1`` head), so
-#: that point starts the ARM and HEAD chains. Chains (proximal -> distal):
-#: ARM Spine1 -> LeftArm -> ForeArm -> Hand -> fingertip (0.82 m):
-#: shoulder 0.23, elbow 0.51; LEG Hips -> UpLeg -> Leg -> Foot -> toe tip
-#: (1.12 m): hip 0.10, knee 0.48; HEAD Spine1 -> Neck -> Head -> Head tail
-#: (0.41 m): chest 0.38, neck 0.65; BODY_LEGS Neck -> Hips -> knees -> toes:
-#: pelvis 0.34, knees 0.62; FULL toes -> Hips -> Neck -> Head -> top: pelvis
-#: 0.57, chest 0.86, neck 0.92; Hips -> Neck -> Head -> top: chest/neck 0.67
-#: / 0.81; ARM_C (both arms, hands clasped): 0.12, 0.25, 0.5, 0.75, 0.88.
-PRIOR_SOURCE = "MakeHuman rig rest joints (synth.body.load_body), see comment above"
-
-#: Standard deviation of the prior fractions (fraction of the curve length):
-#: body proportions vary by a few percent, and skeleton ends by about a voxel.
-PRIOR_SD = 0.06
-
-#: Deviation scale of the polyline fit, voxels: a digital skeleton wiggles by
-#: about a voxel, systematically over many points, so the fit treats
-#: deviations of up to a few voxels as noise (tuned on synthetic captures:
-#: 1 voxel let the wiggles beat the prior on straight legs).
-DEVIATION_SCALE_VOXELS = 2.0
-
-#: Point names of every Table 1 label, proximal end first, with the rank used
-#: when several labels define the same joint (lowest rank wins, equal ranks are
-#: averaged). See docs/joints.md.
-LABEL_POINTS: dict[str, _Spec] = {
-    "FULL": _Spec(_P(("foot_a+foot_b", 1), ("pelvis", 1), ("chest", 1), ("neck", 1),
-                     ("head_top", 1)), distal_free=False, distal_up=True,
-                  prior=(0.0, 0.11, 0.32, 0.57, 0.86, 0.92, 1.0), hidden=(1, 2)),
-    "HEAD": _Spec(_P(("chest", 0), ("neck", 0), ("head_top", 0)),
-                  proximal_near=_TRUNK | {"ARM"}, distal_up=True,
-                  prior=(0.0, 0.38, 0.65, 1.0), hidden=(0,)),
-    "BODY": _Spec(_P(("chest", 1), ("pelvis", 0)), distal_free=False,
-                  proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
-    "LOWBODY": _Spec(_P(("chest", 2), ("pelvis", 0)), distal_free=False,
-                     proximal_near=_UPPER | {"BODY", "BODY_ARM", "BODY_UPARM"},
-                     distal_near=frozenset({"LEG", "BODY_LEGS"}), distal_up=False),
-    # An arm whose hand touches the body has two junction ends: the shoulder's is
-    # where the head and the other arm start, the hand's meets the legs or lower trunk.
-    "ARM": _Spec(_P(("chest", 1), ("shoulder_{x}", 0), ("elbow_{x}", 0), ("hand_{x}", 0)),
-                 limb=True, prior=(0.0, 0.23, 0.51, 0.785, 1.0), hidden=(3,),
-                 proximal_near=frozenset({"HEAD", "ARM", "HEAD_UPARM", "BODY_ARM", "BODY_UPARM"}),
-                 distal_near=frozenset({"LEG", "LOWBODY", "BODY_LEGS"})),
-    "LOWARM": _Spec(_P(("elbow_{x}", 1), ("hand_{x}", 0)), limb=True,
-                    prior=(0.0, 0.56, 1.0), hidden=(1,)),
-    "LEG": _Spec(_P(("pelvis", 1), ("hip_{x}", 0), ("knee_{x}", 0), ("foot_{x}", 0)),
-                 distal_up=False, limb=True, prior=(0.0, 0.10, 0.48, 0.82, 1.0),
-                 hidden=(3,)),
-    "HEAD_BODY_ARMS": _Spec(_P(("pelvis", 1), ("neck", 1), ("head_top", 0)),
-                            proximal_near=_LOWER, distal_up=True, prior=(0.0, 0.81, 1.0)),
-    "HEAD_UPARM": _Spec(_P(("chest", 1), ("neck", 1), ("shoulder_{x}", 1), ("elbow_{x}", 1)),
-                        distal_free=False, proximal_near=_TRUNK | {"ARM", "HEAD"},
-                        distal_near=frozenset({"LOWARM"}), distal_up=True,
-                        prior=(0.0, 0.36, 0.69, 1.0)),
-    "HEAD_UPARMS_BODY": _Spec(_P(("pelvis", 1), ("chest", 1), ("head_top", 1)),
-                              proximal_near=_LOWER, distal_near=frozenset({"LOWARM"}),
-                              distal_up=True, prior=(0.0, 0.67, 1.0)),
-    "HEAD_BODY_UPARMS": _Spec(_P(("pelvis", 1), ("chest", 1), ("head_top", 1)),
-                              proximal_near=_LOWER, distal_near=frozenset({"LOWARM"}),
-                              distal_up=True, prior=(0.0, 0.67, 1.0)),
-    "BODY_ARM": _Spec(_P(("chest", 1), ("pelvis", 1)), distal_free=False,
-                      proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
-    "BODY_UPARM": _Spec(_P(("chest", 1), ("pelvis", 1)), distal_free=False,
-                        proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
-    "BODY_LEGS": _Spec(_P(("chest", 1), ("pelvis", 1), ("knee_a+knee_b", 1),
-                          ("foot_a+foot_b", 1)),
-                       proximal_near=_UPPER, distal_up=False, prior=(0.0, 0.34, 0.62, 0.87, 1.0),
-                       hidden=(3,)),
-    "ARM_C": _Spec(_P(("chest", 1), ("shoulder_a", 0), ("elbow_a", 0), ("hand_a+hand_b", 0),
-                      ("elbow_b", 0), ("shoulder_b", 0), ("chest", 1)), distal_free=False,
-                   prior=(0.0, 0.12, 0.25, 0.39, 0.5, 0.61, 0.75, 0.88, 1.0),
-                   hidden=(3, 5)),
-}
-
-
-def _base(label: str) -> str:
-    return label[:-2] if label.endswith(("_A", "_B")) else label
-
-
-def _spec(label: str) -> _Spec | None:
-    if label == "UNLABELED":
-        return None
-    return LABEL_POINTS[_base(label)]
 
 
 @dataclass(frozen=True)
