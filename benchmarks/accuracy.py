@@ -88,8 +88,10 @@ def markdown(results: dict, sets=SETS) -> str:
             "40.8 / 48.2 / 59.8 |",
             "| + left x right arm mixes (3,749 graphs, shipped) | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
             "40.8 / 48.2 / 61.5 |",
-            "| + apex cut of swallowed head ends (shipped) | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
-            "40.8 / 48.2 / 55.1 |", "",
+            "| + apex cut of swallowed head ends | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
+            "40.8 / 48.2 / 55.1 |",
+            "| + apex = highest ball top, head top on the ball (shipped) | 100 / 100 / 20 | "
+            "92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 52.5 |", "",
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",
@@ -101,6 +103,9 @@ def markdown(results: dict, sets=SETS) -> str:
             "failures are such near misses: the part labels are 94 % right while the class string "
             "differs. The issue floors topology on the library frames; on the walk it is reported, "
             "not met.",
+            "* **A hand on the head.** The head and the arm form one loop branch; its apex "
+            "(the highest maximal-ball top) is sometimes the hand, not the head: head_top "
+            "0.1-0.14 m off in walk frames 420-480, and that hand is not estimated at all.",
             "* **Head and a hanging arm swap** in a few walk frames (head_top and one hand both "
             "0.2-0.45 m off): their branches have similar length and volume. The height attribute "
             "(k3 = 1, docs/matching.md) halved these cases but does not remove them.",

@@ -228,6 +228,9 @@ def test_hand_on_head_loop_puts_head_top_at_the_head_not_at_a_junction(same_junc
     j = fit_joints(g, labels_of(g), extend_to_surface=False)
     assert np.linalg.norm(j.positions["head_top"] - H) < VOXEL
     assert P[2] < j.positions["neck"][2] < H[2]
+    # on the surface: the top of the apex's maximal ball (radius 5 cm), not sideways
+    top = fit_joints(g, labels_of(g)).positions["head_top"]
+    assert np.linalg.norm(top - (H + [0.0, 0.0, 0.05])) < VOXEL
 
 
 def test_arm_c_loop_and_merged_limb_points():

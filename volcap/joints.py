@@ -439,7 +439,9 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
                 poly = np.repeat(poly[:1], n_fit + 1, axis=0)
             if extend_to_surface:
                 # graphs without tips: move free ends out by the local radius
-                if ends[-1][0] == "free" and not tip_used[1] and len(dpts) > 1:
+                if ends[-1] == _APEX:  # an opened loop: the top (bottom) of its ball
+                    poly[-1] = dpts[-1] + drad[-1] * (up if spec.distal_up else -up)
+                elif ends[-1][0] == "free" and not tip_used[1] and len(dpts) > 1:
                     poly[-1] = extend_end(dpts, drad[-1])
                 if ends[0][0] == "free" and not tip_used[0] and len(dpts) > 1:
                     poly[0] = extend_end(dpts[::-1], drad[0])
@@ -459,6 +461,10 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     return Joints(positions, angles, polylines, point_names, curves)
 
 
+#: End key of an opened loop's apex (:func:`_open_loop`): free, but no branch tip.
+_APEX = ("free", None, None)
+
+
 def _counts_as_free(end, nbrs) -> bool:
     # An end that meets only UNLABELED branches (finger and thumb spurs) is free.
     return end[0] == "free" or all(b == "UNLABELED" for b in nbrs)
@@ -470,21 +476,23 @@ def _open_loop(spec: _Spec, pts, rad, ends, up):
     A hand resting on the head closes the head and that arm into one branch that
     leaves the shoulder junction and comes back to it (or to the other shoulder's):
     HEAD_BODY_ARMS, HEAD. Its polyline must still end at the head's top, not at a
-    junction. The curve is cut at its apex (highest point when the label's distal
-    end is up, lowest when down) and the shorter part is kept: the direct path (the
+    junction. The curve is cut at its apex (the highest ball top when the label's
+    distal end is up, the lowest ball bottom when down) and the shorter part is kept: the direct path (the
     neck), not the detour through the touching limb. Returns the curve unchanged
     when the apex is one of its ends.
     """
     if len(pts) < 3:
         return pts, rad, ends
-    h = pts @ up
+    # The apex of the *volume*: the top (bottom) of each point's maximal ball, so the
+    # head's wide ball beats a raised elbow whose centre line is as high.
+    h = pts @ up + (rad if spec.distal_up else -rad)
     apex = int(np.argmax(h) if spec.distal_up else np.argmin(h))
     if apex in (0, len(pts) - 1):
         return pts, rad, ends
     step = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     if step[:apex].sum() <= step[apex:].sum():
-        return pts[:apex + 1], rad[:apex + 1], [ends[0], ("free", None, None)]
-    return pts[apex:][::-1], rad[apex:][::-1], [ends[1], ("free", None, None)]
+        return pts[:apex + 1], rad[:apex + 1], [ends[0], _APEX]
+    return pts[apex:][::-1], rad[apex:][::-1], [ends[1], _APEX]
 
 
 def _free_tip(graph, n, side):
