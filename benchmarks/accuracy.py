@@ -90,8 +90,10 @@ def markdown(results: dict, sets=SETS) -> str:
             "40.8 / 48.2 / 61.5 |",
             "| + apex cut of swallowed head ends | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
             "40.8 / 48.2 / 55.1 |",
-            "| + apex = highest ball top, head top on the ball (shipped) | 100 / 100 / 20 | "
-            "92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 52.5 |", "",
+            "| + apex = highest ball top, head top on the ball | 100 / 100 / 20 | "
+            "92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 52.5 |",
+            "| + long deleted branches are not spurs: legs joined at the feet (shipped) | "
+            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 51.7 |", "",
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",

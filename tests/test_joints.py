@@ -233,6 +233,26 @@ def test_hand_on_head_loop_puts_head_top_at_the_head_not_at_a_junction(same_junc
     assert np.linalg.norm(top - (H + [0.0, 0.0, 0.05])) < VOXEL
 
 
+def test_legs_joined_at_the_feet_put_the_foot_at_the_bottom_not_at_a_knee():
+    # One LEG branch runs from a knee junction down to the feet and up to the other
+    # knee's junction, where a long deleted (UNLABELED) shin meets it: that end is
+    # not a spur end, so the curve is cut at its lowest point, the foot.
+    knee_b = K_A * MIRROR
+    feet = np.array([0.0, 0.0, 0.05])
+    g = nx.Graph()
+    add_branch(g, 0, "BODY_LEGS", [C, P, HIP_A], (0, 1))
+    add_branch(g, 1, "LEG_A", [HIP_A, K_A, feet, knee_b], (1, 2))
+    add_branch(g, 2, "UNLABELED", [knee_b, knee_b + [0.0, 0.0, -0.2]], (2, -1))
+    add_branch(g, 3, "HEAD", [C, N, H], (0, -1), 0.09)
+    connect(g)
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert np.linalg.norm(j.positions["foot_a"] - feet) < VOXEL
+    # a 4 cm spur there instead is a toe: that end stays the free end
+    g.nodes[2]["points_m"] = np.array([knee_b, knee_b + [0.0, 0.0, -0.04]])
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert np.linalg.norm(j.positions["foot_a"] - knee_b) < VOXEL
+
+
 def test_arm_c_loop_and_merged_limb_points():
     hands = np.array([0.0, 0.35, 1.20])
     corners = [C, S_A, E_A, hands, E_A * MIRROR, S_A * MIRROR, C]

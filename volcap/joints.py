@@ -386,12 +386,16 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
             raise ValueError(f"labels: node {n!r}: unknown label {lab!r}")
         if lab != "UNLABELED":
             by_label.setdefault(lab, []).append(n)
-    # junction id -> labels of the branches ending there
+    # junction id -> labels of the branches ending there; a deleted branch longer
+    # than a spur is _DELETED, so an end meeting it does not count as free
     at_junction: dict[int, list] = {}
     for n in graph.nodes:
+        lab = labels.get(n, "UNLABELED")
+        if lab == "UNLABELED" and _arc_length(graph, n) >= MAX_SPUR_M:
+            lab = _DELETED
         for key in _end_keys(graph, n):
             if key[0] == "j":
-                at_junction.setdefault(key[1], []).append((n, labels.get(n, "UNLABELED")))
+                at_junction.setdefault(key[1], []).append((n, lab))
     all_pts = [np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3) for n in graph]
     centroid = (np.concatenate(all_pts).mean(axis=0) if all_pts else np.zeros(3))
     arm_letters = {lab[-1].lower() for lab in labels.values()
@@ -464,9 +468,22 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
 #: End key of an opened loop's apex (:func:`_open_loop`): free, but no branch tip.
 _APEX = ("free", None, None)
 
+#: UNLABELED branches shorter than this (metres along the skeleton) are spurs
+#: (fingers, thumb, heel) and an end meeting only them counts as free; longer ones
+#: are real parts the edit path deleted (two lower legs joined at the feet).
+MAX_SPUR_M = 0.06
+
+#: Neighbour label standing for an UNLABELED branch longer than a spur.
+_DELETED = "UNLABELED (deleted)"
+
+
+def _arc_length(graph, n) -> float:
+    pts = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
+    return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()) if len(pts) > 1 else 0.0
+
 
 def _counts_as_free(end, nbrs) -> bool:
-    # An end that meets only UNLABELED branches (finger and thumb spurs) is free.
+    # An end that meets only UNLABELED spurs (finger and thumb) is free.
     return end[0] == "free" or all(b == "UNLABELED" for b in nbrs)
 
 
@@ -549,8 +566,8 @@ def _letter(label, nbrs, arm_letters) -> str:
 def _distal_first(spec: _Spec, ends, nbrs, pts, up, centroid) -> bool:
     """True when the curve runs distal -> proximal and must be reversed.
 
-    An end that meets only UNLABELED branches (whiskers: finger and thumb spurs at a
-    hand) counts as free.
+    An end that meets only UNLABELED spurs (finger and thumb at a hand, shorter than
+    :data:`MAX_SPUR_M`) counts as free.
     """
     free = [_counts_as_free(e, nb) for e, nb in zip(ends, nbrs)]
     if spec.distal_free and free[0] != free[1]:
