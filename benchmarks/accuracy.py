@@ -92,8 +92,10 @@ def markdown(results: dict, sets=SETS) -> str:
             "40.8 / 48.2 / 55.1 |",
             "| + apex = highest ball top, head top on the ball | 100 / 100 / 20 | "
             "92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 52.5 |",
-            "| + long deleted branches are not spurs: legs joined at the feet (shipped) | "
-            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 51.7 |", "",
+            "| + long deleted branches are not spurs: legs joined at the feet | "
+            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 51.7 |",
+            "| + a tip must lie within the part's reach of its skeleton end (shipped) | "
+            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 39.1 / 46.7 / 51.1 |", "",
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",

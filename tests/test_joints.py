@@ -253,6 +253,30 @@ def test_legs_joined_at_the_feet_put_the_foot_at_the_bottom_not_at_a_knee():
     assert np.linalg.norm(j.positions["foot_a"] - knee_b) < VOXEL
 
 
+def test_a_tip_beyond_the_parts_reach_is_not_used():
+    # A hand curled against the face owns face voxels: its "tip" lies far from the
+    # palm. Within TIP_REACH_M the tip is the hand; beyond it, the end is extended
+    # by its radius instead.
+    from volcap.joints import TIP_REACH_M
+
+    def hand_with_tip(tip):
+        g = nx.Graph()
+        add_branch(g, 0, "ARM_A", [C, S_A, E_A, W_A], (0, -1))
+        add_branch(g, 1, "BODY", [C, P], (0, 1))
+        g.nodes[0]["tips_m"] = [None, np.asarray(tip, float)]
+        connect(g)
+        return fit_joints(g, labels_of(g)).positions["hand_a"]
+
+    direction = (W_A - E_A) / np.linalg.norm(W_A - E_A)
+    near = W_A + 0.08 * direction
+    assert np.linalg.norm(hand_with_tip(near) - near) < 1e-9
+    far = W_A + np.array([-0.2, 0.0, 0.2])
+    assert np.linalg.norm(far - W_A) > TIP_REACH_M["ARM"]
+    got = hand_with_tip(far)
+    assert np.linalg.norm(got - far) > 0.15
+    assert np.linalg.norm(got - (W_A + 0.03 * direction)) < VOXEL
+
+
 def test_arm_c_loop_and_merged_limb_points():
     hands = np.array([0.0, 0.35, 1.20])
     corners = [C, S_A, E_A, hands, E_A * MIRROR, S_A * MIRROR, C]

@@ -21,6 +21,7 @@ Conventions
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -428,7 +429,8 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
             ranks = [r for _, r in spec.points]
             n_seg = len(spec.points) - 1
             if extend_to_surface:
-                pts, rad, tip_used = _with_tips(graph, by_label[lab], pts, rad, ends)
+                pts, rad, tip_used = _with_tips(graph, by_label[lab], pts, rad, ends,
+                                                TIP_REACH_M.get(_base(lab), math.inf))
             else:
                 tip_used = (False, False)
             prior = spec.prior or None
@@ -464,6 +466,14 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     angles = {k: float(_best(v)) for k, v in sorted(cand_ang.items())}
     return Joints(positions, angles, polylines, point_names, curves)
 
+
+#: Farthest a free end's tip may lie from the skeleton end, per label (metres).
+#: Measured on the pose library (default body, 2 cm), skeleton end to true
+#: extremity: arm median 8.5 cm, max 13.4; head median 11.8, 90th percentile
+#: 12.3 (a few phantom-volume heads beyond); leg median 5.7, max 19.5. Merged
+#: labels ending in the same extremity get the same reach.
+TIP_REACH_M = {"ARM": 0.15, "LOWARM": 0.15, "HEAD": 0.15, "HEAD_BODY_ARMS": 0.15, "LEG": 0.2,
+               "BODY_LEGS": 0.2}
 
 #: End key of an opened loop's apex (:func:`_open_loop`): free, but no branch tip.
 _APEX = ("free", None, None)
@@ -524,8 +534,12 @@ def _free_tip(graph, n, side):
     return t
 
 
-def _with_tips(graph, members, pts, rad, ends):
-    """The curve with the branch tips of its free ends added (``tips_m``)."""
+def _with_tips(graph, members, pts, rad, ends, reach_m=math.inf):
+    """The curve with the branch tips of its free ends added (``tips_m``).
+
+    A tip farther than ``reach_m`` from its skeleton end is not the part's own
+    extremity (a hand curled against the face owns face voxels) and is not used.
+    """
     used = [False, False]
     for pos, end in ((0, ends[0]), (1, ends[-1])):
         if end[0] != "free":
@@ -535,6 +549,8 @@ def _with_tips(graph, members, pts, rad, ends):
         if tip is None:
             continue
         near = pts[0] if pos == 0 else pts[-1]
+        if np.linalg.norm(tip - near) > reach_m:
+            continue
         used[pos] = True
         if np.allclose(tip, near):
             continue
