@@ -15,7 +15,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import networkx as nx
-import numpy as np
+
+from .joints import MAX_SPUR_M, branch_length_m
+from .labels import label_base
 
 __all__ = ["LIMB_BASES", "MIN_CONTINUATION_M", "complete_limbs"]
 
@@ -23,17 +25,9 @@ __all__ = ["LIMB_BASES", "MIN_CONTINUATION_M", "complete_limbs"]
 LIMB_BASES = frozenset({"ARM", "LOWARM", "LEG"})
 
 #: Shorter deleted branches stay UNLABELED: a spur the pruning kept (metres;
-#: a 2 cm hand is ~8 cm long, a whisker 1-3 voxels).
-MIN_CONTINUATION_M = 0.06
-
-
-def _length_m(graph: nx.Graph, n) -> float:
-    pts = np.asarray(graph.nodes[n].get("points_m", ()), float).reshape(-1, 3)
-    return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()) if len(pts) > 1 else 0.0
-
-
-def _base(label: str) -> str:
-    return label[:-2] if label.endswith(("_A", "_B")) else label
+#: a 2 cm hand is ~8 cm long, a whisker 1-3 voxels). The joint fit calls the
+#: same branches spurs (:data:`volcap.joints.MAX_SPUR_M`).
+MIN_CONTINUATION_M = MAX_SPUR_M
 
 
 def complete_limbs(graph: nx.Graph, labels: Mapping, *,
@@ -66,7 +60,7 @@ def complete_limbs(graph: nx.Graph, labels: Mapping, *,
         for j in d.get("end_junctions", ()):
             if int(j) >= 0:
                 at_junction.setdefault(int(j), []).append(n)
-    best: dict[int, tuple[float, object]] = {}
+    best: dict[int, tuple[float, object, str]] = {}  # junction -> (length, branch, limb label)
     for n, d in graph.nodes(data=True):
         if labels.get(n, "UNLABELED") != "UNLABELED":
             continue
@@ -76,15 +70,14 @@ def complete_limbs(graph: nx.Graph, labels: Mapping, *,
         j = max(ends)
         named = [m for m in at_junction.get(j, ()) if m != n
                  and labels.get(m, "UNLABELED") != "UNLABELED"]
-        if len(named) != 1 or _base(labels[named[0]]) not in LIMB_BASES:
+        if len(named) != 1 or label_base(labels[named[0]]) not in LIMB_BASES:
             continue
         limb_ends = [int(x) for x in graph.nodes[named[0]].get("end_junctions", ())]
         if -1 in limb_ends:
             continue  # the limb already has its free end: n is a branch off its side
-        length = _length_m(graph, n)
-        if length >= min_length_m and length > best.get(j, (-1.0, None))[0]:
-            best[j] = (length, n)
-    for j, (_, n) in best.items():
-        limb = [m for m in at_junction[j] if m != n and labels.get(m, "UNLABELED") != "UNLABELED"]
-        out[n] = labels[limb[0]]
+        length = branch_length_m(graph, n)
+        if length >= min_length_m and length > best.get(j, (-1.0,))[0]:
+            best[j] = (length, n, labels[named[0]])
+    for _, n, limb_label in best.values():
+        out[n] = limb_label
     return out

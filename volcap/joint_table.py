@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .labels import label_base as _base
+
 __all__ = ["LABEL_POINTS", "PRIOR_SD", "PRIOR_SOURCE", "DEVIATION_SCALE_VOXELS"]
 
 
@@ -118,10 +120,6 @@ LABEL_POINTS: dict[str, _Spec] = {
                    prior=(0.0, 0.12, 0.25, 0.39, 0.5, 0.61, 0.75, 0.88, 1.0),
                    hidden=(3, 5)),
 }
-
-
-def _base(label: str) -> str:
-    return label[:-2] if label.endswith(("_A", "_B")) else label
 
 
 def _spec(label: str) -> _Spec | None:

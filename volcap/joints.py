@@ -33,8 +33,8 @@ from .joint_table import (DEVIATION_SCALE_VOXELS, LABEL_POINTS, PRIOR_SD,  # noq
                           PRIOR_SOURCE, _base, _spec, _Spec)
 from .labels import LABELS
 
-__all__ = ["Joints", "LABEL_POINTS", "PRIOR_SD", "split_polyline", "fit_polyline",
-           "interior_angles", "extend_end", "join_branches", "fit_joints"]
+__all__ = ["Joints", "LABEL_POINTS", "PRIOR_SD", "MAX_SPUR_M", "split_polyline", "fit_polyline",
+           "interior_angles", "extend_end", "branch_length_m", "join_branches", "fit_joints"]
 
 
 @dataclass(frozen=True)
@@ -272,6 +272,12 @@ def _attr(graph, n, key):
         raise ValueError(f"graph: node {n!r}: missing attribute {key!r}") from None
 
 
+def branch_length_m(graph, n) -> float:
+    """Length of branch ``n`` along its skeleton points (``points_m``), metres."""
+    pts = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
+    return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()) if len(pts) > 1 else 0.0
+
+
 def _end_keys(graph, n):
     ej = list(_attr(graph, n, "end_junctions"))
     if len(ej) != 2:
@@ -322,8 +328,7 @@ def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, 
         for n in left:
             a, b = _end_keys(graph, n)
             m.add_edge(a, b, key=n)
-            weight[n] = float(np.linalg.norm(np.diff(np.asarray(
-                _attr(graph, n, "points_m"), float), axis=0), axis=1).sum())
+            weight[n] = branch_length_m(graph, n)
         comp = max(nx.connected_components(m), key=lambda c: (
             sum(weight[k] for _, _, k in m.subgraph(c).edges(keys=True)), -len(c)))
         trail = _longest_path(m.subgraph(comp).copy(), weight)
@@ -392,7 +397,7 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     at_junction: dict[int, list] = {}
     for n in graph.nodes:
         lab = labels.get(n, "UNLABELED")
-        if lab == "UNLABELED" and _arc_length(graph, n) >= MAX_SPUR_M:
+        if lab == "UNLABELED" and branch_length_m(graph, n) >= MAX_SPUR_M:
             lab = _DELETED
         for key in _end_keys(graph, n):
             if key[0] == "j":
@@ -485,11 +490,6 @@ MAX_SPUR_M = 0.06
 
 #: Neighbour label standing for an UNLABELED branch longer than a spur.
 _DELETED = "UNLABELED (deleted)"
-
-
-def _arc_length(graph, n) -> float:
-    pts = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
-    return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()) if len(pts) > 1 else 0.0
 
 
 def _counts_as_free(end, nbrs) -> bool:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 __all__ = ["PARTS", "Label", "LABELS", "LABEL_NAMES", "label", "label_color",
            "covered_parts", "label_for_parts", "label_side",
-           "topology_signature", "canonical_topology"]
+           "label_base", "topology_signature", "canonical_topology"]
 
 #: Fine ground-truth parts (person's own left/right), as written by ``synth``.
 PARTS: tuple[str, ...] = (
@@ -197,6 +197,11 @@ def label_for_parts(present: Iterable[str], *, head_share: float = 0.0,
     if any(q.startswith("foot") for q in p):
         return "LEG_A"  # a foot cut off at the ankle by a junction
     return "UNLABELED"
+
+
+def label_base(name: str) -> str:
+    """A Table 1 label without its limb instance: ``"ARM_A"`` -> ``"ARM"``."""
+    return name[:-2] if name.endswith(("_A", "_B")) else name
 
 
 def label_side(parts: Iterable[str]) -> str | None:
