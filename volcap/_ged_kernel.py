@@ -359,10 +359,11 @@ def pair_bound(vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
 
     Every g1 node is deleted (its volume) or substituted (at least its cheapest
     pair cost), so the sum of those minima bounds the node part of any edit path;
-    likewise for the g2 nodes (inserted or substituted). O(n1 n2), no allocation.
+    likewise for the g2 nodes (inserted or substituted). One O(n1 n2) pass.
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
+    col_min = vol2.copy()  # insertion, until a cheaper substitution is seen
     row = 0.0
     for i in range(n1):
         m = vol1[i]
@@ -370,15 +371,12 @@ def pair_bound(vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
             c = _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
             if c < m:
                 m = c
+            if c < col_min[j]:
+                col_min[j] = c
         row += m
     col = 0.0
     for j in range(n2):
-        m = vol2[j]
-        for i in range(n1):
-            c = _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
-            if c < m:
-                m = c
-        col += m
+        col += col_min[j]
     return max(row, col)
 
 

@@ -31,6 +31,9 @@ from pathlib import Path
 
 import numpy as np
 
+# Part-label scoring lives in its own module; re-exported here, where it always was.
+from .label_accuracy import (NEAREST_PART_VOXELS, branch_label_counts, junction_zone_mask,
+                             label_counts)
 from .labels import canonical_topology
 
 __all__ = ["FrameMetrics", "Report", "ESTIMATE_JOINTS", "EXTREMITIES", "LIMB_KINDS",
@@ -53,7 +56,6 @@ LIMB_KINDS: dict[str, tuple[str, ...]] = {
 }
 #: An extremity further than this from the truth fails the frame (metres).
 EXTREMITY_TOLERANCE_M = 0.10
-from .label_accuracy import NEAREST_PART_VOXELS  # noqa: E402  (re-exported)
 #: Stages outside the compute path (image decoding is reported separately, issue 6).
 IO_STAGES = ("decode",)
 #: Issue 6 floors: (metric key in the summary, comparison, value).
@@ -192,10 +194,6 @@ def assign_sides(estimate: Mapping[str, Sequence[float]],
                 best, best_cost = cand, cost
         out.update({n: g for n, g in best.items() if g in truth})
     return out
-
-
-# Part-label scoring lives in its own module (re-exported here, where it always was).
-from .label_accuracy import branch_label_counts, junction_zone_mask, label_counts  # noqa: E402
 
 
 # --- one frame ------------------------------------------------------------------------

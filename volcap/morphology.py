@@ -242,7 +242,6 @@ def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str =
     if volume.n_voxels == 0:
         return volume
     occ, off = _padded(volume, r_close + 2)
-    cube = structure(26)
     lab, n0 = _label(occ, 26)
     if keep_largest and n0 > 1:
         sizes = np.bincount(lab.ravel())
