@@ -262,11 +262,6 @@ LEG_BONES: frozenset = frozenset(f"{side}{b}" for side in ("Left", "Right")
                                  for b in ("UpLeg", "Leg", "Foot"))
 
 
-def _legs(pose: Pose) -> tuple:
-    """The pose's leg rotations, rounded, as a hashable key (absent bone = rest)."""
-    return _bones_key(pose, LEG_BONES)
-
-
 def _arm_bones(side: str) -> frozenset:
     return frozenset(f"{side}{b}" for b in ("Shoulder", "Arm", "ForeArm", "Hand"))
 
@@ -307,9 +302,22 @@ def mix_poses(upper: Pose, lower: Pose | None = None, *, left_arm: Pose | None =
 
 
 def _bones_key(pose: Pose, bones) -> tuple:
+    """The pose's rotations of ``bones``, rounded, as a hashable key (absent = rest)."""
     return tuple((b, tuple(np.round(np.degrees(np.asarray(pose.rotations[b], float)), 3)))
                  for b in sorted(bones) if b in pose.rotations
                  and np.any(np.asarray(pose.rotations[b], float) != 0))
+
+
+def _legs(pose: Pose) -> tuple:
+    return _bones_key(pose, LEG_BONES)
+
+
+def _postures(library: dict, names, bones) -> dict:
+    """Distinct postures of ``bones`` among ``names``: key -> first pose showing it."""
+    out: dict = {}
+    for n in names:
+        out.setdefault(_bones_key(library[n], bones), n)
+    return out
 
 
 #: Poses whose arms hold each other or the legs: their arms are not mixed singly.
@@ -327,16 +335,8 @@ def arm_mix_triples(library: dict, names=None, *,
     are the left-arm pose's.
     """
     names = [n for n in (library if names is None else names) if n not in exclude]
-    firsts = {}
-    for side in "lr":
-        seen: dict = {}
-        for n in names:
-            seen.setdefault(_bones_key(library[n], ARM_BONES[side]), n)
-        firsts[side] = list(seen.values())
-    leg_first: dict = {}
-    for n in names:
-        leg_first.setdefault(_legs(library[n]), n)
-    legs = list(leg_first.values())
+    firsts = {side: list(_postures(library, names, ARM_BONES[side]).values()) for side in "lr"}
+    legs = list(_postures(library, names, LEG_BONES).values())
     out = []
     for a in firsts["l"]:
         for b in firsts["r"]:
@@ -355,9 +355,7 @@ def mix_pairs(library: dict, names=None, *, exclude=("full",)) -> list[tuple[str
     are skipped.
     """
     names = [n for n in (library if names is None else names) if n not in exclude]
-    legs: dict = {}
-    for n in names:
-        legs.setdefault(_legs(library[n]), n)
+    legs = _postures(library, names, LEG_BONES)
     return [(u, lo) for u in names for key, lo in legs.items()
             if key != _legs(library[u])]
 
