@@ -76,8 +76,10 @@ def markdown(results: dict, sets=SETS) -> str:
             "Issue 6 floors: topology >= 90 %, part labels >= 90 %, extremity error <= 50 mm mean, "
             ">= 30 frames per second. `n/a`: not measured.", "",
             "## What each change bought", "",
-            "Measured on the same three frame sets, each row adding one change to the one above "
-            "(topology / part labels / extremity error mean, per set: library A, library B, walk):", "",
+            "Recorded during development on the same three frame sets, each row adding one change "
+            "to the one above (topology / part labels / extremity error mean, per set: library A, "
+            "library B, walk). This script does not re-measure these rows; the table above is "
+            "this run's:", "",
             "| change | topology % | part labels % | extremity mm |", "|---|---|---|---|",
             "| library poses + 3 jittered variants (922 graphs) | 89.7 / 100 / 20 | 92.2 / 92.2 / 91.8 | "
             "44.5 / 49.7 / 68.1 |",
