@@ -233,6 +233,64 @@ def test_hand_on_head_loop_puts_head_top_at_the_head_not_at_a_junction(same_junc
     assert np.linalg.norm(top - (H + [0.0, 0.0, 0.05])) < VOXEL
 
 
+@pytest.mark.parametrize("reverse", [False, True])
+def test_free_ended_head_uparm_is_a_head_with_its_top(reverse):
+    # The automatic labelling calls a head branch that owns the top of an upper arm
+    # lying against the shoulder HEAD_UPARM. With a free top end and no forearm it
+    # is read as a HEAD: chest, neck, head_top at the top, no shoulder/elbow there.
+    g = stick_figure()
+    g.nodes[0]["label"] = "HEAD_UPARM"
+    if reverse:
+        for key in ("points_m", "radius_m", "end_junctions", "end_types"):
+            g.nodes[0][key] = g.nodes[0][key][::-1]
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert j.point_names["HEAD_UPARM"] == ("chest", "neck", "head_top")
+    assert np.linalg.norm(j.positions["head_top"] - H) < VOXEL
+    # the arms keep their own shoulders and elbows
+    assert np.linalg.norm(j.positions["shoulder_a"] - S_A) < VOXEL
+
+
+def test_a_head_branch_running_out_along_a_web_ends_at_the_heads_top():
+    # Arms held forward: the hull fills the space above them, and the head's branch
+    # climbs to the head, then runs 40 cm forward along that web, ending at chin
+    # height. head_top is the top of the highest ball, not the web's far end.
+    g = stick_figure()
+    web_end = H + [0.0, -0.40, -0.12]
+    pts = sample([C, N, H, web_end])
+    rad = np.full(len(pts), 0.05)
+    g.nodes[0].update(points_m=pts, radius_m=rad, tips_m=[None, web_end + [0, -0.03, 0]])
+    j = fit_joints(g, labels_of(g))
+    assert np.linalg.norm(j.positions["head_top"] - (H + [0.0, 0.0, 0.05])) < VOXEL
+    # a head whose end is its top is left alone: the tip is used
+    g = stick_figure()
+    top = H + [0.0, 0.0, 0.09]
+    g.nodes[0]["tips_m"] = [None, top]
+    j = fit_joints(g, labels_of(g))
+    assert np.linalg.norm(j.positions["head_top"] - top) < 1e-9
+
+
+def test_head_uparm_keeps_its_arm_reading_when_a_forearm_or_a_sideways_end_says_arm():
+    # Through the head into an upper arm ending at the forearm's junction: Table 1's
+    # chest, neck, shoulder, elbow.
+    elbow = np.array([0.45, 0.0, 1.60])
+    g = nx.Graph()
+    add_branch(g, 0, "HEAD_UPARM", [C, N, S_A + [0, 0, 0.2], elbow], (0, 2))
+    add_branch(g, 1, "LOWARM_A", [elbow, elbow + [0.25, 0.0, 0.05]], (2, -1))
+    add_branch(g, 2, "BODY", [C, P], (0, 1))
+    connect(g)
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert j.point_names["HEAD_UPARM"][-2:] == ("shoulder_a", "elbow_a")
+    # A head leaning on a raised arm, the whole arm in the branch: the free end is
+    # the hand, 0.7 m to the side and barely higher; not read as a head top.
+    g = nx.Graph()
+    hand = np.array([0.70, 0.0, 1.56])
+    add_branch(g, 0, "HEAD_UPARM", [C, N, elbow, hand], (0, -1))
+    add_branch(g, 2, "BODY", [C, P], (0, 1))
+    connect(g)
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert "head_top" not in j.positions
+
+
 def test_legs_joined_at_the_feet_put_the_foot_at_the_bottom_not_at_a_knee():
     # One LEG branch runs from a knee junction down to the feet and up to the other
     # knee's junction, where a long deleted (UNLABELED) shin meets it: that end is

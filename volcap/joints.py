@@ -412,7 +412,7 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     cand_ang: dict[str, list] = {}
     polylines, point_names, curves = {}, {}, {}
     for lab in sorted(by_label):
-        spec = _spec(lab)
+        label_spec = _spec(lab)
         for inst, (pts, rad, ends) in enumerate(join_branches(graph, by_label[lab])):
             name = lab if inst == 0 else f"{lab}#{inst + 1}"
             members = set(by_label[lab])
@@ -423,19 +423,24 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
                         for e in ends]
 
             nbrs = neighbours(ends)
+            read_as = _reading(lab, ends, nbrs, pts, up)
+            spec = label_spec if read_as == _base(lab) else LABEL_POINTS[read_as]
             if (spec.distal_free and spec.distal_up is not None
                     and not any(_counts_as_free(e, nb) for e, nb in zip(ends, nbrs))):
                 pts, rad, ends = _open_loop(spec, pts, rad, ends, up)
                 nbrs = neighbours(ends)
             if _distal_first(spec, ends, nbrs, pts, up, centroid):
                 pts, rad, ends, nbrs = pts[::-1], rad[::-1], ends[::-1], nbrs[::-1]
+            if (spec.distal_free and spec.distal_up and ends[-1][0] == "free"
+                    and ends[-1] != _APEX):
+                pts, rad, ends = _top_before_end(graph, pts, rad, ends, up)
             letter = _letter(lab, nbrs, arm_letters)
             names = [tuple(s.format(x=letter) for s in ns) for ns, _ in spec.points]
             ranks = [r for _, r in spec.points]
             n_seg = len(spec.points) - 1
             if extend_to_surface:
                 pts, rad, tip_used = _with_tips(graph, by_label[lab], pts, rad, ends,
-                                                TIP_REACH_M.get(_base(lab), math.inf))
+                                                TIP_REACH_M.get(read_as, math.inf))
             else:
                 tip_used = (False, False)
             prior = spec.prior or None
@@ -520,6 +525,69 @@ def _open_loop(spec: _Spec, pts, rad, ends, up):
     if step[:apex].sum() <= step[apex:].sum():
         return pts[:apex + 1], rad[:apex + 1], [ends[0], _APEX]
     return pts[apex:][::-1], rad[apex:][::-1], [ends[1], _APEX]
+
+
+#: Labels whose curve, when one end is free, no forearm meets it and the free end
+#: is its top, is read with another label's points. HEAD_UPARM's Table 1 polyline
+#: runs through the head into an upper arm that ends at the forearm's junction, but
+#: the automatic labelling (:mod:`volcap.autolabel`) also gives HEAD_UPARM to a
+#: head branch that owns the top of an upper arm lying against the shoulder or
+#: the head (965 of its 1,013 nodes in the shipped MGDB have no forearm
+#: neighbour). Such a branch ends free at the head's top, so it is a HEAD; it
+#: rises from its junction end to its free end, where an arm joined to the head
+#: (a head leaning on a raised arm, the free end the hand) runs sideways.
+FREE_TOP_READING = {"HEAD_UPARM": "HEAD"}
+
+
+def _reading(label, ends, nbrs, pts, up) -> str:
+    """The label (without A/B) whose points a curve is fitted with (:data:`FREE_TOP_READING`)."""
+    base = _base(label)
+    other = FREE_TOP_READING.get(base)
+    if other is None or len(pts) < 2:
+        return base
+    free = [_counts_as_free(e, nb) for e, nb in zip(ends, nbrs)]
+    if free[0] == free[1] or any(_base(b) == "LOWARM" for nb in nbrs for b in nb):
+        return base
+    chord = (pts[0] - pts[-1]) if free[0] else (pts[-1] - pts[0])
+    rise = float(chord @ up)
+    # Within 45 degrees of up: a head. A raised arm the head leans on (the whole
+    # arm joined to the head, its free end the hand) runs sideways.
+    if rise <= float(np.linalg.norm(chord - rise * up)):
+        return base
+    return other
+
+
+#: How far (metres) the highest ball top of an upward part's curve must rise
+#: above its free end's tip before the curve is cut there (:func:`_top_before_end`).
+#: Two voxels: a head's own end ball and tip agree to about a voxel.
+TOP_MARGIN_M = 0.04
+
+
+def _top_before_end(graph, pts, rad, ends, up):
+    """Cut a curve whose distal end should be its top where its top is.
+
+    With both arms held forward, the hull fills the space above the arms in front
+    of the face (no camera looks between them), and the head's branch climbs to
+    the head and then runs out along that web: its free end and tip lie 40 cm in
+    front of the head, at chin height. The head's top is the highest ball top on
+    the curve (as in :func:`_open_loop`), so when that rises more than
+    :data:`TOP_MARGIN_M` above the free end's tip, the curve is cut there and
+    its end becomes an apex. ``pts`` runs proximal -> distal.
+    """
+    if len(pts) < 3:
+        return pts, rad, ends
+    h = pts @ up + rad
+    apex = int(np.argmax(h))
+    # the apex must be where the curve climbed to, not its proximal end (a body
+    # upside down, whose head hangs from the trunk, is oriented by the graph)
+    if apex in (0, len(pts) - 1) or float((pts[apex] - pts[0]) @ up) <= 0:
+        return pts, rad, ends
+    _, n, side = ends[-1]
+    tip = _free_tip(graph, n, side)
+    end_top = float(tip @ up) if tip is not None else float(h[-1])
+    if h[apex] <= end_top + TOP_MARGIN_M:
+        return pts, rad, ends
+    return pts[:apex + 1], rad[:apex + 1], [ends[0], _APEX]
 
 
 def _free_tip(graph, n, side):
