@@ -219,3 +219,25 @@ def test_owner_matches_brute_force_geodesic_distances(figure):
                      for b in sk.branches])
     own = sk.owner[tuple(idx.T)]
     np.testing.assert_array_equal(dist[own, np.arange(len(idx))], dist.min(axis=0))
+
+
+def test_free_end_tips_are_unbiased_surface_points_of_a_capsule_arm():
+    # The arm capsule's far surface lies anywhere within a voxel beyond the last
+    # voxel centre the hull keeps; the tip (farthest centres + half a voxel) is
+    # then off by at most half a voxel, half the time either way. Without the
+    # half voxel it would fall short by half a voxel on average.
+    from volcap.figures import Capsule, Union
+    pitch = 0.02
+    errors = []
+    for off in np.linspace(0.0005, 0.0195, 9):
+        far = np.array([0.70 + off, 0.0, 1.0])
+        body = Union((Capsule((0, 0, 0.6), (0, 0, 1.2), 0.12),
+                      Capsule((0.0, 0, 1.0), far - (0.04, 0, 0), 0.04)))
+        g = skeletonize_volume(to_volume(body, pitch=pitch))
+        tips = [np.asarray(t) for b in g.branches for t in b.tips_m if t is not None]
+        tip = min(tips, key=lambda t: np.linalg.norm(t - far))
+        assert np.linalg.norm(tip[1:] - far[1:]) < 1e-9  # on the axis
+        errors.append(tip[0] - far[0])
+    errors = np.array(errors) / pitch
+    assert np.abs(errors).max() <= 0.5 + 1e-9
+    assert abs(errors.mean()) < 0.15

@@ -240,7 +240,7 @@ def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
 
 
 def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.0,
-                 cap_vox: float = 0.5) -> np.ndarray:
+                 cap_vox: float = 0.5, surface_vox: float = 0.5) -> np.ndarray:
     """The extremity of a branch's free end: its farthest owned voxels (issue 4).
 
     Thinning stops a branch about one local radius short of the surface (the
@@ -251,7 +251,8 @@ def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.
     the root (in the half-space along the end's direction, and nearer to the
     path beyond the root than to the path before it) are candidates, and the
     tip is the mean of those within ``cap_vox`` of the largest distance from
-    the root. Measuring from a root behind the end, not from the end itself,
+    the root, moved ``surface_vox`` further from the root: voxels are centres,
+    and the hull's surface lies at least half a voxel beyond the last one. Measuring from a root behind the end, not from the end itself,
     makes the top of a round head win over its sides, and the toe of a foot
     plate win over the heel.
 
@@ -267,6 +268,8 @@ def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.
         Root distance behind the end, in end radii (at least one voxel).
     cap_vox : float
         Voxels within this distance of the farthest are averaged (voxels).
+    surface_vox : float
+        Distance from the farthest voxel centres out to the surface (voxels).
 
     Returns
     -------
@@ -320,8 +323,11 @@ def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.
     keep = np.array(keep)
     keep = keep[dist[keep] >= best - cap_vox]
     tip = vox[keep].mean(axis=0)
+    reach = float(np.linalg.norm(tip - root))
     # never shorter than the skeleton's own end
-    return tip if np.linalg.norm(tip - root) >= nt else end.copy()
+    if reach < nt or reach == 0.0:
+        return end.copy()
+    return tip + (tip - root) * (surface_vox / reach)
 
 
 @dataclass(frozen=True, eq=False)
