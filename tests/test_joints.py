@@ -142,8 +142,11 @@ def test_stick_figure_named_joints(reverse):
     # chest (base of the neck) lies on the HEAD curve above the arm junction C
     # (it was C itself under the greedy fit; the prior puts it between C and N)
     assert C[2] < j.positions["chest"][2] < j.positions["neck"][2] < H[2]
+    # The figure's knees (a 17 degree bend) sit at 52 % of its legs, which start at
+    # a hip corner; the prior, measured on thinned legs running from the crotch,
+    # says 45 %, so on so mild a bend the knee lands ~7 cm low.
     for e, want, tol in (("elbow_a", E_A, 0.12), ("elbow_b", E_A * MIRROR, 0.12),
-                         ("knee_a", K_A, 0.06), ("knee_b", K_A * MIRROR, 0.06)):
+                         ("knee_a", K_A, 0.08), ("knee_b", K_A * MIRROR, 0.08)):
         assert np.linalg.norm(j.positions[e] - want) < tol, e
     assert np.linalg.norm(j.positions["chest"][:2] - C[:2]) < 1e-9
     for name, (prev, end, r) in FREE_ENDS.items():

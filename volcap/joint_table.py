@@ -44,20 +44,26 @@ def _P(*items):
     return tuple((tuple(n.split("+")), r) for n, r in items)
 
 
-#: Where the prior fractions come from: arc-length fractions of the rest
-#: joints of the MakeHuman rig (``synth.body.load_body()``: bone heads/tails and
-#: the fingertip/toe-tip landmarks, default body), measured once and hard-coded
-#: here so ``volcap`` does not depend on ``synth``. The arm junction of a
-#: thinned trunk sits near the top of the ``Spine`` bone (``Spine1`` head), so
-#: that point starts the ARM and HEAD chains. Chains (proximal -> distal):
-#: ARM Spine1 -> LeftArm -> ForeArm -> Hand -> fingertip (0.82 m):
-#: shoulder 0.23, elbow 0.51; LEG Hips -> UpLeg -> Leg -> Foot -> toe tip
-#: (1.12 m): hip 0.10, knee 0.48; HEAD Spine1 -> Neck -> Head -> Head tail
-#: (0.41 m): chest 0.38, neck 0.65; BODY_LEGS Neck -> Hips -> knees -> toes:
+#: Where the prior fractions come from. ARM, LEG and the HEAD's neck: measured
+#: where the fit uses them, on the joined skeleton curves (tips included) of
+#: captures estimated with the shipped MGDB, on *training* body shapes (library
+#: poses at height x0.95/thickness x1.0 and x1.08/x1.35, 80 random poses at
+#: x1.0/x1.2; ``tools/measure_priors.py``, clean limbs only): ARM shoulder 0.224,
+#: elbow 0.499, wrist 0.774; LEG hip 0.083, knee 0.448, ankle 0.804; HEAD neck
+#: 0.599 (medians; knee IQR 0.430-0.464). The first version took them from the
+#: MakeHuman rig's rest joints (ARM 0.23/0.51/0.785, LEG 0.10/0.48/0.82, HEAD
+#: neck 0.65), but a thinned leg starts at the crotch junction and runs down the
+#: thigh's middle, not through the hip joint, so those put knees ~4 cm low. The
+#: HEAD's chest keeps the rig's 0.38: the measured 0.333 fitted chests worse on
+#: the same training captures (the fit also weighs the curve's corners). The
+#: remaining labels still use the rig (``synth.body.load_body()``, default body;
+#: the arm junction of a thinned trunk sits near the ``Spine1`` head):
+#: BODY_LEGS Neck -> Hips -> knees -> toes:
 #: pelvis 0.34, knees 0.62; FULL toes -> Hips -> Neck -> Head -> top: pelvis
 #: 0.57, chest 0.86, neck 0.92; Hips -> Neck -> Head -> top: chest/neck 0.67
 #: / 0.81; ARM_C (both arms, hands clasped): 0.12, 0.25, 0.5, 0.75, 0.88.
-PRIOR_SOURCE = "MakeHuman rig rest joints (synth.body.load_body), see comment above"
+PRIOR_SOURCE = ("skeleton curves of training captures (tools/measure_priors.py) for ARM, LEG "
+                "and the HEAD's neck; MakeHuman rig rest joints for the rest; see comment above")
 
 #: Standard deviation of the prior fractions (fraction of the curve length):
 #: body proportions vary by a few percent, and skeleton ends by about a voxel.
@@ -78,7 +84,7 @@ LABEL_POINTS: dict[str, _Spec] = {
                   prior=(0.0, 0.11, 0.32, 0.57, 0.86, 0.92, 1.0), hidden=(1, 2)),
     "HEAD": _Spec(_P(("chest", 0), ("neck", 0), ("head_top", 0)),
                   proximal_near=_TRUNK | {"ARM"}, distal_up=True,
-                  prior=(0.0, 0.38, 0.65, 1.0), hidden=(0,)),
+                  prior=(0.0, 0.38, 0.60, 1.0), hidden=(0,)),
     "BODY": _Spec(_P(("chest", 1), ("pelvis", 0)), distal_free=False,
                   proximal_near=_UPPER, distal_near=_LOWER, distal_up=False),
     "LOWBODY": _Spec(_P(("chest", 2), ("pelvis", 0)), distal_free=False,
@@ -87,13 +93,13 @@ LABEL_POINTS: dict[str, _Spec] = {
     # An arm whose hand touches the body has two junction ends: the shoulder's is
     # where the head and the other arm start, the hand's meets the legs or lower trunk.
     "ARM": _Spec(_P(("chest", 1), ("shoulder_{x}", 0), ("elbow_{x}", 0), ("hand_{x}", 0)),
-                 limb=True, prior=(0.0, 0.23, 0.51, 0.785, 1.0), hidden=(3,),
+                 limb=True, prior=(0.0, 0.22, 0.50, 0.77, 1.0), hidden=(3,),
                  proximal_near=frozenset({"HEAD", "ARM", "HEAD_UPARM", "BODY_ARM", "BODY_UPARM"}),
                  distal_near=frozenset({"LEG", "LOWBODY", "BODY_LEGS"})),
     "LOWARM": _Spec(_P(("elbow_{x}", 1), ("hand_{x}", 0)), limb=True,
                     prior=(0.0, 0.56, 1.0), hidden=(1,)),
     "LEG": _Spec(_P(("pelvis", 1), ("hip_{x}", 0), ("knee_{x}", 0), ("foot_{x}", 0)),
-                 distal_up=False, limb=True, prior=(0.0, 0.10, 0.48, 0.82, 1.0),
+                 distal_up=False, limb=True, prior=(0.0, 0.08, 0.45, 0.80, 1.0),
                  hidden=(3,)),
     "HEAD_BODY_ARMS": _Spec(_P(("pelvis", 1), ("neck", 1), ("head_top", 0)),
                             proximal_near=_LOWER, distal_up=True, prior=(0.0, 0.81, 1.0)),
