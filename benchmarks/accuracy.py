@@ -66,7 +66,8 @@ def markdown(results: dict, sets=SETS) -> str:
            "(one pose's upper body on another's legs, one pose's left arm with another's right: "
            "`mgdb generate --mix`) on body shapes height x{0.95, 1.0, 1.08} and thickness "
            "x{1.0, 1.2, 1.35}; the library sets below use other shapes, the walk is a motion the "
-           "database never saw. Metrics are those of `volcap eval` (docs/evaluation.md): topology = "
+           "database never saw (on the default body, one of the database's shapes). Metrics are "
+           "those of `volcap eval` (docs/evaluation.md): topology = "
            "the matched model's topology class equals the frame's ground-truth class; part labels = "
            "share of skeleton voxels (outside junction balls) whose label covers the true part; joints "
            "in mm, extremities = head_top, hands (fingertips), feet (toe tips).", ""]
@@ -96,8 +97,18 @@ def markdown(results: dict, sets=SETS) -> str:
             "92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 52.5 |",
             "| + long deleted branches are not spurs: legs joined at the feet | "
             "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 40.8 / 48.2 / 51.7 |",
-            "| + a tip must lie within the part's reach of its skeleton end (shipped) | "
-            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 39.1 / 46.7 / 51.1 |", "",
+            "| + a tip must lie within the part's reach of its skeleton end | "
+            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 39.1 / 46.7 / 51.1 |",
+            "| + a free-topped HEAD_UPARM is a head: head_top estimated in 33 more walk frames, "
+            "no elbow on the head (MPJPE 62.5 / 60.4 / 118.8 -> 55.1 / 53.8 / 88.0 mm) | "
+            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 38.7 / 47.1 / 51.3 |",
+            "| + an upward part's curve is cut at its top (the web above forward arms) | "
+            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 34.5 / 42.8 / 51.3 |",
+            "| + tips half a voxel further out, on the surface, not the last voxel centre | "
+            "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 32.8 / 40.9 / 49.4 |",
+            "| + joint priors measured on training skeleton curves (MPJPE 53.4 / 52.1 / 87.7 -> "
+            "51.2 / 48.5 / 84.9 mm; shipped) | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
+            "32.8 / 40.9 / 49.4 |", "",
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",
@@ -118,16 +129,34 @@ def markdown(results: dict, sets=SETS) -> str:
             "* **A hand at the elbow.** When a forearm merges with the trunk, the free arm branch "
             "ends at the elbow and the hand is put there (0.2-0.35 m). Limb completion "
             "(docs/matching.md) only helps when the forearm is a branch of its own.",
-            "* **Phantom volume of the visual hull.** With both arms forward (arms_forward, squat, "
+            "* **Phantom volume of the visual hull.** With both arms forward (arms_forward, "
             "knee_raised_r) the ceiling cameras cannot carve the space in front of the face above the "
-            "arms; the head branch runs into it and head_top lands 0.2-0.45 m forward. This is the "
-            "hull, not the matcher (section 3.3 of the paper names the same effect).",
+            "arms; the head branch climbs to the head and then runs out along it. The curve is now "
+            "cut at its highest ball top (docs/joints.md), which took head_top from 0.35-0.45 m to "
+            "0.09-0.12 m off; the rest is the web's own height above the crown. This is the hull, "
+            "not the matcher (section 3.3 of the paper names the same effect).",
+            "* **head_top is the Head bone's tail** (issue 3), not the crown. On the default body at "
+            "rest it lies 6.2 cm behind and 0.9 cm below the head's highest skin vertex; on the "
+            "two library shapes 7.1 cm, and at thickness x1.35 9.0 cm. The estimate is the top of "
+            "the head's volume, so even a perfect crown scores 6-9 cm. Walk head_top: median "
+            "56 mm, in most frames almost all of it along the walking direction. Nothing in a "
+            "hull tells front from back, so the estimate is not shifted.",
+            "* **Hands 2 cm short.** Carving at 2 cm keeps no voxel centre in the last 2 cm of the "
+            "fingers: the fingertip lies 23-25 mm from the nearest hull voxel, before and after "
+            "cleanup. Hand tips measured along the true hand direction are 16-21 mm short (feet: "
+            "-8 to +3 mm).",
+            "* **Legs touching.** Feet side by side or crossed close the legs into loops (walk "
+            "frames 60, 600). The matched model's legs then cover a thigh and a U through both "
+            "shins, and one foot lands at a knee junction (0.2-0.43 m).",
             "* **The edge of the field of view.** The walk reaches 1.5 m from the centre, where not "
             "every camera sees the feet: the strict intersection cut limbs off (85-99 % of the body "
-            "kept); carving with `min_views=6` keeps 99.5 % (docs/carving.md).",
-            "* **Joints inside limbs.** Hips and knees (median 60-90 mm on the library) are placed by "
-            "the polyline fit with an anthropometric prior (docs/joints.md); a straight leg has no "
-            "corner to find.",
+            "kept); carving with `min_views=6` keeps 99.5 % (docs/carving.md). In walk frame 740 a "
+            "foot raised behind reaches 2.0 m from the centre; it is seen by fewer than 6 cameras, "
+            "so it is not carved (foot_r 0.28 m off).",
+            "* **Joints inside limbs.** Hips and knees (median 38-90 mm on the library) are placed "
+            "by the polyline fit with a prior on their arc-length fractions (docs/joints.md); a "
+            "straight leg has no corner to find. The hip joint also lies 5-6 cm to the side of the "
+            "thinned leg, which starts at the crotch junction.",
             ""]
     for k, m in results.items():
         out += [f"## {titles[k]}", ""]
