@@ -314,6 +314,29 @@ def test_legs_joined_at_the_feet_put_the_foot_at_the_bottom_not_at_a_knee():
     assert np.linalg.norm(j.positions["foot_a"] - knee_b) < VOXEL
 
 
+def test_a_hand_closed_into_a_ring_is_still_the_arms_free_end():
+    # Thumb and finger touching close a 12 cm ring at the hand: the arm's far end is
+    # a junction where only that UNLABELED ring meets. The ring leads nowhere, so the
+    # end is free and the hand is there, not at the arm's other end, a junction low
+    # on the trunk where BODY ends and LOWBODY starts (LOWBODY marks an arm's
+    # distal end when a hand touches the hip).
+    low = C + [0.0, 0.0, -0.1]
+    shoulder, elbow = low + [0.15, 0.0, 0.02], low + [0.3, 0.0, -0.2]
+    ring = [W_A, W_A + [0.04, 0.0, 0.03], W_A + [0.08, 0.0, 0.0], W_A + [0.04, 0.0, -0.03], W_A]
+    g = nx.Graph()
+    add_branch(g, 0, "HEAD", [C, N, H], (0, -1), 0.09)
+    add_branch(g, 1, "ARM_B", [C, S_A * MIRROR, E_A * MIRROR, W_A * MIRROR], (0, -1))
+    add_branch(g, 2, "BODY", [C, low], (0, 2))
+    add_branch(g, 3, "ARM_A", [low, shoulder, elbow, W_A], (2, 5))
+    add_branch(g, 4, "UNLABELED", ring, (5, 5))
+    add_branch(g, 5, "LOWBODY", [low, P], (2, 1))
+    add_branch(g, 6, "LEG_A", [P, HIP_A, K_A, F_A], (1, -1), 0.04)
+    add_branch(g, 7, "LEG_B", [P, HIP_A * MIRROR, K_A * MIRROR, F_A * MIRROR], (1, -1), 0.04)
+    connect(g)
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert np.linalg.norm(j.positions["hand_a"] - W_A) < VOXEL
+
+
 def test_a_tip_beyond_the_parts_reach_is_not_used():
     # A hand curled against the face owns face voxels: its "tip" lies far from the
     # palm. Within TIP_REACH_M the tip is the hand; beyond it, the end is extended

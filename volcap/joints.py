@@ -195,11 +195,14 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
         if lab != "UNLABELED":
             by_label.setdefault(lab, []).append(n)
     # junction id -> labels of the branches ending there; a deleted branch longer
-    # than a spur is _DELETED, so an end meeting it does not count as free
+    # than a spur is _DELETED, so an end meeting it does not count as free. A ring
+    # leaving and re-entering one junction (thumb and finger closed into a loop at
+    # a hand) leads nowhere, so it counts as a spur at any length.
     at_junction: dict[int, list] = {}
     for n in graph.nodes:
         lab = labels.get(n, "UNLABELED")
-        if lab == "UNLABELED" and branch_length_m(graph, n) >= MAX_SPUR_M:
+        if (lab == "UNLABELED" and branch_length_m(graph, n) >= MAX_SPUR_M
+                and not _is_ring(graph, n)):
             lab = _DELETED
         for key in _end_keys(graph, n):
             if key[0] == "j":
@@ -292,11 +295,18 @@ _APEX = ("free", None, None)
 
 #: UNLABELED branches shorter than this (metres along the skeleton) are spurs
 #: (fingers, thumb, heel) and an end meeting only them counts as free; longer ones
-#: are real parts the edit path deleted (two lower legs joined at the feet).
+#: are real parts the edit path deleted (two lower legs joined at the feet), unless
+#: they are rings back to the same junction (a hand closed into a loop).
 MAX_SPUR_M = 0.06
 
 #: Neighbour label standing for an UNLABELED branch longer than a spur.
 _DELETED = "UNLABELED (deleted)"
+
+
+def _is_ring(graph, n) -> bool:
+    """True for a branch whose two ends are the same junction."""
+    a, b = _end_keys(graph, n)
+    return a == b and a[0] == "j"
 
 
 def _counts_as_free(end, nbrs) -> bool:
