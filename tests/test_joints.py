@@ -337,6 +337,29 @@ def test_a_hand_closed_into_a_ring_is_still_the_arms_free_end():
     assert np.linalg.norm(j.positions["hand_a"] - W_A) < VOXEL
 
 
+def test_feet_merged_into_one_branch_are_both_legs_feet():
+    # Feet side by side: the thighs are one BODY_LEGS branch down to the knees, the
+    # two shins (LEG_A, LEG_B) run from the knees' junction to the ankles' junction,
+    # and the merged feet are one UNLABELED branch from there to the toes. Both feet
+    # are at its free end, not at the ankles' junction.
+    knees, ankles = np.array([0.0, 0.0, 0.45]), np.array([0.0, 0.0, 0.08])
+    toes = np.array([0.0, -0.16, 0.03])
+    g = nx.Graph()
+    add_branch(g, 0, "HEAD", [C, N, H], (0, -1), 0.09)
+    add_branch(g, 1, "BODY_LEGS", [C, P, knees], (0, 2))
+    add_branch(g, 2, "LEG_A", [knees, knees + [0.06, 0.0, -0.18], ankles], (2, 3))
+    add_branch(g, 3, "LEG_B", [knees, knees - [0.06, 0.0, 0.18], ankles], (2, 3))
+    add_branch(g, 4, "UNLABELED", [ankles, toes], (3, -1))
+    connect(g)
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    for foot in ("foot_a", "foot_b"):
+        assert np.linalg.norm(j.positions[foot] - toes) < VOXEL, foot
+    # the branch below the ankles leading to another junction is not a shared foot
+    g.nodes[4]["end_junctions"] = [3, 4]
+    j = fit_joints(g, labels_of(g), extend_to_surface=False)
+    assert np.linalg.norm(j.positions["foot_a"] - ankles) < VOXEL
+
+
 def test_a_tip_beyond_the_parts_reach_is_not_used():
     # A hand curled against the face owns face voxels: its "tip" lies far from the
     # palm. Within TIP_REACH_M the tip is the hand; beyond it, the end is extended

@@ -239,6 +239,9 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
             if (spec.distal_free and spec.distal_up and ends[-1][0] == "free"
                     and ends[-1] != _APEX):
                 pts, rad, ends = _top_before_end(graph, pts, rad, ends, up)
+            if spec.distal_free and spec.limb:
+                pts, rad, ends = _shared_extremity(graph, labels, at_junction, members,
+                                                   _base(lab), pts, rad, ends)
             letter = _letter(lab, nbrs, arm_letters)
             names = [tuple(s.format(x=letter) for s in ns) for ns, _ in spec.points]
             ranks = [r for _, r in spec.points]
@@ -400,6 +403,44 @@ def _top_before_end(graph, pts, rad, ends, up):
     if h[apex] <= end_top + TOP_MARGIN_M:
         return pts, rad, ends
     return pts[:apex + 1], rad[:apex + 1], [ends[0], _APEX]
+
+
+def _shared_extremity(graph, labels, at_junction, members, base, pts, rad, ends):
+    """Continue a limb curve that ends at a junction into the extremity its twin shares.
+
+    Feet side by side merge into one branch below the ankles, with a free end at
+    the toes, and both shins end at its junction: the edit path keeps the shins as
+    LEG_A and LEG_B and deletes the merged feet, and limb completion
+    (:mod:`volcap.completion`) leaves the branch UNLABELED because two limbs meet
+    there. When the only branches at the curve's distal junction are one
+    UNLABELED branch with a free end and the other instance of the same limb, the
+    curve is continued through that branch and ends at its free end, so both feet
+    are the merged feet's tip. ``pts`` runs proximal -> distal.
+    """
+    end = ends[-1]
+    if end[0] != "j":
+        return pts, rad, ends
+    others = [(m, labels.get(m, "UNLABELED")) for m, _ in at_junction.get(end[1], [])
+              if m not in members]
+    loose = [m for m, lab in others if lab == "UNLABELED"]
+    twins = [m for m, lab in others if lab != "UNLABELED"]
+    if (len(loose) != 1 or not twins
+            or any(_base(labels[m]) != base for m in twins)):
+        return pts, rad, ends
+    u = loose[0]
+    keys = _end_keys(graph, u)
+    if end not in keys or keys[0] == keys[1]:
+        return pts, rad, ends
+    out = 1 if keys[0] == end else 0
+    if keys[out][0] != "free":
+        return pts, rad, ends
+    p = np.asarray(_attr(graph, u, "points_m"), float).reshape(-1, 3)
+    r = np.asarray(_attr(graph, u, "radius_m"), float).reshape(-1)
+    if out == 0:  # run from the junction out to the free end
+        p, r = p[::-1], r[::-1]
+    if len(p) and np.allclose(p[0], pts[-1]):
+        p, r = p[1:], r[1:]
+    return np.vstack([pts, p]), np.concatenate([rad, r]), [ends[0], keys[out]]
 
 
 def _free_tip(graph, n, side):
