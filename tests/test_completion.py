@@ -78,3 +78,54 @@ def test_branches_at_the_trunk_or_beside_a_complete_limb_stay_unlabelled():
     g2 = split_arm_figure()
     g2.nodes[6]["end_junctions"] = [5, 1]
     assert complete_limbs(g2, labels_of(g2))[6] == "UNLABELED"
+
+
+def split_leg_figure():
+    """Stick figure whose leg A ends at the knee (junction 5): the shin is cut at a
+    second junction (6, mid-shin, where a 4 cm spur leaves) into two deleted
+    branches, 7 (knee -> mid-shin) and 8 (mid-shin -> foot, free)."""
+    g = nx.Graph()
+    mid = (K_A + F_A) / 2
+    parts = [
+        ("HEAD", [C, N, H], (0, -1)),
+        ("ARM_A", [C, S_A, E_A, W_A], (0, -1)),
+        ("ARM_B", [C, S_A * MIRROR, E_A * MIRROR, W_A * MIRROR], (0, -1)),
+        ("BODY", [C, P], (0, 1)),
+        ("LEG_A", [P, HIP_A, K_A], (1, 5)),
+        ("LEG_B", [P, HIP_A * MIRROR, K_A * MIRROR, F_A * MIRROR], (1, -1)),
+        ("UNLABELED", [], ()),  # placeholder id 6, removed below
+        ("UNLABELED", [K_A, mid], (5, 6)),
+        ("UNLABELED", [mid, F_A], (6, -1)),
+        ("UNLABELED", [mid, mid + [0.0, -0.04, 0.0]], (6, -1)),
+    ]
+    for n, (lab, corners, junc) in enumerate(parts):
+        if corners:
+            add_branch(g, n, lab, corners, junc)
+    connect(g)
+    return g
+
+
+def test_a_shin_cut_into_a_chain_of_deleted_branches_joins_its_leg():
+    g = split_leg_figure()
+    before = labels_of(g)
+    after = complete_limbs(g, before)
+    assert (after[7], after[8], after[9]) == ("LEG_A", "LEG_A", "UNLABELED")
+    foot = fit_joints(g, after, extend_to_surface=False).positions["foot_a"]
+    assert np.linalg.norm(foot - F_A) < 0.03
+    assert complete_limbs(g, before, max_chain=1)[7] == "UNLABELED"
+
+
+def test_no_chain_through_labelled_parts_or_beyond_a_limbs_reach():
+    # a hand touching the mid-shin junction: the chain would run through a contact
+    g = split_leg_figure()
+    mid = (K_A + F_A) / 2
+    add_branch(g, 10, "LOWARM_B", [mid, mid + [0.0, 0.3, 0.3]], (6, -1))
+    connect(g)
+    after = complete_limbs(g, labels_of(g))
+    assert (after[7], after[8]) == ("UNLABELED", "UNLABELED")
+    # a chain longer than MAX_CHAIN_M["LEG"] (0.8 m): not the rest of one leg
+    g = split_leg_figure()
+    far = F_A + [0.0, 0.0, -0.5]
+    g.nodes[8]["points_m"] = np.array([(K_A + F_A) / 2, F_A, far])
+    after = complete_limbs(g, labels_of(g))
+    assert (after[7], after[8]) == ("UNLABELED", "UNLABELED")

@@ -8,6 +8,12 @@ bent elbow brushing the trunk) is deleted while the upper arm keeps the ARM
 label, and the hand is then placed at the elbow. Such a branch is recognisable
 without the model: it has a free end and meets exactly one labelled branch, a
 limb, at that limb's far end from the body. It then carries the same limb.
+
+When contacts cut the rest of a limb into *several* deleted branches (a shin
+crossing the other leg: thigh, then two junctions, then the foot), the limb's far
+junction leads through a short chain of deleted branches, touching nothing
+labelled, to a free end. :func:`complete_limbs` then gives the chain the limb's
+label too, nearest chains first, each branch to one limb only.
 """
 
 from __future__ import annotations
@@ -19,7 +25,7 @@ import networkx as nx
 from .joints import MAX_SPUR_M, branch_length_m
 from .labels import label_base
 
-__all__ = ["LIMB_BASES", "MIN_CONTINUATION_M", "complete_limbs"]
+__all__ = ["LIMB_BASES", "MIN_CONTINUATION_M", "MAX_CHAIN_M", "complete_limbs"]
 
 #: Labels (without the A/B instance) a deleted branch can continue.
 LIMB_BASES = frozenset({"ARM", "LOWARM", "LEG"})
@@ -29,9 +35,15 @@ LIMB_BASES = frozenset({"ARM", "LOWARM", "LEG"})
 #: same branches spurs (:data:`volcap.joints.MAX_SPUR_M`).
 MIN_CONTINUATION_M = MAX_SPUR_M
 
+#: Longest chain of deleted branches (metres along the skeleton, at most
+#: ``max_chain`` branches) that continues a limb: the rest of a limb below its
+#: middle joint, with a third for detours and larger bodies. MakeHuman rig: knee to
+#: toe tip 0.58 m, elbow to fingertip 0.40 m (``volcap.joint_table.PRIOR_SOURCE``).
+MAX_CHAIN_M = {"LEG": 0.8, "ARM": 0.55, "LOWARM": 0.55}
+
 
 def complete_limbs(graph: nx.Graph, labels: Mapping, *,
-                   min_length_m: float = MIN_CONTINUATION_M) -> dict:
+                   min_length_m: float = MIN_CONTINUATION_M, max_chain: int = 3) -> dict:
     """Labels with deleted limb continuations relabelled (see the module docstring).
 
     Parameters
@@ -42,7 +54,11 @@ def complete_limbs(graph: nx.Graph, labels: Mapping, *,
     labels : mapping node -> label
         From :func:`volcap.matching.label_branches`.
     min_length_m : float
-        Shortest branch (metres along its skeleton) that is relabelled.
+        Shortest branch (metres along its skeleton) that is relabelled; for a
+        chain, its last (free-ended) branch.
+    max_chain : int
+        Most deleted branches in a chain (see the module docstring); 1 turns
+        chains off.
 
     Returns
     -------
@@ -52,7 +68,12 @@ def complete_limbs(graph: nx.Graph, labels: Mapping, *,
         junction when that branch is a limb (:data:`LIMB_BASES`) whose other end
         is not free (so the junction is the limb's distal end) and no other
         labelled branch meets there. Of several such branches at one junction only
-        the longest is relabelled.
+        the longest is relabelled. Then a limb label with no free end yet, whose
+        branch ends at a junction touching no other labelled branch, takes the
+        shortest chain of 2 to ``max_chain`` UNLABELED branches from there to a
+        free end that passes no junction touching a labelled branch and is at
+        most :data:`MAX_CHAIN_M` long; chains are given out nearest first, each
+        branch once.
     """
     out = dict(labels)
     at_junction: dict[int, list] = {}
@@ -80,4 +101,54 @@ def complete_limbs(graph: nx.Graph, labels: Mapping, *,
             best[j] = (length, n, labels[named[0]])
     for _, n, limb_label in best.values():
         out[n] = limb_label
+    if max_chain >= 2:
+        _complete_chains(graph, out, at_junction, min_length_m, max_chain)
     return out
+
+
+def _complete_chains(graph, out: dict, at_junction: dict, min_length_m: float,
+                     max_chain: int) -> None:
+    """Second rule of :func:`complete_limbs`, applied to ``out`` in place."""
+    def ends(n):
+        return [int(j) for j in graph.nodes[n].get("end_junctions", ())]
+
+    def labelled(m):
+        return out.get(m, "UNLABELED") != "UNLABELED"
+
+    has_free = {out[n] for n in graph.nodes if labelled(n) and -1 in ends(n)}
+    offers = []  # (chain length, limb label, chain branches)
+    for n in graph.nodes:
+        lab = out.get(n, "UNLABELED")
+        base = label_base(lab)
+        if base not in MAX_CHAIN_M or lab in has_free or len(ends(n)) != 2 or -1 in ends(n):
+            continue
+        far = [j for j in ends(n)
+               if not any(labelled(m) for m in at_junction.get(j, ()) if m != n)]
+        if len(far) != 1 or len(set(ends(n))) != 2:
+            continue
+        # depth-first over UNLABELED branches from the far junction
+        stack = [(far[0], (), 0.0)]
+        while stack:
+            j, chain, length = stack.pop()
+            for m in at_junction.get(j, ()):
+                if labelled(m) or m in chain or len(set(ends(m))) != 2:
+                    continue
+                e = ends(m)
+                nxt = e[1] if e[0] == j else e[0]
+                total = length + branch_length_m(graph, m)
+                if total > MAX_CHAIN_M[base]:
+                    continue
+                if nxt == -1:
+                    if len(chain) >= 1 and branch_length_m(graph, m) >= min_length_m:
+                        offers.append((total, lab, chain + (m,)))
+                elif len(chain) + 1 < max_chain and not any(
+                        labelled(x) for x in at_junction.get(nxt, ())):
+                    stack.append((nxt, chain + (m,), total))
+    done, used = set(), set()
+    for total, lab, chain in sorted(offers, key=lambda o: (o[0], o[1], [str(c) for c in o[2]])):
+        if lab in done or used.intersection(chain):
+            continue
+        for m in chain:
+            out[m] = lab
+        done.add(lab)
+        used.update(chain)
