@@ -26,6 +26,14 @@ SETS = {
                               title="pose library, body height x0.92, thickness x1.25"),
     "walk_every20": dict(kind="bvh", frames="0:994:20", height_scale=1.0, thickness_scale=1.0,
                          title="CMU 131_01 walk, every 20th frame, default body"),
+    # Not the sets: how far the walk's numbers carry to the frames between
+    # and to a body shape the database was not built on.
+    "walk_from10": dict(kind="bvh", frames="10:994:20", height_scale=1.0, thickness_scale=1.0,
+                        title="CMU 131_01 walk, every 20th frame from frame 10, default body"),
+    "walk_h104_t110": dict(kind="bvh", frames="0:994:20", height_scale=1.04,
+                           thickness_scale=1.10,
+                           title="CMU 131_01 walk, every 20th frame, body height x1.04, "
+                                 "thickness x1.10"),
 }
 
 
@@ -112,6 +120,19 @@ def markdown(results: dict, sets=SETS) -> str:
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",
+            "## How far the walk's numbers carry", "",
+            "The issue's floors are on the first three sets. The last two are checks, not "
+            "floors. `walk_from10` is the frames between the issue's (every 20th from frame "
+            "10), on the same default body. `walk_h104_t110` is the issue's frames on the first "
+            "library shape, a body the database was not built on. When this report was "
+            "written, the walk's extremity error was 49.4 mm on the issue's frames, 54.8 mm on "
+            "the frames between and 78.1 mm on the other body: the floor holds on the issue's "
+            "frames only, by a small margin. On the taller body in frames 860-980, the raised "
+            "right hand reaches 1.8 m from the centre. Fewer than 6 cameras see it there, so "
+            "it is not carved: the fingertip is 0.09-0.20 m from the nearest hull voxel, and "
+            "hand_r is ~0.2 m off in each of those frames. In the crouch (frames 360-400) the "
+            "edit path deletes a whole arm (frame 360: a 0.64 m branch with a free end) and "
+            "gives ARM to a 0.25 m branch beside it, so that hand lands 0.4-0.7 m off.", "",
             "## Where it fails, and why", "",
             "* **The walk's topology classes.** CMU 131_01 is a stylised walk (\"Michael-Jackson-styled\": "
             "a hand to the head, knee lifts, arms held close to the body). Its ground-truth classes "
