@@ -115,8 +115,12 @@ def markdown(results: dict, sets=SETS) -> str:
             "| + tips half a voxel further out, on the surface, not the last voxel centre | "
             "100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 32.8 / 40.9 / 49.4 |",
             "| + joint priors measured on training skeleton curves (MPJPE 53.4 / 52.1 / 87.7 -> "
-            "51.2 / 48.5 / 84.9 mm; shipped) | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
-            "32.8 / 40.9 / 49.4 |", "",
+            "51.2 / 48.5 / 84.9 mm) | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
+            "32.8 / 40.9 / 49.4 |",
+            "| + a ring at a hand leaves its end free; merged feet; limb completion through "
+            "chains of deleted branches; leg tip reach 25 cm (shipped). These changed only the "
+            "check sets below: the first three took the walk from frame 10 from 63.2 to "
+            "54.8 mm, and the reach took the walk on the other body from 78.1 to 76.3 mm | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 32.8 / 40.9 / 49.4 |", "",
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",

@@ -288,10 +288,14 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
 #: Farthest a free end's tip may lie from the skeleton end, per label (metres).
 #: Measured on the pose library (default body, 2 cm), skeleton end to true
 #: extremity: arm median 8.5 cm, max 13.4; head median 11.8, 90th percentile
-#: 12.3 (a few phantom-volume heads beyond); leg median 5.7, max 19.5. Merged
-#: labels ending in the same extremity get the same reach.
-TIP_REACH_M = {"ARM": 0.15, "LOWARM": 0.15, "HEAD": 0.15, "HEAD_BODY_ARMS": 0.15, "LEG": 0.2,
-               "BODY_LEGS": 0.2}
+#: 12.3 (a few phantom-volume heads beyond); leg median 5.7, max 19.5. Legs were
+#: re-measured on training captures with larger bodies and random poses (library
+#: at height x0.95/thickness x1.0 and x1.08/x1.35, 80 random poses at x1.0/x1.2):
+#: median 9.0, 95th percentile 20.1, max 23.7 cm, hence 25 cm (arms there: 95th
+#: percentile 16.0 cm; a longer arm reach lets curled hands' tips in, so it stays).
+#: Merged labels ending in the same extremity get the same reach.
+TIP_REACH_M = {"ARM": 0.15, "LOWARM": 0.15, "HEAD": 0.15, "HEAD_BODY_ARMS": 0.15, "LEG": 0.25,
+               "BODY_LEGS": 0.25}
 
 #: End key of an opened loop's apex (:func:`_open_loop`): free, but no branch tip.
 _APEX = ("free", None, None)
