@@ -130,7 +130,7 @@ def markdown(results: dict, sets=SETS) -> str:
             "10), on the same default body. `walk_h104_t110` is the issue's frames on the first "
             "library shape, a body the database was not built on. When this report was "
             "written, the walk's extremity error was 49.4 mm on the issue's frames, 54.8 mm on "
-            "the frames between and 78.1 mm on the other body: the floor holds on the issue's "
+            "the frames between and 76.3 mm on the other body: the floor holds on the issue's "
             "frames only, by a small margin. On the taller body in frames 860-980, the raised "
             "right hand reaches 1.8 m from the centre. Fewer than 6 cameras see it there, so "
             "it is not carved: the fingertip is 0.09-0.20 m from the nearest hull voxel, and "
