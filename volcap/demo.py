@@ -97,9 +97,9 @@ def main(argv=None) -> int:
     text = ("# Demo results\n\nLibrary poses and CMU 131_01 walk frames, rendered by `synth`, "
             "estimated with the shipped MGDB; see docs/accuracy.md for the held-out evaluation.\n\n"
             + summary_markdown(sets)
-            + "\nFrames per second here are medians over a dozen frames of a cold start, "
-              "while other work shares the machine; `make bench` (docs/performance.md) "
-              "measures them after warm-up.\n")
+            + "\nFrames per second here are medians over a dozen frames from a cold start "
+              "(the first frame compiles kernels and builds the database index); `make bench` "
+              "(docs/performance.md) measures them after warm-up, with repeats.\n")
     atomic_write_text(out / "summary.md", text)
     print("\n" + text, file=sys.stderr)
     print(f"demo output: {out.resolve()}\n"
