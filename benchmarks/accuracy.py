@@ -118,9 +118,14 @@ def markdown(results: dict, sets=SETS) -> str:
             "51.2 / 48.5 / 84.9 mm) | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
             "32.8 / 40.9 / 49.4 |",
             "| + a ring at a hand leaves its end free; merged feet; limb completion through "
-            "chains of deleted branches; leg tip reach 25 cm (shipped). These changed only the "
-            "check sets below: the first three took the walk from frame 10 from 63.2 to "
-            "54.8 mm, and the reach took the walk on the other body from 78.1 to 76.3 mm | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | 32.8 / 40.9 / 49.4 |", "",
+            "chains of deleted branches; leg tip reach 25 cm. These changed only the check sets "
+            "below: the first three took the walk from frame 10 from 63.2 to 54.8 mm, and the "
+            "reach took the walk on the other body from 78.1 to 76.3 mm | 100 / 100 / 20 | "
+            "92.7 / 92.4 / 94.3 | 32.8 / 40.9 / 49.4 |",
+            "| + head_top moved back from the crown to the bone's tail along the feet's facing "
+            "(shipped; MPJPE 51.2 / 48.5 / 84.9 -> 50.6 / 46.8 / 83.3 mm; check sets 54.8 -> "
+            "51.4 and 76.3 -> 73.2 mm) | 100 / 100 / 20 | 92.7 / 92.4 / 94.3 | "
+            "30.7 / 35.6 / 44.2 |", "",
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",
@@ -161,11 +166,12 @@ def markdown(results: dict, sets=SETS) -> str:
             "0.09-0.12 m off; the rest is the web's own height above the crown. This is the hull, "
             "not the matcher (section 3.3 of the paper names the same effect).",
             "* **head_top is the Head bone's tail** (issue 3), not the crown. On the default body at "
-            "rest it lies 6.2 cm behind and 0.9 cm below the head's highest skin vertex; on the "
-            "two library shapes 7.1 cm, and at thickness x1.35 9.0 cm. The estimate is the top of "
-            "the head's volume, so even a perfect crown scores 6-9 cm. Walk head_top: median "
-            "56 mm, in most frames almost all of it along the walking direction. Nothing in a "
-            "hull tells front from back, so the estimate is not shifted.",
+            "rest it lies 6.1 cm behind and 0.9 cm below the head's highest skin vertex; on the "
+            "two library shapes 7.1 cm away, and at thickness x1.35 9.0 cm. The fit finds the top "
+            "of the head's volume. A hull does not say where the front is, but the feet do, so "
+            "`volcap.facing` moves head_top back along the toes' direction by 0.52 head radii, "
+            "measured on training captures. Where the feet give no direction (merged, vertical or "
+            "disagreeing), head_top stays on the crown and scores the 6-9 cm offset.",
             "* **Hands 2 cm short.** Carving at 2 cm keeps no voxel centre in the last 2 cm of the "
             "fingers: the fingertip lies 23-25 mm from the nearest hull voxel, before and after "
             "cleanup. Hand tips measured along the true hand direction are 16-21 mm short (feet: "

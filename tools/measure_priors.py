@@ -7,7 +7,9 @@ where the fit uses them: on the joined skeleton curves, tips included, of
 captures estimated with the shipped MGDB. Every ground-truth joint is projected
 onto the curve of its limb and its arc-length fraction recorded. Only curves whose
 distal end lies within 6 cm of the true extremity count (a clean limb, not a
-contact or a mislabelled branch).
+contact or a mislabelled branch). The last row is :data:`volcap.facing.HEAD_TAIL_BACK`:
+how far the true ``head_top`` lies behind the top of the head's volume, in head
+radii, along the facing the feet give.
 
 Measure on the *training* body shapes (those ``make mgdb`` builds the database
 from), never on the held-out evaluation captures of ``benchmarks.accuracy``:
@@ -46,6 +48,22 @@ def arc_fraction(curve: np.ndarray, x: np.ndarray) -> tuple[float, float]:
     return float((arc[i] + t[i] * seg[i]) / arc[-1]), float(dist[i])
 
 
+def _head_offset(joints, gt, out) -> None:
+    """How far behind the top of the head's volume the true head_top lies, in head
+    radii along the facing the feet give (:data:`volcap.facing.HEAD_TAIL_BACK`)."""
+    from volcap.facing import facing_from_feet, head_radius_m
+
+    if "head_top" not in joints.positions:
+        return
+    facing = facing_from_feet(joints.curves, joints.point_names)
+    heads = [n for n, names in joints.point_names.items() if names[-1] == "head_top"]
+    if facing is None or not heads:
+        return
+    r = float(np.mean([head_radius_m(joints.curves[n], joints.radii[n]) for n in heads]))
+    e = joints.positions["head_top"] - gt["head_top"]
+    out[("facing", "head_top back / head radius")].append((float(e @ facing) / r, r))
+
+
 def measure(capture_dirs, mgdb="mgdb") -> dict:
     from volcap.completion import complete_limbs
     from volcap.joints import fit_joints
@@ -62,7 +80,8 @@ def measure(capture_dirs, mgdb="mgdb") -> dict:
             best = match(res.graph, db, k=2)[0]
             labels = complete_limbs(res.graph, label_branches(
                 res.graph, db.graphs[best.model_id].graph, best.mapping))
-            joints = fit_joints(res.graph, labels)
+            joints = fit_joints(res.graph, labels, head_back=0.0)
+            _head_offset(joints, gt, out)
             for name, curve in joints.curves.items():
                 base = label_base(name.split("#")[0])
                 if base not in CHAINS or len(curve) < 2:
@@ -87,7 +106,8 @@ def main(argv=None) -> int:
     ap.add_argument("--mgdb", default="mgdb")
     args = ap.parse_args(argv)
     rows = measure(args.captures, args.mgdb)
-    print("| label | joint | n | fraction median | IQR | distance to curve, median (mm) |")
+    print("| label | joint | n | fraction median | IQR | distance to curve (or head radius), "
+          "median (mm) |")
     print("|---|---|---|---|---|---|")
     for (base, jn), v in sorted(rows.items()):
         v = np.asarray(v)

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import networkx as nx
 import numpy as np
@@ -58,6 +58,9 @@ class Joints:
         Label instance -> the name(s) of each polyline vertex, ``+``-joined.
     curves : dict str -> ndarray (n, 3)
         Label instance -> the joined skeleton curve the polyline was fitted to.
+    radii : dict str -> ndarray (n,)
+        Label instance -> the skeleton radius (metres) at every curve point, 0 at
+        appended tips.
     """
 
     positions: dict
@@ -65,6 +68,7 @@ class Joints:
     polylines: dict
     point_names: dict
     curves: dict
+    radii: dict = field(default_factory=dict)
 
 
 def _attr(graph, n, key):
@@ -164,7 +168,7 @@ def _densify(points: np.ndarray, radius: np.ndarray, n_min: int):
 
 
 def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = True,
-               up=(0.0, 0.0, 1.0)) -> Joints:
+               up=(0.0, 0.0, 1.0), head_back: float | None = None) -> Joints:
     """Named joints, angles and fitted polylines of a labelled skeleton (paper 2.4).
 
     Parameters
@@ -181,12 +185,23 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
         at the end (the distance transform), onto the surface.
     up : array_like (3,)
         World up direction, only used when the graph cannot orient a curve.
+    head_back : float, optional
+        ``head_top`` is moved from the top of the head's volume back to the Head
+        bone's tail by this fraction of the head's radius, along the facing the
+        feet give (:func:`volcap.facing.head_tail`); default
+        :data:`volcap.facing.HEAD_TAIL_BACK`, 0 = the top of the volume. Only with
+        ``extend_to_surface``.
 
     Returns
     -------
     Joints
     """
     up = np.asarray(up, float)
+    if head_back is None:
+        from .facing import HEAD_TAIL_BACK
+        head_back = HEAD_TAIL_BACK
+    if not extend_to_surface:
+        head_back = 0.0
     by_label: dict[str, list] = {}
     for n in graph.nodes:
         lab = labels.get(n, "UNLABELED")
@@ -213,6 +228,8 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
                    if _base(lab) in ("ARM", "LOWARM") and lab.endswith(("_A", "_B"))}
 
     pitch = float(graph.graph.get("pitch", 0.02))
+    head_src: list = []  # (rank, curve, vertex) of every head_top candidate
+    radii: dict = {}
     cand_pos: dict[str, list] = {}
     cand_ang: dict[str, list] = {}
     polylines, point_names, curves = {}, {}, {}
@@ -277,12 +294,35 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
                     cand_pos.setdefault(jn, []).append((r, poly[i]))
                     if 0 < i < len(poly) - 1:
                         cand_ang.setdefault(jn, []).append((r, angles[i - 1]))
+                    if jn == "head_top":
+                        head_src.append((r, name, i))
             polylines[name] = poly
             point_names[name] = tuple("+".join(ns) for ns in names)
             curves[name] = pts
+            radii[name] = rad
     positions = {k: _best(v) for k, v in sorted(cand_pos.items())}
     angles = {k: float(_best(v)) for k, v in sorted(cand_ang.items())}
-    return Joints(positions, angles, polylines, point_names, curves)
+    if head_src and head_back:
+        _move_head_top(positions, polylines, curves, radii, point_names, head_src, up,
+                       head_back)
+    return Joints(positions, angles, polylines, point_names, curves, radii)
+
+
+def _move_head_top(positions, polylines, curves, radii, point_names, head_src, up, back):
+    """head_top from the top of the head's volume to the bone's tail (:mod:`volcap.facing`)."""
+    from .facing import facing_from_feet, head_radius_m, head_tail
+
+    facing = facing_from_feet(curves, point_names, up)
+    if facing is None:
+        return
+    r0 = min(r for r, _, _ in head_src)
+    src = [(name, i) for r, name, i in head_src if r == r0]
+    radius = float(np.mean([head_radius_m(curves[n], radii[n]) for n, _ in src]))
+    moved = head_tail(positions["head_top"], positions.get("neck"), radius, facing, up, back)
+    shift = moved - positions["head_top"]
+    positions["head_top"] = moved
+    for name, i in src:
+        polylines[name][i] = polylines[name][i] + shift
 
 
 #: Farthest a free end's tip may lie from the skeleton end, per label (metres).
