@@ -22,7 +22,8 @@ from collections.abc import Mapping
 
 import networkx as nx
 
-from .joints import MAX_SPUR_M, branch_length_m
+from .curves import branch_length_m
+from .joints import MAX_SPUR_M
 from .labels import label_base
 
 __all__ = ["LIMB_BASES", "MIN_CONTINUATION_M", "MAX_CHAIN_M", "complete_limbs"]

@@ -18,6 +18,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from .labels import label_base
+from .polyline import arc_length
 
 __all__ = ["TOE_RUN_M", "HEAD_SPAN_M", "HEAD_TAIL_BACK", "facing_from_feet",
            "head_radius_m", "head_tail"]
@@ -67,7 +68,7 @@ def facing_from_feet(curves: Mapping, point_names: Mapping, up=(0.0, 0.0, 1.0)):
         c = np.asarray(curve, float)
         if len(c) < 2:
             continue
-        arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(c, axis=0), axis=1))])
+        arc = arc_length(c)
         start = c[min(int(np.searchsorted(arc, arc[-1] - TOE_RUN_M)), len(c) - 2)]
         d = c[-1] - start
         d = d - (d @ up) * up
@@ -87,7 +88,7 @@ def head_radius_m(curve, radius) -> float:
     r = np.asarray(radius, float).reshape(-1)
     if len(c) == 0 or len(r) != len(c):
         return float("nan")
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(c, axis=0), axis=1))])
+    arc = arc_length(c)
     return float(r[arc >= arc[-1] - HEAD_SPAN_M].max())
 
 

@@ -35,6 +35,7 @@ from .joint_table import (DEVIATION_SCALE_VOXELS, LABEL_POINTS, PRIOR_SD,  # noq
 from .labels import LABELS
 # Joining branches into curves lives in curves; re-exported here, where it always was.
 from .curves import _attr, _densify, _end_keys, branch_length_m, join_branches  # noqa: F401
+from .facing import HEAD_TAIL_BACK, facing_from_feet, head_radius_m, head_tail
 from .polyline import (_line_costs, _line_costs_numpy, extend_end, fit_polyline,  # noqa: F401
                        interior_angles, split_polyline)
 
@@ -104,7 +105,6 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
     """
     up = np.asarray(up, float)
     if head_back is None:
-        from .facing import HEAD_TAIL_BACK
         head_back = HEAD_TAIL_BACK
     if not extend_to_surface:
         head_back = 0.0
@@ -216,8 +216,6 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
 
 def _move_head_top(positions, polylines, curves, radii, point_names, head_src, up, back):
     """head_top from the top of the head's volume to the bone's tail (:mod:`volcap.facing`)."""
-    from .facing import facing_from_feet, head_radius_m, head_tail
-
     facing = facing_from_feet(curves, point_names, up)
     if facing is None:
         return
@@ -267,6 +265,12 @@ def _counts_as_free(end, nbrs) -> bool:
     return end[0] == "free" or all(b == "UNLABELED" for b in nbrs)
 
 
+def _ball_heights(pts, rad, up, top: bool = True) -> np.ndarray:
+    # The height of the *volume* at each point: the top (bottom) of its maximal ball,
+    # so a head's wide ball beats a raised elbow whose centre line is as high.
+    return pts @ up + (rad if top else -rad)
+
+
 def _open_loop(spec: _Spec, pts, rad, ends, up):
     """The end-to-apex part of a curve whose label's free end was swallowed by a contact.
 
@@ -280,9 +284,7 @@ def _open_loop(spec: _Spec, pts, rad, ends, up):
     """
     if len(pts) < 3:
         return pts, rad, ends
-    # The apex of the *volume*: the top (bottom) of each point's maximal ball, so the
-    # head's wide ball beats a raised elbow whose centre line is as high.
-    h = pts @ up + (rad if spec.distal_up else -rad)
+    h = _ball_heights(pts, rad, up, spec.distal_up)
     apex = int(np.argmax(h) if spec.distal_up else np.argmin(h))
     if apex in (0, len(pts) - 1):
         return pts, rad, ends
@@ -341,7 +343,7 @@ def _top_before_end(graph, pts, rad, ends, up):
     """
     if len(pts) < 3:
         return pts, rad, ends
-    h = pts @ up + rad
+    h = _ball_heights(pts, rad, up)
     apex = int(np.argmax(h))
     # the apex must be where the curve climbed to, not its proximal end (a body
     # upside down, whose head hangs from the trunk, is oriented by the graph)
@@ -379,7 +381,7 @@ def _shared_extremity(graph, labels, at_junction, members, base, pts, rad, ends)
         return pts, rad, ends
     u = loose[0]
     keys = _end_keys(graph, u)
-    if end not in keys or keys[0] == keys[1]:
+    if end not in keys or _is_ring(graph, u):
         return pts, rad, ends
     out = 1 if keys[0] == end else 0
     if keys[out][0] != "free":

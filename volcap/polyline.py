@@ -13,7 +13,13 @@ import numpy as np
 
 from .joint_table import PRIOR_SD
 
-__all__ = ["split_polyline", "fit_polyline", "interior_angles", "extend_end"]
+__all__ = ["arc_length", "split_polyline", "fit_polyline", "interior_angles", "extend_end"]
+
+
+def arc_length(points) -> np.ndarray:
+    """Cumulative length along a curve from its first point: ``(n,)``, ``0`` first."""
+    p = np.asarray(points, float)
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])
 
 
 def _seg_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:

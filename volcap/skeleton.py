@@ -20,6 +20,7 @@ from functools import cached_property
 import numpy as np
 
 from .distance import squared_edt
+from .polyline import arc_length
 # Tracing lives in volcap.tracing; re-exported here, where it always was.
 from .tracing import Trace, trace_branches, voxel_degrees  # noqa: F401
 from .volume import Volume
@@ -97,7 +98,7 @@ def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.
     end = path[-1]
     if len(vox) == 0:
         return end.copy()
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+    arc = arc_length(path)
     r = int(np.searchsorted(arc, arc[-1] - max(1.0, back * float(end_radius_vox))))
     r = min(max(r - 1, 0), len(path) - 1)
     root = path[r]
