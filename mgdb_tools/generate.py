@@ -109,6 +109,14 @@ def _worker_state(unit: WorkUnit):
     return _CACHE["renderer"], _CACHE[ck], _CACHE[bk]
 
 
+def _library() -> dict:
+    """The pose library, parsed once per process (36 ms a parse, thousands of units)."""
+    if "library" not in _CACHE:
+        from synth.poses import load_library
+        _CACHE["library"] = load_library()
+    return _CACHE["library"]
+
+
 def _unit_pose(unit: WorkUnit, body):
     """Rotations and declared topology of a unit.
 
@@ -116,20 +124,19 @@ def _unit_pose(unit: WorkUnit, body):
     centre (a BVH frame's root translation is dropped).
     """
     if unit.kind == "pose":
-        from synth.poses import load_library
-        pose = load_library()[unit.name]
+        pose = _library()[unit.name]
         return pose.rotations, pose.topology
     if unit.kind == "variant":
         import numpy as np
-        from synth.poses import jitter_pose, load_library
+        from synth.poses import jitter_pose
         base = unit.name.split("~", 1)[0]
         rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0),
                                      sum(map(ord, base))])
-        pose = jitter_pose(load_library()[base], rng, sd_deg=unit.jitter_deg)
+        pose = jitter_pose(_library()[base], rng, sd_deg=unit.jitter_deg)
         return pose.rotations, pose.topology
     if unit.kind == "mix":
-        from synth.poses import load_library, mix_poses
-        lib = load_library()
+        from synth.poses import mix_poses
+        lib = _library()
         names = unit.name.split("+")  # upper+legs[+left arm+right arm]
         if len(names) not in (2, 4) or any(n not in lib for n in names):
             raise ValueError(f"mix unit {unit.name!r}: expected upper+legs[+left+right] pose names")
