@@ -34,6 +34,18 @@ def _end_keys(graph, n):
     return [("j", int(j)) if int(j) >= 0 else ("free", n, s) for s, j in enumerate(ej)]
 
 
+def _oriented(graph, n, start) -> tuple[np.ndarray, np.ndarray]:
+    """Branch ``n``'s points and radii, running from its end keyed ``start``."""
+    p = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
+    r = np.asarray(_attr(graph, n, "radius_m"), float).reshape(-1)
+    if len(r) != len(p):
+        raise ValueError(f"graph: node {n!r}: radius_m has {len(r)} values for "
+                         f"{len(p)} points")
+    if _end_keys(graph, n)[0] != start:
+        p, r = p[::-1], r[::-1]
+    return p, r
+
+
 def _longest_path(m: nx.MultiGraph, weight) -> list:
     """Edge sequence of the heaviest trail through a small multigraph (DFS)."""
     best = (-1.0, [], None)
@@ -83,13 +95,7 @@ def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, 
         trail = _longest_path(m.subgraph(comp).copy(), weight)
         pts, rad = [], []
         for v, u, n in trail:
-            p = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
-            r = np.asarray(_attr(graph, n, "radius_m"), float).reshape(-1)
-            if len(r) != len(p):
-                raise ValueError(f"graph: node {n!r}: radius_m has {len(r)} values for "
-                                 f"{len(p)} points")
-            if _end_keys(graph, n)[0] != v:
-                p, r = p[::-1], r[::-1]
+            p, r = _oriented(graph, n, v)
             if pts and np.allclose(pts[-1][-1], p[0]):
                 p, r = p[1:], r[1:]
             pts.append(p)

@@ -34,7 +34,8 @@ from .joint_table import (DEVIATION_SCALE_VOXELS, LABEL_POINTS, PRIOR_SD,  # noq
                           PRIOR_SOURCE, _base, _spec, _Spec)
 from .labels import LABELS
 # Joining branches into curves lives in curves; re-exported here, where it always was.
-from .curves import _attr, _densify, _end_keys, branch_length_m, join_branches  # noqa: F401
+from .curves import (_attr, _densify, _end_keys, _oriented, branch_length_m,  # noqa: F401
+                     join_branches)
 from .facing import HEAD_TAIL_BACK, facing_from_feet, head_radius_m, head_tail
 from .polyline import (_line_costs, _line_costs_numpy, extend_end, fit_polyline,  # noqa: F401
                        interior_angles, split_polyline)
@@ -386,10 +387,7 @@ def _shared_extremity(graph, labels, at_junction, members, base, pts, rad, ends)
     out = 1 if keys[0] == end else 0
     if keys[out][0] != "free":
         return pts, rad, ends
-    p = np.asarray(_attr(graph, u, "points_m"), float).reshape(-1, 3)
-    r = np.asarray(_attr(graph, u, "radius_m"), float).reshape(-1)
-    if out == 0:  # run from the junction out to the free end
-        p, r = p[::-1], r[::-1]
+    p, r = _oriented(graph, u, end)  # from the junction out to the free end
     if len(p) and np.allclose(p[0], pts[-1]):
         p, r = p[1:], r[1:]
     return np.vstack([pts, p]), np.concatenate([rad, r]), [ends[0], keys[out]]
