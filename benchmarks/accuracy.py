@@ -19,6 +19,9 @@ import sys
 import tempfile
 from pathlib import Path
 
+#: The sets the issue's floors are on; the others are checks.
+FLOOR_SETS = ("library_h104_t110", "library_h092_t125", "walk_every20")
+
 SETS = {
     "library_h104_t110": dict(kind="library", height_scale=1.04, thickness_scale=1.10,
                               title="pose library, body height x1.04, thickness x1.10"),
@@ -230,8 +233,8 @@ def main(argv=None) -> int:
         if a.write:
             from volcap.atomic import atomic_write_text
             atomic_write_text(a.write, text)
-            (Path(a.write).with_suffix(".json")).write_text(
-                json.dumps({k: v["summary"] for k, v in res.items()}, indent=1))
+            atomic_write_text(Path(a.write).with_suffix(".json"),
+                              json.dumps({k: v["summary"] for k, v in res.items()}, indent=1))
         print(text)
     return 0
 

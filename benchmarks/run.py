@@ -241,8 +241,43 @@ def markdown_report(r: dict) -> str:
                 f"{100 * mm['db1000_never_searched_fraction']:.0f} %; worst 1,000-graph query "
                 f"{mm['db1000_query_max_s'] * 1e3:.1f} ms; an input with {mm['whiskers_nodes']} branches "
                 f"(whiskers) against a body model: {mm['whiskers_ged_s'] * 1e3:.2f} ms."]
+    out += _accuracy_section(ACCURACY_JSON)
     out += ["", "Raw numbers: `volcap bench --json`.", ""]
     return "\n".join(out)
+
+
+#: Written by ``python -m benchmarks.accuracy --write docs/accuracy.md``.
+ACCURACY_JSON = Path(__file__).resolve().parent.parent / "docs" / "accuracy.json"
+
+
+def _accuracy_section(path: Path) -> list[str]:
+    """The issue's accuracy floors, as last measured by ``benchmarks.accuracy``."""
+    if not path.is_file():
+        return []
+    from benchmarks.accuracy import FLOOR_SETS
+
+    sets = json.loads(path.read_text())
+
+    def cell(s, key, fmt, ok):
+        v = s.get(key)
+        return "n/a" if v is None else fmt.format(v) + ("" if ok(v) else " (not met)")
+
+    out = ["", "Accuracy floors, as last measured by `python -m benchmarks.accuracy` "
+           "(docs/accuracy.md; held-out data, not re-measured by `make bench`). Sets not "
+           "marked floor are checks:", "",
+           "| set | floor? | topology correct (>= 90 %, library) | part labels (>= 90 %) | "
+           "extremity error, mean (<= 50 mm) | frames per second (>= 30) |",
+           "| --- | --- | ---: | ---: | ---: | ---: |"]
+    for name, s in sets.items():
+        if name.startswith("library"):
+            topo = cell(s, "topology_rate", "{:.1%}", lambda v: v >= 0.9)
+        else:  # the issue floors topology on the library frames only
+            topo = cell(s, "topology_rate", "{:.1%}", lambda v: True) + " (reported)"
+        out.append(f"| `{name}` | {'floor' if name in FLOOR_SETS else 'check'} | {topo} | "
+                   f"{cell(s, 'label_accuracy', '{:.1%}', lambda v: v >= 0.9)} | "
+                   f"{cell(s, 'extremity_mean_mm', '{:.1f}', lambda v: v <= 50)} | "
+                   f"{cell(s, 'fps_median', '{:.2f}', lambda v: v >= 30)} |")
+    return out
 
 
 def main(argv=None) -> int:
