@@ -51,7 +51,7 @@ def load(out: Path, sets=SETS) -> dict:
 def run(out: Path, mgdb=None, sets=SETS) -> dict:
     from synth.bvh import default_bvh
     from synth.frames import iter_bvh_frames, iter_library_frames
-    from volcap.cameras import studio8
+    from volcap.hull.cameras import studio8
     from volcap.demo import run_set
 
     rig = studio8()
@@ -173,7 +173,7 @@ def markdown(results: dict, sets=SETS) -> str:
             "rest it lies 6.1 cm behind and 0.9 cm below the head's highest skin vertex; on the "
             "two library shapes 7.1 cm away, and at thickness x1.35 9.0 cm. The fit finds the top "
             "of the head's volume. A hull does not say where the front is, but the feet do, so "
-            "`volcap.facing` moves head_top back along the toes' direction by 0.52 head radii, "
+            "`volcap.joints.facing` moves head_top back along the toes' direction by 0.52 head radii, "
             "measured on training captures. Where the feet give no direction (merged, vertical or "
             "disagreeing), head_top stays on the crown and scores the 6-9 cm offset.",
             "* **Hands 2 cm short.** Carving at 2 cm keeps no voxel centre in the last 2 cm of the "
@@ -231,7 +231,7 @@ def main(argv=None) -> int:
         res = load(out) if a.reuse else run(out, a.mgdb)
         text = markdown(res)
         if a.write:
-            from volcap.atomic import atomic_write_text
+            from volcap.io.atomic import atomic_write_text
             atomic_write_text(a.write, text)
             atomic_write_text(Path(a.write).with_suffix(".json"),
                               json.dumps({k: v["summary"] for k, v in res.items()}, indent=1))

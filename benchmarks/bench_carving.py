@@ -27,11 +27,11 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
     -------
     dict
         ``ours_box_ms``, ``ours_common_ms`` (carving over the figure's box and over
-        the rig's common volume, with a prebuilt :class:`~volcap.carving.Carver`),
+        the rig's common volume, with a prebuilt :class:`~volcap.hull.carving.Carver`),
         ``ours_common_crop_ms`` (the same with ``crop=True``),
-        ``ours_carve_call_ms`` (a repeated :func:`~volcap.carving.carve` call, whose
+        ``ours_carve_call_ms`` (a repeated :func:`~volcap.hull.carving.carve` call, whose
         set-up is cached), ``carver_setup_ms`` (building the common-volume carver,
-        including :func:`~volcap.cameras.common_bounds`), ``open3d_ms``,
+        including :func:`~volcap.hull.cameras.common_bounds`), ``open3d_ms``,
         ``speedup_vs_open3d`` (open3d / ours over the
         same box), ``cleanup_ms`` (on the figure-box hull), ``cleanup_crop_ms`` (on a
         cropped hull, ``crop=True``), voxel counts and ``agreement`` (fraction of our
@@ -39,11 +39,11 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
     """
     import open3d as o3d
 
-    from volcap.cameras import open3d_camera, studio8
-    from volcap.carving import Carver, carve, grid_for_bounds
+    from volcap.hull.cameras import open3d_camera, studio8
+    from volcap.hull.carving import Carver, carve, grid_for_bounds
     from volcap.figures import stick_figure
-    from volcap.morphology import cleanup
-    from volcap.silhouettes import render_shape_mask
+    from volcap.skeleton.morphology import cleanup
+    from volcap.hull.silhouettes import render_shape_mask
 
     rig = studio8(1024, 768)
     fig = stick_figure()

@@ -1,11 +1,11 @@
-"""Benchmark of the exact graph matcher (volcap.matching), paper section 2.3.2c.
+"""Benchmark of the exact graph matcher (volcap.matching.edit_distance), paper section 2.3.2c.
 
 Measures, on realistic skeleton graphs (line graphs of random body-like trees,
 6-9 branches, perturbed attributes):
 
-* the median speed-up of :func:`volcap.matching.graph_edit_distance` over
+* the median speed-up of :func:`volcap.matching.edit_distance.graph_edit_distance` over
   networkx's exact ``graph_edit_distance`` with the same costs (floor: 100x);
-* the time of one whole-database query (:func:`volcap.matching.match`, k=3) on
+* the time of one whole-database query (:func:`volcap.matching.edit_distance.match`, k=3) on
   a 23-graph database (the paper's size; target <= 2 ms) and on a 1,000-graph
   database (target <= 50 ms), after the index is built;
 * the same with the branch-height term (``k3 = 1``, our extension; graphs carry
@@ -23,7 +23,7 @@ import time
 import networkx as nx
 import numpy as np
 
-from volcap.matching import build_index, graph_edit_distance, match
+from volcap.matching.edit_distance import build_index, graph_edit_distance, match
 
 _NX_COSTS = dict(
     node_subst_cost=lambda a, b: abs(a["volume"] - b["volume"]) + abs(a["length"] - b["length"]),
@@ -77,7 +77,7 @@ def body_graph(rng: np.random.Generator, whiskers: int | None = None) -> nx.Grap
     vol, ln = vol / vol.sum(), ln / ln.sum()
     z = {x: _VERTEX_Z.get(x, float(rng.uniform())) for x in tree.nodes}
     for (a, b, d), v, l in zip(tree.edges(data=True), vol, ln):
-        # a noisy stand-in for volcap.attributes.branch_heights
+        # a noisy stand-in for volcap.matching.attributes.branch_heights
         h = 0.5 * (z[a] + z[b]) + rng.normal(0.0, 0.05)
         g.add_node(d["branch"], volume=float(v), length=float(l),
                    height=float(np.clip(h, 0.0, 1.0)))

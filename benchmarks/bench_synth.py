@@ -37,7 +37,7 @@ def bench_synth(repeats: int = 5, *, pose: str = "t_pose", images: bool = True) 
     from synth.poses import load_library
     from synth.render import Renderer
     from synth.skinning import pose_body
-    from volcap.cameras import studio8
+    from volcap.hull.cameras import studio8
 
     rig = studio8()
     body = load_body()

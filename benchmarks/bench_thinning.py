@@ -3,12 +3,12 @@
 Side by side, in one process, on the same input (default: the 2 cm capsule
 person of :func:`volcap.figures.stick_figure`):
 
-* ours (:func:`volcap.distance.squared_edt` + :func:`volcap.thinning.thin`)
+* ours (:func:`volcap.skeleton.distance.squared_edt` + :func:`volcap.skeleton.thinning.thin`)
   vs scikit-image ``skeletonize`` (Lee 1994) on the full array and on the same
   occupied box + 1 (floors: ours <= 5 ms and >= 2x faster than scikit-image on
   the cropped box);
-* skeleton graph (:meth:`volcap.skeleton.Skeleton.from_thinned` with per-branch
-  tables + :func:`volcap.graph.skeleton_graph`, which also assigns every voxel
+* skeleton graph (:meth:`volcap.skeleton.skeletonize.Skeleton.from_thinned` with per-branch
+  tables + :func:`volcap.matching.graph.skeleton_graph`, which also assigns every voxel
   its branch) vs skan ``Skeleton`` + ``summarize`` on the same skeleton
   (floor: ours <= 5 ms).
 
@@ -24,11 +24,11 @@ import json
 import warnings
 
 
-from volcap.distance import squared_edt
+from volcap.skeleton.distance import squared_edt
 from volcap.figures import stick_figure, to_volume
-from volcap.graph import skeleton_graph
-from volcap.skeleton import Skeleton
-from volcap.thinning import thin
+from volcap.matching.graph import skeleton_graph
+from volcap.skeleton.skeletonize import Skeleton
+from volcap.skeleton.thinning import thin
 from volcap.volume import Volume
 from benchmarks._timing import median_ms
 

@@ -45,7 +45,7 @@ def _person_frames(poses=("t_pose", "walk_l", "hands_clasped", "arms_on_body", "
     from synth.poses import load_library
     from synth.render import Renderer
     from synth.skinning import pose_body
-    from volcap.cameras import studio8
+    from volcap.hull.cameras import studio8
 
     rig, body, lib = studio8(), load_body(), load_library()
     with Renderer(rig) as r:
@@ -64,9 +64,9 @@ def bench_end_to_end(repeats: int = 3, mgdb=None) -> dict:
     """
     import tempfile
 
-    from volcap.capture import CaptureWriter, open_capture
+    from volcap.io.capture import CaptureWriter, open_capture
     from volcap.defaults import default_mgdb
-    from volcap.mgdb import load_database
+    from volcap.mgdb.database import load_database
     from volcap.pipeline import Pipeline
 
     rig, frames = _person_frames()
@@ -118,8 +118,8 @@ def collect(repeats: int = 15, only=None) -> dict:
     if "carving" in only:
         report["carving"] = bench_carving(repeats=repeats)
     if "thinning" in only:
-        from volcap.carving import Carver
-        from volcap.morphology import cleanup
+        from volcap.hull.carving import Carver
+        from volcap.skeleton.morphology import cleanup
         rig, frames = _person_frames(poses=("t_pose",))
         person = cleanup(Carver(rig).carve(frames[0][1]))
         report["thinning"] = bench_thinning(person, repeats=max(5, repeats))
@@ -292,7 +292,7 @@ def main(argv=None) -> int:
     if a.json:
         Path(a.json).write_text(json.dumps(report, indent=1))
     if a.write:
-        from volcap.atomic import atomic_write_text
+        from volcap.io.atomic import atomic_write_text
         atomic_write_text(a.write, markdown_report(report))
         print(f"wrote {a.write}", file=sys.stderr)
     return 0

@@ -43,9 +43,9 @@ def pipeline_figure(out: Path) -> Path:
     from synth.poses import load_library
     from synth.render import Renderer
     from synth.skinning import pose_body
-    from volcap.cameras import studio8
+    from volcap.hull.cameras import studio8
     from volcap.defaults import default_mgdb
-    from volcap.mgdb import load_database
+    from volcap.mgdb.database import load_database
     from volcap.pipeline import Pipeline
     from volcap.plots import skeleton_figure
 

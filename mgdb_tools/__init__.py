@@ -1,8 +1,8 @@
 """mgdb_tools: author, review and maintain a Model Graph Database (MGDB).
 
 The command line is ``mgdb`` (:mod:`mgdb_tools.cli`); the on-disk format is
-:mod:`volcap.mgdb`. Modules: :mod:`~mgdb_tools.queue` (graphs awaiting labels),
+:mod:`volcap.mgdb.database`. Modules: :mod:`~mgdb_tools.queue` (graphs awaiting labels),
 :mod:`~mgdb_tools.review` (the Textual review app and its decision journal),
-:mod:`~volcap.lock` (the database lock), :mod:`~mgdb_tools.textview`
+:mod:`~volcap.mgdb.lock` (the database lock), :mod:`~mgdb_tools.textview`
 (graphs as text and PNG).
 """

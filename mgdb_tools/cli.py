@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from volcap._clitools import dispatch
+from volcap.cli.tools import dispatch
 
 COMMANDS = {
     "generate": "generate labelled entries from synthetic poses",

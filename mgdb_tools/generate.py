@@ -3,7 +3,7 @@
 Each *work unit* is one posed body: render 8 OSMesa views with :mod:`synth`, carve,
 clean and thin them with the very same :mod:`volcap` code a capture goes through,
 build the skeleton graph and label every branch from the ground-truth parts of
-the voxels it owns (:mod:`volcap.autolabel`). Units are pure functions of their
+the voxels it owns (:mod:`volcap.mgdb.autolabel`). Units are pure functions of their
 description, so they run serially, in spawned worker processes (``--jobs``) or on
 a Dask cluster (``--executor dask://HOST:PORT``); results are merged into the
 database by the single writer (:class:`Writer`), never by the workers.
@@ -94,8 +94,8 @@ _CACHE: dict = {}
 def _worker_state(unit: WorkUnit):
     from synth.body import load_body
     from synth.render import Renderer
-    from volcap.cameras import studio8
-    from volcap.carving import Carver
+    from volcap.hull.cameras import studio8
+    from volcap.hull.carving import Carver
 
     if "rig" not in _CACHE:
         _CACHE["rig"] = studio8()
@@ -167,7 +167,7 @@ def run_unit(unit: WorkUnit) -> dict:
     t0 = time.perf_counter()
     try:
         from synth.skinning import pose_body
-        from volcap.autolabel import ground_truth_labels, ground_truth_topology
+        from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
         from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
         from synth.groundtruth import voxelize
 
@@ -185,7 +185,7 @@ def run_unit(unit: WorkUnit) -> dict:
         labels = ground_truth_labels(res.skeleton, res.graph, gt, gt_parts, PART_NAMES)
         g = res.graph
         if any("height" not in d for _, d in g.nodes(data=True)):
-            from volcap.attributes import add_height
+            from volcap.matching.attributes import add_height
             add_height(g)
         prov = {"kind": "synthetic", "unit": unit.kind, "name": unit.name,
                 "body": {"height_scale": unit.height_scale, "thickness_scale": unit.thickness_scale},
@@ -221,7 +221,7 @@ def run_unit(unit: WorkUnit) -> dict:
 
 def _model_from_result(res: dict, model_id: str):
     import networkx as nx
-    from volcap.mgdb import ModelGraph
+    from volcap.mgdb.database import ModelGraph
 
     g = nx.Graph()
     for n in res["nodes"]:
@@ -248,7 +248,7 @@ class Writer:
 
     def __init__(self, db_path: Path, *, dedupe_cost: float = 0.05, name: str | None = None,
                  k3: float = 0.0):
-        from volcap.mgdb import create_database, load_database
+        from volcap.mgdb.database import create_database, load_database
 
         self.db_path = Path(db_path)
         if not (self.db_path / "mgdb.yaml").exists():
@@ -283,8 +283,8 @@ class Writer:
 
     def add(self, res: dict) -> str:
         """Merge one unit result; returns the outcome ("stored", "duplicate", "failed")."""
-        from volcap.matching import graph_edit_distance
-        from volcap.mgdb import next_id, write_graph
+        from volcap.matching.edit_distance import graph_edit_distance
+        from volcap.mgdb.database import next_id, write_graph
 
         if res["status"] != "ok":
             self.summary["failed"] += 1

@@ -23,9 +23,9 @@ import networkx as nx
 import numpy as np
 import yaml
 
-from volcap.atomic import atomic_write_text
+from volcap.io.atomic import atomic_write_text
 from volcap.labels import LABELS, topology_signature
-from volcap.yamlio import read_yaml_mapping
+from volcap.io.yamlio import read_yaml_mapping
 
 __all__ = ["Suggestion", "QueueItem", "Queue", "suggest", "write_queue_item", "load_queue",
            "build_queue", "queue_results", "item_id_for", "MAX_POINTS"]
@@ -91,10 +91,10 @@ def suggest(graph: nx.Graph, db, k: int = 3, *, matcher=None, labeller=None) -> 
     """The matcher's top-``k`` models for ``graph`` as :class:`Suggestion` records.
 
     ``matcher(graph, db, k)`` and ``labeller(graph, model_graph, mapping)``
-    default to :func:`volcap.matching.match` and :func:`volcap.matching.label_branches`.
+    default to :func:`volcap.matching.edit_distance.match` and :func:`volcap.matching.edit_distance.label_branches`.
     """
     if matcher is None or labeller is None:
-        from volcap import matching
+        from volcap.matching import edit_distance as matching
         matcher = matcher or matching.match
         labeller = labeller or matching.label_branches
     out = []
@@ -112,7 +112,7 @@ def _branch_record(g: nx.Graph, n) -> dict:
            "degree": int(g.degree(n))}
     if "end_types" in d:
         rec["end_types"] = [str(e) for e in d["end_types"]]
-    if "height" in d:  # our extension (volcap.attributes): kept for the accepted entry
+    if "height" in d:  # our extension (volcap.matching.attributes): kept for the accepted entry
         rec["height"] = float(d["height"])
     for k in ("length_m", "n_voxels"):
         if k in d:
@@ -270,7 +270,7 @@ def _pipeline_frame_graph():
         return frame_graph
     except ImportError:
         pass
-    from volcap.capture import open_capture
+    from volcap.io.capture import open_capture
     from volcap.pipeline import Pipeline
 
     cache: dict = {}
@@ -311,7 +311,7 @@ def build_queue(capture_dir, out_dir, frames, db=None, *, frame_graph=None, k: i
     out_dir : path
         Queue directory (created, or extended: frames already queued are replaced).
     frames : iterable of int
-    db : volcap.mgdb.Database or None
+    db : volcap.mgdb.database.Database or None
         With a database each item gets the matcher's top-``k`` suggestions.
     frame_graph : callable(capture_dir, frame) -> (graph, skeleton, timings), optional
         Defaults to the volcap pipeline (carve, cleanup, thinning, graph).

@@ -118,7 +118,7 @@ def render_graph_png(graph: nx.Graph, out_path, labels: Mapping | None = None,
 
     from PIL import Image, ImageDraw
 
-    from volcap.atomic import atomic_write_bytes
+    from volcap.io.atomic import atomic_write_bytes
 
     w, h = size
     img = Image.new("RGB", size, (24, 24, 32))
@@ -164,7 +164,7 @@ def render_skeleton_png(graph: nx.Graph, labels: Mapping, out_path,
 
     from PIL import Image, ImageDraw
 
-    from volcap.atomic import atomic_write_bytes
+    from volcap.io.atomic import atomic_write_bytes
 
     polys = [(n, np.asarray(d["points_m"], float).reshape(-1, 3))
              for n, d in graph.nodes(data=True) if d.get("points_m") is not None and len(d["points_m"])]

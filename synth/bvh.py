@@ -294,7 +294,7 @@ def read_bvh(path) -> Motion:
 
 def write_bvh(motion: Motion, path) -> None:
     """Write ``motion`` as a BVH file (atomic write)."""
-    from volcap.atomic import atomic_write_text
+    from volcap.io.atomic import atomic_write_text
 
     children = {i: [] for i in range(len(motion.joints))}
     for j, p in enumerate(motion.parents):

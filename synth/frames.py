@@ -5,7 +5,7 @@ One synthetic frame is what a real capture session would give for one instant
 CAD side knows (section 2.3.2b): the exact volume with body parts and the named
 joints. :func:`write_capture` turns a stream of work items (library poses, BVH
 frames or random poses) into a capture directory in the format real captures use
-(``docs/formats.md``), readable with ``volcap.capture.open_capture``.
+(``docs/formats.md``), readable with ``volcap.io.capture.open_capture``.
 """
 
 from __future__ import annotations
@@ -240,11 +240,11 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
 
     The class is what the capture pipeline *should* find: the frame's own masks are
     carved, cleaned and thinned exactly as ``volcap estimate`` does, and every branch
-    is labelled from the ground-truth parts it owns (:mod:`volcap.autolabel`); the
+    is labelled from the ground-truth parts it owns (:mod:`volcap.mgdb.autolabel`); the
     class is the signature of that labelled graph. A pose's declared class (the
     contact it was designed for) is kept beside it as ``declared_topology``.
     """
-    from volcap.autolabel import ground_truth_labels, ground_truth_topology
+    from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
     from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
 
     config = PipelineConfig(pitch=frame.volume.pitch)
@@ -260,13 +260,13 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
 def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = False,
                   height_scale: float = 1.0, thickness_scale: float = 1.0, pitch: float = 0.02,
                   progress: bool = True, platform: str | None = None, total: int | None = None) -> dict:
-    """Render work items into a capture directory through ``volcap.capture.CaptureWriter``.
+    """Render work items into a capture directory through ``volcap.io.capture.CaptureWriter``.
 
     Parameters
     ----------
     out_dir : str or Path
     items : iterable of FrameItem
-    rig : volcap.cameras.Rig
+    rig : volcap.hull.cameras.Rig
     images : bool
         Also write colour images and one background plate per camera.
     height_scale, thickness_scale : float
@@ -294,10 +294,10 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
     """
     from tqdm import tqdm
 
-    from volcap.capture import CaptureWriter
+    from volcap.io.capture import CaptureWriter
 
     from .body import load_body
-    from volcap.carving import Carver
+    from volcap.hull.carving import Carver
 
     from .render import Renderer
 

@@ -164,7 +164,7 @@ class Renderer:
 
     Parameters
     ----------
-    rig : volcap.cameras.Rig or sequence of cameras
+    rig : volcap.hull.cameras.Rig or sequence of cameras
         Cameras with ``K``, ``dist`` (must be zero), ``R``, ``t``, ``width``,
         ``height`` and ``name`` (OpenCV conventions).
     images : bool

@@ -1,4 +1,4 @@
-"""Tests of volcap.attributes: the normalised branch height (our extension)."""
+"""Tests of volcap.matching.attributes: the normalised branch height (our extension)."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from volcap.attributes import add_height, branch_heights
+from volcap.matching.attributes import add_height, branch_heights
 
 
 def star_body(offset=(0.0, 0.0, 0.0), scale: float = 1.0) -> nx.Graph:

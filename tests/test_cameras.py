@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from volcap.cameras import Camera, Rig, common_bounds, load_rig, save_rig, studio8
+from volcap.hull.cameras import Camera, Rig, common_bounds, load_rig, save_rig, studio8
 
 
 def simple_camera(dist=(0, 0, 0, 0, 0), name="c"):

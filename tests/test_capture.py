@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 import yaml
 
-from volcap.cameras import studio8
-from volcap.capture import CaptureWriter, open_capture, parse_frames
-from volcap.carving import carve
+from volcap.hull.cameras import studio8
+from volcap.io.capture import CaptureWriter, open_capture, parse_frames
+from volcap.hull.carving import carve
 from volcap.cli import main as volcap_main
 from volcap.figures import Ball, to_volume
-from volcap.silhouettes import render_shape_mask
+from volcap.hull.silhouettes import render_shape_mask
 from volcap.volume import load_volume
 
 W, H = 160, 120
@@ -164,7 +164,7 @@ def test_bad_frame_files(capture_dir, tmp_path):
         cap.masks(40)
     with pytest.raises(ValueError, match=r"000040/cam1\.mask\.png: missing mask"):
         cap.masks(40, source="mask")
-    from volcap.silhouettes import write_mask
+    from volcap.hull.silhouettes import write_mask
     write_mask(root / "frames" / "000000" / "cam2.mask.png", np.zeros((10, 10), bool))
     with pytest.raises(ValueError, match=r"cam2\.mask\.png: size 10x10 does not match rig camera cam2"):
         cap.masks(0)

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from volcap.cameras import Camera, Rig, common_bounds, open3d_camera, studio8
-from volcap.carving import Carver, brute_force_carve, carve, grid_for_bounds
+from volcap.hull.cameras import Camera, Rig, common_bounds, open3d_camera, studio8
+from volcap.hull.carving import Carver, brute_force_carve, carve, grid_for_bounds
 from volcap.figures import Ball, Box, Capsule, Union, stick_figure, to_volume
-from volcap.silhouettes import render_shape_mask
+from volcap.hull.silhouettes import render_shape_mask
 
 PITCH = 0.02
 
@@ -282,10 +282,10 @@ def test_consistent_with_open3d(rig, figure_case):
 
 def test_min_views_keeps_limbs_outside_some_views_and_equals_brute_force():
     """min_views=m: kept iff >= m cameras see the centre and all of those see it inside."""
-    from volcap.cameras import studio8
-    from volcap.carving import Carver
+    from volcap.hull.cameras import studio8
+    from volcap.hull.carving import Carver
     from volcap.figures import Ball, Union
-    from volcap.silhouettes import render_shape_mask
+    from volcap.hull.silhouettes import render_shape_mask
 
     rig = studio8(width=256, height=192)
     # a ball near the edge of the common field of view: some cameras do not see all of it

@@ -1,4 +1,4 @@
-"""Tests of volcap.completion: deleted branches that continue a limb take its label."""
+"""Tests of volcap.matching.completion: deleted branches that continue a limb take its label."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import numpy as np
 
 from test_joints import (C, E_A, HIP_A, K_A, MIRROR, P, S_A, W_A, F_A, H, N, add_branch,
                          connect)
-from volcap.completion import complete_limbs
-from volcap.joints import fit_joints
+from volcap.matching.completion import complete_limbs
+from volcap.joints.fit import fit_joints
 
 SPUR_TIP = E_A + np.array([0.0, 0.04, -0.02])  # 4.5 cm spur off the elbow
 

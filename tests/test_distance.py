@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy import ndimage as ndi
 
-from volcap.distance import squared_edt
+from volcap.skeleton.distance import squared_edt
 from volcap.figures import stick_figure, to_volume
 
 

@@ -11,9 +11,9 @@ import json
 import numpy as np
 import pytest
 
-from volcap.cameras import studio8
+from volcap.hull.cameras import studio8
 from volcap.cli import main as volcap
-from volcap.evaluation import evaluate
+from volcap.evaluation.metrics import evaluate
 
 DB_POSES = "a_pose,rest,arms_raised,walk_l,knee_raised_r,legs_together,arms_on_body,hands_clasped"
 FREE_POSES = ["t_pose", "knee_raised_l", "arm_raised_l"]
@@ -37,7 +37,7 @@ def setup(tmp_path_factory):
 
 def test_every_branch_of_free_limb_poses_is_labelled_correctly(setup):
     root, result = setup
-    from volcap.capture import open_capture
+    from volcap.io.capture import open_capture
     cap = open_capture(root / "cap")
     for rec in result["frames"]:
         assert "error" not in rec, rec.get("error")

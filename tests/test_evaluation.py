@@ -1,4 +1,4 @@
-"""Ground-truth tests of volcap.evaluation and `volcap eval`.
+"""Ground-truth tests of volcap.evaluation.metrics and `volcap eval`.
 
 The ground truth is hand-made: a small voxel body whose parts are known boxes and a
 set of named joints; results are built by hand from it, so every expected number
@@ -12,8 +12,9 @@ import json
 import numpy as np
 import pytest
 
-from volcap import evaluation as ev
-from volcap.evaluation import (ESTIMATE_JOINTS, assign_sides, evaluate, evaluate_frame,
+from volcap.evaluation import metrics as ev
+from volcap.evaluation.report import format_report
+from volcap.evaluation.metrics import (ESTIMATE_JOINTS, assign_sides, evaluate, evaluate_frame,
                                label_counts, timing_stats)
 from volcap.labels import PARTS
 from volcap.volume import Volume
@@ -276,14 +277,14 @@ def test_timing_stats_against_numpy():
 
 def main(argv):
     # Only the eval subcommand: the other commands are other modules' business.
-    from volcap._clitools import dispatch
+    from volcap.cli.tools import dispatch
     from volcap.cli import COMMANDS
 
-    return dispatch("volcap", "", "volcap", {"eval": COMMANDS["eval"]}, argv)
+    return dispatch("volcap", "", "volcap.cli", {"eval": COMMANDS["eval"]}, argv)
 
 
 class FakeCapture:
-    """Stands in for volcap.capture: gt() / gt_volume() / has_gt() / frames."""
+    """Stands in for volcap.io.capture: gt() / gt_volume() / has_gt() / frames."""
 
     def __init__(self, gts: dict):
         self.gts = gts
@@ -337,7 +338,7 @@ def test_evaluate_sequence_rates_per_pose_and_json(tmp_path):
     back = json.loads(rep.to_json())
     assert back["summary"]["topology_rate"] == pytest.approx(0.6)
     assert len(back["frames"]) == 6 and back["errors"][0]["frame"] == 7
-    table = rep.table()
+    table = format_report(rep)
     assert "60.0%" in table and "clasp" in table and "no model matched" in table
 
 
@@ -392,11 +393,11 @@ def test_all_failed_gives_null_metrics_not_nan(tmp_path):
     assert s["mpjpe_mm"] is None and s["label_accuracy"] is None
     assert s["topology_rate"] == 0.0 and s["extremities_within_10cm"] == 0.0
     assert "NaN" not in rep.to_json()
-    assert "frame 0: RuntimeError: x" in rep.table()
+    assert "frame 0: RuntimeError: x" in format_report(rep)
 
 
 def test_branch_label_accuracy_uses_majority_part():
-    from volcap.evaluation import branch_label_counts
+    from volcap.evaluation.metrics import branch_label_counts
 
     vol, parts = _gt_body()
     torso = _centres(vol, parts, "torso")

@@ -1,4 +1,4 @@
-"""Tests of volcap.facing: the facing from the feet, and head_top at the Head bone's tail."""
+"""Tests of volcap.joints.facing: the facing from the feet, and head_top at the Head bone's tail."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from test_joints import C, H, HIP_A, MIRROR, N, P, S_A, E_A, W_A, add_branch, connect, sample
-from volcap.facing import HEAD_TAIL_BACK, facing_from_feet, head_radius_m, head_tail
-from volcap.joints import fit_joints
+from volcap.joints.facing import HEAD_TAIL_BACK, facing_from_feet, head_radius_m, head_tail
+from volcap.joints.fit import fit_joints
 
 KNEE, ANKLE = np.array([0.10, 0.0, 0.50]), np.array([0.10, 0.02, 0.09])
 

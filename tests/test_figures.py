@@ -5,7 +5,7 @@ import pytest
 
 from volcap.figures import (Ball, Box, Capsule, Torus, Union, ball, stick_figure, to_volume,
                             torus)
-from volcap.topology import betti_numbers
+from volcap.skeleton.betti import betti_numbers
 
 RNG = np.random.default_rng(7)
 

@@ -9,7 +9,7 @@ import pytest
 from mgdb_tools.cli import main
 from mgdb_tools.generate import WorkUnit, Writer, generate, plan_units, run_unit
 from volcap.labels import LABELS
-from volcap.mgdb import load_database, validate_database
+from volcap.mgdb.database import load_database, validate_database
 
 FREE_LABELS = {"HEAD", "BODY", "ARM_A", "ARM_B", "LEG_A", "LEG_B"}
 
@@ -111,8 +111,8 @@ def test_round_trip_generate_review_accept_match(tmp_path):
     from mgdb_tools.queue import build_queue
     from mgdb_tools.review.state import ReviewSession
     from synth.frames import iter_library_frames, write_capture
-    from volcap.cameras import studio8
-    from volcap.matching import match
+    from volcap.hull.cameras import studio8
+    from volcap.matching.edit_distance import match
     from volcap.pipeline import Pipeline
 
     db = tmp_path / "db"
@@ -132,7 +132,7 @@ def test_round_trip_generate_review_accept_match(tmp_path):
     entry = load_database(db).graphs[new_id]
     assert entry.provenance["kind"] == "captured" and entry.provenance["reviewer"] == "tester"
     # the same frame estimated again now matches its reviewed entry exactly
-    from volcap.capture import open_capture
+    from volcap.io.capture import open_capture
     c = open_capture(cap)
     graph = Pipeline(c.rig).skeleton(c.masks(0)).graph
     best = match(graph, load_database(db), k=1)[0]

@@ -2,17 +2,15 @@
 
 import argparse
 import json
-import sys
-import types
 
 import networkx as nx
 import numpy as np
 import pytest
 
-from volcap.commands import skeleton as skeleton_cmd
+from volcap.cli.commands import skeleton as skeleton_cmd
 from volcap.figures import ball, stick_figure, to_volume
-from volcap.graph import graph_to_json, skeleton_graph
-from volcap.skeleton import Skeleton, skeletonize_volume
+from volcap.matching.graph import graph_to_json, skeleton_graph
+from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume
 from volcap.volume import Volume, save_volume
 
 
@@ -116,9 +114,7 @@ def test_command_runs_cleanup_from_morphology(tmp_path, monkeypatch):
         calls.append(volume.n_voxels)
         return volume
 
-    fake = types.ModuleType("volcap.morphology")
-    fake.cleanup = fake_cleanup
-    monkeypatch.setitem(sys.modules, "volcap.morphology", fake)
+    monkeypatch.setattr(skeleton_cmd, "cleanup", fake_cleanup)
     path = tmp_path / "ball.npz"
     save_volume(to_volume(ball()), path)
     out = tmp_path / "o.json"

@@ -1,4 +1,4 @@
-"""Tests of volcap.joints: polyline splitting, named joints, extension, angles."""
+"""Tests of volcap.joints.fit: polyline splitting, named joints, extension, angles."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from volcap.joints import (LABEL_POINTS, extend_end, fit_joints, fit_polyline,
+from volcap.joints.fit import (LABEL_POINTS, extend_end, fit_joints, fit_polyline,
                            interior_angles, join_branches, split_polyline)
 from volcap.labels import LABEL_NAMES, LABELS
 
@@ -364,7 +364,7 @@ def test_a_tip_beyond_the_parts_reach_is_not_used():
     # A hand curled against the face owns face voxels: its "tip" lies far from the
     # palm. Within TIP_REACH_M the tip is the hand; beyond it, the end is extended
     # by its radius instead.
-    from volcap.joints import TIP_REACH_M
+    from volcap.joints.fit import TIP_REACH_M
 
     def hand_with_tip(tip):
         g = nx.Graph()
@@ -462,8 +462,8 @@ def test_fit_polyline_without_prior_is_the_least_squares_polyline():
 
 def test_hand_tip_reaches_the_far_end_of_a_capsule_arm():
     from volcap.figures import Capsule, Union, to_volume
-    from volcap.graph import skeleton_graph
-    from volcap.skeleton import skeletonize_volume
+    from volcap.matching.graph import skeleton_graph
+    from volcap.skeleton.skeletonize import skeletonize_volume
     far = np.array([0.74, 0.0, 1.0])
     body = Union((Capsule((0, 0, 0.6), (0, 0, 1.2), 0.12),
                   Capsule((0.0, 0, 1.0), far - (0.04, 0, 0), 0.04)))
@@ -489,7 +489,7 @@ def test_hand_tip_reaches_the_far_end_of_a_capsule_arm():
 
 
 def test_line_cost_kernel_equals_numpy_reference():
-    from volcap.joints import _line_costs, _line_costs_numpy
+    from volcap.joints.fit import _line_costs, _line_costs_numpy
 
     rng = np.random.default_rng(3)
     for n in (1, 2, 3, 7, 40):

@@ -1,4 +1,4 @@
-"""Tests of volcap.matching: exact GED against brute force and networkx, DB search."""
+"""Tests of volcap.matching.edit_distance: exact GED against brute force and networkx, DB search."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from volcap.matching import (EDGE_DEL_COST, Match, build_index, confidence,
+from volcap.matching.edit_distance import (EDGE_DEL_COST, Match, build_index, confidence,
                              edit_path_cost, ged_lower_bound, graph_edit_distance,
                              label_branches, match, node_del_cost, node_sub_cost)
 

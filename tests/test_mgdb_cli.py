@@ -15,7 +15,7 @@ from mgdb_tools.cli import COMMANDS, main
 from mgdb_tools.commands.merge import merge_databases
 from mgdb_tools.queue import build_queue, load_queue, suggest
 from volcap.labels import topology_signature
-from volcap.mgdb import ModelGraph, create_database, load_database, write_graph
+from volcap.mgdb.database import ModelGraph, create_database, load_database, write_graph
 
 MINE = ["queue", "review", "validate", "stats", "show", "label", "merge", "remove"]
 
@@ -260,7 +260,7 @@ def test_copy_of_db_still_valid_after_commands(db, tmp_path, capsys):
 
 
 def test_suggest_with_the_real_matcher(db):
-    """volcap.matching as the default matcher: the star graph finds the star model at cost 0."""
+    """volcap.matching.edit_distance as the default matcher: the star graph finds the star model at cost 0."""
     g, _, _ = skeleton_graph(0)
     out = suggest(g, load_database(db), 3)
     assert [s.model for s in out] == ["syn-0001", "syn-0002"]

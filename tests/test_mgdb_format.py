@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from volcap.labels import LABEL_NAMES, topology_signature
-from volcap.mgdb import (Database, MGDBError, ModelGraph, Problem, create_database,
+from volcap.mgdb.database import (Database, MGDBError, ModelGraph, Problem, create_database,
                          graph_from_skeleton_graph, load_database, next_id, relabel,
                          remove_graph, validate_database, write_graph)
 

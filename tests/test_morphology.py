@@ -9,7 +9,7 @@ from scipy import ndimage as ndi
 from skimage.measure import euler_number
 
 from volcap.figures import stick_figure, to_volume
-from volcap.morphology import (cleanup, closing, count_components, keep_largest_component, opening,
+from volcap.skeleton.morphology import (cleanup, closing, count_components, keep_largest_component, opening,
                                structure)
 from volcap.volume import Volume
 
@@ -200,9 +200,9 @@ def test_carved_figure_cleans_to_its_true_topology(joined_hands, size):
     # The raw 2 cm hull of the joined-hands figure has a phantom component, extra
     # tunnels and cavities (measured: (2, 2, 2) at 640x480); cleanup must bring
     # it back to the figure's own Betti numbers: a tree (1, 0, 0) or one loop (1, 1, 0).
-    from volcap.cameras import studio8
-    from volcap.carving import carve
-    from volcap.silhouettes import render_shape_mask
+    from volcap.hull.cameras import studio8
+    from volcap.hull.carving import carve
+    from volcap.hull.silhouettes import render_shape_mask
 
     rig = studio8(*size)
     fig = stick_figure(joined_hands=joined_hands)
@@ -219,7 +219,7 @@ def test_carved_figure_cleans_to_its_true_topology(joined_hands, size):
 def test_compiled_26_labelling_equals_scipy(seed):
     from scipy import ndimage as ndi
 
-    from volcap._label_kernel import label26
+    from volcap.skeleton._label_kernel import label26
 
     rng = np.random.default_rng(seed)
     occ = rng.random((13, 11, 17)) < (0.15 + 0.05 * seed)

@@ -144,7 +144,7 @@ def test_montage_grid(tmp_path):
 
 def test_write_ply_volume_reads_back(tmp_path):
     import open3d as o3d
-    from volcap.export import write_ply_volume
+    from volcap.io.ply import write_ply_volume
 
     occ = np.zeros((5, 6, 7), bool)
     occ[1:4, 2:5, 3] = True
@@ -167,7 +167,7 @@ def test_write_ply_volume_reads_back(tmp_path):
 
 def test_write_ply_skeleton_reads_back(tmp_path):
     import open3d as o3d
-    from volcap.export import write_ply_skeleton
+    from volcap.io.ply import write_ply_skeleton
 
     f = _frame()
     out = write_ply_skeleton(f, tmp_path / "s.ply")

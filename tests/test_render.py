@@ -13,7 +13,7 @@ import pytest
 from synth.body import load_body
 from synth.render import Renderer, intrinsics_for, opencv_to_opengl_pose
 from synth.skinning import pose_body
-from volcap.cameras import Camera, Rig, studio8
+from volcap.hull.cameras import Camera, Rig, studio8
 
 # A pose away from rest so that limbs cross the silhouette of the trunk in some views.
 POSE = {"LeftArm": (0.0, 0.0, 0.9), "RightForeArm": (0.0, 0.0, -1.2), "LeftUpLeg": (0.5, 0.0, 0.0),
@@ -202,7 +202,7 @@ def test_colour_images_and_background_plates(renderer, posed, posed_masks):
 
 
 def test_background_subtraction_recovers_masks(renderer, posed, posed_masks):
-    from volcap import silhouettes
+    from volcap.hull import silhouettes
     images = renderer.images(posed.vertices, posed.faces)
     plates = renderer.backgrounds()
     for img, plate, mask in zip(images, plates, posed_masks):
@@ -211,7 +211,7 @@ def test_background_subtraction_recovers_masks(renderer, posed, posed_masks):
 
 
 def test_carved_hull_contains_ground_truth(rig, posed, posed_masks):
-    from volcap import carving
+    from volcap.hull import carving
     from synth.groundtruth import voxelize
     gt, _ = voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=0.02)
     hull = carving.carve(rig, posed_masks, pitch=0.02)

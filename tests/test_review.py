@@ -22,7 +22,7 @@ from mgdb_tools.queue import Suggestion, load_queue, write_queue_item
 from mgdb_tools.review.app import ReviewApp
 from mgdb_tools.review.state import JOURNAL_NAME, ReviewSession, read_journal
 from volcap.labels import topology_signature
-from volcap.mgdb import create_database, load_database, validate_database
+from volcap.mgdb.database import create_database, load_database, validate_database
 
 REPO = Path(__file__).resolve().parents[1]
 LABELS = {0: "BODY", 1: "HEAD", 2: "ARM_A", 3: "ARM_B", 4: "LEG_A", 5: "LEG_B"}
@@ -303,7 +303,7 @@ def test_entries_of_others_are_never_touched(qdb):
 DRIVER = textwrap.dedent("""
     import os, signal, sys, time
     from mgdb_tools.review.state import ReviewSession
-    import volcap.mgdb as mgdb
+    from volcap.mgdb import database as mgdb
     q, db, mode = sys.argv[1], sys.argv[2], sys.argv[3]
     s = ReviewSession(q, db, "bob")
     labels = dict(s.items[0].suggestions[0].labels)
@@ -473,7 +473,7 @@ def test_queue_round_trip(qdb):
 
 def test_accepted_entry_is_found_by_the_matcher(qdb):
     """Round trip: review-accept a captured graph, then matching finds the new entry."""
-    from volcap.matching import match
+    from volcap.matching.edit_distance import match
 
     q, db = qdb
     run_app(q, db, ["2"])
@@ -485,8 +485,8 @@ def test_accepted_entry_is_found_by_the_matcher(qdb):
 
 
 def test_accepted_entry_keeps_branch_heights(tmp_path):
-    # graphs queued by `volcap estimate` carry the optional height (volcap.attributes)
-    from volcap.attributes import add_height, branch_heights
+    # graphs queued by `volcap estimate` carry the optional height (volcap.matching.attributes)
+    from volcap.matching.attributes import add_height, branch_heights
 
     db = tmp_path / "db"
     create_database(db, "heights")

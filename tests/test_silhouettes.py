@@ -7,9 +7,9 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from PIL import Image
 
-from volcap.cameras import Camera
+from volcap.hull.cameras import Camera
 from volcap.figures import Ball, Box, Capsule, Union
-from volcap.silhouettes import (clean_mask, read_image, read_mask, render_shape_mask, rgb_to_hsv,
+from volcap.hull.silhouettes import (clean_mask, read_image, read_mask, render_shape_mask, rgb_to_hsv,
                                 subtract_background, write_image, write_mask)
 
 BLUE = (40, 70, 200)  # the studio's blue curtain and floor (section 3.1)

@@ -6,9 +6,9 @@ from hypothesis import given, settings
 from skan import Skeleton as SkanSkeleton, summarize
 
 from volcap.figures import ball, stick_figure, to_volume, torus
-from volcap.skeleton import Skeleton, skeletonize_volume, trace_branches
-from volcap.thinning import thin
-from volcap.topology import betti_numbers
+from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume, trace_branches
+from volcap.skeleton.thinning import thin
+from volcap.skeleton.betti import betti_numbers
 from volcap.volume import Volume
 
 from test_thinning import blobs

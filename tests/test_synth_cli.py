@@ -10,8 +10,8 @@ from synth.cli import main
 from synth.groundtruth import voxelize
 from synth.poses import load_library
 from synth.skinning import JOINT_BONES, pose_body
-from volcap.capture import open_capture
-from volcap.cameras import studio8
+from volcap.io.capture import open_capture
+from volcap.hull.cameras import studio8
 
 BVH = "synth/motion/131_01.bvh"
 

@@ -6,11 +6,11 @@ from hypothesis import given, settings, strategies as st
 from scipy import ndimage as ndi
 from skimage.morphology import skeletonize
 
-from volcap.distance import squared_edt
+from volcap.skeleton.distance import squared_edt
 from volcap.figures import Ball, Capsule, Torus, Union, ball, stick_figure, to_volume, torus
-from volcap.skeleton import voxel_degrees
-from volcap.thinning import is_simple_point, prune_spurs, thin
-from volcap.topology import betti_numbers
+from volcap.skeleton.skeletonize import voxel_degrees
+from volcap.skeleton.thinning import is_simple_point, prune_spurs, thin
+from volcap.skeleton.betti import betti_numbers
 
 S26 = np.ones((3, 3, 3), bool)
 S6 = ndi.generate_binary_structure(3, 1)
@@ -245,7 +245,7 @@ def test_betti_numbers_of_hand_made_voxel_sets():
 
 def test_euler_characteristic_matches_scikit_image():
     from skimage.measure import euler_number
-    from volcap.topology import euler_characteristic
+    from volcap.skeleton.betti import euler_characteristic
     rng = np.random.default_rng(11)
     for _ in range(200):
         occ = rng.random(tuple(rng.integers(1, 9, 3))) < rng.uniform(0.2, 0.8)

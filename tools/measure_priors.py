@@ -1,13 +1,13 @@
 """Measure the arc-length fractions of the joint priors on synthetic captures.
 
-The polyline fit (:func:`volcap.joints.fit_polyline`) pulls each inner vertex
+The polyline fit (:func:`volcap.joints.fit.fit_polyline`) pulls each inner vertex
 towards a prior arc-length fraction of the curve it is fitted to
-(:data:`volcap.joint_table.LABEL_POINTS`). This script measures those fractions
+(:data:`volcap.joints.table.LABEL_POINTS`). This script measures those fractions
 where the fit uses them: on the joined skeleton curves, tips included, of
 captures estimated with the shipped MGDB. Every ground-truth joint is projected
 onto the curve of its limb and its arc-length fraction recorded. Only curves whose
 distal end lies within 6 cm of the true extremity count (a clean limb, not a
-contact or a mislabelled branch). The last row is :data:`volcap.facing.HEAD_TAIL_BACK`:
+contact or a mislabelled branch). The last row is :data:`volcap.joints.facing.HEAD_TAIL_BACK`:
 how far the true ``head_top`` lies behind the top of the head's volume, in head
 radii, along the facing the feet give.
 
@@ -24,9 +24,9 @@ from collections import defaultdict
 
 import numpy as np
 
-from volcap.capture import open_capture
+from volcap.io.capture import open_capture
 from volcap.labels import label_base
-from volcap.mgdb import load_database
+from volcap.mgdb.database import load_database
 from volcap.pipeline import Pipeline
 
 #: Ground-truth joints along each limb's curve, proximal -> distal.
@@ -50,8 +50,8 @@ def arc_fraction(curve: np.ndarray, x: np.ndarray) -> tuple[float, float]:
 
 def _head_offset(joints, gt, out) -> None:
     """How far behind the top of the head's volume the true head_top lies, in head
-    radii along the facing the feet give (:data:`volcap.facing.HEAD_TAIL_BACK`)."""
-    from volcap.facing import facing_from_feet, head_radius_m
+    radii along the facing the feet give (:data:`volcap.joints.facing.HEAD_TAIL_BACK`)."""
+    from volcap.joints.facing import facing_from_feet, head_radius_m
 
     if "head_top" not in joints.positions:
         return
@@ -65,9 +65,9 @@ def _head_offset(joints, gt, out) -> None:
 
 
 def measure(capture_dirs, mgdb="mgdb") -> dict:
-    from volcap.completion import complete_limbs
-    from volcap.joints import fit_joints
-    from volcap.matching import label_branches, match
+    from volcap.matching.completion import complete_limbs
+    from volcap.joints.fit import fit_joints
+    from volcap.matching.edit_distance import label_branches, match
 
     db = load_database(mgdb)
     out = defaultdict(list)

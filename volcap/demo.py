@@ -76,11 +76,11 @@ def main(argv=None) -> int:
                    help="render colour images and use hue-aware background subtraction")
     args = p.parse_args(argv)
 
-    from synth.frames import iter_bvh_frames, iter_library_frames
     from synth.bvh import default_bvh
+    from synth.frames import iter_bvh_frames, iter_library_frames
     from synth.poses import load_library
-    from volcap.atomic import atomic_write_text
-    from volcap.cameras import studio8
+    from volcap.hull.cameras import studio8
+    from volcap.io.atomic import atomic_write_text
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .volume import Volume
+from volcap.volume import Volume
 
 __all__ = ["Ball", "Box", "Capsule", "Torus", "Union", "to_volume",
            "stick_figure", "ball", "torus", "bounds"]

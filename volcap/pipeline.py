@@ -16,7 +16,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .volume import Volume
+from volcap.hull.carving import Carver
+from volcap.joints.fit import fit_joints
+from volcap.matching.attributes import add_height
+from volcap.matching.completion import complete_limbs
+from volcap.matching.edit_distance import confidence, label_branches, match
+from volcap.matching.graph import skeleton_graph
+from volcap.skeleton.morphology import cleanup as _cleanup
+from volcap.skeleton.skeletonize import skeletonize_volume
+from volcap.volume import Volume
 
 __all__ = ["PipelineConfig", "SkeletonResult", "Pipeline", "skeleton_stages", "estimate_graph"]
 
@@ -32,11 +40,11 @@ class PipelineConfig:
     bounds : tuple or None
         ``(lo, hi)`` world box to carve (metres); ``None`` = the rig's common volume.
     cleanup : bool
-        Opening/closing of section 2.2 (see :func:`volcap.morphology.cleanup`).
+        Opening/closing of section 2.2 (see :func:`volcap.skeleton.morphology.cleanup`).
     method : str
         ``"saito"`` (the paper's thinning) or ``"lee"`` (scikit-image, for comparison).
     prune : bool
-        Spur pruning of the skeleton (:func:`volcap.thinning.prune_spurs`). The paper
+        Spur pruning of the skeleton (:func:`volcap.skeleton.thinning.prune_spurs`). The paper
         does not prune and the skeleton module's default is off, as the paper's; the
         *pipeline* prunes by default because it measured better on held-out bodies
         (the library on an unseen body shape, against a database built both ways during
@@ -46,7 +54,7 @@ class PipelineConfig:
     k : int
         Number of ranked model matches kept (the runner-up gives the margin).
     min_views : int or None
-        Carving policy (:meth:`volcap.carving.Carver.carve`): keep a voxel seen by at
+        Carving policy (:meth:`volcap.hull.carving.Carver.carve`): keep a voxel seen by at
         least this many cameras and inside every silhouette that sees it. ``None``
         requires all cameras to see it (section 2.1's strict intersection), which cuts
         off limbs near the edge of the common field of view: on every 20th frame of
@@ -63,10 +71,10 @@ class PipelineConfig:
     min_views: int | None = 6
     extend_to_surface: bool = True
     #: Weight of the branch-height term of node substitution (our extension,
-    #: :mod:`volcap.attributes`); ``None`` = the database's ``k3``.
+    #: :mod:`volcap.matching.attributes`); ``None`` = the database's ``k3``.
     k3: float | None = None
     #: Relabel deleted branches that continue a limb (our extension,
-    #: :mod:`volcap.completion`); False = the paper's UNLABELED.
+    #: :mod:`volcap.matching.completion`); False = the paper's UNLABELED.
     complete_limbs: bool = True
 
 
@@ -88,7 +96,7 @@ class SkeletonResult:
     """Output of the volume half of the pipeline (sections 2.2-2.3.2a)."""
 
     volume: Volume          # after cleanup
-    skeleton: object        # volcap.skeleton.Skeleton
+    skeleton: object        # volcap.skeleton.skeletonize.Skeleton
     graph: object           # networkx.Graph of branches
     timings_ms: dict = field(default_factory=dict)
 
@@ -102,18 +110,14 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
     """
     c = config or PipelineConfig()
     cleanup, method, prune = c.cleanup, c.method, c.prune
-    from .graph import skeleton_graph
-    from .skeleton import skeletonize_volume
 
     timer = timer or _Timer()
     if cleanup:
-        from .morphology import cleanup as _cleanup
         with timer("cleanup"):
             volume = _cleanup(volume)
     skel = skeletonize_volume(volume, method=method, prune=prune, timings=timer.ms)
     with timer("graph"):
         graph = skeleton_graph(skel)
-        from .attributes import add_height
         add_height(graph)  # our extension (docs/matching.md); unused while k3 = 0
     return SkeletonResult(volume, skel, graph, dict(timer.ms))
 
@@ -124,14 +128,12 @@ def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
     """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
 
     With ``complete`` (our extension), deleted branches that continue a limb take
-    its label (:func:`volcap.completion.complete_limbs`).
+    its label (:func:`volcap.matching.completion.complete_limbs`).
 
     Returns the part of a RESULT.json frame record that depends on the database:
     ``model``, ``topology``, ``cost``, ``margin``, ``labels`` (node -> label),
     ``joints``, ``angles``.
     """
-    from .joints import fit_joints
-    from .matching import confidence, label_branches, match
 
     timer = timer or _Timer()
     with timer("match"):
@@ -143,7 +145,6 @@ def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
     with timer("labels"):
         labels = label_branches(graph, model.graph, best.mapping)
         if complete:
-            from .completion import complete_limbs
             labels = complete_limbs(graph, labels)
     with timer("joints"):
         joints = fit_joints(graph, labels, extend_to_surface=extend_to_surface)
@@ -198,15 +199,13 @@ class Pipeline:
 
     Parameters
     ----------
-    rig : volcap.cameras.Rig
-    db : volcap.mgdb.Database or None
+    rig : volcap.hull.cameras.Rig
+    db : volcap.mgdb.database.Database or None
         Without a database only the skeleton graph is produced.
     config : PipelineConfig
     """
 
     def __init__(self, rig, db=None, config: PipelineConfig | None = None):
-        from .carving import Carver
-
         self.rig = rig
         self.db = db
         self.config = config or PipelineConfig()

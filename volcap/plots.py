@@ -15,11 +15,12 @@ import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+import networkx as nx
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from .atomic import atomic_write_bytes
-from .labels import JUNCTION_COLOR, label_color
+from volcap.io.atomic import atomic_write_bytes
+from volcap.labels import JUNCTION_COLOR, label_color
 
 __all__ = ["BACKGROUND", "JOINT_COLOR", "JOINT_CHAINS", "figure_size", "skeleton_figure",
            "montage", "project"]
@@ -154,11 +155,10 @@ def _graph_nodes_edges(model_graph, frame_result):
                  for i, b in enumerate(frame_result.get("branches") or [])}
         edges = [tuple(e) for e in frame_result.get("edges") or []]
         return nodes, edges, "input graph, predicted labels"
-    import networkx as nx
 
     g = model_graph
     if not isinstance(g, (nx.Graph, Mapping)) and isinstance(getattr(g, "graph", None), nx.Graph):
-        g = g.graph  # a volcap.mgdb.ModelGraph record
+        g = g.graph  # a volcap.mgdb.database.ModelGraph record
     if isinstance(g, nx.Graph):
         nodes = {n: (str(d.get("label", "UNLABELED")), float(d.get("volume", 0.0)))
                  for n, d in g.nodes(data=True)}
@@ -172,8 +172,6 @@ def _graph_nodes_edges(model_graph, frame_result):
 
 
 def _layout(nodes, edges) -> dict:
-    import networkx as nx
-
     g = nx.Graph()
     g.add_nodes_from(nodes)
     g.add_edges_from((u, v) for u, v in edges if u in nodes and v in nodes)
@@ -231,7 +229,7 @@ def skeleton_figure(frame_result: Mapping, *, volume_points: Sequence | None = N
         ``edges``, ``joints``, ``frame``, ``model``, ``topology``, ``cost``, ``margin``.
     volume_points : (n, 3) metres, optional
         Voxel centres drawn faintly behind the skeleton.
-    model_graph : networkx.Graph, volcap.mgdb.ModelGraph or mapping, optional
+    model_graph : networkx.Graph, volcap.mgdb.database.ModelGraph or mapping, optional
         The matched model graph (nodes with ``label`` and ``volume``); default: the
         frame's own branch graph with its predicted labels.
     out_png : path

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .atomic import atomic_write_bytes
+from volcap.io.atomic import atomic_write_bytes
 
 __all__ = ["Volume", "load_volume", "save_volume"]
 

@@ -48,7 +48,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
-    from volcap._clitools import CLIError
+    from volcap.cli.tools import CLIError
     from ..generate import generate, plan_units
 
     poses: list[str] = []
@@ -65,7 +65,7 @@ def run(args) -> int:
     frames: list[int] = []
     if args.bvh:
         from synth.bvh import read_bvh
-        from volcap.capture import parse_frames
+        from volcap.io.capture import parse_frames
         motion = read_bvh(args.bvh)
         frames = parse_frames(args.frames, list(range(len(motion.frames))))
     if (args.variants or args.mix) and not poses:
@@ -78,11 +78,11 @@ def run(args) -> int:
                        prune=not args.no_prune, variants=args.variants,
                        jitter_deg=args.jitter, mix=args.mix)
     from pathlib import Path
-    from volcap.matching import RECOMMENDED_K3
+    from volcap.matching.edit_distance import RECOMMENDED_K3
     if args.k3 is not None and not (0 <= args.k3 < float("inf")):
         raise CLIError(f"--k3: expected a finite number >= 0, got {args.k3!r}")
     if args.k3 is not None and (Path(args.db) / "mgdb.yaml").exists():
-        from volcap.mgdb import load_database
+        from volcap.mgdb.database import load_database
         have = load_database(args.db).k3
         if have != args.k3:
             raise CLIError(f"{args.db}: existing database has matching.k3 = {have:g}; "

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser):
@@ -22,7 +22,7 @@ def _node_key(text, nodes):
 
 def run(args) -> int:
     from volcap.labels import LABEL_NAMES
-    from volcap.mgdb import load_database, relabel, write_graph
+    from volcap.mgdb.database import load_database, relabel, write_graph
 
     db = load_database(args.db)
     if args.id not in db.graphs:

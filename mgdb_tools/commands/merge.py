@@ -13,7 +13,7 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser):
@@ -37,7 +37,7 @@ def merge_databases(a, b, out, name: str | None = None) -> MergeReport:
     The output is built in a temporary sibling directory and renamed into place,
     so a failure never leaves a half-merged database.
     """
-    from volcap.mgdb import ModelGraph, create_database, load_database, write_graph
+    from volcap.mgdb.database import ModelGraph, create_database, load_database, write_graph
 
     da, db_ = load_database(a), load_database(b)
     if (da.k1, da.k2, da.k3) != (db_.k1, db_.k2, db_.k3):

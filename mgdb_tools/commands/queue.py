@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser):
@@ -19,8 +19,8 @@ def add_arguments(parser):
 
 def run(args) -> int:
     from mgdb_tools.queue import build_queue
-    from volcap.capture import open_capture, parse_frames
-    from volcap.mgdb import load_database
+    from volcap.io.capture import open_capture, parse_frames
+    from volcap.mgdb.database import load_database
 
     db = load_database(args.db) if args.db else None
     capture = open_capture(args.capture)

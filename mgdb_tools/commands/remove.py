@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser):
@@ -11,7 +11,7 @@ def add_arguments(parser):
 
 
 def run(args) -> int:
-    from volcap.mgdb import load_database, remove_graph
+    from volcap.mgdb.database import load_database, remove_graph
 
     load_database(args.db)  # refuse to edit a database that does not validate
     try:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser):

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser):
@@ -13,7 +13,7 @@ def add_arguments(parser):
 
 def run(args) -> int:
     from mgdb_tools.textview import graph_text, render_graph_png
-    from volcap.mgdb import load_database
+    from volcap.mgdb.database import load_database
 
     db = load_database(args.db)
     if args.id not in db.graphs:

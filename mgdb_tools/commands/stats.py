@@ -11,7 +11,7 @@ def add_arguments(parser):
 
 
 def database_stats(db) -> dict:
-    """Summary of a loaded :class:`volcap.mgdb.Database` as plain data.
+    """Summary of a loaded :class:`volcap.mgdb.database.Database` as plain data.
 
     Keys: ``name``, ``n_graphs``, ``n_topologies``, ``topologies`` (name ->
     count), ``labels`` (label -> {count, length: [min, max], volume: [min, max]}),
@@ -36,7 +36,7 @@ def database_stats(db) -> dict:
 
 
 def run(args) -> int:
-    from volcap.mgdb import load_database
+    from volcap.mgdb.database import load_database
 
     s = database_stats(load_database(args.db))
     if args.json:

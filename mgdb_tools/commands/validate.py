@@ -8,7 +8,7 @@ def add_arguments(parser):
 
 
 def run(args) -> int:
-    from volcap.mgdb import load_database, validate_database
+    from volcap.mgdb.database import load_database, validate_database
 
     problems = validate_database(args.db)
     if problems:

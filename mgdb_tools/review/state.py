@@ -31,10 +31,10 @@ from pathlib import Path
 
 import yaml
 
-from volcap.lock import DatabaseLock
+from volcap.mgdb.lock import DatabaseLock
 from mgdb_tools.queue import load_queue
 from volcap.labels import LABELS, topology_signature
-from volcap.mgdb import (ModelGraph, graph_from_skeleton_graph, graph_path, load_database,
+from volcap.mgdb.database import (ModelGraph, graph_from_skeleton_graph, graph_path, load_database,
                          remove_graph, write_graph)
 
 __all__ = ["ReviewSession", "JOURNAL_NAME", "DECISIONS"]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -30,7 +30,7 @@ def run(args) -> int:
     from synth.poses import load_library
     from synth.render import Renderer
     from synth.skinning import pose_body
-    from volcap.atomic import atomic_write_bytes
+    from volcap.io.atomic import atomic_write_bytes
 
     from .render import load_rig_arg
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from volcap._clitools import CLIError
+from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -35,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def load_rig_arg(spec: str):
     """``studio8`` (1024x768) or a rig YAML path."""
-    from volcap.cameras import load_rig, studio8
+    from volcap.hull.cameras import load_rig, studio8
 
     if spec == "studio8":
         return studio8()

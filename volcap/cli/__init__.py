@@ -1,0 +1,21 @@
+"""``volcap``: marker-free motion capture from calibrated silhouettes."""
+
+from __future__ import annotations
+
+from volcap.cli.tools import dispatch
+
+COMMANDS = {
+    "carve": "carve one frame of a capture directory into a voxel volume (NPZ)",
+    "skeleton": "clean up and thin a volume, write its attributed skeleton graph (JSON)",
+    "estimate": "estimate body-part labels and joints for frames of a capture",
+    "eval": "evaluate an estimate against the capture's synthetic ground truth",
+    "bench": "benchmark the stages against peers, side by side",
+}
+
+
+def main(argv=None) -> int:
+    return dispatch("volcap", __doc__, "volcap.cli", COMMANDS, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

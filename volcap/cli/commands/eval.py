@@ -1,0 +1,32 @@
+"""``volcap eval``: accuracy and speed of a RESULT.json against the capture's ground truth."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from volcap.cli.tools import CLIError
+from volcap.evaluation.metrics import evaluate
+from volcap.evaluation.report import format_report
+from volcap.io.atomic import atomic_write_text
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("capture", metavar="CAPTURE_DIR", help="capture directory with gt/ (synth render)")
+    p.add_argument("result", metavar="RESULT.json", help="output of `volcap estimate`")
+    p.add_argument("--out", metavar="metrics.json", default=None,
+                   help="also write the metrics as JSON (per frame, per pose, per joint, timings)")
+
+
+def run(args) -> int:
+    capture, result = Path(args.capture), Path(args.result)
+    if not capture.is_dir():
+        raise CLIError(f"{capture}: no such capture directory")
+    if not result.is_file():
+        raise CLIError(f"{result}: no such RESULT.json file")
+    report = evaluate(capture, result)
+    print(format_report(report))
+    if args.out:
+        atomic_write_text(args.out, report.to_json())
+        print(f"\nwrote {args.out}")
+    return 0

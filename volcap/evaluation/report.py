@@ -1,0 +1,80 @@
+"""Plain-text tables of a ``volcap eval`` report (summary with floors, per pose, per joint).
+
+:func:`format_report` prints what :func:`volcap.evaluation.metrics.evaluate` measured; it
+is re-exported by :mod:`volcap.evaluation.metrics`.
+"""
+
+from __future__ import annotations
+
+from volcap.evaluation.label_accuracy import NEAREST_PART_VOXELS
+from volcap.evaluation.metrics import Report
+
+__all__ = ["format_report"]
+
+def _f(x, fmt="{:.1f}", none="-"):
+    return none if x is None else fmt.format(x)
+
+
+def _pct(x):
+    return _f(None if x is None else 100 * x, "{:.1f}%")
+
+
+def format_report(report: Report) -> str:
+    """Plain-text tables: summary with the issue 6 floors, per pose, per joint, timings."""
+    s = report.summary
+    lines = [f"volcap eval: {report.result} against {report.capture}",
+             f"frames {s['n_frames']} evaluated, {s['n_failed']} failed"
+             + "".join(f", {len(v)} {k.replace('_', ' ')}" for k, v in report.skipped.items() if v),
+             "", f"{'metric':<28}{'value':>12}  floor"]
+    rows = [("topology correct", _pct(s["topology_rate"]), "topology_rate"),
+            ("part-label accuracy", _pct(s["label_accuracy"]), "label_accuracy"),
+            ("branch-label accuracy", _pct(s["branch_label_accuracy"]), None),
+            ("MPJPE (mm)", _f(s["mpjpe_mm"]), None),
+            ("extremity error mean (mm)", _f(s["extremity_mean_mm"]), "extremity_mean_mm"),
+            ("extremity error median (mm)", _f(s["extremity_median_mm"]), None),
+            ("all extremities < 10 cm", _pct(s["extremities_within_10cm"]), None),
+            ("fps (1000 / median total)", _f(s["fps_median"]), "fps_median"),
+            ("fps (frames / summed total)", _f(s["fps_mean"]), None)]
+    for name, val, key in rows:
+        fl = report.floors.get(key) if key else None
+        note = ""
+        if fl:
+            note = f"{fl['floor']}  " + {True: "met", False: "NOT MET", None: "n/a"}[fl["met"]]
+        lines.append(f"{name:<28}{val:>12}  {note}")
+    if s["topology_no_gt"]:
+        lines.append(f"({s['topology_no_gt']} frames without a GT topology class excluded)")
+    if s["unmatched_joints"]:
+        lines.append(f"({s['unmatched_joints']} estimated joints have no GT counterpart; "
+                     "see frames[].unmatched_joints)")
+    if s["label_unknown_voxels"]:
+        lines.append(f"({s['label_unknown_voxels']} skeleton voxels farther than "
+                     f"{NEAREST_PART_VOXELS:g} voxels from the GT body: unknown part)")
+    lines += ["", f"{'pose':<22}{'n':>4}{'topo':>8}{'labels':>8}{'MPJPE':>8}{'extr':>8}"
+                  f"{'ok10':>7}  topology failures (predicted != truth)"]
+    for pose, g in report.per_pose.items():
+        fails = "; ".join(f"{x['frame']}: {x['predicted']} != {x['truth']}"
+                          + (f" ({x['error']})" if 'error' in x else "")
+                          for x in g["topology_failures"][:3])
+        more = len(g["topology_failures"]) - 3
+        fails += f"; +{more} more" if more > 0 else ""
+        lines.append(f"{pose[:21]:<22}{g['n_frames']:>4}{_pct(g['topology_rate']):>8}"
+                     f"{_pct(g['label_accuracy']):>8}{_f(g['mpjpe_mm']):>8}"
+                     f"{_f(g['extremity_mean_mm']):>8}{_pct(g['extremities_within_10cm']):>7}  {fails}")
+    lines += ["", f"{'joint':<14}{'mean mm':>9}{'median':>9}{'max':>9}{'n':>5}{'missing':>9}"]
+    for n, j in report.per_joint.items():
+        lines.append(f"{n:<14}{_f(j['mean_mm']):>9}{_f(j['median_mm']):>9}{_f(j['max_mm']):>9}"
+                     f"{j['n']:>5}{j['missing']:>9}")
+    t = report.timings
+    lines += ["", f"{'stage':<18}{'median ms':>11}{'p95 ms':>9}{'n':>5}"]
+    for k, st in t["stages"].items():
+        lines.append(f"{k:<18}{st['median_ms']:>11.2f}{st['p95_ms']:>9.2f}{st['n']:>5}")
+    if t["total"]:
+        lines.append(f"{'total (compute)':<18}{t['total']['median_ms']:>11.2f}"
+                     f"{t['total']['p95_ms']:>9.2f}{t['total']['n']:>5}")
+        lines.append(f"fps with decoding (median): {_f(t['fps_with_io_median'])}")
+    if report.errors:
+        lines += ["", f"failed frames ({len(report.errors)}):"]
+        lines += [f"  frame {e['frame']}: {e['error']}" for e in report.errors[:20]]
+        if len(report.errors) > 20:
+            lines.append(f"  ... {len(report.errors) - 20} more in the JSON")
+    return "\n".join(lines)

@@ -1,0 +1,263 @@
+"""Numba kernels of :mod:`volcap.hull.carving` (private).
+
+The projection below is the expression of :meth:`volcap.hull.cameras.Camera.project`
+written out in the same order, so the compiled carver and the numpy reference
+pick bit-identical pixels (no fast-math, which could reorder or fuse it).
+
+Camera parameters travel as one float64 row per camera (``PARAMS`` layout):
+``K00 K01 K02 K11 K12 | R00..R22 | t0 t1 t2 | k1 k2 p1 p2 k3 | width height``.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+from numba import njit, prange
+
+# numba probes TBB first and warns when the system's TBB is too old; it then falls
+# back to another threading layer, which is all we need.
+warnings.filterwarnings("ignore", message="The TBB threading layer requires TBB")
+
+N_PARAMS = 24
+
+
+def pack_camera(cam) -> np.ndarray:
+    K, R, t, d = cam.K, cam.R, cam.t, cam.dist
+    return np.array([K[0, 0], K[0, 1], K[0, 2], K[1, 1], K[1, 2], *R.reshape(-1), *t, *d,
+                     cam.width, cam.height], dtype=np.float64)
+
+
+@njit(inline="always", cache=True)
+def _pixel(P, X, Y, Z):
+    """(row, col, seen) of world point (X, Y, Z) for packed camera ``P``."""
+    xc = P[5] * X + P[6] * Y + P[7] * Z + P[14]
+    yc = P[8] * X + P[9] * Y + P[10] * Z + P[15]
+    zc = P[11] * X + P[12] * Y + P[13] * Z + P[16]
+    if not zc > 0.0:
+        return -1, -1, False
+    x = xc / zc
+    y = yc / zc
+    k1, k2, p1, p2, k3 = P[17], P[18], P[19], P[20], P[21]
+    r2 = x * x + y * y
+    radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3))
+    xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x)
+    yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y
+    u = P[0] * xd + P[1] * yd + P[2]
+    v = P[3] * yd + P[4]
+    fc = np.floor(u + 0.5)
+    fr = np.floor(v + 0.5)
+    if fc >= 0.0 and fc < P[22] and fr >= 0.0 and fr < P[23]:
+        return np.int64(fr), np.int64(fc), True
+    return -1, -1, False
+
+
+@njit(parallel=True, cache=True)
+def block_footprints(P, ilo, shape, pitch, block, tile):
+    """Per block: tile rectangle of the pixels its voxel centres hit, and unseen count.
+
+    Returns ``rect (nblocks, 4) int32`` = tile row0, row1, col0, col1 (inclusive;
+    row0 = -1 when no voxel of the block is seen) and ``n_unseen (nblocks,) int32``.
+    """
+    nbx = (shape[0] + block - 1) // block
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    nb = nbx * nby * nbz
+    rect = np.empty((nb, 4), np.int32)
+    n_unseen = np.zeros(nb, np.int32)
+    for b in prange(nb):
+        bi = b // (nby * nbz)
+        bj = (b // nbz) % nby
+        bk = b % nbz
+        r0 = 1 << 30
+        r1 = -1
+        c0 = 1 << 30
+        c1 = -1
+        nu = 0
+        for i in range(bi * block, min((bi + 1) * block, shape[0])):
+            X = (ilo[0] + i) * pitch
+            for j in range(bj * block, min((bj + 1) * block, shape[1])):
+                Y = (ilo[1] + j) * pitch
+                for k in range(bk * block, min((bk + 1) * block, shape[2])):
+                    Z = (ilo[2] + k) * pitch
+                    r, c, seen = _pixel(P, X, Y, Z)
+                    if seen:
+                        r0 = min(r0, r)
+                        r1 = max(r1, r)
+                        c0 = min(c0, c)
+                        c1 = max(c1, c)
+                    else:
+                        nu += 1
+        if r1 < 0:
+            rect[b, 0] = -1
+            rect[b, 1] = -1
+            rect[b, 2] = -1
+            rect[b, 3] = -1
+        else:
+            rect[b, 0] = r0 // tile
+            rect[b, 1] = r1 // tile
+            rect[b, 2] = c0 // tile
+            rect[b, 3] = c1 // tile
+        n_unseen[b] = nu
+    return rect, n_unseen
+
+
+@njit(cache=True)
+def _sat(a):
+    h, w = a.shape
+    s = np.zeros((h + 1, w + 1), np.int32)
+    for r in range(h):
+        acc = 0
+        for c in range(w):
+            acc += a[r, c]
+            s[r + 1, c + 1] = s[r, c + 1] + acc
+    return s
+
+
+@njit(cache=True)
+def tile_tables_words(words, height, tile_rows):
+    """Summed-area tables of 'any foreground' and 'all foreground' per 8x``tile_rows`` tile.
+
+    ``words`` is the mask viewed as ``(height, width // 8) uint64`` (one word = 8 pixels
+    of a row = one tile column), the fast path for widths divisible by 8.
+    """
+    nty = (height + tile_rows - 1) // tile_rows
+    ntx = words.shape[1]
+    full = np.uint64(0x0101010101010101)
+    anyc = np.zeros((nty, ntx), np.int32)
+    allc = np.zeros((nty, ntx), np.int32)
+    for r in range(height):
+        tr = r // tile_rows
+        for c in range(ntx):
+            w = words[r, c]
+            if w != 0:
+                anyc[tr, c] += 1
+                if w == full:
+                    allc[tr, c] += 1
+    any_t = np.zeros((nty, ntx), np.int32)
+    all_t = np.zeros((nty, ntx), np.int32)
+    for tr in range(nty):
+        rows = min(tile_rows, height - tr * tile_rows)
+        for c in range(ntx):
+            any_t[tr, c] = 1 if anyc[tr, c] > 0 else 0
+            all_t[tr, c] = 1 if allc[tr, c] == rows else 0
+    return _sat(any_t), _sat(all_t)
+
+
+@njit(cache=True)
+def tile_tables_bytes(mask, tile):
+    """As :func:`tile_tables_words` for any width (``mask`` uint8, square tiles)."""
+    h, w = mask.shape
+    nty = (h + tile - 1) // tile
+    ntx = (w + tile - 1) // tile
+    cnt = np.zeros((nty, ntx), np.int32)
+    for r in range(h):
+        tr = r // tile
+        for c in range(w):
+            if mask[r, c] != 0:
+                cnt[tr, c // tile] += 1
+    any_t = np.zeros((nty, ntx), np.int32)
+    all_t = np.zeros((nty, ntx), np.int32)
+    for tr in range(nty):
+        rows = min(tile, h - tr * tile)
+        for tc in range(ntx):
+            cols = min(tile, w - tc * tile)
+            any_t[tr, tc] = 1 if cnt[tr, tc] > 0 else 0
+            all_t[tr, tc] = 1 if cnt[tr, tc] == rows * cols else 0
+    return _sat(any_t), _sat(all_t)
+
+
+@njit(cache=True)
+def classify_blocks(state, rect, n_unseen, sat_any, sat_all, carve_unseen):
+    """Kill blocks that one camera rejects; flag those that need per-voxel tests.
+
+    ``state[b]`` (uint8, updated in place) is 0 for a dead block. A block dies
+    when no voxel centre of it is seen and unseen voxels are carved, or when its
+    footprint holds no foreground and its unseen voxels (if any) are carved.
+    Returns ``need`` (uint8 per block): 1 when the block's voxels must be tested
+    against this camera; 0 for dead blocks and for blocks fully seen whose
+    footprint is entirely foreground.
+    """
+    nb = state.shape[0]
+    need = np.zeros(nb, np.uint8)
+    for b in range(nb):
+        if state[b] == 0:
+            continue
+        nu = n_unseen[b]
+        r0 = rect[b, 0]
+        if r0 < 0:
+            # No voxel of the block is seen by this camera.
+            if carve_unseen:
+                state[b] = 0
+            continue
+        r1, c0, c1 = rect[b, 1] + 1, rect[b, 2], rect[b, 3] + 1
+        area = (r1 - r0) * (c1 - c0)
+        n_any = sat_any[r1, c1] - sat_any[r0, c1] - sat_any[r1, c0] + sat_any[r0, c0]
+        if n_any == 0:
+            if carve_unseen or nu == 0:
+                state[b] = 0
+            else:
+                need[b] = 1
+            continue
+        if nu == 0:
+            n_all = sat_all[r1, c1] - sat_all[r0, c1] - sat_all[r1, c0] + sat_all[r0, c0]
+            if n_all == area:
+                continue
+        need[b] = 1
+    return need
+
+
+# In the two kernels below ``shape`` is the full grid's shape (it defines the block
+# numbering) and ``occ`` holds the sub-box starting at voxel ``voff`` of the grid.
+# They are serial on purpose: a frame is ~3 ms of work, and on a loaded 2-core
+# machine OpenMP's barriers made the parallel version 10-20x slower (measured:
+# 45 ms parallel vs 3.3 ms serial with another process busy).
+
+@njit(cache=True)
+def fill_blocks(occ, voff, shape, blocks, block):
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    for n in range(blocks.shape[0]):
+        b = blocks[n]
+        bi = b // (nby * nbz)
+        bj = (b // nbz) % nby
+        bk = b % nbz
+        for i in range(bi * block, min((bi + 1) * block, shape[0])):
+            for j in range(bj * block, min((bj + 1) * block, shape[1])):
+                for k in range(bk * block, min((bk + 1) * block, shape[2])):
+                    occ[i - voff[0], j - voff[1], k - voff[2]] = True
+
+
+@njit(cache=True)
+def carve_blocks(occ, voff, shape, blocks, P, mask, ilo, pitch, block, carve_unseen):
+    """Per-voxel test of the listed blocks against one camera's mask (uint8).
+
+    Returns the number of voxel centres projected.
+    """
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    n_projected = 0
+    for n in range(blocks.shape[0]):
+        b = blocks[n]
+        bi = b // (nby * nbz)
+        bj = (b // nbz) % nby
+        bk = b % nbz
+        for i in range(bi * block, min((bi + 1) * block, shape[0])):
+            X = (ilo[0] + i) * pitch
+            oi = i - voff[0]
+            for j in range(bj * block, min((bj + 1) * block, shape[1])):
+                Y = (ilo[1] + j) * pitch
+                oj = j - voff[1]
+                for k in range(bk * block, min((bk + 1) * block, shape[2])):
+                    ok = k - voff[2]
+                    if not occ[oi, oj, ok]:
+                        continue
+                    Z = (ilo[2] + k) * pitch
+                    n_projected += 1
+                    r, c, seen = _pixel(P, X, Y, Z)
+                    if seen:
+                        if mask[r, c] == 0:
+                            occ[oi, oj, ok] = False
+                    elif carve_unseen:
+                        occ[oi, oj, ok] = False
+    return n_projected

@@ -1,0 +1,301 @@
+"""Visual hull by silhouette carving on a voxel grid (paper section 2.1).
+
+The paper restores the person's volume by volume intersection (視体積交差法):
+a voxel belongs to the hull iff it lies inside the back-projected silhouette
+cone of every camera. We test the voxel *centre*: a voxel is kept iff its
+centre projects into a foreground pixel of every mask (pixel centres at
+integer coordinates, so the pixel is ``floor(u + 0.5), floor(v + 0.5)``). A
+camera that does not see the centre (behind it or outside its image) either
+removes the voxel (``unseen="carve"``) or does not constrain it
+(``unseen="keep"``).
+
+Voxel centres lie on integer multiples of the pitch, so grids of different
+bounds (and trimesh's ``voxelized(pitch)``) share one lattice.
+
+Speed: :class:`Carver` precomputes, per camera and per block of ``block**3``
+voxels, the 8x8-pixel tile rectangle that the block's voxel centres project
+into. Per frame each mask is reduced to summed-area tables of "tile has any
+foreground" / "tile is all foreground" (one pass over 64-bit words); a block
+dies when a camera's footprint holds no foreground, and needs no per-voxel test
+against a camera whose footprint is entirely foreground. Only blocks near the
+silhouette surfaces cost per-voxel projections, so the cost follows the
+occupied region rather than the grid. :func:`carve` keeps its last few
+carvers, so calling it frame after frame pays the set-up once.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Sequence
+
+import numpy as np
+
+from volcap.hull import _carving_kernel as kern
+from volcap.hull.cameras import Rig, common_bounds
+from volcap.volume import Volume
+
+__all__ = ["Carver", "carve", "brute_force_carve", "grid_for_bounds", "UNSEEN_POLICIES"]
+
+UNSEEN_POLICIES = ("carve", "keep")
+#: Largest grid a carver accepts (1 GB of occupancy; the 2 cm studio is 3.8 M).
+MAX_GRID_VOXELS = 1e9
+_TILE = 8  # pixels; one uint64 word of a bool mask row
+
+
+def grid_for_bounds(bounds, pitch: float) -> tuple[np.ndarray, tuple[int, int, int]]:
+    """Integer lattice index of the first voxel and the grid shape for a box.
+
+    The grid holds every voxel centre ``k * pitch`` inside ``[lo, hi]`` (metres).
+
+    Returns
+    -------
+    ilo : (3,) int64
+        Lattice index of voxel ``[0, 0, 0]`` (its centre is ``ilo * pitch``).
+    shape : tuple of 3 ints
+    """
+    pitch = float(pitch)
+    if not np.isfinite(pitch) or pitch <= 0:
+        raise ValueError(f"pitch: expected a positive number of metres, got {pitch!r}")
+    try:
+        lo, hi = (np.asarray(b, dtype=np.float64).reshape(3) for b in bounds)
+    except (TypeError, ValueError):
+        raise ValueError(f"bounds: expected (lo(3), hi(3)) in metres, got {bounds!r}") from None
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        raise ValueError("bounds: contains NaN or infinity")
+    # A tiny tolerance keeps a bound given as an exact multiple of the pitch inside.
+    ilo = np.ceil(lo / pitch - 1e-9).astype(np.int64)
+    ihi = np.floor(hi / pitch + 1e-9).astype(np.int64)
+    shape = ihi - ilo + 1
+    if np.any(shape <= 0):
+        raise ValueError(f"bounds: empty box lo={lo.tolist()} hi={hi.tolist()} at pitch {pitch}")
+    if np.prod(shape, dtype=np.float64) > MAX_GRID_VOXELS:
+        raise ValueError(f"bounds: grid of {' x '.join(map(str, shape))} voxels at pitch {pitch} m "
+                         f"exceeds {MAX_GRID_VOXELS:.0e} voxels; use a smaller box or a coarser pitch")
+    return ilo, tuple(int(s) for s in shape)
+
+
+def _check_masks(rig: Rig, masks) -> list[np.ndarray]:
+    masks = list(masks)
+    if len(masks) != len(rig):
+        raise ValueError(f"masks: expected {len(rig)} masks (one per camera), got {len(masks)}")
+    out = []
+    for cam, m in zip(rig, masks):
+        m = np.asarray(m)
+        if m.shape != (cam.height, cam.width):
+            raise ValueError(f"masks[{cam.name}]: expected shape ({cam.height}, {cam.width}), "
+                             f"got {m.shape}")
+        if m.dtype != bool:
+            m = m != 0
+        out.append(np.ascontiguousarray(m))
+    return out
+
+
+def _check_policy(unseen: str) -> bool:
+    if unseen not in UNSEEN_POLICIES:
+        raise ValueError(f"unseen: expected one of {UNSEEN_POLICIES}, got {unseen!r}")
+    return unseen == "carve"
+
+
+class Carver:
+    """Reusable silhouette carver for one rig, pitch and box.
+
+    Parameters
+    ----------
+    rig : Rig
+    pitch : float
+        Voxel edge in metres (paper: 0.02).
+    bounds : (lo(3), hi(3)) or None
+        Box in metres; default :func:`volcap.hull.cameras.common_bounds` of the rig.
+    block : int
+        Edge of the coarse blocks in voxels.
+
+    Attributes
+    ----------
+    ilo : (3,) int64
+        Lattice index of voxel ``[0, 0, 0]``; ``origin = ilo * pitch``.
+    shape : tuple of 3 ints
+    last_stats : dict
+        Work of the last :meth:`carve`: ``blocks``, ``blocks_alive`` (after the
+        coarse tests), ``voxels`` (grid size), ``voxels_projected`` (per-voxel
+        projections over all cameras).
+    """
+
+    def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8):
+        self.rig = rig
+        self.pitch = float(pitch)
+        if bounds is None:
+            bounds = common_bounds(rig)
+        self.bounds = tuple(np.asarray(b, dtype=np.float64).reshape(3) for b in bounds)
+        self.ilo, self.shape = grid_for_bounds(bounds, self.pitch)
+        self.origin = self.ilo * self.pitch
+        self.block = int(block)
+        if self.block < 1:
+            raise ValueError(f"block: expected a positive number of voxels, got {block!r}")
+        self._params = [kern.pack_camera(c) for c in rig]
+        shape = np.array(self.shape, np.int64)
+        self._rects, self._unseen = [], []
+        for P in self._params:
+            rect, nu = kern.block_footprints(P, self.ilo, shape, self.pitch, self.block, _TILE)
+            self._rects.append(rect)
+            self._unseen.append(nu)
+        self.n_blocks = len(self._unseen[0])
+        self.last_stats: dict = {}
+        self._views: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def seen_by(self, min_views: int) -> tuple[np.ndarray, np.ndarray]:
+        """Voxels whose centre at least ``min_views`` cameras see, and the blocks holding any.
+
+        Computed once per ``min_views`` (a projection of every grid centre into every
+        camera) and cached.
+        """
+        if min_views not in self._views:
+            nx, ny, nz = self.shape
+            count = np.zeros(self.shape, np.uint8)
+            ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+            for k in range(nz):  # one z-slice at a time keeps memory small
+                ijk = np.stack([ii.ravel(), jj.ravel(), np.full(ii.size, k)], axis=1)
+                pts = (self.ilo + ijk) * self.pitch
+                for cam in self.rig:
+                    count[:, :, k] += cam.pixel_index(pts)[2].reshape(nx, ny).astype(np.uint8)
+            ok = count >= min_views
+            b = self.block
+            nb = -(-np.array(self.shape) // b)
+            pad = np.zeros(tuple(nb * b), bool)
+            pad[:nx, :ny, :nz] = ok
+            blocks = pad.reshape(nb[0], b, nb[1], b, nb[2], b).any(axis=(1, 3, 5)).ravel()
+            self._views[min_views] = (ok, blocks.astype(np.uint8))
+        return self._views[min_views]
+
+    def carve(self, masks: Sequence[np.ndarray], unseen: str = "carve", *,
+              crop: bool = False, min_views: int | None = None) -> Volume:
+        """Carve the hull of ``masks`` (one bool ``(H, W)`` per camera, rig order).
+
+        With ``crop=True`` the volume covers only the blocks that survived the
+        coarse test (a box around the hull, on the same lattice), which saves
+        allocating and scanning the whole grid downstream.
+
+        With ``min_views=m`` a voxel is kept iff at least ``m`` cameras see it and
+        it projects inside the silhouette of every camera that sees it (``unseen``
+        is then ignored). Near the edge of the common field of view this keeps the
+        limbs that a camera or two cannot see, where ``unseen="carve"`` cuts them
+        off, without the phantom cones ``unseen="keep"`` leaves where only one or
+        two cameras look.
+        """
+        if min_views is not None:
+            if not 1 <= int(min_views) <= len(self.rig):
+                raise ValueError(f"min_views: expected 1..{len(self.rig)}, got {min_views!r}")
+            seen_ok, block_ok = self.seen_by(int(min_views))
+            unseen = "keep"
+        carve_unseen = _check_policy(unseen)
+        masks = _check_masks(self.rig, masks)
+        state = np.ones(self.n_blocks, np.uint8) if min_views is None else block_ok.copy()
+        needs = []
+        for cam, m, rect, nu in zip(self.rig, masks, self._rects, self._unseen):
+            if cam.width % _TILE == 0:
+                words = m.view(np.uint8).view(np.uint64)
+                sat_any, sat_all = kern.tile_tables_words(words, cam.height, _TILE)
+            else:
+                sat_any, sat_all = kern.tile_tables_bytes(m.view(np.uint8), _TILE)
+            needs.append(kern.classify_blocks(state, rect, nu, sat_any, sat_all, carve_unseen))
+        alive = np.flatnonzero(state)
+        shape = np.array(self.shape, np.int64)
+        voff = np.zeros(3, np.int64)
+        if crop:
+            if len(alive) == 0:
+                return Volume(np.zeros((1, 1, 1), bool), self.origin.copy(), self.pitch)
+            nb = -(-shape // self.block)
+            bidx = np.stack(np.unravel_index(alive, tuple(nb)), axis=1)
+            voff = bidx.min(axis=0) * self.block
+            vhi = np.minimum((bidx.max(axis=0) + 1) * self.block, shape)
+            occ = np.zeros(tuple(vhi - voff), bool)
+        else:
+            occ = np.zeros(self.shape, bool)
+        projected = 0
+        if len(alive):
+            kern.fill_blocks(occ, voff, shape, alive, self.block)
+            for P, m, need in zip(self._params, masks, needs):
+                todo = alive[need[alive] != 0]
+                if len(todo):
+                    projected += kern.carve_blocks(occ, voff, shape, todo, P, m.view(np.uint8),
+                                                   self.ilo, self.pitch, self.block, carve_unseen)
+        if min_views is not None and len(alive):
+            sl = tuple(slice(o, o + n) for o, n in zip(voff, occ.shape))
+            occ &= seen_ok[sl]
+        self.last_stats = {"blocks": self.n_blocks, "blocks_alive": int(len(alive)),
+                           "voxels": int(np.prod(shape)), "voxels_projected": int(projected)}
+        return Volume(occ, (self.ilo + voff) * self.pitch, self.pitch)
+
+
+def carve(rig: Rig, masks: Sequence[np.ndarray], *, pitch: float = 0.02, bounds=None,
+          unseen: str = "carve", crop: bool = False) -> Volume:
+    """Visual hull of silhouettes on a voxel grid (paper section 2.1).
+
+    Parameters
+    ----------
+    rig : Rig
+        Calibrated cameras.
+    masks : sequence of (H, W) bool arrays
+        Silhouettes in rig camera order (``True`` = person).
+    pitch : float
+        Voxel edge in metres (paper: 2 cm).
+    bounds : (lo(3), hi(3)) or None
+        Box in metres; default the rig's common volume (:func:`common_bounds`).
+    unseen : {"carve", "keep"}
+        What a camera that does not see a voxel centre does to it.
+    crop : bool
+        Return only a box around the hull (see :meth:`Carver.carve`) instead of
+        the whole ``bounds`` grid.
+
+    Returns
+    -------
+    Volume
+        ``origin`` is a multiple of ``pitch``; voxel ``[i, j, k]`` is kept iff its
+        centre projects into a foreground pixel of every camera that sees it
+        (and, with ``"carve"``, every camera sees it).
+
+    References
+    ----------
+    Paper section 2.1 (volume intersection from 8 calibrated ceiling cameras).
+    """
+    _check_policy(unseen)
+    return _cached_carver(rig, pitch, bounds).carve(masks, unseen, crop=crop)
+
+
+_CARVERS: "OrderedDict[tuple, Carver]" = OrderedDict()
+_CARVER_CACHE_SIZE = 4
+
+
+def _cached_carver(rig: Rig, pitch: float, bounds) -> Carver:
+    """Reuse the set-up of recent (rig, pitch, bounds): repeated ``carve`` calls on a
+    sequence cost the per-frame time only. Rigs are immutable and compared by identity."""
+    key_bounds = None if bounds is None else tuple(
+        tuple(float(x) for x in np.asarray(b, dtype=np.float64).reshape(-1)) for b in bounds)
+    key = (id(rig), float(pitch), key_bounds)
+    hit = _CARVERS.get(key)
+    if hit is not None and hit.rig is rig:
+        _CARVERS.move_to_end(key)
+        return hit
+    carver = Carver(rig, pitch, bounds)
+    _CARVERS[key] = carver
+    while len(_CARVERS) > _CARVER_CACHE_SIZE:
+        _CARVERS.popitem(last=False)
+    return carver
+
+
+def brute_force_carve(rig: Rig, masks: Sequence[np.ndarray], pitch: float = 0.02, bounds=None,
+                      unseen: str = "carve") -> Volume:
+    """Per-voxel numpy reference of :func:`carve` (slow; for tests)."""
+    carve_unseen = _check_policy(unseen)
+    masks = _check_masks(rig, masks)
+    if bounds is None:
+        bounds = common_bounds(rig)
+    ilo, shape = grid_for_bounds(bounds, pitch)
+    idx = np.indices(shape).reshape(3, -1).T
+    centers = (ilo + idx) * float(pitch)
+    keep = np.ones(len(centers), bool)
+    for cam, m in zip(rig, masks):
+        rows, cols, seen = cam.pixel_index(centers)
+        hit = np.zeros(len(centers), bool)
+        hit[seen] = m[rows[seen], cols[seen]]
+        keep &= hit | (~seen & (not carve_unseen))
+    return Volume(keep.reshape(shape), ilo * float(pitch), float(pitch))

@@ -1,0 +1,533 @@
+"""Error-correcting graph matching against the Model Graph Database (paper 2.3.2c).
+
+A skeleton graph (one node per branch, carrying its normalised ``length`` and
+``volume``; an edge between branches that share a junction) is compared with the
+model graphs of the MGDB by the graph edit distance with the paper's costs:
+
+* node deletion / insertion: the node's ``volume``;
+* node substitution: ``k1 |volume1 - volume2| + k2 |length1 - length2|``;
+* edge deletion / insertion: ``EDGE_DEL_COST`` = 0.1; edge substitution: 0.
+
+Our extension (not in the paper, see :mod:`volcap.matching.attributes`): node
+substitution may add ``k3 |height1 - height2|`` for nodes carrying the
+normalised branch ``height``. ``k3`` defaults to 0 everywhere (the paper's
+cost); for a pair where either node has no ``height`` the term is dropped, so
+graphs without heights are matched exactly as the paper does.
+
+:func:`graph_edit_distance` is exact (depth-first branch and bound with the
+bipartite lower bound of Riesen & Bunke, see ``volcap.matching._ged_kernel``).
+:func:`match` ranks a whole database, pruning with lower bounds so that most
+models are never searched, in the spirit of Messmer & Bunke. The best match is
+always exact. See docs/matching.md.
+
+References
+----------
+.. [1] Shimanuki et al., IPSJ SIG Technical Report 2006-CVIM-154, section 2.3.2c.
+.. [2] K. Riesen and H. Bunke, "Approximate graph edit distance computation by
+       means of bipartite graph matching", Image Vis. Comput. 27(7), 2009.
+.. [3] B. T. Messmer and H. Bunke, "A new algorithm for error-tolerant subgraph
+       isomorphism detection", IEEE TPAMI 20(5), 1998.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import networkx as nx
+import numpy as np
+
+from volcap.matching._ged_kernel import ged_search, root_bound, scan_models
+
+__all__ = ["EDGE_DEL_COST", "EDGE_SUB_COST", "RECOMMENDED_K3", "node_sub_cost", "node_del_cost",
+           "node_ins_cost", "edit_path_cost", "graph_edit_distance",
+           "ged_lower_bound", "Match", "MatchIndex", "build_index", "match",
+           "label_branches", "confidence"]
+
+#: Cost of deleting or inserting one edge (paper 2.3.2c).
+EDGE_DEL_COST = 0.1
+#: Cost of substituting an edge: edges carry no attributes.
+EDGE_SUB_COST = 0.0
+#: Weight of the branch-height term that ``mgdb generate`` writes into new
+#: databases (measured on held-out captures, docs/matching.md). The API default
+#: stays 0, the paper's cost.
+RECOMMENDED_K3 = 1.0
+#: Slack on user upper bounds so that a model costing exactly the bound is found.
+_UB_SLACK = 1e-9
+
+
+def node_sub_cost(a: Mapping, b: Mapping, k1: float = 1.0, k2: float = 1.0,
+                  k3: float = 0.0) -> float:
+    """Cost of substituting node attributes ``a`` by ``b`` (paper 2.3.2c).
+
+    Parameters
+    ----------
+    a, b : mapping
+        Node attribute dicts with ``volume`` and ``length`` (normalised, unitless)
+        and optionally ``height`` (in [0, 1], :mod:`volcap.matching.attributes`).
+    k1, k2 : float
+        Weights of the volume and length differences.
+    k3 : float
+        Weight of the height difference (our extension; 0 = the paper).
+
+    Returns
+    -------
+    float
+        ``k1 |a.volume - b.volume| + k2 |a.length - b.length|``, plus
+        ``k3 |a.height - b.height|`` when both nodes carry a height.
+    """
+    c = k1 * abs(a["volume"] - b["volume"]) + k2 * abs(a["length"] - b["length"])
+    if k3 and "height" in a and "height" in b:
+        c += k3 * abs(a["height"] - b["height"])
+    return c
+
+
+def node_del_cost(a: Mapping) -> float:
+    """Cost of deleting a node: its normalised ``volume`` (paper 2.3.2c)."""
+    return float(a["volume"])
+
+
+#: Insertion mirrors deletion.
+node_ins_cost = node_del_cost
+
+
+class _Arrays(NamedTuple):
+    nodes: list
+    vol: np.ndarray
+    length: np.ndarray
+    hgt: np.ndarray  # NaN where a node has no height
+    adj: np.ndarray
+    loops: np.ndarray
+    n_edges: int
+
+
+def _check_attrs(g: nx.Graph, where: str) -> None:
+    """Raise a ValueError naming the first node with a bad ``volume``/``length``."""
+    for n, attrs in g.nodes(data=True):
+        for key in ("volume", "length"):
+            if key not in attrs:
+                raise ValueError(f"{where}: node {n!r}: missing attribute {key!r}")
+            try:
+                v = float(attrs[key])
+            except (TypeError, ValueError):
+                raise ValueError(f"{where}: node {n!r}: {key}: not a number: "
+                                 f"{attrs[key]!r}") from None
+            if not math.isfinite(v) or v < 0:
+                raise ValueError(f"{where}: node {n!r}: {key}: expected a finite "
+                                 f"value >= 0, got {v!r}")
+        if "height" in attrs:
+            try:
+                h = float(attrs["height"])
+            except (TypeError, ValueError):
+                raise ValueError(f"{where}: node {n!r}: height: not a number: "
+                                 f"{attrs['height']!r}") from None
+            if not math.isfinite(h):
+                raise ValueError(f"{where}: node {n!r}: height: expected a finite "
+                                 f"value, got {h!r}")
+
+
+def _arrays(g: nx.Graph, where: str = "graph", *, sort: bool = False) -> _Arrays:
+    """Node attributes and adjacency of ``g`` as arrays, validated.
+
+    With ``sort`` the nodes are ordered by volume, largest first (ties keep the
+    graph's order), which is the order the search assigns them in.
+    """
+    if not isinstance(g, nx.Graph) or g.is_directed() or g.is_multigraph():
+        raise ValueError(f"{where}: expected an undirected networkx.Graph, got "
+                         f"{type(g).__name__}")
+    nodes = list(g._node)
+    try:
+        vol = np.array([d["volume"] for d in g._node.values()], float)
+        length = np.array([d["length"] for d in g._node.values()], float)
+        hgt = np.array([d.get("height", math.nan) for d in g._node.values()], float)
+        has_h = np.array(["height" in d for d in g._node.values()], bool)
+        ok = bool(np.isfinite(vol).all() and np.isfinite(length).all()
+                  and (vol >= 0).all() and (length >= 0).all()
+                  and np.isfinite(hgt[has_h]).all())
+    except (KeyError, TypeError, ValueError):
+        ok = False
+    if not ok:
+        _check_attrs(g, where)
+    if sort:
+        order = np.argsort(-vol, kind="stable")
+        nodes = [nodes[i] for i in order]
+        vol = vol[order]
+        length = length[order]
+        hgt = hgt[order]
+    index = {n: i for i, n in enumerate(nodes)}
+    adj = np.zeros((len(nodes), len(nodes)), np.uint8)
+    loops = np.zeros(len(nodes), np.uint8)
+    n_edges = 0
+    for u, nbrs in g._adj.items():
+        i = index[u]
+        for v in nbrs:
+            j = index[v]
+            if i == j:
+                loops[i] = 1
+                n_edges += 2  # counted once below, like the other edges
+            else:
+                adj[i, j] = 1
+                n_edges += 1
+    return _Arrays(nodes, vol, length, hgt, adj, loops, n_edges // 2)
+
+
+def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0,
+                   k2: float = 1.0, *, k3: float = 0.0) -> float:
+    """Cost of the edit path induced by a node mapping, computed from scratch.
+
+    Parameters
+    ----------
+    g1, g2 : networkx.Graph
+        Source and target graphs (nodes with ``volume`` and ``length``).
+    mapping : mapping
+        Every g1 node -> a g2 node (substitution) or None (deletion); g2 nodes
+        that are nobody's image are inserted. Must be injective.
+    k1, k2 : float
+        Substitution weights.
+    k3 : float
+        Weight of the height term (see :func:`node_sub_cost`).
+
+    Returns
+    -------
+    float
+        Total cost (nodes, then edges: an edge is substituted for free when both
+        its ends map onto the ends of an edge of g2, otherwise deleted/inserted).
+    """
+    if set(mapping) != set(g1.nodes):
+        raise ValueError("mapping: must give every node of g1 exactly once")
+    images = [v for v in mapping.values() if v is not None]
+    if len(set(images)) != len(images) or not set(images) <= set(g2.nodes):
+        raise ValueError("mapping: images must be distinct nodes of g2")
+    cost = 0.0
+    for u, v in mapping.items():
+        cost += (node_del_cost(g1.nodes[u]) if v is None
+                 else node_sub_cost(g1.nodes[u], g2.nodes[v], k1, k2, k3))
+    for v in set(g2.nodes) - set(images):
+        cost += node_ins_cost(g2.nodes[v])
+    kept = 0
+    for u, w in g1.edges:
+        a, b = mapping[u], mapping[w]
+        if a is not None and b is not None and g2.has_edge(a, b):
+            kept += 1
+    cost += EDGE_DEL_COST * (g1.number_of_edges() - kept)
+    cost += EDGE_DEL_COST * (g2.number_of_edges() - kept)
+    return cost
+
+
+def _check_weights(k1, k2, k3) -> None:
+    for name, w in (("k1", k1), ("k2", k2), ("k3", k3)):
+        if not (isinstance(w, (int, float, np.floating)) and math.isfinite(w) and w >= 0):
+            raise ValueError(f"{name}: expected a finite number >= 0, got {w!r}")
+
+
+def _search(a1: _Arrays, a2: _Arrays, k1, k2, k3, upper_bound):
+    best_init = math.inf if upper_bound is None else float(upper_bound) + _UB_SLACK
+    cost, assign, found, expanded, _ = ged_search(
+        a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol, a2.length, a2.hgt, a2.adj,
+        a2.loops, float(k1), float(k2), float(k3), best_init)
+    if not found:
+        return math.inf, None, expanded
+    mapping = {n: (a2.nodes[j] if j >= 0 else None) for n, j in zip(a1.nodes, assign)}
+    return float(cost), mapping, expanded
+
+
+def graph_edit_distance(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0,
+                        *, k3: float = 0.0, upper_bound: float | None = None):
+    """Exact error-correcting graph edit distance with the paper's costs.
+
+    Parameters
+    ----------
+    g1, g2 : networkx.Graph
+        Undirected graphs whose nodes carry ``volume`` and ``length``
+        (normalised, unitless). Self-loops count as edges.
+    k1, k2 : float
+        Weights of the volume and length terms of node substitution.
+    k3 : float
+        Weight of the height term (our extension, :mod:`volcap.matching.attributes`;
+        0 = the paper). Pairs where a node lacks ``height`` get no height term.
+    upper_bound : float, optional
+        Only edit paths costing at most this are of interest: when the search
+        proves the distance exceeds it, ``(inf, None)`` is returned early.
+
+    Returns
+    -------
+    cost : float
+        The minimum edit cost.
+    mapping : dict or None
+        g1 node -> g2 node, or None where the g1 node is deleted; inserted g2
+        nodes are absent. Among optimal paths the one found first is returned
+        (deterministic for a given node order).
+
+    References
+    ----------
+    Paper section 2.3.2c; Riesen & Bunke (2009) for the lower bound.
+    """
+    _check_weights(k1, k2, k3)
+    a1 = _arrays(g1, "g1", sort=True)
+    a2 = _arrays(g2, "g2")
+    cost, mapping, _ = _search(a1, a2, k1, k2, k3, upper_bound)
+    return cost, mapping
+
+
+def ged_lower_bound(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0,
+                    *, k3: float = 0.0) -> float:
+    """Riesen & Bunke's bipartite lower bound of :func:`graph_edit_distance`.
+
+    Node costs plus half the degree difference times ``EDGE_DEL_COST`` per
+    assigned pair, minimised by a linear sum assignment. Never exceeds the
+    exact distance.
+    """
+
+    _check_weights(k1, k2, k3)
+    a1 = _arrays(g1, "g1", sort=True)
+    a2 = _arrays(g2, "g2")
+    return float(root_bound(a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol,
+                            a2.length, a2.hgt, a2.adj, a2.loops, float(k1), float(k2),
+                            float(k3)))
+
+
+class Match(NamedTuple):
+    """One ranked database match; unpacks as ``(model_id, cost, mapping)``.
+
+    ``mapping``: input node -> model node, or None (deleted branch).
+    """
+
+    model_id: str
+    cost: float
+    mapping: dict
+
+
+@dataclass(frozen=True, eq=False)
+class MatchIndex:
+    """A database prepared for repeated queries (arrays of every model graph).
+
+    Build with :func:`build_index`; pass to :func:`match` in place of the database.
+    """
+
+    ids: tuple
+    graphs: tuple
+    arrays: tuple
+    k1: float
+    k2: float
+    sorted_vol: np.ndarray  # (n_models, max_nodes): volumes ascending, zero-padded left
+    n_edges: np.ndarray
+    k3: float = 0.0
+    #: The models' arrays stacked and zero-padded for the compiled scan:
+    #: (sizes, vol, length, hgt, adj, loops), see :func:`_pack`.
+    packed: tuple = ()
+
+
+def _pack(arrays) -> tuple:
+    n = len(arrays)
+    w = max((len(a.nodes) for a in arrays), default=0)
+    sizes = np.array([len(a.nodes) for a in arrays], np.int64)
+    vol, length, hgt = np.zeros((n, w)), np.zeros((n, w)), np.full((n, w), math.nan)
+    adj, loops = np.zeros((n, w, w), np.uint8), np.zeros((n, w), np.uint8)
+    for r, a in enumerate(arrays):
+        m = len(a.nodes)
+        vol[r, :m], length[r, :m], hgt[r, :m] = a.vol, a.length, a.hgt
+        adj[r, :m, :m], loops[r, :m] = a.adj, a.loops
+    return sizes, vol, length, hgt, adj, loops
+
+
+def _model_graph(m):
+    # nx.Graph has a ``.graph`` attribute dict of its own: test the type first.
+    return m if isinstance(m, nx.Graph) else getattr(m, "graph", m)
+
+
+def build_index(db, *, k1: float | None = None, k2: float | None = None,
+                k3: float | None = None) -> MatchIndex:
+    """Prepare ``db`` for :func:`match`.
+
+    Parameters
+    ----------
+    db : Database, mapping or MatchIndex
+        An object with ``.graphs`` (id -> object with ``.graph``) and ``.k1``,
+        ``.k2`` and optionally ``.k3`` (:class:`volcap.mgdb.database.Database`), or a
+        plain mapping id -> networkx.Graph (then ``k1 = k2 = 1``, ``k3 = 0``
+        unless given).
+    k1, k2, k3 : float, optional
+        Override the database's weights.
+    """
+    if isinstance(db, MatchIndex):
+        if ((k1 is None or k1 == db.k1) and (k2 is None or k2 == db.k2)
+                and (k3 is None or k3 == db.k3)):
+            return db
+        out = MatchIndex(db.ids, db.graphs, db.arrays,
+                         db.k1 if k1 is None else float(k1),
+                         db.k2 if k2 is None else float(k2), db.sorted_vol, db.n_edges,
+                         db.k3 if k3 is None else float(k3), db.packed)
+        _check_weights(out.k1, out.k2, out.k3)
+        return out
+    if hasattr(db, "graphs") and not isinstance(db, Mapping):
+        items = [(mid, _model_graph(m)) for mid, m in db.graphs.items()]
+        dk1, dk2 = float(getattr(db, "k1", 1.0)), float(getattr(db, "k2", 1.0))
+        dk3 = float(getattr(db, "k3", 0.0))
+    elif isinstance(db, Mapping):
+        items = [(mid, _model_graph(m)) for mid, m in db.items()]
+        dk1, dk2, dk3 = 1.0, 1.0, 0.0
+    else:
+        raise ValueError(f"db: expected a Database, a mapping id -> graph or a "
+                         f"MatchIndex, got {type(db).__name__}")
+    items.sort(key=lambda t: str(t[0]))
+    arrays = tuple(_arrays(g, f"model {mid!r}") for mid, g in items)
+    width = max((len(a.nodes) for a in arrays), default=0)
+    sorted_vol = np.zeros((len(arrays), width))
+    for r, a in enumerate(arrays):
+        if len(a.nodes):
+            sorted_vol[r, width - len(a.nodes):] = np.sort(a.vol)
+    out = MatchIndex(tuple(mid for mid, _ in items), tuple(g for _, g in items), arrays,
+                     dk1 if k1 is None else float(k1), dk2 if k2 is None else float(k2),
+                     sorted_vol, np.array([a.n_edges for a in arrays], float),
+                     dk3 if k3 is None else float(k3), _pack(arrays))
+    _check_weights(out.k1, out.k2, out.k3)
+    return out
+
+
+# Indexes of Database objects, so that repeated queries do not rebuild them.
+_INDEX_CACHE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _index_for(db, k1, k2, k3) -> MatchIndex:
+    if isinstance(db, MatchIndex) or isinstance(db, Mapping):
+        return build_index(db, k1=k1, k2=k2, k3=k3)
+    # The key detects graphs added, removed or replaced since the index was built.
+    key = tuple(map(id, getattr(db, "graphs", {}).values()))
+    try:
+        cached = _INDEX_CACHE.get(db)
+    except TypeError:
+        cached = None
+    if cached is not None and cached[0] == key:
+        index = cached[1]
+    else:
+        index = build_index(db)
+        try:
+            _INDEX_CACHE[db] = (key, index)
+        except TypeError:
+            pass
+    return build_index(index, k1=k1, k2=k2, k3=k3)
+
+
+def _cheap_bounds(query: _Arrays, index: MatchIndex) -> np.ndarray:
+    """Vectorised lower bound of the distance from ``query`` to every model.
+
+    Node costs are at least ``min(k1, 1)`` times the 1-D earth mover's distance
+    between the two volume multisets padded with zeros (a deletion costs
+    ``|volume - 0|``); edge costs are at least 0.1 per edge-count difference.
+    The height term only adds to substitutions, so the bound holds for any ``k3``.
+    """
+    n_models, width = index.sorted_vol.shape
+    q = np.sort(np.concatenate([query.vol, np.zeros(width)]))
+    models = np.concatenate([np.zeros((n_models, len(query.nodes))), index.sorted_vol],
+                            axis=1)
+    node_lb = min(index.k1, 1.0) * np.abs(models - q).sum(axis=1)
+    edge_lb = EDGE_DEL_COST * np.abs(index.n_edges - query.n_edges)
+    # Rounding must never make the bound exceed the true cost.
+    return (node_lb + edge_lb) * (1.0 - 1e-12) - 1e-12
+
+
+def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
+          k2: float | None = None, k3: float | None = None,
+          stats: dict | None = None) -> list[Match]:
+    """Rank the models of ``db`` by their edit distance to ``graph``.
+
+    Parameters
+    ----------
+    graph : networkx.Graph
+        Input skeleton graph (nodes with ``volume`` and ``length``).
+    db : Database, mapping id -> networkx.Graph, or MatchIndex
+        See :func:`build_index`.
+    k : int
+        Number of matches to return (fewer if the database is smaller).
+    k1, k2 : float, optional
+        Substitution weights; default: the database's (1, 1 for a mapping).
+    k3 : float, optional
+        Weight of the branch-height term (our extension); default: the
+        database's ``k3`` (0 for a mapping or a database without one).
+    stats : dict, optional
+        Filled with ``models``, ``cheap_pruned`` (never searched: their cheap
+        bound exceeded the k-th best cost), ``bound_pruned`` (stopped at the
+        root bipartite bound), ``searched`` and ``expanded`` (search nodes).
+
+    Returns
+    -------
+    list of Match
+        Ascending cost, ties by model id. Every returned cost is exact, and no
+        model outside the list is cheaper than the last one returned.
+
+    Notes
+    -----
+    Models are visited in the order of a vectorised lower bound; each is
+    searched exactly with the current k-th best cost as upper bound, and the
+    scan stops when the next lower bound exceeds it.
+    """
+    if k < 1:
+        raise ValueError(f"k: expected >= 1, got {k}")
+    index = _index_for(db, k1, k2, k3)
+    query = _arrays(graph, "graph", sort=True)
+    info = {"models": len(index.ids), "cheap_pruned": 0, "bound_pruned": 0,
+            "searched": 0, "expanded": 0}
+    found = []
+    if index.ids:
+        lbs = _cheap_bounds(query, index)
+        order = np.lexsort((np.arange(len(lbs)), lbs))
+        costs, rows, assign, n_found, st = scan_models(
+            query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
+            order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
+            float(query.n_edges), index.n_edges)
+        info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
+                    expanded=int(st[3]))
+        for i in range(int(n_found)):
+            r = int(rows[i])
+            mapping = {n: (index.arrays[r].nodes[j] if j >= 0 else None)
+                       for n, j in zip(query.nodes, assign[i])}
+            found.append((float(costs[i]), r, mapping))
+    if stats is not None:
+        stats.update(info)
+    return [Match(index.ids[r], cost, mapping) for cost, r, mapping in found]
+
+
+def label_branches(graph: nx.Graph, model_graph: nx.Graph, mapping: Mapping) -> dict:
+    """Part label of every input branch from a match (paper 2.3.2, Fig. 6).
+
+    Parameters
+    ----------
+    graph : networkx.Graph
+        The input skeleton graph.
+    model_graph : networkx.Graph
+        The matched model graph; nodes carry ``label`` (Table 1).
+    mapping : mapping
+        Input node -> model node or None, as returned by :func:`match`.
+
+    Returns
+    -------
+    dict
+        Input node -> label; branches deleted by the edit path are "UNLABELED".
+    """
+    out = {}
+    for n in graph.nodes:
+        m = mapping.get(n)
+        if m is None:
+            out[n] = "UNLABELED"
+            continue
+        if m not in model_graph.nodes:
+            raise ValueError(f"mapping: node {n!r} maps to {m!r}, not a node of the model")
+        out[n] = model_graph.nodes[m].get("label", "UNLABELED")
+    return out
+
+
+def confidence(matches) -> float:
+    """Margin of the best match: runner-up cost minus best cost.
+
+    Returns ``inf`` for a single match (no competitor) and ``nan`` for none.
+    A margin of 0 means the topology is ambiguous.
+    """
+    matches = list(matches)
+    if not matches:
+        return math.nan
+    if len(matches) == 1:
+        return math.inf
+    return float(matches[1][1] - matches[0][1])

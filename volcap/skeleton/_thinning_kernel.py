@@ -1,0 +1,353 @@
+"""Numba kernels of the distance-ordered thinning (private; see :mod:`volcap.skeleton.thinning`)
+and of the skeleton's voxel-to-branch assignment (:mod:`volcap.skeleton.skeletonize`).
+
+The 3x3x3 neighbourhood of a voxel is packed into a 27-bit integer, bit
+``9*(dx+1) + 3*(dy+1) + (dz+1)``, centre = bit 13. Connected components inside
+the neighbourhood are found by bit-parallel flood fill: a 26-dilation of a bit
+set is three 1-D dilations (shifts by 1, 3, 9 with wrap-around masks), a
+6-dilation is their union. That makes a simple-point test a few dozen integer
+operations, with no 2^26 lookup table to build or ship.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+FULL = (1 << 27) - 1
+CENTER = 1 << 13
+
+
+def _mask(pred):
+    m = 0
+    for a in range(3):
+        for b in range(3):
+            for c in range(3):
+                if pred(a, b, c):
+                    m |= 1 << (9 * a + 3 * b + c)
+    return m
+
+
+Z0 = _mask(lambda a, b, c: c == 0)
+Z2 = _mask(lambda a, b, c: c == 2)
+Y0 = _mask(lambda a, b, c: b == 0)
+Y2 = _mask(lambda a, b, c: b == 2)
+# 18-neighbourhood without the centre: no corner (all three offsets non-zero).
+N18 = _mask(lambda a, b, c: (a != 1) + (b != 1) + (c != 1) in (1, 2))
+FACES6 = _mask(lambda a, b, c: (a != 1) + (b != 1) + (c != 1) == 1)
+N26 = FULL & ~CENTER
+# For the neighbour at bit b, the bit under which it sees the centre voxel.
+CENTER_MIRROR = np.array([1 << (26 - b) for b in range(27)], np.int64)
+
+
+@njit(cache=True, inline="always")
+def _dil_z(s):
+    return s | ((s << 1) & (FULL & ~Z0)) | ((s >> 1) & ~Z2)
+
+
+@njit(cache=True, inline="always")
+def _dil_y(s):
+    return s | ((s << 3) & (FULL & ~Y0)) | ((s >> 3) & ~Y2)
+
+
+@njit(cache=True, inline="always")
+def _dil_x(s):
+    return (s | (s << 9) | (s >> 9)) & FULL
+
+
+@njit(cache=True, inline="always")
+def _dil26(s):
+    return _dil_x(_dil_y(_dil_z(s)))
+
+
+@njit(cache=True, inline="always")
+def _dil6(s):
+    return (_dil_z(s) | _dil_y(s) | (s << 9) | (s >> 9)) & FULL
+
+
+@njit(cache=True)
+def t26(nb):
+    """Number of 26-components of the object in N26*(p) (capped at 2)."""
+    x = nb & N26
+    count = 0
+    while x:
+        comp = x & -x
+        while True:
+            grown = _dil26(comp) & x
+            if grown == comp:
+                break
+            comp = grown
+        x &= ~comp
+        count += 1
+        if count > 1:
+            return 2
+    return count
+
+
+@njit(cache=True)
+def t6bar(nb):
+    """Number of 6-components of the background in N18*(p) that are 6-adjacent
+    to p (capped at 2)."""
+    bg = ~nb & N18
+    seeds = bg & FACES6
+    count = 0
+    while seeds:
+        comp = seeds & -seeds
+        while True:
+            grown = _dil6(comp) & bg
+            if grown == comp:
+                break
+            comp = grown
+        bg &= ~comp
+        seeds &= ~comp
+        count += 1
+        if count > 1:
+            return 2
+    return count
+
+
+@njit(cache=True)
+def is_simple(nb):
+    """Simple point for (26, 6) connectivity, Bertrand & Malandain (1994)."""
+    return t6bar(nb) == 1 and t26(nb) == 1
+
+
+@njit(cache=True)
+def _neigh_offsets(ny, nz):
+    off = np.empty(27, np.int64)
+    for a in range(3):
+        for b in range(3):
+            for c in range(3):
+                off[9 * a + 3 * b + c] = (a - 1) * ny * nz + (b - 1) * nz + (c - 1)
+    return off
+
+
+@njit(cache=True, inline="always")
+def _pack(img, v, off):
+    nb = 0
+    for bit in range(27):
+        nb |= np.int64(img[v + off[bit]]) << bit   # branch-free: img is 0/1
+    return nb
+
+
+@njit(cache=True, inline="always")
+def _count26(img, v, off):
+    n = 0
+    for bit in range(27):
+        n += img[v + off[bit]]
+    return n - 1  # the voxel itself is object
+
+
+@njit(cache=True)
+def _is_border(img, v, off):
+    # Border = 6-adjacent to the background (the background is 6-connected).
+    for bit in (4, 10, 12, 14, 16, 22):
+        if img[v + off[bit]] == 0:
+            return True
+    return False
+
+
+@njit(cache=True)
+def thin_kernel(img, key, shape):
+    """Distance-ordered sequential thinning, in place.
+
+    Parameters
+    ----------
+    img : (n,) uint8, C-order ravel of a volume with an empty 1-voxel border
+        1 = object; modified in place.
+    key : (n,) int32, squared distance of each voxel (the priority).
+    shape : (3,) int64, the unravelled shape.
+
+    Returns
+    -------
+    n_deleted : int
+    n_passes : int
+    """
+    ny, nz = shape[1], shape[2]
+    off = _neigh_offsets(ny, nz)
+    n = img.shape[0]
+    kmax = 0
+    n_obj = 0
+    for v in range(n):
+        if img[v]:
+            n_obj += 1
+            if key[v] > kmax:
+                kmax = key[v]
+    head = np.full(kmax + 2, -1, np.int64)
+    nxt = np.empty(n_obj + 1, np.int64)
+    vox = np.empty(n_obj + 1, np.int64)
+    seen = np.zeros(n, np.uint8)
+    batch = np.empty(n_obj + 1, np.int64)
+    bcount = np.empty(n_obj + 1, np.int64)
+    order = np.empty(n_obj + 1, np.int64)
+    hist = np.zeros(28, np.int64)
+    total_deleted = 0
+    passes = 0
+    while True:
+        passes += 1
+        # Queue every current border voxel: on the first pass the surface, on
+        # later passes the few survivors a neighbour's deletion made deletable.
+        n_ent = 0
+        kmin = kmax + 1
+        for k in range(kmax + 2):
+            head[k] = -1
+        for v in range(n):
+            if img[v] and _is_border(img, v, off):
+                k = key[v]
+                vox[n_ent] = v
+                nxt[n_ent] = head[k]
+                head[k] = n_ent
+                n_ent += 1
+                seen[v] = 1
+                if k < kmin:
+                    kmin = k
+        deleted_this_pass = 0
+        k = kmin
+        while k <= kmax:
+            if head[k] < 0:
+                k += 1
+                continue
+            # Take the whole bucket as one batch of equal-distance border voxels.
+            nb_ = 0
+            e = head[k]
+            head[k] = -1
+            while e >= 0:
+                v = vox[e]
+                if img[v]:  # skip entries deleted since they were queued
+                    batch[nb_] = v
+                    nb_ += 1
+                e = nxt[e]
+            # Group by number of object 26-neighbours at the start of the batch;
+            # fewest first (counting sort keeps the scan order within a group).
+            for g in range(28):
+                hist[g] = 0
+            for i in range(nb_):
+                c = _count26(img, batch[i], off)
+                bcount[i] = c
+                hist[c + 1] += 1
+            for g in range(1, 28):
+                hist[g] += hist[g - 1]
+            for i in range(nb_):
+                c = bcount[i]
+                order[hist[c]] = batch[i]
+                hist[c] += 1
+            lo_k = k
+            for i in range(nb_):
+                v = order[i]
+                if img[v] == 0:
+                    continue
+                nb = _pack(img, v, off)
+                live = nb & N26
+                if live and (live & (live - 1)) == 0:
+                    # End point (exactly one neighbour): keep, unless that
+                    # neighbour's only neighbour is this voxel, i.e. a
+                    # two-voxel component; then the shallower one goes (this
+                    # one: it is processed first), as a ball thins to one voxel.
+                    bit = 0
+                    while (live >> bit) & 1 == 0:
+                        bit += 1
+                    q = v + off[bit]
+                    nq = _pack(img, q, off) & N26
+                    if nq != CENTER_MIRROR[bit]:
+                        continue
+                if not is_simple(nb):
+                    continue
+                img[v] = 0
+                deleted_this_pass += 1
+                # Queue the voxels this deletion newly exposed to the background.
+                for bit in (4, 10, 12, 14, 16, 22):
+                    w = v + off[bit]
+                    if img[w] and seen[w] == 0:
+                        kw = key[w]
+                        vox[n_ent] = w
+                        nxt[n_ent] = head[kw]
+                        head[kw] = n_ent
+                        n_ent += 1
+                        seen[w] = 1
+                        if kw < lo_k:
+                            lo_k = kw
+            k = lo_k
+        for e in range(n_ent):
+            seen[vox[e]] = 0
+        total_deleted += deleted_this_pass
+        if deleted_this_pass == 0:
+            break
+    return total_deleted, passes
+
+
+@njit(cache=True)
+def geodesic_owner(obj, seeds_flat, seed_label, shape):
+    # Multi-source shortest paths through the object with 3-4-5 chamfer step
+    # costs (face, edge, corner: ~1, sqrt 2, sqrt 3 times 3) by Dial's bucket
+    # queue. Every object voxel gets the label of its nearest seed; ties go to
+    # the voxel reached first (seeds in the given order, FIFO buckets).
+    ny, nz = shape[1], shape[2]
+    n = obj.shape[0]
+    owner = np.full(n, -1, np.int32)
+    dist = np.full(n, np.iinfo(np.int32).max, np.int32)
+    off = np.empty(26, np.int64)
+    wgt = np.empty(26, np.int32)
+    m = 0
+    for a in range(-1, 2):
+        for b in range(-1, 2):
+            for c in range(-1, 2):
+                nzc = (a != 0) + (b != 0) + (c != 0)
+                if nzc:
+                    off[m] = a * ny * nz + b * nz + c
+                    wgt[m] = 2 + nzc
+                    m += 1
+    n_obj = 0
+    for v in range(n):
+        n_obj += obj[v]
+    cap = 27 * n_obj + seeds_flat.shape[0] + 1
+    ent_v = np.empty(cap, np.int64)
+    ent_next = np.empty(cap, np.int64)
+    bhead = np.full(6, -1, np.int64)
+    btail = np.full(6, -1, np.int64)
+    n_ent = 0
+    pending = 0
+    for i in range(seeds_flat.shape[0]):
+        s = seeds_flat[i]
+        if owner[s] < 0:
+            owner[s] = seed_label[i]
+            dist[s] = 0
+            ent_v[n_ent] = s
+            ent_next[n_ent] = -1
+            if btail[0] < 0:
+                bhead[0] = n_ent
+            else:
+                ent_next[btail[0]] = n_ent
+            btail[0] = n_ent
+            n_ent += 1
+            pending += 1
+    d = 0
+    while pending > 0:
+        q = d % 6
+        e = bhead[q]
+        while e >= 0:
+            v = ent_v[e]
+            pending -= 1
+            if dist[v] == d:  # stale entries carry a larger old distance
+                lab = owner[v]
+                for t in range(26):
+                    w = v + off[t]
+                    if obj[w]:
+                        nd = d + wgt[t]
+                        if nd < dist[w]:
+                            dist[w] = nd
+                            owner[w] = lab
+                            qq = nd % 6
+                            ent_v[n_ent] = w
+                            ent_next[n_ent] = -1
+                            if btail[qq] < 0:
+                                bhead[qq] = n_ent
+                            else:
+                                ent_next[btail[qq]] = n_ent
+                            btail[qq] = n_ent
+                            n_ent += 1
+                            pending += 1
+            e = ent_next[e]
+            bhead[q] = e
+        btail[q] = -1
+        d += 1
+    return owner

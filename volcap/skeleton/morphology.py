@@ -1,0 +1,286 @@
+"""Volume cleanup by closing, opening and component selection (paper section 2.2).
+
+Before thinning the paper applies dilation and erosion to the whole volume "to
+remove fine protrusions and holes" (膨張・収縮処理を行い，微細な突起や穴を取り除く).
+Measured on 2 cm hulls of a body (``shared/notes/hull-topology-at-2cm.md``):
+
+* a 26-connected 3x3x3 closing removes every spurious tunnel (hands, crotch,
+  arms near the body), after which T and A poses thin to exactly five ends;
+* a 3x3x3 opening at 2 cm deletes the hands and cuts forearms and ankles (a
+  limb must be 3 voxels = 6 cm thick to survive); at 1 cm it is harmless.
+
+So :func:`cleanup` always closes, but opens only resolution-aware (``"auto"``):
+it takes a 6-connected opening, keeps only the removed pieces that are small
+(fine protrusions, at most ``max_protrusion_m3``) and restores every larger
+removed piece (thin limbs), and it drops the opening altogether if the number
+of connected components changed. Every operation runs on the occupied box
+padded by the structuring radius, so nothing is clipped at the array border.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage as ndi
+
+from volcap.skeleton._label_kernel import label26
+from volcap.volume import Volume
+
+__all__ = ["closing", "opening", "keep_largest_component", "count_components", "cleanup",
+           "structure"]
+
+#: Removed pieces at most this large (m^3) count as protrusions in ``opening="auto"``
+#: (20 cm^3: 2 voxels at 2 cm, 20 voxels at 1 cm; a 2 cm hand is ~300 cm^3).
+MAX_PROTRUSION_M3 = 2.0e-5
+
+
+def structure(connectivity: int = 26) -> np.ndarray:
+    """The 3x3x3 structuring element of a connectivity (6: cross, 18, 26: cube)."""
+    rank = {6: 1, 18: 2, 26: 3}.get(connectivity)
+    if rank is None:
+        raise ValueError(f"connectivity: expected 6, 18 or 26, got {connectivity!r}")
+    return ndi.generate_binary_structure(3, rank)
+
+
+def _padded(volume: Volume, pad: int) -> tuple[np.ndarray, np.ndarray]:
+    """Occupied box of ``volume`` plus ``pad`` empty voxels, and its index offset."""
+    occ = volume.occupancy
+    nx, ny, nz = occ.shape
+    # Byte-wise max over contiguous rows (SIMD) finds the box far faster than argwhere.
+    a = occ.view(np.uint8)
+    xs = np.flatnonzero(a.reshape(nx, -1).max(axis=1))
+    if len(xs) == 0:
+        return np.zeros((1, 1, 1), bool), np.zeros(3, np.int64)
+    x0, x1 = int(xs[0]), int(xs[-1]) + 1
+    yz = a[x0:x1].max(axis=0)
+    ys = np.flatnonzero(yz.max(axis=1))
+    zs = np.flatnonzero(yz.max(axis=0))
+    spans = [(x0, x1), (int(ys[0]), int(ys[-1]) + 1), (int(zs[0]), int(zs[-1]) + 1)]
+    lo = np.array([a for a, _ in spans]) - pad
+    out = np.zeros(tuple(b - a + 2 * pad for a, b in spans), bool)
+    out[tuple(slice(pad, pad + b - a) for a, b in spans)] = occ[tuple(slice(a, b) for a, b in spans)]
+    return out, lo
+
+
+def _shift_op(occ: np.ndarray, axis: int, op) -> np.ndarray:
+    """``op`` of ``occ`` with its two neighbours along ``axis`` (outside = background)."""
+    out = occ.copy()
+    lo = [slice(None)] * 3
+    hi = [slice(None)] * 3
+    lo[axis], hi[axis] = slice(None, -1), slice(1, None)
+    lo, hi = tuple(lo), tuple(hi)
+    op(out[hi], occ[lo], out=out[hi])
+    op(out[lo], occ[hi], out=out[lo])
+    if op is np.logical_and:
+        edge = [slice(None)] * 3
+        for idx in (0, -1):
+            edge[axis] = idx
+            out[tuple(edge)] = False
+    return out
+
+
+def _step(occ: np.ndarray, connectivity: int, op) -> np.ndarray:
+    if connectivity == 26:
+        # The 3x3x3 cube is separable: three 1-D passes.
+        for axis in range(3):
+            occ = _shift_op(occ, axis, op)
+        return occ
+    if connectivity == 6:
+        # The cross is the union (dilation) / intersection (erosion) of the 1-D passes.
+        parts = [_shift_op(occ, axis, op) for axis in range(3)]
+        return op(op(parts[0], parts[1]), parts[2])
+    return (ndi.binary_dilation if op is np.logical_or else ndi.binary_erosion)(
+        occ, structure(connectivity))
+
+
+def _dilate(occ: np.ndarray, r: int, connectivity: int) -> np.ndarray:
+    for _ in range(r):
+        occ = _step(occ, connectivity, np.logical_or)
+    return occ
+
+
+def _erode(occ: np.ndarray, r: int, connectivity: int) -> np.ndarray:
+    for _ in range(r):
+        occ = _step(occ, connectivity, np.logical_and)
+    return occ
+
+
+def _close(occ, r, connectivity=26):
+    return _erode(_dilate(occ, r, connectivity), r, connectivity)
+
+
+def _open(occ, r, connectivity=26):
+    return _dilate(_erode(occ, r, connectivity), r, connectivity)
+
+
+def _paste(volume: Volume, occ: np.ndarray, offset: np.ndarray) -> Volume:
+    """Write a cropped result back onto the input's grid (growing it if needed)."""
+    lo = np.minimum(offset, 0)
+    hi = np.maximum(offset + occ.shape, volume.shape)
+    if np.any(lo < 0) or np.any(hi > volume.shape):
+        # The result reaches past the input array: enlarge the grid instead of clipping.
+        out = np.zeros(tuple(hi - lo), bool)
+        sl = tuple(slice(o - l, o - l + s) for o, l, s in zip(offset, lo, occ.shape))
+        out[sl] = occ
+        return volume.with_occupancy(out, lo)
+    out = np.zeros(volume.shape, bool)
+    out[tuple(slice(o, o + s) for o, s in zip(offset, occ.shape))] = occ
+    return volume.with_occupancy(out)
+
+
+def _check_radius(radius_vox: int) -> int:
+    if isinstance(radius_vox, bool) or int(radius_vox) != radius_vox or radius_vox < 0:
+        raise ValueError(f"radius_vox: expected a non-negative integer, got {radius_vox!r}")
+    return int(radius_vox)
+
+
+def closing(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volume:
+    """Morphological closing (dilate then erode) with the ``connectivity`` element
+    iterated ``radius_vox`` times. Fills holes and tunnels narrower than about
+    ``2 * radius_vox`` voxels. The result may grow past the input array; it is
+    then returned on a larger grid rather than clipped.
+    """
+    r = _check_radius(radius_vox)
+    if r == 0 or volume.n_voxels == 0:
+        return volume
+    # The erosion treats outside the array as background: a pad of r + 1 empty
+    # voxels keeps the dilated set inside, so nothing is clipped.
+    occ, off = _padded(volume, r + 1)
+    out = _close(occ, r, connectivity)
+    return _paste(volume, out, off)
+
+
+def opening(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volume:
+    """Morphological opening (erode then dilate): removes parts thinner than about
+    ``2 * radius_vox + 1`` voxels, which at 2 cm includes hands and forearms."""
+    r = _check_radius(radius_vox)
+    if r == 0 or volume.n_voxels == 0:
+        return volume
+    occ, off = _padded(volume, r + 1)
+    out = _open(occ, r, connectivity)
+    return _paste(volume, out, off)
+
+
+def _label(occ: np.ndarray, connectivity: int = 26) -> tuple[np.ndarray, int]:
+    """``scipy.ndimage.label`` with the same numbering; 26-connected runs compiled."""
+    if connectivity == 26:
+        lab, n = label26(np.ascontiguousarray(occ, dtype=bool))
+        return lab, int(n)
+    lab, n = ndi.label(occ, structure(connectivity))
+    return lab, int(n)
+
+
+def count_components(volume: Volume | np.ndarray, connectivity: int = 26) -> int:
+    """Number of ``connectivity``-connected object components."""
+    occ = volume.occupancy if isinstance(volume, Volume) else np.asarray(volume, bool)
+    return _label(occ, connectivity)[1]
+
+
+def keep_largest_component(volume: Volume, connectivity: int = 26) -> Volume:
+    """Keep only the largest ``connectivity``-connected component (ties: lowest label)."""
+    if volume.n_voxels == 0:
+        return volume
+    occ, off = _padded(volume, 0)
+    lab, n = _label(occ, connectivity)
+    if n <= 1:
+        return volume
+    sizes = np.bincount(lab.ravel())
+    sizes[0] = 0
+    return _paste(volume, lab == int(np.argmax(sizes)), off)
+
+
+def _auto_opening(occ: np.ndarray, pitch: float, max_protrusion_m3: float, n_before: int):
+    """6-connected opening that removes only small protrusions; ``None`` if unsafe."""
+    opened = _open(occ, 1, 6)
+    removed = occ & ~opened
+    if not removed.any():
+        return occ
+    lab, n = _label(removed, 26)
+    sizes = np.bincount(lab.ravel()) * pitch ** 3
+    restore = sizes > max_protrusion_m3
+    restore[0] = False
+    out = opened | restore[lab]
+    if count_components(out) != n_before:
+        return None
+    return out
+
+
+def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str = "auto",
+            keep_largest: bool = True, max_protrusion_m3: float = MAX_PROTRUSION_M3,
+            crop: bool = False) -> Volume:
+    """Section 2.2 cleanup: remove fine holes and protrusions without breaking limbs.
+
+    Parameters
+    ----------
+    volume : Volume
+        A raw visual hull.
+    closing : bool or int
+        26-connected closing radius in voxels (``True`` = 1, ``False`` = 0).
+    opening : {"auto", True, False}
+        ``"auto"``: 6-connected opening whose large removed pieces (thin limbs,
+        > ``max_protrusion_m3``) are put back, skipped if it changes the number
+        of components. ``True``: plain 26-connected 3x3x3 opening (destroys 2 cm
+        hands). ``False``: none.
+    keep_largest : bool
+        Keep only the largest 26-connected component (first).
+    max_protrusion_m3 : float
+        Largest piece the ``"auto"`` opening may delete.
+    crop : bool
+        Return the occupied box padded by ``closing + 2`` empty voxels (same
+        lattice) instead of the input's grid.
+
+    Returns
+    -------
+    Volume
+        On the input's grid (grown if the closing reaches past it), or cropped. Without
+        ``keep_largest`` the number of 26-connected components equals the
+        input's: a closing that would merge components is applied to each
+        component separately, and dropped if that still merges them.
+    """
+    if opening not in ("auto", True, False):
+        raise ValueError(f"opening: expected 'auto', True or False, got {opening!r}")
+    r_close = 1 if closing is True else 0 if closing is False else _check_radius(closing)
+    if volume.n_voxels == 0:
+        return volume
+    occ, off = _padded(volume, r_close + 2)
+    lab, n0 = _label(occ, 26)
+    if keep_largest and n0 > 1:
+        sizes = np.bincount(lab.ravel())
+        sizes[0] = 0
+        occ = lab == int(np.argmax(sizes))
+        lab, n0 = occ.view(np.uint8), 1
+    if r_close:
+        closed = _close(occ, r_close)
+        # A closing by the cube keeps a 26-connected set connected; it can only
+        # merge components, so the count needs checking when there are several.
+        if n0 > 1 and count_components(closed) != n0:
+            closed = _closing_per_component(lab, n0, r_close)
+            if count_components(closed) != n0:
+                closed = occ
+        occ = closed
+    if opening == "auto":
+        opened = _auto_opening(occ, volume.pitch, max_protrusion_m3, n0)
+        if opened is not None:
+            occ = opened
+    elif opening:
+        opened = _open(occ, 1)
+        if count_components(opened) == n0:
+            occ = opened
+    if crop:
+        return volume.with_occupancy(occ, off)
+    return _paste(volume, occ, off)
+
+
+def _closing_per_component(lab: np.ndarray, n: int, r: int) -> np.ndarray:
+    """Close each component inside its own Voronoi cell so closings cannot touch."""
+    cube = structure(26)
+    # Nearest-component map; cells are separated by a 1-voxel gap where two meet.
+    _, idx = ndi.distance_transform_edt(lab == 0, return_indices=True)
+    owner = lab[tuple(idx)]
+    grown = ndi.grey_dilation(owner, footprint=cube)
+    shrunk = -ndi.grey_dilation(-owner, footprint=cube)
+    interior = grown == shrunk  # voxels whose whole neighbourhood has one owner
+    out = np.zeros(lab.shape, bool)
+    for c in range(1, n + 1):
+        comp = _close(lab == c, r)
+        out |= comp & (((owner == c) & interior) | (lab == c))
+    return out

@@ -1,0 +1,168 @@
+"""Distance-ordered, topology-preserving thinning (paper section 2.2).
+
+The paper thins the cleaned visual hull with the sequential method of Saito and
+Toriwaki [15]: after a squared Euclidean distance transform,
+
+1. take the border voxels with the smallest distance value and classify them by
+   the arrangement of their neighbours (here: their number of object
+   26-neighbours);
+2. delete the deletable voxels of one class sequentially;
+3. do 2 for every class, fewest neighbours first (this suppresses spurs);
+4. repeat 1-3 while deletable voxels exist.
+
+Deletable = simple point for (26, 6) connectivity and not an end point (exactly
+one object 26-neighbour). The result is one voxel thick except at crossings,
+keeps the components, tunnels and cavities of the input, and lies near the
+medial axis because the surface is peeled in order of depth.
+
+``method="lee"`` runs scikit-image's :func:`skimage.morphology.skeletonize`
+(Lee, Kashyap and Chu 1994) for comparison.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from volcap.skeleton._thinning_kernel import is_simple, thin_kernel
+from volcap.skeleton.distance import padded_box, squared_edt
+from volcap.skeleton.tracing import trace_branches
+
+__all__ = ["thin", "prune_spurs", "is_simple_point", "METHODS"]
+
+METHODS = ("saito", "lee")
+
+
+
+def thin(occupancy, method: str = "saito", *, sqdist=None) -> np.ndarray:
+    """Thin a voxel object to a one-voxel-thick, topology-preserving skeleton.
+
+    Parameters
+    ----------
+    occupancy : (nx, ny, nz) array_like of bool
+        Object voxels (26-connectivity; background 6-connectivity).
+    method : {"saito", "lee"}
+        ``"saito"``: the paper's distance-ordered sequential thinning (compiled).
+        ``"lee"``: :func:`skimage.morphology.skeletonize` (Lee 1994), for
+        comparison; it can delete thin bars entirely (scikit-image issue #3757).
+    sqdist : (nx, ny, nz) int array, optional
+        Squared Euclidean distance transform of ``occupancy`` (see
+        :func:`volcap.skeleton.distance.squared_edt`); computed when omitted.
+
+    Returns
+    -------
+    (nx, ny, nz) bool ndarray
+        The skeleton, a subset of ``occupancy``.
+
+    References
+    ----------
+    Paper section 2.2. T. Saito, J. Toriwaki, "A sequential thinning algorithm
+    for three dimensional digital pictures using the Euclidean distance
+    transformation", Proc. 9th SCIA (1995). G. Bertrand, G. Malandain, "A new
+    characterization of three-dimensional simple points", Pattern Recognition
+    Letters 15 (1994).
+    """
+    occ = np.asarray(occupancy)
+    if occ.ndim != 3:
+        raise ValueError(f"thin: occupancy must be a 3-D array, got shape {occ.shape}")
+    occ = occ.astype(bool, copy=False)
+    if method not in METHODS:
+        raise ValueError(f"thin: method must be one of {', '.join(METHODS)}, got {method!r}")
+    out = np.zeros(occ.shape, bool)
+    if not occ.any():
+        return out
+    src, pad = padded_box(occ, 1)
+    # Cropping to the occupied box + 1 is most of the speed; the 1-voxel empty
+    # rim lets the kernel read every neighbourhood without bounds checks.
+    sub = np.pad(occ[src], pad)
+    if method == "lee":
+        from skimage.morphology import skeletonize
+        skel = skeletonize(sub).astype(bool)
+    else:
+        if sqdist is None:
+            key = squared_edt(sub)
+        else:
+            sqdist = np.asarray(sqdist)
+            if sqdist.shape != occ.shape:
+                raise ValueError(f"thin: sqdist shape {sqdist.shape} differs from "
+                                 f"occupancy shape {occ.shape}")
+            key = np.pad(sqdist[src], pad).astype(np.int64)
+            key[~sub] = 0
+            # The kernel's bucket queue has one bucket per distance value.
+            if key.min() < 0 or key.max() > 3 * max(sub.shape) ** 2:
+                raise ValueError("thin: sqdist must be squared distances in voxels^2 "
+                                 f"(0 .. {3 * max(sub.shape) ** 2}), got {key.min()} .. {key.max()}")
+            key = key.astype(np.int32)
+        img = sub.astype(np.uint8).ravel()
+        thin_kernel(img, np.ascontiguousarray(key, dtype=np.int32).ravel(),
+                    np.array(sub.shape, np.int64))
+        skel = img.reshape(sub.shape).astype(bool)
+    core = tuple(slice(b, s - a) for (b, a), s in zip(pad, sub.shape))
+    out[src] = skel[core]
+    return out
+
+
+def is_simple_point(neighbourhood) -> bool:
+    """Whether the centre of a 3x3x3 boolean block is a (26, 6) simple point."""
+    nb = np.asarray(neighbourhood, bool)
+    if nb.shape != (3, 3, 3):
+        raise ValueError(f"neighbourhood must be 3x3x3, got {nb.shape}")
+    bits = int((nb.ravel().astype(np.int64) << np.arange(27, dtype=np.int64)).sum())
+    return bool(is_simple(bits))
+
+
+def prune_spurs(skel_mask, sqdist, *, extra_voxels: float = 1.0,
+                max_rounds: int = 3) -> np.ndarray:
+    """Remove short end branches ("spurs", the paper's "hige", section 3.3).
+
+    An end branch (from an end voxel to a junction) is removed when its length
+    in voxels is at most the local radius at the junction plus
+    ``extra_voxels``; the result is thinned again so it stays one voxel thick
+    and keeps its topology (loops and components are never touched: only
+    branches with a free end are removed, and never the last branch of a
+    component). Off by default in the pipeline, as in the paper.
+
+    Parameters
+    ----------
+    skel_mask : (nx, ny, nz) bool array
+        A skeleton from :func:`thin`.
+    sqdist : (nx, ny, nz) int array
+        Squared distance transform of the original object (voxels^2).
+    extra_voxels : float
+        Slack added to the junction radius, voxels.
+    max_rounds : int
+        Pruning rounds (a removed spur can expose another).
+
+    Returns
+    -------
+    (nx, ny, nz) bool ndarray
+    """
+    skel = np.asarray(skel_mask, bool).copy()
+    sq = np.asarray(sqdist)
+    if sq.shape != skel.shape:
+        raise ValueError(f"prune_spurs: sqdist shape {sq.shape} differs from skeleton {skel.shape}")
+    for _ in range(max_rounds):
+        tr = trace_branches(skel)
+        removed = False
+        # Junction clusters with how many branches touch them: never strip a
+        # junction below 2 branches in one round, that would merge the others.
+        degree = np.zeros(tr.n_junctions, np.int64)
+        for ej in tr.end_junctions:
+            for j in ej:
+                if j >= 0:
+                    degree[j] += 1
+        for path, ends, ej in zip(tr.paths, tr.end_types, tr.end_junctions):
+            if sorted(ends) != ["end", "junction"]:
+                continue
+            j = ej[0] if ends[0] == "junction" else ej[1]
+            if degree[j] < 3:
+                continue
+            jvox = tr.junction_voxels[j]
+            r_junction = float(np.sqrt(sq[tuple(jvox.T)].max()))
+            if len(path) <= r_junction + extra_voxels:
+                skel[tuple(path.T)] = False
+                degree[j] -= 1
+                removed = True
+        if not removed:
+            break
+        skel = thin(skel, sqdist=np.where(skel, sq, 0))
+    return skel
