@@ -1,4 +1,4 @@
-"""Review queues: captured skeleton graphs awaiting labels (issue 5, ``mgdb queue``).
+"""Review queues: captured skeleton graphs awaiting labels (``mgdb queue``, paper 2.3.2b).
 
 A queue is a directory::
 

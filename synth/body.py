@@ -194,7 +194,8 @@ def load_body(height_scale: float = 1.0, thickness_scale: float = 1.0) -> Body:
 
     References
     ----------
-    Paper section 2.3.2b (database entries generated from CAD human data); issue 3.
+    Paper section 2.3.2b (database entries generated from CAD human data);
+    docs/synth-body.md (the body and its ground truth).
     """
     if not (np.isfinite(height_scale) and height_scale > 0):
         raise ValueError(f"load_body: height_scale must be > 0, got {height_scale!r}")

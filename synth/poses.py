@@ -191,7 +191,7 @@ def load_library(path=None) -> dict[str, Pose]:
 
     References
     ----------
-    Paper Fig. 5 and Table 1 (the topologies the database must cover); issue 3.
+    Paper Fig. 5 and Table 1 (the topologies the database must cover).
     """
     import yaml
 

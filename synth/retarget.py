@@ -249,7 +249,7 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
 
     References
     ----------
-    Issue 3, "Poses" (retargeting: bone world directions follow the motion's).
+    docs/synth-body.md, *BVH and retargeting* (bone world directions follow the motion's).
     """
     if floor not in ("frame", "clip", "none"):
         raise ValueError(f"retarget: floor must be 'frame', 'clip' or 'none', got {floor!r}")

@@ -21,7 +21,8 @@ from .body import Body
 
 __all__ = ["Posed", "pose_body", "local_rotation_matrices", "JOINT_BONES"]
 
-#: Ground-truth joint name -> (bone, "head" | "tail") or landmark cube name (issue 3).
+#: Ground-truth joint name -> (bone, "head" | "tail") or landmark cube name
+#: (the 20 joints written to ``gt/<frame>.json``, docs/formats.md).
 JOINT_BONES: dict[str, tuple[str, str] | str] = {
     "head_top": ("Head", "tail"), "neck": ("Head", "head"), "chest": ("Neck", "head"),
     "pelvis": ("Hips", "head"),
@@ -68,7 +69,7 @@ class Posed:
     bones: tuple
 
     def joints(self) -> dict[str, np.ndarray]:
-        """Ground-truth joints of issue 3 (``_l`` = the person's own left), metres."""
+        """The 20 ground-truth joints (``_l`` = the person's own left), metres."""
         out = {}
         for name, src in JOINT_BONES.items():
             if isinstance(src, str):
@@ -137,7 +138,7 @@ def pose_body(body: Body, rotations: Mapping, *, root_translation=None, root_rot
 
     References
     ----------
-    Paper section 2.3.2b (posed CAD human); issue 3 (Blender pose semantics).
+    Paper section 2.3.2b (posed CAD human); Blender's pose semantics (docs/synth-body.md).
     """
     if floor is None:
         floor = root_translation is None

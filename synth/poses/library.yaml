@@ -1,4 +1,4 @@
-# Pose library of the synthetic body (issue 3, paper Fig. 5 / Table 1 topologies).
+# Pose library of the synthetic body (paper Fig. 5 / Table 1 topologies).
 # pose name -> topology (synth.poses.TOPOLOGIES), description, bones: {bone: [x, y, z]}
 # Euler XYZ degrees in each bone's rest frame (synth.skinning.pose_body), optional
 # touch / apart: part pairs whose skin must be < 1 cm / > 4 cm apart (tests/test_poses.py).

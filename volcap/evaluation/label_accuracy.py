@@ -1,7 +1,8 @@
 """Part-label accuracy: does a skeleton voxel's predicted label cover the true part there.
 
-The ``volcap eval`` metric of issue 6 (composite labels count as covering their
-parts, paper section 3.2); re-exported by :mod:`volcap.evaluation.metrics`.
+The part-label metric of ``volcap eval`` (paper section 3.2, Table 1: composite
+labels count as covering their parts); in the evaluation stage it is called by
+:mod:`volcap.evaluation.metrics`, which re-exports it.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Accuracy and speed of an estimate against synthetic ground truth (issue 6, ``volcap eval``).
+"""Accuracy and speed of an estimate against synthetic ground truth (paper 3, ``volcap eval``).
 
 The paper evaluates by eye (section 3.2, Fig. 9 and 10: "correctly labelled"). With
 synthetic captures we can measure what it shows:
@@ -59,9 +59,11 @@ LIMB_KINDS: dict[str, tuple[str, ...]] = {
 }
 #: An extremity further than this from the truth fails the frame (metres).
 EXTREMITY_TOLERANCE_M = 0.10
-#: Stages outside the compute path (image decoding is reported separately, issue 6).
+#: Stages outside the compute path: image decoding is file I/O, not capture compute,
+#: so it is reported beside the frame rate rather than in it.
 IO_STAGES = ("decode",)
-#: Issue 6 floors: (metric key in the summary, comparison, value).
+#: Accuracy and speed targets of the toolkit (docs/evaluation.md, *Floors*):
+#: metric key in the summary -> (comparison, value).
 FLOORS = {
     "topology_rate": (">=", 0.90),
     "label_accuracy": (">=", 0.90),

@@ -20,7 +20,10 @@ def _pct(x):
 
 
 def format_report(report: Report) -> str:
-    """Plain-text tables: summary with the issue 6 floors, per pose, per joint, timings."""
+    """Plain-text tables: summary with the accuracy floors, per pose, per joint, timings.
+
+    The floors are :data:`volcap.evaluation.metrics.FLOORS` (docs/evaluation.md).
+    """
     s = report.summary
     lines = [f"volcap eval: {report.result} against {report.capture}",
              f"frames {s['n_frames']} evaluated, {s['n_failed']} failed"

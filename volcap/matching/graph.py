@@ -95,7 +95,7 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
 
 
 def graph_to_json(graph: nx.Graph) -> dict:
-    """The ``volcap skeleton`` JSON document of a skeleton graph (issue 2).
+    """The ``volcap skeleton`` JSON document of a skeleton graph (paper 2.3.2a, Fig. 7).
 
     Returns
     -------

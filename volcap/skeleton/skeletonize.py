@@ -55,7 +55,7 @@ def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
 
 def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.0,
                  cap_vox: float = 0.5, surface_vox: float = 0.5) -> np.ndarray:
-    """The extremity of a branch's free end: its farthest owned voxels (issue 4).
+    """The extremity of a branch's free end: its farthest owned voxels (paper 2.4).
 
     Thinning stops a branch about one local radius short of the surface (the
     end of a head's skeleton lies near the head's centre, a hand's in the
@@ -93,8 +93,8 @@ def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.
 
     References
     ----------
-    Paper section 2.4 (joint points at the skeleton's ends); issue 4 asks for
-    ``head_top``, ``hand_*``, ``foot_*`` as extremities.
+    Paper section 2.4 (joint points at the skeleton's ends); ``head_top``,
+    ``hand_*`` and ``foot_*`` are such extremities (docs/joints.md).
     """
     path = np.asarray(path_ijk, np.float64).reshape(-1, 3)
     vox = np.asarray(owned_ijk, np.float64).reshape(-1, 3)
