@@ -1,4 +1,8 @@
-"""Locations of the data shipped with the toolkit."""
+"""Locations of the data shipped with the toolkit.
+
+Not a pipeline stage: the matching stage (paper section 2.3.2c) and the ``volcap``
+commands use :func:`default_mgdb` when no ``--mgdb`` is given.
+"""
 
 from __future__ import annotations
 

@@ -1,5 +1,8 @@
 """Shared plumbing for the three thin command-line front ends.
 
+Not a pipeline stage: ``volcap`` (:mod:`volcap.cli`), ``synth`` and ``mgdb`` parse
+their arguments here and map library errors to exit code 2.
+
 Each subcommand lives in ``<package>.commands.<name>`` and exposes
 ``add_arguments(parser)`` and ``run(args) -> int``. Only the module of the command
 being run is imported, so ``--help`` and light commands never pay for the modules

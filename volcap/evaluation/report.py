@@ -1,7 +1,7 @@
 """Plain-text tables of a ``volcap eval`` report (summary with floors, per pose, per joint).
 
-:func:`format_report` prints what :func:`volcap.evaluation.metrics.evaluate` measured; it
-is re-exported by :mod:`volcap.evaluation.metrics`.
+:func:`format_report` prints what :func:`volcap.evaluation.metrics.evaluate` measured
+(paper section 3; the last step of ``volcap eval``).
 """
 
 from __future__ import annotations

@@ -1,7 +1,8 @@
 """Atomic file writes: write to a temporary file beside the target, fsync, rename.
 
 A reader (or a crash) therefore sees either the old file or the new one, never a
-half-written file. Used for every database, queue and result write.
+half-written file. Used for every database, queue and result write: the MGDB
+(section 2.3.2b), rigs and captures (2.1), RESULT.json and reports (3).
 """
 
 from __future__ import annotations

@@ -1,4 +1,8 @@
-"""Reading YAML safely, with errors that name the file."""
+"""Reading YAML safely, with errors that name the file.
+
+Used by the readers of rigs and capture directories (section 2.1 input) so that a
+broken file gives ``file: problem``, never a traceback from inside yaml.
+"""
 
 from __future__ import annotations
 

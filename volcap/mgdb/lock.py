@@ -1,5 +1,8 @@
 """Advisory lock on an MGDB directory, so that two writers cannot interleave.
 
+Database maintenance around paper section 2.3.2b: ``mgdb generate``, ``mgdb review``
+and the other writers of :mod:`volcap.mgdb.database` take it; matching only reads.
+
 The lock is ``fcntl.flock`` on ``DB/.mgdb.lock``; the file holds who took it
 (pid, host, user, role, time) so that a second writer or reviewer is told
 *who* holds it instead of silently corrupting the database. The kernel drops an

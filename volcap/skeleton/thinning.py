@@ -43,7 +43,8 @@ def thin(occupancy, method: str = "saito", *, sqdist=None) -> np.ndarray:
     method : {"saito", "lee"}
         ``"saito"``: the paper's distance-ordered sequential thinning (compiled).
         ``"lee"``: :func:`skimage.morphology.skeletonize` (Lee 1994), for
-        comparison; it can delete thin bars entirely (https://github.com/scikit-image/scikit-image/issues/3757).
+        comparison; it can delete thin bars entirely, see
+        https://github.com/scikit-image/scikit-image/issues/3757.
     sqdist : (nx, ny, nz) int array, optional
         Squared Euclidean distance transform of ``occupancy`` (see
         :func:`volcap.skeleton.distance.squared_edt`); computed when omitted.

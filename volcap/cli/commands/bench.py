@@ -1,4 +1,9 @@
-"""``volcap bench``: stage timings against peers run side by side in this process."""
+"""``volcap bench``: stage timings against peers run side by side in this process.
+
+The speed half of paper section 3.2 (the paper reports per-stage times): carving,
+thinning and matching timed against peer implementations (``benchmarks/``,
+docs/performance.md).
+"""
 
 from __future__ import annotations
 

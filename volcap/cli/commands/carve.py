@@ -1,4 +1,8 @@
-"""``volcap carve CAPTURE_DIR --frame F --out VOLUME.npz``: one frame to a voxel volume."""
+"""``volcap carve CAPTURE_DIR --frame F --out VOLUME.npz``: one frame to a voxel volume.
+
+The visual hull of paper section 2.1 (:func:`volcap.hull.carving.carve`), written as
+the NPZ of :func:`volcap.volume.save_volume`.
+"""
 
 from __future__ import annotations
 

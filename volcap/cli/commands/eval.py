@@ -1,4 +1,8 @@
-"""``volcap eval``: accuracy and speed of a RESULT.json against the capture's ground truth."""
+"""``volcap eval``: accuracy and speed of a RESULT.json against the capture's ground truth.
+
+The evaluation of paper section 3 on synthetic captures
+(:func:`volcap.evaluation.metrics.evaluate`, docs/evaluation.md).
+"""
 
 from __future__ import annotations
 
