@@ -158,6 +158,15 @@ def label_for_parts(present: Iterable[str], *, head_share: float = 0.0,
     carries the trunk and one arm is BODY_ARM, the trunk and both legs BODY_LEGS,
     both arms joined through the hands ARM_C, everything FULL. Limb labels are
     returned as the ``_A`` instance; the caller assigns A/B.
+
+    Examples
+    --------
+    >>> label_for_parts({"torso", "upper_arm_l", "lower_arm_l"})
+    'BODY_ARM'
+    >>> label_for_parts({"upper_leg_r", "lower_leg_r", "foot_r"})
+    'LEG_A'
+    >>> label_for_parts(set())
+    'UNLABELED'
     """
     p = set(present)
     if not p:
@@ -222,6 +231,16 @@ def topology_signature(labels: Iterable[str], cycle_rank: int) -> str:
     the trunk below a second junction on it (two arms leaving the chest at different
     heights), the trunk cut into two pieces, not another merge of parts. A loop
     closed on the trunk still shows in the loop count.
+
+    Examples
+    --------
+    Standing apart (Fig. 5a), and with the hands joined (one loop, an arm label
+    spanning both arms):
+
+    >>> topology_signature(["HEAD", "BODY", "ARM_A", "ARM_B", "LEG_A", "LEG_B"], 0)
+    'ARM*2+BODY+HEAD+LEG*2/c0'
+    >>> topology_signature(["HEAD", "BODY", "ARM_C", "LEG_A", "LEG_B", "UNLABELED"], 1)
+    'ARM_C+BODY+HEAD+LEG*2/c1'
     """
     trunk: set[str] = set()
     limbs: dict[str, set[str]] = {}

@@ -30,6 +30,17 @@ class Volume:
         World coordinates (metres) of the centre of voxel ``[0, 0, 0]``.
     pitch : float
         Voxel edge length in metres.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> occ = np.zeros((4, 4, 4), bool)
+    >>> occ[1:3, 1:3, 1:3] = True
+    >>> vol = Volume(occ, origin=(0.0, 0.0, 0.0), pitch=0.02)
+    >>> vol.shape, vol.n_voxels
+    ((4, 4, 4), 8)
+    >>> vol.index_to_world([3, 0, 0]).tolist()
+    [0.06, 0.0, 0.0]
     """
 
     occupancy: np.ndarray

@@ -253,6 +253,29 @@ def carve(rig: Rig, masks: Sequence[np.ndarray], *, pitch: float = 0.02, bounds=
         centre projects into a foreground pixel of every camera that sees it
         (and, with ``"carve"``, every camera sees it).
 
+    Examples
+    --------
+    A ball of radius 0.3 m seen by the paper's 8-camera studio (section 3.1), at a
+    small image size and a 10 cm pitch:
+
+    >>> from volcap.figures import ball
+    >>> from volcap.hull.cameras import studio8
+    >>> from volcap.hull.silhouettes import render_shape_mask
+    >>> rig = studio8(width=160, height=120)
+    >>> shape = ball(radius_m=0.3, center=(0.0, 0.0, 0.8))
+    >>> masks = [render_shape_mask(camera, shape) for camera in rig.cameras]
+    >>> box = ((-0.5, -0.5, 0.3), (0.5, 0.5, 1.3))
+    >>> hull = carve(rig, masks, pitch=0.1, bounds=box)
+    >>> hull.shape, hull.n_voxels
+    ((11, 11, 11), 112)
+    >>> bool(hull.occupancy[5, 5, 5]), bool(hull.occupancy[0, 0, 0])  # centre, corner
+    (True, False)
+
+    The block-pruned carver keeps exactly the voxels of the per-voxel reference:
+
+    >>> hull.equals(brute_force_carve(rig, masks, pitch=0.1, bounds=box))
+    True
+
     References
     ----------
     Paper section 2.1 (volume intersection from 8 calibrated ceiling cameras).

@@ -46,7 +46,21 @@ def atomic_open(path: str | os.PathLike, mode: str = "w", encoding: str | None =
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
-    """Replace ``path`` with ``text`` atomically."""
+    """Replace ``path`` with ``text`` atomically.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     target = Path(tmp) / "note.txt"
+    ...     atomic_write_text(target, "first")
+    ...     atomic_write_text(target, "second")
+    ...     print(target.read_text())
+    ...     print(sorted(p.name for p in Path(tmp).iterdir()))  # no temporary file left
+    second
+    ['note.txt']
+    """
     with atomic_open(path, "w") as fh:
         fh.write(text)
 

@@ -261,6 +261,24 @@ def graph_edit_distance(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float =
         nodes are absent. Among optimal paths the one found first is returned
         (deterministic for a given node order).
 
+    Examples
+    --------
+    >>> import networkx as nx
+    >>> def star(n):  # a trunk and n limbs, equal length and volume shares
+    ...     g = nx.star_graph(n)
+    ...     nx.set_node_attributes(g, 1 / (n + 1), "length")
+    ...     nx.set_node_attributes(g, 1 / (n + 1), "volume")
+    ...     return g
+    >>> graph_edit_distance(star(3), star(3))
+    (0.0, {0: 0, 1: 1, 2: 2, 3: 3})
+
+    One limb more: insert its node (volume 0.2) and edge (0.1), and substitute
+    four nodes whose volume and length shares change from 0.25 to 0.2:
+
+    >>> cost, mapping = graph_edit_distance(star(3), star(4))
+    >>> round(cost, 9)
+    0.7
+
     References
     ----------
     Paper section 2.3.2c; Riesen & Bunke (2009) for the lower bound.
@@ -457,6 +475,21 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     list of Match
         Ascending cost, ties by model id. Every returned cost is exact, and no
         model outside the list is cheaper than the last one returned.
+
+    Examples
+    --------
+    A database given as a mapping of model id to graph:
+
+    >>> import networkx as nx
+    >>> def star(n):  # a trunk and n limbs, equal length and volume shares
+    ...     g = nx.star_graph(n)
+    ...     nx.set_node_attributes(g, 1 / (n + 1), "length")
+    ...     nx.set_node_attributes(g, 1 / (n + 1), "volume")
+    ...     return g
+    >>> models = {"three_limbs": star(3), "four_limbs": star(4), "five_limbs": star(5)}
+    >>> best = match(star(4), models, k=2)
+    >>> [(m.model_id, round(m.cost, 9)) for m in best]
+    [('four_limbs', 0.0), ('five_limbs', 0.6)]
 
     Notes
     -----

@@ -50,6 +50,23 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
         When every branch has zero length (one voxel per component) the length
         shares are split equally; with no owned volume, likewise for volume.
 
+    Examples
+    --------
+    The plus-shaped slab of :func:`~volcap.skeleton.skeletonize.skeletonize_volume`:
+    four branches, all meeting at one junction, so every pair shares an edge.
+
+    >>> from volcap.skeleton.skeletonize import skeletonize_volume
+    >>> import numpy as np
+    >>> from volcap.volume import Volume
+    >>> plus = np.zeros((21, 21, 5), bool)
+    >>> plus[1:20, 9:12, 1:4] = True
+    >>> plus[9:12, 1:20, 1:4] = True
+    >>> g = skeleton_graph(skeletonize_volume(Volume(plus, (0.0, 0.0, 0.0), 0.02)))
+    >>> g.number_of_nodes(), g.number_of_edges()
+    (4, 6)
+    >>> round(sum(length for _, length in g.nodes(data="length")), 9)
+    1.0
+
     References
     ----------
     Paper section 2.3.2a and Fig. 7 (nodes = branches, attributes = normalised

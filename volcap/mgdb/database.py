@@ -231,7 +231,29 @@ def validate_database(path) -> list[Problem]:
 
 
 def load_database(path) -> Database:
-    """Load and validate a database; raises :class:`MGDBError` on any problem."""
+    """Load and validate a database; raises :class:`MGDBError` on any problem.
+
+    Examples
+    --------
+    A one-entry database in a temporary directory:
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import networkx as nx
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> root = Path(tmp.name) / "db"
+    >>> _ = create_database(root, "demo")
+    >>> g = nx.Graph()
+    >>> g.add_node(0, label="BODY", length=0.6, volume=0.8)
+    >>> g.add_node(1, label="HEAD", length=0.4, volume=0.2)
+    >>> g.add_edge(0, 1)
+    >>> entry = ModelGraph("head_body", "BODY+HEAD/c0", {"kind": "synthetic", "pose": "demo"}, g)
+    >>> _ = write_graph(root, entry)
+    >>> db = load_database(root)
+    >>> db.name, len(db), sorted(db.graphs), db.k1, db.k2
+    ('demo', 1, ['head_body'], 1.0, 1.0)
+    >>> tmp.cleanup()
+    """
     problems, header, graphs = _scan(path)
     if problems:
         raise MGDBError(problems)

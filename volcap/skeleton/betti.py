@@ -89,6 +89,18 @@ def betti_numbers(occupancy) -> tuple[int, int, int]:
     b2 : int
         Cavities: 6-connected background components not connected to the outside.
 
+    Examples
+    --------
+    >>> import numpy as np
+    >>> ring = np.ones((3, 3, 1), bool)
+    >>> ring[1, 1, 0] = False  # a square ring: one tunnel
+    >>> betti_numbers(ring)
+    (1, 1, 0)
+    >>> shell = np.ones((3, 3, 3), bool)
+    >>> shell[1, 1, 1] = False  # a hollow cube: one cavity
+    >>> betti_numbers(shell)
+    (1, 0, 1)
+
     References
     ----------
     Paper section 2.2: the skeleton must keep the components, cavities and

@@ -194,6 +194,15 @@ def squared_edt(occupancy, *, method: str = "auto") -> np.ndarray:
         nearest background voxel centre (0 on the background), equal to
         ``scipy.ndimage.distance_transform_edt(padded) ** 2``.
 
+    Examples
+    --------
+    >>> import numpy as np
+    >>> cube = np.zeros((7, 7, 7), bool)
+    >>> cube[1:6, 1:6, 1:6] = True
+    >>> d = squared_edt(cube)
+    >>> int(d[3, 3, 3]), int(d[2, 3, 3]), int(d[1, 1, 1]), int(d[0, 0, 0])
+    (9, 4, 1, 0)
+
     References
     ----------
     Paper section 2.2 (squared Euclidean distance transform before thinning).

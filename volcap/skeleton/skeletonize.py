@@ -391,6 +391,19 @@ def skeletonize_volume(volume: Volume, method: str = "saito", prune: bool = Fals
         ``volume``, :meth:`Skeleton.owner_on` maps ``owner`` back). Cropping
         first keeps every stage proportional to the body, not the capture box.
 
+    Examples
+    --------
+    A plus-shaped slab: four arms meeting in one junction cluster.
+
+    >>> import numpy as np
+    >>> from volcap.volume import Volume
+    >>> plus = np.zeros((21, 21, 5), bool)
+    >>> plus[1:20, 9:12, 1:4] = True
+    >>> plus[9:12, 1:20, 1:4] = True
+    >>> skel = skeletonize_volume(Volume(plus, origin=(0.0, 0.0, 0.0), pitch=0.02))
+    >>> skel.n_branches, skel.n_junctions, skel.n_components, skel.cycle_rank
+    (4, 1, 1, 0)
+
     References
     ----------
     Paper sections 2.2 and 2.3.1.

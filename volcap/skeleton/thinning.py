@@ -54,6 +54,27 @@ def thin(occupancy, method: str = "saito", *, sqdist=None) -> np.ndarray:
     (nx, ny, nz) bool ndarray
         The skeleton, a subset of ``occupancy``.
 
+    Examples
+    --------
+    A 3 x 3 bar thins to its axis, one voxel short of either end:
+
+    >>> import numpy as np
+    >>> bar = np.zeros((5, 5, 13), bool)
+    >>> bar[1:4, 1:4, 1:12] = True
+    >>> skel = thin(bar)
+    >>> np.argwhere(skel)[:, 2].tolist()
+    [2, 3, 4, 5, 6, 7, 8, 9, 10]
+    >>> {(int(i), int(j)) for i, j, _ in np.argwhere(skel)}
+    {(2, 2)}
+
+    The topology is kept: a hollow cube stays a closed shell around its cavity.
+
+    >>> from volcap.skeleton.betti import betti_numbers
+    >>> shell = np.ones((3, 3, 3), bool)
+    >>> shell[1, 1, 1] = False
+    >>> betti_numbers(thin(shell))
+    (1, 0, 1)
+
     References
     ----------
     Paper section 2.2. T. Saito, J. Toriwaki, "A sequential thinning algorithm
