@@ -59,8 +59,9 @@ def test_public_names_resolve_to_their_definitions(package):
 
 
 def test_import_volcap_is_light():
+    heavy = ("numba", "scipy", "networkx", "yaml")
     out = _run("import sys, volcap, volcap.cli; "
-               "print(sorted(m for m in ('numba', 'scipy', 'networkx', 'yaml') if m in sys.modules))")
+               f"print(sorted(m for m in {heavy!r} if m in sys.modules))")
     assert out.strip() == "[]"
 
 
