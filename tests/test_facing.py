@@ -7,8 +7,11 @@ import numpy as np
 import pytest
 
 from test_joints import C, H, HIP_A, MIRROR, N, P, S_A, E_A, W_A, add_branch, connect, sample
-from volcap.joints.facing import HEAD_TAIL_BACK, facing_from_feet, head_radius_m, head_tail
+from volcap.joints.facing import facing_from_feet, head_radius_m, head_tail
 from volcap.joints.fit import fit_joints
+from volcap.joints.params import JointFitParams
+
+HEAD_TAIL_BACK = JointFitParams().head_tail_back
 
 KNEE, ANKLE = np.array([0.10, 0.0, 0.50]), np.array([0.10, 0.02, 0.09])
 

@@ -1,4 +1,7 @@
-"""Tests of volcap.joints.fit: polyline splitting, named joints, extension, angles."""
+"""Tests of volcap.joints.fit: polyline splitting, named joints, extension, angles.
+
+The curve rules of volcap.joints.steps are tested one by one in test_joint_steps.py.
+"""
 
 from __future__ import annotations
 
@@ -6,8 +9,12 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from volcap.joints.fit import (LABEL_POINTS, extend_end, fit_joints, fit_polyline,
-                           interior_angles, join_branches, split_polyline)
+from volcap.joints.curves import join_branches
+from volcap.joints.fit import fit_joints
+from volcap.joints.params import JointFitParams
+from volcap.joints.polyline import (extend_end, fit_polyline, interior_angles, line_costs,
+                                    line_costs_numpy, split_polyline)
+from volcap.joints.table import LABEL_POINTS
 from volcap.labels import LABEL_NAMES, LABELS
 
 VOXEL = 0.02
@@ -364,7 +371,6 @@ def test_a_tip_beyond_the_parts_reach_is_not_used():
     # A hand curled against the face owns face voxels: its "tip" lies far from the
     # palm. Within TIP_REACH_M the tip is the hand; beyond it, the end is extended
     # by its radius instead.
-    from volcap.joints.fit import TIP_REACH_M
 
     def hand_with_tip(tip):
         g = nx.Graph()
@@ -378,7 +384,7 @@ def test_a_tip_beyond_the_parts_reach_is_not_used():
     near = W_A + 0.08 * direction
     assert np.linalg.norm(hand_with_tip(near) - near) < 1e-9
     far = W_A + np.array([-0.2, 0.0, 0.2])
-    assert np.linalg.norm(far - W_A) > TIP_REACH_M["ARM"]
+    assert np.linalg.norm(far - W_A) > JointFitParams().tip_reach("ARM")
     got = hand_with_tip(far)
     assert np.linalg.norm(got - far) > 0.15
     assert np.linalg.norm(got - (W_A + 0.03 * direction)) < VOXEL
@@ -429,12 +435,14 @@ def test_bad_inputs_name_the_problem():
 
 # --- the prior-regularised fit (fit_polyline) -------------------------------------
 
+SD = JointFitParams().prior_sd
+
 def test_straight_limb_gets_joints_at_the_prior_fractions():
     rng = np.random.default_rng(1)
     pts = sample([(0, 0, 1.0), (0.8, 0, 1.0)], step=0.02)
     pts = pts + rng.normal(0, 0.004, pts.shape)  # sub-voxel wiggle
     prior = (0.0, 0.23, 0.51, 1.0)
-    idx = fit_polyline(pts, 3, prior)
+    idx = fit_polyline(pts, 3, prior, prior_sd=SD)
     frac = idx / (len(pts) - 1)
     assert frac[[0, -1]] == pytest.approx([0, 1])
     assert frac[1:3] == pytest.approx(prior[1:3], abs=0.04)
@@ -447,7 +455,7 @@ def test_bent_limb_gets_its_corner_against_the_prior(bend_deg):
     elbow = np.array([0.52, 0, 0])
     hand = elbow + 0.28 * np.array([np.cos(a), np.sin(a), 0])
     pts = sample([(0, 0, 0), (0.15, 0, 0), elbow, hand], step=0.02)
-    idx = fit_polyline(pts, 3, (0.0, 0.23, 0.51, 1.0))
+    idx = fit_polyline(pts, 3, (0.0, 0.23, 0.51, 1.0), prior_sd=SD)
     assert np.linalg.norm(pts[idx[2]] - elbow) < VOXEL
 
 
@@ -489,13 +497,11 @@ def test_hand_tip_reaches_the_far_end_of_a_capsule_arm():
 
 
 def test_line_cost_kernel_equals_numpy_reference():
-    from volcap.joints.fit import _line_costs, _line_costs_numpy
-
     rng = np.random.default_rng(3)
     for n in (1, 2, 3, 7, 40):
         pts = np.cumsum(rng.normal(size=(n, 3)) * 0.02, axis=0)
         w = rng.uniform(0.5, 1.5, n)
-        a, b = _line_costs(pts, w), _line_costs_numpy(pts, w)
+        a, b = line_costs(pts, w), line_costs_numpy(pts, w)
         fin = np.isfinite(b)
         assert np.array_equal(fin, np.isfinite(a))
         np.testing.assert_allclose(a[fin], b[fin], rtol=1e-9, atol=1e-12)

@@ -1,13 +1,14 @@
 """Measure the arc-length fractions of the joint priors on synthetic captures.
 
-The polyline fit (:func:`volcap.joints.fit.fit_polyline`) pulls each inner vertex
+The polyline fit (:func:`volcap.joints.polyline.fit_polyline`) pulls each inner vertex
 towards a prior arc-length fraction of the curve it is fitted to
-(:data:`volcap.joints.table.LABEL_POINTS`). This script measures those fractions
+(:attr:`volcap.joints.params.JointFitParams.label_priors`). This script measures those fractions
 where the fit uses them: on the joined skeleton curves, tips included, of
 captures estimated with the shipped MGDB. Every ground-truth joint is projected
 onto the curve of its limb and its arc-length fraction recorded. Only curves whose
 distal end lies within 6 cm of the true extremity count (a clean limb, not a
-contact or a mislabelled branch). The last row is :data:`volcap.joints.facing.HEAD_TAIL_BACK`:
+contact or a mislabelled branch). The last row is
+:attr:`volcap.joints.params.JointFitParams.head_tail_back`:
 how far the true ``head_top`` lies behind the top of the head's volume, in head
 radii, along the facing the feet give.
 
@@ -50,7 +51,8 @@ def arc_fraction(curve: np.ndarray, x: np.ndarray) -> tuple[float, float]:
 
 def _head_offset(joints, gt, out) -> None:
     """How far behind the top of the head's volume the true head_top lies, in head
-    radii along the facing the feet give (:data:`volcap.joints.facing.HEAD_TAIL_BACK`)."""
+    radii along the facing the feet give
+    (:attr:`volcap.joints.params.JointFitParams.head_tail_back`)."""
     from volcap.joints.facing import facing_from_feet, head_radius_m
 
     if "head_top" not in joints.positions:

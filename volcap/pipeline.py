@@ -18,6 +18,7 @@ import numpy as np
 
 from volcap.hull.carving import Carver
 from volcap.joints.fit import fit_joints
+from volcap.joints.params import JointFitParams
 from volcap.matching.attributes import add_height
 from volcap.matching.completion import complete_limbs
 from volcap.matching.edit_distance import confidence, label_branches, match
@@ -76,6 +77,8 @@ class PipelineConfig:
     #: Relabel deleted branches that continue a limb (our extension,
     #: :mod:`volcap.matching.completion`); False = the paper's UNLABELED.
     complete_limbs: bool = True
+    #: Tuned numbers of the joint fit and of limb completion (section 2.4).
+    joints: JointFitParams = JointFitParams()
 
 
 class _Timer:
@@ -124,11 +127,12 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
 
 def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
                    timer: _Timer | None = None, k3: float | None = None,
-                   complete: bool = True) -> dict:
+                   complete: bool = True, joint_params: JointFitParams | None = None) -> dict:
     """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
 
     With ``complete`` (our extension), deleted branches that continue a limb take
-    its label (:func:`volcap.matching.completion.complete_limbs`).
+    its label (:func:`volcap.matching.completion.complete_limbs`). ``joint_params``
+    (None = the defaults) go to limb completion and the joint fit.
 
     Returns the part of a RESULT.json frame record that depends on the database:
     ``model``, ``topology``, ``cost``, ``margin``, ``labels`` (node -> label),
@@ -145,9 +149,10 @@ def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
     with timer("labels"):
         labels = label_branches(graph, model.graph, best.mapping)
         if complete:
-            labels = complete_limbs(graph, labels)
+            labels = complete_limbs(graph, labels, params=joint_params)
     with timer("joints"):
-        joints = fit_joints(graph, labels, extend_to_surface=extend_to_surface)
+        joints = fit_joints(graph, labels, extend_to_surface=extend_to_surface,
+                            params=joint_params)
     return {
         "model": best.model_id,
         "topology": model.topology,
@@ -242,7 +247,8 @@ class Pipeline:
             if self.db is not None:
                 est = estimate_graph(res.graph, self.db, k=self.config.k,
                                      extend_to_surface=self.config.extend_to_surface, timer=timer,
-                                     k3=self.config.k3, complete=self.config.complete_limbs)
+                                     k3=self.config.k3, complete=self.config.complete_limbs,
+                                     joint_params=self.config.joints)
                 labels = est.pop("labels")
                 record.update(est)
             record["branches"] = branch_records(res.graph, labels)

@@ -11,10 +11,14 @@ from __future__ import annotations
 import networkx as nx
 import numpy as np
 
-__all__ = ["branch_length_m", "join_branches"]
+from volcap.joints.polyline import curve_length
+
+__all__ = ["node_attr", "branch_length_m", "end_keys", "is_ring", "oriented_branch",
+           "join_branches", "densify"]
 
 
-def _attr(graph, n, key):
+def node_attr(graph, n, key):
+    """Attribute ``key`` of graph node ``n``; ValueError naming both when it is missing."""
     try:
         return graph.nodes[n][key]
     except KeyError:
@@ -23,25 +27,34 @@ def _attr(graph, n, key):
 
 def branch_length_m(graph, n) -> float:
     """Length of branch ``n`` along its skeleton points (``points_m``), metres."""
-    pts = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
-    return float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()) if len(pts) > 1 else 0.0
+    return curve_length(np.asarray(node_attr(graph, n, "points_m"), float))
 
 
-def _end_keys(graph, n):
-    ej = list(_attr(graph, n, "end_junctions"))
+def end_keys(graph, n) -> list:
+    """The two end keys of branch ``n``: ``("j", junction id)`` or ``("free", n, side)``.
+
+    ``side`` is 0 for the end at ``points_m[0]``, 1 for ``points_m[-1]``.
+    """
+    ej = list(node_attr(graph, n, "end_junctions"))
     if len(ej) != 2:
         raise ValueError(f"graph: node {n!r}: end_junctions: expected 2 ids, got {ej!r}")
     return [("j", int(j)) if int(j) >= 0 else ("free", n, s) for s, j in enumerate(ej)]
 
 
-def _oriented(graph, n, start) -> tuple[np.ndarray, np.ndarray]:
+def is_ring(graph, n) -> bool:
+    """True for a branch whose two ends are the same junction."""
+    a, b = end_keys(graph, n)
+    return a == b and a[0] == "j"
+
+
+def oriented_branch(graph, n, start) -> tuple[np.ndarray, np.ndarray]:
     """Branch ``n``'s points and radii, running from its end keyed ``start``."""
-    p = np.asarray(_attr(graph, n, "points_m"), float).reshape(-1, 3)
-    r = np.asarray(_attr(graph, n, "radius_m"), float).reshape(-1)
+    p = np.asarray(node_attr(graph, n, "points_m"), float).reshape(-1, 3)
+    r = np.asarray(node_attr(graph, n, "radius_m"), float).reshape(-1)
     if len(r) != len(p):
         raise ValueError(f"graph: node {n!r}: radius_m has {len(r)} values for "
                          f"{len(p)} points")
-    if _end_keys(graph, n)[0] != start:
+    if end_keys(graph, n)[0] != start:
         p, r = p[::-1], r[::-1]
     return p, r
 
@@ -87,7 +100,7 @@ def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, 
         m = nx.MultiGraph()
         weight = {}
         for n in left:
-            a, b = _end_keys(graph, n)
+            a, b = end_keys(graph, n)
             m.add_edge(a, b, key=n)
             weight[n] = branch_length_m(graph, n)
         comp = max(nx.connected_components(m), key=lambda c: (
@@ -95,7 +108,7 @@ def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, 
         trail = _longest_path(m.subgraph(comp).copy(), weight)
         pts, rad = [], []
         for v, u, n in trail:
-            p, r = _oriented(graph, n, v)
+            p, r = oriented_branch(graph, n, v)
             if pts and np.allclose(pts[-1][-1], p[0]):
                 p, r = p[1:], r[1:]
             pts.append(p)
@@ -106,8 +119,12 @@ def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, 
     return out
 
 
-def _densify(points: np.ndarray, radius: np.ndarray, n_min: int):
-    """Insert midpoints into the longest steps until the curve has ``n_min`` points."""
+def densify(points: np.ndarray, radius: np.ndarray, n_min: int):
+    """Insert midpoints into the longest steps until the curve has ``n_min`` points.
+
+    A curve needs one point per polyline vertex; a short limb of a few skeleton
+    points gets them at the middles of its longest steps (radii interpolated).
+    """
     p, r = points, radius
     while 1 < len(p) < n_min:
         i = int(np.argmax(np.linalg.norm(np.diff(p, axis=0), axis=1)))

@@ -3,12 +3,13 @@
 A visual hull does not say where the front is, but a standing body's feet do: the
 toes point forward, away from the shins. This is used for one joint whose ground
 truth lies off the hull's symmetric shape. ``head_top`` is the Head bone's tail
-(issue 3), the top of the skull above the neck joint. The head's volume lies in
-front of it, because the face is there: on the default body at rest, the crown's
+(the joint the ground truth names), the top of the skull above the neck joint.
+The head's volume lies in front of it, because the face is there: on the default body at rest, the crown's
 highest point is 6.1 cm in front of the bone tail and 0.9 cm higher. The joint fit
 (:mod:`volcap.joints.fit`) finds the top of the head's volume. :func:`head_tail` moves
 that point back along the facing direction, by a fraction of the head's radius
-measured on training captures.
+measured on training captures
+(:attr:`volcap.joints.params.JointFitParams.head_tail_back`).
 """
 
 from __future__ import annotations
@@ -17,47 +18,34 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from volcap.joints.params import JointFitParams
 from volcap.joints.polyline import arc_length
 from volcap.labels import label_base
 
-__all__ = ["TOE_RUN_M", "HEAD_SPAN_M", "HEAD_TAIL_BACK", "facing_from_feet",
-           "head_radius_m", "head_tail"]
-
-#: Length of a leg curve's distal end read as the foot (metres along the curve):
-#: the foot plate from the ankle to the toe tip is 0.2-0.25 m.
-TOE_RUN_M = 0.12
-
-#: How far the bone tail lies behind the top of the head's volume, as a fraction
-#: of the head's radius (:func:`head_radius_m`). Median over 94 heads of training
-#: captures whose facing the feet gave (IQR 0.44-0.87, head radius median 92 mm):
-#: library poses on body shapes height x0.95/thickness x1.0 and x1.08/x1.35, and 80
-#: random poses at x1.0/x1.2. Measured with ``tools/measure_priors.py``.
-HEAD_TAIL_BACK = 0.52
-
-#: Length of a head curve's distal end searched for the head's radius (metres):
-#: the tip (~10 cm from the skeleton end at the head's centre) and the head.
-HEAD_SPAN_M = 0.25
-
-#: Shortest horizontal run of the foot part, metres: a shorter one points nowhere.
-_MIN_RUN_M = 0.05
+__all__ = ["facing_from_feet", "head_radius_m", "head_tail"]
 
 
-def facing_from_feet(curves: Mapping, point_names: Mapping, up=(0.0, 0.0, 1.0)):
+def facing_from_feet(curves: Mapping, point_names: Mapping, up=(0.0, 0.0, 1.0),
+                     params: JointFitParams | None = None):
     """Horizontal unit vector the toes point along, or ``None``.
 
     Parameters
     ----------
     curves, point_names : mapping label instance -> curve (n, 3) / point names
         :attr:`volcap.joints.fit.Joints.curves` and ``point_names``: the LEG curves whose
-        last point is a foot are read, over their last :data:`TOE_RUN_M`.
+        last point is a foot are read, over their last
+        :attr:`JointFitParams.toe_run_m <volcap.joints.params.JointFitParams>`.
     up : array_like (3,)
+    params : JointFitParams, optional
+        ``toe_run_m``, ``min_toe_run_m``, ``feet_agree_cos``; None = the defaults.
 
     Returns
     -------
     ndarray (3,) or None
-        ``None`` when no foot runs at least 5 cm horizontally, or two feet disagree
-        by more than 60 degrees.
+        ``None`` when no foot runs at least ``min_toe_run_m`` (5 cm) horizontally,
+        or two feet disagree by more than ``feet_agree_cos`` allows (60 degrees).
     """
+    params = params or JointFitParams()
     up = np.asarray(up, float)
     dirs = []
     for name, curve in curves.items():
@@ -69,31 +57,33 @@ def facing_from_feet(curves: Mapping, point_names: Mapping, up=(0.0, 0.0, 1.0)):
         if len(c) < 2:
             continue
         arc = arc_length(c)
-        start = c[min(int(np.searchsorted(arc, arc[-1] - TOE_RUN_M)), len(c) - 2)]
+        start = c[min(int(np.searchsorted(arc, arc[-1] - params.toe_run_m)), len(c) - 2)]
         d = c[-1] - start
         d = d - (d @ up) * up
         n = float(np.linalg.norm(d))
-        if n >= _MIN_RUN_M:
+        if n >= params.min_toe_run_m:
             dirs.append(d / n)
-    if not dirs or (len(dirs) == 2 and float(dirs[0] @ dirs[1]) < 0.5):
+    if not dirs or (len(dirs) == 2 and float(dirs[0] @ dirs[1]) < params.feet_agree_cos):
         return None
     f = np.mean(dirs, axis=0)
     return f / np.linalg.norm(f)
 
 
-def head_radius_m(curve, radius) -> float:
-    """The head's radius: the largest skeleton radius on the last :data:`HEAD_SPAN_M`
-    of a head curve (metres), ``nan`` for an empty curve."""
+def head_radius_m(curve, radius, params: JointFitParams | None = None) -> float:
+    """The head's radius: the largest skeleton radius on the last
+    :attr:`JointFitParams.head_span_m` of a head curve (metres), ``nan`` for an
+    empty curve."""
+    params = params or JointFitParams()
     c = np.asarray(curve, float).reshape(-1, 3)
     r = np.asarray(radius, float).reshape(-1)
     if len(c) == 0 or len(r) != len(c):
         return float("nan")
     arc = arc_length(c)
-    return float(r[arc >= arc[-1] - HEAD_SPAN_M].max())
+    return float(r[arc >= arc[-1] - params.head_span_m].max())
 
 
 def head_tail(top, neck, head_radius_m: float, facing, up=(0.0, 0.0, 1.0),
-              back: float = HEAD_TAIL_BACK):
+              back: float | None = None):
     """The Head bone's tail from the top of the head's volume (see the module docstring).
 
     Parameters
@@ -106,6 +96,9 @@ def head_tail(top, neck, head_radius_m: float, facing, up=(0.0, 0.0, 1.0),
         The head's radius (metres).
     facing : array_like (3,) or None
         From :func:`facing_from_feet`.
+    back : float, optional
+        Fraction of the head's radius; None =
+        :attr:`JointFitParams.head_tail_back <volcap.joints.params.JointFitParams>`.
 
     Returns
     -------
@@ -115,6 +108,8 @@ def head_tail(top, neck, head_radius_m: float, facing, up=(0.0, 0.0, 1.0),
         is not above its neck, and the offset would point elsewhere).
     """
     top = np.asarray(top, float)
+    if back is None:
+        back = JointFitParams().head_tail_back
     if facing is None or neck is None or not np.isfinite(head_radius_m):
         return top
     up = np.asarray(up, float)

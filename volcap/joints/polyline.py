@@ -11,16 +11,27 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.joints._polyline_kernel import line_costs
-from volcap.joints.table import PRIOR_SD
+from volcap.joints import _polyline_kernel
 
-__all__ = ["arc_length", "split_polyline", "fit_polyline", "interior_angles", "extend_end"]
+__all__ = ["arc_length", "curve_length", "split_polyline", "line_costs", "line_costs_numpy",
+           "fit_polyline", "interior_angles", "extend_end"]
 
 
 def arc_length(points) -> np.ndarray:
     """Cumulative length along a curve from its first point: ``(n,)``, ``0`` first."""
     p = np.asarray(points, float)
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])
+
+
+def curve_length(points) -> float:
+    """Total length of a curve (sum of its steps), metres; ``0`` for fewer than 2 points.
+
+    The one length of a skeleton branch: the graph's ``length_m``
+    (:mod:`volcap.skeleton.skeletonize`), the spur test and the join weights
+    (:func:`volcap.joints.curves.branch_length_m`) all use it.
+    """
+    p = np.asarray(points, float).reshape(-1, 3)
+    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
 
 
 def _seg_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -74,14 +85,18 @@ def split_polyline(points, n_segments: int) -> np.ndarray:
     return np.array(cuts, int)
 
 
-def _line_costs(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """C[a, b]: weighted squared distance of points a+1..b-1 to the line a-b."""
+def line_costs(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Segment costs of the polyline fit (compiled kernel).
 
-    return line_costs(np.ascontiguousarray(pts, np.float64), np.ascontiguousarray(w, np.float64))
+    ``C[a, b]`` is the weighted squared distance of points ``a+1 .. b-1`` to the
+    line through points ``a`` and ``b`` (``w`` per point); infinity for ``b <= a``.
+    """
+    return _polyline_kernel.line_costs(np.ascontiguousarray(pts, np.float64),
+                                       np.ascontiguousarray(w, np.float64))
 
 
-def _line_costs_numpy(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """Prefix-sum NumPy form of :func:`_line_costs` (the reference its kernel is tested on)."""
+def line_costs_numpy(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Prefix-sum NumPy form of :func:`line_costs` (the reference its kernel is tested on)."""
     n = len(pts)
     c1 = np.concatenate([[0.0], np.cumsum(w)])
     s1 = np.concatenate([np.zeros((1, 3)), np.cumsum(w[:, None] * pts, axis=0)])
@@ -107,7 +122,7 @@ def _line_costs_numpy(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
 
 
 def fit_polyline(points, n_segments: int, prior=None, *, scale_m: float = 0.02,
-                 prior_sd: float = PRIOR_SD) -> np.ndarray:
+                 prior_sd=None) -> np.ndarray:
     r"""Least-deviation polyline through a curve, with a weak prior on its vertices.
 
     The robust form of the paper's polyline fit (section 2.4, Fig. 8): the
@@ -136,8 +151,10 @@ def fit_polyline(points, n_segments: int, prior=None, *, scale_m: float = 0.02,
         ``n_segments + 1`` fractions (the first and last are ignored), or None.
     scale_m : float
         Deviation scale, metres (the voxel pitch).
-    prior_sd : float or sequence of float
-        Standard deviation of the prior fractions (one for all, or per vertex).
+    prior_sd : float or sequence of float, optional
+        Standard deviation of the prior fractions (one for all, or per vertex);
+        required with a ``prior`` (the joint fit passes
+        :attr:`volcap.joints.params.JointFitParams.prior_sd`).
 
     Returns
     -------
@@ -157,6 +174,8 @@ def fit_polyline(points, n_segments: int, prior=None, *, scale_m: float = 0.02,
     n = len(pts)
     if prior is not None and len(prior) != n_segments + 1:
         raise ValueError(f"prior: expected {n_segments + 1} fractions, got {len(prior)}")
+    if prior is not None and prior_sd is None:
+        raise ValueError("prior_sd: required with a prior")
     if n <= n_segments + 1:
         return np.arange(n)
     step = np.linalg.norm(np.diff(pts, axis=0), axis=1)
@@ -164,7 +183,7 @@ def fit_polyline(points, n_segments: int, prior=None, *, scale_m: float = 0.02,
     total = arc[-1]
     frac = arc / total if total > 0 else np.linspace(0.0, 1.0, n)
     w = (np.concatenate([step, [0.0]]) + np.concatenate([[0.0], step])) / 2 / float(scale_m)
-    cost = _line_costs(pts, w) / float(scale_m) ** 2
+    cost = line_costs(pts, w) / float(scale_m) ** 2
     best = np.full(n, np.inf)
     best[0] = 0.0
     back = []

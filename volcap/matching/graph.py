@@ -19,7 +19,40 @@ import numpy as np
 
 from volcap.skeleton.skeletonize import Skeleton
 
-__all__ = ["skeleton_graph", "graph_to_json"]
+__all__ = ["skeleton_graph", "junction_index", "graph_to_json"]
+
+
+def junction_index(graph: nx.Graph) -> dict[int, tuple]:
+    """Junction cluster id -> the branches ending there, one entry per branch end.
+
+    Parameters
+    ----------
+    graph : networkx.Graph
+        Skeleton graph whose nodes carry ``end_junctions`` (two ids, -1 = free end).
+
+    Returns
+    -------
+    dict int -> tuple of node
+        In node order, then end order. A branch leaving and re-entering one
+        junction (a ring) is listed twice; callers wanting each branch once
+        take ``set``. Free ends are not indexed.
+
+    Raises
+    ------
+    ValueError
+        A node without ``end_junctions`` or with other than two of them.
+    """
+    index: dict[int, list] = {}
+    for n, d in graph.nodes(data=True):
+        if "end_junctions" not in d:
+            raise ValueError(f"graph: node {n!r}: missing attribute 'end_junctions'")
+        ej = list(d["end_junctions"])
+        if len(ej) != 2:
+            raise ValueError(f"graph: node {n!r}: end_junctions: expected 2 ids, got {ej!r}")
+        for j in ej:
+            if int(j) >= 0:
+                index.setdefault(int(j), []).append(n)
+    return {j: tuple(ns) for j, ns in index.items()}
 
 
 def skeleton_graph(skel: Skeleton) -> nx.Graph:
@@ -71,7 +104,6 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
     # Zero totals (single voxels): equal shares keep the "sums to 1" invariant.
     len_share = lengths / lengths.sum() if lengths.sum() > 0 else np.full(n, 1.0 / n)
     vol_share = volumes / volumes.sum() if volumes.sum() > 0 else np.full(n, 1.0 / n)
-    at_junction: dict[int, list[int]] = {}
     for b in branches:
         g.add_node(b.id, length=float(len_share[b.id]), volume=float(vol_share[b.id]),
                    length_m=float(b.length_m), volume_m3=float(b.volume_m3),
@@ -79,11 +111,9 @@ def skeleton_graph(skel: Skeleton) -> nx.Graph:
                    end_junctions=list(b.end_junctions), points_m=b.points_m,
                    radius_m=b.radius_m, path_ijk=b.path_ijk,
                    tips_m=[None if t is None else np.asarray(t, float) for t in b.tips_m])
-        for j in set(b.end_junctions):
-            if j >= 0:
-                at_junction.setdefault(j, []).append(b.id)
+    at_junction = junction_index(g)
     for j in sorted(at_junction):
-        ids = sorted(at_junction[j])
+        ids = sorted(set(at_junction[j]))
         for x in range(len(ids)):
             for y in range(x + 1, len(ids)):
                 a, c = ids[x], ids[y]

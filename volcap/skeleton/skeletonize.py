@@ -20,7 +20,7 @@ from functools import cached_property
 
 import numpy as np
 
-from volcap.joints.polyline import arc_length
+from volcap.joints.polyline import arc_length, curve_length
 from volcap.skeleton._thinning_kernel import geodesic_owner
 from volcap.skeleton.betti import betti_numbers
 from volcap.skeleton.distance import occupied_box, padded_box, squared_edt
@@ -313,7 +313,7 @@ class Skeleton:
             if ends[0] == "loop" and len(pts) > 2:
                 pts = np.vstack([pts, pts[:1]])
                 rad = np.concatenate([rad, rad[:1]])
-            length = float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
+            length = curve_length(pts)
             nv = int(self.n_voxels[b])
             out.append(Branch(b, path, pts, rad, length, nv, nv * vol.voxel_volume_m3,
                               tuple(ends), tuple(int(j) for j in ej), self._tips(b)))
