@@ -123,7 +123,7 @@ def test_no_chain_through_labelled_parts_or_beyond_a_limbs_reach():
     connect(g)
     after = complete_limbs(g, labels_of(g))
     assert (after[7], after[8]) == ("UNLABELED", "UNLABELED")
-    # a chain longer than MAX_CHAIN_M["LEG"] (0.8 m): not the rest of one leg
+    # a chain longer than JointFitParams.max_chain_m for LEG (0.8 m): not the rest of one leg
     g = split_leg_figure()
     far = F_A + [0.0, 0.0, -0.5]
     g.nodes[8]["points_m"] = np.array([(K_A + F_A) / 2, F_A, far])

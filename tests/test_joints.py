@@ -369,7 +369,7 @@ def test_feet_merged_into_one_branch_are_both_legs_feet():
 
 def test_a_tip_beyond_the_parts_reach_is_not_used():
     # A hand curled against the face owns face voxels: its "tip" lies far from the
-    # palm. Within TIP_REACH_M the tip is the hand; beyond it, the end is extended
+    # palm. Within JointFitParams.tip_reach_m the tip is the hand; beyond it, the end is extended
     # by its radius instead.
 
     def hand_with_tip(tip):

@@ -12,9 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from volcap.labels import label_base
-
-__all__ = ["LabelSpec", "LABEL_POINTS", "label_spec"]
+__all__ = ["LABEL_POINTS", "LabelSpec"]
 
 
 @dataclass(frozen=True)
@@ -108,9 +106,3 @@ LABEL_POINTS: dict[str, LabelSpec] = {
                         hidden=(3, 5)),
 }
 
-
-def label_spec(label: str) -> LabelSpec | None:
-    """The point table of a label (``"ARM_A"`` -> that of ARM); None for UNLABELED."""
-    if label == "UNLABELED":
-        return None
-    return LABEL_POINTS[label_base(label)]
