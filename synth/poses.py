@@ -29,6 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
+from volcap.io.yamlio import load_yaml
+
 from .body import PART_NAMES
 
 __all__ = ["Pose", "TOPOLOGIES", "PART_GROUPS", "JOINT_LIMITS", "LIBRARY_PATH", "LEG_BONES",
@@ -193,18 +195,12 @@ def load_library(path=None) -> dict[str, Pose]:
     ----------
     Paper Fig. 5 and Table 1 (the topologies the database must cover); issue 3.
     """
-    import yaml
-
     path = Path(path) if path is not None else LIBRARY_PATH
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ValueError(f"{path}: cannot read pose library: {exc.strerror}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ValueError(f"{path}: invalid YAML: {exc}") from None
-    return parse_library(data, str(path))
+    return parse_library(load_yaml(text, path), str(path))
 
 
 def random_pose(rng: np.random.Generator, *, limits=None, name: str = "random") -> Pose:

@@ -75,8 +75,8 @@ def test_validate_ok_and_problems(db, capsys):
     code, out, _ = mgdb(capsys, "validate", db)
     assert code == 1
     lines = out.splitlines()
-    assert "graphs/syn-0002.yaml: nodes[0].label: unknown label 'WING'" in lines
-    assert "graphs/syn-0002.yaml: edges: graph is disconnected (2 components)" in lines
+    assert f"{p}: nodes[0].label: unknown label 'WING'" in lines
+    assert f"{p}: edges: graph is disconnected (2 components)" in lines
 
 
 def test_validate_missing_directory_is_an_error(tmp_path, capsys):

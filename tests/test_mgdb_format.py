@@ -231,23 +231,24 @@ def test_each_corruption_is_caught_and_named(db, tmp_path, name):
     shutil.copytree(db, copy)
     _edit(copy / rel, fn)
     lines = [str(p) for p in validate_database(copy)]
-    assert any(line.startswith(expected) for line in lines), lines
+    # problems name the file by its real path, not relative to the database
+    assert any(line.startswith(f"{copy}/{expected}") for line in lines), lines
     with pytest.raises(MGDBError) as info:
         load_database(copy)
-    assert expected in str(info.value)
+    assert f"{copy}/{expected}" in str(info.value)
     assert all(isinstance(p, Problem) for p in info.value.problems)
 
 
 def test_id_differs_from_file_name(db):
     _edit(db / "graphs/syn-0001.yaml", lambda d: _set(d, "id", "other"))
-    assert "graphs/syn-0001.yaml: id: id 'other' differs from the file name 'syn-0001'" in \
+    assert f"{db}/graphs/syn-0001.yaml: id: id 'other' differs from the file name 'syn-0001'" in \
         [str(p) for p in validate_database(db)]
 
 
 def test_bad_yaml_is_reported_with_line(db):
     (db / "graphs/syn-0001.yaml").write_text("id: syn-0001\nnodes: [\n  - {id: 0\n")
     lines = [str(p) for p in validate_database(db)]
-    assert any(line.startswith("graphs/syn-0001.yaml: <yaml>: malformed YAML at line") for line in lines)
+    assert any(line.startswith(f"{db}/graphs/syn-0001.yaml: <yaml>: malformed YAML at line") for line in lines)
 
 
 def test_unsafe_yaml_tag_is_rejected(db):
@@ -261,13 +262,14 @@ def test_every_problem_is_listed_not_just_the_first(db):
                                                    d["edges"].append([0, 42])))
     _edit(db / "mgdb.yaml", lambda d: _set(d, "schema_version", "one"))
     files_keys = {(p.file, p.key) for p in validate_database(db)}
-    assert {("mgdb.yaml", "schema_version"), ("graphs/syn-0001.yaml", "nodes[1].label"),
-            ("graphs/syn-0001.yaml", "edges[5]")} <= files_keys
+    g = str(db / "graphs/syn-0001.yaml")
+    assert {(str(db / "mgdb.yaml"), "schema_version"), (g, "nodes[1].label"),
+            (g, "edges[5]")} <= files_keys
 
 
 def test_missing_header(tmp_path):
     (tmp_path / "graphs").mkdir()
-    assert [str(p) for p in validate_database(tmp_path)][0].startswith("mgdb.yaml: <file>: missing")
+    assert [str(p) for p in validate_database(tmp_path)][0].startswith(f"{tmp_path}/mgdb.yaml: <file>: missing")
 
 
 @st.composite

@@ -8,13 +8,15 @@ def add_arguments(parser):
 
 
 def run(args) -> int:
-    from volcap.mgdb.database import load_database, validate_database
+    from volcap.mgdb.database import MGDBError, load_database
 
-    problems = validate_database(args.db)
-    if problems:
-        for p in problems:
+    # Always the YAML files, never the index; each read once.
+    try:
+        db = load_database(args.db, use_index=False)
+    except MGDBError as exc:
+        for p in exc.problems:
             print(p)
-        print(f"{len(problems)} problem(s) in {args.db}")
+        print(f"{len(exc.problems)} problem(s) in {args.db}")
         return 1
-    print(f"ok: {len(load_database(args.db).graphs)} graphs")
+    print(f"ok: {len(db.graphs)} graphs")
     return 0

@@ -29,8 +29,6 @@ import re
 from datetime import datetime, timezone
 from pathlib import Path
 
-import yaml
-
 from volcap.mgdb.lock import DatabaseLock
 from mgdb_tools.queue import load_queue
 from volcap.labels import LABELS, topology_signature
@@ -116,7 +114,10 @@ class ReviewSession:
         self._lock = DatabaseLock(self.db_path, role="reviewer", reviewer=self.reviewer)
         self._lock.acquire()
         try:
-            load_database(self.db_path)  # refuse to write into a broken DB
+            # Refuse to write into a broken DB. Read once: the lock keeps other
+            # writers out for the whole session, so this copy (kept up to date
+            # by our own writes below) is what is on disk.
+            self._entries = dict(load_database(self.db_path).graphs)
             self.records = read_journal(self.journal_path)
             self._seq = max((r.get("seq", 0) for r in self.records), default=0)
             self.reconcile()
@@ -212,16 +213,15 @@ class ReviewSession:
         mine = {r.get("model_id") for r in self.records if r.get("item") == item_id}
         cand, k = base, 2
         while True:
-            p = graph_path(self.db_path, cand)
-            if cand in mine or not p.exists() or self._is_ours(p, item_id):
+            if cand in mine or cand not in self._entries or self._is_ours(cand, item_id):
                 return cand
             cand, k = f"{base}-{k}", k + 1
 
-    def _is_ours(self, path: Path, item_id: str | None = None) -> bool:
-        try:
-            prov = (yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("provenance") or {}
-        except (OSError, yaml.YAMLError, AttributeError):
+    def _is_ours(self, model_id: str, item_id: str | None = None) -> bool:
+        model = self._entries.get(model_id)
+        if model is None:
             return False
+        prov = model.provenance
         return prov.get("queue") == self.queue.uid and (item_id is None or prov.get("queue_item") == item_id)
 
     def accept(self, item_id: str, labels: dict, *, topology: str | None = None,
@@ -289,34 +289,30 @@ class ReviewSession:
         ids = {r["model_id"] for r in self.records
                if r["action"] == "accept" and r.get("item") == item_id}
         for mid in sorted(ids):
-            p = graph_path(self.db_path, mid)
             if want is not None and mid == want["model_id"]:
                 continue
-            if p.exists() and self._is_ours(p, item_id):
+            if self._is_ours(mid, item_id):
                 remove_graph(self.db_path, mid)
+                del self._entries[mid]
         if want is not None:
-            p = graph_path(self.db_path, want["model_id"])
-            current = None
-            if p.exists():
-                try:
-                    current = yaml.safe_load(p.read_text(encoding="utf-8"))
-                except yaml.YAMLError:
-                    current = None
-            if current != want["entry"]:
-                write_graph(self.db_path, ModelGraph.from_dict(want["entry"], str(p)))
+            mid = want["model_id"]
+            current = self._entries.get(mid)
+            if current is None or current.to_dict() != want["entry"]:
+                model = ModelGraph.from_dict(want["entry"], str(graph_path(self.db_path, mid)))
+                write_graph(self.db_path, model)
+                self._entries[mid] = model
 
     def reconcile(self) -> None:
         """Make the DB agree with the journal (see the module docstring)."""
         known = {r.get("model_id") for r in self.records if r["action"] == "accept"}
         item_ids = {it.id for it in self.items}
-        gdir = self.db_path / "graphs"
-        for p in sorted(gdir.glob("*.yaml")) if gdir.is_dir() else []:
-            if p.stem in known or not self._is_ours(p):
+        for mid in sorted(self._entries):
+            if mid in known or not self._is_ours(mid):
                 continue
-            entry = yaml.safe_load(p.read_text(encoding="utf-8"))
+            entry = self._entries[mid].to_dict()
             item_id = entry["provenance"].get("queue_item")
             if item_id in item_ids:
-                self._append({"action": "accept", "item": item_id, "model_id": p.stem,
+                self._append({"action": "accept", "item": item_id, "model_id": mid,
                               "suggestion": None, "topology": entry.get("topology"),
                               "entry": entry, "recovered": True})
         for item_id in sorted(item_ids):

@@ -23,6 +23,7 @@ import numpy as np
 import yaml
 
 from volcap.io.atomic import atomic_write_text
+from volcap.io.yamlio import read_yaml
 
 __all__ = ["Camera", "Rig", "load_rig", "save_rig", "rig_from_dict", "rig_to_dict",
            "studio8", "common_bounds", "open3d_camera", "ORTHONORMAL_TOL"]
@@ -322,7 +323,7 @@ def rig_from_dict(data, source: str = "rig") -> Rig:
 
 
 def load_rig(path: str | Path) -> Rig:
-    """Read a rig YAML file (``yaml.safe_load``) with validation.
+    """Read a rig YAML file (:func:`volcap.io.yamlio.read_yaml`) with validation.
 
     Raises
     ------
@@ -333,14 +334,7 @@ def load_rig(path: str | Path) -> Rig:
     """
 
     path = Path(path)
-    text = path.read_text(encoding="utf-8")
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise ValueError(f"{path}: malformed YAML{where}: {getattr(exc, 'problem', exc)}") from None
-    return rig_from_dict(data, str(path))
+    return rig_from_dict(read_yaml(path), str(path))
 
 
 def save_rig(rig: Rig, path: str | Path) -> None:

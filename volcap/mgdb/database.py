@@ -25,7 +25,9 @@ import networkx as nx
 import yaml
 
 from volcap.io.atomic import _fsync_dir, atomic_write_text
+from volcap.io.yamlio import MalformedYAMLError, read_yaml
 from volcap.labels import LABELS
+from volcap.mgdb.index import Listing, list_graph_files, read_index, write_index
 from volcap.mgdb.lock import database_lock
 
 # The format checks live in mgdb_schema; re-exported here, where they always were.
@@ -99,6 +101,11 @@ class ModelGraph:
         problems = check_graph_dict(data, file)
         if problems:
             raise MGDBError(problems)
+        return cls._from_checked(data)
+
+    @classmethod
+    def _from_checked(cls, data) -> "ModelGraph":
+        # ``data`` passed check_graph_dict (here or before it went into the index).
         g = nx.Graph()
         for nd in data["nodes"]:
             extra = {"height": float(nd["height"])} if "height" in nd else {}
@@ -161,61 +168,64 @@ def graph_path(db_path, graph_id: str) -> Path:
 
 # ------------------------------------------------------------------- reading
 
-def _read_yaml(path: Path, file: str, problems: list):
+def _read_yaml(path: Path, problems: list):
     try:
-        text = path.read_text(encoding="utf-8")
+        return read_yaml(path)
     except OSError as exc:
-        problems.append(Problem(file, "<file>", f"cannot read: {exc.strerror or exc}"))
-        return None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        what = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        problems.append(Problem(file, "<yaml>", f"malformed YAML{where}: {what}"))
-        return None
+        problems.append(Problem(str(path), "<file>", f"cannot read: {exc.strerror or exc}"))
+    except MalformedYAMLError as exc:
+        where = f" at line {exc.line}" if exc.line is not None else ""
+        problems.append(Problem(str(path), "<yaml>", f"malformed YAML{where}: {exc.problem}"))
+    return None
 
 
-def _scan(path) -> tuple[list[Problem], dict | None, dict]:
-    """Read and check everything; return (problems, header, {id: ModelGraph})."""
+def _scan(path, listing: Listing | None = None):
+    """Read and check every file once; return (problems, header, {id: ModelGraph}, raw).
+
+    ``raw`` is the parsed contents of the valid graph files (what the index
+    holds). Problems name each file by its path (``path/graphs/<id>.yaml``).
+    ``listing`` is the directory listing to read (taken before reading, so
+    that a file changed meanwhile makes the index stamp stale, not wrong).
+    """
     root = Path(path)
     problems: list[Problem] = []
     head_file = root / "mgdb.yaml"
     if not root.is_dir():
-        return [Problem(str(root), "<dir>", "not a directory")], None, {}
+        return [Problem(str(root), "<dir>", "not a directory")], None, {}, []
     if not head_file.is_file():
-        return [Problem("mgdb.yaml", "<file>", f"missing (is {root} an MGDB?)")], None, {}
-    header = _read_yaml(head_file, "mgdb.yaml", problems)
+        return [Problem(str(head_file), "<file>", f"missing (is {root} an MGDB?)")], None, {}, []
+    header = _read_yaml(head_file, problems)
     if header is not None:
-        problems += check_header_dict(header)
+        problems += check_header_dict(header, str(head_file))
     allowed = None
     if isinstance(header, Mapping) and isinstance(header.get("labels"), list):
         allowed = {lab.get("name") for lab in header["labels"] if isinstance(lab, Mapping)}
     graphs: dict[str, ModelGraph] = {}
+    raw: list = []
     owner: dict[str, str] = {}
-    gdir = root / "graphs"
-    files = sorted(gdir.glob("*.yaml")) if gdir.is_dir() else []
-    for f in files:
-        rel = f"graphs/{f.name}"
-        data = _read_yaml(f, rel, problems)
-        if data is None and not any(p.file == rel for p in problems):
-            problems.append(Problem(rel, "<root>", "empty file"))
+    names = (listing or list_graph_files(root)).names
+    for name in names:
+        f = root / "graphs" / name
+        file = str(f)
+        data = _read_yaml(f, problems)
+        if data is None and not any(p.file == file for p in problems):
+            problems.append(Problem(file, "<root>", "empty file"))
         if data is None:
             continue
-        ps = check_graph_dict(data, rel, allowed)
+        ps = check_graph_dict(data, file, allowed)
         gid = data.get("id") if isinstance(data, Mapping) else None
         if isinstance(gid, str) and gid != f.stem:
-            ps.append(Problem(rel, "id", f"id {gid!r} differs from the file name {f.stem!r}"))
+            ps.append(Problem(file, "id", f"id {gid!r} differs from the file name {f.stem!r}"))
         if isinstance(gid, str) and gid in owner:
-            ps.append(Problem(rel, "id", f"duplicate graph id {gid!r} (also in {owner[gid]})"))
+            ps.append(Problem(file, "id", f"duplicate graph id {gid!r} (also in {owner[gid]})"))
         problems += ps
         if not ps:
-            owner[gid] = rel
-            graphs[gid] = ModelGraph.from_dict(data, rel)
+            owner[gid] = file
+            graphs[gid] = ModelGraph._from_checked(data)
+            raw.append(data)
         elif isinstance(gid, str):
-            owner.setdefault(gid, rel)
-    return problems, header, graphs
+            owner.setdefault(gid, file)
+    return problems, header, graphs, raw
 
 
 def validate_database(path) -> list[Problem]:
@@ -225,21 +235,43 @@ def validate_database(path) -> list[Problem]:
     attributes not normalised (``length`` and ``volume`` each in [0, 1] and
     summing to 1 within ``NORM_TOL``), edges naming missing nodes, duplicate
     node ids, duplicate graph ids (id vs file name and across files),
-    disconnected graphs and malformed YAML (read with ``yaml.safe_load``).
+    disconnected graphs and malformed YAML. Always reads the YAML files (never
+    the index, :mod:`volcap.mgdb.index`).
     """
     return _scan(path)[0]
 
 
-def load_database(path) -> Database:
-    """Load and validate a database; raises :class:`MGDBError` on any problem."""
-    problems, header, graphs = _scan(path)
-    if problems:
-        raise MGDBError(problems)
+def _database(root: Path, header: Mapping, graphs: dict) -> Database:
     m = header.get("matching") or {}
-    return Database(Path(path), header["name"], header.get("description") or "",
+    return Database(root, header["name"], header.get("description") or "",
                     float(m.get("k1", 1.0)), float(m.get("k2", 1.0)), graphs,
                     tuple(lab["name"] for lab in header["labels"]),
                     float(m.get("k3", 0.0)))
+
+
+def load_database(path, *, use_index: bool = True) -> Database:
+    """Load and validate a database; raises :class:`MGDBError` on any problem.
+
+    With ``use_index`` (the default) the compiled index ``mgdb.index`` is read
+    instead of the YAML files when it verifies against them, and (re)written
+    after reading them otherwise (:mod:`volcap.mgdb.index`); the result is the
+    same either way. ``use_index=False`` reads the YAML files only and writes
+    nothing.
+    """
+    root = Path(path)
+    listing = None
+    if use_index and (root / "mgdb.yaml").is_file():
+        listing = list_graph_files(root)  # before reading: see _scan
+        payload = read_index(root, listing)
+        if payload is not None:
+            graphs = {g["id"]: ModelGraph._from_checked(g) for g in payload["graphs"]}
+            return _database(root, payload["header"], graphs)
+    problems, header, graphs, raw = _scan(root, listing)
+    if problems:
+        raise MGDBError(problems)
+    if listing is not None:
+        write_index(root, listing, {"header": header, "graphs": raw})
+    return _database(root, header, graphs)
 
 
 # ------------------------------------------------------------------- writing

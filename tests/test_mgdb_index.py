@@ -1,0 +1,222 @@
+"""The compiled MGDB index (volcap.mgdb.index): same content as the YAML, never stale or damaged."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import stat
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from volcap.mgdb import database as database_mod
+from volcap.mgdb import index as index_mod
+from volcap.mgdb.database import graph_path, load_database, relabel, remove_graph, write_graph
+from volcap.mgdb.index import INDEX_NAME, list_graph_files
+
+REPO = Path(__file__).resolve().parents[1]
+SHIPPED = REPO / "mgdb"
+N_SAMPLE = 40
+
+
+@pytest.fixture
+def db(tmp_path):
+    """A copy of the shipped header and its first graph files (real generated entries)."""
+    if not (SHIPPED / "mgdb.yaml").is_file():
+        pytest.skip("the shipped mgdb/ is not in this checkout")
+    path = tmp_path / "db"
+    (path / "graphs").mkdir(parents=True)
+    shutil.copy2(SHIPPED / "mgdb.yaml", path / "mgdb.yaml")
+    for f in sorted((SHIPPED / "graphs").glob("*.yaml"))[:N_SAMPLE]:
+        shutil.copy2(f, path / "graphs" / f.name)
+    return path
+
+
+def content(dbase) -> dict:
+    """Everything a loaded database holds, as comparable plain data."""
+    out = {"header": (dbase.name, dbase.description, dbase.k1, dbase.k2, dbase.k3, dbase.labels)}
+    for gid, m in dbase.graphs.items():
+        g = m.graph
+        out[gid] = (m.id, m.topology, m.provenance, dict(g.graph), list(g.nodes(data=True)),
+                    list(g.edges(data=True)), {n: list(g.adj[n]) for n in g})
+    return out
+
+
+def from_files(path) -> dict:
+    """Ground truth straight from the YAML files: id -> (topology, nodes, edge set)."""
+    out = {}
+    for f in sorted((Path(path) / "graphs").glob("*.yaml")):
+        d = yaml.safe_load(f.read_text())
+        out[d["id"]] = (d["topology"], [(nd["id"], {k: nd[k] for k in nd if k != "id"})
+                                        for nd in d["nodes"]],
+                        {frozenset(e) for e in d["edges"]})
+    return out
+
+
+def as_truth(dbase) -> dict:
+    return {gid: (m.topology, list(m.graph.nodes(data=True)), {frozenset(e) for e in m.graph.edges})
+            for gid, m in dbase.graphs.items()}
+
+
+def no_yaml(monkeypatch):
+    """Make any YAML read fail, so a load that succeeds came from the index."""
+    def refuse(path):
+        raise AssertionError(f"YAML read although the index is valid: {path}")
+    monkeypatch.setattr(database_mod, "read_yaml", refuse)
+
+
+def test_index_is_written_and_gives_the_same_content(db, monkeypatch, capsys):
+    plain = load_database(db, use_index=False)
+    assert not (db / INDEX_NAME).exists()          # use_index=False writes nothing
+    first = load_database(db)                       # cold: reads YAML, writes the index
+    assert (db / INDEX_NAME).is_file()
+    no_yaml(monkeypatch)
+    warm = load_database(db)
+    assert len(warm) == N_SAMPLE
+    assert content(warm) == content(first) == content(plain)
+    assert as_truth(warm) == from_files(db)
+    assert capsys.readouterr().err == ""            # a missing index is built silently
+
+
+def test_index_rebuilt_after_a_graph_file_changes(db):
+    load_database(db)
+    gid = sorted(load_database(db).graphs)[3]
+    m = load_database(db).graphs[gid]
+    node = next(iter(m.graph.nodes))
+    new_label = "FULL" if m.graph.nodes[node]["label"] != "FULL" else "HEAD"
+    write_graph(db, relabel(m, {node: new_label}, topology="edited"))
+    again = load_database(db)
+    assert again.graphs[gid].topology == "edited"
+    assert again.graphs[gid].graph.nodes[node]["label"] == new_label
+    assert as_truth(again) == from_files(db)
+
+
+def test_index_rebuilt_after_a_graph_file_is_added_or_removed(db):
+    before = load_database(db)
+    src = before.graphs[sorted(before.graphs)[0]]
+    added = type(src)("zz-added", src.topology, dict(src.provenance), src.graph.copy())
+    write_graph(db, added)
+    assert "zz-added" in load_database(db).graphs
+    victim = sorted(before.graphs)[1]
+    remove_graph(db, victim)
+    after = load_database(db)
+    assert victim not in after.graphs and "zz-added" in after.graphs
+    assert len(after) == N_SAMPLE
+    assert as_truth(after) == from_files(db)
+
+
+def test_replaced_file_with_same_size_and_mtime_is_noticed(db):
+    """An atomic rewrite (new inode) changes the stamp even if size and mtime_ns do not."""
+    load_database(db)
+    f = sorted((db / "graphs").glob("*.yaml"))[0]
+    st = f.stat()
+    text = f.read_text()
+    d = yaml.safe_load(text)
+    swapped = text.replace(d["topology"], d["topology"][::-1], 1)
+    assert len(swapped) == len(text) and swapped != text
+    tmp = f.with_suffix(".new")
+    tmp.write_text(swapped)
+    os.utime(tmp, ns=(st.st_atime_ns, st.st_mtime_ns))
+    os.replace(tmp, f)
+    assert f.stat().st_size == st.st_size and f.stat().st_mtime_ns == st.st_mtime_ns
+    assert load_database(db).graphs[d["id"]].topology == d["topology"][::-1]
+
+
+def _flip_last_byte(p):
+    data = bytearray(p.read_bytes())
+    data[-2] ^= 0x01
+    p.write_bytes(bytes(data))
+
+
+@pytest.mark.parametrize("damage", [
+    lambda p: p.write_bytes(p.read_bytes()[: len(p.read_bytes()) // 2]),   # truncated
+    _flip_last_byte,                                                       # one bit flipped
+    lambda p: p.write_bytes(b"garbage"),                                   # not an index
+    lambda p: p.write_bytes(p.read_bytes().replace(b'"version": 1', b'"version": 99', 1)),
+    lambda p: p.write_bytes(b""),                                          # empty
+], ids=["truncated", "bitflip", "garbage", "version", "empty"])
+def test_damaged_index_is_not_trusted(db, capsys, damage):
+    truth = content(load_database(db, use_index=False))
+    load_database(db)
+    idx = db / INDEX_NAME
+    damage(idx)
+    capsys.readouterr()
+    loaded = load_database(db)
+    err = capsys.readouterr().err
+    assert content(loaded) == truth
+    assert err.count("\n") == 1 and str(idx) in err and "rebuilding" in err
+    assert index_mod.decode_index(idx.read_bytes(), list_graph_files(db).stamp)[0] is not None
+
+
+def test_index_with_valid_checksum_but_other_content_is_not_used_when_stale(db, monkeypatch):
+    """The stamp ties the index to the files: an index built for another DB state is not used."""
+    load_database(db)
+    old = (db / INDEX_NAME).read_bytes()
+    gid = sorted(load_database(db).graphs)[0]
+    remove_graph(db, gid)
+    (db / INDEX_NAME).write_bytes(old)              # intact, checksum fine, but stale
+    assert gid not in load_database(db).graphs
+
+
+def test_read_only_database_loads_without_index(db, monkeypatch):
+    """mkstemp in a read-only directory fails: the database still loads, from YAML."""
+    def refuse(*a, **k):
+        raise PermissionError(13, "Permission denied")
+    monkeypatch.setattr(index_mod, "atomic_open", refuse)
+    truth = content(load_database(db, use_index=False))
+    assert content(load_database(db)) == truth
+    assert not (db / INDEX_NAME).exists()
+
+
+def test_read_only_directory_for_real(db):
+    modes = {p: p.stat().st_mode for p in (db, db / "graphs")}
+    for p in modes:
+        p.chmod(stat.S_IRUSR | stat.S_IXUSR | stat.S_IRGRP | stat.S_IXGRP)
+    try:
+        if os.access(db, os.W_OK):
+            pytest.skip("running with privileges that ignore directory permissions")
+        truth = as_truth(load_database(db))
+        assert truth == from_files(db) and not (db / INDEX_NAME).exists()
+    finally:
+        for p, mode in modes.items():
+            p.chmod(mode)
+
+
+def test_graph_errors_name_the_real_path(db):
+    f = graph_path(db, sorted(load_database(db).graphs)[0])
+    f.write_text(f.read_text().replace("label: ", "label: X", 1))
+    with pytest.raises(database_mod.MGDBError) as info:
+        load_database(db)
+    assert str(info.value).startswith(f"{f}: nodes[0].label: unknown label 'X")
+
+
+def test_two_processes_rebuilding_at_once_both_succeed(db):
+    """Both rename a complete file into place; whichever survives verifies."""
+    truth = content(load_database(db, use_index=False))
+    code = ("import sys; from volcap.mgdb.database import load_database; "
+            "print(len(load_database(sys.argv[1])))")
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    for _ in range(2):
+        (db / INDEX_NAME).unlink(missing_ok=True)
+        procs = [subprocess.Popen([sys.executable, "-c", code, str(db)], env=env,
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                 for _ in range(2)]
+        outs = [p.communicate(timeout=120) for p in procs]
+        assert [p.returncode for p in procs] == [0, 0], outs
+        assert [o for o, _ in outs] == [f"{N_SAMPLE}\n"] * 2 and [e for _, e in outs] == ["", ""]
+        assert not [p for p in db.iterdir() if p.name.endswith(".tmp")]
+        assert index_mod.decode_index((db / INDEX_NAME).read_bytes(),
+                                      list_graph_files(db).stamp)[0] is not None
+        assert content(load_database(db)) == truth
+
+
+def test_non_json_provenance_is_not_indexed(db):
+    """YAML timestamps have no exact JSON form: such a database loads from YAML every time."""
+    f = sorted((db / "graphs").glob("*.yaml"))[0]
+    f.write_text(f.read_text().replace("provenance:\n", "provenance:\n  when: 2026-01-01\n", 1))
+    loaded = load_database(db)
+    assert not (db / INDEX_NAME).exists()
+    assert str(loaded.graphs[f.stem].provenance["when"]) == "2026-01-01"
