@@ -280,6 +280,10 @@ def _accuracy_section(path: Path) -> list[str]:
     return out
 
 
+#: Heading of the section of docs/performance.md that scripts/coldstart.py writes.
+COLD_START_HEADING = "## Cold start"
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--repeats", type=int, default=15)
@@ -293,7 +297,11 @@ def main(argv=None) -> int:
         Path(a.json).write_text(json.dumps(report, indent=1))
     if a.write:
         from volcap.io.atomic import atomic_write_text
-        atomic_write_text(a.write, markdown_report(report))
+        # The "Cold start" section is written by scripts/coldstart.py; keep it.
+        old = Path(a.write).read_text(encoding="utf-8") if Path(a.write).is_file() else ""
+        kept = old[old.index(COLD_START_HEADING):] if COLD_START_HEADING in old else ""
+        body = markdown_report(report)
+        atomic_write_text(a.write, body.rstrip("\n") + "\n\n" + kept if kept else body)
         print(f"wrote {a.write}", file=sys.stderr)
     return 0
 

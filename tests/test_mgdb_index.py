@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from volcap.io.yamlio import SAFE_LOADER, MalformedYAMLError, load_yaml
 from volcap.mgdb import database as database_mod
 from volcap.mgdb import index as index_mod
 from volcap.mgdb.database import graph_path, load_database, relabel, remove_graph, write_graph
@@ -220,3 +221,13 @@ def test_non_json_provenance_is_not_indexed(db):
     loaded = load_database(db)
     assert not (db / INDEX_NAME).exists()
     assert str(loaded.graphs[f.stem].provenance["when"]) == "2026-01-01"
+
+
+def test_one_safe_reader_with_libyaml():
+    assert SAFE_LOADER is (yaml.CSafeLoader if yaml.__with_libyaml__ else yaml.SafeLoader)
+    with pytest.raises(MalformedYAMLError):          # no object construction, ever
+        load_yaml("!!python/object/apply:os.system ['true']\n", "x.yaml")
+    with pytest.raises(MalformedYAMLError) as info:
+        load_yaml("a: 1\nb: [\n  - {c: 2\n", "x.yaml")
+    assert str(info.value).startswith("x.yaml: malformed YAML at line ") and info.value.line >= 3
+    assert load_yaml("a: [1, 2.5, x]\n") == {"a": [1, 2.5, "x"]}

@@ -1,0 +1,152 @@
+#!/usr/bin/env python
+"""Cold-start times of the commands that open an MGDB: first run (no index) and second run.
+
+Runs each command as a fresh subprocess, as a user would, and prints a markdown
+table of whole-command wall times:
+
+* ``mgdb stats DB``;
+* ``volcap estimate CAPTURE --frames 0 --mgdb DB`` (result to a temporary file);
+* the review tool's first screen: a ``ReviewSession`` on a one-frame queue and
+  the ``ReviewApp`` run headless until its first screen is mounted;
+* for each, ``import`` of the command's modules alone (what is left when the
+  database costs nothing).
+
+"first" removes ``DB/mgdb.index`` before the run (the index is rebuilt from the
+YAML files); "second" is the median of ``--repeat`` runs with the index in
+place. The database directory gets an index and a lock file: pass a copy.
+
+Usage::
+
+    python scripts/coldstart.py --db /tmp/mgdb-copy --capture /tmp/base/lib [--repeat 3] \\
+        [--write docs/performance.md]
+
+``--write`` replaces the "Cold start" section (the file's last) with the table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import date
+from pathlib import Path
+
+from volcap.io.atomic import atomic_write_text
+
+REPO = Path(__file__).resolve().parent.parent
+HEADING = "## Cold start"  # benchmarks.run keeps this section when it rewrites the file
+INDEX_NAME = "mgdb.index"  # volcap.mgdb.index.INDEX_NAME; not imported: this script times imports
+
+REVIEW_FIRST_SCREEN = """
+import sys
+from mgdb_tools.review.app import ReviewApp
+from mgdb_tools.review.state import ReviewSession
+
+async def first_screen(pilot):
+    await pilot.pause()
+    pilot.app.exit()
+
+with ReviewSession(sys.argv[1], sys.argv[2], "coldstart") as session:
+    ReviewApp(session).run(headless=True, size=(120, 40), auto_pilot=first_screen)
+"""
+
+
+def _env() -> dict:
+    return {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(REPO)] + ([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else []))}
+
+
+def _children_cpu() -> float:
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
+def timed(argv: list[str]) -> tuple[float, float]:
+    """(wall, CPU) seconds of one subprocess; raises if it fails.
+
+    CPU (user + system) is reported beside wall time because on a shared
+    machine the wall time also counts waiting for a core.
+    """
+    c0, t0 = _children_cpu(), time.perf_counter()
+    r = subprocess.run(argv, env=_env(), capture_output=True, text=True, cwd=REPO)
+    dt, dc = time.perf_counter() - t0, _children_cpu() - c0
+    if r.returncode != 0:
+        raise SystemExit(f"failed ({r.returncode}): {' '.join(argv)}\n{r.stderr[-2000:]}")
+    return dt, dc
+
+
+def _median(runs: list) -> tuple[float, float]:
+    return statistics.median(w for w, _ in runs), statistics.median(c for _, c in runs)
+
+
+def commands(db: Path, capture: Path, work: Path) -> dict:
+    """name -> (argv of the command, argv importing only its modules)."""
+    py = sys.executable
+    return {
+        "mgdb stats": ([py, "-m", "mgdb_tools.cli", "stats", str(db)],
+                       [py, "-c", "import mgdb_tools.cli, mgdb_tools.commands.stats, "
+                                  "volcap.mgdb.database"]),
+        "volcap estimate (1 frame)": (
+            [py, "-c", "import sys; from volcap.cli import main; sys.exit(main())", "estimate", str(capture), "--frames", "0", "--mgdb", str(db),
+             "--out", str(work / "result.json"), "--quiet"],
+            [py, "-c", "import volcap.cli, volcap.cli.commands.estimate"]),
+        "review first screen": ([py, "-c", REVIEW_FIRST_SCREEN, str(work / "queue"), str(db)],
+                                [py, "-c", "import mgdb_tools.review.app, "
+                                           "mgdb_tools.review.state"]),
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--db", required=True, type=Path, help="MGDB directory (a copy: it gets an index)")
+    ap.add_argument("--capture", required=True, type=Path, help="capture directory; frame 0 is used")
+    ap.add_argument("--repeat", type=int, default=3, help="second runs to take the median of")
+    ap.add_argument("--write", metavar="MD", type=Path, default=None,
+                    help="replace the Cold start section of this Markdown file")
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory(prefix="coldstart-") as tmp:
+        work = Path(tmp)
+        # The review needs a queue; building it is setup, not timed.
+        timed([sys.executable, "-m", "mgdb_tools.cli", "queue", str(args.capture),
+               "--out", str(work / "queue"), "--frames", "0", "--db", str(args.db)])
+        rows = []
+        for name, (cmd, imports) in commands(args.db, args.capture, work).items():
+            (args.db / INDEX_NAME).unlink(missing_ok=True)
+            first = timed(cmd)
+            second = _median([timed(cmd) for _ in range(args.repeat)])
+            imp = _median([timed(imports) for _ in range(args.repeat)])
+            rows.append((name, first, second, imp))
+            print(f"{name}: first {first[0]:.2f} s, second {second[0]:.2f} s, "
+                  f"imports {imp[0]:.2f} s (wall)", file=sys.stderr)
+    n = sum(1 for _ in (args.db / "graphs").glob("*.yaml"))
+    lines = [HEADING, "",
+             f"Written by `python scripts/coldstart.py --db DB --capture CAPTURE --write "
+             f"docs/performance.md` ({date.today().isoformat()}): whole-command wall time of a "
+             f"fresh process with an MGDB of {n} graph files, {os.cpu_count()} CPUs, load average "
+             f"{' '.join(f'{x:.1f}' for x in os.getloadavg())} when it finished. First run: "
+             f"without `mgdb.index` (every YAML file parsed with libyaml, the index written); "
+             f"second run: median of {args.repeat} with the index. \"imports alone\" is "
+             f"`python -c 'import ...'` of the command's modules (numpy, scipy, numba, "
+             f"networkx, textual): the floor of the second run.", "",
+             "Each cell: wall time (CPU time, user + system).", "",
+             "| command | first run (no index) | second run | imports alone |",
+             "| --- | ---: | ---: | ---: |"]
+    lines += [f"| {name} | " + " | ".join(f"{w:.2f} s ({c:.2f} s)" for w, c in (first, second, imp))
+              + " |" for name, first, second, imp in rows]
+    section = "\n".join(lines) + "\n"
+    print(section)
+    if args.write:
+        old = args.write.read_text(encoding="utf-8") if args.write.is_file() else ""
+        head = old[:old.index(HEADING)] if HEADING in old else old
+        atomic_write_text(args.write, (head.rstrip("\n") + "\n\n" if head else "") + section)
+        print(f"wrote {args.write}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
