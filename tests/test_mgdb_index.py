@@ -231,3 +231,23 @@ def test_one_safe_reader_with_libyaml():
         load_yaml("a: 1\nb: [\n  - {c: 2\n", "x.yaml")
     assert str(info.value).startswith("x.yaml: malformed YAML at line ") and info.value.line >= 3
     assert load_yaml("a: [1, 2.5, x]\n") == {"a": [1, 2.5, "x"]}
+
+
+def test_stale_index_reparses_only_the_changed_files(db, monkeypatch):
+    load_database(db)
+    names = sorted(p.name for p in (db / "graphs").glob("*.yaml"))
+    f = db / "graphs" / names[5]
+    f.write_text(f.read_text().replace("topology: ", "topology: x", 1))
+    read = []
+    real = database_mod.read_yaml
+    monkeypatch.setattr(database_mod, "read_yaml", lambda p: (read.append(Path(p).name), real(p))[1])
+    loaded = load_database(db)
+    assert read == ["mgdb.yaml", names[5]]
+    assert loaded.graphs[f.stem].topology.startswith("x")
+    assert as_truth(loaded) == from_files(db)
+    monkeypatch.setattr(database_mod, "read_yaml", real)
+    (db / "mgdb.yaml").write_text((db / "mgdb.yaml").read_text() + "\n")   # header changed:
+    read.clear()                                                           # everything again
+    monkeypatch.setattr(database_mod, "read_yaml", lambda p: (read.append(Path(p).name), real(p))[1])
+    load_database(db)
+    assert len(read) == 1 + N_SAMPLE

@@ -179,13 +179,15 @@ def _read_yaml(path: Path, problems: list):
     return None
 
 
-def _scan(path, listing: Listing | None = None):
+def _scan(path, listing: Listing | None = None, reuse: Mapping | None = None):
     """Read and check every file once; return (problems, header, {id: ModelGraph}, raw).
 
     ``raw`` is the parsed contents of the valid graph files (what the index
     holds). Problems name each file by its path (``path/graphs/<id>.yaml``).
     ``listing`` is the directory listing to read (taken before reading, so
     that a file changed meanwhile makes the index stamp stale, not wrong).
+    ``reuse`` maps file names to contents that passed these checks under the
+    same ``mgdb.yaml`` and whose files did not change since: not read again.
     """
     root = Path(path)
     problems: list[Problem] = []
@@ -207,6 +209,12 @@ def _scan(path, listing: Listing | None = None):
     for name in names:
         f = root / "graphs" / name
         file = str(f)
+        if reuse and name in reuse:  # its id is its file stem: checked when it was indexed
+            data = reuse[name]
+            owner[data["id"]] = file
+            graphs[data["id"]] = ModelGraph._from_checked(data)
+            raw.append(data)
+            continue
         data = _read_yaml(f, problems)
         if data is None and not any(p.file == file for p in problems):
             problems.append(Problem(file, "<root>", "empty file"))
@@ -259,14 +267,14 @@ def load_database(path, *, use_index: bool = True) -> Database:
     nothing.
     """
     root = Path(path)
-    listing = None
+    listing, reuse = None, {}
     if use_index and (root / "mgdb.yaml").is_file():
         listing = list_graph_files(root)  # before reading: see _scan
-        payload = read_index(root, listing)
+        payload, reuse = read_index(root, listing)
         if payload is not None:
             graphs = {g["id"]: ModelGraph._from_checked(g) for g in payload["graphs"]}
             return _database(root, payload["header"], graphs)
-    problems, header, graphs, raw = _scan(root, listing)
+    problems, header, graphs, raw = _scan(root, listing, reuse)
     if problems:
         raise MGDBError(problems)
     if listing is not None:

@@ -14,13 +14,16 @@ labelled graphs); the index is a cache that is only trusted when it verifies:
   ``stat`` per file, no file is opened), so adding, removing, editing or
   atomically replacing any graph file invalidates it.
 
-Otherwise it is rebuilt from YAML. The file is JSON, never pickle: reading an
+Otherwise it is rebuilt from YAML: when only graph files changed (``mgdb.yaml``
+did not), only the added or changed files are parsed and checked again, the
+entries of unchanged files are taken over from the old index. The file is JSON, never pickle: reading an
 index constructs strings, numbers, lists and mappings only, it cannot execute
 code. Layout::
 
     MGDB-INDEX\\n
     {"version": 1, "stamp": "<hex>", "sha256": "<hex>", "size": <bytes>}\\n
-    <payload: UTF-8 JSON {"header": {...}, "graphs": [{...}, ...]}>
+    <payload: UTF-8 JSON {"header": {...}, "graphs": [{...}, ...],
+                          "head_key": "...", "keys": {"<file name>": "<stat key>", ...}}>
 """
 
 from __future__ import annotations
@@ -54,11 +57,13 @@ _MODE = 0o644
 class Listing:
     """The graph files of a database directory, sorted by name, and their stamp.
 
-    ``stamp`` is a hex digest over (name, size, mtime_ns, inode) of every
-    ``graphs/*.yaml`` and of ``mgdb.yaml``.
+    ``keys`` holds each file's ``size:mtime_ns:inode`` (``head_key`` that of
+    ``mgdb.yaml``); ``stamp`` is a hex digest over all of them and the names.
     """
 
     names: tuple
+    keys: tuple
+    head_key: str
     stamp: str
 
 
@@ -79,10 +84,12 @@ def list_graph_files(root: str | os.PathLike) -> Listing:
             entries = sorted((e for e in it if e.name.endswith(".yaml")), key=lambda e: e.name)
     except (FileNotFoundError, NotADirectoryError):
         entries = []
-    h = hashlib.sha256(f"mgdb.yaml\0{_stat_key(root / 'mgdb.yaml')}\n".encode())
-    for e in entries:
-        h.update(f"{e.name}\0{_stat_key(e)}\n".encode())
-    return Listing(tuple(e.name for e in entries), h.hexdigest())
+    head_key = _stat_key(root / "mgdb.yaml")
+    keys = tuple(_stat_key(e) for e in entries)
+    h = hashlib.sha256(f"mgdb.yaml\0{head_key}\n".encode())
+    for e, key in zip(entries, keys):
+        h.update(f"{e.name}\0{key}\n".encode())
+    return Listing(tuple(e.name for e in entries), keys, head_key, h.hexdigest())
 
 
 def encode_index(stamp: str, payload: dict) -> bytes | None:
@@ -105,7 +112,11 @@ def encode_index(stamp: str, payload: dict) -> bytes | None:
 
 
 def decode_index(data: bytes, stamp: str) -> tuple[dict | None, str]:
-    """``(payload, "")`` if ``data`` is a valid index for ``stamp``, else ``(None, reason)``."""
+    """``(payload, reason)``: ``reason`` is "" for a valid index of ``stamp``.
+
+    An intact index of other graph files gives its payload and :data:`STALE`;
+    anything else ``(None, reason)``.
+    """
 
     if not data.startswith(_MAGIC):
         return None, "not an MGDB index"
@@ -121,20 +132,22 @@ def decode_index(data: bytes, stamp: str) -> tuple[dict | None, str]:
     body = data[end + 1:]
     if len(body) != head.get("size") or hashlib.sha256(body).hexdigest() != head.get("sha256"):
         return None, "checksum mismatch (truncated or damaged)"
-    if head.get("stamp") != stamp:
-        return None, STALE
     try:
         payload = json.loads(body)
     except ValueError:
         return None, "damaged payload"
     if not (isinstance(payload, dict) and isinstance(payload.get("header"), dict)
-            and isinstance(payload.get("graphs"), list)):
+            and isinstance(payload.get("graphs"), list) and isinstance(payload.get("keys"), dict)):
         return None, "damaged payload"
-    return payload, ""
+    return payload, "" if head.get("stamp") == stamp else STALE
 
 
-def read_index(root: str | os.PathLike, listing: Listing) -> dict | None:
-    """The payload of ``root/mgdb.index`` if present and it verifies, else None.
+def read_index(root: str | os.PathLike, listing: Listing) -> tuple[dict | None, dict]:
+    """``(payload, reusable)`` of ``root/mgdb.index``.
+
+    ``payload`` is the index's contents if it verifies, else None. ``reusable``
+    maps the names of graph files unchanged since a stale but intact index was
+    built (same ``mgdb.yaml`` too) to their parsed, already checked contents.
 
     An index that is damaged, truncated, unreadable or of another version gets
     a one-line notice on stderr (the caller rebuilds it). A missing one, or an
@@ -147,15 +160,23 @@ def read_index(root: str | os.PathLike, listing: Listing) -> dict | None:
     try:
         data = path.read_bytes()
     except FileNotFoundError:
-        return None
+        return None, {}
     except OSError as exc:
         reason = f"cannot read: {exc.strerror or exc}"
     else:
         payload, reason = decode_index(data, listing.stamp)
-        if payload is not None or reason == STALE:
-            return payload
+        if payload is not None and not reason:
+            return payload, {}
+        if reason == STALE:
+            if payload.get("head_key") != listing.head_key:
+                return None, {}
+            old = payload["keys"]
+            now = dict(zip(listing.names, listing.keys))
+            return None, {f"{g.get('id')}.yaml": g for g in payload["graphs"]
+                          if isinstance(g, dict) and old.get(f"{g.get('id')}.yaml", "-") != "-"
+                          and old[f"{g.get('id')}.yaml"] == now.get(f"{g.get('id')}.yaml")}
     print(f"{path}: {reason}; rebuilding it from the YAML files", file=sys.stderr)
-    return None
+    return None, {}
 
 
 def write_index(root: str | os.PathLike, listing: Listing, payload: dict) -> bool:
@@ -166,6 +187,8 @@ def write_index(root: str | os.PathLike, listing: Listing, payload: dict) -> boo
     each rename a complete file into place, so either one wins.
     """
 
+    payload = {**payload, "head_key": listing.head_key,
+               "keys": dict(zip(listing.names, listing.keys))}
     data = encode_index(listing.stamp, payload)
     if data is None:
         return False
