@@ -20,7 +20,8 @@ Usage::
     python scripts/coldstart.py --db /tmp/mgdb-copy --capture /tmp/base/lib [--repeat 3] \\
         [--write docs/performance.md]
 
-``--write`` replaces the "Cold start" section (the file's last) with the table.
+``--write`` replaces the "Cold start" section of the file (its last) with the
+table, up to the ``END`` marker line; the notes after that line are kept.
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ from volcap.io.atomic import atomic_write_text
 
 REPO = Path(__file__).resolve().parent.parent
 HEADING = "## Cold start"  # benchmarks.run keeps this section when it rewrites the file
+END = "<!-- end of the scripts/coldstart.py table; notes below are kept -->"
 INDEX_NAME = "mgdb.index"  # volcap.mgdb.index.INDEX_NAME; not imported: this script times imports
 
 REVIEW_FIRST_SCREEN = """
@@ -138,12 +140,16 @@ def main(argv=None) -> int:
              "| --- | ---: | ---: | ---: |"]
     lines += [f"| {name} | " + " | ".join(f"{w:.2f} s ({c:.2f} s)" for w, c in (first, second, imp))
               + " |" for name, first, second, imp in rows]
-    section = "\n".join(lines) + "\n"
+    section = "\n".join(lines + ["", END]) + "\n"
     print(section)
     if args.write:
         old = args.write.read_text(encoding="utf-8") if args.write.is_file() else ""
-        head = old[:old.index(HEADING)] if HEADING in old else old
-        atomic_write_text(args.write, (head.rstrip("\n") + "\n\n" if head else "") + section)
+        head, _, rest = old.partition(HEADING)
+        notes = rest.partition(END)[2] if END in rest else ""
+        text = (head.rstrip("\n") + "\n\n" if head.strip() else "") + section
+        if notes.strip():
+            text += "\n" + notes.lstrip("\n")
+        atomic_write_text(args.write, text)
         print(f"wrote {args.write}", file=sys.stderr)
     return 0
 
