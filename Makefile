@@ -6,8 +6,10 @@ OUT ?= out/demo
 .PHONY: demo test setup bench docs-figures mgdb
 
 demo: setup
-	$(PY) -m volcap.demo --out $(OUT)
+	$(PY) scripts/demo.py --out $(OUT)
 
+# Everything, the slow end-to-end tests included; the quick loop is
+# `pytest -m "not slow"` (README, Tests).
 test: setup
 	$(PY) -m pytest -q -p no:cacheprovider
 
@@ -15,10 +17,10 @@ setup:
 	@bash scripts/setup.sh
 
 bench: setup
-	$(PY) -m benchmarks.run --write docs/performance.md
+	$(PY) scripts/bench.py --write docs/performance.md
 
 mgdb: setup
 	rm -rf mgdb && $(PY) -m mgdb_tools.cli generate mgdb --poses all --variants 3 --jitter 10 --mix --seed 1 --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.2,1.35 --dedupe-cost 0.1 --jobs 2 --quiet
 
 docs-figures: setup
-	$(PY) docs/make_figures.py
+	$(PY) scripts/make_figures.py

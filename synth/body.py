@@ -2,7 +2,7 @@
 
 The paper builds part of its Model Graph Database from CAD human data
 (section 2.3.2b). This module loads that human: the MakeHuman "hm08" base mesh skin
-(CC0, converted by ``tools/convert_makehuman.py`` into ``synth/assets``) with the
+(CC0, converted by ``scripts/convert_makehuman.py`` into ``synth/assets``) with the
 31-bone rig named as the CMU MotionBuilder-friendly BVH release.
 
 World frame as in :mod:`volcap`: metres, +Z up, rest feet on z = 0, the person faces

@@ -1,7 +1,7 @@
 # Pose library of the synthetic body (issue 3, paper Fig. 5 / Table 1 topologies).
 # pose name -> topology (synth.poses.TOPOLOGIES), description, bones: {bone: [x, y, z]}
 # Euler XYZ degrees in each bone's rest frame (synth.skinning.pose_body), optional
-# touch / apart: part pairs whose skin must be < 1 cm / > 4 cm apart (tests/test_poses.py).
+# touch / apart: part pairs whose skin must be < 1 cm / > 4 cm apart (tests/synth/test_poses.py).
 # Angles were tuned by pointing bones along chosen world directions
 # (synth.retarget.rotations_from_directions) and checking the contacts.
 t_pose:

@@ -9,7 +9,6 @@ COMMANDS = {
     "skeleton": "clean up and thin a volume, write its attributed skeleton graph (JSON)",
     "estimate": "estimate body-part labels and joints for frames of a capture",
     "eval": "evaluate an estimate against the capture's synthetic ground truth",
-    "bench": "benchmark the stages against peers, side by side",
 }
 
 

@@ -6,8 +6,7 @@ in a studio with a blue floor and blue curtains (section 3.1). A cast shadow
 darkens the blue but keeps its hue and saturation; a person differs in hue
 (skin, most clothes), in saturation (grey or white clothes) or in brightness
 beyond what a shadow explains (black hair). :func:`subtract_background` encodes
-exactly these three tests. :func:`render_shape_mask` renders exact silhouettes
-of the analytic solids of :mod:`volcap.figures` for tests and benchmarks.
+exactly these three tests.
 """
 
 from __future__ import annotations
@@ -19,11 +18,10 @@ import numpy as np
 from PIL import Image, UnidentifiedImageError
 from scipy import ndimage as ndi
 
-from volcap.figures import Ball, Box, Capsule, Union
 from volcap.io.atomic import atomic_write_bytes
 
 __all__ = ["read_mask", "write_mask", "read_image", "write_image", "rgb_to_hsv",
-           "subtract_background", "clean_mask", "render_shape_mask"]
+           "subtract_background", "clean_mask"]
 
 
 # ------------------------------------------------------------------ file IO
@@ -183,88 +181,4 @@ def clean_mask(mask: np.ndarray, min_blob_px: int = 50, max_hole_px: int = 50) -
             border = np.unique(np.concatenate([lab[0], lab[-1], lab[:, 0], lab[:, -1]]))
             fill[border] = False
             out[fill[lab]] = True
-    return out
-
-
-# ------------------------------------------------------- analytic silhouettes
-def _ray_segment_distance(o, d, a, b):
-    """Distance between the half-lines ``o + s d`` (s >= 0, unit d) and segment ``a``-``b``."""
-    u = b - a
-    w0 = o - a
-    uu = float(u @ u)
-    dw = np.einsum("ij,ij->i", d, w0)
-    if uu == 0.0:
-        s = np.maximum(-dw, 0.0)
-        return np.linalg.norm(w0 + s[:, None] * d, axis=1)
-    du = d @ u
-    uw = w0 @ u
-    zero = np.zeros(len(o))
-
-    def dist(s, t):
-        return np.linalg.norm(w0 + s[:, None] * d - t[:, None] * u, axis=1)
-
-    # |w0 + s d - t u|^2 is convex on (s >= 0, 0 <= t <= 1): its minimum is the free
-    # optimum when feasible, else the exact minimum of one of the edges s = 0, t = 0, t = 1.
-    best = np.minimum.reduce([dist(zero, np.clip(uw / uu, 0.0, 1.0)),
-                              dist(np.maximum(-dw, 0.0), zero),
-                              dist(np.maximum(du - dw, 0.0), zero + 1.0)])
-    denom = uu - du * du
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s_free = (du * uw - uu * dw) / denom
-        t_free = (uw + s_free * du) / uu
-    free = (denom > 1e-12 * uu) & (s_free >= 0) & (t_free >= 0) & (t_free <= 1)
-    if free.any():
-        best[free] = np.minimum(best[free], np.linalg.norm(
-            w0[free] + s_free[free, None] * d[free] - t_free[free, None] * u, axis=1))
-    return best
-
-
-def _ray_hits(shape, o, d) -> np.ndarray:
-    if isinstance(shape, Union):
-        hit = np.zeros(len(o), bool)
-        for p in shape.parts:
-            hit |= _ray_hits(p, o, d)
-        return hit
-    if isinstance(shape, Ball):
-        return _ray_segment_distance(o, d, shape.center, shape.center) <= shape.radius
-    if isinstance(shape, Capsule):
-        return _ray_segment_distance(o, d, shape.a, shape.b) <= shape.radius
-    if isinstance(shape, Box):
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t1 = (shape.lo - o) / d
-            t2 = (shape.hi - o) / d
-        t1 = np.where(np.isnan(t1), -np.inf, t1)
-        t2 = np.where(np.isnan(t2), np.inf, t2)
-        tmin = np.minimum(t1, t2).max(axis=1)
-        tmax = np.maximum(t1, t2).min(axis=1)
-        return tmax >= np.maximum(tmin, 0.0)
-    raise TypeError(f"render_shape_mask: cannot render {type(shape).__name__}")
-
-
-def render_shape_mask(camera, shape) -> np.ndarray:
-    """Exact silhouette of an analytic solid (Ball, Box, Capsule or Union of them).
-
-    A pixel is foreground iff the ray through its centre (with lens distortion,
-    :meth:`Camera.rays`) meets the solid. Without distortion only the pixels
-    around the projected bounding box are traced.
-    """
-    h, w = camera.height, camera.width
-    r0, r1, c0, c1 = 0, h, 0, w
-    if not camera.has_distortion:
-        lo, hi = shape.bounds()
-        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                            for z in (lo[2], hi[2])])
-        if np.all(camera.depth(corners) > 0):
-            uv = camera.project(corners)
-            c0 = int(np.clip(np.floor(uv[:, 0].min()) - 1, 0, w))
-            c1 = int(np.clip(np.ceil(uv[:, 0].max()) + 2, 0, w))
-            r0 = int(np.clip(np.floor(uv[:, 1].min()) - 1, 0, h))
-            r1 = int(np.clip(np.ceil(uv[:, 1].max()) + 2, 0, h))
-    out = np.zeros((h, w), bool)
-    if r1 <= r0 or c1 <= c0:
-        return out
-    vv, uu = np.mgrid[r0:r1, c0:c1]
-    uv = np.column_stack([uu.ravel(), vv.ravel()]).astype(np.float64)
-    o, d = camera.rays(uv)
-    out[r0:r1, c0:c1] = _ray_hits(shape, o, d).reshape(r1 - r0, c1 - c0)
     return out

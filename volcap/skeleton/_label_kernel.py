@@ -4,7 +4,7 @@
 about a tenth of its box, so a flood fill seeded in raster order that only visits
 occupied voxels is several times faster. Labels are numbered in raster order of
 each component's first voxel, as scipy numbers them, so the two agree exactly
-(``tests/test_morphology.py``).
+(``tests/skeleton/test_morphology.py``).
 """
 
 from __future__ import annotations

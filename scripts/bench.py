@@ -1,0 +1,308 @@
+"""All stage benchmarks, side by side with their peers, in one process.
+
+``python scripts/bench.py --write docs/performance.md`` (``make bench``). Every
+ratio compares two implementations on the same input in the same process, so
+machine noise affects both alike; no test asserts wall-clock limits. Numba
+kernels are compiled (warmed up) before anything is timed.
+
+Inputs are the issue's: 8 silhouettes of 1024x768 from the ``studio8`` rig of the
+MakeHuman body rendered through OSMesa, 2 cm voxels, a person-sized volume.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+# Run as a script (python scripts/bench.py), not installed: the repository root
+# goes first on sys.path so that volcap, synth and tests.fixtures (the benchmark shapes)
+# import from this checkout.
+REPO_ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO_ROOT))
+
+import numpy as np
+
+from bench_timing import median_ms
+
+
+SECTIONS = ("carving", "thinning", "matching", "synth", "end_to_end")
+
+# Paper, section 3.2 (one frame, 2006 hardware): reconstruction 5.75 s, thinning 0.62 s,
+# skeleton analysis and graph 0.097 s, matching 0.059 s, labels and joints 0.006 s.
+PAPER_S = {"carve": 5.75, "thinning": 0.62, "graph": 0.097, "match": 0.059, "joints": 0.006,
+           "frame": 6.5}
+
+# Floors of issues 2-6 (ms unless a ratio).
+FLOORS = {"carve_ms": 10.0, "carve_vs_open3d": 10.0, "thin_ms": 5.0, "thin_vs_skimage": 2.0,
+          "graph_ms": 5.0, "ged_vs_networkx": 100.0, "db23_ms": 2.0, "db1000_ms": 50.0,
+          "synth_frame_ms": 500.0, "fps": 30.0}
+
+
+def _person_frames(poses=("t_pose", "walk_l", "hands_clasped", "arms_on_body", "legs_together",
+                          "knee_raised_l", "hands_on_hips", "squat")):
+    """8 in-memory masks per library pose, rendered once."""
+    from synth.body import load_body
+    from synth.poses import load_library
+    from synth.render import Renderer
+    from synth.skinning import pose_body
+    from volcap.hull.cameras import studio8
+
+    rig, body, lib = studio8(), load_body(), load_library()
+    with Renderer(rig) as r:
+        frames = []
+        for name in poses:
+            posed = pose_body(body, lib[name].rotations)
+            frames.append((name, r.masks(posed.vertices, posed.faces)))
+    return rig, frames
+
+
+def bench_end_to_end(repeats: int = 3, mgdb=None) -> dict:
+    """Frames per second of the whole pipeline on one core, masks already in memory.
+
+    The process is pinned to one core (``sched_setaffinity``) for the timed part;
+    image decoding (PNG -> masks) is measured separately on the same frames.
+    """
+    import tempfile
+
+    from volcap.io.capture import CaptureWriter, open_capture
+    from volcap.defaults import default_mgdb
+    from volcap.mgdb.database import load_database
+    from volcap.pipeline import Pipeline
+
+    rig, frames = _person_frames()
+    db_path = Path(mgdb) if mgdb else default_mgdb()
+    db = load_database(db_path)
+    pipe = Pipeline(rig, db)
+    for _, masks in frames:  # warm-up: numba kernels, carving tables
+        pipe.run(masks)
+    old = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else None
+    if old:
+        os.sched_setaffinity(0, {min(old)})
+    try:
+        totals, stages = [], {}
+        for _ in range(repeats):
+            for _, masks in frames:
+                t0 = time.perf_counter()
+                rec = pipe.run(masks)
+                totals.append((time.perf_counter() - t0) * 1e3)
+                for k, v in rec["timings_ms"].items():
+                    stages.setdefault(k, []).append(v)
+                if "error" in rec:
+                    raise RuntimeError(rec["error"])
+    finally:
+        if old:
+            os.sched_setaffinity(0, old)
+    with tempfile.TemporaryDirectory() as tmp:
+        with CaptureWriter(tmp, rig) as w:
+            for i, (_, masks) in enumerate(frames):
+                w.write_masks(i, masks)
+        cap = open_capture(tmp)
+        decode = [median_ms(lambda i=i: cap.masks(i), 1) for i in range(len(frames))]
+    med = float(statistics.median(totals))
+    return {"frames": len(frames) * repeats, "mgdb": str(db_path), "mgdb_graphs": len(db.graphs),
+            "total_median_ms": med, "total_p95_ms": float(np.percentile(totals, 95)),
+            "fps_one_core": 1000.0 / med,
+            "stage_median_ms": {k: float(statistics.median(v)) for k, v in stages.items()},
+            "decode_8_masks_median_ms": float(statistics.median(decode))}
+
+
+def collect(repeats: int = 15, only=None) -> dict:
+    """Run the benchmark sections; returns a JSON-able report."""
+    from bench_carving import bench_carving
+    from bench_matching import bench_matching
+    from bench_synth import bench_synth
+    from bench_thinning import bench_thinning
+
+    only = set(only or SECTIONS)
+    report: dict = {"machine": machine_info(), "repeats": repeats}
+    if "carving" in only:
+        report["carving"] = bench_carving(repeats=repeats)
+    if "thinning" in only:
+        from volcap.hull.carving import Carver
+        from volcap.skeleton.morphology import cleanup
+        rig, frames = _person_frames(poses=("t_pose",))
+        person = cleanup(Carver(rig).carve(frames[0][1]))
+        report["thinning"] = bench_thinning(person, repeats=max(5, repeats))
+        report["thinning"]["input"] = "MakeHuman t_pose, 8 OSMesa views, 2 cm, cleaned"
+    if "matching" in only:
+        report["matching"] = bench_matching()
+    if "synth" in only:
+        report["synth"] = bench_synth(repeats=max(3, repeats // 3))
+    if "end_to_end" in only:
+        report["end_to_end"] = bench_end_to_end(repeats=max(3, repeats // 3))
+    return report
+
+
+def machine_info() -> dict:
+    cpu = platform.processor() or ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    import numba
+    import open3d
+    import skimage
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "numpy": np.__version__, "numba": numba.__version__, "open3d": open3d.__version__,
+            "scikit-image": skimage.__version__, "system": platform.platform(),
+            "date": time.strftime("%Y-%m-%d")}
+
+
+def _rows(r: dict) -> list[tuple]:
+    """(stage, paper, peer name, peer ms, ours ms, ratio, floor) rows."""
+    rows = []
+    c, t, m, s, e = (r.get(k) for k in ("carving", "thinning", "matching", "synth", "end_to_end"))
+    if c:
+        rows.append(("carving, 8x1024x768 -> 2 cm", PAPER_S["carve"] * 1e3, "open3d carve_silhouette",
+                     c["open3d_ms"], c["ours_common_ms"], c["speedup_vs_open3d"],
+                     f"<= {FLOORS['carve_ms']:g} ms, >= {FLOORS['carve_vs_open3d']:g}x"))
+        rows.append(("cleanup (closing/opening)", None, "", None, c["cleanup_ms"], None, ""))
+    if t:
+        rows.append(("distance + thinning (cropped box)", PAPER_S["thinning"] * 1e3,
+                     "skimage skeletonize, same box", t["skimage_cropped_ms"], t["ours_cropped_ms"],
+                     t["speedup_cropped"], f"<= {FLOORS['thin_ms']:g} ms, >= {FLOORS['thin_vs_skimage']:g}x"))
+        rows.append(("distance + thinning (full array)", None, "skimage skeletonize, full array",
+                     t["skimage_full_ms"], t["ours_ms"], t["speedup_full"], ""))
+        rows.append(("skeleton graph", PAPER_S["graph"] * 1e3, "skan Skeleton+summarize",
+                     t["skan_ms"], t["graph_ms"], t["graph_vs_skan"], f"<= {FLOORS['graph_ms']:g} ms"))
+    if m:
+        rows.append(("exact GED, one pair (6-9 nodes)", None, "networkx graph_edit_distance",
+                     m["median_networkx_s"] * 1e3, m["median_ours_s"] * 1e3,
+                     m["median_speedup_vs_networkx"], f">= {FLOORS['ged_vs_networkx']:g}x"))
+        rows.append(("DB query, 23 graphs", PAPER_S["match"] * 1e3, "", None,
+                     m["db23_query_median_s"] * 1e3, None, f"<= {FLOORS['db23_ms']:g} ms"))
+        rows.append(("DB query, 1,000 graphs", None, "", None, m["db1000_query_median_s"] * 1e3,
+                     None, f"<= {FLOORS['db1000_ms']:g} ms"))
+    if e:
+        st = e["stage_median_ms"]
+        rows.append(("labels + joints", PAPER_S["joints"] * 1e3, "", None,
+                     st.get("labels", 0) + st.get("joints", 0), None, ""))
+        rows.append(("end to end, one core, masks in memory", PAPER_S["frame"] * 1e3, "", None,
+                     e["total_median_ms"], None, f">= {FLOORS['fps']:g} fps"))
+        rows.append(("decoding 8 mask PNGs (reported apart)", None, "", None,
+                     e["decode_8_masks_median_ms"], None, ""))
+    if s:
+        rows.append(("synth frame: pose, 8 masks, ground truth", None, "", None, s["full_frame_ms"],
+                     None, f"<= {FLOORS['synth_frame_ms']:g} ms, one core"))
+    return rows
+
+
+def _fmt(v, nd=2):
+    return "" if v is None else f"{v:.{nd}f}"
+
+
+def text_table(r: dict) -> str:
+    lines = [f"{'stage':42s} {'paper ms':>9s} {'peer ms':>9s} {'ours ms':>9s} {'ratio':>7s}  floor"]
+    for stage, paper, peer, peer_ms, ours, ratio, floor in _rows(r):
+        lines.append(f"{stage:42s} {_fmt(paper, 0):>9s} {_fmt(peer_ms):>9s} {_fmt(ours):>9s} "
+                     f"{_fmt(ratio, 1):>7s}  {floor}" + (f"   (peer: {peer})" if peer else ""))
+    if "end_to_end" in r:
+        lines.append(f"end-to-end frames per second (one core): {r['end_to_end']['fps_one_core']:.1f}")
+    return "\n".join(lines)
+
+
+def markdown_report(r: dict) -> str:
+    m = r["machine"]
+    out = ["# Performance", "",
+           "Generated by `make bench` (`python scripts/bench.py --write docs/performance.md`); "
+           "do not edit by hand. Medians over repeated runs after warm-up; peers run side by side "
+           "in the same process on the same inputs (issue floors in the last column). The paper's "
+           "times are its section 3.2 figures on 2006 hardware.", "",
+           f"Machine: {m['cpu']}, {m['cores']} cores; Python {m['python']}, NumPy {m['numpy']}, "
+           f"numba {m['numba']}, open3d {m['open3d']}, scikit-image {m['scikit-image']}; "
+           f"{m['system']}; {m['date']}.", "",
+           "| stage | paper (ms) | peer | peer (ms) | ours (ms) | speed-up vs peer | floor |",
+           "| --- | ---: | --- | ---: | ---: | ---: | --- |"]
+    for stage, paper, peer, peer_ms, ours, ratio, floor in _rows(r):
+        out.append(f"| {stage} | {_fmt(paper, 0)} | {peer} | {_fmt(peer_ms)} | {_fmt(ours)} | "
+                   f"{_fmt(ratio, 1) + 'x' if ratio else ''} | {floor} |")
+    if "end_to_end" in r:
+        e = r["end_to_end"]
+        out += ["", f"End to end: **{e['fps_one_core']:.1f} frames per second on one core** "
+                f"(median {e['total_median_ms']:.1f} ms, p95 {e['total_p95_ms']:.1f} ms per frame, "
+                f"{e['frames']} frames of 8 library poses, MGDB of {e['mgdb_graphs']} graphs), from 8 masks "
+                f"in memory at 2 cm; decoding the 8 mask PNGs adds {e['decode_8_masks_median_ms']:.1f} ms. "
+                "The paper: 6.5 s per frame.", "", "Per-stage medians (ms):", "",
+                "| " + " | ".join(e["stage_median_ms"]) + " |",
+                "|" + " ---: |" * len(e["stage_median_ms"]),
+                "| " + " | ".join(f"{v:.2f}" for v in e["stage_median_ms"].values()) + " |"]
+    if "synth" in r:
+        s = r["synth"]
+        keys = [k for k in s if k.endswith("_ms") and not k.startswith("floor")]
+        out += ["", "Synthetic data (`synth`, OSMesa, 1024x768, median ms):", "",
+                "| " + " | ".join(k[:-3] for k in keys) + " |", "|" + " ---: |" * len(keys),
+                "| " + " | ".join(f"{s[k]:.1f}" for k in keys) + " |"]
+    if "matching" in r:
+        mm = r["matching"]
+        out += ["", f"Matching: models never fully searched in the 1,000-graph query: "
+                f"{100 * mm['db1000_never_searched_fraction']:.0f} %; worst 1,000-graph query "
+                f"{mm['db1000_query_max_s'] * 1e3:.1f} ms; an input with {mm['whiskers_nodes']} branches "
+                f"(whiskers) against a body model: {mm['whiskers_ged_s'] * 1e3:.2f} ms."]
+    out += accuracy_section(ACCURACY_JSON)
+    out += ["", "Raw numbers: `python scripts/bench.py --json FILE`.", ""]
+    return "\n".join(out)
+
+
+#: Written by ``python scripts/accuracy.py --write docs/accuracy.md``.
+ACCURACY_JSON = Path(__file__).resolve().parent.parent / "docs" / "accuracy.json"
+
+
+def accuracy_section(path: Path) -> list[str]:
+    """The issue's accuracy floors, as last measured by ``scripts/accuracy.py``."""
+    if not path.is_file():
+        return []
+    from accuracy import FLOOR_SETS
+
+    sets = json.loads(path.read_text())
+
+    def cell(s, key, fmt, ok):
+        v = s.get(key)
+        return "n/a" if v is None else fmt.format(v) + ("" if ok(v) else " (not met)")
+
+    out = ["", "Accuracy floors, as last measured by `python scripts/accuracy.py` "
+           "(docs/accuracy.md; held-out data, not re-measured by `make bench`). Sets not "
+           "marked floor are checks:", "",
+           "| set | floor? | topology correct (>= 90 %, library) | part labels (>= 90 %) | "
+           "extremity error, mean (<= 50 mm) | frames per second (>= 30) |",
+           "| --- | --- | ---: | ---: | ---: | ---: |"]
+    for name, s in sets.items():
+        if name.startswith("library"):
+            topo = cell(s, "topology_rate", "{:.1%}", lambda v: v >= 0.9)
+        else:  # the issue floors topology on the library frames only
+            topo = cell(s, "topology_rate", "{:.1%}", lambda v: True) + " (reported)"
+        out.append(f"| `{name}` | {'floor' if name in FLOOR_SETS else 'check'} | {topo} | "
+                   f"{cell(s, 'label_accuracy', '{:.1%}', lambda v: v >= 0.9)} | "
+                   f"{cell(s, 'extremity_mean_mm', '{:.1f}', lambda v: v <= 50)} | "
+                   f"{cell(s, 'fps_median', '{:.2f}', lambda v: v >= 30)} |")
+    return out
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--repeats", type=int, default=15)
+    p.add_argument("--only", default=None, help="comma-separated subset of " + ",".join(SECTIONS))
+    p.add_argument("--json", metavar="FILE", default=None, help="also write the raw report")
+    p.add_argument("--write", metavar="MD", default=None, help="write the Markdown report")
+    a = p.parse_args(argv)
+    report = collect(a.repeats, a.only.split(",") if a.only else None)
+    print(text_table(report))
+    if a.json:
+        Path(a.json).write_text(json.dumps(report, indent=1))
+    if a.write:
+        from volcap.io.atomic import atomic_write_text
+        atomic_write_text(a.write, markdown_report(report))
+        print(f"wrote {a.write}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

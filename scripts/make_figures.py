@@ -1,0 +1,116 @@
+"""Generate the figures of docs/ (``make docs-figures``); nothing in docs/figures is drawn by hand.
+
+Run as ``python scripts/make_figures.py``:
+
+* ``pipeline.png``: one camera's silhouette, the 2 cm visual hull, the thinned
+  skeleton coloured by branch, and the labelled skeleton with joints and the
+  matched model graph, for three library poses of different topology
+  (paper Fig. 1-3 and 9-10).
+* ``views.png``: the 8 ``studio8`` views of one pose (``synth preview``).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+# Run as a script (python scripts/make_figures.py), not installed: the repository root
+# goes first on sys.path so that volcap and synth import from this checkout.
+REPO_ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO_ROOT))
+
+import numpy as np
+from PIL import Image, ImageDraw
+
+OUT = REPO_ROOT / "docs" / "figures"
+POSES = ("t_pose", "hands_clasped", "legs_together")
+PANEL = 300
+
+
+def _points_panel(points: np.ndarray, colors, size=PANEL, title="") -> Image.Image:
+    from volcap.plots import BACKGROUND
+    img = Image.new("RGB", (size, size), BACKGROUND)
+    d = ImageDraw.Draw(img)
+    if len(points):
+        lo, hi = points.min(0), points.max(0)
+        scale = 0.9 * size / max(hi[0] - lo[0], hi[2] - lo[2], 1e-6)
+        cx, cz = (lo[0] + hi[0]) / 2, (lo[2] + hi[2]) / 2
+        order = np.argsort(points[:, 1])[::-1]  # far first (front view looks along +y)
+        for i in order:
+            u = size / 2 + (points[i, 0] - cx) * scale
+            v = size / 2 - (points[i, 2] - cz) * scale
+            r = max(1, int(scale * 0.01))
+            d.ellipse([u - r, v - r, u + r, v + r], fill=tuple(colors[i]))
+    d.text((6, 4), title, fill=(230, 230, 230))
+    return img
+
+
+def pipeline_figure(out: Path) -> Path:
+    from synth.body import load_body
+    from synth.poses import load_library
+    from synth.render import Renderer
+    from synth.skinning import pose_body
+    from volcap.hull.cameras import studio8
+    from volcap.defaults import default_mgdb
+    from volcap.mgdb.database import load_database
+    from volcap.pipeline import Pipeline
+    from volcap.plots import skeleton_figure
+
+    rig, body, lib = studio8(), load_body(), load_library()
+    db = load_database(default_mgdb())
+    pipe = Pipeline(rig, db)
+    rows = []
+    with Renderer(rig) as r:
+        for name in POSES:
+            posed = pose_body(body, lib[name].rotations)
+            masks = r.masks(posed.vertices, posed.faces)
+            rec = pipe.run(masks, frame=POSES.index(name))
+            res = rec.pop("_result")
+            mask = Image.fromarray((masks[0] * 255).astype(np.uint8)).convert("RGB")
+            mask.thumbnail((PANEL, PANEL))
+            m = Image.new("RGB", (PANEL, PANEL), (0, 0, 0))
+            m.paste(mask, ((PANEL - mask.width) // 2, (PANEL - mask.height) // 2))
+            ImageDraw.Draw(m).text((6, 4), f"{name}: silhouette cam0", fill=(255, 80, 80))
+            vox = res.volume.occupied_centers()
+            hull = _points_panel(vox, np.full((len(vox), 3), 170), title="2 cm visual hull")
+            rng = np.random.default_rng(0)
+            pts, cols = [], []
+            for _, dd in res.graph.nodes(data=True):
+                p = np.asarray(dd["points_m"])
+                pts.append(p)
+                cols.append(np.repeat(rng.integers(80, 256, (1, 3)), len(p), axis=0))
+            skel = _points_panel(np.vstack(pts), np.vstack(cols), title="skeleton branches")
+            tmp = out.parent / f".{name}_labelled.png"
+            skeleton_figure(rec, volume_points=vox, model_graph=db.graphs[rec["model"]].graph,
+                            out_png=tmp, panel_px=PANEL)
+            lab = Image.open(tmp).convert("RGB")
+            tmp.unlink()
+            row = Image.new("RGB", (3 * PANEL + lab.width, max(PANEL, lab.height)), (20, 20, 24))
+            for i, im in enumerate((m, hull, skel)):
+                row.paste(im, (i * PANEL, 0))
+            row.paste(lab, (3 * PANEL, 0))
+            rows.append(row)
+    fig = Image.new("RGB", (rows[0].width, sum(r.height for r in rows)), (20, 20, 24))
+    y = 0
+    for row in rows:
+        fig.paste(row, (0, y))
+        y += row.height
+    fig.save(out)
+    return out
+
+
+def views_figure(out: Path) -> Path:
+    from synth.cli import main as synth
+    synth(["preview", "hands_on_hips", "--out", str(out)])
+    return out
+
+
+def main() -> int:
+    OUT.mkdir(parents=True, exist_ok=True)
+    for p in (pipeline_figure(OUT / "pipeline.png"), views_figure(OUT / "views.png")):
+        print(f"wrote {p}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
