@@ -33,7 +33,8 @@ MAX_LINES = 600
 #: A kernel module (``_something_kernel``) is private to its subpackage.
 KERNEL = re.compile(r"_\w+_kernel")
 TRACKER = re.compile(r"\b(?:issue|ticket|tracker|bug)s?[\s#-]*\d+\b|\bGH-\d+\b", re.IGNORECASE)
-PLACEHOLDER = re.compile(r"^\s*placeholder\b", re.IGNORECASE)
+#: A docstring that only stands in for one: "placeholder", "TODO", "TBD", ...
+PLACEHOLDER = re.compile(r"^\s*(?:placeholder|todo|tbd|fixme|xxx)\b", re.IGNORECASE)
 
 
 @dataclass(frozen=True)
@@ -274,6 +275,7 @@ def test_no_module_over_the_line_limit():
 
 
 def test_no_placeholder_docstrings():
+    """Every module, class and function docstring says something (or is absent)."""
     bad = []
     for src in sources():
         for node in ast.walk(src.tree):
@@ -314,4 +316,5 @@ def test_the_rules_see_a_cycle_a_private_import_and_a_deferred_import(tmp_path):
     assert not TRACKER.search("tissue 3") and not TRACKER.search("section 2.3")
     assert find_cycles({"a": ["b"], "b": ["c"], "c": ["a"], "d": ["a"]}) == [["a", "b", "c", "a"]]
     assert find_cycles({"a": ["b", "c"], "b": ["c"], "c": []}) == []
-    assert PLACEHOLDER.match("Placeholder.") and not PLACEHOLDER.match("A placeholder-free doc.")
+    assert PLACEHOLDER.match("Placeholder.") and PLACEHOLDER.match("TODO")
+    assert not PLACEHOLDER.match("A placeholder-free doc.") and not PLACEHOLDER.match("Todos: none")

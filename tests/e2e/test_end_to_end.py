@@ -18,6 +18,9 @@ from volcap.evaluation.metrics import evaluate
 DB_POSES = "a_pose,rest,arms_raised,walk_l,knee_raised_r,legs_together,arms_on_body,hands_clasped"
 FREE_POSES = ["t_pose", "knee_raised_l", "arm_raised_l"]
 
+# Builds a database from 16 rendered poses and estimates 3 rendered frames: minutes.
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def setup(tmp_path_factory):
