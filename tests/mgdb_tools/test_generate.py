@@ -106,6 +106,7 @@ def test_dask_executor_matches_serial(tmp_path, results):
         sorted(n["label"] for n in ref["nodes"])
 
 
+@pytest.mark.slow  # end to end: a database, a rendered capture, a review, a match
 def test_round_trip_generate_review_accept_match(tmp_path):
     """generate -> queue a capture -> review-accept -> the matcher finds the new entry."""
     from mgdb_tools.queue import build_queue
