@@ -13,13 +13,38 @@ import numpy as np
 
 from volcap.labels import label_color
 
-__all__ = ["graph_text", "projection_text", "render_graph_png", "label_style"]
+__all__ = ["graph_text", "projection_text", "render_graph_png", "label_style", "wrap_list"]
 
 
 def label_style(label: str) -> str:
     """Rich style string drawing text in the label's display colour."""
     r, g, b = label_color(label)
     return f"rgb({r},{g},{b})"
+
+
+def wrap_list(items: Sequence[str], width: int, sep: str = ",") -> list[str]:
+    """Join ``items`` with ``sep`` into lines of at most ``width`` cells, breaking only between items.
+
+    Every line but the last ends with ``sep``, so a reader sees the list goes on.
+    An item longer than ``width`` gets a line of its own (wider than ``width``):
+    it is never cut.
+
+    >>> wrap_list(["1", "2", "3", "14"], 4)
+    ['1,2,', '3,14']
+    >>> wrap_list(["1", "2", "3", "14"], 3)
+    ['1,', '2,', '3,', '14']
+    """
+    lines: list[str] = []
+    line = ""
+    for i, item in enumerate(items):
+        piece = item + (sep if i < len(items) - 1 else "")
+        if line and len(line) + len(piece) > width:
+            lines.append(line)
+            line = ""
+        line += piece
+    if line:
+        lines.append(line)
+    return lines
 
 
 def graph_text(graph: nx.Graph, labels: Mapping | None = None) -> str:

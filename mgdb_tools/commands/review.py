@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 
 from volcap.cli.tools import CLIError
 
@@ -21,10 +22,16 @@ def run(args) -> int:
     if not session.items:
         session.close()
         raise CLIError(f"{args.queue}: the queue has no graphs")
+    app = ReviewApp(session)
     try:
-        ReviewApp(session).run()
+        app.run()
     finally:
         session.close()
     n = len(session.items)
     print(f"{session.n_decided} of {n} graphs decided; journal {session.journal_path}")
+    if app.return_code:
+        # Textual has printed the traceback; every decision before it is in the journal.
+        print(f"mgdb review: the review app stopped on an error (exit code {app.return_code})",
+              file=sys.stderr)
+        return 1
     return 0

@@ -11,6 +11,15 @@ def add_arguments(parser):
     parser.add_argument("--png", metavar="OUT", help="also write a node-link drawing (PNG)")
 
 
+def _loops_text(m) -> str:
+    """The skeleton's loop count and where it comes from."""
+    if "cycle_rank" in m.graph.graph:
+        return f"{m.cycle_rank} (stored cycle_rank)"
+    if m.cycle_rank is not None:
+        return f"{m.cycle_rank} (the /c{m.cycle_rank} of the topology name)"
+    return "unknown (no cycle_rank stored, the topology name does not end in /c<loops>)"
+
+
 def run(args) -> int:
     from mgdb_tools.textview import graph_text, render_graph_png
     from volcap.mgdb.database import load_database
@@ -19,7 +28,10 @@ def run(args) -> int:
     if args.id not in db.graphs:
         raise CLIError(f"{args.db}: no graph {args.id!r}")
     m = db.graphs[args.id]
-    print(f"{m.id}  topology {m.topology}  cycle rank {m.cycle_rank}")
+    print(f"{m.id}  topology {m.topology}")
+    print(f"skeleton loops: {_loops_text(m)}")
+    print(f"branch graph: {m.graph.number_of_nodes()} branches, {m.graph.number_of_edges()} "
+          "adjacencies (branches meeting at a junction are all adjacent to each other)")
     print("provenance: " + ", ".join(f"{k}={v}" for k, v in m.provenance.items()))
     print(graph_text(m.graph))
     if args.png:

@@ -3,6 +3,12 @@
 All persistence goes through :class:`mgdb_tools.review.state.ReviewSession`; the
 app holds the labels being edited (and a typed topology name) for the graph on
 screen and journals every edit as a draft, so a killed session resumes with them.
+
+Everything shown that comes from a file or the reviewer (item and graph ids,
+topology names, model names, messages) is drawn as plain text, never parsed as
+Textual markup: a name such as ``oops[/bold]`` is shown as typed. A journalled
+draft that cannot be loaded or drawn is reported and left out, so a bad draft
+cannot stop the next session from starting.
 """
 
 from __future__ import annotations
@@ -11,15 +17,26 @@ from rich.text import Text
 from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal
-from textual.widgets import DataTable, Footer, Header, Static
+from textual.widgets import DataTable, Header, Static
 
-from mgdb_tools.textview import label_style, projection_text
+from mgdb_tools.textview import label_style, projection_text, wrap_list
 from volcap.labels import LABELS
 
 from .state import ReviewSession
-from .widgets import HelpScreen, LabelPicker, TopologyInput
+from .widgets import HelpScreen, KeyBar, LabelPicker, TopologyInput
 
-__all__ = ["ReviewApp"]
+__all__ = ["ReviewApp", "BRANCH_TABLE_WIDTH", "DRAWING_MIN_WIDTH"]
+
+#: Character cells the branch table may take: the screen width less
+#: DRAWING_MIN_WIDTH, but at least BRANCH_TABLE_WIDTH. The adjacency column
+#: wraps between ids to fit; the table grows past it only when a single id does
+#: not fit. At 80 columns this leaves the skeleton drawing 32 cells (28 inside
+#: its border), enough to tell arms from legs in the front view.
+BRANCH_TABLE_WIDTH = 44
+DRAWING_MIN_WIDTH = 32
+#: Cells of the branch table that are not column content: 6 columns with one
+#: cell of padding either side, and the vertical scroll bar (2).
+_TABLE_CHROME = 6 * 2 + 2
 
 
 class ReviewApp(App):
@@ -28,27 +45,28 @@ class ReviewApp(App):
     TITLE = "mgdb review"
     CSS = """
     #main { height: 1fr; }
-    #branches { width: 44; height: 1fr; }
+    #branches { width: auto; height: 1fr; }
     #projection { width: 1fr; height: 1fr; border: round $panel-lighten-2; padding: 0 1; }
     #suggestions { height: 5; border: round $panel-lighten-2; padding: 0 1; }
     #status { height: 1; padding: 0 1; background: $boost; }
     """
     BINDINGS = [
-        Binding("1", "accept_suggestion(1)", "Accept", key_display="1-3"),
-        Binding("2", "accept_suggestion(2)", "Accept 2", show=False),
-        Binding("3", "accept_suggestion(3)", "Accept 3", show=False),
-        Binding("a", "accept_current", "Keep"),
-        Binding("l", "set_label", "Label"),
-        Binding("t", "new_topology", "Topology", show=False),
-        Binding("x", "reject", "Reject"),
-        Binding("s", "skip", "Skip"),
-        Binding("u", "undo", "Undo"),
-        Binding("f", "cycle_filter", "Filter"),
-        Binding("n", "next_item", "Next", show=False),
-        Binding("p", "prev_item", "Prev", show=False),
-        Binding("v", "toggle_view", "View", show=False),
-        Binding("question_mark", "help", "Help", key_display="?"),
-        Binding("q", "quit", "Quit", show=False),
+        # The key bar shows every binding with show=True, as docs/review.md lists them.
+        Binding("1", "accept_suggestion(1)", "accept suggestion", key_display="1-3"),
+        Binding("2", "accept_suggestion(2)", "accept suggestion 2", show=False),
+        Binding("3", "accept_suggestion(3)", "accept suggestion 3", show=False),
+        Binding("a", "accept_current", "accept labels"),
+        Binding("l", "set_label", "label"),
+        Binding("t", "new_topology", "topology"),
+        Binding("x", "reject", "reject"),
+        Binding("s", "skip", "skip"),
+        Binding("u", "undo", "undo"),
+        Binding("f", "cycle_filter", "filter"),
+        Binding("n", "next_item", "next/prev", key_display="n/p"),
+        Binding("p", "prev_item", "previous", show=False),
+        Binding("v", "toggle_view", "view"),
+        Binding("question_mark", "help", "help", key_display="?"),
+        Binding("q", "quit", "quit"),
     ]
 
     def __init__(self, session: ReviewSession):
@@ -56,6 +74,8 @@ class ReviewApp(App):
         self.session = session
         self.drafts: dict[str, dict] = {}
         self.topologies: dict[str, str] = {}
+        # Items whose labels on screen come from a journalled draft of an earlier session.
+        self.resumed_drafts: set[str] = set()
         self.view = "front"
         self.filter = "all"
         start = session.next_undecided(0)
@@ -70,7 +90,7 @@ class ReviewApp(App):
             yield Static(id="projection")
         yield Static(id="suggestions")
         yield Static(id="status")
-        yield Footer(compact=True)
+        yield KeyBar(self.shown_keys(), id="keys")
 
     def on_mount(self) -> None:
         self.w_table = table = self.query_one(DataTable)
@@ -81,6 +101,16 @@ class ReviewApp(App):
         self._shown = True
         self.refresh_item()
         table.focus()
+
+    def shown_keys(self) -> list[tuple[str, str]]:
+        """(key, description) of every binding the key bar shows, the palette's last."""
+        keys = [(self.get_key_display(b), b.description) for b in self.BINDINGS if b.show]
+        palette = Binding(self.COMMAND_PALETTE_BINDING, "command_palette", "commands")
+        return keys + [(self.get_key_display(palette), palette.description)]
+
+    def say(self, message: str, **kwargs) -> None:
+        """A notification shown as plain text (ids and names may contain ``[``)."""
+        self.notify(message, markup=False, **kwargs)
 
     def get_system_commands(self, screen):
         yield from super().get_system_commands(screen)
@@ -104,9 +134,14 @@ class ReviewApp(App):
     def labels_of(self, item) -> dict:
         if item.id not in self.drafts:
             d = self.session.decision(item.id)
-            saved = self.session.draft(item.id)
+            try:
+                saved = self.session.draft(item.id)
+            except ValueError as exc:
+                self.say(f"draft ignored: {exc}", severity="warning", timeout=10)
+                saved = None
             if saved is not None:
                 labels = saved["labels"]
+                self.resumed_drafts.add(item.id)
                 if saved["topology"]:
                     self.topologies.setdefault(item.id, saved["topology"])
             elif d and d["action"] == "accept":
@@ -143,6 +178,24 @@ class ReviewApp(App):
 
     # --------------------------------------------------------------- drawing
     def refresh_item(self) -> None:
+        """Redraw the current item; a resumed draft that cannot be drawn is dropped."""
+        try:
+            self._draw_item()
+        except Exception as exc:
+            item_id = self.item.id if self.session.items else None
+            if item_id not in self.resumed_drafts:
+                raise
+            # Drawing a draft journalled by an earlier session failed: show the item
+            # without it rather than fail again on every start.
+            self.resumed_drafts.discard(item_id)
+            self.drafts.pop(item_id, None)
+            self.topologies.pop(item_id, None)
+            self.session.ignore_draft(item_id)
+            self.say(f"{item_id}: journalled draft ignored, it could not be shown "
+                     f"({type(exc).__name__}: {exc})", severity="error", timeout=10)
+            self._draw_item()
+
+    def _draw_item(self) -> None:
         s = self.session
         n = len(s.items)
         self.sub_title = (f"{self.index + 1} of {n} · {s.n_decided} decided"
@@ -155,12 +208,23 @@ class ReviewApp(App):
         table = self.w_table
         table.clear()
         g = item.graph
+        rows = []
         for b in item.branches:
             nid = b["id"]
             lab = labels.get(nid, "UNLABELED")
-            adj = ",".join(str(m) for m in sorted(g.neighbors(nid), key=str))
-            table.add_row(str(nid), Text(lab, style=label_style(lab)), f"{b['length']:.3f}",
-                          f"{b['volume']:.3f}", str(b["degree"]), adj or "-", key=str(nid))
+            adj = [str(m) for m in sorted(g.neighbors(nid), key=str)]
+            rows.append((str(nid), lab, f"{b['length']:.3f}", f"{b['volume']:.3f}", str(b["degree"]), adj))
+        # The adjacency column wraps between ids (never inside one) so that the
+        # table fits its budget; the other columns are as wide as their widest
+        # cell or header ("len"/"vol" are 5).
+        budget = max(BRANCH_TABLE_WIDTH, self.size.width - DRAWING_MIN_WIDTH)
+        fixed = (max([2] + [len(r[0]) for r in rows]) + max([5] + [len(r[1]) for r in rows])
+                 + 5 + 5 + max([3] + [len(r[4]) for r in rows]))
+        adj_width = max(3, budget - _TABLE_CHROME - fixed)
+        for nid, lab, length, volume, degree, adj in rows:
+            lines = wrap_list(adj, adj_width) or ["-"]
+            table.add_row(Text(nid), Text(lab, style=label_style(lab)), length, volume, degree,
+                          Text("\n".join(lines)), key=nid, height=len(lines))
         nodes = [b["id"] for b in item.branches]
         if self.selected not in nodes:
             self.selected = nodes[0] if nodes else None
@@ -198,8 +262,8 @@ class ReviewApp(App):
         st = s.status(item.id) or "undecided"
         topo = self.topologies.get(item.id) or "auto"
         src = item.source
-        self.w_status.update(
-            f"{item.id} [b]{st}[/b] · frame {src.get('frame')} · topology: {topo}")
+        self.w_status.update(Text.assemble(
+            str(item.id), " ", (st, "bold"), f" · frame {src.get('frame')} · topology: ", str(topo)))
 
     def on_resize(self) -> None:
         if getattr(self, "_shown", False):
@@ -218,13 +282,13 @@ class ReviewApp(App):
         moved = self._step(+1, undecided_only=True)
         if not moved and self.session.next_undecided(0) is None:
             msg += " · all graphs decided"
-        self.notify(msg, timeout=3)
+        self.say(msg, timeout=3)
         self.refresh_item()
 
     def action_accept_suggestion(self, k: int) -> None:
         item = self.item
         if k > len(item.suggestions):
-            self.notify(f"no suggestion {k}", severity="warning")
+            self.say(f"no suggestion {k}", severity="warning")
             return
         labels = {n: item.suggestions[k - 1].labels.get(n, "UNLABELED") for n in item.graph.nodes}
         self.drafts[item.id] = labels
@@ -250,11 +314,11 @@ class ReviewApp(App):
     def action_undo(self) -> None:
         last = self.session.undo()
         if last is None:
-            self.notify("nothing to undo", severity="warning")
+            self.say("nothing to undo", severity="warning")
             return
         self.index = self.session.queue.index(last["item"])
         self.selected = None
-        self.notify(f"undid {last['action']} of {last['item']}", timeout=3)
+        self.say(f"undid {last['action']} of {last['item']}", timeout=3)
         self.refresh_item()
 
     def action_next_item(self) -> None:
@@ -271,7 +335,7 @@ class ReviewApp(App):
             if self.filter in options else "all"
         if not self._visible(self.index):
             if not self._step(+1):
-                self.notify("no graph matches this filter", severity="warning")
+                self.say("no graph matches this filter", severity="warning")
         self.refresh_item()
 
     def action_toggle_view(self) -> None:

@@ -14,6 +14,8 @@ the database reconciled with it, item by item:
 Label edits not yet accepted are journalled too (``draft`` lines with the
 item's whole label map and any typed topology name), so a killed session resumes
 with the labels as they were on screen; a decision on the item supersedes them.
+A draft line that does not fit its item (a label not in Table 1, a branch the
+graph does not have) is refused with a message naming the line, never applied.
 
 Only entries whose provenance names this queue (``queue``, ``queue_item``) are
 ever removed. A torn last line (power loss mid-write) is dropped. The DB lock
@@ -42,6 +44,8 @@ __all__ = ["ReviewSession", "JOURNAL_NAME", "DECISIONS"]
 JOURNAL_NAME = "decisions.jsonl"
 #: Journal actions that decide an item (and can be undone).
 DECISIONS = ("accept", "reject")
+#: Key marking an in-memory draft record this session leaves out (never journalled).
+_IGNORED = " ignored"
 
 
 def _now() -> str:
@@ -172,18 +176,48 @@ class ReviewSession:
         """The item's journalled edits made after its last decision or undo, if any.
 
         Returns ``{"labels": {node: label}, "topology": str | None}`` or None.
+        Raises ValueError naming the journal line if that draft does not fit the
+        item; a draft passed to :meth:`ignore_draft` is None.
         """
-        out = None
+        last = None
         for r in self.records:
             if r.get("item") != item_id:
                 continue
             if r["action"] == "draft":
-                out = {"labels": {int(k) if str(k).lstrip("-").isdigit() else k: v
-                                  for k, v in r["labels"].items()},
-                       "topology": r.get("topology")}
+                last = r
             elif r["action"] in DECISIONS + ("undo",):
-                out = None
-        return out
+                last = None
+        if last is None or last.get(_IGNORED):
+            return None
+        return self._parse_draft(item_id, last)
+
+    def _parse_draft(self, item_id: str, rec: dict) -> dict:
+        where = f"{self.journal_path}: draft seq {rec.get('seq')} of {item_id}"
+        raw, topology = rec.get("labels"), rec.get("topology")
+        if not isinstance(raw, dict):
+            raise ValueError(f"{where}: labels is not a mapping")
+        if topology is not None and not isinstance(topology, str):
+            raise ValueError(f"{where}: topology is not a string")
+        nodes = {str(n): n for n in self.items[self.queue.index(item_id)].graph.nodes}
+        labels = {}
+        for k, v in raw.items():
+            if str(k) not in nodes:
+                raise ValueError(f"{where}: the graph has no branch {k!r}")
+            if v not in LABELS:
+                raise ValueError(f"{where}: unknown label {v!r}")
+            labels[nodes[str(k)]] = v
+        return {"labels": labels, "topology": topology}
+
+    def ignore_draft(self, item_id: str) -> None:
+        """Leave the item's current draft out for the rest of this session.
+
+        For a draft the app could not show; it stays in the journal (which is
+        append-only) and is reported again by the next session. Only the
+        in-memory record is marked.
+        """
+        for r in self.records:
+            if r.get("item") == item_id and r["action"] == "draft":
+                r[_IGNORED] = True
 
     def last_decision(self) -> dict | None:
         undone = self._undone()

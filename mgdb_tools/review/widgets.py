@@ -1,12 +1,14 @@
-"""Modal screens of the review app: label picker, topology name, help."""
+"""Widgets of the review app: the key bar and the modal screens (label picker, topology name, help)."""
 
 from __future__ import annotations
 
+from rich.markup import escape
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Vertical
 from textual.screen import ModalScreen
+from textual.widget import Widget
 from textual.widgets import Input, OptionList, Static
 from textual.widgets.option_list import Option
 
@@ -31,6 +33,46 @@ before the database is written; restarting resumes at
 the next undecided graph.  (esc closes)"""
 
 
+def key_bar_lines(keys, width: int) -> list[Text]:
+    """Lay out ``(key, description)`` pairs into lines of at most ``width`` cells.
+
+    Pairs are never split; a line holds as many as fit, two spaces apart.
+    """
+    lines: list[Text] = []
+    line = Text()
+    for key, desc in keys:
+        item = Text.assemble((key, "bold"), " ", desc)
+        if line.cell_len and line.cell_len + 2 + item.cell_len > width:
+            lines.append(line)
+            line = Text()
+        if line.cell_len:
+            line.append("  ")
+        line.append_text(item)
+    if line.cell_len or not lines:
+        lines.append(line)
+    return lines
+
+
+class KeyBar(Widget):
+    """Every shown key binding of the app, wrapped onto as many lines as needed.
+
+    Textual's ``Footer`` is one line and scrolls the rest out of sight; at 80
+    columns that hid half of the keys, so this bar wraps instead.
+    """
+
+    DEFAULT_CSS = """
+    KeyBar { height: 2; background: $footer-background; color: $footer-description-foreground; padding: 0 1; }
+    """
+
+    def __init__(self, keys, id: str | None = None):
+        super().__init__(id=id)
+        self.keys = list(keys)
+
+    def render(self) -> Text:
+        width = max(1, self.content_size.width or 78)
+        return Text("\n").join(key_bar_lines(self.keys, width))
+
+
 class LabelPicker(ModalScreen[str | None]):
     """Choose a Table 1 label for the selected branch."""
 
@@ -50,7 +92,7 @@ class LabelPicker(ModalScreen[str | None]):
         options = [Option(Text(f"{lab.name:<18} {lab.n_joints} joints", style=label_style(lab.name)),
                           id=lab.name) for lab in LABELS.values()]
         with Vertical() as v:
-            v.border_title = f"label of branch {self.node}"
+            v.border_title = f"label of branch {escape(str(self.node))}"
             yield OptionList(*options, id="labels")
 
     def on_mount(self) -> None:

@@ -71,12 +71,21 @@ class ModelGraph:
         return {n: d["label"] for n, d in self.graph.nodes(data=True)}
 
     @property
-    def cycle_rank(self) -> int:
-        """Independent loops; stored value if any, else ``E - V + components``."""
+    def cycle_rank(self) -> int | None:
+        """Independent loops of the skeleton, or None if the entry does not say.
+
+        The stored ``cycle_rank`` if any, else the ``/c<loops>`` ending of a
+        :func:`volcap.labels.topology_signature` topology name. It is not
+        ``E - V + components`` of this graph: its nodes are branches and its
+        edges join branches meeting at a junction (section 2.3.1), so a junction
+        of k branches is a k-clique adding (k-1)(k-2)/2 cycles the skeleton
+        does not have (a T pose's graph has 4, its skeleton none).
+        """
         g = self.graph
         if "cycle_rank" in g.graph:
             return int(g.graph["cycle_rank"])
-        return g.number_of_edges() - g.number_of_nodes() + nx.number_connected_components(g)
+        _, sep, loops = self.topology.rpartition("/c")
+        return int(loops) if sep and loops.isdigit() else None
 
     def to_dict(self) -> dict:
         """Plain-data form, exactly as written to ``graphs/<id>.yaml``."""
