@@ -332,7 +332,6 @@ def test_adjacency_is_never_cut_with_long_labels(tmp_path):
     want = {str(n): ",".join(str(m) for m in sorted(g.neighbors(n), key=str)) for n in g.nodes}
     assert {n: a.replace("\n", "") for n, a in seen["adj"].items()} == want
     assert any("\n" in a for a in seen["adj"].values())  # the trunk's list had to wrap
-    # every line on screen ends with "," when the list continues: the row for 0
-    # shows all of 1..5 and no id is split across lines
-    screen = "\n".join(seen["screen"])
-    assert "HEAD_UPARMS_BODY" in screen
+    for a in seen["adj"].values():  # a wrapped line ends with ",": the list goes on
+        assert all(line.endswith(",") for line in a.split("\n")[:-1])
+    assert "HEAD_UPARMS_BODY" in "\n".join(seen["screen"])
