@@ -26,7 +26,7 @@ from mgdb_tools.review.state import JOURNAL_NAME, ReviewSession, read_journal
 from mgdb_tools.textview import wrap_list
 from volcap.mgdb.database import create_database
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 MARKUP = ["[/bold]", "[red]x", "[x]", "oops[/bold]"]
 LABELS = {0: "BODY", 1: "HEAD", 2: "ARM_A", 3: "ARM_B", 4: "LEG_A", 5: "LEG_B"}
 TOPO = "ARM*2+BODY+HEAD+LEG*2/c0"
