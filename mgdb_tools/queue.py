@@ -250,8 +250,8 @@ def load_queue(queue_dir) -> Queue:
 def _queue_one(out_dir, item_id, graph, source, db, k, matcher, labeller) -> str:
     sugg = suggest(graph, db, k, matcher=matcher, labeller=labeller) if db is not None else []
     preview = Path(out_dir) / "items" / f"{item_id}.png"
-    from mgdb_tools.textview import render_skeleton_png
-    if not render_skeleton_png(graph, sugg[0].labels if sugg else {}, preview):
+    from volcap.plots import skeleton_preview
+    if not skeleton_preview(graph, sugg[0].labels if sugg else {}, preview):
         preview = None
     write_queue_item(out_dir, item_id, graph, source, sugg, preview)
     return f"{item_id}: {graph.number_of_nodes()} branches, {len(sugg)} suggestions"

@@ -1,7 +1,8 @@
-"""Skeleton graphs as text: a branch table, a coloured 2-D projection, a PNG drawing.
+"""Skeleton graphs as text: a branch table and a coloured 2-D projection.
 
 Used by ``mgdb show`` and the review app, so that graphs can be judged over SSH
-without a display. Colours are those of section 3.2 (:mod:`volcap.labels`).
+without a display. Colours are those of section 3.2 (:mod:`volcap.labels`); PNG
+drawings of the same graphs are :mod:`volcap.plots`.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import numpy as np
 
 from volcap.labels import label_color
 
-__all__ = ["graph_text", "projection_text", "render_graph_png", "label_style", "wrap_list"]
+__all__ = ["graph_text", "projection_text", "label_style", "wrap_list"]
 
 
 def label_style(label: str) -> str:
@@ -130,90 +131,3 @@ def projection_text(branches: Sequence[tuple], labels: Mapping, width: int = 36,
         if r < height - 1:
             text.append("\n")
     return text
-
-
-def render_graph_png(graph: nx.Graph, out_path, labels: Mapping | None = None,
-                     size: tuple[int, int] = (640, 480), title: str = "") -> None:
-    """Node-link drawing of a model graph coloured by label, written with Pillow.
-
-    Node discs scale with ``volume``; the layout is Kamada-Kawai (deterministic).
-    Written atomically; no display is needed.
-    """
-    import io
-
-    from PIL import Image, ImageDraw
-
-    from volcap.io.atomic import atomic_write_bytes
-
-    w, h = size
-    img = Image.new("RGB", size, (24, 24, 32))
-    draw = ImageDraw.Draw(img)
-    if graph.number_of_nodes() == 1:
-        pos = {next(iter(graph.nodes)): np.zeros(2)}
-    elif graph.number_of_nodes():
-        pos = {n: np.asarray(p) for n, p in nx.kamada_kawai_layout(graph).items()}
-    else:
-        pos = {}
-    if pos:
-        pts = np.array(list(pos.values()))
-        lo, hi = pts.min(0), pts.max(0)
-        span = np.maximum(hi - lo, 1e-9)
-        margin = 70
-        px = {n: (margin + (p[0] - lo[0]) / span[0] * (w - 2 * margin) if span[0] > 1e-6 else w / 2,
-                  margin + 20 + (p[1] - lo[1]) / span[1] * (h - 2 * margin - 20) if span[1] > 1e-6 else h / 2)
-              for n, p in pos.items()}
-        for u, v in graph.edges:
-            draw.line([px[u], px[v]], fill=(200, 200, 200), width=3)
-        for n, d in graph.nodes(data=True):
-            lab = (labels or {}).get(n, d.get("label", "UNLABELED"))
-            r = 10 + 30 * float(np.sqrt(max(d.get("volume", 0.0), 0.0)))
-            x, y = px[n]
-            draw.ellipse([x - r, y - r, x + r, y + r], fill=tuple(label_color(lab)), outline=(0, 0, 0))
-            draw.text((x - r, y + r + 2), f"{n} {lab}", fill=(240, 240, 240))
-    if title:
-        draw.text((8, 8), title, fill=(240, 240, 240))
-    buf = io.BytesIO()
-    img.save(buf, format="PNG")
-    atomic_write_bytes(out_path, buf.getvalue())
-
-
-def render_skeleton_png(graph: nx.Graph, labels: Mapping, out_path,
-                        size: tuple[int, int] = (360, 200)) -> bool:
-    """Small preview of a skeleton: front (x-z) and top (x-y) views side by side.
-
-    Branch polylines come from the nodes' ``points_m`` ((n, 3) metres) and are
-    coloured by ``labels`` (section 3.2). Returns False (and writes nothing) if no
-    node has points. Written atomically with Pillow.
-    """
-    import io
-
-    from PIL import Image, ImageDraw
-
-    from volcap.io.atomic import atomic_write_bytes
-
-    polys = [(n, np.asarray(d["points_m"], float).reshape(-1, 3))
-             for n, d in graph.nodes(data=True) if d.get("points_m") is not None and len(d["points_m"])]
-    if not polys:
-        return False
-    w, h = size
-    img = Image.new("RGB", size, (24, 24, 32))
-    draw = ImageDraw.Draw(img)
-    allp = np.concatenate([p for _, p in polys])
-    for panel, (a, b) in enumerate(((0, 2), (0, 1))):
-        lo, hi = allp[:, [a, b]].min(0), allp[:, [a, b]].max(0)
-        s = min((w / 2 - 20) / max(hi[0] - lo[0], 1e-6), (h - 20) / max(hi[1] - lo[1], 1e-6))
-        ox = panel * w / 2 + (w / 2 - (hi[0] - lo[0]) * s) / 2
-        oy = h - (h - (hi[1] - lo[1]) * s) / 2
-        for n, p in polys:
-            xy = [(ox + (q[a] - lo[0]) * s, oy - (q[b] - lo[1]) * s) for q in p]
-            colour = tuple(label_color(labels.get(n, "UNLABELED")))
-            if len(xy) == 1:
-                x, y = xy[0]
-                draw.ellipse([x - 2, y - 2, x + 2, y + 2], fill=colour)
-            else:
-                draw.line(xy, fill=colour, width=3)
-    draw.line([(w / 2, 0), (w / 2, h)], fill=(80, 80, 90))
-    buf = io.BytesIO()
-    img.save(buf, format="PNG")
-    atomic_write_bytes(out_path, buf.getvalue())
-    return True

@@ -8,7 +8,8 @@ import pytest
 from PIL import Image
 
 from volcap.labels import JUNCTION_COLOR, label_color
-from volcap.plots import BACKGROUND, JOINT_COLOR, figure_size, montage, project, skeleton_figure
+from volcap.plots import (BACKGROUND, JOINT_COLOR, figure_size, graph_figure, montage, project,
+                          skeleton_figure, skeleton_preview)
 from volcap.volume import Volume
 
 
@@ -184,3 +185,33 @@ def test_write_ply_skeleton_reads_back(tmp_path):
     seg = np.linalg.norm(np.asarray(ls.points)[lines[:, 0]] - np.asarray(ls.points)[lines[:, 1]],
                          axis=1)
     assert seg.max() < 0.03
+
+
+def test_graph_figure_colours_nodes_by_label_and_draws_edges(tmp_path):
+    g = nx.Graph()
+    g.add_node(0, label="BODY", volume=0.6)
+    g.add_node(1, label="HEAD", volume=0.1)
+    g.add_edge(0, 1)
+    out = graph_figure(g, tmp_path / "g.png", labels={1: "ARM_A"}, title="x", size=(320, 240))
+    img = np.asarray(Image.open(out).convert("RGB"))
+    assert img.shape == (240, 320, 3)
+    colours = {tuple(c) for c in img.reshape(-1, 3)}
+    assert tuple(label_color("BODY")) in colours and tuple(label_color("ARM_A")) in colours
+    assert tuple(label_color("HEAD")) not in colours  # the override wins
+
+
+def test_skeleton_preview_draws_both_views_and_refuses_an_empty_graph(tmp_path):
+    g = nx.Graph()
+    g.add_node(0, points_m=[[0, 0, 1.0], [0, 0, 1.6]], end_types=["junction", "end"])
+    g.add_node(1, points_m=[[0, 0, 1.0], [0.3, 0.2, 0.9]], end_types=["junction", "end"])
+    assert skeleton_preview(g, {0: "HEAD", 1: "ARM_A"}, tmp_path / "p.png", size=(200, 100))
+    img = np.asarray(Image.open(tmp_path / "p.png").convert("RGB"))
+    head = np.all(img == label_color("HEAD"), axis=-1)
+    arm = np.all(img == label_color("ARM_A"), axis=-1)
+    # the head is vertical: seen in the front view (left), a dot from the top (right)
+    assert head[:, :100].sum() > 3 * max(head[:, 100:].sum(), 1)
+    assert arm[:, :100].any() and arm[:, 100:].any()
+    empty = nx.Graph()
+    empty.add_node(0, points_m=[])
+    assert not skeleton_preview(empty, {}, tmp_path / "e.png")
+    assert not (tmp_path / "e.png").exists()

@@ -3,7 +3,10 @@
 :func:`skeleton_figure` draws one RESULT.json frame: the labelled skeleton in two
 orthographic views (front x-z, side y-z) in the colours of section 3.2, junctions
 white, the fitted joints and their polylines (section 2.4), the volume faintly behind,
-and the matched model graph as a node-link drawing. :func:`montage` tiles figures.
+and the matched model graph as a node-link drawing. :func:`graph_figure` draws a
+graph alone (``mgdb show --png``) and :func:`skeleton_preview` a small two-view
+thumbnail of a skeleton graph (review queue items), in the same colours and style.
+:func:`montage` tiles figures.
 
 No display, no OpenGL: Pillow only, so figures can be drawn anywhere (CI, workers).
 """
@@ -23,7 +26,7 @@ from volcap.io.atomic import atomic_write_bytes
 from volcap.labels import JUNCTION_COLOR, label_color
 
 __all__ = ["BACKGROUND", "JOINT_COLOR", "JOINT_CHAINS", "figure_size", "skeleton_figure",
-           "montage", "project"]
+           "graph_figure", "skeleton_preview", "montage", "project"]
 
 #: Dark background so that white junctions and unlabelled branches show.
 BACKGROUND = (18, 18, 26)
@@ -285,6 +288,78 @@ def skeleton_figure(frame_result: Mapping, *, volume_points: Sequence | None = N
     draw.text((8, 4), line1, fill=TEXT_COLOR, font=_font(16))
     draw.text((8, 25), line2, fill=TEXT_COLOR, font=_font(14))
     return _save(img, out_png)
+
+
+def graph_figure(graph: nx.Graph, out_png: str | Path, *, labels: Mapping | None = None,
+                 title: str = "", size: tuple[int, int] = (640, 480)) -> Path:
+    """Node-link drawing of a skeleton or model graph, coloured by label (section 3.2).
+
+    Parameters
+    ----------
+    graph : networkx.Graph
+        Nodes with ``label`` (unless given in ``labels``) and normalised ``volume``
+        (disc area ~ volume).
+    out_png : path
+        Written atomically.
+    labels : mapping node -> label, optional
+        Overrides the nodes' ``label`` attributes.
+    title : str
+        Drawn top left.
+    size : (width, height)
+        Pixels.
+
+    Returns
+    -------
+    Path of the PNG.
+    """
+    w, h = size
+    g = nx.Graph()
+    for n, d in graph.nodes(data=True):
+        g.add_node(n, label=(labels or {}).get(n, d.get("label", "UNLABELED")),
+                   volume=float(d.get("volume", 0.0)))
+    g.add_edges_from(graph.edges())
+    img = Image.new("RGB", (w, h), BACKGROUND)
+    top = TITLE_PX if title else 0
+    _draw_graph(img, (0, top, w, h), g, {})
+    if title:
+        ImageDraw.Draw(img).text((8, 8), title, fill=TEXT_COLOR, font=_font(16))
+    return _save(img, out_png)
+
+
+def skeleton_preview(graph: nx.Graph, labels: Mapping, out_png: str | Path, *,
+                     size: tuple[int, int] = (360, 200)) -> bool:
+    """Small preview of a skeleton graph: front (x-z) and top (x-y) views side by side.
+
+    Branch polylines come from the nodes' ``points_m`` ((n, 3) metres), coloured by
+    ``labels`` (section 3.2) and drawn like :func:`skeleton_figure`'s views.
+
+    Returns
+    -------
+    bool
+        False (and nothing written) if no node has points.
+    """
+    branches = [(str(labels.get(n, "UNLABELED")), np.asarray(d["points_m"], float).reshape(-1, 3),
+                 list(d.get("end_types") or []))
+                for n, d in sorted(graph.nodes(data=True))
+                if d.get("points_m") is not None and len(d["points_m"])]
+    if not branches:
+        return False
+    w, h = size
+    panel = w // 2
+    allp = np.concatenate([p for _, p, _ in branches])
+    lo, hi = allp.min(0), allp.max(0)
+    center = (lo + hi) / 2
+    span_h = max(hi[0] - lo[0], 1e-3)
+    span_v = max(hi[2] - lo[2], hi[1] - lo[1], 1e-3)
+    scale = 0.88 * min(panel / span_h, (h - CAPTION_PX) / span_v)
+    img = Image.new("RGB", (w, h), BACKGROUND)
+    junctions = _junctions(branches)
+    for i, (axes, cap) in enumerate((((0, 2), "front (x-z)"), ((0, 1), "top (x-y)"))):
+        _draw_view(img, (i * panel, 0, (i + 1) * panel, h), axes, cap, branches, junctions,
+                   {}, None, center, scale)
+    ImageDraw.Draw(img).line([(panel, 0), (panel, h)], fill=(60, 60, 70), width=1)
+    _save(img, out_png)
+    return True
 
 
 def _save(img: Image.Image, out_png) -> Path:

@@ -21,7 +21,8 @@ def _loops_text(m) -> str:
 
 
 def run(args) -> int:
-    from mgdb_tools.textview import graph_text, render_graph_png
+    from mgdb_tools.textview import graph_text
+    from volcap.plots import graph_figure
     from volcap.mgdb.database import load_database
 
     db = load_database(args.db)
@@ -35,6 +36,6 @@ def run(args) -> int:
     print("provenance: " + ", ".join(f"{k}={v}" for k, v in m.provenance.items()))
     print(graph_text(m.graph))
     if args.png:
-        render_graph_png(m.graph, args.png, title=f"{m.id}: {m.topology}")
+        graph_figure(m.graph, args.png, title=f"{m.id}: {m.topology}")
         print(f"wrote {args.png}")
     return 0
