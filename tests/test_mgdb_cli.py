@@ -12,7 +12,7 @@ import yaml
 from PIL import Image
 
 from mgdb_tools.cli import COMMANDS, main
-from mgdb_tools.commands.merge import merge_databases
+from volcap.mgdb.ops import merge_databases
 from mgdb_tools.queue import build_queue, load_queue, suggest
 from volcap.labels import topology_signature
 from volcap.mgdb.database import ModelGraph, create_database, load_database, write_graph

@@ -44,7 +44,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--k3", type=float, default=None, metavar="X",
                    help="branch-height matching weight written into a NEW database's mgdb.yaml "
                         "(our extension; default 1.0, measured in docs/matching.md; 0 = the paper)")
+    p.add_argument("--wait", metavar="SECONDS", type=float, nargs="?", const=float("inf"),
+                   default=0.0, help="wait (without SECONDS: as long as it takes) for a database "
+                                     "another writer or reviewer holds; default: refuse at once")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def _waiting(holder: str) -> None:
+    print(f"mgdb generate: waiting: {holder}", file=sys.stderr, flush=True)
 
 
 def run(args) -> int:
@@ -89,11 +96,14 @@ def run(args) -> int:
                            f"--k3 only applies to new databases (edit mgdb.yaml to change it)")
     writer = generate(args.db, units, jobs=args.jobs, executor=args.executor,
                       dedupe_cost=args.dedupe_cost, progress=not args.quiet,
-                      k3=RECOMMENDED_K3 if args.k3 is None else args.k3)
+                      k3=RECOMMENDED_K3 if args.k3 is None else args.k3,
+                      wait=args.wait, on_wait=_waiting)
     s = writer.summary
     print(f"{args.db}: {s['stored']} new, {s['duplicate']} duplicates, {s['failed']} failed, "
           f"{s['skipped (done earlier)']} skipped (done earlier); "
           f"{len(writer.db.graphs)} graphs, {len({m.topology for m in writer.db.graphs.values()})} topologies")
+    if s["recovered"]:
+        print(f"  journal repaired: {s['recovered']} stored entries it did not list (run killed)")
     for topo, n in sorted(writer.new_by_topology.items()):
         print(f"  new {n:3d}  {topo}")
     for key, reason in writer.failures:

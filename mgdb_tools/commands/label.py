@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from volcap.cli.tools import CLIError
+from volcap.mgdb.ops import relabel_entry
 
 
 def add_arguments(parser):
@@ -10,33 +11,21 @@ def add_arguments(parser):
     parser.add_argument("--db", required=True, metavar="DB", help="database directory")
     parser.add_argument("--set", dest="assignments", action="append", required=True,
                         metavar="NODE=LABEL", help="new Table 1 label of a node (repeatable)")
-    parser.add_argument("--topology", help="also set the topology class name")
-
-
-def _node_key(text, nodes):
-    for n in nodes:
-        if str(n) == text:
-            return n
-    raise CLIError(f"no node {text!r} (nodes: {', '.join(str(n) for n in nodes)})")
+    parser.add_argument("--topology", help="set the topology class name (default: the signature "
+                                           "of the new labels)")
+    parser.add_argument("--wait", metavar="SECONDS", type=float, nargs="?", const=float("inf"),
+                        default=0.0, help="wait for a database another writer holds "
+                                          "(default: refuse at once)")
 
 
 def run(args) -> int:
-    from volcap.labels import LABEL_NAMES
-    from volcap.mgdb.database import load_database, relabel, write_graph
-
-    db = load_database(args.db)
-    if args.id not in db.graphs:
-        raise CLIError(f"{args.db}: no graph {args.id!r}")
-    model = db.graphs[args.id]
     changes = {}
     for item in args.assignments:
         node, sep, lab = item.partition("=")
         if not sep:
             raise CLIError(f"--set {item!r}: expected NODE=LABEL")
-        lab = lab.strip().upper()
-        if lab not in db.labels:
-            raise CLIError(f"--set {item!r}: unknown label {lab!r} (valid: {', '.join(LABEL_NAMES)})")
-        changes[_node_key(node.strip(), list(model.graph.nodes))] = lab
-    write_graph(args.db, relabel(model, changes, args.topology))
-    print(f"{args.id}: " + ", ".join(f"{n}={lab}" for n, lab in changes.items()))
+        changes[node.strip()] = lab.strip().upper()
+    model = relabel_entry(args.db, args.id, changes, args.topology, timeout=args.wait)
+    print(f"{args.id}: " + ", ".join(f"{n}={lab}" for n, lab in changes.items())
+          + f"; topology {model.topology}")
     return 0

@@ -2,21 +2,18 @@
 
 from __future__ import annotations
 
-from volcap.cli.tools import CLIError
+from volcap.mgdb.ops import remove_entry
 
 
 def add_arguments(parser):
     parser.add_argument("id", metavar="ID", help="graph id")
     parser.add_argument("--db", required=True, metavar="DB", help="database directory")
+    parser.add_argument("--wait", metavar="SECONDS", type=float, nargs="?", const=float("inf"),
+                        default=0.0, help="wait for a database another writer holds "
+                                          "(default: refuse at once)")
 
 
 def run(args) -> int:
-    from volcap.mgdb.database import load_database, remove_graph
-
-    load_database(args.db)  # refuse to edit a database that does not validate
-    try:
-        remove_graph(args.db, args.id)
-    except KeyError as exc:
-        raise CLIError(exc.args[0]) from None
+    remove_entry(args.db, args.id, timeout=args.wait)
     print(f"removed {args.id}")
     return 0

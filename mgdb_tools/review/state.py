@@ -16,8 +16,14 @@ item's whole label map and any typed topology name), so a killed session resumes
 with the labels as they were on screen; a decision on the item supersedes them.
 
 Only entries whose provenance names this queue (``queue``, ``queue_item``) are
-ever removed. A torn last line (power loss mid-write) is dropped. The DB lock
-is held for the whole session, so a second reviewer is refused with a message.
+ever removed. A torn last line (power loss mid-write) is dropped.
+
+One reviewer per queue and one writer per database: the session holds the
+queue lock (``QUEUE/.review.lock``) and the DB lock for its whole life, so a
+second reviewer of the same queue (whatever database it names) or of the same
+database is refused with a message naming the holder.
+Both are ``flock`` locks (:mod:`volcap.mgdb.lock`): released on exit, and a
+lock left by a killed session is taken over.
 """
 
 from __future__ import annotations
@@ -31,17 +37,36 @@ from pathlib import Path
 
 import yaml
 
-from volcap.mgdb.lock import DatabaseLock
+from volcap.mgdb.lock import DatabaseLock, DirectoryLock, LockHeld
 from mgdb_tools.queue import load_queue
 from volcap.labels import LABELS, topology_signature
 from volcap.mgdb.database import (ModelGraph, graph_from_skeleton_graph, graph_path, load_database,
                          remove_graph, write_graph)
 
-__all__ = ["ReviewSession", "JOURNAL_NAME", "DECISIONS"]
+__all__ = ["ReviewSession", "JOURNAL_NAME", "DECISIONS", "QUEUE_LOCK_NAME", "QueueLock",
+           "QueueLocked"]
 
 JOURNAL_NAME = "decisions.jsonl"
+QUEUE_LOCK_NAME = ".review.lock"
 #: Journal actions that decide an item (and can be undone).
 DECISIONS = ("accept", "reject")
+
+
+class QueueLocked(LockHeld):
+    """Another session reviews the queue (message is one line naming the holder)."""
+
+
+class QueueLock(DirectoryLock):
+    """The lock of one queue directory (``QUEUE/.review.lock``), held by its one reviewer.
+
+    Without it two reviewers of one queue (into different databases) append to
+    the same journal: duplicate ``seq`` numbers, and each session's reconcile
+    copies the other's accepts into its own database.
+    """
+
+    kind = "queue"
+    lock_name = QUEUE_LOCK_NAME
+    error = QueueLocked
 
 
 def _now() -> str:
@@ -113,20 +138,23 @@ class ReviewSession:
         self.db_path = Path(db_path)
         self.reviewer = reviewer or _reviewer_default()
         self.journal_path = Path(queue_dir) / JOURNAL_NAME
+        self._queue_lock = QueueLock(queue_dir, role="reviewer", reviewer=self.reviewer)
         self._lock = DatabaseLock(self.db_path, role="reviewer", reviewer=self.reviewer)
         self._lock.acquire()
         try:
+            self._queue_lock.acquire()
             load_database(self.db_path)  # refuse to write into a broken DB
             self.records = read_journal(self.journal_path)
             self._seq = max((r.get("seq", 0) for r in self.records), default=0)
             self.reconcile()
         except BaseException:
-            self._lock.release()
+            self.close()
             raise
 
     # ------------------------------------------------------------ lifecycle
     def close(self) -> None:
         self._lock.release()
+        self._queue_lock.release()
 
     def __enter__(self):
         return self

@@ -42,7 +42,7 @@ from volcap.mgdb.schema import (  # noqa: F401
 __all__ = ["SCHEMA_VERSION", "Problem", "MGDBError", "ModelGraph", "Database",
            "load_database", "validate_database", "create_database", "write_graph",
            "remove_graph", "graph_from_skeleton_graph", "next_id", "relabel",
-           "label_table", "graph_path", "NORM_TOL"]
+           "label_table", "graph_path", "NORM_TOL", "read_header", "read_entry"]
 
 @dataclass(frozen=True, eq=False)
 class ModelGraph:
@@ -245,8 +245,53 @@ def load_database(path) -> Database:
 # ------------------------------------------------------------------- writing
 
 def _lock(db_path):
-    # Imported lazily: the lock lives with the authoring tools.
     return database_lock(db_path, role="writer")
+
+
+def read_header(db_path) -> dict:
+    """Read and check ``DB/mgdb.yaml`` alone (no graph is read).
+
+    For writers that change one entry: they take the lock, then read only the
+    header and that entry instead of the whole database. Raises
+    :class:`MGDBError` naming ``mgdb.yaml`` and every problem.
+    """
+    root = Path(db_path)
+    if not (root / "mgdb.yaml").is_file():
+        raise MGDBError([Problem("mgdb.yaml", "<file>", f"missing (is {root} an MGDB?)")])
+    problems: list[Problem] = []
+    header = _read_yaml(root / "mgdb.yaml", "mgdb.yaml", problems)
+    if header is not None:
+        problems += check_header_dict(header)
+    if problems:
+        raise MGDBError(problems)
+    return header
+
+
+def read_entry(db_path, graph_id: str, labels=None) -> ModelGraph:
+    """Read and check the single entry ``graphs/<graph_id>.yaml``.
+
+    ``labels`` (names, e.g. the header's label table) restricts the allowed node
+    labels. Raises ``KeyError`` if there is no such entry and :class:`MGDBError`
+    if it is invalid (as :func:`validate_database` would report it).
+    """
+    if not _ID_RE.match(str(graph_id)):
+        raise KeyError(f"invalid graph id {graph_id!r}")
+    path = graph_path(db_path, graph_id)
+    rel = f"graphs/{path.name}"
+    if not path.is_file():
+        raise KeyError(f"{db_path}: no graph {graph_id!r}")
+    problems: list[Problem] = []
+    data = _read_yaml(path, rel, problems)
+    if data is None and not problems:
+        problems.append(Problem(rel, "<root>", "empty file"))
+    if data is not None:
+        allowed = None if labels is None else set(labels)
+        problems += check_graph_dict(data, rel, allowed)
+        if not problems and data.get("id") != graph_id:
+            problems.append(Problem(rel, "id", f"id {data.get('id')!r} differs from the file name {graph_id!r}"))
+    if problems:
+        raise MGDBError(problems)
+    return ModelGraph.from_dict(data, rel)
 
 
 def _dump(data) -> str:
