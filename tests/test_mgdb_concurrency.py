@@ -49,9 +49,32 @@ def script(tmp_path, name, text) -> Path:
     return p
 
 
+_STARTED: list[subprocess.Popen] = []
+
+
+@pytest.fixture(autouse=True)
+def _no_process_left_behind():
+    """A failed test must not leave a child waiting for its go file forever."""
+    yield
+    while _STARTED:
+        proc = _STARTED.pop()
+        if proc.poll() is None:
+            proc.kill()
+        proc.communicate()
+
+
 def start(path, *argv, **env):
-    return subprocess.Popen([sys.executable, str(path), *map(str, argv)], stdout=subprocess.PIPE,
+    proc = subprocess.Popen([sys.executable, str(path), *map(str, argv)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, env={**ENV, **env})
+    _STARTED.append(proc)
+    return proc
+
+
+def start_mgdb(*argv):
+    proc = subprocess.Popen([sys.executable, "-m", "mgdb_tools.cli", *map(str, argv)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    _STARTED.append(proc)
+    return proc
 
 
 def finish(proc):
@@ -241,11 +264,8 @@ def test_entry_overwritten_by_another_unit_is_generated_again(tmp_path):
 def test_two_real_generate_runs_on_one_database(tmp_path):
     """The reported case with OSMesa rendering: the later run waits, nothing is lost."""
     db = tmp_path / "gc"
-    cmd = [sys.executable, "-m", "mgdb_tools.cli", "generate", str(db), "--quiet"]
-    a = subprocess.Popen(cmd + ["--poses", "t_pose,legs_together", "--wait"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env=ENV)
-    b = subprocess.Popen(cmd + ["--poses", "arms_on_body,hands_clasped", "--wait"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    a = start_mgdb("generate", db, "--quiet", "--poses", "t_pose,legs_together", "--wait")
+    b = start_mgdb("generate", db, "--quiet", "--poses", "arms_on_body,hands_clasped", "--wait")
     (ra, out_a, err_a), (rb, out_b, err_b) = finish(a), finish(b)
     assert (ra, rb) == (0, 0), (err_a, err_b)
     final = journal_agrees(db)
@@ -326,9 +346,7 @@ def test_label_with_wait_keeps_both_changes(db, tmp_path):
     go = tmp_path / "go"
     a = start(drv, "label", "syn-0002", "--db", db, "--set", "2=LOWARM_A", GO_FILE=str(go))
     assert a.stdout.readline().split() == ["writing", "syn-0002"]
-    b = subprocess.Popen([sys.executable, "-m", "mgdb_tools.cli", "label", "syn-0002", "--db", str(db),
-                          "--set", "3=LOWARM_B", "--wait", "120"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env=ENV)
+    b = start_mgdb("label", "syn-0002", "--db", db, "--set", "3=LOWARM_B", "--wait", "120")
     go.touch()
     assert finish(a)[0] == 0 and finish(b)[0] == 0
     got = labels_of(db, "syn-0002")
