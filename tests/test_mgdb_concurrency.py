@@ -37,7 +37,7 @@ STAR = {0: "BODY", 1: "HEAD", 2: "ARM_A", 3: "ARM_B", 4: "LEG_A", 5: "LEG_B"}
 
 def run_mgdb(*argv, check_one_line=False):
     r = subprocess.run([sys.executable, "-m", "mgdb_tools.cli", *map(str, argv)],
-                       capture_output=True, text=True, env=ENV, timeout=TIMEOUT)
+                       capture_output=True, text=True, env=ENV, timeout=TIMEOUT, check=False)
     if check_one_line and r.returncode == 2:
         assert r.stderr.count("\n") == 1, r.stderr
     return r
@@ -266,7 +266,7 @@ def test_two_real_generate_runs_on_one_database(tmp_path):
     db = tmp_path / "gc"
     a = start_mgdb("generate", db, "--quiet", "--poses", "t_pose,legs_together", "--wait")
     b = start_mgdb("generate", db, "--quiet", "--poses", "arms_on_body,hands_clasped", "--wait")
-    (ra, out_a, err_a), (rb, out_b, err_b) = finish(a), finish(b)
+    (ra, _, err_a), (rb, _, err_b) = finish(a), finish(b)
     assert (ra, rb) == (0, 0), (err_a, err_b)
     final = journal_agrees(db)
     names = ["t_pose", "legs_together", "arms_on_body", "hands_clasped"]

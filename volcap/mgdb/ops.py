@@ -19,8 +19,17 @@ from pathlib import Path
 
 from volcap.errors import VolcapError
 from volcap.labels import LABEL_NAMES, topology_signature
-from volcap.mgdb.database import (Database, ModelGraph, create_database, load_database, read_entry,
-                                  read_header, relabel, remove_graph, write_graph)
+from volcap.mgdb.database import (
+    Database,
+    ModelGraph,
+    create_database,
+    load_database,
+    read_entry,
+    read_header,
+    relabel,
+    remove_graph,
+    write_graph,
+)
 from volcap.mgdb.lock import database_lock
 
 __all__ = ["DatabaseOpError", "MergeReport", "merge_databases", "database_stats",
