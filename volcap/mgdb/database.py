@@ -327,11 +327,11 @@ def read_header(db_path) -> dict:
     """
     root = Path(db_path)
     if not (root / "mgdb.yaml").is_file():
-        raise MGDBError([Problem("mgdb.yaml", "<file>", f"missing (is {root} an MGDB?)")])
+        raise MGDBError([Problem(str(root / "mgdb.yaml"), "<file>", f"missing (is {root} an MGDB?)")])
     problems: list[Problem] = []
-    header = _read_yaml(root / "mgdb.yaml", "mgdb.yaml", problems)
+    header = _read_yaml(root / "mgdb.yaml", problems)
     if header is not None:
-        problems += check_header_dict(header)
+        problems += check_header_dict(header, str(root / "mgdb.yaml"))
     if problems:
         raise MGDBError(problems)
     return header
@@ -347,11 +347,11 @@ def read_entry(db_path, graph_id: str, labels=None) -> ModelGraph:
     if not _ID_RE.match(str(graph_id)):
         raise KeyError(f"invalid graph id {graph_id!r}")
     path = graph_path(db_path, graph_id)
-    rel = f"graphs/{path.name}"
+    rel = str(path)
     if not path.is_file():
         raise KeyError(f"{db_path}: no graph {graph_id!r}")
     problems: list[Problem] = []
-    data = _read_yaml(path, rel, problems)
+    data = _read_yaml(path, problems)
     if data is None and not problems:
         problems.append(Problem(rel, "<root>", "empty file"))
     if data is not None:
