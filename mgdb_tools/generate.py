@@ -17,6 +17,7 @@ without bloat. Re-running resumes: the outcome of every unit is journalled in
 from __future__ import annotations
 
 import json
+import multiprocessing as mp
 import os
 import re
 import sys
@@ -27,10 +28,31 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import networkx as nx
+import numpy as np
+from tqdm import tqdm
 
+from synth.body import PART_NAMES, load_body
+from synth.bvh import read_bvh
+from synth.groundtruth import voxelize
+from synth.poses import (
+    arm_mix_triples,
+    jitter_pose,
+    load_library,
+    mix_pairs,
+    mix_poses,
+    random_pose,
+)
+from synth.render import Renderer
+from synth.retarget import retarget
+from synth.skinning import pose_body
+from volcap.hull.cameras import studio8
+from volcap.hull.carving import Carver
+from volcap.matching.attributes import add_height
 from volcap.matching.edit_distance import graph_edit_distance
+from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
 from volcap.mgdb.database import ModelGraph, create_database, load_database, write_graph
 from volcap.mgdb.lock import DatabaseLock
+from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
 
 __all__ = ["WorkUnit", "plan_units", "run_unit", "unit_key", "Writer", "generate"]
 
@@ -76,7 +98,6 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
     base += [dict(kind="variant", name=f"{p}~{seed}-{i}", seed=seed, index=i, jitter_deg=jitter_deg)
              for p in poses for i in range(variants)]
     if mix and poses:
-        from synth.poses import arm_mix_triples, load_library, mix_pairs
         lib = load_library()
         base += [dict(kind="mix", name=f"{u}+{lo}") for u, lo in mix_pairs(lib, poses)]
         base += [dict(kind="mix", name=f"{a}+{lo}+{a}+{b}")
@@ -99,11 +120,6 @@ _CACHE: dict = {}
 
 
 def _worker_state(unit: WorkUnit):
-    from synth.body import load_body
-    from synth.render import Renderer
-    from volcap.hull.cameras import studio8
-    from volcap.hull.carving import Carver
-
     if "rig" not in _CACHE:
         _CACHE["rig"] = studio8()
         _CACHE["renderer"] = Renderer(_CACHE["rig"])
@@ -119,7 +135,6 @@ def _worker_state(unit: WorkUnit):
 def _library() -> dict:
     """The pose library, parsed once per process (36 ms a parse, thousands of units)."""
     if "library" not in _CACHE:
-        from synth.poses import load_library
         _CACHE["library"] = load_library()
     return _CACHE["library"]
 
@@ -134,15 +149,12 @@ def _unit_pose(unit: WorkUnit, body):
         pose = _library()[unit.name]
         return pose.rotations, pose.topology
     if unit.kind == "variant":
-        import numpy as np
-        from synth.poses import jitter_pose
         base = unit.name.split("~", 1)[0]
         rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0),
                                      sum(map(ord, base))])
         pose = jitter_pose(_library()[base], rng, sd_deg=unit.jitter_deg)
         return pose.rotations, pose.topology
     if unit.kind == "mix":
-        from synth.poses import mix_poses
         lib = _library()
         names = unit.name.split("+")  # upper+legs[+left arm+right arm]
         if len(names) not in (2, 4) or any(n not in lib for n in names):
@@ -150,13 +162,9 @@ def _unit_pose(unit: WorkUnit, body):
         arms = dict(zip(("left_arm", "right_arm"), (lib[n] for n in names[2:])))
         return mix_poses(lib[names[0]], lib[names[1]], **arms).rotations, None
     if unit.kind == "random":
-        import numpy as np
-        from synth.poses import random_pose
         rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0)])
         return random_pose(rng).rotations, None
     if unit.kind == "bvh":
-        from synth.bvh import read_bvh
-        from synth.retarget import retarget
         key = ("bvh", unit.bvh)
         if key not in _CACHE:
             _CACHE[key] = read_bvh(unit.bvh)
@@ -173,11 +181,6 @@ def run_unit(unit: WorkUnit) -> dict:
     """
     t0 = time.perf_counter()
     try:
-        from synth.skinning import pose_body
-        from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
-        from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
-        from synth.groundtruth import voxelize
-
         renderer, carver, body = _worker_state(unit)
         rotations, declared = _unit_pose(unit, body)
         posed = pose_body(body, rotations)
@@ -188,11 +191,9 @@ def run_unit(unit: WorkUnit) -> dict:
             raise RuntimeError("empty visual hull")
         res = skeleton_stages(hull, config)
         gt, gt_parts = voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=unit.pitch)
-        from synth.body import PART_NAMES
         labels = ground_truth_labels(res.skeleton, res.graph, gt, gt_parts, PART_NAMES)
         g = res.graph
         if any("height" not in d for _, d in g.nodes(data=True)):
-            from volcap.matching.attributes import add_height
             add_height(g)
         prov = {"kind": "synthetic", "unit": unit.kind, "name": unit.name,
                 "body": {"height_scale": unit.height_scale, "thickness_scale": unit.thickness_scale},
@@ -431,7 +432,6 @@ def _execute(units: list[WorkUnit], jobs: int, executor: str | None) -> Iterator
         for u in units:
             yield run_unit(u)
         return
-    import multiprocessing as mp
     # spawn: forking a process that holds a GL context hangs (OSMesa). Workers are
     # replaced after UNITS_PER_WORKER units: a 6,000-unit run got a worker OOM-killed
     # at 12 GB (OSMesa kept ~3 MB per render, now renewed by synth.render; trimesh's
@@ -460,7 +460,6 @@ def generate(db_path, units: list[WorkUnit], *, jobs: int = 1, executor: str | N
 
 def _run(writer: Writer, units: list[WorkUnit], jobs: int, executor: str | None,
          progress: bool) -> None:
-    from tqdm import tqdm
 
     todo = writer.pending(units)
     writer.summary["skipped (done earlier)"] = len(units) - len(todo)

@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 
 import networkx as nx
 import numpy as np
+from rich.text import Text
 
 from volcap.labels import label_color
 
@@ -102,7 +103,6 @@ def projection_text(branches: Sequence[tuple], labels: Mapping, width: int = 36,
     -------
     rich.text.Text
     """
-    from rich.text import Text
 
     arrays = [(n, np.asarray(p, dtype=float).reshape(-1, 2)) for n, p in branches]
     allp = [p for _, p in arrays if len(p)]

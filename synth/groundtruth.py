@@ -13,6 +13,8 @@ slim body by tens of percent at 2 cm.)
 from __future__ import annotations
 
 import numpy as np
+import trimesh
+from scipy.spatial import cKDTree
 
 from volcap.volume import Volume
 
@@ -75,8 +77,6 @@ def voxelize(vertices, faces, vertex_part=None, *, pitch: float = 0.02,
     Uses ``trimesh.Trimesh.contains`` (ray casting through embree when
     ``embreex`` is installed). Paper section 2.1 (volume at 2 cm), 2.3.2b (CAD data).
     """
-    import trimesh
-    from scipy.spatial import cKDTree
 
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)

@@ -6,6 +6,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
+from PIL import Image, ImageDraw
 
 __all__ = ["montage"]
 
@@ -31,7 +32,6 @@ def montage(views: Sequence[np.ndarray], labels: Sequence[str] | None = None, *,
     -------
     (H', W', 3) uint8 ndarray
     """
-    from PIL import Image, ImageDraw
 
     if len(views) == 0:
         raise ValueError("montage: no views")

@@ -28,10 +28,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import trimesh
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+from scipy.spatial import cKDTree
 
 from volcap.io.yamlio import load_yaml
 
-from .body import PART_NAMES
+from .body import PART_NAMES, load_body
 
 __all__ = ["Pose", "TOPOLOGIES", "PART_GROUPS", "JOINT_LIMITS", "LIBRARY_PATH", "LEG_BONES",
            "ARM_BONES", "TWO_HANDED", "load_library", "jitter_pose", "mix_poses", "mix_pairs",
@@ -145,7 +149,6 @@ def parse_library(data, source: str = "<library>", bones=None) -> dict[str, Pose
     ``ValueError`` naming ``source``, the pose and the key for any problem.
     """
     if bones is None:
-        from .body import load_body
         bones = load_body().bones
     bones = set(bones)
     if not isinstance(data, dict) or not data:
@@ -358,8 +361,6 @@ def mix_pairs(library: dict, names=None, *, exclude=("full",)) -> list[tuple[str
 
 def _mesh_distance_from(posed, sources, limit):
     """Edge-path distance (metres) of every vertex from the ``sources`` vertices."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import dijkstra
 
     n = len(posed.vertices)
     if not sources.any():
@@ -392,8 +393,6 @@ def part_distance(posed, parts_a, parts_b, *, exclude_boundary_m: float = 0.05) 
         border; vertices within this distance of the other set, measured along the
         mesh edges, are left out so that only real contact counts.
     """
-    import trimesh
-    from scipy.spatial import cKDTree
 
     def mask(parts):
         names = (parts,) if isinstance(parts, str) else tuple(parts)

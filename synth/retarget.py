@@ -28,6 +28,7 @@ from scipy.spatial.transform import Rotation
 
 from .body import Body
 from .bvh import Motion
+from .skinning import pose_body
 
 __all__ = ["CMU_UNITS_TO_M", "BVH_TO_WORLD", "TABLES", "TABLE_CMU_3DSMAX", "TABLE_CMU_MB",
            "detect_table", "retarget", "bvh_directions", "rotations_from_directions"]
@@ -296,7 +297,6 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
 
 def _lowest(body, rotations, t) -> float:
     """Height to add so the posed skin's lowest vertex is on z = 0."""
-    from .skinning import pose_body
     return -float(pose_body(body, rotations, root_translation=t, floor=False).vertices[:, 2].min())
 
 

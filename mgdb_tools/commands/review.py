@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sys
 
+from mgdb_tools.review.app import ReviewApp
+from mgdb_tools.review.state import ReviewSession
 from volcap.cli.tools import CLIError
 
 
@@ -14,9 +16,6 @@ def add_arguments(parser):
 
 
 def run(args) -> int:
-    from mgdb_tools.review.app import ReviewApp
-    from mgdb_tools.review.state import ReviewSession
-
     # Opened before the UI starts: a held lock or a broken queue is a one-line error.
     session = ReviewSession(args.queue, args.db, args.reviewer)
     if not session.items:

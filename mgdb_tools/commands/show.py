@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from mgdb_tools.textview import graph_text
 from volcap.cli.tools import CLIError
+from volcap.mgdb.database import load_database
+from volcap.plots import graph_figure
 
 
 def add_arguments(parser):
@@ -21,10 +24,6 @@ def _loops_text(m) -> str:
 
 
 def run(args) -> int:
-    from mgdb_tools.textview import graph_text
-    from volcap.plots import graph_figure
-    from volcap.mgdb.database import load_database
-
     db = load_database(args.db)
     if args.id not in db.graphs:
         raise CLIError(f"{args.db}: no graph {args.id!r}")

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
+from volcap.mgdb.database import MGDBError, load_database
+
 
 def add_arguments(parser):
     parser.add_argument("db", metavar="DB", help="database directory")
 
 
 def run(args) -> int:
-    from volcap.mgdb.database import MGDBError, load_database
-
     # Always the YAML files, never the index; each read once.
     try:
         db = load_database(args.db, use_index=False)

@@ -37,11 +37,17 @@ import re
 from datetime import datetime, timezone
 from pathlib import Path
 
-from volcap.mgdb.lock import DatabaseLock, DirectoryLock, LockHeld
 from mgdb_tools.queue import load_queue
 from volcap.labels import LABELS, topology_signature
-from volcap.mgdb.database import (ModelGraph, graph_from_skeleton_graph, graph_path, load_database,
-                         remove_graph, write_graph)
+from volcap.mgdb.database import (
+    ModelGraph,
+    graph_from_skeleton_graph,
+    graph_path,
+    load_database,
+    remove_graph,
+    write_graph,
+)
+from volcap.mgdb.lock import DatabaseLock, DirectoryLock, LockHeld
 
 __all__ = ["ReviewSession", "JOURNAL_NAME", "DECISIONS", "QUEUE_LOCK_NAME", "QueueLock",
            "QueueLocked"]

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from synth.poses import load_library
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--library", metavar="YAML", default=None,
@@ -11,8 +13,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
-    from synth.poses import load_library
-
     library = load_library(args.library)
     rows = [(p.name, p.topology or "-", p.description) for p in library.values()]
     w0 = max(len("name"), *(len(r[0]) for r in rows))

@@ -3,8 +3,20 @@
 from __future__ import annotations
 
 import argparse
+import io
 
+from PIL import Image
+
+from synth.body import load_body
+from synth.frames import resolve_pose_names
+from synth.montage import montage
+from synth.poses import load_library
+from synth.render import Renderer
+from synth.skinning import pose_body
 from volcap.cli.tools import CLIError
+from volcap.io.atomic import atomic_write_bytes
+
+from .render import load_rig_arg
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -20,19 +32,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
-    import io
 
-    from PIL import Image
 
-    from synth.body import load_body
-    from synth.frames import resolve_pose_names
-    from synth.montage import montage
-    from synth.poses import load_library
-    from synth.render import Renderer
-    from synth.skinning import pose_body
-    from volcap.io.atomic import atomic_write_bytes
 
-    from .render import load_rig_arg
 
     if not str(args.out).lower().endswith(".png"):
         raise CLIError(f"--out: {args.out}: expected a .png file name")
