@@ -437,7 +437,7 @@ def _execute(units: list[WorkUnit], jobs: int, executor: str | None) -> Iterator
     # at 12 GB (OSMesa kept ~3 MB per render, now renewed by synth.render; trimesh's
     # voxelisation fragments the heap), and a new process starts clean.
     # multiprocessing.Pool, not ProcessPoolExecutor(max_tasks_per_child=...), which
-    # deadlocks on Python 3.11 once a worker retires (CPython gh-115634).
+    # deadlocks on Python 3.11 once a worker retires (https://github.com/python/cpython/issues/115634).
     with mp.get_context("spawn").Pool(max(1, jobs), maxtasksperchild=UNITS_PER_WORKER) as pool:
         yield from pool.imap_unordered(run_unit, units, chunksize=1)
 

@@ -33,6 +33,12 @@ MAX_LINES = 600
 #: A kernel module (``_something_kernel``) is private to its subpackage.
 KERNEL = re.compile(r"_\w+_kernel")
 TRACKER = re.compile(r"\b(?:issue|ticket|tracker|bug)s?[\s#-]*\d+\b|\bGH-\d+\b", re.IGNORECASE)
+#: An upstream bug cited by its address says where to read more; our own numbers do not.
+URL = re.compile(r"https?://\S+")
+
+
+def _tracker_number(line: str) -> bool:
+    return bool(TRACKER.search(URL.sub("", line)))
 #: A docstring that only stands in for one: "placeholder", "TODO", "TBD", ...
 PLACEHOLDER = re.compile(r"^\s*(?:placeholder|todo|tbd|fixme|xxx)\b", re.IGNORECASE)
 
@@ -289,7 +295,7 @@ def test_no_placeholder_docstrings():
 
 def test_no_tracker_numbers_in_code():
     bad = [f"{s.rel}:{n}: {line.strip()}" for s in sources()
-           for n, line in enumerate(s.text.splitlines(), 1) if TRACKER.search(line)]
+           for n, line in enumerate(s.text.splitlines(), 1) if _tracker_number(line)]
     assert not bad, ("issue/tracker numbers in code (cite the paper's section or say why):\n"
                      + "\n".join(bad))
 
@@ -314,6 +320,8 @@ def test_the_rules_see_a_cycle_a_private_import_and_a_deferred_import(tmp_path):
                      "labels": True}
     assert TRACKER.search("see issue 12") and TRACKER.search("Issue-6 floors")
     assert not TRACKER.search("tissue 3") and not TRACKER.search("section 2.3")
+    assert _tracker_number("as in gh-115634") and not _tracker_number(
+        "(https://github.com/python/cpython/issues/115634)")
     assert find_cycles({"a": ["b"], "b": ["c"], "c": ["a"], "d": ["a"]}) == [["a", "b", "c", "a"]]
     assert find_cycles({"a": ["b", "c"], "b": ["c"], "c": []}) == []
     assert PLACEHOLDER.match("Placeholder.") and PLACEHOLDER.match("TODO")

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from volcap.mgdb.database import MGDBError, load_database
+from volcap.mgdb.database import load_database
+from volcap.mgdb.schema import MGDBError
 
 
 def add_arguments(parser):

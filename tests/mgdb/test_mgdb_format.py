@@ -11,9 +11,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from volcap.labels import LABEL_NAMES, topology_signature
-from volcap.mgdb.database import (Database, MGDBError, ModelGraph, Problem, create_database,
-                         graph_from_skeleton_graph, load_database, next_id, relabel,
-                         remove_graph, validate_database, write_graph)
+from volcap.mgdb.database import (Database, ModelGraph, create_database, graph_from_skeleton_graph,
+                                  load_database, next_id, relabel, remove_graph, validate_database,
+                                  write_graph)
+from volcap.mgdb.schema import MGDBError, Problem
 
 # A free-limbs star: body in the middle, head, two arms, two legs (Fig. 9 topology).
 STAR = {0: ("BODY", 0.20, 0.40), 1: ("HEAD", 0.12, 0.15), 2: ("ARM_A", 0.17, 0.08),

@@ -31,9 +31,8 @@ from volcap.mgdb.index import Listing, list_graph_files, read_index, write_index
 from volcap.mgdb.lock import database_lock
 
 # The format checks live in mgdb_schema; re-exported here, where they always were.
-from volcap.mgdb.schema import (  # noqa: F401
-    _ID_RE,
-    NORM_TOL,
+from volcap.mgdb.schema import (
+    ID_RE,
     SCHEMA_VERSION,
     MGDBError,
     Problem,
@@ -41,10 +40,10 @@ from volcap.mgdb.schema import (  # noqa: F401
     check_header_dict,
 )
 
-__all__ = ["SCHEMA_VERSION", "Problem", "MGDBError", "ModelGraph", "Database",
+__all__ = ["ModelGraph", "Database",
            "load_database", "validate_database", "create_database", "write_graph",
            "remove_graph", "graph_from_skeleton_graph", "next_id", "relabel",
-           "label_table", "graph_path", "NORM_TOL", "read_header", "read_entry"]
+           "label_table", "graph_path", "read_header", "read_entry"]
 
 @dataclass(frozen=True, eq=False)
 class ModelGraph:
@@ -344,7 +343,7 @@ def read_entry(db_path, graph_id: str, labels=None) -> ModelGraph:
     labels. Raises ``KeyError`` if there is no such entry and :class:`MGDBError`
     if it is invalid (as :func:`validate_database` would report it).
     """
-    if not _ID_RE.match(str(graph_id)):
+    if not ID_RE.match(str(graph_id)):
         raise KeyError(f"invalid graph id {graph_id!r}")
     path = graph_path(db_path, graph_id)
     rel = str(path)
@@ -414,7 +413,7 @@ def remove_graph(db_path, graph_id: str) -> None:
     """Delete entry ``graph_id`` (under the lock); ``KeyError`` if absent."""
     root = Path(db_path)
     target = graph_path(root, graph_id)
-    if not _ID_RE.match(str(graph_id)):
+    if not ID_RE.match(str(graph_id)):
         raise KeyError(f"invalid graph id {graph_id!r}")
     with _lock(root):
         if not target.is_file():

@@ -23,7 +23,8 @@ __all__ = ["SCHEMA_VERSION", "NORM_TOL", "Problem", "MGDBError", "check_header_d
 SCHEMA_VERSION = 1
 #: Tolerance on the sums of the normalised attributes.
 NORM_TOL = 1e-3
-_ID_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
+#: What a graph id may look like (it is also the file name ``graphs/<id>.yaml``).
+ID_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
 _KINDS = {"synthetic", "captured"}
 
 
@@ -138,7 +139,7 @@ def check_graph_dict(data, file: str, labels: set | None = None) -> list[Problem
     for key in ("id", "topology", "provenance", "nodes", "edges"):
         if key not in data:
             out.append(P(key, "missing key"))
-    if "id" in data and not (isinstance(data["id"], str) and _ID_RE.match(data["id"])):
+    if "id" in data and not (isinstance(data["id"], str) and ID_RE.match(data["id"])):
         out.append(P("id", f"expected an id of letters, digits, '_.+-', got {data['id']!r}"))
     if "topology" in data and not (isinstance(data["topology"], str) and data["topology"]):
         out.append(P("topology", "expected a non-empty string"))
