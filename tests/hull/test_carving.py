@@ -313,3 +313,34 @@ def test_min_views_keeps_limbs_outside_some_views_and_equals_brute_force():
     assert strict.n_voxels < loose.n_voxels  # the edge ball is cut where some views miss it
     with pytest.raises(ValueError, match="min_views"):
         carver.carve(masks, min_views=9)
+
+
+def _view_counts_reference(carver):
+    """Cameras seeing each grid centre, one numpy projection per camera and z-slice."""
+    nx, ny, nz = carver.shape
+    count = np.zeros(carver.shape, np.uint8)
+    ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+    for k in range(nz):
+        ijk = np.stack([ii.ravel(), jj.ravel(), np.full(ii.size, k)], axis=1)
+        pts = (carver.ilo + ijk) * carver.pitch
+        for cam in carver.rig:
+            count[:, :, k] += cam.pixel_index(pts)[2].reshape(nx, ny).astype(np.uint8)
+    return count
+
+
+@pytest.mark.parametrize("pitch", [0.02, 0.05])
+def test_seen_by_equals_per_camera_projection_of_every_centre(pitch):
+    # The studio (some cameras do not see the whole common box) and a distorted,
+    # odd-sized rig whose views cut the box differently.
+    distorted = Rig(tuple(
+        Camera.look_at(f"c{i}", (2 * np.cos(a), 2 * np.sin(a), 2.2), (0, 0, 0.9), fx=160,
+                       width=161, height=119, dist=(-0.2 + 0.05 * i, 0.05, 0.002, -0.001, 0.0))
+        for i, a in enumerate(np.linspace(0, 2 * np.pi, 5, endpoint=False))))
+    for rig in (studio8(), distorted):
+        carver = Carver(rig, pitch=pitch)
+        ref = _view_counts_reference(carver)
+        assert len(np.unique(ref)) > 2  # the test sees partial coverage, not all-or-nothing
+        for m in (1, 3, len(rig)):
+            ok, blocks = carver.seen_by(m)
+            np.testing.assert_array_equal(ok, ref >= m)
+            assert blocks.sum() <= carver.n_blocks and blocks.any()

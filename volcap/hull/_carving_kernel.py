@@ -53,6 +53,25 @@ def _pixel(P, X, Y, Z):
 
 
 @njit(parallel=True, cache=True)
+def view_counts(params, ilo, shape, pitch):
+    """Number of cameras (rows of ``params``) that see each voxel centre of the grid."""
+    nx, ny, nz = shape[0], shape[1], shape[2]
+    count = np.zeros((nx, ny, nz), np.uint8)
+    for i in prange(nx):
+        X = (ilo[0] + i) * pitch
+        for j in range(ny):
+            Y = (ilo[1] + j) * pitch
+            for k in range(nz):
+                Z = (ilo[2] + k) * pitch
+                c = 0
+                for q in range(params.shape[0]):
+                    if _pixel(params[q], X, Y, Z)[2]:
+                        c += 1
+                count[i, j, k] = c
+    return count
+
+
+@njit(parallel=True, cache=True)
 def block_footprints(P, ilo, shape, pitch, block, tile):
     """Per block: tile rectangle of the pixels its voxel centres hit, and unseen count.
 

@@ -146,17 +146,13 @@ class Carver:
         """Voxels whose centre at least ``min_views`` cameras see, and the blocks holding any.
 
         Computed once per ``min_views`` (a projection of every grid centre into every
-        camera) and cached.
+        camera, the compiled form of :meth:`volcap.hull.cameras.Camera.pixel_index`)
+        and cached.
         """
         if min_views not in self._views:
             nx, ny, nz = self.shape
-            count = np.zeros(self.shape, np.uint8)
-            ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
-            for k in range(nz):  # one z-slice at a time keeps memory small
-                ijk = np.stack([ii.ravel(), jj.ravel(), np.full(ii.size, k)], axis=1)
-                pts = (self.ilo + ijk) * self.pitch
-                for cam in self.rig:
-                    count[:, :, k] += cam.pixel_index(pts)[2].reshape(nx, ny).astype(np.uint8)
+            count = kern.view_counts(np.stack(self._params), self.ilo,
+                                     np.array(self.shape, np.int64), self.pitch)
             ok = count >= min_views
             b = self.block
             nb = -(-np.array(self.shape) // b)
