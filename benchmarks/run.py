@@ -83,12 +83,12 @@ def bench_end_to_end(repeats: int = 3, mgdb=None) -> dict:
         for _ in range(repeats):
             for _, masks in frames:
                 t0 = time.perf_counter()
-                rec = pipe.run(masks)
+                fr = pipe.run(masks)
                 totals.append((time.perf_counter() - t0) * 1e3)
-                for k, v in rec["timings_ms"].items():
+                for k, v in fr.timings_ms.items():
                     stages.setdefault(k, []).append(v)
-                if "error" in rec:
-                    raise RuntimeError(rec["error"])
+                if fr.error is not None:
+                    raise RuntimeError(fr.error)
     finally:
         if old:
             os.sched_setaffinity(0, old)

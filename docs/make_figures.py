@@ -57,8 +57,8 @@ def pipeline_figure(out: Path) -> Path:
         for name in POSES:
             posed = pose_body(body, lib[name].rotations)
             masks = r.masks(posed.vertices, posed.faces)
-            rec = pipe.run(masks, frame=POSES.index(name))
-            res = rec.pop("_result")
+            fr = pipe.run(masks, frame=POSES.index(name))
+            rec, res = fr.to_record(), fr.skeleton
             mask = Image.fromarray((masks[0] * 255).astype(np.uint8)).convert("RGB")
             mask.thumbnail((PANEL, PANEL))
             m = Image.new("RGB", (PANEL, PANEL), (0, 0, 0))

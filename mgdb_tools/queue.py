@@ -1,4 +1,4 @@
-"""Review queues: captured skeleton graphs awaiting labels (issue 5, ``mgdb queue``).
+"""Review queues: captured skeleton graphs awaiting labels (``mgdb queue``).
 
 A queue is a directory::
 
@@ -28,7 +28,8 @@ from volcap.labels import LABELS, topology_signature
 from volcap.io.yamlio import read_yaml_mapping
 
 __all__ = ["Suggestion", "QueueItem", "Queue", "suggest", "write_queue_item", "load_queue",
-           "build_queue", "queue_results", "item_id_for", "MAX_POINTS"]
+           "build_queue", "queue_results", "queue_from_result", "graph_from_record",
+           "suggestions_from_record", "item_id_for", "MAX_POINTS"]
 
 #: Points kept per branch and view in the queue files.
 MAX_POINTS = 24
@@ -249,6 +250,10 @@ def load_queue(queue_dir) -> Queue:
 
 def _queue_one(out_dir, item_id, graph, source, db, k, matcher, labeller) -> str:
     sugg = suggest(graph, db, k, matcher=matcher, labeller=labeller) if db is not None else []
+    return _write_item(out_dir, item_id, graph, source, sugg)
+
+
+def _write_item(out_dir, item_id, graph, source, sugg) -> str:
     preview = Path(out_dir) / "items" / f"{item_id}.png"
     from mgdb_tools.textview import render_skeleton_png
     if not render_skeleton_png(graph, sugg[0].labels if sugg else {}, preview):
@@ -265,11 +270,6 @@ def item_id_for(capture_dir, frame) -> str:
 
 def _pipeline_frame_graph():
     """``(capture_dir, frame) -> (graph, skeleton, timings)`` from the volcap pipeline."""
-    try:
-        from volcap.pipeline import frame_graph
-        return frame_graph
-    except ImportError:
-        pass
     from volcap.io.capture import open_capture
     from volcap.pipeline import Pipeline
 
@@ -287,9 +287,98 @@ def _pipeline_frame_graph():
     return frame_graph
 
 
+def graph_from_record(record: dict) -> nx.Graph:
+    """The skeleton graph of a RESULT.json frame record (``branches``, ``edges``).
+
+    Nodes get ``length``, ``volume`` (normalised), ``length_m``, ``n_voxels``,
+    ``end_types`` and ``points_m`` as the estimate stored them, and the branch
+    ``height`` of :func:`volcap.matching.attributes.add_height`.
+    """
+    from volcap.matching.attributes import add_height
+
+    g = nx.Graph()
+    for b in record["branches"]:
+        g.add_node(int(b["id"]), length=float(b["length"]), volume=float(b["volume"]),
+                   length_m=float(b["length_m"]), n_voxels=int(b["n_voxels"]),
+                   end_types=tuple(b["end_types"]),
+                   points_m=np.asarray(b["points_m"], float).reshape(-1, 3))
+    for u, v in record.get("edges", ()):
+        g.add_edge(int(u), int(v))
+    g.graph["cycle_rank"] = int(record.get("cycle_rank", 0))
+    g.graph["n_components"] = int(record.get("n_components", 1))
+    return add_height(g)
+
+
+def suggestions_from_record(record: dict, graph: nx.Graph, db=None, *, k: int = 3,
+                            k3: float | None = None) -> list[Suggestion]:
+    """The estimate's matches as suggestions, without matching the database again.
+
+    The first is the estimate's model with its labels (``branches[].label``). With
+    ``db``, the runner-ups of ``record["suggestions"]`` follow, labelled through the
+    exact edit path to that one model (section 2.3.2c); without it they are left out.
+    """
+    from volcap.matching.edit_distance import graph_edit_distance, label_branches
+
+    labels = {int(b["id"]): str(b["label"]) for b in record["branches"]}
+    out = [Suggestion(str(record["model"]), float(record["cost"]), str(record["topology"]), labels)]
+    if db is None:
+        return out
+    w3 = db.k3 if k3 is None else k3
+    for mid, cost in list(record.get("suggestions") or ())[1:k]:
+        model = db.graphs.get(str(mid))
+        if model is None:
+            continue
+        _, mapping = graph_edit_distance(graph, model.graph, db.k1, db.k2, k3=w3)
+        lab = {_py(n): str(v) for n, v in label_branches(graph, model.graph, mapping).items()}
+        out.append(Suggestion(str(mid), float(cost), model.topology, lab))
+    return out
+
+
+def queue_from_result(out_dir, capture_dir, result: dict, db=None, *, frames=None, k: int = 3,
+                      progress=None) -> Queue:
+    """Queue the frames of a ``volcap estimate`` RESULT.json (``mgdb queue --result``).
+
+    Parameters
+    ----------
+    out_dir : path
+        Queue directory (created, or extended).
+    capture_dir : path
+        The capture the result was estimated from (names the items).
+    result : dict
+        The RESULT.json document (``frames`` with ``branches``, ``edges``, ``model``...).
+    db : Database or None
+        Labels the runner-up suggestions (:func:`suggestions_from_record`).
+    frames : iterable of int, optional
+        Only these frames of the result (default: all).
+    progress : callable(str), optional
+        One line per frame; frames that failed in the estimate are reported and skipped.
+    """
+    wanted = None if frames is None else set(int(f) for f in frames)
+    k3 = (result.get("config") or {}).get("k3")
+    capture_dir = Path(capture_dir)
+    for rec in result["frames"]:
+        frame = int(rec["frame"])
+        if wanted is not None and frame not in wanted:
+            continue
+        item_id = item_id_for(capture_dir, frame)
+        if rec.get("error") or "branches" not in rec:
+            line = f"{item_id}: skipped: the estimate failed: {rec.get('error', 'no branches')}"
+        else:
+            graph = graph_from_record(rec)
+            sugg = suggestions_from_record(rec, graph, db, k=k, k3=k3) if "model" in rec else []
+            line = _write_item(out_dir, item_id, graph,
+                               {"capture": str(capture_dir), "frame": frame}, sugg)
+        if progress:
+            progress(line)
+    if not (Path(out_dir) / "queue.yaml").is_file():
+        raise ValueError(f"{out_dir}: no frame could be queued (every selected frame failed "
+                         "in the estimate?)")
+    return load_queue(out_dir)
+
+
 def queue_results(out_dir, capture_dir, results, db=None, *, k: int = 3, matcher=None,
                   labeller=None) -> Queue:
-    """Queue already-computed frames (``volcap estimate --export-graphs``).
+    """Queue already-computed skeleton graphs (matched again against ``db``).
 
     ``results`` is an iterable of ``(frame, result)`` where ``result.graph`` is the
     skeleton graph (a :class:`volcap.pipeline.SkeletonResult`) or a graph itself.

@@ -9,11 +9,13 @@ per-rig carving tables so a sequence pays for them once.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
+import networkx as nx
 import numpy as np
 
 from volcap.hull.carving import Carver
@@ -23,10 +25,42 @@ from volcap.matching.completion import complete_limbs
 from volcap.matching.edit_distance import confidence, label_branches, match
 from volcap.matching.graph import skeleton_graph
 from volcap.skeleton.morphology import cleanup as _cleanup
-from volcap.skeleton.skeletonize import skeletonize_volume
+from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume
 from volcap.volume import Volume
 
-__all__ = ["PipelineConfig", "SkeletonResult", "Pipeline", "skeleton_stages", "estimate_graph"]
+__all__ = ["PipelineConfig", "SkeletonResult", "FrameResult", "Pipeline", "skeleton_stages",
+           "estimate_graph", "check_k3", "empty_hull_reason", "views_at_image_border"]
+
+
+def check_k3(k3: float | None, name: str = "k3") -> float | None:
+    """Check a branch-height matching weight (our extension, :mod:`volcap.matching.attributes`).
+
+    Parameters
+    ----------
+    k3 : float or None
+        ``None`` (use the database's ``matching.k3``) or a finite number >= 0.
+    name : str
+        How the value is called in the error message (e.g. ``"--k3"``).
+
+    Returns
+    -------
+    float or None
+        ``k3`` unchanged.
+
+    Raises
+    ------
+    ValueError
+        ``--k3: expected a finite number >= 0, got -1.0``.
+    """
+    if k3 is None:
+        return None
+    try:
+        ok = float(k3) >= 0 and math.isfinite(float(k3))
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        raise ValueError(f"{name}: expected a finite number >= 0, got {k3!r}")
+    return k3
 
 
 @dataclass(frozen=True)
@@ -77,6 +111,9 @@ class PipelineConfig:
     #: :mod:`volcap.matching.completion`); False = the paper's UNLABELED.
     complete_limbs: bool = True
 
+    def __post_init__(self):
+        check_k3(self.k3)
+
 
 class _Timer:
     def __init__(self):
@@ -95,10 +132,101 @@ class _Timer:
 class SkeletonResult:
     """Output of the volume half of the pipeline (sections 2.2-2.3.2a)."""
 
-    volume: Volume          # after cleanup
-    skeleton: object        # volcap.skeleton.skeletonize.Skeleton
-    graph: object           # networkx.Graph of branches
-    timings_ms: dict = field(default_factory=dict)
+    #: The visual hull after cleanup (section 2.2).
+    volume: Volume
+    #: Thinned skeleton with its branches and junctions (section 2.2, 2.3.1).
+    skeleton: Skeleton
+    #: Branch graph with normalised attributes (section 2.3.1, 2.3.2a).
+    graph: nx.Graph
+    #: Stage -> milliseconds, up to the graph.
+    timings_ms: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    """The estimate of one frame: one RESULT.json frame record, plus the volume half in memory.
+
+    Attributes
+    ----------
+    frame : int or None
+        Frame number.
+    fields : dict
+        The record's fields between ``frame`` and ``error``/``timings_ms``, in
+        RESULT.json order (docs/formats.md): ``n_voxels``, ..., ``junctions`` for an
+        estimated frame; what was computed before the failure for a failed one.
+    error : str or None
+        ``"ExceptionType: message"`` of a failed frame, ``None`` when estimated.
+    timings_ms : dict
+        Stage -> milliseconds (``total`` = compute time, ``decode`` = reading the masks).
+    skeleton : SkeletonResult or None
+        The volume, skeleton and graph of the frame (not written to RESULT.json);
+        ``None`` for a failed frame, or once dropped to save memory.
+    """
+
+    frame: int | None
+    fields: dict = field(default_factory=dict)
+    error: str | None = None
+    timings_ms: dict[str, float] = field(default_factory=dict)
+    skeleton: SkeletonResult | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def ok(self) -> bool:
+        """True when the frame was estimated (no ``error``)."""
+        return self.error is None
+
+    def to_record(self) -> dict:
+        """The RESULT.json frame dict (docs/formats.md)."""
+        rec: dict = {"frame": self.frame, **self.fields}
+        if self.error is not None:
+            rec["error"] = self.error
+        rec["timings_ms"] = dict(self.timings_ms)
+        return rec
+
+
+def views_at_image_border(masks: Sequence[np.ndarray]) -> list[int]:
+    """Indices of the views whose foreground reaches the image border.
+
+    Such a silhouette is cut by the camera's field of view: part of the person is
+    outside the image, so the visual hull (section 2.1) loses that part.
+    """
+    out = []
+    for i, m in enumerate(masks):
+        m = np.asarray(m, bool)
+        if m.ndim == 2 and m.size and (m[0].any() or m[-1].any() or m[:, 0].any() or m[:, -1].any()):
+            out.append(i)
+    return out
+
+
+def _views(idx: Sequence[int], rig=None) -> str:
+    names = []
+    for i in idx:
+        cam = rig.cameras[i] if rig is not None and i < len(rig.cameras) else None
+        names.append(f"{i} ({cam.name})" if cam is not None else str(i))
+    return ", ".join(names)
+
+
+def empty_hull_reason(masks: Sequence[np.ndarray], rig=None) -> str:
+    """Why carving ``masks`` gave no voxel, as one line (section 2.1).
+
+    Names the views without foreground (all-black masks), else the views whose
+    silhouettes are cut by the image border (the person outside the studio's common
+    field of view), else says the views disagree (calibration or masks).
+    """
+    empty = [i for i, m in enumerate(masks) if not np.asarray(m).any()]
+    border = [i for i in views_at_image_border(masks) if i not in empty]
+    if empty:
+        msg = f"empty visual hull: no foreground in views {_views(empty, rig)}"
+        if border:
+            msg += (f"; the silhouettes in views {_views(border, rig)} reach the image border "
+                    "(the person is outside the studio's common field of view?)")
+        return msg
+    if border:
+        return (f"empty visual hull: cut by the field of view: the silhouettes in views "
+                f"{_views(border, rig)} reach the image border (the person is outside the "
+                "studio's common field of view)")
+    return ("empty visual hull: the views disagree (every view has foreground, but no voxel "
+            "is inside the silhouettes of the cameras that see it; check the calibration "
+            "and the masks)")
 
 
 def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
@@ -225,13 +353,15 @@ class Pipeline:
         timer = timer or _Timer()
         volume = self.carve(masks, timer)
         if volume.n_voxels == 0:
-            raise RuntimeError("empty visual hull (no voxel inside every silhouette)")
+            raise RuntimeError(empty_hull_reason(masks, self.rig))
         return skeleton_stages(volume, self.config, timer=timer)
 
-    def run(self, masks: Sequence[np.ndarray], frame: int | None = None) -> dict:
+    def run(self, masks: Sequence[np.ndarray], frame: int | None = None) -> FrameResult:
         """Full estimate of one frame; never raises for a bad frame (``error`` field instead)."""
         timer = _Timer()
-        record: dict = {"frame": frame}
+        record: dict = {}
+        res = None
+        error = None
         t0 = time.perf_counter()
         try:
             res = self.skeleton(masks, timer)
@@ -248,9 +378,15 @@ class Pipeline:
             record["branches"] = branch_records(res.graph, labels)
             record["edges"] = sorted([sorted([int(a), int(b)]) for a, b in res.graph.edges()])
             record["junctions"] = junction_records(res.skeleton)
-            record["_result"] = res
         except Exception as exc:  # a failed frame must not stop the sequence
-            record["error"] = f"{type(exc).__name__}: {exc}"
+            error = f"{type(exc).__name__}: {exc}"
+            border = views_at_image_border(masks)
+            if res is not None and border:
+                # A hull cut by the image borders fails deep inside a later stage; name the cause.
+                error = (f"visual hull cut by the field of view ({res.volume.n_voxels} voxels; "
+                         f"the silhouettes in views {_views(border, self.rig)} reach the image "
+                         f"border): {error}")
+            res = None
         timer.ms["total"] = (time.perf_counter() - t0) * 1e3
-        record["timings_ms"] = {k: round(v, 3) for k, v in timer.ms.items()}
-        return record
+        return FrameResult(frame=frame, fields=record, error=error,
+                           timings_ms={k: round(v, 3) for k, v in timer.ms.items()}, skeleton=res)

@@ -79,8 +79,8 @@ def run(args) -> int:
                        jitter_deg=args.jitter, mix=args.mix)
     from pathlib import Path
     from volcap.matching.edit_distance import RECOMMENDED_K3
-    if args.k3 is not None and not (0 <= args.k3 < float("inf")):
-        raise CLIError(f"--k3: expected a finite number >= 0, got {args.k3!r}")
+    from volcap.pipeline import check_k3
+    check_k3(args.k3, "--k3")
     if args.k3 is not None and (Path(args.db) / "mgdb.yaml").exists():
         from volcap.mgdb.database import load_database
         have = load_database(args.db).k3

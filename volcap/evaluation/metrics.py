@@ -323,6 +323,7 @@ def _group(frames: Sequence[FrameMetrics]) -> dict:
     ext = [e for f in frames for e in f.extremity_errors_mm.values()]
     return {
         "n_frames": len(frames),
+        "n_estimated": sum(f.error is None for f in frames),
         "n_failed": sum(f.error is not None for f in frames),
         "topology_rate": (sum(f.topology_correct for f in topo) / len(topo)) if topo else None,
         "topology_evaluated": len(topo),
@@ -369,7 +370,9 @@ def summarise(frames: Sequence[FrameMetrics]) -> dict:
              **({"error": f.error} if f.error else {})}
             for f in fs if f.topology_correct is False]
         per_pose[p if p is not None else "(none)"] = g
-    timings = timing_stats([f.timings_ms for f in frames])
+    # Speed is measured on work done: a failed frame's partial timings are not a frame
+    # rate, and with no frame estimated there is no fps (the floor is n/a, never met).
+    timings = timing_stats([f.timings_ms for f in frames if f.error is None])
     summary.update(fps_median=timings["fps_median"], fps_mean=timings["fps_mean"])
     floors = {}
     for key, (op, value) in FLOORS.items():

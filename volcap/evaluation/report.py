@@ -23,7 +23,7 @@ def format_report(report: Report) -> str:
     """Plain-text tables: summary with the issue 6 floors, per pose, per joint, timings."""
     s = report.summary
     lines = [f"volcap eval: {report.result} against {report.capture}",
-             f"frames {s['n_frames']} evaluated, {s['n_failed']} failed"
+             f"frames {s['n_frames']}: {s['n_estimated']} estimated, {s['n_failed']} failed"
              + "".join(f", {len(v)} {k.replace('_', ' ')}" for k, v in report.skipped.items() if v),
              "", f"{'metric':<28}{'value':>12}  floor"]
     rows = [("topology correct", _pct(s["topology_rate"]), "topology_rate"),

@@ -1,23 +1,37 @@
-"""``volcap estimate``: part labels and joints for frames of a capture (paper Fig. 1)."""
+"""``volcap estimate``: part labels and joints for frames of a capture (paper Fig. 1).
+
+Argument parsing around :func:`volcap.estimate.estimate_capture`, then RESULT.json and
+the optional figures. Exit codes: 0 = every frame estimated; 1 = some or all frames
+failed (RESULT.json is still written, with an ``error`` per failed frame); 2 = bad
+usage or input (nothing is processed).
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 
 from tqdm import tqdm
 
 from volcap.cli.tools import CLIError
 from volcap.defaults import default_mgdb
+from volcap.estimate import estimate_capture
 from volcap.io.atomic import atomic_write_text
 from volcap.io.capture import open_capture, parse_frames
 from volcap.io.ply import write_ply_skeleton, write_ply_volume
 from volcap.mgdb.database import load_database
-from volcap.pipeline import Pipeline, PipelineConfig
+from volcap.pipeline import FrameResult, PipelineConfig, check_k3
 from volcap.plots import skeleton_figure
+
+EPILOG = """exit status:
+  0  every selected frame was estimated
+  1  some or all frames failed (RESULT.json is still written; each failed frame has an
+     "error"; the counts and the first failures are printed)
+  2  bad usage or input (unreadable capture, no MGDB or an empty one, bad option);
+     nothing is written
+"""
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -30,8 +44,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="write a PNG per frame (labelled skeleton, two views, matched model)")
     p.add_argument("--ply", action="store_true",
                    help="with --figures: also write the volume and labelled skeleton as PLY")
-    p.add_argument("--export-graphs", metavar="QUEUE_DIR", default=None,
-                   help="also queue the frames' graphs for `mgdb review`")
     p.add_argument("--source", choices=("auto", "mask", "image"), default="auto",
                    help="silhouettes from masks or from background subtraction (default: masks if present)")
     p.add_argument("--pitch", type=float, default=0.02, help="voxel size in metres (default 0.02)")
@@ -45,12 +57,19 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--min-views", type=int, default=6, metavar="M",
                    help="keep voxels seen by >= M cameras and inside every silhouette that sees "
                         "them (default 6; 0 = all cameras must see a voxel, the paper's rule)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--quiet", action="store_true",
+                   help="no progress bar (it is shown only when stderr is a terminal)")
+    p.epilog = EPILOG
+    p.formatter_class = argparse.RawDescriptionHelpFormatter
 
 
 def run(args) -> int:
-
-
+    check_k3(args.k3, "--k3")
+    fig_dir = Path(args.figures) if args.figures else None
+    if fig_dir is not None and fig_dir.exists() and not fig_dir.is_dir():
+        raise CLIError(f"--figures {fig_dir}: is a file, expected a directory (created if missing)")
+    if Path(args.out).is_dir():
+        raise CLIError(f"--out {args.out}: is a directory, expected a RESULT.json file name")
     capture = open_capture(args.capture)
     frames = parse_frames(args.frames, capture.frames)
     if not frames:
@@ -59,53 +78,38 @@ def run(args) -> int:
     if not (db_path / "mgdb.yaml").exists():
         raise CLIError(f"{db_path}: not an MGDB (no mgdb.yaml); pass --mgdb DIR")
     db = load_database(db_path)
-    if args.k3 is not None and not (args.k3 >= 0 and args.k3 != float("inf")):
-        raise CLIError(f"--k3: expected a finite number >= 0, got {args.k3!r}")
     config = PipelineConfig(pitch=args.pitch, cleanup=not args.no_cleanup,
                             method=args.method, prune=not args.no_prune,
                             min_views=args.min_views or None, k3=args.k3)
-    pipe = Pipeline(capture.rig, db, config)
-    fig_dir = Path(args.figures) if args.figures else None
     if fig_dir:
         fig_dir.mkdir(parents=True, exist_ok=True)
-    records, graphs = [], []
-    bar = tqdm(frames, desc="estimate", unit="frame", disable=args.quiet, file=sys.stderr)
-    for frame in bar:
-        t0 = time.perf_counter()
-        try:
-            masks = capture.masks(frame, source=args.source)
-        except (ValueError, OSError) as exc:
-            records.append({"frame": frame, "error": f"{type(exc).__name__}: {exc}",
-                            "timings_ms": {}})
-            continue
-        decode_ms = (time.perf_counter() - t0) * 1e3
-        rec = pipe.run(masks, frame=frame)
-        rec["timings_ms"]["decode"] = round(decode_ms, 3)
-        res = rec.pop("_result", None)
-        if fig_dir and "error" not in rec:
-            _figures(fig_dir, rec, res, db, args.ply)
-        if args.export_graphs and res is not None:
-            graphs.append((frame, res))
-        records.append(rec)
-        ok = sum("error" not in r for r in records)
-        bar.set_postfix(ok=ok, failed=len(records) - ok)
-    out = {"capture": str(Path(args.capture).resolve()), "mgdb": str(db_path.resolve()),
-           "config": {"pitch": args.pitch, "method": args.method, "cleanup": not args.no_cleanup,
-                      "prune": not args.no_prune, "source": args.source,
-                      "k3": float(db.k3 if args.k3 is None else args.k3)},
-           "frames": records}
-    atomic_write_text(args.out, json.dumps(out, indent=1))
-    if args.export_graphs:
-        from mgdb_tools.queue import queue_results
-        queue_results(args.export_graphs, Path(args.capture), graphs, db)
-    failed = [r for r in records if "error" in r]
-    print(f"wrote {args.out}: {len(records)} frames, {len(failed)} failed", file=sys.stderr)
-    for r in failed[:10]:
-        print(f"  frame {r['frame']}: {r['error']}", file=sys.stderr)
-    return 0
+
+    def figures(fr: FrameResult) -> None:
+        if fr.ok:
+            _figures(fig_dir, fr, db, args.ply)
+
+    # disable=None: tqdm draws only on a terminal, so logs get no carriage-return lines
+    with tqdm(total=len(frames), desc="estimate", unit="frame", file=sys.stderr,
+              disable=True if args.quiet else None) as bar:
+        def progress(done: int, total: int, failed: int) -> None:
+            bar.update(1)
+            bar.set_postfix(ok=done - failed, failed=failed)
+
+        result = estimate_capture(capture, db, config, frames=frames, source=args.source,
+                                  progress=progress, on_frame=figures if fig_dir else None)
+    atomic_write_text(args.out, json.dumps(result.to_json_dict(), indent=1))
+    failed = [f for f in result.frames if not f.ok]
+    print(f"wrote {args.out}: {len(result.frames)} frames, {result.n_estimated} estimated, "
+          f"{len(failed)} failed", file=sys.stderr)
+    for f in failed[:10]:
+        print(f"  frame {f.frame}: {f.error}", file=sys.stderr)
+    if len(failed) > 10:
+        print(f"  ... {len(failed) - 10} more in {args.out}", file=sys.stderr)
+    return 1 if failed else 0
 
 
-def _figures(fig_dir: Path, rec: dict, res, db, ply: bool) -> None:
+def _figures(fig_dir: Path, fr: FrameResult, db, ply: bool) -> None:
+    rec, res = fr.to_record(), fr.skeleton
     model = db.graphs[rec["model"]].graph if rec.get("model") in db.graphs else None
     pts = res.volume.occupied_centers() if res is not None else None
     skeleton_figure(rec, volume_points=pts, model_graph=model,

@@ -1,4 +1,10 @@
-"""``volcap eval``: accuracy and speed of a RESULT.json against the capture's ground truth."""
+"""``volcap eval``: accuracy and speed of a RESULT.json against the capture's ground truth.
+
+Failed frames of the estimate count as failures (topology, extremities) and are listed;
+speed is measured on estimated frames only. Exit codes: 0 = every evaluated frame was
+estimated; 1 = some or all failed (the report is still printed and written); 2 = bad
+usage or input.
+"""
 
 from __future__ import annotations
 
@@ -29,4 +35,4 @@ def run(args) -> int:
     if args.out:
         atomic_write_text(args.out, report.to_json())
         print(f"\nwrote {args.out}")
-    return 0
+    return 1 if report.summary["n_failed"] else 0

@@ -16,6 +16,7 @@ import time
 
 import numpy as np
 
+from volcap.cli.tools import CLIError
 from volcap.io.atomic import atomic_write_text
 from volcap.matching.graph import graph_to_json, skeleton_graph
 from volcap.skeleton.morphology import cleanup
@@ -38,6 +39,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args) -> int:
     volume = load_volume(args.volume)
+    if volume.occupancy.size == 0:
+        raise CLIError(f"{args.volume}: occupancy has zero size (shape "
+                       f"{'x'.join(map(str, volume.occupancy.shape))}): nothing to skeletonise")
+    if volume.n_voxels == 0:
+        raise CLIError(f"{args.volume}: occupancy has no occupied voxel: nothing to skeletonise")
     # Load the compiled kernels first (numba cache) so timings_ms measure the
     # stages, not the one-off JIT start-up of a fresh process.
 
@@ -54,6 +60,10 @@ def run(args) -> int:
     graph = skeleton_graph(skel)
     doc = graph_to_json(graph)
     timings["graph"] = (time.perf_counter() - t0) * 1e3
+    if not doc["branches"]:
+        raise CLIError(f"{args.volume}: the skeleton has no branch "
+                       f"({volume.n_voxels} voxels{' after cleanup' if not args.no_cleanup else ''}); "
+                       "nothing written")
     doc["timings_ms"] = {k: round(v, 3) for k, v in timings.items()}
     atomic_write_text(args.json_out, json.dumps(doc, indent=1) + "\n")
     print(f"{len(doc['branches'])} branches, {len(doc['edges'])} edges, "
