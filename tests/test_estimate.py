@@ -37,8 +37,10 @@ def setup(tmp_path_factory):
     root = tmp_path_factory.mktemp("est")
     assert mgdb(["generate", str(root / "db"), "--poses", "t_pose,a_pose,rest", "--quiet"]) == 0
     items = list(iter_library_frames(["t_pose", "a_pose"]))
-    # frame 2: the t-pose 2.5 m from the centre, outside the studio's common field of view
-    items.append(items[0]._replace(frame_index=2, root_translation=np.array([2.5, 0.0, 0.0])))
+    # frames 2 and 3: the t-pose 3 m and 2.5 m from the centre, outside the studio's
+    # common field of view (3 m: empty hull; 2.5 m: a hull of a few voxels)
+    items.append(items[0]._replace(frame_index=2, root_translation=np.array([0.0, 3.0, 0.0])))
+    items.append(items[0]._replace(frame_index=3, root_translation=np.array([2.5, 0.0, 0.0])))
     write_capture(root / "good", items[:2], rig=studio8(), progress=False)
     write_capture(root / "bad", items, rig=studio8(), progress=False)
     good = open_capture(root / "good")
@@ -95,10 +97,23 @@ def test_failed_frames_exit_1_result_still_written(setup, tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == 1
     frames = json.loads(out.read_text())["frames"]
-    assert [("error" in f) for f in frames] == [False, False, True]
-    assert "2 estimated, 1 failed" in err
-    # the cause, not "need at least one array to concatenate" alone
-    assert "field of view" in frames[2]["error"]
+    assert [("error" in f) for f in frames[:3]] == [False, False, True]
+    n_failed = sum("error" in f for f in frames)
+    assert f"{4 - n_failed} estimated, {n_failed} failed" in err
+    assert "empty visual hull" in frames[2]["error"] and "field of view" in frames[2]["error"]
+
+
+def test_hull_cut_by_the_field_of_view_is_named(setup, monkeypatch):
+    import volcap.pipeline as pipeline
+
+    def fails(*a, **k):  # what joint fitting raised on the few voxels left of this body
+        raise ValueError("need at least one array to concatenate")
+
+    monkeypatch.setattr(pipeline, "estimate_graph", fails)
+    cap = open_capture(setup / "bad")
+    fr = Pipeline(cap.rig, load_database(setup / "db")).run(cap.masks(3), frame=3)
+    assert fr.error.startswith("visual hull cut by the field of view (")
+    assert "reach the image border" in fr.error and fr.error.endswith("concatenate")
 
 
 def test_empty_views_are_named(setup):
@@ -127,8 +142,9 @@ def test_eval_counts_failures_and_exits_1(setup, tmp_path, capsys):
     text = capsys.readouterr().out
     assert rc == 1
     m = json.loads((tmp_path / "m.json").read_text())
-    assert m["summary"]["n_failed"] == 1 and m["summary"]["n_estimated"] == 2
-    assert "2 estimated, 1 failed" in text
+    n = m["summary"]["n_failed"]
+    assert n >= 1 and m["summary"]["n_estimated"] == 4 - n
+    assert f"{4 - n} estimated, {n} failed" in text
 
 
 def test_eval_no_fps_when_no_frame_estimated(setup, tmp_path, capsys):
@@ -210,8 +226,9 @@ def test_mgdb_queue_from_result_reuses_the_matches(setup, tmp_path, monkeypatch,
     assert rc == 0 and "skipped: the estimate failed" in err
     q = load_queue(tmp_path / "q")
     frames = json.loads(out.read_text())["frames"]
-    assert [it.source["frame"] for it in q.items] == [0, 1]
-    for it, fr in zip(q.items, frames):
+    ok = [fr for fr in frames if "error" not in fr]
+    assert [it.source["frame"] for it in q.items] == [fr["frame"] for fr in ok]
+    for it, fr in zip(q.items, ok):
         s1 = it.suggestions[0]
         assert s1.model == fr["model"] and s1.labels == {b["id"]: b["label"] for b in fr["branches"]}
         assert [s.model for s in it.suggestions] == [m for m, _ in fr["suggestions"]]

@@ -346,7 +346,8 @@ def test_cli_prints_table_and_writes_json(tmp_path, monkeypatch, capsys):
     cap, path = _sequence(tmp_path)
     monkeypatch.setattr(ev, "_open_capture", lambda d: cap)
     out = tmp_path / "sub" / "metrics.json"
-    assert main(["eval", str(tmp_path), str(path), "--out", str(out)]) == 0
+    # frame 7 of the sequence failed in the estimate: exit code 1, report still written
+    assert main(["eval", str(tmp_path), str(path), "--out", str(out)]) == 1
     printed = capsys.readouterr().out
     assert "topology correct" in printed and "60.0%" in printed
     assert json.loads(out.read_text())["summary"]["n_frames"] == 6
