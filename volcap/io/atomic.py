@@ -2,14 +2,25 @@
 
 A reader (or a crash) therefore sees either the old file or the new one, never a
 half-written file. Used for every database, queue and result write.
+
+The temporary file gets the mode an ordinary ``open(path, "w")`` would give
+(``0o666`` less the umask) or, when it replaces a file, that file's mode, so an
+atomic write never makes a file private (or public) behind the user's back.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
-import tempfile
+import secrets
+import stat
 from pathlib import Path
+
+__all__ = ["atomic_open", "atomic_write_text", "atomic_write_bytes"]
+
+#: Attempts at a fresh temporary name before giving up (names are 64 random bits).
+_TMP_ATTEMPTS = 100
 
 
 def _fsync_dir(directory: Path) -> None:
@@ -21,17 +32,43 @@ def _fsync_dir(directory: Path) -> None:
             os.close(fd)
 
 
+def _create_temp(path: Path) -> tuple[int, Path]:
+    """Create ``.NAME.XXXX.tmp`` beside ``path``; the kernel applies the umask to 0o666."""
+    flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0)
+    for _ in range(_TMP_ATTEMPTS):
+        tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+        try:
+            return os.open(tmp, flags, 0o666), tmp
+        except FileExistsError:
+            continue
+    raise FileExistsError(errno.EEXIST, "no free temporary file name", str(path.parent))
+
+
 @contextlib.contextmanager
 def atomic_open(path: str | os.PathLike, mode: str = "w", encoding: str | None = "utf-8"):
     """Open a temporary file that replaces ``path`` atomically when the block exits.
 
     If the block raises, the temporary file is removed and ``path`` is untouched.
+    A new file gets ``0o666 & ~umask``; a replaced file keeps its permission bits.
+
+    Raises
+    ------
+    IsADirectoryError
+        ``path`` is an existing directory (the error names ``path``).
     """
     path = Path(path)
+    if path.is_dir():
+        raise IsADirectoryError(errno.EISDIR, "is a directory, expected a file name", str(path))
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        keep_mode = stat.S_IMODE(os.stat(path).st_mode)
+    except FileNotFoundError:
+        keep_mode = None
+    fd, tmp = _create_temp(path)
     binary = "b" in mode
     try:
+        if keep_mode is not None:
+            os.fchmod(fd, keep_mode)
         with os.fdopen(fd, mode, encoding=None if binary else encoding) as fh:
             yield fh
             fh.flush()
