@@ -259,8 +259,14 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
 
 def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = False,
                   height_scale: float = 1.0, thickness_scale: float = 1.0, pitch: float = 0.02,
-                  progress: bool = True, platform: str | None = None, total: int | None = None) -> dict:
+                  progress: bool = True, platform: str | None = None, total: int | None = None,
+                  overwrite: bool = False, rig_source: str = "the rig given") -> dict:
     """Render work items into a capture directory through ``volcap.io.capture.CaptureWriter``.
+
+    Into an existing capture the frames are appended: item ``frame_index`` ``i``
+    becomes frame ``next + i``, ``next`` being one past the last frame on disk
+    (0 for a new capture, so BVH frames keep their numbers there); the capture's
+    rig must be ``rig``.
 
     Parameters
     ----------
@@ -278,11 +284,21 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
     platform : {None, "osmesa", "egl"}
     total : int, optional
         Number of items, for the progress bar when ``items`` has no ``len``.
+    overwrite : bool
+        Replace an existing capture instead of appending to it.
+    rig_source : str
+        What ``rig`` is (preset or file), named when the capture's rig differs.
 
     Returns
     -------
     dict
-        ``{"frames": [indices], "out_dir": str}``.
+        ``{"frames": [frame numbers written], "out_dir": str}``.
+
+    Raises
+    ------
+    volcap.errors.VolcapError
+        Before anything is rendered: ``out_dir`` is a file, the capture's rig
+        differs from ``rig``, or another writer has the capture open.
 
     Notes
     -----
@@ -305,11 +321,15 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
     if total is None and hasattr(items, "__len__"):
         total = len(items)
     written = []
-    with Renderer(rig, images=images, platform=platform) as renderer, \
-            CaptureWriter(out_dir, rig, source="synth") as writer:
+    # the writer first: a refused capture costs no rendering
+    with CaptureWriter(out_dir, rig, source="synth", overwrite=overwrite,
+                       rig_source=rig_source) as writer, \
+            Renderer(rig, images=images, platform=platform) as renderer:
+        base = writer.next_frame
         if images:
             for cam, plate in zip(rig, renderer.backgrounds()):
-                writer.write_background(cam.name, plate)
+                if not (writer.path / "background" / f"{cam.name}.png").is_file():
+                    writer.write_background(cam.name, plate)
         bar = tqdm(items, total=total, unit="frame", disable=not progress, desc="synth render",
                    dynamic_ncols=True)
         carver = Carver(rig, pitch=pitch)
@@ -325,13 +345,14 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
             extra["gt_branch_labels"] = gt_labels
             # ground truth first: the writer lists a frame once its views are written,
             # so an interrupted run never lists a frame without its ground truth
-            writer.write_gt(item.frame_index, joints={k: [float(x) for x in v]
+            number = base + item.frame_index
+            writer.write_gt(number, joints={k: [float(x) for x in v]
                                                       for k, v in frame.joints.items()},
                             pose=item.name, topology=topology, volume=frame.volume,
                             parts=frame.parts, part_names=list(frame.part_names), extra=extra)
             if images:
-                writer.write_images(item.frame_index, frame.images)
-            writer.write_masks(item.frame_index, frame.masks)
-            written.append(item.frame_index)
+                writer.write_images(number, frame.images)
+            writer.write_masks(number, frame.masks)
+            written.append(number)
             bar.set_postfix_str(item.name, refresh=False)
     return {"frames": written, "out_dir": str(out_dir)}

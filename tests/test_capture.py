@@ -87,7 +87,8 @@ def test_partial_capture_stays_readable(tmp_path, rig):
     assert open_capture(tmp_path / "c").frames == [3]  # before close()
     w.write_masks(1, m)
     assert open_capture(tmp_path / "c").frames == [1, 3]
-    # Re-opening a writer appends.
+    # Re-opening a writer appends (once the first one has released the capture).
+    w.close()
     with CaptureWriter(tmp_path / "c", rig) as w2:
         w2.write_masks(5, m)
     assert open_capture(tmp_path / "c").frames == [1, 3, 5]

@@ -43,7 +43,7 @@ def test_read_mask_variants(tmp_path):
     m[1:3, 2:4] = True
     Image.fromarray(m).convert("1").save(tmp_path / "bit.png")
     assert np.array_equal(read_mask(tmp_path / "bit.png"), m)
-    Image.fromarray((m * 200).astype(np.uint8), "L").save(tmp_path / "grey.png")
+    Image.fromarray((m * 255).astype(np.uint8), "L").save(tmp_path / "grey.png")
     assert np.array_equal(read_mask(tmp_path / "grey.png"), m)
 
 

@@ -8,6 +8,9 @@ and ``pitch`` the voxel edge length (metres). World frame: metres, +Z up.
 from __future__ import annotations
 
 import io
+import struct
+import zipfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,7 +18,7 @@ import numpy as np
 
 from volcap.io.atomic import atomic_write_bytes
 
-__all__ = ["Volume", "load_volume", "save_volume"]
+__all__ = ["Volume", "load_volume", "load_npz", "save_volume"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -118,35 +121,83 @@ def save_volume(volume: Volume, path: str | Path, **extra: np.ndarray) -> None:
     atomic_write_bytes(path, buf.getvalue())
 
 
-def load_volume(path: str | Path) -> Volume:
-    """Read a volume NPZ written by :func:`save_volume` (extra keys are ignored).
+def load_npz(path: str | Path, keys, optional=()) -> dict[str, np.ndarray]:
+    """Read the named arrays of an NPZ archive (``allow_pickle=False``).
+
+    Parameters
+    ----------
+    path : str or Path
+    keys : iterable of str
+        Arrays that must be present.
+    optional : iterable of str
+        Arrays read when present.
+
+    Returns
+    -------
+    dict str -> ndarray
 
     Raises
     ------
+    FileNotFoundError
+        ``path`` does not exist.
     ValueError
-        Naming the file and the missing or malformed key.
+        ``"<path>: ..."`` for a file that is not an NPZ archive (a plain ``.npy``,
+        a pickle, a corrupt or truncated archive, an array too large for memory)
+        and for missing keys.
     """
     path = Path(path)
+    keys, optional = list(keys), list(optional)
     try:
-        with np.load(path, allow_pickle=False) as data:
-            missing = [k for k in ("occupancy", "origin", "pitch") if k not in data.files]
+        data = np.load(path, allow_pickle=False)
+        if not isinstance(data, np.lib.npyio.NpzFile):
+            raise ValueError(f"{path}: not an NPZ archive (a single .npy array)")
+        with data:
+            missing = [k for k in keys if k not in data.files]
             if missing:
                 raise ValueError(f"{path}: missing key(s) {', '.join(missing)} "
                                  f"(has {', '.join(data.files) or 'none'})")
-            occ, origin, pitch = data["occupancy"], data["origin"], data["pitch"]
+            return {k: data[k] for k in keys + [k for k in optional if k in data.files]}
     except FileNotFoundError:
         raise
     except ValueError as exc:
         if str(exc).startswith(str(path)):
             raise
         raise ValueError(f"{path}: not a readable NPZ volume ({exc})") from None
-    except (OSError, EOFError) as exc:
-        raise ValueError(f"{path}: not a readable NPZ volume ({exc})") from None
+    except MemoryError:
+        raise ValueError(f"{path}: not a readable NPZ volume (an array is too large "
+                         "for memory)") from None
+    except (OSError, EOFError, zipfile.BadZipFile, zlib.error, KeyError, TypeError,
+            struct.error, NotImplementedError, AttributeError) as exc:
+        # numpy and zipfile let these out for corrupt or truncated archives
+        raise ValueError(f"{path}: not a readable NPZ volume "
+                         f"({type(exc).__name__}: {exc})") from None
+
+
+def load_volume(path: str | Path) -> Volume:
+    """Read a volume NPZ written by :func:`save_volume` (extra keys are ignored).
+
+    Raises
+    ------
+    ValueError
+        Naming the file and the missing or malformed key, for a file that is not
+        an NPZ archive and for an empty (zero-size) occupancy grid.
+    """
+    path = Path(path)
+    data = load_npz(path, ("occupancy", "origin", "pitch"))
+    occ, origin, pitch = data["occupancy"], data["origin"], data["pitch"]
     if occ.ndim != 3:
         raise ValueError(f"{path}: occupancy: expected a 3-D array, got shape {occ.shape}")
-    if occ.dtype != bool and not np.isin(occ, (0, 1)).all():
+    if occ.size == 0:
+        raise ValueError(f"{path}: occupancy: empty grid of shape {occ.shape} "
+                         "(every axis needs at least one voxel)")
+    if occ.dtype != bool and (occ.dtype.kind not in "iu" or not np.isin(occ, (0, 1)).all()):
         raise ValueError(f"{path}: occupancy: expected booleans, got dtype {occ.dtype}")
+    for key, arr in (("origin", origin), ("pitch", pitch)):
+        if arr.dtype.kind not in "iuf":
+            raise ValueError(f"{path}: {key}: expected numbers, got dtype {arr.dtype}")
+    if pitch.size != 1:
+        raise ValueError(f"{path}: pitch: expected one number, got shape {pitch.shape}")
     try:
-        return Volume(occ, origin, float(np.asarray(pitch).reshape(-1)[0]))
+        return Volume(occ, origin, float(pitch.reshape(-1)[0]))
     except (ValueError, IndexError, TypeError) as exc:
         raise ValueError(f"{path}: {exc}") from None

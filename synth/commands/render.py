@@ -9,7 +9,9 @@ from volcap.cli.tools import CLIError
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("out_dir", metavar="OUT_DIR", help="capture directory to write")
+    parser.add_argument("out_dir", metavar="OUT_DIR",
+                        help="capture directory to write; an existing capture gets the new "
+                             "frames appended after its last frame (same rig only)")
     src = parser.add_mutually_exclusive_group(required=True)
     src.add_argument("--pose", metavar="NAME[,NAME...]",
                      help="library pose names, comma-separated, or 'all' (see `synth poses`)")
@@ -30,6 +32,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="ground-truth voxel edge in metres (default 0.02)")
     parser.add_argument("--platform", choices=("osmesa", "egl"), default=None,
                         help="PyOpenGL platform (default: $PYOPENGL_PLATFORM or osmesa)")
+    parser.add_argument("--overwrite", action="store_true",
+                        help="replace an existing capture in OUT_DIR instead of appending to it")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -48,6 +52,9 @@ def load_rig_arg(spec: str):
 def run(args) -> int:
     from synth import frames as fr
 
+    out = Path(args.out_dir)
+    if out.exists() and not out.is_dir():
+        raise CLIError(f"{out}: OUT_DIR exists and is a file, not a capture directory")
     if args.frames is not None and args.bvh is None:
         raise CLIError("--frames only applies to --bvh")
     for name in ("height_scale", "thickness_scale", "pitch"):
@@ -76,6 +83,9 @@ def run(args) -> int:
     summary = fr.write_capture(args.out_dir, items, rig=rig, images=args.images,
                                height_scale=args.height_scale, thickness_scale=args.thickness_scale,
                                pitch=args.pitch, progress=not args.no_progress,
-                               platform=args.platform, total=total)
-    print(f"wrote {len(summary['frames'])} frame(s) x {len(rig)} camera(s) to {args.out_dir}")
+                               platform=args.platform, total=total, overwrite=args.overwrite,
+                               rig_source=f"--rig {args.rig}")
+    done = summary["frames"]
+    where = f" (frames {done[0]}..{done[-1]})" if done else ""
+    print(f"wrote {len(done)} frame(s) x {len(rig)} camera(s) to {args.out_dir}{where}")
     return 0

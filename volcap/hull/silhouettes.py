@@ -33,32 +33,54 @@ def _open_png(path: Path):
         img.load()
     except FileNotFoundError:
         raise
-    except (UnidentifiedImageError, OSError, SyntaxError, ValueError) as exc:
+    except (UnidentifiedImageError, Image.DecompressionBombError, OSError, SyntaxError,
+            ValueError, EOFError) as exc:
         raise ValueError(f"{path}: not a readable image ({exc})") from None
     return img
 
 
-def read_mask(path: str | Path) -> np.ndarray:
-    """Read a single-channel mask image (1-bit or 8/16-bit grey PNG) as bool ``(H, W)``.
+#: Foreground value of a binary mask besides 1, per PIL grey mode (full scale).
+_MASK_FULL_SCALE = {"L": (255,), "I;16": (65535,), "I;16B": (65535,), "I;16L": (65535,),
+                    "I": (255, 65535)}
 
-    A pixel is foreground when its value is at least half the full scale
-    (0/255 and 0/1-bit files give the obvious result).
+
+def _grey_values(a: np.ndarray) -> np.ndarray:
+    """The distinct values of an integer image (a histogram for 8/16-bit: no sort)."""
+    if a.dtype.kind == "u" and a.dtype.itemsize <= 2:
+        return np.flatnonzero(np.bincount(a.ravel(), minlength=1))
+    return np.unique(a)
+
+
+def read_mask(path: str | Path) -> np.ndarray:
+    """Read a binary mask image (1-bit, or 8/16-bit grey PNG) as bool ``(H, W)``.
+
+    A grey mask is binary when its values are a subset of ``{0, 1}`` (a common
+    export) or of ``{0, full scale}`` (255 for 8-bit, 65535 for 16-bit); the
+    non-zero value is the person. An all-black mask is a valid, empty silhouette.
 
     Raises
     ------
     ValueError
-        ``"<path>: ..."`` for unreadable files and multi-channel images.
+        ``"<path>: ..."`` for unreadable files, multi-channel images and grey
+        images with other values (anti-aliased or soft masks), listing the values.
     """
     path = Path(path)
     img = _open_png(path)
     if img.mode == "1":
         return np.array(img, dtype=bool)
-    if img.mode == "L":
-        return np.asarray(img) >= 128
-    if img.mode in ("I;16", "I;16B", "I"):
-        a = np.asarray(img)
-        return a >= (32768 if img.mode.startswith("I;16") else max(1, int(a.max()) // 2 + 1))
-    raise ValueError(f"{path}: expected a single-channel mask (mode 1 or L), got mode {img.mode}")
+    if img.mode not in _MASK_FULL_SCALE:
+        raise ValueError(f"{path}: expected a single-channel mask (mode 1 or L), got mode {img.mode}")
+    a = np.asarray(img)
+    if a.ndim != 2 or a.dtype.kind not in "ui":
+        raise ValueError(f"{path}: expected a single-channel mask, got a {a.dtype} array "
+                         f"of shape {a.shape}")
+    values = _grey_values(a)
+    for on in (1, *_MASK_FULL_SCALE[img.mode]):
+        if np.isin(values, (0, on)).all():
+            return a == on
+    shown = ", ".join(str(int(v)) for v in values[:8]) + (", ..." if len(values) > 8 else "")
+    raise ValueError(f"{path}: not a binary mask: {len(values)} grey values ({shown}); "
+                     f"expected only 0 and 1, or 0 and {_MASK_FULL_SCALE[img.mode][-1]}")
 
 
 def write_mask(path: str | Path, mask: np.ndarray) -> None:

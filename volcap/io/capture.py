@@ -17,8 +17,14 @@ Synthetic captures (``synth``) and real ones share it; ``volcap carve`` reads it
 
 from __future__ import annotations
 
+import contextlib
+import errno
+import fcntl
 import json
 import math
+import os
+import shutil
+import socket
 from pathlib import Path
 
 import numpy as np
@@ -32,14 +38,20 @@ from volcap.hull.silhouettes import (
     write_image,
     write_mask,
 )
+from volcap.errors import VolcapError
 from volcap.io.atomic import atomic_write_text
 from volcap.io.yamlio import read_yaml_mapping
-from volcap.volume import Volume, load_volume, save_volume
+from volcap.volume import Volume, load_npz, load_volume, save_volume
 
-__all__ = ["Capture", "CaptureWriter", "open_capture", "parse_frames", "FORMAT", "VERSION"]
+__all__ = ["Capture", "CaptureWriter", "CaptureBusy", "open_capture", "parse_frames",
+           "rig_difference", "FORMAT", "VERSION", "RIG_ATOL"]
 
 FORMAT = "volcap-capture"
 VERSION = 1
+#: Largest difference (pixels for K, metres for t, unitless for R and dist) between
+#: two rigs taken as equal: YAML keeps floats exactly, so this only absorbs rounding
+#: in a hand-edited copy of the same calibration.
+RIG_ATOL = 1e-9
 
 
 def _frame_dir(root: Path, frame: int) -> Path:
@@ -138,7 +150,11 @@ class Capture:
     def _check_frame(self, frame: int) -> Path:
         if int(frame) not in self.frames:
             raise ValueError(f"{self.path / 'capture.yaml'}: frame {frame} is not listed")
-        return _frame_dir(self.path, frame)
+        d = _frame_dir(self.path, frame)
+        if not d.is_dir():
+            raise ValueError(f"{d}: frame directory missing (frame {int(frame)} is listed in "
+                             f"{self.path / 'capture.yaml'})")
+        return d
 
     def _check_shape(self, path: Path, arr: np.ndarray, cam) -> np.ndarray:
         if arr.shape[:2] != (cam.height, cam.width):
@@ -224,22 +240,20 @@ class Capture:
         if not p.is_file():
             raise ValueError(f"{p}: missing ground-truth volume")
         vol = load_volume(p)
-        with np.load(p, allow_pickle=False) as data:
-            for key in ("parts", "part_names"):
-                if key not in data.files:
-                    raise ValueError(f"{p}: missing key {key}")
-            parts, names = data["parts"], data["part_names"]
+        data = load_npz(p, ("parts", "part_names"))
+        parts, names = data["parts"], data["part_names"]
         if parts.shape != vol.shape:
             raise ValueError(f"{p}: parts: shape {parts.shape} differs from occupancy {vol.shape}")
         if names.ndim != 1 or names.dtype.kind not in "US":
             raise ValueError(f"{p}: part_names: expected a 1-D array of strings")
         names = [str(n) for n in names]
-        parts = parts.astype(np.int8)
+        if parts.dtype.kind not in "iu":
+            raise ValueError(f"{p}: parts: expected integers, got dtype {parts.dtype}")
         if parts.size and (parts.min() < -1 or parts.max() >= len(names)):
             raise ValueError(f"{p}: parts: values must be -1 or 0..{len(names) - 1}")
         if np.any((parts >= 0) != vol.occupancy):
             raise ValueError(f"{p}: parts: must be >= 0 exactly where occupancy is True")
-        return vol, parts, names
+        return vol, parts.astype(np.int8), names
 
 
 def open_capture(path: str | Path) -> Capture:
@@ -247,26 +261,141 @@ def open_capture(path: str | Path) -> Capture:
     return Capture(path)
 
 
+class CaptureBusy(VolcapError):
+    """Another writer holds the capture directory (message is one line)."""
+
+
+def rig_difference(a: Rig, b: Rig, atol: float = RIG_ATOL) -> str | None:
+    """How rig ``b`` differs from rig ``a`` (first difference, one phrase), or ``None``.
+
+    Camera names, order, image sizes, ``K``, ``dist``, ``R`` and ``t`` are compared;
+    numbers within ``atol`` are equal.
+    """
+    if a.names != b.names:
+        return f"cameras {', '.join(a.names)} vs {', '.join(b.names)}"
+    for ca, cb in zip(a, b):
+        if (ca.width, ca.height) != (cb.width, cb.height):
+            return f"{ca.name} is {ca.width}x{ca.height} vs {cb.width}x{cb.height}"
+        for key in ("K", "dist", "R", "t"):
+            if not np.allclose(getattr(ca, key), getattr(cb, key), rtol=0.0, atol=atol):
+                return f"{ca.name}.{key} differs"
+    return None
+
+
+def _used_frames(root: Path) -> set[int]:
+    """Frame numbers with any file on disk (listed or left by an interrupted writer)."""
+    used = set()
+    for sub, pattern in (("frames", "[0-9]*"), ("gt", "[0-9]*.*")):
+        d = root / sub
+        if d.is_dir():
+            used.update(int(p.name.split(".")[0]) for p in d.glob(pattern)
+                        if p.name.split(".")[0].isdecimal())
+    return used
+
+
 class CaptureWriter:
-    """Write a capture directory frame by frame.
+    """Write a capture directory frame by frame; re-opened on a capture, it appends.
 
     ``capture.yaml`` is rewritten atomically after every frame written, so a
     partially written capture stays readable (listing the frames completed).
     Use as a context manager or call :meth:`close`.
+
+    Parameters
+    ----------
+    path : str or Path
+        The capture directory (created if missing).
+    rig : Rig
+        Must equal the capture's ``rig.yaml`` when there is one (:func:`rig_difference`).
+    source : str
+        Written to ``capture.yaml``; empty keeps an existing capture's.
+    fps : float, optional
+        Written to ``capture.yaml``; ``None`` keeps an existing capture's.
+    overwrite : bool
+        Delete the capture's frames, ground truth, backgrounds, ``capture.yaml``
+        and ``rig.yaml`` first (other files in the directory are left alone).
+    rig_source : str
+        What ``rig`` is (a file name, a preset), for the refusal message.
+
+    Raises
+    ------
+    VolcapError
+        ``path`` is not a directory; the capture's rig differs from ``rig``;
+        another writer (this or another process) has the capture open
+        (:class:`CaptureBusy`, ``path/.capture.lock`` is ``flock``-ed until :meth:`close`).
+
+    Notes
+    -----
+    Frames listed when the writer opened are never rewritten: writing one raises
+    ``VolcapError``. :attr:`next_frame` is the first number after every frame
+    found on disk.
     """
 
-    def __init__(self, path: str | Path, rig: Rig, *, source: str = "", fps: float | None = None):
+    def __init__(self, path: str | Path, rig: Rig, *, source: str = "", fps: float | None = None,
+                 overwrite: bool = False, rig_source: str = "the rig given"):
         self.path = Path(path)
         self.rig = rig
-        self.source = str(source)
-        self.fps = None if fps is None else float(fps)
+        if self.path.exists() and not self.path.is_dir():
+            raise VolcapError(f"{self.path}: exists and is not a directory "
+                              "(a capture is a directory)")
         self.path.mkdir(parents=True, exist_ok=True)
-        save_rig(rig, self.path / "rig.yaml")
-        self.frames: set[int] = set()
-        meta = self.path / "capture.yaml"
-        if meta.is_file():  # appending to an existing capture keeps its frames
-            self.frames.update(_read_capture_yaml(meta)["frames"])
-        self._write_meta()
+        self._lock = self._acquire_lock()
+        try:
+            if overwrite:
+                self._clear()
+            meta, rig_path = self.path / "capture.yaml", self.path / "rig.yaml"
+            old = _read_capture_yaml(meta) if meta.is_file() else None
+            if rig_path.is_file():
+                diff = rig_difference(load_rig(rig_path), rig)
+                if diff is not None:
+                    raise VolcapError(f"{rig_path}: the capture's rig differs from {rig_source} "
+                                      f"({diff}); write to a new directory or overwrite "
+                                      "the capture")
+            else:
+                save_rig(rig, rig_path)
+            self.existing: frozenset[int] = frozenset(old["frames"] if old else ())
+            self.frames: set[int] = set(self.existing)
+            self.source = str(source) if source or old is None else old["source"]
+            self.fps = old["fps"] if fps is None and old is not None else \
+                (None if fps is None else float(fps))
+            self.next_frame: int = max(_used_frames(self.path) | set(self.existing), default=-1) + 1
+            self._write_meta()
+        except BaseException:
+            self._release_lock()
+            raise
+
+    def _acquire_lock(self):
+        fh = open(self.path / ".capture.lock", "a+", encoding="utf-8")
+        try:
+            fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as exc:
+            fh.seek(0)
+            holder = fh.read().strip()
+            fh.close()
+            if exc.errno not in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
+                raise
+            raise CaptureBusy(f"{self.path}: another writer has this capture open"
+                              f"{f' ({holder})' if holder else ''}; wait for it to finish "
+                              "or write to another directory") from None
+        fh.seek(0)
+        fh.truncate()
+        fh.write(f"pid {os.getpid()} on {socket.gethostname()}\n")
+        fh.flush()
+        return fh
+
+    def _release_lock(self) -> None:
+        fh, self._lock = getattr(self, "_lock", None), None
+        if fh is not None and not fh.closed:
+            fh.truncate(0)
+            fcntl.flock(fh.fileno(), fcntl.LOCK_UN)
+            fh.close()
+
+    def _clear(self) -> None:
+        for sub in ("frames", "gt", "background"):
+            if (self.path / sub).is_dir():
+                shutil.rmtree(self.path / sub)
+        for name in ("capture.yaml", "rig.yaml"):
+            with contextlib.suppress(FileNotFoundError):
+                (self.path / name).unlink()
 
     def _write_meta(self) -> None:
         data = {"format": FORMAT, "version": VERSION, "frames": sorted(self.frames),
@@ -275,8 +404,13 @@ class CaptureWriter:
                                                                      default_flow_style=None))
 
     def _frame(self, frame: int) -> int:
+        if self._lock is None:
+            raise VolcapError(f"{self.path}: the capture writer is closed")
         if isinstance(frame, bool) or int(frame) != frame or frame < 0:
             raise ValueError(f"frame: expected a non-negative integer, got {frame!r}")
+        if int(frame) in self.existing:
+            raise VolcapError(f"{self.path}: frame {int(frame)} is already in the capture "
+                              f"(new frames start at {self.next_frame})")
         return int(frame)
 
     def _per_camera(self, items, what: str) -> list:
@@ -332,7 +466,13 @@ class CaptureWriter:
         atomic_write_text(gt / f"{f:06d}.json", json.dumps(record, indent=1))
 
     def close(self) -> None:
-        self._write_meta()
+        """Write ``capture.yaml`` a last time and release the capture (idempotent)."""
+        if self._lock is None:
+            return
+        try:
+            self._write_meta()
+        finally:
+            self._release_lock()
 
     def __enter__(self) -> "CaptureWriter":
         return self
