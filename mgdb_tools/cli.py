@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from volcap.cli.tools import dispatch
 
+#: The top-level ``--help`` text (plain: argparse prints it as is).
+DESCRIPTION = "mgdb: author, review and maintain a Model Graph Database."
+
 COMMANDS = {
     "generate": "generate labelled entries from synthetic poses",
     "queue": "turn captured frames into a queue of graphs awaiting labels",
@@ -18,7 +21,7 @@ COMMANDS = {
 
 
 def main(argv=None) -> int:
-    return dispatch("mgdb", __doc__, "mgdb_tools", COMMANDS, argv)
+    return dispatch("mgdb", DESCRIPTION, "mgdb_tools", COMMANDS, argv)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from volcap.cli.tools import dispatch
 
+#: The top-level ``--help`` text (plain: argparse prints it as is).
+DESCRIPTION = "synth: posed CAD humans rendered into synthetic 8-camera captures with ground truth."
+
 COMMANDS = {
     "render": "render poses, random poses or BVH frames into a capture directory",
     "poses": "list the pose library with each pose's topology class",
@@ -12,7 +15,7 @@ COMMANDS = {
 
 
 def main(argv=None) -> int:
-    return dispatch("synth", __doc__, "synth", COMMANDS, argv)
+    return dispatch("synth", DESCRIPTION, "synth", COMMANDS, argv)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from volcap.cli.tools import dispatch
 
+#: The top-level ``--help`` text (plain: argparse prints it as is).
+DESCRIPTION = "volcap: marker-free motion capture from calibrated silhouettes."
+
 COMMANDS = {
     "carve": "carve one frame of a capture directory into a voxel volume (NPZ)",
     "skeleton": "clean up and thin a volume, write its attributed skeleton graph (JSON)",
@@ -14,7 +17,7 @@ COMMANDS = {
 
 
 def main(argv=None) -> int:
-    return dispatch("volcap", __doc__, "volcap.cli", COMMANDS, argv)
+    return dispatch("volcap", DESCRIPTION, "volcap.cli", COMMANDS, argv)
 
 
 if __name__ == "__main__":
