@@ -9,6 +9,7 @@ and axes (CMU: +Y up, 1 unit = 0.056444 m); :mod:`synth.retarget` maps them onto
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from functools import cached_property
@@ -21,6 +22,8 @@ __all__ = ["Motion", "read_bvh", "write_bvh", "parse_frame_range"]
 
 _AXES = {"x": 0, "y": 1, "z": 2}
 _CHANNEL_RE = re.compile(r"^([XYZ])(position|rotation)$", re.IGNORECASE)
+#: Deepest joint hierarchy read (a human skeleton is about 10 deep; CMU files 8).
+MAX_DEPTH = 200
 
 
 @dataclass(frozen=True, eq=False)
@@ -183,10 +186,22 @@ class _Tokens:
     def number(self, what: str) -> float:
         tok = self.next(what)
         try:
-            return float(tok)
+            value = float(tok)
         except ValueError:
             self.i -= 1
             raise self.error(f"expected a number for {what}, found {tok!r}") from None
+        if not math.isfinite(value):
+            self.i -= 1
+            raise self.error(f"expected a finite number for {what}, found {tok!r}")
+        return value
+
+    def count(self, what: str) -> int:
+        """A non-negative decimal integer (ASCII digits only)."""
+        tok = self.next(what)
+        if not (tok.isascii() and tok.isdigit()):
+            self.i -= 1
+            raise self.error(f"{what}: expected a count, found {tok!r}")
+        return int(tok)
 
 
 def read_bvh(path) -> Motion:
@@ -213,7 +228,9 @@ def read_bvh(path) -> Motion:
     tk = _Tokens(text, str(path))
     joints, parents, offsets, channels, ends = [], [], [], [], []
 
-    def parse_joint(name: str, parent: int, end: bool):
+    def parse_joint(name: str, parent: int, end: bool, depth: int = 0):
+        if depth > MAX_DEPTH:
+            raise tk.error(f"joint {name}: hierarchy nested deeper than {MAX_DEPTH} joints")
         idx = len(joints)
         joints.append(name)
         parents.append(parent)
@@ -224,16 +241,16 @@ def read_bvh(path) -> Motion:
         chans: list[str] = []
         if not end:
             tk.expect("CHANNELS")
-            tok = tk.next("channel count")
-            if not tok.isdigit():
-                tk.i -= 1
-                raise tk.error(f"CHANNELS of {name}: expected a count, found {tok!r}")
-            for _ in range(int(tok)):
+            for _ in range(tk.count(f"CHANNELS of {name}")):
                 c = tk.next(f"channel of {name}")
                 if not _CHANNEL_RE.match(c):
                     tk.i -= 1
                     raise tk.error(f"joint {name}: unknown channel {c!r}")
-                chans.append(c[0].upper() + c[1:].lower())
+                c = c[0].upper() + c[1:].lower()
+                if c in chans:
+                    tk.i -= 1
+                    raise tk.error(f"joint {name}: channel {c} listed twice")
+                chans.append(c)
         channels.append(tuple(chans))
         while True:
             tok = tk.next("'}' or JOINT")
@@ -244,10 +261,10 @@ def read_bvh(path) -> Motion:
                 tk.i -= 1
                 raise tk.error(f"End Site of {joints[parent]}: expected '}}', found {tok!r}")
             if up == "JOINT":
-                parse_joint(tk.next("joint name"), idx, False)
+                parse_joint(tk.next("joint name"), idx, False, depth + 1)
             elif up == "END":
                 tk.expect("Site")
-                parse_joint(f"{name}_End", idx, True)
+                parse_joint(f"{name}_End", idx, True, depth + 1)
             else:
                 tk.i -= 1
                 raise tk.error(f"joint {name}: expected JOINT, End Site or '}}', found {tok!r}")
@@ -260,11 +277,7 @@ def read_bvh(path) -> Motion:
         raise tk.error(f"duplicate joint names: {', '.join(dup)}")
     tk.expect("MOTION")
     tk.expect("Frames:")
-    n_tok = tk.next("frame count")
-    if not n_tok.isdigit():
-        tk.i -= 1
-        raise tk.error(f"Frames: expected a count, found {n_tok!r}")
-    n_frames = int(n_tok)
+    n_frames = tk.count("Frames")
     tk.expect("Frame")
     tk.expect("Time:")
     frame_time = tk.number("Frame Time")
@@ -281,6 +294,8 @@ def read_bvh(path) -> Motion:
             vals = [float(t) for t in line.split()]
         except ValueError:
             raise tk.error("frame values must be numbers", first_line + k) from None
+        if not all(math.isfinite(v) for v in vals):
+            raise tk.error("frame values must be finite numbers", first_line + k)
         if len(vals) != n_ch:
             raise tk.error(f"frame has {len(vals)} values, expected {n_ch} (one per channel)", first_line + k)
         data.append(vals)

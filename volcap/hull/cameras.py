@@ -34,7 +34,7 @@ ORTHONORMAL_TOL = 1e-6
 def _as_array(value, shape, what: str) -> np.ndarray:
     try:
         arr = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{what}: expected numbers of shape {shape}, got {value!r}") from None
     if arr.shape != shape:
         raise ValueError(f"{what}: expected shape {shape}, got {arr.shape}")
@@ -42,6 +42,14 @@ def _as_array(value, shape, what: str) -> np.ndarray:
         raise ValueError(f"{what}: contains NaN or infinity")
     arr.setflags(write=False)
     return arr
+
+
+def _flat_if_size(value, n: int):
+    """``value`` flattened when it holds exactly ``n`` numbers (a column ``t``), else as is."""
+    try:
+        return np.reshape(np.asarray(value, dtype=np.float64), -1) if np.size(value) == n else value
+    except (TypeError, ValueError, OverflowError):   # ragged or not numbers: _as_array says so
+        return value
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,13 +86,12 @@ class Camera:
         K = _as_array(self.K, (3, 3), "K")
         if K[0, 0] <= 0 or K[1, 1] <= 0 or not np.allclose(K[2], (0, 0, 1)) or K[1, 0] != 0:
             raise ValueError("K: expected [[fx, s, cx], [0, fy, cy], [0, 0, 1]] with fx, fy > 0")
-        dist = _as_array(np.reshape(self.dist, -1) if np.size(self.dist) == 5 else self.dist,
-                         (5,), "dist")
+        dist = _as_array(_flat_if_size(self.dist, 5), (5,), "dist")
         R = _as_array(self.R, (3, 3), "R")
         err = max(float(np.abs(R.T @ R - np.eye(3)).max()), abs(float(np.linalg.det(R)) - 1.0))
         if err > ORTHONORMAL_TOL:
             raise ValueError(f"R: not orthonormal with det +1 (error {err:.3g} > {ORTHONORMAL_TOL:g})")
-        t = _as_array(np.reshape(self.t, -1) if np.size(self.t) == 3 else self.t, (3,), "t")
+        t = _as_array(_flat_if_size(self.t, 3), (3,), "t")
         for key in ("width", "height"):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v <= 0:
@@ -333,9 +340,14 @@ def load_rig(path: str | Path) -> Rig:
     """
 
     path = Path(path)
-    text = path.read_text(encoding="utf-8")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not a UTF-8 text file (byte {exc.start}: {exc.reason})") from None
     try:
         data = yaml.safe_load(text)
+    except RecursionError:
+        raise ValueError(f"{path}: malformed YAML: nested too deeply") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""

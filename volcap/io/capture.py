@@ -217,7 +217,7 @@ class Capture:
             raise ValueError(f"{p}: missing ground truth")
         try:
             data = json.loads(p.read_text(encoding="utf-8"))
-        except json.JSONDecodeError as exc:
+        except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
             raise ValueError(f"{p}: malformed JSON: {exc}") from None
         if not isinstance(data, dict):
             raise ValueError(f"{p}: expected a JSON object")

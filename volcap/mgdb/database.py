@@ -167,8 +167,14 @@ def _read_yaml(path: Path, file: str, problems: list):
     except OSError as exc:
         problems.append(Problem(file, "<file>", f"cannot read: {exc.strerror or exc}"))
         return None
+    except UnicodeDecodeError as exc:
+        problems.append(Problem(file, "<file>", f"not UTF-8 text (byte {exc.start}: {exc.reason})"))
+        return None
     try:
         return yaml.safe_load(text)
+    except RecursionError:
+        problems.append(Problem(file, "<yaml>", "malformed YAML: nested too deeply"))
+        return None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
@@ -186,12 +192,14 @@ def _scan(path) -> tuple[list[Problem], dict | None, dict]:
         return [Problem(str(root), "<dir>", "not a directory")], None, {}
     if not head_file.is_file():
         return [Problem("mgdb.yaml", "<file>", f"missing (is {root} an MGDB?)")], None, {}
+    n_read_problems = len(problems)
     header = _read_yaml(head_file, "mgdb.yaml", problems)
-    if header is not None:
+    if len(problems) == n_read_problems:   # read and parsed (possibly empty): check it
         problems += check_header_dict(header)
     allowed = None
     if isinstance(header, Mapping) and isinstance(header.get("labels"), list):
-        allowed = {lab.get("name") for lab in header["labels"] if isinstance(lab, Mapping)}
+        allowed = {lab.get("name") for lab in header["labels"]
+                   if isinstance(lab, Mapping) and isinstance(lab.get("name"), str)}
     graphs: dict[str, ModelGraph] = {}
     owner: dict[str, str] = {}
     gdir = root / "graphs"

@@ -49,7 +49,12 @@ class MGDBError(ValueError):
 
 
 def _is_num(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    if not isinstance(v, (int, float)) or isinstance(v, bool):
+        return False
+    try:
+        return math.isfinite(v)
+    except OverflowError:   # an integer beyond float range (YAML ints are unbounded)
+        return False
 
 
 
@@ -91,7 +96,7 @@ def check_header_dict(data, file: str = "mgdb.yaml") -> list[Problem]:
                 out.append(P(key, "expected a mapping with a name"))
                 continue
             name = lab["name"]
-            if name not in LABELS:
+            if not isinstance(name, str) or name not in LABELS:
                 out.append(P(f"{key}.name", f"unknown label {name!r} (not in Table 1)"))
                 continue
             if name in seen:
@@ -111,7 +116,7 @@ def _check_provenance(prov, P) -> list[Problem]:
     if not isinstance(prov, Mapping):
         return [P("provenance", "expected a mapping")]
     kind = prov.get("kind")
-    if kind not in _KINDS:
+    if not isinstance(kind, str) or kind not in _KINDS:
         return [P("provenance.kind", f"expected one of {sorted(_KINDS)}, got {kind!r}")]
     out = []
     if kind == "captured":
@@ -174,7 +179,7 @@ def check_graph_dict(data, file: str, labels: set | None = None) -> list[Problem
                     out.append(P(f"{key}.id", f"duplicate node id {nid!r}"))
                 else:
                     ids.append(nid)
-            if "label" in nd and nd["label"] not in allowed:
+            if "label" in nd and (not isinstance(nd["label"], str) or nd["label"] not in allowed):
                 out.append(P(f"{key}.label", f"unknown label {nd['label']!r}"))
             for k in ("length", "volume"):
                 if k not in nd:
