@@ -1,4 +1,4 @@
-"""``synth render`` into an existing capture appends; a different rig, a file or a busy capture is refused."""
+"""``synth render`` into a capture appends; a different rig, a file, a busy capture is refused."""
 
 from __future__ import annotations
 

@@ -343,7 +343,8 @@ def load_rig(path: str | Path) -> Rig:
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as exc:
-        raise ValueError(f"{path}: not a UTF-8 text file (byte {exc.start}: {exc.reason})") from None
+        raise ValueError(f"{path}: not a UTF-8 text file "
+                         f"(byte {exc.start}: {exc.reason})") from None
     try:
         data = yaml.safe_load(text)
     except RecursionError:

@@ -69,7 +69,8 @@ def read_mask(path: str | Path) -> np.ndarray:
     if img.mode == "1":
         return np.array(img, dtype=bool)
     if img.mode not in _MASK_FULL_SCALE:
-        raise ValueError(f"{path}: expected a single-channel mask (mode 1 or L), got mode {img.mode}")
+        raise ValueError(f"{path}: expected a single-channel mask (mode 1 or L), "
+                         f"got mode {img.mode}")
     a = np.asarray(img)
     if a.ndim != 2 or a.dtype.kind not in "ui":
         raise ValueError(f"{path}: expected a single-channel mask, got a {a.dtype} array "

@@ -20,7 +20,8 @@ def read_yaml_mapping(path: str | Path) -> dict:
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except UnicodeDecodeError as exc:
-        raise ValueError(f"{path}: not a UTF-8 text file (byte {exc.start}: {exc.reason})") from None
+        raise ValueError(f"{path}: not a UTF-8 text file "
+                         f"(byte {exc.start}: {exc.reason})") from None
     except RecursionError:
         raise ValueError(f"{path}: malformed YAML: nested too deeply") from None
     except yaml.YAMLError as exc:
