@@ -49,6 +49,8 @@ def load_yaml(text: str, source: str | Path = "<string>"):
 
     try:
         return yaml.load(text, Loader=SAFE_LOADER)
+    except RecursionError:
+        raise MalformedYAMLError(str(source), "nested too deeply") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
@@ -57,10 +59,20 @@ def load_yaml(text: str, source: str | Path = "<string>"):
 
 
 def read_yaml(path: str | Path):
-    """:func:`load_yaml` the contents of a UTF-8 file (``OSError`` if unreadable)."""
+    """:func:`load_yaml` the contents of a UTF-8 file (``OSError`` if unreadable).
+
+    Raises
+    ------
+    MalformedYAMLError
+        If the file is not UTF-8 text or not valid YAML.
+    """
 
     path = Path(path)
-    return load_yaml(path.read_text(encoding="utf-8"), path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise MalformedYAMLError(str(path), f"not UTF-8 text (byte {exc.start}: {exc.reason})") from None
+    return load_yaml(text, path)
 
 
 def read_yaml_mapping(path: str | Path) -> dict:

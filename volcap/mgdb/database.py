@@ -204,12 +204,14 @@ def _scan(path, listing: Listing | None = None, reuse: Mapping | None = None):
         return [Problem(str(root), "<dir>", "not a directory")], None, {}, []
     if not head_file.is_file():
         return [Problem(str(head_file), "<file>", f"missing (is {root} an MGDB?)")], None, {}, []
+    n_read_problems = len(problems)
     header = _read_yaml(head_file, problems)
-    if header is not None:
+    if len(problems) == n_read_problems:  # read and parsed (possibly empty): check it
         problems += check_header_dict(header, str(head_file))
     allowed = None
     if isinstance(header, Mapping) and isinstance(header.get("labels"), list):
-        allowed = {lab.get("name") for lab in header["labels"] if isinstance(lab, Mapping)}
+        allowed = {lab.get("name") for lab in header["labels"]
+                   if isinstance(lab, Mapping) and isinstance(lab.get("name"), str)}
     graphs: dict[str, ModelGraph] = {}
     raw: list = []
     owner: dict[str, str] = {}
@@ -328,8 +330,9 @@ def read_header(db_path) -> dict:
     if not (root / "mgdb.yaml").is_file():
         raise MGDBError([Problem(str(root / "mgdb.yaml"), "<file>", f"missing (is {root} an MGDB?)")])
     problems: list[Problem] = []
+    n_read_problems = len(problems)
     header = _read_yaml(root / "mgdb.yaml", problems)
-    if header is not None:
+    if len(problems) == n_read_problems:  # read and parsed (possibly empty): check it
         problems += check_header_dict(header, str(root / "mgdb.yaml"))
     if problems:
         raise MGDBError(problems)
