@@ -105,6 +105,14 @@ def parse_frames(spec: str, available: list[int]) -> list[int]:
     return sorted(chosen)
 
 
+def _finite(x) -> bool:
+    """Whether a YAML number is finite as a float (YAML integers have no size limit)."""
+    try:
+        return math.isfinite(x)
+    except OverflowError:
+        return False
+
+
 def _read_capture_yaml(path: Path) -> dict:
     data = read_yaml_mapping(path)
     if data.get("format") != FORMAT:
@@ -119,7 +127,7 @@ def _read_capture_yaml(path: Path) -> dict:
         raise ValueError(f"{path}: frames: duplicate frame numbers")
     fps = data.get("fps")
     if fps is not None and (isinstance(fps, bool) or not isinstance(fps, (int, float))
-                            or not math.isfinite(fps) or fps <= 0):
+                            or not _finite(fps) or fps <= 0):
         raise ValueError(f"{path}: fps: expected a positive number or null, got {fps!r}")
     source = data.get("source", "")
     if not isinstance(source, str):

@@ -163,7 +163,8 @@ def _header(db):
 def _load_and_validate(db):
     """Validation reports (never raises); loading raises MGDBError listing the same problems."""
     problems = validate_database(db)
-    assert all(str(p).startswith(("mgdb.yaml: ", "graphs/g.yaml: ")) for p in problems)
+    named = (f"{db / 'mgdb.yaml'}: ", f"{db / 'graphs' / 'g.yaml'}: ")  # real paths
+    assert all(str(p).startswith(named) for p in problems)
     try:
         load_database(db)
     except MGDBError as exc:

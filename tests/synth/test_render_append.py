@@ -16,7 +16,7 @@ from volcap.hull.cameras import load_rig, save_rig, studio8
 from volcap.io.capture import CaptureBusy, CaptureWriter, open_capture
 
 W, H = 160, 120
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
