@@ -24,8 +24,14 @@ import numpy as np
 import yaml
 
 from volcap.io.atomic import atomic_write_text
-from volcap.labels import LABELS, topology_signature
+from volcap.io.capture import open_capture
 from volcap.io.yamlio import read_yaml_mapping
+from volcap.labels import LABELS, topology_signature
+from volcap.matching import edit_distance as matching
+from volcap.matching.attributes import add_height
+from volcap.matching.edit_distance import graph_edit_distance, label_branches
+from volcap.pipeline import Pipeline
+from volcap.plots import skeleton_preview
 
 __all__ = ["Suggestion", "QueueItem", "Queue", "suggest", "write_queue_item", "load_queue",
            "build_queue", "queue_results", "queue_from_result", "graph_from_record",
@@ -95,7 +101,6 @@ def suggest(graph: nx.Graph, db, k: int = 3, *, matcher=None, labeller=None) -> 
     default to :func:`volcap.matching.edit_distance.match` and :func:`volcap.matching.edit_distance.label_branches`.
     """
     if matcher is None or labeller is None:
-        from volcap.matching import edit_distance as matching
         matcher = matcher or matching.match
         labeller = labeller or matching.label_branches
     out = []
@@ -255,7 +260,6 @@ def _queue_one(out_dir, item_id, graph, source, db, k, matcher, labeller) -> str
 
 def _write_item(out_dir, item_id, graph, source, sugg) -> str:
     preview = Path(out_dir) / "items" / f"{item_id}.png"
-    from volcap.plots import skeleton_preview
     if not skeleton_preview(graph, sugg[0].labels if sugg else {}, preview):
         preview = None
     write_queue_item(out_dir, item_id, graph, source, sugg, preview)
@@ -270,8 +274,6 @@ def item_id_for(capture_dir, frame) -> str:
 
 def _pipeline_frame_graph():
     """``(capture_dir, frame) -> (graph, skeleton, timings)`` from the volcap pipeline."""
-    from volcap.io.capture import open_capture
-    from volcap.pipeline import Pipeline
 
     cache: dict = {}
 
@@ -294,7 +296,6 @@ def graph_from_record(record: dict) -> nx.Graph:
     ``end_types`` and ``points_m`` as the estimate stored them, and the branch
     ``height`` of :func:`volcap.matching.attributes.add_height`.
     """
-    from volcap.matching.attributes import add_height
 
     g = nx.Graph()
     for b in record["branches"]:
@@ -317,7 +318,6 @@ def suggestions_from_record(record: dict, graph: nx.Graph, db=None, *, k: int = 
     ``db``, the runner-ups of ``record["suggestions"]`` follow, labelled through the
     exact edit path to that one model (section 2.3.2c); without it they are left out.
     """
-    from volcap.matching.edit_distance import graph_edit_distance, label_branches
 
     labels = {int(b["id"]): str(b["label"]) for b in record["branches"]}
     out = [Suggestion(str(record["model"]), float(record["cost"]), str(record["topology"]), labels)]

@@ -18,6 +18,8 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from volcap.io.atomic import atomic_write_text
+
 __all__ = ["Motion", "read_bvh", "write_bvh", "parse_frame_range"]
 
 _AXES = {"x": 0, "y": 1, "z": 2}
@@ -309,7 +311,6 @@ def read_bvh(path) -> Motion:
 
 def write_bvh(motion: Motion, path) -> None:
     """Write ``motion`` as a BVH file (atomic write)."""
-    from volcap.io.atomic import atomic_write_text
 
     children = {i: [] for i in range(len(motion.joints))}
     for j, p in enumerate(motion.parents):

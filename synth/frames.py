@@ -17,11 +17,21 @@ from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
+from tqdm import tqdm
 
+from volcap.hull.carving import Carver
+from volcap.io.capture import CaptureWriter
+from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
+from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
 from volcap.volume import Volume
 
-from .body import PART_NAMES
+from .body import PART_NAMES, load_body
+from .bvh import read_bvh
 from .groundtruth import voxelize
+from .poses import load_library, random_pose
+from .render import Renderer
+from .retarget import retarget
+from .skinning import pose_body
 
 __all__ = ["SynthFrame", "FrameItem", "render_frame", "iter_library_frames", "iter_bvh_frames",
            "iter_random_frames", "write_capture", "resolve_pose_names"]
@@ -99,7 +109,6 @@ def render_frame(renderer, body, pose_or_rotations, *, root_translation=None, ro
     -------
     SynthFrame
     """
-    from .skinning import pose_body
 
     rotations = getattr(pose_or_rotations, "rotations", pose_or_rotations)
     if not isinstance(rotations, Mapping):
@@ -154,7 +163,6 @@ def iter_library_frames(names=None, *, library: Mapping | None = None) -> Iterat
         Default :func:`synth.poses.load_library`.
     """
     if library is None:
-        from .poses import load_library
         library = load_library()
     for i, n in enumerate(resolve_pose_names(names, library)):
         pose = library[n]
@@ -169,7 +177,6 @@ def clip_center_offset(motion, body, *, step: int = 10) -> np.ndarray:
     are not recorded about our studio centre (131_01 walks along y near 1.9 m), so
     clips are centred as a whole: the motion inside the clip is kept.
     """
-    from .retarget import retarget
 
     xy = np.array([retarget(motion, body, k, floor="none")[1][:2]
                    for k in range(0, motion.n_frames, max(1, step))])
@@ -196,9 +203,6 @@ def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True) -> Ite
         ``frame_index`` is the BVH frame number; the root translation is kept,
         shifted once for the whole clip when ``center`` (:func:`clip_center_offset`).
     """
-    from .body import load_body
-    from .bvh import read_bvh
-    from .retarget import retarget
 
     motion = read_bvh(path)
     n = motion.n_frames
@@ -222,7 +226,6 @@ def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True) -> Ite
 
 def iter_random_frames(n: int, seed: int, *, rng=None) -> Iterator[FrameItem]:
     """``n`` random poses within joint limits, reproducible from ``seed``."""
-    from .poses import random_pose
 
     if n < 1:
         raise ValueError(f"--random: expected a positive number of frames, got {n}")
@@ -244,8 +247,6 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
     class is the signature of that labelled graph. A pose's declared class (the
     contact it was designed for) is kept beside it as ``declared_topology``.
     """
-    from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
-    from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
 
     config = PipelineConfig(pitch=frame.volume.pitch)
     hull = carve_hull(carver, frame.masks, config)
@@ -308,14 +309,9 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
     "source": {...}}`` plus the
     ground-truth voxel NPZ (``occupancy``, ``origin``, ``pitch``, ``parts``, part names).
     """
-    from tqdm import tqdm
 
-    from volcap.io.capture import CaptureWriter
 
-    from .body import load_body
-    from volcap.hull.carving import Carver
 
-    from .render import Renderer
 
     body = load_body(float(height_scale), float(thickness_scale))
     if total is None and hasattr(items, "__len__"):

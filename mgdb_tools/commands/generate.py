@@ -4,6 +4,17 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
+
+from synth.bvh import read_bvh
+from synth.poses import load_library
+from volcap.cli.tools import CLIError
+from volcap.io.capture import parse_frames
+from volcap.matching.edit_distance import RECOMMENDED_K3
+from volcap.mgdb.database import load_database
+from volcap.pipeline import check_k3
+
+from ..generate import generate, plan_units
 
 
 def _floats(text: str) -> list[float]:
@@ -55,12 +66,8 @@ def _waiting(holder: str) -> None:
 
 
 def run(args) -> int:
-    from volcap.cli.tools import CLIError
-    from ..generate import generate, plan_units
-
     poses: list[str] = []
     if args.poses:
-        from synth.poses import load_library
         lib = load_library()
         if args.poses == "all":
             poses = list(lib)
@@ -71,8 +78,6 @@ def run(args) -> int:
                 raise CLIError(f"unknown pose(s) {', '.join(unknown)}; see `synth poses`")
     frames: list[int] = []
     if args.bvh:
-        from synth.bvh import read_bvh
-        from volcap.io.capture import parse_frames
         motion = read_bvh(args.bvh)
         frames = parse_frames(args.frames, list(range(len(motion.frames))))
     if (args.variants or args.mix) and not poses:
@@ -84,12 +89,8 @@ def run(args) -> int:
                        thickness_scales=args.thickness_scales, pitch=args.pitch,
                        prune=not args.no_prune, variants=args.variants,
                        jitter_deg=args.jitter, mix=args.mix)
-    from pathlib import Path
-    from volcap.matching.edit_distance import RECOMMENDED_K3
-    from volcap.pipeline import check_k3
     check_k3(args.k3, "--k3")
     if args.k3 is not None and (Path(args.db) / "mgdb.yaml").exists():
-        from volcap.mgdb.database import load_database
         have = load_database(args.db).k3
         if have != args.k3:
             raise CLIError(f"{args.db}: existing database has matching.k3 = {have:g}; "

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 import sys
 
+from mgdb_tools.queue import build_queue, queue_from_result
 from volcap.cli.tools import CLIError
+from volcap.evaluation.metrics import load_result
+from volcap.io.capture import open_capture, parse_frames
+from volcap.mgdb.database import load_database
 
 
 def add_arguments(parser):
@@ -22,11 +26,6 @@ def add_arguments(parser):
 
 
 def run(args) -> int:
-    from mgdb_tools.queue import build_queue, queue_from_result
-    from volcap.evaluation.metrics import load_result
-    from volcap.io.capture import open_capture, parse_frames
-    from volcap.mgdb.database import load_database
-
     db = load_database(args.db) if args.db else None
     capture = open_capture(args.capture)
     say = lambda line: print(line, file=sys.stderr)  # noqa: E731

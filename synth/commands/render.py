@@ -5,7 +5,11 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from synth import frames as fr
+from synth.body import load_body
+from synth.poses import load_library
 from volcap.cli.tools import CLIError
+from volcap.hull.cameras import load_rig, studio8
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -39,7 +43,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def load_rig_arg(spec: str):
     """``studio8`` (1024x768) or a rig YAML path."""
-    from volcap.hull.cameras import load_rig, studio8
 
     if spec == "studio8":
         return studio8()
@@ -50,8 +53,6 @@ def load_rig_arg(spec: str):
 
 
 def run(args) -> int:
-    from synth import frames as fr
-
     out = Path(args.out_dir)
     if out.exists() and not out.is_dir():
         raise CLIError(f"{out}: OUT_DIR exists and is a file, not a capture directory")
@@ -65,14 +66,10 @@ def run(args) -> int:
         raise CLIError(f"--random: expected a positive number of frames, got {args.random}")
     rig = load_rig_arg(args.rig)
     if args.pose is not None:
-        from synth.poses import load_library
-
         library = load_library()
         names = fr.resolve_pose_names(args.pose, library)
         items, total = list(fr.iter_library_frames(names, library=library)), len(names)
     elif args.bvh is not None:
-        from synth.body import load_body
-
         if not Path(args.bvh).is_file():
             raise CLIError(f"--bvh: {args.bvh}: no such file")
         body = load_body(args.height_scale, args.thickness_scale)

@@ -18,6 +18,6 @@ from volcap.lazy import attach
 __getattr__, __dir__, __all__ = attach(__name__, {
     "cameras": ["Camera", "Rig", "load_rig", "save_rig", "studio8", "common_bounds"],
     "silhouettes": ["read_mask", "write_mask", "read_image", "subtract_background",
-                    "clean_mask", "render_shape_mask"],
+                    "clean_mask"],
     "carving": ["Carver", "carve", "brute_force_carve", "grid_for_bounds"],
 })

@@ -252,18 +252,24 @@ def carve(rig: Rig, masks: Sequence[np.ndarray], *, pitch: float = 0.02, bounds=
     Examples
     --------
     A ball of radius 0.3 m seen by the paper's 8-camera studio (section 3.1), at a
-    small image size and a 10 cm pitch:
+    small image size and a 10 cm pitch; its silhouettes are the pixels its points
+    project to:
 
-    >>> from volcap.figures import ball
+    >>> import numpy as np
     >>> from volcap.hull.cameras import studio8
-    >>> from volcap.hull.silhouettes import render_shape_mask
     >>> rig = studio8(width=160, height=120)
-    >>> shape = ball(radius_m=0.3, center=(0.0, 0.0, 0.8))
-    >>> masks = [render_shape_mask(camera, shape) for camera in rig.cameras]
+    >>> g = np.mgrid[-0.3:0.3:61j, -0.3:0.3:61j, -0.3:0.3:61j].reshape(3, -1).T
+    >>> points = g[np.linalg.norm(g, axis=1) <= 0.3] + (0.0, 0.0, 0.8)
+    >>> masks = []
+    >>> for camera in rig.cameras:
+    ...     rows, cols, seen = camera.pixel_index(points)
+    ...     mask = np.zeros((camera.height, camera.width), bool)
+    ...     mask[rows[seen], cols[seen]] = True
+    ...     masks.append(mask)
     >>> box = ((-0.5, -0.5, 0.3), (0.5, 0.5, 1.3))
     >>> hull = carve(rig, masks, pitch=0.1, bounds=box)
     >>> hull.shape, hull.n_voxels
-    ((11, 11, 11), 112)
+    ((11, 11, 11), 140)
     >>> bool(hull.occupancy[5, 5, 5]), bool(hull.occupancy[0, 0, 0])  # centre, corner
     (True, False)
 

@@ -24,7 +24,7 @@ from pathlib import Path
 import networkx as nx
 import yaml
 
-from volcap.io.atomic import _fsync_dir, atomic_write_text
+from volcap.io.atomic import fsync_dir, atomic_write_text
 from volcap.io.yamlio import MalformedYAMLError, read_yaml
 from volcap.labels import LABELS
 from volcap.mgdb.index import Listing, list_graph_files, read_index, write_index
@@ -422,7 +422,7 @@ def remove_graph(db_path, graph_id: str) -> None:
         if not target.is_file():
             raise KeyError(f"{root}: no graph {graph_id!r}")
         os.unlink(target)
-        _fsync_dir(target.parent)
+        fsync_dir(target.parent)
 
 
 def relabel(model: ModelGraph, labels: Mapping, topology: str | None = None) -> ModelGraph:
