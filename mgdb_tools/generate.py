@@ -471,7 +471,7 @@ def _run(writer: Writer, units: list[WorkUnit], jobs: int, executor: str | None,
         order = {u.key: i for i, u in enumerate(todo)}
         buffered: dict[int, dict] = {}
         nxt = 0
-        with tqdm(total=len(todo), desc="generate", unit="pose", disable=not progress,
+        with tqdm(total=len(todo), desc="generate", unit="pose", disable=None if progress else True,
                   file=sys.stderr) as bar:
             for res in results:
                 buffered[order[res["key"]]] = res
@@ -482,7 +482,7 @@ def _run(writer: Writer, units: list[WorkUnit], jobs: int, executor: str | None,
                 bar.set_postfix(stored=writer.summary["stored"], dup=writer.summary["duplicate"],
                                 failed=writer.summary["failed"])
     else:
-        with tqdm(total=len(todo), desc="generate", unit="pose", disable=not progress,
+        with tqdm(total=len(todo), desc="generate", unit="pose", disable=None if progress else True,
                   file=sys.stderr) as bar:
             for res in results:
                 writer.add(res)

@@ -326,7 +326,7 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
             for cam, plate in zip(rig, renderer.backgrounds()):
                 if not (writer.path / "background" / f"{cam.name}.png").is_file():
                     writer.write_background(cam.name, plate)
-        bar = tqdm(items, total=total, unit="frame", disable=not progress, desc="synth render",
+        bar = tqdm(items, total=total, unit="frame", disable=None if progress else True, desc="synth render",
                    dynamic_ncols=True)
         carver = Carver(rig, pitch=pitch)
         for item in bar:

@@ -202,7 +202,8 @@ def test_skeleton_of_zero_size_volume_exits_2(tmp_path, capsys):
              pitch=np.float64(0.02))
     rc = volcap(["skeleton", str(tmp_path / "v.npz"), "--json", str(tmp_path / "o.json")])
     assert rc == 2 and not (tmp_path / "o.json").exists()
-    assert "zero size" in capsys.readouterr().err
+    err = capsys.readouterr().err  # the loader names the file and the empty axis
+    assert str(tmp_path / "v.npz") in err and "empty grid of shape (0, 4, 4)" in err
     np.savez(tmp_path / "e.npz", occupancy=np.zeros((4, 4, 4), bool), origin=np.zeros(3),
              pitch=np.float64(0.02))
     assert volcap(["skeleton", str(tmp_path / "e.npz"), "--json", str(tmp_path / "o.json")]) == 2

@@ -14,8 +14,9 @@ import pytest
 
 from volcap.evaluation import metrics as ev
 from volcap.evaluation.report import format_report
+from volcap.evaluation.label_accuracy import branch_label_counts, label_counts
 from volcap.evaluation.metrics import (ESTIMATE_JOINTS, assign_sides, evaluate, evaluate_frame,
-                               label_counts, timing_stats)
+                                       timing_stats)
 from volcap.labels import PARTS
 from volcap.volume import Volume
 
@@ -398,8 +399,6 @@ def test_all_failed_gives_null_metrics_not_nan(tmp_path):
 
 
 def test_branch_label_accuracy_uses_majority_part():
-    from volcap.evaluation.metrics import branch_label_counts
-
     vol, parts = _gt_body()
     torso = _centres(vol, parts, "torso")
     arm = _centres(vol, parts, "upper_arm_l") + _centres(vol, parts, "hand_l")  # 24 voxels

@@ -6,7 +6,8 @@ from hypothesis import given, settings
 from skan import Skeleton as SkanSkeleton, summarize
 
 from tests.fixtures.solids import ball, stick_figure, to_volume, torus
-from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume, trace_branches
+from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume
+from volcap.skeleton.tracing import trace_branches
 from volcap.skeleton.thinning import thin
 from volcap.skeleton.betti import betti_numbers
 from volcap.volume import Volume

@@ -9,7 +9,7 @@ from skimage.morphology import skeletonize
 from volcap.skeleton.distance import squared_edt
 from tests.fixtures.solids import Torus, Union, ball, stick_figure, to_volume, torus
 from tests.fixtures.strategies import blobs
-from volcap.skeleton.skeletonize import voxel_degrees
+from volcap.skeleton.tracing import voxel_degrees
 from volcap.skeleton.thinning import is_simple_point, prune_spurs, thin
 from volcap.skeleton.betti import betti_numbers
 

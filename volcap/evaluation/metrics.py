@@ -31,16 +31,12 @@ from pathlib import Path
 
 import numpy as np
 
-# Part-label scoring lives in its own module; re-exported here, where it always was.
-from volcap.evaluation.label_accuracy import (
-    branch_label_counts,
-    label_counts,
-)
+from volcap.evaluation.label_accuracy import label_counts
 from volcap.io.capture import open_capture
 from volcap.labels import canonical_topology
 
 __all__ = ["FrameMetrics", "Report", "ESTIMATE_JOINTS", "EXTREMITIES", "LIMB_KINDS",
-           "assign_sides", "label_counts", "branch_label_counts", "timing_stats", "evaluate_frame",
+           "assign_sides", "timing_stats", "evaluate_frame",
            "summarise", "evaluate", "load_result"]
 
 #: Joints an estimate can give, under their ground-truth names (L/R). GT wrists and

@@ -26,12 +26,10 @@ from volcap.skeleton.betti import betti_numbers
 from volcap.skeleton.distance import occupied_box, padded_box, squared_edt
 from volcap.skeleton.thinning import prune_spurs, thin
 
-# Tracing lives in volcap.skeleton.tracing; re-exported here, where it always was.
-from volcap.skeleton.tracing import Trace, trace_branches, voxel_degrees  # noqa: F401
+from volcap.skeleton.tracing import Trace, trace_branches, voxel_degrees
 from volcap.volume import Volume
 
-__all__ = ["Skeleton", "Trace", "free_end_tip", "skeletonize_volume", "trace_branches",
-           "voxel_degrees"]
+__all__ = ["Skeleton", "free_end_tip", "skeletonize_volume"]
 
 
 def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
