@@ -104,7 +104,7 @@ def structure_mutations(draw, base):
     for _ in range(draw(st.integers(1, 3))):
         paths = list(_paths(obj))
         if not paths:
-            obj = draw(YAML_VALUES)
+            obj = copy.deepcopy(draw(YAML_VALUES))
             continue
         path = draw(st.sampled_from(paths))
         parent = obj
@@ -114,7 +114,8 @@ def structure_mutations(draw, base):
         if action == "delete":
             del parent[path[-1]]
         else:
-            parent[path[-1]] = draw(SCALARS if action == "scalar" else YAML_VALUES)
+            # a copy: NASTY's lists and dicts are shared and must not be mutated later
+            parent[path[-1]] = copy.deepcopy(draw(SCALARS if action == "scalar" else YAML_VALUES))
     return obj
 
 

@@ -88,7 +88,9 @@ class Camera:
             raise ValueError("K: expected [[fx, s, cx], [0, fy, cy], [0, 0, 1]] with fx, fy > 0")
         dist = _as_array(_flat_if_size(self.dist, 5), (5,), "dist")
         R = _as_array(self.R, (3, 3), "R")
-        err = max(float(np.abs(R.T @ R - np.eye(3)).max()), abs(float(np.linalg.det(R)) - 1.0))
+        with np.errstate(over="ignore", invalid="ignore"):   # huge entries: err is inf, refused
+            err = max(float(np.abs(R.T @ R - np.eye(3)).max()), abs(float(np.linalg.det(R)) - 1.0))
+        err = err if np.isfinite(err) else np.inf
         if err > ORTHONORMAL_TOL:
             raise ValueError(f"R: not orthonormal with det +1 (error {err:.3g} > {ORTHONORMAL_TOL:g})")
         t = _as_array(_flat_if_size(self.t, 3), (3,), "t")

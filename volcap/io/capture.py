@@ -25,6 +25,7 @@ import math
 import os
 import shutil
 import socket
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -118,8 +119,9 @@ def _read_capture_yaml(path: Path) -> dict:
     if len(set(frames)) != len(frames):
         raise ValueError(f"{path}: frames: duplicate frame numbers")
     fps = data.get("fps")
+    # a chained comparison, not math.isfinite: YAML integers may exceed float range
     if fps is not None and (isinstance(fps, bool) or not isinstance(fps, (int, float))
-                            or not math.isfinite(fps) or fps <= 0):
+                            or not 0 < fps <= sys.float_info.max):
         raise ValueError(f"{path}: fps: expected a positive number or null, got {fps!r}")
     source = data.get("source", "")
     if not isinstance(source, str):
