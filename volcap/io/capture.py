@@ -25,6 +25,7 @@ import math
 import os
 import shutil
 import socket
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -105,14 +106,6 @@ def parse_frames(spec: str, available: list[int]) -> list[int]:
     return sorted(chosen)
 
 
-def _finite(x) -> bool:
-    """Whether a YAML number is finite as a float (YAML integers have no size limit)."""
-    try:
-        return math.isfinite(x)
-    except OverflowError:
-        return False
-
-
 def _read_capture_yaml(path: Path) -> dict:
     data = read_yaml_mapping(path)
     if data.get("format") != FORMAT:
@@ -126,8 +119,9 @@ def _read_capture_yaml(path: Path) -> dict:
     if len(set(frames)) != len(frames):
         raise ValueError(f"{path}: frames: duplicate frame numbers")
     fps = data.get("fps")
+    # a chained comparison, not math.isfinite: YAML integers may exceed float range
     if fps is not None and (isinstance(fps, bool) or not isinstance(fps, (int, float))
-                            or not _finite(fps) or fps <= 0):
+                            or not 0 < fps <= sys.float_info.max):
         raise ValueError(f"{path}: fps: expected a positive number or null, got {fps!r}")
     source = data.get("source", "")
     if not isinstance(source, str):
