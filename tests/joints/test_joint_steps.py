@@ -12,7 +12,7 @@ from dataclasses import asdict, replace
 import networkx as nx
 import numpy as np
 import pytest
-from tests.fixtures.branch_graphs import E_A, MIRROR, S_A, W_A, C, P, add_branch, connect
+from tests.fixtures.branch_graphs import E_A, MIRROR, S_A, W_A, C, P, add_branch, connect, labels_of
 
 from volcap.joints import steps
 from volcap.joints.curves import branch_length_m
@@ -47,10 +47,6 @@ def graph_of(*parts):
         add_branch(g, n, lab, corners, junc)
     connect(g)
     return g
-
-
-def labels_of(g):
-    return {n: d["label"] for n, d in g.nodes(data=True)}
 
 
 def curve_of(g, label, **kw):

@@ -6,7 +6,7 @@ import networkx as nx
 import numpy as np
 
 from tests.fixtures.branch_graphs import (C, E_A, HIP_A, K_A, MIRROR, P, S_A, W_A, F_A, H, N, add_branch,
-                         connect)
+                         connect, labels_of)
 from volcap.matching.completion import complete_limbs
 from volcap.joints.fit import fit_joints
 
@@ -34,10 +34,6 @@ def split_arm_figure():
         add_branch(g, n, lab, corners, junc)
     connect(g)
     return g
-
-
-def labels_of(g):
-    return {n: d["label"] for n, d in g.nodes(data=True)}
 
 
 def test_forearm_cut_off_at_the_elbow_joins_its_arm_and_the_hand_reaches_the_wrist():
