@@ -9,40 +9,21 @@ RESULT.json it writes (docs/formats.md).
 from __future__ import annotations
 
 import dataclasses
-import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from volcap.errors import VolcapError
+from volcap.io.jsonsafe import json_safe
 from volcap.pipeline import FrameResult, Pipeline, PipelineConfig
 
 __all__ = ["EstimateResult", "estimate_capture", "config_record"]
 
 
-def _json_safe(x):
-    # RESULT.json is strict JSON: tuples become lists, numpy scalars numbers, inf/NaN null.
-    if isinstance(x, dict):
-        return {str(k): _json_safe(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_json_safe(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _json_safe(x.tolist())
-    if isinstance(x, np.generic):
-        return _json_safe(x.item())
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if isinstance(x, Path):
-        return str(x)
-    return x
-
-
 def config_record(config: PipelineConfig, source: str) -> dict:
     """RESULT.json ``config``: every :class:`PipelineConfig` field, JSON-safe, plus ``source``."""
-    return {**_json_safe(dataclasses.asdict(config)), "source": source}
+    return {**json_safe(dataclasses.asdict(config)), "source": source}
 
 
 @dataclass(frozen=True)

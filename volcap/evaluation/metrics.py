@@ -33,6 +33,7 @@ import numpy as np
 
 from volcap.evaluation.label_accuracy import label_counts
 from volcap.io.capture import open_capture
+from volcap.io.jsonsafe import json_safe
 from volcap.labels import canonical_topology
 
 __all__ = ["FrameMetrics", "Report", "ESTIMATE_JOINTS", "EXTREMITIES", "LIMB_KINDS",
@@ -410,20 +411,7 @@ class Report:
                 "frames": [f.to_dict() for f in self.frames]}
 
     def to_json(self, indent: int | None = 1) -> str:
-        return json.dumps(_finite(self.to_dict()), indent=indent)
-
-
-def _finite(x):
-    # JSON has no NaN/inf; undefined metrics are null.
-    if isinstance(x, float):
-        return x if math.isfinite(x) else None
-    if isinstance(x, dict):
-        return {str(k): _finite(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_finite(v) for v in x]
-    if isinstance(x, np.generic):
-        return _finite(x.item())
-    return x
+        return json.dumps(json_safe(self.to_dict()), indent=indent)
 
 
 # --- files ----------------------------------------------------------------------------
