@@ -40,7 +40,7 @@ from pathlib import Path
 from volcap.io.atomic import atomic_write_text
 
 REPO = Path(__file__).resolve().parent.parent
-HEADING = "## Cold start"  # benchmarks.run keeps this section when it rewrites the file
+HEADING = "## Cold start"  # scripts/bench.py keeps this section when it rewrites the file
 END = "<!-- end of the scripts/coldstart.py table; notes below are kept -->"
 INDEX_NAME = "mgdb.index"  # volcap.mgdb.index.INDEX_NAME; not imported: this script times imports
 

@@ -31,8 +31,9 @@ subpackage                  contents                                        pape
 
 Flat modules: :mod:`volcap.pipeline` (the whole frame, :class:`Pipeline`),
 :mod:`volcap.volume` (the occupancy grid record), :mod:`volcap.labels` (Table 1),
-:mod:`volcap.figures` (analytic test solids), :mod:`volcap.plots` (Fig. 9/10 style
-figures), :mod:`volcap.defaults`, :mod:`volcap.errors`. docs/overview.md draws the
+:mod:`volcap.estimate` (a capture's frames, :func:`~volcap.estimate.estimate_capture`),
+:mod:`volcap.plots` (Fig. 9/10 style figures), :mod:`volcap.defaults`,
+:mod:`volcap.errors`, :mod:`volcap.lazy`. docs/overview.md draws the
 data passed between them.
 
 The names below are imported from their defining modules on first use

@@ -20,7 +20,7 @@ __all__ = ["JointFitParams", "PRIOR_SOURCE"]
 #: LEG and the HEAD's neck: measured where the fit uses them, on the joined skeleton
 #: curves (tips included) of captures estimated with the shipped MGDB, on *training*
 #: body shapes (library poses at height x0.95/thickness x1.0 and x1.08/x1.35, 80
-#: random poses at x1.0/x1.2; ``tools/measure_priors.py``, clean limbs only): ARM
+#: random poses at x1.0/x1.2; ``scripts/measure_priors.py``, clean limbs only): ARM
 #: shoulder 0.224, elbow 0.499, wrist 0.774; LEG hip 0.083, knee 0.448, ankle 0.804;
 #: HEAD neck 0.599 (medians; knee IQR 0.430-0.464). The first version took them from
 #: the MakeHuman rig's rest joints (ARM 0.23/0.51/0.785, LEG 0.10/0.48/0.82, HEAD
@@ -34,7 +34,7 @@ __all__ = ["JointFitParams", "PRIOR_SOURCE"]
 #: -> top: pelvis 0.57, chest 0.86, neck 0.92; Hips -> Neck -> Head -> top:
 #: chest/neck 0.67 / 0.81; ARM_C (both arms, hands clasped): 0.12, 0.25, 0.5, 0.75,
 #: 0.88.
-PRIOR_SOURCE = ("skeleton curves of training captures (tools/measure_priors.py) for ARM, LEG "
+PRIOR_SOURCE = ("skeleton curves of training captures (scripts/measure_priors.py) for ARM, LEG "
                 "and the HEAD's neck; MakeHuman rig rest joints for the rest; see comment above")
 
 #: Prior arc-length fraction (0 = proximal end, 1 = distal end/tip) of every vertex
@@ -105,7 +105,7 @@ class JointFitParams:
         a fraction of the head's radius. Median over 94 heads of training captures
         whose facing the feet gave (IQR 0.44-0.87, head radius median 92 mm):
         library poses on body shapes height x0.95/thickness x1.0 and x1.08/x1.35,
-        and 80 random poses at x1.0/x1.2; ``tools/measure_priors.py``.
+        and 80 random poses at x1.0/x1.2; ``scripts/measure_priors.py``.
     toe_run_m : float
         Length of a leg curve's distal end read as the foot (metres along the
         curve): the foot plate from the ankle to the toe tip is 0.2-0.25 m.
