@@ -23,7 +23,7 @@ import re
 import sys
 import time
 from collections import Counter
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -82,9 +82,10 @@ class WorkUnit:
 
 def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
                bvh: str | None = None, frames: Iterable[int] = (),
-               height_scales=(1.0,), thickness_scales=(1.0,), pitch: float = 0.02,
-               prune: bool = True, variants: int = 0, jitter_deg: float = 8.0,
-               mix: bool = False) -> list[WorkUnit]:
+               bvh_frames: Mapping[str, Iterable[int]] | None = None,
+               height_scales=(1.0,), thickness_scales=(1.0,), shapes=None,
+               pitch: float = 0.02, prune: bool = True, variants: int = 0,
+               jitter_deg: float = 8.0, mix: bool = False) -> list[WorkUnit]:
     """All work units, in a deterministic order, for every body shape requested.
 
     ``variants`` jittered copies of every library pose (:func:`synth.poses.jitter_pose`,
@@ -92,6 +93,10 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
     with ``mix``, every pose's upper body on each other leg posture among ``poses``
     (:func:`synth.poses.mix_pairs`) and every pair of one pose's left and another's
     right arm (:func:`synth.poses.arm_mix_triples`).
+
+    BVH frames come from ``bvh`` with ``frames`` and from every ``{path: frames}`` of
+    ``bvh_frames``. Body shapes are every ``(height, thickness)`` pair of ``shapes``
+    when given, else the product of ``height_scales`` and ``thickness_scales``.
     """
     poses = list(poses)
     base: list[dict] = [dict(kind="pose", name=p) for p in poses]
@@ -103,11 +108,16 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
         base += [dict(kind="mix", name=f"{a}+{lo}+{a}+{b}")
                  for a, b, lo in arm_mix_triples(lib, poses)]
     base += [dict(kind="random", name=f"random-{seed}-{i}", seed=seed, index=i) for i in range(random_n)]
+    sources = dict(bvh_frames or {})
     if bvh:
-        stem = Path(bvh).stem
-        base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(bvh), frame=int(f)) for f in frames]
+        sources = {str(bvh): frames, **sources}
+    for path, fs in sources.items():
+        stem = Path(path).stem
+        base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(path), frame=int(f)) for f in fs]
+    if shapes is None:
+        shapes = [(h, t) for h in height_scales for t in thickness_scales]
     return [WorkUnit(height_scale=float(h), thickness_scale=float(t), pitch=pitch, prune=prune, **b)
-            for h in height_scales for t in thickness_scales for b in base]
+            for h, t in shapes for b in base]
 
 
 #: Units a worker process renders before it is replaced (see ``_execute``); runs

@@ -27,6 +27,22 @@ def _floats(text: str) -> list[float]:
     return vals
 
 
+def _shapes(text: str) -> list[tuple[float, float]]:
+    """``1x1,0.95x1.2`` -> [(1.0, 1.0), (0.95, 1.2)] (height scale, thickness scale)."""
+    out = []
+    for item in (v.strip() for v in text.split(",")):
+        h, sep, t = item.partition("x")
+        try:
+            pair = (float(h), float(t)) if sep else None
+        except ValueError:
+            pair = None
+        if pair is None or min(pair) <= 0:
+            raise argparse.ArgumentTypeError(f"expected HEIGHTxTHICKNESS pairs such as 1x1,0.95x1.2, "
+                                             f"got {item!r}")
+        out.append(pair)
+    return out
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("db", metavar="DB_DIR", help="database directory (created if missing)")
     p.add_argument("--poses", metavar="all|NAMES", default=None,
@@ -40,10 +56,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "--poses, and one pose's left arm with another's right arm")
     p.add_argument("--random", metavar="N", type=int, default=0, help="N random poses within joint limits")
     p.add_argument("--seed", type=int, default=0, help="seed of the random poses (deterministic)")
-    p.add_argument("--bvh", metavar="FILE", default=None, help="BVH motion to sample frames from")
-    p.add_argument("--frames", default="0:-1:60", help="BVH frames START:STOP:STEP or a list (default every 60th)")
+    p.add_argument("--bvh", metavar="FILE", action="append", default=[],
+                   help="BVH motion to sample frames from (repeat for several files)")
+    p.add_argument("--frames", default="0::60",
+                   help="BVH frames START:STOP:STEP or a list, for every --bvh file (default every 60th)")
     p.add_argument("--height-scales", type=_floats, default=[1.0], metavar="X,Y", help="body height scales")
     p.add_argument("--thickness-scales", type=_floats, default=[1.0], metavar="X,Y", help="limb thickness scales")
+    p.add_argument("--shapes", type=_shapes, default=None, metavar="HxT,HxT",
+                   help="body shapes as height x thickness pairs (e.g. 1x1,0.95x1.2); instead of "
+                        "every combination of --height-scales and --thickness-scales")
     p.add_argument("--pitch", type=float, default=0.02, help="voxel size in metres")
     p.add_argument("--no-prune", action="store_true",
                    help="do not prune skeleton spurs (the paper's setting; use the same for estimate)")
@@ -76,16 +97,16 @@ def run(args) -> int:
             unknown = [p for p in poses if p not in lib]
             if unknown:
                 raise CLIError(f"unknown pose(s) {', '.join(unknown)}; see `synth poses`")
-    frames: list[int] = []
-    if args.bvh:
-        motion = read_bvh(args.bvh)
-        frames = parse_frames(args.frames, list(range(len(motion.frames))))
+    bvh_frames: dict[str, list[int]] = {}
+    for path in args.bvh:
+        motion = read_bvh(path)
+        bvh_frames[path] = parse_frames(args.frames, list(range(len(motion.frames))))
     if (args.variants or args.mix) and not poses:
         raise CLIError(f"{'--variants' if args.variants else '--mix'} needs --poses")
-    if not poses and not args.random and not frames:
+    if not poses and not args.random and not any(bvh_frames.values()):
         raise CLIError("nothing to generate: give --poses, --random N or --bvh FILE")
-    units = plan_units(poses=poses, random_n=args.random, seed=args.seed, bvh=args.bvh,
-                       frames=frames, height_scales=args.height_scales,
+    units = plan_units(poses=poses, random_n=args.random, seed=args.seed, bvh_frames=bvh_frames,
+                       height_scales=args.height_scales, shapes=args.shapes,
                        thickness_scales=args.thickness_scales, pitch=args.pitch,
                        prune=not args.no_prune, variants=args.variants,
                        jitter_deg=args.jitter, mix=args.mix)

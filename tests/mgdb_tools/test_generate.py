@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 
 import pytest
 
 from mgdb_tools.cli import main
+from mgdb_tools.commands import generate as cmd
+from synth.bvh import default_bvh
+from volcap.io.capture import parse_frames
 from mgdb_tools.generate import WorkUnit, Writer, generate, plan_units, run_unit
 from volcap.labels import LABELS
 from volcap.mgdb.database import load_database, validate_database
@@ -182,3 +186,39 @@ def test_long_runs_use_recycled_worker_processes(tmp_path, results, monkeypatch)
     assert w.summary["stored"] == 3
     got = {m.provenance["name"]: m.topology for m in load_database(tmp_path / "db").graphs.values()}
     assert got == {n: results[n]["topology"] for n in names}
+
+
+def test_several_bvh_files_and_paired_shapes_are_planned_in_order():
+    units = plan_units(bvh_frames={"a/x.bvh": [0, 30], "b/y.bvh": [5]}, shapes=[(1.0, 1.0), (0.95, 1.35)])
+    assert [(u.name, u.height_scale, u.thickness_scale) for u in units] == [
+        ("x:0", 1.0, 1.0), ("x:30", 1.0, 1.0), ("y:5", 1.0, 1.0),
+        ("x:0", 0.95, 1.35), ("x:30", 0.95, 1.35), ("y:5", 0.95, 1.35)]
+    # paired shapes are not the product of the two lists
+    assert len(plan_units(poses=["t_pose"], height_scales=[1, 2], thickness_scales=[1, 2])) == 4
+    assert len(plan_units(poses=["t_pose"], shapes=[(1, 1), (2, 2)])) == 2
+
+
+def test_cli_generate_takes_several_bvh_files_and_the_default_frames(tmp_path, capsys):
+    bvh = str(default_bvh())
+    train = sorted((default_bvh().parent / "cmu" / "train").glob("*.bvh"))[:1]
+    db = tmp_path / "db"
+    args = ["generate", str(db), "--bvh", bvh, "--bvh", str(train[0]), "--frames", "0:1",
+            "--shapes", "1x1", "--quiet", "--dedupe-cost", "0"]
+    assert main(args) == 0
+    provenance = sorted(m.provenance.get("bvh") for m in load_database(db).graphs.values())
+    assert provenance == sorted([default_bvh().name, train[0].name])
+
+
+@pytest.mark.parametrize("bad", ["1x", "x1", "1,2", "0x1", "ax1"])
+def test_cli_generate_rejects_malformed_shapes(tmp_path, capsys, bad):
+    with pytest.raises(SystemExit) as exc:
+        main(["generate", str(tmp_path / "db"), "--poses", "t_pose", "--shapes", bad])
+    assert exc.value.code == 2
+    assert "HEIGHTxTHICKNESS" in capsys.readouterr().err
+
+
+def test_default_frames_select_every_60th_frame():
+    p = argparse.ArgumentParser()
+    cmd.add_arguments(p)
+    spec = p.parse_args(["db", "--bvh", "x.bvh"]).frames
+    assert parse_frames(spec, list(range(130))) == [0, 60, 120]
