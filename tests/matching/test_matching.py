@@ -208,6 +208,26 @@ def test_match_prunes_most_models():
     assert never >= 150
 
 
+def test_search_budget_returns_real_paths_and_reports_when_spent():
+    rng = random.Random(11)
+    db = random_db(rng, 120)
+    query = random_db(random.Random(12), 1)["g000"]
+    exact_stats, tight_stats, ample_stats = {}, {}, {}
+    exact = match(query, db, k=3, stats=exact_stats)
+    assert exact_stats["exact"] is True
+    tight = match(query, db, k=3, stats=tight_stats, max_expanded=2)
+    assert tight_stats["exact"] is False and tight_stats["expanded"] <= 3
+    # each cost is that of a real edit path, so never below the exact distance
+    for m in tight:
+        assert abs(edit_path_cost(query, db[m.model_id], m.mapping) - m.cost) < 1e-9
+        assert m.cost >= graph_edit_distance(query, db[m.model_id])[0] - 1e-9
+    ample = match(query, db, k=3, stats=ample_stats, max_expanded=exact_stats["expanded"] + 1)
+    assert ample_stats["exact"] is True
+    assert [(m.model_id, round(m.cost, 9)) for m in ample] == [(m.model_id, round(m.cost, 9)) for m in exact]
+    with pytest.raises(ValueError, match="max_expanded"):
+        match(query, db, max_expanded=0)
+
+
 def test_match_database_object_weights_and_unpacking():
     rng = random.Random(2)
     graphs = random_db(rng, 8)

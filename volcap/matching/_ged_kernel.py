@@ -223,11 +223,14 @@ def _insert_cost(used2, vol2, a2, sl2):
 
 
 @njit(cache=True)
-def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init):
-    """Exact GED by depth-first branch and bound.
+def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
+               max_expanded):
+    """Exact GED by depth-first branch and bound, stopped after ``max_expanded`` nodes.
 
-    Returns ``(cost, assignment, found, expanded, root_bound)``; ``found`` is False
-    when no edit path cheaper than ``best_init`` exists.
+    Returns ``(cost, assignment, found, expanded, root_bound, complete)``; ``found``
+    is False when no edit path cheaper than ``best_init`` was found; ``complete`` is
+    False when the search stopped at ``max_expanded`` (the cost is then an upper
+    bound: the best path found so far).
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
@@ -253,9 +256,13 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
     root_bound = 0.0
     d = 0
     expand = True
+    complete = True
     while True:
         if expand:
             expand = False
+            if expanded >= max_expanded and d < n1:
+                complete = False
+                break
             if d == n1:
                 total = g[d] + _insert_cost(used2, vol2, a2, sl2)
                 if total < best:
@@ -328,7 +335,7 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
             if f[d] >= 0:
                 used2[f[d]] = False
             f[d] = -2
-    return best, best_f, found, expanded, root_bound
+    return best, best_f, found, expanded, root_bound, complete
 
 
 @njit(cache=True)
@@ -382,7 +389,7 @@ def pair_bound(vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
 
 @njit(cache=True)
 def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
-                k, k1, k2, k3, slack, n_edges1, n_edges2):
+                k, k1, k2, k3, slack, n_edges1, n_edges2, budget):
     """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
 
     Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape
@@ -393,16 +400,22 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     Before a search, :func:`pair_bound` plus the edge-count bound must not exceed
     the k-th best cost (a model it rejects counts as bound-pruned).
 
+    The searches together expand at most ``budget`` search nodes; when that is
+    spent the scan stops with the best paths found so far (``stats[4]`` = 1).
+
     Returns ``(costs (k,), rows (k,), assign (k, n1), n_found, stats)`` with
-    ``stats`` = [cheap_pruned, bound_pruned, searched, expanded].
+    ``stats`` = [cheap_pruned, bound_pruned, searched, expanded, budget_hit].
     """
     n1 = vol1.shape[0]
     costs = np.full(k, np.inf)
     rows = np.full(k, -1, np.int64)
     assign = np.full((k, n1), -2, np.int64)
     n_found = 0
-    stats = np.zeros(4, np.int64)
+    stats = np.zeros(5, np.int64)
     for pos in range(order.shape[0]):
+        if stats[3] >= budget:
+            stats[4] = 1
+            break
         r = order[pos]
         have_kth = n_found >= k
         kth = costs[k - 1]
@@ -417,10 +430,12 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 stats[1] += 1
                 continue
         best_init = kth + slack if have_kth else np.inf
-        cost, f, found, expanded, _ = ged_search(
+        cost, f, found, expanded, _, complete = ged_search(
             vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
-            a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, best_init)
+            a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, best_init, budget - stats[3])
         stats[3] += expanded
+        if not complete:
+            stats[4] = 1
         if not found:
             stats[1 if expanded <= 1 else 2] += 1
             continue

@@ -55,6 +55,9 @@ EDGE_SUB_COST = 0.0
 #: databases (measured on held-out captures, docs/matching.md). The API default
 #: stays 0, the paper's cost.
 RECOMMENDED_K3 = 1.0
+#: No budget: an exact search (search-node count that no query reaches).
+_UNBOUNDED = np.iinfo(np.int64).max // 2
+
 #: Slack on user upper bounds so that a model costing exactly the bound is found.
 _UB_SLACK = 1e-9
 
@@ -225,9 +228,9 @@ def _check_weights(k1, k2, k3) -> None:
 
 def _search(a1: _Arrays, a2: _Arrays, k1, k2, k3, upper_bound):
     best_init = math.inf if upper_bound is None else float(upper_bound) + _UB_SLACK
-    cost, assign, found, expanded, _ = ged_search(
+    cost, assign, found, expanded, _, _ = ged_search(
         a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol, a2.length, a2.hgt, a2.adj,
-        a2.loops, float(k1), float(k2), float(k3), best_init)
+        a2.loops, float(k1), float(k2), float(k3), best_init, _UNBOUNDED)
     if not found:
         return math.inf, None, expanded
     mapping = {n: (a2.nodes[j] if j >= 0 else None) for n, j in zip(a1.nodes, assign)}
@@ -449,7 +452,7 @@ def _cheap_bounds(query: _Arrays, index: MatchIndex) -> np.ndarray:
 
 def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
           k2: float | None = None, k3: float | None = None,
-          stats: dict | None = None) -> list[Match]:
+          stats: dict | None = None, max_expanded: int | None = None) -> list[Match]:
     """Rank the models of ``db`` by their edit distance to ``graph``.
 
     Parameters
@@ -468,13 +471,20 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     stats : dict, optional
         Filled with ``models``, ``cheap_pruned`` (never searched: their cheap
         bound exceeded the k-th best cost), ``bound_pruned`` (stopped at the
-        root bipartite bound), ``searched`` and ``expanded`` (search nodes).
+        root bipartite bound), ``searched``, ``expanded`` (search nodes) and
+        ``exact`` (False when ``max_expanded`` stopped the search).
+    max_expanded : int, optional
+        Budget of search nodes for the whole query (default: none, exact). A
+        graph unlike every model can otherwise cost seconds; with the budget
+        spent the best matches found so far are returned.
 
     Returns
     -------
     list of Match
-        Ascending cost, ties by model id. Every returned cost is exact, and no
-        model outside the list is cheaper than the last one returned.
+        Ascending cost, ties by model id. Unless the budget was spent
+        (``stats["exact"]`` False), every returned cost is exact and no model
+        outside the list is cheaper than the last one returned; otherwise each
+        cost is that of a real edit path (an upper bound of the distance).
 
     Examples
     --------
@@ -501,8 +511,10 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
         raise ValueError(f"k: expected >= 1, got {k}")
     index = _index_for(db, k1, k2, k3)
     query = _arrays(graph, "graph", sort=True)
+    if max_expanded is not None and max_expanded < 1:
+        raise ValueError(f"max_expanded: expected >= 1 or None, got {max_expanded}")
     info = {"models": len(index.ids), "cheap_pruned": 0, "bound_pruned": 0,
-            "searched": 0, "expanded": 0}
+            "searched": 0, "expanded": 0, "exact": True}
     found = []
     if index.ids:
         lbs = _cheap_bounds(query, index)
@@ -510,9 +522,10 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
         costs, rows, assign, n_found, st = scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
-            float(query.n_edges), index.n_edges)
+            float(query.n_edges), index.n_edges,
+            _UNBOUNDED if max_expanded is None else int(max_expanded))
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
-                    expanded=int(st[3]))
+                    expanded=int(st[3]), exact=not st[4])
         for i in range(int(n_found)):
             r = int(rows[i])
             mapping = {n: (index.arrays[r].nodes[j] if j >= 0 else None)
