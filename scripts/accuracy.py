@@ -24,6 +24,11 @@ from pathlib import Path
 REPO_ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO_ROOT))
 
+#: The CMU trials that only measure (never generate entries or fit constants).
+VALIDATION_DIR = REPO_ROOT / "synth" / "motion" / "cmu" / "validation"
+#: Every 60th frame (0.5 s) from frame 30: frame 0 is the T pose the BVH conversion adds.
+VALIDATION_FRAMES = "30::60"
+
 #: The sets the issue's floors are on; the others are checks.
 FLOOR_SETS = ("library_h104_t110", "library_h092_t125", "walk_every20")
 
@@ -45,6 +50,15 @@ SETS = {
 }
 
 
+def validation_sets() -> dict:
+    """One set per trial of ``synth/motion/cmu/validation`` on the default body."""
+    return {f"val_{p.stem}": dict(kind="bvh", path=str(p), frames=VALIDATION_FRAMES,
+                                  height_scale=1.0, thickness_scale=1.0,
+                                  title=f"validation trial CMU {p.stem}, every 60th frame from 30, "
+                                        f"default body")
+            for p in sorted(VALIDATION_DIR.glob("*.bvh"))}
+
+
 def load(out: Path, sets=SETS) -> dict:
     """The metrics of an earlier ``run`` into ``out`` (``<set>_metrics.json``)."""
     missing = [k for k in sets if not (out / f"{k}_metrics.json").is_file()]
@@ -63,7 +77,7 @@ def run(out: Path, mgdb=None, sets=SETS) -> dict:
     results = {}
     for name, spec in sets.items():
         items = (iter_library_frames() if spec["kind"] == "library"
-                 else iter_bvh_frames(default_bvh(), spec["frames"]))
+                 else iter_bvh_frames(spec.get("path") or default_bvh(), spec["frames"]))
         print(f"[accuracy] {spec['title']}", file=sys.stderr)
         results[name] = run_set(out, name, items, rig=rig, mgdb=mgdb, figures=False,
                                 height_scale=spec["height_scale"],
@@ -71,9 +85,84 @@ def run(out: Path, mgdb=None, sets=SETS) -> dict:
     return results
 
 
-def markdown(results: dict, sets=SETS) -> str:
+def _frame_metrics(metrics: dict) -> list:
+    """The per-frame records of a ``volcap eval --out`` report, as FrameMetrics again."""
+    from dataclasses import fields
+
+    from volcap.evaluation.metrics import FrameMetrics
+
+    names = {f.name for f in fields(FrameMetrics)}
+    out = []
+    for d in metrics.get("frames", []):
+        kw = {k: v for k, v in d.items() if k in names}
+        for k in ("joints_missing", "unmatched_joints"):
+            if k in kw:
+                kw[k] = tuple(kw[k])
+        out.append(FrameMetrics(**kw))
+    return out
+
+
+def validation_row(metrics: dict) -> dict:
+    """The numbers the validation table reports, from one or several pooled reports."""
+    from volcap.evaluation.metrics import ESTIMATE_JOINTS, EXTREMITIES, summarise
+
+    frames = [f for m in ([metrics] if "frames" in metrics else metrics) for f in _frame_metrics(m)]
+    s = summarise(frames)["summary"] if frames else {}
+    n = len(frames)
+
+    def share(ok):
+        return sum(map(ok, frames)) / n if n else None
+
+    return {"frames": n,
+            "all_extremities": share(lambda f: f.error is None
+                                     and not set(EXTREMITIES) & set(f.joints_missing)),
+            "all_joints": share(lambda f: f.error is None
+                                and not set(ESTIMATE_JOINTS) & set(f.joints_missing)),
+            **{k: s.get(k) for k in ("extremity_mean_mm", "extremity_median_mm",
+                                     "extremities_within_10cm", "mpjpe_mm", "label_accuracy",
+                                     "topology_rate")}}
+
+
+VALIDATION_COLUMNS = (("frames", "frames", "{:d}"), ("all_extremities", "all 5 extremities", "{:.0%}"),
+                      ("all_joints", "all 16 joints", "{:.0%}"),
+                      ("extremity_mean_mm", "extremity mean mm", "{:.0f}"),
+                      ("extremity_median_mm", "extremity median mm", "{:.0f}"),
+                      ("extremities_within_10cm", "all 5 within 10 cm", "{:.0%}"),
+                      ("mpjpe_mm", "MPJPE mm", "{:.0f}"), ("label_accuracy", "part labels", "{:.1%}"),
+                      ("topology_rate", "topology", "{:.0%}"))
+
+
+def validation_markdown(results: dict, before: dict | None = None) -> str:
+    """Per-trial and pooled table of the validation sets; ``after (before)`` cells."""
+    names = [k for k in results if k.startswith("val_")]
+    if not names:
+        return ""
+    rows = {k[4:]: (validation_row(results[k]),
+                    validation_row(before[k]) if before and k in before else None) for k in names}
+    rows["all"] = (validation_row([results[k] for k in names]),
+                   validation_row([before[k] for k in names if k in before]) if before else None)
+
+    def cell(key, fmt, now, old):
+        if now.get(key) is None:
+            return "n/a"
+        txt = fmt.format(now[key])
+        if old is not None and old.get(key) is not None and key != "frames":
+            txt += f" ({fmt.format(old[key])})"
+        return txt
+
+    head = "| trial | " + " | ".join(c[1] for c in VALIDATION_COLUMNS) + " |"
+    lines = [head, "|---" + "|---:" * len(VALIDATION_COLUMNS) + "|"]
+    for trial, (now, old) in rows.items():
+        lines.append(f"| {'**all**' if trial == 'all' else trial} | "
+                     + " | ".join(cell(k, f, now, old) for k, _, f in VALIDATION_COLUMNS) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: str = "") -> str:
     from demo import summary_markdown
 
+    val = {k: v for k, v in results.items() if k.startswith("val_")}
+    results = {k: v for k, v in results.items() if not k.startswith("val_")}
     titles = {k: sets[k]["title"] for k in results}
     out = ["# Accuracy", "",
            "Generated by `python scripts/accuracy.py --write docs/accuracy.md`; do not edit by hand.",
@@ -221,25 +310,59 @@ def markdown(results: dict, sets=SETS) -> str:
     return "\n".join(out)
 
 
+def source_commit() -> str:
+    """``git describe`` of the checkout that runs this script (``+dirty`` if modified)."""
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "-C", str(REPO_ROOT), "describe", "--always", "--dirty=+dirty",
+                              "--abbrev=12"], capture_output=True, text=True, check=True)
+        return out.stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--out", default=None, help="work folder (default: a temporary one)")
     p.add_argument("--mgdb", default=None)
     p.add_argument("--write", metavar="MD", default=None)
+    p.add_argument("--sets", default="all", metavar="all|validation|library|NAMES",
+                   help="which frame sets to run (default all)")
+    p.add_argument("--before", metavar="DIR", default=None,
+                   help="metrics folder of an earlier run (e.g. with the previous database): "
+                        "the validation table shows its numbers in brackets")
     p.add_argument("--reuse", action="store_true",
                    help="write the report from the metrics already in --out (no rendering)")
     a = p.parse_args(argv)
     if a.reuse and not a.out:
         p.error("--reuse needs --out")
+    every = {**SETS, **validation_sets()}
+    if a.sets == "all":
+        sets = every
+    elif a.sets == "validation":
+        sets = validation_sets()
+    elif a.sets == "library":
+        sets = SETS
+    else:
+        names = [n.strip() for n in a.sets.split(",") if n.strip()]
+        unknown = [n for n in names if n not in every]
+        if unknown:
+            p.error(f"unknown set(s) {', '.join(unknown)}; known: {', '.join(every)}")
+        sets = {n: every[n] for n in names}
+    commit = source_commit()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(a.out or tmp)
-        res = load(out) if a.reuse else run(out, a.mgdb)
-        text = markdown(res)
+        res = load(out, sets) if a.reuse else run(out, a.mgdb, sets)
+        before = load(Path(a.before), {k: v for k, v in sets.items() if k.startswith("val_")}) \
+            if a.before else None
+        text = markdown(res, sets, before=before, commit=commit)
         if a.write:
             from volcap.io.atomic import atomic_write_text
             atomic_write_text(a.write, text)
             atomic_write_text(Path(a.write).with_suffix(".json"),
-                              json.dumps({k: v["summary"] for k, v in res.items()}, indent=1))
+                              json.dumps({"commit": commit,
+                                          **{k: v["summary"] for k, v in res.items()}}, indent=1))
         print(text)
     return 0
 
