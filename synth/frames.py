@@ -28,12 +28,17 @@ from volcap.volume import Volume
 from .body import PART_NAMES, load_body
 from .bvh import read_bvh
 from .groundtruth import voxelize
+from .mask_noise import MaskNoise, add_mask_noise
 from .poses import load_library, random_pose
 from .render import Renderer
 from .retarget import retarget
 from .skinning import pose_body
 
-__all__ = ["SynthFrame", "FrameItem", "render_frame", "iter_library_frames", "iter_bvh_frames",
+#: Version of the ``gt/<frame>.json`` joint definitions (docs/formats.md): 2 = head_top
+#: is the crown of the skin (1, unversioned, was the Head bone's tail).
+GT_VERSION = 2
+
+__all__ = ["GT_VERSION", "SynthFrame", "FrameItem", "render_frame", "iter_library_frames", "iter_bvh_frames",
            "iter_random_frames", "write_capture", "resolve_pose_names"]
 
 
@@ -261,7 +266,8 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
 def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = False,
                   height_scale: float = 1.0, thickness_scale: float = 1.0, pitch: float = 0.02,
                   progress: bool = True, platform: str | None = None, total: int | None = None,
-                  overwrite: bool = False, rig_source: str = "the rig given") -> dict:
+                  overwrite: bool = False, rig_source: str = "the rig given",
+                  mask_noise: MaskNoise | None = None, noise_seed: int = 0) -> dict:
     """Render work items into a capture directory through ``volcap.io.capture.CaptureWriter``.
 
     Into an existing capture the frames are appended: item ``frame_index`` ``i``
@@ -289,6 +295,11 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
         Replace an existing capture instead of appending to it.
     rig_source : str
         What ``rig`` is (preset or file), named when the capture's rig differs.
+    mask_noise : synth.mask_noise.MaskNoise, optional
+        Segmentation noise added to the written masks (not to the colour images, and
+        not to the masks the ground-truth topology is carved from); None = clean.
+    noise_seed : int
+        Seed of the mask noise (:func:`synth.mask_noise.add_mask_noise`).
 
     Returns
     -------
@@ -306,7 +317,7 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
     gt JSON per frame: ``{"joints": {name: [x, y, z]}, "pose": name, "topology": class
     (:func:`ground_truth_topology_of`), "declared_topology": the pose's class or null,
     "gt_branch_labels": [...], "body": {"height_scale", "thickness_scale"},
-    "source": {...}}`` plus the
+    "source": {...}, "gt_version": GT_VERSION, "mask_noise": settings or null}`` plus the
     ground-truth voxel NPZ (``occupancy``, ``origin``, ``pitch``, ``parts``, part names).
     """
 
@@ -314,6 +325,7 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
 
 
     body = load_body(float(height_scale), float(thickness_scale))
+    noise = None if mask_noise is None or mask_noise.clean else mask_noise
     if total is None and hasattr(items, "__len__"):
         total = len(items)
     written = []
@@ -336,7 +348,10 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
             extra = {"body": {"height_scale": float(height_scale),
                               "thickness_scale": float(thickness_scale)},
                      "source": dict(item.source or {}),
-                     "declared_topology": item.topology}
+                     "declared_topology": item.topology,
+                     "gt_version": GT_VERSION,
+                     "mask_noise": None if noise is None else {"seed": int(noise_seed),
+                                                               **noise.to_dict()}}
             topology, gt_labels = ground_truth_topology_of(carver, frame)
             extra["gt_branch_labels"] = gt_labels
             # ground truth first: the writer lists a frame once its views are written,
@@ -348,7 +363,10 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
                             parts=frame.parts, part_names=list(frame.part_names), extra=extra)
             if images:
                 writer.write_images(number, frame.images)
-            writer.write_masks(number, frame.masks)
+            masks = frame.masks if noise is None else add_mask_noise(
+                frame.masks, rig, noise, seed=noise_seed, frame=number,
+                skin_vertices=frame.posed.vertices)
+            writer.write_masks(number, masks)
             written.append(number)
             bar.set_postfix_str(item.name, refresh=False)
     return {"frames": written, "out_dir": str(out_dir)}

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from synth import frames as fr
 from synth.body import load_body
+from synth.mask_noise import DEFAULT_LEVEL, noise_for_level
 from synth.poses import load_library
 from volcap.cli.tools import CLIError
 from volcap.hull.cameras import load_rig, studio8
@@ -38,6 +39,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="PyOpenGL platform (default: $PYOPENGL_PLATFORM or osmesa)")
     parser.add_argument("--overwrite", action="store_true",
                         help="replace an existing capture in OUT_DIR instead of appending to it")
+    parser.add_argument("--mask-noise", type=float, nargs="?", const=DEFAULT_LEVEL, default=0.0,
+                        metavar="LEVEL",
+                        help="segmentation noise on the written masks: boundary jitter, speckle, "
+                             f"holes, a shadow under the feet (0 = clean, the default; without "
+                             f"a value {DEFAULT_LEVEL:g}; docs/synth-rendering.md)")
+    parser.add_argument("--noise-seed", type=int, default=0, metavar="S",
+                        help="seed of the mask noise (default 0)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -64,6 +72,10 @@ def run(args) -> int:
             raise CLIError(f"--{name.replace('_', '-')}: expected a positive number, got {value}")
     if args.random is not None and args.random < 1:
         raise CLIError(f"--random: expected a positive number of frames, got {args.random}")
+    try:
+        noise = noise_for_level(args.mask_noise)
+    except ValueError as exc:
+        raise CLIError(str(exc)) from None
     rig = load_rig_arg(args.rig)
     if args.pose is not None:
         library = load_library()
@@ -81,7 +93,8 @@ def run(args) -> int:
                                height_scale=args.height_scale, thickness_scale=args.thickness_scale,
                                pitch=args.pitch, progress=not args.no_progress,
                                platform=args.platform, total=total, overwrite=args.overwrite,
-                               rig_source=f"--rig {args.rig}")
+                               rig_source=f"--rig {args.rig}", mask_noise=noise,
+                               noise_seed=args.noise_seed)
     done = summary["frames"]
     where = f" (frames {done[0]}..{done[-1]})" if done else ""
     print(f"wrote {len(done)} frame(s) x {len(rig)} camera(s) to {args.out_dir}{where}")
