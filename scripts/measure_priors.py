@@ -7,10 +7,10 @@ where the fit uses them: on the joined skeleton curves, tips included, of
 captures estimated with the shipped MGDB. Every ground-truth joint is projected
 onto the curve of its limb and its arc-length fraction recorded. Only curves whose
 distal end lies within 6 cm of the true extremity count (a clean limb, not a
-contact or a mislabelled branch). The last row is
-:attr:`volcap.joints.params.JointFitParams.head_tail_back`:
-how far the true ``head_top`` lies behind the top of the head's volume, in head
-radii, along the facing the feet give.
+contact or a mislabelled branch). The last row is a check, not a prior: how far
+the estimated ``head_top`` (the top of the head's volume) lies in front of the
+true one (the crown of the skin) along the facing the feet give, in mm; it should
+be near 0.
 
 Measure on the *training* body shapes (those ``make mgdb`` builds the database
 from), never on the held-out evaluation captures of ``scripts/accuracy.py``:
@@ -57,20 +57,16 @@ def arc_fraction(curve: np.ndarray, x: np.ndarray) -> tuple[float, float]:
 
 
 def _head_offset(joints, gt, out) -> None:
-    """How far behind the top of the head's volume the true head_top lies, in head
-    radii along the facing the feet give
-    (:attr:`volcap.joints.params.JointFitParams.head_tail_back`)."""
-    from volcap.joints.facing import facing_from_feet, head_radius_m
+    """The estimated head_top minus the true one along the facing the feet give (mm)."""
+    from volcap.joints.facing import facing_from_feet
 
     if "head_top" not in joints.positions:
         return
     facing = facing_from_feet(joints.curves, joints.point_names)
-    heads = [n for n, names in joints.point_names.items() if names[-1] == "head_top"]
-    if facing is None or not heads:
+    if facing is None:
         return
-    r = float(np.mean([head_radius_m(joints.curves[n], joints.radii[n]) for n in heads]))
     e = joints.positions["head_top"] - gt["head_top"]
-    out[("facing", "head_top back / head radius")].append((float(e @ facing) / r, r))
+    out[("facing", "head_top forward offset (mm)")].append((float(e @ facing) * 1000.0, 0.0))
 
 
 def measure(capture_dirs, mgdb="mgdb") -> dict:
@@ -89,7 +85,7 @@ def measure(capture_dirs, mgdb="mgdb") -> dict:
             best = match(res.graph, db, k=2)[0]
             labels = complete_limbs(res.graph, label_branches(
                 res.graph, db.graphs[best.model_id].graph, best.mapping))
-            joints = fit_joints(res.graph, labels, head_back=0.0)
+            joints = fit_joints(res.graph, labels)
             _head_offset(joints, gt, out)
             for name, curve in joints.curves.items():
                 base = label_base(name.split("#")[0])
@@ -115,7 +111,7 @@ def main(argv=None) -> int:
     ap.add_argument("--mgdb", default="mgdb")
     args = ap.parse_args(argv)
     rows = measure(args.captures, args.mgdb)
-    print("| label | joint | n | fraction median | IQR | distance to curve (or head radius), "
+    print("| label | joint | n | fraction median (facing row: mm) | IQR | distance to curve, "
           "median (mm) |")
     print("|---|---|---|---|---|---|")
     for (base, jn), v in sorted(rows.items()):

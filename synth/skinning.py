@@ -17,14 +17,18 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from .body import Body
+from .body import PART_NAMES, Body
 
-__all__ = ["Posed", "pose_body", "local_rotation_matrices", "JOINT_BONES"]
+__all__ = ["Posed", "pose_body", "local_rotation_matrices", "JOINT_BONES", "crown"]
 
-#: Ground-truth joint name -> (bone, "head" | "tail") or landmark cube name
-#: (the 20 joints written to ``gt/<frame>.json``, docs/formats.md).
+#: Ground-truth joint name -> (bone, "head" | "tail" | "crown") or landmark cube name
+#: (the 20 joints written to ``gt/<frame>.json``, docs/formats.md, docs/joints.md).
+#: "head"/"tail" are the rig's joint centres; "crown" is the skin point of the
+#: bone's body part farthest along the bone (:func:`crown`): the top of the head as a
+#: person points at it, which is also what the top of a head's volume is. The
+#: landmarks are the middle fingertip and the second toe's tip.
 JOINT_BONES: dict[str, tuple[str, str] | str] = {
-    "head_top": ("Head", "tail"), "neck": ("Head", "head"), "chest": ("Neck", "head"),
+    "head_top": ("Head", "crown"), "neck": ("Head", "head"), "chest": ("Neck", "head"),
     "pelvis": ("Hips", "head"),
     "shoulder_l": ("LeftArm", "head"), "shoulder_r": ("RightArm", "head"),
     "elbow_l": ("LeftForeArm", "head"), "elbow_r": ("RightForeArm", "head"),
@@ -35,6 +39,37 @@ JOINT_BONES: dict[str, tuple[str, str] | str] = {
     "ankle_l": ("LeftFoot", "head"), "ankle_r": ("RightFoot", "head"),
     "foot_l": "joint-l-toe-2-4", "foot_r": "joint-r-toe-2-4",
 }
+
+
+#: Body part (:data:`synth.body.PART_NAMES`) whose skin a "crown" joint is read from.
+_CROWN_PART = {"Head": "head"}
+
+
+def crown(vertices, bone_head, bone_tail) -> np.ndarray:
+    """The vertex farthest along the bone ``bone_head -> bone_tail`` (metres).
+
+    Parameters
+    ----------
+    vertices : (n, 3) array_like
+        Skin vertices of the bone's part (for the Head bone: the head's skin).
+    bone_head, bone_tail : (3,) array_like
+        The posed bone.
+
+    Returns
+    -------
+    (3,) ndarray
+        A copy of the extreme vertex: for the Head bone the crown of the skull,
+        2.3 cm in front of and 0.7 cm above the bone's tail on the default body at rest.
+
+    References
+    ----------
+    Paper section 2.4 (the head's joint point at the end of the HEAD branch).
+    """
+    v = np.asarray(vertices, np.float64).reshape(-1, 3)
+    if len(v) == 0:
+        raise ValueError("crown: no vertices")
+    axis = np.asarray(bone_tail, np.float64) - np.asarray(bone_head, np.float64)
+    return v[int(np.argmax(v @ axis))].copy()
 
 
 @dataclass(frozen=True, eq=False)
@@ -69,13 +104,21 @@ class Posed:
     bones: tuple
 
     def joints(self) -> dict[str, np.ndarray]:
-        """The 20 ground-truth joints (``_l`` = the person's own left), metres."""
+        """The 20 ground-truth joints (``_l`` = the person's own left), metres.
+
+        Definitions: :data:`JOINT_BONES` (``head_top`` is the crown of the skin).
+        """
         out = {}
         for name, src in JOINT_BONES.items():
             if isinstance(src, str):
                 out[name] = self.landmarks[src].copy()
+                continue
+            i = self.bones.index(src[0])
+            if src[1] == "crown":
+                part = PART_NAMES.index(_CROWN_PART[src[0]])
+                out[name] = crown(self.vertices[self.vertex_part == part], self.bone_heads[i],
+                                  self.bone_tails[i])
             else:
-                i = self.bones.index(src[0])
                 out[name] = (self.bone_heads if src[1] == "head" else self.bone_tails)[i].copy()
         return out
 

@@ -1,4 +1,4 @@
-"""Tests of volcap.joints.facing: the facing from the feet, and head_top at the Head bone's tail."""
+"""Tests of volcap.joints.facing (the facing from the feet), and head_top left on the crown."""
 
 from __future__ import annotations
 
@@ -7,11 +7,8 @@ import numpy as np
 import pytest
 
 from tests.fixtures.branch_graphs import C, H, HIP_A, MIRROR, N, P, S_A, E_A, W_A, add_branch, connect, sample
-from volcap.joints.facing import facing_from_feet, head_radius_m, head_tail
+from volcap.joints.facing import facing_from_feet
 from volcap.joints.fit import fit_joints
-from volcap.joints.params import JointFitParams
-
-HEAD_TAIL_BACK = JointFitParams().head_tail_back
 
 KNEE, ANKLE = np.array([0.10, 0.0, 0.50]), np.array([0.10, 0.02, 0.09])
 
@@ -50,25 +47,6 @@ def test_no_facing_from_vertical_or_disagreeing_feet():
                             {"ARM_A": ("chest", "shoulder_a", "elbow_a", "hand_a")}) is None
 
 
-def test_head_tail_moves_back_only_an_upright_head():
-    top, neck, f = np.array([0.0, 0.0, 1.7]), np.array([0.0, 0.0, 1.55]), np.array([0, -1.0, 0])
-    moved = head_tail(top, neck, 0.1, f, back=0.5)
-    assert moved == pytest.approx(top + [0.0, 0.05, 0.0])
-    assert head_tail(top, neck, 0.1, None) is not None
-    assert head_tail(top, neck, 0.1, None) == pytest.approx(top)
-    bowed = neck + [0.0, -0.2, 0.05]  # the head bent forward: its top is not above the neck
-    assert head_tail(bowed, neck, 0.1, f) == pytest.approx(bowed)
-    assert head_tail(top, None, 0.1, f) == pytest.approx(top)
-
-
-def test_head_radius_is_the_largest_radius_near_the_curves_end():
-    curve = sample([(0, 0, 1.2), (0, 0, 1.5), (0, 0, 1.7)])
-    radius = np.linspace(0.13, 0.05, len(curve))
-    radius[-6] = 0.09
-    assert head_radius_m(curve, radius) == pytest.approx(max(0.09, radius[-14:].max()))
-    assert np.isnan(head_radius_m(np.zeros((0, 3)), []))
-
-
 def figure(forward):
     g = nx.Graph()
     add_branch(g, 0, "HEAD", [C, N, H], (0, -1), 0.09)
@@ -83,21 +61,18 @@ def figure(forward):
     return g
 
 
-def test_fit_joints_puts_head_top_behind_the_crown_when_the_feet_say_where_front_is():
-    g = figure((0.0, -1.0, 0.0))
-    labels = {n: d["label"] for n, d in g.nodes(data=True)}
-    crown = fit_joints(g, labels, head_back=0.0)
-    tail = fit_joints(g, labels)
-    r = head_radius_m(crown.curves["HEAD"], crown.radii["HEAD"])
-    shift = tail.positions["head_top"] - crown.positions["head_top"]
-    assert shift == pytest.approx([0.0, HEAD_TAIL_BACK * r, 0.0])
-    assert shift[1] > 0.03  # back (the toes point to -y), by about half the 9 cm head
-    assert tail.polylines["HEAD"][-1] == pytest.approx(tail.positions["head_top"])
-    # the other joints do not move
-    for k, v in crown.positions.items():
-        if k != "head_top":
-            assert tail.positions[k] == pytest.approx(v)
-    # feet straight down: no facing, no shift
-    g = figure((0.0, 0.0, 0.0))
-    j0, j1 = fit_joints(g, labels, head_back=0.0), fit_joints(g, labels)
-    assert j1.positions["head_top"] == pytest.approx(j0.positions["head_top"])
+def test_head_top_is_the_top_of_the_head_whichever_way_the_feet_point():
+    """The crown is the ground truth's head_top: no offset towards the back of the head."""
+    tops = []
+    for forward in ((0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 0.0)):
+        g = figure(forward)
+        labels = {n: d["label"] for n, d in g.nodes(data=True)}
+        j = fit_joints(g, labels)
+        tops.append(j.positions["head_top"])
+        assert j.polylines["HEAD"][-1] == pytest.approx(j.positions["head_top"])
+        # on the head's axis at or beyond the skeleton's end (moved out onto the surface)
+        axis = (H - N) / np.linalg.norm(H - N)
+        out = j.positions["head_top"] - H
+        assert np.linalg.norm(out - (out @ axis) * axis) < 0.01
+        assert out @ axis >= -1e-9
+    assert tops[0] == pytest.approx(tops[1]) and tops[0] == pytest.approx(tops[2])

@@ -23,7 +23,6 @@ from volcap.joints.fit import (
     extend_free_ends,
     fit_chain,
     fit_joints,
-    move_head_top,
     name_vertices,
 )
 from volcap.joints.params import JointFitParams
@@ -67,7 +66,7 @@ def test_params_are_frozen_hashable_and_serialise_to_plain_json():
     assert d["tip_reach_m"][0] == ["ARM", 0.15] and d["max_spur_m"] == 0.06
     # RESULT.json's config is written from asdict(PipelineConfig)
     cfg = asdict(PipelineConfig())
-    assert json.loads(json.dumps(cfg))["joints"]["head_tail_back"] == 0.52
+    assert json.loads(json.dumps(cfg))["joints"]["max_spur_m"] == 0.06
     assert p.tip_reach("LEG") == 0.25 and p.tip_reach("BODY") == np.inf
     assert p.prior("BODY") is None and p.max_chain("HEAD") is None
     with pytest.raises(ValueError, match="tip_reach_m"):
@@ -307,26 +306,6 @@ def test_collect_joints_keeps_the_lowest_rank_and_averages_ties():
     assert set(j.polylines) == {"ARM_A", "ARM_A#2"}
     assert j.point_names["ARM_A"] == ("chest", "shoulder_a", "elbow_a", "hand_a")
     assert "hand_a" not in j.angles and "elbow_a" in j.angles
-
-
-def test_move_head_top_moves_it_and_its_vertex_back_from_the_toes():
-    top, neck = np.array([0.0, 0.0, 1.7]), np.array([0.0, 0.0, 1.5])
-    head = np.array([neck, top])
-    foot = np.array([(0.1, 0.0, 0.5), (0.1, 0.0, 0.1), (0.1, 0.15, 0.05)])  # toes along +y
-    joints = Joints({"head_top": top, "neck": neck}, {}, {"HEAD": head.copy()},
-                    {"HEAD": ("neck", "head_top"), "LEG_A": ("knee_a", "ankle", "foot_a")},
-                    {"HEAD": head, "LEG_A": foot},
-                    {"HEAD": np.array([0.05, 0.1]), "LEG_A": np.zeros(3)})
-
-    class Fit:
-        name, names, ranks = "HEAD", (("neck",), ("head_top",)), (0, 0)
-
-    out = move_head_top(joints, [Fit], UP, back=0.5)
-    assert np.allclose(out.positions["head_top"], top - (0, 0.05, 0))
-    assert np.allclose(out.polylines["HEAD"][1], top - (0, 0.05, 0))
-    assert np.allclose(joints.polylines["HEAD"][1], top)   # the input is not modified
-    no_feet = replace(joints, curves={"HEAD": head})
-    assert move_head_top(no_feet, [Fit], UP, back=0.5) is no_feet
 
 
 def test_fit_joints_reads_its_numbers_from_the_params():

@@ -8,6 +8,7 @@ import pytest
 import trimesh
 from scipy.spatial.transform import Rotation
 
+from synth.body import PART_NAMES
 from synth.skinning import JOINT_BONES, pose_body
 
 ASSETS = Path(__file__).resolve().parents[2] / "synth" / "assets"
@@ -158,3 +159,21 @@ def test_bad_rotations(body):
         pose_body(body, {"LeftArm": (0, 0)})
     with pytest.raises(ValueError, match="root_rotation"):
         pose_body(body, {}, root_rotation=np.eye(2))
+
+
+def test_head_top_is_the_crown_of_the_skin(body):
+    """head_top is the head's skin point farthest along the Head bone, in any head pose."""
+    head = PART_NAMES.index("head")
+    for rot in ({}, {"Head": (0.6, 0.0, 0.0)}, {"Head": (0.0, 0.0, -0.5), "Neck": (-0.3, 0, 0)}):
+        p = pose_body(body, rot)
+        j = p.joints()
+        i = p.bones.index("Head")
+        axis = p.bone_tails[i] - p.bone_heads[i]
+        skin = p.vertices[p.vertex_part == head]
+        assert j["head_top"] @ axis == pytest.approx((skin @ axis).max(), abs=1e-12)
+        assert any(np.array_equal(j["head_top"], v) for v in skin)   # a skin vertex
+        # on the skull: a few cm from the bone's tail, never the tail itself
+        assert 0.005 < np.linalg.norm(j["head_top"] - p.bone_tails[i]) < 0.05
+    rest = pose_body(body, {}).joints()["head_top"]
+    top = pose_body(body, {}).vertices[:, 2].max()
+    assert rest[2] == pytest.approx(top, abs=0.005)     # upright: the top of the head

@@ -6,8 +6,8 @@ joined into a curve (:mod:`~volcap.joints.curves`), the curve rules of
 :mod:`~volcap.joints.steps` (our extensions) prepare it, the curve is approximated
 by a polyline with as many segments as Table 1 gives the label
 (:mod:`~volcap.joints.polyline`), and the polyline's vertices are named by the
-joint table (:mod:`~volcap.joints.table`); the facing direction read from the
-feet places ``head_top`` (:mod:`~volcap.joints.facing`, our extension). Every
+joint table (:mod:`~volcap.joints.table`); the facing direction the feet give
+is :mod:`~volcap.joints.facing` (our extension). Every
 tuned number is a field of :class:`~volcap.joints.params.JointFitParams`. Out:
 :class:`~volcap.joints.fit.Joints` (named positions in metres, interior angles in
 degrees, the polylines), written to RESULT.json by :mod:`volcap.pipeline`.
@@ -23,5 +23,5 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "table": ["LABEL_POINTS"],
     "curves": ["join_branches"],
     "polyline": ["split_polyline", "fit_polyline", "interior_angles"],
-    "facing": ["facing_from_feet", "head_tail"],
+    "facing": ["facing_from_feet"],
 })

@@ -13,8 +13,10 @@ named steps over one :class:`volcap.joints.steps.LabelCurve` per label instance:
    prior-regularised form, :func:`volcap.joints.polyline.fit_polyline`) and put free
    ends on the surface (:func:`extend_free_ends`);
 4. name the vertices (:data:`volcap.joints.table.LABEL_POINTS`, docs/joints.md) and
-   resolve joints named by several labels (:func:`collect_joints`);
-5. move ``head_top`` to the Head bone's tail (:func:`move_head_top`, our extension).
+   resolve joints named by several labels (:func:`collect_joints`).
+
+``head_top`` is the top of the head's volume, which is what the ground truth
+means by it (the crown of the skin; docs/joints.md).
 
 Every tuned number comes from one :class:`volcap.joints.params.JointFitParams`.
 
@@ -38,7 +40,6 @@ import networkx as nx
 import numpy as np
 
 from volcap.joints.curves import densify
-from volcap.joints.facing import facing_from_feet, head_radius_m, head_tail
 from volcap.joints.params import JointFitParams
 from volcap.joints.polyline import extend_end, fit_polyline, interior_angles
 from volcap.joints.steps import (
@@ -53,7 +54,7 @@ from volcap.joints.steps import (
 )
 
 __all__ = ["Joints", "ChainFit", "InstanceFit", "fit_chain", "extend_free_ends", "name_vertices",
-           "collect_joints", "best_candidate", "move_head_top", "fit_joints"]
+           "collect_joints", "best_candidate", "fit_joints"]
 
 
 @dataclass(frozen=True)
@@ -219,41 +220,8 @@ def collect_joints(fits) -> Joints:
                   {f.name: f.curve for f in fits}, {f.name: f.radius for f in fits})
 
 
-def move_head_top(joints: Joints, fits, up, back: float,
-                  params: JointFitParams | None = None) -> Joints:
-    """``head_top`` from the top of the head's volume to the Head bone's tail (our extension).
-
-    Along the facing the feet give (:func:`volcap.joints.facing.facing_from_feet`),
-    by ``back`` head radii (:func:`volcap.joints.facing.head_tail`); the radius is
-    the mean over the lowest-rank curves naming ``head_top``, whose polyline
-    vertices move with it. Unchanged without a facing or a ``head_top``.
-    """
-    src = [(r, f.name, i) for f in fits for i, (ns, r) in enumerate(zip(f.names, f.ranks))
-           for jn in ns if jn == "head_top"]
-    if not src:
-        return joints
-    up = np.asarray(up, float)
-    facing = facing_from_feet(joints.curves, joints.point_names, up, params)
-    if facing is None:
-        return joints
-    r0 = min(r for r, _, _ in src)
-    src = [(name, i) for r, name, i in src if r == r0]
-    radius = float(np.mean([head_radius_m(joints.curves[n], joints.radii[n], params)
-                            for n, _ in src]))
-    top = joints.positions["head_top"]
-    moved = head_tail(top, joints.positions.get("neck"), radius, facing, up, back)
-    shift = moved - top
-    polylines = dict(joints.polylines)
-    for name, i in src:
-        poly = polylines[name].copy()
-        poly[i] = poly[i] + shift
-        polylines[name] = poly
-    return replace(joints, positions={**joints.positions, "head_top": moved},
-                   polylines=polylines)
-
-
 def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = True,
-               up=(0.0, 0.0, 1.0), head_back: float | None = None,
+               up=(0.0, 0.0, 1.0),
                params: JointFitParams | None = None) -> Joints:
     """Named joints, angles and fitted polylines of a labelled skeleton (paper 2.4).
 
@@ -271,11 +239,6 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
         the local radius (the distance transform).
     up : array_like (3,)
         World up direction, only used when the graph cannot orient a curve.
-    head_back : float, optional
-        ``head_top`` is moved from the top of the head's volume back to the Head
-        bone's tail by this fraction of the head's radius (:func:`move_head_top`);
-        default :attr:`JointFitParams.head_tail_back`, 0 = the top of the volume.
-        Only with ``extend_to_surface``.
     params : JointFitParams, optional
         Tuned numbers; None = the defaults.
 
@@ -295,8 +258,4 @@ def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = Tr
         if extend_to_surface:
             chain = extend_free_ends(chain, c, ctx)
         fits.append(name_vertices(chain, c, ctx))
-    joints = collect_joints(fits)
-    back = params.head_tail_back if head_back is None else head_back
-    if extend_to_surface and back:
-        joints = move_head_top(joints, fits, ctx.up, back, params)
-    return joints
+    return collect_joints(fits)

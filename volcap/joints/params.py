@@ -100,12 +100,6 @@ class JointFitParams:
     end_direction_steps : int
         A free end is extended onto the surface along the direction from the curve
         point this many steps before the end (:func:`volcap.joints.polyline.extend_end`).
-    head_tail_back : float
-        How far the Head bone's tail lies behind the top of the head's volume, as
-        a fraction of the head's radius. Median over 94 heads of training captures
-        whose facing the feet gave (IQR 0.44-0.87, head radius median 92 mm):
-        library poses on body shapes height x0.95/thickness x1.0 and x1.08/x1.35,
-        and 80 random poses at x1.0/x1.2; ``scripts/measure_priors.py``.
     toe_run_m : float
         Length of a leg curve's distal end read as the foot (metres along the
         curve): the foot plate from the ankle to the toe tip is 0.2-0.25 m.
@@ -115,10 +109,6 @@ class JointFitParams:
     feet_agree_cos : float
         Two feet give a facing only when their directions' cosine is at least this
         (0.5: within 60 degrees).
-    head_span_m : float
-        Length of a head curve's distal end searched for the head's radius
-        (metres): the tip (~10 cm from the skeleton end at the head's centre) and
-        the head.
     max_chain_m : tuple of (label, metres)
         Longest chain of deleted branches (metres along the skeleton) that
         continues a limb (without A/B): the rest of a limb below its middle joint,
@@ -137,11 +127,9 @@ class JointFitParams:
     max_spur_m: float = 0.06
     top_margin_m: float = 0.04
     end_direction_steps: int = 3
-    head_tail_back: float = 0.52
     toe_run_m: float = 0.12
     min_toe_run_m: float = 0.05
     feet_agree_cos: float = 0.5
-    head_span_m: float = 0.25
     max_chain_m: tuple = (("LEG", 0.8), ("ARM", 0.55), ("LOWARM", 0.55))
     max_chain_branches: int = 3
 
