@@ -186,8 +186,8 @@ def test_missing_joints_reported_and_fail_extremities():
     assert set(m.joints_missing) == {"hand_r", "elbow_r"}
     assert not m.extremities_ok
     assert "hand_r" not in m.joint_errors_mm
-    r["joints"]["wrist_a"] = [0.0, 0.0, 0.0]  # no GT counterpart under the A/B scheme
-    assert evaluate_frame(r, _gt()).unmatched_joints == ("wrist_a",)
+    r["joints"]["toe_a"] = [0.0, 0.0, 0.0]  # no GT counterpart
+    assert evaluate_frame(r, _gt()).unmatched_joints == ("toe_a",)
 
 
 def test_label_not_covering_gives_exact_fraction():

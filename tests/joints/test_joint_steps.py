@@ -17,7 +17,6 @@ from tests.fixtures.branch_graphs import E_A, MIRROR, S_A, W_A, C, P, add_branch
 from volcap.joints import steps
 from volcap.joints.curves import branch_length_m
 from volcap.joints.fit import (
-    Joints,
     best_candidate,
     collect_joints,
     extend_free_ends,

@@ -8,12 +8,17 @@ synthetic captures we can measure what it shows:
   the ground-truth body part of the volume at that voxel (composite labels such as
   ``BODY_ARM`` cover several parts, ``UNLABELED`` covers none);
 * **joints** - per-joint error (mm), MPJPE, and the extremity error (head top, hands, feet)
-  that Bakken & Hilton (2012) report for the same family of methods, with the estimate's
-  A/B limb instances matched to the person's L/R by the assignment of least error;
+  that Bakken & Hilton (2012) report for the same family of methods; limbs named by side
+  are scored by name (and their side checked), A/B limb instances are matched to the
+  person's L/R by the assignment of least error (:mod:`volcap.evaluation.joints`);
+* **completeness** - the share of frames with all 16 canonical joints (and all 20, when
+  wrists and ankles are estimated);
 * **speed** - per-stage median and 95th percentile, frames per second.
 
 :func:`evaluate_frame` scores one RESULT.json frame record; :func:`evaluate` a whole
-RESULT.json against a capture directory's ``gt/``.
+RESULT.json against a capture directory's ``gt/``. Frames whose body is outside the
+common field of view (:func:`volcap.evaluation.view.joints_in_view`) are reported apart
+and not scored.
 
 References
 ----------
@@ -24,41 +29,30 @@ References
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from volcap.evaluation.joints import (AB_OPTIMAL, ALL_JOINTS, BY_NAME, CANONICAL_JOINTS,
+                                      EXTREMITIES, LIMB_KINDS, WRISTS_ANKLES, assign_sides,
+                                      score_joints)
 from volcap.evaluation.label_accuracy import label_counts
+from volcap.evaluation.timings import timing_stats
+from volcap.evaluation.view import joints_in_view
 from volcap.io.capture import open_capture
 from volcap.io.jsonsafe import json_safe
 from volcap.labels import canonical_topology
 
-__all__ = ["FrameMetrics", "Report", "ESTIMATE_JOINTS", "EXTREMITIES", "LIMB_KINDS",
+__all__ = ["FrameMetrics", "Report", "ESTIMATE_JOINTS", "ALL_JOINTS", "EXTREMITIES", "LIMB_KINDS",
            "assign_sides", "timing_stats", "evaluate_frame",
            "summarise", "evaluate", "load_result"]
 
-#: Joints an estimate can give, under their ground-truth names (L/R). GT wrists and
-#: ankles have no estimate counterpart (Table 1 splits limbs into 3 segments).
-ESTIMATE_JOINTS: tuple[str, ...] = (
-    "head_top", "neck", "chest", "pelvis",
-    "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "hand_l", "hand_r",
-    "hip_l", "hip_r", "knee_l", "knee_r", "foot_l", "foot_r",
-)
-#: Extremities as Bakken & Hilton report them (GT hand = fingertip, foot = toe tip).
-EXTREMITIES: tuple[str, ...] = ("head_top", "hand_l", "hand_r", "foot_l", "foot_r")
-#: Joints whose A/B instances are assigned to L/R together, per limb kind.
-LIMB_KINDS: dict[str, tuple[str, ...]] = {
-    "arm": ("shoulder", "elbow", "hand"),
-    "leg": ("hip", "knee", "foot"),
-}
+#: The 16 joints every estimate mode gives (:data:`volcap.evaluation.joints.CANONICAL_JOINTS`).
+ESTIMATE_JOINTS: tuple[str, ...] = CANONICAL_JOINTS
 #: An extremity further than this from the truth fails the frame (metres).
 EXTREMITY_TOLERANCE_M = 0.10
-#: Stages outside the compute path: image decoding is file I/O, not capture compute,
-#: so it is reported beside the frame rate rather than in it.
-IO_STAGES = ("decode",)
 #: Accuracy and speed targets of the toolkit (docs/evaluation.md, *Floors*):
 #: metric key in the summary -> (comparison, value).
 FLOORS = {
@@ -87,9 +81,20 @@ class FrameMetrics:
     joint_errors_mm : dict
         GT joint name -> Euclidean error in millimetres, for joints estimated.
     joints_missing : tuple of str
-        GT joints in :data:`ESTIMATE_JOINTS` that the estimate did not give.
+        GT joints in :data:`ESTIMATE_JOINTS` (the 16) that the estimate did not give.
+    wrists_ankles_missing : tuple of str
+        GT wrists and ankles the estimate did not give.
     assignment : dict
         Estimate joint name -> GT joint name used.
+    naming : dict
+        Limb kind -> ``"by name"`` or ``"A/B-optimal"`` (how it was scored).
+    sides_right : dict
+        Limb named by side (``arm_l`` ...) -> whether its side is right.
+    in_view : bool or None
+        Every GT joint inside every camera's image; ``None`` = not known (no rig).
+        Frames with ``False`` are reported apart and not scored.
+    gt_version : int
+        The ground truth's ``gt_version`` (1 when absent: head_top = the Head bone's tail).
     unmatched_joints : tuple of str
         Estimate joints with no GT counterpart (not scored).
     extremities_ok : bool
@@ -111,11 +116,16 @@ class FrameMetrics:
     branch_total: int = 0
     joint_errors_mm: dict = field(default_factory=dict)
     joints_missing: tuple = ()
+    wrists_ankles_missing: tuple = ()
     assignment: dict = field(default_factory=dict)
+    naming: dict = field(default_factory=dict)
+    sides_right: dict = field(default_factory=dict)
     unmatched_joints: tuple = ()
     extremities_ok: bool = False
     timings_ms: dict = field(default_factory=dict)
     error: str | None = None
+    in_view: bool | None = None
+    gt_version: int = 1
 
     @property
     def label_accuracy(self) -> float | None:
@@ -123,8 +133,29 @@ class FrameMetrics:
 
     @property
     def mpjpe_mm(self) -> float | None:
-        e = list(self.joint_errors_mm.values())
+        """Mean error over the 16 canonical joints given."""
+        e = [v for k, v in self.joint_errors_mm.items() if k in CANONICAL_JOINTS]
         return float(np.mean(e)) if e else None
+
+    @property
+    def frame_naming(self) -> str | None:
+        """``"by name"``, ``"A/B-optimal"``, ``"mixed"`` (one kind each) or None (no limbs)."""
+        modes = set(self.naming.values())
+        return None if not modes else modes.pop() if len(modes) == 1 else "mixed"
+
+    @property
+    def all_16(self) -> bool:
+        """Estimated, with all 16 canonical joints."""
+        return self.error is None and not self.joints_missing
+
+    @property
+    def all_20(self) -> bool:
+        """Estimated, with all 20 joints (wrists and ankles too)."""
+        return self.all_16 and not self.wrists_ankles_missing
+
+    @property
+    def has_wrists_ankles(self) -> bool:
+        return any(k in WRISTS_ANKLES for k in self.joint_errors_mm)
 
     @property
     def extremity_errors_mm(self) -> dict:
@@ -132,9 +163,10 @@ class FrameMetrics:
 
     def to_dict(self) -> dict:
         d = asdict(self)
-        d["joints_missing"] = list(self.joints_missing)
-        d["unmatched_joints"] = list(self.unmatched_joints)
-        d.update(label_accuracy=self.label_accuracy, mpjpe_mm=self.mpjpe_mm)
+        for k in ("joints_missing", "wrists_ankles_missing", "unmatched_joints"):
+            d[k] = list(getattr(self, k))
+        d.update(label_accuracy=self.label_accuracy, mpjpe_mm=self.mpjpe_mm,
+                 frame_naming=self.frame_naming)
         return d
 
 
@@ -150,58 +182,10 @@ def _vec(p, where: str) -> np.ndarray:
     return v
 
 
-def assign_sides(estimate: Mapping[str, Sequence[float]],
-                 truth: Mapping[str, Sequence[float]]) -> dict[str, str]:
-    """Map estimate joint names to ground-truth names, deciding A/B -> L/R.
-
-    Per limb kind (:data:`LIMB_KINDS`: arms = shoulder, elbow, hand; legs = hip, knee,
-    foot) the two instances are assigned jointly: of ``a->l, b->r`` and ``a->r, b->l`` the
-    one with the smaller summed Euclidean error over the joints present in both wins
-    (ties keep ``a->l``). Names already ending in ``_l``/``_r`` and unpaired names
-    (``head_top``, ``chest`` ...) map to themselves.
-
-    Parameters
-    ----------
-    estimate, truth : mapping name -> (3,) metres
-
-    Returns
-    -------
-    dict
-        Estimate name -> GT name, for every estimate name that has a GT counterpart.
-
-    Raises
-    ------
-    ValueError
-        If one limb kind mixes ``_a/_b`` and ``_l/_r`` names.
-    """
-    out: dict[str, str] = {}
-    for name in estimate:
-        if not name.endswith(("_a", "_b")) and name in truth:
-            out[name] = name
-    for kind, bases in LIMB_KINDS.items():
-        ab = [n for n in estimate if n.endswith(("_a", "_b")) and n[:-2] in bases]
-        if not ab:
-            continue
-        if any(n[:-2] in bases and n.endswith(("_l", "_r")) for n in estimate):
-            raise ValueError(f"joints: {kind} joints mix _a/_b and _l/_r names "
-                             f"({', '.join(sorted(n for n in estimate if n[:-2] in bases))})")
-        best, best_cost = None, math.inf
-        for a_side, b_side in (("l", "r"), ("r", "l")):
-            side = {"a": a_side, "b": b_side}
-            cand = {n: f"{n[:-2]}_{side[n[-1]]}" for n in ab}
-            cost = sum(float(np.linalg.norm(np.asarray(estimate[n], float)
-                                            - np.asarray(truth[g], float)))
-                       for n, g in cand.items() if g in truth)
-            if cost < best_cost - 1e-12:
-                best, best_cost = cand, cost
-        out.update({n: g for n, g in best.items() if g in truth})
-    return out
-
-
 # --- one frame ------------------------------------------------------------------------
 
 def evaluate_frame(result_frame: Mapping, gt: Mapping, gt_volume=None, gt_parts=None,
-                   part_names: Sequence[str] = ()) -> FrameMetrics:
+                   part_names: Sequence[str] = (), cameras=None) -> FrameMetrics:
     """Score one RESULT.json frame record against its ground truth.
 
     Parameters
@@ -216,6 +200,9 @@ def evaluate_frame(result_frame: Mapping, gt: Mapping, gt_volume=None, gt_parts=
     gt_parts : int ndarray, optional
         Part index per voxel, ``-1`` outside.
     part_names : sequence of str
+    cameras : sequence of volcap.hull.cameras.Camera, optional
+        The capture's rig, for :attr:`FrameMetrics.in_view`; without it ``in_view``
+        is None (the frame is scored).
 
     Returns
     -------
@@ -228,19 +215,22 @@ def evaluate_frame(result_frame: Mapping, gt: Mapping, gt_volume=None, gt_parts=
     error = result_frame.get("error")
     pred = canonical_topology(result_frame.get("topology"))
     topo_ok = None if topo_gt is None else (error is None and pred == topo_gt)
+    in_view = None if cameras is None else joints_in_view(gt_joints, cameras)
     common = dict(frame=frame, pose=gt.get("pose"), topology_pred=pred, topology_gt=topo_gt,
-                  topology_correct=topo_ok, timings_ms=dict(result_frame.get("timings_ms") or {}))
+                  topology_correct=topo_ok, timings_ms=dict(result_frame.get("timings_ms") or {}),
+                  in_view=in_view, gt_version=int(gt.get("gt_version") or 1))
     expected = tuple(n for n in ESTIMATE_JOINTS if n in gt_joints)
+    expected_wa = tuple(n for n in WRISTS_ANKLES if n in gt_joints)
     if error is not None:
-        return FrameMetrics(**common, joints_missing=expected, error=str(error))
+        return FrameMetrics(**common, joints_missing=expected, wrists_ankles_missing=expected_wa,
+                            error=str(error))
 
     est = {k: _vec(v, f"{where}: joints: {k}") for k, v in (result_frame.get("joints") or {}).items()}
     try:
-        assignment = assign_sides(est, gt_joints)
+        scores = score_joints(est, gt_joints)
     except ValueError as exc:
         raise ValueError(f"{where}: {exc}") from None
-    errors = {g: float(np.linalg.norm(est[n] - gt_joints[g]) * 1000.0)
-              for n, g in assignment.items()}
+    errors = scores.errors_mm
     missing = tuple(n for n in expected if n not in errors)
     ext_ok = all(n in errors and errors[n] <= EXTREMITY_TOLERANCE_M * 1000.0
                  for n in EXTREMITIES)
@@ -254,8 +244,10 @@ def evaluate_frame(result_frame: Mapping, gt: Mapping, gt_volume=None, gt_parts=
     return FrameMetrics(**common, label_correct=c, label_total=t, label_unknown=u,
                         branch_correct=sum(per_branch), branch_total=len(per_branch),
                         joint_errors_mm=errors, joints_missing=missing,
-                        assignment=assignment, extremities_ok=ext_ok,
-                        unmatched_joints=tuple(sorted(set(est) - set(assignment))))
+                        wrists_ankles_missing=tuple(n for n in expected_wa if n not in errors),
+                        assignment=scores.assignment, naming=scores.naming,
+                        sides_right=scores.sides_right, extremities_ok=ext_ok,
+                        unmatched_joints=scores.unmatched)
 
 
 # --- aggregation ----------------------------------------------------------------------
@@ -265,61 +257,23 @@ def _mean(xs):
     return float(np.mean(xs)) if xs else None
 
 
-def _total_ms(t: Mapping) -> float:
-    # The pipeline's "total" covers every compute stage; decoding is timed outside it.
-    if "total" in t:
-        return float(t["total"])
-    return float(sum(v for k, v in t.items() if k not in IO_STAGES))
-
-
-def timing_stats(timings: Sequence[Mapping[str, float]]) -> dict:
-    """Median and 95th percentile per stage, and frames per second.
-
-    Parameters
-    ----------
-    timings : sequence of mapping stage -> milliseconds
-        The ``timings_ms`` of each frame. ``total`` (if present) is the compute time of
-        the frame; otherwise the sum of the stages other than :data:`IO_STAGES`.
-
-    Returns
-    -------
-    dict
-        ``stages``: stage -> ``{"median_ms", "p95_ms", "n"}`` (over frames that have the
-        stage); ``total``: the same for the per-frame total; ``fps_median`` =
-        1000 / median total; ``fps_mean`` = frames * 1000 / summed total;
-        ``fps_with_io_median``: as ``fps_median`` with decoding added.
-    """
-    timings = [t for t in timings if t]
-    stages: dict[str, list[float]] = {}
-    for t in timings:
-        for k, v in t.items():
-            stages.setdefault(k, []).append(float(v))
-
-    def stat(xs):
-        a = np.asarray(xs, float)
-        return {"median_ms": float(np.median(a)), "p95_ms": float(np.percentile(a, 95)),
-                "n": int(len(a))}
-
-    totals = [_total_ms(t) for t in timings]
-    with_io = [_total_ms(t) + sum(float(t.get(k, 0.0)) for k in IO_STAGES) for t in timings]
-    out = {"stages": {k: stat(v) for k, v in stages.items() if k != "total"},
-           "total": stat(totals) if totals else None,
-           "fps_median": None, "fps_mean": None, "fps_with_io_median": None}
-    if totals:
-        med, s = float(np.median(totals)), float(np.sum(totals))
-        out["fps_median"] = 1000.0 / med if med > 0 else None
-        out["fps_mean"] = len(totals) * 1000.0 / s if s > 0 else None
-        mio = float(np.median(with_io))
-        out["fps_with_io_median"] = 1000.0 / mio if mio > 0 else None
-    return out
-
-
 def _group(frames: Sequence[FrameMetrics]) -> dict:
     topo = [f for f in frames if f.topology_correct is not None]
     lab_c = sum(f.label_correct for f in frames)
     lab_t = sum(f.label_total for f in frames)
-    errs = [e for f in frames for e in f.joint_errors_mm.values()]
+    errs = [e for f in frames for k, e in f.joint_errors_mm.items() if k in CANONICAL_JOINTS]
     ext = [e for f in frames for e in f.extremity_errors_mm.values()]
+    sides = [ok for f in frames for ok in f.sides_right.values()]
+    with_wa = any(f.has_wrists_ankles for f in frames)
+
+    def mpjpe_of(naming):
+        return _mean(e for f in frames if f.frame_naming == naming
+                     for k, e in f.joint_errors_mm.items() if k in CANONICAL_JOINTS)
+
+    def share(xs):
+        xs = list(xs)
+        return sum(xs) / len(xs) if xs else None
+
     return {
         "n_frames": len(frames),
         "n_estimated": sum(f.error is None for f in frames),
@@ -334,6 +288,16 @@ def _group(frames: Sequence[FrameMetrics]) -> dict:
                                   / max(1, sum(f.branch_total for f in frames)))
         if any(f.branch_total for f in frames) else None,
         "mpjpe_mm": _mean(errs),
+        "mpjpe_all_mm": _mean(e for f in frames for e in f.joint_errors_mm.values()),
+        "mpjpe_by_name_mm": mpjpe_of(BY_NAME),
+        "mpjpe_ab_optimal_mm": mpjpe_of(AB_OPTIMAL),
+        "frames_by_name": sum(f.frame_naming == BY_NAME for f in frames),
+        "frames_ab_optimal": sum(f.frame_naming == AB_OPTIMAL for f in frames),
+        "frames_mixed_naming": sum(f.frame_naming == "mixed" for f in frames),
+        "side_right_rate": share(sides),
+        "side_limbs": len(sides),
+        "all_joints_16": share(f.all_16 for f in frames),
+        "all_joints_20": share(f.all_20 for f in frames) if with_wa else None,
         "unmatched_joints": sum(len(f.unmatched_joints) for f in frames),
         "extremity_mean_mm": _mean(ext),
         "extremity_median_mm": float(np.median(ext)) if ext else None,
@@ -345,16 +309,27 @@ def _group(frames: Sequence[FrameMetrics]) -> dict:
 def summarise(frames: Sequence[FrameMetrics]) -> dict:
     """Aggregate frame metrics: overall, per joint, per pose, timings, failures, floors.
 
-    Rates pool over frames (topology, extremities-within-10 cm; failed frames count as
-    failures) or over voxels and joints (label accuracy, MPJPE, extremity error).
+    Rates pool over frames (topology, extremities-within-10 cm, all joints; failed frames
+    count as failures) or over voxels and joints (label accuracy, MPJPE, extremity error).
+    Frames whose ``in_view`` is False are left out of everything but the timings and
+    the errors, and summarised apart under ``out_of_view``.
     """
+    all_frames = list(frames)
+    outside = [f for f in all_frames if f.in_view is False]
+    frames = [f for f in all_frames if f.in_view is not False]
     summary = _group(frames)
+    summary["n_out_of_view"] = len(outside)
+    summary["gt_version"] = min((f.gt_version for f in all_frames), default=None)
+    out_of_view = {"frames": [f.frame for f in outside],
+                   "summary": _group(outside) if outside else None}
+    with_wa = any(f.has_wrists_ankles for f in frames)
     per_joint = {}
     names = sorted({n for f in frames for n in f.joint_errors_mm} | set(ESTIMATE_JOINTS),
-                   key=lambda n: (ESTIMATE_JOINTS.index(n) if n in ESTIMATE_JOINTS else 99, n))
+                   key=lambda n: (ALL_JOINTS.index(n) if n in ALL_JOINTS else 99, n))
     for n in names:
         e = [f.joint_errors_mm[n] for f in frames if n in f.joint_errors_mm]
-        miss = sum(n in f.joints_missing for f in frames)
+        miss = sum(n in f.joints_missing or (with_wa and n in f.wrists_ankles_missing)
+                   for f in frames)
         if e or miss:
             per_joint[n] = {"mean_mm": _mean(e), "median_mm": float(np.median(e)) if e else None,
                             "max_mm": float(np.max(e)) if e else None,
@@ -371,7 +346,7 @@ def summarise(frames: Sequence[FrameMetrics]) -> dict:
         per_pose[p if p is not None else "(none)"] = g
     # Speed is measured on work done: a failed frame's partial timings are not a frame
     # rate, and with no frame estimated there is no fps (the floor is n/a, never met).
-    timings = timing_stats([f.timings_ms for f in frames if f.error is None])
+    timings = timing_stats([f.timings_ms for f in all_frames if f.error is None])
     summary.update(fps_median=timings["fps_median"], fps_mean=timings["fps_mean"])
     floors = {}
     for key, (op, value) in FLOORS.items():
@@ -379,8 +354,8 @@ def summarise(frames: Sequence[FrameMetrics]) -> dict:
         met = None if got is None else (got >= value if op == ">=" else got <= value)
         floors[key] = {"value": got, "floor": f"{op} {value:g}", "met": met}
     return {"summary": summary, "per_joint": per_joint, "per_pose": per_pose,
-            "timings": timings, "floors": floors,
-            "errors": [{"frame": f.frame, "error": f.error} for f in frames if f.error]}
+            "timings": timings, "floors": floors, "out_of_view": out_of_view,
+            "errors": [{"frame": f.frame, "error": f.error} for f in all_frames if f.error]}
 
 
 @dataclass(frozen=True)
@@ -397,6 +372,7 @@ class Report:
     floors: dict
     errors: list
     skipped: dict = field(default_factory=dict)
+    out_of_view: dict = field(default_factory=dict)
 
     @classmethod
     def from_frames(cls, frames: Sequence[FrameMetrics], *, capture: str = "", result: str = "",
@@ -408,6 +384,7 @@ class Report:
         return {"capture": self.capture, "result": self.result, "summary": self.summary,
                 "floors": self.floors, "per_pose": self.per_pose, "per_joint": self.per_joint,
                 "timings": self.timings, "errors": self.errors, "skipped": self.skipped,
+                "out_of_view": self.out_of_view,
                 "frames": [f.to_dict() for f in self.frames]}
 
     def to_json(self, indent: int | None = 1) -> str:
@@ -464,7 +441,9 @@ def evaluate(capture_dir: str | Path, result_json_path: str | Path, *, capture=N
     Returns
     -------
     Report
-        Frames of the result without ground truth are skipped and counted in
+        Frames with the body outside the common field of view (a GT joint outside a
+        camera's image, :func:`volcap.evaluation.view.joints_in_view`) are in
+        ``out_of_view``, not in the summary. Frames of the result without ground truth are skipped and counted in
         ``skipped["no_gt"]``; capture frames with ground truth absent from the result in
         ``skipped["not_estimated"]``.
     """
@@ -474,6 +453,7 @@ def evaluate(capture_dir: str | Path, result_json_path: str | Path, *, capture=N
             raise ValueError(f"{capture_dir}: not a capture directory")
         capture = _open_capture(capture_dir)
     metrics, no_gt = [], []
+    rig = getattr(capture, "rig", None)
     for fr in result["frames"]:
         f = fr["frame"]
         if not capture.has_gt(f):
@@ -486,7 +466,7 @@ def evaluate(capture_dir: str | Path, result_json_path: str | Path, *, capture=N
             vol = parts = None
             names = ()
         try:
-            metrics.append(evaluate_frame(fr, gt, vol, parts, names))
+            metrics.append(evaluate_frame(fr, gt, vol, parts, names, cameras=rig))
         except ValueError as exc:
             raise ValueError(f"{result_json_path}: {exc}") from None
     done = {fr["frame"] for fr in result["frames"]}
