@@ -19,20 +19,39 @@ def _pct(x):
     return _f(None if x is None else 100 * x, "{:.1f}%")
 
 
+def _naming_line(s) -> str:
+    parts = [f"{s.get(k, 0)} {name}" for k, name in (("frames_by_name", "with sides by name"),
+                                                      ("frames_ab_optimal", "A/B-optimal"),
+                                                      ("frames_mixed_naming", "mixed"))
+             if s.get(k)]
+    return "limb naming: " + (", ".join(parts) if parts else "no limb joints")
+
+
 def format_report(report: Report) -> str:
     """Plain-text tables: summary with the accuracy floors, per pose, per joint, timings.
 
-    The floors are :data:`volcap.evaluation.metrics.FLOORS` (docs/evaluation.md).
+    The floors are :data:`volcap.evaluation.metrics.FLOORS` (docs/evaluation.md). Frames
+    outside the common field of view get one line of their own after the per-joint table.
     """
     s = report.summary
+    n_out = s.get("n_out_of_view", 0)
     lines = [f"volcap eval: {report.result} against {report.capture}",
              f"frames {s['n_frames']}: {s['n_estimated']} estimated, {s['n_failed']} failed"
-             + "".join(f", {len(v)} {k.replace('_', ' ')}" for k, v in report.skipped.items() if v),
+             + "".join(f", {len(v)} {k.replace('_', ' ')}" for k, v in report.skipped.items() if v)
+             + (f"; {n_out} more with the body outside the common field of view, not scored"
+                if n_out else ""),
+             _naming_line(s),
              "", f"{'metric':<28}{'value':>12}  floor"]
     rows = [("topology correct", _pct(s["topology_rate"]), "topology_rate"),
             ("part-label accuracy", _pct(s["label_accuracy"]), "label_accuracy"),
             ("branch-label accuracy", _pct(s["branch_label_accuracy"]), None),
-            ("MPJPE (mm)", _f(s["mpjpe_mm"]), None),
+            ("MPJPE (mm), 16 joints", _f(s["mpjpe_mm"]), None),
+            ("  sides by name", _f(s.get("mpjpe_by_name_mm")), None),
+            ("  A/B-optimal", _f(s.get("mpjpe_ab_optimal_mm")), None),
+            ("MPJPE (mm), all scored", _f(s.get("mpjpe_all_mm")), None),
+            ("limbs with the right side", _pct(s.get("side_right_rate")), None),
+            ("frames with all 16 joints", _pct(s.get("all_joints_16")), None),
+            ("frames with all 20 joints", _pct(s.get("all_joints_20")), None),
             ("extremity error mean (mm)", _f(s["extremity_mean_mm"]), "extremity_mean_mm"),
             ("extremity error median (mm)", _f(s["extremity_median_mm"]), None),
             ("all extremities < 10 cm", _pct(s["extremities_within_10cm"]), None),
@@ -44,6 +63,9 @@ def format_report(report: Report) -> str:
         if fl:
             note = f"{fl['floor']}  " + {True: "met", False: "NOT MET", None: "n/a"}[fl["met"]]
         lines.append(f"{name:<28}{val:>12}  {note}")
+    if s.get("gt_version") == 1:
+        lines.append("(ground truth version 1: its head_top is the Head bone's tail, 2-9 cm from "
+                     "the crown the estimate finds; re-render the capture for version 2)")
     if s["topology_no_gt"]:
         lines.append(f"({s['topology_no_gt']} frames without a GT topology class excluded)")
     if s["unmatched_joints"]:
@@ -67,6 +89,14 @@ def format_report(report: Report) -> str:
     for n, j in report.per_joint.items():
         lines.append(f"{n:<14}{_f(j['mean_mm']):>9}{_f(j['median_mm']):>9}{_f(j['max_mm']):>9}"
                      f"{j['n']:>5}{j['missing']:>9}")
+    oov = report.out_of_view or {}
+    if oov.get("frames"):
+        o = oov["summary"]
+        lines += ["", f"out of view ({len(oov['frames'])} frames, not scored): "
+                      f"MPJPE {_f(o['mpjpe_mm'])} mm, extremity mean {_f(o['extremity_mean_mm'])} mm, "
+                      f"{o['n_failed']} failed; frames "
+                      + ", ".join(str(f) for f in oov["frames"][:12])
+                      + (" ..." if len(oov["frames"]) > 12 else "")]
     t = report.timings
     lines += ["", f"{'stage':<18}{'median ms':>11}{'p95 ms':>9}{'n':>5}"]
     for k, st in t["stages"].items():
