@@ -8,6 +8,7 @@ import pytest
 from synth.body import PART_NAMES, load_body
 from synth.cli import main
 from synth.groundtruth import voxelize
+from synth.mask_noise import add_mask_noise, noise_for_level
 from synth.poses import load_library
 from synth.skinning import JOINT_BONES, pose_body
 from volcap.io.capture import open_capture
@@ -160,3 +161,23 @@ def test_preview_writes_a_labelled_montage(tmp_path, capsys):
     assert ((tile[..., 0] > 200) & (tile[..., 2] < 50)).any()  # the yellow camera label
     assert main(["preview", "nope", "--out", str(out)]) == 2
     assert "unknown pose 'nope'" in capsys.readouterr().err
+
+
+def test_render_mask_noise_is_the_library_noise_on_the_clean_masks(two_poses, tmp_path):
+    out = tmp_path / "noisy"
+    assert main(["render", str(out), "--pose", "t_pose", "--mask-noise", "--noise-seed", "3",
+                 "--no-progress"]) == 0
+    clean_cap, cap = open_capture(two_poses), open_capture(out)
+    gt = cap.gt(0)
+    assert gt["gt_version"] == 2 and clean_cap.gt(0)["mask_noise"] is None
+    assert gt["mask_noise"]["seed"] == 3 and gt["mask_noise"]["level"] == 1.0
+    assert gt["mask_noise"]["speckle_fraction"] == pytest.approx(0.002)
+    posed = pose_body(load_body(), load_library()["t_pose"].rotations)
+    clean = clean_cap.masks(0, source="mask")
+    want = add_mask_noise(clean, cap.rig, noise_for_level(1), seed=3, frame=0,
+                          skin_vertices=posed.vertices)
+    for got, w, c in zip(cap.masks(0, source="mask"), want, clean):
+        np.testing.assert_array_equal(got, w)
+        # speckle over the whole image (~1,570 px) and a 1 px boundary on a ~25k px body
+        assert (got != c).any() and iou(got, c) > 0.75
+    assert gt["joints"] == clean_cap.gt(0)["joints"]   # ground truth stays clean
