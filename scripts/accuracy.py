@@ -174,13 +174,11 @@ def markdown(results: dict, sets=SETS) -> str:
             "cut at its highest ball top (docs/joints.md), which took head_top from 0.35-0.45 m to "
             "0.09-0.12 m off; the rest is the web's own height above the crown. This is the hull, "
             "not the matcher (section 3.3 of the paper names the same effect).",
-            "* **head_top is the Head bone's tail** (issue 3), not the crown. On the default body at "
-            "rest it lies 6.1 cm behind and 0.9 cm below the head's highest skin vertex; on the "
-            "two library shapes 7.1 cm away, and at thickness x1.35 9.0 cm. The fit finds the top "
-            "of the head's volume. A hull does not say where the front is, but the feet do, so "
-            "`volcap.joints.facing` moves head_top back along the toes' direction by 0.52 head radii, "
-            "measured on training captures. Where the feet give no direction (merged, vertical or "
-            "disagreeing), head_top stays on the crown and scores the 6-9 cm offset.",
+            "* **head_top is the crown** (ground truth version 2): the head's skin vertex farthest "
+            "along the Head bone, the point the fit finds at the top of the head's volume. Captures "
+            "rendered before version 2 have the Head bone's tail there, 2.5-3.3 cm inside the "
+            "skull; the estimate is no longer moved back to it (docs/joints.md, *What each joint "
+            "means*).",
             "* **Hands 2 cm short.** Carving at 2 cm keeps no voxel centre in the last 2 cm of the "
             "fingers: the fingertip lies 23-25 mm from the nearest hull voxel, before and after "
             "cleanup. Hand tips measured along the true hand direction are 16-21 mm short (feet: "
