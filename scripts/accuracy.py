@@ -9,6 +9,11 @@ the shipped MGDB and evaluates (``volcap eval``):
 
 The issue-6 floors are quoted beside the numbers; where a floor is not reached the
 per-pose table says which poses fail and how (predicted vs true topology).
+
+``--modes polyline,body`` estimates every set once per joint mode (``volcap estimate
+--joints MODE``) on the same rendered frames and adds a table comparing the modes; each
+RESULT.json's ``joints_mode`` key must name the mode asked for. Without ``--modes`` the
+estimate runs in its default mode, as before.
 """
 
 from __future__ import annotations
@@ -69,6 +74,96 @@ def run(out: Path, mgdb=None, sets=SETS) -> dict:
                                 height_scale=spec["height_scale"],
                                 thickness_scale=spec["thickness_scale"], quiet=True)
     return results
+
+
+def estimate_has_joints_flag() -> bool:
+    """Whether this checkout's ``volcap estimate`` takes ``--joints MODE``."""
+    import contextlib
+    import io
+
+    from volcap.cli import main as volcap_main
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(io.StringIO()):
+        try:
+            volcap_main(["estimate", "--help"])
+        except SystemExit:
+            pass
+    return "--joints" in buf.getvalue()
+
+
+def run_modes(out: Path, modes, mgdb=None, sets=SETS) -> dict:
+    """Every set rendered once, estimated and evaluated in each joint mode.
+
+    Returns ``{mode: {set: metrics}}``; the metrics of set ``S`` in mode ``M`` are
+    ``out/S_M_metrics.json``.
+    """
+    from synth.bvh import default_bvh
+    from synth.frames import iter_bvh_frames, iter_library_frames, write_capture
+    from volcap.cli import main as volcap_main
+    from volcap.hull.cameras import studio8
+
+    if not estimate_has_joints_flag():
+        raise SystemExit("--modes: this checkout's `volcap estimate` has no --joints flag "
+                         "(the body fit adds it); run without --modes")
+    rig = studio8()
+    results = {m: {} for m in modes}
+    for name, spec in sets.items():
+        cap = out / name
+        if not (cap / "capture.yaml").exists():
+            items = (iter_library_frames() if spec["kind"] == "library"
+                     else iter_bvh_frames(default_bvh(), spec["frames"]))
+            print(f"[accuracy] {spec['title']}", file=sys.stderr)
+            write_capture(cap, list(items), rig=rig, height_scale=spec["height_scale"],
+                          thickness_scale=spec["thickness_scale"], progress=False)
+        for mode in modes:
+            result, metrics = out / f"{name}_{mode}_result.json", out / f"{name}_{mode}_metrics.json"
+            args = ["estimate", str(cap), "--out", str(result), "--joints", mode, "--quiet"]
+            if mgdb:
+                args += ["--mgdb", str(mgdb)]
+            if volcap_main(args) == 2:
+                raise SystemExit(f"volcap estimate --joints {mode} refused {cap}")
+            got = json.loads(result.read_text()).get("joints_mode")
+            if got is not None and got != mode:
+                raise SystemExit(f"{result}: joints_mode is {got!r}, asked for {mode!r}")
+            if volcap_main(["eval", str(cap), str(result), "--out", str(metrics)]) == 2:
+                raise SystemExit(f"volcap eval refused {result}")
+            results[mode][name] = json.loads(metrics.read_text())
+    return results
+
+
+#: Rows of the mode comparison: label, summary key, format.
+MODE_ROWS = (("frames with all 16 joints", "all_joints_16", "{:.1%}"),
+             ("frames with all 20 joints", "all_joints_20", "{:.1%}"),
+             ("MPJPE, 16 joints (mm)", "mpjpe_mm", "{:.1f}"),
+             ("MPJPE, sides by name (mm)", "mpjpe_by_name_mm", "{:.1f}"),
+             ("MPJPE, A/B-optimal (mm)", "mpjpe_ab_optimal_mm", "{:.1f}"),
+             ("limbs with the right side", "side_right_rate", "{:.1%}"),
+             ("extremity error, mean (mm)", "extremity_mean_mm", "{:.1f}"),
+             ("frames out of view (not scored)", "n_out_of_view", "{:d}"))
+
+
+def modes_markdown(by_mode: dict, sets=SETS) -> str:
+    """One table per set: the joint modes side by side on the same frames."""
+    out = ["## Joint modes on the same frames", "",
+           "Each set estimated once per `volcap estimate --joints MODE` on the same rendered "
+           "frames (`scripts/accuracy.py --modes`). `polyline` is the paper's section 2.4 "
+           "(A/B limbs, scored A/B-optimal), `body` the fitted body (sides named, scored by "
+           "name).", ""]
+    modes = list(by_mode)
+    for name in sets:
+        if not all(name in by_mode[m] for m in modes):
+            continue
+        out += [f"### {sets[name]['title']}", "", "| metric | " + " | ".join(modes) + " |",
+                "|---" * (len(modes) + 1) + "|"]
+        for label, key, fmt in MODE_ROWS:
+            vals = []
+            for m in modes:
+                v = by_mode[m][name].get("summary", {}).get(key)
+                vals.append("n/a" if v is None else fmt.format(v))
+            out.append(f"| {label} | " + " | ".join(vals) + " |")
+        out.append("")
+    return "\n".join(out)
 
 
 def markdown(results: dict, sets=SETS) -> str:
@@ -226,13 +321,21 @@ def main(argv=None) -> int:
     p.add_argument("--write", metavar="MD", default=None)
     p.add_argument("--reuse", action="store_true",
                    help="write the report from the metrics already in --out (no rendering)")
+    p.add_argument("--modes", default=None, metavar="MODE[,MODE...]",
+                   help="also estimate every set in these joint modes (volcap estimate --joints), "
+                        "e.g. polyline,body, and compare them on the same frames")
     a = p.parse_args(argv)
     if a.reuse and not a.out:
         p.error("--reuse needs --out")
+    modes = [m.strip() for m in a.modes.split(",") if m.strip()] if a.modes else []
+    if a.modes is not None and not modes:
+        p.error("--modes: no mode given")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(a.out or tmp)
         res = load(out) if a.reuse else run(out, a.mgdb)
         text = markdown(res)
+        if modes:
+            text += "\n" + modes_markdown(run_modes(out, modes, a.mgdb))
         if a.write:
             from volcap.io.atomic import atomic_write_text
             atomic_write_text(a.write, text)
