@@ -129,6 +129,7 @@ def test_height_scale_reaches_the_ground_truth(tmp_path):
     (["--pose", "t_pose", "--rig", "nowhere.yaml"], "--rig"),
     (["--bvh", "nowhere.bvh"], "--bvh"),
     (["--pose", "t_pose", "--height-scale", "-1"], "--height-scale"),
+    (["--pose", "t_pose", "--mask-noise", "-1"], "--mask-noise: expected a level >= 0"),
 ])
 def test_user_errors_are_one_line(tmp_path, capsys, argv, message):
     rc = main(["render", str(tmp_path / "x")] + argv)
