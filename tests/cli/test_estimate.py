@@ -142,9 +142,11 @@ def test_eval_counts_failures_and_exits_1(setup, tmp_path, capsys):
     text = capsys.readouterr().out
     assert rc == 1
     m = json.loads((tmp_path / "m.json").read_text())
-    n = m["summary"]["n_failed"]
-    assert n >= 1 and m["summary"]["n_estimated"] == 4 - n
-    assert f"{4 - n} estimated, {n} failed" in text
+    # frames with the body outside the field of view are counted apart, failures included
+    s, o = m["summary"], m["out_of_view"]["summary"] or {"n_failed": 0, "n_estimated": 0}
+    n = s["n_failed"] + o["n_failed"]
+    assert n >= 1 and s["n_estimated"] + o["n_estimated"] == 4 - n
+    assert f"{s['n_estimated']} estimated, {s['n_failed']} failed" in text
 
 
 def test_eval_no_fps_when_no_frame_estimated(setup, tmp_path, capsys):

@@ -38,7 +38,8 @@ def format_report(report: Report) -> str:
     lines = [f"volcap eval: {report.result} against {report.capture}",
              f"frames {s['n_frames']}: {s['n_estimated']} estimated, {s['n_failed']} failed"
              + "".join(f", {len(v)} {k.replace('_', ' ')}" for k, v in report.skipped.items() if v)
-             + (f"; {n_out} more with the body outside the common field of view, not scored"
+             + (f"; {n_out} more with the body outside the common field of view "
+               f"({(report.out_of_view.get('summary') or {}).get('n_failed', 0)} failed), not scored"
                 if n_out else ""),
              _naming_line(s),
              "", f"{'metric':<28}{'value':>12}  floor"]

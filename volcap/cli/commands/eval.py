@@ -4,9 +4,10 @@ The evaluation of paper section 3 on synthetic captures
 (:func:`volcap.evaluation.metrics.evaluate`, docs/evaluation.md).
 
 Failed frames of the estimate count as failures (topology, extremities) and are listed;
-speed is measured on estimated frames only. Exit codes: 0 = every evaluated frame was
-estimated; 1 = some or all failed (the report is still printed and written); 2 = bad
-usage or input.
+speed is measured on estimated frames only. Frames with the body outside the common
+field of view are reported apart and not scored. Exit codes: 0 = every frame of the
+result that has ground truth was estimated; 1 = some or all failed, in view or not (the
+report is still printed and written); 2 = bad usage or input.
 """
 
 from __future__ import annotations
@@ -38,4 +39,5 @@ def run(args) -> int:
     if args.out:
         atomic_write_text(args.out, report.to_json())
         print(f"\nwrote {args.out}")
-    return 1 if report.summary["n_failed"] else 0
+    outside = (report.out_of_view or {}).get("summary") or {}
+    return 1 if report.summary["n_failed"] or outside.get("n_failed") else 0
