@@ -7,6 +7,9 @@ Run as ``python scripts/make_figures.py``:
   matched model graph, for three library poses of different topology
   (paper Fig. 1-3 and 9-10).
 * ``views.png``: the 8 ``studio8`` views of one pose (``synth preview``).
+* ``mask_noise.png``: one camera's mask of a standing pose at ``synth render
+  --mask-noise`` levels 0, 1 and 2, whole and around the feet; pixels the noise adds
+  in green, pixels it removes in red (docs/synth-rendering.md).
 """
 
 from __future__ import annotations
@@ -105,9 +108,56 @@ def views_figure(out: Path) -> Path:
     return out
 
 
+def mask_noise_figure(out: Path, pose="a_pose", camera=0, levels=(0.0, 1.0, 2.0)) -> Path:
+    from synth.body import load_body
+    from synth.mask_noise import add_mask_noise, noise_for_level
+    from synth.poses import load_library
+    from synth.render import Renderer
+    from synth.skinning import pose_body
+    from volcap.hull.cameras import studio8
+
+    rig = studio8()
+    posed = pose_body(load_body(), load_library()[pose].rotations)
+    with Renderer(rig) as r:
+        clean = r.masks(posed.vertices, posed.faces)
+    rows, cols = np.nonzero(clean[camera])
+    r0, r1, c0, c1 = rows.min() - 12, rows.max() + 12, cols.min() - 12, cols.max() + 12
+    feet = (r1 - 70, r1, (c0 + c1) // 2 - 60, (c0 + c1) // 2 + 60)
+    whole_h, zoom = 420, 3
+    tiles = []
+    for level in levels:
+        m = add_mask_noise(clean, rig, noise_for_level(level), seed=0, frame=0,
+                           skin_vertices=posed.vertices)[camera]
+        c = clean[camera]
+        rgb = np.zeros(c.shape + (3,), np.uint8)
+        rgb[m & c] = (235, 235, 235)
+        rgb[m & ~c] = (60, 220, 60)
+        rgb[~m & c] = (230, 50, 50)
+        whole = Image.fromarray(rgb[r0:r1, c0:c1])
+        whole = whole.resize((int(whole.width * whole_h / whole.height), whole_h), Image.NEAREST)
+        crop = Image.fromarray(rgb[feet[0]:feet[1], feet[2]:feet[3]])
+        crop = crop.resize((crop.width * zoom, crop.height * zoom), Image.NEAREST)
+        w = max(whole.width, crop.width)
+        tile = Image.new("RGB", (w, 24 + whole_h + 8 + crop.height), (20, 20, 28))
+        ImageDraw.Draw(tile).text((6, 6), f"level {level:g}" + (" (clean)" if level == 0 else ""),
+                                  fill=(255, 255, 255))
+        tile.paste(whole, ((w - whole.width) // 2, 24))
+        tile.paste(crop, ((w - crop.width) // 2, 24 + whole_h + 8))
+        tiles.append(tile)
+    fig = Image.new("RGB", (sum(t.width for t in tiles) + 8 * (len(tiles) + 1),
+                            max(t.height for t in tiles) + 16), (20, 20, 28))
+    x = 8
+    for t in tiles:
+        fig.paste(t, (x, 8))
+        x += t.width + 8
+    fig.save(out)
+    return out
+
+
 def main() -> int:
     OUT.mkdir(parents=True, exist_ok=True)
-    for p in (pipeline_figure(OUT / "pipeline.png"), views_figure(OUT / "views.png")):
+    for p in (pipeline_figure(OUT / "pipeline.png"), views_figure(OUT / "views.png"),
+              mask_noise_figure(OUT / "mask_noise.png")):
         print(f"wrote {p}", file=sys.stderr)
     return 0
 
