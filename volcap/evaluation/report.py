@@ -65,7 +65,7 @@ def format_report(report: Report) -> str:
             note = f"{fl['floor']}  " + {True: "met", False: "NOT MET", None: "n/a"}[fl["met"]]
         lines.append(f"{name:<28}{val:>12}  {note}")
     if s.get("gt_version") == 1:
-        lines.append("(ground truth version 1: its head_top is the Head bone's tail, 2-9 cm from "
+        lines.append("(ground truth version 1: its head_top is the Head bone's tail, 2.5-3.3 cm from "
                      "the crown the estimate finds; re-render the capture for version 2)")
     if s["topology_no_gt"]:
         lines.append(f"({s['topology_no_gt']} frames without a GT topology class excluded)")
