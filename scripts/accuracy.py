@@ -9,6 +9,11 @@ the shipped MGDB and evaluates (``volcap eval``):
 
 The issue-6 floors are quoted beside the numbers; where a floor is not reached the
 per-pose table says which poses fail and how (predicted vs true topology).
+
+``--modes polyline,body`` estimates every set once per joint mode (``volcap estimate
+--joints MODE``) on the same rendered frames and adds a table comparing the modes; each
+RESULT.json's ``joints_mode`` key must name the mode asked for. Without ``--modes`` the
+estimate runs in its default mode, as before.
 """
 
 from __future__ import annotations
@@ -158,6 +163,96 @@ def validation_markdown(results: dict, before: dict | None = None) -> str:
     return "\n".join(lines) + "\n"
 
 
+def estimate_has_joints_flag() -> bool:
+    """Whether this checkout's ``volcap estimate`` takes ``--joints MODE``."""
+    import contextlib
+    import io
+
+    from volcap.cli import main as volcap_main
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(io.StringIO()):
+        try:
+            volcap_main(["estimate", "--help"])
+        except SystemExit:
+            pass
+    return "--joints" in buf.getvalue()
+
+
+def run_modes(out: Path, modes, mgdb=None, sets=SETS) -> dict:
+    """Every set rendered once, estimated and evaluated in each joint mode.
+
+    Returns ``{mode: {set: metrics}}``; the metrics of set ``S`` in mode ``M`` are
+    ``out/S_M_metrics.json``.
+    """
+    from synth.bvh import default_bvh
+    from synth.frames import iter_bvh_frames, iter_library_frames, write_capture
+    from volcap.cli import main as volcap_main
+    from volcap.hull.cameras import studio8
+
+    if not estimate_has_joints_flag():
+        raise SystemExit("--modes: this checkout's `volcap estimate` has no --joints flag "
+                         "(the body fit adds it); run without --modes")
+    rig = studio8()
+    results = {m: {} for m in modes}
+    for name, spec in sets.items():
+        cap = out / name
+        if not (cap / "capture.yaml").exists():
+            items = (iter_library_frames() if spec["kind"] == "library"
+                     else iter_bvh_frames(spec.get("path") or default_bvh(), spec["frames"]))
+            print(f"[accuracy] {spec['title']}", file=sys.stderr)
+            write_capture(cap, list(items), rig=rig, height_scale=spec["height_scale"],
+                          thickness_scale=spec["thickness_scale"], progress=False)
+        for mode in modes:
+            result, metrics = out / f"{name}_{mode}_result.json", out / f"{name}_{mode}_metrics.json"
+            args = ["estimate", str(cap), "--out", str(result), "--joints", mode, "--quiet"]
+            if mgdb:
+                args += ["--mgdb", str(mgdb)]
+            if volcap_main(args) == 2:
+                raise SystemExit(f"volcap estimate --joints {mode} refused {cap}")
+            got = json.loads(result.read_text()).get("joints_mode")
+            if got is not None and got != mode:
+                raise SystemExit(f"{result}: joints_mode is {got!r}, asked for {mode!r}")
+            if volcap_main(["eval", str(cap), str(result), "--out", str(metrics)]) == 2:
+                raise SystemExit(f"volcap eval refused {result}")
+            results[mode][name] = json.loads(metrics.read_text())
+    return results
+
+
+#: Rows of the mode comparison: label, summary key, format.
+MODE_ROWS = (("frames with all 16 joints", "all_joints_16", "{:.1%}"),
+             ("frames with all 20 joints", "all_joints_20", "{:.1%}"),
+             ("MPJPE, 16 joints (mm)", "mpjpe_mm", "{:.1f}"),
+             ("MPJPE, sides by name (mm)", "mpjpe_by_name_mm", "{:.1f}"),
+             ("MPJPE, A/B-optimal (mm)", "mpjpe_ab_optimal_mm", "{:.1f}"),
+             ("limbs with the right side", "side_right_rate", "{:.1%}"),
+             ("extremity error, mean (mm)", "extremity_mean_mm", "{:.1f}"),
+             ("frames out of view (not scored)", "n_out_of_view", "{:d}"))
+
+
+def modes_markdown(by_mode: dict, sets=SETS) -> str:
+    """One table per set: the joint modes side by side on the same frames."""
+    out = ["## Joint modes on the same frames", "",
+           "Each set estimated once per `volcap estimate --joints MODE` on the same rendered "
+           "frames (`scripts/accuracy.py --modes`). `polyline` is the paper's section 2.4 "
+           "(A/B limbs, scored A/B-optimal), `body` the fitted body (sides named, scored by "
+           "name).", ""]
+    modes = list(by_mode)
+    for name in sets:
+        if not all(name in by_mode[m] for m in modes):
+            continue
+        out += [f"### {sets[name]['title']}", "", "| metric | " + " | ".join(modes) + " |",
+                "|---" * (len(modes) + 1) + "|"]
+        for label, key, fmt in MODE_ROWS:
+            vals = []
+            for m in modes:
+                v = by_mode[m][name].get("summary", {}).get(key)
+                vals.append("n/a" if v is None else fmt.format(v))
+            out.append(f"| {label} | " + " | ".join(vals) + " |")
+        out.append("")
+    return "\n".join(out)
+
+
 def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: str = "") -> str:
     from demo import summary_markdown
 
@@ -263,13 +358,11 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
             "cut at its highest ball top (docs/joints.md), which took head_top from 0.35-0.45 m to "
             "0.09-0.12 m off; the rest is the web's own height above the crown. This is the hull, "
             "not the matcher (section 3.3 of the paper names the same effect).",
-            "* **head_top is the Head bone's tail** (issue 3), not the crown. On the default body at "
-            "rest it lies 6.1 cm behind and 0.9 cm below the head's highest skin vertex; on the "
-            "two library shapes 7.1 cm away, and at thickness x1.35 9.0 cm. The fit finds the top "
-            "of the head's volume. A hull does not say where the front is, but the feet do, so "
-            "`volcap.joints.facing` moves head_top back along the toes' direction by 0.52 head radii, "
-            "measured on training captures. Where the feet give no direction (merged, vertical or "
-            "disagreeing), head_top stays on the crown and scores the 6-9 cm offset.",
+            "* **head_top is the crown** (ground truth version 2): the head's skin vertex farthest "
+            "along the Head bone, the point the fit finds at the top of the head's volume. Captures "
+            "rendered before version 2 have the Head bone's tail there, 2.5-3.3 cm inside the "
+            "skull; the estimate is no longer moved back to it (docs/joints.md, *What each joint "
+            "means*).",
             "* **Hands 2 cm short.** Carving at 2 cm keeps no voxel centre in the last 2 cm of the "
             "fingers: the fingertip lies 23-25 mm from the nearest hull voxel, before and after "
             "cleanup. Hand tips measured along the true hand direction are 16-21 mm short (feet: "
@@ -334,9 +427,15 @@ def main(argv=None) -> int:
                         "the validation table shows its numbers in brackets")
     p.add_argument("--reuse", action="store_true",
                    help="write the report from the metrics already in --out (no rendering)")
+    p.add_argument("--modes", default=None, metavar="MODE[,MODE...]",
+                   help="also estimate every set in these joint modes (volcap estimate --joints), "
+                        "e.g. polyline,body, and compare them on the same frames")
     a = p.parse_args(argv)
     if a.reuse and not a.out:
         p.error("--reuse needs --out")
+    modes = [m.strip() for m in a.modes.split(",") if m.strip()] if a.modes else []
+    if a.modes is not None and not modes:
+        p.error("--modes: no mode given")
     every = {**SETS, **validation_sets()}
     if a.sets == "all":
         sets = every
@@ -357,6 +456,8 @@ def main(argv=None) -> int:
         before = load(Path(a.before), {k: v for k, v in sets.items() if k.startswith("val_")}) \
             if a.before else None
         text = markdown(res, sets, before=before, commit=commit)
+        if modes:
+            text += "\n" + modes_markdown(run_modes(out, modes, a.mgdb, sets), sets)
         if a.write:
             from volcap.io.atomic import atomic_write_text
             atomic_write_text(a.write, text)
