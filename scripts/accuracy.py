@@ -24,6 +24,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import numpy as np
+
 # Run as a script (python scripts/accuracy.py), not installed: the repository root
 # goes first on sys.path so that volcap and synth import from this checkout.
 REPO_ROOT = Path(__file__).resolve().parent.parent
@@ -100,36 +102,37 @@ def _frame_metrics(metrics: dict) -> list:
     out = []
     for d in metrics.get("frames", []):
         kw = {k: v for k, v in d.items() if k in names}
-        for k in ("joints_missing", "unmatched_joints"):
+        for k in ("joints_missing", "wrists_ankles_missing", "unmatched_joints"):
             if k in kw:
                 kw[k] = tuple(kw[k])
         out.append(FrameMetrics(**kw))
     return out
 
 
-def validation_row(metrics: dict) -> dict:
-    """The numbers the validation table reports, from one or several pooled reports."""
-    from volcap.evaluation.metrics import ESTIMATE_JOINTS, EXTREMITIES, summarise
+def validation_row(metrics) -> dict:
+    """The numbers the validation table reports, from one report or a list (pooled).
 
-    frames = [f for m in ([metrics] if "frames" in metrics else metrics) for f in _frame_metrics(m)]
+    Frames with the body outside the studio's common field of view are counted
+    apart (``out_of_view``) and scored nowhere, as ``volcap eval`` does.
+    """
+    from volcap.evaluation.metrics import EXTREMITIES, summarise
+
+    reports = metrics if isinstance(metrics, list) else [metrics]
+    frames = [f for m in reports for f in _frame_metrics(m)]
     s = summarise(frames)["summary"] if frames else {}
-    n = len(frames)
-
-    def share(ok):
-        return sum(map(ok, frames)) / n if n else None
-
-    return {"frames": n,
-            "all_extremities": share(lambda f: f.error is None
-                                     and not set(EXTREMITIES) & set(f.joints_missing)),
-            "all_joints": share(lambda f: f.error is None
-                                and not set(ESTIMATE_JOINTS) & set(f.joints_missing)),
-            **{k: s.get(k) for k in ("extremity_mean_mm", "extremity_median_mm",
+    scored = [f for f in frames if f.in_view is not False]
+    n = len(scored)
+    return {"frames": n, "out_of_view": len(frames) - n,
+            "all_extremities": (sum(f.error is None and not set(EXTREMITIES) & set(f.joints_missing)
+                                    for f in scored) / n) if n else None,
+            **{k: s.get(k) for k in ("all_joints_16", "extremity_mean_mm", "extremity_median_mm",
                                      "extremities_within_10cm", "mpjpe_mm", "label_accuracy",
                                      "topology_rate")}}
 
 
-VALIDATION_COLUMNS = (("frames", "frames", "{:d}"), ("all_extremities", "all 5 extremities", "{:.0%}"),
-                      ("all_joints", "all 16 joints", "{:.0%}"),
+VALIDATION_COLUMNS = (("frames", "frames in view", "{:d}"), ("out_of_view", "out of view", "{:d}"),
+                      ("all_extremities", "all 5 extremities", "{:.0%}"),
+                      ("all_joints_16", "all 16 joints", "{:.0%}"),
                       ("extremity_mean_mm", "extremity mean mm", "{:.0f}"),
                       ("extremity_median_mm", "extremity median mm", "{:.0f}"),
                       ("extremities_within_10cm", "all 5 within 10 cm", "{:.0%}"),
@@ -151,7 +154,7 @@ def validation_markdown(results: dict, before: dict | None = None) -> str:
         if now.get(key) is None:
             return "n/a"
         txt = fmt.format(now[key])
-        if old is not None and old.get(key) is not None and key != "frames":
+        if old is not None and old.get(key) is not None and key not in ("frames", "out_of_view"):
             txt += f" ({fmt.format(old[key])})"
         return txt
 
@@ -253,6 +256,36 @@ def modes_markdown(by_mode: dict, sets=SETS) -> str:
     return "\n".join(out)
 
 
+def match_times(reports) -> tuple:
+    """Median and 99th percentile of the per-frame database query (``match``), ms."""
+    t = [f.timings_ms["match"] for m in reports for f in _frame_metrics(m)
+         if f.error is None and "match" in f.timings_ms]
+    return (float(np.median(t)), float(np.percentile(t, 99))) if t else (None, None)
+
+
+def validation_section(val: dict, before: dict | None) -> list:
+    """Markdown lines of the validation trials: per trial and pooled, before in brackets."""
+    if not val:
+        return []
+    med, p99 = match_times(list(val.values()))
+    lines = ["## Validation trials (`synth/motion/cmu/validation/`)", "",
+             f"Every 60th frame from frame 30 of each trial ({VALIDATION_FRAMES}), default body. "
+             "Only frames with every ground-truth joint inside every camera's image are scored "
+             "(`volcap eval`); a missing joint counts as missing, never as an error. These trials "
+             "are never used to generate entries or fit constants.", ""]
+    if before:
+        lines += ["Cells read `now (before)`: before = the same frames estimated with the previous "
+                  "database (the library poses only, 3,749 graphs) by the same code.", ""]
+    lines += [validation_markdown(val, before),
+              "Issue floors on these frames: part labels >= 93 %, all 5 extremities >= 90 %, "
+              "extremity error mean <= 50 mm, all 5 within 10 cm >= 70 %.", ""]
+    if med is not None:
+        lines += [f"Database query (`match` stage) on these frames: median {med:.1f} ms, "
+                  f"99th percentile {p99:.1f} ms (this machine, while other work ran; the "
+                  "benchmark's numbers are in docs/performance.md).", ""]
+    return lines
+
+
 def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: str = "") -> str:
     from demo import summary_markdown
 
@@ -260,7 +293,8 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
     results = {k: v for k, v in results.items() if not k.startswith("val_")}
     titles = {k: sets[k]["title"] for k in results}
     out = ["# Accuracy", "",
-           "Generated by `python scripts/accuracy.py --write docs/accuracy.md`; do not edit by hand.",
+           "Generated by `python scripts/accuracy.py --write docs/accuracy.md`; do not edit by hand. "
+           f"Numbers produced by commit `{commit or source_commit()}`.",
            "All inputs are held out: the shipped MGDB (`mgdb/`, `make mgdb`) was generated from the pose "
            "library, 3 jittered variants of each pose (10 degrees per joint angle) and mixed poses "
            "(one pose's upper body on another's legs, one pose's left arm with another's right: "
@@ -276,6 +310,7 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
     out += ["", summary_markdown(results),
             "Issue 6 floors: topology >= 90 %, part labels >= 90 %, extremity error <= 50 mm mean, "
             ">= 30 frames per second. `n/a`: not measured.", "",
+            *validation_section(val, before),
             "## What each change bought", "",
             "Recorded during development on the same three frame sets, each row adding one change "
             "to the one above (topology / part labels / extremity error mean, per set: library A, "
