@@ -275,6 +275,8 @@ def accuracy_section(path: Path) -> list[str]:
            "extremity error, mean (<= 50 mm) | frames per second (>= 30) |",
            "| --- | --- | ---: | ---: | ---: | ---: |"]
     for name, s in sets.items():
+        if not isinstance(s, dict) or name.startswith("val_"):
+            continue  # the producing commit; validation trials are in docs/accuracy.md
         if name.startswith("library"):
             topo = cell(s, "topology_rate", "{:.1%}", lambda v: v >= 0.9)
         else:  # the issue floors topology on the library frames only

@@ -113,6 +113,10 @@ class PipelineConfig:
     complete_limbs: bool = True
     #: Tuned numbers of the joint fit and of limb completion (section 2.4).
     joints: JointFitParams = JointFitParams()
+    #: Search nodes one database query may expand (:func:`volcap.matching.edit_distance.match`);
+    #: ``None`` = exact search however long it takes. See docs/matching.md for how
+    #: often the budget stops a query and what it costs in accuracy.
+    match_budget: int | None = None
 
     def __post_init__(self):
         check_k3(self.k3)
@@ -255,7 +259,8 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
 
 def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
                    timer: _Timer | None = None, k3: float | None = None,
-                   complete: bool = True, joint_params: JointFitParams | None = None) -> dict:
+                   complete: bool = True, joint_params: JointFitParams | None = None,
+                   match_budget: int | None = None) -> dict:
     """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
 
     With ``complete`` (our extension), deleted branches that continue a limb take
@@ -264,12 +269,14 @@ def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
 
     Returns the part of a RESULT.json frame record that depends on the database:
     ``model``, ``topology``, ``cost``, ``margin``, ``labels`` (node -> label),
-    ``joints``, ``angles``.
+    ``joints``, ``angles``, ``match_exact`` (False when ``match_budget`` search nodes
+    did not suffice for an exact search: the best match found is used).
     """
 
     timer = timer or _Timer()
+    stats: dict = {}
     with timer("match"):
-        matches = match(graph, db, k=max(2, k), k3=k3)
+        matches = match(graph, db, k=max(2, k), k3=k3, stats=stats, max_expanded=match_budget)
     if not matches:
         raise RuntimeError("no model in the database matched")
     best = matches[0]
@@ -288,6 +295,7 @@ def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
         "margin": float(confidence(matches)),
         "labels": labels,
         "suggestions": [(m.model_id, float(m.cost)) for m in matches[:k]],
+        "match_exact": bool(stats.get("exact", True)),
         "joints": {n: [float(v) for v in p] for n, p in joints.positions.items()},
         "angles": {n: float(a) for n, a in joints.angles.items()},
     }
@@ -378,7 +386,8 @@ class Pipeline:
                 est = estimate_graph(res.graph, self.db, k=self.config.k,
                                      extend_to_surface=self.config.extend_to_surface, timer=timer,
                                      k3=self.config.k3, complete=self.config.complete_limbs,
-                                     joint_params=self.config.joints)
+                                     joint_params=self.config.joints,
+                                     match_budget=self.config.match_budget)
                 labels = est.pop("labels")
                 record.update(est)
             record["branches"] = branch_records(res.graph, labels)
