@@ -12,6 +12,8 @@ COMMANDS = {
     "skeleton": "clean up and thin a volume, write its attributed skeleton graph (JSON)",
     "estimate": "estimate body-part labels and joints for frames of a capture",
     "eval": "evaluate an estimate against the capture's synthetic ground truth",
+    "export": "write an estimated motion as BVH, C3D or glTF (GLB) for other tools",
+    "view": "write a self-contained HTML page that plays an estimate in 3-D",
 }
 
 

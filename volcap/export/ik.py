@@ -23,7 +23,8 @@ import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
 from volcap.export.motion import JointMotion
-from volcap.export.skeleton import _REST_DIR, END_SITE_FRACTION, ExportSkeleton, _split, bone_lengths, build_tree
+from volcap.export.skeleton import (END_SITE_FRACTION, REST_DIRECTIONS, ExportSkeleton, bone_lengths,
+                                    build_tree, split_side)
 
 __all__ = ["SkeletonMotion", "solve_skeleton", "forward_kinematics", "swing"]
 
@@ -144,8 +145,8 @@ def _fill(local: np.ndarray, valid: np.ndarray) -> np.ndarray:
 
 
 def _rest_dir(name: str) -> np.ndarray:
-    base, side = _split(name)
-    d = np.asarray(_REST_DIR.get(base, (0, 0, 1)), float)
+    base, side = split_side(name)
+    d = np.asarray(REST_DIRECTIONS.get(base, (0, 0, 1)), float)
     if side == "_r":
         d = d * np.array([-1.0, 1.0, 1.0])
     return d
@@ -219,8 +220,8 @@ def _hub_axes(j, joints, parents, targets, sources, pos):
     hub = sources[j]
     kids = [targets[v] for v, p in enumerate(parents) if p == j]
     names = {joints[c]: sources[c] for c in kids}
-    unsided = [n for n in names if _split(n)[1] == ""]
-    pairs = sorted({_split(n)[0] for n in names if _split(n)[1]})
+    unsided = [n for n in names if split_side(n)[1] == ""]
+    pairs = sorted({split_side(n)[0] for n in names if split_side(n)[1]})
     pair = next((b for b in pairs if b + "_l" in names and b + "_r" in names), None)
     nan = np.full_like(pos[hub], np.nan)
     if unsided:

@@ -22,7 +22,8 @@ import numpy as np
 from volcap.export.motion import ExportError, JointMotion
 
 __all__ = ["ExportSkeleton", "CANONICAL_PARENT", "VIRTUAL_NAMES", "build_tree",
-           "bone_lengths", "BODY_BONES"]
+           "bone_lengths", "BODY_BONES", "REST_DIRECTIONS", "END_SITE_FRACTION",
+           "split_side"]
 
 #: Each joint's parent on the canonical chains (sides ``_l``/``_r`` alike).
 CANONICAL_PARENT: dict[str, str] = {
@@ -34,7 +35,7 @@ CANONICAL_PARENT: dict[str, str] = {
 VIRTUAL_NAMES: dict[str, str] = {"hip": "hipjoint", "chest": "lowerback", "neck": "lowerneck",
                                  "head_top": "lowerneck", "shoulder": "collar"}
 #: Rest direction (world axes, T-pose) of the bone ending at each joint.
-_REST_DIR: dict[str, tuple] = {
+REST_DIRECTIONS: dict[str, tuple] = {
     "knee": (0, 0, -1), "ankle": (0, 0, -1), "foot": (0, -1, 0),
     "neck": (0, 0, 1), "head_top": (0, 0, 1), "chest": (0, 0, 1),
     "elbow": (1, 0, 0), "wrist": (1, 0, 0), "hand": (1, 0, 0), "shoulder": (1, 0, 0), "hip": (1, 0, 0),
@@ -48,7 +49,7 @@ BODY_BONES: dict[str, str] = {
 END_SITE_FRACTION = 0.25
 
 
-def _split(name: str) -> tuple[str, str]:
+def split_side(name: str) -> tuple[str, str]:
     """(base, side suffix) of a joint name: ``"knee_l" -> ("knee", "_l")``."""
     if name[-2:] in ("_l", "_r"):
         return name[:-2], name[-2:]
@@ -104,7 +105,7 @@ class ExportSkeleton:
         n = np.linalg.norm(off)
         if n > 0:
             return off / n
-        return np.asarray(_REST_DIR.get(_split(self.joints[child])[0], (0, 0, 1)), float)
+        return np.asarray(REST_DIRECTIONS.get(split_side(self.joints[child])[0], (0, 0, 1)), float)
 
 
 def build_tree(names) -> tuple[list[str], list[int], list[str], list[int], list]:
@@ -130,7 +131,7 @@ def build_tree(names) -> tuple[list[str], list[int], list[str], list[int], list]
         raise ExportError("the estimate has no 'pelvis' joint (the root of every export)")
 
     def real_parent(name: str) -> str | None:
-        base, side = _split(name)
+        base, side = split_side(name)
         while base in CANONICAL_PARENT:
             base = CANONICAL_PARENT[base]
             cand = base if base in ("pelvis", "chest", "neck", "head_top") else base + side
@@ -138,7 +139,7 @@ def build_tree(names) -> tuple[list[str], list[int], list[str], list[int], list]
                 return cand
         return None
 
-    known = [n for n in names if n == "pelvis" or _split(n)[0] in CANONICAL_PARENT]
+    known = [n for n in names if n == "pelvis" or split_side(n)[0] in CANONICAL_PARENT]
     kids: dict[str, list[str]] = {n: [] for n in known}
     for n in known:
         if n != "pelvis":
@@ -162,7 +163,7 @@ def build_tree(names) -> tuple[list[str], list[int], list[str], list[int], list]
         j = add(name, parent, kind, name)
         for c in ch:
             if kind == "hub":
-                base, side = _split(c)
+                base, side = split_side(c)
                 v = add(VIRTUAL_NAMES.get(base, base + "_base") + side, j, "virtual", name)
                 targets[v] = visit(c, v)
             else:
@@ -198,7 +199,7 @@ def bone_lengths(motion: JointMotion, joints, parents, sources, *, body=None) ->
         if p < 0 or sources[j] == sources[p]:
             continue
         length = None
-        bone = BODY_BONES.get(_split(name)[0])
+        bone = BODY_BONES.get(split_side(name)[0])
         if body and bone in body:
             length = float(body[bone])
         if length is None:
