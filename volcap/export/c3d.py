@@ -11,6 +11,7 @@ with the ``c3d`` package (pure Python, docs/dependencies.md).
 from __future__ import annotations
 
 import io
+import warnings
 from pathlib import Path
 
 import c3d as _c3d
@@ -60,7 +61,9 @@ def write_c3d(motion: JointMotion, path) -> Path:
         frames.append((pts, np.zeros((0, 0), np.float32)))
     writer.add_frames(frames)
     buf = io.BytesIO()
-    writer.write(buf)
+    with warnings.catch_warnings():   # "no analog data": there is none, by design
+        warnings.simplefilter("ignore", UserWarning)
+        writer.write(buf)
     atomic_write_bytes(path, buf.getvalue())
     return Path(path)
 

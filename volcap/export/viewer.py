@@ -60,7 +60,7 @@ def _bones(names) -> list[list[str]]:
     present = set(names)
     out = []
     for name in names:
-        base, side = split_side(name)
+        base, side = (name[:-2], name[-2:]) if name[-2:] in ("_a", "_b") else split_side(name)
         while base in CANONICAL_PARENT:
             base = CANONICAL_PARENT[base]
             cand = base + side if base + side in present else base
