@@ -13,6 +13,10 @@ need_pkgs=()
 for p in libosmesa6 libusb-1.0-0 libgl1 libglu1-mesa libspatialindex-dev; do
   dpkg -s "$p" >/dev/null 2>&1 || need_pkgs+=("$p")
 done
+# headless browser for the `volcap view` tests (SETUP_BROWSER=0 skips it)
+if [ "${SETUP_BROWSER:-1}" != 0 ] && ! command -v chromium >/dev/null 2>&1; then
+  need_pkgs+=(chromium)
+fi
 if [ ${#need_pkgs[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ]; then
     apt-get update -qq

@@ -10,7 +10,7 @@ import pytest
 
 from synth.bvh import read_bvh
 from synth.retarget import detect_table
-from tests.export.conftest import RIGID, rigid_copy
+from tests.export.truth import RIGID, rigid_copy
 from volcap.export.bvh import write_bvh
 from volcap.export.ik import solve_skeleton
 from volcap.export.motion import motion_from_positions
@@ -18,12 +18,12 @@ from volcap.export.motion import motion_from_positions
 # exported name -> estimated joint, written out here rather than taken from the code
 MB = {"Hips": "pelvis", "LeftUpLeg": "hip_l", "RightUpLeg": "hip_r", "LeftLeg": "knee_l",
       "RightLeg": "knee_r", "LeftFoot": "ankle_l", "RightFoot": "ankle_r", "LeftToeBase": "foot_l",
-      "RightToeBase": "foot_r", "Spine": "chest", "Neck1": "neck", "Head": "head_top",
+      "RightToeBase": "foot_r", "Spine2": "chest", "Head": "neck", "Head_End": "head_top",
       "LeftArm": "shoulder_l", "RightArm": "shoulder_r", "LeftForeArm": "elbow_l",
       "RightForeArm": "elbow_r", "LeftHand": "wrist_l", "RightHand": "wrist_r",
       "LeftFingerBase": "hand_l", "RightFingerBase": "hand_r"}
 MAX = {"Hips": "pelvis", "LeftHip": "hip_l", "LeftKnee": "knee_l", "LeftAnkle": "ankle_l",
-       "LeftToe": "foot_l", "Chest": "chest", "Neck": "neck", "Head": "head_top",
+       "LeftToe": "foot_l", "Chest2": "chest", "Head": "neck", "Head_End": "head_top",
        "LeftShoulder": "shoulder_l", "LeftElbow": "elbow_l", "LeftWrist": "wrist_l",
        "LFingers": "hand_l", "RightShoulder": "shoulder_r", "RFingers": "hand_r"}
 
@@ -143,3 +143,20 @@ def test_a_b_limbs_export_as_left_right_with_a_note(gt_joints, tmp_path):
     side = write_bvh(solve_skeleton(m), tmp_path / "ab.bvh")
     assert "sides: UNKNOWN" in side.read_text()
     assert "elbow_l" in read_bvh(tmp_path / "ab.bvh").joints
+
+
+def test_blender_default_import_axes_give_world_axes(gt_joints, tmp_path):
+    """docs/tutorial.md: Blender's BVH import defaults (Forward -Z, Up Y, scale 1) on a
+    `--units m --up y` file give world axes: up +Z, the person facing -Y, left +X."""
+    est = rigid_copy(gt_joints)
+    write_bvh(solve_skeleton(motion_from_positions(est, fps=6.0)), tmp_path / "b.bvh")
+    mo = read_bvh(tmp_path / "b.bvh")
+    # Blender's axis_conversion(from_forward="-Z", from_up="Y") to its own (+Y forward, +Z up)
+    to_blender = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
+    for r in range(mo.n_frames):
+        p = {n: to_blender @ v for n, v in own_fk(mo, r).items()}
+        assert np.linalg.norm(p["head_top"] - est[r]["head_top"]) < 1e-3
+        assert p["head_top"][2] > p["pelvis"][2] + 0.4
+    # rest pose (all channels zero): a T-pose standing up, facing -Y, left arm along +X
+    rest = {n: to_blender @ (mo.offsets[mo.joint_index(n)]) for n in ("hip_l", "knee_l", "elbow_l", "foot_l")}
+    assert rest["knee_l"][2] < -0.3 and rest["elbow_l"][0] > 0.2 and rest["foot_l"][1] < -0.1

@@ -11,7 +11,7 @@ import pygltflib
 import trimesh
 from scipy.spatial.transform import Rotation
 
-from tests.export.conftest import rigid_copy
+from tests.export.truth import rigid_copy
 from volcap.export.c3d import write_c3d
 from volcap.export.gltf import write_glb
 from volcap.export.ik import solve_skeleton

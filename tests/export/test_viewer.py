@@ -12,35 +12,13 @@ import pytest
 from PIL import Image
 
 from synth.frames import iter_library_frames, write_capture
+from tests.export.truth import CHAINS, result_from_truth
 from volcap.cli import main as volcap
 from volcap.export.viewer import THREE_VERSION, viewer_data, viewer_html
 from volcap.hull.cameras import studio8
 from volcap.io.capture import open_capture
 
-CHAINS = {"HEAD": ["neck", "head_top"], "BODY": ["chest", "pelvis"],
-          "ARM_A": ["chest", "shoulder_l", "elbow_l", "wrist_l", "hand_l"],
-          "ARM_B": ["chest", "shoulder_r", "elbow_r", "wrist_r", "hand_r"],
-          "LEG_A": ["pelvis", "hip_l", "knee_l", "ankle_l", "foot_l"],
-          "LEG_B": ["pelvis", "hip_r", "knee_r", "ankle_r", "foot_r"]}
 BACKGROUND = np.array([0x1C, 0x1C, 0x24])
-
-
-def result_from_truth(joints_per_frame, failed=()):
-    """A RESULT.json whose skeleton is the ground-truth bones, labelled by part, 1 cm apart."""
-    frames = []
-    for k, joints in enumerate(joints_per_frame):
-        if k in failed:
-            frames.append({"frame": k, "error": "empty hull"})
-            continue
-        branches = []
-        for label, chain in CHAINS.items():
-            pts = [np.asarray(joints[a]) + t * (np.asarray(joints[b]) - joints[a])
-                   for a, b in zip(chain, chain[1:]) for t in np.linspace(0, 1, 20, endpoint=False)]
-            branches.append({"id": len(branches), "label": label, "points_m": np.round(pts, 4).tolist()})
-        ab = {n.replace("_l", "_a").replace("_r", "_b"): [float(v) for v in p] for n, p in joints.items()}
-        frames.append({"frame": k, "model": f"syn-{k:04d}", "cost": 0.5 + k, "branches": branches,
-                       "joints": ab})
-    return {"capture": None, "config": {"pitch": 0.02, "bounds": None, "min_views": 6}, "frames": frames}
 
 
 def test_page_data_and_inlined_three(gt_joints):

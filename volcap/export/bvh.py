@@ -38,27 +38,30 @@ def _sided(table: dict) -> dict:
             def sub(t):
                 return t.replace("{S}", S).replace("{s}", s)
             k = key.replace("{x}", x)
-            out[k] = tuple(sub(v) for v in value) if isinstance(value, tuple) else sub(value)
+            out[k] = (tuple(sub(v) for v in value) if isinstance(value, tuple)
+                      else None if value is None else sub(value))
     return out
 
 
-# Internal joint -> exported name; a tuple adds zero-length joints after it (the
-# junction's children hang from the last), as the CMU spines do. "*_noparent"
-# entries name a terminal joint when the optional joint above it (ankle, wrist) is
-# absent, so the bone keeps the name retargeting tools expect.
+# Internal joint -> exported name. A tuple splits the bone to the joint evenly into
+# joints that do not rotate, the last one being the joint (the CMU spine and neck have
+# several bones where the estimate has one: each then follows the estimated bone).
+# None: the terminal point is the parent's End Site (the CMU head's "Head_End").
+# "*_noparent" entries name a terminal joint when the optional joint above it (ankle,
+# wrist) is absent, so the bone keeps the name retargeting tools expect.
 _CMU_3DSMAX = _sided({
     "pelvis": "Hips", "hipjoint_{x}": "{s}HipJoint", "hip_{x}": "{S}Hip", "knee_{x}": "{S}Knee",
     "ankle_{x}": "{S}Ankle", "foot_{x}": "{S}Toe", "foot_{x}_noparent": "{S}Ankle",
     "lowerback": "lowerback", "chest": ("Chest", "Chest2"), "lowerneck": "lowerneck",
-    "neck": "Neck", "head_top": "Head", "collar_{x}": "{S}Collar", "shoulder_{x}": "{S}Shoulder",
+    "neck": ("Neck", "Head"), "head_top": None, "collar_{x}": "{S}Collar", "shoulder_{x}": "{S}Shoulder",
     "elbow_{x}": "{S}Elbow", "wrist_{x}": "{S}Wrist", "hand_{x}": "{s}Fingers",
     "hand_{x}_noparent": "{S}Wrist",
 })
 _CMU_MB = _sided({
     "pelvis": "Hips", "hipjoint_{x}": "{s}HipJoint", "hip_{x}": "{S}UpLeg", "knee_{x}": "{S}Leg",
     "ankle_{x}": "{S}Foot", "foot_{x}": "{S}ToeBase", "foot_{x}_noparent": "{S}Foot",
-    "lowerback": "LowerBack", "chest": ("Spine", "Spine1"), "lowerneck": "Neck",
-    "neck": "Neck1", "head_top": "Head", "collar_{x}": "{S}Shoulder", "shoulder_{x}": "{S}Arm",
+    "lowerback": "LowerBack", "chest": ("Spine", "Spine1", "Spine2"), "lowerneck": "Neck",
+    "neck": ("Neck1", "Head"), "head_top": None, "collar_{x}": "{S}Shoulder", "shoulder_{x}": "{S}Arm",
     "elbow_{x}": "{S}ForeArm", "wrist_{x}": "{S}Hand", "hand_{x}": "{S}FingerBase",
     "hand_{x}_noparent": "{S}Hand",
 })
@@ -78,7 +81,8 @@ def export_names(joints, naming: str) -> list[tuple]:
     Returns
     -------
     list of tuple of str
-        One name, or several when the table adds zero-length joints (CMU spines).
+        One name, or several when the table splits the bone (CMU spines), or ``(None,)``
+        when the joint is written as its parent's End Site.
     """
     if naming not in NAMINGS:
         raise ExportError(f"naming: {naming!r} is not one of {', '.join(NAMINGS)}")
@@ -135,42 +139,43 @@ def write_bvh(sm: SkeletonMotion, path, *, naming: str = "ours", units: str = "m
     scale = 1.0 / UNITS[units]
     sk = sm.skeleton
     names = export_names(sk.joints, naming)
-    flat = [n for group in names for n in group]
+    flat = [n for group in names for n in group if n is not None]
     if len(set(flat)) != len(flat):
         raise ExportError(f"naming {naming}: two joints would share a name")
     local = np.einsum("ab,fjbc,dc->fjad", a, sm.rotations, a)   # A L A^T
     lines = ["HIERARCHY"]
     order: list[int] = []   # joints with channels, in file order
 
-    def emit(j: int, depth: int):
+    def joint(name: str, off, depth: int, root: bool = False):
         ind = "\t" * depth
+        chans = "6 Xposition Yposition Zposition" if root else "3"
+        lines.extend([f"{ind}{'ROOT' if root else 'JOINT'} {name}", ind + "{",
+                      f"{ind}\tOFFSET " + " ".join(f"{v:.6f}" for v in off),
+                      f"{ind}\tCHANNELS {chans} Zrotation Xrotation Yrotation"])
+
+    def end_site(off, depth: int):
+        ind = "\t" * depth
+        lines.extend([f"{ind}End Site", ind + "{",
+                      f"{ind}\tOFFSET " + " ".join(f"{v:.6f}" for v in off), ind + "}"])
+
+    def emit(j: int, depth: int):
         group = names[j]
         off = scale * (a @ sk.offsets[j])
-        root = sk.parents[j] < 0
-        lines.append(f"{ind}{'ROOT' if root else 'JOINT'} {group[0]}")
-        lines.append(ind + "{")
-        lines.append(f"{ind}\tOFFSET " + " ".join(f"{v:.6f}" for v in off))
-        chans = "Xposition Yposition Zposition " if root else ""
-        lines.append(f"{ind}\tCHANNELS {6 if root else 3} {chans}Zrotation Xrotation Yrotation")
-        order.append(j)
-        closes = 1
-        for extra in group[1:]:   # zero-length joints carrying the junction's children
-            d = depth + closes
-            lines.extend([f"{chr(9) * d}JOINT {extra}", chr(9) * d + "{", f"{chr(9) * d}\tOFFSET 0 0 0",
-                      f"{chr(9) * d}\tCHANNELS 3 Zrotation Xrotation Yrotation"])
-            order.append(-1)
-            closes += 1
-        inner = depth + closes - 1
+        if group == (None,):            # a terminal point that the table makes an End Site
+            end_site(off, depth)
+            return
+        # the bone to this joint split evenly by joints that do not rotate (CMU spines)
+        for k, name in enumerate(group):
+            joint(name, off / len(group), depth + k, root=sk.parents[j] < 0)
+            order.append(j if k == len(group) - 1 else -1)
+        inner = depth + len(group) - 1
         kids = sk.children(j)
         if not kids:
-            end = scale * (a @ sk.end_offsets[j])
-            lines.extend([f"{chr(9) * (inner + 1)}End Site", chr(9) * (inner + 1) + "{",
-                      f"{chr(9) * (inner + 2)}OFFSET " + " ".join(f"{v:.6f}" for v in end),
-                      chr(9) * (inner + 1) + "}"])
+            end_site(scale * (a @ sk.end_offsets[j]), inner + 1)
         for c in kids:
             emit(c, inner + 1)
-        for k in range(closes - 1, -1, -1):
-            lines.append(chr(9) * (depth + k) + "}")
+        for k in range(len(group) - 1, -1, -1):
+            lines.append("\t" * (depth + k) + "}")
 
     emit(0, 0)
     f = sm.rotations.shape[0]

@@ -1,0 +1,83 @@
+"""Ground-truth joint motions and results for the export tests (synthetic body, no rendering).
+
+The joints are those ``synth`` writes to ``gt/<frame>.json``: the default body posed by
+frames of a CMU *training* clip (retargeted, as ``synth render --bvh`` does).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from synth.body import load_body
+from synth.bvh import default_bvh
+from synth.frames import iter_bvh_frames
+from synth.skinning import pose_body
+from volcap.export.skeleton import CANONICAL_PARENT
+
+TRAIN_CLIP = "01_01.bvh"
+#: Bones whose length is exactly rigid on the synthetic rig (a single rig bone each).
+RIGID = {("pelvis", "hip"), ("hip", "knee"), ("knee", "ankle"), ("neck", "head_top"),
+         ("shoulder", "elbow"), ("elbow", "wrist")}
+
+
+@pytest.fixture(scope="session")
+def train_clip(repo_root):
+    """A CMU training clip from ``shared/`` beside the checkout, else the shipped 131_01."""
+    for parent in repo_root.parents:
+        path = parent / "shared" / "motion" / "cmu" / "train" / TRAIN_CLIP
+        if path.is_file():
+            return path
+    return default_bvh()
+
+
+@pytest.fixture(scope="session")
+def gt_joints(train_clip):
+    """Ground-truth joints ``[{name: (3,)}]`` of 6 frames (0, 20, ..., 100) of a training clip."""
+    body = load_body()
+    return [pose_body(body, it.rotations, root_translation=it.root_translation).joints()
+            for it in iter_bvh_frames(train_clip, "0:120:20", body=body)]
+
+
+def rigid_copy(frames):
+    """The same directions with every bone of the first frame's length: a rigid estimate."""
+    order = ["pelvis", "hip", "knee", "ankle", "foot", "chest", "neck", "head_top",
+             "shoulder", "elbow", "wrist", "hand"]
+    first = frames[0]
+    out = []
+    for joints in frames:
+        new = {"pelvis": np.asarray(joints["pelvis"], float)}
+        for base in order[1:]:
+            for side in (("",) if base in ("chest", "neck", "head_top") else ("_l", "_r")):
+                name, parent = base + side, CANONICAL_PARENT[base]
+                parent = parent if parent in ("pelvis", "chest", "neck") else parent + side
+                d = joints[name] - joints[parent]
+                length = np.linalg.norm(first[name] - first[parent])
+                new[name] = new[parent] + length * d / np.linalg.norm(d)
+        out.append(new)
+    return out
+
+
+CHAINS = {"HEAD": ["neck", "head_top"], "BODY": ["chest", "pelvis"],
+          "ARM_A": ["chest", "shoulder_l", "elbow_l", "wrist_l", "hand_l"],
+          "ARM_B": ["chest", "shoulder_r", "elbow_r", "wrist_r", "hand_r"],
+          "LEG_A": ["pelvis", "hip_l", "knee_l", "ankle_l", "foot_l"],
+          "LEG_B": ["pelvis", "hip_r", "knee_r", "ankle_r", "foot_r"]}
+
+
+def result_from_truth(joints_per_frame, failed=()):
+    """A RESULT.json whose skeleton is the ground-truth bones, labelled by part, 1 cm apart."""
+    frames = []
+    for k, joints in enumerate(joints_per_frame):
+        if k in failed:
+            frames.append({"frame": k, "error": "empty hull"})
+            continue
+        branches = []
+        for label, chain in CHAINS.items():
+            pts = [np.asarray(joints[a]) + t * (np.asarray(joints[b]) - joints[a])
+                   for a, b in zip(chain, chain[1:]) for t in np.linspace(0, 1, 20, endpoint=False)]
+            branches.append({"id": len(branches), "label": label, "points_m": np.round(pts, 4).tolist()})
+        ab = {n.replace("_l", "_a").replace("_r", "_b"): [float(v) for v in p] for n, p in joints.items()}
+        frames.append({"frame": k, "model": f"syn-{k:04d}", "cost": 0.5 + k, "branches": branches,
+                       "joints": ab})
+    return {"capture": None, "config": {"pitch": 0.02, "bounds": None, "min_views": 6}, "frames": frames}
