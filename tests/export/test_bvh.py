@@ -160,3 +160,16 @@ def test_blender_default_import_axes_give_world_axes(gt_joints, tmp_path):
     # rest pose (all channels zero): a T-pose standing up, facing -Y, left arm along +X
     rest = {n: to_blender @ (mo.offsets[mo.joint_index(n)]) for n in ("hip_l", "knee_l", "elbow_l", "foot_l")}
     assert rest["knee_l"][2] < -0.3 and rest["elbow_l"][0] > 0.2 and rest["foot_l"][1] < -0.1
+
+
+def test_fitted_body_lengths_are_the_hierarchy(gt_joints, tmp_path):
+    """A result's body record sets the offsets; the estimate's own lengths are not used."""
+    body = {"thigh": 0.5, "shin": 0.4, "upper_arm": 0.3, "pelvis_width": 0.3, "pelvis_drop": 0.04}
+    sm = solve_skeleton(motion_from_positions(gt_joints, fps=6.0), body=body)
+    write_bvh(sm, tmp_path / "b.bvh", units="cm")
+    mo = read_bvh(tmp_path / "b.bvh")
+    length = {n: np.linalg.norm(mo.offsets[mo.joint_index(n)]) / 100 for n in mo.joints}
+    assert length["knee_l"] == pytest.approx(0.5) and length["ankle_r"] == pytest.approx(0.4)
+    assert length["elbow_l"] == pytest.approx(0.3) and length["hip_r"] == pytest.approx(np.hypot(0.15, 0.04))
+    rigid = np.linalg.norm(gt_joints[0]["elbow_l"] - gt_joints[0]["wrist_l"])
+    assert length["wrist_l"] == pytest.approx(rigid, abs=1e-6)   # not in the record: the median

@@ -187,7 +187,8 @@ def solve_skeleton(motion: JointMotion, *, body=None) -> SkeletonMotion:
             d, valid = _unit(pos[sources[c]] - here)
             if kinds[j] == "virtual":
                 # the junction's bones keep their median direction in its frame at rest
-                m, ok = _unit(np.einsum("fji,fj->fi", wp[valid], d[valid]).mean(axis=0, keepdims=True))
+                m, ok = (_unit(np.einsum("fji,fj->fi", wp[valid], d[valid]).mean(axis=0, keepdims=True))
+                         if valid.any() else (None, [False]))
                 rest[c] = m[0] if ok[0] else _rest_dir(joints[c])
             else:
                 rest[c] = _rest_dir(joints[c])

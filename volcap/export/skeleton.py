@@ -174,6 +174,18 @@ def build_tree(names) -> tuple[list[str], list[int], list[str], list[int], list]
     return joints, parents, kinds, targets, sources
 
 
+def _body_length(base: str, body) -> float | None:
+    """A fitted body's length of the bone ending at ``base``, if it has one (metres)."""
+    if base in BODY_BONES and BODY_BONES[base] in body:
+        return float(body[BODY_BONES[base]])
+    # the hips and shoulders sit half a width to the side and a drop below their junction
+    width, drop = {"hip": ("pelvis_width", "pelvis_drop"),
+                   "shoulder": ("shoulder_width", "shoulder_drop")}.get(base, (None, None))
+    if width in body:
+        return float(np.hypot(body[width] / 2.0, body.get(drop, 0.0)))
+    return None
+
+
 def bone_lengths(motion: JointMotion, joints, parents, sources, *, body=None) -> np.ndarray:
     """Length (m) of the bone ending at each joint: the body record's, else a median.
 
@@ -183,7 +195,9 @@ def bone_lengths(motion: JointMotion, joints, parents, sources, *, body=None) ->
     joints, parents, sources : sequences
         From :func:`build_tree`.
     body : mapping, optional
-        A fitted body's bone lengths ``{name: metres}`` (names of :data:`BODY_BONES`).
+        A fitted body's bone lengths ``{name: metres}`` (names of :data:`BODY_BONES`,
+        and ``pelvis_width``/``pelvis_drop``, ``shoulder_width``/``shoulder_drop``
+        for the bones from the pelvis to the hips and from the chest to the shoulders).
 
     Returns
     -------
@@ -198,10 +212,7 @@ def bone_lengths(motion: JointMotion, joints, parents, sources, *, body=None) ->
         p = parents[j]
         if p < 0 or sources[j] == sources[p]:
             continue
-        length = None
-        bone = BODY_BONES.get(split_side(name)[0])
-        if body and bone in body:
-            length = float(body[bone])
+        length = _body_length(split_side(name)[0], body or {})
         if length is None:
             d = np.linalg.norm(pos[:, motion.index(sources[j])] - pos[:, motion.index(sources[p])], axis=1)
             d = d[np.isfinite(d)]

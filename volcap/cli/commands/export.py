@@ -74,10 +74,10 @@ def run(args) -> int:
 
 
 def _body_lengths(result: Path):
-    """Bone lengths of a fitted body record (``body.bones``), if the result has one."""
+    """Bone lengths of a fitted body record (``body.bones_m``), if the result has one."""
     doc = json.loads(result.read_text(encoding="utf-8"))
     body = doc.get("body")
-    bones = body.get("bones") if isinstance(body, dict) else None
+    bones = (body.get("bones_m") or body.get("bones")) if isinstance(body, dict) else None
     return {k: float(v) for k, v in bones.items() if isinstance(v, (int, float))} \
         if isinstance(bones, dict) else None
 
