@@ -22,7 +22,27 @@ from volcap.cli import main as volcap
 from volcap.io.capture import open_capture
 
 pytestmark = pytest.mark.slow   # renders and estimates three frames: a few minutes
+#: How much worse (m, median joint error) the estimate of the exported motion may be
+#: than the estimate of the original capture.
+SLACK_M = 0.03
 COMPARED = ("head_top", "neck", "chest", "shoulder", "elbow", "hand", "hip", "knee", "foot")
+
+
+def _aligned(est, truth):
+    """Both relative to the mean of the joints they share (sides free: a limb counts
+    only when the estimate has both instances), so a misplaced pelvis does not count."""
+    names = []
+    for name in est:
+        base, side = (name[:-2], name[-2:]) if name[-2:] in ("_a", "_b") else (name, "")
+        if not side and name in truth:
+            names.append((name, [name]))
+        elif side == "_a" and base + "_b" in est and base + "_l" in truth:
+            names.append((name, [base + "_l", base + "_r"]))
+            names.append((base + "_b", []))
+    e = np.mean([est[n] for n, _ in names], axis=0)
+    t = np.mean([truth[m] for _, ms in names for m in ms], axis=0)
+    return ({k: np.asarray(v, float) - e for k, v in est.items()},
+            {k: np.asarray(v, float) - t for k, v in truth.items()})
 
 
 def _relative(joints):
@@ -39,6 +59,8 @@ def _side_free_errors(est, truth):
                 out[base] = float(np.linalg.norm(est[base] - truth[base]))
             continue
         pairs = []
+        if base + "_l" not in truth or base + "_r" not in truth:
+            continue
         for a, b in (("_a", "_b"), ("_b", "_a")):
             if base + a in est and base + b in est:
                 pairs.append([np.linalg.norm(est[base + a] - truth[base + "_l"]),
@@ -49,7 +71,7 @@ def _side_free_errors(est, truth):
     return out
 
 
-def test_export_render_estimate_round_trip(gt_joints, tmp_path):
+def test_export_render_estimate_round_trip(gt_joints, train_clip, tmp_path):
     source = gt_joints[::2]                       # frames 0, 40, 80 of the clip
     doc = result_from_truth(source)
     for rec in doc["frames"]:                     # a side-aware source: _l/_r names
@@ -73,12 +95,21 @@ def test_export_render_estimate_round_trip(gt_joints, tmp_path):
         assert max(err[n] for n in ("chest", "neck", "head_top")) < 0.04, err
         assert max(err.values()) < 0.12, err
         assert np.median(list(err.values())) < 0.04, err
-    # 2. and its estimate is as close to the source as estimates are to truth
-    assert volcap(["estimate", str(tmp_path / "cap"), "--out", str(tmp_path / "r.json"),
-                   "--quiet"]) == 0
-    result = json.loads((tmp_path / "r.json").read_text())
-    errors = []
-    for rec in result["frames"]:
-        errors += list(_side_free_errors(_relative(rec["joints"]), _relative(source[rec["frame"]])).values())
-    assert len(errors) >= 30
-    assert np.median(errors) < 0.08, np.round(errors, 3)
+    # 2. its estimate is as close to the source as the estimate of the original capture
+    #    (the same poses rendered from the clip itself) is: the export loses nothing the
+    #    estimator would see
+    assert synth(["render", str(tmp_path / "orig"), "--bvh", str(train_clip), "--frames", "0:120:40"]) == 0
+    medians = {}
+    for name in ("orig", "cap"):
+        assert volcap(["estimate", str(tmp_path / name), "--out", str(tmp_path / f"{name}.json"),
+                       "--quiet"]) == 0
+        errors = []
+        records = json.loads((tmp_path / f"{name}.json").read_text())["frames"]
+        assert [r["frame"] for r in records] == ([0, 40, 80] if name == "orig" else [0, 1, 2])
+        for rec, truth in zip(records, source):
+            est, truth = _aligned(rec["joints"], truth)
+            errors += list(_side_free_errors(est, truth).values())
+        assert len(errors) >= 30
+        medians[name] = float(np.median(errors))
+    print("round trip: median joint error against the source (m)", medians)
+    assert medians["cap"] <= medians["orig"] + SLACK_M, medians

@@ -4,8 +4,11 @@ of two frames, the DOM after the hash selects a frame)."""
 from __future__ import annotations
 
 import json
+import queue
 import shutil
 import subprocess
+import threading
+import urllib.request
 
 import numpy as np
 import pytest
@@ -14,7 +17,7 @@ from PIL import Image
 from synth.frames import iter_library_frames, write_capture
 from tests.export.truth import CHAINS, result_from_truth
 from volcap.cli import main as volcap
-from volcap.export.viewer import THREE_VERSION, viewer_data, viewer_html
+from volcap.export.viewer import THREE_VERSION, serve, viewer_data, viewer_html
 from volcap.hull.cameras import studio8
 from volcap.io.capture import open_capture
 
@@ -103,3 +106,14 @@ def test_page_with_capture_shows_labelled_hull_voxels(tmp_path):
     _check_body(img, 3000)   # voxels fill the silhouette, not only the skeleton lines
     dom = browse(f"{page.as_uri()}#frame=0", "--dump-dom").stdout
     assert f'data-voxels="{hull["n"]}"' in dom
+
+
+def test_serve_answers_with_the_page(tmp_path):
+    page = tmp_path / "p.html"
+    page.write_text("<html>volcap page</html>")
+    urls = queue.Queue()
+    threading.Thread(target=serve, args=(page, 0), kwargs={"ready": urls.put}, daemon=True).start()
+    url = urls.get(timeout=10)
+    assert url.startswith("http://127.0.0.1:") and url.endswith("/p.html")
+    with urllib.request.urlopen(url, timeout=10) as answer:
+        assert b"volcap page" in answer.read()
