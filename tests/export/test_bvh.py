@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 
 from synth.bvh import read_bvh
+from scipy.spatial.transform import Rotation
+
 from synth.retarget import detect_table
 from tests.export.truth import RIGID, rigid_copy
 from volcap.export.bvh import write_bvh
@@ -173,3 +175,18 @@ def test_fitted_body_lengths_are_the_hierarchy(gt_joints, tmp_path):
     assert length["elbow_l"] == pytest.approx(0.3) and length["hip_r"] == pytest.approx(np.hypot(0.15, 0.04))
     rigid = np.linalg.norm(gt_joints[0]["elbow_l"] - gt_joints[0]["wrist_l"])
     assert length["wrist_l"] == pytest.approx(rigid, abs=1e-6)   # not in the record: the median
+
+
+def test_bent_elbows_and_knees_bend_as_hinges(gt_joints):
+    """With the upper bone twisted to the bend plane, the lower bone's local rotation is
+    a turn about the hinge axis only (z for the elbow, x for the knee, rest frame)."""
+    sm = solve_skeleton(motion_from_positions(rigid_copy(gt_joints), fps=6.0))
+    sk = sm.skeleton
+    for joint, axis in (("elbow_l", 2), ("elbow_r", 2), ("knee_l", 0), ("knee_r", 0)):
+        rv = Rotation.from_matrix(sm.rotations[:, sk.index(joint)]).as_rotvec()
+        bent = np.linalg.norm(rv, axis=1) > np.radians(35)   # fully twisted beyond 30 deg
+        if bent.any():
+            off_axis = np.delete(rv[bent], axis, axis=1)
+            assert np.abs(off_axis).max() < 1e-6, (joint, np.degrees(rv[bent]))
+    assert any((np.linalg.norm(Rotation.from_matrix(sm.rotations[:, sk.index(j)]).as_rotvec(), axis=1)
+                > np.radians(35)).any() for j in ("elbow_l", "elbow_r", "knee_l", "knee_r"))

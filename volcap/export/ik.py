@@ -4,7 +4,9 @@ Per bone, the rotation that takes its rest direction (carried by the parent's
 pose) onto the observed parent-to-child direction, with no twist about the bone
 (the smallest such rotation, as :mod:`synth.retarget` does); the two junctions
 get a full frame from their children: the pelvis from the two hips (lateral)
-and the chest (up), the chest from the two shoulders and the neck. With the
+and the chest (up), the chest from the two shoulders and the neck; an upper arm or
+thigh whose limb is bent is twisted so the elbow or knee bends as a hinge in the
+rest pose's plane (its child, the lower bone, then swings in that plane). With the
 bone lengths fixed (:func:`volcap.export.skeleton.bone_lengths`), forward
 kinematics of these rotations puts every joint on its estimated direction; the
 positions match the estimate exactly where its bone lengths are rigid.
@@ -26,7 +28,7 @@ from volcap.export.motion import JointMotion
 from volcap.export.skeleton import (END_SITE_FRACTION, REST_DIRECTIONS, ExportSkeleton, bone_lengths,
                                     build_tree, split_side)
 
-__all__ = ["SkeletonMotion", "solve_skeleton", "forward_kinematics", "swing"]
+__all__ = ["SkeletonMotion", "solve_skeleton", "forward_kinematics", "swing", "BEND_NORMALS"]
 
 _EPS = 1e-9
 
@@ -195,6 +197,10 @@ def solve_skeleton(motion: JointMotion, *, body=None) -> SkeletonMotion:
             w = np.broadcast_to(np.eye(3), (f, 3, 3)).copy()
             a = np.einsum("fij,j->fi", wp[valid], rest[c])
             w[valid] = swing(a, d[valid]) @ wp[valid]
+            base, side = split_side(joints[j])
+            if base in BEND_NORMALS and kinds[c] == "aim":
+                w = _bend_twist(w, d, pos[sources[targets[c]]] - pos[sources[c]], valid,
+                                np.asarray(BEND_NORMALS[base][side], float))
         else:
             w, valid = np.array(wp), np.ones(f, bool)
         if p < 0:
@@ -214,6 +220,35 @@ def solve_skeleton(motion: JointMotion, *, body=None) -> SkeletonMotion:
                           end_offsets, tuple(sources))
     root = _fill_linear(pos["pelvis"])
     return SkeletonMotion(skel, root, local, filled, motion)
+
+
+#: Rest normal of the limb's bend plane (upper bone x lower bone, T-pose, world axes):
+#: elbows bend forward (-Y), knees backward (+Y).
+BEND_NORMALS = {"shoulder": {"_l": (0, 0, -1), "_r": (0, 0, 1)}, "hip": {"_l": (1, 0, 0), "_r": (1, 0, 0)}}
+#: Bend (deg) below which an upper limb keeps the no-twist rotation, and the range over
+#: which it turns to put its bend plane where the rest pose has it.
+TWIST_FROM_DEG, TWIST_RANGE_DEG = 10.0, 20.0
+
+
+def _bend_twist(w, d, lower, valid, n_rest):
+    """Twist upper-limb rotations ``w`` about their bone ``d`` so the elbow or knee
+    bends in the rest pose's bend plane (a hinge): fully from a bend of
+    TWIST_FROM_DEG + TWIST_RANGE_DEG, not at all below TWIST_FROM_DEG (a straight limb
+    gives no plane)."""
+    e, ok = _unit(lower)
+    ok &= valid
+    if not ok.any():
+        return w
+    n = np.cross(d[ok], e[ok])
+    bend = np.degrees(np.arcsin(np.clip(np.linalg.norm(n, axis=1), 0, 1)))
+    bend = np.where(np.einsum("ij,ij->i", d[ok], e[ok]) < 0, 180 - bend, bend)
+    n, has = _unit(n)
+    cur = np.einsum("fij,j->fi", w[ok], n_rest)
+    phi = np.arctan2(np.einsum("ij,ij->i", d[ok], np.cross(cur, n)), np.einsum("ij,ij->i", cur, n))
+    weight = np.clip((bend - TWIST_FROM_DEG) / TWIST_RANGE_DEG, 0.0, 1.0) * has
+    out = w.copy()
+    out[ok] = Rotation.from_rotvec(d[ok] * (weight * phi)[:, None]).as_matrix() @ w[ok]
+    return out
 
 
 def _hub_axes(j, joints, parents, targets, sources, pos):
