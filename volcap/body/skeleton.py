@@ -1,0 +1,377 @@
+"""The canonical articulated body: kinematic tree, body dimensions, forward kinematics.
+
+The paper reads joints off skeleton polylines (section 2.4); the body model here is
+what the fitted estimate (:mod:`volcap.body.fit`) moves instead: 20 joints with the
+ground-truth names, one capsule per bone, joint rotations within anatomical limits.
+
+Frames
+------
+World: metres, +Z up. Body-local (the root's frame at identity rotation): +x = the
+person's own left, +y = their back, +z = up, so the person faces -y. The rest pose
+is an "I" pose: legs straight down from the hips, arms hanging down from the
+shoulders, feet pointing forward and slightly down.
+
+Every non-root joint ``j`` owns the rotation ``Q_j`` of the bone that ends at it,
+about that bone's start (its parent joint): ``W_j = W_parent @ Q_j`` and
+``p_j = p_parent + W_j @ offset_j``. So the rotation stored at ``knee_l`` is the
+left hip's ball joint, at ``ankle_l`` the knee's hinge, at ``foot_l`` the ankle.
+:data:`ANATOMICAL` maps each stored rotation to the joint a person would name.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from volcap.errors import VolcapError
+from volcap.io.atomic import atomic_write_text
+from volcap.io.yamlio import MalformedYAMLError, read_yaml
+
+__all__ = ["JOINTS", "PARENT", "BONE_NAMES", "DOF", "Dof", "ANATOMICAL", "BodyDims",
+           "Pose", "rest_offsets", "forward_kinematics", "capsules", "read_body", "write_body",
+           "rest_pose", "rotation_about", "clamp_pose"]
+
+#: The 20 joints, root first, every parent before its children (ground-truth names).
+JOINTS: tuple[str, ...] = (
+    "pelvis", "hip_l", "knee_l", "ankle_l", "foot_l", "hip_r", "knee_r", "ankle_r", "foot_r",
+    "chest", "neck", "head_top", "shoulder_l", "elbow_l", "wrist_l", "hand_l",
+    "shoulder_r", "elbow_r", "wrist_r", "hand_r")
+_J = {n: i for i, n in enumerate(JOINTS)}
+#: Parent index of every joint (-1 for the root).
+PARENT: tuple[int, ...] = (-1, 0, 1, 2, 3, 0, 5, 6, 7, 0, 9, 10, 9, 12, 13, 14, 9, 16, 17, 18)
+#: Name of the bone ending at each non-root joint (index = joint index; 0 unused).
+BONE_NAMES: tuple[str, ...] = (
+    "", "pelvis_l", "thigh_l", "shin_l", "foot_l", "pelvis_r", "thigh_r", "shin_r", "foot_r",
+    "spine", "neck", "head", "clavicle_l", "upper_arm_l", "forearm_l", "hand_l",
+    "clavicle_r", "upper_arm_r", "forearm_r", "hand_r")
+#: Stored rotation (joint index) -> the anatomical joint it is (section 2.4 naming).
+ANATOMICAL: dict[str, str] = {
+    "knee_l": "hip_l", "ankle_l": "knee_l", "foot_l": "ankle_l",
+    "knee_r": "hip_r", "ankle_r": "knee_r", "foot_r": "ankle_r",
+    "chest": "pelvis", "neck": "chest", "head_top": "neck",
+    "elbow_l": "shoulder_l", "wrist_l": "elbow_l", "hand_l": "wrist_l",
+    "elbow_r": "shoulder_r", "wrist_r": "elbow_r", "hand_r": "wrist_r"}
+#: Bones whose far end is a free extremity (the capsule stops one radius short of it).
+END_BONES = frozenset({_J["foot_l"], _J["foot_r"], _J["head_top"], _J["hand_l"], _J["hand_r"]})
+
+
+@dataclass(frozen=True)
+class Dof:
+    """The degrees of freedom of one stored joint rotation.
+
+    Attributes
+    ----------
+    joint : int
+        Joint index whose ``Q`` this is.
+    axes : tuple of int
+        Local axes (0 = x, 1 = y, 2 = z) it may rotate about; a hinge has one.
+    limit_deg : float
+        Largest rotation from rest (ball and two-axis joints), degrees.
+    hinge_range_deg : tuple of float or None
+        For a hinge: (min, max) angle about its axis, degrees.
+    hinge_sign : float
+        +1 or -1: the hinge's positive flexion is about ``sign * axis``.
+    """
+
+    joint: int
+    axes: tuple
+    limit_deg: float = 180.0
+    hinge_range_deg: tuple | None = None
+    hinge_sign: float = 1.0
+
+
+#: Anatomical limits (degrees) from standard range-of-motion tables, generous by ~10°
+#: because a fit at a limit is worse than an unusual but real pose.
+DOF: tuple[Dof, ...] = (
+    Dof(_J["knee_l"], (0, 1, 2), 130.0), Dof(_J["ankle_l"], (0,), hinge_range_deg=(0.0, 155.0)),
+    Dof(_J["foot_l"], (0, 2), 55.0),
+    Dof(_J["knee_r"], (0, 1, 2), 130.0), Dof(_J["ankle_r"], (0,), hinge_range_deg=(0.0, 155.0)),
+    Dof(_J["foot_r"], (0, 2), 55.0),
+    Dof(_J["chest"], (0, 1, 2), 70.0), Dof(_J["neck"], (0, 1, 2), 60.0),
+    Dof(_J["head_top"], (0, 1), 50.0),
+    Dof(_J["elbow_l"], (0, 1, 2), 180.0),
+    Dof(_J["wrist_l"], (0,), hinge_range_deg=(0.0, 155.0), hinge_sign=-1.0),
+    Dof(_J["hand_l"], (0, 1), 80.0),
+    Dof(_J["elbow_r"], (0, 1, 2), 180.0),
+    Dof(_J["wrist_r"], (0,), hinge_range_deg=(0.0, 155.0), hinge_sign=-1.0),
+    Dof(_J["hand_r"], (0, 1), 80.0),
+)
+
+_BONE_FIELDS = ("pelvis_width", "pelvis_drop", "thigh", "shin", "foot", "spine", "neck", "head",
+                "shoulder_width", "shoulder_drop", "upper_arm", "forearm", "hand")
+_RADIUS_FIELDS = ("r_pelvis", "r_thigh", "r_shin", "r_foot", "r_spine", "r_neck", "r_head",
+                  "r_clavicle", "r_upper_arm", "r_forearm", "r_hand")
+
+
+@dataclass(frozen=True)
+class BodyDims:
+    """Bone lengths and segment radii of one subject, metres (the ``body.yaml`` file).
+
+    Left and right are symmetric. ``pelvis_width`` is hip to hip, ``pelvis_drop`` how
+    far the hips lie below the pelvis joint; ``shoulder_width`` is shoulder to
+    shoulder and ``shoulder_drop`` how far the shoulders lie below the chest joint.
+    ``foot`` runs ankle to toe tip, ``hand`` wrist to finger tip, ``head`` neck to
+    head top. ``r_*`` are capsule radii. ``provenance`` says where the numbers come
+    from (a capture and its frames, or "default").
+    """
+
+    pelvis_width: float = 0.220
+    pelvis_drop: float = 0.024
+    thigh: float = 0.421
+    shin: float = 0.382
+    foot: float = 0.200
+    spine: float = 0.517
+    neck: float = 0.108
+    head: float = 0.143
+    shoulder_width: float = 0.336
+    shoulder_drop: float = 0.065
+    upper_arm: float = 0.227
+    forearm: float = 0.226
+    hand: float = 0.177
+    r_pelvis: float = 0.09
+    r_thigh: float = 0.075
+    r_shin: float = 0.05
+    r_foot: float = 0.04
+    r_spine: float = 0.13
+    r_neck: float = 0.05
+    r_head: float = 0.09
+    r_clavicle: float = 0.06
+    r_upper_arm: float = 0.045
+    r_forearm: float = 0.035
+    r_hand: float = 0.03
+    provenance: str = "default (MakeHuman default body, rig rest joints)"
+
+    def __post_init__(self):
+        for f in _BONE_FIELDS + _RADIUS_FIELDS:
+            v = getattr(self, f)
+            if not (isinstance(v, (int, float)) and np.isfinite(v) and 0 <= v < 3.0):
+                raise ValueError(f"BodyDims.{f}: expected a length in metres in [0, 3), got {v!r}")
+
+    def bones(self) -> dict[str, float]:
+        """Bone name -> length (metres)."""
+        return {f: float(getattr(self, f)) for f in _BONE_FIELDS}
+
+    def radii(self) -> np.ndarray:
+        """(20,) capsule radius of the bone ending at each joint (0 for the root), metres."""
+        r = {"pelvis_l": self.r_pelvis, "pelvis_r": self.r_pelvis, "thigh": self.r_thigh,
+             "shin": self.r_shin, "foot": self.r_foot, "spine": self.r_spine, "neck": self.r_neck,
+             "head": self.r_head, "clavicle": self.r_clavicle, "upper_arm": self.r_upper_arm,
+             "forearm": self.r_forearm, "hand": self.r_hand}
+        out = np.zeros(len(JOINTS))
+        for j, b in enumerate(BONE_NAMES[1:], 1):
+            out[j] = r.get(b, r.get(b[:-2], 0.0))
+        return out
+
+    def scaled(self, length_scale: float, radius_scale: float = 1.0, provenance: str = "") -> "BodyDims":
+        """These dims with every bone times ``length_scale`` and every radius times ``radius_scale``."""
+        vals = {f: getattr(self, f) * length_scale for f in _BONE_FIELDS}
+        vals.update({f: getattr(self, f) * radius_scale for f in _RADIUS_FIELDS})
+        return BodyDims(**vals, provenance=provenance or self.provenance)
+
+    def to_dict(self) -> dict:
+        return {"format": "volcap-body", "version": 1,
+                "bones_m": {f: round(float(getattr(self, f)), 5) for f in _BONE_FIELDS},
+                "radii_m": {f: round(float(getattr(self, f)), 5) for f in _RADIUS_FIELDS},
+                "provenance": self.provenance}
+
+
+def write_body(path, dims: BodyDims) -> None:
+    """Write ``dims`` as body.yaml (atomically)."""
+    atomic_write_text(path, yaml.safe_dump(dims.to_dict(), sort_keys=False))
+
+
+def read_body(path) -> BodyDims:
+    """Read a body.yaml written by :func:`write_body` (or by hand).
+
+    Raises
+    ------
+    VolcapError
+        Naming the file and the missing or bad key.
+    """
+    path = Path(path)
+    try:
+        data = read_yaml(path)
+    except MalformedYAMLError as exc:
+        raise VolcapError(str(exc)) from None
+    except OSError as exc:
+        raise VolcapError(f"{path}: cannot read the body file: {exc.strerror or exc}") from None
+    if not isinstance(data, dict) or data.get("format") != "volcap-body":
+        raise VolcapError(f"{path}: not a body file (expected 'format: volcap-body')")
+    vals = {}
+    for group, names in (("bones_m", _BONE_FIELDS), ("radii_m", _RADIUS_FIELDS)):
+        g = data.get(group)
+        if not isinstance(g, dict):
+            raise VolcapError(f"{path}: {group}: expected a mapping of lengths in metres")
+        for n in names:
+            if n not in g:
+                raise VolcapError(f"{path}: {group}.{n}: missing")
+            vals[n] = g[n]
+    try:
+        return BodyDims(**vals, provenance=str(data.get("provenance", path)))
+    except ValueError as exc:
+        raise VolcapError(f"{path}: {exc}") from None
+
+
+#: Rest direction of the foot (ankle -> toe tip) in the body frame: forward and 16°
+#: down, the default rig's rest foot.
+_FOOT_DIR = np.array([0.0, -np.cos(np.radians(16.0)), -np.sin(np.radians(16.0))])
+
+
+def rest_offsets(dims: BodyDims) -> np.ndarray:
+    """(20, 3) offset of every joint from its parent in the rest pose (body frame), metres."""
+    b = dims.bones()
+    off = np.zeros((len(JOINTS), 3))
+    for s, sx in (("l", 1.0), ("r", -1.0)):
+        off[_J[f"hip_{s}"]] = (sx * b["pelvis_width"] / 2, 0.0, -b["pelvis_drop"])
+        off[_J[f"knee_{s}"]] = (0.0, 0.0, -b["thigh"])
+        off[_J[f"ankle_{s}"]] = (0.0, 0.0, -b["shin"])
+        off[_J[f"foot_{s}"]] = b["foot"] * _FOOT_DIR
+        off[_J[f"shoulder_{s}"]] = (sx * b["shoulder_width"] / 2, 0.0, -b["shoulder_drop"])
+        off[_J[f"elbow_{s}"]] = (0.0, 0.0, -b["upper_arm"])
+        off[_J[f"wrist_{s}"]] = (0.0, 0.0, -b["forearm"])
+        off[_J[f"hand_{s}"]] = (0.0, 0.0, -b["hand"])
+    off[_J["chest"]] = (0.0, 0.0, b["spine"])
+    off[_J["neck"]] = (0.0, 0.0, b["neck"])
+    off[_J["head_top"]] = (0.0, 0.0, b["head"])
+    return off
+
+
+@dataclass(frozen=True, eq=False)
+class Pose:
+    """A body pose: root translation and one local rotation per joint.
+
+    Attributes
+    ----------
+    root_m : ndarray (3,)
+        World position of the pelvis, metres.
+    rotations : ndarray (20, 3, 3)
+        ``rotations[0]`` = the root's world rotation (body frame -> world), the
+        others the local rotation ``Q_j`` of the bone ending at joint ``j`` in its
+        parent's frame (module docstring); identity = the rest pose.
+    """
+
+    root_m: np.ndarray
+    rotations: np.ndarray = field(default_factory=lambda: np.tile(np.eye(3), (len(JOINTS), 1, 1)))
+
+
+def rest_pose(root_m=(0.0, 0.0, 0.0), root_rotation=None) -> Pose:
+    """The rest pose at ``root_m`` with the root's world rotation (default identity)."""
+    rot = np.tile(np.eye(3), (len(JOINTS), 1, 1))
+    if root_rotation is not None:
+        rot[0] = np.asarray(root_rotation, float)
+    return Pose(np.asarray(root_m, float).copy(), rot)
+
+
+def forward_kinematics(pose: Pose, offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """World joint positions and frames of a pose.
+
+    Parameters
+    ----------
+    pose : Pose
+    offsets : ndarray (20, 3)
+        :func:`rest_offsets` of the subject's :class:`BodyDims`.
+
+    Returns
+    -------
+    positions : ndarray (20, 3)
+        World joint positions, metres.
+    frames : ndarray (20, 3, 3)
+        World rotation ``W_j`` of the bone ending at each joint (the root's own).
+    """
+    n = len(JOINTS)
+    pos = np.empty((n, 3))
+    W = np.empty((n, 3, 3))
+    pos[0] = pose.root_m
+    W[0] = pose.rotations[0]
+    for j in range(1, n):
+        p = PARENT[j]
+        W[j] = W[p] @ pose.rotations[j]
+        pos[j] = pos[p] + W[j] @ offsets[j]
+    return pos, W
+
+
+def capsules(positions: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Capsule axes of the 19 bones: start and end points (metres), end bones shortened.
+
+    A bone ending at a free extremity (hand, foot, head top) stops one radius before
+    it, so the capsule's surface, not its axis, reaches the extremity.
+
+    Returns
+    -------
+    a, b : ndarray (19, 3)
+        Start and end of the capsule of the bone ending at joint ``j + 1``.
+    """
+    a = positions[list(PARENT[1:])].copy()
+    b = positions[1:].copy()
+    for j in END_BONES:
+        d = b[j - 1] - a[j - 1]
+        L = float(np.linalg.norm(d))
+        if L > 1e-9:
+            b[j - 1] -= d / L * min(radii[j], 0.9 * L)
+    return a, b
+
+
+def rotation_about(axis, angle: float) -> np.ndarray:
+    """Rotation matrix of ``angle`` radians about ``axis`` (Rodrigues)."""
+    k = np.asarray(axis, float)
+    n = np.linalg.norm(k)
+    if n < 1e-12 or angle == 0.0:
+        return np.eye(3)
+    k = k / n
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * (K @ K)
+
+
+def _rotvec(R: np.ndarray) -> np.ndarray:
+    c = np.clip((np.trace(R) - 1) / 2, -1.0, 1.0)
+    ang = np.arccos(c)
+    if ang < 1e-9:
+        return np.zeros(3)
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    s = np.linalg.norm(v)
+    if s < 1e-9:  # half turn: axis from the symmetric part
+        w, V = np.linalg.eigh(R + R.T)
+        return V[:, -1] * ang
+    return v / s * ang
+
+
+def clamp_pose(pose: Pose) -> Pose:
+    """``pose`` with every joint rotation inside its anatomical limits (:data:`DOF`).
+
+    Hinges keep only their axis's angle, clamped to their range; ball and two-axis
+    joints lose any rotation about a locked axis and are shortened to their limit.
+    Joints without degrees of freedom (hips, clavicles) are reset to rest.
+    """
+    rot = pose.rotations.copy()
+    free = {d.joint: d for d in DOF}
+    for j in range(1, len(JOINTS)):
+        d = free.get(j)
+        if d is None:
+            rot[j] = np.eye(3)
+            continue
+        v = _rotvec(rot[j])
+        locked = [k for k in range(3) if k not in d.axes]
+        v[locked] = 0.0
+        if d.hinge_range_deg is not None:
+            ax = d.axes[0]
+            lo, hi = np.radians(d.hinge_range_deg)
+            ang = float(np.clip(d.hinge_sign * v[ax], lo, hi))
+            e = np.zeros(3)
+            e[ax] = d.hinge_sign
+            rot[j] = rotation_about(e, ang)
+            continue
+        ang = np.linalg.norm(v)
+        lim = np.radians(d.limit_deg)
+        if ang > lim:
+            v *= lim / ang
+        rot[j] = rotation_about(v, float(np.linalg.norm(v)))
+    return Pose(pose.root_m.copy(), rot)
+
+
+def dims_fields() -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """Names of the bone and radius fields of :class:`BodyDims`."""
+    return _BONE_FIELDS, _RADIUS_FIELDS
+
