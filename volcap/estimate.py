@@ -1,6 +1,8 @@
 """The capture loop of ``volcap estimate``: every selected frame through the pipeline.
 
-Frames are independent (no tracking, as in the paper), so a frame that fails is
+In the paper frames are independent; in body mode (the default) a sequence is
+tracked (:mod:`volcap.body.tracking`) and the subject's body is calibrated from the
+capture first unless given (:func:`calibrate_capture`). A frame that fails is
 recorded with its ``error`` and the loop goes on. :func:`estimate_capture` is the
 library form of ``volcap estimate``; :meth:`EstimateResult.to_json_dict` is the
 RESULT.json it writes (docs/formats.md).
@@ -14,11 +16,17 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
+from volcap.body.calibrate import Calibration, CalibrationParams, calibrate_body
+from volcap.body.skeleton import BodyDims
+from volcap.body.tracking import Tracker, TrackParams, default_track
 from volcap.errors import VolcapError
 from volcap.io.jsonsafe import json_safe
 from volcap.pipeline import FrameResult, Pipeline, PipelineConfig
 
-__all__ = ["EstimateResult", "estimate_capture", "config_record"]
+__all__ = ["EstimateResult", "estimate_capture", "config_record", "calibrate_capture",
+           "calibration_frames"]
 
 
 def config_record(config: PipelineConfig, source: str) -> dict:
@@ -42,6 +50,10 @@ class EstimateResult:
         Silhouette source (``auto``, ``mask`` or ``image``).
     frames : tuple of FrameResult
         In the order estimated, without their in-memory ``skeleton`` (see ``on_frame``).
+    dims : BodyDims or None
+        The body fitted in body mode (given or calibrated), ``None`` in polyline mode.
+    tracked : bool
+        Whether the sequence was tracked.
     """
 
     capture: str
@@ -49,6 +61,8 @@ class EstimateResult:
     config: PipelineConfig
     source: str
     frames: tuple[FrameResult, ...]
+    dims: BodyDims | None = None
+    tracked: bool = False
 
     @property
     def n_failed(self) -> int:
@@ -61,16 +75,77 @@ class EstimateResult:
         return len(self.frames) - self.n_failed
 
     def to_json_dict(self) -> dict:
-        """The RESULT.json document: ``capture``, ``mgdb``, ``config``, ``frames``."""
-        return {"capture": self.capture, "mgdb": self.mgdb,
-                "config": config_record(self.config, self.source),
-                "frames": [f.to_record() for f in self.frames]}
+        """The RESULT.json document: ``capture``, ``mgdb``, ``config``, ``joint_mode``,
+        ``tracked``, ``body`` (body mode), ``frames``."""
+        doc = {"capture": self.capture, "mgdb": self.mgdb,
+               "config": config_record(self.config, self.source),
+               "joint_mode": self.config.joint_mode, "tracked": self.tracked}
+        if self.dims is not None:
+            doc["body"] = self.dims.to_dict()
+        doc["frames"] = [f.to_record() for f in self.frames]
+        return doc
+
+
+def calibration_frames(frames: Sequence[int], n: int = 24) -> list[int]:
+    """Up to ``n`` frames spread evenly over ``frames`` (the ones calibration looks at)."""
+    frames = list(frames)
+    if len(frames) <= n:
+        return frames
+    idx = np.unique(np.linspace(0, len(frames) - 1, n).round().astype(int))
+    return [frames[i] for i in idx]
+
+
+def calibrate_capture(capture, db, config: PipelineConfig | None = None, *,
+                      frames: Sequence[int] | None = None, source: str = "auto",
+                      params: CalibrationParams | None = None,
+                      progress: Callable[[int, int, int], None] | None = None) -> Calibration:
+    """The subject's :class:`BodyDims` from frames of a capture (``volcap calibrate``).
+
+    Runs the pipeline up to the paper's polyline joints (section 2.4) on ``frames``
+    (default: :func:`calibration_frames` of the capture) and hands the free limbs to
+    :func:`volcap.body.calibrate.calibrate_body`. Never reads ground truth.
+
+    Raises
+    ------
+    VolcapError
+        No usable frame (see :func:`calibrate_body`).
+    """
+    config = dataclasses.replace(config or PipelineConfig(), joint_mode="polyline")
+    if config.k3 is None:
+        config = dataclasses.replace(config, k3=float(db.k3))
+    frames = calibration_frames(capture.frames) if frames is None else list(frames)
+    pipe = Pipeline(capture.rig, db, config)
+    got = []
+    failed = 0
+    for i, frame in enumerate(frames):
+        try:
+            fr = pipe.run(capture.masks(frame, source=source), frame=frame)
+        except (ValueError, OSError):
+            fr = None
+        if fr is not None and fr.ok and fr.skeleton is not None:
+            labels = {b["id"]: b["label"] for b in fr.fields["branches"]}
+            got.append((fr.skeleton.graph, labels))
+        else:
+            failed += 1
+        if progress is not None:
+            progress(i + 1, len(frames), failed)
+    where = getattr(capture, "path", "capture")
+    return calibrate_body(got, params, source=f"{where} frames {_frames_text(frames)}")
+
+
+def _frames_text(frames: Sequence[int]) -> str:
+    frames = list(frames)
+    if len(frames) <= 6:
+        return ",".join(map(str, frames))
+    return f"{frames[0]}..{frames[-1]} ({len(frames)})"
 
 
 def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
                      frames: Sequence[int] | None = None, source: str = "auto",
                      progress: Callable[[int, int, int], None] | None = None,
-                     on_frame: Callable[[FrameResult], None] | None = None) -> EstimateResult:
+                     on_frame: Callable[[FrameResult], None] | None = None,
+                     dims: BodyDims | None = None, track: bool | None = None,
+                     track_params: TrackParams | None = None) -> EstimateResult:
     """Estimate part labels and joints for frames of a capture (paper Fig. 1).
 
     Parameters
@@ -92,6 +167,13 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
         Called after each frame with its in-memory :class:`volcap.pipeline.SkeletonResult`
         (e.g. for figures); the returned result keeps only the records, so a long
         capture does not hold every volume.
+    dims : BodyDims, optional
+        Body mode: the subject's body; default calibrated from the capture
+        (:func:`calibrate_capture` on up to 24 of the selected frames).
+    track : bool, optional
+        Body mode: carry the body from frame to frame; default
+        :func:`volcap.body.tracking.default_track` (the capture has an ``fps`` and
+        the selected frames are close in time).
 
     Returns
     -------
@@ -112,7 +194,15 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
                           "`mgdb generate` or pass another --mgdb")
     if config.k3 is None:
         config = dataclasses.replace(config, k3=float(db.k3))
-    pipe = Pipeline(capture.rig, db, config)
+    body = config.joint_mode == "body"
+    if body and dims is None:
+        dims = calibrate_capture(capture, db, config, frames=calibration_frames(frames),
+                                 source=source).dims
+    if track is None:
+        track = body and default_track(getattr(capture, "fps", None), frames, track_params)
+    track = bool(track and body)
+    tracker = Tracker(track_params or TrackParams(), getattr(capture, "fps", None)) if track else None
+    pipe = Pipeline(capture.rig, db, config, dims=dims)
     done: list[FrameResult] = []
     failed = 0
     for frame in frames:
@@ -121,9 +211,11 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
             masks = capture.masks(frame, source=source)
         except (ValueError, OSError) as exc:
             fr = FrameResult(frame=frame, error=f"{type(exc).__name__}: {exc}")
+            if tracker is not None:
+                tracker.update(frame, None)
         else:
             decode_ms = (time.perf_counter() - t0) * 1e3
-            fr = pipe.run(masks, frame=frame)
+            fr = pipe.run(masks, frame=frame, tracker=tracker)
             fr = dataclasses.replace(fr, timings_ms={**fr.timings_ms, "decode": round(decode_ms, 3)})
             if on_frame is not None:
                 on_frame(fr)
@@ -132,4 +224,5 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
         if progress is not None:
             progress(len(done), len(frames), failed)
     return EstimateResult(capture=str(Path(str(where)).resolve()), mgdb=str(Path(db.path).resolve()),
-                          config=config, source=source, frames=tuple(done))
+                          config=config, source=source, frames=tuple(done),
+                          dims=dims if body else None, tracked=track)

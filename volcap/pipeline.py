@@ -1,10 +1,13 @@
 """The per-frame capture pipeline of the paper (Fig. 1), as one reusable object.
 
 silhouettes -> carve (2.1) -> cleanup, squared EDT, thinning (2.2) -> skeleton,
-graph (2.3.1, 2.3.2a) -> MGDB match, labels (2.3.2c) -> joints (2.4).
+graph (2.3.1, 2.3.2a) -> MGDB match, labels (2.3.2c) -> joints (2.4) -> with
+``joint_mode="body"`` (the default, our extension) the articulated body fitted to the
+labelled hull (:mod:`volcap.body`), started from the polyline joints.
 
-Frames are independent (no tracking), as in the paper. :class:`Pipeline` keeps the
-per-rig carving tables so a sequence pays for them once.
+In the paper frames are independent; :meth:`Pipeline.run` takes an optional
+:class:`volcap.body.tracking.Tracker` that carries the body from frame to frame.
+:class:`Pipeline` keeps the per-rig carving tables so a sequence pays for them once.
 """
 
 from __future__ import annotations
@@ -18,6 +21,10 @@ from dataclasses import dataclass, field
 import networkx as nx
 import numpy as np
 
+from volcap.body.fit import BodyFitParams
+from volcap.body.frame import body_fields, fit_frame
+from volcap.body.skeleton import BodyDims
+from volcap.body.tracking import Tracker
 from volcap.hull.carving import Carver
 from volcap.joints.fit import fit_joints
 from volcap.joints.params import JointFitParams
@@ -113,9 +120,17 @@ class PipelineConfig:
     complete_limbs: bool = True
     #: Tuned numbers of the joint fit and of limb completion (section 2.4).
     joints: JointFitParams = JointFitParams()
+    #: ``"body"``: joints of the articulated body fitted to the labelled hull, with
+    #: sides (:mod:`volcap.body`, our extension); ``"polyline"``: the paper's
+    #: polyline joints with ``_a``/``_b`` names (section 2.4).
+    joint_mode: str = "body"
+    #: Tuned numbers of the body fit (:class:`volcap.body.fit.BodyFitParams`).
+    body: BodyFitParams = BodyFitParams()
 
     def __post_init__(self):
         check_k3(self.k3)
+        if self.joint_mode not in ("body", "polyline"):
+            raise ValueError(f"joint_mode: expected 'body' or 'polyline', got {self.joint_mode!r}")
 
 
 class _Timer:
@@ -336,12 +351,16 @@ class Pipeline:
     db : volcap.mgdb.database.Database or None
         Without a database only the skeleton graph is produced.
     config : PipelineConfig
+    dims : BodyDims, optional
+        The subject's body for ``joint_mode="body"`` (default: the default body).
     """
 
-    def __init__(self, rig, db=None, config: PipelineConfig | None = None):
+    def __init__(self, rig, db=None, config: PipelineConfig | None = None,
+                 dims: BodyDims | None = None):
         self.rig = rig
         self.db = db
         self.config = config or PipelineConfig()
+        self.dims = dims or BodyDims()
         self.carver = Carver(rig, pitch=self.config.pitch, bounds=self.config.bounds)
         mv = _min_views(self.config, rig)
         if mv is not None:
@@ -361,8 +380,13 @@ class Pipeline:
             raise RuntimeError(empty_hull_reason(masks, self.rig))
         return skeleton_stages(volume, self.config, timer=timer)
 
-    def run(self, masks: Sequence[np.ndarray], frame: int | None = None) -> FrameResult:
-        """Full estimate of one frame; never raises for a bad frame (``error`` field instead)."""
+    def run(self, masks: Sequence[np.ndarray], frame: int | None = None,
+            tracker: Tracker | None = None) -> FrameResult:
+        """Full estimate of one frame; never raises for a bad frame (``error`` field instead).
+
+        With ``tracker`` (body mode), the body starts from its prediction and is
+        re-initialised from the MGDB match when the residual jumps.
+        """
         timer = _Timer()
         record: dict = {}
         res = None
@@ -381,11 +405,19 @@ class Pipeline:
                                      joint_params=self.config.joints)
                 labels = est.pop("labels")
                 record.update(est)
+                if self.config.joint_mode == "body":
+                    with timer("body"):
+                        record.update(self._body(res, labels, est["joints"], frame, tracker))
+                    record["polyline"] = {"joints": est["joints"], "angles": est["angles"]}
+                else:
+                    record["joint_mode"] = "polyline"
             record["branches"] = branch_records(res.graph, labels)
             record["edges"] = sorted([sorted([int(a), int(b)]) for a, b in res.graph.edges()])
             record["junctions"] = junction_records(res.skeleton)
         except Exception as exc:  # a failed frame must not stop the sequence
             error = f"{type(exc).__name__}: {exc}"
+            if tracker is not None:
+                tracker.update(frame, None)
             border = views_at_image_border(masks)
             if res is not None and border:
                 # A hull cut by the image borders fails deep inside a later stage; name the cause.
@@ -396,3 +428,26 @@ class Pipeline:
         timer.ms["total"] = (time.perf_counter() - t0) * 1e3
         return FrameResult(frame=frame, fields=record, error=error,
                            timings_ms={k: round(v, 3) for k, v in timer.ms.items()}, skeleton=res)
+
+    def _body(self, res: SkeletonResult, labels: dict, polyline: dict, frame, tracker) -> dict:
+        """RESULT fields of the body fit (``joints`` become the body's, the paper's move
+        to ``polyline``)."""
+        joints = {n: np.asarray(p, float) for n, p in polyline.items()}
+        start = tracker.predict(frame) if tracker is not None else None
+        fit, n = fit_frame(res.skeleton, res.graph, labels, joints, self.dims, self.config.body,
+                           start=start, hypotheses=start is None)
+        recovered = False
+        if start is not None and tracker.needs_recovery(fit):
+            fit2, n2 = fit_frame(res.skeleton, res.graph, labels, joints, self.dims,
+                                 self.config.body)
+            n += n2
+            recovered = fit2.cost < fit.cost
+            fit = fit2 if recovered else fit
+        if tracker is not None:
+            tracker.update(frame, fit)
+        out = body_fields(fit)
+        out["joint_mode"] = "body"
+        out["fits"] = n
+        out["tracked"] = start is not None
+        out["recovered"] = recovered
+        return out

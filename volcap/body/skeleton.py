@@ -74,6 +74,9 @@ class Dof:
         For a hinge: (min, max) angle about its axis, degrees.
     hinge_sign : float
         +1 or -1: the hinge's positive flexion is about ``sign * axis``.
+    twist_limit_deg : float
+        Largest rotation about the bone's own rest axis (local z for every bone
+        with this limit), degrees: a thigh turns about itself far less than it swings.
     """
 
     joint: int
@@ -81,21 +84,23 @@ class Dof:
     limit_deg: float = 180.0
     hinge_range_deg: tuple | None = None
     hinge_sign: float = 1.0
+    twist_limit_deg: float = 180.0
 
 
 #: Anatomical limits (degrees) from standard range-of-motion tables, generous by ~10°
 #: because a fit at a limit is worse than an unusual but real pose.
 DOF: tuple[Dof, ...] = (
-    Dof(_J["knee_l"], (0, 1, 2), 130.0), Dof(_J["ankle_l"], (0,), hinge_range_deg=(0.0, 155.0)),
+    Dof(_J["knee_l"], (0, 1, 2), 130.0, twist_limit_deg=45.0), Dof(_J["ankle_l"], (0,), hinge_range_deg=(0.0, 155.0)),
     Dof(_J["foot_l"], (0, 2), 55.0),
-    Dof(_J["knee_r"], (0, 1, 2), 130.0), Dof(_J["ankle_r"], (0,), hinge_range_deg=(0.0, 155.0)),
+    Dof(_J["knee_r"], (0, 1, 2), 130.0, twist_limit_deg=45.0), Dof(_J["ankle_r"], (0,), hinge_range_deg=(0.0, 155.0)),
     Dof(_J["foot_r"], (0, 2), 55.0),
-    Dof(_J["chest"], (0, 1, 2), 70.0), Dof(_J["neck"], (0, 1, 2), 60.0),
+    Dof(_J["chest"], (0, 1, 2), 70.0, twist_limit_deg=50.0),
+    Dof(_J["neck"], (0, 1, 2), 60.0, twist_limit_deg=80.0),
     Dof(_J["head_top"], (0, 1), 50.0),
-    Dof(_J["elbow_l"], (0, 1, 2), 180.0),
+    Dof(_J["elbow_l"], (0, 1, 2), 180.0, twist_limit_deg=95.0),
     Dof(_J["wrist_l"], (0,), hinge_range_deg=(0.0, 155.0), hinge_sign=-1.0),
     Dof(_J["hand_l"], (0, 1), 80.0),
-    Dof(_J["elbow_r"], (0, 1, 2), 180.0),
+    Dof(_J["elbow_r"], (0, 1, 2), 180.0, twist_limit_deg=95.0),
     Dof(_J["wrist_r"], (0,), hinge_range_deg=(0.0, 155.0), hinge_sign=-1.0),
     Dof(_J["hand_r"], (0, 1), 80.0),
 )
@@ -118,19 +123,19 @@ class BodyDims:
     from (a capture and its frames, or "default").
     """
 
-    pelvis_width: float = 0.220
-    pelvis_drop: float = 0.024
-    thigh: float = 0.421
-    shin: float = 0.382
-    foot: float = 0.200
-    spine: float = 0.517
-    neck: float = 0.108
-    head: float = 0.143
-    shoulder_width: float = 0.336
-    shoulder_drop: float = 0.065
-    upper_arm: float = 0.227
-    forearm: float = 0.226
-    hand: float = 0.177
+    pelvis_width: float = 0.2207
+    pelvis_drop: float = 0.0241
+    thigh: float = 0.4213
+    shin: float = 0.3817
+    foot: float = 0.2004
+    spine: float = 0.5164
+    neck: float = 0.1089
+    head: float = 0.1432
+    shoulder_width: float = 0.3354
+    shoulder_drop: float = 0.0644
+    upper_arm: float = 0.2276
+    forearm: float = 0.2263
+    hand: float = 0.1768
     r_pelvis: float = 0.09
     r_thigh: float = 0.075
     r_shin: float = 0.05
@@ -142,7 +147,7 @@ class BodyDims:
     r_upper_arm: float = 0.045
     r_forearm: float = 0.035
     r_hand: float = 0.03
-    provenance: str = "default (MakeHuman default body, rig rest joints)"
+    provenance: str = "default: the synthetic default body (bones between its rest joints); radii guessed"
 
     def __post_init__(self):
         for f in _BONE_FIELDS + _RADIUS_FIELDS:
@@ -338,6 +343,21 @@ def _rotvec(R: np.ndarray) -> np.ndarray:
     return v / s * ang
 
 
+def _limit_twist(R: np.ndarray, limit: float) -> np.ndarray:
+    """``R`` = swing @ twist about local z, with the twist clamped to ``limit`` radians."""
+    w = np.sqrt(max(0.0, 1.0 + np.trace(R))) / 2
+    if w < 1e-6:
+        return R
+    qz = (R[1, 0] - R[0, 1]) / (4 * w)
+    twist = 2 * np.arctan2(qz, w)
+    twist = (twist + np.pi) % (2 * np.pi) - np.pi
+    if abs(twist) <= limit:
+        return R
+    Tz = rotation_about((0.0, 0.0, 1.0), twist)
+    swing = R @ Tz.T
+    return swing @ rotation_about((0.0, 0.0, 1.0), float(np.sign(twist) * limit))
+
+
 def clamp_pose(pose: Pose) -> Pose:
     """``pose`` with every joint rotation inside its anatomical limits (:data:`DOF`).
 
@@ -367,7 +387,10 @@ def clamp_pose(pose: Pose) -> Pose:
         lim = np.radians(d.limit_deg)
         if ang > lim:
             v *= lim / ang
-        rot[j] = rotation_about(v, float(np.linalg.norm(v)))
+        R = rotation_about(v, float(np.linalg.norm(v)))
+        if d.twist_limit_deg < 180.0:
+            R = _limit_twist(R, np.radians(d.twist_limit_deg))
+        rot[j] = R
     return Pose(pose.root_m.copy(), rot)
 
 

@@ -1,0 +1,114 @@
+"""One frame's body estimate: hypotheses, fit, and its RESULT.json fields.
+
+The frame's labelled skeleton (paper 2.3.2c) and polyline joints (2.4) give the
+start poses (:func:`volcap.body.sides.start_poses`); each is fitted
+(:func:`volcap.body.fit.fit_pose`) and the lowest cost wins. A tracked frame
+(:mod:`volcap.body.tracking`) adds the start predicted from the previous frames.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from volcap.body.data import frame_data
+from volcap.body.fit import BodyFitParams, FitResult, fit_pose
+from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_poses
+from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose
+
+__all__ = ["fit_frame", "body_fields", "interior_angles"]
+
+_J = {n: i for i, n in enumerate(JOINTS)}
+#: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
+_ANGLES = {
+    "hip_l": ("pelvis", "knee_l"), "knee_l": ("hip_l", "ankle_l"), "ankle_l": ("knee_l", "foot_l"),
+    "hip_r": ("pelvis", "knee_r"), "knee_r": ("hip_r", "ankle_r"), "ankle_r": ("knee_r", "foot_r"),
+    "chest": ("pelvis", "neck"), "neck": ("chest", "head_top"),
+    "shoulder_l": ("chest", "elbow_l"), "elbow_l": ("shoulder_l", "wrist_l"),
+    "wrist_l": ("elbow_l", "hand_l"),
+    "shoulder_r": ("chest", "elbow_r"), "elbow_r": ("shoulder_r", "wrist_r"),
+    "wrist_r": ("elbow_r", "hand_r"),
+}
+
+
+def _prior(named: dict) -> dict:
+    return {_J[n]: np.asarray(p, float) for n, p in named.items() if n in PRIOR_JOINTS}
+
+
+def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
+              params: BodyFitParams | None = None, *, start: Pose | None = None,
+              hypotheses: bool = True) -> tuple[FitResult, int]:
+    """Fit the body to one frame; the best of its hypotheses.
+
+    Parameters
+    ----------
+    skeleton, graph, labels
+        The frame's :class:`volcap.skeleton.skeletonize.Skeleton`, branch graph and
+        branch labels (id -> Table 1 label).
+    joints : dict
+        The paper's polyline joints (``_a``/``_b`` names), metres.
+    dims : BodyDims
+    params : BodyFitParams, optional
+    start : Pose, optional
+        A predicted start (tracking); its limbs' sides come from its root frame.
+    hypotheses : bool
+        Also fit the two facing hypotheses from the polyline joints (always when
+        no ``start``).
+
+    Returns
+    -------
+    fit : FitResult
+        The lowest-cost fit.
+    n_fits : int
+        How many starts were fitted.
+    """
+    params = params or BodyFitParams()
+    data = frame_data(skeleton, graph, labels, n_voxels=params.n_voxels,
+                      n_skeleton=params.n_skeleton)
+    fits = []
+    if start is not None:
+        sides = limb_sides(joints, start.rotations[0])
+        named = side_joint_names(joints, sides)
+        fits.append(fit_pose(start, dims, data, sides, params, _prior(named)))
+    if hypotheses or start is None:
+        for pose, sides, named in start_poses(joints, data.all_voxels, dims):
+            fits.append(fit_pose(pose, dims, data, sides, params, _prior(named)))
+    return min(fits, key=lambda f: f.cost), len(fits)
+
+
+def interior_angles(positions: np.ndarray) -> dict[str, float]:
+    """Interior angle (degrees, 180 = straight) at every inner joint of the body."""
+    out = {}
+    for j, (a, b) in _ANGLES.items():
+        u = positions[_J[a]] - positions[_J[j]]
+        v = positions[_J[b]] - positions[_J[j]]
+        nu, nv = np.linalg.norm(u), np.linalg.norm(v)
+        if nu > 1e-9 and nv > 1e-9:
+            out[j] = float(np.degrees(np.arccos(np.clip(u @ v / (nu * nv), -1, 1))))
+    return out
+
+
+def body_fields(fit: FitResult) -> dict:
+    """The RESULT.json frame fields of a body fit (docs/formats.md, "body mode").
+
+    ``joints`` (20 names, metres), ``angles`` (degrees), ``confidence`` (0-1 per
+    joint), ``residual_m`` (RMS of the data residuals), ``sides`` (A/B label ->
+    l/r), and ``pose``: ``root_m`` and ``rotations``, bone name -> quaternion
+    ``[w, x, y, z]`` of that bone's rotation in its parent bone's frame (``root``:
+    the body frame in the world; rest offsets from the ``body`` record).
+    """
+    q = Rotation.from_matrix(fit.pose.rotations).as_quat()  # x, y, z, w
+    wxyz = np.concatenate([q[:, 3:], q[:, :3]], axis=1)
+    rots = {"root": np.round(wxyz[0], 6).tolist()}
+    for j in range(1, len(JOINTS)):
+        rots[BONE_NAMES[j]] = np.round(wxyz[j], 6).tolist()
+    return {
+        "joints": {n: [round(float(v), 5) for v in fit.positions[i]] for i, n in enumerate(JOINTS)},
+        "angles": {n: round(a, 2) for n, a in interior_angles(fit.positions).items()},
+        "confidence": {n: float(fit.confidence[i]) for i, n in enumerate(JOINTS)},
+        "residual_m": round(float(fit.rms_m), 5),
+        "sides": dict(fit.sides),
+        "pose": {"root_m": [round(float(v), 5) for v in fit.pose.root_m], "rotations": rots,
+                 "parents": {n: (JOINTS[PARENT[i]] if PARENT[i] >= 0 else None)
+                             for i, n in enumerate(JOINTS)}},
+    }
