@@ -26,9 +26,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from volcap.body._fit_kernel import lm_fit_kernel
 from volcap.body.data import FrameData, signed_inside
 from volcap.body.skeleton import (
     DOF,
+    END_BONES,
     JOINTS,
     PARENT,
     BodyDims,
@@ -271,8 +273,61 @@ def _step(pose: Pose, delta: np.ndarray) -> Pose:
     return clamp_pose(Pose(pose.root_m + delta[0:3], rot))
 
 
+def _limit_arrays():
+    kind = np.zeros(_N, np.int64)
+    locked = np.ones((_N, 3), np.bool_)
+    limit = np.full(_N, np.pi)
+    hax = np.zeros(_N, np.int64)
+    hsign = np.ones(_N)
+    lo = np.zeros(_N)
+    hi = np.zeros(_N)
+    twist = np.full(_N, np.pi)
+    for d in DOF:
+        j = d.joint
+        locked[j] = [k not in d.axes for k in range(3)]
+        limit[j] = np.radians(d.limit_deg)
+        twist[j] = np.radians(d.twist_limit_deg) if d.twist_limit_deg < 180 else np.pi
+        if d.hinge_range_deg is not None:
+            kind[j] = 2
+            hax[j] = d.axes[0]
+            hsign[j] = d.hinge_sign
+            lo[j], hi[j] = np.radians(d.hinge_range_deg)
+        else:
+            kind[j] = 1
+    end = np.zeros(_N, np.bool_)
+    end[list(END_BONES)] = True
+    return (np.array(PARENT, np.int64), end, np.array([j for j, _ in _DOFS], np.int64),
+            np.array([a for _, a in _DOFS], np.int64), ANCESTORS, kind, locked, limit, hax,
+            hsign, lo, hi, twist)
+
+
+#: The kinematic tree and its limits as the arrays the compiled kernel takes.
+_TREE = _limit_arrays()
+
+
+def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: BodyFitParams,
+                  prior: dict | None):
+    parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
+    idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
+    tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
+    w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
+                  params.inside_fraction])
+    vox = np.ascontiguousarray(data.voxels, float).reshape(-1, 3)
+    skel = np.ascontiguousarray(data.skel, float).reshape(-1, 3)
+    root, rots, cost, rms, it = lm_fit_kernel(
+        np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
+        radii, parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist,
+        vox, np.ascontiguousarray(av, np.bool_).reshape(len(vox), -1), skel,
+        np.ascontiguousarray(ak, np.bool_).reshape(len(skel), -1),
+        np.ascontiguousarray(data.inside_m, float), np.asarray(data.origin, float),
+        float(data.pitch), idx, tgt, w, int(max(1, params.axis_samples)), int(params.iterations),
+        float(params.damping), float(params.tol))
+    return Pose(root, rots), float(cost), float(rms), int(it)
+
+
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
-             params: BodyFitParams | None = None, prior: dict | None = None) -> FitResult:
+             params: BodyFitParams | None = None, prior: dict | None = None, *,
+             compiled: bool = True) -> FitResult:
     """Levenberg-Marquardt from ``init`` (module docstring).
 
     Parameters
@@ -287,6 +342,9 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     params : BodyFitParams, optional
     prior : dict, optional
         Joint index -> target position of the weak prior.
+    compiled : bool
+        Run the numba kernel (default); False runs the same iteration in numpy
+        through :func:`residuals` (the readable reference, ~100x slower).
 
     Returns
     -------
@@ -301,6 +359,11 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     offsets = rest_offsets(dims)
     radii = dims.radii()
     av, ak = data.allowed(sides)
+    if compiled:
+        pose, cost, rms, it = _fit_compiled(init, offsets, radii, data, av, ak, params, prior)
+        pos, _ = forward_kinematics(pose, offsets)
+        return FitResult(pose, pos, cost, rms, _confidence(pos, radii, data, ak, dims), it,
+                         dict(sides))
     pose = clamp_pose(init)
     r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior)
     cost = float(r @ r)

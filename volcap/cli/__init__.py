@@ -11,6 +11,7 @@ COMMANDS = {
     "carve": "carve one frame of a capture directory into a voxel volume (NPZ)",
     "skeleton": "clean up and thin a volume, write its attributed skeleton graph (JSON)",
     "estimate": "estimate body-part labels and joints for frames of a capture",
+    "calibrate": "measure the subject's bone lengths and radii from a capture (body.yaml)",
     "eval": "evaluate an estimate against the capture's synthetic ground truth",
 }
 

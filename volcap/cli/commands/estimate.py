@@ -15,6 +15,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from volcap.body.skeleton import read_body
 from volcap.cli.tools import CLIError
 from volcap.defaults import default_mgdb
 from volcap.estimate import estimate_capture
@@ -57,6 +58,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--min-views", type=int, default=6, metavar="M",
                    help="keep voxels seen by >= M cameras and inside every silhouette that sees "
                         "them (default 6; 0 = all cameras must see a voxel, the paper's rule)")
+    p.add_argument("--joints", choices=("body", "polyline"), default="body",
+                   help="body: the articulated body fitted to the labelled hull, all 20 joints "
+                        "with _l/_r sides (default); polyline: the paper's polyline joints, _a/_b")
+    p.add_argument("--body", metavar="BODY.yaml", default=None,
+                   help="the subject's body (from `volcap calibrate`); default: calibrate from "
+                        "up to 24 of the selected frames first")
+    track = p.add_mutually_exclusive_group()
+    track.add_argument("--track", dest="track", action="store_true", default=None,
+                       help="carry the body from frame to frame (default when the capture has "
+                            "an fps and the frames are at most 0.25 s apart)")
+    track.add_argument("--no-track", dest="track", action="store_false",
+                       help="fit every frame on its own")
     p.add_argument("--quiet", action="store_true",
                    help="no progress bar (it is shown only when stderr is a terminal)")
     p.epilog = EPILOG
@@ -80,7 +93,9 @@ def run(args) -> int:
     db = load_database(db_path)
     config = PipelineConfig(pitch=args.pitch, cleanup=not args.no_cleanup,
                             method=args.method, prune=not args.no_prune,
-                            min_views=args.min_views or None, k3=args.k3)
+                            min_views=args.min_views or None, k3=args.k3,
+                            joint_mode=args.joints)
+    dims = read_body(args.body) if args.body else None
     if fig_dir:
         fig_dir.mkdir(parents=True, exist_ok=True)
 
@@ -96,7 +111,8 @@ def run(args) -> int:
             bar.set_postfix(ok=done - failed, failed=failed)
 
         result = estimate_capture(capture, db, config, frames=frames, source=args.source,
-                                  progress=progress, on_frame=figures if fig_dir else None)
+                                  progress=progress, on_frame=figures if fig_dir else None,
+                                  dims=dims, track=args.track)
     atomic_write_text(args.out, json.dumps(result.to_json_dict(), indent=1))
     failed = [f for f in result.frames if not f.ok]
     print(f"wrote {args.out}: {len(result.frames)} frames, {result.n_estimated} estimated, "
