@@ -25,8 +25,9 @@ from volcap.mgdb.database import create_database, load_database
 from volcap.pipeline import FrameResult, Pipeline, PipelineConfig, check_k3, empty_hull_reason
 
 RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topology", "cost",
-               "margin", "suggestions", "joints", "angles", "branches", "edges", "junctions",
-               "timings_ms"]
+               "margin", "suggestions", "joints", "angles", "confidence", "residual_m", "sides",
+               "pose", "joint_mode", "fits", "tracked", "recovered", "polyline", "branches",
+               "edges", "junctions", "timings_ms"]
 
 
 @pytest.fixture(scope="module")

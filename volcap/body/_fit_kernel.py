@@ -189,7 +189,7 @@ def _signed(y, inside, origin, pitch, voxels):
 
 @njit(cache=True)
 def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, anc,
-               voxels, av, skel, ak, inside, origin, pitch, prior_idx, prior_tgt, w, nsamp):
+               voxels, av, skel, ak, inside, origin, pitch, prior_idx, prior_tgt, prior_w, w, nsamp):
     """Cost, data sum of squares and count, J^T J, J^T r at a pose."""
     P = 6 + dof_joint.shape[0]
     A = np.zeros((P, P))
@@ -274,8 +274,8 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
     # weak prior towards the polyline joints
     npr = prior_idx.shape[0]
     if npr:
-        sc = w[3] / np.sqrt(npr)
         for i in range(npr):
+            sc = w[3] * prior_w[i] / np.sqrt(npr)
             jj = prior_idx[i]
             for q in range(3):
                 n[:] = 0.0
@@ -312,14 +312,14 @@ def _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit, hinge_ax
 @njit(cache=True)
 def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, anc,
                   kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
-                  voxels, av, skel, ak, inside, origin, pitch, prior_idx, prior_tgt, w, nsamp,
-                  iterations, damping, tol):
+                  voxels, av, skel, ak, inside, origin, pitch, prior_idx, prior_tgt, prior_w, w,
+                  nsamp, iterations, damping, tol):
     """Levenberg-Marquardt from (root, rots); returns root, rots, cost, data RMS, iterations."""
     rots = rots.copy()
     _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint,
                                      dof_axis, anc, voxels, av, skel, ak, inside, origin, pitch,
-                                     prior_idx, prior_tgt, w, nsamp)
+                                     prior_idx, prior_tgt, prior_w, w, nsamp)
     lam = damping
     P = A.shape[0]
     it = 0
@@ -335,8 +335,8 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
                                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
             c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, parent, end_mask,
                                             dof_joint, dof_axis, anc, voxels, av, skel, ak,
-                                            inside, origin, pitch, prior_idx, prior_tgt, w,
-                                            nsamp)
+                                            inside, origin, pitch, prior_idx, prior_tgt, prior_w,
+                                            w, nsamp)
             if c2 < cost:
                 rel = (cost - c2) / max(cost, 1e-12)
                 root, rots, cost, dss, nd, A, g = root2, rots2, c2, d2, n2, A2, g2

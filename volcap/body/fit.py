@@ -82,6 +82,10 @@ class BodyFitParams:
         Labelled skeleton points sampled per frame.
     w_voxel, w_inside, w_skeleton, w_prior : float
         Weights of the four terms (module docstring).
+    w_tip : float
+        Extra factor of the prior at the extremities (head top, hands, feet): the
+        polyline's tips are surface points and far more accurate than its inner joints
+        (train/ 05_02: median 30 mm against 50-300 mm).
     inside_fraction : float
         ``f``: how deep inside the hull (in radii) a capsule axis should lie.
     axis_samples : int
@@ -100,6 +104,7 @@ class BodyFitParams:
     w_inside: float = 1.0
     w_skeleton: float = 1.5
     w_prior: float = 0.25
+    w_tip: float = 4.0
     inside_fraction: float = 0.5
     axis_samples: int = 3
     iterations: int = 15
@@ -246,9 +251,8 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     if prior:
         idx = np.array(sorted(prior))
         tgt = np.array([prior[i] for i in idx])
-        w = params.w_prior / np.sqrt(len(idx))
-        diff = (pos[idx] - tgt) * w
-        rs.append(diff.reshape(-1))
+        w = (params.w_prior * _prior_weights(idx, params) / np.sqrt(len(idx)))[:, None]
+        rs.append(((pos[idx] - tgt) * w).reshape(-1))
         if jacobian:
             for ax in range(3):
                 e = np.zeros((len(idx), 3))
@@ -305,11 +309,20 @@ def _limit_arrays():
 _TREE = _limit_arrays()
 
 
+#: Free extremities: their polyline joints are tips on the hull's surface.
+_TIPS = frozenset(JOINTS.index(n) for n in ("head_top", "hand_l", "hand_r", "foot_l", "foot_r"))
+
+
+def _prior_weights(idx: np.ndarray, params: BodyFitParams) -> np.ndarray:
+    return np.array([params.w_tip if int(i) in _TIPS else 1.0 for i in idx], float)
+
+
 def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: BodyFitParams,
                   prior: dict | None):
     parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
+    pw = _prior_weights(idx, params)
     w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
                   params.inside_fraction])
     vox = np.ascontiguousarray(data.voxels, float).reshape(-1, 3)
@@ -320,7 +333,7 @@ def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: B
         vox, np.ascontiguousarray(av, np.bool_).reshape(len(vox), -1), skel,
         np.ascontiguousarray(ak, np.bool_).reshape(len(skel), -1),
         np.ascontiguousarray(data.inside_m, float), np.asarray(data.origin, float),
-        float(data.pitch), idx, tgt, w, int(max(1, params.axis_samples)), int(params.iterations),
+        float(data.pitch), idx, tgt, pw, w, int(max(1, params.axis_samples)), int(params.iterations),
         float(params.damping), float(params.tol))
     return Pose(root, rots), float(cost), float(rms), int(it)
 

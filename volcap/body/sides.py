@@ -209,3 +209,4 @@ def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims) -> list[tuple[
         named = side_joint_names(joints, sides)
         out.append((initial_pose(named, R, dims, voxels), sides, named))
     return out
+
