@@ -189,7 +189,7 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
         R = np.eye(3) + np.sin(ang) * K + (1 - np.cos(ang)) * (K @ K)
         rot = pose.rotations.copy()
         rot[j] = W[p].T @ R @ W[j]
-        pose = clamp_pose(Pose(pose.root_m, rot))
+        pose = clamp_pose(Pose(pose.root_m, rot), joints=(j,))
     return pose
 
 

@@ -358,16 +358,17 @@ def _limit_twist(R: np.ndarray, limit: float) -> np.ndarray:
     return swing @ rotation_about((0.0, 0.0, 1.0), float(np.sign(twist) * limit))
 
 
-def clamp_pose(pose: Pose) -> Pose:
+def clamp_pose(pose: Pose, joints=None) -> Pose:
     """``pose`` with every joint rotation inside its anatomical limits (:data:`DOF`).
 
     Hinges keep only their axis's angle, clamped to their range; ball and two-axis
     joints lose any rotation about a locked axis and are shortened to their limit.
-    Joints without degrees of freedom (hips, clavicles) are reset to rest.
+    Joints without degrees of freedom (hips, clavicles) are reset to rest. With
+    ``joints`` (indices), only those are projected.
     """
     rot = pose.rotations.copy()
     free = {d.joint: d for d in DOF}
-    for j in range(1, len(JOINTS)):
+    for j in (range(1, len(JOINTS)) if joints is None else joints):
         d = free.get(j)
         if d is None:
             rot[j] = np.eye(3)
