@@ -96,6 +96,9 @@ class BodyFitParams:
         Initial damping (times the diagonal of J^T J).
     tol : float
         Stop when a step lowers the cost by less than this fraction.
+    arm_hypotheses : bool
+        Also fit each facing with the arms' sides exchanged (four starts instead of
+        two; train/ 05_02: the right start among the four in 9 of 12 frames).
     """
 
     n_voxels: int = 300
@@ -110,6 +113,7 @@ class BodyFitParams:
     iterations: int = 15
     damping: float = 1e-2
     tol: float = 1e-3
+    arm_hypotheses: bool = True
 
 
 @dataclass(frozen=True, eq=False)

@@ -71,7 +71,8 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
         named = side_joint_names(joints, sides)
         fits.append(fit_pose(start, dims, data, sides, params, _prior(named)))
     if hypotheses or start is None:
-        for pose, sides, named in start_poses(joints, data.all_voxels, dims):
+        for pose, sides, named in start_poses(joints, data.all_voxels, dims,
+                                              swap_arms=params.arm_hypotheses):
             fits.append(fit_pose(pose, dims, data, sides, params, _prior(named)))
     return min(fits, key=lambda f: f.cost), len(fits)
 

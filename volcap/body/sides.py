@@ -193,8 +193,12 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
     return pose
 
 
-def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims) -> list[tuple[Pose, dict, dict]]:
-    """The two facing hypotheses of a frame: (start pose, A/B sides, side-named joints).
+def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
+                swap_arms: bool = False) -> list[tuple[Pose, dict, dict]]:
+    """The facing hypotheses of a frame: (start pose, A/B sides, side-named joints).
+
+    Two (one per facing), or four with ``swap_arms``: each facing also with the arms'
+    sides exchanged (arms crossed in front of the body lie on the other side).
 
     Parameters
     ----------
@@ -205,8 +209,12 @@ def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims) -> list[tuple[
     """
     out = []
     for R in root_frames(joints, voxels):
-        sides = limb_sides(joints, R)
-        named = side_joint_names(joints, sides)
-        out.append((initial_pose(named, R, dims, voxels), sides, named))
+        base = limb_sides(joints, R)
+        variants = [base]
+        if swap_arms:
+            variants.append({**base, "ARM_A": base["ARM_B"], "ARM_B": base["ARM_A"]})
+        for sides in variants:
+            named = side_joint_names(joints, sides)
+            out.append((initial_pose(named, R, dims, voxels), sides, named))
     return out
 
