@@ -11,8 +11,9 @@ import pytest
 from scipy import ndimage
 
 from volcap.body.data import FrameData, allowed_bones
-from volcap.body.fit import BodyFitParams, _step, fit_pose, residuals, N_PARAMS
+from volcap.body.fit import _DOFS, N_PARAMS, BodyFitParams, _step, fit_pose, residuals
 from volcap.body.skeleton import (
+    BONE_NAMES,
     JOINTS,
     BodyDims,
     Pose,
@@ -45,7 +46,6 @@ def true_pose() -> Pose:
 
 
 def make_data(pose: Pose, dims: BodyDims, pitch=0.02, seed=0) -> FrameData:
-    from volcap.body.skeleton import BONE_NAMES
     off, radii = rest_offsets(dims), dims.radii()
     pos, _ = forward_kinematics(pose, off)
     a, b = capsules(pos, radii)
@@ -131,7 +131,6 @@ def test_analytic_jacobian_matches_finite_differences(scene):
         d[k] = h
         # the same update as a step, without the limits (the start is inside them)
         rot = start.rotations.copy()
-        from volcap.body.fit import _DOFS
         rot[0] = rotation_about(d[3:6], np.linalg.norm(d[3:6])) @ rot[0]
         for (j, ax), v in zip(_DOFS, d[6:]):
             if v:
@@ -145,7 +144,6 @@ def test_analytic_jacobian_matches_finite_differences(scene):
 
 def test_labels_restrict_the_bones():
     a = allowed_bones("ARM_A", SIDES)
-    from volcap.body.skeleton import BONE_NAMES
     names = {BONE_NAMES[s + 1] for s in np.flatnonzero(a)}
     assert names == {"clavicle_l", "upper_arm_l", "forearm_l", "hand_l"}
     both = {BONE_NAMES[s + 1] for s in np.flatnonzero(allowed_bones("BODY_LEGS", SIDES))}

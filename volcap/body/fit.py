@@ -99,6 +99,10 @@ class BodyFitParams:
     arm_hypotheses : bool
         Also fit each facing with the arms' sides exchanged (four starts instead of
         two; train/ 05_02: the right start among the four in 9 of 12 frames).
+    resolve_sides : bool
+        Refit the two best fits once when their fitted root frame gives the A/B limbs
+        other sides than their start did. Off: on train/ it moved MPJPE from 125.4 to
+        126.5 mm (05_02) and 88.2 to 85.4 mm (13_26), for up to two more fits a frame.
     """
 
     n_voxels: int = 300
@@ -114,6 +118,7 @@ class BodyFitParams:
     damping: float = 1e-2
     tol: float = 1e-3
     arm_hypotheses: bool = True
+    resolve_sides: bool = False
 
 
 @dataclass(frozen=True, eq=False)

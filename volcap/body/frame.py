@@ -74,7 +74,17 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
         for pose, sides, named in start_poses(joints, data.all_voxels, dims,
                                               swap_arms=params.arm_hypotheses):
             fits.append(fit_pose(pose, dims, data, sides, params, _prior(named)))
-    return min(fits, key=lambda f: f.cost), len(fits)
+    n = len(fits)
+    if params.resolve_sides:
+        # a fit may turn the root away from its start's facing; its limbs' labels then
+        # belong to the other sides: refit once with the sides of the fitted root frame
+        for f in sorted(fits, key=lambda f: f.cost)[:2]:
+            sides = limb_sides(joints, f.pose.rotations[0])
+            if sides != f.sides:
+                named = side_joint_names(joints, sides)
+                fits.append(fit_pose(f.pose, dims, data, sides, params, _prior(named)))
+                n += 1
+    return min(fits, key=lambda f: f.cost), n
 
 
 def interior_angles(positions: np.ndarray) -> dict[str, float]:
