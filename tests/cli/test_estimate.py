@@ -25,8 +25,12 @@ from volcap.mgdb.database import create_database, load_database
 from volcap.pipeline import FrameResult, Pipeline, PipelineConfig, check_k3, empty_hull_reason
 
 RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topology", "cost",
-               "margin", "suggestions", "joints", "angles", "branches", "edges", "junctions",
-               "timings_ms"]
+               "margin", "suggestions", "match_exact", "joints", "angles", "joint_mode", "branches",
+               "edges", "junctions", "timings_ms"]
+BODY_RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topology", "cost",
+                    "margin", "suggestions", "match_exact", "joints", "angles", "confidence",
+                    "residual_m", "sides", "pose", "joint_mode", "fits", "tracked", "recovered",
+                    "polyline", "branches", "edges", "junctions", "timings_ms"]
 
 
 @pytest.fixture(scope="module")
@@ -66,7 +70,9 @@ def test_estimate_capture_records_and_config(setup):
     assert all(f.skeleton is None for f in res.frames)
     assert (1, 2, 0) in seen and (2, 2, 0) in seen
     rec = res.frames[0].to_record()
-    assert list(rec) == RECORD_KEYS
+    assert list(rec) == RECORD_KEYS and rec["joint_mode"] == "polyline"
+    body = estimate_capture(cap, db, PipelineConfig(joint_mode="body"), frames=[0])
+    assert list(body.frames[0].to_record()) == BODY_RECORD_KEYS
     assert rec["n_voxels"] == frs[0].skeleton.volume.n_voxels
     assert "decode" in rec["timings_ms"] and "total" in rec["timings_ms"]
     doc = res.to_json_dict()
