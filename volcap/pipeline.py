@@ -121,9 +121,12 @@ class PipelineConfig:
     #: Tuned numbers of the joint fit and of limb completion (section 2.4).
     joints: JointFitParams = JointFitParams()
     #: Search nodes one database query may expand (:func:`volcap.matching.edit_distance.match`);
-    #: ``None`` = exact search however long it takes. See docs/matching.md for how
-    #: often the budget stops a query and what it costs in accuracy.
-    match_budget: int | None = None
+    #: ``None`` = exact search however long it takes. 20,000 is above every query of 61
+    #: training frames (CMU train/, every 360th frame, height x1.04, thickness x1.10;
+    #: max 19,170, median 187; ``scripts/measure_match_budget.py``), so those stay exact;
+    #: it bounds the rare graph unlike every model (a validation frame of 19 branches
+    #: took 178 s exact). docs/matching.md.
+    match_budget: int | None = 20_000
     #: ``"polyline"``: the paper's polyline joints with ``_a``/``_b`` names (section
     #: 2.4); ``"body"``: joints of the articulated body fitted to the labelled hull,
     #: with sides (:mod:`volcap.body`, our extension). Polyline is the default while
