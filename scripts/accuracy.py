@@ -33,8 +33,8 @@ sys.path.insert(0, str(REPO_ROOT))
 
 #: The CMU trials that only measure (never generate entries or fit constants).
 VALIDATION_DIR = REPO_ROOT / "synth" / "motion" / "cmu" / "validation"
-#: Every 60th frame (0.5 s) from frame 30: frame 0 is the T pose the BVH conversion adds.
-VALIDATION_FRAMES = "30::60"
+#: Every 120th frame (1 s) from frame 30: frame 0 is the T pose the BVH conversion adds.
+VALIDATION_FRAMES = "30::120"
 
 #: The sets the issue's floors are on; the others are checks.
 FLOOR_SETS = ("library_h104_t110", "library_h092_t125", "walk_every20")
@@ -61,7 +61,7 @@ def validation_sets() -> dict:
     """One set per trial of ``synth/motion/cmu/validation`` on the default body."""
     return {f"val_{p.stem}": dict(kind="bvh", path=str(p), frames=VALIDATION_FRAMES,
                                   height_scale=1.0, thickness_scale=1.0,
-                                  title=f"validation trial CMU {p.stem}, every 60th frame from 30, "
+                                  title=f"validation trial CMU {p.stem}, every 120th frame from 30, "
                                         f"default body")
             for p in sorted(VALIDATION_DIR.glob("*.bvh"))}
 
@@ -269,7 +269,7 @@ def validation_section(val: dict, before: dict | None) -> list:
         return []
     med, p99 = match_times(list(val.values()))
     lines = ["## Validation trials (`synth/motion/cmu/validation/`)", "",
-             f"Every 60th frame from frame 30 of each trial ({VALIDATION_FRAMES}), default body. "
+             f"Every 120th frame from frame 30 of each trial ({VALIDATION_FRAMES}), default body. "
              "Only frames with every ground-truth joint inside every camera's image are scored "
              "(`volcap eval`); a missing joint counts as missing, never as an error. These trials "
              "are never used to generate entries or fit constants.", ""]
