@@ -43,7 +43,7 @@ from synth.poses import (
     random_pose,
 )
 from synth.render import Renderer
-from synth.retarget import retarget
+from synth.retarget import apply_name_map, load_name_map, retarget
 from synth.skinning import pose_body
 from volcap.hull.cameras import studio8
 from volcap.hull.carving import Carver
@@ -73,6 +73,7 @@ class WorkUnit:
     bvh: str | None = None
     frame: int | None = None
     jitter_deg: float = 0.0
+    name_map: str | None = None   # BVH name-map file (synth.retarget.load_name_map)
 
     @property
     def key(self) -> str:
@@ -84,7 +85,7 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
                bvh: str | None = None, frames: Iterable[int] = (),
                height_scales=(1.0,), thickness_scales=(1.0,), pitch: float = 0.02,
                prune: bool = True, variants: int = 0, jitter_deg: float = 8.0,
-               mix: bool = False) -> list[WorkUnit]:
+               mix: bool = False, name_map: str | None = None) -> list[WorkUnit]:
     """All work units, in a deterministic order, for every body shape requested.
 
     ``variants`` jittered copies of every library pose (:func:`synth.poses.jitter_pose`,
@@ -105,7 +106,8 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
     base += [dict(kind="random", name=f"random-{seed}-{i}", seed=seed, index=i) for i in range(random_n)]
     if bvh:
         stem = Path(bvh).stem
-        base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(bvh), frame=int(f)) for f in frames]
+        base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(bvh), frame=int(f), name_map=name_map)
+                 for f in frames]
     return [WorkUnit(height_scale=float(h), thickness_scale=float(t), pitch=pitch, prune=prune, **b)
             for h in height_scales for t in thickness_scales for b in base]
 
@@ -165,10 +167,15 @@ def _unit_pose(unit: WorkUnit, body):
         rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0)])
         return random_pose(rng).rotations, None
     if unit.kind == "bvh":
-        key = ("bvh", unit.bvh)
+        key = ("bvh", unit.bvh, unit.name_map)
         if key not in _CACHE:
-            _CACHE[key] = read_bvh(unit.bvh)
-        return retarget(_CACHE[key], body, unit.frame)[0], None
+            motion, kw = read_bvh(unit.bvh), {}
+            if unit.name_map:
+                nm = load_name_map(unit.name_map)
+                motion, kw = apply_name_map(motion, nm), {"table": nm.table(), "units_to_m": nm.units_to_m}
+            _CACHE[key] = (motion, kw)
+        motion, kw = _CACHE[key]
+        return retarget(motion, body, unit.frame, **kw)[0], None
     raise ValueError(f"unknown work unit kind {unit.kind!r}")
 
 

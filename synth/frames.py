@@ -30,7 +30,7 @@ from .bvh import read_bvh
 from .groundtruth import voxelize
 from .poses import load_library, random_pose
 from .render import Renderer
-from .retarget import retarget
+from .retarget import apply_name_map, load_name_map, retarget
 from .skinning import pose_body
 
 __all__ = ["SynthFrame", "FrameItem", "render_frame", "iter_library_frames", "iter_bvh_frames",
@@ -170,7 +170,7 @@ def iter_library_frames(names=None, *, library: Mapping | None = None) -> Iterat
                         {"kind": "library", "pose": n})
 
 
-def clip_center_offset(motion, body, *, step: int = 10) -> np.ndarray:
+def clip_center_offset(motion, body, *, step: int = 10, **retarget_kw) -> np.ndarray:
     """World (x, y) shift that puts the centre of a clip's root trajectory at the origin.
 
     The studio's common field of view is about 3 m across (section 3.1); CMU trials
@@ -178,14 +178,15 @@ def clip_center_offset(motion, body, *, step: int = 10) -> np.ndarray:
     clips are centred as a whole: the motion inside the clip is kept.
     """
 
-    xy = np.array([retarget(motion, body, k, floor="none")[1][:2]
+    xy = np.array([retarget(motion, body, k, floor="none", **retarget_kw)[1][:2]
                    for k in range(0, motion.n_frames, max(1, step))])
     offset = np.zeros(3)
     offset[:2] = -(xy.min(0) + xy.max(0)) / 2
     return offset
 
 
-def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True) -> Iterator[FrameItem]:
+def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True,
+                    name_map=None) -> Iterator[FrameItem]:
     """Work items for frames of a BVH clip retargeted onto ``body``.
 
     Parameters
@@ -196,6 +197,13 @@ def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True) -> Ite
         ``"START:STOP:STEP"`` or explicit frame numbers; default every frame.
     body : synth.body.Body, optional
         Retargeting target (default: the default body).
+    center : bool
+        Shift the clip horizontally, once for all its frames, so that its root
+        trajectory is centred in the studio (:func:`clip_center_offset`); False keeps
+        the BVH's own position (``--no-recentre``). Heights are never changed here.
+    name_map : path, str or synth.retarget.NameMap, optional
+        BVH joint names -> rig joints (:func:`synth.retarget.load_name_map`) for
+        skeletons other than the two CMU namings.
 
     Yields
     ------
@@ -205,17 +213,22 @@ def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True) -> Ite
     """
 
     motion = read_bvh(path)
+    kw: dict = {}
+    if name_map is not None:
+        nm = name_map if hasattr(name_map, "joints") else load_name_map(name_map)
+        motion = apply_name_map(motion, nm)
+        kw = {"table": nm.table(), "units_to_m": nm.units_to_m}
     n = motion.n_frames
     sel = motion.frame_indices(frames) if frames is None or isinstance(frames, str) else list(frames)
     if len(sel) == 0:
         raise ValueError(f"{path}: frames {frames!r} select no frame (motion has {n} frames)")
     body = body if body is not None else load_body()
     stem = Path(path).stem
-    offset = clip_center_offset(motion, body) if center else np.zeros(3)
+    offset = clip_center_offset(motion, body, **kw) if center else np.zeros(3)
     for k in sel:
         if not 0 <= int(k) < n:
             raise ValueError(f"{path}: frame {k} out of range (motion has {n} frames)")
-        result = retarget(motion, body, int(k))
+        result = retarget(motion, body, int(k), **kw)
         # (rotations, root_translation[, root_rotation]): the root orientation may be
         # returned separately or folded into the Hips rotation
         rotations, root = result[0], np.asarray(result[1], float) + offset

@@ -26,11 +26,17 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from volcap.io.yamlio import read_yaml_mapping
+
 from .body import Body
 from .bvh import Motion
 from .skinning import pose_body
 
 __all__ = ["CMU_UNITS_TO_M", "BVH_TO_WORLD", "TABLES", "TABLE_CMU_3DSMAX", "TABLE_CMU_MB",
+           "NAME_MAP_DIR", "REQUIRED_JOINTS", "NameMap", "load_name_map", "apply_name_map",
            "detect_table", "retarget", "bvh_directions", "rotations_from_directions"]
 
 CMU_UNITS_TO_M = 0.0254 / 0.45
@@ -95,6 +101,112 @@ TABLES = {"cmu_3dsmax": TABLE_CMU_3DSMAX, "cmu_mb": TABLE_CMU_MB}
 _PELVIS = {"cmu_3dsmax": ("Hips", "Chest2", "LeftHip", "RightHip"),
            "cmu_mb": ("Hips", "Spine1", "LeftUpLeg", "RightUpLeg")}
 _RIG_PELVIS = ("Hips", "Spine1", "LeftUpLeg", "RightUpLeg")  # Spine1 *head*
+
+
+#: Shipped name maps (``cmu_mb.yaml``, ``cmu_3dsmax.yaml``, ``mixamo.yaml``).
+NAME_MAP_DIR = Path(__file__).resolve().parent / "motion" / "namemaps"
+#: Joints (MotionBuilder-friendly names) a name map must reach: the pelvis frame and
+#: the start and end of every trunk, head and limb segment that moves the skeleton.
+REQUIRED_JOINTS: tuple[str, ...] = (
+    "Hips", "Spine", "Spine1", "Neck1", "Head",
+    *(f"{s}{j}" for s in ("Left", "Right")
+      for j in ("UpLeg", "Leg", "Foot", "Arm", "ForeArm", "Hand")),
+)
+
+
+@dataclass(frozen=True)
+class NameMap:
+    """BVH joint names -> the rig's (MotionBuilder-friendly CMU) joint names.
+
+    Attributes
+    ----------
+    name : str
+    joints : dict str -> str
+        BVH joint -> rig joint (``LeftUpLeg``...); end sites follow their joint
+        (``X_End`` -> ``<map[X]>_End``).
+    segments : dict str -> (str, str)
+        Rig bone -> (start, end) rig joints, replacing the MotionBuilder table's
+        segment for that bone (skeletons whose joints sit elsewhere).
+    units_to_m : float
+        Metres per BVH unit (CMU 0.056444, Mixamo centimetres 0.01).
+    source : str
+        The YAML file.
+    """
+
+    name: str
+    joints: dict
+    segments: dict = field(default_factory=dict)
+    units_to_m: float = 1.0
+    source: str = ""
+
+    def table(self) -> dict:
+        """Rig bone -> (start, end) joints of the renamed motion (:func:`apply_name_map`)."""
+        return {**TABLE_CMU_MB, **{b: tuple(se) for b, se in self.segments.items()}}
+
+
+def load_name_map(path) -> NameMap:
+    """Read a name-map YAML file (docs/synth-body.md, *BVH name maps*).
+
+    ``path`` is a file or the name of a shipped map (``cmu_mb``, ``cmu_3dsmax``,
+    ``mixamo``, see :data:`NAME_MAP_DIR`). The file holds ``joints:`` (BVH joint:
+    rig joint), optional ``segments:`` (rig bone: [start, end]), ``units_to_m``
+    and ``name``. Raises ``ValueError`` naming the file and the key.
+    """
+    p = Path(path)
+    if not p.exists() and (NAME_MAP_DIR / f"{p.name}.yaml").is_file():
+        p = NAME_MAP_DIR / f"{p.name}.yaml"
+    if not p.is_file():
+        shipped = ", ".join(sorted(q.stem for q in NAME_MAP_DIR.glob("*.yaml")))
+        raise ValueError(f"{path}: no such name-map file (shipped: {shipped})")
+    data = read_yaml_mapping(p)
+    joints = data.get("joints")
+    if not isinstance(joints, dict) or not joints or not all(
+            isinstance(k, str) and isinstance(v, str) for k, v in joints.items()):
+        raise ValueError(f"{p}: joints: expected a mapping BVH joint name -> rig joint name")
+    targets = list(joints.values())
+    dup = sorted({t for t in targets if targets.count(t) > 1})
+    if dup:
+        raise ValueError(f"{p}: joints: several BVH joints map to {', '.join(dup)}")
+    segs = data.get("segments") or {}
+    if not isinstance(segs, dict) or not all(
+            isinstance(v, list) and len(v) == 2 and all(isinstance(x, str) for x in v)
+            for v in segs.values()):
+        raise ValueError(f"{p}: segments: expected a mapping rig bone -> [start joint, end joint]")
+    unknown = sorted(set(segs) - set(TABLE_CMU_MB))
+    if unknown:
+        raise ValueError(f"{p}: segments: unknown rig bone(s) {', '.join(unknown)}")
+    units = data.get("units_to_m", 1.0)
+    if not isinstance(units, (int, float)) or isinstance(units, bool) or not units > 0:
+        raise ValueError(f"{p}: units_to_m: expected a number > 0, got {units!r}")
+    missing = [j for j in REQUIRED_JOINTS if j not in targets]
+    if missing:
+        raise ValueError(f"{p}: joints: required rig joints not mapped: {', '.join(missing)}")
+    return NameMap(str(data.get("name") or p.stem), dict(joints),
+                   {b: tuple(v) for b, v in segs.items()}, float(units), str(p))
+
+
+def apply_name_map(motion: Motion, name_map: NameMap) -> Motion:
+    """``motion`` with its joints renamed by ``name_map`` (unmapped joints keep their name).
+
+    Raises ``ValueError`` listing the required joints the file does not provide.
+    """
+    have = set(motion.joints)
+    absent = [f"{b} (-> {r})" for b, r in name_map.joints.items()
+              if r in REQUIRED_JOINTS and b not in have]
+    if absent:
+        raise ValueError(f"{motion.source}: name map {name_map.source}: required joints not in "
+                         f"the BVH: {', '.join(absent)} (BVH joints: {', '.join(motion.joints[:12])}, ...)")
+    ren = []
+    for j, end in zip(motion.joints, motion.end_site):
+        base = j[:-4] if end and j.endswith("_End") else j
+        new = name_map.joints.get(base, base)
+        ren.append(f"{new}_End" if end and j.endswith("_End") else new)
+    clash = sorted({n for n in ren if ren.count(n) > 1})
+    if clash:
+        raise ValueError(f"{motion.source}: name map {name_map.source}: two joints would be "
+                         f"called {', '.join(clash)} (map the BVH joint of that name too)")
+    return Motion(tuple(ren), motion.parents, motion.offsets, motion.channels, motion.end_site,
+                  motion.frames, motion.frame_time, motion.source)
 
 
 def detect_table(motion: Motion) -> str:

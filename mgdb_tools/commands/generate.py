@@ -8,6 +8,7 @@ from pathlib import Path
 
 from synth.bvh import read_bvh
 from synth.poses import load_library
+from synth.retarget import apply_name_map, load_name_map
 from volcap.cli.tools import CLIError
 from volcap.io.capture import parse_frames
 from volcap.matching.edit_distance import RECOMMENDED_K3
@@ -42,6 +43,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the random poses (deterministic)")
     p.add_argument("--bvh", metavar="FILE", default=None, help="BVH motion to sample frames from")
     p.add_argument("--frames", default="0:-1:60", help="BVH frames START:STOP:STEP or a list (default every 60th)")
+    p.add_argument("--name-map", metavar="FILE|NAME", default=None,
+                   help="with --bvh: YAML map BVH joint -> rig joint for other skeletons "
+                        "(shipped: cmu_mb, cmu_3dsmax, mixamo). Entries are always posed at the "
+                        "studio centre (the database is translation invariant)")
     p.add_argument("--height-scales", type=_floats, default=[1.0], metavar="X,Y", help="body height scales")
     p.add_argument("--thickness-scales", type=_floats, default=[1.0], metavar="X,Y", help="limb thickness scales")
     p.add_argument("--pitch", type=float, default=0.02, help="voxel size in metres")
@@ -77,8 +82,15 @@ def run(args) -> int:
             if unknown:
                 raise CLIError(f"unknown pose(s) {', '.join(unknown)}; see `synth poses`")
     frames: list[int] = []
+    name_map = None
+    if args.name_map and not args.bvh:
+        raise CLIError("--name-map only applies to --bvh")
     if args.bvh:
         motion = read_bvh(args.bvh)
+        if args.name_map:
+            nm = load_name_map(args.name_map)
+            apply_name_map(motion, nm)   # unmapped required joints: one clear line, now
+            name_map = nm.source
         frames = parse_frames(args.frames, list(range(len(motion.frames))))
     if (args.variants or args.mix) and not poses:
         raise CLIError(f"{'--variants' if args.variants else '--mix'} needs --poses")
@@ -88,7 +100,7 @@ def run(args) -> int:
                        frames=frames, height_scales=args.height_scales,
                        thickness_scales=args.thickness_scales, pitch=args.pitch,
                        prune=not args.no_prune, variants=args.variants,
-                       jitter_deg=args.jitter, mix=args.mix)
+                       jitter_deg=args.jitter, mix=args.mix, name_map=name_map)
     check_k3(args.k3, "--k3")
     if args.k3 is not None and (Path(args.db) / "mgdb.yaml").exists():
         have = load_database(args.db).k3

@@ -39,6 +39,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--overwrite", action="store_true",
                         help="replace an existing capture in OUT_DIR instead of appending to it")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--name-map", metavar="FILE|NAME", default=None,
+                        help="with --bvh: YAML map BVH joint -> rig joint for other skeletons "
+                             "(shipped: cmu_mb, cmu_3dsmax, mixamo; default: detect the CMU namings)")
+    parser.add_argument("--no-recentre", action="store_true",
+                        help="with --bvh: keep the BVH's own horizontal position (default: the "
+                             "clip is shifted once so its root trajectory is centred in the studio)")
 
 
 def load_rig_arg(spec: str):
@@ -58,6 +64,8 @@ def run(args) -> int:
         raise CLIError(f"{out}: OUT_DIR exists and is a file, not a capture directory")
     if args.frames is not None and args.bvh is None:
         raise CLIError("--frames only applies to --bvh")
+    if (args.name_map is not None or args.no_recentre) and args.bvh is None:
+        raise CLIError("--name-map and --no-recentre only apply to --bvh")
     for name in ("height_scale", "thickness_scale", "pitch"):
         value = getattr(args, name)
         if not value > 0:
@@ -73,7 +81,8 @@ def run(args) -> int:
         if not Path(args.bvh).is_file():
             raise CLIError(f"--bvh: {args.bvh}: no such file")
         body = load_body(args.height_scale, args.thickness_scale)
-        items = list(fr.iter_bvh_frames(args.bvh, args.frames, body=body))
+        items = list(fr.iter_bvh_frames(args.bvh, args.frames, body=body,
+                                        center=not args.no_recentre, name_map=args.name_map))
         total = len(items)
     else:
         items, total = fr.iter_random_frames(args.random, args.seed), args.random
