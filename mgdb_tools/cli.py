@@ -10,6 +10,9 @@ DESCRIPTION = "mgdb: author, review and maintain a Model Graph Database."
 COMMANDS = {
     "generate": "generate labelled entries from synthetic poses",
     "queue": "turn captured frames into a queue of graphs awaiting labels",
+    "coverage": "which frames the database covers: true class present, cost, labels right",
+    "select": "a minimal subset of a database that keeps label accuracy on frames",
+    "fit-costs": "fit the matching weights k1, k2, k3 to part-label accuracy on frames",
     "review": "label queued graphs in a terminal UI",
     "validate": "check a database; print file: key: problem lines",
     "stats": "topologies, label counts and attribute ranges",
