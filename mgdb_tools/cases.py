@@ -17,7 +17,7 @@ docs/formats.md) or BVH files, rendered on the fly through :mod:`synth`.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import networkx as nx
@@ -91,6 +91,8 @@ class FrameCase:
         The body is inside the studio's common field of view (:class:`CaseConfig`).
     error : str or None
         Why the frame has no graph.
+    gt_joints : dict str -> (3,) ndarray
+        Ground-truth joints, world metres (``synth`` names, person's left/right).
     """
 
     source: str
@@ -103,6 +105,7 @@ class FrameCase:
     border_views: tuple = ()
     in_view: bool = True
     error: str | None = None
+    gt_joints: dict = field(default_factory=dict)
 
     @property
     def name(self) -> str:
@@ -179,8 +182,9 @@ def score_labels(case: FrameCase, labels: Mapping) -> int:
 
 
 def case_from_masks(source: str, frame: int, masks, carver, gt_volume, gt_parts, part_names,
-                    config: CaseConfig = CaseConfig()) -> FrameCase:
+                    config: CaseConfig = CaseConfig(), gt_joints=None) -> FrameCase:
     """Carve, thin and auto-label one frame (never raises for a bad frame)."""
+    joints = {k: np.asarray(v, float) for k, v in (gt_joints or {}).items()}
     border = tuple(views_at_image_border(masks))
     in_view = len(border) <= config.max_border_views
     names = tuple(part_names)
@@ -194,10 +198,11 @@ def case_from_masks(source: str, frame: int, masks, carver, gt_volume, gt_parts,
         hist = part_histograms(res.graph, gt_volume, gt_parts, len(names),
                                junctions=junction_records(res.skeleton))
         return FrameCase(str(source), int(frame), res.graph, hist, names, labels,
-                         ground_truth_topology(res.graph, labels), border, in_view)
+                         ground_truth_topology(res.graph, labels), border, in_view,
+                         gt_joints=joints)
     except Exception as exc:  # one bad frame is reported, not fatal
         return FrameCase(str(source), int(frame), None, {}, names, {}, None, border, in_view,
-                         f"{type(exc).__name__}: {exc}")
+                         f"{type(exc).__name__}: {exc}", joints)
 
 
 def iter_capture_cases(capture_dir, frames: str = "all",
@@ -212,7 +217,8 @@ def iter_capture_cases(capture_dir, frames: str = "all",
     carver = Carver(cap.rig, pitch=config.pitch)
     for f in with_gt:
         vol, parts, names = cap.gt_volume(f)
-        yield case_from_masks(str(capture_dir), f, cap.masks(f), carver, vol, parts, names, config)
+        yield case_from_masks(str(capture_dir), f, cap.masks(f), carver, vol, parts, names, config,
+                              cap.gt(f).get("joints"))
 
 
 def iter_bvh_cases(path, frames: str | None = None, *, height_scale: float = 1.0,
@@ -227,7 +233,7 @@ def iter_bvh_cases(path, frames: str | None = None, *, height_scale: float = 1.0
             fr = render_frame(renderer, body, item.rotations, root_translation=item.root_translation,
                               root_rotation=item.root_rotation, pitch=config.pitch, name=item.name)
             yield case_from_masks(str(path), item.frame_index, fr.masks, carver, fr.volume,
-                                  fr.parts, PART_NAMES, config)
+                                  fr.parts, PART_NAMES, config, fr.joints)
 
 
 def iter_cases(sources: Iterable, frames: str | None = None, *, height_scale: float = 1.0,

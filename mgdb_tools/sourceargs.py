@@ -27,11 +27,12 @@ def _positive(text: str) -> float:
     return v
 
 
-def add_source_arguments(p: argparse.ArgumentParser, *, option: str | None = None) -> None:
+def add_source_arguments(p: argparse.ArgumentParser, *, option: str | None = None,
+                         required: bool = True) -> None:
     """SOURCE... (positional, or after ``option`` such as ``--on``) and their options."""
     help_src = ("capture directories with ground truth (gt/) or BVH files, rendered on the fly")
     if option:
-        p.add_argument(option, dest="sources", nargs="+", required=True, metavar="SOURCE",
+        p.add_argument(option, dest="sources", nargs="+", required=required, metavar="SOURCE",
                        help=help_src)
     else:
         p.add_argument("sources", nargs="+", metavar="SOURCE", help=help_src)
