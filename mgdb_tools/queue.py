@@ -349,17 +349,18 @@ def queue_from_result(out_dir, capture_dir, result: dict, db=None, *, frames=Non
     db : Database or None
         Labels the runner-up suggestions (:func:`suggestions_from_record`).
     frames : iterable of int, optional
-        Only these frames of the result (default: all).
+        Only these frames of the result, queued in this order (default: all, in the
+        result's order).
     progress : callable(str), optional
         One line per frame; frames that failed in the estimate are reported and skipped.
     """
-    wanted = None if frames is None else set(int(f) for f in frames)
+    by_frame = {int(rec["frame"]): rec for rec in result["frames"]}
+    # the given order is the review order (``mgdb queue --select`` ranks frames)
+    order = list(by_frame) if frames is None else [int(f) for f in frames if int(f) in by_frame]
     k3 = (result.get("config") or {}).get("k3")
     capture_dir = Path(capture_dir)
-    for rec in result["frames"]:
-        frame = int(rec["frame"])
-        if wanted is not None and frame not in wanted:
-            continue
+    for frame in order:
+        rec = by_frame[frame]
         item_id = item_id_for(capture_dir, frame)
         if rec.get("error") or "branches" not in rec:
             line = f"{item_id}: skipped: the estimate failed: {rec.get('error', 'no branches')}"
