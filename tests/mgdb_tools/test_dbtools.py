@@ -203,3 +203,13 @@ def test_queue_select_orders_the_queue(db, capture, tmp_path):
     assert items[0].source["frame"] == 2
     assert main(["queue", str(capture), "--out", str(q), "--select", "uncertain",
                  "--budget", "2"]) == 2
+
+
+def test_bad_sources_are_one_line_errors(db, tmp_path, capsys):
+    assert main(["coverage", str(db), str(tmp_path / "nope"), "--quiet"]) == 2
+    assert "no such capture directory or BVH file" in capsys.readouterr().err
+    (tmp_path / "x.txt").write_text("hi")
+    assert main(["select", str(db), "--out", str(tmp_path / "s"), "--size", "1", "--on",
+                 str(tmp_path / "x.txt"), "--quiet"]) == 2
+    assert "expected a capture directory or a .bvh file" in capsys.readouterr().err
+    assert not (tmp_path / "s").exists()
