@@ -12,7 +12,9 @@ class make the plain margin small without making the labels uncertain.
 Frames are ranked by ratio, highest first, and a frame whose graph is within
 ``dedupe_cost`` of one already picked is skipped (consecutive frames of a
 capture are near duplicates; ``mgdb generate`` would not store both either).
-``random`` picks uniformly, for comparison.
+``random`` picks uniformly, ``margin`` (lowest runner-up margin first) and ``cost``
+(highest best cost first) are the plain criteria; all three for comparison
+(docs/authoring-loop.md).
 
 References
 ----------
@@ -33,7 +35,9 @@ from volcap.matching.edit_distance import graph_edit_distance, match
 
 __all__ = ["FrameScore", "CRITERIA", "score_graph", "score_record", "select_frames"]
 
-CRITERIA = ("uncertain", "random")
+#: ``uncertain`` (the ratio test, the default); ``margin`` (lowest runner-up margin)
+#: and ``cost`` (highest best cost), the plain criteria, for comparison; ``random``.
+CRITERIA = ("uncertain", "margin", "cost", "random")
 
 
 @dataclass(frozen=True)
@@ -96,9 +100,9 @@ def select_frames(scores: Sequence[FrameScore], budget: int, criterion: str = "u
     ----------
     scores : sequence of FrameScore
     budget : int
-    criterion : {"uncertain", "random"}
+    criterion : {"uncertain", "margin", "cost", "random"}
     graphs : dict frame -> networkx.Graph, optional
-        With graphs, "uncertain" skips a frame within ``dedupe_cost`` (edit cost with
+        With graphs, every criterion but "random" skips a frame within ``dedupe_cost`` (edit cost with
         weights ``k1``, ``k2``, ``k3``) of a frame already picked.
     seed : int
         Seed of "random".
@@ -112,7 +116,10 @@ def select_frames(scores: Sequence[FrameScore], budget: int, criterion: str = "u
         rng = np.random.default_rng(seed)
         idx = rng.permutation(len(scores))[:budget]
         return [scores[i] for i in idx]
-    ranked = sorted(scores, key=lambda s: (-s.ratio, -s.cost, s.frame))
+    keys = {"uncertain": lambda s: (-s.ratio, -s.cost, s.frame),
+            "margin": lambda s: (math.inf if math.isnan(s.margin) else s.margin, -s.cost, s.frame),
+            "cost": lambda s: (-s.cost, s.frame)}
+    ranked = sorted(scores, key=keys[criterion])
     picked: list[FrameScore] = []
     for s in ranked:
         if len(picked) >= budget:

@@ -29,7 +29,8 @@ def add_arguments(parser):
     parser.add_argument("--select", choices=CRITERIA, default=None,
                         help="queue only --budget frames: the matcher's least certain first "
                              "(ratio of the best cost to the best other class's, near 1 first; "
-                             "near-duplicate graphs skipped) or a random sample")
+                             "near-duplicate graphs skipped); margin (lowest first) and cost "
+                             "(highest first) are the plain criteria; random: a sample")
     parser.add_argument("--budget", type=int, default=None, metavar="N",
                         help="number of frames --select picks")
     parser.add_argument("--seed", type=int, default=0, help="seed of --select random")
@@ -52,8 +53,8 @@ def _selected(args, scores, graphs, db):
 def run(args) -> int:
     if (args.select is None) != (args.budget is None):
         raise CLIError("--select and --budget go together")
-    if args.select == "uncertain" and not args.db and not args.result:
-        raise CLIError("--select uncertain needs the matcher: give --db DB (or --result)")
+    if args.select not in (None, "random") and not args.db and not args.result:
+        raise CLIError(f"--select {args.select} needs the matcher: give --db DB (or --result)")
     db = load_database(args.db) if args.db else None
     capture = open_capture(args.capture)
     if args.result:
@@ -81,7 +82,7 @@ def run(args) -> int:
                     graphs[f] = pipe.skeleton(capture.masks(f)).graph
                 except Exception as exc:  # one bad frame must not lose the others
                     _say(f"frame {f}: failed: {type(exc).__name__}: {exc}")
-            if args.select == "uncertain":
+            if args.select != "random":
                 scores = [score_graph(f, g, db) for f, g in graphs.items()]
             else:
                 scores = [score_graph(f, g, db) if db is not None else _unscored(f)
