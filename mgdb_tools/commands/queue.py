@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import sys
 
+from tqdm import tqdm
+
 from mgdb_tools.queue import (build_queue, graph_from_record, queue_from_result, queue_results)
 from mgdb_tools.uncertainty import CRITERIA, FrameScore, score_graph, score_record, select_frames
 from volcap.cli.tools import CLIError
@@ -77,7 +79,7 @@ def run(args) -> int:
         if args.select:
             pipe = Pipeline(capture.rig, None)
             graphs = {}
-            for f in frames:
+            for f in tqdm(frames, desc="skeletons", unit="frame", file=sys.stderr):
                 try:
                     graphs[f] = pipe.skeleton(capture.masks(f)).graph
                 except Exception as exc:  # one bad frame must not lose the others
