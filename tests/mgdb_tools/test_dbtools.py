@@ -187,6 +187,9 @@ def test_uncertain_selection_ranks_by_ratio_and_skips_duplicates(cases):
               FrameScore(2, 0.1, 0.9, 1.0, 0.1)]
     picked = select_frames(scores, 2, "uncertain", graphs=g)
     assert [s.frame for s in picked] == [0, 2]     # frame 1 is frame 0 again
+    assert [s.frame for s in select_frames(scores, 3, "cost", graphs=g)] == [0, 2]
+    low = FrameScore(3, 0.05, 0.01, 0.06, 0.05 / 0.06)
+    assert select_frames([*scores, low], 1, "margin")[0].frame == 3
     rnd = select_frames(scores, 2, "random", seed=1)
     assert len({s.frame for s in rnd}) == 2
     with pytest.raises(ValueError, match="--budget"):
