@@ -37,7 +37,7 @@ from volcap.mgdb.database import graph_path, read_header
 
 from .candidates import FrameCandidates
 
-__all__ = ["Selection", "greedy_select", "prefix_for_loss", "write_subset", "curve_table",
+__all__ = ["OBJECTIVES", "Selection", "candidate_value", "greedy_select", "prefix_for_loss", "write_subset", "curve_table",
            "curve_png"]
 
 
@@ -63,8 +63,21 @@ class Selection:
         return None
 
 
+#: What a frame's match is worth: ``labels`` counts its right voxels; ``labels+topology``
+#: counts them only when the matched class is the frame's true class as well (part
+#: labels forgive a wrong class whose composite labels cover the right parts).
+OBJECTIVES = ("labels", "labels+topology")
+
+
+def candidate_value(c, objective: str = "labels") -> int:
+    """Voxels a candidate gets right under ``objective`` (see :data:`OBJECTIVES`)."""
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective: expected one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    return c.correct if objective == "labels" or c.topology_ok else 0
+
+
 def greedy_select(frames: Sequence[FrameCandidates], *, max_size: int | None = None,
-                  progress=None) -> Selection:
+                  objective: str = "labels", progress=None) -> Selection:
     """Greedy forward selection of entries by marginal gain in label accuracy (lazy).
 
     Parameters
@@ -73,6 +86,8 @@ def greedy_select(frames: Sequence[FrameCandidates], *, max_size: int | None = N
         Each frame's top-K candidates in the full database.
     max_size : int, optional
         Stop after this many entries (default: when no entry gains any more).
+    objective : {"labels", "labels+topology"}
+        What a frame's match is worth (:data:`OBJECTIVES`); accuracies are of that value.
     progress : callable(size, accuracy), optional
 
     Returns
@@ -80,11 +95,11 @@ def greedy_select(frames: Sequence[FrameCandidates], *, max_size: int | None = N
     Selection
     """
     total = sum(fc.case.total for fc in frames)
-    full = sum(fc.best.correct for fc in frames if fc.best is not None)
+    full = sum(candidate_value(fc.best, objective) for fc in frames if fc.best is not None)
     occ: dict[str, list[tuple[int, int, int]]] = {}   # entry -> [(frame, rank, correct)]
     for f, fc in enumerate(frames):
         for r, c in enumerate(fc.candidates):
-            occ.setdefault(c.model_id, []).append((f, r, c.correct))
+            occ.setdefault(c.model_id, []).append((f, r, candidate_value(c, objective)))
     rank = [len(fc.candidates) for fc in frames]       # rank of the frame's pick (K = none)
     value = [0] * len(frames)
 

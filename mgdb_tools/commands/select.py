@@ -12,7 +12,8 @@ from volcap.io.atomic import atomic_write_text
 from volcap.mgdb.database import load_database
 
 from ..candidates import pooled_accuracy, rank_all
-from ..select import curve_png, curve_table, greedy_select, prefix_for_loss, write_subset
+from ..select import (OBJECTIVES, curve_png, curve_table, greedy_select, prefix_for_loss,
+                      write_subset)
 from ..sourceargs import add_source_arguments, cases_from_args
 
 
@@ -27,6 +28,9 @@ def add_arguments(p):
     add_source_arguments(p, option="--on")
     p.add_argument("-k", type=int, default=30, metavar="K",
                    help="candidates ranked per frame in the full database (default 30)")
+    p.add_argument("--objective", choices=OBJECTIVES, default="labels",
+                   help="labels: part-label accuracy (default); labels+topology: a frame's "
+                        "voxels count only when the matched class is right too")
     p.add_argument("--png", metavar="CURVE.png", default=None, help="accuracy vs size plot")
     p.add_argument("--table", metavar="CURVE.tsv", default=None,
                    help="write the whole curve: size, accuracy (tab-separated)")
@@ -47,28 +51,30 @@ def run(args) -> int:
                disable=True if args.quiet else None)
     ranked = rank_all(cases, db, k=args.k, progress=lambda i, n, c: bar.update(1))
     bar.close()
-    sel = greedy_select(ranked)
+    sel = greedy_select(ranked, objective=args.objective)
     n = min(args.size, len(sel.order)) if args.size is not None else prefix_for_loss(sel, args.max_loss)
     if n == 0:
         raise CLIError("no entry of the database labels any voxel of these frames right")
     ids = sorted(sel.order[:n])
     note = {"from": str(args.db), "sources": [str(s) for s in args.sources],
             "frames": len(cases), "algorithm": f"greedy forward selection, lazy (CELF), top-{args.k}",
+            "objective": args.objective,
             "size": n, "predicted_accuracy": round(sel.accuracy[n - 1], 5),
             "full_accuracy": round(sel.full_accuracy, 5),
             "date": datetime.now(timezone.utc).isoformat(timespec="seconds")}
     write_subset(args.db, ids, args.out, note=note)
     small = load_database(args.out)
     measured = pooled_accuracy(rank_all(cases, small, k=2))
-    print(f"{args.db}: {len(db.graphs)} entries, part-label accuracy {100 * sel.full_accuracy:.2f} % "
+    what = "part-label accuracy" if args.objective == "labels" else "labels with the right class"
+    print(f"{args.db}: {len(db.graphs)} entries, {what} {100 * sel.full_accuracy:.2f} % "
           f"on {len(cases)} frames ({sel.total_voxels} skeleton voxels)")
     print(f"greedy forward selection (lazy: {sel.evaluations} gain evaluations for "
           f"{len(sel.order)} steps over {len({c.model_id for fc in ranked for c in fc.candidates})} candidates)")
     print(f"{'entries':>8}  {'accuracy':>9}  {'loss':>7}")
     for size, acc in curve_table(sel):
         print(f"{size:8d}  {100 * acc:8.2f} %  {100 * (sel.full_accuracy - acc):+6.2f}")
-    print(f"{args.out}: {n} entries, accuracy {100 * sel.accuracy[n - 1]:.2f} % predicted, "
-          f"{100 * measured:.2f} % measured with the matcher")
+    print(f"{args.out}: {n} entries, {what} {100 * sel.accuracy[n - 1]:.2f} % predicted; "
+          f"part-label accuracy {100 * measured:.2f} % measured with the matcher")
     if args.table:
         atomic_write_text(args.table, "entries\taccuracy\n" + "".join(
             f"{i + 1}\t{a:.6f}\n" for i, a in enumerate(sel.accuracy)))

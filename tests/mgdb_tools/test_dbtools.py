@@ -216,3 +216,12 @@ def test_bad_sources_are_one_line_errors(db, tmp_path, capsys):
                  str(tmp_path / "x.txt"), "--quiet"]) == 2
     assert "expected a capture directory or a .bvh file" in capsys.readouterr().err
     assert not (tmp_path / "s").exists()
+
+
+def test_the_topology_objective_prefers_the_right_class():
+    case = FrameCase("s", 0, None, {0: np.array([10])}, ("p",), {}, None)
+    # "w" covers the parts (composite labels) but is the wrong class; "r" is right, 8 of 10
+    fc = FrameCandidates(case, (Candidate("w", 0.1, "W", 10, False), Candidate("r", 0.2, "R", 8, True)))
+    assert greedy_select([fc]).order == ("w",)
+    sel = greedy_select([fc], objective="labels+topology")
+    assert sel.order == ("r",) and sel.accuracy == (0.8,) and sel.full_accuracy == 0.0
