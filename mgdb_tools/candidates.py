@@ -20,8 +20,14 @@ from volcap.matching.edit_distance import graph_edit_distance, label_branches, m
 
 from .cases import FrameCase, score_labels
 
-__all__ = ["Candidate", "FrameCandidates", "labels_for", "rank_candidates", "rank_all",
-           "pooled_accuracy"]
+__all__ = [
+    "Candidate",
+    "FrameCandidates",
+    "labels_for",
+    "pooled_accuracy",
+    "rank_all",
+    "rank_candidates",
+]
 
 
 @dataclass(frozen=True)

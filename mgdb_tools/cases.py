@@ -34,11 +34,25 @@ from volcap.hull.carving import Carver
 from volcap.io.capture import open_capture, parse_frames
 from volcap.labels import LABELS
 from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
-from volcap.pipeline import (PipelineConfig, carve_hull, junction_records, skeleton_stages,
-                             views_at_image_border)
+from volcap.pipeline import (
+    PipelineConfig,
+    carve_hull,
+    junction_records,
+    skeleton_stages,
+    views_at_image_border,
+)
 
-__all__ = ["CaseConfig", "FrameCase", "SourceError", "part_histograms", "score_labels",
-           "case_from_masks", "iter_capture_cases", "iter_bvh_cases", "iter_cases"]
+__all__ = [
+    "CaseConfig",
+    "FrameCase",
+    "SourceError",
+    "case_from_masks",
+    "iter_bvh_cases",
+    "iter_capture_cases",
+    "iter_cases",
+    "part_histograms",
+    "score_labels",
+]
 
 
 class SourceError(VolcapError):

@@ -35,8 +35,15 @@ from volcap.matching.edit_distance import graph_edit_distance, match
 from .candidates import labels_for
 from .cases import FrameCase, score_labels
 
-__all__ = ["FitConfig", "Trial", "CostFit", "candidate_pools", "evaluate_weights", "fit_costs",
-           "OBJECTIVES"]
+__all__ = [
+    "OBJECTIVES",
+    "CostFit",
+    "FitConfig",
+    "Trial",
+    "candidate_pools",
+    "evaluate_weights",
+    "fit_costs",
+]
 
 OBJECTIVES = ("labels", "extremities")
 

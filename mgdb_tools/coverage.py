@@ -27,8 +27,13 @@ from volcap.labels import canonical_topology
 
 from .candidates import FrameCandidates
 
-__all__ = ["FrameCoverage", "frame_coverage", "summarise_coverage", "format_coverage",
-           "coverage_png"]
+__all__ = [
+    "FrameCoverage",
+    "coverage_png",
+    "format_coverage",
+    "frame_coverage",
+    "summarise_coverage",
+]
 
 
 @dataclass(frozen=True)
@@ -84,7 +89,7 @@ def _dist(xs: Sequence[float]) -> dict:
     if not xs:
         return {"n": 0}
     a = np.asarray(xs, float)
-    return {"n": int(len(a)), "median": float(np.median(a)), "p90": float(np.percentile(a, 90)),
+    return {"n": len(a), "median": float(np.median(a)), "p90": float(np.percentile(a, 90)),
             "max": float(a.max()), "mean": float(a.mean())}
 
 

@@ -37,8 +37,16 @@ from volcap.mgdb.database import graph_path, read_header
 
 from .candidates import FrameCandidates
 
-__all__ = ["OBJECTIVES", "Selection", "candidate_value", "greedy_select", "prefix_for_loss", "write_subset", "curve_table",
-           "curve_png"]
+__all__ = [
+    "OBJECTIVES",
+    "Selection",
+    "candidate_value",
+    "curve_png",
+    "curve_table",
+    "greedy_select",
+    "prefix_for_loss",
+    "write_subset",
+]
 
 
 @dataclass(frozen=True)
@@ -113,7 +121,7 @@ def greedy_select(frames: Sequence[FrameCandidates], *, max_size: int | None = N
     current = 0
     limit = len(occ) if max_size is None else min(int(max_size), len(occ))
     while heap and len(order) < limit:
-        neg, e = heapq.heappop(heap)
+        _, e = heapq.heappop(heap)
         g = gain(e)
         evals += 1
         if heap and g < -heap[0][0]:

@@ -33,7 +33,7 @@ import numpy as np
 
 from volcap.matching.edit_distance import graph_edit_distance, match
 
-__all__ = ["FrameScore", "CRITERIA", "score_graph", "score_record", "select_frames"]
+__all__ = ["CRITERIA", "FrameScore", "score_graph", "score_record", "select_frames"]
 
 #: ``uncertain`` (the ratio test, the default); ``margin`` (lowest runner-up margin)
 #: and ``cost`` (highest best cost), the plain criteria, for comparison; ``random``.

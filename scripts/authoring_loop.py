@@ -30,12 +30,12 @@ from pathlib import Path
 REPO_ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO_ROOT))
 
-import numpy as np  # noqa: E402
+import numpy as np
 
-from mgdb_tools.candidates import rank_all  # noqa: E402
-from mgdb_tools.cases import iter_bvh_cases  # noqa: E402
-from mgdb_tools.uncertainty import score_graph, select_frames  # noqa: E402
-from volcap.mgdb.database import graph_from_skeleton_graph, load_database  # noqa: E402
+from mgdb_tools.candidates import rank_all
+from mgdb_tools.cases import iter_bvh_cases
+from mgdb_tools.uncertainty import score_graph, select_frames
+from volcap.mgdb.database import graph_from_skeleton_graph, load_database
 
 #: ../shared/motion/cmu beside the checkout (a worktree sits one level deeper).
 CMU = next((p for p in (REPO_ROOT.parent / "shared" / "motion" / "cmu",

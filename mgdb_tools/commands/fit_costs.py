@@ -3,16 +3,15 @@
 from __future__ import annotations
 
 import sys
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 
+import yaml
 from tqdm import tqdm
 
 from volcap.cli.tools import CLIError
 from volcap.io.atomic import atomic_write_text
 from volcap.mgdb.database import load_database, read_header
 from volcap.mgdb.lock import DatabaseLock
-
-import yaml
 
 from ..candidates import pooled_accuracy, rank_all
 from ..costfit import OBJECTIVES, fit_costs
@@ -50,7 +49,7 @@ def _pct(x: float) -> str:
 
 
 def run(args) -> int:
-    now = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    now = datetime.now(UTC).isoformat(timespec="seconds")
     if args.paper:
         if args.sources:
             raise CLIError("--paper writes the paper's weights; it takes no --on")

@@ -7,8 +7,19 @@ import sys
 
 from tqdm import tqdm
 
-from mgdb_tools.queue import (build_queue, graph_from_record, queue_from_result, queue_results)
-from mgdb_tools.uncertainty import CRITERIA, FrameScore, score_graph, score_record, select_frames
+from mgdb_tools.queue import (
+    build_queue,
+    graph_from_record,
+    queue_from_result,
+    queue_results,
+)
+from mgdb_tools.uncertainty import (
+    CRITERIA,
+    FrameScore,
+    score_graph,
+    score_record,
+    select_frames,
+)
 from volcap.cli.tools import CLIError
 from volcap.evaluation.metrics import load_result
 from volcap.io.capture import open_capture, parse_frames

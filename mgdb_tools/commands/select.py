@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import sys
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 
 from tqdm import tqdm
 
@@ -12,8 +12,14 @@ from volcap.io.atomic import atomic_write_text
 from volcap.mgdb.database import load_database
 
 from ..candidates import pooled_accuracy, rank_all
-from ..select import (OBJECTIVES, curve_png, curve_table, greedy_select, prefix_for_loss,
-                      write_subset)
+from ..select import (
+    OBJECTIVES,
+    curve_png,
+    curve_table,
+    greedy_select,
+    prefix_for_loss,
+    write_subset,
+)
 from ..sourceargs import add_source_arguments, cases_from_args
 
 
@@ -61,7 +67,7 @@ def run(args) -> int:
             "objective": args.objective,
             "size": n, "predicted_accuracy": round(sel.accuracy[n - 1], 5),
             "full_accuracy": round(sel.full_accuracy, 5),
-            "date": datetime.now(timezone.utc).isoformat(timespec="seconds")}
+            "date": datetime.now(UTC).isoformat(timespec="seconds")}
     write_subset(args.db, ids, args.out, note=note)
     small = load_database(args.out)
     measured = pooled_accuracy(rank_all(cases, small, k=2))

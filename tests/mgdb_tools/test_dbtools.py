@@ -12,22 +12,27 @@ import shutil
 import numpy as np
 import pytest
 
-from synth.frames import iter_library_frames, write_capture
 from mgdb_tools.candidates import Candidate, FrameCandidates, pooled_accuracy, rank_all
 from mgdb_tools.cases import FrameCase, iter_capture_cases, score_labels
 from mgdb_tools.cli import main
-from mgdb_tools.queue import load_queue
 from mgdb_tools.costfit import FitConfig, evaluate_weights, fit_costs
 from mgdb_tools.coverage import frame_coverage
+from mgdb_tools.queue import load_queue
 from mgdb_tools.select import greedy_select
 from mgdb_tools.uncertainty import FrameScore, select_frames
-from volcap.hull.cameras import studio8
+from synth.frames import iter_library_frames, write_capture
 from volcap.evaluation.label_accuracy import label_counts
-from volcap.labels import canonical_topology
-from volcap.mgdb.database import (create_database, graph_from_skeleton_graph, load_database,
-                                  validate_database, write_graph)
+from volcap.hull.cameras import studio8
 from volcap.io.capture import open_capture
 from volcap.io.yamlio import read_yaml_mapping
+from volcap.labels import canonical_topology
+from volcap.mgdb.database import (
+    create_database,
+    graph_from_skeleton_graph,
+    load_database,
+    validate_database,
+    write_graph,
+)
 from volcap.pipeline import Pipeline, branch_records, junction_records
 
 POSES = ["t_pose", "legs_together", "hands_on_hips"]

@@ -9,10 +9,7 @@ import pytest
 
 from synth.bvh import default_bvh, read_bvh, write_bvh
 from synth.frames import iter_bvh_frames
-from synth.retarget import (TABLE_CMU_3DSMAX, apply_name_map, load_name_map, retarget)
-
-
-
+from synth.retarget import TABLE_CMU_3DSMAX, apply_name_map, load_name_map, retarget
 
 
 def _renamed(motion, prefix):
@@ -87,9 +84,9 @@ def test_shipped_maps_load(clip3ds, body):
         nm = load_name_map(name)
         assert nm.name == name and nm.units_to_m > 0
     nm = load_name_map("cmu_3dsmax")
-    rot, t = retarget(apply_name_map(clip3ds, nm), body, 50, table=nm.table(),
+    _, t = retarget(apply_name_map(clip3ds, nm), body, 50, table=nm.table(),
                       units_to_m=nm.units_to_m)
-    rot0, t0 = retarget(clip3ds, body, 50)
+    _, t0 = retarget(clip3ds, body, 50)
     np.testing.assert_allclose(t, t0, atol=1e-9)
 
 
