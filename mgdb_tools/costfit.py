@@ -15,8 +15,9 @@ The search is a grid over log-spaced weights followed by coordinate refinement
 (the score is piecewise constant in the weights, so gradient and simplex
 methods stall on its plateaus). Every frame's candidate models are ranked once
 under a few anchor weightings (:func:`candidate_pools`); each trial weighting
-re-ranks only those by their exact edit distance, so a trial costs a few
-hundred edit distances per frame, not a database scan.
+re-ranks only those by their exact edit distance, so a trial costs a few dozen
+edit distances per frame, not a database scan (on the shipped database: pools of
+15-40 models, about 1 s per frame to build, 40 ms per frame and weighting).
 """
 
 from __future__ import annotations
@@ -65,8 +66,9 @@ class FitConfig:
         Candidates per frame and anchor weighting (:func:`candidate_pools`).
     missing_extremity_m : float
         Error charged for an extremity the estimate does not give (metres; the
-        extremity objective only). 0.3 m: about a forearm, worse than any wrong
-        placement seen on the library poses.
+        extremity objective only). 0.3 m, about a forearm's length: a chosen
+        penalty (a missing hand should cost more than a misplaced one), not a
+        measured number.
     """
 
     k1_grid: tuple = (0.25, 0.5, 1.0, 2.0, 4.0)
