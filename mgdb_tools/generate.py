@@ -43,7 +43,7 @@ from synth.poses import (
     random_pose,
 )
 from synth.render import Renderer
-from synth.retarget import retarget
+from synth.retarget import apply_name_map, load_name_map, retarget
 from synth.skinning import pose_body
 from volcap.hull.cameras import studio8
 from volcap.hull.carving import Carver
@@ -73,6 +73,7 @@ class WorkUnit:
     bvh: str | None = None
     frame: int | None = None
     jitter_deg: float = 0.0
+    name_map: str | None = None   # BVH name-map file (synth.retarget.load_name_map)
 
     @property
     def key(self) -> str:
@@ -85,7 +86,8 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
                bvh_frames: Mapping[str, Iterable[int]] | None = None,
                height_scales=(1.0,), thickness_scales=(1.0,), shapes=None,
                pitch: float = 0.02, prune: bool = True, variants: int = 0,
-               jitter_deg: float = 8.0, mix: bool = False) -> list[WorkUnit]:
+               jitter_deg: float = 8.0, mix: bool = False,
+               name_map: str | None = None) -> list[WorkUnit]:
     """All work units, in a deterministic order, for every body shape requested.
 
     ``variants`` jittered copies of every library pose (:func:`synth.poses.jitter_pose`,
@@ -113,7 +115,8 @@ def plan_units(*, poses: Iterable[str] = (), random_n: int = 0, seed: int = 0,
         sources = {str(bvh): frames, **sources}
     for path, fs in sources.items():
         stem = Path(path).stem
-        base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(path), frame=int(f)) for f in fs]
+        base += [dict(kind="bvh", name=f"{stem}:{f}", bvh=str(path), frame=int(f),
+                      name_map=name_map) for f in fs]
     if shapes is None:
         shapes = [(h, t) for h in height_scales for t in thickness_scales]
     return [WorkUnit(height_scale=float(h), thickness_scale=float(t), pitch=pitch, prune=prune, **b)
@@ -175,10 +178,15 @@ def _unit_pose(unit: WorkUnit, body):
         rng = np.random.default_rng([int(unit.seed or 0), int(unit.index or 0)])
         return random_pose(rng).rotations, None
     if unit.kind == "bvh":
-        key = ("bvh", unit.bvh)
+        key = ("bvh", unit.bvh, unit.name_map)
         if key not in _CACHE:
-            _CACHE[key] = read_bvh(unit.bvh)
-        return retarget(_CACHE[key], body, unit.frame)[0], None
+            motion, kw = read_bvh(unit.bvh), {}
+            if unit.name_map:
+                nm = load_name_map(unit.name_map)
+                motion, kw = apply_name_map(motion, nm), {"table": nm.table(), "units_to_m": nm.units_to_m}
+            _CACHE[key] = (motion, kw)
+        motion, kw = _CACHE[key]
+        return retarget(motion, body, unit.frame, **kw)[0], None
     raise ValueError(f"unknown work unit kind {unit.kind!r}")
 
 

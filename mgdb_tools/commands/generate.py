@@ -8,6 +8,7 @@ from pathlib import Path
 
 from synth.bvh import read_bvh
 from synth.poses import load_library
+from synth.retarget import apply_name_map, load_name_map
 from volcap.cli.tools import CLIError
 from volcap.io.capture import parse_frames
 from volcap.matching.edit_distance import RECOMMENDED_K3
@@ -60,6 +61,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="BVH motion to sample frames from (repeat for several files)")
     p.add_argument("--frames", default="0::60",
                    help="BVH frames START:STOP:STEP or a list, for every --bvh file (default every 60th)")
+    p.add_argument("--name-map", metavar="FILE|NAME", default=None,
+                   help="with --bvh: YAML map BVH joint -> rig joint for other skeletons "
+                        "(shipped: cmu_mb, cmu_3dsmax, mixamo). Entries are always posed at the "
+                        "studio centre (the database is translation invariant)")
     p.add_argument("--height-scales", type=_floats, default=[1.0], metavar="X,Y", help="body height scales")
     p.add_argument("--thickness-scales", type=_floats, default=[1.0], metavar="X,Y", help="limb thickness scales")
     p.add_argument("--shapes", type=_shapes, default=None, metavar="HxT,HxT",
@@ -98,8 +103,15 @@ def run(args) -> int:
             if unknown:
                 raise CLIError(f"unknown pose(s) {', '.join(unknown)}; see `synth poses`")
     bvh_frames: dict[str, list[int]] = {}
+    name_map = None
+    if args.name_map and not args.bvh:
+        raise CLIError("--name-map only applies to --bvh")
+    nm = load_name_map(args.name_map) if args.name_map else None
     for path in args.bvh:
         motion = read_bvh(path)
+        if nm is not None:
+            apply_name_map(motion, nm)   # unmapped required joints: one clear line, now
+            name_map = nm.source
         bvh_frames[path] = parse_frames(args.frames, list(range(len(motion.frames))))
     if (args.variants or args.mix) and not poses:
         raise CLIError(f"{'--variants' if args.variants else '--mix'} needs --poses")
@@ -109,7 +121,7 @@ def run(args) -> int:
                        height_scales=args.height_scales, shapes=args.shapes,
                        thickness_scales=args.thickness_scales, pitch=args.pitch,
                        prune=not args.no_prune, variants=args.variants,
-                       jitter_deg=args.jitter, mix=args.mix)
+                       jitter_deg=args.jitter, mix=args.mix, name_map=name_map)
     check_k3(args.k3, "--k3")
     if args.k3 is not None and (Path(args.db) / "mgdb.yaml").exists():
         have = load_database(args.db).k3
