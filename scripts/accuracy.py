@@ -274,8 +274,9 @@ def validation_section(val: dict, before: dict | None) -> list:
              "(`volcap eval`); a missing joint counts as missing, never as an error. These trials "
              "are never used to generate entries or fit constants.", ""]
     if before:
-        lines += ["Cells read `now (before)`: before = the same frames estimated with the previous "
-                  "database (the library poses only, 3,749 graphs) by the same code.", ""]
+        lines += ["Cells read `now (before)`: before = the same frames estimated by the same code "
+                  "with the first `--compare-mgdb` database (the previous shipped database: the "
+                  "library poses only, 3,749 graphs).", ""]
     lines += [validation_markdown(val, before),
               "Issue floors on these frames: part labels >= 93 %, all 5 extremities >= 90 %, "
               "extremity error mean <= 50 mm, all 5 within 10 cm >= 70 %.", ""]
@@ -438,6 +439,47 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
     return "\n".join(out)
 
 
+def compare_databases(out: Path, dbs: list, val_sets: dict, *, reuse: bool = False) -> dict:
+    """``{db: (graph count, metrics per set)}``: the validation sets estimated with each database.
+
+    The captures of ``out`` are reused (linked), so every database sees the same frames.
+    """
+    done = {}
+    for i, db in enumerate(dbs):
+        sub = out / f"compare_{i}"
+        sub.mkdir(parents=True, exist_ok=True)
+        for name in val_sets:
+            link = sub / name
+            if not link.exists():
+                link.symlink_to((out / name).resolve(), target_is_directory=True)
+        done[db] = (_graph_count(db), load(sub, val_sets) if reuse else run(sub, db, val_sets))
+    return done
+
+
+def _graph_count(db) -> int:
+    from volcap.defaults import default_mgdb
+
+    return len(list((Path(db) if db else default_mgdb()).joinpath("graphs").glob("*.yaml")))
+
+
+def size_markdown(compared: dict, mgdb, results: dict) -> str:
+    """Pooled validation numbers per database, smallest first."""
+    val = {k: v for k, v in results.items() if k.startswith("val_")}
+    rows = [(n, db, validation_row(list(m.values()))) for db, (n, m) in compared.items()]
+    rows.append((_graph_count(mgdb), mgdb or "mgdb/ (shipped)", validation_row(list(val.values()))))
+    cols = [c for c in VALIDATION_COLUMNS if c[0] not in ("frames", "out_of_view")]
+    lines = ["## Database size against accuracy (validation trials, pooled)", "",
+             "The same validation frames estimated with each database (polyline joints). "
+             "Smaller databases are earlier stages of `make mgdb`: the library part alone, then "
+             "after the default-body pass over train/.", "",
+             "| database | graphs | " + " | ".join(c[1] for c in cols) + " |",
+             "|---|---:" + "|---:" * len(cols) + "|"]
+    for n, db, row in sorted(rows, key=lambda r: r[0]):
+        cells = ["n/a" if row.get(k) is None else f.format(row[k]) for k, _, f in cols]
+        lines.append(f"| `{Path(str(db)).name}` | {n:,} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def source_commit() -> str:
     """``git describe`` of the checkout that runs this script (``+dirty`` if modified)."""
     import subprocess
@@ -457,9 +499,10 @@ def main(argv=None) -> int:
     p.add_argument("--write", metavar="MD", default=None)
     p.add_argument("--sets", default="all", metavar="all|validation|library|NAMES",
                    help="which frame sets to run (default all)")
-    p.add_argument("--before", metavar="DIR", default=None,
-                   help="metrics folder of an earlier run (e.g. with the previous database): "
-                        "the validation table shows its numbers in brackets")
+    p.add_argument("--compare-mgdb", metavar="DIR[,DIR...]", default=None,
+                   help="also estimate the validation sets (same frames) with these databases: "
+                        "the first is 'before' in the validation table, all are rows of the "
+                        "database size table")
     p.add_argument("--reuse", action="store_true",
                    help="write the report from the metrics already in --out (no rendering)")
     p.add_argument("--modes", default=None, metavar="MODE[,MODE...]",
@@ -488,9 +531,13 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(a.out or tmp)
         res = load(out, sets) if a.reuse else run(out, a.mgdb, sets)
-        before = load(Path(a.before), {k: v for k, v in sets.items() if k.startswith("val_")}) \
-            if a.before else None
+        compared = compare_databases(out, [d for d in (a.compare_mgdb or "").split(",") if d],
+                                     {k: v for k, v in sets.items() if k.startswith("val_")},
+                                     reuse=a.reuse)
+        before = next(iter(compared.values()))[1] if compared else None
         text = markdown(res, sets, before=before, commit=commit)
+        if compared:
+            text += "\n" + size_markdown(compared, a.mgdb, res)
         if modes:
             text += "\n" + modes_markdown(run_modes(out, modes, a.mgdb, sets), sets)
         if a.write:
