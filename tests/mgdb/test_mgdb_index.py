@@ -136,7 +136,8 @@ def _flip_last_byte(p):
     lambda p: p.write_bytes(p.read_bytes()[: len(p.read_bytes()) // 2]),   # truncated
     _flip_last_byte,                                                       # one bit flipped
     lambda p: p.write_bytes(b"garbage"),                                   # not an index
-    lambda p: p.write_bytes(p.read_bytes().replace(b'"version": 1', b'"version": 99', 1)),
+    lambda p: p.write_bytes(p.read_bytes().replace(
+        f'"version": {index_mod.INDEX_VERSION}'.encode(), b'"version": 99', 1)),
     lambda p: p.write_bytes(b""),                                          # empty
 ], ids=["truncated", "bitflip", "garbage", "version", "empty"])
 def test_damaged_index_is_not_trusted(db, capsys, damage):

@@ -27,8 +27,15 @@ import yaml
 from volcap.io.atomic import fsync_dir, atomic_write_text
 from volcap.io.yamlio import MalformedYAMLError, read_yaml
 from volcap.labels import LABELS
-from volcap.mgdb.index import Listing, list_graph_files, read_index, write_index
+from volcap.mgdb.index import (
+    Listing,
+    columns_from_dicts,
+    list_graph_files,
+    read_index,
+    write_index,
+)
 from volcap.mgdb.lock import database_lock
+from volcap.mgdb.table import GraphTable
 
 # The format checks live in mgdb_schema; re-exported here, where they always were.
 from volcap.mgdb.schema import (
@@ -138,6 +145,9 @@ class Database:
     ``k1`` and ``k2`` weight the volume and length terms of the node
     substitution cost (section 3.1, both 1 by default); ``k3`` weights the
     branch-height term (our extension, ``matching.k3``; 0 = the paper).
+    ``graphs`` maps id -> :class:`ModelGraph`: a dict, or (from
+    :func:`load_database`) a :class:`volcap.mgdb.table.GraphTable` that builds
+    each entry when first read.
     """
 
     path: Path
@@ -188,10 +198,10 @@ def _read_yaml(path: Path, problems: list):
 
 
 def _scan(path, listing: Listing | None = None, reuse: Mapping | None = None):
-    """Read and check every file once; return (problems, header, {id: ModelGraph}, raw).
+    """Read and check every file once; return (problems, header, raw).
 
-    ``raw`` is the parsed contents of the valid graph files (what the index
-    holds). Problems name each file by its path (``path/graphs/<id>.yaml``).
+    ``raw`` is the parsed contents of the valid graph files, in file name
+    order (what the index holds). Problems name each file by its path (``path/graphs/<id>.yaml``).
     ``listing`` is the directory listing to read (taken before reading, so
     that a file changed meanwhile makes the index stamp stale, not wrong).
     ``reuse`` maps file names to contents that passed these checks under the
@@ -201,9 +211,9 @@ def _scan(path, listing: Listing | None = None, reuse: Mapping | None = None):
     problems: list[Problem] = []
     head_file = root / "mgdb.yaml"
     if not root.is_dir():
-        return [Problem(str(root), "<dir>", "not a directory")], None, {}, []
+        return [Problem(str(root), "<dir>", "not a directory")], None, []
     if not head_file.is_file():
-        return [Problem(str(head_file), "<file>", f"missing (is {root} an MGDB?)")], None, {}, []
+        return [Problem(str(head_file), "<file>", f"missing (is {root} an MGDB?)")], None, []
     n_read_problems = len(problems)
     header = _read_yaml(head_file, problems)
     if len(problems) == n_read_problems:  # read and parsed (possibly empty): check it
@@ -212,7 +222,6 @@ def _scan(path, listing: Listing | None = None, reuse: Mapping | None = None):
     if isinstance(header, Mapping) and isinstance(header.get("labels"), list):
         allowed = {lab.get("name") for lab in header["labels"]
                    if isinstance(lab, Mapping) and isinstance(lab.get("name"), str)}
-    graphs: dict[str, ModelGraph] = {}
     raw: list = []
     owner: dict[str, str] = {}
     names = (listing or list_graph_files(root)).names
@@ -222,7 +231,6 @@ def _scan(path, listing: Listing | None = None, reuse: Mapping | None = None):
         if reuse and name in reuse:  # its id is its file stem: checked when it was indexed
             data = reuse[name]
             owner[data["id"]] = file
-            graphs[data["id"]] = ModelGraph._from_checked(data)
             raw.append(data)
             continue
         data = _read_yaml(f, problems)
@@ -239,11 +247,10 @@ def _scan(path, listing: Listing | None = None, reuse: Mapping | None = None):
         problems += ps
         if not ps:
             owner[gid] = file
-            graphs[gid] = ModelGraph._from_checked(data)
             raw.append(data)
         elif isinstance(gid, str):
             owner.setdefault(gid, file)
-    return problems, header, graphs, raw
+    return problems, header, raw
 
 
 def validate_database(path) -> list[Problem]:
@@ -301,16 +308,19 @@ def load_database(path, *, use_index: bool = True) -> Database:
     listing, reuse = None, {}
     if use_index and (root / "mgdb.yaml").is_file():
         listing = list_graph_files(root)  # before reading: see _scan
-        payload, reuse = read_index(root, listing)
-        if payload is not None:
-            graphs = {g["id"]: ModelGraph._from_checked(g) for g in payload["graphs"]}
-            return _database(root, payload["header"], graphs)
-    problems, header, graphs, raw = _scan(root, listing, reuse)
+        contents, reuse = read_index(root, listing)
+        if contents is not None:
+            return _database(root, contents.header,
+                             GraphTable(contents.columns, ModelGraph._from_checked))
+    problems, header, raw = _scan(root, listing, reuse)
     if problems:
         raise MGDBError(problems)
+    columns = columns_from_dicts(raw)
+    if columns is None:  # not exactly representable in the index: built now, not indexed
+        return _database(root, header, {d["id"]: ModelGraph._from_checked(d) for d in raw})
     if listing is not None:
-        write_index(root, listing, {"header": header, "graphs": raw})
-    return _database(root, header, graphs)
+        write_index(root, listing, header, columns)
+    return _database(root, header, GraphTable(columns, ModelGraph._from_checked))
 
 
 # ------------------------------------------------------------------- writing

@@ -30,7 +30,9 @@ from volcap.mgdb.database import (
     remove_graph,
     write_graph,
 )
+from volcap.mgdb.index import summarise
 from volcap.mgdb.lock import database_lock
+from volcap.mgdb.table import GraphTable
 
 __all__ = ["DatabaseOpError", "MergeReport", "merge_databases", "database_stats",
            "relabel_entry", "remove_entry"]
@@ -145,7 +147,11 @@ def database_stats(db: Database) -> dict:
     topo: dict[str, int] = {}
     labels: dict[str, dict] = {}
     kinds: dict[str, int] = {}
-    for m in db.graphs.values():
+    columnar = isinstance(db.graphs, GraphTable) and db.graphs.unchanged()
+    if columnar:  # from the index's columns: no graph is built
+        s = summarise(db.graphs.columns)
+        topo, labels, kinds = s["topologies"], s["labels"], s["provenance"]
+    for m in () if columnar else db.graphs.values():
         topo[m.topology] = topo.get(m.topology, 0) + 1
         kind = str(m.provenance.get("kind", "?"))
         kinds[kind] = kinds.get(kind, 0) + 1
