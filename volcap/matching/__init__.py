@@ -21,6 +21,7 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "graph": ["skeleton_graph", "graph_to_json"],
     "attributes": ["add_height", "branch_heights"],
     "edit_distance": ["graph_edit_distance", "ged_lower_bound", "edit_path_cost", "Match",
-                      "MatchIndex", "build_index", "match", "label_branches", "confidence"],
+                      "match", "label_branches", "confidence"],
+    "index": ["MatchIndex", "build_index"],
     "completion": ["complete_limbs"],
 })

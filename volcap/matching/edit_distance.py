@@ -32,15 +32,21 @@ References
 from __future__ import annotations
 
 import math
-import weakref
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import NamedTuple
 
 import networkx as nx
 import numpy as np
 
 from volcap.matching._ged_kernel import ged_search, root_bound, scan_models
+from volcap.matching.index import (
+    GraphArrays,
+    MatchIndex,
+    build_index,
+    check_weights,
+    graph_arrays,
+    index_for,
+)
 
 __all__ = ["EDGE_DEL_COST", "EDGE_SUB_COST", "RECOMMENDED_K3", "node_sub_cost", "node_del_cost",
            "node_ins_cost", "edit_path_cost", "graph_edit_distance",
@@ -94,86 +100,6 @@ def node_del_cost(a: Mapping) -> float:
 node_ins_cost = node_del_cost
 
 
-class _Arrays(NamedTuple):
-    nodes: list
-    vol: np.ndarray
-    length: np.ndarray
-    hgt: np.ndarray  # NaN where a node has no height
-    adj: np.ndarray
-    loops: np.ndarray
-    n_edges: int
-
-
-def _check_attrs(g: nx.Graph, where: str) -> None:
-    """Raise a ValueError naming the first node with a bad ``volume``/``length``."""
-    for n, attrs in g.nodes(data=True):
-        for key in ("volume", "length"):
-            if key not in attrs:
-                raise ValueError(f"{where}: node {n!r}: missing attribute {key!r}")
-            try:
-                v = float(attrs[key])
-            except (TypeError, ValueError):
-                raise ValueError(f"{where}: node {n!r}: {key}: not a number: "
-                                 f"{attrs[key]!r}") from None
-            if not math.isfinite(v) or v < 0:
-                raise ValueError(f"{where}: node {n!r}: {key}: expected a finite "
-                                 f"value >= 0, got {v!r}")
-        if "height" in attrs:
-            try:
-                h = float(attrs["height"])
-            except (TypeError, ValueError):
-                raise ValueError(f"{where}: node {n!r}: height: not a number: "
-                                 f"{attrs['height']!r}") from None
-            if not math.isfinite(h):
-                raise ValueError(f"{where}: node {n!r}: height: expected a finite "
-                                 f"value, got {h!r}")
-
-
-def _arrays(g: nx.Graph, where: str = "graph", *, sort: bool = False) -> _Arrays:
-    """Node attributes and adjacency of ``g`` as arrays, validated.
-
-    With ``sort`` the nodes are ordered by volume, largest first (ties keep the
-    graph's order), which is the order the search assigns them in.
-    """
-    if not isinstance(g, nx.Graph) or g.is_directed() or g.is_multigraph():
-        raise ValueError(f"{where}: expected an undirected networkx.Graph, got "
-                         f"{type(g).__name__}")
-    nodes = list(g._node)
-    try:
-        vol = np.array([d["volume"] for d in g._node.values()], float)
-        length = np.array([d["length"] for d in g._node.values()], float)
-        hgt = np.array([d.get("height", math.nan) for d in g._node.values()], float)
-        has_h = np.array(["height" in d for d in g._node.values()], bool)
-        ok = bool(np.isfinite(vol).all() and np.isfinite(length).all()
-                  and (vol >= 0).all() and (length >= 0).all()
-                  and np.isfinite(hgt[has_h]).all())
-    except (KeyError, TypeError, ValueError):
-        ok = False
-    if not ok:
-        _check_attrs(g, where)
-    if sort:
-        order = np.argsort(-vol, kind="stable")
-        nodes = [nodes[i] for i in order]
-        vol = vol[order]
-        length = length[order]
-        hgt = hgt[order]
-    index = {n: i for i, n in enumerate(nodes)}
-    adj = np.zeros((len(nodes), len(nodes)), np.uint8)
-    loops = np.zeros(len(nodes), np.uint8)
-    n_edges = 0
-    for u, nbrs in g._adj.items():
-        i = index[u]
-        for v in nbrs:
-            j = index[v]
-            if i == j:
-                loops[i] = 1
-                n_edges += 2  # counted once below, like the other edges
-            else:
-                adj[i, j] = 1
-                n_edges += 1
-    return _Arrays(nodes, vol, length, hgt, adj, loops, n_edges // 2)
-
-
 def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0,
                    k2: float = 1.0, *, k3: float = 0.0) -> float:
     """Cost of the edit path induced by a node mapping, computed from scratch.
@@ -217,13 +143,7 @@ def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0
     return cost
 
 
-def _check_weights(k1, k2, k3) -> None:
-    for name, w in (("k1", k1), ("k2", k2), ("k3", k3)):
-        if not (isinstance(w, (int, float, np.floating)) and math.isfinite(w) and w >= 0):
-            raise ValueError(f"{name}: expected a finite number >= 0, got {w!r}")
-
-
-def _search(a1: _Arrays, a2: _Arrays, k1, k2, k3, upper_bound):
+def _search(a1: GraphArrays, a2: GraphArrays, k1, k2, k3, upper_bound):
     best_init = math.inf if upper_bound is None else float(upper_bound) + _UB_SLACK
     cost, assign, found, expanded, _ = ged_search(
         a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol, a2.length, a2.hgt, a2.adj,
@@ -283,9 +203,9 @@ def graph_edit_distance(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float =
     ----------
     Paper section 2.3.2c; Riesen & Bunke (2009) for the lower bound.
     """
-    _check_weights(k1, k2, k3)
-    a1 = _arrays(g1, "g1", sort=True)
-    a2 = _arrays(g2, "g2")
+    check_weights(k1, k2, k3)
+    a1 = graph_arrays(g1, "g1", sort=True)
+    a2 = graph_arrays(g2, "g2")
     cost, mapping, _ = _search(a1, a2, k1, k2, k3, upper_bound)
     return cost, mapping
 
@@ -299,9 +219,9 @@ def ged_lower_bound(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0
     exact distance.
     """
 
-    _check_weights(k1, k2, k3)
-    a1 = _arrays(g1, "g1", sort=True)
-    a2 = _arrays(g2, "g2")
+    check_weights(k1, k2, k3)
+    a1 = graph_arrays(g1, "g1", sort=True)
+    a2 = graph_arrays(g2, "g2")
     return float(root_bound(a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol,
                             a2.length, a2.hgt, a2.adj, a2.loops, float(k1), float(k2),
                             float(k3)))
@@ -318,118 +238,7 @@ class Match(NamedTuple):
     mapping: dict
 
 
-@dataclass(frozen=True, eq=False)
-class MatchIndex:
-    """A database prepared for repeated queries (arrays of every model graph).
-
-    Build with :func:`build_index`; pass to :func:`match` in place of the database.
-    """
-
-    ids: tuple
-    graphs: tuple
-    arrays: tuple
-    k1: float
-    k2: float
-    sorted_vol: np.ndarray  # (n_models, max_nodes): volumes ascending, zero-padded left
-    n_edges: np.ndarray
-    k3: float = 0.0
-    #: The models' arrays stacked and zero-padded for the compiled scan:
-    #: (sizes, vol, length, hgt, adj, loops), see :func:`_pack`.
-    packed: tuple = ()
-
-
-def _pack(arrays) -> tuple:
-    n = len(arrays)
-    w = max((len(a.nodes) for a in arrays), default=0)
-    sizes = np.array([len(a.nodes) for a in arrays], np.int64)
-    vol, length, hgt = np.zeros((n, w)), np.zeros((n, w)), np.full((n, w), math.nan)
-    adj, loops = np.zeros((n, w, w), np.uint8), np.zeros((n, w), np.uint8)
-    for r, a in enumerate(arrays):
-        m = len(a.nodes)
-        vol[r, :m], length[r, :m], hgt[r, :m] = a.vol, a.length, a.hgt
-        adj[r, :m, :m], loops[r, :m] = a.adj, a.loops
-    return sizes, vol, length, hgt, adj, loops
-
-
-def _model_graph(m):
-    # nx.Graph has a ``.graph`` attribute dict of its own: test the type first.
-    return m if isinstance(m, nx.Graph) else getattr(m, "graph", m)
-
-
-def build_index(db, *, k1: float | None = None, k2: float | None = None,
-                k3: float | None = None) -> MatchIndex:
-    """Prepare ``db`` for :func:`match`.
-
-    Parameters
-    ----------
-    db : Database, mapping or MatchIndex
-        An object with ``.graphs`` (id -> object with ``.graph``) and ``.k1``,
-        ``.k2`` and optionally ``.k3`` (:class:`volcap.mgdb.database.Database`), or a
-        plain mapping id -> networkx.Graph (then ``k1 = k2 = 1``, ``k3 = 0``
-        unless given).
-    k1, k2, k3 : float, optional
-        Override the database's weights.
-    """
-    if isinstance(db, MatchIndex):
-        if ((k1 is None or k1 == db.k1) and (k2 is None or k2 == db.k2)
-                and (k3 is None or k3 == db.k3)):
-            return db
-        out = MatchIndex(db.ids, db.graphs, db.arrays,
-                         db.k1 if k1 is None else float(k1),
-                         db.k2 if k2 is None else float(k2), db.sorted_vol, db.n_edges,
-                         db.k3 if k3 is None else float(k3), db.packed)
-        _check_weights(out.k1, out.k2, out.k3)
-        return out
-    if hasattr(db, "graphs") and not isinstance(db, Mapping):
-        items = [(mid, _model_graph(m)) for mid, m in db.graphs.items()]
-        dk1, dk2 = float(getattr(db, "k1", 1.0)), float(getattr(db, "k2", 1.0))
-        dk3 = float(getattr(db, "k3", 0.0))
-    elif isinstance(db, Mapping):
-        items = [(mid, _model_graph(m)) for mid, m in db.items()]
-        dk1, dk2, dk3 = 1.0, 1.0, 0.0
-    else:
-        raise ValueError(f"db: expected a Database, a mapping id -> graph or a "
-                         f"MatchIndex, got {type(db).__name__}")
-    items.sort(key=lambda t: str(t[0]))
-    arrays = tuple(_arrays(g, f"model {mid!r}") for mid, g in items)
-    width = max((len(a.nodes) for a in arrays), default=0)
-    sorted_vol = np.zeros((len(arrays), width))
-    for r, a in enumerate(arrays):
-        if len(a.nodes):
-            sorted_vol[r, width - len(a.nodes):] = np.sort(a.vol)
-    out = MatchIndex(tuple(mid for mid, _ in items), tuple(g for _, g in items), arrays,
-                     dk1 if k1 is None else float(k1), dk2 if k2 is None else float(k2),
-                     sorted_vol, np.array([a.n_edges for a in arrays], float),
-                     dk3 if k3 is None else float(k3), _pack(arrays))
-    _check_weights(out.k1, out.k2, out.k3)
-    return out
-
-
-# Indexes of Database objects, so that repeated queries do not rebuild them.
-_INDEX_CACHE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
-
-
-def _index_for(db, k1, k2, k3) -> MatchIndex:
-    if isinstance(db, MatchIndex) or isinstance(db, Mapping):
-        return build_index(db, k1=k1, k2=k2, k3=k3)
-    # The key detects graphs added, removed or replaced since the index was built.
-    key = tuple(map(id, getattr(db, "graphs", {}).values()))
-    try:
-        cached = _INDEX_CACHE.get(db)
-    except TypeError:
-        cached = None
-    if cached is not None and cached[0] == key:
-        index = cached[1]
-    else:
-        index = build_index(db)
-        try:
-            _INDEX_CACHE[db] = (key, index)
-        except TypeError:
-            pass
-    return build_index(index, k1=k1, k2=k2, k3=k3)
-
-
-def _cheap_bounds(query: _Arrays, index: MatchIndex) -> np.ndarray:
+def _cheap_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
     """Vectorised lower bound of the distance from ``query`` to every model.
 
     Node costs are at least ``min(k1, 1)`` times the 1-D earth mover's distance
@@ -499,8 +308,8 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     """
     if k < 1:
         raise ValueError(f"k: expected >= 1, got {k}")
-    index = _index_for(db, k1, k2, k3)
-    query = _arrays(graph, "graph", sort=True)
+    index = index_for(db, k1, k2, k3)
+    query = graph_arrays(graph, "graph", sort=True)
     info = {"models": len(index.ids), "cheap_pruned": 0, "bound_pruned": 0,
             "searched": 0, "expanded": 0}
     found = []

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator, MutableMapping
 
-from volcap.mgdb.index import GraphColumns, graph_dict
+from volcap.mgdb.index import GraphColumns, graph_dict, node_ids
 
 __all__ = ["GraphTable"]
 
@@ -46,6 +46,10 @@ class GraphTable(MutableMapping):
     def unchanged(self) -> bool:
         """True while the table holds exactly the entries of :attr:`columns`."""
         return not self._extra and not self._deleted
+
+    def node_ids(self, row: int) -> list:
+        """The node ids of :attr:`columns` row ``row``, in file order."""
+        return node_ids(self.columns, row)
 
     def __getitem__(self, gid):
         if gid in self._extra:
