@@ -21,17 +21,25 @@ against a camera whose footprint is entirely foreground. Only blocks near the
 silhouette surfaces cost per-voxel projections, so the cost follows the
 occupied region rather than the grid. :func:`carve` keeps its last few
 carvers, so calling it frame after frame pays the set-up once.
+
+Cold start: the set-up tables (the rig's common box, every camera's block
+footprints, the view count of every voxel centre) depend only on the rig, the
+pitch and the box, and take seconds to compute; a :class:`Carver` keeps them
+in a verified cache file (:mod:`volcap.io.cache`, by default under
+``~/.cache/volcap/carving``), so a second process on the same rig loads them.
 """
 
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import numpy as np
 
 from volcap.hull import _carving_kernel as kern
 from volcap.hull.cameras import Rig, common_bounds
+from volcap.io.cache import cache_dir, load_arrays, store_arrays
 from volcap.volume import Volume
 
 __all__ = ["Carver", "carve", "brute_force_carve", "grid_for_bounds", "UNSEEN_POLICIES"]
@@ -40,6 +48,8 @@ UNSEEN_POLICIES = ("carve", "keep")
 #: Largest grid a carver accepts (1 GB of occupancy; the 2 cm studio is 3.8 M).
 MAX_GRID_VOXELS = 1e9
 _TILE = 8  # pixels; one uint64 word of a bool mask row
+#: Bump when the cached set-up tables change meaning (kernels, projection, layout).
+_TABLES_VERSION = 1
 
 
 def grid_for_bounds(bounds, pitch: float) -> tuple[np.ndarray, tuple[int, int, int]]:
@@ -108,6 +118,9 @@ class Carver:
         Box in metres; default :func:`volcap.hull.cameras.common_bounds` of the rig.
     block : int
         Edge of the coarse blocks in voxels.
+    cache : bool or path
+        Keep the set-up tables in the user cache (True, :func:`volcap.io.cache.cache_dir`),
+        in this directory, or nowhere (False). Cached and computed tables are identical.
 
     Attributes
     ----------
@@ -120,27 +133,53 @@ class Carver:
         projections over all cameras).
     """
 
-    def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8):
+    def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8,
+                 cache: bool | str | Path = True):
         self.rig = rig
         self.pitch = float(pitch)
-        if bounds is None:
-            bounds = common_bounds(rig)
-        self.bounds = tuple(np.asarray(b, dtype=np.float64).reshape(3) for b in bounds)
-        self.ilo, self.shape = grid_for_bounds(bounds, self.pitch)
-        self.origin = self.ilo * self.pitch
         self.block = int(block)
         if self.block < 1:
             raise ValueError(f"block: expected a positive number of voxels, got {block!r}")
         self._params = [kern.pack_camera(c) for c in rig]
-        shape = np.array(self.shape, np.int64)
-        self._rects, self._unseen = [], []
-        for P in self._params:
-            rect, nu = kern.block_footprints(P, self.ilo, shape, self.pitch, self.block, _TILE)
-            self._rects.append(rect)
-            self._unseen.append(nu)
+        self._cache = cache_dir("carving") if cache is True else (Path(cache) if cache else None)
+        rig_key = (f"carving tables {_TABLES_VERSION}, tile {_TILE}, {len(self._params)} cameras\n"
+                   .encode() + np.stack(self._params).tobytes())
+        if bounds is None:
+            box = self._cached(rig_key + b"\ncommon_bounds",
+                               lambda: dict(zip(("lo", "hi"), common_bounds(rig))))
+            bounds = (box["lo"], box["hi"])
+        self.bounds = tuple(np.asarray(b, dtype=np.float64).reshape(3) for b in bounds)
+        self.ilo, self.shape = grid_for_bounds(bounds, self.pitch)
+        self.origin = self.ilo * self.pitch
+        self._key = (rig_key + np.array([self.pitch]).tobytes() + self.ilo.tobytes()
+                     + np.array([*self.shape, self.block], np.int64).tobytes())
+        tables = self._cached(self._key + b"\nfootprints", self._footprints)
+        self._rects = [tables[f"rect{q}"] for q in range(len(self._params))]
+        self._unseen = [tables[f"unseen{q}"] for q in range(len(self._params))]
         self.n_blocks = len(self._unseen[0])
         self.last_stats: dict = {}
         self._views: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def _cached(self, key: bytes, compute: Callable[[], dict]) -> dict:
+        """``compute()`` (a dict of arrays), from the cache when it holds a verified copy."""
+        hit = load_arrays(self._cache, key)
+        if hit is not None:
+            return hit
+        out = {k: np.asarray(v) for k, v in compute().items()}
+        store_arrays(self._cache, key, out)
+        return out
+
+    def _footprints(self) -> dict:
+        shape = np.array(self.shape, np.int64)
+        out = {}
+        for q, P in enumerate(self._params):
+            out[f"rect{q}"], out[f"unseen{q}"] = kern.block_footprints(
+                P, self.ilo, shape, self.pitch, self.block, _TILE)
+        return out
+
+    def _view_counts(self) -> dict:
+        return {"count": kern.view_counts(np.stack(self._params), self.ilo,
+                                          np.array(self.shape, np.int64), self.pitch)}
 
     def seen_by(self, min_views: int) -> tuple[np.ndarray, np.ndarray]:
         """Voxels whose centre at least ``min_views`` cameras see, and the blocks holding any.
@@ -151,8 +190,7 @@ class Carver:
         """
         if min_views not in self._views:
             nx, ny, nz = self.shape
-            count = kern.view_counts(np.stack(self._params), self.ilo,
-                                     np.array(self.shape, np.int64), self.pitch)
+            count = self._cached(self._key + b"\nview_counts", self._view_counts)["count"]
             ok = count >= min_views
             b = self.block
             nb = -(-np.array(self.shape) // b)
