@@ -12,6 +12,12 @@ name is first read. This keeps two properties of the layout:
   ``__init__`` that imported all of its modules would close an import cycle.
 
 Code inside volcap never reads these names: it imports from the defining module.
+
+:func:`module` is the same idea for a third-party module that only a rarely
+taken branch needs (``scipy.ndimage`` for 6- or 18-connected morphology and
+background subtraction from colour images): the name is bound at the top of
+the importing module, and the import happens when an attribute is first read,
+so a command that never takes the branch does not pay for it.
 """
 
 from __future__ import annotations
@@ -20,7 +26,7 @@ import importlib
 import sys
 from collections.abc import Callable, Mapping, Sequence
 
-__all__ = ["attach"]
+__all__ = ["attach", "module"]
 
 
 def attach(package: str, exports: Mapping[str, Sequence[str]]
@@ -64,3 +70,38 @@ def attach(package: str, exports: Mapping[str, Sequence[str]]
         return sorted(set(vars(sys.modules[package])) | set(where))
 
     return getattr_, dir_, sorted(where)
+
+
+class _LazyModule:
+    """Stand-in for a module, imported when an attribute is first read."""
+
+    def __init__(self, name: str):
+        self._name = name
+
+    def __getattr__(self, attr: str):
+        return getattr(importlib.import_module(self._name), attr)
+
+    def __repr__(self) -> str:
+        return f"<lazy module {self._name!r}>"
+
+
+def module(name: str) -> object:
+    """A stand-in for module ``name`` that imports it on first attribute access.
+
+    Parameters
+    ----------
+    name : str
+        Absolute module name, e.g. ``"scipy.ndimage"``.
+
+    Returns
+    -------
+    object
+        ``module(name).attr`` is ``importlib.import_module(name).attr``.
+
+    Examples
+    --------
+    >>> json = module("json")
+    >>> json.dumps([1])
+    '[1]'
+    """
+    return _LazyModule(name)

@@ -16,9 +16,12 @@ from pathlib import Path
 
 import numpy as np
 from PIL import Image, UnidentifiedImageError
-from scipy import ndimage as ndi
 
+from volcap import lazy
 from volcap.io.atomic import atomic_write_bytes
+
+# Only the colour-image path (clean_mask) needs scipy; masks read without it.
+ndi = lazy.module("scipy.ndimage")
 
 __all__ = ["read_mask", "write_mask", "read_image", "write_image", "rgb_to_hsv",
            "subtract_background", "clean_mask"]

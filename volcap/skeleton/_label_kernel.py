@@ -49,3 +49,45 @@ def label26(occ):
                                     stack[top, 0], stack[top, 1], stack[top, 2] = ix, iy, iz
                                     top += 1
     return lab, n
+
+
+@njit(cache=True)
+def count6(occ):
+    """Number of 6-connected components of a 3-D boolean array (``scipy.ndimage.label``'s count)."""
+    nx, ny, nz = occ.shape
+    seen = np.zeros((nx, ny, nz), np.bool_)
+    stack = np.empty((max(1, occ.size), 3), np.int64)
+    n = 0
+    for x in range(nx):
+        for y in range(ny):
+            for z in range(nz):
+                if not occ[x, y, z] or seen[x, y, z]:
+                    continue
+                n += 1
+                seen[x, y, z] = True
+                stack[0, 0], stack[0, 1], stack[0, 2] = x, y, z
+                top = 1
+                while top > 0:
+                    top -= 1
+                    cx, cy, cz = stack[top, 0], stack[top, 1], stack[top, 2]
+                    for k in range(6):
+                        ix, iy, iz = cx, cy, cz
+                        if k == 0:
+                            ix -= 1
+                        elif k == 1:
+                            ix += 1
+                        elif k == 2:
+                            iy -= 1
+                        elif k == 3:
+                            iy += 1
+                        elif k == 4:
+                            iz -= 1
+                        else:
+                            iz += 1
+                        if ix < 0 or ix >= nx or iy < 0 or iy >= ny or iz < 0 or iz >= nz:
+                            continue
+                        if occ[ix, iy, iz] and not seen[ix, iy, iz]:
+                            seen[ix, iy, iz] = True
+                            stack[top, 0], stack[top, 1], stack[top, 2] = ix, iy, iz
+                            top += 1
+    return n

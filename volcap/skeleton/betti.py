@@ -9,12 +9,10 @@ cubical complex, chi = V - E + F - C, and b1 = b0 + b2 - chi.
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage as ndi
+
+from volcap.skeleton._label_kernel import count6, label26
 
 __all__ = ["betti_numbers", "euler_characteristic", "n_components"]
-
-_S26 = np.ones((3, 3, 3), bool)
-_S6 = ndi.generate_binary_structure(3, 1)
 
 
 def _as_occ(occupancy) -> np.ndarray:
@@ -29,7 +27,8 @@ def n_components(occupancy, connectivity: int = 26) -> int:
     occ = _as_occ(occupancy)
     if connectivity not in (6, 26):
         raise ValueError(f"connectivity must be 6 or 26, got {connectivity!r}")
-    return int(ndi.label(occ, _S26 if connectivity == 26 else _S6)[1])
+    occ = np.ascontiguousarray(occ)
+    return int(label26(occ)[1]) if connectivity == 26 else int(count6(occ))
 
 
 def euler_characteristic(occupancy) -> int:
@@ -110,6 +109,6 @@ def betti_numbers(occupancy) -> tuple[int, int, int]:
     occ = _as_occ(occupancy)
     b0 = n_components(occ, 26)
     bg = ~np.pad(occ, 1)
-    b2 = int(ndi.label(bg, _S6)[1]) - 1
+    b2 = int(count6(bg)) - 1
     chi = euler_characteristic(occ)
     return b0, b0 + b2 - chi, b2

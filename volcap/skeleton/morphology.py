@@ -20,10 +20,13 @@ padded by the structuring radius, so nothing is clipped at the array border.
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage as ndi
 
+from volcap import lazy
 from volcap.skeleton._label_kernel import label26
 from volcap.volume import Volume
+
+# Only the 6-/18-connected element and the per-component closing need scipy.
+ndi = lazy.module("scipy.ndimage")
 
 __all__ = ["closing", "opening", "keep_largest_component", "count_components", "cleanup",
            "structure"]
@@ -38,7 +41,9 @@ def structure(connectivity: int = 26) -> np.ndarray:
     rank = {6: 1, 18: 2, 26: 3}.get(connectivity)
     if rank is None:
         raise ValueError(f"connectivity: expected 6, 18 or 26, got {connectivity!r}")
-    return ndi.generate_binary_structure(3, rank)
+    # scipy.ndimage.generate_binary_structure(3, rank): city-block distance <= rank
+    d = np.abs(np.indices((3, 3, 3)) - 1).sum(axis=0)
+    return d <= rank
 
 
 def _padded(volume: Volume, pad: int) -> tuple[np.ndarray, np.ndarray]:
