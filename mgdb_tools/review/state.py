@@ -37,7 +37,7 @@ import re
 from datetime import datetime, timezone
 from pathlib import Path
 
-from mgdb_tools.queue import load_queue
+from mgdb_tools.queue_file import load_queue
 from volcap.labels import LABELS, topology_signature
 from volcap.mgdb.database import (
     ModelGraph,
@@ -48,6 +48,7 @@ from volcap.mgdb.database import (
     write_graph,
 )
 from volcap.mgdb.lock import DatabaseLock, DirectoryLock, LockHeld
+from volcap.mgdb.table import GraphTable
 
 __all__ = ["ReviewSession", "JOURNAL_NAME", "DECISIONS", "QUEUE_LOCK_NAME", "QueueLock",
            "QueueLocked"]
@@ -134,7 +135,7 @@ class ReviewSession:
     Parameters
     ----------
     queue_dir : path
-        A queue written by :mod:`mgdb_tools.queue`.
+        A queue written by :mod:`mgdb_tools.queue` (read by :mod:`mgdb_tools.queue_file`).
     db_path : path
         The MGDB accepted graphs are written to.
     reviewer : str, optional
@@ -154,7 +155,8 @@ class ReviewSession:
             # Refuse to write into a broken DB. Read once: the lock keeps other
             # writers out for the whole session, so this copy (kept up to date
             # by our own writes below) is what is on disk.
-            self._entries = dict(load_database(self.db_path).graphs)
+            # A GraphTable builds an entry's graph only when it is read.
+            self._entries = load_database(self.db_path).graphs
             self.records = read_journal(self.journal_path)
             self._seq = max((r.get("seq", 0) for r in self.records), default=0)
             self.reconcile()
@@ -286,10 +288,10 @@ class ReviewSession:
             cand, k = f"{base}-{k}", k + 1
 
     def _is_ours(self, model_id: str, item_id: str | None = None) -> bool:
-        model = self._entries.get(model_id)
-        if model is None:
+        if model_id not in self._entries:
             return False
-        prov = model.provenance
+        prov = (self._entries.provenance(model_id) if isinstance(self._entries, GraphTable)
+                else self._entries[model_id].provenance)
         return prov.get("queue") == self.queue.uid and (item_id is None or prov.get("queue_item") == item_id)
 
     def accept(self, item_id: str, labels: dict, *, topology: str | None = None,

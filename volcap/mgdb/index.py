@@ -233,7 +233,7 @@ def node_ids(columns: GraphColumns, row: int) -> list:
 def graph_dict(columns: GraphColumns, row: int) -> dict:
     """Graph ``row`` as the plain dict it was read from (the keys ModelGraph uses)."""
     a = columns.arrays
-    n0, n1 = int(a["node_start"][row]), int(a["node_start"][row + 1])
+    n0 = int(a["node_start"][row])
     e0, e1 = int(a["edge_start"][row]), int(a["edge_start"][row + 1])
     p0, p1 = int(a["prov_start"][row]), int(a["prov_start"][row + 1])
     ids = node_ids(columns, row)

@@ -17,6 +17,7 @@ the graphs.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Iterator, MutableMapping
 
 from volcap.mgdb.index import GraphColumns, graph_dict, node_ids
@@ -50,6 +51,15 @@ class GraphTable(MutableMapping):
     def node_ids(self, row: int) -> list:
         """The node ids of :attr:`columns` row ``row``, in file order."""
         return node_ids(self.columns, row)
+
+    def provenance(self, gid) -> dict:
+        """``self[gid].provenance`` without building the graph (KeyError if absent)."""
+        if gid in self._extra or gid in self._made:
+            return self[gid].provenance
+        if gid not in self:
+            raise KeyError(gid)
+        a, r = self.columns.arrays, self._row[gid]
+        return json.loads(a["prov"][a["prov_start"][r]:a["prov_start"][r + 1]].tobytes())
 
     def __getitem__(self, gid):
         if gid in self._extra:
