@@ -21,9 +21,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import networkx as nx
 import yaml
 
+from volcap import lazy
 from volcap.io.atomic import fsync_dir, atomic_write_text
 from volcap.io.yamlio import MalformedYAMLError, read_yaml
 from volcap.labels import LABELS
@@ -46,6 +46,10 @@ from volcap.mgdb.schema import (
     check_graph_dict,
     check_header_dict,
 )
+
+# Building a graph needs networkx; reading the index or the header does not
+# (``mgdb stats``, ``mgdb label``), so it is imported on first use.
+nx = lazy.module("networkx")
 
 __all__ = ["ModelGraph", "Database",
            "load_database", "validate_database", "create_database", "write_graph",

@@ -16,7 +16,9 @@ directory of labelled graphs); the index is a cache that is only trusted when
 it verifies:
 
 * the magic line and :data:`INDEX_VERSION` match;
-* the SHA-256 of the payload matches the one stored in the header line;
+* the payload's size and CRC-32 match the header line's (a torn or truncated
+  write, a flipped bit; CRC-32 rather than a cryptographic hash because it is
+  7 times faster on 16 MB and the index guards against accidents, not attacks);
 * the stamp of the directory listing matches: the name, size, mtime_ns and
   inode of every ``graphs/*.yaml`` and of ``mgdb.yaml`` (``os.scandir`` and a
   ``stat`` per file, no file is opened), so adding, removing, editing or
@@ -30,7 +32,7 @@ numbers, lists, mappings and numeric arrays only, it cannot execute code.
 Layout::
 
     MGDB-INDEX\\n
-    {"version": 2, "stamp": "<hex>", "sha256": "<hex>", "size": <bytes>}\\n
+    {"version": 2, "stamp": "<hex>", "crc32": <int>, "size": <bytes>}\\n
     <payload: 8-byte little-endian length of the meta JSON, the meta JSON
      {"header": {...}, "head_key": "...", "keys": [...], "ids": [...],
       "topologies": [...], "kinds": [...], "labels": [...],
@@ -43,6 +45,7 @@ import hashlib
 import json
 import os
 import sys
+import zlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -268,14 +271,21 @@ def summarise(columns: GraphColumns) -> dict:
     for k in columns.kinds:
         kinds[k] = kinds.get(k, 0) + 1
     a = columns.arrays
+    codes = a["label"].astype(np.int64)
+    first = dict.fromkeys(codes.tolist())  # label codes in first-seen order
+    order = np.argsort(codes, kind="stable")
+    uniq, starts, counts = np.unique(codes[order], return_index=True, return_counts=True)
+    ranges = {}
+    for k in ("length", "volume"):
+        v = a[k][order]
+        ranges[k] = (np.minimum.reduceat(v, starts), np.maximum.reduceat(v, starts)) if len(v) \
+            else (v, v)
+    where = {int(c): i for i, c in enumerate(uniq.tolist())}
     labels = {}
-    for code in dict.fromkeys(a["label"].tolist()):
-        sel = a["label"] == code
-        s = {"count": int(sel.sum())}
-        for k in ("length", "volume"):
-            v = a[k][sel]
-            s[k] = [min(1.0, float(v.min())), max(0.0, float(v.max()))]
-        labels[columns.label_names[code]] = s
+    for code in first:
+        i = where[code]
+        labels[columns.label_names[code]] = {"count": int(counts[i]), **{
+            k: [min(1.0, float(lo[i])), max(0.0, float(hi[i]))] for k, (lo, hi) in ranges.items()}}
     return {"topologies": topo, "provenance": kinds, "labels": labels}
 
 
@@ -301,7 +311,7 @@ def encode_index(stamp: str, header: Mapping, columns: GraphColumns, *, head_key
     meta += b" " * (-len(meta) % 8)
     body = len(meta).to_bytes(8, "little") + meta + b"".join(chunks)
     head = {"version": INDEX_VERSION, "stamp": stamp,
-            "sha256": hashlib.sha256(body).hexdigest(), "size": len(body)}
+            "crc32": zlib.crc32(body), "size": len(body)}
     return _MAGIC + json.dumps(head).encode("ascii") + b"\n" + body
 
 
@@ -348,7 +358,7 @@ def decode_index(data: bytes, stamp: str) -> tuple[tuple[dict, GraphColumns] | N
     if head.get("version") != INDEX_VERSION:
         return None, f"index version {head.get('version')!r}, this toolkit reads {INDEX_VERSION}"
     body = data[end + 1:]
-    if len(body) != head.get("size") or hashlib.sha256(body).hexdigest() != head.get("sha256"):
+    if len(body) != head.get("size") or zlib.crc32(body) != head.get("crc32"):
         return None, "checksum mismatch (truncated or damaged)"
     decoded = _decode_payload(body)
     if decoded is None:

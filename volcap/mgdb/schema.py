@@ -13,8 +13,6 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-import networkx as nx
-
 from volcap.labels import LABELS
 
 __all__ = ["SCHEMA_VERSION", "NORM_TOL", "Problem", "MGDBError", "check_header_dict",
@@ -47,6 +45,21 @@ class MGDBError(ValueError):
         self.problems = list(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
 
+
+
+def _n_components(nodes, edges) -> int:
+    """Connected components of a small graph (node ids hashable, edges pairs of them)."""
+    root = {n: n for n in nodes}
+
+    def find(n):
+        while root[n] != n:
+            root[n] = root[root[n]]
+            n = root[n]
+        return n
+
+    for u, v in edges:
+        root[find(u)] = find(v)
+    return sum(1 for n in root if find(n) == n)
 
 
 def _is_num(v) -> bool:
@@ -234,10 +247,7 @@ def check_graph_dict(data, file: str, labels: set | None = None) -> list[Problem
             seen.add(pair)
             ok_edges.append(e)
         if ids and len(ids) == len(nodes or []):
-            g = nx.Graph()
-            g.add_nodes_from(ids)
-            g.add_edges_from(tuple(e) for e in ok_edges)
-            n_comp = nx.number_connected_components(g)
+            n_comp = _n_components(ids, ok_edges)
             if n_comp > 1:
                 out.append(P("edges", f"graph is disconnected ({n_comp} components)"))
     return out
