@@ -7,6 +7,7 @@ pytest fixtures built on them.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -14,6 +15,22 @@ import pytest
 from tests.fixtures.solids import stick_figure, to_volume
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="session", autouse=True)
+def private_cache_dir(tmp_path_factory) -> Path:
+    """Caches (the carving tables, volcap.io.cache) go to a fresh directory, not the user's.
+
+    Set in the environment, so subprocesses started by tests use it too.
+    """
+    old = os.environ.get("VOLCAP_CACHE_DIR")
+    path = tmp_path_factory.mktemp("volcap-cache")
+    os.environ["VOLCAP_CACHE_DIR"] = str(path)
+    yield path
+    if old is None:
+        os.environ.pop("VOLCAP_CACHE_DIR", None)
+    else:
+        os.environ["VOLCAP_CACHE_DIR"] = old
 
 
 @pytest.fixture(scope="session")
