@@ -17,6 +17,7 @@ from volcap.mgdb import database as database_mod
 from volcap.mgdb import index as index_mod
 from volcap.mgdb.database import graph_path, load_database, relabel, remove_graph, write_graph
 from volcap.mgdb.index import INDEX_NAME, list_graph_files
+from volcap.mgdb.ops import database_stats
 
 REPO = Path(__file__).resolve().parents[2]
 SHIPPED = REPO / "mgdb"
@@ -252,3 +253,97 @@ def test_stale_index_reparses_only_the_changed_files(db, monkeypatch):
     monkeypatch.setattr(database_mod, "read_yaml", lambda p: (read.append(Path(p).name), real(p))[1])
     load_database(db)
     assert len(read) == 1 + N_SAMPLE
+
+
+def test_columns_give_back_every_entry_exactly(db):
+    """graph_dict of every column row equals the YAML file's checked contents."""
+    raw = [yaml.safe_load(f.read_text()) for f in sorted((db / "graphs").glob("*.yaml"))]
+    cols = index_mod.columns_from_dicts(raw)
+    for r, d in enumerate(raw):
+        back = index_mod.graph_dict(cols, r)
+        want = {k: d[k] for k in ("id", "topology", "provenance", "edges", "cycle_rank") if k in d}
+        want["nodes"] = [{k: nd[k] for k in ("id", "label", "length", "volume", "height") if k in nd}
+                         for nd in d["nodes"]]
+        assert back == want
+        assert [type(n["id"]) for n in back["nodes"]] == [type(n["id"]) for n in d["nodes"]]
+
+
+def test_string_node_ids_and_cycle_rank_survive_the_index(db, monkeypatch):
+    f = sorted((db / "graphs").glob("*.yaml"))[0]
+    d = yaml.safe_load(f.read_text())
+    rename = {nd["id"]: f"b{nd['id']}" for nd in d["nodes"]}
+    for nd in d["nodes"]:
+        nd["id"] = rename[nd["id"]]
+    d["edges"] = [[rename[u], rename[v]] for u, v in d["edges"]]
+    d["cycle_rank"] = 2
+    f.write_text(yaml.safe_dump(d, sort_keys=False))
+    truth = content(load_database(db, use_index=False))
+    load_database(db)
+    no_yaml(monkeypatch)
+    warm = load_database(db)
+    assert content(warm) == truth
+    assert list(warm.graphs[d["id"]].graph.nodes)[0] == d["nodes"][0]["id"]
+    assert warm.graphs[d["id"]].cycle_rank == 2
+
+
+def test_graph_table_builds_entries_only_when_read(db, monkeypatch):
+    load_database(db)
+    built = []
+    real = database_mod.ModelGraph._from_checked
+    monkeypatch.setattr(database_mod.ModelGraph, "_from_checked",
+                        classmethod(lambda cls, d: (built.append(d["id"]), real(d))[1]))
+    warm = load_database(db)
+    ids = list(warm.graphs)
+    assert ids == sorted(p.stem for p in (db / "graphs").glob("*.yaml")) and built == []
+    assert len(warm) == N_SAMPLE and ids[3] in warm.graphs and "nope" not in warm.graphs
+    assert warm.graphs.provenance(ids[2]) == yaml.safe_load(
+        graph_path(db, ids[2]).read_text())["provenance"]
+    m = warm.graphs[ids[1]]
+    assert warm.graphs[ids[1]] is m and built == [ids[1]]
+    with pytest.raises(KeyError):
+        warm.graphs["nope"]
+
+
+def test_graph_table_behaves_like_a_dict_when_changed(db):
+    table = load_database(db).graphs
+    plain = dict(load_database(db, use_index=False).graphs)
+    ids = list(plain)
+    assert table.unchanged()
+    extra = type(plain[ids[0]])("zz-new", "T", {"kind": "synthetic", "pose": "x"},
+                                plain[ids[0]].graph.copy())
+    for t in (table, plain):
+        t["zz-new"] = extra
+        del t[ids[4]]
+        t[ids[5]] = extra
+    assert not table.unchanged()
+    assert list(table) == list(plain) and len(table) == len(plain)
+    assert all(table[k] is plain[k] for k in (ids[5], "zz-new"))
+    assert ids[4] not in table and table.get(ids[4]) is None
+    with pytest.raises(KeyError):
+        del table[ids[4]]
+
+
+def test_stats_from_columns_equal_stats_from_graphs(db):
+    warm = load_database(db)
+    assert database_stats(warm) == database_stats(
+        type(warm)(warm.path, warm.name, warm.description, warm.k1, warm.k2,
+                   dict(warm.graphs), warm.labels, warm.k3))
+
+
+def test_validate_ignores_the_index(db):
+    """An in-place edit that keeps size, mtime and inode fools the index, never validate."""
+    load_database(db)
+    f = sorted((db / "graphs").glob("*.yaml"))[0]
+    st = f.stat()
+    text = f.read_text()
+    label = yaml.safe_load(text)["nodes"][0]["label"]
+    broken = text.replace(f"label: {label}", f"label: {label[::-1]}", 1)
+    assert len(broken) == len(text) and broken != text
+    with open(f, "r+", encoding="utf-8") as fh:        # same inode, same size
+        fh.write(broken)
+    os.utime(f, ns=(st.st_atime_ns, st.st_mtime_ns))
+    assert load_database(db).graphs[f.stem].graph.nodes[0]["label"] == label   # the cache
+    problems = database_mod.validate_database(db)
+    assert [p.file for p in problems] == [str(f)] and "unknown label" in problems[0].message
+    with pytest.raises(database_mod.MGDBError):
+        load_database(db, use_index=False)

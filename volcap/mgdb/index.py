@@ -189,6 +189,7 @@ def columns_from_dicts(graphs: Sequence[Mapping]) -> GraphColumns | None:
             return None
         node_ids = [nd["id"] for nd in g["nodes"]]
         pos = {n: i for i, n in enumerate(node_ids)}
+        cols["nid_start"].append(len(nid))
         if _int_ids(node_ids):
             cols["node_id"] += node_ids
         else:
@@ -204,7 +205,6 @@ def columns_from_dicts(graphs: Sequence[Mapping]) -> GraphColumns | None:
         cols["node_start"].append(n_nodes)
         cols["edge_start"].append(n_edges)
         cols["prov_start"].append(len(prov))
-        cols["nid_start"].append(len(nid))
         prov += p.encode("utf-8")
         for nd in g["nodes"]:
             cols["label"].append(labels.setdefault(nd["label"], len(labels)))
