@@ -11,14 +11,18 @@ table of whole-command wall times:
 * for each, ``import`` of the command's modules alone (what is left when the
   database costs nothing).
 
-"first" removes ``DB/mgdb.index`` before the run (the index is rebuilt from the
-YAML files); "second" is the median of ``--repeat`` runs with the index in
-place. The database directory gets an index and a lock file: pass a copy.
+"first" removes ``DB/mgdb.index`` and starts with an empty carving-table cache
+(``$VOLCAP_CACHE_DIR``, a temporary directory here), so the index and the
+tables are rebuilt; "second" is the median of ``--repeat`` runs with both in
+place. The numba kernels' own cache (``__pycache__``) is warm in both: it is
+built once per installation. The database directory gets an index and a lock
+file: pass a copy. ``--db`` may be given several times (e.g. the shipped
+database and a larger one); each gets its rows.
 
 Usage::
 
-    python scripts/coldstart.py --db /tmp/mgdb-copy --capture /tmp/base/lib [--repeat 3] \\
-        [--write docs/performance.md]
+    python scripts/coldstart.py --db /tmp/mgdb-copy [--db /tmp/mgdb-20k] --capture /tmp/base/lib \\
+        [--repeat 3] [--write docs/performance.md]
 
 ``--write`` replaces the "Cold start" section of the file (its last) with the
 table, up to the ``END`` marker line; the notes after that line are kept.
@@ -29,6 +33,7 @@ from __future__ import annotations
 import argparse
 import os
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -58,8 +63,12 @@ with ReviewSession(sys.argv[1], sys.argv[2], "coldstart") as session:
 """
 
 
+CACHE_ENV = "VOLCAP_CACHE_DIR"  # volcap.io.cache.CACHE_ENV; not imported: this script times imports
+_CACHE: dict = {}  # CACHE_ENV -> the directory used by the timed commands
+
+
 def _env() -> dict:
-    return {**os.environ, "PYTHONPATH": os.pathsep.join(
+    return {**os.environ, **_CACHE, "PYTHONPATH": os.pathsep.join(
         [str(REPO)] + ([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else []))}
 
 
@@ -105,41 +114,49 @@ def commands(db: Path, capture: Path, work: Path) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--db", required=True, type=Path, help="MGDB directory (a copy: it gets an index)")
+    ap.add_argument("--db", required=True, type=Path, action="append",
+                    help="MGDB directory (a copy: it gets an index); may be repeated")
     ap.add_argument("--capture", required=True, type=Path, help="capture directory; frame 0 is used")
     ap.add_argument("--repeat", type=int, default=3, help="second runs to take the median of")
     ap.add_argument("--write", metavar="MD", type=Path, default=None,
                     help="replace the Cold start section of this Markdown file")
     args = ap.parse_args(argv)
-    with tempfile.TemporaryDirectory(prefix="coldstart-") as tmp:
-        work = Path(tmp)
-        # The review needs a queue; building it is setup, not timed.
-        timed([sys.executable, "-m", "mgdb_tools.cli", "queue", str(args.capture),
-               "--out", str(work / "queue"), "--frames", "0", "--db", str(args.db)])
-        rows = []
-        for name, (cmd, imports) in commands(args.db, args.capture, work).items():
-            (args.db / INDEX_NAME).unlink(missing_ok=True)
-            first = timed(cmd)
-            second = _median([timed(cmd) for _ in range(args.repeat)])
-            imp = _median([timed(imports) for _ in range(args.repeat)])
-            rows.append((name, first, second, imp))
-            print(f"{name}: first {first[0]:.2f} s, second {second[0]:.2f} s, "
-                  f"imports {imp[0]:.2f} s (wall)", file=sys.stderr)
-    n = sum(1 for _ in (args.db / "graphs").glob("*.yaml"))
+    rows = []
+    loads = []
+    for db in args.db:
+        n = sum(1 for _ in (db / "graphs").glob("*.yaml"))
+        with tempfile.TemporaryDirectory(prefix="coldstart-") as tmp:
+            work = Path(tmp)
+            _CACHE[CACHE_ENV] = str(work / "cache")
+            # The review needs a queue; building it is setup, not timed.
+            timed([sys.executable, "-m", "mgdb_tools.cli", "queue", str(args.capture),
+                   "--out", str(work / "queue"), "--frames", "0", "--db", str(db)])
+            for name, (cmd, imports) in commands(db, args.capture, work).items():
+                (db / INDEX_NAME).unlink(missing_ok=True)
+                shutil.rmtree(work / "cache", ignore_errors=True)
+                first = timed(cmd)
+                second = _median([timed(cmd) for _ in range(args.repeat)])
+                imp = _median([timed(imports) for _ in range(args.repeat)])
+                rows.append((name, n, first, second, imp))
+                print(f"{name}, {n} graphs: first {first[0]:.2f} s, second {second[0]:.2f} s, "
+                      f"imports {imp[0]:.2f} s (wall)", file=sys.stderr)
+        loads.append(" ".join(f"{x:.1f}" for x in os.getloadavg()))
     lines = [HEADING, "",
-             f"Written by `python scripts/coldstart.py --db DB --capture CAPTURE --write "
-             f"docs/performance.md` ({date.today().isoformat()}): whole-command wall time of a "
-             f"fresh process with an MGDB of {n} graph files, {os.cpu_count()} CPUs, load average "
-             f"{' '.join(f'{x:.1f}' for x in os.getloadavg())} when it finished. First run: "
-             f"without `mgdb.index` (every YAML file parsed with libyaml, the index written); "
-             f"second run: median of {args.repeat} with the index. \"imports alone\" is "
-             f"`python -c 'import ...'` of the command's modules (numpy, scipy, numba, "
-             f"networkx, textual): the floor of the second run.", "",
+             f"Written by `python scripts/coldstart.py --db DB [--db DB2] --capture CAPTURE "
+             f"--write docs/performance.md` ({date.today().isoformat()}): whole-command wall time "
+             f"of a fresh process, {os.cpu_count()} CPUs, load average "
+             f"{'; '.join(loads)} when each database finished. First run: without "
+             f"`mgdb.index` and with an empty carving-table cache (every YAML file parsed "
+             f"with libyaml, the index and the tables written); second run: median of "
+             f"{args.repeat} with both. \"imports alone\" is `python -c 'import ...'` of the "
+             f"command's modules (numpy, numba, networkx, textual): the floor of the second "
+             f"run.", "",
              "Each cell: wall time (CPU time, user + system).", "",
-             "| command | first run (no index) | second run | imports alone |",
-             "| --- | ---: | ---: | ---: |"]
-    lines += [f"| {name} | " + " | ".join(f"{w:.2f} s ({c:.2f} s)" for w, c in (first, second, imp))
-              + " |" for name, first, second, imp in rows]
+             "| command | graphs | first run (no index) | second run | imports alone |",
+             "| --- | ---: | ---: | ---: | ---: |"]
+    lines += [f"| {name} | {n:,} | " + " | ".join(f"{w:.2f} s ({c:.2f} s)"
+                                               for w, c in (first, second, imp)) + " |"
+              for name, n, first, second, imp in rows]
     section = "\n".join(lines + ["", END]) + "\n"
     print(section)
     if args.write:

@@ -290,8 +290,13 @@ class ReviewSession:
     def _is_ours(self, model_id: str, item_id: str | None = None) -> bool:
         if model_id not in self._entries:
             return False
-        prov = (self._entries.provenance(model_id) if isinstance(self._entries, GraphTable)
-                else self._entries[model_id].provenance)
+        if isinstance(self._entries, GraphTable):
+            # Only captured entries name a queue; the kind is a column, the rest is JSON.
+            if self._entries.kind(model_id) != "captured":
+                return False
+            prov = self._entries.provenance(model_id)
+        else:
+            prov = self._entries[model_id].provenance
         return prov.get("queue") == self.queue.uid and (item_id is None or prov.get("queue_item") == item_id)
 
     def accept(self, item_id: str, labels: dict, *, topology: str | None = None,

@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import operator
 import os
 import sys
 import zlib
@@ -130,6 +131,9 @@ class IndexContents:
     columns: GraphColumns
 
 
+_NAME = operator.attrgetter("name")
+
+
 def _stat_key(path_or_entry) -> str:
     try:
         st = path_or_entry.stat()
@@ -144,7 +148,7 @@ def list_graph_files(root: str | os.PathLike) -> Listing:
     root = Path(root)
     try:
         with os.scandir(root / "graphs") as it:
-            entries = sorted((e for e in it if e.name.endswith(".yaml")), key=lambda e: e.name)
+            entries = sorted((e for e in it if e.name.endswith(".yaml")), key=_NAME)
     except (FileNotFoundError, NotADirectoryError):
         entries = []
     head_key = _stat_key(root / "mgdb.yaml")

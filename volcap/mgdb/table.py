@@ -52,6 +52,14 @@ class GraphTable(MutableMapping):
         """The node ids of :attr:`columns` row ``row``, in file order."""
         return node_ids(self.columns, row)
 
+    def kind(self, gid) -> str:
+        """``str(self[gid].provenance.get("kind", "?"))`` from the columns (KeyError if absent)."""
+        if gid in self._extra or gid in self._made:
+            return str(self[gid].provenance.get("kind", "?"))
+        if gid not in self:
+            raise KeyError(gid)
+        return self.columns.kinds[self._row[gid]]
+
     def provenance(self, gid) -> dict:
         """``self[gid].provenance`` without building the graph (KeyError if absent)."""
         if gid in self._extra or gid in self._made:
