@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -13,6 +18,7 @@ from volcap.hull.carving import Carver
 from volcap.io.cache import cache_dir, load_arrays, store_arrays
 
 PITCH = 0.04
+REPO = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
@@ -134,3 +140,25 @@ def test_cache_files_are_plain_arrays_without_pickle(case, tmp_path):
     for f in tmp_path.iterdir():
         with np.load(f, allow_pickle=False) as z:          # would raise on an object array
             assert all(z[name].dtype != object for name in z.files)
+
+
+@pytest.mark.slow
+def test_two_processes_filling_the_cache_at_once(case, tmp_path):
+    """Each renames a complete file into place; whichever survives verifies and is used."""
+    rig, masks = case
+    code = ("import sys; from volcap.hull.cameras import studio8; "
+            "from volcap.hull.carving import Carver; "
+            "print(int(Carver(studio8(160, 120), 0.04, cache=sys.argv[1]).seen_by(6)[0].sum()))")
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    procs = [subprocess.Popen([sys.executable, "-c", code, str(tmp_path)], env=env,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for _ in range(2)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], outs
+    want = int(Carver(rig, PITCH, cache=False).seen_by(6)[0].sum())
+    assert [int(o) for o, _ in outs] == [want, want]
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+    assert len(list(tmp_path.iterdir())) == 3
+    warm = Carver(rig, PITCH, cache=tmp_path)
+    assert same_tables(warm, Carver(rig, PITCH, cache=False))
+    assert warm.carve(masks, min_views=6).equals(Carver(rig, PITCH, cache=False).carve(masks, min_views=6))
