@@ -22,7 +22,7 @@ bench: setup
 	$(PY) scripts/bench.py --write docs/performance.md
 	rm -rf out/coldstart && mkdir -p out/coldstart && cp -r mgdb out/coldstart/mgdb
 	$(PY) -m synth.cli render out/coldstart/capture --pose t_pose --no-progress
-	$(PY) scripts/coldstart.py --db out/coldstart/mgdb --capture out/coldstart/capture --write docs/performance.md
+	$(PY) scripts/coldstart.py --db out/coldstart/mgdb --scale 5 --capture out/coldstart/capture --write docs/performance.md
 
 mgdb: setup
 	rm -rf mgdb && $(PY) -m mgdb_tools.cli generate mgdb --poses all --variants 3 --jitter 10 --mix --seed 1 --height-scales 0.95,1.0,1.08 --thickness-scales 1.0,1.2,1.35 --dedupe-cost 0.1 --jobs 2 --quiet

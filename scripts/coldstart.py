@@ -17,12 +17,16 @@ tables are rebuilt; "second" is the median of ``--repeat`` runs with both in
 place. The numba kernels' own cache (``__pycache__``) is warm in both: it is
 built once per installation. The database directory gets an index and a lock
 file: pass a copy. ``--db`` may be given several times (e.g. the shipped
-database and a larger one); each gets its rows.
+database and a larger one); each gets its rows. ``--scale N`` also measures,
+for each ``--db``, a database of its graphs N + 1 times over (copies under
+the ids ``c1-<id>`` ... ``cN-<id>``, built in a temporary directory): the
+database is growing to 10,000-30,000 graphs and the second run must not grow
+with it.
 
 Usage::
 
     python scripts/coldstart.py --db /tmp/mgdb-copy [--db /tmp/mgdb-20k] --capture /tmp/base/lib \\
-        [--repeat 3] [--write docs/performance.md]
+        [--scale 5] [--repeat 3] [--write docs/performance.md]
 
 ``--write`` replaces the "Cold start" section of the file (its last) with the
 table, up to the ``END`` marker line; the notes after that line are kept.
@@ -32,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import resource
 import shutil
 import statistics
@@ -95,6 +100,22 @@ def _median(runs: list) -> tuple[float, float]:
     return statistics.median(w for w, _ in runs), statistics.median(c for _, c in runs)
 
 
+_ID_LINE = re.compile(r"^id: (\S+)$", re.MULTILINE)
+
+
+def scaled_copy(db: Path, out: Path, copies: int) -> Path:
+    """``out``: the graphs of ``db`` and ``copies`` renamed copies of each (text only)."""
+    (out / "graphs").mkdir(parents=True)
+    shutil.copy2(db / "mgdb.yaml", out / "mgdb.yaml")
+    for f in sorted((db / "graphs").glob("*.yaml")):
+        text = f.read_text(encoding="utf-8")
+        (out / "graphs" / f.name).write_text(text, encoding="utf-8")
+        for k in range(1, copies + 1):
+            new = _ID_LINE.sub(lambda m: f"id: c{k}-{m.group(1)}", text, count=1)
+            (out / "graphs" / f"c{k}-{f.name}").write_text(new, encoding="utf-8")
+    return out
+
+
 def commands(db: Path, capture: Path, work: Path) -> dict:
     """name -> (argv of the command, argv importing only its modules)."""
     py = sys.executable
@@ -118,12 +139,19 @@ def main(argv=None) -> int:
                     help="MGDB directory (a copy: it gets an index); may be repeated")
     ap.add_argument("--capture", required=True, type=Path, help="capture directory; frame 0 is used")
     ap.add_argument("--repeat", type=int, default=3, help="second runs to take the median of")
+    ap.add_argument("--scale", type=int, default=0, metavar="N",
+                    help="also time each database with N renamed copies of every graph")
     ap.add_argument("--write", metavar="MD", type=Path, default=None,
                     help="replace the Cold start section of this Markdown file")
     args = ap.parse_args(argv)
     rows = []
     loads = []
-    for db in args.db:
+    big = tempfile.TemporaryDirectory(prefix="coldstart-db-")
+    dbs = list(args.db)
+    if args.scale > 0:
+        dbs += [scaled_copy(db, Path(big.name) / f"db{i}", args.scale)
+                for i, db in enumerate(args.db)]
+    for db in dbs:
         n = sum(1 for _ in (db / "graphs").glob("*.yaml"))
         with tempfile.TemporaryDirectory(prefix="coldstart-") as tmp:
             work = Path(tmp)
@@ -141,6 +169,7 @@ def main(argv=None) -> int:
                 print(f"{name}, {n} graphs: first {first[0]:.2f} s, second {second[0]:.2f} s, "
                       f"imports {imp[0]:.2f} s (wall)", file=sys.stderr)
         loads.append(" ".join(f"{x:.1f}" for x in os.getloadavg()))
+    big.cleanup()
     lines = [HEADING, "",
              f"Written by `python scripts/coldstart.py --db DB [--db DB2] --capture CAPTURE "
              f"--write docs/performance.md` ({date.today().isoformat()}): whole-command wall time "
