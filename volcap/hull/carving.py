@@ -31,13 +31,16 @@ in a verified cache file (:mod:`volcap.io.cache`, by default under
 
 from __future__ import annotations
 
+import hashlib
 from collections import OrderedDict
 from collections.abc import Callable, Sequence
+from functools import cache
 from pathlib import Path
 
 import numpy as np
 
 from volcap.hull import _carving_kernel as kern
+from volcap.hull import cameras
 from volcap.hull.cameras import Rig, common_bounds
 from volcap.io.cache import cache_dir, load_arrays, store_arrays
 from volcap.volume import Volume
@@ -48,8 +51,21 @@ UNSEEN_POLICIES = ("carve", "keep")
 #: Largest grid a carver accepts (1 GB of occupancy; the 2 cm studio is 3.8 M).
 MAX_GRID_VOXELS = 1e9
 _TILE = 8  # pixels; one uint64 word of a bool mask row
-#: Bump when the cached set-up tables change meaning (kernels, projection, layout).
+#: Bump when the cached set-up tables change meaning (their layout here); a change
+#: of the kernels or of the camera model changes the key by itself (:func:`_code_stamp`).
 _TABLES_VERSION = 1
+
+
+@cache
+def _code_stamp() -> bytes:
+    """SHA-256 of the code that computes the cached tables (kernels, cameras, this file)."""
+    h = hashlib.sha256()
+    for path in (kern.__file__, cameras.__file__, __file__):
+        try:
+            h.update(Path(path).read_bytes())
+        except (OSError, TypeError):  # no source file (a frozen install): the version alone
+            h.update(str(path).encode())
+    return h.digest()
 
 
 def grid_for_bounds(bounds, pitch: float) -> tuple[np.ndarray, tuple[int, int, int]]:
@@ -143,7 +159,7 @@ class Carver:
         self._params = [kern.pack_camera(c) for c in rig]
         self._cache = cache_dir("carving") if cache is True else (Path(cache) if cache else None)
         rig_key = (f"carving tables {_TABLES_VERSION}, tile {_TILE}, {len(self._params)} cameras\n"
-                   .encode() + np.stack(self._params).tobytes())
+                   .encode() + _code_stamp() + np.stack(self._params).tobytes())
         if bounds is None:
             box = self._cached(rig_key + b"\ncommon_bounds",
                                lambda: dict(zip(("lo", "hi"), common_bounds(rig))))
