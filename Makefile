@@ -22,7 +22,7 @@ bench: setup
 	$(PY) scripts/bench.py --write docs/performance.md
 	rm -rf out/coldstart && mkdir -p out/coldstart && cp -r mgdb out/coldstart/mgdb
 	$(PY) -m synth.cli render out/coldstart/capture --pose t_pose --no-progress
-	$(PY) scripts/coldstart.py --db out/coldstart/mgdb --capture out/coldstart/capture --write docs/performance.md
+	$(PY) scripts/coldstart.py --db out/coldstart/mgdb --scale 5 --capture out/coldstart/capture --write docs/performance.md
 
 # The shipped database: the pose library (jittered, mixed, nine body shapes), then every
 # 30th frame of the CMU train/ trials on the default body and every 180th on two more

@@ -11,14 +11,22 @@ table of whole-command wall times:
 * for each, ``import`` of the command's modules alone (what is left when the
   database costs nothing).
 
-"first" removes ``DB/mgdb.index`` before the run (the index is rebuilt from the
-YAML files); "second" is the median of ``--repeat`` runs with the index in
-place. The database directory gets an index and a lock file: pass a copy.
+"first" removes ``DB/mgdb.index`` and starts with an empty carving-table cache
+(``$VOLCAP_CACHE_DIR``, a temporary directory here), so the index and the
+tables are rebuilt; "second" is the median of ``--repeat`` runs with both in
+place. The numba kernels' own cache (``__pycache__``) is warm in both: it is
+built once per installation. The database directory gets an index and a lock
+file: pass a copy. ``--db`` may be given several times (e.g. the shipped
+database and a larger one); each gets its rows. ``--scale N`` also measures,
+for each ``--db``, a database of its graphs N + 1 times over (copies under
+the ids ``c1-<id>`` ... ``cN-<id>``, built in a temporary directory): the
+database is growing to 10,000-30,000 graphs and the second run must not grow
+with it.
 
 Usage::
 
-    python scripts/coldstart.py --db /tmp/mgdb-copy --capture /tmp/base/lib [--repeat 3] \\
-        [--write docs/performance.md]
+    python scripts/coldstart.py --db /tmp/mgdb-copy [--db /tmp/mgdb-20k] --capture /tmp/base/lib \\
+        [--scale 5] [--repeat 3] [--write docs/performance.md]
 
 ``--write`` replaces the "Cold start" section of the file (its last) with the
 table, up to the ``END`` marker line; the notes after that line are kept.
@@ -28,7 +36,9 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -58,8 +68,12 @@ with ReviewSession(sys.argv[1], sys.argv[2], "coldstart") as session:
 """
 
 
+CACHE_ENV = "VOLCAP_CACHE_DIR"  # volcap.io.cache.CACHE_ENV; not imported: this script times imports
+_CACHE: dict = {}  # CACHE_ENV -> the directory used by the timed commands
+
+
 def _env() -> dict:
-    return {**os.environ, "PYTHONPATH": os.pathsep.join(
+    return {**os.environ, **_CACHE, "PYTHONPATH": os.pathsep.join(
         [str(REPO)] + ([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else []))}
 
 
@@ -86,6 +100,22 @@ def _median(runs: list) -> tuple[float, float]:
     return statistics.median(w for w, _ in runs), statistics.median(c for _, c in runs)
 
 
+_ID_LINE = re.compile(r"^id: (\S+)$", re.MULTILINE)
+
+
+def scaled_copy(db: Path, out: Path, copies: int) -> Path:
+    """``out``: the graphs of ``db`` and ``copies`` renamed copies of each (text only)."""
+    (out / "graphs").mkdir(parents=True)
+    shutil.copy2(db / "mgdb.yaml", out / "mgdb.yaml")
+    for f in sorted((db / "graphs").glob("*.yaml")):
+        text = f.read_text(encoding="utf-8")
+        (out / "graphs" / f.name).write_text(text, encoding="utf-8")
+        for k in range(1, copies + 1):
+            new = _ID_LINE.sub(lambda m: f"id: c{k}-{m.group(1)}", text, count=1)
+            (out / "graphs" / f"c{k}-{f.name}").write_text(new, encoding="utf-8")
+    return out
+
+
 def commands(db: Path, capture: Path, work: Path) -> dict:
     """name -> (argv of the command, argv importing only its modules)."""
     py = sys.executable
@@ -105,41 +135,57 @@ def commands(db: Path, capture: Path, work: Path) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--db", required=True, type=Path, help="MGDB directory (a copy: it gets an index)")
+    ap.add_argument("--db", required=True, type=Path, action="append",
+                    help="MGDB directory (a copy: it gets an index); may be repeated")
     ap.add_argument("--capture", required=True, type=Path, help="capture directory; frame 0 is used")
     ap.add_argument("--repeat", type=int, default=3, help="second runs to take the median of")
+    ap.add_argument("--scale", type=int, default=0, metavar="N",
+                    help="also time each database with N renamed copies of every graph")
     ap.add_argument("--write", metavar="MD", type=Path, default=None,
                     help="replace the Cold start section of this Markdown file")
     args = ap.parse_args(argv)
-    with tempfile.TemporaryDirectory(prefix="coldstart-") as tmp:
-        work = Path(tmp)
-        # The review needs a queue; building it is setup, not timed.
-        timed([sys.executable, "-m", "mgdb_tools.cli", "queue", str(args.capture),
-               "--out", str(work / "queue"), "--frames", "0", "--db", str(args.db)])
-        rows = []
-        for name, (cmd, imports) in commands(args.db, args.capture, work).items():
-            (args.db / INDEX_NAME).unlink(missing_ok=True)
-            first = timed(cmd)
-            second = _median([timed(cmd) for _ in range(args.repeat)])
-            imp = _median([timed(imports) for _ in range(args.repeat)])
-            rows.append((name, first, second, imp))
-            print(f"{name}: first {first[0]:.2f} s, second {second[0]:.2f} s, "
-                  f"imports {imp[0]:.2f} s (wall)", file=sys.stderr)
-    n = sum(1 for _ in (args.db / "graphs").glob("*.yaml"))
+    rows = []
+    loads = []
+    big = tempfile.TemporaryDirectory(prefix="coldstart-db-")
+    dbs = list(args.db)
+    if args.scale > 0:
+        dbs += [scaled_copy(db, Path(big.name) / f"db{i}", args.scale)
+                for i, db in enumerate(args.db)]
+    for db in dbs:
+        n = sum(1 for _ in (db / "graphs").glob("*.yaml"))
+        with tempfile.TemporaryDirectory(prefix="coldstart-") as tmp:
+            work = Path(tmp)
+            _CACHE[CACHE_ENV] = str(work / "cache")
+            # The review needs a queue; building it is setup, not timed.
+            timed([sys.executable, "-m", "mgdb_tools.cli", "queue", str(args.capture),
+                   "--out", str(work / "queue"), "--frames", "0", "--db", str(db)])
+            for name, (cmd, imports) in commands(db, args.capture, work).items():
+                (db / INDEX_NAME).unlink(missing_ok=True)
+                shutil.rmtree(work / "cache", ignore_errors=True)
+                first = timed(cmd)
+                second = _median([timed(cmd) for _ in range(args.repeat)])
+                imp = _median([timed(imports) for _ in range(args.repeat)])
+                rows.append((name, n, first, second, imp))
+                print(f"{name}, {n} graphs: first {first[0]:.2f} s, second {second[0]:.2f} s, "
+                      f"imports {imp[0]:.2f} s (wall)", file=sys.stderr)
+        loads.append(" ".join(f"{x:.1f}" for x in os.getloadavg()))
+    big.cleanup()
     lines = [HEADING, "",
-             f"Written by `python scripts/coldstart.py --db DB --capture CAPTURE --write "
-             f"docs/performance.md` ({date.today().isoformat()}): whole-command wall time of a "
-             f"fresh process with an MGDB of {n} graph files, {os.cpu_count()} CPUs, load average "
-             f"{' '.join(f'{x:.1f}' for x in os.getloadavg())} when it finished. First run: "
-             f"without `mgdb.index` (every YAML file parsed with libyaml, the index written); "
-             f"second run: median of {args.repeat} with the index. \"imports alone\" is "
-             f"`python -c 'import ...'` of the command's modules (numpy, scipy, numba, "
-             f"networkx, textual): the floor of the second run.", "",
+             f"Written by `python scripts/coldstart.py --db DB [--db DB2] --capture CAPTURE "
+             f"--write docs/performance.md` ({date.today().isoformat()}): whole-command wall time "
+             f"of a fresh process, {os.cpu_count()} CPUs, load average "
+             f"{'; '.join(loads)} when each database finished. First run: without "
+             f"`mgdb.index` and with an empty carving-table cache (every YAML file parsed "
+             f"with libyaml, the index and the tables written); second run: median of "
+             f"{args.repeat} with both. \"imports alone\" is `python -c 'import ...'` of the "
+             f"command's modules (numpy, numba, networkx, textual): the floor of the second "
+             f"run.", "",
              "Each cell: wall time (CPU time, user + system).", "",
-             "| command | first run (no index) | second run | imports alone |",
-             "| --- | ---: | ---: | ---: |"]
-    lines += [f"| {name} | " + " | ".join(f"{w:.2f} s ({c:.2f} s)" for w, c in (first, second, imp))
-              + " |" for name, first, second, imp in rows]
+             "| command | graphs | first run (no index) | second run | imports alone |",
+             "| --- | ---: | ---: | ---: | ---: |"]
+    lines += [f"| {name} | {n:,} | " + " | ".join(f"{w:.2f} s ({c:.2f} s)"
+                                               for w, c in (first, second, imp)) + " |"
+              for name, n, first, second, imp in rows]
     section = "\n".join(lines + ["", END]) + "\n"
     print(section)
     if args.write:
