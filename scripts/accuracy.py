@@ -442,7 +442,8 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
 def compare_databases(out: Path, dbs: list, val_sets: dict, *, reuse: bool = False) -> dict:
     """``{db: (graph count, metrics per set)}``: the validation sets estimated with each database.
 
-    The captures of ``out`` are reused (linked), so every database sees the same frames.
+    The captures of ``out`` are reused (linked), so every database sees the same frames;
+    with ``reuse``, sets already evaluated in an earlier run are not estimated again.
     """
     done = {}
     for i, db in enumerate(dbs):
@@ -452,7 +453,11 @@ def compare_databases(out: Path, dbs: list, val_sets: dict, *, reuse: bool = Fal
             link = sub / name
             if not link.exists():
                 link.symlink_to((out / name).resolve(), target_is_directory=True)
-        done[db] = (_graph_count(db), load(sub, val_sets) if reuse else run(sub, db, val_sets))
+        todo = {k: v for k, v in val_sets.items()
+                if not (reuse and (sub / f"{k}_metrics.json").is_file())}
+        if todo:
+            run(sub, db, todo)
+        done[db] = (_graph_count(db), load(sub, val_sets))
     return done
 
 
