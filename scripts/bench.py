@@ -31,7 +31,7 @@ import numpy as np
 from bench_timing import median_ms
 
 
-SECTIONS = ("carving", "thinning", "matching", "synth", "end_to_end")
+SECTIONS = ("carving", "thinning", "matching", "queries", "synth", "end_to_end")
 
 # Paper, section 3.2 (one frame, 2006 hardware): reconstruction 5.75 s, thinning 0.62 s,
 # skeleton analysis and graph 0.097 s, matching 0.059 s, labels and joints 0.006 s.
@@ -41,7 +41,7 @@ PAPER_S = {"carve": 5.75, "thinning": 0.62, "graph": 0.097, "match": 0.059, "joi
 # Floors of issues 2-6 (ms unless a ratio).
 FLOORS = {"carve_ms": 10.0, "carve_vs_open3d": 10.0, "thin_ms": 5.0, "thin_vs_skimage": 2.0,
           "graph_ms": 5.0, "ged_vs_networkx": 100.0, "db23_ms": 2.0, "db1000_ms": 50.0,
-          "synth_frame_ms": 500.0, "fps": 30.0}
+          "synth_frame_ms": 500.0, "fps": 30.0, "shipped_query_ms": 2.0, "shipped_query_p99_ms": 10.0}
 
 
 def _person_frames(poses=("t_pose", "walk_l", "hands_clasped", "arms_on_body", "legs_together",
@@ -132,6 +132,9 @@ def collect(repeats: int = 15, only=None) -> dict:
         report["thinning"]["input"] = "MakeHuman t_pose, 8 OSMesa views, 2 cm, cleaned"
     if "matching" in only:
         report["matching"] = bench_matching()
+    if "queries" in only:
+        from bench_queries import bench_queries
+        report["queries"] = bench_queries()
     if "synth" in only:
         report["synth"] = bench_synth(repeats=max(3, repeats // 3))
     if "end_to_end" in only:
@@ -182,6 +185,13 @@ def _rows(r: dict) -> list[tuple]:
                      m["db23_query_median_s"] * 1e3, None, f"<= {FLOORS['db23_ms']:g} ms"))
         rows.append(("DB query, 1,000 graphs", None, "", None, m["db1000_query_median_s"] * 1e3,
                      None, f"<= {FLOORS['db1000_ms']:g} ms"))
+    q = r.get("queries")
+    if q:
+        rows.append((f"DB query, shipped ({q['mgdb_graphs']:,} graphs), {q['frames']} validation "
+                     f"frames, median", None, "", None, q["query_median_ms"], None,
+                     f"<= {FLOORS['shipped_query_ms']:g} ms"))
+        rows.append(("  same, 99th percentile", None, "", None, q["query_p99_ms"], None,
+                     f"<= {FLOORS['shipped_query_p99_ms']:g} ms; budget hit in {q['budget_hit']}"))
     if e:
         st = e["stage_median_ms"]
         rows.append(("labels + joints", PAPER_S["joints"] * 1e3, "", None,
