@@ -440,7 +440,7 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
 
 
 def compare_databases(out: Path, dbs: list, val_sets: dict, *, reuse: bool = False) -> dict:
-    """``{db: (graph count, metrics per set)}``: the validation sets estimated with each database.
+    """``{db: (graph count, metrics per set, commit)}``: validation sets estimated with each database.
 
     The captures of ``out`` are reused (linked), so every database sees the same frames;
     with ``reuse``, sets already evaluated in an earlier run are not estimated again.
@@ -457,7 +457,10 @@ def compare_databases(out: Path, dbs: list, val_sets: dict, *, reuse: bool = Fal
                 if not (reuse and (sub / f"{k}_metrics.json").is_file())}
         if todo:
             run(sub, db, todo)
-        done[db] = (_graph_count(db), load(sub, val_sets))
+            (sub / "commit.txt").write_text(source_commit() + "\n")
+        stamp = sub / "commit.txt"
+        done[db] = (_graph_count(db), load(sub, val_sets),
+                    stamp.read_text().strip() if stamp.is_file() else "unknown")
     return done
 
 
@@ -470,11 +473,13 @@ def _graph_count(db) -> int:
 def size_markdown(compared: dict, mgdb, results: dict) -> str:
     """Pooled validation numbers per database, smallest first."""
     val = {k: v for k, v in results.items() if k.startswith("val_")}
-    rows = [(n, db, validation_row(list(m.values()))) for db, (n, m) in compared.items()]
+    rows = [(n, db, validation_row(list(m.values()))) for db, (n, m, _) in compared.items()]
     rows.append((_graph_count(mgdb), mgdb or "mgdb/ (shipped)", validation_row(list(val.values()))))
     cols = [c for c in VALIDATION_COLUMNS if c[0] not in ("frames", "out_of_view")]
+    commits = sorted({c for _, _, c in compared.values()})
     lines = ["## Database size against accuracy (validation trials, pooled)", "",
-             "The same validation frames estimated with each database (polyline joints). "
+             "The same validation frames estimated with each database (polyline joints"
+             + (f"; comparison runs by commit `{', '.join(commits)}`" if commits else "") + "). "
              "Smaller databases are earlier stages of `make mgdb`: the library part alone, then "
              "after the default-body pass over train/.", "",
              "| database | graphs | " + " | ".join(c[1] for c in cols) + " |",
@@ -483,6 +488,35 @@ def size_markdown(compared: dict, mgdb, results: dict) -> str:
         cells = ["n/a" if row.get(k) is None else f.format(row[k]) for k, _, f in cols]
         lines.append(f"| `{Path(str(db)).name}` | {n:,} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def coverage_section(out: Path, mgdb, val_sets: dict, png: Path | None) -> list:
+    """``mgdb coverage`` of the validation captures against the database (summary lines)."""
+    import contextlib
+    import io
+
+    from mgdb_tools.cli import main as mgdb_main
+
+    caps = [str(out / k) for k in val_sets if (out / k / "capture.yaml").is_file()]
+    if not caps:
+        return []
+    from volcap.defaults import default_mgdb
+
+    args = ["coverage", str(mgdb or default_mgdb()), *caps, "--summary-only", "--quiet"]
+    if png:
+        args += ["--png", str(png)]
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        rc = mgdb_main(args)
+    if rc == 2:
+        raise SystemExit("mgdb coverage refused the validation captures")
+    lines = ["## Coverage of the validation frames (`mgdb coverage`)", "",
+             "Whether each frame's ground-truth topology class is in the shipped database, and "
+             "what the best match costs (docs/mgdb-format.md, docs/tutorial.md).", "", "```",
+             *buf.getvalue().rstrip().splitlines(), "```", ""]
+    if png:
+        lines += [f"![best-match cost, covered vs not covered]({Path('figures') / Path(png).name})", ""]
+    return lines
 
 
 def source_commit() -> str:
@@ -536,6 +570,12 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(a.out or tmp)
         res = load(out, sets) if a.reuse else run(out, a.mgdb, sets)
+        # the commit whose code estimated these numbers (not the one re-reading them)
+        stamp = out / "commit.txt"
+        if a.reuse and stamp.is_file():
+            commit = stamp.read_text().strip()
+        else:
+            stamp.write_text(commit + "\n")
         compared = compare_databases(out, [d for d in (a.compare_mgdb or "").split(",") if d],
                                      {k: v for k, v in sets.items() if k.startswith("val_")},
                                      reuse=a.reuse)
@@ -543,8 +583,15 @@ def main(argv=None) -> int:
         text = markdown(res, sets, before=before, commit=commit)
         if compared:
             text += "\n" + size_markdown(compared, a.mgdb, res)
+        val_sets = {k: v for k, v in sets.items() if k.startswith("val_")}
+        if val_sets:
+            png = Path(a.write).parent / "figures" / "coverage_validation.png" if a.write else None
+            text += "\n" + "\n".join(coverage_section(out, a.mgdb, val_sets, png))
         if modes:
-            text += "\n" + modes_markdown(run_modes(out, modes, a.mgdb, sets), sets)
+            by_mode = ({m: {k: json.loads((out / f"{k}_{m}_metrics.json").read_text()) for k in sets
+                            if (out / f"{k}_{m}_metrics.json").is_file()} for m in modes}
+                       if a.reuse else run_modes(out, modes, a.mgdb, sets))
+            text += "\n" + modes_markdown(by_mode, sets)
         if a.write:
             from volcap.io.atomic import atomic_write_text
             atomic_write_text(a.write, text)
