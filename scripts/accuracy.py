@@ -474,7 +474,7 @@ def size_markdown(compared: dict, mgdb, results: dict) -> str:
     """Pooled validation numbers per database, smallest first."""
     val = {k: v for k, v in results.items() if k.startswith("val_")}
     rows = [(n, db, validation_row(list(m.values()))) for db, (n, m, _) in compared.items()]
-    rows.append((_graph_count(mgdb), mgdb or "mgdb/ (shipped)", validation_row(list(val.values()))))
+    rows.append((_graph_count(mgdb), None, validation_row(list(val.values()))))
     cols = [c for c in VALIDATION_COLUMNS if c[0] not in ("frames", "out_of_view")]
     commits = sorted({c for _, _, c in compared.values()})
     lines = ["## Database size against accuracy (validation trials, pooled)", "",
@@ -486,7 +486,8 @@ def size_markdown(compared: dict, mgdb, results: dict) -> str:
              "|---|---:" + "|---:" * len(cols) + "|"]
     for n, db, row in sorted(rows, key=lambda r: r[0]):
         cells = ["n/a" if row.get(k) is None else f.format(row[k]) for k, _, f in cols]
-        lines.append(f"| `{Path(str(db)).name}` | {n:,} | " + " | ".join(cells) + " |")
+        name = "this report's database" if db is None else f"`{Path(str(db)).name}`"
+        lines.append(f"| {name} | {n:,} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
