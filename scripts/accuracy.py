@@ -213,9 +213,9 @@ def run_modes(out: Path, modes, mgdb=None, sets=SETS) -> dict:
                 args += ["--mgdb", str(mgdb)]
             if volcap_main(args) == 2:
                 raise SystemExit(f"volcap estimate --joints {mode} refused {cap}")
-            got = json.loads(result.read_text()).get("joints_mode")
+            got = json.loads(result.read_text()).get("joint_mode")
             if got is not None and got != mode:
-                raise SystemExit(f"{result}: joints_mode is {got!r}, asked for {mode!r}")
+                raise SystemExit(f"{result}: joint_mode is {got!r}, asked for {mode!r}")
             if volcap_main(["eval", str(cap), str(result), "--out", str(metrics)]) == 2:
                 raise SystemExit(f"volcap eval refused {result}")
             results[mode][name] = json.loads(metrics.read_text())
@@ -589,9 +589,13 @@ def main(argv=None) -> int:
             png = Path(a.write).parent / "figures" / "coverage_validation.png" if a.write else None
             text += "\n" + "\n".join(coverage_section(out, a.mgdb, val_sets, png))
         if modes:
+            # the default run above is the polyline mode: only the other modes run again
+            others = [m for m in modes if m != "polyline"]
             by_mode = ({m: {k: json.loads((out / f"{k}_{m}_metrics.json").read_text()) for k in sets
-                            if (out / f"{k}_{m}_metrics.json").is_file()} for m in modes}
-                       if a.reuse else run_modes(out, modes, a.mgdb, sets))
+                            if (out / f"{k}_{m}_metrics.json").is_file()} for m in others}
+                       if a.reuse else run_modes(out, others, a.mgdb, sets))
+            if "polyline" in modes:
+                by_mode = {"polyline": res, **by_mode}
             text += "\n" + modes_markdown(by_mode, sets)
         if a.write:
             from volcap.io.atomic import atomic_write_text
