@@ -12,7 +12,7 @@ per-pose table says which poses fail and how (predicted vs true topology).
 
 ``--modes polyline,body`` estimates every set once per joint mode (``volcap estimate
 --joints MODE``) on the same rendered frames and adds a table comparing the modes; each
-RESULT.json's ``joints_mode`` key must name the mode asked for. Without ``--modes`` the
+RESULT.json's ``joint_mode`` key must name the mode asked for. Without ``--modes`` the
 estimate runs in its default mode, as before.
 """
 
