@@ -103,6 +103,10 @@ class BodyFitParams:
         Refit the two best fits once when their fitted root frame gives the A/B limbs
         other sides than their start did. Off: on train/ it moved MPJPE from 125.4 to
         126.5 mm (05_02) and 88.2 to 85.4 mm (13_26), for up to two more fits a frame.
+    w_feet : float
+        Weight of the feet term (:func:`volcap.body.facing.feet_cost`, m^2) added to a
+        fit's cost when the frame's hypotheses are compared (not inside the fit).
+        0 turns it off. Measured on train/ 05_02, 13_26 and 02_01 (docs/joints.md).
     """
 
     n_voxels: int = 300
@@ -119,6 +123,7 @@ class BodyFitParams:
     tol: float = 1e-3
     arm_hypotheses: bool = True
     resolve_sides: bool = False
+    w_feet: float = 1.0
 
 
 @dataclass(frozen=True, eq=False)

@@ -12,11 +12,12 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from volcap.body.data import frame_data
+from volcap.body.facing import feet_cost, selection_cost
 from volcap.body.fit import BodyFitParams, FitResult, fit_pose
 from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_poses
 from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose
 
-__all__ = ["fit_frame", "body_fields", "interior_angles"]
+__all__ = ["fit_frame", "best_fit", "body_fields", "interior_angles"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
@@ -58,7 +59,7 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     Returns
     -------
     fit : FitResult
-        The lowest-cost fit.
+        The fit of lowest selection cost (:func:`best_fit`).
     n_fits : int
         How many starts were fitted.
     """
@@ -84,7 +85,31 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
                 named = side_joint_names(joints, sides)
                 fits.append(fit_pose(f.pose, dims, data, sides, params, _prior(named)))
                 n += 1
-    return min(fits, key=lambda f: f.cost), n
+    return best_fit(fits, data.all_voxels, dims, params), n
+
+
+def best_fit(fits: list[FitResult], voxels: np.ndarray, dims: BodyDims,
+             params: BodyFitParams) -> FitResult:
+    """The fit of lowest selection cost: its own cost plus the feet term.
+
+    The feet term (:func:`volcap.body.facing.feet_cost`, weight
+    ``params.w_feet``) scores every hull voxel about the fitted ankles, which is
+    what tells a forward-facing fit from a backward one (section 2.4 extension).
+
+    Parameters
+    ----------
+    fits : list of FitResult
+        The frame's fitted hypotheses (at least one).
+    voxels : ndarray (n, 3)
+        All hull voxel centres, metres.
+    dims : BodyDims
+    params : BodyFitParams
+    """
+    if params.w_feet <= 0 or len(fits) == 1:
+        return min(fits, key=lambda f: f.cost)
+    radii = dims.radii()
+    return min(fits, key=lambda f: selection_cost(
+        f.cost, feet_cost(f.positions, radii, voxels, dims.foot), params.w_feet))
 
 
 def interior_angles(positions: np.ndarray) -> dict[str, float]:
