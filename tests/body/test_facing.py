@@ -8,13 +8,15 @@ from the right joint positions and only the facing differs.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from tests.body.test_fit import make_data
 from volcap.body.facing import feet_cost, selection_cost
 from volcap.body.fit import BodyFitParams, fit_pose
-from volcap.body.frame import _prior, best_fit
+from volcap.body.frame import _prior, best_fit, fit_data
 from volcap.body.sides import start_poses
 from volcap.body.skeleton import JOINTS, BodyDims, Pose, forward_kinematics, rest_offsets, \
     rest_pose, rotation_about
@@ -101,3 +103,15 @@ def test_true_pose_explains_its_own_feet():
 def test_selection_cost_adds_the_weighted_feet_term():
     assert selection_cost(1.0, 0.5, 2.0) == 2.0
     assert selection_cost(1.0, 0.5, 0.0) == 1.0
+
+
+def test_a_tracked_backward_start_is_rechecked_and_turned(fits):
+    dims, pose, pos, data, params, out = fits
+    backward = next(f for f in out if not _forward(f, pose))
+    fit, n = fit_data(data, polyline_joints(pos), dims, params, start=backward.pose,
+                      hypotheses=False)
+    assert n > 1 and _forward(fit, pose)
+    # without the feet term the tracked start is trusted as it is
+    fit0, n0 = fit_data(data, polyline_joints(pos), dims, replace(params, w_feet=0.0),
+                        start=backward.pose, hypotheses=False)
+    assert n0 == 1 and not _forward(fit0, pose)

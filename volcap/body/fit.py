@@ -106,7 +106,13 @@ class BodyFitParams:
     w_feet : float
         Weight of the feet term (:func:`volcap.body.facing.feet_cost`, m^2) added to a
         fit's cost when the frame's hypotheses are compared (not inside the fit).
-        0 turns it off. Measured on train/ 05_02, 13_26 and 02_01 (docs/joints.md).
+        0 turns it off. Measured on train/ 05_02, 13_26 and 02_01 (docs/joints.md):
+        0.25-3 choose the same facings there, 4 picks a worse arm start on 05_02.
+    feet_recheck_m2 : float
+        A tracked frame (one start, from the previous frame) whose fit has a feet term
+        above this (m^2) is also fitted from both facing hypotheses. Train/ 05_02, 13_26,
+        02_01 (56 frames, best fit of each facing): above 8e-4 are 18 % of the
+        right-facing fits and 86 % of the wrong-facing ones.
     """
 
     n_voxels: int = 300
@@ -124,6 +130,7 @@ class BodyFitParams:
     arm_hypotheses: bool = True
     resolve_sides: bool = False
     w_feet: float = 1.0
+    feet_recheck_m2: float = 8e-4
 
 
 @dataclass(frozen=True, eq=False)

@@ -11,13 +11,13 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from volcap.body.data import frame_data
+from volcap.body.data import FrameData, frame_data
 from volcap.body.facing import feet_cost, selection_cost
 from volcap.body.fit import BodyFitParams, FitResult, fit_pose
 from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_poses
 from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose
 
-__all__ = ["fit_frame", "best_fit", "body_fields", "interior_angles"]
+__all__ = ["fit_frame", "fit_data", "best_fit", "body_fields", "interior_angles"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
@@ -53,8 +53,9 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     start : Pose, optional
         A predicted start (tracking); its limbs' sides come from its root frame.
     hypotheses : bool
-        Also fit the two facing hypotheses from the polyline joints (always when
-        no ``start``).
+        Also fit the facing hypotheses from the polyline joints (always when no
+        ``start``; with a ``start`` also when its fit's feet term exceeds
+        ``params.feet_recheck_m2``).
 
     Returns
     -------
@@ -66,11 +67,22 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     params = params or BodyFitParams()
     data = frame_data(skeleton, graph, labels, n_voxels=params.n_voxels,
                       n_skeleton=params.n_skeleton)
+    return fit_data(data, joints, dims, params, start=start, hypotheses=hypotheses)
+
+
+def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParams, *,
+             start: Pose | None = None, hypotheses: bool = True) -> tuple[FitResult, int]:
+    """:func:`fit_frame` on the frame's fit arrays (:func:`volcap.body.data.frame_data`)."""
     fits = []
     if start is not None:
         sides = limb_sides(joints, start.rotations[0])
         named = side_joint_names(joints, sides)
         fits.append(fit_pose(start, dims, data, sides, params, _prior(named)))
+    if start is not None and not hypotheses and params.w_feet > 0:
+        # a tracked fit carries its facing along; feet it cannot explain say it may be
+        # the wrong one, so the frame's own hypotheses compete with it
+        hypotheses = feet_cost(fits[0].positions, dims.radii(), data.all_voxels,
+                               dims.foot) > params.feet_recheck_m2
     if hypotheses or start is None:
         for pose, sides, named in start_poses(joints, data.all_voxels, dims,
                                               swap_arms=params.arm_hypotheses):
