@@ -115,3 +115,16 @@ def test_a_tracked_backward_start_is_rechecked_and_turned(fits):
     fit0, n0 = fit_data(data, polyline_joints(pos), dims, replace(params, w_feet=0.0),
                         start=backward.pose, hypotheses=False)
     assert n0 == 1 and not _forward(fit0, pose)
+
+
+def test_a_restart_goes_on_where_the_fit_stopped():
+    dims = BodyDims()
+    pose = crouch()
+    pos, _ = forward_kinematics(pose, rest_offsets(dims))
+    data = make_data(pose, dims)
+    joints = polyline_joints(pos)
+    # start far off (the joints shifted 5 cm), so the first fit stops short
+    joints = {n: p + np.array([0.05, -0.03, 0.02]) for n, p in joints.items()}
+    once, _ = fit_data(data, joints, dims, BodyFitParams(restarts=0, iterations=4))
+    again, _ = fit_data(data, joints, dims, BodyFitParams(restarts=2, iterations=4))
+    assert again.cost < once.cost

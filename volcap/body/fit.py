@@ -108,6 +108,12 @@ class BodyFitParams:
         fit's cost when the frame's hypotheses are compared (not inside the fit).
         0 turns it off. Measured on train/ 05_02, 13_26 and 02_01 (docs/joints.md):
         0.25-3 choose the same facings there, 4 picks a worse arm start on 05_02.
+    restarts : int
+        Refit every start this many times from where its fit stopped (fresh damping)
+        while that lowers its cost (:func:`volcap.body.frame.fit_data`). Train/,
+        calibrated dims, untracked: 0 -> 1 moved MPJPE from 156.1 to 131.1 mm on 05_02
+        (facing right 10 -> 11 of 12), 86.2 -> 86.1 on 13_26, 131.8 -> 132.2 on 02_01;
+        2 changed nothing more.
     feet_recheck_m2 : float
         A tracked frame (one start, from the previous frame) whose fit has a feet term
         above this (m^2) is also fitted from both facing hypotheses. Train/ 05_02, 13_26,
@@ -131,6 +137,7 @@ class BodyFitParams:
     resolve_sides: bool = False
     w_feet: float = 1.0
     feet_recheck_m2: float = 8e-4
+    restarts: int = 1
 
 
 @dataclass(frozen=True, eq=False)

@@ -70,6 +70,19 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     return fit_data(data, joints, dims, params, start=start, hypotheses=hypotheses)
 
 
+def _fit_restarted(start: Pose, dims, data, sides, params: BodyFitParams, prior) -> FitResult:
+    # Levenberg-Marquardt stalls with its damping grown in a narrow valley; a restart
+    # from where it stopped (fresh damping) often goes on, and which facing wins
+    # depends on both facings' fits having converged
+    fit = fit_pose(start, dims, data, sides, params, prior)
+    for _ in range(params.restarts):
+        again = fit_pose(fit.pose, dims, data, sides, params, prior)
+        if again.cost >= fit.cost:
+            break
+        fit = again
+    return fit
+
+
 def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParams, *,
              start: Pose | None = None, hypotheses: bool = True) -> tuple[FitResult, int]:
     """:func:`fit_frame` on the frame's fit arrays (:func:`volcap.body.data.frame_data`)."""
@@ -77,7 +90,7 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
     if start is not None:
         sides = limb_sides(joints, start.rotations[0])
         named = side_joint_names(joints, sides)
-        fits.append(fit_pose(start, dims, data, sides, params, _prior(named)))
+        fits.append(_fit_restarted(start, dims, data, sides, params, _prior(named)))
     if start is not None and not hypotheses and params.w_feet > 0:
         # a tracked fit carries its facing along; feet it cannot explain say it may be
         # the wrong one, so the frame's own hypotheses compete with it
@@ -86,7 +99,7 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
     if hypotheses or start is None:
         for pose, sides, named in start_poses(joints, data.all_voxels, dims,
                                               swap_arms=params.arm_hypotheses):
-            fits.append(fit_pose(pose, dims, data, sides, params, _prior(named)))
+            fits.append(_fit_restarted(pose, dims, data, sides, params, _prior(named)))
     n = len(fits)
     if params.resolve_sides:
         # a fit may turn the root away from its start's facing; its limbs' labels then
