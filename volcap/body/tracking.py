@@ -6,7 +6,9 @@ facing of the previous frame carries over (continuity of the sides). When the
 fit's residual jumps above ``jump_factor`` times the recent median, the frame is
 also fitted from the MGDB match's polyline joints (both facing hypotheses,
 :mod:`volcap.body.sides`) and the best fit wins (recovery), so one bad frame does
-not derail the rest.
+not derail the rest. A tracked fit whose feet the hull does not confirm
+(:func:`volcap.body.facing.feet_cost`) is also compared with the frame's own facing
+hypotheses (:func:`volcap.body.frame.fit_data`), so a wrong facing is not carried on.
 """
 
 from __future__ import annotations
