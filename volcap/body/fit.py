@@ -103,6 +103,22 @@ class BodyFitParams:
         Refit the two best fits once when their fitted root frame gives the A/B limbs
         other sides than their start did. Off: on train/ it moved MPJPE from 125.4 to
         126.5 mm (05_02) and 88.2 to 85.4 mm (13_26), for up to two more fits a frame.
+    w_feet : float
+        Weight of the feet term (:func:`volcap.body.facing.feet_cost`, m^2) added to a
+        fit's cost when the frame's hypotheses are compared (not inside the fit).
+        0 turns it off. Measured on train/ 05_02, 13_26 and 02_01 (docs/joints.md):
+        0.25-3 choose the same facings there, 4 picks a worse arm start on 05_02.
+    restarts : int
+        Refit every start this many times from where its fit stopped (fresh damping)
+        while that lowers its cost (:func:`volcap.body.frame.fit_data`). Train/,
+        calibrated dims, untracked: 0 -> 1 moved MPJPE from 156.1 to 131.1 mm on 05_02
+        (facing right 10 -> 11 of 12), 86.2 -> 86.1 on 13_26, 131.8 -> 132.2 on 02_01;
+        2 changed nothing more.
+    feet_recheck_m2 : float
+        A tracked frame (one start, from the previous frame) whose fit has a feet term
+        above this (m^2) is also fitted from both facing hypotheses. Train/ 05_02, 13_26,
+        02_01 (56 frames, best fit of each facing): above 8e-4 are 18 % of the
+        right-facing fits and 86 % of the wrong-facing ones.
     """
 
     n_voxels: int = 300
@@ -119,6 +135,9 @@ class BodyFitParams:
     tol: float = 1e-3
     arm_hypotheses: bool = True
     resolve_sides: bool = False
+    w_feet: float = 1.0
+    feet_recheck_m2: float = 8e-4
+    restarts: int = 1
 
 
 @dataclass(frozen=True, eq=False)

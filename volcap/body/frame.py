@@ -11,12 +11,13 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from volcap.body.data import frame_data
+from volcap.body.data import FrameData, frame_data
+from volcap.body.facing import feet_cost, selection_cost
 from volcap.body.fit import BodyFitParams, FitResult, fit_pose
 from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_poses
 from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose
 
-__all__ = ["fit_frame", "body_fields", "interior_angles"]
+__all__ = ["fit_frame", "fit_data", "best_fit", "body_fields", "interior_angles"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
@@ -52,28 +53,53 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     start : Pose, optional
         A predicted start (tracking); its limbs' sides come from its root frame.
     hypotheses : bool
-        Also fit the two facing hypotheses from the polyline joints (always when
-        no ``start``).
+        Also fit the facing hypotheses from the polyline joints (always when no
+        ``start``; with a ``start`` also when its fit's feet term exceeds
+        ``params.feet_recheck_m2``).
 
     Returns
     -------
     fit : FitResult
-        The lowest-cost fit.
+        The fit of lowest selection cost (:func:`best_fit`).
     n_fits : int
         How many starts were fitted.
     """
     params = params or BodyFitParams()
     data = frame_data(skeleton, graph, labels, n_voxels=params.n_voxels,
                       n_skeleton=params.n_skeleton)
+    return fit_data(data, joints, dims, params, start=start, hypotheses=hypotheses)
+
+
+def _fit_restarted(start: Pose, dims, data, sides, params: BodyFitParams, prior) -> FitResult:
+    # Levenberg-Marquardt stalls with its damping grown in a narrow valley; a restart
+    # from where it stopped (fresh damping) often goes on, and which facing wins
+    # depends on both facings' fits having converged
+    fit = fit_pose(start, dims, data, sides, params, prior)
+    for _ in range(params.restarts):
+        again = fit_pose(fit.pose, dims, data, sides, params, prior)
+        if again.cost >= fit.cost:
+            break
+        fit = again
+    return fit
+
+
+def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParams, *,
+             start: Pose | None = None, hypotheses: bool = True) -> tuple[FitResult, int]:
+    """:func:`fit_frame` on the frame's fit arrays (:func:`volcap.body.data.frame_data`)."""
     fits = []
     if start is not None:
         sides = limb_sides(joints, start.rotations[0])
         named = side_joint_names(joints, sides)
-        fits.append(fit_pose(start, dims, data, sides, params, _prior(named)))
+        fits.append(_fit_restarted(start, dims, data, sides, params, _prior(named)))
+    if start is not None and not hypotheses and params.w_feet > 0:
+        # a tracked fit carries its facing along; feet it cannot explain say it may be
+        # the wrong one, so the frame's own hypotheses compete with it
+        hypotheses = feet_cost(fits[0].positions, dims.radii(), data.all_voxels,
+                               dims.foot) > params.feet_recheck_m2
     if hypotheses or start is None:
         for pose, sides, named in start_poses(joints, data.all_voxels, dims,
                                               swap_arms=params.arm_hypotheses):
-            fits.append(fit_pose(pose, dims, data, sides, params, _prior(named)))
+            fits.append(_fit_restarted(pose, dims, data, sides, params, _prior(named)))
     n = len(fits)
     if params.resolve_sides:
         # a fit may turn the root away from its start's facing; its limbs' labels then
@@ -84,7 +110,31 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
                 named = side_joint_names(joints, sides)
                 fits.append(fit_pose(f.pose, dims, data, sides, params, _prior(named)))
                 n += 1
-    return min(fits, key=lambda f: f.cost), n
+    return best_fit(fits, data.all_voxels, dims, params), n
+
+
+def best_fit(fits: list[FitResult], voxels: np.ndarray, dims: BodyDims,
+             params: BodyFitParams) -> FitResult:
+    """The fit of lowest selection cost: its own cost plus the feet term.
+
+    The feet term (:func:`volcap.body.facing.feet_cost`, weight
+    ``params.w_feet``) scores every hull voxel about the fitted ankles, which is
+    what tells a forward-facing fit from a backward one (section 2.4 extension).
+
+    Parameters
+    ----------
+    fits : list of FitResult
+        The frame's fitted hypotheses (at least one).
+    voxels : ndarray (n, 3)
+        All hull voxel centres, metres.
+    dims : BodyDims
+    params : BodyFitParams
+    """
+    if params.w_feet <= 0 or len(fits) == 1:
+        return min(fits, key=lambda f: f.cost)
+    radii = dims.radii()
+    return min(fits, key=lambda f: selection_cost(
+        f.cost, feet_cost(f.positions, radii, voxels, dims.foot), params.w_feet))
 
 
 def interior_angles(positions: np.ndarray) -> dict[str, float]:
