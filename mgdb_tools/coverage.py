@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from volcap.io.atomic import atomic_open
+from volcap.io.atomic import save_figure
 from volcap.labels import canonical_topology
 
 from .candidates import FrameCandidates
@@ -195,8 +195,6 @@ def coverage_png(frames: Sequence[FrameCoverage], out_png, *, title: str = "") -
     ax.set_title(title or "mgdb coverage")
     ax.legend()
     fig.tight_layout()
-    out = Path(out_png)
-    with atomic_open(out, "wb", encoding=None) as fh:
-        fig.savefig(fh, format="png")
+    out = save_figure(fig, out_png)
     plt.close(fig)
     return out

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import yaml
 
-from volcap.io.atomic import atomic_open, atomic_write_text, fsync_dir
+from volcap.io.atomic import atomic_open, atomic_write_text, fsync_dir, save_figure
 from volcap.mgdb.database import graph_path, read_header
 
 from .candidates import FrameCandidates
@@ -216,8 +216,6 @@ def curve_png(sel: Selection, out_png, *, db_size: int, chosen: int | None = Non
     ax.set_title(title or "mgdb select")
     ax.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
-    out = Path(out_png)
-    with atomic_open(out, "wb", encoding=None) as fh:
-        fig.savefig(fh, format="png")
+    out = save_figure(fig, out_png)
     plt.close(fig)
     return out

@@ -18,7 +18,7 @@ import secrets
 import stat
 from pathlib import Path
 
-__all__ = ["atomic_open", "atomic_write_text", "atomic_write_bytes", "fsync_dir"]
+__all__ = ["atomic_open", "atomic_write_text", "atomic_write_bytes", "fsync_dir", "save_figure"]
 
 #: Attempts at a fresh temporary name before giving up (names are 64 random bits).
 _TMP_ATTEMPTS = 100
@@ -107,3 +107,22 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
     """Replace ``path`` with ``data`` atomically."""
     with atomic_open(path, "wb", encoding=None) as fh:
         fh.write(data)
+
+
+def save_figure(fig, path) -> Path:
+    """Write a matplotlib figure as PNG atomically (temporary file, fsync, rename).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    path : str or Path
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    out = Path(path)
+    with atomic_open(out, "wb", encoding=None) as fh:
+        fig.savefig(fh, format="png")
+    return out
