@@ -287,6 +287,25 @@ def validation_section(val: dict, before: dict | None) -> list:
     return lines
 
 
+#: Only with the two walk check sets in the run (they are not floors).
+WALK_CHECKS = [
+            "## How far the walk's numbers carry", "",
+            "The issue's floors are on the first three sets. The last two are checks, not "
+            "floors. `walk_from10` is the frames between the issue's (every 20th from frame "
+            "10), on the same default body. `walk_h104_t110` is the issue's frames on the first "
+            "library shape, a body the database was not built on. When this report was "
+            "written, the walk's extremity error was 44.2 mm on the issue's frames, 51.4 mm on "
+            "the frames between and 73.2 mm on the other body. The floor holds on the issue's "
+            "frames. It just misses on the frames between, and it is far off on the other "
+            "body. On the taller body in frames 860-980, the raised "
+            "right hand reaches 1.8 m from the centre. Fewer than 6 cameras see it there, so "
+            "it is not carved: the fingertip is 0.09-0.20 m from the nearest hull voxel, and "
+            "hand_r is ~0.2 m off in each of those frames. In the crouch (frames 360-400) the "
+            "edit path deletes a whole arm (frame 360: a 0.64 m branch with a free end) and "
+            "gives ARM to a 0.25 m branch beside it, so that hand lands 0.4-0.7 m off.", "",
+]
+
+
 def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: str = "") -> str:
     from demo import summary_markdown
 
@@ -361,20 +380,7 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
             "Random poses within joint limits (`--random`) did not help (walk topology 14 % with 30 "
             "random poses on 9 shapes, against 20 %). The walk frames are not in the database: the "
             "walk is the held-out motion.", "",
-            "## How far the walk's numbers carry", "",
-            "The issue's floors are on the first three sets. The last two are checks, not "
-            "floors. `walk_from10` is the frames between the issue's (every 20th from frame "
-            "10), on the same default body. `walk_h104_t110` is the issue's frames on the first "
-            "library shape, a body the database was not built on. When this report was "
-            "written, the walk's extremity error was 44.2 mm on the issue's frames, 51.4 mm on "
-            "the frames between and 73.2 mm on the other body. The floor holds on the issue's "
-            "frames. It just misses on the frames between, and it is far off on the other "
-            "body. On the taller body in frames 860-980, the raised "
-            "right hand reaches 1.8 m from the centre. Fewer than 6 cameras see it there, so "
-            "it is not carved: the fingertip is 0.09-0.20 m from the nearest hull voxel, and "
-            "hand_r is ~0.2 m off in each of those frames. In the crouch (frames 360-400) the "
-            "edit path deletes a whole arm (frame 360: a 0.64 m branch with a free end) and "
-            "gives ARM to a 0.25 m branch beside it, so that hand lands 0.4-0.7 m off.", "",
+            *(WALK_CHECKS if "walk_from10" in results else []),
             "## Where it fails, and why", "",
             "* **The walk's topology classes.** CMU 131_01 is a stylised walk (\"Michael-Jackson-styled\": "
             "a hand to the head, knee lifts, arms held close to the body). Its ground-truth classes "
