@@ -46,11 +46,12 @@ def run_set(out: Path, name: str, items, *, rig, mgdb=None, images=False, figure
         args += ["--figures", str(out / f"{name}_figures")]
     if quiet:
         args.append("--quiet")
-    if volcap_main(args) != 0:
-        raise RuntimeError(f"volcap estimate failed on {cap}")
+    # exit 1 = some frames failed (out of view, empty hull): they are scored as failures
+    if volcap_main(args) == 2:
+        raise RuntimeError(f"volcap estimate refused {cap}")
     metrics = out / f"{name}_metrics.json"
-    if volcap_main(["eval", str(cap), str(result), "--out", str(metrics)]) != 0:
-        raise RuntimeError(f"volcap eval failed on {cap}")
+    if volcap_main(["eval", str(cap), str(result), "--out", str(metrics)]) == 2:
+        raise RuntimeError(f"volcap eval refused {result}")
     return json.loads(metrics.read_text())
 
 
