@@ -29,6 +29,7 @@ from synth.frames import iter_bvh_frames, render_frame
 from synth.render import Renderer
 from volcap.errors import VolcapError
 from volcap.evaluation.label_accuracy import NEAREST_PART_VOXELS, junction_zone_mask
+from volcap.evaluation.view import joints_in_view
 from volcap.hull.cameras import studio8
 from volcap.hull.carving import Carver
 from volcap.io.capture import open_capture, parse_frames
@@ -70,10 +71,12 @@ class CaseConfig:
     prune : bool
         Spur pruning, as ``volcap estimate`` and ``mgdb generate`` (default on).
     max_border_views : int
-        A frame whose silhouette reaches the image border in more views than this is
-        *outside the common field of view*: with 8 cameras and the pipeline's
-        ``min_views = 6``, a body part outside 3 or more views is carved away, so
-        the frame measures the studio, not the database.
+        Without ground-truth joints, a frame whose silhouette reaches the image border
+        in more views than this is *outside the common field of view*: with 8 cameras
+        and the pipeline's ``min_views = 6``, a body part outside 3 or more views is
+        carved away, so the frame measures the studio, not the database. With joints,
+        the rule is ``volcap eval``'s (:func:`volcap.evaluation.view.joints_in_view`),
+        so that both tools score the same frames.
     """
 
     pitch: float = 0.02
@@ -200,7 +203,8 @@ def case_from_masks(source: str, frame: int, masks, carver, gt_volume, gt_parts,
     """Carve, thin and auto-label one frame (never raises for a bad frame)."""
     joints = {k: np.asarray(v, float) for k, v in (gt_joints or {}).items()}
     border = tuple(views_at_image_border(masks))
-    in_view = len(border) <= config.max_border_views
+    in_view = (joints_in_view(joints, carver.rig) if joints
+               else len(border) <= config.max_border_views)
     names = tuple(part_names)
     try:
         pc = PipelineConfig(pitch=config.pitch, prune=config.prune)

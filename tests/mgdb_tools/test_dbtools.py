@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from mgdb_tools.candidates import Candidate, FrameCandidates, pooled_accuracy, rank_all
-from mgdb_tools.cases import FrameCase, iter_capture_cases, score_labels
+from mgdb_tools.cases import FrameCase, case_from_masks, iter_capture_cases, score_labels
 from mgdb_tools.cli import main
 from mgdb_tools.costfit import FitConfig, evaluate_weights, fit_costs
 from mgdb_tools.coverage import frame_coverage
@@ -22,7 +22,9 @@ from mgdb_tools.select import greedy_select
 from mgdb_tools.uncertainty import FrameScore, select_frames
 from synth.frames import iter_library_frames, write_capture
 from volcap.evaluation.label_accuracy import label_counts
+from volcap.evaluation.view import joints_in_view
 from volcap.hull.cameras import studio8
+from volcap.hull.carving import Carver
 from volcap.io.capture import open_capture
 from volcap.io.yamlio import read_yaml_mapping
 from volcap.labels import canonical_topology
@@ -86,6 +88,20 @@ def test_case_counts_agree_with_volcap_eval(capture, cases):
                                    junctions=junctions)
             assert (score_labels(case, labels), case.total) == (c, t)
     assert 0.85 < score_labels(cases[0], cases[0].gt_labels) / cases[0].total < 1
+
+
+def test_in_view_is_volcap_evals_rule_when_joints_are_known(capture):
+    cap = open_capture(capture)
+    vol, parts, names = cap.gt_volume(0)
+    joints = cap.gt(0)["joints"]
+    carver = Carver(cap.rig)
+    assert case_from_masks("c", 0, cap.masks(0), carver, vol, parts, names,
+                           gt_joints=joints).in_view
+    # a hand 3 m out of the studio: out of view by the joints, though no mask shows it
+    away = dict(joints, hand_l=[3.0, 0.0, 1.0])
+    assert not joints_in_view(away, cap.rig)
+    assert not case_from_masks("c", 0, cap.masks(0), carver, vol, parts, names,
+                               gt_joints=away).in_view
 
 
 def test_ground_truth_classes_are_the_poses(cases):
