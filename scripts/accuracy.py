@@ -523,7 +523,8 @@ def coverage_section(out: Path, mgdb, val_sets: dict, png: Path | None) -> list:
         raise SystemExit("mgdb coverage refused the validation captures")
     lines = ["## Coverage of the validation frames (`mgdb coverage`)", "",
              "Whether each frame's ground-truth topology class is in the shipped database, and "
-             "what the best match costs (docs/mgdb-format.md, docs/tutorial.md).", "", "```",
+             f"what the best match costs (docs/mgdb-format.md, docs/tutorial.md; run by commit "
+             f"`{source_commit()}`).", "", "```",
              *buf.getvalue().rstrip().splitlines(), "```", ""]
     if png:
         lines += [f"![best-match cost, covered vs not covered]({Path('figures') / Path(png).name})", ""]
