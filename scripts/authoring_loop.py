@@ -37,10 +37,8 @@ from mgdb_tools.cases import iter_bvh_cases
 from mgdb_tools.uncertainty import score_graph, select_frames
 from volcap.mgdb.database import graph_from_skeleton_graph, load_database
 
-#: ../shared/motion/cmu beside the checkout (a worktree sits one level deeper).
-CMU = next((p for p in (REPO_ROOT.parent / "shared" / "motion" / "cmu",
-                        REPO_ROOT.parent.parent / "shared" / "motion" / "cmu") if p.is_dir()),
-           REPO_ROOT.parent / "shared" / "motion" / "cmu")
+#: The CMU train/ and validation/ trials shipped with the toolkit.
+CMU = REPO_ROOT / "synth" / "motion" / "cmu"
 POOL = ("02_01", "05_02", "06_02", "13_26")
 VALIDATION = ("05_09", "06_13", "12_01", "13_42")
 

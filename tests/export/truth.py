@@ -22,13 +22,9 @@ RIGID = {("pelvis", "hip"), ("hip", "knee"), ("knee", "ankle"), ("neck", "head_t
 
 
 @pytest.fixture(scope="session")
-def train_clip(repo_root):
-    """A CMU training clip from ``shared/`` beside the checkout, else the shipped 131_01."""
-    for parent in repo_root.parents:
-        path = parent / "shared" / "motion" / "cmu" / "train" / TRAIN_CLIP
-        if path.is_file():
-            return path
-    return default_bvh()
+def train_clip():
+    """A CMU training clip, as shipped in ``synth/motion/cmu/train`` (copied from shared/)."""
+    return default_bvh().parent / "cmu" / "train" / TRAIN_CLIP
 
 
 @pytest.fixture(scope="session")
