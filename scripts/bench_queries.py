@@ -37,7 +37,7 @@ from volcap.matching.edit_distance import build_index, match
 from volcap.mgdb.database import load_database
 from volcap.pipeline import Pipeline, PipelineConfig
 
-VALIDATION_DIR = REPO_ROOT / "synth" / "motion" / "cmu" / "validation"
+from accuracy import VALIDATION_DIR  # the same trials the accuracy report measures
 
 
 def validation_graphs(every: int = 240, start: int = 30) -> list[tuple[str, object]]:
