@@ -206,11 +206,11 @@ def gaps_text(sm: SkeletonMotion, header: str) -> str:
     Returns
     -------
     str
-        Source, frame grid, sides, then one ``frame<TAB>reason`` line per
+        Source, where the rotations come from (body fit or IK), frame grid, sides, then one ``frame<TAB>reason`` line per
         interpolated row (or ``no gaps``).
     """
     m = sm.motion
-    out = [header, f"source: {m.source or '-'}",
+    out = [header, f"source: {m.source or '-'}", f"rotations: {sm.describe()}",
            f"rows: {m.n_frames} (capture frames {int(m.frames[0])}..{int(m.frames[-1])}"
            f" step {int(m.frames[1] - m.frames[0]) if m.n_frames > 1 else 1}), {m.fps:g} rows per second"]
     if not m.sides_known:

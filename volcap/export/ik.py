@@ -28,9 +28,15 @@ from volcap.export.motion import JointMotion
 from volcap.export.skeleton import (END_SITE_FRACTION, REST_DIRECTIONS, ExportSkeleton, bone_lengths,
                                     build_tree, split_side)
 
-__all__ = ["SkeletonMotion", "solve_skeleton", "forward_kinematics", "swing", "BEND_NORMALS"]
+__all__ = ["SkeletonMotion", "solve_skeleton", "forward_kinematics", "swing", "BEND_NORMALS",
+           "slerp_gaps", "linear_gaps", "rest_direction", "METHODS"]
 
 _EPS = 1e-9
+#: Where a :class:`SkeletonMotion`'s rotations come from, in words.
+METHODS = {
+    "ik": "inverse kinematics on the estimated joint positions (volcap.export.ik)",
+    "body": "the body fit's own rotations (RESULT frames' pose, body.bones_m; volcap.export.body_motion)",
+}
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,6 +54,8 @@ class SkeletonMotion:
         The rotation (or, for the root, also the position) was interpolated.
     motion : JointMotion
         The estimate it was solved from.
+    method : {"ik", "body"}
+        Where the rotations come from (:data:`METHODS`).
     """
 
     skeleton: ExportSkeleton
@@ -55,6 +63,11 @@ class SkeletonMotion:
     rotations: np.ndarray
     filled: np.ndarray
     motion: JointMotion
+    method: str = "ik"
+
+    def describe(self) -> str:
+        """One line saying where the rotations come from (the side file's ``rotations:``)."""
+        return METHODS[self.method]
 
     def gaps(self) -> list[tuple[int, str]]:
         """``[(frame, reason), ...]`` for every row with an interpolated value."""
@@ -127,8 +140,12 @@ def _frames(up: np.ndarray, left: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return out, ok
 
 
-def _fill(local: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """Slerp ``local`` (f, 3, 3) over rows where ``valid`` is False (hold at the ends)."""
+def slerp_gaps(local: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """Rotations ``local`` (f, 3, 3) with the rows where ``valid`` is False filled.
+
+    Spherical linear interpolation between the nearest valid rows, held before the
+    first and after the last (identity when no row is valid).
+    """
     f = len(local)
     if valid.all():
         return local
@@ -146,7 +163,8 @@ def _fill(local: np.ndarray, valid: np.ndarray) -> np.ndarray:
     return out
 
 
-def _rest_dir(name: str) -> np.ndarray:
+def rest_direction(name: str) -> np.ndarray:
+    """Unit T-pose rest direction (world axes) of the bone ending at joint ``name``."""
     base, side = split_side(name)
     d = np.asarray(REST_DIRECTIONS.get(base, (0, 0, 1)), float)
     if side == "_r":
@@ -191,9 +209,9 @@ def solve_skeleton(motion: JointMotion, *, body=None) -> SkeletonMotion:
                 # the junction's bones keep their median direction in its frame at rest
                 m, ok = (_unit(np.einsum("fji,fj->fi", wp[valid], d[valid]).mean(axis=0, keepdims=True))
                          if valid.any() else (None, [False]))
-                rest[c] = m[0] if ok[0] else _rest_dir(joints[c])
+                rest[c] = m[0] if ok[0] else rest_direction(joints[c])
             else:
-                rest[c] = _rest_dir(joints[c])
+                rest[c] = rest_direction(joints[c])
             w = np.broadcast_to(np.eye(3), (f, 3, 3)).copy()
             a = np.einsum("fij,j->fi", wp[valid], rest[c])
             w[valid] = swing(a, d[valid]) @ wp[valid]
@@ -206,7 +224,7 @@ def solve_skeleton(motion: JointMotion, *, body=None) -> SkeletonMotion:
         if p < 0:
             valid = valid & np.isfinite(here).all(axis=1)
         loc = np.einsum("fji,fjk->fik", wp, w)   # wp^T w
-        local[:, j] = _fill(loc, valid)
+        local[:, j] = slerp_gaps(loc, valid)
         filled[:, j] = ~valid
         world[:, j] = wp @ local[:, j]
     for j in range(nj):
@@ -218,7 +236,7 @@ def solve_skeleton(motion: JointMotion, *, body=None) -> SkeletonMotion:
             end_offsets[j] = END_SITE_FRACTION * offsets[j] if lengths[j] > 0 else 0.02 * rest.get(j, np.array([0, 0, 1.0]))
     skel = ExportSkeleton(tuple(joints), tuple(parents), tuple(kinds), tuple(targets), offsets,
                           end_offsets, tuple(sources))
-    root = _fill_linear(pos["pelvis"])
+    root = linear_gaps(pos["pelvis"])
     return SkeletonMotion(skel, root, local, filled, motion)
 
 
@@ -270,8 +288,8 @@ def _hub_axes(j, joints, parents, targets, sources, pos):
     return up, left
 
 
-def _fill_linear(x: np.ndarray) -> np.ndarray:
-    """Linear interpolation of NaN rows of (f, 3) (held at the ends)."""
+def linear_gaps(x: np.ndarray) -> np.ndarray:
+    """(f, 3) ``x`` with its NaN rows linearly interpolated (held at the ends; zeros if all NaN)."""
     ok = np.isfinite(x).all(axis=1)
     if ok.all() or not ok.any():
         return np.nan_to_num(x.copy())

@@ -1,7 +1,9 @@
 """``volcap export RESULT.json --bvh|--c3d|--glb OUT``: the estimated motion for other tools.
 
-BVH (animation tools: Blender, MotionBuilder) from joint rotations solved on the
-estimated joints of paper section 2.4 (:mod:`volcap.export.ik`), C3D (biomechanics)
+BVH (animation tools: Blender, MotionBuilder) with the body fit's own rotations when the
+result has them (``--joints body``, :mod:`volcap.export.body_motion`), else rotations
+solved on the estimated joints of paper section 2.4 (:mod:`volcap.export.ik`); the
+side file says which. C3D (biomechanics)
 of the joint centres, GLB (glTF viewers) of the animated skeleton and, with
 ``--hull --capture DIR``, the labelled hull per frame. Interpolated frames are listed
 in ``OUT.bvh.gaps.txt``. Exit codes: 0 written; 2 bad usage or input.
@@ -14,11 +16,11 @@ import json
 from pathlib import Path
 
 from volcap.cli.tools import CLIError
+from volcap.export.body_motion import skeleton_motion
 from volcap.export.bvh import AXES, NAMINGS, UNITS, write_bvh
 from volcap.export.c3d import write_c3d
 from volcap.export.gltf import write_glb
 from volcap.export.hull import HullCarver
-from volcap.export.ik import solve_skeleton
 from volcap.export.motion import load_result_motion
 from volcap.io.capture import open_capture
 
@@ -38,6 +40,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--hull", action="store_true",
                    help="GLB: add each frame's hull as points coloured by label (needs --capture)")
     p.add_argument("--capture", metavar="DIR", help="capture directory (for --hull)")
+    p.add_argument("--rotations", choices=("auto", "body", "ik"), default="auto",
+                   help="BVH/GLB rotations: the body fit's own (body), IK on the joint positions "
+                        "(ik), or body when the result has a fit (auto, default)")
 
 
 def run(args) -> int:
@@ -55,35 +60,27 @@ def run(args) -> int:
             raise CLIError(f"{out}: is a directory, expected an output file")
     motion = load_result_motion(result, fps=args.fps, warn=lambda m: print(f"warning: {m}"))
     needs_rotations = args.bvh or args.glb
-    sm = solve_skeleton(motion, body=_body_lengths(result)) if needs_rotations else None
+    doc = json.loads(result.read_text(encoding="utf-8"))
+    sm = skeleton_motion(doc, motion, args.rotations) if needs_rotations else None
     if args.bvh:
         side = write_bvh(sm, args.bvh, naming=args.naming, units=args.units, up=args.up)
         gaps = sm.gaps()
         print(f"wrote {args.bvh}: {len(sm.skeleton.joints)} joints, {motion.n_frames} frames at "
-              f"{motion.fps:g} fps, {len(gaps)} interpolated (listed in {side})")
+              f"{motion.fps:g} fps, {sm.method} rotations, {len(gaps)} interpolated (listed in {side})")
     if args.c3d:
         write_c3d(motion, args.c3d)
         print(f"wrote {args.c3d}: {len(motion.names)} points, {motion.n_frames} frames at "
               f"{motion.fps:g} Hz, mm")
     if args.glb:
-        hull = _hull(result, args.capture, motion) if args.hull else None
+        hull = _hull(doc, args.capture, motion) if args.hull else None
         write_glb(sm, args.glb, hull=hull)
-        print(f"wrote {args.glb}: {len(sm.skeleton.joints)} joint nodes, {motion.n_frames} samples"
+        print(f"wrote {args.glb}: skinned body on {len(sm.skeleton.joints)} joints, "
+              f"{motion.n_frames} samples, {sm.method} rotations"
               + (f", hull points on {sum(h is not None for h in hull)} frames" if hull else ""))
     return 0
 
 
-def _body_lengths(result: Path):
-    """Bone lengths of a fitted body record (``body.bones_m``), if the result has one."""
-    doc = json.loads(result.read_text(encoding="utf-8"))
-    body = doc.get("body")
-    bones = (body.get("bones_m") or body.get("bones")) if isinstance(body, dict) else None
-    return {k: float(v) for k, v in bones.items() if isinstance(v, (int, float))} \
-        if isinstance(bones, dict) else None
-
-
-def _hull(result: Path, capture_dir: str, motion):
-    doc = json.loads(result.read_text(encoding="utf-8"))
+def _hull(doc: dict, capture_dir: str, motion):
     carver = HullCarver(open_capture(capture_dir), doc.get("config") or {})
     records = {rec["frame"]: rec for rec in doc["frames"]}
     out = []
