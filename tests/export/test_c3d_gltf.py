@@ -87,10 +87,10 @@ def test_glb_skeleton_animation_loads_in_trimesh_and_pygltflib(gt_joints, tmp_pa
     write_glb(sm, tmp_path / "m.glb", hull=hull)
     scene = trimesh.load(tmp_path / "m.glb")
     n_joints = len(sm.skeleton.joints)
-    # every joint node carries a marker, every frame a point cloud
-    assert len(scene.graph.nodes_geometry) == n_joints + 6
+    # one skinned body mesh, every frame a point cloud
+    assert len(scene.graph.nodes_geometry) == 1 + 6
     gltf = pygltflib.GLTF2().load(str(tmp_path / "m.glb"))
-    assert len(gltf.nodes) == n_joints + 6
+    assert len(gltf.nodes) == n_joints + 1 + 6 and gltf.skins[0].joints == list(range(n_joints))
     assert gltf.animations[0].channels[0].target.path == "rotation"
     for sample in (0, 4):
         world, times = _node_world(gltf, sample)

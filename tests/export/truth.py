@@ -8,11 +8,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from synth.body import load_body
 from synth.bvh import default_bvh
 from synth.frames import iter_bvh_frames
 from synth.skinning import pose_body
+from volcap.body.skeleton import (BONE_NAMES, JOINTS, BodyDims, Pose, clamp_pose, forward_kinematics,
+                                  rest_offsets)
 from volcap.export.skeleton import CANONICAL_PARENT
 
 TRAIN_CLIP = "01_01.bvh"
@@ -77,3 +80,33 @@ def result_from_truth(joints_per_frame, failed=()):
         frames.append({"frame": k, "model": f"syn-{k:04d}", "cost": 0.5 + k, "branches": branches,
                        "joints": ab})
     return {"capture": None, "config": {"pitch": 0.02, "bounds": None, "min_views": 6}, "frames": frames}
+
+
+def body_result(n_frames=5, failed=(), seed=0, scale=0.95):
+    """A body-mode RESULT.json (``--joints body``): random poses within the body's limits.
+
+    Returns the document and the (f, 20, 3) joint positions of forward kinematics of
+    each pose, computed with :mod:`volcap.body.skeleton` (the fit's own model).
+    """
+    rng = np.random.default_rng(seed)
+    dims = BodyDims().scaled(scale, provenance="test body")
+    off = rest_offsets(dims)
+    frames, truth = [], []
+    for k in range(n_frames):
+        rot = Rotation.from_rotvec(rng.normal(0, 0.5, (len(JOINTS), 3))).as_matrix()
+        rot[0] = Rotation.from_euler("zx", [rng.uniform(-np.pi, np.pi), rng.normal(0, 0.1)]).as_matrix()
+        pose = clamp_pose(Pose(np.array([0.1 * k, -0.05 * k, 0.9]), rot))
+        pos, _ = forward_kinematics(pose, off)
+        truth.append(pos)
+        if k in failed:
+            frames.append({"frame": 2 * k, "error": "no match"})
+            continue
+        q = Rotation.from_matrix(pose.rotations).as_quat()
+        wxyz = np.round(np.concatenate([q[:, 3:], q[:, :3]], axis=1), 6).tolist()
+        rots = {("root" if j == 0 else BONE_NAMES[j]): wxyz[j] for j in range(len(JOINTS))}
+        frames.append({"frame": 2 * k, "model": f"m{k}", "cost": 1.0, "joint_mode": "body",
+                       "joints": {n: np.round(pos[j], 5).tolist() for j, n in enumerate(JOINTS)},
+                       "pose": {"root_m": pose.root_m.tolist(), "rotations": rots}})
+    doc = {"capture": None, "joint_mode": "body", "body": dims.to_dict(),
+           "config": {"pitch": 0.02}, "frames": frames}
+    return doc, np.array(truth)

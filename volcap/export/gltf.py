@@ -1,8 +1,10 @@
-"""glTF 2.0 binary (GLB) export: the animated skeleton, optionally the hull per frame.
+"""glTF 2.0 binary (GLB) export: a skinned body on the animated skeleton, optionally the hull.
 
 Nodes are the joints of :class:`volcap.export.skeleton.ExportSkeleton` (rest
-translations = bone offsets), each showing a small marker; one animation moves
-them: the root's translation and every joint's rotation per row (LINEAR, the
+translations = bone offsets, rest rotations identity); a skin binds them to a simple
+body mesh (:mod:`volcap.export.body_mesh`: a prism per bone, rigid weights), so
+Blender imports an armature and three.js a ``SkinnedMesh``; one animation moves
+the joints: the root's translation and every joint's rotation per row (LINEAR, the
 rows' times in seconds). glTF is +Y up, metres, so world ``(x, y, z)`` becomes
 ``(x, z, -y)`` (the person faces +Z, as glTF viewers expect). With hull points
 (:func:`volcap.export.hull.hull_points`), each row gets a node with a POINTS
@@ -19,15 +21,14 @@ import numpy as np
 import pygltflib as g
 from scipy.spatial.transform import Rotation
 
+from volcap.body.skeleton import BodyDims
+from volcap.export.body_mesh import body_mesh, rest_positions
 from volcap.export.bvh import AXES
 from volcap.export.ik import SkeletonMotion
 from volcap.io.atomic import atomic_write_bytes
 
-__all__ = ["write_glb", "MARKER_RADIUS_M"]
+__all__ = ["write_glb"]
 
-#: Half edge of the octahedron drawn at every joint (m).
-MARKER_RADIUS_M = 0.02
-_JOINT_RGBA = [1.0, 214 / 255, 0.0, 1.0]
 
 
 class _Blob:
@@ -56,19 +57,10 @@ class _Blob:
         return len(self.gltf.accessors) - 1
 
 
-def _marker(blob: _Blob, gltf: g.GLTF2) -> int:
-    """A small octahedron mesh (the joint marker); returns its mesh index."""
-    r = MARKER_RADIUS_M
-    v = np.array([[r, 0, 0], [-r, 0, 0], [0, r, 0], [0, -r, 0], [0, 0, r], [0, 0, -r]], np.float32)
-    f = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5],
-                  [0, 3, 5]], np.uint16)
-    pos = blob.add(v, g.VEC3, target=g.ARRAY_BUFFER, minmax=True)
-    idx = blob.add(f.reshape(-1), g.SCALAR, target=g.ELEMENT_ARRAY_BUFFER)
-    gltf.materials.append(g.Material(name="joint", pbrMetallicRoughness=g.PbrMetallicRoughness(
-        baseColorFactor=_JOINT_RGBA, metallicFactor=0.0, roughnessFactor=1.0)))
-    gltf.meshes.append(g.Mesh(name="joint_marker", primitives=[g.Primitive(
-        attributes=g.Attributes(POSITION=pos), indices=idx, material=len(gltf.materials) - 1)]))
-    return len(gltf.meshes) - 1
+def _rgba(colors) -> np.ndarray:
+    """(n, 4) uint8 opaque colours: vertex attributes must be 4-byte aligned (glTF 2.0, 3.6.2)."""
+    rgb = np.asarray(colors, np.uint8).reshape(-1, 3)
+    return np.concatenate([rgb, np.full((len(rgb), 1), 255, np.uint8)], axis=1)
 
 
 def _quats(rot: np.ndarray) -> np.ndarray:
@@ -80,16 +72,18 @@ def _quats(rot: np.ndarray) -> np.ndarray:
     return q.astype(np.float32)
 
 
-def write_glb(sm: SkeletonMotion, path, *, hull=None) -> Path:
-    """Write the skeleton animation (and hull points) of ``sm`` as a GLB file (atomic).
+def write_glb(sm: SkeletonMotion, path, *, hull=None, dims: BodyDims | None = None) -> Path:
+    """Write the skinned, animated body of ``sm`` (and hull points) as a GLB file (atomic).
 
     Parameters
     ----------
     sm : SkeletonMotion
-        From :func:`volcap.export.ik.solve_skeleton`.
+        From :func:`volcap.export.body_motion.skeleton_motion`.
     path : str or Path
     hull : sequence of (points (n, 3) metres, colors (n, 3) uint8) or None, optional
         One entry per row of ``sm`` (None: no points for that row).
+    dims : BodyDims, optional
+        Radii of the body mesh's bones (the fitted body's; default :class:`BodyDims`'s).
 
     Returns
     -------
@@ -104,16 +98,14 @@ def write_glb(sm: SkeletonMotion, path, *, hull=None) -> Path:
     gltf = g.GLTF2(asset=g.Asset(generator="volcap export", version="2.0"))
     gltf.scene = 0
     blob = _Blob(gltf)
-    marker = _marker(blob, gltf)
     f = sm.rotations.shape[0]
     times = blob.add((np.arange(f) / sm.motion.fps).astype(np.float32).reshape(-1, 1), g.SCALAR,
                      minmax=True)
     local = np.einsum("ab,fjbc,dc->fjad", a, sm.rotations, a)
     anim = g.Animation(name="motion", samplers=[], channels=[])
     for j, name in enumerate(sk.joints):
-        node = g.Node(name=name, mesh=marker, translation=(a @ sk.offsets[j]).tolist(),
-                      children=[c for c in sk.children(j)])
-        gltf.nodes.append(node)
+        gltf.nodes.append(g.Node(name=name, translation=(a @ sk.offsets[j]).tolist(),
+                                 children=[c for c in sk.children(j)]))
         rot = blob.add(_quats(local[:, j]), g.VEC4)
         anim.samplers.append(g.AnimationSampler(input=times, output=rot, interpolation="LINEAR"))
         anim.channels.append(g.AnimationChannel(sampler=len(anim.samplers) - 1,
@@ -122,7 +114,7 @@ def write_glb(sm: SkeletonMotion, path, *, hull=None) -> Path:
     anim.samplers.append(g.AnimationSampler(input=times, output=tr, interpolation="LINEAR"))
     anim.channels.append(g.AnimationChannel(sampler=len(anim.samplers) - 1,
                                             target=g.AnimationChannelTarget(node=0, path="translation")))
-    roots = [0]
+    roots = [0, _skinned_body(gltf, blob, sk, a, dims)]
     if hull is not None:
         roots += _hull_nodes(gltf, blob, anim, hull, times, a, f)
     gltf.animations.append(anim)
@@ -131,6 +123,38 @@ def write_glb(sm: SkeletonMotion, path, *, hull=None) -> Path:
     gltf.set_binary_blob(bytes(blob.data))
     atomic_write_bytes(path, b"".join(gltf.save_to_bytes()))
     return Path(path)
+
+
+def _skinned_body(gltf, blob, sk, a, dims) -> int:
+    """The body mesh bound to the joint nodes (a skin); returns its node's index.
+
+    Joint nodes rest with identity rotations, so a joint's bind matrix is a
+    translation to its rest position and its inverse the opposite one.
+    """
+    mesh = body_mesh(sk, dims)
+    rest = rest_positions(sk) @ a.T
+    ibm = np.tile(np.eye(4, dtype=np.float32), (sk.n_joints, 1, 1))
+    ibm[:, :3, 3] = -rest
+    # glTF matrices are column-major: the transpose's rows are the columns
+    ibm_acc = blob.add(np.ascontiguousarray(ibm.transpose(0, 2, 1)).reshape(-1, 16), g.MAT4)
+    gltf.skins.append(g.Skin(name="volcap_body", joints=list(range(sk.n_joints)), skeleton=0,
+                             inverseBindMatrices=ibm_acc))
+    joints = np.zeros((len(mesh.joint), 4), np.uint16)
+    joints[:, 0] = mesh.joint
+    weights = np.zeros((len(mesh.joint), 4), np.float32)
+    weights[:, 0] = 1.0
+    pos = blob.add((mesh.vertices @ a.T).astype(np.float32), g.VEC3, target=g.ARRAY_BUFFER, minmax=True)
+    col = blob.add(_rgba(mesh.colors), g.VEC4, target=g.ARRAY_BUFFER, normalized=True)
+    jnt = blob.add(joints, g.VEC4, target=g.ARRAY_BUFFER)
+    wgt = blob.add(weights, g.VEC4, target=g.ARRAY_BUFFER)
+    idx = blob.add(mesh.faces.astype(np.uint16).reshape(-1), g.SCALAR, target=g.ELEMENT_ARRAY_BUFFER)
+    gltf.materials.append(g.Material(name="body", pbrMetallicRoughness=g.PbrMetallicRoughness(
+        baseColorFactor=[1.0, 1.0, 1.0, 1.0], metallicFactor=0.0, roughnessFactor=0.9)))
+    gltf.meshes.append(g.Mesh(name="body", primitives=[g.Primitive(
+        attributes=g.Attributes(POSITION=pos, COLOR_0=col, JOINTS_0=jnt, WEIGHTS_0=wgt),
+        indices=idx, material=len(gltf.materials) - 1)]))
+    gltf.nodes.append(g.Node(name="body", mesh=len(gltf.meshes) - 1, skin=len(gltf.skins) - 1))
+    return len(gltf.nodes) - 1
 
 
 def _hull_nodes(gltf, blob, anim, hull, times, a, f) -> list[int]:
@@ -145,8 +169,7 @@ def _hull_nodes(gltf, blob, anim, hull, times, a, f) -> list[int]:
         pts, cols = entry
         pos = blob.add((np.asarray(pts, float) @ a.T).astype(np.float32), g.VEC3,
                        target=g.ARRAY_BUFFER, minmax=True)
-        col = blob.add(np.asarray(cols, np.uint8).reshape(-1, 3), g.VEC3, target=g.ARRAY_BUFFER,
-                       normalized=True)
+        col = blob.add(_rgba(cols), g.VEC4, target=g.ARRAY_BUFFER, normalized=True)
         gltf.meshes.append(g.Mesh(name=f"hull_{r}", primitives=[g.Primitive(
             attributes=g.Attributes(POSITION=pos, COLOR_0=col), mode=g.POINTS, material=mat)]))
         scale = np.zeros((f, 3), np.float32)

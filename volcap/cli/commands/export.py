@@ -16,7 +16,7 @@ import json
 from pathlib import Path
 
 from volcap.cli.tools import CLIError
-from volcap.export.body_motion import skeleton_motion
+from volcap.export.body_motion import body_dims, skeleton_motion
 from volcap.export.bvh import AXES, NAMINGS, UNITS, write_bvh
 from volcap.export.c3d import write_c3d
 from volcap.export.gltf import write_glb
@@ -73,7 +73,8 @@ def run(args) -> int:
               f"{motion.fps:g} Hz, mm")
     if args.glb:
         hull = _hull(doc, args.capture, motion) if args.hull else None
-        write_glb(sm, args.glb, hull=hull)
+        dims = body_dims(doc, str(result)) if isinstance(doc.get("body"), dict) else None
+        write_glb(sm, args.glb, hull=hull, dims=dims)
         print(f"wrote {args.glb}: skinned body on {len(sm.skeleton.joints)} joints, "
               f"{motion.n_frames} samples, {sm.method} rotations"
               + (f", hull points on {sum(h is not None for h in hull)} frames" if hull else ""))
