@@ -16,9 +16,13 @@ import pytest
 import trimesh
 from scipy.spatial.transform import Rotation, Slerp
 
+from synth.body import load_body
 from synth.bvh import read_bvh
+from synth.frames import iter_bvh_frames
 from synth.retarget import detect_table
+from synth.skinning import pose_body
 from tests.export.test_bvh import MB, own_fk, _to_world
+from tests.export.test_c3d_gltf import _read_c3d
 from tests.export.truth import body_result, result_from_truth
 from volcap.body.skeleton import JOINTS
 from volcap.cli import main as volcap
@@ -183,8 +187,11 @@ def test_export_cli_on_a_body_result(tmp_path, capsys):
     path = tmp_path / "RESULT.json"
     path.write_text(json.dumps(doc))
     assert volcap(["export", str(path), "--bvh", str(tmp_path / "m.bvh"), "--glb", str(tmp_path / "m.glb"),
-                   "--fps", "30"]) == 0
+                   "--c3d", str(tmp_path / "m.c3d"), "--fps", "30"]) == 0
     assert "body rotations" in capsys.readouterr().out
+    rate, labels, units, frames = _read_c3d(tmp_path / "m.c3d")   # the fit's 20 joints, mm
+    assert rate == 15.0 and units == "mm" and sorted(labels) == sorted(JOINTS)   # every 2nd frame
+    assert np.allclose(frames[2][labels.index("hand_l"), :3], truth[2, JOINTS.index("hand_l")] * 1000, atol=0.05)
     assert volcap(["export", str(path), "--bvh", str(tmp_path / "i.bvh"), "--rotations", "ik", "--fps", "30"]) == 0
     assert "inverse kinematics" in (tmp_path / "i.bvh.gaps.txt").read_text()
     doc["frames"][1]["pose"]["rotations"].pop("forearm_l")
@@ -192,3 +199,28 @@ def test_export_cli_on_a_body_result(tmp_path, capsys):
     assert volcap(["export", str(path), "--bvh", str(tmp_path / "x.bvh"), "--fps", "30"]) == 2
     err = capsys.readouterr().err
     assert "frame 2: pose.rotations.forearm_l: missing" in err and str(path) in err
+
+
+LIMB_BONES = [("hip_l", "knee_l"), ("knee_l", "ankle_l"), ("hip_r", "knee_r"), ("knee_r", "ankle_r"),
+              ("shoulder_l", "elbow_l"), ("elbow_l", "wrist_l"), ("shoulder_r", "elbow_r"),
+              ("elbow_r", "wrist_r"), ("hip_l", "hip_r")]
+
+
+@pytest.mark.parametrize("naming", ["cmu-motionbuilder", "cmu-3dsmax"])
+def test_synth_poses_its_body_as_the_fit_from_the_export(tmp_path, naming):
+    """What `synth render --bvh` poses from the exported file (its retargeting onto the
+    default body) has every limb bone along the fit's (the bodies differ in size; the
+    hands, feet and head of the two rigs end at different points of their bones)."""
+    doc, truth = body_result(4, seed=3)
+    write_bvh(skeleton_motion(doc, _load(doc, tmp_path)), tmp_path / "c.bvh", naming=naming, units="cm")
+    body = load_body()
+    worst = 0.0
+    for r, item in enumerate(iter_bvh_frames(tmp_path / "c.bvh", body=body)):
+        gt = pose_body(body, item.rotations, root_translation=item.root_translation,
+                       root_rotation=item.root_rotation).joints()
+        for a, b in LIMB_BONES:
+            u = gt[b] - gt[a]
+            v = truth[r, JOINTS.index(b)] - truth[r, JOINTS.index(a)]
+            cos = u @ v / np.linalg.norm(u) / np.linalg.norm(v)
+            worst = max(worst, float(np.degrees(np.arccos(np.clip(cos, -1, 1)))))
+    assert worst < 1.0

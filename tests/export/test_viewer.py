@@ -117,3 +117,22 @@ def test_serve_answers_with_the_page(tmp_path):
     assert url.startswith("http://127.0.0.1:") and url.endswith("/p.html")
     with urllib.request.urlopen(url, timeout=10) as answer:
         assert b"volcap page" in answer.read()
+
+
+@pytest.mark.slow
+def test_moving_the_slider_shows_another_frame(gt_joints, tmp_path):
+    """The slider's input event (as a user dragging it fires) selects the frame: the
+    page is loaded with a script that moves the slider once the viewer is ready."""
+    doc = result_from_truth(gt_joints[:4])
+    (tmp_path / "r.json").write_text(json.dumps(doc))
+    page = tmp_path / "v.html"
+    assert volcap(["view", str(tmp_path / "r.json"), "--html", str(page)]) == 0
+    drag = ("<script>addEventListener('load', () => setTimeout(() => {"
+            "const s = document.getElementById('slider'); s.value = '3';"
+            "s.dispatchEvent(new Event('input'));}, 200));</script></body>")
+    moved = tmp_path / "moved.html"
+    moved.write_text(page.read_text(encoding="utf-8").replace("</body>", drag), encoding="utf-8")
+    before = browse(page.as_uri(), "--dump-dom").stdout
+    after = browse(moved.as_uri(), "--dump-dom").stdout
+    assert 'data-state="ready"' in after and 'data-frame="0"' in before and "model syn-0003" not in before
+    assert 'data-frame="3"' in after and "model syn-0003" in after
