@@ -95,6 +95,16 @@ def test_failed_body_frame_is_slerped_and_listed(tmp_path):
     assert np.allclose(sm.rotations[2, e], mid, atol=1e-6)
 
 
+def test_failed_body_frame_with_leftover_polyline_joints_is_a_gap(tmp_path):
+    """A frame whose fit failed keeps the paper's A/B joints of the stage before it: they
+    are not the estimate (no A/B names leak into a body-mode export)."""
+    doc, _ = body_result(3, failed=(1,))
+    doc["frames"][1]["joints"] = {"pelvis": [0, 0, 1.0], "hand_a": [0.5, 0, 1.0], "hand_b": [-0.5, 0, 1.0]}
+    m = _load(doc, tmp_path)
+    assert m.sides_known and not np.isfinite(m.positions[1]).any() and 2 in m.errors
+    assert skeleton_motion(doc, m).filled[1].all()
+
+
 def test_polyline_result_keeps_ik_and_body_needs_a_fit(gt_joints, tmp_path):
     doc = result_from_truth(gt_joints[:3])
     motion = _load(doc, tmp_path)

@@ -142,7 +142,9 @@ def load_result_motion(path, *, fps: float | None = None, warn=print) -> JointMo
     for i, rec in enumerate(doc["frames"]):
         if not isinstance(rec, dict) or not isinstance(rec.get("frame"), int):
             raise ExportError(f"{path}: frames[{i}]: no integer 'frame'")
-        joints = rec.get("joints") or {}
+        # a failed frame may keep joints of a stage before the failure (a body-mode frame
+        # whose fit failed keeps the polyline joints): not the estimate, so not read
+        joints = {} if rec.get("error") else rec.get("joints") or {}
         if not isinstance(joints, dict):
             raise ExportError(f"{path}: frames[{i}].joints: not a mapping")
         pos = {}
