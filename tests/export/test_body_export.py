@@ -24,12 +24,14 @@ from synth.skinning import pose_body
 from tests.export.test_bvh import MB, own_fk, _to_world
 from tests.export.test_c3d_gltf import _read_c3d
 from tests.export.truth import body_result, result_from_truth
-from volcap.body.skeleton import JOINTS
+from volcap.body.skeleton import JOINTS, BodyDims
 from volcap.cli import main as volcap
+from volcap.export.body_mesh import body_mesh, rest_positions
 from volcap.export.body_motion import skeleton_motion
 from volcap.export.bvh import write_bvh
 from volcap.export.gltf import write_glb
-from volcap.export.motion import ExportError, load_result_motion
+from volcap.export.ik import solve_skeleton
+from volcap.export.motion import ExportError, load_result_motion, motion_from_positions
 
 
 def _load(doc, tmp_path, name="RESULT.json"):
@@ -234,3 +236,15 @@ def test_synth_poses_its_body_as_the_fit_from_the_export(tmp_path, naming):
             cos = u @ v / np.linalg.norm(u) / np.linalg.norm(v)
             worst = max(worst, float(np.degrees(np.arccos(np.clip(cos, -1, 1)))))
     assert worst < 1.0
+
+
+def test_mesh_radius_of_a_bone_over_a_missing_joint_is_the_upper_bone_s(gt_joints):
+    """The paper's joints have no wrists: elbow to hand is drawn as a forearm."""
+    sm = solve_skeleton(motion_from_positions(gt_joints, fps=6.0))
+    mesh = body_mesh(sm.skeleton, BodyDims(r_forearm=0.05, r_hand=0.02))
+    rest = rest_positions(sm.skeleton)
+    sk = sm.skeleton
+    ring = mesh.vertices[mesh.joint == sk.index("elbow_l")]
+    r = np.linalg.norm(np.cross(ring - rest[sk.index("elbow_l")], rest[sk.index("hand_l")] - rest[sk.index("elbow_l")]), axis=1)
+    r /= np.linalg.norm(rest[sk.index("hand_l")] - rest[sk.index("elbow_l")])
+    assert np.allclose(r, 0.05)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from volcap.body.skeleton import JOINTS, BodyDims
+from volcap.body.skeleton import JOINTS, PARENT, BodyDims
 from volcap.export.skeleton import ExportSkeleton, split_side
 from volcap.labels import label_color
 
@@ -88,6 +88,17 @@ def _prism(a: np.ndarray, b: np.ndarray, r: float) -> tuple[np.ndarray, np.ndarr
     return verts, np.array(faces)
 
 
+def _bone_radius(radii: np.ndarray, start: str, end: str) -> float:
+    """Radius of the body bone leaving ``start`` towards ``end``: a paper-mode skeleton
+    without wrists draws elbow to hand with the forearm's radius, not the hand's."""
+    if end not in JOINTS:
+        return 0.04
+    k = JOINTS.index(end)
+    while PARENT[k] >= 0 and JOINTS[PARENT[k]] != start:
+        k = PARENT[k]
+    return float(radii[k if PARENT[k] >= 0 else JOINTS.index(end)])
+
+
 def body_mesh(skeleton: ExportSkeleton, dims: BodyDims | None = None) -> BodyMesh:
     """The rest-pose mesh of ``skeleton``: a prism per bone of non-zero length.
 
@@ -108,8 +119,7 @@ def body_mesh(skeleton: ExportSkeleton, dims: BodyDims | None = None) -> BodyMes
     for j, p in enumerate(skeleton.parents):
         if p < 0 or np.linalg.norm(skeleton.offsets[j]) < 1e-6:
             continue
-        src = skeleton.source[j]
-        r = float(radii[JOINTS.index(src)]) if src in JOINTS else 0.04
+        r = _bone_radius(radii, skeleton.source[p], skeleton.source[j])
         v, f = _prism(rest[p], rest[j], max(r, 0.01))
         faces.append(f + sum(len(x) for x in verts))
         verts.append(v)
