@@ -16,6 +16,8 @@ from hypothesis import strategies as st
 from volcap.matching.edit_distance import (EDGE_DEL_COST, Match, build_index, confidence,
                              edit_path_cost, ged_lower_bound, graph_edit_distance,
                              label_branches, match, node_del_cost, node_sub_cost)
+from volcap.matching.edit_distance import _model_bounds
+from volcap.matching.index import graph_arrays
 
 NX_COSTS = dict(
     node_subst_cost=lambda a, b: node_sub_cost(a, b),
@@ -395,3 +397,34 @@ def test_bad_k3_and_height_are_reported():
     bad.nodes[0]["height"] = float("inf")
     with pytest.raises(ValueError, match="model 'm'.*height"):
         match(g, {"m": bad})
+
+
+def _with_heights(g: nx.Graph, rng: random.Random, missing: float) -> nx.Graph:
+    for n in g.nodes:
+        if rng.random() >= missing:
+            g.nodes[n]["height"] = rng.random()
+    return g
+
+
+@pytest.mark.parametrize("k3", [0.0, 1.0])
+def test_model_bounds_never_exceed_the_distance_and_beat_the_volume_bound(k3):
+    # The vectorised bound orders and prunes the whole database: it must stay
+    # below every exact distance (heights partly missing, as in old databases)
+    # and be at least the volume earth mover's bound it replaced.
+    rng = random.Random(21)
+    db = {mid: _with_heights(g, rng, 0.3) for mid, g in random_db(rng, 60).items()}
+    index = build_index(db, k3=k3)
+    for q in range(6):
+        query = _with_heights(random_graph(rng, rng.randint(1, 8), 0.4), rng, 0.2 * (q % 2))
+        qa = graph_arrays(query, "query", sort=True)
+        bounds = _model_bounds(qa, index)
+        for r, mid in enumerate(index.ids):
+            exact = graph_edit_distance(query, db[mid], k3=k3)[0]
+            assert bounds[r] <= exact + 1e-12
+            vq = sorted(d["volume"] for _, d in query.nodes(data=True))
+            vm = sorted(d["volume"] for _, d in db[mid].nodes(data=True))
+            n = max(len(vq), len(vm))
+            emd = sum(abs(a - b) for a, b in zip([0.0] * (n - len(vq)) + vq,
+                                                  [0.0] * (n - len(vm)) + vm))
+            edges = EDGE_DEL_COST * abs(query.number_of_edges() - db[mid].number_of_edges())
+            assert bounds[r] >= emd + edges - 1e-9

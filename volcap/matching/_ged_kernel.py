@@ -97,8 +97,11 @@ def _lsap_min(c, nr, nc, assign_row):
 
 @njit(cache=True)
 def _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
-           rows, cols, sub, tmp, arow, acol, first_cost):
+           rows, cols, sub, tmp, arow, acol, first_cost, wk):
     """Admissible lower bound on the cost still to come after assigning ``f[:d]``.
+
+    ``wk``: a (6, m) work array (m >= both node counts), so that no search node
+    allocates.
 
     Also fills ``first_cost[j]`` (j < n2: substitution of node ``d`` by ``j``;
     index n2: its deletion) with the per-pair costs used to order the children,
@@ -114,12 +117,12 @@ def _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
             r2 += 1
     for i in range(r1):
         rows[i] = d + i
-    dele = np.empty(r1)
-    ins = np.empty(r2)
-    deg1 = np.empty(r1)
-    deg2 = np.empty(r2)
-    cross1 = np.empty(r1)
-    cross2 = np.empty(r2)
+    dele = wk[0]
+    ins = wk[1]
+    deg1 = wk[2]
+    deg2 = wk[3]
+    cross1 = wk[4]
+    cross2 = wk[5]
     for ii in range(r1):
         i = rows[ii]
         s = 0.0
@@ -250,6 +253,7 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
     arow = np.empty(m, np.int64)
     acol = np.empty(m, np.int64)
     first_cost = np.empty(n2 + 1)
+    wk = np.empty((6, m))
     best = best_init
     found = False
     expanded = 0
@@ -279,7 +283,7 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
             expanded += 1
             lb, first = _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2,
                                hgt2, a2, sl2, k1, k2, k3, rows, cols, sub, tmp, arow,
-                               acol, first_cost)
+                               acol, first_cost, wk)
             if d == 0:
                 root_bound = lb
             if g[d] + lb >= best:
@@ -356,35 +360,73 @@ def root_bound(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     acol = np.empty(m, np.int64)
     first_cost = np.empty(n2 + 1)
     lb, first = _bound(0, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2,
-                       k1, k2, k3, rows, cols, sub, tmp, arow, acol, first_cost)
+                       k1, k2, k3, rows, cols, sub, tmp, arow, acol, first_cost,
+                       np.empty((6, m)))
     return lb
 
 
-@njit(cache=True)
-def pair_bound(vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
-    """Node-cost lower bound without an assignment: max of the row and column bounds.
+@njit(cache=True, fastmath=True)
+def model_bounds(q_sorted, vol1, len1, h1, w1, count, sv_t, vol_t, volp_t, len_t, h_t, w_t,
+                 perm, k1, k2, n_edges1, n_edges2):
+    """Cheap lower bound of the distance from the query to every model (one pass).
 
-    Every g1 node is deleted (its volume) or substituted (at least its cheapest
-    pair cost), so the sum of those minima bounds the node part of any edit path;
-    likewise for the g2 nodes (inserted or substituted). One O(n1 n2) pass.
+    The larger of two node bounds, plus ``EDGE_COST`` per edge-count difference:
+
+    * ``min(k1, 1)`` times the 1-D earth mover's distance between the two volume
+      multisets padded with zeros (a deletion costs ``|volume - 0|``);
+    * the pair bound: every query node is deleted (its volume) or substituted at no
+      less than its cheapest pair cost, so the sum of those minima bounds the node
+      part of any edit path; likewise for the model's nodes (rows and columns, the
+      larger).
+
+    The model arrays are the columns of
+    :attr:`volcap.matching.index.MatchIndex.bound_columns` (models by size, largest
+    first, so that slot ``j`` holds a node in the first ``count[j]`` of them; the
+    model loop is innermost and vectorises). Heights come NaN-free (``h*``, weights
+    ``w*`` = ``k3`` or 0, a pair pays ``min(w1, w2) |dh|`` as :func:`_sub_cost`).
+    ``q_sorted``: the query's volumes ascending. Returns bounds by model row
+    (``perm`` maps column order to rows), rounded down so that rounding never makes a
+    bound exceed the true cost.
     """
     n1 = vol1.shape[0]
-    n2 = vol2.shape[0]
-    col_min = vol2.copy()  # insertion, until a cheaper substitution is seen
-    row = 0.0
+    w, n = vol_t.shape
+    emd = np.zeros(n)
+    for t in range(n1 + w):
+        b = q_sorted[t - w] if t >= w else 0.0
+        if t >= n1:
+            for r in range(n):
+                emd[r] += abs(sv_t[t - n1, r] - b)
+        else:
+            for r in range(n):
+                emd[r] += b
+    rowm = np.empty((n1, n))
     for i in range(n1):
-        m = vol1[i]
-        for j in range(n2):
-            c = _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
-            if c < m:
-                m = c
-            if c < col_min[j]:
-                col_min[j] = c
-        row += m
-    col = 0.0
-    for j in range(n2):
-        col += col_min[j]
-    return max(row, col)
+        for r in range(n):
+            rowm[i, r] = vol1[i]
+    col = np.zeros(n)
+    cm = np.empty(n)
+    for j in range(w):
+        m = count[j]
+        for r in range(m):
+            cm[r] = vol_t[j, r]
+        for i in range(n1):
+            vi, li, hi, wi = vol1[i], len1[i], h1[i], w1[i]
+            for r in range(m):
+                c = (k1 * abs(vi - volp_t[j, r]) + k2 * abs(li - len_t[j, r])
+                     + min(wi, w_t[j, r]) * abs(hi - h_t[j, r]))
+                rowm[i, r] = min(rowm[i, r], c)
+                cm[r] = min(cm[r], c)
+        for r in range(m):
+            col[r] += cm[r]
+    kv = min(k1, 1.0)
+    out = np.empty(n)
+    for r in range(n):
+        row = 0.0
+        for i in range(n1):
+            row += rowm[i, r]
+        lb = max(kv * emd[r], max(row, col[r])) + EDGE_COST * abs(n_edges1 - n_edges2[perm[r]])
+        out[perm[r]] = lb * (1.0 - 1e-12) - 1e-12
+    return out
 
 
 @njit(cache=True)
@@ -397,8 +439,8 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     upper bound; the scan stops at the first lower bound above it. Ties are kept
     in row order (the caller's rows are sorted by model id).
 
-    Before a search, :func:`pair_bound` plus the edge-count bound must not exceed
-    the k-th best cost (a model it rejects counts as bound-pruned).
+    ``lbs`` are lower bounds of every model's distance (:func:`model_bounds`);
+    ``bound_pruned`` counts the models whose search stopped at its root bound.
 
     The searches together expand at most ``budget`` search nodes; when that is
     spent the scan stops with the best paths found so far (``stats[4]`` = 1).
@@ -423,12 +465,6 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
             stats[0] = order.shape[0] - pos
             break
         n2 = sizes[r]
-        if have_kth:
-            lb = pair_bound(vol1, len1, hgt1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
-                            k1, k2, k3) + EDGE_COST * abs(n_edges1 - n_edges2[r])
-            if lb * (1.0 - 1e-12) - 1e-12 > kth + slack:
-                stats[1] += 1
-                continue
         best_init = kth + slack if have_kth else np.inf
         cost, f, found, expanded, _, complete = ged_search(
             vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],

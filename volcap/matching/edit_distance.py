@@ -38,7 +38,7 @@ from typing import NamedTuple
 import networkx as nx
 import numpy as np
 
-from volcap.matching._ged_kernel import ged_search, root_bound, scan_models
+from volcap.matching._ged_kernel import ged_search, model_bounds, root_bound, scan_models
 from volcap.matching.index import (
     GraphArrays,
     MatchIndex,
@@ -241,22 +241,19 @@ class Match(NamedTuple):
     mapping: dict
 
 
-def _cheap_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
-    """Vectorised lower bound of the distance from ``query`` to every model.
+def _model_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
+    """Lower bound of the distance from ``query`` to every model, by row.
 
-    Node costs are at least ``min(k1, 1)`` times the 1-D earth mover's distance
-    between the two volume multisets padded with zeros (a deletion costs
-    ``|volume - 0|``); edge costs are at least 0.1 per edge-count difference.
-    The height term only adds to substitutions, so the bound holds for any ``k3``.
+    The larger of the volume earth mover's bound and the pair-cost bound, plus the
+    edge-count bound (:func:`volcap.matching._ged_kernel.model_bounds`), vectorised
+    over the models; the height term only adds to substitutions, so the bound holds
+    for any ``k3``.
     """
-    n_models, width = index.sorted_vol.shape
-    q = np.sort(np.concatenate([query.vol, np.zeros(width)]))
-    models = np.concatenate([np.zeros((n_models, len(query.nodes))), index.sorted_vol],
-                            axis=1)
-    node_lb = min(index.k1, 1.0) * np.abs(models - q).sum(axis=1)
-    edge_lb = EDGE_DEL_COST * np.abs(index.n_edges - query.n_edges)
-    # Rounding must never make the bound exceed the true cost.
-    return (node_lb + edge_lb) * (1.0 - 1e-12) - 1e-12
+    missing = np.isnan(query.hgt)
+    return model_bounds(np.sort(query.vol), query.vol, query.length,
+                        np.where(missing, 0.0, query.hgt), np.where(missing, 0.0, index.k3),
+                        *index.bound_columns, index.k1, index.k2, float(query.n_edges),
+                        index.n_edges)
 
 
 def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
@@ -326,8 +323,8 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
             "searched": 0, "expanded": 0, "exact": True}
     found = []
     if index.ids:
-        lbs = _cheap_bounds(query, index)
-        order = np.lexsort((np.arange(len(lbs)), lbs))
+        lbs = _model_bounds(query, index)
+        order = np.argsort(lbs, kind="stable")
         costs, rows, assign, n_found, st = scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,

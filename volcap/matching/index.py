@@ -16,6 +16,7 @@ import math
 import weakref
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import NamedTuple
 
 import networkx as nx
@@ -135,6 +136,27 @@ class MatchIndex:
     #: The models' arrays stacked and zero-padded for the compiled scan:
     #: (sizes, vol, length, hgt, adj, loops), see :func:`_pack`.
     packed: tuple = ()
+
+    @cached_property
+    def bound_columns(self) -> tuple:
+        """The models' node arrays transposed for the vectorised cheap bound.
+
+        ``(count, sorted_vol_t, vol_t, volp_t, len_t, h_t, w_t, perm)``: columns are the
+        models by size, largest first (``perm``: column -> row), row ``j`` their node
+        ``j``; ``count[j]`` models have one. ``volp_t`` holds 1e9 where there is no node
+        (never the cheapest pair), ``h_t`` 0 and ``w_t`` 0 where a node has no height,
+        ``w_t`` = ``k3`` elsewhere. See :func:`volcap.matching._ged_kernel.model_bounds`.
+        """
+        sizes, vol, length, hgt = self.packed[:4]
+        perm = np.argsort(-sizes, kind="stable")
+        w = vol.shape[1]
+        count = np.array([(sizes > j).sum() for j in range(w)], np.int64)
+        has = ~np.isnan(hgt[perm])
+        col = lambda a: np.ascontiguousarray(a[perm].T)
+        volp = np.where(np.arange(w) < sizes[perm][:, None], vol[perm], 1e9)
+        return (count, col(self.sorted_vol), col(vol), np.ascontiguousarray(volp.T),
+                col(length), np.ascontiguousarray(np.where(has, hgt[perm], 0.0).T),
+                np.ascontiguousarray(np.where(has, self.k3, 0.0).T), perm)
 
 
 class _Rows(Sequence):
