@@ -22,7 +22,7 @@ envelope theorem.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -138,6 +138,9 @@ class BodyFitParams:
     w_feet: float = 1.0
     feet_recheck_m2: float = 8e-4
     restarts: int = 1
+    w_unseen: float = 1.0
+    surface_tips: bool = True
+    leg_hypotheses: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -159,6 +162,11 @@ class FitResult:
     iterations : int
     sides : dict
         The A/B -> l/r assignment of the hypothesis.
+    tips : dict
+        Extremity name (``head_top``, ``hand_l``, ...) -> the surface point (metres) of
+        the labelled branch's free end that the fitted limb corresponds to
+        (:func:`volcap.body.frame.surface_tips`); the frame's output takes these
+        instead of the capsule ends. Empty: the capsule ends stand.
     """
 
     pose: Pose
@@ -168,6 +176,7 @@ class FitResult:
     confidence: np.ndarray
     iterations: int
     sides: dict
+    tips: dict = field(default_factory=dict)
 
 
 def _seg_closest(x, a, b):
@@ -204,7 +213,7 @@ def _point_jac(x, joint, n, pos, W, axes, piv):
 
 def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameData,
               allowed_vox: np.ndarray, allowed_skel: np.ndarray, params: BodyFitParams,
-              prior: dict | None = None, jacobian: bool = True):
+              prior: dict | None = None, jacobian: bool = True, prior_weight: dict | None = None):
     """Weighted residuals (metres) of a pose and, with ``jacobian``, their Jacobian.
 
     Parameters
@@ -217,6 +226,9 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     params : BodyFitParams
     prior : dict, optional
         Joint index -> target position (metres) of the weak polyline prior.
+    prior_weight : dict, optional
+        Joint index -> factor of that joint's prior instead of the default (``w_tip``
+        at the extremities, 1 elsewhere).
 
     Returns
     -------
@@ -279,7 +291,7 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     if prior:
         idx = np.array(sorted(prior))
         tgt = np.array([prior[i] for i in idx])
-        w = (params.w_prior * _prior_weights(idx, params) / np.sqrt(len(idx)))[:, None]
+        w = (params.w_prior * _prior_weights(idx, params, prior_weight) / np.sqrt(len(idx)))[:, None]
         rs.append(((pos[idx] - tgt) * w).reshape(-1))
         if jacobian:
             for ax in range(3):
@@ -341,16 +353,18 @@ _TREE = _limit_arrays()
 _TIPS = frozenset(JOINTS.index(n) for n in ("head_top", "hand_l", "hand_r", "foot_l", "foot_r"))
 
 
-def _prior_weights(idx: np.ndarray, params: BodyFitParams) -> np.ndarray:
-    return np.array([params.w_tip if int(i) in _TIPS else 1.0 for i in idx], float)
+def _prior_weights(idx: np.ndarray, params: BodyFitParams, factors: dict | None = None) -> np.ndarray:
+    factors = factors or {}
+    return np.array([factors.get(int(i), params.w_tip if int(i) in _TIPS else 1.0) for i in idx],
+                    float)
 
 
 def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: BodyFitParams,
-                  prior: dict | None):
+                  prior: dict | None, prior_weight: dict | None = None):
     parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
-    pw = _prior_weights(idx, params)
+    pw = _prior_weights(idx, params, prior_weight)
     w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
                   params.inside_fraction])
     vox = np.ascontiguousarray(data.voxels, float).reshape(-1, 3)
@@ -368,7 +382,7 @@ def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: B
 
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
              params: BodyFitParams | None = None, prior: dict | None = None, *,
-             compiled: bool = True) -> FitResult:
+             compiled: bool = True, prior_weight: dict | None = None) -> FitResult:
     """Levenberg-Marquardt from ``init`` (module docstring).
 
     Parameters
@@ -383,6 +397,9 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     params : BodyFitParams, optional
     prior : dict, optional
         Joint index -> target position of the weak prior.
+    prior_weight : dict, optional
+        Joint index -> factor of its prior (default: ``w_tip`` at the extremities, 1
+        elsewhere).
     compiled : bool
         Run the numba kernel (default); False runs the same iteration in numpy
         through :func:`residuals` (the readable reference, ~100x slower).
@@ -401,12 +418,14 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     radii = dims.radii()
     av, ak = data.allowed(sides)
     if compiled:
-        pose, cost, rms, it = _fit_compiled(init, offsets, radii, data, av, ak, params, prior)
+        pose, cost, rms, it = _fit_compiled(init, offsets, radii, data, av, ak, params, prior,
+                                            prior_weight)
         pos, _ = forward_kinematics(pose, offsets)
         return FitResult(pose, pos, cost, rms, _confidence(pos, radii, data, ak, dims), it,
                          dict(sides))
     pose = clamp_pose(init)
-    r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior)
+    r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior,
+                         prior_weight=prior_weight)
     cost = float(r @ r)
     lam = params.damping
     it = 0
@@ -422,7 +441,8 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
                 lam *= 10
                 continue
             cand = _step(pose, delta)
-            r2, J2, nd = residuals(cand, offsets, radii, data, av, ak, params, prior)
+            r2, J2, nd = residuals(cand, offsets, radii, data, av, ak, params, prior,
+                                   prior_weight=prior_weight)
             c2 = float(r2 @ r2)
             if c2 < cost:
                 rel = (cost - c2) / max(cost, 1e-12)

@@ -8,6 +8,8 @@ start poses (:func:`volcap.body.sides.start_poses`); each is fitted
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from scipy.spatial.transform import Rotation
 
@@ -15,9 +17,11 @@ from volcap.body.data import FrameData, frame_data
 from volcap.body.facing import feet_cost, selection_cost
 from volcap.body.fit import BodyFitParams, FitResult, fit_pose
 from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_poses
-from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose
+from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose, forward_kinematics, \
+    rest_offsets
 
-__all__ = ["fit_frame", "fit_data", "best_fit", "body_fields", "interior_angles"]
+__all__ = ["fit_frame", "fit_data", "best_fit", "body_fields", "interior_angles",
+           "unseen_limb_prior", "surface_tips"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
@@ -70,13 +74,63 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     return fit_data(data, joints, dims, params, start=start, hypotheses=hypotheses)
 
 
-def _fit_restarted(start: Pose, dims, data, sides, params: BodyFitParams, prior) -> FitResult:
+#: Joints of each limb that the polyline may give, and the joints an unseen limb's
+#: prior holds where the start pose puts them.
+_LIMB_SEEN = {"arm": ("elbow", "hand"), "leg": ("knee", "foot")}
+_LIMB_HELD = {"arm": ("elbow", "wrist", "hand"), "leg": ("knee", "ankle", "foot")}
+
+
+def unseen_limb_prior(named: dict, start: Pose, dims: BodyDims,
+                      weight: float) -> tuple[dict, dict]:
+    """The prior of limbs the polyline joints do not show: stay where the start has them.
+
+    A limb merged with the trunk in the hull (BODY_ARM, ...) has no polyline joint; the
+    start pose leaves it at rest relative to its parent (an arm hanging at the side).
+    Without a prior nothing in the data keeps it there: inside a merged part every
+    allowed capsule explains the voxels, and the fit folds the arm into the trunk.
+
+    Parameters
+    ----------
+    named : dict
+        The polyline joints with side names (:func:`volcap.body.sides.side_joint_names`).
+    start : Pose
+        The start pose of the fit.
+    dims : BodyDims
+    weight : float
+        Prior factor of those joints (``BodyFitParams.w_unseen``; 0: no prior).
+
+    Returns
+    -------
+    prior : dict
+        Joint index -> target position (metres).
+    factors : dict
+        Joint index -> prior factor.
+    """
+    if weight <= 0:
+        return {}, {}
+    pos, _ = forward_kinematics(start, rest_offsets(dims))
+    prior, factors = {}, {}
+    for kind, seen in _LIMB_SEEN.items():
+        for s in "lr":
+            if any(f"{b}_{s}" in named for b in seen):
+                continue
+            for b in _LIMB_HELD[kind]:
+                j = _J[f"{b}_{s}"]
+                prior[j] = pos[j].copy()
+                factors[j] = float(weight)
+    return prior, factors
+
+
+def _fit_restarted(start: Pose, dims, data, sides, params: BodyFitParams, prior,
+                   named: dict | None = None) -> FitResult:
     # Levenberg-Marquardt stalls with its damping grown in a narrow valley; a restart
     # from where it stopped (fresh damping) often goes on, and which facing wins
     # depends on both facings' fits having converged
-    fit = fit_pose(start, dims, data, sides, params, prior)
+    extra, factors = unseen_limb_prior(named or {}, start, dims, params.w_unseen)
+    prior = {**prior, **extra}
+    fit = fit_pose(start, dims, data, sides, params, prior, prior_weight=factors)
     for _ in range(params.restarts):
-        again = fit_pose(fit.pose, dims, data, sides, params, prior)
+        again = fit_pose(fit.pose, dims, data, sides, params, prior, prior_weight=factors)
         if again.cost >= fit.cost:
             break
         fit = again
@@ -90,7 +144,7 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
     if start is not None:
         sides = limb_sides(joints, start.rotations[0])
         named = side_joint_names(joints, sides)
-        fits.append(_fit_restarted(start, dims, data, sides, params, _prior(named)))
+        fits.append(_fit_restarted(start, dims, data, sides, params, _prior(named), named))
     if start is not None and not hypotheses and params.w_feet > 0:
         # a tracked fit carries its facing along; feet it cannot explain say it may be
         # the wrong one, so the frame's own hypotheses compete with it
@@ -98,8 +152,9 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
                                dims.foot) > params.feet_recheck_m2
     if hypotheses or start is None:
         for pose, sides, named in start_poses(joints, data.all_voxels, dims,
-                                              swap_arms=params.arm_hypotheses):
-            fits.append(_fit_restarted(pose, dims, data, sides, params, _prior(named)))
+                                              swap_arms=params.arm_hypotheses,
+                                              swap_legs=params.leg_hypotheses):
+            fits.append(_fit_restarted(pose, dims, data, sides, params, _prior(named), named))
     n = len(fits)
     if params.resolve_sides:
         # a fit may turn the root away from its start's facing; its limbs' labels then
@@ -110,7 +165,52 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
                 named = side_joint_names(joints, sides)
                 fits.append(fit_pose(f.pose, dims, data, sides, params, _prior(named)))
                 n += 1
-    return best_fit(fits, data.all_voxels, dims, params), n
+    best = best_fit(fits, data.all_voxels, dims, params)
+    if params.surface_tips:
+        best = dataclasses.replace(best, tips=surface_tips(best.positions, joints))
+    return best, n
+
+
+def surface_tips(positions: np.ndarray, joints: dict) -> dict[str, np.ndarray]:
+    """The labelled branches' free-end tips as the fitted body's extremities.
+
+    A polyline tip (section 2.4, ``extend_to_surface``) is a point on the hull's
+    surface at the free end of a labelled branch: the crown, a fingertip, a toe. The
+    body's own extremity is a capsule end, which the fit's other terms pull off the
+    surface (train/: head top 85 mm mean against the tip's 62 mm on the frames both
+    give). Each A/B tip goes to the fitted extremity of its kind (hand, foot) it
+    corresponds to: of the two assignments, the one of smaller summed distance
+    to the fitted extremities, so the body decides the side.
+
+    Parameters
+    ----------
+    positions : ndarray (20, 3)
+        The fitted joints (:data:`volcap.body.skeleton.JOINTS` order), metres.
+    joints : dict
+        The paper's polyline joints (``_a``/``_b`` names), metres.
+
+    Returns
+    -------
+    dict
+        Extremity name (``head_top``, ``hand_l``, ...) -> tip (3,), for the
+        extremities whose branch has a free end.
+    """
+    out = {}
+    if "head_top" in joints:
+        out["head_top"] = np.asarray(joints["head_top"], float)
+    for base in ("hand", "foot"):
+        tips = {x: np.asarray(joints[f"{base}_{x}"], float) for x in "ab" if f"{base}_{x}" in joints}
+        if not tips:
+            continue
+        best, best_cost = None, np.inf
+        for perm in (("l", "r"), ("r", "l")):
+            cand = {x: s for x, s in zip("ab", perm) if x in tips}
+            cost = sum(float(np.linalg.norm(tips[x] - positions[_J[f"{base}_{s}"]]))
+                       for x, s in cand.items())
+            if cost < best_cost:
+                best, best_cost = cand, cost
+        out.update({f"{base}_{s}": tips[x] for x, s in best.items()})
+    return out
 
 
 def best_fit(fits: list[FitResult], voxels: np.ndarray, dims: BodyDims,
@@ -152,7 +252,9 @@ def interior_angles(positions: np.ndarray) -> dict[str, float]:
 def body_fields(fit: FitResult) -> dict:
     """The RESULT.json frame fields of a body fit (docs/formats.md, "body mode").
 
-    ``joints`` (20 names, metres), ``angles`` (degrees), ``confidence`` (0-1 per
+    ``joints`` (20 names, metres; an extremity is its labelled branch's surface tip
+    where :attr:`FitResult.tips` has one, else the capsule end), ``angles``
+    (degrees), ``confidence`` (0-1 per
     joint), ``residual_m`` (RMS of the data residuals), ``sides`` (A/B label ->
     l/r), and ``pose``: ``root_m`` and ``rotations``, bone name -> quaternion
     ``[w, x, y, z]`` of that bone's rotation in its parent bone's frame (``root``:
@@ -163,9 +265,12 @@ def body_fields(fit: FitResult) -> dict:
     rots = {"root": np.round(wxyz[0], 6).tolist()}
     for j in range(1, len(JOINTS)):
         rots[BONE_NAMES[j]] = np.round(wxyz[j], 6).tolist()
+    pos = np.array(fit.positions, float)
+    for n, p in fit.tips.items():
+        pos[_J[n]] = p
     return {
-        "joints": {n: [round(float(v), 5) for v in fit.positions[i]] for i, n in enumerate(JOINTS)},
-        "angles": {n: round(a, 2) for n, a in interior_angles(fit.positions).items()},
+        "joints": {n: [round(float(v), 5) for v in pos[i]] for i, n in enumerate(JOINTS)},
+        "angles": {n: round(a, 2) for n, a in interior_angles(pos).items()},
         "confidence": {n: float(fit.confidence[i]) for i, n in enumerate(JOINTS)},
         "residual_m": round(float(fit.rms_m), 5),
         "sides": dict(fit.sides),

@@ -194,11 +194,13 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
 
 
 def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
-                swap_arms: bool = False) -> list[tuple[Pose, dict, dict]]:
+                swap_arms: bool = False, swap_legs: bool = False) -> list[tuple[Pose, dict, dict]]:
     """The facing hypotheses of a frame: (start pose, A/B sides, side-named joints).
 
     Two (one per facing), or four with ``swap_arms``: each facing also with the arms'
-    sides exchanged (arms crossed in front of the body lie on the other side).
+    sides exchanged (arms crossed in front of the body lie on the other side); with
+    ``swap_legs`` each facing also with the legs' sides exchanged (a leg crossed in
+    front of the other, or legs whose polyline hips and knees say little).
 
     Parameters
     ----------
@@ -213,6 +215,8 @@ def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
         variants = [base]
         if swap_arms:
             variants.append({**base, "ARM_A": base["ARM_B"], "ARM_B": base["ARM_A"]})
+        if swap_legs:
+            variants.append({**base, "LEG_A": base["LEG_B"], "LEG_B": base["LEG_A"]})
         for sides in variants:
             named = side_joint_names(joints, sides)
             out.append((initial_pose(named, R, dims, voxels), sides, named))

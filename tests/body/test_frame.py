@@ -1,0 +1,117 @@
+"""volcap.body.frame: surface tips as the body's extremities, the prior of unseen limbs.
+
+Ground truth: poses of the body model itself (its joints are the truth), and a
+voxelised standing pose whose left arm hangs against the trunk, labelled as one
+merged BODY_ARM part as the MGDB labels such an arm.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from tests.body.test_fit import make_data
+from volcap.body.data import FrameData
+from volcap.body.fit import BodyFitParams, FitResult
+from volcap.body.frame import body_fields, fit_data, surface_tips, unseen_limb_prior
+from volcap.body.skeleton import JOINTS, BodyDims, Pose, forward_kinematics, rest_offsets, \
+    rest_pose, rotation_about
+
+J = {n: i for i, n in enumerate(JOINTS)}
+
+
+def _positions(pose: Pose, dims: BodyDims) -> np.ndarray:
+    return forward_kinematics(pose, rest_offsets(dims))[0]
+
+
+def test_tips_go_to_the_fitted_extremity_they_lie_next_to():
+    dims = BodyDims()
+    pos = _positions(rest_pose((0, 0, 1.0)), dims)
+    off = np.array([0.0, 0.0, 0.01])
+    # A/B say nothing about sides: hand_a lies at the fitted right hand, foot_b alone
+    joints = {"head_top": pos[J["head_top"]] + off, "hand_a": pos[J["hand_r"]] + off,
+              "hand_b": pos[J["hand_l"]] - off, "foot_b": pos[J["foot_l"]] + 2 * off}
+    tips = surface_tips(pos, joints)
+    assert sorted(tips) == ["foot_l", "hand_l", "hand_r", "head_top"]
+    np.testing.assert_allclose(tips["hand_r"], joints["hand_a"])
+    np.testing.assert_allclose(tips["hand_l"], joints["hand_b"])
+    np.testing.assert_allclose(tips["foot_l"], joints["foot_b"])
+    np.testing.assert_allclose(tips["head_top"], joints["head_top"])
+
+
+def test_body_fields_report_the_tips_and_the_capsule_ends_elsewhere():
+    dims = BodyDims()
+    pose = rest_pose((0, 0, 1.0))
+    pos = _positions(pose, dims)
+    tip = pos[J["hand_l"]] + np.array([0.0, -0.05, 0.0])
+    fit = FitResult(pose, pos, 0.0, 0.0, np.ones(len(JOINTS)), 1, {}, tips={"hand_l": tip})
+    out = body_fields(fit)["joints"]
+    np.testing.assert_allclose(out["hand_l"], tip, atol=1e-5)
+    np.testing.assert_allclose(out["hand_r"], pos[J["hand_r"]], atol=1e-5)
+    np.testing.assert_allclose(out["head_top"], pos[J["head_top"]], atol=1e-5)
+
+
+def test_unseen_limb_prior_holds_only_limbs_without_polyline_joints():
+    dims = BodyDims()
+    start = rest_pose((0, 0, 1.0))
+    pos = _positions(start, dims)
+    named = {"hand_r": pos[J["hand_r"]], "knee_l": pos[J["knee_l"]], "foot_r": pos[J["foot_r"]]}
+    prior, factors = unseen_limb_prior(named, start, dims, 2.0)
+    assert sorted(JOINTS[j] for j in prior) == ["elbow_l", "hand_l", "wrist_l"]
+    for j, p in prior.items():
+        np.testing.assert_allclose(p, pos[j])
+        assert factors[j] == 2.0
+    assert unseen_limb_prior(named, start, dims, 0.0) == ({}, {})
+
+
+def _standing() -> Pose:
+    """Arms hanging at the sides (rest), the right forearm raised forward, legs apart."""
+    p = rest_pose((0.0, 0.0, 0.95), rotation_about((0, 0, 1), 0.2))
+    rot = p.rotations.copy()
+    rot[J["wrist_r"]] = rotation_about((1, 0, 0), -1.3)
+    rot[J["knee_l"]] = rotation_about((0, 1, 0), -0.15)
+    rot[J["knee_r"]] = rotation_about((0, 1, 0), 0.15)
+    return Pose(p.root_m, rot)
+
+
+@pytest.fixture(scope="module")
+def merged_arm():
+    """The left arm merged with the trunk (BODY_ARM); the right arm is the frame's ARM_A."""
+    dims = BodyDims()
+    pose = _standing()
+    data = make_data(pose, dims)  # skeleton labels: left arm ARM_A, right arm ARM_B
+    labels = data.labels + ("BODY_ARM",)
+    old = data.skel_label
+    skel_label = old.copy()
+    skel_label[np.isin(old, [labels.index("ARM_A"), labels.index("BODY")])] = labels.index("BODY_ARM")
+    skel_label[old == labels.index("ARM_B")] = labels.index("ARM_A")
+    data = FrameData(data.voxels, data.voxel_label, data.skel, skel_label, labels, data.inside_m,
+                     data.origin, data.pitch, data.all_voxels)
+    pos = _positions(pose, dims)
+    # polyline joints of that frame: no left arm; the right arm, legs, head and trunk
+    joints = {n: pos[J[n]] for n in ("pelvis", "chest", "neck", "head_top")}
+    joints.update({"shoulder_a": pos[J["shoulder_r"]], "elbow_a": pos[J["elbow_r"]],
+                   "hand_a": pos[J["hand_r"]]})
+    for x, s in (("a", "l"), ("b", "r")):
+        joints.update({f"hip_{x}": pos[J[f"hip_{s}"]], f"knee_{x}": pos[J[f"knee_{s}"]],
+                       f"foot_{x}": pos[J[f"foot_{s}"]]})
+    return dims, pos, data, joints
+
+
+def test_an_arm_merged_with_the_trunk_stays_at_its_side(merged_arm):
+    dims, pos, data, joints = merged_arm
+    fit, _ = fit_data(data, joints, dims, BodyFitParams())
+    err = {n: float(np.linalg.norm(fit.positions[J[n]] - pos[J[n]])) for n in ("elbow_l", "hand_l")}
+    assert err["hand_l"] < 0.08 and err["elbow_l"] < 0.06, err
+    # the output's right hand is the branch's tip, the fitted left hand its capsule end
+    out = body_fields(fit)["joints"]
+    np.testing.assert_allclose(out["hand_r"], joints["hand_a"], atol=1e-5)
+    assert "hand_l" not in fit.tips
+
+
+def test_surface_tips_can_be_turned_off(merged_arm):
+    dims, _, data, joints = merged_arm
+    fit, _ = fit_data(data, joints, dims, replace(BodyFitParams(), surface_tips=False))
+    assert fit.tips == {}
