@@ -81,11 +81,15 @@ class BodyFitParams:
     n_skeleton : int
         Labelled skeleton points sampled per frame.
     w_voxel, w_inside, w_skeleton, w_prior : float
-        Weights of the four terms (module docstring).
+        Weights of the four terms (module docstring). ``w_prior`` rechecked on the 47
+        train/ frames of ``w_unseen``: 0.25 / 0.5 / 1 gave MPJPE 86.5 / 85.4 / 89.2 mm and
+        extremity mean 87.2 / 97.6 / 100.2 mm.
     w_tip : float
         Extra factor of the prior at the extremities (head top, hands, feet): the
         polyline's tips are surface points and far more accurate than its inner joints
-        (train/ 05_02: median 30 mm against 50-300 mm).
+        (train/ 05_02: median 30 mm against 50-300 mm). Rechecked with surface tips and
+        ``w_unseen`` 1 on the 47 train/ frames of ``w_unseen``: 2 / 4 / 8 gave MPJPE
+        103.8 / 86.5 / 87.3 mm (the tips hold the limbs on their sides).
     inside_fraction : float
         ``f``: how deep inside the hull (in radii) a capsule axis should lie.
     axis_samples : int
@@ -119,6 +123,25 @@ class BodyFitParams:
         above this (m^2) is also fitted from both facing hypotheses. Train/ 05_02, 13_26,
         02_01 (56 frames, best fit of each facing): above 8e-4 are 18 % of the
         right-facing fits and 86 % of the wrong-facing ones.
+    w_unseen : float
+        Prior factor (like ``w_tip``) holding the elbow, wrist and hand (knee, ankle,
+        foot) of a limb without any polyline joint where the start pose has them, at
+        rest beside the trunk (:func:`volcap.body.frame.unseen_limb_prior`). Train/
+        (the 47 in-view frames of every 360th frame of the 17 trials, height x1.04,
+        thickness x1.1, calibrated dims, surface tips): 0 / 0.5 / 1 / 2 / 4 gave
+        extremity mean 103.8 / 86.1 / 87.2 / 86.7 / 91.1 mm and MPJPE 92.6 / 86.4 /
+        86.5 / 86.2 / 88.5 mm; 1 is the middle of the flat range. The hands of arms
+        merged with the trunk: 505 -> 224 mm mean.
+    surface_tips : bool
+        Report the labelled branches' free-end tips as the extremities
+        (:func:`volcap.body.frame.surface_tips`) instead of the capsule ends. Same
+        train/ frames, ``w_unseen`` 0: extremity mean 112.1 -> 103.8 mm (head top 85 ->
+        62 mm), MPJPE 95.2 -> 92.6 mm.
+    leg_hypotheses : bool
+        Also fit each facing with the legs' sides exchanged (six starts instead of
+        four). Off: on the same train/ frames the lowest selection cost then picks
+        wrong legs more often (limbs with the right side 93 -> 80 %, MPJPE 86.5 ->
+        104.5 mm).
     """
 
     n_voxels: int = 300
