@@ -133,15 +133,12 @@ class BodyFitParams:
         86.5 / 86.2 / 88.5 mm; 1 is the middle of the flat range. The hands of arms
         merged with the trunk: 505 -> 224 mm mean.
     surface_tips : bool
-        Report the labelled branches' free-end tips as the extremities
-        (:func:`volcap.body.frame.surface_tips`) instead of the capsule ends. Same
-        train/ frames, ``w_unseen`` 0: extremity mean 112.1 -> 103.8 mm (head top 85 ->
-        62 mm), MPJPE 95.2 -> 92.6 mm.
+        The labelled branches' free-end tips are the extremities
+        (:func:`volcap.body.frame.surface_tips`), not the capsule ends. Same train/
+        frames, ``w_unseen`` 0: extremity mean 112.1 -> 103.8 mm, MPJPE 95.2 -> 92.6 mm.
     leg_hypotheses : bool
-        Also fit each facing with the legs' sides exchanged (six starts instead of
-        four). Off: on the same train/ frames the lowest selection cost then picks
-        wrong legs more often (limbs with the right side 93 -> 80 %, MPJPE 86.5 ->
-        104.5 mm).
+        Also fit each facing with the legs' sides exchanged (six starts). Off: on the
+        same train/ frames the lowest cost then picks wrong legs (MPJPE 86.5 -> 104.5 mm).
     """
 
     n_voxels: int = 300

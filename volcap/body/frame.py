@@ -84,8 +84,9 @@ def unseen_limb_prior(named: dict, start: Pose, dims: BodyDims,
                       weight: float) -> tuple[dict, dict]:
     """The prior of limbs the polyline joints do not show: stay where the start has them.
 
-    A limb merged with the trunk in the hull (BODY_ARM, ...) has no polyline joint; the
-    start pose leaves it at rest relative to its parent (an arm hanging at the side).
+    A limb merged with the trunk in the hull (BODY_ARM, ...) has no polyline joint; a
+    start from the polyline joints leaves it at rest relative to its parent (an arm
+    hanging at the side), a tracked start where the previous frame's fit had it.
     Without a prior nothing in the data keeps it there: inside a merged part every
     allowed capsule explains the voxels, and the fit folds the arm into the trunk.
 
