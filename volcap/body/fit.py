@@ -22,7 +22,7 @@ envelope theorem.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -81,11 +81,15 @@ class BodyFitParams:
     n_skeleton : int
         Labelled skeleton points sampled per frame.
     w_voxel, w_inside, w_skeleton, w_prior : float
-        Weights of the four terms (module docstring).
+        Weights of the four terms (module docstring). ``w_prior`` rechecked on the 47
+        train/ frames of ``w_unseen``: 0.25 / 0.5 / 1 gave MPJPE 86.5 / 85.4 / 89.2 mm and
+        extremity mean 87.2 / 97.6 / 100.2 mm.
     w_tip : float
         Extra factor of the prior at the extremities (head top, hands, feet): the
         polyline's tips are surface points and far more accurate than its inner joints
-        (train/ 05_02: median 30 mm against 50-300 mm).
+        (train/ 05_02: median 30 mm against 50-300 mm). Rechecked with surface tips and
+        ``w_unseen`` 1 on the 47 train/ frames of ``w_unseen``: 2 / 4 / 8 gave MPJPE
+        103.8 / 86.5 / 87.3 mm (the tips hold the limbs on their sides).
     inside_fraction : float
         ``f``: how deep inside the hull (in radii) a capsule axis should lie.
     axis_samples : int
@@ -119,6 +123,22 @@ class BodyFitParams:
         above this (m^2) is also fitted from both facing hypotheses. Train/ 05_02, 13_26,
         02_01 (56 frames, best fit of each facing): above 8e-4 are 18 % of the
         right-facing fits and 86 % of the wrong-facing ones.
+    w_unseen : float
+        Prior factor (like ``w_tip``) holding the elbow, wrist and hand (knee, ankle,
+        foot) of a limb without any polyline joint where the start pose has them, at
+        rest beside the trunk (:func:`volcap.body.frame.unseen_limb_prior`). Train/
+        (the 47 in-view frames of every 360th frame of the 17 trials, height x1.04,
+        thickness x1.1, calibrated dims, surface tips): 0 / 0.5 / 1 / 2 / 4 gave
+        extremity mean 103.8 / 86.1 / 87.2 / 86.7 / 91.1 mm and MPJPE 92.6 / 86.4 /
+        86.5 / 86.2 / 88.5 mm; 1 is the middle of the flat range. The hands of arms
+        merged with the trunk: 505 -> 224 mm mean.
+    surface_tips : bool
+        The labelled branches' free-end tips are the extremities
+        (:func:`volcap.body.frame.surface_tips`), not the capsule ends. Same train/
+        frames, ``w_unseen`` 0: extremity mean 112.1 -> 103.8 mm, MPJPE 95.2 -> 92.6 mm.
+    leg_hypotheses : bool
+        Also fit each facing with the legs' sides exchanged (six starts). Off: on the
+        same train/ frames the lowest cost then picks wrong legs (MPJPE 86.5 -> 104.5 mm).
     """
 
     n_voxels: int = 300
@@ -138,6 +158,9 @@ class BodyFitParams:
     w_feet: float = 1.0
     feet_recheck_m2: float = 8e-4
     restarts: int = 1
+    w_unseen: float = 1.0
+    surface_tips: bool = True
+    leg_hypotheses: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -159,6 +182,11 @@ class FitResult:
     iterations : int
     sides : dict
         The A/B -> l/r assignment of the hypothesis.
+    tips : dict
+        Extremity name (``head_top``, ``hand_l``, ...) -> the surface point (metres) of
+        the labelled branch's free end that the fitted limb corresponds to
+        (:func:`volcap.body.frame.surface_tips`); the frame's output takes these
+        instead of the capsule ends. Empty: the capsule ends stand.
     """
 
     pose: Pose
@@ -168,6 +196,7 @@ class FitResult:
     confidence: np.ndarray
     iterations: int
     sides: dict
+    tips: dict = field(default_factory=dict)
 
 
 def _seg_closest(x, a, b):
@@ -204,7 +233,7 @@ def _point_jac(x, joint, n, pos, W, axes, piv):
 
 def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameData,
               allowed_vox: np.ndarray, allowed_skel: np.ndarray, params: BodyFitParams,
-              prior: dict | None = None, jacobian: bool = True):
+              prior: dict | None = None, jacobian: bool = True, prior_weight: dict | None = None):
     """Weighted residuals (metres) of a pose and, with ``jacobian``, their Jacobian.
 
     Parameters
@@ -217,6 +246,9 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     params : BodyFitParams
     prior : dict, optional
         Joint index -> target position (metres) of the weak polyline prior.
+    prior_weight : dict, optional
+        Joint index -> factor of that joint's prior instead of the default (``w_tip``
+        at the extremities, 1 elsewhere).
 
     Returns
     -------
@@ -279,7 +311,7 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     if prior:
         idx = np.array(sorted(prior))
         tgt = np.array([prior[i] for i in idx])
-        w = (params.w_prior * _prior_weights(idx, params) / np.sqrt(len(idx)))[:, None]
+        w = (params.w_prior * _prior_weights(idx, params, prior_weight) / np.sqrt(len(idx)))[:, None]
         rs.append(((pos[idx] - tgt) * w).reshape(-1))
         if jacobian:
             for ax in range(3):
@@ -341,16 +373,18 @@ _TREE = _limit_arrays()
 _TIPS = frozenset(JOINTS.index(n) for n in ("head_top", "hand_l", "hand_r", "foot_l", "foot_r"))
 
 
-def _prior_weights(idx: np.ndarray, params: BodyFitParams) -> np.ndarray:
-    return np.array([params.w_tip if int(i) in _TIPS else 1.0 for i in idx], float)
+def _prior_weights(idx: np.ndarray, params: BodyFitParams, factors: dict | None = None) -> np.ndarray:
+    factors = factors or {}
+    return np.array([factors.get(int(i), params.w_tip if int(i) in _TIPS else 1.0) for i in idx],
+                    float)
 
 
 def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: BodyFitParams,
-                  prior: dict | None):
+                  prior: dict | None, prior_weight: dict | None = None):
     parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
-    pw = _prior_weights(idx, params)
+    pw = _prior_weights(idx, params, prior_weight)
     w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
                   params.inside_fraction])
     vox = np.ascontiguousarray(data.voxels, float).reshape(-1, 3)
@@ -368,7 +402,7 @@ def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: B
 
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
              params: BodyFitParams | None = None, prior: dict | None = None, *,
-             compiled: bool = True) -> FitResult:
+             compiled: bool = True, prior_weight: dict | None = None) -> FitResult:
     """Levenberg-Marquardt from ``init`` (module docstring).
 
     Parameters
@@ -383,6 +417,9 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     params : BodyFitParams, optional
     prior : dict, optional
         Joint index -> target position of the weak prior.
+    prior_weight : dict, optional
+        Joint index -> factor of its prior (default: ``w_tip`` at the extremities, 1
+        elsewhere).
     compiled : bool
         Run the numba kernel (default); False runs the same iteration in numpy
         through :func:`residuals` (the readable reference, ~100x slower).
@@ -401,12 +438,14 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     radii = dims.radii()
     av, ak = data.allowed(sides)
     if compiled:
-        pose, cost, rms, it = _fit_compiled(init, offsets, radii, data, av, ak, params, prior)
+        pose, cost, rms, it = _fit_compiled(init, offsets, radii, data, av, ak, params, prior,
+                                            prior_weight)
         pos, _ = forward_kinematics(pose, offsets)
         return FitResult(pose, pos, cost, rms, _confidence(pos, radii, data, ak, dims), it,
                          dict(sides))
     pose = clamp_pose(init)
-    r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior)
+    r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior,
+                         prior_weight=prior_weight)
     cost = float(r @ r)
     lam = params.damping
     it = 0
@@ -422,7 +461,8 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
                 lam *= 10
                 continue
             cand = _step(pose, delta)
-            r2, J2, nd = residuals(cand, offsets, radii, data, av, ak, params, prior)
+            r2, J2, nd = residuals(cand, offsets, radii, data, av, ak, params, prior,
+                                   prior_weight=prior_weight)
             c2 = float(r2 @ r2)
             if c2 < cost:
                 rel = (cost - c2) / max(cost, 1e-12)
