@@ -1,8 +1,19 @@
 """Compiled Levenberg-Marquardt of the body fit (private; see :mod:`volcap.body.fit`).
 
-The same residuals and Jacobian as :func:`volcap.body.fit.residuals`, accumulated
-straight into J^T J and J^T r row by row, the step and the joint-limit projection
-of :func:`volcap.body.skeleton.clamp_pose`, all in one numba call per start pose.
+The same residuals and Jacobian as :func:`volcap.body.fit.residuals`, the step and
+the joint-limit projection of :func:`volcap.body.skeleton.clamp_pose`, all in one
+numba call per start pose.
+
+J^T J is not built row by row. Every residual is ``n . x`` of a point ``x`` rigidly
+attached to one joint, moved along a unit direction ``n``, and every parameter
+moves such a point by a twist (``v``, ``w``): a rotation about the world axis ``w``
+through a pivot ``p`` (``v = p x w``) or a root translation (``w = 0``). Its
+Jacobian entry is ``v . n + w . (x x n)``: the twist applied to the 6-vector
+``z = (n, x x n)`` (the point's line in Plücker coordinates). So the kernel sums
+``z z^T`` (6 x 6) and ``r z`` per joint while it walks the residuals, and forms
+``J^T J = sum_j T_j (sum z z^T) T_j^T`` once per evaluation, ``T_j`` the twists of
+the parameters that move joint ``j``: 27 multiply-adds per residual instead of one
+per pair of its 38 parameters.
 """
 
 from __future__ import annotations
@@ -10,108 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-
-@njit(cache=True)
-def _rot(ax, ay, az, ang):
-    R = np.eye(3)
-    n = np.sqrt(ax * ax + ay * ay + az * az)
-    if n < 1e-12 or ang == 0.0:
-        return R
-    kx, ky, kz = ax / n, ay / n, az / n
-    s, c = np.sin(ang), 1.0 - np.cos(ang)
-    R[0, 0] = 1 - c * (ky * ky + kz * kz)
-    R[1, 1] = 1 - c * (kx * kx + kz * kz)
-    R[2, 2] = 1 - c * (kx * kx + ky * ky)
-    R[0, 1] = -s * kz + c * kx * ky
-    R[1, 0] = s * kz + c * kx * ky
-    R[0, 2] = s * ky + c * kx * kz
-    R[2, 0] = -s * ky + c * kx * kz
-    R[1, 2] = -s * kx + c * ky * kz
-    R[2, 1] = s * kx + c * ky * kz
-    return R
-
-
-@njit(cache=True)
-def _rotvec(R):
-    c = (R[0, 0] + R[1, 1] + R[2, 2] - 1.0) / 2.0
-    c = min(1.0, max(-1.0, c))
-    ang = np.arccos(c)
-    v = np.zeros(3)
-    if ang < 1e-9:
-        return v
-    v[0] = R[2, 1] - R[1, 2]
-    v[1] = R[0, 2] - R[2, 0]
-    v[2] = R[1, 0] - R[0, 1]
-    s = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
-    if s < 1e-9:
-        w, V = np.linalg.eigh(R + R.T)
-        return V[:, 2] * ang
-    return v / s * ang
-
-
-@njit(cache=True)
-def _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist):
-    for j in range(1, rots.shape[0]):
-        if kind[j] == 0:
-            rots[j] = np.eye(3)
-            continue
-        v = _rotvec(rots[j])
-        for k in range(3):
-            if locked[j, k]:
-                v[k] = 0.0
-        if kind[j] == 2:
-            a = hinge_ax[j]
-            ang = min(hinge_hi[j], max(hinge_lo[j], hinge_sign[j] * v[a]))
-            e = np.zeros(3)
-            e[a] = hinge_sign[j]
-            rots[j] = _rot(e[0], e[1], e[2], ang)
-            continue
-        ang = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
-        if ang > limit[j]:
-            v = v * (limit[j] / ang)
-            ang = limit[j]
-        R = _rot(v[0], v[1], v[2], ang)
-        if twist[j] < np.pi:
-            w = np.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
-            if w > 1e-6:
-                qz = (R[1, 0] - R[0, 1]) / (4 * w)
-                t = 2 * np.arctan2(qz, w)
-                t = (t + np.pi) % (2 * np.pi) - np.pi
-                if abs(t) > twist[j]:
-                    Tz = _rot(0.0, 0.0, 1.0, t)
-                    R = (R @ Tz.T) @ _rot(0.0, 0.0, 1.0, np.sign(t) * twist[j])
-        rots[j] = R
-
-
-@njit(cache=True)
-def _fk(root, rots, offsets, parent):
-    n = rots.shape[0]
-    pos = np.empty((n, 3))
-    W = np.empty((n, 3, 3))
-    pos[0] = root
-    W[0] = rots[0]
-    for j in range(1, n):
-        p = parent[j]
-        W[j] = W[p] @ rots[j]
-        pos[j] = pos[p] + W[j] @ offsets[j]
-    return pos, W
-
-
-@njit(cache=True)
-def _caps(pos, radii, parent, end_mask):
-    n = pos.shape[0] - 1
-    a = np.empty((n, 3))
-    b = np.empty((n, 3))
-    for s in range(n):
-        j = s + 1
-        a[s] = pos[parent[j]]
-        b[s] = pos[j]
-        if end_mask[j]:
-            d = b[s] - a[s]
-            L = np.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
-            if L > 1e-9:
-                b[s] = b[s] - d / L * min(radii[j], 0.9 * L)
-    return a, b
+from volcap.body._pose_kernel import _apply, _caps, _clamp, _fk
 
 
 @njit(cache=True)
@@ -127,43 +37,151 @@ def _closest(x, a, b, s):
 
 
 @njit(cache=True)
-def _row(x, joint, n, pos, W, parent, dof_joint, dof_axis, anc, scale, J):
-    """J[:] = scale * d(n . x)/d(params) for a point x rigidly attached to ``joint``."""
-    J[0] = scale * n[0]
-    J[1] = scale * n[1]
-    J[2] = scale * n[2]
-    r0 = x - pos[0]
-    J[3] = scale * (r0[1] * n[2] - r0[2] * n[1])
-    J[4] = scale * (r0[2] * n[0] - r0[0] * n[2])
-    J[5] = scale * (r0[0] * n[1] - r0[1] * n[0])
+def _twists(pos, W, parent, dof_joint, dof_axis):
+    """(P, 6): per parameter (v, w); a point x moving along n changes by v.n + w.(x x n)."""
+    P = 6 + dof_joint.shape[0]
+    T = np.zeros((P, 6))
+    for i in range(3):
+        T[i, i] = 1.0
+    px, py, pz = pos[0, 0], pos[0, 1], pos[0, 2]
+    # p x e_i for the root's rotations about the world axes through the root
+    T[3, 1], T[3, 2] = pz, -py
+    T[4, 0], T[4, 2] = -pz, px
+    T[5, 0], T[5, 1] = py, -px
+    for i in range(3):
+        T[3 + i, 3 + i] = 1.0
     for d in range(dof_joint.shape[0]):
         j = dof_joint[d]
-        if not anc[joint, j]:
-            J[6 + d] = 0.0
-            continue
         ax = dof_axis[d]
         w0, w1, w2 = W[j, 0, ax], W[j, 1, ax], W[j, 2, ax]
         pj = parent[j]
-        rx, ry, rz = x[0] - pos[pj, 0], x[1] - pos[pj, 1], x[2] - pos[pj, 2]
-        vx, vy, vz = w1 * rz - w2 * ry, w2 * rx - w0 * rz, w0 * ry - w1 * rx
-        J[6 + d] = scale * (vx * n[0] + vy * n[1] + vz * n[2])
+        px, py, pz = pos[pj, 0], pos[pj, 1], pos[pj, 2]
+        T[6 + d, 0] = py * w2 - pz * w1
+        T[6 + d, 1] = pz * w0 - px * w2
+        T[6 + d, 2] = px * w1 - py * w0
+        T[6 + d, 3], T[6 + d, 4], T[6 + d, 5] = w0, w1, w2
+    return T
 
 
 @njit(cache=True)
-def _accumulate(A, g, J, r, P):
-    for p in range(P):
-        jp = J[p]
-        if jp == 0.0:
-            continue
-        g[p] += jp * r
-        for p2 in range(p, P):
-            A[p, p2] += jp * J[p2]
+def _add(Z, G, grp, x0, x1, x2, n0, n1, n2, s, r):
+    """Add the residual ``r`` of the point x, moving along n, with Jacobian scale ``s``,
+    to the sums of its group ``grp``: z z^T (upper triangle) and r z."""
+    z0, z1, z2 = s * n0, s * n1, s * n2
+    z3, z4, z5 = s * (x1 * n2 - x2 * n1), s * (x2 * n0 - x0 * n2), s * (x0 * n1 - x1 * n0)
+    G[grp, 0] += r * z0
+    G[grp, 1] += r * z1
+    G[grp, 2] += r * z2
+    G[grp, 3] += r * z3
+    G[grp, 4] += r * z4
+    G[grp, 5] += r * z5
+    Z[grp, 0] += z0 * z0
+    Z[grp, 1] += z0 * z1
+    Z[grp, 2] += z0 * z2
+    Z[grp, 3] += z0 * z3
+    Z[grp, 4] += z0 * z4
+    Z[grp, 5] += z0 * z5
+    Z[grp, 6] += z1 * z1
+    Z[grp, 7] += z1 * z2
+    Z[grp, 8] += z1 * z3
+    Z[grp, 9] += z1 * z4
+    Z[grp, 10] += z1 * z5
+    Z[grp, 11] += z2 * z2
+    Z[grp, 12] += z2 * z3
+    Z[grp, 13] += z2 * z4
+    Z[grp, 14] += z2 * z5
+    Z[grp, 15] += z3 * z3
+    Z[grp, 16] += z3 * z4
+    Z[grp, 17] += z3 * z5
+    Z[grp, 18] += z4 * z4
+    Z[grp, 19] += z4 * z5
+    Z[grp, 20] += z5 * z5
 
 
 @njit(cache=True)
-def _signed(y, inside, origin, pitch, voxels):
-    """Signed inside distance and its gradient at one point (see data.signed_inside)."""
-    g = np.zeros(3)
+def _assemble(Z, G, group_parent, param_group, param_joint, T, chain, chain_n):
+    """J^T J and J^T r from the per-group sums (module docstring).
+
+    A group is the root or one joint with degrees of freedom; a residual belongs to
+    the deepest group that moves its point. Parameters p and q (q's group below or
+    at p's) share exactly the residuals of q's group's subtree, so
+    ``(J^T J)[p, q] = T_p S T_q^T`` with S the subtree's sum of z z^T.
+    """
+    ng = Z.shape[0]
+    for k in range(ng - 1, 0, -1):  # parents come before their children
+        pg = group_parent[k]
+        for e in range(21):
+            Z[pg, e] += Z[k, e]
+        for e in range(6):
+            G[pg, e] += G[k, e]
+    P = T.shape[0]
+    A = np.zeros((P, P))
+    g = np.zeros(P)
+    S = np.empty((6, 6))
+    U = np.empty(6)
+    for q in range(P):
+        k = param_group[q]
+        e = 0
+        for a in range(6):
+            for b in range(a, 6):
+                S[a, b] = Z[k, e]
+                S[b, a] = Z[k, e]
+                e += 1
+        Tq = T[q]
+        gq = 0.0
+        for a in range(6):
+            U[a] = S[a, 0] * Tq[0] + S[a, 1] * Tq[1] + S[a, 2] * Tq[2] + S[a, 3] * Tq[3] + \
+                S[a, 4] * Tq[4] + S[a, 5] * Tq[5]
+            gq += Tq[a] * G[k, a]
+        g[q] = gq
+        j = param_joint[q]
+        for i in range(chain_n[j]):
+            p = chain[j, i]
+            if p > q:
+                break
+            Tp = T[p]
+            v = Tp[0] * U[0] + Tp[1] * U[1] + Tp[2] * U[2] + Tp[3] * U[3] + Tp[4] * U[4] + \
+                Tp[5] * U[5]
+            A[p, q] = v
+            A[q, p] = v
+    return A, g
+
+
+@njit(cache=True)
+def _nearest(y, vs):
+    """Index of the voxel of ``vs`` (sorted by x) nearest to y, and its squared distance."""
+    n = vs.shape[0]
+    lo, hi = 0, n
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if vs[mid, 0] < y[0]:
+            lo = mid + 1
+        else:
+            hi = mid
+    best, bi = 1e18, -1
+    for i in range(lo, n):
+        dx = vs[i, 0] - y[0]
+        if dx * dx >= best:
+            break
+        d2 = dx * dx + (vs[i, 1] - y[1]) ** 2 + (vs[i, 2] - y[2]) ** 2
+        if d2 < best:
+            best, bi = d2, i
+    for i in range(lo - 1, -1, -1):
+        dx = vs[i, 0] - y[0]
+        if dx * dx >= best:
+            break
+        d2 = dx * dx + (vs[i, 1] - y[1]) ** 2 + (vs[i, 2] - y[2]) ** 2
+        if d2 < best:
+            best, bi = d2, i
+    return bi, best
+
+
+@njit(cache=True)
+def _signed(y, inside, origin, pitch, vs, g):
+    """Signed inside distance at one point, its gradient into ``g`` (see data.signed_inside).
+
+    ``vs``: the subsampled hull voxels sorted by x (the outside distance is to them)."""
+    g[0], g[1], g[2] = 0.0, 0.0, 0.0
     i = int(np.rint((y[0] - origin[0]) / pitch))
     j = int(np.rint((y[1] - origin[1]) / pitch))
     k = int(np.rint((y[2] - origin[2]) / pitch))
@@ -172,49 +190,46 @@ def _signed(y, inside, origin, pitch, voxels):
         g[0] = (inside[i + 1, j, k] - inside[i - 1, j, k]) / (2 * pitch)
         g[1] = (inside[i, j + 1, k] - inside[i, j - 1, k]) / (2 * pitch)
         g[2] = (inside[i, j, k + 1] - inside[i, j, k - 1]) / (2 * pitch)
-        return inside[i, j, k] - 0.5 * pitch, g
-    best, bi = 1e18, -1
-    for v in range(voxels.shape[0]):
-        d2 = (y[0] - voxels[v, 0]) ** 2 + (y[1] - voxels[v, 1]) ** 2 + (y[2] - voxels[v, 2]) ** 2
-        if d2 < best:
-            best, bi = d2, v
+        return inside[i, j, k] - 0.5 * pitch
+    bi, best = _nearest(y, vs)
     if bi < 0:
-        return 0.0, g
+        return 0.0
     d = np.sqrt(best)
     if d > 1e-9:
         for q in range(3):
-            g[q] = -(y[q] - voxels[bi, q]) / d
-    return -d, g
+            g[q] = -(y[q] - vs[bi, q]) / d
+    return -d
 
 
 @njit(cache=True)
-def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, anc,
-               voxels, av, skel, ak, inside, origin, pitch, prior_idx, prior_tgt, prior_w, w, nsamp):
+def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+               voxels, vcode, skel, kcode, seg_list, seg_n, inside, origin, pitch, vsorted,
+               prior_idx, prior_tgt, prior_w, w, nsamp):
     """Cost, data sum of squares and count, J^T J, J^T r at a pose."""
-    P = 6 + dof_joint.shape[0]
-    A = np.zeros((P, P))
-    g = np.zeros(P)
-    J = np.zeros(P)
     pos, W = _fk(root, rots, offsets, parent)
     a, b = _caps(pos, radii, parent, end_mask)
     nb = a.shape[0]
+    chain, chain_n, joint_group, group_parent, param_group, param_joint = tree
+    ng = group_parent.shape[0]
+    Z = np.zeros((ng, 21))
+    G = np.zeros((ng, 6))
     cost = 0.0
     data_ss = 0.0
     nd = 0
-    n = np.zeros(3)
     bc = np.zeros(3)
     y = np.zeros(3)
+    gr = np.zeros(3)
     # hull voxels explained by an allowed capsule
     nv = voxels.shape[0]
     if nv:
         sc = w[0] / np.sqrt(nv)
         for i in range(nv):
             x = voxels[i]
+            c = vcode[i]
             best, bs = 1e18, -1
             bd = 0.0
-            for s in range(nb):
-                if not av[i, s]:
-                    continue
+            for t in range(seg_n[c]):
+                s = seg_list[c, t]
                 cx, cy, cz, d = _closest(x, a, b, s)
                 e = d - radii[s + 1]
                 if e < best:
@@ -226,10 +241,9 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
             r = sc * best
             cost += r * r
             data_ss += r * r
-            for q in range(3):
-                n[q] = (x[q] - bc[q]) / max(bd, 1e-9)
-            _row(bc, bs + 1, n, pos, W, parent, dof_joint, dof_axis, anc, -sc, J)
-            _accumulate(A, g, J, r, P)
+            dd = max(bd, 1e-9)
+            _add(Z, G, joint_group[bs + 1], bc[0], bc[1], bc[2], (x[0] - bc[0]) / dd,
+                 (x[1] - bc[1]) / dd, (x[2] - bc[2]) / dd, -sc, r)
     # capsule axes inside the hull
     sc = w[1] / np.sqrt(nb * nsamp)
     for s in range(nb):
@@ -237,7 +251,7 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
             t = (k + 0.5) / nsamp
             for q in range(3):
                 y[q] = a[s, q] + t * (b[s, q] - a[s, q])
-            sd, gr = _signed(y, inside, origin, pitch, voxels)
+            sd = _signed(y, inside, origin, pitch, vsorted, gr)
             nd += 1
             e = w[4] * radii[s + 1] - sd
             if e <= 0:
@@ -245,18 +259,17 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
             r = sc * e
             cost += r * r
             data_ss += r * r
-            _row(y, s + 1, gr, pos, W, parent, dof_joint, dof_axis, anc, -sc, J)
-            _accumulate(A, g, J, r, P)
+            _add(Z, G, joint_group[s + 1], y[0], y[1], y[2], gr[0], gr[1], gr[2], -sc, r)
     # labelled skeleton points on an allowed axis
     ns = skel.shape[0]
     if ns:
         sc = w[2] / np.sqrt(ns)
         for i in range(ns):
             x = skel[i]
+            c = kcode[i]
             best, bs = 1e18, -1
-            for s in range(nb):
-                if not ak[i, s]:
-                    continue
+            for t in range(seg_n[c]):
+                s = seg_list[c, t]
                 cx, cy, cz, d = _closest(x, a, b, s)
                 if d < best:
                     best, bs = d, s
@@ -267,62 +280,41 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
             r = sc * best
             cost += r * r
             data_ss += r * r
-            for q in range(3):
-                n[q] = (x[q] - bc[q]) / max(best, 1e-9)
-            _row(bc, bs + 1, n, pos, W, parent, dof_joint, dof_axis, anc, -sc, J)
-            _accumulate(A, g, J, r, P)
+            dd = max(best, 1e-9)
+            _add(Z, G, joint_group[bs + 1], bc[0], bc[1], bc[2], (x[0] - bc[0]) / dd,
+                 (x[1] - bc[1]) / dd, (x[2] - bc[2]) / dd, -sc, r)
     # weak prior towards the polyline joints
     npr = prior_idx.shape[0]
-    if npr:
-        for i in range(npr):
-            sc = w[3] * prior_w[i] / np.sqrt(npr)
-            jj = prior_idx[i]
-            for q in range(3):
-                n[:] = 0.0
-                n[q] = 1.0
-                r = sc * (pos[jj, q] - prior_tgt[i, q])
-                cost += r * r
-                _row(pos[jj], jj, n, pos, W, parent, dof_joint, dof_axis, anc, sc, J)
-                _accumulate(A, g, J, r, P)
-    for p in range(P):
-        for p2 in range(p):
-            A[p, p2] = A[p2, p]
+    for i in range(npr):
+        sc = w[3] * prior_w[i] / np.sqrt(npr)
+        jj = prior_idx[i]
+        for q in range(3):
+            r = sc * (pos[jj, q] - prior_tgt[i, q])
+            cost += r * r
+            _add(Z, G, joint_group[jj], pos[jj, 0], pos[jj, 1], pos[jj, 2], 1.0 if q == 0 else 0.0,
+                 1.0 if q == 1 else 0.0, 1.0 if q == 2 else 0.0, sc, r)
+    T = _twists(pos, W, parent, dof_joint, dof_axis)
+    A, g = _assemble(Z, G, group_parent, param_group, param_joint, T, chain, chain_n)
     return cost, data_ss, nd, A, g
 
 
 @njit(cache=True)
-def _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit, hinge_ax, hinge_sign,
-           hinge_lo, hinge_hi, twist):
-    r2 = rots.copy()
-    root2 = root + delta[0:3]
-    ang = np.sqrt(delta[3] ** 2 + delta[4] ** 2 + delta[5] ** 2)
-    r2[0] = _rot(delta[3], delta[4], delta[5], ang) @ r2[0]
-    acc = np.zeros((rots.shape[0], 3))
-    for d in range(dof_joint.shape[0]):
-        acc[dof_joint[d], dof_axis[d]] += delta[6 + d]
-    for j in range(1, rots.shape[0]):
-        v = acc[j]
-        ang = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
-        if ang > 0:
-            r2[j] = r2[j] @ _rot(v[0], v[1], v[2], ang)
-    _clamp(r2, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
-    return root2, r2
+def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
+                  voxels, vcode, skel, kcode, seg_list, seg_n, inside, origin, pitch, vsorted,
+                  prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol):
+    """Levenberg-Marquardt from (root, rots).
 
-
-@njit(cache=True)
-def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, anc,
-                  kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
-                  voxels, av, skel, ak, inside, origin, pitch, prior_idx, prior_tgt, prior_w, w,
-                  nsamp, iterations, damping, tol):
-    """Levenberg-Marquardt from (root, rots); returns root, rots, cost, data RMS, iterations."""
+    Returns root, rots, cost, data RMS, iterations and evaluations of the residuals."""
     rots = rots.copy()
     _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint,
-                                     dof_axis, anc, voxels, av, skel, ak, inside, origin, pitch,
-                                     prior_idx, prior_tgt, prior_w, w, nsamp)
+                                     dof_axis, tree, voxels, vcode, skel, kcode,
+                                     seg_list, seg_n, inside, origin, pitch, vsorted, prior_idx,
+                                     prior_tgt, prior_w, w, nsamp)
     lam = damping
     P = A.shape[0]
     it = 0
+    nev = 1
     for it in range(1, iterations + 1):
         improved = False
         rel = 0.0
@@ -334,9 +326,10 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
             root2, rots2 = _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit,
                                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
             c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, parent, end_mask,
-                                            dof_joint, dof_axis, anc, voxels, av, skel, ak,
-                                            inside, origin, pitch, prior_idx, prior_tgt, prior_w,
-                                            w, nsamp)
+                                            dof_joint, dof_axis, tree, voxels, vcode,
+                                            skel, kcode, seg_list, seg_n, inside, origin, pitch,
+                                            vsorted, prior_idx, prior_tgt, prior_w, w, nsamp)
+            nev += 1
             if c2 < cost:
                 rel = (cost - c2) / max(cost, 1e-12)
                 root, rots, cost, dss, nd, A, g = root2, rots2, c2, d2, n2, A2, g2
@@ -347,4 +340,4 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
         if not improved or rel < tol:
             break
     rms = np.sqrt(dss / max(nd, 1) * 3.0)
-    return root, rots, cost, rms, it
+    return root, rots, cost, rms, it, nev

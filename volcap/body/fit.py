@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from volcap.body._fit_kernel import lm_fit_kernel
-from volcap.body.data import FrameData, signed_inside
+from volcap.body.data import FrameData, allowed_bones, signed_inside
 from volcap.body.skeleton import (
     DOF,
     END_BONES,
@@ -159,6 +159,8 @@ class FitResult:
     iterations : int
     sides : dict
         The A/B -> l/r assignment of the hypothesis.
+    evaluations : int
+        How many times the residuals were evaluated (iterations plus rejected steps).
     """
 
     pose: Pose
@@ -168,6 +170,7 @@ class FitResult:
     confidence: np.ndarray
     iterations: int
     sides: dict
+    evaluations: int = 0
 
 
 def _seg_closest(x, a, b):
@@ -328,8 +331,28 @@ def _limit_arrays():
             kind[j] = 1
     end = np.zeros(_N, np.bool_)
     end[list(END_BONES)] = True
+    # the parameters that move each joint, ascending: the root's six, then its ancestors' axes
+    chain = np.zeros((_N, N_PARAMS), np.int64)
+    chain_n = np.zeros(_N, np.int64)
+    for j in range(_N):
+        ids = list(range(6)) + [6 + d for d, (k, _) in enumerate(_DOFS) if ANCESTORS[j, k]]
+        chain[j, :len(ids)] = ids
+        chain_n[j] = len(ids)
+    # groups: the root and every joint with degrees of freedom, parents first; a point
+    # belongs to the deepest group that moves it (volcap.body._fit_kernel)
+    group_joint = [0] + [d.joint for d in DOF]
+    joint_group = np.zeros(_N, np.int64)
+    for j in range(_N):
+        k = j
+        while k > 0 and k not in group_joint:
+            k = PARENT[k]
+        joint_group[j] = group_joint.index(k)
+    group_parent = np.array([-1] + [joint_group[PARENT[j]] for j in group_joint[1:]], np.int64)
+    assert all(group_parent[g] < g for g in range(1, len(group_joint)))
+    param_joint = np.array([0] * 6 + [j for j, _ in _DOFS], np.int64)
+    tree = (chain, chain_n, joint_group, group_parent, joint_group[param_joint], param_joint)
     return (np.array(PARENT, np.int64), end, np.array([j for j, _ in _DOFS], np.int64),
-            np.array([a for _, a in _DOFS], np.int64), ANCESTORS, kind, locked, limit, hax,
+            np.array([a for _, a in _DOFS], np.int64), tree, kind, locked, limit, hax,
             hsign, lo, hi, twist)
 
 
@@ -345,9 +368,20 @@ def _prior_weights(idx: np.ndarray, params: BodyFitParams) -> np.ndarray:
     return np.array([params.w_tip if int(i) in _TIPS else 1.0 for i in idx], float)
 
 
-def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: BodyFitParams,
+def _segment_lists(data: FrameData, sides: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Per label index of ``data``: the allowed bones (segment indices, padded) and their count."""
+    table = np.stack([allowed_bones(lab, sides) for lab in data.labels])
+    seg = np.zeros(table.shape, np.int64)
+    count = table.sum(axis=1).astype(np.int64)
+    for c, row in enumerate(table):
+        seg[c, :count[c]] = np.flatnonzero(row)
+    return seg, count
+
+
+def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, params: BodyFitParams,
                   prior: dict | None):
-    parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
+    parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
+    seg, seg_n = _segment_lists(data, sides)
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
     pw = _prior_weights(idx, params)
@@ -355,15 +389,16 @@ def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: B
                   params.inside_fraction])
     vox = np.ascontiguousarray(data.voxels, float).reshape(-1, 3)
     skel = np.ascontiguousarray(data.skel, float).reshape(-1, 3)
-    root, rots, cost, rms, it = lm_fit_kernel(
+    vsorted = np.ascontiguousarray(vox[np.argsort(vox[:, 0], kind="stable")]) if len(vox) else vox
+    root, rots, cost, rms, it, nev = lm_fit_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
-        radii, parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist,
-        vox, np.ascontiguousarray(av, np.bool_).reshape(len(vox), -1), skel,
-        np.ascontiguousarray(ak, np.bool_).reshape(len(skel), -1),
+        radii, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist,
+        vox, np.asarray(data.voxel_label, np.int64).reshape(-1), skel,
+        np.asarray(data.skel_label, np.int64).reshape(-1), seg, seg_n,
         np.ascontiguousarray(data.inside_m, float), np.asarray(data.origin, float),
-        float(data.pitch), idx, tgt, pw, w, int(max(1, params.axis_samples)), int(params.iterations),
-        float(params.damping), float(params.tol))
-    return Pose(root, rots), float(cost), float(rms), int(it)
+        float(data.pitch), vsorted, idx, tgt, pw, w, int(max(1, params.axis_samples)),
+        int(params.iterations), float(params.damping), float(params.tol))
+    return Pose(root, rots), float(cost), float(rms), int(it), int(nev)
 
 
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
@@ -401,10 +436,10 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     radii = dims.radii()
     av, ak = data.allowed(sides)
     if compiled:
-        pose, cost, rms, it = _fit_compiled(init, offsets, radii, data, av, ak, params, prior)
+        pose, cost, rms, it, nev = _fit_compiled(init, offsets, radii, data, sides, params, prior)
         pos, _ = forward_kinematics(pose, offsets)
         return FitResult(pose, pos, cost, rms, _confidence(pos, radii, data, ak, dims), it,
-                         dict(sides))
+                         dict(sides), nev)
     pose = clamp_pose(init)
     r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior)
     cost = float(r @ r)

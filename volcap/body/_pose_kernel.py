@@ -1,0 +1,158 @@
+"""Compiled rotations, joint limits and forward kinematics of the body (private).
+
+The numba twins of :func:`volcap.body.skeleton.rotation_about`,
+:func:`volcap.body.skeleton.clamp_pose` and :func:`volcap.body.skeleton.forward_kinematics`,
+used inside the fit's Levenberg-Marquardt (:mod:`volcap.body._fit_kernel`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def _mm(A, B):
+    """A @ B of 3 x 3 matrices (numba's ``@`` calls BLAS, slow at this size)."""
+    C = np.empty((3, 3))
+    for i in range(3):
+        a0, a1, a2 = A[i, 0], A[i, 1], A[i, 2]
+        for k in range(3):
+            C[i, k] = a0 * B[0, k] + a1 * B[1, k] + a2 * B[2, k]
+    return C
+
+
+@njit(cache=True)
+def _mmt(A, B):
+    """A @ B.T of 3 x 3 matrices."""
+    C = np.empty((3, 3))
+    for i in range(3):
+        for k in range(3):
+            C[i, k] = A[i, 0] * B[k, 0] + A[i, 1] * B[k, 1] + A[i, 2] * B[k, 2]
+    return C
+
+
+@njit(cache=True)
+def _rot(ax, ay, az, ang):
+    R = np.eye(3)
+    n = np.sqrt(ax * ax + ay * ay + az * az)
+    if n < 1e-12 or ang == 0.0:
+        return R
+    kx, ky, kz = ax / n, ay / n, az / n
+    s, c = np.sin(ang), 1.0 - np.cos(ang)
+    R[0, 0] = 1 - c * (ky * ky + kz * kz)
+    R[1, 1] = 1 - c * (kx * kx + kz * kz)
+    R[2, 2] = 1 - c * (kx * kx + ky * ky)
+    R[0, 1] = -s * kz + c * kx * ky
+    R[1, 0] = s * kz + c * kx * ky
+    R[0, 2] = s * ky + c * kx * kz
+    R[2, 0] = -s * ky + c * kx * kz
+    R[1, 2] = -s * kx + c * ky * kz
+    R[2, 1] = s * kx + c * ky * kz
+    return R
+
+
+@njit(cache=True)
+def _rotvec(R):
+    c = (R[0, 0] + R[1, 1] + R[2, 2] - 1.0) / 2.0
+    c = min(1.0, max(-1.0, c))
+    ang = np.arccos(c)
+    v = np.zeros(3)
+    if ang < 1e-9:
+        return v
+    v[0] = R[2, 1] - R[1, 2]
+    v[1] = R[0, 2] - R[2, 0]
+    v[2] = R[1, 0] - R[0, 1]
+    s = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
+    if s < 1e-9:
+        w, V = np.linalg.eigh(R + R.T)
+        return V[:, 2] * ang
+    return v / s * ang
+
+
+@njit(cache=True)
+def _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist):
+    for j in range(1, rots.shape[0]):
+        if kind[j] == 0:
+            rots[j] = np.eye(3)
+            continue
+        v = _rotvec(rots[j])
+        for k in range(3):
+            if locked[j, k]:
+                v[k] = 0.0
+        if kind[j] == 2:
+            a = hinge_ax[j]
+            ang = min(hinge_hi[j], max(hinge_lo[j], hinge_sign[j] * v[a]))
+            e = np.zeros(3)
+            e[a] = hinge_sign[j]
+            rots[j] = _rot(e[0], e[1], e[2], ang)
+            continue
+        ang = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
+        if ang > limit[j]:
+            v = v * (limit[j] / ang)
+            ang = limit[j]
+        R = _rot(v[0], v[1], v[2], ang)
+        if twist[j] < np.pi:
+            w = np.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
+            if w > 1e-6:
+                qz = (R[1, 0] - R[0, 1]) / (4 * w)
+                t = 2 * np.arctan2(qz, w)
+                t = (t + np.pi) % (2 * np.pi) - np.pi
+                if abs(t) > twist[j]:
+                    Tz = _rot(0.0, 0.0, 1.0, t)
+                    R = _mm(_mmt(R, Tz), _rot(0.0, 0.0, 1.0, np.sign(t) * twist[j]))
+        rots[j] = R
+
+
+@njit(cache=True)
+def _fk(root, rots, offsets, parent):
+    n = rots.shape[0]
+    pos = np.empty((n, 3))
+    W = np.empty((n, 3, 3))
+    pos[0] = root
+    W[0] = rots[0]
+    for j in range(1, n):
+        p = parent[j]
+        Wj = _mm(W[p], rots[j])
+        W[j] = Wj
+        for i in range(3):
+            pos[j, i] = pos[p, i] + Wj[i, 0] * offsets[j, 0] + Wj[i, 1] * offsets[j, 1] + \
+                Wj[i, 2] * offsets[j, 2]
+    return pos, W
+
+
+@njit(cache=True)
+def _caps(pos, radii, parent, end_mask):
+    n = pos.shape[0] - 1
+    a = np.empty((n, 3))
+    b = np.empty((n, 3))
+    for s in range(n):
+        j = s + 1
+        a[s] = pos[parent[j]]
+        b[s] = pos[j]
+        if end_mask[j]:
+            d = b[s] - a[s]
+            L = np.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+            if L > 1e-9:
+                b[s] = b[s] - d / L * min(radii[j], 0.9 * L)
+    return a, b
+
+
+@njit(cache=True)
+def _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit, hinge_ax, hinge_sign,
+           hinge_lo, hinge_hi, twist):
+    """The pose after a step ``delta`` (root shift, root rotation, joint angles), clamped."""
+    r2 = rots.copy()
+    root2 = root + delta[0:3]
+    ang = np.sqrt(delta[3] ** 2 + delta[4] ** 2 + delta[5] ** 2)
+    r2[0] = _mm(_rot(delta[3], delta[4], delta[5], ang), r2[0])
+    acc = np.zeros((rots.shape[0], 3))
+    for d in range(dof_joint.shape[0]):
+        acc[dof_joint[d], dof_axis[d]] += delta[6 + d]
+    for j in range(1, rots.shape[0]):
+        v = acc[j]
+        ang = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
+        if ang > 0:
+            r2[j] = _mm(r2[j], _rot(v[0], v[1], v[2], ang))
+    _clamp(r2, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
+    return root2, r2
