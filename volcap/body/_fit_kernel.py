@@ -202,10 +202,43 @@ def _signed(y, inside, origin, pitch, vs, g):
 
 
 @njit(cache=True)
+def _nearest_allowed(pts, start, table, a, b, radii, use_radius, best, bseg):
+    """Per point, the allowed segment whose axis (minus its radius with ``use_radius``) is
+    nearest: ``best`` (distance) and ``bseg`` (index, -1 if none).
+
+    Points are grouped by label code (code c owns ``pts[start[c]:start[c + 1]]``) and
+    ``table[c, s]`` says whether code c allows segment s; segment-major loops over
+    contiguous runs keep the inner loop free of lookups. Segments are tried in index
+    order with a strict ``<``, so ties go to the lowest index, as ``argmin`` does."""
+    best[:] = 1e18
+    bseg[:] = -1
+    for s in range(a.shape[0]):
+        ax, ay, az = a[s, 0], a[s, 1], a[s, 2]
+        abx, aby, abz = b[s, 0] - ax, b[s, 1] - ay, b[s, 2] - az
+        L2 = max(abx * abx + aby * aby + abz * abz, 1e-12)
+        rad = radii[s + 1] if use_radius else 0.0
+        for c in range(table.shape[0]):
+            if not table[c, s]:
+                continue
+            for i in range(start[c], start[c + 1]):
+                px, py, pz = pts[i, 0] - ax, pts[i, 1] - ay, pts[i, 2] - az
+                t = (px * abx + py * aby + pz * abz) / L2
+                t = min(1.0, max(0.0, t))
+                dx, dy, dz = px - t * abx, py - t * aby, pz - t * abz
+                e = np.sqrt(dx * dx + dy * dy + dz * dz) - rad
+                if e < best[i]:
+                    best[i] = e
+                    bseg[i] = s
+
+
+@njit(cache=True)
 def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
-               voxels, vcode, skel, kcode, seg_list, seg_n, inside, origin, pitch, vsorted,
-               prior_idx, prior_tgt, prior_w, w, nsamp):
-    """Cost, data sum of squares and count, J^T J, J^T r at a pose."""
+               voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
+               prior_idx, prior_tgt, prior_w, w, nsamp, limit):
+    """Cost, data sum of squares and count, J^T J, J^T r at a pose.
+
+    Stops as soon as the (growing) cost reaches ``limit``: such a step is rejected
+    anyway; it then returns that partial cost and empty sums."""
     pos, W = _fk(root, rots, offsets, parent)
     a, b = _caps(pos, radii, parent, end_mask)
     nb = a.shape[0]
@@ -216,34 +249,30 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
     cost = 0.0
     data_ss = 0.0
     nd = 0
-    bc = np.zeros(3)
     y = np.zeros(3)
     gr = np.zeros(3)
+    P = 6 + dof_joint.shape[0]
     # hull voxels explained by an allowed capsule
     nv = voxels.shape[0]
     if nv:
         sc = w[0] / np.sqrt(nv)
+        best = np.empty(nv)
+        bseg = np.empty(nv, np.int64)
+        _nearest_allowed(voxels, vstart, table, a, b, radii, True, best, bseg)
+        nd += nv
         for i in range(nv):
-            x = voxels[i]
-            c = vcode[i]
-            best, bs = 1e18, -1
-            bd = 0.0
-            for t in range(seg_n[c]):
-                s = seg_list[c, t]
-                cx, cy, cz, d = _closest(x, a, b, s)
-                e = d - radii[s + 1]
-                if e < best:
-                    best, bs, bd = e, s, d
-                    bc[0], bc[1], bc[2] = cx, cy, cz
-            nd += 1
-            if bs < 0 or best <= 0:
+            s = bseg[i]
+            if s < 0 or best[i] <= 0:
                 continue
-            r = sc * best
+            cx, cy, cz, d = _closest(voxels[i], a, b, s)
+            r = sc * best[i]
             cost += r * r
             data_ss += r * r
-            dd = max(bd, 1e-9)
-            _add(Z, G, joint_group[bs + 1], bc[0], bc[1], bc[2], (x[0] - bc[0]) / dd,
-                 (x[1] - bc[1]) / dd, (x[2] - bc[2]) / dd, -sc, r)
+            dd = max(d, 1e-9)
+            _add(Z, G, joint_group[s + 1], cx, cy, cz, (voxels[i, 0] - cx) / dd,
+                 (voxels[i, 1] - cy) / dd, (voxels[i, 2] - cz) / dd, -sc, r)
+        if cost >= limit:
+            return cost, data_ss, nd, np.zeros((P, P)), np.zeros(P)
     # capsule axes inside the hull
     sc = w[1] / np.sqrt(nb * nsamp)
     for s in range(nb):
@@ -260,29 +289,29 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
             cost += r * r
             data_ss += r * r
             _add(Z, G, joint_group[s + 1], y[0], y[1], y[2], gr[0], gr[1], gr[2], -sc, r)
+    if cost >= limit:
+        return cost, data_ss, nd, np.zeros((P, P)), np.zeros(P)
     # labelled skeleton points on an allowed axis
     ns = skel.shape[0]
     if ns:
         sc = w[2] / np.sqrt(ns)
+        best = np.empty(ns)
+        bseg = np.empty(ns, np.int64)
+        _nearest_allowed(skel, kstart, table, a, b, radii, False, best, bseg)
+        nd += ns
         for i in range(ns):
-            x = skel[i]
-            c = kcode[i]
-            best, bs = 1e18, -1
-            for t in range(seg_n[c]):
-                s = seg_list[c, t]
-                cx, cy, cz, d = _closest(x, a, b, s)
-                if d < best:
-                    best, bs = d, s
-                    bc[0], bc[1], bc[2] = cx, cy, cz
-            nd += 1
-            if bs < 0:
+            s = bseg[i]
+            if s < 0:
                 continue
-            r = sc * best
+            cx, cy, cz, d = _closest(skel[i], a, b, s)
+            r = sc * d
             cost += r * r
             data_ss += r * r
-            dd = max(best, 1e-9)
-            _add(Z, G, joint_group[bs + 1], bc[0], bc[1], bc[2], (x[0] - bc[0]) / dd,
-                 (x[1] - bc[1]) / dd, (x[2] - bc[2]) / dd, -sc, r)
+            dd = max(d, 1e-9)
+            _add(Z, G, joint_group[s + 1], cx, cy, cz, (skel[i, 0] - cx) / dd,
+                 (skel[i, 1] - cy) / dd, (skel[i, 2] - cz) / dd, -sc, r)
+        if cost >= limit:
+            return cost, data_ss, nd, np.zeros((P, P)), np.zeros(P)
     # weak prior towards the polyline joints
     npr = prior_idx.shape[0]
     for i in range(npr):
@@ -293,24 +322,29 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
             cost += r * r
             _add(Z, G, joint_group[jj], pos[jj, 0], pos[jj, 1], pos[jj, 2], 1.0 if q == 0 else 0.0,
                  1.0 if q == 1 else 0.0, 1.0 if q == 2 else 0.0, sc, r)
+    if cost >= limit:
+        return cost, data_ss, nd, np.zeros((P, P)), np.zeros(P)
     T = _twists(pos, W, parent, dof_joint, dof_axis)
     A, g = _assemble(Z, G, group_parent, param_group, param_joint, T, chain, chain_n)
     return cost, data_ss, nd, A, g
 
 
 @njit(cache=True)
-def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
-                  voxels, vcode, skel, kcode, seg_list, seg_n, inside, origin, pitch, vsorted,
+def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+                  kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
+                  voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                   prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol):
     """Levenberg-Marquardt from (root, rots).
 
-    Returns root, rots, cost, data RMS, iterations and evaluations of the residuals."""
+    ``voxels`` and ``skel`` are grouped by label code (``vstart``, ``kstart``: where each
+    code's run starts, one entry more than codes), ``table[c, s]``: code c allows
+    segment s. Returns root, rots, cost, data RMS, iterations and evaluations."""
     rots = rots.copy()
     _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint,
-                                     dof_axis, tree, voxels, vcode, skel, kcode,
-                                     seg_list, seg_n, inside, origin, pitch, vsorted, prior_idx,
-                                     prior_tgt, prior_w, w, nsamp)
+                                     dof_axis, tree, voxels, vstart, skel, kstart, table, inside,
+                                     origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w,
+                                     nsamp, np.inf)
     lam = damping
     P = A.shape[0]
     it = 0
@@ -326,9 +360,9 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
             root2, rots2 = _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit,
                                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
             c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, parent, end_mask,
-                                            dof_joint, dof_axis, tree, voxels, vcode,
-                                            skel, kcode, seg_list, seg_n, inside, origin, pitch,
-                                            vsorted, prior_idx, prior_tgt, prior_w, w, nsamp)
+                                            dof_joint, dof_axis, tree, voxels, vstart, skel,
+                                            kstart, table, inside, origin, pitch, vsorted,
+                                            prior_idx, prior_tgt, prior_w, w, nsamp, cost)
             nev += 1
             if c2 < cost:
                 rel = (cost - c2) / max(cost, 1e-12)
@@ -341,3 +375,36 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
             break
     rms = np.sqrt(dss / max(nd, 1) * 3.0)
     return root, rots, cost, rms, it, nev
+
+
+@njit(cache=True)
+def confidence_kernel(root, rots, offsets, radii, parent, end_mask, skel, kstart, table, inside,
+                      origin, pitch, vsorted, ts):
+    """Joint positions and per-joint confidence (see ``volcap.body.fit._confidence``)."""
+    pos, W = _fk(root, rots, offsets, parent)
+    a, b = _caps(pos, radii, parent, end_mask)
+    nb = a.shape[0]
+    conf = np.ones(nb + 1)
+    y = np.zeros(3)
+    gr = np.zeros(3)
+    near = np.zeros(nb, np.int64)
+    ns = skel.shape[0]
+    if ns:
+        best = np.empty(ns)
+        bseg = np.empty(ns, np.int64)
+        _nearest_allowed(skel, kstart, table, a, b, radii, False, best, bseg)
+        for i in range(ns):
+            if bseg[i] >= 0:
+                near[bseg[i]] += 1
+    for s in range(nb):
+        k_in = 0
+        for k in range(ts.shape[0]):
+            t = ts[k]
+            for q in range(3):
+                y[q] = a[s, q] + t * (b[s, q] - a[s, q])
+            if _signed(y, inside, origin, pitch, vsorted, gr) > -pitch:
+                k_in += 1
+        support = 1.0 if (ns == 0 or near[s] > 0) else 0.5
+        conf[s + 1] = k_in / ts.shape[0] * support
+    conf[0] = (conf[1] + conf[5] + conf[9]) / 3.0
+    return pos, conf

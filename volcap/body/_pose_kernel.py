@@ -72,7 +72,17 @@ def _rotvec(R):
 
 @njit(cache=True)
 def _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist):
+    which = np.ones(rots.shape[0], np.bool_)
+    _clamp_some(rots, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
+
+
+@njit(cache=True)
+def _clamp_some(rots, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi,
+                twist):
+    """Project the rotations of the joints ``which`` (bool per joint) into their limits."""
     for j in range(1, rots.shape[0]):
+        if not which[j]:
+            continue
         if kind[j] == 0:
             rots[j] = np.eye(3)
             continue
@@ -102,6 +112,21 @@ def _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, 
                     Tz = _rot(0.0, 0.0, 1.0, t)
                     R = _mm(_mmt(R, Tz), _rot(0.0, 0.0, 1.0, np.sign(t) * twist[j]))
         rots[j] = R
+
+
+@njit(cache=True)
+def clamp_kernel(rots, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi,
+                 twist):
+    """A copy of ``rots`` (n, 3, 3) with the joints ``which`` projected into their limits."""
+    out = rots.copy()
+    _clamp_some(out, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
+    return out
+
+
+@njit(cache=True)
+def fk_kernel(root, rots, offsets, parent):
+    """World joint positions (n, 3) and frames (n, 3, 3) (forward kinematics)."""
+    return _fk(root, rots, offsets, parent)
 
 
 @njit(cache=True)

@@ -10,13 +10,14 @@ skeleton points, each with the label of its branch, and an inside-distance looku
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from volcap.body.skeleton import BONE_NAMES, JOINTS
 from volcap.labels import LABELS
 
-__all__ = ["FrameData", "frame_data", "allowed_bones", "signed_inside", "PART_BONES"]
+__all__ = ["FrameData", "GroupedData", "frame_data", "allowed_bones", "signed_inside", "PART_BONES"]
 
 #: Ground-truth part -> bones of the body model that stand for it. The torso takes
 #: the spine and the hip and shoulder girdles.
@@ -109,10 +110,54 @@ class FrameData:
     pitch: float
     all_voxels: np.ndarray
 
+    @cached_property
+    def grouped(self) -> "GroupedData":
+        """The arrays of the compiled fit, built once per frame (:class:`GroupedData`)."""
+        n = len(self.labels)
+        vox, vstart = _group_by_code(self.voxels, self.voxel_label, n)
+        skel, kstart = _group_by_code(self.skel, self.skel_label, n)
+        vsorted = np.ascontiguousarray(vox[np.argsort(vox[:, 0], kind="stable")])
+        return GroupedData(vox, vstart, skel, kstart, vsorted,
+                           np.ascontiguousarray(self.inside_m, float),
+                           np.asarray(self.origin, float).reshape(3))
+
     def allowed(self, sides: dict[str, str]) -> tuple[np.ndarray, np.ndarray]:
         """(n, 19) and (m, 19) bool: bones each voxel and skeleton point may belong to."""
         table = np.stack([allowed_bones(lab, sides) for lab in self.labels])
         return table[self.voxel_label], table[self.skel_label]
+
+
+@dataclass(frozen=True, eq=False)
+class GroupedData:
+    """A frame's fit arrays as the compiled fit takes them.
+
+    Attributes
+    ----------
+    voxels, skel : ndarray (n, 3), (m, 3)
+        :attr:`FrameData.voxels` and :attr:`FrameData.skel` reordered by label code.
+    vstart, kstart : ndarray (len(labels) + 1,) of int
+        Code ``c`` owns rows ``start[c]:start[c + 1]``.
+    vsorted : ndarray (n, 3)
+        The voxels sorted by x (for nearest-voxel searches).
+    inside_m, origin
+        :attr:`FrameData.inside_m` (C-contiguous float64) and its origin.
+    """
+
+    voxels: np.ndarray
+    vstart: np.ndarray
+    skel: np.ndarray
+    kstart: np.ndarray
+    vsorted: np.ndarray
+    inside_m: np.ndarray
+    origin: np.ndarray
+
+
+def _group_by_code(points: np.ndarray, codes: np.ndarray, n_codes: int):
+    """Points reordered by label code (stable) and where each code's run starts."""
+    codes = np.asarray(codes, np.int64).reshape(-1)
+    order = np.argsort(codes, kind="stable")
+    start = np.searchsorted(codes[order], np.arange(n_codes + 1)).astype(np.int64)
+    return np.ascontiguousarray(np.asarray(points, float).reshape(-1, 3)[order]), start
 
 
 def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
@@ -144,10 +189,14 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
     centres = origin + idx * pitch
     names = ["UNLABELED"] + sorted({str(v) for v in labels.values()} - {"UNLABELED"})
     code = {n: i for i, n in enumerate(names)}
-    owner = skeleton.owner[tuple(idx.T)]
-    branch_code = {int(b): code.get(str(lab), 0) for b, lab in labels.items()}
-    vl = np.array([branch_code.get(int(o), 0) for o in owner], np.int64) if len(owner) else \
-        np.zeros(0, np.int64)
+    owner = skeleton.owner[tuple(idx.T)].astype(np.int64)
+    # branch id -> label code as a lookup table (owner -1: no branch, code 0)
+    top = int(max([int(owner.max()) if len(owner) else -1] + [int(b) for b in labels])) + 2
+    lut = np.zeros(top, np.int64)
+    for b, lab in labels.items():
+        if int(b) >= 0:
+            lut[int(b)] = code.get(str(lab), 0)
+    vl = lut[np.where(owner >= 0, owner, top - 1)]
     rng = np.random.default_rng(seed)
     pick = rng.choice(len(centres), size=min(n_voxels, len(centres)), replace=False) \
         if len(centres) else np.zeros(0, np.int64)

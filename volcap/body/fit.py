@@ -23,10 +23,11 @@ envelope theorem.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
-from volcap.body._fit_kernel import lm_fit_kernel
+from volcap.body._fit_kernel import confidence_kernel, lm_fit_kernel
 from volcap.body.data import FrameData, allowed_bones, signed_inside
 from volcap.body.skeleton import (
     DOF,
@@ -38,6 +39,7 @@ from volcap.body.skeleton import (
     capsules,
     clamp_pose,
     forward_kinematics,
+    limit_arrays,
     rest_offsets,
     rotation_about,
 )
@@ -309,26 +311,7 @@ def _step(pose: Pose, delta: np.ndarray) -> Pose:
 
 
 def _limit_arrays():
-    kind = np.zeros(_N, np.int64)
-    locked = np.ones((_N, 3), np.bool_)
-    limit = np.full(_N, np.pi)
-    hax = np.zeros(_N, np.int64)
-    hsign = np.ones(_N)
-    lo = np.zeros(_N)
-    hi = np.zeros(_N)
-    twist = np.full(_N, np.pi)
-    for d in DOF:
-        j = d.joint
-        locked[j] = [k not in d.axes for k in range(3)]
-        limit[j] = np.radians(d.limit_deg)
-        twist[j] = np.radians(d.twist_limit_deg) if d.twist_limit_deg < 180 else np.pi
-        if d.hinge_range_deg is not None:
-            kind[j] = 2
-            hax[j] = d.axes[0]
-            hsign[j] = d.hinge_sign
-            lo[j], hi[j] = np.radians(d.hinge_range_deg)
-        else:
-            kind[j] = 1
+    kind, locked, limit, hax, hsign, lo, hi, twist = limit_arrays()
     end = np.zeros(_N, np.bool_)
     end[list(END_BONES)] = True
     # the parameters that move each joint, ascending: the root's six, then its ancestors' axes
@@ -368,37 +351,35 @@ def _prior_weights(idx: np.ndarray, params: BodyFitParams) -> np.ndarray:
     return np.array([params.w_tip if int(i) in _TIPS else 1.0 for i in idx], float)
 
 
-def _segment_lists(data: FrameData, sides: dict) -> tuple[np.ndarray, np.ndarray]:
-    """Per label index of ``data``: the allowed bones (segment indices, padded) and their count."""
-    table = np.stack([allowed_bones(lab, sides) for lab in data.labels])
-    seg = np.zeros(table.shape, np.int64)
-    count = table.sum(axis=1).astype(np.int64)
-    for c, row in enumerate(table):
-        seg[c, :count[c]] = np.flatnonzero(row)
-    return seg, count
+@lru_cache(maxsize=512)
+def _allowed_table(labels: tuple, sides: tuple) -> np.ndarray:
+    """(len(labels), 19) bool: :func:`allowed_bones` of every label (memoised: pure and
+    asked for by every start of every frame)."""
+    table = np.stack([allowed_bones(lab, dict(sides)) for lab in labels])
+    table.setflags(write=False)
+    return table
 
 
 def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, params: BodyFitParams,
                   prior: dict | None):
     parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
-    seg, seg_n = _segment_lists(data, sides)
+    table = _allowed_table(tuple(data.labels), tuple(sorted(sides.items())))
+    gd = data.grouped
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
     pw = _prior_weights(idx, params)
     w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
                   params.inside_fraction])
-    vox = np.ascontiguousarray(data.voxels, float).reshape(-1, 3)
-    skel = np.ascontiguousarray(data.skel, float).reshape(-1, 3)
-    vsorted = np.ascontiguousarray(vox[np.argsort(vox[:, 0], kind="stable")]) if len(vox) else vox
     root, rots, cost, rms, it, nev = lm_fit_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
         radii, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist,
-        vox, np.asarray(data.voxel_label, np.int64).reshape(-1), skel,
-        np.asarray(data.skel_label, np.int64).reshape(-1), seg, seg_n,
-        np.ascontiguousarray(data.inside_m, float), np.asarray(data.origin, float),
-        float(data.pitch), vsorted, idx, tgt, pw, w, int(max(1, params.axis_samples)),
+        gd.voxels, gd.vstart, gd.skel, gd.kstart, table, gd.inside_m, gd.origin,
+        float(data.pitch), gd.vsorted, idx, tgt, pw, w, int(max(1, params.axis_samples)),
         int(params.iterations), float(params.damping), float(params.tol))
-    return Pose(root, rots), float(cost), float(rms), int(it), int(nev)
+    pos, conf = confidence_kernel(root, rots, offsets, radii, parent, end, gd.skel, gd.kstart,
+                                  table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted,
+                                  _CONF_T)
+    return Pose(root, rots), pos, float(cost), float(rms), np.round(conf, 3), int(it), int(nev)
 
 
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
@@ -434,12 +415,11 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     params = params or BodyFitParams()
     offsets = rest_offsets(dims)
     radii = dims.radii()
-    av, ak = data.allowed(sides)
     if compiled:
-        pose, cost, rms, it, nev = _fit_compiled(init, offsets, radii, data, sides, params, prior)
-        pos, _ = forward_kinematics(pose, offsets)
-        return FitResult(pose, pos, cost, rms, _confidence(pos, radii, data, ak, dims), it,
-                         dict(sides), nev)
+        pose, pos, cost, rms, conf, it, nev = _fit_compiled(init, offsets, radii, data, sides,
+                                                            params, prior)
+        return FitResult(pose, pos, cost, rms, conf, it, dict(sides), nev)
+    av, ak = data.allowed(sides)
     pose = clamp_pose(init)
     r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior)
     cost = float(r @ r)
@@ -475,10 +455,14 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
                      conf, it, dict(sides))
 
 
+#: Where along each bone's axis the confidence samples the hull (fractions).
+_CONF_T = np.linspace(0.1, 0.9, 5)
+
+
 def _confidence(pos, radii, data: FrameData, allowed_skel, dims) -> np.ndarray:
     """Per joint: share of its bone's axis inside the hull, halved without skeleton support."""
     a, b = capsules(pos, radii)
-    t = np.linspace(0.1, 0.9, 5)
+    t = _CONF_T
     y = (a[:, None, :] + t[None, :, None] * (b - a)[:, None, :]).reshape(-1, 3)
     s, _ = signed_inside(data, y)
     inside = (s > -data.pitch).reshape(len(a), -1).mean(axis=1)

@@ -26,13 +26,14 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from volcap.body._pose_kernel import clamp_kernel, fk_kernel
 from volcap.errors import VolcapError
 from volcap.io.atomic import atomic_write_text
 from volcap.io.yamlio import MalformedYAMLError, read_yaml
 
 __all__ = ["JOINTS", "PARENT", "BONE_NAMES", "DOF", "Dof", "ANATOMICAL", "BodyDims",
            "Pose", "rest_offsets", "forward_kinematics", "capsules", "read_body", "write_body",
-           "rest_pose", "rotation_about", "clamp_pose"]
+           "rest_pose", "rotation_about", "clamp_pose", "limit_arrays"]
 
 #: The 20 joints, root first, every parent before its children (ground-truth names).
 JOINTS: tuple[str, ...] = (
@@ -286,16 +287,9 @@ def forward_kinematics(pose: Pose, offsets: np.ndarray) -> tuple[np.ndarray, np.
     frames : ndarray (20, 3, 3)
         World rotation ``W_j`` of the bone ending at each joint (the root's own).
     """
-    n = len(JOINTS)
-    pos = np.empty((n, 3))
-    W = np.empty((n, 3, 3))
-    pos[0] = pose.root_m
-    W[0] = pose.rotations[0]
-    for j in range(1, n):
-        p = PARENT[j]
-        W[j] = W[p] @ pose.rotations[j]
-        pos[j] = pos[p] + W[j] @ offsets[j]
-    return pos, W
+    return fk_kernel(np.asarray(pose.root_m, float).reshape(3),
+                     np.ascontiguousarray(pose.rotations, float),
+                     np.ascontiguousarray(offsets, float), _PARENT)
 
 
 def capsules(positions: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -330,69 +324,66 @@ def rotation_about(axis, angle: float) -> np.ndarray:
     return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * (K @ K)
 
 
-def _rotvec(R: np.ndarray) -> np.ndarray:
-    c = np.clip((np.trace(R) - 1) / 2, -1.0, 1.0)
-    ang = np.arccos(c)
-    if ang < 1e-9:
-        return np.zeros(3)
-    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    s = np.linalg.norm(v)
-    if s < 1e-9:  # half turn: axis from the symmetric part
-        w, V = np.linalg.eigh(R + R.T)
-        return V[:, -1] * ang
-    return v / s * ang
+def limit_arrays() -> tuple[np.ndarray, ...]:
+    """The limits of :data:`DOF` as arrays per joint (what the compiled kernels take).
+
+    Returns
+    -------
+    kind : ndarray (20,) of int
+        0 no degrees of freedom (kept at rest), 1 ball or two-axis joint, 2 hinge.
+    locked : ndarray (20, 3) bool
+        Local axes the joint may not rotate about.
+    limit : ndarray (20,)
+        Largest rotation from rest, radians.
+    hinge_axis, hinge_sign, hinge_lo, hinge_hi : ndarray (20,)
+        A hinge's axis, sign and range (radians).
+    twist : ndarray (20,)
+        Largest twist about local z, radians (pi: no limit).
+    """
+    n = len(JOINTS)
+    kind = np.zeros(n, np.int64)
+    locked = np.ones((n, 3), np.bool_)
+    limit = np.full(n, np.pi)
+    hax = np.zeros(n, np.int64)
+    hsign = np.ones(n)
+    lo = np.zeros(n)
+    hi = np.zeros(n)
+    twist = np.full(n, np.pi)
+    for d in DOF:
+        j = d.joint
+        locked[j] = [k not in d.axes for k in range(3)]
+        limit[j] = np.radians(d.limit_deg)
+        twist[j] = np.radians(d.twist_limit_deg) if d.twist_limit_deg < 180 else np.pi
+        if d.hinge_range_deg is not None:
+            kind[j] = 2
+            hax[j] = d.axes[0]
+            hsign[j] = d.hinge_sign
+            lo[j], hi[j] = np.radians(d.hinge_range_deg)
+        else:
+            kind[j] = 1
+    return kind, locked, limit, hax, hsign, lo, hi, twist
 
 
-def _limit_twist(R: np.ndarray, limit: float) -> np.ndarray:
-    """``R`` = swing @ twist about local z, with the twist clamped to ``limit`` radians."""
-    w = np.sqrt(max(0.0, 1.0 + np.trace(R))) / 2
-    if w < 1e-6:
-        return R
-    qz = (R[1, 0] - R[0, 1]) / (4 * w)
-    twist = 2 * np.arctan2(qz, w)
-    twist = (twist + np.pi) % (2 * np.pi) - np.pi
-    if abs(twist) <= limit:
-        return R
-    Tz = rotation_about((0.0, 0.0, 1.0), twist)
-    swing = R @ Tz.T
-    return swing @ rotation_about((0.0, 0.0, 1.0), float(np.sign(twist) * limit))
+_PARENT = np.array(PARENT, np.int64)
+_LIMITS = limit_arrays()
 
 
 def clamp_pose(pose: Pose, joints=None) -> Pose:
     """``pose`` with every joint rotation inside its anatomical limits (:data:`DOF`).
 
     Hinges keep only their axis's angle, clamped to their range; ball and two-axis
-    joints lose any rotation about a locked axis and are shortened to their limit.
-    Joints without degrees of freedom (hips, clavicles) are reset to rest. With
-    ``joints`` (indices), only those are projected.
+    joints lose any rotation about a locked axis and are shortened to their limit,
+    then their twist about the bone's axis is clamped. Joints without degrees of
+    freedom (hips, clavicles) are reset to rest. With ``joints`` (indices), only
+    those are projected.
     """
-    rot = pose.rotations.copy()
-    free = {d.joint: d for d in DOF}
-    for j in (range(1, len(JOINTS)) if joints is None else joints):
-        d = free.get(j)
-        if d is None:
-            rot[j] = np.eye(3)
-            continue
-        v = _rotvec(rot[j])
-        locked = [k for k in range(3) if k not in d.axes]
-        v[locked] = 0.0
-        if d.hinge_range_deg is not None:
-            ax = d.axes[0]
-            lo, hi = np.radians(d.hinge_range_deg)
-            ang = float(np.clip(d.hinge_sign * v[ax], lo, hi))
-            e = np.zeros(3)
-            e[ax] = d.hinge_sign
-            rot[j] = rotation_about(e, ang)
-            continue
-        ang = np.linalg.norm(v)
-        lim = np.radians(d.limit_deg)
-        if ang > lim:
-            v *= lim / ang
-        R = rotation_about(v, float(np.linalg.norm(v)))
-        if d.twist_limit_deg < 180.0:
-            R = _limit_twist(R, np.radians(d.twist_limit_deg))
-        rot[j] = R
-    return Pose(pose.root_m.copy(), rot)
+    which = np.zeros(len(JOINTS), np.bool_)
+    if joints is None:
+        which[1:] = True
+    else:
+        which[list(joints)] = True
+    rot = clamp_kernel(np.ascontiguousarray(pose.rotations, float), which, *_LIMITS)
+    return Pose(np.asarray(pose.root_m, float).copy(), rot)
 
 
 def dims_fields() -> tuple[tuple[str, ...], tuple[str, ...]]:
