@@ -201,7 +201,7 @@ def _signed(y, inside, origin, pitch, vs, g):
     return -d
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def _nearest_allowed(pts, start, table, a, b, radii, use_radius, best, bseg):
     """Per point, the allowed segment whose axis (minus its radius with ``use_radius``) is
     nearest: ``best`` (distance) and ``bseg`` (index, -1 if none).
@@ -330,6 +330,35 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
 
 
 @njit(cache=True)
+def _solve_spd(M, g):
+    """-M^-1 g for a symmetric positive definite M (Cholesky, in place of M)."""
+    P = M.shape[0]
+    for j in range(P):
+        d = M[j, j]
+        for k in range(j):
+            d -= M[j, k] * M[j, k]
+        d = np.sqrt(max(d, 1e-300))
+        M[j, j] = d
+        for i in range(j + 1, P):
+            v = M[i, j]
+            for k in range(j):
+                v -= M[i, k] * M[j, k]
+            M[i, j] = v / d
+    x = np.empty(P)
+    for i in range(P):
+        v = -g[i]
+        for k in range(i):
+            v -= M[i, k] * x[k]
+        x[i] = v / M[i, i]
+    for i in range(P - 1, -1, -1):
+        v = x[i]
+        for k in range(i + 1, P):
+            v -= M[k, i] * x[k]
+        x[i] = v / M[i, i]
+    return x
+
+
+@njit(cache=True)
 def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
                   kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
                   voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
@@ -356,7 +385,7 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
             M = A.copy()
             for p in range(P):
                 M[p, p] += lam * (A[p, p] + 1e-6)
-            delta = np.linalg.solve(M, -g)
+            delta = _solve_spd(M, g)
             root2, rots2 = _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit,
                                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
             c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, parent, end_mask,
