@@ -31,7 +31,7 @@ import numpy as np
 from bench_timing import median_ms
 
 
-SECTIONS = ("carving", "thinning", "matching", "queries", "synth", "end_to_end")
+SECTIONS = ("carving", "thinning", "matching", "queries", "synth", "end_to_end", "end_to_end_body")
 
 # Paper, section 3.2 (one frame, 2006 hardware): reconstruction 5.75 s, thinning 0.62 s,
 # skeleton analysis and graph 0.097 s, matching 0.059 s, labels and joints 0.006 s.
@@ -41,7 +41,8 @@ PAPER_S = {"carve": 5.75, "thinning": 0.62, "graph": 0.097, "match": 0.059, "joi
 # Floors of issues 2-6 (ms unless a ratio).
 FLOORS = {"carve_ms": 10.0, "carve_vs_open3d": 10.0, "thin_ms": 5.0, "thin_vs_skimage": 2.0,
           "graph_ms": 5.0, "ged_vs_networkx": 100.0, "db23_ms": 2.0, "db1000_ms": 50.0,
-          "synth_frame_ms": 500.0, "fps": 30.0, "shipped_query_ms": 2.0, "shipped_query_p99_ms": 10.0}
+          "synth_frame_ms": 500.0, "fps": 30.0, "shipped_query_ms": 2.0, "shipped_query_p99_ms": 10.0,
+          "body_fit_ms": 5.0, "fps_body": 60.0}
 
 
 def _person_frames(poses=("t_pose", "walk_l", "hands_clasped", "arms_on_body", "legs_together",
@@ -62,23 +63,25 @@ def _person_frames(poses=("t_pose", "walk_l", "hands_clasped", "arms_on_body", "
     return rig, frames
 
 
-def bench_end_to_end(repeats: int = 3, mgdb=None) -> dict:
+def bench_end_to_end(repeats: int = 3, mgdb=None, joint_mode: str = "polyline") -> dict:
     """Frames per second of the whole pipeline on one core, masks already in memory.
 
     The process is pinned to one core (``sched_setaffinity``) for the timed part;
     image decoding (PNG -> masks) is measured separately on the same frames.
+    ``joint_mode="body"`` fits the articulated body per frame (untracked: every
+    frame fits all its start poses, the costlier case); its stage time is ``body``.
     """
     import tempfile
 
     from volcap.io.capture import CaptureWriter, open_capture
     from volcap.defaults import default_mgdb
     from volcap.mgdb.database import load_database
-    from volcap.pipeline import Pipeline
+    from volcap.pipeline import Pipeline, PipelineConfig
 
     rig, frames = _person_frames()
     db_path = Path(mgdb) if mgdb else default_mgdb()
     db = load_database(db_path)
-    pipe = Pipeline(rig, db)
+    pipe = Pipeline(rig, db, PipelineConfig(joint_mode=joint_mode))
     for _, masks in frames:  # warm-up: numba kernels, carving tables
         pipe.run(masks)
     old = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else None
@@ -139,6 +142,8 @@ def collect(repeats: int = 15, only=None) -> dict:
         report["synth"] = bench_synth(repeats=max(3, repeats // 3))
     if "end_to_end" in only:
         report["end_to_end"] = bench_end_to_end(repeats=max(3, repeats // 3))
+    if "end_to_end_body" in only:
+        report["end_to_end_body"] = bench_end_to_end(repeats=max(3, repeats // 3), joint_mode="body")
     return report
 
 
@@ -200,6 +205,13 @@ def _rows(r: dict) -> list[tuple]:
                      e["total_median_ms"], None, f">= {FLOORS['fps']:g} fps"))
         rows.append(("decoding 8 mask PNGs (reported apart)", None, "", None,
                      e["decode_8_masks_median_ms"], None, ""))
+    b = r.get("end_to_end_body")
+    if b:
+        rows.append(("body fit, all start poses (--joints body)", None, "", None,
+                     b["stage_median_ms"].get("body", 0.0), None,
+                     f"<= {FLOORS['body_fit_ms']:g} ms, one core"))
+        rows.append(("end to end, one core, --joints body", None, "", None, b["total_median_ms"],
+                     None, f">= {FLOORS['fps_body']:g} fps"))
     if s:
         rows.append(("synth frame: pose, 8 masks, ground truth", None, "", None, s["full_frame_ms"],
                      None, f"<= {FLOORS['synth_frame_ms']:g} ms, one core"))
@@ -217,6 +229,9 @@ def text_table(r: dict) -> str:
                      f"{_fmt(ratio, 1):>7s}  {floor}" + (f"   (peer: {peer})" if peer else ""))
     if "end_to_end" in r:
         lines.append(f"end-to-end frames per second (one core): {r['end_to_end']['fps_one_core']:.1f}")
+    if "end_to_end_body" in r:
+        lines.append("end-to-end frames per second, --joints body (one core): "
+                     f"{r['end_to_end_body']['fps_one_core']:.1f}")
     return "\n".join(lines)
 
 
@@ -245,6 +260,14 @@ def markdown_report(r: dict) -> str:
                 "| " + " | ".join(e["stage_median_ms"]) + " |",
                 "|" + " ---: |" * len(e["stage_median_ms"]),
                 "| " + " | ".join(f"{v:.2f}" for v in e["stage_median_ms"].values()) + " |"]
+    if "end_to_end_body" in r:
+        b = r["end_to_end_body"]
+        ok = b["fps_one_core"] >= FLOORS["fps_body"]
+        out += ["", f"End to end with the body fit (`--joints body`, untracked): "
+                f"**{b['fps_one_core']:.1f} frames per second on one core** (median "
+                f"{b['total_median_ms']:.1f} ms, of which the body fit "
+                f"{b['stage_median_ms'].get('body', 0.0):.1f} ms; same frames and database); floor "
+                f"{FLOORS['fps_body']:g} fps {'met' if ok else 'not met'}."]
     if "synth" in r:
         s = r["synth"]
         keys = [k for k in s if k.endswith("_ms") and not k.startswith("floor")]

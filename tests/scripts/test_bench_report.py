@@ -23,3 +23,19 @@ def test_accuracy_floors_are_marked_where_not_met(tmp_path, load_script):
                                       "29.98 (not met)"]
     assert rows["`walk_from10`"] == ["check", "20.0% (reported)", "93.0%", "51.4 (not met)", "n/a"]
     assert accuracy_section(tmp_path / "missing.json") == []
+
+
+def test_body_fit_rows_carry_their_floors(load_script):
+    bench = load_script("bench")
+    e = {"frames": 24, "mgdb": "mgdb", "mgdb_graphs": 10, "total_median_ms": 20.0,
+         "total_p95_ms": 25.0, "fps_one_core": 50.0, "decode_8_masks_median_ms": 10.0,
+         "stage_median_ms": {"carve": 5.0, "body": 7.5}}
+    report = {"machine": {k: "x" for k in ("cpu", "cores", "python", "numpy", "numba", "open3d",
+                                             "scikit-image", "system", "date")},
+              "end_to_end": e, "end_to_end_body": e}
+    rows = {r[0]: r for r in bench._rows(report)}
+    assert rows["body fit, all start poses (--joints body)"][4] == 7.5
+    assert rows["body fit, all start poses (--joints body)"][6] == "<= 5 ms, one core"
+    assert rows["end to end, one core, --joints body"][6] == ">= 60 fps"
+    md = bench.markdown_report(report)
+    assert "body fit 7.5 ms" in md and "floor 60 fps not met" in md

@@ -330,6 +330,16 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
 
 
 @njit(cache=True)
+def normal_eq_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+                     voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
+                     prior_idx, prior_tgt, prior_w, w, nsamp, limit):
+    """Cost, data sum of squares and count, J^T J and J^T r at one pose (``_normal_eq``)."""
+    return _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+                      voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
+                      prior_idx, prior_tgt, prior_w, w, nsamp, limit)
+
+
+@njit(cache=True)
 def _solve_spd(M, g):
     """-M^-1 g for a symmetric positive definite M (Cholesky, in place of M)."""
     P = M.shape[0]

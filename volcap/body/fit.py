@@ -27,7 +27,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from volcap.body._fit_kernel import confidence_kernel, lm_fit_kernel
+from volcap.body._fit_kernel import confidence_kernel, lm_fit_kernel, normal_eq_kernel
 from volcap.body.data import FrameData, allowed_bones, signed_inside
 from volcap.body.skeleton import (
     DOF,
@@ -380,6 +380,25 @@ def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, para
                                   table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted,
                                   _CONF_T)
     return Pose(root, rots), pos, float(cost), float(rms), np.round(conf, 3), int(it), int(nev)
+
+
+def _normal_equations(pose: Pose, dims: BodyDims, data: FrameData, sides: dict,
+                      params: BodyFitParams, prior: dict | None = None):
+    """Cost, J^T J and J^T r of the compiled kernel at ``pose`` (for checks against
+    :func:`residuals`)."""
+    parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
+    table = _allowed_table(tuple(data.labels), tuple(sorted(sides.items())))
+    gd = data.grouped
+    idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
+    tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
+    w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
+                  params.inside_fraction])
+    cost, _, _, A, g = normal_eq_kernel(
+        np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float),
+        rest_offsets(dims), dims.radii(), parent, end, dj, da, tree, gd.voxels, gd.vstart,
+        gd.skel, gd.kstart, table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted, idx, tgt,
+        _prior_weights(idx, params), w, int(max(1, params.axis_samples)), np.inf)
+    return float(cost), A, g
 
 
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
