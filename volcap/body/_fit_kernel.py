@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from volcap.body._pose_kernel import _apply, _caps, _clamp, _fk
+from volcap.body._pose_kernel import apply_step, capsule_axes, clamp_all, fk_kernel
 
 
 @njit(cache=True)
@@ -239,8 +239,8 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
 
     Stops as soon as the (growing) cost reaches ``limit``: such a step is rejected
     anyway; it then returns that partial cost and empty sums."""
-    pos, W = _fk(root, rots, offsets, parent)
-    a, b = _caps(pos, radii, parent, end_mask)
+    pos, W = fk_kernel(root, rots, offsets, parent)
+    a, b = capsule_axes(pos, radii, parent, end_mask)
     nb = a.shape[0]
     chain, chain_n, joint_group, group_parent, param_group, param_joint = tree
     ng = group_parent.shape[0]
@@ -379,7 +379,7 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
     code's run starts, one entry more than codes), ``table[c, s]``: code c allows
     segment s. Returns root, rots, cost, data RMS, iterations and evaluations."""
     rots = rots.copy()
-    _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
+    clamp_all(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint,
                                      dof_axis, tree, voxels, vstart, skel, kstart, table, inside,
                                      origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w,
@@ -396,7 +396,7 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
             for p in range(P):
                 M[p, p] += lam * (A[p, p] + 1e-6)
             delta = _solve_spd(M, g)
-            root2, rots2 = _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit,
+            root2, rots2 = apply_step(root, rots, delta, dof_joint, dof_axis, kind, locked, limit,
                                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
             c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, parent, end_mask,
                                             dof_joint, dof_axis, tree, voxels, vstart, skel,
@@ -420,8 +420,8 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
 def confidence_kernel(root, rots, offsets, radii, parent, end_mask, skel, kstart, table, inside,
                       origin, pitch, vsorted, ts):
     """Joint positions and per-joint confidence (see ``volcap.body.fit._confidence``)."""
-    pos, W = _fk(root, rots, offsets, parent)
-    a, b = _caps(pos, radii, parent, end_mask)
+    pos, W = fk_kernel(root, rots, offsets, parent)
+    a, b = capsule_axes(pos, radii, parent, end_mask)
     nb = a.shape[0]
     conf = np.ones(nb + 1)
     y = np.zeros(3)

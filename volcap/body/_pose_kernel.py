@@ -71,7 +71,8 @@ def _rotvec(R):
 
 
 @njit(cache=True)
-def _clamp(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist):
+def clamp_all(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist):
+    """Project every joint rotation of ``rots`` into its limits, in place."""
     which = np.ones(rots.shape[0], np.bool_)
     _clamp_some(rots, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
 
@@ -126,11 +127,6 @@ def clamp_kernel(rots, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_l
 @njit(cache=True)
 def fk_kernel(root, rots, offsets, parent):
     """World joint positions (n, 3) and frames (n, 3, 3) (forward kinematics)."""
-    return _fk(root, rots, offsets, parent)
-
-
-@njit(cache=True)
-def _fk(root, rots, offsets, parent):
     n = rots.shape[0]
     pos = np.empty((n, 3))
     W = np.empty((n, 3, 3))
@@ -147,7 +143,8 @@ def _fk(root, rots, offsets, parent):
 
 
 @njit(cache=True)
-def _caps(pos, radii, parent, end_mask):
+def capsule_axes(pos, radii, parent, end_mask):
+    """Capsule axis ends (19, 3) each, end bones shortened (``skeleton.capsules``)."""
     n = pos.shape[0] - 1
     a = np.empty((n, 3))
     b = np.empty((n, 3))
@@ -164,7 +161,7 @@ def _caps(pos, radii, parent, end_mask):
 
 
 @njit(cache=True)
-def _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit, hinge_ax, hinge_sign,
+def apply_step(root, rots, delta, dof_joint, dof_axis, kind, locked, limit, hinge_ax, hinge_sign,
            hinge_lo, hinge_hi, twist):
     """The pose after a step ``delta`` (root shift, root rotation, joint angles), clamped."""
     r2 = rots.copy()
@@ -179,5 +176,5 @@ def _apply(root, rots, delta, dof_joint, dof_axis, kind, locked, limit, hinge_ax
         ang = np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
         if ang > 0:
             r2[j] = _mm(r2[j], _rot(v[0], v[1], v[2], ang))
-    _clamp(r2, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
+    clamp_all(r2, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     return root2, r2

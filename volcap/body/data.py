@@ -189,7 +189,10 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
     centres = origin + idx * pitch
     names = ["UNLABELED"] + sorted({str(v) for v in labels.values()} - {"UNLABELED"})
     code = {n: i for i, n in enumerate(names)}
-    owner = skeleton.owner[tuple(idx.T)].astype(np.int64)
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(centres), size=min(n_voxels, len(centres)), replace=False) \
+        if len(centres) else np.zeros(0, np.int64)
+    owner = skeleton.owner[tuple(idx[pick].T)].astype(np.int64)
     # branch id -> label code as a lookup table (owner -1: no branch, code 0)
     top = int(max([int(owner.max()) if len(owner) else -1] + [int(b) for b in labels])) + 2
     lut = np.zeros(top, np.int64)
@@ -197,9 +200,6 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
         if int(b) >= 0:
             lut[int(b)] = code.get(str(lab), 0)
     vl = lut[np.where(owner >= 0, owner, top - 1)]
-    rng = np.random.default_rng(seed)
-    pick = rng.choice(len(centres), size=min(n_voxels, len(centres)), replace=False) \
-        if len(centres) else np.zeros(0, np.int64)
     sk, sl = [], []
     for n, d in graph.nodes(data=True):
         lab = str(labels.get(n, "UNLABELED"))
@@ -214,8 +214,7 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
         keep = np.sort(rng.choice(len(skel), size=n_skeleton, replace=False))
         skel, skl = skel[keep], skl[keep]
     inside = np.sqrt(np.asarray(skeleton.sqdist, float)) * pitch
-    return FrameData(centres[pick], vl[pick], skel, skl, tuple(names), inside, origin, pitch,
-                     centres)
+    return FrameData(centres[pick], vl, skel, skl, tuple(names), inside, origin, pitch, centres)
 
 
 def signed_inside(data: FrameData, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
