@@ -339,7 +339,7 @@ def normal_eq_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, do
                       prior_idx, prior_tgt, prior_w, w, nsamp, limit)
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def _solve_spd(M, g):
     """-M^-1 g for a symmetric positive definite M (Cholesky, in place of M)."""
     P = M.shape[0]
