@@ -63,7 +63,7 @@ def _twists(pos, W, parent, dof_joint, dof_axis):
     return T
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def _add(Z, G, grp, x0, x1, x2, n0, n1, n2, s, r):
     """Add the residual ``r`` of the point x, moving along n, with Jacobian scale ``s``,
     to the sums of its group ``grp``: z z^T (upper triangle) and r z."""
@@ -98,7 +98,7 @@ def _add(Z, G, grp, x0, x1, x2, n0, n1, n2, s, r):
     Z[grp, 20] += z5 * z5
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def _assemble(Z, G, group_parent, param_group, param_joint, T, chain, chain_n):
     """J^T J and J^T r from the per-group sums (module docstring).
 
