@@ -23,11 +23,12 @@ envelope theorem.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
-from volcap.body._fit_kernel import lm_fit_kernel
-from volcap.body.data import FrameData, signed_inside
+from volcap.body._fit_kernel import confidence_kernel, lm_fit_kernel, normal_eq_kernel
+from volcap.body.data import FrameData, allowed_bones, signed_inside
 from volcap.body.skeleton import (
     DOF,
     END_BONES,
@@ -38,6 +39,7 @@ from volcap.body.skeleton import (
     capsules,
     clamp_pose,
     forward_kinematics,
+    limit_arrays,
     rest_offsets,
     rotation_about,
 )
@@ -182,6 +184,8 @@ class FitResult:
     iterations : int
     sides : dict
         The A/B -> l/r assignment of the hypothesis.
+    evaluations : int
+        How many times the residuals were evaluated (iterations plus rejected steps).
     tips : dict
         Extremity name (``head_top``, ``hand_l``, ...) -> the surface point (metres) of
         the labelled branch's free end that the fitted limb corresponds to
@@ -196,6 +200,7 @@ class FitResult:
     confidence: np.ndarray
     iterations: int
     sides: dict
+    evaluations: int = 0
     tips: dict = field(default_factory=dict)
 
 
@@ -338,30 +343,31 @@ def _step(pose: Pose, delta: np.ndarray) -> Pose:
 
 
 def _limit_arrays():
-    kind = np.zeros(_N, np.int64)
-    locked = np.ones((_N, 3), np.bool_)
-    limit = np.full(_N, np.pi)
-    hax = np.zeros(_N, np.int64)
-    hsign = np.ones(_N)
-    lo = np.zeros(_N)
-    hi = np.zeros(_N)
-    twist = np.full(_N, np.pi)
-    for d in DOF:
-        j = d.joint
-        locked[j] = [k not in d.axes for k in range(3)]
-        limit[j] = np.radians(d.limit_deg)
-        twist[j] = np.radians(d.twist_limit_deg) if d.twist_limit_deg < 180 else np.pi
-        if d.hinge_range_deg is not None:
-            kind[j] = 2
-            hax[j] = d.axes[0]
-            hsign[j] = d.hinge_sign
-            lo[j], hi[j] = np.radians(d.hinge_range_deg)
-        else:
-            kind[j] = 1
+    kind, locked, limit, hax, hsign, lo, hi, twist = limit_arrays()
     end = np.zeros(_N, np.bool_)
     end[list(END_BONES)] = True
+    # the parameters that move each joint, ascending: the root's six, then its ancestors' axes
+    chain = np.zeros((_N, N_PARAMS), np.int64)
+    chain_n = np.zeros(_N, np.int64)
+    for j in range(_N):
+        ids = list(range(6)) + [6 + d for d, (k, _) in enumerate(_DOFS) if ANCESTORS[j, k]]
+        chain[j, :len(ids)] = ids
+        chain_n[j] = len(ids)
+    # groups: the root and every joint with degrees of freedom, parents first; a point
+    # belongs to the deepest group that moves it (volcap.body._fit_kernel)
+    group_joint = [0] + [d.joint for d in DOF]
+    joint_group = np.zeros(_N, np.int64)
+    for j in range(_N):
+        k = j
+        while k > 0 and k not in group_joint:
+            k = PARENT[k]
+        joint_group[j] = group_joint.index(k)
+    group_parent = np.array([-1] + [joint_group[PARENT[j]] for j in group_joint[1:]], np.int64)
+    assert all(group_parent[g] < g for g in range(1, len(group_joint)))
+    param_joint = np.array([0] * 6 + [j for j, _ in _DOFS], np.int64)
+    tree = (chain, chain_n, joint_group, group_parent, joint_group[param_joint], param_joint)
     return (np.array(PARENT, np.int64), end, np.array([j for j, _ in _DOFS], np.int64),
-            np.array([a for _, a in _DOFS], np.int64), ANCESTORS, kind, locked, limit, hax,
+            np.array([a for _, a in _DOFS], np.int64), tree, kind, locked, limit, hax,
             hsign, lo, hi, twist)
 
 
@@ -379,25 +385,54 @@ def _prior_weights(idx: np.ndarray, params: BodyFitParams, factors: dict | None 
                     float)
 
 
-def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, av, ak, params: BodyFitParams,
+@lru_cache(maxsize=512)
+def _allowed_table(labels: tuple, sides: tuple) -> np.ndarray:
+    """(len(labels), 19) bool: :func:`allowed_bones` of every label (memoised: pure and
+    asked for by every start of every frame)."""
+    table = np.stack([allowed_bones(lab, dict(sides)) for lab in labels])
+    table.setflags(write=False)
+    return table
+
+
+def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, params: BodyFitParams,
                   prior: dict | None, prior_weight: dict | None = None):
-    parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
+    parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
+    table = _allowed_table(tuple(data.labels), tuple(sorted(sides.items())))
+    gd = data.grouped
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
     pw = _prior_weights(idx, params, prior_weight)
     w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
                   params.inside_fraction])
-    vox = np.ascontiguousarray(data.voxels, float).reshape(-1, 3)
-    skel = np.ascontiguousarray(data.skel, float).reshape(-1, 3)
-    root, rots, cost, rms, it = lm_fit_kernel(
+    root, rots, cost, rms, it, nev = lm_fit_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
-        radii, parent, end, dj, da, anc, kind, locked, limit, hax, hsign, lo, hi, twist,
-        vox, np.ascontiguousarray(av, np.bool_).reshape(len(vox), -1), skel,
-        np.ascontiguousarray(ak, np.bool_).reshape(len(skel), -1),
-        np.ascontiguousarray(data.inside_m, float), np.asarray(data.origin, float),
-        float(data.pitch), idx, tgt, pw, w, int(max(1, params.axis_samples)), int(params.iterations),
-        float(params.damping), float(params.tol))
-    return Pose(root, rots), float(cost), float(rms), int(it)
+        radii, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist,
+        gd.voxels, gd.vstart, gd.skel, gd.kstart, table, gd.inside_m, gd.origin,
+        float(data.pitch), gd.vsorted, idx, tgt, pw, w, int(max(1, params.axis_samples)),
+        int(params.iterations), float(params.damping), float(params.tol))
+    pos, conf = confidence_kernel(root, rots, offsets, radii, parent, end, gd.skel, gd.kstart,
+                                  table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted,
+                                  _CONF_T)
+    return Pose(root, rots), pos, float(cost), float(rms), np.round(conf, 3), int(it), int(nev)
+
+
+def _normal_equations(pose: Pose, dims: BodyDims, data: FrameData, sides: dict,
+                      params: BodyFitParams, prior: dict | None = None):
+    """Cost, J^T J and J^T r of the compiled kernel at ``pose`` (for checks against
+    :func:`residuals`)."""
+    parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
+    table = _allowed_table(tuple(data.labels), tuple(sorted(sides.items())))
+    gd = data.grouped
+    idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
+    tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
+    w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
+                  params.inside_fraction])
+    cost, _, _, A, g = normal_eq_kernel(
+        np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float),
+        rest_offsets(dims), dims.radii(), parent, end, dj, da, tree, gd.voxels, gd.vstart,
+        gd.skel, gd.kstart, table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted, idx, tgt,
+        _prior_weights(idx, params), w, int(max(1, params.axis_samples)), np.inf)
+    return float(cost), A, g
 
 
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
@@ -436,13 +471,11 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     params = params or BodyFitParams()
     offsets = rest_offsets(dims)
     radii = dims.radii()
-    av, ak = data.allowed(sides)
     if compiled:
-        pose, cost, rms, it = _fit_compiled(init, offsets, radii, data, av, ak, params, prior,
-                                            prior_weight)
-        pos, _ = forward_kinematics(pose, offsets)
-        return FitResult(pose, pos, cost, rms, _confidence(pos, radii, data, ak, dims), it,
-                         dict(sides))
+        pose, pos, cost, rms, conf, it, nev = _fit_compiled(init, offsets, radii, data, sides,
+                                                            params, prior, prior_weight)
+        return FitResult(pose, pos, cost, rms, conf, it, dict(sides), evaluations=nev)
+    av, ak = data.allowed(sides)
     pose = clamp_pose(init)
     r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior,
                          prior_weight=prior_weight)
@@ -480,10 +513,14 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
                      conf, it, dict(sides))
 
 
+#: Where along each bone's axis the confidence samples the hull (fractions).
+_CONF_T = np.linspace(0.1, 0.9, 5)
+
+
 def _confidence(pos, radii, data: FrameData, allowed_skel, dims) -> np.ndarray:
     """Per joint: share of its bone's axis inside the hull, halved without skeleton support."""
     a, b = capsules(pos, radii)
-    t = np.linspace(0.1, 0.9, 5)
+    t = _CONF_T
     y = (a[:, None, :] + t[None, :, None] * (b - a)[:, None, :]).reshape(-1, 3)
     s, _ = signed_inside(data, y)
     inside = (s > -data.pitch).reshape(len(a), -1).mean(axis=1)
