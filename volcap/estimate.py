@@ -14,6 +14,7 @@ import dataclasses
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -22,11 +23,14 @@ from volcap.body.calibrate import Calibration, CalibrationParams, calibrate_body
 from volcap.body.skeleton import BodyDims
 from volcap.body.tracking import Tracker, TrackParams, default_track
 from volcap.errors import VolcapError
+from volcap.io.capture import open_capture
 from volcap.io.jsonsafe import json_safe
+from volcap.mgdb.database import load_database
+from volcap.parallel import imap, run_in_order, worker_cached
 from volcap.pipeline import FrameResult, Pipeline, PipelineConfig
 
-__all__ = ["EstimateResult", "estimate_capture", "config_record", "calibrate_capture",
-           "calibration_frames"]
+__all__ = ["EstimateResult", "estimate_capture", "estimate_frame", "FrameJob", "run_frame_job",
+           "config_record", "calibrate_capture", "calibration_frames"]
 
 
 def config_record(config: PipelineConfig, source: str) -> dict:
@@ -145,7 +149,8 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
                      progress: Callable[[int, int, int], None] | None = None,
                      on_frame: Callable[[FrameResult], None] | None = None,
                      dims: BodyDims | None = None, track: bool | None = None,
-                     track_params: TrackParams | None = None) -> EstimateResult:
+                     track_params: TrackParams | None = None, jobs: int = 1,
+                     executor: str | None = None) -> EstimateResult:
     """Estimate part labels and joints for frames of a capture (paper Fig. 1).
 
     Parameters
@@ -164,8 +169,9 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
     progress : callable(done, total, failed), optional
         Called after each frame.
     on_frame : callable(FrameResult), optional
-        Called after each frame with its in-memory :class:`volcap.pipeline.SkeletonResult`
-        (e.g. for figures); the returned result keeps only the records, so a long
+        Called after each estimated frame with its in-memory
+        :class:`volcap.pipeline.SkeletonResult` (e.g. for figures; with ``jobs > 1``
+        in completion order, the volume sent back from the worker); the returned result keeps only the records, so a long
         capture does not hold every volume.
     dims : BodyDims, optional
         Body mode: the subject's body; default calibrated from the capture
@@ -174,6 +180,15 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
         Body mode: carry the body from frame to frame; default
         :func:`volcap.body.tracking.default_track` (the capture has an ``fps`` and
         the selected frames are close in time).
+    jobs : int
+        Worker processes for the frames (:func:`volcap.parallel.imap`); each opens
+        the capture at ``capture.path`` and loads the database from ``db.path`` once
+        (through its index). The result is the same as with one process, apart from
+        ``timings_ms``. A tracked sequence runs in this process, in order (each frame
+        starts from the previous one).
+    executor : str, optional
+        ``dask://HOST:PORT``: the frames go to that Dask cluster's workers instead
+        (same result; the workers must see the capture and database paths).
 
     Returns
     -------
@@ -182,7 +197,8 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
     Raises
     ------
     VolcapError
-        No frame selected, or an empty database, before any frame is processed.
+        No frame selected, or an empty database, before any frame is processed;
+        ``jobs > 1`` or ``executor`` for a capture or database without a path.
     """
     config = config or PipelineConfig()
     frames = list(capture.frames if frames is None else frames)
@@ -202,27 +218,104 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
         track = body and default_track(getattr(capture, "fps", None), frames, track_params)
     track = bool(track and body)
     tracker = Tracker(track_params or TrackParams(), getattr(capture, "fps", None)) if track else None
-    pipe = Pipeline(capture.rig, db, config, dims=dims)
-    done: list[FrameResult] = []
-    failed = 0
-    for frame in frames:
-        t0 = time.perf_counter()
-        try:
-            masks = capture.masks(frame, source=source)
-        except (ValueError, OSError) as exc:
-            fr = FrameResult(frame=frame, error=f"{type(exc).__name__}: {exc}")
-            if tracker is not None:
-                tracker.update(frame, None)
-        else:
-            decode_ms = (time.perf_counter() - t0) * 1e3
-            fr = pipe.run(masks, frame=frame, tracker=tracker)
-            fr = dataclasses.replace(fr, timings_ms={**fr.timings_ms, "decode": round(decode_ms, 3)})
-            if on_frame is not None:
+    if (jobs > 1 or executor) and not track:
+        done = _estimate_parallel(capture, db, config, frames, source, dims, jobs, executor,
+                                  progress, on_frame)
+    else:
+        pipe = Pipeline(capture.rig, db, config, dims=dims)
+        done = []
+        failed = 0
+        for frame in frames:
+            fr = estimate_frame(pipe, capture, frame, source, tracker)
+            if on_frame is not None and fr.ok:
                 on_frame(fr)
-        failed += not fr.ok
-        done.append(dataclasses.replace(fr, skeleton=None))
-        if progress is not None:
-            progress(len(done), len(frames), failed)
+            failed += not fr.ok
+            done.append(dataclasses.replace(fr, skeleton=None))
+            if progress is not None:
+                progress(len(done), len(frames), failed)
     return EstimateResult(capture=str(Path(str(where)).resolve()), mgdb=str(Path(db.path).resolve()),
                           config=config, source=source, frames=tuple(done),
                           dims=dims if body else None, tracked=track)
+
+
+def estimate_frame(pipe: Pipeline, capture, frame: int, source: str = "auto",
+                   tracker: Tracker | None = None) -> FrameResult:
+    """One frame of :func:`estimate_capture`: read its silhouettes, run the pipeline.
+
+    Never raises for a bad frame: an unreadable mask becomes the record's ``error``.
+    ``timings_ms["decode"]`` is the time spent reading the masks (ms).
+    """
+    t0 = time.perf_counter()
+    try:
+        masks = capture.masks(frame, source=source)
+    except (ValueError, OSError) as exc:
+        if tracker is not None:
+            tracker.update(frame, None)
+        return FrameResult(frame=frame, error=f"{type(exc).__name__}: {exc}")
+    decode_ms = (time.perf_counter() - t0) * 1e3
+    fr = pipe.run(masks, frame=frame, tracker=tracker)
+    return dataclasses.replace(fr, timings_ms={**fr.timings_ms, "decode": round(decode_ms, 3)})
+
+
+@dataclass(frozen=True)
+class FrameJob:
+    """What a worker needs to estimate frames of a capture on its own (picklable).
+
+    Attributes
+    ----------
+    capture, mgdb : str
+        Capture and database directories (absolute).
+    config : PipelineConfig
+        With ``k3`` resolved.
+    source : str
+        Silhouette source.
+    dims : BodyDims or None
+        Body mode: the subject's body.
+    keep_skeleton : bool
+        Send the in-memory volume half back (for ``on_frame``).
+    """
+
+    capture: str
+    mgdb: str
+    config: PipelineConfig
+    source: str = "auto"
+    dims: BodyDims | None = None
+    keep_skeleton: bool = False
+
+
+def _worker_pipeline(job: FrameJob):
+    capture = open_capture(job.capture)
+    return capture, Pipeline(capture.rig, load_database(job.mgdb), job.config, dims=job.dims)
+
+
+def run_frame_job(job: FrameJob, frame: int) -> FrameResult:
+    """:func:`estimate_frame` in a worker: the capture and database are opened once per worker."""
+    capture, pipe = worker_cached(dataclasses.replace(job, keep_skeleton=False),
+                                  partial(_worker_pipeline, job))
+    fr = estimate_frame(pipe, capture, frame, job.source)
+    return fr if job.keep_skeleton and fr.ok else dataclasses.replace(fr, skeleton=None)
+
+
+def _estimate_parallel(capture, db, config, frames, source, dims, jobs, executor,
+                       progress, on_frame) -> list[FrameResult]:
+    where = getattr(capture, "path", None)
+    if where is None or getattr(db, "path", None) is None:
+        raise VolcapError("jobs > 1 or an executor needs a capture and a database on disk "
+                          "(their paths are opened by every worker)")
+    job = FrameJob(capture=str(Path(where).resolve()), mgdb=str(Path(db.path).resolve()),
+                   config=config, source=source, dims=dims, keep_skeleton=on_frame is not None)
+    failed = 0
+    count = 0
+
+    def arrived(_i: int, fr: FrameResult) -> None:
+        nonlocal failed, count
+        count += 1
+        failed += not fr.ok
+        if on_frame is not None and fr.ok:
+            on_frame(fr)
+        if progress is not None:
+            progress(count, len(frames), failed)
+
+    results = run_in_order(imap(partial(run_frame_job, job), frames, jobs=jobs, executor=executor),
+                           len(frames), on_result=arrived)
+    return [dataclasses.replace(fr, skeleton=None) for fr in results]

@@ -23,6 +23,7 @@ from volcap.io.atomic import atomic_write_text
 from volcap.io.capture import open_capture, parse_frames
 from volcap.io.ply import write_ply_skeleton, write_ply_volume
 from volcap.mgdb.database import load_database
+from volcap.parallel import available_cores, parse_executor
 from volcap.pipeline import FrameResult, PipelineConfig, check_k3
 from volcap.plots import skeleton_figure
 
@@ -71,6 +72,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                             "an fps and the frames are at most 0.25 s apart)")
     track.add_argument("--no-track", dest="track", action="store_false",
                        help="fit every frame on its own")
+    p.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="estimate frames in N worker processes (each loads the MGDB once; "
+                        "same RESULT.json apart from timings_ms; default 1; 0 = every core)")
+    p.add_argument("--executor", default=None, metavar="dask://HOST:PORT",
+                   help="estimate frames on the workers of a running Dask scheduler "
+                        "(they must see CAPTURE_DIR and the MGDB at the same paths)")
     p.add_argument("--quiet", action="store_true",
                    help="no progress bar (it is shown only when stderr is a terminal)")
     p.epilog = EPILOG
@@ -79,6 +86,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args) -> int:
     check_k3(args.k3, "--k3")
+    if args.jobs < 0:
+        raise CLIError(f"--jobs {args.jobs}: expected a number of processes >= 0 (0 = every core)")
+    jobs = args.jobs or available_cores()
+    if args.executor:
+        parse_executor(args.executor)  # a bad address exits 2 before the database loads
     fig_dir = Path(args.figures) if args.figures else None
     if fig_dir is not None and fig_dir.exists() and not fig_dir.is_dir():
         raise CLIError(f"--figures {fig_dir}: is a file, expected a directory (created if missing)")
@@ -113,7 +125,10 @@ def run(args) -> int:
 
         result = estimate_capture(capture, db, config, frames=frames, source=args.source,
                                   progress=progress, on_frame=figures if fig_dir else None,
-                                  dims=dims, track=args.track)
+                                  dims=dims, track=args.track, jobs=jobs, executor=args.executor)
+    if result.tracked and (jobs > 1 or args.executor):
+        print("note: a tracked sequence runs in one process, frame after frame (each starts "
+              "from the previous one); --no-track runs the frames in parallel", file=sys.stderr)
     atomic_write_text(args.out, json.dumps(result.to_json_dict(), indent=1))
     failed = [f for f in result.frames if not f.ok]
     print(f"wrote {args.out}: {len(result.frames)} frames, {result.n_estimated} estimated, "
