@@ -32,15 +32,10 @@ import numpy as np
 import yaml
 
 from volcap.hull.cameras import Rig, load_rig, save_rig
-from volcap.hull.silhouettes import (
-    read_image,
-    read_mask,
-    subtract_background,
-    write_image,
-    write_mask,
-)
+from volcap.hull.silhouettes import read_image, subtract_background, write_image, write_mask
 from volcap.errors import VolcapError
 from volcap.io.atomic import atomic_write_text
+from volcap.io.maskpng import read_mask_fast
 from volcap.io.yamlio import read_yaml_mapping
 from volcap.volume import Volume, load_npz, load_volume, save_volume
 
@@ -190,7 +185,9 @@ class Capture:
 
         ``source``: ``"mask"`` reads ``CAM.mask.png``; ``"image"`` subtracts the
         background plate from ``CAM.png`` (:func:`subtract_background`); ``"auto"``
-        uses the mask file of each camera when present, else its image.
+        uses the mask file of each camera when present, else its image. Mask files
+        are decoded by :func:`volcap.io.maskpng.read_mask_fast` (libspng; PIL for
+        anything but an 8-bit grey binary mask, with the same arrays and errors).
         """
         if source not in ("auto", "mask", "image"):
             raise ValueError(f"source: expected 'auto', 'mask' or 'image', got {source!r}")
@@ -201,7 +198,7 @@ class Capture:
             if source == "mask" or (source == "auto" and mp.is_file()):
                 if not mp.is_file():
                     raise ValueError(f"{mp}: missing mask")
-                out.append(self._check_shape(mp, read_mask(mp), cam))
+                out.append(self._check_shape(mp, read_mask_fast(mp), cam))
             else:
                 if not ip.is_file():
                     raise ValueError(f"{ip}: missing colour image (and no {mp.name})")
