@@ -28,10 +28,16 @@ sys.path.insert(0, str(REPO_ROOT))
 
 import numpy as np
 
+from bench_parallel import decode_rows, parallel_markdown
+from bench_scaling import scaling_markdown, scaling_png
 from bench_timing import median_ms
 
+#: The scaling figure, relative to docs/ (written with the report).
+SCALING_PNG = "figures/scaling.png"
 
-SECTIONS = ("carving", "thinning", "matching", "queries", "synth", "end_to_end")
+
+SECTIONS = ("carving", "thinning", "matching", "queries", "synth", "end_to_end", "decode",
+            "parallel", "scaling")
 
 # Paper, section 3.2 (one frame, 2006 hardware): reconstruction 5.75 s, thinning 0.62 s,
 # skeleton analysis and graph 0.097 s, matching 0.059 s, labels and joints 0.006 s.
@@ -139,7 +145,28 @@ def collect(repeats: int = 15, only=None) -> dict:
         report["synth"] = bench_synth(repeats=max(3, repeats // 3))
     if "end_to_end" in only:
         report["end_to_end"] = bench_end_to_end(repeats=max(3, repeats // 3))
+    report.update(from_disk_and_scaling(only, repeats))
     return report
+
+
+def from_disk_and_scaling(only, repeats: int, mgdb=None) -> dict:
+    """Sections decode, parallel (``--jobs``) and scaling (scripts/bench_parallel.py, bench_scaling.py)."""
+    from bench_parallel import bench_decode, bench_jobs
+    from bench_scaling import bench_scaling
+    from volcap.defaults import default_mgdb
+
+    out: dict = {}
+    if not {"decode", "parallel", "scaling"} & set(only):
+        return out
+    rig, frames = _person_frames()
+    db = Path(mgdb) if mgdb else default_mgdb()
+    if "decode" in only:
+        out["decode"] = bench_decode(rig, frames, repeats=max(5, repeats))
+    if "parallel" in only:
+        out["parallel"] = bench_jobs(rig, frames, db)
+    if "scaling" in only:
+        out["scaling"] = bench_scaling(rig, frames, db)
+    return out
 
 
 def machine_info() -> dict:
@@ -203,7 +230,7 @@ def _rows(r: dict) -> list[tuple]:
     if s:
         rows.append(("synth frame: pose, 8 masks, ground truth", None, "", None, s["full_frame_ms"],
                      None, f"<= {FLOORS['synth_frame_ms']:g} ms, one core"))
-    return rows
+    return rows + decode_rows(r)
 
 
 def _fmt(v, nd=2):
@@ -257,6 +284,7 @@ def markdown_report(r: dict) -> str:
                 f"{100 * mm['db1000_never_searched_fraction']:.0f} %; worst 1,000-graph query "
                 f"{mm['db1000_query_max_s'] * 1e3:.1f} ms; an input with {mm['whiskers_nodes']} branches "
                 f"(whiskers) against a body model: {mm['whiskers_ged_s'] * 1e3:.2f} ms."]
+    out += parallel_markdown(r) + scaling_markdown(r, SCALING_PNG if "scaling" in r else None)
     out += accuracy_section(ACCURACY_JSON)
     out += ["", "Raw numbers: `python scripts/bench.py --json FILE`.", ""]
     return "\n".join(out)
@@ -319,6 +347,8 @@ def main(argv=None) -> int:
         old = Path(a.write).read_text(encoding="utf-8") if Path(a.write).is_file() else ""
         kept = old[old.index(COLD_START_HEADING):] if COLD_START_HEADING in old else ""
         body = markdown_report(report)
+        if "scaling" in report:
+            scaling_png(report, Path(a.write).parent / SCALING_PNG)
         atomic_write_text(a.write, body.rstrip("\n") + "\n\n" + kept if kept else body)
         print(f"wrote {a.write}", file=sys.stderr)
     return 0
