@@ -8,7 +8,11 @@ the same exit code, frames in frame order.
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 import threading
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -137,6 +141,18 @@ def test_imap_yields_every_index_once_and_run_in_order_sorts():
         assert sorted(i for i, _ in pairs) == list(range(len(items)))
         assert dict(pairs) == {i: x * x for i, x in enumerate(items)}
     assert run_in_order(iter([(2, "c"), (0, "a"), (1, "b")]), 3) == ["a", "b", "c"]
+
+
+def test_a_dying_worker_is_an_error_not_a_hang(tmp_path):
+    # a script without a __main__ guard: each spawned child re-runs it and dies
+    script = tmp_path / "noguard.py"
+    script.write_text("from volcap.parallel import imap\n"
+                      "print(sorted(imap(abs, [-1, -2, -3], jobs=2)))\n")
+    env = {**os.environ, "PYTHONPATH": str(Path(parallel.__file__).resolve().parents[1])}
+    run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=300, env=env)
+    assert run.returncode != 0
+    assert "ExecutorError" in run.stderr and "__main__" in run.stderr
 
 
 def test_worker_cached_builds_once_per_key_and_thread():

@@ -14,6 +14,8 @@ import multiprocessing as mp
 import os
 import threading
 from collections.abc import Callable, Hashable, Iterable, Iterator
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from functools import partial
 from typing import Any, TypeVar
 
@@ -142,16 +144,36 @@ def imap(fn: Callable[[T], R], items: Iterable[T], *, jobs: int = 1, executor: s
         for i, item in enumerate(items):
             yield i, fn(item)
         return
+    if max_tasks_per_child is None:
+        yield from _process_imap(fn, items, max(1, min(jobs, len(items))))
+        return
     # multiprocessing.Pool, not ProcessPoolExecutor(max_tasks_per_child=...), which
     # deadlocks on Python 3.11 once a worker retires (https://github.com/python/cpython/issues/115634).
-    with mp.get_context("spawn").Pool(max(1, min(jobs, len(items))),
-                                      maxtasksperchild=max_tasks_per_child) as pool:
+    with mp.get_context("spawn").Pool(max(1, jobs), maxtasksperchild=max_tasks_per_child) as pool:
         yield from pool.imap_unordered(partial(_indexed, fn), enumerate(items), chunksize=1)
+
+
+def _process_imap(fn: Callable[[T], R], items: list[T], jobs: int) -> Iterator[tuple[int, R]]:
+    # ProcessPoolExecutor, not Pool: a worker that dies (killed, out of memory, or a
+    # script without a __main__ guard re-running itself in the spawned child) breaks
+    # the pool with an error instead of being replaced while the caller waits forever.
+    ex = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"))
+    try:
+        futures = {ex.submit(fn, item): i for i, item in enumerate(items)}
+        for fut in as_completed(futures):
+            yield futures[fut], fut.result()
+    except BrokenProcessPool as exc:
+        raise ExecutorError(f"a worker process stopped ({exc}); a script that runs frames in "
+                            "parallel needs its work under `if __name__ == '__main__':` "
+                            "(the workers are spawned and import it)") from None
+    finally:
+        ex.shutdown(wait=True, cancel_futures=True)
 
 
 def _dask_imap(fn: Callable[[T], R], items: list[T], address: str) -> Iterator[tuple[int, R]]:
     try:
-        from distributed import Client, as_completed
+        from distributed import Client
+        from distributed import as_completed as dask_completed
     except ImportError:  # pragma: no cover - a dependency of the package
         raise ExecutorError("--executor dask://...: the `distributed` package is not installed "
                             "(pip install 'dask[distributed]')") from None
@@ -164,7 +186,7 @@ def _dask_imap(fn: Callable[[T], R], items: list[T], address: str) -> Iterator[t
                             f"`dask worker {address}` (docs/performance.md)") from None
     with client:
         futures = client.map(partial(_indexed, fn), list(enumerate(items)), pure=False)
-        for fut in as_completed(futures):
+        for fut in dask_completed(futures):
             yield fut.result()
 
 
