@@ -17,7 +17,6 @@ without bloat. Re-running resumes: the outcome of every unit is journalled in
 from __future__ import annotations
 
 import json
-import multiprocessing as mp
 import os
 import re
 import sys
@@ -52,6 +51,7 @@ from volcap.matching.edit_distance import graph_edit_distance
 from volcap.mgdb.autolabel import ground_truth_labels, ground_truth_topology
 from volcap.mgdb.database import ModelGraph, create_database, load_database, write_graph
 from volcap.mgdb.lock import DatabaseLock
+from volcap.parallel import imap
 from volcap.pipeline import PipelineConfig, carve_hull, skeleton_stages
 
 __all__ = ["WorkUnit", "plan_units", "run_unit", "unit_key", "Writer", "generate"]
@@ -434,30 +434,13 @@ class Writer:
 
 
 def _execute(units: list[WorkUnit], jobs: int, executor: str | None) -> Iterator[dict]:
-    if executor:
-        if not executor.startswith("dask://"):
-            raise ValueError(f"--executor: expected dask://HOST:PORT, got {executor!r}")
-        from distributed import Client, as_completed
-        address = executor[len("dask://"):]
-        if "://" not in address:
-            address = "tcp://" + address
-        with Client(address) as client:
-            futures = client.map(run_unit, units, pure=False)
-            for fut in as_completed(futures):
-                yield fut.result()
-        return
-    if jobs <= 1 and len(units) <= UNITS_PER_WORKER:
-        for u in units:
-            yield run_unit(u)
-        return
-    # spawn: forking a process that holds a GL context hangs (OSMesa). Workers are
-    # replaced after UNITS_PER_WORKER units: a 6,000-unit run got a worker OOM-killed
-    # at 12 GB (OSMesa kept ~3 MB per render, now renewed by synth.render; trimesh's
-    # voxelisation fragments the heap), and a new process starts clean.
-    # multiprocessing.Pool, not ProcessPoolExecutor(max_tasks_per_child=...), which
-    # deadlocks on Python 3.11 once a worker retires (https://github.com/python/cpython/issues/115634).
-    with mp.get_context("spawn").Pool(max(1, jobs), maxtasksperchild=UNITS_PER_WORKER) as pool:
-        yield from pool.imap_unordered(run_unit, units, chunksize=1)
+    # spawned workers (volcap.parallel.imap): forking a process that holds a GL context
+    # hangs (OSMesa). Workers are replaced after UNITS_PER_WORKER units: a 6,000-unit run
+    # got a worker OOM-killed at 12 GB (OSMesa kept ~3 MB per render, now renewed by
+    # synth.render; trimesh's voxelisation fragments the heap), and a new process starts clean.
+    for _, res in imap(run_unit, units, jobs=jobs, executor=executor,
+                       max_tasks_per_child=UNITS_PER_WORKER):
+        yield res
 
 
 def generate(db_path, units: list[WorkUnit], *, jobs: int = 1, executor: str | None = None,

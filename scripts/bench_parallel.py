@@ -11,7 +11,7 @@ temporary capture.
   ``jobs=2`` through ``volcap.estimate.estimate_capture``; the results are checked
   equal apart from ``timings_ms``. Reported: wall time of the whole call (start-up
   of the workers and their database load included), the steady rate (frames per
-  second between the first and the last frame finished) and CPU time (this
+  second from the 2N-th frame finished to the last, N = jobs) and CPU time (this
   process and its workers). On a shared machine the wall-clock ratio depends on
   the other load, which is reported (load average).
 """
@@ -88,7 +88,7 @@ def _strip(doc: dict) -> list:
     return [{k: v for k, v in f.items() if k != "timings_ms"} for f in doc["frames"]]
 
 
-def bench_jobs(rig, frames, mgdb, jobs=(1, 2), copies: int = 6) -> dict:
+def bench_jobs(rig, frames, mgdb, jobs=(1, 2), copies: int = 12) -> dict:
     """Throughput of :func:`estimate_capture` with each number of worker processes."""
     db = load_database(mgdb)
     with tempfile.TemporaryDirectory() as tmp:
@@ -97,25 +97,43 @@ def bench_jobs(rig, frames, mgdb, jobs=(1, 2), copies: int = 6) -> dict:
         runs, docs = {}, {}
         load_before = os.getloadavg()
         for n in jobs:
-            stamps = []
-            cpu0, child0, t0 = time.process_time(), _children_cpu_s(), time.perf_counter()
-            res = estimate_capture(cap, db, PipelineConfig(), jobs=n,
-                                   progress=lambda d, t, f: stamps.append(time.perf_counter()))
-            wall = time.perf_counter() - t0
-            cpu = time.process_time() - cpu0 + _children_cpu_s() - child0
-            docs[n] = _strip(res.to_json_dict())
-            # the steady rate leaves out start-up: from the first frame finished to the last
-            steady = (len(stamps) - 1) / (stamps[-1] - stamps[0]) if len(stamps) > 1 else float("nan")
-            runs[n] = {"wall_s": wall, "fps_wall": len(stamps) / wall, "fps_steady": steady,
-                       "cpu_s": cpu, "cpu_ms_per_frame": 1e3 * cpu / len(stamps),
-                       "failed": res.n_failed}
+            # a short run (2N frames) first: its CPU time is the start-up plus 2N frames,
+            # so the long run's extra CPU over it is what the frames cost (machine load
+            # does not change CPU time the way it changes wall time)
+            short_cpu = _run(cap, db, n, cap.frames[:2 * n])[1]["cpu_s"]
+            docs[n], runs[n] = _run(cap, db, n, cap.frames)
+            extra = len(cap.frames) - 2 * n
+            runs[n]["cpu_ms_per_frame_marginal"] = 1e3 * (runs[n]["cpu_s"] - short_cpu) / extra
+            runs[n]["startup_cpu_s"] = short_cpu - 2 * n * runs[n]["cpu_ms_per_frame_marginal"] / 1e3
         identical = all(docs[n] == docs[jobs[0]] for n in jobs)
     base = runs[jobs[0]]
+    cores = os.cpu_count() or 1
+    for n in jobs:
+        # frames per second of CPU, times the cores the workers can use: the throughput
+        # ratio on otherwise idle cores
+        runs[n]["ratio_idle_from_cpu"] = (min(n, cores) * base["cpu_ms_per_frame_marginal"]
+                                          / runs[n]["cpu_ms_per_frame_marginal"])
     return {"frames": len(cap.frames), "mgdb_graphs": len(db.graphs), "cores": os.cpu_count(),
             "load_before": list(load_before), "load_after": list(os.getloadavg()),
             "runs": {str(n): r for n, r in runs.items()}, "identical_apart_from_timings": identical,
             "ratio_wall": {str(n): base["wall_s"] / runs[n]["wall_s"] for n in jobs},
             "ratio_steady": {str(n): runs[n]["fps_steady"] / base["fps_steady"] for n in jobs}}
+
+
+def _run(cap, db, n: int, frames) -> tuple[list, dict]:
+    stamps = []
+    cpu0, child0, t0 = time.process_time(), _children_cpu_s(), time.perf_counter()
+    res = estimate_capture(cap, db, PipelineConfig(), jobs=n, frames=frames,
+                           progress=lambda d, t, f: stamps.append(time.perf_counter()))
+    wall = time.perf_counter() - t0
+    cpu = time.process_time() - cpu0 + _children_cpu_s() - child0
+    # the steady rate leaves out start-up (imports, database, each worker's first
+    # frame, which loads the compiled kernels): from the 2N-th frame finished to the last
+    k = min(2 * n, len(stamps) - 2)
+    steady = (len(stamps) - 1 - k) / (stamps[-1] - stamps[k]) if k >= 0 else float("nan")
+    return _strip(res.to_json_dict()), {
+        "wall_s": wall, "fps_wall": len(stamps) / wall, "fps_steady": steady, "cpu_s": cpu,
+        "cpu_ms_per_frame": 1e3 * cpu / len(stamps), "failed": res.n_failed}
 
 
 def decode_rows(r: dict) -> list[tuple]:
@@ -142,9 +160,12 @@ def parallel_markdown(r: dict) -> list[str]:
             f"{p['mgdb_graphs']:,} graphs, {p['cores']} cores; load average {load(p['load_before'])} "
             f"before, {load(p['load_after'])} after; RESULT.json identical apart from `timings_ms`: "
             f"{'yes' if p['identical_apart_from_timings'] else 'NO'}):", "",
-            "| jobs | wall (s) | frames/s, whole call | frames/s, steady | CPU (s) | CPU per frame (ms) "
-            "| throughput vs 1 job (steady) |", "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+            "| jobs | wall (s) | frames/s, whole call | frames/s, steady | throughput vs 1 job "
+            "(steady wall) | CPU (s) | start-up CPU (s) | CPU per frame after start-up (ms) | "
+            "throughput vs 1 job on idle cores (from CPU) |",
+            "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for n, run in p["runs"].items():
         out.append(f"| {n} | {run['wall_s']:.2f} | {run['fps_wall']:.1f} | {run['fps_steady']:.1f} | "
-                   f"{run['cpu_s']:.2f} | {run['cpu_ms_per_frame']:.1f} | {p['ratio_steady'][n]:.2f}x |")
+                   f"{p['ratio_steady'][n]:.2f}x | {run['cpu_s']:.2f} | {run['startup_cpu_s']:.2f} | "
+                   f"{run['cpu_ms_per_frame_marginal']:.1f} | {run['ratio_idle_from_cpu']:.2f}x |")
     return out

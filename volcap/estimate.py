@@ -218,7 +218,7 @@ def estimate_capture(capture, db, config: PipelineConfig | None = None, *,
         track = body and default_track(getattr(capture, "fps", None), frames, track_params)
     track = bool(track and body)
     tracker = Tracker(track_params or TrackParams(), getattr(capture, "fps", None)) if track else None
-    if (jobs > 1 or executor) and not track:
+    if (min(jobs, len(frames)) > 1 or executor) and not track:
         done = _estimate_parallel(capture, db, config, frames, source, dims, jobs, executor,
                                   progress, on_frame)
     else:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import sys
 import threading
 from collections.abc import Callable, Hashable, Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -140,12 +141,13 @@ def imap(fn: Callable[[T], R], items: Iterable[T], *, jobs: int = 1, executor: s
     if executor:
         yield from _dask_imap(fn, items, parse_executor(executor))
         return
+    jobs = min(jobs, len(items))
     if jobs <= 1 and (max_tasks_per_child is None or len(items) <= max_tasks_per_child):
         for i, item in enumerate(items):
             yield i, fn(item)
         return
     if max_tasks_per_child is None:
-        yield from _process_imap(fn, items, max(1, min(jobs, len(items))))
+        yield from _process_imap(fn, items, jobs)
         return
     # multiprocessing.Pool, not ProcessPoolExecutor(max_tasks_per_child=...), which
     # deadlocks on Python 3.11 once a worker retires (https://github.com/python/cpython/issues/115634).
@@ -153,11 +155,22 @@ def imap(fn: Callable[[T], R], items: Iterable[T], *, jobs: int = 1, executor: s
         yield from pool.imap_unordered(partial(_indexed, fn), enumerate(items), chunksize=1)
 
 
+def _init_worker(threads: int) -> None:
+    # one compiled-kernel thread per core in all: N workers with a full numba pool
+    # each would oversubscribe the cores the workers already share out
+    os.environ["NUMBA_NUM_THREADS"] = str(threads)
+    numba = sys.modules.get("numba")
+    if numba is not None:
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+
+
 def _process_imap(fn: Callable[[T], R], items: list[T], jobs: int) -> Iterator[tuple[int, R]]:
     # ProcessPoolExecutor, not Pool: a worker that dies (killed, out of memory, or a
     # script without a __main__ guard re-running itself in the spawned child) breaks
     # the pool with an error instead of being replaced while the caller waits forever.
-    ex = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"))
+    threads = max(1, available_cores() // jobs)
+    ex = ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"),
+                             initializer=_init_worker, initargs=(threads,))
     try:
         futures = {ex.submit(fn, item): i for i, item in enumerate(items)}
         for fut in as_completed(futures):

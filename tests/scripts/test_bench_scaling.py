@@ -55,9 +55,12 @@ def _report():
             "parallel": {"frames": 48, "mgdb_graphs": 4715, "cores": 2, "load_before": [1, 1, 1],
                          "load_after": [2, 2, 2], "identical_apart_from_timings": True,
                          "runs": {"1": {"wall_s": 4.0, "fps_wall": 12.0, "fps_steady": 30.0,
-                                        "cpu_s": 3.0, "cpu_ms_per_frame": 62.5},
+                                        "cpu_s": 3.0, "startup_cpu_s": 0.1,
+                                        "cpu_ms_per_frame_marginal": 30.0, "ratio_idle_from_cpu": 1.0},
                                   "2": {"wall_s": 3.0, "fps_wall": 16.0, "fps_steady": 57.0,
-                                        "cpu_s": 8.0, "cpu_ms_per_frame": 166.7}},
+                                        "cpu_s": 8.0, "startup_cpu_s": 6.5,
+                                        "cpu_ms_per_frame_marginal": 31.0,
+                                        "ratio_idle_from_cpu": 1.94}},
                          "ratio_steady": {"1": 1.0, "2": 1.9}}}
 
 
@@ -70,7 +73,7 @@ def test_report_tables_and_log_log_png(tmp_path, load_script):
     png = bs.scaling_png(r, tmp_path / "fig" / "scaling.png")
     assert Image.open(png).size[0] > 500
     par = bp.parallel_markdown(r)
-    assert any(line.startswith("| 2 | 3.00 | 16.0 | 57.0 | 8.00 | 166.7 | 1.90x |") for line in par)
+    assert "| 2 | 3.00 | 16.0 | 57.0 | 1.90x | 8.00 | 6.50 | 31.0 | 1.94x |" in par
     assert "3.0x" in par[1] and bs.scaling_markdown({}) == []
     assert bp.decode_rows(r)[0][3:6] == (12.0, 4.0, 3.0)
     assert np.isfinite(r["parallel"]["ratio_steady"]["2"])
