@@ -168,4 +168,12 @@ def parallel_markdown(r: dict) -> list[str]:
         out.append(f"| {n} | {run['wall_s']:.2f} | {run['fps_wall']:.1f} | {run['fps_steady']:.1f} | "
                    f"{p['ratio_steady'][n]:.2f}x | {run['cpu_s']:.2f} | {run['startup_cpu_s']:.2f} | "
                    f"{run['cpu_ms_per_frame_marginal']:.1f} | {run['ratio_idle_from_cpu']:.2f}x |")
+    out += ["", "The last column is the one to read on a shared machine: the wall-clock rates "
+            "depend on the other load (a `nice`d benchmark gets only the cores' idle time, "
+            "however many processes it starts). It is the throughput on idle cores estimated "
+            "from CPU time: min(jobs, cores) x the per-frame CPU time of one job / that of "
+            "the workers (start-up excluded; it is paid once per worker: imports, the database "
+            "through `mgdb.index`, the compiled kernels). Workers run one numba thread each "
+            "when there are as many workers as cores. `--executor dask://HOST:PORT` sends the "
+            "same frames to a Dask cluster (docs/tutorial.md: starting a scheduler and workers)."]
     return out

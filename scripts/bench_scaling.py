@@ -63,19 +63,21 @@ def scaled_database(db: Database, copies: int, seed: int = 0) -> Database:
 
 
 def time_frames(pipe: Pipeline, frames, repeats: int) -> dict:
-    """Median ms per frame (and per stage) of ``pipe.run`` on every frame, after a warm-up."""
+    """Median ms per frame (wall and CPU; per stage: wall) of ``pipe.run``, after a warm-up."""
     for _, masks in frames:
         pipe.run(masks)
-    totals, stages, voxels = [], {}, []
+    totals, cpus, stages, voxels = [], [], {}, []
     for _ in range(repeats):
         for _, masks in frames:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             fr = pipe.run(masks)
             totals.append((time.perf_counter() - t0) * 1e3)
+            cpus.append((time.process_time() - c0) * 1e3)
             voxels.append(fr.fields.get("n_voxels", 0))
             for k, v in fr.timings_ms.items():
                 stages.setdefault(k, []).append(v)
     return {"total_ms": float(statistics.median(totals)),
+            "total_cpu_ms": float(statistics.median(cpus)),
             "match_ms": float(statistics.median(stages.get("match", [0.0]))),
             "stage_median_ms": {k: float(statistics.median(v)) for k, v in stages.items()},
             "voxels_median": int(statistics.median(voxels))}
@@ -121,19 +123,19 @@ def scaling_png(r: dict, out_png: Path) -> Path:
     s = r["scaling"]
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.6))
     vox = [p["voxels_median"] for p in s["pitch"]]
-    a.loglog(vox, [p["total_ms"] for p in s["pitch"]], "o-", label="end to end")
+    a.loglog(vox, [p["total_cpu_ms"] for p in s["pitch"]], "o-", label="end to end (CPU)")
     a.loglog(vox, [p["stage_median_ms"].get("carve", np.nan) for p in s["pitch"]], "s--", label="carve")
     a.loglog(vox, [p["stage_median_ms"].get("thinning", np.nan) for p in s["pitch"]], "^--",
              label="thinning")
     for p, v in zip(s["pitch"], vox):
-        a.annotate(f"{100 * p['pitch_m']:g} cm", (v, p["total_ms"]), textcoords="offset points",
+        a.annotate(f"{100 * p['pitch_m']:g} cm", (v, p["total_cpu_ms"]), textcoords="offset points",
                    xytext=(4, 4), fontsize=8)
     a.set_xlabel("voxels in the hull (median)")
     a.set_ylabel("ms per frame (median)")
     a.set_title("voxel pitch (shipped MGDB)")
     a.legend(fontsize=8)
     n = [d["graphs"] for d in s["db"]]
-    b.loglog(n, [d["total_ms"] for d in s["db"]], "o-", label="end to end")
+    b.loglog(n, [d["total_cpu_ms"] for d in s["db"]], "o-", label="end to end (CPU)")
     b.loglog(n, [d["match_ms"] for d in s["db"]], "s--", label="match")
     b.set_xlabel("graphs in the MGDB")
     b.set_title("database size (2 cm)")
@@ -156,17 +158,21 @@ def scaling_markdown(r: dict, png: str | None = None) -> list[str]:
            f"Time per frame, end to end on one core from masks in memory (median of {s['frames']} "
            f"library frames x {s['repeats']}), against the voxel pitch (shipped MGDB) and against "
            "the database size (2 cm; subsets of the shipped MGDB, and the shipped one with nine "
-           "jittered copies of every graph, `scripts/bench_scaling.py`):", "",
-           "| pitch (cm) | voxels (median) | carve (ms) | thinning (ms) | match (ms) | total (ms) | set-up (s) |",
-           "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+           "jittered copies of every graph, `scripts/bench_scaling.py`). Stages are wall time; "
+           "the total is given as CPU time too, the steadier figure on a shared machine (the "
+           "process is pinned to one core, so its compiled kernels' threads share that core):", "",
+           "| pitch (cm) | voxels (median) | carve (ms) | thinning (ms) | match (ms) | total (ms) "
+           "| total, CPU (ms) | set-up (s) |",
+           "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for p in s["pitch"]:
         st = p["stage_median_ms"]
         out.append(f"| {100 * p['pitch_m']:g} | {p['voxels_median']:,} | {st.get('carve', 0):.2f} | "
                    f"{st.get('thinning', 0):.2f} | {p['match_ms']:.2f} | {p['total_ms']:.2f} | "
-                   f"{p['setup_s']:.1f} |")
-    out += ["", "| graphs | match (ms) | total (ms) |", "| ---: | ---: | ---: |"]
+                   f"{p['total_cpu_ms']:.2f} | {p['setup_s']:.1f} |")
+    out += ["", "| graphs | match (ms) | total (ms) | total, CPU (ms) |", "| ---: | ---: | ---: | ---: |"]
     for d in s["db"]:
-        out.append(f"| {d['graphs']:,} | {d['match_ms']:.2f} | {d['total_ms']:.2f} |")
+        out.append(f"| {d['graphs']:,} | {d['match_ms']:.2f} | {d['total_ms']:.2f} | "
+                   f"{d['total_cpu_ms']:.2f} |")
     if png:
         out += ["", f"![time per frame vs pitch and database size]({png})"]
     return out

@@ -53,6 +53,7 @@ def _run_cli(setup, out, *extra) -> int:
                    "--quiet", *extra])
 
 
+@pytest.mark.slow  # two CLI runs, two spawned workers that each load the database
 def test_jobs_2_writes_the_result_of_jobs_1(setup, tmp_path, capsys):
     rc1 = _run_cli(setup, tmp_path / "one.json", "--jobs", "1")
     rc2 = _run_cli(setup, tmp_path / "two.json", "--jobs", "2")
@@ -81,6 +82,8 @@ def test_jobs_progress_counts_and_figures_from_workers(setup):
     assert sorted(f.frame for f in shown) == [0, 1]
     assert all(f.skeleton is not None and f.skeleton.volume.n_voxels > 0 for f in shown)
     assert all(f.skeleton is None for f in res.frames)
+    serial = estimate_capture(cap, db, PipelineConfig(), frames=[0, 1, 4])
+    assert _strip(res.to_json_dict()) == _strip(serial.to_json_dict())
 
 
 def test_dask_local_cluster_gives_the_local_result(setup):

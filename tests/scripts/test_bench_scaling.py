@@ -44,11 +44,13 @@ def test_scaled_copies_are_jittered_within_bounds_originals_untouched(load_scrip
 def _report():
     stages = {"carve": 5.0, "thinning": 2.0, "match": 1.0}
     return {"scaling": {"frames": 8, "repeats": 2,
-                        "pitch": [{"pitch_m": p, "voxels_median": v, "total_ms": t, "match_ms": 1.0,
+                        "pitch": [{"pitch_m": p, "voxels_median": v, "total_ms": t, "total_cpu_ms": t / 2,
+                                   "match_ms": 1.0,
                                    "setup_s": 1.0, "stage_median_ms": stages}
                                   for p, v, t in ((0.02, 4000, 30.0), (0.015, 9500, 60.0),
                                                   (0.01, 32000, 200.0))],
-                        "db": [{"graphs": n, "match_ms": m, "total_ms": 28 + m, "stage_median_ms": {}}
+                        "db": [{"graphs": n, "match_ms": m, "total_ms": 28 + m, "total_cpu_ms": 20 + m,
+                                "stage_median_ms": {}}
                                for n, m in ((23, 0.5), (1000, 1.5), (4715, 2.0), (47150, 9.0))]},
             "decode": {"decoder": "pyspng", "pil_ms": 12.0, "ours_ms": 4.0, "speedup": 3.0,
                        "pil_cpu_ms": 12.0, "ours_cpu_ms": 4.0},
@@ -68,8 +70,8 @@ def test_report_tables_and_log_log_png(tmp_path, load_script):
     bs, bp = load_script("bench_scaling"), load_script("bench_parallel")
     r = _report()
     md = bs.scaling_markdown(r, "figures/scaling.png")
-    assert "| 1.5 | 9,500 | 5.00 | 2.00 | 1.00 | 60.00 | 1.0 |" in md
-    assert "| 47,150 | 9.00 | 37.00 |" in md and md[-1].endswith("(figures/scaling.png)")
+    assert "| 1.5 | 9,500 | 5.00 | 2.00 | 1.00 | 60.00 | 30.00 | 1.0 |" in md
+    assert "| 47,150 | 9.00 | 37.00 | 29.00 |" in md and md[-1].endswith("(figures/scaling.png)")
     png = bs.scaling_png(r, tmp_path / "fig" / "scaling.png")
     assert Image.open(png).size[0] > 500
     par = bp.parallel_markdown(r)
