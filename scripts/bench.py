@@ -284,9 +284,10 @@ def markdown_report(r: dict) -> str:
                 f"{100 * mm['db1000_never_searched_fraction']:.0f} %; worst 1,000-graph query "
                 f"{mm['db1000_query_max_s'] * 1e3:.1f} ms; an input with {mm['whiskers_nodes']} branches "
                 f"(whiskers) against a body model: {mm['whiskers_ged_s'] * 1e3:.2f} ms."]
-    out += parallel_markdown(r) + scaling_markdown(r, SCALING_PNG if "scaling" in r else None)
+    out += parallel_markdown(r)
     out += accuracy_section(ACCURACY_JSON)
-    out += ["", "Raw numbers: `python scripts/bench.py --json FILE`.", ""]
+    out += ["", "Raw numbers: `python scripts/bench.py --json FILE`."]
+    out += scaling_markdown(r, SCALING_PNG if "scaling" in r else None) + [""]
     return "\n".join(out)
 
 
