@@ -124,7 +124,7 @@ def test_parse_executor():
 def test_parallel_needs_paths(setup):
     class InMemory:
         rig = studio8()
-        frames = [0]
+        frames = [0, 1]
 
         def masks(self, frame, source="auto"):
             return open_capture(setup / "cap").masks(frame)
