@@ -86,6 +86,17 @@ def test_jobs_progress_counts_and_figures_from_workers(setup):
     assert _strip(res.to_json_dict()) == _strip(serial.to_json_dict())
 
 
+@pytest.mark.slow  # body mode: calibration, then a body fit per frame
+def test_body_mode_untracked_in_parallel_and_tracked_in_order(setup):
+    cap, db = open_capture(setup / "cap"), load_database(setup / "db")
+    cfg = PipelineConfig(joint_mode="body")
+    for track in (False, True):
+        serial = estimate_capture(cap, db, cfg, frames=[0, 1, 2], track=track)
+        two = estimate_capture(cap, db, cfg, frames=[0, 1, 2], track=track, jobs=2)
+        assert two.tracked == serial.tracked == track
+        assert _strip(two.to_json_dict()) == _strip(serial.to_json_dict())
+
+
 def test_dask_local_cluster_gives_the_local_result(setup):
     distributed = pytest.importorskip("distributed")
     cap, db = open_capture(setup / "cap"), load_database(setup / "db")

@@ -11,6 +11,7 @@ RESULT.json it writes (docs/formats.md).
 from __future__ import annotations
 
 import dataclasses
+import pickle
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -290,8 +291,9 @@ def _worker_pipeline(job: FrameJob):
 
 def run_frame_job(job: FrameJob, frame: int) -> FrameResult:
     """:func:`estimate_frame` in a worker: the capture and database are opened once per worker."""
-    capture, pipe = worker_cached(dataclasses.replace(job, keep_skeleton=False),
-                                  partial(_worker_pipeline, job))
+    # keyed by the pickled job: a config holding an array (bounds) is not hashable
+    key = pickle.dumps(dataclasses.replace(job, keep_skeleton=False))
+    capture, pipe = worker_cached(key, partial(_worker_pipeline, job))
     fr = estimate_frame(pipe, capture, frame, job.source)
     return fr if job.keep_skeleton and fr.ok else dataclasses.replace(fr, skeleton=None)
 
