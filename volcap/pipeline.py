@@ -21,8 +21,8 @@ from dataclasses import dataclass, field
 import networkx as nx
 import numpy as np
 
+from volcap import lazy
 from volcap.body.fit import BodyFitParams
-from volcap.body.frame import body_fields, fit_frame
 from volcap.body.skeleton import BodyDims
 from volcap.body.tracking import Tracker
 from volcap.hull.carving import Carver
@@ -35,6 +35,10 @@ from volcap.matching.graph import skeleton_graph
 from volcap.skeleton.morphology import cleanup as _cleanup
 from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume
 from volcap.volume import Volume
+
+# Only joint_mode="body" fits the body; its module needs scipy.spatial (0.5-1 s to
+# import), which the paper's polyline joints never use.
+body_frame = lazy.module("volcap.body.frame")
 
 __all__ = ["PipelineConfig", "SkeletonResult", "FrameResult", "Pipeline", "skeleton_stages",
            "estimate_graph", "check_k3", "empty_hull_reason", "views_at_image_border"]
@@ -447,18 +451,18 @@ class Pipeline:
         to ``polyline``)."""
         joints = {n: np.asarray(p, float) for n, p in polyline.items()}
         start = tracker.predict(frame) if tracker is not None else None
-        fit, n = fit_frame(res.skeleton, res.graph, labels, joints, self.dims, self.config.body,
-                           start=start, hypotheses=start is None)
+        fit, n = body_frame.fit_frame(res.skeleton, res.graph, labels, joints, self.dims,
+                                      self.config.body, start=start, hypotheses=start is None)
         recovered = False
         if start is not None and tracker.needs_recovery(fit):
-            fit2, n2 = fit_frame(res.skeleton, res.graph, labels, joints, self.dims,
-                                 self.config.body)
+            fit2, n2 = body_frame.fit_frame(res.skeleton, res.graph, labels, joints, self.dims,
+                                            self.config.body)
             n += n2
             recovered = fit2.cost < fit.cost
             fit = fit2 if recovered else fit
         if tracker is not None:
             tracker.update(frame, fit)
-        out = body_fields(fit)
+        out = body_frame.body_fields(fit)
         out["joint_mode"] = "body"
         out["fits"] = n
         out["tracked"] = start is not None

@@ -17,13 +17,60 @@ import os
 import sys
 from collections.abc import Sequence
 
+from volcap import lazy
 from volcap.errors import VolcapError
 
-__all__ = ["CLIError", "build_parser", "dispatch"]
+__all__ = ["CLIError", "NoBar", "build_parser", "dispatch", "progress_bar"]
+
+# tqdm (0.1-0.3 s to import: it reads its version through importlib.metadata) is
+# imported only when a bar is drawn, so `--quiet` and logs do not pay for it.
+tqdm = lazy.module("tqdm")
 
 
 class CLIError(VolcapError):
     """An error whose message is shown to the user as one line (exit code 2)."""
+
+
+class NoBar:
+    """The part of a tqdm bar the commands use, doing nothing (no terminal or ``--quiet``)."""
+
+    def __enter__(self) -> "NoBar":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        return None
+
+    def update(self, n: int = 1) -> None:
+        """Ignore ``n`` more done units."""
+
+    def set_postfix(self, **fields) -> None:
+        """Ignore the counts shown after the bar."""
+
+
+def progress_bar(total: int | None, desc: str, unit: str, quiet: bool = False, file=None):
+    """A tqdm bar on ``file`` (default stderr) if it is a terminal and not ``quiet``.
+
+    Parameters
+    ----------
+    total : int or None
+        Number of units, if known.
+    desc, unit : str
+        tqdm's label and unit name.
+    quiet : bool
+        Never draw (``--quiet``).
+    file : file object, optional
+        Where the bar goes (default ``sys.stderr``).
+
+    Returns
+    -------
+    tqdm.tqdm or NoBar
+        A context manager with ``update`` and ``set_postfix``. Off a terminal tqdm is
+        not even imported, so a log file gets no carriage-return lines.
+    """
+    file = sys.stderr if file is None else file
+    if quiet or not (hasattr(file, "isatty") and file.isatty()):
+        return NoBar()
+    return tqdm.tqdm(total=total, desc=desc, unit=unit, file=file)
 
 
 def _chosen(argv: Sequence[str], commands: dict[str, str]) -> str | None:

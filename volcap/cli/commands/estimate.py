@@ -13,10 +13,8 @@ import json
 import sys
 from pathlib import Path
 
-from tqdm import tqdm
-
 from volcap.body.skeleton import read_body
-from volcap.cli.tools import CLIError
+from volcap.cli.tools import CLIError, progress_bar
 from volcap.defaults import default_mgdb
 from volcap.estimate import estimate_capture
 from volcap.io.atomic import atomic_write_text
@@ -104,9 +102,7 @@ def run(args) -> int:
         if fr.ok:
             _figures(fig_dir, fr, db, args.ply)
 
-    # disable=None: tqdm draws only on a terminal, so logs get no carriage-return lines
-    with tqdm(total=len(frames), desc="estimate", unit="frame", file=sys.stderr,
-              disable=True if args.quiet else None) as bar:
+    with progress_bar(len(frames), "estimate", "frame", quiet=args.quiet) as bar:
         def progress(done: int, total: int, failed: int) -> None:
             bar.update(1)
             bar.set_postfix(ok=done - failed, failed=failed)
