@@ -27,6 +27,13 @@ HEAVY_OPTIONAL = frozenset({"open3d", "pyrender", "OpenGL", "textual", "dask", "
 FUNCTION_LEVEL_ALLOWED: dict[tuple[str, str], str] = {}
 MAX_FUNCTION_LEVEL_INTERNAL = 5
 
+#: Project modules loaded on first use through ``lazy.module("...")`` (volcap/lazy.py):
+#: (file, module) -> reason. Counted as an import by every other rule.
+LAZY_PROJECT_MODULES: dict[tuple[str, str], str] = {
+    ("volcap/pipeline.py", "volcap.body.frame"):
+        "only joint_mode='body' fits the body; the module imports scipy.spatial (0.5-1 s)",
+}
+
 MAX_TOP_LEVEL_MODULES = 12
 MAX_LINES = 600
 
@@ -54,6 +61,7 @@ class Import:
     name: str | None      # the imported name of ``from a.b import name``, else None
     in_function: bool
     type_checking: bool   # under ``if TYPE_CHECKING:`` (never executed)
+    lazy: bool = False    # ``lazy.module("a.b")``: imported on first attribute access
 
 
 @dataclass(frozen=True)
@@ -110,6 +118,16 @@ def _is_type_checking(test: ast.expr) -> bool:
         isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
 
 
+def _lazy_module(node: ast.AST) -> str | None:
+    """The module named by a ``lazy.module("a.b")`` call (volcap/lazy.py), else None."""
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) \
+            and node.func.attr == "module" and isinstance(node.func.value, ast.Name) \
+            and node.func.value.id == "lazy" and node.args \
+            and isinstance(node.args[0], ast.Constant) and isinstance(node.args[0].value, str):
+        return node.args[0].value
+    return None
+
+
 def _walk(node: ast.AST, in_function=False, type_checking=False):
     """Yield ``(node, in_function, type_checking)`` for every node below ``node``."""
     for child in ast.iter_child_nodes(node):
@@ -136,6 +154,8 @@ def imports() -> tuple[Import, ...]:
                     sub = f"{module}.{alias.name}"
                     target = sub if sub in mods else module
                     out.append(Import(src.rel, node.lineno, module, target, alias.name, in_fn, tc))
+            elif (lazy := _lazy_module(node)) is not None:
+                out.append(Import(src.rel, node.lineno, lazy, lazy, None, in_fn, tc, lazy=True))
     return tuple(out)
 
 
@@ -300,6 +320,32 @@ def test_no_tracker_numbers_in_code():
                      + "\n".join(bad))
 
 
+def test_lazy_modules_are_bound_at_module_level_and_project_ones_listed():
+    """``lazy.module`` is the one deferred-import mechanism: bound at the top of a module
+    (a function-level call would be a deferred import in disguise), and a project
+    module loaded that way is listed in LAZY_PROJECT_MODULES with its reason."""
+    bad = []
+    for imp in imports():
+        if not imp.lazy:
+            continue
+        if imp.in_function:
+            bad.append(_where(imp) + "  (bind lazy.module(...) at module level)")
+        if _is_project(imp.module) and (imp.file, imp.module) not in LAZY_PROJECT_MODULES:
+            bad.append(_where(imp) + "  (project module: import it, or list it with a reason)")
+    listed = {(i.file, i.module) for i in imports() if i.lazy}
+    bad += [f"{f}: lazy {m} listed but not used" for f, m in LAZY_PROJECT_MODULES
+            if (f, m) not in listed]
+    assert not bad, "lazy.module calls:\n" + "\n".join(bad)
+
+
+def test_kernels_take_numba_from_volcap_jit():
+    """Every compiled kernel gets ``njit`` from volcap.jit, which preloads scipy's BLAS
+    tables first (else the first kernel a process runs imports all of scipy.linalg)."""
+    bad = [_where(i) for i in imports() if i.module.split(".")[0] == "numba"
+           and i.file.startswith("volcap/") and i.file != "volcap/jit.py"]
+    assert not bad, "import numba through volcap.jit:\n" + "\n".join(bad)
+
+
 # ------------------------------------------------------------ the checks can fail
 def test_the_rules_see_a_cycle_a_private_import_and_a_deferred_import(tmp_path):
     """The helpers on known bad code: resolution, cycles, private names, functions."""
@@ -322,6 +368,9 @@ def test_the_rules_see_a_cycle_a_private_import_and_a_deferred_import(tmp_path):
     assert not TRACKER.search("tissue 3") and not TRACKER.search("section 2.3")
     assert _tracker_number("as in gh-115634") and not _tracker_number(
         "(https://github.com/python/cpython/issues/115634)")
+    lazy_calls = [_lazy_module(n) for n in ast.walk(ast.parse(
+        'nd = lazy.module("scipy.ndimage")\nx = module("json")\ny = lazy.module(name)\n'))]
+    assert [m for m in lazy_calls if m] == ["scipy.ndimage"]
     assert find_cycles({"a": ["b"], "b": ["c"], "c": ["a"], "d": ["a"]}) == [["a", "b", "c", "a"]]
     assert find_cycles({"a": ["b", "c"], "b": ["c"], "c": []}) == []
     assert PLACEHOLDER.match("Placeholder.") and PLACEHOLDER.match("TODO")

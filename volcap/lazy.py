@@ -18,15 +18,23 @@ taken branch needs (``scipy.ndimage`` for 6- or 18-connected morphology and
 background subtraction from colour images): the name is bound at the top of
 the importing module, and the import happens when an attribute is first read,
 so a command that never takes the branch does not pay for it.
+
+:func:`preload_extension` loads one compiled submodule without its package's
+``__init__``: numba checks for BLAS by importing ``scipy.linalg.cython_blas``
+the first time any kernel runs, which would otherwise import all of
+``scipy.linalg`` (0.3-0.5 s) for two tables of function pointers.
 """
 
 from __future__ import annotations
 
 import importlib
+import importlib.machinery
+import importlib.util
 import sys
 from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
 
-__all__ = ["attach", "module"]
+__all__ = ["attach", "module", "preload_extension"]
 
 
 def attach(package: str, exports: Mapping[str, Sequence[str]]
@@ -105,3 +113,67 @@ def module(name: str) -> object:
     '[1]'
     """
     return _LazyModule(name)
+
+
+def preload_extension(name: str) -> bool:
+    """Import the compiled module ``name`` without running its package's ``__init__``.
+
+    ``import a.b.c`` runs ``a/b/__init__.py`` first. For a compiled (C, Cython)
+    module that needs nothing from its package, such as ``scipy.linalg.cython_blas``
+    (a table of BLAS function pointers), this loads the module file directly and
+    registers it in ``sys.modules``, where a later ``import a.b.c``, ``from a.b
+    import c`` or a C-level import finds it. ``a`` itself is imported (to find
+    the file). If ``a.b`` is imported later, it works as usual; only the
+    attribute ``a.b.c`` is not set until something imports ``a.b.c`` by name.
+
+    Parameters
+    ----------
+    name : str
+        Absolute name of an extension module, at least two levels deep.
+
+    Returns
+    -------
+    bool
+        True if the module is now in ``sys.modules`` (loaded here or before);
+        False if it was not found or failed to load (nothing is changed, and a
+        normal import will then do what it always does).
+
+    Examples
+    --------
+    >>> preload_extension("_json_not_a_package")
+    False
+    >>> preload_extension("json.no_such_module")
+    False
+    """
+    if name in sys.modules:
+        return True
+    package, _, leaf = name.rpartition(".")
+    if not package:
+        return False
+    if package in sys.modules:
+        where = getattr(sys.modules[package], "__path__", None)
+    else:
+        try:
+            spec = importlib.util.find_spec(package)  # imports package's parents only
+        except (ImportError, ValueError):
+            return False
+        where = spec.submodule_search_locations if spec is not None else None
+    for folder in where or ():
+        for suffix in importlib.machinery.EXTENSION_SUFFIXES:
+            path = Path(folder) / (leaf + suffix)
+            if path.is_file():
+                return _load_extension(name, path)
+    return False
+
+
+def _load_extension(name: str, path: Path) -> bool:
+    loader = importlib.machinery.ExtensionFileLoader(name, str(path))
+    spec = importlib.util.spec_from_file_location(name, path, loader=loader)
+    try:
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = mod
+        loader.exec_module(mod)
+    except Exception:  # noqa: BLE001 - any failure leaves the normal import to try
+        sys.modules.pop(name, None)
+        return False
+    return True

@@ -8,7 +8,8 @@ of :func:`volcap.body.skeleton.clamp_pose`, all in one numba call per start pose
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from volcap.jit import njit
 
 
 @njit(cache=True)

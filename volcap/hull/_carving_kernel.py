@@ -13,7 +13,8 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-from numba import njit, prange
+
+from volcap.jit import njit, prange
 
 # numba probes TBB first and warns when the system's TBB is too old; it then falls
 # back to another threading layer, which is all we need.

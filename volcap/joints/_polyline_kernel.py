@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from volcap.jit import njit
 
-@numba.njit(cache=True)
+
+@njit(cache=True)
 def line_costs(pts, w):  # pragma: no cover - compiled
     """C[a, b] = sum over a < j < b of w_j * (squared distance of p_j to the line a-b).
 

@@ -23,7 +23,8 @@ uses that exact pair cost, so they stay admissible with ``k3 > 0``.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from volcap.jit import njit
 
 EDGE_COST = 0.1
 _BIG = 1e18

@@ -10,7 +10,8 @@ each component's first voxel, as scipy numbers them, so the two agree exactly
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from volcap.jit import njit
 
 
 @njit(cache=True)

@@ -12,7 +12,8 @@ operations, with no 2^26 lookup table to build or ship.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from volcap.jit import njit
 
 FULL = (1 << 27) - 1
 CENTER = 1 << 13

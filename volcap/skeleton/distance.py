@@ -11,7 +11,8 @@ Roerdink and Hesselink (2000) in numba, on the occupied bounding box only.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from volcap.jit import njit
 
 __all__ = ["squared_edt", "occupied_box", "padded_box"]
 
