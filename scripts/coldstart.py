@@ -15,13 +15,16 @@ table of whole-command wall times:
 (``$VOLCAP_CACHE_DIR``, a temporary directory here), so the index and the
 tables are rebuilt; "second" is the median of ``--repeat`` runs with both in
 place. The numba kernels' own cache (``__pycache__``) is warm in both: it is
-built once per installation. The database directory gets an index and a lock
-file: pass a copy. ``--db`` may be given several times (e.g. the shipped
-database and a larger one); each gets its rows. ``--scale N`` also measures,
-for each ``--db``, a database of its graphs N + 1 times over (copies under
-the ids ``c1-<id>`` ... ``cN-<id>``, built in a temporary directory): the
-database is growing to 10,000-30,000 graphs and the second run must not grow
-with it.
+built once per installation. So is Python's bytecode of the project's modules:
+the script compiles it first (``compileall``, as ``pip install`` does), because
+with ``PYTHONDONTWRITEBYTECODE`` set (as on some shared machines) every run
+would otherwise compile all of volcap from source (0.2-0.4 s). The database
+directory gets an index and a lock file: pass a copy. ``--db`` may be given
+several times (e.g. the shipped database and a larger one); each gets its rows.
+``--scale N`` also measures, for each ``--db``, a database of its graphs N + 1
+times over (copies under the ids ``c1-<id>`` ... ``cN-<id>``, built in a
+temporary directory): the database is growing to 10,000-30,000 graphs and the
+second run must not grow with it.
 
 Usage::
 
@@ -35,6 +38,7 @@ table, up to the ``END`` marker line; the notes after that line are kept.
 from __future__ import annotations
 
 import argparse
+import compileall
 import os
 import re
 import resource
@@ -144,6 +148,8 @@ def main(argv=None) -> int:
     ap.add_argument("--write", metavar="MD", type=Path, default=None,
                     help="replace the Cold start section of this Markdown file")
     args = ap.parse_args(argv)
+    for package in ("volcap", "mgdb_tools", "synth"):
+        compileall.compile_dir(str(REPO / package), quiet=1)
     rows = []
     loads = []
     big = tempfile.TemporaryDirectory(prefix="coldstart-db-")
@@ -152,6 +158,7 @@ def main(argv=None) -> int:
         dbs += [scaled_copy(db, Path(big.name) / f"db{i}", args.scale)
                 for i, db in enumerate(args.db)]
     for db in dbs:
+        load0 = os.getloadavg()[0]
         n = sum(1 for _ in (db / "graphs").glob("*.yaml"))
         with tempfile.TemporaryDirectory(prefix="coldstart-") as tmp:
             work = Path(tmp)
@@ -168,15 +175,16 @@ def main(argv=None) -> int:
                 rows.append((name, n, first, second, imp))
                 print(f"{name}, {n} graphs: first {first[0]:.2f} s, second {second[0]:.2f} s, "
                       f"imports {imp[0]:.2f} s (wall)", file=sys.stderr)
-        loads.append(" ".join(f"{x:.1f}" for x in os.getloadavg()))
+        loads.append(f"{load0:.1f} -> {os.getloadavg()[0]:.1f}")
     big.cleanup()
     lines = [HEADING, "",
              f"Written by `python scripts/coldstart.py --db DB [--db DB2] --capture CAPTURE "
              f"--write docs/performance.md` ({date.today().isoformat()}): whole-command wall time "
-             f"of a fresh process, {os.cpu_count()} CPUs, load average "
-             f"{'; '.join(loads)} when each database finished. First run: without "
+             f"of a fresh process, {os.cpu_count()} CPUs, 1-minute load average "
+             f"{'; '.join(loads)} (start -> end of each database). First run: without "
              f"`mgdb.index` and with an empty carving-table cache (every YAML file parsed "
-             f"with libyaml, the index and the tables written); second run: median of "
+             f"with libyaml, the index and the tables written; numba's kernel cache and "
+             f"Python's bytecode warm in both); second run: median of "
              f"{args.repeat} with both. \"imports alone\" is `python -c 'import ...'` of the "
              f"command's modules (numpy, numba, networkx, textual): the floor of the second "
              f"run.", "",
