@@ -346,6 +346,30 @@ def test_kernels_take_numba_from_volcap_jit():
     assert not bad, "import numba through volcap.jit:\n" + "\n".join(bad)
 
 
+def _jit_decorators(tree: ast.AST):
+    """``(line, keywords)`` of every ``@njit``/``@numba.njit``/``@jit`` decorator."""
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for dec in node.decorator_list:
+                call = dec if isinstance(dec, ast.Call) else None
+                f = dec.func if call else dec
+                name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", None)
+                if name in ("njit", "jit"):
+                    yield dec.lineno, {k.arg: k.value for k in (call.keywords if call else [])}
+
+
+def test_every_kernel_is_compiled_once_per_installation():
+    """``cache=True`` on every compiled function: a second process loads the machine code
+    from ``__pycache__`` instead of compiling again (seconds per kernel)."""
+    bad = []
+    for src in sources():
+        for line, kw in _jit_decorators(src.tree):
+            cache = kw.get("cache")
+            if not (isinstance(cache, ast.Constant) and cache.value is True):
+                bad.append(f"{src.rel}:{line}: compiled without cache=True")
+    assert not bad, "\n".join(bad)
+
+
 # ------------------------------------------------------------ the checks can fail
 def test_the_rules_see_a_cycle_a_private_import_and_a_deferred_import(tmp_path):
     """The helpers on known bad code: resolution, cycles, private names, functions."""
@@ -371,6 +395,10 @@ def test_the_rules_see_a_cycle_a_private_import_and_a_deferred_import(tmp_path):
     lazy_calls = [_lazy_module(n) for n in ast.walk(ast.parse(
         'nd = lazy.module("scipy.ndimage")\nx = module("json")\ny = lazy.module(name)\n'))]
     assert [m for m in lazy_calls if m] == ["scipy.ndimage"]
+    jitted = ast.parse("@njit\ndef a(): pass\n@njit(cache=True)\ndef b(): pass\n"
+                       "@numba.njit(parallel=True)\ndef c(): pass\n@other\ndef d(): pass\n")
+    assert [(line, sorted(kw)) for line, kw in _jit_decorators(jitted)] == [
+        (1, []), (3, ["cache"]), (5, ["parallel"])]
     assert find_cycles({"a": ["b"], "b": ["c"], "c": ["a"], "d": ["a"]}) == [["a", "b", "c", "a"]]
     assert find_cycles({"a": ["b", "c"], "b": ["c"], "c": []}) == []
     assert PLACEHOLDER.match("Placeholder.") and PLACEHOLDER.match("TODO")
