@@ -120,6 +120,20 @@ def scaled_copy(db: Path, out: Path, copies: int) -> Path:
     return out
 
 
+def replace_section(old: str, section: str) -> str:
+    """``old`` with its Cold start section (``HEADING`` up to the ``END`` line) replaced.
+
+    What comes before the heading and the notes after ``END`` are kept; a file
+    without the section gets it at the end.
+    """
+    head, _, rest = old.partition(HEADING)
+    notes = rest.partition(END)[2] if END in rest else ""
+    text = (head.rstrip("\n") + "\n\n" if head.strip() else "") + section
+    if notes.strip():
+        text += "\n" + notes.lstrip("\n")
+    return text
+
+
 def commands(db: Path, capture: Path, work: Path) -> dict:
     """name -> (argv of the command, argv importing only its modules)."""
     py = sys.executable
@@ -198,12 +212,7 @@ def main(argv=None) -> int:
     print(section)
     if args.write:
         old = args.write.read_text(encoding="utf-8") if args.write.is_file() else ""
-        head, _, rest = old.partition(HEADING)
-        notes = rest.partition(END)[2] if END in rest else ""
-        text = (head.rstrip("\n") + "\n\n" if head.strip() else "") + section
-        if notes.strip():
-            text += "\n" + notes.lstrip("\n")
-        atomic_write_text(args.write, text)
+        atomic_write_text(args.write, replace_section(old, section))
         print(f"wrote {args.write}", file=sys.stderr)
     return 0
 
