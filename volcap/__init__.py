@@ -33,8 +33,8 @@ Flat modules: :mod:`volcap.pipeline` (the whole frame, :class:`Pipeline`),
 :mod:`volcap.volume` (the occupancy grid record), :mod:`volcap.labels` (Table 1),
 :mod:`volcap.estimate` (a capture's frames, :func:`~volcap.estimate.estimate_capture`),
 :mod:`volcap.plots` (Fig. 9/10 style figures), :mod:`volcap.defaults`,
-:mod:`volcap.errors`, :mod:`volcap.lazy`. docs/overview.md draws the
-data passed between them.
+:mod:`volcap.errors`, :mod:`volcap.lazy`, :mod:`volcap.jit` (numba's ``njit`` for
+the compiled kernels). docs/overview.md draws the data passed between them.
 
 The names below are imported from their defining modules on first use
 (:mod:`volcap.lazy`), so ``import volcap`` itself stays light. Inside the package,
