@@ -123,8 +123,9 @@ def preload_extension(name: str) -> bool:
     (a table of BLAS function pointers), this loads the module file directly and
     registers it in ``sys.modules``, where a later ``import a.b.c``, ``from a.b
     import c`` or a C-level import finds it. ``a`` itself is imported (to find
-    the file). If ``a.b`` is imported later, it works as usual; only the
-    attribute ``a.b.c`` is not set until something imports ``a.b.c`` by name.
+    the file). If ``a.b`` is imported later, it works as usual, except that
+    the attribute ``a.b.c`` is not set on it (``from a.b import c`` and
+    ``import a.b.c as c`` still find the module).
 
     Parameters
     ----------
