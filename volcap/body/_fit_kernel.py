@@ -19,7 +19,8 @@ per pair of its 38 parameters.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from volcap.jit import njit
 
 from volcap.body._pose_kernel import apply_step, capsule_axes, clamp_all, fk_kernel
 
