@@ -8,7 +8,7 @@ used inside the fit's Levenberg-Marquardt (:mod:`volcap.body._fit_kernel`).
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from volcap.jit import njit
 
 
 @njit(cache=True)
