@@ -60,7 +60,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--joints", choices=("body", "polyline"), default="polyline",
                    help="polyline: the paper's polyline joints, _a/_b (default); body: the "
                         "articulated body fitted to the labelled hull, all 20 joints with _l/_r "
-                        "sides (its facing is wrong in about 1 frame in 5: docs/joints.md)")
+                        "sides (about 1 limb in 12 on the wrong side, extremities less accurate than "
+                        "polyline's: docs/accuracy.md)")
     p.add_argument("--body", metavar="BODY.yaml", default=None,
                    help="the subject's body (from `volcap calibrate`); default: calibrate from "
                         "up to 24 of the selected frames first")
