@@ -257,7 +257,8 @@ def body_fields(fit: FitResult) -> dict:
     where :attr:`FitResult.tips` has one, else the capsule end), ``angles``
     (degrees), ``confidence`` (0-1 per
     joint), ``residual_m`` (RMS of the data residuals), ``sides`` (A/B label ->
-    l/r), and ``pose``: ``root_m`` and ``rotations``, bone name -> quaternion
+    l/r), ``surface_tips`` (the extremities given as surface tips: the skeleton of
+    ``pose`` ends at the capsule ends instead), and ``pose``: ``root_m`` and ``rotations``, bone name -> quaternion
     ``[w, x, y, z]`` of that bone's rotation in its parent bone's frame (``root``:
     the body frame in the world; rest offsets from the ``body`` record).
     """
@@ -275,6 +276,7 @@ def body_fields(fit: FitResult) -> dict:
         "confidence": {n: float(fit.confidence[i]) for i, n in enumerate(JOINTS)},
         "residual_m": round(float(fit.rms_m), 5),
         "sides": dict(fit.sides),
+        "surface_tips": sorted(fit.tips),
         "pose": {"root_m": [round(float(v), 5) for v in fit.pose.root_m], "rotations": rots,
                  "parents": {n: (JOINTS[PARENT[i]] if PARENT[i] >= 0 else None)
                              for i, n in enumerate(JOINTS)}},
