@@ -2,36 +2,22 @@
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-from pathlib import Path
-
 import pytest
 
-import volcap
-
-ROOT = Path(volcap.__file__).resolve().parent.parent
-
-
-def _run(code: str) -> dict:
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
-                         env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
-    assert out.returncode == 0, out.stderr
-    return json.loads(out.stdout.strip().splitlines()[-1])
+from tests.fixtures.subprocess_json import run_json
 
 
 def test_running_a_kernel_does_not_import_scipy_linalg():
     # the squared EDT of a 3x3x3 block: centre voxel 2 away from the outside (4 squared)
-    got = _run("import json, sys\n"
-               "import numpy as np\n"
-               "from volcap.skeleton.distance import squared_edt\n"
-               "occ = np.zeros((5, 5, 5), bool); occ[1:4, 1:4, 1:4] = True\n"
-               "d = squared_edt(occ, method='window')\n"
-               "print(json.dumps([int(d[2, 2, 2]), int(d[1, 1, 1]),\n"
-               "                  'numba.np.arraymath' in sys.modules,\n"
-               "                  'scipy.linalg' in sys.modules,\n"
-               "                  'scipy.linalg.cython_blas' in sys.modules]))")
+    got = run_json("import json, sys\n"
+                   "import numpy as np\n"
+                   "from volcap.skeleton.distance import squared_edt\n"
+                   "occ = np.zeros((5, 5, 5), bool); occ[1:4, 1:4, 1:4] = True\n"
+                   "d = squared_edt(occ, method='window')\n"
+                   "print(json.dumps([int(d[2, 2, 2]), int(d[1, 1, 1]),\n"
+                   "                  'numba.np.arraymath' in sys.modules,\n"
+                   "                  'scipy.linalg' in sys.modules,\n"
+                   "                  'scipy.linalg.cython_blas' in sys.modules]))")
     assert got == [4, 1, True, False, True]
 
 
@@ -39,17 +25,17 @@ def test_running_a_kernel_does_not_import_scipy_linalg():
 def test_linear_algebra_in_a_kernel_still_binds_scipy_lapack():
     # A kernel compiled after the preload calls LAPACK (solve, eigh) and BLAS (@)
     # through the preloaded tables; numpy gives the reference.
-    got = _run("import json\n"
-               "import numpy as np\n"
-               "from volcap.jit import BLAS_PRELOADED, njit\n"
-               "@njit\n"
-               "def f(a, b):\n"
-               "    w, v = np.linalg.eigh(a @ a.T)\n"
-               "    return np.linalg.solve(a, b), w\n"
-               "a = np.array([[4.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 2.0]])\n"
-               "b = np.array([1.0, 2.0, 3.0])\n"
-               "x, w = f(a, b)\n"
-               "ok = np.allclose(x, np.linalg.solve(a, b)) and "
-               "np.allclose(w, np.linalg.eigvalsh(a @ a.T))\n"
-               "print(json.dumps([BLAS_PRELOADED, bool(ok)]))")
+    got = run_json("import json\n"
+                   "import numpy as np\n"
+                   "from volcap.jit import BLAS_PRELOADED, njit\n"
+                   "@njit\n"
+                   "def f(a, b):\n"
+                   "    w, v = np.linalg.eigh(a @ a.T)\n"
+                   "    return np.linalg.solve(a, b), w\n"
+                   "a = np.array([[4.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 2.0]])\n"
+                   "b = np.array([1.0, 2.0, 3.0])\n"
+                   "x, w = f(a, b)\n"
+                   "ok = np.allclose(x, np.linalg.solve(a, b)) and "
+                   "np.allclose(w, np.linalg.eigvalsh(a @ a.T))\n"
+                   "print(json.dumps([BLAS_PRELOADED, bool(ok)]))")
     assert got == [True, True]

@@ -2,47 +2,35 @@
 
 from __future__ import annotations
 
-import json
-import subprocess
 import sys
-from pathlib import Path
 
-import volcap
+from tests.fixtures.subprocess_json import run_json
 from volcap.lazy import module, preload_extension
-
-ROOT = Path(volcap.__file__).resolve().parent.parent
-
-
-def _run(code: str) -> dict:
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
-                         env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
-    assert out.returncode == 0, out.stderr
-    return json.loads(out.stdout.strip().splitlines()[-1])
 
 
 def test_lazy_module_imports_on_first_attribute():
-    got = _run("import json as j, sys\n"
-               "from volcap.lazy import module\n"
-               "m = module('colorsys')\n"
-               "before = 'colorsys' in sys.modules\n"
-               "v = m.rgb_to_hsv(1.0, 0.0, 0.0)\n"
-               "print(j.dumps([before, 'colorsys' in sys.modules, list(v)]))")
+    got = run_json("import json as j, sys\n"
+                   "from volcap.lazy import module\n"
+                   "m = module('colorsys')\n"
+                   "before = 'colorsys' in sys.modules\n"
+                   "v = m.rgb_to_hsv(1.0, 0.0, 0.0)\n"
+                   "print(j.dumps([before, 'colorsys' in sys.modules, list(v)]))")
     assert got == [False, True, [0.0, 1.0, 1.0]]
     assert "colorsys" in repr(module("colorsys"))
 
 
 def test_preload_extension_loads_the_module_without_its_package():
-    got = _run("import json, sys\n"
-               "from volcap.lazy import preload_extension\n"
-               "ok = preload_extension('scipy.linalg.cython_blas')\n"
-               "pkg_after_preload = 'scipy.linalg' in sys.modules\n"
-               "import scipy.linalg.cython_blas as b\n"
-               "capi = sorted(b.__pyx_capi__)[:1]\n"
-               "again = preload_extension('scipy.linalg.cython_blas')\n"
-               "import scipy.linalg\n"
-               "from scipy.linalg import cython_blas\n"
-               "print(json.dumps([ok, pkg_after_preload, capi != [], again,\n"
-               "                  cython_blas is b, scipy.linalg.norm([3.0, 4.0])]))")
+    got = run_json("import json, sys\n"
+                   "from volcap.lazy import preload_extension\n"
+                   "ok = preload_extension('scipy.linalg.cython_blas')\n"
+                   "pkg_after_preload = 'scipy.linalg' in sys.modules\n"
+                   "import scipy.linalg.cython_blas as b\n"
+                   "capi = sorted(b.__pyx_capi__)[:1]\n"
+                   "again = preload_extension('scipy.linalg.cython_blas')\n"
+                   "import scipy.linalg\n"
+                   "from scipy.linalg import cython_blas\n"
+                   "print(json.dumps([ok, pkg_after_preload, capi != [], again,\n"
+                   "                  cython_blas is b, scipy.linalg.norm([3.0, 4.0])]))")
     assert got == [True, False, True, True, True, 5.0]
 
 
