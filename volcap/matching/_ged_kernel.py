@@ -432,7 +432,7 @@ def model_bounds(q_sorted, vol1, len1, h1, w1, count, sv_t, vol_t, volp_t, len_t
 
 @njit(cache=True)
 def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
-                k, k1, k2, k3, slack, n_edges1, n_edges2, budget):
+                k, k1, k2, k3, slack, budget):
     """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
 
     Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape

@@ -45,6 +45,7 @@ from volcap.matching.index import (
     build_index,
     check_weights,
     graph_arrays,
+    height_weights,
     index_for,
 )
 
@@ -249,10 +250,8 @@ def _model_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
     over the models; the height term only adds to substitutions, so the bound holds
     for any ``k3``.
     """
-    missing = np.isnan(query.hgt)
     return model_bounds(np.sort(query.vol), query.vol, query.length,
-                        np.where(missing, 0.0, query.hgt), np.where(missing, 0.0, index.k3),
-                        *index.bound_columns, index.k1, index.k2, float(query.n_edges),
+                        *height_weights(query.hgt, index.k3), *index.bound_columns, index.k1, index.k2, float(query.n_edges),
                         index.n_edges)
 
 
@@ -328,7 +327,6 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
         costs, rows, assign, n_found, st = scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
-            float(query.n_edges), index.n_edges,
             _UNBOUNDED if max_expanded is None else int(max_expanded))
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])

@@ -23,7 +23,7 @@ import networkx as nx
 import numpy as np
 
 __all__ = ["GraphArrays", "graph_arrays", "check_weights", "MatchIndex", "build_index",
-           "index_from_columns", "index_for"]
+           "index_from_columns", "index_for", "height_weights"]
 
 
 class GraphArrays(NamedTuple):
@@ -151,12 +151,18 @@ class MatchIndex:
         perm = np.argsort(-sizes, kind="stable")
         w = vol.shape[1]
         count = np.array([(sizes > j).sum() for j in range(w)], np.int64)
-        has = ~np.isnan(hgt[perm])
         col = lambda a: np.ascontiguousarray(a[perm].T)
-        volp = np.where(np.arange(w) < sizes[perm][:, None], vol[perm], 1e9)
-        return (count, col(self.sorted_vol), col(vol), np.ascontiguousarray(volp.T),
-                col(length), np.ascontiguousarray(np.where(has, hgt[perm], 0.0).T),
-                np.ascontiguousarray(np.where(has, self.k3, 0.0).T), perm)
+        volp = np.where(np.arange(w) < sizes[:, None], vol, 1e9)
+        h, wt = height_weights(hgt, self.k3)
+        return (count, col(self.sorted_vol), col(vol), col(volp), col(length), col(h), col(wt),
+                perm)
+
+
+def height_weights(hgt: np.ndarray, k3: float) -> tuple[np.ndarray, np.ndarray]:
+    """NaN-free heights and their weights: ``(hgt or 0, k3 or 0)`` where a node has a
+    height or not, so that a pair's height cost is ``min(w1, w2) |h1 - h2|``."""
+    missing = np.isnan(hgt)
+    return np.where(missing, 0.0, hgt), np.where(missing, 0.0, k3)
 
 
 class _Rows(Sequence):
