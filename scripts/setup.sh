@@ -13,6 +13,8 @@ need_pkgs=()
 for p in libosmesa6 libusb-1.0-0 libgl1 libglu1-mesa libspatialindex-dev; do
   dpkg -s "$p" >/dev/null 2>&1 || need_pkgs+=("$p")
 done
+# a C compiler: `volcap kernels --build` compiles the numba kernels ahead of time
+command -v cc >/dev/null 2>&1 || need_pkgs+=(gcc)
 # headless browser for the `volcap view` tests (SETUP_BROWSER=0 skips it)
 if [ "${SETUP_BROWSER:-1}" != 0 ] && ! command -v chromium >/dev/null 2>&1; then
   need_pkgs+=(chromium)
@@ -38,3 +40,9 @@ if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ] || [ scripts/setup.sh -n
   "$VENV/bin/python" -m pip install -q -e ".[test]"
   touch "$stamp"
 fi
+
+# The numba kernels compiled ahead of time, once per installation (about 80 s; a no-op
+# when current): commands then start without importing numba (docs/performance.md).
+# A failure is not fatal: numba compiles the kernels on first use instead.
+"$VENV/bin/python" -m volcap.cli kernels --build --quiet \
+  || echo "setup: warning: ahead-of-time kernels not built; commands start ~1 s slower" >&2

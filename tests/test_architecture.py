@@ -32,6 +32,8 @@ MAX_FUNCTION_LEVEL_INTERNAL = 5
 LAZY_PROJECT_MODULES: dict[tuple[str, str], str] = {
     ("volcap/pipeline.py", "volcap.body.frame"):
         "only joint_mode='body' fits the body; the module imports scipy.spatial (0.5-1 s)",
+    ("volcap/cli/commands/kernels.py", "volcap.aot.build"):
+        "numba (about 1 s to import and set up) only for --build, not for the listing",
 }
 
 MAX_TOP_LEVEL_MODULES = 12
@@ -341,8 +343,9 @@ def test_lazy_modules_are_bound_at_module_level_and_project_ones_listed():
 def test_kernels_take_numba_from_volcap_jit():
     """Every compiled kernel gets ``njit`` from volcap.jit, which preloads scipy's BLAS
     tables first (else the first kernel a process runs imports all of scipy.linalg)."""
+    # volcap/aot/build.py compiles the kernels ahead of time: numba.pycc and numba's types.
     bad = [_where(i) for i in imports() if i.module.split(".")[0] == "numba"
-           and i.file.startswith("volcap/") and i.file != "volcap/jit.py"]
+           and i.file.startswith("volcap/") and i.file not in ("volcap/jit.py", "volcap/aot/build.py")]
     assert not bad, "import numba through volcap.jit:\n" + "\n".join(bad)
 
 

@@ -17,7 +17,8 @@ def test_running_a_kernel_does_not_import_scipy_linalg():
                    "print(json.dumps([int(d[2, 2, 2]), int(d[1, 1, 1]),\n"
                    "                  'numba.np.arraymath' in sys.modules,\n"
                    "                  'scipy.linalg' in sys.modules,\n"
-                   "                  'scipy.linalg.cython_blas' in sys.modules]))")
+                   "                  'scipy.linalg.cython_blas' in sys.modules]))",
+                   env={"VOLCAP_AOT": "off"})  # the numba kernel, not its compiled-ahead copy
     assert got == [4, 1, True, False, True]
 
 

@@ -3,8 +3,9 @@
 A fresh process estimates one frame (the stick figure's exact silhouettes, a database
 of 40 shipped graphs) and reports its ``sys.modules``. The body fit's scipy.spatial,
 scipy.linalg (numba's BLAS check, see volcap.jit), the export package, plotting, the
-review tool and the progress bar (no terminal) must not be among them: each costs
-0.1-1 s of a one-frame command's start-up (docs/performance.md, Cold start).
+review tool and the progress bar (no terminal) must not be among them, nor numba itself:
+the kernels run from their ahead-of-time build (volcap.aot). Each costs 0.1-1 s of a
+one-frame command's start-up (docs/performance.md, Cold start).
 """
 
 from __future__ import annotations
@@ -27,10 +28,10 @@ from volcap.io.capture import CaptureWriter
 
 REPO = Path(__file__).resolve().parents[2]
 #: Module prefixes a polyline estimate must not import.
-NOT_LOADED = ("scipy.linalg", "scipy.spatial", "scipy.ndimage", "scipy.sparse", "matplotlib",
+NOT_LOADED = ("numba", "llvmlite", "scipy.linalg", "scipy.spatial", "scipy.ndimage", "scipy.sparse", "matplotlib",
               "tqdm", "textual", "open3d", "trimesh", "pyrender", "OpenGL", "dask",
               "volcap.body.frame", "volcap.export", "volcap.evaluation", "mgdb_tools", "synth")
-#: Loaded on their own, without scipy/linalg/__init__.py (volcap.jit).
+#: Loaded on their own, without scipy/linalg/__init__.py, when numba runs (volcap.jit).
 PRELOADED = ("scipy.linalg.cython_blas", "scipy.linalg.cython_lapack")
 
 RUN = """
@@ -74,8 +75,9 @@ def test_polyline_estimate_loads_only_the_pipeline(case):
     loaded = [m for m in modules if m not in PRELOADED
               and any(m == p or m.startswith(p + ".") for p in NOT_LOADED)]
     assert loaded == []
-    # it did run the compiled kernels, with scipy's BLAS tables preloaded
-    assert {"numba", "volcap.pipeline", "scipy.linalg.cython_blas"} <= set(modules)
+    # it did run the kernels, compiled ahead of time
+    assert {"volcap.pipeline", "volcap.hull._carving_kernel_aot",
+            "volcap.matching._ged_kernel_aot"} <= set(modules)
 
 
 def test_progress_bar_only_on_a_terminal():

@@ -27,7 +27,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from volcap.body._fit_kernel import confidence_kernel, lm_fit_kernel, normal_eq_kernel
+from volcap.aot import kernels
 from volcap.body.data import FrameData, allowed_bones, signed_inside
 from volcap.body.skeleton import (
     DOF,
@@ -45,6 +45,8 @@ from volcap.body.skeleton import (
 )
 
 __all__ = ["BodyFitParams", "FitResult", "fit_pose", "residuals", "ANCESTORS"]
+
+_kern = kernels("volcap.body._fit_kernel")
 
 _N = len(JOINTS)
 
@@ -404,13 +406,13 @@ def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, para
     pw = _prior_weights(idx, params, prior_weight)
     w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
                   params.inside_fraction])
-    root, rots, cost, rms, it, nev = lm_fit_kernel(
+    root, rots, cost, rms, it, nev = _kern.lm_fit_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
         radii, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist,
         gd.voxels, gd.vstart, gd.skel, gd.kstart, table, gd.inside_m, gd.origin,
         float(data.pitch), gd.vsorted, idx, tgt, pw, w, int(max(1, params.axis_samples)),
         int(params.iterations), float(params.damping), float(params.tol))
-    pos, conf = confidence_kernel(root, rots, offsets, radii, parent, end, gd.skel, gd.kstart,
+    pos, conf = _kern.confidence_kernel(root, rots, offsets, radii, parent, end, gd.skel, gd.kstart,
                                   table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted,
                                   _CONF_T)
     return Pose(root, rots), pos, float(cost), float(rms), np.round(conf, 3), int(it), int(nev)
@@ -427,7 +429,7 @@ def _normal_equations(pose: Pose, dims: BodyDims, data: FrameData, sides: dict,
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
     w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
                   params.inside_fraction])
-    cost, _, _, A, g = normal_eq_kernel(
+    cost, _, _, A, g = _kern.normal_eq_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float),
         rest_offsets(dims), dims.radii(), parent, end, dj, da, tree, gd.voxels, gd.vstart,
         gd.skel, gd.kstart, table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted, idx, tgt,

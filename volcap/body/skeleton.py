@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from volcap.body._pose_kernel import clamp_kernel, fk_kernel
+from volcap.aot import kernels
 from volcap.errors import VolcapError
 from volcap.io.atomic import atomic_write_text
 from volcap.io.yamlio import MalformedYAMLError, read_yaml
@@ -34,6 +34,8 @@ from volcap.io.yamlio import MalformedYAMLError, read_yaml
 __all__ = ["JOINTS", "PARENT", "BONE_NAMES", "DOF", "Dof", "ANATOMICAL", "BodyDims",
            "Pose", "rest_offsets", "forward_kinematics", "capsules", "read_body", "write_body",
            "rest_pose", "rotation_about", "clamp_pose", "limit_arrays"]
+
+_kern = kernels("volcap.body._pose_kernel")
 
 #: The 20 joints, root first, every parent before its children (ground-truth names).
 JOINTS: tuple[str, ...] = (
@@ -287,7 +289,7 @@ def forward_kinematics(pose: Pose, offsets: np.ndarray) -> tuple[np.ndarray, np.
     frames : ndarray (20, 3, 3)
         World rotation ``W_j`` of the bone ending at each joint (the root's own).
     """
-    return fk_kernel(np.asarray(pose.root_m, float).reshape(3),
+    return _kern.fk_kernel(np.asarray(pose.root_m, float).reshape(3),
                      np.ascontiguousarray(pose.rotations, float),
                      np.ascontiguousarray(offsets, float), _PARENT)
 
@@ -382,7 +384,7 @@ def clamp_pose(pose: Pose, joints=None) -> Pose:
         which[1:] = True
     else:
         which[list(joints)] = True
-    rot = clamp_kernel(np.ascontiguousarray(pose.rotations, float), which, *_LIMITS)
+    rot = _kern.clamp_kernel(np.ascontiguousarray(pose.rotations, float), which, *_LIMITS)
     return Pose(np.asarray(pose.root_m, float).copy(), rot)
 
 

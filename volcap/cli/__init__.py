@@ -15,6 +15,7 @@ COMMANDS = {
     "eval": "evaluate an estimate against the capture's synthetic ground truth",
     "export": "write an estimated motion as BVH, C3D or glTF (GLB) for other tools",
     "view": "write a self-contained HTML page that plays an estimate in 3-D",
+    "kernels": "show or build the ahead-of-time compiled kernels (no numba at start-up)",
 }
 
 

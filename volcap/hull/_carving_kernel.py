@@ -23,12 +23,6 @@ warnings.filterwarnings("ignore", message="The TBB threading layer requires TBB"
 N_PARAMS = 24
 
 
-def pack_camera(cam) -> np.ndarray:
-    K, R, t, d = cam.K, cam.R, cam.t, cam.dist
-    return np.array([K[0, 0], K[0, 1], K[0, 2], K[1, 1], K[1, 2], *R.reshape(-1), *t, *d,
-                     cam.width, cam.height], dtype=np.float64)
-
-
 @njit(inline="always", cache=True)
 def _pixel(P, X, Y, Z):
     """(row, col, seen) of world point (X, Y, Z) for packed camera ``P``."""

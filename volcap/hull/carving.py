@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from volcap.hull import _carving_kernel as kern
+from volcap.aot import kernels
 from volcap.hull import cameras
 from volcap.hull.cameras import Rig, common_bounds
 from volcap.io.cache import cache_dir, load_arrays, store_arrays
@@ -54,6 +54,15 @@ _TILE = 8  # pixels; one uint64 word of a bool mask row
 #: Bump when the cached set-up tables change meaning (their layout here); a change
 #: of the kernels or of the camera model changes the key by itself (:func:`_code_stamp`).
 _TABLES_VERSION = 1
+
+kern = kernels("volcap.hull._carving_kernel")
+
+
+def _pack_camera(cam) -> np.ndarray:
+    """One camera as the kernels' float64 row (layout in ``_carving_kernel``)."""
+    K, R, t, d = cam.K, cam.R, cam.t, cam.dist
+    return np.array([K[0, 0], K[0, 1], K[0, 2], K[1, 1], K[1, 2], *R.reshape(-1), *t, *d,
+                     cam.width, cam.height], dtype=np.float64)
 
 
 @cache
@@ -156,7 +165,7 @@ class Carver:
         self.block = int(block)
         if self.block < 1:
             raise ValueError(f"block: expected a positive number of voxels, got {block!r}")
-        self._params = [kern.pack_camera(c) for c in rig]
+        self._params = [_pack_camera(c) for c in rig]
         self._cache = cache_dir("carving") if cache is True else (Path(cache) if cache else None)
         rig_key = (f"carving tables {_TABLES_VERSION}, tile {_TILE}, {len(self._params)} cameras\n"
                    .encode() + _code_stamp() + np.stack(self._params).tobytes())

@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.joints import _polyline_kernel
+from volcap.aot import kernels
 
 __all__ = ["arc_length", "curve_length", "split_polyline", "line_costs", "line_costs_numpy",
            "fit_polyline", "interior_angles", "extend_end"]
+
+_kern = kernels("volcap.joints._polyline_kernel")
 
 
 def arc_length(points) -> np.ndarray:
@@ -91,7 +93,7 @@ def line_costs(pts: np.ndarray, w: np.ndarray) -> np.ndarray:
     ``C[a, b]`` is the weighted squared distance of points ``a+1 .. b-1`` to the
     line through points ``a`` and ``b`` (``w`` per point); infinity for ``b <= a``.
     """
-    return _polyline_kernel.line_costs(np.ascontiguousarray(pts, np.float64),
+    return _kern.line_costs(np.ascontiguousarray(pts, np.float64),
                                        np.ascontiguousarray(w, np.float64))
 
 

@@ -38,7 +38,7 @@ from typing import NamedTuple
 import networkx as nx
 import numpy as np
 
-from volcap.matching._ged_kernel import ged_search, model_bounds, root_bound, scan_models
+from volcap.aot import kernels
 from volcap.matching.index import (
     GraphArrays,
     MatchIndex,
@@ -53,6 +53,8 @@ __all__ = ["EDGE_DEL_COST", "EDGE_SUB_COST", "RECOMMENDED_K3", "node_sub_cost", 
            "node_ins_cost", "edit_path_cost", "graph_edit_distance",
            "ged_lower_bound", "Match", "MatchIndex", "build_index", "match",
            "label_branches", "confidence"]
+
+_kern = kernels("volcap.matching._ged_kernel")
 
 #: Cost of deleting or inserting one edge (paper 2.3.2c).
 EDGE_DEL_COST = 0.1
@@ -149,7 +151,7 @@ def edit_path_cost(g1: nx.Graph, g2: nx.Graph, mapping: Mapping, k1: float = 1.0
 
 def _search(a1: GraphArrays, a2: GraphArrays, k1, k2, k3, upper_bound):
     best_init = math.inf if upper_bound is None else float(upper_bound) + _UB_SLACK
-    cost, assign, found, expanded, _, _ = ged_search(
+    cost, assign, found, expanded, _, _ = _kern.ged_search(
         a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol, a2.length, a2.hgt, a2.adj,
         a2.loops, float(k1), float(k2), float(k3), best_init, _UNBOUNDED)
     if not found:
@@ -226,7 +228,7 @@ def ged_lower_bound(g1: nx.Graph, g2: nx.Graph, k1: float = 1.0, k2: float = 1.0
     check_weights(k1, k2, k3)
     a1 = graph_arrays(g1, "g1", sort=True)
     a2 = graph_arrays(g2, "g2")
-    return float(root_bound(a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol,
+    return float(_kern.root_bound(a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol,
                             a2.length, a2.hgt, a2.adj, a2.loops, float(k1), float(k2),
                             float(k3)))
 
@@ -250,7 +252,7 @@ def _model_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
     over the models; the height term only adds to substitutions, so the bound holds
     for any ``k3``.
     """
-    return model_bounds(np.sort(query.vol), query.vol, query.length,
+    return _kern.model_bounds(np.sort(query.vol), query.vol, query.length,
                         *height_weights(query.hgt, index.k3), *index.bound_columns, index.k1, index.k2, float(query.n_edges),
                         index.n_edges)
 
@@ -324,7 +326,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     if index.ids:
         lbs = _model_bounds(query, index)
         order = np.argsort(lbs, kind="stable")
-        costs, rows, assign, n_found, st = scan_models(
+        costs, rows, assign, n_found, st = _kern.scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
             _UNBOUNDED if max_expanded is None else int(max_expanded))

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.skeleton._label_kernel import count6, label26
+from volcap.aot import kernels
 
 __all__ = ["betti_numbers", "euler_characteristic", "n_components"]
+
+_kern = kernels("volcap.skeleton._label_kernel")
 
 
 def _as_occ(occupancy) -> np.ndarray:
@@ -28,7 +30,7 @@ def n_components(occupancy, connectivity: int = 26) -> int:
     if connectivity not in (6, 26):
         raise ValueError(f"connectivity must be 6 or 26, got {connectivity!r}")
     occ = np.ascontiguousarray(occ)
-    return int(label26(occ)[1]) if connectivity == 26 else int(count6(occ))
+    return int(_kern.label26(occ)[1]) if connectivity == 26 else int(_kern.count6(occ))
 
 
 def euler_characteristic(occupancy) -> int:
@@ -109,6 +111,6 @@ def betti_numbers(occupancy) -> tuple[int, int, int]:
     occ = _as_occ(occupancy)
     b0 = n_components(occ, 26)
     bg = ~np.pad(occ, 1)
-    b2 = int(count6(bg)) - 1
+    b2 = int(_kern.count6(bg)) - 1
     chi = euler_characteristic(occ)
     return b0, b0 + b2 - chi, b2

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from volcap import lazy
-from volcap.skeleton._label_kernel import label26
+from volcap.aot import kernels
 from volcap.volume import Volume
 
 # Only the 6-/18-connected element and the per-component closing need scipy.
@@ -30,6 +30,8 @@ ndi = lazy.module("scipy.ndimage")
 
 __all__ = ["closing", "opening", "keep_largest_component", "count_components", "cleanup",
            "structure"]
+
+_kern = kernels("volcap.skeleton._label_kernel")
 
 #: Removed pieces at most this large (m^3) count as protrusions in ``opening="auto"``
 #: (20 cm^3: 2 voxels at 2 cm, 20 voxels at 1 cm; a 2 cm hand is ~300 cm^3).
@@ -168,7 +170,7 @@ def opening(volume: Volume, radius_vox: int = 1, connectivity: int = 26) -> Volu
 def _label(occ: np.ndarray, connectivity: int = 26) -> tuple[np.ndarray, int]:
     """``scipy.ndimage.label`` with the same numbering; 26-connected runs compiled."""
     if connectivity == 26:
-        lab, n = label26(np.ascontiguousarray(occ, dtype=bool))
+        lab, n = _kern.label26(np.ascontiguousarray(occ, dtype=bool))
         return lab, int(n)
     lab, n = ndi.label(occ, structure(connectivity))
     return lab, int(n)

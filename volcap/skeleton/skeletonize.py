@@ -20,8 +20,8 @@ from functools import cached_property
 
 import numpy as np
 
+from volcap.aot import kernels
 from volcap.joints.polyline import arc_length, curve_length
-from volcap.skeleton._thinning_kernel import geodesic_owner
 from volcap.skeleton.betti import betti_numbers
 from volcap.skeleton.distance import occupied_box, padded_box, squared_edt
 from volcap.skeleton.thinning import prune_spurs, thin
@@ -30,6 +30,8 @@ from volcap.skeleton.tracing import Trace, trace_branches, voxel_degrees
 from volcap.volume import Volume
 
 __all__ = ["Skeleton", "free_end_tip", "skeletonize_volume"]
+
+_kern = kernels("volcap.skeleton._thinning_kernel")
 
 
 def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
@@ -45,7 +47,7 @@ def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
     labels = np.concatenate([np.full(len(p), b, np.int32) for b, p in enumerate(paths)])
     sub[tuple(seeds.T)] = 1  # skeleton voxels lie in the object; be safe
     flat = np.ravel_multi_index(tuple(seeds.T), sub.shape).astype(np.int64)
-    out = geodesic_owner(sub.ravel(), flat, labels, np.array(sub.shape, np.int64))
+    out = _kern.geodesic_owner(sub.ravel(), flat, labels, np.array(sub.shape, np.int64))
     core = tuple(slice(b, n - a) for (b, a), n in zip(pad, sub.shape))
     owner[src] = np.where(occ[src], out.reshape(sub.shape)[core], -1)
     return owner

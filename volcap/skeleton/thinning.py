@@ -23,11 +23,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.skeleton._thinning_kernel import is_simple, thin_kernel
+from volcap.aot import kernels
 from volcap.skeleton.distance import padded_box, squared_edt
 from volcap.skeleton.tracing import trace_branches
 
 __all__ = ["thin", "prune_spurs", "is_simple_point", "METHODS"]
+
+_kern = kernels("volcap.skeleton._thinning_kernel")
 
 METHODS = ("saito", "lee")
 
@@ -115,7 +117,7 @@ def thin(occupancy, method: str = "saito", *, sqdist=None) -> np.ndarray:
                                  f"(0 .. {3 * max(sub.shape) ** 2}), got {key.min()} .. {key.max()}")
             key = key.astype(np.int32)
         img = sub.astype(np.uint8).ravel()
-        thin_kernel(img, np.ascontiguousarray(key, dtype=np.int32).ravel(),
+        _kern.thin_kernel(img, np.ascontiguousarray(key, dtype=np.int32).ravel(),
                     np.array(sub.shape, np.int64))
         skel = img.reshape(sub.shape).astype(bool)
     core = tuple(slice(b, s - a) for (b, a), s in zip(pad, sub.shape))
@@ -129,7 +131,7 @@ def is_simple_point(neighbourhood) -> bool:
     if nb.shape != (3, 3, 3):
         raise ValueError(f"neighbourhood must be 3x3x3, got {nb.shape}")
     bits = int((nb.ravel().astype(np.int64) << np.arange(27, dtype=np.int64)).sum())
-    return bool(is_simple(bits))
+    return bool(_kern.is_simple(bits))
 
 
 def prune_spurs(skel_mask, sqdist, *, extra_voxels: float = 1.0,
