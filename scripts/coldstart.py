@@ -14,8 +14,9 @@ table of whole-command wall times:
 "first" removes ``DB/mgdb.index`` and starts with an empty carving-table cache
 (``$VOLCAP_CACHE_DIR``, a temporary directory here), so the index and the
 tables are rebuilt; "second" is the median of ``--repeat`` runs with both in
-place. The numba kernels' own cache (``__pycache__``) is warm in both: it is
-built once per installation. So is Python's bytecode of the project's modules:
+place. The kernels compiled ahead of time (``volcap kernels --build``, volcap.aot)
+and numba's own cache (``__pycache__``) are there in both: both are built once per
+installation. So is Python's bytecode of the project's modules:
 the script compiles it first (``compileall``, as ``pip install`` does), because
 with ``PYTHONDONTWRITEBYTECODE`` set (as on some shared machines) every run
 would otherwise compile all of volcap from source (0.2-0.4 s). The database
@@ -197,10 +198,10 @@ def main(argv=None) -> int:
              f"of a fresh process, {os.cpu_count()} CPUs, 1-minute load average "
              f"{'; '.join(loads)} (start -> end of each database). First run: without "
              f"`mgdb.index` and with an empty carving-table cache (every YAML file parsed "
-             f"with libyaml, the index and the tables written; numba's kernel cache and "
-             f"Python's bytecode warm in both); second run: median of "
+             f"with libyaml, the index and the tables written; the ahead-of-time kernels and "
+             f"Python's bytecode in place for both); second run: median of "
              f"{args.repeat} with both. \"imports alone\" is `python -c 'import ...'` of the "
-             f"command's modules (numpy, numba, networkx, textual): the floor of the second "
+             f"command's modules (numpy, networkx, textual, volcap's): the floor of the second "
              f"run.", "",
              "Each cell: wall time (CPU time, user + system).", "",
              "| command | graphs | first run (no index) | second run | imports alone |",
