@@ -28,7 +28,7 @@ from volcap.matching.edit_distance import build_index, match
 from volcap.mgdb.database import load_database
 from volcap.pipeline import Pipeline, PipelineConfig
 
-BUDGETS = (1_000, 2_000, 5_000, 10_000, 20_000, 50_000)
+BUDGETS = (250, 500, 1_000, 2_000, 5_000, 10_000, 20_000, 50_000)
 
 
 def main(argv=None) -> int:

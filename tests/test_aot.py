@@ -21,6 +21,7 @@ import pytest
 
 from volcap import aot
 from volcap.aot import KERNELS, build_key, current_artifact, kernels
+from volcap.aot.argtypes import matcher
 from volcap.aot.signatures import SIGNATURES
 from volcap.cli import main as volcap
 from volcap.hull.cameras import studio8
@@ -118,11 +119,33 @@ def test_other_argument_types_run_numba_with_the_same_result():
     occ = np.zeros((6, 7, 8), bool)
     occ[1:3, 1:5, 1:7] = True
     occ[4, 5, 6] = True
-    for arr in (occ, np.asfortranarray(occ), occ[:, :, ::-1]):  # C, then two not compiled
+    # C-contiguous bool (compiled ahead), then Fortran order, a strided view and uint8,
+    # which the extension would misread or crash on: they must reach numba
+    for arr in (occ, np.asfortranarray(occ), occ[:, :, ::-1], occ.view(np.uint8)):
         assert int(k.count6(arr)) == int(jit.count6(arr)) == 2
     labels, n = k.label26(occ)
     ref, n_ref = jit.label26(occ)
     assert n == n_ref == 2 and np.array_equal(labels, ref)
+
+
+def test_argument_checks_follow_numba_types():
+    ok = matcher("Tuple((int32[::1], int64))(Tuple((float64[:, ::1], int64[::1])), "
+                 "Array(boolean, 2, 'C', readonly=True), boolean, int64, float64)")
+    ro = np.zeros((2, 2), bool)
+    ro.flags.writeable = False
+    pair = (np.zeros((3, 2)), np.zeros(3, np.int64))
+    assert ok((pair, ro, True, 1, 1.0))
+    assert ok((pair, np.zeros((2, 2), bool), np.bool_(False), np.int64(1), np.float64(1)))
+    bad = [((pair[0].T, pair[1]), ro, True, 1, 1.0),         # not C-contiguous
+           ((pair[0], pair[1].astype(np.int32)), ro, True, 1, 1.0),  # dtype
+           (pair, ro[0], True, 1, 1.0),                       # dimensions
+           (pair, ro, 1, 1, 1.0), (pair, ro, True, True, 1.0),  # a bool is not an int
+           (pair, ro, True, 1, 1), (pair, ro, True, 1.0, 1.0),  # nor an int a float
+           (list(pair), ro, True, 1, 1.0), (pair, ro, True, 1)]  # a list; too few
+    assert not any(ok(args) for args in bad)
+    read_only = np.zeros((3, 2))
+    read_only.flags.writeable = False
+    assert not matcher("int64(float64[:, ::1])")((read_only,))  # it may write
 
 
 def test_the_listing_says_which_modules_are_built(capsys):

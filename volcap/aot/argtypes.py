@@ -1,13 +1,13 @@
 """Which Python arguments a compiled-ahead signature accepts, decided without numba.
 
-An extension built by ``numba.pycc`` converts its arguments without checking an
-array's memory layout: a Fortran-ordered or strided array passed to a ``[:, ::1]``
-argument is read as if it were C-contiguous, and the kernel silently computes on
-the wrong voxels. numba's own dispatcher would have compiled another overload.
-:func:`matcher` therefore reads a signature of :mod:`volcap.aot.signatures` and
-returns a test that accepts exactly the arguments numba would give that signature
-(same dtype, dimensions, contiguity, writability; same scalar kinds); the others
-go to the numba function.
+An extension built by ``numba.pycc`` converts its arguments without checking them: a
+float64 array passed for a bool one crashes the process, and a Fortran-ordered or
+strided array passed to a ``[:, ::1]`` argument is read as if it were C-contiguous,
+so the kernel silently computes on the wrong voxels. numba's own dispatcher would
+have compiled another overload. :func:`matcher` therefore reads a signature of
+:mod:`volcap.aot.signatures` and returns a test that accepts exactly the arguments
+numba would give that signature (same dtype, dimensions, contiguity, writability;
+same scalar kinds); the others go to the numba function.
 """
 
 from __future__ import annotations
@@ -18,6 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["matcher"]
+
+
+_SCALAR_TYPES = {"boolean": (bool, np.bool_), "int64": (int, np.int64),
+                 "float64": (float, np.float64)}
 
 
 @dataclass(frozen=True)
@@ -32,16 +36,13 @@ class _Scalar:
     def __call__(self, *args) -> "_Signature":
         return _Signature(self, args)
 
-    def accepts(self, x) -> bool:
-        if self.name == "boolean":
-            return isinstance(x, (bool, np.bool_))
-        if isinstance(x, (bool, np.bool_)):
-            return False
-        if self.name == "int64":
-            return isinstance(x, (int, np.int64))
-        if self.name == "float64":
-            return isinstance(x, (float, np.float64))
-        return False  # a scalar type the pipeline does not pass: numba decides
+    def test(self, x: str, env: dict) -> str:
+        # exact types, as numba's typeof sees them (a bool is not an int64 here)
+        if self.name not in _SCALAR_TYPES:
+            return "False"  # a scalar type the pipeline does not pass: numba decides
+        key = f"_T{len(env)}"
+        env[key] = _SCALAR_TYPES[self.name]
+        return f"type({x}) in {key}"
 
 
 @dataclass(frozen=True)
@@ -54,14 +55,18 @@ class _Array:
     def __call__(self, *args) -> "_Signature":
         return _Signature(self, args)
 
-    def accepts(self, x) -> bool:
-        if not isinstance(x, np.ndarray) or x.ndim != self.ndim:
-            return False
-        dtype = np.dtype(bool) if self.dtype == "boolean" else np.dtype(self.dtype)
-        flags = x.flags
-        return (x.dtype == dtype and flags.aligned
-                and (self.layout != "C" or flags.c_contiguous)
-                and (self.readonly or flags.writeable))
+    def test(self, x: str, env: dict) -> str:
+        key = f"_D{len(env)}"
+        env[key] = np.dtype(bool) if self.dtype == "boolean" else np.dtype(self.dtype)
+        flags = f"_f{len(env)}"
+        env[flags] = None  # reserves the name
+        parts = [f"type({x}) is _ndarray", f"{x}.ndim == {self.ndim}", f"{x}.dtype == {key}",
+                 f"({flags} := {x}.flags).aligned"]
+        if self.layout == "C":
+            parts.append(f"{flags}.c_contiguous")
+        if not self.readonly:
+            parts.append(f"{flags}.writeable")
+        return "(" + " and ".join(parts) + ")"
 
 
 @dataclass(frozen=True)
@@ -71,9 +76,10 @@ class _Tuple:
     def __call__(self, *args) -> "_Signature":
         return _Signature(self, args)
 
-    def accepts(self, x) -> bool:
-        return (isinstance(x, tuple) and len(x) == len(self.items)
-                and all(t.accepts(v) for t, v in zip(self.items, x)))
+    def test(self, x: str, env: dict) -> str:
+        parts = [f"type({x}) is tuple", f"len({x}) == {len(self.items)}"]
+        parts += [t.test(f"{x}[{j}]", env) for j, t in enumerate(self.items)]
+        return "(" + " and ".join(parts) + ")"
 
 
 @dataclass(frozen=True)
@@ -116,9 +122,15 @@ def matcher(signature: str) -> Callable[[Sequence], bool]:
     sig = eval(signature, {"__builtins__": {}}, _NAMES)  # noqa: S307 - our own type strings
     if not isinstance(sig, _Signature):
         raise ValueError(f"volcap.aot: {signature!r} is not a signature")
-    specs = sig.args
-
-    def accepts(args: Sequence) -> bool:
-        return len(args) == len(specs) and all(t.accepts(a) for t, a in zip(specs, args))
-
-    return accepts
+    # One generated expression per signature: a call's check costs about a microsecond
+    # (the kernels are called a few hundred times per frame).
+    env: dict = {"_ndarray": np.ndarray}
+    n = len(sig.args)
+    names = [f"a{i}" for i in range(n)]
+    tests = [t.test(x, env) for t, x in zip(sig.args, names)] or ["True"]
+    unpack = f"    {', '.join(names)}, = args\n" if n else ""
+    src = (f"def accepts(args):\n    if len(args) != {n}:\n        return False\n{unpack}"
+           f"    return {' and '.join(tests)}\n")
+    scope = {k: v for k, v in env.items() if v is not None}
+    exec(src, scope)  # noqa: S102 - generated from our own type strings
+    return scope["accepts"]
