@@ -209,8 +209,9 @@ def test_symmetric_rig_exact_ties():
 
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 2 ** 31), pitch=st.sampled_from([0.03, 0.05, 0.07]),
-       unseen=st.sampled_from(["carve", "keep"]), block=st.integers(1, 9))
-def test_random_masks_equal_brute_force(seed, pitch, unseen, block):
+       unseen=st.sampled_from(["carve", "keep"]), block=st.integers(1, 9),
+       fine_pick=st.integers(0, 3))
+def test_random_masks_equal_brute_force(seed, pitch, unseen, block, fine_pick):
     rng = np.random.default_rng(seed)
     cams = []
     for i in range(int(rng.integers(1, 5))):
@@ -227,13 +228,65 @@ def test_random_masks_equal_brute_force(seed, pitch, unseen, block):
         for _ in range(int(rng.integers(0, 4))):
             r0, c0 = rng.integers(0, c.height), rng.integers(0, c.width)
             m[r0:r0 + rng.integers(1, 30), c0:c0 + rng.integers(1, 40)] = True
+        m ^= rng.random(m.shape) < 0.01  # speckle: isolated pixels in and out
         masks.append(m)
     lo = rng.uniform(-1, 0, 3) + (0, 0, 1)
     bounds = (lo, lo + rng.uniform(0.2, 1.2, 3))
-    carver = Carver(rig, pitch, bounds, block=block)
+    fines = [0] + [d for d in range(1, block) if block % d == 0]
+    carver = Carver(rig, pitch, bounds, block=block, fine=fines[fine_pick % len(fines)],
+                    fine_after=0)
     got = carver.carve(masks, unseen)
     assert got.equals(brute_force_carve(rig, masks, pitch, bounds, unseen))
     assert_same_voxels(carver.carve(masks, unseen, crop=True), got)
+
+
+def speckled(masks, fraction, seed=0):
+    """``masks`` with ``fraction`` of their pixels flipped (segmentation speckle)."""
+    rng = np.random.default_rng(seed)
+    return [m ^ (rng.random(m.shape) < fraction) for m in masks]
+
+
+@pytest.mark.parametrize("unseen", ["carve", "keep"])
+def test_fine_blocks_cull_speckle_with_the_same_hull(rig, figure_case, unseen):
+    # Speckle puts a foreground pixel into nearly every coarse block's footprint; the
+    # fine blocks must cull them and carve exactly what the coarse blocks alone carve.
+    fig, masks = figure_case
+    noisy = speckled(masks, 0.002)
+    bounds = common_bounds(rig)
+    coarse = Carver(rig, PITCH, bounds, fine=0, cache=False)
+    fine = Carver(rig, PITCH, bounds, fine_after=0, cache=False)
+    assert fine.fine == 2 and coarse.fine == 0
+    ref = coarse.carve(noisy, unseen)
+    got = fine.carve(noisy, unseen)
+    assert got.equals(ref) and got.n_voxels > 0
+    assert fine.last_stats["voxels_projected"] < 0.5 * coarse.last_stats["voxels_projected"]
+    assert fine.last_stats["fine_blocks_alive"] > 0 and coarse.last_stats["fine_blocks_alive"] == 0
+    assert_same_voxels(fine.carve(noisy, unseen, crop=True), ref)
+    assert fine.carve(noisy, min_views=6).equals(coarse.carve(noisy, min_views=6))
+    assert fine.carve(masks, unseen).equals(coarse.carve(masks, unseen))
+
+
+def test_fine_blocks_only_when_many_coarse_blocks_survive(rig, figure_case):
+    fig, masks = figure_case
+    noisy = speckled(masks, 0.002)
+    c = Carver(rig, PITCH, cache=False)
+    clean_hull = c.carve(masks)
+    alive = c.last_stats["blocks_alive"]
+    assert c.last_stats["fine_blocks_alive"] == 0 and c._fine_tables is None  # never loaded
+    c.fine_after = alive - 1
+    assert c.carve(masks).equals(clean_hull) and c.last_stats["fine_blocks_alive"] > 0
+    c.fine_after = 10 ** 9
+    assert c.carve(noisy).equals(Carver(rig, PITCH, fine=0, cache=False).carve(noisy))
+    assert c.last_stats["fine_blocks_alive"] == 0
+
+
+def test_fine_block_size_must_divide_the_block(rig):
+    bounds = ((-0.2, -0.2, 0.5), (0.2, 0.2, 0.9))
+    assert Carver(rig, PITCH, bounds, block=3, cache=False).fine == 0  # auto: no even split
+    assert Carver(rig, PITCH, bounds, block=8, fine=4, cache=False).fine == 4
+    for bad in (3, 8, -1, 2.5):
+        with pytest.raises(ValueError, match="fine"):
+            Carver(rig, PITCH, bounds, block=8, fine=bad, cache=False)
 
 
 def assert_same_voxels(cropped, full):

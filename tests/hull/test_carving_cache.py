@@ -33,14 +33,20 @@ def same_tables(a: Carver, b: Carver) -> bool:
             and np.array_equal(a.ilo, b.ilo) and a.shape == b.shape
             and all(np.array_equal(x, y) and x.dtype == y.dtype for x, y in zip(a._rects, b._rects))
             and all(np.array_equal(x, y) and x.dtype == y.dtype
-                    for x, y in zip(a._unseen, b._unseen)))
+                    for x, y in zip(a._unseen, b._unseen))
+            and a.fine == b.fine)
+
+
+def same_fine_tables(a: Carver, b: Carver) -> bool:
+    return all(np.array_equal(x, y) and x.dtype == y.dtype
+               for x, y in zip(sum(a.fine_tables(), []), sum(b.fine_tables(), [])))
 
 
 def no_kernels(monkeypatch):
     """Make computing any table fail, so a carver that is built read them from the cache."""
     def refuse(*a, **k):
         raise AssertionError("carving table computed although the cache holds it")
-    for name in ("block_footprints", "view_counts"):
+    for name in ("block_footprints", "fine_footprints", "view_counts"):
         monkeypatch.setattr(carving_mod.kern, name, refuse)
     monkeypatch.setattr(carving_mod, "common_bounds", refuse)
 
@@ -50,13 +56,16 @@ def test_cached_tables_give_the_same_hull(case, tmp_path, monkeypatch):
     plain = Carver(rig, PITCH, cache=False)
     first = Carver(rig, PITCH, cache=tmp_path)          # computes and stores
     assert len(list(tmp_path.iterdir())) == 2           # common box, footprints
+    first.fine_tables()
+    assert len(list(tmp_path.iterdir())) == 3           # the fine blocks' footprints
     ref = plain.carve(masks, min_views=6)
     assert first.carve(masks, min_views=6).equals(ref)  # stores the view counts
-    assert len(list(tmp_path.iterdir())) == 3
+    assert len(list(tmp_path.iterdir())) == 4
     seen = {m: plain.seen_by(m) for m in (1, 6, 8)}
+    plain.fine_tables()
     no_kernels(monkeypatch)
     warm = Carver(rig, PITCH, cache=tmp_path)
-    assert same_tables(warm, plain)
+    assert same_tables(warm, plain) and same_fine_tables(warm, plain)
     assert warm.carve(masks, min_views=6).equals(ref)
     assert warm.carve(masks).equals(plain.carve(masks))
     for m, want in seen.items():

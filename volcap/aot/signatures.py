@@ -41,6 +41,23 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], float64[::1], "
             "uint8[:, ::1], int64[::1], float64, int64, boolean)",
         ),
+        "fine_footprints": (
+            "Tuple((int32[:, ::1], int32[::1]))(float64[::1], int64[::1], int64[::1], float64, "
+            "int64, int64, int64)",
+        ),
+        "classify_fine": (
+            "UniTuple(int64[::1], 2)(uint8[::1], int64[::1], int64[::1], uint8[::1], "
+            "int16[:, ::1], uint8[::1], int32[:, ::1], int32[:, ::1], boolean, int64)",
+        ),
+        "fill_fine": (
+            "void(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], uint8[::1], int64, "
+            "int64)",
+        ),
+        "carve_fine": (
+            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64[::1], "
+            "uint8[::1], float64[::1], uint8[:, ::1], int64[::1], float64, int64, int64, "
+            "boolean)",
+        ),
     },
     "volcap.skeleton._distance_kernel": {
         "sqedt_window": (

@@ -116,6 +116,60 @@ def block_footprints(P, ilo, shape, pitch, block, tile):
     return rect, n_unseen
 
 
+@njit(parallel=True, cache=True)
+def fine_footprints(P, ilo, shape, pitch, block, fine, tile):
+    """:func:`block_footprints` of the fine blocks, grouped by the coarse block holding them.
+
+    Row ``b * per + s`` (``per = (block // fine) ** 3``) is fine block ``s`` (x, y, z
+    order) of coarse block ``b``; fine blocks past the grid's edge hold no voxel and
+    get ``row0 = -1`` and no unseen voxel.
+    """
+    nbx = (shape[0] + block - 1) // block
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    pa = block // fine
+    per = pa * pa * pa
+    rect = np.empty((nbx * nby * nbz * per, 4), np.int32)
+    n_unseen = np.zeros(nbx * nby * nbz * per, np.int32)
+    for b in prange(nbx * nby * nbz):
+        for s in range(per):
+            i0 = (b // (nby * nbz) * pa + s // (pa * pa)) * fine
+            j0 = ((b // nbz) % nby * pa + (s // pa) % pa) * fine
+            k0 = (b % nbz * pa + s % pa) * fine
+            r0 = 1 << 30
+            r1 = -1
+            c0 = 1 << 30
+            c1 = -1
+            nu = 0
+            for i in range(i0, min(i0 + fine, shape[0])):
+                X = (ilo[0] + i) * pitch
+                for j in range(j0, min(j0 + fine, shape[1])):
+                    Y = (ilo[1] + j) * pitch
+                    for k in range(k0, min(k0 + fine, shape[2])):
+                        Z = (ilo[2] + k) * pitch
+                        r, c, seen = _pixel(P, X, Y, Z)
+                        if seen:
+                            r0 = min(r0, r)
+                            r1 = max(r1, r)
+                            c0 = min(c0, c)
+                            c1 = max(c1, c)
+                        else:
+                            nu += 1
+            g = b * per + s
+            if r1 < 0:
+                rect[g, 0] = -1
+                rect[g, 1] = -1
+                rect[g, 2] = -1
+                rect[g, 3] = -1
+            else:
+                rect[g, 0] = r0 // tile
+                rect[g, 1] = r1 // tile
+                rect[g, 2] = c0 // tile
+                rect[g, 3] = c1 // tile
+            n_unseen[g] = nu
+    return rect, n_unseen
+
+
 @njit(cache=True)
 def _sat(a):
     h, w = a.shape
@@ -181,44 +235,88 @@ def tile_tables_bytes(mask, tile):
     return _sat(any_t), _sat(all_t)
 
 
+@njit(cache=True, inline="always")
+def _verdict(rect, b, nu, sat_any, sat_all, carve_unseen):
+    """0: block ``b`` dies; 1: its voxels need the per-voxel test; 2: kept as a whole.
+
+    A block dies when no voxel centre of it is seen and unseen voxels are carved, or
+    when its footprint holds no foreground and its unseen voxels (if any) are carved.
+    It is kept without per-voxel tests when no voxel of it is seen and unseen voxels
+    are kept, or when it is fully seen and its footprint is entirely foreground.
+    """
+    r0 = np.int64(rect[b, 0])
+    if r0 < 0:
+        return 0 if carve_unseen else 2
+    r1 = np.int64(rect[b, 1]) + 1
+    c0 = np.int64(rect[b, 2])
+    c1 = np.int64(rect[b, 3]) + 1
+    n_any = sat_any[r1, c1] - sat_any[r0, c1] - sat_any[r1, c0] + sat_any[r0, c0]
+    if n_any == 0:
+        return 0 if (carve_unseen or nu == 0) else 1
+    if nu == 0:
+        n_all = sat_all[r1, c1] - sat_all[r0, c1] - sat_all[r1, c0] + sat_all[r0, c0]
+        if n_all == (r1 - r0) * (c1 - c0):
+            return 2
+    return 1
+
+
 @njit(cache=True)
 def classify_blocks(state, rect, n_unseen, sat_any, sat_all, carve_unseen):
     """Kill blocks that one camera rejects; flag those that need per-voxel tests.
 
-    ``state[b]`` (uint8, updated in place) is 0 for a dead block. A block dies
-    when no voxel centre of it is seen and unseen voxels are carved, or when its
-    footprint holds no foreground and its unseen voxels (if any) are carved.
+    ``state[b]`` (uint8, updated in place) is 0 for a dead block (:func:`_verdict`).
     Returns ``need`` (uint8 per block): 1 when the block's voxels must be tested
-    against this camera; 0 for dead blocks and for blocks fully seen whose
-    footprint is entirely foreground.
+    against this camera; 0 for dead blocks and for blocks kept as a whole.
     """
     nb = state.shape[0]
     need = np.zeros(nb, np.uint8)
     for b in range(nb):
         if state[b] == 0:
             continue
-        nu = n_unseen[b]
-        r0 = rect[b, 0]
-        if r0 < 0:
-            # No voxel of the block is seen by this camera.
-            if carve_unseen:
-                state[b] = 0
-            continue
-        r1, c0, c1 = rect[b, 1] + 1, rect[b, 2], rect[b, 3] + 1
-        area = (r1 - r0) * (c1 - c0)
-        n_any = sat_any[r1, c1] - sat_any[r0, c1] - sat_any[r1, c0] + sat_any[r0, c0]
-        if n_any == 0:
-            if carve_unseen or nu == 0:
-                state[b] = 0
-            else:
-                need[b] = 1
-            continue
-        if nu == 0:
-            n_all = sat_all[r1, c1] - sat_all[r0, c1] - sat_all[r1, c0] + sat_all[r0, c0]
-            if n_all == area:
-                continue
-        need[b] = 1
+        v = _verdict(rect, b, n_unseen[b], sat_any, sat_all, carve_unseen)
+        if v == 0:
+            state[b] = 0
+        elif v == 1:
+            need[b] = 1
     return need
+
+
+@njit(cache=True)
+def classify_fine(fstate, live, alive, need, rect, n_unseen, sat_any, sat_all, carve_unseen,
+                  per):
+    """:func:`classify_blocks` for the fine blocks inside the live coarse blocks.
+
+    Fine block ``f = a * per + s`` is block ``s`` (x, y, z order) of coarse block
+    ``alive[a]``; ``live`` lists the fine blocks still alive and ``fstate`` (uint8)
+    marks them; ``rect``/``n_unseen`` are the fine footprints of
+    :func:`fine_footprints`, ``per`` rows per coarse block, so a coarse block's rows
+    are adjacent in memory. A coarse block this camera keeps as a whole
+    (``need == 0``) keeps its fine blocks too. Returns ``(live, todo)``: the fine
+    blocks still alive after this camera and those whose voxels it must test. Each
+    camera after the first visits only the survivors: with segmentation noise most
+    fine blocks die at the first camera.
+    """
+    n = live.shape[0]
+    out = np.empty(n, np.int64)
+    todo = np.empty(n, np.int64)
+    n_out = 0
+    n_todo = 0
+    for t in range(n):
+        f = live[t]
+        b = alive[f // per]
+        v = 2
+        if need[b] != 0:
+            g = b * per + f % per
+            v = _verdict(rect, g, n_unseen[g], sat_any, sat_all, carve_unseen)
+        if v == 0:
+            fstate[f] = 0
+            continue
+        out[n_out] = f
+        n_out += 1
+        if v == 1:
+            todo[n_todo] = f
+            n_todo += 1
+    return out[:n_out].copy(), todo[:n_todo].copy()
 
 
 # In the two kernels below ``shape`` is the full grid's shape (it defines the block
@@ -263,6 +361,65 @@ def carve_blocks(occ, voff, shape, blocks, P, mask, ilo, pitch, block, carve_uns
                 Y = (ilo[1] + j) * pitch
                 oj = j - voff[1]
                 for k in range(bk * block, min((bk + 1) * block, shape[2])):
+                    ok = k - voff[2]
+                    if not occ[oi, oj, ok]:
+                        continue
+                    Z = (ilo[2] + k) * pitch
+                    n_projected += 1
+                    r, c, seen = _pixel(P, X, Y, Z)
+                    if seen:
+                        if mask[r, c] == 0:
+                            occ[oi, oj, ok] = False
+                    elif carve_unseen:
+                        occ[oi, oj, ok] = False
+    return n_projected
+
+
+@njit(cache=True, inline="always")
+def _fine_box(b, s, shape, block, fine):
+    """Voxel index ranges (i0, i1, j0, j1, k0, k1) of fine block ``s`` of coarse block ``b``."""
+    pa = block // fine
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    i0 = (b // (nby * nbz) * pa + s // (pa * pa)) * fine
+    j0 = ((b // nbz) % nby * pa + (s // pa) % pa) * fine
+    k0 = (b % nbz * pa + s % pa) * fine
+    return (i0, min(i0 + fine, shape[0]), j0, min(j0 + fine, shape[1]),
+            k0, min(k0 + fine, shape[2]))
+
+
+@njit(cache=True)
+def fill_fine(occ, voff, shape, alive, fstate, block, fine):
+    """Set every voxel of the live fine blocks (``fstate``, see :func:`classify_fine`)."""
+    per = (block // fine) ** 3
+    for f in range(fstate.shape[0]):
+        if fstate[f] == 0:
+            continue
+        i0, i1, j0, j1, k0, k1 = _fine_box(alive[f // per], f % per, shape, block, fine)
+        for i in range(i0, i1):
+            for j in range(j0, j1):
+                for k in range(k0, k1):
+                    occ[i - voff[0], j - voff[1], k - voff[2]] = True
+
+
+@njit(cache=True)
+def carve_fine(occ, voff, shape, alive, todo, fstate, P, mask, ilo, pitch, block, fine,
+               carve_unseen):
+    """:func:`carve_blocks` over the fine blocks ``todo`` still alive in ``fstate``."""
+    per = (block // fine) ** 3
+    n_projected = 0
+    for t in range(todo.shape[0]):
+        f = todo[t]
+        if fstate[f] == 0:
+            continue
+        i0, i1, j0, j1, k0, k1 = _fine_box(alive[f // per], f % per, shape, block, fine)
+        for i in range(i0, i1):
+            X = (ilo[0] + i) * pitch
+            oi = i - voff[0]
+            for j in range(j0, j1):
+                Y = (ilo[1] + j) * pitch
+                oj = j - voff[1]
+                for k in range(k0, k1):
                     ok = k - voff[2]
                     if not occ[oi, oj, ok]:
                         continue

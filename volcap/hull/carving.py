@@ -143,6 +143,17 @@ class Carver:
         Box in metres; default :func:`volcap.hull.cameras.common_bounds` of the rig.
     block : int
         Edge of the coarse blocks in voxels.
+    fine : int or "auto"
+        Edge of the fine blocks (voxels) tested inside the coarse blocks that survive,
+        or 0 for none. ``"auto"``: 2 when ``block`` is an even number above 2. With
+        segmentation noise a speckle pixel falls into nearly every coarse block's
+        footprint, and the fine blocks' smaller footprints are what still culls.
+    fine_after : int
+        Use the fine blocks in a frame whose coarse test leaves more than this many
+        blocks alive. Their tables (37 MB for the 2 cm studio) are loaded on the first
+        such frame, so clean silhouettes never pay for them: train/ frames at 2 cm
+        leave 99-130 blocks of 8 alive when clean and 4,000-5,900 with the default
+        segmentation noise (docs/performance.md). Results are identical either way.
     cache : bool or path
         Keep the set-up tables in the user cache (True, :func:`volcap.io.cache.cache_dir`),
         in this directory, or nowhere (False). Cached and computed tables are identical.
@@ -154,17 +165,28 @@ class Carver:
     shape : tuple of 3 ints
     last_stats : dict
         Work of the last :meth:`carve`: ``blocks``, ``blocks_alive`` (after the
-        coarse tests), ``voxels`` (grid size), ``voxels_projected`` (per-voxel
-        projections over all cameras).
+        coarse tests), ``fine_blocks_alive`` (after the fine tests; 0 without them),
+        ``voxels`` (grid size), ``voxels_projected`` (per-voxel projections over all
+        cameras).
     """
 
     def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8,
+                 fine: int | str = "auto", fine_after: int = 512,
                  cache: bool | str | Path = True):
         self.rig = rig
         self.pitch = float(pitch)
         self.block = int(block)
         if self.block < 1:
             raise ValueError(f"block: expected a positive number of voxels, got {block!r}")
+        if fine == "auto":
+            fine = 2 if self.block > 2 and self.block % 2 == 0 else 0
+        if not isinstance(fine, (int, np.integer)) or fine < 0 or (
+                fine and (fine >= self.block or self.block % fine)):
+            raise ValueError(f"fine: expected 0 or a divisor of block={self.block} below it, "
+                             f"got {fine!r}")
+        self.fine = int(fine)
+        self.fine_after = int(fine_after)
+        self._fine_tables: tuple[list, list] | None = None
         self._params = [_pack_camera(c) for c in rig]
         self._cache = cache_dir("carving") if cache is True else (Path(cache) if cache else None)
         rig_key = (f"carving tables {_TABLES_VERSION}, tile {_TILE}, {len(self._params)} cameras\n"
@@ -200,6 +222,29 @@ class Carver:
         for q, P in enumerate(self._params):
             out[f"rect{q}"], out[f"unseen{q}"] = kern.block_footprints(
                 P, self.ilo, shape, self.pitch, self.block, _TILE)
+        return out
+
+    def fine_tables(self) -> tuple[list, list]:
+        """Per camera, the fine blocks' footprint rectangles and unseen counts (loaded once)."""
+        if self._fine_tables is None:
+            t = self._cached(self._key + f"\nfine footprints {self.fine}".encode(),
+                             self._fine_footprints)
+            n = len(self._params)
+            self._fine_tables = ([t[f"rect{q}"] for q in range(n)],
+                                 [t[f"unseen{q}"] for q in range(n)])
+        return self._fine_tables
+
+    def _fine_footprints(self) -> dict:
+        # Tile indices fit in int16 for images up to 262,136 pixels a side: half the
+        # table (about 37 MB for the 2 cm studio at blocks of 2 in blocks of 8).
+        shape = np.array(self.shape, np.int64)
+        out = {}
+        for q, (P, cam) in enumerate(zip(self._params, self.rig)):
+            rect, unseen = kern.fine_footprints(P, self.ilo, shape, self.pitch, self.block,
+                                                self.fine, _TILE)
+            small = max(cam.width, cam.height) // _TILE < np.iinfo(np.int16).max
+            out[f"rect{q}"] = rect.astype(np.int16) if small else rect
+            out[f"unseen{q}"] = unseen.astype(np.uint8) if self.fine ** 3 < 256 else unseen
         return out
 
     def _view_counts(self) -> dict:
@@ -248,16 +293,29 @@ class Carver:
         carve_unseen = _check_policy(unseen)
         masks = _check_masks(self.rig, masks)
         state = np.ones(self.n_blocks, np.uint8) if min_views is None else block_ok.copy()
-        needs = []
+        needs, sats = [], []
         for cam, m, rect, nu in zip(self.rig, masks, self._rects, self._unseen):
             if cam.width % _TILE == 0:
                 words = m.view(np.uint8).view(np.uint64)
                 sat_any, sat_all = kern.tile_tables_words(words, cam.height, _TILE)
             else:
                 sat_any, sat_all = kern.tile_tables_bytes(m.view(np.uint8), _TILE)
+            sats.append((sat_any, sat_all))
             needs.append(kern.classify_blocks(state, rect, nu, sat_any, sat_all, carve_unseen))
         alive = np.flatnonzero(state)
         shape = np.array(self.shape, np.int64)
+        fstate = None
+        if self.fine and len(alive) > self.fine_after:
+            fine_rects, fine_unseen = self.fine_tables()
+            per = (self.block // self.fine) ** 3
+            fstate = np.ones(len(alive) * per, np.uint8)
+            live = np.arange(len(alive) * per, dtype=np.int64)
+            todos = []
+            for need, rect, nu, (sat_any, sat_all) in zip(needs, fine_rects, fine_unseen, sats):
+                live, todo = kern.classify_fine(fstate, live, alive, need, rect, nu, sat_any,
+                                                sat_all, carve_unseen, per)
+                todos.append(todo)
+            needs = todos
         voff = np.zeros(3, np.int64)
         if crop:
             if len(alive) == 0:
@@ -270,7 +328,13 @@ class Carver:
         else:
             occ = np.zeros(self.shape, bool)
         projected = 0
-        if len(alive):
+        if fstate is not None:
+            kern.fill_fine(occ, voff, shape, alive, fstate, self.block, self.fine)
+            for P, m, todo in zip(self._params, masks, needs):
+                projected += kern.carve_fine(occ, voff, shape, alive, todo, fstate, P,
+                                             m.view(np.uint8), self.ilo, self.pitch,
+                                             self.block, self.fine, carve_unseen)
+        elif len(alive):
             kern.fill_blocks(occ, voff, shape, alive, self.block)
             for P, m, need in zip(self._params, masks, needs):
                 todo = alive[need[alive] != 0]
@@ -281,6 +345,7 @@ class Carver:
             sl = tuple(slice(o, o + n) for o, n in zip(voff, occ.shape))
             occ &= seen_ok[sl]
         self.last_stats = {"blocks": self.n_blocks, "blocks_alive": int(len(alive)),
+                           "fine_blocks_alive": 0 if fstate is None else int(fstate.sum()),
                            "voxels": int(np.prod(shape)), "voxels_projected": int(projected)}
         return Volume(occ, (self.ilo + voff) * self.pitch, self.pitch)
 
