@@ -1,0 +1,110 @@
+"""The tuned numbers of the body fit (:mod:`volcap.body.fit`, :mod:`volcap.body.frame`).
+
+One frozen dataclass, every number with its unit and where it was measured; kept apart
+from the fit so that the fit's module stays about its algorithm.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["BodyFitParams"]
+
+
+@dataclass(frozen=True)
+class BodyFitParams:
+    """Tuned numbers of the body fit.
+
+    Weights are relative (residuals are metres, each term divided by the square
+    root of its count so that terms compare as RMS distances). Fitted on train/
+    captures (05_02 frames 0:1124:100 at the default body, 13_26 0:2000:100 at
+    height x1.1, thickness x1.3): chosen by hand among a few values for the lowest
+    MPJPE there.
+
+    Attributes
+    ----------
+    n_voxels : int
+        Hull voxels sampled per frame.
+    n_skeleton : int
+        Labelled skeleton points sampled per frame.
+    w_voxel, w_inside, w_skeleton, w_prior : float
+        Weights of the four terms (module docstring). ``w_prior`` rechecked on the 47
+        train/ frames of ``w_unseen``: 0.25 / 0.5 / 1 gave MPJPE 86.5 / 85.4 / 89.2 mm and
+        extremity mean 87.2 / 97.6 / 100.2 mm.
+    w_tip : float
+        Extra factor of the prior at the extremities (head top, hands, feet): the
+        polyline's tips are surface points and far more accurate than its inner joints
+        (train/ 05_02: median 30 mm against 50-300 mm). Rechecked with surface tips and
+        ``w_unseen`` 1 on the 47 train/ frames of ``w_unseen``: 2 / 4 / 8 gave MPJPE
+        103.8 / 86.5 / 87.3 mm (the tips hold the limbs on their sides).
+    inside_fraction : float
+        ``f``: how deep inside the hull (in radii) a capsule axis should lie.
+    axis_samples : int
+        Samples per capsule axis for the inside term.
+    iterations : int
+        Levenberg-Marquardt iterations at most.
+    damping : float
+        Initial damping (times the diagonal of J^T J).
+    tol : float
+        Stop when a step lowers the cost by less than this fraction.
+    arm_hypotheses : bool
+        Also fit each facing with the arms' sides exchanged (four starts instead of
+        two; train/ 05_02: the right start among the four in 9 of 12 frames).
+    resolve_sides : bool
+        Refit the two best fits once when their fitted root frame gives the A/B limbs
+        other sides than their start did. Off: on train/ it moved MPJPE from 125.4 to
+        126.5 mm (05_02) and 88.2 to 85.4 mm (13_26), for up to two more fits a frame.
+    w_feet : float
+        Weight of the feet term (:func:`volcap.body.facing.feet_cost`, m^2) added to a
+        fit's cost when the frame's hypotheses are compared (not inside the fit).
+        0 turns it off. Measured on train/ 05_02, 13_26 and 02_01 (docs/joints.md):
+        0.25-3 choose the same facings there, 4 picks a worse arm start on 05_02.
+    restarts : int
+        Refit every start this many times from where its fit stopped (fresh damping)
+        while that lowers its cost (:func:`volcap.body.frame.fit_data`). Train/,
+        calibrated dims, untracked: 0 -> 1 moved MPJPE from 156.1 to 131.1 mm on 05_02
+        (facing right 10 -> 11 of 12), 86.2 -> 86.1 on 13_26, 131.8 -> 132.2 on 02_01;
+        2 changed nothing more.
+    feet_recheck_m2 : float
+        A tracked frame (one start, from the previous frame) whose fit has a feet term
+        above this (m^2) is also fitted from both facing hypotheses. Train/ 05_02, 13_26,
+        02_01 (56 frames, best fit of each facing): above 8e-4 are 18 % of the
+        right-facing fits and 86 % of the wrong-facing ones.
+    w_unseen : float
+        Prior factor (like ``w_tip``) holding the elbow, wrist and hand (knee, ankle,
+        foot) of a limb without any polyline joint where the start pose has them, at
+        rest beside the trunk (:func:`volcap.body.frame.unseen_limb_prior`). Train/
+        (the 47 in-view frames of every 360th frame of the 17 trials, height x1.04,
+        thickness x1.1, calibrated dims, surface tips): 0 / 0.5 / 1 / 2 / 4 gave
+        extremity mean 103.8 / 86.1 / 87.2 / 86.7 / 91.1 mm and MPJPE 92.6 / 86.4 /
+        86.5 / 86.2 / 88.5 mm; 1 is the middle of the flat range. The hands of arms
+        merged with the trunk: 505 -> 224 mm mean.
+    surface_tips : bool
+        The labelled branches' free-end tips are the extremities
+        (:func:`volcap.body.frame.surface_tips`), not the capsule ends. Same train/
+        frames, ``w_unseen`` 0: extremity mean 112.1 -> 103.8 mm, MPJPE 95.2 -> 92.6 mm.
+    leg_hypotheses : bool
+        Also fit each facing with the legs' sides exchanged (six starts). Off: on the
+        same train/ frames the lowest cost then picks wrong legs (MPJPE 86.5 -> 104.5 mm).
+    """
+
+    n_voxels: int = 300
+    n_skeleton: int = 120
+    w_voxel: float = 1.0
+    w_inside: float = 1.0
+    w_skeleton: float = 1.5
+    w_prior: float = 0.25
+    w_tip: float = 4.0
+    inside_fraction: float = 0.5
+    axis_samples: int = 3
+    iterations: int = 15
+    damping: float = 1e-2
+    tol: float = 1e-3
+    arm_hypotheses: bool = True
+    resolve_sides: bool = False
+    w_feet: float = 1.0
+    feet_recheck_m2: float = 8e-4
+    restarts: int = 1
+    w_unseen: float = 1.0
+    surface_tips: bool = True
+    leg_hypotheses: bool = False
