@@ -107,7 +107,15 @@ def test_selection_cost_adds_the_weighted_feet_term():
 
 def test_a_tracked_backward_start_is_rechecked_and_turned(fits):
     dims, pose, pos, data, params, out = fits
-    backward = next(f for f in out if not _forward(f, pose))
+    # a backward fit that leaves the toes out: from the start without the hinge-plane
+    # twist (with it, this clean crouch's backward fit tucks its toes into the shins,
+    # feet term 2.8e-4 m^2; on train/ hulls 88 % of backward fits stay above the recheck)
+    start, sides, named = next((p, s, n) for p, s, n in start_poses(
+        polyline_joints(pos), data.all_voxels, dims, swap_arms=False, min_bend_deg=180.0)
+        if p.rotations[0][:, 0] @ pose.rotations[0][:, 0] < 0)
+    backward = fit_pose(start, dims, data, sides, params, _prior(named))
+    assert feet_cost(backward.positions, dims.radii(), data.all_voxels,
+                     dims.foot) > params.feet_recheck_m2
     fit, n = fit_data(data, polyline_joints(pos), dims, params, start=backward.pose,
                       hypotheses=False)
     assert n > 1 and _forward(fit, pose)

@@ -154,7 +154,8 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
     if hypotheses or start is None:
         for pose, sides, named in start_poses(joints, data.all_voxels, dims,
                                               swap_arms=params.arm_hypotheses,
-                                              swap_legs=params.leg_hypotheses):
+                                              swap_legs=params.leg_hypotheses,
+                                              min_bend_deg=params.start_min_bend_deg):
             fits.append(_fit_restarted(pose, dims, data, sides, params, _prior(named), named))
     n = len(fits)
     if params.resolve_sides:

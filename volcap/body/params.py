@@ -49,7 +49,20 @@ class BodyFitParams:
         Stop when a step lowers the cost by less than this fraction.
     arm_hypotheses : bool
         Also fit each facing with the arms' sides exchanged (four starts instead of
-        two; train/ 05_02: the right start among the four in 9 of 12 frames).
+        two). Off: measured on train/ (every 360th frame from 120 of the 17 trials, the
+        default body and height x0.94 / thickness x1.2, 97 frames in view, docs/joints.md
+        "Measured: arm sides"), with the hinge-plane starts the two starts give limbs
+        with the right side 95.9 % against 92.3 % for four, MPJPE 78.4 against 83.8 mm
+        (without them 91.5 % / 89.9 mm against 89.9 % / 91.0 mm): an arm-swapped fit
+        that folds both arms across the chest often costs less than the right one.
+    start_min_bend_deg : float
+        Degrees. A start's upper arm or thigh is twisted so that the elbow's or knee's
+        hinge plane holds the polyline hand or foot
+        (:func:`volcap.body.sides.initial_pose`) when the polyline limb bends by at least
+        this much. Same train/ frames, two starts: 0 / 11.5 / 15 / 20.5 / 30 gave limbs
+        with the right side 94.3 / 95.6 / 95.9 / 95.9 / 94.6 % and MPJPE 81.6 / 78.4 /
+        78.4 / 78.2 / 82.4 mm (never twisted: 91.5 %, 89.9 mm); 15 is inside the flat
+        range.
     resolve_sides : bool
         Refit the two best fits once when their fitted root frame gives the A/B limbs
         other sides than their start did. Off: on train/ it moved MPJPE from 125.4 to
@@ -84,8 +97,10 @@ class BodyFitParams:
         (:func:`volcap.body.frame.surface_tips`), not the capsule ends. Same train/
         frames, ``w_unseen`` 0: extremity mean 112.1 -> 103.8 mm, MPJPE 95.2 -> 92.6 mm.
     leg_hypotheses : bool
-        Also fit each facing with the legs' sides exchanged (six starts). Off: on the
-        same train/ frames the lowest cost then picks wrong legs (MPJPE 86.5 -> 104.5 mm).
+        Also fit each facing with the legs' sides exchanged (two more starts). Off: on
+        the 47 train/ frames of ``w_unseen`` the lowest cost then picked wrong legs (MPJPE
+        86.5 -> 104.5 mm); rechecked with the hinge-plane starts on the 97 frames of
+        ``arm_hypotheses``: limbs with the right side 95.9 -> 86.1 %, MPJPE 78.4 -> 89.3 mm.
     """
 
     n_voxels: int = 300
@@ -100,7 +115,7 @@ class BodyFitParams:
     iterations: int = 15
     damping: float = 1e-2
     tol: float = 1e-3
-    arm_hypotheses: bool = True
+    arm_hypotheses: bool = False
     resolve_sides: bool = False
     w_feet: float = 1.0
     feet_recheck_m2: float = 8e-4
@@ -108,3 +123,4 @@ class BodyFitParams:
     w_unseen: float = 1.0
     surface_tips: bool = True
     leg_hypotheses: bool = False
+    start_min_bend_deg: float = 15.0

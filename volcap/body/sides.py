@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.body.skeleton import JOINTS, PARENT, BodyDims, Pose, clamp_pose, forward_kinematics, \
-    rest_offsets, rest_pose
+from volcap.body.skeleton import DOF, JOINTS, PARENT, BodyDims, Pose, clamp_pose, forward_kinematics, \
+    rest_offsets, rest_pose, rotation_about
 
 #: Polyline joints trusted as a weak prior of the fit: the extremities, knees, elbows
 #: and the chest. The polyline's pelvis, hips, shoulders and neck are placed by
@@ -33,6 +33,9 @@ _AIM = ("chest", "neck", "head_top", "knee_l", "ankle_l", "knee_r", "ankle_r",
 #: A polyline joint aimed at by a bone that does not end at it (no ankle or wrist in
 #: the paper's polylines: the shin aims at the foot, the forearm at the hand).
 _AIM_TARGET = {"ankle_l": "foot_l", "ankle_r": "foot_r", "wrist_l": "hand_l", "wrist_r": "hand_r"}
+#: Hinges (the knees at ``ankle_*``, the elbows at ``wrist_*``) by the joint whose
+#: rotation turns the bone above them (the hip at ``knee_*``, the shoulder at ``elbow_*``).
+_HINGE_BELOW = {PARENT[d.joint]: d for d in DOF if d.hinge_range_deg is not None}
 
 
 def _unit(v):
@@ -140,14 +143,69 @@ def side_joint_names(joints: dict, sides: dict) -> dict:
     return out
 
 
+def _turn_towards(pose: Pose, j: int, target, off: np.ndarray) -> Pose:
+    """``pose`` with the bone ending at joint ``j`` turned (minimal rotation, then clamped
+    to its limits) so that it points at ``target``."""
+    pos, W = forward_kinematics(pose, off)
+    p = PARENT[j]
+    u = _unit(W[j] @ off[j])
+    v = _unit(np.asarray(target, float) - pos[p])
+    if u is None or v is None:
+        return pose
+    axis = np.cross(u, v)
+    s, c = np.linalg.norm(axis), float(np.clip(u @ v, -1, 1))
+    if s < 1e-9:
+        return pose
+    rot = pose.rotations.copy()
+    rot[j] = W[p].T @ rotation_about(axis / s, float(np.arctan2(s, c))) @ W[j]
+    return clamp_pose(Pose(pose.root_m, rot), joints=(j,))
+
+
+def _twist_into_hinge_plane(pose: Pose, j: int, target, off: np.ndarray,
+                            min_bend_deg: float) -> Pose:
+    """``pose`` with the bone ending at ``j`` (upper arm, thigh) twisted about its own axis
+    so that the hinge below it (elbow, knee) bends towards ``target`` (the hand, foot).
+
+    A minimal rotation of the lower bone towards its target turns it about an axis that
+    is in general not the hinge's, and the hinge keeps only its own axis' share
+    (:func:`volcap.body.skeleton.clamp_pose`): a bent limb whose hinge plane does not
+    hold its distal joint starts straight, or folded the wrong way, far from the
+    polyline's hand. The plane is left as it is when the polyline limb bends less than
+    ``min_bend_deg`` (its plane is then not determined by the joints).
+    """
+    hinge = _HINGE_BELOW[j]
+    pos, W = forward_kinematics(pose, off)
+    u = _unit(W[j] @ off[j])
+    w = _unit(np.asarray(target, float) - pos[j])
+    if u is None or w is None:
+        return pose
+    k = np.cross(u, w)
+    s = float(np.linalg.norm(k))
+    if s < 1e-9 or np.degrees(np.arctan2(s, float(u @ w))) < min_bend_deg:
+        return pose
+    k /= s  # a positive turn about k takes u towards w
+    # the hinge's flexion axis in the world with the lower bone at rest (it lies across u)
+    a = hinge.hinge_sign * W[j][:, hinge.axes[0]]
+    a = _unit(a - (a @ u) * u)
+    if a is None:
+        return pose
+    phi = float(np.arctan2(np.cross(a, k) @ u, a @ k))
+    rot = pose.rotations.copy()
+    rot[j] = W[PARENT[j]].T @ rotation_about(u, phi) @ W[j]
+    return clamp_pose(Pose(pose.root_m, rot), joints=(j,))
+
+
 def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
-                 voxels: np.ndarray) -> Pose:
+                 voxels: np.ndarray, *, min_bend_deg: float = 15.0) -> Pose:
     """A start pose: the rest pose at the pelvis, bones turned towards the polyline joints.
 
     Each bone of :data:`_AIM` is turned (minimal rotation, then clamped to its
     limits) so that it points at the polyline joint of its name; a bone without one
     keeps its rest direction relative to its parent (an arm merged with the trunk
-    hangs down, which is where such an arm is).
+    hangs down, which is where such an arm is). An upper arm or thigh is then twisted
+    about its axis so that the elbow's or knee's hinge plane holds the polyline hand or
+    foot (:func:`_twist_into_hinge_plane`, the two-bone chain's own degree of freedom),
+    and the forearm or shin is turned within that plane.
 
     Parameters
     ----------
@@ -157,6 +215,9 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
     dims : BodyDims
     voxels : ndarray (n, 3)
         Hull voxel centres (the root goes to their centroid when no pelvis is known).
+    min_bend_deg : float
+        A limb bent less than this at its polyline elbow or knee keeps the upper bone's
+        rest twist (``BodyFitParams.start_min_bend_deg``).
     """
     off = rest_offsets(dims)
     if "chest" in named:
@@ -173,28 +234,18 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
         if tgt is None:
             continue
         j = _J[name]
-        pos, W = forward_kinematics(pose, off)
-        p = PARENT[j]
-        u = _unit(W[j] @ off[j])
-        v = _unit(np.asarray(tgt) - pos[p])
-        if u is None or v is None:
-            continue
-        axis = np.cross(u, v)
-        s, c = np.linalg.norm(axis), float(np.clip(u @ v, -1, 1))
-        if s < 1e-9:
-            continue
-        ang = np.arctan2(s, c)
-        k = axis / s
-        K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-        R = np.eye(3) + np.sin(ang) * K + (1 - np.cos(ang)) * (K @ K)
-        rot = pose.rotations.copy()
-        rot[j] = W[p].T @ R @ W[j]
-        pose = clamp_pose(Pose(pose.root_m, rot), joints=(j,))
+        pose = _turn_towards(pose, j, tgt, off)
+        if j in _HINGE_BELOW:
+            lower = JOINTS[_HINGE_BELOW[j].joint]
+            distal = named.get(_AIM_TARGET.get(lower, lower))
+            if distal is not None:
+                pose = _twist_into_hinge_plane(pose, j, distal, off, min_bend_deg)
     return pose
 
 
 def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
-                swap_arms: bool = False, swap_legs: bool = False) -> list[tuple[Pose, dict, dict]]:
+                swap_arms: bool = False, swap_legs: bool = False,
+                min_bend_deg: float = 15.0) -> list[tuple[Pose, dict, dict]]:
     """The facing hypotheses of a frame: (start pose, A/B sides, side-named joints).
 
     Two (one per facing), or four with ``swap_arms``: each facing also with the arms'
@@ -208,6 +259,8 @@ def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
         The paper's polyline joints of the frame (``_a``/``_b`` names), metres.
     voxels : ndarray (n, 3)
     dims : BodyDims
+    min_bend_deg : float
+        :func:`initial_pose`'s limit below which a limb's hinge plane is not set.
     """
     out = []
     for R in root_frames(joints, voxels):
@@ -219,6 +272,7 @@ def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
             variants.append({**base, "LEG_A": base["LEG_B"], "LEG_B": base["LEG_A"]})
         for sides in variants:
             named = side_joint_names(joints, sides)
-            out.append((initial_pose(named, R, dims, voxels), sides, named))
+            out.append((initial_pose(named, R, dims, voxels, min_bend_deg=min_bend_deg),
+                        sides, named))
     return out
 
