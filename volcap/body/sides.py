@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from volcap.body.params import BodyFitParams
 from volcap.body.skeleton import DOF, JOINTS, PARENT, BodyDims, Pose, clamp_pose, forward_kinematics, \
     rest_offsets, rest_pose, rotation_about
 
@@ -196,7 +197,7 @@ def _twist_into_hinge_plane(pose: Pose, j: int, target, off: np.ndarray,
 
 
 def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
-                 voxels: np.ndarray, *, min_bend_deg: float = 15.0) -> Pose:
+                 voxels: np.ndarray, *, min_bend_deg: float | None = None) -> Pose:
     """A start pose: the rest pose at the pelvis, bones turned towards the polyline joints.
 
     Each bone of :data:`_AIM` is turned (minimal rotation, then clamped to its
@@ -215,10 +216,12 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
     dims : BodyDims
     voxels : ndarray (n, 3)
         Hull voxel centres (the root goes to their centroid when no pelvis is known).
-    min_bend_deg : float
-        A limb bent less than this at its polyline elbow or knee keeps the upper bone's
-        rest twist (``BodyFitParams.start_min_bend_deg``).
+    min_bend_deg : float, optional
+        A limb bent less than this (degrees) at its polyline elbow or knee keeps the
+        upper bone's rest twist (default ``BodyFitParams.start_min_bend_deg``).
     """
+    if min_bend_deg is None:
+        min_bend_deg = BodyFitParams().start_min_bend_deg
     off = rest_offsets(dims)
     if "chest" in named:
         # the polyline's pelvis is where the legs' branches meet, often well above the
@@ -245,7 +248,7 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
 
 def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
                 swap_arms: bool = False, swap_legs: bool = False,
-                min_bend_deg: float = 15.0) -> list[tuple[Pose, dict, dict]]:
+                min_bend_deg: float | None = None) -> list[tuple[Pose, dict, dict]]:
     """The facing hypotheses of a frame: (start pose, A/B sides, side-named joints).
 
     Two (one per facing), or four with ``swap_arms``: each facing also with the arms'
@@ -259,8 +262,8 @@ def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
         The paper's polyline joints of the frame (``_a``/``_b`` names), metres.
     voxels : ndarray (n, 3)
     dims : BodyDims
-    min_bend_deg : float
-        :func:`initial_pose`'s limit below which a limb's hinge plane is not set.
+    min_bend_deg : float, optional
+        :func:`initial_pose`'s limit (degrees) below which a limb's hinge plane is not set.
     """
     out = []
     for R in root_frames(joints, voxels):
