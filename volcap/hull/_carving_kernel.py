@@ -301,21 +301,29 @@ def classify_fine(fstate, live, alive, need, rect, n_unseen, sat_any, sat_all, c
     todo = np.empty(n, np.int64)
     n_out = 0
     n_todo = 0
-    for t in range(n):
-        f = live[t]
-        b = alive[f // per]
-        v = 2
-        if need[b] != 0:
-            g = b * per + f % per
-            v = _verdict(rect, g, n_unseen[g], sat_any, sat_all, carve_unseen)
-        if v == 0:
-            fstate[f] = 0
-            continue
-        out[n_out] = f
-        n_out += 1
-        if v == 1:
-            todo[n_todo] = f
-            n_todo += 1
+    # ``live`` in order, coarse block by coarse block: one division per coarse block
+    # instead of two per fine block (the first camera sees every fine block).
+    t = 0
+    while t < n:
+        a = live[t] // per
+        b = alive[a]
+        base = b * per - a * per  # row of fine block f in the footprint table: base + f
+        end = (a + 1) * per
+        while t < n and live[t] < end:
+            f = live[t]
+            t += 1
+            v = 2
+            if need[b] != 0:
+                g = base + f
+                v = _verdict(rect, g, n_unseen[g], sat_any, sat_all, carve_unseen)
+            if v == 0:
+                fstate[f] = 0
+                continue
+            out[n_out] = f
+            n_out += 1
+            if v == 1:
+                todo[n_todo] = f
+                n_todo += 1
     return out[:n_out].copy(), todo[:n_todo].copy()
 
 
