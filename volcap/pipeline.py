@@ -125,11 +125,13 @@ class PipelineConfig:
     #: Tuned numbers of the joint fit and of limb completion (section 2.4).
     joints: JointFitParams = JointFitParams()
     #: Search nodes one database query may expand (:func:`volcap.matching.edit_distance.match`);
-    #: ``None`` = exact search however long it takes. 20,000 is above every query of 61
-    #: training frames (CMU train/, every 360th frame, height x1.04, thickness x1.10;
-    #: max 19,170, median 187; ``scripts/measure_match_budget.py``), so those stay exact;
-    #: it bounds the rare graph unlike every model (a validation frame of 19 branches
-    #: took 178 s exact). docs/matching.md.
+    #: ``None`` = exact search however long it takes. Chosen on training frames
+    #: (``scripts/measure_match_budget.py``, docs/matching.md): 20,000 was above every
+    #: query of 61 frames of CMU train/ (height x1.04, thickness x1.10; max 19,170) against
+    #: the database before its last train/ pass; against the shipped one, 3 of 122 train
+    #: frames on two other shapes expand more and 2 of them change their best match. It
+    #: bounds the rare graph unlike every model (a validation frame of 19 branches took
+    #: 178 s exact).
     match_budget: int | None = 20_000
     #: ``"polyline"``: the paper's polyline joints with ``_a``/``_b`` names (section
     #: 2.4); ``"body"``: joints of the articulated body fitted to the labelled hull,
