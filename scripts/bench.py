@@ -200,6 +200,11 @@ def _rows(r: dict) -> list[tuple]:
         rows.append(("carving, 8x1024x768 -> 2 cm", PAPER_S["carve"] * 1e3, "open3d carve_silhouette",
                      c["open3d_ms"], c["ours_common_ms"], c["speedup_vs_open3d"],
                      f"<= {FLOORS['carve_ms']:g} ms, >= {FLOORS['carve_vs_open3d']:g}x"))
+        if "noisy_ms" in c:
+            rows.append(("carving, noisy masks (synth default noise)", None,
+                         "open3d carve_silhouette", c["noisy_open3d_ms"], c["noisy_ms"],
+                         c["noisy_speedup_vs_open3d"],
+                         f"<= {FLOORS['carve_ms']:g} ms, >= {FLOORS['carve_vs_open3d']:g}x"))
         rows.append(("cleanup (closing/opening)", None, "", None, c["cleanup_ms"], None, ""))
     if t:
         rows.append(("distance + thinning (cropped box)", PAPER_S["thinning"] * 1e3,
@@ -301,6 +306,13 @@ def markdown_report(r: dict) -> str:
         out += ["", "Synthetic data (`synth`, OSMesa, 1024x768, median ms):", "",
                 "| " + " | ".join(k[:-3] for k in keys) + " |", "|" + " ---: |" * len(keys),
                 "| " + " | ".join(f"{s[k]:.1f}" for k in keys) + " |"]
+    c = r.get("carving") or {}
+    if "noisy_ms" in c:
+        out += ["", f"Carving noisy masks (the stick figure's silhouettes with synth's default "
+                f"segmentation noise, common volume): {c['noisy_ms']:.2f} ms with the fine blocks "
+                f"of 2 inside the {c['noisy_blocks_alive']:,} live blocks of 8, "
+                f"{c['noisy_coarse_only_ms']:.2f} ms with blocks of 8 only (`Carver(fine=0)`); "
+                f"same hull: {'yes' if c['noisy_same_hull_as_coarse_only'] else 'NO'}."]
     if "matching" in r:
         mm = r["matching"]
         out += ["", f"Matching: models never fully searched in the 1,000-graph query: "
