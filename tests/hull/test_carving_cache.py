@@ -46,7 +46,7 @@ def no_kernels(monkeypatch):
     """Make computing any table fail, so a carver that is built read them from the cache."""
     def refuse(*a, **k):
         raise AssertionError("carving table computed although the cache holds it")
-    for name in ("block_footprints", "fine_footprints", "view_counts"):
+    for name in ("footprints", "view_counts"):
         monkeypatch.setattr(carving_mod.kern, name, refuse)
     monkeypatch.setattr(carving_mod, "common_bounds", refuse)
 

@@ -20,10 +20,6 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         "view_counts": (
             "uint8[:, :, ::1](float64[:, ::1], int64[::1], int64[::1], float64)",
         ),
-        "block_footprints": (
-            "Tuple((int32[:, ::1], int32[::1]))(float64[::1], int64[::1], int64[::1], "
-            "float64, int64, int64)",
-        ),
         "tile_tables_words": (
             "UniTuple(int32[:, ::1], 2)(uint64[:, ::1], int64, int64)",
         ),
@@ -41,7 +37,7 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], float64[::1], "
             "uint8[:, ::1], int64[::1], float64, int64, boolean)",
         ),
-        "fine_footprints": (
+        "footprints": (
             "Tuple((int32[:, ::1], int32[::1]))(float64[::1], int64[::1], int64[::1], float64, "
             "int64, int64, int64)",
         ),

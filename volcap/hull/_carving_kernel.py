@@ -67,61 +67,14 @@ def view_counts(params, ilo, shape, pitch):
 
 
 @njit(parallel=True, cache=True)
-def block_footprints(P, ilo, shape, pitch, block, tile):
-    """Per block: tile rectangle of the pixels its voxel centres hit, and unseen count.
+def footprints(P, ilo, shape, pitch, block, fine, tile):
+    """Per block of ``fine`` voxels: tile rectangle of the pixels its voxel centres hit.
 
-    Returns ``rect (nblocks, 4) int32`` = tile row0, row1, col0, col1 (inclusive;
-    row0 = -1 when no voxel of the block is seen) and ``n_unseen (nblocks,) int32``.
-    """
-    nbx = (shape[0] + block - 1) // block
-    nby = (shape[1] + block - 1) // block
-    nbz = (shape[2] + block - 1) // block
-    nb = nbx * nby * nbz
-    rect = np.empty((nb, 4), np.int32)
-    n_unseen = np.zeros(nb, np.int32)
-    for b in prange(nb):
-        bi = b // (nby * nbz)
-        bj = (b // nbz) % nby
-        bk = b % nbz
-        r0 = 1 << 30
-        r1 = -1
-        c0 = 1 << 30
-        c1 = -1
-        nu = 0
-        for i in range(bi * block, min((bi + 1) * block, shape[0])):
-            X = (ilo[0] + i) * pitch
-            for j in range(bj * block, min((bj + 1) * block, shape[1])):
-                Y = (ilo[1] + j) * pitch
-                for k in range(bk * block, min((bk + 1) * block, shape[2])):
-                    Z = (ilo[2] + k) * pitch
-                    r, c, seen = _pixel(P, X, Y, Z)
-                    if seen:
-                        r0 = min(r0, r)
-                        r1 = max(r1, r)
-                        c0 = min(c0, c)
-                        c1 = max(c1, c)
-                    else:
-                        nu += 1
-        if r1 < 0:
-            rect[b, 0] = -1
-            rect[b, 1] = -1
-            rect[b, 2] = -1
-            rect[b, 3] = -1
-        else:
-            rect[b, 0] = r0 // tile
-            rect[b, 1] = r1 // tile
-            rect[b, 2] = c0 // tile
-            rect[b, 3] = c1 // tile
-        n_unseen[b] = nu
-    return rect, n_unseen
-
-
-@njit(parallel=True, cache=True)
-def fine_footprints(P, ilo, shape, pitch, block, fine, tile):
-    """:func:`block_footprints` of the fine blocks, grouped by the coarse block holding them.
-
-    Row ``b * per + s`` (``per = (block // fine) ** 3``) is fine block ``s`` (x, y, z
-    order) of coarse block ``b``; fine blocks past the grid's edge hold no voxel and
+    Returns ``rect (rows, 4) int32`` = tile row0, row1, col0, col1 (inclusive; row0 = -1
+    when no voxel centre of the block is seen) and ``n_unseen (rows,) int32``, the
+    centres the camera does not see. Row ``b * per + s`` (``per = (block // fine) **
+    3``) is fine block ``s`` (x, y, z order) of coarse block ``b``, so ``fine == block``
+    gives the coarse blocks' table; fine blocks past the grid's edge hold no voxel and
     get ``row0 = -1`` and no unseen voxel.
     """
     nbx = (shape[0] + block - 1) // block
@@ -289,7 +242,7 @@ def classify_fine(fstate, live, alive, need, rect, n_unseen, sat_any, sat_all, c
     Fine block ``f = a * per + s`` is block ``s`` (x, y, z order) of coarse block
     ``alive[a]``; ``live`` lists the fine blocks still alive and ``fstate`` (uint8)
     marks them; ``rect``/``n_unseen`` are the fine footprints of
-    :func:`fine_footprints`, ``per`` rows per coarse block, so a coarse block's rows
+    :func:`footprints`, ``per`` rows per coarse block, so a coarse block's rows
     are adjacent in memory. A coarse block this camera keeps as a whole
     (``need == 0``) keeps its fine blocks too. Returns ``(live, todo)``: the fine
     blocks still alive after this camera and those whose voxels it must test. Each
@@ -327,25 +280,63 @@ def classify_fine(fstate, live, alive, need, rect, n_unseen, sat_any, sat_all, c
     return out[:n_out].copy(), todo[:n_todo].copy()
 
 
-# In the two kernels below ``shape`` is the full grid's shape (it defines the block
+# In the kernels below ``shape`` is the full grid's shape (it defines the block
 # numbering) and ``occ`` holds the sub-box starting at voxel ``voff`` of the grid.
 # They are serial on purpose: a frame is ~3 ms of work, and on a loaded 2-core
 # machine OpenMP's barriers made the parallel version 10-20x slower (measured:
 # 45 ms parallel vs 3.3 ms serial with another process busy).
 
-@njit(cache=True)
-def fill_blocks(occ, voff, shape, blocks, block):
+@njit(cache=True, inline="always")
+def _block_box(b, shape, block):
+    """Voxel index ranges (i0, i1, j0, j1, k0, k1) of coarse block ``b``."""
     nby = (shape[1] + block - 1) // block
     nbz = (shape[2] + block - 1) // block
+    i0 = b // (nby * nbz) * block
+    j0 = (b // nbz) % nby * block
+    k0 = b % nbz * block
+    return (i0, min(i0 + block, shape[0]), j0, min(j0 + block, shape[1]),
+            k0, min(k0 + block, shape[2]))
+
+
+@njit(cache=True, inline="always")
+def _fill_box(occ, voff, box):
+    i0, i1, j0, j1, k0, k1 = box
+    for i in range(i0, i1):
+        for j in range(j0, j1):
+            for k in range(k0, k1):
+                occ[i - voff[0], j - voff[1], k - voff[2]] = True
+
+
+@njit(cache=True, inline="always")
+def _carve_box(occ, voff, box, P, mask, ilo, pitch, carve_unseen):
+    """Per-voxel test of the still occupied voxels of ``box``; returns the number projected."""
+    i0, i1, j0, j1, k0, k1 = box
+    n_projected = 0
+    for i in range(i0, i1):
+        X = (ilo[0] + i) * pitch
+        oi = i - voff[0]
+        for j in range(j0, j1):
+            Y = (ilo[1] + j) * pitch
+            oj = j - voff[1]
+            for k in range(k0, k1):
+                ok = k - voff[2]
+                if not occ[oi, oj, ok]:
+                    continue
+                Z = (ilo[2] + k) * pitch
+                n_projected += 1
+                r, c, seen = _pixel(P, X, Y, Z)
+                if seen:
+                    if mask[r, c] == 0:
+                        occ[oi, oj, ok] = False
+                elif carve_unseen:
+                    occ[oi, oj, ok] = False
+    return n_projected
+
+
+@njit(cache=True)
+def fill_blocks(occ, voff, shape, blocks, block):
     for n in range(blocks.shape[0]):
-        b = blocks[n]
-        bi = b // (nby * nbz)
-        bj = (b // nbz) % nby
-        bk = b % nbz
-        for i in range(bi * block, min((bi + 1) * block, shape[0])):
-            for j in range(bj * block, min((bj + 1) * block, shape[1])):
-                for k in range(bk * block, min((bk + 1) * block, shape[2])):
-                    occ[i - voff[0], j - voff[1], k - voff[2]] = True
+        _fill_box(occ, voff, _block_box(blocks[n], shape, block))
 
 
 @njit(cache=True)
@@ -354,32 +345,10 @@ def carve_blocks(occ, voff, shape, blocks, P, mask, ilo, pitch, block, carve_uns
 
     Returns the number of voxel centres projected.
     """
-    nby = (shape[1] + block - 1) // block
-    nbz = (shape[2] + block - 1) // block
     n_projected = 0
     for n in range(blocks.shape[0]):
-        b = blocks[n]
-        bi = b // (nby * nbz)
-        bj = (b // nbz) % nby
-        bk = b % nbz
-        for i in range(bi * block, min((bi + 1) * block, shape[0])):
-            X = (ilo[0] + i) * pitch
-            oi = i - voff[0]
-            for j in range(bj * block, min((bj + 1) * block, shape[1])):
-                Y = (ilo[1] + j) * pitch
-                oj = j - voff[1]
-                for k in range(bk * block, min((bk + 1) * block, shape[2])):
-                    ok = k - voff[2]
-                    if not occ[oi, oj, ok]:
-                        continue
-                    Z = (ilo[2] + k) * pitch
-                    n_projected += 1
-                    r, c, seen = _pixel(P, X, Y, Z)
-                    if seen:
-                        if mask[r, c] == 0:
-                            occ[oi, oj, ok] = False
-                    elif carve_unseen:
-                        occ[oi, oj, ok] = False
+        n_projected += _carve_box(occ, voff, _block_box(blocks[n], shape, block), P, mask, ilo,
+                                  pitch, carve_unseen)
     return n_projected
 
 
@@ -401,13 +370,8 @@ def fill_fine(occ, voff, shape, alive, fstate, block, fine):
     """Set every voxel of the live fine blocks (``fstate``, see :func:`classify_fine`)."""
     per = (block // fine) ** 3
     for f in range(fstate.shape[0]):
-        if fstate[f] == 0:
-            continue
-        i0, i1, j0, j1, k0, k1 = _fine_box(alive[f // per], f % per, shape, block, fine)
-        for i in range(i0, i1):
-            for j in range(j0, j1):
-                for k in range(k0, k1):
-                    occ[i - voff[0], j - voff[1], k - voff[2]] = True
+        if fstate[f] != 0:
+            _fill_box(occ, voff, _fine_box(alive[f // per], f % per, shape, block, fine))
 
 
 @njit(cache=True)
@@ -418,25 +382,8 @@ def carve_fine(occ, voff, shape, alive, todo, fstate, P, mask, ilo, pitch, block
     n_projected = 0
     for t in range(todo.shape[0]):
         f = todo[t]
-        if fstate[f] == 0:
-            continue
-        i0, i1, j0, j1, k0, k1 = _fine_box(alive[f // per], f % per, shape, block, fine)
-        for i in range(i0, i1):
-            X = (ilo[0] + i) * pitch
-            oi = i - voff[0]
-            for j in range(j0, j1):
-                Y = (ilo[1] + j) * pitch
-                oj = j - voff[1]
-                for k in range(k0, k1):
-                    ok = k - voff[2]
-                    if not occ[oi, oj, ok]:
-                        continue
-                    Z = (ilo[2] + k) * pitch
-                    n_projected += 1
-                    r, c, seen = _pixel(P, X, Y, Z)
-                    if seen:
-                        if mask[r, c] == 0:
-                            occ[oi, oj, ok] = False
-                    elif carve_unseen:
-                        occ[oi, oj, ok] = False
+        if fstate[f] != 0:
+            n_projected += _carve_box(occ, voff, _fine_box(alive[f // per], f % per, shape,
+                                                           block, fine),
+                                      P, mask, ilo, pitch, carve_unseen)
     return n_projected

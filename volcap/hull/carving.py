@@ -220,8 +220,8 @@ class Carver:
         shape = np.array(self.shape, np.int64)
         out = {}
         for q, P in enumerate(self._params):
-            out[f"rect{q}"], out[f"unseen{q}"] = kern.block_footprints(
-                P, self.ilo, shape, self.pitch, self.block, _TILE)
+            out[f"rect{q}"], out[f"unseen{q}"] = kern.footprints(
+                P, self.ilo, shape, self.pitch, self.block, self.block, _TILE)
         return out
 
     def fine_tables(self) -> tuple[list, list]:
@@ -240,8 +240,8 @@ class Carver:
         shape = np.array(self.shape, np.int64)
         out = {}
         for q, (P, cam) in enumerate(zip(self._params, self.rig)):
-            rect, unseen = kern.fine_footprints(P, self.ilo, shape, self.pitch, self.block,
-                                                self.fine, _TILE)
+            rect, unseen = kern.footprints(P, self.ilo, shape, self.pitch, self.block,
+                                           self.fine, _TILE)
             small = max(cam.width, cam.height) // _TILE < np.iinfo(np.int16).max
             out[f"rect{q}"] = rect.astype(np.int16) if small else rect
             out[f"unseen{q}"] = unseen.astype(np.uint8) if self.fine ** 3 < 256 else unseen
