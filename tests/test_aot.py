@@ -204,3 +204,37 @@ def test_estimate_without_numba_gives_the_numba_result(capture, tmp_path, mode):
     assert numba_a is False and numba_j is True
     assert len(aot_frames) == 2 and all("joints" in f for f in aot_frames)
     assert aot_frames == jit_frames
+
+
+@pytest.mark.slow  # two processes compile one kernel module at once: about 15 s
+def test_two_builds_at_once_both_succeed_and_leave_one_loadable_extension(tmp_path):
+    module = "volcap.skeleton._label_kernel"
+    code = ("import sys\nfrom volcap.aot.build import build\n"
+            "r, = build([sys.argv[1]], force=True)\nprint(r.path)")
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    procs = [subprocess.Popen([sys.executable, "-c", code, module], env=env, cwd=REPO,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for _ in range(2)]
+    outs = [p.communicate(timeout=600) for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], outs
+    paths = {o.strip().splitlines()[-1] for o, _ in outs}
+    assert paths == {str(aot.artifact_path(module))}
+    folder = aot.artifact_path(module).parent
+    name = aot.extension_name(module)
+    assert [p.name for p in folder.glob(f"{name}.*")] == [aot.artifact_path(module).name]
+    assert not list(folder.glob(f".{name}*"))  # no temporary file or directory left
+    # a fresh process loads what they wrote, without numba
+    got = subprocess.run([sys.executable, "-c", _LOADS, module], env=env, cwd=REPO,
+                         capture_output=True, text=True)
+    assert got.returncode == 0, got.stderr
+    assert json.loads(got.stdout.strip().splitlines()[-1]) == [2, False]
+
+
+_LOADS = """
+import json, sys
+import numpy as np
+from volcap.aot import kernels
+k = kernels(sys.argv[1])
+occ = np.zeros((4, 4, 4), bool); occ[0, 0, 0] = occ[3, 3, 3] = True
+print(json.dumps([int(k.label26(occ)[1]), 'numba' in sys.modules]))
+"""
