@@ -21,8 +21,11 @@ if [ "${SETUP_BROWSER:-1}" != 0 ] && ! command -v chromium >/dev/null 2>&1; then
 fi
 if [ ${#need_pkgs[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ]; then
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_pkgs[@]}"
+    # another set-up (or unattended-upgrades) may hold the dpkg lock: wait for it
+    # rather than fail, so `make test` and `make demo` can start together
+    apt_wait=(-o DPkg::Lock::Timeout=900)
+    apt-get "${apt_wait[@]}" update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get "${apt_wait[@]}" install -y -qq "${need_pkgs[@]}"
   else
     echo "setup: please install system packages: ${need_pkgs[*]} (needs root)" >&2
     exit 1
