@@ -28,6 +28,7 @@ sys.path.insert(0, str(REPO_ROOT))
 
 import numpy as np
 
+from bench_floors import FLOORS
 from bench_parallel import decode_rows, parallel_markdown
 from bench_scaling import scaling_markdown, scaling_png
 from bench_timing import median_ms
@@ -44,11 +45,6 @@ SECTIONS = ("carving", "thinning", "matching", "queries", "synth", "end_to_end",
 PAPER_S = {"carve": 5.75, "thinning": 0.62, "graph": 0.097, "match": 0.059, "joints": 0.006,
            "frame": 6.5}
 
-# Floors of issues 2-6 (ms unless a ratio).
-FLOORS = {"carve_ms": 10.0, "carve_vs_open3d": 10.0, "thin_ms": 5.0, "thin_vs_skimage": 2.0,
-          "graph_ms": 5.0, "ged_vs_networkx": 100.0, "db23_ms": 2.0, "db1000_ms": 50.0,
-          "synth_frame_ms": 500.0, "fps": 30.0, "shipped_query_ms": 2.0, "shipped_query_p99_ms": 10.0,
-          "body_fit_ms": 5.0, "fps_body": 60.0}
 
 
 def _person_frames(poses=("t_pose", "walk_l", "hands_clasped", "arms_on_body", "legs_together",
@@ -192,62 +188,92 @@ def machine_info() -> dict:
             "date": time.strftime("%Y-%m-%d")}
 
 
+def _floor(ours_ms=None, ratio=None, *, ms=None, x=None, fps=None, rate=None, note=""):
+    """``(text, met)`` of a floor: ``ours_ms <= ms``, ``ratio >= x``, ``fps`` frames/s or more.
+
+    The frame rate checked is ``rate`` (frames per second) when given, else ``1000 / ours_ms``.
+
+    ``met`` is None when the row has no floor, False when a value it needs is missing.
+    """
+    parts, ok = [], []
+    if ms is not None:
+        parts.append(f"<= {ms:g} ms")
+        ok.append(ours_ms is not None and ours_ms <= ms)
+    if x is not None:
+        parts.append(f">= {x:g}x")
+        ok.append(ratio is not None and ratio >= x)
+    if fps is not None:
+        parts.append(f">= {fps:g} fps")
+        if rate is None and ours_ms:
+            rate = 1e3 / ours_ms
+        ok.append(rate is not None and rate >= fps)
+    return ", ".join(parts) + note, (all(ok) if ok else None)
+
+
 def _rows(r: dict) -> list[tuple]:
-    """(stage, paper, peer name, peer ms, ours ms, ratio, floor) rows."""
+    """(stage, paper, peer name, peer ms, ours ms, ratio, floor text, floor met) rows."""
+    F = FLOORS
     rows = []
+
+    def row(stage, paper, peer, peer_ms, ours, ratio, **floor):
+        rows.append((stage, paper, peer, peer_ms, ours, ratio, *_floor(ours, ratio, **floor)))
+
     c, t, m, s, e = (r.get(k) for k in ("carving", "thinning", "matching", "synth", "end_to_end"))
     if c:
-        rows.append(("carving, 8x1024x768 -> 2 cm", PAPER_S["carve"] * 1e3, "open3d carve_silhouette",
-                     c["open3d_ms"], c["ours_common_ms"], c["speedup_vs_open3d"],
-                     f"<= {FLOORS['carve_ms']:g} ms, >= {FLOORS['carve_vs_open3d']:g}x"))
+        row("carving, 8x1024x768 -> 2 cm", PAPER_S["carve"] * 1e3, "open3d carve_silhouette",
+            c["open3d_ms"], c["ours_common_ms"], c["speedup_vs_open3d"],
+            ms=F["carve_ms"], x=F["carve_vs_open3d"])
         if "noisy_ms" in c:
-            rows.append(("carving, noisy masks (synth default noise)", None,
-                         "open3d carve_silhouette", c["noisy_open3d_ms"], c["noisy_ms"],
-                         c["noisy_speedup_vs_open3d"],
-                         f"<= {FLOORS['carve_ms']:g} ms, >= {FLOORS['carve_vs_open3d']:g}x"))
-        rows.append(("cleanup (closing/opening)", None, "", None, c["cleanup_ms"], None, ""))
+            row("carving, noisy masks (synth default noise)", None, "open3d carve_silhouette",
+                c["noisy_open3d_ms"], c["noisy_ms"], c["noisy_speedup_vs_open3d"],
+                ms=F["carve_ms"], x=F["carve_vs_open3d"])
+        row("cleanup (closing/opening)", None, "", None, c["cleanup_ms"], None, ms=F["cleanup_ms"])
     if t:
-        rows.append(("distance + thinning (cropped box)", PAPER_S["thinning"] * 1e3,
-                     "skimage skeletonize, same box", t["skimage_cropped_ms"], t["ours_cropped_ms"],
-                     t["speedup_cropped"], f"<= {FLOORS['thin_ms']:g} ms, >= {FLOORS['thin_vs_skimage']:g}x"))
-        rows.append(("distance + thinning (full array)", None, "skimage skeletonize, full array",
-                     t["skimage_full_ms"], t["ours_ms"], t["speedup_full"], ""))
-        rows.append(("skeleton graph", PAPER_S["graph"] * 1e3, "skan Skeleton+summarize",
-                     t["skan_ms"], t["graph_ms"], t["graph_vs_skan"], f"<= {FLOORS['graph_ms']:g} ms"))
+        row("distance + thinning (cropped box)", PAPER_S["thinning"] * 1e3,
+            "skimage skeletonize, same box", t["skimage_cropped_ms"], t["ours_cropped_ms"],
+            t["speedup_cropped"], ms=F["thin_ms"], x=F["thin_vs_skimage"])
+        row("distance + thinning (full array)", None, "skimage skeletonize, full array",
+            t["skimage_full_ms"], t["ours_ms"], t["speedup_full"])
+        row("skeleton graph", PAPER_S["graph"] * 1e3, "skan Skeleton+summarize",
+            t["skan_ms"], t["graph_ms"], t["graph_vs_skan"], ms=F["graph_ms"], x=F["graph_vs_skan"])
     if m:
-        rows.append(("exact GED, one pair (6-9 nodes)", None, "networkx graph_edit_distance",
-                     m["median_networkx_s"] * 1e3, m["median_ours_s"] * 1e3,
-                     m["median_speedup_vs_networkx"], f">= {FLOORS['ged_vs_networkx']:g}x"))
-        rows.append(("DB query, 23 graphs", PAPER_S["match"] * 1e3, "", None,
-                     m["db23_query_median_s"] * 1e3, None, f"<= {FLOORS['db23_ms']:g} ms"))
-        rows.append(("DB query, 1,000 graphs", None, "", None, m["db1000_query_median_s"] * 1e3,
-                     None, f"<= {FLOORS['db1000_ms']:g} ms"))
+        row("exact GED, one pair (6-9 nodes)", None, "networkx graph_edit_distance",
+            m["median_networkx_s"] * 1e3, m["median_ours_s"] * 1e3,
+            m["median_speedup_vs_networkx"], x=F["ged_vs_networkx"])
+        row("DB query, 23 graphs", PAPER_S["match"] * 1e3, "", None,
+            m["db23_query_median_s"] * 1e3, None, ms=F["db23_ms"])
+        row("DB query, 1,000 graphs", None, "", None, m["db1000_query_median_s"] * 1e3,
+            None, ms=F["db1000_ms"])
     q = r.get("queries")
     if q:
-        rows.append((f"DB query, shipped ({q['mgdb_graphs']:,} graphs), {q['frames']} validation "
-                     f"frames, median", None, "", None, q["query_median_ms"], None,
-                     f"<= {FLOORS['shipped_query_ms']:g} ms"))
-        rows.append(("  same, 99th percentile", None, "", None, q["query_p99_ms"], None,
-                     f"<= {FLOORS['shipped_query_p99_ms']:g} ms; budget hit in {q['budget_hit']}"))
+        row(f"DB query, shipped ({q['mgdb_graphs']:,} graphs), {q['frames']} validation "
+            f"frames, median", None, "", None, q["query_median_ms"], None, ms=F["shipped_query_ms"])
+        row("  same, 99th percentile", None, "", None, q["query_p99_ms"], None,
+            ms=F["shipped_query_p99_ms"], note=f"; budget hit in {q['budget_hit']}")
     if e:
         st = e["stage_median_ms"]
-        rows.append(("labels + joints", PAPER_S["joints"] * 1e3, "", None,
-                     st.get("labels", 0) + st.get("joints", 0), None, ""))
-        rows.append(("end to end, one core, masks in memory", PAPER_S["frame"] * 1e3, "", None,
-                     e["total_median_ms"], None, f">= {FLOORS['fps']:g} fps"))
-        rows.append(("decoding 8 mask PNGs (reported apart)", None, "", None,
-                     e["decode_8_masks_median_ms"], None, ""))
+        row("labels + joints", PAPER_S["joints"] * 1e3, "", None,
+            st.get("labels", 0) + st.get("joints", 0), None, ms=F["labels_joints_ms"])
+        row("end to end, one core, masks in memory", PAPER_S["frame"] * 1e3, "", None,
+            e["total_median_ms"], None, fps=F["fps"], rate=e.get("fps_one_core"))
+        row("decoding 8 mask PNGs (reported apart)", None, "", None,
+            e["decode_8_masks_median_ms"], None)
     b = r.get("end_to_end_body")
     if b:
-        rows.append(("body fit, all start poses (--joints body)", None, "", None,
-                     b["stage_median_ms"].get("body", 0.0), None,
-                     f"<= {FLOORS['body_fit_ms']:g} ms, one core"))
-        rows.append(("end to end, one core, --joints body", None, "", None, b["total_median_ms"],
-                     None, f">= {FLOORS['fps_body']:g} fps"))
+        row("body fit, all start poses (--joints body)", None, "", None,
+            b["stage_median_ms"].get("body", 0.0), None, ms=F["body_fit_ms"], note=", one core")
+        row("end to end, one core, --joints body", None, "", None, b["total_median_ms"],
+            None, fps=F["fps_body"], rate=b.get("fps_one_core"))
     if s:
-        rows.append(("synth frame: pose, 8 masks, ground truth", None, "", None, s["full_frame_ms"],
-                     None, f"<= {FLOORS['synth_frame_ms']:g} ms, one core"))
-    return rows + decode_rows(r)
+        row("synth frame: pose, 8 masks, ground truth", None, "", None, s["full_frame_ms"],
+            None, ms=F["synth_frame_ms"], note=", one core")
+    for stage, paper, peer, peer_ms, ours, ratio in decode_rows(r):
+        row(stage, paper, peer, peer_ms, ours, ratio, ms=F["decode_ms"])
+    return rows
+
+
+def _met(met) -> str:
+    return "" if met is None else ("yes" if met else "**no**")
 
 
 def _fmt(v, nd=2):
@@ -256,9 +282,11 @@ def _fmt(v, nd=2):
 
 def text_table(r: dict) -> str:
     lines = [f"{'stage':42s} {'paper ms':>9s} {'peer ms':>9s} {'ours ms':>9s} {'ratio':>7s}  floor"]
-    for stage, paper, peer, peer_ms, ours, ratio, floor in _rows(r):
+    for stage, paper, peer, peer_ms, ours, ratio, floor, met in _rows(r):
         lines.append(f"{stage:42s} {_fmt(paper, 0):>9s} {_fmt(peer_ms):>9s} {_fmt(ours):>9s} "
-                     f"{_fmt(ratio, 1):>7s}  {floor}" + (f"   (peer: {peer})" if peer else ""))
+                     f"{_fmt(ratio, 1):>7s}  {floor}"
+                     + ("" if met is None else (" met" if met else " NOT MET"))
+                     + (f"   (peer: {peer})" if peer else ""))
     if "end_to_end" in r:
         lines.append(f"end-to-end frames per second (one core): {r['end_to_end']['fps_one_core']:.1f}")
     if "end_to_end_body" in r:
@@ -272,16 +300,17 @@ def markdown_report(r: dict) -> str:
     out = ["# Performance", "",
            "Generated by `make bench` (`python scripts/bench.py --write docs/performance.md`); "
            "do not edit by hand. Medians over repeated runs after warm-up; peers run side by side "
-           "in the same process on the same inputs (issue floors in the last column). The paper's "
+           "in the same process on the same inputs (the floors and whether each is met in the last two "
+           "columns). The paper's "
            "times are its section 3.2 figures on 2006 hardware.", "",
            f"Machine: {m['cpu']}, {m['cores']} cores; Python {m['python']}, NumPy {m['numpy']}, "
            f"numba {m['numba']}, open3d {m['open3d']}, scikit-image {m['scikit-image']}; "
            f"{m['system']}; {m['date']}.", "",
-           "| stage | paper (ms) | peer | peer (ms) | ours (ms) | speed-up vs peer | floor |",
-           "| --- | ---: | --- | ---: | ---: | ---: | --- |"]
-    for stage, paper, peer, peer_ms, ours, ratio, floor in _rows(r):
+           "| stage | paper (ms) | peer | peer (ms) | ours (ms) | speed-up vs peer | floor | met |",
+           "| --- | ---: | --- | ---: | ---: | ---: | --- | --- |"]
+    for stage, paper, peer, peer_ms, ours, ratio, floor, met in _rows(r):
         out.append(f"| {stage} | {_fmt(paper, 0)} | {peer} | {_fmt(peer_ms)} | {_fmt(ours)} | "
-                   f"{_fmt(ratio, 1) + 'x' if ratio else ''} | {floor} |")
+                   f"{_fmt(ratio, 1) + 'x' if ratio else ''} | {floor} | {_met(met)} |")
     if "end_to_end" in r:
         e = r["end_to_end"]
         out += ["", f"End to end: **{e['fps_one_core']:.1f} frames per second on one core** "

@@ -4,7 +4,7 @@ Same input for both: the 8 ``studio8`` masks (1024x768) of the capsule stick
 figure, 2 cm voxels. open3d carves the same lattice (its grid origin is the
 minimum corner, so it is shifted by half a pitch) over the figure's box; we
 report our carver both over the same box and over the rig's whole common
-volume (the CLI default). Issue floors: >= 10x faster than open3d, <= 10 ms.
+volume (the CLI default). Floors: ``bench_floors`` (``carve_ms``, ``carve_vs_open3d``).
 
 Run: ``python scripts/bench_carving.py [--repeats N] [--json]``.
 """

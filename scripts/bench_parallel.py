@@ -137,12 +137,12 @@ def _run(cap, db, n: int, frames) -> tuple[list, dict]:
 
 
 def decode_rows(r: dict) -> list[tuple]:
-    """The decode row of the stage table (bench.py ``_rows`` format)."""
+    """The decode row of the stage table: (stage, paper ms, peer, peer ms, ours ms, ratio)."""
     d = r.get("decode")
     if not d:
         return []
     return [(f"decoding 8 mask PNGs of 1024x768 ({d['decoder']})", None, "PIL (read_mask)",
-             d["pil_ms"], d["ours_ms"], d["speedup"], "<= 5 ms")]
+             d["pil_ms"], d["ours_ms"], d["speedup"])]
 
 
 def parallel_markdown(r: dict) -> list[str]:

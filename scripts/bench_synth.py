@@ -4,7 +4,7 @@ Medians (milliseconds) of: skinning one pose, 8 depth-only views at 1024x768
 (silhouettes), 8 colour views, solid voxelisation at 2 cm, and one full
 synthetic frame (pose + 8 masks + ground-truth voxels with parts + joints), on
 the default ``studio8`` rig through OSMesa (or ``PYOPENGL_PLATFORM=egl``).
-Floor of the issue: a full frame <= 500 ms on one core.
+Floor (``bench_floors``): a full frame within ``synth_frame_ms`` on one core.
 
 Run as a script: ``python scripts/bench_synth.py [repeats]``; pin to one core
 with ``taskset -c 0`` for the floor.
@@ -22,10 +22,11 @@ from pathlib import Path
 REPO_ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO_ROOT))
 
+from bench_floors import FLOORS
 from bench_timing import median_ms
 
 
-FLOOR_FULL_FRAME_MS = 500.0
+FLOOR_FULL_FRAME_MS = FLOORS["synth_frame_ms"]
 
 
 def bench_synth(repeats: int = 5, *, pose: str = "t_pose", images: bool = True) -> dict:

@@ -5,8 +5,8 @@ person of :func:`tests.fixtures.solids.stick_figure`):
 
 * ours (:func:`volcap.skeleton.distance.squared_edt` + :func:`volcap.skeleton.thinning.thin`)
   vs scikit-image ``skeletonize`` (Lee 1994) on the full array and on the same
-  occupied box + 1 (floors: ours <= 5 ms and >= 2x faster than scikit-image on
-  the cropped box);
+  occupied box + 1 (floors in ``bench_floors``: time and speed-up on the cropped
+  box);
 * skeleton graph (:meth:`volcap.skeleton.skeletonize.Skeleton.from_thinned` with per-branch
   tables + :func:`volcap.matching.graph.skeleton_graph`, which also assigns every voxel
   its branch) vs skan ``Skeleton`` + ``summarize`` on the same skeleton
@@ -37,11 +37,11 @@ from volcap.skeleton.skeletonize import Skeleton
 from volcap.skeleton.thinning import thin
 from volcap.volume import Volume
 
+from bench_floors import FLOORS
 from bench_timing import median_ms
 from tests.fixtures.solids import stick_figure, to_volume
 
 
-FLOORS = {"ours_ms_max": 5.0, "speedup_cropped_min": 2.0, "graph_ms_max": 5.0}
 
 
 def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
@@ -107,9 +107,10 @@ def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
         "graph_ms": graph_ms, "skan_ms": skan_ms, "graph_vs_skan": skan_ms / graph_ms,
         "repeats": repeats,
     }
-    res["floors_met"] = bool(ours_ms <= FLOORS["ours_ms_max"]
-                             and res["speedup_cropped"] >= FLOORS["speedup_cropped_min"]
-                             and graph_ms <= FLOORS["graph_ms_max"])
+    res["floors_met"] = bool(ours_ms <= FLOORS["thin_ms"]
+                             and res["speedup_cropped"] >= FLOORS["thin_vs_skimage"]
+                             and graph_ms <= FLOORS["graph_ms"]
+                             and res["graph_vs_skan"] >= FLOORS["graph_vs_skan"])
     return res
 
 

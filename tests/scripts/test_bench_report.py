@@ -37,5 +37,24 @@ def test_body_fit_rows_carry_their_floors(load_script):
     assert rows["body fit, all start poses (--joints body)"][4] == 7.5
     assert rows["body fit, all start poses (--joints body)"][6] == "<= 5 ms, one core"
     assert rows["end to end, one core, --joints body"][6] == ">= 60 fps"
+    assert rows["body fit, all start poses (--joints body)"][7] is False
+    assert rows["end to end, one core, --joints body"][7] is False      # 50 fps
     md = bench.markdown_report(report)
     assert "body fit 7.5 ms" in md and "floor 60 fps not met" in md
+    assert "| >= 60 fps | **no** |" in md
+
+
+def test_each_floor_is_checked_against_its_own_value(load_script):
+    bench = load_script("bench")
+    floor = bench._floor
+    assert floor(1.9, 41.0, ms=2.0, x=40.0) == ("<= 2 ms, >= 40x", True)
+    assert floor(2.1, 41.0, ms=2.0, x=40.0)[1] is False
+    assert floor(1.9, 39.0, ms=2.0, x=40.0)[1] is False
+    assert floor(1.9, None, ms=2.0, x=40.0)[1] is False          # no peer measured: not met
+    assert floor(9.0, None, fps=100.0) == (">= 100 fps", True)
+    assert floor(9.0, None, fps=100.0, rate=95.0)[1] is False
+    assert floor(12.0, None, ms=5.0, note=", one core") == ("<= 5 ms, one core", False)
+    assert floor(3.0, 2.0) == ("", None)
+    decode = {"decode": {"decoder": "pyspng", "pil_ms": 60.0, "ours_ms": 4.0, "speedup": 15.0}}
+    (row,) = [r for r in bench._rows(decode) if r[0].startswith("decoding")]
+    assert row[6:] == ("<= 5 ms", True)
