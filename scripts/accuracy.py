@@ -222,6 +222,21 @@ def run_modes(out: Path, modes, mgdb=None, sets=SETS) -> dict:
     return results
 
 
+def tracked_sets(out: Path, modes, sets=SETS) -> dict:
+    """``{mode: {set: bool}}``: whether ``volcap estimate`` tracked the set (its RESULT.json).
+
+    The body mode tracks a capture with an ``fps`` whose frames are close enough
+    (:func:`volcap.body.tracking.default_track`); synth writes the BVH's rate.
+    """
+    found = {}
+    for mode in modes:
+        for name in sets:
+            path = out / (f"{name}_result.json" if mode == "polyline" else f"{name}_{mode}_result.json")
+            if path.is_file():
+                found.setdefault(mode, {})[name] = bool(json.loads(path.read_text()).get("tracked"))
+    return found
+
+
 #: Rows of the mode comparison: label, summary key, format.
 MODE_ROWS = (("frames with all 16 joints", "all_joints_16", "{:.1%}"),
              ("frames with all 20 joints", "all_joints_20", "{:.1%}"),
@@ -233,13 +248,18 @@ MODE_ROWS = (("frames with all 16 joints", "all_joints_16", "{:.1%}"),
              ("frames out of view (not scored)", "n_out_of_view", "{:d}"))
 
 
-def modes_markdown(by_mode: dict, sets=SETS) -> str:
+def modes_markdown(by_mode: dict, sets=SETS, tracked: dict | None = None) -> str:
     """One table per set: the joint modes side by side on the same frames."""
+    from volcap.body.tracking import TrackParams
+
     out = ["## Joint modes on the same frames", "",
            "Each set estimated once per `volcap estimate --joints MODE` on the same rendered "
-           "frames (`scripts/accuracy.py --modes`). `polyline` is the paper's section 2.4 "
-           "(A/B limbs, scored A/B-optimal), `body` the fitted body (sides named, scored by "
-           "name).", ""]
+           "frames (`scripts/accuracy.py --modes`), each with its defaults. `polyline` is the "
+           "paper's section 2.4 (A/B limbs, scored A/B-optimal), `body` the fitted body "
+           "(sides named, scored by name); the body mode tracks a sequence whose capture has "
+           f"a frame rate and frames at most {TrackParams().max_gap_s:g} s apart (`tracked` "
+           "below).", ""]
+    tracked = tracked or {}
     modes = list(by_mode)
     for name in sets:
         if not all(name in by_mode[m] for m in modes):
@@ -252,6 +272,10 @@ def modes_markdown(by_mode: dict, sets=SETS) -> str:
                 v = by_mode[m][name].get("summary", {}).get(key)
                 vals.append("n/a" if v is None else fmt.format(v))
             out.append(f"| {label} | " + " | ".join(vals) + " |")
+        if any(name in tracked.get(m, {}) for m in modes):
+            out.append("| tracked | " + " | ".join(
+                {True: "yes", False: "no", None: "n/a"}[tracked.get(m, {}).get(name)]
+                for m in modes) + " |")
         out.append("")
     return "\n".join(out)
 
@@ -607,7 +631,7 @@ def main(argv=None) -> int:
                        if a.reuse else run_modes(out, others, a.mgdb, sets))
             if "polyline" in modes:
                 by_mode = {"polyline": res, **by_mode}
-            text += "\n" + modes_markdown(by_mode, sets)
+            text += "\n" + modes_markdown(by_mode, sets, tracked_sets(out, modes, sets))
         if a.write:
             from volcap.io.atomic import atomic_write_text
             atomic_write_text(a.write, text)

@@ -11,7 +11,7 @@ frames or random poses) into a capture directory in the format real captures use
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
@@ -239,7 +239,8 @@ def iter_bvh_frames(path, frames=None, *, body=None, center: bool = True,
         rotations, root = result[0], np.asarray(result[1], float) + offset
         root_rot = result[2] if len(result) > 2 else None
         yield FrameItem(int(k), f"{stem}:{int(k)}", rotations, root, None,
-                        {"kind": "bvh", "file": Path(path).name, "frame": int(k)}, root_rot)
+                        {"kind": "bvh", "file": Path(path).name, "frame": int(k),
+                         "fps": 1.0 / motion.frame_time}, root_rot)
 
 
 def iter_random_frames(n: int, seed: int, *, rng=None) -> Iterator[FrameItem]:
@@ -276,11 +277,20 @@ def ground_truth_topology_of(carver, frame: "SynthFrame") -> tuple[str | None, l
     return ground_truth_topology(res.graph, labels), sorted(labels.values())
 
 
+def _items_fps(items) -> float | None:
+    """The one frame rate of a sequence of work items (``source["fps"]``), else None."""
+    if not isinstance(items, Sequence) or not items:
+        return None
+    rates = {(it.source or {}).get("fps") for it in items}
+    return rates.pop() if len(rates) == 1 else None
+
+
 def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = False,
                   height_scale: float = 1.0, thickness_scale: float = 1.0, pitch: float = 0.02,
                   progress: bool = True, platform: str | None = None, total: int | None = None,
                   overwrite: bool = False, rig_source: str = "the rig given",
-                  mask_noise: MaskNoise | None = None, noise_seed: int = 0) -> dict:
+                  mask_noise: MaskNoise | None = None, noise_seed: int = 0,
+                  fps: float | None = None) -> dict:
     """Render work items into a capture directory through ``volcap.io.capture.CaptureWriter``.
 
     Into an existing capture the frames are appended: item ``frame_index`` ``i``
@@ -313,6 +323,12 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
         not to the masks the ground-truth topology is carved from); None = clean.
     noise_seed : int
         Seed of the mask noise (:func:`synth.mask_noise.add_mask_noise`).
+    fps : float, optional
+        Frame rate written to ``capture.yaml`` (frame numbers per second). By default
+        the motion's own when ``items`` is a sequence of BVH frames of one rate (their
+        ``source["fps"]``), else none: a capture with a rate is tracked by default in
+        the body mode (:func:`volcap.body.tracking.default_track`), and tracking needs
+        to know how far apart its frames are.
 
     Returns
     -------
@@ -339,12 +355,14 @@ def write_capture(out_dir, items: Iterable[FrameItem], *, rig, images: bool = Fa
 
     body = load_body(float(height_scale), float(thickness_scale))
     noise = None if mask_noise is None or mask_noise.clean else mask_noise
+    if fps is None:
+        fps = _items_fps(items)
     if total is None and hasattr(items, "__len__"):
         total = len(items)
     written = []
     # the writer first: a refused capture costs no rendering
     with CaptureWriter(out_dir, rig, source="synth", overwrite=overwrite,
-                       rig_source=rig_source) as writer, \
+                       rig_source=rig_source, fps=fps) as writer, \
             Renderer(rig, images=images, platform=platform) as renderer:
         base = writer.next_frame
         if images:

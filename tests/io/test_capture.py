@@ -10,6 +10,7 @@ import yaml
 
 from volcap.hull.cameras import studio8
 from volcap.io.capture import CaptureWriter, open_capture, parse_frames
+from volcap.errors import VolcapError
 from volcap.hull.carving import carve
 from volcap.cli import main as volcap_main
 from tests.fixtures.solids import Ball, to_volume
@@ -104,6 +105,23 @@ def test_writer_validation(tmp_path, rig):
         w.write_masks(-1, [np.zeros((H, W), bool)] * 8)
     with pytest.raises(KeyError):
         w.write_background("nope", np.zeros((H, W, 3), np.uint8))
+
+
+def test_writer_refuses_another_frame_rate_for_existing_frames(tmp_path, rig):
+    masks = [np.zeros((H, W), bool)] * 8
+    with CaptureWriter(tmp_path / "c", rig, fps=120) as w:
+        w.write_masks(0, masks)
+    with pytest.raises(VolcapError, match=r"capture.yaml: the capture's frames are at 120 fps, not 30"):
+        CaptureWriter(tmp_path / "c", rig, fps=30)
+    with CaptureWriter(tmp_path / "c", rig, fps=120.0) as w:      # the same rate appends
+        w.write_masks(1, masks)
+    with CaptureWriter(tmp_path / "c", rig) as w:                 # no rate keeps the capture's
+        assert w.fps == 120.0
+    assert open_capture(tmp_path / "c").fps == 120.0 and open_capture(tmp_path / "c").frames == [0, 1]
+    # a capture with no frames yet takes the new rate
+    CaptureWriter(tmp_path / "d", rig, fps=120).close()
+    with CaptureWriter(tmp_path / "d", rig, fps=30) as w:
+        assert w.fps == 30.0
 
 
 @pytest.mark.parametrize("spec, expected", [

@@ -95,6 +95,9 @@ def test_bvh_frames_keep_frame_numbers_and_root_motion(tmp_path):
     assert main(["render", str(out), "--bvh", BVH, "--frames", "0:40:20", "--no-progress"]) == 0
     cap = open_capture(out)
     assert cap.frames == [0, 20]
+    # frame numbers are the BVH's, so the capture runs at the BVH's rate (what tracking
+    # needs to know how far apart the frames are)
+    assert cap.fps == pytest.approx(1.0 / read_bvh(BVH).frame_time)
     from synth.frames import clip_center_offset
 
     body, motion = load_body(), read_bvh(BVH)
@@ -111,6 +114,12 @@ def test_bvh_frames_keep_frame_numbers_and_root_motion(tmp_path):
                           root_rotation=result[2] if len(result) > 2 else None)
         np.testing.assert_allclose(gt["joints"]["pelvis"], posed.joints()["pelvis"], atol=1e-9)
         assert all(m.any() for m in cap.masks(f))
+
+
+def test_library_poses_have_no_frame_rate(tmp_path):
+    out = tmp_path / "poses"
+    assert main(["render", str(out), "--pose", "t_pose,a_pose", "--no-progress"]) == 0
+    assert open_capture(out).fps is None
 
 
 def test_height_scale_reaches_the_ground_truth(tmp_path):

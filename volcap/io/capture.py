@@ -308,7 +308,8 @@ class CaptureWriter:
     source : str
         Written to ``capture.yaml``; empty keeps an existing capture's.
     fps : float, optional
-        Written to ``capture.yaml``; ``None`` keeps an existing capture's.
+        Written to ``capture.yaml``; ``None`` keeps an existing capture's. A capture
+        that has frames at another rate is refused.
     overwrite : bool
         Delete the capture's frames, ground truth, backgrounds, ``capture.yaml``
         and ``rig.yaml`` first (other files in the directory are left alone).
@@ -318,7 +319,8 @@ class CaptureWriter:
     Raises
     ------
     VolcapError
-        ``path`` is not a directory; the capture's rig differs from ``rig``;
+        ``path`` is not a directory; the capture's rig differs from ``rig``, or its
+        frames are at another ``fps``;
         another writer (this or another process) has the capture open
         (:class:`CaptureBusy`, ``path/.capture.lock`` is ``flock``-ed until :meth:`close`).
 
@@ -354,6 +356,12 @@ class CaptureWriter:
             self.existing: frozenset[int] = frozenset(old["frames"] if old else ())
             self.frames: set[int] = set(self.existing)
             self.source = str(source) if source or old is None else old["source"]
+            if (fps is not None and old is not None and old["fps"] is not None
+                    and old["frames"] and not math.isclose(float(fps), old["fps"])):
+                # the frames already there were numbered at the old rate
+                raise VolcapError(f"{meta}: the capture's frames are at {old['fps']:g} fps, "
+                                  f"not {float(fps):g}; write to a new directory or "
+                                  "overwrite the capture")
             self.fps = old["fps"] if fps is None and old is not None else \
                 (None if fps is None else float(fps))
             self.next_frame: int = max(_used_frames(self.path) | set(self.existing), default=-1) + 1
