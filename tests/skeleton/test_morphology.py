@@ -228,3 +228,153 @@ def test_compiled_26_labelling_equals_scipy(seed):
     assert n == n_ref and np.array_equal(lab, ref)
     empty, n0 = label26(np.zeros((0, 4, 4), bool))
     assert n0 == 0 and empty.shape == (0, 4, 4)
+
+
+# ------------------------------------------- the bit-packed cleanup against scipy
+CUBE = np.ones((3, 3, 3), bool)
+CROSS = ndi.generate_binary_structure(3, 1)
+
+
+def _count(occ):
+    return ndi.label(occ, CUBE)[1]
+
+
+def _ref_close(occ, r):
+    return ndi.binary_erosion(ndi.binary_dilation(occ, CUBE, iterations=r), CUBE, iterations=r)
+
+
+def _ref_per_component(lab, n, r):
+    # The Voronoi-cell construction of morphology._closing_per_component, in scipy terms.
+    _, idx = ndi.distance_transform_edt(lab == 0, return_indices=True)
+    owner = lab[tuple(idx)]
+    interior = ndi.grey_dilation(owner, footprint=CUBE) == -ndi.grey_dilation(-owner, footprint=CUBE)
+    out = np.zeros(lab.shape, bool)
+    for c in range(1, n + 1):
+        out |= _ref_close(lab == c, r) & (((owner == c) & interior) | (lab == c))
+    return out
+
+
+def ref_cleanup(v, closing=True, opening="auto", keep_largest=True, max_protrusion_m3=2.0e-5,
+                crop=False):
+    """cleanup() voxel by voxel with scipy.ndimage (the slow reference, same component logic)."""
+    r = 1 if closing is True else 0 if closing is False else int(closing)
+    if not v.occupancy.any():
+        return v
+    idx = np.argwhere(v.occupancy)
+    lo, hi, pad = idx.min(axis=0), idx.max(axis=0) + 1, r + 2
+    occ = np.zeros(tuple(hi - lo + 2 * pad), bool)
+    occ[tuple(slice(pad, -pad) for _ in range(3))] = v.occupancy[tuple(map(slice, lo, hi))]
+    lab, n0 = ndi.label(occ, CUBE)
+    if keep_largest and n0 > 1:
+        sizes = np.bincount(lab.ravel())
+        sizes[0] = 0
+        occ, n0 = lab == np.argmax(sizes), 1
+    if r:
+        closed = _ref_close(occ, r)
+        if n0 > 1 and _count(closed) != n0:
+            closed = _ref_per_component(lab, n0, r)
+            if _count(closed) != n0:
+                closed = occ
+        occ = closed
+    if opening == "auto":
+        opened = ndi.binary_dilation(ndi.binary_erosion(occ, CROSS), CROSS)
+        removed = occ & ~opened
+        if removed.any():
+            rl, _ = ndi.label(removed, CUBE)
+            restore = np.bincount(rl.ravel()) * v.pitch ** 3 > max_protrusion_m3
+            restore[0] = False
+            out = opened | restore[rl]
+            if _count(out) == n0:
+                occ = out
+    elif opening:
+        opened = ndi.binary_opening(occ, CUBE)
+        if _count(opened) == n0:
+            occ = opened
+    off = lo - pad
+    if crop:
+        return v.with_occupancy(occ, off)
+    glo, ghi = np.minimum(off, 0), np.maximum(off + occ.shape, v.shape)
+    out = np.zeros(tuple(ghi - glo), bool)
+    out[tuple(slice(o - g, o - g + s) for o, g, s in zip(off, glo, occ.shape))] = occ
+    if np.any(glo < 0) or np.any(ghi > v.shape):
+        return v.with_occupancy(out, glo)
+    return v.with_occupancy(out)
+
+
+def assert_same_volume(got, ref):
+    assert got.shape == ref.shape and got.pitch == ref.pitch
+    np.testing.assert_array_equal(got.origin, ref.origin)
+    assert got.occupancy.dtype == bool and got.occupancy.flags.c_contiguous
+    np.testing.assert_array_equal(got.occupancy, ref.occupancy)
+
+
+def unaligned(occ, shift):
+    """``occ`` copied into a C-contiguous array starting ``shift`` bytes into a buffer."""
+    buf = np.zeros(occ.size + 16, bool)[shift:shift + occ.size]
+    buf[:] = occ.ravel()
+    return buf.reshape(occ.shape)
+
+
+OPTIONS = [dict(), dict(keep_largest=False), dict(closing=2), dict(closing=False),
+           dict(opening=True), dict(opening=False), dict(crop=True),
+           dict(closing=2, opening=True, keep_largest=False, crop=True)]
+
+
+@pytest.mark.parametrize("kw", OPTIONS)
+def test_cleanup_equals_the_scipy_reference_on_analytic_volumes(kw):
+    fig = stick_figure()
+    shapes = [block_with_tunnel(), bar_on_block(1), bar_on_block(2), to_volume(fig, 0.02).occupancy]
+    two = np.zeros((8, 8, 20), bool)
+    two[2:6, 2:6, 2:9] = two[2:6, 2:6, 10:17] = True  # a closing would merge them
+    shapes.append(two)
+    tall = np.zeros((7, 6, 150), bool)  # columns of three 64-bit words, runs across words
+    tall[2:5, 1:5, 0:150] = True
+    tall[3, 2, 60:70] = False
+    tall[0, 0, 63:66] = True
+    shapes.append(tall)
+    edge = np.zeros((5, 5, 5), bool)
+    edge[0, :, :] = edge[:, :, 4] = True  # on the array border: the result grows the grid
+    shapes.append(edge)
+    for occ in shapes:
+        for pitch in (0.01, 0.02):
+            v = vol(occ, pitch, origin=(0.1, -0.2, 0.3))
+            assert_same_volume(cleanup(v, **kw), ref_cleanup(v, **kw))
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2 ** 31), shape=st.tuples(st.integers(1, 12), st.integers(1, 12),
+                                                     st.sampled_from([1, 7, 30, 63, 64, 65, 130])),
+       density=st.floats(0.02, 0.5), kw=st.sampled_from(OPTIONS),
+       pitch=st.sampled_from([0.01, 0.02]), shift=st.integers(0, 7))
+def test_cleanup_equals_the_scipy_reference_on_random_blobs(seed, shape, density, kw, pitch, shift):
+    rng = np.random.default_rng(seed)
+    occ = ndi.binary_dilation(rng.random(shape) < density * 0.2)
+    occ |= rng.random(shape) < density * 0.1
+    v = vol(unaligned(occ, shift), pitch)
+    assert_same_volume(cleanup(v, **kw), ref_cleanup(v, **kw))
+
+
+@pytest.mark.parametrize("shape", [(1, 1, 1), (3, 1, 9), (40, 30, 29), (13, 50, 64), (2, 3, 1000)])
+def test_occupied_box_of_sparse_grids(shape):
+    from volcap.skeleton.morphology import _occupied_box
+
+    rng = np.random.default_rng(sum(shape))
+    for shift in (0, 3):
+        for n in (0, 1, 2, 5):
+            occ = np.zeros(shape, bool)
+            occ[tuple(rng.integers(0, s, n) for s in shape)] = True
+            box = _occupied_box(unaligned(occ, shift))
+            if n == 0:
+                assert box is None
+                continue
+            idx = np.argwhere(occ)
+            assert box[0].tolist() == idx.min(axis=0).tolist()
+            assert box[1].tolist() == (idx.max(axis=0) + 1).tolist()
+
+
+def test_bit_index_table():
+    from volcap.skeleton._morphology_kernel import ctz
+
+    for i in range(64):
+        assert ctz(np.uint64(1 << i)) == i
+        assert ctz(np.uint64(((1 << 64) - 1) << i & ((1 << 64) - 1))) == i

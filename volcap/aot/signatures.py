@@ -82,6 +82,38 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "int64(boolean[:, :, ::1])",
         ),
     },
+    "volcap.skeleton._morphology_kernel": {
+        "box_bounds": (
+            "int64[::1](Array(uint8, 1, 'C', readonly=True), Array(uint64, 1, 'C', readonly=True), "
+            "int64, int64, int64, int64)",
+        ),
+        "pack_box": (
+            "uint64[:, :, ::1](Array(uint8, 1, 'C', readonly=True), "
+            "Array(uint64, 1, 'C', readonly=True), int64, int64, int64, int64[::1], int64[::1], "
+            "int64, int64)",
+        ),
+        "close26": (
+            "uint64[:, :, ::1](uint64[:, :, ::1], int64)",
+        ),
+        "open26": (
+            "uint64[:, :, ::1](uint64[:, :, ::1])",
+        ),
+        "open6": (
+            "uint64[:, :, ::1](uint64[:, :, ::1])",
+        ),
+        "largest26": (
+            "Tuple((int64, uint64[:, :, ::1]))(uint64[:, :, ::1])",
+        ),
+        "count26": (
+            "int64(uint64[:, :, ::1])",
+        ),
+        "paint": (
+            "void(boolean[:, :, ::1], uint64[:, :, ::1], int64, int64, int64)",
+        ),
+        "restore_large": (
+            "Tuple((boolean, uint64[:, :, ::1]))(uint64[:, :, ::1], uint64[:, :, ::1], float64, float64)",
+        ),
+    },
     "volcap.matching._ged_kernel": {
         "model_bounds": (
             "float64[::1](float64[::1], float64[::1], float64[::1], float64[::1], "

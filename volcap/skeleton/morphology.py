@@ -19,6 +19,8 @@ padded by the structuring radius, so nothing is clipped at the array border.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
 from volcap import lazy
@@ -32,6 +34,7 @@ __all__ = ["closing", "opening", "keep_largest_component", "count_components", "
            "structure"]
 
 _kern = kernels("volcap.skeleton._label_kernel")
+_mk = kernels("volcap.skeleton._morphology_kernel")
 
 #: Removed pieces at most this large (m^3) count as protrusions in ``opening="auto"``
 #: (20 cm^3: 2 voxels at 2 cm, 20 voxels at 1 cm; a 2 cm hand is ~300 cm^3).
@@ -48,24 +51,35 @@ def structure(connectivity: int = 26) -> np.ndarray:
     return d <= rank
 
 
+def _grid_bytes(occ: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+    """The bytes of ``occ`` (C order), their aligned uint64 view from byte ``k``, and ``k``."""
+    a = np.ascontiguousarray(occ).reshape(-1).view(np.uint8)
+    # The kernels read eight voxels per word as little-endian bytes; elsewhere an
+    # empty word view makes them read byte by byte (same result).
+    k = min(-a.ctypes.data % 8, a.size) if sys.byteorder == "little" else a.size
+    return a, a[k:k + (a.size - k) // 8 * 8].view(np.uint64), k
+
+
+def _occupied_box(occ: np.ndarray, grid=None) -> tuple[np.ndarray, np.ndarray] | None:
+    """``(lo, hi)`` (int64, half-open) of the occupied voxels of ``occ``; None if empty."""
+    f, words, k = grid or _grid_bytes(occ)
+    b = _mk.box_bounds(f, words, k, *occ.shape)
+    if b[1] == 0:
+        return None
+    return b[0::2].copy(), b[1::2].copy()
+
+
 def _padded(volume: Volume, pad: int) -> tuple[np.ndarray, np.ndarray]:
     """Occupied box of ``volume`` plus ``pad`` empty voxels, and its index offset."""
     occ = volume.occupancy
-    nx, ny, nz = occ.shape
-    # Byte-wise max over contiguous rows (SIMD) finds the box far faster than argwhere.
-    a = occ.view(np.uint8)
-    xs = np.flatnonzero(a.reshape(nx, -1).max(axis=1))
-    if len(xs) == 0:
+    box = _occupied_box(occ)
+    if box is None:
         return np.zeros((1, 1, 1), bool), np.zeros(3, np.int64)
-    x0, x1 = int(xs[0]), int(xs[-1]) + 1
-    yz = a[x0:x1].max(axis=0)
-    ys = np.flatnonzero(yz.max(axis=1))
-    zs = np.flatnonzero(yz.max(axis=0))
-    spans = [(x0, x1), (int(ys[0]), int(ys[-1]) + 1), (int(zs[0]), int(zs[-1]) + 1)]
-    lo = np.array([a for a, _ in spans]) - pad
-    out = np.zeros(tuple(b - a + 2 * pad for a, b in spans), bool)
-    out[tuple(slice(pad, pad + b - a) for a, b in spans)] = occ[tuple(slice(a, b) for a, b in spans)]
-    return out, lo
+    lo, hi = box
+    out = np.zeros(tuple(hi - lo + 2 * pad), bool)
+    out[tuple(slice(pad, pad + b - a) for a, b in zip(lo, hi))] = \
+        occ[tuple(slice(a, b) for a, b in zip(lo, hi))]
+    return out, lo - pad
 
 
 def _shift_op(occ: np.ndarray, axis: int, op) -> np.ndarray:
@@ -195,20 +209,19 @@ def keep_largest_component(volume: Volume, connectivity: int = 26) -> Volume:
     return _paste(volume, lab == int(np.argmax(sizes)), off)
 
 
-def _auto_opening(occ: np.ndarray, pitch: float, max_protrusion_m3: float, n_before: int):
-    """6-connected opening that removes only small protrusions; ``None`` if unsafe."""
-    opened = _open(occ, 1, 6)
-    removed = occ & ~opened
-    if not removed.any():
-        return occ
-    lab, n = _label(removed, 26)
-    sizes = np.bincount(lab.ravel()) * pitch ** 3
-    restore = sizes > max_protrusion_m3
-    restore[0] = False
-    out = opened | restore[lab]
-    if count_components(out) != n_before:
-        return None
-    return out
+def _pack(occ: np.ndarray, lo, hi, pad: int, grid=None) -> np.ndarray:
+    """``occ[lo:hi]`` packed along z (``_morphology_kernel``) in a box padded by ``pad``."""
+    nw = (int(hi[2] - lo[2]) + 2 * pad + 63) // 64
+    f, words, k = grid or _grid_bytes(occ)
+    return _mk.pack_box(f, words, k, occ.shape[1], occ.shape[2], np.asarray(lo, np.int64),
+                        np.asarray(hi, np.int64), pad, nw)
+
+
+def _unpack(packed: np.ndarray, nz: int) -> np.ndarray:
+    """The bool box of ``packed`` (its first ``nz`` voxels along z)."""
+    # Voxel z is bit z % 64 of word z // 64: little-endian bytes, little bit order.
+    b = packed.astype("<u8", copy=False).view(np.uint8)
+    return np.unpackbits(b, axis=-1, count=nz, bitorder="little").view(bool)
 
 
 def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str = "auto",
@@ -242,39 +255,64 @@ def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str =
         ``keep_largest`` the number of 26-connected components equals the
         input's: a closing that would merge components is applied to each
         component separately, and dropped if that still merges them.
+
+    Notes
+    -----
+    The box is processed bit-packed along z (:mod:`volcap.skeleton._morphology_kernel`);
+    the result is the same as the voxel-wise closing, opening and labelling
+    (``tests/skeleton/test_morphology.py`` compares them with scipy).
     """
     if opening not in ("auto", True, False):
         raise ValueError(f"opening: expected 'auto', True or False, got {opening!r}")
     r_close = 1 if closing is True else 0 if closing is False else _check_radius(closing)
-    if volume.n_voxels == 0:
+    grid = _grid_bytes(volume.occupancy)
+    box = _occupied_box(volume.occupancy, grid)
+    if box is None:
         return volume
-    occ, off = _padded(volume, r_close + 2)
-    lab, n0 = _label(occ, 26)
-    if keep_largest and n0 > 1:
-        sizes = np.bincount(lab.ravel())
-        sizes[0] = 0
-        occ = lab == int(np.argmax(sizes))
-        lab, n0 = occ.view(np.uint8), 1
+    lo, hi = box
+    pad = r_close + 2
+    nz = int(hi[2] - lo[2]) + 2 * pad
+    occ = _pack(volume.occupancy, lo, hi, pad, grid)
+    if keep_largest:
+        n0, occ = _mk.largest26(occ)
+        n0 = min(n0, 1)
+    else:
+        n0 = _mk.count26(occ)
     if r_close:
-        closed = _close(occ, r_close)
+        closed = _mk.close26(occ, r_close)
         # A closing by the cube keeps a 26-connected set connected; it can only
         # merge components, so the count needs checking when there are several.
-        if n0 > 1 and count_components(closed) != n0:
-            closed = _closing_per_component(lab, n0, r_close)
-            if count_components(closed) != n0:
+        if n0 > 1 and _mk.count26(closed) != n0:
+            lab, _ = _label(_unpack(occ, nz), 26)
+            closed = _pack(_closing_per_component(lab, n0, r_close), (0, 0, 0), lab.shape, 0)
+            if _mk.count26(closed) != n0:
                 closed = occ
         occ = closed
     if opening == "auto":
-        opened = _auto_opening(occ, volume.pitch, max_protrusion_m3, n0)
-        if opened is not None:
-            occ = opened
+        removed, out = _mk.restore_large(occ, _mk.open6(occ), float(volume.pitch) ** 3,
+                                         float(max_protrusion_m3))
+        # Nothing removed: the opening is the identity and no count is needed.
+        if removed and _mk.count26(out) == n0:
+            occ = out
     elif opening:
-        opened = _open(occ, 1)
-        if count_components(opened) == n0:
+        opened = _mk.open26(occ)
+        if _mk.count26(opened) == n0:
             occ = opened
+    off = lo - pad
+    shape = (*(hi[:2] - lo[:2] + 2 * pad), nz)
     if crop:
-        return volume.with_occupancy(occ, off)
-    return _paste(volume, occ, off)
+        out = np.zeros(shape, bool)
+        _mk.paint(out, occ, 0, 0, 0)
+        return volume.with_occupancy(out, off)
+    # As _paste: on the input's grid, grown where the padded box reaches past it.
+    glo = np.minimum(off, 0)
+    ghi = np.maximum(off + shape, volume.shape)
+    out = np.zeros(tuple(ghi - glo), bool)
+    ox, oy, oz = (int(o) for o in off - glo)
+    _mk.paint(out, occ, ox, oy, oz)
+    if np.any(glo < 0) or np.any(ghi > volume.shape):
+        return volume.with_occupancy(out, glo)
+    return volume.with_occupancy(out)
 
 
 def _closing_per_component(lab: np.ndarray, n: int, r: int) -> np.ndarray:
