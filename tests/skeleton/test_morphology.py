@@ -335,6 +335,10 @@ def test_cleanup_equals_the_scipy_reference_on_analytic_volumes(kw):
     edge = np.zeros((5, 5, 5), bool)
     edge[0, :, :] = edge[:, :, 4] = True  # on the array border: the result grows the grid
     shapes.append(edge)
+    read_only = bar_on_block(2)
+    read_only.flags.writeable = False
+    shapes += [np.asfortranarray(fig_occ := to_volume(fig, 0.02).occupancy), fig_occ[::2, :, ::-1],
+               read_only]
     for occ in shapes:
         for pitch in (0.01, 0.02):
             v = vol(occ, pitch, origin=(0.1, -0.2, 0.3))
@@ -370,6 +374,21 @@ def test_occupied_box_of_sparse_grids(shape):
             idx = np.argwhere(occ)
             assert box[0].tolist() == idx.min(axis=0).tolist()
             assert box[1].tolist() == (idx.max(axis=0) + 1).tolist()
+
+
+@pytest.mark.parametrize("pad", [0, 1, 2, 57, 63, 64, 65, 130])
+def test_packing_round_trip(pad):
+    from volcap.skeleton.morphology import _grid_bytes, _occupied_box, _pack, _unpack
+
+    rng = np.random.default_rng(pad)
+    for shape in [(5, 4, 3), (6, 7, 64), (3, 5, 129)]:
+        occ = unaligned(rng.random(shape) < 0.3, pad % 8)
+        occ[0, 0, 0] = occ[-1, -1, -1] = True
+        lo, hi = _occupied_box(occ)
+        packed = _pack(occ, lo, hi, pad, _grid_bytes(occ))
+        assert packed.shape == (shape[0] + 2 * pad, shape[1] + 2 * pad,
+                                (shape[2] + 2 * pad + 63) // 64)
+        np.testing.assert_array_equal(_unpack(packed, shape[2] + 2 * pad), np.pad(occ, pad))
 
 
 def test_bit_index_table():
