@@ -209,6 +209,8 @@ def pack_box(f, words, k, ny, nz, lo, hi, pad, nw):
                     if z >= nzb:
                         break
                     v = _load8(words, r + z - k) if fast else _load8_bytes(f, r + z)
+                    if v == _ZERO:  # most of a body's box is empty
+                        continue
                     v = _byte_bits(v)
                     if nzb - z < 8:  # the bytes past the box belong to other voxels
                         v &= (_ONE << np.uint64(nzb - z)) - _ONE
