@@ -247,7 +247,8 @@ def _ref_per_component(lab, n, r):
     # The Voronoi-cell construction of morphology._closing_per_component, in scipy terms.
     _, idx = ndi.distance_transform_edt(lab == 0, return_indices=True)
     owner = lab[tuple(idx)]
-    interior = ndi.grey_dilation(owner, footprint=CUBE) == -ndi.grey_dilation(-owner, footprint=CUBE)
+    grown, shrunk = (ndi.grey_dilation(s * owner, footprint=CUBE) for s in (1, -1))
+    interior = grown == -shrunk
     out = np.zeros(lab.shape, bool)
     for c in range(1, n + 1):
         out |= _ref_close(lab == c, r) & (((owner == c) & interior) | (lab == c))
@@ -337,8 +338,8 @@ def test_cleanup_equals_the_scipy_reference_on_analytic_volumes(kw):
     shapes.append(edge)
     read_only = bar_on_block(2)
     read_only.flags.writeable = False
-    shapes += [np.asfortranarray(fig_occ := to_volume(fig, 0.02).occupancy), fig_occ[::2, :, ::-1],
-               read_only]
+    fig_occ = to_volume(fig, 0.02).occupancy
+    shapes += [np.asfortranarray(fig_occ), fig_occ[::2, :, ::-1], read_only]
     for occ in shapes:
         for pitch in (0.01, 0.02):
             v = vol(occ, pitch, origin=(0.1, -0.2, 0.3))
@@ -397,3 +398,25 @@ def test_bit_index_table():
     for i in range(64):
         assert ctz(np.uint64(1 << i)) == i
         assert ctz(np.uint64(((1 << 64) - 1) << i & ((1 << 64) - 1))) == i
+
+
+@settings(max_examples=80, deadline=None)
+@given(seed=st.integers(0, 2 ** 31), shape=st.tuples(st.integers(2, 10), st.integers(2, 10),
+                                                     st.sampled_from([5, 30, 65])),
+       density=st.floats(0.02, 0.6))
+def test_the_local_count_proof_of_the_auto_opening_is_sound(seed, shape, density):
+    # cleanup skips recounting when auto_opening proves the deletions kept the count.
+    from volcap.skeleton._label_kernel import count26
+    from volcap.skeleton._morphology_kernel import auto_opening, open6
+    from volcap.skeleton.morphology import _grid_bytes, _occupied_box, _pack
+
+    rng = np.random.default_rng(seed)
+    occ = ndi.binary_dilation(rng.random(shape) < density * 0.2)
+    occ |= rng.random(shape) < density * 0.15
+    box = _occupied_box(occ)
+    if box is None:
+        return
+    packed = _pack(occ, *box, 2, _grid_bytes(occ))
+    removed, same, out = auto_opening(packed, open6(packed), 0.02 ** 3, 2.0e-5)
+    if same and removed:
+        assert count26(out) == count26(packed) == ndi.label(occ, CUBE)[1]

@@ -55,7 +55,7 @@ KERNELS: dict[str, tuple[str, ...]] = {
     "volcap.skeleton._distance_kernel": (),
     "volcap.skeleton._thinning_kernel": (),
     "volcap.skeleton._label_kernel": (),
-    "volcap.skeleton._morphology_kernel": (),
+    "volcap.skeleton._morphology_kernel": ("volcap.skeleton._label_kernel",),
     "volcap.matching._ged_kernel": (),
     "volcap.joints._polyline_kernel": (),
     "volcap.body._pose_kernel": (),

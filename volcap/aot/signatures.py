@@ -81,6 +81,12 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         "count6": (
             "int64(boolean[:, :, ::1])",
         ),
+        "largest26": (
+            "Tuple((int64, uint64[:, :, ::1]))(uint64[:, :, ::1])",
+        ),
+        "count26": (
+            "int64(uint64[:, :, ::1])",
+        ),
     },
     "volcap.skeleton._morphology_kernel": {
         "box_bounds": (
@@ -101,17 +107,11 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         "open6": (
             "uint64[:, :, ::1](uint64[:, :, ::1])",
         ),
-        "largest26": (
-            "Tuple((int64, uint64[:, :, ::1]))(uint64[:, :, ::1])",
-        ),
-        "count26": (
-            "int64(uint64[:, :, ::1])",
-        ),
         "paint": (
             "void(boolean[:, :, ::1], uint64[:, :, ::1], int64, int64, int64)",
         ),
-        "restore_large": (
-            "Tuple((boolean, uint64[:, :, ::1]))(uint64[:, :, ::1], uint64[:, :, ::1], float64, float64)",
+        "auto_opening": (
+            "Tuple((boolean, boolean, uint64[:, :, ::1]))(uint64[:, :, ::1], uint64[:, :, ::1], float64, float64)",
         ),
     },
     "volcap.matching._ged_kernel": {

@@ -1,15 +1,11 @@
-"""Numba kernels: bit-packed closing, opening and 26-connected components (private).
+"""Numba kernels: cleanup's closing and opening on bit-packed boxes (private).
 
 The cleanup of section 2.2 (:func:`volcap.skeleton.morphology.cleanup`) works on
 the occupied box of a hull padded by empty voxels. Here that box is packed along
 z into 64-bit words, ``nw`` words per (x, y) column, voxel z at bit z % 64 of
 word z // 64: a 3x3x3 dilation or erosion is then an OR / AND of a word with its
 neighbours and with itself shifted by one bit, 64 voxels per operation.
-Components are found on the z-runs of set bits (a union-find over runs: two runs
-of neighbouring columns are 26-connected when they overlap or touch end to
-start), so a 2 cm body hull of ~8000 voxels is ~700 runs instead of 8000
-flood-fill steps. Components are numbered in raster order of their first voxel,
-as ``scipy.ndimage.label`` numbers them.
+Components are found on the z-runs of set bits (``_label_kernel.components``).
 
 The box's outer layer (one voxel on every side) must be empty on entry to the
 morphology and stays empty (see the note above :func:`_cube_step`); bits at or
@@ -25,26 +21,13 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.jit import njit
+from volcap.skeleton._label_kernel import components, ctz, paint_runs, zdown, zup
 
 _ONE = np.uint64(1)
 _TOP = np.uint64(63)
 _ZERO = np.uint64(0)
-_DEBRUIJN = np.uint64(0x03F79D71B4CB0A89)
-_SHIFT58 = np.uint64(58)
 #: Words OR-ed between two tests for a non-zero byte (1 KiB: a vectorised reduction).
 _CHUNK = 128
-
-
-#: Bit index of an isolated bit ``b`` is ``_CTZ[(b * _DEBRUIJN) >> 58]`` (a de Bruijn sequence).
-_CTZ = np.zeros(64, np.int64)
-_CTZ[[(((1 << i) * 0x03F79D71B4CB0A89) % (1 << 64)) >> 58 for i in range(64)]] = np.arange(64)
-
-
-@njit(cache=True)
-def ctz(w):
-    """Index of the lowest set bit of a non-zero uint64."""
-    low = w & (~w + _ONE)
-    return _CTZ[np.int64((low * _DEBRUIJN) >> _SHIFT58)]
 
 
 @njit(cache=True, inline="always")
@@ -221,18 +204,6 @@ def pack_box(f, words, k, ny, nz, lo, hi, pad, nw):
     return p
 
 
-@njit(cache=True, inline="always")
-def _up(w, below):
-    """Word ``w`` of a column moved one voxel up in z (bit i <- bit i - 1)."""
-    return (w << _ONE) | (below >> _TOP)
-
-
-@njit(cache=True, inline="always")
-def _down(w, above):
-    """Word ``w`` of a column moved one voxel down in z (bit i <- bit i + 1)."""
-    return (w >> _ONE) | (above << _TOP)
-
-
 # The morphology below runs over the flat word array, x-slabs 1 .. bx - 2, with the
 # neighbours at flat offsets +-1 (z, carrying bits between words), +-nw (y) and
 # +-by*nw (x). Where such a neighbour wraps into another column (z across columns,
@@ -256,7 +227,7 @@ def _cube_step(p, dilate):
     if dilate:
         for i in range(lo, hi):
             w = a[i]
-            t[i] = w | _up(w, a[i - _ONE]) | _down(w, a[i + _ONE])
+            t[i] = w | zup(w, a[i - _ONE]) | zdown(w, a[i + _ONE])
         for i in range(lo, hi):
             u[i] = t[i] | t[i - sy] | t[i + sy]
         for i in range(lo, hi):
@@ -264,7 +235,7 @@ def _cube_step(p, dilate):
     else:
         for i in range(lo, hi):
             w = a[i]
-            t[i] = w & _up(w, a[i - _ONE]) & _down(w, a[i + _ONE])
+            t[i] = w & zup(w, a[i - _ONE]) & zdown(w, a[i + _ONE])
         for i in range(lo, hi):
             u[i] = t[i] & t[i - sy] & t[i + sy]
         for i in range(lo, hi):
@@ -301,194 +272,130 @@ def open6(p):
     lo, hi = sx, np.uint64(n) - sx if n > 2 * p.shape[1] * p.shape[2] else sx
     for i in range(lo, hi):
         w = a[i]
-        e[i] = (w & _up(w, a[i - _ONE]) & _down(w, a[i + _ONE]) & a[i - sy] & a[i + sy]
+        e[i] = (w & zup(w, a[i - _ONE]) & zdown(w, a[i + _ONE]) & a[i - sy] & a[i + sy]
                 & a[i - sx] & a[i + sx])
     for i in range(lo, hi):
         w = e[i]
-        d[i] = (w | _up(w, e[i - _ONE]) | _down(w, e[i + _ONE]) | e[i - sy] | e[i + sy]
+        d[i] = (w | zup(w, e[i - _ONE]) | zdown(w, e[i + _ONE]) | e[i - sy] | e[i + sy]
                 | e[i - sx] | e[i + sx])
     return d.reshape(p.shape)
 
 
-@njit(cache=True, inline="always")
-def popcount(w):
-    """Number of set bits of a uint64 (branch-free)."""
-    w -= (w >> _ONE) & np.uint64(0x5555555555555555)
-    w = (w & np.uint64(0x3333333333333333)) + ((w >> np.uint64(2)) & np.uint64(0x3333333333333333))
-    w = (w + (w >> np.uint64(4))) & np.uint64(0x0F0F0F0F0F0F0F0F)
-    return np.int64((w * np.uint64(0x0101010101010101)) >> np.uint64(56))
+def _window_masks():
+    """4x4x4 window bit ``16 dx + 4 dy + dz``: the bits not at dz = 0, dz = 3, dy = 0, dy = 3."""
+    d = np.arange(64)
+    return tuple(np.uint64(sum(1 << int(i) for i in d[keep])) for keep in
+                 (d % 4 != 0, d % 4 != 3, d // 4 % 4 != 0, d // 4 % 4 != 3))
 
 
-@njit(cache=True)
-def runs(p):
-    """The z-runs of set bits in raster order: ``start``, ``stop`` (one past the last z)
-    and ``colptr`` (the runs of column ``c = x * by + y`` are ``colptr[c]:colptr[c + 1]``)."""
-    bx, by, nw = p.shape
-    a = p.reshape(p.size)
-    ncol = bx * by
-    colptr = np.empty(ncol + 1, np.int64)
-    colptr[0] = 0
-    n = 0
-    for c in range(ncol):
-        below = _ZERO
-        for k in range(c * nw, c * nw + nw):
-            w = a[k]
-            n += popcount(w & ~_up(w, below))  # run starts
-            below = w
-        colptr[c + 1] = n
-    start = np.empty(n, np.int64)
-    stop = np.empty(n, np.int64)
-    for c in range(ncol):
-        i = colptr[c]
-        if i == colptr[c + 1]:
-            continue
-        j = i
-        below = _ZERO
-        for k in range(nw):
-            w = a[c * nw + k]
-            above = a[c * nw + k + 1] if k + 1 < nw else _ZERO
-            s = w & ~_up(w, below)  # run starts
-            e = w & ~_down(w, above)  # last voxels of runs
-            while s != _ZERO:
-                start[i] = 64 * k + ctz(s)
-                s &= s - _ONE
-                i += 1
-            while e != _ZERO:
-                stop[j] = 64 * k + ctz(e) + 1
-                e &= e - _ONE
-                j += 1
-            below = w
-    return start, stop, colptr
+_NOT_Z0, _NOT_Z3, _NOT_Y0, _NOT_Y3 = _window_masks()
 
 
 @njit(cache=True, inline="always")
-def _find(parent, i):
-    while parent[i] != i:
-        parent[i] = parent[parent[i]]
-        i = parent[i]
-    return i
-
-
-@njit(cache=True, inline="always")
-def _join_columns(parent, start, stop, a0, a1, b0, b1):
-    """Unite the runs of two neighbouring columns that touch (26-connected)."""
-    i, j = a0, b0
-    while i < a1 and j < b1:
-        if stop[i] < start[j]:  # run i ends more than one voxel below run j
-            i += 1
-        elif stop[j] < start[i]:
-            j += 1
-        else:
-            ri, rj = _find(parent, i), _find(parent, j)
-            # The root is the lowest run index: the component's first voxel in raster order.
-            if ri < rj:
-                parent[rj] = ri
-            elif rj < ri:
-                parent[ri] = rj
-            if stop[i] <= stop[j]:
-                i += 1
-            else:
-                j += 1
+def _grow4(m):
+    """3x3x3 dilation of a 4x4x4 window mask (clipped to the window)."""
+    m |= ((m << _ONE) & _NOT_Z0) | ((m >> _ONE) & _NOT_Z3)
+    m |= ((m << np.uint64(4)) & _NOT_Y0) | ((m >> np.uint64(4)) & _NOT_Y3)
+    return m | (m << np.uint64(16)) | (m >> np.uint64(16))
 
 
 @njit(cache=True)
-def components(p):
-    """26-connected components of packed ``p``: ``comp`` (of each run, 0-based, in raster
-    order of the first voxel), ``sizes`` (voxels), and ``start, stop, colptr`` of :func:`runs`."""
-    bx, by, nw = p.shape
-    start, stop, colptr = runs(p)
-    n = start.size
-    parent = np.arange(n)
-    for x in range(bx):
-        for y in range(by):
-            c = x * by + y
-            a0, a1 = colptr[c], colptr[c + 1]
-            if a0 == a1:
-                continue
-            # Forward neighbours only: each pair of adjacent columns is joined once.
-            if y + 1 < by:
-                _join_columns(parent, start, stop, a0, a1, colptr[c + 1], colptr[c + 2])
-            if x + 1 < bx:
-                for dy in range(-1, 2):
-                    if 0 <= y + dy < by:
-                        d = c + by + dy
-                        _join_columns(parent, start, stop, a0, a1, colptr[d], colptr[d + 1])
-    comp = np.empty(n, np.int64)
-    n_comp = 0
-    for i in range(n):
-        # parent[i] <= i: roots come first, so one forward pass resolves every run.
-        q = parent[i]
-        if q == i:
-            comp[i] = n_comp
-            n_comp += 1
-        else:
-            comp[i] = comp[_find(parent, q)]
-    sizes = np.zeros(n_comp, np.int64)
-    for i in range(n):
-        sizes[comp[i]] += stop[i] - start[i]
-    return comp, sizes, start, stop, colptr
+def _window(p, x0, y0, z0):
+    """The 4x4x4 bits of packed ``p`` from voxel (x0, y0, z0) as one window mask."""
+    m = _ZERO
+    w, o = z0 >> 6, np.uint64(z0 & 63)
+    for dx in range(4):
+        for dy in range(4):
+            v = p[x0 + dx, y0 + dy, w] >> o
+            if o > np.uint64(60) and w + 1 < p.shape[2]:
+                v |= p[x0 + dx, y0 + dy, w + 1] << (np.uint64(64) - o)
+            m |= (v & np.uint64(15)) << np.uint64(16 * dx + 4 * dy)
+    return m
 
 
 @njit(cache=True)
-def count26(p):
-    """Number of 26-connected components of packed ``p``."""
-    return components(p)[1].size
+def _deletions_keep_count(out, dropped, comp, start, stop, colptr, n_comp):
+    """Whether deleting the ``dropped`` pieces provably kept the number of components.
 
-
-@njit(cache=True)
-def _set_run(p, x, y, s, e):
-    """Set bits ``s:e`` of column ``(x, y)``."""
-    for k in range(s >> 6, ((e - 1) >> 6) + 1):
-        lo = max(s - 64 * k, 0)
-        hi = min(e - 64 * k, 64)
-        m = ~_ZERO if hi == 64 else (_ONE << np.uint64(hi)) - _ONE
-        m &= ~((_ONE << np.uint64(lo)) - _ONE)
-        p[x, y, k] |= m
-
-
-@njit(cache=True)
-def _paint(out, keep, comp, start, stop, colptr):
-    """Set in ``out`` the runs whose component is marked in ``keep``."""
+    A sufficient test, piece by piece: the piece's 26-neighbours left in ``out``
+    are not empty and are connected to each other inside the 4x4x4 window around
+    the piece. Then every component keeps a voxel, and a path through the piece
+    can go round it, so ``out`` has as many components as ``out`` plus the pieces
+    (the pieces are distinct components of the removed set, never adjacent to
+    each other). False when a piece fails or does not fit in a window (bounding
+    box wider than 2 voxels): the caller then counts.
+    """
     bx, by, nw = out.shape
-    for x in range(bx):
-        for y in range(by):
-            c = x * by + y
-            for i in range(colptr[c], colptr[c + 1]):
-                if keep[comp[i]]:
-                    _set_run(out, x, y, start[i], stop[i])
+    big = 1 << 40
+    lo = np.full((n_comp, 3), big, np.int64)
+    hi = np.full((n_comp, 3), -1, np.int64)
+    for c in range(bx * by):
+        x, y = c // by, c % by
+        for i in range(colptr[c], colptr[c + 1]):
+            q = comp[i]
+            if dropped[q]:
+                for a, v0, v1 in ((0, x, x), (1, y, y), (2, start[i], stop[i] - 1)):
+                    lo[q, a] = min(lo[q, a], v0)
+                    hi[q, a] = max(hi[q, a], v1)
+    for q in range(n_comp):
+        if dropped[q]:
+            if hi[q, 0] - lo[q, 0] > 1 or hi[q, 1] - lo[q, 1] > 1 or hi[q, 2] - lo[q, 2] > 1:
+                return False
+            if lo[q, 0] < 1 or lo[q, 1] < 1 or lo[q, 2] < 1 or lo[q, 0] + 3 > bx \
+                    or lo[q, 1] + 3 > by or lo[q, 2] + 3 > 64 * nw:
+                return False
+    piece = np.zeros(n_comp, np.uint64)
+    for c in range(bx * by):
+        x, y = c // by, c % by
+        for i in range(colptr[c], colptr[c + 1]):
+            q = comp[i]
+            if dropped[q]:
+                for z in range(start[i], stop[i]):
+                    b = 16 * (x - lo[q, 0] + 1) + 4 * (y - lo[q, 1] + 1) + z - lo[q, 2] + 1
+                    piece[q] |= _ONE << np.uint64(b)
+    for q in range(n_comp):
+        if not dropped[q]:
+            continue
+        around = _window(out, lo[q, 0] - 1, lo[q, 1] - 1, lo[q, 2] - 1)
+        touch = _grow4(piece[q]) & around
+        if touch == _ZERO:
+            return False  # the piece was a whole component
+        reach = touch & (~touch + _ONE)
+        while True:
+            more = _grow4(reach) & around
+            if more == reach:
+                break
+            reach = more
+        if touch & ~reach != _ZERO:
+            return False
+    return True
 
 
 @njit(cache=True)
-def largest26(p):
-    """Number of 26-connected components and the largest one (ties: the first in raster order)."""
-    comp, sizes, start, stop, colptr = components(p)
-    n = sizes.size
-    if n <= 1:
-        return n, p
-    keep = np.zeros(n, np.bool_)
-    keep[np.argmax(sizes)] = True
-    out = np.zeros_like(p)
-    _paint(out, keep, comp, start, stop, colptr)
-    return n, out
-
-
-@njit(cache=True)
-def restore_large(closed, opened, pitch3, max_m3):
+def auto_opening(closed, opened, pitch3, max_m3):
     """``opened`` plus the 26-connected pieces of ``closed & ~opened`` larger than ``max_m3``.
 
-    Returns whether anything was removed by the opening, and the result.
+    Returns
+    -------
+    removed : bool
+        Whether the opening removed anything (if not, the result is ``closed``).
+    same_count : bool
+        Proven that the result has as many components as ``closed``
+        (:func:`_deletions_keep_count`); False means not proven, not different.
+    out : packed array
     """
     removed = closed & ~opened
     if not removed.any():
-        return False, closed
+        return False, True, closed
     comp, sizes, start, stop, colptr = components(removed)
     keep = np.empty(sizes.size, np.bool_)
     for c in range(sizes.size):
         # The same float expression as ``np.bincount(lab) * pitch ** 3 > max_m3``.
         keep[c] = np.float64(sizes[c]) * pitch3 > max_m3
     out = opened.copy()
-    _paint(out, keep, comp, start, stop, colptr)
-    return True, out
+    paint_runs(out, keep, comp, start, stop, colptr)
+    same = _deletions_keep_count(out, ~keep, comp, start, stop, colptr, sizes.size)
+    return True, same, out
 
 
 @njit(cache=True)

@@ -274,29 +274,33 @@ def cleanup(volume: Volume, *, closing: bool | int = True, opening: bool | str =
     nz = int(hi[2] - lo[2]) + 2 * pad
     occ = _pack(volume.occupancy, lo, hi, pad, grid)
     if keep_largest:
-        n0, occ = _mk.largest26(occ)
+        n0, occ = _kern.largest26(occ)
         n0 = min(n0, 1)
     else:
-        n0 = _mk.count26(occ)
+        n0 = _kern.count26(occ)
     if r_close:
         closed = _mk.close26(occ, r_close)
         # A closing by the cube keeps a 26-connected set connected; it can only
         # merge components, so the count needs checking when there are several.
-        if n0 > 1 and _mk.count26(closed) != n0:
+        if n0 > 1 and _kern.count26(closed) != n0:
             lab, _ = _label(_unpack(occ, nz), 26)
             closed = _pack(_closing_per_component(lab, n0, r_close), (0, 0, 0), lab.shape, 0)
-            if _mk.count26(closed) != n0:
+            if _kern.count26(closed) != n0:
                 closed = occ
         occ = closed
     if opening == "auto":
-        removed, out = _mk.restore_large(occ, _mk.open6(occ), float(volume.pitch) ** 3,
-                                         float(max_protrusion_m3))
-        # Nothing removed: the opening is the identity and no count is needed.
-        if removed and _mk.count26(out) == n0:
+        removed, same, out = _mk.auto_opening(occ, _mk.open6(occ), float(volume.pitch) ** 3,
+                                              float(max_protrusion_m3))
+        # ``same``: the deleted pieces provably left as many components as the closing
+        # had. The closing has n0 of them: checked above when n0 > 1, and a 3x3x3
+        # closing of one component is one component (each voxel it adds is a
+        # 26-neighbour of the set). A wider closing of one component is not
+        # checked, so its count is taken. Nothing removed: nothing to count.
+        if removed and ((same and (n0 > 1 or r_close <= 1)) or _kern.count26(out) == n0):
             occ = out
     elif opening:
         opened = _mk.open26(occ)
-        if _mk.count26(opened) == n0:
+        if _kern.count26(opened) == n0:
             occ = opened
     off = lo - pad
     shape = (*(hi[:2] - lo[:2] + 2 * pad), nz)
