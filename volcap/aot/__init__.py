@@ -56,6 +56,8 @@ KERNELS: dict[str, tuple[str, ...]] = {
     "volcap.skeleton._thinning_kernel": (),
     "volcap.skeleton._label_kernel": (),
     "volcap.skeleton._morphology_kernel": ("volcap.skeleton._label_kernel",),
+    "volcap.skeleton._trace_kernel": (),
+    "volcap.skeleton._skeleton_kernel": ("volcap.skeleton._trace_kernel",),
     "volcap.matching._ged_kernel": (),
     "volcap.joints._polyline_kernel": (),
     "volcap.body._pose_kernel": (),

@@ -114,6 +114,31 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "Tuple((boolean, boolean, uint64[:, :, ::1]))(uint64[:, :, ::1], uint64[:, :, ::1], float64, float64)",
         ),
     },
+    "volcap.skeleton._trace_kernel": {
+        "trace_kernel": (
+            "Tuple((int64[:, ::1], int64[::1], int64[::1], int64[:, ::1], int64[:, ::1], "
+            "int64[::1], int64[::1], int64))(boolean[:, :, ::1], int64[::1])",
+        ),
+        "sparse_betti": (
+            "UniTuple(int64, 3)(boolean[:, :, ::1], int64[::1])",
+        ),
+    },
+    "volcap.skeleton._skeleton_kernel": {
+        "branch_tables": (
+            "Tuple((float64[:, ::1], float64[:, ::1], float64[::1], int64[::1], float64[::1]))("
+            "int64[:, ::1], int64[::1], int64[:, ::1], int64[:, ::1], int64[:, ::1], int64[::1], "
+            "float64[::1], float64[::1], float64[::1], float64)",
+        ),
+        "owned_and_tips": (
+            "Tuple((int64[::1], float64[:, :, ::1], int64[:, ::1], int64[:, ::1], int64[:, ::1], "
+            "int64[::1]))(int32[:, :, ::1], int64[::1], int64[:, ::1], int64[::1], "
+            "int64[:, ::1], float64[:, ::1], float64, float64, float64)",
+        ),
+        "decided_tip": (
+            "Tuple((int64, float64[::1]))(int64[:, ::1], int64[:, ::1], boolean[::1], int64, "
+            "float64, float64)",
+        ),
+    },
     "volcap.matching._ged_kernel": {
         "model_bounds": (
             "float64[::1](float64[::1], float64[::1], float64[::1], float64[::1], "

@@ -277,78 +277,104 @@ def thin_kernel(img, key, shape):
 
 
 @njit(cache=True)
+def _offsets_by_step(ny, nz):
+    # Neighbour offsets by chamfer step (face, edge, corner), each group in
+    # lexicographic order.
+    face = np.empty(6, np.int64)
+    edge = np.empty(12, np.int64)
+    corner = np.empty(8, np.int64)
+    i = j = k = 0
+    for a in range(-1, 2):
+        for b in range(-1, 2):
+            for c in range(-1, 2):
+                nzc = (a != 0) + (b != 0) + (c != 0)
+                o = a * ny * nz + b * nz + c
+                if nzc == 1:
+                    face[i] = o
+                    i += 1
+                elif nzc == 2:
+                    edge[j] = o
+                    j += 1
+                elif nzc == 3:
+                    corner[k] = o
+                    k += 1
+    return face, edge, corner
+
+
+@njit(cache=True)
 def geodesic_owner(obj, seeds_flat, seed_label, shape):
     # Multi-source shortest paths through the object with 3-4-5 chamfer step
     # costs (face, edge, corner: ~1, sqrt 2, sqrt 3 times 3) by Dial's bucket
     # queue. Every object voxel gets the label of its nearest seed; ties go to
     # the voxel reached first (seeds in the given order, FIFO buckets).
+    #
+    # Distance and label share one int64 per voxel (distance in the high
+    # half), -1 outside the object, so one load tells both whether a
+    # neighbour is object and whether it improves. A voxel expanded at
+    # distance d sends its face, edge and corner neighbours to three different
+    # buckets (d+3, d+4, d+5), so handling the three groups one after the
+    # other fills every bucket in the order the 26 offsets did.
     ny, nz = shape[1], shape[2]
     n = obj.shape[0]
-    owner = np.full(n, -1, np.int32)
-    dist = np.full(n, np.iinfo(np.int32).max, np.int32)
-    off = np.empty(26, np.int64)
-    wgt = np.empty(26, np.int32)
-    m = 0
-    for a in range(-1, 2):
-        for b in range(-1, 2):
-            for c in range(-1, 2):
-                nzc = (a != 0) + (b != 0) + (c != 0)
-                if nzc:
-                    off[m] = a * ny * nz + b * nz + c
-                    wgt[m] = 2 + nzc
-                    m += 1
+    face, edge, corner = _offsets_by_step(ny, nz)
+    low = np.int64(0xFFFFFFFF)   # label bits; all set = no label yet
+    unreached = (np.int64(0x7FFFFFFF) << 32) | low
+    state = np.empty(n, np.int64)
     n_obj = 0
     for v in range(n):
-        n_obj += obj[v]
-    cap = 27 * n_obj + seeds_flat.shape[0] + 1
-    ent_v = np.empty(cap, np.int64)
-    ent_next = np.empty(cap, np.int64)
-    bhead = np.full(6, -1, np.int64)
-    btail = np.full(6, -1, np.int64)
-    n_ent = 0
-    pending = 0
+        o = obj[v]
+        n_obj += o
+        state[v] = unreached if o else np.int64(-1)
+    # A voxel enters a bucket only when its distance drops: at most once per
+    # neighbour, so no bucket outgrows this.
+    cap = 26 * n_obj + seeds_flat.shape[0] + 1
+    bucket = np.empty((6, cap), np.int32)
+    count = np.zeros(6, np.int64)
     for i in range(seeds_flat.shape[0]):
         s = seeds_flat[i]
-        if owner[s] < 0:
-            owner[s] = seed_label[i]
-            dist[s] = 0
-            ent_v[n_ent] = s
-            ent_next[n_ent] = -1
-            if btail[0] < 0:
-                bhead[0] = n_ent
-            else:
-                ent_next[btail[0]] = n_ent
-            btail[0] = n_ent
-            n_ent += 1
-            pending += 1
+        if state[s] & low == low:
+            state[s] = np.int64(seed_label[i])  # distance 0
+            bucket[0, count[0]] = s
+            count[0] += 1
+    pending = count[0]
     d = 0
     while pending > 0:
         q = d % 6
-        e = bhead[q]
-        while e >= 0:
-            v = ent_v[e]
-            pending -= 1
-            if dist[v] == d:  # stale entries carry a larger old distance
-                lab = owner[v]
-                for t in range(26):
-                    w = v + off[t]
-                    if obj[w]:
-                        nd = d + wgt[t]
-                        if nd < dist[w]:
-                            dist[w] = nd
-                            owner[w] = lab
-                            qq = nd % 6
-                            ent_v[n_ent] = w
-                            ent_next[n_ent] = -1
-                            if btail[qq] < 0:
-                                bhead[qq] = n_ent
-                            else:
-                                ent_next[btail[qq]] = n_ent
-                            btail[qq] = n_ent
-                            n_ent += 1
-                            pending += 1
-            e = ent_next[e]
-            bhead[q] = e
-        btail[q] = -1
+        q3, q4, q5 = (d + 3) % 6, (d + 4) % 6, (d + 5) % 6
+        n3, n4, n5 = count[q3], count[q4], count[q5]
+        for e in range(count[q]):
+            v = bucket[q, e]
+            sv = state[v]
+            if sv >> 32 != d:  # stale entries carry a larger old distance
+                continue
+            lab = sv & low
+            nd = np.int64(d + 3)
+            for t in range(6):
+                w = v + face[t]
+                if nd < state[w] >> 32:
+                    state[w] = (nd << 32) | lab
+                    bucket[q3, n3] = w
+                    n3 += 1
+            nd = np.int64(d + 4)
+            for t in range(12):
+                w = v + edge[t]
+                if nd < state[w] >> 32:
+                    state[w] = (nd << 32) | lab
+                    bucket[q4, n4] = w
+                    n4 += 1
+            nd = np.int64(d + 5)
+            for t in range(8):
+                w = v + corner[t]
+                if nd < state[w] >> 32:
+                    state[w] = (nd << 32) | lab
+                    bucket[q5, n5] = w
+                    n5 += 1
+        pending += (n3 - count[q3]) + (n4 - count[q4]) + (n5 - count[q5]) - count[q]
+        count[q3], count[q4], count[q5] = n3, n4, n5
+        count[q] = 0
         d += 1
+    owner = np.empty(n, np.int32)
+    for v in range(n):
+        lab = state[v] & low
+        owner[v] = -1 if lab == low else np.int32(lab)
     return owner

@@ -12,9 +12,10 @@ import numpy as np
 
 from volcap.aot import kernels
 
-__all__ = ["betti_numbers", "euler_characteristic", "n_components"]
+__all__ = ["betti_numbers", "euler_characteristic", "n_components", "sparse_betti_numbers"]
 
 _kern = kernels("volcap.skeleton._label_kernel")
+_kern_sparse = kernels("volcap.skeleton._trace_kernel")
 
 
 def _as_occ(occupancy) -> np.ndarray:
@@ -114,3 +115,31 @@ def betti_numbers(occupancy) -> tuple[int, int, int]:
     b2 = int(_kern.count6(bg)) - 1
     chi = euler_characteristic(occ)
     return b0, b0 + b2 - chi, b2
+
+
+def sparse_betti_numbers(occupancy) -> tuple[int, int, int]:
+    """:func:`betti_numbers` of a sparse object (a skeleton), in time proportional to its voxels.
+
+    The same three numbers, computed without flooding the background of the
+    object's box: b0 by union-find over the voxels, the Euler characteristic by
+    giving each vertex, edge and face of the cubical complex to the first voxel
+    that has it, b2 from the background's runs between voxels along the last
+    axis (a run joined to the outside is no cavity).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> ring = np.zeros((5, 5, 3), bool)
+    >>> ring[1:4, 1:4, 1] = True
+    >>> ring[2, 2, 1] = False  # a square ring of 8 voxels: one tunnel
+    >>> sparse_betti_numbers(ring) == betti_numbers(ring) == (1, 1, 0)
+    True
+
+    References
+    ----------
+    Paper section 2.2 (the topology the thinning keeps) and 2.3.1 (the
+    skeleton's loops).
+    """
+    occ = np.ascontiguousarray(_as_occ(occupancy))
+    b0, b1, b2 = _kern_sparse.sparse_betti(occ, np.flatnonzero(occ))
+    return int(b0), int(b1), int(b2)

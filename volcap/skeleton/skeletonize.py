@@ -21,17 +21,21 @@ from functools import cached_property
 import numpy as np
 
 from volcap.aot import kernels
-from volcap.joints.polyline import arc_length, curve_length
-from volcap.skeleton.betti import betti_numbers
-from volcap.skeleton.distance import occupied_box, padded_box, squared_edt
+from volcap.joints.polyline import arc_length
+from volcap.skeleton.betti import sparse_betti_numbers
+from volcap.skeleton.distance import padded_box, squared_edt
 from volcap.skeleton.thinning import prune_spurs, thin
-
 from volcap.skeleton.tracing import Trace, trace_branches, voxel_degrees
 from volcap.volume import Volume
 
 __all__ = ["Skeleton", "free_end_tip", "skeletonize_volume"]
 
 _kern = kernels("volcap.skeleton._thinning_kernel")
+_kern_skel = kernels("volcap.skeleton._skeleton_kernel")
+#: End codes of the skeleton kernels ("end", "junction", "loop").
+_END, _JUNCTION, _LOOP = 0, 1, 2
+#: :func:`free_end_tip`'s defaults, which the branch tables use.
+_TIP_BACK, _TIP_CAP_VOX, _TIP_SURFACE_VOX = 1.0, 0.5, 0.5
 
 
 def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
@@ -39,18 +43,37 @@ def _assign_owner(occ: np.ndarray, paths) -> np.ndarray:
     owner = np.full(occ.shape, -1, np.int32)
     if not paths or not occ.any():
         return owner
+    seeds = np.concatenate(paths)
+    labels = np.repeat(np.arange(len(paths), dtype=np.int32), [len(p) for p in paths])
+    if _fits_in_place(occ, seeds):
+        # The kernel reads the grid as it is: same visiting order, so the same owner.
+        flat = np.ravel_multi_index(tuple(seeds.T), occ.shape)
+        out = _kern.geodesic_owner(occ.view(np.uint8).reshape(-1), flat, labels,
+                                   np.array(occ.shape, np.int64))
+        return out.reshape(occ.shape)
     src, pad = padded_box(occ, 1)
     # Work on the occupied box + 1 empty rim (no bounds checks in the kernel).
     sub = np.pad(occ[src], pad).astype(np.uint8)
     lo = np.array([sl.start - p[0] for sl, p in zip(src, pad)])
-    seeds = np.concatenate(paths) - lo
-    labels = np.concatenate([np.full(len(p), b, np.int32) for b, p in enumerate(paths)])
+    seeds = seeds - lo
     sub[tuple(seeds.T)] = 1  # skeleton voxels lie in the object; be safe
     flat = np.ravel_multi_index(tuple(seeds.T), sub.shape).astype(np.int64)
     out = _kern.geodesic_owner(sub.ravel(), flat, labels, np.array(sub.shape, np.int64))
     core = tuple(slice(b, n - a) for (b, a), n in zip(pad, sub.shape))
     owner[src] = np.where(occ[src], out.reshape(sub.shape)[core], -1)
     return owner
+
+
+def _fits_in_place(occ: np.ndarray, seeds: np.ndarray) -> bool:
+    """True if the geodesic kernel can run on ``occ`` itself: a C-contiguous,
+    writable bool grid with an empty rim (no bounds checks) holding every seed."""
+    if occ.dtype != np.bool_ or not occ.flags.c_contiguous or not occ.flags.writeable \
+            or min(occ.shape) < 3:
+        return False
+    if occ[0].any() or occ[-1].any() or occ[:, 0].any() or occ[:, -1].any() \
+            or occ[:, :, 0].any() or occ[:, :, -1].any():
+        return False
+    return bool(occ[tuple(seeds.T)].all())
 
 
 def free_end_tip(path_ijk, owned_ijk, end_radius_vox: float, *, back: float = 1.0,
@@ -269,79 +292,95 @@ class Skeleton:
         hole), which contracting the cluster would hide; the thinning keeps
         the input's tunnels, so this always equals the input's b1.
         """
-        box = occupied_box(self.mask)
-        if box is None:
-            return 0
-        return betti_numbers(self.mask[tuple(slice(a, b) for a, b in zip(*box))])[1]
+        return sparse_betti_numbers(self.mask)[1]
 
     # --- per-branch tables --------------------------------------------------------
     @cached_property
+    def _flat(self) -> tuple:
+        """The trace as flat arrays: branch voxels and their starts, end codes,
+        end clusters, cluster voxels and their starts."""
+        tr = self.trace
+        nb = len(tr.paths)
+        pc = np.concatenate(tr.paths) if nb else np.zeros((0, 3), np.int64)
+        pstart = np.zeros(nb + 1, np.int64)
+        np.cumsum([len(p) for p in tr.paths], out=pstart[1:])
+        code = {"end": _END, "junction": _JUNCTION, "loop": _LOOP}
+        ends = np.array([(code[a], code[b]) for a, b in tr.end_types], np.int64).reshape(nb, 2)
+        ejs = np.array(tr.end_junctions, np.int64).reshape(nb, 2)
+        nj = len(tr.junction_voxels)
+        jv = np.concatenate(tr.junction_voxels) if nj else np.zeros((0, 3), np.int64)
+        jstart = np.zeros(nj + 1, np.int64)
+        np.cumsum([len(j) for j in tr.junction_voxels], out=jstart[1:])
+        return (np.ascontiguousarray(pc, np.int64), pstart, ends, ejs,
+                np.ascontiguousarray(jv, np.int64), jstart)
+
+    @cached_property
+    def _tables(self) -> tuple:
+        """Kernel tables: junction centres, branch points, radii, starts, lengths."""
+        pc, pstart, ends, ejs, jv, jstart = self._flat
+        sq = self.sqdist
+        path_sq = sq[tuple(pc.T)].astype(np.float64)
+        return _kern_skel.branch_tables(pc, pstart, ends, ejs, jv, jstart, path_sq,
+                                        np.asarray(self.junction_radius_m, np.float64),
+                                        self.volume.origin, float(self.volume.pitch))
+
+    @cached_property
     def junction_points_m(self) -> np.ndarray:
         """(n_junctions, 3) centre of each junction cluster, metres."""
-        if not self.trace.junction_voxels:
-            return np.zeros((0, 3))
-        return np.array([self.volume.index_to_world(jv.mean(0)) for jv in self.trace.junction_voxels])
+        return self._tables[0]
 
     @cached_property
     def junction_radius_m(self) -> np.ndarray:
         """(n_junctions,) largest local radius within each cluster, metres."""
-        return np.array([np.sqrt(self.sqdist[tuple(jv.T)].max()) * self.volume.pitch
-                         for jv in self.trace.junction_voxels])
+        _, _, _, _, jv, jstart = self._flat
+        if len(jstart) == 1:
+            return np.array([])
+        # the maximum in sqdist's own type, as np.sqrt of each cluster's max would
+        return np.sqrt(np.maximum.reduceat(self.sqdist[tuple(jv.T)], jstart[:-1])) * self.volume.pitch
+
+    @cached_property
+    def _owned_tips(self) -> tuple:
+        """Owned voxels per branch and the free ends' tips (world metres, (nb, 2, 3))."""
+        pc, pstart, ends, _, _, _ = self._flat
+        nb = len(pstart) - 1
+        end_vox = np.stack([pc[pstart[:-1]], pc[pstart[1:] - 1]], axis=1) if nb else pc.reshape(0, 2, 3)
+        # np.sqrt in sqdist's own type, then a float, as free_end_tip's callers did
+        end_rad = np.sqrt(self.sqdist[tuple(end_vox.reshape(-1, 3).T)]).astype(np.float64).reshape(nb, 2)
+        counts, tips, status, roots, owned, ostart = _kern_skel.owned_and_tips(
+            np.ascontiguousarray(self.owner, np.int32), np.flatnonzero(self.volume.occupancy),
+            pc, pstart, ends, end_rad, _TIP_BACK, _TIP_CAP_VOX, _TIP_SURFACE_VOX)
+        for b, side in zip(*np.nonzero(status == 2)):
+            path = self.trace.paths[b]
+            p = np.ascontiguousarray(path if side == 1 else path[::-1])
+            mine = owned[ostart[b]:ostart[b + 1]]
+            # A voxel exactly on the root's plane decides: free_end_tip's own float
+            # test, on the same C-ordered (m, 3) array (BLAS rounds by layout and row).
+            vox, root = mine.astype(np.float64), p[roots[b, side]].astype(np.float64)
+            t = p[-1] - root
+            cand = (vox - root) @ (t / float(np.linalg.norm(t))) >= 0.0
+            status[b, side], tips[b, side] = _kern_skel.decided_tip(
+                p, mine, cand, int(roots[b, side]), _TIP_CAP_VOX, _TIP_SURFACE_VOX)
+        return counts, self.volume.origin + tips * self.volume.pitch, status
 
     @cached_property
     def n_voxels(self) -> np.ndarray:
         """(n_branches,) object voxels owned by each branch."""
-        own = self.owner[self.owner >= 0]
-        return np.bincount(own, minlength=self.n_branches)[:self.n_branches]
+        return self._owned_tips[0]
 
     @cached_property
     def branches(self) -> tuple:
         """Per-branch :class:`Branch` records, by branch id."""
-        vol, sq = self.volume, self.sqdist
-        out = []
-        for b, (path, ends, ej) in enumerate(zip(self.trace.paths, self.trace.end_types,
-                                                 self.trace.end_junctions)):
-            pts = vol.index_to_world(path)
-            rad = np.sqrt(sq[tuple(path.T)].astype(np.float64)) * vol.pitch
-            # Junction ends reach the cluster centre so consecutive branches meet.
-            if ends[0] == "junction":
-                pts = np.vstack([self.junction_points_m[ej[0]], pts])
-                rad = np.concatenate([[self.junction_radius_m[ej[0]]], rad])
-            if ends[1] == "junction":
-                pts = np.vstack([pts, self.junction_points_m[ej[1]]])
-                rad = np.concatenate([rad, [self.junction_radius_m[ej[1]]]])
-            if ends[0] == "loop" and len(pts) > 2:
-                pts = np.vstack([pts, pts[:1]])
-                rad = np.concatenate([rad, rad[:1]])
-            length = curve_length(pts)
-            nv = int(self.n_voxels[b])
-            out.append(Branch(b, path, pts, rad, length, nv, nv * vol.voxel_volume_m3,
-                              tuple(ends), tuple(int(j) for j in ej), self._tips(b)))
-        return tuple(out)
-
-    @cached_property
-    def _owned_by_branch(self) -> list:
-        own = self.owner
-        coords = np.argwhere(own >= 0)
-        ids = own[tuple(coords.T)]
-        order = np.argsort(ids, kind="stable")
-        bounds = np.searchsorted(ids[order], np.arange(self.n_branches + 1))
-        return [coords[order[bounds[b]:bounds[b + 1]]] for b in range(self.n_branches)]
-
-    def _tips(self, b: int) -> tuple:
-        path, ends = self.trace.paths[b], self.trace.end_types[b]
-        if "end" not in ends:
-            return (None, None)
-        owned = self._owned_by_branch[b]
-        out = []
-        for side in (0, 1):
-            if ends[side] != "end":
-                out.append(None)
-                continue
-            p = path if side == 1 else path[::-1]
-            rad = float(np.sqrt(self.sqdist[tuple(p[-1])]))
-            out.append(self.volume.index_to_world(free_end_tip(p, owned, rad)))
-        return tuple(out)
+        _, pts, rad, start, length = self._tables
+        _, tips, status = self._owned_tips
+        vv = self.volume.voxel_volume_m3
+        start, length, nvox, free = start.tolist(), length.tolist(), self.n_voxels.tolist(), \
+            (status >= 0).tolist()
+        # Junction ends reach the cluster centre so consecutive branches meet (in the tables).
+        return tuple(Branch(b, path, pts[start[b]:start[b + 1]], rad[start[b]:start[b + 1]],
+                            length[b], nvox[b], nvox[b] * vv, tuple(ends), tuple(int(j) for j in ej),
+                            tuple(tips[b, s] if free[b][s] else None for s in (0, 1)))
+                     for b, (path, ends, ej) in enumerate(zip(self.trace.paths, self.trace.end_types,
+                                                             self.trace.end_junctions)))
 
     @property
     def total_length_m(self) -> float:
