@@ -107,7 +107,7 @@ def bench_thinning(volume: Volume | None = None, repeats: int = 30) -> dict:
         "graph_ms": graph_ms, "skan_ms": skan_ms, "graph_vs_skan": skan_ms / graph_ms,
         "repeats": repeats,
     }
-    res["floors_met"] = bool(ours_ms <= FLOORS["thin_ms"]
+    res["floors_met"] = bool(ours_cropped_ms <= FLOORS["thin_ms"]
                              and res["speedup_cropped"] >= FLOORS["thin_vs_skimage"]
                              and graph_ms <= FLOORS["graph_ms"]
                              and res["graph_vs_skan"] >= FLOORS["graph_vs_skan"])
