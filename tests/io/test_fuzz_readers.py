@@ -25,10 +25,12 @@ from hypothesis.extra import numpy as hnp
 from PIL import Image
 
 from synth.bvh import read_bvh
+from tests.io.pngfiles import fix_crcs, png
 from volcap.errors import VolcapError
 from volcap.hull.cameras import load_rig, rig_to_dict, save_rig, studio8
 from volcap.hull.silhouettes import read_mask, write_mask
 from volcap.io.capture import open_capture
+from volcap.io.maskpng import read_mask_fast
 from volcap.mgdb.database import MGDBError, create_database, load_database, validate_database
 from volcap.volume import Volume, load_volume, save_volume
 
@@ -379,6 +381,32 @@ def test_mask_reader(work, data):
     m = read_clean(read_mask, path)
     if m is not None:
         assert m.dtype == bool and m.ndim == 2
+
+
+#: A plain mask with every filter type (rows 0-5: None, Sub, Up, Average, Paeth, Paeth).
+PLAIN = png(MASK.astype(np.uint8) * 255, [0, 1, 2, 3, 4, 4], idat_parts=2)
+
+
+@FUZZ_MORE
+@given(data=st.one_of(byte_mutations(_png(MASK)), byte_mutations(PLAIN).map(fix_crcs),
+                      png_structures().map(fix_crcs), png_structures()))
+def test_fast_mask_reader_is_pil(work, data):
+    """``read_mask_fast`` = ``read_mask``: the same array, or the same exception and message.
+
+    The mutations with their CRCs set right reach the fast decoder's own checks (zlib
+    stream, sizes, filter types, values) instead of stopping at the first bad CRC.
+    """
+    path = work / "m.png"
+    path.write_bytes(data)
+    try:
+        want = read_mask(path)
+    except Exception as exc:  # noqa: BLE001 - compared, not swallowed
+        with pytest.raises(type(exc)) as got:
+            read_mask_fast(path)
+        assert str(got.value) == str(exc)
+        return
+    got = read_mask_fast(path)
+    assert got.dtype == bool and np.array_equal(got, want)
 
 
 @pytest.mark.parametrize("on", [1, 255])

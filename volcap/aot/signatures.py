@@ -55,6 +55,11 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "boolean)",
         ),
     },
+    "volcap.io._png_kernel": {
+        "unfilter_mask": (
+            "int64(Array(uint8, 1, 'C', readonly=True), uint8[:, ::1])",
+        ),
+    },
     "volcap.skeleton._distance_kernel": {
         "sqedt_window": (
             "int32[:, :, ::1](uint8[:, :, ::1])",
