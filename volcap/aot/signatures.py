@@ -169,6 +169,9 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         "line_costs": (
             "float64[:, ::1](float64[:, ::1], float64[::1])",
         ),
+        "fit_vertices": (
+            "int64[::1](float64[:, ::1], float64, float64, float64[::1], float64[::1], boolean[::1])",
+        ),
     },
     "volcap.body._pose_kernel": {
         "fk_kernel": (

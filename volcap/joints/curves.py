@@ -14,7 +14,7 @@ import numpy as np
 from volcap.joints.polyline import curve_length
 
 __all__ = ["node_attr", "branch_length_m", "end_keys", "is_ring", "oriented_branch",
-           "join_branches", "densify"]
+           "join_branches", "densify", "points_close"]
 
 
 def node_attr(graph, n, key):
@@ -61,8 +61,17 @@ def oriented_branch(graph, n, start) -> tuple[np.ndarray, np.ndarray]:
 
 def _longest_path(m: nx.MultiGraph, weight) -> list:
     """Edge sequence of the heaviest trail through a small multigraph (DFS)."""
+    return _heaviest_trail({v: {u: list(kd) for u, kd in m.adj[v].items()} for v in m.nodes},
+                           weight)
+
+
+def _heaviest_trail(adj: dict, weight) -> list:
+    # The DFS of the trail search on a plain adjacency (node -> neighbour -> edge keys,
+    # in networkx's insertion order): the search visits edges in exactly the order
+    # MultiGraph.edges(v) gives, so ties between equal trails resolve as before.
     best = (-1.0, [], None)
-    starts = sorted(m.nodes, key=lambda v: (m.degree(v) != 1, str(v)))
+    deg = {v: sum(len(ks) for ks in nb.values()) + len(nb.get(v, ())) for v, nb in adj.items()}
+    starts = sorted(adj, key=lambda v: (deg[v] != 1, str(v)))
     for s in starts:
         stack = [(s, [], 0.0)]
         while stack:
@@ -70,10 +79,55 @@ def _longest_path(m: nx.MultiGraph, weight) -> list:
             if w > best[0]:
                 best = (w, path, s)
             used = {k for _, _, k in path}
-            for _, u, k in m.edges(v, keys=True):
-                if k not in used:
-                    stack.append((u, path + [(v, u, k)], w + weight[k]))
+            for u, ks in adj[v].items():
+                for k in ks:
+                    if k not in used:
+                        stack.append((u, path + [(v, u, k)], w + weight[k]))
     return best[1]
+
+
+def _multigraph_adjacency(edges) -> dict:
+    # node -> neighbour -> [keys] as nx.MultiGraph.add_edge(a, b, key=n) builds it,
+    # then as its copy() rebuilds it (nodes, then edges in adjacency order): the order
+    # the trail search in join_branches used to see.
+    def build(edge_seq, nodes=()):
+        adj = {v: {} for v in nodes}
+        for a, b, k in edge_seq:
+            adj.setdefault(a, {})
+            adj.setdefault(b, {})
+            if b in adj[a]:
+                if k not in adj[a][b]:
+                    adj[a][b].append(k)
+            else:
+                ks = [k]
+                adj[a][b] = ks
+                adj[b][a] = ks
+        return adj
+
+    first = build(edges)
+    return build(((a, b, k) for a, nb in first.items() for b, ks in nb.items() for k in ks),
+                 first)
+
+
+def _connected(adj: dict) -> bool:
+    nodes = iter(adj)
+    seen = {next(nodes)}
+    todo = list(seen)
+    while todo:
+        for u in adj[todo.pop()]:
+            if u not in seen:
+                seen.add(u)
+                todo.append(u)
+    return len(seen) == len(adj)
+
+
+def points_close(p, q) -> bool:
+    """``np.allclose(p, q)`` for two short float sequences (rtol 1e-5, atol 1e-8).
+
+    The same float comparisons without numpy's per-call overhead (the joins and
+    tips of paper 2.4 compare a handful of points per curve).
+    """
+    return all(x == y or abs(x - y) <= 1e-8 + 1e-5 * abs(y) for x, y in zip(p, q))
 
 
 def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, list]]:
@@ -96,20 +150,29 @@ def join_branches(graph: nx.Graph, nodes) -> list[tuple[np.ndarray, np.ndarray, 
     """
     left = sorted(nodes, key=str)
     out = []
+    keys, weight = {}, {}
+    for n in left:
+        keys[n] = end_keys(graph, n)
+        weight[n] = branch_length_m(graph, n)
     while left:
-        m = nx.MultiGraph()
-        weight = {}
-        for n in left:
-            a, b = end_keys(graph, n)
-            m.add_edge(a, b, key=n)
-            weight[n] = branch_length_m(graph, n)
-        comp = max(nx.connected_components(m), key=lambda c: (
-            sum(weight[k] for _, _, k in m.subgraph(c).edges(keys=True)), -len(c)))
-        trail = _longest_path(m.subgraph(comp).copy(), weight)
+        adj = _multigraph_adjacency((*keys[n], n) for n in left)
+        if _connected(adj):
+            # One component (nearly always): it is the heaviest, and its copy is
+            # the graph itself, so the plain adjacency gives the same trail.
+            trail = _heaviest_trail(adj, weight)
+        else:
+            # Several: networkx's subgraph views iterate their node sets, and the
+            # choice keeps their order exactly.
+            m = nx.MultiGraph()
+            for n in left:
+                m.add_edge(*keys[n], key=n)
+            comp = max(nx.connected_components(m), key=lambda c: (
+                sum(weight[k] for _, _, k in m.subgraph(c).edges(keys=True)), -len(c)))
+            trail = _longest_path(m.subgraph(comp).copy(), weight)
         pts, rad = [], []
         for v, u, n in trail:
             p, r = oriented_branch(graph, n, v)
-            if pts and np.allclose(pts[-1][-1], p[0]):
+            if pts and points_close(pts[-1][-1].tolist(), p[0].tolist()):
                 p, r = p[1:], r[1:]
             pts.append(p)
             rad.append(r)

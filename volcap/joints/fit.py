@@ -197,7 +197,10 @@ def name_vertices(chain: ChainFit, c: LabelCurve, ctx: FitContext) -> InstanceFi
 def best_candidate(cands):
     """Mean of the lowest-rank ``(rank, value)`` candidates (deterministic duplicate resolution)."""
     r0 = min(r for r, _ in cands)
-    return np.mean([np.asarray(v, float) for r, v in cands if r == r0], axis=0)
+    best = [v for r, v in cands if r == r0]
+    if len(best) == 1:  # most joints: the mean of one value is that value, copied
+        return np.array(best[0], float)
+    return np.mean([np.asarray(v, float) for v in best], axis=0)
 
 
 def collect_joints(fits) -> Joints:

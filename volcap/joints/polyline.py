@@ -180,28 +180,18 @@ def fit_polyline(points, n_segments: int, prior=None, *, scale_m: float = 0.02,
         raise ValueError("prior_sd: required with a prior")
     if n <= n_segments + 1:
         return np.arange(n)
-    step = np.linalg.norm(np.diff(pts, axis=0), axis=1)
-    arc = np.concatenate([[0.0], np.cumsum(step)])
-    total = arc[-1]
-    frac = arc / total if total > 0 else np.linspace(0.0, 1.0, n)
-    w = (np.concatenate([step, [0.0]]) + np.concatenate([[0.0], step])) / 2 / float(scale_m)
-    cost = line_costs(pts, w) / float(scale_m) ** 2
-    best = np.full(n, np.inf)
-    best[0] = 0.0
-    back = []
-    for k in range(1, n_segments + 1):
-        tot = best[:, None] + cost
-        arg = np.argmin(tot, axis=0)
-        new = tot[arg, np.arange(n)]
-        if k < n_segments and prior is not None and prior[k] is not None:
-            sd = prior_sd[k] if np.ndim(prior_sd) else prior_sd
-            new = new + (frac - float(prior[k])) ** 2 / float(sd) ** 2
-        back.append(arg)
-        best = new
-    idx = [n - 1]
-    for k in range(n_segments - 1, -1, -1):
-        idx.append(int(back[k][idx[-1]]))
-    return np.array(idx[::-1], int)
+    # The programme is compiled (it was two dozen small numpy calls per curve); the
+    # prior's numbers are prepared here as Python floats, as numpy received them.
+    mu = np.zeros(n_segments + 1)
+    sd2 = np.ones(n_segments + 1)
+    use = np.zeros(n_segments + 1, np.bool_)
+    if prior is not None:
+        for k in range(1, n_segments):
+            if prior[k] is not None:
+                sd = prior_sd[k] if np.ndim(prior_sd) else prior_sd
+                mu[k], sd2[k], use[k] = float(prior[k]), float(sd) ** 2, True
+    return _kern.fit_vertices(np.ascontiguousarray(pts, np.float64), float(scale_m),
+                              float(scale_m) ** 2, mu, sd2, use)
 
 
 def interior_angles(polyline) -> np.ndarray:

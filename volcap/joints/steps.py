@@ -41,6 +41,7 @@ from volcap.joints.curves import (
     join_branches,
     node_attr,
     oriented_branch,
+    points_close,
 )
 from volcap.joints.params import JointFitParams
 from volcap.joints.table import LABEL_POINTS, LabelSpec
@@ -225,19 +226,21 @@ def read_label(c: LabelCurve, ctx: FitContext) -> LabelCurve:
     """
     base = label_base(c.label)
     other = FREE_TOP_READING.get(base)
+    # A curve from label_curves is already read as its base label: no copy then.
+    keep = c if c.reading == base else replace(c, reading=base)
     if other is None or len(c.points) < 2:
-        return replace(c, reading=base)
+        return keep
     nbrs = end_neighbours(c, ctx)
     free = [counts_as_free(e, nb) for e, nb in zip(c.ends, nbrs)]
     if free[0] == free[1] or any(label_base(b) == "LOWARM" for nb in nbrs for b in nb):
-        return replace(c, reading=base)
+        return keep
     pts, up = c.points, ctx.up
     chord = (pts[0] - pts[-1]) if free[0] else (pts[-1] - pts[0])
     rise = float(chord @ up)
     # Within 45 degrees of up: a head. A raised arm the head leans on (the whole
     # arm joined to the head, its free end the hand) runs sideways.
     if rise <= float(np.linalg.norm(chord - rise * up)):
-        return replace(c, reading=base)
+        return keep
     return replace(c, reading=other)
 
 
@@ -412,7 +415,7 @@ def add_tips(c: LabelCurve, ctx: FitContext) -> LabelCurve:
         if np.linalg.norm(tip - near) > reach:
             continue
         used[pos] = True
-        if np.allclose(tip, near):
+        if points_close(tip.tolist(), near.tolist()):
             continue
         if pos == 0:
             pts, rad = np.vstack([tip, pts]), np.concatenate([[0.0], rad])
