@@ -32,7 +32,7 @@ from tests.fixtures.solids import to_volume
 from volcap.defaults import default_mgdb
 from volcap.joints.curves import join_branches, points_close
 from volcap.joints.fit import fit_joints
-from volcap.joints.polyline import fit_polyline
+from volcap.joints.polyline import curve_length, fit_polyline, interior_angles
 from volcap.labels import LABELS
 from volcap.mgdb.database import load_database
 from volcap.pipeline import estimate_graph, skeleton_stages
@@ -173,3 +173,16 @@ def test_joined_curves_and_point_test_match_the_reference():
     for a, b in (([np.inf, 0, 0], [np.inf, 0, 0]), ([np.nan, 0, 0], [np.nan, 0, 0]),
                  ([np.inf, 0, 0], [1e300, 0, 0])):
         assert points_close(a, b) == np.allclose(a, b)
+
+
+def test_lengths_and_angles_match_numpy():
+    rng = np.random.default_rng(11)
+    for n in (1, 2, 3, 4, 7, 30, 200):
+        for trial in range(40):
+            p = np.cumsum(rng.normal(0, 0.03, (n, 3)), axis=0)
+            if trial % 4 == 0 and n > 2:
+                p[1] = p[0]  # a zero-length segment
+            got, want = curve_length(p), ref.curve_length(p)
+            assert type(got) is type(want) and got == want
+            a, b = interior_angles(p), ref.interior_angles(p)
+            assert a.dtype == b.dtype and a.tobytes() == b.tobytes()

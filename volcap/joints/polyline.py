@@ -33,7 +33,13 @@ def curve_length(points) -> float:
     (:func:`volcap.joints.curves.branch_length_m`) all use it.
     """
     p = np.asarray(points, float).reshape(-1, 3)
-    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
+    return float(_row_norms(p[1:] - p[:-1]).sum()) if len(p) > 1 else 0.0
+
+
+def _row_norms(d: np.ndarray) -> np.ndarray:
+    # np.linalg.norm(d, axis=1) is exactly sqrt(add.reduce(d * d, axis=1)) for real
+    # rows; called directly, without its argument handling (a few per curve).
+    return np.sqrt(np.add.reduce(d * d, axis=1))
 
 
 def _seg_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -201,11 +207,13 @@ def interior_angles(polyline) -> np.ndarray:
         return np.zeros(0)
     u = p[:-2] - p[1:-1]
     v = p[2:] - p[1:-1]
-    nu = np.linalg.norm(u, axis=1)
-    nv = np.linalg.norm(v, axis=1)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        c = np.einsum("ij,ij->i", u, v) / (nu * nv)
-    c = np.where((nu > 0) & (nv > 0), c, -1.0)  # a zero-length segment counts as straight
+    nu = _row_norms(u)
+    nv = _row_norms(v)
+    ok = (nu > 0) & (nv > 0)
+    c = np.full(len(u), -1.0)  # a zero-length segment counts as straight
+    if ok.any():
+        with np.errstate(invalid="ignore", divide="ignore"):  # products underflowing to 0
+            c[ok] = np.einsum("ij,ij->i", u, v)[ok] / (nu * nv)[ok]
     return np.degrees(np.arccos(np.clip(c, -1.0, 1.0)))
 
 
