@@ -186,8 +186,9 @@ class Capture:
         ``source``: ``"mask"`` reads ``CAM.mask.png``; ``"image"`` subtracts the
         background plate from ``CAM.png`` (:func:`subtract_background`); ``"auto"``
         uses the mask file of each camera when present, else its image. Mask files
-        are decoded by :func:`volcap.io.maskpng.read_mask_fast` (libspng; PIL for
-        anything but an 8-bit grey binary mask, with the same arrays and errors).
+        are decoded by :func:`volcap.io.maskpng.read_mask_fast` (zlib-ng and a
+        compiled unfilter; PIL for anything but a plain 8-bit grey binary mask, with
+        the same arrays and errors).
         """
         if source not in ("auto", "mask", "image"):
             raise ValueError(f"source: expected 'auto', 'mask' or 'image', got {source!r}")
