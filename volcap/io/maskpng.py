@@ -13,9 +13,7 @@ the same error messages: this module only changes how fast a valid mask is read.
 A file is decoded here only when it is well formed in every respect that PIL could
 object to (every chunk's CRC, a complete zlib stream with its Adler-32 and nothing
 after it, exactly the image's bytes, a pixel count within PIL's decompression-bomb
-limit); so no file reads here that PIL would refuse. (libspng, through ``pyspng``,
-decoded these masks before: it reads files with a broken IHDR CRC or Adler-32 that
-PIL refuses, and is 8x slower than this decoder.)
+limit); so no file reads here that PIL would refuse.
 """
 
 from __future__ import annotations
