@@ -11,8 +11,13 @@ import struct
 import zlib
 
 import numpy as np
+import pytest
 
-__all__ = ["SIGNATURE", "chunk", "filter_rows", "adam7_rows", "png", "fix_crcs"]
+from volcap.hull.silhouettes import read_mask
+from volcap.io.maskpng import read_mask_fast
+
+__all__ = ["SIGNATURE", "chunk", "filter_rows", "adam7_rows", "png", "fix_crcs",
+           "assert_same_as_pil"]
 
 SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -109,3 +114,20 @@ def fix_crcs(data: bytes) -> bytes:
         out[end - 4:end] = struct.pack(">I", zlib.crc32(bytes(out[pos + 4:end - 4])))
         pos = end
     return bytes(out)
+
+
+def assert_same_as_pil(path):
+    """Both readers on one file: equal arrays, or the same exception and message.
+
+    Returns the array read, or None when both raised.
+    """
+    try:
+        want = read_mask(path)
+    except Exception as exc:  # noqa: BLE001 - compared, not swallowed
+        with pytest.raises(type(exc)) as got:
+            read_mask_fast(path)
+        assert str(got.value) == str(exc)
+        return None
+    got = read_mask_fast(path)
+    assert got.dtype == bool and np.array_equal(got, want)
+    return got

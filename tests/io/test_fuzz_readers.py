@@ -25,12 +25,11 @@ from hypothesis.extra import numpy as hnp
 from PIL import Image
 
 from synth.bvh import read_bvh
-from tests.io.pngfiles import fix_crcs, png
+from tests.io.pngfiles import assert_same_as_pil, fix_crcs, png
 from volcap.errors import VolcapError
 from volcap.hull.cameras import load_rig, rig_to_dict, save_rig, studio8
 from volcap.hull.silhouettes import read_mask, write_mask
 from volcap.io.capture import open_capture
-from volcap.io.maskpng import read_mask_fast
 from volcap.mgdb.database import MGDBError, create_database, load_database, validate_database
 from volcap.volume import Volume, load_volume, save_volume
 
@@ -398,15 +397,7 @@ def test_fast_mask_reader_is_pil(work, data):
     """
     path = work / "m.png"
     path.write_bytes(data)
-    try:
-        want = read_mask(path)
-    except Exception as exc:  # noqa: BLE001 - compared, not swallowed
-        with pytest.raises(type(exc)) as got:
-            read_mask_fast(path)
-        assert str(got.value) == str(exc)
-        return
-    got = read_mask_fast(path)
-    assert got.dtype == bool and np.array_equal(got, want)
+    assert_same_as_pil(path)
 
 
 @pytest.mark.parametrize("on", [1, 255])

@@ -19,7 +19,7 @@ from PIL import Image
 
 from tests.fixtures.masks import render_shape_mask
 from tests.fixtures.solids import stick_figure
-from tests.io.pngfiles import adam7_rows, chunk, filter_rows, fix_crcs, png
+from tests.io.pngfiles import adam7_rows, assert_same_as_pil, chunk, filter_rows, fix_crcs, png
 from volcap.hull.cameras import studio8
 from volcap.hull.silhouettes import read_mask, write_mask
 from volcap.io import maskpng
@@ -37,19 +37,6 @@ def _person(seed=0):
     return m | (rng.random((H, W)) < 0.01)
 
 
-def _same_as_pil(path):
-    """Both readers on one file: equal arrays, or the same exception and message."""
-    try:
-        want = read_mask(path)
-    except Exception as exc:  # noqa: BLE001 - compared, not swallowed
-        with pytest.raises(type(exc)) as got:
-            read_mask_fast(path)
-        assert str(got.value) == str(exc)
-        return None
-    got = read_mask_fast(path)
-    assert got.dtype == bool and np.array_equal(got, want)
-    return got
-
 
 def test_0_255_synthetic_mask_decoded_fast_equal_to_pil(tmp_path):
     m = _person()
@@ -59,7 +46,7 @@ def test_0_255_synthetic_mask_decoded_fast_equal_to_pil(tmp_path):
     assert png_header(data) == (W, H, 8, 0)
     fast = decode_mask_png(data)
     assert fast is not None and np.array_equal(fast, m)   # the fast path was taken
-    assert np.array_equal(_same_as_pil(p), m)
+    assert np.array_equal(assert_same_as_pil(p), m)
 
 
 @pytest.mark.parametrize("kind", ["0/1", "0/255", "black", "mode 1", "16-bit", "soft", "rgb",
@@ -90,7 +77,7 @@ def test_every_kind_of_file_reads_as_pil_reads_it(tmp_path, kind):
         p.write_bytes(b"hello")
     elif kind == "interlaced":
         Image.fromarray(np.where(m, 255, 0).astype(np.uint8), "L").save(p, interlace=1)
-    got = _same_as_pil(p)
+    got = assert_same_as_pil(p)
     if kind in ("0/1", "0/255", "mode 1", "16-bit", "interlaced"):
         assert np.array_equal(got, m)
     elif kind == "black":
@@ -130,7 +117,7 @@ def _plain_mask(h=H, w=W, on=255, seed=3):
 def _check_file(path, data, decoded_here: bool):
     """Same as PIL, and decoded by the plain decoder exactly when ``decoded_here``."""
     path.write_bytes(data)
-    got = _same_as_pil(path)
+    got = assert_same_as_pil(path)
     plain = decode_mask_png(data)
     if decoded_here:
         assert plain is not None and plain.dtype == bool and np.array_equal(plain, got)
