@@ -32,8 +32,6 @@ __all__ = ["Skeleton", "free_end_tip", "skeletonize_volume"]
 
 _kern = kernels("volcap.skeleton._thinning_kernel")
 _kern_skel = kernels("volcap.skeleton._skeleton_kernel")
-#: End codes of the skeleton kernels ("end", "junction", "loop").
-_END, _JUNCTION, _LOOP = 0, 1, 2
 #: :func:`free_end_tip`'s defaults, which the branch tables use.
 _TIP_BACK, _TIP_CAP_VOX, _TIP_SURFACE_VOX = 1.0, 0.5, 0.5
 
@@ -295,24 +293,13 @@ class Skeleton:
         return sparse_betti_numbers(self.mask)[1]
 
     # --- per-branch tables --------------------------------------------------------
-    @cached_property
+    @property
     def _flat(self) -> tuple:
-        """The trace as flat arrays: branch voxels and their starts, end codes,
+        """The trace's flat arrays: branch voxels and their starts, end codes,
         end clusters, cluster voxels and their starts."""
         tr = self.trace
-        nb = len(tr.paths)
-        pc = np.concatenate(tr.paths) if nb else np.zeros((0, 3), np.int64)
-        pstart = np.zeros(nb + 1, np.int64)
-        np.cumsum([len(p) for p in tr.paths], out=pstart[1:])
-        code = {"end": _END, "junction": _JUNCTION, "loop": _LOOP}
-        ends = np.array([(code[a], code[b]) for a, b in tr.end_types], np.int64).reshape(nb, 2)
-        ejs = np.array(tr.end_junctions, np.int64).reshape(nb, 2)
-        nj = len(tr.junction_voxels)
-        jv = np.concatenate(tr.junction_voxels) if nj else np.zeros((0, 3), np.int64)
-        jstart = np.zeros(nj + 1, np.int64)
-        np.cumsum([len(j) for j in tr.junction_voxels], out=jstart[1:])
-        return (np.ascontiguousarray(pc, np.int64), pstart, ends, ejs,
-                np.ascontiguousarray(jv, np.int64), jstart)
+        return (tr.branch_voxels, tr.branch_start, tr.end_codes, tr.end_clusters,
+                tr.cluster_voxels, tr.cluster_start)
 
     @cached_property
     def _tables(self) -> tuple:

@@ -10,6 +10,7 @@ junction clusters; closed loops with no junction are branches too.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -59,30 +60,63 @@ def voxel_degrees(skel_mask) -> np.ndarray:
 class Trace:
     """Branches of a skeleton mask (voxel indices only, no volume).
 
+    Stored as the tracing kernel gives them, flat: every branch's voxels in one
+    array and every junction cluster's in another, each a row slice given by a
+    start table. The per-branch tuples are derived from these.
+
     Attributes
     ----------
-    paths : tuple of (n, 3) int64 arrays
-        Ordered non-junction voxels of each branch, from one end to the other.
-    end_types : tuple of (str, str)
-        ``'end'`` (free end), ``'junction'`` (touches a junction cluster) or
-        ``'loop'`` (both items, a closed loop with no junction).
-    end_junctions : tuple of (int, int)
+    branch_voxels : (m, 3) int64 array
+        Non-junction voxels of all branches, branch after branch, each in order
+        from one end to the other.
+    branch_start : (n_branches + 1,) int64 array
+        Branch ``b`` is ``branch_voxels[branch_start[b]:branch_start[b + 1]]``.
+    end_codes : (n_branches, 2) int64 array
+        End types as codes: 0 free end, 1 junction, 2 loop (:attr:`end_types`).
+    end_clusters : (n_branches, 2) int64 array
         Junction cluster at each end, or -1.
-    junction_voxels : tuple of (m, 3) int64 arrays
-        Voxels of each junction cluster.
+    cluster_voxels : (k, 3) int64 array
+        Voxels of all junction clusters, cluster after cluster.
+    cluster_start : (n_junctions + 1,) int64 array
+        Cluster ``j`` is ``cluster_voxels[cluster_start[j]:cluster_start[j + 1]]``.
     n_components : int
         26-connected components of the skeleton.
     """
 
-    paths: tuple
-    end_types: tuple
-    end_junctions: tuple
-    junction_voxels: tuple
+    branch_voxels: np.ndarray
+    branch_start: np.ndarray
+    end_codes: np.ndarray
+    end_clusters: np.ndarray
+    cluster_voxels: np.ndarray
+    cluster_start: np.ndarray
     n_components: int
+
+    @cached_property
+    def paths(self) -> tuple:
+        """Tuple of (n, 3) int64 arrays: the ordered voxels of each branch."""
+        s = self.branch_start.tolist()
+        return tuple(self.branch_voxels[a:b] for a, b in zip(s[:-1], s[1:]))
+
+    @cached_property
+    def end_types(self) -> tuple:
+        """Tuple of (str, str): ``'end'`` (free end), ``'junction'`` (touches a junction
+        cluster) or ``'loop'`` (both items, a closed loop with no junction)."""
+        return tuple((_END_NAMES[a], _END_NAMES[b]) for a, b in self.end_codes.tolist())
+
+    @cached_property
+    def end_junctions(self) -> tuple:
+        """Tuple of (int, int): the junction cluster at each end, or -1."""
+        return tuple((a, b) for a, b in self.end_clusters.tolist())
+
+    @cached_property
+    def junction_voxels(self) -> tuple:
+        """Tuple of (m, 3) int64 arrays: the voxels of each junction cluster."""
+        s = self.cluster_start.tolist()
+        return tuple(self.cluster_voxels[a:b] for a, b in zip(s[:-1], s[1:]))
 
     @property
     def n_junctions(self) -> int:
-        return len(self.junction_voxels)
+        return len(self.cluster_start) - 1
 
 
 def trace_branches(skel_mask) -> Trace:
@@ -104,13 +138,4 @@ def trace_branches(skel_mask) -> Trace:
         raise ValueError(f"skeleton mask must be a 3-D array, got shape {skel.shape}")
     skel = np.ascontiguousarray(skel)
     coords, pv, ps, ends, ejs, jv, js, n_comp = _kern.trace_kernel(skel, np.flatnonzero(skel))
-    if len(coords) == 0:
-        return Trace((), (), (), (), 0)
-    # One array of branch voxels, one of cluster voxels; each branch or cluster
-    # is a row slice of it.
-    pc, jc = coords[pv], coords[jv]
-    ps, js = ps.tolist(), js.tolist()
-    return Trace(tuple(pc[a:b] for a, b in zip(ps[:-1], ps[1:])),
-                 tuple((_END_NAMES[a], _END_NAMES[b]) for a, b in ends.tolist()),
-                 tuple((a, b) for a, b in ejs.tolist()),
-                 tuple(jc[a:b] for a, b in zip(js[:-1], js[1:])), int(n_comp))
+    return Trace(coords[pv], ps, ends, ejs, coords[jv], js, int(n_comp))
