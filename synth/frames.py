@@ -34,9 +34,11 @@ from .render import Renderer
 from .retarget import apply_name_map, load_name_map, retarget
 from .skinning import pose_body
 
-#: Version of the ``gt/<frame>.json`` joint definitions (docs/formats.md): 2 = head_top
-#: is the crown of the skin (1, unversioned, was the Head bone's tail).
-GT_VERSION = 2
+#: Version of the ``gt/<frame>.json`` joint definitions (docs/formats.md): 3 = BVH frames
+#: keep the rig's own hip and shoulder girdles (:data:`synth.retarget.GIRDLE_BONES`; in
+#: 2 they had the motion's skeleton proportions); 2 = head_top is the crown of the skin
+#: (1, unversioned, was the Head bone's tail).
+GT_VERSION = 3
 
 __all__ = ["GT_VERSION", "SynthFrame", "FrameItem", "render_frame", "iter_library_frames", "iter_bvh_frames",
            "iter_random_frames", "write_capture", "resolve_pose_names"]

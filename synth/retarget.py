@@ -37,7 +37,7 @@ from .skinning import pose_body
 
 __all__ = ["CMU_UNITS_TO_M", "BVH_TO_WORLD", "TABLES", "TABLE_CMU_3DSMAX", "TABLE_CMU_MB",
            "NAME_MAP_DIR", "REQUIRED_JOINTS", "NameMap", "load_name_map", "apply_name_map",
-           "detect_table", "retarget", "bvh_directions", "rotations_from_directions"]
+           "detect_table", "retarget", "bvh_directions", "rotations_from_directions", "GIRDLE_BONES"]
 
 CMU_UNITS_TO_M = 0.0254 / 0.45
 #: Rotation taking BVH axes (+Y up, facing +Z) to world axes (+Z up, facing -Y).
@@ -256,6 +256,35 @@ def _directions(motion, pos, tab):
     return out
 
 
+#: Rig bones of the pelvis and shoulder girdles. Their BVH segments (hip joint offsets
+#: from the pelvis, collar offsets from the chest) are fixed proportions of the motion's
+#: skeleton, not motion: in the CMU files their channels are all zero. Pointing the rig's
+#: girdle bones along them would give the rig the performer's skeleton proportions on a
+#: skin built for its own (CMU: hip joints 13 cm apart instead of the rig's 22 cm and 5 cm
+#: lower, shoulders 5 cm higher; docs/synth-body.md). They turn with their BVH start
+#: joint instead, keeping the rig's own rest direction.
+GIRDLE_BONES = ("LHipJoint", "RHipJoint", "LeftShoulder", "RightShoulder")
+
+
+def _girdle_directions(motion, rot_bvh, body, tab) -> dict:
+    """World direction of each girdle bone: its rest direction turned as its start joint.
+
+    A BVH rest pose (all channels zero) has every joint frame aligned with the file's
+    axes, facing the way the rig's rest faces once mapped by :data:`BVH_TO_WORLD`, so
+    the start joint's world rotation (:meth:`Motion.fk`) applied to the rig bone's rest
+    direction is that bone carried along by the motion without its proportions.
+    """
+    out = {}
+    for bone in GIRDLE_BONES:
+        if bone not in tab or bone not in body.bones or tab[bone][0] not in motion.joints:
+            continue
+        i = body.bone_index(bone)
+        rest = body.tails[i] - body.heads[i]
+        r = BVH_TO_WORLD @ rot_bvh[motion.joints.index(tab[bone][0])] @ BVH_TO_WORLD.T
+        out[bone] = r @ (rest / np.linalg.norm(rest))
+    return out
+
+
 def _frame_from(up, left):
     z = up / np.linalg.norm(up)
     x = left - z * (left @ z)
@@ -369,7 +398,7 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
     name, tab = _resolve(motion, table)
     if units_to_m is None:
         units_to_m = CMU_UNITS_TO_M if name in TABLES else 1.0
-    pos, _ = motion.fk(frame)
+    pos, rot_bvh = motion.fk(frame)
     J = motion.joint_index   # KeyError naming the file for a missing pelvis joint
 
     # root orientation from the pelvis frames of the motion and of the rig
@@ -381,7 +410,9 @@ def retarget(motion: Motion, body: Body, frame: int, *, table="auto", units_to_m
     r_left = body.heads[bi(_RIG_PELVIS[2])] - body.heads[bi(_RIG_PELVIS[3])]
     root_rot = _frame_from(m_up, m_left) @ _frame_from(r_up, r_left).T
 
-    rotations = rotations_from_directions(body, _directions(motion, pos, tab), root_rotation=root_rot)
+    directions = _directions(motion, pos, tab)
+    directions.update(_girdle_directions(motion, rot_bvh, body, tab))
+    rotations = rotations_from_directions(body, directions, root_rotation=root_rot)
 
     # root translation
     rest_pos = _rest_positions(motion)

@@ -9,7 +9,7 @@ from scipy.spatial.transform import Rotation
 
 from synth.bvh import Motion, parse_frame_range, read_bvh, write_bvh
 from synth.poses import load_library
-from synth.retarget import (BVH_TO_WORLD, CMU_UNITS_TO_M, bvh_directions, detect_table, retarget,
+from synth.retarget import (BVH_TO_WORLD, CMU_UNITS_TO_M, GIRDLE_BONES, bvh_directions, detect_table, retarget,
                             rotations_from_directions)
 from synth.skinning import pose_body
 
@@ -140,16 +140,28 @@ def _angles(body, posed, dirs):
     return out
 
 
+def _rest_joints(body):
+    return pose_body(body, {}, floor=False).joints()
+
+
 def test_retarget_cmu_directions_within_3_degrees(cmu, body):
     assert detect_table(cmu) == "cmu_3dsmax"
     n_bones = 0
     for f in range(0, cmu.n_frames, 20):
         rot, t = retarget(cmu, body, f)                 # floor="frame"
         posed = pose_body(body, rot, root_translation=t)
-        dirs = bvh_directions(cmu, f)
+        dirs = {k: v for k, v in bvh_directions(cmu, f).items() if k not in GIRDLE_BONES}
         ang = _angles(body, posed, dirs)
         assert max(ang.values()) < 3.0, (f, max(ang, key=ang.get))
         n_bones = max(n_bones, len(ang))
+        # the girdles keep the rig's proportions (the motion's differ: hips 13 cm apart)
+        j, rest = posed.joints(), _rest_joints(body)
+        def gap(p, a, b):
+            return np.linalg.norm(p[a] - p[b])
+        assert gap(j, "hip_l", "hip_r") == pytest.approx(gap(rest, "hip_l", "hip_r"), abs=1e-6), f
+        assert gap(j, "pelvis", "hip_l") == pytest.approx(gap(rest, "pelvis", "hip_l"), abs=1e-6), f
+        # the collars turn with the motion's own collar joints, a little apart
+        assert gap(j, "shoulder_l", "shoulder_r") == pytest.approx(gap(rest, "shoulder_l", "shoulder_r"), abs=0.005), f
         # root translation follows the motion in x, y (metres)
         hips = BVH_TO_WORLD @ cmu.fk(f)[0][0] * CMU_UNITS_TO_M
         np.testing.assert_allclose(posed.joints()["pelvis"][:2], hips[:2], atol=1e-9)
@@ -161,7 +173,7 @@ def test_retarget_cmu_directions_within_3_degrees(cmu, body):
         rig = j["hip_l"] - j["hip_r"]
         lat, rig = lat[:2] / np.linalg.norm(lat[:2]), rig[:2] / np.linalg.norm(rig[:2])
         assert np.degrees(np.arccos(np.clip(lat @ rig, -1, 1))) < 10
-    assert n_bones >= 26
+    assert n_bones >= 22
 
 
 def _mb_motion_from_pose(body, rotations, root_t, root_rotation=None):

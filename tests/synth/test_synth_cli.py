@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from synth.body import PART_NAMES, load_body
+from synth.frames import GT_VERSION
 from synth.cli import main
 from synth.groundtruth import voxelize
 from synth.mask_noise import add_mask_noise, noise_for_level
@@ -179,7 +180,7 @@ def test_render_mask_noise_is_the_library_noise_on_the_clean_masks(two_poses, tm
                  "--no-progress"]) == 0
     clean_cap, cap = open_capture(two_poses), open_capture(out)
     gt = cap.gt(0)
-    assert gt["gt_version"] == 2 and clean_cap.gt(0)["mask_noise"] is None
+    assert gt["gt_version"] == GT_VERSION == 3 and clean_cap.gt(0)["mask_noise"] is None
     assert gt["mask_noise"]["seed"] == 3 and gt["mask_noise"]["level"] == 1.0
     assert gt["mask_noise"]["speckle_fraction"] == pytest.approx(0.002)
     posed = pose_body(load_body(), load_library()["t_pose"].rotations)

@@ -66,7 +66,10 @@ def format_report(report: Report) -> str:
         lines.append(f"{name:<28}{val:>12}  {note}")
     if s.get("gt_version") == 1:
         lines.append("(ground truth version 1: its head_top is the Head bone's tail, 2.5-3.3 cm from "
-                     "the crown the estimate finds; re-render the capture for version 2)")
+                     "the crown the estimate finds; re-render the capture for version 3)")
+    if s.get("gt_version") in (1, 2):
+        lines.append("(ground truth before version 3: frames retargeted from a BVH have the motion's "
+                     "hip and shoulder girdles, 5-9 cm from the rig's joints; re-render BVH captures)")
     if s["topology_no_gt"]:
         lines.append(f"({s['topology_no_gt']} frames without a GT topology class excluded)")
     if s["unmatched_joints"]:
