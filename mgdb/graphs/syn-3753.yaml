@@ -1,32 +1,30 @@
 id: syn-3753
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:90
+  name: 01_01:120
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 90
+  frame: 120
 nodes:
-- {id: 0, label: ARM_B, length: 0.12810530387881752, volume: 0.10086934287905905,
-  height: 0.748397435897436}
-- {id: 1, label: HEAD, length: 0.08513044737202453, volume: 0.12158015852723086, height: 0.91529304029304}
-- {id: 2, label: LEG_B, length: 0.2258551417667663, volume: 0.13500383533623111, height: 0.19577269577269574}
-- {id: 3, label: BODY_LEGS, length: 0.1864909970240183, volume: 0.4133214011761697,
-  height: 0.6096153846153846}
-- {id: 4, label: LEG_A, length: 0.21915358329174206, volume: 0.12746100741498337,
-  height: 0.19542619542619538}
-- {id: 5, label: ARM_A, length: 0.15526452666663124, volume: 0.10176425466632573,
-  height: 0.7771794871794869}
+- {id: 0, label: LEG_B, length: 0.25400889402469273, volume: 0.23626943005181344,
+  height: 0.27794840294840284}
+- {id: 1, label: ARM_B, length: 0.12433439049009352, volume: 0.11165803108808289,
+  height: 0.7226512226512224}
+- {id: 2, label: BODY, length: 0.09582589408605895, volume: 0.18471502590673572, height: 0.6697635135135135}
+- {id: 3, label: LEG_A, length: 0.287611708831474, volume: 0.23808290155440412, height: 0.2662162162162162}
+- {id: 4, label: HEAD, length: 0.09789158274258243, volume: 0.14248704663212436, height: 0.897804054054054}
+- {id: 5, label: ARM_A, length: 0.1403275298250983, volume: 0.08678756476683937, height: 0.7381756756756757}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 3]
+- [1, 2]
+- [1, 4]
 - [1, 5]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [3, 5]
+- [2, 5]
+- [4, 5]

@@ -1,31 +1,30 @@
 id: syn-3754
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:120
+  name: 01_01:150
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 120
+  frame: 150
 nodes:
-- {id: 0, label: ARM_B, length: 0.13636221098048862, volume: 0.09950312141674097,
-  height: 0.7551020408163265}
-- {id: 1, label: LEG_B, length: 0.20234048939834032, volume: 0.10816664543253918,
-  height: 0.1599107962744326}
-- {id: 2, label: HEAD, length: 0.10072924589179823, volume: 0.12702255064339407, height: 0.9017857142857142}
-- {id: 3, label: BODY_LEGS, length: 0.20400626145685793, volume: 0.451777296470888,
-  height: 0.5780573593073592}
-- {id: 4, label: ARM_A, length: 0.1642585379094067, volume: 0.10549114536883679, height: 0.7651948051948051}
-- {id: 5, label: LEG_A, length: 0.1923032543631082, volume: 0.10803924066760096, height: 0.1599107962744326}
+- {id: 0, label: LEG_B, length: 0.24975024736374482, volume: 0.22932281393819856,
+  height: 0.26707818930041144}
+- {id: 1, label: ARM_B, length: 0.14791031265813342, volume: 0.11452991452991453,
+  height: 0.7327898550724635}
+- {id: 2, label: BODY, length: 0.09766008685444075, volume: 0.2064431295200526, height: 0.6873553240740741}
+- {id: 3, label: HEAD, length: 0.09469633205062954, volume: 0.12807363576594344, height: 0.9023148148148149}
+- {id: 4, label: LEG_A, length: 0.2708517563886012, volume: 0.23300460223537148, height: 0.26635145784081943}
+- {id: 5, label: ARM_A, length: 0.1391312646844502, volume: 0.0886259040105194, height: 0.7387152777777778}
 edges:
 - [0, 2]
-- [0, 3]
 - [0, 4]
+- [1, 2]
 - [1, 3]
 - [1, 5]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [3, 5]

@@ -1,27 +1,35 @@
 id: syn-3759
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:270
+  name: 01_01:300
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 270
+  frame: 300
 nodes:
-- {id: 0, label: LEG_B, length: 0.24216139231661965, volume: 0.1340192926045016, height: 0.21054387721054388}
-- {id: 1, label: BODY_LEGS, length: 0.22322653302014295, volume: 0.48038585209003204,
-  height: 0.6112482853223594}
-- {id: 2, label: HEAD_UPARM, length: 0.10671678747962757, volume: 0.16038585209003214,
-  height: 0.9007504236262407}
-- {id: 3, label: LEG_A, length: 0.25462282916618684, volume: 0.135048231511254, height: 0.20500324886289797}
-- {id: 4, label: ARM_A, length: 0.17327245801742297, volume: 0.09016077170418005,
-  height: 0.7239368998628258}
+- {id: 0, label: ARM_B, length: 0.1329478418089863, volume: 0.09141981613891725, height: 0.5702923976608186}
+- {id: 1, label: LOWBODY, length: 0.04194083627308921, volume: 0.07929009193054136,
+  height: 0.5944444444444444}
+- {id: 2, label: LEG_B, length: 0.27262174788582455, volume: 0.22280388151174665,
+  height: 0.25659259259259254}
+- {id: 3, label: HEAD_BODY_UPARMS, length: 0.12270000946983797, volume: 0.2309754851889683,
+  height: 0.8600000000000002}
+- {id: 4, label: BODY, length: 0.03424276487389496, volume: 0.037538304392236974,
+  height: 0.6859259259259258}
+- {id: 5, label: LEG_A, length: 0.27716989206758935, volume: 0.22944330949948924,
+  height: 0.25540740740740736}
+- {id: 6, label: ARM_A, length: 0.11837690762077763, volume: 0.10852911133810009,
+  height: 0.6518518518518518}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [2, 4]
+- [1, 5]
+- [2, 5]
+- [3, 4]
+- [3, 6]
+- [4, 6]

@@ -1,33 +1,31 @@
 id: syn-3760
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:300
+  name: 01_01:330
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 300
+  frame: 330
 nodes:
-- {id: 0, label: ARM_B, length: 0.13157177845915535, volume: 0.10763534218590397,
-  height: 0.6609706083390292}
-- {id: 1, label: LEG_B, length: 0.2298130897916574, volume: 0.14606741573033707, height: 0.2047163362952836}
-- {id: 2, label: HEAD_UPARM, length: 0.12421501408179823, volume: 0.18309499489274766,
-  height: 0.8824333561175665}
-- {id: 3, label: BODY_LEGS, length: 0.14099095457434177, volume: 0.33873850868232885,
-  height: 0.5914502164502164}
-- {id: 4, label: LEG_A, length: 0.24098284431022898, volume: 0.14440755873340141,
-  height: 0.1994671994671994}
-- {id: 5, label: ARM_A, length: 0.13242631878281827, volume: 0.08005617977528089,
-  height: 0.6980519480519481}
+- {id: 0, label: ARM_B, length: 0.1182986971590664, volume: 0.10305688120727462, height: 0.6778947368421054}
+- {id: 1, label: LEG_B, length: 0.27790786779389504, volume: 0.24571133754675611,
+  height: 0.2684633569739952}
+- {id: 2, label: LOWBODY, length: 0.07178754797158365, volume: 0.12885334709144847,
+  height: 0.6603703703703704}
+- {id: 3, label: BODY, length: 0.11885361310571083, volume: 0.1859925190248936, height: 0.8792982456140349}
+- {id: 4, label: ARM_A, length: 0.135458362872225, volume: 0.09093254224171289, height: 0.6921212121212122}
+- {id: 5, label: LEG_A, length: 0.27769391109751906, volume: 0.24545337288791438,
+  height: 0.2575056689342404}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
-- [1, 3]
-- [1, 4]
+- [0, 4]
+- [1, 2]
+- [1, 5]
 - [2, 3]
+- [2, 4]
 - [2, 5]
 - [3, 4]
-- [3, 5]

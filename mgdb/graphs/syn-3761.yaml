@@ -1,32 +1,30 @@
 id: syn-3761
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:330
+  name: 01_01:360
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 330
+  frame: 360
 nodes:
-- {id: 0, label: ARM_B, length: 0.1371133298120787, volume: 0.09590448067787906, height: 0.7201607915893627}
-- {id: 1, label: HEAD, length: 0.09637630093567974, volume: 0.15149569906278085, height: 0.9021915584415583}
-- {id: 2, label: LEG_B, length: 0.22558150151684234, volume: 0.12235203492104249,
-  height: 0.1789321789321789}
-- {id: 3, label: BODY_LEGS, length: 0.18824589538644088, volume: 0.4117344973680832,
-  height: 0.5976120653540009}
-- {id: 4, label: ARM_A, length: 0.14250682215020774, volume: 0.09423546026447555,
-  height: 0.7332015810276677}
-- {id: 5, label: LEG_A, length: 0.21017615019875072, volume: 0.12427782770573885,
-  height: 0.18404452690166975}
+- {id: 0, label: ARM_B, length: 0.15474536699992722, volume: 0.10597504924491133,
+  height: 0.7230885311871227}
+- {id: 1, label: LEG_B, length: 0.26577278614725425, volume: 0.2609323703217334, height: 0.2899571341090018}
+- {id: 2, label: BODY, length: 0.0746225660172627, volume: 0.1634931057124097, height: 0.6917659804983749}
+- {id: 3, label: HEAD, length: 0.08071482964614143, volume: 0.12330925804333549, height: 0.9069416498993964}
+- {id: 4, label: LEG_A, length: 0.2711884890410608, volume: 0.24885095206828625, height: 0.2837878333832784}
+- {id: 5, label: ARM_A, length: 0.15295596214835366, volume: 0.09743926460932369,
+  height: 0.7489165763813651}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [1, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
 - [3, 5]

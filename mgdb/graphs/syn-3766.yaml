@@ -1,26 +1,29 @@
 id: syn-3766
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:480
+  name: 01_01:510
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 480
+  frame: 510
 nodes:
-- {id: 0, label: LEG_B, length: 0.25170801509873103, volume: 0.1586048879837067, height: 0.2018011161846778}
-- {id: 1, label: BODY_LEGS, length: 0.2076942553419469, volume: 0.46321283095723015,
-  height: 0.6239399869536856}
-- {id: 2, label: HEAD_UPARM, length: 0.09892657780703136, volume: 0.12563645621181263,
-  height: 0.904109589041096}
-- {id: 3, label: LEG_A, length: 0.261451891774987, volume: 0.16013238289205703, height: 0.20795825179386818}
-- {id: 4, label: ARM_A, length: 0.1802192599773037, volume: 0.09241344195519346, height: 0.6816438356164384}
+- {id: 0, label: ARM_B, length: 0.14691354112948832, volume: 0.1012853470437018, height: 0.6353484216795712}
+- {id: 1, label: LEG_B, length: 0.2622933999782883, volume: 0.2519280205655527, height: 0.25729600952948173}
+- {id: 2, label: HEAD, length: 0.09680606550399472, volume: 0.14562982005141387, height: 0.8894037066881546}
+- {id: 3, label: BODY, length: 0.07978453213841687, volume: 0.1582262210796915, height: 0.6582191780821918}
+- {id: 4, label: LEG_A, length: 0.2584588336069339, volume: 0.24138817480719796, height: 0.2564026206075044}
+- {id: 5, label: ARM_A, length: 0.15574362764287775, volume: 0.10154241645244216,
+  height: 0.6804060665362037}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [1, 2]
+- [0, 5]
 - [1, 3]
 - [1, 4]
-- [2, 4]
+- [2, 3]
+- [2, 5]
+- [3, 4]
+- [3, 5]

@@ -1,26 +1,26 @@
 id: syn-3768
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:540
+  name: 01_01:570
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 540
+  frame: 570
 nodes:
-- {id: 0, label: ARM_B, length: 0.15973126105974178, volume: 0.10181438454509854,
-  height: 0.7546296296296295}
-- {id: 1, label: LEG_B, length: 0.21934774589317738, volume: 0.16303354653439495,
-  height: 0.21820175438596492}
-- {id: 2, label: HEAD, length: 0.07353980636545439, volume: 0.10755776008354001, height: 0.9228395061728395}
-- {id: 3, label: BODY, length: 0.017104984565493125, volume: 0.013314188748205193,
-  height: 0.8209876543209877}
-- {id: 4, label: BODY_LEGS, length: 0.15222709754907154, volume: 0.3615715963973371,
-  height: 0.6388888888888888}
-- {id: 5, label: LEG_A, length: 0.23052023671522137, volume: 0.1524605142931732, height: 0.20659722222222227}
-- {id: 6, label: ARM_A, length: 0.1475288678518402, volume: 0.10024800939825088, height: 0.763354700854701}
+- {id: 0, label: ARM_B, length: 0.13506880697470544, volume: 0.10031347962382445,
+  height: 0.6929955290611026}
+- {id: 1, label: LEG_B, length: 0.2656899262511271, volume: 0.25679205851619646, height: 0.2881147540983607}
+- {id: 2, label: HEAD, length: 0.08940419005412434, volume: 0.12944096133751307, height: 0.8934426229508196}
+- {id: 3, label: BODY, length: 0.026592199470407463, volume: 0.02168234064785789,
+  height: 0.7595628415300546}
+- {id: 4, label: LOWBODY, length: 0.057306752107015364, volume: 0.1333594566353187,
+  height: 0.6646174863387978}
+- {id: 5, label: LEG_A, length: 0.2719544145188381, volume: 0.24712643678160917, height: 0.27439500390320065}
+- {id: 6, label: ARM_A, length: 0.15398371062378205, volume: 0.11128526645768025,
+  height: 0.6887522768670309}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,36 +1,29 @@
 id: syn-3770
-topology: ARM+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:600
+  name: 01_01:630
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 600
+  frame: 630
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.08636462068851504, volume: 0.062768375852488,
-  height: 0.5958672086720866}
-- {id: 1, label: LEG_B, length: 0.25200660701400224, volume: 0.12541045718615812,
-  height: 0.2135275519421861}
-- {id: 2, label: BODY_ARM, length: 0.11317055303888983, volume: 0.2126799696893155,
-  height: 0.7068388330942134}
-- {id: 3, label: HEAD_UPARM, length: 0.09999276137816562, volume: 0.16279363475625158,
-  height: 0.9024390243902439}
-- {id: 4, label: BODY_LEGS, length: 0.09181882206670873, volume: 0.19727203839353372,
-  height: 0.5180023228803717}
-- {id: 5, label: LEG_A, length: 0.21562388807726632, volume: 0.13412477898459207,
-  height: 0.24403356936795176}
-- {id: 6, label: ARM_A, length: 0.14102274773645232, volume: 0.10495074513766102,
-  height: 0.7329268292682927}
+- {id: 0, label: LEG_B, length: 0.31011490351997667, volume: 0.23806484554506002,
+  height: 0.28966926793013736}
+- {id: 1, label: BODY_ARM, length: 0.09912546868377271, volume: 0.24789379627265767,
+  height: 0.685363247863248}
+- {id: 2, label: HEAD_UPARM, length: 0.10831081875286766, volume: 0.17092162369160072,
+  height: 0.8910256410256407}
+- {id: 3, label: LEG_A, length: 0.31207307244434096, volume: 0.24444728108246108,
+  height: 0.2826877614111656}
+- {id: 4, label: ARM_A, length: 0.17037573659904193, volume: 0.09867245340822059,
+  height: 0.7184615384615385}
 edges:
-- [0, 2]
-- [0, 4]
+- [0, 1]
+- [0, 3]
+- [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 5]
-- [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 6]
-- [4, 5]

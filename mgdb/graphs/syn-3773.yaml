@@ -1,38 +1,39 @@
 id: syn-3773
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:690
+  name: 01_01:720
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 690
+  frame: 720
 nodes:
-- {id: 0, label: ARM_B, length: 0.16254216549216505, volume: 0.09060532065287238,
-  height: 0.7317682317682316}
-- {id: 1, label: LEG_B, length: 0.20626578236052429, volume: 0.12466263976352654,
-  height: 0.19083694083694086}
-- {id: 2, label: BODY, length: 0.048862695931822846, volume: 0.025575118879321426,
-  height: 0.7840909090909091}
-- {id: 3, label: HEAD, length: 0.08600116276025693, volume: 0.1217067215010924, height: 0.9017857142857142}
-- {id: 4, label: LEG_A, length: 0.20626578236052429, volume: 0.13764297648117207,
-  height: 0.19047619047619044}
-- {id: 5, label: BODY_LEGS, length: 0.16239880692521863, volume: 0.3977637835753759,
-  height: 0.5978504254366322}
-- {id: 6, label: ARM_A, length: 0.1276636041694879, volume: 0.10204343914663924, height: 0.7272727272727271}
+- {id: 0, label: ARM_B, length: 0.13533072850118918, volume: 0.10005321979776478,
+  height: 0.7425352112676057}
+- {id: 1, label: LEG_B, length: 0.244603405444325, volume: 0.26263970196913256, height: 0.29607431824992503}
+- {id: 2, label: HEAD, length: 0.0765592548294721, volume: 0.11814795103778605, height: 0.9014084507042254}
+- {id: 3, label: UNLABELED, length: 0.013348047680753332, volume: 0.00532197977647685,
+  height: 0.7887323943661971}
+- {id: 4, label: BODY, length: 0.05048368703794101, volume: 0.10883448642895158, height: 0.7112676056338029}
+- {id: 5, label: LOWBODY, length: 0.04293822310245804, volume: 0.036056412985630656,
+  height: 0.5985915492957746}
+- {id: 6, label: LOWBODY, length: 0.01934785819943272, volume: 0.024215007982969668,
+  height: 0.6267605633802816}
+- {id: 7, label: LEG_A, length: 0.26198230943038775, volume: 0.2498669505055881, height: 0.2728528030930682}
+- {id: 8, label: ARM_A, length: 0.15540648577404084, volume: 0.09486428951569983,
+  height: 0.7595920349684313}
 edges:
-- [0, 2]
 - [0, 3]
-- [0, 5]
-- [0, 6]
-- [1, 4]
-- [1, 5]
+- [0, 4]
+- [1, 6]
+- [1, 7]
 - [2, 3]
-- [2, 5]
-- [2, 6]
-- [3, 5]
-- [3, 6]
+- [2, 8]
+- [3, 4]
+- [3, 8]
 - [4, 5]
+- [4, 6]
 - [5, 6]
+- [6, 7]

@@ -1,36 +1,34 @@
 id: syn-3774
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:720
+  name: 01_01:750
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 720
+  frame: 750
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02835997720358613, volume: 0.0012995451591942821,
-  height: 0.7837837837837838}
-- {id: 1, label: ARM_B, length: 0.16076214976572684, volume: 0.09629629629629631,
-  height: 0.7811144477811145}
-- {id: 2, label: LEG_B, length: 0.19256840492568, volume: 0.13021442495126706, height: 0.19189189189189187}
-- {id: 3, label: BODY_LEGS, length: 0.1684752184724701, volume: 0.4372969460688759,
-  height: 0.6084187635911773}
-- {id: 4, label: HEAD, length: 0.07045025923392927, volume: 0.10435347628330086, height: 0.9189189189189189}
-- {id: 5, label: BODY, length: 0.01742570357417822, volume: 0.011176088369070827,
-  height: 0.8228228228228229}
-- {id: 6, label: LEG_A, length: 0.20258037052512878, volume: 0.1285250162443145, height: 0.19211102994886775}
-- {id: 7, label: ARM_A, length: 0.15937791629930068, volume: 0.09083820662768032,
-  height: 0.7852852852852852}
+- {id: 0, label: ARM_B, length: 0.14626919933828278, volume: 0.10212654239957993,
+  height: 0.7549175970228601}
+- {id: 1, label: LEG_B, length: 0.24012062326224595, volume: 0.24809661328432658,
+  height: 0.2913204062788551}
+- {id: 2, label: HEAD, length: 0.08418841499971441, volume: 0.12431084274087685, height: 0.9015594541910331}
+- {id: 3, label: BODY, length: 0.07275058728122115, volume: 0.1608033604620635, height: 0.6906432748538012}
+- {id: 4, label: LEG_A, length: 0.25359376165303105, volume: 0.25518508794959305,
+  height: 0.28340080971659914}
+- {id: 5, label: ARM_A, length: 0.1726022251896975, volume: 0.10868994486741926, height: 0.7688888888888888}
+- {id: 6, label: UNLABELED, length: 0.03047518827580723, volume: 0.0007876082961407192,
+  height: 0.8385964912280703}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 6]
+- [2, 5]
+- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 5]
-- [4, 7]
-- [5, 7]
+- [5, 6]

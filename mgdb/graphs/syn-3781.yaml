@@ -1,34 +1,28 @@
 id: syn-3781
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: HEAD_BODY_ARMS+LEG*2+LOWARM*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:930
+  name: 01_01:960
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 930
+  frame: 960
 nodes:
-- {id: 0, label: ARM_B, length: 0.12093820991076891, volume: 0.09033063006862134,
-  height: 0.6835443037974686}
-- {id: 1, label: LEG_B, length: 0.208539385841014, volume: 0.1272613849033063, height: 0.18717768401312698}
-- {id: 2, label: UNLABELED, length: 0.015492975160396277, volume: 0.00611353711790393,
-  height: 0.7848101265822784}
-- {id: 3, label: HEAD, length: 0.0987102209130143, volume: 0.14946974422956957, height: 0.8987341772151898}
-- {id: 4, label: BODY_LEGS, length: 0.1772356601840455, volume: 0.404865876481597,
-  height: 0.5946457151171248}
-- {id: 5, label: ARM_A, length: 0.17426003310929056, volume: 0.09494697442295696,
-  height: 0.6652116979484941}
-- {id: 6, label: LEG_A, length: 0.20482351488147058, volume: 0.12701185277604493,
-  height: 0.1918022905364677}
+- {id: 0, label: LOWARM_A, length: 0.07421674240680146, volume: 0.037841984147276915,
+  height: 0.5036075036075036}
+- {id: 1, label: LEG_B, length: 0.2808713458750168, volume: 0.17246228586039375, height: 0.2727272727272727}
+- {id: 2, label: LOWARM_B, length: 0.02464009054985356, volume: 0.02531321912554334,
+  height: 0.5487012987012987}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.26679628405560024, volume: 0.5025568908207619,
+  height: 0.7792207792207791}
+- {id: 4, label: LEG_A, length: 0.35347553711272806, volume: 0.26182562004602405,
+  height: 0.2677922077922078}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [1, 4]
-- [1, 6]
+- [1, 2]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]
-- [4, 6]
+- [3, 4]

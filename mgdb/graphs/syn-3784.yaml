@@ -1,35 +1,27 @@
 id: syn-3784
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1020
+  name: 01_01:1050
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1020
+  frame: 1050
 nodes:
-- {id: 0, label: LEG_B, length: 0.23428377137935516, volume: 0.14215064671569871,
-  height: 0.19559500328731091}
-- {id: 1, label: ARM_B, length: 0.09336382081029435, volume: 0.07836672584326655,
-  height: 0.652014652014652}
-- {id: 2, label: BODY_LEGS, length: 0.1301733563369371, volume: 0.2756784174486432,
-  height: 0.5641025641025642}
-- {id: 3, label: LEG_A, length: 0.24832388459815752, volume: 0.14671569870656861,
-  height: 0.1959237343852728}
-- {id: 4, label: BODY, length: 0.06072391420859509, volume: 0.09878265280243471, height: 0.7499999999999999}
-- {id: 5, label: HEAD_UPARM, length: 0.10638647395517427, volume: 0.1912249556175501,
-  height: 0.9038461538461537}
-- {id: 6, label: ARM_A, length: 0.12674477871148657, volume: 0.06708090286583819,
-  height: 0.7037786774628879}
+- {id: 0, label: BODY_ARM, length: 0.09471544397703763, volume: 0.1753656076651538,
+  height: 0.6405925925925926}
+- {id: 1, label: LEG_B, length: 0.3152022002103004, volume: 0.23298033282904687, height: 0.25629629629629613}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.14405195495969442, volume: 0.24319213313161875,
+  height: 0.8731111111111111}
+- {id: 3, label: LEG_A, length: 0.31021134043757903, volume: 0.23852748361069084,
+  height: 0.2565986394557823}
+- {id: 4, label: ARM_A, length: 0.1358190604153885, volume: 0.10993444276348967, height: 0.6330864197530864}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [1, 2]
-- [1, 4]
-- [2, 3]
+- [0, 4]
+- [1, 3]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,26 +1,23 @@
 id: syn-3799
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1470
+  name: 01_01:1500
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1470
+  frame: 1500
 nodes:
-- {id: 0, label: ARM_A, length: 0.13853647226751586, volume: 0.1104348928616711, height: 0.7112010796221321}
-- {id: 1, label: LEG_A, length: 0.22551701338819827, volume: 0.11246354760999112,
-  height: 0.16415284062342886}
-- {id: 2, label: BODY_LEGS, length: 0.20498638837689004, volume: 0.41967795105870415,
-  height: 0.5770609318996415}
-- {id: 3, label: HEAD_UPARM, length: 0.10719146028192976, volume: 0.15582604285533155,
-  height: 0.8966817496229261}
-- {id: 4, label: LEG_B, length: 0.20226865251765294, volume: 0.11550652973247115,
-  height: 0.17561431623931625}
-- {id: 5, label: ARM_B, length: 0.12150001316781311, volume: 0.08609103588183085,
-  height: 0.6923076923076923}
+- {id: 0, label: ARM_A, length: 0.13617819575708776, volume: 0.11451591599524501,
+  height: 0.7478532396565185}
+- {id: 1, label: LEG_A, length: 0.27698044258227644, volume: 0.2718267071721041, height: 0.2947176684881603}
+- {id: 2, label: BODY, length: 0.05704248961196708, volume: 0.13657376832650905, height: 0.6885245901639343}
+- {id: 3, label: HEAD, length: 0.11298258142856508, volume: 0.1437062475234447, height: 0.8821721311475409}
+- {id: 4, label: LEG_B, length: 0.2579278178231608, volume: 0.23986263373398495, height: 0.2907884465261514}
+- {id: 5, label: ARM_B, length: 0.15888847279694268, volume: 0.09351472724871218,
+  height: 0.7304918032786886}
 edges:
 - [0, 2]
 - [0, 3]

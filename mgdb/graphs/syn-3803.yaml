@@ -1,35 +1,27 @@
 id: syn-3803
-topology: ARM+BODY+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1590
+  name: 01_01:1620
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1590
+  frame: 1620
 nodes:
-- {id: 0, label: ARM_A, length: 0.14263005775019516, volume: 0.09386098427194316,
-  height: 0.7065095398428731}
-- {id: 1, label: BODY, length: 0.05384441247366069, volume: 0.09766615930999492, height: 0.7345679012345679}
-- {id: 2, label: HEAD_UPARM, length: 0.10730542236690578, volume: 0.18163368848300354,
-  height: 0.8950617283950618}
-- {id: 3, label: BODY_LEGS, length: 0.12746308170531767, volume: 0.28551496702181633,
-  height: 0.5555555555555556}
-- {id: 4, label: LEG_A, length: 0.21685182356596147, volume: 0.13444951801116184,
-  height: 0.2102102102102102}
-- {id: 5, label: LOWARM_A, length: 0.12944598100587115, volume: 0.07686453576864535,
-  height: 0.6302794022092268}
-- {id: 6, label: LEG_B, length: 0.22245922113208802, volume: 0.13001014713343478,
-  height: 0.21604938271604937}
+- {id: 0, label: ARM_A, length: 0.14434907614670944, volume: 0.11231884057971016,
+  height: 0.651973684210526}
+- {id: 1, label: LEG_A, length: 0.3131993162845176, volume: 0.23913043478260873, height: 0.26577081000373254}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.16075648503869366, volume: 0.2669915042478761,
+  height: 0.8486842105263157}
+- {id: 3, label: BODY_ARM, length: 0.06956684880831578, volume: 0.1373063468265867,
+  height: 0.637280701754386}
+- {id: 4, label: LEG_B, length: 0.3121282737217635, volume: 0.2442528735632184, height: 0.2715484363081615}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
 - [1, 3]
-- [1, 5]
+- [1, 4]
+- [2, 3]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]

@@ -1,34 +1,31 @@
 id: syn-3804
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1620
+  name: 01_01:1650
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1620
+  frame: 1650
 nodes:
-- {id: 0, label: ARM_A, length: 0.13304843181899914, volume: 0.09565660425423513,
-  height: 0.6980519480519481}
-- {id: 1, label: BODY_LEGS, length: 0.160100869046144, volume: 0.35103808432046874,
-  height: 0.5909090909090908}
-- {id: 2, label: LEG_A, length: 0.2411041948091414, volume: 0.14202012482486306, height: 0.18681318681318673}
-- {id: 3, label: UNLABELED, length: 0.014795469210127888, volume: 0.005859126225958476,
-  height: 0.7662337662337662}
-- {id: 4, label: HEAD_UPARM, length: 0.1084275178828483, volume: 0.18023181760285312,
-  height: 0.8896103896103894}
-- {id: 5, label: LEG_B, length: 0.23256578493278152, volume: 0.13488727550630492,
-  height: 0.20238095238095236}
-- {id: 6, label: ARM_B, length: 0.10995773229995784, volume: 0.0903069672653165, height: 0.6826298701298701}
+- {id: 0, label: ARM_A, length: 0.16022715090728598, volume: 0.11330304996755354,
+  height: 0.7155263157894738}
+- {id: 1, label: LEG_A, length: 0.26884095675473674, volume: 0.23465282284231018,
+  height: 0.25402792696025783}
+- {id: 2, label: BODY, length: 0.08147544011582487, volume: 0.16067488643737832, height: 0.6583333333333334}
+- {id: 3, label: HEAD_UPARM, length: 0.10911932193613448, volume: 0.16417910447761194,
+  height: 0.8812326869806092}
+- {id: 4, label: LEG_B, length: 0.2635470428735853, volume: 0.23088903309539258, height: 0.2604166666666667}
+- {id: 5, label: ARM_B, length: 0.11679008741243257, volume: 0.0963011031797534, height: 0.6838642659279779}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [1, 4]
+- [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [3, 5]

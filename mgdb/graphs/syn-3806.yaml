@@ -1,33 +1,34 @@
 id: syn-3806
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1680
+  name: 01_01:1710
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1680
+  frame: 1710
 nodes:
-- {id: 0, label: ARM_A, length: 0.17446206204158976, volume: 0.10335051546391752,
-  height: 0.7207977207977208}
-- {id: 1, label: LEG_A, length: 0.20732310925465294, volume: 0.11920103092783504,
-  height: 0.17699430199430194}
-- {id: 2, label: BODY_LEGS, length: 0.18150762248827, volume: 0.4216494845360825,
-  height: 0.5837606837606837}
-- {id: 3, label: HEAD, length: 0.09334095257554963, volume: 0.13402061855670103, height: 0.8966817496229261}
-- {id: 4, label: LEG_B, length: 0.19921384366700473, volume: 0.11778350515463917,
-  height: 0.17735042735042736}
-- {id: 5, label: ARM_B, length: 0.14415240997293277, volume: 0.10399484536082473,
-  height: 0.7222222222222218}
+- {id: 0, label: ARM_A, length: 0.11813807069577732, volume: 0.11407766990291264,
+  height: 0.684873949579832}
+- {id: 1, label: LEG_A, length: 0.28660149774134097, volume: 0.24501788451711806,
+  height: 0.2804347826086956}
+- {id: 2, label: LOWBODY, length: 0.06465651905865151, volume: 0.11318344404701075,
+  height: 0.6642857142857144}
+- {id: 3, label: BODY, length: 0.031654305858055704, volume: 0.030786918753193667,
+  height: 0.7571428571428572}
+- {id: 4, label: HEAD_UPARM, length: 0.09949145668368115, volume: 0.17169136433316304,
+  height: 0.8928571428571429}
+- {id: 5, label: LEG_B, length: 0.28916999903603896, volume: 0.2347981604496679, height: 0.2816770186335403}
+- {id: 6, label: ARM_B, length: 0.11028815092645443, volume: 0.0904445579969341, height: 0.6613445378151261}
 edges:
-- [0, 2]
 - [0, 3]
-- [0, 5]
+- [0, 4]
 - [1, 2]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [3, 5]
+- [2, 6]
+- [3, 4]
+- [3, 6]

@@ -1,32 +1,30 @@
 id: syn-3807
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1710
+  name: 01_01:1740
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1710
+  frame: 1740
 nodes:
-- {id: 0, label: ARM_A, length: 0.12845998138878223, volume: 0.09810537243706204,
-  height: 0.7224224945926461}
-- {id: 1, label: HEAD, length: 0.08969128792634348, volume: 0.1410589151310667, height: 0.9099804305283757}
-- {id: 2, label: LEG_A, length: 0.23082825261890844, volume: 0.14780690371139374,
-  height: 0.2022350396539293}
-- {id: 3, label: BODY_LEGS, length: 0.17263348830641986, volume: 0.36244484817025696,
-  height: 0.6238145416227606}
-- {id: 4, label: LEG_B, length: 0.22926306370645577, volume: 0.13742538281858294,
-  height: 0.20295602018745493}
-- {id: 5, label: ARM_B, length: 0.1491239260530901, volume: 0.11315857773163769, height: 0.6901500326157861}
+- {id: 0, label: ARM_A, length: 0.13891080829568228, volume: 0.11342035230008872,
+  height: 0.7323214285714287}
+- {id: 1, label: LEG_A, length: 0.2728006431665225, volume: 0.2572551007476873, height: 0.2796052631578947}
+- {id: 2, label: HEAD, length: 0.11700715315729525, volume: 0.15029780762894437, height: 0.8800000000000001}
+- {id: 3, label: BODY, length: 0.06808812665357841, volume: 0.14079330883284757, height: 0.678968253968254}
+- {id: 4, label: LEG_B, length: 0.2587420052720118, volume: 0.2402737295653276, height: 0.28861003861003864}
+- {id: 5, label: ARM_B, length: 0.14445126345490975, volume: 0.09795970092510456,
+  height: 0.7085034013605445}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
 - [0, 5]
 - [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]

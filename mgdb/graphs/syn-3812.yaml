@@ -1,34 +1,33 @@
 id: syn-3812
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1860
+  name: 01_01:1890
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1860
+  frame: 1890
 nodes:
-- {id: 0, label: ARM_A, length: 0.11255445412983316, volume: 0.06878980891719745,
-  height: 0.689873417721519}
-- {id: 1, label: HEAD_UPARM, length: 0.10725294933052155, volume: 0.17464968152866242,
-  height: 0.8924050632911393}
-- {id: 2, label: UNLABELED, length: 0.01611225356154984, volume: 0.0071337579617834395,
-  height: 0.7749648382559773}
-- {id: 3, label: LEG_A, length: 0.2340233887348099, volume: 0.13070063694267517, height: 0.1807503706237883}
-- {id: 4, label: BODY_LEGS, length: 0.17182293835684498, volume: 0.3778343949044586,
-  height: 0.5886075949367088}
-- {id: 5, label: ARM_B, length: 0.13127343894094134, volume: 0.11184713375796179,
-  height: 0.6994842944210031}
-- {id: 6, label: LEG_B, length: 0.2269605769454992, volume: 0.12904458598726115, height: 0.176993115700644}
+- {id: 0, label: ARM_A, length: 0.15439071973751817, volume: 0.09823031546550397,
+  height: 0.6804861804861805}
+- {id: 1, label: LEG_A, length: 0.2631402182781984, volume: 0.23826622210823287, height: 0.2557720057720058}
+- {id: 2, label: BODY, length: 0.015652891855959476, volume: 0.014362657091561936,
+  height: 0.7546897546897545}
+- {id: 3, label: HEAD, length: 0.1037047353940956, volume: 0.160425750192357, height: 0.8891293891293891}
+- {id: 4, label: LOWBODY, length: 0.08038747853095968, volume: 0.1582457040266735,
+  height: 0.6487734487734488}
+- {id: 5, label: ARM_B, length: 0.13015362510643905, volume: 0.11887663503462426,
+  height: 0.666883116883117}
+- {id: 6, label: LEG_B, length: 0.25257033109682975, volume: 0.2115927160810464, height: 0.25616412572934294}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 4]
+- [1, 6]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
 - [4, 5]
 - [4, 6]

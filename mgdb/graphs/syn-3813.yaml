@@ -1,35 +1,32 @@
 id: syn-3813
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1890
+  name: 01_01:1920
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 1890
+  frame: 1920
 nodes:
-- {id: 0, label: ARM_A, length: 0.13343906332758276, volume: 0.08337615621788283,
-  height: 0.7234126984126985}
-- {id: 1, label: BODY, length: 0.01653947817576471, volume: 0.011819116135662897,
-  height: 0.788888888888889}
-- {id: 2, label: HEAD, length: 0.09284273107009104, volume: 0.1238437821171634, height: 0.9057291666666667}
-- {id: 3, label: BODY_LEGS, length: 0.2025044586130292, volume: 0.4590184994861254,
-  height: 0.5685049019607843}
-- {id: 4, label: LEG_A, length: 0.20157441432670237, volume: 0.10174717368961973,
-  height: 0.15872395833333333}
-- {id: 5, label: ARM_B, length: 0.15927368324512176, volume: 0.11112538540596094,
-  height: 0.7206521739130435}
-- {id: 6, label: LEG_B, length: 0.19382617124170812, volume: 0.10906988694758478,
-  height: 0.15911458333333336}
+- {id: 0, label: ARM_A, length: 0.14975821798538994, volume: 0.10565079365079365,
+  height: 0.6571717171717171}
+- {id: 1, label: LEG_A, length: 0.292981645400262, volume: 0.2542222222222222, height: 0.2637333333333334}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.10936870863286251, volume: 0.21688888888888888,
+  height: 0.8854320987654319}
+- {id: 3, label: BODY, length: 0.07847986773206973, volume: 0.10958730158730158, height: 0.6547008547008547}
+- {id: 4, label: LEG_B, length: 0.26287459491854037, volume: 0.21942857142857142,
+  height: 0.2802962962962963}
+- {id: 5, label: ARM_B, length: 0.10653696533087553, volume: 0.09422222222222222,
+  height: 0.6555555555555554}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 5]
 - [1, 3]
-- [1, 5]
+- [1, 4]
+- [2, 3]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]

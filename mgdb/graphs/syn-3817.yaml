@@ -1,34 +1,37 @@
 id: syn-3817
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_UPARMS+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2010
+  name: 01_01:2070
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 2010
+  frame: 2070
 nodes:
-- {id: 0, label: ARM_A, length: 0.12525667077146413, volume: 0.08601596703579706,
-  height: 0.7321187584345478}
-- {id: 1, label: LEG_A, length: 0.2059208008028728, volume: 0.11601854236415142, height: 0.18065268065268064}
-- {id: 2, label: BODY, length: 0.027957491150656565, volume: 0.03721349472057687,
-  height: 0.7991452991452992}
-- {id: 3, label: HEAD_UPARM, length: 0.09749824689204867, volume: 0.15645119752768477,
-  height: 0.9102564102564101}
-- {id: 4, label: LEG_B, length: 0.2113619796863315, volume: 0.10442956476950811, height: 0.18790064102564102}
-- {id: 5, label: BODY_LEGS, length: 0.1975198675600886, volume: 0.4142415657996395,
-  height: 0.5770609318996415}
-- {id: 6, label: ARM_B, length: 0.13448494313653772, volume: 0.08562966778264229,
-  height: 0.6476495726495725}
+- {id: 0, label: LOWARM_A, length: 0.11789211702413087, volume: 0.08639038437460873,
+  height: 0.5466666666666667}
+- {id: 1, label: LEG_B, length: 0.2240900889181176, volume: 0.12470264179291349, height: 0.22233918128654964}
+- {id: 2, label: LEG_A, length: 0.03892937727967888, volume: 0.05584074120445724,
+  height: 0.5193650793650794}
+- {id: 3, label: BODY, length: 0.059423186357756216, volume: 0.10467008889445349,
+  height: 0.6658585858585858}
+- {id: 4, label: LOWBODY, length: 0.01519186289490389, volume: 0.01001627644923, height: 0.5748148148148148}
+- {id: 5, label: HEAD_BODY_UPARMS, length: 0.12317549913567821, volume: 0.2612996118692876,
+  height: 0.8666666666666667}
+- {id: 6, label: LEG_A, length: 0.2974134469219268, volume: 0.256416677100288, height: 0.27472222222222226}
+- {id: 7, label: ARM_A, length: 0.1238844214678077, volume: 0.10066357831476148, height: 0.6699999999999999}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [1, 4]
-- [1, 5]
-- [2, 3]
-- [2, 5]
+- [0, 4]
+- [1, 2]
+- [2, 4]
 - [2, 6]
-- [4, 5]
-- [5, 6]
+- [3, 4]
+- [3, 5]
+- [3, 7]
+- [4, 6]
+- [5, 7]

@@ -1,35 +1,38 @@
 id: syn-3822
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2160
+  name: 01_01:2220
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 2160
+  frame: 2220
 nodes:
-- {id: 0, label: ARM_B, length: 0.12597539549602182, volume: 0.0977823887952276, height: 0.684593837535014}
-- {id: 1, label: BODY, length: 0.024761349137152663, volume: 0.015302814161587344,
-  height: 0.7999999999999999}
-- {id: 2, label: BODY_LEGS, length: 0.19815964885558146, volume: 0.4125275580339775,
-  height: 0.5789115646258505}
-- {id: 3, label: LEG_B, length: 0.20931999172092022, volume: 0.11139929970172482,
-  height: 0.17511520737327185}
-- {id: 4, label: HEAD_UPARM, length: 0.09607637666480255, volume: 0.15743742705226302,
-  height: 0.9135531135531136}
-- {id: 5, label: LEG_A, length: 0.21952529800368295, volume: 0.10841654778887305,
-  height: 0.1636363636363636}
-- {id: 6, label: ARM_A, length: 0.12618194012183825, volume: 0.09713396446634678,
-  height: 0.7120448179271709}
+- {id: 0, label: LEG_B, length: 0.2592041582721325, volume: 0.245404293611004, height: 0.34810126582278483}
+- {id: 1, label: BODY_ARM, length: 0.09727645458140814, volume: 0.23010669751896132,
+  height: 0.6901371308016877}
+- {id: 2, label: HEAD_UPARM, length: 0.10201532701820377, volume: 0.17238719629772464,
+  height: 0.8982377761231074}
+- {id: 3, label: LOWBODY, length: 0.01847070216047218, volume: 0.01529759609204268,
+  height: 0.580872011251758}
+- {id: 4, label: ARM_A, length: 0.10882901485355011, volume: 0.0913999228692634, height: 0.7414908579465542}
+- {id: 5, label: BODY, length: 0.05968196183901848, volume: 0.0520632472040108, height: 0.6044303797468354}
+- {id: 6, label: LEG_A, length: 0.29799355173463427, volume: 0.18498521660881861,
+  height: 0.27866446523573657}
+- {id: 7, label: UNLABELED, length: 0.056528829540580486, volume: 0.008355829798174572,
+  height: 0.5954055321143928}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 5]
+- [2, 4]
 - [3, 5]
-- [4, 6]
+- [3, 6]
+- [4, 5]
+- [4, 7]
+- [5, 6]
+- [5, 7]

@@ -1,32 +1,30 @@
 id: syn-3827
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2310
+  name: 01_01:2370
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 2310
+  frame: 2370
 nodes:
-- {id: 0, label: LEG_B, length: 0.19678789187438475, volume: 0.09321382842509603,
-  height: 0.16153846153846146}
-- {id: 1, label: ARM_B, length: 0.13598785992319012, volume: 0.09769526248399488,
-  height: 0.7223346828609986}
-- {id: 2, label: BODY_LEGS, length: 0.1972780437670277, volume: 0.44225352112676053,
-  height: 0.5578808446455504}
-- {id: 3, label: HEAD, length: 0.10418353113686431, volume: 0.1669654289372599, height: 0.8906695156695155}
-- {id: 4, label: LEG_A, length: 0.2023357087005659, volume: 0.10166453265044813, height: 0.15144230769230768}
-- {id: 5, label: ARM_A, length: 0.16342696459796716, volume: 0.09820742637644045,
-  height: 0.7109810479375694}
+- {id: 0, label: ARM_B, length: 0.11835584516076741, volume: 0.1026635634859064, height: 0.6860129776496036}
+- {id: 1, label: LEG_B, length: 0.2713475212694123, volume: 0.2375226273597104, height: 0.27610997765471673}
+- {id: 2, label: BODY, length: 0.10740049352002908, volume: 0.1900698215671063, height: 0.8892022562449636}
+- {id: 3, label: LOWBODY, length: 0.07427311186710359, volume: 0.14209981898112234,
+  height: 0.6653348554033486}
+- {id: 4, label: LEG_A, length: 0.2816251268413956, volume: 0.23403154900439618, height: 0.263285728164772}
+- {id: 5, label: ARM_A, length: 0.14699790134129176, volume: 0.09361261960175848,
+  height: 0.6914954337899543}
 edges:
 - [0, 2]
-- [0, 4]
-- [1, 2]
+- [0, 3]
+- [0, 5]
 - [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 4]
 - [2, 5]
+- [3, 4]
 - [3, 5]

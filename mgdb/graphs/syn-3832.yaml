@@ -1,28 +1,31 @@
 id: syn-3832
-topology: BODY_LEGS+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2460
+  name: 01_01:2550
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 2460
+  frame: 2550
 nodes:
-- {id: 0, label: LEG_B, length: 0.2591036514852243, volume: 0.1427842286589256, height: 0.20792338974157157}
-- {id: 1, label: HEAD_BODY_ARMS, length: 0.24683340793041006, volume: 0.42707668750797495,
-  height: 0.7922077922077924}
-- {id: 2, label: BODY_LEGS, length: 0.10629983959834478, volume: 0.1967589638892433,
-  height: 0.5058275058275057}
-- {id: 3, label: LOWARM_A, length: 0.12654012137382575, volume: 0.09327548806941431,
-  height: 0.5887445887445887}
-- {id: 4, label: LEG_A, length: 0.26122297961219504, volume: 0.14010463187444175,
-  height: 0.21442099567099565}
+- {id: 0, label: ARM_B, length: 0.12998477165449246, volume: 0.11912026442918891,
+  height: 0.6592592592592593}
+- {id: 1, label: LEG_B, length: 0.2739392897693273, volume: 0.235952199338927, height: 0.26277777777777783}
+- {id: 2, label: BODY, length: 0.07442322600956013, volume: 0.12903635901347574, height: 0.6609523809523808}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.1202912793760106, volume: 0.1853546910755149,
+  height: 0.8859259259259259}
+- {id: 4, label: LEG_A, length: 0.28471129660030736, volume: 0.2337909992372235, height: 0.25741496598639463}
+- {id: 5, label: ARM_A, length: 0.11665013659030213, volume: 0.09674548690566998,
+  height: 0.6894117647058824}
 edges:
 - [0, 2]
-- [0, 4]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 5]

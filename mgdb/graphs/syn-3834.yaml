@@ -1,33 +1,30 @@
 id: syn-3834
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2520
+  name: 01_01:2610
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 2520
+  frame: 2610
 nodes:
-- {id: 0, label: ARM_B, length: 0.13364740101075687, volume: 0.11133732026975442,
-  height: 0.6930555555555554}
-- {id: 1, label: LEG_B, length: 0.20094525088204812, volume: 0.0975951138821733, height: 0.171875}
-- {id: 2, label: BODY_LEGS, length: 0.19685681652143225, volume: 0.4285532510497519,
-  height: 0.5628787878787879}
-- {id: 3, label: HEAD_UPARM, length: 0.11280151995167614, volume: 0.1713958518895534,
-  height: 0.8930555555555555}
-- {id: 4, label: LEG_A, length: 0.21278249764887186, volume: 0.10255757729991094,
-  height: 0.16590909090909092}
-- {id: 5, label: ARM_A, length: 0.14296651398521487, volume: 0.08856088560885608,
-  height: 0.7012499999999999}
+- {id: 0, label: ARM_B, length: 0.1450279261210521, volume: 0.1007722007722008, height: 0.673913043478261}
+- {id: 1, label: LEG_B, length: 0.26243625772251017, volume: 0.25122265122265125,
+  height: 0.29170113041080775}
+- {id: 2, label: HEAD, length: 0.10636713835682005, volume: 0.1460746460746461, height: 0.886021505376344}
+- {id: 3, label: BODY, length: 0.07103109094276466, volume: 0.1263835263835264, height: 0.6780167264038233}
+- {id: 4, label: LEG_A, length: 0.27335819988904797, volume: 0.2671814671814672, height: 0.2989247311827956}
+- {id: 5, label: ARM_A, length: 0.14177938696780507, volume: 0.10836550836550839,
+  height: 0.6912442396313364}
 edges:
 - [0, 2]
 - [0, 3]
 - [0, 5]
-- [1, 2]
+- [1, 3]
 - [1, 4]
 - [2, 3]
-- [2, 4]
 - [2, 5]
+- [3, 4]
 - [3, 5]

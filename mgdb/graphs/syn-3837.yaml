@@ -1,33 +1,36 @@
 id: syn-3837
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2+LOWARM*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2610
+  name: 01_01:2700
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 2610
+  frame: 2700
 nodes:
-- {id: 0, label: ARM_B, length: 0.14995320002525592, volume: 0.09507815527709598,
-  height: 0.7096560846560845}
-- {id: 1, label: LEG_B, length: 0.1995765701531953, volume: 0.14261723291564396, height: 0.20654516950813248}
-- {id: 2, label: BODY_LEGS, length: 0.17429085750270185, volume: 0.3711406794987728,
-  height: 0.5947570947570947}
-- {id: 3, label: HEAD, length: 0.08389740506403699, volume: 0.12181888644877922, height: 0.9126984126984127}
-- {id: 4, label: BODY, length: 0.032100256465374816, volume: 0.019377341428755974,
-  height: 0.7936507936507936}
-- {id: 5, label: ARM_A, length: 0.16100900781120514, volume: 0.0974034362485467, height: 0.7149758454106279}
-- {id: 6, label: LEG_A, length: 0.19917270297823006, volume: 0.15256426818240537,
-  height: 0.20597127739984886}
+- {id: 0, label: LEG_B, length: 0.28709609244528456, volume: 0.23362609786700125,
+  height: 0.2589566310496543}
+- {id: 1, label: BODY_ARM, length: 0.062418050997083266, volume: 0.13036386449184442,
+  height: 0.6824324324324325}
+- {id: 2, label: LOWARM_B, length: 0.041435967266139795, volume: 0.060225846925972396,
+  height: 0.581081081081081}
+- {id: 3, label: LEG_A, length: 0.31193291626593667, volume: 0.22823086574654955,
+  height: 0.25352526439482953}
+- {id: 4, label: LOWARM_A, length: 0.13164652050156908, volume: 0.08946047678795482,
+  height: 0.5960170697012802}
+- {id: 5, label: HEAD_BODY_UPARMS, length: 0.12403448525784691, volume: 0.20840652446675031,
+  height: 0.8716216216216216}
+- {id: 6, label: ARM_A, length: 0.041435967266139795, volume: 0.04968632371392723,
+  height: 0.7142857142857143}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
+- [1, 4]
+- [1, 5]
 - [1, 6]
+- [2, 3]
 - [2, 4]
-- [2, 5]
-- [2, 6]
-- [3, 4]
-- [4, 5]
+- [5, 6]

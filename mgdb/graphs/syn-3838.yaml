@@ -1,35 +1,38 @@
 id: syn-3838
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARMS_BODY+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2640
+  name: 01_01:2730
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 2640
+  frame: 2730
 nodes:
-- {id: 0, label: ARM_B, length: 0.10868836397329844, volume: 0.09349385245901638,
-  height: 0.6790123456790124}
-- {id: 1, label: LEG_B, length: 0.210168659513399, volume: 0.10156249999999999, height: 0.1851851851851852}
-- {id: 2, label: BODY, length: 0.026130132315028917, volume: 0.02971311475409836,
-  height: 0.77880658436214}
-- {id: 3, label: BODY_LEGS, length: 0.2014081214745809, volume: 0.4029200819672131,
-  height: 0.5679012345679013}
-- {id: 4, label: LEG_A, length: 0.22366745486952685, volume: 0.10591700819672131,
-  height: 0.1851851851851852}
-- {id: 5, label: HEAD_UPARM, length: 0.1052371705482821, volume: 0.19339139344262296,
-  height: 0.9007504236262407}
-- {id: 6, label: ARM_A, length: 0.12470009730588381, volume: 0.07300204918032786,
-  height: 0.6937787460663277}
+- {id: 0, label: UNLABELED, length: 0.029893043972529218, volume: 0.0015366884364195158,
+  height: 0.568421052631579}
+- {id: 1, label: ARM_B, length: 0.11713043642746691, volume: 0.08503009348187987,
+  height: 0.6578947368421054}
+- {id: 2, label: LEG_B, length: 0.2469496322049124, volume: 0.23024715072352414, height: 0.26413255360623766}
+- {id: 3, label: LOWBODY, length: 0.05673269492401165, volume: 0.12152644384684338,
+  height: 0.6307814992025518}
+- {id: 4, label: HEAD_UPARMS_BODY, length: 0.11126188847976685, volume: 0.20028172621334356,
+  height: 0.8747807017543858}
+- {id: 5, label: BODY, length: 0.02266605023499701, volume: 0.023306441285695992,
+  height: 0.719298245614035}
+- {id: 6, label: LEG_A, length: 0.28183587239167884, volume: 0.23613778972979896,
+  height: 0.25358037952022916}
+- {id: 7, label: ARM_A, length: 0.13353038136463702, volume: 0.10193366628249456,
+  height: 0.6852548036758564}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 1]
 - [1, 3]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 5]
 - [2, 6]
-- [3, 4]
-- [5, 6]
+- [3, 5]
+- [3, 6]
+- [4, 5]
+- [4, 7]
+- [5, 7]

@@ -1,24 +1,22 @@
 id: syn-3839
-topology: ARM+BODY_LEGS+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2670
+  name: 01_03:30
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_01.bvh
-  frame: 2670
+  bvh: 01_03.bvh
+  frame: 30
 nodes:
-- {id: 0, label: LEG_B, length: 0.23167431644252345, volume: 0.1107864312031508, height: 0.20370370370370378}
-- {id: 1, label: BODY_LEGS, length: 0.2367054440961629, volume: 0.49510862660398935,
-  height: 0.5987654320987653}
-- {id: 2, label: LEG_A, length: 0.23569435236364936, volume: 0.10062253843221955,
-  height: 0.1975308641975309}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.12431822107937428, volume: 0.20797865582518105,
-  height: 0.9012345679012346}
-- {id: 4, label: ARM_A, length: 0.17160766601829008, volume: 0.08550374793545928,
-  height: 0.6840628507295174}
+- {id: 0, label: ARM_A, length: 0.2098665162930573, volume: 0.09008776458440888, height: 0.7000000000000001}
+- {id: 1, label: BODY_ARM, length: 0.10384637280859127, volume: 0.23335054207537428,
+  height: 0.7035993740219092}
+- {id: 2, label: HEAD_UPARM, length: 0.1129414012798612, volume: 0.18301497160557562,
+  height: 0.9066901408450705}
+- {id: 3, label: LEG_A, length: 0.2906778767943376, volume: 0.24393391843056272, height: 0.2707022275496952}
+- {id: 4, label: LEG_B, length: 0.2826678328241526, volume: 0.24961280330407848, height: 0.29172001707212974}
 edges:
 - [0, 1]
 - [0, 2]

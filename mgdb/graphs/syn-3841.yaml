@@ -1,34 +1,27 @@
 id: syn-3841
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2730
+  name: 01_03:90
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_01.bvh
-  frame: 2730
+  bvh: 01_03.bvh
+  frame: 90
 nodes:
-- {id: 0, label: LEG_B, length: 0.1826966665933447, volume: 0.08587293388429754, height: 0.15028490028490024}
-- {id: 1, label: BODY_LEGS, length: 0.20573084816248288, volume: 0.4615185950413224,
-  height: 0.5639804639804639}
-- {id: 2, label: ARM_B, length: 0.15337746274138417, volume: 0.10563016528925621,
-  height: 0.712931995540691}
-- {id: 3, label: LEG_A, length: 0.19619507550534523, volume: 0.10769628099173555,
-  height: 0.1467236467236467}
-- {id: 4, label: UNLABELED, length: 0.015854032101582788, volume: 0.007747933884297522,
-  height: 0.7948717948717948}
-- {id: 5, label: HEAD, length: 0.0991747820694738, volume: 0.14656508264462811, height: 0.9038461538461537}
-- {id: 6, label: ARM_A, length: 0.14697113282638655, volume: 0.08496900826446281,
-  height: 0.7324414715719062}
+- {id: 0, label: HEAD_UPARMS_BODY, length: 0.12077612155624849, volume: 0.21289997480473674,
+  height: 0.8969748858447488}
+- {id: 1, label: BODY_ARM, length: 0.10771441109367383, volume: 0.21201814058956917,
+  height: 0.678082191780822}
+- {id: 2, label: ARM_A, length: 0.1498810738404205, volume: 0.11388259007306628, height: 0.6709925498678203}
+- {id: 3, label: LEG_A, length: 0.3055013938096055, volume: 0.22952884857646763, height: 0.2877826038534358}
+- {id: 4, label: LEG_B, length: 0.31612699970005165, volume: 0.23167044595616026,
+  height: 0.2622019279553525}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
 - [1, 3]
 - [1, 4]
-- [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [3, 4]

@@ -1,34 +1,34 @@
 id: syn-3842
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:30
+  name: 01_03:120
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 30
+  frame: 120
 nodes:
-- {id: 0, label: ARM_A, length: 0.16569396342906773, volume: 0.11070921069629247,
-  height: 0.754754754754755}
-- {id: 1, label: HEAD_UPARM, length: 0.10538201480114322, volume: 0.18201782715411446,
-  height: 0.9130067567567567}
-- {id: 2, label: BODY, length: 0.02581126478397738, volume: 0.021573440124014985,
-  height: 0.8029279279279279}
-- {id: 3, label: BODY_LEGS, length: 0.12547030520453228, volume: 0.2941480428885157,
-  height: 0.6287878787878788}
-- {id: 4, label: LEG_B, length: 0.2382940558895898, volume: 0.15850665288722388, height: 0.24039829302987192}
-- {id: 5, label: ARM_B, length: 0.10093063442071631, volume: 0.07427980881023123,
-  height: 0.7000529941706413}
-- {id: 6, label: LEG_A, length: 0.23841776147097324, volume: 0.1587650174396073, height: 0.225}
+- {id: 0, label: ARM_A, length: 0.1181320352712739, volume: 0.08325768382829724, height: 0.6298904538341158}
+- {id: 1, label: HEAD_BODY_UPARMS, length: 0.13293132968020985, volume: 0.2729866424588251,
+  height: 0.8732394366197184}
+- {id: 2, label: LOWBODY, length: 0.042181874585216474, volume: 0.0754765918817274,
+  height: 0.6267605633802816}
+- {id: 3, label: BODY, length: 0.032326846648987946, volume: 0.026715082349889768,
+  height: 0.7112676056338029}
+- {id: 4, label: ARM_B, length: 0.1260503836519372, volume: 0.07819997406302684, height: 0.6775389177168272}
+- {id: 5, label: LEG_A, length: 0.28578503430053037, volume: 0.23926857735702242,
+  height: 0.27560819462227903}
+- {id: 6, label: LEG_B, length: 0.26259249586184447, volume: 0.22409544806121126,
+  height: 0.28906773977196504}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 3]
+- [1, 4]
 - [2, 3]
 - [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
+- [5, 6]

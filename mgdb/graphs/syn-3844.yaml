@@ -1,32 +1,28 @@
 id: syn-3844
-topology: ARM+BODY_ARM+BODY_LEGS+HEAD_UPARM+LOWARM/c1
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:90
+  name: 01_03:180
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 90
+  frame: 180
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.498683268504615, volume: 0.24594662010476429,
-  height: 0.2008095051573313}
-- {id: 1, label: HEAD_UPARM, length: 0.08193339734715276, volume: 0.18034422549264156,
-  height: 0.9189189189189189}
-- {id: 2, label: BODY_ARM, length: 0.10188531750267399, volume: 0.20104764280369172,
-  height: 0.7297297297297298}
-- {id: 3, label: BODY_LEGS, length: 0.09944984249269598, volume: 0.1868296333250187,
-  height: 0.5267267267267267}
-- {id: 4, label: ARM_A, length: 0.15658891520992066, volume: 0.11112496882015467,
-  height: 0.7321867321867322}
-- {id: 5, label: LOWARM_A, length: 0.06145925894294169, volume: 0.07470690945372913,
-  height: 0.6171171171171171}
+- {id: 0, label: ARM_A, length: 0.18944976729384766, volume: 0.10184821077467558,
+  height: 0.7146776406035665}
+- {id: 1, label: HEAD_UPARM, length: 0.09434828839479316, volume: 0.14064752916502818,
+  height: 0.919973544973545}
+- {id: 2, label: BODY_ARM, length: 0.1152068493999476, volume: 0.2672696290470573,
+  height: 0.7080610021786492}
+- {id: 3, label: LEG_A, length: 0.30434418247946227, volume: 0.24839428496526414,
+  height: 0.27274557165861496}
+- {id: 4, label: LEG_B, length: 0.2966509124319493, volume: 0.24184034604797483, height: 0.2815843621399176}
 edges:
-- [0, 3]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [3, 4]

@@ -1,33 +1,26 @@
 id: syn-3845
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:120
+  name: 01_03:210
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 120
+  frame: 210
 nodes:
-- {id: 0, label: ARM_A, length: 0.11213440488655108, volume: 0.0802335914688333, height: 0.6770833333333333}
-- {id: 1, label: ARM_B, length: 0.046447178602936456, volume: 0.0803605433540688,
-  height: 0.7837837837837838}
-- {id: 2, label: HEAD_UPARM, length: 0.08416266150886571, volume: 0.16021327916719563,
-  height: 0.9182259182259181}
-- {id: 3, label: LEG_A, length: 0.24937126287437497, volume: 0.1668147771994414, height: 0.23076923076923078}
-- {id: 4, label: BODY, length: 0.12328520305756037, volume: 0.2502221657991621, height: 0.6085822664770033}
-- {id: 5, label: ARM_A, length: 0.14090134849133062, volume: 0.10486225720451947,
-  height: 0.7184684684684686}
-- {id: 6, label: LEG_B, length: 0.24369794057838085, volume: 0.15729338580677923,
-  height: 0.2368421052631579}
+- {id: 0, label: ARM_A, length: 0.16968381652663794, volume: 0.0865447849533079, height: 0.6830632716049382}
+- {id: 1, label: HEAD, length: 0.10640068313648537, volume: 0.14415362356964356, height: 0.9123456790123459}
+- {id: 2, label: BODY_ARM, length: 0.12068739055315922, volume: 0.2847560173615678,
+  height: 0.6877572016460904}
+- {id: 3, label: LEG_A, length: 0.2988193937110747, volume: 0.24648165197948177, height: 0.27810077519379833}
+- {id: 4, label: LEG_B, length: 0.30440871607264286, volume: 0.23806392213599895,
+  height: 0.26666666666666655}
 edges:
 - [0, 1]
-- [0, 4]
+- [0, 2]
 - [1, 2]
-- [1, 4]
-- [1, 5]
-- [2, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 6]
-- [4, 6]

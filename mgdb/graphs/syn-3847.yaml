@@ -1,31 +1,34 @@
 id: syn-3847
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:180
+  name: 01_03:270
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 180
+  frame: 270
 nodes:
-- {id: 0, label: UNLABELED, length: 0.03303723248736125, volume: 0.0014197212183789363,
-  height: 0.5684210526315789}
-- {id: 1, label: ARM_A, length: 0.18643116251148928, volume: 0.09228187919463086,
-  height: 0.7383603238866396}
-- {id: 2, label: BODY_LEGS, length: 0.1848953189121545, volume: 0.4548270521424883,
-  height: 0.6644736842105263}
-- {id: 3, label: HEAD_UPARM, length: 0.08490067381490518, volume: 0.15487867836861122,
-  height: 0.9210526315789475}
-- {id: 4, label: LEG_A, length: 0.2605515998627157, volume: 0.14623128549303044, height: 0.23751686909581637}
-- {id: 5, label: LEG_B, length: 0.25018401241137406, volume: 0.15036138358286008,
-  height: 0.25269905533063425}
+- {id: 0, label: ARM_A, length: 0.13030633687280957, volume: 0.07432522270974604,
+  height: 0.6159420289855072}
+- {id: 1, label: LEG_A, length: 0.25118679019480666, volume: 0.2312192527589416, height: 0.27209595959595956}
+- {id: 2, label: BODY, length: 0.03353281980466779, volume: 0.06807605371626112, height: 0.6041666666666667}
+- {id: 3, label: BODY_UPARM, length: 0.08404875973061246, volume: 0.160483978194389,
+  height: 0.7294973544973544}
+- {id: 4, label: LEG_B, length: 0.25503071751935696, volume: 0.22962372024996672,
+  height: 0.2666666666666666}
+- {id: 5, label: HEAD_UPARM, length: 0.08323587400060664, volume: 0.15157558835261264,
+  height: 0.915954415954416}
+- {id: 6, label: ARM_B, length: 0.16265870187713982, volume: 0.08469618401808268,
+  height: 0.7394943019943021}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]
+- [3, 5]
+- [3, 6]
+- [5, 6]

@@ -1,38 +1,42 @@
 id: syn-3854
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:390
+  name: 01_03:480
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 390
+  frame: 480
 nodes:
-- {id: 0, label: LEG_A, length: 0.23204494984661933, volume: 0.20981611324249239,
-  height: 0.2826291079812206}
-- {id: 1, label: BODY, length: 0.09941389766996889, volume: 0.2711998941658949, height: 0.6976232394366199}
-- {id: 2, label: LEG_B, length: 0.046687758250067914, volume: 0.08109538298716762,
-  height: 0.5571205007824725}
-- {id: 3, label: LEG_A, length: 0.03319153454568389, volume: 0.011509458923137981,
-  height: 0.4788732394366197}
-- {id: 4, label: LEG_B, length: 0.15002334207107845, volume: 0.09935176610662787,
-  height: 0.3470824949698189}
-- {id: 5, label: ARM_B, length: 0.1728738998177493, volume: 0.10107157031353353, height: 0.7429577464788732}
-- {id: 6, label: ARM_A, length: 0.17721534766064487, volume: 0.10861225029765842,
-  height: 0.8038525269262636}
-- {id: 7, label: HEAD, length: 0.08854927013818752, volume: 0.11734356396348723, height: 0.9036091549295776}
+- {id: 0, label: LEG_B, length: 0.24997176382514508, volume: 0.24417358692740423,
+  height: 0.3021181716833889}
+- {id: 1, label: LEG_A, length: 0.2264169855842123, volume: 0.2555585320117868, height: 0.4587664587664588}
+- {id: 2, label: BODY, length: 0.06489180715991644, volume: 0.15282614519153495, height: 0.7258974358974358}
+- {id: 3, label: ARM_B, length: 0.058044404626382794, volume: 0.08625770158049827,
+  height: 0.7746153846153847}
+- {id: 4, label: ARM_A, length: 0.16867158035433705, volume: 0.10005357621216181,
+  height: 0.7111405835543766}
+- {id: 5, label: HEAD, length: 0.09444728522955442, volume: 0.1358156978301634, height: 0.8927884615384615}
+- {id: 6, label: UNLABELED, length: 0.030684986777428886, volume: 0.00964371818912403,
+  height: 0.6871794871794872}
+- {id: 7, label: UNLABELED, length: 0.02768382821333132, volume: 0.0029466916688990086,
+  height: 0.6923076923076923}
+- {id: 8, label: LOWARM_A, length: 0.0791873582296916, volume: 0.012724350388427539,
+  height: 0.5824175824175823}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 5]
-- [1, 6]
-- [1, 7]
 - [2, 3]
 - [2, 4]
+- [2, 5]
 - [3, 4]
-- [5, 6]
-- [5, 7]
+- [3, 5]
+- [3, 6]
+- [3, 7]
+- [4, 5]
 - [6, 7]
+- [6, 8]
+- [7, 8]

@@ -1,32 +1,33 @@
 id: syn-3855
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:420
+  name: 01_03:510
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 420
+  frame: 510
 nodes:
-- {id: 0, label: LEG_A, length: 0.21950569743255097, volume: 0.19726354941551538,
-  height: 0.2864894795127352}
-- {id: 1, label: BODY_LEGS, length: 0.11375759367134827, volume: 0.3126992561105207,
-  height: 0.7112044817927171}
-- {id: 2, label: LEG_B, length: 0.20472424895050104, volume: 0.16870350690754515,
-  height: 0.3453024453024454}
-- {id: 3, label: ARM_B, length: 0.16949216672656184, volume: 0.10467587672688629,
-  height: 0.7433673469387756}
-- {id: 4, label: ARM_A, length: 0.2004953018179869, volume: 0.10175345377258235, height: 0.7874458874458874}
-- {id: 5, label: HEAD, length: 0.09202499140105103, volume: 0.11490435706695004, height: 0.9076190476190478}
+- {id: 0, label: LEG_B, length: 0.24655368207433817, volume: 0.25177887246852765,
+  height: 0.31279771355986025}
+- {id: 1, label: LEG_A, length: 0.21831594113292738, volume: 0.24096880131362888,
+  height: 0.3770620581304008}
+- {id: 2, label: LOWBODY, length: 0.0658753453486096, volume: 0.15558292282430214,
+  height: 0.6987788331071914}
+- {id: 3, label: BODY, length: 0.023315048112060872, volume: 0.03667214012041599,
+  height: 0.7835820895522388}
+- {id: 4, label: ARM_A, length: 0.1742159547125946, volume: 0.10714285714285715, height: 0.7123005661348429}
+- {id: 5, label: HEAD, length: 0.09245983827058508, volume: 0.12383689107827038, height: 0.896455223880597}
+- {id: 6, label: ARM_B, length: 0.1792641903488843, volume: 0.08401751505199781, height: 0.7751243781094527}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
 - [3, 5]
-- [4, 5]
+- [3, 6]
+- [5, 6]

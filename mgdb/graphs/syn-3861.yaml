@@ -3,30 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:600
+  name: 01_03:690
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 600
+  frame: 690
 nodes:
-- {id: 0, label: BODY, length: 0.11490260424079868, volume: 0.30942756552353634, height: 0.7166252072968491}
-- {id: 1, label: LEG_A, length: 0.22591523872608646, volume: 0.18046681444777676,
-  height: 0.26606099935107064}
-- {id: 2, label: LEG_B, length: 0.19293919677339394, volume: 0.18646498891641675,
-  height: 0.39895118999596607}
-- {id: 3, label: ARM_A, length: 0.18258659624929702, volume: 0.11292215412700482,
-  height: 0.7672885572139303}
-- {id: 4, label: ARM_B, length: 0.19290746321056346, volume: 0.09114617290389881,
-  height: 0.7558796924468565}
-- {id: 5, label: HEAD, length: 0.09074890079986052, volume: 0.11957230408136654, height: 0.9087064676616913}
+- {id: 0, label: LEG_B, length: 0.23399283719489114, volume: 0.2502968729383824, height: 0.3149717514124294}
+- {id: 1, label: LEG_A, length: 0.2586745657666181, volume: 0.24409552711439503, height: 0.29299697805807373}
+- {id: 2, label: LOWBODY, length: 0.07388096868593802, volume: 0.17680432774772398,
+  height: 0.7375449409347715}
+- {id: 3, label: ARM_B, length: 0.15355412288537246, volume: 0.1055548225359546, height: 0.7022128060263654}
+- {id: 4, label: BODY, length: 0.02165936111101085, volume: 0.03034701147908695, height: 0.8192090395480226}
+- {id: 5, label: ARM_A, length: 0.17906807647677084, volume: 0.07124950521176936,
+  height: 0.6783557373855446}
+- {id: 6, label: HEAD, length: 0.07917006787939841, volume: 0.12165193297268768, height: 0.9112187247780469}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
-- [0, 5]
 - [1, 2]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 5]
 - [4, 5]
+- [4, 6]
+- [5, 6]

@@ -1,26 +1,29 @@
 id: syn-3866
-topology: ARM*2+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:750
+  name: 01_03:840
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 750
+  frame: 840
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.4058790402539872, volume: 0.6880129321064411,
-  height: 0.4890909090909092}
-- {id: 1, label: ARM_A, length: 0.23482722389795888, volume: 0.10047251927381247,
-  height: 0.7507210031347962}
-- {id: 2, label: ARM_B, length: 0.24635072465108823, volume: 0.09848296443670727,
-  height: 0.7581818181818182}
-- {id: 3, label: HEAD, length: 0.11294301119696568, volume: 0.11303158418303903, height: 0.9423030303030304}
+- {id: 0, label: LEG_B, length: 0.23478095576569785, volume: 0.22814070351758792,
+  height: 0.34722838137472295}
+- {id: 1, label: LEG_A, length: 0.2433648935504782, volume: 0.23643216080402008, height: 0.33801652892561984}
+- {id: 2, label: BODY, length: 0.08926813509068583, volume: 0.20238693467336683, height: 0.7850649350649351}
+- {id: 3, label: ARM_B, length: 0.15403859917451931, volume: 0.1056532663316583, height: 0.7374125874125875}
+- {id: 4, label: ARM_A, length: 0.1914283576717016, volume: 0.0922110552763819, height: 0.7057575757575757}
+- {id: 5, label: HEAD, length: 0.08711905874691726, volume: 0.13517587939698492, height: 0.9327272727272728}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 3]
 - [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 4]
+- [3, 5]
+- [4, 5]

@@ -1,32 +1,33 @@
 id: syn-3867
-topology: ARM*2+BODY_LEGS+HEAD+LEG/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:780
+  name: 01_03:870
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 780
+  frame: 870
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.12852649041622444, volume: 0.11316281971303806,
-  height: 0.14529914529914528}
-- {id: 1, label: LEG_A, length: 0.04624071582067071, volume: 0.031690580162195885,
-  height: 0.24999999999999994}
-- {id: 2, label: BODY_LEGS, length: 0.2768323158588461, volume: 0.5372426699937617,
-  height: 0.6651031894934333}
-- {id: 3, label: ARM_A, length: 0.2434497422777818, volume: 0.1040548970679975, height: 0.7653846153846154}
-- {id: 4, label: ARM_B, length: 0.20151365756600484, volume: 0.10043668122270742,
-  height: 0.8010355029585798}
-- {id: 5, label: HEAD, length: 0.10343707806047221, volume: 0.11341235184029945, height: 0.9564102564102563}
+- {id: 0, label: LEG_B, length: 0.2415984305064788, volume: 0.24783969943644335, height: 0.3319490586932447}
+- {id: 1, label: LEG_A, length: 0.23814067369940065, volume: 0.22366938008766438,
+  height: 0.31519274376417233}
+- {id: 2, label: LOWBODY, length: 0.07025721301819551, volume: 0.17144646211646838,
+  height: 0.7635281385281386}
+- {id: 3, label: ARM_B, length: 0.15134931675119456, volume: 0.10381966186599875,
+  height: 0.7383241758241759}
+- {id: 4, label: BODY, length: 0.01441942578493244, volume: 0.016405760801502817,
+  height: 0.8273809523809524}
+- {id: 5, label: HEAD, length: 0.10696008754000193, volume: 0.14364433312460867, height: 0.9216269841269842}
+- {id: 6, label: ARM_A, length: 0.1772748526997962, volume: 0.09317470256731372, height: 0.6916666666666665}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
 - [2, 3]
 - [2, 4]
-- [2, 5]
 - [3, 4]
-- [3, 5]
 - [4, 5]
+- [4, 6]
+- [5, 6]

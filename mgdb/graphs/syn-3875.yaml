@@ -1,41 +1,30 @@
 id: syn-3875
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1020
+  name: 01_03:1110
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1020
+  frame: 1110
 nodes:
-- {id: 0, label: UNLABELED, length: 0.04271300974112872, volume: 0.008636246455271978,
-  height: 0.21693121693121692}
-- {id: 1, label: BODY_LEGS, length: 0.14818112104243786, volume: 0.09074503738076824,
-  height: 0.11555555555555554}
-- {id: 2, label: LEG_B, length: 0.05168270691484133, volume: 0.033900489816963135,
-  height: 0.2962962962962963}
-- {id: 3, label: BODY_LEGS, length: 0.2081058963107385, volume: 0.5091518432585718,
-  height: 0.6597222222222223}
-- {id: 4, label: LEG_A, length: 0.047719466502805216, volume: 0.03248259860788864,
-  height: 0.2962962962962963}
-- {id: 5, label: ARM_A, length: 0.19719792625868007, volume: 0.10531064707398814,
-  height: 0.7283452807646356}
-- {id: 6, label: ARM_B, length: 0.2045333665701506, volume: 0.09796339262696573, height: 0.7379032258064516}
-- {id: 7, label: HEAD, length: 0.09986650665921767, volume: 0.12180974477958238, height: 0.9251089324618738}
+- {id: 0, label: LEG_B, length: 0.2383432152205635, volume: 0.24858682792165113, height: 0.3167604752970607}
+- {id: 1, label: LEG_A, length: 0.2534248134564601, volume: 0.21822006047061918, height: 0.3139462163852408}
+- {id: 2, label: BODY, length: 0.08043989412752585, volume: 0.22321545944524782, height: 0.797275641025641}
+- {id: 3, label: ARM_B, length: 0.16981651058167105, volume: 0.09714736426975154,
+  height: 0.773205128205128}
+- {id: 4, label: ARM_A, length: 0.17480424024922844, volume: 0.09123176022084921,
+  height: 0.7671351084812622}
+- {id: 5, label: HEAD, length: 0.08317132636455093, volume: 0.12159852767188117, height: 0.9370421245421245}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [3, 7]
-- [5, 6]
-- [5, 7]
-- [6, 7]
+- [4, 5]

@@ -1,33 +1,33 @@
 id: syn-3878
-topology: ARM*2+BODY_LEGS+HEAD+LEG/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1110
+  name: 01_03:1200
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1110
+  frame: 1200
 nodes:
-- {id: 0, label: LEG_A, length: 0.06459266118973546, volume: 0.04679178290641644,
-  height: 0.24107142857142852}
-- {id: 1, label: BODY_LEGS, length: 0.2441881537505153, volume: 0.5159776819680446,
-  height: 0.6017316017316018}
-- {id: 2, label: BODY_LEGS, length: 0.12906620844929348, volume: 0.1160284047679432,
-  height: 0.1526785714285714}
-- {id: 3, label: ARM_A, length: 0.22667716271667837, volume: 0.10258686279482629,
-  height: 0.7461734693877553}
-- {id: 4, label: ARM_B, length: 0.22040992631021097, volume: 0.09688054780623892,
-  height: 0.7602040816326533}
-- {id: 5, label: HEAD, length: 0.11506588758356634, volume: 0.12173471975653057, height: 0.9118303571428572}
+- {id: 0, label: LEG_B, length: 0.26137409413985796, volume: 0.2600204237937197, height: 0.3582826747720365}
+- {id: 1, label: LEG_A, length: 0.22276566500122247, volume: 0.22134286443706921,
+  height: 0.4604247104247106}
+- {id: 2, label: BODY, length: 0.07621668459961252, volume: 0.17819760020423797, height: 0.8124999999999999}
+- {id: 3, label: ARM_B, length: 0.14983076708141807, volume: 0.11143732448302274,
+  height: 0.7924107142857142}
+- {id: 4, label: UNLABELED, length: 0.014609806810000365, volume: 0.00791422006637733,
+  height: 0.9047619047619049}
+- {id: 5, label: ARM_A, length: 0.19422523594322286, volume: 0.09229001787081952,
+  height: 0.8080357142857143}
+- {id: 6, label: HEAD, length: 0.0809777464246658, volume: 0.12879754914475364, height: 0.9630952380952383}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 5]
 - [4, 5]
+- [4, 6]
+- [5, 6]

@@ -3,29 +3,31 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1200
+  name: 01_03:1290
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1200
+  frame: 1290
 nodes:
-- {id: 0, label: LEG_B, length: 0.24204781113712842, volume: 0.19551444500760265,
-  height: 0.3016178736517719}
-- {id: 1, label: BODY, length: 0.10786931032744387, volume: 0.287886467308667, height: 0.7916251246261216}
-- {id: 2, label: LEG_A, length: 0.20961492755551556, volume: 0.18449062341611758,
-  height: 0.42721834496510463}
-- {id: 3, label: ARM_A, length: 0.1827270066459911, volume: 0.10935124176381146, height: 0.8363530099357104}
-- {id: 4, label: ARM_B, length: 0.17038959074435253, volume: 0.10339584389254941,
-  height: 0.8262711864406781}
-- {id: 5, label: HEAD, length: 0.08735135358956848, volume: 0.1193613786112519, height: 0.9766949152542372}
+- {id: 0, label: LEG_A, length: 0.2743803161937084, volume: 0.27343855389181165, height: 0.3479284369114878}
+- {id: 1, label: LEG_B, length: 0.21763825393502773, volume: 0.2161068393363011, height: 0.4615505335844319}
+- {id: 2, label: LOWBODY, length: 0.06719144965549152, volume: 0.14326183731282882,
+  height: 0.7988700564971751}
+- {id: 3, label: ARM_B, length: 0.15874181584509003, volume: 0.10791852151625524,
+  height: 0.7992177314211211}
+- {id: 4, label: BODY, length: 0.02281070138520965, volume: 0.034264130581411034,
+  height: 0.8771186440677968}
+- {id: 5, label: HEAD, length: 0.08496574727843603, volume: 0.13489815189531904, height: 0.9649717514124291}
+- {id: 6, label: ARM_A, length: 0.17427171570703667, volume: 0.09011196546607311,
+  height: 0.8681732580037668}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 5]
 - [4, 5]
+- [4, 6]
+- [5, 6]

@@ -3,23 +3,25 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1230
+  name: 01_03:1320
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1230
+  frame: 1320
 nodes:
-- {id: 0, label: LEG_B, length: 0.26413388471469007, volume: 0.21719801854439222,
-  height: 0.31388253241800146}
-- {id: 1, label: LEG_A, length: 0.1914716512225817, volume: 0.19408103645370253, height: 0.46823956442831216}
-- {id: 2, label: LOWBODY, length: 0.1063695773333297, volume: 0.2659723104280452,
-  height: 0.826625386996904}
-- {id: 3, label: BODY, length: 0.01483468683931629, volume: 0.01143147466023117, height: 0.9415204678362575}
-- {id: 4, label: ARM_A, length: 0.1845683886839965, volume: 0.10148609170583005, height: 0.8644888082274652}
-- {id: 5, label: ARM_B, length: 0.15789623039730338, volume: 0.09704051822685127,
-  height: 0.8070175438596493}
-- {id: 6, label: HEAD, length: 0.08072558080878246, volume: 0.11279054998094754, height: 0.9894736842105263}
+- {id: 0, label: LEG_A, length: 0.2717412988820664, volume: 0.24854293485299833, height: 0.33345615327929246}
+- {id: 1, label: LEG_B, length: 0.19507458805998615, volume: 0.21305530371713507,
+  height: 0.48392752776154285}
+- {id: 2, label: LOWBODY, length: 0.07606262204226849, volume: 0.17743815567931615,
+  height: 0.7781201848998459}
+- {id: 3, label: BODY, length: 0.01709468420859668, volume: 0.014376376117083279,
+  height: 0.864406779661017}
+- {id: 4, label: ARM_A, length: 0.18691510401281677, volume: 0.11591762725035618,
+  height: 0.7627118644067797}
+- {id: 5, label: ARM_B, length: 0.14900868566348147, volume: 0.08988472995725942,
+  height: 0.797316384180791}
+- {id: 6, label: HEAD, length: 0.10410301713078414, volume: 0.14078487242585155, height: 0.9551345962113656}
 edges:
 - [0, 1]
 - [0, 2]

@@ -3,32 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1290
+  name: 01_03:1380
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1290
+  frame: 1380
 nodes:
-- {id: 0, label: BODY, length: 0.10579619526086052, volume: 0.29147165886635473, height: 0.7750455373406193}
-- {id: 1, label: LEG_A, length: 0.22715073656381488, volume: 0.18980759230369215,
-  height: 0.290983606557377}
-- {id: 2, label: LEG_B, length: 0.19645845053461428, volume: 0.18031721268850756,
-  height: 0.4389799635701276}
-- {id: 3, label: ARM_B, length: 0.19625678389586548, volume: 0.10543421736869475,
-  height: 0.82903981264637}
-- {id: 4, label: UNLABELED, length: 0.015027313620659148, volume: 0.008190327613104526,
-  height: 0.901639344262295}
-- {id: 5, label: ARM_A, length: 0.18799884193120597, volume: 0.10179407176287053,
-  height: 0.8946845504222553}
-- {id: 6, label: HEAD, length: 0.07131167819297979, volume: 0.12298491939677589, height: 0.9800936768149884}
+- {id: 0, label: LEG_B, length: 0.2552005236156987, volume: 0.26243797773903715, height: 0.34999999999999987}
+- {id: 1, label: LEG_A, length: 0.2322376597176331, volume: 0.2455411023199678, height: 0.4767543859649123}
+- {id: 2, label: LOWBODY, length: 0.062432816863773305, volume: 0.15435161593133967,
+  height: 0.775}
+- {id: 3, label: BODY, length: 0.015919963684915668, volume: 0.015421751374547404,
+  height: 0.8666666666666667}
+- {id: 4, label: ARM_A, length: 0.1805698822253793, volume: 0.10392919404586293, height: 0.8023809523809524}
+- {id: 5, label: ARM_B, length: 0.16632424843226282, volume: 0.0960171650797908, height: 0.862962962962963}
+- {id: 6, label: HEAD, length: 0.08731490546033713, volume: 0.12230119350945419, height: 0.9611111111111108}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [4, 5]
-- [4, 6]
+- [3, 5]
+- [3, 6]
 - [5, 6]

@@ -1,38 +1,33 @@
 id: syn-3885
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1320
+  name: 01_03:1410
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1320
+  frame: 1410
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.1328926753686402, volume: 0.3512444160816847,
-  height: 0.7197501951600315}
-- {id: 1, label: LEG_A, length: 0.11954033093175784, volume: 0.10925335035098914,
-  height: 0.3934426229508197}
-- {id: 2, label: LEG_A, length: 0.19690687483002658, volume: 0.15698787492022973,
-  height: 0.3833950290851401}
-- {id: 3, label: LEG_B, length: 0.10373618144759846, volume: 0.03905552010210594,
-  height: 0.09562841530054647}
-- {id: 4, label: BODY, length: 0.016500863577087344, volume: 0.02463305679642629,
-  height: 0.8852459016393441}
-- {id: 5, label: ARM_A, length: 0.17950404998651193, volume: 0.10963624760689215,
-  height: 0.7923497267759562}
-- {id: 6, label: ARM_B, length: 0.1641427838783232, volume: 0.08972559029993617, height: 0.8247162673392182}
-- {id: 7, label: HEAD, length: 0.08677623998005446, volume: 0.1194639438417358, height: 0.9600409836065573}
+- {id: 0, label: LEG_B, length: 0.24773684785316796, volume: 0.26236152391245604,
+  height: 0.3248847926267281}
+- {id: 1, label: LEG_A, length: 0.2526148883848559, volume: 0.2561469873007295, height: 0.3823760818253344}
+- {id: 2, label: LOWBODY, length: 0.04826970648726712, volume: 0.11821129424479869,
+  height: 0.7506720430107526}
+- {id: 3, label: BODY, length: 0.038576352229160796, volume: 0.05768711159146176,
+  height: 0.8611111111111113}
+- {id: 4, label: ARM_A, length: 0.17580990069378122, volume: 0.11780599837881651,
+  height: 0.7761847869374751}
+- {id: 5, label: ARM_B, length: 0.164533575934673, volume: 0.07295325587679005, height: 0.8103448275862069}
+- {id: 6, label: HEAD, length: 0.07245872841709404, volume: 0.11483382869494729, height: 0.956575682382134}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
 - [1, 2]
-- [1, 3]
 - [2, 3]
-- [4, 5]
-- [4, 6]
-- [4, 7]
-- [6, 7]
+- [2, 4]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [5, 6]

@@ -1,33 +1,34 @@
 id: syn-3886
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1350
+  name: 01_03:1440
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1350
+  frame: 1440
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.11070170795231102, volume: 0.31084337349397595,
-  height: 0.7619474313022699}
-- {id: 1, label: LEG_B, length: 0.19965253409576525, volume: 0.16465863453815263,
-  height: 0.3065894678797904}
-- {id: 2, label: LEG_A, length: 0.21186361832321718, volume: 0.1741633199464525, height: 0.3283929090380702}
-- {id: 3, label: BODY, length: 0.025729872983538113, volume: 0.04176706827309237,
-  height: 0.8978494623655914}
-- {id: 4, label: ARM_A, length: 0.19176045021533203, volume: 0.10562248995983937,
-  height: 0.788241415192508}
-- {id: 5, label: ARM_B, length: 0.1807854449349143, volume: 0.08366800535475236, height: 0.8503584229390678}
-- {id: 6, label: HEAD, length: 0.07950637149492196, volume: 0.11927710843373496, height: 0.9800307219662059}
+- {id: 0, label: LEG_B, length: 0.23740817015302668, volume: 0.2299845041322314, height: 0.28903654485049846}
+- {id: 1, label: LEG_A, length: 0.26049778792589484, volume: 0.22675619834710745,
+  height: 0.27954545454545454}
+- {id: 2, label: LOWBODY, length: 0.042699755067071306, volume: 0.09452479338842974,
+  height: 0.6357142857142857}
+- {id: 3, label: ARM_B, length: 0.10733469291440614, volume: 0.08613119834710743,
+  height: 0.6563025210084034}
+- {id: 4, label: BODY, length: 0.05987714142699614, volume: 0.09142561983471073, height: 0.7428571428571428}
+- {id: 5, label: HEAD_UPARM, length: 0.09978984387804322, volume: 0.17858987603305784,
+  height: 0.9000000000000002}
+- {id: 6, label: ARM_A, length: 0.19239260863456167, volume: 0.09258780991735537,
+  height: 0.7372448979591838}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 5]
-- [3, 6]
+- [4, 5]
+- [4, 6]
 - [5, 6]

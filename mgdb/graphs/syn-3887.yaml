@@ -1,34 +1,32 @@
 id: syn-3887
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1380
+  name: 01_03:1470
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1380
+  frame: 1470
 nodes:
-- {id: 0, label: LEG_B, length: 0.24047605524250235, volume: 0.22117587172308475,
-  height: 0.29744651483781914}
-- {id: 1, label: LOWBODY, length: 0.08527815516587152, volume: 0.2360651565283787,
-  height: 0.7619047619047619}
-- {id: 2, label: LEG_A, length: 0.2155590462031844, volume: 0.19928735047085772, height: 0.44403744403744405}
-- {id: 3, label: BODY, length: 0.025987172456637505, volume: 0.039195724102825145,
-  height: 0.8952380952380952}
-- {id: 4, label: ARM_A, length: 0.17683235975582126, volume: 0.11504199541868158,
-  height: 0.8291005291005292}
-- {id: 5, label: ARM_B, length: 0.18913472273760185, volume: 0.08348180198523797,
-  height: 0.8859126984126984}
-- {id: 6, label: HEAD, length: 0.06673248843838098, volume: 0.10575209977093407, height: 0.9743589743589743}
+- {id: 0, label: ARM_B, length: 0.10221180013497486, volume: 0.0787958115183246, height: 0.6829954954954954}
+- {id: 1, label: LEG_B, length: 0.2584256487135719, volume: 0.2511780104712042, height: 0.2925969447708578}
+- {id: 2, label: LOWBODY, length: 0.04979017585745201, volume: 0.10026178010471203,
+  height: 0.6496496496496496}
+- {id: 3, label: LEG_A, length: 0.2629410630606039, volume: 0.24031413612565444, height: 0.27899774774774777}
+- {id: 4, label: BODY, length: 0.03015337585844703, volume: 0.0362565445026178, height: 0.7423423423423423}
+- {id: 5, label: HEAD_UPARMS_BODY, length: 0.11690422413220028, volume: 0.19201570680628272,
+  height: 0.8851351351351352}
+- {id: 6, label: ARM_A, length: 0.17957371224274998, volume: 0.10117801047120419,
+  height: 0.7147147147147148}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 3]
-- [1, 4]
-- [3, 4]
-- [3, 5]
-- [3, 6]
+- [2, 3]
+- [2, 4]
+- [4, 5]
+- [4, 6]
 - [5, 6]

@@ -1,32 +1,39 @@
 id: syn-3891
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_UPARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1500
+  name: 01_03:1590
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1500
+  frame: 1590
 nodes:
-- {id: 0, label: LEG_B, length: 0.22707306931788737, volume: 0.15616613418530353,
-  height: 0.22966507177033488}
-- {id: 1, label: ARM_B, length: 0.1407959901142118, volume: 0.10594249201277955, height: 0.7331478045763758}
-- {id: 2, label: BODY_LEGS, length: 0.15298448917626845, volume: 0.32715654952076684,
-  height: 0.624155844155844}
-- {id: 3, label: HEAD_UPARM, length: 0.11043881655201797, volume: 0.15961661341853037,
-  height: 0.9127435064935064}
-- {id: 4, label: LEG_A, length: 0.23529476703980468, volume: 0.15105431309904155,
-  height: 0.21655844155844156}
-- {id: 5, label: ARM_A, length: 0.1334128677998098, volume: 0.1000638977635783, height: 0.6691558441558443}
+- {id: 0, label: ARM_B, length: 0.18184925858344902, volume: 0.10737652341244387,
+  height: 0.6790540540540542}
+- {id: 1, label: LEG_A, length: 0.2408228468895228, volume: 0.2347658755612572, height: 0.2663288288288289}
+- {id: 2, label: BODY_UPARM, length: 0.08918223636938032, volume: 0.1816549069916613,
+  height: 0.722972972972973}
+- {id: 3, label: HEAD_UPARM, length: 0.08378636433674388, volume: 0.1296985246953175,
+  height: 0.9121621621621623}
+- {id: 4, label: BODY, length: 0.019096304144835992, volume: 0.019756254008980116,
+  height: 0.6013513513513513}
+- {id: 5, label: LEG_A, length: 0.07133567469248502, volume: 0.10968569595894805,
+  height: 0.5191441441441442}
+- {id: 6, label: ARM_A, length: 0.13691348892078242, volume: 0.0976266837716485, height: 0.585995085995086}
+- {id: 7, label: LEG_B, length: 0.17701382606280047, volume: 0.11943553559974343,
+  height: 0.2775096525096525}
 edges:
 - [0, 2]
-- [0, 4]
-- [1, 2]
-- [1, 3]
+- [0, 3]
+- [1, 4]
 - [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [2, 6]
+- [4, 5]
+- [4, 6]
+- [5, 6]
+- [5, 7]
+- [6, 7]

@@ -1,31 +1,28 @@
 id: syn-3896
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1650
+  name: 01_03:1740
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1650
+  frame: 1740
 nodes:
-- {id: 0, label: ARM_B, length: 0.17766235814520903, volume: 0.1008668242710796, height: 0.7014423076923078}
-- {id: 1, label: LEG_B, length: 0.1819734942762871, volume: 0.13028631468347782, height: 0.2435344827586207}
-- {id: 2, label: BODY_LEGS, length: 0.16923364436690358, volume: 0.4084581034935645,
-  height: 0.5937499999999999}
-- {id: 3, label: LEG_A, length: 0.21968614828592892, volume: 0.1321250328342527, height: 0.18986486486486487}
-- {id: 4, label: BODY, length: 0.015067333900480106, volume: 0.0169424743892829, height: 0.7875}
-- {id: 5, label: HEAD, length: 0.08852527122986655, volume: 0.11111111111111112, height: 0.8999999999999999}
-- {id: 6, label: ARM_A, length: 0.14785174979532476, volume: 0.10021013921723142,
-  height: 0.6999999999999998}
+- {id: 0, label: LEG_B, length: 0.2424007631120296, volume: 0.2514564422165018, height: 0.2457719585379159}
+- {id: 1, label: LEG_A, length: 0.229095332028814, volume: 0.23628234656550604, height: 0.27392120075046905}
+- {id: 2, label: BODY, length: 0.09110982991350186, volume: 0.2140631350765479, height: 0.6293363499245852}
+- {id: 3, label: HEAD, length: 0.10111351976133466, volume: 0.11746375829833355, height: 0.8641826923076923}
+- {id: 4, label: ARM_A, length: 0.17344489022922824, volume: 0.0926703698685815, height: 0.8577872744539411}
+- {id: 5, label: ARM_B, length: 0.16283566495509166, volume: 0.0880639479745292, height: 0.8541025641025641}
 edges:
-- [0, 4]
-- [0, 5]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [2, 3]
 - [2, 4]
-- [2, 6]
+- [2, 5]
+- [3, 4]
+- [3, 5]
 - [4, 5]
-- [4, 6]

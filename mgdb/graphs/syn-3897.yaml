@@ -1,44 +1,31 @@
 id: syn-3897
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1680
+  name: 01_03:1770
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1680
+  frame: 1770
 nodes:
-- {id: 0, label: ARM_B, length: 0.16689264593402564, volume: 0.09440104166666667,
-  height: 0.8334920634920636}
-- {id: 1, label: BODY_LEGS, length: 0.22451180197520285, volume: 0.13932291666666669,
-  height: 0.12581196581196577}
-- {id: 2, label: LEG_A, length: 0.046997402743874, volume: 0.016276041666666668, height: 0.25333333333333335}
-- {id: 3, label: BODY_LEGS, length: 0.18465132727646064, volume: 0.4975260416666667,
-  height: 0.5399999999999999}
-- {id: 4, label: HEAD, length: 0.08253138854260321, volume: 0.12005208333333334, height: 0.8991666666666666}
-- {id: 5, label: ARM_A, length: 0.19158856402112576, volume: 0.08736979166666667,
-  height: 0.8691666666666666}
-- {id: 6, label: LEG_B, length: 0.055114735541095215, volume: 0.041796875000000004,
-  height: 0.264}
-- {id: 7, label: UNLABELED, length: 0.024906823574754693, volume: 0.0018229166666666667,
-  height: 0.8595555555555556}
-- {id: 8, label: UNLABELED, length: 0.02280531039085817, volume: 0.0014322916666666666,
-  height: 0.8811111111111108}
+- {id: 0, label: LEG_B, length: 0.24765792948813106, volume: 0.24534962661235574,
+  height: 0.24454618906544562}
+- {id: 1, label: LEG_A, length: 0.2378283056244979, volume: 0.2287847929395791, height: 0.2545710267229254}
+- {id: 2, label: BODY, length: 0.08764175439461368, volume: 0.20773930753564157, height: 0.6273734177215189}
+- {id: 3, label: ARM_A, length: 0.16976579678552975, volume: 0.09517990495587238,
+  height: 0.8566907775768535}
+- {id: 4, label: ARM_B, length: 0.17092362507946407, volume: 0.09355057705363205,
+  height: 0.8514767932489451}
+- {id: 5, label: HEAD, length: 0.08618258862776339, volume: 0.12939579090291922, height: 0.847356664184661}
 edges:
-- [0, 3]
-- [0, 4]
-- [0, 5]
-- [0, 7]
-- [0, 8]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 6]
 - [2, 3]
-- [2, 6]
+- [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
 - [4, 5]
-- [7, 8]

@@ -1,38 +1,33 @@
 id: syn-3900
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1770
+  name: 01_03:1860
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1770
+  frame: 1860
 nodes:
-- {id: 0, label: LEG_B, length: 0.13953543259607382, volume: 0.0814419225634179, height: 0.15730337078651682}
-- {id: 1, label: LEG_A, length: 0.18366202183589878, volume: 0.09759679572763685,
-  height: 0.13412921348314608}
-- {id: 2, label: LEG_A, length: 0.028674883802176573, volume: 0.01335113484646195,
-  height: 0.014981273408239699}
-- {id: 3, label: BODY_LEGS, length: 0.1859117812187974, volume: 0.4762349799732978,
-  height: 0.49438202247191}
-- {id: 4, label: BODY, length: 0.018543958225708358, volume: 0.025367156208277706,
-  height: 0.7022471910112359}
-- {id: 5, label: ARM_B, length: 0.20275270649195504, volume: 0.09826435246995995,
-  height: 0.8324237560192616}
-- {id: 6, label: HEAD, length: 0.0770648923269417, volume: 0.11655540720961283, height: 0.7977528089887641}
-- {id: 7, label: ARM_A, length: 0.16385432350244833, volume: 0.09118825100133512,
-  height: 0.8124757845796202}
+- {id: 0, label: ARM_B, length: 0.17000260272815504, volume: 0.08972621306587152,
+  height: 0.8270769817073171}
+- {id: 1, label: HEAD, length: 0.11780991614357574, volume: 0.12523719165085387, height: 0.8168312040263258}
+- {id: 2, label: ARM_A, length: 0.15669700903193, volume: 0.0920303605313093, height: 0.7925014518002323}
+- {id: 3, label: BODY, length: 0.07984460744876559, volume: 0.20235836269991866, height: 0.580221036585366}
+- {id: 4, label: UNLABELED, length: 0.0332029351959731, volume: 0.0032529140688533475,
+  height: 0.9762872628726288}
+- {id: 5, label: LEG_B, length: 0.2061699298039358, volume: 0.24207102195716995, height: 0.25609756097560976}
+- {id: 6, label: LEG_A, length: 0.23627299964766474, volume: 0.2453239360260233, height: 0.2478729438457175}
 edges:
 - [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
 - [1, 3]
-- [3, 4]
+- [1, 4]
+- [2, 3]
+- [2, 4]
 - [3, 5]
-- [4, 5]
-- [4, 6]
-- [4, 7]
-- [6, 7]
+- [3, 6]
+- [5, 6]

@@ -1,38 +1,35 @@
 id: syn-3901
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1800
+  name: 01_03:1890
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1800
+  frame: 1890
 nodes:
-- {id: 0, label: LEG_A, length: 0.2136937717315979, volume: 0.13531440700451047, height: 0.14969879518072288}
-- {id: 1, label: LEG_B, length: 0.15979867990949334, volume: 0.10798620323693288,
-  height: 0.1927710843373494}
-- {id: 2, label: LEG_A, length: 0.020759872832987213, volume: 0.010480233483682674,
-  height: 0.00240963855421687}
-- {id: 3, label: BODY_LEGS, length: 0.1718507176791003, volume: 0.4357919872645264,
-  height: 0.5542168674698795}
-- {id: 4, label: ARM_B, length: 0.16096534768533027, volume: 0.08835234810294508,
-  height: 0.8570281124497992}
-- {id: 5, label: BODY, length: 0.01216085195242315, volume: 0.012204828867073494,
-  height: 0.746987951807229}
-- {id: 6, label: HEAD, length: 0.08325398553565586, volume: 0.11315998938710534, height: 0.8493975903614458}
-- {id: 7, label: ARM_A, length: 0.17751677267341207, volume: 0.09671000265322367,
-  height: 0.846762048192771}
+- {id: 0, label: HEAD, length: 0.12490021541214014, volume: 0.13770844540075308, height: 0.8056818181818182}
+- {id: 1, label: ARM_B, length: 0.1434793402100302, volume: 0.0864712210866057, height: 0.7875}
+- {id: 2, label: UNLABELED, length: 0.030943805226374296, volume: 0.004168908015061861,
+  height: 0.9687499999999999}
+- {id: 3, label: ARM_A, length: 0.15695402280218837, volume: 0.10247444862829477,
+  height: 0.7875000000000001}
+- {id: 4, label: BODY, length: 0.08219002865980203, volume: 0.1888111888111888, height: 0.5633333333333334}
+- {id: 5, label: LEG_B, length: 0.23183543694924874, volume: 0.23386229155459923,
+  height: 0.23295454545454536}
+- {id: 6, label: LEG_A, length: 0.22969715074021618, volume: 0.24650349650349648,
+  height: 0.23181818181818173}
 edges:
 - [0, 1]
 - [0, 2]
 - [0, 3]
-- [1, 2]
+- [0, 4]
 - [1, 3]
-- [3, 5]
-- [3, 7]
+- [1, 4]
+- [2, 3]
+- [3, 4]
 - [4, 5]
 - [4, 6]
 - [5, 6]
-- [5, 7]

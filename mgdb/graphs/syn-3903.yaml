@@ -1,33 +1,31 @@
 id: syn-3903
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1860
+  name: 01_03:1980
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1860
+  frame: 1980
 nodes:
-- {id: 0, label: ARM_B, length: 0.16474224681446928, volume: 0.0880192333377855, height: 0.8490740740740741}
-- {id: 1, label: HEAD, length: 0.09233468526609048, volume: 0.11526646186723656, height: 0.8062499999999999}
-- {id: 2, label: BODY, length: 0.014617420006938438, volume: 0.01375717911045813,
-  height: 0.7}
-- {id: 3, label: BODY_LEGS, length: 0.15455480467391153, volume: 0.37919059703486047,
-  height: 0.5375000000000001}
-- {id: 4, label: ARM_A, length: 0.18898176608239475, volume: 0.10351275544276746,
-  height: 0.8370689655172413}
-- {id: 5, label: LEG_B, length: 0.19374530890543665, volume: 0.1503940162949112, height: 0.19374999999999998}
-- {id: 6, label: LEG_A, length: 0.19102376825075898, volume: 0.14985975691198078,
-  height: 0.19999999999999998}
+- {id: 0, label: ARM_A, length: 0.16118646100160888, volume: 0.08376534788540245,
+  height: 0.8314132104454683}
+- {id: 1, label: BODY, length: 0.01505414525080338, volume: 0.014733969986357436,
+  height: 0.6772486772486773}
+- {id: 2, label: HEAD_UPARM, length: 0.2844628097518332, volume: 0.2268758526603001,
+  height: 0.7975363756613757}
+- {id: 3, label: LOWBODY, length: 0.07560029923654954, volume: 0.18485675306957708,
+  height: 0.5719576719576721}
+- {id: 4, label: LEG_B, length: 0.22595445633575026, volume: 0.238881309686221, height: 0.24489795918367338}
+- {id: 5, label: LEG_A, length: 0.23774182842345457, volume: 0.2508867667121419, height: 0.24920634920634913}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
+- [1, 3]
 - [2, 3]
-- [2, 4]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [5, 6]
+- [4, 5]

@@ -1,32 +1,33 @@
 id: syn-3909
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2040
+  name: 01_03:2160
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2040
+  frame: 2160
 nodes:
-- {id: 0, label: ARM_B, length: 0.19996186853136694, volume: 0.10524923971968797,
-  height: 0.8326947637292464}
-- {id: 1, label: BODY_LEGS, length: 0.18150677118866984, volume: 0.494777204812905,
-  height: 0.4885057471264368}
-- {id: 2, label: BODY, length: 0.013921550737244335, volume: 0.012561152981621053,
-  height: 0.7011494252873564}
-- {id: 3, label: LEG_B, length: 0.1541988736921123, volume: 0.09096919211952931, height: 0.12921125644074513}
-- {id: 4, label: LEG_A, length: 0.16251001890103683, volume: 0.0893825201639561, height: 0.12881490289338088}
-- {id: 5, label: HEAD, length: 0.0967886230885608, volume: 0.1234959672087796, height: 0.810344827586207}
-- {id: 6, label: ARM_A, length: 0.1911122938610088, volume: 0.08356472299352109, height: 0.8377281947261664}
+- {id: 0, label: LEG_A, length: 0.24887281627140895, volume: 0.26193424129866555,
+  height: 0.23464798477771998}
+- {id: 1, label: LEG_B, length: 0.23979187396179544, volume: 0.23111844820470492,
+  height: 0.24054436196535864}
+- {id: 2, label: LOWBODY, length: 0.08107395464244639, volume: 0.21227128903563078,
+  height: 0.6097560975609756}
+- {id: 3, label: ARM_A, length: 0.1512423213840044, volume: 0.07648920071536662, height: 0.8282926829268293}
+- {id: 4, label: BODY, length: 0.016117890090164178, volume: 0.017196313110469118,
+  height: 0.7181571815718157}
+- {id: 5, label: HEAD, length: 0.07826034264123134, volume: 0.11060668592653736, height: 0.823170731707317}
+- {id: 6, label: ARM_B, length: 0.1846408010089493, volume: 0.09038382170862568, height: 0.832840601133284}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 5]
+- [2, 4]
 - [2, 6]
 - [3, 4]
-- [5, 6]
+- [3, 5]
+- [4, 5]
+- [4, 6]

@@ -1,34 +1,28 @@
 id: syn-3913
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2160
+  name: 01_03:2280
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2160
+  frame: 2280
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.2002021482071218, volume: 0.49484398017945624,
-  height: 0.5055859553123575}
-- {id: 1, label: ARM_A, length: 0.20398228651373246, volume: 0.10499531270925402,
-  height: 0.8385772913816689}
-- {id: 2, label: BODY, length: 0.0236335964057468, volume: 0.03066827373777956, height: 0.7151162790697675}
-- {id: 3, label: HEAD, length: 0.08285766878062337, volume: 0.11691442346323824, height: 0.8197674418604651}
-- {id: 4, label: LEG_A, length: 0.16534058690629067, volume: 0.08932636935851077,
-  height: 0.1325331332833208}
-- {id: 5, label: LEG_B, length: 0.16213594771654205, volume: 0.09280835676978705,
-  height: 0.14167334937182574}
-- {id: 6, label: ARM_B, length: 0.16184776546994287, volume: 0.07044328378197401,
-  height: 0.8367786391042207}
+- {id: 0, label: ARM_A, length: 0.18279512822437538, volume: 0.07997302764666217,
+  height: 0.7488}
+- {id: 1, label: BODY_ARM, length: 0.11389563986370173, volume: 0.2768712070128118,
+  height: 0.6995061728395062}
+- {id: 2, label: HEAD_UPARM, length: 0.10110036064186485, volume: 0.15751854349291974,
+  height: 0.9066666666666666}
+- {id: 3, label: LEG_A, length: 0.30833516165366426, volume: 0.25151719487525287,
+  height: 0.2693144208037823}
+- {id: 4, label: LEG_B, length: 0.2938737096163938, volume: 0.23412002697235335, height: 0.30137566137566135}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
 - [1, 2]
-- [2, 3]
-- [2, 6]
-- [3, 6]
-- [4, 5]
+- [1, 3]
+- [1, 4]
+- [3, 4]

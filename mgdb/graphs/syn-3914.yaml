@@ -1,33 +1,34 @@
 id: syn-3914
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2190
+  name: 01_03:2310
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2190
+  frame: 2310
 nodes:
-- {id: 0, label: LEG_A, length: 0.19827997586752727, volume: 0.13883062401678029,
-  height: 0.18534080298786185}
-- {id: 1, label: ARM_A, length: 0.15512955098021952, volume: 0.07773990561090718,
-  height: 0.8073192239858907}
-- {id: 2, label: BODY_LEGS, length: 0.18131599063441248, volume: 0.4326166754063975,
-  height: 0.5652116402116403}
-- {id: 3, label: BODY, length: 0.021852526542953426, volume: 0.0183534347142108, height: 0.755952380952381}
-- {id: 4, label: HEAD, length: 0.07834095489946641, volume: 0.10461457787100158, height: 0.8494897959183672}
-- {id: 5, label: LEG_B, length: 0.19409708143322105, volume: 0.1259832197168327, height: 0.17160017160017166}
-- {id: 6, label: ARM_B, length: 0.17098391964219983, volume: 0.10186156266386996,
-  height: 0.8571428571428571}
+- {id: 0, label: ARM_A, length: 0.11322286778240784, volume: 0.07209908735332464,
+  height: 0.6180555555555556}
+- {id: 1, label: LOWBODY, length: 0.0744997817433948, volume: 0.14589308996088657,
+  height: 0.6666666666666666}
+- {id: 2, label: BODY, length: 0.024613055678102378, volume: 0.031942633637548894,
+  height: 0.7708333333333333}
+- {id: 3, label: HEAD_UPARM, length: 0.09865632354973897, volume: 0.16910039113428943,
+  height: 0.8958333333333334}
+- {id: 4, label: ARM_B, length: 0.14487138165877841, volume: 0.11486310299869622,
+  height: 0.6944444444444444}
+- {id: 5, label: LEG_A, length: 0.2725248086655471, volume: 0.22816166883963493, height: 0.2787037037037036}
+- {id: 6, label: LEG_B, length: 0.2716117809220306, volume: 0.2379400260756193, height: 0.28179012345679016}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 5]
-- [1, 3]
-- [1, 4]
+- [1, 2]
+- [1, 5]
+- [1, 6]
 - [2, 3]
-- [2, 5]
-- [2, 6]
+- [2, 4]
 - [3, 4]
-- [3, 6]
+- [5, 6]

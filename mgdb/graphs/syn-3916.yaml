@@ -1,32 +1,34 @@
 id: syn-3916
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2250
+  name: 01_03:2370
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2250
+  frame: 2370
 nodes:
-- {id: 0, label: ARM_A, length: 0.19390583209493784, volume: 0.11667971808927173,
-  height: 0.7794871794871792}
-- {id: 1, label: LEG_A, length: 0.22138416181702883, volume: 0.1403027930044375, height: 0.1799145299145299}
-- {id: 2, label: BODY_LEGS, length: 0.16142465514020177, volume: 0.39350039154267813,
-  height: 0.6086691086691087}
-- {id: 3, label: BODY, length: 0.02725312727421341, volume: 0.0274079874706343, height: 0.8085470085470086}
-- {id: 4, label: HEAD, length: 0.08603438198975533, volume: 0.11485251892456277, height: 0.9224194608809992}
-- {id: 5, label: LEG_B, length: 0.19814274063358514, volume: 0.13925867919603238,
-  height: 0.21924371924371927}
-- {id: 6, label: ARM_B, length: 0.11185510105027768, volume: 0.0679979117723832, height: 0.7430869783810959}
+- {id: 0, label: LEG_A, length: 0.25290283690027254, volume: 0.22232423924449107,
+  height: 0.2703801362337947}
+- {id: 1, label: ARM_A, length: 0.11621416943425934, volume: 0.08971668415529906,
+  height: 0.6470588235294117}
+- {id: 2, label: BODY, length: 0.04138045382179875, volume: 0.09575026232948583, height: 0.5933075933075933}
+- {id: 3, label: BODY_UPARM, length: 0.08788068611284504, volume: 0.1483473242392445,
+  height: 0.722972972972973}
+- {id: 4, label: LEG_B, length: 0.2337080576919153, volume: 0.2195697796432319, height: 0.28389928389928387}
+- {id: 5, label: HEAD_UPARM, length: 0.08810766311448105, volume: 0.13050891920251836,
+  height: 0.9054054054054054}
+- {id: 6, label: ARM_B, length: 0.17980613292442812, volume: 0.09378279118572928,
+  height: 0.7347347347347347}
 edges:
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 5]
+- [1, 3]
 - [2, 3]
-- [2, 5]
-- [3, 4]
+- [2, 4]
+- [3, 5]
 - [3, 6]
-- [4, 6]
+- [5, 6]

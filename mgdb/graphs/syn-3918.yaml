@@ -3,30 +3,34 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2310
+  name: 01_03:2430
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2310
+  frame: 2430
 nodes:
-- {id: 0, label: ARM_A, length: 0.13651035522996255, volume: 0.09674081738230728,
-  height: 0.6933333333333334}
-- {id: 1, label: HEAD, length: 0.07973419007999048, volume: 0.14226590791515778, height: 0.92}
-- {id: 2, label: BODY, length: 0.03724991851855642, volume: 0.03272115882048628, height: 0.8059259259259259}
-- {id: 3, label: LOWBODY, length: 0.10490118470467982, volume: 0.2637092602172788,
-  height: 0.6404678362573099}
-- {id: 4, label: LEG_A, length: 0.24526661881138917, volume: 0.1800310398344542, height: 0.23636363636363633}
-- {id: 5, label: ARM_B, length: 0.14023421748745674, volume: 0.10230212105535437,
-  height: 0.7177777777777777}
-- {id: 6, label: LEG_B, length: 0.25610351516796487, volume: 0.1822296947749612, height: 0.25079365079365085}
+- {id: 0, label: LEG_A, length: 0.22293898261580153, volume: 0.2540279269602578, height: 0.2936147186147185}
+- {id: 1, label: LEG_B, length: 0.2168241425948459, volume: 0.2289205155746509, height: 0.3487773487773488}
+- {id: 2, label: LOWBODY, length: 0.09919346588218378, volume: 0.22556390977443608,
+  height: 0.7284313725490198}
+- {id: 3, label: ARM_A, length: 0.1628240770510529, volume: 0.08861439312567132, height: 0.7282857142857142}
+- {id: 4, label: HEAD, length: 0.07345607054049005, volume: 0.11600429645542427, height: 0.9339285714285716}
+- {id: 5, label: BODY, length: 0.02320198802165634, volume: 0.02671858216970999, height: 0.8517857142857144}
+- {id: 6, label: ARM_B, length: 0.16798610423729549, volume: 0.05061761546723952,
+  height: 0.7214285714285715}
+- {id: 7, label: UNLABELED, length: 0.0335751690566741, volume: 0.009532760472610096,
+  height: 0.8428571428571429}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
 - [2, 3]
+- [2, 4]
 - [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
+- [4, 5]
+- [5, 6]
+- [5, 7]
+- [6, 7]

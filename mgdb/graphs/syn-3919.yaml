@@ -1,35 +1,33 @@
 id: syn-3919
-topology: ARM+BODY+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2340
+  name: 01_03:2460
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2340
+  frame: 2460
 nodes:
-- {id: 0, label: LEG_A, length: 0.23284251300549152, volume: 0.12263417163598651,
-  height: 0.20467836257309946}
-- {id: 1, label: LOWARM_A, length: 0.057285100240553784, volume: 0.08568835882810474,
-  height: 0.6310916179337231}
-- {id: 2, label: LEG_B, length: 0.21236367585727242, volume: 0.11537464350531501,
-  height: 0.19324045407636742}
-- {id: 3, label: HEAD_UPARM, length: 0.10717030424064551, volume: 0.17733990147783252,
-  height: 0.9076023391812864}
-- {id: 4, label: BODY_LEGS, length: 0.08271120972898086, volume: 0.1775991703396422,
-  height: 0.5}
-- {id: 5, label: BODY, length: 0.12793614779057677, volume: 0.21558205859476276, height: 0.6976264189886482}
-- {id: 6, label: ARM_A, length: 0.17969104913647907, volume: 0.10578169561835624,
-  height: 0.7623951182303584}
+- {id: 0, label: LEG_A, length: 0.2712845305790778, volume: 0.24849972722313152, height: 0.2918079967108644}
+- {id: 1, label: LEG_B, length: 0.20741263617042202, volume: 0.24740861974904532,
+  height: 0.44898257941736197}
+- {id: 2, label: LOWBODY, length: 0.07432371990119259, volume: 0.1887615930169122,
+  height: 0.7165861513687601}
+- {id: 3, label: BODY, length: 0.02146378768424711, volume: 0.028232405891980367,
+  height: 0.8188405797101449}
+- {id: 4, label: ARM_B, length: 0.17976247790909053, volume: 0.09983633387888709,
+  height: 0.7278582930756843}
+- {id: 5, label: ARM_A, length: 0.1734444232120139, volume: 0.07637752318603383, height: 0.8045977011494253}
+- {id: 6, label: HEAD, length: 0.07230842454395596, volume: 0.11088379705400984, height: 0.9202898550724639}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 4]
-- [1, 4]
-- [1, 5]
+- [1, 2]
+- [2, 3]
 - [2, 4]
+- [3, 4]
 - [3, 5]
 - [3, 6]
-- [4, 5]
 - [5, 6]

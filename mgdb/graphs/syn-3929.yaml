@@ -1,33 +1,37 @@
 id: syn-3929
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2640
+  name: 01_03:2760
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2640
+  frame: 2760
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.13522719528899355, volume: 0.39015701279852216,
-  height: 0.6685906685906686}
-- {id: 1, label: LEG_B, length: 0.18705152885792367, volume: 0.14447816334608787,
-  height: 0.2698412698412699}
-- {id: 2, label: LEG_A, length: 0.21434762998028398, volume: 0.1297004881910542, height: 0.22737022737022738}
-- {id: 3, label: BODY, length: 0.018385979885959004, volume: 0.028631745612877686,
-  height: 0.8236331569664902}
-- {id: 4, label: ARM_A, length: 0.20620490709041725, volume: 0.10990895896556273,
-  height: 0.7444284110950777}
-- {id: 5, label: ARM_B, length: 0.15567877710520459, volume: 0.0829924792188943, height: 0.772063492063492}
-- {id: 6, label: HEAD, length: 0.08310398179121783, volume: 0.1141311518670009, height: 0.908994708994709}
+- {id: 0, label: LEG_B, length: 0.21702584373296785, volume: 0.20933660933660933,
+  height: 0.3809009009009009}
+- {id: 1, label: LEG_A, length: 0.2397445415073922, volume: 0.24287469287469288, height: 0.3695934959349593}
+- {id: 2, label: BODY, length: 0.08676899290110743, volume: 0.18427518427518427, height: 0.8302564102564103}
+- {id: 3, label: LOWBODY, length: 0.0673228546188854, volume: 0.03722358722358722,
+  height: 0.7618181818181817}
+- {id: 4, label: ARM_A, length: 0.16690964633778194, volume: 0.10319410319410319,
+  height: 0.7725925925925925}
+- {id: 5, label: ARM_B, length: 0.13223443883462616, volume: 0.09017199017199018,
+  height: 0.7504761904761904}
+- {id: 6, label: HEAD, length: 0.08999368206723904, volume: 0.13292383292383295, height: 0.9386666666666669}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
+- [2, 3]
+- [2, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
 - [3, 5]
 - [3, 6]
+- [4, 5]
+- [4, 6]
 - [5, 6]

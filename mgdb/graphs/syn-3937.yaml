@@ -1,38 +1,34 @@
 id: syn-3937
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2880
+  name: 01_03:3000
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2880
+  frame: 3000
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.23220810129978942, volume: 0.18015824710894704,
-  height: 0.15161064425770313}
-- {id: 1, label: BODY_LEGS, length: 0.20871399104888938, volume: 0.48119293974437005,
-  height: 0.597108843537415}
-- {id: 2, label: ARM_A, length: 0.19135474405796932, volume: 0.11491174680462568,
-  height: 0.7155172413793105}
-- {id: 3, label: LOWBODY, length: 0.03526895051639966, volume: 0.04126597687157638,
-  height: 0.8633928571428572}
-- {id: 4, label: ARM_B, length: 0.1672537023577058, volume: 0.06987218502738891, height: 0.6852678571428572}
-- {id: 5, label: BODY, length: 0.05385695601930137, volume: 0.017528910529519173,
-  height: 0.7872023809523809}
-- {id: 6, label: HEAD, length: 0.08063348275689226, volume: 0.09470480827754107, height: 0.9330357142857143}
-- {id: 7, label: UNLABELED, length: 0.030710071943052822, volume: 0.0003651856360316494,
-  height: 0.46428571428571436}
+- {id: 0, label: LEG_B, length: 0.22169358593195718, volume: 0.22666164090966198,
+  height: 0.3854166666666665}
+- {id: 1, label: LEG_A, length: 0.25074137959930376, volume: 0.24236713154918957,
+  height: 0.3848958333333332}
+- {id: 2, label: LOWBODY, length: 0.07663129851938981, volume: 0.18670687272270384,
+  height: 0.8445512820512822}
+- {id: 3, label: BODY, length: 0.016643816575722104, volume: 0.013066968212086943,
+  height: 0.9166666666666666}
+- {id: 4, label: ARM_A, length: 0.1755517530609791, volume: 0.09850483729111695, height: 0.7878086419753086}
+- {id: 5, label: ARM_B, length: 0.16089809015892167, volume: 0.08920718683251663,
+  height: 0.7791666666666667}
+- {id: 6, label: HEAD, length: 0.09784007615372635, volume: 0.14348536248272395, height: 0.9718137254901958}
 edges:
 - [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [2, 3]
+- [2, 4]
 - [3, 4]
 - [3, 5]
 - [3, 6]
-- [4, 5]
-- [4, 6]
-- [4, 7]
 - [5, 6]

@@ -3,31 +3,30 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3060
+  name: 01_03:3180
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3060
+  frame: 3180
 nodes:
-- {id: 0, label: LEG_B, length: 0.23943105170214832, volume: 0.19037419679979842,
-  height: 0.3178294573643411}
-- {id: 1, label: LOWBODY, length: 0.14638175555728677, volume: 0.3236739322162026,
-  height: 0.8253623188405798}
-- {id: 2, label: LEG_A, length: 0.21854376809958997, volume: 0.1857124858258788, height: 0.43131313131313126}
-- {id: 3, label: ARM_B, length: 0.16123025266713997, volume: 0.08517071941539624,
-  height: 0.8228395061728394}
-- {id: 4, label: BODY, length: 0.014730009128413562, volume: 0.014489101675696106,
-  height: 0.9777777777777776}
-- {id: 5, label: ARM_A, length: 0.17218093505542217, volume: 0.1064633992692453, height: 0.8470238095238094}
-- {id: 6, label: HEAD, length: 0.04750222778999941, volume: 0.09411616479778254, height: 0.9933333333333333}
+- {id: 0, label: LEG_B, length: 0.2176462440823371, volume: 0.2417465388711395, height: 0.4627634660421547}
+- {id: 1, label: LEG_A, length: 0.2847396644715151, volume: 0.23375931842385517, height: 0.33100802232298554}
+- {id: 2, label: LOWBODY, length: 0.07570307967742305, volume: 0.16773162939297126,
+  height: 0.7863884749130651}
+- {id: 3, label: BODY, length: 0.018844716063001993, volume: 0.020633652822151224,
+  height: 0.8834244080145719}
+- {id: 4, label: ARM_A, length: 0.16390331816365644, volume: 0.1110223642172524, height: 0.8016848816029144}
+- {id: 5, label: ARM_B, length: 0.14635860657373992, volume: 0.08839190628328009,
+  height: 0.8327868852459017}
+- {id: 6, label: HEAD, length: 0.09280437096832642, volume: 0.13671458998935038, height: 0.9713114754098361}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [4, 5]
-- [4, 6]
+- [3, 5]
+- [3, 6]
 - [5, 6]

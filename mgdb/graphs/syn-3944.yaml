@@ -1,35 +1,33 @@
 id: syn-3944
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3090
+  name: 01_03:3210
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3090
+  frame: 3210
 nodes:
-- {id: 0, label: LEG_B, length: 0.1653699312725112, volume: 0.08879355174206968, height: 0.2420634920634921}
-- {id: 1, label: LEG_A, length: 0.19564704601867633, volume: 0.11830473218928755,
-  height: 0.22962962962962968}
-- {id: 2, label: LEG_A, length: 0.02428597182648236, volume: 0.011570462818512739,
-  height: 0.00833333333333333}
-- {id: 3, label: BODY_LEGS, length: 0.1662193959274914, volume: 0.4654186167446698,
-  height: 0.6979423868312757}
-- {id: 4, label: ARM_A, length: 0.1875685707152421, volume: 0.10036401456058242, height: 0.7827777777777777}
-- {id: 5, label: ARM_B, length: 0.18105149601664555, volume: 0.09893395735829433,
-  height: 0.8216666666666669}
-- {id: 6, label: HEAD, length: 0.07985758822295085, volume: 0.11661466458658346, height: 0.9722222222222223}
+- {id: 0, label: LEG_B, length: 0.2438524882466481, volume: 0.25529916823182186, height: 0.3659259259259259}
+- {id: 1, label: LEG_A, length: 0.24874305380233802, volume: 0.2527502012342367, height: 0.4095833333333333}
+- {id: 2, label: LOWBODY, length: 0.05207193528195346, volume: 0.1198014488865039,
+  height: 0.7749999999999999}
+- {id: 3, label: BODY, length: 0.016147613953559844, volume: 0.011939898041320098,
+  height: 0.8499999999999999}
+- {id: 4, label: ARM_A, length: 0.20078115756300763, volume: 0.11148376710491012,
+  height: 0.8166666666666667}
+- {id: 5, label: ARM_B, length: 0.14324803533856073, volume: 0.09860477595921653,
+  height: 0.7468253968253966}
+- {id: 6, label: HEAD, length: 0.09515571581393206, volume: 0.1501207405419909, height: 0.9447916666666666}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 3]
+- [2, 3]
+- [2, 4]
 - [3, 4]
 - [3, 5]
 - [3, 6]
-- [4, 5]
-- [4, 6]
 - [5, 6]

@@ -3,31 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3150
+  name: 01_03:3270
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3150
+  frame: 3270
 nodes:
-- {id: 0, label: LOWBODY, length: 0.09736587663688027, volume: 0.2478289047310434,
-  height: 0.7596153846153845}
-- {id: 1, label: LEG_A, length: 0.24769352519992902, volume: 0.20583279325988332,
-  height: 0.30940170940170936}
-- {id: 2, label: LEG_B, length: 0.20318867184941633, volume: 0.18872326636422554,
-  height: 0.43824175824175826}
-- {id: 3, label: BODY, length: 0.034298743597214236, volume: 0.05405055087491899,
-  height: 0.8999999999999999}
-- {id: 4, label: ARM_A, length: 0.188230921214768, volume: 0.11237848347375243, height: 0.8153846153846154}
-- {id: 5, label: ARM_B, length: 0.1598611917421542, volume: 0.07828904731043422, height: 0.8846153846153845}
-- {id: 6, label: HEAD, length: 0.06936106975963814, volume: 0.11289695398574207, height: 0.9730769230769232}
+- {id: 0, label: LEG_B, length: 0.24522590106942443, volume: 0.23221330431233844,
+  height: 0.2785486689279472}
+- {id: 1, label: LEG_A, length: 0.23655395870129728, volume: 0.2535709427288804, height: 0.3662598525298753}
+- {id: 2, label: BODY, length: 0.09943834083537627, volume: 0.21915385661814718, height: 0.7321859903381642}
+- {id: 3, label: ARM_A, length: 0.19519639606515837, volume: 0.09155216977282002,
+  height: 0.7826086956521737}
+- {id: 4, label: ARM_B, length: 0.15357773741532116, volume: 0.09087199020541423,
+  height: 0.7469806763285024}
+- {id: 5, label: HEAD, length: 0.07000766591342232, volume: 0.11263773636239967, height: 0.9432367149758455}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [5, 6]
+- [4, 5]

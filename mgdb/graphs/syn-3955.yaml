@@ -1,31 +1,31 @@
 id: syn-3955
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY_UPARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3420
+  name: 01_03:3540
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3420
+  frame: 3540
 nodes:
-- {id: 0, label: ARM_B, length: 0.10477179940517573, volume: 0.0883615248674577, height: 0.6701414743112436}
-- {id: 1, label: LEG_B, length: 0.21800517469125558, volume: 0.1061600605907599, height: 0.15780590717299578}
-- {id: 2, label: BODY_LEGS, length: 0.19295241049111067, volume: 0.4317091643524362,
-  height: 0.5693480332108343}
-- {id: 3, label: BODY, length: 0.026559130465384245, volume: 0.0325675334511487, height: 0.7848101265822784}
-- {id: 4, label: HEAD, length: 0.09228870163400882, volume: 0.12951274930573087, height: 0.9050632911392404}
-- {id: 5, label: ARM_A, length: 0.1655599067955456, volume: 0.10464529159303204, height: 0.7304852320675105}
-- {id: 6, label: LEG_A, length: 0.19986287651751924, volume: 0.10704367583943447,
-  height: 0.2079150298268587}
+- {id: 0, label: LEG_B, length: 0.2619084149995201, volume: 0.22199949887246306, height: 0.29629934210526315}
+- {id: 1, label: ARM_B, length: 0.11999772439315054, volume: 0.09984966173891256,
+  height: 0.605843653250774}
+- {id: 2, label: BODY_UPARM, length: 0.11090970352545428, volume: 0.19143071911801554,
+  height: 0.6832430340557274}
+- {id: 3, label: LEG_A, length: 0.2675377675041269, volume: 0.2335254322225006, height: 0.2642543859649122}
+- {id: 4, label: HEAD_UPARM, length: 0.09515804895619322, volume: 0.15672763718366323,
+  height: 0.894736842105263}
+- {id: 5, label: ARM_A, length: 0.1444883406215549, volume: 0.09646705086444501, height: 0.6942355889724313}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 6]
+- [1, 3]
 - [2, 3]
-- [2, 6]
-- [3, 4]
-- [3, 5]
+- [2, 4]
+- [2, 5]
 - [4, 5]

@@ -1,33 +1,30 @@
 id: syn-3956
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3450
+  name: 01_03:3570
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3450
+  frame: 3570
 nodes:
-- {id: 0, label: ARM_B, length: 0.15877467834215184, volume: 0.1103786997544268, height: 0.7256493506493505}
-- {id: 1, label: LEG_B, length: 0.233747388189388, volume: 0.16815303089052605, height: 0.21106535740682084}
-- {id: 2, label: BODY, length: 0.039335913543376205, volume: 0.0550601008142691, height: 0.772005772005772}
-- {id: 3, label: HEAD_UPARM, length: 0.1026389747136094, volume: 0.15328938865193228,
-  height: 0.9025974025974025}
-- {id: 4, label: BODY_LEGS, length: 0.12208210400098175, volume: 0.26586532247641204,
-  height: 0.6038961038961038}
-- {id: 5, label: LEG_A, length: 0.23093525213848282, volume: 0.16143207961742276,
-  height: 0.26758658008658004}
-- {id: 6, label: ARM_A, length: 0.11248568907201008, volume: 0.08582137779501099,
-  height: 0.6418951418951417}
+- {id: 0, label: LEG_B, length: 0.24203685388169294, volume: 0.23112251789814942,
+  height: 0.26346521695358915}
+- {id: 1, label: BODY, length: 0.08634706063534499, volume: 0.2119411049574497, height: 0.6496052966641203}
+- {id: 2, label: LEG_A, length: 0.234349267308465, volume: 0.2357152505740916, height: 0.2542306178669814}
+- {id: 3, label: ARM_B, length: 0.1781992917588098, volume: 0.10401188707280834, height: 0.7371249440214959}
+- {id: 4, label: HEAD, length: 0.09367592607398537, volume: 0.12008645143860598, height: 0.8888888888888888}
+- {id: 5, label: ARM_A, length: 0.16539160034170194, volume: 0.09712278805889506,
+  height: 0.7667147667147665}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [1, 2]
+- [1, 3]
 - [1, 4]
 - [1, 5]
-- [2, 3]
-- [2, 4]
-- [2, 6]
+- [3, 4]
+- [3, 5]
 - [4, 5]
-- [4, 6]

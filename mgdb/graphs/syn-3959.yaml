@@ -1,35 +1,29 @@
 id: syn-3959
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3540
+  name: 01_03:3660
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3540
+  frame: 3660
 nodes:
-- {id: 0, label: LEG_B, length: 0.1836624093936896, volume: 0.07175925925925927, height: 0.12414800389483935}
-- {id: 1, label: LEG_A, length: 0.12795043921611737, volume: 0.0613425925925926, height: 0.14556962025316458}
-- {id: 2, label: UNLABELED, length: 0.022636335355556116, volume: 0.009516460905349794,
-  height: 0.003164556962025319}
-- {id: 3, label: ARM_B, length: 0.1507087773282459, volume: 0.11329732510288067, height: 0.6973532796317606}
-- {id: 4, label: BODY_LEGS, length: 0.2421093541303155, volume: 0.49794238683127573,
-  height: 0.5253164556962024}
-- {id: 5, label: BODY, length: 0.02605219922936292, volume: 0.03433641975308642, height: 0.7837552742616033}
-- {id: 6, label: HEAD, length: 0.09233232302393393, volume: 0.1364454732510288, height: 0.9047995780590717}
-- {id: 7, label: ARM_A, length: 0.15454816232277857, volume: 0.07536008230452676,
-  height: 0.6891062523973918}
+- {id: 0, label: LEG_B, length: 0.2218812419302631, volume: 0.23776602955130813, height: 0.24373821707514123}
+- {id: 1, label: LEG_A, length: 0.2539128226329174, volume: 0.2496949979666531, height: 0.2544562128648928}
+- {id: 2, label: BODY, length: 0.08307882739065886, volume: 0.1947946319642131, height: 0.6271097046413501}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.2579621969367876, volume: 0.21946590755049475,
+  height: 0.8615850302696753}
+- {id: 4, label: UNLABELED, length: 0.014074671257079997, volume: 0.0062355971262030635,
+  height: 0.7454289732770746}
+- {id: 5, label: ARM_A, length: 0.16909023985229293, volume: 0.09204283584112782,
+  height: 0.8575585624909063}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 4]
+- [2, 4]
+- [2, 5]
 - [3, 4]
-- [3, 5]
 - [4, 5]
-- [5, 6]
-- [5, 7]
-- [6, 7]

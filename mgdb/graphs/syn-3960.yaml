@@ -1,34 +1,33 @@
 id: syn-3960
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3570
+  name: 01_03:3690
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3570
+  frame: 3690
 nodes:
-- {id: 0, label: LEG_B, length: 0.20177084047982496, volume: 0.15424679487179488,
-  height: 0.21963735887786517}
-- {id: 1, label: BODY_LEGS, length: 0.1365353035239047, volume: 0.39302884615384615,
-  height: 0.6143761301989149}
-- {id: 2, label: ARM_B, length: 0.17593805139577015, volume: 0.10443376068376069,
-  height: 0.7897100857492856}
-- {id: 3, label: LEG_A, length: 0.19687432895476578, volume: 0.1423611111111111, height: 0.20447906523855885}
-- {id: 4, label: HEAD, length: 0.08238504505549749, volume: 0.11164529914529915, height: 0.9042721518987341}
-- {id: 5, label: ARM_A, length: 0.1728321680671855, volume: 0.09254807692307693, height: 0.8105630728939328}
-- {id: 6, label: UNLABELED, length: 0.033664262523051505, volume: 0.0017361111111111112,
-  height: 0.7383966244725737}
+- {id: 0, label: LEG_B, length: 0.2383278880582354, volume: 0.23707473881596575, height: 0.23533990659055515}
+- {id: 1, label: LOWBODY, length: 0.08439570428323177, volume: 0.1936780069649076,
+  height: 0.6036585365853658}
+- {id: 2, label: LEG_A, length: 0.25242068463661926, volume: 0.2504687918564158, height: 0.24468085106382978}
+- {id: 3, label: ARM_B, length: 0.17124645549368264, volume: 0.08692740423252077,
+  height: 0.8365853658536584}
+- {id: 4, label: BODY, length: 0.016769559882344822, volume: 0.014465577283686045,
+  height: 0.7073170731707317}
+- {id: 5, label: HEAD, length: 0.07680884712483264, volume: 0.12309134744173587, height: 0.8048780487804879}
+- {id: 6, label: ARM_A, length: 0.16003086052105367, volume: 0.09429413340476829,
+  height: 0.8061396131202692}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [1, 5]
-- [2, 4]
-- [2, 5]
-- [2, 6]
+- [1, 6]
+- [3, 4]
+- [3, 5]
 - [4, 5]
+- [4, 6]

@@ -1,28 +1,30 @@
 id: syn-3966
-topology: ARM*2+BODY_LEGS+HEAD/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3750
+  name: 01_03:3870
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3750
+  frame: 3870
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.197047470694449, volume: 0.491414340018351,
-  height: 0.5003246753246753}
-- {id: 1, label: BODY_LEGS, length: 0.34184929200619485, volume: 0.19412767073010878,
-  height: 0.1297043010752688}
-- {id: 2, label: ARM_B, length: 0.1932341160939854, volume: 0.09857124131603093, height: 0.8407907196969698}
-- {id: 3, label: HEAD, length: 0.08097919636765746, volume: 0.11967492462970244, height: 0.8058080808080808}
-- {id: 4, label: ARM_A, length: 0.18688992483771338, volume: 0.09621182330580678,
-  height: 0.8379498106060607}
+- {id: 0, label: LEG_B, length: 0.23272335382415194, volume: 0.24466784404292896,
+  height: 0.258514492753623}
+- {id: 1, label: LEG_A, length: 0.2408355992114393, volume: 0.24195082189919848, height: 0.24628623188405785}
+- {id: 2, label: BODY, length: 0.07605889408203328, volume: 0.18407825023773944, height: 0.6128205128205128}
+- {id: 3, label: ARM_B, length: 0.16934623706199117, volume: 0.10732237467735362,
+  height: 0.8064655172413793}
+- {id: 4, label: ARM_A, length: 0.1872064261679931, volume: 0.09808449938867002, height: 0.830078125}
+- {id: 5, label: HEAD, length: 0.09382948965239135, volume: 0.12389620975410949, height: 0.8054687499999998}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
+- [1, 2]
 - [2, 3]
 - [2, 4]
+- [2, 5]
 - [3, 4]
+- [3, 5]
+- [4, 5]

@@ -1,30 +1,37 @@
 id: syn-3973
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3960
+  name: 01_03:4110
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3960
+  frame: 4110
 nodes:
-- {id: 0, label: HEAD, length: 0.09316992281892605, volume: 0.12196382428940569, height: 0.7643072289156627}
-- {id: 1, label: ARM_B, length: 0.16908609855299825, volume: 0.09560723514211886,
-  height: 0.8175559380378659}
-- {id: 2, label: ARM_A, length: 0.2032998799927191, volume: 0.09935400516795866, height: 0.8189006024096386}
-- {id: 3, label: BODY_LEGS, length: 0.13828721168289804, volume: 0.3711886304909561,
-  height: 0.524278933917488}
-- {id: 4, label: LEG_B, length: 0.1966742651765186, volume: 0.14935400516795866, height: 0.1959839357429719}
-- {id: 5, label: LEG_A, length: 0.1994826217759401, volume: 0.16253229974160208, height: 0.1822145725760183}
+- {id: 0, label: LEG_B, length: 0.22850178197473606, volume: 0.243232044198895, height: 0.2926829268292682}
+- {id: 1, label: LEG_A, length: 0.23474617715102872, volume: 0.23964088397790054,
+  height: 0.27303030303030296}
+- {id: 2, label: LOWBODY, length: 0.08136298480006145, volume: 0.20248618784530387,
+  height: 0.6466666666666666}
+- {id: 3, label: ARM_B, length: 0.16227524851041839, volume: 0.09392265193370165,
+  height: 0.8573333333333332}
+- {id: 4, label: HEAD, length: 0.11304853602222348, volume: 0.12790055248618784, height: 0.8956666666666665}
+- {id: 5, label: BODY, length: 0.010472436555048661, volume: 0.013397790055248618,
+  height: 0.7599999999999999}
+- {id: 6, label: ARM_A, length: 0.15570501798145092, volume: 0.0755524861878453, height: 0.8456790123456791}
+- {id: 7, label: UNLABELED, length: 0.013887817005032402, volume: 0.0038674033149171264,
+  height: 0.9822222222222222}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 3]
 - [2, 3]
-- [3, 4]
+- [2, 5]
 - [3, 5]
 - [4, 5]
+- [4, 6]
+- [4, 7]
+- [5, 6]
+- [6, 7]

@@ -1,32 +1,31 @@
 id: syn-3974
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:3990
+  name: 01_03:4140
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 3990
+  frame: 4140
 nodes:
-- {id: 0, label: HEAD, length: 0.07497765104190827, volume: 0.10922600619195046, height: 0.7107645875251508}
-- {id: 1, label: ARM_B, length: 0.1558838781943702, volume: 0.08321981424148606, height: 0.7549882629107981}
-- {id: 2, label: ARM_A, length: 0.20956893469937543, volume: 0.09845201238390092,
-  height: 0.7760977630488816}
-- {id: 3, label: BODY_LEGS, length: 0.18963218519988168, volume: 0.48408668730650156,
-  height: 0.42417840375586846}
-- {id: 4, label: LEG_B, length: 0.18565312206875906, volume: 0.11492260061919503,
-  height: 0.17047110247693054}
-- {id: 5, label: LEG_A, length: 0.18428422879570522, volume: 0.11009287925696593,
-  height: 0.14230208839242345}
+- {id: 0, label: LEG_B, length: 0.23821405546941937, volume: 0.25047984644913623,
+  height: 0.2735930735930735}
+- {id: 1, label: LEG_A, length: 0.25263723991237436, volume: 0.23992322456813817,
+  height: 0.26167449571704876}
+- {id: 2, label: BODY, length: 0.09116235370052536, volume: 0.20482588428845624, height: 0.6436688311688311}
+- {id: 3, label: ARM_B, length: 0.16441165815937703, volume: 0.09363860707430764,
+  height: 0.8594619666048238}
+- {id: 4, label: HEAD, length: 0.08992618644458887, volume: 0.12133260213874417, height: 0.8693659281894575}
+- {id: 5, label: ARM_A, length: 0.163648506313715, volume: 0.08979983548121744, height: 0.8528138528138527}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 3]
 - [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
 - [4, 5]

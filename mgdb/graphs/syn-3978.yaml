@@ -1,30 +1,31 @@
 id: syn-3978
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:4110
+  name: 01_03:4260
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 4110
+  frame: 4260
 nodes:
-- {id: 0, label: LEG_B, length: 0.1962917596443878, volume: 0.14861797302710641, height: 0.19186046511627905}
-- {id: 1, label: BODY_LEGS, length: 0.1619649985815206, volume: 0.3992522366137001,
-  height: 0.5411129568106312}
-- {id: 2, label: LEG_A, length: 0.183245376243921, volume: 0.14367739351048203, height: 0.20348837209302326}
-- {id: 3, label: ARM_B, length: 0.20350865359240283, volume: 0.1046868740819869, height: 0.834625322997416}
-- {id: 4, label: HEAD, length: 0.09134372802949545, volume: 0.1152356789958606, height: 0.8132694938440492}
-- {id: 5, label: ARM_A, length: 0.16364548390827213, volume: 0.08852984377086393,
-  height: 0.7959101844426623}
+- {id: 0, label: LEG_A, length: 0.2801705438915638, volume: 0.24466718067334875, height: 0.25153016613232276}
+- {id: 1, label: BODY_ARM, length: 0.12254523969615733, volume: 0.30287843741968645,
+  height: 0.6981494832972842}
+- {id: 2, label: LEG_B, length: 0.27398164668388564, volume: 0.1890259573374454, height: 0.25747198007471983}
+- {id: 3, label: ARM_A, length: 0.17912678350434424, volume: 0.08609611924955024,
+  height: 0.7622188398444105}
+- {id: 4, label: LOWARM_A, length: 0.055310468871562754, volume: 0.06232331020303264,
+  height: 0.5540334855403348}
+- {id: 5, label: HEAD, length: 0.08886531735248614, volume: 0.11500899511693652, height: 0.9171057253249034}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 3]
 - [1, 4]
 - [1, 5]
-- [3, 4]
+- [2, 4]
 - [3, 5]
-- [4, 5]

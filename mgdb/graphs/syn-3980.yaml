@@ -1,33 +1,32 @@
 id: syn-3980
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:4170
+  name: 01_03:4320
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 4170
+  frame: 4320
 nodes:
-- {id: 0, label: LEG_B, length: 0.1746161044772795, volume: 0.10584329349269589, height: 0.14058144165671047}
-- {id: 1, label: BODY_LEGS, length: 0.20161635356120028, volume: 0.48831341301460823,
-  height: 0.5370370370370369}
-- {id: 2, label: LEG_A, length: 0.1746161044772795, volume: 0.09256308100929615, height: 0.13978494623655907}
-- {id: 3, label: ARM_A, length: 0.17069443374427712, volume: 0.09150066401062418,
-  height: 0.8703703703703703}
-- {id: 4, label: ARM_B, length: 0.17002148449492546, volume: 0.09667994687915007,
-  height: 0.8756287151348877}
-- {id: 5, label: BODY, length: 0.014820162019521249, volume: 0.01301460823373174,
-  height: 0.7654320987654322}
-- {id: 6, label: HEAD, length: 0.0936153572255171, volume: 0.11208499335989376, height: 0.8703703703703703}
+- {id: 0, label: LEG_A, length: 0.27106132418315965, volume: 0.2171269988106251, height: 0.26231481481481483}
+- {id: 1, label: LOWARM_A, length: 0.14282778815994224, volume: 0.10413638165719573,
+  height: 0.5547089947089946}
+- {id: 2, label: BODY_ARM, length: 0.10319967600862293, volume: 0.23126734505087881,
+  height: 0.6928654970760234}
+- {id: 3, label: LEG_B, length: 0.24612579865540618, volume: 0.2239989427778512, height: 0.29467700258397944}
+- {id: 4, label: HEAD_UPARM, length: 0.08363488994798252, volume: 0.14153561517113783,
+  height: 0.9066666666666666}
+- {id: 5, label: ARM_A, length: 0.15315052304488647, volume: 0.08193471653231135,
+  height: 0.7349333333333332}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 3]
-- [1, 5]
-- [3, 5]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

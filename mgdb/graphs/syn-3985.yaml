@@ -1,35 +1,27 @@
 id: syn-3985
-topology: ARM+BODY_LEGS+BODY_UPARM+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:4320
+  name: 01_03:4470
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 4320
+  frame: 4470
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.09963356348724471, volume: 0.06596682218766199,
-  height: 0.6529304029304028}
-- {id: 1, label: BODY_LEGS, length: 0.13057206882520142, volume: 0.3217988595127008,
-  height: 0.5573038073038072}
-- {id: 2, label: BODY_UPARM, length: 0.07789796037613282, volume: 0.157983411093831,
-  height: 0.7692307692307692}
-- {id: 3, label: LEG_A, length: 0.2288989224278618, volume: 0.13504406428201138, height: 0.183067683067683}
-- {id: 4, label: LEG_B, length: 0.21356531583201457, volume: 0.12545360290305854,
-  height: 0.21327457264957267}
-- {id: 5, label: HEAD_UPARM, length: 0.08213870261445645, volume: 0.11612234318299634,
-  height: 0.9230769230769231}
-- {id: 6, label: ARM_A, length: 0.16729346643708828, volume: 0.07763089683773976,
-  height: 0.7654914529914529}
+- {id: 0, label: LEG_B, length: 0.3011155856215644, volume: 0.22910059621971332, height: 0.30821917808219185}
+- {id: 1, label: BODY_ARM, length: 0.08129085322977596, volume: 0.1680832170493467,
+  height: 0.6643835616438356}
+- {id: 2, label: LEG_A, length: 0.32665283427277536, volume: 0.24368895090701512,
+  height: 0.28224885844748865}
+- {id: 3, label: ARM_A, length: 0.1441639101910226, volume: 0.10300646961816567, height: 0.6588388780169602}
+- {id: 4, label: HEAD_BODY_UPARMS, length: 0.14677681668486178, volume: 0.25612076620575924,
+  height: 0.8698630136986302}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
 - [1, 3]
 - [1, 4]
-- [2, 5]
-- [2, 6]
 - [3, 4]
-- [5, 6]

@@ -1,34 +1,33 @@
 id: syn-3996
-topology: ARM*2+BODY_LEGS+BODY_UPARM+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:150
+  name: 01_08:330
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 150
+  frame: 330
 nodes:
-- {id: 0, label: LEG_A, length: 0.21756019203560636, volume: 0.1419296195299312, height: 0.22959322959322961}
-- {id: 1, label: BODY_UPARM, length: 0.07647902424483309, volume: 0.12933385274639658,
-  height: 0.7905405405405407}
-- {id: 2, label: HEAD_UPARM, length: 0.07557626723520963, volume: 0.14465653811193352,
-  height: 0.9324324324324326}
-- {id: 3, label: LEG_B, length: 0.21827733800915647, volume: 0.1275159070250617, height: 0.20411840411840412}
-- {id: 4, label: ARM_B, length: 0.14987584326388242, volume: 0.09154655239579275,
-  height: 0.735872235872236}
-- {id: 5, label: ARM_A, length: 0.13140433594089168, volume: 0.07998961173873523,
-  height: 0.6201991465149359}
-- {id: 6, label: BODY_LEGS, length: 0.13082699927042035, volume: 0.2850279184521491,
-  height: 0.5808665808665807}
+- {id: 0, label: ARM_A, length: 0.12954668465203104, volume: 0.11081898251610357,
+  height: 0.6251984126984127}
+- {id: 1, label: HEAD_UPARM, length: 0.07479289079973996, volume: 0.16392796108847113,
+  height: 0.9142857142857144}
+- {id: 2, label: LEG_A, length: 0.26040714972588735, volume: 0.2368870776915998, height: 0.26170212765957435}
+- {id: 3, label: BODY, length: 0.07967850388044456, volume: 0.1456553174707506, height: 0.7279365079365078}
+- {id: 4, label: LOWBODY, length: 0.02792816753150439, volume: 0.05429209938214802,
+  height: 0.5866666666666667}
+- {id: 5, label: ARM_B, length: 0.17608516874596544, volume: 0.09057447088208229,
+  height: 0.8377551020408164}
+- {id: 6, label: LEG_B, length: 0.2515614346644274, volume: 0.19784409096884448, height: 0.26564625850340123}
 edges:
 - [0, 3]
-- [0, 6]
-- [1, 2]
-- [1, 4]
+- [0, 4]
+- [1, 3]
 - [1, 5]
-- [1, 6]
 - [2, 4]
-- [3, 6]
-- [5, 6]
+- [2, 6]
+- [3, 4]
+- [3, 5]
+- [4, 6]

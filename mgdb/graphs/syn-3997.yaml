@@ -1,26 +1,32 @@
 id: syn-3997
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:180
+  name: 01_08:360
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 180
+  frame: 360
 nodes:
-- {id: 0, label: LEG_A, length: 0.2637071206739945, volume: 0.14040963545021254, height: 0.19899999999999998}
-- {id: 1, label: HEAD_UPARM, length: 0.09683528299220852, volume: 0.17686461419554297,
-  height: 0.913015873015873}
-- {id: 2, label: ARM_A, length: 0.20724483165581342, volume: 0.1067886126497488, height: 0.768034188034188}
-- {id: 3, label: BODY_LEGS, length: 0.1787799738726674, volume: 0.43076130361973464,
-  height: 0.6336507936507937}
-- {id: 4, label: LEG_B, length: 0.2534327908053162, volume: 0.14517583408476104, height: 0.2262962962962963}
+- {id: 0, label: ARM_A, length: 0.16630663845487417, volume: 0.09743182419909982,
+  height: 0.7025641025641024}
+- {id: 1, label: LEG_A, length: 0.25810189906844955, volume: 0.23206248345247552,
+  height: 0.26212560386473416}
+- {id: 2, label: BODY, length: 0.08991889120093653, volume: 0.21445591739475778, height: 0.6727777777777778}
+- {id: 3, label: UNLABELED, length: 0.013330043990540587, volume: 0.007413290971670638,
+  height: 0.7866666666666666}
+- {id: 4, label: HEAD, length: 0.08885200049724434, volume: 0.11834789515488484, height: 0.8999999999999999}
+- {id: 5, label: LEG_B, length: 0.2103835675301854, volume: 0.23735769128938314, height: 0.34567901234567905}
+- {id: 6, label: ARM_B, length: 0.1731069592577695, volume: 0.09293089753772836, height: 0.8079012345679013}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 3]
+- [1, 5]
 - [2, 3]
+- [2, 5]
 - [3, 4]
+- [3, 6]
+- [4, 6]

@@ -1,35 +1,36 @@
 id: syn-3998
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:210
+  name: 01_08:390
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 210
+  frame: 390
 nodes:
-- {id: 0, label: ARM_A, length: 0.15350728023329094, volume: 0.09617108464592138,
-  height: 0.722051282051282}
-- {id: 1, label: UNLABELED, length: 0.016631182850077943, volume: 0.009348187988218721,
-  height: 0.8266666666666667}
-- {id: 2, label: HEAD, length: 0.07856177346178313, volume: 0.11281854270713279, height: 0.92}
-- {id: 3, label: LEG_A, length: 0.21888836458299832, volume: 0.13049045972595721,
-  height: 0.19695906432748533}
-- {id: 4, label: LEG_B, length: 0.18412609446727451, volume: 0.13932641823536945,
-  height: 0.26682539682539685}
-- {id: 5, label: BODY_LEGS, length: 0.16002586357482593, volume: 0.39236778076578305,
-  height: 0.6330158730158729}
-- {id: 6, label: ARM_B, length: 0.18825944082974921, volume: 0.11947752593161735,
-  height: 0.8478160919540229}
+- {id: 0, label: LEG_A, length: 0.2576693429551256, volume: 0.24088876845955834, height: 0.2702040816326531}
+- {id: 1, label: LOWBODY, length: 0.08106294363205693, volume: 0.19225037257824146,
+  height: 0.6739682539682539}
+- {id: 2, label: ARM_A, length: 0.17421755341111395, volume: 0.09239940387481371,
+  height: 0.6948148148148148}
+- {id: 3, label: LEG_B, length: 0.20692719701249937, volume: 0.254979000135483, height: 0.4161616161616161}
+- {id: 4, label: BODY, length: 0.01694368704813104, volume: 0.012193469719550199,
+  height: 0.7851851851851852}
+- {id: 5, label: HEAD, length: 0.0830411476166936, volume: 0.11516054735130743, height: 0.8999999999999999}
+- {id: 6, label: ARM_B, length: 0.15615555972096784, volume: 0.09145102289662649,
+  height: 0.7850666666666667}
+- {id: 7, label: UNLABELED, length: 0.023982568603411775, volume: 0.0006774149844194554,
+  height: 0.8522222222222222}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
-- [1, 5]
+- [0, 3]
+- [1, 3]
+- [1, 4]
 - [1, 6]
-- [3, 4]
-- [3, 5]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [5, 6]
+- [4, 6]
+- [6, 7]

@@ -1,34 +1,30 @@
 id: syn-3999
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:240
+  name: 01_08:420
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 240
+  frame: 420
 nodes:
-- {id: 0, label: ARM_A, length: 0.16312107457257521, volume: 0.08470744680851064,
-  height: 0.7219047619047619}
-- {id: 1, label: HEAD, length: 0.07900182457112528, volume: 0.12207446808510639, height: 0.9133333333333332}
-- {id: 2, label: BODY, length: 0.014862496370109876, volume: 0.01675531914893617,
-  height: 0.8133333333333334}
-- {id: 3, label: ARM_B, length: 0.19419514019811254, volume: 0.11117021276595744,
-  height: 0.86}
-- {id: 4, label: BODY_LEGS, length: 0.1287098666567356, volume: 0.357313829787234,
-  height: 0.6333333333333334}
-- {id: 5, label: LEG_B, length: 0.21293457356314466, volume: 0.1565159574468085, height: 0.2306306306306306}
-- {id: 6, label: LEG_A, length: 0.20717502406819693, volume: 0.15146276595744682,
-  height: 0.2153846153846153}
+- {id: 0, label: LEG_A, length: 0.26277744836113215, volume: 0.2502037489812551, height: 0.26950152207001526}
+- {id: 1, label: BODY, length: 0.09410894358342103, volume: 0.2052431404509644, height: 0.684779299847793}
+- {id: 2, label: ARM_A, length: 0.16556474432604779, volume: 0.09453952730236348,
+  height: 0.7191780821917809}
+- {id: 3, label: LEG_B, length: 0.22873969679788458, volume: 0.23444716109752783,
+  height: 0.39089161259312666}
+- {id: 4, label: HEAD, length: 0.09116299131877999, volume: 0.12116272751969573, height: 0.8968321917808217}
+- {id: 5, label: ARM_B, length: 0.1576461756127344, volume: 0.09440369464819343, height: 0.7833904109589042}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
 - [1, 2]
-- [2, 3]
+- [1, 3]
+- [1, 4]
+- [1, 5]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,34 +1,32 @@
 id: syn-4000
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:270
+  name: 01_08:450
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 270
+  frame: 450
 nodes:
-- {id: 0, label: ARM_A, length: 0.15240232891614838, volume: 0.06688353936239429,
-  height: 0.7088963963963963}
-- {id: 1, label: HEAD_UPARM, length: 0.08811765525249142, volume: 0.13428757319453483,
-  height: 0.9272349272349272}
-- {id: 2, label: BODY, length: 0.02655889103414519, volume: 0.02134027325959662, height: 0.8367117117117117}
-- {id: 3, label: LEG_A, length: 0.1728883310964567, volume: 0.10982433311646064, height: 0.20893970893970892}
-- {id: 4, label: LEG_B, length: 0.17276833148443482, volume: 0.09147690305790501,
-  height: 0.17660764212488347}
-- {id: 5, label: BODY_LEGS, length: 0.2068063073265507, volume: 0.4674040338321406,
-  height: 0.5881028086910439}
-- {id: 6, label: ARM_B, length: 0.18045815488977274, volume: 0.10878334417696812,
-  height: 0.8537768537768536}
+- {id: 0, label: LEG_A, length: 0.26588298354759976, volume: 0.2413746630727763, height: 0.28797564687975646}
+- {id: 1, label: LEG_B, length: 0.23227452018460645, volume: 0.2431266846361186, height: 0.35653461680858944}
+- {id: 2, label: LOWBODY, length: 0.08014268213257067, volume: 0.20390835579514827,
+  height: 0.6719353705655076}
+- {id: 3, label: BODY, length: 0.022531444297824502, volume: 0.02291105121293801,
+  height: 0.7865296803652967}
+- {id: 4, label: ARM_A, length: 0.16879501944980305, volume: 0.07412398921832886,
+  height: 0.7558708414872798}
+- {id: 5, label: ARM_B, length: 0.1455683395675146, volume: 0.09757412398921834, height: 0.7675203494143339}
+- {id: 6, label: HEAD, length: 0.08480501082008096, volume: 0.11698113207547171, height: 0.9041095890410958}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
+- [2, 3]
 - [2, 5]
-- [2, 6]
 - [3, 4]
 - [3, 5]
-- [4, 5]
-- [5, 6]
+- [3, 6]
+- [4, 6]

@@ -1,34 +1,31 @@
 id: syn-4001
-topology: ARM+BODY+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:300
+  name: 01_08:480
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 300
+  frame: 480
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.09358782162795101, volume: 0.07569669475048607,
-  height: 0.6254826254826255}
-- {id: 1, label: LEG_A, length: 0.23738678518896505, volume: 0.1406351263771873, height: 0.2177606177606178}
-- {id: 2, label: HEAD_UPARM, length: 0.09978957949519471, volume: 0.18418664938431625,
-  height: 0.9054054054054054}
-- {id: 3, label: BODY_LEGS, length: 0.11323446397557285, volume: 0.2478289047310434,
-  height: 0.5608108108108107}
-- {id: 4, label: BODY, length: 0.06061020991852066, volume: 0.10511989630589759, height: 0.7432432432432432}
-- {id: 5, label: LEG_B, length: 0.20669448341101704, volume: 0.12987686325340245,
-  height: 0.222972972972973}
-- {id: 6, label: ARM_A, length: 0.18869665638277872, volume: 0.11665586519766688,
-  height: 0.8481081081081082}
+- {id: 0, label: LEG_B, length: 0.2505981587064543, volume: 0.23160835439670077, height: 0.2564009222181774}
+- {id: 1, label: LEG_A, length: 0.21107265525376437, volume: 0.2544898230677131, height: 0.3429626063232226}
+- {id: 2, label: BODY, length: 0.06987940551484625, volume: 0.15405081814553676, height: 0.6355721393034824}
+- {id: 3, label: ARM_B, length: 0.14067296278828909, volume: 0.08048423573234001,
+  height: 0.7414016872160932}
+- {id: 4, label: ARM_A, length: 0.20698844800829458, volume: 0.11001729413329783,
+  height: 0.7124533582089552}
+- {id: 5, label: HEAD_UPARM, length: 0.12078836972835136, volume: 0.1693494745244113,
+  height: 0.8718905472636814}
 edges:
-- [0, 3]
-- [0, 4]
-- [1, 3]
-- [1, 5]
+- [0, 1]
+- [0, 2]
+- [1, 2]
+- [2, 3]
 - [2, 4]
-- [2, 6]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [4, 6]
+- [4, 5]

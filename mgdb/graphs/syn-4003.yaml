@@ -1,33 +1,29 @@
 id: syn-4003
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:360
+  name: 01_08:540
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 360
+  frame: 540
 nodes:
-- {id: 0, label: ARM_A, length: 0.1611288415628289, volume: 0.08936338473705022, height: 0.7414529914529914}
-- {id: 1, label: BODY, length: 0.018824420802244397, volume: 0.018848029524186106,
-  height: 0.8062678062678063}
-- {id: 2, label: HEAD, length: 0.08537327399049821, volume: 0.10860682746803743, height: 0.9102564102564101}
-- {id: 3, label: BODY_LEGS, length: 0.1969704723402231, volume: 0.46896006326611306,
-  height: 0.5771820771820771}
-- {id: 4, label: LEG_A, length: 0.20185213519567244, volume: 0.09832608409120865,
-  height: 0.1693861693861694}
-- {id: 5, label: ARM_B, length: 0.16547041672902635, volume: 0.11071569790431, height: 0.831111111111111}
-- {id: 6, label: LEG_B, length: 0.17038043937950656, volume: 0.10517991300909449,
-  height: 0.25503663003663}
+- {id: 0, label: LEG_B, length: 0.24384658921416205, volume: 0.21610573647635917,
+  height: 0.2986111111111111}
+- {id: 1, label: LEG_A, length: 0.24645806886208033, volume: 0.2524867148112822, height: 0.368421052631579}
+- {id: 2, label: BODY, length: 0.09250509173010985, volume: 0.19484943452786485, height: 0.6884920634920635}
+- {id: 3, label: ARM_B, length: 0.1536214139620886, volume: 0.10192124267611391, height: 0.7599999999999999}
+- {id: 4, label: ARM_A, length: 0.1719788833997136, volume: 0.10451015124676387, height: 0.6907051282051281}
+- {id: 5, label: HEAD, length: 0.09158995283184564, volume: 0.13012672026161604, height: 0.901851851851852}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
+- [4, 5]

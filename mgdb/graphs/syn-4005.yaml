@@ -3,32 +3,32 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:420
+  name: 01_08:600
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 420
+  frame: 600
 nodes:
-- {id: 0, label: LEG_A, length: 0.22855520005482516, volume: 0.19355715644963978,
-  height: 0.22816764132553602}
-- {id: 1, label: LOWBODY, length: 0.11810990770251786, volume: 0.29305423406279735,
-  height: 0.6574770258980783}
-- {id: 2, label: LEG_B, length: 0.20579482713900557, volume: 0.19328530651080603,
-  height: 0.37192982456140344}
-- {id: 3, label: ARM_A, length: 0.18209441995118783, volume: 0.11730324860676906,
-  height: 0.7597623089983022}
-- {id: 4, label: BODY, length: 0.020136124329609977, volume: 0.017806170993611526,
-  height: 0.8092105263157895}
-- {id: 5, label: HEAD, length: 0.0790476172436573, volume: 0.10207965203207829, height: 0.9144736842105262}
-- {id: 6, label: ARM_B, length: 0.1662619035791963, volume: 0.08291423134429794, height: 0.8269980506822613}
+- {id: 0, label: LEG_B, length: 0.22114678275159225, volume: 0.24986263736263734,
+  height: 0.44259259259259265}
+- {id: 1, label: LEG_A, length: 0.2634118578399244, volume: 0.2634615384615384, height: 0.29666666666666663}
+- {id: 2, label: LOWBODY, length: 0.05229075275931514, volume: 0.11304945054945055,
+  height: 0.705952380952381}
+- {id: 3, label: BODY, length: 0.031207283768401456, volume: 0.04532967032967033,
+  height: 0.7866666666666668}
+- {id: 4, label: ARM_A, length: 0.21096284128098447, volume: 0.12348901098901098,
+  height: 0.7165178571428572}
+- {id: 5, label: ARM_B, length: 0.13788192418556114, volume: 0.07568681318681318,
+  height: 0.7190476190476194}
+- {id: 6, label: HEAD, length: 0.08309855741422117, volume: 0.1291208791208791, height: 0.9135531135531136}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [4, 5]
-- [4, 6]
+- [3, 5]
+- [3, 6]
 - [5, 6]

@@ -1,33 +1,32 @@
 id: syn-4010
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:570
+  name: 01_08:750
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 570
+  frame: 750
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.15561340215727634, volume: 0.3954764453961457,
-  height: 0.6164383561643835}
-- {id: 1, label: LEG_A, length: 0.22214950018665344, volume: 0.14547644539614563,
-  height: 0.20856472911267424}
-- {id: 2, label: LEG_B, length: 0.1675475989240356, volume: 0.1427997858672377, height: 0.29442922374429226}
-- {id: 3, label: ARM_B, length: 0.17659017130320107, volume: 0.10412205567451821,
-  height: 0.745433789954338}
-- {id: 4, label: BODY, length: 0.031917699735744244, volume: 0.033725910064239834,
-  height: 0.8073059360730593}
-- {id: 5, label: ARM_A, length: 0.16871715853963748, volume: 0.08070128479657389,
-  height: 0.714436248682824}
-- {id: 6, label: HEAD, length: 0.0774644691534519, volume: 0.09769807280513919, height: 0.9178082191780821}
+- {id: 0, label: LEG_B, length: 0.21332762778993639, volume: 0.2040204769634162, height: 0.281203007518797}
+- {id: 1, label: LEG_A, length: 0.21802545981649027, volume: 0.17592708203271323,
+  height: 0.2877192982456141}
+- {id: 2, label: LOWBODY, length: 0.10540526488067786, volume: 0.2746909726557623,
+  height: 0.6955165692007798}
+- {id: 3, label: ARM_B, length: 0.16875152816128025, volume: 0.0998876264202772, height: 0.6832358674463938}
+- {id: 4, label: BODY, length: 0.02070076695388363, volume: 0.023348732675739794,
+  height: 0.8128654970760234}
+- {id: 5, label: HEAD, length: 0.09937325903312388, volume: 0.12635784742165065, height: 0.9150097465886943}
+- {id: 6, label: ARM_A, length: 0.17441609336460762, volume: 0.09576726183044076,
+  height: 0.6902750703920296}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
+- [2, 3]
+- [2, 4]
 - [3, 4]
 - [4, 5]
 - [4, 6]

@@ -1,34 +1,45 @@
 id: syn-4012
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:630
+  name: 01_08:810
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 630
+  frame: 810
 nodes:
-- {id: 0, label: LOWBODY, length: 0.09678993533568744, volume: 0.28878188443519004,
-  height: 0.7260504201680672}
-- {id: 1, label: LEG_A, length: 0.2582798532569551, volume: 0.2099167100468506, height: 0.2947204968944099}
-- {id: 2, label: LEG_B, length: 0.21191161004218942, volume: 0.18922436231129622,
-  height: 0.39047619047619053}
-- {id: 3, label: ARM_B, length: 0.17415457750378285, volume: 0.09890681936491412,
-  height: 0.762962962962963}
-- {id: 4, label: BODY, length: 0.018739502391326573, volume: 0.01067152524726705,
-  height: 0.8444444444444446}
-- {id: 5, label: ARM_A, length: 0.16780022446856813, volume: 0.09435190005205624,
-  height: 0.7673721340388009}
-- {id: 6, label: HEAD, length: 0.07232429700149044, volume: 0.10814679854242583, height: 0.927777777777778}
+- {id: 0, label: LEG_A, length: 0.06082408146914886, volume: 0.022555459164704424,
+  height: 0.42807017543859643}
+- {id: 1, label: LEG_B, length: 0.1449532765098246, volume: 0.06878175734291733, height: 0.17754385964912278}
+- {id: 2, label: LEG_A, length: 0.08191848328305776, volume: 0.10323460156153179,
+  height: 0.48287385129490396}
+- {id: 3, label: LOWBODY, length: 0.07403143647726323, volume: 0.21031106704672203,
+  height: 0.6964380648591175}
+- {id: 4, label: LEG_B, length: 0.04712960486434892, volume: 0.07373900111537986,
+  height: 0.5358187134502924}
+- {id: 5, label: LEG_A, length: 0.17929055755095852, volume: 0.09443549386541082,
+  height: 0.22184493491793997}
+- {id: 6, label: ARM_B, length: 0.12250795772297772, volume: 0.09579873590283802,
+  height: 0.6475838719606033}
+- {id: 7, label: BODY, length: 0.03536000651055041, volume: 0.06754244639980171, height: 0.8138401559454193}
+- {id: 8, label: HEAD_UPARM, length: 0.08627245591493302, volume: 0.16532407981162472,
+  height: 0.9298245614035091}
+- {id: 9, label: ARM_A, length: 0.167712139696937, volume: 0.09827735778906926, height: 0.7231968810916181}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [0, 4]
+- [0, 5]
 - [1, 2]
+- [2, 3]
+- [2, 4]
 - [3, 4]
+- [3, 6]
+- [3, 7]
 - [4, 5]
-- [4, 6]
-- [5, 6]
+- [6, 7]
+- [7, 8]
+- [7, 9]
+- [8, 9]

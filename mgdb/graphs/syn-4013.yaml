@@ -1,36 +1,32 @@
 id: syn-4013
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:660
+  name: 01_08:840
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 660
+  frame: 840
 nodes:
-- {id: 0, label: LEG_A, length: 0.19659809293873642, volume: 0.12011102699974767,
-  height: 0.251392089093702}
-- {id: 1, label: LEG_B, length: 0.19304302435733384, volume: 0.1329800656068635, height: 0.28473932676518887}
-- {id: 2, label: UNLABELED, length: 0.01742487703543089, volume: 0.0018925056775170325,
-  height: 0.014880952380952385}
-- {id: 3, label: BODY_LEGS, length: 0.15996545154407762, volume: 0.4245521069896543,
-  height: 0.741529304029304}
-- {id: 4, label: ARM_B, length: 0.16964137069715618, volume: 0.10623265203128944,
-  height: 0.7658730158730159}
-- {id: 5, label: ARM_A, length: 0.18176090606309686, volume: 0.10408781226343679,
-  height: 0.7818877551020409}
-- {id: 6, label: HEAD, length: 0.08156627736416823, volume: 0.11014383043149131, height: 0.9426020408163267}
+- {id: 0, label: LEG_B, length: 0.22212724752757151, volume: 0.2082042384434255, height: 0.3245614035087719}
+- {id: 1, label: LOWBODY, length: 0.09237763764651426, volume: 0.2451357045482712,
+  height: 0.7415204678362575}
+- {id: 2, label: LEG_A, length: 0.23930944507547897, volume: 0.1868880902218367, height: 0.3067926225820962}
+- {id: 3, label: ARM_B, length: 0.1393108590456324, volume: 0.10769612095674808, height: 0.7086193745232648}
+- {id: 4, label: BODY, length: 0.023495294794145884, volume: 0.03296567108687571,
+  height: 0.8377192982456141}
+- {id: 5, label: HEAD, length: 0.09340336143291901, volume: 0.135208823893915, height: 0.9239766081871347}
+- {id: 6, label: ARM_A, length: 0.18997615447773802, volume: 0.08390135084892801,
+  height: 0.6775559588626738}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 3]
+- [1, 4]
 - [3, 4]
-- [3, 5]
-- [3, 6]
 - [4, 5]
 - [4, 6]
 - [5, 6]

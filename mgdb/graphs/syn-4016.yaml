@@ -1,33 +1,43 @@
 id: syn-4016
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:750
+  name: 01_08:930
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 750
+  frame: 930
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.21735788323104988, volume: 0.15294847920546245,
-  height: 0.12273524254821744}
-- {id: 1, label: BODY_LEGS, length: 0.2597341293888189, volume: 0.5327126008690254,
-  height: 0.5588983050847458}
-- {id: 2, label: ARM_B, length: 0.17368520677010724, volume: 0.0952203600248293, height: 0.7057627118644068}
-- {id: 3, label: BODY, length: 0.029367099884394253, volume: 0.0223463687150838, height: 0.8576271186440678}
-- {id: 4, label: ARM_A, length: 0.1919387974412593, volume: 0.07771570453134699, height: 0.674459380479252}
-- {id: 5, label: HEAD, length: 0.07955812207194597, volume: 0.09882060831781503, height: 0.9275808936825886}
-- {id: 6, label: LOWBODY, length: 0.04835876121242455, volume: 0.020235878336436995,
-  height: 0.8050847457627118}
+- {id: 0, label: LEG_B, length: 0.10157798442643504, volume: 0.1828268818560081, height: 0.5588235294117646}
+- {id: 1, label: LEG_A, length: 0.10231102836749523, volume: 0.16757029378388605,
+  height: 0.5482506728181468}
+- {id: 2, label: BODY, length: 0.08283574261884305, volume: 0.20690959525910985, height: 0.806184012066365}
+- {id: 3, label: LEG_A, length: 0.12413436835245764, volume: 0.06190896482158619,
+  height: 0.20855614973262027}
+- {id: 4, label: LEG_B, length: 0.05696746685141194, volume: 0.01576093809103518,
+  height: 0.3908496732026143}
+- {id: 5, label: LEG_A, length: 0.12216485706404831, volume: 0.06342201487832556,
+  height: 0.17771553065670712}
+- {id: 6, label: ARM_B, length: 0.15680120776145656, volume: 0.08788299079561217,
+  height: 0.7601540616246497}
+- {id: 7, label: ARM_A, length: 0.16963784943837779, volume: 0.09670911612659186,
+  height: 0.7296380090497735}
+- {id: 8, label: HEAD, length: 0.08356949511947434, volume: 0.11700920438784516, height: 0.923669467787115}
 edges:
 - [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 3]
-- [2, 3]
+- [1, 4]
+- [1, 5]
+- [2, 6]
+- [2, 7]
+- [2, 8]
 - [3, 4]
-- [3, 5]
-- [3, 6]
 - [4, 5]
-- [4, 6]
-- [5, 6]
+- [6, 7]
+- [6, 8]
+- [7, 8]

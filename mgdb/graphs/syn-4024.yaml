@@ -1,42 +1,36 @@
 id: syn-4024
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:990
+  name: 01_08:1170
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 990
+  frame: 1170
 nodes:
-- {id: 0, label: LEG_B, length: 0.06505601327392167, volume: 0.030327004219409287,
-  height: 0.04875406283856991}
-- {id: 1, label: LEG_A, length: 0.15392108564671683, volume: 0.14240506329113925,
-  height: 0.3169014084507043}
-- {id: 2, label: BODY_LEGS, length: 0.1274264167286221, volume: 0.34810126582278483,
-  height: 0.6549295774647887}
-- {id: 3, label: LEG_A, length: 0.17684995897402478, volume: 0.15796413502109707,
-  height: 0.32863849765258224}
-- {id: 4, label: ARM_B, length: 0.18187256369007432, volume: 0.10245253164556962,
-  height: 0.7869718309859156}
-- {id: 5, label: BODY, length: 0.015223862379968327, volume: 0.01239451476793249,
-  height: 0.8169014084507042}
-- {id: 6, label: HEAD, length: 0.07932155134660225, volume: 0.107331223628692, height: 0.915492957746479}
-- {id: 7, label: ARM_A, length: 0.17267445399834314, volume: 0.09770569620253165,
-  height: 0.7313883299798792}
-- {id: 8, label: UNLABELED, length: 0.027654093961726682, volume: 0.001318565400843882,
-  height: 0.5859154929577466}
+- {id: 0, label: ARM_B, length: 0.1593113684035503, volume: 0.09396236278097231, height: 0.9161735700197238}
+- {id: 1, label: HEAD, length: 0.0738311728304455, volume: 0.10859905906952431, height: 0.9412393162393159}
+- {id: 2, label: BODY, length: 0.03069930342472088, volume: 0.04495556717198119, height: 0.8525641025641025}
+- {id: 3, label: LOWBODY, length: 0.08845479045189582, volume: 0.1675378985886043,
+  height: 0.7307692307692307}
+- {id: 4, label: ARM_A, length: 0.13602007758234255, volume: 0.13761108207004705,
+  height: 0.7378298030471943}
+- {id: 5, label: LEG_A, length: 0.2825629795309805, volume: 0.2399372713016205, height: 0.3205128205128205}
+- {id: 6, label: LEG_A, length: 0.017065440204173, volume: 0.012937794040773656, height: 0.631054131054131}
+- {id: 7, label: LEG_B, length: 0.21205486757189143, volume: 0.19445896497647674,
+  height: 0.6067188983855649}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [2, 3]
-- [2, 5]
-- [2, 7]
-- [4, 5]
+- [2, 4]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 6]
+- [4, 7]
 - [5, 6]
-- [5, 7]
-- [7, 8]
+- [6, 7]

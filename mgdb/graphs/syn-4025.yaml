@@ -1,51 +1,32 @@
 id: syn-4025
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY+BODY_UPARM+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1020
+  name: 01_08:1200
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1020
+  frame: 1200
 nodes:
-- {id: 0, label: LEG_B, length: 0.08212320680828619, volume: 0.048605681522022416,
-  height: 0.27777777777777785}
-- {id: 1, label: LEG_A, length: 0.08645291432013437, volume: 0.03831118060985145,
-  height: 0.07021604938271604}
-- {id: 2, label: LEG_B, length: 0.045509848141166126, volume: 0.06997654417513682,
-  height: 0.43106995884773663}
-- {id: 3, label: BODY_LEGS, length: 0.12455936065098656, volume: 0.3364607766484233,
-  height: 0.6454124579124579}
-- {id: 4, label: LEG_A, length: 0.05473624983494219, volume: 0.01707062809486578,
-  height: 0.3677983539094651}
-- {id: 5, label: LEG_B, length: 0.12614226584839966, volume: 0.08978368517070628,
-  height: 0.2687389770723104}
-- {id: 6, label: LEG_A, length: 0.049848839501298536, volume: 0.07036747458952307,
-  height: 0.45949074074074076}
-- {id: 7, label: ARM_B, length: 0.18320396203766118, volume: 0.11845191555903051,
-  height: 0.882183908045977}
-- {id: 8, label: BODY, length: 0.01483297508397675, volume: 0.01811310919989575, height: 0.8070987654320987}
-- {id: 9, label: HEAD, length: 0.07889362286338979, volume: 0.10959082616627575, height: 0.915954415954416}
-- {id: 10, label: ARM_A, length: 0.1536967549097585, volume: 0.08326817826426897,
-  height: 0.7391975308641976}
+- {id: 0, label: ARM_B, length: 0.19366562793105763, volume: 0.08226931683559299,
+  height: 0.8610421836228286}
+- {id: 1, label: HEAD, length: 0.08103982401274389, volume: 0.11609845991838884, height: 0.8451676528599608}
+- {id: 2, label: BODY_UPARM, length: 0.06408304693131704, volume: 0.12741871791496642,
+  height: 0.7371794871794872}
+- {id: 3, label: BODY, length: 0.05854638498435738, volume: 0.10543635645649599, height: 0.6217948717948718}
+- {id: 4, label: LEG_B, length: 0.2690500663859332, volume: 0.23733052520731868, height: 0.28790412486064665}
+- {id: 5, label: ARM_A, length: 0.06208232133184493, volume: 0.08108463867316046,
+  height: 0.6743589743589743}
+- {id: 6, label: LEG_A, length: 0.2715327284227458, volume: 0.2503619849940766, height: 0.43706293706293714}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
-- [1, 5]
+- [1, 2]
 - [2, 3]
-- [2, 4]
-- [2, 6]
+- [2, 5]
+- [3, 4]
+- [3, 5]
 - [3, 6]
-- [3, 7]
-- [3, 8]
-- [4, 5]
 - [4, 6]
-- [5, 6]
-- [7, 8]
-- [8, 9]
-- [8, 10]
-- [9, 10]

@@ -1,38 +1,47 @@
 id: syn-4030
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1170
+  name: 01_08:1350
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1170
+  frame: 1350
 nodes:
-- {id: 0, label: ARM_B, length: 0.13847443468238552, volume: 0.060694795687475045,
-  height: 0.913223140495868}
-- {id: 1, label: HEAD, length: 0.04463827208990426, volume: 0.07134300545720751, height: 0.9183673469387755}
-- {id: 2, label: BODY, length: 0.06337990254787128, volume: 0.10009317183548516, height: 0.8536009445100353}
-- {id: 3, label: LOWBODY, length: 0.09708852064312941, volume: 0.20617596166644483,
-  height: 0.6883116883116883}
-- {id: 4, label: LEG_B, length: 0.24056684717386279, volume: 0.23585784639957408,
-  height: 0.2922077922077921}
-- {id: 5, label: LEG_A, length: 0.21969853641356607, volume: 0.19166777585518435,
-  height: 0.532125768967874}
-- {id: 6, label: ARM_A, length: 0.18321294294330442, volume: 0.1283109277252762, height: 0.6858766233766235}
-- {id: 7, label: UNLABELED, length: 0.012940543505976173, volume: 0.005856515373352854,
-  height: 0.5757575757575757}
+- {id: 0, label: BODY, length: 0.03503056808403031, volume: 0.027171833141982397,
+  height: 0.7506493506493507}
+- {id: 1, label: ARM_B, length: 0.134333455090488, volume: 0.07003444316877154, height: 0.8437710437710438}
+- {id: 2, label: LEG_B, length: 0.19195270510524998, volume: 0.17489475698430926,
+  height: 0.3852272727272726}
+- {id: 3, label: BODY_LEGS, length: 0.12190888405380114, volume: 0.2754177828804695,
+  height: 0.4387445887445888}
+- {id: 4, label: LOWBODY, length: 0.05849793753433673, volume: 0.05140961857379769,
+  height: 0.5935606060606059}
+- {id: 5, label: LOWBODY, length: 0.019627335463558222, volume: 0.015052940426074756,
+  height: 0.7363636363636363}
+- {id: 6, label: HEAD, length: 0.0747748237847646, volume: 0.11544839903048859, height: 0.8593939393939394}
+- {id: 7, label: LOWBODY, length: 0.03465883407303738, volume: 0.0780711825487945,
+  height: 0.6512987012987013}
+- {id: 8, label: ARM_A, length: 0.1891920774337274, volume: 0.11481056257175662, height: 0.644155844155844}
+- {id: 9, label: LEG_A, length: 0.14002337937700632, volume: 0.0776884806735553, height: 0.19285714285714284}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 5]
+- [0, 6]
+- [1, 5]
+- [1, 6]
 - [2, 3]
-- [2, 6]
+- [2, 4]
+- [2, 7]
 - [3, 4]
-- [3, 6]
 - [3, 7]
+- [3, 8]
+- [3, 9]
 - [4, 7]
 - [5, 6]
 - [5, 7]
-- [6, 7]
+- [5, 8]
+- [7, 8]
+- [8, 9]

@@ -1,37 +1,45 @@
 id: syn-4031
-topology: ARM+BODY+BODY_ARM+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1200
+  name: 01_08:1380
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1200
+  frame: 1380
 nodes:
-- {id: 0, label: ARM_A, length: 0.15956087512157233, volume: 0.053734061930783235,
-  height: 0.874074074074074}
-- {id: 1, label: HEAD, length: 0.045000995800756415, volume: 0.09146500130106686,
-  height: 0.8458333333333334}
-- {id: 2, label: BODY, length: 0.059644447483169494, volume: 0.0994015092375748, height: 0.7870370370370372}
-- {id: 3, label: LOWBODY, length: 0.10237915889656082, volume: 0.1916471506635441,
-  height: 0.6309895833333334}
-- {id: 4, label: LEG_B, length: 0.23405364374156004, volume: 0.21571688784803536,
-  height: 0.26249999999999996}
-- {id: 5, label: LEG_A, length: 0.25152140696997527, volume: 0.19750195160031225,
-  height: 0.41636904761904764}
-- {id: 6, label: BODY_ARM, length: 0.14783947198640565, volume: 0.15053343741868333,
-  height: 0.6547101449275362}
+- {id: 0, label: ARM_B, length: 0.16073646766189326, volume: 0.08814589665653495,
+  height: 0.8172043010752689}
+- {id: 1, label: HEAD, length: 0.06971808926727442, volume: 0.1155015197568389, height: 0.833963850357293}
+- {id: 2, label: LEG_A, length: 0.1937434938189778, volume: 0.19148936170212766, height: 0.3278688524590165}
+- {id: 3, label: BODY, length: 0.014905198140578143, volume: 0.013424518743667678,
+  height: 0.7231329690346083}
+- {id: 4, label: LEG_A, length: 0.08541535149266039, volume: 0.19516210739614995,
+  height: 0.444672131147541}
+- {id: 5, label: LOWBODY, length: 0.04809968069663068, volume: 0.11360182370820668,
+  height: 0.6300546448087432}
+- {id: 6, label: LOWBODY, length: 0.014620578458219586, volume: 0.015324214792299897,
+  height: 0.5264116575591986}
+- {id: 7, label: ARM_A, length: 0.1911214408395521, volume: 0.1128419452887538, height: 0.6243559718969554}
+- {id: 8, label: LOWBODY, length: 0.06066555864347299, volume: 0.05673758865248226,
+  height: 0.5564663023679417}
+- {id: 9, label: LEG_B, length: 0.16097414098074087, volume: 0.09777102330293819,
+  height: 0.22056631892697467}
 edges:
 - [0, 1]
-- [0, 2]
-- [1, 2]
-- [2, 3]
+- [0, 3]
+- [1, 3]
+- [2, 4]
 - [2, 6]
-- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 5]
+- [3, 7]
 - [4, 6]
+- [4, 7]
+- [4, 9]
 - [5, 6]
+- [5, 7]
+- [5, 8]
+- [6, 8]
+- [7, 9]

@@ -1,33 +1,29 @@
 id: syn-4038
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1410
+  name: 01_08:1590
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1410
+  frame: 1590
 nodes:
-- {id: 0, label: ARM_B, length: 0.17267319330396477, volume: 0.08185675068629898,
-  height: 0.8357715081853013}
-- {id: 1, label: HEAD, length: 0.07751954091637939, volume: 0.10955827302221115, height: 0.8253367003367001}
-- {id: 2, label: BODY, length: 0.02528716155204665, volume: 0.03369104067881208, height: 0.7222222222222221}
-- {id: 3, label: LEG_B, length: 0.21221729179343662, volume: 0.17831295233341654,
-  height: 0.24979524979524975}
-- {id: 4, label: BODY_LEGS, length: 0.12535415565415184, volume: 0.3271774394809085,
-  height: 0.5342555994729907}
-- {id: 5, label: LEG_A, length: 0.21632780102286892, volume: 0.17444472173696032,
-  height: 0.23365231259968103}
-- {id: 6, label: ARM_A, length: 0.1706208557571516, volume: 0.09495882206139258, height: 0.6863075196408529}
+- {id: 0, label: ARM_B, length: 0.1794668735664, volume: 0.09917248513059218, height: 0.7893678160919542}
+- {id: 1, label: LEG_B, length: 0.24131281059387974, volume: 0.2508404447892423, height: 0.24576719576719583}
+- {id: 2, label: HEAD, length: 0.0936123116490846, volume: 0.11442979053529868, height: 0.8567708333333335}
+- {id: 3, label: BODY, length: 0.06843663903300291, volume: 0.16925265063356607, height: 0.5844017094017094}
+- {id: 4, label: ARM_A, length: 0.16823142867557359, volume: 0.08326868373416085,
+  height: 0.834259259259259}
+- {id: 5, label: LEG_A, length: 0.24893993648205912, volume: 0.2830359451771399, height: 0.2501262626262626}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 4]
+- [1, 3]
+- [1, 5]
+- [2, 3]
 - [2, 4]
-- [2, 6]
 - [3, 4]
 - [3, 5]
-- [4, 5]
-- [4, 6]

@@ -3,28 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1470
+  name: 01_08:1650
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1470
+  frame: 1650
 nodes:
-- {id: 0, label: ARM_B, length: 0.20159138362805812, volume: 0.10125950866691606,
-  height: 0.8135874067937034}
-- {id: 1, label: LEG_B, length: 0.20041255986112672, volume: 0.1724653946876169, height: 0.2348686714883898}
-- {id: 2, label: HEAD, length: 0.08148061055310163, volume: 0.10574884648958723, height: 0.8017334777898159}
-- {id: 3, label: BODY, length: 0.13555998221349738, volume: 0.3364509290435216, height: 0.5299295774647887}
-- {id: 4, label: LEG_A, length: 0.2031398463169242, volume: 0.1926674148896371, height: 0.2603621730382294}
-- {id: 5, label: ARM_A, length: 0.17781561742729193, volume: 0.09140790622272103,
-  height: 0.6624748490945676}
+- {id: 0, label: ARM_B, length: 0.19532314337393714, volume: 0.1020021645021645, height: 0.8094582185491277}
+- {id: 1, label: HEAD, length: 0.08841445836182792, volume: 0.12256493506493507, height: 0.8478114478114478}
+- {id: 2, label: BODY, length: 0.07238313635058546, volume: 0.17261904761904762, height: 0.5977633477633477}
+- {id: 3, label: UNLABELED, length: 0.015341715185103622, volume: 0.007305194805194806,
+  height: 0.7138047138047138}
+- {id: 4, label: LEG_B, length: 0.21262398018913106, volume: 0.2573051948051948, height: 0.29854096520763185}
+- {id: 5, label: ARM_A, length: 0.15223925720633433, volume: 0.0818452380952381, height: 0.8208080808080807}
+- {id: 6, label: LEG_A, length: 0.26367430933308056, volume: 0.25635822510822515,
+  height: 0.27697428833792476}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 3]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 5]
-- [3, 4]
+- [2, 4]
+- [2, 6]
 - [3, 5]
+- [4, 6]

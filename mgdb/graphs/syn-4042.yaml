@@ -1,32 +1,33 @@
 id: syn-4042
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1530
+  name: 01_08:1710
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1530
+  frame: 1710
 nodes:
-- {id: 0, label: ARM_B, length: 0.18606188217564132, volume: 0.10611947547353083,
-  height: 0.8096245372818613}
-- {id: 1, label: LEG_B, length: 0.21520759163941452, volume: 0.16670713938805246,
-  height: 0.22373145979703357}
-- {id: 2, label: BODY_LEGS, length: 0.13433881691275054, volume: 0.3711753278290432,
-  height: 0.48816029143897993}
-- {id: 3, label: BODY, length: 0.01909628263122282, volume: 0.01408450704225352, height: 0.6967213114754098}
-- {id: 4, label: HEAD, length: 0.08902065473340476, volume: 0.10514813016027197, height: 0.8442622950819673}
-- {id: 5, label: LEG_A, length: 0.2119249907218712, volume: 0.16525012141816414, height: 0.1974802671523983}
-- {id: 6, label: ARM_A, length: 0.1443497811856947, volume: 0.07151529868868382, height: 0.7118537200504413}
+- {id: 0, label: ARM_B, length: 0.1939528029867758, volume: 0.1033359395360959, height: 0.7834383753501402}
+- {id: 1, label: LEG_B, length: 0.2291715126791617, volume: 0.25123794631222307, height: 0.20195578231292516}
+- {id: 2, label: BODY, length: 0.07046044136801352, volume: 0.1614542611415168, height: 0.4931972789115645}
+- {id: 3, label: HEAD, length: 0.09026251407921675, volume: 0.11910346624967422, height: 0.802170868347339}
+- {id: 4, label: LOWBODY, length: 0.04854957979603397, volume: 0.06854313265572062,
+  height: 0.41607142857142854}
+- {id: 5, label: LEG_A, length: 0.2236846599194843, volume: 0.21800886108939274, height: 0.2066326530612245}
+- {id: 6, label: ARM_A, length: 0.143918489171314, volume: 0.0783163930153766, height: 0.7992216117216119}
 edges:
 - [0, 2]
 - [0, 3]
+- [0, 6]
 - [1, 2]
+- [1, 4]
 - [1, 5]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
+- [2, 6]
 - [3, 6]
-- [4, 6]
+- [4, 5]

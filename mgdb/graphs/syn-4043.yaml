@@ -1,33 +1,41 @@
 id: syn-4043
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1560
+  name: 01_08:1740
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1560
+  frame: 1740
 nodes:
-- {id: 0, label: ARM_B, length: 0.16041478016858843, volume: 0.08264058679706601,
-  height: 0.8249417249417251}
-- {id: 1, label: BODY, length: 0.01642924952872076, volume: 0.01613691931540342, height: 0.6949494949494951}
-- {id: 2, label: HEAD, length: 0.0818952901537203, volume: 0.1056234718826406, height: 0.8541414141414142}
-- {id: 3, label: BODY_LEGS, length: 0.14236555395452835, volume: 0.37371638141809294,
-  height: 0.45734265734265733}
-- {id: 4, label: LEG_B, length: 0.20994678349042062, volume: 0.17224938875305623,
-  height: 0.20588235294117652}
-- {id: 5, label: ARM_A, length: 0.181909748542006, volume: 0.09425427872860635, height: 0.8220779220779221}
-- {id: 6, label: LEG_A, length: 0.20703859416201556, volume: 0.15537897310513446,
-  height: 0.18701298701298702}
+- {id: 0, label: ARM_B, length: 0.14085253485627208, volume: 0.08832089080096166,
+  height: 0.7148148148148148}
+- {id: 1, label: BODY, length: 0.07203099637617479, volume: 0.16348222194103504, height: 0.42928571428571444}
+- {id: 2, label: UNLABELED, length: 0.01100792699664287, volume: 0.005567506010375806,
+  height: 0.5800000000000001}
+- {id: 3, label: HEAD, length: 0.07801588844493136, volume: 0.11059091484246487, height: 0.76}
+- {id: 4, label: LOWBODY, length: 0.08539594061881561, volume: 0.07832468682778691,
+  height: 0.346875}
+- {id: 5, label: LEG_A, length: 0.22557428855095316, volume: 0.26635454890547894,
+  height: 0.155}
+- {id: 6, label: ARM_A, length: 0.1733070710201826, volume: 0.08958623307604706, height: 0.7794117647058822}
+- {id: 7, label: LEG_A, length: 0.05796450345350843, volume: 0.1075540933822599, height: 0.2627272727272727}
+- {id: 8, label: LEG_B, length: 0.15585084968251922, volume: 0.09021890421358976,
+  height: 0.148125}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [1, 5]
-- [3, 4]
-- [3, 5]
-- [3, 6]
-- [4, 6]
+- [1, 6]
+- [1, 7]
+- [2, 3]
+- [2, 6]
+- [4, 5]
+- [4, 7]
+- [4, 8]
+- [5, 7]
+- [7, 8]

@@ -1,35 +1,35 @@
 id: syn-4045
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1620
+  name: 01_08:1800
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1620
+  frame: 1800
 nodes:
-- {id: 0, label: ARM_B, length: 0.17564834547941172, volume: 0.10586606243705941,
-  height: 0.8227098571926159}
-- {id: 1, label: BODY_LEGS, length: 0.1267924642795246, volume: 0.33559919436052366,
-  height: 0.5498462889767238}
-- {id: 2, label: LEG_B, length: 0.20732748294437078, volume: 0.17711480362537765,
-  height: 0.26094276094276087}
-- {id: 3, label: BODY, length: 0.015524493496130888, volume: 0.017119838872104734,
-  height: 0.7407407407407406}
-- {id: 4, label: HEAD, length: 0.08711742049999996, volume: 0.11090130916414905, height: 0.8636363636363635}
-- {id: 5, label: LEG_A, length: 0.22927650745649977, volume: 0.17623363544813694,
-  height: 0.2480063795853269}
-- {id: 6, label: ARM_A, length: 0.15831328584406232, volume: 0.07716515609264854,
-  height: 0.8624708624708622}
+- {id: 0, label: ARM_B, length: 0.14693421794455708, volume: 0.07267476837925642,
+  height: 0.7312661498708009}
+- {id: 1, label: BODY, length: 0.0242568448865118, volume: 0.035134159547587536, height: 0.558139534883721}
+- {id: 2, label: HEAD, length: 0.07049503202001563, volume: 0.10480086632174228, height: 0.755813953488372}
+- {id: 3, label: LEG_B, length: 0.2252555467350649, volume: 0.2225965587775238, height: 0.11498708010335917}
+- {id: 4, label: LOWBODY, length: 0.07330686991146063, volume: 0.18529659487426306,
+  height: 0.37119856887298747}
+- {id: 5, label: LOWBODY, length: 0.06797539747296107, volume: 0.06834315966791, height: 0.3265503875968992}
+- {id: 6, label: ARM_A, length: 0.16881280936530066, volume: 0.0868728191553363, height: 0.7643410852713177}
+- {id: 7, label: LEG_A, length: 0.2229632816641283, volume: 0.2242810732763807, height: 0.1533261222282315}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [2, 5]
+- [1, 4]
+- [1, 6]
 - [3, 4]
-- [3, 6]
+- [3, 5]
+- [3, 7]
+- [4, 5]
 - [4, 6]
+- [4, 7]
+- [5, 7]

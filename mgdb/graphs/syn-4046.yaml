@@ -1,34 +1,33 @@
 id: syn-4046
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1650
+  name: 01_08:1830
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1650
+  frame: 1830
 nodes:
-- {id: 0, label: ARM_B, length: 0.17575628571746715, volume: 0.11371955067524928,
-  height: 0.772249589490969}
-- {id: 1, label: LEG_B, length: 0.21570509653911304, volume: 0.17884639656695697,
-  height: 0.23611111111111113}
-- {id: 2, label: BODY, length: 0.027700625399194326, volume: 0.03660229710968068,
-  height: 0.700952380952381}
-- {id: 3, label: HEAD, length: 0.07627554755714643, volume: 0.10412722453616054, height: 0.8282051282051283}
-- {id: 4, label: BODY_LEGS, length: 0.11873343304448862, volume: 0.3303041777104632,
-  height: 0.5108225108225108}
-- {id: 5, label: LEG_A, length: 0.21813312981123634, volume: 0.1710210778745425, height: 0.23308270676691728}
-- {id: 6, label: ARM_A, length: 0.16769588193135415, volume: 0.06537927552694688,
-  height: 0.8382594417077174}
+- {id: 0, label: ARM_B, length: 0.15760338866882695, volume: 0.08949760161575358,
+  height: 0.7746153846153845}
+- {id: 1, label: LEG_B, length: 0.24888804871738546, volume: 0.2689977278465034, height: 0.1883720930232558}
+- {id: 2, label: BODY, length: 0.012632448851906623, volume: 0.010350921484473617,
+  height: 0.62}
+- {id: 3, label: HEAD, length: 0.08321305031553171, volume: 0.11196667508204998, height: 0.7899999999999999}
+- {id: 4, label: LOWBODY, length: 0.07166429424913423, volume: 0.16599343600100983,
+  height: 0.4799999999999999}
+- {id: 5, label: LEG_A, length: 0.25172712680996806, volume: 0.2624337288563494, height: 0.20744186046511626}
+- {id: 6, label: ARM_A, length: 0.17427164238724693, volume: 0.09075990911386013,
+  height: 0.7834482758620688}
 edges:
 - [0, 2]
-- [0, 4]
+- [0, 3]
 - [1, 4]
 - [1, 5]
 - [2, 3]
 - [2, 4]
 - [2, 6]
-- [3, 6]
 - [4, 5]
+- [4, 6]

@@ -1,33 +1,38 @@
 id: syn-4047
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1680
+  name: 01_08:1860
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1680
+  frame: 1860
 nodes:
-- {id: 0, label: ARM_B, length: 0.18062812070596218, volume: 0.1180108544743153, height: 0.8197916666666666}
-- {id: 1, label: LEG_B, length: 0.21110299226812798, volume: 0.17240944086835794,
-  height: 0.22245065789473686}
-- {id: 2, label: BODY_LEGS, length: 0.12184281758103184, volume: 0.3316925407042787,
-  height: 0.515625}
-- {id: 3, label: BODY, length: 0.025291784502426445, volume: 0.03306828221633219,
-  height: 0.7208333333333332}
-- {id: 4, label: HEAD, length: 0.08393348674777101, volume: 0.10703016534141108, height: 0.866815476190476}
-- {id: 5, label: LEG_A, length: 0.2169195807393863, volume: 0.16458412217594345, height: 0.23478618421052627}
-- {id: 6, label: ARM_A, length: 0.16028121745529442, volume: 0.07320459421936136,
-  height: 0.8562885802469137}
+- {id: 0, label: ARM_B, length: 0.17044459351874156, volume: 0.08221967672139494,
+  height: 0.8007812499999999}
+- {id: 1, label: BODY, length: 0.06360224887329224, volume: 0.1433116965763014, height: 0.5462740384615383}
+- {id: 2, label: UNLABELED, length: 0.011386818748008575, volume: 0.006363752068219423,
+  height: 0.65625}
+- {id: 3, label: HEAD, length: 0.07539577462461543, volume: 0.11251113656611939, height: 0.78125}
+- {id: 4, label: LEG_B, length: 0.23885094179427432, volume: 0.250986381570574, height: 0.23038194444444443}
+- {id: 5, label: LOWBODY, length: 0.05260342656531824, volume: 0.06223749522718595,
+  height: 0.4893465909090909}
+- {id: 6, label: ARM_A, length: 0.15572265277558334, volume: 0.09965635738831616,
+  height: 0.7604166666666665}
+- {id: 7, label: LEG_A, length: 0.23199354310016645, volume: 0.24271350388188875,
+  height: 0.24627130681818188}
 edges:
 - [0, 2]
 - [0, 3]
 - [1, 2]
+- [1, 4]
 - [1, 5]
+- [1, 6]
+- [1, 7]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [2, 6]
+- [4, 5]
+- [4, 7]
+- [5, 7]

@@ -1,30 +1,37 @@
 id: syn-4049
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1740
+  name: 01_08:1920
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1740
+  frame: 1920
 nodes:
-- {id: 0, label: LEG_B, length: 0.19561490614371926, volume: 0.1402106792589902, height: 0.12339077044959398}
-- {id: 1, label: ARM_B, length: 0.1844323273140631, volume: 0.09528998668119629, height: 0.7390128465179175}
-- {id: 2, label: BODY_LEGS, length: 0.15385196085039413, volume: 0.41494127618355736,
-  height: 0.34035342532074553}
-- {id: 3, label: HEAD, length: 0.08735470687118838, volume: 0.10667150986802278, height: 0.7536764705882353}
-- {id: 4, label: LEG_A, length: 0.20161843064130602, volume: 0.16103644509020465,
-  height: 0.1577964519140989}
-- {id: 5, label: ARM_A, length: 0.1771276681793291, volume: 0.08185010291802881, height: 0.7780112044817927}
+- {id: 0, label: ARM_B, length: 0.16968893445147187, volume: 0.10939727802981207,
+  height: 0.8342602892102334}
+- {id: 1, label: HEAD, length: 0.09295831700735269, volume: 0.13622812702527543, height: 0.8356854838709676}
+- {id: 2, label: LEG_B, length: 0.2299189323732144, volume: 0.24381075826312382, height: 0.30645161290322576}
+- {id: 3, label: LOWBODY, length: 0.060831462908041284, volume: 0.14620868438107584,
+  height: 0.6387096774193549}
+- {id: 4, label: BODY, length: 0.04238016601089077, volume: 0.047310434219053794,
+  height: 0.7598566308243726}
+- {id: 5, label: LEG_A, length: 0.2546484302362422, volume: 0.2454957874270901, height: 0.3021243115656962}
+- {id: 6, label: LOWBODY, length: 0.029653744777641638, volume: 0.022553467271548933,
+  height: 0.753763440860215}
+- {id: 7, label: ARM_A, length: 0.11992001223514524, volume: 0.0489954633830201, height: 0.8596491228070176}
 edges:
-- [0, 2]
+- [0, 1]
+- [0, 3]
 - [0, 4]
-- [1, 2]
 - [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 3]
-- [2, 4]
 - [2, 5]
+- [3, 4]
 - [3, 5]
+- [4, 6]
+- [4, 7]
+- [6, 7]

@@ -1,41 +1,44 @@
 id: syn-4051
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1800
+  name: 01_08:1980
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1800
+  frame: 1980
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02319565320395446, volume: 0.0009419521959260569,
-  height: 0.975378787878788}
-- {id: 1, label: ARM_B, length: 0.17188444291329952, volume: 0.09949370069468975,
-  height: 0.7070707070707071}
-- {id: 2, label: LEG_A, length: 0.19919378538246466, volume: 0.12692805840103616,
-  height: 0.10953282828282833}
-- {id: 3, label: LEG_A, length: 0.04532001812529903, volume: 0.03850229600847757,
-  height: 0.26278409090909094}
-- {id: 4, label: BODY_LEGS, length: 0.14731193813566054, volume: 0.4376545390321442,
-  height: 0.24873737373737373}
-- {id: 5, label: UNLABELED, length: 0.013979431111133134, volume: 0.008830801836806783,
-  height: 0.5252525252525253}
-- {id: 6, label: HEAD, length: 0.06982795936148552, volume: 0.1002001648416343, height: 0.7148268398268398}
-- {id: 7, label: LEG_B, length: 0.1721358599788975, volume: 0.1103261509478394, height: 0.14169034090909094}
-- {id: 8, label: ARM_A, length: 0.1571509117878057, volume: 0.0771223360414459, height: 0.750280583613917}
+- {id: 0, label: ARM_A, length: 0.1419339309775482, volume: 0.07203166226912928, height: 0.825313432835821}
+- {id: 1, label: LOWBODY, length: 0.05322151881159882, volume: 0.017810026385224276,
+  height: 0.7507462686567165}
+- {id: 2, label: HEAD, length: 0.07246983922309064, volume: 0.11398416886543537, height: 0.8489092996555685}
+- {id: 3, label: LOWBODY, length: 0.07695056901920938, volume: 0.18113456464379948,
+  height: 0.6650912106135985}
+- {id: 4, label: BODY, length: 0.04426220395207142, volume: 0.054221635883905016,
+  height: 0.7774875621890549}
+- {id: 5, label: LEG_B, length: 0.22046501702749682, volume: 0.25620052770448554,
+  height: 0.31277821419219687}
+- {id: 6, label: LEG_A, length: 0.2341223242812509, volume: 0.24274406332453827, height: 0.28476664297559817}
+- {id: 7, label: ARM_A, length: 0.042781732472996804, volume: 0.020316622691292877,
+  height: 0.7618159203980102}
+- {id: 8, label: ARM_B, length: 0.11379286423473692, volume: 0.04155672823218998,
+  height: 0.8733830845771142}
 edges:
 - [0, 1]
+- [0, 2]
+- [0, 3]
+- [0, 4]
+- [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 5]
 - [2, 3]
 - [2, 4]
-- [2, 7]
 - [3, 4]
-- [3, 7]
-- [4, 5]
+- [3, 5]
+- [3, 6]
 - [4, 7]
+- [4, 8]
 - [5, 6]
-- [5, 8]
-- [6, 8]
+- [7, 8]

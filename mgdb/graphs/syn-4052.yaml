@@ -1,36 +1,44 @@
 id: syn-4052
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1830
+  name: 01_08:2010
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1830
+  frame: 2010
 nodes:
-- {id: 0, label: ARM_B, length: 0.1590442062883044, volume: 0.09363702096890816, height: 0.7131313131313131}
-- {id: 1, label: LEG_A, length: 0.19359991446161487, volume: 0.1329235960472403, height: 0.12780748663101604}
-- {id: 2, label: BODY, length: 0.012151494519669851, volume: 0.012051096649795132,
-  height: 0.5636363636363638}
-- {id: 3, label: HEAD, length: 0.07218959330116793, volume: 0.10315738732224632, height: 0.709090909090909}
-- {id: 4, label: LEG_A, length: 0.042501993130052075, volume: 0.03723788864786695,
-  height: 0.3045454545454546}
-- {id: 5, label: BODY_LEGS, length: 0.14089745727337724, volume: 0.41455772475295255,
-  height: 0.33986013986013985}
-- {id: 6, label: ARM_A, length: 0.2026492146397451, volume: 0.08532176428054952, height: 0.7513368983957219}
-- {id: 7, label: LEG_B, length: 0.1769661263860686, volume: 0.12111352133044108, height: 0.14721407624633426}
+- {id: 0, label: UNLABELED, length: 0.027603256666675936, volume: 0.0017150395778364115,
+  height: 0.9815384615384615}
+- {id: 1, label: UNLABELED, length: 0.013801628333337958, volume: 0.0015831134564643799,
+  height: 0.9538461538461538}
+- {id: 2, label: ARM_B, length: 0.15683448088660554, volume: 0.09749340369393139,
+  height: 0.7917948717948716}
+- {id: 3, label: UNLABELED, length: 0.019582547456277917, volume: 0.001187335092348285,
+  height: 0.9615384615384615}
+- {id: 4, label: LOWBODY, length: 0.06493641898360751, volume: 0.16952506596306066,
+  height: 0.6153846153846153}
+- {id: 5, label: HEAD, length: 0.08055506615780235, volume: 0.13245382585751977, height: 0.8194871794871795}
+- {id: 6, label: BODY, length: 0.0151958759275937, volume: 0.014379947229551451, height: 0.7230769230769231}
+- {id: 7, label: LEG_B, length: 0.23879870839343095, volume: 0.25224274406332453,
+  height: 0.2586080586080586}
+- {id: 8, label: ARM_A, length: 0.14154249861409418, volume: 0.08377308707124011,
+  height: 0.8294871794871795}
+- {id: 9, label: LEG_A, length: 0.24114951858057396, volume: 0.24564643799472294,
+  height: 0.2667832167832167}
 edges:
-- [0, 2]
-- [0, 3]
-- [1, 4]
-- [1, 5]
-- [1, 7]
+- [0, 1]
+- [1, 2]
+- [1, 3]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [2, 6]
-- [4, 5]
+- [4, 6]
 - [4, 7]
+- [4, 9]
 - [5, 6]
-- [5, 7]
+- [5, 8]
+- [6, 8]
+- [7, 9]

@@ -3,29 +3,37 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1920
+  name: 01_08:2100
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1920
+  frame: 2100
 nodes:
-- {id: 0, label: ARM_B, length: 0.21808566417987227, volume: 0.10974042662554614,
-  height: 0.8155844155844156}
-- {id: 1, label: HEAD, length: 0.09194836076320256, volume: 0.12464662040606529, height: 0.7857142857142857}
-- {id: 2, label: BODY, length: 0.11080447791963666, volume: 0.2775636083269083, height: 0.5717086834733894}
-- {id: 3, label: LEG_B, length: 0.19904402765576326, volume: 0.18517090722179388,
-  height: 0.2651888341543514}
-- {id: 4, label: ARM_A, length: 0.15022937750887913, volume: 0.11153945001285018,
-  height: 0.7896103896103897}
-- {id: 5, label: LEG_A, length: 0.22988809197264606, volume: 0.1913389874068363, height: 0.23981481481481481}
+- {id: 0, label: ARM_B, length: 0.16936487266673647, volume: 0.08816347513173113,
+  height: 0.7864010989010988}
+- {id: 1, label: LEG_B, length: 0.24103356991101044, volume: 0.2560082251638607, height: 0.20604395604395606}
+- {id: 2, label: BODY, length: 0.061508125183252625, volume: 0.13610075825729342,
+  height: 0.530448717948718}
+- {id: 3, label: HEAD, length: 0.08581435249395775, volume: 0.11746562138542603, height: 0.816105769230769}
+- {id: 4, label: LOWBODY, length: 0.03560934076515074, volume: 0.0686287109626012,
+  height: 0.4399038461538462}
+- {id: 5, label: UNLABELED, length: 0.010553125889161935, volume: 0.008996272972625625,
+  height: 0.4038461538461538}
+- {id: 6, label: LEG_A, length: 0.24019100036889737, volume: 0.23210384269374115,
+  height: 0.23122710622710624}
+- {id: 7, label: ARM_A, length: 0.15592561272183258, volume: 0.09253309343272073,
+  height: 0.799071618037135}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
-- [1, 2]
-- [1, 4]
+- [0, 3]
+- [0, 7]
+- [1, 5]
+- [1, 6]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 5]
+- [2, 7]
+- [3, 7]
+- [4, 5]
+- [5, 6]

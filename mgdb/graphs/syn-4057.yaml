@@ -3,30 +3,34 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1980
+  name: 01_08:2160
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 1980
+  frame: 2160
 nodes:
-- {id: 0, label: ARM_B, length: 0.1934872477381945, volume: 0.1210289389067524, height: 0.8340345956054229}
-- {id: 1, label: LOWBODY, length: 0.11558198802211576, volume: 0.28565916398713825,
-  height: 0.5797101449275363}
-- {id: 2, label: LEG_B, length: 0.21033362980577858, volume: 0.1705466237942122, height: 0.22732919254658387}
-- {id: 3, label: BODY, length: 0.023773085228269028, volume: 0.028167202572347266,
-  height: 0.7318840579710145}
-- {id: 4, label: HEAD, length: 0.08424412974100458, volume: 0.12938906752411575, height: 0.8240165631469979}
-- {id: 5, label: LEG_A, length: 0.21557794104685724, volume: 0.18546623794212216,
-  height: 0.24265010351966876}
-- {id: 6, label: ARM_A, length: 0.15700197841778035, volume: 0.0797427652733119, height: 0.8556521739130435}
+- {id: 0, label: LEG_A, length: 0.23153735369275188, volume: 0.24884496919917864,
+  height: 0.2388196480938416}
+- {id: 1, label: ARM_B, length: 0.1743100267981429, volume: 0.09484086242299794, height: 0.8089717741935483}
+- {id: 2, label: BODY, length: 0.06417076116062799, volume: 0.1679928131416838, height: 0.5800248138957816}
+- {id: 3, label: LEG_A, length: 0.0672926843785953, volume: 0.0781570841889117, height: 0.3715880893300249}
+- {id: 4, label: UNLABELED, length: 0.0120621850557043, volume: 0.008726899383983574,
+  height: 0.6935483870967741}
+- {id: 5, label: HEAD, length: 0.08580836006464412, volume: 0.1228182751540041, height: 0.8467741935483871}
+- {id: 6, label: LEG_B, length: 0.2354226651481582, volume: 0.19622689938398358, height: 0.23955278592375367}
+- {id: 7, label: ARM_A, length: 0.12939596370137543, volume: 0.08239219712525668,
+  height: 0.8078541374474054}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
+- [0, 6]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [2, 5]
-- [3, 4]
+- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 6]
 - [3, 6]
-- [4, 6]
+- [4, 5]
+- [4, 7]
+- [5, 7]

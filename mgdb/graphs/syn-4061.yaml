@@ -1,33 +1,32 @@
 id: syn-4061
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2100
+  name: 01_08:2280
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 2100
+  frame: 2280
 nodes:
-- {id: 0, label: ARM_B, length: 0.1661268884167509, volume: 0.0824981667074065, height: 0.7723214285714286}
-- {id: 1, label: LEG_B, length: 0.20307239770694593, volume: 0.14495233439256905,
-  height: 0.1607142857142857}
-- {id: 2, label: BODY, length: 0.014701662730442502, volume: 0.020410657540943532,
-  height: 0.6408730158730159}
-- {id: 3, label: HEAD, length: 0.07855341326212129, volume: 0.10168662918601809, height: 0.7857142857142858}
-- {id: 4, label: LEG_A, length: 0.2197148633556802, volume: 0.1745294549010022, height: 0.19540816326530613}
-- {id: 5, label: BODY_LEGS, length: 0.13479451755834557, volume: 0.3802248838914691,
-  height: 0.3994963369963371}
-- {id: 6, label: ARM_A, length: 0.18303625696971348, volume: 0.09569787338059155,
-  height: 0.791108630952381}
+- {id: 0, label: LEG_B, length: 0.24357719149952506, volume: 0.24177474402730376,
+  height: 0.24699999999999991}
+- {id: 1, label: BODY, length: 0.0831486701710968, volume: 0.19071672354948807, height: 0.5876923076923077}
+- {id: 2, label: ARM_B, length: 0.17537234247455558, volume: 0.09952218430034131,
+  height: 0.8223809523809523}
+- {id: 3, label: LEG_A, length: 0.24524059163806505, volume: 0.24245733788395904,
+  height: 0.2753488372093023}
+- {id: 4, label: HEAD, length: 0.08792694844016946, volume: 0.1392491467576792, height: 0.7925}
+- {id: 5, label: ARM_A, length: 0.16473425577658796, volume: 0.08627986348122867,
+  height: 0.8385185185185186}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
+- [1, 2]
+- [1, 3]
 - [1, 4]
 - [1, 5]
-- [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
 - [4, 5]
-- [5, 6]

@@ -1,42 +1,33 @@
 id: syn-4062
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2130
+  name: 01_08:2310
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 2130
+  frame: 2310
 nodes:
-- {id: 0, label: LEG_B, length: 0.19467976811718996, volume: 0.14652195362604836,
-  height: 0.1790633608815427}
-- {id: 1, label: ARM_B, length: 0.17475491477719085, volume: 0.08978786383818452,
-  height: 0.801564027370479}
-- {id: 2, label: LEG_A, length: 0.03407133080352591, volume: 0.05685742476566355,
-  height: 0.3424242424242424}
-- {id: 3, label: BODY_LEGS, length: 0.14547667171197504, volume: 0.40453872718302913,
-  height: 0.44913419913419916}
-- {id: 4, label: BODY, length: 0.01548428882979833, volume: 0.012086827824370991,
-  height: 0.7070707070707071}
-- {id: 5, label: HEAD, length: 0.0853235293938446, volume: 0.10199802664035522, height: 0.8636363636363636}
-- {id: 6, label: LEG_B, length: 0.04639974283326353, volume: 0.01751356684755797,
-  height: 0.37777777777777777}
-- {id: 7, label: ARM_A, length: 0.14684060276551222, volume: 0.08004440059200789,
-  height: 0.7979020979020981}
-- {id: 8, label: LEG_A, length: 0.15696915076769954, volume: 0.09065120868278244,
-  height: 0.1564935064935065}
+- {id: 0, label: LEG_B, length: 0.21821300408892513, volume: 0.19945167923235094,
+  height: 0.22299861973775018}
+- {id: 1, label: BODY, length: 0.10401637291487872, volume: 0.23440712816997944, height: 0.549315619967794}
+- {id: 2, label: ARM_B, length: 0.1494510614636801, volume: 0.09294037011651816, height: 0.7737520128824475}
+- {id: 3, label: LEG_A, length: 0.24472123514055413, volume: 0.2526387936943112, height: 0.23832528180354273}
+- {id: 4, label: HEAD, length: 0.07798071764276425, volume: 0.1225496915695682, height: 0.7438858695652174}
+- {id: 5, label: ARM_A, length: 0.18233955369013105, volume: 0.09705277587388622,
+  height: 0.8054457619675012}
+- {id: 6, label: UNLABELED, length: 0.02327805505906683, volume: 0.0009595613433858807,
+  height: 0.9882246376811595}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
+- [1, 2]
 - [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 6]
-- [2, 8]
-- [3, 4]
+- [1, 5]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 7]
-- [5, 7]
-- [6, 8]
+- [5, 6]

@@ -1,24 +1,23 @@
 id: syn-4063
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2160
+  name: 01_08:2340
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 2160
+  frame: 2340
 nodes:
-- {id: 0, label: LEG_B, length: 0.2070819029016068, volume: 0.1700138941518252, height: 0.21011513157894726}
-- {id: 1, label: ARM_B, length: 0.16990481516342892, volume: 0.09005936592143489,
-  height: 0.7985677083333333}
-- {id: 2, label: BODY_LEGS, length: 0.14465486473412384, volume: 0.3944676013641531,
-  height: 0.5031550480769231}
-- {id: 3, label: HEAD, length: 0.09037117310668073, volume: 0.10496400151572567, height: 0.8430606617647061}
-- {id: 4, label: LEG_A, length: 0.2059796957586059, volume: 0.15675129468232918, height: 0.22309027777777782}
-- {id: 5, label: ARM_A, length: 0.18200754833555383, volume: 0.08374384236453203,
-  height: 0.8409423828124998}
+- {id: 0, label: LEG_B, length: 0.23314079906433371, volume: 0.2364315242032271, height: 0.24490740740740743}
+- {id: 1, label: ARM_B, length: 0.1430654623538074, volume: 0.09014535271369516, height: 0.7887731481481481}
+- {id: 2, label: BODY, length: 0.09152245157816719, volume: 0.20816108814508605, height: 0.6391612200435729}
+- {id: 3, label: HEAD, length: 0.07270500058026451, volume: 0.11134817975730098, height: 0.867063492063492}
+- {id: 4, label: LEG_A, length: 0.24112385405863915, volume: 0.2572342979063876, height: 0.2325837742504409}
+- {id: 5, label: ARM_A, length: 0.1812505717440996, volume: 0.09561274836644887, height: 0.8217592592592593}
+- {id: 6, label: UNLABELED, length: 0.03719186062068864, volume: 0.0010668089078543807,
+  height: 0.9761904761904764}
 edges:
 - [0, 2]
 - [0, 4]
@@ -29,3 +28,4 @@ edges:
 - [2, 4]
 - [2, 5]
 - [3, 5]
+- [5, 6]

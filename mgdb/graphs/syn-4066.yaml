@@ -1,32 +1,35 @@
 id: syn-4066
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2250
+  name: 01_08:2430
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 2250
+  frame: 2430
 nodes:
-- {id: 0, label: ARM_B, length: 0.17369384885540837, volume: 0.08967112024665981,
-  height: 0.8050239234449761}
-- {id: 1, label: LEG_B, length: 0.20670578475768359, volume: 0.17484583761562178,
-  height: 0.22697368421052633}
-- {id: 2, label: BODY_LEGS, length: 0.14470030294481687, volume: 0.3647225077081192,
-  height: 0.5372807017543859}
-- {id: 3, label: HEAD, length: 0.07295789008713521, volume: 0.10829907502569372, height: 0.7951127819548871}
-- {id: 4, label: LEG_A, length: 0.21400232440056383, volume: 0.16752312435765673,
-  height: 0.21929824561403505}
-- {id: 5, label: ARM_A, length: 0.1879398489543921, volume: 0.0949383350462487, height: 0.8254643962848298}
+- {id: 0, label: LEG_B, length: 0.2729676135337334, volume: 0.2584903242342689, height: 0.29718518518518516}
+- {id: 1, label: ARM_B, length: 0.14398523642167127, volume: 0.11136742278610794,
+  height: 0.6138888888888889}
+- {id: 2, label: LOWBODY, length: 0.05687434934631778, volume: 0.0993207740612585,
+  height: 0.6533333333333333}
+- {id: 3, label: LEG_A, length: 0.27589298495629194, volume: 0.22311931308471106,
+  height: 0.28141843971631203}
+- {id: 4, label: BODY, length: 0.019629600523708164, volume: 0.014866077149814175,
+  height: 0.7399999999999999}
+- {id: 5, label: HEAD_BODY_UPARMS, length: 0.10788222590663094, volume: 0.21004741765987445,
+  height: 0.8799999999999999}
+- {id: 6, label: ARM_A, length: 0.12276798931164656, volume: 0.08278867102396516,
+  height: 0.6870175438596493}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 5]
 - [1, 2]
 - [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [3, 5]
+- [4, 5]
+- [4, 6]
+- [5, 6]

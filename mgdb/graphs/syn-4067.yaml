@@ -1,36 +1,34 @@
 id: syn-4067
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2280
+  name: 01_08:2460
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 2280
+  frame: 2460
 nodes:
-- {id: 0, label: UNLABELED, length: 0.028173124568725297, volume: 0.0012053033346725592,
-  height: 0.9925925925925926}
-- {id: 1, label: ARM_B, length: 0.16357324454665292, volume: 0.07901432971742334,
-  height: 0.8241805023414219}
-- {id: 2, label: LEG_B, length: 0.20212386918542732, volume: 0.17249229945091737,
-  height: 0.2098765432098766}
-- {id: 3, label: BODY, length: 0.015509594052930502, volume: 0.01861524039105397,
-  height: 0.6666666666666666}
-- {id: 4, label: HEAD, length: 0.07850905939760183, volume: 0.12039641087451453, height: 0.7654320987654323}
-- {id: 5, label: LEG_A, length: 0.2039631786440692, volume: 0.16325164055176108, height: 0.2212212212212212}
-- {id: 6, label: BODY_LEGS, length: 0.1247011689585552, volume: 0.3390920048212133,
-  height: 0.5370370370370372}
-- {id: 7, label: ARM_A, length: 0.1834467606460377, volume: 0.10593277085844383, height: 0.8193415637860082}
+- {id: 0, label: LEG_B, length: 0.27049291223811145, volume: 0.22194071446668354,
+  height: 0.24765190722637512}
+- {id: 1, label: LEG_A, length: 0.2693114601604594, volume: 0.2613377248543197, height: 0.2771294021294021}
+- {id: 2, label: LOWBODY, length: 0.0678028841267235, volume: 0.13567266278185963,
+  height: 0.641141141141141}
+- {id: 3, label: BODY, length: 0.04379498948534345, volume: 0.048897897137066125,
+  height: 0.7567567567567567}
+- {id: 4, label: ARM_A, length: 0.11230017352873788, volume: 0.09538890296427666,
+  height: 0.6558028616852145}
+- {id: 5, label: ARM_B, length: 0.1503517427462069, volume: 0.09120851279452749, height: 0.6424549549549549}
+- {id: 6, label: HEAD_UPARM, length: 0.08594583771441756, volume: 0.14555358500126678,
+  height: 0.8986486486486486}
 edges:
 - [0, 1]
-- [1, 3]
-- [1, 4]
-- [2, 5]
-- [2, 6]
+- [0, 2]
+- [1, 2]
+- [2, 3]
+- [2, 4]
 - [3, 4]
+- [3, 5]
 - [3, 6]
-- [3, 7]
 - [5, 6]
-- [6, 7]

@@ -1,33 +1,35 @@
 id: syn-4069
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2340
+  name: 01_08:2520
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 2340
+  frame: 2520
 nodes:
-- {id: 0, label: ARM_B, length: 0.15569847410145737, volume: 0.08445022771633051,
-  height: 0.8073684210526315}
-- {id: 1, label: LEG_B, length: 0.18939451047315553, volume: 0.15328562134027326,
-  height: 0.19120065789473686}
-- {id: 2, label: BODY_LEGS, length: 0.1550223261608433, volume: 0.37957059206245936,
-  height: 0.5592105263157895}
-- {id: 3, label: UNLABELED, length: 0.01307519511643636, volume: 0.008978529603122967,
-  height: 0.7368421052631579}
-- {id: 4, label: HEAD, length: 0.08568400248106822, volume: 0.11047495120364346, height: 0.8486842105263158}
-- {id: 5, label: LEG_A, length: 0.2049627621647535, volume: 0.1564085881587508, height: 0.179953560371517}
-- {id: 6, label: ARM_A, length: 0.1961627295022859, volume: 0.10683148991541966, height: 0.8425164473684211}
+- {id: 0, label: LOWBODY, length: 0.08768381558155589, volume: 0.18463576158940398,
+  height: 0.6513157894736842}
+- {id: 1, label: ARM_A, length: 0.13336570443904036, volume: 0.10437086092715232,
+  height: 0.6744851258581236}
+- {id: 2, label: LEG_A, length: 0.27177550084918217, volume: 0.25748344370860926,
+  height: 0.26450053705692805}
+- {id: 3, label: BODY, length: 0.024672925450284343, volume: 0.025695364238410595,
+  height: 0.7763157894736842}
+- {id: 4, label: LEG_B, length: 0.23136905658759183, volume: 0.22543046357615895,
+  height: 0.2970394736842105}
+- {id: 5, label: HEAD, length: 0.0911289944673307, volume: 0.12370860927152318, height: 0.9013157894736841}
+- {id: 6, label: ARM_B, length: 0.16000400262501485, volume: 0.07867549668874173,
+  height: 0.7031578947368421}
 edges:
+- [0, 1]
+- [0, 2]
 - [0, 3]
 - [0, 4]
-- [1, 2]
-- [1, 5]
-- [2, 3]
-- [2, 5]
-- [2, 6]
-- [3, 4]
+- [1, 3]
+- [2, 4]
+- [3, 5]
 - [3, 6]
+- [5, 6]

@@ -1,32 +1,27 @@
 id: syn-4075
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2520
+  name: 02_01:120
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 2520
+  bvh: 02_01.bvh
+  frame: 120
 nodes:
-- {id: 0, label: ARM_A, length: 0.16817725293453625, volume: 0.11360977512023918,
-  height: 0.6849112426035502}
-- {id: 1, label: LEG_A, length: 0.21351614329180924, volume: 0.15559599636032756,
-  height: 0.1957045803199649}
-- {id: 2, label: HEAD, length: 0.08620434791890885, volume: 0.11217990380865722, height: 0.9030448717948717}
-- {id: 3, label: BODY_LEGS, length: 0.1524258843146281, volume: 0.37410633043026126,
-  height: 0.6155428933206711}
-- {id: 4, label: ARM_B, length: 0.19533972323188661, volume: 0.09840114389704926,
-  height: 0.7277777777777777}
-- {id: 5, label: LEG_B, length: 0.18433664830823085, volume: 0.1461068503834655, height: 0.2373130341880342}
+- {id: 0, label: ARM_A, length: 0.16826093500182807, volume: 0.10596110128820409,
+  height: 0.6507936507936507}
+- {id: 1, label: LEG_B, length: 0.2859176995287664, volume: 0.21659509977266989, height: 0.26034430685593474}
+- {id: 2, label: BODY_ARM, length: 0.10855954920150203, volume: 0.2418540035362465,
+  height: 0.636872930990578}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.13601619695808653, volume: 0.20775448345541803,
+  height: 0.8764069264069263}
+- {id: 4, label: LEG_A, length: 0.3012456193098169, volume: 0.22783531194746148, height: 0.2618544246451222}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
-- [1, 3]
-- [1, 5]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [3, 5]

@@ -1,34 +1,28 @@
 id: syn-4076
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2550
+  name: 02_01:150
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 2550
+  bvh: 02_01.bvh
+  frame: 150
 nodes:
-- {id: 0, label: ARM_A, length: 0.10926861243948041, volume: 0.08703866985766469,
-  height: 0.6753246753246753}
-- {id: 1, label: BODY_LEGS, length: 0.1535435679770201, volume: 0.3601209220304824,
-  height: 0.5974025974025974}
-- {id: 2, label: BODY, length: 0.03139200972184792, volume: 0.046353445018264265,
-  height: 0.7922077922077921}
-- {id: 3, label: HEAD_UPARM, length: 0.08589339541825482, volume: 0.14283914850736867,
-  height: 0.9090909090909092}
-- {id: 4, label: LEG_A, length: 0.22812267528623587, volume: 0.12659025066129237,
-  height: 0.19172932330827064}
-- {id: 5, label: ARM_B, length: 0.1653519800147874, volume: 0.1007683587353571, height: 0.7408243929983058}
-- {id: 6, label: LEG_B, length: 0.22642775914237345, volume: 0.1362892051895705, height: 0.22116119174942703}
+- {id: 0, label: ARM_A, length: 0.17626795895889033, volume: 0.11947540983606558,
+  height: 0.6686769005847953}
+- {id: 1, label: LEG_B, length: 0.29220473114483864, volume: 0.22977049180327871,
+  height: 0.2686658506731946}
+- {id: 2, label: BODY_ARM, length: 0.09111119949562713, volume: 0.19881967213114754,
+  height: 0.6256265664160401}
+- {id: 3, label: LEG_A, length: 0.2952214918706434, volume: 0.2358032786885246, height: 0.2410414333706606}
+- {id: 4, label: HEAD_UPARMS_BODY, length: 0.14519461853000057, volume: 0.21613114754098364,
+  height: 0.8616427432216905}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 4]
-- [1, 6]
+- [1, 3]
 - [2, 3]
-- [2, 5]
-- [3, 5]
-- [4, 6]
+- [2, 4]

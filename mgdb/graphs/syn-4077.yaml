@@ -1,36 +1,28 @@
 id: syn-4077
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2580
+  name: 02_01:180
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 2580
+  bvh: 02_01.bvh
+  frame: 180
 nodes:
-- {id: 0, label: ARM_A, length: 0.11380090610816873, volume: 0.08536585365853658,
-  height: 0.6756756756756757}
-- {id: 1, label: BODY, length: 0.025599271826522867, volume: 0.03812580231065468,
-  height: 0.8108108108108107}
-- {id: 2, label: BODY_LEGS, length: 0.1558873187635468, volume: 0.3568677792041078,
-  height: 0.6148648648648648}
-- {id: 3, label: HEAD_UPARM, length: 0.08408075559560171, volume: 0.15006418485237483,
-  height: 0.9189189189189189}
-- {id: 4, label: ARM_B, length: 0.16414598784088763, volume: 0.10847240051347881,
-  height: 0.7421171171171171}
-- {id: 5, label: LEG_A, length: 0.23279048957884366, volume: 0.13658536585365855,
-  height: 0.2048940832724616}
-- {id: 6, label: LEG_B, length: 0.22369527028642844, volume: 0.12451861360718869,
-  height: 0.21171171171171177}
+- {id: 0, label: BODY_ARM, length: 0.07499875082571575, volume: 0.1398689516129032,
+  height: 0.6137373737373737}
+- {id: 1, label: HEAD_BODY_UPARMS, length: 0.15675687593213647, volume: 0.293976814516129,
+  height: 0.8462962962962962}
+- {id: 2, label: LEG_B, length: 0.30064124127232683, volume: 0.24445564516129029,
+  height: 0.28062015503875964}
+- {id: 3, label: ARM_A, length: 0.16488018812852276, volume: 0.10408266129032256,
+  height: 0.6177777777777779}
+- {id: 4, label: LEG_A, length: 0.3027229438412983, volume: 0.21761592741935482, height: 0.24425531914893608}
 edges:
 - [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 4]
 - [1, 3]
-- [1, 4]
-- [2, 5]
-- [2, 6]
-- [3, 4]
-- [5, 6]
+- [2, 4]

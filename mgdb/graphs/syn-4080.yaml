@@ -1,29 +1,27 @@
 id: syn-4080
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 02_01:30
+  name: 02_01:270
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 02_01.bvh
-  frame: 30
+  frame: 270
 nodes:
-- {id: 0, label: ARM_A, length: 0.20079649669788077, volume: 0.10750766087844739,
-  height: 0.6673417721518987}
-- {id: 1, label: LEG_B, length: 0.20272781903839535, volume: 0.06677732379979572,
-  height: 0.1483544303797468}
-- {id: 2, label: LEG_A, length: 0.18094339412482097, volume: 0.06537282941777323,
-  height: 0.11246348588120739}
-- {id: 3, label: HEAD_UPARM, length: 0.13248557467412636, volume: 0.18105209397344227,
-  height: 0.8797468354430379}
-- {id: 4, label: BODY_LEGS, length: 0.2830467154647765, volume: 0.5792900919305414,
-  height: 0.5126582278481012}
+- {id: 0, label: ARM_A, length: 0.17742058364969734, volume: 0.12136247820839478,
+  height: 0.7014814814814815}
+- {id: 1, label: LEG_B, length: 0.2927161953764128, volume: 0.2297170443878235, height: 0.26101010101010097}
+- {id: 2, label: BODY_ARM, length: 0.0926934041041547, volume: 0.2087971033927853,
+  height: 0.6533333333333334}
+- {id: 3, label: HEAD_UPARM, length: 0.1225887168956421, volume: 0.18868177551294085,
+  height: 0.879766081871345}
+- {id: 4, label: LEG_A, length: 0.314581099974093, volume: 0.25144159849805553, height: 0.2632850241545892}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
 - [1, 4]
+- [2, 3]
 - [2, 4]
-- [3, 4]

@@ -1,27 +1,52 @@
 id: syn-4084
-topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+HEAD+LEG*2/c3
 provenance:
   kind: synthetic
   unit: bvh
-  name: 02_01:150
+  name: 05_02:60
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 02_01.bvh
-  frame: 150
+  bvh: 05_02.bvh
+  frame: 60
 nodes:
-- {id: 0, label: ARM_A, length: 0.1899177062445814, volume: 0.1147284802708686, height: 0.7276462853385929}
-- {id: 1, label: LEG_B, length: 0.2711770191998338, volume: 0.16720927204063027, height: 0.23054430949167792}
-- {id: 2, label: BODY_ARM, length: 0.14346697721387558, volume: 0.36788644354733685,
-  height: 0.6153846153846153}
-- {id: 3, label: LEG_A, length: 0.26737575939550456, volume: 0.16395363979684852,
-  height: 0.2135683760683761}
-- {id: 4, label: HEAD_UPARM, length: 0.12806253794620467, volume: 0.18622216434431565,
-  height: 0.8843904633378318}
+- {id: 0, label: ARM_A, length: 0.07118558460072431, volume: 0.0868860633258539, height: 0.7555321390937829}
+- {id: 1, label: LEG_A, length: 0.08814487586000162, volume: 0.10845175766641735,
+  height: 0.5996347031963472}
+- {id: 2, label: LOWBODY, length: 0.04183337825328136, volume: 0.02916978309648467,
+  height: 0.6883561643835616}
+- {id: 3, label: LOWBODY, length: 0.055966610019438943, volume: 0.09162303664921466,
+  height: 0.6213698630136987}
+- {id: 4, label: LOWBODY, length: 0.03829818638116815, volume: 0.06507105459985041,
+  height: 0.732876712328767}
+- {id: 5, label: BODY, length: 0.01810485005303992, volume: 0.019197207678883072,
+  height: 0.8013698630136986}
+- {id: 6, label: LEG_B, length: 0.22360233958347836, volume: 0.17140363999002742,
+  height: 0.24911460073504846}
+- {id: 7, label: HEAD, length: 0.06743750274302164, volume: 0.11106955871353777, height: 0.9109589041095891}
+- {id: 8, label: LEG_A, length: 0.2246763972312758, volume: 0.1613064073797058, height: 0.26013698630136983}
+- {id: 9, label: LEG_B, length: 0.17075027527456982, volume: 0.15582149090002492,
+  height: 0.6897716894977169}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 3]
+- [1, 6]
+- [1, 8]
+- [1, 9]
 - [2, 3]
 - [2, 4]
+- [3, 4]
+- [3, 6]
+- [3, 8]
+- [3, 9]
+- [4, 5]
+- [5, 7]
+- [5, 9]
+- [6, 8]
+- [6, 9]
+- [7, 9]
+- [8, 9]

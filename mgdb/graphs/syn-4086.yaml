@@ -1,33 +1,35 @@
 id: syn-4086
-topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2+LOWARM/c0
+topology: ARM+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 02_01:210
+  name: 05_02:120
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 02_01.bvh
-  frame: 210
+  bvh: 05_02.bvh
+  frame: 120
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.07028872330707558, volume: 0.06177004931222424,
-  height: 0.5423076923076923}
-- {id: 1, label: LEG_A, length: 0.26420453524789245, volume: 0.16986763560861667,
-  height: 0.22263914946841773}
-- {id: 2, label: LEG_A, length: 0.061505356142815, volume: 0.12405917466908903, height: 0.532051282051282}
-- {id: 3, label: BODY_ARM, length: 0.08590383056623467, volume: 0.17389047495458085,
-  height: 0.6794871794871794}
-- {id: 4, label: HEAD_UPARMS_BODY, length: 0.11106448000918459, volume: 0.218271476771347,
-  height: 0.8846153846153847}
-- {id: 5, label: LEG_B, length: 0.2654689215814701, volume: 0.15455489229172076, height: 0.22660256410256407}
-- {id: 6, label: ARM_A, length: 0.1415641531453277, volume: 0.0975862963924215, height: 0.73015873015873}
+- {id: 0, label: LEG_B, length: 0.19557632604797665, volume: 0.18267371406471575,
+  height: 0.6543378995433791}
+- {id: 1, label: BODY, length: 0.09223633343706993, volume: 0.20252675003222895, height: 0.6573999462798819}
+- {id: 2, label: HEAD, length: 0.08281441396041551, volume: 0.11795797344334148, height: 0.896404109589041}
+- {id: 3, label: LEG_A, length: 0.22934282505620487, volume: 0.17016887972154182,
+  height: 0.242280930637095}
+- {id: 4, label: ARM_A, length: 0.16682371689807043, volume: 0.15276524429547506,
+  height: 0.6748097412480973}
+- {id: 5, label: LEG_A, length: 0.2332063846002627, volume: 0.1739074384426969, height: 0.25888183539369636}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
+- [1, 3]
+- [1, 4]
 - [1, 5]
-- [2, 3]
-- [2, 5]
+- [2, 4]
 - [3, 4]
-- [3, 6]
-- [4, 6]
+- [3, 5]
+- [4, 5]

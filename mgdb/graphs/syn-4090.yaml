@@ -1,28 +1,35 @@
 id: syn-4090
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: BODY+BODY_ARM+BODY_LEGS+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 02_01:330
+  name: 05_02:240
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 02_01.bvh
-  frame: 330
+  bvh: 05_02.bvh
+  frame: 240
 nodes:
-- {id: 0, label: LEG_B, length: 0.27996168568468094, volume: 0.14293125810635537,
-  height: 0.21603688708951868}
-- {id: 1, label: BODY_LEGS, length: 0.18663792536461019, volume: 0.4328145265888456,
-  height: 0.6278885723330166}
-- {id: 2, label: LEG_A, length: 0.2721575070846414, volume: 0.14863813229571982, height: 0.21300044984255506}
-- {id: 3, label: HEAD_UPARM, length: 0.10605289971108821, volume: 0.1776913099870298,
-  height: 0.8974358974358974}
-- {id: 4, label: ARM_A, length: 0.15518998215497914, volume: 0.09792477302204929,
-  height: 0.7377622377622377}
+- {id: 0, label: BODY_LEGS, length: 0.1399382255649179, volume: 0.19046433461969375,
+  height: 0.6612505362505362}
+- {id: 1, label: HEAD, length: 0.0949598199278816, volume: 0.13083530436947588, height: 0.891295707472178}
+- {id: 2, label: BODY, length: 0.09437579972087899, volume: 0.14826341341964397, height: 0.655053490990991}
+- {id: 3, label: BODY_ARM, length: 0.18813413546634344, volume: 0.1649446035105191,
+  height: 0.7015765765765766}
+- {id: 4, label: LEG_B, length: 0.23902691574848448, volume: 0.1856093613842898, height: 0.24013299013299005}
+- {id: 5, label: LEG_A, length: 0.24356510357149358, volume: 0.17988298269637745,
+  height: 0.25258185014282575}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 3]
-- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
+- [3, 5]
+- [4, 5]

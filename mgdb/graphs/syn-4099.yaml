@@ -1,35 +1,33 @@
 id: syn-4099
-topology: ARM+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:270
+  name: 05_02:510
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 270
+  frame: 510
 nodes:
-- {id: 0, label: ARM_A, length: 0.20235980041511487, volume: 0.11380917341182241,
-  height: 0.7088626739261948}
-- {id: 1, label: HEAD_UPARM, length: 0.12633767385772268, volume: 0.17365710080941868,
-  height: 0.8942208462332302}
-- {id: 2, label: BODY_ARM, length: 0.09917792807888545, volume: 0.2108167770419426,
-  height: 0.6845029239766082}
-- {id: 3, label: LEG_B, length: 0.18054442247208657, volume: 0.08584743684081432,
-  height: 0.13984480431848853}
-- {id: 4, label: BODY_LEGS, length: 0.1473274558641211, volume: 0.2689477557027226,
-  height: 0.45354864433811803}
-- {id: 5, label: LEG_A, length: 0.20063985822816263, volume: 0.0772626931567329, height: 0.15333333333333332}
-- {id: 6, label: LOWARM_A, length: 0.04361286108390681, volume: 0.06965906303654648,
-  height: 0.6019736842105263}
+- {id: 0, label: ARM_B, length: 0.15689143055646315, volume: 0.09095780308104488,
+  height: 0.7506520605112154}
+- {id: 1, label: BODY, length: 0.019167514194291076, volume: 0.017012726054922975,
+  height: 0.7957746478873239}
+- {id: 2, label: LOWBODY, length: 0.12726768966813803, volume: 0.33382451440053584,
+  height: 0.6408450704225354}
+- {id: 3, label: HEAD, length: 0.08252813022781379, volume: 0.1144005358338915, height: 0.9145539906103288}
+- {id: 4, label: LEG_B, length: 0.2251899248302737, volume: 0.19611520428667115, height: 0.26657506011679843}
+- {id: 5, label: ARM_A, length: 0.17418759977441478, volume: 0.07809778968519758,
+  height: 0.8957746478873243}
+- {id: 6, label: LEG_A, length: 0.2147677107486056, volume: 0.1695914266577361, height: 0.2535211267605634}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
+- [1, 3]
+- [1, 5]
 - [2, 4]
 - [2, 6]
-- [3, 4]
 - [3, 5]
-- [4, 5]
 - [4, 6]

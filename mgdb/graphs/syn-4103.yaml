@@ -1,37 +1,34 @@
 id: syn-4103
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:420
+  name: 05_02:630
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 420
+  frame: 630
 nodes:
-- {id: 0, label: ARM_B, length: 0.2177514924764923, volume: 0.09331602855288773, height: 0.8218644781144783}
-- {id: 1, label: LOWBODY, length: 0.09185317872340121, volume: 0.19870214146658013,
-  height: 0.5913547237076648}
-- {id: 2, label: BODY, length: 0.029219227305408796, volume: 0.0299805321219987, height: 0.7098484848484847}
-- {id: 3, label: HEAD, length: 0.07450566319092738, volume: 0.1072031148604802, height: 0.8065268065268065}
-- {id: 4, label: LEG_B, length: 0.17268366573984248, volume: 0.0990266060999351, height: 0.1293988269794721}
-- {id: 5, label: LEG_A, length: 0.15925713206955316, volume: 0.09059052563270603,
-  height: 0.15909090909090903}
-- {id: 6, label: BODY_LEGS, length: 0.10045030313673621, volume: 0.24555483452303697,
-  height: 0.39772727272727276}
-- {id: 7, label: ARM_A, length: 0.15427933735763832, volume: 0.13562621674237507,
-  height: 0.6252805836139169}
+- {id: 0, label: LEG_B, length: 0.23301091072559943, volume: 0.20394482402990846,
+  height: 0.24168297455968676}
+- {id: 1, label: LOWBODY, length: 0.12273685368217949, volume: 0.3021786773237076,
+  height: 0.6506849315068491}
+- {id: 2, label: LEG_A, length: 0.21431948298256917, volume: 0.19620987495165657,
+  height: 0.26712328767123283}
+- {id: 3, label: ARM_B, length: 0.1665881621278773, volume: 0.10068325383524558, height: 0.6966007102993405}
+- {id: 4, label: HEAD, length: 0.08471992847993431, volume: 0.10622663400799279, height: 0.9106327462491844}
+- {id: 5, label: BODY, length: 0.015658673866012798, volume: 0.015985561428387262,
+  height: 0.7975646879756468}
+- {id: 6, label: ARM_A, length: 0.16296598813582744, volume: 0.07477117442310172,
+  height: 0.9000326157860402}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 6]
-- [1, 7]
-- [2, 3]
-- [2, 7]
-- [3, 7]
+- [1, 3]
+- [1, 5]
+- [3, 5]
 - [4, 5]
 - [4, 6]
 - [5, 6]
-- [6, 7]

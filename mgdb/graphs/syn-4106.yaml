@@ -1,34 +1,30 @@
 id: syn-4106
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:510
+  name: 05_02:720
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 510
+  frame: 720
 nodes:
-- {id: 0, label: ARM_B, length: 0.18285158778465588, volume: 0.0992506901538057, height: 0.75662100456621}
-- {id: 1, label: BODY, length: 0.013370552394133895, volume: 0.010253713684764033,
-  height: 0.8082191780821918}
-- {id: 2, label: HEAD, length: 0.08599740951209259, volume: 0.10477192059944787, height: 0.9109589041095889}
-- {id: 3, label: BODY_LEGS, length: 0.22642379857020056, volume: 0.5308268699881687,
-  height: 0.5547945205479453}
-- {id: 4, label: LEG_B, length: 0.16001055563087088, volume: 0.09031155514657552,
-  height: 0.14579256360078272}
-- {id: 5, label: LEG_A, length: 0.14712773674872406, volume: 0.08702510845274089,
-  height: 0.18306351183063507}
-- {id: 6, label: ARM_A, length: 0.18421835935932224, volume: 0.07756014197449718,
-  height: 0.8986301369863012}
+- {id: 0, label: HEAD, length: 0.08480202296666133, volume: 0.11711711711711711, height: 0.892941176470588}
+- {id: 1, label: ARM_B, length: 0.18739790007963222, volume: 0.10983041865394806,
+  height: 0.7239583333333334}
+- {id: 2, label: ARM_A, length: 0.15988311610332723, volume: 0.09022257551669316,
+  height: 0.7719444444444444}
+- {id: 3, label: BODY, length: 0.09989663879964897, volume: 0.22813990461049286, height: 0.6536842105263158}
+- {id: 4, label: LEG_B, length: 0.2316676086420584, volume: 0.19475357710651828, height: 0.2606349206349206}
+- {id: 5, label: LEG_A, length: 0.2363527134086719, volume: 0.2599364069952305, height: 0.263030303030303}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 3]
 - [1, 2]
 - [1, 3]
-- [1, 6]
-- [2, 6]
+- [2, 3]
 - [3, 4]
 - [3, 5]
 - [4, 5]

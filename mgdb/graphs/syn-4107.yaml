@@ -1,32 +1,45 @@
 id: syn-4107
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:540
+  name: 05_02:750
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 540
+  frame: 750
 nodes:
-- {id: 0, label: ARM_B, length: 0.20165667906694634, volume: 0.10624100484103101,
-  height: 0.7268518518518519}
-- {id: 1, label: HEAD, length: 0.0887181795937228, volume: 0.1105586811461468, height: 0.9083994708994708}
-- {id: 2, label: BODY_LEGS, length: 0.20205211371431708, volume: 0.5140651576606046,
-  height: 0.5630787037037037}
-- {id: 3, label: LEG_B, length: 0.15887794481025522, volume: 0.09760565223079942,
-  height: 0.1554916985951469}
-- {id: 4, label: ARM_A, length: 0.2084184033563492, volume: 0.08530681669501505, height: 0.8757233796296297}
-- {id: 5, label: LEG_A, length: 0.14027667945840933, volume: 0.08622268742640324,
-  height: 0.1955467372134039}
+- {id: 0, label: LEG_B, length: 0.124142723817648, volume: 0.06969142259414225, height: 0.19444444444444448}
+- {id: 1, label: LEG_A, length: 0.09917453810390724, volume: 0.16514121338912136,
+  height: 0.44471677559912853}
+- {id: 2, label: LEG_A, length: 0.05090508629959733, volume: 0.013075313807531382,
+  height: 0.3359053497942387}
+- {id: 3, label: ARM_B, length: 0.15190591115833585, volume: 0.09322698744769874,
+  height: 0.7261111111111112}
+- {id: 4, label: UNLABELED, length: 0.014097511030542634, volume: 0.009806485355648535,
+  height: 0.8055555555555556}
+- {id: 5, label: HEAD, length: 0.07736947665595524, volume: 0.10852510460251046, height: 0.9097222222222223}
+- {id: 6, label: BODY, length: 0.0785384056175427, volume: 0.19469142259414227, height: 0.6800108932461875}
+- {id: 7, label: ARM_A, length: 0.15668982629345096, volume: 0.10394874476987448,
+  height: 0.7382478632478631}
+- {id: 8, label: LEG_B, length: 0.15285130601997257, volume: 0.07792887029288703,
+  height: 0.1444763729246488}
+- {id: 9, label: LEG_A, length: 0.09432521500304744, volume: 0.16396443514644352,
+  height: 0.457516339869281}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 4]
-- [2, 3]
-- [2, 4]
-- [2, 5]
+- [1, 6]
+- [1, 9]
+- [2, 8]
+- [2, 9]
+- [3, 4]
 - [3, 5]
+- [4, 5]
+- [4, 6]
+- [4, 7]
+- [6, 7]
+- [6, 9]
+- [8, 9]

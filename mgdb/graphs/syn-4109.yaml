@@ -1,50 +1,33 @@
 id: syn-4109
-topology: ARM+ARM_C+BODY+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:600
+  name: 05_02:810
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 600
+  frame: 810
 nodes:
-- {id: 0, label: ARM_A, length: 0.11911142766096945, volume: 0.07562492069534323,
-  height: 0.7389649923896499}
-- {id: 1, label: LOWBODY, length: 0.07447775258002014, volume: 0.029691663494480398,
-  height: 0.7060063224446788}
-- {id: 2, label: ARM_C, length: 0.18679810629362162, volume: 0.1059510214439792, height: 0.7811368288458511}
-- {id: 3, label: UNLABELED, length: 0.012873386050632237, volume: 0.007359472148204543,
-  height: 0.771689497716895}
-- {id: 4, label: HEAD, length: 0.08497311011593951, volume: 0.10074863595990356, height: 0.9038051750380518}
-- {id: 5, label: LEG_A, length: 0.11265926073937971, volume: 0.05709935287400077,
-  height: 0.0980533525594809}
-- {id: 6, label: BODY_LEGS, length: 0.16405640676605363, volume: 0.4051516305037432,
-  height: 0.5821917808219178}
-- {id: 7, label: LEG_B, length: 0.038181508159359535, volume: 0.06268240071056973,
-  height: 0.35616438356164376}
-- {id: 8, label: BODY, length: 0.01417263527438236, volume: 0.011419870574800154,
-  height: 0.7838660578386606}
-- {id: 9, label: LEG_A, length: 0.11888436571656408, volume: 0.059383326988960795,
-  height: 0.10670511896178804}
-- {id: 10, label: LEG_B, length: 0.07381204064307767, volume: 0.08488770460601447,
-  height: 0.30821917808219185}
+- {id: 0, label: ARM_B, length: 0.17829728420146296, volume: 0.08028303170499389,
+  height: 0.693607305936073}
+- {id: 1, label: BODY, length: 0.01873968938452727, volume: 0.021227377874540754,
+  height: 0.773972602739726}
+- {id: 2, label: HEAD, length: 0.0754026871113081, volume: 0.11375697373792353, height: 0.8972602739726028}
+- {id: 3, label: LOWBODY, length: 0.08530840220174941, volume: 0.2130902163559668,
+  height: 0.6438356164383562}
+- {id: 4, label: LEG_B, length: 0.2407478986617671, volume: 0.24397877262212544, height: 0.2681017612524462}
+- {id: 5, label: ARM_A, length: 0.15782156955952867, volume: 0.10504830589195809,
+  height: 0.7650158061116964}
+- {id: 6, label: LEG_A, length: 0.24368246887965642, volume: 0.2226153218124915, height: 0.25440313111545987}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 3]
-- [2, 4]
-- [2, 8]
+- [1, 5]
+- [3, 4]
+- [3, 5]
 - [3, 6]
-- [3, 8]
-- [4, 8]
-- [5, 9]
-- [5, 10]
-- [6, 7]
-- [6, 8]
-- [6, 10]
-- [7, 10]
-- [9, 10]
+- [4, 6]

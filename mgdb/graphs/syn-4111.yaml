@@ -1,44 +1,32 @@
 id: syn-4111
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:660
+  name: 05_02:870
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 660
+  frame: 870
 nodes:
-- {id: 0, label: LEG_A, length: 0.11935657949833912, volume: 0.0577349146357357, height: 0.1343399148277197}
-- {id: 1, label: UNLABELED, length: 0.02322140167417885, volume: 0.0052130848429558195,
-  height: 0.024390243902439025}
-- {id: 2, label: LEG_A, length: 0.0981237815809669, volume: 0.05721360615144012, height: 0.1465554129225503}
-- {id: 3, label: LEG_B, length: 0.02552532775171618, volume: 0.011729440896650595,
-  height: 0.019512195121951226}
-- {id: 4, label: UNLABELED, length: 0.017274946962170006, volume: 0.008992571354098788,
-  height: 0.006097560975609758}
-- {id: 5, label: BODY_LEGS, length: 0.21963776424168932, volume: 0.515052782484035,
-  height: 0.4939024390243902}
-- {id: 6, label: BODY, length: 0.04079759041335347, volume: 0.056952951909292324,
-  height: 0.7738821138211381}
-- {id: 7, label: ARM_A, length: 0.17047622515911837, volume: 0.06985533689560798,
-  height: 0.9001806684733514}
-- {id: 8, label: HEAD, length: 0.0754964605940869, volume: 0.09996090186367783, height: 0.8841463414634146}
-- {id: 9, label: ARM_B, length: 0.2100899221243808, volume: 0.11729440896650593, height: 0.6660315040650406}
+- {id: 0, label: ARM_B, length: 0.1935627521645422, volume: 0.10998190171237644, height: 0.7744107744107743}
+- {id: 1, label: LEG_B, length: 0.2196496180038779, volume: 0.2450229709035222, height: 0.26612466124661255}
+- {id: 2, label: LOWBODY, length: 0.07092158377834858, volume: 0.17332590839482112,
+  height: 0.6133333333333334}
+- {id: 3, label: HEAD, length: 0.09714759396639507, volume: 0.12640957817068077, height: 0.8592592592592592}
+- {id: 4, label: BODY, length: 0.021242252531461725, volume: 0.03034943616873173,
+  height: 0.7255555555555554}
+- {id: 5, label: LEG_A, length: 0.2357125102322208, volume: 0.24641514687456495, height: 0.27695906432748524}
+- {id: 6, label: ARM_A, length: 0.16176368932315383, volume: 0.06849505777530279,
+  height: 0.8538461538461538}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 4]
-- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 3]
+- [1, 5]
+- [2, 4]
 - [2, 5]
-- [5, 6]
-- [5, 9]
-- [6, 7]
-- [6, 8]
-- [6, 9]
-- [7, 8]
+- [3, 4]
+- [3, 6]
+- [4, 6]

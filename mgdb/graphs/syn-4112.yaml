@@ -1,33 +1,31 @@
 id: syn-4112
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:690
+  name: 05_02:900
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 690
+  frame: 900
 nodes:
-- {id: 0, label: UNLABELED, length: 0.029989078580900535, volume: 0.0010651045133803756,
-  height: 0.9049999999999999}
-- {id: 1, label: ARM_A, length: 0.17702557519802556, volume: 0.09253095459992013,
-  height: 0.8648148148148149}
-- {id: 2, label: BODY_LEGS, length: 0.26268977443878894, volume: 0.11236852616162962,
-  height: 0.12790697674418602}
-- {id: 3, label: BODY_LEGS, length: 0.27769680881428266, volume: 0.5984555984555985,
-  height: 0.5314311594202897}
-- {id: 4, label: HEAD, length: 0.0720638001648738, volume: 0.10358141392624153, height: 0.925}
-- {id: 5, label: BODY, length: 0.019260844590478204, volume: 0.01091732126214885,
-  height: 0.8361111111111111}
-- {id: 6, label: ARM_B, length: 0.1612741182126502, volume: 0.08108108108108109, height: 0.7451388888888889}
+- {id: 0, label: LEG_B, length: 0.2268453428760911, volume: 0.24532253560457978, height: 0.24247538677918423}
+- {id: 1, label: ARM_B, length: 0.18340491853949192, volume: 0.10611561016475847,
+  height: 0.7654272151898734}
+- {id: 2, label: LOWBODY, length: 0.08390385415411791, volume: 0.20469142697570517,
+  height: 0.6012658227848101}
+- {id: 3, label: LEG_A, length: 0.22844351879457223, volume: 0.2361072326165876, height: 0.2852969814995131}
+- {id: 4, label: BODY, length: 0.01847562342188012, volume: 0.02359676068137392, height: 0.7151898734177216}
+- {id: 5, label: HEAD, length: 0.08230250380916827, volume: 0.11519128734990228, height: 0.8354430379746836}
+- {id: 6, label: ARM_A, length: 0.17662423840467836, volume: 0.068975146607093, height: 0.850210970464135}
 edges:
-- [0, 1]
+- [0, 2]
+- [0, 3]
+- [1, 2]
 - [1, 4]
-- [1, 5]
 - [2, 3]
-- [3, 5]
-- [3, 6]
+- [2, 4]
 - [4, 5]
+- [4, 6]
 - [5, 6]

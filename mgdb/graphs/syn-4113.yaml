@@ -1,32 +1,33 @@
 id: syn-4113
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:720
+  name: 05_02:930
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 720
+  frame: 930
 nodes:
-- {id: 0, label: ARM_B, length: 0.20150495295812057, volume: 0.10135827780625321,
-  height: 0.7415865384615383}
-- {id: 1, label: LEG_A, length: 0.18055886467277119, volume: 0.11583803177857512,
-  height: 0.1987179487179487}
-- {id: 2, label: BODY_LEGS, length: 0.18713461827149114, volume: 0.46501793951819587,
-  height: 0.5901320901320901}
-- {id: 3, label: HEAD, length: 0.08338414340475964, volume: 0.10366478728856998, height: 0.9094017094017094}
-- {id: 4, label: ARM_A, length: 0.17051770983392509, volume: 0.09033828805740647,
-  height: 0.799679487179487}
-- {id: 5, label: LEG_B, length: 0.17689971085893252, volume: 0.1237826755509995, height: 0.1923076923076923}
+- {id: 0, label: ARM_B, length: 0.17977736482934564, volume: 0.09933035714285714,
+  height: 0.7689144736842105}
+- {id: 1, label: LEG_B, length: 0.20857487954560885, volume: 0.2440011160714286, height: 0.269110275689223}
+- {id: 2, label: BODY, length: 0.08900679897125324, volume: 0.20633370535714288, height: 0.6192982456140351}
+- {id: 3, label: HEAD, length: 0.09360839651107651, volume: 0.12290736607142858, height: 0.8545706371191134}
+- {id: 4, label: LEG_A, length: 0.2252227102844425, volume: 0.2347935267857143, height: 0.2962213225371119}
+- {id: 5, label: ARM_A, length: 0.18009415060034079, volume: 0.09207589285714286,
+  height: 0.8286549707602339}
+- {id: 6, label: UNLABELED, length: 0.02371569925793244, volume: 0.0005580357142857144,
+  height: 0.9857456140350876}
 edges:
 - [0, 2]
 - [0, 3]
-- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 5]
+- [1, 4]
 - [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 4]
+- [3, 5]
+- [5, 6]

@@ -1,35 +1,31 @@
 id: syn-4115
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:780
+  name: 05_02:990
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 780
+  frame: 990
 nodes:
-- {id: 0, label: LEG_B, length: 0.20717811634043645, volume: 0.15710241893978386,
-  height: 0.24920437249204377}
-- {id: 1, label: ARM_B, length: 0.16171392364955595, volume: 0.09701492537313433,
-  height: 0.7118018967334035}
-- {id: 2, label: HEAD, length: 0.08142193341804627, volume: 0.11837364899639732, height: 0.9031963470319636}
-- {id: 3, label: BODY, length: 0.0889635011310123, volume: 0.18347915594441586, height: 0.6855403348554032}
-- {id: 4, label: LEG_A, length: 0.215747976540889, volume: 0.1609624292331446, height: 0.2146118721461187}
-- {id: 5, label: BODY_LEGS, length: 0.05196675532777293, volume: 0.12892434379825013,
-  height: 0.5273972602739726}
-- {id: 6, label: ARM_A, length: 0.19300779359228717, volume: 0.15414307771487393,
-  height: 0.7432267884322677}
+- {id: 0, label: ARM_B, length: 0.13731568900277205, volume: 0.09506254114549045,
+  height: 0.5875251509054327}
+- {id: 1, label: LEG_B, length: 0.2617238148519397, volume: 0.2226464779460171, height: 0.26902500272955554}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.1373358766620592, volume: 0.25385121790651743,
+  height: 0.8514724711907811}
+- {id: 3, label: BODY, length: 0.06304756573670844, volume: 0.09585253456221199, height: 0.6273474178403756}
+- {id: 4, label: ARM_A, length: 0.12248682834591605, volume: 0.08479262672811061,
+  height: 0.5837245696400626}
+- {id: 5, label: LEG_A, length: 0.2780902254006046, volume: 0.2477946017116524, height: 0.30627625401531977}
 edges:
+- [0, 2]
+- [0, 3]
 - [0, 4]
-- [0, 5]
-- [1, 2]
 - [1, 3]
-- [1, 6]
+- [1, 5]
 - [2, 3]
-- [2, 6]
+- [2, 4]
+- [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 5]
-- [5, 6]

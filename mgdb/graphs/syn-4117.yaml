@@ -3,29 +3,30 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:840
+  name: 05_02:1050
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_02.bvh
-  frame: 840
+  frame: 1050
 nodes:
-- {id: 0, label: ARM_B, length: 0.17156679087861976, volume: 0.084018022793533, height: 0.8099567099567099}
-- {id: 1, label: LEG_B, length: 0.2146935698758262, volume: 0.1808905380333952, height: 0.2239467849223947}
-- {id: 2, label: UNLABELED, length: 0.015122083331191496, volume: 0.00993904055128545,
-  height: 0.8167388167388168}
-- {id: 3, label: HEAD, length: 0.06672605886795069, volume: 0.10058309037900875, height: 0.9155844155844156}
-- {id: 4, label: BODY, length: 0.13999116449164367, volume: 0.34362576199310896, height: 0.6367099567099567}
-- {id: 5, label: LEG_A, length: 0.2028403890019334, volume: 0.181023058574079, height: 0.273120818575364}
-- {id: 6, label: ARM_A, length: 0.18905994355283492, volume: 0.09992048767558973,
-  height: 0.8805465367965367}
+- {id: 0, label: ARM_B, length: 0.1394256569525039, volume: 0.09580291970802919, height: 0.6351351351351351}
+- {id: 1, label: BODY, length: 0.02743102602864833, volume: 0.02867570385818561, height: 0.7567567567567567}
+- {id: 2, label: HEAD, length: 0.0896382003423773, volume: 0.1470281543274244, height: 0.891891891891892}
+- {id: 3, label: LOWBODY, length: 0.1056042191896781, volume: 0.2420490093847758,
+  height: 0.6148648648648649}
+- {id: 4, label: LEG_B, length: 0.24539451674469465, volume: 0.19473409801876954,
+  height: 0.23302570863546476}
+- {id: 5, label: ARM_A, length: 0.15338308542258305, volume: 0.095281543274244, height: 0.6221846846846847}
+- {id: 6, label: LEG_A, length: 0.23912329531951462, volume: 0.19642857142857142,
+  height: 0.2779401022644265}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [1, 4]
+- [1, 2]
+- [1, 3]
 - [1, 5]
-- [2, 3]
-- [2, 4]
-- [2, 6]
-- [4, 5]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 6]

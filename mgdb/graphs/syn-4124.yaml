@@ -1,33 +1,34 @@
 id: syn-4124
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:1050
+  name: 05_03:150
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_02.bvh
-  frame: 1050
+  bvh: 05_03.bvh
+  frame: 150
 nodes:
-- {id: 0, label: ARM_B, length: 0.17157963677811944, volume: 0.11558473736372643,
-  height: 0.6826839826839828}
-- {id: 1, label: HEAD, length: 0.09048185232217222, volume: 0.12177898909811692, height: 0.8961038961038961}
-- {id: 2, label: BODY, length: 0.016429421820894373, volume: 0.015113974231912783,
-  height: 0.7889610389610389}
-- {id: 3, label: BODY_LEGS, length: 0.1500980841023529, volume: 0.350222993062438,
-  height: 0.6103896103896105}
-- {id: 4, label: LEG_B, length: 0.22485434844039687, volume: 0.1485381565906838, height: 0.19946719946719946}
-- {id: 5, label: ARM_A, length: 0.1241628082112283, volume: 0.10530227948463824, height: 0.6869446343130553}
-- {id: 6, label: LEG_A, length: 0.22239384832483597, volume: 0.14345887016848363,
-  height: 0.24789915966386555}
+- {id: 0, label: ARM_A, length: 0.16189122007433762, volume: 0.07833804990995626,
+  height: 0.9679089026915112}
+- {id: 1, label: HEAD, length: 0.06933753776279017, volume: 0.10946745562130178, height: 0.9053030303030306}
+- {id: 2, label: BODY, length: 0.024763909833920163, volume: 0.02444044250064317,
+  height: 0.8333333333333334}
+- {id: 3, label: ARM_B, length: 0.18914332574658219, volume: 0.08901466426550038,
+  height: 0.7640692640692642}
+- {id: 4, label: LOWBODY, length: 0.08802838268135772, volume: 0.17391304347826086,
+  height: 0.7271825396825398}
+- {id: 5, label: LEG_A, length: 0.2442189062784654, volume: 0.2608695652173913, height: 0.7236772486772484}
+- {id: 6, label: LEG_B, length: 0.22261671762254667, volume: 0.26395677900694625,
+  height: 0.3128306878306879}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [3, 4]
-- [3, 5]
-- [3, 6]
+- [4, 5]
 - [4, 6]
+- [5, 6]

@@ -1,30 +1,31 @@
 id: syn-4128
-topology: ARM_C+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:60
+  name: 05_03:270
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_03.bvh
-  frame: 60
+  frame: 270
 nodes:
-- {id: 0, label: ARM_C, length: 0.28149921797813604, volume: 0.2211167765203333, height: 0.6825071225071224}
-- {id: 1, label: HEAD, length: 0.09520827456566154, volume: 0.14289267504041786, height: 0.9060740740740739}
-- {id: 2, label: BODY, length: 0.017313407229437323, volume: 0.01094391244870041,
-  height: 0.7881481481481482}
-- {id: 3, label: BODY_LEGS, length: 0.1445729223361117, volume: 0.31326949384404923,
-  height: 0.62}
-- {id: 4, label: LEG_A, length: 0.24696626191813242, volume: 0.1489864444720806, height: 0.21606837606837603}
-- {id: 5, label: LEG_B, length: 0.21443991597252102, volume: 0.16279069767441862,
-  height: 0.2533333333333333}
+- {id: 0, label: LEG_A, length: 0.23433401877169815, volume: 0.24834437086092717,
+  height: 0.28755998523440385}
+- {id: 1, label: ARM_A, length: 0.19686849946306087, volume: 0.10490066225165563,
+  height: 0.8830409356725144}
+- {id: 2, label: BODY, length: 0.08076796569674627, volume: 0.18450331125827812, height: 0.7074829931972789}
+- {id: 3, label: LEG_B, length: 0.22818150235995321, volume: 0.24450331125827812,
+  height: 0.30728530728530723}
+- {id: 4, label: HEAD, length: 0.07617316514914378, volume: 0.12026490066225166, height: 0.9316239316239318}
+- {id: 5, label: ARM_B, length: 0.1836748485593977, volume: 0.09748344370860927, height: 0.8426303854875282}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
+- [1, 4]
+- [1, 5]
 - [2, 3]
-- [3, 4]
-- [3, 5]
+- [2, 4]
+- [2, 5]
 - [4, 5]

@@ -1,36 +1,34 @@
 id: syn-4132
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:180
+  name: 05_03:390
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_03.bvh
-  frame: 180
+  frame: 390
 nodes:
-- {id: 0, label: ARM_A, length: 0.1605794992215744, volume: 0.08924365349384977, height: 0.8713942307692306}
-- {id: 1, label: HEAD, length: 0.061489501972250483, volume: 0.10154409840355927,
-  height: 0.965625}
-- {id: 2, label: BODY, length: 0.0214271993038673, volume: 0.029704265898979326, height: 0.8828124999999999}
-- {id: 3, label: LOWBODY, length: 0.0935207383833435, volume: 0.24155980109918868,
-  height: 0.75}
-- {id: 4, label: ARM_B, length: 0.18671439004648152, volume: 0.10115153101282387,
-  height: 0.7168560606060607}
-- {id: 5, label: LEG_A, length: 0.20663437792204722, volume: 0.20858414027741431,
-  height: 0.4646139705882353}
-- {id: 6, label: LEG_B, length: 0.2299953076481615, volume: 0.22690395184506673, height: 0.3068181818181819}
-- {id: 7, label: UNLABELED, length: 0.03963898550227402, volume: 0.001308557969118032,
-  height: 0.4799107142857143}
+- {id: 0, label: LEG_A, length: 0.24846068421532325, volume: 0.24814164076226516,
+  height: 0.26677506775067744}
+- {id: 1, label: ARM_A, length: 0.1967842592612658, volume: 0.10339235031761049, height: 0.8492929292929293}
+- {id: 2, label: LOWBODY, length: 0.07376895774684343, volume: 0.19164751993512635,
+  height: 0.6194444444444444}
+- {id: 3, label: BODY, length: 0.019166751332063147, volume: 0.02135423705906203,
+  height: 0.7399999999999999}
+- {id: 4, label: LEG_B, length: 0.23373591432299576, volume: 0.23070685227733473,
+  height: 0.22987080103359167}
+- {id: 5, label: HEAD, length: 0.07392494654515361, volume: 0.11961075821056899, height: 0.84}
+- {id: 6, label: ARM_B, length: 0.15415848657635517, volume: 0.08514664143803216,
+  height: 0.8373333333333332}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [2, 3]
 - [2, 4]
-- [3, 4]
 - [3, 5]
 - [3, 6]
-- [4, 7]
 - [5, 6]

@@ -1,33 +1,35 @@
 id: syn-4133
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:210
+  name: 05_03:420
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_03.bvh
-  frame: 210
+  frame: 420
 nodes:
-- {id: 0, label: ARM_A, length: 0.16261442381569352, volume: 0.07975539942753057,
-  height: 0.870600414078675}
-- {id: 1, label: BODY, length: 0.024639427676084225, volume: 0.02446005724694249,
-  height: 0.8321256038647344}
-- {id: 2, label: HEAD, length: 0.08106740686249705, volume: 0.10408534998698933, height: 0.9323671497584541}
-- {id: 3, label: LEG_A, length: 0.1743809383825414, volume: 0.12138953942232629, height: 0.22446514837819181}
-- {id: 4, label: LEG_B, length: 0.18803220179230426, volume: 0.11839708561020035,
-  height: 0.1841787439613527}
-- {id: 5, label: BODY_LEGS, length: 0.1758089675253062, volume: 0.4395003903200624,
-  height: 0.60887457505815}
-- {id: 6, label: ARM_B, length: 0.1934566339455733, volume: 0.11241217798594848, height: 0.7709478594036315}
+- {id: 0, label: LEG_A, length: 0.23147753884115937, volume: 0.2439090052496971, height: 0.31846978557504874}
+- {id: 1, label: ARM_A, length: 0.15577667477785337, volume: 0.0868219141203392, height: 0.7259615384615384}
+- {id: 2, label: LOWBODY, length: 0.0929176718770147, volume: 0.2284291290887064,
+  height: 0.6592078189300412}
+- {id: 3, label: BODY, length: 0.017244216459038605, volume: 0.010634001884506663,
+  height: 0.798611111111111}
+- {id: 4, label: HEAD, length: 0.06931557039606734, volume: 0.10230179028132992, height: 0.9097222222222223}
+- {id: 5, label: LEG_B, length: 0.2327044088024782, volume: 0.2358325481222237, height: 0.24514991181657836}
+- {id: 6, label: ARM_B, length: 0.15933399938452927, volume: 0.08937945887737245,
+  height: 0.7149216524216524}
+- {id: 7, label: UNLABELED, length: 0.04122991946185927, volume: 0.002692152375824472,
+  height: 0.6103395061728396}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 5]
 - [1, 2]
-- [1, 5]
-- [1, 6]
+- [1, 3]
+- [2, 3]
+- [2, 5]
 - [3, 4]
-- [3, 5]
-- [4, 5]
-- [5, 6]
+- [3, 6]
+- [4, 6]
+- [6, 7]

@@ -1,47 +1,31 @@
 id: syn-4136
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:300
+  name: 05_04:90
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_03.bvh
-  frame: 300
+  bvh: 05_04.bvh
+  frame: 90
 nodes:
-- {id: 0, label: LEG_A, length: 0.11195144544462465, volume: 0.054249326475630674,
-  height: 0.1328725038402457}
-- {id: 1, label: LEG_B, length: 0.09356931812229584, volume: 0.13935831496448692,
-  height: 0.4112903225806452}
-- {id: 2, label: LEG_A, length: 0.06984679277927328, volume: 0.02951261327455303,
-  height: 0.2834101382488479}
-- {id: 3, label: ARM_A, length: 0.17648586061110516, volume: 0.10188586823414159,
-  height: 0.7111436950146628}
-- {id: 4, label: BODY, length: 0.1078305407000064, volume: 0.2796963017389175, height: 0.6854838709677419}
-- {id: 5, label: UNLABELED, length: 0.012965455769917327, volume: 0.008449669360764146,
-  height: 0.8548387096774194}
-- {id: 6, label: HEAD, length: 0.053363173800800155, volume: 0.09955914768552537,
-  height: 0.9419354838709675}
-- {id: 7, label: LEG_B, length: 0.09427635359797705, volume: 0.14462405094293415,
-  height: 0.411764705882353}
-- {id: 8, label: ARM_B, length: 0.17246924980610567, volume: 0.09270144501591968,
-  height: 0.6921252371916508}
-- {id: 9, label: LEG_A, length: 0.10724180936789439, volume: 0.049963262307127124,
-  height: 0.14601018675721558}
+- {id: 0, label: ARM_B, length: 0.2019889791780833, volume: 0.10873169383807682, height: 0.7623873873873875}
+- {id: 1, label: HEAD, length: 0.07263206317233027, volume: 0.11273832550428295, height: 0.9024691358024692}
+- {id: 2, label: BODY, length: 0.07690371331192628, volume: 0.20364741641337386, height: 0.6597222222222222}
+- {id: 3, label: UNLABELED, length: 0.013547794048799498, volume: 0.00787510361978447,
+  height: 0.7808641975308641}
+- {id: 4, label: LEG_B, length: 0.2248448574952219, volume: 0.24868748273003594, height: 0.2728174603174604}
+- {id: 5, label: ARM_A, length: 0.16381608048951476, volume: 0.08800773694390715,
+  height: 0.8905864197530862}
+- {id: 6, label: LEG_A, length: 0.2462665123041241, volume: 0.23031224095053882, height: 0.27551679586563305}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
-- [1, 4]
-- [1, 7]
-- [2, 7]
-- [2, 9]
-- [3, 4]
+- [0, 3]
+- [1, 3]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 6]
 - [3, 5]
-- [4, 5]
-- [4, 7]
-- [5, 6]
-- [5, 8]
-- [6, 8]
-- [7, 9]
+- [4, 6]

@@ -1,34 +1,30 @@
 id: syn-4138
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:360
+  name: 05_04:150
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_03.bvh
-  frame: 360
+  bvh: 05_04.bvh
+  frame: 150
 nodes:
-- {id: 0, label: LEG_A, length: 0.203100610925605, volume: 0.15043432482232166, height: 0.19204339963833642}
-- {id: 1, label: ARM_A, length: 0.18967661223841448, volume: 0.10765991050276388,
-  height: 0.8746835443037974}
-- {id: 2, label: BODY_LEGS, length: 0.14301164776604422, volume: 0.37891550408002106,
-  height: 0.5696202531645568}
-- {id: 3, label: LEG_B, length: 0.19446275608889993, volume: 0.14464332719136613,
-  height: 0.18565400843881852}
-- {id: 4, label: BODY, length: 0.012670626485915524, volume: 0.01816267438799684,
-  height: 0.7468354430379746}
-- {id: 5, label: HEAD, length: 0.08063210764682122, volume: 0.11634640694919715, height: 0.8408679927667269}
-- {id: 6, label: ARM_B, length: 0.17644563884829975, volume: 0.08383785206633323,
-  height: 0.8648282097649187}
+- {id: 0, label: ARM_B, length: 0.2017718280618345, volume: 0.09323784602671807, height: 0.773061224489796}
+- {id: 1, label: BODY, length: 0.08570984908501392, volume: 0.21291833080842856, height: 0.6508928571428572}
+- {id: 2, label: HEAD, length: 0.07729028515011961, volume: 0.12036909516595509, height: 0.8919642857142857}
+- {id: 3, label: LEG_B, length: 0.23929445131118815, volume: 0.24858834871229857,
+  height: 0.25357142857142856}
+- {id: 4, label: ARM_A, length: 0.1781724231543369, volume: 0.0999862277923151, height: 0.883809523809524}
+- {id: 5, label: LEG_A, length: 0.21776116323750697, volume: 0.22490015149428452,
+  height: 0.29575289575289565}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
+- [1, 5]
 - [2, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [3, 5]

@@ -3,30 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:390
+  name: 05_04:180
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_03.bvh
-  frame: 390
+  bvh: 05_04.bvh
+  frame: 180
 nodes:
-- {id: 0, label: LEG_A, length: 0.22742212880984464, volume: 0.175639213670821, height: 0.24231924231924232}
-- {id: 1, label: ARM_A, length: 0.18312690434669976, volume: 0.10600025697031992,
-  height: 0.8610421836228288}
-- {id: 2, label: BODY, length: 0.11975660427512803, volume: 0.3377874855454195, height: 0.6086182336182335}
-- {id: 3, label: LEG_B, length: 0.2086821621506856, volume: 0.17422587691121674, height: 0.2072101687486303}
-- {id: 4, label: UNLABELED, length: 0.014952901489718727, volume: 0.008608505717589619,
-  height: 0.7706552706552705}
-- {id: 5, label: HEAD, length: 0.06947209154412479, volume: 0.10689965309006809, height: 0.8646723646723646}
-- {id: 6, label: ARM_B, length: 0.17658720738379843, volume: 0.09083900809456508,
-  height: 0.8696581196581197}
+- {id: 0, label: ARM_B, length: 0.1994764614300233, volume: 0.10810435747987789, height: 0.780281690140845}
+- {id: 1, label: LOWBODY, length: 0.07693957876318455, volume: 0.18179295031917844,
+  height: 0.6619718309859155}
+- {id: 2, label: BODY, length: 0.016890937833166458, volume: 0.02456286427976686,
+  height: 0.7816901408450704}
+- {id: 3, label: HEAD, length: 0.0745602068643643, volume: 0.1169858451290591, height: 0.9014084507042254}
+- {id: 4, label: LEG_B, length: 0.22531801646272107, volume: 0.2472939217318901, height: 0.2890845070422536}
+- {id: 5, label: ARM_A, length: 0.1564454187051136, volume: 0.08395781293366639, height: 0.8961919666145018}
+- {id: 6, label: LEG_A, length: 0.2503693799414267, volume: 0.2373022481265612, height: 0.2793973141172617}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 4]
+- [1, 6]
 - [2, 3]
-- [2, 4]
-- [4, 5]
+- [2, 5]
+- [3, 5]
 - [4, 6]
-- [5, 6]

@@ -3,26 +3,31 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:420
+  name: 05_04:210
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_03.bvh
-  frame: 420
+  bvh: 05_04.bvh
+  frame: 210
 nodes:
-- {id: 0, label: LEG_A, length: 0.23931420491442823, volume: 0.2021373647856119, height: 0.2752136752136751}
-- {id: 1, label: ARM_A, length: 0.1641275308015442, volume: 0.09943959337938225, height: 0.7540740740740741}
-- {id: 2, label: BODY, length: 0.11558144375660208, volume: 0.29792779877492503, height: 0.6339393939393939}
-- {id: 3, label: LEG_B, length: 0.2208668497818844, volume: 0.18623745601459663, height: 0.22861788617886172}
-- {id: 4, label: HEAD, length: 0.0836232564088362, volume: 0.11051739867066336, height: 0.8991666666666666}
-- {id: 5, label: ARM_B, length: 0.17648671433670485, volume: 0.1037403883748208, height: 0.7457471264367816}
+- {id: 0, label: ARM_B, length: 0.18733247181404997, volume: 0.10772833723653397,
+  height: 0.7651201325600662}
+- {id: 1, label: LOWBODY, length: 0.07236458381728683, volume: 0.1786747485879598,
+  height: 0.6408450704225351}
+- {id: 2, label: BODY, length: 0.01685297294674715, volume: 0.014189282270285165,
+  height: 0.7535211267605633}
+- {id: 3, label: HEAD, length: 0.08426486473373587, volume: 0.12398401983744319, height: 0.8802816901408451}
+- {id: 4, label: LEG_B, length: 0.24411684620849033, volume: 0.24755475960876155,
+  height: 0.2503201024327785}
+- {id: 5, label: ARM_A, length: 0.15974057186933563, volume: 0.0896817743490839, height: 0.8956703182055294}
+- {id: 6, label: LEG_A, length: 0.23532768861035425, volume: 0.2381870781099325, height: 0.2802816901408451}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 5]
+- [1, 6]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [4, 5]
+- [3, 5]
+- [4, 6]

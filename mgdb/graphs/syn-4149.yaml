@@ -1,34 +1,29 @@
 id: syn-4149
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:270
+  name: 05_04:510
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 270
+  frame: 510
 nodes:
-- {id: 0, label: ARM_B, length: 0.20062672307172244, volume: 0.08788317326667544,
-  height: 0.7698198198198198}
-- {id: 1, label: BODY, length: 0.024960404694931587, volume: 0.03275884752006315,
-  height: 0.7391666666666665}
-- {id: 2, label: HEAD, length: 0.0691462133559232, volume: 0.11616892514142876, height: 0.8496794871794869}
-- {id: 3, label: BODY_LEGS, length: 0.125183302381509, volume: 0.3348243652151033,
-  height: 0.5746376811594204}
-- {id: 4, label: LEG_B, length: 0.19303123946030254, volume: 0.1539271148533088, height: 0.21261904761904762}
-- {id: 5, label: ARM_A, length: 0.19320186164558945, volume: 0.12274700697276675,
-  height: 0.8604166666666668}
-- {id: 6, label: LEG_A, length: 0.19385025539002185, volume: 0.15169056703065387,
-  height: 0.23684895833333333}
+- {id: 0, label: ARM_B, length: 0.1841713488150754, volume: 0.09368131868131868, height: 0.7094949494949495}
+- {id: 1, label: LEG_B, length: 0.2334460590502624, volume: 0.24505494505494504, height: 0.2165853658536586}
+- {id: 2, label: BODY, length: 0.08716063493109145, volume: 0.19766483516483516, height: 0.5808333333333334}
+- {id: 3, label: HEAD, length: 0.07700440488280291, volume: 0.1201923076923077, height: 0.799111111111111}
+- {id: 4, label: LEG_A, length: 0.23746857618942688, volume: 0.24752747252747254,
+  height: 0.22790697674418606}
+- {id: 5, label: ARM_A, length: 0.1807489761313409, volume: 0.09587912087912089, height: 0.8271111111111112}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 5]
-- [3, 4]
+- [1, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [3, 6]
-- [4, 6]

@@ -1,32 +1,32 @@
 id: syn-4150
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:300
+  name: 05_04:540
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 300
+  frame: 540
 nodes:
-- {id: 0, label: ARM_B, length: 0.192048241417004, volume: 0.10950550178973883, height: 0.7557564798071129}
-- {id: 1, label: BODY_LEGS, length: 0.13963186759677607, volume: 0.3651067214636086,
-  height: 0.5638185654008439}
-- {id: 2, label: HEAD, length: 0.08845491305987618, volume: 0.12130452074771311, height: 0.8343178621659635}
-- {id: 3, label: LEG_B, length: 0.19082521434969724, volume: 0.16545141190507756,
-  height: 0.19669893273765204}
-- {id: 4, label: LEG_A, length: 0.19206990097251778, volume: 0.14225109372928543,
-  height: 0.21416698631888506}
-- {id: 5, label: ARM_A, length: 0.19696986260412871, volume: 0.09638075036457643,
-  height: 0.8798148904314684}
+- {id: 0, label: LEG_B, length: 0.23338983998352467, volume: 0.23389877258309197,
+  height: 0.2612612612612612}
+- {id: 1, label: ARM_B, length: 0.1615991445524448, volume: 0.09198731209488345, height: 0.7661290322580645}
+- {id: 2, label: BODY, length: 0.08599748822853305, volume: 0.21721141911460487, height: 0.6214891361950186}
+- {id: 3, label: LEG_A, length: 0.22851160521440506, volume: 0.2492070059302165, height: 0.2443157443157443}
+- {id: 4, label: HEAD, length: 0.09071072850764805, volume: 0.11915597848572611, height: 0.8509538950715422}
+- {id: 5, label: ARM_A, length: 0.1724125463796349, volume: 0.08743621569438698, height: 0.817131647776809}
+- {id: 6, label: UNLABELED, length: 0.027378647133809584, volume: 0.0011032960970900566,
+  height: 0.9837837837837837}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 5]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
 - [1, 5]
+- [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
+- [4, 5]
+- [5, 6]

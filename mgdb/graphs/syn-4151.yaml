@@ -3,30 +3,32 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:330
+  name: 05_04:570
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 330
+  frame: 570
 nodes:
-- {id: 0, label: ARM_B, length: 0.16941361972870522, volume: 0.0947104603614299, height: 0.7443181818181818}
-- {id: 1, label: BODY, length: 0.012294723095946487, volume: 0.010156971375807941,
-  height: 0.7125}
-- {id: 2, label: HEAD, length: 0.08777151713660857, volume: 0.11911357340720222, height: 0.81875}
-- {id: 3, label: LEG_B, length: 0.21710091208252025, volume: 0.17992349294288354,
-  height: 0.20224358974358972}
-- {id: 4, label: LOWBODY, length: 0.11301469829747421, volume: 0.30906212900672736,
-  height: 0.5687500000000001}
-- {id: 5, label: ARM_A, length: 0.19538148523715917, volume: 0.111199050257222, height: 0.8621093750000001}
-- {id: 6, label: LEG_A, length: 0.2050230444215861, volume: 0.1758343226487271, height: 0.22916666666666663}
+- {id: 0, label: ARM_B, length: 0.15836225943204793, volume: 0.07162534435261708,
+  height: 0.8305936073059361}
+- {id: 1, label: LEG_B, length: 0.22349421681829193, volume: 0.23539944903581267,
+  height: 0.30833934150444603}
+- {id: 2, label: BODY, length: 0.023816317414849665, volume: 0.04008264462809917,
+  height: 0.793607305936073}
+- {id: 3, label: HEAD, length: 0.0841435039716208, volume: 0.1150137741046832, height: 0.9109589041095891}
+- {id: 4, label: LOWBODY, length: 0.077576236193082, volume: 0.19834710743801656,
+  height: 0.6643835616438357}
+- {id: 5, label: LEG_A, length: 0.24562984482305456, volume: 0.2359504132231405, height: 0.263115169964485}
+- {id: 6, label: ARM_A, length: 0.18697762134705312, volume: 0.10358126721763086,
+  height: 0.7633628793983348}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
 - [1, 4]
 - [1, 5]
-- [3, 4]
-- [3, 6]
+- [2, 3]
+- [2, 4]
+- [2, 6]
 - [4, 5]
 - [4, 6]

@@ -1,35 +1,34 @@
 id: syn-4153
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM_C+BODY+HEAD_BODY_UPARMS+LEG*2+LOWARM*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:390
+  name: 05_04:630
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 390
+  frame: 630
 nodes:
-- {id: 0, label: ARM_B, length: 0.20585620325028217, volume: 0.10796203532823623,
-  height: 0.7387820512820513}
-- {id: 1, label: LEG_B, length: 0.20436812204371593, volume: 0.16635908252043238,
-  height: 0.19490740740740745}
-- {id: 2, label: BODY_LEGS, length: 0.12234232376356727, volume: 0.33772739256525175,
-  height: 0.5621376811594203}
-- {id: 3, label: BODY, length: 0.016831383896432236, volume: 0.026759820722383337,
-  height: 0.71875}
-- {id: 4, label: HEAD, length: 0.06807984246829833, volume: 0.11573952016873187, height: 0.8187500000000001}
-- {id: 5, label: LEG_A, length: 0.19175762039155056, volume: 0.15686791457948854,
-  height: 0.22398989898989902}
-- {id: 6, label: ARM_A, length: 0.19076450418615343, volume: 0.08858423411547586,
-  height: 0.8733333333333334}
+- {id: 0, label: LOWARM_B, length: 0.05782820597310639, volume: 0.016863630327977695,
+  height: 0.595890410958904}
+- {id: 1, label: LOWARM_A, length: 0.041382347976402396, volume: 0.01912096667109282,
+  height: 0.6536203522504892}
+- {id: 2, label: ARM_C, length: 0.04403408998097227, volume: 0.05656619306864959,
+  height: 0.678082191780822}
+- {id: 3, label: BODY, length: 0.08595176144409925, volume: 0.14207940512548137, height: 0.6362252663622526}
+- {id: 4, label: HEAD_BODY_UPARMS, length: 0.1598351073851694, volume: 0.2848227327048201,
+  height: 0.856164383561644}
+- {id: 5, label: LEG_B, length: 0.29965646513497796, volume: 0.231443367414686, height: 0.28945316850428776}
+- {id: 6, label: LEG_A, length: 0.31131202210527237, volume: 0.24910370468729254,
+  height: 0.25633042756330415}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 5]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [3, 4]
+- [3, 5]
 - [3, 6]
-- [4, 6]
+- [5, 6]

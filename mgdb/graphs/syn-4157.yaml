@@ -3,32 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:540
+  name: 05_04:750
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 540
+  frame: 750
 nodes:
-- {id: 0, label: LEG_B, length: 0.215900803304577, volume: 0.17894169920560118, height: 0.19380116959064328}
-- {id: 1, label: ARM_B, length: 0.16969343795806863, volume: 0.09034603473811768,
-  height: 0.7733333333333331}
-- {id: 2, label: BODY, length: 0.01720836853413939, volume: 0.022889457385216104,
-  height: 0.7266666666666666}
-- {id: 3, label: HEAD, length: 0.08231815176532156, volume: 0.11458193079305239, height: 0.8466666666666667}
-- {id: 4, label: LEG_A, length: 0.19158302080088246, volume: 0.17153628652214892,
-  height: 0.19777777777777775}
-- {id: 5, label: LOWBODY, length: 0.11458066764318821, volume: 0.3205870472599973,
-  height: 0.5596135265700483}
-- {id: 6, label: ARM_A, length: 0.20871554999382283, volume: 0.10111754409586643,
-  height: 0.8218518518518518}
+- {id: 0, label: ARM_A, length: 0.1660621907238875, volume: 0.09776688453159042, height: 0.853230769230769}
+- {id: 1, label: HEAD, length: 0.07376915330279767, volume: 0.11070261437908498, height: 0.9349650349650347}
+- {id: 2, label: BODY, length: 0.09351930456020538, volume: 0.21555010893246188, height: 0.7188644688644689}
+- {id: 3, label: ARM_B, length: 0.16908702783379323, volume: 0.09640522875816994,
+  height: 0.7196923076923076}
+- {id: 4, label: LEG_A, length: 0.23514877643670068, volume: 0.24278322440087147,
+  height: 0.4863478863478862}
+- {id: 5, label: LEG_B, length: 0.26241354714261544, volume: 0.23679193899782136,
+  height: 0.2869463869463868}
 edges:
-- [0, 4]
-- [0, 5]
+- [0, 1]
+- [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 3]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
 - [4, 5]
-- [5, 6]

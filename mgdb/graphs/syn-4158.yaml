@@ -1,31 +1,49 @@
 id: syn-4158
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_UPARM+HEAD_UPARMS_BODY+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:570
+  name: 05_04:780
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 570
+  frame: 780
 nodes:
-- {id: 0, label: ARM_B, length: 0.1827986256303563, volume: 0.08135320177204994, height: 0.8494117647058824}
-- {id: 1, label: LEG_B, length: 0.20210223560409526, volume: 0.1546516310914217, height: 0.2526126126126126}
-- {id: 2, label: BODY, length: 0.021866616140131738, volume: 0.03289032084843604,
-  height: 0.7999999999999999}
-- {id: 3, label: HEAD, length: 0.06936878727900561, volume: 0.11102161363941469, height: 0.9133333333333332}
-- {id: 4, label: LEG_A, length: 0.1999898285455993, volume: 0.16109544905356424, height: 0.21}
-- {id: 5, label: BODY_LEGS, length: 0.12847419289734452, volume: 0.3573634044838233,
-  height: 0.62}
-- {id: 6, label: ARM_A, length: 0.1953997139034673, volume: 0.1016243791112901, height: 0.7833333333333332}
+- {id: 0, label: LEG_A, length: 0.10544506807078653, volume: 0.05152404030098202,
+  height: 0.5857843137254902}
+- {id: 1, label: ARM_A, length: 0.08426623444664341, volume: 0.07397015686774647,
+  height: 0.7775263951734541}
+- {id: 2, label: BODY, length: 0.06981229123652302, volume: 0.07843387323045531, height: 0.6316844919786098}
+- {id: 3, label: LEG_B, length: 0.19617876162275769, volume: 0.12460145389618672,
+  height: 0.2544563279857398}
+- {id: 4, label: LEG_A, length: 0.028869127189764244, volume: 0.02525188113761, height: 0.5161764705882353}
+- {id: 5, label: BODY_UPARM, length: 0.06330739056540673, volume: 0.13046805254431834,
+  height: 0.7274509803921568}
+- {id: 6, label: HEAD_UPARMS_BODY, length: 0.0825046638778037, volume: 0.1740849381456447,
+  height: 0.9037114845938375}
+- {id: 7, label: LEG_B, length: 0.22658926529323425, volume: 0.19474556816732563,
+  height: 0.25233142037302725}
+- {id: 8, label: LOWBODY, length: 0.04056217885189658, volume: 0.06593546741487055,
+  height: 0.6025910364145658}
+- {id: 9, label: ARM_B, length: 0.10246501884518378, volume: 0.08098456829486037,
+  height: 0.6101651186790504}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
-- [1, 4]
+- [0, 4]
+- [1, 2]
 - [1, 5]
-- [2, 3]
-- [2, 5]
-- [2, 6]
-- [4, 5]
+- [1, 6]
+- [2, 4]
+- [2, 7]
+- [2, 8]
+- [3, 4]
+- [4, 7]
+- [4, 8]
 - [5, 6]
+- [5, 8]
+- [5, 9]
+- [7, 8]
+- [8, 9]

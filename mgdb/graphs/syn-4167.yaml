@@ -1,36 +1,30 @@
 id: syn-4167
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:840
+  name: 05_04:1050
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 840
+  frame: 1050
 nodes:
-- {id: 0, label: ARM_A, length: 0.18121148174172033, volume: 0.08506442282408626,
-  height: 0.9032967032967032}
-- {id: 1, label: BODY, length: 0.021590750072341666, volume: 0.019326847225874313,
-  height: 0.8294871794871793}
-- {id: 2, label: HEAD, length: 0.06757076387496525, volume: 0.11043912700499607, height: 0.9282051282051281}
-- {id: 3, label: LEG_A, length: 0.19676410395014174, volume: 0.1655272153562977, height: 0.24527472527472524}
-- {id: 4, label: BODY_LEGS, length: 0.12142539210705565, volume: 0.35340520641598744,
-  height: 0.6389277389277388}
-- {id: 5, label: LEG_B, length: 0.19115251654675255, volume: 0.1590849329476729, height: 0.2325274725274725}
-- {id: 6, label: ARM_B, length: 0.19507584478188084, volume: 0.10649487246910336,
-  height: 0.8791855203619908}
-- {id: 7, label: UNLABELED, length: 0.02520914692514194, volume: 0.0006573757559821195,
-  height: 0.9679487179487178}
+- {id: 0, label: LEG_A, length: 0.2299829696060691, volume: 0.2703634916423454, height: 0.35211640211640205}
+- {id: 1, label: ARM_A, length: 0.17329207287517387, volume: 0.09976120986999204,
+  height: 0.7171474358974358}
+- {id: 2, label: BODY, length: 0.08940028633244607, volume: 0.18638896258954626, height: 0.6535493827160493}
+- {id: 3, label: HEAD, length: 0.09660412306705563, volume: 0.11130273282037674, height: 0.89453125}
+- {id: 4, label: LEG_B, length: 0.24173029717430142, volume: 0.23905545237463513,
+  height: 0.24631734006734002}
+- {id: 5, label: ARM_B, length: 0.1689902509449541, volume: 0.09312815070310426, height: 0.702724358974359}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 4]
-- [1, 6]
-- [3, 4]
+- [1, 3]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [4, 5]
-- [4, 6]
-- [6, 7]

@@ -1,60 +1,47 @@
 id: syn-4168
-topology: ARM*2+BODY+HEAD+LEG*2/c3
+topology: ARM+BODY+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:870
+  name: 05_04:1080
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 870
+  frame: 1080
 nodes:
-- {id: 0, label: LEG_A, length: 0.0576004605366462, volume: 0.029679831736387, height: 0.1829201101928375}
-- {id: 1, label: ARM_A, length: 0.15981461009716058, volume: 0.08892264547791538,
-  height: 0.7564534231200898}
-- {id: 2, label: LEG_B, length: 0.11170430648994112, volume: 0.1910493105865856, height: 0.45515151515151525}
-- {id: 3, label: LOWBODY, length: 0.07711193215258004, volume: 0.20986211731713011,
-  height: 0.7324675324675326}
-- {id: 4, label: BODY, length: 0.016552430400136094, volume: 0.011451273662070575,
-  height: 0.8565656565656566}
-- {id: 5, label: LEG_B, length: 0.0478895851557728, volume: 0.022084599205421825,
-  height: 0.2835016835016836}
-- {id: 6, label: HEAD, length: 0.0706222867137796, volume: 0.10598270623977563, height: 0.9585081585081587}
-- {id: 7, label: LEG_A, length: 0.11777452017072043, volume: 0.19233465763028743,
-  height: 0.4623376623376624}
-- {id: 8, label: LEG_B, length: 0.05029968432162768, volume: 0.023136246786632387,
-  height: 0.164983164983165}
-- {id: 9, label: LEG_A, length: 0.045942427505969476, volume: 0.01857910726805328,
-  height: 0.03232323232323234}
-- {id: 10, label: ARM_B, length: 0.17720204025411823, volume: 0.10072446833372281,
-  height: 0.72}
-- {id: 11, label: UNLABELED, length: 0.025772085623906836, volume: 0.003271792474877307,
-  height: 0.2945454545454546}
-- {id: 12, label: UNLABELED, length: 0.01594154495373414, volume: 0.00245384435615798,
-  height: 0.27070707070707073}
-- {id: 13, label: UNLABELED, length: 0.025772085623906836, volume: 0.00046739892498247245,
-  height: 0.45818181818181825}
+- {id: 0, label: LEG_A, length: 0.2652017597653798, volume: 0.2611701446677762, height: 0.32672349888806523}
+- {id: 1, label: LOWARM_A, length: 0.05808250250014396, volume: 0.05018563564204328,
+  height: 0.5758998435054773}
+- {id: 2, label: LEG_B, length: 0.07827972128417908, volume: 0.035718858020739985,
+  height: 0.061971830985915514}
+- {id: 3, label: LEG_A, length: 0.17070245670535597, volume: 0.17539367558571248,
+  height: 0.34532193158953717}
+- {id: 4, label: LOWBODY, length: 0.023543548880870117, volume: 0.01613109717065677,
+  height: 0.568661971830986}
+- {id: 5, label: BODY_ARM, length: 0.07971318046762188, volume: 0.12354372039431573,
+  height: 0.676056338028169}
+- {id: 6, label: HEAD_UPARM, length: 0.10062712884337847, volume: 0.1808987325566509,
+  height: 0.8802816901408451}
+- {id: 7, label: BODY, length: 0.06598081739138029, volume: 0.05031366022276278, height: 0.5923317683881063}
+- {id: 8, label: ARM_A, length: 0.0694404466329835, volume: 0.09281782102163617, height: 0.7131882202304738}
+- {id: 9, label: LOWARM_B, length: 0.08842843752870702, volume: 0.013826654717705802,
+  height: 0.5492957746478874}
 edges:
 - [0, 2]
-- [0, 5]
-- [0, 8]
-- [0, 9]
+- [0, 3]
+- [0, 4]
+- [0, 7]
 - [1, 4]
-- [1, 6]
+- [1, 5]
 - [2, 3]
-- [2, 5]
-- [2, 7]
 - [3, 4]
 - [3, 7]
-- [3, 10]
-- [4, 6]
-- [4, 10]
+- [4, 5]
+- [4, 7]
+- [5, 6]
 - [5, 8]
-- [5, 12]
-- [7, 11]
-- [7, 12]
+- [6, 8]
+- [7, 8]
+- [7, 9]
 - [8, 9]
-- [8, 12]
-- [10, 13]
-- [11, 12]

@@ -1,43 +1,31 @@
 id: syn-4169
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM_C+HEAD_BODY_ARMS+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:900
+  name: 05_04:1110
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_04.bvh
-  frame: 900
+  frame: 1110
 nodes:
-- {id: 0, label: ARM_A, length: 0.12387794444796048, volume: 0.07447348388733825,
-  height: 0.8371301387797854}
-- {id: 1, label: BODY_LEGS, length: 0.1645768960926693, volume: 0.4283176858665314,
-  height: 0.6203597397627248}
-- {id: 2, label: HEAD, length: 0.07792363811003414, volume: 0.11760974371986807, height: 0.9295828549559891}
-- {id: 3, label: UNLABELED, length: 0.014244628425855001, volume: 0.0017761989342806395,
-  height: 0.7728026533996682}
-- {id: 4, label: UNLABELED, length: 0.047787579780689274, volume: 0.006724181679776707,
-  height: 0.7356965174129353}
-- {id: 5, label: LEG_A, length: 0.1984163266401057, volume: 0.13587921847246892, height: 0.21817383669885865}
-- {id: 6, label: UNLABELED, length: 0.02957097132427948, volume: 0.007231667089571176,
-  height: 0.8034825870646766}
-- {id: 7, label: ARM_B, length: 0.16022078842875404, volume: 0.1096168485156052, height: 0.8202465931213496}
-- {id: 8, label: LEG_B, length: 0.18338122674965257, volume: 0.11837097183455977,
-  height: 0.2164179104477611}
+- {id: 0, label: ARM_C, length: 0.1659871156948235, volume: 0.14324258032867304, height: 0.5606975184439973}
+- {id: 1, label: LEG_A, length: 0.30240266227728135, volume: 0.22798626441010547,
+  height: 0.2746478873239437}
+- {id: 2, label: LOWARM_A, length: 0.04037504464097667, volume: 0.05273485405935737,
+  height: 0.6126760563380281}
+- {id: 3, label: UNLABELED, length: 0.013545291237314136, volume: 0.0062545989698307575,
+  height: 0.5633802816901409}
+- {id: 4, label: LEG_B, length: 0.2900808343202495, volume: 0.2305616875153299, height: 0.2619047619047619}
+- {id: 5, label: HEAD_BODY_ARMS, length: 0.18760905182935483, volume: 0.3392200147167035,
+  height: 0.823943661971831}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 6]
-- [0, 7]
-- [1, 2]
-- [1, 5]
-- [1, 7]
-- [1, 8]
-- [2, 7]
+- [0, 5]
+- [1, 3]
+- [1, 4]
+- [2, 3]
+- [2, 5]
 - [3, 4]
-- [3, 6]
-- [3, 7]
-- [4, 7]
-- [5, 8]

@@ -1,46 +1,31 @@
 id: syn-4172
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:990
+  name: 05_05:30
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_04.bvh
-  frame: 990
+  bvh: 05_05.bvh
+  frame: 30
 nodes:
-- {id: 0, label: LEG_A, length: 0.029600709071897106, volume: 0.01676829268292683,
-  height: 0.16228070175438597}
-- {id: 1, label: LEG_B, length: 0.17455966423640376, volume: 0.18508638211382114,
-  height: 0.356203007518797}
-- {id: 2, label: UNLABELED, length: 0.030167273292800324, volume: 0.009781504065040652,
-  height: 0.1675438596491228}
-- {id: 3, label: ARM_A, length: 0.15697279426804664, volume: 0.07736280487804878,
-  height: 0.7409031838856399}
-- {id: 4, label: LEG_A, length: 0.08689602075447524, volume: 0.034806910569105697,
-  height: 0.06716008771929824}
-- {id: 5, label: LEG_B, length: 0.13895256468250852, volume: 0.16120426829268295,
-  height: 0.3419428200129954}
-- {id: 6, label: BODY, length: 0.022807732798070596, volume: 0.027693089430894314,
-  height: 0.7903508771929825}
-- {id: 7, label: HEAD, length: 0.07362856734635749, volume: 0.10213414634146342, height: 0.9195906432748536}
-- {id: 8, label: LOWBODY, length: 0.10726031864624057, volume: 0.27210365853658536,
-  height: 0.638157894736842}
-- {id: 9, label: ARM_B, length: 0.17915435490319973, volume: 0.1130589430894309, height: 0.7295825771324863}
+- {id: 0, label: ARM_B, length: 0.15911410433721473, volume: 0.10471136422469582,
+  height: 0.6631274131274132}
+- {id: 1, label: LEG_B, length: 0.24261033359784606, volume: 0.23194408490810248,
+  height: 0.27702702702702703}
+- {id: 2, label: BODY, length: 0.0887900777954327, volume: 0.1969971524721719, height: 0.65625}
+- {id: 3, label: HEAD, length: 0.08856942117956366, volume: 0.1256795236862542, height: 0.8910969793322733}
+- {id: 4, label: LEG_A, length: 0.2411894908752638, volume: 0.24009836914315297, height: 0.26719901719901723}
+- {id: 5, label: ARM_A, length: 0.17972657221467916, volume: 0.10056950556562257,
+  height: 0.6387387387387387}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 5]
-- [1, 8]
+- [1, 4]
+- [2, 3]
 - [2, 4]
 - [2, 5]
-- [3, 6]
-- [3, 7]
-- [4, 5]
-- [5, 8]
-- [6, 7]
-- [6, 8]
-- [6, 9]
-- [8, 9]
+- [3, 5]

@@ -1,47 +1,34 @@
 id: syn-4173
-topology: ARM*2+BODY+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:1020
+  name: 05_05:60
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_04.bvh
-  frame: 1020
+  bvh: 05_05.bvh
+  frame: 60
 nodes:
-- {id: 0, label: LEG_A, length: 0.023513575098995806, volume: 0.016159575811134957,
-  height: 0.14684684684684685}
-- {id: 1, label: LEG_B, length: 0.18328081019590495, volume: 0.18671884863022348,
-  height: 0.3519948519948519}
-- {id: 2, label: UNLABELED, length: 0.021756399004326386, volume: 0.008458527963640956,
-  height: 0.15315315315315317}
-- {id: 3, label: ARM_A, length: 0.15808020580292034, volume: 0.08799394015907083,
-  height: 0.7567567567567567}
-- {id: 4, label: LEG_A, length: 0.08361082248743819, volume: 0.034970332028784246,
-  height: 0.05574324324324326}
-- {id: 5, label: LEG_B, length: 0.14892698206075594, volume: 0.16550940537810885,
-  height: 0.33108108108108103}
-- {id: 6, label: BODY, length: 0.013882338642965387, volume: 0.01161469511425325,
-  height: 0.7972972972972973}
-- {id: 7, label: HEAD, length: 0.08242854376223795, volume: 0.10453225602827927, height: 0.9054054054054054}
-- {id: 8, label: LOWBODY, length: 0.10975297651606039, volume: 0.2873374573917435,
-  height: 0.6486486486486487}
-- {id: 9, label: ARM_B, length: 0.17476734642839453, volume: 0.09670496149476077,
-  height: 0.7567567567567567}
+- {id: 0, label: LOWBODY, length: 0.09631121828548916, volume: 0.2255520504731861,
+  height: 0.6506849315068493}
+- {id: 1, label: LEG_B, length: 0.24142631266739675, volume: 0.20439011566771817,
+  height: 0.2619047619047619}
+- {id: 2, label: ARM_B, length: 0.1766331432722047, volume: 0.11106729758149315, height: 0.7198866320264525}
+- {id: 3, label: LEG_A, length: 0.24441449930990625, volume: 0.24369085173501576,
+  height: 0.27564316739057804}
+- {id: 4, label: BODY, length: 0.015759024445148505, volume: 0.01629863301787592,
+  height: 0.7808219178082191}
+- {id: 5, label: HEAD, length: 0.09054301499970484, volume: 0.11829652996845426, height: 0.8972602739726028}
+- {id: 6, label: ARM_A, length: 0.13491278702014975, volume: 0.08070452155625656,
+  height: 0.6883561643835616}
 edges:
 - [0, 1]
 - [0, 2]
-- [1, 2]
-- [1, 5]
-- [1, 8]
+- [0, 3]
+- [0, 4]
+- [1, 3]
 - [2, 4]
-- [2, 5]
-- [3, 6]
-- [3, 7]
 - [4, 5]
-- [5, 8]
-- [6, 7]
-- [6, 8]
-- [6, 9]
-- [8, 9]
+- [4, 6]
+- [5, 6]

@@ -1,33 +1,29 @@
 id: syn-4178
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:1170
+  name: 05_05:210
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_04.bvh
-  frame: 1170
+  bvh: 05_05.bvh
+  frame: 210
 nodes:
-- {id: 0, label: ARM_A, length: 0.18387766719860738, volume: 0.11828087167070221,
-  height: 0.6309896999552173}
-- {id: 1, label: LEG_A, length: 0.1566596708496435, volume: 0.09031476997578694, height: 0.1168831168831169}
-- {id: 2, label: BODY_LEGS, length: 0.2233817671167294, volume: 0.4900726392251816,
-  height: 0.5023923444976075}
-- {id: 3, label: BODY, length: 0.025463235610119844, volume: 0.014164648910411625,
-  height: 0.7619047619047619}
-- {id: 4, label: HEAD, length: 0.09757340057943856, volume: 0.12324455205811141, height: 0.8958492487904253}
-- {id: 5, label: LEG_B, length: 0.14198276098831714, volume: 0.07179176755447943,
-  height: 0.14285714285714285}
-- {id: 6, label: ARM_B, length: 0.17106149765714423, volume: 0.0921307506053269, height: 0.6348708762501866}
+- {id: 0, label: ARM_B, length: 0.18086442258504418, volume: 0.07960064759848894,
+  height: 0.9173768939393938}
+- {id: 1, label: HEAD, length: 0.0828020494560659, volume: 0.11130599028602266, height: 0.8901041666666665}
+- {id: 2, label: BODY, length: 0.09852369919790392, volume: 0.2352941176470588, height: 0.6410845588235293}
+- {id: 3, label: ARM_A, length: 0.1860344020994724, volume: 0.1025364274150027, height: 0.7070312499999998}
+- {id: 4, label: LEG_B, length: 0.2358461958102791, volume: 0.25620615218564485, height: 0.30208333333333337}
+- {id: 5, label: LEG_A, length: 0.2159292308512345, volume: 0.21505666486778197, height: 0.25044642857142857}
 edges:
+- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 5]
+- [1, 3]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 4]
-- [3, 6]
-- [4, 6]
+- [4, 5]

@@ -1,35 +1,32 @@
 id: syn-4184
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:180
+  name: 05_05:390
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_05.bvh
-  frame: 180
+  frame: 390
 nodes:
-- {id: 0, label: ARM_B, length: 0.16954655039198413, volume: 0.07960396039603962,
-  height: 0.8251915708812262}
-- {id: 1, label: LEG_B, length: 0.19913924619827847, volume: 0.16343234323432346,
-  height: 0.3189439439439438}
-- {id: 2, label: HEAD, length: 0.07443126500988126, volume: 0.10310231023102312, height: 0.9166666666666666}
-- {id: 3, label: BODY, length: 0.019918475497484166, volume: 0.024290429042904293,
-  height: 0.8125}
-- {id: 4, label: ARM_A, length: 0.19706520819983295, volume: 0.10231023102310231,
-  height: 0.6994949494949495}
-- {id: 5, label: LEG_A, length: 0.21101476244975925, volume: 0.16501650165016504,
-  height: 0.21083583583583576}
-- {id: 6, label: BODY_LEGS, length: 0.12888449225277995, volume: 0.3622442244224423,
-  height: 0.6317515432098766}
+- {id: 0, label: ARM_A, length: 0.18899043567026913, volume: 0.11020729467331408,
+  height: 0.6121848739495799}
+- {id: 1, label: BODY, length: 0.08686447664067963, volume: 0.19299396483862502, height: 0.6714285714285714}
+- {id: 2, label: UNLABELED, length: 0.012655628132326728, volume: 0.006691157176594069,
+  height: 0.7857142857142858}
+- {id: 3, label: HEAD, length: 0.08927753408625737, volume: 0.12004723169771712, height: 0.8999999999999999}
+- {id: 4, label: ARM_B, length: 0.16891805054000095, volume: 0.0850170558908423, height: 0.7126984126984126}
+- {id: 5, label: LEG_A, length: 0.21660476966438802, volume: 0.24849120965625818,
+  height: 0.28571428571428575}
+- {id: 6, label: LEG_B, length: 0.2366891052660783, volume: 0.23655208606664915, height: 0.45714285714285735}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [1, 2]
 - [1, 5]
 - [1, 6]
 - [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 6]
-- [4, 6]
 - [5, 6]

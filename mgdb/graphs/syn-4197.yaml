@@ -1,37 +1,30 @@
 id: syn-4197
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:570
+  name: 05_05:780
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_05.bvh
-  frame: 570
+  frame: 780
 nodes:
-- {id: 0, label: LEG_A, length: 0.1646556527641457, volume: 0.16695437731196056, height: 0.33982456140350875}
-- {id: 1, label: BODY_LEGS, length: 0.13969053155499328, volume: 0.34475955610357584,
-  height: 0.6182456140350876}
-- {id: 2, label: LEG_A, length: 0.11193337944024764, volume: 0.12638717632552404,
-  height: 0.3294090489381348}
-- {id: 3, label: LEG_B, length: 0.11951492198095906, volume: 0.052404438964241684,
-  height: 0.08521303258145364}
-- {id: 4, label: ARM_B, length: 0.15034798637847147, volume: 0.07336621454993836,
-  height: 0.7597254004576658}
-- {id: 5, label: BODY, length: 0.028353852765191274, volume: 0.031935881627620226,
-  height: 0.8026315789473684}
-- {id: 6, label: HEAD, length: 0.07975682576096035, volume: 0.09506781750924784, height: 0.9144736842105261}
-- {id: 7, label: ARM_A, length: 0.205746849355031, volume: 0.1091245376078915, height: 0.6792763157894737}
+- {id: 0, label: ARM_A, length: 0.15925518215523615, volume: 0.08302251692222683,
+  height: 0.8597333333333333}
+- {id: 1, label: HEAD, length: 0.08409642283195326, volume: 0.12377400193396879, height: 0.8991666666666666}
+- {id: 2, label: BODY, length: 0.10613065513495606, volume: 0.22931344108302254, height: 0.6674509803921568}
+- {id: 3, label: LEG_A, length: 0.2261896148882083, volume: 0.22254455035225862, height: 0.31964912280701746}
+- {id: 4, label: ARM_B, length: 0.16676962429476563, volume: 0.09048211078878299,
+  height: 0.8347619047619045}
+- {id: 5, label: LEG_B, length: 0.25755850069488073, volume: 0.2508633789197403, height: 0.2802962962962963}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 5]
-- [1, 7]
+- [1, 4]
 - [2, 3]
-- [4, 5]
-- [4, 6]
-- [5, 6]
-- [5, 7]
+- [2, 4]
+- [2, 5]
+- [3, 5]

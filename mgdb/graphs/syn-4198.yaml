@@ -3,29 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:600
+  name: 05_05:810
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_05.bvh
-  frame: 600
+  frame: 810
 nodes:
-- {id: 0, label: BODY, length: 0.11068600172061943, volume: 0.2869088058531487, height: 0.6603535353535354}
-- {id: 1, label: HEAD, length: 0.07102772223472471, volume: 0.10804807943558924, height: 0.9155982905982905}
-- {id: 2, label: ARM_B, length: 0.16958168517348207, volume: 0.09720407629997387,
-  height: 0.7937242798353912}
-- {id: 3, label: ARM_A, length: 0.20733252585222492, volume: 0.10621897047295532,
-  height: 0.7413194444444444}
-- {id: 4, label: LEG_B, length: 0.22443624755724748, volume: 0.2027697935719885, height: 0.34799382716049376}
-- {id: 5, label: LEG_A, length: 0.21693581746170137, volume: 0.19885027436634442,
-  height: 0.2569444444444444}
+- {id: 0, label: ARM_A, length: 0.1561329795830012, volume: 0.0949682989343046, height: 0.708904109589041}
+- {id: 1, label: HEAD, length: 0.08650573316706815, volume: 0.12464589235127478, height: 0.8968321917808217}
+- {id: 2, label: BODY, length: 0.10152738830072593, volume: 0.21502765412113856, height: 0.6647640791476409}
+- {id: 3, label: LEG_A, length: 0.22560823689346596, volume: 0.22001888574126535,
+  height: 0.2995674116798846}
+- {id: 4, label: ARM_B, length: 0.17401137137710104, volume: 0.09550789154188587,
+  height: 0.7257534246575343}
+- {id: 5, label: LEG_B, length: 0.25621429067863766, volume: 0.24983137731013086,
+  height: 0.26744944553163735}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [0, 4]
-- [0, 5]
 - [1, 2]
-- [1, 3]
+- [1, 4]
 - [2, 3]
-- [4, 5]
+- [2, 4]
+- [2, 5]
+- [3, 5]

@@ -3,30 +3,32 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:750
+  name: 05_06:60
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
-  frame: 750
+  bvh: 05_06.bvh
+  frame: 60
 nodes:
-- {id: 0, label: ARM_A, length: 0.1878541585441724, volume: 0.09103132983729999, height: 0.842296511627907}
-- {id: 1, label: BODY, length: 0.12388579005180532, volume: 0.3423423423423424, height: 0.5755813953488372}
-- {id: 2, label: UNLABELED, length: 0.017121946891907918, volume: 0.008471157724889069,
-  height: 0.7222222222222222}
-- {id: 3, label: HEAD, length: 0.0727457077450286, volume: 0.10985612478149792, height: 0.8192137320044297}
-- {id: 4, label: LEG_A, length: 0.19538908718052286, volume: 0.17466720451795079,
-  height: 0.25444596443228445}
-- {id: 5, label: ARM_B, length: 0.19222578866362203, volume: 0.08699744520640043,
-  height: 0.7774737802097583}
-- {id: 6, label: LEG_B, length: 0.2107775209229408, volume: 0.18663439558961947, height: 0.22093023255813954}
+- {id: 0, label: LEG_B, length: 0.23683114855650478, volume: 0.2424242424242424, height: 0.28510378510378515}
+- {id: 1, label: ARM_B, length: 0.17400966820885244, volume: 0.10138248847926265,
+  height: 0.8315649867374006}
+- {id: 2, label: LOWBODY, length: 0.09532874931771068, volume: 0.20220639575478283,
+  height: 0.6089743589743589}
+- {id: 3, label: LEG_A, length: 0.23919013577616385, volume: 0.23683843038681743,
+  height: 0.23921911421911413}
+- {id: 4, label: BODY, length: 0.018675807655387372, volume: 0.01564027370478983,
+  height: 0.7243589743589742}
+- {id: 5, label: HEAD, length: 0.07783243527215292, volume: 0.11786063398966623, height: 0.8269230769230769}
+- {id: 6, label: ARM_A, length: 0.15813205521322787, volume: 0.08364753526043847,
+  height: 0.8530571992110452}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
-- [3, 5]
+- [2, 4]
+- [4, 5]
 - [4, 6]
+- [5, 6]

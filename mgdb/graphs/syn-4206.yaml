@@ -1,35 +1,30 @@
 id: syn-4206
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:840
+  name: 05_06:150
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
-  frame: 840
+  bvh: 05_06.bvh
+  frame: 150
 nodes:
-- {id: 0, label: ARM_A, length: 0.1338480251076983, volume: 0.09495839451786588, height: 0.6215236976106542}
-- {id: 1, label: BODY, length: 0.09351498793039598, volume: 0.03181595692608908, height: 0.6629129129129129}
-- {id: 2, label: HEAD, length: 0.08410813472189457, volume: 0.14194811551639744, height: 0.8909644939056702}
-- {id: 3, label: LOWBODY, length: 0.11047833341236485, volume: 0.24657366617719037,
-  height: 0.6217288717288719}
-- {id: 4, label: ARM_B, length: 0.1196609510019712, volume: 0.10523739598629465, height: 0.6417792792792794}
-- {id: 5, label: LEG_A, length: 0.21371053556718048, volume: 0.1860009789525208, height: 0.23661161161161148}
-- {id: 6, label: LEG_B, length: 0.24467903225849463, volume: 0.19346549192364168,
-  height: 0.2202812568666227}
+- {id: 0, label: HEAD, length: 0.07643108417750065, volume: 0.12341040462427746, height: 0.26054852320675104}
+- {id: 1, label: ARM_A, length: 0.1602536183308146, volume: 0.0634393063583815, height: 0.15822784810126578}
+- {id: 2, label: BODY, length: 0.05601015123971432, volume: 0.0907514450867052, height: 0.3628691983122363}
+- {id: 3, label: ARM_B, length: 0.20075519529498648, volume: 0.10476878612716764,
+  height: 0.23263009845288327}
+- {id: 4, label: BODY_LEGS, length: 0.3499230535977376, volume: 0.4664739884393064,
+  height: 0.7461603375527425}
+- {id: 5, label: LEG_A, length: 0.1566268973592464, volume: 0.15115606936416187, height: 0.28445850914205345}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [5, 6]
+- [4, 5]

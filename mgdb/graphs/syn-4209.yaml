@@ -1,32 +1,33 @@
 id: syn-4209
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:30
+  name: 05_06:240
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_06.bvh
-  frame: 30
+  frame: 240
 nodes:
-- {id: 0, label: ARM_B, length: 0.17208434750683232, volume: 0.091796875, height: 0.8326230143355288}
-- {id: 1, label: LEG_B, length: 0.20937683981723987, volume: 0.15494791666666669,
-  height: 0.21196477376252656}
-- {id: 2, label: BODY, length: 0.020159720602375836, volume: 0.025390625, height: 0.6732209737827715}
-- {id: 3, label: HEAD, length: 0.06863205126569412, volume: 0.11796875, height: 0.7584269662921348}
-- {id: 4, label: BODY_LEGS, length: 0.14694493639850692, volume: 0.3779947916666667,
-  height: 0.5058954085171313}
-- {id: 5, label: LEG_A, length: 0.1921878253166537, volume: 0.13255208333333335, height: 0.16982343499197433}
-- {id: 6, label: ARM_A, length: 0.19061427909269735, volume: 0.09934895833333333,
-  height: 0.8241970264442176}
+- {id: 0, label: ARM_A, length: 0.16813052451901836, volume: 0.10578489951113525,
+  height: 0.7457561728395061}
+- {id: 1, label: LEG_A, length: 0.2647921799006071, volume: 0.2653449212384573, height: 0.3929811507936507}
+- {id: 2, label: LOWBODY, length: 0.07271141626633149, volume: 0.18101575230852793,
+  height: 0.7187499999999999}
+- {id: 3, label: BODY, length: 0.022805880967536198, volume: 0.027838131450298745,
+  height: 0.829861111111111}
+- {id: 4, label: HEAD, length: 0.07702487158740907, volume: 0.11556219445953285, height: 0.9396701388888888}
+- {id: 5, label: LEG_B, length: 0.2436038819610414, volume: 0.22406300923411185, height: 0.3055555555555555}
+- {id: 6, label: ARM_B, length: 0.15093124479805647, volume: 0.08039109179793588,
+  height: 0.8147035256410257}
 edges:
 - [0, 2]
 - [0, 3]
-- [1, 4]
+- [1, 2]
 - [1, 5]
 - [2, 3]
-- [2, 4]
-- [2, 6]
-- [4, 5]
+- [2, 5]
+- [3, 4]
+- [3, 6]
 - [4, 6]

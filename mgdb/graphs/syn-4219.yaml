@@ -1,31 +1,32 @@
 id: syn-4219
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:330
+  name: 05_06:540
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_06.bvh
-  frame: 330
+  frame: 540
 nodes:
-- {id: 0, label: ARM_A, length: 0.1839810775365089, volume: 0.07918610679108347, height: 0.7257326007326006}
-- {id: 1, label: BODY, length: 0.011276933257815315, volume: 0.019699326075686887,
-  height: 0.7991452991452991}
-- {id: 2, label: HEAD, length: 0.09238331194837204, volume: 0.10432866770347332, height: 0.9038461538461537}
-- {id: 3, label: BODY_LEGS, length: 0.18191556855356264, volume: 0.48004147226542254,
-  height: 0.5897435897435896}
-- {id: 4, label: ARM_B, length: 0.18161196284980013, volume: 0.10316226023846554,
-  height: 0.8002958579881655}
-- {id: 5, label: LEG_A, length: 0.1547065239515196, volume: 0.10951270088128565, height: 0.22435897435897437}
-- {id: 6, label: LEG_B, length: 0.1941246219024215, volume: 0.1040694660445827, height: 0.1923076923076923}
+- {id: 0, label: UNLABELED, length: 0.02743580384963866, volume: 0.001192526831853717,
+  height: 0.5297297297297298}
+- {id: 1, label: ARM_B, length: 0.16646745711107153, volume: 0.10785742679210283,
+  height: 0.7022022022022021}
+- {id: 2, label: ARM_A, length: 0.17786903779090785, volume: 0.09473963164171195,
+  height: 0.6929170549860205}
+- {id: 3, label: BODY, length: 0.09036327920758688, volume: 0.21624486550947397, height: 0.6489136195018549}
+- {id: 4, label: HEAD, length: 0.08856899108054979, volume: 0.11567510268981053, height: 0.8910969793322733}
+- {id: 5, label: LEG_B, length: 0.2146679879124105, volume: 0.2381078574267921, height: 0.27005053834322124}
+- {id: 6, label: LEG_A, length: 0.2346274430478349, volume: 0.22618258910825495, height: 0.2578554163920017}
 edges:
 - [0, 1]
-- [0, 2]
 - [1, 2]
 - [1, 3]
 - [1, 4]
+- [2, 3]
+- [2, 4]
 - [3, 4]
 - [3, 5]
 - [3, 6]

@@ -1,30 +1,35 @@
 id: syn-4220
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:360
+  name: 05_06:570
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_06.bvh
-  frame: 360
+  frame: 570
 nodes:
-- {id: 0, label: HEAD, length: 0.08309630134862507, volume: 0.1209936928819668, height: 0.9057777777777778}
-- {id: 1, label: ARM_A, length: 0.16210604864823816, volume: 0.0907452696614751, height: 0.8286868686868686}
-- {id: 2, label: ARM_B, length: 0.19708279118135194, volume: 0.10644870639721973,
-  height: 0.8209523809523809}
-- {id: 3, label: BODY, length: 0.1320903937475654, volume: 0.3333762388981851, height: 0.6335185185185185}
-- {id: 4, label: LEG_A, length: 0.20089562387229168, volume: 0.17325267087141202,
-  height: 0.23419753086419756}
-- {id: 5, label: LEG_B, length: 0.22472884120192774, volume: 0.1751834212897413, height: 0.21144444444444446}
+- {id: 0, label: ARM_A, length: 0.20443821187895092, volume: 0.12190883571715011,
+  height: 0.7659489633173843}
+- {id: 1, label: LEG_A, length: 0.24893120533349158, volume: 0.2503675979147173, height: 0.28299441786283897}
+- {id: 2, label: BODY, length: 0.01795695700309895, volume: 0.01096110145702446, height: 0.7982456140350875}
+- {id: 3, label: HEAD, length: 0.07212029456160293, volume: 0.1086753107873279, height: 0.9078947368421052}
+- {id: 4, label: LOWBODY, length: 0.079592594820899, volume: 0.16521855366929553,
+  height: 0.6713450292397659}
+- {id: 5, label: LEG_B, length: 0.23424118888032777, volume: 0.22737601924876352,
+  height: 0.3108813700918964}
+- {id: 6, label: ARM_B, length: 0.14271954752162894, volume: 0.11549258120572116,
+  height: 0.8026315789473684}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 3]
-- [1, 2]
-- [1, 3]
+- [0, 4]
+- [0, 6]
+- [1, 4]
+- [1, 5]
 - [2, 3]
-- [3, 4]
-- [3, 5]
+- [2, 4]
+- [2, 6]
+- [3, 6]
 - [4, 5]
+- [4, 6]

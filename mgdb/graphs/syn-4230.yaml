@@ -3,28 +3,32 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:660
+  name: 05_06:870
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_06.bvh
-  frame: 660
+  frame: 870
 nodes:
-- {id: 0, label: ARM_B, length: 0.17129232992214602, volume: 0.09206557377049182,
-  height: 0.8268939393939395}
-- {id: 1, label: BODY, length: 0.11990114907557968, volume: 0.32288524590163936, height: 0.6380434782608696}
-- {id: 2, label: LEG_B, length: 0.21333657083801774, volume: 0.17626229508196722,
-  height: 0.2443452380952381}
-- {id: 3, label: HEAD, length: 0.09439460656753301, volume: 0.1194754098360656, height: 0.8992647058823529}
-- {id: 4, label: ARM_A, length: 0.1707586797448725, volume: 0.10518032786885247, height: 0.8829166666666666}
-- {id: 5, label: LEG_A, length: 0.2303166638518511, volume: 0.18413114754098364, height: 0.2562499999999999}
+- {id: 0, label: ARM_B, length: 0.16456227215102442, volume: 0.08935678520991142,
+  height: 0.6443859649122808}
+- {id: 1, label: HEAD, length: 0.0952591619842767, volume: 0.1306971369880601, height: 0.9007675438596491}
+- {id: 2, label: LEG_B, length: 0.25031336671089977, volume: 0.22929772756451408,
+  height: 0.2766081871345029}
+- {id: 3, label: BODY, length: 0.02319561680443669, volume: 0.020926948260367187,
+  height: 0.7708333333333333}
+- {id: 4, label: LOWBODY, length: 0.0858295293416247, volume: 0.16407754525613047,
+  height: 0.6578947368421053}
+- {id: 5, label: LEG_A, length: 0.23767481951380875, volume: 0.23173706509179615,
+  height: 0.33102493074792244}
+- {id: 6, label: ARM_A, length: 0.14316523349392893, volume: 0.1339067916292207, height: 0.6304347826086956}
 edges:
 - [0, 1]
 - [0, 3]
-- [0, 4]
-- [1, 2]
 - [1, 3]
-- [1, 4]
-- [1, 5]
+- [2, 4]
 - [2, 5]
 - [3, 4]
+- [3, 6]
+- [4, 5]
+- [4, 6]

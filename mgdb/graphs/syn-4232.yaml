@@ -1,33 +1,35 @@
 id: syn-4232
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:720
+  name: 05_08:60
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_06.bvh
-  frame: 720
+  bvh: 05_08.bvh
+  frame: 60
 nodes:
-- {id: 0, label: ARM_B, length: 0.18463764822160297, volume: 0.09173212621488484,
-  height: 0.8381344307270232}
-- {id: 1, label: BODY, length: 0.013541621552406277, volume: 0.01571029157236054,
-  height: 0.7901234567901235}
-- {id: 2, label: HEAD, length: 0.0782078880490713, volume: 0.11103714551990414, height: 0.888888888888889}
-- {id: 3, label: LEG_B, length: 0.2042200250283037, volume: 0.16921847956330716, height: 0.23467341985860501}
-- {id: 4, label: LOWBODY, length: 0.12467442717061328, volume: 0.3568100119824258,
-  height: 0.6293004115226338}
-- {id: 5, label: ARM_A, length: 0.17602644738447606, volume: 0.09972041006523764,
-  height: 0.8846317581949765}
-- {id: 6, label: LEG_A, length: 0.2186919425935263, volume: 0.1557715350818799, height: 0.2531947151830193}
+- {id: 0, label: ARM_B, length: 0.18736346398418469, volume: 0.07540941982988447,
+  height: 0.7220266040688575}
+- {id: 1, label: HEAD, length: 0.09176437618454811, volume: 0.11044814015488129, height: 0.9007824726134587}
+- {id: 2, label: BODY, length: 0.020701266995316325, volume: 0.020439253522914813,
+  height: 0.7746478873239436}
+- {id: 3, label: BODY_LEGS, length: 0.2216309569225154, volume: 0.5403072235622699,
+  height: 0.5143606738470037}
+- {id: 4, label: ARM_A, length: 0.18829405029458285, volume: 0.09407134695950234,
+  height: 0.8331768388106418}
+- {id: 5, label: LEG_B, length: 0.14250391398043816, volume: 0.07528246794464898,
+  height: 0.1238262910798122}
+- {id: 6, label: LEG_A, length: 0.14774197163841463, volume: 0.08404214802589818,
+  height: 0.13636363636363633}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 4]
-- [1, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
+- [3, 5]
 - [3, 6]
-- [4, 5]
-- [4, 6]
+- [5, 6]

@@ -3,30 +3,32 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:870
+  name: 05_08:210
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_06.bvh
-  frame: 870
+  bvh: 05_08.bvh
+  frame: 210
 nodes:
-- {id: 0, label: LEG_B, length: 0.2218145362297658, volume: 0.16916570549788543, height: 0.23657766293425206}
-- {id: 1, label: ARM_B, length: 0.15080529112262703, volume: 0.10893246187363834,
-  height: 0.7098765432098766}
-- {id: 2, label: LOWBODY, length: 0.1221034567927036, volume: 0.3203895937459951,
-  height: 0.6296296296296294}
-- {id: 3, label: LEG_A, length: 0.23152511948728016, volume: 0.1630142252979623, height: 0.2648148148148148}
-- {id: 4, label: BODY, length: 0.018551773098953308, volume: 0.016660258874791747,
-  height: 0.7839506172839505}
-- {id: 5, label: HEAD, length: 0.09043359913244624, volume: 0.11098295527361271, height: 0.9012345679012345}
-- {id: 6, label: ARM_A, length: 0.16476622413622383, volume: 0.1108547994361143, height: 0.6534695615155385}
+- {id: 0, label: ARM_B, length: 0.17509935543331165, volume: 0.09648648648648649,
+  height: 0.7383908045977009}
+- {id: 1, label: LEG_B, length: 0.22675709799296606, volume: 0.24675675675675676,
+  height: 0.3221621621621621}
+- {id: 2, label: UNLABELED, length: 0.013492625139757667, volume: 0.008918918918918918,
+  height: 0.7733333333333333}
+- {id: 3, label: HEAD, length: 0.08199943153539374, volume: 0.11243243243243244, height: 0.8933333333333334}
+- {id: 4, label: LEG_A, length: 0.23627228792287955, volume: 0.24108108108108106,
+  height: 0.2495652173913043}
+- {id: 5, label: BODY, length: 0.0851388012667319, volume: 0.20527027027027026, height: 0.6533333333333333}
+- {id: 6, label: ARM_A, length: 0.18124040070895944, volume: 0.08905405405405405,
+  height: 0.815483870967742}
 edges:
 - [0, 2]
-- [0, 3]
-- [1, 2]
+- [0, 5]
 - [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 4]
+- [2, 5]
+- [2, 6]
+- [3, 6]
 - [4, 5]
-- [4, 6]
-- [5, 6]

@@ -3,30 +3,30 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:120
+  name: 05_08:330
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_08.bvh
-  frame: 120
+  frame: 330
 nodes:
-- {id: 0, label: ARM_A, length: 0.17628952500372613, volume: 0.11895564140135872,
-  height: 0.8205705705705706}
-- {id: 1, label: HEAD, length: 0.07429872208801001, volume: 0.11176235513520713, height: 0.9253003003003003}
-- {id: 2, label: LOWBODY, length: 0.09977254850737818, volume: 0.2741441321433329,
-  height: 0.6423923923923923}
-- {id: 3, label: BODY, length: 0.03384208618099669, volume: 0.0510190488877048, height: 0.8048048048048048}
-- {id: 4, label: ARM_B, length: 0.1782666330027606, volume: 0.07393099773544691, height: 0.9196014196014196}
-- {id: 5, label: LEG_A, length: 0.23514076445889595, volume: 0.184228053816438, height: 0.23986486486486483}
-- {id: 6, label: LEG_B, length: 0.20238972075823247, volume: 0.18595977088051152,
-  height: 0.48356464572680796}
+- {id: 0, label: ARM_B, length: 0.1867726820822143, volume: 0.09636671441593958, height: 0.7333333333333332}
+- {id: 1, label: HEAD, length: 0.061809879232024384, volume: 0.1169423101966402, height: 0.8934426229508196}
+- {id: 2, label: BODY, length: 0.019359432536970853, volume: 0.015236358900898556,
+  height: 0.7622950819672131}
+- {id: 3, label: ARM_A, length: 0.18531910750183225, volume: 0.0838650865998177, height: 0.8594138102334825}
+- {id: 4, label: LOWBODY, length: 0.08665615400642199, volume: 0.20106784737596042,
+  height: 0.6147540983606558}
+- {id: 5, label: LEG_B, length: 0.20931827422638744, volume: 0.23661935147805704,
+  height: 0.28835645229087853}
+- {id: 6, label: LEG_A, length: 0.2507644704141487, volume: 0.24990233103268655, height: 0.26069572171131555}
 edges:
 - [0, 2]
-- [0, 3]
+- [0, 4]
+- [1, 2]
 - [1, 3]
-- [1, 4]
 - [2, 3]
-- [2, 5]
-- [2, 6]
-- [3, 4]
+- [2, 4]
+- [4, 5]
+- [4, 6]
 - [5, 6]

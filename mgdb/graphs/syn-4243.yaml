@@ -3,30 +3,28 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:180
+  name: 05_08:390
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_08.bvh
-  frame: 180
+  frame: 390
 nodes:
-- {id: 0, label: LEG_B, length: 0.21780339884625988, volume: 0.22525597269624573,
-  height: 0.613888888888889}
-- {id: 1, label: ARM_B, length: 0.19764585399615103, volume: 0.11538461538461538,
-  height: 0.7901620370370369}
-- {id: 2, label: BODY, length: 0.0879641372543707, volume: 0.21895510632711995, height: 0.6757352941176471}
-- {id: 3, label: LEG_A, length: 0.25004104014397205, volume: 0.22893147807823575,
-  height: 0.2643707482993197}
-- {id: 4, label: HEAD, length: 0.07712380538560654, volume: 0.11906012076660541, height: 0.9052083333333333}
-- {id: 5, label: ARM_A, length: 0.16942176437363976, volume: 0.09241270674717773,
-  height: 0.8669444444444443}
+- {id: 0, label: ARM_B, length: 0.18542181331936955, volume: 0.10307131702238417,
+  height: 0.7484779299847794}
+- {id: 1, label: BODY, length: 0.10166373020994347, volume: 0.26080166579906294, height: 0.6447368421052633}
+- {id: 2, label: HEAD, length: 0.08632778984767137, volume: 0.12116085372201978, height: 0.8966181506849316}
+- {id: 3, label: LEG_B, length: 0.23564080767405934, volume: 0.21902654867256635,
+  height: 0.25376712328767126}
+- {id: 4, label: ARM_A, length: 0.1482105203968383, volume: 0.08003643935450286, height: 0.7180884184308841}
+- {id: 5, label: LEG_A, length: 0.2427353385521181, volume: 0.21590317542946383, height: 0.2554794520547945}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
 - [1, 5]
-- [2, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]
+- [3, 5]

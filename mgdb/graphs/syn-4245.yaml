@@ -1,31 +1,32 @@
 id: syn-4245
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:240
+  name: 05_08:450
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_08.bvh
-  frame: 240
+  frame: 450
 nodes:
-- {id: 0, label: ARM_B, length: 0.18917377432589233, volume: 0.0973360655737705, height: 0.750907441016334}
-- {id: 1, label: BODY_LEGS, length: 0.1354901658140333, volume: 0.37615266393442626,
-  height: 0.6054385964912281}
-- {id: 2, label: HEAD, length: 0.09436227051344132, volume: 0.11987704918032788, height: 0.8939628482972135}
-- {id: 3, label: LEG_B, length: 0.2055362449585755, volume: 0.15535348360655737, height: 0.19436749769159747}
-- {id: 4, label: ARM_A, length: 0.17435154159568703, volume: 0.10015368852459017,
-  height: 0.8251879699248121}
-- {id: 5, label: LEG_A, length: 0.20108600279237052, volume: 0.15112704918032788,
-  height: 0.2211042311661507}
+- {id: 0, label: LEG_A, length: 0.24323856392701124, volume: 0.24373333333333333,
+  height: 0.23977174849267865}
+- {id: 1, label: LEG_B, length: 0.2420301012592157, volume: 0.23733333333333337, height: 0.2593694885361552}
+- {id: 2, label: LOWBODY, length: 0.08991897382752355, volume: 0.2156, height: 0.6522331154684095}
+- {id: 3, label: BODY, length: 0.01913449649441285, volume: 0.01666666666666667, height: 0.7847222222222222}
+- {id: 4, label: HEAD, length: 0.08568754979792727, volume: 0.10880000000000001, height: 0.9027777777777778}
+- {id: 5, label: ARM_A, length: 0.18722334787811382, volume: 0.09920000000000001,
+  height: 0.7347222222222223}
+- {id: 6, label: ARM_B, length: 0.13276696681579575, volume: 0.07866666666666668,
+  height: 0.7771464646464645}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 5]
-- [2, 4]
+- [2, 3]
+- [2, 5]
+- [3, 4]
 - [3, 5]
+- [3, 6]
+- [4, 6]

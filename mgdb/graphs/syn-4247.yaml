@@ -1,35 +1,32 @@
 id: syn-4247
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:300
+  name: 05_08:510
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_08.bvh
-  frame: 300
+  frame: 510
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.14470082775939427, volume: 0.37362209830112825,
-  height: 0.5888584474885844}
-- {id: 1, label: BODY, length: 0.024531516617002164, volume: 0.03242121644404099,
-  height: 0.7808219178082191}
-- {id: 2, label: ARM_A, length: 0.19924250786806524, volume: 0.11269614835948646,
-  height: 0.7649138311975254}
-- {id: 3, label: ARM_B, length: 0.16433558608605423, volume: 0.08533264168071586,
-  height: 0.8312133072407045}
-- {id: 4, label: HEAD, length: 0.08056384095827417, volume: 0.10374789262093115, height: 0.904109589041096}
-- {id: 5, label: LEG_A, length: 0.19637390064125457, volume: 0.14070807936713786,
-  height: 0.19371800193718003}
-- {id: 6, label: LEG_B, length: 0.19025182006995534, volume: 0.15147192322655947,
-  height: 0.3212654924983693}
+- {id: 0, label: ARM_B, length: 0.166080888834711, volume: 0.09752240379546652, height: 0.6901260504201681}
+- {id: 1, label: LEG_B, length: 0.245624056976975, volume: 0.23207696362677913, height: 0.24614845938375343}
+- {id: 2, label: LOWBODY, length: 0.09531665503313087, volume: 0.21599894570374276,
+  height: 0.6691176470588236}
+- {id: 3, label: BODY, length: 0.020623914415280678, volume: 0.017659462308908806,
+  height: 0.8161764705882353}
+- {id: 4, label: LEG_A, length: 0.2519585826824073, volume: 0.2312862414338429, height: 0.2691176470588236}
+- {id: 5, label: HEAD, length: 0.06141078289177015, volume: 0.11083289404322616, height: 0.9191176470588236}
+- {id: 6, label: ARM_A, length: 0.15898511916572486, volume: 0.09462308908803374,
+  height: 0.701764705882353}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 5]
-- [0, 6]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [3, 4]
+- [2, 3]
+- [2, 4]
+- [3, 5]
+- [3, 6]
 - [5, 6]

@@ -1,37 +1,42 @@
 id: syn-4252
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:450
+  name: 05_08:660
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 05_08.bvh
-  frame: 450
+  frame: 660
 nodes:
-- {id: 0, label: ARM_B, length: 0.16259512619086058, volume: 0.09648898001025115,
-  height: 0.8115226337448561}
-- {id: 1, label: HEAD, length: 0.08879673526181141, volume: 0.10802152742183496, height: 0.8999999999999999}
-- {id: 2, label: ARM_A, length: 0.19302921114053348, volume: 0.10289595079446438,
-  height: 0.7632323232323232}
-- {id: 3, label: BODY_LEGS, length: 0.14367794807231452, volume: 0.398257303946694,
-  height: 0.5866666666666666}
-- {id: 4, label: UNLABELED, length: 0.013750874404480971, volume: 0.007688364941055869,
-  height: 0.7866666666666666}
-- {id: 5, label: LEG_A, length: 0.17555023692102992, volume: 0.13454638646847772,
-  height: 0.1823529411764706}
-- {id: 6, label: LEG_B, length: 0.19868144569023838, volume: 0.1515889287544849, height: 0.2154954954954955}
-- {id: 7, label: UNLABELED, length: 0.023918422318730738, volume: 0.0005125576627370579,
-  height: 0.8788888888888887}
+- {id: 0, label: ARM_B, length: 0.15786349503542485, volume: 0.10658064516129032,
+  height: 0.6501693916629842}
+- {id: 1, label: UNLABELED, length: 0.025588303850606793, volume: 0.0009032258064516128,
+  height: 0.44109589041095887}
+- {id: 2, label: BODY, length: 0.014086623734539727, volume: 0.012387096774193548,
+  height: 0.8051750380517504}
+- {id: 3, label: HEAD, length: 0.0655551899845571, volume: 0.11070967741935483, height: 0.9109589041095889}
+- {id: 4, label: LOWBODY, length: 0.06839485204965734, volume: 0.0544516129032258,
+  height: 0.6445381102915348}
+- {id: 5, label: LOWBODY, length: 0.07905224617963037, volume: 0.18554838709677418,
+  height: 0.678082191780822}
+- {id: 6, label: LEG_B, length: 0.2200341127844172, volume: 0.22451612903225804, height: 0.2729348277293484}
+- {id: 7, label: ARM_A, length: 0.12874212911858926, volume: 0.08696774193548387,
+  height: 0.7385844748858448}
+- {id: 8, label: LEG_A, length: 0.24068304726257747, volume: 0.21793548387096773,
+  height: 0.2802378676860996}
 edges:
 - [0, 1]
-- [0, 4]
-- [0, 7]
-- [1, 4]
+- [0, 2]
+- [0, 5]
 - [2, 3]
-- [2, 4]
-- [3, 4]
-- [3, 5]
-- [3, 6]
+- [2, 5]
+- [2, 7]
+- [3, 7]
+- [4, 5]
+- [4, 6]
+- [4, 8]
 - [5, 6]
+- [5, 8]
+- [6, 8]

@@ -1,34 +1,33 @@
 id: syn-4255
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:540
+  name: 06_02:30
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_08.bvh
-  frame: 540
+  bvh: 06_02.bvh
+  frame: 30
 nodes:
-- {id: 0, label: ARM_B, length: 0.16685291201354946, volume: 0.10833012450263126,
-  height: 0.7197197197197196}
-- {id: 1, label: BODY_LEGS, length: 0.15518644037615784, volume: 0.3760749582852009,
-  height: 0.6280318780318781}
-- {id: 2, label: UNLABELED, length: 0.01862862105290667, volume: 0.009241432422025415,
-  height: 0.8123123123123123}
-- {id: 3, label: HEAD, length: 0.07585890497636441, volume: 0.11436272622256452, height: 0.9182259182259181}
-- {id: 4, label: LEG_B, length: 0.21111236105224107, volume: 0.1559491721216789, height: 0.21071071071071074}
-- {id: 5, label: LEG_A, length: 0.20546777969134958, volume: 0.14401232190989605,
-  height: 0.2425394144144144}
-- {id: 6, label: ARM_A, length: 0.16689298083743098, volume: 0.09202926453600309,
-  height: 0.7126126126126124}
+- {id: 0, label: ARM_B, length: 0.11882776894263533, volume: 0.08993882597943512,
+  height: 0.7230263157894739}
+- {id: 1, label: LEG_B, length: 0.24288012412266924, volume: 0.2184042691656905, height: 0.27073365231259955}
+- {id: 2, label: UNLABELED, length: 0.013002331699377877, volume: 0.00598724456592477,
+  height: 0.7763157894736842}
+- {id: 3, label: HEAD, length: 0.09361182921830208, volume: 0.14252245216712225, height: 0.894736842105263}
+- {id: 4, label: BODY, length: 0.08630968909822356, volume: 0.20317584276975142, height: 0.6639254385964913}
+- {id: 5, label: ARM_A, length: 0.18710731477054288, volume: 0.10191331511128467,
+  height: 0.7109507640067911}
+- {id: 6, label: LEG_A, length: 0.25826094214824896, volume: 0.23805805024079138,
+  height: 0.27069031273836763}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
 - [1, 4]
-- [1, 5]
+- [1, 6]
 - [2, 3]
-- [2, 6]
-- [3, 6]
+- [2, 4]
+- [2, 5]
 - [4, 5]
+- [4, 6]

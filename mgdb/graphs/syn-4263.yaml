@@ -1,28 +1,32 @@
 id: syn-4263
-topology: ARM*2+BODY_LEGS+HEAD/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:30
+  name: 06_02:300
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_02.bvh
-  frame: 30
+  frame: 300
 nodes:
-- {id: 0, label: ARM_B, length: 0.1531678924080797, volume: 0.10613598673300167, height: 0.7659259259259258}
-- {id: 1, label: BODY_LEGS, length: 0.23187466306578927, volume: 0.5236637326189566,
-  height: 0.5805634694523583}
-- {id: 2, label: BODY_LEGS, length: 0.3930353335214054, volume: 0.17157800739890294,
-  height: 0.1577932098765432}
-- {id: 3, label: HEAD, length: 0.07315216914919846, volume: 0.09899221839520347, height: 0.9188712522045855}
-- {id: 4, label: ARM_A, length: 0.14876994185552714, volume: 0.09963005485393546,
-  height: 0.758990874932904}
+- {id: 0, label: ARM_B, length: 0.1663414675924558, volume: 0.10708577517314864, height: 0.7100308641975308}
+- {id: 1, label: LEG_B, length: 0.24802782874971843, volume: 0.23335109216835379,
+  height: 0.2667695473251028}
+- {id: 2, label: LOWBODY, length: 0.09218374849674871, volume: 0.19232818327117743,
+  height: 0.6805555555555556}
+- {id: 3, label: BODY, length: 0.018340730868427496, volume: 0.016782099094299417,
+  height: 0.8055555555555556}
+- {id: 4, label: HEAD, length: 0.07224173879019308, volume: 0.1267980820458178, height: 0.9159544159544158}
+- {id: 5, label: LEG_A, length: 0.2488193345805886, volume: 0.22615876398508258, height: 0.2835648148148148}
+- {id: 6, label: ARM_A, length: 0.15404515092186802, volume: 0.0974960042621204, height: 0.6865354938271605}
 edges:
-- [0, 1]
+- [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 4]
+- [1, 5]
+- [2, 3]
+- [2, 5]
 - [3, 4]
+- [3, 6]
+- [4, 6]

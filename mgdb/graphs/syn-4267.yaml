@@ -1,24 +1,22 @@
 id: syn-4267
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:150
+  name: 06_02:420
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_02.bvh
-  frame: 150
+  frame: 420
 nodes:
-- {id: 0, label: ARM_B, length: 0.1845338257118413, volume: 0.09840493954206331, height: 0.7873563218390803}
-- {id: 1, label: LEG_B, length: 0.18878238277364506, volume: 0.12040133779264216,
-  height: 0.1936026936026936}
-- {id: 2, label: HEAD, length: 0.08560631752570595, volume: 0.11705685618729098, height: 0.9094017094017093}
-- {id: 3, label: BODY_LEGS, length: 0.18502605049741458, volume: 0.4574221764857217,
-  height: 0.6027019575406672}
-- {id: 4, label: LEG_A, length: 0.211314835758793, volume: 0.11679958837149473, height: 0.1932141932141932}
-- {id: 5, label: ARM_A, length: 0.14473658773260017, volume: 0.08991510162078724,
-  height: 0.7129319955406913}
+- {id: 0, label: ARM_B, length: 0.15235863482650408, volume: 0.112109375, height: 0.6650883838383838}
+- {id: 1, label: LEG_B, length: 0.2593903969889745, volume: 0.2451822916666667, height: 0.2726449275362318}
+- {id: 2, label: HEAD, length: 0.09204758771226906, volume: 0.14700520833333333, height: 0.8953993055555554}
+- {id: 3, label: BODY, length: 0.07931865211643631, volume: 0.15208333333333335, height: 0.6810185185185186}
+- {id: 4, label: LEG_A, length: 0.2537937030827133, volume: 0.24778645833333335, height: 0.308531746031746}
+- {id: 5, label: ARM_A, length: 0.16309102527310282, volume: 0.09583333333333334,
+  height: 0.7291666666666665}
 edges:
 - [0, 2]
 - [0, 3]

@@ -1,35 +1,33 @@
 id: syn-4268
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_UPARM+HEAD_BODY_UPARMS+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:180
+  name: 06_02:450
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_02.bvh
-  frame: 180
+  frame: 450
 nodes:
-- {id: 0, label: ARM_B, length: 0.17573368652692853, volume: 0.08693972179289026,
-  height: 0.8192592592592591}
-- {id: 1, label: BODY, length: 0.015519119800123781, volume: 0.014554353426069038,
-  height: 0.8251851851851851}
-- {id: 2, label: HEAD_UPARM, length: 0.07546326228464788, volume: 0.12957238536836682,
-  height: 0.92}
-- {id: 3, label: LEG_B, length: 0.2318000897131701, volume: 0.15507470376094798, height: 0.222}
-- {id: 4, label: BODY_LEGS, length: 0.14642489860163208, volume: 0.35213807315816587,
-  height: 0.6403555555555557}
-- {id: 5, label: LEG_A, length: 0.23284162123421395, volume: 0.16743946419371458,
-  height: 0.223}
-- {id: 6, label: ARM_A, length: 0.12221732183928374, volume: 0.09428129829984544,
-  height: 0.7039153439153442}
+- {id: 0, label: LEG_B, length: 0.26881761083155015, volume: 0.20092497430626927,
+  height: 0.2684444444444444}
+- {id: 1, label: LOWARM_A, length: 0.093201103438085, volume: 0.07708119218910585,
+  height: 0.5733333333333334}
+- {id: 2, label: BODY_UPARM, length: 0.08667171041780927, volume: 0.15557553956834533,
+  height: 0.6723809523809524}
+- {id: 3, label: HEAD_BODY_UPARMS, length: 0.11522143722181429, volume: 0.21120246659815003,
+  height: 0.88}
+- {id: 4, label: LEG_A, length: 0.28538083430998695, volume: 0.24473278520041106,
+  height: 0.28757575757575743}
+- {id: 5, label: ARM_A, length: 0.15070730378075425, volume: 0.1104830421377184, height: 0.6678787878787878}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 4]
-- [1, 6]
-- [3, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [4, 5]
-- [4, 6]

@@ -1,32 +1,30 @@
 id: syn-4269
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:210
+  name: 06_02:480
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_02.bvh
-  frame: 210
+  frame: 480
 nodes:
-- {id: 0, label: ARM_B, length: 0.1470742213296327, volume: 0.09263076526668385, height: 0.749090909090909}
-- {id: 1, label: BODY, length: 0.03425143521715344, volume: 0.03942282916774027, height: 0.82}
-- {id: 2, label: HEAD_UPARM, length: 0.07903818663670101, volume: 0.12793094563256893,
-  height: 0.9266666666666667}
-- {id: 3, label: LEG_B, length: 0.25268600795008245, volume: 0.1612986343725844, height: 0.24162601626016258}
-- {id: 4, label: LOWBODY, length: 0.1299502692148645, volume: 0.30932749291419737,
-  height: 0.6466666666666666}
-- {id: 5, label: LEG_A, length: 0.24749787926183411, volume: 0.1810100489564545, height: 0.23650793650793647}
-- {id: 6, label: ARM_A, length: 0.10950200038973168, volume: 0.08837928368977067,
-  height: 0.7096296296296298}
+- {id: 0, label: ARM_B, length: 0.1498844729377837, volume: 0.10519360380599974, height: 0.6810958904109589}
+- {id: 1, label: LEG_B, length: 0.25567368325284495, volume: 0.2361569974890974, height: 0.300065231572081}
+- {id: 2, label: BODY, length: 0.10226541989315716, volume: 0.18422095942910002, height: 0.8896051571313456}
+- {id: 3, label: LOWBODY, length: 0.07822712125233623, volume: 0.12012686665785648,
+  height: 0.665362035225049}
+- {id: 4, label: LEG_A, length: 0.2813555919344447, volume: 0.24395401083652699, height: 0.26348003497522576}
+- {id: 5, label: ARM_A, length: 0.13259371072943327, volume: 0.11034756178141931,
+  height: 0.6678082191780821}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 5]
+- [1, 3]
 - [1, 4]
-- [1, 6]
+- [2, 3]
+- [2, 5]
 - [3, 4]
 - [3, 5]
-- [4, 5]
-- [4, 6]

@@ -1,35 +1,31 @@
 id: syn-4271
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY_UPARM+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:270
+  name: 06_02:540
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_02.bvh
-  frame: 270
+  frame: 540
 nodes:
-- {id: 0, label: ARM_B, length: 0.10788970130275811, volume: 0.08418837148118916,
-  height: 0.7447447447447447}
-- {id: 1, label: BODY, length: 0.03176208136164417, volume: 0.040515653775322284,
-  height: 0.8189189189189189}
-- {id: 2, label: BODY_LEGS, length: 0.14114020836298877, volume: 0.3167587476979742,
-  height: 0.6423013923013923}
-- {id: 3, label: LEG_B, length: 0.23633259458781955, volume: 0.16890292028413573,
-  height: 0.25106685633001424}
-- {id: 4, label: LEG_A, length: 0.2448895545143062, volume: 0.154301499605367, height: 0.23750000000000002}
-- {id: 5, label: HEAD_UPARM, length: 0.0807364204524181, volume: 0.15495922125756378,
-  height: 0.9249249249249248}
-- {id: 6, label: ARM_A, length: 0.15724943941806507, volume: 0.08037358589844777,
-  height: 0.7214714714714714}
+- {id: 0, label: LEG_B, length: 0.26456609194313085, volume: 0.23604925334031965,
+  height: 0.264965546942291}
+- {id: 1, label: ARM_B, length: 0.1280904886378005, volume: 0.1016505108724129, height: 0.585133744855967}
+- {id: 2, label: BODY_UPARM, length: 0.11110503581295611, volume: 0.22779669897825522,
+  height: 0.6939571150097464}
+- {id: 3, label: LEG_A, length: 0.24542799289605258, volume: 0.22347393240765, height: 0.2917853751187084}
+- {id: 4, label: HEAD, length: 0.08797476923313732, volume: 0.13335079905685096, height: 0.9097222222222221}
+- {id: 5, label: ARM_A, length: 0.16283562147692257, volume: 0.07767880534451141,
+  height: 0.6966666666666668}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 5]
-- [1, 6]
+- [1, 3]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [5, 6]
+- [2, 5]
+- [4, 5]

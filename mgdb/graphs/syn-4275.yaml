@@ -1,33 +1,36 @@
 id: syn-4275
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_UPARM+HEAD_UPARM+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:390
+  name: 06_02:660
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_02.bvh
-  frame: 390
+  frame: 660
 nodes:
-- {id: 0, label: LEG_B, length: 0.2148295268913323, volume: 0.12919334186939818, height: 0.2096296296296297}
-- {id: 1, label: ARM_B, length: 0.17115299272809273, volume: 0.11664532650448142,
-  height: 0.7879835390946502}
-- {id: 2, label: BODY_LEGS, length: 0.1600043725496678, volume: 0.3973111395646607,
-  height: 0.6136625514403292}
-- {id: 3, label: LEG_A, length: 0.22831742879493144, volume: 0.1323943661971831, height: 0.20216216216216212}
-- {id: 4, label: BODY, length: 0.025710900080541728, volume: 0.02676056338028169,
-  height: 0.8211111111111111}
-- {id: 5, label: HEAD, length: 0.07351625387545631, volume: 0.1172855313700384, height: 0.9262962962962962}
-- {id: 6, label: ARM_A, length: 0.12646852507997766, volume: 0.08040973111395645,
-  height: 0.7384444444444443}
+- {id: 0, label: LOWARM_A, length: 0.15309730995510792, volume: 0.11671190383869716,
+  height: 0.5556060606060605}
+- {id: 1, label: LEG_B, length: 0.20618392472405142, volume: 0.11554866227219852,
+  height: 0.21657657657657658}
+- {id: 2, label: LEG_A, length: 0.048977617385917355, volume: 0.06617552022747834,
+  height: 0.49476190476190474}
+- {id: 3, label: HEAD_UPARM, length: 0.08795162277580844, volume: 0.14992891301538064,
+  height: 0.8994444444444444}
+- {id: 4, label: BODY_UPARM, length: 0.10724706476126611, volume: 0.22373012795657232,
+  height: 0.6726543209876542}
+- {id: 5, label: LEG_A, length: 0.24242782876878505, volume: 0.2215328938865193, height: 0.26087301587301587}
+- {id: 6, label: ARM_A, length: 0.1541146316290635, volume: 0.10637197880315367, height: 0.7324444444444445}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [0, 4]
+- [0, 5]
 - [1, 2]
-- [1, 4]
-- [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 4]
+- [3, 6]
 - [4, 5]
 - [4, 6]
-- [5, 6]

@@ -1,35 +1,34 @@
 id: syn-4279
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:510
+  name: 06_06:120
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_02.bvh
-  frame: 510
+  bvh: 06_06.bvh
+  frame: 120
 nodes:
-- {id: 0, label: LEG_B, length: 0.026214787788423604, volume: 0.010451185317359163,
-  height: 0.04155844155844156}
-- {id: 1, label: LEG_A, length: 0.24065101139382622, volume: 0.137139943920469, height: 0.18514044095439444}
-- {id: 2, label: LEG_A, length: 0.18843716736474347, volume: 0.1273260260005098, height: 0.25932132383745277}
-- {id: 3, label: ARM_B, length: 0.1166952885716118, volume: 0.10553148100943155, height: 0.7812713602187286}
-- {id: 4, label: BODY_LEGS, length: 0.15867128564134605, volume: 0.3968901351006882,
-  height: 0.6168831168831168}
-- {id: 5, label: BODY, length: 0.020271490236231666, volume: 0.013764975783838897,
-  height: 0.8127705627705628}
-- {id: 6, label: HEAD, length: 0.08008674872462548, volume: 0.11496303849095078, height: 0.9214119214119212}
-- {id: 7, label: ARM_A, length: 0.1689722202791917, volume: 0.09393321437675248, height: 0.7101170434503767}
+- {id: 0, label: ARM_B, length: 0.12268277855470604, volume: 0.09580917237743806,
+  height: 0.6396135265700483}
+- {id: 1, label: HEAD_UPARMS_BODY, length: 0.09211869776472616, volume: 0.18621507643647864,
+  height: 0.898550724637681}
+- {id: 2, label: LEG_B, length: 0.25114798599748245, volume: 0.2219293621507644, height: 0.27053140096618356}
+- {id: 3, label: ARM_A, length: 0.16716397940655817, volume: 0.10226673695308382,
+  height: 0.7391304347826088}
+- {id: 4, label: BODY, length: 0.031489263145252536, volume: 0.04177648919346336,
+  height: 0.7671497584541064}
+- {id: 5, label: LOWBODY, length: 0.06220922853842812, volume: 0.1265155508697944,
+  height: 0.6594202898550725}
+- {id: 6, label: LEG_A, length: 0.2731880665928464, volume: 0.22548761201897735, height: 0.2830687830687831}
 edges:
-- [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 4]
+- [0, 5]
+- [1, 3]
 - [1, 4]
-- [2, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
 - [4, 5]
 - [5, 6]
-- [5, 7]
-- [6, 7]

@@ -1,34 +1,32 @@
 id: syn-4283
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:630
+  name: 06_06:240
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_02.bvh
-  frame: 630
+  bvh: 06_06.bvh
+  frame: 240
 nodes:
-- {id: 0, label: LEG_A, length: 0.050744558320754196, volume: 0.03702789434707479,
-  height: 0.23684210526315785}
-- {id: 1, label: BODY_LEGS, length: 0.2919944444326132, volume: 0.5317205628239942,
-  height: 0.5394736842105263}
-- {id: 2, label: ARM_B, length: 0.18670605073568364, volume: 0.10676376203406565,
-  height: 0.7053775743707095}
-- {id: 3, label: BODY_LEGS, length: 0.1620107666910812, volume: 0.1073808936065169,
-  height: 0.1381578947368421}
-- {id: 4, label: BODY, length: 0.01750428334295045, volume: 0.017032831399654405,
-  height: 0.8157894736842105}
-- {id: 5, label: HEAD, length: 0.09199363331927952, volume: 0.11466304616144161, height: 0.9144736842105262}
-- {id: 6, label: ARM_A, length: 0.1990462631576377, volume: 0.08541100962725252, height: 0.7183235867446394}
+- {id: 0, label: ARM_B, length: 0.1185628658961283, volume: 0.08319892473118279, height: 0.6947368421052633}
+- {id: 1, label: ARM_A, length: 0.041192402997946354, volume: 0.0864247311827957,
+  height: 0.7857142857142858}
+- {id: 2, label: BODY, length: 0.06521100924455589, volume: 0.13413978494623657, height: 0.6705627705627707}
+- {id: 3, label: HEAD, length: 0.09269542734112017, volume: 0.13991935483870968, height: 0.9142857142857144}
+- {id: 4, label: LEG_B, length: 0.26629026969852904, volume: 0.24260752688172044,
+  height: 0.27997835497835494}
+- {id: 5, label: ARM_A, length: 0.14681320255274333, volume: 0.08225806451612903,
+  height: 0.7465838509316771}
+- {id: 6, label: LEG_A, length: 0.269234822268977, volume: 0.2314516129032258, height: 0.2921373200442967}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
 - [1, 3]
-- [1, 4]
+- [1, 5]
 - [2, 4]
-- [4, 5]
+- [2, 6]
+- [3, 5]
 - [4, 6]
-- [5, 6]

@@ -1,36 +1,41 @@
 id: syn-4284
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:660
+  name: 06_06:270
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_02.bvh
-  frame: 660
+  bvh: 06_06.bvh
+  frame: 270
 nodes:
-- {id: 0, label: LEG_B, length: 0.03091734130536204, volume: 0.012506380806533947,
-  height: 0.034188034188034185}
-- {id: 1, label: LEG_A, length: 0.1684893278117179, volume: 0.12263910158244003, height: 0.24358974358974356}
-- {id: 2, label: LEG_A, length: 0.23974701306625282, volume: 0.1339969372128637, height: 0.18097793679189025}
-- {id: 3, label: ARM_B, length: 0.13514228613538834, volume: 0.07554874936191935,
-  height: 0.6535674470457079}
-- {id: 4, label: HEAD_UPARM, length: 0.09228264973155079, volume: 0.16092394078611538,
-  height: 0.8970588235294116}
-- {id: 5, label: BODY_LEGS, length: 0.1571835859482517, volume: 0.37353241449719243,
-  height: 0.6092032967032966}
-- {id: 6, label: ARM_A, length: 0.17623779600147632, volume: 0.12085247575293517,
-  height: 0.7323717948717949}
+- {id: 0, label: ARM_B, length: 0.1722946863783691, volume: 0.10795603245223763, height: 0.736734693877551}
+- {id: 1, label: LEG_A, length: 0.23530982617542145, volume: 0.21093954462182676,
+  height: 0.27408637873754144}
+- {id: 2, label: BODY, length: 0.023653175708615512, volume: 0.025255168803978018,
+  height: 0.794047619047619}
+- {id: 3, label: LOWBODY, length: 0.08307903845829476, volume: 0.1920963098665271,
+  height: 0.6714285714285715}
+- {id: 4, label: HEAD, length: 0.0758577671933536, volume: 0.11842449620518189, height: 0.9135531135531136}
+- {id: 5, label: LOWBODY, length: 0.01356818042950039, volume: 0.01308557969118032,
+  height: 0.5650793650793651}
+- {id: 6, label: LEG_A, length: 0.20466976334481377, volume: 0.17953415336299397,
+  height: 0.2648809523809524}
+- {id: 7, label: ARM_A, length: 0.12784961903654152, volume: 0.08414027741428945,
+  height: 0.704112554112554}
+- {id: 8, label: LEG_B, length: 0.06371794327508977, volume: 0.06856843758178487,
+  height: 0.518095238095238}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 3]
 - [1, 5]
-- [2, 5]
-- [3, 4]
+- [2, 3]
+- [2, 4]
+- [2, 7]
 - [3, 5]
-- [3, 6]
-- [4, 5]
-- [4, 6]
+- [4, 7]
 - [5, 6]
+- [5, 8]
+- [6, 8]

@@ -1,34 +1,37 @@
 id: syn-4286
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_06:60
+  name: 06_06:330
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_06.bvh
-  frame: 60
+  frame: 330
 nodes:
-- {id: 0, label: ARM_B, length: 0.15742988416573825, volume: 0.09452411994784878,
-  height: 0.8325333333333332}
-- {id: 1, label: BODY, length: 0.020310297773739897, volume: 0.01577574967405476,
-  height: 0.8188888888888889}
-- {id: 2, label: HEAD, length: 0.07528044517728082, volume: 0.11134289439374186, height: 0.92}
-- {id: 3, label: BODY_LEGS, length: 0.1392411140538425, volume: 0.37861799217731423,
-  height: 0.6203418803418802}
-- {id: 4, label: LEG_B, length: 0.21830207681785338, volume: 0.14654498044328554,
-  height: 0.22037037037037036}
-- {id: 5, label: LEG_A, length: 0.22105035833952352, volume: 0.14850065189048242,
-  height: 0.21513513513513516}
-- {id: 6, label: ARM_A, length: 0.1683858236720218, volume: 0.1046936114732725, height: 0.7128888888888888}
+- {id: 0, label: UNLABELED, length: 0.03340836958150628, volume: 0.0009390931043734908,
+  height: 0.5410628019323671}
+- {id: 1, label: UNLABELED, length: 0.026668566301306835, volume: 0.0016098738932116986,
+  height: 0.5410628019323671}
+- {id: 2, label: ARM_B, length: 0.1687033899862106, volume: 0.10504427153206333, height: 0.7076432022084197}
+- {id: 3, label: HEAD_UPARM, length: 0.09740883925006565, volume: 0.1666219479474108,
+  height: 0.8903985507246378}
+- {id: 4, label: BODY, length: 0.06536257978106884, volume: 0.13268044003219748, height: 0.6824769433465085}
+- {id: 5, label: LEG_B, length: 0.24474110396146015, volume: 0.2591896968070835, height: 0.29773156899810954}
+- {id: 6, label: ARM_A, length: 0.1306771579794088, volume: 0.10477595921652805, height: 0.694271911663216}
+- {id: 7, label: LEG_A, length: 0.23302999315897283, volume: 0.22913871746713177,
+  height: 0.2993068683049778}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 6]
+- [2, 3]
+- [2, 4]
+- [2, 6]
 - [3, 4]
-- [3, 5]
 - [3, 6]
 - [4, 5]
+- [4, 6]
+- [4, 7]
+- [5, 7]

@@ -1,33 +1,32 @@
 id: syn-4295
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_06:330
+  name: 06_08:210
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_06.bvh
-  frame: 330
+  bvh: 06_08.bvh
+  frame: 210
 nodes:
-- {id: 0, label: ARM_B, length: 0.2023302139506028, volume: 0.11685068349106205, height: 0.7456896551724139}
-- {id: 1, label: BODY_LEGS, length: 0.15075252872023123, volume: 0.38209779179810727,
-  height: 0.6180555555555556}
-- {id: 2, label: BODY, length: 0.02387536671615604, volume: 0.017218717139852787,
-  height: 0.798611111111111}
-- {id: 3, label: HEAD_UPARM, length: 0.09728454254330345, volume: 0.14616193480546794,
-  height: 0.9097222222222223}
-- {id: 4, label: LEG_B, length: 0.21089777347452068, volume: 0.1335436382754995, height: 0.21720679012345676}
-- {id: 5, label: ARM_A, length: 0.10121871960923987, volume: 0.06585173501577288,
-  height: 0.7450980392156863}
-- {id: 6, label: LEG_A, length: 0.2136408549859459, volume: 0.13827549947423767, height: 0.22460317460317467}
+- {id: 0, label: HEAD_UPARM, length: 0.09895976050751747, volume: 0.17371760973030143,
+  height: 0.9185267857142859}
+- {id: 1, label: BODY_ARM, length: 0.19415847475452383, volume: 0.13868323638286623,
+  height: 0.6969866071428571}
+- {id: 2, label: ARM_A, length: 0.10569407232603484, volume: 0.08381808566895822,
+  height: 0.732421875}
+- {id: 3, label: BODY, length: 0.07471633057754803, volume: 0.13260179799048122, height: 0.7276041666666666}
+- {id: 4, label: LEG_B, length: 0.2640291207495959, volume: 0.25780010576414597, height: 0.3514322916666666}
+- {id: 5, label: LEG_A, length: 0.26244224108477987, volume: 0.21337916446324695,
+  height: 0.3066998106060605}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 4]
-- [1, 6]
+- [1, 3]
 - [2, 3]
-- [2, 5]
+- [3, 4]
 - [3, 5]
-- [4, 6]
+- [4, 5]

@@ -1,27 +1,27 @@
 id: syn-4299
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_08:60
+  name: 06_08:330
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_08.bvh
-  frame: 60
+  frame: 330
 nodes:
-- {id: 0, label: HEAD, length: 0.07776941161931834, volume: 0.12696282378204268, height: 0.9503367003367001}
-- {id: 1, label: ARM_A, length: 0.13585102889275194, volume: 0.07784190041605155,
-  height: 0.797739297739298}
-- {id: 2, label: BODY, length: 0.02696687733472562, volume: 0.035163065360354316,
-  height: 0.8585858585858586}
-- {id: 3, label: ARM_B, length: 0.17756561822039865, volume: 0.11823916252851967,
-  height: 0.8100649350649349}
-- {id: 4, label: BODY_LEGS, length: 0.15237854093621725, volume: 0.3791437390954234,
-  height: 0.6666666666666666}
-- {id: 5, label: LEG_B, length: 0.2061378963951097, volume: 0.13756542745940142, height: 0.25089126559714797}
-- {id: 6, label: LEG_A, length: 0.22333062660147857, volume: 0.12508388135820694,
-  height: 0.24415584415584415}
+- {id: 0, label: HEAD_UPARM, length: 0.09019188610433677, volume: 0.16013763896241398,
+  height: 0.9010101010101009}
+- {id: 1, label: ARM_B, length: 0.16917321811998634, volume: 0.1068025410269984, height: 0.7210998877665543}
+- {id: 2, label: BODY, length: 0.016279359779499954, volume: 0.011249338274219164,
+  height: 0.7878787878787878}
+- {id: 3, label: ARM_A, length: 0.13089028555308665, volume: 0.10825833774483855,
+  height: 0.6856060606060607}
+- {id: 4, label: LOWBODY, length: 0.06176421518969647, volume: 0.1229486500794071,
+  height: 0.7109988776655443}
+- {id: 5, label: LEG_A, length: 0.2706546967485864, volume: 0.24126521969295925, height: 0.319356354240075}
+- {id: 6, label: LEG_B, length: 0.26104633850480735, volume: 0.24933827421916357,
+  height: 0.30549943883277203}
 edges:
 - [0, 1]
 - [0, 2]

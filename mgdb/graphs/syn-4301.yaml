@@ -1,35 +1,30 @@
 id: syn-4301
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_08:120
+  name: 06_10:60
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_08.bvh
-  frame: 120
+  bvh: 06_10.bvh
+  frame: 60
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.07971380173220782, volume: 0.17030453535485557,
-  height: 0.9208144796380089}
-- {id: 1, label: ARM_A, length: 0.09437953202284638, volume: 0.08077375506469742,
-  height: 0.7279411764705882}
-- {id: 2, label: UNLABELED, length: 0.01577035423435204, volume: 0.005881584106652725,
-  height: 0.8235294117647057}
-- {id: 3, label: ARM_B, length: 0.21950320786561936, volume: 0.12312116063259704,
-  height: 0.7087418300653593}
-- {id: 4, label: BODY, length: 0.10702885651946459, volume: 0.2736897137629068, height: 0.6764705882352942}
-- {id: 5, label: LEG_A, length: 0.23958347784791487, volume: 0.17749313815187556,
-  height: 0.24789915966386547}
-- {id: 6, label: LEG_B, length: 0.24402076977759496, volume: 0.16873611292641486,
-  height: 0.25394548063127687}
+- {id: 0, label: ARM_A, length: 0.15059837637862272, volume: 0.09375407484678577,
+  height: 0.712300469483568}
+- {id: 1, label: BODY_LEGS, length: 0.5356297390848429, volume: 0.46342417525101065,
+  height: 0.2768388106416275}
+- {id: 2, label: BODY, length: 0.028276781848858724, volume: 0.052679619246316346,
+  height: 0.7946009389671361}
+- {id: 3, label: HEAD, length: 0.07871347607494898, volume: 0.12791759029860478, height: 0.9147706753340556}
+- {id: 4, label: LOWBODY, length: 0.08957628460847361, volume: 0.16195071065327946,
+  height: 0.6693494299128103}
+- {id: 5, label: ARM_B, length: 0.1172053420042531, volume: 0.10027382970400314, height: 0.7051643192488263}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

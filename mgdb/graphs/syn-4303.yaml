@@ -1,33 +1,36 @@
 id: syn-4303
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_UPARM+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_08:180
+  name: 06_10:120
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_08.bvh
-  frame: 180
+  bvh: 06_10.bvh
+  frame: 120
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.09517949451976167, volume: 0.1602209944751381,
-  height: 0.9155505952380951}
-- {id: 1, label: ARM_B, length: 0.17166165831928934, volume: 0.11141804788213627,
-  height: 0.7278645833333331}
-- {id: 2, label: ARM_A, length: 0.1270892498268359, volume: 0.08997632202052092, height: 0.7366071428571428}
-- {id: 3, label: BODY, length: 0.01733969158908828, volume: 0.015127598000526177,
-  height: 0.8038194444444443}
-- {id: 4, label: LOWBODY, length: 0.0806402772622283, volume: 0.1998158379373849,
-  height: 0.703125}
-- {id: 5, label: LEG_B, length: 0.2543949807467892, volume: 0.20731386477242833, height: 0.2905505952380952}
-- {id: 6, label: LEG_A, length: 0.2536946477360073, volume: 0.2161273349118653, height: 0.30585937499999993}
+- {id: 0, label: LEG_A, length: 0.25788674819753066, volume: 0.24987354577642892,
+  height: 0.30029815146094213}
+- {id: 1, label: ARM_A, length: 0.15139823416634077, volume: 0.09648457258472432,
+  height: 0.7119999999999999}
+- {id: 2, label: BODY, length: 0.029300932495054593, volume: 0.06752655538694992,
+  height: 0.6441025641025641}
+- {id: 3, label: BODY_UPARM, length: 0.0668222648218555, volume: 0.1283510369246333,
+  height: 0.7461538461538461}
+- {id: 4, label: HEAD, length: 0.08469068950976799, volume: 0.1417551846231664, height: 0.9076923076923076}
+- {id: 5, label: LEG_B, length: 0.2535038999511628, volume: 0.22862923621648962, height: 0.2791890280262373}
+- {id: 6, label: ARM_B, length: 0.12702810034555898, volume: 0.084597875569044, height: 0.5853846153846155}
+- {id: 7, label: UNLABELED, length: 0.029369130512728627, volume: 0.0027819929185634797,
+  height: 0.43384615384615377}
 edges:
-- [0, 1]
-- [0, 3]
+- [0, 2]
+- [0, 5]
 - [1, 3]
+- [1, 4]
 - [2, 3]
-- [2, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [3, 6]
+- [6, 7]

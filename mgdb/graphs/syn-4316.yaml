@@ -1,31 +1,41 @@
 id: syn-4316
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARMS_BODY+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:240
+  name: 06_10:510
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_10.bvh
-  frame: 240
+  frame: 510
 nodes:
-- {id: 0, label: LEG_A, length: 0.18625763529012446, volume: 0.087520884205115, height: 0.16245210727969348}
-- {id: 1, label: ARM_A, length: 0.15292411807899178, volume: 0.11091119393394164,
-  height: 0.7350724637681161}
-- {id: 2, label: BODY_LEGS, length: 0.23158473990967315, volume: 0.5008353682046008,
-  height: 0.5734680134680133}
-- {id: 3, label: LEG_B, length: 0.1935325591617014, volume: 0.08777792057576146, height: 0.15283154121863798}
-- {id: 4, label: ARM_B, length: 0.13074708200084656, volume: 0.08070942038298418,
-  height: 0.752982456140351}
-- {id: 5, label: HEAD, length: 0.10495386555866272, volume: 0.1322452126975967, height: 0.9057777777777778}
+- {id: 0, label: UNLABELED, length: 0.029785876739806212, volume: 0.0013993130644956112,
+  height: 0.4805555555555555}
+- {id: 1, label: ARM_B, length: 0.13073503421994143, volume: 0.10214985370817961,
+  height: 0.6148148148148147}
+- {id: 2, label: BODY, length: 0.019437776006877277, volume: 0.023661111817834878,
+  height: 0.7484567901234568}
+- {id: 3, label: LEG_B, length: 0.24488336444277964, volume: 0.22045541279735403,
+  height: 0.25775462962962964}
+- {id: 4, label: HEAD_UPARMS_BODY, length: 0.10120812205070022, volume: 0.17758554891235212,
+  height: 0.8883442265795206}
+- {id: 5, label: LOWBODY, length: 0.08499055810629601, volume: 0.17224271721155068,
+  height: 0.6316137566137566}
+- {id: 6, label: ARM_A, length: 0.13271383695838423, volume: 0.07747105966162066,
+  height: 0.6908670033670035}
+- {id: 7, label: LEG_A, length: 0.226459554735409, volume: 0.2240173005978883, height: 0.2574074074074074}
+- {id: 8, label: UNLABELED, length: 0.0297858767398062, volume: 0.001017682228724081,
+  height: 0.5444444444444445}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 1]
 - [1, 2]
-- [1, 4]
 - [1, 5]
-- [2, 3]
 - [2, 4]
 - [2, 5]
-- [4, 5]
+- [2, 6]
+- [3, 5]
+- [3, 7]
+- [4, 6]
+- [5, 7]
+- [6, 8]

@@ -1,32 +1,31 @@
 id: syn-4317
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:270
+  name: 06_10:540
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_10.bvh
-  frame: 270
+  frame: 540
 nodes:
-- {id: 0, label: LEG_A, length: 0.17496742955634037, volume: 0.09606705351386202,
-  height: 0.17763440860215055}
-- {id: 1, label: BODY_LEGS, length: 0.20683400761864218, volume: 0.47479045776918116,
-  height: 0.5868686868686869}
-- {id: 2, label: ARM_A, length: 0.14995167075937593, volume: 0.10070921985815602,
-  height: 0.7191666666666667}
-- {id: 3, label: LEG_B, length: 0.19541194765900927, volume: 0.10006447453255964,
-  height: 0.17041666666666666}
-- {id: 4, label: HEAD, length: 0.09409899894201898, volume: 0.13036750483558995, height: 0.9062222222222224}
-- {id: 5, label: ARM_B, length: 0.1787359454646133, volume: 0.09800128949065119, height: 0.7448717948717949}
+- {id: 0, label: UNLABELED, length: 0.027795530238021303, volume: 0.000762970498474059,
+  height: 0.7068493150684931}
+- {id: 1, label: ARM_B, length: 0.14168473041143614, volume: 0.10528992878942015,
+  height: 0.7121798689696247}
+- {id: 2, label: BODY, length: 0.10218188465259494, volume: 0.1726856561546287, height: 0.8894037066881546}
+- {id: 3, label: BODY_LEGS, length: 0.502648116333435, volume: 0.41480162767039674,
+  height: 0.23603793466807166}
+- {id: 4, label: LOWBODY, length: 0.09104711947252622, volume: 0.22100712105798578,
+  height: 0.644439967767929}
+- {id: 5, label: ARM_A, length: 0.1346426188919863, volume: 0.08545269582909461, height: 0.7008636092912448}
 edges:
 - [0, 1]
-- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
 - [1, 5]
 - [2, 4]
 - [2, 5]
+- [3, 4]
 - [4, 5]

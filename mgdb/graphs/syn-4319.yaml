@@ -1,33 +1,39 @@
 id: syn-4319
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_UPARM+HEAD_BODY_UPARMS+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:330
+  name: 06_10:600
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_10.bvh
-  frame: 330
+  frame: 600
 nodes:
-- {id: 0, label: ARM_A, length: 0.16664367467113192, volume: 0.10233578526261453,
-  height: 0.71}
-- {id: 1, label: LEG_A, length: 0.20052541866979082, volume: 0.09033423667570009,
-  height: 0.15707236842105265}
-- {id: 2, label: HEAD_UPARM, length: 0.1175681699588706, volume: 0.17408697896502773,
-  height: 0.8939628482972135}
-- {id: 3, label: LEG_B, length: 0.18027120185717735, volume: 0.09730287779068267,
-  height: 0.1907894736842105}
-- {id: 4, label: BODY_LEGS, length: 0.21161178026273667, volume: 0.45451025938830814,
-  height: 0.5596217105263157}
-- {id: 5, label: ARM_B, length: 0.12337975458029259, volume: 0.0814298619176668, height: 0.703216374269006}
+- {id: 0, label: LOWARM_A, length: 0.1394440398924369, volume: 0.10301507537688441,
+  height: 0.5630630630630629}
+- {id: 1, label: HEAD_BODY_UPARMS, length: 0.10883443007826452, volume: 0.18919597989949746,
+  height: 0.8851351351351352}
+- {id: 2, label: LEG_B, length: 0.23404334245497938, volume: 0.19685929648241204,
+  height: 0.24607165304839715}
+- {id: 3, label: UNLABELED, length: 0.013189924364938307, volume: 0.0092964824120603,
+  height: 0.5405405405405405}
+- {id: 4, label: BODY_UPARM, length: 0.10223946789579534, volume: 0.19271356783919597,
+  height: 0.6621621621621622}
+- {id: 5, label: ARM_A, length: 0.13086226288829386, volume: 0.10653266331658291,
+  height: 0.6716001716001715}
+- {id: 6, label: LEG_A, length: 0.24586570574018413, volume: 0.20138190954773869,
+  height: 0.25160875160875157}
+- {id: 7, label: UNLABELED, length: 0.02552082668510769, volume: 0.0010050251256281406,
+  height: 0.5281531531531533}
 edges:
-- [0, 2]
+- [0, 3]
 - [0, 4]
-- [0, 5]
-- [1, 3]
 - [1, 4]
-- [2, 4]
-- [2, 5]
+- [1, 5]
+- [2, 3]
+- [2, 6]
 - [3, 4]
+- [3, 6]
 - [4, 5]
+- [5, 7]

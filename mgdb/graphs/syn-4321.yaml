@@ -1,34 +1,30 @@
 id: syn-4321
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:390
+  name: 06_10:660
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_10.bvh
-  frame: 390
+  frame: 660
 nodes:
-- {id: 0, label: UNLABELED, length: 0.039622422176739946, volume: 0.008577646908206376,
-  height: 0.7828947368421052}
-- {id: 1, label: ARM_B, length: 0.040153075629130626, volume: 0.03264626808347202,
-  height: 0.8311403508771931}
-- {id: 2, label: ARM_A, length: 0.16810563649714497, volume: 0.033926513890667004,
-  height: 0.6578947368421054}
-- {id: 3, label: ARM_A, length: 0.16181295948272886, volume: 0.11150940980668288,
-  height: 0.7139588100686499}
-- {id: 4, label: BODY, length: 0.02511024938712033, volume: 0.02394059659454615, height: 0.8092105263157895}
-- {id: 5, label: HEAD, length: 0.09332426121509647, volume: 0.11803866342337728, height: 0.9144736842105262}
-- {id: 6, label: BODY_LEGS, length: 0.47187139561203884, volume: 0.6713609012930483,
-  height: 0.36543062200956944}
+- {id: 0, label: LEG_B, length: 0.24917913044297996, volume: 0.2429954809554551, height: 0.25996376811594196}
+- {id: 1, label: BODY, length: 0.07586670736505859, volume: 0.1535183989670755, height: 0.660218253968254}
+- {id: 2, label: ARM_B, length: 0.15685616424373997, volume: 0.11207230471271788,
+  height: 0.7243357487922704}
+- {id: 3, label: LEG_A, length: 0.2677310452186894, volume: 0.244286636539703, height: 0.27209595959595956}
+- {id: 4, label: HEAD_UPARM, length: 0.10757428889017845, volume: 0.16694641704325372,
+  height: 0.8815586419753088}
+- {id: 5, label: ARM_A, length: 0.14279266383935374, volume: 0.0801807617817947, height: 0.6543560606060607}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
 - [1, 5]
-- [3, 4]
-- [3, 6]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]

@@ -1,43 +1,47 @@
 id: syn-4328
-topology: ARM*2+BODY_LEGS+HEAD_BODY_UPARMS+LEG*2/c2
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:600
+  name: 06_10:870
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 06_10.bvh
-  frame: 600
+  frame: 870
 nodes:
-- {id: 0, label: ARM_B, length: 0.14696463651989114, volume: 0.07239141288067898,
-  height: 0.6384868421052631}
-- {id: 1, label: HEAD_BODY_UPARMS, length: 0.128582651622418, volume: 0.21255616575137293,
-  height: 0.8877923976608184}
-- {id: 2, label: LEG_A, length: 0.15319531282901164, volume: 0.05329505741387918,
-  height: 0.04233409610983983}
-- {id: 3, label: LEG_B, length: 0.08482108670213825, volume: 0.03619570644033949,
-  height: 0.1776315789473684}
-- {id: 4, label: BODY_LEGS, length: 0.2351280970209815, volume: 0.5047428856714927,
-  height: 0.5067434210526315}
-- {id: 5, label: UNLABELED, length: 0.03624744969940689, volume: 0.0017473789316025958,
-  height: 0.11184210526315788}
-- {id: 6, label: ARM_A, length: 0.13795522381289588, volume: 0.08774338492261606,
-  height: 0.6970394736842107}
-- {id: 7, label: LEG_A, length: 0.07710554179325678, volume: 0.03132800798801797,
-  height: 0.17763157894736842}
+- {id: 0, label: LEG_A, length: 0.21735886825973008, volume: 0.21721734641197726,
+  height: 0.3038288288288289}
+- {id: 1, label: LEG_B, length: 0.030671141124034264, volume: 0.011099638616417138,
+  height: 0.011711711711711707}
+- {id: 2, label: UNLABELED, length: 0.0396419007323157, volume: 0.008905524006195147,
+  height: 0.024024024024024024}
+- {id: 3, label: ARM_A, length: 0.11330531353704404, volume: 0.08660299432111512,
+  height: 0.6472972972972972}
+- {id: 4, label: LEG_A, length: 0.2189015375250688, volume: 0.2234124935467217, height: 0.3105798105798105}
+- {id: 5, label: LOWBODY, length: 0.05531599004382367, volume: 0.11060918946824985,
+  height: 0.6283783783783784}
+- {id: 6, label: BODY, length: 0.041791745017282333, volume: 0.07150232318017552,
+  height: 0.7370495495495496}
+- {id: 7, label: HEAD_UPARM, length: 0.08978948790630976, volume: 0.16300980898296333,
+  height: 0.8980855855855856}
+- {id: 8, label: LEG_B, length: 0.026772404843955207, volume: 0.012777490965410428,
+  height: 0.033333333333333326}
+- {id: 9, label: ARM_B, length: 0.16645161101043618, volume: 0.09486319050077438,
+  height: 0.6753539253539254}
 edges:
 - [0, 1]
+- [0, 2]
 - [0, 4]
-- [0, 6]
-- [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 5]
-- [2, 7]
-- [3, 4]
+- [0, 5]
+- [1, 2]
+- [2, 4]
+- [2, 8]
 - [3, 5]
-- [3, 7]
-- [4, 6]
-- [4, 7]
-- [5, 7]
+- [3, 6]
+- [4, 5]
+- [4, 8]
+- [5, 6]
+- [6, 7]
+- [6, 9]
+- [7, 9]

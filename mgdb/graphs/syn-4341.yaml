@@ -1,39 +1,33 @@
 id: syn-4341
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:990
+  name: 13_26:120
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_10.bvh
-  frame: 990
+  bvh: 13_26.bvh
+  frame: 120
 nodes:
-- {id: 0, label: LEG_A, length: 0.2621402803640986, volume: 0.1508848985919132, height: 0.19086528388853968}
-- {id: 1, label: LEG_A, length: 0.17339847852470794, volume: 0.12776127115359773,
-  height: 0.26321321321321317}
-- {id: 2, label: LEG_B, length: 0.033486648499194534, volume: 0.011497222581061877,
-  height: 0.03678678678678679}
-- {id: 3, label: ARM_A, length: 0.15467442133518783, volume: 0.08048055806743315,
-  height: 0.7021621621621621}
-- {id: 4, label: BODY_LEGS, length: 0.15548769963497663, volume: 0.35421780131765923,
-  height: 0.6283783783783784}
-- {id: 5, label: HEAD_UPARM, length: 0.08034233476402651, volume: 0.15643973646815656,
-  height: 0.9121621621621621}
-- {id: 6, label: UNLABELED, length: 0.014913712518293177, volume: 0.00516729104766826,
-  height: 0.8108108108108107}
-- {id: 7, label: ARM_B, length: 0.12555642435951486, volume: 0.11355122077251001,
-  height: 0.7079579579579579}
+- {id: 0, label: LEG_B, length: 0.23240952349639268, volume: 0.25848493076296497,
+  height: 0.25604686318972025}
+- {id: 1, label: ARM_B, length: 0.20247126964484863, volume: 0.10616345370621776,
+  height: 0.8197751322751324}
+- {id: 2, label: HEAD, length: 0.0776831946677713, volume: 0.12326907412435514, height: 0.7973544973544973}
+- {id: 3, label: LOWBODY, length: 0.07759446575728154, volume: 0.1880260657073038,
+  height: 0.5947089947089947}
+- {id: 4, label: BODY, length: 0.013485533589996941, volume: 0.01982079826228618,
+  height: 0.6931216931216931}
+- {id: 5, label: LEG_A, length: 0.2448515204333767, volume: 0.23676350800977464, height: 0.22906112799729805}
+- {id: 6, label: ARM_A, length: 0.151504492410332, volume: 0.06747216942709747, height: 0.8072562358276644}
 edges:
-- [0, 1]
-- [0, 2]
-- [0, 4]
-- [1, 2]
+- [0, 3]
+- [0, 5]
+- [1, 3]
 - [1, 4]
+- [2, 4]
+- [2, 6]
+- [3, 4]
 - [3, 5]
-- [3, 6]
 - [4, 6]
-- [4, 7]
-- [5, 6]
-- [6, 7]

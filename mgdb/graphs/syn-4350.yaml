@@ -1,38 +1,34 @@
 id: syn-4350
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM+BODY+HEAD_UPARM+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:120
+  name: 13_26:390
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 120
+  frame: 390
 nodes:
-- {id: 0, label: UNLABELED, length: 0.03660482565449514, volume: 0.001032258064516129,
-  height: 0.9875156054931337}
-- {id: 1, label: ARM_B, length: 0.19288323566028087, volume: 0.10993548387096773,
-  height: 0.8158941947565542}
-- {id: 2, label: LEG_B, length: 0.17696366780492293, volume: 0.13806451612903226,
-  height: 0.18539325842696633}
-- {id: 3, label: BODY_LEGS, length: 0.13802364066253153, volume: 0.3976774193548387,
-  height: 0.5168539325842696}
-- {id: 4, label: BODY, length: 0.019847677481461372, volume: 0.02825806451612903,
-  height: 0.6928838951310862}
-- {id: 5, label: HEAD, length: 0.07601527079352499, volume: 0.11806451612903225, height: 0.7918673087212411}
-- {id: 6, label: LEG_A, length: 0.19836053530599074, volume: 0.12735483870967743,
-  height: 0.16064378985727298}
-- {id: 7, label: ARM_A, length: 0.16130114663679243, volume: 0.07961290322580646,
-  height: 0.8160781166399143}
+- {id: 0, label: LEG_B, length: 0.26633576269848835, volume: 0.23613936927772128,
+  height: 0.270035885167464}
+- {id: 1, label: BODY, length: 0.08390440483156493, volume: 0.19506612410986776, height: 0.6513157894736842}
+- {id: 2, label: UNLABELED, length: 0.01424743777886607, volume: 0.009664292980671415,
+  height: 0.763157894736842}
+- {id: 3, label: HEAD_UPARM, length: 0.10664240870842108, volume: 0.18769074262461852,
+  height: 0.888157894736842}
+- {id: 4, label: LOWARM_A, length: 0.06057057204001069, volume: 0.06485249237029501,
+  height: 0.719736842105263}
+- {id: 5, label: LEG_A, length: 0.2804557157168132, volume: 0.21935401831129195, height: 0.2712320574162679}
+- {id: 6, label: ARM_A, length: 0.18784369822583574, volume: 0.08723296032553407,
+  height: 0.6842105263157895}
 edges:
 - [0, 1]
-- [1, 3]
+- [0, 5]
+- [1, 2]
 - [1, 4]
+- [1, 5]
 - [2, 3]
+- [2, 4]
 - [2, 6]
-- [3, 4]
 - [3, 6]
-- [4, 5]
-- [4, 7]
-- [5, 7]

@@ -1,32 +1,34 @@
 id: syn-4360
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:420
+  name: 13_26:690
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 420
+  frame: 690
 nodes:
-- {id: 0, label: ARM_B, length: 0.15283549394682125, volume: 0.09670079635949945,
-  height: 0.7137681159420289}
-- {id: 1, label: LEG_B, length: 0.19675182985774695, volume: 0.1231197067374542, height: 0.19377289377289378}
-- {id: 2, label: HEAD, length: 0.09145610200219394, volume: 0.11831626848691698, height: 0.9089743589743587}
-- {id: 3, label: BODY_LEGS, length: 0.17514921382225782, volume: 0.43129819239034267,
-  height: 0.5967948717948718}
-- {id: 4, label: LEG_A, length: 0.19824093207696425, volume: 0.11958033118442676,
-  height: 0.19450549450549456}
-- {id: 5, label: ARM_A, length: 0.18556642829401587, volume: 0.11098470484136017,
-  height: 0.703525641025641}
+- {id: 0, label: ARM_A, length: 0.18243455626408608, volume: 0.09934483219681776,
+  height: 0.803453947368421}
+- {id: 1, label: LOWBODY, length: 0.07697926470126323, volume: 0.2117930204572804,
+  height: 0.6578947368421053}
+- {id: 2, label: HEAD, length: 0.08218118216646779, volume: 0.11645941970851718, height: 0.8947368421052632}
+- {id: 3, label: ARM_B, length: 0.16803914967338637, volume: 0.0914560770156438, height: 0.8351151315789475}
+- {id: 4, label: LEG_A, length: 0.22991900498812987, volume: 0.22315817622676828,
+  height: 0.26461988304093564}
+- {id: 5, label: BODY, length: 0.014501352546891597, volume: 0.016446048937023665,
+  height: 0.7763157894736842}
+- {id: 6, label: LEG_B, length: 0.24594548965977517, volume: 0.24134242545794893,
+  height: 0.2705592105263158}
 edges:
-- [0, 2]
-- [0, 3]
+- [0, 1]
 - [0, 5]
-- [1, 3]
 - [1, 4]
+- [1, 5]
+- [1, 6]
 - [2, 3]
 - [2, 5]
-- [3, 4]
 - [3, 5]
+- [4, 6]

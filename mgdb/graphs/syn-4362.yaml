@@ -3,31 +3,30 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:480
+  name: 13_26:750
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 480
+  frame: 750
 nodes:
-- {id: 0, label: LEG_A, length: 0.2158384862206163, volume: 0.18761601697162558, height: 0.20448099829835503}
-- {id: 1, label: LEG_B, length: 0.23276163075288148, volume: 0.1748872977989923, height: 0.2002268859897901}
-- {id: 2, label: LOWBODY, length: 0.1145648683357286, volume: 0.3109254839565102,
-  height: 0.552677942212826}
-- {id: 3, label: ARM_A, length: 0.17831510707600817, volume: 0.10832670379209759,
-  height: 0.8058005880780541}
-- {id: 4, label: BODY, length: 0.025643601983340213, volume: 0.03659506762132061,
-  height: 0.7044573643410853}
-- {id: 5, label: ARM_B, length: 0.15633400204129594, volume: 0.07372049854150092,
-  height: 0.8629994036970782}
-- {id: 6, label: HEAD, length: 0.07654230359012916, volume: 0.10792893131795281, height: 0.8136950904392763}
+- {id: 0, label: ARM_A, length: 0.17589123995451858, volume: 0.09901908801696714,
+  height: 0.7956140350877192}
+- {id: 1, label: HEAD, length: 0.082440299065036, volume: 0.1134676564156946, height: 0.9004934210526315}
+- {id: 2, label: BODY, length: 0.08106515442701867, volume: 0.20625662778366918, height: 0.6779057017543859}
+- {id: 3, label: ARM_B, length: 0.18075714393451928, volume: 0.09557264050901379,
+  height: 0.852796052631579}
+- {id: 4, label: LEG_A, length: 0.23471495259300867, volume: 0.23555143160127257,
+  height: 0.2715484363081615}
+- {id: 5, label: LEG_B, length: 0.24513121002589885, volume: 0.25013255567338283,
+  height: 0.2596856725146199}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
+- [1, 3]
 - [2, 3]
 - [2, 4]
-- [3, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

@@ -3,32 +3,29 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:570
+  name: 13_26:840
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 570
+  frame: 840
 nodes:
-- {id: 0, label: LEG_B, length: 0.22942879027445415, volume: 0.16823775857554332,
-  height: 0.1972922502334267}
-- {id: 1, label: LEG_A, length: 0.20916136728353604, volume: 0.16732128829536527,
-  height: 0.22427133015368306}
-- {id: 2, label: LOWBODY, length: 0.1281162017715215, volume: 0.33647551715108664,
-  height: 0.5820261437908496}
-- {id: 3, label: ARM_A, length: 0.16437130509561593, volume: 0.10827441738675046,
-  height: 0.8310924369747901}
-- {id: 4, label: BODY, length: 0.018750849952101984, volume: 0.02435192458758837,
-  height: 0.7352941176470589}
-- {id: 5, label: HEAD, length: 0.07835063844654386, volume: 0.11416601204503797, height: 0.8345098039215686}
-- {id: 6, label: ARM_B, length: 0.1718208471762265, volume: 0.08117308195862791, height: 0.8668067226890757}
+- {id: 0, label: ARM_A, length: 0.1710047949523046, volume: 0.09224206878165822, height: 0.8069783834586466}
+- {id: 1, label: HEAD, length: 0.09310008071297991, volume: 0.13329778725673153, height: 0.894156346749226}
+- {id: 2, label: ARM_B, length: 0.15045893448064374, volume: 0.09904025593175153,
+  height: 0.8027534113060426}
+- {id: 3, label: LEG_A, length: 0.24760294341000907, volume: 0.25299920021327643,
+  height: 0.28546910755148736}
+- {id: 4, label: LEG_B, length: 0.25417471767544014, volume: 0.24420154625433216,
+  height: 0.2598684210526316}
+- {id: 5, label: BODY, length: 0.08365852876862236, volume: 0.17821914156225008, height: 0.6655016447368421}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 5]
 - [1, 2]
-- [2, 3]
-- [2, 4]
+- [1, 5]
+- [2, 5]
 - [3, 4]
+- [3, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

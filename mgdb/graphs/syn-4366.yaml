@@ -1,34 +1,30 @@
 id: syn-4366
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:600
+  name: 13_26:870
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 600
+  frame: 870
 nodes:
-- {id: 0, label: LEG_B, length: 0.19182869958589208, volume: 0.12491926107738018,
-  height: 0.16678622668579626}
-- {id: 1, label: LEG_A, length: 0.18532959173986852, volume: 0.1114843043534427, height: 0.16202090592334495}
-- {id: 2, label: BODY_LEGS, length: 0.1663789377081733, volume: 0.44968350342333024,
-  height: 0.5548780487804877}
-- {id: 3, label: ARM_A, length: 0.15679938765603932, volume: 0.07427980881023123,
-  height: 0.8582317073170732}
-- {id: 4, label: BODY, length: 0.024531905222976293, volume: 0.032424751324118324,
-  height: 0.7682926829268293}
-- {id: 5, label: HEAD, length: 0.06527339213903129, volume: 0.10308745640098177, height: 0.8536585365853658}
-- {id: 6, label: ARM_B, length: 0.20985808594801922, volume: 0.10412091461051542,
-  height: 0.8482783357245338}
+- {id: 0, label: ARM_A, length: 0.16857249058996607, volume: 0.0976546972306877, height: 0.8134398496240601}
+- {id: 1, label: HEAD, length: 0.08862698890115207, volume: 0.12415529349410362, height: 0.8874269005847952}
+- {id: 2, label: BODY, length: 0.0638829236915842, volume: 0.16827878627269116, height: 0.6654135338345865}
+- {id: 3, label: ARM_B, length: 0.189020182700639, volume: 0.10533987014707831, height: 0.6929824561403509}
+- {id: 4, label: LEG_A, length: 0.24128342387424348, volume: 0.25480323307274416,
+  height: 0.29064327485380115}
+- {id: 5, label: LEG_B, length: 0.24861399024241515, volume: 0.24976811978269514,
+  height: 0.2719298245614035}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
 - [1, 2]
+- [1, 3]
+- [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 4]
-- [3, 5]
+- [2, 5]
 - [4, 5]
-- [4, 6]

@@ -1,31 +1,33 @@
 id: syn-4370
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:720
+  name: 13_26:990
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 720
+  frame: 990
 nodes:
-- {id: 0, label: ARM_A, length: 0.1702128226208279, volume: 0.09992274014936903, height: 0.8119349005424955}
-- {id: 1, label: HEAD, length: 0.08375503716916538, volume: 0.11292814833891321, height: 0.9042721518987341}
-- {id: 2, label: LEG_A, length: 0.21687521411824004, volume: 0.16662374452742723,
-  height: 0.22352320675105486}
-- {id: 3, label: BODY_LEGS, length: 0.1357189316662364, volume: 0.3602884367756889,
-  height: 0.6330801687763713}
-- {id: 4, label: ARM_B, length: 0.18529198594176713, volume: 0.10455833118722636,
-  height: 0.8887610280015343}
-- {id: 5, label: LEG_B, length: 0.20814600848376316, volume: 0.1556785990213752, height: 0.22828086119225355}
+- {id: 0, label: ARM_A, length: 0.13074186699291931, volume: 0.10262845066701888,
+  height: 0.7003174603174603}
+- {id: 1, label: UNLABELED, length: 0.012593928088266, volume: 0.0066041474045700705,
+  height: 0.7866666666666666}
+- {id: 2, label: HEAD, length: 0.08295930456278025, volume: 0.1228371417250033, height: 0.9}
+- {id: 3, label: ARM_B, length: 0.17416935476881112, volume: 0.10553427552502971,
+  height: 0.7002298850574712}
+- {id: 4, label: BODY, length: 0.08890510824842304, volume: 0.1883502839783384, height: 0.6727777777777778}
+- {id: 5, label: LEG_A, length: 0.27209240427840053, volume: 0.23827763835688812,
+  height: 0.26398148148148143}
+- {id: 6, label: LEG_B, length: 0.23853803306039975, volume: 0.2357680623431515, height: 0.2682469135802468}
 edges:
 - [0, 1]
-- [0, 3]
 - [0, 4]
+- [1, 2]
 - [1, 3]
 - [1, 4]
 - [2, 3]
-- [2, 5]
-- [3, 4]
-- [3, 5]
+- [4, 5]
+- [4, 6]
+- [5, 6]

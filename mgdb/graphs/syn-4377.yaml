@@ -1,37 +1,34 @@
 id: syn-4377
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:930
+  name: 13_26:1200
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 930
+  frame: 1200
 nodes:
-- {id: 0, label: UNLABELED, length: 0.024597538810863778, volume: 0.0005250032812705079,
-  height: 0.8989583333333332}
-- {id: 1, label: ARM_A, length: 0.16571120983047688, volume: 0.0866255414096338, height: 0.828858024691358}
-- {id: 2, label: UNLABELED, length: 0.01239792067005377, volume: 0.0007875049219057619,
-  height: 0.886111111111111}
-- {id: 3, label: HEAD, length: 0.08545794584131194, volume: 0.11641947762173514, height: 0.899264705882353}
-- {id: 4, label: BODY_LEGS, length: 0.13238208603425636, volume: 0.3823336395852474,
-  height: 0.6189102564102564}
-- {id: 5, label: ARM_B, length: 0.1840367711960671, volume: 0.09935687098044362, height: 0.8965909090909089}
-- {id: 6, label: LEG_A, length: 0.19202366694616463, volume: 0.1513321958262239, height: 0.21388888888888882}
-- {id: 7, label: LEG_B, length: 0.20339286067080556, volume: 0.16261976637353984,
-  height: 0.21452991452991446}
+- {id: 0, label: ARM_A, length: 0.1665811534157457, volume: 0.09689711486118673, height: 0.8042016806722689}
+- {id: 1, label: LOWBODY, length: 0.07900729740435451, volume: 0.18835057158410454,
+  height: 0.5941176470588235}
+- {id: 2, label: LEG_A, length: 0.24128904222965683, volume: 0.25476320087098536,
+  height: 0.25374331550802137}
+- {id: 3, label: HEAD, length: 0.08391885801684172, volume: 0.12506804572672836, height: 0.7941176470588235}
+- {id: 4, label: BODY, length: 0.01484312475962682, volume: 0.021094175285792056,
+  height: 0.6941176470588235}
+- {id: 5, label: LEG_B, length: 0.24996716722740797, volume: 0.23639085465432774,
+  height: 0.23186274509803928}
+- {id: 6, label: ARM_B, length: 0.16439335694636642, volume: 0.07743603701687535,
+  height: 0.8466386554621849}
 edges:
 - [0, 1]
-- [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 3]
 - [1, 4]
 - [1, 5]
+- [2, 5]
 - [3, 4]
-- [3, 5]
-- [4, 5]
+- [3, 6]
 - [4, 6]
-- [4, 7]
-- [6, 7]

@@ -1,31 +1,28 @@
 id: syn-4381
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1050
+  name: 13_26:1320
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1050
+  frame: 1320
 nodes:
-- {id: 0, label: ARM_A, length: 0.16233944714233522, volume: 0.0996940336562978, height: 0.7207977207977209}
-- {id: 1, label: BODY_LEGS, length: 0.17042923216279515, volume: 0.44760326364099945,
-  height: 0.6024262475875379}
-- {id: 2, label: BODY, length: 0.024640976661060725, volume: 0.02141764405915349,
-  height: 0.8205128205128205}
-- {id: 3, label: HEAD, length: 0.07809343441988106, volume: 0.10109637939826617, height: 0.9230769230769229}
-- {id: 4, label: LEG_A, length: 0.1898435605548898, volume: 0.11091279959204486, height: 0.18841126194067367}
-- {id: 5, label: ARM_B, length: 0.1631131741907283, volume: 0.08873023967363589, height: 0.9345238095238095}
-- {id: 6, label: LEG_B, length: 0.2115401748683096, volume: 0.13054563997960222, height: 0.1835296835296835}
+- {id: 0, label: ARM_A, length: 0.16002310362196376, volume: 0.09129080319653257,
+  height: 0.8634567901234568}
+- {id: 1, label: HEAD_UPARM, length: 0.22758230022932982, volume: 0.20465935256670728,
+  height: 0.8578578578578576}
+- {id: 2, label: BODY, length: 0.10975406195434502, volume: 0.22267370987403493, height: 0.6423001949317739}
+- {id: 3, label: LEG_A, length: 0.24652356690253455, volume: 0.24935663009616688,
+  height: 0.254428341384863}
+- {id: 4, label: LEG_B, length: 0.25611696729182676, volume: 0.23201950426655832,
+  height: 0.2716049382716048}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 4]
-- [1, 6]
 - [2, 3]
-- [2, 5]
-- [3, 5]
-- [4, 6]
+- [2, 4]
+- [3, 4]

@@ -1,29 +1,31 @@
 id: syn-4382
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1080
+  name: 13_26:1350
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1080
+  frame: 1350
 nodes:
-- {id: 0, label: ARM_A, length: 0.1705225371120013, volume: 0.1102030392031669, height: 0.604121863799283}
-- {id: 1, label: HEAD, length: 0.08284053140181391, volume: 0.10547822755714469, height: 0.7577284946236559}
-- {id: 2, label: BODY_LEGS, length: 0.1405819480231469, volume: 0.37875111735410544,
-  height: 0.5268153458117617}
-- {id: 3, label: LEG_A, length: 0.20911035002436174, volume: 0.1525986464053122, height: 0.16531165311653118}
-- {id: 4, label: ARM_B, length: 0.1935412751525747, volume: 0.09705018516153749, height: 0.8385362469649671}
-- {id: 5, label: LEG_B, length: 0.2034033582861015, volume: 0.15591878431873327, height: 0.17892850405583857}
+- {id: 0, label: HEAD, length: 0.08403371985325797, volume: 0.13424017587249246, height: 0.8006400602409639}
+- {id: 1, label: ARM_A, length: 0.18338061944545717, volume: 0.10332508931025007,
+  height: 0.780120481927711}
+- {id: 2, label: ARM_B, length: 0.15598967484000256, volume: 0.08642484198955756,
+  height: 0.8606348470806302}
+- {id: 3, label: BODY, length: 0.08313873530305332, volume: 0.1912613355317395, height: 0.5973268072289157}
+- {id: 4, label: LEG_A, length: 0.24193455593575036, volume: 0.23110744710085188,
+  height: 0.24230254350736274}
+- {id: 5, label: LEG_B, length: 0.2515226946224786, volume: 0.25364111019510854, height: 0.24751178627553685}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
+- [0, 3]
 - [1, 2]
-- [1, 4]
+- [1, 3]
 - [2, 3]
-- [2, 4]
-- [2, 5]
+- [3, 4]
 - [3, 5]
+- [4, 5]

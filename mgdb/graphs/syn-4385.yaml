@@ -1,32 +1,29 @@
 id: syn-4385
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1170
+  name: 13_26:1440
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1170
+  frame: 1440
 nodes:
-- {id: 0, label: ARM_A, length: 0.17463500825754105, volume: 0.1230123393970233, height: 0.7928571428571428}
-- {id: 1, label: HEAD, length: 0.09191797958933055, volume: 0.11347156850273503, height: 0.8055555555555555}
-- {id: 2, label: LEG_A, length: 0.1879212540207604, volume: 0.12873680193359624, height: 0.18956228956228957}
-- {id: 3, label: BODY_LEGS, length: 0.1554000229056221, volume: 0.4152143493194251,
-  height: 0.5277777777777778}
-- {id: 4, label: UNLABELED, length: 0.021629343182621975, volume: 0.008777509222745198,
-  height: 0.7055555555555556}
-- {id: 5, label: ARM_B, length: 0.17927489989716186, volume: 0.08879277445617607,
-  height: 0.8511111111111109}
-- {id: 6, label: LEG_B, length: 0.1892214921469621, volume: 0.12199465716829921, height: 0.1737654320987654}
+- {id: 0, label: ARM_B, length: 0.1871465702566344, volume: 0.09253005538295285, height: 0.8665271132376394}
+- {id: 1, label: LEG_B, length: 0.24114635781451504, volume: 0.24165878697825208,
+  height: 0.2719298245614035}
+- {id: 2, label: BODY, length: 0.06590901899054988, volume: 0.18533027151154938, height: 0.6786595394736843}
+- {id: 3, label: LEG_A, length: 0.2466078652294282, volume: 0.25638254761583146, height: 0.2663802363050483}
+- {id: 4, label: HEAD, length: 0.08472756841178757, volume: 0.12170741591246792, height: 0.9006990131578948}
+- {id: 5, label: ARM_A, length: 0.1744626192970848, volume: 0.10239092259894637, height: 0.7959529505582138}
 edges:
-- [0, 3]
+- [0, 2]
 - [0, 4]
-- [1, 4]
-- [1, 5]
+- [0, 5]
+- [1, 2]
+- [1, 3]
 - [2, 3]
-- [2, 6]
-- [3, 4]
-- [3, 6]
+- [2, 4]
+- [2, 5]
 - [4, 5]

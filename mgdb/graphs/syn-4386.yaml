@@ -1,33 +1,35 @@
 id: syn-4386
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1200
+  name: 13_26:1470
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1200
+  frame: 1470
 nodes:
-- {id: 0, label: ARM_A, length: 0.16682850486110481, volume: 0.09521938441388346,
-  height: 0.806283460129614}
-- {id: 1, label: BODY_LEGS, length: 0.14797381660492273, volume: 0.36201702685003284,
-  height: 0.5442378134685828}
-- {id: 2, label: HEAD, length: 0.07824583474959777, volume: 0.11394891944990179, height: 0.7857142857142855}
-- {id: 3, label: BODY, length: 0.0178846794847692, volume: 0.023575638506876235, height: 0.7020757020757021}
-- {id: 4, label: LEG_A, length: 0.21046343095288952, volume: 0.16240995415848072,
-  height: 0.20908820908820905}
-- {id: 5, label: ARM_B, length: 0.17754123578426964, volume: 0.08356254092992799,
-  height: 0.8555729984301412}
-- {id: 6, label: LEG_B, length: 0.2010624975624463, volume: 0.15926653569089724, height: 0.19340659340659339}
+- {id: 0, label: LEG_B, length: 0.24856370252180868, volume: 0.24908722109533468,
+  height: 0.2491025304264075}
+- {id: 1, label: LEG_A, length: 0.23609188996625505, volume: 0.24408384043272482,
+  height: 0.23728219945714024}
+- {id: 2, label: BODY, length: 0.01159209814199811, volume: 0.018796484110885733,
+  height: 0.7160493827160493}
+- {id: 3, label: HEAD, length: 0.0800634385228162, volume: 0.12427315753887762, height: 0.8271604938271606}
+- {id: 4, label: ARM_A, length: 0.16981390166657823, volume: 0.07721433400946585,
+  height: 0.821983273596177}
+- {id: 5, label: LOWBODY, length: 0.07394819658845493, volume: 0.17809330628803247,
+  height: 0.6167352537722908}
+- {id: 6, label: ARM_B, length: 0.17992677259208884, volume: 0.10845165652467882,
+  height: 0.8473251028806584}
 edges:
 - [0, 1]
-- [0, 3]
-- [1, 3]
-- [1, 4]
-- [1, 6]
+- [0, 5]
+- [1, 5]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 5]
-- [4, 6]
+- [2, 6]
+- [3, 4]
+- [5, 6]

@@ -1,32 +1,32 @@
 id: syn-4396
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1500
+  name: 13_26:1770
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1500
+  frame: 1770
 nodes:
-- {id: 0, label: ARM_B, length: 0.1806849564051617, volume: 0.11763951250801798, height: 0.8645320197044336}
-- {id: 1, label: HEAD, length: 0.0746867209174457, volume: 0.10147530468248879, height: 0.8628472222222223}
-- {id: 2, label: ARM_A, length: 0.18061828786059875, volume: 0.07864015394483645,
-  height: 0.8370455709165389}
-- {id: 3, label: BODY_LEGS, length: 0.1266522504276702, volume: 0.36010262989095576,
-  height: 0.5892857142857144}
-- {id: 4, label: BODY, length: 0.014765492332743187, volume: 0.019884541372674792,
-  height: 0.7526455026455027}
-- {id: 5, label: LEG_B, length: 0.2115062675355953, volume: 0.15535599743425274, height: 0.2047038327526132}
-- {id: 6, label: LEG_A, length: 0.2110860245207851, volume: 0.1669018601667736, height: 0.20528455284552843}
+- {id: 0, label: LEG_B, length: 0.2655539182044568, volume: 0.23235255310727004, height: 0.2621256038647342}
+- {id: 1, label: LEG_A, length: 0.2485087912826169, volume: 0.23591502836785852, height: 0.24434988179669018}
+- {id: 2, label: LOWBODY, length: 0.085017830616118, volume: 0.20635967805779123,
+  height: 0.6594444444444445}
+- {id: 3, label: ARM_B, length: 0.1274406613807321, volume: 0.08932576857105157, height: 0.6914285714285716}
+- {id: 4, label: BODY, length: 0.018948503151900123, volume: 0.015305449267713416,
+  height: 0.7799999999999999}
+- {id: 5, label: HEAD, length: 0.0887621912876704, volume: 0.12547829528961602, height: 0.8999999999999999}
+- {id: 6, label: ARM_A, length: 0.16576810407650563, volume: 0.09526322733869902,
+  height: 0.7076543209876545}
 edges:
-- [0, 3]
-- [0, 4]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 4]
 - [2, 4]
+- [2, 6]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [5, 6]
+- [4, 5]
+- [4, 6]

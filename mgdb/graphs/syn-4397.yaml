@@ -1,31 +1,32 @@
 id: syn-4397
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1530
+  name: 13_26:1800
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1530
+  frame: 1800
 nodes:
-- {id: 0, label: ARM_B, length: 0.20115342691229612, volume: 0.1005284186106457, height: 0.8216679076693969}
-- {id: 1, label: HEAD, length: 0.07821108189400519, volume: 0.10387936589766723, height: 0.9105485232067511}
-- {id: 2, label: LEG_B, length: 0.2120276659836499, volume: 0.15427245779095244, height: 0.2107594936708861}
-- {id: 3, label: BODY_LEGS, length: 0.14296226200822726, volume: 0.3880654723546849,
-  height: 0.6270343580470162}
-- {id: 4, label: ARM_A, length: 0.16149702096348265, volume: 0.09717747132362418,
-  height: 0.7925998052580332}
-- {id: 5, label: LEG_A, length: 0.20414854223833895, volume: 0.15607681402242557,
-  height: 0.21713729308666008}
+- {id: 0, label: LEG_B, length: 0.2681065649792305, volume: 0.24243228890069038, height: 0.27536231884057955}
+- {id: 1, label: LOWBODY, length: 0.07293590305202617, volume: 0.16171003717472118,
+  height: 0.6533333333333333}
+- {id: 2, label: LEG_A, length: 0.2701829538970594, volume: 0.2450876261285183, height: 0.2638888888888889}
+- {id: 3, label: ARM_B, length: 0.1590581222849383, volume: 0.08616569304301645, height: 0.8046222222222221}
+- {id: 4, label: BODY, length: 0.032438348316004666, volume: 0.04845990440785979,
+  height: 0.7681481481481481}
+- {id: 5, label: HEAD_UPARM, length: 0.08356508025439086, volume: 0.14750398300584175,
+  height: 0.9063703703703703}
+- {id: 6, label: ARM_A, length: 0.11371302721635014, volume: 0.0686404673393521, height: 0.7081481481481481}
 edges:
 - [0, 1]
-- [0, 3]
-- [0, 4]
-- [1, 3]
+- [0, 2]
+- [1, 2]
 - [1, 4]
-- [2, 3]
-- [2, 5]
+- [1, 6]
 - [3, 4]
 - [3, 5]
+- [4, 5]
+- [4, 6]

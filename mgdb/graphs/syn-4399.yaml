@@ -1,36 +1,31 @@
 id: syn-4399
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1590
+  name: 13_26:1860
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1590
+  frame: 1860
 nodes:
-- {id: 0, label: ARM_B, length: 0.20259364574990343, volume: 0.10493284799799173,
-  height: 0.8860398860398859}
-- {id: 1, label: BODY_LEGS, length: 0.1452483305217731, volume: 0.418099661102046,
-  height: 0.6286472148541113}
-- {id: 2, label: LEG_B, length: 0.19264576427946487, volume: 0.13781850131793652,
-  height: 0.21829521829521822}
-- {id: 3, label: LEG_A, length: 0.20496738512254853, volume: 0.14447094263838334,
-  height: 0.20352564102564102}
-- {id: 4, label: HEAD, length: 0.0686403034166303, volume: 0.10430525919417599, height: 0.9157509157509157}
-- {id: 5, label: ARM_A, length: 0.16244931370963367, volume: 0.08974519894565082,
-  height: 0.7672466422466424}
-- {id: 6, label: UNLABELED, length: 0.02345525720004592, volume: 0.0006275888038157401,
-  height: 0.6997863247863249}
+- {id: 0, label: LEG_B, length: 0.26230683258393245, volume: 0.23988127361036157,
+  height: 0.2621256038647342}
+- {id: 1, label: ARM_B, length: 0.16363431434622763, volume: 0.07973556395035078,
+  height: 0.8854666666666668}
+- {id: 2, label: BODY, length: 0.09188609507115085, volume: 0.20561252023745277, height: 0.6804575163398695}
+- {id: 3, label: LEG_A, length: 0.2543455455234628, volume: 0.24608742579600648, height: 0.2743434343434343}
+- {id: 4, label: HEAD, length: 0.0805455282286551, volume: 0.1305990286022666, height: 0.906}
+- {id: 5, label: ARM_A, length: 0.14728168424657123, volume: 0.09808418780356179,
+  height: 0.790869565217391}
 edges:
-- [0, 1]
-- [0, 4]
-- [0, 5]
+- [0, 2]
+- [0, 3]
 - [1, 2]
-- [1, 3]
 - [1, 4]
 - [1, 5]
 - [2, 3]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [5, 6]

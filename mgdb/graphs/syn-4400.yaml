@@ -1,35 +1,32 @@
 id: syn-4400
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1620
+  name: 13_26:1890
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1620
+  frame: 1890
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.13628500619859502, volume: 0.3644931227712684,
-  height: 0.5897435897435898}
-- {id: 1, label: LEG_B, length: 0.22121919553453073, volume: 0.15919510952623533,
-  height: 0.20499419279907088}
-- {id: 2, label: ARM_B, length: 0.16884759426868937, volume: 0.10354049923586345,
-  height: 0.8669950738916256}
-- {id: 3, label: LEG_A, length: 0.21662111041178234, volume: 0.17180336220071316,
-  height: 0.19982993197278912}
-- {id: 4, label: HEAD, length: 0.06606444019171916, volume: 0.10545084055017828, height: 0.8324175824175825}
-- {id: 5, label: ARM_A, length: 0.1674686262856608, volume: 0.09488028527763624, height: 0.7152777777777777}
-- {id: 6, label: UNLABELED, length: 0.023494027109022438, volume: 0.0006367804381049413,
-  height: 0.6716269841269842}
+- {id: 0, label: LEG_B, length: 0.2798555030228323, volume: 0.24730035995200644, height: 0.27559614408929467}
+- {id: 1, label: ARM_B, length: 0.14384258117906837, volume: 0.08225569924010134,
+  height: 0.8389373183893732}
+- {id: 2, label: HEAD, length: 0.07930517939330652, volume: 0.13491534462071725, height: 0.9171057253249034}
+- {id: 3, label: LOWBODY, length: 0.07073297586918027, volume: 0.1665111318490868,
+  height: 0.677429876060013}
+- {id: 4, label: BODY, length: 0.028721657341610057, volume: 0.02239701373150247,
+  height: 0.7954337899543379}
+- {id: 5, label: LEG_A, length: 0.2673360162807507, volume: 0.24476736435141988, height: 0.27590055809233877}
+- {id: 6, label: ARM_A, length: 0.13020608691325192, volume: 0.101853086255166, height: 0.7397260273972605}
 edges:
-- [0, 1]
-- [0, 2]
 - [0, 3]
-- [0, 4]
 - [0, 5]
-- [1, 3]
+- [1, 2]
+- [1, 4]
 - [2, 4]
-- [2, 5]
-- [4, 5]
-- [5, 6]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]

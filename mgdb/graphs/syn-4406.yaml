@@ -1,31 +1,35 @@
 id: syn-4406
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1800
+  name: 13_26:2070
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1800
+  frame: 2070
 nodes:
-- {id: 0, label: ARM_B, length: 0.18700665334824662, volume: 0.07287552554465537,
-  height: 0.844877344877345}
-- {id: 1, label: BODY, length: 0.03286960821140738, volume: 0.05605809657281182, height: 0.8131313131313131}
-- {id: 2, label: HEAD, length: 0.06954641210243212, volume: 0.11670276468339916, height: 0.928210678210678}
-- {id: 3, label: BODY_LEGS, length: 0.14972820543968995, volume: 0.3744426041533953,
-  height: 0.6165501165501164}
-- {id: 4, label: LEG_B, length: 0.21946249206012608, volume: 0.14651547967894, height: 0.2034632034632034}
-- {id: 5, label: LEG_A, length: 0.2207255249950404, volume: 0.14243852720091732, height: 0.19924519924519915}
-- {id: 6, label: ARM_A, length: 0.12066110384305752, volume: 0.090967002165881, height: 0.7593984962406014}
+- {id: 0, label: LEG_B, length: 0.23569733615128033, volume: 0.2306149732620321, height: 0.25650188604327967}
+- {id: 1, label: LEG_A, length: 0.23800861777644042, volume: 0.2466577540106952, height: 0.2695015220700152}
+- {id: 2, label: LOWBODY, length: 0.07660509053581321, volume: 0.20240641711229948,
+  height: 0.6775114155251142}
+- {id: 3, label: ARM_A, length: 0.1750253654528337, volume: 0.0966577540106952, height: 0.8299758259468172}
+- {id: 4, label: ARM_B, length: 0.15037106066500133, volume: 0.08997326203208557,
+  height: 0.7085779517286366}
+- {id: 5, label: BODY, length: 0.014552894785725348, volume: 0.015641711229946526,
+  height: 0.7960426179604261}
+- {id: 6, label: HEAD, length: 0.06774721840974215, volume: 0.11524064171122995, height: 0.9103065883887802}
+- {id: 7, label: UNLABELED, length: 0.041992416223163645, volume: 0.002807486631016043,
+  height: 0.5136986301369864}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 6]
-- [3, 4]
+- [2, 3]
+- [2, 5]
 - [3, 5]
-- [3, 6]
 - [4, 5]
+- [4, 6]
+- [4, 7]
+- [5, 6]

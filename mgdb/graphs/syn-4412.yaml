@@ -1,40 +1,36 @@
 id: syn-4412
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1980
+  name: 13_26:2250
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1980
+  frame: 2250
 nodes:
-- {id: 0, label: LEG_B, length: 0.22433688678615507, volume: 0.15814961131642666,
-  height: 0.2207629768605378}
-- {id: 1, label: BODY_LEGS, length: 0.13520164129995652, volume: 0.36370587485663314,
-  height: 0.6346153846153846}
-- {id: 2, label: ARM_B, length: 0.055061450025462325, volume: 0.06346374410602777,
-  height: 0.8705128205128205}
-- {id: 3, label: LEG_A, length: 0.22069875942576003, volume: 0.167707404103479, height: 0.22628205128205126}
-- {id: 4, label: BODY, length: 0.018686512325323406, volume: 0.01159678858162355,
-  height: 0.8141025641025641}
-- {id: 5, label: HEAD, length: 0.07308877357076238, volume: 0.10233210144004078, height: 0.9166666666666664}
-- {id: 6, label: ARM_A, length: 0.1464023841585832, volume: 0.10590034408054033, height: 0.7776134122287969}
-- {id: 7, label: ARM_A, length: 0.10333024919634869, volume: 0.02408563782337199,
-  height: 0.8733974358974359}
-- {id: 8, label: UNLABELED, length: 0.023193343211648412, volume: 0.0030584936918567605,
-  height: 0.9025641025641024}
+- {id: 0, label: LEG_A, length: 0.23327983810953593, volume: 0.23339011925042588,
+  height: 0.28059259259259245}
+- {id: 1, label: LOWBODY, length: 0.07668324059327707, volume: 0.16996461800550386,
+  height: 0.6615238095238095}
+- {id: 2, label: LEG_B, length: 0.24995336937514873, volume: 0.24059756257371248,
+  height: 0.2872727272727272}
+- {id: 3, label: ARM_A, length: 0.15605128843137137, volume: 0.0934346743546062, height: 0.8546172839506174}
+- {id: 4, label: BODY, length: 0.07175991090758449, volume: 0.03957541606604639, height: 0.7362222222222222}
+- {id: 5, label: HEAD, length: 0.08853198245107476, volume: 0.14493513301009042, height: 0.8922352941176469}
+- {id: 6, label: ARM_B, length: 0.1237403701320077, volume: 0.07810247673961472, height: 0.8021818181818182}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
+- [1, 2]
 - [1, 3]
 - [1, 4]
+- [1, 5]
 - [1, 6]
-- [2, 4]
-- [2, 5]
-- [2, 7]
-- [2, 8]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [4, 5]
 - [4, 6]
-- [7, 8]
+- [5, 6]

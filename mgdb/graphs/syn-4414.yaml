@@ -1,38 +1,37 @@
 id: syn-4414
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2040
+  name: 13_26:2310
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 2040
+  frame: 2310
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.06130331899063055, volume: 0.16751592356687897,
-  height: 0.5512265512265512}
-- {id: 1, label: LEG_B, length: 0.20824865200244727, volume: 0.15464968152866243,
-  height: 0.21233238306409036}
-- {id: 2, label: BODY, length: 0.06846738054103493, volume: 0.12777070063694268, height: 0.7022977022977023}
-- {id: 3, label: LEG_A, length: 0.21565083798155146, volume: 0.15375796178343948,
-  height: 0.21764069264069263}
-- {id: 4, label: LOWBODY, length: 0.05079604524501528, volume: 0.044585987261146494,
-  height: 0.5766233766233766}
-- {id: 5, label: ARM_B, length: 0.1908983230663979, volume: 0.11312101910828025, height: 0.7288961038961039}
-- {id: 6, label: HEAD, length: 0.08203410986731662, volume: 0.13694267515923567, height: 0.9017857142857142}
-- {id: 7, label: ARM_A, length: 0.12260133230560603, volume: 0.10165605095541401,
-  height: 0.6870748299319729}
+- {id: 0, label: LEG_A, length: 0.24595466567868793, volume: 0.23921052631578948,
+  height: 0.2678079496261313}
+- {id: 1, label: LEG_B, length: 0.24425631789045932, volume: 0.24710526315789474,
+  height: 0.2728279472465518}
+- {id: 2, label: LOWBODY, length: 0.07292686665532679, volume: 0.16960526315789476,
+  height: 0.6427025355596783}
+- {id: 3, label: ARM_A, length: 0.16655331312711133, volume: 0.075, height: 0.8718935385602052}
+- {id: 4, label: BODY, length: 0.01856464045603084, volume: 0.0175, height: 0.7505411255411255}
+- {id: 5, label: HEAD, length: 0.07692727236542037, volume: 0.12276315789473685, height: 0.8633271490414346}
+- {id: 6, label: ARM_B, length: 0.04295808727861273, volume: 0.06631578947368422,
+  height: 0.7524350649350648}
+- {id: 7, label: ARM_A, length: 0.13185883654835054, volume: 0.0625, height: 0.7370129870129869}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
-- [1, 3]
+- [1, 2]
 - [2, 4]
-- [2, 5]
 - [2, 6]
 - [2, 7]
-- [5, 6]
-- [5, 7]
+- [3, 4]
+- [3, 5]
+- [4, 5]
+- [4, 6]
+- [4, 7]
 - [6, 7]

@@ -1,34 +1,25 @@
 id: syn-4419
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2190
+  name: 13_26:2460
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 2190
+  frame: 2460
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.12979481023995323, volume: 0.3660518508964272,
-  height: 0.6575438596491229}
-- {id: 1, label: LEG_A, length: 0.23883786013551486, volume: 0.16432348768218755,
-  height: 0.22732135216089003}
-- {id: 2, label: LEG_B, length: 0.22074542230340893, volume: 0.16419450535276667,
-  height: 0.23762932973459283}
-- {id: 3, label: ARM_A, length: 0.1419807436925524, volume: 0.07584160969947117, height: 0.9130434782608696}
-- {id: 4, label: BODY, length: 0.019364649743151732, volume: 0.019089384754288664,
-  height: 0.8355263157894737}
-- {id: 5, label: HEAD, length: 0.07629627277402884, volume: 0.10370179285437896, height: 0.9276315789473684}
-- {id: 6, label: ARM_B, length: 0.17298024111138993, volume: 0.10679736876047982,
-  height: 0.7690562613430129}
+- {id: 0, label: BODY_ARM, length: 0.12055663306216668, volume: 0.3086544535691724,
+  height: 0.6933333333333334}
+- {id: 1, label: HEAD, length: 0.08865248523286488, volume: 0.12166771951989892, height: 0.9066666666666666}
+- {id: 2, label: LEG_A, length: 0.3086734045794237, volume: 0.23297536323436513, height: 0.2709219858156027}
+- {id: 3, label: ARM_A, length: 0.1926392389054601, volume: 0.104358812381554, height: 0.7042857142857143}
+- {id: 4, label: LEG_B, length: 0.2894782382200846, volume: 0.23234365129500947, height: 0.268368794326241}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
 - [0, 4]
-- [0, 6]
-- [1, 2]
-- [3, 4]
-- [3, 5]
-- [4, 5]
-- [4, 6]
+- [1, 3]
+- [2, 4]

@@ -1,35 +1,30 @@
 id: syn-4424
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2340
+  name: 13_26:2610
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 2340
+  frame: 2610
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.14227654444007212, volume: 0.36617004880554843,
-  height: 0.638157894736842}
-- {id: 1, label: LEG_A, length: 0.22609767719005144, volume: 0.1645260724377087, height: 0.20864661654135336}
-- {id: 2, label: LEG_B, length: 0.19911798720746246, volume: 0.16311328024659644,
-  height: 0.23684210526315785}
-- {id: 3, label: ARM_A, length: 0.16970331099279376, volume: 0.10827125610069353,
-  height: 0.8747731397459163}
-- {id: 4, label: BODY, length: 0.026771385462235446, volume: 0.04135628050346776,
-  height: 0.8289473684210527}
-- {id: 5, label: HEAD, length: 0.061848985754388804, volume: 0.09170305676855894,
-  height: 0.9276315789473684}
-- {id: 6, label: ARM_B, length: 0.17418410895299596, volume: 0.06486000513742615,
-  height: 0.8245614035087719}
+- {id: 0, label: ARM_A, length: 0.12719503488284753, volume: 0.08934524603280437,
+  height: 0.6760644418872265}
+- {id: 1, label: HEAD, length: 0.09010371272653374, volume: 0.12735031337511668, height: 0.8600148920327624}
+- {id: 2, label: BODY, length: 0.0818482633753792, volume: 0.19362581677557006, height: 0.6400316455696202}
+- {id: 3, label: ARM_B, length: 0.19145321518154235, volume: 0.0989465262034938, height: 0.8640261331155575}
+- {id: 4, label: LEG_A, length: 0.25012447394477366, volume: 0.24109881317509002,
+  height: 0.2555884729329382}
+- {id: 5, label: LEG_B, length: 0.2592752998889235, volume: 0.24963328443792507, height: 0.2616951018161804}
 edges:
 - [0, 1]
 - [0, 2]
 - [0, 3]
-- [0, 4]
 - [1, 2]
-- [3, 4]
+- [1, 3]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

@@ -1,34 +1,33 @@
 id: syn-4427
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2430
+  name: 13_26:2700
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 2430
+  frame: 2700
 nodes:
-- {id: 0, label: LEG_A, length: 0.22659847010086828, volume: 0.13219536506354346,
-  height: 0.19864534754608035}
-- {id: 1, label: ARM_A, length: 0.09640441022130175, volume: 0.08360328930974334,
-  height: 0.690295358649789}
-- {id: 2, label: BODY_LEGS, length: 0.15418565160026804, volume: 0.3722900573137304,
-  height: 0.6072823878731051}
-- {id: 3, label: ARM_B, length: 0.043806477503974615, volume: 0.08534762023423871,
-  height: 0.810126582278481}
-- {id: 4, label: LEG_B, length: 0.2251240767307852, volume: 0.1445302766010466, height: 0.20968120018752923}
-- {id: 5, label: HEAD, length: 0.07970937296198252, volume: 0.11325691502616496, height: 0.9240506329113924}
-- {id: 6, label: ARM_A, length: 0.17417154088081968, volume: 0.06877647645153251,
-  height: 0.7360525082044069}
+- {id: 0, label: ARM_A, length: 0.10145595830966306, volume: 0.09753246753246753,
+  height: 0.6527977044476327}
+- {id: 1, label: LOWBODY, length: 0.06337655981364423, volume: 0.15428571428571428,
+  height: 0.5969355847404628}
+- {id: 2, label: BODY, length: 0.03987672501376866, volume: 0.06896103896103896, height: 0.7084785133565622}
+- {id: 3, label: HEAD_UPARM, length: 0.07569955971710496, volume: 0.14285714285714285,
+  height: 0.8350754936120791}
+- {id: 4, label: ARM_B, length: 0.18747374042933268, volume: 0.08103896103896104,
+  height: 0.8446661739344666}
+- {id: 5, label: LEG_A, length: 0.2657812800053763, volume: 0.23558441558441556, height: 0.24684310672893947}
+- {id: 6, label: LEG_B, length: 0.2663361767111102, volume: 0.21974025974025974, height: 0.24001413927182744}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 3]
+- [1, 5]
+- [1, 6]
 - [2, 3]
 - [2, 4]
-- [3, 5]
-- [3, 6]
+- [3, 4]
 - [5, 6]

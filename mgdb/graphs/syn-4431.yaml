@@ -1,32 +1,30 @@
 id: syn-4431
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2550
+  name: 13_26:2820
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 2550
+  frame: 2820
 nodes:
-- {id: 0, label: ARM_A, length: 0.14233638057075068, volume: 0.09397278029812055,
-  height: 0.664855072463768}
-- {id: 1, label: HEAD, length: 0.08243549599209496, volume: 0.11095268956578094, height: 0.8388605442176871}
-- {id: 2, label: BODY_LEGS, length: 0.1500826159738116, volume: 0.3822423849643552,
-  height: 0.5894982993197281}
-- {id: 3, label: ARM_B, length: 0.2014635014086774, volume: 0.09578742709008424, height: 0.8797268907563025}
-- {id: 4, label: LEG_A, length: 0.20864321884484735, volume: 0.15385612443292287,
-  height: 0.21428571428571425}
-- {id: 5, label: LEG_B, length: 0.21503878720981795, volume: 0.16318859364873622,
-  height: 0.21428571428571425}
+- {id: 0, label: LEG_A, length: 0.2535900318464691, volume: 0.2558108646566609, height: 0.2721205186880242}
+- {id: 1, label: BODY, length: 0.083718399429699, volume: 0.20839420905830786, height: 0.6779057017543859}
+- {id: 2, label: LEG_B, length: 0.23961314395702962, volume: 0.2400053127905432, height: 0.26521089958939886}
+- {id: 3, label: ARM_A, length: 0.17461703067461656, volume: 0.09217691592508964,
+  height: 0.8452813067150637}
+- {id: 4, label: HEAD, length: 0.0761708713674076, volume: 0.11289679904369769, height: 0.9004934210526315}
+- {id: 5, label: ARM_B, length: 0.17229052272477813, volume: 0.09071589852570063,
+  height: 0.7663339382940111}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
 - [1, 3]
-- [2, 3]
-- [2, 4]
-- [2, 5]
+- [1, 4]
+- [1, 5]
+- [3, 4]
+- [3, 5]
 - [4, 5]

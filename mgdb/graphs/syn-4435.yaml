@@ -1,44 +1,38 @@
 id: syn-4435
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2670
+  name: 13_26:2940
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 2670
+  frame: 2940
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.05661210928525386, volume: 0.010680228862047041,
-  height: 0.7307692307692308}
-- {id: 1, label: ARM_A, length: 0.0861771039788276, volume: 0.10311506675143037, height: 0.7829059829059829}
-- {id: 2, label: LOWBODY, length: 0.05209938576099297, volume: 0.03356643356643356,
-  height: 0.717948717948718}
-- {id: 3, label: BODY, length: 0.028198837978575066, volume: 0.03394787031150667,
-  height: 0.8213675213675214}
-- {id: 4, label: HEAD, length: 0.06172736418571852, volume: 0.1034965034965035, height: 0.9222999222999221}
-- {id: 5, label: LEG_A, length: 0.22222970369123468, volume: 0.16439923712650983,
-  height: 0.22274338127996662}
-- {id: 6, label: ARM_B, length: 0.1656206656287008, volume: 0.08264462809917354, height: 0.9256961676316515}
-- {id: 7, label: BODY_LEGS, length: 0.10703986825224453, volume: 0.2920534011443102,
-  height: 0.6149776149776149}
-- {id: 8, label: LOWBODY, length: 0.02212013768815436, volume: 0.028353464717101075,
-  height: 0.7692307692307692}
-- {id: 9, label: LEG_B, length: 0.19817482355029778, volume: 0.1477431659249841, height: 0.23120753889984655}
+- {id: 0, label: UNLABELED, length: 0.023325862899737565, volume: 0.0009045096265667399,
+  height: 0.8233333333333334}
+- {id: 1, label: UNLABELED, length: 0.021345283864650157, volume: 0.0011629409484429515,
+  height: 0.8333333333333334}
+- {id: 2, label: ARM_A, length: 0.07631234652946757, volume: 0.07378214239565836,
+  height: 0.7721212121212121}
+- {id: 3, label: ARM_B, length: 0.13929227840435254, volume: 0.10802429254425637,
+  height: 0.7117460317460318}
+- {id: 4, label: LEG_B, length: 0.2730623573599129, volume: 0.24189171727613387, height: 0.2682469135802468}
+- {id: 5, label: BODY, length: 0.07489853863399774, volume: 0.1631993797648275, height: 0.6603174603174605}
+- {id: 6, label: HEAD_UPARM, length: 0.11625389326845655, volume: 0.1792221217211526,
+  height: 0.8859259259259259}
+- {id: 7, label: LEG_A, length: 0.2755094390394248, volume: 0.23181289572296163, height: 0.26854320987654307}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 8]
-- [2, 7]
-- [2, 8]
-- [3, 4]
+- [2, 3]
+- [2, 5]
+- [2, 6]
+- [3, 5]
 - [3, 6]
-- [3, 8]
-- [4, 6]
+- [4, 5]
+- [4, 7]
+- [5, 6]
 - [5, 7]
-- [5, 9]
-- [7, 8]
-- [7, 9]

@@ -3,30 +3,28 @@ topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2910
+  name: 13_32:180
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_26.bvh
-  frame: 2910
+  bvh: 13_32.bvh
+  frame: 180
 nodes:
-- {id: 0, label: LEG_B, length: 0.23145563171461359, volume: 0.16653635652853796,
-  height: 0.23796122576610376}
-- {id: 1, label: LOWBODY, length: 0.1473436806391489, volume: 0.3610893927547564,
-  height: 0.6477646285338594}
-- {id: 2, label: LEG_A, length: 0.23014487951658522, volume: 0.1717487620536878, height: 0.2215265354800238}
-- {id: 3, label: ARM_B, length: 0.1729821652922345, volume: 0.09082616627573627, height: 0.901414677276746}
-- {id: 4, label: BODY, length: 0.01810879143946468, volume: 0.01172791243158718, height: 0.831908831908832}
-- {id: 5, label: HEAD, length: 0.07802571203689007, volume: 0.10346624967422466, height: 0.9230769230769229}
-- {id: 6, label: ARM_A, length: 0.12193913936106292, volume: 0.09460516028146991,
-  height: 0.802991452991453}
+- {id: 0, label: ARM_B, length: 0.18786664939244596, volume: 0.08685064935064936,
+  height: 0.8220833333333332}
+- {id: 1, label: HEAD, length: 0.08445545162428188, volume: 0.11823593073593074, height: 0.8991666666666666}
+- {id: 2, label: BODY, length: 0.08784415857570677, volume: 0.22916666666666666, height: 0.667450980392157}
+- {id: 3, label: LEG_B, length: 0.24513693174738352, volume: 0.24567099567099568,
+  height: 0.27848484848484856}
+- {id: 4, label: ARM_A, length: 0.1598415131758788, volume: 0.08658008658008659, height: 0.8302564102564102}
+- {id: 5, label: LEG_A, length: 0.23485529548430317, volume: 0.233495670995671, height: 0.2866666666666666}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
 - [1, 4]
-- [1, 6]
-- [3, 4]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 5]
-- [4, 5]
-- [4, 6]

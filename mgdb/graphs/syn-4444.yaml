@@ -1,45 +1,34 @@
 id: syn-4444
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2940
+  name: 13_32:210
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_26.bvh
-  frame: 2940
+  bvh: 13_32.bvh
+  frame: 210
 nodes:
-- {id: 0, label: UNLABELED, length: 0.05149025219380926, volume: 0.0062375249500997995,
-  height: 0.8344017094017094}
-- {id: 1, label: BODY, length: 0.04324526427820213, volume: 0.0218313373253493, height: 0.8125763125763125}
-- {id: 2, label: LEG_B, length: 0.22041684693891458, volume: 0.14957584830339318,
-  height: 0.21926364234056536}
-- {id: 3, label: ARM_B, length: 0.14129805550804203, volume: 0.10229540918163671,
-  height: 0.7495726495726494}
-- {id: 4, label: BODY_LEGS, length: 0.14110683287687883, volume: 0.3498003992015968,
-  height: 0.6217948717948718}
-- {id: 5, label: ARM_A, length: 0.06614977690815053, volume: 0.062499999999999986,
-  height: 0.7816627816627816}
-- {id: 6, label: LEG_A, length: 0.22201362105350977, volume: 0.16042914171656686,
-  height: 0.22596153846153844}
-- {id: 7, label: UNLABELED, length: 0.015666226461189734, volume: 0.009855289421157683,
-  height: 0.7977207977207978}
-- {id: 8, label: HEAD, length: 0.07723233327157884, volume: 0.11639221556886226, height: 0.9099715099715099}
-- {id: 9, label: LOWBODY, length: 0.02138079050972418, volume: 0.02108283433133732,
-  height: 0.7980769230769231}
+- {id: 0, label: ARM_B, length: 0.16666500486722122, volume: 0.09296252774513644,
+  height: 0.7433435181143606}
+- {id: 1, label: BODY, length: 0.020931140501024934, volume: 0.013317665491578536,
+  height: 0.8143459915611814}
+- {id: 2, label: HEAD, length: 0.07107250708207105, volume: 0.09936022979501241, height: 0.9177215189873419}
+- {id: 3, label: LOWBODY, length: 0.09089000414731231, volume: 0.2146494320407364,
+  height: 0.6837925043435095}
+- {id: 4, label: LEG_B, length: 0.24401828092195174, volume: 0.24924924924924927,
+  height: 0.2914085645030972}
+- {id: 5, label: LEG_A, length: 0.2583424738398, volume: 0.23828176002089047, height: 0.29113924050632906}
+- {id: 6, label: ARM_A, length: 0.14808058864061863, volume: 0.09217913565739654,
+  height: 0.7443741209563994}
 edges:
 - [0, 1]
-- [0, 5]
-- [1, 5]
-- [1, 9]
-- [2, 4]
-- [2, 6]
-- [3, 7]
-- [3, 8]
-- [4, 6]
-- [4, 7]
-- [4, 9]
-- [5, 9]
-- [7, 8]
-- [7, 9]
+- [0, 2]
+- [1, 2]
+- [1, 3]
+- [1, 6]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 5]

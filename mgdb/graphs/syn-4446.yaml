@@ -1,30 +1,26 @@
 id: syn-4446
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: BODY+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:3000
+  name: 13_32:270
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_26.bvh
-  frame: 3000
+  bvh: 13_32.bvh
+  frame: 270
 nodes:
-- {id: 0, label: LEG_B, length: 0.2239270144907257, volume: 0.16961085509472604, height: 0.21937321937321932}
-- {id: 1, label: BODY, length: 0.12739350668567498, volume: 0.35906298003072196, height: 0.6283760683760683}
-- {id: 2, label: ARM_B, length: 0.18113883171743594, volume: 0.09907834101382489,
-  height: 0.8177655677655676}
-- {id: 3, label: LEG_A, length: 0.22418796408684458, volume: 0.16116231438812081,
-  height: 0.22003068156914304}
-- {id: 4, label: HEAD, length: 0.08273510637831506, volume: 0.12135176651305682, height: 0.9030448717948717}
-- {id: 5, label: ARM_A, length: 0.16061757664100376, volume: 0.0897337429595494, height: 0.7329059829059829}
+- {id: 0, label: LOWARM_A, length: 0.07059574945464406, volume: 0.038380846600024686,
+  height: 0.46392694063926937}
+- {id: 1, label: LEG_B, length: 0.2861417439775232, volume: 0.14253980007404665, height: 0.21545301610189851}
+- {id: 2, label: BODY, length: 0.04760002231047042, volume: 0.06429717388621499, height: 0.5101108936725375}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.27045907502751937, volume: 0.5070961372331235,
+  height: 0.7671232876712326}
+- {id: 4, label: LEG_A, length: 0.325203409229843, volume: 0.24768604220659018, height: 0.25538160469667315}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 5]
+- [2, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]
+- [3, 4]

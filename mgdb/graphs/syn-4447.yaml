@@ -1,35 +1,33 @@
 id: syn-4447
-topology: ARM*2+BODY_LEGS+HEAD_UPARMS_BODY+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: '13_32:30'
+  name: 13_32:300
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_32.bvh
-  frame: 30
+  frame: 300
 nodes:
-- {id: 0, label: LEG_B, length: 0.18643840314840757, volume: 0.08262967430639323,
-  height: 0.15229885057471262}
-- {id: 1, label: ARM_B, length: 0.14768725085891007, volume: 0.1112183353437877, height: 0.6965909090909091}
-- {id: 2, label: BODY_LEGS, length: 0.2180623307802993, volume: 0.44451145958986726,
-  height: 0.5372474747474746}
-- {id: 3, label: UNLABELED, length: 0.015459498784133486, volume: 0.005186972255729795,
-  height: 0.7499999999999999}
-- {id: 4, label: HEAD_UPARMS_BODY, length: 0.13101730018882185, volume: 0.19396863691194208,
-  height: 0.8812499999999999}
-- {id: 5, label: LEG_A, length: 0.18829549962777836, volume: 0.08299155609167672,
-  height: 0.14368279569892473}
-- {id: 6, label: ARM_A, length: 0.11303971661164935, volume: 0.07949336550060312,
-  height: 0.6720588235294118}
+- {id: 0, label: ARM_A, length: 0.12932814107543925, volume: 0.0570779138780149, height: 0.5852401566687281}
+- {id: 1, label: BODY, length: 0.053560863794576224, volume: 0.06856926379593382,
+  height: 0.7003367003367003}
+- {id: 2, label: LOWBODY, length: 0.038833420249370844, volume: 0.07197878520015152,
+  height: 0.6031746031746031}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.12252828185857113, volume: 0.21543124131834823,
+  height: 0.8766233766233765}
+- {id: 4, label: LEG_B, length: 0.2629367277806433, volume: 0.22869049122363933, height: 0.26821789321789324}
+- {id: 5, label: BODY_ARM, length: 0.12405942262802475, volume: 0.13511807046344235,
+  height: 0.6538961038961039}
+- {id: 6, label: LEG_A, length: 0.2687531426133746, volume: 0.22313423412046973, height: 0.26802183323922435}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 5]
+- [1, 2]
 - [1, 3]
-- [1, 4]
-- [2, 3]
-- [2, 5]
+- [1, 5]
+- [2, 4]
 - [2, 6]
-- [3, 4]
-- [3, 6]
+- [3, 5]
+- [4, 6]

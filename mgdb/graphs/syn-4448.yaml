@@ -1,38 +1,34 @@
 id: syn-4448
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_UPARM+HEAD_UPARMS_BODY+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_32:60
+  name: 13_32:330
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_32.bvh
-  frame: 60
+  frame: 330
 nodes:
-- {id: 0, label: ARM_B, length: 0.13943885353374624, volume: 0.09392196098049023,
-  height: 0.6936245572609209}
-- {id: 1, label: HEAD, length: 0.09218562494528341, volume: 0.12931465732866432, height: 0.908225108225108}
-- {id: 2, label: BODY, length: 0.08653076434536928, volume: 0.1499499749874937, height: 0.7087198515769945}
-- {id: 3, label: LEG_B, length: 0.16247021138950593, volume: 0.08279139569784891,
-  height: 0.15182436611008038}
-- {id: 4, label: ARM_A, length: 0.1533812524369912, volume: 0.11618309154577286, height: 0.6961038961038961}
-- {id: 5, label: LOWBODY, length: 0.04759608312250235, volume: 0.03651825912956477,
-  height: 0.5779220779220778}
-- {id: 6, label: BODY_LEGS, length: 0.1426684973335469, volume: 0.308904452226113,
-  height: 0.48014304536043656}
-- {id: 7, label: LEG_A, length: 0.17572871289305472, volume: 0.08241620810405201,
-  height: 0.1470368711748022}
+- {id: 0, label: ARM_A, length: 0.12330610603262565, volume: 0.11755273220673493,
+  height: 0.6547619047619045}
+- {id: 1, label: BODY_UPARM, length: 0.08927481818851386, volume: 0.17059331441963738,
+  height: 0.6617604617604618}
+- {id: 2, label: HEAD_UPARMS_BODY, length: 0.11311919160515707, volume: 0.21524608363142964,
+  height: 0.882661198450672}
+- {id: 3, label: LEG_B, length: 0.29611098227660415, volume: 0.23843591957567534,
+  height: 0.2688311688311688}
+- {id: 4, label: LEG_A, length: 0.27591293594263094, volume: 0.18650548908350809,
+  height: 0.2511743575573362}
+- {id: 5, label: LOWARM_A, length: 0.10227596595446835, volume: 0.07166646108301468,
+  height: 0.5422077922077921}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 4]
-- [2, 5]
-- [2, 6]
-- [3, 6]
-- [3, 7]
-- [5, 6]
-- [6, 7]
+- [1, 5]
+- [3, 4]
+- [3, 5]
+- [4, 5]

@@ -1,43 +1,43 @@
 id: syn-4449
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_32:90
+  name: '13_39:30'
   body: {height_scale: 1.0, thickness_scale: 1.0}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_32.bvh
-  frame: 90
+  bvh: 13_39.bvh
+  frame: 30
 nodes:
-- {id: 0, label: ARM_B, length: 0.15402976728294185, volume: 0.11214133567222155,
-  height: 0.7216435185185186}
-- {id: 1, label: BODY, length: 0.08176086960589847, volume: 0.1369502568600426, height: 0.7226430976430978}
-- {id: 2, label: LEG_B, length: 0.1576537964413363, volume: 0.0682871820573863, height: 0.13839285714285712}
-- {id: 3, label: BODY_LEGS, length: 0.14955567836715752, volume: 0.3364240070166646,
-  height: 0.4793595679012346}
-- {id: 4, label: HEAD, length: 0.08945151072551859, volume: 0.11990978574113521, height: 0.9087301587301588}
-- {id: 5, label: LEG_A, length: 0.15765379644133634, volume: 0.07204610951008647,
-  height: 0.1393849206349206}
-- {id: 6, label: ARM_A, length: 0.07550697059482446, volume: 0.09134193710061397,
-  height: 0.7807239057239058}
-- {id: 7, label: LOWBODY, length: 0.052967836310160846, volume: 0.04961784237564216,
-  height: 0.673941798941799}
-- {id: 8, label: LOWARM_A, length: 0.08141977423082554, volume: 0.013281543666207244,
-  height: 0.6253561253561254}
+- {id: 0, label: ARM_B, length: 0.13529216123829776, volume: 0.11050563933595237,
+  height: 0.6380347593582886}
+- {id: 1, label: HEAD, length: 0.08907482266748579, volume: 0.1613230262324167, height: 0.8955882352941176}
+- {id: 2, label: BODY, length: 0.07664816837142469, volume: 0.14053985553161832, height: 0.6634615384615383}
+- {id: 3, label: LEG_B, length: 0.24833578622730781, volume: 0.24559624889114182,
+  height: 0.27415966386554613}
+- {id: 4, label: LEG_A, length: 0.06527444651435536, volume: 0.10721074641997214,
+  height: 0.5098039215686273}
+- {id: 5, label: ARM_A, length: 0.13240898221636002, volume: 0.10999873273349386,
+  height: 0.6436741363211949}
+- {id: 6, label: LEG_B, length: 0.1973051048679627, volume: 0.11202635914332786, height: 0.20840760546642897}
+- {id: 7, label: LEG_A, length: 0.030724997060938238, volume: 0.010264858699784567,
+  height: 0.4754901960784314}
+- {id: 8, label: UNLABELED, length: 0.024935530835867768, volume: 0.0025345330122924854,
+  height: 0.4656862745098039}
 edges:
 - [0, 1]
-- [0, 4]
-- [0, 6]
-- [1, 3]
-- [1, 4]
-- [1, 6]
-- [1, 7]
+- [0, 2]
+- [0, 5]
+- [1, 2]
+- [1, 5]
 - [2, 3]
+- [2, 4]
 - [2, 5]
-- [3, 5]
-- [3, 7]
+- [3, 4]
 - [4, 6]
+- [4, 7]
+- [5, 7]
+- [5, 8]
 - [6, 7]
-- [6, 8]
 - [7, 8]

@@ -1,33 +1,37 @@
 id: syn-4464
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_39:210
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  name: 01_01:735
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_39.bvh
-  frame: 210
+  bvh: 01_01.bvh
+  frame: 735
 nodes:
-- {id: 0, label: ARM_B, length: 0.16244603469929314, volume: 0.09808642757571918,
-  height: 0.7427642276422765}
-- {id: 1, label: BODY, length: 0.02032140682589669, volume: 0.015207198073754912,
-  height: 0.8099593495934959}
-- {id: 2, label: BODY_LEGS, length: 0.19116359182087947, volume: 0.46394626790013943,
-  height: 0.5917174796747967}
-- {id: 3, label: LEG_B, length: 0.20019480974289902, volume: 0.12330503104802941,
-  height: 0.1910569105691057}
-- {id: 4, label: HEAD, length: 0.07941311138628619, volume: 0.10112786719047016, height: 0.9146341463414634}
-- {id: 5, label: ARM_A, length: 0.148443555737446, volume: 0.0830059561525789, height: 0.741869918699187}
-- {id: 6, label: LEG_A, length: 0.1980174897872994, volume: 0.11532125205930809, height: 0.19547038327526134}
+- {id: 0, label: ARM_B, length: 0.12172923413097847, volume: 0.09249716132413313,
+  height: 0.7513661202185792}
+- {id: 1, label: HEAD, length: 0.10319436770044055, volume: 0.1440300462922526, height: 0.8852459016393444}
+- {id: 2, label: UNLABELED, length: 0.022229543955898715, volume: 0.008734387282732117,
+  height: 0.7486338797814207}
+- {id: 3, label: LEG_B, length: 0.2370630780540259, volume: 0.24237924709581626, height: 0.3034304796599879}
+- {id: 4, label: LOWBODY, length: 0.06934436783682937, volume: 0.05852039479430519,
+  height: 0.6426229508196721}
+- {id: 5, label: BODY, length: 0.0549390754271544, volume: 0.09799982531225435, height: 0.6565183450429353}
+- {id: 6, label: ARM_A, length: 0.14009042937510874, volume: 0.10961656039828807,
+  height: 0.7663934426229508}
+- {id: 7, label: LEG_A, length: 0.2514099035195638, volume: 0.24622237750021836, height: 0.2874604544147253}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 4]
-- [1, 5]
-- [2, 3]
+- [2, 4]
+- [2, 5]
 - [2, 6]
-- [3, 6]
+- [3, 5]
+- [3, 7]
 - [4, 5]
+- [4, 6]
+- [5, 6]
+- [5, 7]

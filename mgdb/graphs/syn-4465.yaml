@@ -1,31 +1,32 @@
 id: syn-4465
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_39:240
-  body: {height_scale: 1.0, thickness_scale: 1.0}
+  name: 01_01:915
+  body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_39.bvh
-  frame: 240
+  bvh: 01_01.bvh
+  frame: 915
 nodes:
-- {id: 0, label: ARM_B, length: 0.17104070495000237, volume: 0.10705925834667981,
-  height: 0.6628571428571429}
-- {id: 1, label: HEAD, length: 0.11711719022973822, volume: 0.12886534433904154, height: 0.884873949579832}
-- {id: 2, label: LEG_B, length: 0.1726192205754975, volume: 0.1110016015769373, height: 0.16428571428571428}
-- {id: 3, label: BODY_LEGS, length: 0.21613374996715554, volume: 0.4479487495380067,
-  height: 0.5361904761904761}
-- {id: 4, label: ARM_A, length: 0.1565949358294885, volume: 0.09818898607860048, height: 0.646753246753247}
-- {id: 5, label: LEG_A, length: 0.16649419844811797, volume: 0.10693606012073427,
-  height: 0.17142857142857143}
+- {id: 0, label: ARM_B, length: 0.12424675201181985, volume: 0.08917086737354424,
+  height: 0.6747076023391814}
+- {id: 1, label: HEAD_UPARM, length: 0.11700204901833433, volume: 0.18807578654614984,
+  height: 0.8811728395061729}
+- {id: 2, label: LEG_B, length: 0.2776726962494556, volume: 0.244654962628194, height: 0.2567966903073285}
+- {id: 3, label: BODY, length: 0.08161526017091526, volume: 0.13219189987832433, height: 0.653846153846154}
+- {id: 4, label: LEG_A, length: 0.24827190215862785, volume: 0.22883712845471926,
+  height: 0.2784237726098191}
+- {id: 5, label: ARM_A, length: 0.15119134039084706, volume: 0.11706935511906831,
+  height: 0.664021164021164}
 edges:
 - [0, 1]
 - [0, 3]
-- [0, 4]
+- [0, 5]
 - [1, 3]
-- [1, 4]
+- [1, 5]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [3, 4]
 - [3, 5]

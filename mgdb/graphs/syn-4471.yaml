@@ -1,32 +1,27 @@
 id: syn-4471
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: BODY+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:375
+  name: 01_01:1995
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 375
+  frame: 1995
 nodes:
-- {id: 0, label: ARM_B, length: 0.1811143526246803, volume: 0.11794283697953423, height: 0.7640642939150403}
-- {id: 1, label: LEG_B, length: 0.20575360524035138, volume: 0.14308398023994354,
-  height: 0.210462837328509}
-- {id: 2, label: HEAD, length: 0.0945664258072698, volume: 0.1444954128440367, height: 0.8945273631840797}
-- {id: 3, label: BODY_LEGS, length: 0.13219517510206744, volume: 0.33539167254763586,
-  height: 0.6121772091921345}
-- {id: 4, label: LEG_A, length: 0.21457782206539944, volume: 0.15419901199717712,
-  height: 0.21091512136288257}
-- {id: 5, label: ARM_A, length: 0.17179261916023153, volume: 0.10488708539167255,
-  height: 0.7755223880597016}
+- {id: 0, label: LOWARM_A, length: 0.11131656316560251, volume: 0.08237986270022883,
+  height: 0.6214285714285714}
+- {id: 1, label: HEAD_BODY_ARMS, length: 0.2379181530254179, volume: 0.39922548847033973,
+  height: 0.8071428571428572}
+- {id: 2, label: LEG_A, length: 0.2961138024694187, volume: 0.2045414539693716, height: 0.2571428571428572}
+- {id: 3, label: BODY, length: 0.05734901485713539, volume: 0.08211582467875374, height: 0.5642857142857144}
+- {id: 4, label: LEG_B, length: 0.29730246648242553, volume: 0.23173737018130608,
+  height: 0.29956709956709954}
 edges:
-- [0, 2]
+- [0, 1]
 - [0, 3]
-- [0, 5]
 - [1, 3]
-- [1, 4]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [3, 4]
-- [3, 5]

@@ -1,36 +1,39 @@
 id: syn-4474
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: BODY+HEAD_BODY_UPARMS+LEG*2+LOWARM*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:915
+  name: 01_01:2535
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 915
+  frame: 2535
 nodes:
-- {id: 0, label: ARM_B, length: 0.14074266474727973, volume: 0.11026020363762945,
-  height: 0.7309151256519677}
-- {id: 1, label: LEG_B, length: 0.19847320942339955, volume: 0.11078235140544775,
-  height: 0.17707362534948742}
-- {id: 2, label: LEG_A, length: 0.21143740273143607, volume: 0.10912888347402315,
-  height: 0.16564952048823012}
-- {id: 3, label: BODY, length: 0.02544129370092665, volume: 0.016882777826124795,
-  height: 0.7961711711711711}
-- {id: 4, label: BODY_LEGS, length: 0.2067373191535209, volume: 0.4105821947611174,
-  height: 0.5678581807614065}
-- {id: 5, label: HEAD_UPARM, length: 0.09630047282926267, volume: 0.16708728570185363,
-  height: 0.9054054054054054}
-- {id: 6, label: ARM_A, length: 0.12086763741417429, volume: 0.07527630319380385,
-  height: 0.717117117117117}
+- {id: 0, label: LOWARM_B, length: 0.1087230608797326, volume: 0.10611154210843891,
+  height: 0.5963470319634703}
+- {id: 1, label: LEG_A, length: 0.0806753750444644, volume: 0.05051288682010172, height: 0.5242839352428393}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.18902698970472845, volume: 0.34841823980691317,
+  height: 0.8009132420091323}
+- {id: 3, label: LEG_A, length: 0.24785521045399955, volume: 0.17515731402465304,
+  height: 0.24116798846431145}
+- {id: 4, label: BODY, length: 0.043933682752533114, volume: 0.06904577191621412,
+  height: 0.5362035225048923}
+- {id: 5, label: LOWARM_A, length: 0.0925010416082878, volume: 0.07947590724937506,
+  height: 0.6164383561643835}
+- {id: 6, label: LEG_B, length: 0.23728463955625406, volume: 0.17127833807430395,
+  height: 0.23393045310853525}
 edges:
-- [0, 3]
+- [0, 1]
+- [0, 2]
 - [0, 4]
+- [0, 5]
 - [1, 2]
 - [1, 4]
+- [1, 5]
 - [2, 4]
+- [2, 5]
 - [3, 4]
-- [3, 5]
 - [3, 6]
-- [5, 6]
+- [4, 5]
+- [4, 6]

@@ -1,34 +1,27 @@
 id: syn-4477
-topology: BODY+BODY_LEGS+HEAD_BODY_UPARMS+LEG*2+LOWARM*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1455
+  name: 01_03:195
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_01.bvh
-  frame: 1455
+  bvh: 01_03.bvh
+  frame: 195
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.12162755303654789, volume: 0.09545532793940437,
-  height: 0.6504504504504504}
-- {id: 1, label: LEG_A, length: 0.2201006414999844, volume: 0.10105009468066792, height: 0.15749678249678256}
-- {id: 2, label: BODY, length: 0.021767837548552344, volume: 0.010242726803236357,
-  height: 0.6336336336336336}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.19896151469041323, volume: 0.34119469788259593,
-  height: 0.8243243243243243}
-- {id: 4, label: BODY_LEGS, length: 0.14741088840341235, volume: 0.2680323635737648,
-  height: 0.47972972972972966}
-- {id: 5, label: LEG_B, length: 0.1971149991509757, volume: 0.10337407471165432, height: 0.16383049716383055}
-- {id: 6, label: LOWARM_B, length: 0.09301656567011406, volume: 0.08065071440867617,
-  height: 0.6265765765765765}
+- {id: 0, label: ARM_A, length: 0.14517975253681115, volume: 0.11522265030015232,
+  height: 0.6608996539792387}
+- {id: 1, label: BODY_ARM, length: 0.09849256008981794, volume: 0.16091748051249888,
+  height: 0.6764705882352942}
+- {id: 2, label: HEAD_UPARM, length: 0.13770029273962708, volume: 0.2452289221395932,
+  height: 0.8823529411764707}
+- {id: 3, label: LEG_A, length: 0.317105858995372, volume: 0.2384194964608906, height: 0.2871148459383754}
+- {id: 4, label: LEG_B, length: 0.30152153563837186, volume: 0.240211450586865, height: 0.2962697274031563}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 5]
-- [2, 3]
-- [2, 4]
-- [2, 6]
-- [4, 5]
-- [4, 6]
+- [3, 4]

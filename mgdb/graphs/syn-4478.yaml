@@ -1,31 +1,34 @@
 id: syn-4478
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1635
+  name: 01_03:375
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_01.bvh
-  frame: 1635
+  bvh: 01_03.bvh
+  frame: 375
 nodes:
-- {id: 0, label: ARM_A, length: 0.1556191544650811, volume: 0.09002476123098693, height: 0.6942355889724311}
-- {id: 1, label: BODY_LEGS, length: 0.2154744970018339, volume: 0.4018394057304564,
-  height: 0.5464638157894737}
-- {id: 2, label: HEAD_UPARM, length: 0.12818855873339652, volume: 0.20428015564202337,
-  height: 0.8874269005847951}
-- {id: 3, label: LEG_A, length: 0.1975644511724512, volume: 0.1016979129819597, height: 0.16622807017543859}
-- {id: 4, label: ARM_B, length: 0.11219772444039257, volume: 0.10603112840466927,
-  height: 0.7026315789473683}
-- {id: 5, label: LEG_B, length: 0.19095561418684465, volume: 0.0961266360099045, height: 0.1606170598911071}
+- {id: 0, label: BODY_LEGS, length: 0.29023794439055867, volume: 0.2929391861811058,
+  height: 0.302991452991453}
+- {id: 1, label: LEG_A, length: 0.20034151823472096, volume: 0.22313240138901252,
+  height: 0.42478632478632466}
+- {id: 2, label: LOWBODY, length: 0.06021338217093054, volume: 0.1190454990650877,
+  height: 0.714102564102564}
+- {id: 3, label: BODY, length: 0.03392536632224454, volume: 0.04167037663609652, height: 0.8}
+- {id: 4, label: ARM_B, length: 0.17923172375765978, volume: 0.11673047814086011,
+  height: 0.7267692307692307}
+- {id: 5, label: HEAD, length: 0.08260521945245292, volume: 0.1293740539577954, height: 0.9153846153846154}
+- {id: 6, label: ARM_A, length: 0.15344484567143254, volume: 0.07710800463004183,
+  height: 0.7919732441471569}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [1, 5]
+- [2, 3]
 - [2, 4]
+- [3, 4]
 - [3, 5]
+- [3, 6]
+- [5, 6]

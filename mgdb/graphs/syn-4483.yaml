@@ -1,35 +1,29 @@
 id: syn-4483
-topology: ARM+BODY+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:2535
+  name: 01_03:1275
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_01.bvh
-  frame: 2535
+  bvh: 01_03.bvh
+  frame: 1275
 nodes:
-- {id: 0, label: LEG_B, length: 0.17257843524790498, volume: 0.08859750155045629,
-  height: 0.17157894736842108}
-- {id: 1, label: ARM_A, length: 0.11884050686095092, volume: 0.10259590679542836,
-  height: 0.65625}
-- {id: 2, label: BODY_LEGS, length: 0.18044678759218255, volume: 0.33303800832816516,
-  height: 0.49999999999999994}
-- {id: 3, label: LEG_A, length: 0.203803344315349, volume: 0.10277310179852929, height: 0.14298245614035085}
-- {id: 4, label: BODY, length: 0.047824758454586926, volume: 0.04429875077522814,
-  height: 0.7105263157894736}
-- {id: 5, label: HEAD_UPARM, length: 0.13768745761291998, volume: 0.25480641445911223,
-  height: 0.8749999999999999}
-- {id: 6, label: LOWARM_A, length: 0.1388187099161056, volume: 0.07389031629308053,
-  height: 0.6644736842105264}
+- {id: 0, label: LEG_A, length: 0.28154135053129137, volume: 0.2515514378113801, height: 0.3337391774891775}
+- {id: 1, label: LEG_B, length: 0.18093185314719884, volume: 0.22026046674241764,
+  height: 0.47865353037766833}
+- {id: 2, label: BODY, length: 0.08136138767835444, volume: 0.15951402849401275, height: 0.8146645021645021}
+- {id: 3, label: ARM_B, length: 0.1742267798577246, volume: 0.11179092736648895, height: 0.7889285714285714}
+- {id: 4, label: HEAD, length: 0.09643158735293623, volume: 0.1437811380124115, height: 0.9708333333333333}
+- {id: 5, label: ARM_A, length: 0.1855070414324945, volume: 0.11310200157328905, height: 0.8957270408163265}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 4]
+- [3, 5]
 - [4, 5]
-- [4, 6]
-- [5, 6]

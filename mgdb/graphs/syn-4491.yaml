@@ -1,26 +1,31 @@
 id: syn-4491
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1095
+  name: 01_03:2715
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1095
+  frame: 2715
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.38945799639695916, volume: 0.6469337114498405,
-  height: 0.44698183760683774}
-- {id: 1, label: ARM_B, length: 0.2728860489885784, volume: 0.1261077632045374, height: 0.7572373862696445}
-- {id: 2, label: BODY, length: 0.03366601452139844, volume: 0.02986529599432825, height: 0.8637820512820514}
-- {id: 3, label: HEAD, length: 0.10038234162087503, volume: 0.11910669975186103, height: 0.936390532544379}
-- {id: 4, label: ARM_A, length: 0.20360759847218896, volume: 0.07798652959943282,
-  height: 0.7573964497041419}
+- {id: 0, label: LEG_A, length: 0.2700356443479235, volume: 0.22370506297439316, height: 0.37052092743149656}
+- {id: 1, label: BODY_LEGS, length: 0.09254130652225534, volume: 0.20452081074318124,
+  height: 0.8286008230452675}
+- {id: 2, label: LEG_B, length: 0.1812168494633804, volume: 0.20218533655851195, height: 0.5094966761633427}
+- {id: 3, label: ARM_B, length: 0.19057826376292847, volume: 0.12002669113353906,
+  height: 0.7939643347050753}
+- {id: 4, label: ARM_A, length: 0.15578032796193797, volume: 0.10392860121778295,
+  height: 0.7690740740740739}
+- {id: 5, label: HEAD, length: 0.10984760794157443, volume: 0.14563349737259154, height: 0.947276688453159}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [2, 3]
-- [2, 4]
+- [1, 3]
+- [1, 4]
+- [1, 5]
 - [3, 4]
+- [3, 5]
+- [4, 5]

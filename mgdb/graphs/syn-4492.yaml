@@ -1,38 +1,39 @@
 id: syn-4492
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY_LEGS+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1275
+  name: 01_03:2895
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1275
+  frame: 2895
 nodes:
-- {id: 0, label: LEG_A, length: 0.10030977977755214, volume: 0.033274662643533646,
-  height: 0.09272183449651047}
-- {id: 1, label: LEG_B, length: 0.13479133398917997, volume: 0.13108708406671696,
-  height: 0.41525423728813554}
-- {id: 2, label: BODY_LEGS, length: 0.10055552514839748, volume: 0.27918866817534155,
-  height: 0.7372881355932203}
-- {id: 3, label: LEG_A, length: 0.20422559521322603, volume: 0.17475484033190847,
-  height: 0.37955829481253217}
-- {id: 4, label: ARM_B, length: 0.16073732542674876, volume: 0.1299136702707233, height: 0.8135593220338982}
-- {id: 5, label: BODY, length: 0.055026865732468754, volume: 0.07157824155561143,
-  height: 0.9131355932203391}
-- {id: 6, label: HEAD, length: 0.05766666704811899, volume: 0.11231246333081887, height: 0.9813559322033898}
-- {id: 7, label: ARM_A, length: 0.18668690766430796, volume: 0.06789036962534574,
-  height: 0.893931109896118}
+- {id: 0, label: LEG_A, length: 0.052081432457071995, volume: 0.017705613577023497,
+  height: 0.4240196078431372}
+- {id: 1, label: LEG_B, length: 0.16116282040011445, volume: 0.10615208877284595,
+  height: 0.23529411764705882}
+- {id: 2, label: LEG_A, length: 0.05722120122026357, volume: 0.07245430809399477,
+  height: 0.549745824255628}
+- {id: 3, label: LEG_B, length: 0.22710320685326385, volume: 0.2029210182767624, height: 0.31392354921766685}
+- {id: 4, label: BODY_LEGS, length: 0.08342053420043677, volume: 0.18407310704960833,
+  height: 0.7293028322440088}
+- {id: 5, label: ARM_B, length: 0.14577763673367228, volume: 0.09799281984334203,
+  height: 0.6872549019607843}
+- {id: 6, label: ARM_A, length: 0.1541681923822674, volume: 0.12353133159268928, height: 0.6956115779645192}
+- {id: 7, label: HEAD_UPARMS_BODY, length: 0.11906497575290972, volume: 0.19516971279373369,
+  height: 0.9183006535947713}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [2, 3]
 - [2, 4]
-- [2, 5]
+- [3, 4]
 - [4, 5]
+- [4, 6]
+- [4, 7]
 - [5, 6]
 - [5, 7]
 - [6, 7]

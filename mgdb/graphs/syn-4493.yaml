@@ -1,60 +1,41 @@
 id: syn-4493
-topology: ARM+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1455
+  name: 01_03:3075
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1455
+  frame: 3075
 nodes:
-- {id: 0, label: UNLABELED, length: 0.04209154528276382, volume: 0.008601216333622938,
-  height: 0.10763888888888891}
-- {id: 1, label: LEG_A, length: 0.037401518298808265, volume: 0.014509122502172025,
-  height: 0.043650793650793655}
-- {id: 2, label: LEG_B, length: 0.11712855819402361, volume: 0.06985230234578628,
-  height: 0.20833333333333337}
-- {id: 3, label: LOWARM_A, length: 0.05927053185047735, volume: 0.06524761077324066,
-  height: 0.6260288065843621}
-- {id: 4, label: BODY_LEGS, length: 0.1120361570235686, volume: 0.24943527367506516,
-  height: 0.46574074074074073}
-- {id: 5, label: BODY_ARM, length: 0.10066379692933097, volume: 0.20191138140747178,
-  height: 0.7080246913580246}
-- {id: 6, label: LEG_A, length: 0.09664380868808388, volume: 0.03588184187662902,
-  height: 0.04079861111111111}
-- {id: 7, label: LEG_B, length: 0.09081579033413335, volume: 0.057862728062554304,
-  height: 0.22916666666666669}
-- {id: 8, label: LEG_A, length: 0.027569456802721326, volume: 0.012337098175499567,
-  height: 0.03333333333333334}
-- {id: 9, label: HEAD_UPARM, length: 0.09104976664777661, volume: 0.18384013900955692,
-  height: 0.9027777777777778}
-- {id: 10, label: ARM_A, length: 0.17935217909624784, volume: 0.09869678540399654,
-  height: 0.7559523809523808}
-- {id: 11, label: UNLABELED, length: 0.021388764562291482, volume: 0.00034752389226759344,
-  height: 0.6458333333333333}
-- {id: 12, label: UNLABELED, length: 0.024588126289772697, volume: 0.001476976542137272,
-  height: 0.6305555555555555}
+- {id: 0, label: LEG_A, length: 0.22828131834068552, volume: 0.209054818819157, height: 0.3527551942186088}
+- {id: 1, label: LEG_A, length: 0.07559738026260414, volume: 0.1365824816285159, height: 0.6527777777777777}
+- {id: 2, label: LOWBODY, length: 0.02823072524279497, volume: 0.033279837824140554,
+  height: 0.7592592592592592}
+- {id: 3, label: LOWBODY, length: 0.10661204078929412, volume: 0.08556465917729539,
+  height: 0.6691358024691357}
+- {id: 4, label: BODY, length: 0.04851636821953888, volume: 0.07264127037756568, height: 0.8485449735449734}
+- {id: 5, label: LEG_B, length: 0.14000713646184654, volume: 0.09105498775234394,
+  height: 0.36111111111111116}
+- {id: 6, label: ARM_A, length: 0.13098588376342105, volume: 0.10744150688402736,
+  height: 0.7682870370370369}
+- {id: 7, label: ARM_B, length: 0.1630922002323526, volume: 0.10710364051017822, height: 0.7835185185185185}
+- {id: 8, label: HEAD, length: 0.07867694668746224, volume: 0.1572767970267759, height: 0.9785052910052915}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 6]
-- [0, 7]
 - [1, 2]
-- [1, 6]
-- [1, 8]
+- [1, 3]
+- [1, 5]
+- [2, 3]
 - [2, 4]
-- [2, 7]
 - [3, 4]
 - [3, 5]
-- [4, 5]
+- [4, 6]
 - [4, 7]
-- [5, 9]
-- [5, 10]
+- [4, 8]
 - [6, 7]
 - [6, 8]
-- [9, 10]
-- [10, 11]
-- [10, 12]
-- [11, 12]
+- [7, 8]

@@ -1,49 +1,42 @@
 id: syn-4497
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM*2+BODY_LEGS+HEAD+LEG*2+LOWARM/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2175
+  name: 01_03:3795
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2175
+  frame: 3795
 nodes:
-- {id: 0, label: UNLABELED, length: 0.0320646708351488, volume: 0.008519516647831,
-  height: 0.12745098039215688}
-- {id: 1, label: LEG_A, length: 0.08074327846813387, volume: 0.043727723202642794,
-  height: 0.06745098039215688}
-- {id: 2, label: LEG_B, length: 0.07194943699589333, volume: 0.058419542727984004,
-  height: 0.21176470588235294}
-- {id: 3, label: BODY_LEGS, length: 0.1846236769330875, volume: 0.45005650699817445,
-  height: 0.47094474153297683}
-- {id: 4, label: LEG_A, length: 0.0510498589537426, volume: 0.014691819525341215,
-  height: 0.07647058823529414}
-- {id: 5, label: LEG_B, length: 0.07592259870454578, volume: 0.05363818134399723,
-  height: 0.20588235294117646}
-- {id: 6, label: LEG_A, length: 0.03464032736968857, volume: 0.01816917325914979,
-  height: 0.008403361344537815}
-- {id: 7, label: ARM_A, length: 0.16806570646631686, volume: 0.09953925063027037,
-  height: 0.7821350762527234}
-- {id: 8, label: ARM_B, length: 0.2122914270321161, volume: 0.1295314265843693, height: 0.8174880763116058}
-- {id: 9, label: HEAD, length: 0.08864901824132672, volume: 0.12370685908023994, height: 0.7757785467128027}
+- {id: 0, label: LEG_B, length: 0.18161568207428616, volume: 0.19053946319425993,
+  height: 0.24999999999999997}
+- {id: 1, label: BODY_LEGS, length: 0.09611910509171274, volume: 0.26477101603330677,
+  height: 0.5712250712250712}
+- {id: 2, label: LEG_A, length: 0.21784249644751894, volume: 0.20657276995305165,
+  height: 0.2032967032967033}
+- {id: 3, label: ARM_B, length: 0.13447713243555884, volume: 0.09584551333156172,
+  height: 0.7892385392385389}
+- {id: 4, label: HEAD, length: 0.09600508453960194, volume: 0.11037292940030119, height: 0.8069381598793361}
+- {id: 5, label: ARM_A, length: 0.19830607249475485, volume: 0.10558951191425282,
+  height: 0.8345352564102563}
+- {id: 6, label: HEAD, length: 0.028784644353644726, volume: 0.011692798299229338,
+  height: 0.8982905982905982}
+- {id: 7, label: LOWARM_A, length: 0.04684978256292194, volume: 0.014615997874036675,
+  height: 0.9255189255189256}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [1, 6]
-- [2, 3]
-- [2, 5]
+- [1, 5]
+- [3, 4]
 - [3, 5]
+- [3, 6]
 - [3, 7]
-- [3, 8]
-- [3, 9]
 - [4, 5]
 - [4, 6]
-- [7, 8]
-- [7, 9]
-- [8, 9]
+- [4, 7]
+- [6, 7]

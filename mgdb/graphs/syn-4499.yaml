@@ -1,29 +1,30 @@
 id: syn-4499
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2535
+  name: 01_03:4155
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 2535
+  frame: 4155
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.3963512305449182, volume: 0.25542210317117425,
-  height: 0.21712158808933}
-- {id: 1, label: BODY_LEGS, length: 0.1323058095620122, volume: 0.3598029897174458,
-  height: 0.6004884004884005}
-- {id: 2, label: BODY, length: 0.0353632530955125, volume: 0.0504622828998531, height: 0.8}
-- {id: 3, label: ARM_B, length: 0.16577416378355916, volume: 0.12468677093234251,
-  height: 0.7222222222222223}
-- {id: 4, label: ARM_A, length: 0.1844038553724459, volume: 0.0836429620668798, height: 0.7598585322723255}
-- {id: 5, label: HEAD, length: 0.08580168764155206, volume: 0.1259828912123045, height: 0.9170940170940172}
+- {id: 0, label: LEG_B, length: 0.2026132550680371, volume: 0.20525017618040872, height: 0.2468769325912183}
+- {id: 1, label: BODY, length: 0.10990653879465434, volume: 0.2606589147286822, height: 0.5850522026992615}
+- {id: 2, label: LEG_A, length: 0.21416095279179637, volume: 0.19978858350951373,
+  height: 0.2277284119389382}
+- {id: 3, label: ARM_B, length: 0.17144601081685512, volume: 0.10412262156448202,
+  height: 0.8264235764235764}
+- {id: 4, label: ARM_A, length: 0.1936593731102744, volume: 0.0892353770260747, height: 0.8443877551020408}
+- {id: 5, label: HEAD, length: 0.10821386941838251, volume: 0.14094432699083861, height: 0.8358585858585859}
 edges:
 - [0, 1]
+- [0, 2]
 - [1, 2]
 - [1, 3]
-- [2, 3]
-- [2, 4]
-- [2, 5]
+- [1, 4]
+- [1, 5]
+- [3, 4]
+- [3, 5]
 - [4, 5]

@@ -1,30 +1,20 @@
 id: syn-4501
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c1
+topology: HEAD_BODY_ARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2895
+  name: 01_08:15
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_03.bvh
-  frame: 2895
+  bvh: 01_08.bvh
+  frame: 15
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.21894015677695697, volume: 0.16190075693860384,
-  height: 0.11764705882352941}
-- {id: 1, label: BODY_LEGS, length: 0.2626046945458583, volume: 0.448444070647603,
-  height: 0.5574229691876752}
-- {id: 2, label: BODY, length: 0.030738706022802556, volume: 0.018334735071488646,
-  height: 0.849673202614379}
-- {id: 3, label: ARM_A, length: 0.210633276559848, volume: 0.11757779646761983, height: 0.6689291101055808}
-- {id: 4, label: ARM_B, length: 0.17330393712309966, volume: 0.09369217830109335,
-  height: 0.7033924680983504}
-- {id: 5, label: HEAD, length: 0.10377922897143455, volume: 0.16005046257359123, height: 0.9318394024276379}
+- {id: 0, label: LEG_A, length: 0.3780973993843335, volume: 0.269622420474002, height: 0.25324675324675316}
+- {id: 1, label: HEAD_BODY_ARMS, length: 0.28983734116409854, volume: 0.4938271604938272,
+  height: 0.7783549783549785}
+- {id: 2, label: LEG_B, length: 0.332065259451568, volume: 0.2365504190321709, height: 0.2860805860805861}
 edges:
 - [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [2, 3]
-- [2, 4]
-- [2, 5]
-- [4, 5]

@@ -1,27 +1,30 @@
 id: syn-4510
-topology: BODY_LEGS+HEAD_BODY_ARMS+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:15
+  name: 01_08:1635
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 15
+  frame: 1635
 nodes:
-- {id: 0, label: LEG_A, length: 0.2765737528986044, volume: 0.15102404274265363, height: 0.20243531202435316}
-- {id: 1, label: LOWARM_A, length: 0.12757587774974458, volume: 0.1068566340160285,
-  height: 0.6}
-- {id: 2, label: LEG_B, length: 0.26470589190087573, volume: 0.1419412288512912, height: 0.21394037066881552}
-- {id: 3, label: BODY_LEGS, length: 0.0825592895989604, volume: 0.13374888691006234,
-  height: 0.5205479452054794}
-- {id: 4, label: HEAD_BODY_ARMS, length: 0.24858518785181472, volume: 0.4664292074799644,
-  height: 0.8020326999558107}
+- {id: 0, label: ARM_B, length: 0.20438753911865531, volume: 0.10046503465824339,
+  height: 0.7722681359044996}
+- {id: 1, label: HEAD, length: 0.09927207219992575, volume: 0.1314380977450206, height: 0.7793560606060607}
+- {id: 2, label: BODY, length: 0.061761167730206595, volume: 0.1305606738615425, height: 0.5542929292929292}
+- {id: 3, label: LEG_B, length: 0.19773304982301768, volume: 0.2566464859173467, height: 0.28267045454545453}
+- {id: 4, label: ARM_A, length: 0.19000055302444438, volume: 0.10608054751250329,
+  height: 0.8055555555555556}
+- {id: 5, label: LEG_A, length: 0.24684561810375028, volume: 0.2748091603053435, height: 0.25909090909090904}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [1, 3]
+- [0, 4]
+- [1, 2]
 - [1, 4]
 - [2, 3]
-- [3, 4]
+- [2, 4]
+- [2, 5]
+- [3, 5]

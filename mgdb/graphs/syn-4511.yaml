@@ -1,27 +1,32 @@
 id: syn-4511
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:195
+  name: 01_08:1815
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 195
+  frame: 1815
 nodes:
-- {id: 0, label: LEG_A, length: 0.2213068762583499, volume: 0.0949641561200106, height: 0.16674539442607467}
-- {id: 1, label: HEAD_UPARM, length: 0.10368829917697936, volume: 0.17957341357642267,
-  height: 0.9174569722514928}
-- {id: 2, label: BODY_LEGS, length: 0.2685368963118, volume: 0.5156208514027789, height: 0.5893020221787345}
-- {id: 3, label: ARM_A, length: 0.22722208377349495, volume: 0.11673599433578191,
-  height: 0.7963144161774298}
-- {id: 4, label: LEG_B, length: 0.17924584447937578, volume: 0.09310558456500574,
-  height: 0.23630136986301373}
+- {id: 0, label: ARM_B, length: 0.14023882690582856, volume: 0.0771711958713007, height: 0.71005291005291}
+- {id: 1, label: BODY, length: 0.0300648781502239, volume: 0.032739295218127566, height: 0.554074074074074}
+- {id: 2, label: HEAD, length: 0.07705481974944724, volume: 0.11491008789613741, height: 0.7333333333333334}
+- {id: 3, label: LEG_B, length: 0.23850680340367605, volume: 0.21417627610676557,
+  height: 0.1245614035087719}
+- {id: 4, label: LOWBODY, length: 0.08045563772706789, volume: 0.2386904281912749,
+  height: 0.3584045584045585}
+- {id: 5, label: LEG_A, length: 0.22986207054998856, volume: 0.21869204096443834,
+  height: 0.15308641975308637}
+- {id: 6, label: ARM_A, length: 0.2038169635137678, volume: 0.10362067575195548, height: 0.7581839904420551}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 3]
-- [2, 3]
-- [2, 4]
+- [1, 4]
+- [1, 6]
+- [3, 4]
+- [3, 5]
+- [4, 5]
+- [4, 6]

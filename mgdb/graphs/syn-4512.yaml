@@ -1,40 +1,39 @@
 id: syn-4512
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:375
+  name: 01_08:1995
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 375
+  frame: 1995
 nodes:
-- {id: 0, label: LEG_A, length: 0.114363087716942, volume: 0.04412523653879236, height: 0.08243243243243245}
-- {id: 1, label: LEG_B, length: 0.114363087716942, volume: 0.09943230689833131, height: 0.33108108108108114}
-- {id: 2, label: ARM_A, length: 0.13687180943057847, volume: 0.09581971443316703,
-  height: 0.7268847795163585}
-- {id: 3, label: LEG_A, length: 0.18697128858898196, volume: 0.1732324101152589, height: 0.29440154440154437}
-- {id: 4, label: HEAD, length: 0.08579319274473905, volume: 0.11844142439360054, height: 0.9111969111969112}
-- {id: 5, label: BODY_LEGS, length: 0.15367264712554227, volume: 0.35885085153965246,
-  height: 0.6288981288981288}
-- {id: 6, label: ARM_B, length: 0.16290575208212738, volume: 0.1083777739549286, height: 0.8232432432432432}
-- {id: 7, label: UNLABELED, length: 0.02294554261957013, volume: 0.0009461551694477893,
-  height: 0.8675675675675675}
-- {id: 8, label: UNLABELED, length: 0.022113591974576716, volume: 0.0007741269568209186,
-  height: 0.8986486486486487}
+- {id: 0, label: ARM_B, length: 0.16500487664072078, volume: 0.0899749373433584, height: 0.820445837687217}
+- {id: 1, label: HEAD, length: 0.08029481040342788, volume: 0.13358395989974936, height: 0.7847707847707848}
+- {id: 2, label: BODY, length: 0.018302315935641952, volume: 0.015037593984962407,
+  height: 0.7011784511784511}
+- {id: 3, label: LEG_B, length: 0.22697767677821676, volume: 0.22088554720133668,
+  height: 0.24092274092274094}
+- {id: 4, label: LOWBODY, length: 0.07007228718619382, volume: 0.13659147869674185,
+  height: 0.5982744107744107}
+- {id: 5, label: LOWBODY, length: 0.055273332733512585, volume: 0.05597326649958229,
+  height: 0.6405723905723905}
+- {id: 6, label: ARM_A, length: 0.14484444277480418, volume: 0.09440267335004177,
+  height: 0.8007246376811593}
+- {id: 7, label: LEG_A, length: 0.23923025754748206, volume: 0.25355054302422725,
+  height: 0.2750677506775067}
 edges:
 - [0, 1]
-- [0, 3]
-- [1, 3]
-- [1, 5]
+- [0, 2]
+- [1, 2]
 - [2, 4]
 - [2, 5]
 - [2, 6]
-- [3, 5]
+- [3, 4]
+- [3, 7]
 - [4, 5]
 - [4, 6]
+- [4, 7]
 - [5, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]

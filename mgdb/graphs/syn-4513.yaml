@@ -1,37 +1,34 @@
 id: syn-4513
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:555
+  name: 01_08:2175
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 555
+  frame: 2175
 nodes:
-- {id: 0, label: LEG_B, length: 0.23732217823546953, volume: 0.13377750504076444,
-  height: 0.18308270676691732}
-- {id: 1, label: LEG_A, length: 0.15266225722137158, volume: 0.11650740773209434,
-  height: 0.2571428571428572}
-- {id: 2, label: BODY_LEGS, length: 0.15414924884644637, volume: 0.3907249934250899,
-  height: 0.6}
-- {id: 3, label: UNLABELED, length: 0.020651760288499826, volume: 0.009555536074340317,
-  height: 0.0742857142857143}
-- {id: 4, label: BODY, length: 0.017420814794641113, volume: 0.013675813097221004,
-  height: 0.7873015873015872}
-- {id: 5, label: ARM_A, length: 0.1561030398650702, volume: 0.10712720259489787, height: 0.7049689440993788}
-- {id: 6, label: ARM_B, length: 0.179765419296538, volume: 0.10265626369772946, height: 0.7573129251700679}
-- {id: 7, label: HEAD, length: 0.0819252814519633, volume: 0.12597527833786273, height: 0.9064625850340138}
+- {id: 0, label: ARM_B, length: 0.15953553622675734, volume: 0.10928400137033233,
+  height: 0.7605714285714286}
+- {id: 1, label: LEG_B, length: 0.2550138454291214, volume: 0.2615621788283659, height: 0.2595238095238095}
+- {id: 2, label: LOWBODY, length: 0.061864050798145186, volume: 0.13600548132922236,
+  height: 0.55}
+- {id: 3, label: BODY, length: 0.01587318035314439, volume: 0.010791366906474822,
+  height: 0.6444444444444445}
+- {id: 4, label: HEAD, length: 0.08890291601577986, volume: 0.1472250770811922, height: 0.7779761904761906}
+- {id: 5, label: LEG_A, length: 0.24501820653235226, volume: 0.24811579307982187,
+  height: 0.2710714285714286}
+- {id: 6, label: ARM_A, length: 0.17379226464469955, volume: 0.08701610140459062,
+  height: 0.8185374149659863}
 edges:
-- [0, 1]
 - [0, 2]
 - [0, 3]
 - [1, 2]
-- [1, 3]
-- [2, 4]
+- [1, 5]
+- [2, 3]
 - [2, 5]
-- [4, 5]
+- [3, 4]
+- [3, 6]
 - [4, 6]
-- [4, 7]
-- [6, 7]

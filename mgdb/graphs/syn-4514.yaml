@@ -1,35 +1,33 @@
 id: syn-4514
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:735
+  name: 01_08:2355
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_08.bvh
-  frame: 735
+  frame: 2355
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.41082330451322235, volume: 0.6369251314581421,
-  height: 0.42550505050505055}
-- {id: 1, label: ARM_B, length: 0.18094007361089443, volume: 0.10166096319172022,
-  height: 0.7033189033189033}
-- {id: 2, label: LOWBODY, length: 0.03820212842115961, volume: 0.02170102662549036,
-  height: 0.8439393939393941}
-- {id: 3, label: ARM_A, length: 0.19585956433714166, volume: 0.08288122861196895,
-  height: 0.6647382920110194}
-- {id: 4, label: BODY, length: 0.021892467457968065, volume: 0.015107253150822135,
-  height: 0.8686868686868688}
-- {id: 5, label: HEAD, length: 0.08480223242183174, volume: 0.11735247475169017, height: 0.9436363636363636}
-- {id: 6, label: LOWBODY, length: 0.06748022923778198, volume: 0.024371922210166097,
-  height: 0.8000000000000002}
+- {id: 0, label: ARM_B, length: 0.1367358657003273, volume: 0.12256742915670875, height: 0.7057971014492755}
+- {id: 1, label: LEG_B, length: 0.24585477134323494, volume: 0.21509047456469782,
+  height: 0.2616529573051312}
+- {id: 2, label: BODY, length: 0.0915411725564279, volume: 0.1673779446910208, height: 0.6304347826086956}
+- {id: 3, label: UNLABELED, length: 0.020154156164294338, volume: 0.0069136223967224296,
+  height: 0.7608695652173914}
+- {id: 4, label: HEAD, length: 0.09757550215566466, volume: 0.15107545237282347, height: 0.891304347826087}
+- {id: 5, label: LEG_A, length: 0.26010399309374865, volume: 0.23147832024581763,
+  height: 0.2608695652173913}
+- {id: 6, label: ARM_A, length: 0.14803453898630214, volume: 0.10549675657220892,
+  height: 0.7018633540372672}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 5]
 - [2, 3]
-- [2, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [3, 6]

@@ -1,33 +1,33 @@
 id: syn-4523
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2355
+  name: 05_02:915
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 2355
+  bvh: 05_02.bvh
+  frame: 915
 nodes:
-- {id: 0, label: ARM_B, length: 0.1518968025333248, volume: 0.1240497581202488, height: 0.7528169014084507}
-- {id: 1, label: LEG_B, length: 0.1905980133717285, volume: 0.13009675190048375, height: 0.19718309859154928}
-- {id: 2, label: BODY_LEGS, length: 0.16489049703107542, volume: 0.36964409122322045,
-  height: 0.5637280472961224}
-- {id: 3, label: UNLABELED, length: 0.017996153887167313, volume: 0.008465791292328956,
-  height: 0.7730829420970267}
-- {id: 4, label: HEAD_UPARM, length: 0.10733581266454541, volume: 0.15454388389771942,
-  height: 0.8943661971830986}
-- {id: 5, label: LEG_A, length: 0.19657727505583683, volume: 0.12975120939875606,
-  height: 0.19014084507042253}
-- {id: 6, label: ARM_A, length: 0.1707054454563217, volume: 0.08344851416724258, height: 0.7298513302034428}
+- {id: 0, label: ARM_B, length: 0.19444341847754534, volume: 0.09990942028985508,
+  height: 0.8005452067242163}
+- {id: 1, label: LEG_B, length: 0.2151571295298083, volume: 0.23007246376811596, height: 0.24734371139115394}
+- {id: 2, label: BODY, length: 0.01669183320510567, volume: 0.012228260869565218,
+  height: 0.7167449139280124}
+- {id: 3, label: HEAD, length: 0.09314981740039527, volume: 0.12608695652173912, height: 0.852112676056338}
+- {id: 4, label: LOWBODY, length: 0.09051897102231614, volume: 0.19465579710144928,
+  height: 0.6056338028169016}
+- {id: 5, label: LEG_A, length: 0.2216007936287016, volume: 0.23623188405797105, height: 0.28224247445457046}
+- {id: 6, label: ARM_A, length: 0.16843803673612764, volume: 0.10081521739130436,
+  height: 0.8431924882629108}
 edges:
+- [0, 2]
 - [0, 3]
-- [0, 4]
-- [1, 2]
+- [1, 4]
 - [1, 5]
 - [2, 3]
-- [2, 5]
+- [2, 4]
 - [2, 6]
-- [3, 4]
-- [3, 6]
+- [4, 5]
+- [4, 6]

@@ -1,36 +1,32 @@
 id: syn-4524
-topology: ARM+BODY_LEGS+BODY_UPARM+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: HEAD_BODY_ARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2535
+  name: 05_02:1095
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 2535
+  bvh: 05_02.bvh
+  frame: 1095
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.10072331421673149, volume: 0.08065630397236614,
-  height: 0.6588388780169602}
-- {id: 1, label: BODY_UPARM, length: 0.06496473935394789, volume: 0.09395509499136442,
-  height: 0.7387113140537799}
-- {id: 2, label: BODY_LEGS, length: 0.1316675456199332, volume: 0.2729706390328152,
-  height: 0.5413242009132421}
-- {id: 3, label: HEAD_UPARM, length: 0.10104320800719364, volume: 0.18091537132987912,
-  height: 0.8972602739726028}
-- {id: 4, label: LEG_A, length: 0.23212701972370944, volume: 0.12797927461139896,
-  height: 0.17694063926940645}
-- {id: 5, label: ARM_A, length: 0.18335463049841733, volume: 0.11113989637305699,
-  height: 0.7265981735159818}
-- {id: 6, label: LEG_B, length: 0.18611954258006708, volume: 0.13238341968911918,
-  height: 0.23972602739726032}
+- {id: 0, label: LEG_A, length: 0.11727413524879882, volume: 0.0877527992361774, height: 0.49821428571428567}
+- {id: 1, label: LEG_B, length: 0.26940139702784166, volume: 0.19937505424876312,
+  height: 0.25787545787545785}
+- {id: 2, label: HEAD_BODY_ARMS, length: 0.2251067618874006, volume: 0.4426699071261175,
+  height: 0.7781250000000001}
+- {id: 3, label: LEG_A, length: 0.28009845712538894, volume: 0.1825362381737696, height: 0.2571428571428572}
+- {id: 4, label: UNLABELED, length: 0.02062933030336235, volume: 0.00729103376443017,
+  height: 0.5285714285714287}
+- {id: 5, label: LEG_B, length: 0.08748991840720752, volume: 0.08037496745074212,
+  height: 0.4956043956043957}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [1, 4]
 - [2, 4]
-- [2, 6]
+- [3, 4]
 - [3, 5]
-- [4, 6]
+- [4, 5]

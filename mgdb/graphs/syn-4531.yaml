@@ -1,31 +1,34 @@
 id: syn-4531
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:735
+  name: 05_04:555
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_02.bvh
-  frame: 735
+  bvh: 05_04.bvh
+  frame: 555
 nodes:
-- {id: 0, label: ARM_B, length: 0.1736847279198397, volume: 0.08962713037459989, height: 0.7522334723049431}
-- {id: 1, label: HEAD, length: 0.09306192634741958, volume: 0.11757072411108227, height: 0.9099804305283757}
-- {id: 2, label: BODY_LEGS, length: 0.24448338186966967, volume: 0.5155290250021628,
-  height: 0.5343636576513288}
-- {id: 3, label: LEG_A, length: 0.14989992874123953, volume: 0.08391729388355394,
-  height: 0.11336112765535036}
-- {id: 4, label: LEG_B, length: 0.14015115476756293, volume: 0.06722034778094992,
-  height: 0.13105022831050225}
-- {id: 5, label: ARM_A, length: 0.1987188803542685, volume: 0.1261354788476512, height: 0.7711821410451547}
+- {id: 0, label: ARM_B, length: 0.17432841174960023, volume: 0.10813242173443684,
+  height: 0.8169371196754563}
+- {id: 1, label: LEG_B, length: 0.2145753236437064, volume: 0.2329974811083123, height: 0.2867647058823529}
+- {id: 2, label: BODY, length: 0.015184934246731502, volume: 0.010165527168046059,
+  height: 0.7647058823529412}
+- {id: 3, label: HEAD, length: 0.09921188242347195, volume: 0.13359121986326014, height: 0.8961937716262977}
+- {id: 4, label: LEG_A, length: 0.23834408801014906, volume: 0.21986326016552715,
+  height: 0.24485294117647063}
+- {id: 5, label: LOWBODY, length: 0.08792299654612738, volume: 0.20142137459517812,
+  height: 0.6397058823529411}
+- {id: 6, label: ARM_A, length: 0.17043236338021345, volume: 0.09382871536523928,
+  height: 0.7972689075630253}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 5]
-- [1, 2]
+- [0, 3]
+- [1, 4]
 - [1, 5]
 - [2, 3]
-- [2, 4]
 - [2, 5]
-- [3, 4]
+- [2, 6]
+- [4, 5]
+- [5, 6]

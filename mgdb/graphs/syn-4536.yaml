@@ -1,46 +1,37 @@
 id: syn-4536
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_03:375
+  name: 05_05:195
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_03.bvh
-  frame: 375
+  bvh: 05_05.bvh
+  frame: 195
 nodes:
-- {id: 0, label: LEG_A, length: 0.07317988279249471, volume: 0.07899461400359066,
-  height: 0.258309591642925}
-- {id: 1, label: LEG_A, length: 0.04476593648204215, volume: 0.012994784987603659,
-  height: 0.20458553791887124}
-- {id: 2, label: LEG_B, length: 0.09343343312297903, volume: 0.03975378302128751,
-  height: 0.08932461873638348}
-- {id: 3, label: ARM_A, length: 0.19344506567445496, volume: 0.11678208087543815,
-  height: 0.8416399939033684}
-- {id: 4, label: LEG_B, length: 0.04409483782849542, volume: 0.041805591177224925,
-  height: 0.2777777777777778}
-- {id: 5, label: BODY_LEGS, length: 0.16155042360022467, volume: 0.4188253398307258,
-  height: 0.5002743484224966}
-- {id: 6, label: LEG_A, length: 0.1252218164536605, volume: 0.065999829015987, height: 0.11169900058788945}
-- {id: 7, label: BODY, length: 0.023926323693242352, volume: 0.02906728220911345,
-  height: 0.7098765432098766}
-- {id: 8, label: HEAD, length: 0.05421990791769712, volume: 0.10412926391382404, height: 0.7954732510288066}
-- {id: 9, label: ARM_B, length: 0.18616237243470904, volume: 0.09164743096520475,
-  height: 0.8515470202713}
+- {id: 0, label: UNLABELED, length: 0.045325748567331896, volume: 0.0036810917579457713,
+  height: 0.8640552995391705}
+- {id: 1, label: ARM_B, length: 0.16235870866870658, volume: 0.08888489854551984,
+  height: 0.8835125448028671}
+- {id: 2, label: HEAD, length: 0.08214149695419944, volume: 0.12372059615729934, height: 0.8951612903225805}
+- {id: 3, label: BODY, length: 0.012692112283756597, volume: 0.010684144370623093,
+  height: 0.7741935483870968}
+- {id: 4, label: LOWBODY, length: 0.08190973524407573, volume: 0.18602980786496678,
+  height: 0.6451612903225806}
+- {id: 5, label: ARM_A, length: 0.17596207361541744, volume: 0.1147423235769438, height: 0.7096774193548387}
+- {id: 6, label: LEG_B, length: 0.22922011132416717, volume: 0.24331118692763512,
+  height: 0.3321708805579771}
+- {id: 7, label: LEG_A, length: 0.21039001334234514, volume: 0.22894595079906627,
+  height: 0.25134408602150543}
 edges:
 - [0, 1]
-- [0, 2]
-- [0, 4]
-- [0, 5]
 - [1, 2]
-- [1, 4]
-- [1, 6]
+- [1, 3]
+- [2, 3]
+- [3, 4]
 - [3, 5]
-- [3, 7]
 - [4, 5]
 - [4, 6]
-- [5, 7]
-- [7, 8]
-- [7, 9]
-- [8, 9]
+- [4, 7]
+- [6, 7]

@@ -1,41 +1,32 @@
 id: syn-4542
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2+LOWARM/c2
+topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:915
+  name: 05_06:195
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_04.bvh
-  frame: 915
+  bvh: 05_06.bvh
+  frame: 195
 nodes:
-- {id: 0, label: ARM_A, length: 0.12728761083228812, volume: 0.10343372985742008,
-  height: 0.8936567164179104}
-- {id: 1, label: HEAD, length: 0.12601616339594818, volume: 0.11111111111111112, height: 0.943833464257659}
-- {id: 2, label: UNLABELED, length: 0.04752766636733266, volume: 0.009449084619927444,
-  height: 0.9545131485429994}
-- {id: 3, label: LEG_B, length: 0.14894023628369765, volume: 0.08377625917489244,
-  height: 0.13791044776119402}
-- {id: 4, label: BODY_LEGS, length: 0.20714028861519337, volume: 0.4846874209060998,
-  height: 0.5748341625207297}
-- {id: 5, label: LEG_A, length: 0.14570330140849602, volume: 0.08394499282881972,
-  height: 0.14614427860696516}
-- {id: 6, label: LOWARM_A, length: 0.046942968886360625, volume: 0.011726988947945669,
-  height: 0.9452736318407959}
-- {id: 7, label: ARM_B, length: 0.1504417642106834, volume: 0.11187041255378385, height: 0.8850538971807628}
+- {id: 0, label: HEAD, length: 0.08566039620932456, volume: 0.14177362893815637, height: 0.3757575757575758}
+- {id: 1, label: ARM_A, length: 0.25020885451842934, volume: 0.14050952936600547,
+  height: 0.2885714285714286}
+- {id: 2, label: LEG_A, length: 0.03495673238275488, volume: 0.028004667444574097,
+  height: 0.49272727272727285}
+- {id: 3, label: ARM_B, length: 0.16610614237723115, volume: 0.08401400233372229,
+  height: 0.22727272727272727}
+- {id: 4, label: BODY_LEGS, length: 0.28052410513218196, volume: 0.45556203811746404,
+  height: 0.821867321867322}
+- {id: 5, label: LEG_B, length: 0.18254376938007813, volume: 0.1501361338000778, height: 0.2912457912457913}
 edges:
-- [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 7]
+- [0, 3]
 - [1, 2]
 - [1, 4]
-- [1, 7]
-- [2, 6]
-- [2, 7]
-- [3, 4]
-- [3, 5]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 5]
 - [4, 5]
-- [4, 7]
-- [6, 7]

@@ -1,40 +1,40 @@
 id: syn-4543
-topology: BODY_LEGS+HEAD_BODY_ARMS+HEAD_BODY_UPARMS+LEG*2/c1
+topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:1095
+  name: 05_06:375
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_04.bvh
-  frame: 1095
+  bvh: 05_06.bvh
+  frame: 375
 nodes:
-- {id: 0, label: LEG_A, length: 0.06537918882022241, volume: 0.023192578374920027,
-  height: 0.09322602280348757}
-- {id: 1, label: LEG_B, length: 0.05775862507101398, volume: 0.014955214331413948,
-  height: 0.16040688575899842}
-- {id: 2, label: BODY_LEGS, length: 0.3019001068686245, volume: 0.46577095329494567,
-  height: 0.42816901408450697}
-- {id: 3, label: LEG_A, length: 0.08085241617808793, volume: 0.031269993602047345,
-  height: 0.05685967657798643}
-- {id: 4, label: LEG_B, length: 0.03807034785103472, volume: 0.01975367882277671,
-  height: 0.17746478873239438}
-- {id: 5, label: HEAD_BODY_ARMS, length: 0.26402132223566144, volume: 0.14435380678182982,
-  height: 0.5920910075839653}
-- {id: 6, label: UNLABELED, length: 0.016529145736212527, volume: 0.006557901471529111,
-  height: 0.676056338028169}
-- {id: 7, label: HEAD_BODY_UPARMS, length: 0.17548884723914243, volume: 0.29414587332053743,
-  height: 0.8450704225352111}
+- {id: 0, label: UNLABELED, length: 0.020843173291027875, volume: 0.001659098847362906,
+  height: 0.6071428571428572}
+- {id: 1, label: UNLABELED, length: 0.025413565605249013, volume: 0.001659098847362906,
+  height: 0.6000000000000001}
+- {id: 2, label: ARM_B, length: 0.16854170500192767, volume: 0.11054837582954942,
+  height: 0.7571428571428571}
+- {id: 3, label: BODY, length: 0.031208590849159095, volume: 0.03396786587495634,
+  height: 0.7936507936507936}
+- {id: 4, label: HEAD, length: 0.06496651301156528, volume: 0.1139538945162417, height: 0.9206349206349208}
+- {id: 5, label: BODY_LEGS, length: 0.112363357750216, volume: 0.3154034229828851,
+  height: 0.6142857142857141}
+- {id: 6, label: ARM_A, length: 0.1674811091493314, volume: 0.08033531260915124, height: 0.8272577996715927}
+- {id: 7, label: LEG_B, length: 0.20464882756984268, volume: 0.15979741529863778,
+  height: 0.22301587301587303}
+- {id: 8, label: LEG_A, length: 0.20453315777168102, volume: 0.1826755151938526, height: 0.2634453781512605}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 4]
+- [2, 3]
 - [2, 5]
-- [2, 6]
-- [5, 6]
+- [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]
 - [5, 7]
-- [6, 7]
+- [5, 8]
+- [7, 8]

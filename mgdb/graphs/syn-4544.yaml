@@ -1,24 +1,23 @@
 id: syn-4544
-topology: BODY_LEGS+HEAD_BODY_UPARMS+LEG*2+LOWARM/c0
+topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:15
+  name: 05_06:555
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
-  frame: 15
+  bvh: 05_06.bvh
+  frame: 555
 nodes:
-- {id: 0, label: LEG_A, length: 0.1919381616034232, volume: 0.07312982220731297, height: 0.13809523809523808}
-- {id: 1, label: BODY_LEGS, length: 0.270618267825518, volume: 0.41437437101643737,
-  height: 0.4925396825396826}
-- {id: 2, label: LEG_B, length: 0.22267141020721426, volume: 0.07162026165716201,
-  height: 0.14036281179138319}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.1919142621139476, volume: 0.341580006709158,
-  height: 0.8499999999999999}
-- {id: 4, label: LOWARM_A, length: 0.12285789824989683, volume: 0.09929553840992954,
-  height: 0.6440476190476191}
+- {id: 0, label: ARM_A, length: 0.0998635518948567, volume: 0.09767875296509658, height: 0.7636363636363639}
+- {id: 1, label: BODY_LEGS, length: 0.1462862255480708, volume: 0.2999830565909861,
+  height: 0.6000000000000001}
+- {id: 2, label: HEAD_UPARM, length: 0.1693323136629759, volume: 0.2522026431718062,
+  height: 0.8642857142857143}
+- {id: 3, label: LEG_A, length: 0.28559673786553125, volume: 0.17765164351067433,
+  height: 0.23571428571428574}
+- {id: 4, label: LEG_B, length: 0.2989211710285652, volume: 0.17248390376143682, height: 0.22539682539682543}
 edges:
 - [0, 1]
 - [0, 2]

@@ -1,34 +1,31 @@
 id: syn-4548
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:735
+  name: 05_08:375
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
-  frame: 735
+  bvh: 05_08.bvh
+  frame: 375
 nodes:
-- {id: 0, label: ARM_A, length: 0.19438796277755943, volume: 0.10812240938354353,
-  height: 0.8585896474118528}
-- {id: 1, label: BODY_LEGS, length: 0.11889269579923874, volume: 0.32754211129729255,
-  height: 0.5752290345313602}
-- {id: 2, label: UNLABELED, length: 0.015136473051696254, volume: 0.0052032807125848846,
-  height: 0.7093023255813954}
-- {id: 3, label: HEAD, length: 0.07917994059912814, volume: 0.12540788429314756, height: 0.8081395348837209}
-- {id: 4, label: LEG_A, length: 0.19327578662769013, volume: 0.17020901314048859,
-  height: 0.2668362403100775}
-- {id: 5, label: LEG_B, length: 0.21221168424165487, volume: 0.16606402681012436,
-  height: 0.22102961637845356}
-- {id: 6, label: ARM_B, length: 0.1869154569030325, volume: 0.09745127436281859, height: 0.7681258549931602}
+- {id: 0, label: ARM_B, length: 0.17301903267988938, volume: 0.10381226555003054,
+  height: 0.7525832376578644}
+- {id: 1, label: BODY, length: 0.09416470246169702, volume: 0.20343714559888335, height: 0.64212271973466}
+- {id: 2, label: HEAD, length: 0.08937431734818632, volume: 0.12544709063944864, height: 0.8871268656716417}
+- {id: 3, label: LEG_B, length: 0.2228680661080563, volume: 0.25272616243566254, height: 0.2613322277501382}
+- {id: 4, label: ARM_A, length: 0.19019828920571447, volume: 0.09962488004885282,
+  height: 0.7368711995577666}
+- {id: 5, label: LEG_A, length: 0.23037559219645645, volume: 0.21495245572712204,
+  height: 0.28418513493140357}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
 - [1, 5]
-- [2, 3]
-- [2, 6]
-- [3, 6]
-- [4, 5]
+- [2, 4]
+- [3, 5]

@@ -1,32 +1,34 @@
 id: syn-4552
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: BODY+BODY_ARM+HEAD_BODY_UPARMS+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:375
+  name: 06_02:375
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_06.bvh
+  bvh: 06_02.bvh
   frame: 375
 nodes:
-- {id: 0, label: ARM_B, length: 0.18415236595690904, volume: 0.12280093595632204,
-  height: 0.7669330289193304}
-- {id: 1, label: BODY_LEGS, length: 0.198250818646955, volume: 0.4635583672761938,
-  height: 0.5616438356164384}
-- {id: 2, label: BODY, length: 0.030246272137295138, volume: 0.031198544067943496,
-  height: 0.8073059360730593}
-- {id: 3, label: HEAD, length: 0.07338977511422015, volume: 0.11508796256174711, height: 0.9178082191780823}
-- {id: 4, label: ARM_A, length: 0.1759872996121222, volume: 0.07426986740618771, height: 0.8533739218670725}
-- {id: 5, label: LEG_B, length: 0.16765991241165018, volume: 0.100181991507063, height: 0.16506003720615592}
-- {id: 6, label: LEG_A, length: 0.1703135561208484, volume: 0.09290233122454286, height: 0.17140850017562348}
+- {id: 0, label: LOWARM_A, length: 0.16824914426128765, volume: 0.10231457127827462,
+  height: 0.6602898550724638}
+- {id: 1, label: LEG_A, length: 0.20431664158004914, volume: 0.16263370156058218,
+  height: 0.27554124172481664}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.1800831647093017, volume: 0.3289496756093285,
+  height: 0.8115942028985507}
+- {id: 3, label: LEG_A, length: 0.05576456713442854, volume: 0.1081009994739611, height: 0.5277777777777778}
+- {id: 4, label: BODY, length: 0.02308942292765631, volume: 0.01560582149745748, height: 0.6014492753623188}
+- {id: 5, label: LEG_B, length: 0.24966991444493788, volume: 0.15035945993336844,
+  height: 0.21349973161567365}
+- {id: 6, label: BODY_ARM, length: 0.11882714494233887, volume: 0.1320357706470279,
+  height: 0.6413043478260869}
 edges:
-- [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 4]
+- [1, 3]
 - [1, 5]
-- [1, 6]
-- [2, 3]
 - [2, 4]
+- [2, 6]
 - [3, 4]
-- [5, 6]
+- [3, 5]
+- [4, 6]

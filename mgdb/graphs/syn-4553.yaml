@@ -1,44 +1,27 @@
 id: syn-4553
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:555
+  name: 06_02:555
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_06.bvh
+  bvh: 06_02.bvh
   frame: 555
 nodes:
-- {id: 0, label: ARM_A, length: 0.20690887774512853, volume: 0.14668085454694277,
-  height: 0.7485304659498206}
-- {id: 1, label: ARM_B, length: 0.14606713378504543, volume: 0.09224850617991323,
-  height: 0.777979797979798}
-- {id: 2, label: BODY_LEGS, length: 0.18090174650962937, volume: 0.4000163706310878,
-  height: 0.52}
-- {id: 3, label: LOWBODY, length: 0.019504186583003878, volume: 0.010067938119014488,
-  height: 0.7051851851851851}
-- {id: 4, label: LOWBODY, length: 0.024836049852791576, volume: 0.027175247605795202,
-  height: 0.7484444444444445}
-- {id: 5, label: LEG_A, length: 0.15830546710424145, volume: 0.08299909961529017,
-  height: 0.15384615384615385}
-- {id: 6, label: BODY, length: 0.032784070458761194, volume: 0.041499549807645086,
-  height: 0.8124444444444444}
-- {id: 7, label: LEG_B, length: 0.149722176025208, volume: 0.08660063845461242, height: 0.16888888888888887}
-- {id: 8, label: HEAD, length: 0.0809702919361905, volume: 0.11271179503969878, height: 0.9199999999999998}
+- {id: 0, label: LEG_B, length: 0.31443522732614276, volume: 0.2057755337053769, height: 0.23065015479876158}
+- {id: 1, label: LEG_A, length: 0.2590152218780508, volume: 0.1673310302063956, height: 0.2946247464503043}
+- {id: 2, label: BODY_LEGS, length: 0.17085353220404154, volume: 0.3264239525201524,
+  height: 0.6470588235294119}
+- {id: 3, label: ARM_A, length: 0.12834399533815302, volume: 0.09221365931437683,
+  height: 0.698529411764706}
+- {id: 4, label: HEAD_UPARM, length: 0.12735202325361178, volume: 0.20825582425369826,
+  height: 0.8970588235294118}
 edges:
 - [0, 1]
-- [0, 3]
-- [0, 4]
-- [0, 6]
-- [1, 3]
-- [1, 6]
-- [1, 8]
+- [0, 2]
+- [1, 2]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [2, 7]
 - [3, 4]
-- [4, 6]
-- [5, 7]
-- [6, 8]

@@ -1,32 +1,39 @@
 id: syn-4554
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: BODY+BODY_ARM+HEAD_BODY_UPARMS+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_06:735
+  name: 06_06:15
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_06.bvh
-  frame: 735
+  bvh: 06_06.bvh
+  frame: 15
 nodes:
-- {id: 0, label: ARM_B, length: 0.17205626680995253, volume: 0.11451696228689512,
-  height: 0.8053539019963702}
-- {id: 1, label: LEG_B, length: 0.21125585344586179, volume: 0.15799896676425002,
-  height: 0.23684210526315785}
-- {id: 2, label: BODY_LEGS, length: 0.1375970320547318, volume: 0.3413983123816084,
-  height: 0.6189931350114417}
-- {id: 3, label: HEAD, length: 0.09824809224309396, volume: 0.12803513001549852, height: 0.8939628482972135}
-- {id: 4, label: LEG_A, length: 0.2036864781742755, volume: 0.15946271741002238, height: 0.27515479876160986}
-- {id: 5, label: ARM_A, length: 0.17715627727208452, volume: 0.09858791114172549,
-  height: 0.8566729323308271}
+- {id: 0, label: UNLABELED, length: 0.04041588217660295, volume: 0.0032988587731811697,
+  height: 0.5353535353535352}
+- {id: 1, label: LOWARM_A, length: 0.12214741310289491, volume: 0.0856811697574893,
+  height: 0.6078431372549019}
+- {id: 2, label: LEG_B, length: 0.22594722510072207, volume: 0.18589514978601998,
+  height: 0.28045157456922165}
+- {id: 3, label: LEG_A, length: 0.019142893695008472, volume: 0.02121968616262482,
+  height: 0.5572390572390573}
+- {id: 4, label: HEAD_BODY_UPARMS, length: 0.17213414725610862, volume: 0.3511947218259629,
+  height: 0.8181818181818182}
+- {id: 5, label: BODY, length: 0.027493581593201005, volume: 0.039140513552068476,
+  height: 0.6060606060606061}
+- {id: 6, label: LEG_A, length: 0.26866083942751134, volume: 0.19712910128388017,
+  height: 0.24605024605024609}
+- {id: 7, label: BODY_ARM, length: 0.12405801764795062, volume: 0.11644079885877319,
+  height: 0.67003367003367}
 edges:
-- [0, 2]
-- [0, 3]
-- [0, 5]
-- [1, 2]
-- [1, 4]
+- [0, 1]
+- [1, 3]
+- [1, 5]
 - [2, 3]
-- [2, 4]
-- [2, 5]
+- [2, 6]
 - [3, 5]
+- [3, 6]
+- [4, 5]
+- [4, 7]
+- [5, 7]

@@ -1,34 +1,26 @@
 id: syn-4555
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:15
+  name: 06_06:195
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_08.bvh
-  frame: 15
+  bvh: 06_06.bvh
+  frame: 195
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.11333148097935491, volume: 0.289809189697955,
-  height: 0.6232876712328766}
-- {id: 1, label: ARM_B, length: 0.19428682016508966, volume: 0.1298023444853256, height: 0.7951728636660144}
-- {id: 2, label: LEG_A, length: 0.21790165739327078, volume: 0.18199709078463253,
-  height: 0.22722903148281665}
-- {id: 3, label: HEAD, length: 0.08451726239723877, volume: 0.11919226490972876, height: 0.9168949771689497}
-- {id: 4, label: LEG_B, length: 0.21974082615619173, volume: 0.17840335415418843,
-  height: 0.25140247879973904}
-- {id: 5, label: BODY, length: 0.029802296336939312, volume: 0.03901771198767862,
-  height: 0.793607305936073}
-- {id: 6, label: ARM_A, length: 0.14041965657191485, volume: 0.061778043980491144,
-  height: 0.815595363540569}
+- {id: 0, label: ARM_A, length: 0.1778387083912167, volume: 0.09594095940959409, height: 0.5896739130434784}
+- {id: 1, label: HEAD_BODY_ARMS, length: 0.15702983021509842, volume: 0.30047443331576174,
+  height: 0.859375}
+- {id: 2, label: BODY, length: 0.07383525894155256, volume: 0.1185204709189949, height: 0.6550925925925926}
+- {id: 3, label: LEG_B, length: 0.2830438216509118, volume: 0.21876647337901953, height: 0.2817841880341879}
+- {id: 4, label: LEG_A, length: 0.30825238080122047, volume: 0.26629766297662977,
+  height: 0.28258547008546997}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 5]
-- [1, 5]
+- [1, 2]
+- [2, 3]
 - [2, 4]
-- [3, 5]
-- [3, 6]
-- [5, 6]
+- [3, 4]

@@ -1,29 +1,33 @@
 id: syn-4556
-topology: ARM*2+BODY+HEAD+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:195
+  name: 06_06:375
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_08.bvh
-  frame: 195
+  bvh: 06_06.bvh
+  frame: 375
 nodes:
-- {id: 0, label: LEG_B, length: 0.22806796464118914, volume: 0.21989748760608352,
-  height: 0.4328944328944328}
-- {id: 1, label: ARM_B, length: 0.19022782612553407, volume: 0.1270481472145198, height: 0.7757601351351351}
-- {id: 2, label: BODY, length: 0.08338361820369683, volume: 0.23300562977901015, height: 0.6489136195018549}
-- {id: 3, label: LEG_A, length: 0.2203106736077235, volume: 0.20368036299470632, height: 0.24523360569872196}
-- {id: 4, label: HEAD, length: 0.08702789972527841, volume: 0.12158642130913368, height: 0.8910969793322733}
-- {id: 5, label: ARM_A, length: 0.19098201769657802, volume: 0.0947819510965465, height: 0.8173628173628172}
+- {id: 0, label: ARM_A, length: 0.153717407472768, volume: 0.1040584558499868, height: 0.5540194572452637}
+- {id: 1, label: HEAD_BODY_UPARMS, length: 0.18037001194310787, volume: 0.32819790474513605,
+  height: 0.830156402737048}
+- {id: 2, label: BODY, length: 0.02059447229070604, volume: 0.018575578836165157,
+  height: 0.6272401433691757}
+- {id: 3, label: LEG_B, length: 0.2603953699316243, volume: 0.19728849370543183, height: 0.28225806451612895}
+- {id: 4, label: LOWBODY, length: 0.020218771575150275, volume: 0.01795932740558148,
+  height: 0.5824372759856631}
+- {id: 5, label: LEG_A, length: 0.2611080638128309, volume: 0.22748481380403204, height: 0.289426523297491}
+- {id: 6, label: BODY_ARM, length: 0.10359590297381262, volume: 0.1064354256536667,
+  height: 0.6708909370199693}
 edges:
 - [0, 2]
-- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 4]
-- [1, 5]
-- [2, 3]
+- [1, 6]
 - [2, 4]
-- [2, 5]
+- [2, 6]
+- [3, 4]
+- [3, 5]
 - [4, 5]

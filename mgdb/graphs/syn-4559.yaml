@@ -1,44 +1,26 @@
 id: syn-4559
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c2
+topology: ARM+BODY+HEAD_BODY_ARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:15
+  name: 06_10:15
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_02.bvh
+  bvh: 06_10.bvh
   frame: 15
 nodes:
-- {id: 0, label: ARM_B, length: 0.1609862827254497, volume: 0.09861847249978276, height: 0.7634320175438595}
-- {id: 1, label: HEAD_UPARM, length: 0.1011365941388447, volume: 0.16474063776175166,
-  height: 0.8935758513931888}
-- {id: 2, label: LEG_B, length: 0.20887162510797058, volume: 0.1000086888522026, height: 0.10864661654135338}
-- {id: 3, label: BODY_LEGS, length: 0.20154036828097469, volume: 0.4708489008601963,
-  height: 0.5268796992481203}
-- {id: 4, label: ARM_A, length: 0.14855174074290975, volume: 0.10200712485880613,
-  height: 0.6934808612440192}
-- {id: 5, label: LEG_A, length: 0.09001598278840693, volume: 0.05552176557476757,
-  height: 0.21052631578947367}
-- {id: 6, label: UNLABELED, length: 0.031843362013043316, volume: 0.0008688852202624033,
-  height: 0.07565789473684212}
-- {id: 7, label: UNLABELED, length: 0.019418098267034174, volume: 0.0013033278303936047,
-  height: 0.11513157894736842}
-- {id: 8, label: UNLABELED, length: 0.03763594593536602, volume: 0.006082196541836822,
-  height: 0.08771929824561403}
+- {id: 0, label: LEG_A, length: 0.3158022641082665, volume: 0.2524271844660194, height: 0.2656660412757973}
+- {id: 1, label: LEG_B, length: 0.2860940453835094, volume: 0.22258840295715684, height: 0.2773175542406311}
+- {id: 2, label: BODY, length: 0.042044869251529546, volume: 0.05602565244499866,
+  height: 0.6076923076923078}
+- {id: 3, label: HEAD_BODY_ARMS, length: 0.18626409162321653, volume: 0.3813129063863899,
+  height: 0.8230769230769232}
+- {id: 4, label: ARM_A, length: 0.16979472963347803, volume: 0.0876458537454351, height: 0.5734265734265734}
 edges:
 - [0, 1]
-- [0, 3]
-- [0, 4]
-- [1, 3]
-- [1, 4]
+- [0, 2]
+- [1, 2]
 - [2, 3]
-- [2, 5]
-- [2, 6]
-- [2, 8]
+- [2, 4]
 - [3, 4]
-- [3, 5]
-- [5, 7]
-- [5, 8]
-- [6, 8]
-- [7, 8]

@@ -1,33 +1,37 @@
 id: syn-4566
-topology: ARM+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_08:15
+  name: '13_26:15'
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_08.bvh
+  bvh: 13_26.bvh
   frame: 15
 nodes:
-- {id: 0, label: HEAD_UPARM, length: 0.09117919892295455, volume: 0.18994014115965335,
-  height: 0.9219576719576719}
-- {id: 1, label: ARM_A, length: 0.2264220012588962, volume: 0.12918788528544625, height: 0.679563492063492}
-- {id: 2, label: BODY_ARM, length: 0.06873810289404082, volume: 0.10908603591530422,
-  height: 0.7698412698412698}
-- {id: 3, label: LEG_B, length: 0.2071318833985919, volume: 0.13401232913428035, height: 0.23809523809523808}
-- {id: 4, label: LEG_A, length: 0.22693742347687512, volume: 0.1316894487626195, height: 0.21676587301587302}
-- {id: 5, label: LOWARM_A, length: 0.0760345394129199, volume: 0.07495756276244081,
-  height: 0.6851851851851851}
-- {id: 6, label: BODY_LEGS, length: 0.10355685063572155, volume: 0.2311265969802555,
-  height: 0.5793650793650793}
+- {id: 0, label: ARM_B, length: 0.18001053516089663, volume: 0.10026041666666669,
+  height: 0.7577825670498084}
+- {id: 1, label: LEG_B, length: 0.21153901096360128, volume: 0.20668402777777778,
+  height: 0.25047483380816715}
+- {id: 2, label: BODY, length: 0.08991748332593662, volume: 0.24019097222222224, height: 0.6393654684095861}
+- {id: 3, label: HEAD, length: 0.0879262229140795, volume: 0.13784722222222223, height: 0.8882761437908496}
+- {id: 4, label: ARM_A, length: 0.1567006473152211, volume: 0.10842013888888889, height: 0.7654469373219372}
+- {id: 5, label: LEG_A, length: 0.22916125049463607, volume: 0.2052951388888889, height: 0.2511870845204179}
+- {id: 6, label: UNLABELED, length: 0.020749271618996545, volume: 0.0006944444444444445,
+  height: 0.6967592592592593}
+- {id: 7, label: UNLABELED, length: 0.023995578206632315, volume: 0.0006076388888888889,
+  height: 0.6759259259259258}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 5]
+- [2, 3]
+- [2, 4]
 - [2, 5]
-- [2, 6]
 - [3, 4]
-- [3, 6]
 - [4, 6]
-- [5, 6]
+- [4, 7]
+- [6, 7]

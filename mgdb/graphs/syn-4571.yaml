@@ -1,50 +1,36 @@
 id: syn-4571
-topology: ARM+BODY+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:555
+  name: 13_26:915
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_10.bvh
-  frame: 555
+  bvh: 13_26.bvh
+  frame: 915
 nodes:
-- {id: 0, label: LEG_B, length: 0.0526647306639108, volume: 0.02801461632155908, height: 0.16605392156862744}
-- {id: 1, label: BODY_LEGS, length: 0.1290301330886042, volume: 0.0721245867409083,
-  height: 0.06228373702422144}
-- {id: 2, label: UNLABELED, length: 0.05014403802556014, volume: 0.004611101444231773,
-  height: 0.10084033613445377}
-- {id: 3, label: ARM_A, length: 0.20543274524179017, volume: 0.11893161649556291,
-  height: 0.7835595776772247}
-- {id: 4, label: HEAD_UPARM, length: 0.11063085274101511, volume: 0.19018618409605015,
-  height: 0.8964052287581701}
-- {id: 5, label: BODY_LEGS, length: 0.24185489800226834, volume: 0.43213850704715506,
-  height: 0.46294694348327564}
-- {id: 6, label: BODY, length: 0.04181998461639394, volume: 0.04254393596659127, height: 0.743464052287582}
-- {id: 7, label: UNLABELED, length: 0.02382821385856078, volume: 0.00495910910040021,
-  height: 0.12500000000000003}
-- {id: 8, label: LEG_A, length: 0.03652482598115823, volume: 0.020010440229685053,
-  height: 0.17745098039215687}
-- {id: 9, label: LOWARM_A, length: 0.09218410187503118, volume: 0.0836958413085088,
-  height: 0.6642156862745099}
-- {id: 10, label: UNLABELED, length: 0.015885475905707193, volume: 0.002784061249347486,
-  height: 0.13235294117647056}
+- {id: 0, label: UNLABELED, length: 0.02752172091468712, volume: 0.0019486271036315323,
+  height: 0.761904761904762}
+- {id: 1, label: ARM_A, length: 0.15647871999118693, volume: 0.09247121346324182,
+  height: 0.6984126984126983}
+- {id: 2, label: ARM_B, length: 0.19552812726934615, volume: 0.11443755535872453,
+  height: 0.8185425685425685}
+- {id: 3, label: BODY, length: 0.08362959196243679, volume: 0.24526129317980516, height: 0.5476190476190476}
+- {id: 4, label: UNLABELED, length: 0.012370731254893108, volume: 0.004605845881310895,
+  height: 0.6547619047619047}
+- {id: 5, label: HEAD, length: 0.08586276605630819, volume: 0.12568644818423386, height: 0.761904761904762}
+- {id: 6, label: LEG_A, length: 0.224099407700567, volume: 0.20434012400354298, height: 0.20570321151716495}
+- {id: 7, label: LEG_B, length: 0.21450893485057468, volume: 0.21124889282550932,
+  height: 0.2151567944250871}
 edges:
 - [0, 1]
-- [0, 2]
-- [0, 5]
-- [0, 8]
-- [1, 2]
-- [1, 10]
-- [2, 10]
+- [1, 4]
+- [1, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
 - [3, 6]
-- [4, 6]
-- [5, 6]
-- [5, 8]
-- [5, 9]
-- [6, 9]
-- [7, 8]
-- [7, 10]
-- [8, 10]
+- [3, 7]
+- [4, 5]
+- [6, 7]

@@ -1,53 +1,36 @@
 id: syn-4572
-topology: ARM+BODY+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c3
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:735
+  name: 13_26:1095
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_10.bvh
-  frame: 735
+  bvh: 13_26.bvh
+  frame: 1095
 nodes:
-- {id: 0, label: UNLABELED, length: 0.04980446999030945, volume: 0.007514808593404651,
-  height: 0.10714285714285715}
-- {id: 1, label: LEG_A, length: 0.12579833440051133, volume: 0.06533463000618867,
-  height: 0.04849624060150378}
-- {id: 2, label: BODY, length: 0.0860676041037566, volume: 0.12403854654760851, height: 0.6928571428571428}
-- {id: 3, label: BODY_LEGS, length: 0.17494232197015072, volume: 0.3046591813279109,
-  height: 0.41428571428571437}
-- {id: 4, label: BODY_ARM, length: 0.13380298214534297, volume: 0.12403854654760851,
-  height: 0.6518796992481204}
-- {id: 5, label: UNLABELED, length: 0.01803107780074893, volume: 0.002829104411634692,
-  height: 0.11428571428571428}
-- {id: 6, label: LEG_B, length: 0.05268082836127628, volume: 0.027583768013438245,
-  height: 0.17857142857142858}
-- {id: 7, label: LEG_A, length: 0.05229701079515209, volume: 0.029440367783573514,
-  height: 0.1776785714285714}
-- {id: 8, label: UNLABELED, length: 0.053449742344791794, volume: 0.007514808593404651,
-  height: 0.10982142857142856}
-- {id: 9, label: ARM_A, length: 0.1463692626437402, volume: 0.09486340730262577, height: 0.761904761904762}
-- {id: 10, label: HEAD_UPARM, length: 0.10675636544421963, volume: 0.21218283087260187,
-  height: 0.8928571428571429}
+- {id: 0, label: HEAD, length: 0.09475088346941073, volume: 0.12773626373626373, height: 0.7836934156378601}
+- {id: 1, label: ARM_A, length: 0.1532740476507995, volume: 0.11340659340659338, height: 0.6009876543209876}
+- {id: 2, label: LOWBODY, length: 0.08571240344383302, volume: 0.24395604395604395,
+  height: 0.5493827160493827}
+- {id: 3, label: BODY, length: 0.01701709047067843, volume: 0.016791208791208788,
+  height: 0.6694101508916324}
+- {id: 4, label: LEG_A, length: 0.21467177550545297, volume: 0.19156043956043953,
+  height: 0.21082621082621086}
+- {id: 5, label: ARM_B, length: 0.17909808529210428, volume: 0.09265934065934066,
+  height: 0.8352385307117819}
+- {id: 6, label: LEG_B, length: 0.2265668876944951, volume: 0.21309890109890106, height: 0.20617283950617288}
+- {id: 7, label: UNLABELED, length: 0.028908826473226092, volume: 0.0007912087912087911,
+  height: 0.9851851851851852}
 edges:
-- [0, 1]
+- [0, 3]
 - [0, 5]
-- [0, 7]
-- [0, 8]
-- [1, 5]
-- [1, 7]
-- [1, 8]
+- [1, 2]
+- [1, 3]
 - [2, 3]
 - [2, 4]
-- [2, 9]
-- [2, 10]
-- [3, 4]
-- [3, 6]
-- [3, 7]
-- [5, 6]
-- [5, 8]
-- [6, 7]
-- [6, 8]
-- [7, 8]
-- [9, 10]
+- [2, 6]
+- [3, 5]
+- [4, 6]
+- [5, 7]

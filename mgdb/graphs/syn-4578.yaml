@@ -1,38 +1,29 @@
 id: syn-4578
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:555
+  name: 13_26:2175
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 555
+  frame: 2175
 nodes:
-- {id: 0, label: UNLABELED, length: 0.023934662553824013, volume: 0.00042918454935622326,
-  height: 0.940891472868217}
-- {id: 1, label: ARM_A, length: 0.15983276871009708, volume: 0.08137339055793992,
-  height: 0.8032945736434108}
-- {id: 2, label: LEG_A, length: 0.20031390972211227, volume: 0.15433476394849788,
-  height: 0.20348837209302328}
-- {id: 3, label: LEG_B, length: 0.20895342602163028, volume: 0.16721030042918456,
-  height: 0.1878354203935599}
-- {id: 4, label: BODY_LEGS, length: 0.12593655226787498, volume: 0.33484978540772536,
-  height: 0.5293927648578811}
-- {id: 5, label: BODY, length: 0.01989328539029819, volume: 0.032875536480686696,
-  height: 0.6908914728682171}
-- {id: 6, label: HEAD, length: 0.06655311746437696, volume: 0.11330472103004292, height: 0.7790697674418605}
-- {id: 7, label: ARM_B, length: 0.19458227786978635, volume: 0.11562231759656655,
-  height: 0.8285453716370269}
+- {id: 0, label: LEG_A, length: 0.25250550425171575, volume: 0.2300629590766002, height: 0.26637308039747065}
+- {id: 1, label: LEG_B, length: 0.2528605122926966, volume: 0.22717733473242394, height: 0.2646793134598013}
+- {id: 2, label: BODY, length: 0.08459907450180039, volume: 0.18022035676810075, height: 0.6526234567901235}
+- {id: 3, label: ARM_A, length: 0.1924978089052706, volume: 0.09540048968170689, height: 0.8668981481481481}
+- {id: 4, label: HEAD, length: 0.09269125050390345, volume: 0.15066456803078, height: 0.860648148148148}
+- {id: 5, label: ARM_B, length: 0.12484584954461315, volume: 0.11647429171038826,
+  height: 0.6701388888888888}
 edges:
 - [0, 1]
-- [1, 5]
-- [1, 6]
+- [0, 2]
+- [1, 2]
 - [2, 3]
 - [2, 4]
+- [2, 5]
 - [3, 4]
+- [3, 5]
 - [4, 5]
-- [4, 7]
-- [5, 6]
-- [5, 7]

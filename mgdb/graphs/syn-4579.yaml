@@ -1,32 +1,33 @@
 id: syn-4579
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:735
+  name: 13_26:2355
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 735
+  frame: 2355
 nodes:
-- {id: 0, label: ARM_A, length: 0.17145078160797078, volume: 0.09462764611621827,
-  height: 0.8161904761904761}
-- {id: 1, label: BODY, length: 0.016355417759396043, volume: 0.010204942228219617,
-  height: 0.7985185185185185}
-- {id: 2, label: HEAD, length: 0.08676680325315941, volume: 0.11697731297967447, height: 0.9066666666666666}
-- {id: 3, label: LEG_A, length: 0.2139165230897788, volume: 0.16032723285822723, height: 0.2217543859649123}
-- {id: 4, label: BODY_LEGS, length: 0.12543661479113177, volume: 0.340052289786624,
-  height: 0.6203703703703703}
-- {id: 5, label: ARM_B, length: 0.172497298732191, volume: 0.12136290798684321, height: 0.8852777777777777}
-- {id: 6, label: LEG_B, length: 0.2135765607663721, volume: 0.15644766804419333, height: 0.227027027027027}
+- {id: 0, label: LEG_A, length: 0.25025366277613725, volume: 0.228035790370686, height: 0.2721254355400697}
+- {id: 1, label: LEG_B, length: 0.25200971773019776, volume: 0.22343417128248833,
+  height: 0.27964285714285714}
+- {id: 2, label: LOWBODY, length: 0.09079281266090214, volume: 0.21354921175969324,
+  height: 0.6719887955182072}
+- {id: 3, label: ARM_A, length: 0.15213288051534643, volume: 0.09416276097145292,
+  height: 0.84004329004329}
+- {id: 4, label: BODY, length: 0.03332818078673594, volume: 0.0293992330634853, height: 0.8057142857142857}
+- {id: 5, label: HEAD, length: 0.08409394045621611, volume: 0.1292714103110354, height: 0.9135531135531136}
+- {id: 6, label: ARM_B, length: 0.13738880507446435, volume: 0.08214742224115894,
+  height: 0.7837092731829574}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [1, 4]
-- [1, 5]
+- [2, 3]
+- [2, 4]
 - [3, 4]
-- [3, 6]
 - [4, 5]
 - [4, 6]
+- [5, 6]

@@ -1,37 +1,34 @@
 id: syn-4580
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:915
+  name: 13_26:2535
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 915
+  frame: 2535
 nodes:
-- {id: 0, label: UNLABELED, length: 0.024663472456174628, volume: 0.001124275706996454,
-  height: 0.8204365079365079}
-- {id: 1, label: ARM_A, length: 0.14445079788453485, volume: 0.07074288679408457,
-  height: 0.7546583850931678}
-- {id: 2, label: ARM_B, length: 0.17475592592557013, volume: 0.12237308656922942,
-  height: 0.842063492063492}
-- {id: 3, label: BODY, length: 0.028739172815315607, volume: 0.03537144339704228,
-  height: 0.715873015873016}
-- {id: 4, label: HEAD, length: 0.08103582317223752, volume: 0.11675170803424716, height: 0.8211233211233211}
-- {id: 5, label: BODY_LEGS, length: 0.13199346900678302, volume: 0.3445472628210671,
-  height: 0.5476190476190476}
-- {id: 6, label: LEG_B, length: 0.20894264378189836, volume: 0.1631929430078699, height: 0.18765664160401008}
-- {id: 7, label: LEG_A, length: 0.20541869495748571, volume: 0.14589639366946291,
-  height: 0.1828449328449329}
+- {id: 0, label: ARM_A, length: 0.12689327641459106, volume: 0.08872523233385936,
+  height: 0.6311728395061728}
+- {id: 1, label: UNLABELED, length: 0.014771750318123555, volume: 0.008504295984569523,
+  height: 0.7361111111111112}
+- {id: 2, label: HEAD_UPARM, length: 0.11530832665951296, volume: 0.16570226196738558,
+  height: 0.875}
+- {id: 3, label: BODY, length: 0.07099307570514234, volume: 0.1459758022093635, height: 0.638888888888889}
+- {id: 4, label: ARM_B, length: 0.18355112775994134, volume: 0.12651236191478168,
+  height: 0.8912037037037038}
+- {id: 5, label: LEG_A, length: 0.25363922745129125, volume: 0.23101876205505872,
+  height: 0.271494708994709}
+- {id: 6, label: LEG_B, length: 0.2348432156913974, volume: 0.23356128353498157, height: 0.2850694444444444}
 edges:
 - [0, 1]
+- [0, 3]
+- [1, 2]
 - [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 5]
-- [3, 4]
+- [2, 4]
 - [3, 5]
+- [3, 6]
 - [5, 6]
-- [5, 7]
-- [6, 7]

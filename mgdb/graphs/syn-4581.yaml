@@ -1,33 +1,33 @@
 id: syn-4581
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:1095
+  name: 13_26:2715
   body: {height_scale: 0.95, thickness_scale: 1.35}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 13_26.bvh
-  frame: 1095
+  frame: 2715
 nodes:
-- {id: 0, label: ARM_A, length: 0.1650934450932359, volume: 0.09789247311827957, height: 0.579575596816976}
-- {id: 1, label: HEAD, length: 0.08664633901291924, volume: 0.13255913978494627, height: 0.7643678160919539}
-- {id: 2, label: UNLABELED, length: 0.013222045608445155, volume: 0.008430107526881721,
-  height: 0.6704980842911876}
-- {id: 3, label: BODY_LEGS, length: 0.1479828589998371, volume: 0.35664516129032264,
-  height: 0.5229885057471264}
-- {id: 4, label: ARM_B, length: 0.20751385021263596, volume: 0.11260215053763444,
-  height: 0.832406377456433}
-- {id: 5, label: LEG_A, length: 0.1847957185312448, volume: 0.149247311827957, height: 0.18965517241379312}
-- {id: 6, label: LEG_B, length: 0.19474574254168187, volume: 0.14262365591397852,
-  height: 0.18965517241379312}
+- {id: 0, label: LOWARM_A, length: 0.06430925312535622, volume: 0.06315240083507306,
+  height: 0.6773367477592829}
+- {id: 1, label: BODY_ARM, length: 0.06768343220819119, volume: 0.13935281837160754,
+  height: 0.74037558685446}
+- {id: 2, label: BODY, length: 0.06290745754647921, volume: 0.12900139178844816, height: 0.6126760563380281}
+- {id: 3, label: HEAD_UPARM, length: 0.09511068612213469, volume: 0.15344467640918583,
+  height: 0.9081153588195842}
+- {id: 4, label: ARM_A, length: 0.19043376318734384, volume: 0.08063674321503132,
+  height: 0.8678490697270043}
+- {id: 5, label: LEG_A, length: 0.2577412121748847, volume: 0.22268615170494088, height: 0.26863620748883543}
+- {id: 6, label: LEG_B, length: 0.2618141956356102, volume: 0.2117258176757133, height: 0.26156941649899396}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
-- [2, 3]
-- [2, 4]
+- [1, 3]
+- [1, 4]
+- [2, 5]
+- [2, 6]
 - [3, 4]
-- [3, 5]
-- [3, 6]
 - [5, 6]

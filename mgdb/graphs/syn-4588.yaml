@@ -1,35 +1,32 @@
 id: syn-4588
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARMS_BODY+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2355
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  name: 01_01:465
+  body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_26.bvh
-  frame: 2355
+  bvh: 01_01.bvh
+  frame: 465
 nodes:
-- {id: 0, label: LEG_A, length: 0.21399060290201155, volume: 0.13561885555835643,
-  height: 0.20992063492063495}
-- {id: 1, label: BODY_LEGS, length: 0.16217655957332697, volume: 0.3662717418704311,
-  height: 0.6251714677640603}
-- {id: 2, label: LEG_B, length: 0.21074530454465698, volume: 0.14746659944542476,
-  height: 0.22348484848484854}
-- {id: 3, label: ARM_A, length: 0.15345403446415914, volume: 0.10839425258381648,
-  height: 0.874597423510467}
-- {id: 4, label: BODY, length: 0.037621266852430044, volume: 0.05302075455844047,
-  height: 0.830246913580247}
-- {id: 5, label: HEAD, length: 0.05255494473428763, volume: 0.10587345601209983, height: 0.9365740740740741}
-- {id: 6, label: ARM_B, length: 0.16945728692912762, volume: 0.08335433997143098,
-  height: 0.8557407407407407}
+- {id: 0, label: LOWARM_A, length: 0.09097992411255137, volume: 0.06846280282998643,
+  height: 0.5557491289198606}
+- {id: 1, label: LEG_B, length: 0.26369061942233857, volume: 0.1873079396841278, height: 0.27028372324539574}
+- {id: 2, label: BODY_ARM, length: 0.08463653305610677, volume: 0.18387765311227044,
+  height: 0.6760670731707317}
+- {id: 3, label: HEAD_UPARMS_BODY, length: 0.11249181027912895, volume: 0.19666976345315515,
+  height: 0.8841463414634146}
+- {id: 4, label: LEG_A, length: 0.2820859997721705, volume: 0.24533695419138143, height: 0.27532833020637903}
+- {id: 5, label: ARM_A, length: 0.16611511335770388, volume: 0.11834488672907884,
+  height: 0.6856368563685639}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 4]
 - [1, 2]
-- [1, 3]
 - [1, 4]
-- [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [2, 3]
+- [2, 4]
+- [2, 5]
+- [3, 5]

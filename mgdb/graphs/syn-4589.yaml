@@ -1,32 +1,38 @@
 id: syn-4589
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2535
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  name: 01_01:645
+  body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_26.bvh
-  frame: 2535
+  bvh: 01_01.bvh
+  frame: 645
 nodes:
-- {id: 0, label: ARM_A, length: 0.1522176585478095, volume: 0.08856997282608695, height: 0.6566416040100252}
-- {id: 1, label: HEAD_UPARM, length: 0.09490666161337748, volume: 0.13969089673913043,
-  height: 0.8807017543859649}
-- {id: 2, label: BODY_LEGS, length: 0.159745482477083, volume: 0.35054347826086957,
-  height: 0.5988529014844804}
-- {id: 3, label: LEG_A, length: 0.20074468577867227, volume: 0.14911684782608697,
-  height: 0.21065922381711855}
-- {id: 4, label: ARM_B, length: 0.19791466973697378, volume: 0.1253396739130435, height: 0.8994057724957557}
-- {id: 5, label: LEG_B, length: 0.19447084184608393, volume: 0.14673913043478262,
-  height: 0.2172423245614035}
+- {id: 0, label: LOWARM_A, length: 0.061362404717538004, volume: 0.06267029972752045,
+  height: 0.5098765432098765}
+- {id: 1, label: LEG_B, length: 0.24767638643731266, volume: 0.18447602916267766,
+  height: 0.26704240472356405}
+- {id: 2, label: UNLABELED, length: 0.012483665695252643, volume: 0.003166654392812431,
+  height: 0.5555555555555555}
+- {id: 3, label: BODY_ARM, length: 0.10418948801422817, volume: 0.24876647764931142,
+  height: 0.6790123456790125}
+- {id: 4, label: LEG_A, length: 0.29311893245314685, volume: 0.2566462920686354, height: 0.2685185185185185}
+- {id: 5, label: HEAD_UPARM, length: 0.09752228457315262, volume: 0.16606524780911702,
+  height: 0.8950617283950616}
+- {id: 6, label: ARM_A, length: 0.15587386687768867, volume: 0.07703070918329774,
+  height: 0.6918328584995251}
+- {id: 7, label: UNLABELED, length: 0.027772971231680467, volume: 0.0011782900066278812,
+  height: 0.5333333333333333}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
 - [1, 2]
-- [1, 4]
 - [2, 3]
 - [2, 4]
-- [2, 5]
+- [3, 4]
 - [3, 5]
+- [3, 6]
+- [5, 6]
+- [6, 7]

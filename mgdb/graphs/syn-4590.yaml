@@ -1,34 +1,35 @@
 id: syn-4590
-topology: ARM*2+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_26:2715
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  name: 01_01:825
+  body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_26.bvh
-  frame: 2715
+  bvh: 01_01.bvh
+  frame: 825
 nodes:
-- {id: 0, label: ARM_A, length: 0.11309982388811725, volume: 0.08660537846894063,
-  height: 0.7356418918918918}
-- {id: 1, label: BODY_LEGS, length: 0.1825173554946472, volume: 0.3483976286622562,
-  height: 0.5902569235902569}
-- {id: 2, label: ARM_B, length: 0.05032547342622193, volume: 0.0902139359051465, height: 0.7950450450450451}
-- {id: 3, label: LEG_B, length: 0.20991958974851194, volume: 0.13231377266088154,
-  height: 0.19650900900900906}
-- {id: 4, label: HEAD_UPARM, length: 0.08004590335891193, volume: 0.1439127072772575,
-  height: 0.9253003003003003}
-- {id: 5, label: ARM_A, length: 0.15806997460091737, volume: 0.07002319786923275,
-  height: 0.8947583947583948}
-- {id: 6, label: LEG_A, length: 0.20602187948267242, volume: 0.1285333791562849, height: 0.19735360360360366}
+- {id: 0, label: ARM_B, length: 0.13562274605734614, volume: 0.08293004839419271,
+  height: 0.6438008130081301}
+- {id: 1, label: LEG_B, length: 0.24082538273729326, volume: 0.21916703328933862,
+  height: 0.2693711630993861}
+- {id: 2, label: HEAD_UPARM, length: 0.10054251486915021, volume: 0.19203695556533218,
+  height: 0.8902439024390244}
+- {id: 3, label: LOWBODY, length: 0.0492607374319884, volume: 0.10082123478515911,
+  height: 0.6272357723577235}
+- {id: 4, label: BODY, length: 0.050014528941777055, volume: 0.06335239771227454,
+  height: 0.7317073170731707}
+- {id: 5, label: ARM_A, length: 0.16074397421822603, volume: 0.10888693356797186,
+  height: 0.7140454163162321}
+- {id: 6, label: LEG_A, length: 0.2629901157442189, volume: 0.23280539668573108, height: 0.26956798979754504}
 edges:
-- [0, 1]
-- [0, 2]
-- [1, 2]
+- [0, 3]
+- [0, 4]
 - [1, 3]
 - [1, 6]
 - [2, 4]
 - [2, 5]
+- [3, 4]
 - [3, 6]
 - [4, 5]

@@ -1,38 +1,35 @@
 id: syn-4593
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG/c1
+topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 13_32:195
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  name: 01_01:1545
+  body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_32.bvh
-  frame: 195
+  bvh: 01_01.bvh
+  frame: 1545
 nodes:
-- {id: 0, label: ARM_B, length: 0.15474213747311566, volume: 0.09480202337345195,
-  height: 0.8143459915611815}
-- {id: 1, label: BODY, length: 0.01781471273149378, volume: 0.014477585906157336,
-  height: 0.7848101265822784}
-- {id: 2, label: HEAD, length: 0.09459437216555355, volume: 0.12497819640676786, height: 0.9045358649789029}
-- {id: 3, label: BODY_LEGS, length: 0.19832949140340025, volume: 0.48665620094191525,
-  height: 0.544544906570223}
-- {id: 4, label: BODY_LEGS, length: 0.28808676994615173, volume: 0.11564625850340136,
-  height: 0.1331751054852321}
-- {id: 5, label: ARM_A, length: 0.159081214826336, volume: 0.11128553985696844, height: 0.8120604781997187}
-- {id: 6, label: LEG_A, length: 0.05830683887767948, volume: 0.047444618873190306,
-  height: 0.2721518987341772}
-- {id: 7, label: UNLABELED, length: 0.029044462576269615, volume: 0.004709576138147567,
-  height: 0.189873417721519}
+- {id: 0, label: ARM_A, length: 0.18780750534861357, volume: 0.11380624358786456,
+  height: 0.7018817204301077}
+- {id: 1, label: LEG_A, length: 0.26089114196351487, volume: 0.23882456397479113,
+  height: 0.2875886524822695}
+- {id: 2, label: LOWBODY, length: 0.06468546188988517, volume: 0.1271434852704089,
+  height: 0.6492424242424242}
+- {id: 3, label: BODY, length: 0.02933332674390241, volume: 0.028433240510039568,
+  height: 0.7391666666666665}
+- {id: 4, label: HEAD_UPARM, length: 0.10052151208580146, volume: 0.18225120914553714,
+  height: 0.8872807017543861}
+- {id: 5, label: ARM_B, length: 0.10473954191512728, volume: 0.08984317748790854,
+  height: 0.6710526315789473}
+- {id: 6, label: LEG_B, length: 0.2520215100531553, volume: 0.2196980800234501, height: 0.2992753623188406}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
-- [1, 3]
-- [1, 5]
+- [1, 6]
+- [2, 3]
+- [2, 5]
+- [2, 6]
 - [3, 4]
 - [3, 5]
-- [3, 6]
-- [4, 6]
-- [4, 7]
-- [6, 7]

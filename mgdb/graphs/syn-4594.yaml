@@ -1,45 +1,34 @@
 id: syn-4594
-topology: ARM+BODY+BODY_LEGS+HEAD_UPARM+LEG*2+LOWARM/c1
+topology: ARM*2+BODY+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: '13_39:15'
-  body: {height_scale: 0.95, thickness_scale: 1.35}
+  name: 01_01:1725
+  body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 13_39.bvh
-  frame: 15
+  bvh: 01_01.bvh
+  frame: 1725
 nodes:
-- {id: 0, label: LEG_A, length: 0.11838067103354352, volume: 0.0656095310009229, height: 0.20393192488262912}
-- {id: 1, label: LEG_B, length: 0.06999529241467892, volume: 0.025421595771457337,
-  height: 0.0277422108408024}
-- {id: 2, label: ARM_A, length: 0.1471271088040121, volume: 0.09035992952428895, height: 0.6647887323943662}
-- {id: 3, label: UNLABELED, length: 0.054374258345707624, volume: 0.005956875576810136,
-  height: 0.11133467471495641}
-- {id: 4, label: HEAD_UPARM, length: 0.1340464697500435, volume: 0.2472522862656263,
-  height: 0.8802816901408451}
-- {id: 5, label: BODY_LEGS, length: 0.1292325543585339, volume: 0.2746035741253461,
-  height: 0.4507042253521127}
-- {id: 6, label: BODY, length: 0.08946592718233552, volume: 0.11754341807198591, height: 0.676056338028169}
-- {id: 7, label: LEG_A, length: 0.10644875811483405, volume: 0.06107894957630673,
-  height: 0.21095461658841938}
-- {id: 8, label: LOWARM_A, length: 0.09442267029984946, volume: 0.08675224431579831,
-  height: 0.602112676056338}
-- {id: 9, label: LEG_B, length: 0.056506289696461334, volume: 0.025421595771457337,
-  height: 0.05046948356807511}
+- {id: 0, label: ARM_A, length: 0.13790307133107535, volume: 0.12615067383459755,
+  height: 0.6862745098039219}
+- {id: 1, label: LEG_A, length: 0.28671123034209306, volume: 0.2698284115177848, height: 0.29662077596996245}
+- {id: 2, label: LOWBODY, length: 0.024129209258476534, volume: 0.042197510862360996,
+  height: 0.6568627450980392}
+- {id: 3, label: LEG_B, length: 0.2933952790984886, volume: 0.25428971205537965, height: 0.2931985294117648}
+- {id: 4, label: BODY, length: 0.016893562795681032, volume: 0.013844907577877605,
+  height: 0.704248366013072}
+- {id: 5, label: HEAD_UPARMS_BODY, length: 0.13285766565263796, volume: 0.22218130937476988,
+  height: 0.8602941176470587}
+- {id: 6, label: ARM_B, length: 0.10810998152154738, volume: 0.07150747477722955,
+  height: 0.6715686274509804}
 edges:
-- [0, 1]
-- [0, 3]
-- [0, 5]
-- [0, 7]
+- [0, 2]
+- [0, 4]
+- [1, 2]
 - [1, 3]
+- [2, 3]
 - [2, 4]
-- [2, 6]
-- [3, 7]
-- [3, 9]
+- [4, 5]
 - [4, 6]
 - [5, 6]
-- [5, 7]
-- [5, 8]
-- [6, 8]
-- [7, 9]

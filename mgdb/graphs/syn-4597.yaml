@@ -1,32 +1,30 @@
 id: syn-4597
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:285
+  name: 01_01:2265
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_01.bvh
-  frame: 285
+  frame: 2265
 nodes:
-- {id: 0, label: ARM_B, length: 0.09555207176501053, volume: 0.0941754072751618, height: 0.6138211382113823}
-- {id: 1, label: BODY_LEGS, length: 0.08441856269346795, volume: 0.169679387041583,
-  height: 0.506678281068525}
-- {id: 2, label: LEG_B, length: 0.2335327903575721, volume: 0.14914825559770883, height: 0.20863546473302574}
-- {id: 3, label: BODY, length: 0.0979121211373992, volume: 0.15517369634754147, height: 0.6831978319783197}
-- {id: 4, label: LEG_A, length: 0.24054455245652423, volume: 0.1469166108755486, height: 0.1926829268292683}
-- {id: 5, label: HEAD_UPARM, length: 0.11277506461609997, volume: 0.19720300528155918,
-  height: 0.8900299529311084}
-- {id: 6, label: ARM_A, length: 0.13526483697392616, volume: 0.08770363758089712,
-  height: 0.6908633372048005}
+- {id: 0, label: LEG_B, length: 0.2768769326112973, volume: 0.23756007393715342, height: 0.26680384087791503}
+- {id: 1, label: BODY_ARM, length: 0.10295558983491769, volume: 0.23497227356746767,
+  height: 0.6661825223916729}
+- {id: 2, label: LEG_A, length: 0.2968998265313941, volume: 0.2525693160813309, height: 0.26135886453346774}
+- {id: 3, label: HEAD_UPARM, length: 0.11199696126847944, volume: 0.1855083179297597,
+  height: 0.8827160493827162}
+- {id: 4, label: ARM_A, length: 0.16450079499212159, volume: 0.08739371534195933,
+  height: 0.6745679012345679}
+- {id: 5, label: UNLABELED, length: 0.04676989476178987, volume: 0.0019963031423290206,
+  height: 0.5149911816578484}
 edges:
 - [0, 1]
-- [0, 3]
+- [0, 2]
 - [1, 2]
 - [1, 3]
 - [1, 4]
-- [2, 4]
-- [3, 5]
-- [3, 6]
-- [5, 6]
+- [3, 4]
+- [4, 5]

@@ -1,28 +1,31 @@
 id: syn-4603
-topology: BODY_LEGS+HEAD_BODY_UPARMS+LEG*2+LOWARM/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1365
+  name: 01_03:825
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_01.bvh
-  frame: 1365
+  bvh: 01_03.bvh
+  frame: 825
 nodes:
-- {id: 0, label: LOWARM_A, length: 0.1208433808339752, volume: 0.10469128551501358,
-  height: 0.6551470588235294}
-- {id: 1, label: LEG_A, length: 0.27063341295546867, volume: 0.14110564569414874,
-  height: 0.19676470588235295}
-- {id: 2, label: HEAD_BODY_UPARMS, length: 0.16419278349335278, volume: 0.29990455913662734,
-  height: 0.8570135746606334}
-- {id: 3, label: BODY_LEGS, length: 0.1820415129952854, volume: 0.3261875045885031,
-  height: 0.5729847494553377}
-- {id: 4, label: LEG_B, length: 0.262288909721918, volume: 0.12811100506570738, height: 0.20241327300150827}
+- {id: 0, label: LEG_B, length: 0.22271480283390935, volume: 0.21364795918367344,
+  height: 0.32327408019842907}
+- {id: 1, label: LEG_A, length: 0.22569262666256987, volume: 0.19288548752834467,
+  height: 0.3147699757869249}
+- {id: 2, label: BODY, length: 0.09136785550463301, volume: 0.231859410430839, height: 0.7627118644067797}
+- {id: 3, label: ARM_B, length: 0.15591092435244933, volume: 0.0899234693877551, height: 0.6973365617433414}
+- {id: 4, label: ARM_A, length: 0.19829830521347858, volume: 0.11160714285714285,
+  height: 0.7098099640472523}
+- {id: 5, label: HEAD, length: 0.1060154854329597, volume: 0.16007653061224492, height: 0.9295272078501334}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
-- [1, 3]
-- [1, 4]
+- [1, 2]
 - [2, 3]
+- [2, 4]
+- [2, 5]
 - [3, 4]
+- [3, 5]
+- [4, 5]

@@ -1,33 +1,36 @@
 id: syn-4605
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_01:1725
+  name: 01_03:1185
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_01.bvh
-  frame: 1725
+  bvh: 01_03.bvh
+  frame: 1185
 nodes:
-- {id: 0, label: ARM_A, length: 0.13999574234567436, volume: 0.11058841099163681,
-  height: 0.7278911564625851}
-- {id: 1, label: LEG_A, length: 0.24562733535400583, volume: 0.1682347670250896, height: 0.2436293436293436}
-- {id: 2, label: BODY_LEGS, length: 0.11660465408792273, volume: 0.29077060931899645,
-  height: 0.6285714285714287}
-- {id: 3, label: BODY, length: 0.019963033253306475, volume: 0.01172341696535245,
-  height: 0.773015873015873}
-- {id: 4, label: LEG_B, length: 0.2541661275424799, volume: 0.16666666666666669, height: 0.225}
-- {id: 5, label: HEAD_UPARM, length: 0.10523531265115654, volume: 0.17704599761051373,
-  height: 0.8993650793650796}
-- {id: 6, label: ARM_B, length: 0.1184077947654541, volume: 0.07497013142174433, height: 0.7137566137566138}
+- {id: 0, label: LEG_B, length: 0.2493813059863637, volume: 0.26187683284457475, height: 0.36840958605664487}
+- {id: 1, label: LEG_A, length: 0.2283870527092699, volume: 0.23365102639296187, height: 0.42532299741602064}
+- {id: 2, label: BODY, length: 0.05769630878738301, volume: 0.13233137829912023, height: 0.8219135802469135}
+- {id: 3, label: ARM_A, length: 0.1720015269482683, volume: 0.11708211143695015, height: 0.8206989247311829}
+- {id: 4, label: ARM_B, length: 0.16144974658863592, volume: 0.10307917888563049,
+  height: 0.805059523809524}
+- {id: 5, label: HEAD, length: 0.09555518955861532, volume: 0.14963343108504398, height: 0.9763888888888889}
+- {id: 6, label: UNLABELED, length: 0.02037295152888745, volume: 0.001466275659824047,
+  height: 0.71}
+- {id: 7, label: UNLABELED, length: 0.015155917892576405, volume: 0.0008797653958944282,
+  height: 0.7374999999999999}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
-- [1, 4]
 - [2, 3]
 - [2, 4]
+- [2, 5]
+- [3, 4]
 - [3, 5]
-- [3, 6]
-- [5, 6]
+- [4, 5]
+- [4, 6]
+- [4, 7]
+- [6, 7]

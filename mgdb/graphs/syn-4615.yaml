@@ -1,40 +1,34 @@
 id: syn-4615
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c2
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:825
+  name: 01_03:3165
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 825
+  frame: 3165
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.20642395883846437, volume: 0.1672436939164841,
-  height: 0.131578947368421}
-- {id: 1, label: BODY_LEGS, length: 0.2147875467685641, volume: 0.45820674062036315,
-  height: 0.579870729455217}
-- {id: 2, label: LOWBODY, length: 0.027754127599792764, volume: 0.02607221083869144,
-  height: 0.8736842105263156}
-- {id: 3, label: ARM_A, length: 0.21695922268138274, volume: 0.12817070585741538,
-  height: 0.6997493734335838}
-- {id: 4, label: ARM_B, length: 0.17938564651851197, volume: 0.08711933865611529,
-  height: 0.7215956558061822}
-- {id: 5, label: LOWBODY, length: 0.036596996665420725, volume: 0.030735533102522427,
-  height: 0.9122807017543859}
-- {id: 6, label: BODY, length: 0.037044691848831454, volume: 0.0144845615770508, height: 0.8596491228070176}
-- {id: 7, label: HEAD, length: 0.05562582034690892, volume: 0.08768458983960996, height: 0.9537480063795853}
-- {id: 8, label: UNLABELED, length: 0.025421988732123108, volume: 0.00028262559174733267,
-  height: 0.47514619883040926}
+- {id: 0, label: LEG_B, length: 0.1839549074921659, volume: 0.23553719008264462, height: 0.48524046434494206}
+- {id: 1, label: LEG_A, length: 0.26372282714490697, volume: 0.25552216378662657,
+  height: 0.34399431414356785}
+- {id: 2, label: LOWBODY, length: 0.05876416131608549, volume: 0.12854996243425995,
+  height: 0.7750138197899392}
+- {id: 3, label: BODY, length: 0.028644794283916336, volume: 0.04357625845229151,
+  height: 0.8656716417910446}
+- {id: 4, label: ARM_A, length: 0.18982110055963472, volume: 0.12592036063110443,
+  height: 0.7691542288557215}
+- {id: 5, label: ARM_B, length: 0.19413968263366785, volume: 0.08234410217881293,
+  height: 0.844414292175486}
+- {id: 6, label: HEAD, length: 0.08095252656962278, volume: 0.12854996243425995, height: 0.9572139303482584}
 edges:
 - [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 3]
 - [2, 3]
 - [2, 4]
-- [2, 5]
-- [4, 5]
-- [4, 8]
+- [3, 4]
+- [3, 5]
+- [3, 6]
 - [5, 6]
-- [5, 7]
-- [6, 7]

@@ -1,27 +1,30 @@
 id: syn-4619
-topology: ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1545
+  name: 01_03:3885
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1545
+  frame: 3885
 nodes:
-- {id: 0, label: LEG_B, length: 0.2852057873012839, volume: 0.1694661067786443, height: 0.21093044263775962}
-- {id: 1, label: HEAD_UPARM, length: 0.11083482591476775, volume: 0.19923515296940614,
-  height: 0.8963414634146342}
-- {id: 2, label: BODY_LEGS, length: 0.17147179423878575, volume: 0.34125674865026995,
-  height: 0.6338452273411623}
-- {id: 3, label: LEG_A, length: 0.27619582416533045, volume: 0.16451709658068386,
-  height: 0.22139599444774935}
-- {id: 4, label: ARM_A, length: 0.1562917683798323, volume: 0.1255248950209958, height: 0.7030752916224814}
+- {id: 0, label: LEG_B, length: 0.1940784823285709, volume: 0.1981196451588445, height: 0.23863636363636362}
+- {id: 1, label: BODY, length: 0.11640580136861765, volume: 0.2628705739631511, height: 0.5627840909090909}
+- {id: 2, label: LEG_A, length: 0.22808701331416262, volume: 0.21730229736901965,
+  height: 0.22196969696969687}
+- {id: 3, label: ARM_B, length: 0.19862873666913528, volume: 0.09796042156342408,
+  height: 0.8132476076555024}
+- {id: 4, label: HEAD, length: 0.08581554723272901, volume: 0.12533171582379254, height: 0.7666903409090908}
+- {id: 5, label: ARM_A, length: 0.1769844190867845, volume: 0.09841534612176814, height: 0.7909425133689838}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
 - [1, 2]
+- [1, 3]
 - [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 5]
+- [3, 4]
+- [3, 5]
+- [4, 5]

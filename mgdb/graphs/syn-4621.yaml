@@ -1,33 +1,41 @@
 id: syn-4621
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY_ARM+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:1905
+  name: 01_03:4245
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
   bvh: 01_03.bvh
-  frame: 1905
+  frame: 4245
 nodes:
-- {id: 0, label: BODY, length: 0.04760291872692692, volume: 0.07050528789659224, height: 0.6465355805243446}
-- {id: 1, label: HEAD, length: 0.049823822636473454, volume: 0.1015716803760282, height: 0.7407407407407407}
-- {id: 2, label: ARM_A, length: 0.17655110750675507, volume: 0.06786133960047003,
-  height: 0.8428257781221746}
-- {id: 3, label: ARM_B, length: 0.21267850903944657, volume: 0.10671269095182138,
-  height: 0.797752808988764}
-- {id: 4, label: BODY_LEGS, length: 0.19223686772839607, volume: 0.475470035252644,
-  height: 0.4347974123255022}
-- {id: 5, label: LEG_A, length: 0.157964684317396, volume: 0.09099588719153937, height: 0.1134831460674157}
-- {id: 6, label: LEG_B, length: 0.16314209004460595, volume: 0.08688307873090481,
-  height: 0.1157303370786516}
+- {id: 0, label: UNLABELED, length: 0.027494716492839567, volume: 0.0012563742517182766,
+  height: 0.585}
+- {id: 1, label: UNLABELED, length: 0.020986698297699877, volume: 0.0011085655162220087,
+  height: 0.58125}
+- {id: 2, label: ARM_A, length: 0.14543198086330328, volume: 0.0764910206193186, height: 0.711231884057971}
+- {id: 3, label: LEG_A, length: 0.2853054917735154, volume: 0.23560712438105094, height: 0.25833333333333336}
+- {id: 4, label: BODY_ARM, length: 0.1114089785053342, volume: 0.258813095853965,
+  height: 0.6629385964912281}
+- {id: 5, label: LEG_B, length: 0.044898684019961325, volume: 0.014706969181878651,
+  height: 0.375}
+- {id: 6, label: LEG_A, length: 0.06453920489975311, volume: 0.12297686793289485,
+  height: 0.48125000000000007}
+- {id: 7, label: LEG_B, length: 0.19417759167862217, volume: 0.09903185278249946,
+  height: 0.19583333333333333}
+- {id: 8, label: HEAD_UPARM, length: 0.10575665346897109, volume: 0.19000812948045231,
+  height: 0.8935185185185187}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
+- [2, 4]
+- [2, 8]
 - [3, 4]
-- [4, 5]
+- [3, 6]
 - [4, 6]
+- [4, 8]
 - [5, 6]
+- [5, 7]
+- [6, 7]

@@ -1,24 +1,24 @@
 id: syn-4626
-topology: ARM*2+BODY+BODY_LEGS+HEAD/c0
+topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_03:2805
+  name: 01_08:645
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_03.bvh
-  frame: 2805
+  bvh: 01_08.bvh
+  frame: 645
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.41890963712800633, volume: 0.6387615487693066,
-  height: 0.44020424617038406}
-- {id: 1, label: LOWBODY, length: 0.041343515100809455, volume: 0.030890753931871073,
-  height: 0.8743169398907102}
-- {id: 2, label: ARM_A, length: 0.2005300499225883, volume: 0.11249030256012411, height: 0.7330210772833724}
-- {id: 3, label: ARM_B, length: 0.178086550891749, volume: 0.07518160660131179, height: 0.7122040072859744}
-- {id: 4, label: BODY, length: 0.06868444127361172, volume: 0.025601241272304107,
-  height: 0.8208864602307225}
-- {id: 5, label: HEAD, length: 0.09244580568323507, volume: 0.11707454686508215, height: 0.9421675774134791}
+- {id: 0, label: LEG_A, length: 0.2524508839422197, volume: 0.2206152264885104, height: 0.33582089552238803}
+- {id: 1, label: BODY_LEGS, length: 0.08222277194299675, volume: 0.22105572278099997,
+  height: 0.7534443168771526}
+- {id: 2, label: LEG_B, length: 0.17696433222208136, volume: 0.20703325747008297,
+  height: 0.44029850746268645}
+- {id: 3, label: ARM_B, length: 0.17596781166262243, volume: 0.10586594229498568,
+  height: 0.7344527363184079}
+- {id: 4, label: ARM_A, length: 0.2041976375129779, volume: 0.10513178180750314, height: 0.7432157394843959}
+- {id: 5, label: HEAD, length: 0.10819656271710178, volume: 0.14029806915791793, height: 0.9114842454394693}
 edges:
 - [0, 1]
 - [0, 2]

@@ -1,47 +1,52 @@
 id: syn-4641
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c2
+topology: ARM+BODY+BODY_ARM+BODY_LEGS+HEAD_UPARM+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1005
+  name: 05_02:465
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 1005
+  bvh: 05_02.bvh
+  frame: 465
 nodes:
-- {id: 0, label: LEG_B, length: 0.06001606946189766, volume: 0.03876478318002628,
-  height: 0.2304404996712689}
-- {id: 1, label: LEG_A, length: 0.03006618118472082, volume: 0.02124397722295225,
-  height: 0.34615384615384615}
-- {id: 2, label: LEG_B, length: 0.065124570338892, volume: 0.016133742152138995, height: 0.32248520710059164}
-- {id: 3, label: LEG_A, length: 0.040415688200257, volume: 0.049277266754270695, height: 0.43589743589743585}
-- {id: 4, label: LEG_B, length: 0.06435433832339939, volume: 0.03255949773689589,
-  height: 0.05698005698005699}
-- {id: 5, label: BODY_LEGS, length: 0.11783687592811605, volume: 0.3253759672944955,
-  height: 0.6285767372723894}
-- {id: 6, label: LEG_A, length: 0.1590856086956967, volume: 0.16250547525186157, height: 0.3344729344729344}
-- {id: 7, label: ARM_B, length: 0.18848338060702186, volume: 0.1287049204263396, height: 0.8280830280830281}
-- {id: 8, label: BODY, length: 0.019589033850751024, volume: 0.022266024237114903,
-  height: 0.8002136752136751}
-- {id: 9, label: HEAD, length: 0.07785745243891884, volume: 0.11417725215359906, height: 0.9102564102564101}
-- {id: 10, label: ARM_A, length: 0.17717080097032878, volume: 0.08899109359030515,
-  height: 0.712121212121212}
+- {id: 0, label: ARM_A, length: 0.08409571998618774, volume: 0.07413817972017886,
+  height: 0.7256097560975612}
+- {id: 1, label: BODY_LEGS, length: 0.09456567291836063, volume: 0.1828934083369393,
+  height: 0.6400180668473352}
+- {id: 2, label: BODY, length: 0.02013299764511501, volume: 0.018029712966969567,
+  height: 0.7621951219512195}
+- {id: 3, label: LEG_B, length: 0.134584845636142, volume: 0.14084811769796626, height: 0.35365853658536595}
+- {id: 4, label: HEAD_UPARM, length: 0.09001025409893997, volume: 0.1526756094042983,
+  height: 0.8902439024390244}
+- {id: 5, label: LEG_A, length: 0.09689924665692057, volume: 0.04096350786095486,
+  height: 0.1024818142918271}
+- {id: 6, label: BODY_ARM, length: 0.1833050734335197, volume: 0.20020193278523005,
+  height: 0.6844687412391365}
+- {id: 7, label: LEG_A, length: 0.04113755201796918, volume: 0.01247656137314294,
+  height: 0.24932249322493227}
+- {id: 8, label: LEG_B, length: 0.016378018557206504, volume: 0.015649790855329585,
+  height: 0.5121951219512196}
+- {id: 9, label: LEG_B, length: 0.08922380042150242, volume: 0.10630318765325257,
+  height: 0.38437217705510385}
+- {id: 10, label: LEG_A, length: 0.14966681862813608, volume: 0.05581999134573778,
+  height: 0.14487804878048782}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 4]
-- [0, 6]
 - [1, 2]
-- [1, 3]
-- [2, 3]
+- [1, 6]
+- [1, 8]
+- [2, 4]
+- [2, 6]
 - [3, 5]
-- [3, 6]
+- [3, 7]
+- [3, 8]
+- [3, 9]
 - [4, 6]
-- [5, 6]
 - [5, 7]
-- [5, 8]
-- [7, 8]
+- [6, 8]
+- [7, 9]
+- [7, 10]
 - [8, 9]
-- [8, 10]
 - [9, 10]

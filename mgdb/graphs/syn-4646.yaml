@@ -1,41 +1,33 @@
 id: syn-4646
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:1905
+  name: 05_03:285
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 1905
+  bvh: 05_03.bvh
+  frame: 285
 nodes:
-- {id: 0, label: UNLABELED, length: 0.02996484321887643, volume: 0.0026015320132967193,
-  height: 0.9610389610389611}
-- {id: 1, label: ARM_B, length: 0.17130471985147044, volume: 0.11128775834658187,
-  height: 0.7889237199582027}
-- {id: 2, label: UNLABELED, length: 0.02157868741279904, volume: 0.001011706894059835,
-  height: 0.9480519480519481}
-- {id: 3, label: LEG_B, length: 0.18658276702218624, volume: 0.17907212024859084,
-  height: 0.2531811622720713}
-- {id: 4, label: BODY_LEGS, length: 0.10780543872161878, volume: 0.2775690128631305,
-  height: 0.551948051948052}
-- {id: 5, label: HEAD, length: 0.0787368206569836, volume: 0.12675242087006794, height: 0.7783549783549782}
-- {id: 6, label: BODY, length: 0.016946122592367215, volume: 0.020306402659343834,
-  height: 0.6998556998556996}
-- {id: 7, label: ARM_A, length: 0.16894359876257706, volume: 0.09582309582309581,
-  height: 0.8231079265562022}
-- {id: 8, label: LEG_A, length: 0.2181370017611213, volume: 0.18557595028183263, height: 0.22821622821622822}
+- {id: 0, label: ARM_A, length: 0.16473168781832248, volume: 0.09887173396674583,
+  height: 0.8190981432360742}
+- {id: 1, label: LEG_A, length: 0.2680757615597751, volume: 0.2699673396674584, height: 0.3097435897435896}
+- {id: 2, label: BODY, length: 0.014979617486566385, volume: 0.010243467933491684,
+  height: 0.8}
+- {id: 3, label: HEAD, length: 0.08119981570856638, volume: 0.12062054631828976, height: 0.9169230769230768}
+- {id: 4, label: LOWBODY, length: 0.04924839404250994, volume: 0.11319774346793347,
+  height: 0.7153846153846154}
+- {id: 5, label: LEG_B, length: 0.2378386151145744, volume: 0.27783551068883605, height: 0.36804733727810646}
+- {id: 6, label: ARM_B, length: 0.18392610826968517, volume: 0.10926365795724463,
+  height: 0.7748717948717949}
 edges:
-- [0, 1]
 - [0, 2]
-- [1, 2]
+- [0, 3]
 - [1, 4]
-- [1, 6]
-- [3, 4]
-- [3, 8]
+- [1, 5]
+- [2, 3]
+- [2, 4]
+- [2, 6]
+- [4, 5]
 - [4, 6]
-- [4, 8]
-- [5, 6]
-- [5, 7]
-- [6, 7]

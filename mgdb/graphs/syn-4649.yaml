@@ -1,35 +1,32 @@
 id: syn-4649
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 01_08:2445
+  name: 05_04:465
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 01_08.bvh
-  frame: 2445
+  bvh: 05_04.bvh
+  frame: 465
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.15906103290227833, volume: 0.32674435757486353,
-  height: 0.6022608954335862}
-- {id: 1, label: LEG_B, length: 0.22616194549984092, volume: 0.14050744947632393,
-  height: 0.20646689321388118}
-- {id: 2, label: ARM_B, length: 0.16341311530846925, volume: 0.11631509072134533,
-  height: 0.6862650602409638}
-- {id: 3, label: LEG_A, length: 0.21714600618431606, volume: 0.1584304469685794, height: 0.23471664435519857}
-- {id: 4, label: BODY, length: 0.030151555732769317, volume: 0.03326449328809559,
-  height: 0.793574297188755}
-- {id: 5, label: HEAD_UPARM, length: 0.08383588123510664, volume: 0.1496533412007671,
-  height: 0.9096385542168676}
-- {id: 6, label: ARM_A, length: 0.12023046313721936, volume: 0.07508482077002508,
-  height: 0.6956715751896475}
+- {id: 0, label: ARM_B, length: 0.19615217405618773, volume: 0.09876158579328607,
+  height: 0.7250644457664088}
+- {id: 1, label: LOWBODY, length: 0.08326765118202582, volume: 0.18973440299088712,
+  height: 0.5980392156862746}
+- {id: 2, label: LEG_B, length: 0.22973739583559458, volume: 0.24659241373938778,
+  height: 0.23508043591074226}
+- {id: 3, label: BODY, length: 0.01924509411177027, volume: 0.02149700132409066, height: 0.7154471544715446}
+- {id: 4, label: LEG_A, length: 0.2117235872470562, volume: 0.2374795544824363, height: 0.2810826888756693}
+- {id: 5, label: HEAD, length: 0.0781625934014236, volume: 0.12415297141521925, height: 0.823170731707317}
+- {id: 6, label: ARM_A, length: 0.1817115041659419, volume: 0.08178207025469272, height: 0.8765705838876571}
 edges:
 - [0, 1]
 - [0, 3]
-- [0, 4]
-- [0, 6]
+- [1, 2]
 - [1, 3]
+- [1, 4]
 - [2, 4]
-- [2, 5]
-- [4, 5]
-- [4, 6]
+- [3, 5]
+- [3, 6]
+- [5, 6]

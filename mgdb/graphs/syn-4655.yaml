@@ -1,35 +1,31 @@
 id: syn-4655
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:645
+  name: 05_05:465
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_02.bvh
-  frame: 645
+  bvh: 05_05.bvh
+  frame: 465
 nodes:
-- {id: 0, label: LEG_B, length: 0.04377907744758089, volume: 0.021518054532056005,
-  height: 0.048154093097913325}
-- {id: 1, label: LEG_A, length: 0.041328330594669234, volume: 0.019528371407516582,
-  height: 0.033707865168539325}
-- {id: 2, label: BODY_LEGS, length: 0.3754841511230319, volume: 0.6344141488577746,
-  height: 0.4158492360739552}
-- {id: 3, label: ARM_B, length: 0.21793627586036793, volume: 0.10994841562269712,
-  height: 0.6954942685279762}
-- {id: 4, label: HEAD, length: 0.08380497787798481, volume: 0.10891672807663964, height: 0.8932584269662921}
-- {id: 5, label: BODY, length: 0.027426470581461172, volume: 0.031171702284450997,
-  height: 0.7970037453183519}
-- {id: 6, label: ARM_A, length: 0.21024071651490414, volume: 0.07450257921886515,
-  height: 0.9209971910112358}
+- {id: 0, label: ARM_A, length: 0.1921466170648712, volume: 0.10250984970086094, height: 0.7526395173453997}
+- {id: 1, label: HEAD, length: 0.08633197019967233, volume: 0.11608054866481833, height: 0.8974358974358974}
+- {id: 2, label: UNLABELED, length: 0.014393370416040087, volume: 0.005399095286735736,
+  height: 0.782051282051282}
+- {id: 3, label: BODY_LEGS, length: 0.10234427312015439, volume: 0.27593754560046696,
+  height: 0.6346153846153846}
+- {id: 4, label: ARM_B, length: 0.17389352584365173, volume: 0.0949219320005837, height: 0.7811671087533157}
+- {id: 5, label: LEG_A, length: 0.2265000132780849, volume: 0.2115132058952284, height: 0.23255813953488366}
+- {id: 6, label: LEG_B, length: 0.20439023007752538, volume: 0.193637822851306, height: 0.25224358974358974}
 edges:
 - [0, 1]
 - [0, 2]
 - [1, 2]
 - [2, 3]
-- [2, 5]
+- [2, 4]
+- [3, 4]
 - [3, 5]
-- [4, 5]
-- [4, 6]
+- [3, 6]
 - [5, 6]

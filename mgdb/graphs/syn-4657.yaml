@@ -1,41 +1,40 @@
 id: syn-4657
-topology: ARM*2+BODY+BODY_LEGS+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_02:1005
+  name: 05_05:825
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_02.bvh
-  frame: 1005
+  bvh: 05_05.bvh
+  frame: 825
 nodes:
-- {id: 0, label: ARM_B, length: 0.13811547013068887, volume: 0.11266356176535816,
-  height: 0.6532887402452622}
-- {id: 1, label: UNLABELED, length: 0.02137065304942509, volume: 0.0011088933244621866,
-  height: 0.5021367521367522}
-- {id: 2, label: UNLABELED, length: 0.021791287979067483, volume: 0.001478524432616249,
-  height: 0.4829059829059829}
-- {id: 3, label: HEAD_UPARM, length: 0.09246429626775868, volume: 0.18843793893694094,
-  height: 0.8969331322272499}
-- {id: 4, label: BODY, length: 0.030330560549094717, volume: 0.02934870998743254,
-  height: 0.7564102564102565}
-- {id: 5, label: BODY_LEGS, length: 0.11138841201877794, volume: 0.2619206032379685,
-  height: 0.6089743589743589}
-- {id: 6, label: LEG_B, length: 0.22411044898358798, volume: 0.17380054705404005,
-  height: 0.23760683760683765}
-- {id: 7, label: ARM_A, length: 0.1336516824809387, volume: 0.06756856657056258, height: 0.5895577852099593}
-- {id: 8, label: LEG_A, length: 0.2267771885406604, volume: 0.16367265469061876, height: 0.2710301394511921}
+- {id: 0, label: ARM_A, length: 0.1446856136545596, volume: 0.0975467289719626, height: 0.5765283355644801}
+- {id: 1, label: BODY, length: 0.030467776787764758, volume: 0.025481892523364486,
+  height: 0.680722891566265}
+- {id: 2, label: LOWBODY, length: 0.04473216989947401, volume: 0.060820677570093455,
+  height: 0.6024096385542168}
+- {id: 3, label: HEAD_BODY_UPARMS, length: 0.13073538755245734, volume: 0.2665741822429906,
+  height: 0.8554216867469879}
+- {id: 4, label: LEG_A, length: 0.2554423283753897, volume: 0.24058119158878502, height: 0.28263052208835343}
+- {id: 5, label: LEG_B, length: 0.24088101792458652, volume: 0.22692757009345793,
+  height: 0.2809536016406049}
+- {id: 6, label: ARM_B, length: 0.0947759646615289, volume: 0.07885514018691589, height: 0.6144578313253013}
+- {id: 7, label: UNLABELED, length: 0.027811964356474362, volume: 0.0018983644859813084,
+  height: 0.48795180722891573}
+- {id: 8, label: UNLABELED, length: 0.030467776787764717, volume: 0.001314252336448598,
+  height: 0.48795180722891573}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 3]
-- [0, 4]
 - [1, 2]
-- [3, 4]
+- [1, 3]
+- [1, 6]
+- [2, 4]
+- [2, 5]
+- [3, 6]
 - [4, 5]
-- [4, 7]
-- [5, 6]
-- [5, 7]
-- [5, 8]
+- [6, 7]
 - [6, 8]
+- [7, 8]

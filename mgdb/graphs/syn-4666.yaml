@@ -1,42 +1,40 @@
 id: syn-4666
-topology: ARM*2+BODY_LEGS+HEAD_BODY_UPARMS+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_04:1185
+  name: 05_08:645
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_04.bvh
-  frame: 1185
+  bvh: 05_08.bvh
+  frame: 645
 nodes:
-- {id: 0, label: ARM_A, length: 0.18120528500516095, volume: 0.1094602590230754, height: 0.5944919278252612}
-- {id: 1, label: BODY_LEGS, length: 0.2869963776767629, volume: 0.46584708434685423,
-  height: 0.43209876543209874}
-- {id: 2, label: UNLABELED, length: 0.020842100862804285, volume: 0.005982512655315232,
-  height: 0.7098765432098766}
-- {id: 3, label: HEAD_BODY_UPARMS, length: 0.16036318414235665, volume: 0.2430477943593452,
-  height: 0.8641975308641977}
-- {id: 4, label: LEG_A, length: 0.030895536439125695, volume: 0.017355860890145288,
-  height: 0.1419753086419753}
-- {id: 5, label: ARM_B, length: 0.14318380631921132, volume: 0.08763394911577148,
-  height: 0.6206509539842873}
-- {id: 6, label: LEG_A, length: 0.05573231817923111, volume: 0.02537637236210637,
-  height: 0.1286008230452675}
-- {id: 7, label: LEG_B, length: 0.08037380839175688, volume: 0.02465321149168365,
-  height: 0.02503429355281209}
-- {id: 8, label: LEG_B, length: 0.040407582983590165, volume: 0.02064295575570311,
-  height: 0.05212620027434844}
+- {id: 0, label: ARM_B, length: 0.14663037331675985, volume: 0.10081606124070198,
+  height: 0.6469987750102083}
+- {id: 1, label: BODY, length: 0.09777028664384997, volume: 0.09373871596735756, height: 0.6610407876230662}
+- {id: 2, label: HEAD, length: 0.09100022623939079, volume: 0.1284754820538745, height: 0.885076615589607}
+- {id: 3, label: LOWBODY, length: 0.0722847929735444, volume: 0.14587997400158884,
+  height: 0.6464135021097046}
+- {id: 4, label: ARM_A, length: 0.14497776466948595, volume: 0.09568859680797286,
+  height: 0.6824530772588391}
+- {id: 5, label: LEG_B, length: 0.22369523702086946, volume: 0.22156423774102696,
+  height: 0.2578777269054674}
+- {id: 6, label: LEG_A, length: 0.22364131913609958, volume: 0.21383693218747746,
+  height: 0.27158931082981724}
 edges:
 - [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 4]
 - [1, 2]
+- [1, 3]
 - [1, 4]
+- [1, 5]
 - [1, 6]
 - [2, 3]
-- [2, 5]
+- [2, 4]
+- [3, 4]
 - [3, 5]
-- [4, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]
+- [3, 6]
+- [5, 6]

@@ -1,41 +1,34 @@
 id: syn-4667
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY+HEAD_BODY_UPARMS+LEG*2+LOWARM/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:105
+  name: 06_02:105
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
+  bvh: 06_02.bvh
   frame: 105
 nodes:
-- {id: 0, label: LEG_A, length: 0.1291096449924271, volume: 0.07994719084641337, height: 0.10989583333333333}
-- {id: 1, label: ARM_B, length: 0.19474804458644812, volume: 0.08808860202435088,
-  height: 0.7393055555555557}
-- {id: 2, label: BODY_LEGS, length: 0.22635313826355044, volume: 0.5284582660994572,
-  height: 0.5125000000000001}
-- {id: 3, label: LEG_B, length: 0.13363339511050742, volume: 0.06557136570338858,
-  height: 0.12897727272727272}
-- {id: 4, label: HEAD, length: 0.07075213808453963, volume: 0.11082587648525742, height: 0.9181547619047619}
-- {id: 5, label: BODY, length: 0.025271051392727506, volume: 0.017749743288836727,
-  height: 0.8008333333333333}
-- {id: 6, label: ARM_A, length: 0.16584656745341197, volume: 0.10569165321989143,
-  height: 0.7331666666666667}
-- {id: 7, label: UNLABELED, length: 0.021600599372609528, volume: 0.0011001906997212848,
-  height: 0.5697916666666668}
-- {id: 8, label: UNLABELED, length: 0.03268542074377825, volume: 0.002567111632682998,
-  height: 0.5569444444444446}
+- {id: 0, label: ARM_A, length: 0.16136541568239085, volume: 0.08774495466510676,
+  height: 0.7281012658227847}
+- {id: 1, label: BODY, length: 0.08003885122782793, volume: 0.15070195963732086, height: 0.6579465541490858}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.12542625962145335, volume: 0.24583211465340746,
+  height: 0.8734177215189873}
+- {id: 3, label: LEG_B, length: 0.23718700590952402, volume: 0.19077215560105298,
+  height: 0.25949367088607594}
+- {id: 4, label: LOWBODY, length: 0.019502999438037127, volume: 0.027127815150628842,
+  height: 0.540084388185654}
+- {id: 5, label: LEG_A, length: 0.2639767320567544, volume: 0.19062591400994444, height: 0.23720418271876711}
+- {id: 6, label: LOWARM_A, length: 0.11250273606401237, volume: 0.10719508628253877,
+  height: 0.5897796530707922}
 edges:
+- [0, 1]
 - [0, 2]
-- [0, 3]
+- [1, 2]
 - [1, 4]
-- [1, 5]
-- [2, 3]
-- [2, 5]
-- [2, 6]
+- [1, 6]
+- [3, 4]
+- [3, 5]
 - [4, 5]
-- [5, 6]
-- [6, 7]
-- [6, 8]
-- [7, 8]
+- [4, 6]

@@ -3,39 +3,52 @@ topology: ARM*2+BODY+HEAD+LEG*2+LOWARM/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:285
+  name: 06_02:285
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
+  bvh: 06_02.bvh
   frame: 285
 nodes:
-- {id: 0, label: UNLABELED, length: 0.03566922193195143, volume: 0.00326241134751773,
-  height: 0.7480409885473176}
-- {id: 1, label: ARM_B, length: 0.1225153616691402, volume: 0.07609929078014184, height: 0.8306482546988875}
-- {id: 2, label: LOWARM_A, length: 0.07368941640779268, volume: 0.03056737588652482,
-  height: 0.8244076598506979}
-- {id: 3, label: HEAD, length: 0.07087978721639225, volume: 0.1052482269503546, height: 0.9177215189873419}
-- {id: 4, label: BODY, length: 0.021809846214129888, volume: 0.025390070921985815,
-  height: 0.8048523206751054}
-- {id: 5, label: LOWBODY, length: 0.08348289710668, volume: 0.19808510638297872, height: 0.6711342764954082}
-- {id: 6, label: ARM_A, length: 0.14997578100745318, volume: 0.10950354609929078,
-  height: 0.7388487040385776}
-- {id: 7, label: LEG_B, length: 0.20742331188521934, volume: 0.22836879432624113,
-  height: 0.4963833634719709}
-- {id: 8, label: LEG_A, length: 0.2345543765612411, volume: 0.22347517730496452, height: 0.2732067510548523}
+- {id: 0, label: ARM_B, length: 0.12727108974669607, volume: 0.08638546982888021,
+  height: 0.7089473684210525}
+- {id: 1, label: LEG_B, length: 0.21464665115058637, volume: 0.22845992194536177,
+  height: 0.28289473684210525}
+- {id: 2, label: LOWBODY, length: 0.011284982079724908, volume: 0.010357250075052536,
+  height: 0.5789473684210525}
+- {id: 3, label: UNLABELED, length: 0.012553103002806999, volume: 0.005028519963974782,
+  height: 0.7236842105263157}
+- {id: 4, label: ARM_A, length: 0.04271822807668968, volume: 0.07032422695887121,
+  height: 0.7801535087719298}
+- {id: 5, label: LOWBODY, length: 0.050013366479343506, volume: 0.06552086460522366,
+  height: 0.6513157894736842}
+- {id: 6, label: LEG_A, length: 0.22487612246317323, volume: 0.21472530771540077,
+  height: 0.2894736842105263}
+- {id: 7, label: LOWBODY, length: 0.06528819223613949, volume: 0.058766136295406786,
+  height: 0.632591093117409}
+- {id: 8, label: HEAD, length: 0.07202378390538958, volume: 0.13779645752026418, height: 0.9138471177944859}
+- {id: 9, label: BODY, length: 0.051480532934310055, volume: 0.036400480336235365,
+  height: 0.6959064327485378}
+- {id: 10, label: ARM_A, length: 0.06712917133766545, volume: 0.07460222155508855,
+  height: 0.7646198830409356}
+- {id: 11, label: LOWARM_A, length: 0.06071477658747466, volume: 0.011633143200240168,
+  height: 0.6214574898785423}
 edges:
-- [0, 1]
-- [0, 2]
+- [0, 3]
+- [0, 5]
 - [1, 2]
-- [1, 3]
-- [1, 4]
-- [2, 3]
-- [2, 4]
+- [1, 6]
+- [2, 5]
+- [2, 6]
+- [2, 7]
 - [3, 4]
-- [4, 5]
-- [4, 6]
-- [5, 6]
+- [3, 5]
+- [3, 9]
+- [4, 8]
+- [4, 9]
+- [4, 10]
 - [5, 7]
-- [5, 8]
-- [7, 8]
+- [7, 10]
+- [7, 11]
+- [8, 10]
+- [10, 11]

@@ -1,40 +1,34 @@
 id: syn-4669
-topology: ARM*2+BODY+BODY_LEGS+HEAD+LEG*2/c2
+topology: HEAD_BODY_UPARMS+LEG*2+LOWARM*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:465
+  name: 06_02:465
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
+  bvh: 06_02.bvh
   frame: 465
 nodes:
-- {id: 0, label: ARM_A, length: 0.16528085022938363, volume: 0.06544369221809711,
-  height: 0.7710170487948267}
-- {id: 1, label: UNLABELED, length: 0.023402722315067157, volume: 0.0005823687850331222,
-  height: 0.7088477366255145}
-- {id: 2, label: HEAD, length: 0.07328935631527113, volume: 0.1147994467496542, height: 0.9191651969429747}
-- {id: 3, label: BODY, length: 0.03134759019989595, volume: 0.042003348620513935,
-  height: 0.8032921810699588}
-- {id: 4, label: LEG_A, length: 0.1449615559366391, volume: 0.08094926111960397, height: 0.1262002743484225}
-- {id: 5, label: BODY_LEGS, length: 0.21409852269034635, volume: 0.5093542986095945,
-  height: 0.5308641975308641}
-- {id: 6, label: LEG_B, length: 0.13027075682473818, volume: 0.07861978597947149,
-  height: 0.1397530864197531}
-- {id: 7, label: ARM_B, length: 0.19043985602176963, volume: 0.10635509936667394,
-  height: 0.8016975308641975}
-- {id: 8, label: UNLABELED, length: 0.026908789466889026, volume: 0.001892698551357647,
-  height: 0.7358024691358025}
+- {id: 0, label: LOWARM_B, length: 0.15640239891112162, volume: 0.09147531142128172,
+  height: 0.5954235637779941}
+- {id: 1, label: LEG_B, length: 0.258083372969475, volume: 0.20756416028815852, height: 0.2727022564667033}
+- {id: 2, label: HEAD_BODY_UPARMS, length: 0.18243248884128146, volume: 0.3659012456851269,
+  height: 0.8037974683544303}
+- {id: 3, label: LEG_A, length: 0.275947029514051, volume: 0.21897043373855624, height: 0.26905467277134393}
+- {id: 4, label: UNLABELED, length: 0.012957075605727453, volume: 0.00885487017859823,
+  height: 0.5696202531645569}
+- {id: 5, label: UNLABELED, length: 0.014413093751037621, volume: 0.006003301815998801,
+  height: 0.5949367088607594}
+- {id: 6, label: LOWARM_A, length: 0.09976454040730601, volume: 0.10123067687227975,
+  height: 0.6146272855133615}
 edges:
-- [0, 1]
-- [0, 2]
-- [0, 3]
-- [2, 3]
-- [3, 5]
-- [3, 7]
+- [0, 4]
+- [0, 5]
+- [1, 3]
+- [1, 4]
+- [2, 5]
+- [2, 6]
+- [3, 4]
 - [4, 5]
-- [4, 6]
 - [5, 6]
-- [5, 7]
-- [7, 8]

@@ -3,30 +3,31 @@ topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_05:825
+  name: 06_06:105
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_05.bvh
-  frame: 825
+  bvh: 06_06.bvh
+  frame: 105
 nodes:
-- {id: 0, label: ARM_A, length: 0.16498331500227953, volume: 0.1259127968805388, height: 0.6598552575564068}
-- {id: 1, label: HEAD_UPARM, length: 0.10273423191943962, volume: 0.1442750797589507,
-  height: 0.8882391163092919}
-- {id: 2, label: BODY, length: 0.12735797212874705, volume: 0.2825948245303084, height: 0.6174628735015207}
-- {id: 3, label: LEG_A, length: 0.21373448796626124, volume: 0.17795108117688763,
-  height: 0.23467341985860501}
-- {id: 4, label: LEG_B, length: 0.23758760213473948, volume: 0.18426090038993265,
-  height: 0.2128433342903627}
-- {id: 5, label: ARM_B, length: 0.15360239084853305, volume: 0.08500531726338177,
-  height: 0.6278006401463192}
+- {id: 0, label: ARM_B, length: 0.14197490263655835, volume: 0.11654054054054054,
+  height: 0.6721967963386728}
+- {id: 1, label: HEAD_UPARM, length: 0.10268434140724234, volume: 0.17563963963963963,
+  height: 0.894736842105263}
+- {id: 2, label: UNLABELED, length: 0.01324731754282469, volume: 0.0025225225225225223,
+  height: 0.7763157894736842}
+- {id: 3, label: BODY, length: 0.10268434140724236, volume: 0.17066666666666666, height: 0.6578947368421053}
+- {id: 4, label: LEG_B, length: 0.28338329226897974, volume: 0.2077117117117117, height: 0.2480811403508772}
+- {id: 5, label: ARM_A, length: 0.1221039263223213, volume: 0.11286486486486487, height: 0.7085526315789474}
+- {id: 6, label: LEG_A, length: 0.23392187841483128, volume: 0.21405405405405406,
+  height: 0.3080296896086369}
 edges:
 - [0, 1]
 - [0, 2]
-- [0, 5]
 - [1, 2]
-- [1, 5]
 - [2, 3]
-- [2, 4]
 - [2, 5]
 - [3, 4]
+- [3, 5]
+- [3, 6]
+- [4, 6]

@@ -1,38 +1,34 @@
 id: syn-4679
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_BODY_UPARMS+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:465
+  name: 06_10:825
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_08.bvh
-  frame: 465
+  bvh: 06_10.bvh
+  frame: 825
 nodes:
-- {id: 0, label: BODY_LEGS, length: 0.1324559494841493, volume: 0.32567940706292686,
-  height: 0.6236772486772488}
-- {id: 1, label: LEG_B, length: 0.21629166432817243, volume: 0.1758465339340212, height: 0.2690058479532163}
-- {id: 2, label: ARM_B, length: 0.13767307206196674, volume: 0.09809620694666472,
-  height: 0.7587224906065485}
-- {id: 3, label: LEG_A, length: 0.2066467432927222, volume: 0.16770818195029794, height: 0.2175925925925926}
-- {id: 4, label: ARM_A, length: 0.16881929611450575, volume: 0.10826914692631884,
-  height: 0.752469135802469}
-- {id: 5, label: HEAD, length: 0.09292595764575912, volume: 0.12105798575788403, height: 0.900871459694989}
-- {id: 6, label: UNLABELED, length: 0.024694098710530233, volume: 0.0022525795669234125,
-  height: 0.7530864197530864}
-- {id: 7, label: UNLABELED, length: 0.0204932183621943, volume: 0.0010899578549629413,
-  height: 0.7376543209876543}
+- {id: 0, label: UNLABELED, length: 0.024951596420852686, volume: 0.0009508484493856057,
+  height: 0.5205627705627704}
+- {id: 1, label: ARM_A, length: 0.11413217180448168, volume: 0.10495904037448801,
+  height: 0.640993265993266}
+- {id: 2, label: BODY, length: 0.09463071302842506, volume: 0.16983616149795203, height: 0.6299377705627704}
+- {id: 3, label: LEG_B, length: 0.2391489733157662, volume: 0.205163838502048, height: 0.24271940181031085}
+- {id: 4, label: LEG_A, length: 0.25041358986682954, volume: 0.1984347571679345, height: 0.24330972058244782}
+- {id: 5, label: ARM_B, length: 0.15902503649372599, volume: 0.09757167934464599,
+  height: 0.7175324675324675}
+- {id: 6, label: HEAD_BODY_UPARMS, length: 0.11769791906991878, volume: 0.22308367466354595,
+  height: 0.875811688311688}
 edges:
 - [0, 1]
-- [0, 2]
-- [0, 3]
-- [0, 4]
-- [0, 5]
-- [1, 3]
+- [1, 2]
+- [1, 5]
+- [1, 6]
+- [2, 3]
 - [2, 4]
 - [2, 5]
 - [2, 6]
-- [2, 7]
-- [4, 5]
-- [6, 7]
+- [3, 4]
+- [5, 6]

@@ -1,35 +1,33 @@
 id: syn-4680
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM+BODY+BODY_ARM+HEAD_BODY_UPARMS+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 05_08:645
+  name: 06_10:1005
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 05_08.bvh
-  frame: 645
+  bvh: 06_10.bvh
+  frame: 1005
 nodes:
-- {id: 0, label: ARM_B, length: 0.18093711679809518, volume: 0.11232915717539861,
-  height: 0.6231450305524379}
-- {id: 1, label: BODY_LEGS, length: 0.1205206587944367, volume: 0.3396924829157175,
-  height: 0.5867363089585311}
-- {id: 2, label: HEAD, length: 0.09445450801771849, volume: 0.12905751708428245, height: 0.8888888888888888}
-- {id: 3, label: UNLABELED, length: 0.012311128947105123, volume: 0.007332004555808655,
-  height: 0.7640603566529491}
-- {id: 4, label: ARM_A, length: 0.16883027302169848, volume: 0.10528189066059224,
-  height: 0.689655172413793}
-- {id: 5, label: LEG_B, length: 0.21198710316790612, volume: 0.15190774487471526,
-  height: 0.1918096958747365}
-- {id: 6, label: LEG_A, length: 0.21095921125303993, volume: 0.15439920273348517,
-  height: 0.2158825492158825}
+- {id: 0, label: LEG_A, length: 0.27030910677157727, volume: 0.22527763088313063,
+  height: 0.2725257437070937}
+- {id: 1, label: BODY_ARM, length: 0.11960940015519005, volume: 0.12185540530331647,
+  height: 0.6267414860681114}
+- {id: 2, label: BODY, length: 0.04080930755324465, volume: 0.039208279821711864,
+  height: 0.6237207602339181}
+- {id: 3, label: HEAD_BODY_UPARMS, length: 0.16059623635301112, volume: 0.3120042305658382,
+  height: 0.835357624831309}
+- {id: 4, label: LEG_B, length: 0.2626925431018254, volume: 0.22633527234267584, height: 0.26532754759238514}
+- {id: 5, label: ARM_A, length: 0.14598340606515162, volume: 0.07531918108332705,
+  height: 0.6571319603356218}
 edges:
 - [0, 1]
-- [0, 3]
-- [1, 3]
-- [1, 5]
-- [1, 6]
+- [0, 2]
+- [0, 4]
+- [1, 2]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [5, 6]
+- [2, 5]
+- [3, 5]

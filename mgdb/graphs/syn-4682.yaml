@@ -1,34 +1,39 @@
 id: syn-4682
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c2
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_02:285
+  name: 13_26:285
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_02.bvh
+  bvh: 13_26.bvh
   frame: 285
 nodes:
-- {id: 0, label: ARM_B, length: 0.13174793668232263, volume: 0.11299940369707809,
-  height: 0.7708333333333335}
-- {id: 1, label: BODY, length: 0.03723513924636783, volume: 0.035181872391174714,
-  height: 0.8069444444444444}
-- {id: 2, label: LOWBODY, length: 0.13254903850616495, volume: 0.26975253428741797,
-  height: 0.6437499999999999}
-- {id: 3, label: LEG_B, length: 0.23206623040566499, volume: 0.1800834824090638, height: 0.26875}
-- {id: 4, label: LEG_A, length: 0.2514258170768081, volume: 0.1774746571258199, height: 0.2502906976744186}
-- {id: 5, label: HEAD_UPARM, length: 0.0817438673044305, volume: 0.14803220035778172,
-  height: 0.9243589743589744}
-- {id: 6, label: ARM_A, length: 0.13323197077824092, volume: 0.07647584973166367,
-  height: 0.7263888888888886}
+- {id: 0, label: ARM_B, length: 0.12331448183154532, volume: 0.08990524509438184,
+  height: 0.887993862677407}
+- {id: 1, label: LEG_B, length: 0.22727273782523486, volume: 0.22972468850257402,
+  height: 0.27901966065176403}
+- {id: 2, label: BODY, length: 0.09149045854688, volume: 0.2184585540550623, height: 0.6842105263157895}
+- {id: 3, label: HEAD, length: 0.12290250449133062, volume: 0.1373573080653585, height: 0.926543920214806}
+- {id: 4, label: LEG_A, length: 0.22418523936628432, volume: 0.22323360441692155,
+  height: 0.27373417721518983}
+- {id: 5, label: ARM_A, length: 0.16163084725796045, volume: 0.09132283817055882,
+  height: 0.8550331525015071}
+- {id: 6, label: UNLABELED, length: 0.027594894402190304, volume: 0.009251660076102366,
+  height: 0.9120956399437414}
+- {id: 7, label: UNLABELED, length: 0.02160883627857402, volume: 0.0007461016190405133,
+  height: 0.9736286919831223}
 edges:
-- [0, 1]
 - [0, 2]
+- [0, 3]
+- [0, 5]
+- [0, 6]
 - [1, 2]
-- [1, 5]
-- [1, 6]
+- [1, 4]
 - [2, 3]
 - [2, 4]
-- [3, 4]
-- [5, 6]
+- [2, 5]
+- [3, 5]
+- [3, 6]
+- [5, 7]

@@ -1,34 +1,42 @@
 id: syn-4686
-topology: ARM*2+BODY_LEGS+HEAD+LEG*2/c0
+topology: ARM*2+BODY+HEAD_UPARMS_BODY+LEG*2/c0
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_06:285
+  name: 13_26:1005
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_06.bvh
-  frame: 285
+  bvh: 13_26.bvh
+  frame: 1005
 nodes:
-- {id: 0, label: ARM_B, length: 0.1748333213051376, volume: 0.09997817070508623, height: 0.714624881291548}
-- {id: 1, label: LEG_B, length: 0.16630839362393401, volume: 0.10165174998180893,
-  height: 0.19888231426692962}
-- {id: 2, label: HEAD, length: 0.08718887663476622, volume: 0.13897984428436294, height: 0.9102564102564101}
-- {id: 3, label: UNLABELED, length: 0.01581675251376881, volume: 0.003274394237066143,
-  height: 0.8076923076923077}
-- {id: 4, label: BODY_LEGS, length: 0.1985151432007027, volume: 0.45695990686167504,
-  height: 0.5830819507290096}
-- {id: 5, label: LEG_A, length: 0.19354277985613666, volume: 0.09910499890853525,
-  height: 0.16319444444444448}
-- {id: 6, label: ARM_A, length: 0.16379473286555407, volume: 0.10005093502146548,
-  height: 0.7094017094017094}
+- {id: 0, label: ARM_A, length: 0.09894028809883697, volume: 0.09538261435074788,
+  height: 0.6181372549019607}
+- {id: 1, label: LEG_A, length: 0.05135986412298544, volume: 0.033311655466435434,
+  height: 0.4625}
+- {id: 2, label: HEAD_UPARMS_BODY, length: 0.10249306348775743, volume: 0.18953681624394825,
+  height: 0.8812500000000002}
+- {id: 3, label: LEG_B, length: 0.22376239242089466, volume: 0.17848110412602067,
+  height: 0.2511627906976744}
+- {id: 4, label: BODY, length: 0.038952251103612875, volume: 0.05809668328636462,
+  height: 0.7182291666666666}
+- {id: 5, label: ARM_B, length: 0.16173486278620455, volume: 0.10174145530746441,
+  height: 0.6966346153846155}
+- {id: 6, label: UNLABELED, length: 0.014734876447760304, volume: 0.006792398294674471,
+  height: 0.525}
+- {id: 7, label: LOWBODY, length: 0.05562460867819722, volume: 0.11424235855191849,
+  height: 0.6007575757575758}
+- {id: 8, label: LEG_A, length: 0.2523977928537505, volume: 0.22241491437242575, height: 0.24132653061224496}
 edges:
-- [0, 3]
 - [0, 4]
-- [1, 4]
-- [1, 5]
-- [2, 3]
-- [2, 6]
-- [3, 4]
+- [0, 7]
+- [1, 3]
+- [1, 6]
+- [2, 4]
+- [2, 5]
 - [3, 6]
 - [4, 5]
+- [4, 7]
+- [6, 7]
+- [6, 8]
+- [7, 8]

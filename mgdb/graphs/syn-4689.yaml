@@ -1,35 +1,39 @@
 id: syn-4689
-topology: ARM*2+BODY+HEAD_UPARM+LEG*2/c0
+topology: ARM*2+BODY+HEAD+LEG*2/c1
 provenance:
   kind: synthetic
   unit: bvh
-  name: 06_10:105
+  name: 13_26:1545
   body: {height_scale: 1.08, thickness_scale: 1.2}
   pitch: 0.02
   pipeline: {cleanup: true, method: saito, prune: true, min_views: 6}
-  bvh: 06_10.bvh
-  frame: 105
+  bvh: 13_26.bvh
+  frame: 1545
 nodes:
-- {id: 0, label: ARM_A, length: 0.14504658645214719, volume: 0.08318291215403129,
-  height: 0.7057004830917876}
-- {id: 1, label: LEG_A, length: 0.24128130695423072, volume: 0.17990373044524668,
-  height: 0.2590476190476189}
-- {id: 2, label: LOWBODY, length: 0.11730478935079174, volume: 0.27940734055354993,
-  height: 0.6533333333333332}
-- {id: 3, label: BODY, length: 0.031406740198134005, volume: 0.02865523465703971,
-  height: 0.8142222222222223}
-- {id: 4, label: HEAD_UPARM, length: 0.07612224855863303, volume: 0.1365824308062575,
-  height: 0.9259259259259257}
-- {id: 5, label: LEG_B, length: 0.2334111285557657, volume: 0.18231046931407943, height: 0.259047619047619}
-- {id: 6, label: ARM_B, length: 0.15542719993029752, volume: 0.10995788206979543,
-  height: 0.6938461538461538}
+- {id: 0, label: LEG_B, length: 0.23545325002047363, volume: 0.2107537909310673, height: 0.2439963937382182}
+- {id: 1, label: BODY, length: 0.08296930777431927, volume: 0.19778770786023, height: 0.6448014279339582}
+- {id: 2, label: LOWBODY, length: 0.011782608510109076, volume: 0.0158962713354333,
+  height: 0.5274431057563588}
+- {id: 3, label: ARM_B, length: 0.1387218012001378, volume: 0.10680536224452421, height: 0.7043172690763053}
+- {id: 4, label: HEAD, length: 0.09222694260358207, volume: 0.1321514907332796, height: 0.8849397590361445}
+- {id: 5, label: LEG_A, length: 0.051039701522553646, volume: 0.0343564574023881,
+  height: 0.4638554216867471}
+- {id: 6, label: LEG_A, length: 0.21980922593353702, volume: 0.1952970478353234, height: 0.24882137244630695}
+- {id: 7, label: ARM_A, length: 0.13107913500297821, volume: 0.10490073987253681,
+  height: 0.695421686746988}
+- {id: 8, label: UNLABELED, length: 0.03691802743230941, volume: 0.0020511317852171997,
+  height: 0.5938037865748709}
 edges:
-- [0, 3]
-- [0, 4]
+- [0, 1]
+- [0, 2]
 - [1, 2]
-- [1, 5]
-- [2, 3]
+- [1, 3]
+- [1, 4]
+- [1, 7]
 - [2, 5]
 - [2, 6]
 - [3, 4]
-- [3, 6]
+- [3, 7]
+- [3, 8]
+- [4, 7]
+- [5, 6]
