@@ -1,8 +1,12 @@
 """volcap.body.calibrate / volcap calibrate: bone lengths from the capture, against the synth rig.
 
-Ground truth: captures rendered on two body shapes the calibration constants were
-not fitted on (library poses, height x0.9 and x1.1 with thickness x1.3); the true
-bones are read from the synthetic rig (:func:`synth.bodydims.true_body_dims`).
+Ground truth: captures of the whole pose library (calibration looks at 24 of its 29
+poses, as it does on any capture) rendered on two body shapes: height x0.9, a shape
+the calibration constants were not fitted on, and x1.1 with thickness x1.3, the shape
+of one of the five train/ captures they were fitted on (docs/joints.md, *Body
+dimensions*); the true bones are read from the synthetic rig
+(:func:`synth.bodydims.true_body_dims`). Four poses alone were too few: their median
+geodesic moved by 3 % with the references.
 """
 
 from __future__ import annotations
@@ -19,7 +23,7 @@ from volcap.hull.cameras import studio8
 from volcap.io.capture import open_capture
 from volcap.mgdb.database import load_database
 
-POSES = ["t_pose", "a_pose", "walk_l", "arms_forward"]
+POSES = "all"
 SHAPES = [(0.9, 1.0), (1.1, 1.3)]
 
 

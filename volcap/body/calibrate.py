@@ -43,17 +43,23 @@ _KIND = {"ARM_A": "arm", "ARM_B": "arm", "LEG_A": "leg", "LEG_B": "leg", "HEAD":
 class CalibrationParams:
     """Reference numbers of calibration (metres at height scale 1, thickness 1).
 
-    Fitted on train/ captures: 05_02 frames 0:1124:100 rendered on the default
-    body and 13_26 frames 0:2000:100 at height x1.1, thickness x1.3 (``synth
-    render``), from the default pipeline's skeletons and labels; each reference
-    is the mean over the two captures of the per-capture median divided by its
-    height scale. The thickness slopes of hand and foot come from
-    the synthetic rig (finger and toe tips at thickness 0.8 / 1.0 / 1.3).
+    Fitted by ``scripts/fit_calibration.py`` on three train/ captures (``synth
+    render``, ground truth version 3): 05_02 frames 0:1124:100 on the default body,
+    13_26 frames 0:2000:100 at height x1.1, thickness x1.3, and frames 120::360 of
+    each of the 17 trials on the default body; from the default pipeline's skeletons
+    and labels with the shipped database of 4,701 graphs. Each reference is the mean
+    over the captures of the per-capture median divided by its height scale (radii: by
+    height x thickness). The thickness slopes of hand and
+    foot come from the synthetic rig (finger and toe tips at thickness 0.8 / 1.0 / 1.3).
 
     Attributes
     ----------
     geodesic_ref_m : tuple of (pair, metres)
-        Median skeleton geodesic between free extremities of each kind of pair.
+        Median skeleton geodesic between free extremities of each kind of pair, at
+        thickness 1.
+    geodesic_thickness_slope_m : tuple of (pair, metres)
+        How much longer that geodesic is per unit of thickness above 1 (a thicker
+        body's branches meet further inside it).
     radius_ref_m : dict
         Median skeleton radius of free ARM and LEG branches (middle 60 %).
     thickness_slope_m : dict
@@ -62,8 +68,9 @@ class CalibrationParams:
         Frames with at least one free chain needed; fewer -> error.
     """
 
-    geodesic_ref_m: tuple = (("head-leg", 2.18), ("arm-leg", 2.517), ("arm-head", 1.326))
-    radius_ref_m: tuple = (("arm", 0.0315), ("leg", 0.0447))
+    geodesic_ref_m: tuple = (("head-leg", 2.0513), ("arm-leg", 2.3818), ("arm-head", 1.3245))
+    geodesic_thickness_slope_m: tuple = (("head-leg", 0.154), ("arm-leg", 0.0926), ("arm-head", 0.2655))
+    radius_ref_m: tuple = (("arm", 0.0326), ("leg", 0.0495))
     thickness_slope_m: tuple = (("hand", 0.0577), ("foot", 0.035))
     min_frames: int = 1
 
@@ -194,10 +201,16 @@ def calibrate_body(frames: Iterable[tuple[dict, object, dict]],
     if used < params.min_frames or not any(lens.values()):
         raise VolcapError(f"{source}: no frame shows a free head, arm or leg (every limb merged "
                           "with the trunk); calibrate on other frames (--frames) or pass --body")
-    s = float(np.median([x / gref[k] for k, v in lens.items() for x in v]))
     rref = dict(params.radius_ref_m)
-    ratios = [r / (s * rref[k]) for k, v in rads.items() for r in v]
-    t = float(np.median(ratios)) if ratios else 1.0
+    slope = dict(params.geodesic_thickness_slope_m)
+    # length scale and thickness depend on each other (a thicker body's geodesics run
+    # longer): the scale at thickness 1, the thickness at that scale, the scale again
+    t = 1.0
+    for _ in range(2):
+        s = float(np.median([x / (gref[k] + slope.get(k, 0.0) * (t - 1.0))
+                             for k, v in lens.items() for x in v]))
+        ratios = [r / (s * rref[k]) for k, v in rads.items() for r in v]
+        t = float(np.median(ratios)) if ratios else 1.0
     bones, radii = dims_fields()
     vals = {b: getattr(ref, b) for b in bones}
     for b, slope in params.thickness_slope_m:
