@@ -465,7 +465,7 @@ class Pipeline:
             fit = fit2 if recovered else fit
         if tracker is not None:
             tracker.update(frame, fit)
-        out = body_frame.body_fields(fit)
+        out = body_frame.body_fields(fit, self.dims, None if self.config.body.regress_joints else {})
         out["joint_mode"] = "body"
         out["fits"] = n
         out["tracked"] = start is not None

@@ -29,7 +29,7 @@ RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topo
                "edges", "junctions", "timings_ms"]
 BODY_RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topology", "cost",
                     "margin", "suggestions", "match_exact", "joints", "angles", "confidence",
-                    "residual_m", "sides", "surface_tips", "pose", "joint_mode", "fits",
+                    "residual_m", "sides", "surface_tips", "regressed", "pose", "joint_mode", "fits",
                     "tracked", "recovered", "polyline", "branches", "edges", "junctions",
                     "timings_ms"]
 

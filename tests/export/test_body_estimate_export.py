@@ -18,7 +18,11 @@ from synth.bvh import read_bvh
 from synth.frames import iter_bvh_frames, write_capture
 from tests.export.test_body_export import _globals
 from tests.export.test_bvh import own_fk, _to_world
+from volcap.body.frame import pose_from_fields
+from volcap.body.regressor import JOINT_OFFSETS_M, regress_joints
+from volcap.body.skeleton import JOINTS, forward_kinematics, rest_offsets
 from volcap.cli import main as volcap
+from volcap.export.body_motion import body_dims
 from volcap.hull.cameras import studio8
 
 pytestmark = pytest.mark.slow    # renders 3 frames and estimates them: a minute or two
@@ -57,7 +61,19 @@ def test_estimated_body_exports_its_joints_within_1mm(estimate, capsys):
         # the export carries the fitted skeleton, whose end bones keep their lengths
         tips = set(rec["surface_tips"])
         assert tips <= {"head_top", "hand_l", "hand_r", "foot_l", "foot_r"}
+        # regressed joints are the fitted skeleton's moved by the regressor's offsets:
+        # the export carries the fitted skeleton, the result's joints are its regression
+        pose, dims = pose_from_fields(rec), body_dims(doc)
+        fitted, _ = forward_kinematics(pose, rest_offsets(dims))
+        regressed = regress_joints(pose, dims)
+        assert set(rec["regressed"]) == set(JOINT_OFFSETS_M) and not tips & set(rec["regressed"])
+        skeleton = {}
         for name, xyz in rec["joints"].items():
+            j = JOINTS.index(name)
+            if name not in tips:
+                assert np.allclose(xyz, regressed[j], atol=2e-5), name
+            skeleton[name] = fitted[j] if name in rec["regressed"] else np.asarray(xyz)
+        for name, xyz in skeleton.items():
             a = _to_world(ours[mo.joint_index(name)], "cm", "y")
             b = _to_world(mine[name], "cm", "y")
             assert np.allclose(a, b, atol=1e-9)

@@ -16,12 +16,13 @@ from scipy.spatial.transform import Rotation
 from volcap.body.data import FrameData, frame_data
 from volcap.body.facing import feet_cost, selection_cost
 from volcap.body.fit import BodyFitParams, FitResult, fit_pose
+from volcap.body.regressor import JOINT_OFFSETS_M, regress_joints
 from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_poses
 from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose, forward_kinematics, \
     rest_offsets
 
 __all__ = ["fit_frame", "fit_data", "best_fit", "body_fields", "interior_angles",
-           "unseen_limb_prior", "surface_tips"]
+           "unseen_limb_prior", "surface_tips", "pose_from_fields"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
@@ -251,10 +252,13 @@ def interior_angles(positions: np.ndarray) -> dict[str, float]:
     return out
 
 
-def body_fields(fit: FitResult) -> dict:
+def body_fields(fit: FitResult, dims: BodyDims | None = None,
+                offsets: dict | None = None) -> dict:
     """The RESULT.json frame fields of a body fit (docs/formats.md, "body mode").
 
-    ``joints`` (20 names, metres; an extremity is its labelled branch's surface tip
+    ``joints`` (20 names, metres; the inner joints through the joint regressor
+    (:func:`volcap.body.regressor.regress_joints` with ``offsets``) when ``dims`` is
+    given, else the fitted skeleton's; an extremity is its labelled branch's surface tip
     where :attr:`FitResult.tips` has one, else the capsule end), ``angles``
     (degrees), ``confidence`` (0-1 per
     joint), ``residual_m`` (RMS of the data residuals), ``sides`` (A/B label ->
@@ -268,7 +272,8 @@ def body_fields(fit: FitResult) -> dict:
     rots = {"root": np.round(wxyz[0], 6).tolist()}
     for j in range(1, len(JOINTS)):
         rots[BONE_NAMES[j]] = np.round(wxyz[j], 6).tolist()
-    pos = np.array(fit.positions, float)
+    pos = np.array(fit.positions, float) if dims is None else regress_joints(fit.pose, dims, offsets)
+    regressed = [] if dims is None else sorted(JOINT_OFFSETS_M if offsets is None else offsets)
     for n, p in fit.tips.items():
         pos[_J[n]] = p
     return {
@@ -278,7 +283,17 @@ def body_fields(fit: FitResult) -> dict:
         "residual_m": round(float(fit.rms_m), 5),
         "sides": dict(fit.sides),
         "surface_tips": sorted(fit.tips),
+        "regressed": regressed,
         "pose": {"root_m": [round(float(v), 5) for v in fit.pose.root_m], "rotations": rots,
                  "parents": {n: (JOINTS[PARENT[i]] if PARENT[i] >= 0 else None)
                              for i, n in enumerate(JOINTS)}},
     }
+
+
+def pose_from_fields(fields: dict) -> Pose:
+    """The fitted :class:`Pose` of a RESULT.json body-mode frame (the inverse of
+    :func:`body_fields`' ``pose``, to the 6 decimals it keeps)."""
+    rots = fields["pose"]["rotations"]
+    wxyz = np.array([rots["root" if j == 0 else BONE_NAMES[j]] for j in range(len(JOINTS))], float)
+    R = Rotation.from_quat(np.concatenate([wxyz[:, 1:], wxyz[:, :1]], axis=1)).as_matrix()
+    return Pose(np.asarray(fields["pose"]["root_m"], float), R)

@@ -101,6 +101,10 @@ class BodyFitParams:
         the 47 train/ frames of ``w_unseen`` the lowest cost then picked wrong legs (MPJPE
         86.5 -> 104.5 mm); rechecked with the hinge-plane starts on the 97 frames of
         ``arm_hypotheses``: limbs with the right side 95.9 -> 86.1 %, MPJPE 78.4 -> 89.3 mm.
+    regress_joints : bool
+        Report the inner joints through the joint regressor
+        (:mod:`volcap.body.regressor`, offsets fitted on train/ captures); off: the
+        fitted skeleton's joints as they are.
     """
 
     n_voxels: int = 300
@@ -124,3 +128,4 @@ class BodyFitParams:
     surface_tips: bool = True
     leg_hypotheses: bool = False
     start_min_bend_deg: float = 15.0
+    regress_joints: bool = True
