@@ -165,7 +165,8 @@ class _Timer:
 class SkeletonResult:
     """Output of the volume half of the pipeline (sections 2.2-2.3.2a)."""
 
-    #: The visual hull after cleanup (section 2.2).
+    #: The visual hull after cleanup (section 2.2), cropped to its box + 1 empty voxel
+    #: when cleaned.
     volume: Volume
     #: Thinned skeleton with its branches and junctions (section 2.2, 2.3.1).
     skeleton: Skeleton
@@ -262,6 +263,24 @@ def empty_hull_reason(masks: Sequence[np.ndarray], rig=None) -> str:
             "and the masks)")
 
 
+def _cleanup_cropped(volume: Volume) -> Volume:
+    """Cleanup (section 2.2) of ``volume``, cropped to the cleaned hull's box + 1 empty voxel.
+
+    The voxels and, bit for bit, the origin that cropping the full result of
+    ``cleanup(volume)`` gives (the input's grid, grown where the closing's padded box
+    reaches past it), without allocating that grid (3.8 M voxels at 2 cm) and
+    scanning it again for the box.
+    """
+    cleaned = _cleanup(volume, crop=True)
+    if cleaned is volume:  # nothing occupied
+        return volume
+    off = np.rint((cleaned.origin - volume.origin) / volume.pitch).astype(np.int64)
+    grid_lo = np.minimum(off, 0)   # index 0 of the grown grid in the input's
+    box, lo = cleaned.crop(1)
+    grid = volume.with_occupancy(box.occupancy, grid_lo)
+    return grid.with_occupancy(box.occupancy, off - grid_lo + lo)
+
+
 def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
                     timer: _Timer | None = None) -> SkeletonResult:
     """Cleanup, squared EDT, thinning, skeleton and graph of one volume (2.2-2.3.2a).
@@ -275,7 +294,7 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
     timer = timer or _Timer()
     if cleanup:
         with timer("cleanup"):
-            volume = _cleanup(volume)
+            volume = _cleanup_cropped(volume)
     skel = skeletonize_volume(volume, method=method, prune=prune, timings=timer.ms)
     with timer("graph"):
         graph = skeleton_graph(skel)

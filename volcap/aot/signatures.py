@@ -61,8 +61,11 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         ),
     },
     "volcap.skeleton._distance_kernel": {
+        "row_spans": (
+            "Tuple((int32[:, :, ::1], int64[::1]))(boolean[:, :, ::1])",
+        ),
         "sqedt_window": (
-            "int32[:, :, ::1](uint8[:, :, ::1])",
+            "void(boolean[:, :, ::1], int32[:, :, ::1], int64[::1], int32[:, :, ::1])",
         ),
         "sqedt3": (
             "int32[:, :, ::1](uint8[:, :, ::1])",
@@ -70,7 +73,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
     },
     "volcap.skeleton._thinning_kernel": {
         "thin_kernel": (
-            "UniTuple(int64, 2)(uint8[::1], int32[::1], int64[::1])",
+            "UniTuple(int64, 4)(boolean[:, :, ::1], int32[:, :, ::1], int32[:, :, ::1], "
+            "int64[::1], int64, boolean[:, :, ::1])",
         ),
         "geodesic_owner": (
             "int32[::1](uint8[::1], int64[::1], int32[::1], int64[::1])",

@@ -1,8 +1,9 @@
 """Compiled kernels of :mod:`volcap.skeleton.distance` (paper section 2.2).
 
 Meijster, Roerdink and Hesselink's separable exact squared distance transform
-(``sqedt3``) and the windowed scan that is faster on thin bodies
-(``sqedt_window``), both in integers on the occupied box.
+(``sqedt3``, on the occupied box) and the windowed scan that is faster on thin
+bodies (``sqedt_window``, on the whole grid but only over each row's object span
+from ``row_spans``), both in integers.
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ import numpy as np
 
 from volcap.jit import njit
 
-__all__ = ["sqedt3", "sqedt_window"]
+__all__ = ["sqedt3", "sqedt_window", "row_spans"]
 
 
 @njit(cache=True)
@@ -103,16 +104,67 @@ def _pass_z(occ, d):
 
 
 @njit(cache=True)
-def _window_pass(f, h, axis):
-    # h[u] = min over u' of (u - u')^2 + f[u'] along ``axis``, outside = 0.
-    # Terms with (u - u')^2 >= the best so far cannot win, so each voxel looks
-    # only sqrt(its distance) voxels each way: O(N * R), cache-friendly because
-    # the innermost loop runs along the contiguous axis.
-    nx, ny, nz = f.shape
-    n = f.shape[axis]
+def row_spans(occ):
+    """First and one-past-last object ``k`` of every ``(i, j)`` row, and the occupied box.
+
+    Returns ``span`` (nx, ny, 2) int32 (``0, 0`` for an empty row) and ``box``
+    ``(x0, x1, y0, y1, z0, z1)`` half-open, all 0 when the grid is empty.
+    """
+    nx, ny, nz = occ.shape
+    span = np.zeros((nx, ny, 2), np.int32)
+    box = np.zeros(6, np.int64)
+    x0, x1, y0, y1, z0, z1 = nx, 0, ny, 0, nz, 0
+    flat = occ.reshape(-1)
+    m = ny * nz
     for i in range(nx):
+        # An OR over a whole plane vectorises (rows are too short to); only the
+        # rows of occupied planes are searched.
+        plane = flat[i * m:(i + 1) * m]
+        acc = False
+        for t in range(m):
+            acc |= plane[t]
+        if not acc:
+            continue
         for j in range(ny):
+            row = plane[j * nz:(j + 1) * nz]
+            acc = False
             for k in range(nz):
+                acc |= row[k]
+            if not acc:
+                continue
+            k0 = 0
+            while not row[k0]:
+                k0 += 1
+            k1 = nz
+            while not row[k1 - 1]:
+                k1 -= 1
+            span[i, j, 0] = k0
+            span[i, j, 1] = k1
+            x0 = min(x0, i)
+            x1 = i + 1
+            y0 = min(y0, j)
+            y1 = max(y1, j + 1)
+            z0 = min(z0, k0)
+            z1 = max(z1, k1)
+    if x1 > 0:
+        box[0], box[1], box[2], box[3], box[4], box[5] = x0, x1, y0, y1, z0, z1
+    return span, box
+
+
+@njit(cache=True)
+def _window(f, h, occ, span, box, axis):
+    # h[u] = min over u' of (u - u')^2 + f[u'] along ``axis`` (1 = y, 0 = x), at
+    # the object voxels of the box (f and h in box coordinates; elsewhere f = 0
+    # and h stays 0). Terms with (u - u')^2 >= the best so far cannot win, so
+    # each voxel looks only sqrt(its distance) voxels each way: O(N * R). Past
+    # the box everything is background (in the grid or outside it): distance du.
+    x0, y0, z0 = box[0], box[2], box[4]
+    n = f.shape[axis]
+    for i in range(f.shape[0]):
+        for j in range(f.shape[1]):
+            for k in range(span[i + x0, j + y0, 0] - z0, span[i + x0, j + y0, 1] - z0):
+                if not occ[i + x0, j + y0, k + z0]:
+                    continue
                 best = f[i, j, k]
                 u = i if axis == 0 else j
                 du = 1
@@ -138,10 +190,29 @@ def _window_pass(f, h, axis):
 
 
 @njit(cache=True)
-def sqedt_window(occ):
-    d = np.empty(occ.shape, np.int32)
-    _pass_z(occ, d)
-    h = np.empty(occ.shape, np.int32)
-    _window_pass(d, h, 1)
-    _window_pass(h, d, 0)
-    return d
+def sqedt_window(occ, span, box, out):
+    """Windowed squared EDT of a grid's occupied box, written into ``out`` (all 0 before)."""
+    x0, x1, y0, y1, z0, z1 = box[0], box[1], box[2], box[3], box[4], box[5]
+    d = np.zeros((x1 - x0, y1 - y0, z1 - z0), np.int32)
+    for i in range(x0, x1):
+        for j in range(y0, y1):
+            k0, k1 = span[i, j, 0], span[i, j, 1]
+            # 1-D distance along z; outside the span is background (or outside).
+            g = 0
+            for k in range(k0, k1):
+                g = g + 1 if occ[i, j, k] else 0
+                d[i - x0, j - y0, k - z0] = g
+            g = 0
+            for k in range(k1 - 1, k0 - 1, -1):
+                g = g + 1 if occ[i, j, k] else 0
+                dk = d[i - x0, j - y0, k - z0]
+                if g < dk:
+                    dk = g
+                d[i - x0, j - y0, k - z0] = dk * dk
+    h = np.zeros(d.shape, np.int32)
+    _window(d, h, occ, span, box, 1)
+    _window(h, d, occ, span, box, 0)
+    for i in range(x0, x1):
+        for j in range(y0, y1):
+            for k in range(span[i, j, 0], span[i, j, 1]):
+                out[i, j, k] = d[i - x0, j - y0, k - z0]

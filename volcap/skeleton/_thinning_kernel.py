@@ -5,8 +5,16 @@ The 3x3x3 neighbourhood of a voxel is packed into a 27-bit integer, bit
 ``9*(dx+1) + 3*(dy+1) + (dz+1)``, centre = bit 13. Connected components inside
 the neighbourhood are found by bit-parallel flood fill: a 26-dilation of a bit
 set is three 1-D dilations (shifts by 1, 3, 9 with wrap-around masks), a
-6-dilation is their union. That makes a simple-point test a few dozen integer
-operations, with no 2^26 lookup table to build or ship.
+6-dilation is their union (``is_simple``, the definition).
+
+The thinning itself asks a table (``_simple_fast``): T6bar only looks at the
+18-neighbourhood, and each corner's six neighbours in N26*(p) are pairwise
+26-adjacent, so a corner either joins the one component its neighbours form or
+is a component of its own. Hence p is simple iff the 18-neighbourhood alone
+gives T6bar = 1 and T26 = 1 and no corner is isolated (or the 18-neighbourhood
+is empty and exactly one corner is set): a 2^18-bit table (32 KB, built at
+import from ``is_simple`` and frozen into the compiled code) instead of 2^26.
+It equals ``is_simple`` on all 2^26 neighbourhoods (tested).
 """
 
 from __future__ import annotations
@@ -113,6 +121,55 @@ def is_simple(nb):
     return t6bar(nb) == 1 and t26(nb) == 1
 
 
+#: Bit positions of the 18-neighbourhood without the centre, in the order of
+#: the table index (``_code18``).
+POS18 = np.array([b for b in range(27) if (N18 >> b) & 1], np.int64)
+CORNERS = _mask(lambda a, b, c: a != 1 and b != 1 and c != 1)
+
+
+@njit(cache=True)
+def _simple18_table(pos):
+    # Bit c: the neighbourhood whose 18-neighbourhood is code c (bit t at
+    # position pos[t]) and whose corners are empty is simple.
+    tab = np.zeros(1 << 12, np.uint64)
+    for code in range(1 << 18):
+        nb = CENTER
+        for t in range(18):
+            if (code >> t) & 1:
+                nb |= 1 << pos[t]
+        if is_simple(nb):
+            tab[code >> 6] |= np.uint64(1) << np.uint64(code & 63)
+    return tab
+
+
+SIMPLE18 = _simple18_table(POS18)
+
+
+@njit(cache=True, inline="always")
+def _code18(nb):
+    # Gathers the 18 bits POS18 (planes dx = -1 and +1: bits 1, 3, 4, 5, 7 of
+    # each; the middle plane without its centre) into 18 consecutive bits.
+    p0 = nb & 511
+    p2 = (nb >> 18) & 511
+    g0 = ((p0 >> 1) & 1) | ((p0 >> 2) & 14) | ((p0 >> 3) & 16)
+    g2 = ((p2 >> 1) & 1) | ((p2 >> 2) & 14) | ((p2 >> 3) & 16)
+    mid = ((nb >> 9) & 15) | (((nb >> 14) & 15) << 4)
+    return g0 | (mid << 5) | (g2 << 13)
+
+
+@njit(cache=True, inline="always")
+def _simple_fast(nb):
+    """``is_simple(nb)`` from the 18-neighbourhood table and the corners."""
+    obj18 = nb & N18
+    corners = nb & CORNERS
+    if obj18 == 0:
+        return corners != 0 and (corners & (corners - 1)) == 0
+    if corners & ~_dil26(obj18):
+        return False   # an isolated corner is a second 26-component
+    c = _code18(nb)
+    return (SIMPLE18[c >> 6] >> np.uint64(c & 63)) & np.uint64(1) != 0
+
+
 @njit(cache=True)
 def _neigh_offsets(ny, nz):
     off = np.empty(27, np.int64)
@@ -123,57 +180,82 @@ def _neigh_offsets(ny, nz):
     return off
 
 
-@njit(cache=True, inline="always")
-def _pack(img, v, off):
-    nb = 0
-    for bit in range(27):
-        nb |= np.int64(img[v + off[bit]]) << bit   # branch-free: img is 0/1
-    return nb
+#: Set bits of every 9-bit value (the object voxels of one plane of a neighbourhood).
+POP9 = np.array([bin(i).count("1") for i in range(512)], np.int64)
 
 
 @njit(cache=True, inline="always")
-def _count26(img, v, off):
-    n = 0
-    for bit in range(27):
-        n += img[v + off[bit]]
-    return n - 1  # the voxel itself is object
+def _pack(plane, v, sx):
+    # The 27-bit neighbourhood of v from the plane codes of v - sx, v, v + sx.
+    return np.int64(plane[v - sx]) | (np.int64(plane[v]) << 9) | (np.int64(plane[v + sx]) << 18)
+
+
+@njit(cache=True, inline="always")
+def _count26(plane, v, sx):
+    return POP9[plane[v - sx]] + POP9[plane[v]] + POP9[plane[v + sx]] - 1
+
+
+@njit(cache=True, inline="always")
+def _set_voxel(plane, w, sy, on):
+    # Voxel w is at offset (dy, dz) from v = w - dy*sy - dz: bit 3*(dy+1) + (dz+1) of plane[v].
+    for dy in range(-1, 2):
+        for dz in range(-1, 2):
+            b = np.uint16(1 << (3 * (dy + 1) + (dz + 1)))
+            if on:
+                plane[w - dy * sy - dz] |= b
+            else:
+                plane[w - dy * sy - dz] &= ~b
 
 
 @njit(cache=True)
-def _is_border(img, v, off):
-    # Border = 6-adjacent to the background (the background is 6-connected).
-    for bit in (4, 10, 12, 14, 16, 22):
-        if img[v + off[bit]] == 0:
-            return True
-    return False
-
-
-@njit(cache=True)
-def thin_kernel(img, key, shape):
-    """Distance-ordered sequential thinning, in place.
+def thin_kernel(occ, key, span, box, limit, out):
+    """Distance-ordered sequential thinning of a grid's occupied box.
 
     Parameters
     ----------
-    img : (n,) uint8, C-order ravel of a volume with an empty 1-voxel border
-        1 = object; modified in place.
-    key : (n,) int32, squared distance of each voxel (the priority).
-    shape : (3,) int64, the unravelled shape.
+    occ : (nx, ny, nz) bool, C order; the object.
+    key : (nx, ny, nz) int32, squared distance (the priority), read at the object voxels.
+    span, box : the rows' object spans and the occupied box, as ``row_spans`` gives them.
+    limit : int, the largest key allowed (the bucket queue has one bucket per value).
+    out : (nx, ny, nz) bool, all False; the skeleton is written into it.
 
     Returns
     -------
-    n_deleted : int
+    n_deleted : int, -1 when a key is outside ``0 .. limit`` (then nothing is done)
     n_passes : int
+    kmin, kmax : int, the smallest and largest key of the object voxels
     """
-    ny, nz = shape[1], shape[2]
-    off = _neigh_offsets(ny, nz)
-    n = img.shape[0]
-    kmax = 0
+    x0, x1, y0, y1, z0, z1 = box[0], box[1], box[2], box[3], box[4], box[5]
+    # The work grid is the occupied box with a 1-voxel empty rim, so every
+    # neighbourhood is read without bounds checks.
+    sy, sz = y1 - y0 + 2, z1 - z0 + 2
+    sx = sy * sz
+    n = (x1 - x0 + 2) * sx
+    off = _neigh_offsets(sy, sz)
+    # Instead of the voxels themselves, each voxel keeps the 9-bit code of its
+    # (y, z) plane, bit 3*(dy+1) + (dz+1): a neighbourhood is then three loads,
+    # and a deletion nine updates.
+    plane = np.zeros(n, np.uint16)
+    kw = np.empty(n, np.int32)      # read at object voxels only
+    objs = np.empty(n, np.int64)    # object voxels in C order; survivors after each pass
     n_obj = 0
-    for v in range(n):
-        if img[v]:
-            n_obj += 1
-            if key[v] > kmax:
-                kmax = key[v]
+    kmin = np.int64(limit) + 1
+    kmax = np.int64(0)
+    for i in range(x0, x1):
+        for j in range(y0, y1):
+            base = ((i - x0 + 1) * sy + (j - y0 + 1)) * sz + 1 - z0
+            for k in range(span[i, j, 0], span[i, j, 1]):
+                if occ[i, j, k]:
+                    v = base + k
+                    kv = key[i, j, k]
+                    _set_voxel(plane, v, sz, True)
+                    kw[v] = kv
+                    objs[n_obj] = v
+                    n_obj += 1
+                    kmin = min(kmin, kv)
+                    kmax = max(kmax, kv)
+    if kmin < 0 or kmax > limit:
+        return -1, 0, kmin, kmax
     head = np.full(kmax + 2, -1, np.int64)
     nxt = np.empty(n_obj + 1, np.int64)
     vox = np.empty(n_obj + 1, np.int64)
@@ -188,22 +270,32 @@ def thin_kernel(img, key, shape):
         passes += 1
         # Queue every current border voxel: on the first pass the surface, on
         # later passes the few survivors a neighbour's deletion made deletable.
+        # Only the surviving object voxels are visited (in C order, as a scan
+        # of the grid would meet them).
         n_ent = 0
-        kmin = kmax + 1
+        kq = kmax + 1
         for k in range(kmax + 2):
             head[k] = -1
-        for v in range(n):
-            if img[v] and _is_border(img, v, off):
-                k = key[v]
+        m = 0
+        for e in range(n_obj):
+            v = objs[e]
+            if (plane[v] >> 4) & 1 == 0:
+                continue
+            objs[m] = v
+            m += 1
+            # Border = 6-adjacent to the background (the background is 6-connected).
+            if _pack(plane, v, sx) & FACES6 != FACES6:
+                k = kw[v]
                 vox[n_ent] = v
                 nxt[n_ent] = head[k]
                 head[k] = n_ent
                 n_ent += 1
                 seen[v] = 1
-                if k < kmin:
-                    kmin = k
+                if k < kq:
+                    kq = k
+        n_obj = m
         deleted_this_pass = 0
-        k = kmin
+        k = kq
         while k <= kmax:
             if head[k] < 0:
                 k += 1
@@ -214,7 +306,7 @@ def thin_kernel(img, key, shape):
             head[k] = -1
             while e >= 0:
                 v = vox[e]
-                if img[v]:  # skip entries deleted since they were queued
+                if (plane[v] >> 4) & 1:  # skip entries deleted since they were queued
                     batch[nb_] = v
                     nb_ += 1
                 e = nxt[e]
@@ -223,7 +315,7 @@ def thin_kernel(img, key, shape):
             for g in range(28):
                 hist[g] = 0
             for i in range(nb_):
-                c = _count26(img, batch[i], off)
+                c = _count26(plane, batch[i], sx)
                 bcount[i] = c
                 hist[c + 1] += 1
             for g in range(1, 28):
@@ -235,9 +327,9 @@ def thin_kernel(img, key, shape):
             lo_k = k
             for i in range(nb_):
                 v = order[i]
-                if img[v] == 0:
+                if (plane[v] >> 4) & 1 == 0:
                     continue
-                nb = _pack(img, v, off)
+                nb = _pack(plane, v, sx)
                 live = nb & N26
                 if live and (live & (live - 1)) == 0:
                     # End point (exactly one neighbour): keep, unless that
@@ -248,32 +340,38 @@ def thin_kernel(img, key, shape):
                     while (live >> bit) & 1 == 0:
                         bit += 1
                     q = v + off[bit]
-                    nq = _pack(img, q, off) & N26
+                    nq = _pack(plane, q, sx) & N26
                     if nq != CENTER_MIRROR[bit]:
                         continue
-                if not is_simple(nb):
+                if not _simple_fast(nb):
                     continue
-                img[v] = 0
+                _set_voxel(plane, v, sz, False)
                 deleted_this_pass += 1
                 # Queue the voxels this deletion newly exposed to the background.
                 for bit in (4, 10, 12, 14, 16, 22):
                     w = v + off[bit]
-                    if img[w] and seen[w] == 0:
-                        kw = key[w]
+                    if (nb >> bit) & 1 and seen[w] == 0:
+                        kk = kw[w]
                         vox[n_ent] = w
-                        nxt[n_ent] = head[kw]
-                        head[kw] = n_ent
+                        nxt[n_ent] = head[kk]
+                        head[kk] = n_ent
                         n_ent += 1
                         seen[w] = 1
-                        if kw < lo_k:
-                            lo_k = kw
+                        if kk < lo_k:
+                            lo_k = kk
             k = lo_k
         for e in range(n_ent):
             seen[vox[e]] = 0
         total_deleted += deleted_this_pass
         if deleted_this_pass == 0:
             break
-    return total_deleted, passes
+    # The last pass deleted nothing: the survivors listed at its start are the skeleton.
+    for e in range(n_obj):
+        v = objs[e]
+        i = v // (sy * sz)
+        j = (v - i * sy * sz) // sz
+        out[i - 1 + x0, j - 1 + y0, v - (i * sy + j) * sz - 1 + z0] = True
+    return total_deleted, passes, kmin, kmax
 
 
 @njit(cache=True)

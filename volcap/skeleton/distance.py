@@ -4,8 +4,9 @@ The paper gives every object voxel the squared Euclidean distance to the
 nearest surface voxel: the voxel's "depth" in the body, which orders the
 thinning (:mod:`volcap.skeleton.thinning`) so that the skeleton ends up centred.
 
-We compute it exactly in integers with the separable algorithm of Meijster,
-Roerdink and Hesselink (2000) in numba, on the occupied bounding box only.
+We compute it exactly in integers in numba: a windowed separable scan over the
+rows' object spans for thin bodies, or the linear-time algorithm of Meijster,
+Roerdink and Hesselink (2000) on the occupied bounding box for thick ones.
 """
 
 from __future__ import annotations
@@ -14,25 +15,34 @@ import numpy as np
 
 from volcap.aot import kernels
 
-__all__ = ["squared_edt", "occupied_box", "padded_box"]
+__all__ = ["squared_edt", "row_spans", "occupied_box", "padded_box"]
 
 _kern = kernels("volcap.skeleton._distance_kernel")
 
 
-def occupied_box(occ: np.ndarray):
-    """Index bounds ``(lo, hi)`` (hi exclusive) of the ``True`` voxels, or None.
+def row_spans(occ: np.ndarray):
+    """Object span of every ``(i, j)`` row of a boolean grid and its occupied box.
 
-    Reduces over the leading axis first: numpy ORs whole planes there, which is
-    ~20x faster than reducing over the contiguous axis of a large grid.
+    Parameters
+    ----------
+    occ : (nx, ny, nz) bool ndarray
+
+    Returns
+    -------
+    span : (nx, ny, 2) int32 ndarray
+        First and one past the last ``k`` of the row's object voxels (0, 0 if none).
+    box : (6,) int64 ndarray
+        ``(x0, x1, y0, y1, z0, z1)``, half-open; all 0 when ``occ`` is empty.
     """
-    plane = occ.any(axis=0)
-    ii = np.flatnonzero(occ.any(axis=(1, 2)))
-    if len(ii) == 0:
+    return _kern.row_spans(np.ascontiguousarray(occ, dtype=bool))
+
+
+def occupied_box(occ: np.ndarray):
+    """Index bounds ``(lo, hi)`` (hi exclusive) of the ``True`` voxels, or None."""
+    box = row_spans(occ)[1]
+    if box[1] == 0:
         return None
-    jj = np.flatnonzero(plane.any(axis=1))
-    kk = np.flatnonzero(plane.any(axis=0))
-    return (np.array([ii[0], jj[0], kk[0]], np.int64),
-            np.array([ii[-1], jj[-1], kk[-1]], np.int64) + 1)
+    return box[0::2].copy(), box[1::2].copy()
 
 
 def padded_box(occ: np.ndarray, margin: int = 1):
@@ -83,25 +93,24 @@ def squared_edt(occupancy, *, method: str = "auto") -> np.ndarray:
     occ = np.asarray(occupancy)
     if occ.ndim != 3:
         raise ValueError(f"squared_edt: occupancy must be a 3-D array, got shape {occ.shape}")
-    occ = occ.astype(bool, copy=False)
-    out = np.zeros(occ.shape, np.int32)
-    bounds = occupied_box(occ)
-    if bounds is None:
-        return out
-    # Everything outside the occupied box is background, so the box alone gives
-    # the same distances (outside the box = background in both cases).
-    box = tuple(slice(a, b) for a, b in zip(*bounds))
-    sub = np.ascontiguousarray(occ[box]).view(np.uint8)
+    occ = np.ascontiguousarray(occ, dtype=bool)
+    span, box = _kern.row_spans(occ)
+    if box[1] == 0:
+        return np.zeros(occ.shape, np.int32)
     if method == "auto":
         # The windowed scan costs O(N * radius); Meijster's is O(N) but strided.
         # Depth is at most half the box's smallest side; bodies at 2 cm are
         # ~8 voxels deep, where the window wins.
-        method = "window" if min(sub.shape) <= 48 else "meijster"
+        method = "window" if min(box[1::2] - box[0::2]) <= 48 else "meijster"
+    # Everything outside the occupied box is background, so the box alone gives
+    # the same distances (outside the box = background in both cases).
+    out = np.zeros(occ.shape, np.int32)
     if method == "window":
-        out[box] = _kern.sqedt_window(sub)
-    elif method == "meijster":
-        out[box] = _kern.sqedt3(sub)
-    else:
-        raise ValueError(f"squared_edt: method must be 'auto', 'window' or 'meijster', got {method!r}")
-    return out
-
+        # Only the rows' object spans are visited; the rest of ``out`` stays 0.
+        _kern.sqedt_window(occ, span, box, out)
+        return out
+    if method == "meijster":
+        sl = tuple(slice(a, b) for a, b in zip(box[0::2], box[1::2]))
+        out[sl] = _kern.sqedt3(np.ascontiguousarray(occ[sl]).view(np.uint8))
+        return out
+    raise ValueError(f"squared_edt: method must be 'auto', 'window' or 'meijster', got {method!r}")

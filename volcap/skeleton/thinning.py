@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.aot import kernels
-from volcap.skeleton.distance import padded_box, squared_edt
+from volcap.skeleton.distance import padded_box, row_spans, squared_edt
 from volcap.skeleton.tracing import trace_branches
 
 __all__ = ["thin", "prune_spurs", "is_simple_point", "METHODS"]
@@ -88,41 +88,53 @@ def thin(occupancy, method: str = "saito", *, sqdist=None) -> np.ndarray:
     occ = np.asarray(occupancy)
     if occ.ndim != 3:
         raise ValueError(f"thin: occupancy must be a 3-D array, got shape {occ.shape}")
-    occ = occ.astype(bool, copy=False)
+    occ = np.ascontiguousarray(occ, dtype=bool)
     if method not in METHODS:
         raise ValueError(f"thin: method must be one of {', '.join(METHODS)}, got {method!r}")
     out = np.zeros(occ.shape, bool)
-    if not occ.any():
+    span, box = row_spans(occ)
+    if box[1] == 0:
         return out
-    src, pad = padded_box(occ, 1)
-    # Cropping to the occupied box + 1 is most of the speed; the 1-voxel empty
-    # rim lets the kernel read every neighbourhood without bounds checks.
-    sub = np.pad(occ[src], pad)
     if method == "lee":
+        src, pad = padded_box(occ, 1)
         from skimage.morphology import skeletonize
-        skel = skeletonize(sub).astype(bool)
+        skel = skeletonize(np.pad(occ[src], pad)).astype(bool)
+        core = tuple(slice(b, s - a) for (b, a), s in zip(pad, skel.shape))
+        out[src] = skel[core]
+        return out
+    # The kernel works on the occupied box + 1 empty voxel (most of the speed; the
+    # rim also removes all bounds checks); the bucket queue has one bucket per
+    # distance value, up to this.
+    limit = 3 * int(max(box[1::2] - box[0::2]) + 2) ** 2
+    if sqdist is None:
+        key = squared_edt(occ)
     else:
-        if sqdist is None:
-            key = squared_edt(sub)
-        else:
-            sqdist = np.asarray(sqdist)
-            if sqdist.shape != occ.shape:
-                raise ValueError(f"thin: sqdist shape {sqdist.shape} differs from "
-                                 f"occupancy shape {occ.shape}")
-            key = np.pad(sqdist[src], pad).astype(np.int64)
-            key[~sub] = 0
-            # The kernel's bucket queue has one bucket per distance value.
-            if key.min() < 0 or key.max() > 3 * max(sub.shape) ** 2:
-                raise ValueError("thin: sqdist must be squared distances in voxels^2 "
-                                 f"(0 .. {3 * max(sub.shape) ** 2}), got {key.min()} .. {key.max()}")
-            key = key.astype(np.int32)
-        img = sub.astype(np.uint8).ravel()
-        _kern.thin_kernel(img, np.ascontiguousarray(key, dtype=np.int32).ravel(),
-                    np.array(sub.shape, np.int64))
-        skel = img.reshape(sub.shape).astype(bool)
-    core = tuple(slice(b, s - a) for (b, a), s in zip(pad, sub.shape))
-    out[src] = skel[core]
+        key = np.asarray(sqdist)
+        if key.shape != occ.shape:
+            raise ValueError(f"thin: sqdist shape {key.shape} differs from "
+                             f"occupancy shape {occ.shape}")
+        if key.dtype != np.int32:
+            key = _as_int32_keys(key, occ, limit)
+        key = np.ascontiguousarray(key)
+    n_deleted, _, kmin, kmax = _kern.thin_kernel(occ, key, span, box, limit, out)
+    if n_deleted < 0:
+        _bad_keys(min(kmin, 0), max(kmax, 0), limit)
     return out
+
+
+def _bad_keys(kmin, kmax, limit):
+    raise ValueError("thin: sqdist must be squared distances in voxels^2 "
+                     f"(0 .. {limit}), got {kmin} .. {kmax}")
+
+
+def _as_int32_keys(sqdist: np.ndarray, occ: np.ndarray, limit: int) -> np.ndarray:
+    """``sqdist`` of another dtype as int32 keys, checked at the object voxels first."""
+    key = sqdist.astype(np.int64)
+    vals = key[occ]
+    kmin, kmax = min(int(vals.min()), 0), max(int(vals.max()), 0)
+    if kmin < 0 or kmax > limit:
+        _bad_keys(kmin, kmax, limit)
+    return key.astype(np.int32)
 
 
 def is_simple_point(neighbourhood) -> bool:
