@@ -32,6 +32,7 @@ from volcap.matching.attributes import add_height
 from volcap.matching.completion import complete_limbs
 from volcap.matching.edit_distance import confidence, label_branches, match
 from volcap.matching.graph import skeleton_graph
+from volcap.skeleton.distance import occupied_box
 from volcap.skeleton.morphology import cleanup as _cleanup
 from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume
 from volcap.volume import Volume
@@ -266,19 +267,21 @@ def empty_hull_reason(masks: Sequence[np.ndarray], rig=None) -> str:
 def _cleanup_cropped(volume: Volume) -> Volume:
     """Cleanup (section 2.2) of ``volume``, cropped to the cleaned hull's box + 1 empty voxel.
 
-    The voxels and, bit for bit, the origin that cropping the full result of
-    ``cleanup(volume)`` gives (the input's grid, grown where the closing's padded box
-    reaches past it), without allocating that grid (3.8 M voxels at 2 cm) and
-    scanning it again for the box.
+    The voxels and, bit for bit, the origin that cropping ``cleanup(volume)`` (on the
+    input's grid, grown where the closing's padded box reaches past it) would give,
+    without allocating that grid (3.8 M voxels at 2 cm) and scanning it again.
     """
     cleaned = _cleanup(volume, crop=True)
-    if cleaned is volume:  # nothing occupied
-        return volume
+    tight = occupied_box(cleaned.occupancy)
+    if tight is None:
+        return _cleanup(volume)
     off = np.rint((cleaned.origin - volume.origin) / volume.pitch).astype(np.int64)
     grid_lo = np.minimum(off, 0)   # index 0 of the grown grid in the input's
-    box, lo = cleaned.crop(1)
-    grid = volume.with_occupancy(box.occupancy, grid_lo)
-    return grid.with_occupancy(box.occupancy, off - grid_lo + lo)
+    t0, t1 = tight[0] - 1, tight[1] + 1
+    occ = np.ascontiguousarray(cleaned.occupancy[t0[0]:t1[0], t0[1]:t1[1], t0[2]:t1[2]])
+    # The two steps of with_occupancy: the grown grid's origin, then the crop's.
+    grid_origin = volume.origin + grid_lo * volume.pitch
+    return Volume(occ, grid_origin + (off - grid_lo + t0) * volume.pitch, volume.pitch)
 
 
 def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,

@@ -61,6 +61,9 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         ),
     },
     "volcap.skeleton._distance_kernel": {
+        "box_bounds": (
+            "int64[::1](boolean[:, :, ::1])",
+        ),
         "row_spans": (
             "Tuple((int32[:, :, ::1], int64[::1]))(boolean[:, :, ::1])",
         ),

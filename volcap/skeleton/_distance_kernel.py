@@ -12,7 +12,7 @@ import numpy as np
 
 from volcap.jit import njit
 
-__all__ = ["sqedt3", "sqedt_window", "row_spans"]
+__all__ = ["sqedt3", "sqedt_window", "row_spans", "box_bounds"]
 
 
 @njit(cache=True)
@@ -104,50 +104,75 @@ def _pass_z(occ, d):
 
 
 @njit(cache=True)
-def row_spans(occ):
-    """First and one-past-last object ``k`` of every ``(i, j)`` row, and the occupied box.
-
-    Returns ``span`` (nx, ny, 2) int32 (``0, 0`` for an empty row) and ``box``
-    ``(x0, x1, y0, y1, z0, z1)`` half-open, all 0 when the grid is empty.
-    """
+def box_bounds(occ):
+    """Occupied box ``(x0, x1, y0, y1, z0, z1)`` of a grid (half-open), all 0 if empty."""
     nx, ny, nz = occ.shape
-    span = np.zeros((nx, ny, 2), np.int32)
-    box = np.zeros(6, np.int64)
-    x0, x1, y0, y1, z0, z1 = nx, 0, ny, 0, nz, 0
-    flat = occ.reshape(-1)
     m = ny * nz
+    flat = occ.reshape(-1)
+    box = np.zeros(6, np.int64)
+    # ORs over whole planes vectorise (rows are too short to): which planes are
+    # occupied, and the union of the occupied planes for the y and z extent.
+    union = np.zeros(m, np.bool_)
+    x0, x1 = nx, 0
     for i in range(nx):
-        # An OR over a whole plane vectorises (rows are too short to); only the
-        # rows of occupied planes are searched.
         plane = flat[i * m:(i + 1) * m]
         acc = False
         for t in range(m):
             acc |= plane[t]
-        if not acc:
-            continue
-        for j in range(ny):
-            row = plane[j * nz:(j + 1) * nz]
-            acc = False
-            for k in range(nz):
+        if acc:
+            x0 = min(x0, i)
+            x1 = i + 1
+            for t in range(m):
+                union[t] |= plane[t]
+    if x1 == 0:
+        return box
+    cols = np.zeros(nz, np.bool_)
+    y0, y1 = ny, 0
+    for j in range(ny):
+        row = union[j * nz:(j + 1) * nz]
+        acc = False
+        for k in range(nz):
+            acc |= row[k]
+            cols[k] |= row[k]
+        if acc:
+            y0 = min(y0, j)
+            y1 = j + 1
+    z0 = 0
+    while not cols[z0]:
+        z0 += 1
+    z1 = nz
+    while not cols[z1 - 1]:
+        z1 -= 1
+    box[0], box[1], box[2], box[3], box[4], box[5] = x0, x1, y0, y1, z0, z1
+    return box
+
+
+@njit(cache=True)
+def row_spans(occ):
+    """First and one-past-last object ``k`` of every ``(i, j)`` row, and the occupied box.
+
+    Returns ``span`` (nx, ny, 2) int32 (``0, 0`` for an empty row and outside the
+    box) and ``box`` as :func:`box_bounds` gives it.
+    """
+    box = box_bounds(occ)
+    span = np.zeros((occ.shape[0], occ.shape[1], 2), np.int32)
+    z0, z1 = box[4], box[5]
+    for i in range(box[0], box[1]):
+        for j in range(box[2], box[3]):
+            row = occ[i, j, z0:z1]
+            acc = False   # vectorised; the searches below run on occupied rows only
+            for k in range(z1 - z0):
                 acc |= row[k]
             if not acc:
                 continue
             k0 = 0
             while not row[k0]:
                 k0 += 1
-            k1 = nz
+            k1 = z1 - z0
             while not row[k1 - 1]:
                 k1 -= 1
-            span[i, j, 0] = k0
-            span[i, j, 1] = k1
-            x0 = min(x0, i)
-            x1 = i + 1
-            y0 = min(y0, j)
-            y1 = max(y1, j + 1)
-            z0 = min(z0, k0)
-            z1 = max(z1, k1)
-    if x1 > 0:
-        box[0], box[1], box[2], box[3], box[4], box[5] = x0, x1, y0, y1, z0, z1
+            span[i, j, 0] = k0 + z0
+            span[i, j, 1] = k1 + z0
     return span, box
 
 

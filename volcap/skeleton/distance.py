@@ -39,7 +39,7 @@ def row_spans(occ: np.ndarray):
 
 def occupied_box(occ: np.ndarray):
     """Index bounds ``(lo, hi)`` (hi exclusive) of the ``True`` voxels, or None."""
-    box = row_spans(occ)[1]
+    box = _kern.box_bounds(np.ascontiguousarray(occ, dtype=bool))
     if box[1] == 0:
         return None
     return box[0::2].copy(), box[1::2].copy()

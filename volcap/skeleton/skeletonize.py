@@ -23,7 +23,7 @@ import numpy as np
 from volcap.aot import kernels
 from volcap.joints.polyline import arc_length
 from volcap.skeleton.betti import sparse_betti_numbers
-from volcap.skeleton.distance import padded_box, squared_edt
+from volcap.skeleton.distance import occupied_box, padded_box, squared_edt
 from volcap.skeleton.thinning import prune_spurs, thin
 from volcap.skeleton.tracing import Trace, trace_branches, voxel_degrees
 from volcap.volume import Volume
@@ -385,8 +385,11 @@ class Skeleton:
 
 def _crop(volume: Volume) -> tuple[Volume, np.ndarray]:
     occ = volume.occupancy
-    if not occ.any():
+    box = occupied_box(occ)
+    if box is None:
         return volume, np.zeros(3, np.int64)
+    if occ.flags.c_contiguous and (box[0] == 1).all() and (box[1] == np.array(occ.shape) - 1).all():
+        return volume, np.zeros(3, np.int64)   # already the box + 1 empty voxel
     src, pad = padded_box(occ, 1)
     lo = np.array([sl.start - p[0] for sl, p in zip(src, pad)], np.int64)
     return Volume(np.pad(occ[src], pad), volume.origin + lo * volume.pitch, volume.pitch), lo
