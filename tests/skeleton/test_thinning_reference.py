@@ -88,17 +88,20 @@ def test_random_and_noisy_volumes_match_the_reference():
     for _ in range(150):
         shape = tuple(int(s) for s in rng.integers(1, 16, 3))
         _same_as_reference(rng.random(shape) < rng.uniform(0.1, 0.95))
-    occ = to_volume(stick_figure(), pitch=0.02).occupancy
     for seed in range(3):
-        r = np.random.default_rng(seed)
-        band = occ ^ np.roll(occ, 1, axis=seed)
-        noisy = occ ^ (band & (r.random(occ.shape) < 0.3))
-        noisy |= r.random(occ.shape) < 0.003
-        _same_as_reference(noisy)
+        _same_as_reference(_noisy(seed))
+
+
+def _noisy(seed):
+    # A speckled hull with a ragged surface: it thins to many short spurs.
+    rng = np.random.default_rng(seed)
+    occ = to_volume(stick_figure(), pitch=0.02).occupancy
+    band = occ ^ np.roll(occ, 1, axis=seed % 3)
+    return occ ^ (band & (rng.random(occ.shape) < 0.3)) | (rng.random(occ.shape) < 0.003)
 
 
 def test_thinning_a_skeleton_again_matches_the_reference():
-    # as prune_spurs does after cutting spurs: distances masked to the skeleton
+    # as prune_spurs does after cutting spurs (the old code masked the distances)
     occ = to_volume(stick_figure()).occupancy.copy()
     occ[40:43, 5:9, 60:63] = True
     sq = squared_edt(occ)
@@ -106,10 +109,22 @@ def test_thinning_a_skeleton_again_matches_the_reference():
     rng = np.random.default_rng(1)
     for _ in range(5):
         cut = skel & (rng.random(skel.shape) < 0.9)
-        masked = np.where(cut, sq, 0)
-        assert np.array_equal(thin(cut, sqdist=masked), ref.thin(cut, masked))
-    pruned = prune_spurs(skel, sq)
-    assert np.array_equal(thin(pruned, sqdist=np.where(pruned, sq, 0)), pruned)
+        assert np.array_equal(thin(cut, sqdist=sq), ref.thin(cut, np.where(cut, sq, 0)))
+
+
+@pytest.mark.parametrize("extra,rounds", [(1.0, 3), (3.0, 1), (0.0, 5)])
+def test_pruning_matches_the_reference(extra, rounds):
+    occ = to_volume(stick_figure()).occupancy.copy()
+    occ[40:43, 5:9, 60:63] = True   # a bump that grows a spur
+    cases = [occ] + [_noisy(seed) for seed in range(3)]
+    pruned_any = False
+    for o in cases:
+        sq = squared_edt(o)
+        skel = thin(o, sqdist=sq)
+        got = prune_spurs(skel, sq, extra_voxels=extra, max_rounds=rounds)
+        assert np.array_equal(got, ref.prune_spurs(skel, sq, extra_voxels=extra, max_rounds=rounds))
+        pruned_any |= not np.array_equal(got, skel)
+    assert pruned_any
 
 
 def test_row_spans_and_box():

@@ -177,12 +177,13 @@ def row_spans(occ):
 
 
 @njit(cache=True)
-def _window(f, h, occ, span, box, axis):
+def _window(f, h, occ, span, box, axis, shift):
     # h[u] = min over u' of (u - u')^2 + f[u'] along ``axis`` (1 = y, 0 = x), at
-    # the object voxels of the box (f and h in box coordinates; elsewhere f = 0
-    # and h stays 0). Terms with (u - u')^2 >= the best so far cannot win, so
-    # each voxel looks only sqrt(its distance) voxels each way: O(N * R). Past
-    # the box everything is background (in the grid or outside it): distance du.
+    # the object voxels of the box; f in box coordinates, h in box (shift 0) or
+    # grid (shift 1) coordinates; elsewhere f = 0 and h stays 0. Terms with
+    # (u - u')^2 >= the best so far cannot win, so each voxel looks only
+    # sqrt(its distance) voxels each way: O(N * R). Past the box everything is
+    # background (in the grid or outside it): distance du.
     x0, y0, z0 = box[0], box[2], box[4]
     n = f.shape[axis]
     for i in range(f.shape[0]):
@@ -211,7 +212,7 @@ def _window(f, h, occ, span, box, axis):
                     if dd + a < best:
                         best = dd + a
                     du += 1
-                h[i, j, k] = best
+                h[i + shift * x0, j + shift * y0, k + shift * z0] = best
 
 
 @njit(cache=True)
@@ -235,9 +236,5 @@ def sqedt_window(occ, span, box, out):
                     dk = g
                 d[i - x0, j - y0, k - z0] = dk * dk
     h = np.zeros(d.shape, np.int32)
-    _window(d, h, occ, span, box, 1)
-    _window(h, d, occ, span, box, 0)
-    for i in range(x0, x1):
-        for j in range(y0, y1):
-            for k in range(span[i, j, 0], span[i, j, 1]):
-                out[i, j, k] = d[i - x0, j - y0, k - z0]
+    _window(d, h, occ, span, box, 1, 0)
+    _window(h, out, occ, span, box, 0, 1)

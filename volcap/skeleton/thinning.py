@@ -181,24 +181,27 @@ def prune_spurs(skel_mask, sqdist, *, extra_voxels: float = 1.0,
         removed = False
         # Junction clusters with how many branches touch them: never strip a
         # junction below 2 branches in one round, that would merge the others.
-        degree = np.zeros(tr.n_junctions, np.int64)
-        for ej in tr.end_junctions:
-            for j in ej:
-                if j >= 0:
-                    degree[j] += 1
-        for path, ends, ej in zip(tr.paths, tr.end_types, tr.end_junctions):
-            if sorted(ends) != ["end", "junction"]:
+        ej = tr.end_clusters
+        degree = np.bincount(ej[ej >= 0], minlength=tr.n_junctions).tolist()
+        if tr.n_junctions:
+            cv = tr.cluster_voxels
+            radius = np.sqrt(np.maximum.reduceat(sq[cv[:, 0], cv[:, 1], cv[:, 2]],
+                                                 tr.cluster_start[:-1])).tolist()
+        start = tr.branch_start.tolist()
+        # End branches: one free end (code 0) and one at a junction (code 1).
+        for b, (e0, e1) in enumerate(tr.end_codes.tolist()):
+            if {e0, e1} != {0, 1}:
                 continue
-            j = ej[0] if ends[0] == "junction" else ej[1]
+            j = int(ej[b, 0] if e0 == 1 else ej[b, 1])
             if degree[j] < 3:
                 continue
-            jvox = tr.junction_voxels[j]
-            r_junction = float(np.sqrt(sq[tuple(jvox.T)].max()))
-            if len(path) <= r_junction + extra_voxels:
-                skel[tuple(path.T)] = False
+            if start[b + 1] - start[b] <= radius[j] + extra_voxels:
+                path = tr.branch_voxels[start[b]:start[b + 1]]
+                skel[path[:, 0], path[:, 1], path[:, 2]] = False
                 degree[j] -= 1
                 removed = True
         if not removed:
             break
-        skel = thin(skel, sqdist=np.where(skel, sq, 0))
+        # The thinning reads the distances at the skeleton's voxels only.
+        skel = thin(skel, sqdist=sq)
     return skel
