@@ -14,7 +14,9 @@ is a component of its own. Hence p is simple iff the 18-neighbourhood alone
 gives T6bar = 1 and T26 = 1 and no corner is isolated (or the 18-neighbourhood
 is empty and exactly one corner is set): a 2^18-bit table (32 KB, built at
 import from ``is_simple`` and frozen into the compiled code) instead of 2^26.
-It equals ``is_simple`` on all 2^26 neighbourhoods (tested).
+It equals ``is_simple`` on all 2^26 neighbourhoods (tested). In the thinning a
+voxel's neighbourhood comes from the 9-bit (y, z) plane codes the work grid keeps
+per voxel (``_pack``): three loads instead of 27.
 """
 
 from __future__ import annotations
