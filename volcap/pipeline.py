@@ -32,6 +32,7 @@ from volcap.matching.attributes import add_height
 from volcap.matching.completion import complete_limbs
 from volcap.matching.edit_distance import confidence, label_branches, match
 from volcap.matching.graph import skeleton_graph
+from volcap.skeleton.distance import occupied_box
 from volcap.skeleton.morphology import cleanup as _cleanup
 from volcap.skeleton.skeletonize import Skeleton, skeletonize_volume
 from volcap.volume import Volume
@@ -165,7 +166,8 @@ class _Timer:
 class SkeletonResult:
     """Output of the volume half of the pipeline (sections 2.2-2.3.2a)."""
 
-    #: The visual hull after cleanup (section 2.2).
+    #: The visual hull after cleanup (section 2.2), cropped to its box + 1 empty voxel
+    #: when cleaned.
     volume: Volume
     #: Thinned skeleton with its branches and junctions (section 2.2, 2.3.1).
     skeleton: Skeleton
@@ -262,6 +264,26 @@ def empty_hull_reason(masks: Sequence[np.ndarray], rig=None) -> str:
             "and the masks)")
 
 
+def _cleanup_cropped(volume: Volume) -> Volume:
+    """Cleanup (section 2.2) of ``volume``, cropped to the cleaned hull's box + 1 empty voxel.
+
+    The voxels and, bit for bit, the origin that cropping ``cleanup(volume)`` (on the
+    input's grid, grown where the closing's padded box reaches past it) would give,
+    without allocating that grid (3.8 M voxels at 2 cm) and scanning it again.
+    """
+    cleaned = _cleanup(volume, crop=True)
+    tight = occupied_box(cleaned.occupancy)
+    if tight is None:
+        return _cleanup(volume)
+    off = np.rint((cleaned.origin - volume.origin) / volume.pitch).astype(np.int64)
+    grid_lo = np.minimum(off, 0)   # index 0 of the grown grid in the input's
+    t0, t1 = tight[0] - 1, tight[1] + 1
+    occ = np.ascontiguousarray(cleaned.occupancy[t0[0]:t1[0], t0[1]:t1[1], t0[2]:t1[2]])
+    # The two steps of with_occupancy: the grown grid's origin, then the crop's.
+    grid_origin = volume.origin + grid_lo * volume.pitch
+    return Volume(occ, grid_origin + (off - grid_lo + t0) * volume.pitch, volume.pitch)
+
+
 def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
                     timer: _Timer | None = None) -> SkeletonResult:
     """Cleanup, squared EDT, thinning, skeleton and graph of one volume (2.2-2.3.2a).
@@ -275,7 +297,7 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
     timer = timer or _Timer()
     if cleanup:
         with timer("cleanup"):
-            volume = _cleanup(volume)
+            volume = _cleanup_cropped(volume)
     skel = skeletonize_volume(volume, method=method, prune=prune, timings=timer.ms)
     with timer("graph"):
         graph = skeleton_graph(skel)

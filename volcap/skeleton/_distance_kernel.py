@@ -1,8 +1,9 @@
 """Compiled kernels of :mod:`volcap.skeleton.distance` (paper section 2.2).
 
 Meijster, Roerdink and Hesselink's separable exact squared distance transform
-(``sqedt3``) and the windowed scan that is faster on thin bodies
-(``sqedt_window``), both in integers on the occupied box.
+(``sqedt3``, on the occupied box) and the windowed scan that is faster on thin
+bodies (``sqedt_window``, on the whole grid but only over each row's object span
+from ``row_spans``), both in integers.
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ import numpy as np
 
 from volcap.jit import njit
 
-__all__ = ["sqedt3", "sqedt_window"]
+__all__ = ["sqedt3", "sqedt_window", "row_spans", "box_bounds"]
 
 
 @njit(cache=True)
@@ -103,16 +104,93 @@ def _pass_z(occ, d):
 
 
 @njit(cache=True)
-def _window_pass(f, h, axis):
-    # h[u] = min over u' of (u - u')^2 + f[u'] along ``axis``, outside = 0.
-    # Terms with (u - u')^2 >= the best so far cannot win, so each voxel looks
-    # only sqrt(its distance) voxels each way: O(N * R), cache-friendly because
-    # the innermost loop runs along the contiguous axis.
-    nx, ny, nz = f.shape
-    n = f.shape[axis]
+def box_bounds(occ):
+    """Occupied box ``(x0, x1, y0, y1, z0, z1)`` of a grid (half-open), all 0 if empty."""
+    nx, ny, nz = occ.shape
+    m = ny * nz
+    flat = occ.reshape(-1)
+    box = np.zeros(6, np.int64)
+    # ORs over whole planes vectorise (rows are too short to): which planes are
+    # occupied, and the union of the occupied planes for the y and z extent.
+    union = np.zeros(m, np.bool_)
+    x0, x1 = nx, 0
     for i in range(nx):
-        for j in range(ny):
-            for k in range(nz):
+        plane = flat[i * m:(i + 1) * m]
+        acc = False
+        for t in range(m):
+            acc |= plane[t]
+        if acc:
+            x0 = min(x0, i)
+            x1 = i + 1
+            for t in range(m):
+                union[t] |= plane[t]
+    if x1 == 0:
+        return box
+    cols = np.zeros(nz, np.bool_)
+    y0, y1 = ny, 0
+    for j in range(ny):
+        row = union[j * nz:(j + 1) * nz]
+        acc = False
+        for k in range(nz):
+            acc |= row[k]
+            cols[k] |= row[k]
+        if acc:
+            y0 = min(y0, j)
+            y1 = j + 1
+    z0 = 0
+    while not cols[z0]:
+        z0 += 1
+    z1 = nz
+    while not cols[z1 - 1]:
+        z1 -= 1
+    box[0], box[1], box[2], box[3], box[4], box[5] = x0, x1, y0, y1, z0, z1
+    return box
+
+
+@njit(cache=True)
+def row_spans(occ):
+    """First and one-past-last object ``k`` of every ``(i, j)`` row, and the occupied box.
+
+    Returns ``span`` (nx, ny, 2) int32 (``0, 0`` for an empty row and outside the
+    box) and ``box`` as :func:`box_bounds` gives it.
+    """
+    box = box_bounds(occ)
+    span = np.zeros((occ.shape[0], occ.shape[1], 2), np.int32)
+    z0, z1 = box[4], box[5]
+    for i in range(box[0], box[1]):
+        for j in range(box[2], box[3]):
+            row = occ[i, j, z0:z1]
+            acc = False   # vectorised; the searches below run on occupied rows only
+            for k in range(z1 - z0):
+                acc |= row[k]
+            if not acc:
+                continue
+            k0 = 0
+            while not row[k0]:
+                k0 += 1
+            k1 = z1 - z0
+            while not row[k1 - 1]:
+                k1 -= 1
+            span[i, j, 0] = k0 + z0
+            span[i, j, 1] = k1 + z0
+    return span, box
+
+
+@njit(cache=True)
+def _window(f, h, occ, span, box, axis, shift):
+    # h[u] = min over u' of (u - u')^2 + f[u'] along ``axis`` (1 = y, 0 = x), at
+    # the object voxels of the box; f in box coordinates, h in box (shift 0) or
+    # grid (shift 1) coordinates; elsewhere f = 0 and h stays 0. Terms with
+    # (u - u')^2 >= the best so far cannot win, so each voxel looks only
+    # sqrt(its distance) voxels each way: O(N * R). Past the box everything is
+    # background (in the grid or outside it): distance du.
+    x0, y0, z0 = box[0], box[2], box[4]
+    n = f.shape[axis]
+    for i in range(f.shape[0]):
+        for j in range(f.shape[1]):
+            for k in range(span[i + x0, j + y0, 0] - z0, span[i + x0, j + y0, 1] - z0):
+                if not occ[i + x0, j + y0, k + z0]:
+                    continue
                 best = f[i, j, k]
                 u = i if axis == 0 else j
                 du = 1
@@ -134,14 +212,29 @@ def _window_pass(f, h, axis):
                     if dd + a < best:
                         best = dd + a
                     du += 1
-                h[i, j, k] = best
+                h[i + shift * x0, j + shift * y0, k + shift * z0] = best
 
 
 @njit(cache=True)
-def sqedt_window(occ):
-    d = np.empty(occ.shape, np.int32)
-    _pass_z(occ, d)
-    h = np.empty(occ.shape, np.int32)
-    _window_pass(d, h, 1)
-    _window_pass(h, d, 0)
-    return d
+def sqedt_window(occ, span, box, out):
+    """Windowed squared EDT of a grid's occupied box, written into ``out`` (all 0 before)."""
+    x0, x1, y0, y1, z0, z1 = box[0], box[1], box[2], box[3], box[4], box[5]
+    d = np.zeros((x1 - x0, y1 - y0, z1 - z0), np.int32)
+    for i in range(x0, x1):
+        for j in range(y0, y1):
+            k0, k1 = span[i, j, 0], span[i, j, 1]
+            # 1-D distance along z; outside the span is background (or outside).
+            g = 0
+            for k in range(k0, k1):
+                g = g + 1 if occ[i, j, k] else 0
+                d[i - x0, j - y0, k - z0] = g
+            g = 0
+            for k in range(k1 - 1, k0 - 1, -1):
+                g = g + 1 if occ[i, j, k] else 0
+                dk = d[i - x0, j - y0, k - z0]
+                if g < dk:
+                    dk = g
+                d[i - x0, j - y0, k - z0] = dk * dk
+    h = np.zeros(d.shape, np.int32)
+    _window(d, h, occ, span, box, 1, 0)
+    _window(h, out, occ, span, box, 0, 1)
