@@ -42,23 +42,28 @@ def _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
 
 
 @njit(cache=True)
-def _lsap_min(c, nr, nc, assign_row):
+def _lsap_min(c, nr, nc, assign_row, lw, p, way, used):
     """Min-cost assignment of the rows of ``c[:nr, :nc]`` (``nr <= nc``).
 
     Shortest augmenting path Hungarian method with potentials, O(nr^2 nc).
     Writes the column of each row into ``assign_row`` and returns the cost.
+    ``lw`` (3, >= nc + 1), ``p``, ``way``, ``used`` (>= nc + 1): work arrays, so that
+    no search node allocates.
     """
-    u = np.zeros(nr + 1)
-    v = np.zeros(nc + 1)
-    p = np.zeros(nc + 1, np.int64)
-    way = np.zeros(nc + 1, np.int64)
-    minv = np.empty(nc + 1)
-    used = np.empty(nc + 1, np.bool_)
+    u = lw[0]
+    v = lw[1]
+    minv = lw[2]
+    for j in range(nc + 1):
+        u[j] = 0.0
+        v[j] = 0.0
+        p[j] = 0
+        way[j] = 0
     for i in range(1, nr + 1):
         p[0] = i
         j0 = 0
-        minv[:] = _BIG
-        used[:] = False
+        for j in range(nc + 1):
+            minv[j] = _BIG
+            used[j] = False
         while True:
             used[j0] = True
             i0 = p[j0]
@@ -97,17 +102,172 @@ def _lsap_min(c, nr, nc, assign_row):
 
 
 @njit(cache=True)
-def _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
-           rows, cols, sub, tmp, arow, acol, first_cost, wk):
-    """Admissible lower bound on the cost still to come after assigning ``f[:d]``.
+def _workspace(n1, n2):
+    """Work arrays of a search of ``n1`` input nodes against models of up to ``n2``.
 
-    ``wk``: a (6, m) work array (m >= both node counts), so that no search node
-    allocates.
+    Allocated once per query (:func:`scan_models`) rather than per model and never per
+    search node; :func:`_search` resets what it reads.
+    """
+    m = max(n1, n2) + 1
+    f = np.full(n1, -2, np.int64)
+    best_f = np.full(n1, -2, np.int64)
+    used2 = np.zeros(n2, np.bool_)
+    g = np.zeros(n1 + 1)
+    cand = np.empty((n1 + 1, n2 + 1), np.int64)
+    keys = np.empty(n2 + 1)
+    ncand = np.zeros(n1 + 1, np.int64)
+    pos = np.zeros(n1 + 1, np.int64)
+    rows = np.empty(m, np.int64)
+    cols = np.empty(m, np.int64)
+    sub = np.empty((m, m))
+    tmp = np.empty((m, m))
+    arow = np.empty(m, np.int64)
+    acol = np.empty(m, np.int64)
+    first_cost = np.empty(n2 + 1)
+    wk = np.empty((6, m))
+    cross = np.zeros((n1 + 1, n1, max(n2, 1)))
+    c1 = np.zeros((n1 + 1, n1))
+    c2 = np.zeros((n1 + 1, max(n2, 1)))
+    deg = np.zeros((2, m))
+    lw = np.empty((3, m + 1))
+    ip = np.empty((2, m + 1), np.int64)
+    lused = np.empty(m + 1, np.bool_)
+    pot = np.zeros((n1 + 1, 2, m))
+    rest = np.empty((n1 + 1, n2 + 1))
+    return (f, best_f, used2, g, cand, keys, ncand, pos, rows, cols, sub, tmp, arow, acol,
+            first_cost, wk, cross, c1, c2, deg, lw, ip, lused, pot, rest)
+
+
+@njit(cache=True)
+def _reset(ws, a1, a2):
+    """Start a search of ``a1`` against ``a2`` in ``ws``: nothing assigned, no edge
+    counted, the nodes' degrees (``deg[0]`` input, ``deg[1]`` model)."""
+    (f, best_f, used2, g, _, _, _, _, _, _, _, _, _, _, _, _, cross, c1, c2, deg, _, _,
+     _, _, _) = ws
+    n1 = a1.shape[0]
+    n2 = a2.shape[0]
+    f[:] = -2
+    best_f[:] = -2
+    used2[:n2] = False
+    g[0] = 0.0
+    for i in range(n1):
+        c1[0, i] = 0.0
+        s = 0.0
+        for a in range(n1):
+            s += a1[i, a]
+        deg[0, i] = s
+        for j in range(n2):
+            cross[0, i, j] = 0.0
+    for j in range(n2):
+        c2[0, j] = 0.0
+        s = 0.0
+        for k in range(n2):
+            s += a2[j, k]
+        deg[1, j] = s
+
+
+@njit(cache=True)
+def _descend(d, f, a1, a2, cross, c1, c2):
+    """Edge counts of search depth ``d`` from those of ``d - 1`` and its choice ``f[d - 1]``.
+
+    ``c1[d, i]``: edges from input node ``i >= d`` to the assigned nodes ``< d``;
+    ``c2[d, j]``: edges from model node ``j`` to the used model nodes; ``cross[d, i, j]``:
+    the edges between ``i`` and an assigned node ``a`` that the pair (i, j) cannot keep
+    (exactly one of ``a1[i, a]``, ``a2[j, f[a]]``). Integers held as float64, so that
+    the bound adds them as the from-scratch sums did.
+    """
+    n1 = a1.shape[0]
+    n2 = a2.shape[0]
+    a = d - 1
+    c = f[a]
+    for i in range(d, n1):
+        e1 = a1[i, a]
+        c1[d, i] = c1[a, i] + e1
+        if c >= 0:
+            for j in range(n2):
+                cross[d, i, j] = cross[a, i, j] + (e1 != a2[j, c])
+        else:
+            for j in range(n2):
+                cross[d, i, j] = cross[a, i, j] + e1
+    for j in range(n2):
+        c2[d, j] = c2[a, j] + (a2[j, c] if c >= 0 else 0)
+
+
+@njit(cache=True, inline="always")
+def _shrunk(x):
+    """``x`` lowered by far more than the rounding of a sum of a few dozen costs: a
+    relaxation compared with ``best`` then cuts only where the exact bound would."""
+    return x - 1e-12 * (abs(x) + 1.0)
+
+
+@njit(cache=True)
+def _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot, rest, n2):
+    """Lower bounds of the cost after each child of search node ``d``, from its own
+    assignment's dual (``pot``) alone: ``rest[j]`` (child ``d -> j``), ``rest[n2]``
+    (deletion).
+
+    A child's pair, deletion and insertion costs are at least its parent's (an edge to
+    ``d`` turns from half a remaining edge into an exact one), so the parent's costs
+    without row ``d`` and column ``j`` bound the child's assignment, and the parent's
+    dual without ``u_d`` and ``v_j`` bounds that.
+    """
+    s = 0.0
+    for ii in range(r1):
+        s += pot[0, rows[ii]]
+    for jj in range(r2):
+        s += pot[1, cols[jj]]
+    top = base - dele[0] + s - pot[0, d]
+    rest[n2] = _shrunk(top)
+    for jj in range(r2):
+        j = cols[jj]
+        rest[j] = _shrunk(top - ins[jj] - pot[1, j])
+
+
+@njit(cache=True)
+def _dual_bound(c, nr, nc, cols, pot_c, u):
+    """A lower bound of the assignment of ``c[:nr, :nc]`` (entries <= 0, partial).
+
+    Column potentials start from ``pot_c`` (indexed by ``cols``); each row then takes
+    the largest potential they allow, ``u_i = min(0, min_j c_ij - v_j)``, and each
+    column the largest the rows allow: a feasible dual, whose sum bounds every
+    matching (the other orientation passes ``c.T``). ``u``: a work array.
+    """
+    total = 0.0
+    for i in range(nr):
+        m = 0.0
+        for j in range(nc):
+            x = c[i, j] - pot_c[cols[j]]
+            if x < m:
+                m = x
+        u[i] = m
+        total += m
+    for j in range(nc):
+        m = 0.0
+        for i in range(nr):
+            x = c[i, j] - u[i]
+            if x < m:
+                m = x
+        total += m
+    return total
+
+
+@njit(cache=True)
+def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, ws, g, best):
+    """Admissible lower bound on the cost still to come after assigning nodes ``< d``.
+
+    Returns ``(bound, first, cut)``. ``cut`` is True when a cheap relaxation of the
+    assignment (each row, or each column, at its cheapest pair) already gives
+    ``g + bound >= best``; the assignment is then not solved and ``first`` is -1.
+    Otherwise the bound is the assignment's, and ``first`` the column it gives node
+    ``d`` (-1 = deletion).
 
     Also fills ``first_cost[j]`` (j < n2: substitution of node ``d`` by ``j``;
-    index n2: its deletion) with the per-pair costs used to order the children,
-    and returns the column the assignment gives node ``d`` (-1 = deletion).
+    index n2: its deletion) with the per-pair costs used to order the children.
+    The per-pair costs read the edge counts :func:`_descend` keeps (``ws``: the
+    arrays of :func:`_workspace`).
     """
+    (_, _, _, _, _, _, _, _, rows, cols, sub, tmp, arow, acol, first_cost, wk, cross, c1,
+     c2, deg, lw, ip, lused, pot, rest) = ws
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     r1 = n1 - d
@@ -116,38 +276,22 @@ def _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
         if not used2[j]:
             cols[r2] = j
             r2 += 1
-    for i in range(r1):
-        rows[i] = d + i
     dele = wk[0]
     ins = wk[1]
     deg1 = wk[2]
     deg2 = wk[3]
-    cross1 = wk[4]
-    cross2 = wk[5]
     for ii in range(r1):
-        i = rows[ii]
-        s = 0.0
-        for jj in range(r1):
-            if jj != ii:
-                s += a1[i, rows[jj]]
+        i = d + ii
+        rows[ii] = i
+        c = c1[d, i]
+        s = deg[0, i] - c
         deg1[ii] = s
-        c = 0.0
-        for a in range(d):
-            c += a1[i, a]
-        cross1[ii] = c
         dele[ii] = vol1[i] + EDGE_COST * (c + sl1[i]) + 0.5 * EDGE_COST * s
     for jj in range(r2):
         j = cols[jj]
-        s = 0.0
-        for kk in range(r2):
-            if kk != jj:
-                s += a2[j, cols[kk]]
+        c = c2[d, j]
+        s = deg[1, j] - c
         deg2[jj] = s
-        c = 0.0
-        for a in range(d):
-            if f[a] >= 0:
-                c += a2[j, f[a]]
-        cross2[jj] = c
         ins[jj] = vol2[j] + EDGE_COST * (c + sl2[j]) + 0.5 * EDGE_COST * s
     base = 0.0
     for ii in range(r1):
@@ -158,13 +302,8 @@ def _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
         i = rows[ii]
         for jj in range(r2):
             j = cols[jj]
-            common = 0.0
-            for a in range(d):
-                if f[a] >= 0:
-                    common += a1[i, a] * a2[j, f[a]]
-            cross = cross1[ii] + cross2[jj] - 2.0 * common
             cs = (_sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
-                  + EDGE_COST * (cross + (sl1[i] != sl2[j]))
+                  + EDGE_COST * (cross[d, i, j] + (sl1[i] != sl2[j]))
                   + 0.5 * EDGE_COST * abs(deg1[ii] - deg2[jj]))
             if ii == 0:
                 first_cost[j] = cs
@@ -175,21 +314,47 @@ def _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
     if r1 > 0:
         first_cost[n2] = dele[0]
     if r1 == 0 or r2 == 0:
-        return base, -1
+        if r1 > 0:
+            rest[d, n2] = _shrunk(base - dele[0])
+        return base, -1, False
+    # Any dual of the assignment (potentials <= 0, u_i + v_j <= pair) bounds it from
+    # below. Potentials made from the parent's (rows', then columns') are nearly
+    # optimal: the child's pairs differ from its parent's in few edge terms. Shrunk
+    # by far more than the rounding of the sums, so that it cuts only where the
+    # assignment would.
+    pot_p = pot[max(d - 1, 0)]
+    if d == 0:
+        pot_p[:, :] = 0.0
+    cheap = base + max(_dual_bound(sub, r1, r2, cols, pot_p[1], wk[4]),
+                       _dual_bound(sub.T, r2, r1, rows, pot_p[0], wk[4]))
+    cheap = _shrunk(cheap)
+    if g + cheap >= best:
+        return cheap, -1, True
+    u = lw[0]
+    v = lw[1]
     first = -1
     if r1 <= r2:
-        red = _lsap_min(sub, r1, r2, arow)
+        red = _lsap_min(sub, r1, r2, arow, lw, ip[0], ip[1], lused)
         if sub[0, arow[0]] < 0.0:
             first = cols[arow[0]]
+        for ii in range(r1):
+            pot[d, 0, rows[ii]] = min(u[ii + 1], 0.0)
+        for jj in range(r2):
+            pot[d, 1, cols[jj]] = min(v[jj + 1], 0.0)
     else:
         for ii in range(r1):
             for jj in range(r2):
                 tmp[jj, ii] = sub[ii, jj]
-        red = _lsap_min(tmp, r2, r1, acol)
+        red = _lsap_min(tmp, r2, r1, acol, lw, ip[0], ip[1], lused)
         for jj in range(r2):
             if acol[jj] == 0 and tmp[jj, 0] < 0.0:
                 first = cols[jj]
-    return base + red, first
+        for jj in range(r2):
+            pot[d, 1, cols[jj]] = min(u[jj + 1], 0.0)
+        for ii in range(r1):
+            pot[d, 0, rows[ii]] = min(v[ii + 1], 0.0)
+    _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot[d], rest[d], n2)
+    return base + red, first, False
 
 
 @njit(cache=True)
@@ -227,34 +392,16 @@ def _insert_cost(used2, vol2, a2, sl2):
 
 
 @njit(cache=True)
-def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
-               max_expanded):
-    """Exact GED by depth-first branch and bound, stopped after ``max_expanded`` nodes.
-
-    Returns ``(cost, assignment, found, expanded, root_bound, complete)``; ``found``
-    is False when no edit path cheaper than ``best_init`` was found; ``complete`` is
-    False when the search stopped at ``max_expanded`` (the cost is then an upper
-    bound: the best path found so far).
-    """
+def _search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
+            max_expanded):
+    """:func:`ged_search` in the work arrays ``ws`` (:func:`_workspace`); the assignment
+    is ``ws[1][:n1]``, valid until the next search in ``ws``."""
+    (f, best_f, used2, g, cand, keys, ncand, pos, _, _, _, _, _, _, first_cost, _, cross,
+     c1, c2, _, _, _, _, _, rest) = ws
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    m = max(n1, n2) + 1
-    f = np.full(n1, -2, np.int64)
-    best_f = np.full(n1, -2, np.int64)
-    used2 = np.zeros(n2, np.bool_)
-    g = np.zeros(n1 + 1)
-    cand = np.empty((n1 + 1, n2 + 1), np.int64)
-    keys = np.empty(n2 + 1)
-    ncand = np.zeros(n1 + 1, np.int64)
-    pos = np.zeros(n1 + 1, np.int64)
-    rows = np.empty(m, np.int64)
-    cols = np.empty(m, np.int64)
-    sub = np.empty((m, m))
-    tmp = np.empty((m, m))
-    arow = np.empty(m, np.int64)
-    acol = np.empty(m, np.int64)
-    first_cost = np.empty(n2 + 1)
-    wk = np.empty((6, m))
+    _reset(ws, a1, a2)
+    used = used2[:n2]
     best = best_init
     found = False
     expanded = 0
@@ -269,7 +416,7 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
                 complete = False
                 break
             if d == n1:
-                total = g[d] + _insert_cost(used2, vol2, a2, sl2)
+                total = g[d] + _insert_cost(used, vol2, a2, sl2)
                 if total < best:
                     best = total
                     best_f[:] = f
@@ -278,27 +425,28 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
                 if d < 0:
                     break
                 if f[d] >= 0:
-                    used2[f[d]] = False
+                    used[f[d]] = False
                 f[d] = -2
                 continue
             expanded += 1
-            lb, first = _bound(d, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2,
-                               hgt2, a2, sl2, k1, k2, k3, rows, cols, sub, tmp, arow,
-                               acol, first_cost, wk)
+            if d > 0:
+                _descend(d, f, a1, a2, cross, c1, c2)
+            lb, first, cut = _bound(d, used, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2,
+                                    k1, k2, k3, ws, g[d], best)
             if d == 0:
                 root_bound = lb
-            if g[d] + lb >= best:
+            if cut or g[d] + lb >= best:
                 d -= 1
                 if d < 0:
                     break
                 if f[d] >= 0:
-                    used2[f[d]] = False
+                    used[f[d]] = False
                 f[d] = -2
                 continue
             # children: the assignment's choice first, then by per-pair cost
             nc = 0
             for j in range(n2):
-                if not used2[j]:
+                if not used[j]:
                     cand[d, nc] = j
                     keys[nc] = first_cost[j]
                     nc += 1
@@ -327,9 +475,11 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
                                a2, sl2, k1, k2, k3)
             if g[d] + delta >= best:
                 continue
+            if g[d] + delta + rest[d, c if c >= 0 else n2] >= best:
+                continue
             f[d] = c
             if c >= 0:
-                used2[c] = True
+                used[c] = True
             g[d + 1] = g[d] + delta
             d += 1
             expand = True
@@ -338,9 +488,27 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
             if d < 0:
                 break
             if f[d] >= 0:
-                used2[f[d]] = False
+                used[f[d]] = False
             f[d] = -2
-    return best, best_f, found, expanded, root_bound, complete
+    return best, found, expanded, root_bound, complete
+
+
+@njit(cache=True)
+def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
+               max_expanded):
+    """Exact GED by depth-first branch and bound, stopped after ``max_expanded`` nodes.
+
+    Returns ``(cost, assignment, found, expanded, root_bound, complete)``; ``found``
+    is False when no edit path cheaper than ``best_init`` was found; ``complete`` is
+    False when the search stopped at ``max_expanded`` (the cost is then an upper
+    bound: the best path found so far). ``root_bound`` is the root's bound, or a
+    cheaper relaxation of it where that already reached ``best_init``.
+    """
+    ws = _workspace(vol1.shape[0], vol2.shape[0])
+    best, found, expanded, root_bound, complete = _search(
+        ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
+        max_expanded)
+    return best, ws[1].copy(), found, expanded, root_bound, complete
 
 
 @njit(cache=True)
@@ -348,21 +516,13 @@ def root_bound(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     """The bipartite lower bound of the whole edit distance (no search)."""
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    m = max(n1, n2) + 1
-    f = np.full(n1, -2, np.int64)
     used2 = np.zeros(n2, np.bool_)
     if n1 == 0:
         return _insert_cost(used2, vol2, a2, sl2)
-    rows = np.empty(m, np.int64)
-    cols = np.empty(m, np.int64)
-    sub = np.empty((m, m))
-    tmp = np.empty((m, m))
-    arow = np.empty(m, np.int64)
-    acol = np.empty(m, np.int64)
-    first_cost = np.empty(n2 + 1)
-    lb, first = _bound(0, f, used2, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2,
-                       k1, k2, k3, rows, cols, sub, tmp, arow, acol, first_cost,
-                       np.empty((6, m)))
+    ws = _workspace(n1, n2)
+    _reset(ws, a1, a2)
+    lb, _, _ = _bound(0, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3,
+                      ws, 0.0, np.inf)
     return lb
 
 
@@ -455,6 +615,7 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     assign = np.full((k, n1), -2, np.int64)
     n_found = 0
     stats = np.zeros(5, np.int64)
+    ws = _workspace(n1, vol2.shape[1])
     for pos in range(order.shape[0]):
         if stats[3] >= budget:
             stats[4] = 1
@@ -467,9 +628,10 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
             break
         n2 = sizes[r]
         best_init = kth + slack if have_kth else np.inf
-        cost, f, found, expanded, _, complete = ged_search(
-            vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
+        cost, found, expanded, _, complete = _search(
+            ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
             a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, best_init, budget - stats[3])
+        f = ws[1]
         stats[3] += expanded
         if not complete:
             stats[4] = 1
