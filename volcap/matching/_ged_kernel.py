@@ -358,6 +358,65 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
 
 
 @njit(cache=True)
+def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
+              best, rmat, wk):
+    """True when the root's dual bound (as :func:`_bound` at depth 0) reaches ``best``.
+
+    The same bound as the search's first node, without its bookkeeping: most models a
+    query reaches are cut here. ``deg1``, ``dele1``: the input nodes' degrees and
+    deletion costs; ``rmat`` (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work arrays.
+    """
+    n1 = vol1.shape[0]
+    n2 = vol2.shape[0]
+    if n1 == 0 or n2 == 0:
+        return False
+    deg2 = wk[0]
+    ins = wk[1]
+    u = wk[2]
+    base = 0.0
+    for i in range(n1):
+        base += dele1[i]
+    for j in range(n2):
+        s = 0.0
+        for k in range(n2):
+            s += a2[j, k]
+        deg2[j] = s
+        ins[j] = vol2[j] + EDGE_COST * sl2[j] + 0.5 * EDGE_COST * s
+        base += ins[j]
+    for i in range(n1):
+        for j in range(n2):
+            r = (_sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+                 + EDGE_COST * (sl1[i] != sl2[j]) + 0.5 * EDGE_COST * abs(deg1[i] - deg2[j])
+                 - dele1[i] - ins[j])
+            rmat[i, j] = r if r < 0.0 else 0.0
+    by_rows = 0.0
+    for i in range(n1):
+        m = 0.0
+        for j in range(n2):
+            m = min(m, rmat[i, j])
+        u[i] = m
+        by_rows += m
+    for j in range(n2):
+        m = 0.0
+        for i in range(n1):
+            m = min(m, rmat[i, j] - u[i])
+        by_rows += m
+    by_cols = 0.0
+    for j in range(n2):
+        m = 0.0
+        for i in range(n1):
+            m = min(m, rmat[i, j])
+        u[j] = m
+        by_cols += m
+    for i in range(n1):
+        m = 0.0
+        for j in range(n2):
+            m = min(m, rmat[i, j] - u[j])
+        by_cols += m
+    return _shrunk(base + max(by_rows, by_cols)) >= best
+
+
+@njit(cache=True)
 def _step_cost(d, c, f, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
     """Exact cost added by assigning node ``d`` to ``c`` (-1 = delete)."""
     if c < 0:
@@ -616,6 +675,15 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     n_found = 0
     stats = np.zeros(5, np.int64)
     ws = _workspace(n1, vol2.shape[1])
+    m = max(n1, vol2.shape[1])
+    rmat = np.empty((n1, vol2.shape[1]))
+    rwk = np.empty((3, m))
+    deg1 = np.zeros(n1)
+    dele1 = np.empty(n1)
+    for i in range(n1):
+        for a in range(n1):
+            deg1[i] += a1[i, a]
+        dele1[i] = vol1[i] + EDGE_COST * sl1[i] + 0.5 * EDGE_COST * deg1[i]
     for pos in range(order.shape[0]):
         if stats[3] >= budget:
             stats[4] = 1
@@ -628,6 +696,11 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
             break
         n2 = sizes[r]
         best_init = kth + slack if have_kth else np.inf
+        if have_kth and _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2], len2[r, :n2],
+                                  hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3,
+                                  best_init, rmat, rwk):
+            stats[1] += 1
+            continue
         cost, found, expanded, _, complete = _search(
             ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
             a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, best_init, budget - stats[3])
