@@ -134,18 +134,24 @@ def _workspace(n1, n2):
     lused = np.empty(m + 1, np.bool_)
     pot = np.zeros((n1 + 1, 2, m))
     rest = np.empty((n1 + 1, n2 + 1))
+    pair = np.empty((2, n1, max(n2, 1)))
     return (f, best_f, used2, g, cand, keys, ncand, pos, rows, cols, sub, tmp, arow, acol,
-            first_cost, wk, cross, c1, c2, deg, lw, ip, lused, pot, rest)
+            first_cost, wk, cross, c1, c2, deg, lw, ip, lused, pot, rest, pair)
 
 
 @njit(cache=True)
-def _reset(ws, a1, a2):
-    """Start a search of ``a1`` against ``a2`` in ``ws``: nothing assigned, no edge
-    counted, the nodes' degrees (``deg[0]`` input, ``deg[1]`` model)."""
+def _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
+    """Start a search of graph 1 against graph 2 in ``ws``: nothing assigned, no edge
+    counted, the nodes' degrees (``deg[0]`` input, ``deg[1]`` model), and every pair's
+    substitution cost and self-loop mismatch (``pair[0]``, ``pair[1]``)."""
     (f, best_f, used2, g, _, _, _, _, _, _, _, _, _, _, _, _, cross, c1, c2, deg, _, _,
-     _, _, _) = ws
+     _, _, _, pair) = ws
     n1 = a1.shape[0]
     n2 = a2.shape[0]
+    for i in range(n1):
+        for j in range(n2):
+            pair[0, i, j] = _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+            pair[1, i, j] = sl1[i] != sl2[j]
     f[:] = -2
     best_f[:] = -2
     used2[:n2] = False
@@ -224,34 +230,6 @@ def _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot, rest, n2):
 
 
 @njit(cache=True)
-def _dual_bound(c, nr, nc, cols, pot_c, u):
-    """A lower bound of the assignment of ``c[:nr, :nc]`` (entries <= 0, partial).
-
-    Column potentials start from ``pot_c`` (indexed by ``cols``); each row then takes
-    the largest potential they allow, ``u_i = min(0, min_j c_ij - v_j)``, and each
-    column the largest the rows allow: a feasible dual, whose sum bounds every
-    matching (the other orientation passes ``c.T``). ``u``: a work array.
-    """
-    total = 0.0
-    for i in range(nr):
-        m = 0.0
-        for j in range(nc):
-            x = c[i, j] - pot_c[cols[j]]
-            if x < m:
-                m = x
-        u[i] = m
-        total += m
-    for j in range(nc):
-        m = 0.0
-        for i in range(nr):
-            x = c[i, j] - u[i]
-            if x < m:
-                m = x
-        total += m
-    return total
-
-
-@njit(cache=True)
 def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, ws, g, best):
     """Admissible lower bound on the cost still to come after assigning nodes ``< d``.
 
@@ -267,7 +245,7 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
     arrays of :func:`_workspace`).
     """
     (_, _, _, _, _, _, _, _, rows, cols, sub, tmp, arow, acol, first_cost, wk, cross, c1,
-     c2, deg, lw, ip, lused, pot, rest) = ws
+     c2, deg, lw, ip, lused, pot, rest, pair) = ws
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     r1 = n1 - d
@@ -298,19 +276,33 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
         base += dele[ii]
     for jj in range(r2):
         base += ins[jj]
+    # The dual bounds below start from the parent's potentials (none at the root).
+    pot_p = pot[max(d - 1, 0)]
+    if d == 0:
+        pot_p[:, :] = 0.0
+    u = wk[4]
+    v = wk[5]
+    for jj in range(r2):
+        v[jj] = 0.0
     for ii in range(r1):
         i = rows[ii]
+        pr = pot_p[0, i]
+        pr = pr if pr < 0.0 else 0.0
+        m = 0.0
         for jj in range(r2):
             j = cols[jj]
-            cs = (_sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
-                  + EDGE_COST * (cross[d, i, j] + (sl1[i] != sl2[j]))
+            cs = (pair[0, i, j] + EDGE_COST * (cross[d, i, j] + pair[1, i, j])
                   + 0.5 * EDGE_COST * abs(deg1[ii] - deg2[jj]))
             if ii == 0:
                 first_cost[j] = cs
             # Reduced cost: a pair is only worth matching when it beats
             # deleting one node and inserting the other.
             r = cs - dele[ii] - ins[jj]
-            sub[ii, jj] = r if r < 0.0 else 0.0
+            r = r if r < 0.0 else 0.0
+            sub[ii, jj] = r
+            m = min(m, r - pot_p[1, j])
+            v[jj] = min(v[jj], r - pr)
+        u[ii] = m
     if r1 > 0:
         first_cost[n2] = dele[0]
     if r1 == 0 or r2 == 0:
@@ -318,15 +310,28 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
             rest[d, n2] = _shrunk(base - dele[0])
         return base, -1, False
     # Any dual of the assignment (potentials <= 0, u_i + v_j <= pair) bounds it from
-    # below. Potentials made from the parent's (rows', then columns') are nearly
-    # optimal: the child's pairs differ from its parent's in few edge terms. Shrunk
-    # by far more than the rounding of the sums, so that it cuts only where the
-    # assignment would.
-    pot_p = pot[max(d - 1, 0)]
-    if d == 0:
-        pot_p[:, :] = 0.0
-    cheap = base + max(_dual_bound(sub, r1, r2, cols, pot_p[1], wk[4]),
-                       _dual_bound(sub.T, r2, r1, rows, pot_p[0], wk[4]))
+    # below: rows at the largest potentials the parent's column potentials allow, then
+    # columns at the largest those rows allow; and the same from the other side. The
+    # child's pairs differ from its parent's in few edge terms, so they are nearly
+    # optimal. Shrunk by far more than the rounding of the sums, so that it cuts only
+    # where the assignment would.
+    by_rows = 0.0
+    by_cols = 0.0
+    for ii in range(r1):
+        by_rows += u[ii]
+    for jj in range(r2):
+        by_cols += v[jj]
+    for jj in range(r2):
+        m = 0.0
+        for ii in range(r1):
+            m = min(m, sub[ii, jj] - u[ii])
+        by_rows += m
+    for ii in range(r1):
+        m = 0.0
+        for jj in range(r2):
+            m = min(m, sub[ii, jj] - v[jj])
+        by_cols += m
+    cheap = base + max(by_rows, by_cols)
     cheap = _shrunk(cheap)
     if g + cheap >= best:
         return cheap, -1, True
@@ -417,22 +422,23 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
 
 
 @njit(cache=True)
-def _step_cost(d, c, f, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
-    """Exact cost added by assigning node ``d`` to ``c`` (-1 = delete)."""
+def _step_cost(d, c, vol1, sl1, pair, cross, c1):
+    """Exact cost added by assigning node ``d`` to ``c`` (-1 = delete).
+
+    Each edge to an assigned node that the step deletes adds ``EDGE_COST`` in turn
+    (the edge counts of :func:`_descend` say how many), as the sum over the assigned
+    nodes did.
+    """
     if c < 0:
         cost = vol1[d] + EDGE_COST * sl1[d]
-        for a in range(d):
-            cost += EDGE_COST * a1[d, a]
-        return cost
-    cost = _sub_cost(d, c, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
-    if sl1[d] != sl2[c]:
-        cost += EDGE_COST
-    for a in range(d):
-        e2 = 0
-        if f[a] >= 0:
-            e2 = a2[c, f[a]]
-        if a1[d, a] != e2:
+        for _ in range(int(c1[d, d])):
             cost += EDGE_COST
+        return cost
+    cost = pair[0, d, c]
+    if pair[1, d, c] != 0.0:
+        cost += EDGE_COST
+    for _ in range(int(cross[d, d, c])):
+        cost += EDGE_COST
     return cost
 
 
@@ -456,10 +462,10 @@ def _search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3
     """:func:`ged_search` in the work arrays ``ws`` (:func:`_workspace`); the assignment
     is ``ws[1][:n1]``, valid until the next search in ``ws``."""
     (f, best_f, used2, g, cand, keys, ncand, pos, _, _, _, _, _, _, first_cost, _, cross,
-     c1, c2, _, _, _, _, _, rest) = ws
+     c1, c2, _, _, _, _, _, rest, pair) = ws
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    _reset(ws, a1, a2)
+    _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     used = used2[:n2]
     best = best_init
     found = False
@@ -530,8 +536,7 @@ def _search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3
         if pos[d] < ncand[d]:
             c = cand[d, pos[d]]
             pos[d] += 1
-            delta = _step_cost(d, c, f, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2,
-                               a2, sl2, k1, k2, k3)
+            delta = _step_cost(d, c, vol1, sl1, pair, cross, c1)
             if g[d] + delta >= best:
                 continue
             if g[d] + delta + rest[d, c if c >= 0 else n2] >= best:
@@ -579,7 +584,7 @@ def root_bound(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     if n1 == 0:
         return _insert_cost(used2, vol2, a2, sl2)
     ws = _workspace(n1, n2)
-    _reset(ws, a1, a2)
+    _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     lb, _, _ = _bound(0, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3,
                       ws, 0.0, np.inf)
     return lb
