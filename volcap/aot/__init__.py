@@ -60,6 +60,7 @@ KERNELS: dict[str, tuple[str, ...]] = {
     "volcap.skeleton._trace_kernel": (),
     "volcap.skeleton._skeleton_kernel": ("volcap.skeleton._trace_kernel",),
     "volcap.matching._ged_kernel": (),
+    "volcap.matching._scan_kernel": ("volcap.matching._ged_kernel",),
     "volcap.joints._polyline_kernel": (),
     "volcap.body._pose_kernel": (),
     "volcap.body._fit_kernel": ("volcap.body._pose_kernel",),

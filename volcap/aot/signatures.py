@@ -144,7 +144,7 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "float64, float64)",
         ),
     },
-    "volcap.matching._ged_kernel": {
+    "volcap.matching._scan_kernel": {
         "model_bounds": (
             "float64[::1](float64[::1], float64[::1], float64[::1], float64[::1], "
             "float64[::1], int64[::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], "
@@ -156,8 +156,10 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "float64[::1], float64[::1], uint8[:, ::1], uint8[::1], int64[::1], "
             "float64[:, ::1], float64[:, ::1], float64[:, ::1], uint8[:, :, ::1], "
             "uint8[:, ::1], int64[::1], float64[::1], int64, float64, float64, float64, "
-            "float64, int64)",
+            "float64, int64, int64)",
         ),
+    },
+    "volcap.matching._ged_kernel": {
         "ged_search": (
             "Tuple((float64, int64[::1], boolean, int64, float64, boolean))(float64[::1], "
             "float64[::1], float64[::1], uint8[:, ::1], uint8[::1], float64[::1], "

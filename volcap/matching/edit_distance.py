@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import networkx as nx
@@ -55,6 +56,7 @@ __all__ = ["EDGE_DEL_COST", "EDGE_SUB_COST", "RECOMMENDED_K3", "node_sub_cost", 
            "label_branches", "confidence"]
 
 _kern = kernels("volcap.matching._ged_kernel")
+_scan = kernels("volcap.matching._scan_kernel")
 
 #: Cost of deleting or inserting one edge (paper 2.3.2c).
 EDGE_DEL_COST = 0.1
@@ -69,6 +71,25 @@ _UNBOUNDED = np.iinfo(np.int64).max // 2
 
 #: Slack on user upper bounds so that a model costing exactly the bound is found.
 _UB_SLACK = 1e-9
+
+
+@dataclass(frozen=True)
+class ScanConfig:
+    """Tuning of the database scan of :func:`match` (results do not depend on it).
+
+    ``first_models``: how many models, the first in the order of the vectorised bound,
+    are visited in the order of their bipartite paths' costs, the k-th of which caps
+    every search from the start (``volcap.matching._scan_kernel.scan_models``). On the
+    53 validation frames of ``scripts/bench_queries.py`` (shipped database, CPU time,
+    machine shared): 0 -> 16 took the slowest query from 9.4 to 7.7 ms (4,684 -> 2,871
+    search nodes), 48 was no better (8.3 ms) and adds its bipartite paths to every
+    query.
+    """
+
+    first_models: int = 16
+
+
+_SCAN = ScanConfig()
 
 
 def node_sub_cost(a: Mapping, b: Mapping, k1: float = 1.0, k2: float = 1.0,
@@ -248,11 +269,11 @@ def _model_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
     """Lower bound of the distance from ``query`` to every model, by row.
 
     The larger of the volume earth mover's bound and the pair-cost bound, plus the
-    edge-count bound (:func:`volcap.matching._ged_kernel.model_bounds`), vectorised
+    edge-count bound (:func:`volcap.matching._scan_kernel.model_bounds`), vectorised
     over the models; the height term only adds to substitutions, so the bound holds
     for any ``k3``.
     """
-    return _kern.model_bounds(np.sort(query.vol), query.vol, query.length,
+    return _scan.model_bounds(np.sort(query.vol), query.vol, query.length,
                         *height_weights(query.hgt, index.k3), *index.bound_columns, index.k1, index.k2, float(query.n_edges),
                         index.n_edges)
 
@@ -326,10 +347,10 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     if index.ids:
         lbs = _model_bounds(query, index)
         order = np.argsort(lbs, kind="stable")
-        costs, rows, assign, n_found, st = _kern.scan_models(
+        costs, rows, assign, n_found, st = _scan.scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
-            _UNBOUNDED if max_expanded is None else int(max_expanded))
+            _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.first_models)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])
         for i in range(int(n_found)):

@@ -145,7 +145,7 @@ class MatchIndex:
         models by size, largest first (``perm``: column -> row), row ``j`` their node
         ``j``; ``count[j]`` models have one. ``volp_t`` holds 1e9 where there is no node
         (never the cheapest pair), ``h_t`` 0 and ``w_t`` 0 where a node has no height,
-        ``w_t`` = ``k3`` elsewhere. See :func:`volcap.matching._ged_kernel.model_bounds`.
+        ``w_t`` = ``k3`` elsewhere. See :func:`volcap.matching._scan_kernel.model_bounds`.
         """
         sizes, vol, length, hgt = self.packed[:4]
         perm = np.argsort(-sizes, kind="stable")
