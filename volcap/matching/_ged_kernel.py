@@ -281,13 +281,8 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
     if d == 0:
         pot_p[:, :] = 0.0
     u = wk[4]
-    v = wk[5]
-    for jj in range(r2):
-        v[jj] = 0.0
     for ii in range(r1):
         i = rows[ii]
-        pr = pot_p[0, i]
-        pr = pr if pr < 0.0 else 0.0
         m = 0.0
         for jj in range(r2):
             j = cols[jj]
@@ -301,7 +296,6 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
             r = r if r < 0.0 else 0.0
             sub[ii, jj] = r
             m = min(m, r - pot_p[1, j])
-            v[jj] = min(v[jj], r - pr)
         u[ii] = m
     if r1 > 0:
         first_cost[n2] = dele[0]
@@ -310,28 +304,20 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
             rest[d, n2] = _shrunk(base - dele[0])
         return base, -1, False
     # Any dual of the assignment (potentials <= 0, u_i + v_j <= pair) bounds it from
-    # below: rows at the largest potentials the parent's column potentials allow, then
-    # columns at the largest those rows allow; and the same from the other side. The
-    # child's pairs differ from its parent's in few edge terms, so they are nearly
-    # optimal. Shrunk by far more than the rounding of the sums, so that it cuts only
-    # where the assignment would.
-    by_rows = 0.0
-    by_cols = 0.0
+    # below: rows at the largest potentials the parent's column potentials allow (in
+    # the pair loop above), then columns at the largest those rows allow. The child's
+    # pairs differ from its parent's in few edge terms, so they are nearly optimal.
+    # Shrunk by far more than the rounding of the sums, so that it cuts only where the
+    # assignment would.
+    cheap = 0.0
     for ii in range(r1):
-        by_rows += u[ii]
-    for jj in range(r2):
-        by_cols += v[jj]
+        cheap += u[ii]
     for jj in range(r2):
         m = 0.0
         for ii in range(r1):
             m = min(m, sub[ii, jj] - u[ii])
-        by_rows += m
-    for ii in range(r1):
-        m = 0.0
-        for jj in range(r2):
-            m = min(m, sub[ii, jj] - v[jj])
-        by_cols += m
-    cheap = base + max(by_rows, by_cols)
+        cheap += m
+    cheap += base
     cheap = _shrunk(cheap)
     if g + cheap >= best:
         return cheap, -1, True

@@ -181,7 +181,7 @@ def model_bounds(q_sorted, vol1, len1, h1, w1, count, sv_t, vol_t, volp_t, len_t
 
 @njit(cache=True)
 def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
-                k, k1, k2, k3, slack, budget, n_first):
+                k, k1, k2, k3, slack, budget, n_first, n_sorted):
     """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
 
     Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape
@@ -194,6 +194,10 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
 
     The searches together expand at most ``budget`` search nodes; when that is
     spent the scan stops with the best paths found so far (``stats[4]`` = 1).
+
+    Only ``order[:n_sorted]`` need be in ascending order of ``lbs``, the rest no lower
+    and in any order: it is sorted if the scan gets there (most queries end well
+    before, and sorting every model cost more than the rest of a typical query).
 
     The first ``n_first`` models of ``order`` are visited in the order of their
     bipartite paths' costs instead, and the k-th of those costs bounds every search
@@ -238,6 +242,9 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
         if stats[3] >= budget:
             stats[4] = 1
             break
+        if pos == max(n_sorted, n_first) and pos < visit.shape[0]:
+            tail = visit[pos:].copy()
+            visit[pos:] = tail[np.argsort(lbs[tail], kind="mergesort")]
         r = visit[pos]
         kth = min(costs[k - 1], cap)
         have_kth = kth < np.inf

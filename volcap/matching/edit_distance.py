@@ -87,9 +87,26 @@ class ScanConfig:
     """
 
     first_models: int = 16
+    #: Models put in the order of their bound before the scan (the rest only if the
+    #: scan reaches them): a stable sort of all 4,715 bounds took 0.28 ms CPU, 30 % of
+    #: the median query; most queries end within the first few dozen models.
+    sorted_models: int = 256
 
 
 _SCAN = ScanConfig()
+
+
+def _scan_order(lbs: np.ndarray, n: int) -> tuple[np.ndarray, int]:
+    """Rows with the ``n`` lowest bounds first, ascending (ties by row), then the rest.
+
+    Returns ``(order, n_sorted)``; the unsorted rest has no bound below the sorted part.
+    """
+    if len(lbs) <= n:
+        return np.argsort(lbs, kind="stable"), len(lbs)
+    part = np.argpartition(lbs, n - 1)
+    head = part[:n]
+    order = np.concatenate([head[np.lexsort((head, lbs[head]))], part[n:]])
+    return order, n
 
 
 def node_sub_cost(a: Mapping, b: Mapping, k1: float = 1.0, k2: float = 1.0,
@@ -346,11 +363,12 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
     found = []
     if index.ids:
         lbs = _model_bounds(query, index)
-        order = np.argsort(lbs, kind="stable")
+        order, n_sorted = _scan_order(lbs, _SCAN.sorted_models)
         costs, rows, assign, n_found, st = _scan.scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
-            _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.first_models)
+            _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.first_models,
+            n_sorted)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])
         for i in range(int(n_found)):
