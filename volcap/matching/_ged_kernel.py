@@ -10,6 +10,16 @@ exactly one end still open, so their cost is additive over the remaining pairs)
 plus half the degree difference of the edges among the remaining nodes, which
 keeps the bound admissible while staying tight.
 
+Three cheaper steps leave out only subtrees that hold no path cheaper than the best
+so far, so the search finds the same paths in the same order and returns the same
+one, ties included (``tests/matching/test_ged_reference.py``): the edge counts of each
+depth are updated from its parent's (:func:`_descend`) rather than summed again; a
+dual of the assignment made from the parent's potentials in one pass
+(:func:`_bound`) cuts most nodes before the assignment is solved; and the parent's
+dual bounds each child (:func:`_child_bounds`), which is then not expanded at all.
+Each relaxation is lowered by far more than its rounding (:func:`_shrunk`), so that
+it cuts only where the assignment would.
+
 Arrays (``n1``, ``n2`` nodes): ``vol*``, ``len*``, ``hgt*`` float64 (``hgt``:
 normalised branch height, NaN where a node has none); ``a*`` uint8 symmetric
 adjacency with a zero diagonal; ``sl*`` uint8 self-loop flags. Deleted nodes are
