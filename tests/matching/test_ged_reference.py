@@ -20,7 +20,8 @@ from tests.fixtures.ged_reference import ged_reference, match_reference
 from tests.matching.test_matching import (NX_COSTS, brute_force, line_graph_of_tree,
                                           nx_costs, random_graph, with_heights)
 from volcap.matching.edit_distance import (_SCAN, _UB_SLACK, _UNBOUNDED, _kern, _model_bounds,
-                                           _scan, build_index, graph_edit_distance, match)
+                                           _scan, _scan_order, build_index,
+                                           graph_edit_distance, match)
 from volcap.matching.index import graph_arrays
 
 
@@ -126,10 +127,11 @@ def test_database_scan_equals_the_reference(seed):
             old = match_reference(q, index, k)
             a = graph_arrays(q, sort=True)
             lbs = _model_bounds(a, index)
-            for n_first in (0, _SCAN.first_models, 200):
+            for n_first, n_sorted in ((0, len(lbs)), (_SCAN.first_models, 20), (200, 5)):
+                order, n_sorted = _scan_order(lbs, n_sorted)
                 new = _scan.scan_models(a.vol, a.length, a.hgt, a.adj, a.loops, *index.packed,
-                                        np.argsort(lbs, kind="stable"), lbs, k, index.k1,
-                                        index.k2, index.k3, _UB_SLACK, _UNBOUNDED, n_first)
+                                        order, lbs, k, index.k1, index.k2, index.k3,
+                                        _UB_SLACK, _UNBOUNDED, n_first, n_sorted)
                 n = int(old[3])
                 assert int(new[3]) == n
                 assert np.array_equal(new[0][:n], old[0][:n])   # costs, bit for bit
@@ -152,3 +154,15 @@ def test_budget_is_spent_no_sooner_than_the_reference():
         assert stats["expanded"] <= budget
         if not old[4][4]:      # the reference finished within the budget: so do we
             assert stats["exact"]
+
+
+def test_scan_order_sorts_the_lowest_bounds_first():
+    rng = np.random.default_rng(0)
+    lbs = rng.choice([0.1, 0.2, 0.3, 0.5], 300) + rng.random(300) * (rng.random(300) < 0.5)
+    order, n = _scan_order(lbs, 40)
+    assert n >= 40 and sorted(order.tolist()) == list(range(300))
+    full = np.argsort(lbs, kind="stable")
+    assert np.array_equal(order[:n], full[:n])        # ascending, ties by row
+    assert lbs[order[n:]].min() > lbs[order[n - 1]]
+    order, n = _scan_order(lbs, 500)
+    assert n == 300 and np.array_equal(order, full)

@@ -97,16 +97,18 @@ _SCAN = ScanConfig()
 
 
 def _scan_order(lbs: np.ndarray, n: int) -> tuple[np.ndarray, int]:
-    """Rows with the ``n`` lowest bounds first, ascending (ties by row), then the rest.
+    """Rows with the ``n`` lowest bounds (and any tied with the n-th) first, as a stable
+    sort puts them (ascending, ties by row), then the rest in row order.
 
-    Returns ``(order, n_sorted)``; the unsorted rest has no bound below the sorted part.
+    Returns ``(order, n_sorted)``; the unsorted rest has bounds above the sorted part.
     """
     if len(lbs) <= n:
         return np.argsort(lbs, kind="stable"), len(lbs)
-    part = np.argpartition(lbs, n - 1)
-    head = part[:n]
-    order = np.concatenate([head[np.lexsort((head, lbs[head]))], part[n:]])
-    return order, n
+    nth = lbs[np.argpartition(lbs, n - 1)[n - 1]]
+    head = np.flatnonzero(lbs <= nth)
+    order = np.concatenate([head[np.argsort(lbs[head], kind="stable")],
+                            np.flatnonzero(lbs > nth)])
+    return order, len(head)
 
 
 def node_sub_cost(a: Mapping, b: Mapping, k1: float = 1.0, k2: float = 1.0,
