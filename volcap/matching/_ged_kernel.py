@@ -15,9 +15,9 @@ so far, so the search finds the same paths in the same order and returns the sam
 one, ties included (``tests/matching/test_ged_reference.py``): the edge counts of each
 depth are updated from its parent's (:func:`_descend`) rather than summed again; a
 dual of the assignment made from the parent's potentials in one pass
-(:func:`_bound`) cuts most nodes before the assignment is solved; and the parent's
+(:func:`node_bound`) cuts most nodes before the assignment is solved; and the parent's
 dual bounds each child (:func:`_child_bounds`), which is then not expanded at all.
-Each relaxation is lowered by far more than its rounding (:func:`_shrunk`), so that
+Each relaxation is lowered by far more than its rounding (:func:`shrunk`), so that
 it cuts only where the assignment would.
 
 Arrays (``n1``, ``n2`` nodes): ``vol*``, ``len*``, ``hgt*`` float64 (``hgt``:
@@ -41,7 +41,7 @@ _BIG = 1e18
 
 
 @njit(cache=True, inline="always")
-def _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
+def sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
     """Node substitution cost of ``i`` (g1) by ``j`` (g2)."""
     c = k1 * abs(vol1[i] - vol2[j]) + k2 * abs(len1[i] - len2[j])
     if k3 != 0.0:
@@ -112,11 +112,11 @@ def _lsap_min(c, nr, nc, assign_row, lw, p, way, used):
 
 
 @njit(cache=True)
-def _workspace(n1, n2):
+def workspace(n1, n2):
     """Work arrays of a search of ``n1`` input nodes against models of up to ``n2``.
 
     Allocated once per query (:func:`scan_models`) rather than per model and never per
-    search node; :func:`_search` resets what it reads.
+    search node; :func:`search` resets what it reads.
     """
     m = max(n1, n2) + 1
     f = np.full(n1, -2, np.int64)
@@ -150,7 +150,7 @@ def _workspace(n1, n2):
 
 
 @njit(cache=True)
-def _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
+def reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
     """Start a search of graph 1 against graph 2 in ``ws``: nothing assigned, no edge
     counted, the nodes' degrees (``deg[0]`` input, ``deg[1]`` model), and every pair's
     substitution cost and self-loop mismatch (``pair[0]``, ``pair[1]``)."""
@@ -160,7 +160,7 @@ def _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     n2 = a2.shape[0]
     for i in range(n1):
         for j in range(n2):
-            pair[0, i, j] = _sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+            pair[0, i, j] = sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
             pair[1, i, j] = sl1[i] != sl2[j]
     f[:] = -2
     best_f[:] = -2
@@ -210,7 +210,7 @@ def _descend(d, f, a1, a2, cross, c1, c2):
 
 
 @njit(cache=True, inline="always")
-def _shrunk(x):
+def shrunk(x):
     """``x`` lowered by far more than the rounding of a sum of a few dozen costs: a
     relaxation compared with ``best`` then cuts only where the exact bound would."""
     return x - 1e-12 * (abs(x) + 1.0)
@@ -233,14 +233,14 @@ def _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot, rest, n2):
     for jj in range(r2):
         s += pot[1, cols[jj]]
     top = base - dele[0] + s - pot[0, d]
-    rest[n2] = _shrunk(top)
+    rest[n2] = shrunk(top)
     for jj in range(r2):
         j = cols[jj]
-        rest[j] = _shrunk(top - ins[jj] - pot[1, j])
+        rest[j] = shrunk(top - ins[jj] - pot[1, j])
 
 
 @njit(cache=True)
-def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, ws, g, best):
+def node_bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, ws, g, best):
     """Admissible lower bound on the cost still to come after assigning nodes ``< d``.
 
     Returns ``(bound, first, cut)``. ``cut`` is True when a cheap relaxation of the
@@ -252,7 +252,7 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
     Also fills ``first_cost[j]`` (j < n2: substitution of node ``d`` by ``j``;
     index n2: its deletion) with the per-pair costs used to order the children.
     The per-pair costs read the edge counts :func:`_descend` keeps (``ws``: the
-    arrays of :func:`_workspace`).
+    arrays of :func:`workspace`).
     """
     (_, _, _, _, _, _, _, _, rows, cols, sub, tmp, arow, acol, first_cost, wk, cross, c1,
      c2, deg, lw, ip, lused, pot, rest, pair) = ws
@@ -311,7 +311,7 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
         first_cost[n2] = dele[0]
     if r1 == 0 or r2 == 0:
         if r1 > 0:
-            rest[d, n2] = _shrunk(base - dele[0])
+            rest[d, n2] = shrunk(base - dele[0])
         return base, -1, False
     # Any dual of the assignment (potentials <= 0, u_i + v_j <= pair) bounds it from
     # below: rows at the largest potentials the parent's column potentials allow (in
@@ -328,7 +328,7 @@ def _bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, w
             m = min(m, sub[ii, jj] - u[ii])
         cheap += m
     cheap += base
-    cheap = _shrunk(cheap)
+    cheap = shrunk(cheap)
     if g + cheap >= best:
         return cheap, -1, True
     u = lw[0]
@@ -380,7 +380,7 @@ def _step_cost(d, c, vol1, sl1, pair, cross, c1):
 
 
 @njit(cache=True)
-def _insert_cost(used2, vol2, a2, sl2):
+def insert_cost(used2, vol2, a2, sl2):
     """Cost of inserting every unused node of g2 and its edges."""
     n2 = vol2.shape[0]
     cost = 0.0
@@ -394,15 +394,15 @@ def _insert_cost(used2, vol2, a2, sl2):
 
 
 @njit(cache=True)
-def _search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
+def search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
             max_expanded):
-    """:func:`ged_search` in the work arrays ``ws`` (:func:`_workspace`); the assignment
+    """:func:`ged_search` in the work arrays ``ws`` (:func:`workspace`); the assignment
     is ``ws[1][:n1]``, valid until the next search in ``ws``."""
     (f, best_f, used2, g, cand, keys, ncand, pos, _, _, _, _, _, _, first_cost, _, cross,
      c1, c2, _, _, _, _, _, rest, pair) = ws
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
+    reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     used = used2[:n2]
     best = best_init
     found = False
@@ -418,7 +418,7 @@ def _search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3
                 complete = False
                 break
             if d == n1:
-                total = g[d] + _insert_cost(used, vol2, a2, sl2)
+                total = g[d] + insert_cost(used, vol2, a2, sl2)
                 if total < best:
                     best = total
                     best_f[:] = f
@@ -433,7 +433,7 @@ def _search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3
             expanded += 1
             if d > 0:
                 _descend(d, f, a1, a2, cross, c1, c2)
-            lb, first, cut = _bound(d, used, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2,
+            lb, first, cut = node_bound(d, used, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2,
                                     k1, k2, k3, ws, g[d], best)
             if d == 0:
                 root_bound = lb
@@ -505,8 +505,8 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
     bound: the best path found so far). ``root_bound`` is the root's bound, or a
     cheaper relaxation of it where that already reached ``best_init``.
     """
-    ws = _workspace(vol1.shape[0], vol2.shape[0])
-    best, found, expanded, root_bound, complete = _search(
+    ws = workspace(vol1.shape[0], vol2.shape[0])
+    best, found, expanded, root_bound, complete = search(
         ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
         max_expanded)
     return best, ws[1].copy(), found, expanded, root_bound, complete
@@ -519,9 +519,9 @@ def root_bound(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     n2 = vol2.shape[0]
     used2 = np.zeros(n2, np.bool_)
     if n1 == 0:
-        return _insert_cost(used2, vol2, a2, sl2)
-    ws = _workspace(n1, n2)
-    _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
-    lb, _, _ = _bound(0, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3,
+        return insert_cost(used2, vol2, a2, sl2)
+    ws = workspace(n1, n2)
+    reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
+    lb, _, _ = node_bound(0, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3,
                       ws, 0.0, np.inf)
     return lb

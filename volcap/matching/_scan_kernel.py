@@ -14,14 +14,14 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.jit import njit
-from volcap.matching._ged_kernel import (EDGE_COST, _bound, _insert_cost, _reset, _search,
-                                         _shrunk, _sub_cost, _workspace)
+from volcap.matching._ged_kernel import (EDGE_COST, insert_cost, node_bound, reset, search,
+                                         shrunk, sub_cost, workspace)
 
 
 @njit(cache=True)
 def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
               best, rmat, wk):
-    """True when the root's dual bound (as :func:`_bound` at depth 0) reaches ``best``.
+    """True when the root's dual bound (as :func:`node_bound` at depth 0) reaches ``best``.
 
     The same bound as the search's first node, without its bookkeeping: most models a
     query reaches are cut here. ``deg1``, ``dele1``: the input nodes' degrees and
@@ -46,7 +46,7 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         base += ins[j]
     for i in range(n1):
         for j in range(n2):
-            r = (_sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+            r = (sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
                  + EDGE_COST * (sl1[i] != sl2[j]) + 0.5 * EDGE_COST * abs(deg1[i] - deg2[j])
                  - dele1[i] - ins[j])
             rmat[i, j] = r if r < 0.0 else 0.0
@@ -74,7 +74,7 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         for j in range(n2):
             m = min(m, rmat[i, j] - u[j])
         by_cols += m
-    return _shrunk(base + max(by_rows, by_cols)) >= best
+    return shrunk(base + max(by_rows, by_cols)) >= best
 
 
 @njit(cache=True)
@@ -83,10 +83,10 @@ def _bipartite_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
     approximation): an upper bound of the distance, from one assignment."""
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    _reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
+    reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     f, used = ws[0], ws[2]
     if n1 > 0 and n2 > 0:
-        _bound(0, used[:n2], vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, ws,
+        node_bound(0, used[:n2], vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, ws,
                0.0, np.inf)
         sub, tmp, arow, acol = ws[10], ws[11], ws[12], ws[13]
         if n1 <= n2:
@@ -112,7 +112,7 @@ def _bipartite_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
             e2 = a2[j, f[a]] if j >= 0 and f[a] >= 0 else 0
             if a1[i, a] != e2:
                 cost += EDGE_COST
-    return cost + _insert_cost(used[:n2], vol2, a2, sl2)
+    return cost + insert_cost(used[:n2], vol2, a2, sl2)
 
 
 @njit(cache=True, fastmath=True)
@@ -133,7 +133,7 @@ def model_bounds(q_sorted, vol1, len1, h1, w1, count, sv_t, vol_t, volp_t, len_t
     :attr:`volcap.matching.index.MatchIndex.bound_columns` (models by size, largest
     first, so that slot ``j`` holds a node in the first ``count[j]`` of them; the
     model loop is innermost and vectorises). Heights come NaN-free (``h*``, weights
-    ``w*`` = ``k3`` or 0, a pair pays ``min(w1, w2) |dh|`` as :func:`_sub_cost`).
+    ``w*`` = ``k3`` or 0, a pair pays ``min(w1, w2) |dh|`` as :func:`sub_cost`).
     ``q_sorted``: the query's volumes ascending. Returns bounds by model row
     (``perm`` maps column order to rows), rounded down so that rounding never makes a
     bound exceed the true cost.
@@ -212,7 +212,7 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     assign = np.full((k, n1), -2, np.int64)
     n_found = 0
     stats = np.zeros(5, np.int64)
-    ws = _workspace(n1, vol2.shape[1])
+    ws = workspace(n1, vol2.shape[1])
     m = max(n1, vol2.shape[1])
     rmat = np.empty((n1, vol2.shape[1]))
     rwk = np.empty((3, m))
@@ -261,7 +261,7 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                                   best_init, rmat, rwk):
             stats[1] += 1
             continue
-        cost, found, expanded, _, complete = _search(
+        cost, found, expanded, _, complete = search(
             ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
             a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, best_init, budget - stats[3])
         f = ws[1]
