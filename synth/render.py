@@ -40,7 +40,7 @@ import numpy as np
 if not hasattr(np, "infty"):
     np.infty = np.inf
 
-__all__ = ["Renderer", "RENEW_AFTER_RENDERS", "opencv_to_opengl_pose", "intrinsics_for", "SKIN_RGB",
+__all__ = ["Renderer", "RENEW_AFTER_RENDERS", "BOX_MARGIN_PX", "opencv_to_opengl_pose", "intrinsics_for", "SKIN_RGB",
            "FLOOR_RGB", "CURTAIN_RGB", "ZNEAR_M", "ZFAR_M"]
 
 # Colours are linear RGB; pyrender's shader converts to sRGB (gamma ~2.2), which
@@ -56,6 +56,9 @@ ZNEAR_M = 0.05
 ZFAR_M = 50.0
 #: Renders (one camera view each) after which the OpenGL context is replaced.
 RENEW_AFTER_RENDERS = 400
+#: Pixels added on every side of the projected vertices' box that is rendered: the
+#: GPU projects float32 vertices, far less than a pixel from the float64 projection.
+BOX_MARGIN_PX = 2
 
 # OpenCV camera axes (x right, y down, z forward) to OpenGL's (x right, y up, z back).
 _CV_TO_GL = np.diag([1.0, -1.0, -1.0])
@@ -186,8 +189,10 @@ class Renderer:
                  studio_radius_m: float | None = None, curtain_height_m: float = 3.5):
         _select_platform(platform)
         import pyrender  # heavy; after the platform is fixed
+        from OpenGL import GL
 
         self._pr = pyrender
+        self._gl = GL
         self.cameras = list(rig)
         if not self.cameras:
             raise ValueError("rig: no cameras")
@@ -199,6 +204,7 @@ class Renderer:
         w, h = int(self.cameras[0].width), int(self.cameras[0].height)
         self._renderer = pyrender.OffscreenRenderer(w, h)
         self._n_renders = 0
+        self._plates = None
         self._scene = pyrender.Scene(bg_color=(0.0, 0.0, 0.0), ambient_light=(0.35, 0.35, 0.35))
         self._cam_node = self._scene.add(self._pr_cameras[0], pose=self._poses[0])
         self._body_node = None
@@ -231,7 +237,8 @@ class Renderer:
     def __len__(self) -> int:
         return len(self.cameras)
 
-    def _render(self, **kwargs):
+    def _context(self):
+        """The offscreen renderer, replaced every :data:`RENEW_AFTER_RENDERS` renders."""
         if self._renderer is None:
             raise RuntimeError("renderer is closed")
         if self._n_renders >= RENEW_AFTER_RENDERS:
@@ -242,7 +249,87 @@ class Renderer:
             self._renderer = self._pr.OffscreenRenderer(w, h)
             self._n_renders = 0
         self._n_renders += 1
-        return self._renderer.render(self._scene, **kwargs)
+        inner = self._renderer._renderer
+        if not isinstance(inner._program_cache, _ProgramCache):
+            inner._program_cache = _ProgramCache(self._pr)
+        return self._renderer
+
+    def _render(self, **kwargs):
+        return self._context().render(self._scene, **kwargs)
+
+    def _draw(self, flags, box) -> bool:
+        """Render the current view into the context's own buffer, only inside ``box``.
+
+        The part of ``pyrender.OffscreenRenderer.render`` that draws, with the scissor
+        test on ``box``: every pixel inside comes out as in a whole-view render
+        (the scissor is a per-fragment test after shading); nothing is read back.
+        Returns False on a platform that renders into framebuffers (EGL), where
+        :meth:`_render` has to be used.
+        """
+        r = self._context()
+        if r._platform.supports_framebuffers():
+            return False
+        if (r._platform.viewport_width, r._platform.viewport_height) != (r.viewport_width,
+                                                                         r.viewport_height):
+            r.delete()      # a view of another size: OSMesa needs a new buffer
+            r._create()
+        r._platform.make_current()
+        inner = r._renderer
+        inner.viewport_width, inner.viewport_height = r.viewport_width, r.viewport_height
+        inner.point_size = r.point_size
+        gl = self._gl
+        r0, r1, c0, c1 = box
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(c0, r.viewport_height - r1, c1 - c0, r1 - r0)
+        try:
+            inner.render(self._scene, flags)
+        finally:
+            gl.glDisable(gl.GL_SCISSOR_TEST)
+        return True
+
+    def _read(self, box, colour: bool) -> np.ndarray:
+        """Rows ``r0:r1``, columns ``c0:c1`` of the drawn view, top row first.
+
+        ``colour``: (h, w, 3) uint8 RGB; else the (h, w) float32 depth buffer
+        (window depth in 0..1, 1 = nothing drawn), as pyrender reads them.
+        """
+        gl = self._gl
+        r0, r1, c0, c1 = box
+        height = self._renderer.viewport_height
+        gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
+        gl.glReadBuffer(gl.GL_FRONT)
+        if colour:
+            buf = gl.glReadPixels(c0, height - r1, c1 - c0, r1 - r0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+            im = np.frombuffer(buf, dtype=np.uint8).reshape(r1 - r0, c1 - c0, 3)
+        else:
+            buf = gl.glReadPixels(c0, height - r1, c1 - c0, r1 - r0, gl.GL_DEPTH_COMPONENT,
+                                  gl.GL_FLOAT)
+            im = np.frombuffer(buf, dtype=np.float32).reshape(r1 - r0, c1 - c0)
+        return im[::-1]
+
+    def _body_box(self, i: int, vertices: np.ndarray):
+        """Pixel box ``(r0, r1, c0, c1)`` (end-exclusive) holding every pixel the body can cover.
+
+        The box of the projected vertices grown by :data:`BOX_MARGIN_PX`, clipped to
+        the image; the whole image when a vertex is near or behind the camera plane
+        (the near plane clips there); None when the body is outside the image.
+        """
+        cam = self.cameras[i]
+        w, h = int(cam.width), int(cam.height)
+        pc = cam.to_camera(vertices)
+        z = pc[:, 2]
+        if len(z) == 0 or not (z.min() > 2.0 * ZNEAR_M):
+            return (0, h, 0, w)
+        K = cam.K
+        u = K[0, 0] * pc[:, 0] / z + K[0, 2]
+        v = K[1, 1] * pc[:, 1] / z + K[1, 2]
+        c0 = max(int(np.floor(u.min())) - BOX_MARGIN_PX, 0)
+        c1 = min(int(np.ceil(u.max())) + BOX_MARGIN_PX + 1, w)
+        r0 = max(int(np.floor(v.min())) - BOX_MARGIN_PX, 0)
+        r1 = min(int(np.ceil(v.max())) + BOX_MARGIN_PX + 1, h)
+        if c0 >= c1 or r0 >= r1:
+            return None
+        return (r0, r1, c0, c1)
 
     # -- scene updates ------------------------------------------------------------------
     def _set_body(self, vertices, faces, vertex_colors=None, *, shaded: bool) -> None:
@@ -301,15 +388,37 @@ class Renderer:
         self._scene.set_pose(self._cam_node, self._poses[i])
 
     # -- outputs ------------------------------------------------------------------------
-    def depths(self, vertices, faces) -> list[np.ndarray]:
-        """Per-camera depth maps (float32 metres along the optical axis, 0 = background)."""
+    def _raw_depths(self, vertices, faces):
+        """Per camera: the body's pixel box and the window depth inside it (None: unseen)."""
         self._set_body(vertices, faces, shaded=False)
         self._show(body=True, studio=False)
         flags = self._pr.RenderFlags.DEPTH_ONLY | self._pr.RenderFlags.SKIP_CULL_FACES
+        v = np.asarray(vertices, dtype=np.float64)
         out = []
         for i in range(len(self.cameras)):
             self._view(i)
-            out.append(np.array(self._render(flags=flags), copy=True))
+            box = self._body_box(i, v)
+            if box is None:
+                out.append((None, None))
+            elif self._draw(flags, box):
+                out.append((box, self._read(box, colour=False)))
+            else:
+                out.append(((0, 0, 0, 0), self._render(flags=flags)))
+        return out
+
+    def depths(self, vertices, faces) -> list[np.ndarray]:
+        """Per-camera depth maps (float32 metres along the optical axis, 0 = background)."""
+        out = []
+        for i, (box, raw) in enumerate(self._raw_depths(vertices, faces)):
+            cam = self.cameras[i]
+            if box == (0, 0, 0, 0):     # a linear depth map from pyrender itself
+                out.append(np.array(raw, copy=True))
+                continue
+            depth = np.zeros((int(cam.height), int(cam.width)), np.float32)
+            if box is not None:
+                r0, r1, c0, c1 = box
+                depth[r0:r1, c0:c1] = _linear_depth(raw, ZNEAR_M, ZFAR_M)
+            out.append(depth)
         return out
 
     def masks(self, vertices, faces) -> list[np.ndarray]:
@@ -327,7 +436,19 @@ class Renderer:
         list of (H, W) bool ndarray
             ``True`` where the body covers the pixel centre (depth > 0).
         """
-        return [d > 0 for d in self.depths(vertices, faces)]
+        out = []
+        for i, (box, raw) in enumerate(self._raw_depths(vertices, faces)):
+            cam = self.cameras[i]
+            if box == (0, 0, 0, 0):
+                out.append(raw > 0)
+                continue
+            mask = np.zeros((int(cam.height), int(cam.width)), bool)
+            if box is not None:
+                r0, r1, c0, c1 = box
+                # pyrender's linear depth is > 0 exactly where the window depth is < 1
+                mask[r0:r1, c0:c1] = raw != 1.0
+            out.append(mask)
+        return out
 
     def images(self, vertices, faces, vertex_colors=None) -> list[np.ndarray]:
         """Colour views: the lit body in front of the blue floor and curtains.
@@ -342,20 +463,47 @@ class Renderer:
         Returns
         -------
         list of (H, W, 3) uint8 ndarray
+
+        Notes
+        -----
+        Only the body's pixel box is rendered; the rest of the view is the background
+        plate (no shadows or reflections: away from the body the two are the same
+        pixels).
         """
         self._require_images()
+        plates = self._background_plates()
         self._set_body(vertices, faces, vertex_colors, shaded=True)
         self._show(body=True, studio=True)
-        return self._render_colour()
+        v = np.asarray(vertices, dtype=np.float64)
+        out = []
+        for i in range(len(self.cameras)):
+            self._view(i)
+            box = self._body_box(i, v)
+            image = plates[i].copy()
+            if box is not None:
+                if self._draw(self._pr.RenderFlags.NONE, box):
+                    r0, r1, c0, c1 = box
+                    image[r0:r1, c0:c1] = self._read(box, colour=True)
+                else:
+                    color, _ = self._render()
+                    image = np.array(color[..., :3], dtype=np.uint8, copy=True)
+            out.append(image)
+        return out
 
     def backgrounds(self) -> list[np.ndarray]:
         """Background plates: the same studio and lighting without the person."""
         self._require_images()
-        self._show(body=False, studio=True)
-        try:
-            return self._render_colour()
-        finally:
-            self._show(body=True, studio=True)
+        return [p.copy() for p in self._background_plates()]
+
+    def _background_plates(self) -> list[np.ndarray]:
+        """The plates, rendered once per renderer (the studio never changes)."""
+        if self._plates is None:
+            self._show(body=False, studio=True)
+            try:
+                self._plates = self._render_colour()
+            finally:
+                self._show(body=True, studio=True)
+        return self._plates
 
     def _require_images(self) -> None:
         if not self.with_images:
@@ -368,6 +516,47 @@ class Renderer:
             color, _ = self._render()
             out.append(np.array(color[..., :3], dtype=np.uint8, copy=True))
         return out
+
+
+def _linear_depth(window, z_near: float, z_far: float) -> np.ndarray:
+    """Metric depth from window depth, pyrender's formula and float32 arithmetic (0 = none)."""
+    depth = np.array(window, dtype=np.float32, copy=True)
+    inf_inds = depth == 1.0
+    depth = 2.0 * depth - 1.0
+    noninf = np.logical_not(inf_inds)
+    depth[noninf] = (2.0 * z_near * z_far) / (z_far + z_near - depth[noninf] * (z_far - z_near))
+    depth[inf_inds] = 0.0
+    return depth
+
+
+class _ProgramCache:
+    """pyrender's shader program cache, keyed by the shaders and defines only.
+
+    pyrender keys its cache by ``OpenGL.contextdata.getContext()`` too, and under
+    OSMesa that is a new ctypes object on every call, so the key never matched:
+    every mesh of every view compiled (and kept) a new program, which llvmpipe then
+    compiled to machine code again at the first draw. One cache belongs to one
+    pyrender renderer, which lives in one context, so the context is not needed in
+    the key. The programs are pyrender's own (same sources, same defines).
+    """
+
+    def __init__(self, pyrender):
+        self._cache = pyrender.shader_program.ShaderProgramCache()
+        self._programs = {}
+
+    def get_program(self, vertex_shader, fragment_shader, geometry_shader=None, defines=None):
+        key = (vertex_shader, fragment_shader, geometry_shader,
+               tuple(sorted((defines or {}).items())))
+        program = self._programs.get(key)
+        if program is None:
+            program = self._cache.get_program(vertex_shader, fragment_shader,
+                                              geometry_shader=geometry_shader, defines=defines)
+            self._programs[key] = program
+        return program
+
+    def clear(self):
+        self._cache.clear()
+        self._programs = {}
 
 
 def _light_pose(direction) -> np.ndarray:
