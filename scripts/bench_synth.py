@@ -14,7 +14,9 @@ from __future__ import annotations
 
 import json
 import os
+import statistics
 import sys
+import time
 from pathlib import Path
 
 # Run as a script (python scripts/bench_synth.py), not installed: the repository root
@@ -23,10 +25,24 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO_ROOT))
 
 from bench_floors import FLOORS
-from bench_timing import median_ms
 
 
 FLOOR_FULL_FRAME_MS = FLOORS["synth_frame_ms"]
+
+
+def _medians_ms(fn, repeats: int) -> tuple[float, float]:
+    """Median wall and CPU time (``process_time``: every thread of the process) of ``fn()``.
+
+    CPU time is the steadier figure on a shared machine, and with llvmpipe's and
+    embree's threads on two cores it is what one core would take.
+    """
+    wall, cpu = [], []
+    for _ in range(max(1, repeats)):
+        c0, t0 = time.process_time(), time.perf_counter()
+        fn()
+        wall.append((time.perf_counter() - t0) * 1e3)
+        cpu.append((time.process_time() - c0) * 1e3)
+    return float(statistics.median(wall)), float(statistics.median(cpu))
 
 
 def bench_synth(repeats: int = 5, *, pose: str = "t_pose", images: bool = True) -> dict:
@@ -36,8 +52,9 @@ def bench_synth(repeats: int = 5, *, pose: str = "t_pose", images: bool = True) 
     -------
     dict
         ``skinning_ms``, ``masks_8_views_ms``, ``colour_8_views_ms`` (when
-        ``images``), ``voxelize_ms``, ``full_frame_ms``, plus ``platform``,
-        ``image_size``, ``gt_voxels`` and ``floor_full_frame_ms``.
+        ``images``), ``voxelize_ms``, ``full_frame_ms`` (wall) and the same with
+        ``_cpu_ms`` (CPU time), plus ``platform``, ``image_size``, ``gt_voxels`` and
+        ``floor_full_frame_ms``.
     """
     from synth.body import load_body
     from synth.frames import render_frame
@@ -53,24 +70,23 @@ def bench_synth(repeats: int = 5, *, pose: str = "t_pose", images: bool = True) 
     out = {"platform": os.environ.get("PYOPENGL_PLATFORM"), "repeats": repeats,
            "image_size": [rig[0].width, rig[0].height], "pose": pose}
     posed = pose_body(body, rotations)
-    out["skinning_ms"] = median_ms(lambda: pose_body(body, rotations), repeats, warmup=False)
+
+    def timed(key, fn):
+        out[f"{key}_ms"], out[f"{key}_cpu_ms"] = _medians_ms(fn, repeats)
+
+    timed("skinning", lambda: pose_body(body, rotations))
     with Renderer(rig, images=images) as renderer:
         renderer.masks(posed.vertices, posed.faces)  # warm-up: context, shaders
         # a fresh copy each time so the mesh upload is counted, as in a real frame
-        out["masks_8_views_ms"] = median_ms(
-            lambda: renderer.masks(posed.vertices.copy(), posed.faces), repeats, warmup=False)
+        timed("masks_8_views", lambda: renderer.masks(posed.vertices.copy(), posed.faces))
         if images:
             renderer.images(posed.vertices, posed.faces)
-            out["colour_8_views_ms"] = median_ms(
-                lambda: renderer.images(posed.vertices.copy(), posed.faces), repeats,
-                warmup=False)
+            timed("colour_8_views", lambda: renderer.images(posed.vertices.copy(), posed.faces))
         voxelize(posed.vertices, posed.faces, posed.vertex_part)
-        out["voxelize_ms"] = median_ms(
-            lambda: voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=0.02), repeats,
-            warmup=False)
+        timed("voxelize", lambda: voxelize(posed.vertices, posed.faces, posed.vertex_part, pitch=0.02))
         vol, _ = voxelize(posed.vertices, posed.faces, posed.vertex_part)
         out["gt_voxels"] = vol.n_voxels
-        out["full_frame_ms"] = median_ms(lambda: render_frame(renderer, body, rotations), repeats, warmup=False)
+        timed("full_frame", lambda: render_frame(renderer, body, rotations))
     out["floor_full_frame_ms"] = FLOOR_FULL_FRAME_MS
     out["meets_floor"] = out["full_frame_ms"] <= FLOOR_FULL_FRAME_MS
     return out

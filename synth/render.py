@@ -20,9 +20,17 @@ module (all measured on Mesa's software rasterisers):
 * A process that forks after it has used a GL context hangs in the child: worker
   pools must use the ``spawn`` start method (or fork before any rendering).
 * OSMesa returns RGB without alpha; background colours must be floats.
-* The OSMesa context keeps ~3 MB per 8-view render that deleting it gives back
-  (a 6,000-pose ``mgdb generate`` run got a worker OOM-killed at 12 GB), so the
-  renderer replaces its context every :data:`RENEW_AFTER_RENDERS` renders.
+* pyrender keys its shader programs by the current context, which under OSMesa is
+  a new object on every call: each mesh of each view compiled a new program, and
+  the context kept them (~3 MB per 8-view render; a 6,000-pose ``mgdb generate``
+  run got a worker OOM-killed at 12 GB). :class:`_ProgramCache` keys them by
+  shaders and defines only; the process then stays at the same size over 640
+  renders. The context is still replaced every :data:`RENEW_AFTER_RENDERS` renders.
+* Only the body's pixel box (:meth:`Renderer._body_box`) is rendered and read back
+  (scissor test), and colour views are that box pasted onto the background plate,
+  rendered once: the pixels are those of a whole-view render (the scissor only
+  drops fragments; there are no shadows or reflections), at a fraction of the
+  cost (llvmpipe shades the full-screen studio for ~110 ms a view).
 """
 
 from __future__ import annotations
@@ -155,9 +163,11 @@ def _vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
     fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-    n = np.zeros_like(v)
-    for k in range(3):
-        np.add.at(n, f[:, k], fn)
+    # the sums of np.add.at over the faces' first, second, then third corners, in that
+    # order (bincount adds in input order: the same floats, a third of the time)
+    corners = f.T.reshape(-1)
+    n = np.stack([np.bincount(corners, weights=np.tile(fn[:, d], 3), minlength=len(v))
+                  for d in range(3)], axis=1)
     norm = np.linalg.norm(n, axis=1, keepdims=True)
     return n / np.where(norm > 0, norm, 1.0)
 
