@@ -43,6 +43,8 @@ os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
 
 import numpy as np
 
+from .studio import light_pose, studio_meshes, vertex_normals
+
 # pyrender 0.1.45 still uses ``np.infty`` (removed in NumPy 2.0), which breaks
 # ``Scene.bounds`` and ``Mesh.bounds``; this is the one place the alias is restored.
 if not hasattr(np, "infty"):
@@ -135,43 +137,6 @@ def _select_platform(platform: str | None) -> None:
     os.environ["PYOPENGL_PLATFORM"] = platform
 
 
-def _studio_meshes(pyrender, radius_m: float, height_m: float, segments: int = 24):
-    """Floor disc and a ring of vertical curtains around the capture area."""
-    ang = np.linspace(0.0, 2 * np.pi, segments, endpoint=False)
-    ring = np.c_[radius_m * np.cos(ang), radius_m * np.sin(ang)]
-    floor_v = np.vstack([[0.0, 0.0, 0.0], np.c_[ring, np.zeros(segments)]])
-    idx = np.arange(segments)
-    floor_f = np.c_[np.zeros(segments, int), 1 + idx, 1 + (idx + 1) % segments]
-    curt_v = np.vstack([np.c_[ring, np.zeros(segments)], np.c_[ring, np.full(segments, height_m)]])
-    a, b = idx, (idx + 1) % segments
-    curt_f = np.vstack([np.c_[a, b, segments + b], np.c_[a, segments + b, segments + a]])
-
-    def mesh(v, f, rgb, name):
-        mat = pyrender.MetallicRoughnessMaterial(baseColorFactor=(*rgb, 1.0), metallicFactor=0.0,
-                                                 roughnessFactor=1.0, doubleSided=True)
-        prim = pyrender.Primitive(positions=v.astype(np.float32), indices=f.astype(np.uint32),
-                                  normals=_vertex_normals(v, f).astype(np.float32),
-                                  material=mat, mode=4)
-        return pyrender.Mesh([prim], name=name)
-
-    return [mesh(floor_v, floor_f, FLOOR_RGB, "floor"),
-            mesh(curt_v, curt_f, CURTAIN_RGB, "curtains")]
-
-
-def _vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Area-weighted vertex normals (no trimesh processing, indices preserved)."""
-    v = np.asarray(vertices, dtype=np.float64)
-    f = np.asarray(faces, dtype=np.int64)
-    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-    # the sums of np.add.at over the faces' first, second, then third corners, in that
-    # order (bincount adds in input order: the same floats, a third of the time)
-    corners = f.T.reshape(-1)
-    n = np.stack([np.bincount(corners, weights=np.tile(fn[:, d], 3), minlength=len(v))
-                  for d in range(3)], axis=1)
-    norm = np.linalg.norm(n, axis=1, keepdims=True)
-    return n / np.where(norm > 0, norm, 1.0)
-
-
 class Renderer:
     """Render bodies into every camera of a rig with one reusable offscreen context.
 
@@ -215,6 +180,9 @@ class Renderer:
         self._renderer = pyrender.OffscreenRenderer(w, h)
         self._n_renders = 0
         self._plates = None
+        # OSMesa draws into the context's own buffer, which the box path reads; EGL
+        # renders into pyrender's multisampled framebuffers and keeps pyrender's path
+        self._boxed = not self._renderer._platform.supports_framebuffers()
         self._scene = pyrender.Scene(bg_color=(0.0, 0.0, 0.0), ambient_light=(0.35, 0.35, 0.35))
         self._cam_node = self._scene.add(self._pr_cameras[0], pose=self._poses[0])
         self._body_node = None
@@ -224,12 +192,13 @@ class Renderer:
             centres = np.array([-np.asarray(c.R).T @ np.asarray(c.t) for c in self.cameras])
             reach = float(np.max(np.hypot(centres[:, 0], centres[:, 1])))
             radius = studio_radius_m or max(reach + 1.0, 3.0)
-            for m in _studio_meshes(pyrender, radius, max(curtain_height_m, centres[:, 2].max() + 1.0)):
+            for m in studio_meshes(pyrender, radius, max(curtain_height_m, centres[:, 2].max() + 1.0),
+                                   floor_rgb=FLOOR_RGB, curtain_rgb=CURTAIN_RGB):
                 self._studio.append(self._scene.add(m))
             # Two soft key lights from above plus ambient: simple, shadow-free shading.
             for direction in ((0.4, -0.6, -1.0), (-0.5, 0.5, -0.8)):
                 self._scene.add(pyrender.DirectionalLight(color=np.ones(3), intensity=1.6),
-                                pose=_light_pose(direction))
+                                pose=light_pose(direction))
 
     # -- context management -------------------------------------------------------------
     def __enter__(self):
@@ -267,18 +236,15 @@ class Renderer:
     def _render(self, **kwargs):
         return self._context().render(self._scene, **kwargs)
 
-    def _draw(self, flags, box) -> bool:
+    def _draw(self, flags, box) -> None:
         """Render the current view into the context's own buffer, only inside ``box``.
 
         The part of ``pyrender.OffscreenRenderer.render`` that draws, with the scissor
         test on ``box``: every pixel inside comes out as in a whole-view render
         (the scissor is a per-fragment test after shading); nothing is read back.
-        Returns False on a platform that renders into framebuffers (EGL), where
-        :meth:`_render` has to be used.
+        OSMesa only (``self._boxed``).
         """
         r = self._context()
-        if r._platform.supports_framebuffers():
-            return False
         if (r._platform.viewport_width, r._platform.viewport_height) != (r.viewport_width,
                                                                          r.viewport_height):
             r.delete()      # a view of another size: OSMesa needs a new buffer
@@ -295,7 +261,6 @@ class Renderer:
             inner.render(self._scene, flags)
         finally:
             gl.glDisable(gl.GL_SCISSOR_TEST)
-        return True
 
     def _read(self, box, colour: bool) -> np.ndarray:
         """Rows ``r0:r1``, columns ``c0:c1`` of the drawn view, top row first.
@@ -363,7 +328,7 @@ class Renderer:
             self._body_node = None
         kwargs = {}
         if shaded:
-            kwargs["normals"] = _vertex_normals(v, f).astype(np.float32)
+            kwargs["normals"] = vertex_normals(v, f).astype(np.float32)
             if vertex_colors is not None:
                 col = np.asarray(vertex_colors, dtype=np.float32)
                 if col.shape[0] != len(v):
@@ -400,8 +365,6 @@ class Renderer:
     # -- outputs ------------------------------------------------------------------------
     def _raw_depths(self, vertices, faces):
         """Per camera: the body's pixel box and the window depth inside it (None: unseen)."""
-        self._set_body(vertices, faces, shaded=False)
-        self._show(body=True, studio=False)
         flags = self._pr.RenderFlags.DEPTH_ONLY | self._pr.RenderFlags.SKIP_CULL_FACES
         v = np.asarray(vertices, dtype=np.float64)
         out = []
@@ -410,20 +373,25 @@ class Renderer:
             box = self._body_box(i, v)
             if box is None:
                 out.append((None, None))
-            elif self._draw(flags, box):
-                out.append((box, self._read(box, colour=False)))
             else:
-                out.append(((0, 0, 0, 0), self._render(flags=flags)))
+                self._draw(flags, box)
+                out.append((box, self._read(box, colour=False)))
         return out
 
     def depths(self, vertices, faces) -> list[np.ndarray]:
         """Per-camera depth maps (float32 metres along the optical axis, 0 = background)."""
+        self._set_body(vertices, faces, shaded=False)
+        self._show(body=True, studio=False)
+        if not self._boxed:
+            flags = self._pr.RenderFlags.DEPTH_ONLY | self._pr.RenderFlags.SKIP_CULL_FACES
+            out = []
+            for i in range(len(self.cameras)):
+                self._view(i)
+                out.append(np.array(self._render(flags=flags), copy=True))
+            return out
         out = []
         for i, (box, raw) in enumerate(self._raw_depths(vertices, faces)):
             cam = self.cameras[i]
-            if box == (0, 0, 0, 0):     # a linear depth map from pyrender itself
-                out.append(np.array(raw, copy=True))
-                continue
             depth = np.zeros((int(cam.height), int(cam.width)), np.float32)
             if box is not None:
                 r0, r1, c0, c1 = box
@@ -446,12 +414,13 @@ class Renderer:
         list of (H, W) bool ndarray
             ``True`` where the body covers the pixel centre (depth > 0).
         """
+        if not self._boxed:
+            return [d > 0 for d in self.depths(vertices, faces)]
+        self._set_body(vertices, faces, shaded=False)
+        self._show(body=True, studio=False)
         out = []
         for i, (box, raw) in enumerate(self._raw_depths(vertices, faces)):
             cam = self.cameras[i]
-            if box == (0, 0, 0, 0):
-                out.append(raw > 0)
-                continue
             mask = np.zeros((int(cam.height), int(cam.width)), bool)
             if box is not None:
                 r0, r1, c0, c1 = box
@@ -481,9 +450,11 @@ class Renderer:
         pixels).
         """
         self._require_images()
-        plates = self._background_plates()
+        plates = self._background_plates() if self._boxed else None
         self._set_body(vertices, faces, vertex_colors, shaded=True)
         self._show(body=True, studio=True)
+        if not self._boxed:
+            return self._render_colour()
         v = np.asarray(vertices, dtype=np.float64)
         out = []
         for i in range(len(self.cameras)):
@@ -491,12 +462,9 @@ class Renderer:
             box = self._body_box(i, v)
             image = plates[i].copy()
             if box is not None:
-                if self._draw(self._pr.RenderFlags.NONE, box):
-                    r0, r1, c0, c1 = box
-                    image[r0:r1, c0:c1] = self._read(box, colour=True)
-                else:
-                    color, _ = self._render()
-                    image = np.array(color[..., :3], dtype=np.uint8, copy=True)
+                self._draw(self._pr.RenderFlags.NONE, box)
+                r0, r1, c0, c1 = box
+                image[r0:r1, c0:c1] = self._read(box, colour=True)
             out.append(image)
         return out
 
@@ -567,17 +535,3 @@ class _ProgramCache:
     def clear(self):
         self._cache.clear()
         self._programs = {}
-
-
-def _light_pose(direction) -> np.ndarray:
-    """Pose whose -Z axis points along ``direction`` (pyrender lights shine down -Z)."""
-    d = np.asarray(direction, dtype=np.float64)
-    z = -d / np.linalg.norm(d)
-    x = np.cross([0.0, 0.0, 1.0], z)
-    if np.linalg.norm(x) < 1e-9:
-        x = np.array([1.0, 0.0, 0.0])
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    pose = np.eye(4)
-    pose[:3, :3] = np.c_[x, y, z]
-    return pose
