@@ -20,9 +20,17 @@ module (all measured on Mesa's software rasterisers):
 * A process that forks after it has used a GL context hangs in the child: worker
   pools must use the ``spawn`` start method (or fork before any rendering).
 * OSMesa returns RGB without alpha; background colours must be floats.
-* The OSMesa context keeps ~3 MB per 8-view render that deleting it gives back
-  (a 6,000-pose ``mgdb generate`` run got a worker OOM-killed at 12 GB), so the
-  renderer replaces its context every :data:`RENEW_AFTER_RENDERS` renders.
+* pyrender keys its shader programs by the current context, which under OSMesa is
+  a new object on every call: each mesh of each view compiled a new program, and
+  the context kept them (~3 MB per 8-view render; a 6,000-pose ``mgdb generate``
+  run got a worker OOM-killed at 12 GB). :class:`_ProgramCache` keys them by
+  shaders and defines only; the process then stays at the same size over 640
+  renders. The context is still replaced every :data:`RENEW_AFTER_RENDERS` renders.
+* Only the body's pixel box (:meth:`Renderer._body_box`) is rendered and read back
+  (scissor test), and colour views are that box pasted onto the background plate,
+  rendered once: the pixels are those of a whole-view render (the scissor only
+  drops fragments; there are no shadows or reflections), at a fraction of the
+  cost (llvmpipe shades the full-screen studio for ~110 ms a view).
 """
 
 from __future__ import annotations
@@ -35,12 +43,14 @@ os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
 
 import numpy as np
 
+from .studio import light_pose, studio_meshes, vertex_normals
+
 # pyrender 0.1.45 still uses ``np.infty`` (removed in NumPy 2.0), which breaks
 # ``Scene.bounds`` and ``Mesh.bounds``; this is the one place the alias is restored.
 if not hasattr(np, "infty"):
     np.infty = np.inf
 
-__all__ = ["Renderer", "RENEW_AFTER_RENDERS", "opencv_to_opengl_pose", "intrinsics_for", "SKIN_RGB",
+__all__ = ["Renderer", "RENEW_AFTER_RENDERS", "BOX_MARGIN_PX", "opencv_to_opengl_pose", "intrinsics_for", "SKIN_RGB",
            "FLOOR_RGB", "CURTAIN_RGB", "ZNEAR_M", "ZFAR_M"]
 
 # Colours are linear RGB; pyrender's shader converts to sRGB (gamma ~2.2), which
@@ -56,6 +66,9 @@ ZNEAR_M = 0.05
 ZFAR_M = 50.0
 #: Renders (one camera view each) after which the OpenGL context is replaced.
 RENEW_AFTER_RENDERS = 400
+#: Pixels added on every side of the projected vertices' box that is rendered: the
+#: GPU projects float32 vertices, far less than a pixel from the float64 projection.
+BOX_MARGIN_PX = 2
 
 # OpenCV camera axes (x right, y down, z forward) to OpenGL's (x right, y up, z back).
 _CV_TO_GL = np.diag([1.0, -1.0, -1.0])
@@ -124,41 +137,6 @@ def _select_platform(platform: str | None) -> None:
     os.environ["PYOPENGL_PLATFORM"] = platform
 
 
-def _studio_meshes(pyrender, radius_m: float, height_m: float, segments: int = 24):
-    """Floor disc and a ring of vertical curtains around the capture area."""
-    ang = np.linspace(0.0, 2 * np.pi, segments, endpoint=False)
-    ring = np.c_[radius_m * np.cos(ang), radius_m * np.sin(ang)]
-    floor_v = np.vstack([[0.0, 0.0, 0.0], np.c_[ring, np.zeros(segments)]])
-    idx = np.arange(segments)
-    floor_f = np.c_[np.zeros(segments, int), 1 + idx, 1 + (idx + 1) % segments]
-    curt_v = np.vstack([np.c_[ring, np.zeros(segments)], np.c_[ring, np.full(segments, height_m)]])
-    a, b = idx, (idx + 1) % segments
-    curt_f = np.vstack([np.c_[a, b, segments + b], np.c_[a, segments + b, segments + a]])
-
-    def mesh(v, f, rgb, name):
-        mat = pyrender.MetallicRoughnessMaterial(baseColorFactor=(*rgb, 1.0), metallicFactor=0.0,
-                                                 roughnessFactor=1.0, doubleSided=True)
-        prim = pyrender.Primitive(positions=v.astype(np.float32), indices=f.astype(np.uint32),
-                                  normals=_vertex_normals(v, f).astype(np.float32),
-                                  material=mat, mode=4)
-        return pyrender.Mesh([prim], name=name)
-
-    return [mesh(floor_v, floor_f, FLOOR_RGB, "floor"),
-            mesh(curt_v, curt_f, CURTAIN_RGB, "curtains")]
-
-
-def _vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Area-weighted vertex normals (no trimesh processing, indices preserved)."""
-    v = np.asarray(vertices, dtype=np.float64)
-    f = np.asarray(faces, dtype=np.int64)
-    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-    n = np.zeros_like(v)
-    for k in range(3):
-        np.add.at(n, f[:, k], fn)
-    norm = np.linalg.norm(n, axis=1, keepdims=True)
-    return n / np.where(norm > 0, norm, 1.0)
-
-
 class Renderer:
     """Render bodies into every camera of a rig with one reusable offscreen context.
 
@@ -186,8 +164,10 @@ class Renderer:
                  studio_radius_m: float | None = None, curtain_height_m: float = 3.5):
         _select_platform(platform)
         import pyrender  # heavy; after the platform is fixed
+        from OpenGL import GL
 
         self._pr = pyrender
+        self._gl = GL
         self.cameras = list(rig)
         if not self.cameras:
             raise ValueError("rig: no cameras")
@@ -199,6 +179,10 @@ class Renderer:
         w, h = int(self.cameras[0].width), int(self.cameras[0].height)
         self._renderer = pyrender.OffscreenRenderer(w, h)
         self._n_renders = 0
+        self._plates = None
+        # OSMesa draws into the context's own buffer, which the box path reads; EGL
+        # renders into pyrender's multisampled framebuffers and keeps pyrender's path
+        self._boxed = not self._renderer._platform.supports_framebuffers()
         self._scene = pyrender.Scene(bg_color=(0.0, 0.0, 0.0), ambient_light=(0.35, 0.35, 0.35))
         self._cam_node = self._scene.add(self._pr_cameras[0], pose=self._poses[0])
         self._body_node = None
@@ -208,12 +192,13 @@ class Renderer:
             centres = np.array([-np.asarray(c.R).T @ np.asarray(c.t) for c in self.cameras])
             reach = float(np.max(np.hypot(centres[:, 0], centres[:, 1])))
             radius = studio_radius_m or max(reach + 1.0, 3.0)
-            for m in _studio_meshes(pyrender, radius, max(curtain_height_m, centres[:, 2].max() + 1.0)):
+            for m in studio_meshes(pyrender, radius, max(curtain_height_m, centres[:, 2].max() + 1.0),
+                                   floor_rgb=FLOOR_RGB, curtain_rgb=CURTAIN_RGB):
                 self._studio.append(self._scene.add(m))
             # Two soft key lights from above plus ambient: simple, shadow-free shading.
             for direction in ((0.4, -0.6, -1.0), (-0.5, 0.5, -0.8)):
                 self._scene.add(pyrender.DirectionalLight(color=np.ones(3), intensity=1.6),
-                                pose=_light_pose(direction))
+                                pose=light_pose(direction))
 
     # -- context management -------------------------------------------------------------
     def __enter__(self):
@@ -231,7 +216,8 @@ class Renderer:
     def __len__(self) -> int:
         return len(self.cameras)
 
-    def _render(self, **kwargs):
+    def _context(self):
+        """The offscreen renderer, replaced every :data:`RENEW_AFTER_RENDERS` renders."""
         if self._renderer is None:
             raise RuntimeError("renderer is closed")
         if self._n_renders >= RENEW_AFTER_RENDERS:
@@ -242,7 +228,83 @@ class Renderer:
             self._renderer = self._pr.OffscreenRenderer(w, h)
             self._n_renders = 0
         self._n_renders += 1
-        return self._renderer.render(self._scene, **kwargs)
+        inner = self._renderer._renderer
+        if not isinstance(inner._program_cache, _ProgramCache):
+            inner._program_cache = _ProgramCache(self._pr)
+        return self._renderer
+
+    def _render(self, **kwargs):
+        return self._context().render(self._scene, **kwargs)
+
+    def _draw(self, flags, box) -> None:
+        """Render the current view into the context's own buffer, only inside ``box``.
+
+        The part of ``pyrender.OffscreenRenderer.render`` that draws, with the scissor
+        test on ``box``: every pixel inside comes out as in a whole-view render
+        (the scissor is a per-fragment test after shading); nothing is read back.
+        OSMesa only (``self._boxed``).
+        """
+        r = self._context()
+        if (r._platform.viewport_width, r._platform.viewport_height) != (r.viewport_width,
+                                                                         r.viewport_height):
+            r.delete()      # a view of another size: OSMesa needs a new buffer
+            r._create()
+        r._platform.make_current()
+        inner = r._renderer
+        inner.viewport_width, inner.viewport_height = r.viewport_width, r.viewport_height
+        inner.point_size = r.point_size
+        gl = self._gl
+        r0, r1, c0, c1 = box
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(c0, r.viewport_height - r1, c1 - c0, r1 - r0)
+        try:
+            inner.render(self._scene, flags)
+        finally:
+            gl.glDisable(gl.GL_SCISSOR_TEST)
+
+    def _read(self, box, colour: bool) -> np.ndarray:
+        """Rows ``r0:r1``, columns ``c0:c1`` of the drawn view, top row first.
+
+        ``colour``: (h, w, 3) uint8 RGB; else the (h, w) float32 depth buffer
+        (window depth in 0..1, 1 = nothing drawn), as pyrender reads them.
+        """
+        gl = self._gl
+        r0, r1, c0, c1 = box
+        height = self._renderer.viewport_height
+        gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
+        gl.glReadBuffer(gl.GL_FRONT)
+        if colour:
+            buf = gl.glReadPixels(c0, height - r1, c1 - c0, r1 - r0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+            im = np.frombuffer(buf, dtype=np.uint8).reshape(r1 - r0, c1 - c0, 3)
+        else:
+            buf = gl.glReadPixels(c0, height - r1, c1 - c0, r1 - r0, gl.GL_DEPTH_COMPONENT,
+                                  gl.GL_FLOAT)
+            im = np.frombuffer(buf, dtype=np.float32).reshape(r1 - r0, c1 - c0)
+        return im[::-1]
+
+    def _body_box(self, i: int, vertices: np.ndarray):
+        """Pixel box ``(r0, r1, c0, c1)`` (end-exclusive) holding every pixel the body can cover.
+
+        The box of the projected vertices grown by :data:`BOX_MARGIN_PX`, clipped to
+        the image; the whole image when a vertex is near or behind the camera plane
+        (the near plane clips there); None when the body is outside the image.
+        """
+        cam = self.cameras[i]
+        w, h = int(cam.width), int(cam.height)
+        pc = cam.to_camera(vertices)
+        z = pc[:, 2]
+        if len(z) == 0 or not (z.min() > 2.0 * ZNEAR_M):
+            return (0, h, 0, w)
+        K = cam.K
+        u = K[0, 0] * pc[:, 0] / z + K[0, 2]
+        v = K[1, 1] * pc[:, 1] / z + K[1, 2]
+        c0 = max(int(np.floor(u.min())) - BOX_MARGIN_PX, 0)
+        c1 = min(int(np.ceil(u.max())) + BOX_MARGIN_PX + 1, w)
+        r0 = max(int(np.floor(v.min())) - BOX_MARGIN_PX, 0)
+        r1 = min(int(np.ceil(v.max())) + BOX_MARGIN_PX + 1, h)
+        if c0 >= c1 or r0 >= r1:
+            return None
+        return (r0, r1, c0, c1)
 
     # -- scene updates ------------------------------------------------------------------
     def _set_body(self, vertices, faces, vertex_colors=None, *, shaded: bool) -> None:
@@ -266,7 +328,7 @@ class Renderer:
             self._body_node = None
         kwargs = {}
         if shaded:
-            kwargs["normals"] = _vertex_normals(v, f).astype(np.float32)
+            kwargs["normals"] = vertex_normals(v, f).astype(np.float32)
             if vertex_colors is not None:
                 col = np.asarray(vertex_colors, dtype=np.float32)
                 if col.shape[0] != len(v):
@@ -301,15 +363,40 @@ class Renderer:
         self._scene.set_pose(self._cam_node, self._poses[i])
 
     # -- outputs ------------------------------------------------------------------------
+    def _raw_depths(self, vertices, faces):
+        """Per camera: the body's pixel box and the window depth inside it (None: unseen)."""
+        flags = self._pr.RenderFlags.DEPTH_ONLY | self._pr.RenderFlags.SKIP_CULL_FACES
+        v = np.asarray(vertices, dtype=np.float64)
+        out = []
+        for i in range(len(self.cameras)):
+            self._view(i)
+            box = self._body_box(i, v)
+            if box is None:
+                out.append((None, None))
+            else:
+                self._draw(flags, box)
+                out.append((box, self._read(box, colour=False)))
+        return out
+
     def depths(self, vertices, faces) -> list[np.ndarray]:
         """Per-camera depth maps (float32 metres along the optical axis, 0 = background)."""
         self._set_body(vertices, faces, shaded=False)
         self._show(body=True, studio=False)
-        flags = self._pr.RenderFlags.DEPTH_ONLY | self._pr.RenderFlags.SKIP_CULL_FACES
+        if not self._boxed:
+            flags = self._pr.RenderFlags.DEPTH_ONLY | self._pr.RenderFlags.SKIP_CULL_FACES
+            out = []
+            for i in range(len(self.cameras)):
+                self._view(i)
+                out.append(np.array(self._render(flags=flags), copy=True))
+            return out
         out = []
-        for i in range(len(self.cameras)):
-            self._view(i)
-            out.append(np.array(self._render(flags=flags), copy=True))
+        for i, (box, raw) in enumerate(self._raw_depths(vertices, faces)):
+            cam = self.cameras[i]
+            depth = np.zeros((int(cam.height), int(cam.width)), np.float32)
+            if box is not None:
+                r0, r1, c0, c1 = box
+                depth[r0:r1, c0:c1] = _linear_depth(raw, ZNEAR_M, ZFAR_M)
+            out.append(depth)
         return out
 
     def masks(self, vertices, faces) -> list[np.ndarray]:
@@ -327,7 +414,20 @@ class Renderer:
         list of (H, W) bool ndarray
             ``True`` where the body covers the pixel centre (depth > 0).
         """
-        return [d > 0 for d in self.depths(vertices, faces)]
+        if not self._boxed:
+            return [d > 0 for d in self.depths(vertices, faces)]
+        self._set_body(vertices, faces, shaded=False)
+        self._show(body=True, studio=False)
+        out = []
+        for i, (box, raw) in enumerate(self._raw_depths(vertices, faces)):
+            cam = self.cameras[i]
+            mask = np.zeros((int(cam.height), int(cam.width)), bool)
+            if box is not None:
+                r0, r1, c0, c1 = box
+                # pyrender's linear depth is > 0 exactly where the window depth is < 1
+                mask[r0:r1, c0:c1] = raw != 1.0
+            out.append(mask)
+        return out
 
     def images(self, vertices, faces, vertex_colors=None) -> list[np.ndarray]:
         """Colour views: the lit body in front of the blue floor and curtains.
@@ -342,20 +442,46 @@ class Renderer:
         Returns
         -------
         list of (H, W, 3) uint8 ndarray
+
+        Notes
+        -----
+        Only the body's pixel box is rendered; the rest of the view is the background
+        plate (no shadows or reflections: away from the body the two are the same
+        pixels).
         """
         self._require_images()
+        plates = self._background_plates() if self._boxed else None
         self._set_body(vertices, faces, vertex_colors, shaded=True)
         self._show(body=True, studio=True)
-        return self._render_colour()
+        if not self._boxed:
+            return self._render_colour()
+        v = np.asarray(vertices, dtype=np.float64)
+        out = []
+        for i in range(len(self.cameras)):
+            self._view(i)
+            box = self._body_box(i, v)
+            image = plates[i].copy()
+            if box is not None:
+                self._draw(self._pr.RenderFlags.NONE, box)
+                r0, r1, c0, c1 = box
+                image[r0:r1, c0:c1] = self._read(box, colour=True)
+            out.append(image)
+        return out
 
     def backgrounds(self) -> list[np.ndarray]:
         """Background plates: the same studio and lighting without the person."""
         self._require_images()
-        self._show(body=False, studio=True)
-        try:
-            return self._render_colour()
-        finally:
-            self._show(body=True, studio=True)
+        return [p.copy() for p in self._background_plates()]
+
+    def _background_plates(self) -> list[np.ndarray]:
+        """The plates, rendered once per renderer (the studio never changes)."""
+        if self._plates is None:
+            self._show(body=False, studio=True)
+            try:
+                self._plates = self._render_colour()
+            finally:
+                self._show(body=True, studio=True)
+        return self._plates
 
     def _require_images(self) -> None:
         if not self.with_images:
@@ -370,15 +496,42 @@ class Renderer:
         return out
 
 
-def _light_pose(direction) -> np.ndarray:
-    """Pose whose -Z axis points along ``direction`` (pyrender lights shine down -Z)."""
-    d = np.asarray(direction, dtype=np.float64)
-    z = -d / np.linalg.norm(d)
-    x = np.cross([0.0, 0.0, 1.0], z)
-    if np.linalg.norm(x) < 1e-9:
-        x = np.array([1.0, 0.0, 0.0])
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    pose = np.eye(4)
-    pose[:3, :3] = np.c_[x, y, z]
-    return pose
+def _linear_depth(window, z_near: float, z_far: float) -> np.ndarray:
+    """Metric depth from window depth, pyrender's formula and float32 arithmetic (0 = none)."""
+    depth = np.array(window, dtype=np.float32, copy=True)
+    inf_inds = depth == 1.0
+    depth = 2.0 * depth - 1.0
+    noninf = np.logical_not(inf_inds)
+    depth[noninf] = (2.0 * z_near * z_far) / (z_far + z_near - depth[noninf] * (z_far - z_near))
+    depth[inf_inds] = 0.0
+    return depth
+
+
+class _ProgramCache:
+    """pyrender's shader program cache, keyed by the shaders and defines only.
+
+    pyrender keys its cache by ``OpenGL.contextdata.getContext()`` too, and under
+    OSMesa that is a new ctypes object on every call, so the key never matched:
+    every mesh of every view compiled (and kept) a new program, which llvmpipe then
+    compiled to machine code again at the first draw. One cache belongs to one
+    pyrender renderer, which lives in one context, so the context is not needed in
+    the key. The programs are pyrender's own (same sources, same defines).
+    """
+
+    def __init__(self, pyrender):
+        self._cache = pyrender.shader_program.ShaderProgramCache()
+        self._programs = {}
+
+    def get_program(self, vertex_shader, fragment_shader, geometry_shader=None, defines=None):
+        key = (vertex_shader, fragment_shader, geometry_shader,
+               tuple(sorted((defines or {}).items())))
+        program = self._programs.get(key)
+        if program is None:
+            program = self._cache.get_program(vertex_shader, fragment_shader,
+                                              geometry_shader=geometry_shader, defines=defines)
+            self._programs[key] = program
+        return program
+
+    def clear(self):
+        self._cache.clear()
+        self._programs = {}
