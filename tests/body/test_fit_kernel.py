@@ -112,3 +112,35 @@ def test_frame_data_labels_each_voxel_by_its_owning_branch():
     assert got[(2, 1, 1)] == got[(2, 1, 2)] == "LEG_B"
     assert got[(2, 2, 1)] == got[(2, 2, 2)] == "UNLABELED"
     assert len(d.skel) == 5  # the unlabelled branch's point is not an axis attractor
+
+
+def test_frame_data_grid_arrays_are_the_volumes():
+    rng = np.random.default_rng(2)
+    occ = rng.random((5, 7, 6)) < 0.4
+    skel = _Skel(occ, np.full(occ.shape, -1, np.int32))
+    skel.sqdist = rng.integers(0, 30, occ.shape).astype(np.int32) * occ
+    skel.volume.origin = np.array([0.3, -0.1, 0.05])
+    d = frame_data(skel, _Graph({}), {}, n_voxels=1000)
+    assert np.array_equal(d.all_voxels, skel.volume.origin + np.argwhere(occ) * 0.02)
+    assert np.array_equal(d.inside_m, np.sqrt(skel.sqdist.astype(float)) * 0.02)
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+def test_restarts_keep_refitting_while_the_cost_drops(scene, compiled):
+    # the kernel's restart loop against the same loop over single fits
+    dims, pose, data = scene
+    p = BodyFitParams(iterations=3)
+    start = perturbed(pose, seed=6)
+    ref = fit_pose(start, dims, data, SIDES, p, PRIOR, compiled=compiled)
+    runs = 1
+    for _ in range(3):
+        again = fit_pose(ref.pose, dims, data, SIDES, p, PRIOR, compiled=compiled)
+        if again.cost >= ref.cost:
+            break
+        ref, runs = again, runs + 1
+    assert runs > 1  # the test needs a restart that helps
+    fit = fit_pose(start, dims, data, SIDES, p, PRIOR, compiled=compiled, restarts=3)
+    assert fit.cost == ref.cost and fit.iterations == ref.iterations
+    assert np.array_equal(fit.positions, ref.positions)
+    assert np.array_equal(fit.pose.rotations, ref.pose.rotations)
+    assert np.array_equal(fit.confidence, ref.confidence)

@@ -191,7 +191,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
     },
     "volcap.body._fit_kernel": {
         "lm_fit_kernel": (
-            "Tuple((float64[::1], float64[:, :, ::1], float64, float64, int64, int64))(float64[::1], "
+            "Tuple((float64[::1], float64[:, :, ::1], float64, float64, int64, int64, "
+            "float64[:, ::1], float64[::1]))(float64[::1], "
             "float64[:, :, ::1], float64[:, ::1], float64[::1], int64[::1], boolean[::1], "
             "int64[::1], int64[::1], "
             "Tuple((int64[:, ::1], int64[::1], int64[::1], int64[::1], int64[::1], int64[::1])), "
@@ -199,13 +200,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "float64[::1], float64[::1], float64[::1], float64[:, ::1], int64[::1], "
             "float64[:, ::1], int64[::1], Array(boolean, 2, 'C', readonly=True), "
             "float64[:, :, ::1], float64[::1], float64, float64[:, ::1], int64[::1], "
-            "float64[:, ::1], float64[::1], float64[::1], int64, int64, float64, float64)",
-        ),
-        "confidence_kernel": (
-            "Tuple((float64[:, ::1], float64[::1]))(float64[::1], float64[:, :, ::1], "
-            "float64[:, ::1], float64[::1], int64[::1], boolean[::1], float64[:, ::1], "
-            "int64[::1], Array(boolean, 2, 'C', readonly=True), float64[:, :, ::1], "
-            "float64[::1], float64, float64[:, ::1], float64[::1])",
+            "float64[:, ::1], float64[::1], float64[::1], int64, int64, float64, float64, int64, "
+            "float64[::1])",
         ),
         "normal_eq_kernel": (
             "Tuple((float64, float64, int64, float64[:, ::1], float64[::1]))(float64[::1], "

@@ -370,15 +370,12 @@ def _solve_spd(M, g):
 
 
 @njit(cache=True)
-def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
-                  kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
-                  voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
-                  prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol):
-    """Levenberg-Marquardt from (root, rots).
-
-    ``voxels`` and ``skel`` are grouped by label code (``vstart``, ``kstart``: where each
-    code's run starts, one entry more than codes), ``table[c, s]``: code c allows
-    segment s. Returns root, rots, cost, data RMS, iterations and evaluations."""
+def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+        kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
+        voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
+        prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol):
+    """One Levenberg-Marquardt run from (root, rots): root, rots, cost, data RMS,
+    iterations and evaluations."""
     rots = rots.copy()
     clamp_all(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint,
@@ -418,8 +415,41 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
 
 
 @njit(cache=True)
-def confidence_kernel(root, rots, offsets, radii, parent, end_mask, skel, kstart, table, inside,
-                      origin, pitch, vsorted, ts):
+def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+                  kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
+                  voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
+                  prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol, restarts,
+                  conf_t):
+    """Levenberg-Marquardt from (root, rots), restarted (fresh damping) from where it
+    stopped up to ``restarts`` times while that lowers the cost.
+
+    ``voxels`` and ``skel`` are grouped by label code (``vstart``, ``kstart``: where each
+    code's run starts, one entry more than codes), ``table[c, s]``: code c allows
+    segment s. Returns root, rots, cost, data RMS, iterations and evaluations of the
+    last run kept, then the joint positions and confidence of its pose
+    (``_confidence``, samples at ``conf_t``)."""
+    root, rots, cost, rms, it, nev = _lm(
+        root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind, locked,
+        limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart, skel, kstart,
+        table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w, nsamp,
+        iterations, damping, tol)
+    for _ in range(restarts):
+        root2, rots2, cost2, rms2, it2, nev2 = _lm(
+            root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind,
+            locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart,
+            skel, kstart, table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w,
+            w, nsamp, iterations, damping, tol)
+        if cost2 >= cost:
+            break
+        root, rots, cost, rms, it, nev = root2, rots2, cost2, rms2, it2, nev2
+    pos, conf = _confidence(root, rots, offsets, radii, parent, end_mask, skel, kstart, table,
+                            inside, origin, pitch, vsorted, conf_t)
+    return root, rots, cost, rms, it, nev, pos, conf
+
+
+@njit(cache=True)
+def _confidence(root, rots, offsets, radii, parent, end_mask, skel, kstart, table, inside,
+                origin, pitch, vsorted, ts):
     """Joint positions and per-joint confidence (see ``volcap.body.fit._confidence``)."""
     pos, W = fk_kernel(root, rots, offsets, parent)
     a, b = capsule_axes(pos, radii, parent, end_mask)

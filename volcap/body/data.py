@@ -183,7 +183,11 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
     labels = labels or {}
     vol = skeleton.volume
     occ = vol.occupancy
-    idx = np.argwhere(occ)
+    # C-order flat indices, split: np.argwhere's rows at a quarter of its time
+    flat = np.flatnonzero(occ)
+    _, ny, nz = occ.shape
+    i, rest = np.divmod(flat, ny * nz)
+    idx = np.stack([i, *np.divmod(rest, nz)], axis=1)
     pitch = float(vol.pitch)
     origin = np.asarray(vol.origin, float)
     centres = origin + idx * pitch
@@ -192,7 +196,7 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
     rng = np.random.default_rng(seed)
     pick = rng.choice(len(centres), size=min(n_voxels, len(centres)), replace=False) \
         if len(centres) else np.zeros(0, np.int64)
-    owner = skeleton.owner[tuple(idx[pick].T)].astype(np.int64)
+    owner = np.asarray(skeleton.owner).reshape(-1)[flat[pick]].astype(np.int64)
     # branch id -> label code as a lookup table (owner -1: no branch, code 0)
     top = int(max([int(owner.max()) if len(owner) else -1] + [int(b) for b in labels])) + 2
     lut = np.zeros(top, np.int64)
@@ -213,7 +217,9 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
     if len(skel) > n_skeleton:
         keep = np.sort(rng.choice(len(skel), size=n_skeleton, replace=False))
         skel, skl = skel[keep], skl[keep]
-    inside = np.sqrt(np.asarray(skeleton.sqdist, float)) * pitch
+    # same values as sqrt(float(sqdist)) * pitch, without the float copy of the grid
+    inside = np.sqrt(skeleton.sqdist, dtype=np.float64)
+    inside *= pitch
     return FrameData(centres[pick], vl, skel, skl, tuple(names), inside, origin, pitch, centres)
 
 

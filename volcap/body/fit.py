@@ -298,25 +298,35 @@ def _allowed_table(labels: tuple, sides: tuple) -> np.ndarray:
     return table
 
 
+@lru_cache(maxsize=64)
+def _body_arrays(dims: BodyDims) -> tuple[np.ndarray, np.ndarray]:
+    """Rest offsets and radii of a body (memoised: every start of every frame asks; shared,
+    so not to be written; writable because the compiled kernels' signatures say so)."""
+    return rest_offsets(dims), dims.radii()
+
+
+@lru_cache(maxsize=64)
+def _weights(params: BodyFitParams) -> np.ndarray:
+    """The kernel's term weights of ``params`` (memoised like :func:`_body_arrays`)."""
+    return np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
+                     params.inside_fraction])
+
+
 def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, params: BodyFitParams,
-                  prior: dict | None, prior_weight: dict | None = None):
+                  prior: dict | None, prior_weight: dict | None = None, restarts: int = 0):
     parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
     table = _allowed_table(tuple(data.labels), tuple(sorted(sides.items())))
     gd = data.grouped
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
     pw = _prior_weights(idx, params, prior_weight)
-    w = np.array([params.w_voxel, params.w_inside, params.w_skeleton, params.w_prior,
-                  params.inside_fraction])
-    root, rots, cost, rms, it, nev = _kern.lm_fit_kernel(
+    root, rots, cost, rms, it, nev, pos, conf = _kern.lm_fit_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
         radii, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist,
         gd.voxels, gd.vstart, gd.skel, gd.kstart, table, gd.inside_m, gd.origin,
-        float(data.pitch), gd.vsorted, idx, tgt, pw, w, int(max(1, params.axis_samples)),
-        int(params.iterations), float(params.damping), float(params.tol))
-    pos, conf = _kern.confidence_kernel(root, rots, offsets, radii, parent, end, gd.skel, gd.kstart,
-                                  table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted,
-                                  _CONF_T)
+        float(data.pitch), gd.vsorted, idx, tgt, pw, _weights(params),
+        int(max(1, params.axis_samples)), int(params.iterations), float(params.damping),
+        float(params.tol), int(restarts), _CONF_T)
     return Pose(root, rots), pos, float(cost), float(rms), np.round(conf, 3), int(it), int(nev)
 
 
@@ -341,7 +351,8 @@ def _normal_equations(pose: Pose, dims: BodyDims, data: FrameData, sides: dict,
 
 def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
              params: BodyFitParams | None = None, prior: dict | None = None, *,
-             compiled: bool = True, prior_weight: dict | None = None) -> FitResult:
+             compiled: bool = True, prior_weight: dict | None = None,
+             restarts: int = 0) -> FitResult:
     """Levenberg-Marquardt from ``init`` (module docstring).
 
     Parameters
@@ -362,6 +373,9 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     compiled : bool
         Run the numba kernel (default); False runs the same iteration in numpy
         through :func:`residuals` (the readable reference, ~100x slower).
+    restarts : int
+        Fit again from where the fit stopped (fresh damping), up to this many times
+        while that lowers the cost; the result is the last fit kept.
 
     Returns
     -------
@@ -373,12 +387,24 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     acquisition and tracking using voxel data", IJCV 2003 (body model fitted to voxels).
     """
     params = params or BodyFitParams()
-    offsets = rest_offsets(dims)
-    radii = dims.radii()
+    offsets, radii = _body_arrays(dims)
     if compiled:
         pose, pos, cost, rms, conf, it, nev = _fit_compiled(init, offsets, radii, data, sides,
-                                                            params, prior, prior_weight)
+                                                            params, prior, prior_weight, restarts)
         return FitResult(pose, pos, cost, rms, conf, it, dict(sides), evaluations=nev)
+    fit = _fit_numpy(init, offsets, radii, dims, data, sides, params, prior, prior_weight)
+    for _ in range(restarts):
+        again = _fit_numpy(fit.pose, offsets, radii, dims, data, sides, params, prior,
+                           prior_weight)
+        if again.cost >= fit.cost:
+            break
+        fit = again
+    return fit
+
+
+def _fit_numpy(init: Pose, offsets, radii, dims: BodyDims, data: FrameData, sides: dict,
+               params: BodyFitParams, prior: dict | None, prior_weight: dict | None) -> FitResult:
+    """:func:`fit_pose`'s iteration in numpy through :func:`residuals`."""
     av, ak = data.allowed(sides)
     pose = clamp_pose(init)
     r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior,
