@@ -183,14 +183,15 @@ def frame_data(skeleton, graph, labels: dict | None, *, n_voxels: int = 400,
     labels = labels or {}
     vol = skeleton.volume
     occ = vol.occupancy
-    # C-order flat indices, split: np.argwhere's rows at a quarter of its time
+    pitch = float(vol.pitch)
+    origin = np.asarray(vol.origin, float)
+    # origin + np.argwhere(occ) * pitch, the same numbers: per axis a table of the
+    # centres (origin + i * pitch) indexed by the split C-order flat index
     flat = np.flatnonzero(occ)
     _, ny, nz = occ.shape
     i, rest = np.divmod(flat, ny * nz)
-    idx = np.stack([i, *np.divmod(rest, nz)], axis=1)
-    pitch = float(vol.pitch)
-    origin = np.asarray(vol.origin, float)
-    centres = origin + idx * pitch
+    axes = (origin[a] + np.arange(n) * pitch for a, n in enumerate(occ.shape))
+    centres = np.stack([t[q] for t, q in zip(axes, (i, *np.divmod(rest, nz)))], axis=1)
     names = ["UNLABELED"] + sorted({str(v) for v in labels.values()} - {"UNLABELED"})
     code = {n: i for i, n in enumerate(names)}
     rng = np.random.default_rng(seed)
