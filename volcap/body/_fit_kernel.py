@@ -203,14 +203,15 @@ def _signed(y, inside, origin, pitch, vs, g):
 
 
 @njit(cache=True, fastmath=True)
-def _nearest_allowed(pts, start, table, a, b, radii, use_radius, best, bseg):
+def _nearest_allowed(pts_t, start, table, a, b, radii, use_radius, best, bseg):
     """Per point, the allowed segment whose axis (minus its radius with ``use_radius``) is
     nearest: ``best`` (distance) and ``bseg`` (index, -1 if none).
 
-    Points are grouped by label code (code c owns ``pts[start[c]:start[c + 1]]``) and
-    ``table[c, s]`` says whether code c allows segment s; segment-major loops over
-    contiguous runs keep the inner loop free of lookups. Segments are tried in index
-    order with a strict ``<``, so ties go to the lowest index, as ``argmin`` does."""
+    Points (``pts_t``: coordinates by rows, (3, n)) are grouped by label code (code c owns
+    columns ``start[c]:start[c + 1]``) and ``table[c, s]`` says whether code c allows
+    segment s; segment-major loops over contiguous runs of each coordinate, without
+    branches, are what the compiler turns into vector instructions. Segments are tried in
+    index order with a strict ``<``, so ties go to the lowest index, as ``argmin`` does."""
     best[:] = 1e18
     bseg[:] = -1
     for s in range(a.shape[0]):
@@ -221,22 +222,26 @@ def _nearest_allowed(pts, start, table, a, b, radii, use_radius, best, bseg):
         for c in range(table.shape[0]):
             if not table[c, s]:
                 continue
-            for i in range(start[c], start[c + 1]):
-                px, py, pz = pts[i, 0] - ax, pts[i, 1] - ay, pts[i, 2] - az
+            lo, hi = start[c], start[c + 1]
+            x, y, z = pts_t[0, lo:hi], pts_t[1, lo:hi], pts_t[2, lo:hi]
+            bs, bg = best[lo:hi], bseg[lo:hi]
+            for i in range(hi - lo):
+                px, py, pz = x[i] - ax, y[i] - ay, z[i] - az
                 t = (px * abx + py * aby + pz * abz) / L2
                 t = min(1.0, max(0.0, t))
                 dx, dy, dz = px - t * abx, py - t * aby, pz - t * abz
                 e = np.sqrt(dx * dx + dy * dy + dz * dz) - rad
-                if e < best[i]:
-                    best[i] = e
-                    bseg[i] = s
+                nearer = e < bs[i]
+                bs[i] = e if nearer else bs[i]
+                bg[i] = s if nearer else bg[i]
 
 
 @njit(cache=True)
 def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
                voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
-               prior_idx, prior_tgt, prior_w, w, nsamp, limit):
-    """Cost, data sum of squares and count, J^T J, J^T r at a pose.
+               prior_idx, prior_tgt, prior_w, w, nsamp, limit, voxels_t, skel_t):
+    """Cost, data sum of squares and count, J^T J, J^T r at a pose (``voxels_t``,
+    ``skel_t``: ``voxels`` and ``skel`` transposed, C-contiguous).
 
     Stops as soon as the (growing) cost reaches ``limit``: such a step is rejected
     anyway; it then returns that partial cost and empty sums."""
@@ -259,7 +264,7 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
         sc = w[0] / np.sqrt(nv)
         best = np.empty(nv)
         bseg = np.empty(nv, np.int64)
-        _nearest_allowed(voxels, vstart, table, a, b, radii, True, best, bseg)
+        _nearest_allowed(voxels_t, vstart, table, a, b, radii, True, best, bseg)
         nd += nv
         for i in range(nv):
             s = bseg[i]
@@ -298,7 +303,7 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
         sc = w[2] / np.sqrt(ns)
         best = np.empty(ns)
         bseg = np.empty(ns, np.int64)
-        _nearest_allowed(skel, kstart, table, a, b, radii, False, best, bseg)
+        _nearest_allowed(skel_t, kstart, table, a, b, radii, False, best, bseg)
         nd += ns
         for i in range(ns):
             s = bseg[i]
@@ -337,7 +342,8 @@ def normal_eq_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, do
     """Cost, data sum of squares and count, J^T J and J^T r at one pose (``_normal_eq``)."""
     return _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
                       voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
-                      prior_idx, prior_tgt, prior_w, w, nsamp, limit)
+                      prior_idx, prior_tgt, prior_w, w, nsamp, limit,
+                      np.ascontiguousarray(voxels.T), np.ascontiguousarray(skel.T))
 
 
 @njit(cache=True, fastmath=True)
@@ -373,7 +379,7 @@ def _solve_spd(M, g):
 def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
         kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
         voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
-        prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol):
+        prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol, voxels_t, skel_t):
     """One Levenberg-Marquardt run from (root, rots): root, rots, cost, data RMS,
     iterations and evaluations."""
     rots = rots.copy()
@@ -381,7 +387,7 @@ def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
     cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint,
                                      dof_axis, tree, voxels, vstart, skel, kstart, table, inside,
                                      origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w,
-                                     nsamp, np.inf)
+                                     nsamp, np.inf, voxels_t, skel_t)
     lam = damping
     P = A.shape[0]
     it = 0
@@ -399,7 +405,8 @@ def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
             c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, parent, end_mask,
                                             dof_joint, dof_axis, tree, voxels, vstart, skel,
                                             kstart, table, inside, origin, pitch, vsorted,
-                                            prior_idx, prior_tgt, prior_w, w, nsamp, cost)
+                                            prior_idx, prior_tgt, prior_w, w, nsamp, cost,
+                                            voxels_t, skel_t)
             nev += 1
             if c2 < cost:
                 rel = (cost - c2) / max(cost, 1e-12)
@@ -428,17 +435,18 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
     segment s. Returns root, rots, cost, data RMS, iterations and evaluations of the
     last run kept, then the joint positions and confidence of its pose
     (``_confidence``, samples at ``conf_t``)."""
+    voxels_t, skel_t = np.ascontiguousarray(voxels.T), np.ascontiguousarray(skel.T)
     root, rots, cost, rms, it, nev = _lm(
         root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind, locked,
         limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart, skel, kstart,
         table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w, nsamp,
-        iterations, damping, tol)
+        iterations, damping, tol, voxels_t, skel_t)
     for _ in range(restarts):
         root2, rots2, cost2, rms2, it2, nev2 = _lm(
             root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind,
             locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart,
             skel, kstart, table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w,
-            w, nsamp, iterations, damping, tol)
+            w, nsamp, iterations, damping, tol, voxels_t, skel_t)
         if cost2 >= cost:
             break
         root, rots, cost, rms, it, nev = root2, rots2, cost2, rms2, it2, nev2
@@ -462,7 +470,8 @@ def _confidence(root, rots, offsets, radii, parent, end_mask, skel, kstart, tabl
     if ns:
         best = np.empty(ns)
         bseg = np.empty(ns, np.int64)
-        _nearest_allowed(skel, kstart, table, a, b, radii, False, best, bseg)
+        _nearest_allowed(np.ascontiguousarray(skel.T), kstart, table, a, b, radii, False, best,
+                         bseg)
         for i in range(ns):
             if bseg[i] >= 0:
                 near[bseg[i]] += 1
