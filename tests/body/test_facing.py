@@ -18,8 +18,8 @@ from volcap.body.facing import feet_cost, selection_cost
 from volcap.body.fit import BodyFitParams, fit_pose
 from volcap.body.frame import _prior, best_fit, fit_data
 from volcap.body.sides import start_poses
-from volcap.body.skeleton import JOINTS, BodyDims, Pose, forward_kinematics, rest_offsets, \
-    rest_pose, rotation_about
+from volcap.body.skeleton import JOINTS, BodyDims, Pose, capsules, forward_kinematics, \
+    rest_offsets, rest_pose, rotation_about
 
 J = {n: i for i, n in enumerate(JOINTS)}
 _POLYLINE = ("pelvis", "chest", "neck", "head_top", "shoulder", "elbow", "hand", "hip", "knee", "foot")
@@ -136,3 +136,34 @@ def test_a_restart_goes_on_where_the_fit_stopped():
     once, _ = fit_data(data, joints, dims, BodyFitParams(restarts=0, iterations=4))
     again, _ = fit_data(data, joints, dims, BodyFitParams(restarts=2, iterations=4))
     assert again.cost < once.cost
+
+
+def _feet_cost_numpy(positions, radii, voxels, reach_m, min_voxels=5):
+    """The feet term in numpy, as written before it was compiled (the reference)."""
+    a, b = capsules(positions, radii)
+    seg = np.array([J["ankle_l"], J["foot_l"], J["ankle_r"], J["foot_r"]]) - 1
+    a, b, r = a[seg], b[seg], radii[1:][seg]
+    total = 0.0
+    for side in "lr":
+        near = np.linalg.norm(voxels - positions[J[f"ankle_{side}"]], axis=1) < reach_m
+        if int(near.sum()) < min_voxels:
+            continue
+        x = voxels[near]
+        ab = b - a
+        t = np.clip(np.einsum("nsk,sk->ns", x[:, None] - a[None], ab)
+                    / np.maximum(np.einsum("sk,sk->s", ab, ab), 1e-12), 0.0, 1.0)
+        d = np.linalg.norm(x[:, None] - (a[None] + t[..., None] * ab[None]), axis=2) - r
+        total += float(np.mean(np.maximum(d, 0.0).min(axis=1) ** 2))
+    return total
+
+
+def test_feet_cost_equals_the_numpy_reference(fits):
+    dims, _, pos, data, _, _ = fits
+    rng = np.random.default_rng(4)
+    for k in range(6):
+        p = pos + rng.normal(0, 0.04, pos.shape) * k
+        ref = _feet_cost_numpy(p, dims.radii(), data.all_voxels, dims.foot)
+        assert feet_cost(p, dims.radii(), data.all_voxels, dims.foot) == pytest.approx(ref, rel=1e-12)
+    assert ref > 0
+    far = pos + np.array([5.0, 0.0, 0.0])  # no voxel about the ankles: nothing to explain
+    assert feet_cost(far, dims.radii(), data.all_voxels, dims.foot) == 0.0

@@ -15,9 +15,7 @@ import pytest
 from tests.body.test_fit import make_data
 from volcap.body.data import FrameData
 from volcap.body.fit import BodyFitParams, FitResult
-from volcap.body.facing import feet_cost
-from volcap.body.frame import _feet_voxels, body_fields, fit_data, surface_tips, \
-    unseen_limb_prior
+from volcap.body.frame import body_fields, fit_data, surface_tips, unseen_limb_prior
 from volcap.body.skeleton import JOINTS, BodyDims, Pose, forward_kinematics, rest_offsets, \
     rest_pose, rotation_about
 
@@ -117,18 +115,3 @@ def test_surface_tips_can_be_turned_off(merged_arm):
     dims, _, data, joints = merged_arm
     fit, _ = fit_data(data, joints, dims, replace(BodyFitParams(), surface_tips=False))
     assert fit.tips == {}
-
-
-def test_feet_voxels_leave_the_feet_term_as_it_is(merged_arm):
-    # the subset must hold every voxel the term sees, in order: the same cost, bit for bit
-    dims, _, data, _ = merged_arm
-    pos = _positions(_standing(), dims)
-    rng = np.random.default_rng(3)
-    fits = [FitResult(None, pos + rng.normal(0, 0.04, pos.shape), 0.0, 0.0, np.ones(20), 0, {})
-            for _ in range(3)]
-    near = _feet_voxels(data.all_voxels, fits, dims.foot)
-    assert 0 < len(near) < len(data.all_voxels)
-    for f in fits:
-        cost = feet_cost(f.positions, dims.radii(), data.all_voxels, dims.foot)
-        assert cost > 0
-        assert feet_cost(f.positions, dims.radii(), near, dims.foot) == cost

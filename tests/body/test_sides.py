@@ -15,7 +15,8 @@ from tests.body.test_facing import polyline_joints
 from tests.body.test_fit import make_data
 from volcap.body.fit import BodyFitParams
 from volcap.body.frame import fit_data
-from volcap.body.sides import initial_pose, side_joint_names, start_poses
+from volcap.body.sides import _AIM, _AIM_TARGET, _HINGE_BELOW, _turn_towards, \
+    _twist_into_hinge_plane, initial_pose, side_joint_names, start_poses
 from volcap.body.skeleton import JOINTS, BodyDims, Pose, clamp_pose, forward_kinematics, \
     rest_offsets, rest_pose, rotation_about
 
@@ -98,3 +99,39 @@ def test_the_fit_keeps_hands_up_arms_on_their_sides(scene, params):
     assert fit.sides["ARM_A"] == "l" and fit.sides["ARM_B"] == "r"
     for n in ARM:
         assert np.linalg.norm(fit.positions[J[n]] - pos[J[n]]) < 0.05, n
+
+
+def _aimed_numpy(named, root_m, root_rotation, dims, min_bend_deg):
+    """:func:`initial_pose`'s bones aimed through its numpy steps (``_turn_towards``,
+    ``_twist_into_hinge_plane``) instead of the compiled loop: the reference."""
+    off = rest_offsets(dims)
+    pose = rest_pose(root_m, root_rotation)
+    for name in _AIM:
+        tgt = named.get(_AIM_TARGET.get(name, name))
+        if tgt is None:
+            continue
+        j = J[name]
+        pose = _turn_towards(pose, j, tgt, off)
+        if j in _HINGE_BELOW:
+            lower = JOINTS[_HINGE_BELOW[j].joint]
+            distal = named.get(_AIM_TARGET.get(lower, lower))
+            if distal is not None:
+                pose = _twist_into_hinge_plane(pose, j, distal, off, min_bend_deg)
+    return pose
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_compiled_start_pose_equals_the_numpy_steps(seed):
+    rng = np.random.default_rng(seed)
+    dims = BodyDims()
+    pos = forward_kinematics(rest_pose((0.0, 0.0, 1.0)), rest_offsets(dims))[0]
+    named = {n: pos[J[n]] + rng.normal(0, 0.12, 3) for n in
+             ("chest", "neck", "head_top", "knee_l", "foot_l", "knee_r", "foot_r", "elbow_l",
+              "hand_l", "elbow_r", "hand_r")}
+    for n in rng.choice(sorted(named), size=seed, replace=False):
+        del named[n]  # limbs and joints the polyline does not show
+    R = rotation_about((0, 0, 1), float(rng.uniform(-3, 3)))
+    for bend in (0.0, 15.0, 60.0):
+        got = initial_pose(named, R, dims, pos, min_bend_deg=bend)
+        ref = _aimed_numpy(named, got.root_m, R, dims, bend)
+        assert np.allclose(got.rotations, ref.rotations, rtol=0, atol=1e-12)

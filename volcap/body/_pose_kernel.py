@@ -178,3 +178,97 @@ def apply_step(root, rots, delta, dof_joint, dof_axis, kind, locked, limit, hing
             r2[j] = _mm(r2[j], _rot(v[0], v[1], v[2], ang))
     clamp_all(r2, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     return root2, r2
+
+
+@njit(cache=True)
+def _unit3(x, out):
+    """``out`` = x / |x|; False (``out`` untouched) when |x| <= 1e-9 (``sides._unit``)."""
+    n = np.sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
+    if n <= 1e-9:
+        return False
+    for i in range(3):
+        out[i] = x[i] / n
+    return True
+
+
+@njit(cache=True)
+def _cross3(a, b):
+    c = np.empty(3)
+    c[0] = a[1] * b[2] - a[2] * b[1]
+    c[1] = a[2] * b[0] - a[0] * b[2]
+    c[2] = a[0] * b[1] - a[1] * b[0]
+    return c
+
+
+@njit(cache=True)
+def _bone_dir(W, off, j):
+    """World direction (unnormalised) of the bone ending at joint j: ``W[j] @ off[j]``."""
+    d = np.empty(3)
+    for i in range(3):
+        d[i] = W[j, i, 0] * off[j, 0] + W[j, i, 1] * off[j, 1] + W[j, i, 2] * off[j, 2]
+    return d
+
+
+@njit(cache=True)
+def _set_local(rots, W, parent, j, R, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo,
+               hinge_hi, twist):
+    """Joint j's rotation becomes ``W[parent]^T R W[j]`` (R a world rotation applied to
+    its bone), projected into its limits."""
+    rots[j] = _mm(_mm(W[parent[j]].T, R), W[j])
+    which[:] = False
+    which[j] = True
+    _clamp_some(rots, which, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
+
+
+@njit(cache=True)
+def aim_kernel(root, rots, offsets, parent, aim_joint, aim_target, hinge_target, hinge_axis,
+               hinge_sgn, min_bend_deg, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo,
+               hinge_hi, twist):
+    """Bones turned towards their targets in order, limbs twisted into their hinge planes.
+
+    The compiled loop of ``volcap.body.sides.initial_pose``: for every ``aim_joint[i]``
+    the bone ending at it is turned (minimal rotation, then clamped) towards
+    ``aim_target[i]``; where ``hinge_axis[i] >= 0`` that bone (upper arm, thigh) is then
+    twisted about itself so that its hinge below (local axis ``hinge_axis[i]``, sign
+    ``hinge_sgn[i]``) bends towards ``hinge_target[i]``, unless the limb bends by less
+    than ``min_bend_deg``. Returns the new local rotations (root and its translation
+    stay)."""
+    rots = rots.copy()
+    which = np.zeros(rots.shape[0], np.bool_)
+    u = np.empty(3)
+    v = np.empty(3)
+    for i in range(aim_joint.shape[0]):
+        j = aim_joint[i]
+        p = parent[j]
+        pos, W = fk_kernel(root, rots, offsets, parent)
+        if _unit3(_bone_dir(W, offsets, j), u) and _unit3(aim_target[i] - pos[p], v):
+            axis = _cross3(u, v)
+            s = np.sqrt(axis[0] ** 2 + axis[1] ** 2 + axis[2] ** 2)
+            c = min(1.0, max(-1.0, u[0] * v[0] + u[1] * v[1] + u[2] * v[2]))
+            if s >= 1e-9:
+                R = _rot(axis[0] / s, axis[1] / s, axis[2] / s, np.arctan2(s, c))
+                _set_local(rots, W, parent, j, R, which, kind, locked, limit, hinge_ax,
+                           hinge_sign, hinge_lo, hinge_hi, twist)
+        if hinge_axis[i] < 0:
+            continue
+        pos, W = fk_kernel(root, rots, offsets, parent)
+        if not (_unit3(_bone_dir(W, offsets, j), u) and _unit3(hinge_target[i] - pos[j], v)):
+            continue
+        k = _cross3(u, v)
+        s = np.sqrt(k[0] ** 2 + k[1] ** 2 + k[2] ** 2)
+        if s < 1e-9 or np.degrees(np.arctan2(s, u[0] * v[0] + u[1] * v[1] + u[2] * v[2])) \
+                < min_bend_deg:
+            continue
+        k = k / s
+        a = np.empty(3)
+        for q in range(3):
+            a[q] = hinge_sgn[i] * W[j, q, hinge_axis[i]]
+        au = a[0] * u[0] + a[1] * u[1] + a[2] * u[2]
+        if not _unit3(a - au * u, a):
+            continue
+        ak = _cross3(a, k)
+        phi = np.arctan2(ak[0] * u[0] + ak[1] * u[1] + ak[2] * u[2],
+                         a[0] * k[0] + a[1] * k[1] + a[2] * k[2])
+        _set_local(rots, W, parent, j, _rot(u[0], u[1], u[2], phi), which, kind, locked, limit,
+                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
+    return rots

@@ -17,22 +17,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.body.skeleton import JOINTS, capsules
+from volcap.aot import kernels
+from volcap.body.skeleton import END_BONES, JOINTS, PARENT
 
 __all__ = ["feet_cost", "selection_cost"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Capsule indices (bone ending at joint j is capsule j - 1) of both shins and feet.
-_LOWER_LEG = np.array([_J["ankle_l"], _J["foot_l"], _J["ankle_r"], _J["foot_r"]]) - 1
-
-
-def _segment_distance(x: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance (n, s) of points ``x`` (n, 3) to segments ``a``-``b`` (s, 3)."""
-    ab = b - a
-    L2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12)
-    t = np.clip(np.einsum("nsk,sk->ns", x[:, None, :] - a[None], ab) / L2[None], 0.0, 1.0)
-    c = a[None] + t[..., None] * ab[None]
-    return np.linalg.norm(x[:, None, :] - c, axis=2)
+_LOWER_LEG = np.array([_J["ankle_l"], _J["foot_l"], _J["ankle_r"], _J["foot_r"]], np.int64) - 1
+_ANKLES = np.array([_J["ankle_l"], _J["ankle_r"]], np.int64)
+_PARENT = np.array(PARENT, np.int64)
+_END = np.isin(np.arange(len(JOINTS)), sorted(END_BONES))
+_kern = kernels("volcap.body._fit_kernel")
 
 
 def feet_cost(positions: np.ndarray, radii: np.ndarray, voxels: np.ndarray,
@@ -67,20 +63,10 @@ def feet_cost(positions: np.ndarray, radii: np.ndarray, voxels: np.ndarray,
     Mikic, Trivedi, Hunter, Cosman, "Human body model acquisition and tracking
     using voxel data", IJCV 53(3), 2003 (voxel-to-body-part distances).
     """
-    positions = np.asarray(positions, float)
-    voxels = np.asarray(voxels, float).reshape(-1, 3)
-    a, b = capsules(positions, np.asarray(radii, float))
-    a, b = a[_LOWER_LEG], b[_LOWER_LEG]
-    r = np.asarray(radii, float)[1:][_LOWER_LEG]
-    total = 0.0
-    for side in "lr":
-        near = np.linalg.norm(voxels - positions[_J[f"ankle_{side}"]], axis=1) < reach_m
-        if int(near.sum()) < min_voxels:
-            continue
-        d = _segment_distance(voxels[near], a, b) - r[None]
-        e = np.maximum(d, 0.0).min(axis=1)
-        total += float(np.mean(e ** 2))
-    return total
+    return float(_kern.feet_kernel(
+        np.ascontiguousarray(positions, float), np.ascontiguousarray(radii, float), _PARENT,
+        _END, np.ascontiguousarray(np.asarray(voxels, float).reshape(-1, 3)), float(reach_m),
+        int(min_voxels), _LOWER_LEG, _ANKLES))
 
 
 def selection_cost(fit_cost: float, feet: float, w_feet: float) -> float:

@@ -144,8 +144,7 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
     if start is not None and not hypotheses and params.w_feet > 0:
         # a tracked fit carries its facing along; feet it cannot explain say it may be
         # the wrong one, so the frame's own hypotheses compete with it
-        near = _feet_voxels(data.all_voxels, fits, dims.foot)
-        hypotheses = feet_cost(fits[0].positions, dims.radii(), near,
+        hypotheses = feet_cost(fits[0].positions, dims.radii(), data.all_voxels,
                                dims.foot) > params.feet_recheck_m2
     if hypotheses or start is None:
         for pose, sides, named in start_poses(joints, data.all_voxels, dims,
@@ -231,26 +230,8 @@ def best_fit(fits: list[FitResult], voxels: np.ndarray, dims: BodyDims,
     if params.w_feet <= 0 or len(fits) == 1:
         return min(fits, key=lambda f: f.cost)
     radii = dims.radii()
-    near = _feet_voxels(voxels, fits, dims.foot)
     return min(fits, key=lambda f: selection_cost(
-        f.cost, feet_cost(f.positions, radii, near, dims.foot), params.w_feet))
-
-
-#: Fits' ankles, for the voxels the feet term can see.
-_ANKLES = [_J["ankle_l"], _J["ankle_r"]]
-
-
-def _feet_voxels(voxels: np.ndarray, fits: list[FitResult], reach_m: float) -> np.ndarray:
-    """The voxels in the box that holds the ``reach_m`` ball about every fit's ankles.
-
-    :func:`volcap.body.facing.feet_cost` keeps the voxels inside those balls, in their
-    order; given this subset it keeps the same ones in the same order (so the same
-    cost), without measuring every hull voxel against every ankle of every fit."""
-    ankles = np.concatenate([f.positions[_ANKLES] for f in fits])
-    pad = reach_m * (1 + 1e-9) + 1e-9  # the ball test's rounding stays inside the box
-    lo, hi = ankles.min(axis=0) - pad, ankles.max(axis=0) + pad
-    keep = np.all((voxels >= lo) & (voxels <= hi), axis=1)
-    return voxels[keep]
+        f.cost, feet_cost(f.positions, radii, voxels, dims.foot), params.w_feet))
 
 
 def interior_angles(positions: np.ndarray) -> dict[str, float]:

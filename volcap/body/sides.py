@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from volcap.aot import kernels
 from volcap.body.params import BodyFitParams
 from volcap.body.skeleton import DOF, JOINTS, PARENT, BodyDims, Pose, clamp_pose, forward_kinematics, \
-    rest_offsets, rest_pose, rotation_about
+    limit_arrays, rest_offsets, rest_pose, rotation_about
 
 #: Polyline joints trusted as a weak prior of the fit: the extremities, knees, elbows
 #: and the chest. The polyline's pelvis, hips, shoulders and neck are placed by
@@ -27,6 +28,9 @@ PRIOR_JOINTS = frozenset({"head_top", "chest", "hand_l", "hand_r", "foot_l", "fo
 __all__ = ["PRIOR_JOINTS", "root_frames", "limb_sides", "initial_pose", "start_poses", "side_joint_names"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
+_kern = kernels("volcap.body._pose_kernel")
+_PARENT = np.array(PARENT, np.int64)
+_LIMITS = limit_arrays()
 #: Joints aimed at, in this order, when posing the start (bone ending at the joint
 #: turned towards the polyline joint of the same name).
 _AIM = ("chest", "neck", "head_top", "knee_l", "ankle_l", "knee_r", "ankle_r",
@@ -232,18 +236,28 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
     else:
         root = voxels.mean(axis=0) if len(voxels) else np.zeros(3)
     pose = rest_pose(root, root_rotation)
+    aims, targets, distals, axes, signs = [], [], [], [], []
     for name in _AIM:
         tgt = named.get(_AIM_TARGET.get(name, name))
         if tgt is None:
             continue
         j = _J[name]
-        pose = _turn_towards(pose, j, tgt, off)
-        if j in _HINGE_BELOW:
-            lower = JOINTS[_HINGE_BELOW[j].joint]
-            distal = named.get(_AIM_TARGET.get(lower, lower))
-            if distal is not None:
-                pose = _twist_into_hinge_plane(pose, j, distal, off, min_bend_deg)
-    return pose
+        aims.append(j)
+        targets.append(tgt)
+        hinge = _HINGE_BELOW.get(j)
+        lower = JOINTS[hinge.joint] if hinge else None
+        distal = named.get(_AIM_TARGET.get(lower, lower)) if hinge else None
+        distals.append(distal if distal is not None else np.zeros(3))
+        axes.append(hinge.axes[0] if distal is not None else -1)
+        signs.append(hinge.hinge_sign if distal is not None else 1.0)
+    if not aims:
+        return pose
+    # the loop of _turn_towards and _twist_into_hinge_plane, compiled
+    rot = _kern.aim_kernel(pose.root_m, pose.rotations, off, _PARENT, np.array(aims, np.int64),
+                           np.array(targets, float).reshape(-1, 3),
+                           np.array(distals, float).reshape(-1, 3), np.array(axes, np.int64),
+                           np.array(signs, float), float(min_bend_deg), *_LIMITS)
+    return Pose(pose.root_m, rot)
 
 
 def start_poses(joints: dict, voxels: np.ndarray, dims: BodyDims, *,
