@@ -194,6 +194,10 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "int64[::1], boolean[:, ::1], float64[::1], int64[::1], float64[::1], float64[::1], "
             "float64[::1], float64[::1])",
         ),
+        "feet_kernel": (
+            "float64(float64[:, ::1], float64[::1], int64[::1], boolean[::1], float64[:, ::1], "
+            "float64, int64, int64[::1], int64[::1])",
+        ),
     },
     "volcap.body._fit_kernel": {
         "lm_fit_kernel": (
@@ -208,10 +212,6 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "float64[:, :, ::1], float64[::1], float64, float64[:, ::1], int64[::1], "
             "float64[:, ::1], float64[::1], float64[::1], int64, int64, float64, float64, int64, "
             "float64[::1])",
-        ),
-        "feet_kernel": (
-            "float64(float64[:, ::1], float64[::1], int64[::1], boolean[::1], float64[:, ::1], "
-            "float64, int64, int64[::1], int64[::1])",
         ),
         "normal_eq_kernel": (
             "Tuple((float64, float64, int64, float64[:, ::1], float64[::1]))(float64[::1], "

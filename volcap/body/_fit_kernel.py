@@ -487,30 +487,3 @@ def _confidence(root, rots, offsets, radii, parent, end_mask, skel, kstart, tabl
         conf[s + 1] = k_in / ts.shape[0] * support
     conf[0] = (conf[1] + conf[5] + conf[9]) / 3.0
     return pos, conf
-
-
-@njit(cache=True)
-def feet_kernel(positions, radii, parent, end_mask, voxels, reach, min_voxels, segs, ankles):
-    """The feet term (``volcap.body.facing.feet_cost``): per ankle, the mean squared
-    distance outside the nearest of the capsules ``segs`` of the voxels within ``reach``
-    of it (ankles with fewer than ``min_voxels`` such voxels add nothing), summed."""
-    a, b = capsule_axes(positions, radii, parent, end_mask)
-    total = 0.0
-    for q in range(ankles.shape[0]):
-        c = positions[ankles[q]]
-        n = 0
-        ss = 0.0
-        for i in range(voxels.shape[0]):
-            dx, dy, dz = voxels[i, 0] - c[0], voxels[i, 1] - c[1], voxels[i, 2] - c[2]
-            if np.sqrt(dx * dx + dy * dy + dz * dz) >= reach:
-                continue
-            e = np.inf
-            for k in range(segs.shape[0]):
-                s = segs[k]
-                d = _closest(voxels[i], a, b, s)[3] - radii[s + 1]
-                e = min(e, max(d, 0.0))
-            n += 1
-            ss += e * e
-        if n >= min_voxels:
-            total += ss / n
-    return total

@@ -2,7 +2,9 @@
 
 The numba twins of :func:`volcap.body.skeleton.rotation_about`,
 :func:`volcap.body.skeleton.clamp_pose` and :func:`volcap.body.skeleton.forward_kinematics`,
-used inside the fit's Levenberg-Marquardt (:mod:`volcap.body._fit_kernel`).
+used inside the fit's Levenberg-Marquardt (:mod:`volcap.body._fit_kernel`); the aiming
+loop of the start poses (:func:`volcap.body.sides.initial_pose`) and the feet term of
+the capsules (:func:`volcap.body.facing.feet_cost`).
 """
 
 from __future__ import annotations
@@ -272,3 +274,36 @@ def aim_kernel(root, rots, offsets, parent, aim_joint, aim_target, hinge_target,
         _set_local(rots, W, parent, j, _rot(u[0], u[1], u[2], phi), which, kind, locked, limit,
                    hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     return rots
+
+
+@njit(cache=True)
+def feet_kernel(positions, radii, parent, end_mask, voxels, reach, min_voxels, segs, ankles):
+    """The feet term (``volcap.body.facing.feet_cost``): per ankle, the mean squared
+    distance outside the nearest of the capsules ``segs`` of the voxels within ``reach``
+    of it (ankles with fewer than ``min_voxels`` such voxels add nothing), summed."""
+    a, b = capsule_axes(positions, radii, parent, end_mask)
+    total = 0.0
+    for q in range(ankles.shape[0]):
+        c = positions[ankles[q]]
+        n = 0
+        ss = 0.0
+        for i in range(voxels.shape[0]):
+            x0, x1, x2 = voxels[i, 0], voxels[i, 1], voxels[i, 2]
+            dx, dy, dz = x0 - c[0], x1 - c[1], x2 - c[2]
+            if np.sqrt(dx * dx + dy * dy + dz * dz) >= reach:
+                continue
+            e = np.inf
+            for k in range(segs.shape[0]):
+                s = segs[k]
+                abx, aby, abz = b[s, 0] - a[s, 0], b[s, 1] - a[s, 1], b[s, 2] - a[s, 2]
+                L2 = max(abx * abx + aby * aby + abz * abz, 1e-12)
+                t = ((x0 - a[s, 0]) * abx + (x1 - a[s, 1]) * aby + (x2 - a[s, 2]) * abz) / L2
+                t = min(1.0, max(0.0, t))
+                px, py, pz = a[s, 0] + t * abx, a[s, 1] + t * aby, a[s, 2] + t * abz
+                d = np.sqrt((x0 - px) ** 2 + (x1 - py) ** 2 + (x2 - pz) ** 2) - radii[s + 1]
+                e = min(e, max(d, 0.0))
+            n += 1
+            ss += e * e
+        if n >= min_voxels:
+            total += ss / n
+    return total

@@ -28,7 +28,7 @@ _LOWER_LEG = np.array([_J["ankle_l"], _J["foot_l"], _J["ankle_r"], _J["foot_r"]]
 _ANKLES = np.array([_J["ankle_l"], _J["ankle_r"]], np.int64)
 _PARENT = np.array(PARENT, np.int64)
 _END = np.isin(np.arange(len(JOINTS)), sorted(END_BONES))
-_kern = kernels("volcap.body._fit_kernel")
+_kern = kernels("volcap.body._pose_kernel")
 
 
 def feet_cost(positions: np.ndarray, radii: np.ndarray, voxels: np.ndarray,
