@@ -130,13 +130,8 @@ def _fit_restarted(start: Pose, dims, data, sides, params: BodyFitParams, prior,
     # depends on both facings' fits having converged
     extra, factors = unseen_limb_prior(named or {}, start, dims, params.w_unseen)
     prior = {**prior, **extra}
-    fit = fit_pose(start, dims, data, sides, params, prior, prior_weight=factors)
-    for _ in range(params.restarts):
-        again = fit_pose(fit.pose, dims, data, sides, params, prior, prior_weight=factors)
-        if again.cost >= fit.cost:
-            break
-        fit = again
-    return fit
+    return fit_pose(start, dims, data, sides, params, prior, prior_weight=factors,
+                    restarts=params.restarts)
 
 
 def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParams, *,
