@@ -240,6 +240,65 @@ def test_random_masks_equal_brute_force(seed, pitch, unseen, block, fine_pick):
     assert_same_voxels(carver.carve(masks, unseen, crop=True), got)
 
 
+def _random_rig_and_masks(rng, n_frames):
+    """A random distorted rig (some widths divisible by 8, some not) and masks per frame."""
+    cams = []
+    for i in range(int(rng.integers(1, 6))):
+        eye = rng.uniform([-3, -3, 1.5], [3, 3, 3])
+        w = int(8 * rng.integers(3, 9)) if rng.random() < 0.5 else int(rng.integers(20, 70))
+        h = int(rng.integers(20, 60))
+        cams.append(Camera.look_at(f"c{i}", eye, rng.uniform(-0.3, 0.3, 3) + (0, 0, 1),
+                                   fx=float(rng.uniform(20, 80)), width=w, height=h,
+                                   dist=tuple(rng.uniform(-0.05, 0.05, 5))))
+    rig = Rig(tuple(cams))
+    frames = []
+    for _ in range(n_frames):
+        masks = []
+        for c in rig:
+            m = np.zeros((c.height, c.width), bool)
+            for _ in range(int(rng.integers(0, 4))):
+                r0, c0 = rng.integers(0, c.height), rng.integers(0, c.width)
+                m[r0:r0 + rng.integers(1, 30), c0:c0 + rng.integers(1, 40)] = True
+            m ^= rng.random(m.shape) < 0.01
+            masks.append(m)
+        frames.append(masks)
+    return rig, frames
+
+
+def _brute_force_min_views(rig, masks, pitch, bounds, min_views):
+    """Per-voxel numpy reference of ``Carver.carve(masks, min_views=m)``."""
+    ilo, shape = grid_for_bounds(bounds, pitch)
+    pts = (ilo + np.indices(shape).reshape(3, -1).T) * pitch
+    seen = np.zeros(len(pts), int)
+    inside_all = np.ones(len(pts), bool)
+    for cam, m in zip(rig, masks):
+        r, c, s = cam.pixel_index(pts)
+        seen += s
+        inside_all &= ~s | m[np.clip(r, 0, m.shape[0] - 1), np.clip(c, 0, m.shape[1] - 1)]
+    return ((seen >= min_views) & inside_all).reshape(shape)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2 ** 31), pitch=st.sampled_from([0.03, 0.05]),
+       block=st.sampled_from([2, 4, 8]), fine_after=st.sampled_from([0, 10 ** 9]))
+def test_frame_after_frame_equals_brute_force(seed, pitch, block, fine_after):
+    # One carver over a sequence: later frames look up the pixels that earlier frames
+    # projected (and project the centres no frame has tested yet), with every policy.
+    rng = np.random.default_rng(seed)
+    rig, frames = _random_rig_and_masks(rng, 3)
+    lo = rng.uniform(-1, 0, 3) + (0, 0, 1)
+    bounds = (lo, lo + rng.uniform(0.2, 1.2, 3))
+    carver = Carver(rig, pitch, bounds, block=block, fine_after=fine_after, cache=False)
+    for masks in frames:
+        for unseen in ("carve", "keep"):
+            got = carver.carve(masks, unseen)
+            assert got.equals(brute_force_carve(rig, masks, pitch, bounds, unseen))
+            assert_same_voxels(carver.carve(masks, unseen, crop=True), got)
+        m = int(rng.integers(1, len(rig) + 1))
+        got = carver.carve(masks, min_views=m)
+        assert np.array_equal(got.occupancy, _brute_force_min_views(rig, masks, pitch, bounds, m))
+
+
 def speckled(masks, fraction, seed=0):
     """``masks`` with ``fraction`` of their pixels flipped (segmentation speckle)."""
     rng = np.random.default_rng(seed)

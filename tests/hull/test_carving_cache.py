@@ -28,18 +28,19 @@ def case():
     return rig, [render_shape_mask(c, fig) for c in rig]
 
 
+def _same_arrays(xs, ys) -> bool:
+    return all(np.array_equal(x, y) and x.dtype == y.dtype for x, y in zip(xs, ys))
+
+
 def same_tables(a: Carver, b: Carver) -> bool:
     return (all(np.array_equal(x, y) for x, y in zip(a.bounds, b.bounds))
             and np.array_equal(a.ilo, b.ilo) and a.shape == b.shape
-            and all(np.array_equal(x, y) and x.dtype == y.dtype for x, y in zip(a._rects, b._rects))
-            and all(np.array_equal(x, y) and x.dtype == y.dtype
-                    for x, y in zip(a._unseen, b._unseen))
+            and _same_arrays((a._rects, a._unseen), (b._rects, b._unseen))
             and a.fine == b.fine)
 
 
 def same_fine_tables(a: Carver, b: Carver) -> bool:
-    return all(np.array_equal(x, y) and x.dtype == y.dtype
-               for x, y in zip(sum(a.fine_tables(), []), sum(b.fine_tables(), [])))
+    return _same_arrays(a.fine_tables(), b.fine_tables())
 
 
 def no_kernels(monkeypatch):

@@ -21,38 +21,40 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "uint8[:, :, ::1](float64[:, ::1], int64[::1], int64[::1], float64)",
         ),
         "tile_tables_words": (
-            "UniTuple(int32[:, ::1], 2)(uint64[:, ::1], int64, int64)",
+            "void(uint64[:, ::1], int64, int64, int16[:, :, :, ::1], int64)",
         ),
         "tile_tables_bytes": (
-            "UniTuple(int32[:, ::1], 2)(uint8[:, ::1], int64)",
+            "void(uint8[:, ::1], int64, int16[:, :, :, ::1], int64)",
         ),
         "classify_blocks": (
-            "uint8[::1](uint8[::1], int32[:, ::1], int32[::1], int32[:, ::1], "
-            "int32[:, ::1], boolean)",
+            "uint8[:, ::1](uint8[::1], int32[:, :, ::1], int32[:, ::1], int16[:, :, :, ::1], "
+            "boolean)",
         ),
         "fill_blocks": (
-            "void(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64)",
+            "void(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64, "
+            "boolean[:, :, ::1], boolean)",
         ),
         "carve_blocks": (
             "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], float64[::1], "
-            "uint8[:, ::1], int64[::1], float64, int64, boolean)",
+            "uint8[::1], int64[::1], float64, int64, boolean, int64, int64[::1], "
+            "uint32[:, :, ::1])",
         ),
         "footprints": (
             "Tuple((int32[:, ::1], int32[::1]))(float64[::1], int64[::1], int64[::1], float64, "
             "int64, int64, int64)",
         ),
         "classify_fine": (
-            "UniTuple(int64[::1], 2)(uint8[::1], int64[::1], int64[::1], uint8[::1], "
-            "int16[:, ::1], uint8[::1], int32[:, ::1], int32[:, ::1], boolean, int64)",
+            "Tuple((int64[::1], uint8[:, ::1]))(int64[::1], uint8[:, ::1], int16[:, :, ::1], "
+            "uint8[:, ::1], int16[:, :, :, ::1], boolean, int64)",
         ),
         "fill_fine": (
-            "void(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], uint8[::1], int64, "
-            "int64)",
+            "int64[:, ::1](boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64[::1], "
+            "int64, int64, boolean[:, :, ::1], boolean)",
         ),
         "carve_fine": (
-            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64[::1], "
-            "uint8[::1], float64[::1], uint8[:, ::1], int64[::1], float64, int64, int64, "
-            "boolean)",
+            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64[:, ::1], "
+            "uint8[:, ::1], float64[::1], uint8[::1], int64[::1], float64, int64, int64, "
+            "boolean, int64, int64[::1], uint32[:, :, ::1])",
         ),
     },
     "volcap.io._png_kernel": {

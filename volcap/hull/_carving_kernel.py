@@ -124,49 +124,48 @@ def footprints(P, ilo, shape, pitch, block, fine, tile):
 
 
 @njit(cache=True)
-def _sat(a):
-    h, w = a.shape
-    s = np.zeros((h + 1, w + 1), np.int32)
-    for r in range(h):
-        acc = 0
-        for c in range(w):
-            acc += a[r, c]
-            s[r + 1, c + 1] = s[r, c + 1] + acc
-    return s
-
-
-@njit(cache=True)
-def tile_tables_words(words, height, tile_rows):
-    """Summed-area tables of 'any foreground' and 'all foreground' per 8x``tile_rows`` tile.
+def tile_tables_words(words, height, tile_rows, sats, q):
+    """Camera ``q``'s summed-area tables of 'any foreground' and 'all foreground' tiles.
 
     ``words`` is the mask viewed as ``(height, width // 8) uint64`` (one word = 8 pixels
-    of a row = one tile column), the fast path for widths divisible by 8.
+    of a row = one tile column), the fast path for widths divisible by 8. A tile has
+    foreground iff the OR of its words is not 0 and is all foreground iff their AND has
+    every byte 1; both run over whole rows of words, which the compiler vectorises.
+    Writes ``sats[q, :, :, 0]`` (any) and ``sats[q, :, :, 1]`` (all), rows ``0..nty``,
+    columns ``0..ntx`` (the rest of a table padded for a larger camera is not touched);
+    the two side by side, so a block's tests read the same cache lines.
     """
     nty = (height + tile_rows - 1) // tile_rows
     ntx = words.shape[1]
     full = np.uint64(0x0101010101010101)
-    anyc = np.zeros((nty, ntx), np.int32)
-    allc = np.zeros((nty, ntx), np.int32)
-    for r in range(height):
-        tr = r // tile_rows
-        for c in range(ntx):
-            w = words[r, c]
-            if w != 0:
-                anyc[tr, c] += 1
-                if w == full:
-                    allc[tr, c] += 1
-    any_t = np.zeros((nty, ntx), np.int32)
-    all_t = np.zeros((nty, ntx), np.int32)
+    ors = np.empty(ntx, np.uint64)
+    ands = np.empty(ntx, np.uint64)
+    for c in range(ntx + 1):
+        sats[q, 0, c, 0] = 0
+        sats[q, 0, c, 1] = 0
     for tr in range(nty):
-        rows = min(tile_rows, height - tr * tile_rows)
+        r0 = tr * tile_rows
         for c in range(ntx):
-            any_t[tr, c] = 1 if anyc[tr, c] > 0 else 0
-            all_t[tr, c] = 1 if allc[tr, c] == rows else 0
-    return _sat(any_t), _sat(all_t)
+            ors[c] = words[r0, c]
+            ands[c] = words[r0, c]
+        for r in range(r0 + 1, min(r0 + tile_rows, height)):
+            for c in range(ntx):
+                w = words[r, c]
+                ors[c] |= w
+                ands[c] &= w
+        sats[q, tr + 1, 0, 0] = 0
+        sats[q, tr + 1, 0, 1] = 0
+        acc_any = 0
+        acc_all = 0
+        for c in range(ntx):
+            acc_any += 1 if ors[c] != 0 else 0
+            acc_all += 1 if ands[c] == full else 0
+            sats[q, tr + 1, c + 1, 0] = sats[q, tr, c + 1, 0] + acc_any
+            sats[q, tr + 1, c + 1, 1] = sats[q, tr, c + 1, 1] + acc_all
 
 
 @njit(cache=True)
-def tile_tables_bytes(mask, tile):
+def tile_tables_bytes(mask, tile, sats, q):
     """As :func:`tile_tables_words` for any width (``mask`` uint8, square tiles)."""
     h, w = mask.shape
     nty = (h + tile - 1) // tile
@@ -177,107 +176,138 @@ def tile_tables_bytes(mask, tile):
         for c in range(w):
             if mask[r, c] != 0:
                 cnt[tr, c // tile] += 1
-    any_t = np.zeros((nty, ntx), np.int32)
-    all_t = np.zeros((nty, ntx), np.int32)
+    for c in range(ntx + 1):
+        sats[q, 0, c, 0] = 0
+        sats[q, 0, c, 1] = 0
     for tr in range(nty):
         rows = min(tile, h - tr * tile)
+        sats[q, tr + 1, 0, 0] = 0
+        sats[q, tr + 1, 0, 1] = 0
+        acc_any = 0
+        acc_all = 0
         for tc in range(ntx):
             cols = min(tile, w - tc * tile)
-            any_t[tr, tc] = 1 if cnt[tr, tc] > 0 else 0
-            all_t[tr, tc] = 1 if cnt[tr, tc] == rows * cols else 0
-    return _sat(any_t), _sat(all_t)
+            acc_any += 1 if cnt[tr, tc] > 0 else 0
+            acc_all += 1 if cnt[tr, tc] == rows * cols else 0
+            sats[q, tr + 1, tc + 1, 0] = sats[q, tr, tc + 1, 0] + acc_any
+            sats[q, tr + 1, tc + 1, 1] = sats[q, tr, tc + 1, 1] + acc_all
 
 
 @njit(cache=True, inline="always")
-def _verdict(rect, b, nu, sat_any, sat_all, carve_unseen):
-    """0: block ``b`` dies; 1: its voxels need the per-voxel test; 2: kept as a whole.
+def _at(a, i):
+    """``a[i]`` of a flat array for an index known to be in range: an unsigned index
+    skips numba's negative-index wrap-around (measured: the block tests ran 2.3x faster
+    on flat arrays with unsigned indices than on 3- and 4-d indexing)."""
+    return a[np.uint64(i)]
 
-    A block dies when no voxel centre of it is seen and unseen voxels are carved, or
-    when its footprint holds no foreground and its unseen voxels (if any) are carved.
-    It is kept without per-voxel tests when no voxel of it is seen and unseen voxels
-    are kept, or when it is fully seen and its footprint is entirely foreground.
+
+@njit(cache=True, inline="always")
+def _verdict(rect, o, nu, sats, row0, width, carve_unseen):
+    """0: the block dies at this camera; 1: its voxels need the per-voxel test; 2: kept.
+
+    ``rect[o:o + 4]`` is the block's footprint in this camera (flat tables), ``sats``
+    the flat tables of :func:`tile_tables_words`, whose rows for this camera start at
+    row ``row0`` and are ``width`` entries long. A block dies when no voxel centre of it
+    is seen and unseen voxels are carved, or when its footprint holds no foreground
+    and its unseen voxels (if any) are carved. It is kept without per-voxel tests when
+    no voxel of it is seen and unseen voxels are kept, or when it is fully seen and its
+    footprint is entirely foreground.
     """
-    r0 = np.int64(rect[b, 0])
+    r0 = np.int64(_at(rect, o))
     if r0 < 0:
         return 0 if carve_unseen else 2
-    r1 = np.int64(rect[b, 1]) + 1
-    c0 = np.int64(rect[b, 2])
-    c1 = np.int64(rect[b, 3]) + 1
-    n_any = sat_any[r1, c1] - sat_any[r0, c1] - sat_any[r1, c0] + sat_any[r0, c0]
+    r1 = np.int64(_at(rect, o + 1)) + 1
+    c0 = np.int64(_at(rect, o + 2))
+    c1 = np.int64(_at(rect, o + 3)) + 1
+    i00 = ((row0 + r0) * width + c0) * 2
+    i01 = ((row0 + r0) * width + c1) * 2
+    i10 = ((row0 + r1) * width + c0) * 2
+    i11 = ((row0 + r1) * width + c1) * 2
+    n_any = (np.int64(_at(sats, i11)) - _at(sats, i01)) - _at(sats, i10) + _at(sats, i00)
     if n_any == 0:
         return 0 if (carve_unseen or nu == 0) else 1
     if nu == 0:
-        n_all = sat_all[r1, c1] - sat_all[r0, c1] - sat_all[r1, c0] + sat_all[r0, c0]
+        n_all = ((np.int64(_at(sats, i11 + 1)) - _at(sats, i01 + 1)) - _at(sats, i10 + 1)
+                 + _at(sats, i00 + 1))
         if n_all == (r1 - r0) * (c1 - c0):
             return 2
     return 1
 
 
 @njit(cache=True)
-def classify_blocks(state, rect, n_unseen, sat_any, sat_all, carve_unseen):
+def classify_blocks(state, rect, n_unseen, sats, carve_unseen):
     """Kill blocks that one camera rejects; flag those that need per-voxel tests.
 
-    ``state[b]`` (uint8, updated in place) is 0 for a dead block (:func:`_verdict`).
-    Returns ``need`` (uint8 per block): 1 when the block's voxels must be tested
-    against this camera; 0 for dead blocks and for blocks kept as a whole.
+    ``rect (blocks, cameras, 4)`` and ``n_unseen (blocks, cameras)`` are the footprint
+    tables of :func:`footprints` side by side, ``sats`` the tables of
+    :func:`tile_tables_words`. ``state[b]`` (uint8, updated in place) becomes 0 for a
+    dead block (:func:`_verdict`); a block's cameras are tested in turn until one
+    kills it. Returns ``need (blocks, cameras) uint8``: 1 when the block's voxels must
+    be tested against that camera; 0 for dead blocks and for blocks kept as a whole.
     """
-    nb = state.shape[0]
-    need = np.zeros(nb, np.uint8)
+    nb, n_cams = n_unseen.shape
+    h1, w1 = sats.shape[1], sats.shape[2]
+    rf = rect.reshape(-1)
+    sf = sats.reshape(-1)
+    need = np.zeros((nb, n_cams), np.uint8)
     for b in range(nb):
         if state[b] == 0:
             continue
-        v = _verdict(rect, b, n_unseen[b], sat_any, sat_all, carve_unseen)
-        if v == 0:
-            state[b] = 0
-        elif v == 1:
-            need[b] = 1
+        for q in range(n_cams):
+            v = _verdict(rf, (b * n_cams + q) * 4, n_unseen[b, q], sf, q * h1, w1,
+                         carve_unseen)
+            if v == 0:
+                state[b] = 0
+                need[b, :] = 0
+                break
+            if v == 1:
+                need[b, q] = 1
     return need
 
 
 @njit(cache=True)
-def classify_fine(fstate, live, alive, need, rect, n_unseen, sat_any, sat_all, carve_unseen,
-                  per):
+def classify_fine(alive, need, rect, n_unseen, sats, carve_unseen, per):
     """:func:`classify_blocks` for the fine blocks inside the live coarse blocks.
 
     Fine block ``f = a * per + s`` is block ``s`` (x, y, z order) of coarse block
-    ``alive[a]``; ``live`` lists the fine blocks still alive and ``fstate`` (uint8)
-    marks them; ``rect``/``n_unseen`` are the fine footprints of
-    :func:`footprints`, ``per`` rows per coarse block, so a coarse block's rows
-    are adjacent in memory. A coarse block this camera keeps as a whole
+    ``alive[a]``; ``rect``/``n_unseen`` are the fine footprints of :func:`footprints`
+    (``per`` rows per coarse block, cameras side by side, so the tests of one fine
+    block read adjacent memory). A coarse block that a camera keeps as a whole
     (``need == 0``) keeps its fine blocks too. Returns ``(live, todo)``: the fine
-    blocks still alive after this camera and those whose voxels it must test. Each
-    camera after the first visits only the survivors: with segmentation noise most
-    fine blocks die at the first camera.
+    blocks that no camera kills, and per live block and camera 1 when its voxels
+    need the per-voxel test (``todo (len(live), cameras) uint8``).
     """
-    n = live.shape[0]
-    out = np.empty(n, np.int64)
-    todo = np.empty(n, np.int64)
-    n_out = 0
-    n_todo = 0
-    # ``live`` in order, coarse block by coarse block: one division per coarse block
-    # instead of two per fine block (the first camera sees every fine block).
-    t = 0
-    while t < n:
-        a = live[t] // per
+    n_cams = need.shape[1]
+    h1, w1 = sats.shape[1], sats.shape[2]
+    rf = rect.reshape(-1)
+    sf = sats.reshape(-1)
+    uf = n_unseen.reshape(-1)
+    live = np.empty(alive.shape[0] * per, np.int64)
+    todo = np.empty((alive.shape[0] * per, n_cams), np.uint8)
+    n = 0
+    first = 0  # the camera that killed the last fine block: its neighbour is likely next
+    for a in range(alive.shape[0]):
         b = alive[a]
-        base = b * per - a * per  # row of fine block f in the footprint table: base + f
-        end = (a + 1) * per
-        while t < n and live[t] < end:
-            f = live[t]
-            t += 1
-            v = 2
-            if need[b] != 0:
-                g = base + f
-                v = _verdict(rect, g, n_unseen[g], sat_any, sat_all, carve_unseen)
-            if v == 0:
-                fstate[f] = 0
-                continue
-            out[n_out] = f
-            n_out += 1
-            if v == 1:
-                todo[n_todo] = f
-                n_todo += 1
-    return out[:n_out].copy(), todo[:n_todo].copy()
+        for s in range(per):
+            g = b * per + s
+            kept = True
+            for t in range(n_cams):
+                q = first + t
+                if q >= n_cams:
+                    q -= n_cams
+                v = 2
+                if need[b, q] != 0:
+                    v = _verdict(rf, (g * n_cams + q) * 4, _at(uf, g * n_cams + q), sf,
+                                 q * h1, w1, carve_unseen)
+                    if v == 0:
+                        kept = False
+                        first = q
+                        break
+                todo[n, q] = v & 1
+            if kept:
+                live[n] = a * per + s
+                n += 1
+    return live[:n].copy(), todo[:n].copy()
 
 
 # In the kernels below ``shape`` is the full grid's shape (it defines the block
@@ -285,6 +315,16 @@ def classify_fine(fstate, live, alive, need, rect, n_unseen, sat_any, sat_all, c
 # They are serial on purpose: a frame is ~3 ms of work, and on a loaded 2-core
 # machine OpenMP's barriers made the parallel version 10-20x slower (measured:
 # 45 ms parallel vs 3.3 ms serial with another process busy).
+#
+# ``pixels[slots[b], q]`` holds, for camera ``q`` and coarse block ``b``, the pixel of
+# each voxel centre of the block: 0 = not projected yet, UNSEEN = the camera does not
+# see it, otherwise ``row * width + col + 1``. A centre is projected the first time a
+# frame tests it and looked up afterwards; the projection is the same, so is the pixel.
+# The voxels of each fine block are adjacent in the row (``lay_ij``, ``lay_k``), so
+# testing one reads one cache line of the table rather than one per voxel row.
+
+UNSEEN = np.uint32(0xFFFFFFFF)
+
 
 @njit(cache=True, inline="always")
 def _block_box(b, shape, block):
@@ -296,60 +336,6 @@ def _block_box(b, shape, block):
     k0 = b % nbz * block
     return (i0, min(i0 + block, shape[0]), j0, min(j0 + block, shape[1]),
             k0, min(k0 + block, shape[2]))
-
-
-@njit(cache=True, inline="always")
-def _fill_box(occ, voff, box):
-    i0, i1, j0, j1, k0, k1 = box
-    for i in range(i0, i1):
-        for j in range(j0, j1):
-            for k in range(k0, k1):
-                occ[i - voff[0], j - voff[1], k - voff[2]] = True
-
-
-@njit(cache=True, inline="always")
-def _carve_box(occ, voff, box, P, mask, ilo, pitch, carve_unseen):
-    """Per-voxel test of the still occupied voxels of ``box``; returns the number projected."""
-    i0, i1, j0, j1, k0, k1 = box
-    n_projected = 0
-    for i in range(i0, i1):
-        X = (ilo[0] + i) * pitch
-        oi = i - voff[0]
-        for j in range(j0, j1):
-            Y = (ilo[1] + j) * pitch
-            oj = j - voff[1]
-            for k in range(k0, k1):
-                ok = k - voff[2]
-                if not occ[oi, oj, ok]:
-                    continue
-                Z = (ilo[2] + k) * pitch
-                n_projected += 1
-                r, c, seen = _pixel(P, X, Y, Z)
-                if seen:
-                    if mask[r, c] == 0:
-                        occ[oi, oj, ok] = False
-                elif carve_unseen:
-                    occ[oi, oj, ok] = False
-    return n_projected
-
-
-@njit(cache=True)
-def fill_blocks(occ, voff, shape, blocks, block):
-    for n in range(blocks.shape[0]):
-        _fill_box(occ, voff, _block_box(blocks[n], shape, block))
-
-
-@njit(cache=True)
-def carve_blocks(occ, voff, shape, blocks, P, mask, ilo, pitch, block, carve_unseen):
-    """Per-voxel test of the listed blocks against one camera's mask (uint8).
-
-    Returns the number of voxel centres projected.
-    """
-    n_projected = 0
-    for n in range(blocks.shape[0]):
-        n_projected += _carve_box(occ, voff, _block_box(blocks[n], shape, block), P, mask, ilo,
-                                  pitch, carve_unseen)
-    return n_projected
 
 
 @njit(cache=True, inline="always")
@@ -365,25 +351,129 @@ def _fine_box(b, s, shape, block, fine):
             k0, min(k0 + fine, shape[2]))
 
 
-@njit(cache=True)
-def fill_fine(occ, voff, shape, alive, fstate, block, fine):
-    """Set every voxel of the live fine blocks (``fstate``, see :func:`classify_fine`)."""
-    per = (block // fine) ** 3
-    for f in range(fstate.shape[0]):
-        if fstate[f] != 0:
-            _fill_box(occ, voff, _fine_box(alive[f // per], f % per, shape, block, fine))
+@njit(cache=True, inline="always")
+def _fill_box(occ, voff, box, seen, use_seen):
+    """Set the voxels of ``box`` (those of them ``seen`` marks when ``use_seen``)."""
+    i0, i1, j0, j1, k0, k1 = box
+    for i in range(i0, i1):
+        for j in range(j0, j1):
+            for k in range(k0, k1):
+                occ[i - voff[0], j - voff[1], k - voff[2]] = seen[i, j, k] if use_seen else True
 
 
-@njit(cache=True)
-def carve_fine(occ, voff, shape, alive, todo, fstate, P, mask, ilo, pitch, block, fine,
+@njit(cache=True, inline="always")
+def _carve_box(occ, voff, box, corner, block, P, mask, pixels, row, lay_ij, lay_k, ilo, pitch,
                carve_unseen):
-    """:func:`carve_blocks` over the fine blocks ``todo`` still alive in ``fstate``."""
+    """Per-voxel test of the still occupied voxels of ``box`` (inside the coarse block
+    whose first voxel is ``corner``) against one camera; ``pixels[row:row + block**3]``
+    (flat) is that block's row of the pixel table, voxel (i, j, k) of the block at
+    ``lay_ij[i * block + j] + lay_k[k]``. Returns the number of voxels tested and the
+    number still occupied after the test."""
+    i0, i1, j0, j1, k0, k1 = box
+    width = np.int64(P[22])
+    sy = occ.shape[2]
+    sx = occ.shape[1] * sy
+    flat = occ.reshape(-1)
+    n_tested = 0
+    n_left = 0
+    for i in range(i0, i1):
+        X = (ilo[0] + i) * pitch
+        for j in range(j0, j1):
+            Y = (ilo[1] + j) * pitch
+            o = (i - voff[0]) * sx + (j - voff[1]) * sy - voff[2]
+            p = row + _at(lay_ij, (i - corner[0]) * block + j - corner[1])
+            for k in range(k0, k1):
+                if not _at(flat, o + k):
+                    continue
+                n_tested += 1
+                pk = p + _at(lay_k, k - corner[2])
+                e = _at(pixels, pk)
+                if e == 0:
+                    r, c, seen = _pixel(P, X, Y, (ilo[2] + k) * pitch)
+                    e = np.uint32(r * width + c + 1) if seen else UNSEEN
+                    pixels[np.uint64(pk)] = e
+                if e == UNSEEN:
+                    if carve_unseen:
+                        flat[np.uint64(o + k)] = False
+                        continue
+                elif _at(mask, np.int64(e) - 1) == 0:
+                    flat[np.uint64(o + k)] = False
+                    continue
+                n_left += 1
+    return n_tested, n_left
+
+
+@njit(cache=True)
+def fill_blocks(occ, voff, shape, blocks, block, seen, use_seen):
+    """Set the voxels of the listed blocks (``seen`` as in :func:`_fill_box`)."""
+    for n in range(blocks.shape[0]):
+        _fill_box(occ, voff, _block_box(blocks[n], shape, block), seen, use_seen)
+
+
+@njit(cache=True)
+def carve_blocks(occ, voff, shape, blocks, P, mask, ilo, pitch, block, carve_unseen, q, slots,
+                 pixels, lay_ij, lay_k):
+    """Per-voxel test of the listed blocks against camera ``q`` (``mask`` flat uint8).
+
+    Returns the number of voxel centres tested.
+    """
+    n_tested = 0
+    corner = np.empty(3, np.int64)
+    n_cams, per = pixels.shape[1], pixels.shape[2]
+    flat = pixels.reshape(-1)
+    for n in range(blocks.shape[0]):
+        b = blocks[n]
+        box = _block_box(b, shape, block)
+        corner[0], corner[1], corner[2] = box[0], box[2], box[4]
+        n_tested += _carve_box(occ, voff, box, corner, block, P, mask, flat,
+                               (slots[b] * n_cams + q) * per, lay_ij, lay_k, ilo, pitch,
+                               carve_unseen)[0]
+    return n_tested
+
+
+@njit(cache=True)
+def fill_fine(occ, voff, shape, alive, live, block, fine, seen, use_seen):
+    """Set every voxel of the live fine blocks (see :func:`classify_fine`).
+
+    Returns each one's voxel box and the first voxel of its coarse block, ``(len(live),
+    9) int64``, for :func:`carve_fine` (which would otherwise redo the divisions once
+    per camera).
+    """
     per = (block // fine) ** 3
-    n_projected = 0
-    for t in range(todo.shape[0]):
-        f = todo[t]
-        if fstate[f] != 0:
-            n_projected += _carve_box(occ, voff, _fine_box(alive[f // per], f % per, shape,
-                                                           block, fine),
-                                      P, mask, ilo, pitch, carve_unseen)
-    return n_projected
+    boxes = np.empty((live.shape[0], 9), np.int64)
+    for t in range(live.shape[0]):
+        f = live[t]
+        b = alive[f // per]
+        box = _fine_box(b, f % per, shape, block, fine)
+        cb = _block_box(b, shape, block)
+        boxes[t, 0], boxes[t, 1], boxes[t, 2], boxes[t, 3], boxes[t, 4], boxes[t, 5] = box
+        boxes[t, 6], boxes[t, 7], boxes[t, 8] = cb[0], cb[2], cb[4]
+        _fill_box(occ, voff, box, seen, use_seen)
+    return boxes
+
+
+@njit(cache=True)
+def carve_fine(occ, voff, alive, live, boxes, todo, empty, P, mask, ilo, pitch, block, fine,
+               carve_unseen, q, slots, pixels, lay_ij, lay_k):
+    """:func:`carve_blocks` over the live fine blocks whose ``todo[:, q]`` is set
+    (``boxes`` from :func:`fill_fine`).
+
+    ``empty`` (uint8 per live fine block, updated) marks those left without an occupied
+    voxel by the cameras before, which later cameras skip: with segmentation noise most
+    of them are speckle that the first camera testing them removes, and touching their
+    voxels again would be a cache miss each in the grid."""
+    per = (block // fine) ** 3
+    n_cams, row_len = pixels.shape[1], pixels.shape[2]
+    flat = pixels.reshape(-1)
+    n_tested = 0
+    for t in range(live.shape[0]):
+        if todo[t, q] == 0 or empty[t] != 0:
+            continue
+        box = (boxes[t, 0], boxes[t, 1], boxes[t, 2], boxes[t, 3], boxes[t, 4], boxes[t, 5])
+        row = (slots[alive[live[t] // per]] * n_cams + q) * row_len
+        tested, left = _carve_box(occ, voff, box, boxes[t, 6:], block, P, mask, flat, row,
+                                  lay_ij, lay_k, ilo, pitch, carve_unseen)
+        n_tested += tested
+        if left == 0:
+            empty[t] = 1
+    return n_tested

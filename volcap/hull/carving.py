@@ -32,6 +32,7 @@ in a verified cache file (:mod:`volcap.io.cache`, by default under
 from __future__ import annotations
 
 import hashlib
+import threading
 from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from functools import cache
@@ -53,7 +54,7 @@ MAX_GRID_VOXELS = 1e9
 _TILE = 8  # pixels; one uint64 word of a bool mask row
 #: Bump when the cached set-up tables change meaning (their layout here); a change
 #: of the kernels or of the camera model changes the key by itself (:func:`_code_stamp`).
-_TABLES_VERSION = 1
+_TABLES_VERSION = 2
 
 kern = kernels("volcap.hull._carving_kernel")
 
@@ -131,6 +132,53 @@ def _check_policy(unseen: str) -> bool:
     return unseen == "carve"
 
 
+_NOT_USED = np.ones((1, 1, 1), bool)
+
+
+def _fine_major_layout(block: int, unit: int) -> tuple[np.ndarray, np.ndarray]:
+    """Where voxel (i, j, k) of a block sits in its pixel-table row: ``lay_ij[i * block +
+    j] + lay_k[k]``, the blocks of ``unit`` voxels in turn (x, y, z order, as the fine
+    blocks are numbered), each one's voxels in x, y, z order."""
+    n = np.arange(block)
+    pa, u3 = block // unit, unit ** 3
+    lay_k = (n // unit) * u3 + n % unit
+    i, j = np.meshgrid(n, n, indexing="ij")
+    lay_ij = ((i // unit) * pa + j // unit) * pa * u3 + ((i % unit) * unit + j % unit) * unit
+    return lay_ij.ravel().astype(np.int64), lay_k.astype(np.int64)
+
+
+class _PixelTable:
+    """The pixel of every voxel centre a frame has tested, per camera, for later frames.
+
+    Rows are handed out per coarse block on first use (``pixels[slots[b], q]``, layout in
+    ``_carving_kernel``), so memory follows the region the person has occupied: 16 KB a
+    block of 8 voxels for 8 cameras, about 2 MB for a person standing, up to the 7,935
+    blocks of the 2 cm studio (127 MB) for a long sequence of noisy masks. The rows are
+    zero-initialised pages, which the system provides on first touch.
+    """
+
+    def __init__(self, n_blocks: int, n_cameras: int, voxels_per_block: int):
+        self.slots = np.full(n_blocks, -1, np.int64)
+        self.pixels = np.zeros((0, n_cameras, voxels_per_block), np.uint32)
+        self.used = 0
+        # one carve at a time fills the table: two would hand out the same rows
+        self.lock = threading.Lock()
+
+    def rows_for(self, blocks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(slots, pixels)`` with a row for each of ``blocks`` (hold :attr:`lock`)."""
+        new = blocks[self.slots[blocks] < 0]
+        if len(new):
+            end = self.used + len(new)
+            if end > len(self.pixels):
+                size = max(end, min(2 * len(self.pixels), len(self.slots)))
+                grown = np.zeros((size, *self.pixels.shape[1:]), np.uint32)
+                grown[:self.used] = self.pixels[:self.used]
+                self.pixels = grown
+            self.slots[new] = np.arange(self.used, end)
+            self.used = end
+        return self.slots, self.pixels
+
+
 class Carver:
     """Reusable silhouette carver for one rig, pitch and box.
 
@@ -188,6 +236,9 @@ class Carver:
         self.fine_after = int(fine_after)
         self._fine_tables: tuple[list, list] | None = None
         self._params = [_pack_camera(c) for c in rig]
+        if max(c.width * c.height for c in rig) >= 2 ** 32 - 1:
+            # the pixel table stores row * width + col + 1 in 32 bits
+            raise ValueError("rig: images of 2**32 - 1 pixels or more are not supported")
         self._cache = cache_dir("carving") if cache is True else (Path(cache) if cache else None)
         rig_key = (f"carving tables {_TABLES_VERSION}, tile {_TILE}, {len(self._params)} cameras\n"
                    .encode() + _code_stamp() + np.stack(self._params).tobytes())
@@ -201,11 +252,17 @@ class Carver:
         self._key = (rig_key + np.array([self.pitch]).tobytes() + self.ilo.tobytes()
                      + np.array([*self.shape, self.block], np.int64).tobytes())
         tables = self._cached(self._key + b"\nfootprints", self._footprints)
-        self._rects = [tables[f"rect{q}"] for q in range(len(self._params))]
-        self._unseen = [tables[f"unseen{q}"] for q in range(len(self._params))]
-        self.n_blocks = len(self._unseen[0])
+        self._rects, self._unseen = tables["rect"], tables["unseen"]
+        self.n_blocks = len(self._unseen)
         self.last_stats: dict = {}
         self._views: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._pixels = _PixelTable(self.n_blocks, len(rig), self.block ** 3)
+        self._layout = _fine_major_layout(self.block, self.fine or self.block)
+        self._sat_shape = (len(rig), -(-max(c.height for c in rig) // _TILE) + 1,
+                           -(-max(c.width for c in rig) // _TILE) + 1, 2)
+        # tile counts fit int16 up to 32,767 tiles (12,288 for 1024x768): half the cache
+        small = self._sat_shape[1] * self._sat_shape[2] < 2 ** 15
+        self._sat_dtype = np.int16 if small else np.int32
 
     def _cached(self, key: bytes, compute: Callable[[], dict]) -> dict:
         """``compute()`` (a dict of arrays), from the cache when it holds a verified copy."""
@@ -218,34 +275,30 @@ class Carver:
 
     def _footprints(self) -> dict:
         shape = np.array(self.shape, np.int64)
-        out = {}
-        for q, P in enumerate(self._params):
-            out[f"rect{q}"], out[f"unseen{q}"] = kern.footprints(
-                P, self.ilo, shape, self.pitch, self.block, self.block, _TILE)
-        return out
+        rects, unseen = zip(*(kern.footprints(P, self.ilo, shape, self.pitch, self.block,
+                                              self.block, _TILE) for P in self._params))
+        # cameras side by side: a block's tests against every camera read adjacent memory
+        return {"rect": np.stack(rects, axis=1), "unseen": np.stack(unseen, axis=1)}
 
-    def fine_tables(self) -> tuple[list, list]:
-        """Per camera, the fine blocks' footprint rectangles and unseen counts (loaded once)."""
+    def fine_tables(self) -> tuple[np.ndarray, np.ndarray]:
+        """The fine blocks' footprint rectangles ``(rows, cameras, 4)`` and unseen counts
+        ``(rows, cameras)`` (loaded once)."""
         if self._fine_tables is None:
             t = self._cached(self._key + f"\nfine footprints {self.fine}".encode(),
                              self._fine_footprints)
-            n = len(self._params)
-            self._fine_tables = ([t[f"rect{q}"] for q in range(n)],
-                                 [t[f"unseen{q}"] for q in range(n)])
+            self._fine_tables = (t["rect"], t["unseen"])
         return self._fine_tables
 
     def _fine_footprints(self) -> dict:
         # Tile indices fit in int16 for images up to 262,136 pixels a side: half the
         # table (about 37 MB for the 2 cm studio at blocks of 2 in blocks of 8).
         shape = np.array(self.shape, np.int64)
-        out = {}
-        for q, (P, cam) in enumerate(zip(self._params, self.rig)):
-            rect, unseen = kern.footprints(P, self.ilo, shape, self.pitch, self.block,
-                                           self.fine, _TILE)
-            small = max(cam.width, cam.height) // _TILE < np.iinfo(np.int16).max
-            out[f"rect{q}"] = rect.astype(np.int16) if small else rect
-            out[f"unseen{q}"] = unseen.astype(np.uint8) if self.fine ** 3 < 256 else unseen
-        return out
+        rects, unseen = zip(*(kern.footprints(P, self.ilo, shape, self.pitch, self.block,
+                                              self.fine, _TILE) for P in self._params))
+        small = max(max(c.width, c.height) for c in self.rig) // _TILE < np.iinfo(np.int16).max
+        return {"rect": np.stack(rects, axis=1).astype(np.int16 if small else np.int32),
+                "unseen": np.stack(unseen, axis=1).astype(
+                    np.uint8 if self.fine ** 3 < 256 else np.int32)}
 
     def _view_counts(self) -> dict:
         return {"count": kern.view_counts(np.stack(self._params), self.ilo,
@@ -293,29 +346,24 @@ class Carver:
         carve_unseen = _check_policy(unseen)
         masks = _check_masks(self.rig, masks)
         state = np.ones(self.n_blocks, np.uint8) if min_views is None else block_ok.copy()
-        needs, sats = [], []
-        for cam, m, rect, nu in zip(self.rig, masks, self._rects, self._unseen):
+        sats = np.empty(self._sat_shape, self._sat_dtype)
+        for q, (cam, m) in enumerate(zip(self.rig, masks)):
             if cam.width % _TILE == 0:
-                words = m.view(np.uint8).view(np.uint64)
-                sat_any, sat_all = kern.tile_tables_words(words, cam.height, _TILE)
+                kern.tile_tables_words(m.view(np.uint8).view(np.uint64), cam.height, _TILE,
+                                       sats, q)
             else:
-                sat_any, sat_all = kern.tile_tables_bytes(m.view(np.uint8), _TILE)
-            sats.append((sat_any, sat_all))
-            needs.append(kern.classify_blocks(state, rect, nu, sat_any, sat_all, carve_unseen))
+                kern.tile_tables_bytes(m.view(np.uint8), _TILE, sats, q)
+        need = kern.classify_blocks(state, self._rects, self._unseen, sats, carve_unseen)
         alive = np.flatnonzero(state)
         shape = np.array(self.shape, np.int64)
-        fstate = None
+        live = None
         if self.fine and len(alive) > self.fine_after:
-            fine_rects, fine_unseen = self.fine_tables()
             per = (self.block // self.fine) ** 3
-            fstate = np.ones(len(alive) * per, np.uint8)
-            live = np.arange(len(alive) * per, dtype=np.int64)
-            todos = []
-            for need, rect, nu, (sat_any, sat_all) in zip(needs, fine_rects, fine_unseen, sats):
-                live, todo = kern.classify_fine(fstate, live, alive, need, rect, nu, sat_any,
-                                                sat_all, carve_unseen, per)
-                todos.append(todo)
-            needs = todos
+            live, todo = kern.classify_fine(alive, need, *self.fine_tables(), sats,
+                                            carve_unseen, per)
+            tested = alive[np.unique(live[todo.any(axis=1)] // per)]
+        else:
+            tested = alive[need[alive].any(axis=1)]
         voff = np.zeros(3, np.int64)
         if crop:
             if len(alive) == 0:
@@ -328,24 +376,31 @@ class Carver:
         else:
             occ = np.zeros(self.shape, bool)
         projected = 0
-        if fstate is not None:
-            kern.fill_fine(occ, voff, shape, alive, fstate, self.block, self.fine)
-            for P, m, todo in zip(self._params, masks, needs):
-                projected += kern.carve_fine(occ, voff, shape, alive, todo, fstate, P,
-                                             m.view(np.uint8), self.ilo, self.pitch,
-                                             self.block, self.fine, carve_unseen)
-        elif len(alive):
-            kern.fill_blocks(occ, voff, shape, alive, self.block)
-            for P, m, need in zip(self._params, masks, needs):
-                todo = alive[need[alive] != 0]
-                if len(todo):
-                    projected += kern.carve_blocks(occ, voff, shape, todo, P, m.view(np.uint8),
-                                                   self.ilo, self.pitch, self.block, carve_unseen)
-        if min_views is not None and len(alive):
-            sl = tuple(slice(o, o + n) for o, n in zip(voff, occ.shape))
-            occ &= seen_ok[sl]
+        # with min_views, only the voxels enough cameras see are set in the first place
+        use_seen = min_views is not None
+        seen = seen_ok if use_seen else _NOT_USED
+        flat = [m.view(np.uint8).reshape(-1) for m in masks]
+        with self._pixels.lock:
+            slots, pixels = self._pixels.rows_for(tested)
+            if live is not None:
+                boxes = kern.fill_fine(occ, voff, shape, alive, live, self.block, self.fine,
+                                       seen, use_seen)
+                empty = np.zeros(len(live), np.uint8)
+                for q, (P, m) in enumerate(zip(self._params, flat)):
+                    projected += kern.carve_fine(occ, voff, alive, live, boxes, todo, empty, P, m,
+                                                 self.ilo, self.pitch, self.block, self.fine,
+                                                 carve_unseen, q, slots, pixels,
+                                                 *self._layout)
+            elif len(alive):
+                kern.fill_blocks(occ, voff, shape, alive, self.block, seen, use_seen)
+                for q, (P, m) in enumerate(zip(self._params, flat)):
+                    blocks = alive[need[alive, q] != 0]
+                    if len(blocks):
+                        projected += kern.carve_blocks(occ, voff, shape, blocks, P, m, self.ilo,
+                                                       self.pitch, self.block, carve_unseen, q,
+                                                       slots, pixels, *self._layout)
         self.last_stats = {"blocks": self.n_blocks, "blocks_alive": int(len(alive)),
-                           "fine_blocks_alive": 0 if fstate is None else int(fstate.sum()),
+                           "fine_blocks_alive": 0 if live is None else int(len(live)),
                            "voxels": int(np.prod(shape)), "voxels_projected": int(projected)}
         return Volume(occ, (self.ilo + voff) * self.pitch, self.pitch)
 
