@@ -265,17 +265,36 @@ def classify_blocks(state, rect, n_unseen, sats, carve_unseen):
     return need
 
 
+@njit(cache=True, inline="always")
+def _kills(rect, o, nu, sats, row0, width, carve_unseen):
+    """1 when :func:`_verdict` is 0, computed without branches (the outcome is a coin
+    toss on noisy masks, which a branch would mispredict half the time)."""
+    r0 = np.int64(_at(rect, o))
+    seen = r0 >= 0
+    r0 = max(r0, 0)  # an unseen block's rectangle is all -1: read row and column 0
+    r1 = max(np.int64(_at(rect, o + 1)) + 1, 0)
+    c0 = max(np.int64(_at(rect, o + 2)), 0)
+    c1 = max(np.int64(_at(rect, o + 3)) + 1, 0)
+    n_any = ((np.int64(_at(sats, ((row0 + r1) * width + c1) * 2))
+              - _at(sats, ((row0 + r0) * width + c1) * 2))
+             - _at(sats, ((row0 + r1) * width + c0) * 2) + _at(sats, ((row0 + r0) * width + c0) * 2))
+    return np.int64((n_any == 0) & (carve_unseen | ((nu == 0) & seen)))
+
+
 @njit(cache=True)
 def classify_fine(alive, need, rect, n_unseen, sats, carve_unseen, per):
     """:func:`classify_blocks` for the fine blocks inside the live coarse blocks.
 
     Fine block ``f = a * per + s`` is block ``s`` (x, y, z order) of coarse block
     ``alive[a]``; ``rect``/``n_unseen`` are the fine footprints of :func:`footprints`
-    (``per`` rows per coarse block, cameras side by side, so the tests of one fine
-    block read adjacent memory). A coarse block that a camera keeps as a whole
-    (``need == 0``) keeps its fine blocks too. Returns ``(live, todo)``: the fine
-    blocks that no camera kills, and per live block and camera 1 when its voxels
-    need the per-voxel test (``todo (len(live), cameras) uint8``).
+    (``per`` rows per coarse block, cameras side by side). A coarse block that a
+    camera keeps as a whole (``need == 0``) keeps its fine blocks too. Inside each
+    coarse block the cameras take turns on the fine blocks still alive (most die at
+    the first camera on noisy masks), starting with the camera that killed most in the
+    previous coarse block; only the survivors get the full test that says which
+    cameras must test their voxels. Returns ``(live, todo)``: the fine blocks that no
+    camera kills, and per live block and camera 1 when its voxels need the per-voxel
+    test (``todo (len(live), cameras) uint8``).
     """
     n_cams = need.shape[1]
     h1, w1 = sats.shape[1], sats.shape[2]
@@ -284,29 +303,45 @@ def classify_fine(alive, need, rect, n_unseen, sats, carve_unseen, per):
     uf = n_unseen.reshape(-1)
     live = np.empty(alive.shape[0] * per, np.int64)
     todo = np.empty((alive.shape[0] * per, n_cams), np.uint8)
+    surv = np.empty(per, np.int64)
     n = 0
-    first = 0  # the camera that killed the last fine block: its neighbour is likely next
+    first = 0
     for a in range(alive.shape[0]):
         b = alive[a]
         for s in range(per):
-            g = b * per + s
-            kept = True
-            for t in range(n_cams):
-                q = first + t
-                if q >= n_cams:
-                    q -= n_cams
+            surv[s] = s
+        n_s = per
+        best = -1
+        best_q = first
+        for t in range(n_cams):
+            q = first + t
+            if q >= n_cams:
+                q -= n_cams
+            if need[b, q] == 0:
+                continue
+            m = 0
+            for x in range(n_s):
+                s = surv[x]
+                g = (b * per + s) * n_cams + q
+                surv[m] = s
+                m += 1 - _kills(rf, g * 4, _at(uf, g), sf, q * h1, w1, carve_unseen)
+            if n_s - m > best:
+                best = n_s - m
+                best_q = q
+            n_s = m
+            if n_s == 0:
+                break
+        first = best_q
+        for x in range(n_s):
+            s = surv[x]
+            for q in range(n_cams):
+                g = (b * per + s) * n_cams + q
                 v = 2
                 if need[b, q] != 0:
-                    v = _verdict(rf, (g * n_cams + q) * 4, _at(uf, g * n_cams + q), sf,
-                                 q * h1, w1, carve_unseen)
-                    if v == 0:
-                        kept = False
-                        first = q
-                        break
+                    v = _verdict(rf, g * 4, _at(uf, g), sf, q * h1, w1, carve_unseen)
                 todo[n, q] = v & 1
-            if kept:
-                live[n] = a * per + s
-                n += 1
+            live[n] = a * per + s
+            n += 1
     return live[:n].copy(), todo[:n].copy()
 
 
