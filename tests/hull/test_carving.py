@@ -299,6 +299,17 @@ def test_frame_after_frame_equals_brute_force(seed, pitch, block, fine_after):
         assert np.array_equal(got.occupancy, _brute_force_min_views(rig, masks, pitch, bounds, m))
 
 
+def test_a_copied_carver_carves_the_same(rig, figure_case):
+    import pickle
+    _, masks = figure_case
+    carver = Carver(rig, PITCH, cache=False)
+    hull = carver.carve(masks)  # fills the pixel table; the copy starts without it
+    copy = pickle.loads(pickle.dumps(carver))
+    assert copy._pixels.used == 0 < carver._pixels.used
+    assert copy.carve(masks).equals(hull) and copy.carve(masks, min_views=6).equals(
+        carver.carve(masks, min_views=6))
+
+
 def speckled(masks, fraction, seed=0):
     """``masks`` with ``fraction`` of their pixels flipped (segmentation speckle)."""
     rng = np.random.default_rng(seed)

@@ -37,7 +37,7 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         "carve_blocks": (
             "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], float64[::1], "
             "uint8[::1], int64[::1], float64, int64, boolean, int64, int64[::1], "
-            "uint32[:, :, ::1])",
+            "uint32[:, :, ::1], int64[::1], int64[::1])",
         ),
         "footprints": (
             "Tuple((int32[:, ::1], int32[::1]))(float64[::1], int64[::1], int64[::1], float64, "
@@ -53,8 +53,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         ),
         "carve_fine": (
             "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64[:, ::1], "
-            "uint8[:, ::1], float64[::1], uint8[::1], int64[::1], float64, int64, int64, "
-            "boolean, int64, int64[::1], uint32[:, :, ::1])",
+            "uint8[:, ::1], uint8[::1], float64[::1], uint8[::1], int64[::1], float64, int64, "
+            "int64, boolean, int64, int64[::1], uint32[:, :, ::1], int64[::1], int64[::1])",
         ),
     },
     "volcap.io._png_kernel": {

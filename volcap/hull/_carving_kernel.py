@@ -275,9 +275,11 @@ def _kills(rect, o, nu, sats, row0, width, carve_unseen):
     r1 = max(np.int64(_at(rect, o + 1)) + 1, 0)
     c0 = max(np.int64(_at(rect, o + 2)), 0)
     c1 = max(np.int64(_at(rect, o + 3)) + 1, 0)
-    n_any = ((np.int64(_at(sats, ((row0 + r1) * width + c1) * 2))
-              - _at(sats, ((row0 + r0) * width + c1) * 2))
-             - _at(sats, ((row0 + r1) * width + c0) * 2) + _at(sats, ((row0 + r0) * width + c0) * 2))
+    i00 = ((row0 + r0) * width + c0) * 2
+    i01 = ((row0 + r0) * width + c1) * 2
+    i10 = ((row0 + r1) * width + c0) * 2
+    i11 = ((row0 + r1) * width + c1) * 2
+    n_any = (np.int64(_at(sats, i11)) - _at(sats, i01)) - _at(sats, i10) + _at(sats, i00)
     return np.int64((n_any == 0) & (carve_unseen | ((nu == 0) & seen)))
 
 

@@ -18,9 +18,11 @@ into. Per frame each mask is reduced to summed-area tables of "tile has any
 foreground" / "tile is all foreground" (one pass over 64-bit words); a block
 dies when a camera's footprint holds no foreground, and needs no per-voxel test
 against a camera whose footprint is entirely foreground. Only blocks near the
-silhouette surfaces cost per-voxel projections, so the cost follows the
-occupied region rather than the grid. :func:`carve` keeps its last few
-carvers, so calling it frame after frame pays the set-up once.
+silhouette surfaces cost per-voxel tests, so the cost follows the occupied
+region rather than the grid; a voxel centre is projected the first time a frame
+tests it and its pixel looked up in later frames (:class:`_PixelTable`).
+:func:`carve` keeps its last few carvers, so calling it frame after frame pays
+the set-up once.
 
 Cold start: the set-up tables (the rig's common box, every camera's block
 footprints, the view count of every voxel centre) depend only on the rig, the
@@ -164,6 +166,11 @@ class _PixelTable:
         # one carve at a time fills the table: two would hand out the same rows
         self.lock = threading.Lock()
 
+    def __reduce__(self):
+        # a copied carver starts with an empty table (a lock cannot be pickled, and the
+        # table is only a cache of projections)
+        return _PixelTable, (len(self.slots), *self.pixels.shape[1:])
+
     def rows_for(self, blocks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(slots, pixels)`` with a row for each of ``blocks`` (hold :attr:`lock`)."""
         new = blocks[self.slots[blocks] < 0]
@@ -214,8 +221,8 @@ class Carver:
     last_stats : dict
         Work of the last :meth:`carve`: ``blocks``, ``blocks_alive`` (after the
         coarse tests), ``fine_blocks_alive`` (after the fine tests; 0 without them),
-        ``voxels`` (grid size), ``voxels_projected`` (per-voxel projections over all
-        cameras).
+        ``voxels`` (grid size), ``voxels_projected`` (per-voxel tests over all cameras:
+        a projection, or the look-up of a pixel an earlier frame projected).
     """
 
     def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8,
@@ -234,7 +241,7 @@ class Carver:
                              f"got {fine!r}")
         self.fine = int(fine)
         self.fine_after = int(fine_after)
-        self._fine_tables: tuple[list, list] | None = None
+        self._fine_tables: tuple[np.ndarray, np.ndarray] | None = None
         self._params = [_pack_camera(c) for c in rig]
         if max(c.width * c.height for c in rig) >= 2 ** 32 - 1:
             # the pixel table stores row * width + col + 1 in 32 bits
