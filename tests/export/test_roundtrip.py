@@ -87,11 +87,15 @@ def test_export_render_estimate_round_trip(gt_joints, train_clip, tmp_path):
     for k in cap.frames:
         again, truth = _relative(cap.gt(k)["joints"]), _relative(source[k])
         err = {n: np.linalg.norm(again[n] - truth[n]) for n in truth}
-        # legs come back exactly; the spine, neck and collars of the rig are several
-        # bones where the export has one (measured: chest and head 2.3 cm, shoulders to
-        # wrists 7 cm, hands up to 10 cm: the rig's collar does not start at the chest)
+        # legs come back to within a few mm: their directions are the file's, but the
+        # pelvis halves (girdles, synth.retarget.GIRDLE_BONES) take the rig's own rest
+        # direction turned by the file's hip joint, and the exported skeleton's rest
+        # girdle is the source's, a little off the rig's (measured 4.5 mm); the
+        # spine, neck and collars of the rig are several bones where the export has one
+        # (measured: chest and head 2.3 cm, shoulders to wrists 7 cm, hands up to 10 cm:
+        # the rig's collar does not start at the chest)
         for name in ("hip_l", "hip_r", "knee_l", "knee_r", "ankle_l", "ankle_r"):
-            assert err[name] < 1e-3, (name, err[name])
+            assert err[name] < 0.008, (name, err[name])
         assert max(err[n] for n in ("chest", "neck", "head_top")) < 0.04, err
         assert max(err.values()) < 0.12, err
         assert np.median(list(err.values())) < 0.04, err
