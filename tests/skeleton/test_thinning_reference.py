@@ -14,7 +14,7 @@ from numba import njit
 from scipy import ndimage as ndi
 
 from tests.fixtures import thinning_reference as ref
-from tests.fixtures.solids import Capsule, Union, ball, stick_figure, to_volume, torus
+from tests.fixtures.solids import reference_shapes, stick_figure, to_volume
 from tests.fixtures.strategies import blobs
 from volcap.skeleton import _thinning_kernel as K
 from volcap.skeleton.distance import row_spans, squared_edt
@@ -51,15 +51,7 @@ def _same_as_reference(occ, sqdist=None):
     return skel
 
 
-def _arm(off):
-    far = np.array([0.70 + off, 0.0, 1.0])
-    return Union((Capsule((0, 0, 0.6), (0, 0, 1.2), 0.12),
-                  Capsule((0.0, 0, 1.0), far - (0.04, 0, 0), 0.04)))
-
-
-@pytest.mark.parametrize("shape", [
-    stick_figure(), stick_figure(joined_hands=True), ball(), torus(major_m=0.3), _arm(0.005),
-    _arm(0.0155)], ids=["stick", "joined", "ball", "torus", "arm1", "arm2"])
+@pytest.mark.parametrize("shape", reference_shapes()[0], ids=reference_shapes()[1])
 def test_analytic_shapes_match_the_reference(shape):
     occ = to_volume(shape).occupancy
     _same_as_reference(occ)
