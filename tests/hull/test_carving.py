@@ -221,15 +221,7 @@ def test_random_masks_equal_brute_force(seed, pitch, unseen, block, fine_pick):
                                    fx=float(rng.uniform(20, 80)), width=w, height=h,
                                    dist=tuple(rng.uniform(-0.05, 0.05, 5))))
     rig = Rig(tuple(cams))
-    # Blobby masks: random rectangles, so whole tiles are empty, mixed and full.
-    masks = []
-    for c in rig:
-        m = np.zeros((c.height, c.width), bool)
-        for _ in range(int(rng.integers(0, 4))):
-            r0, c0 = rng.integers(0, c.height), rng.integers(0, c.width)
-            m[r0:r0 + rng.integers(1, 30), c0:c0 + rng.integers(1, 40)] = True
-        m ^= rng.random(m.shape) < 0.01  # speckle: isolated pixels in and out
-        masks.append(m)
+    masks = [_blob_mask(rng, c) for c in rig]
     lo = rng.uniform(-1, 0, 3) + (0, 0, 1)
     bounds = (lo, lo + rng.uniform(0.2, 1.2, 3))
     fines = [0] + [d for d in range(1, block) if block % d == 0]
@@ -251,18 +243,18 @@ def _random_rig_and_masks(rng, n_frames):
                                    fx=float(rng.uniform(20, 80)), width=w, height=h,
                                    dist=tuple(rng.uniform(-0.05, 0.05, 5))))
     rig = Rig(tuple(cams))
-    frames = []
-    for _ in range(n_frames):
-        masks = []
-        for c in rig:
-            m = np.zeros((c.height, c.width), bool)
-            for _ in range(int(rng.integers(0, 4))):
-                r0, c0 = rng.integers(0, c.height), rng.integers(0, c.width)
-                m[r0:r0 + rng.integers(1, 30), c0:c0 + rng.integers(1, 40)] = True
-            m ^= rng.random(m.shape) < 0.01
-            masks.append(m)
-        frames.append(masks)
-    return rig, frames
+    return rig, [[_blob_mask(rng, c) for c in rig] for _ in range(n_frames)]
+
+
+def _blob_mask(rng, cam):
+    """Blobby mask: random rectangles, so whole tiles are empty, mixed and full, and
+    speckle (isolated pixels in and out)."""
+    m = np.zeros((cam.height, cam.width), bool)
+    for _ in range(int(rng.integers(0, 4))):
+        r0, c0 = rng.integers(0, cam.height), rng.integers(0, cam.width)
+        m[r0:r0 + rng.integers(1, 30), c0:c0 + rng.integers(1, 40)] = True
+    m ^= rng.random(m.shape) < 0.01
+    return m
 
 
 def _brute_force_min_views(rig, masks, pitch, bounds, min_views):
