@@ -314,6 +314,8 @@ def validation_section(val: dict, before: dict | None) -> list:
 #: Only with the two walk check sets in the run (they are not floors).
 WALK_CHECKS = [
             "## How far the walk's numbers carry", "",
+            "(Millimetres in this section's text are from ground truth version 2; the tables are "
+            "this run's.)", "",
             "The issue's floors are on the first three sets. The last two are checks, not "
             "floors. `walk_from10` is the frames between the issue's (every 20th from frame "
             "10), on the same default body. `walk_h104_t110` is the issue's frames on the first "
@@ -346,9 +348,11 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
            "shapes (x1/x1, x0.95/x1.35, x1.08/x1.2). The library sets below use other shapes; the "
            "walk (131_01) and the validation trials are motions the database never saw. Only frames "
            "with every ground-truth joint inside every camera's image are scored (`volcap eval`, "
-           "docs/evaluation.md; the others are counted as out of view). Ground truth is version 2: "
-           "head_top is the crown of the skin (docs/joints.md), so head and extremity numbers differ "
-           "from reports made against version 1. Metrics are "
+           "docs/evaluation.md; the others are counted as out of view). Ground truth is version 3: "
+           "head_top is the crown of the skin (docs/joints.md), and frames retargeted from a BVH keep "
+           "the rig's own hip and shoulder girdles (docs/synth-body.md; version 2 had moved the CMU "
+           "bodies' hips and shoulders by 5-9 cm), so numbers differ from reports made against "
+           "earlier versions. Metrics are "
            "those of `volcap eval`: topology = "
            "the matched model's topology class equals the frame's ground-truth class; part labels = "
            "share of skeleton voxels (outside junction balls) whose label covers the true part; joints "
@@ -406,6 +410,9 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
             "walk is the held-out motion.", "",
             *(WALK_CHECKS if "walk_from10" in results else []),
             "## Where it fails, and why", "",
+            "Written from the analysis of ground truth version 2 (the frame numbers and failure "
+            "kinds still apply; the millimetres quoted in this section are that analysis', the "
+            "tables are this run's).", "",
             "* **The walk's topology classes.** CMU 131_01 is a stylised walk (\"Michael-Jackson-styled\": "
             "a hand to the head, knee lifts, arms held close to the body). Its ground-truth classes "
             "merge the head, the trunk and one or both upper arms in ways that differ only by whether "
@@ -428,7 +435,7 @@ def markdown(results: dict, sets=SETS, *, before: dict | None = None, commit: st
             "cut at its highest ball top (docs/joints.md), which took head_top from 0.35-0.45 m to "
             "0.09-0.12 m off; the rest is the web's own height above the crown. This is the hull, "
             "not the matcher (section 3.3 of the paper names the same effect).",
-            "* **head_top is the crown** (ground truth version 2): the head's skin vertex farthest "
+            "* **head_top is the crown** (since ground truth version 2): the head's skin vertex farthest "
             "along the Head bone, the point the fit finds at the top of the head's volume. Captures "
             "rendered before version 2 have the Head bone's tail there, 2.5-3.3 cm inside the "
             "skull; the estimate is no longer moved back to it (docs/joints.md, *What each joint "
