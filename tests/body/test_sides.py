@@ -13,10 +13,11 @@ import pytest
 
 from tests.body.test_facing import polyline_joints
 from tests.body.test_fit import make_data
+from tests.fixtures.sides_reference import turn_towards, twist_into_hinge_plane
 from volcap.body.fit import BodyFitParams
 from volcap.body.frame import fit_data
-from volcap.body.sides import _AIM, _AIM_TARGET, _HINGE_BELOW, _turn_towards, \
-    _twist_into_hinge_plane, initial_pose, side_joint_names, start_poses
+from volcap.body.sides import _AIM, _AIM_TARGET, _HINGE_BELOW, initial_pose, side_joint_names, \
+    start_poses
 from volcap.body.skeleton import JOINTS, BodyDims, Pose, clamp_pose, forward_kinematics, \
     rest_offsets, rest_pose, rotation_about
 
@@ -102,8 +103,8 @@ def test_the_fit_keeps_hands_up_arms_on_their_sides(scene, params):
 
 
 def _aimed_numpy(named, root_m, root_rotation, dims, min_bend_deg):
-    """:func:`initial_pose`'s bones aimed through its numpy steps (``_turn_towards``,
-    ``_twist_into_hinge_plane``) instead of the compiled loop: the reference."""
+    """:func:`initial_pose`'s bones aimed through its numpy steps (``turn_towards``,
+    ``twist_into_hinge_plane`` of tests/fixtures/sides_reference.py) instead of the compiled loop: the reference."""
     off = rest_offsets(dims)
     pose = rest_pose(root_m, root_rotation)
     for name in _AIM:
@@ -111,12 +112,12 @@ def _aimed_numpy(named, root_m, root_rotation, dims, min_bend_deg):
         if tgt is None:
             continue
         j = J[name]
-        pose = _turn_towards(pose, j, tgt, off)
+        pose = turn_towards(pose, j, tgt, off)
         if j in _HINGE_BELOW:
             lower = JOINTS[_HINGE_BELOW[j].joint]
             distal = named.get(_AIM_TARGET.get(lower, lower))
             if distal is not None:
-                pose = _twist_into_hinge_plane(pose, j, distal, off, min_bend_deg)
+                pose = twist_into_hinge_plane(pose, j, distal, off, min_bend_deg)
     return pose
 
 

@@ -16,8 +16,8 @@ import numpy as np
 
 from volcap.aot import kernels
 from volcap.body.params import BodyFitParams
-from volcap.body.skeleton import DOF, JOINTS, PARENT, BodyDims, Pose, clamp_pose, forward_kinematics, \
-    limit_arrays, rest_offsets, rest_pose, rotation_about
+from volcap.body.skeleton import DOF, JOINTS, PARENT, BodyDims, Pose, limit_arrays, rest_offsets, \
+    rest_pose
 
 #: Polyline joints trusted as a weak prior of the fit: the extremities, knees, elbows
 #: and the chest. The polyline's pelvis, hips, shoulders and neck are placed by
@@ -148,58 +148,6 @@ def side_joint_names(joints: dict, sides: dict) -> dict:
     return out
 
 
-def _turn_towards(pose: Pose, j: int, target, off: np.ndarray) -> Pose:
-    """``pose`` with the bone ending at joint ``j`` turned (minimal rotation, then clamped
-    to its limits) so that it points at ``target``."""
-    pos, W = forward_kinematics(pose, off)
-    p = PARENT[j]
-    u = _unit(W[j] @ off[j])
-    v = _unit(np.asarray(target, float) - pos[p])
-    if u is None or v is None:
-        return pose
-    axis = np.cross(u, v)
-    s, c = np.linalg.norm(axis), float(np.clip(u @ v, -1, 1))
-    if s < 1e-9:
-        return pose
-    rot = pose.rotations.copy()
-    rot[j] = W[p].T @ rotation_about(axis / s, float(np.arctan2(s, c))) @ W[j]
-    return clamp_pose(Pose(pose.root_m, rot), joints=(j,))
-
-
-def _twist_into_hinge_plane(pose: Pose, j: int, target, off: np.ndarray,
-                            min_bend_deg: float) -> Pose:
-    """``pose`` with the bone ending at ``j`` (upper arm, thigh) twisted about its own axis
-    so that the hinge below it (elbow, knee) bends towards ``target`` (the hand, foot).
-
-    A minimal rotation of the lower bone towards its target turns it about an axis that
-    is in general not the hinge's, and the hinge keeps only its own axis' share
-    (:func:`volcap.body.skeleton.clamp_pose`): a bent limb whose hinge plane does not
-    hold its distal joint starts straight, or folded the wrong way, far from the
-    polyline's hand. The plane is left as it is when the polyline limb bends less than
-    ``min_bend_deg`` (its plane is then not determined by the joints).
-    """
-    hinge = _HINGE_BELOW[j]
-    pos, W = forward_kinematics(pose, off)
-    u = _unit(W[j] @ off[j])
-    w = _unit(np.asarray(target, float) - pos[j])
-    if u is None or w is None:
-        return pose
-    k = np.cross(u, w)
-    s = float(np.linalg.norm(k))
-    if s < 1e-9 or np.degrees(np.arctan2(s, float(u @ w))) < min_bend_deg:
-        return pose
-    k /= s  # a positive turn about k takes u towards w
-    # the hinge's flexion axis in the world with the lower bone at rest (it lies across u)
-    a = hinge.hinge_sign * W[j][:, hinge.axes[0]]
-    a = _unit(a - (a @ u) * u)
-    if a is None:
-        return pose
-    phi = float(np.arctan2(np.cross(a, k) @ u, a @ k))
-    rot = pose.rotations.copy()
-    rot[j] = W[PARENT[j]].T @ rotation_about(u, phi) @ W[j]
-    return clamp_pose(Pose(pose.root_m, rot), joints=(j,))
-
-
 def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
                  voxels: np.ndarray, *, min_bend_deg: float | None = None) -> Pose:
     """A start pose: the rest pose at the pelvis, bones turned towards the polyline joints.
@@ -209,8 +157,12 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
     keeps its rest direction relative to its parent (an arm merged with the trunk
     hangs down, which is where such an arm is). An upper arm or thigh is then twisted
     about its axis so that the elbow's or knee's hinge plane holds the polyline hand or
-    foot (:func:`_twist_into_hinge_plane`, the two-bone chain's own degree of freedom),
-    and the forearm or shin is turned within that plane.
+    foot (the two-bone chain's own degree of freedom), and the forearm or shin is turned
+    within that plane. A minimal rotation of the lower bone towards its target turns it
+    about an axis that is in general not the hinge's, and the hinge keeps only its own
+    axis' share (:func:`volcap.body.skeleton.clamp_pose`): a bent limb whose hinge plane
+    does not hold its distal joint would start straight, or folded the wrong way. The
+    plane is left as it is when the polyline limb bends less than ``min_bend_deg``.
 
     Parameters
     ----------
@@ -252,7 +204,8 @@ def initial_pose(named: dict, root_rotation: np.ndarray, dims: BodyDims,
         signs.append(hinge.hinge_sign if distal is not None else 1.0)
     if not aims:
         return pose
-    # the loop of _turn_towards and _twist_into_hinge_plane, compiled
+    # turn, twist into the hinge plane, turn the lower bone: one compiled loop
+    # (numpy reference: tests/fixtures/sides_reference.py)
     rot = _kern.aim_kernel(pose.root_m, pose.rotations, off, _PARENT, np.array(aims, np.int64),
                            np.array(targets, float).reshape(-1, 3),
                            np.array(distals, float).reshape(-1, 3), np.array(axes, np.int64),
