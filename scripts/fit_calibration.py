@@ -15,7 +15,6 @@ of the median divided by height x thickness. Use train/ captures only
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import sys
 from pathlib import Path
@@ -26,9 +25,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from volcap.body.calibrate import CalibrationParams, extremity_geodesics, limb_radii  # noqa: E402
 from volcap.defaults import default_mgdb  # noqa: E402
+from volcap.estimate import labelled_graphs  # noqa: E402
 from volcap.io.capture import open_capture  # noqa: E402
 from volcap.mgdb.database import load_database  # noqa: E402
-from volcap.pipeline import Pipeline, PipelineConfig  # noqa: E402
 
 
 def measure(path: Path, db) -> dict:
@@ -37,21 +36,12 @@ def measure(path: Path, db) -> dict:
     body = cap.gt(cap.frames[0]).get("body") or {}
     h = float(body.get("height_scale", 1.0))
     t = float(body.get("thickness_scale", 1.0))
-    config = dataclasses.replace(PipelineConfig(), joint_mode="polyline", k3=float(db.k3))
-    pipe = Pipeline(cap.rig, db, config)
     geo: dict[str, list[float]] = {}
     rad: dict[str, list[float]] = {"arm": [], "leg": []}
-    for frame in cap.frames:
-        try:
-            fr = pipe.run(cap.masks(frame), frame=frame)
-        except (ValueError, OSError):
-            continue
-        if not (fr.ok and fr.skeleton is not None):
-            continue
-        labels = {b["id"]: b["label"] for b in fr.fields["branches"]}
-        for k, v in extremity_geodesics(fr.skeleton.graph, labels).items():
+    for graph, labels in labelled_graphs(cap, db, frames=cap.frames):
+        for k, v in extremity_geodesics(graph, labels).items():
             geo.setdefault(k, []).extend(v)
-        for k, v in limb_radii(fr.skeleton.graph, labels).items():
+        for k, v in limb_radii(graph, labels).items():
             rad[k].extend(v)
     return {"capture": str(path), "height_scale": h, "thickness_scale": t,
             "geodesic": {k: (len(v), float(np.median(v)) / h) for k, v in geo.items() if v},

@@ -31,7 +31,7 @@ from volcap.parallel import imap, run_in_order, worker_cached
 from volcap.pipeline import FrameResult, Pipeline, PipelineConfig
 
 __all__ = ["EstimateResult", "estimate_capture", "estimate_frame", "FrameJob", "run_frame_job",
-           "config_record", "calibrate_capture", "calibration_frames"]
+           "config_record", "calibrate_capture", "calibration_frames", "labelled_graphs"]
 
 
 def config_record(config: PipelineConfig, source: str) -> dict:
@@ -100,25 +100,23 @@ def calibration_frames(frames: Sequence[int], n: int = 24) -> list[int]:
     return [frames[i] for i in idx]
 
 
-def calibrate_capture(capture, db, config: PipelineConfig | None = None, *,
-                      frames: Sequence[int] | None = None, source: str = "auto",
-                      params: CalibrationParams | None = None,
-                      progress: Callable[[int, int, int], None] | None = None) -> Calibration:
-    """The subject's :class:`BodyDims` from frames of a capture (``volcap calibrate``).
+def labelled_graphs(capture, db, config: PipelineConfig | None = None, *,
+                    frames: Sequence[int], source: str = "auto",
+                    progress: Callable[[int, int, int], None] | None = None) -> list[tuple]:
+    """The branch graph and branch labels of each frame that the pipeline estimates.
 
-    Runs the pipeline up to the paper's polyline joints (section 2.4) on ``frames``
-    (default: :func:`calibration_frames` of the capture) and hands the free limbs to
-    :func:`volcap.body.calibrate.calibrate_body`. Never reads ground truth.
+    Runs the pipeline up to the paper's polyline joints (section 2.4) on ``frames``;
+    a frame that fails is left out. What calibration measures (:func:`calibrate_capture`,
+    and ``scripts/fit_calibration.py``, which fits its references).
 
-    Raises
-    ------
-    VolcapError
-        No usable frame (see :func:`calibrate_body`).
+    Returns
+    -------
+    list of (networkx.Graph, dict)
+        Per estimated frame: the graph and ``{branch id: Table 1 label}``.
     """
     config = dataclasses.replace(config or PipelineConfig(), joint_mode="polyline")
     if config.k3 is None:
         config = dataclasses.replace(config, k3=float(db.k3))
-    frames = calibration_frames(capture.frames) if frames is None else list(frames)
     pipe = Pipeline(capture.rig, db, config)
     got = []
     failed = 0
@@ -134,6 +132,26 @@ def calibrate_capture(capture, db, config: PipelineConfig | None = None, *,
             failed += 1
         if progress is not None:
             progress(i + 1, len(frames), failed)
+    return got
+
+
+def calibrate_capture(capture, db, config: PipelineConfig | None = None, *,
+                      frames: Sequence[int] | None = None, source: str = "auto",
+                      params: CalibrationParams | None = None,
+                      progress: Callable[[int, int, int], None] | None = None) -> Calibration:
+    """The subject's :class:`BodyDims` from frames of a capture (``volcap calibrate``).
+
+    Hands the free limbs of :func:`labelled_graphs` on ``frames`` (default:
+    :func:`calibration_frames` of the capture) to
+    :func:`volcap.body.calibrate.calibrate_body`. Never reads ground truth.
+
+    Raises
+    ------
+    VolcapError
+        No usable frame (see :func:`calibrate_body`).
+    """
+    frames = calibration_frames(capture.frames) if frames is None else list(frames)
+    got = labelled_graphs(capture, db, config, frames=frames, source=source, progress=progress)
     where = getattr(capture, "path", "capture")
     return calibrate_body(got, params, source=f"{where} frames {_frames_text(frames)}")
 
