@@ -12,6 +12,7 @@ In the paper frames are independent; :meth:`Pipeline.run` takes an optional
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Sequence
@@ -42,7 +43,7 @@ from volcap.volume import Volume
 body_frame = lazy.module("volcap.body.frame")
 
 __all__ = ["PipelineConfig", "SkeletonResult", "FrameResult", "Pipeline", "skeleton_stages",
-           "estimate_graph", "check_k3", "empty_hull_reason", "views_at_image_border"]
+           "estimate_graph", "match_graph", "estimate_match", "check_k3", "empty_hull_reason", "views_at_image_border"]
 
 
 def check_k3(k3: float | None, name: str = "k3") -> float | None:
@@ -305,48 +306,76 @@ def skeleton_stages(volume: Volume, config: PipelineConfig | None = None, *,
     return SkeletonResult(volume, skel, graph, dict(timer.ms))
 
 
-def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
-                   timer: _Timer | None = None, k3: float | None = None,
-                   complete: bool = True, joint_params: JointFitParams | None = None,
-                   match_budget: int | None = None) -> dict:
-    """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
+def match_graph(graph, db, *, k: int = 3, k3: float | None = None,
+                match_budget: int | None = None, timer: _Timer | None = None) -> tuple[list, bool]:
+    """The ``k`` (at least 2) best MGDB matches of a skeleton graph (section 2.3.2c).
 
-    With ``complete`` (our extension), deleted branches that continue a limb take
-    its label (:func:`volcap.matching.completion.complete_limbs`). ``joint_params``
-    (None = the defaults) go to limb completion and the joint fit.
-
-    Returns the part of a RESULT.json frame record that depends on the database:
-    ``model``, ``topology``, ``cost``, ``margin``, ``labels`` (node -> label),
-    ``joints``, ``angles``, ``match_exact`` (False when ``match_budget`` search nodes
-    did not suffice for an exact search: the best match found is used).
+    Returns
+    -------
+    matches : list of volcap.matching.edit_distance.Match
+        Best first; never empty.
+    exact : bool
+        False when ``match_budget`` search nodes did not suffice for an exact search.
     """
-
     timer = timer or _Timer()
     stats: dict = {}
     with timer("match"):
         matches = match(graph, db, k=max(2, k), k3=k3, stats=stats, max_expanded=match_budget)
     if not matches:
         raise RuntimeError("no model in the database matched")
-    best = matches[0]
-    model = db.graphs[best.model_id]
+    return matches, bool(stats.get("exact", True))
+
+
+def estimate_match(graph, db, matches: Sequence, rank: int = 0, *, k: int = 3,
+                   extend_to_surface: bool = True, timer: _Timer | None = None,
+                   complete: bool = True, joint_params: JointFitParams | None = None,
+                   exact: bool = True) -> dict:
+    """Label branches and fit polyline joints after the match of rank ``rank`` (2.3.2c, 2.4).
+
+    With ``complete`` (our extension), deleted branches that continue a limb take
+    its label (:func:`volcap.matching.completion.complete_limbs`). ``joint_params``
+    (None = the defaults) go to limb completion and the joint fit.
+
+    Returns the part of a RESULT.json frame record that depends on the database:
+    ``model``, ``topology``, ``cost``, ``margin`` (of the best match),
+    ``labels`` (node -> label), ``joints``, ``angles``, ``match_exact``.
+    """
+    timer = timer or _Timer()
+    chosen = matches[rank]
+    model = db.graphs[chosen.model_id]
     with timer("labels"):
-        labels = label_branches(graph, model.graph, best.mapping)
+        labels = label_branches(graph, model.graph, chosen.mapping)
         if complete:
             labels = complete_limbs(graph, labels, params=joint_params)
     with timer("joints"):
         joints = fit_joints(graph, labels, extend_to_surface=extend_to_surface,
                             params=joint_params)
     return {
-        "model": best.model_id,
+        "model": chosen.model_id,
         "topology": model.topology,
-        "cost": float(best.cost),
+        "cost": float(chosen.cost),
         "margin": float(confidence(matches)),
         "labels": labels,
         "suggestions": [(m.model_id, float(m.cost)) for m in matches[:k]],
-        "match_exact": bool(stats.get("exact", True)),
+        "match_exact": bool(exact),
         "joints": {n: [float(v) for v in p] for n, p in joints.positions.items()},
         "angles": {n: float(a) for n, a in joints.angles.items()},
     }
+
+
+def estimate_graph(graph, db, *, k: int = 3, extend_to_surface: bool = True,
+                   timer: _Timer | None = None, k3: float | None = None,
+                   complete: bool = True, joint_params: JointFitParams | None = None,
+                   match_budget: int | None = None) -> dict:
+    """Match a skeleton graph against the MGDB, label branches, fit joints (2.3.2c, 2.4).
+
+    :func:`match_graph` then :func:`estimate_match` of the best match; ``match_exact``
+    is False when ``match_budget`` search nodes did not suffice for an exact search
+    (the best match found is used).
+    """
+    matches, exact = match_graph(graph, db, k=k, k3=k3, match_budget=match_budget, timer=timer)
+    return estimate_match(graph, db, matches, 0, k=k, extend_to_surface=extend_to_surface,
+                          timer=timer, complete=complete, joint_params=joint_params, exact=exact)
 
 
 def branch_records(graph, labels: dict | None = None) -> list[dict]:
@@ -440,18 +469,24 @@ class Pipeline:
                           cycle_rank=int(res.graph.graph.get("cycle_rank", 0)))
             labels = None
             if self.db is not None:
-                est = estimate_graph(res.graph, self.db, k=self.config.k,
-                                     extend_to_surface=self.config.extend_to_surface, timer=timer,
-                                     k3=self.config.k3, complete=self.config.complete_limbs,
-                                     joint_params=self.config.joints,
-                                     match_budget=self.config.match_budget)
-                labels = est.pop("labels")
-                record.update(est)
-                if self.config.joint_mode == "body":
+                cfg = self.config
+                matches, exact = match_graph(res.graph, self.db, k=cfg.k, k3=cfg.k3,
+                                             match_budget=cfg.match_budget, timer=timer)
+                estimate = functools.partial(
+                    estimate_match, res.graph, self.db, matches, k=cfg.k,
+                    extend_to_surface=cfg.extend_to_surface, complete=cfg.complete_limbs,
+                    joint_params=cfg.joints, exact=exact)
+                est = estimate(0, timer=timer)
+                if cfg.joint_mode == "body":
                     with timer("body"):
-                        record.update(self._body(res, labels, est["joints"], frame, tracker))
+                        est, body = self._body(res, est, estimate, len(matches), frame, tracker)
+                    labels = est.pop("labels")
+                    record.update(est)
+                    record.update(body)
                     record["polyline"] = {"joints": est["joints"], "angles": est["angles"]}
                 else:
+                    labels = est.pop("labels")
+                    record.update(est)
                     record["joint_mode"] = "polyline"
             record["branches"] = branch_records(res.graph, labels)
             record["edges"] = sorted([sorted([int(a), int(b)]) for a, b in res.graph.edges()])
@@ -471,25 +506,45 @@ class Pipeline:
         return FrameResult(frame=frame, fields=record, error=error,
                            timings_ms={k: round(v, 3) for k, v in timer.ms.items()}, skeleton=res)
 
-    def _body(self, res: SkeletonResult, labels: dict, polyline: dict, frame, tracker) -> dict:
-        """RESULT fields of the body fit (``joints`` become the body's, the paper's move
-        to ``polyline``)."""
-        joints = {n: np.asarray(p, float) for n, p in polyline.items()}
+    def _body(self, res: SkeletonResult, est: dict, estimate, n_matches: int, frame,
+              tracker) -> tuple[dict, dict]:
+        """The body fit of a frame: the estimate of the match whose labelling it took
+        (``est`` or a runner-up's, ``estimate(rank)``) and the RESULT fields of the body
+        (``joints`` become the body's, the paper's move to ``polyline``)."""
+        ests = [est]
+
+        def ranked():
+            # a runner-up is labelled only when the fit asks for it
+            for rank in range(n_matches):
+                if rank == len(ests):
+                    ests.append(estimate(rank))
+                yield ests[rank]["labels"], _joint_arrays(ests[rank]["joints"])
+
+        fit_one = functools.partial(body_frame.fit_frame, res.skeleton, res.graph,
+                                    dims=self.dims, params=self.config.body)
         start = tracker.predict(frame) if tracker is not None else None
-        fit, n = body_frame.fit_frame(res.skeleton, res.graph, labels, joints, self.dims,
-                                      self.config.body, start=start, hypotheses=start is None)
         recovered = False
-        if start is not None and tracker.needs_recovery(fit):
-            fit2, n2 = body_frame.fit_frame(res.skeleton, res.graph, labels, joints, self.dims,
-                                            self.config.body)
-            n += n2
-            recovered = fit2.cost < fit.cost
-            fit = fit2 if recovered else fit
+        if start is None:
+            fit, rank, n = body_frame.fit_ranked(ranked(), fit_one, self.config.body)
+        else:
+            rank = 0
+            fit, n = fit_one(est["labels"], _joint_arrays(est["joints"]), start=start,
+                             hypotheses=False)
+            if tracker.needs_recovery(fit):
+                fit2, rank2, n2 = body_frame.fit_ranked(ranked(), fit_one, self.config.body)
+                n += n2
+                recovered = fit2.cost < fit.cost
+                fit, rank = (fit2, rank2) if recovered else (fit, rank)
         if tracker is not None:
             tracker.update(frame, fit)
         out = body_frame.body_fields(fit, self.dims, None if self.config.body.regress_joints else {})
         out["joint_mode"] = "body"
         out["fits"] = n
+        out["match_rank"] = rank
         out["tracked"] = start is not None
         out["recovered"] = recovered
-        return out
+        return ests[rank], out
+
+
+def _joint_arrays(joints: dict) -> dict:
+    return {n: np.asarray(p, float) for n, p in joints.items()}

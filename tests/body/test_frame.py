@@ -15,7 +15,8 @@ import pytest
 from tests.body.test_fit import make_data
 from volcap.body.data import FrameData
 from volcap.body.fit import BodyFitParams, FitResult
-from volcap.body.frame import body_fields, fit_data, surface_tips, unseen_limb_prior
+from volcap.body.frame import body_fields, fit_data, fit_ranked, labelling_key, surface_tips, \
+    unseen_limb_prior
 from volcap.body.skeleton import JOINTS, BodyDims, Pose, forward_kinematics, rest_offsets, \
     rest_pose, rotation_about
 
@@ -115,3 +116,70 @@ def test_surface_tips_can_be_turned_off(merged_arm):
     dims, _, data, joints = merged_arm
     fit, _ = fit_data(data, joints, dims, replace(BodyFitParams(), surface_tips=False))
     assert fit.tips == {}
+
+
+def test_labelling_key_ignores_the_letters_of_the_limbs():
+    a = {0: "BODY", 1: "ARM_A", 2: "LOWARM_B", 3: "LEG_A", 4: "LEG_B", 5: "HEAD"}
+    swapped = {0: "BODY", 1: "ARM_B", 2: "LOWARM_A", 3: "LEG_B", 4: "LEG_A", 5: "HEAD"}
+    legs_only = {**a, 3: "LEG_B", 4: "LEG_A"}
+    assert labelling_key(a) == labelling_key(swapped) == labelling_key(legs_only)
+    # another part is another labelling, and so is an arm renamed without its forearm
+    assert labelling_key({**a, 5: "HEAD_UPARM"}) != labelling_key(a)
+    assert labelling_key({**a, 1: "ARM_B"}) != labelling_key(a)
+
+
+def _relabelled(data: FrameData, mapping: dict) -> FrameData:
+    """The frame with the skeleton points of some labels given other labels."""
+    sl = data.skel_label.copy()
+    for old, new in mapping.items():
+        sl[data.skel_label == data.labels.index(old)] = data.labels.index(new)
+    return replace(data, skel_label=sl)
+
+
+@pytest.fixture(scope="module")
+def two_labellings(merged_arm):
+    """The merged-arm frame labelled right, and labelled with a leg and the arm exchanged."""
+    dims, pos, data, joints = merged_arm
+    wrong = _relabelled(data, {"ARM_A": "LEG_A", "LEG_A": "ARM_A"})
+    return dims, pos, {"right": data, "wrong": wrong}, joints
+
+
+def test_fit_ranked_takes_the_runner_up_the_body_explains_better(two_labellings):
+    dims, pos, datas, joints = two_labellings
+    calls = []
+
+    def fit_one(labels, joints_):
+        calls.append(labels["name"])
+        return fit_data(datas[labels["name"]], joints_, dims, BodyFitParams())
+
+    ranked = [({"name": "wrong", 1: "ARM_A"}, joints), ({"name": "right", 1: "ARM_B"}, joints)]
+    fit, rank, n = fit_ranked(iter(ranked), fit_one, BodyFitParams(match_recheck_m2=0.0))
+    assert calls == ["wrong", "right"] and rank == 1 and n >= 2
+    wrong, _ = fit_data(datas["wrong"], joints, dims, BodyFitParams())
+    assert fit.selection < wrong.selection
+    err = np.linalg.norm(fit.positions - pos, axis=1)
+    assert err[J["hand_r"]] < 0.05 and err[J["foot_l"]] < 0.05, err
+    # a first fit below the recheck cost, or one match allowed: the runner-up is never labelled
+    calls.clear()
+    fit, rank, _ = fit_ranked(iter(ranked), fit_one, BodyFitParams(match_recheck_m2=1.0))
+    assert calls == ["wrong"] and rank == 0
+    calls.clear()
+    fit_ranked(iter(ranked), fit_one, BodyFitParams(match_hypotheses=1, match_recheck_m2=0.0))
+    assert calls == ["wrong"]
+
+
+def test_fit_ranked_fits_a_labelling_once(two_labellings):
+    dims, _, datas, joints = two_labellings
+    calls = []
+
+    def fit_one(labels, joints_):
+        calls.append(dict(labels))
+        return fit_data(datas["wrong"], joints_, dims, BodyFitParams())
+
+    # the runner-up is the best match with its A/B letters exchanged: the same fit
+    ranked = [({0: "ARM_A", 1: "LEG_B"}, joints), ({0: "ARM_B", 1: "LEG_A"}, joints),
+              ({0: "ARM_A", 1: "BODY_LEGS"}, joints)]
+    _, rank, _ = fit_ranked(iter(ranked), fit_one, BodyFitParams(match_recheck_m2=0.0))
+    assert calls == [ranked[0][0], ranked[2][0]] and rank in (0, 2)
+    with pytest.raises(ValueError, match="no labelling"):
+        fit_ranked(iter([]), fit_one)

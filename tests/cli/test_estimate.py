@@ -30,7 +30,7 @@ RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topo
 BODY_RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topology", "cost",
                     "margin", "suggestions", "match_exact", "joints", "angles", "confidence",
                     "residual_m", "sides", "surface_tips", "regressed", "pose", "joint_mode", "fits",
-                    "tracked", "recovered", "polyline", "branches", "edges", "junctions",
+                    "match_rank", "tracked", "recovered", "polyline", "branches", "edges", "junctions",
                     "timings_ms"]
 
 
@@ -116,7 +116,7 @@ def test_hull_cut_by_the_field_of_view_is_named(setup, monkeypatch):
     def fails(*a, **k):  # what joint fitting raised on the few voxels left of this body
         raise ValueError("need at least one array to concatenate")
 
-    monkeypatch.setattr(pipeline, "estimate_graph", fails)
+    monkeypatch.setattr(pipeline, "estimate_match", fails)
     cap = open_capture(setup / "bad")
     fr = Pipeline(cap.rig, load_database(setup / "db")).run(cap.masks(3), frame=3)
     assert fr.error.startswith("visual hull cut by the field of view (")

@@ -95,6 +95,10 @@ class FitResult:
         the labelled branch's free end that the fitted limb corresponds to
         (:func:`volcap.body.frame.surface_tips`); the frame's output takes these
         instead of the capsule ends. Empty: the capsule ends stand.
+    selection : float
+        The cost by which the frame's hypotheses were compared (fit cost plus the
+        feet term, m^2, :func:`volcap.body.frame.best_fit`); NaN for a fit that was
+        not compared.
     """
 
     pose: Pose
@@ -106,6 +110,7 @@ class FitResult:
     sides: dict
     evaluations: int = 0
     tips: dict = field(default_factory=dict)
+    selection: float = float("nan")
 
 
 def _seg_closest(x, a, b):

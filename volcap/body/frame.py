@@ -9,6 +9,7 @@ start poses (:func:`volcap.body.sides.start_poses`); each is fitted
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable, Iterable
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -21,7 +22,7 @@ from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_
 from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose, forward_kinematics, \
     rest_offsets
 
-__all__ = ["fit_frame", "fit_data", "best_fit", "body_fields", "interior_angles",
+__all__ = ["fit_frame", "fit_data", "fit_ranked", "labelling_key", "best_fit", "body_fields", "interior_angles",
            "unseen_limb_prior", "surface_tips", "pose_from_fields"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
@@ -227,12 +228,91 @@ def best_fit(fits: list[FitResult], voxels: np.ndarray, dims: BodyDims,
         All hull voxel centres, metres.
     dims : BodyDims
     params : BodyFitParams
+
+    Returns
+    -------
+    FitResult
+        The chosen fit, its ``selection`` set.
     """
-    if params.w_feet <= 0 or len(fits) == 1:
-        return min(fits, key=lambda f: f.cost)
+    if params.w_feet <= 0:
+        best = min(fits, key=lambda f: f.cost)
+        return dataclasses.replace(best, selection=float(best.cost))
     radii = dims.radii()
-    return min(fits, key=lambda f: selection_cost(
-        f.cost, feet_cost(f.positions, radii, voxels, dims.foot), params.w_feet))
+    scored = [(selection_cost(f.cost, feet_cost(f.positions, radii, voxels, dims.foot),
+                              params.w_feet), i) for i, f in enumerate(fits)]
+    sel, i = min(scored)
+    return dataclasses.replace(fits[i], selection=sel)
+
+
+_SWAP = {"A": "B", "B": "A"}
+
+
+def labelling_key(labels: dict) -> tuple:
+    """A labelling up to the A/B names of its limbs (section 2.4: A/B are not sides).
+
+    Two labellings with the same key give the same body fits: the fit names the
+    sides from where the limbs lie, not from their letters.
+    """
+    def swapped(arms: bool, legs: bool) -> tuple:
+        out = []
+        for b, lab in labels.items():
+            base, _, letter = str(lab).rpartition("_")
+            if letter in _SWAP and ((arms and "ARM" in base) or (legs and base == "LEG")):
+                lab = f"{base}_{_SWAP[letter]}"
+            out.append((str(b), str(lab)))
+        return tuple(sorted(out))
+    return min(swapped(a, g) for a in (False, True) for g in (False, True))
+
+
+def fit_ranked(candidates: Iterable[tuple[dict, dict]],
+               fit_one: Callable[[dict, dict], tuple[FitResult, int]],
+               params: BodyFitParams | None = None) -> tuple[FitResult, int, int]:
+    """Fit the labellings of the best MGDB matches; the fit of lowest selection cost.
+
+    The match of least edit distance (section 2.3.2c) is not always the labelling the
+    body explains best: a merged or borderline branch may go either way between the
+    best matches. The first labelling is always fitted; the next ones (up to
+    ``params.match_hypotheses`` matches, each distinct labelling once,
+    :func:`labelling_key`) only while the best fit's selection cost
+    (:func:`best_fit`) exceeds ``params.match_recheck_m2``, so a frame that fits
+    well costs one labelling.
+
+    Parameters
+    ----------
+    candidates : iterable of (labels, joints)
+        Per match, best first: branch labels (id -> Table 1 label) and polyline
+        joints (``_a``/``_b`` names, metres). Consumed lazily: a runner-up is drawn
+        only when it is fitted.
+    fit_one : callable(labels, joints) -> (FitResult, int)
+        The frame's fit of one labelling, e.g. :func:`fit_frame` with the frame's
+        skeleton, graph, body and parameters bound.
+    params : BodyFitParams, optional
+
+    Returns
+    -------
+    fit : FitResult
+    rank : int
+        The match whose labelling ``fit`` took (0 = the best match).
+    n_fits : int
+        How many starts were fitted in all.
+    """
+    params = params or BodyFitParams()
+    best, best_rank, n, seen = None, 0, 0, set()
+    for rank, (labels, joints) in enumerate(candidates):
+        if rank >= max(1, params.match_hypotheses) or (
+                best is not None and best.selection <= params.match_recheck_m2):
+            break
+        key = labelling_key(labels)
+        if key in seen:
+            continue
+        seen.add(key)
+        fit, k = fit_one(labels, joints)
+        n += k
+        if best is None or fit.selection < best.selection:
+            best, best_rank = fit, rank
+    if best is None:
+        raise ValueError("fit_ranked: no labelling to fit")
+    return best, best_rank, n
 
 
 def interior_angles(positions: np.ndarray) -> dict[str, float]:

@@ -105,6 +105,20 @@ class BodyFitParams:
         Report the inner joints through the joint regressor
         (:mod:`volcap.body.regressor`, offsets fitted on train/ captures); off: the
         fitted skeleton's joints as they are.
+    match_hypotheses : int
+        How many of the best MGDB matches' labellings may be fitted
+        (:func:`volcap.body.frame.fit_ranked`; 1: only the best match's; at most the
+        pipeline's ``k`` matches exist). Train/, shipped database, untracked, two sets:
+        every 400th frame from 77 of the 17 trials at height x1.04, thickness x1.1 (42
+        frames in view) and from 277 at x0.94, x1.2 (43): 1 / 2 / 3 gave MPJPE 68.9 /
+        62.2 / 62.3 and 68.7 / 66.2 / 63.0 mm, extremity mean 92.3 / 79.1 / 79.2 and
+        91.0 / 89.6 / 80.9 mm (docs/joints.md, "Measured: the runner-up matches'
+        labellings").
+    match_recheck_m2 : float
+        m^2. A runner-up's labelling is fitted only while the best fit's selection cost
+        exceeds this. Same frames, three matches: 0 / 5e-3 / 8e-3 gave MPJPE 62.4 / 62.3
+        / 63.9 and 62.8 / 63.0 / 62.5 mm for 3.00 / 1.67 / 1.45 and 3.00 / 1.74 / 1.60
+        labellings fitted per frame.
     """
 
     n_voxels: int = 300
@@ -129,3 +143,5 @@ class BodyFitParams:
     leg_hypotheses: bool = False
     start_min_bend_deg: float = 15.0
     regress_joints: bool = True
+    match_hypotheses: int = 3
+    match_recheck_m2: float = 5e-3
