@@ -29,15 +29,18 @@ DEMO_POSES = ("t_pose", "walk_l", "arms_raised", "squat", "arm_on_body_l", "arms
 
 
 def run_set(out: Path, name: str, items, *, rig, mgdb=None, images=False, figures=True,
-            height_scale=1.0, thickness_scale=1.0, quiet=False) -> dict:
-    """Render ``items`` into ``out/name``, estimate, evaluate; returns the metrics summary."""
+            height_scale=1.0, thickness_scale=1.0, quiet=False, mask_noise=None) -> dict:
+    """Render ``items`` into ``out/name``, estimate, evaluate; returns the metrics summary.
+
+    ``mask_noise`` (:class:`synth.mask_noise.MaskNoise`, seed 0) is added to the masks written.
+    """
     from synth.frames import write_capture
     from volcap.cli import main as volcap_main
 
     cap = out / name
     if not (cap / "capture.yaml").exists():
         write_capture(cap, list(items), rig=rig, images=images, height_scale=height_scale,
-                      thickness_scale=thickness_scale, progress=not quiet)
+                      thickness_scale=thickness_scale, progress=not quiet, mask_noise=mask_noise)
     result = out / f"{name}_result.json"
     args = ["estimate", str(cap), "--out", str(result), "--source", "image" if images else "auto"]
     if mgdb:
