@@ -582,6 +582,18 @@ def coverage_section(out: Path, mgdb, val_sets: dict, png: Path | None) -> list:
     return lines
 
 
+def body_validation_section(body: dict) -> list:
+    """Markdown lines: the validation table of the body mode (``volcap estimate --joints body``)."""
+    val = {k: v for k, v in body.items() if k.startswith("val_")}
+    if not val:
+        return []
+    return ["## Validation trials, body mode", "",
+            "The frames of the validation table above, estimated with `--joints body` (the "
+            "fitted body, sides named and scored by name; untracked, the frames are 1 s apart). "
+            "Part labels and topology are those of the match whose labelling the body took "
+            "(docs/joints.md).", "", validation_markdown(val)]
+
+
 def noise_section(by_mode: dict) -> list:
     """Markdown lines: each validation trial clean and with noisy masks, per joint mode.
 
@@ -695,6 +707,8 @@ def main(argv=None) -> int:
             if "polyline" in modes:
                 by_mode = {"polyline": res, **by_mode}
             text += "\n" + modes_markdown(by_mode, sets, tracked_sets(out, modes, sets))
+        if modes and "body" in by_mode:
+            text += "\n" + "\n".join(body_validation_section(by_mode["body"]))
         text += "\n" + "\n".join(noise_section(by_mode if modes else {"polyline": res}))
         if a.write:
             from volcap.io.atomic import atomic_write_text
