@@ -138,8 +138,9 @@ class PipelineConfig:
     #: ``"polyline"``: the paper's polyline joints with ``_a``/``_b`` names (section
     #: 2.4); ``"body"``: joints of the articulated body fitted to the labelled hull,
     #: with sides (:mod:`volcap.body`, our extension). Polyline is the default while
-    #: the body fit's extremities are less accurate than the polyline's and about one
-    #: limb in twelve gets the wrong side (docs/accuracy.md, "Joint modes").
+    #: the body fit's extremities are less accurate than the polyline's where the
+    #: polyline finds them, and about one limb in twenty gets the wrong side
+    #: (docs/accuracy.md, "Joint modes").
     joint_mode: str = "polyline"
     #: Tuned numbers of the body fit (:class:`volcap.body.fit.BodyFitParams`).
     body: BodyFitParams = BodyFitParams()
