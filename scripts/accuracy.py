@@ -12,8 +12,9 @@ per-pose table says which poses fail and how (predicted vs true topology).
 
 ``--modes polyline,body`` estimates every set once per joint mode (``volcap estimate
 --joints MODE``) on the same rendered frames and adds a table comparing the modes; each
-RESULT.json's ``joint_mode`` key must name the mode asked for. Without ``--modes`` the
-estimate runs in its default mode, as before.
+RESULT.json's ``joint_mode`` key must name the mode asked for. The first run of every
+set, the one the tables above the mode comparison report, is the paper's polyline mode
+(``--joints polyline``), whatever ``volcap estimate``'s default.
 """
 
 from __future__ import annotations
@@ -109,7 +110,7 @@ def run(out: Path, mgdb=None, sets=SETS) -> dict:
                  else iter_bvh_frames(spec.get("path") or default_bvh(), spec["frames"]))
         print(f"[accuracy] {spec['title']}", file=sys.stderr)
         results[name] = run_set(out, name, items, rig=rig, mgdb=mgdb, figures=False,
-                                quiet=True, **_render_kw(spec))
+                                quiet=True, joints="polyline", **_render_kw(spec))
     return results
 
 
@@ -699,7 +700,7 @@ def main(argv=None) -> int:
             png = Path(a.write).parent / "figures" / "coverage_validation.png" if a.write else None
             text += "\n" + "\n".join(coverage_section(out, a.mgdb, val_sets, png))
         if modes:
-            # the default run above is the polyline mode: only the other modes run again
+            # the first run above is the polyline mode: only the other modes run again
             others = [m for m in modes if m != "polyline"]
             by_mode = ({m: {k: json.loads((out / f"{k}_{m}_metrics.json").read_text()) for k in sets
                             if (out / f"{k}_{m}_metrics.json").is_file()} for m in others}

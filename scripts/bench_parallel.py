@@ -37,6 +37,10 @@ from volcap.pipeline import PipelineConfig
 __all__ = ["bench_decode", "bench_jobs", "write_capture", "decode_rows", "parallel_markdown"]
 
 
+#: The paper's polyline joints, as the parallel throughput was first measured.
+_CONFIG = PipelineConfig(joint_mode="polyline")
+
+
 def write_capture(root: Path, rig, frames, copies: int = 1) -> Path:
     """A capture of ``frames`` (name, 8 masks) repeated ``copies`` times."""
     with CaptureWriter(root, rig) as w:
@@ -93,7 +97,7 @@ def bench_jobs(rig, frames, mgdb, jobs=(1, 2), copies: int = 12) -> dict:
     db = load_database(mgdb)
     with tempfile.TemporaryDirectory() as tmp:
         cap = open_capture(write_capture(Path(tmp) / "cap", rig, frames, copies))
-        estimate_capture(cap, db, PipelineConfig(), frames=cap.frames[:len(frames)])  # warm-up
+        estimate_capture(cap, db, _CONFIG, frames=cap.frames[:len(frames)])  # warm-up
         runs, docs = {}, {}
         load_before = os.getloadavg()
         for n in jobs:
@@ -123,7 +127,7 @@ def bench_jobs(rig, frames, mgdb, jobs=(1, 2), copies: int = 12) -> dict:
 def _run(cap, db, n: int, frames) -> tuple[list, dict]:
     stamps = []
     cpu0, child0, t0 = time.process_time(), _children_cpu_s(), time.perf_counter()
-    res = estimate_capture(cap, db, PipelineConfig(), jobs=n, frames=frames,
+    res = estimate_capture(cap, db, _CONFIG, jobs=n, frames=frames,
                            progress=lambda d, t, f: stamps.append(time.perf_counter()))
     wall = time.perf_counter() - t0
     cpu = time.process_time() - cpu0 + _children_cpu_s() - child0

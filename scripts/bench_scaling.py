@@ -91,7 +91,7 @@ def bench_scaling(rig, frames, mgdb, repeats: int = 2, sizes=(23, 1000), copies:
     try:
         for pitch in PITCHES_M:
             t0 = time.perf_counter()
-            pipe = Pipeline(rig, shipped, PipelineConfig(pitch=pitch))
+            pipe = Pipeline(rig, shipped, PipelineConfig(pitch=pitch, joint_mode="polyline"))
             setup_s = time.perf_counter() - t0
             if old:
                 os.sched_setaffinity(0, {min(old)})
@@ -102,7 +102,7 @@ def bench_scaling(rig, frames, mgdb, repeats: int = 2, sizes=(23, 1000), copies:
         dbs = [subset_database(shipped, n) for n in sizes if n < len(shipped.graphs)]
         dbs += [shipped, scaled_database(shipped, copies)]
         for db in dbs:
-            pipe = Pipeline(rig, db, PipelineConfig())
+            pipe = Pipeline(rig, db, PipelineConfig(joint_mode="polyline"))
             if old:
                 os.sched_setaffinity(0, {min(old)})
             out["db"].append({"graphs": len(db.graphs), **time_frames(pipe, frames, repeats)})

@@ -29,10 +29,12 @@ DEMO_POSES = ("t_pose", "walk_l", "arms_raised", "squat", "arm_on_body_l", "arms
 
 
 def run_set(out: Path, name: str, items, *, rig, mgdb=None, images=False, figures=True,
-            height_scale=1.0, thickness_scale=1.0, quiet=False, mask_noise=None) -> dict:
+            height_scale=1.0, thickness_scale=1.0, quiet=False, mask_noise=None,
+            joints: str | None = None) -> dict:
     """Render ``items`` into ``out/name``, estimate, evaluate; returns the metrics summary.
 
-    ``mask_noise`` (:class:`synth.mask_noise.MaskNoise`, seed 0) is added to the masks written.
+    ``mask_noise`` (:class:`synth.mask_noise.MaskNoise`, seed 0) is added to the masks
+    written; ``joints`` is ``volcap estimate --joints`` (default: its default).
     """
     from synth.frames import write_capture
     from volcap.cli import main as volcap_main
@@ -49,6 +51,8 @@ def run_set(out: Path, name: str, items, *, rig, mgdb=None, images=False, figure
         args += ["--figures", str(out / f"{name}_figures")]
     if quiet:
         args.append("--quiet")
+    if joints:
+        args += ["--joints", joints]
     # exit 1 = some frames failed (out of view, empty hull): they are scored as failures
     if volcap_main(args) == 2:
         raise RuntimeError(f"volcap estimate refused {cap}")

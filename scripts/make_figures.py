@@ -56,12 +56,12 @@ def pipeline_figure(out: Path) -> Path:
     from volcap.hull.cameras import studio8
     from volcap.defaults import default_mgdb
     from volcap.mgdb.database import load_database
-    from volcap.pipeline import Pipeline
+    from volcap.pipeline import Pipeline, PipelineConfig
     from volcap.plots import skeleton_figure
 
     rig, body, lib = studio8(), load_body(), load_library()
     db = load_database(default_mgdb())
-    pipe = Pipeline(rig, db)
+    pipe = Pipeline(rig, db, PipelineConfig(joint_mode="polyline"))  # the paper's joints
     rows = []
     with Renderer(rig) as r:
         for name in POSES:

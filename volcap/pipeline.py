@@ -135,13 +135,14 @@ class PipelineConfig:
     #: bounds the rare graph unlike every model (a validation frame of 19 branches took
     #: 178 s exact).
     match_budget: int | None = 20_000
+    #: ``"body"`` (the default): joints of the articulated body fitted to the labelled
+    #: hull, all of them, with sides (:mod:`volcap.body`, our extension);
     #: ``"polyline"``: the paper's polyline joints with ``_a``/``_b`` names (section
-    #: 2.4); ``"body"``: joints of the articulated body fitted to the labelled hull,
-    #: with sides (:mod:`volcap.body`, our extension). Polyline is the default while
-    #: the body fit's extremities are less accurate than the polyline's where the
-    #: polyline finds them, and about one limb in twenty gets the wrong side
-    #: (docs/accuracy.md, "Joint modes").
-    joint_mode: str = "polyline"
+    #: 2.4), only where a labelled branch shows them. Chosen on train/ captures (docs/
+    #: joints.md, "Joint modes"): on every train-side set the body has all 16 joints in
+    #: every frame (the polyline 44-67 %), a lower MPJPE and at least as many frames
+    #: with all 5 extremities within 10 cm.
+    joint_mode: str = "body"
     #: Tuned numbers of the body fit (:class:`volcap.body.fit.BodyFitParams`).
     body: BodyFitParams = BodyFitParams()
 

@@ -1,9 +1,11 @@
-"""volcap.body.skeleton: the kinematic tree, BodyDims / body.yaml, forward kinematics, limits."""
+"""volcap.body.skeleton: the kinematic tree, BodyDims / body.yaml, forward kinematics, limits,
+quaternions (scipy's Rotation as the oracle)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from volcap.body.skeleton import (
     DOF,
@@ -14,6 +16,8 @@ from volcap.body.skeleton import (
     capsules,
     clamp_pose,
     forward_kinematics,
+    matrix_to_quaternion,
+    quaternion_to_matrix,
     read_body,
     rest_offsets,
     rest_pose,
@@ -97,3 +101,20 @@ def test_body_yaml_round_trip_and_errors(tmp_path):
     (tmp_path / "other.yaml").write_text("a: 1\n")
     with pytest.raises(VolcapError, match="not a body file"):
         read_body(tmp_path / "other.yaml")
+
+
+def test_quaternions_agree_with_scipy():
+    rng = np.random.default_rng(3)
+    R = Rotation.random(500, random_state=4).as_matrix()
+    # the branches of Shepperd's method: near the identity, half turns about each axis
+    R = np.concatenate([R, np.eye(3)[None], np.diag([1.0, -1, -1])[None],
+                        np.diag([-1.0, 1, -1])[None], np.diag([-1.0, -1, 1])[None]])
+    q = matrix_to_quaternion(R)
+    ref = Rotation.from_matrix(R).as_quat()  # x, y, z, w
+    np.testing.assert_allclose(q, np.concatenate([ref[:, 3:], ref[:, :3]], axis=1), atol=1e-12)
+    np.testing.assert_allclose(np.linalg.norm(q, axis=1), 1.0, atol=1e-12)
+    np.testing.assert_allclose(quaternion_to_matrix(q), R, atol=1e-12)
+    wxyz = rng.normal(size=(50, 4))
+    xyzw = np.concatenate([wxyz[:, 1:], wxyz[:, :1]], axis=1)
+    np.testing.assert_allclose(quaternion_to_matrix(wxyz), Rotation.from_quat(xyzw).as_matrix(),
+                               atol=1e-12)

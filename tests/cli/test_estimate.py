@@ -62,7 +62,7 @@ def setup(tmp_path_factory):
 def test_estimate_capture_records_and_config(setup):
     cap, db = open_capture(setup / "good"), load_database(setup / "db")
     seen = []
-    res = estimate_capture(cap, db, PipelineConfig(), on_frame=seen.append,
+    res = estimate_capture(cap, db, PipelineConfig(joint_mode="polyline"), on_frame=seen.append,
                            progress=lambda d, t, f: seen.append((d, t, f)))
     assert [f.frame for f in res.frames] == [0, 1] and res.n_failed == 0
     # on_frame gets the in-memory volume half; the kept records drop it
@@ -72,7 +72,9 @@ def test_estimate_capture_records_and_config(setup):
     assert (1, 2, 0) in seen and (2, 2, 0) in seen
     rec = res.frames[0].to_record()
     assert list(rec) == RECORD_KEYS and rec["joint_mode"] == "polyline"
-    body = estimate_capture(cap, db, PipelineConfig(joint_mode="body"), frames=[0])
+    # the default mode is the body's
+    assert PipelineConfig().joint_mode == "body"
+    body = estimate_capture(cap, db, PipelineConfig(), frames=[0])
     assert list(body.frames[0].to_record()) == BODY_RECORD_KEYS
     assert rec["n_voxels"] == frs[0].skeleton.volume.n_voxels
     assert "decode" in rec["timings_ms"] and "total" in rec["timings_ms"]

@@ -1,4 +1,4 @@
-"""What `volcap estimate --joints polyline` loads: the paper's pipeline and nothing else.
+"""What `volcap estimate` loads: the pipeline (and in body mode the body fit), nothing else.
 
 A fresh process estimates one frame (the stick figure's exact silhouettes, a database
 of 40 shipped graphs) and reports its ``sys.modules``. The body fit's scipy.spatial,
@@ -67,17 +67,31 @@ def _estimate(root: Path, *extra: str) -> tuple[int, list[str]]:
     return rc, modules
 
 
+def _unwanted(modules, allowed=()) -> list[str]:
+    return [m for m in modules if m not in PRELOADED and not m.startswith(allowed)
+            and any(m == p or m.startswith(p + ".") for p in NOT_LOADED)]
+
+
 def test_polyline_estimate_loads_only_the_pipeline(case):
-    rc, modules = _estimate(case)
+    rc, modules = _estimate(case, "--joints", "polyline")
     result = json.loads((case / "r.json").read_text())
     assert rc == 0 and [f.get("error") for f in result["frames"]] == [None]
     assert result["frames"][0]["joint_mode"] == "polyline" and result["frames"][0]["joints"]
-    loaded = [m for m in modules if m not in PRELOADED
-              and any(m == p or m.startswith(p + ".") for p in NOT_LOADED)]
-    assert loaded == []
+    assert _unwanted(modules) == []
     # it did run the kernels, compiled ahead of time
     assert {"volcap.pipeline", "volcap.hull._carving_kernel_aot",
             "volcap.matching._ged_kernel_aot"} <= set(modules)
+
+
+def test_body_estimate_adds_only_the_body_fit(case):
+    # the default mode: the body fit's modules and compiled kernels, still no scipy.spatial
+    # (its quaternions are numpy's, volcap.body.skeleton), numba or export
+    rc, modules = _estimate(case)
+    result = json.loads((case / "r.json").read_text())
+    assert rc == 0 and [f.get("error") for f in result["frames"]] == [None]
+    assert result["frames"][0]["joint_mode"] == "body" and len(result["frames"][0]["joints"]) == 20
+    assert _unwanted(modules, ("volcap.body.",)) == []
+    assert {"volcap.body.frame", "volcap.body._fit_kernel_aot"} <= set(modules)
 
 
 def test_progress_bar_only_on_a_terminal():

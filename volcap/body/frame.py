@@ -12,7 +12,6 @@ import dataclasses
 from collections.abc import Callable, Iterable
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from volcap.body.data import FrameData, frame_data
 from volcap.body.facing import feet_cost, selection_cost
@@ -20,7 +19,7 @@ from volcap.body.fit import BodyFitParams, FitResult, fit_pose
 from volcap.body.regressor import JOINT_OFFSETS_M, regress_joints
 from volcap.body.sides import PRIOR_JOINTS, limb_sides, side_joint_names, start_poses
 from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose, forward_kinematics, \
-    rest_offsets
+    matrix_to_quaternion, quaternion_to_matrix, rest_offsets
 
 __all__ = ["fit_frame", "fit_data", "fit_ranked", "labelling_key", "best_fit", "body_fields", "interior_angles",
            "unseen_limb_prior", "surface_tips", "pose_from_fields"]
@@ -342,8 +341,7 @@ def body_fields(fit: FitResult, dims: BodyDims | None = None,
     ``[w, x, y, z]`` of that bone's rotation in its parent bone's frame (``root``:
     the body frame in the world; rest offsets from the ``body`` record).
     """
-    q = Rotation.from_matrix(fit.pose.rotations).as_quat()  # x, y, z, w
-    wxyz = np.concatenate([q[:, 3:], q[:, :3]], axis=1)
+    wxyz = matrix_to_quaternion(fit.pose.rotations)
     rots = {"root": np.round(wxyz[0], 6).tolist()}
     for j in range(1, len(JOINTS)):
         rots[BONE_NAMES[j]] = np.round(wxyz[j], 6).tolist()
@@ -370,5 +368,5 @@ def pose_from_fields(fields: dict) -> Pose:
     :func:`body_fields`' ``pose``, to the 6 decimals it keeps)."""
     rots = fields["pose"]["rotations"]
     wxyz = np.array([rots["root" if j == 0 else BONE_NAMES[j]] for j in range(len(JOINTS))], float)
-    R = Rotation.from_quat(np.concatenate([wxyz[:, 1:], wxyz[:, :1]], axis=1)).as_matrix()
+    R = quaternion_to_matrix(wxyz)
     return Pose(np.asarray(fields["pose"]["root_m"], float), R)

@@ -33,7 +33,8 @@ from volcap.io.yamlio import MalformedYAMLError, read_yaml
 
 __all__ = ["JOINTS", "PARENT", "BONE_NAMES", "DOF", "Dof", "ANATOMICAL", "BodyDims",
            "Pose", "rest_offsets", "forward_kinematics", "capsules", "read_body", "write_body",
-           "rest_pose", "rotation_about", "clamp_pose", "limit_arrays"]
+           "rest_pose", "rotation_about", "clamp_pose", "limit_arrays", "matrix_to_quaternion",
+           "quaternion_to_matrix"]
 
 _kern = kernels("volcap.body._pose_kernel")
 
@@ -324,6 +325,48 @@ def rotation_about(axis, angle: float) -> np.ndarray:
     k = k / n
     K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
     return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * (K @ K)
+
+
+def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
+    """Unit quaternions ``[w, x, y, z]`` of rotation matrices (n, 3, 3) -> (n, 4).
+
+    Shepperd's method: the quaternion is built from the largest of the trace and the
+    diagonal, so no division is by a small number; the sign is that component's
+    (positive), as scipy's ``Rotation.from_matrix`` gives it (a numpy copy keeps
+    scipy.spatial's 0.7 s import out of a one-frame estimate).
+
+    References
+    ----------
+    S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and Control 1(3), 1978.
+    """
+    R = np.asarray(R, float).reshape(-1, 3, 3)
+    diag = np.stack([R[:, 0, 0], R[:, 1, 1], R[:, 2, 2]], axis=1)
+    trace = diag.sum(axis=1)
+    choice = np.argmax(np.column_stack([diag, trace]), axis=1)
+    q = np.empty((len(R), 4))  # x, y, z, w
+    for n in range(len(R)):
+        c, m = int(choice[n]), R[n]
+        if c == 3:
+            q[n] = (m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1], 1.0 + trace[n])
+        else:
+            i, j, k = c, (c + 1) % 3, (c + 2) % 3
+            q[n, i] = 1.0 - trace[n] + 2.0 * m[i, i]
+            q[n, j] = m[j, i] + m[i, j]
+            q[n, k] = m[k, i] + m[i, k]
+            q[n, 3] = m[k, j] - m[j, k]
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    return np.concatenate([q[:, 3:], q[:, :3]], axis=1)
+
+
+def quaternion_to_matrix(wxyz: np.ndarray) -> np.ndarray:
+    """Rotation matrices (n, 3, 3) of quaternions ``[w, x, y, z]`` (n, 4), normalised first."""
+    q = np.asarray(wxyz, float).reshape(-1, 4)
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    w, x, y, z = q.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], axis=1)
 
 
 def limit_arrays() -> tuple[np.ndarray, ...]:

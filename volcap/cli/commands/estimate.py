@@ -57,11 +57,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--min-views", type=int, default=6, metavar="M",
                    help="keep voxels seen by >= M cameras and inside every silhouette that sees "
                         "them (default 6; 0 = all cameras must see a voxel, the paper's rule)")
-    p.add_argument("--joints", choices=("body", "polyline"), default="polyline",
-                   help="polyline: the paper's polyline joints, _a/_b (default); body: the "
-                        "articulated body fitted to the labelled hull, all 20 joints with _l/_r "
-                        "sides (about 1 limb in 12 on the wrong side, extremities less accurate than "
-                        "polyline's: docs/accuracy.md)")
+    p.add_argument("--joints", choices=("body", "polyline"), default="body",
+                   help="body (default): the articulated body fitted to the labelled hull, all "
+                        "20 joints with _l/_r sides; polyline: the paper's polyline joints, _a/_b, "
+                        "where a labelled branch shows them (docs/accuracy.md, 'Joint modes')")
     p.add_argument("--body", metavar="BODY.yaml", default=None,
                    help="the subject's body (from `volcap calibrate`); default: calibrate from "
                         "up to 24 of the selected frames first")
