@@ -595,6 +595,33 @@ def body_validation_section(body: dict) -> list:
             "(docs/joints.md).", "", validation_markdown(val)]
 
 
+def contact_section(body: dict) -> list:
+    """Markdown lines: the library's contact poses (topology not ``free``) in body mode."""
+    from synth.poses import load_library
+
+    contact = {n for n, p in load_library().items() if p.topology != "free"}
+    rows = []
+    for name, m in body.items():
+        if not name.startswith("library_"):
+            continue
+        fr = [f for f in m.get("frames", []) if f.get("pose") in contact and f.get("error") is None]
+        if not fr:
+            continue
+        worst = sorted(fr, key=lambda f: -f["mpjpe_mm"])[:3]
+        rows.append(f"| {SETS[name]['title']} | {len(fr)} | "
+                    f"{sum(not f['joints_missing'] for f in fr)} | "
+                    f"{np.mean([f['mpjpe_mm'] for f in fr]):.0f} | "
+                    + ", ".join(f"{f['pose']} {f['mpjpe_mm']:.0f}" for f in worst) + " |")
+    if not rows:
+        return []
+    return ["## Contact poses of the library, body mode", "",
+            f"The library poses whose topology is not free ({', '.join(sorted(contact))}) on the "
+            "two library shapes, estimated with `--joints body`. Floor (issue 14): all joints "
+            "present, MPJPE <= 60 mm.", "",
+            "| set | poses | with all 16 joints | MPJPE mm | worst (MPJPE mm) |",
+            "|---|---:|---:|---:|---|", *rows, ""]
+
+
 def noise_section(by_mode: dict) -> list:
     """Markdown lines: each validation trial clean and with noisy masks, per joint mode.
 
@@ -710,6 +737,7 @@ def main(argv=None) -> int:
             text += "\n" + modes_markdown(by_mode, sets, tracked_sets(out, modes, sets))
         if modes and "body" in by_mode:
             text += "\n" + "\n".join(body_validation_section(by_mode["body"]))
+            text += "\n" + "\n".join(contact_section(by_mode["body"]))
         text += "\n" + "\n".join(noise_section(by_mode if modes else {"polyline": res}))
         if a.write:
             from volcap.io.atomic import atomic_write_text
