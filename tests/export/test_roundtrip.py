@@ -105,8 +105,9 @@ def test_export_render_estimate_round_trip(gt_joints, train_clip, tmp_path):
     assert synth(["render", str(tmp_path / "orig"), "--bvh", str(train_clip), "--frames", "0:120:40"]) == 0
     medians = {}
     for name in ("orig", "cap"):
+        # the paper's joints, scored sides free: the export must keep what the hull shows
         assert volcap(["estimate", str(tmp_path / name), "--out", str(tmp_path / f"{name}.json"),
-                       "--quiet"]) == 0
+                       "--joints", "polyline", "--quiet"]) == 0
         errors = []
         records = json.loads((tmp_path / f"{name}.json").read_text())["frames"]
         assert [r["frame"] for r in records] == ([0, 40, 80] if name == "orig" else [0, 1, 2])
