@@ -532,10 +532,11 @@ class Pipeline:
             rank = 0
             fit, n = fit_one(est["labels"], _joint_arrays(est["joints"]), start=start,
                              hypotheses=False)
-            if tracker.needs_recovery(fit):
+            if tracker.params.compete or tracker.needs_recovery(fit):
                 fit2, rank2, n2 = body_frame.fit_ranked(ranked(), fit_one, self.config.body)
                 n += n2
-                recovered = fit2.cost < fit.cost
+                recovered = fit2.selection < fit.selection if tracker.params.compete \
+                    else fit2.cost < fit.cost
                 fit, rank = (fit2, rank2) if recovered else (fit, rank)
         if tracker is not None:
             tracker.update(frame, fit)

@@ -17,6 +17,9 @@ import pytest
 
 from volcap.cli import main as volcap
 from volcap.defaults import default_mgdb
+from volcap.body.fit import FitResult
+from volcap.body.skeleton import rest_pose, rotation_about
+from volcap.body.tracking import Tracker, TrackParams
 from volcap.errors import VolcapError
 from volcap.estimate import estimate_capture
 from volcap.hull.cameras import studio8
@@ -285,3 +288,21 @@ def test_default_mgdb_search_path(tmp_path, monkeypatch):
     monkeypatch.setenv("VOLCAP_MGDB", str(tmp_path / "nowhere"))
     with pytest.raises(VolcapError, match="VOLCAP_MGDB"):
         default_mgdb()
+
+
+def test_a_tracked_frame_competes_with_its_own_fit(setup):
+    # the previous fit left the body lying on its back: the frame's own fit from the MGDB
+    # matches wins over that start (competing), not only on a residual jump
+    cap, db = open_capture(setup / "good"), load_database(setup / "db")
+    masks = cap.masks(0)
+    pipe = Pipeline(cap.rig, db, PipelineConfig())
+    alone = pipe.run(masks, frame=1).fields
+    wrong = rest_pose((0.0, 0.0, 0.9), rotation_about((1, 0, 0), np.pi / 2))
+    fields = {}
+    for compete in (True, False):
+        tracker = Tracker(TrackParams(compete=compete))
+        tracker.update(0, FitResult(wrong, np.zeros((20, 3)), 1.0, 0.01, np.ones(20), 3, {}))
+        fields[compete] = pipe.run(masks, frame=1, tracker=tracker).fields
+    assert fields[True]["tracked"] and fields[True]["recovered"]
+    assert fields[True]["joints"] == alone["joints"]
+    assert not fields[False]["recovered"] and fields[False]["joints"] != alone["joints"]

@@ -2,13 +2,16 @@
 
 Our extension (the paper estimates every frame on its own). Each frame starts
 from the previous fit with a constant-velocity prediction of the root; the
-facing of the previous frame carries over (continuity of the sides). When the
-fit's residual jumps above ``jump_factor`` times the recent median, the frame is
-also fitted from the MGDB match's polyline joints (both facing hypotheses,
-:mod:`volcap.body.sides`) and the best fit wins (recovery), so one bad frame does
-not derail the rest. A tracked fit whose feet the hull does not confirm
-(:func:`volcap.body.facing.feet_cost`) is also compared with the frame's own facing
-hypotheses (:func:`volcap.body.frame.fit_data`), so a wrong facing is not carried on.
+facing of the previous frame carries over (continuity of the sides). The frame is
+also fitted on its own, from the MGDB matches' polyline joints (both facing
+hypotheses, :mod:`volcap.body.sides`; the runner-up matches' labellings,
+:func:`volcap.body.frame.fit_ranked`), and the lower selection cost wins (a
+recovery when the frame's own fit wins), so one bad frame does not derail the
+rest (``TrackParams.compete``; without it, only when the residual jumps above
+``jump_factor`` times the recent median). A tracked fit whose feet the hull does not
+confirm (:func:`volcap.body.facing.feet_cost`) is also compared with the frame's own
+facing hypotheses (:func:`volcap.body.frame.fit_data`), so a wrong facing is not
+carried on.
 """
 
 from __future__ import annotations
@@ -39,11 +42,22 @@ class TrackParams:
         Frames further apart than this (seconds) are not tracked: the previous
         pose says too little. Also the largest frame step for which
         ``volcap estimate`` tracks by default.
+    compete : bool
+        Every tracked frame is also fitted as an untracked one (its facings and the
+        best matches' labellings, :func:`volcap.body.frame.fit_ranked`), and the
+        lower selection cost wins; off: only when the residual jumps (``jump_factor``),
+        and then the lower fit cost. Train-side sequences, MPJPE mm untracked /
+        tracked without / with: the 131_01 walk every 20th frame 55.9 / 63.2 / 56.9,
+        from frame 10 65.2 / 67.8 / 62.2, on height x1.04 / thickness x1.1 62.9 / 76.6 /
+        63.7; train/ 05_02 frames 200:800:10 (x1.04, x1.1) 80.5 / 100.2 / 80.1, 13_26
+        100:700:10 (x0.97, x1.15) 42.8 / 39.7 / 38.5 (docs/joints.md, "Measured:
+        tracking against the frame's own hypotheses").
     """
 
     jump_factor: float = 1.5
     history: int = 5
     max_gap_s: float = 0.25
+    compete: bool = True
 
 
 def default_track(fps: float | None, frames, params: TrackParams | None = None) -> bool:
