@@ -519,7 +519,10 @@ class Pipeline:
             # a runner-up is labelled only when the fit asks for it
             for rank in range(n_matches):
                 if rank == len(ests):
-                    ests.append(estimate(rank))
+                    try:
+                        ests.append(estimate(rank))
+                    except Exception:  # noqa: BLE001 - the best match's estimate stands
+                        return
                 yield ests[rank]["labels"], _joint_arrays(ests[rank]["joints"])
 
         fit_one = functools.partial(body_frame.fit_frame, res.skeleton, res.graph,

@@ -17,7 +17,7 @@ import pytest
 
 from volcap.cli import main as volcap
 from volcap.defaults import default_mgdb
-from volcap.body.fit import FitResult
+from volcap.body.fit import BodyFitParams, FitResult
 from volcap.body.skeleton import rest_pose, rotation_about
 from volcap.body.tracking import Tracker, TrackParams
 from volcap.errors import VolcapError
@@ -306,3 +306,21 @@ def test_a_tracked_frame_competes_with_its_own_fit(setup):
     assert fields[True]["tracked"] and fields[True]["recovered"]
     assert fields[True]["joints"] == alone["joints"]
     assert not fields[False]["recovered"] and fields[False]["joints"] != alone["joints"]
+
+
+def test_a_runner_up_that_cannot_be_labelled_leaves_the_best_match(setup, monkeypatch):
+    import volcap.pipeline as pipeline
+
+    real = pipeline.estimate_match
+
+    def runner_ups_fail(graph, db, matches, rank=0, **kw):
+        if rank > 0:
+            raise ValueError("need at least one array to concatenate")
+        return real(graph, db, matches, rank, **kw)
+
+    cap, db = open_capture(setup / "good"), load_database(setup / "db")
+    # every labelling is rechecked, so the runner-ups are asked for
+    config = PipelineConfig(body=BodyFitParams(match_recheck_m2=0.0))
+    monkeypatch.setattr(pipeline, "estimate_match", runner_ups_fail)
+    fr = Pipeline(cap.rig, db, config).run(cap.masks(0), frame=0)
+    assert fr.error is None and fr.fields["match_rank"] == 0 and len(fr.fields["joints"]) == 20
