@@ -521,7 +521,7 @@ class Pipeline:
                 if rank == len(ests):
                     try:
                         ests.append(estimate(rank))
-                    except Exception:  # noqa: BLE001 - the best match's estimate stands
+                    except Exception:  # a runner-up it cannot label: the best match stands
                         return
                 yield ests[rank]["labels"], _joint_arrays(ests[rank]["joints"])
 
