@@ -428,3 +428,40 @@ def test_model_bounds_never_exceed_the_distance_and_beat_the_volume_bound(k3):
                                                   [0.0] * (n - len(vm)) + vm))
             edges = EDGE_DEL_COST * abs(query.number_of_edges() - db[mid].number_of_edges())
             assert bounds[r] >= emd + edges - 1e-9
+
+
+def _half_edges(g: nx.Graph, n) -> float:
+    # a node's share of its edits of edges: half of each edge, all of a self-loop
+    loop = g.has_edge(n, n)
+    return EDGE_DEL_COST * (loop + 0.5 * (g.degree(n) - 2 * loop))
+
+
+@pytest.mark.parametrize("k3", [0.0, 1.0])
+def test_model_bounds_reach_the_pair_bound_with_edge_terms(k3):
+    # Each query node (rows) or each model node (columns) at its cheapest entry of the
+    # root's assignment: deletion, or substitution plus half the degree difference.
+    # The vectorised bound must be at least the larger sum, and stay below the
+    # distance (random graphs with self-loops, which the bound leaves out of pairs).
+    rng = random.Random(5)
+    db = {mid: _with_heights(g, rng, 0.3) for mid, g in random_db(rng, 40).items()}
+    db["loops"] = _with_heights(random_graph(rng, 5, 0.5, loops=True), rng, 0.0)
+    index = build_index(db, k3=k3)
+    for q in range(6):
+        query = _with_heights(random_graph(rng, rng.randint(1, 8), 0.4, loops=q % 3 == 0),
+                              rng, 0.2 * (q % 2))
+        bounds = _model_bounds(graph_arrays(query, "query", sort=True), index)
+        for r, mid in enumerate(index.ids):
+            m = db[mid]
+
+            def pair(a, b):
+                deg = abs(query.degree(a) - 2 * query.has_edge(a, a)
+                          - m.degree(b) + 2 * m.has_edge(b, b))
+                return (node_sub_cost(query.nodes[a], m.nodes[b], k3=k3)
+                        + 0.5 * EDGE_DEL_COST * deg)
+
+            rows = sum(min([node_del_cost(query.nodes[a]) + _half_edges(query, a)]
+                           + [pair(a, b) for b in m.nodes]) for a in query.nodes)
+            cols = sum(min([node_del_cost(m.nodes[b]) + _half_edges(m, b)]
+                           + [pair(a, b) for a in query.nodes]) for b in m.nodes)
+            assert bounds[r] >= max(rows, cols) - 1e-9
+            assert bounds[r] <= graph_edit_distance(query, m, k3=k3)[0] + 1e-12

@@ -156,9 +156,10 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
     "volcap.matching._scan_kernel": {
         "model_bounds": (
             "float64[::1](float64[::1], float64[::1], float64[::1], float64[::1], "
-            "float64[::1], int64[::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], "
-            "float64[:, ::1], float64[:, ::1], float64[:, ::1], int64[::1], float64, "
-            "float64, float64, float64[::1])",
+            "float64[::1], float64[::1], float64[::1], int64[::1], float64[:, ::1], "
+            "float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], "
+            "float64[:, ::1], float64[:, ::1], int64[::1], float64, float64, float64, "
+            "float64[::1])",
         ),
         "scan_models": (
             "Tuple((float64[::1], int64[::1], int64[:, ::1], int64, int64[::1]))(float64[::1], "

@@ -116,30 +116,35 @@ def _bipartite_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
 
 
 @njit(cache=True, fastmath=True)
-def model_bounds(q_sorted, vol1, len1, h1, w1, count, sv_t, vol_t, volp_t, len_t, h_t, w_t,
-                 perm, k1, k2, n_edges1, n_edges2):
+def model_bounds(q_sorted, vol1, len1, h1, w1, dele1, half1, count, sv_t, ins_t, volp_t, len_t,
+                 h_t, w_t, half_t, perm, k1, k2, n_edges1, n_edges2):
     """Cheap lower bound of the distance from the query to every model (one pass).
 
-    The larger of two node bounds, plus ``EDGE_COST`` per edge-count difference:
+    The larger of two bounds:
 
     * ``min(k1, 1)`` times the 1-D earth mover's distance between the two volume
-      multisets padded with zeros (a deletion costs ``|volume - 0|``);
-    * the pair bound: every query node is deleted (its volume) or substituted at no
-      less than its cheapest pair cost, so the sum of those minima bounds the node
-      part of any edit path; likewise for the model's nodes (rows and columns, the
-      larger).
+      multisets padded with zeros (a deletion costs ``|volume - 0|``), plus
+      ``EDGE_COST`` per edge-count difference;
+    * the pair bound with Riesen & Bunke's edge terms: every query node is deleted
+      (volume, self-loop and half its edges) or substituted at no less than its node
+      cost plus half the degree difference times ``EDGE_COST`` (each edit of an edge
+      is shared by its two ends; a self-loop mismatch, which neither the database nor
+      real skeletons have, is left out), so the sum of those minima bounds the whole
+      edit path; likewise for the model's nodes (rows and columns, the larger).
 
     The model arrays are the columns of
     :attr:`volcap.matching.index.MatchIndex.bound_columns` (models by size, largest
     first, so that slot ``j`` holds a node in the first ``count[j]`` of them; the
     model loop is innermost and vectorises). Heights come NaN-free (``h*``, weights
     ``w*`` = ``k3`` or 0, a pair pays ``min(w1, w2) |dh|`` as :func:`sub_cost`).
-    ``q_sorted``: the query's volumes ascending. Returns bounds by model row
-    (``perm`` maps column order to rows), rounded down so that rounding never makes a
-    bound exceed the true cost.
+    ``volp_t``, ``len_t`` come multiplied by ``k1``, ``k2`` (the query's are here).
+    ``q_sorted``: the query's volumes ascending; ``dele1`` / ``ins_t``: the nodes'
+    deletion / insertion entries, ``half*`` half the degree times ``EDGE_COST``.
+    Returns bounds by model row (``perm`` maps column order to rows), rounded down so
+    that rounding never makes a bound exceed the true cost.
     """
     n1 = vol1.shape[0]
-    w, n = vol_t.shape
+    w, n = ins_t.shape
     emd = np.zeros(n)
     for t in range(n1 + w):
         b = q_sorted[t - w] if t >= w else 0.0
@@ -152,18 +157,18 @@ def model_bounds(q_sorted, vol1, len1, h1, w1, count, sv_t, vol_t, volp_t, len_t
     rowm = np.empty((n1, n))
     for i in range(n1):
         for r in range(n):
-            rowm[i, r] = vol1[i]
+            rowm[i, r] = dele1[i]
     col = np.zeros(n)
     cm = np.empty(n)
     for j in range(w):
         m = count[j]
         for r in range(m):
-            cm[r] = vol_t[j, r]
+            cm[r] = ins_t[j, r]
         for i in range(n1):
-            vi, li, hi, wi = vol1[i], len1[i], h1[i], w1[i]
+            vi, li, hi, wi, di = k1 * vol1[i], k2 * len1[i], h1[i], w1[i], half1[i]
             for r in range(m):
-                c = (k1 * abs(vi - volp_t[j, r]) + k2 * abs(li - len_t[j, r])
-                     + min(wi, w_t[j, r]) * abs(hi - h_t[j, r]))
+                c = (abs(vi - volp_t[j, r]) + abs(li - len_t[j, r])
+                     + min(wi, w_t[j, r]) * abs(hi - h_t[j, r]) + abs(di - half_t[j, r]))
                 rowm[i, r] = min(rowm[i, r], c)
                 cm[r] = min(cm[r], c)
         for r in range(m):
@@ -174,7 +179,7 @@ def model_bounds(q_sorted, vol1, len1, h1, w1, count, sv_t, vol_t, volp_t, len_t
         row = 0.0
         for i in range(n1):
             row += rowm[i, r]
-        lb = max(kv * emd[r], max(row, col[r])) + EDGE_COST * abs(n_edges1 - n_edges2[perm[r]])
+        lb = max(kv * emd[r] + EDGE_COST * abs(n_edges1 - n_edges2[perm[r]]), max(row, col[r]))
         out[perm[r]] = lb * (1.0 - 1e-12) - 1e-12
     return out
 

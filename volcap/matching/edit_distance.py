@@ -45,6 +45,7 @@ from volcap.matching.index import (
     MatchIndex,
     build_index,
     check_weights,
+    edge_shares,
     graph_arrays,
     height_weights,
     index_for,
@@ -287,14 +288,17 @@ class Match(NamedTuple):
 def _model_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
     """Lower bound of the distance from ``query`` to every model, by row.
 
-    The larger of the volume earth mover's bound and the pair-cost bound, plus the
-    edge-count bound (:func:`volcap.matching._scan_kernel.model_bounds`), vectorised
-    over the models; the height term only adds to substitutions, so the bound holds
-    for any ``k3``.
+    The larger of the volume earth mover's bound plus the edge-count bound, and the
+    pair-cost bound with the bipartite edge terms
+    (:func:`volcap.matching._scan_kernel.model_bounds`), vectorised over the models;
+    the height term only adds to substitutions, so the bound holds for any ``k3``.
     """
+    half, sl = edge_shares(query.adj, query.loops)
     return _scan.model_bounds(np.sort(query.vol), query.vol, query.length,
-                        *height_weights(query.hgt, index.k3), *index.bound_columns, index.k1, index.k2, float(query.n_edges),
-                        index.n_edges)
+                              *height_weights(query.hgt, index.k3),
+                              query.vol + EDGE_DEL_COST * sl + half, half,
+                              *index.bound_columns, index.k1, index.k2,
+                              float(query.n_edges), index.n_edges)
 
 
 def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,

@@ -22,8 +22,10 @@ from typing import NamedTuple
 import networkx as nx
 import numpy as np
 
+from volcap.matching._ged_kernel import EDGE_COST
+
 __all__ = ["GraphArrays", "graph_arrays", "check_weights", "MatchIndex", "build_index",
-           "index_from_columns", "index_for", "height_weights"]
+           "index_from_columns", "index_for", "height_weights", "edge_shares"]
 
 
 class GraphArrays(NamedTuple):
@@ -141,21 +143,34 @@ class MatchIndex:
     def bound_columns(self) -> tuple:
         """The models' node arrays transposed for the vectorised cheap bound.
 
-        ``(count, sorted_vol_t, vol_t, volp_t, len_t, h_t, w_t, perm)``: columns are the
-        models by size, largest first (``perm``: column -> row), row ``j`` their node
-        ``j``; ``count[j]`` models have one. ``volp_t`` holds 1e9 where there is no node
-        (never the cheapest pair), ``h_t`` 0 and ``w_t`` 0 where a node has no height,
-        ``w_t`` = ``k3`` elsewhere. See :func:`volcap.matching._scan_kernel.model_bounds`.
+        ``(count, sorted_vol_t, ins_t, volp_t, len_t, h_t, w_t, half_t, perm)``: columns
+        are the models by size, largest first (``perm``: column -> row), row ``j`` their
+        node ``j``; ``count[j]`` models have one. ``volp_t`` holds ``k1`` times the volume
+        and 1e9 where there is no node (never the cheapest pair), ``len_t`` ``k2`` times
+        the length, ``h_t`` 0 and ``w_t`` 0 where a node has no height, ``w_t`` = ``k3``
+        elsewhere; ``half_t`` is half the node's degree times the edge cost and ``ins_t``
+        its insertion entry of the root's assignment (volume, self-loop, half its edges).
+        See :func:`volcap.matching._scan_kernel.model_bounds`.
         """
-        sizes, vol, length, hgt = self.packed[:4]
+        sizes, vol, length, hgt, adj, loops = self.packed
         perm = np.argsort(-sizes, kind="stable")
         w = vol.shape[1]
         count = np.array([(sizes > j).sum() for j in range(w)], np.int64)
         col = lambda a: np.ascontiguousarray(a[perm].T)
-        volp = np.where(np.arange(w) < sizes[:, None], vol, 1e9)
+        volp = np.where(np.arange(w) < sizes[:, None], self.k1 * vol, 1e9)
         h, wt = height_weights(hgt, self.k3)
-        return (count, col(self.sorted_vol), col(vol), col(volp), col(length), col(h), col(wt),
-                perm)
+        half, sl = edge_shares(adj, loops)
+        return (count, col(self.sorted_vol), col(vol + EDGE_COST * sl + half), col(volp),
+                col(self.k2 * length), col(h), col(wt), col(half), perm)
+
+
+def edge_shares(adj: np.ndarray, loops: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Half of each node's edges times the edge cost, and its self-loop flag (0 / 1).
+
+    ``adj`` (..., n, n) and ``loops`` (..., n) as in :class:`GraphArrays`: the terms by
+    which Riesen & Bunke's bipartite costs charge a node for its edges.
+    """
+    return 0.5 * EDGE_COST * adj.sum(-1, dtype=np.float64), loops.astype(np.float64)
 
 
 def height_weights(hgt: np.ndarray, k3: float) -> tuple[np.ndarray, np.ndarray]:
