@@ -127,11 +127,11 @@ def test_database_scan_equals_the_reference(seed):
             old = match_reference(q, index, k)
             a = graph_arrays(q, sort=True)
             lbs = _model_bounds(a, index)
-            for n_first, n_sorted in ((0, len(lbs)), (_SCAN.first_models, 20), (200, 5)):
+            for n_batch, n_sorted in ((1, len(lbs)), (_SCAN.batch_models, 20), (200, 5)):
                 order, n_sorted = _scan_order(lbs, n_sorted)
                 new = _scan.scan_models(a.vol, a.length, a.hgt, a.adj, a.loops, *index.packed,
                                         order, lbs, k, index.k1, index.k2, index.k3,
-                                        _UB_SLACK, _UNBOUNDED, n_first, n_sorted)
+                                        _UB_SLACK, _UNBOUNDED, n_batch, n_sorted)
                 n = int(old[3])
                 assert int(new[3]) == n
                 assert np.array_equal(new[0][:n], old[0][:n])   # costs, bit for bit

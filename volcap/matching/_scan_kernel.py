@@ -3,10 +3,11 @@
 Paper section 2.3.2c, after Messmer & Bunke's pruning: a vectorised lower bound of
 the distance to every model (:func:`model_bounds`), then the models in its order,
 each cut at its root bound when that already exceeds the k-th best cost
-(:func:`_root_cut`) or searched exactly (:mod:`volcap.matching._ged_kernel`). The
-first models are visited in the order of their bipartite paths' costs (Riesen &
-Bunke's approximation, :func:`_bipartite_cost`), whose k-th bounds every search
-from the start. Array conventions as in :mod:`volcap.matching._ged_kernel`.
+(:func:`_root_cut`) or searched exactly (:mod:`volcap.matching._ged_kernel`). Before
+its search a model gets a real edit path (Riesen & Bunke's bipartite approximation
+improved by local changes, :func:`_path_cost`), so that the k-th best cost is
+nearly known before the first search. Array conventions as in
+:mod:`volcap.matching._ged_kernel`.
 """
 
 from __future__ import annotations
@@ -14,18 +15,20 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.jit import njit
-from volcap.matching._ged_kernel import (EDGE_COST, insert_cost, node_bound, reset, search,
-                                         shrunk, sub_cost, workspace)
+from volcap.matching._ged_kernel import (EDGE_COST, _lsap_min, insert_cost, node_bound, reset,
+                                         search, shrunk, sub_cost, workspace)
 
 
 @njit(cache=True)
 def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
-              best, rmat, wk):
-    """True when the root's dual bound (as :func:`node_bound` at depth 0) reaches ``best``.
+              best, rmat, wk, ws):
+    """True when the root's bound (as :func:`node_bound` at depth 0) reaches ``best``.
 
-    The same bound as the search's first node, without its bookkeeping: most models a
-    query reaches are cut here. ``deg1``, ``dele1``: the input nodes' degrees and
-    deletion costs; ``rmat`` (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work arrays.
+    The same bounds as the search's first node, without its bookkeeping: a dual of the
+    assignment first, then the assignment itself. Most models a query reaches are cut
+    here. ``deg1``, ``dele1``: the input nodes' degrees and deletion costs; ``rmat``
+    (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work arrays; ``ws`` a
+    :func:`~volcap.matching._ged_kernel.workspace` whose assignment arrays are borrowed.
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
@@ -74,20 +77,128 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         for j in range(n2):
             m = min(m, rmat[i, j] - u[j])
         by_cols += m
-    return shrunk(base + max(by_rows, by_cols)) >= best
+    if shrunk(base + max(by_rows, by_cols)) >= best:
+        return True
+    tmp, arow, lw, ip, lused = ws[11], ws[12], ws[20], ws[21], ws[22]
+    if n1 <= n2:
+        red = _lsap_min(rmat, n1, n2, arow, lw, ip[0], ip[1], lused)
+    else:
+        for i in range(n1):
+            for j in range(n2):
+                tmp[j, i] = rmat[i, j]
+        red = _lsap_min(tmp, n2, n1, arow, lw, ip[0], ip[1], lused)
+    return shrunk(base + red) >= best
+
+
+@njit(cache=True, inline="always")
+def _node_cost(i, j, vol1, sl1, pair):
+    """Cost of node ``i``'s edit on its own: substitution by ``j`` with the self-loop
+    mismatch, or deletion (``j`` = -1) with its self-loop."""
+    if j < 0:
+        return vol1[i] + EDGE_COST * sl1[i]
+    return pair[0, i, j] + EDGE_COST * pair[1, i, j]
+
+
+@njit(cache=True, inline="always")
+def _kept(kept, i, j):
+    return kept[i, j] if j >= 0 else 0.0
 
 
 @njit(cache=True)
-def _bipartite_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3):
-    """Cost of the edit path the root's assignment gives (Riesen & Bunke's
-    approximation): an upper bound of the distance, from one assignment."""
+def _move_images(kept, a1, a2, u, old, new):
+    """Update ``kept`` after node ``u``'s image changes from ``old`` to ``new``."""
+    n1, n2 = kept.shape[0], a2.shape[0]
+    for i in range(n1):
+        if i != u and a1[i, u]:
+            for j in range(n2):
+                kept[i, j] += (float(a2[j, new]) if new >= 0 else 0.0) - (
+                    float(a2[j, old]) if old >= 0 else 0.0)
+
+
+@njit(cache=True)
+def _improve(f, used, vol1, sl1, a1, vol2, sl2, a2, pair, kept):
+    """Local search on the edit path of assignment ``f`` (-1 = deletion): the cheapest
+    single change (a node to an unused model node or to deletion, or two nodes' images
+    swapped), while one lowers the cost. ``used``: the model nodes that are images.
+
+    Each change is priced exactly in O(1) from ``kept[i, j]``: the edges from ``i`` to
+    other input nodes whose images are adjacent to ``j``, which an image ``j`` of ``i``
+    would keep (an edge kept saves its deletion and its insertion).
+    """
+    n1 = vol1.shape[0]
+    n2 = vol2.shape[0]
+    for i in range(n1):
+        for j in range(n2):
+            kept[i, j] = 0.0
+    for u in range(n1):
+        _move_images(kept, a1, a2, u, -1, f[u])
+    for _ in range(4 * (n1 + n2)):  # a safety cap: every change lowers the cost
+        best = -1e-12
+        bi, bi2, bj = -1, -1, -1
+        for i in range(n1):
+            a = f[i]
+            ca = _node_cost(i, a, vol1, sl1, pair)
+            ins_a = vol2[a] + EDGE_COST * sl2[a] if a >= 0 else 0.0
+            ka = _kept(kept, i, a)
+            for b in range(-1, n2):
+                if b == a or (b >= 0 and used[b]):
+                    continue
+                d = (_node_cost(i, b, vol1, sl1, pair) - ca + ins_a
+                     - (vol2[b] + EDGE_COST * sl2[b] if b >= 0 else 0.0)
+                     - 2.0 * EDGE_COST * (_kept(kept, i, b) - ka))
+                if d < best:
+                    best, bi, bi2, bj = d, i, -1, b
+            for i2 in range(i + 1, n1):
+                b = f[i2]
+                if b == a:
+                    continue
+                e = float(a1[i, i2] * a2[a, b]) if a >= 0 and b >= 0 else 0.0
+                d = (_node_cost(i, b, vol1, sl1, pair) + _node_cost(i2, a, vol1, sl1, pair)
+                     - ca - _node_cost(i2, b, vol1, sl1, pair)
+                     - 2.0 * EDGE_COST * (_kept(kept, i, b) - ka + _kept(kept, i2, a)
+                                          - _kept(kept, i2, b) + 2.0 * e))
+                if d < best:
+                    best, bi, bi2, bj = d, i, i2, -1
+        if bi < 0:
+            break
+        a = f[bi]
+        if bi2 < 0:
+            if a >= 0:
+                used[a] = False
+            if bj >= 0:
+                used[bj] = True
+            f[bi] = bj
+            _move_images(kept, a1, a2, bi, a, bj)
+        else:
+            b = f[bi2]
+            f[bi], f[bi2] = b, a
+            _move_images(kept, a1, a2, bi, a, b)
+            _move_images(kept, a1, a2, bi2, b, a)
+
+
+@njit(cache=True)
+def _path_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, kept,
+               cap):
+    """``(cost, bound)``: the cost of a real edit path near the root's assignment, an
+    upper bound of the distance, and the root's bound as :func:`search` computes it
+    (0 where a graph is empty), a lower one. When that bound reaches ``cap`` the cost is
+    not computed (inf).
+
+    The assignment gives Riesen & Bunke's approximate path; :func:`_improve` then
+    lowers its exact cost by single changes. On the first 16 models of the 111 train
+    queries (docs/matching.md) the bipartite paths cost up to 1.40 times the distance
+    (90th percentile), the improved ones 1.00. ``kept``: work array (>= n1 x n2).
+    """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
     f, used = ws[0], ws[2]
+    bound = 0.0
     if n1 > 0 and n2 > 0:
-        node_bound(0, used[:n2], vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k3, ws,
-               0.0, np.inf)
+        bound = node_bound(0, used[:n2], vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2,
+                           k3, ws, 0.0, np.inf)[0]
+        if bound >= cap:
+            return np.inf, bound
         sub, tmp, arow, acol = ws[10], ws[11], ws[12], ws[13]
         if n1 <= n2:
             for i in range(n1):
@@ -100,19 +211,20 @@ def _bipartite_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1
     else:
         f[:] = -1
     pair = ws[25]
+    for i in range(n1):
+        if f[i] >= 0:
+            used[f[i]] = True
+    _improve(f[:n1], used[:n2], vol1, sl1, a1, vol2, sl2, a2, pair, kept)
+    # the cost from scratch, not from the changes' sums
     cost = 0.0
     for i in range(n1):
         j = f[i]
-        if j < 0:
-            cost += vol1[i] + EDGE_COST * sl1[i]
-        else:
-            used[j] = True
-            cost += pair[0, i, j] + EDGE_COST * pair[1, i, j]
+        cost += _node_cost(i, j, vol1, sl1, pair)
         for a in range(i):
             e2 = a2[j, f[a]] if j >= 0 and f[a] >= 0 else 0
             if a1[i, a] != e2:
                 cost += EDGE_COST
-    return cost + insert_cost(used[:n2], vol2, a2, sl2)
+    return cost + insert_cost(used[:n2], vol2, a2, sl2), bound
 
 
 @njit(cache=True, fastmath=True)
@@ -185,28 +297,49 @@ def model_bounds(q_sorted, vol1, len1, h1, w1, dele1, half1, count, sv_t, ins_t,
 
 
 @njit(cache=True)
+def _kth(k, costs, n_found, ub, pending, lo, hi):
+    """The ``k``-th smallest of ``costs[:n_found]`` and ``ub[pending[lo:hi]]`` (inf if
+    fewer): ``k`` models cost no more."""
+    top = np.full(k, np.inf)
+    for t in range(n_found + hi - lo):
+        x = costs[t] if t < n_found else ub[pending[lo + t - n_found]]
+        i = k
+        while i > 0 and top[i - 1] > x:
+            if i < k:
+                top[i] = top[i - 1]
+            i -= 1
+        if i < k:
+            top[i] = x
+    return top[k - 1]
+
+
+@njit(cache=True)
 def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
-                k, k1, k2, k3, slack, budget, n_first, n_sorted):
+                k, k1, k2, k3, slack, budget, n_batch, n_sorted):
     """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
 
     Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape
-    (models, w, w)). Each is searched exactly with the current k-th best cost as
-    upper bound; the scan stops at the first lower bound above it. Ties are kept
-    in row order (the caller's rows are sorted by model id).
+    (models, w, w)). Ties are kept in row order (the caller's rows are sorted by model
+    id).
 
-    ``lbs`` are lower bounds of every model's distance (:func:`model_bounds`);
-    ``bound_pruned`` counts the models whose search stopped at its root bound.
+    ``lbs`` are lower bounds of every model's distance (:func:`model_bounds`). The
+    scan goes in batches: up to ``n_batch`` models whose root bound is below the cap
+    (:func:`_root_cut`, then the bound itself) get a real edit path
+    (:func:`_path_cost`), and the cap is the k-th lowest cost known, those paths' or
+    the exact costs of models searched (k models cost no more); then the batch's
+    models are searched exactly, cheapest path first, each with the cap as upper
+    bound. The scan stops at the first lower bound above the cap. Whatever the order,
+    every model cheaper than the k-th is searched with a bound above its cost, so the
+    result is that of searching every model; the paths found first (near the exact
+    costs on most models) only spare search nodes.
 
-    The searches together expand at most ``budget`` search nodes; when that is
-    spent the scan stops with the best paths found so far (``stats[4]`` = 1).
+    ``bound_pruned`` counts the models stopped at their root bound. The searches
+    together expand at most ``budget`` search nodes; when that is spent the scan stops
+    with the best paths found so far (``stats[4]`` = 1).
 
     Only ``order[:n_sorted]`` need be in ascending order of ``lbs``, the rest no lower
     and in any order: it is sorted if the scan gets there (most queries end well
     before, and sorting every model cost more than the rest of a typical query).
-
-    The first ``n_first`` models of ``order`` are visited in the order of their
-    bipartite paths' costs instead, and the k-th of those costs bounds every search
-    from the start (the result does not change; fewer nodes are expanded).
 
     Returns ``(costs (k,), rows (k,), assign (k, n1), n_found, stats)`` with
     ``stats`` = [cheap_pruned, bound_pruned, searched, expanded, budget_hit].
@@ -220,6 +353,7 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     ws = workspace(n1, vol2.shape[1])
     m = max(n1, vol2.shape[1])
     rmat = np.empty((n1, vol2.shape[1]))
+    kept = np.empty((n1, vol2.shape[1]))
     rwk = np.empty((3, m))
     deg1 = np.zeros(n1)
     dele1 = np.empty(n1)
@@ -227,67 +361,93 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
         for a in range(n1):
             deg1[i] += a1[i, a]
         dele1[i] = vol1[i] + EDGE_COST * sl1[i] + 0.5 * EDGE_COST * deg1[i]
-    # The first models are searched in the order of their bipartite paths' costs, and
-    # the k-th of those costs caps every search from the start: a k-th best found late
-    # would leave the first searches loosely bounded. Exact all the same: k models
-    # cost no more than the cap.
-    n_first = min(n_first, order.shape[0])
-    ub = np.empty(n_first)
-    for t in range(n_first):
-        r = order[t]
-        n2 = sizes[r]
-        ub[t] = _bipartite_cost(ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
-                                hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3)
-    cap = np.inf
-    if n_first >= k:
-        cap = np.sort(ub)[k - 1]
     visit = order.copy()
-    visit[:n_first] = order[:n_first][np.argsort(ub, kind="mergesort")]
-    for pos in range(visit.shape[0]):
-        if stats[3] >= budget:
-            stats[4] = 1
-            break
-        if pos == max(n_sorted, n_first) and pos < visit.shape[0]:
-            tail = visit[pos:].copy()
-            visit[pos:] = tail[np.argsort(lbs[tail], kind="mergesort")]
-        r = visit[pos]
-        kth = min(costs[k - 1], cap)
-        have_kth = kth < np.inf
-        if have_kth and lbs[r] > kth + slack:
-            if pos < n_first:  # not yet in the order of lbs
-                stats[0] += 1
+    nv = visit.shape[0]
+    n_batch = max(n_batch, 1)
+    batch = np.empty(n_batch, np.int64)
+    ub = np.empty(n_batch)
+    rb = np.empty(n_batch)
+    top = np.full(k, np.inf)  # the k lowest costs known: exact ones and the batch's paths
+    pos = 0
+    done = False
+    while not done:
+        nb = 0
+        top[:] = costs
+        while nb < n_batch:
+            if pos == nv:
+                done = True
+                break
+            if pos == n_sorted:
+                tail = visit[pos:].copy()
+                visit[pos:] = tail[np.argsort(lbs[tail], kind="mergesort")]
+            r = visit[pos]
+            cap = top[k - 1] + slack
+            if lbs[r] > cap:
+                stats[0] += nv - pos
+                done = True
+                break
+            pos += 1
+            n2 = sizes[r]
+            if cap < np.inf and _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2],
+                                          len2[r, :n2], hgt2[r, :n2], a2[r, :n2, :n2],
+                                          sl2[r, :n2], k1, k2, k3, cap, rmat, rwk, ws):
+                stats[1] += 1
                 continue
-            stats[0] += visit.shape[0] - pos
-            break
-        n2 = sizes[r]
-        best_init = kth + slack if have_kth else np.inf
-        if have_kth and _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2], len2[r, :n2],
-                                  hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3,
-                                  best_init, rmat, rwk):
-            stats[1] += 1
-            continue
-        cost, found, expanded, _, complete = search(
-            ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
-            a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, best_init, budget - stats[3])
-        f = ws[1]
-        stats[3] += expanded
-        if not complete:
-            stats[4] = 1
-        if not found:
-            stats[1 if expanded <= 1 else 2] += 1
-            continue
-        stats[2] += 1
-        # insert (cost, r) keeping (cost, row) order; drop what falls off the end
-        i = min(n_found, k)
-        while i > 0 and (costs[i - 1] > cost or (costs[i - 1] == cost and rows[i - 1] > r)):
+            cost, bound = _path_cost(ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
+                                     hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3,
+                                     kept, cap)
+            if bound >= cap:  # where the search would stop at its root
+                stats[1] += 1
+                continue
+            batch[nb] = r
+            ub[nb] = cost
+            rb[nb] = bound
+            nb += 1
+            i = k
+            while i > 0 and top[i - 1] > cost:
+                if i < k:
+                    top[i] = top[i - 1]
+                i -= 1
             if i < k:
-                costs[i] = costs[i - 1]
-                rows[i] = rows[i - 1]
-                assign[i] = assign[i - 1]
-            i -= 1
-        if i < k:
-            costs[i] = cost
-            rows[i] = r
-            assign[i] = f
-        n_found = min(n_found + 1, k)
+                top[i] = cost
+        by_cost = np.argsort(ub[:nb], kind="mergesort")
+        for t in range(nb):
+            if stats[3] >= budget:
+                stats[4] = 1
+                done = True
+                break
+            b = by_cost[t]
+            r = batch[b]
+            cap = _kth(k, costs, n_found, ub, by_cost, t, nb) + slack
+            if rb[b] >= cap:
+                stats[1] += 1
+                continue
+            n2 = sizes[r]
+            cost, found, expanded, _, complete = search(
+                ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
+                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3])
+            f = ws[1]
+            stats[3] += expanded
+            if not complete:
+                stats[4] = 1
+            if not found:
+                stats[1 if expanded <= 1 else 2] += 1
+                continue
+            stats[2] += 1
+            # insert (cost, r) keeping (cost, row) order; drop what falls off the end
+            i = min(n_found, k)
+            while i > 0 and (costs[i - 1] > cost or (costs[i - 1] == cost and rows[i - 1] > r)):
+                if i < k:
+                    costs[i] = costs[i - 1]
+                    rows[i] = rows[i - 1]
+                    assign[i] = assign[i - 1]
+                i -= 1
+            if i < k:
+                costs[i] = cost
+                rows[i] = r
+                assign[i] = f
+            n_found = min(n_found + 1, k)
+        if stats[3] >= budget and not done:
+            stats[4] = 1
+            done = True
     return costs, rows, assign, n_found, stats

@@ -78,16 +78,12 @@ _UB_SLACK = 1e-9
 class ScanConfig:
     """Tuning of the database scan of :func:`match` (results do not depend on it).
 
-    ``first_models``: how many models, the first in the order of the vectorised bound,
-    are visited in the order of their bipartite paths' costs, the k-th of which caps
-    every search from the start (``volcap.matching._scan_kernel.scan_models``). On the
-    53 validation frames of ``scripts/bench_queries.py`` (shipped database, CPU time,
-    machine shared): 0 -> 16 took the slowest query from 9.4 to 7.7 ms (4,684 -> 2,871
-    search nodes), 48 was no better (8.3 ms) and adds its bipartite paths to every
-    query.
+    ``batch_models``: how many models that pass their root bound get a real edit path
+    (``volcap.matching._scan_kernel.scan_models``) before they are searched, cheapest
+    path first, with the k-th lowest known cost as the cap.
     """
 
-    first_models: int = 16
+    batch_models: int = 256
     #: Models put in the order of their bound before the scan (the rest only if the
     #: scan reaches them): a stable sort of all 4,715 bounds took 0.28 ms CPU, 30 % of
     #: the median query; most queries end within the first few dozen models.
@@ -373,7 +369,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
         costs, rows, assign, n_found, st = _scan.scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
-            _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.first_models,
+            _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.batch_models,
             n_sorted)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])
