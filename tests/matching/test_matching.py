@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from volcap.matching.edit_distance import (EDGE_DEL_COST, Match, build_index, confidence,
                              edit_path_cost, ged_lower_bound, graph_edit_distance,
                              label_branches, match, node_del_cost, node_sub_cost)
+from volcap.matching import _ged_kernel, _scan_kernel
 from volcap.matching.edit_distance import _model_bounds
 from volcap.matching.index import graph_arrays
 
@@ -465,3 +466,46 @@ def test_model_bounds_reach_the_pair_bound_with_edge_terms(k3):
                            + [pair(a, b) for a in query.nodes]) for b in m.nodes)
             assert bounds[r] >= max(rows, cols) - 1e-9
             assert bounds[r] <= graph_edit_distance(query, m, k3=k3)[0] + 1e-12
+
+
+def _path_of(query, model, k3):
+    """``(cost, bound, mapping)`` of the scan's edit path for one pair, and its root bound."""
+    a1, a2 = graph_arrays(query, "q", sort=True), graph_arrays(model, "m")
+    n1, n2 = len(a1.nodes), len(a2.nodes)
+    ws = _ged_kernel.workspace(n1, n2)
+    rmat, kept, wk = np.empty((n1, n2)), np.empty((n1, n2)), np.empty((4, max(n1, n2)))
+    deg1 = a1.adj.sum(1).astype(float)
+    dele1 = a1.vol + EDGE_DEL_COST * a1.loops + 0.5 * EDGE_DEL_COST * deg1
+    arrays = (a2.vol, a2.length, a2.hgt, a2.adj, a2.loops, 1.0, 1.0, k3)
+    cut, bound = _scan_kernel._root_cut(a1.vol, a1.length, a1.hgt, a1.loops, deg1, dele1,
+                                        *arrays, np.inf, rmat, wk, ws)
+    assert not cut
+    cost = _scan_kernel._path_cost(ws, rmat, a1.vol, a1.length, a1.hgt, a1.adj, a1.loops,
+                                   *arrays, kept)
+    f = ws[0][:n1]
+    return cost, bound, {n: (a2.nodes[j] if j >= 0 else None) for n, j in zip(a1.nodes, f)}
+
+
+@pytest.mark.parametrize("k3", [0.0, 1.0])
+def test_scan_paths_are_real_and_no_single_change_improves_them(k3):
+    # The scan caps its searches with these paths' costs: each must be the cost of the
+    # path it returns (an upper bound of the distance), above the root's bound, and no
+    # reassignment of one node (to a free model node or to deletion) or swap of two
+    # images may lower it (the local search stops only there).
+    rng = random.Random(8)
+    for t in range(30):
+        g1 = _with_heights(random_graph(rng, rng.randint(1, 7), 0.4, loops=t % 4 == 0), rng, 0.2)
+        g2 = _with_heights(random_graph(rng, rng.randint(1, 7), 0.4, loops=t % 3 == 0), rng, 0.2)
+        cost, bound, mapping = _path_of(g1, g2, k3)
+        exact = graph_edit_distance(g1, g2, k3=k3)[0]
+        assert cost == pytest.approx(edit_path_cost(g1, g2, mapping, k3=k3), abs=1e-12)
+        assert bound <= exact + 1e-12 <= cost + 2e-12
+        free = set(g2.nodes) - set(mapping.values())
+        for u in g1.nodes:
+            for v in list(free) + [None]:
+                if v != mapping[u]:
+                    assert edit_path_cost(g1, g2, {**mapping, u: v}, k3=k3) >= cost - 1e-9
+            for w in g1.nodes:
+                if w != u and mapping[u] != mapping[w]:
+                    moved = {**mapping, u: mapping[w], w: mapping[u]}
+                    assert edit_path_cost(g1, g2, moved, k3=k3) >= cost - 1e-9

@@ -15,25 +15,27 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.jit import njit
-from volcap.matching._ged_kernel import (EDGE_COST, _lsap_min, insert_cost, node_bound, reset,
-                                         search, shrunk, sub_cost, workspace)
+from volcap.matching._ged_kernel import (EDGE_COST, _lsap_min, insert_cost, search, shrunk,
+                                         sub_cost, workspace)
 
 
 @njit(cache=True)
 def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
               best, rmat, wk, ws):
-    """True when the root's bound (as :func:`node_bound` at depth 0) reaches ``best``.
+    """``(cut, bound)``: the root's bound (as :func:`node_bound` at depth 0, shrunk),
+    and whether it reaches ``best``.
 
     The same bounds as the search's first node, without its bookkeeping: a dual of the
-    assignment first, then the assignment itself. Most models a query reaches are cut
-    here. ``deg1``, ``dele1``: the input nodes' degrees and deletion costs; ``rmat``
+    assignment first, then the assignment itself, which is left in ``ws[12]`` (rows to
+    columns of ``rmat``, or columns to rows where ``n1 > n2``) when it is solved. Most
+    models a query reaches are cut here. ``deg1``, ``dele1``: the input nodes' degrees and deletion costs; ``rmat``
     (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work arrays; ``ws`` a
     :func:`~volcap.matching._ged_kernel.workspace` whose assignment arrays are borrowed.
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     if n1 == 0 or n2 == 0:
-        return False
+        return False, 0.0
     deg2 = wk[0]
     ins = wk[1]
     u = wk[2]
@@ -77,8 +79,9 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         for j in range(n2):
             m = min(m, rmat[i, j] - u[j])
         by_cols += m
-    if shrunk(base + max(by_rows, by_cols)) >= best:
-        return True
+    dual = shrunk(base + max(by_rows, by_cols))
+    if dual >= best:
+        return True, dual
     tmp, arow, lw, ip, lused = ws[11], ws[12], ws[20], ws[21], ws[22]
     if n1 <= n2:
         red = _lsap_min(rmat, n1, n2, arow, lw, ip[0], ip[1], lused)
@@ -87,7 +90,8 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
             for j in range(n2):
                 tmp[j, i] = rmat[i, j]
         red = _lsap_min(tmp, n2, n1, arow, lw, ip[0], ip[1], lused)
-    return shrunk(base + red) >= best
+    bound = shrunk(base + red)
+    return bound >= best, bound
 
 
 @njit(cache=True, inline="always")
@@ -177,44 +181,38 @@ def _improve(f, used, vol1, sl1, a1, vol2, sl2, a2, pair, kept):
 
 
 @njit(cache=True)
-def _path_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, kept,
-               cap):
-    """``(cost, bound)``: the cost of a real edit path near the root's assignment, an
-    upper bound of the distance, and the root's bound as :func:`search` computes it
-    (0 where a graph is empty), a lower one. When that bound reaches ``cap`` the cost is
-    not computed (inf).
+def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
+               kept):
+    """The cost of a real edit path near the root's assignment (as :func:`_root_cut`
+    left it in ``ws`` with its reduced matrix ``rmat``): an upper bound of the distance.
 
-    The assignment gives Riesen & Bunke's approximate path; :func:`_improve` then
-    lowers its exact cost by single changes. On the first 16 models of the 111 train
-    queries (docs/matching.md) the bipartite paths cost up to 1.40 times the distance
-    (90th percentile), the improved ones 1.00. ``kept``: work array (>= n1 x n2).
+    The assignment gives Riesen & Bunke's approximate path (a pair whose reduced cost
+    is not negative is a deletion and an insertion); :func:`_improve` then lowers its
+    exact cost by single changes. On the first 16 models of the 111 train queries
+    (docs/matching.md) the bipartite paths cost up to 1.40 times the distance (90th
+    percentile), the improved ones 1.00. ``kept``: work array (>= n1 x n2).
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    reset(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3)
-    f, used = ws[0], ws[2]
-    bound = 0.0
+    f, used, arow, pair = ws[0][:n1], ws[2][:n2], ws[12], ws[25]
+    f[:] = -1
+    used[:] = False
     if n1 > 0 and n2 > 0:
-        bound = node_bound(0, used[:n2], vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2,
-                           k3, ws, 0.0, np.inf)[0]
-        if bound >= cap:
-            return np.inf, bound
-        sub, tmp, arow, acol = ws[10], ws[11], ws[12], ws[13]
         if n1 <= n2:
             for i in range(n1):
-                f[i] = arow[i] if sub[i, arow[i]] < 0.0 else -1
+                if rmat[i, arow[i]] < 0.0:
+                    f[i] = arow[i]
         else:
-            f[:] = -1
             for j in range(n2):
-                if tmp[j, acol[j]] < 0.0:
-                    f[acol[j]] = j
-    else:
-        f[:] = -1
-    pair = ws[25]
+                if rmat[arow[j], j] < 0.0:
+                    f[arow[j]] = j
     for i in range(n1):
+        for j in range(n2):
+            pair[0, i, j] = sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+            pair[1, i, j] = sl1[i] != sl2[j]
         if f[i] >= 0:
             used[f[i]] = True
-    _improve(f[:n1], used[:n2], vol1, sl1, a1, vol2, sl2, a2, pair, kept)
+    _improve(f, used, vol1, sl1, a1, vol2, sl2, a2, pair, kept)
     # the cost from scratch, not from the changes' sums
     cost = 0.0
     for i in range(n1):
@@ -224,7 +222,7 @@ def _path_cost(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2,
             e2 = a2[j, f[a]] if j >= 0 and f[a] >= 0 else 0
             if a1[i, a] != e2:
                 cost += EDGE_COST
-    return cost + insert_cost(used[:n2], vol2, a2, sl2), bound
+    return cost + insert_cost(used, vol2, a2, sl2)
 
 
 @njit(cache=True, fastmath=True)
@@ -388,17 +386,14 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 break
             pos += 1
             n2 = sizes[r]
-            if cap < np.inf and _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2],
-                                          len2[r, :n2], hgt2[r, :n2], a2[r, :n2, :n2],
-                                          sl2[r, :n2], k1, k2, k3, cap, rmat, rwk, ws):
+            cut, bound = _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2],
+                                   len2[r, :n2], hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2],
+                                   k1, k2, k3, cap, rmat, rwk, ws)
+            if cut:
                 stats[1] += 1
                 continue
-            cost, bound = _path_cost(ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
-                                     hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3,
-                                     kept, cap)
-            if bound >= cap:  # where the search would stop at its root
-                stats[1] += 1
-                continue
+            cost = _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
+                              hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, kept)
             batch[nb] = r
             ub[nb] = cost
             rb[nb] = bound
