@@ -509,3 +509,9 @@ def test_scan_paths_are_real_and_no_single_change_improves_them(k3):
                 if w != u and mapping[u] != mapping[w]:
                     moved = {**mapping, u: mapping[w], w: mapping[u]}
                     assert edit_path_cost(g1, g2, moved, k3=k3) >= cost - 1e-9
+
+
+def test_index_charges_edges_as_the_kernels():
+    # the index builds the bound's edge terms without importing a kernel module
+    from volcap.matching import index
+    assert index.EDGE_COST == _ged_kernel.EDGE_COST == EDGE_DEL_COST

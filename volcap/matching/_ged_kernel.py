@@ -52,7 +52,7 @@ def sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3):
 
 
 @njit(cache=True)
-def _lsap_min(c, nr, nc, assign_row, lw, p, way, used):
+def lsap_min(c, nr, nc, assign_row, lw, p, way, used):
     """Min-cost assignment of the rows of ``c[:nr, :nc]`` (``nr <= nc``).
 
     Shortest augmenting path Hungarian method with potentials, O(nr^2 nc).
@@ -335,7 +335,7 @@ def node_bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k
     v = lw[1]
     first = -1
     if r1 <= r2:
-        red = _lsap_min(sub, r1, r2, arow, lw, ip[0], ip[1], lused)
+        red = lsap_min(sub, r1, r2, arow, lw, ip[0], ip[1], lused)
         if sub[0, arow[0]] < 0.0:
             first = cols[arow[0]]
         for ii in range(r1):
@@ -346,7 +346,7 @@ def node_bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k
         for ii in range(r1):
             for jj in range(r2):
                 tmp[jj, ii] = sub[ii, jj]
-        red = _lsap_min(tmp, r2, r1, acol, lw, ip[0], ip[1], lused)
+        red = lsap_min(tmp, r2, r1, acol, lw, ip[0], ip[1], lused)
         for jj in range(r2):
             if acol[jj] == 0 and tmp[jj, 0] < 0.0:
                 first = cols[jj]

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.jit import njit
-from volcap.matching._ged_kernel import (EDGE_COST, _lsap_min, insert_cost, search, shrunk,
+from volcap.matching._ged_kernel import (EDGE_COST, insert_cost, lsap_min, search, shrunk,
                                          sub_cost, workspace)
 
 
@@ -84,12 +84,12 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         return True, dual
     tmp, arow, lw, ip, lused = ws[11], ws[12], ws[20], ws[21], ws[22]
     if n1 <= n2:
-        red = _lsap_min(rmat, n1, n2, arow, lw, ip[0], ip[1], lused)
+        red = lsap_min(rmat, n1, n2, arow, lw, ip[0], ip[1], lused)
     else:
         for i in range(n1):
             for j in range(n2):
                 tmp[j, i] = rmat[i, j]
-        red = _lsap_min(tmp, n2, n1, arow, lw, ip[0], ip[1], lused)
+        red = lsap_min(tmp, n2, n1, arow, lw, ip[0], ip[1], lused)
     bound = shrunk(base + red)
     return bound >= best, bound
 

@@ -41,6 +41,7 @@ import numpy as np
 
 from volcap.aot import kernels
 from volcap.matching.index import (
+    EDGE_COST,
     GraphArrays,
     MatchIndex,
     build_index,
@@ -60,7 +61,7 @@ _kern = kernels("volcap.matching._ged_kernel")
 _scan = kernels("volcap.matching._scan_kernel")
 
 #: Cost of deleting or inserting one edge (paper 2.3.2c).
-EDGE_DEL_COST = 0.1
+EDGE_DEL_COST = EDGE_COST
 #: Cost of substituting an edge: edges carry no attributes.
 EDGE_SUB_COST = 0.0
 #: Weight of the branch-height term that ``mgdb generate`` writes into new

@@ -22,10 +22,12 @@ from typing import NamedTuple
 import networkx as nx
 import numpy as np
 
-from volcap.matching._ged_kernel import EDGE_COST
-
 __all__ = ["GraphArrays", "graph_arrays", "check_weights", "MatchIndex", "build_index",
-           "index_from_columns", "index_for", "height_weights", "edge_shares"]
+           "index_from_columns", "index_for", "height_weights", "edge_shares", "EDGE_COST"]
+
+#: Cost of deleting or inserting one edge (paper 2.3.2c), as the compiled kernels charge
+#: it; here so that the index needs no kernel module (and no numba) to be built.
+EDGE_COST = 0.1
 
 
 class GraphArrays(NamedTuple):
