@@ -81,7 +81,10 @@ class ScanConfig:
 
     ``batch_models``: how many models that pass their root bound get a real edit path
     (``volcap.matching._scan_kernel.scan_models``) before they are searched, cheapest
-    path first, with the k-th lowest known cost as the cap.
+    path first, with the k-th lowest known cost as the cap. Search nodes on the 111
+    train queries (``/work/gen/s2/trn`` + ``trn2``, shipped database): 8 -> 18,771,
+    32 -> 15,498, 64 -> 12,057, 256 -> 11,705; the queries' CPU time followed within
+    the noise of the shared machine.
     """
 
     batch_models: int = 256
@@ -351,9 +354,10 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
 
     Notes
     -----
-    Models are visited in the order of a vectorised lower bound; each is
-    searched exactly with the current k-th best cost as upper bound, and the
-    scan stops when the next lower bound exceeds it.
+    Models are visited in the order of a vectorised lower bound; each that
+    passes its root bound gets a real edit path, the k-th lowest cost known caps
+    the searches, and the models are searched exactly in batches, cheapest path
+    first. The scan stops when the next lower bound exceeds the cap.
     """
     if k < 1:
         raise ValueError(f"k: expected >= 1, got {k}")
