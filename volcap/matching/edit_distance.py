@@ -41,10 +41,12 @@ import numpy as np
 
 from volcap.aot import kernels
 from volcap.matching.index import (
+    EDGE_COST,
     GraphArrays,
     MatchIndex,
     build_index,
     check_weights,
+    edge_shares,
     graph_arrays,
     height_weights,
     index_for,
@@ -59,7 +61,7 @@ _kern = kernels("volcap.matching._ged_kernel")
 _scan = kernels("volcap.matching._scan_kernel")
 
 #: Cost of deleting or inserting one edge (paper 2.3.2c).
-EDGE_DEL_COST = 0.1
+EDGE_DEL_COST = EDGE_COST
 #: Cost of substituting an edge: edges carry no attributes.
 EDGE_SUB_COST = 0.0
 #: Weight of the branch-height term that ``mgdb generate`` writes into new
@@ -77,16 +79,15 @@ _UB_SLACK = 1e-9
 class ScanConfig:
     """Tuning of the database scan of :func:`match` (results do not depend on it).
 
-    ``first_models``: how many models, the first in the order of the vectorised bound,
-    are visited in the order of their bipartite paths' costs, the k-th of which caps
-    every search from the start (``volcap.matching._scan_kernel.scan_models``). On the
-    53 validation frames of ``scripts/bench_queries.py`` (shipped database, CPU time,
-    machine shared): 0 -> 16 took the slowest query from 9.4 to 7.7 ms (4,684 -> 2,871
-    search nodes), 48 was no better (8.3 ms) and adds its bipartite paths to every
-    query.
+    ``batch_models``: how many models that pass their root bound get a real edit path
+    (``volcap.matching._scan_kernel.scan_models``) before they are searched, cheapest
+    path first, with the k-th lowest known cost as the cap. Search nodes on the 111
+    train queries (``/work/gen/s2/trn`` + ``trn2``, shipped database): 8 -> 18,771,
+    32 -> 15,498, 64 -> 12,057, 256 -> 11,705; the queries' CPU time followed within
+    the noise of the shared machine.
     """
 
-    first_models: int = 16
+    batch_models: int = 256
     #: Models put in the order of their bound before the scan (the rest only if the
     #: scan reaches them): a stable sort of all 4,715 bounds took 0.28 ms CPU, 30 % of
     #: the median query; most queries end within the first few dozen models.
@@ -287,14 +288,17 @@ class Match(NamedTuple):
 def _model_bounds(query: GraphArrays, index: MatchIndex) -> np.ndarray:
     """Lower bound of the distance from ``query`` to every model, by row.
 
-    The larger of the volume earth mover's bound and the pair-cost bound, plus the
-    edge-count bound (:func:`volcap.matching._scan_kernel.model_bounds`), vectorised
-    over the models; the height term only adds to substitutions, so the bound holds
-    for any ``k3``.
+    The larger of the volume earth mover's bound plus the edge-count bound, and the
+    pair-cost bound with the bipartite edge terms
+    (:func:`volcap.matching._scan_kernel.model_bounds`), vectorised over the models;
+    the height term only adds to substitutions, so the bound holds for any ``k3``.
     """
+    half, sl = edge_shares(query.adj, query.loops)
     return _scan.model_bounds(np.sort(query.vol), query.vol, query.length,
-                        *height_weights(query.hgt, index.k3), *index.bound_columns, index.k1, index.k2, float(query.n_edges),
-                        index.n_edges)
+                              *height_weights(query.hgt, index.k3),
+                              query.vol + EDGE_DEL_COST * sl + half, half,
+                              *index.bound_columns, index.k1, index.k2,
+                              float(query.n_edges), index.n_edges)
 
 
 def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
@@ -350,9 +354,10 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
 
     Notes
     -----
-    Models are visited in the order of a vectorised lower bound; each is
-    searched exactly with the current k-th best cost as upper bound, and the
-    scan stops when the next lower bound exceeds it.
+    Models are visited in the order of a vectorised lower bound; each that
+    passes its root bound gets a real edit path, the k-th lowest cost known caps
+    the searches, and the models are searched exactly in batches, cheapest path
+    first. The scan stops when the next lower bound exceeds the cap.
     """
     if k < 1:
         raise ValueError(f"k: expected >= 1, got {k}")
@@ -369,7 +374,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
         costs, rows, assign, n_found, st = _scan.scan_models(
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
-            _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.first_models,
+            _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.batch_models,
             n_sorted)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])
