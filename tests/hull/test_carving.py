@@ -209,9 +209,8 @@ def test_symmetric_rig_exact_ties():
 
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 2 ** 31), pitch=st.sampled_from([0.03, 0.05, 0.07]),
-       unseen=st.sampled_from(["carve", "keep"]), block=st.integers(1, 9),
-       fine_pick=st.integers(0, 3))
-def test_random_masks_equal_brute_force(seed, pitch, unseen, block, fine_pick):
+       unseen=st.sampled_from(["carve", "keep"]), block=st.integers(1, 9))
+def test_random_masks_equal_brute_force(seed, pitch, unseen, block):
     rng = np.random.default_rng(seed)
     cams = []
     for i in range(int(rng.integers(1, 5))):
@@ -224,12 +223,16 @@ def test_random_masks_equal_brute_force(seed, pitch, unseen, block, fine_pick):
     masks = [_blob_mask(rng, c) for c in rig]
     lo = rng.uniform(-1, 0, 3) + (0, 0, 1)
     bounds = (lo, lo + rng.uniform(0.2, 1.2, 3))
-    fines = [0] + [d for d in range(1, block) if block % d == 0]
-    carver = Carver(rig, pitch, bounds, block=block, fine=fines[fine_pick % len(fines)],
-                    fine_after=0)
+    carver = Carver(rig, pitch, bounds, block=block, hits_after=-1, cache=False)
+    footprints_only = Carver(rig, pitch, bounds, block=block, hits_after=10 ** 9, cache=False)
     got = carver.carve(masks, unseen)
+    assert carver.last_stats["hit_masks"] and not footprints_only.last_stats.get("hit_masks")
     assert got.equals(brute_force_carve(rig, masks, pitch, bounds, unseen))
-    assert_same_voxels(carver.carve(masks, unseen, crop=True), got)
+    assert got.equals(footprints_only.carve(masks, unseen))
+    cropped = carver.carve(masks, unseen, crop=True)
+    assert_same_voxels(cropped, got)
+    # the crop box is the footprint test's, with or without the hit masks
+    assert cropped.equals(footprints_only.carve(masks, unseen, crop=True))
 
 
 def _random_rig_and_masks(rng, n_frames):
@@ -272,15 +275,15 @@ def _brute_force_min_views(rig, masks, pitch, bounds, min_views):
 
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 2 ** 31), pitch=st.sampled_from([0.03, 0.05]),
-       block=st.sampled_from([2, 4, 8]), fine_after=st.sampled_from([0, 10 ** 9]))
-def test_frame_after_frame_equals_brute_force(seed, pitch, block, fine_after):
+       block=st.sampled_from([2, 4, 8]), hits_after=st.sampled_from([-1, 10 ** 9]))
+def test_frame_after_frame_equals_brute_force(seed, pitch, block, hits_after):
     # One carver over a sequence: later frames look up the pixels that earlier frames
     # projected (and project the centres no frame has tested yet), with every policy.
     rng = np.random.default_rng(seed)
     rig, frames = _random_rig_and_masks(rng, 3)
     lo = rng.uniform(-1, 0, 3) + (0, 0, 1)
     bounds = (lo, lo + rng.uniform(0.2, 1.2, 3))
-    carver = Carver(rig, pitch, bounds, block=block, fine_after=fine_after, cache=False)
+    carver = Carver(rig, pitch, bounds, block=block, hits_after=hits_after, cache=False)
     for masks in frames:
         for unseen in ("carve", "keep"):
             got = carver.carve(masks, unseen)
@@ -309,46 +312,40 @@ def speckled(masks, fraction, seed=0):
 
 
 @pytest.mark.parametrize("unseen", ["carve", "keep"])
-def test_fine_blocks_cull_speckle_with_the_same_hull(rig, figure_case, unseen):
-    # Speckle puts a foreground pixel into nearly every coarse block's footprint; the
-    # fine blocks must cull them and carve exactly what the coarse blocks alone carve.
+def test_hit_masks_cull_speckle_with_the_same_hull(rig, figure_case, unseen):
+    # Speckle puts a foreground pixel into nearly every block's footprint; the hit
+    # masks must cull those blocks and carve exactly what the footprints alone carve.
     fig, masks = figure_case
     noisy = speckled(masks, 0.002)
     bounds = common_bounds(rig)
-    coarse = Carver(rig, PITCH, bounds, fine=0, cache=False)
-    fine = Carver(rig, PITCH, bounds, fine_after=0, cache=False)
-    assert fine.fine == 2 and coarse.fine == 0
-    ref = coarse.carve(noisy, unseen)
-    got = fine.carve(noisy, unseen)
+    plain = Carver(rig, PITCH, bounds, hits_after=10 ** 9, cache=False)
+    hits = Carver(rig, PITCH, bounds, hits_after=-1, cache=False)
+    ref = plain.carve(noisy, unseen)
+    got = hits.carve(noisy, unseen)
     assert got.equals(ref) and got.n_voxels > 0
-    assert fine.last_stats["voxels_projected"] < 0.5 * coarse.last_stats["voxels_projected"]
-    assert fine.last_stats["fine_blocks_alive"] > 0 and coarse.last_stats["fine_blocks_alive"] == 0
-    assert_same_voxels(fine.carve(noisy, unseen, crop=True), ref)
-    assert fine.carve(noisy, min_views=6).equals(coarse.carve(noisy, min_views=6))
-    assert fine.carve(masks, unseen).equals(coarse.carve(masks, unseen))
+    assert hits.last_stats["hit_masks"] and not plain.last_stats["hit_masks"]
+    assert hits.last_stats["blocks_alive"] < 0.5 * plain.last_stats["blocks_alive"]
+    assert hits.last_stats["voxels_projected"] < 0.5 * plain.last_stats["voxels_projected"]
+    assert hits.carve(noisy, unseen, crop=True).equals(plain.carve(noisy, unseen, crop=True))
+    for m in (1, 6, 8):
+        assert hits.carve(noisy, min_views=m).equals(plain.carve(noisy, min_views=m))
+        assert hits.carve(masks, min_views=m).equals(plain.carve(masks, min_views=m))
+    assert hits.carve(masks, unseen).equals(plain.carve(masks, unseen))
 
 
-def test_fine_blocks_only_when_many_coarse_blocks_survive(rig, figure_case):
+def test_hit_masks_only_when_many_blocks_survive(rig, figure_case):
     fig, masks = figure_case
     noisy = speckled(masks, 0.002)
     c = Carver(rig, PITCH, cache=False)
     clean_hull = c.carve(masks)
     alive = c.last_stats["blocks_alive"]
-    assert c.last_stats["fine_blocks_alive"] == 0 and c._fine_tables is None  # never loaded
-    c.fine_after = alive - 1
-    assert c.carve(masks).equals(clean_hull) and c.last_stats["fine_blocks_alive"] > 0
-    c.fine_after = 10 ** 9
-    assert c.carve(noisy).equals(Carver(rig, PITCH, fine=0, cache=False).carve(noisy))
-    assert c.last_stats["fine_blocks_alive"] == 0
-
-
-def test_fine_block_size_must_divide_the_block(rig):
-    bounds = ((-0.2, -0.2, 0.5), (0.2, 0.2, 0.9))
-    assert Carver(rig, PITCH, bounds, block=3, cache=False).fine == 0  # auto: no even split
-    assert Carver(rig, PITCH, bounds, block=8, fine=4, cache=False).fine == 4
-    for bad in (3, 8, -1, 2.5):
-        with pytest.raises(ValueError, match="fine"):
-            Carver(rig, PITCH, bounds, block=8, fine=bad, cache=False)
+    assert not c.last_stats["hit_masks"] and c._hit_tables is None  # never loaded
+    c.hits_after = alive - 1
+    assert c.carve(masks).equals(clean_hull) and c.last_stats["hit_masks"]
+    c.hits_after = 10 ** 9  # once loaded, they stay in use
+    assert c.carve(masks).equals(clean_hull) and c.last_stats["hit_masks"]
+    never = Carver(rig, PITCH, hits_after=10 ** 9, cache=False)
+    assert never.carve(noisy).equals(c.carve(noisy)) and not never.last_stats["hit_masks"]
 
 
 def assert_same_voxels(cropped, full):

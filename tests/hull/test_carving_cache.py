@@ -35,12 +35,11 @@ def _same_arrays(xs, ys) -> bool:
 def same_tables(a: Carver, b: Carver) -> bool:
     return (all(np.array_equal(x, y) for x, y in zip(a.bounds, b.bounds))
             and np.array_equal(a.ilo, b.ilo) and a.shape == b.shape
-            and _same_arrays((a._rects, a._unseen), (b._rects, b._unseen))
-            and a.fine == b.fine)
+            and _same_arrays((a._rects, a._unseen), (b._rects, b._unseen)))
 
 
-def same_fine_tables(a: Carver, b: Carver) -> bool:
-    return _same_arrays(a.fine_tables(), b.fine_tables())
+def same_hit_tables(a: Carver, b: Carver) -> bool:
+    return _same_arrays(a.hit_tables(), b.hit_tables())
 
 
 def no_kernels(monkeypatch):
@@ -49,6 +48,8 @@ def no_kernels(monkeypatch):
         raise AssertionError("carving table computed although the cache holds it")
     for name in ("footprints", "view_counts"):
         monkeypatch.setattr(carving_mod.kern, name, refuse)
+    for name in ("hit_masks", "unseen_counts"):
+        monkeypatch.setattr(carving_mod.hkern, name, refuse)
     monkeypatch.setattr(carving_mod, "common_bounds", refuse)
 
 
@@ -57,16 +58,19 @@ def test_cached_tables_give_the_same_hull(case, tmp_path, monkeypatch):
     plain = Carver(rig, PITCH, cache=False)
     first = Carver(rig, PITCH, cache=tmp_path)          # computes and stores
     assert len(list(tmp_path.iterdir())) == 2           # common box, footprints
-    first.fine_tables()
-    assert len(list(tmp_path.iterdir())) == 3           # the fine blocks' footprints
+    first.hit_tables()
+    assert len(list(tmp_path.iterdir())) == 3           # the hit masks
     ref = plain.carve(masks, min_views=6)
-    assert first.carve(masks, min_views=6).equals(ref)  # stores the view counts
-    assert len(list(tmp_path.iterdir())) == 4
+    # stores the view counts and (the hit masks in use) each block's unseen voxels of 6 views
+    assert first.carve(masks, min_views=6).equals(ref) and first.last_stats["hit_masks"]
+    assert len(list(tmp_path.iterdir())) == 5
     seen = {m: plain.seen_by(m) for m in (1, 6, 8)}
-    plain.fine_tables()
+    plain.hit_tables()
+    kept = plain._unseen_kept(6)
     no_kernels(monkeypatch)
     warm = Carver(rig, PITCH, cache=tmp_path)
-    assert same_tables(warm, plain) and same_fine_tables(warm, plain)
+    assert same_tables(warm, plain) and same_hit_tables(warm, plain)
+    assert np.array_equal(warm._unseen_kept(6), kept)
     assert warm.carve(masks, min_views=6).equals(ref)
     assert warm.carve(masks).equals(plain.carve(masks))
     for m, want in seen.items():

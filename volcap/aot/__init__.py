@@ -52,6 +52,7 @@ __all__ = ["KERNELS", "AOT_ENV", "kernels", "build_key", "artifact_path", "curre
 #: its build key).
 KERNELS: dict[str, tuple[str, ...]] = {
     "volcap.hull._carving_kernel": (),
+    "volcap.hull._hitmask_kernel": ("volcap.hull._carving_kernel",),
     "volcap.io._png_kernel": (),
     "volcap.skeleton._distance_kernel": (),
     "volcap.skeleton._thinning_kernel": (),

@@ -21,40 +21,38 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "uint8[:, :, ::1](float64[:, ::1], int64[::1], int64[::1], float64)",
         ),
         "tile_tables_words": (
-            "void(uint64[:, ::1], int64, int64, int16[:, :, :, ::1], int64)",
+            "void(uint64[:, ::1], int64, int64, int16[:, :, :, ::1], uint64[:, :, ::1], int64)",
         ),
         "tile_tables_bytes": (
-            "void(uint8[:, ::1], int64, int16[:, :, :, ::1], int64)",
+            "void(uint8[:, ::1], int64, int16[:, :, :, ::1], uint64[:, :, ::1], int64)",
         ),
         "classify_blocks": (
             "uint8[:, ::1](uint8[::1], int32[:, :, ::1], int32[:, ::1], int16[:, :, :, ::1], "
             "boolean)",
         ),
-        "fill_blocks": (
-            "void(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64, "
-            "boolean[:, :, ::1], boolean)",
-        ),
-        "carve_blocks": (
-            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], float64[::1], "
-            "uint8[::1], int64[::1], float64, int64, boolean, int64, int64[::1], "
-            "uint32[:, :, ::1], int64[::1], int64[::1])",
-        ),
         "footprints": (
             "Tuple((int32[:, ::1], int32[::1]))(float64[::1], int64[::1], int64[::1], float64, "
-            "int64, int64, int64)",
+            "int64, int64)",
         ),
-        "classify_fine": (
-            "Tuple((int64[::1], uint8[:, ::1]))(int64[::1], uint8[:, ::1], int16[:, :, ::1], "
-            "uint8[:, ::1], int16[:, :, :, ::1], boolean, int64)",
+        "carve_voxels": (
+            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], uint8[:, ::1], "
+            "float64[:, ::1], uint64[:, :, ::1], int64[::1], float64, int64, boolean, "
+            "int64[::1], uint32[:, :, ::1], boolean[:, :, ::1], boolean)",
         ),
-        "fill_fine": (
-            "int64[:, ::1](boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64[::1], "
-            "int64, int64, boolean[:, :, ::1], boolean)",
+    },
+    "volcap.hull._hitmask_kernel": {
+        "hit_masks": (
+            "uint64[::1](float64[:, ::1], int64[::1], int64[::1], float64, int64, "
+            "int32[:, :, ::1], int64[::1])",
         ),
-        "carve_fine": (
-            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64[:, ::1], "
-            "uint8[:, ::1], uint8[::1], float64[::1], uint8[::1], int64[::1], float64, int64, "
-            "int64, boolean, int64, int64[::1], uint32[:, :, ::1], int64[::1], int64[::1])",
+        "unseen_counts": (
+            "int32[:, ::1](float64[:, ::1], int64[::1], int64[::1], float64, int64, "
+            "boolean[:, :, ::1])",
+        ),
+        "classify_hits": (
+            "Tuple((uint8[:, ::1], uint8[::1]))(uint8[::1], int32[:, :, ::1], int32[:, ::1], "
+            "int32[:, ::1], int16[:, :, :, ::1], int64[::1], uint64[::1], uint8[:, ::1], "
+            "uint64[:, :, ::1], boolean, boolean)",
         ),
     },
     "volcap.io._png_kernel": {

@@ -21,6 +21,8 @@ from volcap.jit import njit, prange
 warnings.filterwarnings("ignore", message="The TBB threading layer requires TBB")
 
 N_PARAMS = 24
+#: Gathers the 8 bytes (0 or 1) of a word into its top byte, byte k to bit 56 + k.
+_PACK = np.uint64(0x0102040810204080)
 
 
 @njit(inline="always", cache=True)
@@ -47,6 +49,26 @@ def _pixel(P, X, Y, Z):
     return -1, -1, False
 
 
+@njit(inline="always", cache=True)
+def _bit_of(r, c, ntw):
+    """Pixel (r, c) in a camera's packed mask (:func:`tile_tables_words`) of ``ntw`` words
+    a tile row: word ``(r // 8) * ntw + c // 8``, times 64, plus its bit in the word,
+    ``8 * (r % 8) + c % 8``."""
+    return ((r >> 3) * ntw + (c >> 3)) * 64 + (r & 7) * 8 + (c & 7)
+
+
+@njit(cache=True, inline="always")
+def _block_box(b, shape, block):
+    """Voxel index ranges (i0, i1, j0, j1, k0, k1) of coarse block ``b``."""
+    nby = (shape[1] + block - 1) // block
+    nbz = (shape[2] + block - 1) // block
+    i0 = b // (nby * nbz) * block
+    j0 = (b // nbz) % nby * block
+    k0 = b % nbz * block
+    return (i0, min(i0 + block, shape[0]), j0, min(j0 + block, shape[1]),
+            k0, min(k0 + block, shape[2]))
+
+
 @njit(parallel=True, cache=True)
 def view_counts(params, ilo, shape, pitch):
     """Number of cameras (rows of ``params``) that see each voxel centre of the grid."""
@@ -67,65 +89,57 @@ def view_counts(params, ilo, shape, pitch):
 
 
 @njit(parallel=True, cache=True)
-def footprints(P, ilo, shape, pitch, block, fine, tile):
-    """Per block of ``fine`` voxels: tile rectangle of the pixels its voxel centres hit.
+def footprints(P, ilo, shape, pitch, block, tile):
+    """Per block of ``block**3`` voxels: tile rectangle of the pixels its voxel centres hit.
 
-    Returns ``rect (rows, 4) int32`` = tile row0, row1, col0, col1 (inclusive; row0 = -1
-    when no voxel centre of the block is seen) and ``n_unseen (rows,) int32``, the
-    centres the camera does not see. Row ``b * per + s`` (``per = (block // fine) **
-    3``) is fine block ``s`` (x, y, z order) of coarse block ``b``, so ``fine == block``
-    gives the coarse blocks' table; fine blocks past the grid's edge hold no voxel and
-    get ``row0 = -1`` and no unseen voxel.
+    Returns ``rect (blocks, 4) int32`` = tile row0, row1, col0, col1 (inclusive; row0 =
+    -1 when no voxel centre of the block is seen) and ``n_unseen (blocks,) int32``, the
+    centres the camera does not see (blocks in x, y, z order, :func:`_block_box`).
     """
     nbx = (shape[0] + block - 1) // block
     nby = (shape[1] + block - 1) // block
     nbz = (shape[2] + block - 1) // block
-    pa = block // fine
-    per = pa * pa * pa
-    rect = np.empty((nbx * nby * nbz * per, 4), np.int32)
-    n_unseen = np.zeros(nbx * nby * nbz * per, np.int32)
+    rect = np.empty((nbx * nby * nbz, 4), np.int32)
+    n_unseen = np.zeros(nbx * nby * nbz, np.int32)
     for b in prange(nbx * nby * nbz):
-        for s in range(per):
-            i0 = (b // (nby * nbz) * pa + s // (pa * pa)) * fine
-            j0 = ((b // nbz) % nby * pa + (s // pa) % pa) * fine
-            k0 = (b % nbz * pa + s % pa) * fine
-            r0 = 1 << 30
-            r1 = -1
-            c0 = 1 << 30
-            c1 = -1
-            nu = 0
-            for i in range(i0, min(i0 + fine, shape[0])):
-                X = (ilo[0] + i) * pitch
-                for j in range(j0, min(j0 + fine, shape[1])):
-                    Y = (ilo[1] + j) * pitch
-                    for k in range(k0, min(k0 + fine, shape[2])):
-                        Z = (ilo[2] + k) * pitch
-                        r, c, seen = _pixel(P, X, Y, Z)
-                        if seen:
-                            r0 = min(r0, r)
-                            r1 = max(r1, r)
-                            c0 = min(c0, c)
-                            c1 = max(c1, c)
-                        else:
-                            nu += 1
-            g = b * per + s
-            if r1 < 0:
-                rect[g, 0] = -1
-                rect[g, 1] = -1
-                rect[g, 2] = -1
-                rect[g, 3] = -1
-            else:
-                rect[g, 0] = r0 // tile
-                rect[g, 1] = r1 // tile
-                rect[g, 2] = c0 // tile
-                rect[g, 3] = c1 // tile
-            n_unseen[g] = nu
+        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        r0 = 1 << 30
+        r1 = -1
+        c0 = 1 << 30
+        c1 = -1
+        nu = 0
+        for i in range(i0, i1):
+            X = (ilo[0] + i) * pitch
+            for j in range(j0, j1):
+                Y = (ilo[1] + j) * pitch
+                for k in range(k0, k1):
+                    Z = (ilo[2] + k) * pitch
+                    r, c, seen = _pixel(P, X, Y, Z)
+                    if seen:
+                        r0 = min(r0, r)
+                        r1 = max(r1, r)
+                        c0 = min(c0, c)
+                        c1 = max(c1, c)
+                    else:
+                        nu += 1
+        if r1 < 0:
+            rect[b, 0] = -1
+            rect[b, 1] = -1
+            rect[b, 2] = -1
+            rect[b, 3] = -1
+        else:
+            rect[b, 0] = r0 // tile
+            rect[b, 1] = r1 // tile
+            rect[b, 2] = c0 // tile
+            rect[b, 3] = c1 // tile
+        n_unseen[b] = nu
     return rect, n_unseen
 
 
 @njit(cache=True)
-def tile_tables_words(words, height, tile_rows, sats, q):
-    """Camera ``q``'s summed-area tables of 'any foreground' and 'all foreground' tiles.
+def tile_tables_words(words, height, tile_rows, sats, bits, q):
+    """Camera ``q``'s summed-area tables of 'any foreground' and 'all foreground' tiles,
+    and its mask packed one 64-bit word per tile.
 
     ``words`` is the mask viewed as ``(height, width // 8) uint64`` (one word = 8 pixels
     of a row = one tile column), the fast path for widths divisible by 8. A tile has
@@ -133,7 +147,10 @@ def tile_tables_words(words, height, tile_rows, sats, q):
     every byte 1; both run over whole rows of words, which the compiler vectorises.
     Writes ``sats[q, :, :, 0]`` (any) and ``sats[q, :, :, 1]`` (all), rows ``0..nty``,
     columns ``0..ntx`` (the rest of a table padded for a larger camera is not touched);
-    the two side by side, so a block's tests read the same cache lines.
+    the two side by side, so a block's tests read the same cache lines. ``bits[q, tr,
+    tc]`` gets tile ``(tr, tc)`` of the mask, pixel ``(r, c)`` at bit ``8 * (r % 8) + c %
+    8`` (:func:`_bit_of`; the multiply gathers a word's 8 bytes into its top byte);
+    pixels past the image are 0.
     """
     nty = (height + tile_rows - 1) // tile_rows
     ntx = words.shape[1]
@@ -146,13 +163,17 @@ def tile_tables_words(words, height, tile_rows, sats, q):
     for tr in range(nty):
         r0 = tr * tile_rows
         for c in range(ntx):
-            ors[c] = words[r0, c]
-            ands[c] = words[r0, c]
+            w = words[r0, c]
+            ors[c] = w
+            ands[c] = w
+            bits[q, tr, c] = (w * _PACK) >> np.uint64(56)
         for r in range(r0 + 1, min(r0 + tile_rows, height)):
+            shift = np.uint64(8 * (r - r0))
             for c in range(ntx):
                 w = words[r, c]
                 ors[c] |= w
                 ands[c] &= w
+                bits[q, tr, c] |= ((w * _PACK) >> np.uint64(56)) << shift
         sats[q, tr + 1, 0, 0] = 0
         sats[q, tr + 1, 0, 1] = 0
         acc_any = 0
@@ -165,17 +186,21 @@ def tile_tables_words(words, height, tile_rows, sats, q):
 
 
 @njit(cache=True)
-def tile_tables_bytes(mask, tile, sats, q):
+def tile_tables_bytes(mask, tile, sats, bits, q):
     """As :func:`tile_tables_words` for any width (``mask`` uint8, square tiles)."""
     h, w = mask.shape
     nty = (h + tile - 1) // tile
     ntx = (w + tile - 1) // tile
     cnt = np.zeros((nty, ntx), np.int32)
+    for tr in range(nty):
+        for tc in range(ntx):
+            bits[q, tr, tc] = 0
     for r in range(h):
         tr = r // tile
         for c in range(w):
             if mask[r, c] != 0:
                 cnt[tr, c // tile] += 1
+                bits[q, tr, c // tile] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
     for c in range(ntx + 1):
         sats[q, 0, c, 0] = 0
         sats[q, 0, c, 1] = 0
@@ -265,88 +290,6 @@ def classify_blocks(state, rect, n_unseen, sats, carve_unseen):
     return need
 
 
-@njit(cache=True, inline="always")
-def _kills(rect, o, nu, sats, row0, width, carve_unseen):
-    """1 when :func:`_verdict` is 0, computed without branches (the outcome is a coin
-    toss on noisy masks, which a branch would mispredict half the time)."""
-    r0 = np.int64(_at(rect, o))
-    seen = r0 >= 0
-    r0 = max(r0, 0)  # an unseen block's rectangle is all -1: read row and column 0
-    r1 = max(np.int64(_at(rect, o + 1)) + 1, 0)
-    c0 = max(np.int64(_at(rect, o + 2)), 0)
-    c1 = max(np.int64(_at(rect, o + 3)) + 1, 0)
-    i00 = ((row0 + r0) * width + c0) * 2
-    i01 = ((row0 + r0) * width + c1) * 2
-    i10 = ((row0 + r1) * width + c0) * 2
-    i11 = ((row0 + r1) * width + c1) * 2
-    n_any = (np.int64(_at(sats, i11)) - _at(sats, i01)) - _at(sats, i10) + _at(sats, i00)
-    return np.int64((n_any == 0) & (carve_unseen | ((nu == 0) & seen)))
-
-
-@njit(cache=True)
-def classify_fine(alive, need, rect, n_unseen, sats, carve_unseen, per):
-    """:func:`classify_blocks` for the fine blocks inside the live coarse blocks.
-
-    Fine block ``f = a * per + s`` is block ``s`` (x, y, z order) of coarse block
-    ``alive[a]``; ``rect``/``n_unseen`` are the fine footprints of :func:`footprints`
-    (``per`` rows per coarse block, cameras side by side). A coarse block that a
-    camera keeps as a whole (``need == 0``) keeps its fine blocks too. Inside each
-    coarse block the cameras take turns on the fine blocks still alive (most die at
-    the first camera on noisy masks), starting with the camera that killed most in the
-    previous coarse block; only the survivors get the full test that says which
-    cameras must test their voxels. Returns ``(live, todo)``: the fine blocks that no
-    camera kills, and per live block and camera 1 when its voxels need the per-voxel
-    test (``todo (len(live), cameras) uint8``).
-    """
-    n_cams = need.shape[1]
-    h1, w1 = sats.shape[1], sats.shape[2]
-    rf = rect.reshape(-1)
-    sf = sats.reshape(-1)
-    uf = n_unseen.reshape(-1)
-    live = np.empty(alive.shape[0] * per, np.int64)
-    todo = np.empty((alive.shape[0] * per, n_cams), np.uint8)
-    surv = np.empty(per, np.int64)
-    n = 0
-    first = 0
-    for a in range(alive.shape[0]):
-        b = alive[a]
-        for s in range(per):
-            surv[s] = s
-        n_s = per
-        best = -1
-        best_q = first
-        for t in range(n_cams):
-            q = first + t
-            if q >= n_cams:
-                q -= n_cams
-            if need[b, q] == 0:
-                continue
-            m = 0
-            for x in range(n_s):
-                s = surv[x]
-                g = (b * per + s) * n_cams + q
-                surv[m] = s
-                m += 1 - _kills(rf, g * 4, _at(uf, g), sf, q * h1, w1, carve_unseen)
-            if n_s - m > best:
-                best = n_s - m
-                best_q = q
-            n_s = m
-            if n_s == 0:
-                break
-        first = best_q
-        for x in range(n_s):
-            s = surv[x]
-            for q in range(n_cams):
-                g = (b * per + s) * n_cams + q
-                v = 2
-                if need[b, q] != 0:
-                    v = _verdict(rf, g * 4, _at(uf, g), sf, q * h1, w1, carve_unseen)
-                todo[n, q] = v & 1
-            live[n] = a * per + s
-            n += 1
-    return live[:n].copy(), todo[:n].copy()
-
-
 # In the kernels below ``shape`` is the full grid's shape (it defines the block
 # numbering) and ``occ`` holds the sub-box starting at voxel ``voff`` of the grid.
 # They are serial on purpose: a frame is ~3 ms of work, and on a loaded 2-core
@@ -355,162 +298,86 @@ def classify_fine(alive, need, rect, n_unseen, sats, carve_unseen, per):
 #
 # ``pixels[slots[b], q]`` holds, for camera ``q`` and coarse block ``b``, the pixel of
 # each voxel centre of the block: 0 = not projected yet, UNSEEN = the camera does not
-# see it, otherwise ``row * width + col + 1``. A centre is projected the first time a
-# frame tests it and looked up afterwards; the projection is the same, so is the pixel.
-# The voxels of each fine block are adjacent in the row (``lay_ij``, ``lay_k``), so
-# testing one reads one cache line of the table rather than one per voxel row.
+# see it, otherwise the pixel's bit in the packed mask plus 1 (:func:`_bit_of`), so a
+# test reads 1/8 of the bytes a bool mask would take. A centre is projected the first
+# time a frame tests it and looked up afterwards; the projection is the same, so is
+# the pixel. The voxels of a block are in x, y, z order in each row.
 
 UNSEEN = np.uint32(0xFFFFFFFF)
 
 
 @njit(cache=True, inline="always")
-def _block_box(b, shape, block):
-    """Voxel index ranges (i0, i1, j0, j1, k0, k1) of coarse block ``b``."""
-    nby = (shape[1] + block - 1) // block
-    nbz = (shape[2] + block - 1) // block
-    i0 = b // (nby * nbz) * block
-    j0 = (b // nbz) % nby * block
-    k0 = b % nbz * block
-    return (i0, min(i0 + block, shape[0]), j0, min(j0 + block, shape[1]),
-            k0, min(k0 + block, shape[2]))
+def _fg(bits, wbase, e):
+    """Whether pixel-table entry ``e`` (seen) is a foreground pixel of the camera whose
+    packed mask starts at word ``wbase`` of the flat ``bits``."""
+    b = np.uint64(e - 1)
+    return (_at(bits, wbase + (b >> np.uint64(6))) >> (b & np.uint64(63))) & np.uint64(1) != 0
 
 
-@njit(cache=True, inline="always")
-def _fine_box(b, s, shape, block, fine):
-    """Voxel index ranges (i0, i1, j0, j1, k0, k1) of fine block ``s`` of coarse block ``b``."""
-    pa = block // fine
-    nby = (shape[1] + block - 1) // block
-    nbz = (shape[2] + block - 1) // block
-    i0 = (b // (nby * nbz) * pa + s // (pa * pa)) * fine
-    j0 = ((b // nbz) % nby * pa + (s // pa) % pa) * fine
-    k0 = (b % nbz * pa + s % pa) * fine
-    return (i0, min(i0 + fine, shape[0]), j0, min(j0 + fine, shape[1]),
-            k0, min(k0 + fine, shape[2]))
+@njit(cache=True)
+def carve_voxels(occ, voff, shape, blocks, need, params, bits, ilo, pitch, block, carve_unseen,
+                 slots, pixels, seen, use_seen):
+    """Occupancy of the listed blocks: each voxel tested against the cameras ``need``
+    marks for its block (``need[b, q] != 0``), in turn until one rejects it.
 
-
-@njit(cache=True, inline="always")
-def _fill_box(occ, voff, box, seen, use_seen):
-    """Set the voxels of ``box`` (those of them ``seen`` marks when ``use_seen``)."""
-    i0, i1, j0, j1, k0, k1 = box
-    for i in range(i0, i1):
-        for j in range(j0, j1):
-            for k in range(k0, k1):
-                occ[i - voff[0], j - voff[1], k - voff[2]] = seen[i, j, k] if use_seen else True
-
-
-@njit(cache=True, inline="always")
-def _carve_box(occ, voff, box, corner, block, P, mask, pixels, row, lay_ij, lay_k, ilo, pitch,
-               carve_unseen):
-    """Per-voxel test of the still occupied voxels of ``box`` (inside the coarse block
-    whose first voxel is ``corner``) against one camera; ``pixels[row:row + block**3]``
-    (flat) is that block's row of the pixel table, voxel (i, j, k) of the block at
-    ``lay_ij[i * block + j] + lay_k[k]``. Returns the number of voxels tested and the
-    number still occupied after the test."""
-    i0, i1, j0, j1, k0, k1 = box
-    width = np.int64(P[22])
+    ``bits`` are the packed masks of :func:`tile_tables_words`. Each voxel is written
+    once (``occ`` starts empty; with ``use_seen`` only the voxels ``seen`` marks can be
+    set), and the camera that rejected the last voxel tests the next one first: with
+    segmentation noise most of a block's voxels fail the same camera. Returns the
+    number of per-voxel tests (a projection, or the look-up of a pixel an earlier
+    frame projected).
+    """
+    n_cams, per = pixels.shape[1], pixels.shape[2]
+    ntw = bits.shape[2]
+    cam_words = bits.shape[1] * ntw
+    bf = bits.reshape(-1)
+    pf = pixels.reshape(-1)
+    sf = seen.reshape(-1)
     sy = occ.shape[2]
     sx = occ.shape[1] * sy
+    gy = shape[2]
+    gx = shape[1] * gy
     flat = occ.reshape(-1)
+    cams = np.empty(n_cams, np.int64)
     n_tested = 0
-    n_left = 0
-    for i in range(i0, i1):
-        X = (ilo[0] + i) * pitch
-        for j in range(j0, j1):
-            Y = (ilo[1] + j) * pitch
-            o = (i - voff[0]) * sx + (j - voff[1]) * sy - voff[2]
-            p = row + _at(lay_ij, (i - corner[0]) * block + j - corner[1])
-            for k in range(k0, k1):
-                if not _at(flat, o + k):
-                    continue
-                n_tested += 1
-                pk = p + _at(lay_k, k - corner[2])
-                e = _at(pixels, pk)
-                if e == 0:
-                    r, c, seen = _pixel(P, X, Y, (ilo[2] + k) * pitch)
-                    e = np.uint32(r * width + c + 1) if seen else UNSEEN
-                    pixels[np.uint64(pk)] = e
-                if e == UNSEEN:
-                    if carve_unseen:
-                        flat[np.uint64(o + k)] = False
-                        continue
-                elif _at(mask, np.int64(e) - 1) == 0:
-                    flat[np.uint64(o + k)] = False
-                    continue
-                n_left += 1
-    return n_tested, n_left
-
-
-@njit(cache=True)
-def fill_blocks(occ, voff, shape, blocks, block, seen, use_seen):
-    """Set the voxels of the listed blocks (``seen`` as in :func:`_fill_box`)."""
-    for n in range(blocks.shape[0]):
-        _fill_box(occ, voff, _block_box(blocks[n], shape, block), seen, use_seen)
-
-
-@njit(cache=True)
-def carve_blocks(occ, voff, shape, blocks, P, mask, ilo, pitch, block, carve_unseen, q, slots,
-                 pixels, lay_ij, lay_k):
-    """Per-voxel test of the listed blocks against camera ``q`` (``mask`` flat uint8).
-
-    Returns the number of voxel centres tested.
-    """
-    n_tested = 0
-    corner = np.empty(3, np.int64)
-    n_cams, per = pixels.shape[1], pixels.shape[2]
-    flat = pixels.reshape(-1)
     for n in range(blocks.shape[0]):
         b = blocks[n]
-        box = _block_box(b, shape, block)
-        corner[0], corner[1], corner[2] = box[0], box[2], box[4]
-        n_tested += _carve_box(occ, voff, box, corner, block, P, mask, flat,
-                               (slots[b] * n_cams + q) * per, lay_ij, lay_k, ilo, pitch,
-                               carve_unseen)[0]
+        n_q = 0
+        for q in range(n_cams):
+            if need[b, q] != 0:
+                cams[n_q] = q
+                n_q += 1
+        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        row = slots[b] * n_cams * per
+        for i in range(i0, i1):
+            X = (ilo[0] + i) * pitch
+            for j in range(j0, j1):
+                Y = (ilo[1] + j) * pitch
+                o = (i - voff[0]) * sx + (j - voff[1]) * sy - voff[2]
+                p = row + ((i - i0) * block + j - j0) * block - k0
+                g = i * gx + j * gy
+                for k in range(k0, k1):
+                    if use_seen and not _at(sf, g + k):
+                        continue
+                    keep = True
+                    for x in range(n_q):
+                        q = cams[x]
+                        n_tested += 1
+                        pq = p + k + q * per
+                        e = _at(pf, pq)
+                        if e == 0:
+                            r, c, vis = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                            e = np.uint32(_bit_of(r, c, ntw) + 1) if vis else UNSEEN
+                            pf[np.uint64(pq)] = e
+                        if e == UNSEEN:
+                            keep = not carve_unseen
+                        elif not _fg(bf, q * cam_words, e):
+                            keep = False
+                        if not keep:
+                            cams[x] = cams[0]
+                            cams[0] = q
+                            break
+                    flat[np.uint64(o + k)] = keep
     return n_tested
 
 
-@njit(cache=True)
-def fill_fine(occ, voff, shape, alive, live, block, fine, seen, use_seen):
-    """Set every voxel of the live fine blocks (see :func:`classify_fine`).
-
-    Returns each one's voxel box and the first voxel of its coarse block, ``(len(live),
-    9) int64``, for :func:`carve_fine` (which would otherwise redo the divisions once
-    per camera).
-    """
-    per = (block // fine) ** 3
-    boxes = np.empty((live.shape[0], 9), np.int64)
-    for t in range(live.shape[0]):
-        f = live[t]
-        b = alive[f // per]
-        box = _fine_box(b, f % per, shape, block, fine)
-        cb = _block_box(b, shape, block)
-        boxes[t, 0], boxes[t, 1], boxes[t, 2], boxes[t, 3], boxes[t, 4], boxes[t, 5] = box
-        boxes[t, 6], boxes[t, 7], boxes[t, 8] = cb[0], cb[2], cb[4]
-        _fill_box(occ, voff, box, seen, use_seen)
-    return boxes
-
-
-@njit(cache=True)
-def carve_fine(occ, voff, alive, live, boxes, todo, empty, P, mask, ilo, pitch, block, fine,
-               carve_unseen, q, slots, pixels, lay_ij, lay_k):
-    """:func:`carve_blocks` over the live fine blocks whose ``todo[:, q]`` is set
-    (``boxes`` from :func:`fill_fine`).
-
-    ``empty`` (uint8 per live fine block, updated) marks those left without an occupied
-    voxel by the cameras before, which later cameras skip: with segmentation noise most
-    of them are speckle that the first camera testing them removes, and touching their
-    voxels again would be a cache miss each in the grid."""
-    per = (block // fine) ** 3
-    n_cams, row_len = pixels.shape[1], pixels.shape[2]
-    flat = pixels.reshape(-1)
-    n_tested = 0
-    for t in range(live.shape[0]):
-        if todo[t, q] == 0 or empty[t] != 0:
-            continue
-        box = (boxes[t, 0], boxes[t, 1], boxes[t, 2], boxes[t, 3], boxes[t, 4], boxes[t, 5])
-        row = (slots[alive[live[t] // per]] * n_cams + q) * row_len
-        tested, left = _carve_box(occ, voff, box, boxes[t, 6:], block, P, mask, flat, row,
-                                  lay_ij, lay_k, ilo, pitch, carve_unseen)
-        n_tested += tested
-        if left == 0:
-            empty[t] = 1
-    return n_tested

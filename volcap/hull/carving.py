@@ -15,17 +15,20 @@ bounds (and trimesh's ``voxelized(pitch)``) share one lattice.
 Speed: :class:`Carver` precomputes, per camera and per block of ``block**3``
 voxels, the 8x8-pixel tile rectangle that the block's voxel centres project
 into. Per frame each mask is reduced to summed-area tables of "tile has any
-foreground" / "tile is all foreground" (one pass over 64-bit words); a block
-dies when a camera's footprint holds no foreground, and needs no per-voxel test
-against a camera whose footprint is entirely foreground. Only blocks near the
-silhouette surfaces cost per-voxel tests, so the cost follows the occupied
-region rather than the grid; a voxel centre is projected the first time a frame
-tests it and its pixel looked up in later frames (:class:`_PixelTable`).
-:func:`carve` keeps its last few carvers, so calling it frame after frame pays
-the set-up once.
+foreground" / "tile is all foreground" and packed to one 64-bit word per tile (one
+pass over 64-bit words); a block dies when a camera's footprint holds no
+foreground, and needs no per-voxel test against a camera whose footprint is
+entirely foreground. With segmentation noise a speckle pixel lands in nearly every
+footprint; then each block is also tested against its *hit masks*, the pixels its
+voxel centres land on (one AND per tile, ``_hitmask_kernel``), which is the
+per-voxel outcome of the whole block. Only blocks near the silhouette surfaces
+cost per-voxel tests, so the cost follows the occupied region rather than the
+grid; a voxel centre is projected the first time a frame tests it and its pixel
+looked up in later frames (:class:`_PixelTable`). :func:`carve` keeps its last few
+carvers, so calling it frame after frame pays the set-up once.
 
 Cold start: the set-up tables (the rig's common box, every camera's block
-footprints, the view count of every voxel centre) depend only on the rig, the
+footprints and hit masks, the view count of every voxel centre) depend only on the rig, the
 pitch and the box, and take seconds to compute; a :class:`Carver` keeps them
 in a verified cache file (:mod:`volcap.io.cache`, by default under
 ``~/.cache/volcap/carving``), so a second process on the same rig loads them.
@@ -59,6 +62,7 @@ _TILE = 8  # pixels; one uint64 word of a bool mask row
 _TABLES_VERSION = 2
 
 kern = kernels("volcap.hull._carving_kernel")
+hkern = kernels("volcap.hull._hitmask_kernel")
 
 
 def _pack_camera(cam) -> np.ndarray:
@@ -72,7 +76,7 @@ def _pack_camera(cam) -> np.ndarray:
 def _code_stamp() -> bytes:
     """SHA-256 of the code that computes the cached tables (kernels, cameras, this file)."""
     h = hashlib.sha256()
-    for path in (kern.__file__, cameras.__file__, __file__):
+    for path in (kern.__file__, hkern.__file__, cameras.__file__, __file__):
         try:
             h.update(Path(path).read_bytes())
         except (OSError, TypeError):  # no source file (a frozen install): the version alone
@@ -137,26 +141,14 @@ def _check_policy(unseen: str) -> bool:
 _NOT_USED = np.ones((1, 1, 1), bool)
 
 
-def _fine_major_layout(block: int, unit: int) -> tuple[np.ndarray, np.ndarray]:
-    """Where voxel (i, j, k) of a block sits in its pixel-table row: ``lay_ij[i * block +
-    j] + lay_k[k]``, the blocks of ``unit`` voxels in turn (x, y, z order, as the fine
-    blocks are numbered), each one's voxels in x, y, z order."""
-    n = np.arange(block)
-    pa, u3 = block // unit, unit ** 3
-    lay_k = (n // unit) * u3 + n % unit
-    i, j = np.meshgrid(n, n, indexing="ij")
-    lay_ij = ((i // unit) * pa + j // unit) * pa * u3 + ((i % unit) * unit + j % unit) * unit
-    return lay_ij.ravel().astype(np.int64), lay_k.astype(np.int64)
-
-
 class _PixelTable:
     """The pixel of every voxel centre a frame has tested, per camera, for later frames.
 
-    Rows are handed out per coarse block on first use (``pixels[slots[b], q]``, layout in
+    Rows are handed out per block on first use (``pixels[slots[b], q]``, layout in
     ``_carving_kernel``), so memory follows the region the person has occupied: 16 KB a
     block of 8 voxels for 8 cameras, about 2 MB for a person standing, up to the 7,935
-    blocks of the 2 cm studio (127 MB) for a long sequence of noisy masks. The rows are
-    zero-initialised pages, which the system provides on first touch.
+    blocks of the 2 cm studio (127 MB). The rows are zero-initialised pages, which the
+    system provides on first touch.
     """
 
     def __init__(self, n_blocks: int, n_cameras: int, voxels_per_block: int):
@@ -197,18 +189,17 @@ class Carver:
     bounds : (lo(3), hi(3)) or None
         Box in metres; default :func:`volcap.hull.cameras.common_bounds` of the rig.
     block : int
-        Edge of the coarse blocks in voxels.
-    fine : int or "auto"
-        Edge of the fine blocks (voxels) tested inside the coarse blocks that survive,
-        or 0 for none. ``"auto"``: 2 when ``block`` is an even number above 2. With
-        segmentation noise a speckle pixel falls into nearly every coarse block's
-        footprint, and the fine blocks' smaller footprints are what still culls.
-    fine_after : int
-        Use the fine blocks in a frame whose coarse test leaves more than this many
-        blocks alive. Their tables (37 MB for the 2 cm studio) are loaded on the first
-        such frame, so clean silhouettes never pay for them: train/ frames at 2 cm
-        leave 99-130 blocks of 8 alive when clean and 4,000-5,900 with the default
-        segmentation noise (docs/performance.md). Results are identical either way.
+        Edge of the blocks in voxels.
+    hits_after : int
+        Test the blocks against their hit masks (the pixels their voxel centres land
+        on) from the first frame whose footprint test leaves more than this many
+        blocks alive on. With segmentation noise a speckle pixel falls into nearly
+        every block's footprint, and only the pixels the centres land on still cull:
+        the stick figure's noisy masks leave 4,084 of 7,935 blocks of 8 to the
+        footprints and 221 to the hit masks (docs/performance.md). The hit masks (30 MB
+        for the 2 cm studio) are loaded then, so clean silhouettes (about 100 blocks
+        alive) never pay for them; -1: from the first frame on. Results are identical
+        either way.
     cache : bool or path
         Keep the set-up tables in the user cache (True, :func:`volcap.io.cache.cache_dir`),
         in this directory, or nowhere (False). Cached and computed tables are identical.
@@ -219,36 +210,35 @@ class Carver:
         Lattice index of voxel ``[0, 0, 0]``; ``origin = ilo * pitch``.
     shape : tuple of 3 ints
     last_stats : dict
-        Work of the last :meth:`carve`: ``blocks``, ``blocks_alive`` (after the
-        coarse tests), ``fine_blocks_alive`` (after the fine tests; 0 without them),
-        ``voxels`` (grid size), ``voxels_projected`` (per-voxel tests over all cameras:
-        a projection, or the look-up of a pixel an earlier frame projected).
+        Work of the last :meth:`carve`: ``blocks``, ``blocks_alive`` (after the block
+        tests), ``hit_masks`` (whether the hit masks were used), ``voxels`` (grid
+        size), ``voxels_projected`` (per-voxel tests over all cameras: a projection, or
+        the look-up of a pixel an earlier frame projected).
     """
 
     def __init__(self, rig: Rig, pitch: float = 0.02, bounds=None, *, block: int = 8,
-                 fine: int | str = "auto", fine_after: int = 512,
-                 cache: bool | str | Path = True):
+                 hits_after: int = 512, cache: bool | str | Path = True):
         self.rig = rig
         self.pitch = float(pitch)
         self.block = int(block)
         if self.block < 1:
             raise ValueError(f"block: expected a positive number of voxels, got {block!r}")
-        if fine == "auto":
-            fine = 2 if self.block > 2 and self.block % 2 == 0 else 0
-        if not isinstance(fine, (int, np.integer)) or fine < 0 or (
-                fine and (fine >= self.block or self.block % fine)):
-            raise ValueError(f"fine: expected 0 or a divisor of block={self.block} below it, "
-                             f"got {fine!r}")
-        self.fine = int(fine)
-        self.fine_after = int(fine_after)
-        self._fine_tables: tuple[np.ndarray, np.ndarray] | None = None
+        self.hits_after = int(hits_after)
+        self._hit_tables: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._params = [_pack_camera(c) for c in rig]
-        if max(c.width * c.height for c in rig) >= 2 ** 32 - 1:
-            # the pixel table stores row * width + col + 1 in 32 bits
+        self._param_rows = np.stack(self._params)
+        self._sat_shape = (len(rig), -(-max(c.height for c in rig) // _TILE) + 1,
+                           -(-max(c.width for c in rig) // _TILE) + 1, 2)
+        self._bits_shape = (len(rig), self._sat_shape[1] - 1, self._sat_shape[2] - 1)
+        if self._bits_shape[1] * self._bits_shape[2] * 64 >= 2 ** 32 - 1:
+            # the pixel table stores a pixel's bit in the packed mask + 1 in 32 bits
             raise ValueError("rig: images of 2**32 - 1 pixels or more are not supported")
+        # tile counts fit int16 up to 32,767 tiles (12,288 for 1024x768): half the cache
+        small = self._sat_shape[1] * self._sat_shape[2] < 2 ** 15
+        self._sat_dtype = np.int16 if small else np.int32
         self._cache = cache_dir("carving") if cache is True else (Path(cache) if cache else None)
         rig_key = (f"carving tables {_TABLES_VERSION}, tile {_TILE}, {len(self._params)} cameras\n"
-                   .encode() + _code_stamp() + np.stack(self._params).tobytes())
+                   .encode() + _code_stamp() + self._param_rows.tobytes())
         if bounds is None:
             box = self._cached(rig_key + b"\ncommon_bounds",
                                lambda: dict(zip(("lo", "hi"), common_bounds(rig))))
@@ -263,13 +253,8 @@ class Carver:
         self.n_blocks = len(self._unseen)
         self.last_stats: dict = {}
         self._views: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._kept: dict[int, np.ndarray] = {}
         self._pixels = _PixelTable(self.n_blocks, len(rig), self.block ** 3)
-        self._layout = _fine_major_layout(self.block, self.fine or self.block)
-        self._sat_shape = (len(rig), -(-max(c.height for c in rig) // _TILE) + 1,
-                           -(-max(c.width for c in rig) // _TILE) + 1, 2)
-        # tile counts fit int16 up to 32,767 tiles (12,288 for 1024x768): half the cache
-        small = self._sat_shape[1] * self._sat_shape[2] < 2 ** 15
-        self._sat_dtype = np.int16 if small else np.int32
 
     def _cached(self, key: bytes, compute: Callable[[], dict]) -> dict:
         """``compute()`` (a dict of arrays), from the cache when it holds a verified copy."""
@@ -283,29 +268,47 @@ class Carver:
     def _footprints(self) -> dict:
         shape = np.array(self.shape, np.int64)
         rects, unseen = zip(*(kern.footprints(P, self.ilo, shape, self.pitch, self.block,
-                                              self.block, _TILE) for P in self._params))
+                                              _TILE) for P in self._params))
         # cameras side by side: a block's tests against every camera read adjacent memory
         return {"rect": np.stack(rects, axis=1), "unseen": np.stack(unseen, axis=1)}
 
-    def fine_tables(self) -> tuple[np.ndarray, np.ndarray]:
-        """The fine blocks' footprint rectangles ``(rows, cameras, 4)`` and unseen counts
-        ``(rows, cameras)`` (loaded once)."""
-        if self._fine_tables is None:
-            t = self._cached(self._key + f"\nfine footprints {self.fine}".encode(),
-                             self._fine_footprints)
-            self._fine_tables = (t["rect"], t["unseen"])
-        return self._fine_tables
+    def hit_tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The blocks' hit masks (``_hitmask_kernel``): ``(start, words, order)``, block
+        ``b``'s words in camera ``q`` from ``words[start[b * cameras + q]]`` on, its
+        cameras smallest footprint first in ``order[b]`` (loaded once)."""
+        if self._hit_tables is None:
+            t = self._cached(self._key + b"\nhit masks", self._hit_masks)
+            self._hit_tables = (t["start"], t["words"], t["order"])
+        return self._hit_tables
 
-    def _fine_footprints(self) -> dict:
-        # Tile indices fit in int16 for images up to 262,136 pixels a side: half the
-        # table (about 37 MB for the 2 cm studio at blocks of 2 in blocks of 8).
-        shape = np.array(self.shape, np.int64)
-        rects, unseen = zip(*(kern.footprints(P, self.ilo, shape, self.pitch, self.block,
-                                              self.fine, _TILE) for P in self._params))
-        small = max(max(c.width, c.height) for c in self.rig) // _TILE < np.iinfo(np.int16).max
-        return {"rect": np.stack(rects, axis=1).astype(np.int16 if small else np.int32),
-                "unseen": np.stack(unseen, axis=1).astype(
-                    np.uint8 if self.fine ** 3 < 256 else np.int32)}
+    def _hit_masks(self) -> dict:
+        r = self._rects.astype(np.int64)
+        size = np.where(r[..., 0] >= 0, (r[..., 1] - r[..., 0] + 1) * (r[..., 3] - r[..., 2] + 1),
+                        0)
+        # smallest footprint first: the fewest words to read, and the fewest pixels for
+        # speckle to hit, so the likeliest to kill; a block's words in that order, so
+        # the cameras it is tested against first are adjacent in memory
+        order = np.argsort(size, axis=1, kind="stable")
+        ordered = np.take_along_axis(size, order, axis=1)
+        ends = np.cumsum(ordered.reshape(-1)).reshape(size.shape)
+        start = np.empty(size.size + 1, np.int64)
+        np.put_along_axis(start[:-1].reshape(size.shape), order, ends - ordered, axis=1)
+        start[-1] = ends[-1, -1]
+        words = hkern.hit_masks(self._param_rows, self.ilo, np.array(self.shape, np.int64),
+                                self.pitch, self.block, self._rects, start)
+        return {"start": start, "words": words, "order": order.astype(np.uint8)}
+
+    def _unseen_kept(self, min_views: int) -> np.ndarray:
+        """Per block and camera, the voxels at least ``min_views`` cameras see that the
+        camera does not (cached per ``min_views``)."""
+        if min_views not in self._kept:
+            ok = self.seen_by(min_views)[0]
+            self._kept[min_views] = self._cached(
+                self._key + f"\nunseen of {min_views} views".encode(),
+                lambda: {"count": hkern.unseen_counts(self._param_rows, self.ilo,
+                                                      np.array(self.shape, np.int64),
+                                                      self.pitch, self.block, ok)})["count"]
+        return self._kept[min_views]
 
     def _view_counts(self) -> dict:
         return {"count": kern.view_counts(np.stack(self._params), self.ilo,
@@ -334,8 +337,8 @@ class Carver:
               crop: bool = False, min_views: int | None = None) -> Volume:
         """Carve the hull of ``masks`` (one bool ``(H, W)`` per camera, rig order).
 
-        With ``crop=True`` the volume covers only the blocks that survived the
-        coarse test (a box around the hull, on the same lattice), which saves
+        With ``crop=True`` the volume covers only the blocks that survive the
+        footprint test (a box around the hull, on the same lattice), which saves
         allocating and scanning the whole grid downstream.
 
         With ``min_views=m`` a voxel is kept iff at least ``m`` cameras see it and
@@ -354,61 +357,50 @@ class Carver:
         masks = _check_masks(self.rig, masks)
         state = np.ones(self.n_blocks, np.uint8) if min_views is None else block_ok.copy()
         sats = np.empty(self._sat_shape, self._sat_dtype)
+        bits = np.empty(self._bits_shape, np.uint64)
         for q, (cam, m) in enumerate(zip(self.rig, masks)):
             if cam.width % _TILE == 0:
                 kern.tile_tables_words(m.view(np.uint8).view(np.uint64), cam.height, _TILE,
-                                       sats, q)
+                                       sats, bits, q)
             else:
-                kern.tile_tables_bytes(m.view(np.uint8), _TILE, sats, q)
-        need = kern.classify_blocks(state, self._rects, self._unseen, sats, carve_unseen)
-        alive = np.flatnonzero(state)
-        shape = np.array(self.shape, np.int64)
-        live = None
-        if self.fine and len(alive) > self.fine_after:
-            per = (self.block // self.fine) ** 3
-            live, todo = kern.classify_fine(alive, need, *self.fine_tables(), sats,
-                                            carve_unseen, per)
-            tested = alive[np.unique(live[todo.any(axis=1)] // per)]
+                kern.tile_tables_bytes(m.view(np.uint8), _TILE, sats, bits, q)
+        use_hits = self._hit_tables is not None
+        if not use_hits:
+            fresh = state.copy()
+            need = kern.classify_blocks(state, self._rects, self._unseen, sats, carve_unseen)
+            if np.count_nonzero(state) > self.hits_after:
+                use_hits, state = True, fresh  # for this frame and the ones after
+        if use_hits:
+            kept = self._unseen if min_views is None else self._unseen_kept(int(min_views))
+            need, alive = hkern.classify_hits(state, self._rects, self._unseen, kept, sats,
+                                              *self.hit_tables(), bits, carve_unseen, crop)
+            alive = np.flatnonzero(alive)
         else:
-            tested = alive[need[alive].any(axis=1)]
+            alive = np.flatnonzero(state)
+        shape = np.array(self.shape, np.int64)
         voff = np.zeros(3, np.int64)
         if crop:
-            if len(alive) == 0:
+            boxed = np.flatnonzero(state)  # the blocks the footprint tests leave
+            if len(boxed) == 0:
                 return Volume(np.zeros((1, 1, 1), bool), self.origin.copy(), self.pitch)
             nb = -(-shape // self.block)
-            bidx = np.stack(np.unravel_index(alive, tuple(nb)), axis=1)
+            bidx = np.stack(np.unravel_index(boxed, tuple(nb)), axis=1)
             voff = bidx.min(axis=0) * self.block
             vhi = np.minimum((bidx.max(axis=0) + 1) * self.block, shape)
             occ = np.zeros(tuple(vhi - voff), bool)
         else:
             occ = np.zeros(self.shape, bool)
-        projected = 0
-        # with min_views, only the voxels enough cameras see are set in the first place
+        # with min_views, only the voxels enough cameras see can be set
         use_seen = min_views is not None
         seen = seen_ok if use_seen else _NOT_USED
-        flat = [m.view(np.uint8).reshape(-1) for m in masks]
         with self._pixels.lock:
-            slots, pixels = self._pixels.rows_for(tested)
-            if live is not None:
-                boxes = kern.fill_fine(occ, voff, shape, alive, live, self.block, self.fine,
-                                       seen, use_seen)
-                empty = np.zeros(len(live), np.uint8)
-                for q, (P, m) in enumerate(zip(self._params, flat)):
-                    projected += kern.carve_fine(occ, voff, alive, live, boxes, todo, empty, P, m,
-                                                 self.ilo, self.pitch, self.block, self.fine,
-                                                 carve_unseen, q, slots, pixels,
-                                                 *self._layout)
-            elif len(alive):
-                kern.fill_blocks(occ, voff, shape, alive, self.block, seen, use_seen)
-                for q, (P, m) in enumerate(zip(self._params, flat)):
-                    blocks = alive[need[alive, q] != 0]
-                    if len(blocks):
-                        projected += kern.carve_blocks(occ, voff, shape, blocks, P, m, self.ilo,
-                                                       self.pitch, self.block, carve_unseen, q,
-                                                       slots, pixels, *self._layout)
+            slots, pixels = self._pixels.rows_for(alive[need[alive].any(axis=1)])
+            projected = kern.carve_voxels(occ, voff, shape, alive, need, self._param_rows, bits,
+                                          self.ilo, self.pitch, self.block, carve_unseen, slots,
+                                          pixels, seen, use_seen)
         self.last_stats = {"blocks": self.n_blocks, "blocks_alive": int(len(alive)),
-                           "fine_blocks_alive": 0 if live is None else int(len(live)),
-                           "voxels": int(np.prod(shape)), "voxels_projected": int(projected)}
+                           "hit_masks": use_hits, "voxels": int(np.prod(shape)),
+                           "voxels_projected": int(projected)}
         return Volume(occ, (self.ilo + voff) * self.pitch, self.pitch)
 
 

@@ -1,0 +1,181 @@
+"""Numba kernels of the hit-mask block test of :mod:`volcap.hull.carving` (private).
+
+A block's *hit mask* in a camera is the set of pixels its voxel centres project to,
+stored as one 64-bit word per 8x8-pixel tile of the block's footprint rectangle (the
+rectangle of ``_carving_kernel.footprints``, row by row), pixel ``(r, c)`` at bit ``8 *
+(r % 8) + c % 8``. A frame's masks are packed the same way
+(``_carving_kernel.tile_tables_words``), so ``hit & mask`` says exactly whether some
+voxel centre of the block lands on foreground, and ``hit & ~mask`` whether some lands
+on background: the per-voxel outcome of a whole block for one AND per tile.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from volcap.hull._carving_kernel import _at, _block_box, _pixel, _verdict
+from volcap.jit import njit, prange
+
+
+@njit(parallel=True, cache=True)
+def hit_masks(params, ilo, shape, pitch, block, rect, start):
+    """Hit masks of every block in every camera (rows of ``params``).
+
+    ``rect (blocks, cameras, 4)`` are the footprint rectangles of ``footprints`` (8x8
+    tiles, inclusive; row0 = -1 when no centre is seen); block ``b``'s words in camera
+    ``q`` start at ``start[b * cameras + q]``, ``start[-1]`` words in all. Returns the
+    words, ``(start[-1],) uint64``.
+    """
+    n_cams = params.shape[0]
+    words = np.zeros(start[-1], np.uint64)
+    for b in prange(rect.shape[0]):
+        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        for q in range(n_cams):
+            r0 = rect[b, q, 0]
+            if r0 < 0:
+                continue
+            c0 = rect[b, q, 2]
+            wt = rect[b, q, 3] - c0 + 1
+            o = start[b * n_cams + q]
+            for i in range(i0, i1):
+                X = (ilo[0] + i) * pitch
+                for j in range(j0, j1):
+                    Y = (ilo[1] + j) * pitch
+                    for k in range(k0, k1):
+                        r, c, seen = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                        if seen:
+                            w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
+                            words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
+    return words
+
+
+@njit(parallel=True, cache=True)
+def unseen_counts(params, ilo, shape, pitch, block, ok):
+    """Per coarse block and camera, how many of the block's voxels with ``ok`` set the
+    camera does not see (``(blocks, cameras) int32``; with ``ok`` all True, the unseen
+    counts of ``footprints``)."""
+    n_blocks = (-(-shape[0] // block)) * (-(-shape[1] // block)) * (-(-shape[2] // block))
+    n_cams = params.shape[0]
+    out = np.zeros((n_blocks, n_cams), np.int32)
+    for b in prange(n_blocks):
+        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        for i in range(i0, i1):
+            X = (ilo[0] + i) * pitch
+            for j in range(j0, j1):
+                Y = (ilo[1] + j) * pitch
+                for k in range(k0, k1):
+                    if ok[i, j, k]:
+                        Z = (ilo[2] + k) * pitch
+                        for q in range(n_cams):
+                            if not _pixel(params[q], X, Y, Z)[2]:
+                                out[b, q] += 1
+    return out
+
+
+@njit(cache=True, inline="always")
+def _lands_on_foreground(rect, o, start, hits, tw, row0, width):
+    """Whether some seen voxel centre of a block lands on foreground in this camera.
+
+    ``rect[o:o + 4]`` is the block's footprint, ``hits[start:]`` its words in this
+    camera, ``tw`` the flat packed masks whose rows for this camera start at row
+    ``row0`` and are ``width`` long. The test stops after the first tile row that
+    says yes.
+    """
+    r0 = np.int64(_at(rect, o))
+    r1 = np.int64(_at(rect, o + 1))
+    c0 = np.int64(_at(rect, o + 2))
+    wt = np.int64(_at(rect, o + 3)) + 1 - c0
+    h = start
+    m = (row0 + r0) * width + c0
+    for tr in range(r0, r1 + 1):
+        fg = np.uint64(0)
+        for tc in range(wt):
+            fg |= _at(hits, h + tc) & _at(tw, m + tc)
+        if fg != 0:
+            return True
+        h += wt
+        m += width
+    return False
+
+
+@njit(cache=True, inline="always")
+def _lands_on_background(rect, o, start, hits, tw, row0, width):
+    """Whether some seen voxel centre of a block lands on background in this camera
+    (arguments as in :func:`_lands_on_foreground`)."""
+    r0 = np.int64(_at(rect, o))
+    r1 = np.int64(_at(rect, o + 1))
+    c0 = np.int64(_at(rect, o + 2))
+    wt = np.int64(_at(rect, o + 3)) + 1 - c0
+    bg = np.uint64(0)
+    h = start
+    m = (row0 + r0) * width + c0
+    for tr in range(r0, r1 + 1):
+        for tc in range(wt):
+            bg |= _at(hits, h + tc) & ~_at(tw, m + tc)
+        h += wt
+        m += width
+    return bg != 0
+
+
+@njit(cache=True)
+def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, carve_unseen,
+                  keep_tile_state):
+    """``classify_blocks`` with the hit masks: a block dies at a camera where none of its
+    seen voxel centres lands on foreground.
+
+    Per block the cameras take turns in the order ``order[b]`` (smallest footprint
+    first: the fewest words to read and the fewest pixels for speckle to hit). Each
+    first gets the tile test of ``_verdict`` (``rect``, ``n_unseen``, ``sats`` as for
+    ``classify_blocks``); when that is not conclusive the hit masks (``hits[start[b *
+    cameras + q]:]``, ``tw`` the packed masks) kill the block if no seen centre lands
+    on foreground and the camera's unseen voxels do not stay: with ``carve_unseen``, or
+    when ``n_kept[b, q]`` (the unseen voxels that could be kept) is 0. A block that
+    survives needs no per-voxel test against a camera on whose foreground all its seen
+    centres land, if its unseen voxels (if any) stay.
+
+    ``state[b]`` (uint8, updated in place) becomes 0 for a block a tile test kills;
+    with ``keep_tile_state`` the tile tests go on over every camera after the hit
+    masks killed a block, so that ``state`` is exactly ``classify_blocks``' (the
+    blocks ``crop`` keeps), otherwise the block's tests stop there and its state
+    becomes 0 too. Returns ``need (blocks, cameras) uint8`` (1 when the block's voxels
+    must be tested against that camera; 0 for dead blocks and for blocks a camera
+    keeps whole) and ``alive (blocks,) uint8``, the blocks no test kills.
+    """
+    nb, n_cams = n_unseen.shape
+    h1, w1 = sats.shape[1], sats.shape[2]
+    th, tw_w = tw.shape[1], tw.shape[2]
+    rf = rect.reshape(-1)
+    sf = sats.reshape(-1)
+    tf = tw.reshape(-1)
+    need = np.zeros((nb, n_cams), np.uint8)
+    alive = np.zeros(nb, np.uint8)
+    for b in range(nb):
+        if state[b] == 0:
+            continue
+        dead = False
+        for t in range(n_cams):
+            q = order[b, t]
+            g = b * n_cams + q
+            v = _verdict(rf, g * 4, n_unseen[b, q], sf, q * h1, w1, carve_unseen)
+            if v == 0:
+                state[b] = 0
+                dead = True
+                break
+            if v == 1 and not dead and (carve_unseen or n_kept[b, q] == 0) and not (
+                    _lands_on_foreground(rf, g * 4, start[g], hits, tf, q * th, tw_w)):
+                dead = True
+                if not keep_tile_state:
+                    state[b] = 0
+                    break
+            need[b, q] = v & 1
+        if dead:
+            need[b, :] = 0
+            continue
+        alive[b] = 1
+        for q in range(n_cams):
+            g = b * n_cams + q
+            # unseen voxels that stay pass this camera whatever the mask says
+            if need[b, q] != 0 and (n_unseen[b, q] == 0 or not carve_unseen) and not (
+                    _lands_on_background(rf, g * 4, start[g], hits, tf, q * th, tw_w)):
+                need[b, q] = 0
+    return need, alive
