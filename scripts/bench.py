@@ -338,10 +338,12 @@ def markdown_report(r: dict) -> str:
     c = r.get("carving") or {}
     if "noisy_ms" in c:
         out += ["", f"Carving noisy masks (the stick figure's silhouettes with synth's default "
-                f"segmentation noise, common volume): {c['noisy_ms']:.2f} ms with the fine blocks "
-                f"of 2 inside the {c['noisy_blocks_alive']:,} live blocks of 8, "
-                f"{c['noisy_coarse_only_ms']:.2f} ms with blocks of 8 only (`Carver(fine=0)`); "
-                f"same hull: {'yes' if c['noisy_same_hull_as_coarse_only'] else 'NO'}."]
+                f"segmentation noise, common volume): {c['noisy_ms']:.2f} ms with the hit masks "
+                f"({c['noisy_blocks_alive']:,} blocks of 8 alive, "
+                f"{c['noisy_footprint_blocks_alive']:,} to the footprints alone), "
+                f"{c['noisy_footprints_only_ms']:.2f} ms with the footprints only "
+                f"(`Carver(hits_after=10**9)`); same hull: "
+                f"{'yes' if c['noisy_same_hull_as_footprints_only'] else 'NO'}."]
     if "matching" in r:
         mm = r["matching"]
         out += ["", f"Matching: models never fully searched in the 1,000-graph query: "

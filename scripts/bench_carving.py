@@ -86,15 +86,16 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
 
     o3d_ms = median_ms(o3d_carve, open3d_repeats)
     # Segmentation noise at synth's default level (1 px boundary, 0.2 % speckle, holes;
-    # no floor shadow: the figure has no skin mesh). The coarse blocks alone stop culling
-    # here; the fine blocks (Carver fine=2, loaded by the first noisy carve) take over.
+    # no floor shadow: the figure has no skin mesh). The footprints alone stop culling
+    # here; the hit masks (loaded by the first noisy carve) take over.
     noisy = add_mask_noise(masks, rig.cameras, noise_for_level(DEFAULT_LEVEL), seed=1, frame=0)
     noisy_hull = carver_common.carve(noisy)
     noisy_alive = carver_common.last_stats["blocks_alive"]
     ours_noisy = median_ms(lambda: carver_common.carve(noisy), repeats)
-    coarse_only = Carver(rig, pitch, fine=0)
-    ours_noisy_coarse = median_ms(lambda: coarse_only.carve(noisy), max(3, repeats // 3))
-    noisy_same = bool(coarse_only.carve(noisy).equals(noisy_hull))
+    footprints_only = Carver(rig, pitch, hits_after=10 ** 9)
+    ours_noisy_footprints = median_ms(lambda: footprints_only.carve(noisy), max(3, repeats // 3))
+    noisy_same = bool(footprints_only.carve(noisy).equals(noisy_hull))
+    noisy_footprint_alive = footprints_only.last_stats["blocks_alive"]
     clean_images = images
     images = [o3d.geometry.Image(m.astype(np.float32)) for m in noisy]
     o3d_noisy_ms = median_ms(o3d_carve, open3d_repeats)
@@ -120,11 +121,12 @@ def bench_carving(repeats: int = 10, open3d_repeats: int = 3, pitch: float = 0.0
         "open3d_ms": o3d_ms,
         "speedup_vs_open3d": o3d_ms / ours_box,
         "noisy_ms": ours_noisy,
-        "noisy_coarse_only_ms": ours_noisy_coarse,
+        "noisy_footprints_only_ms": ours_noisy_footprints,
         "noisy_open3d_ms": o3d_noisy_ms,
         "noisy_speedup_vs_open3d": o3d_noisy_ms / ours_noisy,
         "noisy_blocks_alive": int(noisy_alive),
-        "noisy_same_hull_as_coarse_only": noisy_same,
+        "noisy_footprint_blocks_alive": int(noisy_footprint_alive),
+        "noisy_same_hull_as_footprints_only": noisy_same,
         "cleanup_ms": cleanup_ms,
         "cleanup_crop_ms": cleanup_crop_ms,
         "hull_voxels": hull.n_voxels,
@@ -149,9 +151,9 @@ def main(argv=None) -> int:
     print(f"  ours, common volume, crop=True:        {res['ours_common_crop_ms']:8.2f} ms")
     print(f"  ours, repeated carve() call:           {res['ours_carve_call_ms']:8.2f} ms")
     print(f"  ours, Carver set-up (once per rig):    {res['carver_setup_ms']:8.1f} ms")
-    print(f"  ours, noisy masks (fine blocks):       {res['noisy_ms']:8.2f} ms "
-          f"(coarse blocks only {res['noisy_coarse_only_ms']:.2f} ms, same hull: "
-          f"{res['noisy_same_hull_as_coarse_only']}; open3d {res['noisy_open3d_ms']:.1f} ms)")
+    print(f"  ours, noisy masks (hit masks):         {res['noisy_ms']:8.2f} ms "
+          f"(footprints only {res['noisy_footprints_only_ms']:.2f} ms, same hull: "
+          f"{res['noisy_same_hull_as_footprints_only']}; open3d {res['noisy_open3d_ms']:.1f} ms)")
     print(f"  open3d carve_silhouette, figure box:   {res['open3d_ms']:8.1f} ms"
           f"  ({res['speedup_vs_open3d']:.0f}x slower)")
     print(f"  hull {res['hull_voxels']} voxels, open3d {res['open3d_voxels']}, "
