@@ -320,9 +320,10 @@ def carve_voxels(occ, voff, shape, blocks, need, params, bits, ilo, pitch, block
     """Occupancy of the listed blocks: each voxel tested against the cameras ``need``
     marks for its block (``need[b, q] != 0``), in turn until one rejects it.
 
-    ``bits`` are the packed masks of :func:`tile_tables_words`. Each voxel is written
-    once (``occ`` starts empty; with ``use_seen`` only the voxels ``seen`` marks can be
-    set), and the camera that rejected the last voxel tests the next one first: with
+    ``bits`` are the packed masks of :func:`tile_tables_words`. ``occ`` starts empty
+    and only the kept voxels are written (with ``use_seen``, only voxels ``seen``
+    marks are tested), rather than setting the blocks and clearing them camera by
+    camera; the camera that rejected the last voxel tests the next one first: with
     segmentation noise most of a block's voxels fail the same camera. Returns the
     number of per-voxel tests (a projection, or the look-up of a pixel an earlier
     frame projected).
@@ -377,7 +378,8 @@ def carve_voxels(occ, voff, shape, blocks, need, params, bits, ilo, pitch, block
                             cams[x] = cams[0]
                             cams[0] = q
                             break
-                    flat[np.uint64(o + k)] = keep
+                    if keep:  # occ starts empty: pages the hull misses stay untouched
+                        flat[np.uint64(o + k)] = True
     return n_tested
 
 
