@@ -39,7 +39,8 @@ def same_tables(a: Carver, b: Carver) -> bool:
 
 
 def same_hit_tables(a: Carver, b: Carver) -> bool:
-    return _same_arrays(a.hit_tables(), b.hit_tables())
+    return (_same_arrays(a.hit_tables(), b.hit_tables())
+            and _same_arrays(a.part_tables(), b.part_tables()))
 
 
 def no_kernels(monkeypatch):
@@ -48,7 +49,7 @@ def no_kernels(monkeypatch):
         raise AssertionError("carving table computed although the cache holds it")
     for name in ("footprints", "view_counts"):
         monkeypatch.setattr(carving_mod.kern, name, refuse)
-    for name in ("hit_masks", "unseen_counts"):
+    for name in ("hit_masks", "unseen_counts", "part_footprints", "part_hit_masks"):
         monkeypatch.setattr(carving_mod.hkern, name, refuse)
     monkeypatch.setattr(carving_mod, "common_bounds", refuse)
 
@@ -61,11 +62,12 @@ def test_cached_tables_give_the_same_hull(case, tmp_path, monkeypatch):
     first.hit_tables()
     assert len(list(tmp_path.iterdir())) == 3           # the hit masks
     ref = plain.carve(masks, min_views=6)
-    # stores the view counts and (the hit masks in use) each block's unseen voxels of 6 views
+    # stores the view counts and (the hit masks in use) each block's unseen voxels of 6
+    # views and its octants' hit masks
     assert first.carve(masks, min_views=6).equals(ref) and first.last_stats["hit_masks"]
-    assert len(list(tmp_path.iterdir())) == 5
+    assert len(list(tmp_path.iterdir())) == 6
     seen = {m: plain.seen_by(m) for m in (1, 6, 8)}
-    plain.hit_tables()
+    plain.hit_tables(), plain.part_tables()
     kept = plain._unseen_kept(6)
     no_kernels(monkeypatch)
     warm = Carver(rig, PITCH, cache=tmp_path)

@@ -89,3 +89,32 @@ def test_unseen_counts_of_the_voxels_enough_cameras_see(carver, min_views):
     every = hkern.unseen_counts(carver._param_rows, carver.ilo, np.array(carver.shape, np.int64),
                                 carver.pitch, carver.block, np.ones(carver.shape, bool))
     assert np.array_equal(every, carver._unseen)
+
+
+def test_octant_hit_masks_are_the_pixels_their_centres_land_on(carver):
+    rect, unseen, start, words = carver.part_tables()
+    n_cams = len(carver.rig)
+    nb = -(-np.array(carver.shape) // carver.block)
+    half = carver.block // 2
+    assert np.array_equal(unseen.reshape(-1, 8, n_cams).sum(axis=1), carver._unseen)
+    for g in range(0, carver.n_blocks * 8, 5):  # every 5th octant
+        corner = np.array(np.unravel_index(g // 8, tuple(nb))) * carver.block
+        lo = corner + half * np.array([(g % 8) >> 2, ((g % 8) >> 1) & 1, g % 2])
+        hi = np.minimum(np.minimum(lo + half, corner + carver.block), carver.shape)
+        idx = np.stack(np.meshgrid(*(np.arange(a, z) for a, z in zip(lo, hi)),
+                                   indexing="ij"), -1).reshape(-1, 3)
+        centres = (carver.ilo + idx) * carver.pitch
+        for q, cam in enumerate(carver.rig):
+            rows, cols, seen = cam.pixel_index(centres)
+            assert unseen[g, q] == np.count_nonzero(~seen)
+            r0, r1, c0, c1 = (int(v) for v in rect[g, q])
+            if r0 < 0:
+                assert not seen.any()
+                continue
+            n = (r1 - r0 + 1) * (c1 - c0 + 1)
+            own = words[start[g * n_cams + q]:][:n].reshape(r1 - r0 + 1, -1)
+            got = np.zeros(((r1 + 1) * 8, (c1 + 1) * 8), bool)
+            got[r0 * 8:, c0 * 8:] = _unpack(own, (r1 - r0 + 1) * 8, (c1 - c0 + 1) * 8)
+            want = np.zeros_like(got)
+            want[rows[seen], cols[seen]] = True
+            assert np.array_equal(got, want), (g, q)

@@ -35,8 +35,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "int64, int64)",
         ),
         "carve_voxels": (
-            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], uint8[:, ::1], "
-            "float64[:, ::1], uint64[:, :, ::1], int64[::1], float64, int64, boolean, "
+            "int64(boolean[:, :, ::1], int64[::1], int64[::1], int64[::1], int64, uint8[:, ::1], "
+            "uint8[::1], float64[:, ::1], uint64[:, :, ::1], int64[::1], float64, int64, boolean, "
             "int64[::1], uint32[:, :, ::1], boolean[:, :, ::1], boolean)",
         ),
     },
@@ -48,6 +48,18 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         "unseen_counts": (
             "int32[:, ::1](float64[:, ::1], int64[::1], int64[::1], float64, int64, "
             "boolean[:, :, ::1])",
+        ),
+        "part_footprints": (
+            "Tuple((int32[:, :, ::1], int32[:, ::1]))(float64[:, ::1], int64[::1], int64[::1], "
+            "float64, int64)",
+        ),
+        "part_hit_masks": (
+            "uint64[::1](float64[:, ::1], int64[::1], int64[::1], float64, int64, "
+            "int32[:, :, ::1], int64[::1])",
+        ),
+        "classify_parts": (
+            "Tuple((uint8[:, ::1], uint8[::1]))(int64[::1], uint8[:, ::1], int16[:, :, ::1], "
+            "uint8[:, ::1], int64[::1], uint64[::1], uint64[:, :, ::1], boolean)",
         ),
         "classify_hits": (
             "Tuple((uint8[:, ::1], uint8[::1]))(uint8[::1], int32[:, :, ::1], int32[:, ::1], "

@@ -69,6 +69,19 @@ def _block_box(b, shape, block):
             k0, min(k0 + block, shape[2]))
 
 
+@njit(cache=True, inline="always")
+def _part_box(b, s, shape, block):
+    """Voxel ranges (i0, i1, j0, j1, k0, k1) of part ``s`` (x, y, z order, 0..7) of block
+    ``b``: its octant of ``block // 2`` voxels a side, cut at the grid's edge (empty past
+    it)."""
+    i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+    h = block // 2
+    a0 = i0 + (s >> 2) * h
+    b0 = j0 + ((s >> 1) & 1) * h
+    c0 = k0 + (s & 1) * h
+    return (a0, min(a0 + h, i1), b0, min(b0 + h, j1), c0, min(c0 + h, k1))
+
+
 @njit(parallel=True, cache=True)
 def view_counts(params, ilo, shape, pitch):
     """Number of cameras (rows of ``params``) that see each voxel centre of the grid."""
@@ -315,15 +328,18 @@ def _fg(bits, wbase, e):
 
 
 @njit(cache=True)
-def carve_voxels(occ, voff, shape, blocks, need, params, bits, ilo, pitch, block, carve_unseen,
-                 slots, pixels, seen, use_seen):
+def carve_voxels(occ, voff, shape, blocks, parts, need, live, params, bits, ilo, pitch, block,
+                 carve_unseen, slots, pixels, seen, use_seen):
     """Occupancy of the listed blocks: each voxel tested against the cameras ``need``
-    marks for its block (``need[b, q] != 0``), in turn until one rejects it.
+    marks for its part of the block, in turn until one rejects it.
 
-    ``bits`` are the packed masks of :func:`tile_tables_words`. ``occ`` starts empty
-    and only the kept voxels are written (with ``use_seen``, only voxels ``seen``
-    marks are tested), rather than setting the blocks and clearing them camera by
-    camera; the camera that rejected the last voxel tests the next one first: with
+    Row ``r`` of ``need (len(blocks) * parts, cameras)`` and ``live`` is block
+    ``blocks[r // parts]`` whole (``parts == 1``) or its octant ``r % parts``
+    (``parts == 8``, :func:`_part_box`); parts whose ``live`` is 0 hold no voxel of
+    the hull. ``bits`` are the packed masks of :func:`tile_tables_words`. ``occ`` starts
+    empty and only the kept voxels are written (with ``use_seen``, only voxels
+    ``seen`` marks are tested), rather than setting the blocks and clearing them camera
+    by camera; the camera that rejected the last voxel tests the next one first: with
     segmentation noise most of a block's voxels fail the same camera. Returns the
     number of per-voxel tests (a projection, or the look-up of a pixel an earlier
     frame projected).
@@ -341,21 +357,27 @@ def carve_voxels(occ, voff, shape, blocks, need, params, bits, ilo, pitch, block
     flat = occ.reshape(-1)
     cams = np.empty(n_cams, np.int64)
     n_tested = 0
-    for n in range(blocks.shape[0]):
-        b = blocks[n]
+    for t in range(live.shape[0]):
+        if live[t] == 0:
+            continue
+        b = blocks[t // parts]
         n_q = 0
         for q in range(n_cams):
-            if need[b, q] != 0:
+            if need[t, q] != 0:
                 cams[n_q] = q
                 n_q += 1
-        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        bi, _, bj, _, bk, _ = _block_box(b, shape, block)
+        if parts == 1:
+            i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        else:
+            i0, i1, j0, j1, k0, k1 = _part_box(b, t % parts, shape, block)
         row = slots[b] * n_cams * per
         for i in range(i0, i1):
             X = (ilo[0] + i) * pitch
             for j in range(j0, j1):
                 Y = (ilo[1] + j) * pitch
                 o = (i - voff[0]) * sx + (j - voff[1]) * sy - voff[2]
-                p = row + ((i - i0) * block + j - j0) * block - k0
+                p = row + ((i - bi) * block + j - bj) * block - bk
                 g = i * gx + j * gy
                 for k in range(k0, k1):
                     if use_seen and not _at(sf, g + k):
@@ -381,5 +403,3 @@ def carve_voxels(occ, voff, shape, blocks, need, params, bits, ilo, pitch, block
                     if keep:  # occ starts empty: pages the hull misses stay untouched
                         flat[np.uint64(o + k)] = True
     return n_tested
-
-

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.hull._carving_kernel import _at, _block_box, _pixel, _verdict
+from volcap.hull._carving_kernel import _at, _block_box, _part_box, _pixel, _verdict
 from volcap.jit import njit, prange
 
 
@@ -179,3 +179,116 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, c
                     _lands_on_background(rf, g * 4, start[g], hits, tf, q * th, tw_w)):
                 need[b, q] = 0
     return need, alive
+
+
+@njit(parallel=True, cache=True)
+def part_footprints(params, ilo, shape, pitch, block):
+    """The octants' footprints of every block: ``rect (blocks * 8, cameras, 4) int32`` and
+    ``n_unseen (blocks * 8, cameras) int32`` as ``footprints`` gives them for blocks
+    (8x8 tiles; row ``8 * b + s`` is octant ``s`` of block ``b``, :func:`_part_box`)."""
+    n_blocks = (-(-shape[0] // block)) * (-(-shape[1] // block)) * (-(-shape[2] // block))
+    n_cams = params.shape[0]
+    rect = np.full((n_blocks * 8, n_cams, 4), -1, np.int32)
+    n_unseen = np.zeros((n_blocks * 8, n_cams), np.int32)
+    for g in prange(n_blocks * 8):
+        i0, i1, j0, j1, k0, k1 = _part_box(g >> 3, g & 7, shape, block)
+        for q in range(n_cams):
+            r0 = 1 << 30
+            r1 = -1
+            c0 = 1 << 30
+            c1 = -1
+            for i in range(i0, i1):
+                X = (ilo[0] + i) * pitch
+                for j in range(j0, j1):
+                    Y = (ilo[1] + j) * pitch
+                    for k in range(k0, k1):
+                        r, c, seen = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                        if seen:
+                            r0 = min(r0, r)
+                            r1 = max(r1, r)
+                            c0 = min(c0, c)
+                            c1 = max(c1, c)
+                        else:
+                            n_unseen[g, q] += 1
+            if r1 >= 0:
+                rect[g, q, 0] = r0 >> 3
+                rect[g, q, 1] = r1 >> 3
+                rect[g, q, 2] = c0 >> 3
+                rect[g, q, 3] = c1 >> 3
+    return rect, n_unseen
+
+
+@njit(parallel=True, cache=True)
+def part_hit_masks(params, ilo, shape, pitch, block, rect, start):
+    """:func:`hit_masks` of the octants (``rect`` of :func:`part_footprints`; octant row
+    ``g``'s words in camera ``q`` from ``start[g * cameras + q]`` on)."""
+    n_cams = params.shape[0]
+    words = np.zeros(start[-1], np.uint64)
+    for g in prange(rect.shape[0]):
+        i0, i1, j0, j1, k0, k1 = _part_box(g >> 3, g & 7, shape, block)
+        for q in range(n_cams):
+            r0 = rect[g, q, 0]
+            if r0 < 0:
+                continue
+            c0 = rect[g, q, 2]
+            wt = rect[g, q, 3] - c0 + 1
+            o = start[g * n_cams + q]
+            for i in range(i0, i1):
+                X = (ilo[0] + i) * pitch
+                for j in range(j0, j1):
+                    Y = (ilo[1] + j) * pitch
+                    for k in range(k0, k1):
+                        r, c, seen = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                        if seen:
+                            w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
+                            words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
+    return words
+
+
+@njit(cache=True)
+def classify_parts(alive, need, rect, n_unseen, start, hits, tw, carve_unseen):
+    """The hit-mask tests of :func:`classify_hits` on the octants of the live blocks.
+
+    Octant ``8 * a + s`` is octant ``s`` of block ``alive[a]`` (tables of
+    :func:`part_footprints` and :func:`part_hit_masks`). A camera that keeps the block
+    whole (``need == 0``) keeps its octants whole; one that does not kills an octant
+    none of whose seen centres lands on foreground (if its unseen voxels, if any, are
+    carved), and needs no per-voxel test of an octant whose seen centres all land on
+    foreground (if its unseen voxels, if any, stay). Returns ``part_need (len(alive) *
+    8, cameras) uint8`` (0 everywhere for a dead octant) and ``part_alive (len(alive) *
+    8,) uint8``.
+    """
+    n_cams = need.shape[1]
+    th, tw_w = tw.shape[1], tw.shape[2]
+    rf = rect.reshape(-1)
+    tf = tw.reshape(-1)
+    part_need = np.zeros((alive.shape[0] * 8, n_cams), np.uint8)
+    part_alive = np.zeros(alive.shape[0] * 8, np.uint8)
+    for a in range(alive.shape[0]):
+        b = alive[a]
+        for s in range(8):
+            p = a * 8 + s
+            g = b * 8 + s
+            dead = False
+            for q in range(n_cams):
+                if need[b, q] == 0:
+                    continue
+                nu = n_unseen[g, q]
+                h = g * n_cams + q
+                if _at(rf, h * 4) < 0:  # the camera sees no voxel of the octant
+                    dead = carve_unseen
+                elif not _lands_on_foreground(rf, h * 4, start[h], hits, tf, q * th, tw_w):
+                    dead = carve_unseen or nu == 0
+                    part_need[p, q] = 1
+                elif (nu == 0 or not carve_unseen) and not _lands_on_background(
+                        rf, h * 4, start[h], hits, tf, q * th, tw_w):
+                    continue
+                else:
+                    part_need[p, q] = 1
+                if dead:
+                    break
+            if dead:
+                part_need[p, :] = 0
+            else:
+                part_alive[p] = 1
+    return part_need, part_alive

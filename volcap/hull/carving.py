@@ -21,10 +21,11 @@ foreground, and needs no per-voxel test against a camera whose footprint is
 entirely foreground. With segmentation noise a speckle pixel lands in nearly every
 footprint; then each block is also tested against its *hit masks*, the pixels its
 voxel centres land on (one AND per tile, ``_hitmask_kernel``), which is the
-per-voxel outcome of the whole block. Only blocks near the silhouette surfaces
-cost per-voxel tests, so the cost follows the occupied region rather than the
-grid; a voxel centre is projected the first time a frame tests it and its pixel
-looked up in later frames (:class:`_PixelTable`). :func:`carve` keeps its last few
+per-voxel outcome of the whole block, and then the octants of the blocks left
+against theirs. Only blocks near the silhouette surfaces cost per-voxel tests, so
+the cost follows the occupied region rather than the grid; a voxel centre is
+projected the first time a frame tests it and its pixel looked up in later frames
+(:class:`volcap.hull._pixel_table.PixelTable`). :func:`carve` keeps its last few
 carvers, so calling it frame after frame pays the set-up once.
 
 Cold start: the set-up tables (the rig's common box, every camera's block
@@ -37,7 +38,6 @@ in a verified cache file (:mod:`volcap.io.cache`, by default under
 from __future__ import annotations
 
 import hashlib
-import threading
 from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from functools import cache
@@ -47,6 +47,7 @@ import numpy as np
 
 from volcap.aot import kernels
 from volcap.hull import cameras
+from volcap.hull._pixel_table import PixelTable
 from volcap.hull.cameras import Rig, common_bounds
 from volcap.io.cache import cache_dir, load_arrays, store_arrays
 from volcap.volume import Volume
@@ -141,43 +142,6 @@ def _check_policy(unseen: str) -> bool:
 _NOT_USED = np.ones((1, 1, 1), bool)
 
 
-class _PixelTable:
-    """The pixel of every voxel centre a frame has tested, per camera, for later frames.
-
-    Rows are handed out per block on first use (``pixels[slots[b], q]``, layout in
-    ``_carving_kernel``), so memory follows the region the person has occupied: 16 KB a
-    block of 8 voxels for 8 cameras, about 2 MB for a person standing, up to the 7,935
-    blocks of the 2 cm studio (127 MB). The rows are zero-initialised pages, which the
-    system provides on first touch.
-    """
-
-    def __init__(self, n_blocks: int, n_cameras: int, voxels_per_block: int):
-        self.slots = np.full(n_blocks, -1, np.int64)
-        self.pixels = np.zeros((0, n_cameras, voxels_per_block), np.uint32)
-        self.used = 0
-        # one carve at a time fills the table: two would hand out the same rows
-        self.lock = threading.Lock()
-
-    def __reduce__(self):
-        # a copied carver starts with an empty table (a lock cannot be pickled, and the
-        # table is only a cache of projections)
-        return _PixelTable, (len(self.slots), *self.pixels.shape[1:])
-
-    def rows_for(self, blocks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(slots, pixels)`` with a row for each of ``blocks`` (hold :attr:`lock`)."""
-        new = blocks[self.slots[blocks] < 0]
-        if len(new):
-            end = self.used + len(new)
-            if end > len(self.pixels):
-                size = max(end, min(2 * len(self.pixels), len(self.slots)))
-                grown = np.zeros((size, *self.pixels.shape[1:]), np.uint32)
-                grown[:self.used] = self.pixels[:self.used]
-                self.pixels = grown
-            self.slots[new] = np.arange(self.used, end)
-            self.used = end
-        return self.slots, self.pixels
-
-
 class Carver:
     """Reusable silhouette carver for one rig, pitch and box.
 
@@ -196,10 +160,11 @@ class Carver:
         blocks alive on. With segmentation noise a speckle pixel falls into nearly
         every block's footprint, and only the pixels the centres land on still cull:
         the stick figure's noisy masks leave 4,084 of 7,935 blocks of 8 to the
-        footprints and 221 to the hit masks (docs/performance.md). The hit masks (30 MB
-        for the 2 cm studio) are loaded then, so clean silhouettes (about 100 blocks
-        alive) never pay for them; -1: from the first frame on. Results are identical
-        either way.
+        footprints and 221 to the hit masks (docs/performance.md); the octants of the
+        blocks left (with an even ``block``) are tested the same way. The hit masks (30
+        MB for the blocks and 67 MB for their octants for the 2 cm studio) are loaded
+        then, so clean silhouettes (about 100 blocks alive) never pay for them; -1: from
+        the first frame on. Results are identical either way.
     cache : bool or path
         Keep the set-up tables in the user cache (True, :func:`volcap.io.cache.cache_dir`),
         in this directory, or nowhere (False). Cached and computed tables are identical.
@@ -225,6 +190,7 @@ class Carver:
             raise ValueError(f"block: expected a positive number of voxels, got {block!r}")
         self.hits_after = int(hits_after)
         self._hit_tables: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._part_tables: tuple[np.ndarray, ...] | None = None
         self._params = [_pack_camera(c) for c in rig]
         self._param_rows = np.stack(self._params)
         self._sat_shape = (len(rig), -(-max(c.height for c in rig) // _TILE) + 1,
@@ -254,7 +220,7 @@ class Carver:
         self.last_stats: dict = {}
         self._views: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._kept: dict[int, np.ndarray] = {}
-        self._pixels = _PixelTable(self.n_blocks, len(rig), self.block ** 3)
+        self._pixels = PixelTable(self.n_blocks, len(rig), self.block ** 3)
 
     def _cached(self, key: bytes, compute: Callable[[], dict]) -> dict:
         """``compute()`` (a dict of arrays), from the cache when it holds a verified copy."""
@@ -280,6 +246,32 @@ class Carver:
             t = self._cached(self._key + b"\nhit masks", self._hit_masks)
             self._hit_tables = (t["start"], t["words"], t["order"])
         return self._hit_tables
+
+    def part_tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The hit masks of the blocks' octants: ``(rect, unseen, start, words)``
+        (``_hitmask_kernel.part_footprints``, ``part_hit_masks``; loaded once)."""
+        if self._part_tables is None:
+            t = self._cached(self._key + b"\noctant hit masks", self._part_hit_masks)
+            self._part_tables = (t["rect"], t["unseen"], t["start"], t["words"])
+        return self._part_tables
+
+    def _part_hit_masks(self) -> dict:
+        shape = np.array(self.shape, np.int64)
+        rect, unseen = hkern.part_footprints(self._param_rows, self.ilo, shape, self.pitch,
+                                             self.block)
+        r = rect.astype(np.int64)
+        size = np.where(r[..., 0] >= 0, (r[..., 1] - r[..., 0] + 1) * (r[..., 3] - r[..., 2] + 1),
+                        0)
+        start = np.zeros(size.size + 1, np.int64)
+        np.cumsum(size.reshape(-1), out=start[1:])
+        words = hkern.part_hit_masks(self._param_rows, self.ilo, shape, self.pitch, self.block,
+                                     rect, start)
+        # tile indices fit int16 for images up to 262,136 pixels a side, unseen counts
+        # uint8 for octants of up to 6**3 voxels: 4.6 instead of 10 MB for the 2 cm studio
+        small = max(max(c.width, c.height) for c in self.rig) // _TILE < np.iinfo(np.int16).max
+        return {"rect": rect.astype(np.int16) if small else rect,
+                "unseen": unseen.astype(np.uint8) if (self.block // 2) ** 3 < 256 else unseen,
+                "start": start, "words": words}
 
     def _hit_masks(self) -> dict:
         r = self._rects.astype(np.int64)
@@ -390,14 +382,22 @@ class Carver:
             occ = np.zeros(tuple(vhi - voff), bool)
         else:
             occ = np.zeros(self.shape, bool)
+        if use_hits and self.block % 2 == 0:
+            parts = 8
+            need, live = hkern.classify_parts(alive, need, *self.part_tables(), bits,
+                                              carve_unseen)
+        else:
+            parts, need, live = 1, need[alive], np.ones(len(alive), np.uint8)
+        tested = alive[need.reshape(len(alive), parts * len(self.rig)).any(axis=1)]
         # with min_views, only the voxels enough cameras see can be set
         use_seen = min_views is not None
         seen = seen_ok if use_seen else _NOT_USED
         with self._pixels.lock:
-            slots, pixels = self._pixels.rows_for(alive[need[alive].any(axis=1)])
-            projected = kern.carve_voxels(occ, voff, shape, alive, need, self._param_rows, bits,
-                                          self.ilo, self.pitch, self.block, carve_unseen, slots,
-                                          pixels, seen, use_seen)
+            slots, pixels = self._pixels.rows_for(tested)
+            projected = kern.carve_voxels(occ, voff, shape, alive, parts, need, live,
+                                          self._param_rows, bits, self.ilo, self.pitch,
+                                          self.block, carve_unseen, slots, pixels, seen,
+                                          use_seen)
         self.last_stats = {"blocks": self.n_blocks, "blocks_alive": int(len(alive)),
                            "hit_masks": use_hits, "voxels": int(np.prod(shape)),
                            "voxels_projected": int(projected)}
