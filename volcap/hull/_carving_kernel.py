@@ -26,7 +26,7 @@ _PACK = np.uint64(0x0102040810204080)
 
 
 @njit(inline="always", cache=True)
-def _pixel(P, X, Y, Z):
+def pixel(P, X, Y, Z):
     """(row, col, seen) of world point (X, Y, Z) for packed camera ``P``."""
     xc = P[5] * X + P[6] * Y + P[7] * Z + P[14]
     yc = P[8] * X + P[9] * Y + P[10] * Z + P[15]
@@ -58,7 +58,7 @@ def _bit_of(r, c, ntw):
 
 
 @njit(cache=True, inline="always")
-def _block_box(b, shape, block):
+def block_box(b, shape, block):
     """Voxel index ranges (i0, i1, j0, j1, k0, k1) of coarse block ``b``."""
     nby = (shape[1] + block - 1) // block
     nbz = (shape[2] + block - 1) // block
@@ -70,11 +70,11 @@ def _block_box(b, shape, block):
 
 
 @njit(cache=True, inline="always")
-def _part_box(b, s, shape, block):
+def part_box(b, s, shape, block):
     """Voxel ranges (i0, i1, j0, j1, k0, k1) of part ``s`` (x, y, z order, 0..7) of block
     ``b``: its octant of ``block // 2`` voxels a side, cut at the grid's edge (empty past
     it)."""
-    i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+    i0, i1, j0, j1, k0, k1 = block_box(b, shape, block)
     h = block // 2
     a0 = i0 + (s >> 2) * h
     b0 = j0 + ((s >> 1) & 1) * h
@@ -95,7 +95,7 @@ def view_counts(params, ilo, shape, pitch):
                 Z = (ilo[2] + k) * pitch
                 c = 0
                 for q in range(params.shape[0]):
-                    if _pixel(params[q], X, Y, Z)[2]:
+                    if pixel(params[q], X, Y, Z)[2]:
                         c += 1
                 count[i, j, k] = c
     return count
@@ -107,7 +107,7 @@ def footprints(P, ilo, shape, pitch, block, tile):
 
     Returns ``rect (blocks, 4) int32`` = tile row0, row1, col0, col1 (inclusive; row0 =
     -1 when no voxel centre of the block is seen) and ``n_unseen (blocks,) int32``, the
-    centres the camera does not see (blocks in x, y, z order, :func:`_block_box`).
+    centres the camera does not see (blocks in x, y, z order, :func:`block_box`).
     """
     nbx = (shape[0] + block - 1) // block
     nby = (shape[1] + block - 1) // block
@@ -115,7 +115,7 @@ def footprints(P, ilo, shape, pitch, block, tile):
     rect = np.empty((nbx * nby * nbz, 4), np.int32)
     n_unseen = np.zeros(nbx * nby * nbz, np.int32)
     for b in prange(nbx * nby * nbz):
-        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        i0, i1, j0, j1, k0, k1 = block_box(b, shape, block)
         r0 = 1 << 30
         r1 = -1
         c0 = 1 << 30
@@ -127,7 +127,7 @@ def footprints(P, ilo, shape, pitch, block, tile):
                 Y = (ilo[1] + j) * pitch
                 for k in range(k0, k1):
                     Z = (ilo[2] + k) * pitch
-                    r, c, seen = _pixel(P, X, Y, Z)
+                    r, c, seen = pixel(P, X, Y, Z)
                     if seen:
                         r0 = min(r0, r)
                         r1 = max(r1, r)
@@ -232,7 +232,7 @@ def tile_tables_bytes(mask, tile, sats, bits, q):
 
 
 @njit(cache=True, inline="always")
-def _at(a, i):
+def at(a, i):
     """``a[i]`` of a flat array for an index known to be in range: an unsigned index
     skips numba's negative-index wrap-around (measured: the block tests ran 2.3x faster
     on flat arrays with unsigned indices than on 3- and 4-d indexing)."""
@@ -240,7 +240,7 @@ def _at(a, i):
 
 
 @njit(cache=True, inline="always")
-def _verdict(rect, o, nu, sats, row0, width, carve_unseen):
+def verdict(rect, o, nu, sats, row0, width, carve_unseen):
     """0: the block dies at this camera; 1: its voxels need the per-voxel test; 2: kept.
 
     ``rect[o:o + 4]`` is the block's footprint in this camera (flat tables), ``sats``
@@ -251,22 +251,22 @@ def _verdict(rect, o, nu, sats, row0, width, carve_unseen):
     no voxel of it is seen and unseen voxels are kept, or when it is fully seen and its
     footprint is entirely foreground.
     """
-    r0 = np.int64(_at(rect, o))
+    r0 = np.int64(at(rect, o))
     if r0 < 0:
         return 0 if carve_unseen else 2
-    r1 = np.int64(_at(rect, o + 1)) + 1
-    c0 = np.int64(_at(rect, o + 2))
-    c1 = np.int64(_at(rect, o + 3)) + 1
+    r1 = np.int64(at(rect, o + 1)) + 1
+    c0 = np.int64(at(rect, o + 2))
+    c1 = np.int64(at(rect, o + 3)) + 1
     i00 = ((row0 + r0) * width + c0) * 2
     i01 = ((row0 + r0) * width + c1) * 2
     i10 = ((row0 + r1) * width + c0) * 2
     i11 = ((row0 + r1) * width + c1) * 2
-    n_any = (np.int64(_at(sats, i11)) - _at(sats, i01)) - _at(sats, i10) + _at(sats, i00)
+    n_any = (np.int64(at(sats, i11)) - at(sats, i01)) - at(sats, i10) + at(sats, i00)
     if n_any == 0:
         return 0 if (carve_unseen or nu == 0) else 1
     if nu == 0:
-        n_all = ((np.int64(_at(sats, i11 + 1)) - _at(sats, i01 + 1)) - _at(sats, i10 + 1)
-                 + _at(sats, i00 + 1))
+        n_all = ((np.int64(at(sats, i11 + 1)) - at(sats, i01 + 1)) - at(sats, i10 + 1)
+                 + at(sats, i00 + 1))
         if n_all == (r1 - r0) * (c1 - c0):
             return 2
     return 1
@@ -279,7 +279,7 @@ def classify_blocks(state, rect, n_unseen, sats, carve_unseen):
     ``rect (blocks, cameras, 4)`` and ``n_unseen (blocks, cameras)`` are the footprint
     tables of :func:`footprints` side by side, ``sats`` the tables of
     :func:`tile_tables_words`. ``state[b]`` (uint8, updated in place) becomes 0 for a
-    dead block (:func:`_verdict`); a block's cameras are tested in turn until one
+    dead block (:func:`verdict`); a block's cameras are tested in turn until one
     kills it. Returns ``need (blocks, cameras) uint8``: 1 when the block's voxels must
     be tested against that camera; 0 for dead blocks and for blocks kept as a whole.
     """
@@ -292,7 +292,7 @@ def classify_blocks(state, rect, n_unseen, sats, carve_unseen):
         if state[b] == 0:
             continue
         for q in range(n_cams):
-            v = _verdict(rf, (b * n_cams + q) * 4, n_unseen[b, q], sf, q * h1, w1,
+            v = verdict(rf, (b * n_cams + q) * 4, n_unseen[b, q], sf, q * h1, w1,
                          carve_unseen)
             if v == 0:
                 state[b] = 0
@@ -324,7 +324,7 @@ def _fg(bits, wbase, e):
     """Whether pixel-table entry ``e`` (seen) is a foreground pixel of the camera whose
     packed mask starts at word ``wbase`` of the flat ``bits``."""
     b = np.uint64(e - 1)
-    return (_at(bits, wbase + (b >> np.uint64(6))) >> (b & np.uint64(63))) & np.uint64(1) != 0
+    return (at(bits, wbase + (b >> np.uint64(6))) >> (b & np.uint64(63))) & np.uint64(1) != 0
 
 
 @njit(cache=True)
@@ -335,7 +335,7 @@ def carve_voxels(occ, voff, shape, blocks, parts, need, live, params, bits, ilo,
 
     Row ``r`` of ``need (len(blocks) * parts, cameras)`` and ``live`` is block
     ``blocks[r // parts]`` whole (``parts == 1``) or its octant ``r % parts``
-    (``parts == 8``, :func:`_part_box`); parts whose ``live`` is 0 hold no voxel of
+    (``parts == 8``, :func:`part_box`); parts whose ``live`` is 0 hold no voxel of
     the hull. ``bits`` are the packed masks of :func:`tile_tables_words`. ``occ`` starts
     empty and only the kept voxels are written (with ``use_seen``, only voxels
     ``seen`` marks are tested), rather than setting the blocks and clearing them camera
@@ -366,11 +366,11 @@ def carve_voxels(occ, voff, shape, blocks, parts, need, live, params, bits, ilo,
             if need[t, q] != 0:
                 cams[n_q] = q
                 n_q += 1
-        bi, _, bj, _, bk, _ = _block_box(b, shape, block)
+        bi, _, bj, _, bk, _ = block_box(b, shape, block)
         if parts == 1:
-            i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+            i0, i1, j0, j1, k0, k1 = block_box(b, shape, block)
         else:
-            i0, i1, j0, j1, k0, k1 = _part_box(b, t % parts, shape, block)
+            i0, i1, j0, j1, k0, k1 = part_box(b, t % parts, shape, block)
         row = slots[b] * n_cams * per
         for i in range(i0, i1):
             X = (ilo[0] + i) * pitch
@@ -380,16 +380,16 @@ def carve_voxels(occ, voff, shape, blocks, parts, need, live, params, bits, ilo,
                 p = row + ((i - bi) * block + j - bj) * block - bk
                 g = i * gx + j * gy
                 for k in range(k0, k1):
-                    if use_seen and not _at(sf, g + k):
+                    if use_seen and not at(sf, g + k):
                         continue
                     keep = True
                     for x in range(n_q):
                         q = cams[x]
                         n_tested += 1
                         pq = p + k + q * per
-                        e = _at(pf, pq)
+                        e = at(pf, pq)
                         if e == 0:
-                            r, c, vis = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                            r, c, vis = pixel(params[q], X, Y, (ilo[2] + k) * pitch)
                             e = np.uint32(_bit_of(r, c, ntw) + 1) if vis else UNSEEN
                             pf[np.uint64(pq)] = e
                         if e == UNSEEN:

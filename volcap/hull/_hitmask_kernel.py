@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.hull._carving_kernel import _at, _block_box, _part_box, _pixel, _verdict
+from volcap.hull._carving_kernel import at, block_box, part_box, pixel, verdict
 from volcap.jit import njit, prange
 
 
@@ -29,7 +29,7 @@ def hit_masks(params, ilo, shape, pitch, block, rect, start):
     n_cams = params.shape[0]
     words = np.zeros(start[-1], np.uint64)
     for b in prange(rect.shape[0]):
-        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        i0, i1, j0, j1, k0, k1 = block_box(b, shape, block)
         for q in range(n_cams):
             r0 = rect[b, q, 0]
             if r0 < 0:
@@ -42,7 +42,7 @@ def hit_masks(params, ilo, shape, pitch, block, rect, start):
                 for j in range(j0, j1):
                     Y = (ilo[1] + j) * pitch
                     for k in range(k0, k1):
-                        r, c, seen = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                        r, c, seen = pixel(params[q], X, Y, (ilo[2] + k) * pitch)
                         if seen:
                             w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
                             words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
@@ -58,7 +58,7 @@ def unseen_counts(params, ilo, shape, pitch, block, ok):
     n_cams = params.shape[0]
     out = np.zeros((n_blocks, n_cams), np.int32)
     for b in prange(n_blocks):
-        i0, i1, j0, j1, k0, k1 = _block_box(b, shape, block)
+        i0, i1, j0, j1, k0, k1 = block_box(b, shape, block)
         for i in range(i0, i1):
             X = (ilo[0] + i) * pitch
             for j in range(j0, j1):
@@ -67,7 +67,7 @@ def unseen_counts(params, ilo, shape, pitch, block, ok):
                     if ok[i, j, k]:
                         Z = (ilo[2] + k) * pitch
                         for q in range(n_cams):
-                            if not _pixel(params[q], X, Y, Z)[2]:
+                            if not pixel(params[q], X, Y, Z)[2]:
                                 out[b, q] += 1
     return out
 
@@ -81,16 +81,16 @@ def _lands_on_foreground(rect, o, start, hits, tw, row0, width):
     ``row0`` and are ``width`` long. The test stops after the first tile row that
     says yes.
     """
-    r0 = np.int64(_at(rect, o))
-    r1 = np.int64(_at(rect, o + 1))
-    c0 = np.int64(_at(rect, o + 2))
-    wt = np.int64(_at(rect, o + 3)) + 1 - c0
+    r0 = np.int64(at(rect, o))
+    r1 = np.int64(at(rect, o + 1))
+    c0 = np.int64(at(rect, o + 2))
+    wt = np.int64(at(rect, o + 3)) + 1 - c0
     h = start
     m = (row0 + r0) * width + c0
     for tr in range(r0, r1 + 1):
         fg = np.uint64(0)
         for tc in range(wt):
-            fg |= _at(hits, h + tc) & _at(tw, m + tc)
+            fg |= at(hits, h + tc) & at(tw, m + tc)
         if fg != 0:
             return True
         h += wt
@@ -102,16 +102,16 @@ def _lands_on_foreground(rect, o, start, hits, tw, row0, width):
 def _lands_on_background(rect, o, start, hits, tw, row0, width):
     """Whether some seen voxel centre of a block lands on background in this camera
     (arguments as in :func:`_lands_on_foreground`)."""
-    r0 = np.int64(_at(rect, o))
-    r1 = np.int64(_at(rect, o + 1))
-    c0 = np.int64(_at(rect, o + 2))
-    wt = np.int64(_at(rect, o + 3)) + 1 - c0
+    r0 = np.int64(at(rect, o))
+    r1 = np.int64(at(rect, o + 1))
+    c0 = np.int64(at(rect, o + 2))
+    wt = np.int64(at(rect, o + 3)) + 1 - c0
     bg = np.uint64(0)
     h = start
     m = (row0 + r0) * width + c0
     for tr in range(r0, r1 + 1):
         for tc in range(wt):
-            bg |= _at(hits, h + tc) & ~_at(tw, m + tc)
+            bg |= at(hits, h + tc) & ~at(tw, m + tc)
         h += wt
         m += width
     return bg != 0
@@ -125,7 +125,7 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, c
 
     Per block the cameras take turns in the order ``order[b]`` (smallest footprint
     first: the fewest words to read and the fewest pixels for speckle to hit). Each
-    first gets the tile test of ``_verdict`` (``rect``, ``n_unseen``, ``sats`` as for
+    first gets the tile test of ``verdict`` (``rect``, ``n_unseen``, ``sats`` as for
     ``classify_blocks``); when that is not conclusive the hit masks (``hits[start[b *
     cameras + q]:]``, ``tw`` the packed masks) kill the block if no seen centre lands
     on foreground and the camera's unseen voxels do not stay: with ``carve_unseen``, or
@@ -156,7 +156,7 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, c
         for t in range(n_cams):
             q = order[b, t]
             g = b * n_cams + q
-            v = _verdict(rf, g * 4, n_unseen[b, q], sf, q * h1, w1, carve_unseen)
+            v = verdict(rf, g * 4, n_unseen[b, q], sf, q * h1, w1, carve_unseen)
             if v == 0:
                 state[b] = 0
                 dead = True
@@ -185,13 +185,13 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, c
 def part_footprints(params, ilo, shape, pitch, block):
     """The octants' footprints of every block: ``rect (blocks * 8, cameras, 4) int32`` and
     ``n_unseen (blocks * 8, cameras) int32`` as ``footprints`` gives them for blocks
-    (8x8 tiles; row ``8 * b + s`` is octant ``s`` of block ``b``, :func:`_part_box`)."""
+    (8x8 tiles; row ``8 * b + s`` is octant ``s`` of block ``b``, :func:`part_box`)."""
     n_blocks = (-(-shape[0] // block)) * (-(-shape[1] // block)) * (-(-shape[2] // block))
     n_cams = params.shape[0]
     rect = np.full((n_blocks * 8, n_cams, 4), -1, np.int32)
     n_unseen = np.zeros((n_blocks * 8, n_cams), np.int32)
     for g in prange(n_blocks * 8):
-        i0, i1, j0, j1, k0, k1 = _part_box(g >> 3, g & 7, shape, block)
+        i0, i1, j0, j1, k0, k1 = part_box(g >> 3, g & 7, shape, block)
         for q in range(n_cams):
             r0 = 1 << 30
             r1 = -1
@@ -202,7 +202,7 @@ def part_footprints(params, ilo, shape, pitch, block):
                 for j in range(j0, j1):
                     Y = (ilo[1] + j) * pitch
                     for k in range(k0, k1):
-                        r, c, seen = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                        r, c, seen = pixel(params[q], X, Y, (ilo[2] + k) * pitch)
                         if seen:
                             r0 = min(r0, r)
                             r1 = max(r1, r)
@@ -225,7 +225,7 @@ def part_hit_masks(params, ilo, shape, pitch, block, rect, start):
     n_cams = params.shape[0]
     words = np.zeros(start[-1], np.uint64)
     for g in prange(rect.shape[0]):
-        i0, i1, j0, j1, k0, k1 = _part_box(g >> 3, g & 7, shape, block)
+        i0, i1, j0, j1, k0, k1 = part_box(g >> 3, g & 7, shape, block)
         for q in range(n_cams):
             r0 = rect[g, q, 0]
             if r0 < 0:
@@ -238,7 +238,7 @@ def part_hit_masks(params, ilo, shape, pitch, block, rect, start):
                 for j in range(j0, j1):
                     Y = (ilo[1] + j) * pitch
                     for k in range(k0, k1):
-                        r, c, seen = _pixel(params[q], X, Y, (ilo[2] + k) * pitch)
+                        r, c, seen = pixel(params[q], X, Y, (ilo[2] + k) * pitch)
                         if seen:
                             w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
                             words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
@@ -275,7 +275,7 @@ def classify_parts(alive, need, rect, n_unseen, start, hits, tw, carve_unseen):
                     continue
                 nu = n_unseen[g, q]
                 h = g * n_cams + q
-                if _at(rf, h * 4) < 0:  # the camera sees no voxel of the octant
+                if at(rf, h * 4) < 0:  # the camera sees no voxel of the octant
                     dead = carve_unseen
                 elif not _lands_on_foreground(rf, h * 4, start[h], hits, tf, q * th, tw_w):
                     dead = carve_unseen or nu == 0

@@ -25,7 +25,7 @@ per-voxel outcome of the whole block, and then the octants of the blocks left
 against theirs. Only blocks near the silhouette surfaces cost per-voxel tests, so
 the cost follows the occupied region rather than the grid; a voxel centre is
 projected the first time a frame tests it and its pixel looked up in later frames
-(:class:`volcap.hull._pixel_table.PixelTable`). :func:`carve` keeps its last few
+(:class:`volcap.hull.pixel_table.PixelTable`). :func:`carve` keeps its last few
 carvers, so calling it frame after frame pays the set-up once.
 
 Cold start: the set-up tables (the rig's common box, every camera's block
@@ -47,7 +47,7 @@ import numpy as np
 
 from volcap.aot import kernels
 from volcap.hull import cameras
-from volcap.hull._pixel_table import PixelTable
+from volcap.hull.pixel_table import PixelTable
 from volcap.hull.cameras import Rig, common_bounds
 from volcap.io.cache import cache_dir, load_arrays, store_arrays
 from volcap.volume import Volume

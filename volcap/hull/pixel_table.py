@@ -1,4 +1,4 @@
-"""The pixel table of :class:`volcap.hull.carving.Carver` (private): where each voxel
+"""The pixel table of :class:`volcap.hull.carving.Carver`: where each voxel
 centre a frame has tested lands in each camera, so later frames look it up instead of
 projecting it again."""
 
