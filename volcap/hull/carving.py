@@ -162,7 +162,7 @@ class Carver:
         the stick figure's noisy masks leave 4,084 of 7,935 blocks of 8 to the
         footprints and 221 to the hit masks (docs/performance.md); the octants of the
         blocks left (with an even ``block``) are tested the same way. The hit masks (30
-        MB for the blocks and 67 MB for their octants for the 2 cm studio) are loaded
+        MB for the blocks and 65 MB for their octants for the 2 cm studio) are loaded
         then, so clean silhouettes (about 100 blocks alive) never pay for them; -1: from
         the first frame on. Results are identical either way.
     cache : bool or path
