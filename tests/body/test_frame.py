@@ -183,3 +183,19 @@ def test_fit_ranked_fits_a_labelling_once(two_labellings):
     assert calls == [ranked[0][0], ranked[2][0]] and rank in (0, 2)
     with pytest.raises(ValueError, match="no labelling"):
         fit_ranked(iter([]), fit_one)
+
+
+def test_fit_ranked_draws_a_runner_up_only_when_it_fits_one(two_labellings):
+    dims, _, datas, joints = two_labellings
+    drawn = []
+
+    def candidates():
+        for name in ("right", "wrong"):
+            drawn.append(name)
+            yield {"name": name}, joints
+
+    def fit_one(labels, joints_):
+        return fit_data(datas[labels["name"]], joints_, dims, BodyFitParams())
+
+    fit_ranked(candidates(), fit_one, BodyFitParams(match_recheck_m2=1.0))
+    assert drawn == ["right"]

@@ -297,9 +297,12 @@ def fit_ranked(candidates: Iterable[tuple[dict, dict]],
     """
     params = params or BodyFitParams()
     best, best_rank, n, seen = None, 0, 0, set()
-    for rank, (labels, joints) in enumerate(candidates):
-        if rank >= max(1, params.match_hypotheses) or (
-                best is not None and best.selection <= params.match_recheck_m2):
+    it = iter(candidates)
+    for rank in range(max(1, params.match_hypotheses)):
+        if best is not None and best.selection <= params.match_recheck_m2:
+            break  # before drawing the next candidate: its labelling costs a polyline fit
+        labels, joints = next(it, (None, None))
+        if labels is None:
             break
         key = labelling_key(labels)
         if key in seen:
