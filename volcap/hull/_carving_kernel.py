@@ -101,6 +101,31 @@ def view_counts(params, ilo, shape, pitch):
     return count
 
 
+@njit(cache=True)
+def box_pixels(P, ilo, pitch, i0, i1, j0, j1, k0, k1):
+    """Pixel bounds (row0, row1, col0, col1; row1 = -1 when none is seen) of the voxel
+    centres of a box in one camera, and how many of them the camera does not see."""
+    r0 = 1 << 30
+    r1 = -1
+    c0 = 1 << 30
+    c1 = -1
+    nu = 0
+    for i in range(i0, i1):
+        X = (ilo[0] + i) * pitch
+        for j in range(j0, j1):
+            Y = (ilo[1] + j) * pitch
+            for k in range(k0, k1):
+                r, c, seen = pixel(P, X, Y, (ilo[2] + k) * pitch)
+                if seen:
+                    r0 = min(r0, r)
+                    r1 = max(r1, r)
+                    c0 = min(c0, c)
+                    c1 = max(c1, c)
+                else:
+                    nu += 1
+    return r0, r1, c0, c1, nu
+
+
 @njit(parallel=True, cache=True)
 def footprints(P, ilo, shape, pitch, block, tile):
     """Per block of ``block**3`` voxels: tile rectangle of the pixels its voxel centres hit.
@@ -116,25 +141,7 @@ def footprints(P, ilo, shape, pitch, block, tile):
     n_unseen = np.zeros(nbx * nby * nbz, np.int32)
     for b in prange(nbx * nby * nbz):
         i0, i1, j0, j1, k0, k1 = block_box(b, shape, block)
-        r0 = 1 << 30
-        r1 = -1
-        c0 = 1 << 30
-        c1 = -1
-        nu = 0
-        for i in range(i0, i1):
-            X = (ilo[0] + i) * pitch
-            for j in range(j0, j1):
-                Y = (ilo[1] + j) * pitch
-                for k in range(k0, k1):
-                    Z = (ilo[2] + k) * pitch
-                    r, c, seen = pixel(P, X, Y, Z)
-                    if seen:
-                        r0 = min(r0, r)
-                        r1 = max(r1, r)
-                        c0 = min(c0, c)
-                        c1 = max(c1, c)
-                    else:
-                        nu += 1
+        r0, r1, c0, c1, nu = box_pixels(P, ilo, pitch, i0, i1, j0, j1, k0, k1)
         if r1 < 0:
             rect[b, 0] = -1
             rect[b, 1] = -1

@@ -13,8 +13,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from volcap.hull._carving_kernel import at, block_box, part_box, pixel, verdict
+from volcap.hull._carving_kernel import at, block_box, box_pixels, part_box, pixel, verdict
 from volcap.jit import njit, prange
+
+
+@njit(cache=True)
+def _mark_hits(words, o, r0, c0, wt, P, ilo, pitch, i0, i1, j0, j1, k0, k1):
+    """Set the bits of the pixels the voxel centres of a box land on, in one camera's
+    words from ``o`` on (8x8 tiles from tile row ``r0``, column ``c0``, ``wt`` a row)."""
+    for i in range(i0, i1):
+        X = (ilo[0] + i) * pitch
+        for j in range(j0, j1):
+            Y = (ilo[1] + j) * pitch
+            for k in range(k0, k1):
+                r, c, seen = pixel(P, X, Y, (ilo[2] + k) * pitch)
+                if seen:
+                    w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
+                    words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
 
 
 @njit(parallel=True, cache=True)
@@ -36,16 +51,8 @@ def hit_masks(params, ilo, shape, pitch, block, rect, start):
                 continue
             c0 = rect[b, q, 2]
             wt = rect[b, q, 3] - c0 + 1
-            o = start[b * n_cams + q]
-            for i in range(i0, i1):
-                X = (ilo[0] + i) * pitch
-                for j in range(j0, j1):
-                    Y = (ilo[1] + j) * pitch
-                    for k in range(k0, k1):
-                        r, c, seen = pixel(params[q], X, Y, (ilo[2] + k) * pitch)
-                        if seen:
-                            w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
-                            words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
+            _mark_hits(words, start[b * n_cams + q], r0, c0, wt, params[q], ilo, pitch,
+                      i0, i1, j0, j1, k0, k1)
     return words
 
 
@@ -193,23 +200,8 @@ def part_footprints(params, ilo, shape, pitch, block):
     for g in prange(n_blocks * 8):
         i0, i1, j0, j1, k0, k1 = part_box(g >> 3, g & 7, shape, block)
         for q in range(n_cams):
-            r0 = 1 << 30
-            r1 = -1
-            c0 = 1 << 30
-            c1 = -1
-            for i in range(i0, i1):
-                X = (ilo[0] + i) * pitch
-                for j in range(j0, j1):
-                    Y = (ilo[1] + j) * pitch
-                    for k in range(k0, k1):
-                        r, c, seen = pixel(params[q], X, Y, (ilo[2] + k) * pitch)
-                        if seen:
-                            r0 = min(r0, r)
-                            r1 = max(r1, r)
-                            c0 = min(c0, c)
-                            c1 = max(c1, c)
-                        else:
-                            n_unseen[g, q] += 1
+            r0, r1, c0, c1, nu = box_pixels(params[q], ilo, pitch, i0, i1, j0, j1, k0, k1)
+            n_unseen[g, q] = nu
             if r1 >= 0:
                 rect[g, q, 0] = r0 >> 3
                 rect[g, q, 1] = r1 >> 3
@@ -232,16 +224,8 @@ def part_hit_masks(params, ilo, shape, pitch, block, rect, start):
                 continue
             c0 = rect[g, q, 2]
             wt = rect[g, q, 3] - c0 + 1
-            o = start[g * n_cams + q]
-            for i in range(i0, i1):
-                X = (ilo[0] + i) * pitch
-                for j in range(j0, j1):
-                    Y = (ilo[1] + j) * pitch
-                    for k in range(k0, k1):
-                        r, c, seen = pixel(params[q], X, Y, (ilo[2] + k) * pitch)
-                        if seen:
-                            w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
-                            words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
+            _mark_hits(words, start[g * n_cams + q], r0, c0, wt, params[q], ilo, pitch,
+                      i0, i1, j0, j1, k0, k1)
     return words
 
 

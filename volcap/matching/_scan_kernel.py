@@ -295,19 +295,24 @@ def model_bounds(q_sorted, vol1, len1, h1, w1, dele1, half1, count, sv_t, ins_t,
 
 
 @njit(cache=True)
+def _insert_top(top, k, x):
+    """Insert ``x`` into the ascending ``top[:k]``, dropping its largest value."""
+    i = k
+    while i > 0 and top[i - 1] > x:
+        if i < k:
+            top[i] = top[i - 1]
+        i -= 1
+    if i < k:
+        top[i] = x
+
+
+@njit(cache=True)
 def _kth(k, costs, n_found, ub, pending, lo, hi):
     """The ``k``-th smallest of ``costs[:n_found]`` and ``ub[pending[lo:hi]]`` (inf if
     fewer): ``k`` models cost no more."""
     top = np.full(k, np.inf)
     for t in range(n_found + hi - lo):
-        x = costs[t] if t < n_found else ub[pending[lo + t - n_found]]
-        i = k
-        while i > 0 and top[i - 1] > x:
-            if i < k:
-                top[i] = top[i - 1]
-            i -= 1
-        if i < k:
-            top[i] = x
+        _insert_top(top, k, costs[t] if t < n_found else ub[pending[lo + t - n_found]])
     return top[k - 1]
 
 
@@ -398,13 +403,7 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
             ub[nb] = cost
             rb[nb] = bound
             nb += 1
-            i = k
-            while i > 0 and top[i - 1] > cost:
-                if i < k:
-                    top[i] = top[i - 1]
-                i -= 1
-            if i < k:
-                top[i] = cost
+            _insert_top(top, k, cost)
         by_cost = np.argsort(ub[:nb], kind="mergesort")
         for t in range(nb):
             if stats[3] >= budget:
