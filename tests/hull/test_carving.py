@@ -408,16 +408,7 @@ def test_min_views_keeps_limbs_outside_some_views_and_equals_brute_force():
     strict = carver.carve(masks)
     loose = carver.carve(masks, min_views=6)
     # brute force on the same lattice
-    idx = np.argwhere(np.ones(loose.shape, bool))
-    pts = loose.index_to_world(idx)
-    seen = np.zeros(len(pts), int)
-    inside_all = np.ones(len(pts), bool)
-    for cam, m in zip(rig, masks):
-        r, c, s = cam.pixel_index(pts)
-        seen += s
-        inside_all &= ~s | m[np.clip(r, 0, m.shape[0] - 1), np.clip(c, 0, m.shape[1] - 1)]
-    expect = ((seen >= 6) & inside_all).reshape(loose.shape)
-    assert np.array_equal(loose.occupancy, expect)
+    assert np.array_equal(loose.occupancy, _brute_force_min_views(rig, masks, 0.04, bounds, 6))
     # the strict hull is a subset, and the edge ball survives only in the loose one
     assert np.all(loose.occupancy[strict.occupancy])
     edge = loose.world_to_index(np.array([[1.55, 0.0, 0.9]]))[0]
