@@ -478,18 +478,17 @@ class Pipeline:
                     estimate_match, res.graph, self.db, matches, k=cfg.k,
                     extend_to_surface=cfg.extend_to_surface, complete=cfg.complete_limbs,
                     joint_params=cfg.joints, exact=exact)
-                est = estimate(0, timer=timer)
+                est, body = estimate(0, timer=timer), None
                 if cfg.joint_mode == "body":
                     with timer("body"):
                         est, body = self._body(res, est, estimate, len(matches), frame, tracker)
-                    labels = est.pop("labels")
-                    record.update(est)
+                labels = est.pop("labels")
+                record.update(est)
+                if body is None:
+                    record["joint_mode"] = "polyline"
+                else:
                     record.update(body)
                     record["polyline"] = {"joints": est["joints"], "angles": est["angles"]}
-                else:
-                    labels = est.pop("labels")
-                    record.update(est)
-                    record["joint_mode"] = "polyline"
             record["branches"] = branch_records(res.graph, labels)
             record["edges"] = sorted([sorted([int(a), int(b)]) for a, b in res.graph.edges()])
             record["junctions"] = junction_records(res.skeleton)
