@@ -131,6 +131,11 @@ def _frame_metrics(metrics: dict) -> list:
     return out
 
 
+def _fmt(value, fmt: str) -> str:
+    """A table cell: ``fmt`` of the value, ``n/a`` when it was not measured."""
+    return "n/a" if value is None else fmt.format(value)
+
+
 def validation_row(metrics) -> dict:
     """The numbers the validation table reports, from one report or a list (pooled).
 
@@ -291,7 +296,7 @@ def modes_markdown(by_mode: dict, sets=SETS, tracked: dict | None = None) -> str
             vals = []
             for m in modes:
                 v = by_mode[m][name].get("summary", {}).get(key)
-                vals.append("n/a" if v is None else fmt.format(v))
+                vals.append(_fmt(v, fmt))
             out.append(f"| {label} | " + " | ".join(vals) + " |")
         if any(name in tracked.get(m, {}) for m in modes):
             out.append("| tracked | " + " | ".join(
@@ -547,7 +552,7 @@ def size_markdown(compared: dict, mgdb, results: dict) -> str:
              "| database | graphs | " + " | ".join(c[1] for c in cols) + " |",
              "|---|---:" + "|---:" * len(cols) + "|"]
     for n, db, row in sorted(rows, key=lambda r: r[0]):
-        cells = ["n/a" if row.get(k) is None else f.format(row[k]) for k, _, f in cols]
+        cells = [_fmt(row.get(k), f) for k, _, f in cols]
         name = "this report's database" if db is None else f"`{Path(str(db)).name}`"
         lines.append(f"| {name} | {n:,} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
@@ -637,13 +642,10 @@ def noise_section(by_mode: dict) -> list:
             noisy = validation_row([res[f"{NOISY}{k}"] for k in keys])
             ce, ne = clean.get("extremity_mean_mm"), noisy.get("extremity_mean_mm")
             ratio = f"{ne / ce:.2f}x" if ce and ne is not None else "n/a"
-
-            def f(v, fmt):
-                return "n/a" if v is None else fmt.format(v)
-            rows.append(f"| {mode} | {name} | {noisy['frames']} | {f(ce, '{:.0f}')} | "
-                        f"{f(ne, '{:.0f}')} | {ratio} | {f(clean.get('mpjpe_mm'), '{:.0f}')} | "
-                        f"{f(noisy.get('mpjpe_mm'), '{:.0f}')} | "
-                        f"{f(noisy.get('all_joints_16'), '{:.0%}')} |")
+            rows.append(f"| {mode} | {name} | {noisy['frames']} | {_fmt(ce, '{:.0f}')} | "
+                        f"{_fmt(ne, '{:.0f}')} | {ratio} | {_fmt(clean.get('mpjpe_mm'), '{:.0f}')} | "
+                        f"{_fmt(noisy.get('mpjpe_mm'), '{:.0f}')} | "
+                        f"{_fmt(noisy.get('all_joints_16'), '{:.0%}')} |")
     if not rows:
         return []
     from synth.mask_noise import DEFAULT_LEVEL
