@@ -340,7 +340,8 @@ def estimate_match(graph, db, matches: Sequence, rank: int = 0, *, k: int = 3,
 
     Returns the part of a RESULT.json frame record that depends on the database:
     ``model``, ``topology``, ``cost``, ``margin`` (of the best match),
-    ``labels`` (node -> label), ``joints``, ``angles``, ``match_exact``.
+    ``labels`` (node -> label), ``joints``, ``angles``, ``junction_ends`` (the joints
+    at an end of their curve that meets other branches), ``match_exact``.
     """
     timer = timer or _Timer()
     chosen = matches[rank]
@@ -362,6 +363,7 @@ def estimate_match(graph, db, matches: Sequence, rank: int = 0, *, k: int = 3,
         "match_exact": bool(exact),
         "joints": {n: [float(v) for v in p] for n, p in joints.positions.items()},
         "angles": {n: float(a) for n, a in joints.angles.items()},
+        "junction_ends": sorted(joints.junction_ends),
     }
 
 
@@ -483,12 +485,15 @@ class Pipeline:
                     with timer("body"):
                         est, body = self._body(res, est, estimate, len(matches), frame, tracker)
                 labels = est.pop("labels")
+                ends = est.pop("junction_ends")
                 record.update(est)
                 if body is None:
+                    record["junction_ends"] = ends
                     record["joint_mode"] = "polyline"
                 else:
                     record.update(body)
-                    record["polyline"] = {"joints": est["joints"], "angles": est["angles"]}
+                    record["polyline"] = {"joints": est["joints"], "angles": est["angles"],
+                                          "junction_ends": ends}
             record["branches"] = branch_records(res.graph, labels)
             record["edges"] = sorted([sorted([int(a), int(b)]) for a, b in res.graph.edges()])
             record["junctions"] = junction_records(res.skeleton)
@@ -522,7 +527,7 @@ class Pipeline:
                         ests.append(estimate(rank))
                     except Exception:  # a runner-up it cannot label: the best match stands
                         return
-                yield ests[rank]["labels"], _joint_arrays(ests[rank]["joints"])
+                yield ests[rank]["labels"], _fit_joints_of(ests[rank])
 
         fit_one = functools.partial(body_frame.fit_frame, res.skeleton, res.graph,
                                     dims=self.dims, params=self.config.body)
@@ -532,7 +537,7 @@ class Pipeline:
             fit, rank, n = body_frame.fit_ranked(ranked(), fit_one, self.config.body)
         else:
             rank = 0
-            fit, n = fit_one(est["labels"], _joint_arrays(est["joints"]), start=start,
+            fit, n = fit_one(est["labels"], _fit_joints_of(est), start=start,
                              hypotheses=False)
             if tracker.params.compete or tracker.needs_recovery(fit):
                 fit2, rank2, n2 = body_frame.fit_ranked(ranked(), fit_one, self.config.body)
@@ -551,5 +556,8 @@ class Pipeline:
         return ests[rank], out
 
 
-def _joint_arrays(joints: dict) -> dict:
-    return {n: np.asarray(p, float) for n, p in joints.items()}
+def _fit_joints_of(est: dict) -> dict:
+    """The polyline joints of an estimate that the body fit takes
+    (:func:`volcap.body.frame.observed_joints`), as arrays."""
+    joints = {n: np.asarray(p, float) for n, p in est["joints"].items()}
+    return body_frame.observed_joints(joints, est["junction_ends"])

@@ -124,9 +124,11 @@ def test_analytic_jacobian_matches_finite_differences(scene):
     av, ak = data.allowed(SIDES)
     p = BodyFitParams(w_inside=0.0)  # the inside term is piecewise constant on the grid
     prior = {J["hand_l"]: np.zeros(3), J["foot_r"]: np.ones(3)}
-    r, Jm, _ = residuals(start, off, radii, data, av, ak, p, prior)
+    sec = dims.sections()  # the trunk's flat section included
+    r, Jm, _ = residuals(start, off, radii, data, av, ak, p, prior, sections=sec)
     h = 1e-6
-    for k in (0, 4, 6, 9, 17, 30):
+    # root shift and turns, a hip, a knee, the spine's bend and twist, a shoulder
+    for k in (0, 4, 5, 6, 9, 18, 20, 30):
         d = np.zeros(N_PARAMS)
         d[k] = h
         # the same update as a step, without the limits (the start is inside them)
@@ -138,7 +140,7 @@ def test_analytic_jacobian_matches_finite_differences(scene):
                 e[ax] = v
                 rot[j] = rot[j] @ rotation_about(e, v)
         r2, _, _ = residuals(Pose(start.root_m + d[:3], rot), off, radii, data, av, ak, p, prior,
-                             jacobian=False)
+                             jacobian=False, sections=sec)
         assert np.allclose((r2 - r) / h, Jm[:, k], atol=1e-4)
 
 

@@ -54,7 +54,8 @@ def test_cost_gradient_and_normal_matrix_equal_the_reference(scene, seed):
     p = BodyFitParams()
     at = perturbed(pose, seed=seed, angle=0.4, shift=0.08)
     av, ak = data.allowed(SIDES)
-    r, Jm, _ = residuals(at, rest_offsets(dims), dims.radii(), data, av, ak, p, PRIOR)
+    r, Jm, _ = residuals(at, rest_offsets(dims), dims.radii(), data, av, ak, p, PRIOR,
+                         sections=dims.sections())
     cost, A, g = _normal_equations(at, dims, data, SIDES, p, PRIOR)
     assert cost == pytest.approx(float(r @ r), rel=1e-6)
     assert np.allclose(g, Jm.T @ r, rtol=1e-6, atol=1e-9 * np.abs(Jm.T @ r).max())

@@ -15,8 +15,8 @@ import pytest
 from tests.body.test_fit import make_data
 from volcap.body.data import FrameData
 from volcap.body.fit import BodyFitParams, FitResult
-from volcap.body.frame import body_fields, fit_data, fit_ranked, labelling_key, surface_tips, \
-    unseen_limb_prior
+from volcap.body.frame import body_fields, fit_data, fit_ranked, labelling_key, observed_joints, \
+    surface_tips, unseen_limb_prior
 from volcap.body.skeleton import JOINTS, BodyDims, Pose, forward_kinematics, rest_offsets, \
     rest_pose, rotation_about
 
@@ -54,17 +54,27 @@ def test_body_fields_report_the_tips_and_the_capsule_ends_elsewhere():
     np.testing.assert_allclose(out["head_top"], pos[J["head_top"]], atol=1e-5)
 
 
-def test_unseen_limb_prior_holds_only_limbs_without_polyline_joints():
+def test_unseen_limb_prior_holds_what_the_polyline_joints_do_not_show():
     dims = BodyDims()
     start = rest_pose((0, 0, 1.0))
     pos = _positions(start, dims)
     named = {"hand_r": pos[J["hand_r"]], "knee_l": pos[J["knee_l"]], "foot_r": pos[J["foot_r"]]}
     prior, factors = unseen_limb_prior(named, start, dims, 2.0)
-    assert sorted(JOINTS[j] for j in prior) == ["elbow_l", "hand_l", "wrist_l"]
+    # the left arm has no joint at all; the left leg a knee but no foot: below the knee
+    assert sorted(JOINTS[j] for j in prior) == ["ankle_l", "elbow_l", "foot_l", "hand_l",
+                                                "wrist_l"]
     for j, p in prior.items():
         np.testing.assert_allclose(p, pos[j])
         assert factors[j] == 2.0
     assert unseen_limb_prior(named, start, dims, 0.0) == ({}, {})
+
+
+def test_observed_joints_drop_only_extremities_at_a_junction_end():
+    joints = {n: np.zeros(3) for n in ("head_top", "hand_a", "hand_b", "foot_a", "elbow_a",
+                                       "chest", "pelvis")}
+    out = observed_joints(joints, {"hand_a", "chest", "pelvis", "foot_b"})
+    assert sorted(out) == ["chest", "elbow_a", "foot_a", "hand_b", "head_top", "pelvis"]
+    assert observed_joints(joints, ()) == joints
 
 
 def _standing() -> Pose:

@@ -28,8 +28,8 @@ from volcap.mgdb.database import create_database, load_database
 from volcap.pipeline import FrameResult, Pipeline, PipelineConfig, check_k3, empty_hull_reason
 
 RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topology", "cost",
-               "margin", "suggestions", "match_exact", "joints", "angles", "joint_mode", "branches",
-               "edges", "junctions", "timings_ms"]
+               "margin", "suggestions", "match_exact", "joints", "angles", "junction_ends",
+               "joint_mode", "branches", "edges", "junctions", "timings_ms"]
 BODY_RECORD_KEYS = ["frame", "n_voxels", "n_components", "cycle_rank", "model", "topology", "cost",
                     "margin", "suggestions", "match_exact", "joints", "angles", "confidence",
                     "residual_m", "sides", "surface_tips", "regressed", "pose", "joint_mode", "fits",

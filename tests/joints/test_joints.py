@@ -114,6 +114,26 @@ def test_stick_figure_named_joints(reverse):
                              "hip_a", "knee_a", "hip_b", "knee_b"}
 
 
+def test_a_hand_touching_the_thigh_is_a_junction_end_and_a_free_hand_is_not():
+    g = stick_figure()
+    j = fit_joints(g, labels_of(g))
+    assert not j.junction_ends & {"head_top", "hand_a", "hand_b", "foot_a", "foot_b"}
+    # arm A hangs down to the thigh and touches it: a loop arm - thigh - pelvis - chest
+    x = HIP_A + 0.4 * (K_A - HIP_A)
+    g = nx.Graph()
+    add_branch(g, 0, "HEAD", [C, N, H], (0, -1), 0.09)
+    add_branch(g, 1, "ARM_A", [C, S_A, E_A, x], (0, 2))
+    add_branch(g, 2, "ARM_B", [C, S_A * MIRROR, E_A * MIRROR, W_A * MIRROR], (0, -1))
+    add_branch(g, 3, "BODY", [C, P], (0, 1))
+    add_branch(g, 4, "LEG_A", [P, HIP_A, x], (1, 2), 0.04)
+    add_branch(g, 5, "LEG_A", [x, K_A, F_A], (2, -1), 0.04)
+    add_branch(g, 6, "LEG_B", [P, HIP_A * MIRROR, K_A * MIRROR, F_A * MIRROR], (1, -1), 0.04)
+    connect(g)
+    j = fit_joints(g, labels_of(g))
+    assert "hand_a" in j.junction_ends
+    assert not j.junction_ends & {"head_top", "hand_b", "foot_a", "foot_b"}
+
+
 def test_without_extension_the_ends_are_the_skeleton_ends():
     g = stick_figure()
     j = fit_joints(g, labels_of(g), extend_to_surface=False)

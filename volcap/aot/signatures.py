@@ -225,8 +225,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         "lm_fit_kernel": (
             "Tuple((float64[::1], float64[:, :, ::1], float64, float64, int64, int64, "
             "float64[:, ::1], float64[::1]))(float64[::1], "
-            "float64[:, :, ::1], float64[:, ::1], float64[::1], int64[::1], boolean[::1], "
-            "int64[::1], int64[::1], "
+            "float64[:, :, ::1], float64[:, ::1], float64[::1], float64[:, ::1], int64[::1], "
+            "boolean[::1], int64[::1], int64[::1], "
             "Tuple((int64[:, ::1], int64[::1], int64[::1], int64[::1], int64[::1], int64[::1])), "
             "int64[::1], boolean[:, ::1], float64[::1], int64[::1], float64[::1], "
             "float64[::1], float64[::1], float64[::1], float64[:, ::1], int64[::1], "
@@ -237,7 +237,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
         ),
         "normal_eq_kernel": (
             "Tuple((float64, float64, int64, float64[:, ::1], float64[::1]))(float64[::1], "
-            "float64[:, :, ::1], float64[:, ::1], float64[::1], int64[::1], boolean[::1], "
+            "float64[:, :, ::1], float64[:, ::1], float64[::1], float64[:, ::1], int64[::1], "
+            "boolean[::1], "
             "int64[::1], int64[::1], "
             "Tuple((int64[:, ::1], int64[::1], int64[::1], int64[::1], int64[::1], int64[::1])), "
             "float64[:, ::1], int64[::1], float64[:, ::1], int64[::1], "

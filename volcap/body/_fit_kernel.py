@@ -202,10 +202,39 @@ def _signed(y, inside, origin, pitch, vs, g):
     return -d
 
 
+@njit(cache=True)
+def _is_flat(sections, j):
+    """Whether the bone ending at joint ``j`` has a section that is not round."""
+    return sections[j, 0] != sections[j, 1] or sections[j, 2] != 0.0
+
+
+@njit(cache=True)
+def _section_excess(dx, dy, dz, W, j, sections, g):
+    """``volcap.body.skeleton.section_excess`` of one point, offset (dx, dy, dz) from its
+    closest axis point, for the bone ending at joint ``j``; its gradient into ``g``."""
+    w, h, f = sections[j, 0], sections[j, 1], sections[j, 2]
+    u = dx * W[j, 0, 0] + dy * W[j, 1, 0] + dz * W[j, 2, 0]
+    v = dx * W[j, 0, 1] + dy * W[j, 1, 1] + dz * W[j, 2, 1] + f
+    z = dx * W[j, 0, 2] + dy * W[j, 1, 2] + dz * W[j, 2, 2]
+    dn = max(np.sqrt(u * u + v * v + z * z), 1e-9)
+    rho = max(np.sqrt(u * u / (w * w) + v * v / (h * h) + z * z / (h * h)), 1e-9)
+    c0 = (1.0 - 1.0 / rho) / dn
+    c1 = dn / (rho * rho * rho)
+    gu = u * (c0 + c1 / (w * w))
+    gv = v * (c0 + c1 / (h * h))
+    gz = z * (c0 + c1 / (h * h))
+    for q in range(3):
+        g[q] = gu * W[j, q, 0] + gv * W[j, q, 1] + gz * W[j, q, 2]
+    return dn * (1.0 - 1.0 / rho)
+
+
 @njit(cache=True, fastmath=True)
-def _nearest_allowed(pts_t, start, table, a, b, radii, use_radius, best, bseg):
+def _nearest_allowed(pts_t, start, table, a, b, radii, use_radius, best, bseg, sections, W):
     """Per point, the allowed segment whose axis (minus its radius with ``use_radius``) is
     nearest: ``best`` (distance) and ``bseg`` (index, -1 if none).
+
+    With ``use_radius``, a bone whose section is not round (``sections``, frames ``W``)
+    measures the point's :func:`_section_excess` instead.
 
     Points (``pts_t``: coordinates by rows, (3, n)) are grouped by label code (code c owns
     columns ``start[c]:start[c + 1]``) and ``table[c, s]`` says whether code c allows
@@ -225,6 +254,17 @@ def _nearest_allowed(pts_t, start, table, a, b, radii, use_radius, best, bseg):
             lo, hi = start[c], start[c + 1]
             x, y, z = pts_t[0, lo:hi], pts_t[1, lo:hi], pts_t[2, lo:hi]
             bs, bg = best[lo:hi], bseg[lo:hi]
+            if use_radius and _is_flat(sections, s + 1):
+                gr = np.empty(3)
+                for i in range(hi - lo):
+                    px, py, pz = x[i] - ax, y[i] - ay, z[i] - az
+                    t = min(1.0, max(0.0, (px * abx + py * aby + pz * abz) / L2))
+                    e = _section_excess(px - t * abx, py - t * aby, pz - t * abz, W, s + 1,
+                                        sections, gr)
+                    if e < bs[i]:
+                        bs[i] = e
+                        bg[i] = s
+                continue
             for i in range(hi - lo):
                 px, py, pz = x[i] - ax, y[i] - ay, z[i] - az
                 t = (px * abx + py * aby + pz * abz) / L2
@@ -237,7 +277,7 @@ def _nearest_allowed(pts_t, start, table, a, b, radii, use_radius, best, bseg):
 
 
 @njit(cache=True)
-def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+def _normal_eq(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
                voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                prior_idx, prior_tgt, prior_w, w, nsamp, limit, voxels_t, skel_t):
     """Cost, data sum of squares and count, J^T J, J^T r at a pose (``voxels_t``,
@@ -264,7 +304,7 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
         sc = w[0] / np.sqrt(nv)
         best = np.empty(nv)
         bseg = np.empty(nv, np.int64)
-        _nearest_allowed(voxels_t, vstart, table, a, b, radii, True, best, bseg)
+        _nearest_allowed(voxels_t, vstart, table, a, b, radii, True, best, bseg, sections, W)
         nd += nv
         for i in range(nv):
             s = bseg[i]
@@ -274,6 +314,13 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
             r = sc * best[i]
             cost += r * r
             data_ss += r * r
+            if _is_flat(sections, s + 1):
+                # along the excess' gradient through the voxel (the same line's moment)
+                _section_excess(voxels[i, 0] - cx, voxels[i, 1] - cy, voxels[i, 2] - cz, W,
+                                s + 1, sections, gr)
+                _add(Z, G, joint_group[s + 1], voxels[i, 0], voxels[i, 1], voxels[i, 2], gr[0],
+                     gr[1], gr[2], -sc, r)
+                continue
             dd = max(d, 1e-9)
             _add(Z, G, joint_group[s + 1], cx, cy, cz, (voxels[i, 0] - cx) / dd,
                  (voxels[i, 1] - cy) / dd, (voxels[i, 2] - cz) / dd, -sc, r)
@@ -288,7 +335,7 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
                 y[q] = a[s, q] + t * (b[s, q] - a[s, q])
             sd = _signed(y, inside, origin, pitch, vsorted, gr)
             nd += 1
-            e = w[4] * radii[s + 1] - sd
+            e = w[4] * min(sections[s + 1, 0], sections[s + 1, 1]) - sd
             if e <= 0:
                 continue
             r = sc * e
@@ -303,7 +350,7 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
         sc = w[2] / np.sqrt(ns)
         best = np.empty(ns)
         bseg = np.empty(ns, np.int64)
-        _nearest_allowed(skel_t, kstart, table, a, b, radii, False, best, bseg)
+        _nearest_allowed(skel_t, kstart, table, a, b, radii, False, best, bseg, sections, W)
         nd += ns
         for i in range(ns):
             s = bseg[i]
@@ -336,11 +383,11 @@ def _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis
 
 
 @njit(cache=True)
-def normal_eq_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+def normal_eq_kernel(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
                      voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                      prior_idx, prior_tgt, prior_w, w, nsamp, limit):
     """Cost, data sum of squares and count, J^T J and J^T r at one pose (``_normal_eq``)."""
-    return _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+    return _normal_eq(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
                       voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                       prior_idx, prior_tgt, prior_w, w, nsamp, limit,
                       np.ascontiguousarray(voxels.T), np.ascontiguousarray(skel.T))
@@ -376,7 +423,7 @@ def _solve_spd(M, g):
 
 
 @njit(cache=True)
-def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+def _lm(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
         kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
         voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
         prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol, voxels_t, skel_t):
@@ -384,7 +431,8 @@ def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
     iterations and evaluations."""
     rots = rots.copy()
     clamp_all(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
-    cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, parent, end_mask, dof_joint,
+    cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, sections, parent, end_mask,
+                                     dof_joint,
                                      dof_axis, tree, voxels, vstart, skel, kstart, table, inside,
                                      origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w,
                                      nsamp, np.inf, voxels_t, skel_t)
@@ -402,7 +450,8 @@ def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
             delta = _solve_spd(M, g)
             root2, rots2 = apply_step(root, rots, delta, dof_joint, dof_axis, kind, locked, limit,
                                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
-            c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, parent, end_mask,
+            c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, sections, parent,
+                                            end_mask,
                                             dof_joint, dof_axis, tree, voxels, vstart, skel,
                                             kstart, table, inside, origin, pitch, vsorted,
                                             prior_idx, prior_tgt, prior_w, w, nsamp, cost,
@@ -422,7 +471,7 @@ def _lm(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
 
 
 @njit(cache=True)
-def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree,
+def lm_fit_kernel(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
                   kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
                   voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                   prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol, restarts,
@@ -437,27 +486,27 @@ def lm_fit_kernel(root, rots, offsets, radii, parent, end_mask, dof_joint, dof_a
     (``_confidence``, samples at ``conf_t``)."""
     voxels_t, skel_t = np.ascontiguousarray(voxels.T), np.ascontiguousarray(skel.T)
     root, rots, cost, rms, it, nev = _lm(
-        root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind, locked,
+        root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree, kind, locked,
         limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart, skel, kstart,
         table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w, nsamp,
         iterations, damping, tol, voxels_t, skel_t)
     for _ in range(restarts):
         root2, rots2, cost2, rms2, it2, nev2 = _lm(
-            root, rots, offsets, radii, parent, end_mask, dof_joint, dof_axis, tree, kind,
+            root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree, kind,
             locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart,
             skel, kstart, table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w,
             w, nsamp, iterations, damping, tol, voxels_t, skel_t)
         if cost2 >= cost:
             break
         root, rots, cost, rms, it, nev = root2, rots2, cost2, rms2, it2, nev2
-    pos, conf = _confidence(root, rots, offsets, radii, parent, end_mask, skel, kstart, table,
-                            inside, origin, pitch, vsorted, conf_t)
+    pos, conf = _confidence(root, rots, offsets, radii, sections, parent, end_mask, skel,
+                            kstart, table, inside, origin, pitch, vsorted, conf_t)
     return root, rots, cost, rms, it, nev, pos, conf
 
 
 @njit(cache=True)
-def _confidence(root, rots, offsets, radii, parent, end_mask, skel, kstart, table, inside,
-                origin, pitch, vsorted, ts):
+def _confidence(root, rots, offsets, radii, sections, parent, end_mask, skel, kstart, table,
+                inside, origin, pitch, vsorted, ts):
     """Joint positions and per-joint confidence (see ``volcap.body.fit._confidence``)."""
     pos, W = fk_kernel(root, rots, offsets, parent)
     a, b = capsule_axes(pos, radii, parent, end_mask)
@@ -471,7 +520,7 @@ def _confidence(root, rots, offsets, radii, parent, end_mask, skel, kstart, tabl
         best = np.empty(ns)
         bseg = np.empty(ns, np.int64)
         _nearest_allowed(np.ascontiguousarray(skel.T), kstart, table, a, b, radii, False, best,
-                         bseg)
+                         bseg, sections, W)
         for i in range(ns):
             if bseg[i] >= 0:
                 near[bseg[i]] += 1

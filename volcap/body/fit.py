@@ -6,9 +6,12 @@ polylines, the pose of :mod:`volcap.body.skeleton` (root position and orientatio
 
 * hull voxels not explained by an allowed capsule: ``max(0, d - r)`` for the
   nearest capsule among those of the voxel's part label (merged labels allow the
-  union of the parts they merge; :func:`volcap.body.data.allowed_bones`);
+  union of the parts they merge; :func:`volcap.body.data.allowed_bones`). The
+  trunk's capsule has the flat section of a trunk
+  (:func:`volcap.body.skeleton.section_excess`): a round one as wide as the trunk
+  reaches 5 cm in front of the belly and explains a forearm lying on it;
 * capsule axes outside the hull: ``max(0, f r - s)`` at samples along every axis,
-  ``s`` the signed inside distance;
+  ``s`` the signed inside distance (``r`` the trunk's half depth);
 * labelled skeleton points away from the axis of an allowed bone (the skeleton
   polylines as axis attractors);
 * joint positions away from the paper's polyline joints (a weak prior where they
@@ -39,6 +42,7 @@ from volcap.body.skeleton import (
     Pose,
     capsules,
     clamp_pose,
+    section_excess,
     forward_kinematics,
     limit_arrays,
     rest_offsets,
@@ -147,13 +151,18 @@ def _point_jac(x, joint, n, pos, W, axes, piv):
 
 def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameData,
               allowed_vox: np.ndarray, allowed_skel: np.ndarray, params: BodyFitParams,
-              prior: dict | None = None, jacobian: bool = True, prior_weight: dict | None = None):
+              prior: dict | None = None, jacobian: bool = True, prior_weight: dict | None = None,
+              sections: np.ndarray | None = None):
     """Weighted residuals (metres) of a pose and, with ``jacobian``, their Jacobian.
 
     Parameters
     ----------
     pose, offsets, radii
         The body (:func:`volcap.body.skeleton.rest_offsets`, ``BodyDims.radii()``).
+    sections : ndarray (20, 3), optional
+        ``BodyDims.sections()``: bones whose section is not round explain voxels by
+        :func:`volcap.body.skeleton.section_excess` and hold their axis inside the hull
+        by their half depth; None: every capsule round (``radii``).
     data : FrameData
     allowed_vox, allowed_skel : ndarray (n, 19), (m, 19) bool
         :meth:`FrameData.allowed` for the hypothesis' sides.
@@ -178,19 +187,26 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     axes, piv = _dof_axes(pos, W)
     rs, Js = [], []
 
+    flat = _flat_bones(sections)
     x = data.voxels
     if len(x):
         c, d = _seg_closest(x, a, b)
-        eff = np.where(allowed_vox, d - rseg[None], np.inf)
+        excess = d - rseg[None]
+        cc = c.copy()
+        n = (x[:, None, :] - c) / np.maximum(d, 1e-9)[..., None]
+        for j in flat:
+            # the residual moves along its gradient through the voxel (the same line)
+            excess[:, j - 1], n[:, j - 1] = section_excess(x, a[j - 1], b[j - 1], W[j],
+                                                           sections[j])
+            cc[:, j - 1] = x
+        eff = np.where(allowed_vox, excess, np.inf)
         s = np.argmin(eff, axis=1)
         ar = np.arange(len(x))
         rv = np.maximum(eff[ar, s], 0.0)
         w = params.w_voxel / np.sqrt(len(x))
         rs.append(w * rv)
         if jacobian:
-            cc = c[ar, s]
-            n = (x - cc) / np.maximum(d[ar, s], 1e-9)[:, None]
-            Jv = -_point_jac(cc, bone_joint[s], n, pos, W, axes, piv) * w
+            Jv = -_point_jac(cc[ar, s], bone_joint[s], n[ar, s], pos, W, axes, piv) * w
             Jv[rv <= 0] = 0.0
             Js.append(Jv)
 
@@ -199,7 +215,8 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     y = (a[:, None, :] + t[None, :, None] * (b - a)[:, None, :]).reshape(-1, 3)
     yj = np.repeat(bone_joint, k)
     sd, grad = signed_inside(data, y)
-    ri = np.maximum(params.inside_fraction * np.repeat(rseg, k) - sd, 0.0)
+    depth = rseg if sections is None else np.minimum(sections[1:, 0], sections[1:, 1])
+    ri = np.maximum(params.inside_fraction * np.repeat(depth, k) - sd, 0.0)
     w = params.w_inside / np.sqrt(len(y))
     rs.append(w * ri)
     if jacobian:
@@ -238,6 +255,14 @@ def residuals(pose: Pose, offsets: np.ndarray, radii: np.ndarray, data: FrameDat
     r = np.concatenate(rs)
     J = np.concatenate(Js) if jacobian else None
     return r, J, n_data
+
+
+def _flat_bones(sections: np.ndarray | None) -> list[int]:
+    """Joints whose bone's section is not round (half width, half depth, offset)."""
+    if sections is None:
+        return []
+    return [int(j) for j in np.flatnonzero((sections[:, 0] != sections[:, 1])
+                                           | (sections[:, 2] != 0)) if j > 0]
 
 
 def _step(pose: Pose, delta: np.ndarray) -> Pose:
@@ -304,10 +329,11 @@ def _allowed_table(labels: tuple, sides: tuple) -> np.ndarray:
 
 
 @lru_cache(maxsize=64)
-def _body_arrays(dims: BodyDims) -> tuple[np.ndarray, np.ndarray]:
-    """Rest offsets and radii of a body (memoised: every start of every frame asks; shared,
-    so not to be written; writable because the compiled kernels' signatures say so)."""
-    return rest_offsets(dims), dims.radii()
+def _body_arrays(dims: BodyDims) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Rest offsets, radii and sections of a body (memoised: every start of every frame
+    asks; shared, so not to be written; writable because the compiled kernels' signatures
+    say so)."""
+    return rest_offsets(dims), dims.radii(), dims.sections()
 
 
 @lru_cache(maxsize=64)
@@ -317,8 +343,9 @@ def _weights(params: BodyFitParams) -> np.ndarray:
                      params.inside_fraction])
 
 
-def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, params: BodyFitParams,
-                  prior: dict | None, prior_weight: dict | None = None, restarts: int = 0):
+def _fit_compiled(pose: Pose, offsets, radii, sections, data: FrameData, sides: dict,
+                  params: BodyFitParams, prior: dict | None, prior_weight: dict | None = None,
+                  restarts: int = 0):
     parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist = _TREE
     table = _allowed_table(tuple(data.labels), tuple(sorted(sides.items())))
     gd = data.grouped
@@ -327,7 +354,8 @@ def _fit_compiled(pose: Pose, offsets, radii, data: FrameData, sides: dict, para
     pw = _prior_weights(idx, params, prior_weight)
     root, rots, cost, rms, it, nev, pos, conf = _kern.lm_fit_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
-        radii, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi, twist,
+        radii, sections, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi,
+        twist,
         gd.voxels, gd.vstart, gd.skel, gd.kstart, table, gd.inside_m, gd.origin,
         float(data.pitch), gd.vsorted, idx, tgt, pw, _weights(params),
         int(max(1, params.axis_samples)), int(params.iterations), float(params.damping),
@@ -348,7 +376,8 @@ def _normal_equations(pose: Pose, dims: BodyDims, data: FrameData, sides: dict,
                   params.inside_fraction])
     cost, _, _, A, g = _kern.normal_eq_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float),
-        rest_offsets(dims), dims.radii(), parent, end, dj, da, tree, gd.voxels, gd.vstart,
+        rest_offsets(dims), dims.radii(), dims.sections(), parent, end, dj, da, tree,
+        gd.voxels, gd.vstart,
         gd.skel, gd.kstart, table, gd.inside_m, gd.origin, float(data.pitch), gd.vsorted, idx, tgt,
         _prior_weights(idx, params), w, int(max(1, params.axis_samples)), np.inf)
     return float(cost), A, g
@@ -392,14 +421,16 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     acquisition and tracking using voxel data", IJCV 2003 (body model fitted to voxels).
     """
     params = params or BodyFitParams()
-    offsets, radii = _body_arrays(dims)
+    offsets, radii, sections = _body_arrays(dims)
     if compiled:
-        pose, pos, cost, rms, conf, it, nev = _fit_compiled(init, offsets, radii, data, sides,
-                                                            params, prior, prior_weight, restarts)
+        pose, pos, cost, rms, conf, it, nev = _fit_compiled(init, offsets, radii, sections, data,
+                                                            sides, params, prior, prior_weight,
+                                                            restarts)
         return FitResult(pose, pos, cost, rms, conf, it, dict(sides), evaluations=nev)
-    fit = _fit_numpy(init, offsets, radii, dims, data, sides, params, prior, prior_weight)
+    fit = _fit_numpy(init, offsets, radii, sections, dims, data, sides, params, prior,
+                     prior_weight)
     for _ in range(restarts):
-        again = _fit_numpy(fit.pose, offsets, radii, dims, data, sides, params, prior,
+        again = _fit_numpy(fit.pose, offsets, radii, sections, dims, data, sides, params, prior,
                            prior_weight)
         if again.cost >= fit.cost:
             break
@@ -407,13 +438,14 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     return fit
 
 
-def _fit_numpy(init: Pose, offsets, radii, dims: BodyDims, data: FrameData, sides: dict,
-               params: BodyFitParams, prior: dict | None, prior_weight: dict | None) -> FitResult:
+def _fit_numpy(init: Pose, offsets, radii, sections, dims: BodyDims, data: FrameData,
+               sides: dict, params: BodyFitParams, prior: dict | None,
+               prior_weight: dict | None) -> FitResult:
     """:func:`fit_pose`'s iteration in numpy through :func:`residuals`."""
     av, ak = data.allowed(sides)
     pose = clamp_pose(init)
     r, J, nd = residuals(pose, offsets, radii, data, av, ak, params, prior,
-                         prior_weight=prior_weight)
+                         prior_weight=prior_weight, sections=sections)
     cost = float(r @ r)
     lam = params.damping
     it = 0
@@ -430,7 +462,7 @@ def _fit_numpy(init: Pose, offsets, radii, dims: BodyDims, data: FrameData, side
                 continue
             cand = _step(pose, delta)
             r2, J2, nd = residuals(cand, offsets, radii, data, av, ak, params, prior,
-                                   prior_weight=prior_weight)
+                                   prior_weight=prior_weight, sections=sections)
             c2 = float(r2 @ r2)
             if c2 < cost:
                 rel = (cost - c2) / max(cost, 1e-12)

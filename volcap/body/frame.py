@@ -22,7 +22,7 @@ from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose, for
     matrix_to_quaternion, quaternion_to_matrix, rest_offsets
 
 __all__ = ["fit_frame", "fit_data", "fit_ranked", "labelling_key", "best_fit", "body_fields", "interior_angles",
-           "unseen_limb_prior", "surface_tips", "pose_from_fields"]
+           "unseen_limb_prior", "surface_tips", "pose_from_fields", "observed_joints"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
@@ -75,6 +75,36 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     return fit_data(data, joints, dims, params, start=start, hypotheses=hypotheses)
 
 
+#: The polyline's extremities (section 2.4), A/B names as the paper gives them.
+_EXTREMITIES = frozenset({"head_top", "hand_a", "hand_b", "foot_a", "foot_b"})
+
+
+def observed_joints(joints: dict, junction_ends) -> dict:
+    """The polyline joints the body fit takes: no extremity at a junction end.
+
+    A hand or foot (head top) of the paper's polylines is the end of its labelled
+    curve. When that end meets other branches (the hand touches the hip, the head
+    leans on an arm: a loop in the skeleton), the point is where the limb meets
+    something, and which end of the curve is the hand is a guess (docs/joints.md,
+    "Extremities at a junction"). Without it the fit places the limb from the hull
+    and the rest of its curve.
+
+    Parameters
+    ----------
+    joints : dict
+        The polyline joints (``_a``/``_b`` names), metres.
+    junction_ends : iterable of str
+        :attr:`volcap.joints.fit.Joints.junction_ends`.
+
+    Returns
+    -------
+    dict
+        ``joints`` without the extremities among ``junction_ends``.
+    """
+    drop = _EXTREMITIES & set(junction_ends)
+    return {n: p for n, p in joints.items() if n not in drop}
+
+
 #: Joints of each limb that the polyline may give, and the joints an unseen limb's
 #: prior holds where the start pose puts them.
 _LIMB_SEEN = {"arm": ("elbow", "hand"), "leg": ("knee", "foot")}
@@ -83,13 +113,16 @@ _LIMB_HELD = {"arm": ("elbow", "wrist", "hand"), "leg": ("knee", "ankle", "foot"
 
 def unseen_limb_prior(named: dict, start: Pose, dims: BodyDims,
                       weight: float) -> tuple[dict, dict]:
-    """The prior of limbs the polyline joints do not show: stay where the start has them.
+    """The prior of limbs, or their distal halves, the polyline joints do not show: stay
+    where the start has them.
 
     A limb merged with the trunk in the hull (BODY_ARM, ...) has no polyline joint; a
     start from the polyline joints leaves it at rest relative to its parent (an arm
     hanging at the side), a tracked start where the previous frame's fit had it.
     Without a prior nothing in the data keeps it there: inside a merged part every
-    allowed capsule explains the voxels, and the fit folds the arm into the trunk.
+    allowed capsule explains the voxels, and the fit folds the arm into the trunk. A
+    limb with an elbow (knee) but no hand (foot) is the same below the elbow: the start
+    continues the forearm straight on, and its wrist and hand are held there.
 
     Parameters
     ----------
@@ -112,11 +145,12 @@ def unseen_limb_prior(named: dict, start: Pose, dims: BodyDims,
         return {}, {}
     pos, _ = forward_kinematics(start, rest_offsets(dims))
     prior, factors = {}, {}
-    for kind, seen in _LIMB_SEEN.items():
+    for kind, (mid, tip) in _LIMB_SEEN.items():
         for s in "lr":
-            if any(f"{b}_{s}" in named for b in seen):
+            if f"{tip}_{s}" in named:
                 continue
-            for b in _LIMB_HELD[kind]:
+            held = _LIMB_HELD[kind][1:] if f"{mid}_{s}" in named else _LIMB_HELD[kind]
+            for b in held:
                 j = _J[f"{b}_{s}"]
                 prior[j] = pos[j].copy()
                 factors[j] = float(weight)

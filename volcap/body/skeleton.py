@@ -34,7 +34,7 @@ from volcap.io.yamlio import MalformedYAMLError, read_yaml
 __all__ = ["JOINTS", "PARENT", "BONE_NAMES", "DOF", "Dof", "ANATOMICAL", "BodyDims",
            "Pose", "rest_offsets", "forward_kinematics", "capsules", "read_body", "write_body",
            "rest_pose", "rotation_about", "clamp_pose", "limit_arrays", "matrix_to_quaternion",
-           "quaternion_to_matrix"]
+           "quaternion_to_matrix", "TRUNK_SECTION_RATIOS", "section_excess"]
 
 _kern = kernels("volcap.body._pose_kernel")
 
@@ -112,7 +112,14 @@ DOF: tuple[Dof, ...] = (
 _BONE_FIELDS = ("pelvis_width", "pelvis_drop", "thigh", "shin", "foot", "spine", "neck", "head",
                 "shoulder_width", "shoulder_drop", "upper_arm", "forearm", "hand")
 _RADIUS_FIELDS = ("r_pelvis", "r_thigh", "r_shin", "r_foot", "r_spine", "r_neck", "r_head",
-                  "r_clavicle", "r_upper_arm", "r_forearm", "r_hand")
+                  "r_clavicle", "r_upper_arm", "r_forearm", "r_hand", "r_spine_depth",
+                  "r_spine_front")
+#: The trunk's section relative to ``r_spine`` (its half width): half its depth and how
+#: far its centre lies in front of the spine axis. The 95th percentiles of the carved
+#: hull's trunk voxels about the rig's pelvis-chest line on six train/ captures
+#: (``scripts/fit_trunk_section.py``, docs/joints.md "The trunk's section"); used for a
+#: body file that does not give them.
+TRUNK_SECTION_RATIOS = {"r_spine_depth": 0.65, "r_spine_front": 0.10}
 
 
 @dataclass(frozen=True)
@@ -123,8 +130,10 @@ class BodyDims:
     far the hips lie below the pelvis joint; ``shoulder_width`` is shoulder to
     shoulder and ``shoulder_drop`` how far the shoulders lie below the chest joint.
     ``foot`` runs ankle to toe tip, ``hand`` wrist to finger tip, ``head`` neck to
-    head top. ``r_*`` are capsule radii. ``provenance`` says where the numbers come
-    from (a capture and its frames, or "default").
+    head top. ``r_*`` are capsule radii; the trunk (the spine bone) is not round: its
+    section is an ellipse of half width ``r_spine`` and half depth ``r_spine_depth``
+    whose centre lies ``r_spine_front`` in front of the spine axis. ``provenance`` says
+    where the numbers come from (a capture and its frames, or "default").
     """
 
     pelvis_width: float = 0.2207
@@ -151,6 +160,8 @@ class BodyDims:
     r_upper_arm: float = 0.045
     r_forearm: float = 0.035
     r_hand: float = 0.03
+    r_spine_depth: float = 0.0845
+    r_spine_front: float = 0.013
     provenance: str = "default: the synthetic default body (bones between its rest joints); radii guessed"
 
     def __post_init__(self):
@@ -172,6 +183,15 @@ class BodyDims:
         out = np.zeros(len(JOINTS))
         for j, b in enumerate(BONE_NAMES[1:], 1):
             out[j] = r.get(b, r.get(b[:-2], 0.0))
+        return out
+
+    def sections(self) -> np.ndarray:
+        """(20, 3) section of the bone ending at each joint, metres: half width, half depth
+        and how far the centre lies in front of the bone's axis (``(r, r, 0)`` for a
+        round capsule; only the spine's is not)."""
+        r = self.radii()
+        out = np.stack([r, r, np.zeros_like(r)], axis=1)
+        out[_J["chest"]] = (self.r_spine, self.r_spine_depth, self.r_spine_front)
         return out
 
     def scaled(self, length_scale: float, radius_scale: float = 1.0, provenance: str = "") -> "BodyDims":
@@ -215,6 +235,10 @@ def read_body(path) -> BodyDims:
         if not isinstance(g, dict):
             raise VolcapError(f"{path}: {group}: expected a mapping of lengths in metres")
         for n in names:
+            if n in TRUNK_SECTION_RATIOS and n not in g and "r_spine" in g:
+                # a body file written before the trunk had a section: the reference shape
+                vals[n] = TRUNK_SECTION_RATIOS[n] * g["r_spine"]
+                continue
             if n not in g:
                 raise VolcapError(f"{path}: {group}.{n}: missing")
             vals[n] = g[n]
@@ -314,6 +338,51 @@ def capsules(positions: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.n
         if L > 1e-9:
             b[j - 1] -= d / L * min(radii[j], 0.9 * L)
     return a, b
+
+
+def section_excess(points: np.ndarray, a: np.ndarray, b: np.ndarray, frame: np.ndarray,
+                   section) -> tuple[np.ndarray, np.ndarray]:
+    """How far points lie outside one bone's capsule of elliptical section, and its gradient.
+
+    The capsule is the axis ``a``-``b`` swept by an ellipse of half width ``w`` (along
+    the bone frame's x, the body's left) and half depth ``h`` (along its y, the back),
+    centred ``f`` in front of the axis (``-y``); its ends are half ellipsoids of axial
+    half length ``h``. The excess of a point is its distance from the section's centre
+    line times ``1 - 1 / rho``, ``rho`` the point's ellipse norm: exact along every ray
+    from the centre line (so ``|d| - r`` for a round capsule, ``w = h = r``, ``f = 0``),
+    negative inside.
+
+    Parameters
+    ----------
+    points : ndarray (n, 3)
+        Metres.
+    a, b : ndarray (3,)
+        The capsule's axis ends, metres.
+    frame : ndarray (3, 3)
+        World rotation of the bone (columns: its x, y and axis directions).
+    section : sequence of 3 floats
+        ``(w, h, f)``, metres (:meth:`BodyDims.sections`).
+
+    Returns
+    -------
+    excess : ndarray (n,)
+        Metres.
+    grad : ndarray (n, 3)
+        Its gradient with respect to the point (world axes).
+    """
+    x = np.asarray(points, float).reshape(-1, 3)
+    ab = b - a
+    t = np.clip((x - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+    d = x - (a + t[:, None] * ab)
+    w, h, f = (float(v) for v in section)
+    q = d @ frame
+    q[:, 1] += f
+    radii = np.array([w, h, h])
+    dn = np.maximum(np.linalg.norm(q, axis=1), 1e-9)
+    rho = np.maximum(np.sqrt(((q / radii) ** 2).sum(axis=1)), 1e-9)
+    excess = dn * (1.0 - 1.0 / rho)
+    gq = q * (((1.0 - 1.0 / rho) / dn)[:, None] + (dn / rho ** 3)[:, None] / radii ** 2)
+    return excess, gq @ frame.T
 
 
 def rotation_about(axis, angle: float) -> np.ndarray:

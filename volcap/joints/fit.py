@@ -48,6 +48,8 @@ from volcap.joints.steps import (
     FitContext,
     LabelCurve,
     add_tips,
+    counts_as_free,
+    end_neighbours,
     fit_context,
     label_curves,
     limb_letter,
@@ -78,6 +80,11 @@ class Joints:
     radii : dict str -> ndarray (n,)
         Label instance -> the skeleton radius (metres) at every curve point, 0 at
         appended tips.
+    junction_ends : frozenset of str
+        The joints named at an end of their curve that is not free (it meets other
+        labelled branches): a hand there is where the arm touches something (the
+        body, the head: a loop), and that end may be the shoulder's as well as the
+        hand's. Hands in the middle of an ARM_C loop are not at an end.
     """
 
     positions: dict
@@ -86,6 +93,7 @@ class Joints:
     point_names: dict
     curves: dict
     radii: dict = field(default_factory=dict)
+    junction_ends: frozenset = frozenset()
 
 
 @dataclass(frozen=True, eq=False)
@@ -123,6 +131,9 @@ class InstanceFit:
         Interior angle at every inner vertex, degrees.
     curve, radius : ndarray
         The curve the polyline was fitted to and its skeleton radii.
+    free : tuple of bool
+        Whether the first and the last vertex are at a free end of the curve
+        (:func:`volcap.joints.steps.counts_as_free`).
     """
 
     name: str
@@ -132,6 +143,7 @@ class InstanceFit:
     angles: np.ndarray
     curve: np.ndarray
     radius: np.ndarray
+    free: tuple = (False, False)
 
 
 def fit_chain(c: LabelCurve, ctx: FitContext) -> ChainFit:
@@ -190,8 +202,9 @@ def name_vertices(chain: ChainFit, c: LabelCurve, ctx: FitContext) -> InstanceFi
     if spec.hidden:
         poly = poly[[i for i in range(len(poly)) if i not in spec.hidden]]
     names = tuple(tuple(s.format(x=letter) for s in ns) for ns, _ in spec.points)
+    free = tuple(bool(counts_as_free(e, nb)) for e, nb in zip(c.ends, end_neighbours(c, ctx)))
     return InstanceFit(c.name, poly, names, tuple(r for _, r in spec.points),
-                       interior_angles(poly), c.points, c.radius)
+                       interior_angles(poly), c.points, c.radius, free)
 
 
 def best_candidate(cands):
@@ -206,21 +219,28 @@ def best_candidate(cands):
 def collect_joints(fits) -> Joints:
     """Joints of all instances; a joint named by several keeps the lowest rank's mean.
 
-    An angle belongs to an inner vertex only (none at curve ends).
+    An angle belongs to an inner vertex only (none at curve ends). A joint is at a
+    junction end when the instance whose position it keeps names it at one.
     """
     cand_pos: dict[str, list] = {}
     cand_ang: dict[str, list] = {}
+    at_end: dict[str, list] = {}
     for f in fits:
+        last = len(f.polyline) - 1
         for i, (ns, r) in enumerate(zip(f.names, f.ranks)):
             for jn in ns:
                 cand_pos.setdefault(jn, []).append((r, f.polyline[i]))
-                if 0 < i < len(f.polyline) - 1:
+                at_end.setdefault(jn, []).append((r, (i == 0 and not f.free[0])
+                                                  or (i == last and not f.free[1])))
+                if 0 < i < last:
                     cand_ang.setdefault(jn, []).append((r, f.angles[i - 1]))
+    junction = frozenset(k for k, v in at_end.items()
+                         if any(e for r, e in v if r == min(q for q, _ in v)))
     return Joints({k: best_candidate(v) for k, v in sorted(cand_pos.items())},
                   {k: float(best_candidate(v)) for k, v in sorted(cand_ang.items())},
                   {f.name: f.polyline for f in fits},
                   {f.name: tuple("+".join(ns) for ns in f.names) for f in fits},
-                  {f.name: f.curve for f in fits}, {f.name: f.radius for f in fits})
+                  {f.name: f.curve for f in fits}, {f.name: f.radius for f in fits}, junction)
 
 
 def fit_joints(graph: nx.Graph, labels: Mapping, *, extend_to_surface: bool = True,
