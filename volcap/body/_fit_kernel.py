@@ -248,22 +248,35 @@ def _nearest_allowed(pts_t, start, table, a, b, radii, use_radius, best, bseg, s
         abx, aby, abz = b[s, 0] - ax, b[s, 1] - ay, b[s, 2] - az
         L2 = max(abx * abx + aby * aby + abz * abz, 1e-12)
         rad = radii[s + 1] if use_radius else 0.0
+        flat = use_radius and _is_flat(sections, s + 1)
+        j = s + 1
+        ux, uy, uz = W[j, 0, 0], W[j, 1, 0], W[j, 2, 0]
+        vx, vy, vz = W[j, 0, 1], W[j, 1, 1], W[j, 2, 1]
+        zx, zy, zz = W[j, 0, 2], W[j, 1, 2], W[j, 2, 2]
+        iw2 = 1.0 / (sections[j, 0] * sections[j, 0])
+        ih2 = 1.0 / (sections[j, 1] * sections[j, 1])
+        f = sections[j, 2]
         for c in range(table.shape[0]):
             if not table[c, s]:
                 continue
             lo, hi = start[c], start[c + 1]
             x, y, z = pts_t[0, lo:hi], pts_t[1, lo:hi], pts_t[2, lo:hi]
             bs, bg = best[lo:hi], bseg[lo:hi]
-            if use_radius and _is_flat(sections, s + 1):
-                gr = np.empty(3)
+            if flat:
+                # _section_excess without its gradient, branch-free like the round loop
                 for i in range(hi - lo):
                     px, py, pz = x[i] - ax, y[i] - ay, z[i] - az
                     t = min(1.0, max(0.0, (px * abx + py * aby + pz * abz) / L2))
-                    e = _section_excess(px - t * abx, py - t * aby, pz - t * abz, W, s + 1,
-                                        sections, gr)
-                    if e < bs[i]:
-                        bs[i] = e
-                        bg[i] = s
+                    dx, dy, dz = px - t * abx, py - t * aby, pz - t * abz
+                    u = dx * ux + dy * uy + dz * uz
+                    v = dx * vx + dy * vy + dz * vz + f
+                    q = dx * zx + dy * zy + dz * zz
+                    dn = np.sqrt(u * u + v * v + q * q)
+                    rho = np.sqrt(u * u * iw2 + (v * v + q * q) * ih2)
+                    e = dn - dn / max(rho, 1e-9)
+                    nearer = e < bs[i]
+                    bs[i] = e if nearer else bs[i]
+                    bg[i] = s if nearer else bg[i]
                 continue
             for i in range(hi - lo):
                 px, py, pz = x[i] - ax, y[i] - ay, z[i] - az
