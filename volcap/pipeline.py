@@ -527,17 +527,20 @@ class Pipeline:
                         ests.append(estimate(rank))
                     except Exception:  # a runner-up it cannot label: the best match stands
                         return
-                yield ests[rank]["labels"], _fit_joints_of(ests[rank])
+                yield ests[rank]["labels"], ests[rank]
 
-        fit_one = functools.partial(body_frame.fit_frame, res.skeleton, res.graph,
-                                    dims=self.dims, params=self.config.body)
+        def fit_one(labels, est, **kw):
+            joints = {n: np.asarray(p, float) for n, p in est["joints"].items()}
+            return body_frame.fit_frame(res.skeleton, res.graph, labels, joints, self.dims,
+                                        self.config.body, junction_ends=est["junction_ends"],
+                                        **kw)
         start = tracker.predict(frame) if tracker is not None else None
         recovered = False
         if start is None:
             fit, rank, n = body_frame.fit_ranked(ranked(), fit_one, self.config.body)
         else:
             rank = 0
-            fit, n = fit_one(est["labels"], _fit_joints_of(est), start=start,
+            fit, n = fit_one(est["labels"], est, start=start,
                              hypotheses=False)
             if tracker.params.compete or tracker.needs_recovery(fit):
                 fit2, rank2, n2 = body_frame.fit_ranked(ranked(), fit_one, self.config.body)
@@ -554,10 +557,3 @@ class Pipeline:
         out["tracked"] = start is not None
         out["recovered"] = recovered
         return ests[rank], out
-
-
-def _fit_joints_of(est: dict) -> dict:
-    """The polyline joints of an estimate that the body fit takes
-    (:func:`volcap.body.frame.observed_joints`), as arrays."""
-    joints = {n: np.asarray(p, float) for n, p in est["joints"].items()}
-    return body_frame.observed_joints(joints, est["junction_ends"])

@@ -122,6 +122,26 @@ def test_an_arm_merged_with_the_trunk_stays_at_its_side(merged_arm):
     assert "hand_l" not in fit.tips
 
 
+def test_a_hand_at_a_junction_end_is_fitted_with_and_without_it(merged_arm):
+    dims, pos, data, joints = merged_arm
+    # the arm's curve read backwards: its "hand" is at the shoulder's end, a junction
+    wrong = {**joints, "hand_a": pos[J["shoulder_r"]] + np.array([0.0, 0.0, 0.05])}
+    old, _ = fit_data(data, wrong, dims, replace(BodyFitParams(), junction_hypotheses=False),
+                      junction_ends={"hand_a"})
+    fit, n = fit_data(data, wrong, dims, BodyFitParams(), junction_ends={"hand_a"})
+    one, n1 = fit_data(data, wrong, dims, BodyFitParams())
+    dropped, _ = fit_data(data, observed_joints(wrong, {"hand_a"}), dims, BodyFitParams())
+    err = lambda f: float(np.linalg.norm(f.positions[J["hand_r"]] - pos[J["hand_r"]]))  # noqa: E731
+    # the fit without the wrong tip explains the frame better and is taken (its raised
+    # forearm is held straight on from the elbow, so the hand is still 0.2 m off)
+    np.testing.assert_array_equal(fit.positions, dropped.positions)
+    assert err(fit) < err(old) - 0.1, (err(old), err(fit))
+    assert n == 2 * n1  # both hypotheses, each with its facings
+    # a right hand at a junction end is kept as a prior but not given as a surface tip
+    fit, _ = fit_data(data, joints, dims, BodyFitParams(), junction_ends={"hand_a"})
+    assert err(fit) < 0.08 and "hand_r" not in fit.tips
+
+
 def test_surface_tips_can_be_turned_off(merged_arm):
     dims, _, data, joints = merged_arm
     fit, _ = fit_data(data, joints, dims, replace(BodyFitParams(), surface_tips=False))

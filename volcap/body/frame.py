@@ -22,7 +22,8 @@ from volcap.body.skeleton import BONE_NAMES, JOINTS, PARENT, BodyDims, Pose, for
     matrix_to_quaternion, quaternion_to_matrix, rest_offsets
 
 __all__ = ["fit_frame", "fit_data", "fit_ranked", "labelling_key", "best_fit", "body_fields", "interior_angles",
-           "unseen_limb_prior", "surface_tips", "pose_from_fields", "observed_joints"]
+           "unseen_limb_prior", "surface_tips", "pose_from_fields", "observed_joints",
+           "data_selection"]
 
 _J = {n: i for i, n in enumerate(JOINTS)}
 #: Joint -> (one neighbour, other neighbour) whose interior angle is reported.
@@ -43,7 +44,7 @@ def _prior(named: dict) -> dict:
 
 def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
               params: BodyFitParams | None = None, *, start: Pose | None = None,
-              hypotheses: bool = True) -> tuple[FitResult, int]:
+              hypotheses: bool = True, junction_ends=()) -> tuple[FitResult, int]:
     """Fit the body to one frame; the best of its hypotheses.
 
     Parameters
@@ -61,6 +62,10 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
         Also fit the facing hypotheses from the polyline joints (always when no
         ``start``; with a ``start`` also when its fit's feet term exceeds
         ``params.feet_recheck_m2``).
+    junction_ends : iterable of str
+        The polyline joints at a junction end of their curve
+        (:attr:`volcap.joints.fit.Joints.junction_ends`): extremities there are
+        fitted both with and without (:func:`fit_data`).
 
     Returns
     -------
@@ -72,7 +77,8 @@ def fit_frame(skeleton, graph, labels: dict, joints: dict, dims: BodyDims,
     params = params or BodyFitParams()
     data = frame_data(skeleton, graph, labels, n_voxels=params.n_voxels,
                       n_skeleton=params.n_skeleton)
-    return fit_data(data, joints, dims, params, start=start, hypotheses=hypotheses)
+    return fit_data(data, joints, dims, params, start=start, hypotheses=hypotheses,
+                    junction_ends=junction_ends)
 
 
 #: The polyline's extremities (section 2.4), A/B names as the paper gives them.
@@ -80,14 +86,14 @@ _EXTREMITIES = frozenset({"head_top", "hand_a", "hand_b", "foot_a", "foot_b"})
 
 
 def observed_joints(joints: dict, junction_ends) -> dict:
-    """The polyline joints the body fit takes: no extremity at a junction end.
+    """The polyline joints without the extremities at a junction end.
 
     A hand or foot (head top) of the paper's polylines is the end of its labelled
     curve. When that end meets other branches (the hand touches the hip, the head
     leans on an arm: a loop in the skeleton), the point is where the limb meets
     something, and which end of the curve is the hand is a guess (docs/joints.md,
     "Extremities at a junction"). Without it the fit places the limb from the hull
-    and the rest of its curve.
+    and the rest of its curve; :func:`fit_data` fits both.
 
     Parameters
     ----------
@@ -169,8 +175,43 @@ def _fit_restarted(start: Pose, dims, data, sides, params: BodyFitParams, prior,
 
 
 def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParams, *,
-             start: Pose | None = None, hypotheses: bool = True) -> tuple[FitResult, int]:
-    """:func:`fit_frame` on the frame's fit arrays (:func:`volcap.body.data.frame_data`)."""
+             start: Pose | None = None, hypotheses: bool = True,
+             junction_ends=()) -> tuple[FitResult, int]:
+    """:func:`fit_frame` on the frame's fit arrays (:func:`volcap.body.data.frame_data`).
+
+    An extremity at a junction end of its curve is where the limb touches something:
+    the hand on the head or the hip, or the shoulder's end of an arm whose curve was
+    read backwards (docs/joints.md, "Extremities at a junction"). With
+    ``params.junction_hypotheses`` the frame is fitted twice, with those extremities
+    (as priors, but not as surface tips: the contact is not the finger tip) and without
+    them, and the fit whose data explain the frame better wins
+    (:func:`data_selection`: the priors differ between the two, so they are left out).
+    """
+    junction = _EXTREMITIES & set(junction_ends) & set(joints)
+    if not junction or not params.junction_hypotheses:
+        return _fit_facings(data, joints, dims, params, start, hypotheses, frozenset())
+    kept = _fit_facings(data, joints, dims, params, start, hypotheses, junction)
+    dropped = _fit_facings(data, observed_joints(joints, junction), dims, params, start,
+                           hypotheses, frozenset())
+    best = min((kept, dropped), key=lambda fn: data_selection(fn[0], data, params))
+    return best[0], kept[1] + dropped[1]
+
+
+def data_selection(fit: FitResult, data: FrameData, params: BodyFitParams) -> float:
+    """A fit's selection cost (:func:`best_fit`) without its prior terms, m^2.
+
+    The data residuals' sum of squares (from ``fit.rms_m`` and their count: every hull
+    voxel sample, every axis sample, every skeleton point) plus the selection's feet
+    term: comparable between fits of one frame whatever priors they had.
+    """
+    n_data = len(data.voxels) + (len(JOINTS) - 1) * max(1, params.axis_samples) + len(data.skel)
+    return fit.rms_m ** 2 * n_data / 3.0 + (fit.selection - fit.cost)
+
+
+def _fit_facings(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParams,
+                 start: Pose | None, hypotheses: bool, no_tips: frozenset) -> tuple[FitResult, int]:
+    # the start from ``start`` and the facing hypotheses; the best, with the surface
+    # tips of the joints not in ``no_tips``
     fits = []
     if start is not None:
         sides = limb_sides(joints, start.rotations[0])
@@ -199,7 +240,8 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
                 n += 1
     best = best_fit(fits, data.all_voxels, dims, params)
     if params.surface_tips:
-        best = dataclasses.replace(best, tips=surface_tips(best.positions, joints))
+        tips = {k: p for k, p in joints.items() if k not in no_tips}
+        best = dataclasses.replace(best, tips=surface_tips(best.positions, tips))
     return best, n
 
 
@@ -313,9 +355,10 @@ def fit_ranked(candidates: Iterable[tuple[dict, dict]],
     Parameters
     ----------
     candidates : iterable of (labels, joints)
-        Per match, best first: branch labels (id -> Table 1 label) and polyline
-        joints (``_a``/``_b`` names, metres). Consumed lazily: a runner-up is drawn
-        only when it is fitted.
+        Per match, best first: branch labels (id -> Table 1 label) and what
+        ``fit_one`` takes with them (the polyline joints, ``_a``/``_b`` names,
+        metres, or a record holding them). Consumed lazily: a runner-up is drawn only
+        when it is fitted.
     fit_one : callable(labels, joints) -> (FitResult, int)
         The frame's fit of one labelling, e.g. :func:`fit_frame` with the frame's
         skeleton, graph, body and parameters bound.

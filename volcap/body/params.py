@@ -114,6 +114,14 @@ class BodyFitParams:
         62.2 / 62.3 and 68.7 / 66.2 / 63.0 mm, extremity mean 92.3 / 79.1 / 79.2 and
         91.0 / 89.6 / 80.9 mm (docs/joints.md, "Measured: the runner-up matches'
         labellings").
+    junction_hypotheses : bool
+        Fit a frame whose polyline has an extremity at a junction end of its curve
+        twice, with and without those extremities, and keep the fit whose data explain
+        the frame better (:func:`volcap.body.frame.fit_data`). Off: they are priors
+        and surface tips like free ends. Train/ (the 228 frames of docs/joints.md
+        "What did not help") and the 14 contact poses on four more shapes (x0.97 /
+        x1.0, x1.1 / x1.15, x0.95 / x1.3, x1.02 / x0.9; 56 frames): MPJPE 59.3 and 46.5
+        mm kept, 56.4 and 55.2 mm dropped, 56.7 and 46.8 mm both.
     match_recheck_m2 : float
         m^2. A runner-up's labelling is fitted only while the best fit's selection cost
         exceeds this. Same frames, three matches: 0 / 5e-3 / 8e-3 gave MPJPE 62.4 / 62.3
@@ -145,3 +153,4 @@ class BodyFitParams:
     regress_joints: bool = True
     match_hypotheses: int = 3
     match_recheck_m2: float = 5e-3
+    junction_hypotheses: bool = True
