@@ -11,6 +11,7 @@ from volcap.body.skeleton import (
     DOF,
     JOINTS,
     PARENT,
+    TRUNK_SECTION_RATIOS,
     BodyDims,
     Pose,
     capsules,
@@ -22,6 +23,7 @@ from volcap.body.skeleton import (
     rest_offsets,
     rest_pose,
     rotation_about,
+    section_excess,
     write_body,
 )
 from volcap.errors import VolcapError
@@ -101,6 +103,52 @@ def test_body_yaml_round_trip_and_errors(tmp_path):
     (tmp_path / "other.yaml").write_text("a: 1\n")
     with pytest.raises(VolcapError, match="not a body file"):
         read_body(tmp_path / "other.yaml")
+
+
+def test_the_trunk_has_a_flat_section_and_old_body_files_get_the_reference_one(tmp_path):
+    d = BodyDims().scaled(1.0, 1.2)
+    sec = d.sections()
+    r = d.radii()
+    assert np.array_equal(sec[J["chest"]], [d.r_spine, d.r_spine_depth, d.r_spine_front])
+    others = [j for j in range(1, len(JOINTS)) if j != J["chest"]]
+    assert np.array_equal(sec[others, 0], r[others]) and np.array_equal(sec[others, 1], r[others])
+    assert not sec[others, 2].any()
+    assert d.r_spine_depth < d.r_spine  # the trunk is shallower than it is wide
+    # a body.yaml written before the section existed: the reference shape of its r_spine
+    write_body(tmp_path / "body.yaml", d)
+    text = "".join(line for line in (tmp_path / "body.yaml").read_text().splitlines(True)
+                   if "r_spine_depth" not in line and "r_spine_front" not in line)
+    (tmp_path / "old.yaml").write_text(text)
+    old = read_body(tmp_path / "old.yaml")
+    assert old.r_spine == pytest.approx(d.r_spine)
+    assert old.r_spine_depth == pytest.approx(TRUNK_SECTION_RATIOS["r_spine_depth"] * d.r_spine)
+    assert old.r_spine_front == pytest.approx(TRUNK_SECTION_RATIOS["r_spine_front"] * d.r_spine)
+
+
+def test_section_excess_is_the_round_capsule_distance_and_its_gradient():
+    rng = np.random.default_rng(5)
+    R = Rotation.random(random_state=6).as_matrix()
+    a, b = np.zeros(3), 0.5 * R[:, 2]
+    x = rng.normal(size=(200, 3)) * 0.2
+    e, g = section_excess(x, a, b, R, (0.1, 0.1, 0.0))
+    t = np.clip(x @ b / (b @ b), 0, 1)
+    np.testing.assert_allclose(e, np.linalg.norm(x - t[:, None] * b, axis=1) - 0.1, atol=1e-12)
+    sec = (0.15, 0.09, 0.013)
+    e, g = section_excess(x, a, b, R, sec)
+    h = 1e-6
+    num = np.stack([(section_excess(x + h * np.eye(3)[k], a, b, R, sec)[0]
+                     - section_excess(x - h * np.eye(3)[k], a, b, R, sec)[0]) / (2 * h)
+                    for k in range(3)], axis=1)
+    np.testing.assert_allclose(g, num, atol=1e-7)
+    # points on the ellipse around the middle of the axis are on the surface; one in front
+    # of the belly at the round capsule's radius is outside, one at the side is inside
+    th = np.linspace(0, 2 * np.pi, 9)
+    ring = (np.outer(0.15 * np.cos(th), R[:, 0]) + np.outer(0.09 * np.sin(th) - 0.013, R[:, 1])
+            + 0.25 * R[:, 2])
+    np.testing.assert_allclose(section_excess(ring, a, b, R, sec)[0], 0.0, atol=1e-12)
+    front, side = 0.25 * R[:, 2] - 0.14 * R[:, 1], 0.25 * R[:, 2] + 0.14 * R[:, 0]
+    ex = section_excess(np.array([front, side]), a, b, R, sec)[0]
+    assert ex[0] > 0.02 and ex[1] < 0
 
 
 def test_quaternions_agree_with_scipy():
