@@ -21,18 +21,31 @@ def _unpack(bits, height, width):
     """The bool mask that packed masks ``bits (tile rows, tile cols)`` hold."""
     r, c = np.indices((height, width))
     words = bits[r >> 3, c >> 3]
-    return ((words >> ((r & 7) * 8 + (c & 7)).astype(np.uint64)) & np.uint64(1)).astype(bool)
+    return ((words >> ((c & 7) * 8 + (r & 7)).astype(np.uint64)) & np.uint64(1)).astype(bool)
 
 
 @pytest.mark.parametrize("height,width", [(24, 32), (21, 40), (19, 37)])
 def test_packed_masks_hold_every_pixel(height, width):
     rng = np.random.default_rng(height * width)
     mask = rng.random((height, width)) < 0.3
+    # whole tiles of foreground, also tiles cut by the right and the bottom edge
+    mask[:8, :16] = mask[:8, (width - 1) // 8 * 8:] = mask[(height - 1) // 8 * 8:, :8] = True
     nty, ntx = -(-height // 8), -(-width // 8)
     sats = np.empty((1, nty + 1, ntx + 1, 2), np.int16)
     bits = np.full((1, nty, ntx), 0xFFFF, np.uint64)  # stale words must be overwritten
     kern.tile_tables_bytes(mask.view(np.uint8), 8, sats, bits, 0)
     assert np.array_equal(_unpack(bits[0], height, width), mask)
+    # the summed-area tables of tiles with any and with only foreground (cut tiles count
+    # their pixels inside the image)
+    pad = np.zeros((nty * 8, ntx * 8), np.int64)
+    pad[:height, :width] = mask
+    inside = np.zeros_like(pad)
+    inside[:height, :width] = 1
+    fg = pad.reshape(nty, 8, ntx, 8).sum(axis=(1, 3))
+    for k, tile in enumerate((fg > 0, fg == inside.reshape(nty, 8, ntx, 8).sum(axis=(1, 3)))):
+        want = np.zeros((nty + 1, ntx + 1), np.int64)
+        want[1:, 1:] = tile.cumsum(0).cumsum(1)
+        assert np.array_equal(sats[0, :, :, k], want), k
     # pixels past the image are background
     assert not _unpack(bits[0], nty * 8, ntx * 8)[height:].any()
     assert not _unpack(bits[0], nty * 8, ntx * 8)[:, width:].any()
@@ -44,8 +57,9 @@ def test_packed_masks_hold_every_pixel(height, width):
 
 
 def test_hit_masks_are_the_pixels_the_centres_land_on(carver):
-    start, words, order = carver.hit_tables()
+    first, words, order = carver.hit_tables()
     n_cams = len(carver.rig)
+    assert carver._rects.dtype == np.int16  # tile indices of a small rig
     nb = -(-np.array(carver.shape) // carver.block)
     sizes = np.zeros((carver.n_blocks, n_cams), np.int64)
     for b in range(carver.n_blocks):
@@ -62,7 +76,11 @@ def test_hit_masks_are_the_pixels_the_centres_land_on(carver):
                 assert not seen.any()
                 continue
             sizes[b, q] = (r1 - r0 + 1) * (c1 - c0 + 1)
-            block_words = words[start[b * n_cams + q]:][:sizes[b, q]].reshape(r1 - r0 + 1, -1)
+            # the block's words camera after camera in its order, each its footprint's tiles
+            before = order[b, :list(order[b]).index(q)].astype(np.int64)
+            at = first[b] + sum((int(v[1]) - int(v[0]) + 1) * (int(v[3]) - int(v[2]) + 1)
+                                for v in carver._rects[b, before] if v[0] >= 0)
+            block_words = words[at:][:sizes[b, q]].reshape(r1 - r0 + 1, -1)
             got = np.zeros(((r1 + 1) * 8, (c1 + 1) * 8), bool)
             got[r0 * 8:, c0 * 8:] = _unpack(block_words, (r1 - r0 + 1) * 8, (c1 - c0 + 1) * 8)
             want = np.zeros_like(got)
@@ -70,9 +88,8 @@ def test_hit_masks_are_the_pixels_the_centres_land_on(carver):
             assert np.array_equal(got, want), (b, q)
     # each block's cameras smallest footprint first, their words one after the other
     assert np.all(np.diff(np.take_along_axis(sizes, order.astype(np.int64), axis=1), axis=1) >= 0)
-    first = np.take_along_axis(start[:-1].reshape(-1, n_cams), order.astype(np.int64)[:, :1], 1)
-    assert np.array_equal(first[:, 0], np.concatenate([[0], np.cumsum(sizes.sum(axis=1))[:-1]]))
-    assert start[-1] == len(words) == sizes.sum()
+    assert np.array_equal(first, np.concatenate([[0], np.cumsum(sizes.sum(axis=1))[:-1]]))
+    assert len(words) == sizes.sum()
 
 
 @pytest.mark.parametrize("min_views", [1, 5, 8])

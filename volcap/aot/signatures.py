@@ -27,7 +27,7 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "void(uint8[:, ::1], int64, int16[:, :, :, ::1], uint64[:, :, ::1], int64)",
         ),
         "classify_blocks": (
-            "uint8[:, ::1](uint8[::1], int32[:, :, ::1], int32[:, ::1], int16[:, :, :, ::1], "
+            "uint8[:, ::1](uint8[::1], int16[:, :, ::1], int32[:, ::1], int16[:, :, :, ::1], "
             "boolean)",
         ),
         "footprints": (
@@ -62,7 +62,7 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "uint8[:, ::1], int64[::1], uint64[::1], uint64[:, :, ::1], boolean)",
         ),
         "classify_hits": (
-            "Tuple((uint8[:, ::1], uint8[::1]))(uint8[::1], int32[:, :, ::1], int32[:, ::1], "
+            "Tuple((uint8[:, ::1], uint8[::1]))(uint8[::1], int16[:, :, ::1], int32[:, ::1], "
             "int32[:, ::1], int16[:, :, :, ::1], int64[::1], uint64[::1], uint8[:, ::1], "
             "uint64[:, :, ::1], boolean, boolean)",
         ),

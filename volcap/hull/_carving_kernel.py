@@ -21,8 +21,6 @@ from volcap.jit import njit, prange
 warnings.filterwarnings("ignore", message="The TBB threading layer requires TBB")
 
 N_PARAMS = 24
-#: Gathers the 8 bytes (0 or 1) of a word into its top byte, byte k to bit 56 + k.
-_PACK = np.uint64(0x0102040810204080)
 
 
 @njit(inline="always", cache=True)
@@ -53,8 +51,8 @@ def pixel(P, X, Y, Z):
 def _bit_of(r, c, ntw):
     """Pixel (r, c) in a camera's packed mask (:func:`tile_tables_words`) of ``ntw`` words
     a tile row: word ``(r // 8) * ntw + c // 8``, times 64, plus its bit in the word,
-    ``8 * (r % 8) + c % 8``."""
-    return ((r >> 3) * ntw + (c >> 3)) * 64 + (r & 7) * 8 + (c & 7)
+    ``8 * (c % 8) + r % 8``."""
+    return ((r >> 3) * ntw + (c >> 3)) * 64 + (c & 7) * 8 + (r & 7)
 
 
 @njit(cache=True, inline="always")
@@ -156,53 +154,73 @@ def footprints(P, ilo, shape, pitch, block, tile):
     return rect, n_unseen
 
 
+@njit(cache=True, inline="always")
+def _full_word(rows, cols):
+    """The packed word (:func:`_bit_of`) of a tile whose first ``rows`` rows and ``cols``
+    columns are all foreground."""
+    col = (np.uint64(1) << np.uint64(rows)) - np.uint64(1)
+    full = np.uint64(0)
+    for k in range(cols):
+        full |= col << np.uint64(8 * k)
+    return full
+
+
+@njit(cache=True, inline="always")
+def _tile_sums(sats, bits, q, tr, ntx, full, full_last):
+    """Row ``tr + 1`` of camera ``q``'s summed-area tables once ``bits[q, tr, :ntx]`` holds
+    the tile row's packed words: 'any' and 'all' (``full``: the word of a tile whose pixels
+    are all foreground, ``full_last`` that of the last, maybe narrower, tile)."""
+    row = bits[q, tr]
+    sats[q, tr + 1, 0, 0] = 0
+    sats[q, tr + 1, 0, 1] = 0
+    acc_any = 0
+    acc_all = 0
+    for c in range(ntx):
+        y = row[c]
+        acc_any += 1 if y != 0 else 0
+        if c < ntx - 1:
+            acc_all += 1 if y == full else 0
+        else:
+            acc_all += 1 if y == full_last else 0
+        sats[q, tr + 1, c + 1, 0] = sats[q, tr, c + 1, 0] + acc_any
+        sats[q, tr + 1, c + 1, 1] = sats[q, tr, c + 1, 1] + acc_all
+
+
 @njit(cache=True)
 def tile_tables_words(words, height, tile_rows, sats, bits, q):
     """Camera ``q``'s summed-area tables of 'any foreground' and 'all foreground' tiles,
     and its mask packed one 64-bit word per tile.
 
     ``words`` is the mask viewed as ``(height, width // 8) uint64`` (one word = 8 pixels
-    of a row = one tile column), the fast path for widths divisible by 8. A tile has
-    foreground iff the OR of its words is not 0 and is all foreground iff their AND has
-    every byte 1; both run over whole rows of words, which the compiler vectorises.
-    Writes ``sats[q, :, :, 0]`` (any) and ``sats[q, :, :, 1]`` (all), rows ``0..nty``,
-    columns ``0..ntx`` (the rest of a table padded for a larger camera is not touched);
-    the two side by side, so a block's tests read the same cache lines. ``bits[q, tr,
-    tc]`` gets tile ``(tr, tc)`` of the mask, pixel ``(r, c)`` at bit ``8 * (r % 8) + c %
-    8`` (:func:`_bit_of`; the multiply gathers a word's 8 bytes into its top byte);
-    pixels past the image are 0.
+    of a row = one tile column), the fast path for widths divisible by 8. ``bits[q, tr,
+    tc]`` gets tile ``(tr, tc)`` of the mask, pixel ``(r, c)`` at bit ``8 * (c % 8) + r %
+    8`` (:func:`_bit_of`): row ``r``'s word shifted by ``r % 8`` puts its 8 pixels (bytes
+    of 0 or 1) at those bits, so a tile is 8 shifts and ORs of whole rows of words, which
+    the compiler vectorises; pixels past the image are 0. A tile has foreground iff its
+    word is not 0 and is all foreground iff every bit of its rows is set. Writes
+    ``sats[q, :, :, 0]`` (any) and ``sats[q, :, :, 1]`` (all), rows ``0..nty``, columns
+    ``0..ntx`` (the rest of a table padded for a larger camera is not touched); the two
+    side by side, so a block's tests read the same cache lines.
     """
     nty = (height + tile_rows - 1) // tile_rows
     ntx = words.shape[1]
-    full = np.uint64(0x0101010101010101)
-    ors = np.empty(ntx, np.uint64)
-    ands = np.empty(ntx, np.uint64)
     for c in range(ntx + 1):
         sats[q, 0, c, 0] = 0
         sats[q, 0, c, 1] = 0
     for tr in range(nty):
         r0 = tr * tile_rows
+        row = bits[q, tr]
+        first = words[r0]
         for c in range(ntx):
-            w = words[r0, c]
-            ors[c] = w
-            ands[c] = w
-            bits[q, tr, c] = (w * _PACK) >> np.uint64(56)
-        for r in range(r0 + 1, min(r0 + tile_rows, height)):
-            shift = np.uint64(8 * (r - r0))
+            row[c] = first[c]
+        n = min(tile_rows, height - r0)
+        for j in range(1, n):
+            shift = np.uint64(j)
+            w = words[r0 + j]
             for c in range(ntx):
-                w = words[r, c]
-                ors[c] |= w
-                ands[c] &= w
-                bits[q, tr, c] |= ((w * _PACK) >> np.uint64(56)) << shift
-        sats[q, tr + 1, 0, 0] = 0
-        sats[q, tr + 1, 0, 1] = 0
-        acc_any = 0
-        acc_all = 0
-        for c in range(ntx):
-            acc_any += 1 if ors[c] != 0 else 0
-            acc_all += 1 if ands[c] == full else 0
-            sats[q, tr + 1, c + 1, 0] = sats[q, tr, c + 1, 0] + acc_any
-            sats[q, tr + 1, c + 1, 1] = sats[q, tr, c + 1, 1] + acc_all
+                row[c] |= w[c] << shift
+        full = _full_word(n, 8)
+        _tile_sums(sats, bits, q, tr, ntx, full, full)
 
 
 @njit(cache=True)
@@ -211,7 +229,6 @@ def tile_tables_bytes(mask, tile, sats, bits, q):
     h, w = mask.shape
     nty = (h + tile - 1) // tile
     ntx = (w + tile - 1) // tile
-    cnt = np.zeros((nty, ntx), np.int32)
     for tr in range(nty):
         for tc in range(ntx):
             bits[q, tr, tc] = 0
@@ -219,23 +236,14 @@ def tile_tables_bytes(mask, tile, sats, bits, q):
         tr = r // tile
         for c in range(w):
             if mask[r, c] != 0:
-                cnt[tr, c // tile] += 1
-                bits[q, tr, c // tile] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
+                bits[q, tr, c // tile] |= np.uint64(1) << np.uint64((c & 7) * 8 + (r & 7))
     for c in range(ntx + 1):
         sats[q, 0, c, 0] = 0
         sats[q, 0, c, 1] = 0
     for tr in range(nty):
-        rows = min(tile, h - tr * tile)
-        sats[q, tr + 1, 0, 0] = 0
-        sats[q, tr + 1, 0, 1] = 0
-        acc_any = 0
-        acc_all = 0
-        for tc in range(ntx):
-            cols = min(tile, w - tc * tile)
-            acc_any += 1 if cnt[tr, tc] > 0 else 0
-            acc_all += 1 if cnt[tr, tc] == rows * cols else 0
-            sats[q, tr + 1, tc + 1, 0] = sats[q, tr, tc + 1, 0] + acc_any
-            sats[q, tr + 1, tc + 1, 1] = sats[q, tr, tc + 1, 1] + acc_all
+        n = min(tile, h - tr * tile)
+        _tile_sums(sats, bits, q, tr, ntx, _full_word(n, tile),
+                   _full_word(n, w - (ntx - 1) * tile))
 
 
 @njit(cache=True, inline="always")
@@ -248,7 +256,8 @@ def at(a, i):
 
 @njit(cache=True, inline="always")
 def verdict(rect, o, nu, sats, row0, width, carve_unseen):
-    """0: the block dies at this camera; 1: its voxels need the per-voxel test; 2: kept.
+    """0: the block dies at this camera; 1: its voxels need the per-voxel test; 2: kept;
+    3: as 1, and none of its seen voxels lands on foreground.
 
     ``rect[o:o + 4]`` is the block's footprint in this camera (flat tables), ``sats``
     the flat tables of :func:`tile_tables_words`, whose rows for this camera start at
@@ -256,7 +265,8 @@ def verdict(rect, o, nu, sats, row0, width, carve_unseen):
     is seen and unseen voxels are carved, or when its footprint holds no foreground
     and its unseen voxels (if any) are carved. It is kept without per-voxel tests when
     no voxel of it is seen and unseen voxels are kept, or when it is fully seen and its
-    footprint is entirely foreground.
+    footprint is entirely foreground. 3 is the block whose footprint holds no foreground
+    but whose unseen voxels stay: only they can pass this camera.
     """
     r0 = np.int64(at(rect, o))
     if r0 < 0:
@@ -270,7 +280,7 @@ def verdict(rect, o, nu, sats, row0, width, carve_unseen):
     i11 = ((row0 + r1) * width + c1) * 2
     n_any = (np.int64(at(sats, i11)) - at(sats, i01)) - at(sats, i10) + at(sats, i00)
     if n_any == 0:
-        return 0 if (carve_unseen or nu == 0) else 1
+        return 0 if (carve_unseen or nu == 0) else 3
     if nu == 0:
         n_all = ((np.int64(at(sats, i11 + 1)) - at(sats, i01 + 1)) - at(sats, i10 + 1)
                  + at(sats, i00 + 1))
@@ -305,8 +315,7 @@ def classify_blocks(state, rect, n_unseen, sats, carve_unseen):
                 state[b] = 0
                 need[b, :] = 0
                 break
-            if v == 1:
-                need[b, q] = 1
+            need[b, q] = v & 1  # 1 and 3
     return need
 
 

@@ -3,7 +3,7 @@
 A block's *hit mask* in a camera is the set of pixels its voxel centres project to,
 stored as one 64-bit word per 8x8-pixel tile of the block's footprint rectangle (the
 rectangle of ``_carving_kernel.footprints``, row by row), pixel ``(r, c)`` at bit ``8 *
-(r % 8) + c % 8``. A frame's masks are packed the same way
+(c % 8) + r % 8``. A frame's masks are packed the same way
 (``_carving_kernel.tile_tables_words``), so ``hit & mask`` says exactly whether some
 voxel centre of the block lands on foreground, and ``hit & ~mask`` whether some lands
 on background: the per-voxel outcome of a whole block for one AND per tile.
@@ -11,10 +11,37 @@ on background: the per-voxel outcome of a whole block for one AND per tile.
 
 from __future__ import annotations
 
+import llvmlite.ir as ir
 import numpy as np
+from numba.core import cgutils, types
+from numba.extending import intrinsic
 
 from volcap.hull._carving_kernel import at, block_box, box_pixels, part_box, pixel, verdict
 from volcap.jit import njit, prange
+
+#: Blocks ahead of the one tested whose first hit-mask words are fetched into the cache,
+#: and how many 64-byte lines of them (the first camera's ~45 words are 6 lines).
+#: Measured on the bench's noisy masks (common volume, carving frame after frame): 2
+#: blocks and 8 lines took 0.1-0.2 ms off 2.4-2.7 ms; 1 block ahead, or 4 lines, less.
+PREFETCH_AHEAD = 2
+PREFETCH_LINES = 8
+
+
+@intrinsic
+def _prefetch(typingctx, arr, idx):
+    """Hint the CPU to fetch ``arr[idx]`` into the cache (LLVM's ``llvm.prefetch``: read,
+    high locality); no effect on results."""
+    def codegen(context, builder, signature, args):
+        ary = context.make_array(signature.args[0])(context, builder, args[0])
+        i8p = ir.IntType(8).as_pointer()
+        i32 = ir.IntType(32)
+        fn = cgutils.get_or_insert_function(
+            builder.module, ir.FunctionType(ir.VoidType(), [i8p, i32, i32, i32]),
+            "llvm.prefetch.p0i8")
+        ptr = builder.bitcast(builder.gep(ary.data, [args[1]]), i8p)
+        builder.call(fn, [ptr, ir.Constant(i32, 0), ir.Constant(i32, 3), ir.Constant(i32, 1)])
+        return context.get_dummy_value()
+    return types.void(arr, idx), codegen
 
 
 @njit(cache=True)
@@ -29,7 +56,7 @@ def _mark_hits(words, o, r0, c0, wt, P, ilo, pitch, i0, i1, j0, j1, k0, k1):
                 r, c, seen = pixel(P, X, Y, (ilo[2] + k) * pitch)
                 if seen:
                     w = o + ((r >> 3) - r0) * wt + (c >> 3) - c0
-                    words[w] |= np.uint64(1) << np.uint64((r & 7) * 8 + (c & 7))
+                    words[w] |= np.uint64(1) << np.uint64((c & 7) * 8 + (r & 7))
 
 
 @njit(parallel=True, cache=True)
@@ -108,24 +135,37 @@ def _lands_on_foreground(rect, o, start, hits, tw, row0, width):
 @njit(cache=True, inline="always")
 def _lands_on_background(rect, o, start, hits, tw, row0, width):
     """Whether some seen voxel centre of a block lands on background in this camera
-    (arguments as in :func:`_lands_on_foreground`)."""
+    (arguments as in :func:`_lands_on_foreground`; stops after the first tile row that
+    says yes)."""
     r0 = np.int64(at(rect, o))
     r1 = np.int64(at(rect, o + 1))
     c0 = np.int64(at(rect, o + 2))
     wt = np.int64(at(rect, o + 3)) + 1 - c0
-    bg = np.uint64(0)
     h = start
     m = (row0 + r0) * width + c0
     for tr in range(r0, r1 + 1):
+        bg = np.uint64(0)
         for tc in range(wt):
             bg |= at(hits, h + tc) & ~at(tw, m + tc)
+        if bg != 0:
+            return True
         h += wt
         m += width
-    return bg != 0
+    return False
+
+
+@njit(cache=True, inline="always")
+def _words_in(rect, o):
+    """Words of a block's hit mask in one camera: the tiles of its footprint
+    ``rect[o:o + 4]`` (none when the camera sees no voxel centre of it)."""
+    r0 = np.int64(at(rect, o))
+    if r0 < 0:
+        return 0
+    return (np.int64(at(rect, o + 1)) + 1 - r0) * (np.int64(at(rect, o + 3)) + 1 - at(rect, o + 2))
 
 
 @njit(cache=True)
-def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, carve_unseen,
+def classify_hits(state, rect, n_unseen, n_kept, sats, first, hits, order, tw, carve_unseen,
                   keep_tile_state):
     """``classify_blocks`` with the hit masks: a block dies at a camera where none of its
     seen voxel centres lands on foreground.
@@ -133,12 +173,13 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, c
     Per block the cameras take turns in the order ``order[b]`` (smallest footprint
     first: the fewest words to read and the fewest pixels for speckle to hit). Each
     first gets the tile test of ``verdict`` (``rect``, ``n_unseen``, ``sats`` as for
-    ``classify_blocks``); when that is not conclusive the hit masks (``hits[start[b *
-    cameras + q]:]``, ``tw`` the packed masks) kill the block if no seen centre lands
-    on foreground and the camera's unseen voxels do not stay: with ``carve_unseen``, or
-    when ``n_kept[b, q]`` (the unseen voxels that could be kept) is 0. A block that
-    survives needs no per-voxel test against a camera on whose foreground all its seen
-    centres land, if its unseen voxels (if any) stay.
+    ``classify_blocks``); when that is not conclusive the hit masks (block ``b``'s
+    words from ``hits[first[b]]`` on, camera after camera in that order, each as many
+    as its footprint has tiles; ``tw`` the packed masks) kill the block if no seen
+    centre lands on foreground and the camera's unseen voxels do not stay: with
+    ``carve_unseen``, or when ``n_kept[b, q]`` (the unseen voxels that could be kept)
+    is 0. A block that survives needs no per-voxel test against a camera on whose
+    foreground all its seen centres land, if its unseen voxels (if any) stay.
 
     ``state[b]`` (uint8, updated in place) becomes 0 for a block a tile test kills;
     with ``keep_tile_state`` the tile tests go on over every camera after the hit
@@ -156,20 +197,30 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, c
     tf = tw.reshape(-1)
     need = np.zeros((nb, n_cams), np.uint8)
     alive = np.zeros(nb, np.uint8)
+    start = np.empty(n_cams, np.int64)
     for b in range(nb):
+        # the words of most blocks are read: fetch those of a block ahead meanwhile
+        if b + PREFETCH_AHEAD < nb:
+            ahead = first[b + PREFETCH_AHEAD]
+            for line in range(min(PREFETCH_LINES, (len(hits) - ahead + 7) // 8)):
+                _prefetch(hits, ahead + 8 * line)
         if state[b] == 0:
             continue
         dead = False
+        h = first[b]
         for t in range(n_cams):
             q = order[b, t]
-            g = b * n_cams + q
-            v = verdict(rf, g * 4, n_unseen[b, q], sf, q * h1, w1, carve_unseen)
+            o = (b * n_cams + q) * 4
+            start[q] = h
+            h += _words_in(rf, o)
+            v = verdict(rf, o, n_unseen[b, q], sf, q * h1, w1, carve_unseen)
             if v == 0:
                 state[b] = 0
                 dead = True
                 break
-            if v == 1 and not dead and (carve_unseen or n_kept[b, q] == 0) and not (
-                    _lands_on_foreground(rf, g * 4, start[g], hits, tf, q * th, tw_w)):
+            # v == 3: no foreground in the footprint, so none under the centres either
+            if v & 1 and not dead and (carve_unseen or n_kept[b, q] == 0) and (v == 3 or not (
+                    _lands_on_foreground(rf, o, start[q], hits, tf, q * th, tw_w))):
                 dead = True
                 if not keep_tile_state:
                     state[b] = 0
@@ -180,10 +231,10 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, start, hits, order, tw, c
             continue
         alive[b] = 1
         for q in range(n_cams):
-            g = b * n_cams + q
             # unseen voxels that stay pass this camera whatever the mask says
             if need[b, q] != 0 and (n_unseen[b, q] == 0 or not carve_unseen) and not (
-                    _lands_on_background(rf, g * 4, start[g], hits, tf, q * th, tw_w)):
+                    _lands_on_background(rf, (b * n_cams + q) * 4, start[q], hits, tf, q * th,
+                                         tw_w)):
                 need[b, q] = 0
     return need, alive
 

@@ -60,7 +60,7 @@ MAX_GRID_VOXELS = 1e9
 _TILE = 8  # pixels; one uint64 word of a bool mask row
 #: Bump when the cached set-up tables change meaning (their layout here); a change
 #: of the kernels or of the camera model changes the key by itself (:func:`_code_stamp`).
-_TABLES_VERSION = 2
+_TABLES_VERSION = 3
 
 kern = kernels("volcap.hull._carving_kernel")
 hkern = kernels("volcap.hull._hitmask_kernel")
@@ -235,16 +235,21 @@ class Carver:
         shape = np.array(self.shape, np.int64)
         rects, unseen = zip(*(kern.footprints(P, self.ilo, shape, self.pitch, self.block,
                                               _TILE) for P in self._params))
-        # cameras side by side: a block's tests against every camera read adjacent memory
-        return {"rect": np.stack(rects, axis=1), "unseen": np.stack(unseen, axis=1)}
+        # cameras side by side: a block's tests against every camera read adjacent memory;
+        # tile indices as int16 when they fit (half the bytes every frame's block tests read)
+        rect = np.stack(rects, axis=1)
+        small = max(max(c.width, c.height) for c in self.rig) // _TILE < np.iinfo(np.int16).max
+        return {"rect": rect.astype(np.int16) if small else rect,
+                "unseen": np.stack(unseen, axis=1)}
 
     def hit_tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The blocks' hit masks (``_hitmask_kernel``): ``(start, words, order)``, block
-        ``b``'s words in camera ``q`` from ``words[start[b * cameras + q]]`` on, its
-        cameras smallest footprint first in ``order[b]`` (loaded once)."""
+        """The blocks' hit masks (``_hitmask_kernel``): ``(first, words, order)``, block
+        ``b``'s words from ``words[first[b]]`` on, camera after camera smallest footprint
+        first as ``order[b]`` lists them, each as many words as its footprint has tiles
+        (loaded once)."""
         if self._hit_tables is None:
             t = self._cached(self._key + b"\nhit masks", self._hit_masks)
-            self._hit_tables = (t["start"], t["words"], t["order"])
+            self._hit_tables = (t["first"], t["words"], t["order"])
         return self._hit_tables
 
     def part_tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -287,8 +292,10 @@ class Carver:
         np.put_along_axis(start[:-1].reshape(size.shape), order, ends - ordered, axis=1)
         start[-1] = ends[-1, -1]
         words = hkern.hit_masks(self._param_rows, self.ilo, np.array(self.shape, np.int64),
-                                self.pitch, self.block, self._rects, start)
-        return {"start": start, "words": words, "order": order.astype(np.uint8)}
+                                self.pitch, self.block, self._rects.astype(np.int32), start)
+        # per block only where its words start: the kernel adds up the footprints
+        return {"first": ends[:, 0] - ordered[:, 0], "words": words,
+                "order": order.astype(np.uint8)}
 
     def _unseen_kept(self, min_views: int) -> np.ndarray:
         """Per block and camera, the voxels at least ``min_views`` cameras see that the
