@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from tests.fixtures.subprocess_json import run_json
+from volcap.jit import njit, prefetch
 
 
 def test_running_a_kernel_does_not_import_scipy_linalg():
@@ -40,3 +42,16 @@ def test_linear_algebra_in_a_kernel_still_binds_scipy_lapack():
                    "np.allclose(w, np.linalg.eigvalsh(a @ a.T))\n"
                    "print(json.dumps([BLAS_PRELOADED, bool(ok)]))")
     assert got == [True, True]
+
+
+def test_prefetch_compiles_and_changes_nothing():
+    @njit
+    def total(a, ahead):
+        s = 0
+        for i in range(len(a)):
+            prefetch(a, i + ahead)  # also past the end: a hint, never a load
+            s += a[i]
+        return s
+
+    a = np.arange(1000, dtype=np.int64)
+    assert total(a, 0) == total(a, 64) == total(a, 10 ** 6) == int(a.sum())

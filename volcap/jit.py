@@ -1,4 +1,5 @@
-"""numba's ``njit`` and ``prange`` for the compiled kernels (the ``_*_kernel`` modules).
+"""numba's ``njit`` and ``prange`` for the compiled kernels (the ``_*_kernel`` modules), and a
+cache ``prefetch`` for them.
 
 The kernels import numba from here rather than directly so that one thing is done
 before any of them runs: the first compiled function a process calls makes numba
@@ -14,12 +15,33 @@ If the preload fails (another scipy layout), numba imports scipy.linalg as befor
 
 from __future__ import annotations
 
+import llvmlite.ir as ir
 from numba import njit, prange
+from numba.core import cgutils, types
+from numba.extending import intrinsic
 
 from volcap.lazy import preload_extension
 
-__all__ = ["njit", "prange", "BLAS_PRELOADED"]
+__all__ = ["njit", "prange", "prefetch", "BLAS_PRELOADED"]
 
 #: True when scipy's BLAS and LAPACK tables were loaded without ``scipy.linalg``.
 BLAS_PRELOADED = all([preload_extension("scipy.linalg.cython_blas"),
                       preload_extension("scipy.linalg.cython_lapack")])
+
+
+@intrinsic
+def prefetch(typingctx, arr, idx):
+    """In a kernel, ``prefetch(arr, i)`` asks the CPU to fetch ``arr[i]`` into the cache
+    (LLVM's ``llvm.prefetch``: a read, kept in every cache level); it changes no result,
+    and an index past the array does not fault."""
+    def codegen(context, builder, signature, args):
+        ary = context.make_array(signature.args[0])(context, builder, args[0])
+        i8p = ir.IntType(8).as_pointer()
+        i32 = ir.IntType(32)
+        fn = cgutils.get_or_insert_function(
+            builder.module, ir.FunctionType(ir.VoidType(), [i8p, i32, i32, i32]),
+            "llvm.prefetch.p0i8")
+        ptr = builder.bitcast(builder.gep(ary.data, [args[1]]), i8p)
+        builder.call(fn, [ptr, ir.Constant(i32, 0), ir.Constant(i32, 3), ir.Constant(i32, 1)])
+        return context.get_dummy_value()
+    return types.void(arr, idx), codegen

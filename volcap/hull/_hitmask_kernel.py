@@ -11,37 +11,17 @@ on background: the per-voxel outcome of a whole block for one AND per tile.
 
 from __future__ import annotations
 
-import llvmlite.ir as ir
 import numpy as np
-from numba.core import cgutils, types
-from numba.extending import intrinsic
 
 from volcap.hull._carving_kernel import at, block_box, box_pixels, part_box, pixel, verdict
-from volcap.jit import njit, prange
+from volcap.jit import njit, prange, prefetch
 
 #: Blocks ahead of the one tested whose first hit-mask words are fetched into the cache,
 #: and how many 64-byte lines of them (the first camera's ~45 words are 6 lines).
 #: Measured on the bench's noisy masks (common volume, carving frame after frame): 2
 #: blocks and 8 lines took 0.1-0.2 ms off 2.4-2.7 ms; 1 block ahead, or 4 lines, less.
-PREFETCH_AHEAD = 2
-PREFETCH_LINES = 8
-
-
-@intrinsic
-def _prefetch(typingctx, arr, idx):
-    """Hint the CPU to fetch ``arr[idx]`` into the cache (LLVM's ``llvm.prefetch``: read,
-    high locality); no effect on results."""
-    def codegen(context, builder, signature, args):
-        ary = context.make_array(signature.args[0])(context, builder, args[0])
-        i8p = ir.IntType(8).as_pointer()
-        i32 = ir.IntType(32)
-        fn = cgutils.get_or_insert_function(
-            builder.module, ir.FunctionType(ir.VoidType(), [i8p, i32, i32, i32]),
-            "llvm.prefetch.p0i8")
-        ptr = builder.bitcast(builder.gep(ary.data, [args[1]]), i8p)
-        builder.call(fn, [ptr, ir.Constant(i32, 0), ir.Constant(i32, 3), ir.Constant(i32, 1)])
-        return context.get_dummy_value()
-    return types.void(arr, idx), codegen
+_PREFETCH_AHEAD = 2
+_PREFETCH_LINES = 8
 
 
 @njit(cache=True)
@@ -200,10 +180,10 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, first, hits, order, tw, c
     start = np.empty(n_cams, np.int64)
     for b in range(nb):
         # the words of most blocks are read: fetch those of a block ahead meanwhile
-        if b + PREFETCH_AHEAD < nb:
-            ahead = first[b + PREFETCH_AHEAD]
-            for line in range(min(PREFETCH_LINES, (len(hits) - ahead + 7) // 8)):
-                _prefetch(hits, ahead + 8 * line)
+        if b + _PREFETCH_AHEAD < nb:
+            ahead = first[b + _PREFETCH_AHEAD]
+            for line in range(min(_PREFETCH_LINES, (len(hits) - ahead + 7) // 8)):
+                prefetch(hits, ahead + 8 * line)
         if state[b] == 0:
             continue
         dead = False
