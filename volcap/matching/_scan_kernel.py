@@ -15,27 +15,34 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.jit import njit
-from volcap.matching._ged_kernel import (EDGE_COST, insert_cost, lsap_min, search, shrunk,
-                                         sub_cost, workspace)
+from volcap.matching._ged_kernel import (EDGE_COST, _child_bounds, insert_cost, search,
+                                         shrunk, solve_assignment, sub_cost, workspace)
 
+
+ALPHA = 0.95
 
 @njit(cache=True)
 def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
               best, rmat, wk, ws):
-    """``(cut, bound)``: the root's bound (as :func:`node_bound` at depth 0, shrunk),
-    and whether it reaches ``best``.
+    """``(cut, bound, lb, dual, first)``: the root's bound (as :func:`node_bound` at
+    depth 0, shrunk), and whether it reaches ``best``.
 
     The same bounds as the search's first node, without its bookkeeping: a dual of the
     assignment first, then the assignment itself, which is left in ``ws[12]`` (rows to
-    columns of ``rmat``, or columns to rows where ``n1 > n2``) when it is solved. Most
-    models a query reaches are cut here. ``deg1``, ``dele1``: the input nodes' degrees and deletion costs; ``rmat``
-    (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work arrays; ``ws`` a
-    :func:`~volcap.matching._ged_kernel.workspace` whose assignment arrays are borrowed.
+    columns of ``rmat``) or ``ws[13]`` (columns to rows, where ``n1 > n2``) when it is
+    solved. Most models a query reaches are cut here. A model that is not cut leaves
+    in ``ws`` what the search's root would compute (``first_cost``, ``pot[0]``,
+    ``rest[0]``, from the same costs in the same order, so bit for bit) and returns it
+    as :func:`node_bound` does: ``lb`` (unshrunk), ``dual`` (its cheap relaxation) and
+    ``first``; ``bound`` is then ``lb`` shrunk. ``deg1``, ``dele1``: the input nodes'
+    degrees and deletion costs; ``rmat`` (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work
+    arrays; ``ws`` a :func:`~volcap.matching._ged_kernel.workspace`.
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     if n1 == 0 or n2 == 0:
-        return False, 0.0
+        return False, 0.0, np.nan, 0.0, -1
+    rows, cols, first_cost, pot, rest = ws[8], ws[9], ws[14], ws[23], ws[24]
     deg2 = wk[0]
     ins = wk[1]
     u = wk[2]
@@ -81,17 +88,23 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         by_cols += m
     dual = shrunk(base + max(by_rows, by_cols))
     if dual >= best:
-        return True, dual
-    tmp, arow, lw, ip, lused = ws[11], ws[12], ws[20], ws[21], ws[22]
-    if n1 <= n2:
-        red = lsap_min(rmat, n1, n2, arow, lw, ip[0], ip[1], lused)
-    else:
-        for i in range(n1):
-            for j in range(n2):
-                tmp[j, i] = rmat[i, j]
-        red = lsap_min(tmp, n2, n1, arow, lw, ip[0], ip[1], lused)
-    bound = shrunk(base + red)
-    return bound >= best, bound
+        return True, dual, np.nan, 0.0, -1
+    for i in range(n1):
+        rows[i] = i
+    for j in range(n2):
+        cols[j] = j
+    red, first = solve_assignment(rmat, n1, n2, rows, cols, ws, pot[0])
+    lb = base + red
+    bound = shrunk(lb)
+    if bound >= best:
+        return True, bound, np.nan, 0.0, -1
+    _child_bounds(0, n1, n2, rows, cols, base, dele1, ins, pot[0], rest[0], n2)
+    for j in range(n2):  # the first node's pair costs, as the search orders its children
+        first_cost[j] = (sub_cost(0, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
+                         + EDGE_COST * (sl1[0] != sl2[j])
+                         + 0.5 * EDGE_COST * abs(deg1[0] - deg2[j]))
+    first_cost[n2] = dele1[0]
+    return False, bound, lb, shrunk(base + by_rows), first
 
 
 @njit(cache=True, inline="always")
@@ -194,7 +207,7 @@ def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    f, used, arow, pair = ws[0][:n1], ws[2][:n2], ws[12], ws[25]
+    f, used, arow, acol, pair = ws[0][:n1], ws[2][:n2], ws[12], ws[13], ws[25]
     f[:] = -1
     used[:] = False
     if n1 > 0 and n2 > 0:
@@ -204,8 +217,8 @@ def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k
                     f[i] = arow[i]
         else:
             for j in range(n2):
-                if rmat[arow[j], j] < 0.0:
-                    f[arow[j]] = j
+                if rmat[acol[j], j] < 0.0:
+                    f[acol[j]] = j
     for i in range(n1):
         for j in range(n2):
             pair[0, i, j] = sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
@@ -309,16 +322,20 @@ def _insert_top(top, k, x):
 @njit(cache=True)
 def _kth(k, costs, n_found, ub, pending, lo, hi):
     """The ``k``-th smallest of ``costs[:n_found]`` and ``ub[pending[lo:hi]]`` (inf if
-    fewer): ``k`` models cost no more."""
+    fewer): ``k`` models cost no more. ``ub[pending[lo:hi]]`` is ascending, so only its
+    first ``k`` can count (a scan of all of them, once per model searched, took a
+    tenth of the slowest train queries' searches)."""
     top = np.full(k, np.inf)
-    for t in range(n_found + hi - lo):
-        _insert_top(top, k, costs[t] if t < n_found else ub[pending[lo + t - n_found]])
+    for t in range(n_found):
+        _insert_top(top, k, costs[t])
+    for t in range(lo, min(hi, lo + k)):
+        _insert_top(top, k, ub[pending[t]])
     return top[k - 1]
 
 
 @njit(cache=True)
 def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
-                k, k1, k2, k3, slack, budget, n_batch, n_sorted):
+                k, k1, k2, k3, slack, budget, n_batch, n_sorted, path_below):
     """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
 
     Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape
@@ -327,11 +344,13 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
 
     ``lbs`` are lower bounds of every model's distance (:func:`model_bounds`). The
     scan goes in batches: up to ``n_batch`` models whose root bound is below the cap
-    (:func:`_root_cut`, then the bound itself) get a real edit path
-    (:func:`_path_cost`), and the cap is the k-th lowest cost known, those paths' or
-    the exact costs of models searched (k models cost no more); then the batch's
-    models are searched exactly, cheapest path first, each with the cap as upper
-    bound. The scan stops at the first lower bound above the cap. Whatever the order,
+    (:func:`_root_cut`, then the bound itself) are collected, those whose root bound is
+    also below ``path_below`` times the current k-th cost with a real edit path
+    (:func:`_path_cost`; a model bounded nearer the cap rarely has a path below it, and
+    the path costs more than its root bound), and the cap is the k-th lowest cost known,
+    those paths' or the exact costs of models searched (k models cost no more); then the
+    batch's models are searched exactly, cheapest path first (models without a path
+    last), each with the cap as upper bound. The scan stops at the first lower bound above the cap. Whatever the order,
     every model cheaper than the k-th is searched with a bound above its cost, so the
     result is that of searching every model; the paths found first (near the exact
     costs on most models) only spare search nodes.
@@ -370,6 +389,15 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     batch = np.empty(n_batch, np.int64)
     ub = np.empty(n_batch)
     rb = np.empty(n_batch)
+    # the root of each batch model's search as _root_cut left it (see search)
+    w2 = vol2.shape[1]
+    root_lb = np.empty(n_batch)
+    root_dual = np.empty(n_batch)
+    root_first = np.empty(n_batch, np.int64)
+    root_fc = np.empty((n_batch, w2 + 1))
+    root_rest = np.empty((n_batch, w2 + 1))
+    root_pot = np.empty((n_batch, 2, m))
+    first_cost, pot, rest = ws[14], ws[23], ws[24]
     top = np.full(k, np.inf)  # the k lowest costs known: exact ones and the batch's paths
     pos = 0
     done = False
@@ -391,14 +419,25 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 break
             pos += 1
             n2 = sizes[r]
-            cut, bound = _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2],
-                                   len2[r, :n2], hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2],
-                                   k1, k2, k3, cap, rmat, rwk, ws)
+            cut, bound, lb, dual, first = _root_cut(
+                vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
+                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, rmat, rwk, ws)
             if cut:
                 stats[1] += 1
                 continue
-            cost = _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
-                              hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, kept)
+            root_lb[nb] = lb
+            root_dual[nb] = dual
+            root_first[nb] = first
+            if lb == lb:
+                root_fc[nb, :n2 + 1] = first_cost[:n2 + 1]
+                root_rest[nb, :n2 + 1] = rest[0, :n2 + 1]
+                root_pot[nb, 0, :n1] = pot[0, 0, :n1]
+                root_pot[nb, 1, :n2] = pot[0, 1, :n2]
+            cost = np.inf  # no path: the model waits last in its batch and caps nothing
+            if bound < path_below * top[k - 1]:
+                cost = _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2[r, :n2],
+                                  len2[r, :n2], hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2],
+                                  k1, k2, k3, kept)
             batch[nb] = r
             ub[nb] = cost
             rb[nb] = bound
@@ -417,9 +456,15 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 stats[1] += 1
                 continue
             n2 = sizes[r]
+            if root_lb[b] == root_lb[b]:
+                first_cost[:n2 + 1] = root_fc[b, :n2 + 1]
+                rest[0, :n2 + 1] = root_rest[b, :n2 + 1]
+                pot[0, 0, :n1] = root_pot[b, 0, :n1]
+                pot[0, 1, :n2] = root_pot[b, 1, :n2]
             cost, found, expanded, _, complete = search(
                 ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
-                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3])
+                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3], root_lb[b],
+                root_dual[b], root_first[b])
             f = ws[1]
             stats[3] += expanded
             if not complete:

@@ -79,19 +79,27 @@ _UB_SLACK = 1e-9
 class ScanConfig:
     """Tuning of the database scan of :func:`match` (results do not depend on it).
 
-    ``batch_models``: how many models that pass their root bound get a real edit path
+    ``batch_models``: how many models that pass their root bound are collected
     (``volcap.matching._scan_kernel.scan_models``) before they are searched, cheapest
     path first, with the k-th lowest known cost as the cap. Search nodes on the 111
     train queries (``/work/gen/s2/trn`` + ``trn2``, shipped database): 8 -> 18,771,
-    32 -> 15,498, 64 -> 12,057, 256 -> 11,705; the queries' CPU time followed within
-    the noise of the shared machine.
+    32 -> 15,498, 64 -> 12,057, 256 -> 11,705. On the 260 queries of ``trn`` to ``trn4``
+    (4,701 graphs) 256 -> 42,131 and 512 -> 36,638 (the slowest train query's 3rd best
+    model is the 704th by its bound, in the second batch of 256); 1,024 cost more CPU
+    (more paths before the first search) for the same nodes.
     """
 
-    batch_models: int = 256
+    batch_models: int = 512
     #: Models put in the order of their bound before the scan (the rest only if the
     #: scan reaches them): a stable sort of all 4,715 bounds took 0.28 ms CPU, 30 % of
     #: the median query; most queries end within the first few dozen models.
     sorted_models: int = 256
+    #: A model past its root bound gets a real edit path (3.5 us CPU at 13 branches)
+    #: only when that bound is below this fraction of the k-th lowest cost known
+    #: (unitless). Train queries of ``trn`` to ``trn4``, CPU time beside 1.0 in one
+    #: process: 0.9 and 0.95 took 4 % less summed over the 19 slowest, 0.85 and 0.8
+    #: more (their caps come later: 45,097 and 53,833 search nodes instead of 40,962).
+    path_below: float = 0.9
 
 
 _SCAN = ScanConfig()
@@ -375,7 +383,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
             _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.batch_models,
-            n_sorted)
+            n_sorted, _SCAN.path_below)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])
         for i in range(int(n_found)):
