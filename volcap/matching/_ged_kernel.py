@@ -16,7 +16,7 @@ one, ties included (``tests/matching/test_ged_reference.py``): the edge counts o
 depth are updated from its parent's (:func:`_descend`) rather than summed again; a
 dual of the assignment made from the parent's potentials in one pass
 (:func:`node_bound`) cuts most nodes before the assignment is solved; and the parent's
-dual bounds each child (:func:`_child_bounds`), which is then not expanded at all.
+dual bounds each child (:func:`child_bounds`), which is then not expanded at all.
 Each relaxation is lowered by far more than its rounding (:func:`shrunk`), so that
 it cuts only where the assignment would.
 
@@ -217,7 +217,7 @@ def shrunk(x):
 
 
 @njit(cache=True)
-def _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot, rest, n2):
+def child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot, rest, n2):
     """Lower bounds of the cost after each child of search node ``d``, from its own
     assignment's dual (``pot``) alone: ``rest[j]`` (child ``d -> j``), ``rest[n2]``
     (deletion).
@@ -332,7 +332,7 @@ def node_bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k
     if g + cheap >= best:
         return cheap, -1, True
     red, first = solve_assignment(sub, r1, r2, rows, cols, ws, pot[d])
-    _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot[d], rest[d], n2)
+    child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot[d], rest[d], n2)
     return base + red, first, False
 
 

@@ -84,9 +84,10 @@ class ScanConfig:
     path first, with the k-th lowest known cost as the cap. Search nodes on the 111
     train queries (``/work/gen/s2/trn`` + ``trn2``, shipped database): 8 -> 18,771,
     32 -> 15,498, 64 -> 12,057, 256 -> 11,705. On the 260 queries of ``trn`` to ``trn4``
-    (4,701 graphs) 256 -> 42,131 and 512 -> 36,638 (the slowest train query's 3rd best
-    model is the 704th by its bound, in the second batch of 256); 1,024 cost more CPU
-    (more paths before the first search) for the same nodes.
+    (4,701 graphs) 256 -> 42,131 and 512 -> 36,638 (on ``trn4`` frame 2427 the three
+    best models are the 366th, 401st and 704th by their bound: with 256, the first
+    batch is searched against a cap from none of them); 1,024 took more CPU for the
+    same nodes (paths of more models before the first exact cost lowers the cap).
     """
 
     batch_models: int = 512
@@ -94,12 +95,14 @@ class ScanConfig:
     #: scan reaches them): a stable sort of all 4,715 bounds took 0.28 ms CPU, 30 % of
     #: the median query; most queries end within the first few dozen models.
     sorted_models: int = 256
-    #: A model past its root bound gets a real edit path (3.5 us CPU at 13 branches)
-    #: only when that bound is below this fraction of the k-th lowest cost known
-    #: (unitless). Train queries of ``trn`` to ``trn4``, CPU time beside 1.0 in one
-    #: process: 0.9 and 0.95 took 4 % less summed over the 19 slowest, 0.85 and 0.8
-    #: more (their caps come later: 45,097 and 53,833 search nodes instead of 40,962).
-    path_below: float = 0.9
+    #: A model's bipartite edit path is improved by single changes (3.5 us CPU at 13
+    #: branches, more than its root bound) only when it costs less than this times the
+    #: k-th lowest cost known (unitless): the bipartite paths cost up to 1.40 times the
+    #: distance (90th percentile), so one above 1.5 times the cap rarely ends below it.
+    #: The 19 train queries of ``trn`` to ``trn4`` that expand over 300 search nodes,
+    #: CPU time summed beside main's scan in one process (two runs): always improve
+    #: 0.99 / 1.05 of main, 1.5 0.93 / 0.96, 1.25 0.91 / 0.97, 1.1 0.96 / 1.01.
+    improve_below: float = 1.5
 
 
 _SCAN = ScanConfig()
@@ -383,7 +386,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
             _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.batch_models,
-            n_sorted, _SCAN.path_below)
+            n_sorted, _SCAN.improve_below)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])
         for i in range(int(n_found)):
