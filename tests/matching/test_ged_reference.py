@@ -127,13 +127,11 @@ def test_database_scan_equals_the_reference(seed):
             old = match_reference(q, index, k)
             a = graph_arrays(q, sort=True)
             lbs = _model_bounds(a, index)
-            for n_batch, n_sorted, improve in ((1, len(lbs), np.inf),
-                                               (_SCAN.batch_models, 20, _SCAN.improve_below),
-                                               (200, 5, 0.0), (3, 7, 1.0)):
+            for n_batch, n_sorted in ((1, len(lbs)), (_SCAN.batch_models, 20), (200, 5), (3, 7)):
                 order, n_sorted = _scan_order(lbs, n_sorted)
                 new = _scan.scan_models(a.vol, a.length, a.hgt, a.adj, a.loops, *index.packed,
                                         order, lbs, k, index.k1, index.k2, index.k3,
-                                        _UB_SLACK, _UNBOUNDED, n_batch, n_sorted, improve)
+                                        _UB_SLACK, _UNBOUNDED, n_batch, n_sorted)
                 n = int(old[3])
                 assert int(new[3]) == n
                 assert np.array_equal(new[0][:n], old[0][:n])   # costs, bit for bit

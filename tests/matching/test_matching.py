@@ -481,7 +481,7 @@ def _path_of(query, model, k3):
                                                  dele1, *arrays, np.inf, rmat, wk, ws)
     assert not cut
     cost = _scan_kernel._path_cost(ws, rmat, a1.vol, a1.length, a1.hgt, a1.adj, a1.loops,
-                                   *arrays, kept, np.inf)
+                                   *arrays, kept)
     f = ws[0][:n1]
     return cost, bound, {n: (a2.nodes[j] if j >= 0 else None) for n, j in zip(a1.nodes, f)}
 

@@ -176,7 +176,7 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
             "float64[::1], float64[::1], uint8[:, ::1], uint8[::1], int64[::1], "
             "float64[:, ::1], float64[:, ::1], float64[:, ::1], uint8[:, :, ::1], "
             "uint8[:, ::1], int64[::1], float64[::1], int64, float64, float64, float64, "
-            "float64, int64, int64, int64, float64)",
+            "float64, int64, int64, int64)",
         ),
     },
     "volcap.matching._ged_kernel": {

@@ -195,7 +195,7 @@ def _improve(f, used, vol1, sl1, a1, vol2, sl2, a2, pair, kept):
 
 @njit(cache=True)
 def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
-               kept, limit):
+               kept):
     """The cost of a real edit path near the root's assignment (as :func:`_root_cut`
     left it in ``ws`` with its reduced matrix ``rmat``): an upper bound of the distance.
 
@@ -203,8 +203,7 @@ def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k
     is not negative is a deletion and an insertion); :func:`_improve` then lowers its
     exact cost by single changes. On the first 16 models of the 111 train queries
     (docs/matching.md) the bipartite paths cost up to 1.40 times the distance (90th
-    percentile), the improved ones 1.00. A bipartite path costing ``limit`` or more is
-    not improved (its cost is returned). ``kept``: work array (>= n1 x n2).
+    percentile), the improved ones 1.00. ``kept``: work array (>= n1 x n2).
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
@@ -226,19 +225,10 @@ def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k
             pair[1, i, j] = sl1[i] != sl2[j]
         if f[i] >= 0:
             used[f[i]] = True
-    cost = _cost_of(f, used, vol1, sl1, a1, vol2, sl2, a2, pair)
-    if cost >= limit:
-        return cost
     _improve(f, used, vol1, sl1, a1, vol2, sl2, a2, pair, kept)
-    return _cost_of(f, used, vol1, sl1, a1, vol2, sl2, a2, pair)
-
-
-@njit(cache=True)
-def _cost_of(f, used, vol1, sl1, a1, vol2, sl2, a2, pair):
-    """The cost of the edit path of assignment ``f`` from scratch (not from the changes'
-    sums of :func:`_improve`)."""
+    # the cost from scratch, not from the changes' sums
     cost = 0.0
-    for i in range(f.shape[0]):
+    for i in range(n1):
         j = f[i]
         cost += _node_cost(i, j, vol1, sl1, pair)
         for a in range(i):
@@ -345,7 +335,7 @@ def _kth(k, costs, n_found, ub, pending, lo, hi):
 
 @njit(cache=True)
 def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, order, lbs,
-                k, k1, k2, k3, slack, budget, n_batch, n_sorted, improve_below):
+                k, k1, k2, k3, slack, budget, n_batch, n_sorted):
     """The ``k`` cheapest models, scanning them in ascending order of ``lbs``.
 
     Model ``r`` is ``vol2[r, :sizes[r]]`` etc. (padded stacks, ``a2`` of shape
@@ -355,12 +345,11 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     ``lbs`` are lower bounds of every model's distance (:func:`model_bounds`). The
     scan goes in batches: up to ``n_batch`` models whose root bound is below the cap
     (:func:`_root_cut`, then the bound itself) get a real edit path
-    (:func:`_path_cost`, improved by local changes only when the bipartite path costs
-    less than ``improve_below`` times the current k-th cost), and the cap is the k-th
-    lowest cost known, those paths' or the exact costs of models searched (k models
-    cost no more); then the batch's models are searched exactly, cheapest path first,
-    each with the cap as upper bound, from the root's bounds as :func:`_root_cut` left
-    them (kept per batch model) rather than solving the root's assignment again. The
+    (:func:`_path_cost`), and the cap is the k-th lowest cost known, those paths' or
+    the exact costs of models searched (k models cost no more); then the batch's models
+    are searched exactly, cheapest path first, each with the cap as upper bound, from
+    the root's bounds as :func:`_root_cut` left them (kept per batch model) rather than
+    solving the root's assignment again. The
     scan stops at the first lower bound above the cap. Whatever the order, every model
     cheaper than the k-th is searched with a bound above its cost, so the result is
     that of searching every model; the paths found first (near the exact costs on most
@@ -445,8 +434,7 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 root_pot[nb, 0, :n1] = pot[0, 0, :n1]
                 root_pot[nb, 1, :n2] = pot[0, 1, :n2]
             cost = _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
-                              hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, kept,
-                              improve_below * top[k - 1])
+                              hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, kept)
             batch[nb] = r
             ub[nb] = cost
             rb[nb] = bound

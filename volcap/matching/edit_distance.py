@@ -95,14 +95,6 @@ class ScanConfig:
     #: scan reaches them): a stable sort of all 4,715 bounds took 0.28 ms CPU, 30 % of
     #: the median query; most queries end within the first few dozen models.
     sorted_models: int = 256
-    #: A model's bipartite edit path is improved by single changes (3.5 us CPU at 13
-    #: branches, more than its root bound) only when it costs less than this times the
-    #: k-th lowest cost known (unitless): the bipartite paths cost up to 1.40 times the
-    #: distance (90th percentile), so one above 1.5 times the cap rarely ends below it.
-    #: The 19 train queries of ``trn`` to ``trn4`` that expand over 300 search nodes,
-    #: CPU time summed beside main's scan in one process (two runs): always improve
-    #: 0.99 / 1.05 of main, 1.5 0.93 / 0.96, 1.25 0.91 / 0.97, 1.1 0.96 / 1.01.
-    improve_below: float = 1.5
 
 
 _SCAN = ScanConfig()
@@ -386,7 +378,7 @@ def match(graph: nx.Graph, db, k: int = 3, *, k1: float | None = None,
             query.vol, query.length, query.hgt, query.adj, query.loops, *index.packed,
             order, lbs, int(k), index.k1, index.k2, index.k3, _UB_SLACK,
             _UNBOUNDED if max_expanded is None else int(max_expanded), _SCAN.batch_models,
-            n_sorted, _SCAN.improve_below)
+            n_sorted)
         info.update(cheap_pruned=int(st[0]), bound_pruned=int(st[1]), searched=int(st[2]),
                     expanded=int(st[3]), exact=not st[4])
         for i in range(int(n_found)):
