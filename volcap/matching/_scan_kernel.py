@@ -389,14 +389,13 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     batch = np.empty(n_batch, np.int64)
     ub = np.empty(n_batch)
     rb = np.empty(n_batch)
-    # the root of each batch model's search as _root_cut left it (see search)
+    # the root of each batch model's search as _root_cut left it (see search), one row
+    # per model: lb, dual, first, first_cost, rest[0], pot[0] (inputs, then models);
+    # grown as models pass, since most queries keep a few
     w2 = vol2.shape[1]
-    root_lb = np.empty(n_batch)
-    root_dual = np.empty(n_batch)
-    root_first = np.empty(n_batch, np.int64)
-    root_fc = np.empty((n_batch, w2 + 1))
-    root_rest = np.empty((n_batch, w2 + 1))
-    root_pot = np.empty((n_batch, 2, m))
+    o_rest = 3 + w2 + 1
+    o_pot = o_rest + w2 + 1
+    roots = np.empty((min(16, n_batch), o_pot + n1 + w2))
     first_cost, pot, rest = ws[14], ws[23], ws[24]
     top = np.full(k, np.inf)  # the k lowest costs known: exact ones and the batch's paths
     pos = 0
@@ -425,14 +424,18 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
             if cut:
                 stats[1] += 1
                 continue
-            root_lb[nb] = lb
-            root_dual[nb] = dual
-            root_first[nb] = first
+            if nb == roots.shape[0]:
+                grown = np.empty((min(2 * nb, n_batch), roots.shape[1]))
+                grown[:nb] = roots[:nb]
+                roots = grown
+            roots[nb, 0] = lb
+            roots[nb, 1] = dual
+            roots[nb, 2] = first
             if lb == lb:
-                root_fc[nb, :n2 + 1] = first_cost[:n2 + 1]
-                root_rest[nb, :n2 + 1] = rest[0, :n2 + 1]
-                root_pot[nb, 0, :n1] = pot[0, 0, :n1]
-                root_pot[nb, 1, :n2] = pot[0, 1, :n2]
+                roots[nb, 3:4 + n2] = first_cost[:n2 + 1]
+                roots[nb, o_rest:o_rest + n2 + 1] = rest[0, :n2 + 1]
+                roots[nb, o_pot:o_pot + n1] = pot[0, 0, :n1]
+                roots[nb, o_pot + n1:o_pot + n1 + n2] = pot[0, 1, :n2]
             cost = _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
                               hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, kept)
             batch[nb] = r
@@ -453,15 +456,15 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 stats[1] += 1
                 continue
             n2 = sizes[r]
-            if root_lb[b] == root_lb[b]:
-                first_cost[:n2 + 1] = root_fc[b, :n2 + 1]
-                rest[0, :n2 + 1] = root_rest[b, :n2 + 1]
-                pot[0, 0, :n1] = root_pot[b, 0, :n1]
-                pot[0, 1, :n2] = root_pot[b, 1, :n2]
+            if roots[b, 0] == roots[b, 0]:
+                first_cost[:n2 + 1] = roots[b, 3:4 + n2]
+                rest[0, :n2 + 1] = roots[b, o_rest:o_rest + n2 + 1]
+                pot[0, 0, :n1] = roots[b, o_pot:o_pot + n1]
+                pot[0, 1, :n2] = roots[b, o_pot + n1:o_pot + n1 + n2]
             cost, found, expanded, _, complete = search(
                 ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
-                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3], root_lb[b],
-                root_dual[b], root_first[b])
+                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3], roots[b, 0],
+                roots[b, 1], int(roots[b, 2]))
             f = ws[1]
             stats[3] += expanded
             if not complete:

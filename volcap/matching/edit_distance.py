@@ -79,18 +79,18 @@ _UB_SLACK = 1e-9
 class ScanConfig:
     """Tuning of the database scan of :func:`match` (results do not depend on it).
 
-    ``batch_models``: how many models that pass their root bound are collected
+    ``batch_models``: how many models that pass their root bound get a real edit path
     (``volcap.matching._scan_kernel.scan_models``) before they are searched, cheapest
     path first, with the k-th lowest known cost as the cap. Search nodes on the 111
     train queries (``/work/gen/s2/trn`` + ``trn2``, shipped database): 8 -> 18,771,
-    32 -> 15,498, 64 -> 12,057, 256 -> 11,705. On the 260 queries of ``trn`` to ``trn4``
-    (4,701 graphs) 256 -> 42,131 and 512 -> 36,638 (on ``trn4`` frame 2427 the three
-    best models are the 366th, 401st and 704th by their bound: with 256, the first
-    batch is searched against a cap from none of them); 1,024 took more CPU for the
-    same nodes (paths of more models before the first exact cost lowers the cap).
+    32 -> 15,498, 64 -> 12,057, 256 -> 11,705; the queries' CPU time followed within
+    the noise of the shared machine. 512 (2026-12-22, 260 queries of ``trn`` to
+    ``trn4``, 4,701 graphs): 42,131 -> 36,638 search nodes but not less CPU time (sums
+    of the per-query minima against main's scan in one process: 1.003 with 512, 1.000
+    with 256).
     """
 
-    batch_models: int = 512
+    batch_models: int = 256
     #: Models put in the order of their bound before the scan (the rest only if the
     #: scan reaches them): a stable sort of all 4,715 bounds took 0.28 ms CPU, 30 % of
     #: the median query; most queries end within the first few dozen models.
