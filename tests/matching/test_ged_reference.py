@@ -170,8 +170,8 @@ def test_scan_order_sorts_the_lowest_bounds_first():
 
 @pytest.mark.parametrize("seed", range(3))
 def test_root_cut_leaves_the_search_roots_bounds_bit_for_bit(seed):
-    # the scan hands these to the search instead of solving the root again; a search
-    # primed with them must expand the same nodes and return the same path
+    # the scan hands these (with _prime_root's) to the search instead of solving the root
+    # again; a search primed with them must expand the same nodes and return the same path
     sk, gk = _scan._root_cut, _kern
     for g1, g2, k3 in _pairs(seed, 60, 9):
         a1, a2 = graph_arrays(g1, sort=True), graph_arrays(g2)
@@ -179,11 +179,14 @@ def test_root_cut_leaves_the_search_roots_bounds_bit_for_bit(seed):
         deg1 = a1.adj.sum(axis=1).astype(float)
         dele1 = a1.vol + 0.1 * a1.loops + 0.05 * deg1
         ws = gk.workspace(n1, n2)
-        cut, bound, lb, dual, first = sk(
+        cut, bound, lb, dual, first, base = sk(
             a1.vol, a1.length, a1.hgt, a1.loops, deg1, dele1, a2.vol, a2.length, a2.hgt,
             a2.adj, a2.loops, 1.0, 1.0, float(k3), np.inf, np.empty((n1, n2)),
             np.empty((3, max(n1, n2))), ws)
         assert not cut
+        _scan._prime_root(ws, a1.vol, a1.length, a1.hgt, a1.loops, deg1, dele1, a2.vol,
+                          a2.length, a2.hgt, a2.adj, a2.loops, 1.0, 1.0, float(k3), base,
+                          np.empty((3, max(n1, n2))))
         saved = ws[14][:n2 + 1].copy(), ws[23][0].copy(), ws[24][0][:n2 + 1].copy()
         ref = gk.workspace(n1, n2)
         gk.reset(ref, a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol, a2.length, a2.hgt,

@@ -254,8 +254,8 @@ def node_bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k
     The per-pair costs read the edge counts :func:`_descend` keeps (``ws``: the
     arrays of :func:`workspace`).
     """
-    (_, _, _, _, _, _, _, _, rows, cols, sub, _, _, _, first_cost, wk, cross, c1,
-     c2, deg, _, _, _, pot, rest, pair) = ws
+    (_, _, _, _, _, _, _, _, rows, cols, sub, tmp, arow, acol, first_cost, wk, cross, c1,
+     c2, deg, lw, ip, lused, pot, rest, pair) = ws
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     r1 = n1 - d
@@ -331,20 +331,22 @@ def node_bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k
     cheap = shrunk(cheap)
     if g + cheap >= best:
         return cheap, -1, True
-    red, first = solve_assignment(sub, r1, r2, rows, cols, ws, pot[d])
+    red, first = solve_assignment(sub, r1, r2, rows, cols, tmp, arow, acol, lw, ip, lused,
+                                  pot[d])
     child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot[d], rest[d], n2)
     return base + red, first, False
 
 
 @njit(cache=True)
-def solve_assignment(sub, r1, r2, rows, cols, ws, pot_d):
+def solve_assignment(sub, r1, r2, rows, cols, tmp, arow, acol, lw, ip, lused, pot_d):
     """The assignment of the reduced costs ``sub[:r1, :r2]`` (rows ``rows``, columns
     ``cols`` of the search node): ``(cost, first)``, ``first`` the column given to the
     first row (-1 = deletion). Its dual, clipped to potentials <= 0, goes to ``pot_d``
-    (``[0]`` rows, ``[1]`` columns); the assignment stays in ``ws[12]`` (rows to
-    columns, ``r1 <= r2``) or ``ws[13]`` (columns to rows).
+    (``[0]`` rows, ``[1]`` columns); the assignment stays in ``arow`` (rows to columns,
+    ``r1 <= r2``) or ``acol`` (columns to rows). ``tmp``, ``lw``, ``ip``, ``lused``: the
+    work arrays of :func:`workspace` (passed one by one: a call that takes the whole
+    workspace tuple copies it).
     """
-    tmp, arow, acol, lw, ip, lused = ws[11], ws[12], ws[13], ws[20], ws[21], ws[22]
     u = lw[0]
     v = lw[1]
     first = -1

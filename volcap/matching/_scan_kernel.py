@@ -24,25 +24,26 @@ ALPHA = 0.95
 @njit(cache=True)
 def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
               best, rmat, wk, ws):
-    """``(cut, bound, lb, dual, first)``: the root's bound (as :func:`node_bound` at
-    depth 0, shrunk), and whether it reaches ``best``.
+    """``(cut, bound, lb, dual, first, base)``: the root's bound (as :func:`node_bound`
+    at depth 0, shrunk), and whether it reaches ``best``.
 
     The same bounds as the search's first node, without its bookkeeping: a dual of the
     assignment first, then the assignment itself, which is left in ``ws[12]`` (rows to
     columns of ``rmat``) or ``ws[13]`` (columns to rows, where ``n1 > n2``) when it is
     solved. Most models a query reaches are cut here. A model that is not cut leaves
-    in ``ws`` what the search's root would compute (``first_cost``, ``pot[0]``,
-    ``rest[0]``, from the same costs in the same order, so bit for bit) and returns it
-    as :func:`node_bound` does: ``lb`` (unshrunk), ``dual`` (its cheap relaxation) and
-    ``first``; ``bound`` is then ``lb`` shrunk. ``deg1``, ``dele1``: the input nodes'
+    the potentials of the search's root in ``pot[0]`` of ``ws`` and returns the rest
+    of that root as :func:`node_bound` computes it, from the same costs in the same
+    order, so bit for bit: ``lb`` (unshrunk), ``dual`` (its cheap relaxation),
+    ``first``, and the ``base`` for :func:`_prime_root`; ``bound`` is ``lb`` shrunk.
+    ``deg1``, ``dele1``: the input nodes'
     degrees and deletion costs; ``rmat`` (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work
     arrays; ``ws`` a :func:`~volcap.matching._ged_kernel.workspace`.
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     if n1 == 0 or n2 == 0:
-        return False, 0.0, np.nan, 0.0, -1
-    rows, cols, first_cost, pot, rest = ws[8], ws[9], ws[14], ws[23], ws[24]
+        return False, 0.0, np.nan, 0.0, -1, 0.0
+    rows, cols, pot = ws[8], ws[9], ws[23]
     deg2 = wk[0]
     ins = wk[1]
     u = wk[2]
@@ -88,23 +89,49 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         by_cols += m
     dual = shrunk(base + max(by_rows, by_cols))
     if dual >= best:
-        return True, dual, np.nan, 0.0, -1
+        return True, dual, np.nan, 0.0, -1, 0.0
     for i in range(n1):
         rows[i] = i
     for j in range(n2):
         cols[j] = j
-    red, first = solve_assignment(rmat, n1, n2, rows, cols, ws, pot[0])
+    red, first = solve_assignment(rmat, n1, n2, rows, cols, ws[11], ws[12], ws[13], ws[20],
+                                  ws[21], ws[22], pot[0])
     lb = base + red
     bound = shrunk(lb)
     if bound >= best:
-        return True, bound, np.nan, 0.0, -1
+        return True, bound, np.nan, 0.0, -1, 0.0
+    return False, bound, lb, shrunk(base + by_rows), first, base
+
+
+@njit(cache=True)
+def _prime_root(ws, vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2,
+                k3, base, wk):
+    """Put into ``ws`` the rest of what the search's root computes (``rest[0]``, the
+    children's bounds, and ``first_cost``, the first node's pair costs), from the
+    potentials ``pot[0]`` and the ``base`` of :func:`_root_cut`, with the same arithmetic
+    in the same order as :func:`~volcap.matching._ged_kernel.node_bound` at depth 0.
+    Done only for the models that are searched. ``wk``: work array (3, >= n2)."""
+    n1 = vol1.shape[0]
+    n2 = vol2.shape[0]
+    rows, cols, first_cost, pot, rest = ws[8], ws[9], ws[14], ws[23], ws[24]
+    deg2 = wk[0]
+    ins = wk[1]
+    for j in range(n2):
+        s = 0.0
+        for k in range(n2):
+            s += a2[j, k]
+        deg2[j] = s
+        ins[j] = vol2[j] + EDGE_COST * sl2[j] + 0.5 * EDGE_COST * s
+    for i in range(n1):
+        rows[i] = i
+    for j in range(n2):
+        cols[j] = j
     child_bounds(0, n1, n2, rows, cols, base, dele1, ins, pot[0], rest[0], n2)
-    for j in range(n2):  # the first node's pair costs, as the search orders its children
+    for j in range(n2):
         first_cost[j] = (sub_cost(0, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
                          + EDGE_COST * (sl1[0] != sl2[j])
                          + 0.5 * EDGE_COST * abs(deg1[0] - deg2[j]))
     first_cost[n2] = dele1[0]
-    return False, bound, lb, shrunk(base + by_rows), first
 
 
 @njit(cache=True, inline="always")
@@ -390,13 +417,11 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     ub = np.empty(n_batch)
     rb = np.empty(n_batch)
     # the root of each batch model's search as _root_cut left it (see search), one row
-    # per model: lb, dual, first, first_cost, rest[0], pot[0] (inputs, then models);
-    # grown as models pass, since most queries keep a few
-    w2 = vol2.shape[1]
-    o_rest = 3 + w2 + 1
-    o_pot = o_rest + w2 + 1
-    roots = np.empty((min(16, n_batch), o_pot + n1 + w2))
-    first_cost, pot, rest = ws[14], ws[23], ws[24]
+    # per model: lb, dual, first, base, pot[0] (inputs, then models); grown as models
+    # pass, since most queries keep a few
+    o_pot = 4
+    roots = np.empty((min(16, n_batch), o_pot + n1 + vol2.shape[1]))
+    pot = ws[23]
     top = np.full(k, np.inf)  # the k lowest costs known: exact ones and the batch's paths
     pos = 0
     done = False
@@ -418,7 +443,7 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 break
             pos += 1
             n2 = sizes[r]
-            cut, bound, lb, dual, first = _root_cut(
+            cut, bound, lb, dual, first, base = _root_cut(
                 vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
                 a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, rmat, rwk, ws)
             if cut:
@@ -431,9 +456,8 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
             roots[nb, 0] = lb
             roots[nb, 1] = dual
             roots[nb, 2] = first
+            roots[nb, 3] = base
             if lb == lb:
-                roots[nb, 3:4 + n2] = first_cost[:n2 + 1]
-                roots[nb, o_rest:o_rest + n2 + 1] = rest[0, :n2 + 1]
                 roots[nb, o_pot:o_pot + n1] = pot[0, 0, :n1]
                 roots[nb, o_pot + n1:o_pot + n1 + n2] = pot[0, 1, :n2]
             cost = _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
@@ -457,10 +481,11 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 continue
             n2 = sizes[r]
             if roots[b, 0] == roots[b, 0]:
-                first_cost[:n2 + 1] = roots[b, 3:4 + n2]
-                rest[0, :n2 + 1] = roots[b, o_rest:o_rest + n2 + 1]
                 pot[0, 0, :n1] = roots[b, o_pot:o_pot + n1]
                 pot[0, 1, :n2] = roots[b, o_pot + n1:o_pot + n1 + n2]
+                _prime_root(ws, vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2], len2[r, :n2],
+                            hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3,
+                            roots[b, 3], rwk)
             cost, found, expanded, _, complete = search(
                 ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
                 a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3], roots[b, 0],
