@@ -127,7 +127,7 @@ def test_database_scan_equals_the_reference(seed):
             old = match_reference(q, index, k)
             a = graph_arrays(q, sort=True)
             lbs = _model_bounds(a, index)
-            for n_batch, n_sorted in ((1, len(lbs)), (_SCAN.batch_models, 20), (200, 5), (3, 7)):
+            for n_batch, n_sorted in ((1, len(lbs)), (_SCAN.batch_models, 20), (200, 5)):
                 order, n_sorted = _scan_order(lbs, n_sorted)
                 new = _scan.scan_models(a.vol, a.length, a.hgt, a.adj, a.loops, *index.packed,
                                         order, lbs, k, index.k1, index.k2, index.k3,
@@ -166,49 +166,3 @@ def test_scan_order_sorts_the_lowest_bounds_first():
     assert lbs[order[n:]].min() > lbs[order[n - 1]]
     order, n = _scan_order(lbs, 500)
     assert n == 300 and np.array_equal(order, full)
-
-
-@pytest.mark.parametrize("seed", range(3))
-def test_root_cut_leaves_the_search_roots_bounds_bit_for_bit(seed):
-    # the scan hands these (with _prime_root's) to the search instead of solving the root
-    # again; a search primed with them must expand the same nodes and return the same path
-    sk, gk = _scan._root_cut, _kern
-    for g1, g2, k3 in _pairs(seed, 60, 9):
-        a1, a2 = graph_arrays(g1, sort=True), graph_arrays(g2)
-        n1, n2 = len(a1.vol), len(a2.vol)
-        deg1 = a1.adj.sum(axis=1).astype(float)
-        dele1 = a1.vol + 0.1 * a1.loops + 0.05 * deg1
-        ws = gk.workspace(n1, n2)
-        cut, bound, lb, dual, first, base = sk(
-            a1.vol, a1.length, a1.hgt, a1.loops, deg1, dele1, a2.vol, a2.length, a2.hgt,
-            a2.adj, a2.loops, 1.0, 1.0, float(k3), np.inf, np.empty((n1, n2)),
-            np.empty((3, max(n1, n2))), ws)
-        assert not cut
-        _scan._prime_root(ws, a1.vol, a1.length, a1.hgt, a1.loops, deg1, dele1, a2.vol,
-                          a2.length, a2.hgt, a2.adj, a2.loops, 1.0, 1.0, float(k3), base,
-                          np.empty((3, max(n1, n2))))
-        saved = ws[14][:n2 + 1].copy(), ws[23][0].copy(), ws[24][0][:n2 + 1].copy()
-        ref = gk.workspace(n1, n2)
-        gk.reset(ref, a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol, a2.length, a2.hgt,
-                 a2.adj, a2.loops, 1.0, 1.0, float(k3))
-        lb0, first0, _ = gk.node_bound(0, np.zeros(n2, np.bool_), a1.vol, a1.length, a1.hgt,
-                                       a1.loops, a2.vol, a2.length, a2.hgt, a2.loops, 1.0, 1.0,
-                                       float(k3), ref, 0.0, np.inf)
-        assert lb == lb0 and first == first0
-        assert np.array_equal(saved[0], ref[14][:n2 + 1])
-        assert np.array_equal(saved[1][0, :n1], ref[23][0][0, :n1])
-        assert np.array_equal(saved[1][1, :n2], ref[23][0][1, :n2])
-        assert np.array_equal(saved[2], ref[24][0][:n2 + 1])
-        cheap, _, was_cut = gk.node_bound(0, np.zeros(n2, np.bool_), a1.vol, a1.length,
-                                          a1.hgt, a1.loops, a2.vol, a2.length, a2.hgt,
-                                          a2.loops, 1.0, 1.0, float(k3), ref, 0.0, -np.inf)
-        assert was_cut and cheap == dual
-        for best in (np.inf, lb + 0.3, (dual + lb) / 2, dual - 1e-9):
-            plain = _new(a1, a2, k3, best)
-            ws2 = gk.workspace(n1, n2)
-            ws2[14][:n2 + 1], ws2[23][0][:], ws2[24][0][:n2 + 1] = saved
-            primed = gk.search(ws2, a1.vol, a1.length, a1.hgt, a1.adj, a1.loops, a2.vol,
-                               a2.length, a2.hgt, a2.adj, a2.loops, 1.0, 1.0, float(k3), best,
-                               _UNBOUNDED, lb, dual, first)
-            assert primed[0] == plain[0] and primed[1:4] == plain[2:5]
-            assert np.array_equal(ws2[1], plain[1])

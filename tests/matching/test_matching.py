@@ -477,8 +477,8 @@ def _path_of(query, model, k3):
     deg1 = a1.adj.sum(1).astype(float)
     dele1 = a1.vol + EDGE_DEL_COST * a1.loops + 0.5 * EDGE_DEL_COST * deg1
     arrays = (a2.vol, a2.length, a2.hgt, a2.adj, a2.loops, 1.0, 1.0, k3)
-    cut, bound, *_ = _scan_kernel._root_cut(a1.vol, a1.length, a1.hgt, a1.loops, deg1,
-                                            dele1, *arrays, np.inf, rmat, wk, ws)
+    cut, bound = _scan_kernel._root_cut(a1.vol, a1.length, a1.hgt, a1.loops, deg1, dele1,
+                                        *arrays, np.inf, rmat, wk, ws)
     assert not cut
     cost = _scan_kernel._path_cost(ws, rmat, a1.vol, a1.length, a1.hgt, a1.adj, a1.loops,
                                    *arrays, kept)

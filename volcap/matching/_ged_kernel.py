@@ -16,7 +16,7 @@ one, ties included (``tests/matching/test_ged_reference.py``): the edge counts o
 depth are updated from its parent's (:func:`_descend`) rather than summed again; a
 dual of the assignment made from the parent's potentials in one pass
 (:func:`node_bound`) cuts most nodes before the assignment is solved; and the parent's
-dual bounds each child (:func:`child_bounds`), which is then not expanded at all.
+dual bounds each child (:func:`_child_bounds`), which is then not expanded at all.
 Each relaxation is lowered by far more than its rounding (:func:`shrunk`), so that
 it cuts only where the assignment would.
 
@@ -217,7 +217,7 @@ def shrunk(x):
 
 
 @njit(cache=True)
-def child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot, rest, n2):
+def _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot, rest, n2):
     """Lower bounds of the cost after each child of search node ``d``, from its own
     assignment's dual (``pot``) alone: ``rest[j]`` (child ``d -> j``), ``rest[n2]``
     (deletion).
@@ -331,22 +331,6 @@ def node_bound(d, used2, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2, k1, k2, k
     cheap = shrunk(cheap)
     if g + cheap >= best:
         return cheap, -1, True
-    red, first = solve_assignment(sub, r1, r2, rows, cols, tmp, arow, acol, lw, ip, lused,
-                                  pot[d])
-    child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot[d], rest[d], n2)
-    return base + red, first, False
-
-
-@njit(cache=True)
-def solve_assignment(sub, r1, r2, rows, cols, tmp, arow, acol, lw, ip, lused, pot_d):
-    """The assignment of the reduced costs ``sub[:r1, :r2]`` (rows ``rows``, columns
-    ``cols`` of the search node): ``(cost, first)``, ``first`` the column given to the
-    first row (-1 = deletion). Its dual, clipped to potentials <= 0, goes to ``pot_d``
-    (``[0]`` rows, ``[1]`` columns); the assignment stays in ``arow`` (rows to columns,
-    ``r1 <= r2``) or ``acol`` (columns to rows). ``tmp``, ``lw``, ``ip``, ``lused``: the
-    work arrays of :func:`workspace` (passed one by one: a call that takes the whole
-    workspace tuple copies it).
-    """
     u = lw[0]
     v = lw[1]
     first = -1
@@ -355,9 +339,9 @@ def solve_assignment(sub, r1, r2, rows, cols, tmp, arow, acol, lw, ip, lused, po
         if sub[0, arow[0]] < 0.0:
             first = cols[arow[0]]
         for ii in range(r1):
-            pot_d[0, rows[ii]] = min(u[ii + 1], 0.0)
+            pot[d, 0, rows[ii]] = min(u[ii + 1], 0.0)
         for jj in range(r2):
-            pot_d[1, cols[jj]] = min(v[jj + 1], 0.0)
+            pot[d, 1, cols[jj]] = min(v[jj + 1], 0.0)
     else:
         for ii in range(r1):
             for jj in range(r2):
@@ -367,10 +351,11 @@ def solve_assignment(sub, r1, r2, rows, cols, tmp, arow, acol, lw, ip, lused, po
             if acol[jj] == 0 and tmp[jj, 0] < 0.0:
                 first = cols[jj]
         for jj in range(r2):
-            pot_d[1, cols[jj]] = min(u[jj + 1], 0.0)
+            pot[d, 1, cols[jj]] = min(u[jj + 1], 0.0)
         for ii in range(r1):
-            pot_d[0, rows[ii]] = min(v[ii + 1], 0.0)
-    return red, first
+            pot[d, 0, rows[ii]] = min(v[ii + 1], 0.0)
+    _child_bounds(d, r1, r2, rows, cols, base, dele, ins, pot[d], rest[d], n2)
+    return base + red, first, False
 
 
 @njit(cache=True)
@@ -410,16 +395,9 @@ def insert_cost(used2, vol2, a2, sl2):
 
 @njit(cache=True)
 def search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
-           max_expanded, root_lb, root_dual, root_first):
+            max_expanded):
     """:func:`ged_search` in the work arrays ``ws`` (:func:`workspace`); the assignment
-    is ``ws[1][:n1]``, valid until the next search in ``ws``.
-
-    With ``root_lb`` not NaN, the root's bounds are not computed again:
-    ``root_lb`` and ``root_first`` are what :func:`node_bound` would return at depth 0,
-    ``root_dual`` its cheap relaxation there, and ``ws`` already holds the root's
-    ``first_cost``, ``pot[0]`` and ``rest[0]`` (``volcap.matching._scan_kernel`` solves
-    the root's assignment once per model, to bound it before any search).
-    """
+    is ``ws[1][:n1]``, valid until the next search in ``ws``."""
     (f, best_f, used2, g, cand, keys, ncand, pos, _, _, _, _, _, _, first_cost, _, cross,
      c1, c2, _, _, _, _, _, rest, pair) = ws
     n1 = vol1.shape[0]
@@ -455,12 +433,8 @@ def search(ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
             expanded += 1
             if d > 0:
                 _descend(d, f, a1, a2, cross, c1, c2)
-            if d == 0 and root_lb == root_lb:
-                cut = root_dual >= best
-                lb, first = (root_dual, -1) if cut else (root_lb, root_first)
-            else:
-                lb, first, cut = node_bound(d, used, vol1, len1, hgt1, sl1, vol2, len2, hgt2,
-                                            sl2, k1, k2, k3, ws, g[d], best)
+            lb, first, cut = node_bound(d, used, vol1, len1, hgt1, sl1, vol2, len2, hgt2, sl2,
+                                    k1, k2, k3, ws, g[d], best)
             if d == 0:
                 root_bound = lb
             if cut or g[d] + lb >= best:
@@ -534,7 +508,7 @@ def ged_search(vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
     ws = workspace(vol1.shape[0], vol2.shape[0])
     best, found, expanded, root_bound, complete = search(
         ws, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k1, k2, k3, best_init,
-        max_expanded, np.nan, 0.0, -1)
+        max_expanded)
     return best, ws[1].copy(), found, expanded, root_bound, complete
 
 

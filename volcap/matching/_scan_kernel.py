@@ -15,35 +15,27 @@ from __future__ import annotations
 import numpy as np
 
 from volcap.jit import njit
-from volcap.matching._ged_kernel import (EDGE_COST, child_bounds, insert_cost, search,
-                                         shrunk, solve_assignment, sub_cost, workspace)
+from volcap.matching._ged_kernel import (EDGE_COST, insert_cost, lsap_min, search, shrunk,
+                                         sub_cost, workspace)
 
-
-ALPHA = 0.95
 
 @njit(cache=True)
 def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2, k3,
               best, rmat, wk, ws):
-    """``(cut, bound, lb, dual, first, base)``: the root's bound (as :func:`node_bound`
-    at depth 0, shrunk), and whether it reaches ``best``.
+    """``(cut, bound)``: the root's bound (as :func:`node_bound` at depth 0, shrunk),
+    and whether it reaches ``best``.
 
     The same bounds as the search's first node, without its bookkeeping: a dual of the
     assignment first, then the assignment itself, which is left in ``ws[12]`` (rows to
-    columns of ``rmat``) or ``ws[13]`` (columns to rows, where ``n1 > n2``) when it is
-    solved. Most models a query reaches are cut here. A model that is not cut leaves
-    the potentials of the search's root in ``pot[0]`` of ``ws`` and returns the rest
-    of that root as :func:`node_bound` computes it, from the same costs in the same
-    order, so bit for bit: ``lb`` (unshrunk), ``dual`` (its cheap relaxation),
-    ``first``, and the ``base`` for :func:`_prime_root`; ``bound`` is ``lb`` shrunk.
-    ``deg1``, ``dele1``: the input nodes'
-    degrees and deletion costs; ``rmat`` (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work
-    arrays; ``ws`` a :func:`~volcap.matching._ged_kernel.workspace`.
+    columns of ``rmat``, or columns to rows where ``n1 > n2``) when it is solved. Most
+    models a query reaches are cut here. ``deg1``, ``dele1``: the input nodes' degrees and deletion costs; ``rmat``
+    (>= n1 x n2), ``wk`` (3, >= max(n1, n2)): work arrays; ``ws`` a
+    :func:`~volcap.matching._ged_kernel.workspace` whose assignment arrays are borrowed.
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
     if n1 == 0 or n2 == 0:
-        return False, 0.0, np.nan, 0.0, -1, 0.0
-    rows, cols, pot = ws[8], ws[9], ws[23]
+        return False, 0.0
     deg2 = wk[0]
     ins = wk[1]
     u = wk[2]
@@ -89,49 +81,17 @@ def _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1,
         by_cols += m
     dual = shrunk(base + max(by_rows, by_cols))
     if dual >= best:
-        return True, dual, np.nan, 0.0, -1, 0.0
-    for i in range(n1):
-        rows[i] = i
-    for j in range(n2):
-        cols[j] = j
-    red, first = solve_assignment(rmat, n1, n2, rows, cols, ws[11], ws[12], ws[13], ws[20],
-                                  ws[21], ws[22], pot[0])
-    lb = base + red
-    bound = shrunk(lb)
-    if bound >= best:
-        return True, bound, np.nan, 0.0, -1, 0.0
-    return False, bound, lb, shrunk(base + by_rows), first, base
-
-
-@njit(cache=True)
-def _prime_root(ws, vol1, len1, hgt1, sl1, deg1, dele1, vol2, len2, hgt2, a2, sl2, k1, k2,
-                k3, base, wk):
-    """Put into ``ws`` the rest of what the search's root computes (``rest[0]``, the
-    children's bounds, and ``first_cost``, the first node's pair costs), from the
-    potentials ``pot[0]`` and the ``base`` of :func:`_root_cut`, with the same arithmetic
-    in the same order as :func:`~volcap.matching._ged_kernel.node_bound` at depth 0.
-    Done only for the models that are searched. ``wk``: work array (3, >= n2)."""
-    n1 = vol1.shape[0]
-    n2 = vol2.shape[0]
-    rows, cols, first_cost, pot, rest = ws[8], ws[9], ws[14], ws[23], ws[24]
-    deg2 = wk[0]
-    ins = wk[1]
-    for j in range(n2):
-        s = 0.0
-        for k in range(n2):
-            s += a2[j, k]
-        deg2[j] = s
-        ins[j] = vol2[j] + EDGE_COST * sl2[j] + 0.5 * EDGE_COST * s
-    for i in range(n1):
-        rows[i] = i
-    for j in range(n2):
-        cols[j] = j
-    child_bounds(0, n1, n2, rows, cols, base, dele1, ins, pot[0], rest[0], n2)
-    for j in range(n2):
-        first_cost[j] = (sub_cost(0, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
-                         + EDGE_COST * (sl1[0] != sl2[j])
-                         + 0.5 * EDGE_COST * abs(deg1[0] - deg2[j]))
-    first_cost[n2] = dele1[0]
+        return True, dual
+    tmp, arow, lw, ip, lused = ws[11], ws[12], ws[20], ws[21], ws[22]
+    if n1 <= n2:
+        red = lsap_min(rmat, n1, n2, arow, lw, ip[0], ip[1], lused)
+    else:
+        for i in range(n1):
+            for j in range(n2):
+                tmp[j, i] = rmat[i, j]
+        red = lsap_min(tmp, n2, n1, arow, lw, ip[0], ip[1], lused)
+    bound = shrunk(base + red)
+    return bound >= best, bound
 
 
 @njit(cache=True, inline="always")
@@ -234,7 +194,7 @@ def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k
     """
     n1 = vol1.shape[0]
     n2 = vol2.shape[0]
-    f, used, arow, acol, pair = ws[0][:n1], ws[2][:n2], ws[12], ws[13], ws[25]
+    f, used, arow, pair = ws[0][:n1], ws[2][:n2], ws[12], ws[25]
     f[:] = -1
     used[:] = False
     if n1 > 0 and n2 > 0:
@@ -244,8 +204,8 @@ def _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2, len2, hgt2, a2, sl2, k
                     f[i] = arow[i]
         else:
             for j in range(n2):
-                if rmat[acol[j], j] < 0.0:
-                    f[acol[j]] = j
+                if rmat[arow[j], j] < 0.0:
+                    f[arow[j]] = j
     for i in range(n1):
         for j in range(n2):
             pair[0, i, j] = sub_cost(i, j, vol1, len1, hgt1, vol2, len2, hgt2, k1, k2, k3)
@@ -350,8 +310,8 @@ def _insert_top(top, k, x):
 def _kth(k, costs, n_found, ub, pending, lo, hi):
     """The ``k``-th smallest of ``costs[:n_found]`` and ``ub[pending[lo:hi]]`` (inf if
     fewer): ``k`` models cost no more. ``ub[pending[lo:hi]]`` is ascending, so only its
-    first ``k`` can count (a scan of all of them, once per model searched, took a
-    tenth of the slowest train queries' searches)."""
+    first ``k`` can count (once per model searched, all of the rest of the batch were
+    read)."""
     top = np.full(k, np.inf)
     for t in range(n_found):
         _insert_top(top, k, costs[t])
@@ -373,14 +333,12 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     scan goes in batches: up to ``n_batch`` models whose root bound is below the cap
     (:func:`_root_cut`, then the bound itself) get a real edit path
     (:func:`_path_cost`), and the cap is the k-th lowest cost known, those paths' or
-    the exact costs of models searched (k models cost no more); then the batch's models
-    are searched exactly, cheapest path first, each with the cap as upper bound, from
-    the root's bounds as :func:`_root_cut` left them (kept per batch model) rather than
-    solving the root's assignment again. The
-    scan stops at the first lower bound above the cap. Whatever the order, every model
-    cheaper than the k-th is searched with a bound above its cost, so the result is
-    that of searching every model; the paths found first (near the exact costs on most
-    models) only spare search nodes.
+    the exact costs of models searched (k models cost no more); then the batch's
+    models are searched exactly, cheapest path first, each with the cap as upper
+    bound. The scan stops at the first lower bound above the cap. Whatever the order,
+    every model cheaper than the k-th is searched with a bound above its cost, so the
+    result is that of searching every model; the paths found first (near the exact
+    costs on most models) only spare search nodes.
 
     ``bound_pruned`` counts the models stopped at their root bound. The searches
     together expand at most ``budget`` search nodes; when that is spent the scan stops
@@ -416,12 +374,6 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
     batch = np.empty(n_batch, np.int64)
     ub = np.empty(n_batch)
     rb = np.empty(n_batch)
-    # the root of each batch model's search as _root_cut left it (see search), one row
-    # per model: lb, dual, first, base, pot[0] (inputs, then models); grown as models
-    # pass, since most queries keep a few
-    o_pot = 4
-    roots = np.empty((min(16, n_batch), o_pot + n1 + vol2.shape[1]))
-    pot = ws[23]
     top = np.full(k, np.inf)  # the k lowest costs known: exact ones and the batch's paths
     pos = 0
     done = False
@@ -443,23 +395,12 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 break
             pos += 1
             n2 = sizes[r]
-            cut, bound, lb, dual, first, base = _root_cut(
-                vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
-                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, rmat, rwk, ws)
+            cut, bound = _root_cut(vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2],
+                                   len2[r, :n2], hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2],
+                                   k1, k2, k3, cap, rmat, rwk, ws)
             if cut:
                 stats[1] += 1
                 continue
-            if nb == roots.shape[0]:
-                grown = np.empty((min(2 * nb, n_batch), roots.shape[1]))
-                grown[:nb] = roots[:nb]
-                roots = grown
-            roots[nb, 0] = lb
-            roots[nb, 1] = dual
-            roots[nb, 2] = first
-            roots[nb, 3] = base
-            if lb == lb:
-                roots[nb, o_pot:o_pot + n1] = pot[0, 0, :n1]
-                roots[nb, o_pot + n1:o_pot + n1 + n2] = pot[0, 1, :n2]
             cost = _path_cost(ws, rmat, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2],
                               hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, kept)
             batch[nb] = r
@@ -480,16 +421,9 @@ def scan_models(vol1, len1, hgt1, a1, sl1, sizes, vol2, len2, hgt2, a2, sl2, ord
                 stats[1] += 1
                 continue
             n2 = sizes[r]
-            if roots[b, 0] == roots[b, 0]:
-                pot[0, 0, :n1] = roots[b, o_pot:o_pot + n1]
-                pot[0, 1, :n2] = roots[b, o_pot + n1:o_pot + n1 + n2]
-                _prime_root(ws, vol1, len1, hgt1, sl1, deg1, dele1, vol2[r, :n2], len2[r, :n2],
-                            hgt2[r, :n2], a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3,
-                            roots[b, 3], rwk)
             cost, found, expanded, _, complete = search(
                 ws, vol1, len1, hgt1, a1, sl1, vol2[r, :n2], len2[r, :n2], hgt2[r, :n2],
-                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3], roots[b, 0],
-                roots[b, 1], int(roots[b, 2]))
+                a2[r, :n2, :n2], sl2[r, :n2], k1, k2, k3, cap, budget - stats[3])
             f = ws[1]
             stats[3] += expanded
             if not complete:

@@ -84,10 +84,7 @@ class ScanConfig:
     path first, with the k-th lowest known cost as the cap. Search nodes on the 111
     train queries (``/work/gen/s2/trn`` + ``trn2``, shipped database): 8 -> 18,771,
     32 -> 15,498, 64 -> 12,057, 256 -> 11,705; the queries' CPU time followed within
-    the noise of the shared machine. 512 (2026-12-22, 260 queries of ``trn`` to
-    ``trn4``, 4,701 graphs): 42,131 -> 36,638 search nodes but not less CPU time (sums
-    of the per-query minima against main's scan in one process: 1.003 with 512, 1.000
-    with 256).
+    the noise of the shared machine.
     """
 
     batch_models: int = 256
