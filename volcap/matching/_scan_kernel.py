@@ -310,8 +310,7 @@ def _insert_top(top, k, x):
 def _kth(k, costs, n_found, ub, pending, lo, hi):
     """The ``k``-th smallest of ``costs[:n_found]`` and ``ub[pending[lo:hi]]`` (inf if
     fewer): ``k`` models cost no more. ``ub[pending[lo:hi]]`` is ascending, so only its
-    first ``k`` can count (once per model searched, all of the rest of the batch were
-    read)."""
+    first ``k`` can count: the rest of the batch is not read for every model searched."""
     top = np.full(k, np.inf)
     for t in range(n_found):
         _insert_top(top, k, costs[t])
