@@ -309,10 +309,13 @@ def _insert_top(top, k, x):
 @njit(cache=True)
 def _kth(k, costs, n_found, ub, pending, lo, hi):
     """The ``k``-th smallest of ``costs[:n_found]`` and ``ub[pending[lo:hi]]`` (inf if
-    fewer): ``k`` models cost no more."""
+    fewer): ``k`` models cost no more. ``ub[pending[lo:hi]]`` is ascending, so only its
+    first ``k`` can count: the rest of the batch is not read for every model searched."""
     top = np.full(k, np.inf)
-    for t in range(n_found + hi - lo):
-        _insert_top(top, k, costs[t] if t < n_found else ub[pending[lo + t - n_found]])
+    for t in range(n_found):
+        _insert_top(top, k, costs[t])
+    for t in range(lo, min(hi, lo + k)):
+        _insert_top(top, k, ub[pending[t]])
     return top[k - 1]
 
 
