@@ -394,16 +394,20 @@ def fit_ranked(candidates: Iterable[tuple[dict, dict]],
     return best, best_rank, n
 
 
+#: :data:`_ANGLES` as index arrays: the joint, and its two neighbours.
+_ANGLE_IDX = tuple(np.array(c) for c in zip(*((_J[j], _J[a], _J[b]) for j, (a, b) in _ANGLES.items())))
+
+
 def interior_angles(positions: np.ndarray) -> dict[str, float]:
     """Interior angle (degrees, 180 = straight) at every inner joint of the body."""
-    out = {}
-    for j, (a, b) in _ANGLES.items():
-        u = positions[_J[a]] - positions[_J[j]]
-        v = positions[_J[b]] - positions[_J[j]]
-        nu, nv = np.linalg.norm(u), np.linalg.norm(v)
-        if nu > 1e-9 and nv > 1e-9:
-            out[j] = float(np.degrees(np.arccos(np.clip(u @ v / (nu * nv), -1, 1))))
-    return out
+    j, a, b = _ANGLE_IDX
+    p = np.asarray(positions, float)
+    u, v = p[a] - p[j], p[b] - p[j]
+    nu, nv = np.sqrt((u * u).sum(axis=1)), np.sqrt((v * v).sum(axis=1))
+    ok = (nu > 1e-9) & (nv > 1e-9)
+    cos = (u * v).sum(axis=1) / np.where(ok, nu * nv, 1.0)
+    deg = np.degrees(np.arccos(np.clip(cos, -1, 1)))
+    return {n: float(d) for n, d, k in zip(_ANGLES, deg, ok) if k}
 
 
 def body_fields(fit: FitResult, dims: BodyDims | None = None,

@@ -57,10 +57,21 @@ OFFSETS_SOURCE = ("scripts/fit_joint_offsets.py on five train/ captures (ground 
 _J = {n: i for i, n in enumerate(JOINTS)}
 
 
+_REF = BodyDims()
+#: The default body's spine + thigh + shin, metres (the unit of :func:`length_scale`).
+_REF_LENGTH_M = _REF.spine + _REF.thigh + _REF.shin
+
+
 def length_scale(dims: BodyDims) -> float:
     """The body's size relative to the default body (ratio of the trunk lengths)."""
-    ref = BodyDims()
-    return float((dims.spine + dims.thigh + dims.shin) / (ref.spine + ref.thigh + ref.shin))
+    return float((dims.spine + dims.thigh + dims.shin) / _REF_LENGTH_M)
+
+
+def _offset_arrays(offsets: Mapping[str, tuple]) -> tuple[np.ndarray, np.ndarray]:
+    if offsets is JOINT_OFFSETS_M:
+        return _DEFAULT_ARRAYS
+    return (np.array([_J[n] for n in offsets], np.int64),
+            np.array([offsets[n] for n in offsets], float).reshape(-1, 3))
 
 
 def regress_joints(pose: Pose, dims: BodyDims,
@@ -85,8 +96,13 @@ def regress_joints(pose: Pose, dims: BodyDims,
     offsets = JOINT_OFFSETS_M if offsets is None else offsets
     pos, W = forward_kinematics(pose, rest_offsets(dims))
     out = np.array(pos, float)
-    s = length_scale(dims)
-    for name, d in offsets.items():
-        j = _J[name]
-        out[j] = pos[j] + W[j] @ (s * np.asarray(d, float))
+    if not offsets:
+        return out
+    idx, d = _offset_arrays(offsets)
+    out[idx] = pos[idx] + np.einsum("jab,jb->ja", W[idx], length_scale(dims) * d)
     return out
+
+
+#: :data:`JOINT_OFFSETS_M` as (joint indices, offsets) arrays, built once.
+_DEFAULT_ARRAYS = (np.array([_J[n] for n in JOINT_OFFSETS_M], np.int64),
+                   np.array(list(JOINT_OFFSETS_M.values()), float))
