@@ -71,6 +71,8 @@ def test_fit_and_confidence_equal_the_reference(scene):
     b = fit_pose(start, dims, data, SIDES, p, PRIOR)
     assert b.cost == pytest.approx(a.cost, rel=1e-6) and a.iterations == b.iterations
     assert np.allclose(a.positions, b.positions, atol=1e-6)
+    # the data part of the cost, without the prior's
+    assert b.data_ss == pytest.approx(a.data_ss, rel=1e-6) and 0 < b.data_ss < b.cost
     _, ak = data.allowed(SIDES)
     ref = _confidence(b.positions, dims.radii(), data, ak, dims)
     assert np.array_equal(b.confidence, ref)

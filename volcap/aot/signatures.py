@@ -223,8 +223,8 @@ SIGNATURES: dict[str, dict[str, tuple[str, ...]]] = {
     },
     "volcap.body._fit_kernel": {
         "lm_fit_kernel": (
-            "Tuple((float64[::1], float64[:, :, ::1], float64, float64, int64, int64, "
-            "float64[:, ::1], float64[::1]))(float64[::1], "
+            "Tuple((float64[::1], float64[:, :, ::1], float64, float64, float64, int64, "
+            "int64, float64[:, ::1], float64[::1]))(float64[::1], "
             "float64[:, :, ::1], float64[:, ::1], float64[::1], float64[:, ::1], int64[::1], "
             "boolean[::1], int64[::1], int64[::1], "
             "Tuple((int64[:, ::1], int64[::1], int64[::1], int64[::1], int64[::1], int64[::1])), "

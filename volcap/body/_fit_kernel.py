@@ -290,8 +290,8 @@ def _nearest_allowed(pts_t, start, table, a, b, radii, use_radius, best, bseg, s
 
 
 @njit(cache=True)
-def _normal_eq(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
-               voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
+def _normal_eq(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis,
+               tree, voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                prior_idx, prior_tgt, prior_w, w, nsamp, limit, voxels_t, skel_t):
     """Cost, data sum of squares and count, J^T J, J^T r at a pose (``voxels_t``,
     ``skel_t``: ``voxels`` and ``skel`` transposed, C-contiguous).
@@ -396,13 +396,13 @@ def _normal_eq(root, rots, offsets, radii, sections, parent, end_mask, dof_joint
 
 
 @njit(cache=True)
-def normal_eq_kernel(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
-                     voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
+def normal_eq_kernel(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis,
+                     tree, voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                      prior_idx, prior_tgt, prior_w, w, nsamp, limit):
     """Cost, data sum of squares and count, J^T J and J^T r at one pose (``_normal_eq``)."""
-    return _normal_eq(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
-                      voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
-                      prior_idx, prior_tgt, prior_w, w, nsamp, limit,
+    return _normal_eq(root, rots, offsets, radii, sections, parent, end_mask, dof_joint,
+                      dof_axis, tree, voxels, vstart, skel, kstart, table, inside, origin, pitch,
+                      vsorted, prior_idx, prior_tgt, prior_w, w, nsamp, limit,
                       np.ascontiguousarray(voxels.T), np.ascontiguousarray(skel.T))
 
 
@@ -440,15 +440,14 @@ def _lm(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_a
         kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
         voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
         prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol, voxels_t, skel_t):
-    """One Levenberg-Marquardt run from (root, rots): root, rots, cost, data RMS,
-    iterations and evaluations."""
+    """One Levenberg-Marquardt run from (root, rots): root, rots, cost, data RMS, data
+    sum of squares, iterations and evaluations."""
     rots = rots.copy()
     clamp_all(rots, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
     cost, dss, nd, A, g = _normal_eq(root, rots, offsets, radii, sections, parent, end_mask,
-                                     dof_joint,
-                                     dof_axis, tree, voxels, vstart, skel, kstart, table, inside,
-                                     origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w,
-                                     nsamp, np.inf, voxels_t, skel_t)
+                                     dof_joint, dof_axis, tree, voxels, vstart, skel, kstart,
+                                     table, inside, origin, pitch, vsorted, prior_idx, prior_tgt,
+                                     prior_w, w, nsamp, np.inf, voxels_t, skel_t)
     lam = damping
     P = A.shape[0]
     it = 0
@@ -464,9 +463,8 @@ def _lm(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_a
             root2, rots2 = apply_step(root, rots, delta, dof_joint, dof_axis, kind, locked, limit,
                                   hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist)
             c2, d2, n2, A2, g2 = _normal_eq(root2, rots2, offsets, radii, sections, parent,
-                                            end_mask,
-                                            dof_joint, dof_axis, tree, voxels, vstart, skel,
-                                            kstart, table, inside, origin, pitch, vsorted,
+                                            end_mask, dof_joint, dof_axis, tree, voxels, vstart,
+                                            skel, kstart, table, inside, origin, pitch, vsorted,
                                             prior_idx, prior_tgt, prior_w, w, nsamp, cost,
                                             voxels_t, skel_t)
             nev += 1
@@ -480,12 +478,12 @@ def _lm(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_a
         if not improved or rel < tol:
             break
     rms = np.sqrt(dss / max(nd, 1) * 3.0)
-    return root, rots, cost, rms, it, nev
+    return root, rots, cost, rms, dss, it, nev
 
 
 @njit(cache=True)
-def lm_fit_kernel(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
-                  kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
+def lm_fit_kernel(root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis,
+                  tree, kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist,
                   voxels, vstart, skel, kstart, table, inside, origin, pitch, vsorted,
                   prior_idx, prior_tgt, prior_w, w, nsamp, iterations, damping, tol, restarts,
                   conf_t):
@@ -494,27 +492,27 @@ def lm_fit_kernel(root, rots, offsets, radii, sections, parent, end_mask, dof_jo
 
     ``voxels`` and ``skel`` are grouped by label code (``vstart``, ``kstart``: where each
     code's run starts, one entry more than codes), ``table[c, s]``: code c allows
-    segment s. Returns root, rots, cost, data RMS, iterations and evaluations of the
-    last run kept, then the joint positions and confidence of its pose
+    segment s. Returns root, rots, cost, data RMS, data sum of squares, iterations and
+    evaluations of the last run kept, then the joint positions and confidence of its pose
     (``_confidence``, samples at ``conf_t``)."""
     voxels_t, skel_t = np.ascontiguousarray(voxels.T), np.ascontiguousarray(skel.T)
-    root, rots, cost, rms, it, nev = _lm(
-        root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree, kind, locked,
-        limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart, skel, kstart,
-        table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w, nsamp,
+    root, rots, cost, rms, dss, it, nev = _lm(
+        root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree, kind,
+        locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart, skel,
+        kstart, table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w, w, nsamp,
         iterations, damping, tol, voxels_t, skel_t)
     for _ in range(restarts):
-        root2, rots2, cost2, rms2, it2, nev2 = _lm(
-            root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree, kind,
-            locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart,
+        root2, rots2, cost2, rms2, dss2, it2, nev2 = _lm(
+            root, rots, offsets, radii, sections, parent, end_mask, dof_joint, dof_axis, tree,
+            kind, locked, limit, hinge_ax, hinge_sign, hinge_lo, hinge_hi, twist, voxels, vstart,
             skel, kstart, table, inside, origin, pitch, vsorted, prior_idx, prior_tgt, prior_w,
             w, nsamp, iterations, damping, tol, voxels_t, skel_t)
         if cost2 >= cost:
             break
-        root, rots, cost, rms, it, nev = root2, rots2, cost2, rms2, it2, nev2
+        root, rots, cost, rms, dss, it, nev = root2, rots2, cost2, rms2, dss2, it2, nev2
     pos, conf = _confidence(root, rots, offsets, radii, sections, parent, end_mask, skel,
                             kstart, table, inside, origin, pitch, vsorted, conf_t)
-    return root, rots, cost, rms, it, nev, pos, conf
+    return root, rots, cost, rms, dss, it, nev, pos, conf
 
 
 @njit(cache=True)

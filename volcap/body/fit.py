@@ -103,6 +103,9 @@ class FitResult:
         The cost by which the frame's hypotheses were compared (fit cost plus the
         feet term, m^2, :func:`volcap.body.frame.best_fit`); NaN for a fit that was
         not compared.
+    data_ss : float
+        The part of ``cost`` from the data residuals (voxel, inside, skeleton), m^2:
+        ``cost`` without the priors.
     """
 
     pose: Pose
@@ -115,6 +118,7 @@ class FitResult:
     evaluations: int = 0
     tips: dict = field(default_factory=dict)
     selection: float = float("nan")
+    data_ss: float = float("nan")
 
 
 def _seg_closest(x, a, b):
@@ -352,7 +356,7 @@ def _fit_compiled(pose: Pose, offsets, radii, sections, data: FrameData, sides: 
     idx = np.array(sorted(prior), np.int64) if prior else np.zeros(0, np.int64)
     tgt = np.array([prior[i] for i in idx], float).reshape(-1, 3) if prior else np.zeros((0, 3))
     pw = _prior_weights(idx, params, prior_weight)
-    root, rots, cost, rms, it, nev, pos, conf = _kern.lm_fit_kernel(
+    root, rots, cost, rms, dss, it, nev, pos, conf = _kern.lm_fit_kernel(
         np.asarray(pose.root_m, float), np.ascontiguousarray(pose.rotations, float), offsets,
         radii, sections, parent, end, dj, da, tree, kind, locked, limit, hax, hsign, lo, hi,
         twist,
@@ -360,7 +364,8 @@ def _fit_compiled(pose: Pose, offsets, radii, sections, data: FrameData, sides: 
         float(data.pitch), gd.vsorted, idx, tgt, pw, _weights(params),
         int(max(1, params.axis_samples)), int(params.iterations), float(params.damping),
         float(params.tol), int(restarts), _CONF_T)
-    return Pose(root, rots), pos, float(cost), float(rms), np.round(conf, 3), int(it), int(nev)
+    return (Pose(root, rots), pos, float(cost), float(rms), float(dss), np.round(conf, 3), int(it),
+            int(nev))
 
 
 def _normal_equations(pose: Pose, dims: BodyDims, data: FrameData, sides: dict,
@@ -423,10 +428,10 @@ def fit_pose(init: Pose, dims: BodyDims, data: FrameData, sides: dict,
     params = params or BodyFitParams()
     offsets, radii, sections = _body_arrays(dims)
     if compiled:
-        pose, pos, cost, rms, conf, it, nev = _fit_compiled(init, offsets, radii, sections, data,
-                                                            sides, params, prior, prior_weight,
-                                                            restarts)
-        return FitResult(pose, pos, cost, rms, conf, it, dict(sides), evaluations=nev)
+        pose, pos, cost, rms, dss, conf, it, nev = _fit_compiled(
+            init, offsets, radii, sections, data, sides, params, prior, prior_weight, restarts)
+        return FitResult(pose, pos, cost, rms, conf, it, dict(sides), evaluations=nev,
+                         data_ss=dss)
     fit = _fit_numpy(init, offsets, radii, sections, dims, data, sides, params, prior,
                      prior_weight)
     for _ in range(restarts):
@@ -477,7 +482,7 @@ def _fit_numpy(init: Pose, offsets, radii, sections, dims: BodyDims, data: Frame
     conf = _confidence(pos, radii, data, ak, dims)
     rd = r[:nd]
     return FitResult(pose, pos, cost, float(np.sqrt(np.mean(rd ** 2) * 3)) if nd else 0.0,
-                     conf, it, dict(sides))
+                     conf, it, dict(sides), data_ss=float(rd @ rd))
 
 
 #: Where along each bone's axis the confidence samples the hull (fractions).

@@ -193,19 +193,17 @@ def fit_data(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParam
     kept = _fit_facings(data, joints, dims, params, start, hypotheses, junction)
     dropped = _fit_facings(data, observed_joints(joints, junction), dims, params, start,
                            hypotheses, frozenset())
-    best = min((kept, dropped), key=lambda fn: data_selection(fn[0], data, params))
+    best = min((kept, dropped), key=lambda fn: data_selection(fn[0]))
     return best[0], kept[1] + dropped[1]
 
 
-def data_selection(fit: FitResult, data: FrameData, params: BodyFitParams) -> float:
+def data_selection(fit: FitResult) -> float:
     """A fit's selection cost (:func:`best_fit`) without its prior terms, m^2.
 
-    The data residuals' sum of squares (from ``fit.rms_m`` and their count: every hull
-    voxel sample, every axis sample, every skeleton point) plus the selection's feet
-    term: comparable between fits of one frame whatever priors they had.
+    The data residuals' sum of squares (:attr:`FitResult.data_ss`) plus the selection's
+    feet term: comparable between fits of one frame whatever priors they had.
     """
-    n_data = len(data.voxels) + (len(JOINTS) - 1) * max(1, params.axis_samples) + len(data.skel)
-    return fit.rms_m ** 2 * n_data / 3.0 + (fit.selection - fit.cost)
+    return fit.data_ss + (fit.selection - fit.cost)
 
 
 def _fit_facings(data: FrameData, joints: dict, dims: BodyDims, params: BodyFitParams,
