@@ -39,6 +39,21 @@ def _mark_hits(words, o, r0, c0, wt, P, ilo, pitch, i0, i1, j0, j1, k0, k1):
                     words[w] |= np.uint64(1) << np.uint64((c & 7) * 8 + (r & 7))
 
 
+@njit(cache=True)
+def _mark_box(words, g, rect, start, params, ilo, pitch, i0, i1, j0, j1, k0, k1):
+    """:func:`_mark_hits` of box ``g`` (row ``g`` of ``rect``, its words in camera ``q``
+    from ``start[g * cameras + q]`` on) in every camera that sees some of its centres."""
+    n_cams = params.shape[0]
+    for q in range(n_cams):
+        r0 = rect[g, q, 0]
+        if r0 < 0:
+            continue
+        c0 = rect[g, q, 2]
+        wt = rect[g, q, 3] - c0 + 1
+        _mark_hits(words, start[g * n_cams + q], r0, c0, wt, params[q], ilo, pitch,
+                   i0, i1, j0, j1, k0, k1)
+
+
 @njit(parallel=True, cache=True)
 def hit_masks(params, ilo, shape, pitch, block, rect, start):
     """Hit masks of every block in every camera (rows of ``params``).
@@ -48,18 +63,10 @@ def hit_masks(params, ilo, shape, pitch, block, rect, start):
     ``q`` start at ``start[b * cameras + q]``, ``start[-1]`` words in all. Returns the
     words, ``(start[-1],) uint64``.
     """
-    n_cams = params.shape[0]
     words = np.zeros(start[-1], np.uint64)
     for b in prange(rect.shape[0]):
         i0, i1, j0, j1, k0, k1 = block_box(b, shape, block)
-        for q in range(n_cams):
-            r0 = rect[b, q, 0]
-            if r0 < 0:
-                continue
-            c0 = rect[b, q, 2]
-            wt = rect[b, q, 3] - c0 + 1
-            _mark_hits(words, start[b * n_cams + q], r0, c0, wt, params[q], ilo, pitch,
-                      i0, i1, j0, j1, k0, k1)
+        _mark_box(words, b, rect, start, params, ilo, pitch, i0, i1, j0, j1, k0, k1)
     return words
 
 
@@ -87,8 +94,9 @@ def unseen_counts(params, ilo, shape, pitch, block, ok):
 
 
 @njit(cache=True, inline="always")
-def _lands_on_foreground(rect, o, start, hits, tw, row0, width):
-    """Whether some seen voxel centre of a block lands on foreground in this camera.
+def _lands_on(rect, o, start, hits, tw, row0, width, flip):
+    """Whether some seen voxel centre of a block lands on foreground in this camera
+    (``flip`` 0), or on background (``flip`` all ones: the packed masks inverted).
 
     ``rect[o:o + 4]`` is the block's footprint, ``hits[start:]`` its words in this
     camera, ``tw`` the flat packed masks whose rows for this camera start at row
@@ -102,36 +110,19 @@ def _lands_on_foreground(rect, o, start, hits, tw, row0, width):
     h = start
     m = (row0 + r0) * width + c0
     for tr in range(r0, r1 + 1):
-        fg = np.uint64(0)
+        any_ = np.uint64(0)
         for tc in range(wt):
-            fg |= at(hits, h + tc) & at(tw, m + tc)
-        if fg != 0:
+            any_ |= at(hits, h + tc) & (at(tw, m + tc) ^ flip)
+        if any_ != 0:
             return True
         h += wt
         m += width
     return False
 
 
-@njit(cache=True, inline="always")
-def _lands_on_background(rect, o, start, hits, tw, row0, width):
-    """Whether some seen voxel centre of a block lands on background in this camera
-    (arguments as in :func:`_lands_on_foreground`; stops after the first tile row that
-    says yes)."""
-    r0 = np.int64(at(rect, o))
-    r1 = np.int64(at(rect, o + 1))
-    c0 = np.int64(at(rect, o + 2))
-    wt = np.int64(at(rect, o + 3)) + 1 - c0
-    h = start
-    m = (row0 + r0) * width + c0
-    for tr in range(r0, r1 + 1):
-        bg = np.uint64(0)
-        for tc in range(wt):
-            bg |= at(hits, h + tc) & ~at(tw, m + tc)
-        if bg != 0:
-            return True
-        h += wt
-        m += width
-    return False
+#: ``flip`` of :func:`_lands_on`.
+_FOREGROUND = np.uint64(0)
+_BACKGROUND = ~np.uint64(0)
 
 
 @njit(cache=True, inline="always")
@@ -200,7 +191,7 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, first, hits, order, tw, c
                 break
             # v == 3: no foreground in the footprint, so none under the centres either
             if v & 1 and not dead and (carve_unseen or n_kept[b, q] == 0) and (v == 3 or not (
-                    _lands_on_foreground(rf, o, start[q], hits, tf, q * th, tw_w))):
+                    _lands_on(rf, o, start[q], hits, tf, q * th, tw_w, _FOREGROUND))):
                 dead = True
                 if not keep_tile_state:
                     state[b] = 0
@@ -213,8 +204,8 @@ def classify_hits(state, rect, n_unseen, n_kept, sats, first, hits, order, tw, c
         for q in range(n_cams):
             # unseen voxels that stay pass this camera whatever the mask says
             if need[b, q] != 0 and (n_unseen[b, q] == 0 or not carve_unseen) and not (
-                    _lands_on_background(rf, (b * n_cams + q) * 4, start[q], hits, tf, q * th,
-                                         tw_w)):
+                    _lands_on(rf, (b * n_cams + q) * 4, start[q], hits, tf, q * th, tw_w,
+                              _BACKGROUND)):
                 need[b, q] = 0
     return need, alive
 
@@ -245,18 +236,10 @@ def part_footprints(params, ilo, shape, pitch, block):
 def part_hit_masks(params, ilo, shape, pitch, block, rect, start):
     """:func:`hit_masks` of the octants (``rect`` of :func:`part_footprints`; octant row
     ``g``'s words in camera ``q`` from ``start[g * cameras + q]`` on)."""
-    n_cams = params.shape[0]
     words = np.zeros(start[-1], np.uint64)
     for g in prange(rect.shape[0]):
         i0, i1, j0, j1, k0, k1 = part_box(g >> 3, g & 7, shape, block)
-        for q in range(n_cams):
-            r0 = rect[g, q, 0]
-            if r0 < 0:
-                continue
-            c0 = rect[g, q, 2]
-            wt = rect[g, q, 3] - c0 + 1
-            _mark_hits(words, start[g * n_cams + q], r0, c0, wt, params[q], ilo, pitch,
-                      i0, i1, j0, j1, k0, k1)
+        _mark_box(words, g, rect, start, params, ilo, pitch, i0, i1, j0, j1, k0, k1)
     return words
 
 
@@ -292,11 +275,11 @@ def classify_parts(alive, need, rect, n_unseen, start, hits, tw, carve_unseen):
                 h = g * n_cams + q
                 if at(rf, h * 4) < 0:  # the camera sees no voxel of the octant
                     dead = carve_unseen
-                elif not _lands_on_foreground(rf, h * 4, start[h], hits, tf, q * th, tw_w):
+                elif not _lands_on(rf, h * 4, start[h], hits, tf, q * th, tw_w, _FOREGROUND):
                     dead = carve_unseen or nu == 0
                     part_need[p, q] = 1
-                elif (nu == 0 or not carve_unseen) and not _lands_on_background(
-                        rf, h * 4, start[h], hits, tf, q * th, tw_w):
+                elif (nu == 0 or not carve_unseen) and not _lands_on(
+                        rf, h * 4, start[h], hits, tf, q * th, tw_w, _BACKGROUND):
                     continue
                 else:
                     part_need[p, q] = 1
