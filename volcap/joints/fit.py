@@ -216,6 +216,13 @@ def best_candidate(cands):
     return np.mean([np.asarray(v, float) for v in best], axis=0)
 
 
+def _lowest_rank_any(cands) -> bool:
+    """Whether some lowest-rank ``(rank, flag)`` candidate has its flag set (the
+    candidates :func:`best_candidate` would keep)."""
+    r0 = min(r for r, _ in cands)
+    return any(flag for r, flag in cands if r == r0)
+
+
 def collect_joints(fits) -> Joints:
     """Joints of all instances; a joint named by several keeps the lowest rank's mean.
 
@@ -234,8 +241,7 @@ def collect_joints(fits) -> Joints:
                                                   or (i == last and not f.free[1])))
                 if 0 < i < last:
                     cand_ang.setdefault(jn, []).append((r, f.angles[i - 1]))
-    junction = frozenset(k for k, v in at_end.items()
-                         if any(e for r, e in v if r == min(q for q, _ in v)))
+    junction = frozenset(k for k, v in at_end.items() if _lowest_rank_any(v))
     return Joints({k: best_candidate(v) for k, v in sorted(cand_pos.items())},
                   {k: float(best_candidate(v)) for k, v in sorted(cand_ang.items())},
                   {f.name: f.polyline for f in fits},
